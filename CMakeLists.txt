@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(minigl VERSION 0.1.0 LANGUAGES C CXX)
+
+# miniGL: a software implementation of the OpenGL 1.5 fixed-function pipeline.
+# The library itself depends only on GLM (header-only) and libpng; Mesa's OSMesa is
+# used by the tests, the comparison tools and the benchmarks as the reference.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MINIGL_BUILD_TESTS "Build the test suite (needs Catch2 and OSMesa)" ON)
+option(MINIGL_BUILD_BENCH "Build the benchmarks (needs OSMesa)" ON)
+option(MINIGL_BUILD_DEMOS "Build the demos" ON)
+option(MINIGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(MINIGL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
+find_package(glm REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(MINIGL_GL_XML /usr/share/khronos-api/gl.xml CACHE FILEPATH "Khronos registry gl.xml (package khronos-api)")
+set(MINIGL_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+
+add_subdirectory(src)
+
+if(MINIGL_BUILD_TESTS OR MINIGL_BUILD_BENCH)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+endif()
+if(MINIGL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MINIGL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(MINIGL_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()

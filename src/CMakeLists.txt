@@ -1,0 +1,95 @@
+# libminigl, built in three steps:
+#  1. GL/gl.h and the entry-point table are generated from gl.xml (tools/gen/gen_gl.py);
+#  2. the hand-written sources compile into an object library;
+#  3. the generator reads which mgl* entry points those objects define and writes a
+#     stub for every other GL 1.5 command, so the whole API links and the gaps show.
+# The static and the shared library are both made from the same objects.
+
+set(GEN ${MINIGL_GENERATED_DIR})
+set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
+set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced)
+
+add_custom_command(
+  OUTPUT ${GEN}/include/GL/gl.h ${GEN}/proc_table.cpp
+  COMMAND ${Python3_EXECUTABLE} ${GEN_SCRIPT} --xml ${MINIGL_GL_XML} ${GEN_EXTENSIONS}
+          --out-header ${GEN}/include/GL/gl.h --out-procs ${GEN}/proc_table.cpp
+  DEPENDS ${GEN_SCRIPT} ${MINIGL_GL_XML}
+  COMMENT "Generating GL/gl.h from gl.xml"
+  VERBATIM)
+add_custom_target(minigl_gl_header DEPENDS ${GEN}/include/GL/gl.h)
+
+# Include directories shared by the library and everything built against miniGL's
+# headers inside this tree: <minigl/minigl.h>, <GL/osmesa.h>, the generated <GL/gl.h>.
+add_library(minigl_headers INTERFACE)
+target_include_directories(minigl_headers INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/minigl>
+  $<BUILD_INTERFACE:${GEN}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/minigl>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_dependencies(minigl_headers minigl_gl_header)
+
+# In data-flow order: entry points and state, the vertex path, transform and
+# clipping, setup, rasterization, per-fragment operations, surfaces.
+add_library(minigl_objects OBJECT
+  api/context.cpp
+  api/osmesa.cpp
+  api/state.cpp
+  api/matrix.cpp
+  api/begin_end.cpp
+  api/framebuffer_ops.cpp
+  state/state_query.cpp
+  tnl/transform.cpp
+  tnl/assemble.cpp
+  tnl/clip.cpp
+  setup/setup.cpp
+  raster/triangle.cpp
+  raster/line.cpp
+  surface/framebuffer.cpp
+  surface/png.cpp)
+target_include_directories(minigl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
+add_dependencies(minigl_objects minigl_gl_header)
+
+add_custom_command(
+  OUTPUT ${GEN}/stubs.cpp
+  COMMAND ${Python3_EXECUTABLE} ${GEN_SCRIPT} --xml ${MINIGL_GL_XML} ${GEN_EXTENSIONS}
+          --out-stubs ${GEN}/stubs.cpp --scan-objects $<TARGET_OBJECTS:minigl_objects>
+  DEPENDS ${GEN_SCRIPT} ${MINIGL_GL_XML} minigl_objects $<TARGET_OBJECTS:minigl_objects>
+  COMMAND_EXPAND_LISTS
+  COMMENT "Generating stubs for GL commands not implemented yet"
+  VERBATIM)
+
+foreach(kind static shared)
+  string(TOUPPER ${kind} KIND)
+  add_library(minigl_${kind} ${KIND} $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
+  target_include_directories(minigl_${kind} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(minigl_${kind} PUBLIC minigl_headers PRIVATE glm::glm PNG::PNG)
+  set_target_properties(minigl_${kind} PROPERTIES OUTPUT_NAME minigl EXPORT_NAME gl_${kind})
+endforeach()
+set_target_properties(minigl_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME gl)
+find_package(Threads REQUIRED)
+target_link_libraries(minigl_shared PRIVATE Threads::Threads)
+target_link_libraries(minigl_static PUBLIC Threads::Threads)
+# libpng is needed by users of the static library.
+target_link_libraries(minigl_static INTERFACE PNG::PNG)
+
+add_library(minigl::gl ALIAS minigl_shared)
+add_library(minigl::gl_static ALIAS minigl_static)
+
+# --- Installation: headers, libraries, pkg-config file, CMake package ---
+install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl)
+install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h ${GEN}/include/GL/gl.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl/GL)
+install(TARGETS minigl_static minigl_shared minigl_headers EXPORT miniglTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT miniglTargets NAMESPACE minigl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/miniglConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/minigl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

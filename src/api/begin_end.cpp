@@ -1,0 +1,152 @@
+// Immediate mode (GL 1.5 § 2.6-2.7): glBegin/glEnd and the per-vertex commands, glRect.
+// Each glVertex captures the current attributes into the context's vertex batch;
+// glEnd hands the batch to the one vertex path (tnl::draw_batch).
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "tnl/assemble.hpp"
+
+#include <limits>
+
+using namespace mgl;
+
+namespace {
+
+bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  Context* ctx = api::context();
+  // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
+  if (!ctx || !ctx->inside_begin_end()) return;
+  VertexBatch& b = ctx->batch;
+  b.position.emplace_back(x, y, z, w);
+  b.color.push_back(ctx->current.color);
+  b.edge_flag.push_back(ctx->current.edge_flag ? 1 : 0);
+}
+
+template <typename T>
+GLfloat to_float(T v) {
+  return static_cast<GLfloat>(v);
+}
+
+// Colour component conversion of GL 1.5 table 2.9: unsigned c / (2^n - 1), signed
+// (2c + 1) / (2^n - 1).
+template <typename T>
+GLfloat color_component(T c) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return static_cast<GLfloat>(c);
+  } else {
+    constexpr double max = static_cast<double>(std::numeric_limits<std::make_unsigned_t<T>>::max());
+    if constexpr (std::is_signed_v<T>)
+      return static_cast<GLfloat>((2.0 * static_cast<double>(c) + 1.0) / max);
+    else
+      return static_cast<GLfloat>(static_cast<double>(c) / max);
+  }
+}
+
+void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  if (Context* ctx = api::context()) ctx->current.color = glm::vec4(r, g, b, a);
+}
+
+template <typename T>
+void color3(T r, T g, T b) {
+  color(color_component(r), color_component(g), color_component(b), 1.0f);
+}
+template <typename T>
+void color4(T r, T g, T b, T a) {
+  color(color_component(r), color_component(g), color_component(b), color_component(a));
+}
+
+template <typename T>
+void rect(T x1, T y1, T x2, T y2) {
+  // § 2.10: exactly Begin(POLYGON), the four corners counter-clockwise, End.
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  mglBegin(GL_POLYGON);
+  vertex(to_float(x1), to_float(y1), 0.0f, 1.0f);
+  vertex(to_float(x2), to_float(y1), 0.0f, 1.0f);
+  vertex(to_float(x2), to_float(y2), 0.0f, 1.0f);
+  vertex(to_float(x1), to_float(y2), 0.0f, 1.0f);
+  mglEnd();
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglBegin(GLenum mode) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (!valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->begin_mode = mode;
+  ctx->batch.clear();
+  ctx->batch.mode = mode;
+}
+
+MGLAPI void APIENTRY mglEnd(void) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
+  ctx->begin_mode = kOutsideBeginEnd;
+  tnl::draw_batch(*ctx, ctx->batch);
+  ctx->batch.clear();
+}
+
+// glVertex{234}{sifd}[v]
+#define MGL_VERTEX_VARIANTS(suffix, T)                                                                      \
+  MGLAPI void APIENTRY mglVertex2##suffix(T x, T y) { vertex(to_float(x), to_float(y), 0.0f, 1.0f); }       \
+  MGLAPI void APIENTRY mglVertex3##suffix(T x, T y, T z) { vertex(to_float(x), to_float(y), to_float(z), 1.0f); } \
+  MGLAPI void APIENTRY mglVertex4##suffix(T x, T y, T z, T w) {                                             \
+    vertex(to_float(x), to_float(y), to_float(z), to_float(w));                                             \
+  }                                                                                                         \
+  MGLAPI void APIENTRY mglVertex2##suffix##v(const T* v) {                                                  \
+    if (v) vertex(to_float(v[0]), to_float(v[1]), 0.0f, 1.0f);                                              \
+  }                                                                                                         \
+  MGLAPI void APIENTRY mglVertex3##suffix##v(const T* v) {                                                  \
+    if (v) vertex(to_float(v[0]), to_float(v[1]), to_float(v[2]), 1.0f);                                    \
+  }                                                                                                         \
+  MGLAPI void APIENTRY mglVertex4##suffix##v(const T* v) {                                                  \
+    if (v) vertex(to_float(v[0]), to_float(v[1]), to_float(v[2]), to_float(v[3]));                          \
+  }
+MGL_VERTEX_VARIANTS(s, GLshort)
+MGL_VERTEX_VARIANTS(i, GLint)
+MGL_VERTEX_VARIANTS(f, GLfloat)
+MGL_VERTEX_VARIANTS(d, GLdouble)
+#undef MGL_VERTEX_VARIANTS
+
+// glColor{34}{b,s,i,f,d,ub,us,ui}[v]
+#define MGL_COLOR_VARIANTS(suffix, T)                                                                       \
+  MGLAPI void APIENTRY mglColor3##suffix(T r, T g, T b) { color3<T>(r, g, b); }                             \
+  MGLAPI void APIENTRY mglColor4##suffix(T r, T g, T b, T a) { color4<T>(r, g, b, a); }                     \
+  MGLAPI void APIENTRY mglColor3##suffix##v(const T* v) {                                                   \
+    if (v) color3<T>(v[0], v[1], v[2]);                                                                     \
+  }                                                                                                         \
+  MGLAPI void APIENTRY mglColor4##suffix##v(const T* v) {                                                   \
+    if (v) color4<T>(v[0], v[1], v[2], v[3]);                                                               \
+  }
+MGL_COLOR_VARIANTS(b, GLbyte)
+MGL_COLOR_VARIANTS(s, GLshort)
+MGL_COLOR_VARIANTS(i, GLint)
+MGL_COLOR_VARIANTS(f, GLfloat)
+MGL_COLOR_VARIANTS(d, GLdouble)
+MGL_COLOR_VARIANTS(ub, GLubyte)
+MGL_COLOR_VARIANTS(us, GLushort)
+MGL_COLOR_VARIANTS(ui, GLuint)
+#undef MGL_COLOR_VARIANTS
+
+MGLAPI void APIENTRY mglEdgeFlag(GLboolean flag) {
+  if (Context* ctx = api::context()) ctx->current.edge_flag = flag != GL_FALSE;
+}
+MGLAPI void APIENTRY mglEdgeFlagv(const GLboolean* flag) {
+  if (flag) mglEdgeFlag(*flag);
+}
+
+// glRect{sifd}[v]
+#define MGL_RECT_VARIANTS(suffix, T)                                                                        \
+  MGLAPI void APIENTRY mglRect##suffix(T x1, T y1, T x2, T y2) { rect<T>(x1, y1, x2, y2); }                  \
+  MGLAPI void APIENTRY mglRect##suffix##v(const T* v1, const T* v2) {                                       \
+    if (v1 && v2) rect<T>(v1[0], v1[1], v2[0], v2[1]);                                                      \
+  }
+MGL_RECT_VARIANTS(s, GLshort)
+MGL_RECT_VARIANTS(i, GLint)
+MGL_RECT_VARIANTS(f, GLfloat)
+MGL_RECT_VARIANTS(d, GLdouble)
+#undef MGL_RECT_VARIANTS

@@ -1,0 +1,210 @@
+// The context API of <minigl/minigl.h>, the thread-local current context, and GL error
+// recording shared by all entry points.
+#include <minigl/minigl.h>
+
+#include "api/unimplemented.hpp"
+#include "api/context_object.hpp"
+#include "state/context.hpp"
+#include "state/errors.hpp"
+#include "surface/png.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <vector>
+
+namespace mgl {
+
+namespace {
+thread_local Context* t_current = nullptr;
+
+bool debug_enabled() {
+  static const bool enabled = [] {
+    const char* v = std::getenv("MINIGL_DEBUG");
+    return v && *v && std::strcmp(v, "0") != 0;
+  }();
+  return enabled;
+}
+
+const char* error_name(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error";
+  }
+}
+}  // namespace
+
+Context* current_context() { return t_current; }
+void set_current_context(Context* ctx) { t_current = ctx; }
+
+MatrixStack& Context::current_matrix_stack() {
+  switch (transform.matrix_mode) {
+    case GL_PROJECTION: return transform.projection;
+    case GL_TEXTURE: return transform.texture;
+    default: return transform.modelview;
+  }
+}
+
+void record_error(Context& ctx, GLenum error, std::source_location where) {
+  if (debug_enabled())
+    std::fprintf(stderr, "miniGL: %s in %s (%s:%u)\n", error_name(error), where.function_name(), where.file_name(),
+                 static_cast<unsigned>(where.line()));
+  if (ctx.error == GL_NO_ERROR) ctx.error = error;
+}
+
+namespace api {
+void unimplemented(const char* gl_name) {
+  if (debug_enabled()) std::fprintf(stderr, "miniGL: %s is not implemented yet\n", gl_name);
+  if (Context* ctx = current_context()) record_error(*ctx, GL_INVALID_OPERATION);
+}
+}  // namespace api
+
+bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
+  if (width <= 0 || height <= 0 || width > kMaxViewportDim || height > kMaxViewportDim) return false;
+  Context& ctx = c->gl;
+  c->front = buffer;
+  c->width = width;
+  c->height = height;
+  if (ctx.config.double_buffer) {
+    // The bound buffer is the front; rendering goes to the framebuffer's own back buffer.
+    ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
+  } else {
+    ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
+  }
+  if (!ctx.ever_current) {
+    // GL 1.5 § 2.11.1: the viewport starts as the whole window when first made current.
+    ctx.viewport.width = width;
+    ctx.viewport.height = height;
+    ctx.ever_current = true;
+  }
+  return true;
+}
+
+}  // namespace mgl
+
+using mgl::Context;
+
+extern "C" {
+
+MGL_CONTEXT_API void mglDefaultConfig(MGLconfig* config) {
+  if (!config) return;
+  config->depth_bits = 24;
+  config->stencil_bits = 8;
+  config->accum_bits = 0;
+  config->double_buffer = 0;
+}
+
+MGL_CONTEXT_API MGLcontext* mglCreateContext(const MGLconfig* config) {
+  MGLconfig cfg;
+  mglDefaultConfig(&cfg);
+  if (config) cfg = *config;
+  const int d = cfg.depth_bits;
+  if (d != 0 && d != 16 && d != 24 && d != 32) return nullptr;
+  if (cfg.stencil_bits != 0 && cfg.stencil_bits != 8) return nullptr;
+  if (cfg.accum_bits != 0 && cfg.accum_bits != 16) return nullptr;
+  mgl::SurfaceConfig sc;
+  sc.depth_bits = d;
+  sc.stencil_bits = cfg.stencil_bits;
+  sc.accum_bits = cfg.accum_bits;
+  sc.double_buffer = cfg.double_buffer != 0;
+  return new (std::nothrow) MGLcontext(sc);
+}
+
+MGL_CONTEXT_API void mglDestroyContext(MGLcontext* ctx) {
+  if (!ctx) return;
+  if (mgl::current_context() == &ctx->gl) mgl::set_current_context(nullptr);
+  delete ctx;
+}
+
+MGL_CONTEXT_API int mglMakeCurrent(MGLcontext* ctx, void* buffer, int width, int height) {
+  if (!ctx) {
+    mgl::set_current_context(nullptr);
+    return 1;
+  }
+  if (!mgl::bind_drawable(ctx, buffer, width, height)) return 0;
+  mgl::set_current_context(&ctx->gl);
+  return 1;
+}
+
+MGL_CONTEXT_API MGLcontext* mglGetCurrentContext(void) {
+  Context* c = mgl::current_context();
+  return c ? MGLcontext::from(c) : nullptr;
+}
+
+MGL_CONTEXT_API int mglContextPixelStore(MGLcontext* ctx, int pname, int value) {
+  if (!ctx) return 0;
+  switch (pname) {
+    case MGL_ROW_LENGTH:
+      if (value < 0) return 0;
+      ctx->row_length = value;
+      break;
+    case MGL_Y_UP: ctx->y_up = value != 0; break;
+    default: return 0;
+  }
+  if (ctx->width > 0) mgl::bind_drawable(ctx, ctx->front, ctx->width, ctx->height);
+  return 1;
+}
+
+MGL_CONTEXT_API int mglGetContextInfo(MGLcontext* ctx, int pname, int* value) {
+  if (!ctx || !value) return 0;
+  const mgl::SurfaceConfig& c = ctx->gl.config;
+  switch (pname) {
+    case MGL_WIDTH: *value = ctx->width; return 1;
+    case MGL_HEIGHT: *value = ctx->height; return 1;
+    case MGL_DEPTH_BITS: *value = c.depth_bits; return 1;
+    case MGL_STENCIL_BITS: *value = c.stencil_bits; return 1;
+    case MGL_ACCUM_BITS: *value = c.accum_bits; return 1;
+    case MGL_DOUBLE_BUFFER: *value = c.double_buffer ? 1 : 0; return 1;
+    case MGL_ROW_LENGTH: *value = ctx->row_length; return 1;
+    case MGL_Y_UP: *value = ctx->y_up ? 1 : 0; return 1;
+    default: return 0;
+  }
+}
+
+MGL_CONTEXT_API int mglReadColor(MGLcontext* ctx, unsigned char* rgba) {
+  if (!ctx || !rgba || !ctx->gl.framebuffer.attached()) return 0;
+  mgl::Framebuffer& fb = ctx->gl.framebuffer;
+  const std::size_t row_bytes = static_cast<std::size_t>(fb.width()) * 4;
+  for (int y = 0; y < fb.height(); ++y)
+    std::memcpy(rgba + static_cast<std::size_t>(y) * row_bytes, fb.color_row(y), row_bytes);
+  return 1;
+}
+
+MGL_CONTEXT_API int mglReadDepth(MGLcontext* ctx, unsigned int* depth) {
+  if (!ctx || !depth || !ctx->gl.framebuffer.attached() || !ctx->gl.framebuffer.has_depth()) return 0;
+  mgl::Framebuffer& fb = ctx->gl.framebuffer;
+  const double scale = 4294967295.0 / static_cast<double>(fb.depth_max());
+  for (int y = 0; y < fb.height(); ++y) {
+    const std::uint32_t* row = fb.depth_row(y);
+    for (int x = 0; x < fb.width(); ++x)
+      depth[static_cast<std::size_t>(y) * fb.width() + x] = static_cast<unsigned>(row[x] * scale + 0.5);
+  }
+  return 1;
+}
+
+MGL_CONTEXT_API int mglWritePNG(MGLcontext* ctx, const char* path) {
+  if (!ctx || !ctx->gl.framebuffer.attached()) return 0;
+  std::vector<unsigned char> rgba(static_cast<std::size_t>(ctx->width) * ctx->height * 4);
+  if (!mglReadColor(ctx, rgba.data())) return 0;
+  return mgl::write_png(path, ctx->width, ctx->height, rgba.data(), true) ? 1 : 0;
+}
+
+MGL_CONTEXT_API void mglSwapBuffers(MGLcontext* ctx) {
+  if (!ctx || !ctx->gl.config.double_buffer || !ctx->front) return;
+  mgl::Framebuffer& fb = ctx->gl.framebuffer;
+  const int row_length = ctx->row_length > 0 ? ctx->row_length : ctx->width;
+  auto* front = static_cast<std::uint32_t*>(ctx->front);
+  for (int y = 0; y < fb.height(); ++y) {
+    const int dst_row = ctx->y_up ? y : fb.height() - 1 - y;
+    std::memcpy(front + static_cast<std::size_t>(dst_row) * row_length, fb.color_row(y),
+                static_cast<std::size_t>(fb.width()) * 4);
+  }
+}
+
+}  // extern "C"

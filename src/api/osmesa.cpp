@@ -1,0 +1,166 @@
+// The OSMesa API (<GL/osmesa.h>) over miniGL's contexts: the same handle type as the
+// context API, with OSMesa's defaults and its ways of failing.
+#include <GL/osmesa.h>
+#include <minigl/minigl.h>
+
+#include "api/context_object.hpp"
+#include "api/proc_address.hpp"
+
+#include <cstring>
+
+namespace {
+
+// Mesa's rounding of requested buffer sizes up to the sizes it has.
+int depth_bits_for(GLint requested) {
+  if (requested <= 0) return 0;
+  if (requested <= 16) return 16;
+  if (requested <= 24) return 24;
+  return 32;
+}
+
+OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
+  if (format != OSMESA_RGBA) return nullptr;  // the one colour format miniGL renders
+  MGLconfig cfg;
+  cfg.depth_bits = depth_bits_for(depth);
+  cfg.stencil_bits = stencil > 0 ? 8 : 0;
+  cfg.accum_bits = accum > 0 ? 16 : 0;
+  cfg.double_buffer = 0;
+  return mglCreateContext(&cfg);
+}
+
+struct OsmesaProc {
+  const char* name;
+  OSMESAproc address;
+};
+
+}  // namespace
+
+extern "C" {
+
+MGL_EXPORT OSMesaContext mglOSMesaCreateContext(GLenum format, OSMesaContext) {
+  // Mesa's defaults: 16-bit depth, 8-bit stencil, 16-bit accumulation.
+  return create(format, 16, 8, 16);
+}
+
+MGL_EXPORT OSMesaContext mglOSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
+                                                   GLint accumBits, OSMesaContext) {
+  return create(format, depthBits, stencilBits, accumBits);
+}
+
+MGL_EXPORT OSMesaContext mglOSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
+  GLenum format = OSMESA_RGBA;
+  int depth = 24, stencil = 8, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
+  for (const int* a = attribList; a && a[0]; a += 2) {
+    switch (a[0]) {
+      case OSMESA_FORMAT: format = static_cast<GLenum>(a[1]); break;
+      case OSMESA_DEPTH_BITS: depth = a[1]; break;
+      case OSMESA_STENCIL_BITS: stencil = a[1]; break;
+      case OSMESA_ACCUM_BITS: accum = a[1]; break;
+      case OSMESA_PROFILE: profile = a[1]; break;
+      case OSMESA_CONTEXT_MAJOR_VERSION: major = a[1]; break;
+      case OSMESA_CONTEXT_MINOR_VERSION: minor = a[1]; break;
+      default: return nullptr;  // unknown attribute, as OSMesa
+    }
+  }
+  // Only the compatibility profile, and only versions miniGL provides.
+  if (profile != OSMESA_COMPAT_PROFILE) return nullptr;
+  if (major < 1 || major > 1 || minor < 0 || minor > 5) return nullptr;
+  return create(format, depth, stencil, accum);
+}
+
+MGL_EXPORT void mglOSMesaDestroyContext(OSMesaContext ctx) { mglDestroyContext(ctx); }
+
+MGL_EXPORT GLboolean mglOSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
+                                          GLsizei height) {
+  if (!ctx && !buffer) {
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+    return GL_TRUE;
+  }
+  if (!ctx || !buffer || type != GL_UNSIGNED_BYTE) return GL_FALSE;
+  return mglMakeCurrent(ctx, buffer, width, height) ? GL_TRUE : GL_FALSE;
+}
+
+MGL_EXPORT OSMesaContext mglOSMesaGetCurrentContext(void) { return mglGetCurrentContext(); }
+
+MGL_EXPORT void mglOSMesaPixelStore(GLint pname, GLint value) {
+  MGLcontext* ctx = mglGetCurrentContext();
+  if (!ctx) return;
+  if (pname == OSMESA_ROW_LENGTH) mglContextPixelStore(ctx, MGL_ROW_LENGTH, value);
+  else if (pname == OSMESA_Y_UP) mglContextPixelStore(ctx, MGL_Y_UP, value);
+}
+
+MGL_EXPORT void mglOSMesaGetIntegerv(GLint pname, GLint* value) {
+  MGLcontext* ctx = mglGetCurrentContext();
+  if (!value) return;
+  switch (pname) {
+    case OSMESA_WIDTH: *value = ctx ? ctx->width : 0; return;
+    case OSMESA_HEIGHT: *value = ctx ? ctx->height : 0; return;
+    case OSMESA_FORMAT: *value = OSMESA_RGBA; return;
+    case OSMESA_TYPE: *value = GL_UNSIGNED_BYTE; return;
+    case OSMESA_ROW_LENGTH: *value = ctx ? ctx->row_length : 0; return;
+    case OSMESA_Y_UP: *value = ctx ? (ctx->y_up ? 1 : 0) : 1; return;
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT: *value = mgl::kMaxViewportDim; return;
+    default: return;
+  }
+}
+
+MGL_EXPORT GLboolean mglOSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* bytesPerValue,
+                                             void** buffer) {
+  if (!c || !c->gl.framebuffer.attached() || !c->gl.framebuffer.has_depth()) {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (bytesPerValue) *bytesPerValue = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  }
+  mgl::Framebuffer& fb = c->gl.framebuffer;
+  if (width) *width = fb.width();
+  if (height) *height = fb.height();
+  if (bytesPerValue) *bytesPerValue = 4;  // one uint32 per pixel, the value in its low depth_bits
+  if (buffer) *buffer = fb.depth_data();
+  return GL_TRUE;
+}
+
+MGL_EXPORT GLboolean mglOSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* format,
+                                             void** buffer) {
+  if (!c || !c->gl.framebuffer.attached()) {
+    if (width) *width = 0;
+    if (height) *height = 0;
+    if (format) *format = 0;
+    if (buffer) *buffer = nullptr;
+    return GL_FALSE;
+  }
+  if (width) *width = c->width;
+  if (height) *height = c->height;
+  if (format) *format = OSMESA_RGBA;
+  if (buffer) *buffer = c->gl.framebuffer.color_base();
+  return GL_TRUE;
+}
+
+MGL_EXPORT void mglOSMesaColorClamp(GLboolean) {
+  // Colours are always clamped: miniGL's only colour buffer format is RGBA8.
+}
+
+MGL_EXPORT OSMESAproc mglOSMesaGetProcAddress(const char* funcName) {
+  if (!funcName) return nullptr;
+  static const OsmesaProc kOsmesaProcs[] = {
+      {"OSMesaColorClamp", reinterpret_cast<OSMESAproc>(&mglOSMesaColorClamp)},
+      {"OSMesaCreateContext", reinterpret_cast<OSMESAproc>(&mglOSMesaCreateContext)},
+      {"OSMesaCreateContextAttribs", reinterpret_cast<OSMESAproc>(&mglOSMesaCreateContextAttribs)},
+      {"OSMesaCreateContextExt", reinterpret_cast<OSMESAproc>(&mglOSMesaCreateContextExt)},
+      {"OSMesaDestroyContext", reinterpret_cast<OSMESAproc>(&mglOSMesaDestroyContext)},
+      {"OSMesaGetColorBuffer", reinterpret_cast<OSMESAproc>(&mglOSMesaGetColorBuffer)},
+      {"OSMesaGetCurrentContext", reinterpret_cast<OSMESAproc>(&mglOSMesaGetCurrentContext)},
+      {"OSMesaGetDepthBuffer", reinterpret_cast<OSMESAproc>(&mglOSMesaGetDepthBuffer)},
+      {"OSMesaGetIntegerv", reinterpret_cast<OSMESAproc>(&mglOSMesaGetIntegerv)},
+      {"OSMesaGetProcAddress", reinterpret_cast<OSMESAproc>(&mglOSMesaGetProcAddress)},
+      {"OSMesaMakeCurrent", reinterpret_cast<OSMESAproc>(&mglOSMesaMakeCurrent)},
+      {"OSMesaPixelStore", reinterpret_cast<OSMESAproc>(&mglOSMesaPixelStore)},
+  };
+  for (const OsmesaProc& p : kOsmesaProcs)
+    if (std::strcmp(p.name, funcName) == 0) return p.address;
+  return reinterpret_cast<OSMESAproc>(mgl::api::lookup_proc(funcName));
+}
+
+}  // extern "C"

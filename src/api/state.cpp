@@ -1,0 +1,185 @@
+// State-setting commands of the core pipeline and the generic queries (GL 1.5 § 6.1):
+// glEnable/glDisable/glIsEnabled, glGetError, glGet{Boolean,Integer,Float,Double}v,
+// glGetString, and the rasterization, depth and viewport state they report.
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "state/state_query.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace mgl;
+
+namespace {
+
+bool is_comparison_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
+
+template <typename T>
+void get_values(GLenum pname, T* out) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !out) return;
+  StateValue v;
+  if (!query_state(*ctx, pname, v)) return record_error(*ctx, GL_INVALID_ENUM);
+  for (int i = 0; i < v.count; ++i) out[i] = v.as<T>(i);
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglEnable(GLenum cap) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && !ctx->enabled.set(cap, true)) record_error(*ctx, GL_INVALID_ENUM);
+}
+MGLAPI void APIENTRY mglDisable(GLenum cap) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && !ctx->enabled.set(cap, false)) record_error(*ctx, GL_INVALID_ENUM);
+}
+MGLAPI GLboolean APIENTRY mglIsEnabled(GLenum cap) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return GL_FALSE;
+  if (!Capabilities::index(cap)) {
+    record_error(*ctx, GL_INVALID_ENUM);
+    return GL_FALSE;
+  }
+  return ctx->enabled[cap] ? GL_TRUE : GL_FALSE;
+}
+
+MGLAPI GLenum APIENTRY mglGetError(void) {
+  Context* ctx = api::context();
+  if (!ctx) return GL_NO_ERROR;
+  // § 2.5: inside glBegin/glEnd this is itself an error, reported by the next call.
+  if (ctx->inside_begin_end()) {
+    record_error(*ctx, GL_INVALID_OPERATION);
+    return GL_NO_ERROR;
+  }
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+MGLAPI void APIENTRY mglGetBooleanv(GLenum pname, GLboolean* params) { get_values(pname, params); }
+MGLAPI void APIENTRY mglGetIntegerv(GLenum pname, GLint* params) { get_values(pname, params); }
+MGLAPI void APIENTRY mglGetFloatv(GLenum pname, GLfloat* params) { get_values(pname, params); }
+MGLAPI void APIENTRY mglGetDoublev(GLenum pname, GLdouble* params) { get_values(pname, params); }
+
+MGLAPI const GLubyte* APIENTRY mglGetString(GLenum name) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return nullptr;
+  const char* s = nullptr;
+  switch (name) {
+    case GL_VENDOR: s = "miniGL project"; break;
+    case GL_RENDERER: s = "miniGL software rasterizer"; break;
+    case GL_VERSION: s = "1.5 miniGL 0.1"; break;
+    case GL_EXTENSIONS: s = kExtensionString; break;
+    default: record_error(*ctx, GL_INVALID_ENUM); return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(s);
+}
+
+MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record_error(*ctx, GL_INVALID_ENUM);
+  HintState& h = ctx->hints;
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: h.perspective_correction = mode; break;
+    case GL_POINT_SMOOTH_HINT: h.point_smooth = mode; break;
+    case GL_LINE_SMOOTH_HINT: h.line_smooth = mode; break;
+    case GL_POLYGON_SMOOTH_HINT: h.polygon_smooth = mode; break;
+    case GL_FOG_HINT: h.fog = mode; break;
+    case GL_GENERATE_MIPMAP_HINT: h.generate_mipmap = mode; break;
+    case GL_TEXTURE_COMPRESSION_HINT: h.texture_compression = mode; break;
+    default: record_error(*ctx, GL_INVALID_ENUM);
+  }
+}
+
+MGLAPI void APIENTRY mglFlush(void) { api::context_outside_begin_end(); }
+MGLAPI void APIENTRY mglFinish(void) { api::context_outside_begin_end(); }
+
+// --- Viewport and depth range (§ 2.11.1) ---
+
+MGLAPI void APIENTRY mglViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  ctx->viewport.x = x;
+  ctx->viewport.y = y;
+  // Silently clamped to the implementation's maximum, as the specification allows.
+  ctx->viewport.width = std::min<GLsizei>(width, kMaxViewportDim);
+  ctx->viewport.height = std::min<GLsizei>(height, kMaxViewportDim);
+}
+
+MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  ctx->viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
+  ctx->viewport.depth_far = std::clamp(far_val, 0.0, 1.0);
+}
+
+// --- Polygons (§ 3.5) ---
+
+MGLAPI void APIENTRY mglCullFace(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_face(mode)) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->polygon.cull_face = mode;
+}
+
+MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_CW && mode != GL_CCW) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->polygon.front_face = mode;
+}
+
+MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
+    return record_error(*ctx, GL_INVALID_ENUM);
+  if (face != GL_BACK) ctx->polygon.front_mode = mode;
+  if (face != GL_FRONT) ctx->polygon.back_mode = mode;
+}
+
+MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->lighting.shade_model = mode;
+}
+
+// --- Depth buffer (§ 4.1.5, § 4.2.2) ---
+
+MGLAPI void APIENTRY mglDepthFunc(GLenum func) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_comparison_func(func)) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->depth.func = func;
+}
+
+MGLAPI void APIENTRY mglDepthMask(GLboolean flag) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
+}
+
+MGLAPI void APIENTRY mglClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  if (Context* ctx = api::context_outside_begin_end())
+    ctx->color_buffer.clear_color = glm::clamp(glm::vec4(r, g, b, a), 0.0f, 1.0f);
+}
+
+MGLAPI void APIENTRY mglClearDepth(GLclampd depth) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->depth.clear = std::clamp(depth, 0.0, 1.0);
+}
+
+// glNormal is stored now so that textbook code runs; lighting consumes it (issue #6).
+MGLAPI void APIENTRY mglNormal3f(GLfloat x, GLfloat y, GLfloat z) {
+  if (Context* ctx = api::context()) ctx->current.normal = glm::vec3(x, y, z);
+}
+MGLAPI void APIENTRY mglNormal3fv(const GLfloat* v) {
+  if (v) mglNormal3f(v[0], v[1], v[2]);
+}
+MGLAPI void APIENTRY mglNormal3d(GLdouble x, GLdouble y, GLdouble z) {
+  mglNormal3f(static_cast<GLfloat>(x), static_cast<GLfloat>(y), static_cast<GLfloat>(z));
+}
+MGLAPI void APIENTRY mglNormal3dv(const GLdouble* v) {
+  if (v) mglNormal3d(v[0], v[1], v[2]);
+}

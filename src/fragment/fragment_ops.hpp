@@ -1,0 +1,42 @@
+// Per-fragment operations (GL 1.5 § 4.1) and the final colour write. Called by every
+// rasterizer for each fragment it produces, in primitive order.
+#pragma once
+
+#include "raster/raster_state.hpp"
+#include "surface/framebuffer.hpp"
+
+#include <GL/gl.h>
+
+#include <cstdint>
+
+namespace mgl::fragment {
+
+inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stored) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return incoming < stored;
+    case GL_EQUAL: return incoming == stored;
+    case GL_LEQUAL: return incoming <= stored;
+    case GL_GREATER: return incoming > stored;
+    case GL_NOTEQUAL: return incoming != stored;
+    case GL_GEQUAL: return incoming >= stored;
+    default: return true;  // GL_ALWAYS
+  }
+}
+
+// NaN clamps to 0, so a NaN colour can never reach the float-to-int conversion.
+inline float clamp01(float c) { return c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f; }
+
+// Depth-tests and writes one fragment. `z` is window depth; `rgba` unclamped colour.
+inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
+                           const float* rgba) {
+  if (state.depth_test && fb.has_depth()) {
+    std::uint32_t* zp = fb.depth_row(y) + x;
+    const std::uint32_t zi = raster::depth_to_fixed(z, fb.depth_max());
+    if (!depth_passes(state.depth_func, zi, *zp)) return;
+    if (state.depth_write) *zp = zi;
+  }
+  fb.color_row(y)[x] = pack_rgba8(clamp01(rgba[0]), clamp01(rgba[1]), clamp01(rgba[2]), clamp01(rgba[3]));
+}
+
+}  // namespace mgl::fragment

@@ -1,0 +1,30 @@
+// The immutable snapshot of state that the back end needs (rasterization and
+// per-fragment operations). It is validated from the context before primitives are
+// handed over, holds no pointers into the context, and so can be shared by tile
+// workers running while the application changes GL state.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+
+namespace mgl::raster {
+
+struct RasterState {
+  // Per-fragment operations (GL 1.5 chapter 4).
+  bool depth_test = false;
+  GLenum depth_func = GL_LESS;
+  bool depth_write = true;
+  bool flat_shading = false;
+  bool perspective = true;  // perspective-correct varyings (GL's default hint)
+};
+
+// Depth value conversion from window z in [0, 1] to the buffer's integer format.
+inline std::uint32_t depth_to_fixed(float z, std::uint32_t depth_max) {
+  if (!(z > 0.0f)) return 0;  // also catches NaN
+  if (z >= 1.0f) return depth_max;
+  if (depth_max > 0xFFFFFFu) return static_cast<std::uint32_t>(static_cast<double>(z) * depth_max + 0.5);
+  return static_cast<std::uint32_t>(z * static_cast<float>(depth_max) + 0.5f);
+}
+
+}  // namespace mgl::raster

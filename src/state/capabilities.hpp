@@ -1,0 +1,81 @@
+// The capabilities of glEnable / glDisable / glIsEnabled (GL 1.5 § 6.1.3 and the state
+// tables). Every GL 1.5 capability is accepted and remembered, so programs that enable
+// a feature before miniGL implements it still run and query consistently; the pipeline
+// reads the ones it implements from here, the single place where they live.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <optional>
+
+namespace mgl {
+
+// clang-format off
+#define MGL_CAPABILITIES(X)                                                              \
+  X(GL_ALPHA_TEST, false) X(GL_AUTO_NORMAL, false) X(GL_BLEND, false)                    \
+  X(GL_CLIP_PLANE0, false) X(GL_CLIP_PLANE1, false) X(GL_CLIP_PLANE2, false)             \
+  X(GL_CLIP_PLANE3, false) X(GL_CLIP_PLANE4, false) X(GL_CLIP_PLANE5, false)             \
+  X(GL_COLOR_LOGIC_OP, false) X(GL_COLOR_MATERIAL, false) X(GL_COLOR_SUM, false)         \
+  X(GL_CULL_FACE, false) X(GL_DEPTH_TEST, false) X(GL_DITHER, true) X(GL_FOG, false)     \
+  X(GL_INDEX_LOGIC_OP, false)                                                            \
+  X(GL_LIGHT0, false) X(GL_LIGHT1, false) X(GL_LIGHT2, false) X(GL_LIGHT3, false)        \
+  X(GL_LIGHT4, false) X(GL_LIGHT5, false) X(GL_LIGHT6, false) X(GL_LIGHT7, false)        \
+  X(GL_LIGHTING, false) X(GL_LINE_SMOOTH, false) X(GL_LINE_STIPPLE, false)               \
+  X(GL_MAP1_COLOR_4, false) X(GL_MAP1_INDEX, false) X(GL_MAP1_NORMAL, false)             \
+  X(GL_MAP1_TEXTURE_COORD_1, false) X(GL_MAP1_TEXTURE_COORD_2, false)                    \
+  X(GL_MAP1_TEXTURE_COORD_3, false) X(GL_MAP1_TEXTURE_COORD_4, false)                    \
+  X(GL_MAP1_VERTEX_3, false) X(GL_MAP1_VERTEX_4, false)                                  \
+  X(GL_MAP2_COLOR_4, false) X(GL_MAP2_INDEX, false) X(GL_MAP2_NORMAL, false)             \
+  X(GL_MAP2_TEXTURE_COORD_1, false) X(GL_MAP2_TEXTURE_COORD_2, false)                    \
+  X(GL_MAP2_TEXTURE_COORD_3, false) X(GL_MAP2_TEXTURE_COORD_4, false)                    \
+  X(GL_MAP2_VERTEX_3, false) X(GL_MAP2_VERTEX_4, false)                                  \
+  X(GL_MULTISAMPLE, true) X(GL_NORMALIZE, false) X(GL_POINT_SMOOTH, false)               \
+  X(GL_POLYGON_OFFSET_FILL, false) X(GL_POLYGON_OFFSET_LINE, false)                      \
+  X(GL_POLYGON_OFFSET_POINT, false) X(GL_POLYGON_SMOOTH, false)                          \
+  X(GL_POLYGON_STIPPLE, false) X(GL_RESCALE_NORMAL, false)                               \
+  X(GL_SAMPLE_ALPHA_TO_COVERAGE, false) X(GL_SAMPLE_ALPHA_TO_ONE, false)                 \
+  X(GL_SAMPLE_COVERAGE, false) X(GL_SCISSOR_TEST, false) X(GL_STENCIL_TEST, false)       \
+  X(GL_TEXTURE_1D, false) X(GL_TEXTURE_2D, false) X(GL_TEXTURE_3D, false)                \
+  X(GL_TEXTURE_CUBE_MAP, false) X(GL_TEXTURE_GEN_Q, false) X(GL_TEXTURE_GEN_R, false)    \
+  X(GL_TEXTURE_GEN_S, false) X(GL_TEXTURE_GEN_T, false)
+// clang-format on
+
+class Capabilities {
+ public:
+  Capabilities() {
+    std::size_t i = 0;
+#define MGL_CAP_DEFAULT(name, initial) enabled_[i++] = initial;
+    MGL_CAPABILITIES(MGL_CAP_DEFAULT)
+#undef MGL_CAP_DEFAULT
+  }
+
+  // Index of a capability, or nothing if `cap` is not one (GL_INVALID_ENUM).
+  static std::optional<std::size_t> index(GLenum cap) {
+    std::size_t i = 0;
+#define MGL_CAP_INDEX(name, initial) \
+  if (cap == name) return i;         \
+  ++i;
+    MGL_CAPABILITIES(MGL_CAP_INDEX)
+#undef MGL_CAP_INDEX
+    return std::nullopt;
+  }
+
+  bool operator[](GLenum cap) const {
+    const auto i = index(cap);
+    return i && enabled_[*i];
+  }
+  bool set(GLenum cap, bool on) {
+    const auto i = index(cap);
+    if (!i) return false;
+    enabled_[*i] = on;
+    return true;
+  }
+
+ private:
+#define MGL_CAP_COUNT(name, initial) +1
+  std::array<bool, 0 MGL_CAPABILITIES(MGL_CAP_COUNT)> enabled_{};
+#undef MGL_CAP_COUNT
+};
+
+}  // namespace mgl

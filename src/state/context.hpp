@@ -1,0 +1,131 @@
+// The GL context: every piece of GL state, grouped the way glPushAttrib groups it
+// (GL 1.5 § 6.1.14, tables 6.5 and following), plus the drawable and the vertex batch
+// under construction. Entry points in src/api read and write it; the stages of the
+// pipeline receive what they need from it.
+//
+// The current context is thread-local: each thread makes its own context current, and
+// several contexts may be alive and current on different threads at once.
+#pragma once
+
+#include "state/capabilities.hpp"
+#include "state/matrix_stack.hpp"
+#include "surface/framebuffer.hpp"
+#include "tnl/clip_vertex.hpp"
+#include "vertex/batch.hpp"
+
+#include <GL/gl.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <vector>
+
+namespace mgl {
+
+// Implementation limits (GL 1.5 table 6.31 minimums or more).
+inline constexpr int kMaxModelviewStackDepth = 32;
+inline constexpr int kMaxProjectionStackDepth = 2;
+inline constexpr int kMaxTextureStackDepth = 2;
+inline constexpr int kMaxViewportDim = 16384;
+
+// Outside glBegin/glEnd, Context::begin_mode holds this value (no primitive mode uses it).
+inline constexpr GLenum kOutsideBeginEnd = 0xFFFF;
+
+struct TransformState {
+  GLenum matrix_mode = GL_MODELVIEW;
+  MatrixStack modelview{kMaxModelviewStackDepth};
+  MatrixStack projection{kMaxProjectionStackDepth};
+  MatrixStack texture{kMaxTextureStackDepth};
+};
+
+struct ViewportState {
+  GLint x = 0, y = 0;
+  GLsizei width = 0, height = 0;
+  GLclampd depth_near = 0.0, depth_far = 1.0;
+};
+
+struct ColorBufferState {
+  glm::vec4 clear_color{0.0f};
+};
+
+struct DepthBufferState {
+  GLenum func = GL_LESS;
+  bool write_mask = true;
+  GLclampd clear = 1.0;
+};
+
+struct PolygonState {
+  GLenum cull_face = GL_BACK;
+  GLenum front_face = GL_CCW;
+  GLenum front_mode = GL_FILL;
+  GLenum back_mode = GL_FILL;
+};
+
+struct LightingState {
+  GLenum shade_model = GL_SMOOTH;
+};
+
+struct PixelStoreState {
+  GLint alignment = 4;
+  GLint row_length = 0;
+  GLint skip_pixels = 0;
+  GLint skip_rows = 0;
+  GLint image_height = 0;
+  GLint skip_images = 0;
+  bool swap_bytes = false;
+  bool lsb_first = false;
+};
+
+struct HintState {
+  GLenum perspective_correction = GL_DONT_CARE;
+  GLenum point_smooth = GL_DONT_CARE;
+  GLenum line_smooth = GL_DONT_CARE;
+  GLenum polygon_smooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE;
+  GLenum generate_mipmap = GL_DONT_CARE;
+  GLenum texture_compression = GL_DONT_CARE;
+};
+
+struct CurrentState {
+  glm::vec4 color{1.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  bool edge_flag = true;
+};
+
+struct Context {
+  explicit Context(const SurfaceConfig& config) : config(config) {}
+
+  SurfaceConfig config;
+  void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
+  Framebuffer framebuffer;
+  bool ever_current = false;  // the first MakeCurrent sets the viewport to the drawable
+
+  GLenum error = GL_NO_ERROR;
+
+  Capabilities enabled;
+  TransformState transform;
+  ViewportState viewport;
+  ColorBufferState color_buffer;
+  DepthBufferState depth;
+  PolygonState polygon;
+  LightingState lighting;
+  CurrentState current;
+  PixelStoreState pack, unpack;
+  HintState hints;
+
+  GLenum begin_mode = kOutsideBeginEnd;
+  VertexBatch batch;
+
+  // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
+  std::vector<ClipVertex> clip_vertices;
+
+  bool inside_begin_end() const { return begin_mode != kOutsideBeginEnd; }
+  MatrixStack& current_matrix_stack();
+};
+
+// The calling thread's current context, or null.
+Context* current_context();
+void set_current_context(Context* ctx);
+
+}  // namespace mgl

@@ -1,0 +1,133 @@
+#include "state/state_query.hpp"
+
+#include "state/context.hpp"
+
+namespace mgl {
+
+namespace {
+
+void matrix(StateValue& out, const glm::mat4& m, bool transpose) {
+  out.kind = StateValue::Kind::Float;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) out.push(transpose ? m[r][c] : m[c][r]);
+}
+
+void values(StateValue& out, StateValue::Kind kind, std::initializer_list<double> list) {
+  out.kind = kind;
+  for (double x : list) out.push(x);
+}
+
+}  // namespace
+
+bool query_state(Context& ctx, GLenum pname, StateValue& out) {
+  using K = StateValue::Kind;
+  out = StateValue{};
+  if (Capabilities::index(pname)) {
+    values(out, K::Boolean, {ctx.enabled[pname] ? 1.0 : 0.0});
+    return true;
+  }
+  const Framebuffer& fb = ctx.framebuffer;
+  const TransformState& t = ctx.transform;
+  switch (pname) {
+    // Transformation state (table 6.6).
+    case GL_MATRIX_MODE: values(out, K::Integer, {double(t.matrix_mode)}); return true;
+    case GL_MODELVIEW_MATRIX: matrix(out, t.modelview.top(), false); return true;
+    case GL_PROJECTION_MATRIX: matrix(out, t.projection.top(), false); return true;
+    case GL_TEXTURE_MATRIX: matrix(out, t.texture.top(), false); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: matrix(out, t.modelview.top(), true); return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX: matrix(out, t.projection.top(), true); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX: matrix(out, t.texture.top(), true); return true;
+    case GL_MODELVIEW_STACK_DEPTH: values(out, K::Integer, {double(t.modelview.depth())}); return true;
+    case GL_PROJECTION_STACK_DEPTH: values(out, K::Integer, {double(t.projection.depth())}); return true;
+    case GL_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(t.texture.depth())}); return true;
+    case GL_VIEWPORT:
+      values(out, K::Integer,
+             {double(ctx.viewport.x), double(ctx.viewport.y), double(ctx.viewport.width), double(ctx.viewport.height)});
+      return true;
+    case GL_DEPTH_RANGE: values(out, K::Normalized, {ctx.viewport.depth_near, ctx.viewport.depth_far}); return true;
+
+    // Current values (table 6.5).
+    case GL_CURRENT_COLOR: {
+      const glm::vec4& c = ctx.current.color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_CURRENT_NORMAL: {
+      const glm::vec3& n = ctx.current.normal;
+      values(out, K::Normalized, {n.x, n.y, n.z});
+      return true;
+    }
+    case GL_EDGE_FLAG: values(out, K::Boolean, {ctx.current.edge_flag ? 1.0 : 0.0}); return true;
+
+    // Rasterization (tables 6.11-6.12).
+    case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;
+    case GL_FRONT_FACE: values(out, K::Integer, {double(ctx.polygon.front_face)}); return true;
+    case GL_POLYGON_MODE:
+      values(out, K::Integer, {double(ctx.polygon.front_mode), double(ctx.polygon.back_mode)});
+      return true;
+    case GL_SHADE_MODEL: values(out, K::Integer, {double(ctx.lighting.shade_model)}); return true;
+
+    // Pixel operations and framebuffer control (tables 6.17-6.18).
+    case GL_DEPTH_FUNC: values(out, K::Integer, {double(ctx.depth.func)}); return true;
+    case GL_DEPTH_WRITEMASK: values(out, K::Boolean, {ctx.depth.write_mask ? 1.0 : 0.0}); return true;
+    case GL_DEPTH_CLEAR_VALUE: values(out, K::Normalized, {ctx.depth.clear}); return true;
+    case GL_COLOR_CLEAR_VALUE: {
+      const glm::vec4& c = ctx.color_buffer.clear_color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+
+    // Pixel store (table 6.20).
+    case GL_PACK_ALIGNMENT: values(out, K::Integer, {double(ctx.pack.alignment)}); return true;
+    case GL_PACK_ROW_LENGTH: values(out, K::Integer, {double(ctx.pack.row_length)}); return true;
+    case GL_PACK_SKIP_PIXELS: values(out, K::Integer, {double(ctx.pack.skip_pixels)}); return true;
+    case GL_PACK_SKIP_ROWS: values(out, K::Integer, {double(ctx.pack.skip_rows)}); return true;
+    case GL_PACK_IMAGE_HEIGHT: values(out, K::Integer, {double(ctx.pack.image_height)}); return true;
+    case GL_PACK_SKIP_IMAGES: values(out, K::Integer, {double(ctx.pack.skip_images)}); return true;
+    case GL_PACK_SWAP_BYTES: values(out, K::Boolean, {ctx.pack.swap_bytes ? 1.0 : 0.0}); return true;
+    case GL_PACK_LSB_FIRST: values(out, K::Boolean, {ctx.pack.lsb_first ? 1.0 : 0.0}); return true;
+    case GL_UNPACK_ALIGNMENT: values(out, K::Integer, {double(ctx.unpack.alignment)}); return true;
+    case GL_UNPACK_ROW_LENGTH: values(out, K::Integer, {double(ctx.unpack.row_length)}); return true;
+    case GL_UNPACK_SKIP_PIXELS: values(out, K::Integer, {double(ctx.unpack.skip_pixels)}); return true;
+    case GL_UNPACK_SKIP_ROWS: values(out, K::Integer, {double(ctx.unpack.skip_rows)}); return true;
+    case GL_UNPACK_IMAGE_HEIGHT: values(out, K::Integer, {double(ctx.unpack.image_height)}); return true;
+    case GL_UNPACK_SKIP_IMAGES: values(out, K::Integer, {double(ctx.unpack.skip_images)}); return true;
+    case GL_UNPACK_SWAP_BYTES: values(out, K::Boolean, {ctx.unpack.swap_bytes ? 1.0 : 0.0}); return true;
+    case GL_UNPACK_LSB_FIRST: values(out, K::Boolean, {ctx.unpack.lsb_first ? 1.0 : 0.0}); return true;
+
+    // Hints (table 6.28).
+    case GL_PERSPECTIVE_CORRECTION_HINT: values(out, K::Integer, {double(ctx.hints.perspective_correction)}); return true;
+    case GL_POINT_SMOOTH_HINT: values(out, K::Integer, {double(ctx.hints.point_smooth)}); return true;
+    case GL_LINE_SMOOTH_HINT: values(out, K::Integer, {double(ctx.hints.line_smooth)}); return true;
+    case GL_POLYGON_SMOOTH_HINT: values(out, K::Integer, {double(ctx.hints.polygon_smooth)}); return true;
+    case GL_FOG_HINT: values(out, K::Integer, {double(ctx.hints.fog)}); return true;
+    case GL_GENERATE_MIPMAP_HINT: values(out, K::Integer, {double(ctx.hints.generate_mipmap)}); return true;
+    case GL_TEXTURE_COMPRESSION_HINT: values(out, K::Integer, {double(ctx.hints.texture_compression)}); return true;
+
+    // Implementation limits and framebuffer-dependent values (tables 6.31-6.33).
+    case GL_MAX_MODELVIEW_STACK_DEPTH: values(out, K::Integer, {double(kMaxModelviewStackDepth)}); return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH: values(out, K::Integer, {double(kMaxProjectionStackDepth)}); return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(kMaxTextureStackDepth)}); return true;
+    case GL_MAX_VIEWPORT_DIMS: values(out, K::Integer, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
+    case GL_SUBPIXEL_BITS: values(out, K::Integer, {8.0}); return true;
+    case GL_AUX_BUFFERS: values(out, K::Integer, {0.0}); return true;
+    case GL_RGBA_MODE: values(out, K::Boolean, {1.0}); return true;
+    case GL_INDEX_MODE: values(out, K::Boolean, {0.0}); return true;
+    case GL_DOUBLEBUFFER: values(out, K::Boolean, {ctx.config.double_buffer ? 1.0 : 0.0}); return true;
+    case GL_STEREO: values(out, K::Boolean, {0.0}); return true;
+    case GL_RED_BITS:
+    case GL_GREEN_BITS:
+    case GL_BLUE_BITS:
+    case GL_ALPHA_BITS: values(out, K::Integer, {8.0}); return true;
+    case GL_INDEX_BITS: values(out, K::Integer, {0.0}); return true;
+    case GL_DEPTH_BITS: values(out, K::Integer, {double(fb.attached() ? fb.depth_bits() : ctx.config.depth_bits)}); return true;
+    case GL_STENCIL_BITS: values(out, K::Integer, {double(ctx.config.stencil_bits)}); return true;
+    case GL_ACCUM_RED_BITS:
+    case GL_ACCUM_GREEN_BITS:
+    case GL_ACCUM_BLUE_BITS:
+    case GL_ACCUM_ALPHA_BITS: values(out, K::Integer, {double(ctx.config.accum_bits)}); return true;
+    default: return false;
+  }
+}
+
+}  // namespace mgl

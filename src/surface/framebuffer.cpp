@@ -1,0 +1,42 @@
+#include "surface/framebuffer.hpp"
+
+namespace mgl {
+
+void Framebuffer::attach(const SurfaceConfig& config, void* external, int width, int height,
+                         int row_length, bool y_up) {
+  const bool resized = width != width_ || height != height_;
+  width_ = width;
+  height_ = height;
+  row_length_ = row_length > 0 ? row_length : width;
+  y_up_ = y_up;
+  depth_bits_ = config.depth_bits;
+  stencil_bits_ = config.stencil_bits;
+  accum_bits_ = config.accum_bits;
+  depth_max_ = depth_bits_ >= 32 ? 0xFFFFFFFFu : (depth_bits_ > 0 ? (1u << depth_bits_) - 1u : 0u);
+
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (external) {
+    owned_color_.clear();
+    owned_color_.shrink_to_fit();
+    color_base_ = external;
+  } else {
+    if (owned_color_.size() != static_cast<std::size_t>(row_length_) * static_cast<std::size_t>(height))
+      owned_color_.assign(static_cast<std::size_t>(row_length_) * static_cast<std::size_t>(height), 0u);
+    color_base_ = owned_color_.data();
+  }
+  auto* base = static_cast<std::uint32_t*>(color_base_);
+  if (y_up_) {
+    color_origin_ = base;
+    color_stride_ = row_length_;
+  } else {
+    color_origin_ = base + static_cast<std::ptrdiff_t>(height - 1) * row_length_;
+    color_stride_ = -static_cast<std::ptrdiff_t>(row_length_);
+  }
+  // Ancillary buffers keep their contents when the same-sized buffer is re-bound,
+  // as OSMesa keeps them across OSMesaMakeCurrent.
+  if (resized || depth_.size() != (depth_bits_ ? pixels : 0)) depth_.assign(depth_bits_ ? pixels : 0, 0u);
+  if (resized || stencil_.size() != (stencil_bits_ ? pixels : 0)) stencil_.assign(stencil_bits_ ? pixels : 0, 0u);
+  if (resized || accum_.size() != (accum_bits_ ? pixels * 4 : 0)) accum_.assign(accum_bits_ ? pixels * 4 : 0, 0);
+}
+
+}  // namespace mgl

@@ -1,0 +1,81 @@
+// The drawable: colour, depth, stencil and accumulation buffers of one context.
+//
+// Colour is RGBA8 with bytes in R, G, B, A memory order (OSMESA_RGBA), held as one
+// little-endian uint32 per pixel. It lives either in the caller's memory (rendered into
+// directly, never copied) or in a buffer the framebuffer owns. GL's window row y is
+// found through an origin and a signed row stride, so a caller's buffer may be stored
+// bottom-up (GL and OSMesa's default) or top-down.
+//
+// Depth is one uint32 per pixel holding the value in the configured bit depth
+// (0 .. 2^bits - 1); stencil one byte per pixel. Both are owned, bottom-up, unpadded.
+#pragma once
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mgl {
+
+static_assert(std::endian::native == std::endian::little,
+              "colour packing assumes a little-endian host");
+
+struct SurfaceConfig {
+  int depth_bits = 24;   // 0, 16, 24 or 32
+  int stencil_bits = 8;  // 0 or 8
+  int accum_bits = 0;    // 0 or 16 per channel
+  bool double_buffer = false;
+};
+
+class Framebuffer {
+ public:
+  // Attaches storage for a width x height drawable. `external` may be null, in which
+  // case the colour buffer is owned. row_length is in pixels (0 means width).
+  void attach(const SurfaceConfig& config, void* external, int width, int height,
+              int row_length, bool y_up);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool attached() const { return width_ > 0; }
+
+  std::uint32_t* color_row(int y) { return color_origin_ + static_cast<std::ptrdiff_t>(y) * color_stride_; }
+  const std::uint32_t* color_row(int y) const { return color_origin_ + static_cast<std::ptrdiff_t>(y) * color_stride_; }
+  std::uint32_t* depth_row(int y) { return depth_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
+  const std::uint32_t* depth_row(int y) const { return depth_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
+  std::uint8_t* stencil_row(int y) { return stencil_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
+
+  bool has_depth() const { return depth_bits_ > 0; }
+  bool has_stencil() const { return stencil_bits_ > 0; }
+  int depth_bits() const { return depth_bits_; }
+  int stencil_bits() const { return stencil_bits_; }
+  int accum_bits() const { return accum_bits_; }
+  // The largest depth value, 2^depth_bits - 1.
+  std::uint32_t depth_max() const { return depth_max_; }
+
+  // Start of the caller's or the owned colour memory, as OSMesaGetColorBuffer reports it.
+  void* color_base() { return color_base_; }
+  int row_length() const { return row_length_; }
+  bool y_up() const { return y_up_; }
+  std::uint32_t* depth_data() { return depth_.data(); }
+
+ private:
+  int width_ = 0, height_ = 0, row_length_ = 0;
+  bool y_up_ = true;
+  int depth_bits_ = 0, stencil_bits_ = 0, accum_bits_ = 0;
+  std::uint32_t depth_max_ = 0;
+  void* color_base_ = nullptr;
+  std::uint32_t* color_origin_ = nullptr;
+  std::ptrdiff_t color_stride_ = 0;
+  std::vector<std::uint32_t> owned_color_;
+  std::vector<std::uint32_t> depth_;
+  std::vector<std::uint8_t> stencil_;
+  std::vector<std::int16_t> accum_;
+};
+
+// Packs a colour already clamped to [0, 1] into RGBA8, rounding to nearest as llvmpipe does.
+inline std::uint32_t pack_rgba8(float r, float g, float b, float a) {
+  auto u8 = [](float c) { return static_cast<std::uint32_t>(c * 255.0f + 0.5f); };
+  return u8(r) | (u8(g) << 8) | (u8(b) << 16) | (u8(a) << 24);
+}
+
+}  // namespace mgl

@@ -1,0 +1,122 @@
+#include "tnl/assemble.hpp"
+
+#include "setup/setup.hpp"
+#include "state/context.hpp"
+#include "tnl/clip.hpp"
+#include "tnl/transform.hpp"
+
+namespace mgl::tnl {
+
+namespace {
+
+class Assembler {
+ public:
+  Assembler(setup::Setup& setup, const std::vector<ClipVertex>& v, const std::vector<std::uint8_t>& edge_flag,
+            bool flat)
+      : setup_(setup), v_(v), edge_flag_(edge_flag), flat_(flat) {}
+
+  void point(std::size_t a) { clip_point(setup_, v_[a]); }
+
+  void line(std::size_t a, std::size_t b) {
+    if (!flat_) return clip_line(setup_, v_[a], v_[b]);
+    ClipVertex va = v_[a];
+    va.varying = v_[b].varying;  // the second vertex provokes (table 2.2)
+    clip_line(setup_, va, v_[b]);
+  }
+
+  // Mesa's split of quad (q0, q1, q2, q3): (q0, q1, q3) and (q1, q2, q3). `flags` are
+  // the quad's four boundary edges; the diagonal is interior.
+  void quad(std::size_t q0, std::size_t q1, std::size_t q2, std::size_t q3, std::size_t provoking,
+            const bool flags[4]) {
+    const bool first[3] = {flags[0], false, flags[3]};
+    const bool second[3] = {flags[1], flags[2], false};
+    emit(q0, q1, q3, provoking, first);
+    emit(q1, q2, q3, provoking, second);
+  }
+
+  // `edge[i]` flags the edge from the i-th to the next vertex of this triangle.
+  void emit(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking, const bool edge[3]) {
+    if (!flat_) return clip_triangle(setup_, v_[a], v_[b], v_[c], edge);
+    ClipVertex t[3] = {v_[a], v_[b], v_[c]};
+    for (ClipVertex& x : t) x.varying = v_[provoking].varying;
+    clip_triangle(setup_, t[0], t[1], t[2], edge);
+  }
+
+  bool flag(std::size_t i) const { return edge_flag_[i] != 0; }
+
+ private:
+  setup::Setup& setup_;
+  const std::vector<ClipVertex>& v_;
+  const std::vector<std::uint8_t>& edge_flag_;
+  bool flat_;
+};
+
+}  // namespace
+
+void draw_batch(Context& ctx, const VertexBatch& batch) {
+  const std::size_t n = batch.size();
+  if (n == 0 || !ctx.framebuffer.attached()) return;
+  transform(ctx, batch, ctx.clip_vertices);
+  setup::Setup setup(ctx);
+  Assembler as(setup, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
+  constexpr bool kAllEdges[3] = {true, true, true};
+
+  switch (batch.mode) {
+    case GL_POINTS:
+      for (std::size_t i = 0; i < n; ++i) as.point(i);
+      break;
+    case GL_LINES:
+      for (std::size_t i = 0; i + 1 < n; i += 2) as.line(i, i + 1);
+      break;
+    case GL_LINE_STRIP:
+      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1);
+      break;
+    case GL_LINE_LOOP:
+      if (n < 2) break;
+      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1);
+      as.line(n - 1, 0);
+      break;
+    case GL_TRIANGLES:
+      for (std::size_t i = 0; i + 2 < n; i += 3) {
+        const bool e[3] = {as.flag(i), as.flag(i + 1), as.flag(i + 2)};
+        as.emit(i, i + 1, i + 2, i + 2, e);
+      }
+      break;
+    case GL_TRIANGLE_STRIP:
+      // Odd triangles swap their first two vertices to keep a consistent winding; strip
+      // and fan edges are all boundary edges.
+      for (std::size_t i = 0; i + 2 < n; ++i) {
+        const std::size_t odd = i & 1u;
+        as.emit(i + odd, i + 1 - odd, i + 2, i + 2, kAllEdges);
+      }
+      break;
+    case GL_TRIANGLE_FAN:
+      for (std::size_t i = 1; i + 1 < n; ++i) as.emit(0, i, i + 1, i + 1, kAllEdges);
+      break;
+    case GL_QUADS:
+      for (std::size_t i = 0; i + 3 < n; i += 4) {
+        const bool f[4] = {as.flag(i), as.flag(i + 1), as.flag(i + 2), as.flag(i + 3)};
+        as.quad(i, i + 1, i + 2, i + 3, i + 3, f);
+      }
+      break;
+    case GL_QUAD_STRIP:
+      // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; Mesa emits it as
+      // (2i+2, 2i, 2i+1, 2i+3). All strip edges are boundary edges.
+      for (std::size_t i = 0; i + 3 < n; i += 2) {
+        const bool f[4] = {true, true, true, true};
+        as.quad(i + 2, i, i + 1, i + 3, i + 3, f);
+      }
+      break;
+    case GL_POLYGON:
+      // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.
+      for (std::size_t i = 0; i + 2 < n; ++i) {
+        const bool e[3] = {as.flag(i + 1), i + 3 == n && as.flag(n - 1), i == 0 && as.flag(0)};
+        as.emit(i + 1, i + 2, 0, 0, e);
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace mgl::tnl

@@ -1,0 +1,126 @@
+#include "tnl/clip.hpp"
+
+#include "setup/setup.hpp"
+
+#include <cmath>
+
+namespace mgl::tnl {
+
+namespace {
+
+constexpr int kPlaneCount = 6;
+// A triangle cut by six planes has at most 3 + 6 vertices.
+constexpr int kMaxPolygon = 3 + kPlaneCount;
+
+// Signed distance to plane p (inside when >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
+float plane_distance(const glm::vec4& c, int p) {
+  const float coord = c[p >> 1];
+  return (p & 1) ? c.w - coord : c.w + coord;
+}
+
+unsigned outcode(const glm::vec4& c) {
+  unsigned code = 0;
+  for (int p = 0; p < kPlaneCount; ++p)
+    if (!(plane_distance(c, p) >= 0.0f)) code |= 1u << p;  // NaN counts as outside
+  return code;
+}
+
+bool finite(const glm::vec4& c) {
+  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+}
+
+// The vertex at parameter t from `in` towards `out`, all varyings included.
+ClipVertex interpolate(const ClipVertex& in, const ClipVertex& out, float t) {
+  ClipVertex r;
+  r.position = in.position + t * (out.position - in.position);
+  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = in.varying[k] + t * (out.varying[k] - in.varying[k]);
+  return r;
+}
+
+}  // namespace
+
+void clip_triangle(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
+                   const bool edge[3]) {
+  if (!finite(v0.position) || !finite(v1.position) || !finite(v2.position)) return;
+  const unsigned c0 = outcode(v0.position), c1 = outcode(v1.position), c2 = outcode(v2.position);
+  if ((c0 | c1 | c2) == 0) {
+    setup.triangle(setup.to_window(v0), setup.to_window(v1), setup.to_window(v2), edge);
+    return;
+  }
+  if (c0 & c1 & c2) return;  // wholly outside one plane
+
+  // Sutherland-Hodgman against each plane the triangle crosses. Edges made by the
+  // view-volume planes are not polygon boundary edges, so they carry no edge flag
+  // (as in Mesa, which follows NVIDIA here).
+  ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
+  bool edge_a[kMaxPolygon], edge_b[kMaxPolygon];
+  ClipVertex* in = buf_a;
+  ClipVertex* out = buf_b;
+  bool* in_edge = edge_a;
+  bool* out_edge = edge_b;
+  in[0] = v0, in[1] = v1, in[2] = v2;
+  in_edge[0] = edge[0], in_edge[1] = edge[1], in_edge[2] = edge[2];
+  int n = 3;
+  const unsigned crossed = c0 | c1 | c2;
+  for (int p = 0; p < kPlaneCount && n >= 3; ++p) {
+    if (!(crossed & (1u << p))) continue;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const ClipVertex& a = in[i];
+      const ClipVertex& b = in[(i + 1) % n];
+      const float da = plane_distance(a.position, p), db = plane_distance(b.position, p);
+      const bool a_in = da >= 0.0f, b_in = db >= 0.0f;
+      if (a_in) {
+        out[m] = a;
+        out_edge[m] = in_edge[i];
+        ++m;
+      }
+      if (a_in != b_in) {
+        // Interpolate from the inside vertex so that shared edges cut identically.
+        out[m] = a_in ? interpolate(a, b, da / (da - db)) : interpolate(b, a, db / (db - da));
+        out_edge[m] = a_in ? false : in_edge[i];
+        ++m;
+      }
+    }
+    std::swap(in, out);
+    std::swap(in_edge, out_edge);
+    n = m;
+  }
+  if (n < 3) return;
+
+  WindowVertex w[kMaxPolygon];
+  for (int i = 0; i < n; ++i) w[i] = setup.to_window(in[i]);
+  // Emit as a fan around vertex 0, flagging only the polygon's own edges.
+  for (int i = 1; i + 1 < n; ++i) {
+    const bool fan_edge[3] = {in_edge[i], i + 2 == n ? in_edge[n - 1] : false, i == 1 ? in_edge[0] : false};
+    setup.triangle(w[i], w[i + 1], w[0], fan_edge);
+  }
+}
+
+void clip_line(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& v1) {
+  if (!finite(v0.position) || !finite(v1.position)) return;
+  const unsigned c0 = outcode(v0.position), c1 = outcode(v1.position);
+  if ((c0 | c1) == 0) {
+    setup.line(setup.to_window(v0), setup.to_window(v1));
+    return;
+  }
+  if (c0 & c1) return;
+  float t0 = 0.0f, t1 = 1.0f;
+  for (int p = 0; p < kPlaneCount; ++p) {
+    const float d0 = plane_distance(v0.position, p), d1 = plane_distance(v1.position, p);
+    if (d0 < 0.0f && d1 < 0.0f) return;
+    if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
+    else if (d1 < 0.0f) t1 = std::min(t1, d0 / (d0 - d1));
+  }
+  if (t0 > t1) return;
+  const ClipVertex a = t0 > 0.0f ? interpolate(v0, v1, t0) : v0;
+  const ClipVertex b = t1 < 1.0f ? interpolate(v0, v1, t1) : v1;
+  setup.line(setup.to_window(a), setup.to_window(b));
+}
+
+void clip_point(setup::Setup& setup, const ClipVertex& v) {
+  if (!finite(v.position) || outcode(v.position) != 0) return;
+  setup.point(setup.to_window(v));
+}
+
+}  // namespace mgl::tnl

@@ -1,0 +1,28 @@
+// A vertex after transform and lighting: clip coordinates plus the attributes that the
+// rasterizer interpolates ("varyings"). Clipping produces new ClipVertex values by
+// linear interpolation in clip space (GL 1.5 § 2.12), which is why every attribute
+// lives in one flat float array that can be interpolated without knowing what it is.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <array>
+
+namespace mgl {
+
+// Varying slots. Colour is all of them for now; texture coordinates, the secondary
+// colour and the fog coordinate take the following slots when they arrive.
+enum Varying : int {
+  kVaryingColorR = 0,
+  kVaryingColorG,
+  kVaryingColorB,
+  kVaryingColorA,
+  kVaryingCount
+};
+
+struct ClipVertex {
+  glm::vec4 position;  // clip coordinates
+  std::array<float, kVaryingCount> varying;
+};
+
+}  // namespace mgl

@@ -1,0 +1,19 @@
+// Transform (GL 1.5 § 2.10-2.11): object coordinates to clip coordinates through the
+// combined projection x modelview matrix, and the per-vertex colour (lighting arrives
+// with issue #6). Output goes into a reused array of ClipVertex.
+#pragma once
+
+#include "tnl/clip_vertex.hpp"
+#include "vertex/batch.hpp"
+
+#include <vector>
+
+namespace mgl {
+struct Context;
+}
+
+namespace mgl::tnl {
+
+void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out);
+
+}  // namespace mgl::tnl

@@ -1,0 +1,33 @@
+// The one vertex path's input: a run of object-space vertices with their attributes,
+// and the primitive mode that groups them. Immediate mode fills one between glBegin and
+// glEnd; vertex arrays and display lists fill the same structure, so everything after
+// this point (transform, assembly, clipping, setup, rasterization) is shared.
+//
+// Attributes are stored as structure-of-arrays so the transform stage streams through
+// them; the vectors are reused across batches and never shrink, so a steady frame
+// allocates nothing.
+#pragma once
+
+#include <GL/gl.h>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace mgl {
+
+struct VertexBatch {
+  GLenum mode = GL_POINTS;
+  std::vector<glm::vec4> position;  // object coordinates
+  std::vector<glm::vec4> color;     // primary colour, as current when the vertex was issued
+  std::vector<std::uint8_t> edge_flag;
+
+  std::size_t size() const { return position.size(); }
+  void clear() {
+    position.clear();
+    color.clear();
+    edge_flag.clear();
+  }
+};
+
+}  // namespace mgl

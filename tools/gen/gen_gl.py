@@ -1,0 +1,668 @@
+#!/usr/bin/env python3
+"""Generate miniGL's public GL header and API glue from Khronos' gl.xml.
+
+miniGL exports every GL entry point under an ``mgl`` prefix (mglClear, ...) so
+that it can live in the same process as a real libGL / libOSMesa, which export
+the plain ``gl`` names.  The generated GL/gl.h maps each ``gl`` name onto the
+``mgl`` export with a ``#define`` (as Mesa's old gl_mangle.h did), so ordinary
+OpenGL source code compiles against miniGL unchanged.
+
+Outputs (each written only when its content changes, so that CMake does not
+rebuild dependents needlessly):
+
+  --out-header  GL/gl.h: typedefs, enums, mangling #defines, prototypes and
+                glext.h-style PFN...PROC typedefs.
+  --out-procs   C++ source with a sorted table of {gl name, mgl address} and
+                mgl::api::lookup_proc(), the back end of GetProcAddress.
+  --out-stubs   C++ source defining every selected command that none of the
+                --scan sources defines; each stub reports itself through
+                mgl::api::unimplemented().
+
+"The API" is GL_VERSION_1_0 .. GL_VERSION_1_5 of api "gl" plus the
+requirements of every --extension.  Only the Python standard library is used.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+# The core versions miniGL implements, in registry order.
+CORE_FEATURES = [
+    "GL_VERSION_1_0",
+    "GL_VERSION_1_1",
+    "GL_VERSION_1_2",
+    "GL_VERSION_1_3",
+    "GL_VERSION_1_4",
+    "GL_VERSION_1_5",
+]
+
+API = "gl"
+
+# gl.xml defines most types in terms of <KHR/khrplatform.h>.  The header must
+# stand alone (khrplatform.h is not guaranteed to be installed, and including
+# it would drag its own macros into every user), so the khronos_* names are
+# replaced by the exact types khrplatform.h picks.  These are the same on every
+# platform miniGL cares about, except the pointer-sized ones, which differ on
+# LLP64 Windows; those are emitted under #if defined(_WIN64).  Using the same
+# underlying types as khrplatform.h keeps C++ name mangling of user functions
+# taking e.g. GLintptr identical to builds against Mesa's headers.
+KHRONOS_TYPES = {
+    "khronos_int8_t": "signed char",
+    "khronos_uint8_t": "unsigned char",
+    "khronos_int16_t": "signed short int",
+    "khronos_uint16_t": "unsigned short int",
+    "khronos_int32_t": "int32_t",
+    "khronos_uint32_t": "uint32_t",
+    "khronos_int64_t": "int64_t",
+    "khronos_uint64_t": "uint64_t",
+    "khronos_float_t": "float",
+    "khronos_intptr_t": "signed long int",
+    "khronos_uintptr_t": "unsigned long int",
+    "khronos_ssize_t": "signed long int",
+    "khronos_usize_t": "unsigned long int",
+}
+KHRONOS_TYPES_WIN64 = {
+    "khronos_intptr_t": "signed long long int",
+    "khronos_uintptr_t": "unsigned long long int",
+    "khronos_ssize_t": "signed long long int",
+    "khronos_usize_t": "unsigned long long int",
+}
+STDINT_TYPES = ("int32_t", "uint32_t", "int64_t", "uint64_t")
+
+# Definition lines in the hand-written sources.  Non-greedy so that a one-line
+# definition that calls another mgl function is attributed to its own name.
+DEFINITION_RE = re.compile(r"^MGLAPI\b.*?\bmgl(\w+)\s*\(")
+
+
+class GenError(Exception):
+    pass
+
+
+# --------------------------------------------------------------------------
+# Registry model
+# --------------------------------------------------------------------------
+
+
+@dataclass
+class Param:
+    text: str  # full C declaration, e.g. "const GLfloat *v"
+    type_text: str  # the same without the name, e.g. "const GLfloat *"
+    ptypes: list[str]
+
+
+@dataclass
+class Command:
+    name: str  # gl name, e.g. "glClear"
+    ret: str  # return type text, e.g. "void" or "const GLubyte *"
+    ptypes: list[str]  # <ptype>s used by the return type
+    params: list[Param]
+
+    @property
+    def mgl_name(self) -> str:
+        return "m" + self.name
+
+    @property
+    def pfn_name(self) -> str:
+        return "PFN" + self.name.upper() + "PROC"
+
+    def param_list(self, named: bool = True) -> str:
+        if not self.params:
+            return "void"
+        return ", ".join(p.text if named else p.type_text for p in self.params)
+
+
+@dataclass
+class TypeDef:
+    name: str
+    text: str  # C text as in the registry (khronos_* names not yet replaced)
+    requires: str | None
+
+
+@dataclass
+class Enum:
+    name: str
+    value: str  # C literal including any u/ull suffix
+
+
+@dataclass
+class Section:
+    """One <feature> or <extension>: what it contributes, deduplicated."""
+
+    name: str
+    enums: list[str] = field(default_factory=list)
+    commands: list[str] = field(default_factory=list)
+    types: list[str] = field(default_factory=list)
+
+
+def _norm(text: str) -> str:
+    return " ".join(text.split())
+
+
+def _c_text(elem: ET.Element, skip_name: bool = False) -> str:
+    """Flatten a <proto>/<param>/<type> element back into C text."""
+    parts = [elem.text or ""]
+    for child in elem:
+        if child.tag == "apientry":
+            parts.append("APIENTRY")
+        elif child.tag == "name" and skip_name:
+            pass
+        else:
+            parts.append("".join(child.itertext()))
+        parts.append(child.tail or "")
+    return "".join(parts)
+
+
+def _api_matches(elem: ET.Element) -> bool:
+    api = elem.get("api")
+    return api is None or api == API
+
+
+class Registry:
+    def __init__(self, path: str):
+        try:
+            self.root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as exc:
+            raise GenError(f"cannot read {path}: {exc}") from exc
+        self.types: dict[str, TypeDef] = {}
+        self.type_order: list[str] = []
+        self.enums: dict[str, Enum] = {}
+        self.commands: dict[str, Command] = {}
+        self._load_types()
+        self._load_enums()
+        self._load_commands()
+
+    def _load_types(self) -> None:
+        for t in self.root.iterfind("types/type"):
+            if not _api_matches(t):
+                continue
+            name = t.get("name")
+            if name is None:
+                n = t.find("name")
+                name = n.text if n is not None else None
+            if not name or name in self.types:
+                continue
+            text = _c_text(t).strip()
+            self.types[name] = TypeDef(name, text, t.get("requires"))
+            self.type_order.append(name)
+
+    def _load_enums(self) -> None:
+        # Some names have per-API values (GL_ACTIVE_PROGRAM_EXT differs between
+        # gl and gles2); only the gl (or API-neutral) definition counts.
+        for e in self.root.iterfind("enums/enum"):
+            if not _api_matches(e):
+                continue
+            name, value = e.get("name"), e.get("value")
+            if name in self.enums:
+                continue
+            if value is None:
+                raise GenError(f"enum {name} has no value")
+            # The registry tags the few values that do not fit a signed int
+            # ("u", "ull"); glext.h spells them with the C suffix, so do we.
+            suffix = e.get("type") or ""
+            self.enums[name] = Enum(name, value + suffix)
+
+    def _load_commands(self) -> None:
+        for c in self.root.iterfind("commands/command"):
+            proto = c.find("proto")
+            name = proto.findtext("name")
+            if name in self.commands:
+                continue
+            params = []
+            for p in c.findall("param"):
+                if not _api_matches(p):
+                    continue
+                params.append(
+                    Param(
+                        text=_norm(_c_text(p)),
+                        type_text=_norm(_c_text(p, skip_name=True)),
+                        ptypes=[pt.text for pt in p.iter("ptype")],
+                    )
+                )
+            self.commands[name] = Command(
+                name=name,
+                ret=_norm(_c_text(proto, skip_name=True)),
+                ptypes=[pt.text for pt in proto.iter("ptype")],
+                params=params,
+            )
+
+    # -- selection ---------------------------------------------------------
+
+    def _blocks(self, elem: ET.Element, tag: str) -> list[ET.Element]:
+        # miniGL is a compatibility-profile implementation: core-only blocks
+        # (which only ever *remove* or re-add things for 3.2+) do not apply.
+        return [
+            b
+            for b in elem.findall(tag)
+            if _api_matches(b) and b.get("profile") != "core"
+        ]
+
+    def select(self, extensions: list[str]) -> list[Section]:
+        features = {
+            f.get("name"): f
+            for f in self.root.iterfind("feature")
+            if f.get("api") == API
+        }
+        extension_elems = {x.get("name"): x for x in self.root.iterfind("extensions/extension")}
+
+        sources: list[ET.Element] = []
+        for name in CORE_FEATURES:
+            if name not in features:
+                raise GenError(f"gl.xml has no <feature api=\"gl\" name=\"{name}\">")
+            sources.append(features[name])
+        for name in extensions:
+            x = extension_elems.get(name)
+            if x is None:
+                raise GenError(f"unknown extension {name}")
+            if API not in (x.get("supported") or "").split("|"):
+                raise GenError(f"extension {name} is not supported for api {API!r} "
+                               f"(supported=\"{x.get('supported')}\")")
+            sources.append(x)
+
+        sections: list[Section] = []
+        seen_enums: set[str] = set()
+        seen_commands: set[str] = set()
+        seen_types: set[str] = set()
+        for src in sources:
+            sec = Section(src.get("name"))
+            for req in self._blocks(src, "require"):
+                for item in req:
+                    name = item.get("name")
+                    if item.tag == "enum" and name not in seen_enums:
+                        if name not in self.enums:
+                            raise GenError(f"{sec.name} requires undefined enum {name}")
+                        seen_enums.add(name)
+                        sec.enums.append(name)
+                    elif item.tag == "command" and name not in seen_commands:
+                        if name not in self.commands:
+                            raise GenError(f"{sec.name} requires undefined command {name}")
+                        seen_commands.add(name)
+                        sec.commands.append(name)
+                    elif item.tag == "type" and name not in seen_types:
+                        seen_types.add(name)
+                        sec.types.append(name)
+            sections.append(sec)
+
+        # GL 1.0-1.5 contain no <remove>, but honour any that an included
+        # feature might carry so the selection stays correct if the list grows.
+        for src in sources:
+            for rem in self._blocks(src, "remove"):
+                for item in rem:
+                    name = item.get("name")
+                    for s in sections:
+                        for lst in (s.enums, s.commands, s.types):
+                            if name in lst:
+                                lst.remove(name)
+        return sections
+
+    def needed_types(self, sections: list[Section]) -> list[str]:
+        """Types named by the features plus everything the commands use,
+        closed over 'requires', in registry order."""
+        wanted: set[str] = set()
+        pending: list[str] = []
+        for sec in sections:
+            pending.extend(sec.types)
+            for cname in sec.commands:
+                cmd = self.commands[cname]
+                pending.extend(cmd.ptypes)
+                for p in cmd.params:
+                    pending.extend(p.ptypes)
+        while pending:
+            name = pending.pop()
+            if name in wanted or name == "khrplatform":
+                continue
+            if name not in self.types:
+                raise GenError(f"type {name} is used but not defined in <types>")
+            wanted.add(name)
+            req = self.types[name].requires
+            if req:
+                pending.append(req)
+        return [t for t in self.type_order if t in wanted]
+
+
+# --------------------------------------------------------------------------
+# Emitters
+# --------------------------------------------------------------------------
+
+
+def _substitute_khronos(text: str, table: dict[str, str]) -> str:
+    return re.sub(r"\bkhronos_\w+\b", lambda m: table.get(m.group(0), m.group(0)), text)
+
+
+def _typedef_lines(td: TypeDef) -> list[str]:
+    plain = _substitute_khronos(td.text, KHRONOS_TYPES)
+    win64 = _substitute_khronos(td.text, {**KHRONOS_TYPES, **KHRONOS_TYPES_WIN64})
+    if "khronos_" in plain:
+        raise GenError(f"type {td.name} uses an unmapped khrplatform type: {td.text}")
+    if plain == win64:
+        return plain.splitlines()
+    return ["#if defined(_WIN64)", *win64.splitlines(), "#else", *plain.splitlines(), "#endif"]
+
+
+def _define(name: str, value: str) -> str:
+    # Pad to a column for readability; longer names just get one space.
+    return f"#define {name:<44} {value}"
+
+
+def _decl_ret(ret: str) -> str:
+    # "const GLubyte *" + "APIENTRY" reads best without the gap glext.h leaves.
+    return ret if ret.endswith("*") else ret + " "
+
+
+def emit_header(reg: Registry, sections: list[Section], extensions: list[str]) -> str:
+    types = reg.needed_types(sections)
+    n_enums = sum(len(s.enums) for s in sections)
+    n_commands = sum(len(s.commands) for s in sections)
+    typedef_lines = [line for t in types for line in _typedef_lines(reg.types[t])]
+    needs_stdint = any(re.search(rf"\b{t}\b", line) for line in typedef_lines for t in STDINT_TYPES)
+
+    ext_text = ", ".join(extensions) if extensions else "none"
+    out: list[str] = []
+    w = out.append
+    w("/*")
+    w(" * GL/gl.h for miniGL -- GENERATED by tools/gen/gen_gl.py from Khronos' gl.xml.")
+    w(" * Do not edit; change the generator (or its --extension list) instead.")
+    w(" *")
+    w(" * API: OpenGL 1.0-1.5 (api \"gl\", compatibility profile)")
+    w(f" * Extensions: {ext_text}")
+    w(f" * {n_enums} enums, {n_commands} commands.")
+    w(" *")
+    w(" * miniGL exports each entry point as mgl<Name>; the #define in front of each")
+    w(" * prototype maps the standard gl<Name> onto it, so regular GL code compiles")
+    w(" * unchanged and miniGL can share a process with a libGL/libOSMesa.")
+    w(" * Define MGL_NO_PFN_TYPEDEFS to suppress the PFN...PROC typedefs.")
+    w(" */")
+    w("#ifndef __gl_h_")
+    w("#define __gl_h_")
+    w("/* Also the guard Mesa/SGI headers use; GLU and GLUT headers test both. */")
+    w("#define __GL_H__")
+    w("")
+    if needs_stdint:
+        w("#include <stdint.h>")
+        w("")
+    w("#ifndef MGL_EXPORT")
+    w("#  if defined(__GNUC__) || defined(__clang__)")
+    w("#    define MGL_EXPORT __attribute__((visibility(\"default\")))")
+    w("#  else")
+    w("#    define MGL_EXPORT")
+    w("#  endif")
+    w("#endif")
+    w("")
+    w("/* Conventional macros that GLU, GLUT and glext.h expect gl.h to provide. */")
+    w("#ifndef GLAPI")
+    w("#  define GLAPI MGL_EXPORT")
+    w("#endif")
+    w("#ifndef APIENTRY")
+    w("#  if defined(_WIN32) && !defined(__CYGWIN__)")
+    w("#    define APIENTRY __stdcall")
+    w("#  else")
+    w("#    define APIENTRY")
+    w("#  endif")
+    w("#endif")
+    w("#ifndef APIENTRYP")
+    w("#  define APIENTRYP APIENTRY *")
+    w("#endif")
+    w("#ifndef GLAPIENTRY")
+    w("#  define GLAPIENTRY APIENTRY")
+    w("#endif")
+    w("#ifndef GLAPIENTRYP")
+    w("#  define GLAPIENTRYP GLAPIENTRY *")
+    w("#endif")
+    w("")
+    w("#ifdef __cplusplus")
+    w('extern "C" {')
+    w("#endif")
+    w("")
+    w("/* Types (khrplatform.h types resolved to what khrplatform.h would pick). */")
+    out.extend(typedef_lines)
+    w("")
+    w("/* Versions and extensions provided; glext.h skips its blocks for these. */")
+    for sec in sections:
+        w(f"#define {sec.name} 1")
+    w("")
+    for sec in sections:
+        if not sec.enums:
+            continue
+        w(f"/* {sec.name} */")
+        for name in sec.enums:
+            w(_define(name, reg.enums[name].value))
+        w("")
+    w("#ifndef MGL_NO_PFN_TYPEDEFS")
+    for sec in sections:
+        if not sec.commands:
+            continue
+        w(f"/* {sec.name} */")
+        for cname in sec.commands:
+            cmd = reg.commands[cname]
+            w(f"typedef {_decl_ret(cmd.ret)}(APIENTRYP {cmd.pfn_name})({cmd.param_list()});")
+        w("")
+    w("#endif /* MGL_NO_PFN_TYPEDEFS */")
+    w("")
+    for sec in sections:
+        if not sec.commands:
+            continue
+        w(f"/* {sec.name} */")
+        for cname in sec.commands:
+            cmd = reg.commands[cname]
+            w(f"#define {cmd.name} {cmd.mgl_name}")
+            w(f"MGL_EXPORT {_decl_ret(cmd.ret)}APIENTRY {cmd.mgl_name}({cmd.param_list()});")
+        w("")
+    w("#ifdef __cplusplus")
+    w("}")
+    w("#endif")
+    w("")
+    w("#endif /* __gl_h_ */")
+    return "\n".join(out) + "\n"
+
+
+def emit_procs(reg: Registry, sections: list[Section]) -> str:
+    # Python's default str ordering is by code point, which for these ASCII
+    # names is exactly strcmp order -- the binary search relies on it.
+    names = sorted(c for s in sections for c in s.commands)
+    out: list[str] = []
+    w = out.append
+    w("// GENERATED by tools/gen/gen_gl.py from Khronos' gl.xml -- do not edit.")
+    w("// Name -> address table behind GetProcAddress: every GL command miniGL exports,")
+    w("// keyed by its standard gl* name and sorted by strcmp for binary search.")
+    w("")
+    w("#include <GL/gl.h>")
+    w("")
+    w("#include <algorithm>")
+    w("#include <cstddef>")
+    w("#include <cstring>")
+    w("")
+    w("namespace mgl::api {")
+    w("")
+    w("struct ProcEntry {")
+    w("    const char* name;")
+    w("    void (*address)();")
+    w("};")
+    w("")
+    w("extern const ProcEntry kProcTable[];")
+    w("extern const std::size_t kProcCount;")
+    w("void (*lookup_proc(const char* name))();")
+    w("")
+    w("const ProcEntry kProcTable[] = {")
+    for name in names:
+        cmd = reg.commands[name]
+        w(f'    {{"{name}", reinterpret_cast<void (*)()>(&{cmd.mgl_name})}},')
+    w("};")
+    w("")
+    w("const std::size_t kProcCount = sizeof(kProcTable) / sizeof(kProcTable[0]);")
+    w("")
+    w("void (*lookup_proc(const char* name))() {")
+    w("    if (name == nullptr) {")
+    w("        return nullptr;")
+    w("    }")
+    w("    const ProcEntry* const end = kProcTable + kProcCount;")
+    w("    const ProcEntry* it = std::lower_bound(")
+    w("        kProcTable, end, name,")
+    w("        [](const ProcEntry& e, const char* n) { return std::strcmp(e.name, n) < 0; });")
+    w("    if (it != end && std::strcmp(it->name, name) == 0) {")
+    w("        return it->address;")
+    w("    }")
+    w("    return nullptr;")
+    w("}")
+    w("")
+    w("}  // namespace mgl::api")
+    return "\n".join(out) + "\n"
+
+
+def emit_stubs(reg: Registry, sections: list[Section], implemented: set[str]) -> tuple[str, int]:
+    out: list[str] = []
+    w = out.append
+    w("// GENERATED by tools/gen/gen_gl.py from Khronos' gl.xml -- do not edit.")
+    w("// Every selected GL command that no hand-written source defines (no line")
+    w("// starting 'MGLAPI ... mglName(' in the --scan files) gets a stub here that")
+    w("// reports the call and returns a value-initialised result.  Parameter names")
+    w("// are omitted so that -Wunused-parameter stays quiet.")
+    w("")
+    w("#include <GL/gl.h>")
+    w("")
+    w('#include "api/unimplemented.hpp"')
+    n_stubs = 0
+    for sec in sections:
+        todo = [c for c in sec.commands if c not in implemented]
+        if not todo:
+            continue
+        w("")
+        w(f"// {sec.name}")
+        for cname in todo:
+            cmd = reg.commands[cname]
+            body = f'::mgl::api::unimplemented("{cmd.name}");'
+            if cmd.ret != "void":
+                # `return {};` rather than `return T{};`: T may be a pointer
+                # type such as "const GLubyte *", which T{} cannot spell.
+                body += " return {};"
+            w(f"MGLAPI {_decl_ret(cmd.ret)}APIENTRY {cmd.mgl_name}({cmd.param_list(named=False)}) {{ {body} }}")
+            n_stubs += 1
+    return "\n".join(out) + "\n", n_stubs
+
+
+# --------------------------------------------------------------------------
+# Driver
+# --------------------------------------------------------------------------
+
+
+def scan_definitions(paths: list[str]) -> dict[str, str]:
+    """gl name -> first file that defines its mgl function."""
+    found: dict[str, str] = {}
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8", errors="replace") as f:
+                for line in f:
+                    m = DEFINITION_RE.match(line)
+                    if m:
+                        found.setdefault("gl" + m.group(1), path)
+        except OSError as exc:
+            raise GenError(f"cannot read scan file {path}: {exc}") from exc
+    return found
+
+
+def scan_objects(paths: list[str]) -> dict[str, str]:
+    """gl name -> object file that defines its mgl symbol, read with nm.
+
+    Entry points generated by macros (glVertex2s ... glColor4uiv) are invisible to a
+    text scan, so the build hands over its compiled objects instead: what the compiler
+    emitted is the authority on what is implemented."""
+    found: dict[str, str] = {}
+    for path in paths:
+        try:
+            out = subprocess.run(["nm", "--defined-only", "-g", "-P", path], check=True,
+                                 capture_output=True, text=True).stdout
+        except (OSError, subprocess.CalledProcessError) as exc:
+            raise GenError(f"cannot read symbols of {path}: {exc}") from exc
+        for line in out.splitlines():
+            fields = line.split()
+            if len(fields) >= 2 and fields[1] in "TtWw" and fields[0].startswith("mgl"):
+                found.setdefault("gl" + fields[0][3:], path)
+    return found
+
+
+def write_if_changed(path: str, content: str) -> bool:
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            if f.read() == content:
+                return False
+    except FileNotFoundError:
+        pass
+    parent = os.path.dirname(path)
+    if parent:
+        os.makedirs(parent, exist_ok=True)
+    # Write to a temporary name first so an interrupted run never leaves a
+    # truncated file with a fresh timestamp behind.
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+        f.write(content)
+    os.replace(tmp, path)
+    return True
+
+
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--xml", required=True, help="path to Khronos gl.xml")
+    ap.add_argument("--out-header", help="GL/gl.h to write")
+    ap.add_argument("--out-procs", help="C++ proc-table source to write")
+    ap.add_argument("--out-stubs", help="C++ stub source to write")
+    ap.add_argument("--extension", action="append", default=[], metavar="GL_EXT_name",
+                    help="extension to add to the API (repeatable)")
+    ap.add_argument("--scan", nargs="*", default=[], metavar="SRC",
+                    help="hand-written sources whose MGLAPI definitions need no stub")
+    ap.add_argument("--scan-objects", nargs="*", default=[], metavar="OBJ",
+                    help="compiled objects whose exported mgl* symbols need no stub (read with nm)")
+    ap.add_argument("--list-commands", action="store_true",
+                    help="print the selected gl* command names, one per line, in feature order")
+    ap.add_argument("--warn-extra", action="store_true",
+                    help="warn about MGLAPI definitions in --scan files that are not selected commands")
+    return ap.parse_args(argv)
+
+
+def main(argv: list[str]) -> int:
+    args = parse_args(argv)
+    # Keep the first mention of each extension; order is the caller's.
+    extensions = list(dict.fromkeys(args.extension))
+    try:
+        reg = Registry(args.xml)
+        sections = reg.select(extensions)
+        commands = [c for s in sections for c in s.commands]
+        n_enums = sum(len(s.enums) for s in sections)
+
+        if args.list_commands:
+            for c in commands:
+                print(c)
+
+        if args.out_header:
+            write_if_changed(args.out_header, emit_header(reg, sections, extensions))
+        if args.out_procs:
+            write_if_changed(args.out_procs, emit_procs(reg, sections))
+        if args.out_stubs:
+            defined = scan_definitions(args.scan)
+            for name, path in scan_objects(args.scan_objects).items():
+                defined.setdefault(name, path)
+            selected = set(commands)
+            implemented = selected & set(defined)
+            if args.warn_extra:
+                for name in sorted(set(defined) - selected):
+                    print(f"gen_gl.py: warning: {defined[name]}: m{name} is not a selected GL command",
+                          file=sys.stderr)
+            text, n_stubs = emit_stubs(reg, sections, implemented)
+            write_if_changed(args.out_stubs, text)
+            summary = (f"{n_enums} enums, {len(commands)} commands, "
+                       f"{len(implemented)} implemented, {n_stubs} stubbed")
+        else:
+            summary = f"{n_enums} enums, {len(commands)} commands"
+        if args.out_header or args.out_procs or args.out_stubs:
+            print(f"gen_gl.py: {summary}")
+    except GenError as exc:
+        print(f"gen_gl.py: error: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
