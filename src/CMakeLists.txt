@@ -44,7 +44,6 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   setup/setup.cpp
   raster/triangle.cpp
-  raster/line.cpp
   surface/framebuffer.cpp
   surface/png.cpp)
 target_include_directories(minigl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

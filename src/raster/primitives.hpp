@@ -39,26 +39,16 @@ struct Interpolants {
   std::array<Plane, kVaryingCount> varying;
 };
 
-struct Triangle {
-  std::array<EdgeFunction, 3> edge;
-  Rect bounds;  // pixels whose centres may be covered
+// A convex region bounded by up to four edge functions, with the planes that
+// interpolate depth and varyings across it. Triangles use three edges; llvmpipe
+// rasterizes lines and points as quads, so they use four.
+struct EdgePrimitive {
+  int edge_count = 3;
+  std::array<EdgeFunction, 4> edge;
+  Rect bounds;  // pixels whose centres may be covered (a superset is fine)
   Interpolants interp;
 };
 
-// A fragment-producing line or point, rasterized by its own rule.
-struct LineSegment {
-  float x0, y0, x1, y1;  // GL window coordinates
-  float z0, z1, oow0, oow1;
-  std::array<float, kVaryingCount> v0, v1;  // varyings, premultiplied by oow when perspective
-};
-
-struct Point {
-  float x, y, z;
-  std::array<float, kVaryingCount> varying;
-};
-
-void draw_triangle(const RasterState& state, const Triangle& tri, Framebuffer& fb, const Rect& clip);
-void draw_line(const RasterState& state, const LineSegment& line, Framebuffer& fb, const Rect& clip);
-void draw_point(const RasterState& state, const Point& point, Framebuffer& fb, const Rect& clip);
+void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip);
 
 }  // namespace mgl::raster

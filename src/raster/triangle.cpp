@@ -1,7 +1,8 @@
-// Triangle rasterization by half-space edge functions in fixed point (GL 1.5 § 3.5.1),
-// the way llvmpipe does it: a pixel is covered when its centre is inside all three
-// edges, with ties broken by the fill rule that setup folded into each edge constant.
-// Varyings are evaluated from their plane equations at each covered pixel centre.
+// Rasterization of edge primitives (triangles, and lines and points as llvmpipe draws
+// them: quads) by half-space edge functions in fixed point (GL 1.5 § 3.5.1): a pixel is
+// covered when its centre is on the inner side of every edge, ties already resolved by
+// the fill rule that setup folded into each edge constant. Varyings are evaluated from
+// their plane equations at each covered pixel centre.
 #include "fragment/fragment_ops.hpp"
 #include "raster/primitives.hpp"
 
@@ -9,34 +10,46 @@
 
 namespace mgl::raster {
 
-void draw_triangle(const RasterState& state, const Triangle& tri, Framebuffer& fb, const Rect& clip) {
-  const int x0 = std::max(tri.bounds.x0, clip.x0), x1 = std::min(tri.bounds.x1, clip.x1);
-  const int y0 = std::max(tri.bounds.y0, clip.y0), y1 = std::min(tri.bounds.y1, clip.y1);
-  if (x0 >= x1 || y0 >= y1) return;
+namespace {
 
-  const auto& e = tri.edge;
-  const Interpolants& in = tri.interp;
+template <int Edges>
+void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
+  const auto& e = prim.edge;
+  const Interpolants& in = prim.interp;
   const int height = fb.height();
-  float rgba[kVaryingCount];
-
+  float values[kVaryingCount];
   for (int y = y0; y < y1; ++y) {
-    std::int64_t w0 = e[0].c + e[0].dx * x0 + e[0].dy * y;
-    std::int64_t w1 = e[1].c + e[1].dx * x0 + e[1].dy * y;
-    std::int64_t w2 = e[2].c + e[2].dx * x0 + e[2].dy * y;
+    std::int64_t w[Edges];
+    for (int i = 0; i < Edges; ++i) w[i] = e[i].c + e[i].dx * x0 + e[i].dy * y;
     const float r = static_cast<float>(height - 1 - y);
-    for (int x = x0; x < x1; ++x, w0 += e[0].dx, w1 += e[1].dx, w2 += e[2].dx) {
-      if ((w0 | w1 | w2) < 0) continue;
+    for (int x = x0; x < x1; ++x) {
+      std::int64_t inside = 0;
+      for (int i = 0; i < Edges; ++i) inside |= w[i];
+      for (int i = 0; i < Edges; ++i) w[i] += e[i].dx;
+      if (inside < 0) continue;
       const float fx = static_cast<float>(x);
       const float z = in.z.at(fx, r);
       if (state.perspective) {
-        const float w = 1.0f / in.oow.at(fx, r);
-        for (int i = 0; i < kVaryingCount; ++i) rgba[i] = in.varying[i].at(fx, r) * w;
+        const float wc = 1.0f / in.oow.at(fx, r);
+        for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r) * wc;
       } else {
-        for (int i = 0; i < kVaryingCount; ++i) rgba[i] = in.varying[i].at(fx, r);
+        for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r);
       }
-      fragment::write_fragment(state, fb, x, y, z, rgba);
+      fragment::write_fragment(state, fb, x, y, z, values);
     }
   }
+}
+
+}  // namespace
+
+void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip) {
+  const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
+  const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
+  if (x0 >= x1 || y0 >= y1) return;
+  if (prim.edge_count == 3)
+    walk<3>(state, prim, fb, x0, x1, y0, y1);
+  else
+    walk<4>(state, prim, fb, x0, x1, y0, y1);
 }
 
 }  // namespace mgl::raster

@@ -69,12 +69,14 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
 }
 
 WindowVertex Setup::to_window(const ClipVertex& v) const {
-  // Multiply by the reciprocal, as Mesa's draw module does.
+  // Multiply by the reciprocal, then scale and translate in one fused multiply-add, as
+  // Mesa's draw module does on CPUs with FMA: vertices on pixel centres land on the
+  // same side of the centre as Mesa's, which decides diamond-exit and fill-rule ties.
   const float oow = 1.0f / v.position.w;
   WindowVertex w;
-  w.x = v.position.x * oow * scale_[0] + translate_[0];
-  w.y_down = v.position.y * oow * scale_[1] + translate_[1];
-  w.z = v.position.z * oow * scale_[2] + translate_[2];
+  w.x = std::fma(v.position.x * oow, scale_[0], translate_[0]);
+  w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
+  w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
   w.oow = oow;
   w.varying = v.varying;
   return w;
@@ -103,45 +105,71 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
 }
 
+// The three setup routines below follow llvmpipe's (lp_setup_tri.c, lp_setup_line.c,
+// lp_setup_point.c) step for step, in gallium's y-down window space with pixel centres
+// on the integer grid, because agreement is decided by exactly these roundings. An edge
+// there is a plane E = c - dcdx * X + dcdy * Y, positive inside, built from consecutive
+// fixed-point corners; gl_edge() re-expresses it over GL's y-up rows.
+namespace {
+
+struct FixedCorner {
+  std::int64_t x, y;  // 1/256 pixel, y down
+};
+
+raster::EdgeFunction gl_edge(const FixedCorner& a, const FixedCorner& b, int height) {
+  const std::int64_t dcdx = a.y - b.y, dcdy = a.x - b.x;
+  std::int64_t c = dcdx * a.x - dcdy * a.y;
+  // The fill rule (GL's bottom-left convention in this flipped space): centres exactly
+  // on left edges, and on horizontal edges with dcdy < 0, are inside.
+  if (dcdx < 0 || (dcdx == 0 && dcdy < 0)) ++c;
+  // At GL pixel (x, y) the y-down row is r = height - 1 - y; "E > 0" becomes "E - 1 >= 0".
+  raster::EdgeFunction e;
+  e.dx = -dcdx * kSubpixelOne;
+  e.dy = -dcdy * kSubpixelOne;
+  e.c = c + dcdy * kSubpixelOne * (height - 1) - 1;
+  return e;
+}
+
+// Conservative pixel bounds of fixed-point corners, in GL rows.
+raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
+  std::int64_t min_x = p[0].x, max_x = p[0].x, min_y = p[0].y, max_y = p[0].y;
+  for (int i = 1; i < n; ++i) {
+    min_x = std::min(min_x, p[i].x), max_x = std::max(max_x, p[i].x);
+    min_y = std::min(min_y, p[i].y), max_y = std::max(max_y, p[i].y);
+  }
+  const auto lo = [](std::int64_t v) { return floor_div(v, kSubpixelOne); };
+  const auto hi = [](std::int64_t v) { return floor_div(v, kSubpixelOne) + 2; };
+  raster::Rect r;
+  r.x0 = static_cast<int>(std::max<std::int64_t>(lo(min_x), -1));
+  r.x1 = static_cast<int>(std::min<std::int64_t>(hi(max_x), 1 << 30));
+  const std::int64_t r0 = lo(min_y), r1 = hi(max_y);  // y-down rows [r0, r1)
+  r.y0 = static_cast<int>(std::max<std::int64_t>(height - r1, -1));
+  r.y1 = static_cast<int>(std::min<std::int64_t>(height - r0, 1 << 30));
+  return r;
+}
+
+// Outside this range fixed-point products could overflow; clipping keeps every real
+// primitive far inside it, so only degenerate input is dropped.
+bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) < 1.0e6f; }
+
+}  // namespace
+
 void Setup::fill_triangle(const WindowVertex* v[3]) {
-  const std::int64_t height_fixed = static_cast<std::int64_t>(fb_.height() - 1) * kSubpixelOne;
-  std::int64_t X[3], Y[3];
+  FixedCorner p[3];
   for (int i = 0; i < 3; ++i) {
-    // Outside this range the products below could overflow; clipping keeps real
-    // primitives far inside it, so only degenerate input is dropped here.
-    if (!(std::fabs(v[i]->x) < 1.0e6f) || !(std::fabs(v[i]->y_down) < 1.0e6f)) return;
-    X[i] = snap(v[i]->x);
-    Y[i] = height_fixed - snap(v[i]->y_down);
+    if (!snappable(v[i]->x, v[i]->y_down)) return;
+    p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
   }
-  const std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+  const std::int64_t area =
+      (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
   if (area == 0) return;
+  if (area < 0) std::swap(p[1], p[2]);  // walk the edges in llvmpipe's "ccw" order
 
-  // Edges are walked counter-clockwise so that the inside is where E >= 0.
-  int order[3] = {0, 1, 2};
-  if (area < 0) std::swap(order[1], order[2]);
-
-  raster::Triangle tri;
-  std::int64_t min_x = X[0], max_x = X[0], min_y = Y[0], max_y = Y[0];
-  for (int i = 0; i < 3; ++i) {
-    const int a = order[i], b = order[(i + 1) % 3];
-    const std::int64_t ex = X[b] - X[a], ey = Y[b] - Y[a];
-    raster::EdgeFunction& e = tri.edge[i];
-    e.dx = -ey * kSubpixelOne;
-    e.dy = ex * kSubpixelOne;
-    e.c = ey * X[a] - ex * Y[a];
-    // Fill rule: centres exactly on a left edge, or on a bottom edge (the triangle
-    // above it), belong to the triangle; on right and top edges they do not.
-    const bool inclusive = ey < 0 || (ey == 0 && ex > 0);
-    if (!inclusive) e.c -= 1;
-    min_x = std::min(min_x, X[i]);
-    max_x = std::max(max_x, X[i]);
-    min_y = std::min(min_y, Y[i]);
-    max_y = std::max(max_y, Y[i]);
-  }
-  tri.bounds.x0 = static_cast<int>(-floor_div(-min_x, kSubpixelOne));
-  tri.bounds.x1 = static_cast<int>(floor_div(max_x, kSubpixelOne) + 1);
-  tri.bounds.y0 = static_cast<int>(-floor_div(-min_y, kSubpixelOne));
-  tri.bounds.y1 = static_cast<int>(floor_div(max_y, kSubpixelOne) + 1);
+  const int height = fb_.height();
+  raster::EdgePrimitive prim;
+  prim.edge_count = 3;
+  for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
+  prim.bounds = gl_bounds(p, 3, height);
 
   // Interpolation planes, in float on unsnapped positions as llvmpipe computes them.
   float px[3], py[3];
@@ -151,51 +179,184 @@ void Setup::fill_triangle(const WindowVertex* v[3]) {
   }
   const float det = (px[0] - px[1]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[0] - py[1]);
   const float ooa = 1.0f / det;
-  raster::Interpolants& in = tri.interp;
+  raster::Interpolants& in = prim.interp;
   in.z = plane(px, py, v[0]->z, v[1]->z, v[2]->z, ooa);
   if (state_.flat_shading) {
-    const WindowVertex& pv = *v[0];
     in.oow = constant_plane(1.0f);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(pv.varying[k]);
+    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v[0]->varying[k]);
   } else {
     in.oow = plane(px, py, v[0]->oow, v[1]->oow, v[2]->oow, ooa);
     for (int k = 0; k < kVaryingCount; ++k)
       in.varying[k] = plane(px, py, v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
                             v[2]->varying[k] * v[2]->oow, ooa);
   }
-  raster::draw_triangle(state_, tri, fb_, clip_);
+  raster::draw_edge_primitive(state_, prim, fb_, clip_);
 }
 
-void Setup::line(const WindowVertex& v0, const WindowVertex& v1) {
-  raster::LineSegment seg;
-  const float h = static_cast<float>(fb_.height());
-  seg.x0 = v0.x;
-  seg.y0 = h - v0.y_down;
-  seg.x1 = v1.x;
-  seg.y1 = h - v1.y_down;
-  seg.z0 = v0.z;
-  seg.z1 = v1.z;
-  if (state_.flat_shading) {
-    seg.oow0 = seg.oow1 = 1.0f;
-    seg.v0 = seg.v1 = v0.varying;
-  } else {
-    seg.oow0 = v0.oow;
-    seg.oow1 = v1.oow;
-    for (int k = 0; k < kVaryingCount; ++k) {
-      seg.v0[k] = v0.varying[k] * v0.oow;
-      seg.v1[k] = v1.varying[k] * v1.oow;
+namespace {
+bool non_negative(float x) { return x >= 0.0f; }
+float fraction(float f) { return f - std::floor(f); }
+}  // namespace
+
+// Aliased lines as llvmpipe draws them (GL 1.5 § 3.4.1): a quad one pixel wide along
+// the minor axis, its ends moved so that the diamond-exit rule decides whether the
+// first and last pixel are drawn.
+void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
+  const WindowVertex* v1 = &w1;
+  const WindowVertex* v2 = &w2;
+  if (!snappable(v1->x, v1->y_down) || !snappable(v2->x, v2->y_down)) return;
+  const float dx = v1->x - v2->x, dy = v1->y_down - v2->y_down;
+  const float len2 = dx * dx + dy * dy;
+  if (len2 == 0.0f) return;
+
+  float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
+  float x2diff = v2->x - std::floor(v2->x) - 0.5f, y2diff = v2->y_down - std::floor(v2->y_down) - 0.5f;
+  const std::int64_t width = kSubpixelOne;  // 1 pixel; glLineWidth arrives with issue #3
+  float x_off = 0, y_off = 0, x_off_end = 0, y_off_end = 0;
+  // Interpolation runs along the major axis only ("the preferred wide-lines formula").
+  float grad_x = dx, grad_y = dy;
+  const WindowVertex* plane_origin = v1;
+  FixedCorner q[4];
+
+  if (std::fabs(dx) >= std::fabs(dy)) {
+    const float dydx = dy / dx;
+    if (y2diff == -0.5f && dy < 0.0f) y2diff = 0.5f;
+    bool draw_start, draw_end;
+    if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) draw_start = true;
+    else if (non_negative(x1diff) == non_negative(-dx)) draw_start = false;
+    else if (non_negative(-y1diff) != non_negative(dy)) draw_start = true;
+    else {
+      const float yi = fraction(v1->y_down) + x1diff * dydx;
+      draw_start = yi < 1.0f && yi > 0.0f;
     }
+    if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) draw_end = false;
+    else if (non_negative(x2diff) != non_negative(-dx)) draw_end = false;
+    else if (non_negative(-y2diff) == non_negative(dy)) draw_end = true;
+    else {
+      const float yi = fraction(v2->y_down) + x2diff * dydx;
+      draw_end = yi < 1.0f && yi > 0.0f;
+    }
+    grad_x = dx * (1.0f + dydx * dydx);
+    grad_y = 0.0f;
+    // Whether the quad as it stands already covers the first and last pixel.
+    const bool will_draw_start = non_negative(-x1diff) != non_negative(dx);
+    const bool will_draw_end = non_negative(x2diff) == non_negative(-dx) || x2diff == 0.0f;
+    if (dx < 0.0f) {
+      std::swap(v1, v2);
+      if (will_draw_start != draw_start) x_off_end = -x1diff - 0.5f, y_off_end = x_off_end * dydx;
+      if (will_draw_end != draw_end) x_off = -x2diff - 0.5f, y_off = x_off * dydx;
+    } else {
+      if (will_draw_start != draw_start) x_off = -x1diff + 0.5f, y_off = x_off * dydx;
+      if (will_draw_end != draw_end) x_off_end = -x2diff + 0.5f, y_off_end = x_off_end * dydx;
+    }
+    const std::int64_t ax = snap(v1->x + x_off), bx = snap(v2->x + x_off_end);
+    const std::int64_t ay = snap(v1->y_down + y_off), by = snap(v2->y_down + y_off_end);
+    q[0] = {ax, ay - width / 2};
+    q[1] = {bx, by - width / 2};
+    q[2] = {bx, by + width / 2};
+    q[3] = {ax, ay + width / 2};
+  } else {
+    const float dxdy = dx / dy;
+    if (x2diff == -0.5f && dx < 0.0f) x2diff = 0.5f;
+    bool draw_start, draw_end;
+    if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) draw_start = true;
+    else if (non_negative(-y1diff) == non_negative(dy)) draw_start = false;
+    else if (non_negative(x1diff) != non_negative(-dx)) draw_start = true;
+    else {
+      const float xi = fraction(v1->x) + y1diff * dxdy;
+      draw_start = xi < 1.0f && xi > 0.0f;
+    }
+    if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) draw_end = false;
+    else if (non_negative(-y2diff) != non_negative(dy)) draw_end = false;
+    else if (non_negative(x2diff) == non_negative(-dx)) draw_end = true;
+    else {
+      const float xi = fraction(v2->x) + y2diff * dxdy;
+      draw_end = xi < 1.0f && xi >= 0.0f;
+    }
+    grad_x = 0.0f;
+    grad_y = dy * (1.0f + dxdy * dxdy);
+    const bool will_draw_start = non_negative(y1diff) == non_negative(dy);
+    const bool will_draw_end = non_negative(-y2diff) == non_negative(dy) || y2diff == 0.0f;
+    if (dy > 0.0f) {
+      std::swap(v1, v2);
+      if (will_draw_start != draw_start) y_off_end = -y1diff + 0.5f, x_off_end = y_off_end * dxdy;
+      if (will_draw_end != draw_end) y_off = -y2diff + 0.5f, x_off = y_off * dxdy;
+    } else {
+      if (will_draw_start != draw_start) y_off = -y1diff - 0.5f, x_off = y_off * dxdy;
+      if (will_draw_end != draw_end) y_off_end = -y2diff - 0.5f, x_off_end = y_off_end * dxdy;
+    }
+    const std::int64_t ax = snap(v1->x + x_off), bx = snap(v2->x + x_off_end);
+    const std::int64_t ay = snap(v1->y_down + y_off), by = snap(v2->y_down + y_off_end);
+    q[0] = {ax - width / 2, ay};
+    q[1] = {bx - width / 2, by};
+    q[2] = {bx + width / 2, by};
+    q[3] = {ax + width / 2, ay};
   }
-  raster::draw_line(state_, seg, fb_, clip_);
+
+  const int height = fb_.height();
+  raster::EdgePrimitive prim;
+  prim.edge_count = 4;
+  for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
+  prim.bounds = gl_bounds(q, 4, height);
+
+  // Planes along the line from the first endpoint as given (before any swap).
+  const float ooa = 1.0f / len2;
+  const float ox = plane_origin->x - 0.5f, oy = plane_origin->y_down - 0.5f;
+  const WindowVertex& a = w1;
+  const WindowVertex& b = w2;
+  auto line_plane = [&](float va, float vb) {
+    raster::Plane pl;
+    const float d = va - vb;
+    pl.dadx = d * grad_x * ooa;
+    pl.dady = d * grad_y * ooa;
+    pl.a0 = va - (pl.dadx * ox + pl.dady * oy);
+    return pl;
+  };
+  raster::Interpolants& in = prim.interp;
+  in.z = line_plane(a.z, b.z);
+  if (state_.flat_shading) {
+    in.oow = constant_plane(1.0f);
+    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(b.varying[k]);
+  } else {
+    in.oow = line_plane(a.oow, b.oow);
+    for (int k = 0; k < kVaryingCount; ++k)
+      in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
+  }
+  raster::draw_edge_primitive(state_, prim, fb_, clip_);
 }
 
+// Points as llvmpipe draws GL's legacy (non-sprite) points (GL 1.5 § 3.3): a square of
+// the integer size around the pixel that contains the point, found from the position
+// snapped without the half-pixel offset; every varying is the vertex's own.
 void Setup::point(const WindowVertex& v) {
-  raster::Point p;
-  p.x = v.x;
-  p.y = static_cast<float>(fb_.height()) - v.y_down;
-  p.z = v.z;
-  p.varying = v.varying;
-  raster::draw_point(state_, p, fb_, clip_);
+  if (!snappable(v.x, v.y_down)) return;
+  const int size = 1;  // glPointSize arrives with issue #3
+  const std::int64_t x0 = std::lrint(v.x * static_cast<float>(kSubpixelOne));
+  // The bottom-left fill convention moves y-down positions on a pixel boundary up a row.
+  const std::int64_t y0 = std::lrint(v.y_down * static_cast<float>(kSubpixelOne)) - 1;
+  std::int64_t col, row;  // first column and y-down row of the square
+  if (size == 1 || size % 2 == 1) {
+    col = floor_div(x0, kSubpixelOne) - (size - 1) / 2;
+    row = floor_div(y0, kSubpixelOne) - (size - 1) / 2;
+  } else {
+    col = floor_div(x0 + kSubpixelOne / 2, kSubpixelOne) - size / 2;
+    row = floor_div(y0 + kSubpixelOne / 2, kSubpixelOne) - size / 2;
+  }
+  // Corners half a pixel outside the covered centres, so no centre lies on an edge.
+  const std::int64_t half = kSubpixelOne / 2;
+  const std::int64_t l = col * kSubpixelOne - half, r = (col + size - 1) * kSubpixelOne + half;
+  const std::int64_t t = row * kSubpixelOne - half, b = (row + size - 1) * kSubpixelOne + half;
+  FixedCorner q[4] = {{l, t}, {l, b}, {r, b}, {r, t}};
+  const int height = fb_.height();
+  raster::EdgePrimitive prim;
+  prim.edge_count = 4;
+  for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
+  prim.bounds = gl_bounds(q, 4, height);
+  raster::Interpolants& in = prim.interp;
+  in.z = constant_plane(v.z);
+  in.oow = constant_plane(1.0f);
+  for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v.varying[k]);
+  raster::draw_edge_primitive(state_, prim, fb_, clip_);
 }
 
 }  // namespace mgl::setup
