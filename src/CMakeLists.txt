@@ -36,6 +36,7 @@ add_library(minigl_objects OBJECT
   api/osmesa.cpp
   api/state.cpp
   api/matrix.cpp
+  api/rasterization.cpp
   api/begin_end.cpp
   api/framebuffer_ops.cpp
   state/state_query.cpp
@@ -45,7 +46,10 @@ add_library(minigl_objects OBJECT
   setup/setup.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp
-  surface/png.cpp)
+  surface/png.cpp
+  textbook/lines.cpp
+  textbook/clipping.cpp
+  textbook/fill.cpp)
 target_include_directories(minigl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 add_dependencies(minigl_objects minigl_gl_header)

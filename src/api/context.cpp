@@ -78,9 +78,11 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
     ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
   }
   if (!ctx.ever_current) {
-    // GL 1.5 § 2.11.1: the viewport starts as the whole window when first made current.
+    // GL 1.5 § 2.11.1 and § 4.1.2: viewport and scissor box start as the whole window.
     ctx.viewport.width = width;
     ctx.viewport.height = height;
+    ctx.scissor.width = width;
+    ctx.scissor.height = height;
     ctx.ever_current = true;
   }
   return true;

@@ -77,17 +77,28 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (mask & ~kValid) return record_error(*ctx, GL_INVALID_VALUE);
   Framebuffer& fb = ctx->framebuffer;
   if (!fb.attached()) return;
-  const int w = fb.width(), h = fb.height();
+  // § 4.2.3: the scissor test bounds the cleared region.
+  int x0 = 0, y0 = 0, x1 = fb.width(), y1 = fb.height();
+  if (ctx->enabled[GL_SCISSOR_TEST]) {
+    const ScissorState& s = ctx->scissor;
+    x0 = static_cast<int>(std::clamp<long>(s.x, 0, x1));
+    y0 = static_cast<int>(std::clamp<long>(s.y, 0, y1));
+    x1 = static_cast<int>(std::clamp<long>(static_cast<long>(s.x) + s.width, 0, x1));
+    y1 = static_cast<int>(std::clamp<long>(static_cast<long>(s.y) + s.height, 0, y1));
+  }
+  if (x0 >= x1 || y0 >= y1) return;
+  const std::size_t w = static_cast<std::size_t>(x1 - x0);
   if (mask & GL_COLOR_BUFFER_BIT) {
     const glm::vec4& c = ctx->color_buffer.clear_color;
     const std::uint32_t packed = pack_rgba8(c.r, c.g, c.b, c.a);
-    for (int y = 0; y < h; ++y) std::fill_n(fb.color_row(y), w, packed);
+    for (int y = y0; y < y1; ++y) std::fill_n(fb.color_row(y) + x0, w, packed);
   }
   if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth()) {
     const std::uint32_t z = raster::depth_to_fixed(static_cast<float>(ctx->depth.clear), fb.depth_max());
-    std::fill_n(fb.depth_row(0), static_cast<std::size_t>(w) * h, z);
+    for (int y = y0; y < y1; ++y) std::fill_n(fb.depth_row(y) + x0, w, z);
   }
-  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil()) std::fill_n(fb.stencil_row(0), static_cast<std::size_t>(w) * h, 0);
+  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil())
+    for (int y = y0; y < y1; ++y) std::fill_n(fb.stencil_row(y) + x0, w, std::uint8_t{0});
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

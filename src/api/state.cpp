@@ -13,7 +13,6 @@ using namespace mgl;
 namespace {
 
 bool is_comparison_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
-bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
 
 template <typename T>
 void get_values(GLenum pname, T* out) {
@@ -114,38 +113,6 @@ MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
   if (!ctx) return;
   ctx->viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
   ctx->viewport.depth_far = std::clamp(far_val, 0.0, 1.0);
-}
-
-// --- Polygons (§ 3.5) ---
-
-MGLAPI void APIENTRY mglCullFace(GLenum mode) {
-  Context* ctx = api::context_outside_begin_end();
-  if (!ctx) return;
-  if (!is_face(mode)) return record_error(*ctx, GL_INVALID_ENUM);
-  ctx->polygon.cull_face = mode;
-}
-
-MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
-  Context* ctx = api::context_outside_begin_end();
-  if (!ctx) return;
-  if (mode != GL_CW && mode != GL_CCW) return record_error(*ctx, GL_INVALID_ENUM);
-  ctx->polygon.front_face = mode;
-}
-
-MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
-  Context* ctx = api::context_outside_begin_end();
-  if (!ctx) return;
-  if (!is_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
-    return record_error(*ctx, GL_INVALID_ENUM);
-  if (face != GL_BACK) ctx->polygon.front_mode = mode;
-  if (face != GL_FRONT) ctx->polygon.back_mode = mode;
-}
-
-MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
-  Context* ctx = api::context_outside_begin_end();
-  if (!ctx) return;
-  if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(*ctx, GL_INVALID_ENUM);
-  ctx->lighting.shade_model = mode;
 }
 
 // --- Depth buffer (§ 4.1.5, § 4.2.2) ---

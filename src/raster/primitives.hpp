@@ -35,6 +35,7 @@ struct Rect {
 
 struct Interpolants {
   Plane z;
+  float z_offset = 0.0f;  // polygon offset, added to the interpolated depth as llvmpipe does
   Plane oow;
   std::array<Plane, kVaryingCount> varying;
 };
@@ -44,6 +45,7 @@ struct Interpolants {
 // rasterizes lines and points as quads, so they use four.
 struct EdgePrimitive {
   int edge_count = 3;
+  bool polygon_stipple = false;  // a filled polygon under GL_POLYGON_STIPPLE
   std::array<EdgeFunction, 4> edge;
   Rect bounds;  // pixels whose centres may be covered (a superset is fine)
   Interpolants interp;

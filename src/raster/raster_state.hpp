@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 
 namespace mgl::raster {
@@ -17,6 +18,8 @@ struct RasterState {
   bool depth_write = true;
   bool flat_shading = false;
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
+  // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
+  std::array<std::uint8_t, 128> polygon_stipple{};
 };
 
 // Depth value conversion from window z in [0, 1] to the buffer's integer format.

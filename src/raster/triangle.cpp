@@ -27,8 +27,12 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
       for (int i = 0; i < Edges; ++i) inside |= w[i];
       for (int i = 0; i < Edges; ++i) w[i] += e[i].dx;
       if (inside < 0) continue;
+      if (prim.polygon_stipple) {
+        const std::uint8_t bits = state.polygon_stipple[static_cast<std::size_t>((y & 31) * 4 + ((x & 31) >> 3))];
+        if (!((bits >> (7 - (x & 7))) & 1u)) continue;
+      }
       const float fx = static_cast<float>(x);
-      const float z = in.z.at(fx, r);
+      const float z = in.z.at(fx, r) + in.z_offset;
       if (state.perspective) {
         const float wc = 1.0f / in.oow.at(fx, r);
         for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r) * wc;

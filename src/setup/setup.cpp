@@ -2,14 +2,22 @@
 
 #include "state/context.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
+// The routines below follow llvmpipe (lp_setup_tri.c, lp_setup_line.c,
+// lp_setup_point.c, lp_state_setup.c) and Mesa's draw module (draw_pipe_stipple.c,
+// draw_pipe_offset.c, draw_pipe_unfilled.c) step for step, in gallium's y-down window
+// space with pixel centres on the integer grid, because agreement is decided by exactly
+// these roundings. An edge there is a plane E = c - dcdx * X + dcdy * Y, positive
+// inside, built from consecutive fixed-point corners; gl_edge() re-expresses it over
+// GL's y-up rows.
 namespace mgl::setup {
 
 namespace {
 
-// llvmpipe snaps window positions to 1/256 pixel after moving the pixel centre to the
+// Window positions are snapped to 1/256 pixel after moving the pixel centre to the
 // integer grid, rounding to nearest-even (util_iround on x86).
 constexpr int kSubpixelBits = 8;
 constexpr std::int64_t kSubpixelOne = 1 << kSubpixelBits;
@@ -18,99 +26,9 @@ std::int64_t snap(float coord) {
   return static_cast<std::int64_t>(std::lrint((coord - 0.5f) * static_cast<float>(kSubpixelOne)));
 }
 
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
-// Plane through three (x, y, value) points, as llvmpipe's setup computes it in float.
-raster::Plane plane(const float px[3], const float py[3], float a0, float a1, float a2, float one_over_area) {
-  const float dx01 = px[0] - px[1], dy01 = py[0] - py[1];
-  const float dx20 = px[2] - px[0], dy20 = py[2] - py[0];
-  const float da01 = a0 - a1, da20 = a2 - a0;
-  raster::Plane p;
-  p.dadx = (da01 * dy20 - dy01 * da20) * one_over_area;
-  p.dady = (da20 * dx01 - dx20 * da01) * one_over_area;
-  p.a0 = a0 - (p.dadx * px[0] + p.dady * py[0]);
-  return p;
-}
+std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 raster::Plane constant_plane(float a) { return raster::Plane{a, 0.0f, 0.0f}; }
-
-}  // namespace
-
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
-  state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
-  state_.depth_func = ctx.depth.func;
-  state_.depth_write = ctx.depth.write_mask;
-  state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
-
-  clip_ = raster::Rect{0, 0, fb_.width(), fb_.height()};
-
-  const ViewportState& vp = ctx.viewport;
-  const float half_w = 0.5f * static_cast<float>(vp.width);
-  const float half_h = 0.5f * static_cast<float>(vp.height);
-  const float n = static_cast<float>(vp.depth_near), f = static_cast<float>(vp.depth_far);
-  const float half_d = (f - n) * 0.5f;
-  scale_[0] = half_w;
-  translate_[0] = half_w + static_cast<float>(vp.x);
-  scale_[1] = -half_h;
-  translate_[1] = static_cast<float>(fb_.height()) - (half_h + static_cast<float>(vp.y));
-  scale_[2] = half_d;
-  translate_[2] = n + half_d;
-
-  const PolygonState& poly = ctx.polygon;
-  if (ctx.enabled[GL_CULL_FACE]) {
-    cull_front_ = poly.cull_face == GL_FRONT || poly.cull_face == GL_FRONT_AND_BACK;
-    cull_back_ = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
-  }
-  front_is_ccw_ = poly.front_face == GL_CCW;
-  front_mode_ = poly.front_mode;
-  back_mode_ = poly.back_mode;
-}
-
-WindowVertex Setup::to_window(const ClipVertex& v) const {
-  // Multiply by the reciprocal, then scale and translate in one fused multiply-add, as
-  // Mesa's draw module does on CPUs with FMA: vertices on pixel centres land on the
-  // same side of the centre as Mesa's, which decides diamond-exit and fill-rule ties.
-  const float oow = 1.0f / v.position.w;
-  WindowVertex w;
-  w.x = std::fma(v.position.x * oow, scale_[0], translate_[0]);
-  w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
-  w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
-  w.oow = oow;
-  w.varying = v.varying;
-  return w;
-}
-
-void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                     const bool edge[3]) {
-  const WindowVertex* v[3] = {&v0, &v1, &v2};
-  // Facing from the signed area in GL's y-up window space (GL 1.5 § 3.5.1, eq. 3.6);
-  // y_down flips the sign.
-  const double area = -((static_cast<double>(v1.x) - v0.x) * (static_cast<double>(v2.y_down) - v0.y_down) -
-                        (static_cast<double>(v2.x) - v0.x) * (static_cast<double>(v1.y_down) - v0.y_down));
-  const bool ccw = area > 0.0;
-  const bool front = ccw == front_is_ccw_;
-  if (front ? cull_front_ : cull_back_) return;
-
-  const GLenum mode = front ? front_mode_ : back_mode_;
-  if (mode == GL_FILL) {
-    fill_triangle(v);
-  } else if (mode == GL_LINE) {
-    for (int i = 0; i < 3; ++i)
-      if (edge[i]) line(*v[i], *v[(i + 1) % 3]);
-  } else {
-    for (int i = 0; i < 3; ++i)
-      if (edge[i]) point(*v[i]);
-  }
-}
-
-// The three setup routines below follow llvmpipe's (lp_setup_tri.c, lp_setup_line.c,
-// lp_setup_point.c) step for step, in gallium's y-down window space with pixel centres
-// on the integer grid, because agreement is decided by exactly these roundings. An edge
-// there is a plane E = c - dcdx * X + dcdy * Y, positive inside, built from consecutive
-// fixed-point corners; gl_edge() re-expresses it over GL's y-up rows.
-namespace {
 
 struct FixedCorner {
   std::int64_t x, y;  // 1/256 pixel, y down
@@ -139,12 +57,13 @@ raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
   }
   const auto lo = [](std::int64_t v) { return floor_div(v, kSubpixelOne); };
   const auto hi = [](std::int64_t v) { return floor_div(v, kSubpixelOne) + 2; };
+  constexpr std::int64_t kFar = 1 << 30;
   raster::Rect r;
-  r.x0 = static_cast<int>(std::max<std::int64_t>(lo(min_x), -1));
-  r.x1 = static_cast<int>(std::min<std::int64_t>(hi(max_x), 1 << 30));
+  r.x0 = static_cast<int>(std::clamp<std::int64_t>(lo(min_x), -1, kFar));
+  r.x1 = static_cast<int>(std::clamp<std::int64_t>(hi(max_x), -1, kFar));
   const std::int64_t r0 = lo(min_y), r1 = hi(max_y);  // y-down rows [r0, r1)
-  r.y0 = static_cast<int>(std::max<std::int64_t>(height - r1, -1));
-  r.y1 = static_cast<int>(std::min<std::int64_t>(height - r0, 1 << 30));
+  r.y0 = static_cast<int>(std::clamp<std::int64_t>(height - r1, -1, kFar));
+  r.y1 = static_cast<int>(std::clamp<std::int64_t>(height - r0, -1, kFar));
   return r;
 }
 
@@ -152,56 +71,231 @@ raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
 // primitive far inside it, so only degenerate input is dropped.
 bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) < 1.0e6f; }
 
+bool non_negative(float x) { return x >= 0.0f; }
+float fraction(float f) { return f - std::floor(f); }
+
+// draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included.
+WindowVertex lerp(const WindowVertex& a, const WindowVertex& b, float t) {
+  WindowVertex r = a;
+  r.x = a.x + t * (b.x - a.x);
+  r.y_down = a.y_down + t * (b.y_down - a.y_down);
+  r.z = a.z + t * (b.z - a.z);
+  r.oow = a.oow + t * (b.oow - a.oow);
+  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = a.varying[k] + t * (b.varying[k] - a.varying[k]);
+  return r;
+}
+
+WindowVertex offset_z(const WindowVertex& v, float offset) {
+  WindowVertex r = v;
+  r.z = std::clamp(v.z + offset, 0.0f, 1.0f);
+  return r;
+}
+
 }  // namespace
 
-void Setup::fill_triangle(const WindowVertex* v[3]) {
-  FixedCorner p[3];
-  for (int i = 0; i < 3; ++i) {
-    if (!snappable(v[i]->x, v[i]->y_down)) return;
-    p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
+Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
+  state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
+  state_.depth_func = ctx.depth.func;
+  state_.depth_write = ctx.depth.write_mask;
+  state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
+  state_.polygon_stipple = ctx.polygon.stipple;
+
+  clip_ = raster::Rect{0, 0, fb_.width(), fb_.height()};
+  if (ctx.enabled[GL_SCISSOR_TEST]) {
+    const ScissorState& s = ctx.scissor;
+    const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.width())); };
+    const auto clamp_y = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.height())); };
+    clip_ = raster::Rect{clamp_x(s.x), clamp_y(s.y), clamp_x(static_cast<long>(s.x) + s.width),
+                         clamp_y(static_cast<long>(s.y) + s.height)};
   }
-  const std::int64_t area =
-      (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
-  if (area == 0) return;
-  if (area < 0) std::swap(p[1], p[2]);  // walk the edges in llvmpipe's "ccw" order
+
+  const ViewportState& vp = ctx.viewport;
+  const float half_w = 0.5f * static_cast<float>(vp.width);
+  const float half_h = 0.5f * static_cast<float>(vp.height);
+  const float n = static_cast<float>(vp.depth_near), f = static_cast<float>(vp.depth_far);
+  const float half_d = (f - n) * 0.5f;
+  scale_[0] = half_w;
+  translate_[0] = half_w + static_cast<float>(vp.x);
+  scale_[1] = -half_h;
+  translate_[1] = static_cast<float>(fb_.height()) - (half_h + static_cast<float>(vp.y));
+  scale_[2] = half_d;
+  translate_[2] = n + half_d;
+
+  const PolygonState& poly = ctx.polygon;
+  if (ctx.enabled[GL_CULL_FACE]) {
+    cull_front_ = poly.cull_face == GL_FRONT || poly.cull_face == GL_FRONT_AND_BACK;
+    cull_back_ = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
+  }
+  front_is_ccw_ = poly.front_face == GL_CCW;
+  front_mode_ = poly.front_mode;
+  back_mode_ = poly.back_mode;
+  offset_fill_ = ctx.enabled[GL_POLYGON_OFFSET_FILL];
+  offset_line_ = ctx.enabled[GL_POLYGON_OFFSET_LINE];
+  offset_point_ = ctx.enabled[GL_POLYGON_OFFSET_POINT];
+  offset_factor_ = poly.offset_factor;
+  // Mesa scales units by twice the minimum resolvable difference of the depth format.
+  const double mrd = fb_.depth_max() ? 1.0 / static_cast<double>(fb_.depth_max()) : 0.0;
+  offset_units_ = static_cast<float>(static_cast<double>(poly.offset_units) * mrd * 2.0);
+  polygon_stipple_ = ctx.enabled[GL_POLYGON_STIPPLE];
+
+  // Aliased widths round to whole pixels, halves up (llvmpipe).
+  line_width_ = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
+  line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
+  stipple_pattern_ = ctx.line.stipple_pattern;
+  stipple_repeat_ = ctx.line.stipple_repeat;
+}
+
+WindowVertex Setup::to_window(const ClipVertex& v) const {
+  // Multiply by the reciprocal, then scale and translate in one fused multiply-add, as
+  // Mesa's draw module does on CPUs with FMA: vertices on pixel centres land on the
+  // same side of the centre as Mesa's, which decides diamond-exit and fill-rule ties.
+  const float oow = 1.0f / v.position.w;
+  WindowVertex w;
+  w.x = std::fma(v.position.x * oow, scale_[0], translate_[0]);
+  w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
+  w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
+  w.oow = oow;
+  w.varying = v.varying;
+  w.point_size = v.point_size;
+  return w;
+}
+
+// The depth offset of a polygon (§ 3.5.5): factor * max |dz/dx|, |dz/dy| + units * r,
+// with the slopes computed as llvmpipe's setup computes them.
+float Setup::polygon_offset(const WindowVertex* v[3]) const {
+  const float dx01 = v[0]->x - v[1]->x, dy01 = v[0]->y_down - v[1]->y_down, dz01 = v[0]->z - v[1]->z;
+  const float dx20 = v[2]->x - v[0]->x, dy20 = v[2]->y_down - v[0]->y_down, dz20 = v[2]->z - v[0]->z;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  const float dzdx = std::fabs((dz20 * dy01 - dy20 * dz01) * ooa);
+  const float dzdy = std::fabs((dx20 * dz01 - dz20 * dx01) * ooa);
+  const float slope = dzdx > dzdy ? dzdx : dzdy;
+  const float offset = offset_units_ + slope * offset_factor_;
+  return std::isfinite(offset) ? offset : 0.0f;
+}
+
+void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
+                     bool restart_stipple) {
+  const WindowVertex* v[3] = {&v0, &v1, &v2};
+  for (const WindowVertex* w : v)
+    if (!snappable(w->x, w->y_down)) return;
+  // Facing (§ 3.5.1) from the sign of the snapped area, as llvmpipe culls; a positive
+  // area in this y-down form is counter-clockwise in GL's window space.
+  FixedCorner p[3];
+  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
+  const std::int64_t area = (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  bool ccw = area > 0;
+  if (area == 0) {
+    const float det = (v0.x - v1.x) * (v2.y_down - v0.y_down) - (v2.x - v0.x) * (v0.y_down - v1.y_down);
+    ccw = det > 0.0f;
+  }
+  const bool front = ccw == front_is_ccw_;
+  if (front ? cull_front_ : cull_back_) return;
+
+  const GLenum mode = front ? front_mode_ : back_mode_;
+  if (mode == GL_FILL) {
+    if (area != 0) fill_triangle(v, offset_fill_ ? polygon_offset(v) : 0.0f);
+    return;
+  }
+  const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
+  const float offset = use_offset ? polygon_offset(v) : 0.0f;
+  const WindowVertex w[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
+  if (mode == GL_LINE) {
+    if (restart_stipple) stipple_counter_ = 0.0f;
+    // Mesa's unfilled stage draws the closing edge first.
+    if (edge[2]) line(w[2], w[0], false);
+    if (edge[0]) line(w[0], w[1], false);
+    if (edge[1]) line(w[1], w[2], false);
+  } else {
+    for (int i = 0; i < 3; ++i)
+      if (edge[i]) point(w[i]);
+  }
+}
+
+void Setup::fill_triangle(const WindowVertex* vin[3], float z_offset) {
+  const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
+  FixedCorner p[3];
+  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
+  const std::int64_t area = (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  if (area < 0) {
+    // llvmpipe (provoking vertex last) rotates a clockwise triangle to (v1, v0, v2).
+    std::swap(p[0], p[1]);
+    std::swap(v[0], v[1]);
+  }
 
   const int height = fb_.height();
   raster::EdgePrimitive prim;
   prim.edge_count = 3;
+  prim.polygon_stipple = polygon_stipple_;
   for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
   prim.bounds = gl_bounds(p, 3, height);
 
-  // Interpolation planes, in float on unsnapped positions as llvmpipe computes them.
-  float px[3], py[3];
-  for (int i = 0; i < 3; ++i) {
-    px[i] = v[i]->x - 0.5f;
-    py[i] = v[i]->y_down - 0.5f;
-  }
-  const float det = (px[0] - px[1]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[0] - py[1]);
-  const float ooa = 1.0f / det;
+  // Interpolation planes in float on unsnapped positions, in llvmpipe's operation order.
+  const float dx01 = v[0]->x - v[1]->x, dy01 = v[0]->y_down - v[1]->y_down;
+  const float dx20 = v[2]->x - v[0]->x, dy20 = v[2]->y_down - v[0]->y_down;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  const float dy20_ooa = dy20 * ooa, dy01_ooa = dy01 * ooa, dx20_ooa = dx20 * ooa, dx01_ooa = dx01 * ooa;
+  const float x0c = v[0]->x - 0.5f, y0c = v[0]->y_down - 0.5f;
+  const auto plane = [&](float a0, float a1, float a2) {
+    const float da01 = a0 - a1, da20 = a2 - a0;
+    raster::Plane pl;
+    pl.dadx = da01 * dy20_ooa - da20 * dy01_ooa;
+    pl.dady = da20 * dx01_ooa - da01 * dx20_ooa;
+    pl.a0 = a0 - (pl.dadx * x0c + pl.dady * y0c);
+    return pl;
+  };
   raster::Interpolants& in = prim.interp;
-  in.z = plane(px, py, v[0]->z, v[1]->z, v[2]->z, ooa);
+  in.z = plane(v[0]->z, v[1]->z, v[2]->z);
+  in.z_offset = z_offset;
   if (state_.flat_shading) {
     in.oow = constant_plane(1.0f);
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v[0]->varying[k]);
   } else {
-    in.oow = plane(px, py, v[0]->oow, v[1]->oow, v[2]->oow, ooa);
+    in.oow = plane(v[0]->oow, v[1]->oow, v[2]->oow);
     for (int k = 0; k < kVaryingCount; ++k)
-      in.varying[k] = plane(px, py, v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
-                            v[2]->varying[k] * v[2]->oow, ooa);
+      in.varying[k] = plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
+                            v[2]->varying[k] * v[2]->oow);
   }
   raster::draw_edge_primitive(state_, prim, fb_, clip_);
 }
 
-namespace {
-bool non_negative(float x) { return x >= 0.0f; }
-float fraction(float f) { return f - std::floor(f); }
-}  // namespace
+void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
+  if (restart_stipple) stipple_counter_ = 0.0f;
+  if (line_stipple_) return stippled_line(v0, v1);
+  line_segment(v0, v1);
+}
 
-// Aliased lines as llvmpipe draws them (GL 1.5 § 3.4.1): a quad one pixel wide along
-// the minor axis, its ends moved so that the diamond-exit rule decides whether the
-// first and last pixel are drawn.
-void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
+// Line stipple (§ 3.4.2) as Mesa's draw module applies it before rasterization: the
+// line is cut into the "on" runs of the pattern, measured along the major axis from
+// the restart, and each run is drawn as a line of its own.
+void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
+  const float dx = std::fabs(v0.x - v1.x), dy = std::fabs(v0.y_down - v1.y_down);
+  const float length = std::max(dx, dy);
+  const int count = std::isfinite(length) ? static_cast<int>(std::ceil(length)) : 0;
+  const int base = static_cast<int>(stipple_counter_);
+  const auto on = [&](int i) {
+    const int bit = ((base + i) / stipple_repeat_) & 0xF;
+    return ((stipple_pattern_ >> bit) & 1u) != 0;
+  };
+  const auto emit = [&](float t0, float t1) {
+    line_segment(t0 > 0.0f ? lerp(v0, v1, t0) : v0, t1 < 1.0f ? lerp(v0, v1, t1) : v1);
+  };
+  bool state = false;
+  float start = 0.0f;
+  for (int i = 0; i < count; ++i) {
+    const bool bit = on(i);
+    if (bit == state) continue;
+    if (state) emit(start / length, static_cast<float>(i) / length);
+    else start = static_cast<float>(i);
+    state = bit;
+  }
+  if (state && start < length) emit(start / length, 1.0f);
+  stipple_counter_ += static_cast<float>(count);  // Mesa 22.3 advances by whole pixels
+}
+
+// Aliased lines as llvmpipe draws them (§ 3.4.1): a quad `width` pixels across the
+// minor axis, its ends moved so that the diamond-exit rule decides whether the first
+// and last pixel are drawn.
+void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   const WindowVertex* v1 = &w1;
   const WindowVertex* v2 = &w2;
   if (!snappable(v1->x, v1->y_down) || !snappable(v2->x, v2->y_down)) return;
@@ -209,13 +303,12 @@ void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
   const float len2 = dx * dx + dy * dy;
   if (len2 == 0.0f) return;
 
-  float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
+  const float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
   float x2diff = v2->x - std::floor(v2->x) - 0.5f, y2diff = v2->y_down - std::floor(v2->y_down) - 0.5f;
-  const std::int64_t width = kSubpixelOne;  // 1 pixel; glLineWidth arrives with issue #3
+  const std::int64_t width = line_width_ * kSubpixelOne;
   float x_off = 0, y_off = 0, x_off_end = 0, y_off_end = 0;
   // Interpolation runs along the major axis only ("the preferred wide-lines formula").
   float grad_x = dx, grad_y = dy;
-  const WindowVertex* plane_origin = v1;
   FixedCorner q[4];
 
   if (std::fabs(dx) >= std::fabs(dy)) {
@@ -238,7 +331,8 @@ void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
     }
     grad_x = dx * (1.0f + dydx * dydx);
     grad_y = 0.0f;
-    // Whether the quad as it stands already covers the first and last pixel.
+    // Whether the quad as it stands already covers the first and last pixel (Mesa 22.3
+    // counts an end exactly on a pixel centre as covered; later versions do not).
     const bool will_draw_start = non_negative(-x1diff) != non_negative(dx);
     const bool will_draw_end = non_negative(x2diff) == non_negative(-dx) || x2diff == 0.0f;
     if (dx < 0.0f) {
@@ -299,12 +393,12 @@ void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
   for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
   prim.bounds = gl_bounds(q, 4, height);
 
-  // Planes along the line from the first endpoint as given (before any swap).
-  const float ooa = 1.0f / len2;
-  const float ox = plane_origin->x - 0.5f, oy = plane_origin->y_down - 0.5f;
+  // Planes along the line from its first endpoint as given (before any swap).
   const WindowVertex& a = w1;
   const WindowVertex& b = w2;
-  auto line_plane = [&](float va, float vb) {
+  const float ooa = 1.0f / len2;
+  const float ox = a.x - 0.5f, oy = a.y_down - 0.5f;
+  const auto line_plane = [&](float va, float vb) {
     raster::Plane pl;
     const float d = va - vb;
     pl.dadx = d * grad_x * ooa;
@@ -319,23 +413,26 @@ void Setup::line(const WindowVertex& w1, const WindowVertex& w2) {
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(b.varying[k]);
   } else {
     in.oow = line_plane(a.oow, b.oow);
-    for (int k = 0; k < kVaryingCount; ++k)
-      in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
+    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
   }
   raster::draw_edge_primitive(state_, prim, fb_, clip_);
 }
 
-// Points as llvmpipe draws GL's legacy (non-sprite) points (GL 1.5 § 3.3): a square of
-// the integer size around the pixel that contains the point, found from the position
-// snapped without the half-pixel offset; every varying is the vertex's own.
+// Points as llvmpipe draws GL's legacy (non-sprite) points (§ 3.3): a square of integer
+// size around the pixel that contains the point, found from the position snapped
+// without the half-pixel offset; every varying is the vertex's own.
 void Setup::point(const WindowVertex& v) {
   if (!snappable(v.x, v.y_down)) return;
-  const int size = 1;  // glPointSize arrives with issue #3
+  const float requested = std::isfinite(v.point_size) ? std::min(v.point_size, kMaxPointSize) : 1.0f;
+  // Widths round half down to a whole number of pixels, at least one.
+  const std::int64_t fixed = std::lrint(requested * static_cast<float>(kSubpixelOne));
+  const std::int64_t size =
+      std::max<std::int64_t>(kSubpixelOne, (fixed + kSubpixelOne / 2 - 1) & ~(kSubpixelOne - 1)) / kSubpixelOne;
   const std::int64_t x0 = std::lrint(v.x * static_cast<float>(kSubpixelOne));
   // The bottom-left fill convention moves y-down positions on a pixel boundary up a row.
   const std::int64_t y0 = std::lrint(v.y_down * static_cast<float>(kSubpixelOne)) - 1;
   std::int64_t col, row;  // first column and y-down row of the square
-  if (size == 1 || size % 2 == 1) {
+  if (size % 2 == 1) {
     col = floor_div(x0, kSubpixelOne) - (size - 1) / 2;
     row = floor_div(y0, kSubpixelOne) - (size - 1) / 2;
   } else {
@@ -346,7 +443,7 @@ void Setup::point(const WindowVertex& v) {
   const std::int64_t half = kSubpixelOne / 2;
   const std::int64_t l = col * kSubpixelOne - half, r = (col + size - 1) * kSubpixelOne + half;
   const std::int64_t t = row * kSubpixelOne - half, b = (row + size - 1) * kSubpixelOne + half;
-  FixedCorner q[4] = {{l, t}, {l, b}, {r, b}, {r, t}};
+  const FixedCorner q[4] = {{l, t}, {l, b}, {r, b}, {r, t}};
   const int height = fb_.height();
   raster::EdgePrimitive prim;
   prim.edge_count = 4;

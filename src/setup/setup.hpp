@@ -1,6 +1,7 @@
 // Primitive setup: from clipped vertices to back-end primitives (GL 1.5 § 2.11 and
-// § 3.5). Perspective division and the viewport transform, facing and culling, polygon
-// mode, fixed-point snapping with the fill rule, and plane equations for interpolation.
+// § 3.3-3.5). Perspective division and the viewport transform, facing and culling,
+// polygon mode and offset, line stipple, fixed-point snapping with the fill rule, and
+// plane equations for interpolation.
 //
 // One Setup is made per batch from the context's state; it owns the RasterState
 // snapshot that the primitives it emits are drawn with.
@@ -27,15 +28,21 @@ class Setup {
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading
   // assembly has already given every vertex the provoking vertex's varyings.
-  void triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                const bool edge[3]);
-  void line(const WindowVertex& v0, const WindowVertex& v1);
+  // `restart_stipple` marks the first triangle of a primitive, where the line stipple
+  // pattern of its outline starts again.
+  void triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
+                bool restart_stipple);
+  // A line segment; `restart_stipple` restarts the stipple pattern at its first vertex.
+  void line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple);
   void point(const WindowVertex& v);
 
   const raster::RasterState& state() const { return state_; }
 
  private:
-  void fill_triangle(const WindowVertex* v[3]);
+  void fill_triangle(const WindowVertex* v[3], float z_offset);
+  void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
+  void line_segment(const WindowVertex& v0, const WindowVertex& v1);
+  float polygon_offset(const WindowVertex* v[3]) const;
 
   Framebuffer& fb_;
   raster::RasterState state_;
@@ -45,6 +52,14 @@ class Setup {
   bool cull_front_ = false, cull_back_ = false;
   bool front_is_ccw_ = true;
   GLenum front_mode_ = GL_FILL, back_mode_ = GL_FILL;
+  bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
+  float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
+  bool polygon_stipple_ = false;
+  int line_width_ = 1;  // aliased width in pixels
+  bool line_stipple_ = false;
+  GLushort stipple_pattern_ = 0xFFFF;
+  int stipple_repeat_ = 1;
+  float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
 };
 
 }  // namespace mgl::setup

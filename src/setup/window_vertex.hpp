@@ -17,6 +17,7 @@ struct WindowVertex {
   float z;       // window depth in [0, 1] after glDepthRange
   float oow;     // 1 / w_clip, for perspective-correct interpolation
   std::array<float, kVaryingCount> varying;
+  float point_size;
 };
 
 }  // namespace mgl

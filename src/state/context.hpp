@@ -18,6 +18,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <vector>
 
 namespace mgl {
@@ -27,6 +28,9 @@ inline constexpr int kMaxModelviewStackDepth = 32;
 inline constexpr int kMaxProjectionStackDepth = 2;
 inline constexpr int kMaxTextureStackDepth = 2;
 inline constexpr int kMaxViewportDim = 16384;
+inline constexpr int kMaxClipPlanes = kMaxUserClipPlanes;
+inline constexpr float kMaxPointSize = 255.0f;  // as llvmpipe
+inline constexpr float kMaxLineWidth = 255.0f;
 
 // Outside glBegin/glEnd, Context::begin_mode holds this value (no primitive mode uses it).
 inline constexpr GLenum kOutsideBeginEnd = 0xFFFF;
@@ -36,6 +40,8 @@ struct TransformState {
   MatrixStack modelview{kMaxModelviewStackDepth};
   MatrixStack projection{kMaxProjectionStackDepth};
   MatrixStack texture{kMaxTextureStackDepth};
+  // User clip planes in eye coordinates (transformed by the inverse modelview when given).
+  std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
 };
 
 struct ViewportState {
@@ -59,6 +65,29 @@ struct PolygonState {
   GLenum front_face = GL_CCW;
   GLenum front_mode = GL_FILL;
   GLenum back_mode = GL_FILL;
+  GLfloat offset_factor = 0.0f;
+  GLfloat offset_units = 0.0f;
+  std::array<GLubyte, 128> stipple;  // 32 rows of 32 bits, bottom row first, MSB leftmost
+  PolygonState() { stipple.fill(0xFF); }
+};
+
+struct PointState {
+  GLfloat size = 1.0f;
+  GLfloat size_min = 0.0f;
+  GLfloat size_max = kMaxPointSize;
+  GLfloat fade_threshold = 1.0f;
+  glm::vec3 distance_attenuation{1.0f, 0.0f, 0.0f};
+};
+
+struct LineState {
+  GLfloat width = 1.0f;
+  GLint stipple_repeat = 1;
+  GLushort stipple_pattern = 0xFFFF;
+};
+
+struct ScissorState {
+  GLint x = 0, y = 0;
+  GLsizei width = 0, height = 0;
 };
 
 struct LightingState {
@@ -109,6 +138,9 @@ struct Context {
   ColorBufferState color_buffer;
   DepthBufferState depth;
   PolygonState polygon;
+  PointState point;
+  LineState line;
+  ScissorState scissor;
   LightingState lighting;
   CurrentState current;
   PixelStoreState pack, unpack;

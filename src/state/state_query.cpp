@@ -65,6 +65,24 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_POLYGON_MODE:
       values(out, K::Integer, {double(ctx.polygon.front_mode), double(ctx.polygon.back_mode)});
       return true;
+    case GL_POINT_SIZE: values(out, K::Float, {ctx.point.size}); return true;
+    case GL_POINT_SIZE_MIN: values(out, K::Float, {ctx.point.size_min}); return true;
+    case GL_POINT_SIZE_MAX: values(out, K::Float, {ctx.point.size_max}); return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE: values(out, K::Float, {ctx.point.fade_threshold}); return true;
+    case GL_POINT_DISTANCE_ATTENUATION: {
+      const glm::vec3& a = ctx.point.distance_attenuation;
+      values(out, K::Float, {a.x, a.y, a.z});
+      return true;
+    }
+    case GL_LINE_WIDTH: values(out, K::Float, {ctx.line.width}); return true;
+    case GL_LINE_STIPPLE_PATTERN: values(out, K::Integer, {double(ctx.line.stipple_pattern)}); return true;
+    case GL_LINE_STIPPLE_REPEAT: values(out, K::Integer, {double(ctx.line.stipple_repeat)}); return true;
+    case GL_POLYGON_OFFSET_FACTOR: values(out, K::Float, {ctx.polygon.offset_factor}); return true;
+    case GL_POLYGON_OFFSET_UNITS: values(out, K::Float, {ctx.polygon.offset_units}); return true;
+    case GL_SCISSOR_BOX:
+      values(out, K::Integer,
+             {double(ctx.scissor.x), double(ctx.scissor.y), double(ctx.scissor.width), double(ctx.scissor.height)});
+      return true;
     case GL_SHADE_MODEL: values(out, K::Integer, {double(ctx.lighting.shade_model)}); return true;
 
     // Pixel operations and framebuffer control (tables 6.17-6.18).
@@ -109,6 +127,13 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_MAX_PROJECTION_STACK_DEPTH: values(out, K::Integer, {double(kMaxProjectionStackDepth)}); return true;
     case GL_MAX_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(kMaxTextureStackDepth)}); return true;
     case GL_MAX_VIEWPORT_DIMS: values(out, K::Integer, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
+    case GL_MAX_CLIP_PLANES: values(out, K::Integer, {double(kMaxClipPlanes)}); return true;
+    case GL_POINT_SIZE_RANGE:
+    case GL_ALIASED_POINT_SIZE_RANGE: values(out, K::Float, {1.0, kMaxPointSize}); return true;
+    case GL_POINT_SIZE_GRANULARITY: values(out, K::Float, {0.1f}); return true;
+    case GL_LINE_WIDTH_RANGE:
+    case GL_ALIASED_LINE_WIDTH_RANGE: values(out, K::Float, {1.0, kMaxLineWidth}); return true;
+    case GL_LINE_WIDTH_GRANULARITY: values(out, K::Float, {0.1f}); return true;
     case GL_SUBPIXEL_BITS: values(out, K::Integer, {8.0}); return true;
     case GL_AUX_BUFFERS: values(out, K::Integer, {0.0}); return true;
     case GL_RGBA_MODE: values(out, K::Boolean, {1.0}); return true;

@@ -11,17 +11,19 @@ namespace {
 
 class Assembler {
  public:
-  Assembler(setup::Setup& setup, const std::vector<ClipVertex>& v, const std::vector<std::uint8_t>& edge_flag,
-            bool flat)
-      : setup_(setup), v_(v), edge_flag_(edge_flag), flat_(flat) {}
+  Assembler(setup::Setup& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v,
+            const std::vector<std::uint8_t>& edge_flag, bool flat)
+      : setup_(setup), planes_(planes), v_(v), edge_flag_(edge_flag), flat_(flat) {}
 
-  void point(std::size_t a) { clip_point(setup_, v_[a]); }
+  void point(std::size_t a) { clip_point(setup_, planes_, v_[a]); }
 
-  void line(std::size_t a, std::size_t b) {
-    if (!flat_) return clip_line(setup_, v_[a], v_[b]);
+  // `restart` starts the line stipple pattern again at this segment (§ 3.4.2): at every
+  // independent segment, and at the first segment of a strip or loop.
+  void line(std::size_t a, std::size_t b, bool restart) {
+    if (!flat_) return clip_line(setup_, planes_, v_[a], v_[b], restart);
     ClipVertex va = v_[a];
     va.varying = v_[b].varying;  // the second vertex provokes (table 2.2)
-    clip_line(setup_, va, v_[b]);
+    clip_line(setup_, planes_, va, v_[b], restart);
   }
 
   // Mesa's split of quad (q0, q1, q2, q3): (q0, q1, q3) and (q1, q2, q3). `flags` are
@@ -30,22 +32,24 @@ class Assembler {
             const bool flags[4]) {
     const bool first[3] = {flags[0], false, flags[3]};
     const bool second[3] = {flags[1], flags[2], false};
-    emit(q0, q1, q3, provoking, first);
-    emit(q1, q2, q3, provoking, second);
+    emit(q0, q1, q3, provoking, first, true);
+    emit(q1, q2, q3, provoking, second, false);
   }
 
-  // `edge[i]` flags the edge from the i-th to the next vertex of this triangle.
-  void emit(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking, const bool edge[3]) {
-    if (!flat_) return clip_triangle(setup_, v_[a], v_[b], v_[c], edge);
+  // `edge[i]` flags the edge from the i-th to the next vertex of this triangle;
+  // `restart` marks the first triangle of a primitive (for the stipple of its outline).
+  void emit(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking, const bool edge[3], bool restart) {
+    if (!flat_) return clip_triangle(setup_, planes_, v_[a], v_[b], v_[c], edge, restart);
     ClipVertex t[3] = {v_[a], v_[b], v_[c]};
     for (ClipVertex& x : t) x.varying = v_[provoking].varying;
-    clip_triangle(setup_, t[0], t[1], t[2], edge);
+    clip_triangle(setup_, planes_, t[0], t[1], t[2], edge, restart);
   }
 
   bool flag(std::size_t i) const { return edge_flag_[i] != 0; }
 
  private:
   setup::Setup& setup_;
+  const ClipPlanes& planes_;
   const std::vector<ClipVertex>& v_;
   const std::vector<std::uint8_t>& edge_flag_;
   bool flat_;
@@ -58,7 +62,10 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   if (n == 0 || !ctx.framebuffer.attached()) return;
   transform(ctx, batch, ctx.clip_vertices);
   setup::Setup setup(ctx);
-  Assembler as(setup, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
+  ClipPlanes planes;
+  for (int i = 0; i < kMaxUserClipPlanes; ++i)
+    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
+  Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
   constexpr bool kAllEdges[3] = {true, true, true};
 
   switch (batch.mode) {
@@ -66,20 +73,20 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
       for (std::size_t i = 0; i < n; ++i) as.point(i);
       break;
     case GL_LINES:
-      for (std::size_t i = 0; i + 1 < n; i += 2) as.line(i, i + 1);
+      for (std::size_t i = 0; i + 1 < n; i += 2) as.line(i, i + 1, true);
       break;
     case GL_LINE_STRIP:
-      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1);
+      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1, i == 0);
       break;
     case GL_LINE_LOOP:
       if (n < 2) break;
-      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1);
-      as.line(n - 1, 0);
+      for (std::size_t i = 0; i + 1 < n; ++i) as.line(i, i + 1, i == 0);
+      as.line(n - 1, 0, false);
       break;
     case GL_TRIANGLES:
       for (std::size_t i = 0; i + 2 < n; i += 3) {
         const bool e[3] = {as.flag(i), as.flag(i + 1), as.flag(i + 2)};
-        as.emit(i, i + 1, i + 2, i + 2, e);
+        as.emit(i, i + 1, i + 2, i + 2, e, true);
       }
       break;
     case GL_TRIANGLE_STRIP:
@@ -87,11 +94,11 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
       // and fan edges are all boundary edges.
       for (std::size_t i = 0; i + 2 < n; ++i) {
         const std::size_t odd = i & 1u;
-        as.emit(i + odd, i + 1 - odd, i + 2, i + 2, kAllEdges);
+        as.emit(i + odd, i + 1 - odd, i + 2, i + 2, kAllEdges, true);
       }
       break;
     case GL_TRIANGLE_FAN:
-      for (std::size_t i = 1; i + 1 < n; ++i) as.emit(0, i, i + 1, i + 1, kAllEdges);
+      for (std::size_t i = 1; i + 1 < n; ++i) as.emit(0, i, i + 1, i + 1, kAllEdges, true);
       break;
     case GL_QUADS:
       for (std::size_t i = 0; i + 3 < n; i += 4) {
@@ -111,7 +118,7 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
       // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.
       for (std::size_t i = 0; i + 2 < n; ++i) {
         const bool e[3] = {as.flag(i + 1), i + 3 == n && as.flag(n - 1), i == 0 && as.flag(0)};
-        as.emit(i + 1, i + 2, 0, 0, e);
+        as.emit(i + 1, i + 2, 0, 0, e, i == 0);
       }
       break;
     default:

@@ -8,50 +8,61 @@ namespace mgl::tnl {
 
 namespace {
 
-constexpr int kPlaneCount = 6;
-// A triangle cut by six planes has at most 3 + 6 vertices.
+constexpr int kViewPlanes = 6;
+constexpr int kPlaneCount = kViewPlanes + kMaxUserClipPlanes;
+// A triangle cut by every plane has at most 3 + kPlaneCount vertices.
 constexpr int kMaxPolygon = 3 + kPlaneCount;
 
-// Signed distance to plane p (inside when >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
-float plane_distance(const glm::vec4& c, int p) {
+// Signed distance to plane p (inside when >= 0): w + x, w - x, w + y, w - y, w + z,
+// w - z, then the user planes.
+float plane_distance(const ClipVertex& v, int p) {
+  if (p >= kViewPlanes) return v.clip_distance[static_cast<std::size_t>(p - kViewPlanes)];
+  const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
   return (p & 1) ? c.w - coord : c.w + coord;
 }
 
-unsigned outcode(const glm::vec4& c) {
+unsigned outcode(const ClipVertex& v, unsigned active) {
   unsigned code = 0;
   for (int p = 0; p < kPlaneCount; ++p)
-    if (!(plane_distance(c, p) >= 0.0f)) code |= 1u << p;  // NaN counts as outside
+    if ((active >> p) & 1u)
+      if (!(plane_distance(v, p) >= 0.0f)) code |= 1u << p;  // NaN counts as outside
   return code;
 }
+
+unsigned active_planes(const ClipPlanes& planes) { return ((1u << kViewPlanes) - 1u) | (planes.user_planes << kViewPlanes); }
 
 bool finite(const glm::vec4& c) {
   return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
 }
 
-// The vertex at parameter t from `in` towards `out`, all varyings included.
+// The vertex at parameter t from `in` towards `out`, every attribute included.
 ClipVertex interpolate(const ClipVertex& in, const ClipVertex& out, float t) {
   ClipVertex r;
   r.position = in.position + t * (out.position - in.position);
   for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = in.varying[k] + t * (out.varying[k] - in.varying[k]);
+  for (int k = 0; k < kMaxUserClipPlanes; ++k)
+    r.clip_distance[k] = in.clip_distance[k] + t * (out.clip_distance[k] - in.clip_distance[k]);
+  r.point_size = in.point_size + t * (out.point_size - in.point_size);
   return r;
 }
 
 }  // namespace
 
-void clip_triangle(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
-                   const bool edge[3]) {
+void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+                   const ClipVertex& v2, const bool edge[3], bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position) || !finite(v2.position)) return;
-  const unsigned c0 = outcode(v0.position), c1 = outcode(v1.position), c2 = outcode(v2.position);
+  const unsigned active = active_planes(planes);
+  const unsigned c0 = outcode(v0, active), c1 = outcode(v1, active), c2 = outcode(v2, active);
   if ((c0 | c1 | c2) == 0) {
-    setup.triangle(setup.to_window(v0), setup.to_window(v1), setup.to_window(v2), edge);
+    setup.triangle(setup.to_window(v0), setup.to_window(v1), setup.to_window(v2), edge, restart_stipple);
     return;
   }
   if (c0 & c1 & c2) return;  // wholly outside one plane
 
   // Sutherland-Hodgman against each plane the triangle crosses. Edges made by the
-  // view-volume planes are not polygon boundary edges, so they carry no edge flag
-  // (as in Mesa, which follows NVIDIA here).
+  // view-volume planes are not boundary edges and carry no edge flag; edges made by a
+  // user plane do (Mesa follows NVIDIA in both).
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
   bool edge_a[kMaxPolygon], edge_b[kMaxPolygon];
   ClipVertex* in = buf_a;
@@ -64,11 +75,12 @@ void clip_triangle(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& 
   const unsigned crossed = c0 | c1 | c2;
   for (int p = 0; p < kPlaneCount && n >= 3; ++p) {
     if (!(crossed & (1u << p))) continue;
+    const bool cut_edge_visible = p >= kViewPlanes;
     int m = 0;
     for (int i = 0; i < n; ++i) {
       const ClipVertex& a = in[i];
       const ClipVertex& b = in[(i + 1) % n];
-      const float da = plane_distance(a.position, p), db = plane_distance(b.position, p);
+      const float da = plane_distance(a, p), db = plane_distance(b, p);
       const bool a_in = da >= 0.0f, b_in = db >= 0.0f;
       if (a_in) {
         out[m] = a;
@@ -78,7 +90,7 @@ void clip_triangle(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& 
       if (a_in != b_in) {
         // Interpolate from the inside vertex so that shared edges cut identically.
         out[m] = a_in ? interpolate(a, b, da / (da - db)) : interpolate(b, a, db / (db - da));
-        out_edge[m] = a_in ? false : in_edge[i];
+        out_edge[m] = a_in ? cut_edge_visible : in_edge[i];
         ++m;
       }
     }
@@ -93,21 +105,24 @@ void clip_triangle(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& 
   // Emit as a fan around vertex 0, flagging only the polygon's own edges.
   for (int i = 1; i + 1 < n; ++i) {
     const bool fan_edge[3] = {in_edge[i], i + 2 == n ? in_edge[n - 1] : false, i == 1 ? in_edge[0] : false};
-    setup.triangle(w[i], w[i + 1], w[0], fan_edge);
+    setup.triangle(w[i], w[i + 1], w[0], fan_edge, restart_stipple && i == 1);
   }
 }
 
-void clip_line(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& v1) {
+void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+               bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position)) return;
-  const unsigned c0 = outcode(v0.position), c1 = outcode(v1.position);
+  const unsigned active = active_planes(planes);
+  const unsigned c0 = outcode(v0, active), c1 = outcode(v1, active);
   if ((c0 | c1) == 0) {
-    setup.line(setup.to_window(v0), setup.to_window(v1));
+    setup.line(setup.to_window(v0), setup.to_window(v1), restart_stipple);
     return;
   }
   if (c0 & c1) return;
   float t0 = 0.0f, t1 = 1.0f;
   for (int p = 0; p < kPlaneCount; ++p) {
-    const float d0 = plane_distance(v0.position, p), d1 = plane_distance(v1.position, p);
+    if (!((active >> p) & 1u)) continue;
+    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
     if (d0 < 0.0f && d1 < 0.0f) return;
     if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
     else if (d1 < 0.0f) t1 = std::min(t1, d0 / (d0 - d1));
@@ -115,11 +130,11 @@ void clip_line(setup::Setup& setup, const ClipVertex& v0, const ClipVertex& v1) 
   if (t0 > t1) return;
   const ClipVertex a = t0 > 0.0f ? interpolate(v0, v1, t0) : v0;
   const ClipVertex b = t1 < 1.0f ? interpolate(v0, v1, t1) : v1;
-  setup.line(setup.to_window(a), setup.to_window(b));
+  setup.line(setup.to_window(a), setup.to_window(b), restart_stipple);
 }
 
-void clip_point(setup::Setup& setup, const ClipVertex& v) {
-  if (!finite(v.position) || outcode(v.position) != 0) return;
+void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v) {
+  if (!finite(v.position) || outcode(v, active_planes(planes)) != 0) return;
   setup.point(setup.to_window(v));
 }
 

@@ -20,9 +20,15 @@ enum Varying : int {
   kVaryingCount
 };
 
+inline constexpr int kMaxUserClipPlanes = 6;
+
 struct ClipVertex {
   glm::vec4 position;  // clip coordinates
   std::array<float, kVaryingCount> varying;
+  // Signed distances to the enabled user clip planes (inside when >= 0), interpolated at
+  // cuts like the varyings.
+  std::array<float, kMaxUserClipPlanes> clip_distance;
+  float point_size;  // the derived point size (GL 1.5 § 3.3, with distance attenuation)
 };
 
 }  // namespace mgl

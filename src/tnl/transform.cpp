@@ -2,14 +2,28 @@
 
 #include "state/context.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace mgl::tnl {
 
 void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out) {
   // Mesa's fixed-function vertex program multiplies by one combined matrix, computed
   // in float; doing the same keeps clip coordinates rounded as its are.
-  const glm::mat4 mvp = ctx.transform.projection.top() * ctx.transform.modelview.top();
+  const glm::mat4& modelview = ctx.transform.modelview.top();
+  const glm::mat4 mvp = ctx.transform.projection.top() * modelview;
   const std::size_t n = batch.size();
   out.resize(n);
+
+  // User clip planes and attenuated point sizes need eye coordinates (§ 2.12, § 3.3).
+  unsigned user_planes = 0;
+  for (int i = 0; i < kMaxUserClipPlanes; ++i)
+    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) user_planes |= 1u << i;
+  const PointState& pt = ctx.point;
+  const bool attenuated = pt.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+  const bool need_eye = user_planes != 0 || attenuated;
+  const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
+
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec4& p = batch.position[i];
     ClipVertex& v = out[i];
@@ -19,6 +33,17 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
     v.varying[kVaryingColorG] = c.g;
     v.varying[kVaryingColorB] = c.b;
     v.varying[kVaryingColorA] = c.a;
+    v.point_size = fixed_size;
+    if (!need_eye) continue;
+    const glm::vec4 eye = modelview * p;
+    for (int k = 0; k < kMaxUserClipPlanes; ++k)
+      v.clip_distance[k] = (user_planes >> k) & 1u ? glm::dot(ctx.transform.clip_plane[k], eye) : 0.0f;
+    if (attenuated) {
+      const float d = glm::length(glm::vec3(eye));
+      const glm::vec3& a = pt.distance_attenuation;
+      const float size = pt.size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
+      v.point_size = std::isfinite(size) ? std::clamp(size, pt.size_min, pt.size_max) : fixed_size;
+    }
   }
 }
 

@@ -1,0 +1,192 @@
+// Rasterization state (GL 1.5 § 3.3-3.5) and the clipping and scissor state that
+// bounds it (§ 2.12, § 4.1.2): points, lines, polygons, user clip planes, scissor box.
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace mgl;
+
+namespace {
+
+bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
+
+// A 32x32 bitmap in client memory laid out by the pixel-store state `ps` (§ 3.6.4,
+// as glBitmap reads it): rows of bits, MSB first unless lsb_first.
+std::size_t bitmap_row_stride(const PixelStoreState& ps) {
+  const std::size_t row_pixels = static_cast<std::size_t>(ps.row_length > 0 ? ps.row_length : 32);
+  const std::size_t bytes = (row_pixels + 7) / 8;
+  const std::size_t align = static_cast<std::size_t>(ps.alignment);
+  return (bytes + align - 1) / align * align;
+}
+
+}  // namespace
+
+// --- Points (§ 3.3) ---
+
+MGLAPI void APIENTRY mglPointSize(GLfloat size) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!(size > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
+  ctx->point.size = size;
+}
+
+namespace {
+void point_parameter(GLenum pname, const GLfloat* v, bool vector_call) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !v) return;
+  PointState& p = ctx->point;
+  switch (pname) {
+    case GL_POINT_SIZE_MIN:
+    case GL_POINT_SIZE_MAX:
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+      if (!(v[0] >= 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
+      (pname == GL_POINT_SIZE_MIN ? p.size_min : pname == GL_POINT_SIZE_MAX ? p.size_max : p.fade_threshold) = v[0];
+      return;
+    case GL_POINT_DISTANCE_ATTENUATION:
+      if (!vector_call) return record_error(*ctx, GL_INVALID_ENUM);
+      p.distance_attenuation = glm::vec3(v[0], v[1], v[2]);
+      return;
+    default: return record_error(*ctx, GL_INVALID_ENUM);
+  }
+}
+}  // namespace
+
+MGLAPI void APIENTRY mglPointParameterf(GLenum pname, GLfloat param) { point_parameter(pname, &param, false); }
+MGLAPI void APIENTRY mglPointParameterfv(GLenum pname, const GLfloat* params) { point_parameter(pname, params, true); }
+MGLAPI void APIENTRY mglPointParameteri(GLenum pname, GLint param) {
+  const GLfloat f = static_cast<GLfloat>(param);
+  point_parameter(pname, &f, false);
+}
+MGLAPI void APIENTRY mglPointParameteriv(GLenum pname, const GLint* params) {
+  if (!params) return;
+  const GLfloat f[3] = {static_cast<GLfloat>(params[0]),
+                        pname == GL_POINT_DISTANCE_ATTENUATION ? static_cast<GLfloat>(params[1]) : 0.0f,
+                        pname == GL_POINT_DISTANCE_ATTENUATION ? static_cast<GLfloat>(params[2]) : 0.0f};
+  point_parameter(pname, f, true);
+}
+
+// --- Lines (§ 3.4) ---
+
+MGLAPI void APIENTRY mglLineWidth(GLfloat width) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!(width > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
+  ctx->line.width = width;
+}
+
+MGLAPI void APIENTRY mglLineStipple(GLint factor, GLushort pattern) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  ctx->line.stipple_repeat = std::clamp(factor, 1, 256);  // § 3.4.2: clamped, not an error
+  ctx->line.stipple_pattern = pattern;
+}
+
+// --- Polygons (§ 3.5) ---
+
+MGLAPI void APIENTRY mglCullFace(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_face(mode)) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->polygon.cull_face = mode;
+}
+
+MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_CW && mode != GL_CCW) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->polygon.front_face = mode;
+}
+
+MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
+    return record_error(*ctx, GL_INVALID_ENUM);
+  if (face != GL_BACK) ctx->polygon.front_mode = mode;
+  if (face != GL_FRONT) ctx->polygon.back_mode = mode;
+}
+
+MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(*ctx, GL_INVALID_ENUM);
+  ctx->lighting.shade_model = mode;
+}
+
+MGLAPI void APIENTRY mglPolygonOffset(GLfloat factor, GLfloat units) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  ctx->polygon.offset_factor = factor;
+  ctx->polygon.offset_units = units;
+}
+
+MGLAPI void APIENTRY mglPolygonStipple(const GLubyte* mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !mask) return;
+  const PixelStoreState& ps = ctx->unpack;
+  const std::size_t stride = bitmap_row_stride(ps);
+  for (int row = 0; row < 32; ++row) {
+    const GLubyte* src = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
+    for (int col = 0; col < 32; ++col) {
+      const int bit_index = ps.skip_pixels + col;
+      const GLubyte byte = src[bit_index / 8];
+      const int shift = ps.lsb_first ? (bit_index % 8) : 7 - (bit_index % 8);
+      const bool on = (byte >> shift) & 1u;
+      GLubyte& dst = ctx->polygon.stipple[static_cast<std::size_t>(row * 4 + col / 8)];
+      const GLubyte m = static_cast<GLubyte>(0x80u >> (col % 8));
+      dst = on ? static_cast<GLubyte>(dst | m) : static_cast<GLubyte>(dst & ~m);
+    }
+  }
+}
+
+MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !mask) return;
+  const PixelStoreState& ps = ctx->pack;
+  const std::size_t stride = bitmap_row_stride(ps);
+  for (int row = 0; row < 32; ++row) {
+    GLubyte* dst = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
+    for (int col = 0; col < 32; ++col) {
+      const bool on = (ctx->polygon.stipple[static_cast<std::size_t>(row * 4 + col / 8)] >> (7 - col % 8)) & 1u;
+      const int bit_index = ps.skip_pixels + col;
+      const int shift = ps.lsb_first ? (bit_index % 8) : 7 - (bit_index % 8);
+      GLubyte& byte = dst[bit_index / 8];
+      byte = on ? static_cast<GLubyte>(byte | (1u << shift)) : static_cast<GLubyte>(byte & ~(1u << shift));
+    }
+  }
+}
+
+// --- User clip planes (§ 2.12) ---
+
+MGLAPI void APIENTRY mglClipPlane(GLenum plane, const GLdouble* equation) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!equation) return;
+  // The plane is kept in eye coordinates: (p1 p2 p3 p4) M^-1 for the current modelview.
+  const glm::vec4 p(static_cast<float>(equation[0]), static_cast<float>(equation[1]),
+                    static_cast<float>(equation[2]), static_cast<float>(equation[3]));
+  ctx->transform.clip_plane[plane - GL_CLIP_PLANE0] = p * glm::inverse(ctx->transform.modelview.top());
+}
+
+MGLAPI void APIENTRY mglGetClipPlane(GLenum plane, GLdouble* equation) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!equation) return;
+  const glm::vec4& p = ctx->transform.clip_plane[plane - GL_CLIP_PLANE0];
+  for (int i = 0; i < 4; ++i) equation[i] = p[i];
+}
+
+// --- Scissor (§ 4.1.2) ---
+
+MGLAPI void APIENTRY mglScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  ctx->scissor = ScissorState{x, y, width, height};
+}
