@@ -12,13 +12,16 @@
 #include "tnl/clip_vertex.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace mgl::raster {
 
+// a(x, r) = a0 + dadx * x + dady * r, evaluated with two fused multiply-adds in that
+// order, as llvmpipe's fragment shader does on CPUs with FMA.
 struct Plane {
   float a0 = 0.0f, dadx = 0.0f, dady = 0.0f;
-  float at(float x, float r) const { return a0 + dadx * x + dady * r; }
+  float at(float x, float r) const { return std::fma(dady, r, std::fma(dadx, x, a0)); }
 };
 
 // An edge function in 1/256-pixel units: E(x, y) = c + dx * x + dy * y for the pixel

@@ -22,11 +22,15 @@ struct RasterState {
   std::array<std::uint8_t, 128> polygon_stipple{};
 };
 
-// Depth value conversion from window z in [0, 1] to the buffer's integer format.
+// Depth value conversion from window z to the buffer's integer format, as llvmpipe
+// converts (lp_build_clamped_float_to_unsigned_norm): a 24-bit value is the float
+// product truncated, since 2^24 - 1 needs the whole float mantissa; narrower formats
+// round to nearest; 32-bit values go through double precision here.
 inline std::uint32_t depth_to_fixed(float z, std::uint32_t depth_max) {
   if (!(z > 0.0f)) return 0;  // also catches NaN
   if (z >= 1.0f) return depth_max;
   if (depth_max > 0xFFFFFFu) return static_cast<std::uint32_t>(static_cast<double>(z) * depth_max + 0.5);
+  if (depth_max == 0xFFFFFFu) return static_cast<std::uint32_t>(z * 16777215.0f);
   return static_cast<std::uint32_t>(z * static_cast<float>(depth_max) + 0.5f);
 }
 
