@@ -37,46 +37,91 @@ void multiply(const glm::mat4& m) {
   }
 }
 
-// § 2.11.2: rotation by `angle` degrees about (x, y, z), normalized; a zero axis leaves
-// the matrix unchanged, as Mesa does.
+// The matrices of glRotate, glFrustum and glOrtho are built in float with the operation
+// order of Mesa's m_matrix.c, so that vertex positions round as Mesa's do; in small
+// or steep triangles a one-ulp difference in a vertex shows up in the depth buffer.
+
+// § 2.11.2: rotation by `angle` degrees about (x, y, z), normalized. A zero axis
+// leaves the matrix unchanged, as in Mesa.
 void rotate(float angle, float x, float y, float z) {
-  const float len = std::sqrt(x * x + y * y + z * z);
-  if (!(len > 0.0f) || !std::isfinite(len)) {
-    api::context_outside_begin_end();
-    return;
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  // Mesa passes the double-precision radians to sinf/cosf, so they are rounded to float first.
+  const float radians = static_cast<float>(static_cast<double>(angle) * M_PI / 180.0);
+  const float s = std::sin(radians), c = std::cos(radians);
+  glm::mat4 m(1.0f);  // m[column][row]
+  const auto M = [&m](int row, int col) -> float& { return m[col][row]; };
+  bool done = false;
+  if (x == 0.0f && y == 0.0f) {
+    if (z == 0.0f) return;
+    // Rotation about the z axis only: the entries are exactly c and s.
+    M(0, 0) = c;
+    M(1, 1) = c;
+    if (z < 0.0f) M(0, 1) = s, M(1, 0) = -s;
+    else M(0, 1) = -s, M(1, 0) = s;
+    done = true;
+  } else if (x == 0.0f && z == 0.0f) {
+    M(0, 0) = c;
+    M(2, 2) = c;
+    if (y < 0.0f) M(0, 2) = -s, M(2, 0) = s;
+    else M(0, 2) = s, M(2, 0) = -s;
+    done = true;
+  } else if (y == 0.0f && z == 0.0f) {
+    M(1, 1) = c;
+    M(2, 2) = c;
+    if (x < 0.0f) M(1, 2) = s, M(2, 1) = -s;
+    else M(1, 2) = -s, M(2, 1) = s;
+    done = true;
   }
-  multiply(glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::vec3(x, y, z) / len));
+  if (!done) {
+    const float mag = std::sqrt(x * x + y * y + z * z);
+    if (!(mag > 1.0e-4f) || !std::isfinite(mag)) return;
+    x /= mag, y /= mag, z /= mag;
+    const float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, zx = z * x;
+    const float xs = x * s, ys = y * s, zs = z * s, one_c = 1.0f - c;
+    M(0, 0) = (one_c * xx) + c, M(0, 1) = (one_c * xy) - zs, M(0, 2) = (one_c * zx) + ys;
+    M(1, 0) = (one_c * xy) + zs, M(1, 1) = (one_c * yy) + c, M(1, 2) = (one_c * yz) - xs;
+    M(2, 0) = (one_c * zx) - ys, M(2, 1) = (one_c * yz) + xs, M(2, 2) = (one_c * zz) + c;
+  }
+  glm::mat4& top = ctx->current_matrix_stack().top();
+  top = top * m;
 }
 
 void frustum(double l, double r, double b, double t, double n, double f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) return record_error(*ctx, GL_INVALID_VALUE);
-  glm::dmat4 m(0.0);
-  m[0][0] = 2.0 * n / (r - l);
-  m[1][1] = 2.0 * n / (t - b);
-  m[2][0] = (r + l) / (r - l);
-  m[2][1] = (t + b) / (t - b);
-  m[2][2] = -(f + n) / (f - n);
-  m[2][3] = -1.0;
-  m[3][2] = -2.0 * f * n / (f - n);
+  const float left = static_cast<float>(l), right = static_cast<float>(r), bottom = static_cast<float>(b);
+  const float top_ = static_cast<float>(t), nearval = static_cast<float>(n), farval = static_cast<float>(f);
+  glm::mat4 m(0.0f);
+  const auto M = [&m](int row, int col) -> float& { return m[col][row]; };
+  M(0, 0) = (2.0f * nearval) / (right - left);
+  M(0, 2) = (right + left) / (right - left);
+  M(1, 1) = (2.0f * nearval) / (top_ - bottom);
+  M(1, 2) = (top_ + bottom) / (top_ - bottom);
+  M(2, 2) = -(farval + nearval) / (farval - nearval);
+  M(2, 3) = -(2.0f * farval * nearval) / (farval - nearval);
+  M(3, 2) = -1.0f;
   glm::mat4& top = ctx->current_matrix_stack().top();
-  top = top * glm::mat4(m);
+  top = top * m;
 }
 
 void ortho(double l, double r, double b, double t, double n, double f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (l == r || b == t || n == f) return record_error(*ctx, GL_INVALID_VALUE);
-  glm::dmat4 m(1.0);
-  m[0][0] = 2.0 / (r - l);
-  m[1][1] = 2.0 / (t - b);
-  m[2][2] = -2.0 / (f - n);
-  m[3][0] = -(r + l) / (r - l);
-  m[3][1] = -(t + b) / (t - b);
-  m[3][2] = -(f + n) / (f - n);
+  const float left = static_cast<float>(l), right = static_cast<float>(r), bottom = static_cast<float>(b);
+  const float top_ = static_cast<float>(t), nearval = static_cast<float>(n), farval = static_cast<float>(f);
+  glm::mat4 m(1.0f);
+  const auto M = [&m](int row, int col) -> float& { return m[col][row]; };
+  M(0, 0) = 2.0f / (right - left);
+  M(0, 3) = -(right + left) / (right - left);
+  M(1, 1) = 2.0f / (top_ - bottom);
+  M(1, 3) = -(top_ + bottom) / (top_ - bottom);
+  M(2, 2) = -2.0f / (farval - nearval);
+  M(2, 3) = -(farval + nearval) / (farval - nearval);
   glm::mat4& top = ctx->current_matrix_stack().top();
-  top = top * glm::mat4(m);
+  top = top * m;
 }
 
 }  // namespace

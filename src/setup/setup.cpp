@@ -72,6 +72,12 @@ raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
 bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) < 1.0e6f; }
 
 bool non_negative(float x) { return x >= 0.0f; }
+
+// a * b + c rounded twice; the volatile product keeps the compiler from fusing it.
+float mul_add(float a, float b, float c) {
+  volatile float product = a * b;
+  return product + c;
+}
 float fraction(float f) { return f - std::floor(f); }
 
 // draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included.
@@ -154,6 +160,18 @@ WindowVertex Setup::to_window(const ClipVertex& v) const {
   w.x = std::fma(v.position.x * oow, scale_[0], translate_[0]);
   w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
   w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
+  w.oow = oow;
+  w.varying = v.varying;
+  w.point_size = v.point_size;
+  return w;
+}
+
+WindowVertex Setup::to_window_unfused(const ClipVertex& v) const {
+  const float oow = 1.0f / v.position.w;
+  WindowVertex w;
+  w.x = mul_add(v.position.x * oow, scale_[0], translate_[0]);
+  w.y_down = mul_add(v.position.y * oow, scale_[1], translate_[1]);
+  w.z = mul_add(v.position.z * oow, scale_[2], translate_[2]);
   w.oow = oow;
   w.varying = v.varying;
   w.point_size = v.point_size;

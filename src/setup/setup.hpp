@@ -23,7 +23,11 @@ class Setup {
  public:
   explicit Setup(Context& ctx);
 
+  // Perspective division and viewport transform of a vertex from the vertex pipeline
+  // (fused multiply-add, as Mesa's generated code) and of a vertex made by clipping
+  // (separate multiply and add, as Mesa's clipper in C).
   WindowVertex to_window(const ClipVertex& v) const;
+  WindowVertex to_window_unfused(const ClipVertex& v) const;
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading

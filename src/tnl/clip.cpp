@@ -36,15 +36,39 @@ bool finite(const glm::vec4& c) {
   return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
 }
 
-// The vertex at parameter t from `in` towards `out`, every attribute included.
-ClipVertex interpolate(const ClipVertex& in, const ClipVertex& out, float t) {
+// Mesa's LINTERP: the vertex at parameter t from `from` towards `to`, every
+// attribute included.
+ClipVertex interpolate(const ClipVertex& from, const ClipVertex& to, float t) {
   ClipVertex r;
-  r.position = in.position + t * (out.position - in.position);
-  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = in.varying[k] + t * (out.varying[k] - in.varying[k]);
+  r.position = from.position + t * (to.position - from.position);
+  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = from.varying[k] + t * (to.varying[k] - from.varying[k]);
   for (int k = 0; k < kMaxUserClipPlanes; ++k)
-    r.clip_distance[k] = in.clip_distance[k] + t * (out.clip_distance[k] - in.clip_distance[k]);
-  r.point_size = in.point_size + t * (out.point_size - in.point_size);
+    r.clip_distance[k] = from.clip_distance[k] + t * (to.clip_distance[k] - from.clip_distance[k]);
+  r.point_size = from.point_size + t * (to.point_size - from.point_size);
   return r;
+}
+
+// The point where edge (prev -> next) crosses a plane, computed as Mesa's draw module
+// does: from whichever end is nearer the plane, so that the same edge is cut the same
+// way whichever polygon it belongs to.
+ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, float dp) {
+  const float denom = dp - dp_prev;
+  if (dp < 0.0f) {  // going out
+    return -dp < dp_prev ? interpolate(next, prev, dp / denom) : interpolate(prev, next, -dp_prev / denom);
+  }
+  return -dp_prev < dp ? interpolate(prev, next, -dp_prev / denom) : interpolate(next, prev, dp / denom);
+}
+
+// Lines and points are cut by the x and y planes only far outside the viewport (Mesa
+// gives llvmpipe a guard band for them); the rasterizer's scissor trims the rest, so
+// their ends inside the window are the application's own, not cut ones.
+constexpr float kLineGuardBand = 16.0f;
+
+float guarded_distance(const ClipVertex& v, int p) {
+  if (p >= 4) return plane_distance(v, p);
+  const glm::vec4& c = v.position;
+  const float coord = c[p >> 1];
+  return (p & 1) ? kLineGuardBand * c.w - coord : kLineGuardBand * c.w + coord;
 }
 
 }  // namespace
@@ -65,6 +89,9 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
   // user plane do (Mesa follows NVIDIA in both).
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
   bool edge_a[kMaxPolygon], edge_b[kMaxPolygon];
+  bool cut_a[kMaxPolygon] = {}, cut_b[kMaxPolygon] = {};
+  bool* in_is_cut = cut_a;
+  bool* out_is_cut = cut_b;
   ClipVertex* in = buf_a;
   ClipVertex* out = buf_b;
   bool* in_edge = edge_a;
@@ -84,24 +111,28 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
       const bool a_in = da >= 0.0f, b_in = db >= 0.0f;
       if (a_in) {
         out[m] = a;
+        out_is_cut[m] = in_is_cut[i];
         out_edge[m] = in_edge[i];
         ++m;
       }
       if (a_in != b_in) {
-        // Interpolate from the inside vertex so that shared edges cut identically.
-        out[m] = a_in ? interpolate(a, b, da / (da - db)) : interpolate(b, a, db / (db - da));
+        out[m] = cut(a, da, b, db);
+        out_is_cut[m] = true;
         out_edge[m] = a_in ? cut_edge_visible : in_edge[i];
         ++m;
       }
     }
     std::swap(in, out);
     std::swap(in_edge, out_edge);
+    std::swap(in_is_cut, out_is_cut);
     n = m;
   }
   if (n < 3) return;
 
+  // New vertices get their window coordinates from the clipper's own (unfused)
+  // arithmetic in Mesa, the original ones from the vertex pipeline's.
   WindowVertex w[kMaxPolygon];
-  for (int i = 0; i < n; ++i) w[i] = setup.to_window(in[i]);
+  for (int i = 0; i < n; ++i) w[i] = in_is_cut[i] ? setup.to_window_unfused(in[i]) : setup.to_window(in[i]);
   // Emit as a fan around vertex 0, flagging only the polygon's own edges.
   for (int i = 1; i + 1 < n; ++i) {
     const bool fan_edge[3] = {in_edge[i], i + 2 == n ? in_edge[n - 1] : false, i == 1 ? in_edge[0] : false};
@@ -113,7 +144,12 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
                bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position)) return;
   const unsigned active = active_planes(planes);
-  const unsigned c0 = outcode(v0, active), c1 = outcode(v1, active);
+  unsigned c0 = 0, c1 = 0;
+  for (int p = 0; p < kPlaneCount; ++p) {
+    if (!((active >> p) & 1u)) continue;
+    if (!(guarded_distance(v0, p) >= 0.0f)) c0 |= 1u << p;
+    if (!(guarded_distance(v1, p) >= 0.0f)) c1 |= 1u << p;
+  }
   if ((c0 | c1) == 0) {
     setup.line(setup.to_window(v0), setup.to_window(v1), restart_stipple);
     return;
@@ -121,16 +157,17 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   if (c0 & c1) return;
   float t0 = 0.0f, t1 = 1.0f;
   for (int p = 0; p < kPlaneCount; ++p) {
-    if (!((active >> p) & 1u)) continue;
-    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
-    if (d0 < 0.0f && d1 < 0.0f) return;
+    if (!(((c0 | c1) >> p) & 1u)) continue;
+    const float d0 = guarded_distance(v0, p), d1 = guarded_distance(v1, p);
     if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
     else if (d1 < 0.0f) t1 = std::min(t1, d0 / (d0 - d1));
   }
-  if (t0 > t1) return;
-  const ClipVertex a = t0 > 0.0f ? interpolate(v0, v1, t0) : v0;
-  const ClipVertex b = t1 < 1.0f ? interpolate(v0, v1, t1) : v1;
-  setup.line(setup.to_window(a), setup.to_window(b), restart_stipple);
+  if (!(t0 <= t1)) return;
+  const bool cut0 = t0 > 0.0f, cut1 = t1 < 1.0f;
+  const ClipVertex a = cut0 ? interpolate(v0, v1, t0) : v0;
+  const ClipVertex b = cut1 ? interpolate(v0, v1, t1) : v1;
+  setup.line(cut0 ? setup.to_window_unfused(a) : setup.to_window(a),
+             cut1 ? setup.to_window_unfused(b) : setup.to_window(b), restart_stipple);
 }
 
 void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v) {
