@@ -22,6 +22,9 @@ option(MINIGL_BUILD_DEMOS "Build the demos" ON)
 option(MINIGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
+# Agreement with Mesa depends on where multiply-adds are fused: explicitly (std::fma)
+# where Mesa's generated code fuses them, never behind our back elsewhere.
+add_compile_options(-ffp-contract=off)
 if(MINIGL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

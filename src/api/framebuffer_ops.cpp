@@ -93,7 +93,8 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
     const std::uint32_t packed = pack_rgba8(c.r, c.g, c.b, c.a);
     for (int y = y0; y < y1; ++y) std::fill_n(fb.color_row(y) + x0, w, packed);
   }
-  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth()) {
+  // The depth write mask applies to clears too (§ 4.2.3).
+  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.write_mask) {
     const std::uint32_t z = raster::depth_to_fixed(static_cast<float>(ctx->depth.clear), fb.depth_max());
     for (int y = y0; y < y1; ++y) std::fill_n(fb.depth_row(y) + x0, w, z);
   }

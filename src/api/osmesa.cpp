@@ -10,18 +10,18 @@
 
 namespace {
 
-// Mesa's rounding of requested buffer sizes up to the sizes it has.
-int depth_bits_for(GLint requested) {
+// The depth buffers OSMesa (Mesa 22.3) gives for a request: 16 bits only without
+// stencil, otherwise the packed 24-bit depth / 8-bit stencil format; never 32.
+int depth_bits_for(GLint requested, GLint stencil) {
   if (requested <= 0) return 0;
-  if (requested <= 16) return 16;
-  if (requested <= 24) return 24;
-  return 32;
+  if (requested <= 16 && stencil <= 0) return 16;
+  return 24;
 }
 
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
   if (format != OSMESA_RGBA) return nullptr;  // the one colour format miniGL renders
   MGLconfig cfg;
-  cfg.depth_bits = depth_bits_for(depth);
+  cfg.depth_bits = depth_bits_for(depth, stencil);
   cfg.stencil_bits = stencil > 0 ? 8 : 0;
   cfg.accum_bits = accum > 0 ? 16 : 0;
   cfg.double_buffer = 0;

@@ -73,11 +73,8 @@ bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) 
 
 bool non_negative(float x) { return x >= 0.0f; }
 
-// a * b + c rounded twice; the volatile product keeps the compiler from fusing it.
-float mul_add(float a, float b, float c) {
-  volatile float product = a * b;
-  return product + c;
-}
+// a * b + c rounded twice (the build passes -ffp-contract=off, so it is never fused).
+float mul_add(float a, float b, float c) { return a * b + c; }
 float fraction(float f) { return f - std::floor(f); }
 
 // draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included.

@@ -72,10 +72,25 @@ class Framebuffer {
   std::vector<std::int16_t> accum_;
 };
 
-// Packs a colour already clamped to [0, 1] into RGBA8, rounding to nearest as llvmpipe does.
+// Converts a float in [0, 1] to an n-bit unsigned normalized value (n <= 23) the way
+// Mesa does (float_to_ubyte, lp_build_clamped_float_to_unsigned_norm): scale by
+// (2^n - 1) / 2^n, then add 2^(23 - n) so that the float addition itself rounds the
+// result, to nearest-even, into the low n bits of the mantissa.
+template <int Bits>
+inline std::uint32_t float_to_unorm(float c) {
+  static_assert(Bits <= 23);
+  if (!(c > 0.0f)) return 0;  // NaN too
+  if (c >= 1.0f) return (1u << Bits) - 1u;
+  constexpr float kScale = static_cast<float>(((1u << Bits) - 1u)) / static_cast<float>(1u << Bits);
+  constexpr float kBias = static_cast<float>(1u << (23 - Bits));
+  const float biased = c * kScale + kBias;  // two roundings (the build never fuses them)
+  return std::bit_cast<std::uint32_t>(biased) & ((1u << Bits) - 1u);
+}
+
+// Packs a colour into RGBA8.
 inline std::uint32_t pack_rgba8(float r, float g, float b, float a) {
-  auto u8 = [](float c) { return static_cast<std::uint32_t>(c * 255.0f + 0.5f); };
-  return u8(r) | (u8(g) << 8) | (u8(b) << 16) | (u8(a) << 24);
+  return float_to_unorm<8>(r) | (float_to_unorm<8>(g) << 8) | (float_to_unorm<8>(b) << 16) |
+         (float_to_unorm<8>(a) << 24);
 }
 
 }  // namespace mgl

@@ -26,14 +26,42 @@ class Assembler {
     clip_line(setup_, planes_, va, v_[b], restart);
   }
 
-  // Mesa's split of quad (q0, q1, q2, q3): (q0, q1, q3) and (q1, q2, q3). `flags` are
-  // the quad's four boundary edges; the diagonal is interior.
+  // A quad (q0, q1, q2, q3) in GL's vertex order. Mesa splits it in one of two ways,
+  // depending on the path the batch takes through its draw module: when no stage of
+  // the draw pipeline is needed, along q0-q2 as (q0, q1, q2), (q0, q2, q3); when the
+  // pipeline runs (clipping, unfilled polygons, polygon stipple), along q1-q3 as
+  // (q0, q1, q3), (q1, q2, q3). `flags` are the quad's four boundary edges.
   void quad(std::size_t q0, std::size_t q1, std::size_t q2, std::size_t q3, std::size_t provoking,
-            const bool flags[4]) {
-    const bool first[3] = {flags[0], false, flags[3]};
-    const bool second[3] = {flags[1], flags[2], false};
-    emit(q0, q1, q3, provoking, first, true);
-    emit(q1, q2, q3, provoking, second, false);
+            const bool flags[4], bool pipeline) {
+    if (pipeline) {
+      const bool first[3] = {flags[0], false, flags[3]};
+      const bool second[3] = {flags[1], flags[2], false};
+      emit(q0, q1, q3, provoking, first, true);
+      emit(q1, q2, q3, provoking, second, false);
+      return;
+    }
+    const bool first[3] = {flags[0], flags[1], false};
+    const bool second[3] = {false, flags[2], flags[3]};
+    emit(q0, q1, q2, provoking, first, true);
+    emit(q0, q2, q3, provoking, second, false);
+  }
+
+  // Quad i of a quad strip, from its first vertex a = 2i: in GL's order the quad is
+  // (a, a+1, a+3, a+2). Through Mesa's draw pipeline it becomes (a+2, a, a+3) and
+  // (a, a+1, a+3); otherwise (a, a+1, a+3), (a+3, a+2, a), the split nearest to Mesa's
+  // that has been measured (tests/render/expected-differences.txt).
+  void strip_quad(std::size_t a, bool pipeline) {
+    if (pipeline) {
+      constexpr bool first[3] = {true, false, true};
+      constexpr bool second[3] = {true, true, false};
+      emit(a + 2, a, a + 3, a + 3, first, true);
+      emit(a, a + 1, a + 3, a + 3, second, false);
+      return;
+    }
+    constexpr bool first[3] = {true, true, false};
+    constexpr bool second[3] = {true, true, false};
+    emit(a, a + 1, a + 3, a + 3, first, true);
+    emit(a + 3, a + 2, a, a + 3, second, false);
   }
 
   // `edge[i]` flags the edge from the i-th to the next vertex of this triangle;
@@ -55,6 +83,16 @@ class Assembler {
   bool flat_;
 };
 
+// Whether Mesa's draw module would run this batch through its pipeline stages rather
+// than hand it straight to llvmpipe, which changes how it splits quads.
+bool needs_draw_pipeline(const Context& ctx, const ClipPlanes& planes, const std::vector<ClipVertex>& v) {
+  if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
+  if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
+  for (const ClipVertex& x : v)
+    if (needs_clipping(x, planes)) return true;
+  return false;
+}
+
 }  // namespace
 
 void draw_batch(Context& ctx, const VertexBatch& batch) {
@@ -66,6 +104,7 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
   Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
+  const bool pipeline = needs_draw_pipeline(ctx, planes, ctx.clip_vertices);
   constexpr bool kAllEdges[3] = {true, true, true};
 
   switch (batch.mode) {
@@ -103,16 +142,13 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
     case GL_QUADS:
       for (std::size_t i = 0; i + 3 < n; i += 4) {
         const bool f[4] = {as.flag(i), as.flag(i + 1), as.flag(i + 2), as.flag(i + 3)};
-        as.quad(i, i + 1, i + 2, i + 3, i + 3, f);
+        as.quad(i, i + 1, i + 2, i + 3, i + 3, f, pipeline);
       }
       break;
     case GL_QUAD_STRIP:
-      // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; Mesa emits it as
-      // (2i+2, 2i, 2i+1, 2i+3). All strip edges are boundary edges.
-      for (std::size_t i = 0; i + 3 < n; i += 2) {
-        const bool f[4] = {true, true, true, true};
-        as.quad(i + 2, i, i + 1, i + 3, i + 3, f);
-      }
+      // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order, split like any quad; all strip
+      // edges are boundary edges.
+      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i, pipeline);
       break;
     case GL_POLYGON:
       // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.

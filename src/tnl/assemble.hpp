@@ -2,8 +2,8 @@
 // batch into points, line segments and triangles by the batch's mode, decides each
 // primitive's provoking vertex and edge flags, and hands them to the clipper.
 //
-// Quads, quad strips and polygons are split into triangles the way Mesa's draw module
-// splits them, so that smooth shading across the split agrees with it.
+// Quads, quad strips and polygons are split into triangles the way Mesa splits them,
+// so that smooth shading across the split agrees with it.
 #pragma once
 
 #include "vertex/batch.hpp"

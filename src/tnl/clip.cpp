@@ -13,13 +13,15 @@ constexpr int kPlaneCount = kViewPlanes + kMaxUserClipPlanes;
 // A triangle cut by every plane has at most 3 + kPlaneCount vertices.
 constexpr int kMaxPolygon = 3 + kPlaneCount;
 
-// Signed distance to plane p (inside when >= 0): w + x, w - x, w + y, w - y, w + z,
-// w - z, then the user planes.
+// Signed distance to plane p (inside when >= 0), in Mesa's plane order: w - x, w + x,
+// w - y, w + y, w + z, w - z, then the user planes. The order decides which cut
+// comes first where a triangle crosses several planes.
 float plane_distance(const ClipVertex& v, int p) {
   if (p >= kViewPlanes) return v.clip_distance[static_cast<std::size_t>(p - kViewPlanes)];
   const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
-  return (p & 1) ? c.w - coord : c.w + coord;
+  if (p >= 4) return (p & 1) ? c.w - coord : c.w + coord;
+  return (p & 1) ? c.w + coord : c.w - coord;
 }
 
 unsigned outcode(const ClipVertex& v, unsigned active) {
@@ -68,10 +70,14 @@ float guarded_distance(const ClipVertex& v, int p) {
   if (p >= 4) return plane_distance(v, p);
   const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
-  return (p & 1) ? kLineGuardBand * c.w - coord : kLineGuardBand * c.w + coord;
+  return (p & 1) ? kLineGuardBand * c.w + coord : kLineGuardBand * c.w - coord;
 }
 
 }  // namespace
+
+bool needs_clipping(const ClipVertex& v, const ClipPlanes& planes) {
+  return outcode(v, active_planes(planes)) != 0;
+}
 
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple) {

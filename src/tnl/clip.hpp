@@ -18,6 +18,9 @@ struct ClipPlanes {
   unsigned user_planes = 0;
 };
 
+// Whether a vertex lies outside the view volume or an enabled user clip plane.
+bool needs_clipping(const ClipVertex& v, const ClipPlanes& planes);
+
 // `edge[i]` flags the polygon edge from vertex i to vertex i + 1 (mod 3);
 // `restart_stipple` is passed on to the first triangle or segment that comes out.
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,

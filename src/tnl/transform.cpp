@@ -28,11 +28,14 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
     const glm::vec4& p = batch.position[i];
     ClipVertex& v = out[i];
     v.position = mvp[0] * p.x + mvp[1] * p.y + mvp[2] * p.z + mvp[3] * p.w;
+    // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
+    // (NaN becomes 0).
     const glm::vec4& c = batch.color[i];
-    v.varying[kVaryingColorR] = c.r;
-    v.varying[kVaryingColorG] = c.g;
-    v.varying[kVaryingColorB] = c.b;
-    v.varying[kVaryingColorA] = c.a;
+    const auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
+    v.varying[kVaryingColorR] = clamp01(c.r);
+    v.varying[kVaryingColorG] = clamp01(c.g);
+    v.varying[kVaryingColorB] = clamp01(c.b);
+    v.varying[kVaryingColorA] = clamp01(c.a);
     v.point_size = fixed_size;
     if (!need_eye) continue;
     const glm::vec4 eye = modelview * p;
