@@ -1,1 +1,42 @@
+# Benchmarks: miniGL against Mesa (OSMesa, llvmpipe) on the same GL code.
+#   minigl-bench           both implementations in one process, alternating rounds
+#   minigl-first-frame     one process start + context + first frame, miniGL only
+#   mesa-first-frame       the same, Mesa only
+#   minigl-bench-launch    runs a program and reports its wall time, CPU time and peak memory
+#   run.sh                 the full run: the bench plain and with Mesa's malloc steady
+#                          state, then the first-frame figures
+# bench_side.cpp is compiled once per side. The Mesa copy must never see miniGL's
+# include directories, so it gets only the system headers and PkgConfig::OSMESA.
 
+add_library(minigl_bench_side_minigl OBJECT bench_side.cpp)
+target_compile_definitions(minigl_bench_side_minigl PRIVATE MGL_BENCH_SIDE=minigl MGL_BENCH_SIDE_NAME="miniGL")
+target_link_libraries(minigl_bench_side_minigl PRIVATE minigl_headers)
+
+add_library(minigl_bench_side_mesa OBJECT bench_side.cpp)
+target_compile_definitions(minigl_bench_side_mesa PRIVATE MGL_BENCH_SIDE=mesa MGL_BENCH_SIDE_NAME="Mesa")
+target_link_libraries(minigl_bench_side_mesa PRIVATE PkgConfig::OSMESA)
+
+add_executable(minigl-bench bench_main.cpp)
+target_link_libraries(minigl-bench PRIVATE minigl_bench_side_minigl minigl_bench_side_mesa minigl_static
+                                           PkgConfig::OSMESA)
+
+# The shared library for miniGL's first frame: what a program linked with -lminigl
+# loads, as Mesa's is libOSMesa.so.
+add_executable(minigl-first-frame first_frame.cpp)
+target_compile_definitions(minigl-first-frame PRIVATE MGL_BENCH_SIDE=minigl)
+target_link_libraries(minigl-first-frame PRIVATE minigl_bench_side_minigl minigl_shared)
+
+add_executable(mesa-first-frame first_frame.cpp)
+target_compile_definitions(mesa-first-frame PRIVATE MGL_BENCH_SIDE=mesa)
+target_link_libraries(mesa-first-frame PRIVATE minigl_bench_side_mesa PkgConfig::OSMESA)
+
+add_executable(minigl-bench-launch launch.cpp)
+
+# Only that it runs and prints ratios: there are no speed checks in tests.
+if(MINIGL_BUILD_TESTS)
+  add_test(NAME bench_smoke COMMAND minigl-bench --quick --size 64x48)
+  set_tests_properties(bench_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "lines +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 5 results"
+    FAIL_REGULAR_EXPRESSION "GL error|cannot create|unknown"
+    TIMEOUT 120)
+endif()

@@ -67,7 +67,9 @@ foreach(kind static shared)
   string(TOUPPER ${kind} KIND)
   add_library(minigl_${kind} ${KIND} $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
   target_include_directories(minigl_${kind} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(minigl_${kind} PUBLIC minigl_headers PRIVATE glm::glm PNG::PNG)
+  # GLM is header-only and used inside the library only: it is not part of the
+  # installed link interface.
+  target_link_libraries(minigl_${kind} PUBLIC minigl_headers PRIVATE $<BUILD_INTERFACE:glm::glm> PNG::PNG)
   set_target_properties(minigl_${kind} PROPERTIES OUTPUT_NAME minigl EXPORT_NAME gl_${kind})
 endforeach()
 set_target_properties(minigl_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME gl)
@@ -75,7 +77,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(minigl_shared PRIVATE Threads::Threads)
 target_link_libraries(minigl_static PUBLIC Threads::Threads)
 # libpng is needed by users of the static library.
-target_link_libraries(minigl_static INTERFACE PNG::PNG)
+# C programs link the static library with the C driver, which needs the C++ runtime.
+target_link_libraries(minigl_static INTERFACE PNG::PNG stdc++ m)
 
 add_library(minigl::gl ALIAS minigl_shared)
 add_library(minigl::gl_static ALIAS minigl_static)
@@ -94,5 +97,9 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/miniglConfig.cmake.in
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+# The .pc file finds its prefix relative to itself, so `cmake --install --prefix DIR`
+# gives a working package wherever DIR is.
+file(RELATIVE_PATH MINIGL_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" MINIGL_PC_TO_PREFIX "${MINIGL_PC_TO_PREFIX}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/minigl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -47,21 +47,12 @@ class Assembler {
   }
 
   // Quad i of a quad strip, from its first vertex a = 2i: in GL's order the quad is
-  // (a, a+1, a+3, a+2). Through Mesa's draw pipeline it becomes (a+2, a, a+3) and
-  // (a, a+1, a+3); otherwise (a, a+1, a+3), (a+3, a+2, a), the split nearest to Mesa's
-  // that has been measured (tests/render/expected-differences.txt).
-  void strip_quad(std::size_t a, bool pipeline) {
-    if (pipeline) {
-      constexpr bool first[3] = {true, false, true};
-      constexpr bool second[3] = {true, true, false};
-      emit(a + 2, a, a + 3, a + 3, first, true);
-      emit(a, a + 1, a + 3, a + 3, second, false);
-      return;
-    }
-    constexpr bool first[3] = {true, true, false};
+  // (a, a+1, a+3, a+2); Mesa emits it as (a+2, a, a+3) and (a, a+1, a+3).
+  void strip_quad(std::size_t a) {
+    constexpr bool first[3] = {true, false, true};
     constexpr bool second[3] = {true, true, false};
-    emit(a, a + 1, a + 3, a + 3, first, true);
-    emit(a + 3, a + 2, a, a + 3, second, false);
+    emit(a + 2, a, a + 3, a + 3, first, true);
+    emit(a, a + 1, a + 3, a + 3, second, false);
   }
 
   // `edge[i]` flags the edge from the i-th to the next vertex of this triangle;
@@ -148,7 +139,7 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
     case GL_QUAD_STRIP:
       // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order, split like any quad; all strip
       // edges are boundary edges.
-      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i, pipeline);
+      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i);
       break;
     case GL_POLYGON:
       // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.

@@ -12,41 +12,13 @@
 //
 // The body sees `const SceneParams& p` (size, seed). The context is already current
 // with the viewport set to the whole drawable; the scene sets all other state it needs.
-// The build defines MGL_SCENE_SIDE to `minigl` or `mesa` for the two compilations.
+// The build defines MGL_SCENE_SIDE to `minigl` or `mesa` for the two compilations
+// (CMake: mgl_add_scenes(<target> <sources...>), see tests/harness/MglScenes.cmake).
+// Helpers shared by scene files belong in an anonymous namespace: the same inline
+// function compiled against both headers would otherwise be one symbol with two bodies.
 #pragma once
 
-#include <string>
-#include <vector>
-
-namespace mgl::harness {
-
-struct SceneParams {
-  int width = 256;
-  int height = 256;
-  unsigned seed = 1;
-};
-
-using SceneFn = void (*)(const SceneParams&);
-
-struct SceneInfo {
-  const char* name;
-  const char* description;
-  SceneFn fn;
-};
-
-enum class Side { minigl, mesa };
-
-// Scenes registered by one side, in registration order.
-std::vector<SceneInfo>& scene_registry(Side side);
-const SceneInfo* find_scene(Side side, const std::string& name);
-
-struct SceneRegistrar {
-  SceneRegistrar(Side side, const char* name, const char* description, SceneFn fn) {
-    scene_registry(side).push_back(SceneInfo{name, description, fn});
-  }
-};
-
-}  // namespace mgl::harness
+#include "scene_types.hpp"
 
 #ifndef MGL_SCENE_SIDE
 #error "MGL_SCENE_SIDE must be defined to minigl or mesa by the build"

@@ -1,0 +1,222 @@
+// The benchmark workloads as plain GL and OSMesa calls. This file is compiled twice:
+// with MGL_BENCH_SIDE=minigl against miniGL's headers (gl* and OSMesa* are #defined onto
+// the mgl* exports) and with MGL_BENCH_SIDE=mesa against the system headers (Mesa's
+// libOSMesa). Everything lives in a namespace named after the side so the two copies
+// never share a symbol, and the vertex data comes from an integer generator so both
+// copies build bit-identical inputs.
+#include "bench_side.hpp"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <vector>
+
+#if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
+#error "MGL_BENCH_SIDE (minigl or mesa) and MGL_BENCH_SIDE_NAME must be defined by the build"
+#endif
+
+#define MGL_BENCH_CAT2(a, b) a##b
+#define MGL_BENCH_CAT(a, b) MGL_BENCH_CAT2(a, b)
+
+namespace mgl::bench::MGL_BENCH_SIDE {
+
+namespace {
+
+// splitmix64: fixed sequence per seed, and floats made exactly from 24 bits so that
+// both compilations see the same numbers whatever the compiler does with float maths.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  float unit() { return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f); }  // [0, 1)
+  float signed_unit() { return unit() * 2.0f - 1.0f; }                              // [-1, 1)
+
+ private:
+  std::uint64_t state_;
+};
+
+struct Vertex {
+  float r, g, b;
+  float x, y, z;
+};
+
+constexpr int kQuads = 20;
+constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
+constexpr int kLines = 100000;
+
+enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines };
+
+class GLSide final : public Side {
+ public:
+  ~GLSide() override { destroy(); }
+
+  const char* name() const override { return MGL_BENCH_SIDE_NAME; }
+
+  bool create(int width, int height) override {
+    destroy();
+    ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (!ctx_) return false;
+    // Value-initialised, so every page is touched here and not in the first timed frame.
+    buffer_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u, 0);
+    width_ = width;
+    height_ = height;
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+      destroy();
+      return false;
+    }
+    return true;
+  }
+
+  void destroy() override {
+    if (!ctx_) return;
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(ctx_);
+    ctx_ = nullptr;
+  }
+
+  std::string gl_string(int which) const override {
+    const GLenum names[] = {GL_VENDOR, GL_RENDERER, GL_VERSION};
+    if (!ctx_ || which < 0 || which > 2) return {};
+    const GLubyte* s = glGetString(names[which]);
+    return s ? reinterpret_cast<const char*>(s) : "(null)";
+  }
+
+  bool prepare(std::string_view workload) override {
+    if (!ctx_) return false;
+    workload_ = Workload::none;
+    vertices_.clear();
+
+    // Common state: the whole buffer, identity transforms, clear to a fixed colour.
+    glViewport(0, 0, width_, height_);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClearDepth(1.0);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+    glShadeModel(GL_SMOOTH);
+
+    Random rng(12345);
+    if (workload == "clear") {
+      workload_ = Workload::clear;
+    } else if (workload == "quads_flat" || workload == "quads_smooth") {
+      const bool smooth = workload == "quads_smooth";
+      workload_ = smooth ? Workload::quads_smooth : Workload::quads_flat;
+      glEnable(GL_DEPTH_TEST);
+      glShadeModel(smooth ? GL_SMOOTH : GL_FLAT);
+      // Drawn back to front, each nearer than the last, so every quad passes the depth
+      // test everywhere: 20 full-screen fills per frame.
+      const float corners[4][2] = {{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}};
+      for (int q = 0; q < kQuads; ++q) {
+        const float z = 0.95f - 0.095f * static_cast<float>(q);
+        const float flat[3] = {rng.unit(), rng.unit(), rng.unit()};
+        for (const auto& c : corners) {
+          if (smooth)
+            vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), c[0], c[1], z});
+          else
+            vertices_.push_back({flat[0], flat[1], flat[2], c[0], c[1], z});
+        }
+      }
+    } else if (workload == "triangles") {
+      workload_ = Workload::triangles;
+      glEnable(GL_DEPTH_TEST);
+      // A mesh over the whole viewport (a saddle in depth, a random colour per grid
+      // vertex shared by its neighbours), split into two triangles per cell: about
+      // 2.6 pixels per triangle at 512x512 and 21 at 1920x1080.
+      std::vector<Vertex> grid;
+      grid.reserve(static_cast<std::size_t>(kGridCols + 1) * (kGridRows + 1));
+      for (int j = 0; j <= kGridRows; ++j) {
+        for (int i = 0; i <= kGridCols; ++i) {
+          const float x = -1.0f + 2.0f * static_cast<float>(i) / kGridCols;
+          const float y = -1.0f + 2.0f * static_cast<float>(j) / kGridRows;
+          const float z = 0.3f * (x * x - y * y) + 0.2f * x * y;
+          grid.push_back({rng.unit(), rng.unit(), rng.unit(), x, y, z});
+        }
+      }
+      vertices_.reserve(static_cast<std::size_t>(kGridCols) * kGridRows * 6);
+      auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (kGridCols + 1) + i]; };
+      for (int j = 0; j < kGridRows; ++j) {
+        for (int i = 0; i < kGridCols; ++i) {
+          const Vertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+          vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
+        }
+      }
+    } else if (workload == "lines") {
+      workload_ = Workload::lines;
+      // A random start anywhere in the viewport, the end up to a quarter of the viewport
+      // away in x and in y (possibly outside it, so some lines are clipped): about 100
+      // pixels long on average at 512x512. Endpoints uniform over the whole viewport
+      // would make lines three times longer and bounding-box rasterizers ~7 times slower.
+      vertices_.reserve(2 * kLines);
+      for (int i = 0; i < kLines; ++i) {
+        const float x0 = rng.signed_unit(), y0 = rng.signed_unit();
+        const float x1 = x0 + 0.5f * rng.signed_unit(), y1 = y0 + 0.5f * rng.signed_unit();
+        vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f});
+        vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f});
+      }
+    } else {
+      return false;
+    }
+    return glGetError() == GL_NO_ERROR;
+  }
+
+  void frame() override {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    switch (workload_) {
+      case Workload::none:
+      case Workload::clear:
+        break;
+      case Workload::quads_flat:
+      case Workload::quads_smooth:
+        draw(GL_QUADS);
+        break;
+      case Workload::triangles:
+        draw(GL_TRIANGLES);
+        break;
+      case Workload::lines:
+        draw(GL_LINES);
+        break;
+    }
+    glFinish();
+  }
+
+  unsigned error() override { return ctx_ ? static_cast<unsigned>(glGetError()) : 0u; }
+
+  const std::uint8_t* pixels() const override { return buffer_.data(); }
+
+ private:
+  // Immediate mode, one glBegin/glEnd for the whole workload: colour, then vertex.
+  void draw(GLenum mode) const {
+    glBegin(mode);
+    for (const Vertex& v : vertices_) {
+      glColor3f(v.r, v.g, v.b);
+      glVertex3f(v.x, v.y, v.z);
+    }
+    glEnd();
+  }
+
+  OSMesaContext ctx_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+  int width_ = 0, height_ = 0;
+  Workload workload_ = Workload::none;
+  std::vector<Vertex> vertices_;
+};
+
+}  // namespace
+
+}  // namespace mgl::bench::MGL_BENCH_SIDE
+
+namespace mgl::bench {
+
+std::unique_ptr<Side> MGL_BENCH_CAT(make_side_, MGL_BENCH_SIDE)() {
+  return std::make_unique<MGL_BENCH_SIDE::GLSide>();
+}
+
+}  // namespace mgl::bench

@@ -1,0 +1,54 @@
+// The benchmark's view of one implementation ("side"): an OSMesa context on its own
+// buffer and the workloads, as plain C++ with no GL types. bench_side.cpp holds the GL
+// code and is compiled twice, once against miniGL's headers and once against Mesa's,
+// so the two sides run exactly the same calls; this header must therefore stay free of
+// any GL header, because the driver that includes it sees both sides at once.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace mgl::bench {
+
+struct WorkloadInfo {
+  std::string_view name;
+  std::string_view description;
+};
+
+// The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
+// the workload's draw calls, then glFinish.
+inline constexpr std::array<WorkloadInfo, 5> kWorkloads = {{
+    {"clear", "glClear of colour+depth only"},
+    {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
+    {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
+    {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
+    {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
+}};
+
+class Side {
+ public:
+  virtual ~Side() = default;
+  // "miniGL" or "Mesa".
+  virtual const char* name() const = 0;
+  // Creates the context with OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL) and makes
+  // it current on a fresh, already touched width x height RGBA buffer of its own.
+  virtual bool create(int width, int height) = 0;
+  virtual void destroy() = 0;
+  virtual std::string gl_string(int which) const = 0;  // 0 vendor, 1 renderer, 2 version
+  // Sets all GL state the workload relies on and builds its vertex data (untimed).
+  virtual bool prepare(std::string_view workload) = 0;
+  // One frame of the prepared workload: glClear, draw, glFinish.
+  virtual void frame() = 0;
+  // glGetError after the frames: 0 when everything was accepted.
+  virtual unsigned error() = 0;
+  // The caller's colour buffer, RGBA8, bottom row first, width * height * 4 bytes.
+  virtual const std::uint8_t* pixels() const = 0;
+};
+
+std::unique_ptr<Side> make_side_minigl();
+std::unique_ptr<Side> make_side_mesa();
+
+}  // namespace mgl::bench

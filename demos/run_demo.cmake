@@ -1,0 +1,22 @@
+# Runs one demo (cmake -DEXE=... -DOUT=file.png [-DARGS=...] -P run_demo.cmake) and
+# checks that it exits 0 and that every PNG it announces exists and starts with the
+# PNG signature.
+get_filename_component(dir ${OUT} DIRECTORY)
+file(MAKE_DIRECTORY ${dir})
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${EXE} ${OUT} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${EXE} failed: ${rc}")
+endif()
+string(REGEX MATCHALL "wrote [^\n]+" written "${out}")
+if(NOT written)
+  message(FATAL_ERROR "${EXE} wrote no image")
+endif()
+foreach(line ${written})
+  string(REPLACE "wrote " "" png ${line})
+  file(READ ${png} signature LIMIT 8 HEX)
+  if(NOT signature STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${png} is not a PNG file")
+  endif()
+endforeach()

@@ -1,0 +1,23 @@
+# API tests: GL errors, state queries, matrices, the context API, the OSMesa API and
+# robustness. Most are differential: the diff_*.cpp sequences are compiled twice
+# (miniGL's headers / Mesa's, by mgl_add_scenes from tests/harness) and run on both
+# libraries in one process; the driver compares every error code and queried value.
+# context_api_test.cpp and spec_test.cpp use miniGL alone (its own API, and the
+# specification's answers where Mesa departs from it).
+find_package(Threads REQUIRED)
+
+add_executable(api_tests
+  main.cpp
+  api_log.cpp
+  differential_test.cpp
+  context_api_test.cpp
+  two_libraries_test.cpp
+  spec_test.cpp)
+mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_robustness.cpp diff_table.cpp)
+# The tests of miniGL's own API see miniGL's headers; the driver sees no GL header.
+target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG)
+add_dependencies(api_tests minigl_gl_header)
+# GCC 12 warns (-Wmaybe-uninitialized) inside Catch2's use of std::regex when built with
+# the sanitizers: a false positive in a third-party header, silenced for its main only.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+catch_discover_tests(api_tests TEST_PREFIX "api: ")

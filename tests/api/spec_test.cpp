@@ -1,0 +1,215 @@
+// miniGL alone, where a differential comparison cannot decide: the GL 1.5 minimums
+// miniGL chose on purpose (Mesa's limits are larger), and calls Mesa crashes on (null
+// pointers, OSMesa calls without a current context), for which the requirement is no
+// crash and a sensible answer. Compiled against miniGL's headers only.
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+// A current OSMesa context on an 8x8 buffer for the duration of a test.
+struct Current {
+  std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(8 * 8 * 4, 0);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  Current() { REQUIRE(OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, 8, 8) == GL_TRUE); }
+  ~Current() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+  }
+};
+
+GLint get_int(GLenum pname) {
+  GLint v = -1;
+  glGetIntegerv(pname, &v);
+  return v;
+}
+
+TEST_CASE("spec: matrix stacks have the GL 1.5 minimum depths", "[spec]") {
+  Current c;
+  CHECK(get_int(GL_MAX_MODELVIEW_STACK_DEPTH) == 32);
+  CHECK(get_int(GL_MAX_PROJECTION_STACK_DEPTH) == 2);
+  CHECK(get_int(GL_MAX_TEXTURE_STACK_DEPTH) == 2);
+  const std::pair<GLenum, int> stacks[] = {{GL_MODELVIEW, 32}, {GL_PROJECTION, 2}, {GL_TEXTURE, 2}};
+  for (auto [mode, depth] : stacks) {
+    CAPTURE(mode);
+    glMatrixMode(mode);
+    for (int i = 1; i < depth; ++i) glPushMatrix();
+    CHECK(glGetError() == GL_NO_ERROR);
+    glPushMatrix();
+    CHECK(glGetError() == GL_STACK_OVERFLOW);
+    for (int i = 1; i < depth; ++i) glPopMatrix();
+    CHECK(glGetError() == GL_NO_ERROR);
+    glPopMatrix();
+    CHECK(glGetError() == GL_STACK_UNDERFLOW);
+  }
+  glMatrixMode(GL_MODELVIEW);
+}
+
+TEST_CASE("spec: six user clip planes", "[spec]") {
+  Current c;
+  CHECK(get_int(GL_MAX_CLIP_PLANES) == 6);
+  const GLdouble eq[4] = {1, 0, 0, 0};
+  glClipPlane(GL_CLIP_PLANE0 + 5, eq);
+  CHECK(glGetError() == GL_NO_ERROR);
+  glClipPlane(GL_CLIP_PLANE0 + 6, eq);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+  glEnable(GL_CLIP_PLANE0 + 6);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+  CHECK(glIsEnabled(GL_CLIP_PLANE0 + 7) == GL_FALSE);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+  GLdouble out[4] = {};
+  glGetClipPlane(GL_CLIP_PLANE0 + 6, out);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+}
+
+TEST_CASE("spec: version and primitive modes of GL 1.5", "[spec]") {
+  Current c;
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  REQUIRE(version);
+  CHECK(std::string(version).rfind("1.5", 0) == 0);
+  for (GLenum mode : {0xAu, 0xBu, 0xCu, 0xDu, 0xEu}) {  // the adjacency and patch modes of later GL
+    CAPTURE(mode);
+    glBegin(mode);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+  }
+}
+
+TEST_CASE("spec: null pointers to vector commands and queries do not crash", "[spec][robustness]") {
+  Current c;
+  glBegin(GL_TRIANGLES);
+  glVertex2fv(nullptr);
+  glVertex3fv(nullptr);
+  glVertex4fv(nullptr);
+  glVertex2dv(nullptr);
+  glVertex3iv(nullptr);
+  glVertex4sv(nullptr);
+  glColor3fv(nullptr);
+  glColor4fv(nullptr);
+  glColor3ubv(nullptr);
+  glColor4dv(nullptr);
+  glNormal3fv(nullptr);
+  glNormal3dv(nullptr);
+  glEdgeFlagv(nullptr);
+  glEnd();
+  glLoadMatrixf(nullptr);
+  glLoadMatrixd(nullptr);
+  glMultMatrixf(nullptr);
+  glMultMatrixd(nullptr);
+  glLoadTransposeMatrixf(nullptr);
+  glMultTransposeMatrixd(nullptr);
+  glRectfv(nullptr, nullptr);
+  const GLfloat one[2] = {1, 1};
+  glRectfv(one, nullptr);
+  glClipPlane(GL_CLIP_PLANE0, nullptr);
+  glGetClipPlane(GL_CLIP_PLANE0, nullptr);
+  glGetBooleanv(GL_VIEWPORT, nullptr);
+  glGetIntegerv(GL_VIEWPORT, nullptr);
+  glGetFloatv(GL_MODELVIEW_MATRIX, nullptr);
+  glGetDoublev(GL_DEPTH_RANGE, nullptr);
+  glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, nullptr);
+  glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, nullptr);
+  glPolygonStipple(nullptr);
+  glGetPolygonStipple(nullptr);
+  const GLenum e = glGetError();
+  CHECK((e == GL_NO_ERROR || e == GL_INVALID_VALUE || e == GL_INVALID_OPERATION));
+  // The context still works.
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  CHECK(c.buffer[1] == 255);
+  CHECK(glGetError() == GL_NO_ERROR);
+  // The matrices were not changed by the null loads.
+  GLfloat m[16];
+  glGetFloatv(GL_MODELVIEW_MATRIX, m);
+  CHECK(m[0] == 1.0f);
+  CHECK(m[5] == 1.0f);
+  CHECK(m[12] == 0.0f);
+}
+
+TEST_CASE("spec: glReadPixels at the limits of the coordinate range", "[spec][robustness]") {
+  Current c;
+  glClearColor(0, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const GLint origins[][2] = {{INT_MAX - 1, INT_MAX - 1}, {INT_MIN, INT_MIN}, {INT_MAX, 0}, {0, INT_MIN + 1}};
+  for (const auto& o : origins) {
+    CAPTURE(o[0], o[1]);
+    std::vector<std::uint8_t> out(3 * 3 * 4 + 16, 0xA5);
+    glReadPixels(o[0], o[1], 3, 3, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+    CHECK(glGetError() == GL_NO_ERROR);
+    // Nothing of the window is inside: the memory is left alone.
+    CHECK(std::all_of(out.begin(), out.end(), [](std::uint8_t b) { return b == 0xA5; }));
+  }
+  // A rectangle from far outside reaching into the window reads the window's pixels.
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(INT16_MAX) * 4, 0xA5);
+  glReadPixels(-(INT16_MAX - 4), 0, INT16_MAX, 1, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  CHECK(glGetError() == GL_NO_ERROR);
+  const std::uint8_t* last = out.data() + (INT16_MAX - 4) * 4;
+  CHECK((last[0] == 0 && last[1] == 0 && last[2] == 255 && last[3] == 255));
+}
+
+TEST_CASE("spec: OSMesa calls with null arguments or no current context", "[spec][osmesa][robustness]") {
+  REQUIRE(OSMesaGetCurrentContext() == nullptr);
+  GLint v = -7;
+  OSMesaGetIntegerv(OSMESA_WIDTH, &v);
+  CHECK(v == 0);
+  v = -7;
+  OSMesaGetIntegerv(OSMESA_Y_UP, &v);
+  CHECK(v == 1);
+  OSMesaGetIntegerv(OSMESA_WIDTH, nullptr);
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, 10);
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  CHECK(OSMesaGetProcAddress(nullptr) == nullptr);
+  GLint w = -7, h = -7, f = -7;
+  void* p = &w;
+  CHECK(OSMesaGetColorBuffer(nullptr, &w, &h, &f, &p) == GL_FALSE);
+  CHECK((w == 0 && h == 0 && p == nullptr));
+  CHECK(OSMesaGetDepthBuffer(nullptr, &w, &h, &f, &p) == GL_FALSE);
+  CHECK(OSMesaGetColorBuffer(nullptr, nullptr, nullptr, nullptr, nullptr) == GL_FALSE);
+  CHECK(OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 4, 4) == GL_TRUE);  // a release
+  OSMesaDestroyContext(nullptr);
+  // A NULL attribute list is the empty list.
+  OSMesaContext ctx = OSMesaCreateContextAttribs(nullptr, nullptr);
+  CHECK(ctx != nullptr);
+  std::vector<std::uint8_t> buf(16, 0);
+  REQUIRE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 2, 2) == GL_TRUE);
+  // Null out-parameters are tolerated for a context with buffers.
+  CHECK(OSMesaGetColorBuffer(ctx, nullptr, nullptr, nullptr, nullptr) == GL_TRUE);
+  OSMesaGetDepthBuffer(ctx, nullptr, nullptr, nullptr, nullptr);
+  // Destroying the current context leaves none current.
+  OSMesaDestroyContext(ctx);
+  CHECK(OSMesaGetCurrentContext() == nullptr);
+  CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("spec: OSMesaGetProcAddress returns miniGL's entry points", "[spec][osmesa]") {
+  CHECK(OSMesaGetProcAddress("glClear") == reinterpret_cast<OSMESAproc>(&glClear));
+  CHECK(OSMesaGetProcAddress("glBegin") == reinterpret_cast<OSMESAproc>(&glBegin));
+  CHECK(OSMesaGetProcAddress("glGetError") == reinterpret_cast<OSMESAproc>(&glGetError));
+  CHECK(OSMesaGetProcAddress("OSMesaMakeCurrent") == reinterpret_cast<OSMESAproc>(&OSMesaMakeCurrent));
+  // Every GL 1.5 command resolves, implemented or not yet (stubs record
+  // GL_INVALID_OPERATION), so programs that load entry points at start-up run.
+  const char* names[] = {"glAccum", "glBindTexture", "glBufferData", "glCallList", "glDrawArrays",
+                         "glFogf", "glLightfv", "glMaterialfv", "glTexImage2D", "glStencilFunc",
+                         "glBlendFunc", "glGenQueries", "glMapBuffer", "glWindowPos2f", "glMultiDrawArrays",
+                         "glCompressedTexImage2D", "glSampleCoverage", "glActiveTexture", "glSecondaryColor3f"};
+  for (const char* name : names) {
+    CAPTURE(name);
+    CHECK(OSMesaGetProcAddress(name) != nullptr);
+  }
+  CHECK(OSMesaGetProcAddress("glCreateShader") == nullptr);  // GL 2.0
+  CHECK(OSMesaGetProcAddress("glClearX") == nullptr);
+}
+
+}  // namespace

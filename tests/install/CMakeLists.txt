@@ -1,0 +1,19 @@
+# The installed package, used as a project outside this tree would use it: CTest runs
+# install_test.sh in three steps sharing one prefix under the build tree (a fixture).
+# It installs whatever this build has built, so it runs after the build, like all tests.
+set(MINIGL_INSTALL_TEST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(MINIGL_INSTALL_TEST_ENV
+  BUILD_DIR=${PROJECT_BINARY_DIR}
+  SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  WORK=${MINIGL_INSTALL_TEST_WORK}
+  PYTHON=${Python3_EXECUTABLE})
+if(MINIGL_SANITIZE)
+  list(APPEND MINIGL_INSTALL_TEST_ENV "SANITIZE_FLAGS=-fsanitize=address,undefined")
+endif()
+
+foreach(step install pkgconfig find_package)
+  add_test(NAME install.${step} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${step})
+  set_tests_properties(install.${step} PROPERTIES ENVIRONMENT "${MINIGL_INSTALL_TEST_ENV}" LABELS install)
+endforeach()
+set_tests_properties(install.install PROPERTIES FIXTURES_SETUP minigl_installed)
+set_tests_properties(install.pkgconfig install.find_package PROPERTIES FIXTURES_REQUIRED minigl_installed)

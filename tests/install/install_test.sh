@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# The install test: miniGL used from an installation, as a user outside this tree
+# would use it. Run by CTest in three steps that share one temporary prefix:
+#
+#   install_test.sh install       cmake --install of the current build into WORK/prefix
+#   install_test.sh pkgconfig     prog.c built with `cc prog.c $(pkg-config --cflags --libs minigl)`
+#                                 and, unchanged, with `cc prog.c -lOSMesa`; both run, pixels compared
+#   install_test.sh find_package  the consumer/ CMake project: find_package(minigl), minigl::gl
+#
+# Environment (set by CMakeLists.txt): BUILD_DIR, SOURCE_DIR (this directory), WORK,
+# PYTHON, and SANITIZE_FLAGS, the sanitizer flags an instrumented build's users need.
+set -euo pipefail
+
+: "${BUILD_DIR:?}" "${SOURCE_DIR:?}" "${WORK:?}" "${PYTHON:?}"
+SANITIZE_FLAGS="${SANITIZE_FLAGS:-}"
+PREFIX="$WORK/prefix"
+
+# Runs a command after printing it, so a failure in the log shows what was run.
+run() { printf '+ %s\n' "$*"; "$@"; }
+
+libdir() {
+  local pc
+  pc="$(find "$PREFIX" -name minigl.pc -path '*/pkgconfig/*' | head -n 1)"
+  [[ -n "$pc" ]] || { echo "no minigl.pc under $PREFIX"; exit 1; }
+  dirname "$(dirname "$pc")"
+}
+
+step_install() {
+  rm -rf "$PREFIX"
+  mkdir -p "$WORK"
+  run cmake --install "$BUILD_DIR" --prefix "$PREFIX"
+  local lib
+  lib="$(libdir)"
+  for f in "$PREFIX/include/minigl/minigl.h" "$PREFIX/include/minigl/GL/gl.h" \
+           "$PREFIX/include/minigl/GL/osmesa.h" "$lib/libminigl.so" "$lib/libminigl.a" \
+           "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake"; do
+    [[ -e "$f" ]] || { echo "missing after install: $f"; exit 1; }
+  done
+  echo "installed into $PREFIX"
+}
+
+step_pkgconfig() {
+  local dir="$WORK/pkgconfig" lib
+  lib="$(libdir)"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cp "$SOURCE_DIR/prog.c" "$dir/prog.c"
+  cd "$dir"
+  export PKG_CONFIG_PATH="$lib/pkgconfig"
+  echo "pkg-config --cflags --libs minigl: $(pkg-config --cflags --libs minigl)"
+  # The same source, unchanged, against miniGL and against Mesa. ($SANITIZE_FLAGS is
+  # empty except in sanitizer builds, whose library needs an instrumented program.)
+  # shellcheck disable=SC2046,SC2086
+  run cc prog.c $(pkg-config --cflags --libs minigl) $SANITIZE_FLAGS -o prog_minigl
+  # shellcheck disable=SC2086
+  run cc prog.c -lOSMesa $SANITIZE_FLAGS -o prog_mesa
+
+  local renderer_minigl renderer_mesa
+  renderer_minigl="$(LD_LIBRARY_PATH="$lib" ./prog_minigl minigl.rgba)"
+  renderer_mesa="$(./prog_mesa mesa.rgba)"
+  echo "miniGL build ran on: $renderer_minigl"
+  echo "Mesa build ran on:   $renderer_mesa"
+  # The miniGL build must have run miniGL, and the Mesa build Mesa.
+  [[ "$renderer_minigl" == *miniGL* ]] || { echo "prog_minigl did not run miniGL"; exit 1; }
+  [[ "$renderer_mesa" != *miniGL* ]] || { echo "prog_mesa did not run Mesa"; exit 1; }
+  if ldd prog_mesa | grep -q libminigl; then echo "prog_mesa is linked to miniGL"; exit 1; fi
+  LD_LIBRARY_PATH="$lib" ldd prog_minigl | grep -q "$lib/libminigl.so" ||
+    { echo "prog_minigl does not load the installed libminigl"; exit 1; }
+
+  run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 minigl.rgba mesa.rgba
+}
+
+step_find_package() {
+  local dir="$WORK/consumer" lib
+  lib="$(libdir)"
+  rm -rf "$dir"
+  run cmake -S "$SOURCE_DIR/consumer" -B "$dir" -G Ninja -DCMAKE_PREFIX_PATH="$PREFIX" \
+      -DCMAKE_C_FLAGS="$SANITIZE_FLAGS" -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE_FLAGS"
+  run cmake --build "$dir"
+  # The shared one finds the installed library through its RUNPATH, as CMake sets it.
+  run "$dir/consumer_shared"
+  run "$dir/consumer_static"
+}
+
+case "${1:-}" in
+  install) step_install ;;
+  pkgconfig) step_pkgconfig ;;
+  find_package) step_find_package ;;
+  *) echo "usage: $0 install|pkgconfig|find_package" >&2; exit 2 ;;
+esac

@@ -1,0 +1,18 @@
+# Render agreement tests: every scene drawn by miniGL and by Mesa in the same run and
+# compared pixel by pixel (never against stored images). Each Catch2 test case is its
+# own CTest test; failures leave images in ${CMAKE_BINARY_DIR}/test-output.
+add_executable(render_tests
+  main.cpp
+  render_check.cpp
+  coverage_test.cpp
+  smooth_depth_test.cpp
+  feature_test.cpp
+  line_point_test.cpp)
+target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
+# matrix_steps.hpp names the steps of a scene; it is side-neutral.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scenes)
+catch_discover_tests(render_tests TEST_PREFIX "render: ")
+
+# A command-line companion for investigating failures by hand (not a test).
+add_executable(render_compare render_compare.cpp)
+target_link_libraries(render_compare PRIVATE mgl_harness mgl_core_scenes)
