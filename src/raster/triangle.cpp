@@ -12,8 +12,18 @@ namespace mgl::raster {
 
 namespace {
 
+// Interpolation uses fused multiply-adds (Plane::at); built for the baseline x86-64
+// they are library calls, so the walk also gets a clone for CPUs with FMA, chosen at
+// load time. Both clones compute the same bits: fma is exactly rounded either way.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MGL_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define MGL_FMA_CLONES
+#endif
+
 template <int Edges>
-void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
+MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,
+                         int y0, int y1) {
   const auto& e = prim.edge;
   const Interpolants& in = prim.interp;
   const int height = fb.height();
