@@ -47,6 +47,9 @@ endif()
 if(MINIGL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The side-by-side gallery report: the main job of the README. It renders the scenes
+  # of tests/scenes through the comparison harness, so it is built with the tests.
+  add_subdirectory(tools/gallery)
 endif()
 if(MINIGL_BUILD_BENCH)
   add_subdirectory(bench)
