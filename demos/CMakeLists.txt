@@ -11,3 +11,16 @@ if(MINIGL_BUILD_TESTS)
                    -DARGS=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_demo.cmake)
   set_tests_properties(demo.spinning_cube PROPERTIES LABELS demo)
 endif()
+
+# The textbook algorithms (include/minigl/textbook.h) drawn through miniGL; the images
+# in docs/images/textbook_*.png come from these four runs (docs/textbook.md).
+add_executable(textbook_demo textbook_demo.c)
+target_link_libraries(textbook_demo PRIVATE minigl_shared m)
+if(MINIGL_BUILD_TESTS)
+  foreach(mode lines circle clipping fill)
+    add_test(NAME demo.textbook_${mode}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:textbook_demo> -DOUT=${demo_out}/textbook_${mode}.png
+                     -DARGS=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_demo.cmake)
+    set_tests_properties(demo.textbook_${mode} PROPERTIES LABELS demo)
+  endforeach()
+endif()

@@ -84,7 +84,7 @@ add_library(minigl::gl ALIAS minigl_shared)
 add_library(minigl::gl_static ALIAS minigl_static)
 
 # --- Installation: headers, libraries, pkg-config file, CMake package ---
-install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl)
+install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h ${PROJECT_SOURCE_DIR}/include/minigl/textbook.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl)
 install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h ${GEN}/include/GL/gl.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl/GL)
 install(TARGETS minigl_static minigl_shared minigl_headers EXPORT miniglTargets

@@ -110,8 +110,8 @@ cmd_test_sanitize() {
 # is its own process: inside `cmd || ...` bash would ignore set -e in cmd.
 cmd_test() {
   local start=$SECONDS release=0 sanitize=0
-  bash "${BASH_SOURCE[0]}" test-release || release=$?
-  bash "${BASH_SOURCE[0]}" test-sanitize || sanitize=$?
+  bash "$ROOT/tools/setup.sh" test-release || release=$?
+  bash "$ROOT/tools/setup.sh" test-sanitize || sanitize=$?
   log "Release suite: $( ((release)) && echo FAILED || echo passed);" \
       "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
   ((release == 0 && sanitize == 0))
@@ -126,7 +126,7 @@ cmd_gallery() {
     die "minigl-gallery was not built: the top-level CMakeLists.txt must add tools/gallery"
   log "Rendering the gallery"
   "$RELEASE_DIR/tools/gallery/minigl-gallery" "$out"
-  echo "Report: $out/index.html"
+  echo "Open file://$out/index.html in a browser."
 }
 
 # Renders the report page in headless Chromium and saves a screenshot next to it, to

@@ -103,13 +103,19 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
   state_.polygon_stipple = ctx.polygon.stipple;
 
-  clip_ = raster::Rect{0, 0, fb_.width(), fb_.height()};
+  // Fragments stay inside the viewport (lines and points are not cut in x and y, see
+  // tnl/clip.cpp), the drawable and, when enabled, the scissor box.
+  const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.width())); };
+  const auto clamp_y = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.height())); };
+  const ViewportState& view = ctx.viewport;
+  clip_ = raster::Rect{clamp_x(view.x), clamp_y(view.y), clamp_x(static_cast<long>(view.x) + view.width),
+                       clamp_y(static_cast<long>(view.y) + view.height)};
   if (ctx.enabled[GL_SCISSOR_TEST]) {
     const ScissorState& s = ctx.scissor;
-    const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.width())); };
-    const auto clamp_y = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.height())); };
-    clip_ = raster::Rect{clamp_x(s.x), clamp_y(s.y), clamp_x(static_cast<long>(s.x) + s.width),
-                         clamp_y(static_cast<long>(s.y) + s.height)};
+    clip_.x0 = std::max(clip_.x0, clamp_x(s.x));
+    clip_.y0 = std::max(clip_.y0, clamp_y(s.y));
+    clip_.x1 = std::min(clip_.x1, clamp_x(static_cast<long>(s.x) + s.width));
+    clip_.y1 = std::min(clip_.y1, clamp_y(static_cast<long>(s.y) + s.height));
   }
 
   const ViewportState& vp = ctx.viewport;

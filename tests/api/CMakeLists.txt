@@ -2,8 +2,9 @@
 # robustness. Most are differential: the diff_*.cpp sequences are compiled twice
 # (miniGL's headers / Mesa's, by mgl_add_scenes from tests/harness) and run on both
 # libraries in one process; the driver compares every error code and queried value.
-# context_api_test.cpp and spec_test.cpp use miniGL alone (its own API, and the
-# specification's answers where Mesa departs from it).
+# context_api_test.cpp and spec_test.cpp use miniGL alone (its own API; the GL 1.5
+# minimums and the calls Mesa crashes on); two_libraries_test.cpp draws the same scenes
+# through both libraries. The figures: api_tests "[summary]" prints every sequence's.
 find_package(Threads REQUIRED)
 
 add_executable(api_tests

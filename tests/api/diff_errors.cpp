@@ -547,6 +547,7 @@ void errors_read_pixels(Env& env) {
 }
 
 // § 4.3.2: GL_COLOR_INDEX in RGBA mode is GL_INVALID_OPERATION (the enum is valid).
+// Mesa answers so, after printing "implementation error: Unexpected format 0x1900".
 void errors_read_pixels_color_index(Env& env) {
   Log& log = env.log;
   err(log, "initial");

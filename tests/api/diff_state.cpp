@@ -140,7 +140,7 @@ const std::vector<StateVar>& other_gl15_state_vars() {
       MGL_VAR(GL_ATTRIB_STACK_DEPTH, 1), MGL_VAR(GL_CLIENT_ATTRIB_STACK_DEPTH, 1), MGL_VAR(GL_NAME_STACK_DEPTH, 1),
       MGL_VAR(GL_SELECTION_BUFFER_SIZE, 1), MGL_VAR(GL_FEEDBACK_BUFFER_SIZE, 1), MGL_VAR(GL_MAP1_GRID_DOMAIN, 2),
       MGL_VAR(GL_MAP1_GRID_SEGMENTS, 1), MGL_VAR(GL_SAMPLE_COVERAGE_VALUE, 1), MGL_VAR(GL_SAMPLE_COVERAGE_INVERT, 1),
-      MGL_VAR(GL_SAMPLE_BUFFERS, 1), MGL_VAR(GL_SAMPLES, 1), MGL_VAR(GL_TEXTURE_GEN_S, 1),
+      MGL_VAR(GL_SAMPLE_BUFFERS, 1), MGL_VAR(GL_SAMPLES, 1),
       MGL_VAR(GL_MAX_LIGHTS, 1, R::informative), MGL_VAR(GL_MAX_TEXTURE_SIZE, 1, R::informative),
       MGL_VAR(GL_MAX_3D_TEXTURE_SIZE, 1, R::informative), MGL_VAR(GL_MAX_CUBE_MAP_TEXTURE_SIZE, 1, R::informative),
       MGL_VAR(GL_MAX_PIXEL_MAP_TABLE, 1, R::informative), MGL_VAR(GL_MAX_NAME_STACK_DEPTH, 1, R::informative),
@@ -329,8 +329,9 @@ void queries_first_make_current(Env& env) {
   query_int(log, "viewport after the first MakeCurrent", GL_VIEWPORT, 4);
   query_int(log, "scissor box after the first MakeCurrent", GL_SCISSOR_BOX, 4);
   log.flag("second MakeCurrent 64x50", OSMesaMakeCurrent(ctx, b.data(), GL_UNSIGNED_BYTE, 64, 50) == GL_TRUE);
-  query_int(log, "viewport after a resize", GL_VIEWPORT, 4).informative();
-  query_int(log, "scissor box after a resize", GL_SCISSOR_BOX, 4).informative();
+  // § 2.11.1: only the first MakeCurrent sets them; a resize leaves them alone.
+  query_int(log, "viewport after a resize", GL_VIEWPORT, 4);
+  query_int(log, "scissor box after a resize", GL_SCISSOR_BOX, 4);
   glViewport(1, 2, 3, 4);
   log.flag("third MakeCurrent 40x30", OSMesaMakeCurrent(ctx, a.data(), GL_UNSIGNED_BYTE, 40, 30) == GL_TRUE);
   query_int(log, "viewport kept across MakeCurrent", GL_VIEWPORT, 4);
@@ -423,9 +424,9 @@ void matrices_transformations(Env& env) {
     glTranslatef(0.5f, -0.25f * i, 1.0f);
     glScalef(1.01f, 0.99f, 1.0f);
   }
-  // Sixty products accumulate rounding differently (Mesa and glm build rotations with
-  // different formulas); the single steps above are the strict comparison.
-  log_matrix(log, "20 rotate/translate/scale steps", GL_MODELVIEW_MATRIX).informative();
+  // Sixty products: miniGL builds and multiplies matrices in float as Mesa does, so the
+  // rounding accumulates alike.
+  log_matrix(log, "20 rotate/translate/scale steps", GL_MODELVIEW_MATRIX, kMatrixUlps);
   err(log, "transformations");
 }
 

@@ -89,7 +89,9 @@ TEST_CASE("diff: both compilations list the same sequences", "[differential]") {
   CHECK(a.size() == minigl::sequences().size());
 }
 
-TEST_CASE("diff: totals over all sequences", "[differential][summary]") {
+// Hidden from CTest (each sequence is its own test there); run it by hand for the
+// table of figures: api_tests "[summary]".
+TEST_CASE("diff: totals over all sequences", "[.][summary]") {
   CompareResult total;
   std::size_t failing = 0;
   for (const Sequence& s : minigl::sequences()) {

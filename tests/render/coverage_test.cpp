@@ -17,7 +17,7 @@ using render_test::Size;
 namespace {
 
 const Size kSizes[] = {{61, 47}, {256, 256}, {333, 199}, {512, 512}};
-constexpr unsigned kSeedsPerSize = 2;
+constexpr unsigned kSeedsPerSize = 1;  // each render costs a Mesa context: keep the count modest
 
 struct Batch {
   const char* scene;

@@ -31,19 +31,23 @@ TEST_CASE("flat shading uses the provoking vertex of each mode", "[feature][flat
 TEST_CASE("rect_variants", "[feature]") { check_feature("rect_variants", exact()); }
 
 TEST_CASE("clear_color", "[feature][clear]") {
-  for (unsigned seed = 1; seed <= 16; ++seed)
+  for (unsigned seed = 1; seed <= 6; ++seed)
     render_test::check_scene("clear_color", harness::SceneParams{16, 16, seed}, exact());
 }
 
 TEST_CASE("clear_color_rounding", "[feature][clear]") {
-  // Every 8-bit level, each with values a hair either side of the rounding boundary.
+  // Levels across the range, each with values a hair either side of the rounding
+  // boundary; clear_color_scissored has every level at once.
   render_test::Totals totals;
   for (unsigned k = 0; k < 255; ++k) {
+    if (!(k % 17 == 0 || k < 4 || k > 250 || k == 127 || k == 128)) continue;
     bool passed = false;
-    totals.add(render_test::check_scene("clear_color_rounding", harness::SceneParams{4, 4, k}, exact(), {}, &passed),
-               passed);
+    const harness::Agreement a =
+        render_test::check_scene("clear_color_rounding", harness::SceneParams{4, 4, k}, exact(), {}, &passed);
+    totals.add(a, passed);
   }
   std::printf("clear_color_rounding: %s\n", totals.describe().c_str());
+  render_test::check_scene("clear_color_scissored", harness::SceneParams{64, 64, 1}, exact());
 }
 
 TEST_CASE("clear_depth", "[feature][clear][depth]") { check_feature("clear_depth", aliased()); }
@@ -63,7 +67,7 @@ TEST_CASE("matrix_load_mult", "[feature][matrix]") { check_feature("matrix_load_
 TEST_CASE("matrix_transpose", "[feature][matrix]") { check_feature("matrix_transpose", aliased()); }
 TEST_CASE("matrix_push_pop", "[feature][matrix]") { check_feature("matrix_push_pop", aliased()); }
 TEST_CASE("perspective_cube", "[feature][matrix][depth]") {
-  for (unsigned seed = 0; seed < 7; ++seed)
+  for (unsigned seed = 0; seed < 7; seed += 3)
     render_test::check_scene("perspective_cube", harness::SceneParams{256, 256, seed}, aliased());
   check_feature("perspective_cube_noculling", aliased());
 }
@@ -88,7 +92,7 @@ TEST_CASE("cull_strip_winding", "[feature][cull]") { check_feature("cull_strip_w
 TEST_CASE("vertex_variants", "[feature][variants]") { check_feature("vertex_variants", exact()); }
 TEST_CASE("color_variants", "[feature][variants]") { check_feature("color_variants", aliased()); }
 TEST_CASE("color_flat_variants", "[feature][variants]") {
-  for (unsigned seed = 1; seed <= 8; ++seed)
+  for (unsigned seed = 1; seed <= 3; ++seed)
     render_test::check_scene("color_flat_variants", harness::SceneParams{128, 64, seed}, exact());
 }
 

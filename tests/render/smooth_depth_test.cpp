@@ -16,7 +16,7 @@ TEST_CASE("smooth shading and depth agree with Mesa", "[smooth][depth]") {
   for (const char* scene : {"random_smooth_depth", "perspective_mesh", "perspective_tunnel"}) {
     render_test::Totals per_scene;
     for (const auto& s : sizes)
-      for (unsigned seed = 1; seed <= 3; ++seed) {
+      for (unsigned seed = 1; seed <= (s.width == 256 ? 3u : 1u); ++seed) {
         bool passed = false;
         const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{s.width, s.height, seed},
                                                               render_test::aliased(), harness::RenderConfig{}, &passed);

@@ -262,6 +262,22 @@ MGL_SCENE(clear_color_rounding, "Clears to k/255 +- a hair and (k + 0.5)/255, th
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
+MGL_SCENE(clear_color_scissored, "All 255 levels near their rounding boundaries, one scissored clear per 4x4 box") {
+  // The same values as clear_color_rounding, for every level at once; needs glScissor.
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  const int box = std::max(1, std::min(p.width, p.height) / 16);
+  for (int k = 0; k < 255; ++k) {
+    const float f = static_cast<float>(k);
+    glScissor((k % 16) * box, (k / 16) * box, box, box);
+    glClearColor((f + 0.5f) / 255.0f, f / 255.0f + 1e-4f, (f + 0.4999f) / 255.0f, (f + 0.5001f) / 255.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
+}
+
 MGL_SCENE(clear_depth, "glClearDepth(0.4): only the parts of sloped quads nearer than 0.4 show") {
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClearDepth(0.4);

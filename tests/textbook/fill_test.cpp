@@ -219,7 +219,8 @@ TEST_CASE("Fill API conventions", "[textbook][fill][api]") {
   CHECK(mgltbFillPolygon(tri, -1, MGLTB_NONZERO, nullptr, 0) == -1);
   const MGLtbVec2 bad[3] = {{0, 0}, {4, 0}, {0, std::nan("")}};
   CHECK(mgltbFillPolygon(bad, 3, MGLTB_NONZERO, nullptr, 0) == -1);
-  // Two disjoint parts with empty rows between them.
+  // Two squares joined by a doubled vertical edge, whose crossings cancel in the rows
+  // between them.
   const MGLtbVec2 two[8] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 10}, {2, 10}, {2, 12}, {0, 12}};
   const auto spans = fill(std::vector<MGLtbVec2>(two, two + 8), MGLTB_EVEN_ODD);
   CHECK(spans.size() == 4);

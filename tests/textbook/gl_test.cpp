@@ -66,10 +66,10 @@ std::string describe(const PixelSet& s) {
 }  // namespace
 
 TEST_CASE("GL lines differ from Bresenham only at the last pixel and at ties", "[textbook][gl][lines]") {
-  // A GL line between pixel centres (diamond-exit rule, GL 1.5 § 3.4.1) starts in the
-  // first centre's pixel and never enters the last one's: per major-axis column from
-  // the first end point (inclusive) to the last (exclusive) exactly one pixel, the one
-  // whose centre is nearest the line, as in Bresenham. Where the line passes exactly
+  // A GL line between pixel centres (diamond-exit rule, GL 1.5 § 3.4.1) draws the first
+  // centre's pixel but not the last one's, whose diamond it enters and never leaves: per
+  // major-axis column from the first end point (inclusive) to the last (exclusive)
+  // exactly one pixel, the one whose centre is nearest the line, as in Bresenham. Where the line passes exactly
   // half-way between two centres (p_k == 0) the choice is the implementation's: llvmpipe
   // rasterizes the line as a one-pixel-wide quad and moves one of its ends by half a
   // pixel along the line for the diamond-exit rule; that end's minor coordinate is
@@ -334,8 +334,8 @@ TEST_CASE("Mesa clips lines to the viewport: the whole line's pixels inside the 
   check_clipped_lines(Side::mesa);
 }
 
-// Known miniGL bug (reported): its guard-band lines are not limited to the viewport.
+// Lines are not cut in x and y (guard band), so this checks the viewport scissor.
 TEST_CASE("miniGL clips lines to the viewport: the whole line's pixels inside the window",
-          "[textbook][gl][clip][!mayfail]") {
+          "[textbook][gl][clip]") {
   check_clipped_lines(Side::minigl);
 }
