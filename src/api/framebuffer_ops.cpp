@@ -43,18 +43,22 @@ bool is_packed_type(GLenum type) {
   }
 }
 
+// Rounds to nearest with halves towards +infinity, so that 0.0 (exactly -0.5 in the
+// signed formula) stores 0, as Mesa stores it.
+long long round_half_up(double v) { return static_cast<long long>(std::floor(v + 0.5)); }
+
 // Stores a normalized value by table 4.7 (unsigned: c (2^n - 1); signed:
 // ((2^n - 1) c - 1) / 2), rounding to nearest.
-void store_normalized(GLenum type, float c, unsigned char* dst) {
-  const double x = std::clamp(static_cast<double>(c), type == GL_FLOAT ? -1e300 : -1.0, type == GL_FLOAT ? 1e300 : 1.0);
+void store_normalized(GLenum type, double c, unsigned char* dst) {
+  const double x = std::clamp(c, type == GL_FLOAT ? -1e300 : -1.0, type == GL_FLOAT ? 1e300 : 1.0);
   switch (type) {
     case GL_UNSIGNED_BYTE: { const GLubyte v = static_cast<GLubyte>(std::lround(std::max(x, 0.0) * 255.0)); std::memcpy(dst, &v, 1); break; }
-    case GL_BYTE: { const GLbyte v = static_cast<GLbyte>(std::lround((255.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 1); break; }
+    case GL_BYTE: { const GLbyte v = static_cast<GLbyte>(round_half_up((255.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 1); break; }
     case GL_UNSIGNED_SHORT: { const GLushort v = static_cast<GLushort>(std::lround(std::max(x, 0.0) * 65535.0)); std::memcpy(dst, &v, 2); break; }
-    case GL_SHORT: { const GLshort v = static_cast<GLshort>(std::lround((65535.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 2); break; }
+    case GL_SHORT: { const GLshort v = static_cast<GLshort>(round_half_up((65535.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 2); break; }
     case GL_UNSIGNED_INT: { const GLuint v = static_cast<GLuint>(std::llround(std::max(x, 0.0) * 4294967295.0)); std::memcpy(dst, &v, 4); break; }
-    case GL_INT: { const GLint v = static_cast<GLint>(std::llround((4294967295.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 4); break; }
-    default: { const GLfloat v = c; std::memcpy(dst, &v, 4); break; }
+    case GL_INT: { const GLint v = static_cast<GLint>(round_half_up((4294967295.0 * x - 1.0) / 2.0)); std::memcpy(dst, &v, 4); break; }
+    default: { const GLfloat v = static_cast<GLfloat>(c); std::memcpy(dst, &v, 4); break; }
   }
 }
 
@@ -95,7 +99,9 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   }
   // The depth write mask applies to clears too (§ 4.2.3).
   if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.write_mask) {
-    const std::uint32_t z = raster::depth_to_fixed(static_cast<float>(ctx->depth.clear), fb.depth_max());
+    // Mesa packs the clear value rounding to nearest (util_pack_z), fragments truncate.
+    const std::uint32_t z =
+        static_cast<std::uint32_t>(std::llround(std::clamp(ctx->depth.clear, 0.0, 1.0) * fb.depth_max()));
     for (int y = y0; y < y1; ++y) std::fill_n(fb.depth_row(y) + x0, w, z);
   }
   if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil())
@@ -107,6 +113,8 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  // § 4.3.2: colour indices cannot be read from an RGBA framebuffer.
+  if (format == GL_COLOR_INDEX) return record_error(*ctx, GL_INVALID_OPERATION);
   const int ncomp = components(format);
   if (ncomp == 0) return record_error(*ctx, GL_INVALID_ENUM);
   if (type_size(type) == 0 && !is_packed_type(type) && type != GL_BITMAP) return record_error(*ctx, GL_INVALID_ENUM);
@@ -131,7 +139,6 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   auto* base = static_cast<unsigned char*>(pixels) + static_cast<std::size_t>(ps.skip_rows) * stride +
                static_cast<std::size_t>(ps.skip_pixels) * group;
 
-  const float depth_scale = fb.has_depth() ? 1.0f / static_cast<float>(fb.depth_max()) : 0.0f;
   for (GLsizei j = 0; j < height; ++j) {
     const long fy = static_cast<long>(y) + j;
     if (fy < 0 || fy >= fb.height()) continue;  // outside the window: left undefined (untouched)
@@ -143,15 +150,16 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
       const int px = static_cast<int>(fx), py = static_cast<int>(fy);
       if (format == GL_DEPTH_COMPONENT) {
         const std::uint32_t d = fb.depth_row(py)[px];
-        if (type == GL_UNSIGNED_INT && fb.depth_bits() == 24) {
-          // Replicate the high bits into the low ones, so 1.0 reads as 0xFFFFFFFF.
-          const GLuint v = (d << 8) | (d >> 16);
+        if (type == GL_UNSIGNED_INT && fb.depth_bits() < 32) {
+          // Replicate the high bits into the low ones, so 1.0 reads as 0xFFFFFFFF (Mesa).
+          const int bits = fb.depth_bits();
+          const GLuint v = bits == 24 ? (d << 8) | (d >> 16) : (d << 16) | d;
           std::memcpy(dst, &v, 4);
         } else if (type == GL_FLOAT) {
           const GLfloat v = static_cast<GLfloat>(static_cast<double>(d) / fb.depth_max());
           std::memcpy(dst, &v, 4);
         } else {
-          store_normalized(type, static_cast<float>(d) * depth_scale, dst);
+          store_normalized(type, static_cast<double>(d) / fb.depth_max(), dst);
         }
         continue;
       }
@@ -164,16 +172,21 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         std::memcpy(dst, &c, static_cast<std::size_t>(ncomp));
         continue;
       }
-      const float r = static_cast<float>(c & 0xFF) / 255.0f, g = static_cast<float>((c >> 8) & 0xFF) / 255.0f;
-      const float b = static_cast<float>((c >> 16) & 0xFF) / 255.0f, a = static_cast<float>(c >> 24) / 255.0f;
-      float out[4];
+      // Exact fractions c / 255 for the integer types; float reads as Mesa computes them.
+      const std::uint32_t ch[4] = {c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF, c >> 24};
+      double comp[4];
+      for (int k = 0; k < 4; ++k)
+        comp[k] = type == GL_FLOAT ? static_cast<double>(static_cast<float>(ch[k]) * (1.0f / 255.0f))
+                                   : static_cast<double>(ch[k]) / 255.0;
+      const double r = comp[0], g = comp[1], b = comp[2], a = comp[3];
+      double out[4];
       switch (format) {
         case GL_RED: out[0] = r; break;
         case GL_GREEN: out[0] = g; break;
         case GL_BLUE: out[0] = b; break;
         case GL_ALPHA: out[0] = a; break;
-        case GL_LUMINANCE: out[0] = std::min(1.0f, r + g + b); break;
-        case GL_LUMINANCE_ALPHA: out[0] = std::min(1.0f, r + g + b); out[1] = a; break;
+        case GL_LUMINANCE: out[0] = std::min(1.0, r + g + b); break;
+        case GL_LUMINANCE_ALPHA: out[0] = std::min(1.0, r + g + b); out[1] = a; break;
         case GL_RGB: out[0] = r; out[1] = g; out[2] = b; break;
         case GL_BGR: out[0] = b; out[1] = g; out[2] = r; break;
         case GL_BGRA: out[0] = b; out[1] = g; out[2] = r; out[3] = a; break;

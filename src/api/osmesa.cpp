@@ -10,16 +10,18 @@
 
 namespace {
 
-// The depth buffers OSMesa (Mesa 22.3) gives for a request: 16 bits only without
-// stencil, otherwise the packed 24-bit depth / 8-bit stencil format; never 32.
+// The buffers OSMesa (Mesa 22.3) gives for a request, as measured by tests/api: depth
+// rounds down to 16 or 24 bits (below 16 there is none); a stencil request needs the
+// packed 24-bit depth / 8-bit stencil format.
 int depth_bits_for(GLint requested, GLint stencil) {
-  if (requested <= 0) return 0;
-  if (requested <= 16 && stencil <= 0) return 16;
-  return 24;
+  if (requested >= 24) return 24;
+  if (requested >= 16) return stencil > 0 ? 24 : 16;
+  return 0;
 }
 
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
   if (format != OSMESA_RGBA) return nullptr;  // the one colour format miniGL renders
+  if (depth < 0 || stencil < 0 || accum < 0) return nullptr;
   MGLconfig cfg;
   cfg.depth_bits = depth_bits_for(depth, stencil);
   cfg.stencil_bits = stencil > 0 ? 8 : 0;
@@ -38,8 +40,8 @@ struct OsmesaProc {
 extern "C" {
 
 MGL_EXPORT OSMesaContext mglOSMesaCreateContext(GLenum format, OSMesaContext) {
-  // Mesa's defaults: 16-bit depth, 8-bit stencil, 16-bit accumulation.
-  return create(format, 16, 8, 16);
+  // Mesa 22.3's defaults: 24-bit depth, 8-bit stencil, no accumulation.
+  return create(format, 24, 8, 0);
 }
 
 MGL_EXPORT OSMesaContext mglOSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
@@ -49,7 +51,8 @@ MGL_EXPORT OSMesaContext mglOSMesaCreateContextExt(GLenum format, GLint depthBit
 
 MGL_EXPORT OSMesaContext mglOSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
   GLenum format = OSMESA_RGBA;
-  int depth = 24, stencil = 8, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
+  // Mesa defaults every size the list leaves out to 0.
+  int depth = 0, stencil = 0, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
   for (const int* a = attribList; a && a[0]; a += 2) {
     switch (a[0]) {
       case OSMESA_FORMAT: format = static_cast<GLenum>(a[1]); break;

@@ -14,6 +14,9 @@ namespace {
 
 bool is_comparison_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 
+// Clamps to [0, 1]; NaN becomes 0, as in Mesa.
+float clamp_unit(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
 template <typename T>
 void get_values(GLenum pname, T* out) {
   Context* ctx = api::context_outside_begin_end();
@@ -37,6 +40,14 @@ MGLAPI GLboolean APIENTRY mglIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   if (!Capabilities::index(cap)) {
+    // The client arrays are capabilities too (table 6.7); none can be enabled until
+    // vertex arrays arrive (issue #5).
+    switch (cap) {
+      case GL_VERTEX_ARRAY: case GL_NORMAL_ARRAY: case GL_COLOR_ARRAY: case GL_INDEX_ARRAY:
+      case GL_TEXTURE_COORD_ARRAY: case GL_EDGE_FLAG_ARRAY: case GL_FOG_COORD_ARRAY:
+      case GL_SECONDARY_COLOR_ARRAY: return GL_FALSE;
+      default: break;
+    }
     record_error(*ctx, GL_INVALID_ENUM);
     return GL_FALSE;
   }
@@ -130,7 +141,7 @@ MGLAPI void APIENTRY mglDepthMask(GLboolean flag) {
 
 MGLAPI void APIENTRY mglClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   if (Context* ctx = api::context_outside_begin_end())
-    ctx->color_buffer.clear_color = glm::clamp(glm::vec4(r, g, b, a), 0.0f, 1.0f);
+    ctx->color_buffer.clear_color = glm::vec4(clamp_unit(r), clamp_unit(g), clamp_unit(b), clamp_unit(a));
 }
 
 MGLAPI void APIENTRY mglClearDepth(GLclampd depth) {

@@ -42,7 +42,7 @@ struct StateValue {
         return static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
       }
       if (kind == Kind::Float) {
-        const double r = std::nearbyint(x);
+        const double r = std::round(x);  // halves away from zero, as Mesa's IROUND
         if (!(r == r)) return 0;
         return static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
       }
