@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace mgl::raster {
@@ -26,13 +27,13 @@ struct RasterState {
 
 // Depth value conversion from window z to the buffer's integer format, as llvmpipe
 // converts (lp_build_clamped_float_to_unsigned_norm): 16-bit values round through the
-// float mantissa like colours; a 24-bit value is the float product truncated, since
-// 2^24 - 1 needs the whole mantissa; 32-bit values go through double precision here.
+// float mantissa like colours; a 24-bit value is the float product rounded to nearest;
+// 32-bit values go through double precision here.
 inline std::uint32_t depth_to_fixed(float z, std::uint32_t depth_max) {
   if (!(z > 0.0f)) return 0;  // also catches NaN
   if (z >= 1.0f) return depth_max;
   if (depth_max > 0xFFFFFFu) return static_cast<std::uint32_t>(static_cast<double>(z) * depth_max + 0.5);
-  if (depth_max == 0xFFFFFFu) return static_cast<std::uint32_t>(z * 16777215.0f);
+  if (depth_max == 0xFFFFFFu) return static_cast<std::uint32_t>(std::lrint(z * 16777215.0f));
   if (depth_max == 0xFFFFu) return float_to_unorm<16>(z);
   return static_cast<std::uint32_t>(z * static_cast<float>(depth_max) + 0.5f);
 }

@@ -1265,3 +1265,33 @@ MGL_SCENE(matrix_values, "Every matrix command, the resulting matrix recorded af
   glColor3f(1.0f, 1.0f, 1.0f);
   glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
 }
+
+// --- Batching ---------------------------------------------------------------------------
+
+namespace {
+// Two smooth quads in separate glBegin/glEnd pairs: one inside the view volume, one
+// reaching past the right edge (clipped). `state_change` puts a state command between
+// the pairs, which ends Mesa's batch.
+void two_quads(bool state_change) {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const float c[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+  auto quad = [&](float cx, float cy, float r) {
+    glBegin(GL_QUADS);
+    for (int k = 0; k < 4; ++k) {
+      glColor3fv(c[k]);
+      glVertex2f(cx + r * std::cos(0.9f + 1.5707963f * static_cast<float>(k)),
+                 cy + r * std::sin(0.9f + 1.5707963f * static_cast<float>(k)));
+    }
+    glEnd();
+  };
+  quad(-0.4f, 0.0f, 0.5f);
+  if (state_change) glLineWidth(2.0f);
+  quad(0.9f, 0.0f, 0.5f);
+}
+}  // namespace
+
+MGL_SCENE(quads_merged_batches, "Two glBegin/glEnd quad pairs, the second clipped, nothing between them (Mesa draws them as one batch)") {
+  two_quads(false);
+}
+
+MGL_SCENE(quads_separate_batches, "The same two quads with a state change between the pairs (two batches)") { two_quads(true); }

@@ -1,0 +1,108 @@
+// Line and point batches: aliased GL_LINES and GL_POINTS of every awkward kind in
+// window coordinates (a pixel-unit glOrtho), each primitive in its own flat colour so
+// that the image shows which one owns every pixel. Each scene takes its primitives
+// from p.seed and scales them to p.width x p.height.
+#include <GL/gl.h>
+
+#include "scene.hpp"
+#include "scene_util.hpp"
+
+namespace {
+
+constexpr int kLinesPerBatch = 250;
+
+void setup(const mgl::harness::SceneParams& p) {
+  glDisable(GL_DEPTH_TEST);
+  glShadeModel(GL_FLAT);
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+}
+
+// A point anywhere in the window, sometimes on a pixel centre or a pixel corner.
+void endpoint(Rng& rng, const mgl::harness::SceneParams& p, float& x, float& y) {
+  x = rng.range(0.0f, static_cast<float>(p.width));
+  y = rng.range(0.0f, static_cast<float>(p.height));
+  switch (rng.below(4)) {
+    case 0: x = std::floor(x) + 0.5f, y = std::floor(y) + 0.5f; break;  // pixel centre
+    case 1: x = std::floor(x), y = std::floor(y); break;                  // pixel corner
+    default: break;
+  }
+}
+
+// kind: 0 any direction, 1 horizontal, 2 vertical, 3 diagonal (45 degrees),
+// 4 sub-pixel, 5 a mix of all.
+void random_lines(const mgl::harness::SceneParams& p, int kind) {
+  setup(p);
+  Rng rng(p.seed);
+  glBegin(GL_LINES);
+  for (int i = 0; i < kLinesPerBatch; ++i) {
+    const int k = kind == 5 ? rng.below(5) : kind;
+    float x0, y0, x1, y1;
+    endpoint(rng, p, x0, y0);
+    const float len = rng.log_range(0.3f, 0.6f * static_cast<float>(p.width));
+    switch (k) {
+      case 1: x1 = x0 + (rng.below(2) ? len : -len), y1 = y0; break;
+      case 2: x1 = x0, y1 = y0 + (rng.below(2) ? len : -len); break;
+      case 3: {
+        const float sx = rng.below(2) ? 1.0f : -1.0f, sy = rng.below(2) ? 1.0f : -1.0f;
+        x1 = x0 + sx * len, y1 = y0 + sy * len;
+        break;
+      }
+      case 4: x1 = x0 + rng.range(-0.9f, 0.9f), y1 = y0 + rng.range(-0.9f, 0.9f); break;
+      default: endpoint(rng, p, x1, y1); break;
+    }
+    id_color(static_cast<unsigned>(i));
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y1);
+  }
+  glEnd();
+}
+
+}  // namespace
+
+MGL_SCENE(lines_random, "250 aliased lines, random ends (some on pixel centres or corners), one colour each") {
+  random_lines(p, 0);
+}
+MGL_SCENE(lines_horizontal, "250 horizontal aliased lines") { random_lines(p, 1); }
+MGL_SCENE(lines_vertical, "250 vertical aliased lines") { random_lines(p, 2); }
+MGL_SCENE(lines_diagonal, "250 aliased lines at 45 degrees") { random_lines(p, 3); }
+MGL_SCENE(lines_subpixel, "250 aliased lines shorter than a pixel") { random_lines(p, 4); }
+MGL_SCENE(lines_mixed, "250 aliased lines of every kind") { random_lines(p, 5); }
+
+MGL_SCENE(lines_wide_stippled, "Wide (1-10 px) and stippled line strips, one colour each") {
+  setup(p);
+  Rng rng(p.seed);
+  for (int s = 0; s < 24; ++s) {
+    glLineWidth(static_cast<float>(1 + rng.below(10)) + (rng.below(3) == 0 ? 0.5f : 0.0f));
+    const bool stipple = rng.below(2) == 0;
+    if (stipple) {
+      glEnable(GL_LINE_STIPPLE);
+      glLineStipple(1 + rng.below(4), static_cast<GLushort>(rng.below(65536)));
+    }
+    glBegin(rng.below(2) ? GL_LINE_STRIP : GL_LINES);
+    id_color(static_cast<unsigned>(s));
+    for (int v = 0; v < 6; ++v) {
+      float x, y;
+      endpoint(rng, p, x, y);
+      glVertex2f(x, y);
+    }
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+  }
+  glLineWidth(1.0f);
+}
+
+MGL_SCENE(points_sized, "Points of sizes 1 to 20, on centres, corners and anywhere, one colour each") {
+  setup(p);
+  Rng rng(p.seed);
+  for (int i = 0; i < 150; ++i) {
+    glPointSize(1.0f + rng.range(0.0f, 19.0f));
+    glBegin(GL_POINTS);
+    id_color(static_cast<unsigned>(i));
+    float x, y;
+    endpoint(rng, p, x, y);
+    glVertex2f(x, y);
+    glEnd();
+  }
+  glPointSize(1.0f);
+}
