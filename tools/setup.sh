@@ -43,7 +43,7 @@ as_root() {
 install_packages() {
   local missing=() p
   for p in "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+    [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" == "install ok installed" ]] || missing+=("$p")
   done
   if [[ ${#missing[@]} -eq 0 ]]; then
     echo "All needed Debian packages are installed."

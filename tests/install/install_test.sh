@@ -20,7 +20,7 @@ run() { printf '+ %s\n' "$*"; "$@"; }
 
 libdir() {
   local pc
-  pc="$(find "$PREFIX" -name minigl.pc -path '*/pkgconfig/*' | head -n 1)"
+  pc="$(find "$PREFIX" -name minigl.pc -path '*/pkgconfig/*' -print -quit)"
   [[ -n "$pc" ]] || { echo "no minigl.pc under $PREFIX"; exit 1; }
   dirname "$(dirname "$pc")"
 }
@@ -63,9 +63,14 @@ step_pkgconfig() {
   # The miniGL build must have run miniGL, and the Mesa build Mesa.
   [[ "$renderer_minigl" == *miniGL* ]] || { echo "prog_minigl did not run miniGL"; exit 1; }
   [[ "$renderer_mesa" != *miniGL* ]] || { echo "prog_mesa did not run Mesa"; exit 1; }
-  if ldd prog_mesa | grep -q libminigl; then echo "prog_mesa is linked to miniGL"; exit 1; fi
-  LD_LIBRARY_PATH="$lib" ldd prog_minigl | grep -q "$lib/libminigl.so" ||
-    { echo "prog_minigl does not load the installed libminigl"; exit 1; }
+  # ldd's output is kept before grep reads it: `ldd | grep -q` under pipefail fails at
+  # random when grep exits early and ldd dies of SIGPIPE.
+  local libs_mesa libs_minigl
+  libs_mesa="$(ldd prog_mesa)"
+  libs_minigl="$(LD_LIBRARY_PATH="$lib" ldd prog_minigl)"
+  if grep -q libminigl <<<"$libs_mesa"; then echo "prog_mesa is linked to miniGL"; exit 1; fi
+  grep -qF "$lib/libminigl.so" <<<"$libs_minigl" ||
+    { echo "prog_minigl does not load the installed libminigl:"; echo "$libs_minigl"; exit 1; }
 
   run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 minigl.rgba mesa.rgba
 }
