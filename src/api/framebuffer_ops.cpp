@@ -3,6 +3,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "raster/raster_state.hpp"
+#include "setup/setup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,15 +82,9 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (mask & ~kValid) return record_error(*ctx, GL_INVALID_VALUE);
   Framebuffer& fb = ctx->framebuffer;
   if (!fb.attached()) return;
-  // § 4.2.3: the scissor test bounds the cleared region.
-  int x0 = 0, y0 = 0, x1 = fb.width(), y1 = fb.height();
-  if (ctx->enabled[GL_SCISSOR_TEST]) {
-    const ScissorState& s = ctx->scissor;
-    x0 = static_cast<int>(std::clamp<long>(s.x, 0, x1));
-    y0 = static_cast<int>(std::clamp<long>(s.y, 0, y1));
-    x1 = static_cast<int>(std::clamp<long>(static_cast<long>(s.x) + s.width, 0, x1));
-    y1 = static_cast<int>(std::clamp<long>(static_cast<long>(s.y) + s.height, 0, y1));
-  }
+  // § 4.2.3: the scissor test bounds the cleared region; the viewport does not.
+  const raster::Rect r = setup::window_rect(*ctx, false);
+  const int x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1;
   if (x0 >= x1 || y0 >= y1) return;
   const std::size_t w = static_cast<std::size_t>(x1 - x0);
   if (mask & GL_COLOR_BUFFER_BIT) {

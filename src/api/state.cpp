@@ -4,6 +4,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "state/state_query.hpp"
+#include "util/clamp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,6 @@ using namespace mgl;
 namespace {
 
 bool is_comparison_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
-
-// Clamps to [0, 1]; NaN becomes 0, as in Mesa.
-float clamp_unit(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
 template <typename T>
 void get_values(GLenum pname, T* out) {

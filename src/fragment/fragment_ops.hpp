@@ -24,10 +24,8 @@ inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stor
   }
 }
 
-// NaN clamps to 0, so a NaN colour can never reach the float-to-int conversion.
-inline float clamp01(float c) { return c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f; }
-
-// Depth-tests and writes one fragment. `z` is window depth; `rgba` unclamped colour.
+// Depth-tests and writes one fragment. `z` is window depth; `rgba` the colour, which
+// pack_rgba8 clamps (NaN to 0).
 inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
   if (state.depth_test && fb.has_depth()) {
@@ -36,7 +34,7 @@ inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, in
     if (!depth_passes(state.depth_func, zi, *zp)) return;
     if (state.depth_write) *zp = zi;
   }
-  fb.color_row(y)[x] = pack_rgba8(clamp01(rgba[0]), clamp01(rgba[1]), clamp01(rgba[2]), clamp01(rgba[3]));
+  fb.color_row(y)[x] = pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
 }
 
 }  // namespace mgl::fragment

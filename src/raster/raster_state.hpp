@@ -34,8 +34,7 @@ inline std::uint32_t depth_to_fixed(float z, std::uint32_t depth_max) {
   if (z >= 1.0f) return depth_max;
   if (depth_max > 0xFFFFFFu) return static_cast<std::uint32_t>(static_cast<double>(z) * depth_max + 0.5);
   if (depth_max == 0xFFFFFFu) return static_cast<std::uint32_t>(std::lrint(z * 16777215.0f));
-  if (depth_max == 0xFFFFu) return float_to_unorm<16>(z);
-  return static_cast<std::uint32_t>(z * static_cast<float>(depth_max) + 0.5f);
+  return float_to_unorm<16>(z);  // the remaining format: 16 bits
 }
 
 }  // namespace mgl::raster

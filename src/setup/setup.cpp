@@ -30,10 +30,6 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b :
 
 raster::Plane constant_plane(float a) { return raster::Plane{a, 0.0f, 0.0f}; }
 
-struct FixedCorner {
-  std::int64_t x, y;  // 1/256 pixel, y down
-};
-
 raster::EdgeFunction gl_edge(const FixedCorner& a, const FixedCorner& b, int height) {
   const std::int64_t dcdx = a.y - b.y, dcdy = a.x - b.x;
   std::int64_t c = dcdx * a.x - dcdy * a.y;
@@ -105,18 +101,7 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
 
   // Fragments stay inside the viewport (lines and points are not cut in x and y, see
   // tnl/clip.cpp), the drawable and, when enabled, the scissor box.
-  const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.width())); };
-  const auto clamp_y = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb_.height())); };
-  const ViewportState& view = ctx.viewport;
-  clip_ = raster::Rect{clamp_x(view.x), clamp_y(view.y), clamp_x(static_cast<long>(view.x) + view.width),
-                       clamp_y(static_cast<long>(view.y) + view.height)};
-  if (ctx.enabled[GL_SCISSOR_TEST]) {
-    const ScissorState& s = ctx.scissor;
-    clip_.x0 = std::max(clip_.x0, clamp_x(s.x));
-    clip_.y0 = std::max(clip_.y0, clamp_y(s.y));
-    clip_.x1 = std::min(clip_.x1, clamp_x(static_cast<long>(s.x) + s.width));
-    clip_.y1 = std::min(clip_.y1, clamp_y(static_cast<long>(s.y) + s.height));
-  }
+  clip_ = window_rect(ctx, true);
 
   const ViewportState& vp = ctx.viewport;
   const float half_w = 0.5f * static_cast<float>(vp.width);
@@ -152,6 +137,26 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
+}
+
+raster::Rect window_rect(const Context& ctx, bool within_viewport) {
+  const Framebuffer& fb = ctx.framebuffer;
+  const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb.width())); };
+  const auto clamp_y = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb.height())); };
+  const auto box = [&](long x, long y, long w, long h) {
+    return raster::Rect{clamp_x(x), clamp_y(y), clamp_x(x + w), clamp_y(y + h)};
+  };
+  raster::Rect r{0, 0, fb.width(), fb.height()};
+  if (within_viewport) {
+    const ViewportState& v = ctx.viewport;
+    r = box(v.x, v.y, v.width, v.height);
+  }
+  if (ctx.enabled[GL_SCISSOR_TEST]) {
+    const ScissorState& s = ctx.scissor;
+    const raster::Rect b = box(s.x, s.y, s.width, s.height);
+    r = raster::Rect{std::max(r.x0, b.x0), std::max(r.y0, b.y0), std::min(r.x1, b.x1), std::min(r.y1, b.y1)};
+  }
+  return r;
 }
 
 WindowVertex Setup::to_window(const ClipVertex& v) const {
@@ -214,7 +219,7 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
 
   const GLenum mode = front ? front_mode_ : back_mode_;
   if (mode == GL_FILL) {
-    if (area != 0) fill_triangle(v, offset_fill_ ? polygon_offset(v) : 0.0f);
+    if (area != 0) fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
     return;
   }
   const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
@@ -232,11 +237,10 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
 }
 
-void Setup::fill_triangle(const WindowVertex* vin[3], float z_offset) {
+void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area,
+                          float z_offset) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
-  FixedCorner p[3];
-  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
-  const std::int64_t area = (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
   if (area < 0) {
     // llvmpipe (provoking vertex last) rotates a clockwise triangle to (v1, v0, v2).
     std::swap(p[0], p[1]);

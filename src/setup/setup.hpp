@@ -13,11 +13,22 @@
 
 #include <GL/gl.h>
 
+#include <cstdint>
+
 namespace mgl {
 struct Context;
 }
 
 namespace mgl::setup {
+
+// A window position snapped to llvmpipe's fixed point: 1/256 pixel, y down.
+struct FixedCorner {
+  std::int64_t x, y;
+};
+
+// The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
+// or not (glClear), within the scissor box when the scissor test is on.
+raster::Rect window_rect(const Context& ctx, bool within_viewport);
 
 class Setup {
  public:
@@ -43,7 +54,8 @@ class Setup {
   const raster::RasterState& state() const { return state_; }
 
  private:
-  void fill_triangle(const WindowVertex* v[3], float z_offset);
+  // `snapped` are v's positions in fixed point and `area` their signed area (nonzero).
+  void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
   float polygon_offset(const WindowVertex* v[3]) const;

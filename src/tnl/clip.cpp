@@ -16,12 +16,13 @@ constexpr int kMaxPolygon = 3 + kPlaneCount;
 // Signed distance to plane p (inside when >= 0), in Mesa's plane order: w - x, w + x,
 // w - y, w + y, w + z, w - z, then the user planes. The order decides which cut
 // comes first where a triangle crosses several planes.
-float plane_distance(const ClipVertex& v, int p) {
+// `guard` widens the x and y planes (lines and points, see kLineGuardBand).
+float plane_distance(const ClipVertex& v, int p, float guard = 1.0f) {
   if (p >= kViewPlanes) return v.clip_distance[static_cast<std::size_t>(p - kViewPlanes)];
   const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
   if (p >= 4) return (p & 1) ? c.w - coord : c.w + coord;
-  return (p & 1) ? c.w + coord : c.w - coord;
+  return (p & 1) ? guard * c.w + coord : guard * c.w - coord;  // guard * w is exact
 }
 
 unsigned outcode(const ClipVertex& v, unsigned active) {
@@ -66,12 +67,7 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
 // their ends inside the window are the application's own, not cut ones.
 constexpr float kLineGuardBand = 16.0f;
 
-float guarded_distance(const ClipVertex& v, int p) {
-  if (p >= 4) return plane_distance(v, p);
-  const glm::vec4& c = v.position;
-  const float coord = c[p >> 1];
-  return (p & 1) ? kLineGuardBand * c.w + coord : kLineGuardBand * c.w - coord;
-}
+float guarded_distance(const ClipVertex& v, int p) { return plane_distance(v, p, kLineGuardBand); }
 
 }  // namespace
 

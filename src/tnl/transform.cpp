@@ -1,6 +1,7 @@
 #include "tnl/transform.hpp"
 
 #include "state/context.hpp"
+#include "util/clamp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,11 +32,10 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
     // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
     // (NaN becomes 0).
     const glm::vec4& c = batch.color[i];
-    const auto clamp01 = [](float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; };
-    v.varying[kVaryingColorR] = clamp01(c.r);
-    v.varying[kVaryingColorG] = clamp01(c.g);
-    v.varying[kVaryingColorB] = clamp01(c.b);
-    v.varying[kVaryingColorA] = clamp01(c.a);
+    v.varying[kVaryingColorR] = clamp_unit(c.r);
+    v.varying[kVaryingColorG] = clamp_unit(c.g);
+    v.varying[kVaryingColorB] = clamp_unit(c.b);
+    v.varying[kVaryingColorA] = clamp_unit(c.a);
     v.point_size = fixed_size;
     if (!need_eye) continue;
     const glm::vec4 eye = modelview * p;

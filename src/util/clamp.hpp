@@ -1,0 +1,8 @@
+// Clamping to [0, 1] with NaN going to 0, as GL's colour clamps (and Mesa) treat it.
+#pragma once
+
+namespace mgl {
+
+inline float clamp_unit(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+}  // namespace mgl
