@@ -162,8 +162,10 @@ bool equals_expected(const Entry& e) {
 }
 
 std::string shown(const Entry& e) {
-  return e.values.size() > 32 ? std::string("[") + std::to_string(e.values.size()) + " values]"
-                              : format_values(e.kind, e.values, e.text);
+  if (e.values.size() <= 32) return format_values(e.kind, e.values, e.text);
+  std::string s = "[";
+  s.append(std::to_string(e.values.size())).append(" values]");
+  return s;
 }
 
 }  // namespace
