@@ -7,6 +7,17 @@
 #   textbook/ the textbook algorithms (include/minigl/textbook.h) and their worked examples
 find_package(Catch2 REQUIRED)
 include(Catch)
+
+# Catch2's main is large and slow to build, and identical for every test program: one
+# object library serves them all. It needs no sanitizer instrumentation (the code under
+# test is instrumented in its own objects), and GCC 12 warns about libstdc++'s <regex>
+# inside it (-Wmaybe-uninitialized, a false positive in a system header).
+add_library(mgl_catch_main OBJECT catch_main.cpp)
+target_link_libraries(mgl_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(mgl_catch_main PRIVATE -Wno-maybe-uninitialized)
+if(MINIGL_SANITIZE)
+  target_compile_options(mgl_catch_main PRIVATE -fno-sanitize=all -O1)
+endif()
 foreach(dir harness scenes render api install textbook)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

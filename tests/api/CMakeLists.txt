@@ -8,7 +8,7 @@
 find_package(Threads REQUIRED)
 
 add_executable(api_tests
-  main.cpp
+  $<TARGET_OBJECTS:mgl_catch_main>
   api_log.cpp
   differential_test.cpp
   context_api_test.cpp
@@ -18,7 +18,4 @@ mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_rob
 # The tests of miniGL's own API see miniGL's headers; the driver sees no GL header.
 target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG)
 add_dependencies(api_tests minigl_gl_header)
-# GCC 12 warns (-Wmaybe-uninitialized) inside Catch2's use of std::regex when built with
-# the sanitizers: a false positive in a third-party header, silenced for its main only.
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 catch_discover_tests(api_tests TEST_PREFIX "api: ")

@@ -28,7 +28,7 @@ add_dependencies(mgl_harness mgl_harness_render_minigl mgl_harness_render_mesa)
 
 # Self-tests of the harness: comparison arithmetic on synthetic images, both registries
 # agreeing, and the Mesa side really being llvmpipe.
-add_executable(harness_selftest harness_selftest.cpp selftest_main.cpp)
+add_executable(harness_selftest harness_selftest.cpp $<TARGET_OBJECTS:mgl_catch_main>)
 mgl_add_scenes(harness_selftest selftest_scenes.cpp)
 target_link_libraries(harness_selftest PRIVATE mgl_harness Catch2::Catch2)
 catch_discover_tests(harness_selftest TEST_PREFIX "harness: ")

@@ -2,7 +2,7 @@
 # compared pixel by pixel (never against stored images). Each Catch2 test case is its
 # own CTest test; failures leave images in ${CMAKE_BINARY_DIR}/test-output.
 add_executable(render_tests
-  main.cpp
+  $<TARGET_OBJECTS:mgl_catch_main>
   render_check.cpp
   coverage_test.cpp
   smooth_depth_test.cpp

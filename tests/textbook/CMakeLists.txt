@@ -5,7 +5,7 @@
 # The test sources see only <minigl/textbook.h> (no GL header); the scenes are compiled
 # twice by mgl_add_scenes, against miniGL's and Mesa's GL headers.
 add_executable(textbook_tests
-  main.cpp
+  $<TARGET_OBJECTS:mgl_catch_main>
   lines_test.cpp
   viewing_test.cpp
   fill_test.cpp
