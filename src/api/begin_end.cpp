@@ -19,8 +19,13 @@ void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   if (!ctx || !ctx->inside_begin_end()) return;
   VertexBatch& b = ctx->batch;
   b.position.emplace_back(x, y, z, w);
-  b.color.push_back(ctx->current.color);
-  b.edge_flag.push_back(ctx->current.edge_flag ? 1 : 0);
+  const CurrentState& c = ctx->current;
+  b.color.push_back(c.color);
+  b.secondary_color.push_back(c.secondary_color);
+  b.normal.push_back(c.normal);
+  b.texcoord.push_back(c.texcoord);
+  b.fog_coord.push_back(c.fog_coord);
+  b.edge_flag.push_back(c.edge_flag ? 1 : 0);
 }
 
 template <typename T>

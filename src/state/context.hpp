@@ -117,6 +117,8 @@ struct HintState {
 
 struct CurrentState {
   glm::vec4 color{1.0f};
+  glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
+  GLfloat fog_coord = 0.0f;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
   bool edge_flag = true;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <GL/gl.h>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -20,12 +21,20 @@ struct VertexBatch {
   GLenum mode = GL_POINTS;
   std::vector<glm::vec4> position;  // object coordinates
   std::vector<glm::vec4> color;     // primary colour, as current when the vertex was issued
+  std::vector<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
+  std::vector<glm::vec3> normal;    // object-space normal (lighting, issue #6)
+  std::vector<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
+  std::vector<float> fog_coord;     // GL 1.4 fog coordinate
   std::vector<std::uint8_t> edge_flag;
 
   std::size_t size() const { return position.size(); }
   void clear() {
     position.clear();
     color.clear();
+    secondary_color.clear();
+    normal.clear();
+    texcoord.clear();
+    fog_coord.clear();
     edge_flag.clear();
   }
 };
