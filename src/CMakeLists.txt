@@ -44,6 +44,8 @@ add_library(minigl_objects OBJECT
   tnl/assemble.cpp
   tnl/clip.cpp
   setup/setup.cpp
+  backend/tiles.cpp
+  backend/workers.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp
   surface/png.cpp

@@ -44,6 +44,7 @@ typedef struct MGLconfig {
 #define MGL_STENCIL_BITS 0x23
 #define MGL_ACCUM_BITS 0x24
 #define MGL_DOUBLE_BUFFER 0x25
+#define MGL_THREADS 0x26 /* worker threads that rasterize the context's tiles */
 
 /* Fills *config with the default: depth 24, stencil 8, no accumulation, single buffered. */
 MGL_CONTEXT_API void mglDefaultConfig(MGLconfig *config);
@@ -75,6 +76,12 @@ MGL_CONTEXT_API int mglReadColor(MGLcontext *ctx, unsigned char *rgba);
 /* Completes all rendering, then copies the depth buffer, bottom row first, as values
  * scaled to the full 32-bit range (as glReadPixels with GL_UNSIGNED_INT does). */
 MGL_CONTEXT_API int mglReadDepth(MGLcontext *ctx, unsigned int *depth);
+
+/* Sets how many threads rasterize ctx's tiles (1: only the calling thread; 0: the default,
+ * the MINIGL_THREADS environment variable if set, else one per core). With ctx NULL, sets
+ * the default for contexts created afterwards (0 restores the environment's). The image
+ * is the same whatever the count. Returns 0 for a negative count. */
+MGL_CONTEXT_API int mglSetThreads(MGLcontext *ctx, int threads);
 
 /* Writes the colour buffer to a PNG file (top row first, as images are viewed). */
 MGL_CONTEXT_API int mglWritePNG(MGLcontext *ctx, const char *path);

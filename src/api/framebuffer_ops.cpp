@@ -84,23 +84,27 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (!fb.attached()) return;
   // § 4.2.3: the scissor test bounds the cleared region; the viewport does not.
   const raster::Rect r = setup::window_rect(*ctx, false);
-  const int x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1;
-  if (x0 >= x1 || y0 >= y1) return;
-  const std::size_t w = static_cast<std::size_t>(x1 - x0);
+  if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+  backend::ClearCommand clear;
+  clear.rect = r;
   if (mask & GL_COLOR_BUFFER_BIT) {
     const glm::vec4& c = ctx->color_buffer.clear_color;
-    const std::uint32_t packed = pack_rgba8(c.r, c.g, c.b, c.a);
-    for (int y = y0; y < y1; ++y) std::fill_n(fb.color_row(y) + x0, w, packed);
+    clear.color = true;
+    clear.color_value = pack_rgba8(c.r, c.g, c.b, c.a);
   }
   // The depth write mask applies to clears too (§ 4.2.3).
   if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.write_mask) {
     // Mesa packs the clear value rounding to nearest (util_pack_z), fragments truncate.
-    const std::uint32_t z =
+    clear.depth = true;
+    clear.depth_value =
         static_cast<std::uint32_t>(std::llround(std::clamp(ctx->depth.clear, 0.0, 1.0) * fb.depth_max()));
-    for (int y = y0; y < y1; ++y) std::fill_n(fb.depth_row(y) + x0, w, z);
   }
-  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil())
-    for (int y = y0; y < y1; ++y) std::fill_n(fb.stencil_row(y) + x0, w, std::uint8_t{0});
+  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil()) {
+    clear.stencil = true;
+    clear.stencil_value = 0;
+  }
+  // Deferred like drawing: a tile command, run in order with the primitives binned.
+  if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
@@ -123,6 +127,7 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     return;
   }
   if (!pixels || !fb.attached() || width == 0 || height == 0) return;
+  ctx->bins.flush();
 
   const PixelStoreState& ps = ctx->pack;
   const int size = type_size(type);

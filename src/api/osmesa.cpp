@@ -117,6 +117,7 @@ MGL_EXPORT GLboolean mglOSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLin
     if (buffer) *buffer = nullptr;
     return GL_FALSE;
   }
+  c->gl.bins.flush();  // the caller reads the buffer next
   mgl::Framebuffer& fb = c->gl.framebuffer;
   if (width) *width = fb.width();
   if (height) *height = fb.height();
@@ -134,6 +135,7 @@ MGL_EXPORT GLboolean mglOSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLin
     if (buffer) *buffer = nullptr;
     return GL_FALSE;
   }
+  c->gl.bins.flush();  // the caller reads the buffer next
   if (width) *width = c->width;
   if (height) *height = c->height;
   if (format) *format = OSMESA_RGBA;

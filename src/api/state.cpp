@@ -101,8 +101,14 @@ MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
   }
 }
 
-MGLAPI void APIENTRY mglFlush(void) { api::context_outside_begin_end(); }
-MGLAPI void APIENTRY mglFinish(void) { api::context_outside_begin_end(); }
+// Both complete the deferred rendering: with the rasterization done on the calling
+// thread's flush, glFlush cannot promise less than glFinish without a thread of its own.
+MGLAPI void APIENTRY mglFlush(void) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+}
+MGLAPI void APIENTRY mglFinish(void) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+}
 
 // --- Viewport and depth range (§ 2.11.1) ---
 

@@ -92,7 +92,7 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
 
 }  // namespace
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
+Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
@@ -137,6 +137,16 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
+}
+
+// Primitives go to the tile bins (src/backend); the state snapshot is added once, when
+// the first primitive of this Setup is binned, and again only after a flush.
+void Setup::emit(const raster::EdgePrimitive& prim) {
+  if (slot_epoch_ != bins_.epoch()) {
+    slot_ = bins_.add_state(state_, clip_);
+    slot_epoch_ = bins_.epoch();
+  }
+  bins_.add_primitive(slot_, prim);
 }
 
 raster::Rect window_rect(const Context& ctx, bool within_viewport) {
@@ -280,7 +290,7 @@ void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner sn
       in.varying[k] = plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
                             v[2]->varying[k] * v[2]->oow);
   }
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  emit(prim);
 }
 
 void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
@@ -440,7 +450,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
     in.oow = line_plane(a.oow, b.oow);
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
   }
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  emit(prim);
 }
 
 // Points as llvmpipe draws GL's legacy (non-sprite) points (§ 3.3): a square of integer
@@ -478,7 +488,7 @@ void Setup::point(const WindowVertex& v) {
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
   for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v.varying[k]);
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  emit(prim);
 }
 
 }  // namespace mgl::setup

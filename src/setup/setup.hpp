@@ -18,6 +18,9 @@
 namespace mgl {
 struct Context;
 }
+namespace mgl::backend {
+class TileBins;
+}
 
 namespace mgl::setup {
 
@@ -59,8 +62,12 @@ class Setup {
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
   float polygon_offset(const WindowVertex* v[3]) const;
+  void emit(const raster::EdgePrimitive& prim);
 
   Framebuffer& fb_;
+  backend::TileBins& bins_;
+  std::uint32_t slot_ = 0;         // state_'s slot in the bins ...
+  std::uint64_t slot_epoch_ = 0;   // ... valid while the bins' epoch is this one
   raster::RasterState state_;
   raster::Rect clip_;
   // Viewport transform, in the y-down form Mesa's state tracker gives gallium.

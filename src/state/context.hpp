@@ -7,6 +7,7 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
+#include "backend/tiles.hpp"
 #include "state/capabilities.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
@@ -130,6 +131,9 @@ struct Context {
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
   Framebuffer framebuffer;
+  // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
+  // the framebuffer calls bins.flush() first.
+  backend::TileBins bins{framebuffer};
   bool ever_current = false;  // the first MakeCurrent sets the viewport to the drawable
 
   GLenum error = GL_NO_ERROR;

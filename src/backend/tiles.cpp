@@ -1,0 +1,145 @@
+#include "backend/tiles.hpp"
+
+#include "backend/workers.hpp"
+
+#include <algorithm>
+
+namespace mgl::backend {
+
+namespace {
+
+// Bin memory limits: past either, the bins are flushed and binning starts again. They
+// bound the memory held for deferred work (primitives of a few hundred bytes each) and
+// keep it small enough to stay in the cache between binning and rasterization.
+constexpr std::size_t kMaxPrimitiveBytes = std::size_t{4} << 20;
+constexpr std::size_t kMaxEntries = std::size_t{1} << 20;
+
+raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
+  return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+bool empty(const raster::Rect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
+
+// Whether some pixel centre of r may be inside every edge: each edge function's largest
+// value over r's pixel centres must be non-negative (a necessary condition, exact per
+// edge, so a tile is only skipped when the rasterizer would draw nothing in it).
+bool may_cover(const raster::EdgePrimitive& p, const raster::Rect& r) {
+  for (int i = 0; i < p.edge_count; ++i) {
+    const raster::EdgeFunction& e = p.edge[static_cast<std::size_t>(i)];
+    const std::int64_t x = e.dx > 0 ? r.x1 - 1 : r.x0, y = e.dy > 0 ? r.y1 - 1 : r.y0;
+    if (e.c + e.dx * x + e.dy * y < 0) return false;
+  }
+  return true;
+}
+
+void clear_rect(Framebuffer& fb, const ClearCommand& c, const raster::Rect& r) {
+  const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
+  if (c.color)
+    for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.color_row(y) + r.x0, w, c.color_value);
+  if (c.depth)
+    for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.depth_row(y) + r.x0, w, c.depth_value);
+  if (c.stencil)
+    for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.stencil_row(y) + r.x0, w, c.stencil_value);
+}
+
+}  // namespace
+
+TileBins::TileBins(Framebuffer& fb) : fb_(fb), threads_(default_thread_count()) {}
+
+void TileBins::set_threads(int threads) { threads_ = threads > 0 ? threads : default_thread_count(); }
+
+void TileBins::fit_grid() {
+  if (fb_.width() == width_ && fb_.height() == height_) return;
+  width_ = fb_.width();
+  height_ = fb_.height();
+  cols_ = (width_ + kTileSize - 1) / kTileSize;
+  rows_ = (height_ + kTileSize - 1) / kTileSize;
+  bins_.resize(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_));
+}
+
+raster::Rect TileBins::tile_rect(int tx, int ty) const {
+  return raster::Rect{tx * kTileSize, ty * kTileSize, std::min((tx + 1) * kTileSize, width_),
+                      std::min((ty + 1) * kTileSize, height_)};
+}
+
+std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster::Rect& clip) {
+  fit_grid();
+  states_.push_back(StateSlot{state, clip});
+  return static_cast<std::uint32_t>(states_.size() - 1);
+}
+
+void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
+  const raster::Rect r = intersect(prim.bounds, states_[slot].clip);
+  if (empty(r)) return;
+  const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
+  const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
+  const auto index = static_cast<std::uint32_t>(prims_.size());
+  bool binned = false;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      // A primitive within one tile always covers something of it (its bounds are
+      // tight); across tiles, skip those its edges miss.
+      if ((tx0 != tx1 || ty0 != ty1) && !may_cover(prim, intersect(r, tile_rect(tx, ty)))) continue;
+      bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
+      ++entries_;
+      binned = true;
+    }
+  }
+  if (!binned) return;
+  prims_.push_back(BinnedPrimitive{prim, slot});
+  // Past the limits, flush; the caller sees the new epoch and adds its state again.
+  if (prims_.size() * sizeof(BinnedPrimitive) >= kMaxPrimitiveBytes || entries_ >= kMaxEntries) flush();
+}
+
+void TileBins::add_clear(const ClearCommand& clear) {
+  fit_grid();
+  const raster::Rect r = intersect(clear.rect, raster::Rect{0, 0, width_, height_});
+  if (empty(r)) return;
+  const auto index = static_cast<std::uint32_t>(clears_.size()) | kClearBit;
+  clears_.push_back(clear);
+  // A clear of every buffer the drawable has over a whole tile makes what the tile's
+  // bin held so far invisible: the bin restarts with the clear.
+  const bool all = clear.color && (clear.depth || !fb_.has_depth()) && (clear.stencil || !fb_.has_stencil());
+  for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
+    for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) {
+      const raster::Rect t = tile_rect(tx, ty);
+      std::vector<std::uint32_t>& bin = bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)];
+      if (all && r.x0 <= t.x0 && r.y0 <= t.y0 && r.x1 >= t.x1 && r.y1 >= t.y1) bin.clear();
+      bin.push_back(index);
+      ++entries_;
+    }
+  }
+  if (entries_ >= kMaxEntries) flush();
+}
+
+void TileBins::run_tile(int tile) {
+  std::vector<std::uint32_t>& bin = bins_[static_cast<std::size_t>(tile)];
+  const raster::Rect t = tile_rect(tile % cols_, tile / cols_);
+  for (const std::uint32_t entry : bin) {
+    if (entry & kClearBit) {
+      const ClearCommand& c = clears_[entry & ~kClearBit];
+      const raster::Rect r = intersect(c.rect, t);
+      if (!empty(r)) clear_rect(fb_, c, r);
+      continue;
+    }
+    const BinnedPrimitive& p = prims_[entry];
+    const StateSlot& s = states_[p.slot];
+    raster::draw_edge_primitive(s.state, p.prim, fb_, intersect(s.clip, t));
+  }
+  bin.clear();
+}
+
+void TileBins::flush() {
+  if (pending()) {
+    run_parallel(
+        threads_, static_cast<int>(bins_.size()),
+        [](void* self, int tile) { static_cast<TileBins*>(self)->run_tile(tile); }, this);
+  }
+  prims_.clear();
+  clears_.clear();
+  states_.clear();
+  entries_ = 0;
+  ++epoch_;
+}
+
+}  // namespace mgl::backend
