@@ -17,3 +17,10 @@ catch_discover_tests(render_tests TEST_PREFIX "render: ")
 # A command-line companion for investigating failures by hand (not a test).
 add_executable(render_compare render_compare.cpp)
 target_link_libraries(render_compare PRIVATE mgl_harness mgl_core_scenes)
+
+# Thread-count determinism of the binned back end: miniGL against itself, every scene of
+# the core and textbook registries with 1, 2 and 8 worker threads.
+add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_determinism_test.cpp)
+mgl_add_scenes(thread_determinism_test ${PROJECT_SOURCE_DIR}/tests/textbook/textbook_scenes.cpp)
+target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes minigl_headers Catch2::Catch2)
+catch_discover_tests(thread_determinism_test TEST_PREFIX "render: ")
