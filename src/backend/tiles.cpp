@@ -112,28 +112,52 @@ void TileBins::add_clear(const ClearCommand& clear) {
   if (entries_ >= kMaxEntries) flush();
 }
 
-void TileBins::run_tile(int tile) {
-  std::vector<std::uint32_t>& bin = bins_[static_cast<std::size_t>(tile)];
-  const raster::Rect t = tile_rect(tile % cols_, tile / cols_);
-  for (const std::uint32_t entry : bin) {
-    if (entry & kClearBit) {
-      const ClearCommand& c = clears_[entry & ~kClearBit];
-      const raster::Rect r = intersect(c.rect, t);
-      if (!empty(r)) clear_rect(fb_, c, r);
-      continue;
-    }
-    const BinnedPrimitive& p = prims_[entry];
-    const StateSlot& s = states_[p.slot];
-    raster::draw_edge_primitive(s.state, p.prim, fb_, intersect(s.clip, t));
+void TileBins::run_command(std::uint32_t entry, const raster::Rect& t) {
+  if (entry & kClearBit) {
+    const ClearCommand& c = clears_[entry & ~kClearBit];
+    const raster::Rect r = intersect(c.rect, t);
+    if (!empty(r)) clear_rect(fb_, c, r);
+    return;
   }
-  bin.clear();
+  const BinnedPrimitive& p = prims_[entry];
+  const StateSlot& s = states_[p.slot];
+  raster::draw_edge_primitive(s.state, p.prim, fb_, intersect(s.clip, t));
+}
+
+// One row of tiles. A clear that every tile it reaches in the row has as its first
+// command is done first over whole rows of pixels: memset speed, where tile-wide rows
+// would cost a page (TLB entry) per row of every tile. The tiles' own commands follow,
+// tile by tile, while the band is still in the cache.
+void TileBins::run_band(int ty) {
+  std::vector<std::uint32_t>* bins = &bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
+  const raster::Rect band{0, ty * kTileSize, width_, std::min((ty + 1) * kTileSize, height_)};
+  std::size_t skip = 0;
+  if (!bins[0].empty() && (bins[0][0] & kClearBit)) {
+    const std::uint32_t lead = bins[0][0];
+    const ClearCommand& c = clears_[lead & ~kClearBit];
+    bool common = true;
+    for (int tx = 1; tx < cols_ && common; ++tx)
+      if (c.rect.x1 > tx * kTileSize) common = !bins[tx].empty() && bins[tx][0] == lead;
+    if (common) {
+      const raster::Rect r = intersect(c.rect, band);
+      if (!empty(r)) clear_rect(fb_, c, r);
+      skip = 1;
+    }
+  }
+  for (int tx = 0; tx < cols_; ++tx) {
+    std::vector<std::uint32_t>& bin = bins[tx];
+    if (bin.size() > skip) {
+      const raster::Rect t = tile_rect(tx, ty);
+      for (std::size_t i = skip; i < bin.size(); ++i) run_command(bin[i], t);
+    }
+    bin.clear();
+  }
 }
 
 void TileBins::flush() {
   if (pending()) {
     run_parallel(
-        threads_, static_cast<int>(bins_.size()),
-        [](void* self, int tile) { static_cast<TileBins*>(self)->run_tile(tile); }, this);
+        threads_, rows_, [](void* self, int ty) { static_cast<TileBins*>(self)->run_band(ty); }, this);
   }
   prims_.clear();
   clears_.clear();

@@ -2,8 +2,8 @@
 // bins of the screen tiles it touches, glClear appends a clear command to the bins it
 // covers, and nothing is drawn until a flush point (glFinish, glFlush, glReadPixels, any
 // read or rebinding of the framebuffer, context destruction, or the bins' memory limit).
-// A flush rasterizes the tiles on the worker pool: a tile's commands run in submission
-// order on one thread and tiles share no pixel, so the bytes written do not depend on
+// A flush rasterizes rows of tiles on the worker pool: a tile's commands run in
+// submission order on one thread and tiles share no pixel, so the bytes written do not depend on
 // the thread count or on which thread takes which tile.
 //
 // All storage (primitives, state snapshots, bins) is reused from flush to flush and
@@ -55,8 +55,8 @@ class TileBins {
   void set_threads(int threads);
   int threads() const { return threads_; }
 
-  // One tile's work (public for the worker pool's trampoline).
-  void run_tile(int tile);
+  // One row of tiles: a job of the worker pool (public for its trampoline).
+  void run_band(int ty);
 
  private:
   struct StateSlot {
@@ -71,6 +71,7 @@ class TileBins {
   static constexpr std::uint32_t kClearBit = 0x80000000u;
 
   void fit_grid();
+  void run_command(std::uint32_t entry, const raster::Rect& tile);
   raster::Rect tile_rect(int tx, int ty) const;
 
   Framebuffer& fb_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
@@ -28,9 +29,12 @@ int environment_threads() {
   return threads;
 }
 
-// Workers sleep on a condition variable between flushes; a flush publishes its job
-// under the mutex with a new generation number, and each worker it wants claims jobs
-// through one atomic counter until none is left.
+// Workers sleep on a condition variable between flushes. A flush publishes its job
+// under the mutex and wakes them; jobs are claimed through one atomic word holding the
+// flush's generation (high half) and the next job index (low half), so a worker that
+// wakes late, after its flush has ended, can never claim a job of a later flush. The
+// caller claims jobs too and waits only for jobs still running, not for workers that
+// have not woken yet (on a loaded machine that may take milliseconds).
 class Pool {
  public:
   ~Pool() {
@@ -49,6 +53,7 @@ class Pool {
       return;
     }
     std::lock_guard serial(run_mutex_);
+    std::uint64_t generation;
     {
       std::lock_guard lock(mutex_);
       while (static_cast<int>(threads_.size()) < threads - 1) {
@@ -58,35 +63,48 @@ class Pool {
       job_ = job;
       data_ = data;
       count_ = count;
-      next_.store(0, std::memory_order_relaxed);
+      done_count_.store(0, std::memory_order_relaxed);
       wanted_ = threads - 1;
-      busy_ = threads - 1;
-      ++generation_;
+      generation = ++generation_;
+      next_.store(generation << 32, std::memory_order_release);
     }
     wake_.notify_all();
-    claim();
+    claim(generation, job, data, count);
+    if (done_count_.load(std::memory_order_acquire) == count) return;
     std::unique_lock lock(mutex_);
-    done_.wait(lock, [this] { return busy_ == 0; });
+    done_.wait(lock, [&] { return done_count_.load(std::memory_order_acquire) == count; });
   }
 
  private:
-  void claim() {
-    for (int i = next_.fetch_add(1, std::memory_order_relaxed); i < count_;
-         i = next_.fetch_add(1, std::memory_order_relaxed))
-      job_(data_, i);
+  // Runs jobs of flush `generation` (whose parameters the caller read under the
+  // mutex) until none is left.
+  void claim(std::uint64_t generation, void (*job)(void*, int), void* data, int count) {
+    std::uint64_t word = next_.load(std::memory_order_acquire);
+    for (;;) {
+      if ((word >> 32) != generation || static_cast<int>(word & 0xFFFFFFFFu) >= count) return;
+      if (!next_.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel)) continue;
+      job(data, static_cast<int>(word & 0xFFFFFFFFu));
+      if (done_count_.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
+        std::lock_guard lock(mutex_);
+        done_.notify_one();
+      }
+      word = next_.load(std::memory_order_acquire);
+    }
   }
 
   void work(int index) {
-    unsigned long seen = 0;
+    std::uint64_t seen = 0;
     std::unique_lock lock(mutex_);
     for (;;) {
       wake_.wait(lock, [&] { return stop_ || (generation_ != seen && index < wanted_); });
       if (stop_) return;
       seen = generation_;
+      void (*job)(void*, int) = job_;
+      void* data = data_;
+      const int count = count_;
       lock.unlock();
-      claim();
+      claim(seen, job, data, count);
       lock.lock();
-      if (--busy_ == 0) done_.notify_one();
     }
   }
 
@@ -95,12 +113,14 @@ class Pool {
   std::condition_variable wake_, done_;
   std::vector<std::thread> threads_;
   bool stop_ = false;
-  unsigned long generation_ = 0;
-  int wanted_ = 0, busy_ = 0;
+  std::uint64_t generation_ = 0;
+  int wanted_ = 0;
+  // The current flush, written and read under mutex_.
   void (*job_)(void*, int) = nullptr;
   void* data_ = nullptr;
   int count_ = 0;
-  std::atomic<int> next_{0};
+  std::atomic<std::uint64_t> next_{0};
+  std::atomic<int> done_count_{0};
 };
 
 Pool& pool() {
