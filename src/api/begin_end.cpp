@@ -1,6 +1,10 @@
 // Immediate mode (GL 1.5 § 2.6-2.7): glBegin/glEnd and the per-vertex commands, glRect.
-// Each glVertex captures the current attributes into the context's vertex batch;
-// glEnd hands the batch to the one vertex path (tnl::draw_batch).
+// Each glVertex captures the current attributes into the context's vertex batch, which
+// goes to the one vertex path (tnl::draw_batch) in pieces of at most kPieceVertices:
+// the batch and its transformed vertices stay in the cache and a long glBegin/glEnd
+// needs no memory in proportion to its length. A finished pair of independent
+// primitives stays pending so that the next pair of the same mode joins it, as Mesa's
+// vbo module merges them (api/entry.hpp).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "tnl/assemble.hpp"
@@ -13,19 +17,56 @@ namespace {
 
 bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
+// A multiple of every primitive's vertex count (1, 2, 3, 4) and even, so that pieces
+// of strips keep their winding parity.
+constexpr std::size_t kPieceVertices = 1020;
+
+// Vertices per primitive of the modes whose primitives share no vertex (those Mesa
+// merges across glBegin/glEnd pairs), else 0.
+std::size_t independent_size(GLenum mode) {
+  switch (mode) {
+    case GL_POINTS: return 1;
+    case GL_LINES: return 2;
+    case GL_TRIANGLES: return 3;
+    case GL_QUADS: return 4;
+    default: return 0;
+  }
+}
+
+// Draws the batch and keeps, at its front, vertex 0 if `keep_first` and the last
+// `keep_last` vertices: those the primitives continuing past the piece still need.
+void draw_piece(Context& ctx, bool keep_first, std::size_t keep_last) {
+  tnl::draw_batch(ctx, ctx.batch);
+  ctx.batch.keep(keep_first, keep_last);
+}
+
+// The batch holds a multiple of kPieceVertices: draw it as a piece where the mode allows.
+void batch_full(Context& ctx) {
+  switch (ctx.batch.mode) {
+    case GL_POINTS:
+    case GL_LINES:
+    case GL_TRIANGLES:
+    case GL_QUADS: return draw_piece(ctx, false, 0);  // whole primitives only, by kPieceVertices
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP: return draw_piece(ctx, false, 2);
+    case GL_TRIANGLE_FAN: return draw_piece(ctx, true, 1);
+    case GL_LINE_STRIP:
+      // The stipple pattern runs on along the strip inside one Setup: unsplit.
+      if (ctx.enabled[GL_LINE_STIPPLE]) return;
+      return draw_piece(ctx, false, 1);
+    default: return;  // loops and polygons close on their first vertex: unsplit
+  }
+}
+
 void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   Context* ctx = api::context();
   // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
   if (!ctx || !ctx->inside_begin_end()) return;
   VertexBatch& b = ctx->batch;
-  b.position.emplace_back(x, y, z, w);
   const CurrentState& c = ctx->current;
-  b.color.push_back(c.color);
-  b.secondary_color.push_back(c.secondary_color);
-  b.normal.push_back(c.normal);
-  b.texcoord.push_back(c.texcoord);
-  b.fog_coord.push_back(c.fog_coord);
-  b.edge_flag.push_back(c.edge_flag ? 1 : 0);
+  b.append(glm::vec4(x, y, z, w), c.color, c.secondary_color, c.normal, c.texcoord, c.fog_coord, c.edge_flag);
+  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0) [[unlikely]]
+    batch_full(*ctx);
 }
 
 template <typename T>
@@ -82,6 +123,11 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   if (!valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->begin_mode = mode;
+  if (ctx->batch_pending) {
+    ctx->batch_pending = false;
+    if (ctx->batch.mode == mode) return;  // the pending batch goes on
+    tnl::draw_batch(*ctx, ctx->batch);
+  }
   ctx->batch.clear();
   ctx->batch.mode = mode;
 }
@@ -91,8 +137,20 @@ MGLAPI void APIENTRY mglEnd(void) {
   if (!ctx) return;
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   ctx->begin_mode = kOutsideBeginEnd;
-  tnl::draw_batch(*ctx, ctx->batch);
-  ctx->batch.clear();
+  VertexBatch& b = ctx->batch;
+  if (const std::size_t size = independent_size(b.mode)) {
+    b.truncate(b.size() - b.size() % size);  // an incomplete last primitive is dropped
+    ctx->batch_pending = b.size() > 0;
+    return;
+  }
+  tnl::draw_batch(*ctx, b);
+  b.clear();
+}
+
+void api::draw_pending_vertices(Context& ctx) {
+  ctx.batch_pending = false;
+  tnl::draw_batch(ctx, ctx.batch);
+  ctx.batch.clear();
 }
 
 // glVertex{234}{sifd}[v]

@@ -2,6 +2,7 @@
 // recording shared by all entry points.
 #include <minigl/minigl.h>
 
+#include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "api/context_object.hpp"
 #include "backend/workers.hpp"
@@ -69,7 +70,7 @@ void unimplemented(const char* gl_name) {
 bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxViewportDim || height > kMaxViewportDim) return false;
   Context& ctx = c->gl;
-  ctx.bins.flush();  // pending work belongs to the buffer bound so far
+  mgl::api::flush(ctx);  // pending work belongs to the buffer bound so far
   c->front = buffer;
   c->width = width;
   c->height = height;
@@ -122,14 +123,14 @@ MGL_CONTEXT_API MGLcontext* mglCreateContext(const MGLconfig* config) {
 
 MGL_CONTEXT_API void mglDestroyContext(MGLcontext* ctx) {
   if (!ctx) return;
-  ctx->gl.bins.flush();  // the caller's buffer receives what was drawn
+  mgl::api::flush(ctx->gl);  // the caller's buffer receives what was drawn
   if (mgl::current_context() == &ctx->gl) mgl::set_current_context(nullptr);
   delete ctx;
 }
 
 MGL_CONTEXT_API int mglMakeCurrent(MGLcontext* ctx, void* buffer, int width, int height) {
   // Releasing or switching contexts completes the old one's rendering.
-  if (Context* old = mgl::current_context(); old && old != (ctx ? &ctx->gl : nullptr)) old->bins.flush();
+  if (Context* old = mgl::current_context(); old && old != (ctx ? &ctx->gl : nullptr)) mgl::api::flush(*old);
   if (!ctx) {
     mgl::set_current_context(nullptr);
     return 1;
@@ -164,7 +165,7 @@ MGL_CONTEXT_API int mglSetThreads(MGLcontext* ctx, int threads) {
     mgl::backend::set_default_thread_count(threads);
     return 1;
   }
-  ctx->gl.bins.flush();
+  mgl::api::flush(ctx->gl);
   ctx->gl.bins.set_threads(threads);
   return 1;
 }
@@ -188,7 +189,7 @@ MGL_CONTEXT_API int mglGetContextInfo(MGLcontext* ctx, int pname, int* value) {
 
 MGL_CONTEXT_API int mglReadColor(MGLcontext* ctx, unsigned char* rgba) {
   if (!ctx || !rgba || !ctx->gl.framebuffer.attached()) return 0;
-  ctx->gl.bins.flush();
+  mgl::api::flush(ctx->gl);
   mgl::Framebuffer& fb = ctx->gl.framebuffer;
   const std::size_t row_bytes = static_cast<std::size_t>(fb.width()) * 4;
   for (int y = 0; y < fb.height(); ++y)
@@ -198,7 +199,7 @@ MGL_CONTEXT_API int mglReadColor(MGLcontext* ctx, unsigned char* rgba) {
 
 MGL_CONTEXT_API int mglReadDepth(MGLcontext* ctx, unsigned int* depth) {
   if (!ctx || !depth || !ctx->gl.framebuffer.attached() || !ctx->gl.framebuffer.has_depth()) return 0;
-  ctx->gl.bins.flush();
+  mgl::api::flush(ctx->gl);
   mgl::Framebuffer& fb = ctx->gl.framebuffer;
   const double scale = 4294967295.0 / static_cast<double>(fb.depth_max());
   for (int y = 0; y < fb.height(); ++y) {
@@ -218,7 +219,7 @@ MGL_CONTEXT_API int mglWritePNG(MGLcontext* ctx, const char* path) {
 
 MGL_CONTEXT_API void mglSwapBuffers(MGLcontext* ctx) {
   if (!ctx || !ctx->gl.config.double_buffer || !ctx->front) return;
-  ctx->gl.bins.flush();
+  mgl::api::flush(ctx->gl);
   mgl::Framebuffer& fb = ctx->gl.framebuffer;
   const int row_length = ctx->row_length > 0 ? ctx->row_length : ctx->width;
   auto* front = static_cast<std::uint32_t*>(ctx->front);

@@ -10,6 +10,20 @@
 
 namespace mgl::api {
 
+// Immediate mode keeps the vertices of a finished glBegin/glEnd pair of independent
+// primitives pending, so that the next pair of the same mode continues the same batch
+// (Mesa's vbo module merges such pairs into one draw; the split of a quad depends on
+// it). Any command that may not appear between glBegin and glEnd ends the batch first:
+// context_outside_begin_end() below draws what is pending (api/begin_end.cpp).
+void draw_pending_vertices(Context& ctx);
+
+// Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
+// tile bins flushed. Every read or rebinding of the framebuffer goes through here.
+inline void flush(Context& ctx) {
+  if (ctx.batch_pending) draw_pending_vertices(ctx);
+  ctx.bins.flush();
+}
+
 // The current context for a command that is legal anywhere (inside glBegin/glEnd too).
 inline Context* context() { return current_context(); }
 
@@ -21,6 +35,7 @@ inline Context* context_outside_begin_end(std::source_location where = std::sour
     record_error(*ctx, GL_INVALID_OPERATION, where);
     return nullptr;
   }
+  if (ctx && ctx->batch_pending) draw_pending_vertices(*ctx);
   return ctx;
 }
 

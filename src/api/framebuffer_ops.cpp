@@ -127,7 +127,7 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     return;
   }
   if (!pixels || !fb.attached() || width == 0 || height == 0) return;
-  ctx->bins.flush();
+  api::flush(*ctx);
 
   const PixelStoreState& ps = ctx->pack;
   const int size = type_size(type);

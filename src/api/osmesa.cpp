@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 #include <minigl/minigl.h>
 
+#include "api/entry.hpp"
 #include "api/context_object.hpp"
 #include "api/proc_address.hpp"
 
@@ -117,7 +118,7 @@ MGL_EXPORT GLboolean mglOSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLin
     if (buffer) *buffer = nullptr;
     return GL_FALSE;
   }
-  c->gl.bins.flush();  // the caller reads the buffer next
+  mgl::api::flush(c->gl);  // the caller reads the buffer next
   mgl::Framebuffer& fb = c->gl.framebuffer;
   if (width) *width = fb.width();
   if (height) *height = fb.height();
@@ -135,7 +136,7 @@ MGL_EXPORT GLboolean mglOSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLin
     if (buffer) *buffer = nullptr;
     return GL_FALSE;
   }
-  c->gl.bins.flush();  // the caller reads the buffer next
+  mgl::api::flush(c->gl);  // the caller reads the buffer next
   if (width) *width = c->width;
   if (height) *height = c->height;
   if (format) *format = OSMESA_RGBA;

@@ -104,10 +104,10 @@ MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
 // Both complete the deferred rendering: with the rasterization done on the calling
 // thread's flush, glFlush cannot promise less than glFinish without a thread of its own.
 MGLAPI void APIENTRY mglFlush(void) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
 }
 MGLAPI void APIENTRY mglFinish(void) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
 }
 
 // --- Viewport and depth range (§ 2.11.1) ---

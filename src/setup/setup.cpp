@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 // The routines below follow llvmpipe (lp_setup_tri.c, lp_setup_line.c,
 // lp_setup_point.c, lp_state_setup.c) and Mesa's draw module (draw_pipe_stipple.c,
@@ -22,9 +25,17 @@ namespace {
 constexpr int kSubpixelBits = 8;
 constexpr std::int64_t kSubpixelOne = 1 << kSubpixelBits;
 
-std::int64_t snap(float coord) {
-  return static_cast<std::int64_t>(std::lrint((coord - 0.5f) * static_cast<float>(kSubpixelOne)));
+// lrint in the default rounding mode (nearest-even), inline: the baseline x86-64 build
+// otherwise calls libm for every corner.
+std::int64_t round_even(float v) {
+#if defined(__x86_64__) && defined(__SSE__)
+  return _mm_cvtss_si64(_mm_set_ss(v));
+#else
+  return static_cast<std::int64_t>(std::lrint(v));
+#endif
 }
+
+std::int64_t snap(float coord) { return round_even((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 

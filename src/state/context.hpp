@@ -154,6 +154,8 @@ struct Context {
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
+  // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
+  bool batch_pending = false;
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;

@@ -76,11 +76,11 @@ class Assembler {
 
 // Whether Mesa's draw module would run this batch through its pipeline stages rather
 // than hand it straight to llvmpipe, which changes how it splits quads.
-bool needs_draw_pipeline(const Context& ctx, const ClipPlanes& planes, const std::vector<ClipVertex>& v) {
+bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
   if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
   if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
   for (const ClipVertex& x : v)
-    if (needs_clipping(x, planes)) return true;
+    if (needs_clipping(x)) return true;
   return false;
 }
 
@@ -89,13 +89,13 @@ bool needs_draw_pipeline(const Context& ctx, const ClipPlanes& planes, const std
 void draw_batch(Context& ctx, const VertexBatch& batch) {
   const std::size_t n = batch.size();
   if (n == 0 || !ctx.framebuffer.attached()) return;
-  transform(ctx, batch, ctx.clip_vertices);
-  setup::Setup setup(ctx);
   ClipPlanes planes;
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
+  transform(ctx, batch, planes, ctx.clip_vertices);
+  setup::Setup setup(ctx);
   Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
-  const bool pipeline = needs_draw_pipeline(ctx, planes, ctx.clip_vertices);
+  const bool pipeline = needs_draw_pipeline(ctx, ctx.clip_vertices);
   constexpr bool kAllEdges[3] = {true, true, true};
 
   switch (batch.mode) {

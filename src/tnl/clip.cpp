@@ -26,10 +26,14 @@ float plane_distance(const ClipVertex& v, int p, float guard = 1.0f) {
 }
 
 unsigned outcode(const ClipVertex& v, unsigned active) {
-  unsigned code = 0;
-  for (int p = 0; p < kPlaneCount; ++p)
+  // The view planes, always active, as plane_distance() has them; NaN counts as outside.
+  const glm::vec4& c = v.position;
+  unsigned code = (!(c.w - c.x >= 0.0f) ? 1u : 0u) | (!(c.w + c.x >= 0.0f) ? 2u : 0u) |
+                  (!(c.w - c.y >= 0.0f) ? 4u : 0u) | (!(c.w + c.y >= 0.0f) ? 8u : 0u) |
+                  (!(c.w + c.z >= 0.0f) ? 16u : 0u) | (!(c.w - c.z >= 0.0f) ? 32u : 0u);
+  for (int p = kViewPlanes; p < kPlaneCount; ++p)
     if ((active >> p) & 1u)
-      if (!(plane_distance(v, p) >= 0.0f)) code |= 1u << p;  // NaN counts as outside
+      if (!(plane_distance(v, p) >= 0.0f)) code |= 1u << p;
   return code;
 }
 
@@ -71,15 +75,13 @@ float guarded_distance(const ClipVertex& v, int p) { return plane_distance(v, p,
 
 }  // namespace
 
-bool needs_clipping(const ClipVertex& v, const ClipPlanes& planes) {
-  return outcode(v, active_planes(planes)) != 0;
-}
+unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes) { return outcode(v, active_planes(planes)); }
 
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position) || !finite(v2.position)) return;
-  const unsigned active = active_planes(planes);
-  const unsigned c0 = outcode(v0, active), c1 = outcode(v1, active), c2 = outcode(v2, active);
+  (void)planes;  // the outcodes came from transform, with the same planes
+  const unsigned c0 = v0.clip_mask, c1 = v1.clip_mask, c2 = v2.clip_mask;
   if ((c0 | c1 | c2) == 0) {
     setup.triangle(setup.to_window(v0), setup.to_window(v1), setup.to_window(v2), edge, restart_stipple);
     return;
@@ -173,7 +175,8 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
 }
 
 void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v) {
-  if (!finite(v.position) || outcode(v, active_planes(planes)) != 0) return;
+  (void)planes;
+  if (!finite(v.position) || v.clip_mask != 0) return;
   setup.point(setup.to_window(v));
 }
 

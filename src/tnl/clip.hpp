@@ -18,8 +18,12 @@ struct ClipPlanes {
   unsigned user_planes = 0;
 };
 
+// The outcode of a vertex (ClipVertex::clip_mask), once its clip coordinates and clip
+// distances are known.
+unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes);
+
 // Whether a vertex lies outside the view volume or an enabled user clip plane.
-bool needs_clipping(const ClipVertex& v, const ClipPlanes& planes);
+inline bool needs_clipping(const ClipVertex& v) { return v.clip_mask != 0; }
 
 // `edge[i]` flags the polygon edge from vertex i to vertex i + 1 (mod 3);
 // `restart_stipple` is passed on to the first triangle or segment that comes out.

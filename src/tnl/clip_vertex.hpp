@@ -29,6 +29,9 @@ struct ClipVertex {
   // cuts like the varyings.
   std::array<float, kMaxUserClipPlanes> clip_distance;
   float point_size;  // the derived point size (GL 1.5 § 3.3, with distance attenuation)
+  // Outcode from transform: bit p set when the vertex is outside clip plane p, in the
+  // clipper's plane order (tnl/clip.cpp), counting only the planes enabled.
+  unsigned clip_mask;
 };
 
 }  // namespace mgl

@@ -8,7 +8,7 @@
 
 namespace mgl::tnl {
 
-void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out) {
+void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& planes, std::vector<ClipVertex>& out) {
   // Mesa's fixed-function vertex program multiplies by one combined matrix, computed
   // in float; doing the same keeps clip coordinates rounded as its are.
   const glm::mat4& modelview = ctx.transform.modelview.top();
@@ -37,7 +37,10 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
     v.varying[kVaryingColorB] = clamp_unit(c.b);
     v.varying[kVaryingColorA] = clamp_unit(c.a);
     v.point_size = fixed_size;
-    if (!need_eye) continue;
+    if (!need_eye) {
+      v.clip_mask = clip_mask(v, planes);
+      continue;
+    }
     const glm::vec4 eye = modelview * p;
     for (int k = 0; k < kMaxUserClipPlanes; ++k)
       v.clip_distance[k] = (user_planes >> k) & 1u ? glm::dot(ctx.transform.clip_plane[k], eye) : 0.0f;
@@ -47,6 +50,7 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
       const float size = pt.size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
       v.point_size = std::isfinite(size) ? std::clamp(size, pt.size_min, pt.size_max) : fixed_size;
     }
+    v.clip_mask = clip_mask(v, planes);
   }
 }
 

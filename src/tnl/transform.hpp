@@ -3,6 +3,7 @@
 // with issue #6). Output goes into a reused array of ClipVertex.
 #pragma once
 
+#include "tnl/clip.hpp"
 #include "tnl/clip_vertex.hpp"
 #include "vertex/batch.hpp"
 
@@ -14,6 +15,7 @@ struct Context;
 
 namespace mgl::tnl {
 
-void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out);
+// `planes` are the clip planes enabled, for each vertex's outcode.
+void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& planes, std::vector<ClipVertex>& out);
 
 }  // namespace mgl::tnl

@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +30,45 @@ struct VertexBatch {
   std::vector<std::uint8_t> edge_flag;
 
   std::size_t size() const { return position.size(); }
+
+  [[gnu::always_inline]] void append(const glm::vec4& p, const glm::vec4& c, const glm::vec4& secondary, const glm::vec3& n,
+              const glm::vec4& tex, float fog, bool edge) {
+    position.push_back(p);
+    color.push_back(c);
+    secondary_color.push_back(secondary);
+    normal.push_back(n);
+    texcoord.push_back(tex);
+    fog_coord.push_back(fog);
+    edge_flag.push_back(edge ? 1 : 0);
+  }
+
+  void truncate(std::size_t n) {
+    if (n >= size()) return;
+    position.resize(n);
+    color.resize(n);
+    secondary_color.resize(n);
+    normal.resize(n);
+    texcoord.resize(n);
+    fog_coord.resize(n);
+    edge_flag.resize(n);
+  }
+
+  // Keeps vertex 0 if `first`, then the last `last` vertices, and drops the rest: what
+  // a strip or fan drawn so far passes on to the vertices that follow.
+  void keep(bool first, std::size_t last) {
+    const std::size_t n = size(), from = n - std::min(last, n), to = first && from > 0 ? 1 : 0;
+    const auto move = [&](auto& v) {
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>(from), v.end(), v.begin() + static_cast<std::ptrdiff_t>(to));
+      v.resize(to + (n - from));
+    };
+    move(position);
+    move(color);
+    move(secondary_color);
+    move(normal);
+    move(texcoord);
+    move(fog_coord);
+    move(edge_flag);
+  }
   void clear() {
     position.clear();
     color.clear();

@@ -137,9 +137,7 @@ TEST_CASE("matrix commands give Mesa's matrices exactly", "[feature][matrix]") {
   std::printf("matrix_values: %zu of %zu steps differ\n", differing_steps, steps);
 }
 
-// [!mayfail]: a known miniGL bug, reported to the lead (miniGL decides the quad split per
-// glBegin/glEnd pair, Mesa per merged batch). Remove the tag when it is fixed.
-TEST_CASE("quads split per batch as Mesa batches them", "[feature][quads][!mayfail]") {
+TEST_CASE("quads split per batch as Mesa batches them", "[feature][quads]") {
   // Mesa merges consecutive glBegin/glEnd pairs of one mode with no state change between
   // them into one draw, and the split of smooth quads (v0-v2 or v1-v3) follows whether
   // that whole draw needs clipping.
