@@ -39,10 +39,12 @@ add_library(minigl_objects OBJECT
   api/rasterization.cpp
   api/begin_end.cpp
   api/framebuffer_ops.cpp
+  api/lighting.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp
+  tnl/lighting.cpp
   setup/setup.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp

@@ -1,6 +1,7 @@
 // Immediate mode (GL 1.5 § 2.6-2.7): glBegin/glEnd and the per-vertex commands, glRect.
 // Each glVertex captures the current attributes into the context's vertex batch;
 // glEnd hands the batch to the one vertex path (tnl::draw_batch).
+#include "api/color_component.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "tnl/assemble.hpp"
@@ -8,6 +9,7 @@
 #include <limits>
 
 using namespace mgl;
+using api::color_component;
 
 namespace {
 
@@ -33,23 +35,12 @@ GLfloat to_float(T v) {
   return static_cast<GLfloat>(v);
 }
 
-// Colour component conversion of GL 1.5 table 2.9: unsigned c / (2^n - 1), signed
-// (2c + 1) / (2^n - 1).
-template <typename T>
-GLfloat color_component(T c) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<GLfloat>(c);
-  } else {
-    constexpr double max = static_cast<double>(std::numeric_limits<std::make_unsigned_t<T>>::max());
-    if constexpr (std::is_signed_v<T>)
-      return static_cast<GLfloat>((2.0 * static_cast<double>(c) + 1.0) / max);
-    else
-      return static_cast<GLfloat>(static_cast<double>(c) / max);
-  }
-}
-
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-  if (Context* ctx = api::context()) ctx->current.color = glm::vec4(r, g, b, a);
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.color = glm::vec4(r, g, b, a);
+  // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
+  if (ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
 }
 
 template <typename T>
@@ -92,6 +83,8 @@ MGLAPI void APIENTRY mglEnd(void) {
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   ctx->begin_mode = kOutsideBeginEnd;
   tnl::draw_batch(*ctx, ctx->batch);
+  // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
+  for (const MaterialChange& c : ctx->batch.material_changes) set_material(ctx->lighting.material, c.mask, c.value);
   ctx->batch.clear();
 }
 

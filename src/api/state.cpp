@@ -28,7 +28,9 @@ void get_values(GLenum pname, T* out) {
 
 MGLAPI void APIENTRY mglEnable(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
-  if (ctx && !ctx->enabled.set(cap, true)) record_error(*ctx, GL_INVALID_ENUM);
+  if (!ctx) return;
+  if (!ctx->enabled.set(cap, true)) return record_error(*ctx, GL_INVALID_ENUM);
+  if (cap == GL_COLOR_MATERIAL) track_color_material(ctx->lighting, ctx->current.color);
 }
 MGLAPI void APIENTRY mglDisable(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
@@ -144,18 +146,4 @@ MGLAPI void APIENTRY mglClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf 
 
 MGLAPI void APIENTRY mglClearDepth(GLclampd depth) {
   if (Context* ctx = api::context_outside_begin_end()) ctx->depth.clear = std::clamp(depth, 0.0, 1.0);
-}
-
-// glNormal is stored now so that textbook code runs; lighting consumes it (issue #6).
-MGLAPI void APIENTRY mglNormal3f(GLfloat x, GLfloat y, GLfloat z) {
-  if (Context* ctx = api::context()) ctx->current.normal = glm::vec3(x, y, z);
-}
-MGLAPI void APIENTRY mglNormal3fv(const GLfloat* v) {
-  if (v) mglNormal3f(v[0], v[1], v[2]);
-}
-MGLAPI void APIENTRY mglNormal3d(GLdouble x, GLdouble y, GLdouble z) {
-  mglNormal3f(static_cast<GLfloat>(x), static_cast<GLfloat>(y), static_cast<GLfloat>(z));
-}
-MGLAPI void APIENTRY mglNormal3dv(const GLdouble* v) {
-  if (v) mglNormal3d(v[0], v[1], v[2]);
 }

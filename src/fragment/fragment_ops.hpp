@@ -4,6 +4,7 @@
 
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
+#include "tnl/clip_vertex.hpp"
 
 #include <GL/gl.h>
 
@@ -24,8 +25,8 @@ inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stor
   }
 }
 
-// Depth-tests and writes one fragment. `z` is window depth; `rgba` the colour, which
-// pack_rgba8 clamps (NaN to 0).
+// Depth-tests and writes one fragment. `z` is window depth; `rgba` the varyings, the
+// colour first, which pack_rgba8 clamps (NaN to 0).
 inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
   if (state.depth_test && fb.has_depth()) {
@@ -33,6 +34,14 @@ inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, in
     const std::uint32_t zi = raster::depth_to_fixed(z, fb.depth_max());
     if (!depth_passes(state.depth_func, zi, *zp)) return;
     if (state.depth_write) *zp = zi;
+  }
+  if (state.color_sum) {
+    // § 3.9 colour sum, as Mesa's fixed-function fragment program adds it: rgb only,
+    // in float, clamped by the conversion to the buffer.
+    fb.color_row(y)[x] = pack_rgba8(rgba[kVaryingColorR] + rgba[kVaryingSecondaryR],
+                                    rgba[kVaryingColorG] + rgba[kVaryingSecondaryG],
+                                    rgba[kVaryingColorB] + rgba[kVaryingSecondaryB], rgba[kVaryingColorA]);
+    return;
   }
   fb.color_row(y)[x] = pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
 }

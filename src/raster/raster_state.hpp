@@ -20,6 +20,7 @@ struct RasterState {
   GLenum depth_func = GL_LESS;
   bool depth_write = true;
   bool flat_shading = false;
+  bool color_sum = false;  // add the secondary colour to the primary (§ 3.9)
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};

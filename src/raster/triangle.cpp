@@ -28,6 +28,8 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
   const Interpolants& in = prim.interp;
   const int height = fb.height();
   float values[kVaryingCount];
+  // The secondary colour is only interpolated when the colour sum uses it.
+  const int count = state.color_sum ? kVaryingCount : kVaryingColorA + 1;
   for (int y = y0; y < y1; ++y) {
     std::int64_t w[Edges];
     for (int i = 0; i < Edges; ++i) w[i] = e[i].c + e[i].dx * x0 + e[i].dy * y;
@@ -45,9 +47,9 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
       const float z = in.z.at(fx, r) + in.z_offset;
       if (state.perspective) {
         const float wc = 1.0f / in.oow.at(fx, r);
-        for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r) * wc;
+        for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r) * wc;
       } else {
-        for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r);
+        for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r);
       }
       fragment::write_fragment(state, fb, x, y, z, values);
     }

@@ -97,6 +97,12 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
+  // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
+  // lighting produces a separate specular colour.
+  const bool lighting = ctx.enabled[GL_LIGHTING];
+  state_.color_sum =
+      ctx.enabled[GL_COLOR_SUM] || (lighting && ctx.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
+  two_side_ = lighting && ctx.lighting.two_side;
   state_.polygon_stipple = ctx.polygon.stipple;
 
   // Fragments stay inside the viewport (lines and points are not cut in x and y, see
@@ -216,6 +222,24 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
   const bool front = ccw == front_is_ccw_;
   if (front ? cull_front_ : cull_back_) return;
+  if (two_side_ && !front) {
+    // Two-sided lighting (§ 2.14.1): a back-facing polygon takes the back colours, as
+    // llvmpipe's setup substitutes them once it knows the facing.
+    WindowVertex back[3] = {v0, v1, v2};
+    for (WindowVertex& b : back)
+      for (int k = 0; k < kFaceColorVaryings; ++k) b.varying[k] = b.varying[k + kBackVaryingOffset];
+    const WindowVertex* const bv[3] = {&back[0], &back[1], &back[2]};
+    return faced_triangle(bv, p, area, front, edge, restart_stipple);
+  }
+  faced_triangle(v, p, area, front, edge, restart_stipple);
+}
+
+void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
+                           const bool edge[3], bool restart_stipple) {
+  const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
+  const WindowVertex& v0 = *v[0];
+  const WindowVertex& v1 = *v[1];
+  const WindowVertex& v2 = *v[2];
 
   const GLenum mode = front ? front_mode_ : back_mode_;
   if (mode == GL_FILL) {
@@ -224,16 +248,16 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
   const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
   const float offset = use_offset ? polygon_offset(v) : 0.0f;
-  const WindowVertex w[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
+  const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
   if (mode == GL_LINE) {
     if (restart_stipple) stipple_counter_ = 0.0f;
     // Mesa's unfilled stage draws the closing edge first.
-    if (edge[2]) line(w[2], w[0], false);
-    if (edge[0]) line(w[0], w[1], false);
-    if (edge[1]) line(w[1], w[2], false);
+    if (edge[2]) line(o[2], o[0], false);
+    if (edge[0]) line(o[0], o[1], false);
+    if (edge[1]) line(o[1], o[2], false);
   } else {
     for (int i = 0; i < 3; ++i)
-      if (edge[i]) point(w[i]);
+      if (edge[i]) point(o[i]);
   }
 }
 

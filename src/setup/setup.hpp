@@ -55,6 +55,9 @@ class Setup {
 
  private:
   // `snapped` are v's positions in fixed point and `area` their signed area (nonzero).
+  // The rest of triangle() once the facing is known and the face's colours chosen.
+  void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
+                      const bool edge[3], bool restart_stipple);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
@@ -71,6 +74,7 @@ class Setup {
   bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
+  bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
   int line_width_ = 1;  // aliased width in pixels
   bool line_stipple_ = false;
   GLushort stipple_pattern_ = 0xFFFF;

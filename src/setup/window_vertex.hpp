@@ -16,7 +16,7 @@ struct WindowVertex {
   float y_down;  // window y measured from the top of the drawable
   float z;       // window depth in [0, 1] after glDepthRange
   float oow;     // 1 / w_clip, for perspective-correct interpolation
-  std::array<float, kVaryingCount> varying;
+  std::array<float, kClipVaryingCount> varying;  // back colours until setup picks a face
   float point_size;
 };
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "state/capabilities.hpp"
+#include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -88,10 +89,6 @@ struct LineState {
 struct ScissorState {
   GLint x = 0, y = 0;
   GLsizei width = 0, height = 0;
-};
-
-struct LightingState {
-  GLenum shade_model = GL_SMOOTH;
 };
 
 struct PixelStoreState {

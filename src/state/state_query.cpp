@@ -58,6 +58,23 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       return true;
     }
     case GL_EDGE_FLAG: values(out, K::Boolean, {ctx.current.edge_flag ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_SECONDARY_COLOR: {
+      const glm::vec4& c = ctx.current.secondary_color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+
+    // Lighting (tables 6.9-6.10; lights and materials have their own queries).
+    case GL_LIGHT_MODEL_AMBIENT: {
+      const glm::vec4& c = ctx.lighting.model_ambient;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: values(out, K::Boolean, {ctx.lighting.local_viewer ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: values(out, K::Boolean, {ctx.lighting.two_side ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: values(out, K::Integer, {double(ctx.lighting.color_control)}); return true;
+    case GL_COLOR_MATERIAL_FACE: values(out, K::Integer, {double(ctx.lighting.color_material_face)}); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: values(out, K::Integer, {double(ctx.lighting.color_material_mode)}); return true;
 
     // Rasterization (tables 6.11-6.12).
     case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;
@@ -128,6 +145,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_MAX_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(kMaxTextureStackDepth)}); return true;
     case GL_MAX_VIEWPORT_DIMS: values(out, K::Integer, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
     case GL_MAX_CLIP_PLANES: values(out, K::Integer, {double(kMaxClipPlanes)}); return true;
+    case GL_MAX_LIGHTS: values(out, K::Integer, {double(kMaxLights)}); return true;
     case GL_POINT_SIZE_RANGE:
     case GL_ALIASED_POINT_SIZE_RANGE: values(out, K::Float, {1.0, kMaxPointSize}); return true;
     case GL_POINT_SIZE_GRANULARITY: values(out, K::Float, {0.1f}); return true;

@@ -44,7 +44,7 @@ bool finite(const glm::vec4& c) {
 ClipVertex interpolate(const ClipVertex& from, const ClipVertex& to, float t) {
   ClipVertex r;
   r.position = from.position + t * (to.position - from.position);
-  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = from.varying[k] + t * (to.varying[k] - from.varying[k]);
+  for (int k = 0; k < kClipVaryingCount; ++k) r.varying[k] = from.varying[k] + t * (to.varying[k] - from.varying[k]);
   for (int k = 0; k < kMaxUserClipPlanes; ++k)
     r.clip_distance[k] = from.clip_distance[k] + t * (to.clip_distance[k] - from.clip_distance[k]);
   r.point_size = from.point_size + t * (to.point_size - from.point_size);

@@ -10,21 +10,39 @@
 
 namespace mgl {
 
-// Varying slots. Colour is all of them for now; texture coordinates, the secondary
-// colour and the fog coordinate take the following slots when they arrive.
+// Varying slots. The first kVaryingCount reach the rasterizer; the back-facing colours
+// of two-sided lighting follow them, carried through clipping until setup knows the
+// facing and puts them in the front slots (as llvmpipe's setup does). Texture
+// coordinates and the fog coordinate take slots before kVaryingCount when they arrive.
 enum Varying : int {
   kVaryingColorR = 0,
   kVaryingColorG,
   kVaryingColorB,
   kVaryingColorA,
-  kVaryingCount
+  kVaryingSecondaryR,  // GL 1.4 secondary colour (alpha has no use, § 3.9)
+  kVaryingSecondaryG,
+  kVaryingSecondaryB,
+  kVaryingCount,
+  kVaryingBackColorR = kVaryingCount,
+  kVaryingBackColorG,
+  kVaryingBackColorB,
+  kVaryingBackColorA,
+  kVaryingBackSecondaryR,
+  kVaryingBackSecondaryG,
+  kVaryingBackSecondaryB,
+  kClipVaryingCount
 };
+// The colour slots (primary and secondary) that have back counterparts, and how far
+// after its front slot each back slot is.
+inline constexpr int kFaceColorVaryings = kVaryingSecondaryB + 1;
+inline constexpr int kBackVaryingOffset = kVaryingBackColorR - kVaryingColorR;
+static_assert(kBackVaryingOffset + kFaceColorVaryings == kClipVaryingCount, "one back slot per colour slot");
 
 inline constexpr int kMaxUserClipPlanes = 6;
 
 struct ClipVertex {
   glm::vec4 position;  // clip coordinates
-  std::array<float, kVaryingCount> varying;
+  std::array<float, kClipVaryingCount> varying;
   // Signed distances to the enabled user clip planes (inside when >= 0), interpolated at
   // cuts like the varyings.
   std::array<float, kMaxUserClipPlanes> clip_distance;

@@ -1,6 +1,7 @@
 #include "tnl/transform.hpp"
 
 #include "state/context.hpp"
+#include "tnl/lighting.hpp"
 #include "util/clamp.hpp"
 
 #include <algorithm>
@@ -24,18 +25,25 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
   const bool attenuated = pt.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
   const bool need_eye = user_planes != 0 || attenuated;
   const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
+  const bool lit = ctx.enabled[GL_LIGHTING];
 
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec4& p = batch.position[i];
     ClipVertex& v = out[i];
     v.position = mvp[0] * p.x + mvp[1] * p.y + mvp[2] * p.z + mvp[3] * p.w;
-    // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
-    // (NaN becomes 0).
-    const glm::vec4& c = batch.color[i];
-    v.varying[kVaryingColorR] = clamp_unit(c.r);
-    v.varying[kVaryingColorG] = clamp_unit(c.g);
-    v.varying[kVaryingColorB] = clamp_unit(c.b);
-    v.varying[kVaryingColorA] = clamp_unit(c.a);
+    if (!lit) {
+      // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
+      // (NaN becomes 0).
+      const glm::vec4& c = batch.color[i];
+      const glm::vec4& s = batch.secondary_color[i];
+      v.varying[kVaryingColorR] = clamp_unit(c.r);
+      v.varying[kVaryingColorG] = clamp_unit(c.g);
+      v.varying[kVaryingColorB] = clamp_unit(c.b);
+      v.varying[kVaryingColorA] = clamp_unit(c.a);
+      v.varying[kVaryingSecondaryR] = clamp_unit(s.r);
+      v.varying[kVaryingSecondaryG] = clamp_unit(s.g);
+      v.varying[kVaryingSecondaryB] = clamp_unit(s.b);
+    }
     v.point_size = fixed_size;
     if (!need_eye) continue;
     const glm::vec4 eye = modelview * p;
@@ -48,6 +56,7 @@ void transform(const Context& ctx, const VertexBatch& batch, std::vector<ClipVer
       v.point_size = std::isfinite(size) ? std::clamp(size, pt.size_min, pt.size_max) : fixed_size;
     }
   }
+  if (lit) light_vertices(ctx, batch, out);
 }
 
 }  // namespace mgl::tnl

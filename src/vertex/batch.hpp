@@ -17,6 +17,15 @@
 
 namespace mgl {
 
+// A glMaterial call between glBegin and glEnd (GL 1.5 § 2.14.3): from vertex `vertex` of
+// the batch on, the material properties in `mask` (bits of material_bit() in
+// state/lighting_state.hpp) take `value` (shininess in x).
+struct MaterialChange {
+  std::uint32_t vertex;
+  std::uint32_t mask;
+  glm::vec4 value;
+};
+
 struct VertexBatch {
   GLenum mode = GL_POINTS;
   std::vector<glm::vec4> position;  // object coordinates
@@ -26,6 +35,7 @@ struct VertexBatch {
   std::vector<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
   std::vector<float> fog_coord;     // GL 1.4 fog coordinate
   std::vector<std::uint8_t> edge_flag;
+  std::vector<MaterialChange> material_changes;  // in call order
 
   std::size_t size() const { return position.size(); }
   void clear() {
@@ -36,6 +46,7 @@ struct VertexBatch {
     texcoord.clear();
     fog_coord.clear();
     edge_flag.clear();
+    material_changes.clear();
   }
 };
 
