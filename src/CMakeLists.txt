@@ -46,6 +46,8 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   setup/setup.cpp
+  backend/tiles.cpp
+  backend/workers.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp
   surface/png.cpp
