@@ -44,6 +44,7 @@ add_library(minigl_objects OBJECT
   tnl/assemble.cpp
   tnl/clip.cpp
   setup/setup.cpp
+  setup/antialias.cpp
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp

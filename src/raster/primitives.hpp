@@ -43,6 +43,20 @@ struct Interpolants {
   std::array<Plane, kVaryingCount> varying;
 };
 
+// Antialiasing (GL 1.5 § 3.3.2, 3.4.2, 3.5.6): which coverage function
+// (raster/coverage.hpp) multiplies a fragment's alpha, and what it reads.
+enum class CoverageKind : std::uint8_t { none, line, point, polygon };
+
+struct CoverageInputs {
+  CoverageKind kind = CoverageKind::none;
+  // Smooth lines and points carry a four-component coordinate interpolated across their
+  // quad (premultiplied by 1/w, divided by `oow` per pixel): for lines (distance across,
+  // half width, distance along, half length), for points (x, y, k, 1) on the unit disc.
+  // Polygons read only the edges.
+  std::array<Plane, 4> coord;
+  Plane oow;
+};
+
 // A convex region bounded by up to four edge functions, with the planes that
 // interpolate depth and varyings across it. Triangles use three edges; llvmpipe
 // rasterizes lines and points as quads, so they use four.
@@ -52,6 +66,7 @@ struct EdgePrimitive {
   std::array<EdgeFunction, 4> edge;
   Rect bounds;  // pixels whose centres may be covered (a superset is fine)
   Interpolants interp;
+  CoverageInputs coverage;
 };
 
 void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip);

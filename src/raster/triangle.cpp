@@ -4,6 +4,7 @@
 // the fill rule that setup folded into each edge constant. Varyings are evaluated from
 // their plane equations at each covered pixel centre.
 #include "fragment/fragment_ops.hpp"
+#include "raster/coverage.hpp"
 #include "raster/primitives.hpp"
 
 #include <algorithm>
@@ -49,6 +50,7 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
       } else {
         for (int k = 0; k < kVaryingCount; ++k) values[k] = in.varying[k].at(fx, r);
       }
+      if (prim.coverage.kind != CoverageKind::none && !apply_coverage(state, prim, x, y, fx, r, values)) continue;
       fragment::write_fragment(state, fb, x, y, z, values);
     }
   }

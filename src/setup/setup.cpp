@@ -131,6 +131,11 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   const double mrd = fb_.depth_max() ? 1.0 / static_cast<double>(fb_.depth_max()) : 0.0;
   offset_units_ = static_cast<float>(static_cast<double>(poly.offset_units) * mrd * 2.0);
   polygon_stipple_ = ctx.enabled[GL_POLYGON_STIPPLE];
+  polygon_smooth_ = ctx.enabled[GL_POLYGON_SMOOTH];
+  line_smooth_ = ctx.enabled[GL_LINE_SMOOTH];
+  point_smooth_ = ctx.enabled[GL_POINT_SMOOTH];
+  point_size_per_vertex_ = ctx.point.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+  smooth_line_width_ = std::clamp(ctx.line.width, 0.0f, kMaxLineWidth);
 
   // Aliased widths round to whole pixels, halves up (llvmpipe).
   line_width_ = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
@@ -217,8 +222,7 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   // Facing (§ 3.5.1) from the sign of the snapped area, as llvmpipe culls; a positive
   // area in this y-down form is counter-clockwise in GL's window space.
   FixedCorner p[3];
-  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
-  const std::int64_t area = (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  const std::int64_t area = snap_triangle(v, p);
   bool ccw = area > 0;
   if (area == 0) {
     const float det = (v0.x - v1.x) * (v2.y_down - v0.y_down) - (v2.x - v0.x) * (v0.y_down - v1.y_down);
@@ -247,20 +251,25 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
 }
 
-void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area,
-                          float z_offset) {
+std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]) {
+  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
+  return (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+}
+
+void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
+                        bool flat_shading, bool perspective, const std::array<float, 4>* coord_in,
+                        raster::EdgePrimitive& prim) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
   FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
+  const std::array<float, 4>* coord[3] = {coord_in, coord_in + 1, coord_in + 2};
   if (area < 0) {
     // llvmpipe (provoking vertex last) rotates a clockwise triangle to (v1, v0, v2).
     std::swap(p[0], p[1]);
     std::swap(v[0], v[1]);
+    std::swap(coord[0], coord[1]);
   }
 
-  const int height = fb_.height();
-  raster::EdgePrimitive prim;
   prim.edge_count = 3;
-  prim.polygon_stipple = polygon_stipple_;
   for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
   prim.bounds = gl_bounds(p, 3, height);
 
@@ -280,8 +289,7 @@ void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner sn
   };
   raster::Interpolants& in = prim.interp;
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
-  in.z_offset = z_offset;
-  if (state_.flat_shading) {
+  if (flat_shading) {
     in.oow = constant_plane(1.0f);
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v[0]->varying[k]);
   } else {
@@ -290,7 +298,42 @@ void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner sn
       in.varying[k] = plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
                             v[2]->varying[k] * v[2]->oow);
   }
+  if (coord_in) {
+    // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
+    // shade model.
+    raster::CoverageInputs& cv = prim.coverage;
+    const auto w = [&](int i) { return perspective ? v[i]->oow : 1.0f; };
+    cv.oow = plane(w(0), w(1), w(2));
+    for (std::size_t k = 0; k < 4; ++k)
+      cv.coord[k] = plane((*coord[0])[k] * w(0), (*coord[1])[k] * w(1), (*coord[2])[k] * w(2));
+  }
+}
+
+void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area,
+                          float z_offset) {
+  raster::EdgePrimitive prim;
+  triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, nullptr, prim);
+  prim.polygon_stipple = polygon_stipple_;
+  prim.interp.z_offset = z_offset;
+  if (polygon_smooth_) antialias::widen_for_coverage(prim);
   emit(prim);
+}
+
+void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {
+  for (const auto& t : quad.triangle) {
+    const WindowVertex* v[3] = {&quad.corner[t[0]], &quad.corner[t[1]], &quad.corner[t[2]]};
+    const std::array<float, 4> coord[3] = {quad.coord[t[0]], quad.coord[t[1]], quad.coord[t[2]]};
+    bool ok = true;
+    for (const WindowVertex* w : v) ok = ok && snappable(w->x, w->y_down);
+    if (!ok) continue;
+    FixedCorner p[3];
+    const std::int64_t area = snap_triangle(v, p);
+    if (area == 0) continue;
+    raster::EdgePrimitive prim;
+    triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, coord, prim);
+    prim.coverage.kind = kind;
+    emit(prim);
+  }
 }
 
 void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
@@ -303,8 +346,14 @@ void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_st
 // line is cut into the "on" runs of the pattern, measured along the major axis from
 // the restart, and each run is drawn as a line of its own.
 void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
-  const float dx = std::fabs(v0.x - v1.x), dy = std::fabs(v0.y_down - v1.y_down);
-  const float length = std::max(dx, dy);
+  // The pattern runs along the major axis, or along the line itself when it is smooth.
+  float length;
+  if (line_smooth_) {
+    const float dx = v1.x - v0.x, dy = v1.y_down - v0.y_down;
+    length = std::sqrt(dx * dx + dy * dy);
+  } else {
+    length = std::max(std::fabs(v0.x - v1.x), std::fabs(v0.y_down - v1.y_down));
+  }
   const int count = std::isfinite(length) ? static_cast<int>(std::ceil(length)) : 0;
   const int base = static_cast<int>(stipple_counter_);
   const auto on = [&](int i) {
@@ -337,6 +386,9 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   const float dx = v1->x - v2->x, dy = v1->y_down - v2->y_down;
   const float len2 = dx * dx + dy * dy;
   if (len2 == 0.0f) return;
+  if (line_smooth_)
+    return smooth_quad(antialias::line_quad(w1, w2, antialias::line_half_width(smooth_line_width_)),
+                       raster::CoverageKind::line);
 
   const float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
   float x2diff = v2->x - std::floor(v2->x) - 0.5f, y2diff = v2->y_down - std::floor(v2->y_down) - 0.5f;
@@ -459,6 +511,9 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
 void Setup::point(const WindowVertex& v) {
   if (!snappable(v.x, v.y_down)) return;
   const float requested = std::isfinite(v.point_size) ? std::min(v.point_size, kMaxPointSize) : 1.0f;
+  if (point_smooth_)
+    return smooth_quad(antialias::point_quad(v, antialias::point_radius(requested, point_size_per_vertex_)),
+                       raster::CoverageKind::point);
   // Widths round half down to a whole number of pixels, at least one.
   const std::int64_t fixed = std::lrint(requested * static_cast<float>(kSubpixelOne));
   const std::int64_t size =

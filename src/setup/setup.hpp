@@ -8,11 +8,13 @@
 #pragma once
 
 #include "raster/primitives.hpp"
+#include "setup/antialias.hpp"
 #include "setup/window_vertex.hpp"
 #include "tnl/clip_vertex.hpp"
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 
 namespace mgl {
@@ -28,6 +30,18 @@ namespace mgl::setup {
 struct FixedCorner {
   std::int64_t x, y;
 };
+
+// Snaps a triangle's corners and returns their signed area in fixed point (positive:
+// counter-clockwise in GL's window space).
+std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
+
+// The edges, bounds and interpolation planes of a triangle with nonzero snapped `area`,
+// as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
+// holds the four-component coverage coordinate of each vertex (antialias.hpp) and
+// fills prim.coverage's planes; the coverage kind is the caller's to set.
+void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
+                        bool flat_shading, bool perspective, const std::array<float, 4>* coord,
+                        raster::EdgePrimitive& prim);
 
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
 // or not (glClear), within the scissor box when the scissor test is on.
@@ -61,6 +75,9 @@ class Setup {
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
+  // An antialiased line or point: the quad antialias.cpp makes of it, drawn as its two
+  // triangles with coverage.
+  void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
   void emit(const raster::EdgePrimitive& prim);
 
@@ -78,6 +95,9 @@ class Setup {
   bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
+  bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
+  bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
+  float smooth_line_width_ = 1.0f;
   int line_width_ = 1;  // aliased width in pixels
   bool line_stipple_ = false;
   GLushort stipple_pattern_ = 0xFFFF;

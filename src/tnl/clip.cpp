@@ -67,7 +67,9 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
 // their ends inside the window are the application's own, not cut ones.
 constexpr float kLineGuardBand = 16.0f;
 
-float guarded_distance(const ClipVertex& v, int p) { return plane_distance(v, p, kLineGuardBand); }
+float guarded_distance(const ClipVertex& v, int p, const ClipPlanes& planes) {
+  return plane_distance(v, p, planes.lines_guard_band ? kLineGuardBand : 1.0f);
+}
 
 }  // namespace
 
@@ -149,8 +151,8 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   unsigned c0 = 0, c1 = 0;
   for (int p = 0; p < kPlaneCount; ++p) {
     if (!((active >> p) & 1u)) continue;
-    if (!(guarded_distance(v0, p) >= 0.0f)) c0 |= 1u << p;
-    if (!(guarded_distance(v1, p) >= 0.0f)) c1 |= 1u << p;
+    if (!(guarded_distance(v0, p, planes) >= 0.0f)) c0 |= 1u << p;
+    if (!(guarded_distance(v1, p, planes) >= 0.0f)) c1 |= 1u << p;
   }
   if ((c0 | c1) == 0) {
     setup.line(setup.to_window(v0), setup.to_window(v1), restart_stipple);
@@ -160,7 +162,7 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   float t0 = 0.0f, t1 = 1.0f;
   for (int p = 0; p < kPlaneCount; ++p) {
     if (!(((c0 | c1) >> p) & 1u)) continue;
-    const float d0 = guarded_distance(v0, p), d1 = guarded_distance(v1, p);
+    const float d0 = guarded_distance(v0, p, planes), d1 = guarded_distance(v1, p, planes);
     if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
     else if (d1 < 0.0f) t1 = std::min(t1, d0 / (d0 - d1));
   }
