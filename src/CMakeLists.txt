@@ -46,6 +46,7 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   setup/setup.cpp
+  setup/antialias.cpp
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp
