@@ -39,11 +39,14 @@ add_library(minigl_objects OBJECT
   api/rasterization.cpp
   api/begin_end.cpp
   api/framebuffer_ops.cpp
+  api/lighting.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp
+  tnl/lighting.cpp
   setup/setup.cpp
+  setup/antialias.cpp
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp

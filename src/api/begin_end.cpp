@@ -5,6 +5,7 @@
 // needs no memory in proportion to its length. A finished pair of independent
 // primitives stays pending so that the next pair of the same mode joins it, as Mesa's
 // vbo module merges them (api/entry.hpp).
+#include "api/color_component.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "tnl/assemble.hpp"
@@ -12,6 +13,7 @@
 #include <limits>
 
 using namespace mgl;
+using api::color_component;
 
 namespace {
 
@@ -41,7 +43,10 @@ void draw_piece(Context& ctx, bool keep_first, std::size_t keep_last) {
 }
 
 // The batch holds a multiple of kPieceVertices: draw it as a piece where the mode allows.
+// Vertices carried over would be lit again in the next piece, so a batch with glMaterial
+// calls in it stays whole.
 void batch_full(Context& ctx) {
+  if (!ctx.batch.material_changes.empty()) return;
   switch (ctx.batch.mode) {
     case GL_POINTS:
     case GL_LINES:
@@ -74,23 +79,12 @@ GLfloat to_float(T v) {
   return static_cast<GLfloat>(v);
 }
 
-// Colour component conversion of GL 1.5 table 2.9: unsigned c / (2^n - 1), signed
-// (2c + 1) / (2^n - 1).
-template <typename T>
-GLfloat color_component(T c) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<GLfloat>(c);
-  } else {
-    constexpr double max = static_cast<double>(std::numeric_limits<std::make_unsigned_t<T>>::max());
-    if constexpr (std::is_signed_v<T>)
-      return static_cast<GLfloat>((2.0 * static_cast<double>(c) + 1.0) / max);
-    else
-      return static_cast<GLfloat>(static_cast<double>(c) / max);
-  }
-}
-
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-  if (Context* ctx = api::context()) ctx->current.color = glm::vec4(r, g, b, a);
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.color = glm::vec4(r, g, b, a);
+  // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
+  if (ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
 }
 
 template <typename T>
@@ -124,9 +118,11 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   if (!valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->begin_mode = mode;
   if (ctx->batch_pending) {
-    ctx->batch_pending = false;
-    if (ctx->batch.mode == mode) return;  // the pending batch goes on
-    tnl::draw_batch(*ctx, ctx->batch);
+    if (ctx->batch.mode == mode) {
+      ctx->batch_pending = false;
+      return;  // the pending batch goes on
+    }
+    api::draw_pending_vertices(*ctx);
   }
   ctx->batch.clear();
   ctx->batch.mode = mode;
@@ -138,18 +134,21 @@ MGLAPI void APIENTRY mglEnd(void) {
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   ctx->begin_mode = kOutsideBeginEnd;
   VertexBatch& b = ctx->batch;
-  if (const std::size_t size = independent_size(b.mode)) {
+  // A batch with glMaterial calls in it is drawn now: the material must be current after
+  // glEnd.
+  if (const std::size_t size = independent_size(b.mode); size && b.material_changes.empty()) {
     b.truncate(b.size() - b.size() % size);  // an incomplete last primitive is dropped
     ctx->batch_pending = b.size() > 0;
     return;
   }
-  tnl::draw_batch(*ctx, b);
-  b.clear();
+  api::draw_pending_vertices(*ctx);
 }
 
 void api::draw_pending_vertices(Context& ctx) {
   ctx.batch_pending = false;
   tnl::draw_batch(ctx, ctx.batch);
+  // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
+  for (const MaterialChange& c : ctx.batch.material_changes) set_material(ctx.lighting.material, c.mask, c.value);
   ctx.batch.clear();
 }
 
