@@ -3,6 +3,7 @@
 #include "backend/workers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mgl::backend {
 
@@ -11,8 +12,8 @@ namespace {
 // Bin memory limits: past either, the bins are flushed and binning starts again. They
 // bound the memory held for deferred work (primitives of a few hundred bytes each) and
 // keep it small enough to stay in the cache between binning and rasterization.
-constexpr std::size_t kMaxPrimitiveBytes = std::size_t{4} << 20;
-constexpr std::size_t kMaxEntries = std::size_t{1} << 20;
+constexpr std::size_t kMaxPrimitiveBytes = std::size_t{2} << 20;
+constexpr std::size_t kMaxEntries = std::size_t{1} << 19;
 
 raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
   return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
@@ -44,17 +45,22 @@ void clear_rect(Framebuffer& fb, const ClearCommand& c, const raster::Rect& r) {
 
 }  // namespace
 
-TileBins::TileBins(Framebuffer& fb) : fb_(fb), threads_(default_thread_count()) {}
+TileBins::TileBins(Framebuffer& fb) : fb_(fb), threads_(default_thread_count()) {
+  for (Commands& c : commands_) c.owner = this;
+}
+
+TileBins::~TileBins() { land(); }
 
 void TileBins::set_threads(int threads) { threads_ = threads > 0 ? threads : default_thread_count(); }
 
 void TileBins::fit_grid() {
   if (fb_.width() == width_ && fb_.height() == height_) return;
+  land();  // the commands in flight were binned for the old grid
   width_ = fb_.width();
   height_ = fb_.height();
   cols_ = (width_ + kTileSize - 1) / kTileSize;
   rows_ = (height_ + kTileSize - 1) / kTileSize;
-  bins_.resize(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_));
+  for (Commands& c : commands_) c.bins.resize(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_));
 }
 
 raster::Rect TileBins::tile_rect(int tx, int ty) const {
@@ -64,83 +70,126 @@ raster::Rect TileBins::tile_rect(int tx, int ty) const {
 
 std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster::Rect& clip) {
   fit_grid();
-  states_.push_back(StateSlot{state, clip});
-  return static_cast<std::uint32_t>(states_.size() - 1);
+  std::vector<StateSlot>& states = commands_[filling_].states;
+  states.push_back(StateSlot{state, clip});
+  return static_cast<std::uint32_t>(states.size() - 1);
 }
 
 void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
-  const raster::Rect r = intersect(prim.bounds, states_[slot].clip);
+  Commands& c = commands_[filling_];
+  const raster::Rect r = intersect(prim.bounds, c.states[slot].clip);
   if (empty(r)) return;
   const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
   const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
-  const auto index = static_cast<std::uint32_t>(prims_.size());
-  bool binned = false;
-  for (int ty = ty0; ty <= ty1; ++ty) {
-    for (int tx = tx0; tx <= tx1; ++tx) {
-      // A primitive within one tile always covers something of it (its bounds are
-      // tight); across tiles, skip those its edges miss.
-      if ((tx0 != tx1 || ty0 != ty1) && !may_cover(prim, intersect(r, tile_rect(tx, ty)))) continue;
-      bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
-      ++entries_;
-      binned = true;
+  const auto index = static_cast<std::uint32_t>(c.prims.size());
+  if (tx0 == tx1 && ty0 == ty1) {
+    // Within one tile a primitive always covers something of it (its bounds are tight).
+    c.bins[static_cast<std::size_t>(ty0) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx0)].push_back(index);
+    ++c.entries;
+  } else {
+    bool binned = false;
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        // Across tiles, skip those its edges miss.
+        if (!may_cover(prim, intersect(r, tile_rect(tx, ty)))) continue;
+        c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
+        ++c.entries;
+        binned = true;
+      }
     }
+    if (!binned) return;
   }
-  if (!binned) return;
-  prims_.push_back(BinnedPrimitive{prim, slot});
-  // Past the limits, flush; the caller sees the new epoch and adds its state again.
-  if (prims_.size() * sizeof(BinnedPrimitive) >= kMaxPrimitiveBytes || entries_ >= kMaxEntries) flush();
+  c.prims.push_back(BinnedPrimitive{prim, slot});
+  // Past the limits, submit; the caller sees the new epoch and adds its state again.
+  if (c.prims.size() * sizeof(BinnedPrimitive) >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) submit();
 }
 
 void TileBins::add_clear(const ClearCommand& clear) {
   fit_grid();
   const raster::Rect r = intersect(clear.rect, raster::Rect{0, 0, width_, height_});
   if (empty(r)) return;
-  const auto index = static_cast<std::uint32_t>(clears_.size()) | kClearBit;
-  clears_.push_back(clear);
+  Commands& c = commands_[filling_];
+  const auto index = static_cast<std::uint32_t>(c.clears.size()) | kClearBit;
+  c.clears.push_back(clear);
   // A clear of every buffer the drawable has over a whole tile makes what the tile's
   // bin held so far invisible: the bin restarts with the clear.
   const bool all = clear.color && (clear.depth || !fb_.has_depth()) && (clear.stencil || !fb_.has_stencil());
   for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
     for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) {
       const raster::Rect t = tile_rect(tx, ty);
-      std::vector<std::uint32_t>& bin = bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)];
+      std::vector<std::uint32_t>& bin = c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)];
       if (all && r.x0 <= t.x0 && r.y0 <= t.y0 && r.x1 >= t.x1 && r.y1 >= t.y1) bin.clear();
       bin.push_back(index);
-      ++entries_;
+      ++c.entries;
     }
   }
-  if (entries_ >= kMaxEntries) flush();
+  if (c.entries >= kMaxEntries) submit();
 }
 
-void TileBins::run_command(std::uint32_t entry, const raster::Rect& t) {
+void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster::Rect& t) {
   if (entry & kClearBit) {
-    const ClearCommand& c = clears_[entry & ~kClearBit];
-    const raster::Rect r = intersect(c.rect, t);
-    if (!empty(r)) clear_rect(fb_, c, r);
+    const ClearCommand& clear = c.clears[entry & ~kClearBit];
+    const raster::Rect r = intersect(clear.rect, t);
+    if (!empty(r)) clear_rect(fb_, clear, r);
     return;
   }
-  const BinnedPrimitive& p = prims_[entry];
-  const StateSlot& s = states_[p.slot];
-  raster::draw_edge_primitive(s.state, p.prim, fb_, intersect(s.clip, t));
+  const BinnedPrimitive& p = c.prims[entry];
+  const StateSlot& s = c.states[p.slot];
+  const raster::Rect r = intersect(intersect(s.clip, t), p.prim.bounds);
+  if (empty(r)) return;
+  if (p.prim.edge_count == 4 && r.x1 - r.x0 > kThinSpan && r.y1 - r.y0 > kThinSpan) return draw_by_rows(s.state, p.prim, r);
+  raster::draw_edge_primitive(s.state, p.prim, fb_, r);
+}
+
+// Lines are quads one pixel (or a few) across: most of their bounding box is outside
+// them. Row by row, each edge bounds the columns where it can be non-negative; the
+// bounds are computed in double and widened by a pixel, which is far more than their
+// rounding error, and the rasterizer still tests every pixel it is given, so the
+// pixels drawn are exactly those of the whole box.
+void TileBins::draw_by_rows(const raster::RasterState& state, const raster::EdgePrimitive& prim,
+                            const raster::Rect& r) {
+  double inverse[4];
+  for (int i = 0; i < 4; ++i) {
+    const std::int64_t dx = prim.edge[static_cast<std::size_t>(i)].dx;
+    inverse[i] = dx != 0 ? 1.0 / static_cast<double>(dx) : 0.0;
+  }
+  const double lo_limit = r.x0, hi_limit = r.x1;
+  for (int y = r.y0; y < r.y1; ++y) {
+    double lo = lo_limit, hi = hi_limit;  // columns [lo, hi)
+    for (int i = 0; i < 4; ++i) {
+      const raster::EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+      const std::int64_t at_zero = e.c + e.dy * y;  // E at column 0 of this row
+      if (e.dx == 0) {
+        if (at_zero < 0) hi = lo;
+        continue;
+      }
+      // E(x) = at_zero + dx * x >= 0 for x on one side of -at_zero / dx.
+      const double x = -static_cast<double>(at_zero) * inverse[i];
+      if (e.dx > 0) lo = std::max(lo, std::floor(x) - 1.0);
+      else hi = std::min(hi, std::floor(x) + 2.0);
+    }
+    if (lo < hi)
+      raster::draw_edge_primitive(state, prim, fb_, raster::Rect{static_cast<int>(lo), y, static_cast<int>(hi), y + 1});
+  }
 }
 
 // One row of tiles. A clear that every tile it reaches in the row has as its first
 // command is done first over whole rows of pixels: memset speed, where tile-wide rows
 // would cost a page (TLB entry) per row of every tile. The tiles' own commands follow,
 // tile by tile, while the band is still in the cache.
-void TileBins::run_band(int ty) {
-  std::vector<std::uint32_t>* bins = &bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
+void TileBins::run_band(Commands& c, int ty) {
+  std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
   const raster::Rect band{0, ty * kTileSize, width_, std::min((ty + 1) * kTileSize, height_)};
   std::size_t skip = 0;
   if (!bins[0].empty() && (bins[0][0] & kClearBit)) {
     const std::uint32_t lead = bins[0][0];
-    const ClearCommand& c = clears_[lead & ~kClearBit];
+    const ClearCommand& clear = c.clears[lead & ~kClearBit];
     bool common = true;
     for (int tx = 1; tx < cols_ && common; ++tx)
-      if (c.rect.x1 > tx * kTileSize) common = !bins[tx].empty() && bins[tx][0] == lead;
+      if (clear.rect.x1 > tx * kTileSize) common = !bins[tx].empty() && bins[tx][0] == lead;
     if (common) {
-      const raster::Rect r = intersect(c.rect, band);
-      if (!empty(r)) clear_rect(fb_, c, r);
+      const raster::Rect r = intersect(clear.rect, band);
+      if (!empty(r)) clear_rect(fb_, clear, r);
       skip = 1;
     }
   }
@@ -148,21 +197,48 @@ void TileBins::run_band(int ty) {
     std::vector<std::uint32_t>& bin = bins[tx];
     if (bin.size() > skip) {
       const raster::Rect t = tile_rect(tx, ty);
-      for (std::size_t i = skip; i < bin.size(); ++i) run_command(bin[i], t);
+      for (std::size_t i = skip; i < bin.size(); ++i) run_command(c, bin[i], t);
     }
     bin.clear();
   }
 }
 
+void TileBins::reset(Commands& c) {
+  c.prims.clear();
+  c.clears.clear();
+  c.states.clear();
+  c.entries = 0;
+}
+
+void TileBins::land() {
+  if (!in_flight_) return;
+  wait_parallel(in_flight_);
+  in_flight_ = 0;
+  reset(commands_[1 - filling_]);
+}
+
+void TileBins::submit() {
+  land();
+  Commands& c = commands_[filling_];
+  in_flight_ = start_parallel(threads_, rows_, [](void* d, int ty) {
+    Commands& cmds = *static_cast<Commands*>(d);
+    cmds.owner->run_band(cmds, ty);
+  }, &c);
+  if (!in_flight_) reset(c);  // one thread: already done
+  filling_ = 1 - filling_;
+  ++epoch_;
+}
+
 void TileBins::flush() {
-  if (pending()) {
-    run_parallel(
-        threads_, rows_, [](void* self, int ty) { static_cast<TileBins*>(self)->run_band(ty); }, this);
+  land();
+  Commands& c = commands_[filling_];
+  if (!c.empty()) {
+    run_parallel(threads_, rows_, [](void* d, int ty) {
+      Commands& cmds = *static_cast<Commands*>(d);
+      cmds.owner->run_band(cmds, ty);
+    }, &c);
   }
-  prims_.clear();
-  clears_.clear();
-  states_.clear();
-  entries_ = 0;
+  reset(c);
   ++epoch_;
 }
 

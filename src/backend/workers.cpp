@@ -29,12 +29,15 @@ int environment_threads() {
   return threads;
 }
 
-// Workers sleep on a condition variable between flushes. A flush publishes its job
-// under the mutex and wakes them; jobs are claimed through one atomic word holding the
-// flush's generation (high half) and the next job index (low half), so a worker that
-// wakes late, after its flush has ended, can never claim a job of a later flush. The
-// caller claims jobs too and waits only for jobs still running, not for workers that
-// have not woken yet (on a loaded machine that may take milliseconds).
+// Workers sleep on a condition variable between jobs. A job (a count of independent
+// tasks) is published under the mutex and wakes them; tasks are claimed through one
+// atomic word holding the job's generation (high half) and the next task index (low
+// half), so a worker that wakes late, after its job has ended, can never claim a task of
+// a later job. There is one job at a time: publishing the next one first completes the
+// previous one, claiming its remaining tasks on the publishing thread. Whoever waits
+// for a job claims its remaining tasks too and then waits only for tasks still running,
+// not for workers that have not woken yet (on a loaded machine that may take
+// milliseconds).
 class Pool {
  public:
   ~Pool() {
@@ -46,17 +49,14 @@ class Pool {
     for (std::thread& t : threads_) t.join();
   }
 
-  void run(int threads, int count, void (*job)(void*, int), void* data) {
-    threads = std::clamp(threads, 1, std::min(count, kMaxThreads));
-    if (threads <= 1) {
-      for (int i = 0; i < count; ++i) job(data, i);
-      return;
-    }
-    std::lock_guard serial(run_mutex_);
+  // Publishes a job for `workers` worker threads and returns its ticket at once.
+  std::uint64_t start(int workers, int count, void (*job)(void*, int), void* data) {
+    std::lock_guard serial(start_mutex_);
+    wait(current());
     std::uint64_t generation;
     {
       std::lock_guard lock(mutex_);
-      while (static_cast<int>(threads_.size()) < threads - 1) {
+      while (static_cast<int>(threads_.size()) < workers) {
         const int index = static_cast<int>(threads_.size());
         threads_.emplace_back([this, index] { work(index); });
       }
@@ -64,20 +64,39 @@ class Pool {
       data_ = data;
       count_ = count;
       done_count_.store(0, std::memory_order_relaxed);
-      wanted_ = threads - 1;
+      wanted_ = workers;
       generation = ++generation_;
       next_.store(generation << 32, std::memory_order_release);
     }
     wake_.notify_all();
-    claim(generation, job, data, count);
-    if (done_count_.load(std::memory_order_acquire) == count) return;
+    return generation;
+  }
+
+  // Returns once job `ticket` is complete, running its unclaimed tasks meanwhile.
+  void wait(std::uint64_t ticket) {
+    void (*job)(void*, int);
+    void* data;
+    int count;
+    {
+      std::lock_guard lock(mutex_);
+      if (ticket == 0 || generation_ != ticket) return;  // none, or complete before a later start
+      job = job_;
+      data = data_;
+      count = count_;
+    }
+    claim(ticket, job, data, count);
     std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return done_count_.load(std::memory_order_acquire) == count; });
+    done_.wait(lock, [&] { return generation_ != ticket || done_count_.load(std::memory_order_acquire) == count; });
   }
 
  private:
-  // Runs jobs of flush `generation` (whose parameters the caller read under the
-  // mutex) until none is left.
+  std::uint64_t current() {
+    std::lock_guard lock(mutex_);
+    return generation_;
+  }
+
+  // Runs tasks of job `generation` (whose parameters the caller read under the mutex)
+  // until none is left.
   void claim(std::uint64_t generation, void (*job)(void*, int), void* data, int count) {
     std::uint64_t word = next_.load(std::memory_order_acquire);
     for (;;) {
@@ -86,7 +105,7 @@ class Pool {
       job(data, static_cast<int>(word & 0xFFFFFFFFu));
       if (done_count_.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
         std::lock_guard lock(mutex_);
-        done_.notify_one();
+        done_.notify_all();
       }
       word = next_.load(std::memory_order_acquire);
     }
@@ -108,14 +127,14 @@ class Pool {
     }
   }
 
-  std::mutex run_mutex_;  // one flush at a time
+  std::mutex start_mutex_;  // one start at a time
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   std::vector<std::thread> threads_;
   bool stop_ = false;
-  std::uint64_t generation_ = 0;
+  std::uint64_t generation_ = 0;  // of the current (or last) job; 0 before the first
   int wanted_ = 0;
-  // The current flush, written and read under mutex_.
+  // The current job, written and read under mutex_.
   void (*job_)(void*, int) = nullptr;
   void* data_ = nullptr;
   int count_ = 0;
@@ -141,7 +160,26 @@ void set_default_thread_count(int threads) {
 
 void run_parallel(int threads, int count, void (*job)(void*, int), void* data) {
   if (count <= 0) return;
-  pool().run(threads, count, job, data);
+  threads = std::clamp(threads, 1, std::min(count, kMaxThreads));
+  if (threads == 1) {
+    for (int i = 0; i < count; ++i) job(data, i);
+    return;
+  }
+  pool().wait(pool().start(threads - 1, count, job, data));
+}
+
+std::uint64_t start_parallel(int threads, int count, void (*job)(void*, int), void* data) {
+  threads = std::clamp(threads, 1, kMaxThreads);
+  if (count <= 0) return 0;
+  if (threads == 1) {
+    for (int i = 0; i < count; ++i) job(data, i);
+    return 0;
+  }
+  return pool().start(std::min(threads - 1, count), count, job, data);
+}
+
+void wait_parallel(std::uint64_t ticket) {
+  if (ticket != 0) pool().wait(ticket);
 }
 
 }  // namespace mgl::backend

@@ -5,6 +5,8 @@
 // result does not depend on it.
 #pragma once
 
+#include <cstdint>
+
 namespace mgl::backend {
 
 // The thread count a context starts with: MINIGL_THREADS if set to a positive number,
@@ -16,5 +18,12 @@ void set_default_thread_count(int threads);  // threads <= 0: back to the enviro
 // Runs job(data, i) for every i in [0, count) on up to `threads` threads (1 = only the
 // calling thread). Calls from several threads at once are served one after another.
 void run_parallel(int threads, int count, void (*job)(void* data, int index), void* data);
+
+// The same without waiting: the jobs run on up to threads - 1 worker threads while the
+// caller goes on (with threads == 1 they run before the call returns). The caller must
+// call wait_parallel(ticket) before it touches what the jobs touch; the wait runs the
+// jobs not yet taken on the calling thread. Starting any later work completes this one.
+std::uint64_t start_parallel(int threads, int count, void (*job)(void* data, int index), void* data);
+void wait_parallel(std::uint64_t ticket);
 
 }  // namespace mgl::backend

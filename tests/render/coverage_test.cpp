@@ -59,6 +59,7 @@ TEST_CASE("coverage: white triangles cover exactly the pixels Mesa covers", "[co
 
 TEST_CASE("coverage: every pixel on a shared edge goes to the triangle Mesa gives it", "[coverage]") {
   static const Batch batches[] = {
-      {"own_grid_mesh", 98}, {"own_aligned_mesh", 100}, {"own_snapped_mesh", 98}, {"own_fans", 100}};
+      {"own_grid_mesh", 98}, {"own_aligned_mesh", 100}, {"own_snapped_mesh", 98}, {"own_fans", 100},
+      {"own_many", 30000}};
   run_batches(batches, std::size(batches), render_test::exact(), "ownership");
 }

@@ -266,3 +266,18 @@ MGL_SCENE(own_fans, "Eight triangle fans, each triangle in its own flat colour")
   Rng rng(p.seed);
   draw_fans(rng, p, true);
 }
+
+// Enough triangles to fill the back end's bins several times over (src/backend): the
+// later sets of bins are binned while the worker threads draw the earlier ones, and
+// every tile must still see its triangles in order. Overlapping, no depth test, each
+// triangle in its own flat colour: any reordering changes pixels.
+MGL_SCENE(own_many, "30,000 overlapping triangles of 1 to 24 pixels, each in its own flat colour, one glBegin/glEnd") {
+  white_setup(p);
+  Rng rng(p.seed);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 30000; ++i) {
+    glColor3f(rng.range(0.0f, 1.0f), rng.range(0.0f, 1.0f), rng.range(0.0f, 1.0f));
+    random_triangle(rng, p, rng.log_range(1.0f, 24.0f));
+  }
+  glEnd();
+}
