@@ -7,7 +7,8 @@
 
 set(GEN ${MINIGL_GENERATED_DIR})
 set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
-set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced)
+set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced
+    --extension GL_EXT_blend_equation_separate)
 
 add_custom_command(
   OUTPUT ${GEN}/include/GL/gl.h ${GEN}/proc_table.cpp
@@ -39,6 +40,7 @@ add_library(minigl_objects OBJECT
   api/rasterization.cpp
   api/begin_end.cpp
   api/framebuffer_ops.cpp
+  api/blend.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp

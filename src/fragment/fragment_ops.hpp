@@ -2,6 +2,7 @@
 // rasterizer for each fragment it produces, in primitive order.
 #pragma once
 
+#include "fragment/blend.hpp"
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 
@@ -24,7 +25,7 @@ inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stor
   }
 }
 
-// Depth-tests and writes one fragment. `z` is window depth; `rgba` the colour, which
+// Depth-tests, blends and writes one fragment through the colour write mask. `z` is window depth; `rgba` the colour, which
 // pack_rgba8 clamps (NaN to 0).
 inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
@@ -34,7 +35,11 @@ inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, in
     if (!depth_passes(state.depth_func, zi, *zp)) return;
     if (state.depth_write) *zp = zi;
   }
-  fb.color_row(y)[x] = pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
+  std::uint32_t* cp = fb.color_row(y) + x;
+  std::uint32_t color = pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
+  if (state.blend.enabled) color = blend_rgba8(state.blend, color, *cp);
+  const std::uint32_t mask = state.color_write_mask;
+  *cp = (color & mask) | (*cp & ~mask);
 }
 
 }  // namespace mgl::fragment

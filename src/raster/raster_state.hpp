@@ -14,11 +14,23 @@
 
 namespace mgl::raster {
 
+// Blending as llvmpipe performs it on RGBA8: in 8-bit fixed point (fragment/blend.hpp).
+// Factors and the equation are GL's enums; the constant colour is already converted to
+// RGBA8, as llvmpipe converts it once per state change.
+struct BlendSnapshot {
+  bool enabled = false;
+  GLenum src_rgb = GL_ONE, dst_rgb = GL_ZERO, src_alpha = GL_ONE, dst_alpha = GL_ZERO;
+  GLenum equation_rgb = GL_FUNC_ADD, equation_alpha = GL_FUNC_ADD;
+  std::uint32_t color = 0;  // RGBA8, R in the low byte like the colour buffer
+};
+
 struct RasterState {
   // Per-fragment operations (GL 1.5 chapter 4).
   bool depth_test = false;
   GLenum depth_func = GL_LESS;
   bool depth_write = true;
+  BlendSnapshot blend;
+  std::uint32_t color_write_mask = 0xFFFFFFFFu;  // per byte: 0xFF where glColorMask allows writing
   bool flat_shading = false;
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.

@@ -1,5 +1,7 @@
 #include "setup/setup.hpp"
 
+#include "fragment/blend.hpp"
+
 #include "state/context.hpp"
 
 #include <algorithm>
@@ -97,6 +99,8 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
+  state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
+  state_.color_write_mask = fragment::color_write_mask(ctx.blend);
   state_.polygon_stipple = ctx.polygon.stipple;
 
   // Fragments stay inside the viewport (lines and points are not cut in x and y, see

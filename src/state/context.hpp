@@ -7,6 +7,7 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
+#include "state/blend_state.hpp"
 #include "state/capabilities.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
@@ -138,6 +139,7 @@ struct Context {
   TransformState transform;
   ViewportState viewport;
   ColorBufferState color_buffer;
+  BlendState blend;
   DepthBufferState depth;
   PolygonState polygon;
   PointState point;

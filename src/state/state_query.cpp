@@ -87,6 +87,26 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
 
     // Pixel operations and framebuffer control (tables 6.17-6.18).
     case GL_DEPTH_FUNC: values(out, K::Integer, {double(ctx.depth.func)}); return true;
+    case GL_BLEND_SRC:
+    case GL_BLEND_SRC_RGB: values(out, K::Integer, {double(ctx.blend.src_rgb)}); return true;
+    case GL_BLEND_DST:
+    case GL_BLEND_DST_RGB: values(out, K::Integer, {double(ctx.blend.dst_rgb)}); return true;
+    case GL_BLEND_SRC_ALPHA: values(out, K::Integer, {double(ctx.blend.src_alpha)}); return true;
+    case GL_BLEND_DST_ALPHA: values(out, K::Integer, {double(ctx.blend.dst_alpha)}); return true;
+    case GL_BLEND_EQUATION:  // == GL_BLEND_EQUATION_RGB_EXT
+      values(out, K::Integer, {double(ctx.blend.equation_rgb)});
+      return true;
+    case GL_BLEND_EQUATION_ALPHA_EXT: values(out, K::Integer, {double(ctx.blend.equation_alpha)}); return true;
+    case GL_BLEND_COLOR: {
+      const glm::vec4& c = ctx.blend.color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_COLOR_WRITEMASK: {
+      const auto& m = ctx.blend.color_mask;
+      values(out, K::Boolean, {double(m[0]), double(m[1]), double(m[2]), double(m[3])});
+      return true;
+    }
     case GL_DEPTH_WRITEMASK: values(out, K::Boolean, {ctx.depth.write_mask ? 1.0 : 0.0}); return true;
     case GL_DEPTH_CLEAR_VALUE: values(out, K::Normalized, {ctx.depth.clear}); return true;
     case GL_COLOR_CLEAR_VALUE: {

@@ -13,7 +13,7 @@ namespace mgl {
 
 struct Context;
 
-inline constexpr const char* kExtensionString = "GL_EXT_compiled_vertex_array GL_ARB_draw_instanced";
+inline constexpr const char* kExtensionString = "GL_EXT_compiled_vertex_array GL_ARB_draw_instanced GL_EXT_blend_equation_separate";
 
 struct StateValue {
   enum class Kind {

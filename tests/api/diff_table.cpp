@@ -41,6 +41,7 @@ const std::vector<Sequence>& sequences() {
       {"errors: line width and point size and point parameters", "[errors]", errors_line_point, {}},
       {"errors: clip planes", "[errors]", errors_clip_plane, {}},
       {"errors: first error kept and bad glGet names", "[errors]", errors_first_kept, {}},
+      {"blend: state, errors and queries", "[errors][state][blend]", blend_state, {}},
       {"state: defaults of the core state", "[state]", defaults_core, {}},
       {"state: other GL 1.5 state (gaps)", "[state]", defaults_other_gl15_state, {}},
       {"state: glGet conversions", "[state]", queries_conversions, {}},
