@@ -5,6 +5,7 @@
 #include "fragment/blend.hpp"
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
+#include "tnl/clip_vertex.hpp"
 
 #include <GL/gl.h>
 
@@ -25,8 +26,8 @@ inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stor
   }
 }
 
-// Depth-tests, blends and writes one fragment through the colour write mask. `z` is window depth; `rgba` the colour, which
-// pack_rgba8 clamps (NaN to 0).
+// Depth-tests, blends and writes one fragment through the colour write mask. `z` is
+// window depth; `rgba` the varyings, the colour first, which pack_rgba8 clamps (NaN to 0).
 inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
   if (state.depth_test && fb.has_depth()) {
@@ -36,7 +37,13 @@ inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, in
     if (state.depth_write) *zp = zi;
   }
   std::uint32_t* cp = fb.color_row(y) + x;
-  std::uint32_t color = pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
+  // § 3.9 colour sum, as Mesa's fixed-function fragment program adds it: rgb only,
+  // in float, clamped by the conversion to the buffer.
+  std::uint32_t color = state.color_sum
+                            ? pack_rgba8(rgba[kVaryingColorR] + rgba[kVaryingSecondaryR],
+                                         rgba[kVaryingColorG] + rgba[kVaryingSecondaryG],
+                                         rgba[kVaryingColorB] + rgba[kVaryingSecondaryB], rgba[kVaryingColorA])
+                            : pack_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
   if (state.blend.enabled) color = blend_rgba8(state.blend, color, *cp);
   const std::uint32_t mask = state.color_write_mask;
   *cp = (color & mask) | (*cp & ~mask);

@@ -32,6 +32,7 @@ struct RasterState {
   BlendSnapshot blend;
   std::uint32_t color_write_mask = 0xFFFFFFFFu;  // per byte: 0xFF where glColorMask allows writing
   bool flat_shading = false;
+  bool color_sum = false;  // add the secondary colour to the primary (§ 3.9)
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};

@@ -94,13 +94,19 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
 
 }  // namespace
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
+Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
   state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
   state_.color_write_mask = fragment::color_write_mask(ctx.blend);
+  // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
+  // lighting produces a separate specular colour.
+  const bool lighting = ctx.enabled[GL_LIGHTING];
+  state_.color_sum =
+      ctx.enabled[GL_COLOR_SUM] || (lighting && ctx.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
+  two_side_ = lighting && ctx.lighting.two_side;
   state_.polygon_stipple = ctx.polygon.stipple;
 
   // Fragments stay inside the viewport (lines and points are not cut in x and y, see
@@ -135,12 +141,27 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer) {
   const double mrd = fb_.depth_max() ? 1.0 / static_cast<double>(fb_.depth_max()) : 0.0;
   offset_units_ = static_cast<float>(static_cast<double>(poly.offset_units) * mrd * 2.0);
   polygon_stipple_ = ctx.enabled[GL_POLYGON_STIPPLE];
+  polygon_smooth_ = ctx.enabled[GL_POLYGON_SMOOTH];
+  line_smooth_ = ctx.enabled[GL_LINE_SMOOTH];
+  point_smooth_ = ctx.enabled[GL_POINT_SMOOTH];
+  point_size_per_vertex_ = ctx.point.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+  smooth_line_width_ = std::clamp(ctx.line.width, 0.0f, kMaxLineWidth);
 
   // Aliased widths round to whole pixels, halves up (llvmpipe).
   line_width_ = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
   line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
+}
+
+// Primitives go to the tile bins (src/backend); the state snapshot is added once, when
+// the first primitive of this Setup is binned, and again only after a flush.
+void Setup::emit(const raster::EdgePrimitive& prim) {
+  if (slot_epoch_ != bins_.epoch()) {
+    slot_ = bins_.add_state(state_, clip_);
+    slot_epoch_ = bins_.epoch();
+  }
+  bins_.add_primitive(slot_, prim);
 }
 
 raster::Rect window_rect(const Context& ctx, bool within_viewport) {
@@ -211,8 +232,7 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   // Facing (§ 3.5.1) from the sign of the snapped area, as llvmpipe culls; a positive
   // area in this y-down form is counter-clockwise in GL's window space.
   FixedCorner p[3];
-  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
-  const std::int64_t area = (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  const std::int64_t area = snap_triangle(v, p);
   bool ccw = area > 0;
   if (area == 0) {
     const float det = (v0.x - v1.x) * (v2.y_down - v0.y_down) - (v2.x - v0.x) * (v0.y_down - v1.y_down);
@@ -220,6 +240,24 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
   const bool front = ccw == front_is_ccw_;
   if (front ? cull_front_ : cull_back_) return;
+  if (two_side_ && !front) {
+    // Two-sided lighting (§ 2.14.1): a back-facing polygon takes the back colours, as
+    // llvmpipe's setup substitutes them once it knows the facing.
+    WindowVertex back[3] = {v0, v1, v2};
+    for (WindowVertex& b : back)
+      for (int k = 0; k < kFaceColorVaryings; ++k) b.varying[k] = b.varying[k + kBackVaryingOffset];
+    const WindowVertex* const bv[3] = {&back[0], &back[1], &back[2]};
+    return faced_triangle(bv, p, area, front, edge, restart_stipple);
+  }
+  faced_triangle(v, p, area, front, edge, restart_stipple);
+}
+
+void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
+                           const bool edge[3], bool restart_stipple) {
+  const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
+  const WindowVertex& v0 = *v[0];
+  const WindowVertex& v1 = *v[1];
+  const WindowVertex& v2 = *v[2];
 
   const GLenum mode = front ? front_mode_ : back_mode_;
   if (mode == GL_FILL) {
@@ -228,33 +266,38 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   }
   const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
   const float offset = use_offset ? polygon_offset(v) : 0.0f;
-  const WindowVertex w[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
+  const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
   if (mode == GL_LINE) {
     if (restart_stipple) stipple_counter_ = 0.0f;
     // Mesa's unfilled stage draws the closing edge first.
-    if (edge[2]) line(w[2], w[0], false);
-    if (edge[0]) line(w[0], w[1], false);
-    if (edge[1]) line(w[1], w[2], false);
+    if (edge[2]) line(o[2], o[0], false);
+    if (edge[0]) line(o[0], o[1], false);
+    if (edge[1]) line(o[1], o[2], false);
   } else {
     for (int i = 0; i < 3; ++i)
-      if (edge[i]) point(w[i]);
+      if (edge[i]) point(o[i]);
   }
 }
 
-void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area,
-                          float z_offset) {
+std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]) {
+  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
+  return (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+}
+
+void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
+                        bool flat_shading, bool perspective, const std::array<float, 4>* coord_in,
+                        raster::EdgePrimitive& prim) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
   FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
+  const std::array<float, 4>* coord[3] = {coord_in, coord_in + 1, coord_in + 2};
   if (area < 0) {
     // llvmpipe (provoking vertex last) rotates a clockwise triangle to (v1, v0, v2).
     std::swap(p[0], p[1]);
     std::swap(v[0], v[1]);
+    std::swap(coord[0], coord[1]);
   }
 
-  const int height = fb_.height();
-  raster::EdgePrimitive prim;
   prim.edge_count = 3;
-  prim.polygon_stipple = polygon_stipple_;
   for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
   prim.bounds = gl_bounds(p, 3, height);
 
@@ -274,8 +317,7 @@ void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner sn
   };
   raster::Interpolants& in = prim.interp;
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
-  in.z_offset = z_offset;
-  if (state_.flat_shading) {
+  if (flat_shading) {
     in.oow = constant_plane(1.0f);
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v[0]->varying[k]);
   } else {
@@ -284,7 +326,42 @@ void Setup::fill_triangle(const WindowVertex* const vin[3], const FixedCorner sn
       in.varying[k] = plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
                             v[2]->varying[k] * v[2]->oow);
   }
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  if (coord_in) {
+    // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
+    // shade model.
+    raster::CoverageInputs& cv = prim.coverage;
+    const auto w = [&](int i) { return perspective ? v[i]->oow : 1.0f; };
+    cv.oow = plane(w(0), w(1), w(2));
+    for (std::size_t k = 0; k < 4; ++k)
+      cv.coord[k] = plane((*coord[0])[k] * w(0), (*coord[1])[k] * w(1), (*coord[2])[k] * w(2));
+  }
+}
+
+void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area,
+                          float z_offset) {
+  raster::EdgePrimitive prim;
+  triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, nullptr, prim);
+  prim.polygon_stipple = polygon_stipple_;
+  prim.interp.z_offset = z_offset;
+  if (polygon_smooth_) antialias::widen_for_coverage(prim);
+  emit(prim);
+}
+
+void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {
+  for (const auto& t : quad.triangle) {
+    const WindowVertex* v[3] = {&quad.corner[t[0]], &quad.corner[t[1]], &quad.corner[t[2]]};
+    const std::array<float, 4> coord[3] = {quad.coord[t[0]], quad.coord[t[1]], quad.coord[t[2]]};
+    bool ok = true;
+    for (const WindowVertex* w : v) ok = ok && snappable(w->x, w->y_down);
+    if (!ok) continue;
+    FixedCorner p[3];
+    const std::int64_t area = snap_triangle(v, p);
+    if (area == 0) continue;
+    raster::EdgePrimitive prim;
+    triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, coord, prim);
+    prim.coverage.kind = kind;
+    emit(prim);
+  }
 }
 
 void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
@@ -297,8 +374,14 @@ void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_st
 // line is cut into the "on" runs of the pattern, measured along the major axis from
 // the restart, and each run is drawn as a line of its own.
 void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
-  const float dx = std::fabs(v0.x - v1.x), dy = std::fabs(v0.y_down - v1.y_down);
-  const float length = std::max(dx, dy);
+  // The pattern runs along the major axis, or along the line itself when it is smooth.
+  float length;
+  if (line_smooth_) {
+    const float dx = v1.x - v0.x, dy = v1.y_down - v0.y_down;
+    length = std::sqrt(dx * dx + dy * dy);
+  } else {
+    length = std::max(std::fabs(v0.x - v1.x), std::fabs(v0.y_down - v1.y_down));
+  }
   const int count = std::isfinite(length) ? static_cast<int>(std::ceil(length)) : 0;
   const int base = static_cast<int>(stipple_counter_);
   const auto on = [&](int i) {
@@ -331,6 +414,9 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   const float dx = v1->x - v2->x, dy = v1->y_down - v2->y_down;
   const float len2 = dx * dx + dy * dy;
   if (len2 == 0.0f) return;
+  if (line_smooth_)
+    return smooth_quad(antialias::line_quad(w1, w2, antialias::line_half_width(smooth_line_width_)),
+                       raster::CoverageKind::line);
 
   const float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
   float x2diff = v2->x - std::floor(v2->x) - 0.5f, y2diff = v2->y_down - std::floor(v2->y_down) - 0.5f;
@@ -444,7 +530,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
     in.oow = line_plane(a.oow, b.oow);
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
   }
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  emit(prim);
 }
 
 // Points as llvmpipe draws GL's legacy (non-sprite) points (§ 3.3): a square of integer
@@ -453,6 +539,9 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
 void Setup::point(const WindowVertex& v) {
   if (!snappable(v.x, v.y_down)) return;
   const float requested = std::isfinite(v.point_size) ? std::min(v.point_size, kMaxPointSize) : 1.0f;
+  if (point_smooth_)
+    return smooth_quad(antialias::point_quad(v, antialias::point_radius(requested, point_size_per_vertex_)),
+                       raster::CoverageKind::point);
   // Widths round half down to a whole number of pixels, at least one.
   const std::int64_t fixed = std::lrint(requested * static_cast<float>(kSubpixelOne));
   const std::int64_t size =
@@ -482,7 +571,7 @@ void Setup::point(const WindowVertex& v) {
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
   for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v.varying[k]);
-  raster::draw_edge_primitive(state_, prim, fb_, clip_);
+  emit(prim);
 }
 
 }  // namespace mgl::setup
