@@ -26,10 +26,15 @@ TEST_CASE("smooth points", "[antialias]") {
 }
 
 TEST_CASE("smooth lines", "[antialias]") {
-  for (const char* s : {"smooth_lines_alpha", "smooth_lines_polygon_mode_alpha"}) check_feature(s, aliased());
+  for (const char* s : {"smooth_lines_alpha", "smooth_lines_short_alpha", "smooth_lines_polygon_mode_alpha"})
+    check_feature(s, aliased());
 }
 
 TEST_CASE("smooth lines, stippled", "[antialias]") { check_feature("smooth_lines_stippled_alpha", aliased()); }
+
+TEST_CASE("smooth lines and points across the window's edges", "[antialias]") {
+  check_feature("smooth_edges_alpha", aliased());
+}
 
 TEST_CASE("smooth lines in perspective", "[antialias]") {
   check_feature("smooth_lines_perspective_alpha", aliased());

@@ -224,3 +224,47 @@ MGL_SCENE(smooth_polygons_alpha, "Smooth-shaded triangles with GL_POLYGON_SMOOTH
   record(p, area);
   finish();
 }
+
+// Lines from 0.02 to 1.6 pixels long in every direction: below one pixel llvmpipe scales
+// coverage by the length (raster/coverage.hpp).
+MGL_SCENE(smooth_lines_short_alpha, "200 smooth lines 0.02-1.6 px long, coverage read back as alpha") {
+  setup(p, false);
+  glEnable(GL_LINE_SMOOTH);
+  Rng rng(p.seed);
+  const float widths[] = {0.5f, 1.0f, 1.5f, 2.0f, 2.5f, 3.0f, 4.25f, 5.0f, 8.0f};
+  for (int i = 0; i < 200; ++i) {
+    glLineWidth(widths[rng.below(9)]);
+    glBegin(GL_LINES);
+    float x, y;
+    position(rng, p, x, y);
+    const float len = rng.range(0.02f, 1.6f), ang = rng.range(0.0f, 6.2831853f);
+    color(rng, 1.0f);
+    glVertex2f(x, y);
+    glVertex2f(x + len * std::cos(ang), y + len * std::sin(ang));
+    glEnd();
+  }
+  finish();
+}
+
+// Smooth lines and points reaching past the window's edges, flat and smooth shaded:
+// Mesa cuts smooth lines at the viewport (tnl/clip.cpp) and drops points whose centre
+// is outside.
+MGL_SCENE(smooth_edges_alpha, "Smooth lines and points across the window's edges, coverage read back as alpha") {
+  setup(p, false);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_POINT_SMOOTH);
+  Rng rng(p.seed);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  for (int i = 0; i < 60; ++i) {
+    glShadeModel(i % 3 == 0 ? GL_FLAT : GL_SMOOTH);
+    glLineWidth(1.0f + static_cast<float>(rng.below(6)));
+    glPointSize(rng.range(2.0f, 20.0f));
+    glBegin(i % 2 ? GL_LINES : GL_POINTS);
+    for (int v = 0; v < 2; ++v) {
+      color(rng, 1.0f);
+      glVertex2f(rng.range(-0.2f * w, 1.2f * w), rng.range(-0.2f * h, 1.2f * h));
+    }
+    glEnd();
+  }
+  finish();
+}
