@@ -72,6 +72,9 @@ class Setup {
 
  private:
   // `snapped` are v's positions in fixed point and `area` their signed area (nonzero).
+  // The rest of triangle() once the facing is known and the face's colours chosen.
+  void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
+                      const bool edge[3], bool restart_stipple);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
@@ -95,6 +98,7 @@ class Setup {
   bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
+  bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
   bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
   bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
   float smooth_line_width_ = 1.0f;
