@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <cmath>
 #include <vector>
 
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
@@ -48,8 +49,15 @@ struct Vertex {
 constexpr int kQuads = 20;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
+constexpr int kSphereSlices = 250, kSphereStacks = 200;  // 2 * 250 * 200 = 100,000 triangles
 
-enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines };
+// A vertex of a lit workload: its normal, then its position.
+struct LitVertex {
+  float nx, ny, nz;
+  float x, y, z;
+};
+
+enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines, sphere_lit, lights8 };
 
 class GLSide final : public Side {
  public:
@@ -101,6 +109,7 @@ class GLSide final : public Side {
     glClearDepth(1.0);
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
     glShadeModel(GL_SMOOTH);
 
     Random rng(12345);
@@ -161,6 +170,9 @@ class GLSide final : public Side {
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f});
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f});
       }
+    } else if (workload == "sphere_lit" || workload == "lights8") {
+      workload_ = workload == "sphere_lit" ? Workload::sphere_lit : Workload::lights8;
+      prepare_lit(workload_ == Workload::lights8);
     } else {
       return false;
     }
@@ -183,6 +195,10 @@ class GLSide final : public Side {
       case Workload::lines:
         draw(GL_LINES);
         break;
+      case Workload::sphere_lit:
+      case Workload::lights8:
+        draw_lit(GL_TRIANGLES);
+        break;
     }
     glFinish();
   }
@@ -202,11 +218,86 @@ class GLSide final : public Side {
     glEnd();
   }
 
+  // A unit sphere filling most of the view under perspective, lit: GL_LIGHT0 alone
+  // (directional, white) or eight lights of every kind; a shiny material. The sphere is
+  // a latitude-longitude mesh, two triangles per cell, one normal per vertex. The
+  // state is left set for the frames (prepare resets what the other workloads use).
+  void prepare_lit(bool eight) {
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
+    glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    glEnable(GL_LIGHTING);
+    for (int i = 0; i < 8; ++i) glDisable(static_cast<GLenum>(GL_LIGHT0 + i));
+    const GLfloat ambient[4] = {0.2f, 0.15f, 0.1f, 1.0f}, diffuse[4] = {0.7f, 0.45f, 0.25f, 1.0f};
+    const GLfloat specular[4] = {0.9f, 0.9f, 0.8f, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30.0f);
+    if (!eight) {
+      glEnable(GL_LIGHT0);
+      const GLfloat position[4] = {0.6f, 0.8f, 1.0f, 0.0f};
+      glLightfv(GL_LIGHT0, GL_POSITION, position);
+    } else {
+      for (int i = 0; i < 8; ++i) {
+        const GLenum l = static_cast<GLenum>(GL_LIGHT0 + i);
+        glEnable(l);
+        const float a = 6.2831853f * static_cast<float>(i) / 8.0f;
+        const float cx = 2.0f * (i % 4 == 0 ? 1.0f : i % 4 == 1 ? 0.0f : i % 4 == 2 ? -1.0f : 0.0f);
+        const float cy = 2.0f * (i % 4 == 1 ? 1.0f : i % 4 == 3 ? -1.0f : 0.0f);
+        const GLfloat position[4] = {cx + 0.3f * static_cast<float>(i % 2), cy + 0.2f * a, 2.0f, i < 4 ? 0.0f : 1.0f};
+        glLightfv(l, GL_POSITION, position);
+        const GLfloat colour[4] = {0.25f + 0.1f * static_cast<float>(i % 3), 0.2f + 0.05f * static_cast<float>(i % 4),
+                                   0.3f - 0.03f * static_cast<float>(i), 1.0f};
+        glLightfv(l, GL_DIFFUSE, colour);
+        glLightfv(l, GL_SPECULAR, colour);
+        if (i >= 4) glLightf(l, GL_QUADRATIC_ATTENUATION, 0.05f * static_cast<float>(i - 3));
+        if (i >= 6) {
+          const GLfloat direction[3] = {-position[0], -position[1], -position[2]};
+          glLightfv(l, GL_SPOT_DIRECTION, direction);
+          glLightf(l, GL_SPOT_CUTOFF, 35.0f);
+          glLightf(l, GL_SPOT_EXPONENT, 4.0f);
+        }
+      }
+    }
+    std::vector<LitVertex> grid;
+    grid.reserve(static_cast<std::size_t>(kSphereSlices + 1) * (kSphereStacks + 1));
+    for (int j = 0; j <= kSphereStacks; ++j)
+      for (int i = 0; i <= kSphereSlices; ++i) {
+        const float phi = 3.14159265f * static_cast<float>(j) / kSphereStacks - 1.5707963f;
+        const float theta = 6.2831853f * static_cast<float>(i) / kSphereSlices;
+        const float nx = std::cos(phi) * std::cos(theta), ny = std::sin(phi), nz = std::cos(phi) * std::sin(theta);
+        grid.push_back({nx, ny, nz, 1.2f * nx, 1.2f * ny, 1.2f * nz});
+      }
+    lit_.clear();
+    lit_.reserve(static_cast<std::size_t>(kSphereSlices) * kSphereStacks * 6);
+    auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (kSphereSlices + 1) + i]; };
+    for (int j = 0; j < kSphereStacks; ++j)
+      for (int i = 0; i < kSphereSlices; ++i) {
+        const LitVertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+        lit_.insert(lit_.end(), {a, d, b, b, d, c});
+      }
+  }
+
+  // Immediate mode, one glBegin/glEnd: normal, then vertex.
+  void draw_lit(GLenum mode) const {
+    glBegin(mode);
+    for (const LitVertex& v : lit_) {
+      glNormal3f(v.nx, v.ny, v.nz);
+      glVertex3f(v.x, v.y, v.z);
+    }
+    glEnd();
+  }
+
   OSMesaContext ctx_ = nullptr;
   std::vector<std::uint8_t> buffer_;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   std::vector<Vertex> vertices_;
+  std::vector<LitVertex> lit_;
 };
 
 }  // namespace

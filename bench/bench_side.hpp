@@ -20,12 +20,14 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 5> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 7> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
+    {"sphere_lit", "100k-triangle lit sphere, one directional light, smooth, depth-tested, immediate mode"},
+    {"lights8", "the 100k-triangle sphere under 8 lights (directional, positional, attenuated, spot), specular"},
 }};
 
 class Side {

@@ -29,9 +29,10 @@ void normal3(T x, T y, T z) {
 
 template <typename T>
 void secondary_color3(T r, T g, T b) {
-  // The secondary colour has no alpha (§ 2.7); Mesa keeps the fourth component at 1.
+  // The secondary colour has no alpha: GL keeps its fourth component 0 (§ 2.7; Mesa
+  // reports 1).
   if (Context* ctx = api::context())
-    ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 1.0f);
+    ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 0.0f);
 }
 
 // --- Light sources (§ 2.14.1, table 2.10) ---

@@ -236,5 +236,14 @@ void robust_nonfinite_vertices(Env&);
 void robust_nonfinite_state(Env&);
 void robust_vertex_outside_begin_end(Env&);
 void robust_read_pixels_outside(Env&);
+// Part 8, lighting state (diff_lighting.cpp).
+void lighting_defaults(Env&);
+void lighting_light_values(Env&);
+void lighting_light_errors(Env&);
+void lighting_light_model(Env&);
+void lighting_materials(Env&);
+void lighting_color_material(Env&);
+void lighting_normal_secondary(Env&);
+void lighting_nonfinite(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
