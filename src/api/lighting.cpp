@@ -212,10 +212,12 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
   glm::vec4 value(0.0f);
   const int n = material_param_count(pname);
   for (int i = 0; i < n; ++i) value[i] = p[i];
-  if (ctx->inside_begin_end())
+  if (ctx->inside_begin_end()) {
     ctx->batch.material_changes.push_back({static_cast<std::uint32_t>(ctx->batch.size()), mask, value});
-  else
+  } else {
+    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);  // drawn with the material so far
     set_material(ctx->lighting.material, mask, value);
+  }
 }
 
 void material_int(GLenum face, GLenum pname, const GLint* p) {
