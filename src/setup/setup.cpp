@@ -1,5 +1,7 @@
 #include "setup/setup.hpp"
 
+#include "fragment/blend.hpp"
+
 #include "state/context.hpp"
 
 #include <algorithm>
@@ -108,6 +110,8 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
+  state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
+  state_.color_write_mask = fragment::color_write_mask(ctx.blend);
   // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
   // lighting produces a separate specular colour.
   const bool lighting = ctx.enabled[GL_LIGHTING];

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "backend/tiles.hpp"
+#include "state/blend_state.hpp"
 #include "state/capabilities.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
@@ -139,6 +140,7 @@ struct Context {
   TransformState transform;
   ViewportState viewport;
   ColorBufferState color_buffer;
+  BlendState blend;
   DepthBufferState depth;
   PolygonState polygon;
   PointState point;
