@@ -38,6 +38,11 @@ add_library(minigl_objects OBJECT
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp
+  api/texcoord_fog.cpp
+  api/vertex_arrays.cpp
+  api/draw_arrays.cpp
+  api/buffer_objects.cpp
+  vertex/array_fetch.cpp
   api/framebuffer_ops.cpp
   state/state_query.cpp
   tnl/transform.cpp

@@ -4,48 +4,22 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "tnl/assemble.hpp"
-
-#include <limits>
+#include "vertex/convert.hpp"
 
 using namespace mgl;
 
 namespace {
 
-bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
-
 void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   Context* ctx = api::context();
   // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
   if (!ctx || !ctx->inside_begin_end()) return;
-  VertexBatch& b = ctx->batch;
-  b.position.emplace_back(x, y, z, w);
-  const CurrentState& c = ctx->current;
-  b.color.push_back(c.color);
-  b.secondary_color.push_back(c.secondary_color);
-  b.normal.push_back(c.normal);
-  b.texcoord.push_back(c.texcoord);
-  b.fog_coord.push_back(c.fog_coord);
-  b.edge_flag.push_back(c.edge_flag ? 1 : 0);
+  ctx->batch.push_vertex(glm::vec4(x, y, z, w), ctx->current);
 }
 
 template <typename T>
 GLfloat to_float(T v) {
   return static_cast<GLfloat>(v);
-}
-
-// Colour component conversion of GL 1.5 table 2.9: unsigned c / (2^n - 1), signed
-// (2c + 1) / (2^n - 1).
-template <typename T>
-GLfloat color_component(T c) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<GLfloat>(c);
-  } else {
-    constexpr double max = static_cast<double>(std::numeric_limits<std::make_unsigned_t<T>>::max());
-    if constexpr (std::is_signed_v<T>)
-      return static_cast<GLfloat>((2.0 * static_cast<double>(c) + 1.0) / max);
-    else
-      return static_cast<GLfloat>(static_cast<double>(c) / max);
-  }
 }
 
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
@@ -80,7 +54,7 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   Context* ctx = api::context();
   if (!ctx) return;
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
-  if (!valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!api::valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->begin_mode = mode;
   ctx->batch.clear();
   ctx->batch.mode = mode;

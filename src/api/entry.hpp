@@ -24,4 +24,7 @@ inline Context* context_outside_begin_end(std::source_location where = std::sour
   return ctx;
 }
 
+// The primitive modes of glBegin and the array draws (table 2.2's POINTS .. POLYGON).
+inline bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
 }  // namespace mgl::api

@@ -38,14 +38,8 @@ MGLAPI GLboolean APIENTRY mglIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   if (!Capabilities::index(cap)) {
-    // The client arrays are capabilities too (table 6.7); none can be enabled until
-    // vertex arrays arrive (issue #5).
-    switch (cap) {
-      case GL_VERTEX_ARRAY: case GL_NORMAL_ARRAY: case GL_COLOR_ARRAY: case GL_INDEX_ARRAY:
-      case GL_TEXTURE_COORD_ARRAY: case GL_EDGE_FLAG_ARRAY: case GL_FOG_COORD_ARRAY:
-      case GL_SECONDARY_COLOR_ARRAY: return GL_FALSE;
-      default: break;
-    }
+    // The client arrays are capabilities of glIsEnabled too (table 6.8).
+    if (const ClientArray* array = ctx->arrays.array_for_capability(cap)) return array->enabled ? GL_TRUE : GL_FALSE;
     record_error(*ctx, GL_INVALID_ENUM);
     return GL_FALSE;
   }

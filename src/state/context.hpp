@@ -7,7 +7,9 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
+#include "state/buffer_objects.hpp"
 #include "state/capabilities.hpp"
+#include "state/client_arrays.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -120,7 +122,12 @@ struct CurrentState {
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
   GLfloat fog_coord = 0.0f;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
-  glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  // Per texture unit (glMultiTexCoord); the vertex path carries unit 0.
+  std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
+    std::array<glm::vec4, kMaxTextureUnits> t;
+    t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    return t;
+  }();
   bool edge_flag = true;
 };
 
@@ -147,9 +154,12 @@ struct Context {
   CurrentState current;
   PixelStoreState pack, unpack;
   HintState hints;
+  ClientArrayState arrays;   // client state (glPushClientAttrib)
+  BufferObjectTable buffers;  // buffer object names and stores
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
+  std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;

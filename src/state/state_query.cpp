@@ -17,6 +17,70 @@ void values(StateValue& out, StateValue::Kind kind, std::initializer_list<double
   for (double x : list) out.push(x);
 }
 
+double buffer_name(const std::shared_ptr<BufferObject>& b) { return b ? double(b->name) : 0.0; }
+
+// Vertex-array state (table 6.8): true if `pname` is one of it.
+bool query_array_state(const ClientArrayState& a, GLenum pname, StateValue& out) {
+  using K = StateValue::Kind;
+  const ClientArray* array = nullptr;
+  enum class Field { size, type, stride, buffer } field{};
+  switch (pname) {
+#define MGL_ARRAY_FIELD(NAME, FIELD, ARRAY) \
+  case NAME: array = &(ARRAY); field = Field::FIELD; break;
+    MGL_ARRAY_FIELD(GL_VERTEX_ARRAY_SIZE, size, a.vertex)
+    MGL_ARRAY_FIELD(GL_VERTEX_ARRAY_TYPE, type, a.vertex)
+    MGL_ARRAY_FIELD(GL_VERTEX_ARRAY_STRIDE, stride, a.vertex)
+    MGL_ARRAY_FIELD(GL_VERTEX_ARRAY_BUFFER_BINDING, buffer, a.vertex)
+    MGL_ARRAY_FIELD(GL_NORMAL_ARRAY_TYPE, type, a.normal)
+    MGL_ARRAY_FIELD(GL_NORMAL_ARRAY_STRIDE, stride, a.normal)
+    MGL_ARRAY_FIELD(GL_NORMAL_ARRAY_BUFFER_BINDING, buffer, a.normal)
+    MGL_ARRAY_FIELD(GL_COLOR_ARRAY_SIZE, size, a.color)
+    MGL_ARRAY_FIELD(GL_COLOR_ARRAY_TYPE, type, a.color)
+    MGL_ARRAY_FIELD(GL_COLOR_ARRAY_STRIDE, stride, a.color)
+    MGL_ARRAY_FIELD(GL_COLOR_ARRAY_BUFFER_BINDING, buffer, a.color)
+    MGL_ARRAY_FIELD(GL_SECONDARY_COLOR_ARRAY_SIZE, size, a.secondary_color)
+    MGL_ARRAY_FIELD(GL_SECONDARY_COLOR_ARRAY_TYPE, type, a.secondary_color)
+    MGL_ARRAY_FIELD(GL_SECONDARY_COLOR_ARRAY_STRIDE, stride, a.secondary_color)
+    MGL_ARRAY_FIELD(GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, buffer, a.secondary_color)
+    MGL_ARRAY_FIELD(GL_INDEX_ARRAY_TYPE, type, a.index)
+    MGL_ARRAY_FIELD(GL_INDEX_ARRAY_STRIDE, stride, a.index)
+    MGL_ARRAY_FIELD(GL_INDEX_ARRAY_BUFFER_BINDING, buffer, a.index)
+    MGL_ARRAY_FIELD(GL_FOG_COORD_ARRAY_TYPE, type, a.fog_coord)
+    MGL_ARRAY_FIELD(GL_FOG_COORD_ARRAY_STRIDE, stride, a.fog_coord)
+    MGL_ARRAY_FIELD(GL_FOG_COORD_ARRAY_BUFFER_BINDING, buffer, a.fog_coord)
+    MGL_ARRAY_FIELD(GL_EDGE_FLAG_ARRAY_STRIDE, stride, a.edge_flag)
+    MGL_ARRAY_FIELD(GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, buffer, a.edge_flag)
+    MGL_ARRAY_FIELD(GL_TEXTURE_COORD_ARRAY_SIZE, size, a.active_texcoord())
+    MGL_ARRAY_FIELD(GL_TEXTURE_COORD_ARRAY_TYPE, type, a.active_texcoord())
+    MGL_ARRAY_FIELD(GL_TEXTURE_COORD_ARRAY_STRIDE, stride, a.active_texcoord())
+    MGL_ARRAY_FIELD(GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, buffer, a.active_texcoord())
+#undef MGL_ARRAY_FIELD
+    case GL_VERTEX_ARRAY:
+    case GL_NORMAL_ARRAY:
+    case GL_COLOR_ARRAY:
+    case GL_SECONDARY_COLOR_ARRAY:
+    case GL_INDEX_ARRAY:
+    case GL_FOG_COORD_ARRAY:
+    case GL_EDGE_FLAG_ARRAY:
+    case GL_TEXTURE_COORD_ARRAY:
+      values(out, K::Boolean, {a.array_for_capability(pname)->enabled ? 1.0 : 0.0});
+      return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: values(out, K::Integer, {double(a.client_active_texture)}); return true;
+    case GL_ARRAY_BUFFER_BINDING: values(out, K::Integer, {buffer_name(a.array_buffer)}); return true;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING: values(out, K::Integer, {buffer_name(a.element_array_buffer)}); return true;
+    case GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: values(out, K::Integer, {double(a.lock_first)}); return true;
+    case GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: values(out, K::Integer, {double(a.lock_count)}); return true;
+    default: return false;
+  }
+  switch (field) {
+    case Field::size: values(out, K::Integer, {double(array->size)}); break;
+    case Field::type: values(out, K::Integer, {double(array->type)}); break;
+    case Field::stride: values(out, K::Integer, {double(array->stride)}); break;
+    case Field::buffer: values(out, K::Integer, {buffer_name(array->buffer)}); break;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool query_state(Context& ctx, GLenum pname, StateValue& out) {
@@ -26,6 +90,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     values(out, K::Boolean, {ctx.enabled[pname] ? 1.0 : 0.0});
     return true;
   }
+  if (query_array_state(ctx.arrays, pname, out)) return true;
   const Framebuffer& fb = ctx.framebuffer;
   const TransformState& t = ctx.transform;
   switch (pname) {
@@ -58,6 +123,13 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       return true;
     }
     case GL_EDGE_FLAG: values(out, K::Boolean, {ctx.current.edge_flag ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_TEXTURE_COORDS: {
+      // The active texture unit's; glActiveTexture arrives with texturing, until then unit 0.
+      const glm::vec4& t = ctx.current.texcoord[0];
+      values(out, K::Float, {t.s, t.t, t.p, t.q});
+      return true;
+    }
+    case GL_CURRENT_FOG_COORD: values(out, K::Float, {ctx.current.fog_coord}); return true;
 
     // Rasterization (tables 6.11-6.12).
     case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;
@@ -128,6 +200,10 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_MAX_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(kMaxTextureStackDepth)}); return true;
     case GL_MAX_VIEWPORT_DIMS: values(out, K::Integer, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
     case GL_MAX_CLIP_PLANES: values(out, K::Integer, {double(kMaxClipPlanes)}); return true;
+    case GL_MAX_TEXTURE_UNITS: values(out, K::Integer, {double(kMaxTextureUnits)}); return true;
+    // Recommended glDrawRangeElements limits (§ 2.8); miniGL has no hard limit. Mesa's figures.
+    case GL_MAX_ELEMENTS_VERTICES:
+    case GL_MAX_ELEMENTS_INDICES: values(out, K::Integer, {3000.0}); return true;
     case GL_POINT_SIZE_RANGE:
     case GL_ALIASED_POINT_SIZE_RANGE: values(out, K::Float, {1.0, kMaxPointSize}); return true;
     case GL_POINT_SIZE_GRANULARITY: values(out, K::Float, {0.1f}); return true;

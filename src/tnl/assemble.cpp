@@ -95,7 +95,10 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
   Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
-  const bool pipeline = needs_draw_pipeline(ctx, planes, ctx.clip_vertices);
+  // llvmpipe's vbuf back end splits quads of an indexed draw (lp_setup_draw_elements) as
+  // its draw pipeline does, along q1-q3; only non-indexed quads passed straight through
+  // (lp_setup_draw_arrays) are split along q0-q2.
+  const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, planes, ctx.clip_vertices);
   constexpr bool kAllEdges[3] = {true, true, true};
 
   switch (batch.mode) {

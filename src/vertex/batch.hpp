@@ -26,9 +26,26 @@ struct VertexBatch {
   std::vector<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
   std::vector<float> fog_coord;     // GL 1.4 fog coordinate
   std::vector<std::uint8_t> edge_flag;
+  // The vertices came through an index list (glDrawElements and its kin). llvmpipe
+  // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
+  bool indexed = false;
 
   std::size_t size() const { return position.size(); }
+
+  // Appends one vertex at `p` with the current values `c` (a CurrentState; a template so
+  // that this header needs no context): glVertex and glArrayElement.
+  template <typename Current>
+  void push_vertex(const glm::vec4& p, const Current& c) {
+    position.push_back(p);
+    color.push_back(c.color);
+    secondary_color.push_back(c.secondary_color);
+    normal.push_back(c.normal);
+    texcoord.push_back(c.texcoord[0]);
+    fog_coord.push_back(c.fog_coord);
+    edge_flag.push_back(c.edge_flag ? 1 : 0);
+  }
   void clear() {
+    indexed = false;
     position.clear();
     color.clear();
     secondary_color.clear();

@@ -1,0 +1,182 @@
+// The commands that draw from the vertex arrays (GL 1.5 § 2.8): glArrayElement,
+// glDrawArrays, glDrawElements, glDrawRangeElements, glMultiDrawArrays,
+// glMultiDrawElements, glInterleavedArrays, and the instanced draws of
+// GL_ARB_draw_instanced. Each fills the context's VertexBatch from the arrays
+// (vertex/array_fetch.hpp) and hands it to tnl::draw_batch, exactly as glEnd does.
+//
+// Errors are checked in Mesa's order: a negative count (or primitive count) first
+// (GL_INVALID_VALUE), then the mode and the index type (GL_INVALID_ENUM). Like Mesa,
+// a draw from a mapped buffer is not an error (§ 2.9 says such a command "may" raise
+// GL_INVALID_OPERATION); it reads the store as it is.
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "state/buffer_objects.hpp"
+#include "tnl/assemble.hpp"
+#include "vertex/array_fetch.hpp"
+
+#include <cstring>
+
+using namespace mgl;
+
+namespace {
+
+// Draws the vertices of array elements index(0) .. index(count - 1), `instances` times
+// (ARB_draw_instanced without shaders: each instance is the same geometry).
+template <typename Index>
+void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei instances, bool indexed) {
+  const ArrayFetch fetch(ctx.arrays);
+  // Without the vertex array no vertex is specified (§ 2.8), so nothing is drawn.
+  if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
+  VertexBatch& b = ctx.batch;
+  b.clear();
+  b.mode = mode;
+  b.indexed = indexed;
+  for (std::size_t k = 0; k < count; ++k) fetch.append(index(k), ctx.current, b);
+  for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+  b.clear();
+}
+
+void draw_arrays(Context& ctx, GLenum mode, GLint first, GLsizei count, GLsizei instances = 1) {
+  // Mesa accepts a negative first without an error (GL 1.5 names none); there is no
+  // element before the first, so nothing is drawn.
+  if (first < 0) return;
+  const std::uint64_t base = static_cast<std::uint64_t>(first);
+  draw(ctx, mode, static_cast<std::size_t>(count), [base](std::size_t k) { return base + k; }, instances, false);
+}
+
+bool valid_index_type(GLenum type) {
+  return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+}
+
+template <typename T>
+void read_indices(const std::uint8_t* p, std::size_t count, std::vector<GLuint>& out) {
+  for (std::size_t k = 0; k < count; ++k) {
+    T v;
+    std::memcpy(&v, p + k * sizeof(T), sizeof(T));
+    out[k] = v;
+  }
+}
+
+// Reads `count` indices of `type` from `indices` into ctx.element_indices: client memory,
+// or, with an element array buffer bound, an offset into it. Indices past the end of the
+// buffer read as 0, as llvmpipe reads them. False if there is nothing to read from.
+bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indices) {
+  std::vector<GLuint>& out = ctx.element_indices;
+  const std::size_t n = static_cast<std::size_t>(count);
+  out.assign(n, 0);
+  const std::size_t size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+  const std::uint8_t* p = nullptr;
+  std::size_t available = n;
+  if (const auto& buffer = ctx.arrays.element_array_buffer) {
+    const std::uint64_t offset = reinterpret_cast<std::uintptr_t>(indices);
+    if (offset >= buffer->size()) return true;  // every index reads as 0
+    p = buffer->data.data() + offset;
+    available = std::min<std::uint64_t>(n, (buffer->size() - offset) / size);
+  } else {
+    // Mesa dereferences a null index pointer and crashes; miniGL draws nothing.
+    if (!indices) return false;
+    p = static_cast<const std::uint8_t*>(indices);
+  }
+  switch (type) {
+    case GL_UNSIGNED_BYTE: read_indices<GLubyte>(p, available, out); break;
+    case GL_UNSIGNED_SHORT: read_indices<GLushort>(p, available, out); break;
+    default: read_indices<GLuint>(p, available, out); break;
+  }
+  return true;
+}
+
+void draw_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances = 1) {
+  if (count == 0 || !gather_indices(ctx, count, type, indices)) return;
+  const GLuint* idx = ctx.element_indices.data();
+  draw(ctx, mode, static_cast<std::size_t>(count), [idx](std::size_t k) { return std::uint64_t{idx[k]}; }, instances,
+       true);
+}
+
+// Checks shared by every draw; false (with the error recorded) if the draw must not run.
+bool validate_draw(Context& ctx, GLenum mode, GLsizei count, GLsizei instances = 1) {
+  if (count < 0 || instances < 0) {
+    record_error(ctx, GL_INVALID_VALUE);
+    return false;
+  }
+  if (!api::valid_primitive_mode(mode)) {
+    record_error(ctx, GL_INVALID_ENUM);
+    return false;
+  }
+  return true;
+}
+
+bool validate_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, GLsizei instances = 1) {
+  if (!validate_draw(ctx, mode, count, instances)) return false;
+  if (!valid_index_type(type)) {
+    record_error(ctx, GL_INVALID_ENUM);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglArrayElement(GLint i) {
+  Context* ctx = api::context();
+  // Mesa records no error for a negative index (GL 1.5 names none) and ignores it.
+  if (!ctx || i < 0) return;
+  glm::vec4 position;
+  if (!ArrayFetch(ctx->arrays).array_element(static_cast<std::uint64_t>(i), ctx->current, position)) return;
+  // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.
+  if (ctx->inside_begin_end()) ctx->batch.push_vertex(position, ctx->current);
+}
+
+MGLAPI void APIENTRY mglDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && validate_draw(*ctx, mode, count)) draw_arrays(*ctx, mode, first, count);
+}
+
+MGLAPI void APIENTRY mglDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && validate_elements(*ctx, mode, count, type)) draw_elements(*ctx, mode, count, type, indices);
+}
+
+MGLAPI void APIENTRY mglDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                          const void* indices) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (end < start) return record_error(*ctx, GL_INVALID_VALUE);
+  // The range is a promise the application makes; indices outside it are read like
+  // any other (their effect is undefined, § 2.8).
+  if (validate_elements(*ctx, mode, count, type)) draw_elements(*ctx, mode, count, type, indices);
+}
+
+MGLAPI void APIENTRY mglMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (primcount == 0) return;
+  if (!first || !count) return;
+  // Every draw is validated before any is made (as Mesa does): one bad count draws nothing.
+  for (GLsizei i = 0; i < primcount; ++i)
+    if (!validate_draw(*ctx, mode, count[i])) return;
+  for (GLsizei i = 0; i < primcount; ++i) draw_arrays(*ctx, mode, first[i], count[i]);
+}
+
+MGLAPI void APIENTRY mglMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                          GLsizei primcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (primcount == 0 || !count || !indices) return;
+  for (GLsizei i = 0; i < primcount; ++i)
+    if (!validate_elements(*ctx, mode, count[i], type)) return;
+  for (GLsizei i = 0; i < primcount; ++i) draw_elements(*ctx, mode, count[i], type, indices[i]);
+}
+
+MGLAPI void APIENTRY mglDrawArraysInstancedARB(GLenum mode, GLint first, GLsizei count, GLsizei primcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && validate_draw(*ctx, mode, count, primcount)) draw_arrays(*ctx, mode, first, count, primcount);
+}
+
+MGLAPI void APIENTRY mglDrawElementsInstancedARB(GLenum mode, GLsizei count, GLenum type, const void* indices,
+                                                 GLsizei primcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && validate_elements(*ctx, mode, count, type, primcount))
+    draw_elements(*ctx, mode, count, type, indices, primcount);
+}

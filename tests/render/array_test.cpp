@@ -1,0 +1,58 @@
+// Vertex arrays and buffer objects (tests/scenes/array_scenes.cpp): every array path must
+// render exactly the bytes the same geometry renders through glBegin/glEnd in miniGL
+// (colour and depth), and agree with Mesa as immediate mode does.
+#include <catch2/catch.hpp>
+
+#include "render_check.hpp"
+
+#include <cstdio>
+#include <string>
+
+using namespace mgl;
+
+namespace {
+
+// The miniGL renderings of `scene` and `reference` must be identical; both checked against Mesa.
+void check_identical(const std::string& scene, const std::string& reference, const harness::SceneParams& params) {
+  harness::Image a, b;
+  REQUIRE(harness::render(harness::Side::minigl, scene, params, {}, a));
+  REQUIRE(harness::render(harness::Side::minigl, reference, params, {}, b));
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.rgba.size() && i < b.rgba.size(); ++i) differing += a.rgba[i] != b.rgba[i];
+  std::size_t depth_differing = 0;
+  for (std::size_t i = 0; i < a.depth.size() && i < b.depth.size(); ++i) depth_differing += a.depth[i] != b.depth[i];
+  std::printf("%-34s vs %s in miniGL (%dx%d seed %u): %zu colour bytes and %zu depth values differ\n", scene.c_str(),
+              reference.c_str(), params.width, params.height, params.seed, differing, depth_differing);
+  CHECK(a.gl_error == 0);
+  CHECK(a.rgba.size() == b.rgba.size());
+  CHECK(differing == 0);
+  CHECK(depth_differing == 0);
+  if (differing || depth_differing) std::printf("  images: %s\n", harness::write_failure_images(scene + "-vs-immediate", a, b).c_str());
+  if (params.seed % 2) render_test::check_scene(scene, params, render_test::aliased());
+}
+
+}  // namespace
+
+// Seeds: odd smooth, even flat; from 10 on without GL_QUADS (see array_scenes.cpp).
+// Against Mesa the smooth seeds are checked: flat shading of these non-planar quads and
+// strips differs from Mesa in immediate mode already (a core residual, not the arrays').
+TEST_CASE("array draws render what glBegin/glEnd renders", "[arrays]") {
+  const char* in_order[] = {"arrays_modes_draw_arrays", "arrays_modes_array_element"};
+  const char* indexed[] = {"arrays_modes_elements_ubyte", "arrays_modes_elements_ushort", "arrays_modes_elements_uint",
+                           "arrays_modes_range_elements", "arrays_modes_multi_draw", "arrays_modes_buffer_objects"};
+  const harness::SceneParams smooth{320, 200, 1}, smooth_no_quads{320, 200, 11};
+  for (const harness::SceneParams& p : {smooth, smooth_no_quads})
+    render_test::check_scene("arrays_modes_immediate", p, render_test::aliased());
+  for (unsigned seed : {1u, 2u, 11u, 12u})
+    for (const char* s : in_order) check_identical(s, "arrays_modes_immediate", harness::SceneParams{320, 200, seed});
+  for (unsigned seed : {11u, 12u})
+    for (const char* s : indexed) check_identical(s, "arrays_modes_immediate", harness::SceneParams{320, 200, seed});
+  // Indexed quads, split as llvmpipe splits them.
+  for (const char* s : indexed) render_test::check_scene(s, smooth, render_test::aliased());
+}
+
+TEST_CASE("instanced draws render every instance", "[arrays][instanced]") {
+  for (unsigned seed : {11u, 12u})
+    check_identical("arrays_modes_instanced", "arrays_modes_immediate_lequal", harness::SceneParams{320, 200, seed});
+  render_test::check_scene("arrays_modes_instanced", harness::SceneParams{320, 200, 1}, render_test::aliased());
+}

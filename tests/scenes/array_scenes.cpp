@@ -1,0 +1,290 @@
+// Vertex arrays and buffer objects (GL 1.5 § 2.8-2.9). Each scene comes in variants that
+// draw the same geometry through different paths -- glBegin/glEnd with glColor/glVertex
+// ("_immediate"), glDrawArrays, glDrawElements with each index type, glDrawRangeElements,
+// glMultiDraw*, glArrayElement, buffer objects, glInterleavedArrays, the instanced draws --
+// so that the render tests can require the variants to be bit-identical in miniGL and
+// each of them to agree with Mesa.
+#define GL_GLEXT_PROTOTYPES  // Mesa's side: the GL 1.5 and extension prototypes of glext.h
+#include <GL/gl.h>
+
+#include "scene.hpp"
+#include "scene_util.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+// The ten primitive modes, one per cell of a 5x2 grid, with smooth colours and depth.
+struct Mesh {
+  std::vector<float> position;  // xyz
+  std::vector<float> color;     // rgba
+  struct Range {
+    GLenum mode;
+    int first, count;
+  };
+  std::vector<Range> ranges;
+  int size() const { return static_cast<int>(position.size() / 3); }
+};
+
+// Seeds from 10 on replace the GL_QUADS cell by a second GL_TRIANGLES cell: llvmpipe
+// splits indexed quads along the other diagonal than quads given in order, so indexed
+// quads cannot render what glBegin(GL_QUADS) renders (miniGL follows llvmpipe).
+Mesh mode_mesh(const mgl::harness::SceneParams& p) {
+  Mesh m;
+  Rng rng(p.seed);
+  const GLenum quads = p.seed < 10 ? GL_QUADS : GL_TRIANGLES;
+  const GLenum modes[] = {GL_POINTS,         GL_LINES,        GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+                          GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, quads,         GL_QUAD_STRIP, GL_POLYGON};
+  const float cw = static_cast<float>(p.width) / 5.0f, ch = static_cast<float>(p.height) / 2.0f;
+  for (int k = 0; k < 10; ++k) {
+    const float x0 = cw * static_cast<float>(k % 5), y0 = ch * static_cast<float>(k / 5);
+    const int n = modes[k] == GL_POLYGON || modes[k] == GL_TRIANGLE_FAN ? 7 : 12;
+    m.ranges.push_back({modes[k], m.size(), n});
+    for (int i = 0; i < n; ++i) {
+      float x, y;
+      if (modes[k] == GL_POLYGON || modes[k] == GL_TRIANGLE_FAN) {
+        // A convex fan: the centre (fan only) and points on an arc.
+        const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
+        x = 0.5f + 0.45f * std::cos(a);
+        y = 0.5f + 0.45f * std::sin(a);
+        if (modes[k] == GL_TRIANGLE_FAN && i == 0) x = y = 0.5f;
+      } else if (modes[k] == GL_TRIANGLE_STRIP || modes[k] == GL_QUAD_STRIP) {
+        x = 0.05f + 0.9f * static_cast<float>(i / 2) / 5.0f;
+        y = (i % 2) ? rng.range(0.6f, 0.95f) : rng.range(0.05f, 0.4f);
+      } else if (k == 7) {
+        // Three convex quads in a row.
+        const int q = i / 4, c = i % 4;
+        const float qx = 0.05f + 0.3f * static_cast<float>(q);
+        const float cx[4] = {0.0f, 0.28f, 0.25f, 0.02f}, cy[4] = {0.1f, 0.15f, 0.9f, 0.8f};
+        x = qx + cx[c];
+        y = cy[c] + 0.05f * rng.uniform();
+      } else {
+        x = rng.range(0.05f, 0.95f);
+        y = rng.range(0.05f, 0.95f);
+      }
+      m.position.insert(m.position.end(), {x0 + cw * x, y0 + ch * y, rng.range(-0.9f, 0.9f)});
+      m.color.insert(m.color.end(), {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()});
+    }
+  }
+  return m;
+}
+
+void mode_state(const mgl::harness::SceneParams& p) {
+  pixel_projection(p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glPointSize(3.0f);
+  glShadeModel(p.seed % 2 ? GL_SMOOTH : GL_FLAT);  // odd seeds smooth, even flat
+}
+
+// A permutation of the mesh's vertices, and the indices that undo it: drawing the
+// permuted arrays through the indices issues the mesh's vertices in their order.
+struct Shuffled {
+  std::vector<float> position, color;
+  std::vector<GLuint> indices;  // indices[i]: where vertex i went
+};
+
+Shuffled shuffle(const Mesh& m, unsigned seed) {
+  const int n = m.size();
+  std::vector<int> perm(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) perm[static_cast<std::size_t>(i)] = i;
+  Rng rng(seed + 99);
+  for (int i = n - 1; i > 0; --i) std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(rng.below(i + 1))]);
+  Shuffled s;
+  s.position.resize(m.position.size());
+  s.color.resize(m.color.size());
+  s.indices.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const std::size_t to = static_cast<std::size_t>(perm[static_cast<std::size_t>(i)]);
+    std::memcpy(&s.position[to * 3], &m.position[static_cast<std::size_t>(i) * 3], 3 * sizeof(float));
+    std::memcpy(&s.color[to * 4], &m.color[static_cast<std::size_t>(i) * 4], 4 * sizeof(float));
+    s.indices[static_cast<std::size_t>(i)] = static_cast<GLuint>(to);
+  }
+  return s;
+}
+
+void enable_arrays(const float* position, const float* color) {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, position);
+  glColorPointer(4, GL_FLOAT, 0, color);
+}
+
+void disable_arrays() {
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+}
+
+template <typename T>
+void draw_elements_as(const Shuffled& s, const Mesh::Range& r, GLenum type) {
+  std::vector<T> idx(s.indices.begin() + r.first, s.indices.begin() + r.first + r.count);
+  glDrawElements(r.mode, r.count, type, idx.data());
+}
+
+}  // namespace
+
+MGL_SCENE(arrays_modes_immediate, "Ten primitive modes through glBegin/glEnd (the reference for the array scenes)") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  for (const Mesh::Range& r : m.ranges) {
+    glBegin(r.mode);
+    for (int i = r.first; i < r.first + r.count; ++i) {
+      glColor4fv(&m.color[static_cast<std::size_t>(i) * 4]);
+      glVertex3fv(&m.position[static_cast<std::size_t>(i) * 3]);
+    }
+    glEnd();
+  }
+}
+
+MGL_SCENE(arrays_modes_draw_arrays, "Ten primitive modes through glDrawArrays") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  enable_arrays(m.position.data(), m.color.data());
+  for (const Mesh::Range& r : m.ranges) glDrawArrays(r.mode, r.first, r.count);
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_array_element, "Ten primitive modes through glArrayElement inside glBegin/glEnd") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  enable_arrays(m.position.data(), m.color.data());
+  for (const Mesh::Range& r : m.ranges) {
+    glBegin(r.mode);
+    for (int i = r.first; i < r.first + r.count; ++i) glArrayElement(i);
+    glEnd();
+  }
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_elements_ubyte, "Ten primitive modes through glDrawElements(GL_UNSIGNED_BYTE), shuffled arrays") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  enable_arrays(s.position.data(), s.color.data());
+  for (const Mesh::Range& r : m.ranges) draw_elements_as<GLubyte>(s, r, GL_UNSIGNED_BYTE);
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_elements_ushort, "Ten primitive modes through glDrawElements(GL_UNSIGNED_SHORT), shuffled arrays") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  enable_arrays(s.position.data(), s.color.data());
+  for (const Mesh::Range& r : m.ranges) draw_elements_as<GLushort>(s, r, GL_UNSIGNED_SHORT);
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_elements_uint, "Ten primitive modes through glDrawElements(GL_UNSIGNED_INT), shuffled arrays") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  enable_arrays(s.position.data(), s.color.data());
+  for (const Mesh::Range& r : m.ranges) draw_elements_as<GLuint>(s, r, GL_UNSIGNED_INT);
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_range_elements, "Ten primitive modes through glDrawRangeElements, shuffled arrays") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  enable_arrays(s.position.data(), s.color.data());
+  for (const Mesh::Range& r : m.ranges)
+    glDrawRangeElements(r.mode, 0, static_cast<GLuint>(m.size() - 1), r.count, GL_UNSIGNED_INT, &s.indices[static_cast<std::size_t>(r.first)]);
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_multi_draw, "Ten primitive modes through glMultiDrawArrays and glMultiDrawElements") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  // Even modes from the plain arrays by glMultiDrawArrays (one call per mode, the range
+  // split in two where the mode allows it), odd ones by glMultiDrawElements.
+  for (std::size_t k = 0; k < m.ranges.size(); ++k) {
+    const Mesh::Range& r = m.ranges[k];
+    const bool splittable = r.mode == GL_POINTS || r.mode == GL_LINES || r.mode == GL_TRIANGLES || r.mode == GL_QUADS;
+    const int half = splittable ? 4 : r.count;  // a multiple of 1, 2, 3 and 4 ... of each splittable mode
+    const int cut = r.mode == GL_TRIANGLES ? 6 : half;
+    if (k % 2 == 0) {
+      enable_arrays(m.position.data(), m.color.data());
+      const GLint first[2] = {r.first, r.first + cut};
+      const GLsizei count[2] = {cut, r.count - cut};
+      glMultiDrawArrays(r.mode, first, count, cut < r.count ? 2 : 1);
+    } else {
+      enable_arrays(s.position.data(), s.color.data());
+      const GLuint* base = &s.indices[static_cast<std::size_t>(r.first)];
+      const GLsizei count[2] = {cut, r.count - cut};
+      const void* indices[2] = {base, base + cut};
+      glMultiDrawElements(r.mode, count, GL_UNSIGNED_INT, indices, cut < r.count ? 2 : 1);
+    }
+  }
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_buffer_objects, "Ten primitive modes from buffer objects: arrays and indices at offsets into them") {
+  mode_state(p);
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  GLuint buffers[2];
+  glGenBuffers(2, buffers);
+  // One array buffer holding a 64-byte header, the positions, then the colours;
+  // filled by glBufferData, patched by glBufferSubData and through glMapBuffer.
+  const GLsizeiptr pos_bytes = static_cast<GLsizeiptr>(s.position.size() * sizeof(float));
+  const GLsizeiptr col_bytes = static_cast<GLsizeiptr>(s.color.size() * sizeof(float));
+  glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+  glBufferData(GL_ARRAY_BUFFER, 64 + pos_bytes + col_bytes, nullptr, GL_STATIC_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, 64, pos_bytes, s.position.data());
+  if (void* map = glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY)) {
+    std::memcpy(static_cast<char*>(map) + 64 + pos_bytes, s.color.data(), static_cast<std::size_t>(col_bytes));
+    glUnmapBuffer(GL_ARRAY_BUFFER);
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, reinterpret_cast<const void*>(std::uintptr_t{64}));
+  glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(64 + pos_bytes)));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);  // the arrays keep the buffer they were given with
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+  std::vector<GLushort> idx(s.indices.begin(), s.indices.end());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * 2), idx.data(), GL_STATIC_DRAW);
+  for (const Mesh::Range& r : m.ranges)
+    glDrawElements(r.mode, r.count, GL_UNSIGNED_SHORT, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.first) * 2));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  disable_arrays();
+  glDeleteBuffers(2, buffers);
+}
+
+MGL_SCENE(arrays_modes_instanced, "Ten primitive modes through glDrawArraysInstancedARB / glDrawElementsInstancedARB, 3 instances") {
+  mode_state(p);
+  glDepthFunc(GL_LEQUAL);  // every instance draws the same fragments again
+  const Mesh m = mode_mesh(p);
+  const Shuffled s = shuffle(m, p.seed);
+  for (std::size_t k = 0; k < m.ranges.size(); ++k) {
+    const Mesh::Range& r = m.ranges[k];
+    if (k % 2 == 0) {
+      enable_arrays(m.position.data(), m.color.data());
+      glDrawArraysInstancedARB(r.mode, r.first, r.count, 3);
+    } else {
+      enable_arrays(s.position.data(), s.color.data());
+      glDrawElementsInstancedARB(r.mode, r.count, GL_UNSIGNED_INT, &s.indices[static_cast<std::size_t>(r.first)], 3);
+    }
+  }
+  disable_arrays();
+}
+
+MGL_SCENE(arrays_modes_immediate_lequal, "The mode scene through glBegin/glEnd drawn three times with GL_LEQUAL") {
+  mode_state(p);
+  glDepthFunc(GL_LEQUAL);
+  const Mesh m = mode_mesh(p);
+  for (const Mesh::Range& r : m.ranges)
+    for (int instance = 0; instance < 3; ++instance) {
+      glBegin(r.mode);
+      for (int i = r.first; i < r.first + r.count; ++i) {
+        glColor4fv(&m.color[static_cast<std::size_t>(i) * 4]);
+        glVertex3fv(&m.position[static_cast<std::size_t>(i) * 3]);
+      }
+      glEnd();
+    }
+}
