@@ -44,11 +44,16 @@ add_library(minigl_objects OBJECT
   api/buffer_objects.cpp
   vertex/array_fetch.cpp
   api/framebuffer_ops.cpp
+  api/lighting.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp
+  tnl/lighting.cpp
   setup/setup.cpp
+  setup/antialias.cpp
+  backend/tiles.cpp
+  backend/workers.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp
   surface/png.cpp

@@ -23,7 +23,11 @@ GLfloat to_float(T v) {
 }
 
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-  if (Context* ctx = api::context()) ctx->current.color = glm::vec4(r, g, b, a);
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.color = glm::vec4(r, g, b, a);
+  // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
+  if (ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
 }
 
 template <typename T>
@@ -66,6 +70,8 @@ MGLAPI void APIENTRY mglEnd(void) {
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   ctx->begin_mode = kOutsideBeginEnd;
   tnl::draw_batch(*ctx, ctx->batch);
+  // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
+  for (const MaterialChange& c : ctx->batch.material_changes) set_material(ctx->lighting.material, c.mask, c.value);
   ctx->batch.clear();
 }
 

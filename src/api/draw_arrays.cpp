@@ -59,7 +59,8 @@ void read_indices(const std::uint8_t* p, std::size_t count, std::vector<GLuint>&
 
 // Reads `count` indices of `type` from `indices` into ctx.element_indices: client memory,
 // or, with an element array buffer bound, an offset into it. Indices past the end of the
-// buffer read as 0, as llvmpipe reads them. False if there is nothing to read from.
+// buffer read as 0, as llvmpipe reads them; an offset at or past the end draws nothing,
+// as in Mesa. False if there is nothing to draw.
 bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indices) {
   std::vector<GLuint>& out = ctx.element_indices;
   const std::size_t n = static_cast<std::size_t>(count);
@@ -69,7 +70,7 @@ bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indice
   std::size_t available = n;
   if (const auto& buffer = ctx.arrays.element_array_buffer) {
     const std::uint64_t offset = reinterpret_cast<std::uintptr_t>(indices);
-    if (offset >= buffer->size()) return true;  // every index reads as 0
+    if (offset >= buffer->size()) return false;
     p = buffer->data.data() + offset;
     available = std::min<std::uint64_t>(n, (buffer->size() - offset) / size);
   } else {
@@ -121,7 +122,10 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
   // Mesa records no error for a negative index (GL 1.5 names none) and ignores it.
   if (!ctx || i < 0) return;
   glm::vec4 position;
-  if (!ArrayFetch(ctx->arrays).array_element(static_cast<std::uint64_t>(i), ctx->current, position)) return;
+  const bool has_vertex = ArrayFetch(ctx->arrays).array_element(static_cast<std::uint64_t>(i), ctx->current, position);
+  // As glColor does (§ 2.14.3), the colour array's value drives GL_COLOR_MATERIAL.
+  if (ctx->arrays.color.enabled && ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
+  if (!has_vertex) return;
   // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.
   if (ctx->inside_begin_end()) ctx->batch.push_vertex(position, ctx->current);
 }

@@ -130,6 +130,23 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       return true;
     }
     case GL_CURRENT_FOG_COORD: values(out, K::Float, {ctx.current.fog_coord}); return true;
+    case GL_CURRENT_SECONDARY_COLOR: {
+      const glm::vec4& c = ctx.current.secondary_color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+
+    // Lighting (tables 6.9-6.10; lights and materials have their own queries).
+    case GL_LIGHT_MODEL_AMBIENT: {
+      const glm::vec4& c = ctx.lighting.model_ambient;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: values(out, K::Boolean, {ctx.lighting.local_viewer ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: values(out, K::Boolean, {ctx.lighting.two_side ? 1.0 : 0.0}); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: values(out, K::Integer, {double(ctx.lighting.color_control)}); return true;
+    case GL_COLOR_MATERIAL_FACE: values(out, K::Integer, {double(ctx.lighting.color_material_face)}); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: values(out, K::Integer, {double(ctx.lighting.color_material_mode)}); return true;
 
     // Rasterization (tables 6.11-6.12).
     case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;
@@ -204,6 +221,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     // Recommended glDrawRangeElements limits (§ 2.8); miniGL has no hard limit. Mesa's figures.
     case GL_MAX_ELEMENTS_VERTICES:
     case GL_MAX_ELEMENTS_INDICES: values(out, K::Integer, {3000.0}); return true;
+    case GL_MAX_LIGHTS: values(out, K::Integer, {double(kMaxLights)}); return true;
     case GL_POINT_SIZE_RANGE:
     case GL_ALIASED_POINT_SIZE_RANGE: values(out, K::Float, {1.0, kMaxPointSize}); return true;
     case GL_POINT_SIZE_GRANULARITY: values(out, K::Float, {0.1f}); return true;

@@ -105,7 +105,8 @@ ArrayFetch::ArrayFetch(const ClientArrayState& a)
 void ArrayFetch::append(std::uint64_t i, const CurrentState& c, VertexBatch& b) const {
   b.position.push_back(read4(vertex_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   b.color.push_back(color_.read ? read4(color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)) : c.color);
-  b.secondary_color.push_back(secondary_color_.read ? read4(secondary_color_, i, glm::vec4(0.0f)) : c.secondary_color);
+  b.secondary_color.push_back(secondary_color_.read ? read4(secondary_color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f))
+                                                   : c.secondary_color);
   if (normal_.read) {
     const glm::vec4 n = read4(normal_, i, glm::vec4(0.0f));
     b.normal.emplace_back(n.x, n.y, n.z);
@@ -120,7 +121,7 @@ void ArrayFetch::append(std::uint64_t i, const CurrentState& c, VertexBatch& b) 
 
 bool ArrayFetch::array_element(std::uint64_t i, CurrentState& c, glm::vec4& position) const {
   if (color_.read) c.color = read4(color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  if (secondary_color_.read) c.secondary_color = read4(secondary_color_, i, glm::vec4(0.0f));
+  if (secondary_color_.read) c.secondary_color = read4(secondary_color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
   if (normal_.read) c.normal = glm::vec3(read4(normal_, i, glm::vec4(0.0f)));
   for (std::size_t u = 0; u < texcoord_.size(); ++u)
     if (texcoord_[u].read) c.texcoord[u] = read4(texcoord_[u], i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));

@@ -1,5 +1,6 @@
 // Conversion of integer vertex attributes to float (GL 1.5 § 2.13 and table 2.9), shared
-// by the immediate-mode commands and the vertex-array fetch so both give the same bits.
+// by glColor, glSecondaryColor, glNormal, the integer forms of glLight, glLightModel and
+// glMaterial, and the vertex-array fetch, so that arrays and commands give the same bits.
 #pragma once
 
 #include <GL/gl.h>

@@ -56,3 +56,22 @@ TEST_CASE("instanced draws render every instance", "[arrays][instanced]") {
     check_identical("arrays_modes_instanced", "arrays_modes_immediate_lequal", harness::SceneParams{320, 200, seed});
   render_test::check_scene("arrays_modes_instanced", harness::SceneParams{320, 200, 1}, render_test::aliased());
 }
+
+TEST_CASE("vertex-array and buffer-object errors agree with Mesa", "[arrays][errors]") {
+  harness::Image m, r;
+  REQUIRE(harness::render(harness::Side::minigl, "arrays_errors", harness::SceneParams{16, 16, 1}, {}, m));
+  REQUIRE(harness::render(harness::Side::mesa, "arrays_errors", harness::SceneParams{16, 16, 1}, {}, r));
+  REQUIRE(m.values.size() == r.values.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < m.values.size(); ++i) {
+    if (m.values[i] == r.values[i]) continue;
+    ++differing;
+    std::printf("  value %zu: miniGL %g, Mesa %g\n", i, m.values[i], r.values[i]);
+  }
+  std::printf("arrays_errors: %zu error codes and values compared, %zu differ\n", m.values.size(), differing);
+  CHECK(differing == 0);
+}
+
+TEST_CASE("reads past the end of buffers and null arrays read as llvmpipe reads them", "[arrays][robustness]") {
+  render_test::check_scene("arrays_out_of_bounds", harness::SceneParams{64, 32, 1}, render_test::exact());
+}

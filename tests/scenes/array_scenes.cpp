@@ -288,3 +288,236 @@ MGL_SCENE(arrays_modes_immediate_lequal, "The mode scene through glBegin/glEnd d
       glEnd();
     }
 }
+
+// --- Errors and robustness --------------------------------------------------------------
+// Each call's glGetError is recorded; the test requires the same codes from both sides.
+// Calls where miniGL follows the specification and Mesa does not are in the api tests.
+#define MGL_RECORD(call) \
+  do {                   \
+    call;                \
+    record(p, static_cast<double>(glGetError())); \
+  } while (0)
+
+MGL_SCENE(arrays_errors, "glGetError after every vertex-array and buffer-object call, invalid ones included") {
+  float v[64] = {};
+  const GLuint idx[4] = {0, 1, 2, 3};
+  constexpr GLenum kBad = 0x1234;
+  MGL_RECORD(glVertexPointer(2, GL_FLOAT, 0, v));
+  MGL_RECORD(glEnableClientState(GL_VERTEX_ARRAY));
+  MGL_RECORD(glDrawArrays(GL_TRIANGLES, -1, 3));
+  MGL_RECORD(glDrawArrays(GL_TRIANGLES, 0, -1));
+  MGL_RECORD(glDrawArrays(kBad, 0, -1));
+  MGL_RECORD(glDrawArrays(kBad, 0, 3));
+  MGL_RECORD(glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, idx));
+  MGL_RECORD(glDrawElements(kBad, 3, GL_FLOAT, idx));
+  MGL_RECORD(glDrawElements(GL_TRIANGLES, -1, GL_FLOAT, idx));
+  MGL_RECORD(glDrawElements(GL_TRIANGLES, 3, GL_BYTE, idx));
+  MGL_RECORD(glDrawRangeElements(GL_TRIANGLES, 3, 1, 3, GL_UNSIGNED_INT, idx));
+  MGL_RECORD(glDrawRangeElements(GL_TRIANGLES, 3, 1, -3, GL_UNSIGNED_INT, idx));
+  MGL_RECORD(glDrawRangeElements(kBad, 3, 1, 3, GL_FLOAT, idx));
+  MGL_RECORD(glDrawRangeElements(GL_TRIANGLES, 0, 1, 3, GL_UNSIGNED_INT, idx));
+  MGL_RECORD(glDrawRangeElements(GL_TRIANGLES, 0, 3, -1, GL_UNSIGNED_INT, idx));
+  MGL_RECORD(glDrawRangeElements(GL_TRIANGLES, 0, 3, 3, GL_SHORT, idx));
+  const GLint first[2] = {0, 0};
+  const GLsizei count[2] = {3, -1};
+  MGL_RECORD(glMultiDrawArrays(GL_TRIANGLES, first, count, 2));
+  MGL_RECORD(glMultiDrawArrays(GL_TRIANGLES, first, count, -1));
+  MGL_RECORD(glMultiDrawArrays(GL_TRIANGLES, nullptr, nullptr, 0));
+  MGL_RECORD(glMultiDrawArrays(kBad, first, count, 1));
+  const void* ip[2] = {idx, idx};
+  MGL_RECORD(glMultiDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, ip, 2));
+  MGL_RECORD(glMultiDrawElements(GL_TRIANGLES, count, GL_FLOAT, ip, -1));
+  MGL_RECORD(glMultiDrawElements(GL_TRIANGLES, count, GL_FLOAT, ip, 1));
+  MGL_RECORD(glDrawArraysInstancedARB(GL_TRIANGLES, 0, 3, -1));
+  MGL_RECORD(glDrawArraysInstancedARB(GL_TRIANGLES, 0, -3, 1));
+  MGL_RECORD(glDrawArraysInstancedARB(kBad, 0, 3, 1));
+  MGL_RECORD(glDrawArraysInstancedARB(GL_TRIANGLES, 0, 3, 0));
+  MGL_RECORD(glDrawElementsInstancedARB(GL_TRIANGLES, 3, GL_UNSIGNED_INT, idx, -1));
+  MGL_RECORD(glDrawElementsInstancedARB(GL_TRIANGLES, 3, kBad, idx, 2));
+  MGL_RECORD(glArrayElement(-1));
+  MGL_RECORD(glArrayElement(0));
+  // Pointers: stride, then type, then size.
+  MGL_RECORD(glVertexPointer(1, GL_FLOAT, 0, v));
+  MGL_RECORD(glVertexPointer(2, GL_BYTE, 0, v));
+  MGL_RECORD(glVertexPointer(1, GL_BYTE, -1, v));
+  MGL_RECORD(glVertexPointer(5, GL_BYTE, 0, v));
+  MGL_RECORD(glVertexPointer(4, GL_DOUBLE, 7, v));
+  MGL_RECORD(glVertexPointer(2, GL_SHORT, 0, v));
+  MGL_RECORD(glVertexPointer(3, GL_INT, 0, v));
+  MGL_RECORD(glColorPointer(2, GL_FLOAT, 0, v));
+  MGL_RECORD(glColorPointer(4, GL_FLOAT, -4, v));
+  MGL_RECORD(glColorPointer(3, GL_UNSIGNED_INT, 0, v));
+  MGL_RECORD(glColorPointer(4, kBad, 0, v));
+  MGL_RECORD(glNormalPointer(GL_UNSIGNED_BYTE, 0, v));
+  MGL_RECORD(glNormalPointer(GL_BYTE, 3, v));
+  MGL_RECORD(glNormalPointer(GL_FLOAT, -1, v));
+  MGL_RECORD(glTexCoordPointer(0, GL_FLOAT, 0, v));
+  MGL_RECORD(glTexCoordPointer(1, GL_SHORT, 0, v));
+  MGL_RECORD(glTexCoordPointer(4, GL_UNSIGNED_BYTE, 0, v));
+  MGL_RECORD(glSecondaryColorPointer(2, GL_FLOAT, 0, v));
+  MGL_RECORD(glSecondaryColorPointer(3, GL_UNSIGNED_SHORT, 0, v));
+  MGL_RECORD(glSecondaryColorPointer(3, kBad, 0, v));
+  MGL_RECORD(glFogCoordPointer(GL_INT, 0, v));
+  MGL_RECORD(glFogCoordPointer(GL_DOUBLE, 0, v));
+  MGL_RECORD(glFogCoordPointer(GL_FLOAT, -2, v));
+  MGL_RECORD(glIndexPointer(GL_BYTE, 0, v));
+  MGL_RECORD(glIndexPointer(GL_UNSIGNED_SHORT, 0, v));
+  MGL_RECORD(glIndexPointer(GL_UNSIGNED_BYTE, 0, v));
+  MGL_RECORD(glEdgeFlagPointer(-1, v));
+  MGL_RECORD(glEdgeFlagPointer(1, v));
+  MGL_RECORD(glEnableClientState(GL_LIGHTING));
+  MGL_RECORD(glDisableClientState(GL_TEXTURE_2D));
+  MGL_RECORD(glEnableClientState(GL_EDGE_FLAG_ARRAY));
+  MGL_RECORD(glDisableClientState(GL_EDGE_FLAG_ARRAY));
+  MGL_RECORD(glClientActiveTexture(GL_TEXTURE0 + 8));
+  MGL_RECORD(glClientActiveTexture(GL_TEXTURE0 + 7));
+  MGL_RECORD(glClientActiveTexture(GL_TEXTURE0));
+  MGL_RECORD(glInterleavedArrays(kBad, 0, v));
+  MGL_RECORD(glInterleavedArrays(GL_V2F, -1, v));
+  MGL_RECORD(glInterleavedArrays(GL_T2F_C4UB_V3F, 0, v));
+  MGL_RECORD(glLockArraysEXT(-1, 2));
+  MGL_RECORD(glLockArraysEXT(0, 0));
+  MGL_RECORD(glLockArraysEXT(0, 2));
+  MGL_RECORD(glLockArraysEXT(0, 2));
+  MGL_RECORD(glUnlockArraysEXT());
+  MGL_RECORD(glUnlockArraysEXT());
+  // Buffer objects.
+  GLuint b[2] = {0, 0};
+  MGL_RECORD(glGenBuffers(-1, b));
+  MGL_RECORD(glGenBuffers(2, b));
+  record(p, glIsBuffer(b[0]));
+  MGL_RECORD(glBindBuffer(GL_TEXTURE_2D, b[0]));
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, 16, v, GL_STATIC_DRAW));
+  MGL_RECORD(glBindBuffer(GL_ARRAY_BUFFER, b[0]));
+  record(p, glIsBuffer(b[0]));
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, -1, v, kBad));
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, 16, v, kBad));
+  MGL_RECORD(glBufferData(kBad, -1, v, kBad));
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, 16, v, GL_DYNAMIC_COPY));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, -1, 4, v));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, 4, -1, v));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, 8, 12, v));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, 8, 8, v));
+  MGL_RECORD(glBufferSubData(kBad, 8, 8, v));
+  MGL_RECORD(glGetBufferSubData(GL_ARRAY_BUFFER, 8, 12, v));
+  MGL_RECORD(glGetBufferSubData(GL_ARRAY_BUFFER, 0, 16, v));
+  MGL_RECORD(glMapBuffer(GL_ARRAY_BUFFER, kBad));
+  MGL_RECORD(glMapBuffer(kBad, kBad));
+  MGL_RECORD(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY));
+  MGL_RECORD(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, 0, 4, v));
+  MGL_RECORD(glGetBufferSubData(GL_ARRAY_BUFFER, 0, 4, v));
+  // Drawing from a mapped buffer: no error in Mesa (the specification says "may").
+  MGL_RECORD(glVertexPointer(2, GL_FLOAT, 0, nullptr));
+  MGL_RECORD(glDrawArrays(GL_TRIANGLES, 0, 3));
+  GLint value = -1;
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED, &value));
+  record(p, value);
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, kBad, &value));
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_ACCESS, &value));
+  record(p, value);
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, 16, v, GL_STATIC_DRAW));  // unmaps
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED, &value));
+  record(p, value);
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &value));
+  record(p, value);
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_USAGE, &value));
+  record(p, value);
+  MGL_RECORD(glUnmapBuffer(GL_ARRAY_BUFFER));
+  MGL_RECORD(glUnmapBuffer(kBad));
+  MGL_RECORD(glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_STATIC_DRAW));
+  MGL_RECORD(record(p, glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY) == nullptr));
+  void* ptr = v;
+  MGL_RECORD(glGetBufferPointerv(GL_ARRAY_BUFFER, kBad, &ptr));
+  MGL_RECORD(glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &ptr));
+  record(p, ptr == nullptr);
+  MGL_RECORD(glBindBuffer(GL_ARRAY_BUFFER, 0));
+  MGL_RECORD(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &value));
+  MGL_RECORD(glGetBufferPointerv(GL_ARRAY_BUFFER, GL_BUFFER_MAP_POINTER, &ptr));
+  MGL_RECORD(glUnmapBuffer(GL_ARRAY_BUFFER));
+  MGL_RECORD(glMapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY));
+  MGL_RECORD(glBufferSubData(GL_ARRAY_BUFFER, 0, 0, v));
+  MGL_RECORD(glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 77));
+  record(p, glIsBuffer(77));
+  MGL_RECORD(glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0));
+  MGL_RECORD(glDeleteBuffers(-1, b));
+  MGL_RECORD(glDeleteBuffers(1, b));
+  record(p, glIsBuffer(b[0]));
+  MGL_RECORD(glBindBuffer(GL_ARRAY_BUFFER, b[1]));
+  MGL_RECORD(glVertexPointer(2, GL_FLOAT, 0, reinterpret_cast<const void*>(std::uintptr_t{8})));
+  MGL_RECORD(glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &value));
+  record(p, value);
+  MGL_RECORD(glDeleteBuffers(1, &b[1]));
+  MGL_RECORD(glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &value));
+  record(p, value);
+  MGL_RECORD(glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &value));
+  record(p, value);
+  MGL_RECORD(glVertexPointer(2, GL_FLOAT, 0, v));
+  MGL_RECORD(glDisableClientState(GL_VERTEX_ARRAY));
+  MGL_RECORD(glTexCoord2f(1, 2));
+  MGL_RECORD(glMultiTexCoord2f(GL_TEXTURE0 + 9, 1, 2));
+  MGL_RECORD(glMultiTexCoord4s(GL_TEXTURE0 + 1, 1, 2, 3, 4));
+  MGL_RECORD(glFogCoordf(1));
+  GLfloat f[4];
+  MGL_RECORD(glGetFloatv(GL_CURRENT_TEXTURE_COORDS, f));
+  for (float x : f) record(p, x);
+  MGL_RECORD(glGetFloatv(GL_CURRENT_FOG_COORD, f));
+  record(p, f[0]);
+}
+
+// Reads an array cannot make: elements past the end of a buffer object, an element
+// buffer shorter than the count, a null client colour pointer. llvmpipe reads zeros for
+// the elements and index 0 for the indices (and draws nothing from an index offset past
+// the end); so does miniGL.
+MGL_SCENE(arrays_out_of_bounds, "Points whose colours and indices lie past the end of their buffers, and a null colour array") {
+  pixel_projection(p.width, p.height);
+  glClearColor(0.5f, 0.5f, 0.5f, 0.5f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPointSize(4.0f);
+  glColor4f(1.0f, 1.0f, 0.0f, 1.0f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  float pos[16][2];
+  for (int i = 0; i < 16; ++i) {
+    pos[i][0] = w * (static_cast<float>(i) + 0.5f) / 16.0f;
+    pos[i][1] = h * 0.5f;
+  }
+  const float col[3][4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+  GLuint b[2];
+  glGenBuffers(2, b);
+  glBindBuffer(GL_ARRAY_BUFFER, b[0]);
+  glBufferData(GL_ARRAY_BUFFER, sizeof col, col, GL_STATIC_DRAW);
+  glColorPointer(4, GL_FLOAT, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, pos);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.0f, -0.3f * h, 0.0f);
+  glDrawArrays(GL_POINTS, 0, 16);  // colours 3.. past the end
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  const GLuint idx[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  glDrawElements(GL_POINTS, 16, GL_UNSIGNED_INT, idx);
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  glBindBuffer(GL_ARRAY_BUFFER, b[0]);
+  glColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(std::uintptr_t{8}));  // the third straddles the end
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDrawArrays(GL_POINTS, 0, 16);
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b[1]);
+  const GLuint e3[3] = {5, 6, 7};
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof e3, e3, GL_STATIC_DRAW);
+  glDrawElements(GL_POINTS, 6, GL_UNSIGNED_INT, nullptr);  // indices 3.. read as 0
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  glDrawElements(GL_POINTS, 3, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t{4}));
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  glDrawElements(GL_POINTS, 3, GL_UNSIGNED_BYTE, reinterpret_cast<const void*>(std::uintptr_t{1000}));  // wholly past: nothing drawn
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glTranslatef(0.0f, 0.1f * h, 0.0f);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glColorPointer(4, GL_FLOAT, 0, nullptr);  // a null client array reads as zero
+  glDrawArrays(GL_POINTS, 0, 16);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDeleteBuffers(2, b);
+}
