@@ -127,7 +127,7 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
   if (ctx->arrays.color.enabled && ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
   if (!has_vertex) return;
   // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.
-  if (ctx->inside_begin_end()) ctx->batch.push_vertex(position, ctx->current);
+  if (ctx->inside_begin_end()) api::emit_vertex(*ctx, position);
 }
 
 MGLAPI void APIENTRY mglDrawArrays(GLenum mode, GLint first, GLsizei count) {

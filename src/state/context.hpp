@@ -9,6 +9,7 @@
 
 #include "backend/tiles.hpp"
 #include "state/buffer_objects.hpp"
+#include "state/blend_state.hpp"
 #include "state/capabilities.hpp"
 #include "state/client_arrays.hpp"
 #include "state/lighting_state.hpp"
@@ -146,6 +147,7 @@ struct Context {
   TransformState transform;
   ViewportState viewport;
   ColorBufferState color_buffer;
+  BlendState blend;
   DepthBufferState depth;
   PolygonState polygon;
   PointState point;
@@ -161,6 +163,8 @@ struct Context {
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
   std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
+  // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
+  bool batch_pending = false;
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;

@@ -9,6 +9,7 @@ add_executable(render_tests
   feature_test.cpp
   line_point_test.cpp
   random_lines_test.cpp
+  blend_test.cpp
   lighting_test.cpp smooth_test.cpp
   array_test.cpp)
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
