@@ -6,10 +6,12 @@
 // copies build bit-identical inputs.
 #include "bench_side.hpp"
 
+#define GL_GLEXT_PROTOTYPES  // Mesa's side: the GL 1.5 and extension prototypes of glext.h
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
@@ -57,7 +59,12 @@ struct LitVertex {
   float x, y, z;
 };
 
-enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines, sphere_lit, lights8 };
+enum class Workload {
+  none, clear, quads_flat, quads_smooth, triangles, lines, sphere_lit, lights8,
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware
+};
+
+constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
 
 class GLSide final : public Side {
  public:
@@ -85,6 +92,7 @@ class GLSide final : public Side {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx_);
     ctx_ = nullptr;
+    buffers_[0] = buffers_[1] = 0;  // the names died with the context
   }
 
   std::string gl_string(int which) const override {
@@ -98,6 +106,11 @@ class GLSide final : public Side {
     if (!ctx_) return false;
     workload_ = Workload::none;
     vertices_.clear();
+    indices_.clear();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
 
     // Common state: the whole buffer, identity transforms, clear to a fixed colour.
     glViewport(0, 0, width_, height_);
@@ -133,8 +146,10 @@ class GLSide final : public Side {
             vertices_.push_back({flat[0], flat[1], flat[2], c[0], c[1], z});
         }
       }
-    } else if (workload == "triangles") {
-      workload_ = Workload::triangles;
+    } else if (workload == "triangles" || workload == "triangles_arrays" || workload == "triangles_elements") {
+      workload_ = workload == "triangles"          ? Workload::triangles
+                  : workload == "triangles_arrays" ? Workload::triangles_arrays
+                                                   : Workload::triangles_elements;
       glEnable(GL_DEPTH_TEST);
       // A mesh over the whole viewport (a saddle in depth, a random colour per grid
       // vertex shared by its neighbours), split into two triangles per cell: about
@@ -157,6 +172,34 @@ class GLSide final : public Side {
           vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
         }
       }
+      if (workload_ == Workload::triangles_arrays) set_arrays(vertices_.data());
+      if (workload_ == Workload::triangles_elements) {
+        // The grid's vertices once, the triangles as indices, both in buffer objects.
+        for (int j = 0; j < kGridRows; ++j)
+          for (int i = 0; i < kGridCols; ++i) {
+            const auto k = [](int x, int y) { return static_cast<GLuint>(y * (kGridCols + 1) + x); };
+            indices_.insert(indices_.end(), {k(i, j), k(i + 1, j), k(i, j + 1), k(i + 1, j), k(i + 1, j + 1), k(i, j + 1)});
+          }
+        if (!buffers_[0]) glGenBuffers(2, buffers_);
+        glBindBuffer(GL_ARRAY_BUFFER, buffers_[0]);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(Vertex)), grid.data(), GL_STATIC_DRAW);
+        set_arrays(nullptr);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_[1]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices_.size() * sizeof(GLuint)), indices_.data(),
+                     GL_STATIC_DRAW);
+      }
+    } else if (workload == "instancing_software" || workload == "instancing_hardware") {
+      workload_ = workload == "instancing_software" ? Workload::instancing_software : Workload::instancing_hardware;
+      // A patch of kPatchCells^2 cells, two triangles each, in [0, 1]^2 with random colours.
+      for (int j = 0; j < kPatchCells; ++j)
+        for (int i = 0; i < kPatchCells; ++i) {
+          const float x0 = static_cast<float>(i) / kPatchCells, x1 = static_cast<float>(i + 1) / kPatchCells;
+          const float y0 = static_cast<float>(j) / kPatchCells, y1 = static_cast<float>(j + 1) / kPatchCells;
+          const Vertex a{rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f}, b{rng.unit(), rng.unit(), rng.unit(), x1, y0, 0.0f};
+          const Vertex c{rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f}, d{rng.unit(), rng.unit(), rng.unit(), x0, y1, 0.0f};
+          vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
+        }
+      set_arrays(vertices_.data());
     } else if (workload == "lines") {
       workload_ = Workload::lines;
       // A random start anywhere in the viewport, the end up to a quarter of the viewport
@@ -199,6 +242,35 @@ class GLSide final : public Side {
       case Workload::lights8:
         draw_lit(GL_TRIANGLES);
         break;
+      case Workload::triangles_arrays:
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+        break;
+      case Workload::triangles_elements:
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, nullptr);
+        break;
+      case Workload::instancing_software: {
+        // Software instancing: one matrix per copy, the copies tiled over the viewport.
+        const float w = 2.0f / kInstanceCols, h = 2.0f / (kInstances / kInstanceCols);
+        for (int k = 0; k < kInstances; ++k) {
+          glPushMatrix();
+          glTranslatef(-1.0f + w * static_cast<float>(k % kInstanceCols), -1.0f + h * static_cast<float>(k / kInstanceCols), 0.0f);
+          glScalef(w, h, 1.0f);
+          glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+          glPopMatrix();
+        }
+        break;
+      }
+      case Workload::instancing_hardware: {
+        // Fixed-function instancing has no per-instance input: every copy lands in the
+        // first tile of the software workload, the same number of triangles and pixels.
+        const float w = 2.0f / kInstanceCols, h = 2.0f / (kInstances / kInstanceCols);
+        glPushMatrix();
+        glTranslatef(-1.0f, -1.0f, 0.0f);
+        glScalef(w, h, 1.0f);
+        glDrawArraysInstancedARB(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()), kInstances);
+        glPopMatrix();
+        break;
+      }
     }
     glFinish();
   }
@@ -292,11 +364,23 @@ class GLSide final : public Side {
     glEnd();
   }
 
+  // Colour and position arrays over Vertex records at `base` (an offset into the bound
+  // array buffer when `base` is null and one is bound).
+  static void set_arrays(const Vertex* base) {
+    const char* p = reinterpret_cast<const char*>(base);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, sizeof(Vertex), p + offsetof(Vertex, r));
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), p + offsetof(Vertex, x));
+  }
+
   OSMesaContext ctx_ = nullptr;
   std::vector<std::uint8_t> buffer_;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   std::vector<Vertex> vertices_;
+  std::vector<GLuint> indices_;
+  GLuint buffers_[2] = {0, 0};
   std::vector<LitVertex> lit_;
 };
 

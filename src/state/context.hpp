@@ -8,8 +8,10 @@
 #pragma once
 
 #include "backend/tiles.hpp"
+#include "state/buffer_objects.hpp"
 #include "state/blend_state.hpp"
 #include "state/capabilities.hpp"
+#include "state/client_arrays.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
@@ -119,7 +121,12 @@ struct CurrentState {
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
   GLfloat fog_coord = 0.0f;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
-  glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  // Per texture unit (glMultiTexCoord); the vertex path carries unit 0.
+  std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
+    std::array<glm::vec4, kMaxTextureUnits> t;
+    t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    return t;
+  }();
   bool edge_flag = true;
 };
 
@@ -150,9 +157,12 @@ struct Context {
   CurrentState current;
   PixelStoreState pack, unpack;
   HintState hints;
+  ClientArrayState arrays;   // client state (glPushClientAttrib)
+  BufferObjectTable buffers;  // buffer object names and stores
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
+  std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
   // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
   bool batch_pending = false;
 

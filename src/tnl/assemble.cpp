@@ -96,7 +96,7 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   transform(ctx, batch, planes, ctx.clip_vertices);
   setup::Setup setup(ctx);
   Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
-  const bool pipeline = needs_draw_pipeline(ctx, ctx.clip_vertices);
+  const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, ctx.clip_vertices);
   constexpr bool kAllEdges[3] = {true, true, true};
 
   switch (batch.mode) {
