@@ -57,6 +57,10 @@ add_library(minigl_objects OBJECT
   textbook/fill.cpp)
 target_include_directories(minigl_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
+# Lighting's per-vertex loops vectorize only when sqrt need not set errno and floor
+# need not preserve floating-point traps; no value changes (nothing reads errno or
+# the exception flags).
+set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 add_dependencies(minigl_objects minigl_gl_header)
 
 add_custom_command(

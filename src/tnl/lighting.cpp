@@ -29,6 +29,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -49,51 +50,57 @@ constexpr float kLog2Poly[] = {2.88539009343309178325f, 0.961791550404184197881f
 
 // lp_build_polynomial: even and odd terms in x^2 separately, each by Horner's rule
 // with fused multiply-adds (lp_build_mad is llvm.fmuladd, fused on CPUs with FMA).
-template <std::size_t N>
-float polynomial(float x, const float (&c)[N]) {
+// Written out so that the loops calling them vectorize.
+[[gnu::always_inline]] inline float poly_log2(float x) {
   const float x2 = x * x;
-  float even = 0.0f, odd = 0.0f;
-  bool have_even = false, have_odd = false;
-  for (std::size_t i = N; i-- > 0;) {
-    if (i % 2 == 0) {
-      even = have_even ? std::fma(x2, even, c[i]) : c[i];
-      have_even = true;
-    } else {
-      odd = have_odd ? std::fma(x2, odd, c[i]) : c[i];
-      have_odd = true;
-    }
-  }
-  return have_odd ? std::fma(odd, x, even) : even;
+  const float even = std::fma(x2, std::fma(x2, kLog2Poly[4], kLog2Poly[2]), kLog2Poly[0]);
+  const float odd = std::fma(x2, kLog2Poly[3], kLog2Poly[1]);
+  return std::fma(odd, x, even);
+}
+[[gnu::always_inline]] inline float poly_exp2(float x) {
+  const float x2 = x * x;
+  const float even = std::fma(x2, std::fma(x2, kExp2Poly[4], kExp2Poly[2]), kExp2Poly[0]);
+  const float odd = std::fma(x2, std::fma(x2, kExp2Poly[5], kExp2Poly[3]), kExp2Poly[1]);
+  return std::fma(odd, x, even);
 }
 
-// lp_build_log2_safe.
-float log2_safe(float x) {
-  if (std::isnan(x) || x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
-  if (x == 0.0f) return -std::numeric_limits<float>::infinity();
-  if (x == std::numeric_limits<float>::infinity()) return x;
+// lp_build_log2_safe, without branches so that loops over vertices vectorize: NaN and
+// negative inputs give NaN, 0 gives -inf, +inf stays.
+[[gnu::always_inline]] inline float log2_safe(float x) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
   const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
   const float logexp = static_cast<float>(static_cast<int>((bits & 0x7F800000u) >> 23) - 127);
   const float mant = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3F800000u);
   const float y = (mant - 1.0f) / (mant + 1.0f);
   const float z = y * y;
-  return std::fma(y, polynomial(z, kLog2Poly), logexp);
+  float r = std::fma(y, poly_log2(z), logexp);
+  r = x == kInf ? kInf : r;
+  r = x == 0.0f ? -kInf : r;
+  return x >= 0.0f ? r : std::numeric_limits<float>::quiet_NaN();  // false for NaN too
 }
 
-// lp_build_exp2.
-float exp2_approx(float x) {
-  if (std::isnan(x)) return x;
-  x = std::fmin(128.0f, x);
-  x = std::fmax(-126.99999f, x);
-  const float ipart = std::floor(x);
-  const float fpart = x - ipart;
+// lp_build_exp2, without branches; NaN stays NaN.
+[[gnu::always_inline]] inline float exp2_approx(float x) {
+  // Comparisons rather than fmin/fmax, which are library calls: x is not NaN here.
+  const float hi = x < 128.0f ? x : 128.0f;
+  const float c = x == x ? (hi > -126.99999f ? hi : -126.99999f) : 0.0f;
+  const float ipart = std::floor(c);
+  const float fpart = c - ipart;
   const auto e = static_cast<std::uint32_t>(static_cast<int>(ipart) + 127) << 23;
-  return std::bit_cast<float>(e) * polynomial(fpart, kExp2Poly);
+  const float r = std::bit_cast<float>(e) * poly_exp2(fpart);
+  return x == x ? r : x;
+}
+
+// max(x, 0) with NaN giving 0, as the LIT instruction's MAX does.
+inline float positive(float x) { return x > 0.0f ? x : 0.0f; }
+
+// llvmpipe's pow: exp2(y * log2(x)), and 0 for x == 0.
+[[gnu::always_inline]] inline float pow_approx(float x, float y) {
+  const float r = exp2_approx(log2_safe(x) * y);
+  return x == 0.0f ? 0.0f : r;
 }
 
 float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-// x * (1 / sqrt(x . x)): NORMALIZE_3FV on the CPU and RSQ + MUL in the program agree.
-glm::vec3 normalize_rsq(const glm::vec3& v) { return v * (1.0f / std::sqrt(dot3(v, v))); }
 
 // NORMALIZE_3FV leaves a zero vector alone.
 glm::vec3 normalize_cpu(const glm::vec3& v) {
@@ -130,11 +137,35 @@ struct LightTerms {
   std::array<std::array<glm::vec3, 3>, 2> product{};
 };
 
-// The colours of one face being accumulated.
-struct FaceColor {
-  glm::vec3 primary, secondary;
-  float alpha;
+
+// Vertices are lit in chunks of this many, each step a loop over the chunk.
+constexpr std::size_t kChunk = 128;
+
+// One chunk's intermediate values, structure of arrays; per thread, reused.
+struct Scratch {
+  float nx[kChunk], ny[kChunk], nz[kChunk];  // eye-space normal
+  float ex[kChunk], ey[kChunk], ez[kChunk];  // eye-space position
+  float hx[kChunk], hy[kChunk], hz[kChunk];  // unit vector to the vertex (local viewer)
+  float vx[kChunk], vy[kChunk], vz[kChunk];  // unit vector to the current light
+  float rsq[kChunk], att[kChunk], spot[kChunk], nl[kChunk], nh[kChunk], spec[kChunk];
+  float cr[kChunk], cg[kChunk], cb[kChunk];  // the vertex colour, for colour material
+  float acc[2][7][kChunk];                   // per face: primary rgb, secondary rgb, alpha
 };
+
+Scratch& scratch() {
+  static thread_local Scratch s;
+  return s;
+}
+
+// The per-chunk loops call fma (llvmpipe's pow) and floor: built for the baseline
+// x86-64 these are library calls and the loops do not vectorize, so they also get a
+// clone for CPUs with FMA (and so AVX), chosen at load time. Both clones compute the
+// same bits: fma, floor, sqrt and division are exactly rounded either way.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MGL_LIGHTING_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define MGL_LIGHTING_CLONES
+#endif
 
 class Lighter {
  public:
@@ -191,28 +222,21 @@ class Lighter {
   }
 
   void run(std::vector<ClipVertex>& out) {
-    const glm::mat4& mv = ctx_.transform.modelview.top();
     const std::size_t n = batch_.size();
     std::size_t next_change = 0;
     const auto& changes = batch_.material_changes;
-    const glm::vec3 row0(inverse_[0]), row1(inverse_[1]), row2(inverse_[2]);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (next_change < changes.size() && changes[next_change].vertex <= i) {
-        while (next_change < changes.size() && changes[next_change].vertex <= i) {
-          set_material(material_, changes[next_change].mask & ~tracked_, changes[next_change].value);
-          ++next_change;
-        }
+    for (std::size_t begin = 0; begin < n;) {
+      // Material changes take effect at their vertex: ranges between them share the
+      // products and scene colours.
+      while (next_change < changes.size() && changes[next_change].vertex <= begin) {
+        set_material(material_, changes[next_change].mask & ~tracked_, changes[next_change].value);
+        ++next_change;
         update_material_terms();
       }
-      const glm::vec3& on = batch_.normal[i];
-      glm::vec3 normal(dot3(on, row0), dot3(on, row1), dot3(on, row2));
-      if (normalize_)
-        normal = normalize_rsq(normal);
-      else if (rescaled_)
-        normal *= rescale_;
-      glm::vec3 eye(0.0f);
-      if (need_eye_position_) eye = glm::vec3(mv * batch_.position[i]);
-      light_vertex(normal, eye, batch_.color[i], out[i]);
+      std::size_t end = std::min(n, begin + kChunk);
+      if (next_change < changes.size()) end = std::min<std::size_t>(end, changes[next_change].vertex);
+      light_chunk(begin, end - begin, out);
+      begin = end;
     }
   }
 
@@ -235,100 +259,193 @@ class Lighter {
 
   bool tracked(int property, int face) const { return (tracked_ & material_bit(property, face)) != 0; }
 
-  void light_vertex(const glm::vec3& normal, const glm::vec3& eye, const glm::vec4& color, ClipVertex& out) const {
-    const glm::vec3 rgb(color);
-    const int faces = two_side_ ? 2 : 1;
-    FaceColor fc[2];
-    for (int face = 0; face < faces; ++face) {
-      const Material& m = material_[static_cast<std::size_t>(face)];
-      glm::vec3 scene = scene_[face];
-      if (tracked(kMaterialAmbient, face) || tracked(kMaterialEmission, face)) {
-        const glm::vec3 ambient = tracked(kMaterialAmbient, face) ? rgb : glm::vec3(m.ambient);
-        const glm::vec3 emission = tracked(kMaterialEmission, face) ? rgb : glm::vec3(m.emission);
-        scene = glm::vec3(ctx_.lighting.model_ambient) * ambient + emission;
+  // Lights vertices [first, first + count) into `out`. Each step is a loop over the
+  // chunk with its per-light decisions hoisted, so that it vectorizes (see light_chunk
+  // in the FMA clone); the operations and their order are those of Mesa's program.
+  MGL_LIGHTING_CLONES void light_chunk(std::size_t first, std::size_t count, std::vector<ClipVertex>& out) {
+    Scratch& s = scratch();
+    const std::size_t m = count;
+    const glm::vec3* const normal = batch_.normal.data() + first;
+    const glm::vec4* const position = batch_.position.data() + first;
+    const glm::vec4* const color = batch_.color.data() + first;
+
+    // Eye-space normals: the rows of the inverse (its transpose's columns).
+    {
+      const glm::vec3 r0(inverse_[0]), r1(inverse_[1]), r2(inverse_[2]);
+      for (std::size_t i = 0; i < m; ++i) {
+        const glm::vec3& on = normal[i];
+        float x = on.x * r0.x + on.y * r0.y + on.z * r0.z;
+        float y = on.x * r1.x + on.y * r1.y + on.z * r1.z;
+        float z = on.x * r2.x + on.y * r2.y + on.z * r2.z;
+        if (normalize_) {
+          const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
+          x *= k, y *= k, z *= k;
+        } else if (rescaled_) {
+          x *= rescale_, y *= rescale_, z *= rescale_;
+        }
+        s.nx[i] = x, s.ny[i] = y, s.nz[i] = z;
       }
-      fc[face].primary = scene;
-      fc[face].secondary = glm::vec3(0.0f);
-      fc[face].alpha = tracked(kMaterialDiffuse, face) ? color.a : m.diffuse.a;
     }
-    glm::vec3 eye_hat(0.0f);
-    if (local_viewer_) eye_hat = normalize_rsq(eye);
+    if (need_eye_position_) {
+      // glm's order for mat4 * vec4: (c0 x + c1 y) + (c2 z + c3 w).
+      const glm::mat4& mv = ctx_.transform.modelview.top();
+      for (std::size_t i = 0; i < m; ++i) {
+        const glm::vec4& p = position[i];
+        s.ex[i] = (mv[0].x * p.x + mv[1].x * p.y) + (mv[2].x * p.z + mv[3].x * p.w);
+        s.ey[i] = (mv[0].y * p.x + mv[1].y * p.y) + (mv[2].y * p.z + mv[3].y * p.w);
+        s.ez[i] = (mv[0].z * p.x + mv[1].z * p.y) + (mv[2].z * p.z + mv[3].z * p.w);
+      }
+      if (local_viewer_)
+        for (std::size_t i = 0; i < m; ++i) {
+          const float k = 1.0f / std::sqrt(s.ex[i] * s.ex[i] + s.ey[i] * s.ey[i] + s.ez[i] * s.ez[i]);
+          s.hx[i] = s.ex[i] * k, s.hy[i] = s.ey[i] * k, s.hz[i] = s.ez[i] * k;
+        }
+    }
+    const bool tracks = tracked_ != 0;
+    if (tracks)
+      for (std::size_t i = 0; i < m; ++i) s.cr[i] = color[i].r, s.cg[i] = color[i].g, s.cb[i] = color[i].b;
+
+    // Scene colours and alpha.
+    const int faces = two_side_ ? 2 : 1;
+    const glm::vec3 model_ambient(ctx_.lighting.model_ambient);
+    for (int face = 0; face < faces; ++face) {
+      float* const pr = s.acc[face][0];
+      float* const pg = s.acc[face][1];
+      float* const pb = s.acc[face][2];
+      const Material& mat = material_[static_cast<std::size_t>(face)];
+      const bool ta = tracked(kMaterialAmbient, face), te = tracked(kMaterialEmission, face);
+      if (ta || te) {
+        for (std::size_t i = 0; i < m; ++i) {
+          const float ar = ta ? s.cr[i] : mat.ambient.r, ag = ta ? s.cg[i] : mat.ambient.g, ab = ta ? s.cb[i] : mat.ambient.b;
+          const float er = te ? s.cr[i] : mat.emission.r, eg = te ? s.cg[i] : mat.emission.g,
+                      eb = te ? s.cb[i] : mat.emission.b;
+          pr[i] = model_ambient.r * ar + er, pg[i] = model_ambient.g * ag + eg, pb[i] = model_ambient.b * ab + eb;
+        }
+      } else {
+        const glm::vec3& c = scene_[face];
+        std::fill_n(pr, m, c.r), std::fill_n(pg, m, c.g), std::fill_n(pb, m, c.b);
+      }
+      for (int k = 3; k < 6; ++k) std::fill_n(s.acc[face][k], m, 0.0f);
+      float* const alpha = s.acc[face][6];
+      if (tracked(kMaterialDiffuse, face))
+        for (std::size_t i = 0; i < m; ++i) alpha[i] = color[i].a;
+      else
+        std::fill_n(alpha, m, mat.diffuse.a);
+    }
 
     for (int l = 0; l < light_count_; ++l) {
       const LightTerms& t = lights_[l];
-      glm::vec3 vp = t.vp;
-      float att = 1.0f;
+      // VP (unit direction to the light) and the attenuation.
       bool has_att = false;
       if (t.positional) {
-        vp = t.position - eye;
-        const float rsq = 1.0f / std::sqrt(dot3(vp, vp));
-        vp *= rsq;
+        const glm::vec3 lp = t.position, ac = t.attenuation;
+        for (std::size_t i = 0; i < m; ++i) {
+          float x = lp.x - s.ex[i], y = lp.y - s.ey[i], z = lp.z - s.ez[i];
+          const float rsq = 1.0f / std::sqrt(x * x + y * y + z * z);
+          s.vx[i] = x * rsq, s.vy[i] = y * rsq, s.vz[i] = z * rsq;
+          s.rsq[i] = rsq;
+        }
         if (t.attenuated) {
-          const float d = 1.0f / rsq;
-          const glm::vec3 dist(rsq * d, d, d * d);
-          att = 1.0f / dot3(t.attenuation, dist);
+          // Mesa's DP3 of (c, l, q) with (rsq * d, d, d * d), d = 1 / rsq.
+          for (std::size_t i = 0; i < m; ++i) {
+            const float rsq = s.rsq[i], d = 1.0f / rsq;
+            s.att[i] = 1.0f / (ac.x * (rsq * d) + ac.y * d + ac.z * (d * d));
+          }
           has_att = true;
         }
+      } else {
+        std::fill_n(s.vx, m, t.vp.x), std::fill_n(s.vy, m, t.vp.y), std::fill_n(s.vz, m, t.vp.z);
       }
       if (t.spot) {
-        const float s = dot3(-vp, t.spot_direction);
-        const float inside = t.cos_cutoff < s ? 1.0f : 0.0f;
-        const float spot = inside * llvmpipe_pow(std::fabs(s), t.spot_exponent);
-        att = has_att ? att * spot : spot;
+        const glm::vec3 dir = t.spot_direction;
+        const float cos_cutoff = t.cos_cutoff, exponent = t.spot_exponent;
+        for (std::size_t i = 0; i < m; ++i) {
+          const float sd = -s.vx[i] * dir.x + -s.vy[i] * dir.y + -s.vz[i] * dir.z;
+          const float inside = cos_cutoff < sd ? 1.0f : 0.0f;
+          s.spot[i] = inside * pow_approx(std::fabs(sd), exponent);
+        }
+        if (has_att)
+          for (std::size_t i = 0; i < m; ++i) s.att[i] *= s.spot[i];
+        else
+          std::copy_n(s.spot, m, s.att);
         has_att = true;
       }
-      const float nl = dot3(normal, vp);
-      float nh = 0.0f;
+      if (!has_att) std::fill_n(s.att, m, 1.0f);
+      for (std::size_t i = 0; i < m; ++i) s.nl[i] = s.nx[i] * s.vx[i] + s.ny[i] * s.vy[i] + s.nz[i] * s.vz[i];
       if (!shininess_zero_) {
-        glm::vec3 half;
-        if (local_viewer_)
-          half = normalize_rsq(vp - eye_hat);
-        else if (!t.positional)
-          half = t.half;
-        else
-          half = normalize_rsq(vp + glm::vec3(0.0f, 0.0f, 1.0f));
-        nh = dot3(normal, half);
+        if (local_viewer_) {
+          for (std::size_t i = 0; i < m; ++i) {
+            const float x = s.vx[i] - s.hx[i], y = s.vy[i] - s.hy[i], z = s.vz[i] - s.hz[i];
+            const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
+            s.nh[i] = s.nx[i] * (x * k) + s.ny[i] * (y * k) + s.nz[i] * (z * k);
+          }
+        } else if (!t.positional) {
+          const glm::vec3 h = t.half;
+          for (std::size_t i = 0; i < m; ++i) s.nh[i] = s.nx[i] * h.x + s.ny[i] * h.y + s.nz[i] * h.z;
+        } else {
+          for (std::size_t i = 0; i < m; ++i) {
+            const float x = s.vx[i], y = s.vy[i], z = s.vz[i] + 1.0f;
+            const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
+            s.nh[i] = s.nx[i] * (x * k) + s.ny[i] * (y * k) + s.nz[i] * (z * k);
+          }
+        }
       }
       for (int face = 0; face < faces; ++face) {
-        const float sign_nl = face ? -nl : nl, sign_nh = face ? -nh : nh;
-        float diffuse, specular;
-        if (shininess_zero_) {
-          diffuse = std::fmax(sign_nl, 0.0f);
-          specular = 0.0f < sign_nl ? 1.0f : 0.0f;
-        } else {
-          const float shininess = std::fmax(std::fmin(material_[static_cast<std::size_t>(face)].shininess, 128.0f), -128.0f);
-          diffuse = std::fmax(sign_nl, 0.0f);
-          specular = sign_nl <= 0.0f ? 0.0f : llvmpipe_pow(std::fmax(sign_nh, 0.0f), shininess);
-        }
-        const glm::vec3 ambient_p = tracked(kMaterialAmbient, face) ? glm::vec3(t.source->ambient) * rgb : t.product[face][0];
-        const glm::vec3 diffuse_p = tracked(kMaterialDiffuse, face) ? glm::vec3(t.source->diffuse) * rgb : t.product[face][1];
-        const glm::vec3 specular_p =
-            tracked(kMaterialSpecular, face) ? glm::vec3(t.source->specular) * rgb : t.product[face][2];
-        FaceColor& c = fc[face];
-        if (has_att) {
+        const float sign = face ? -1.0f : 1.0f;
+        const float shininess = std::fmax(std::fmin(material_[static_cast<std::size_t>(face)].shininess, 128.0f), -128.0f);
+        const bool ta = tracked(kMaterialAmbient, face), td = tracked(kMaterialDiffuse, face),
+                   ts = tracked(kMaterialSpecular, face);
+        const glm::vec3 la(t.source->ambient), ld(t.source->diffuse), ls(t.source->specular);
+        const glm::vec3 pa = t.product[face][0], pd = t.product[face][1], ps = t.product[face][2];
+        float* const pr = s.acc[face][0];
+        float* const pg = s.acc[face][1];
+        float* const pb = s.acc[face][2];
+        // The specular sum is the primary colour itself unless it is separate.
+        float* const sr = separate_ ? s.acc[face][3] : pr;
+        float* const sg = separate_ ? s.acc[face][4] : pg;
+        float* const sb = separate_ ? s.acc[face][5] : pb;
+        // The LIT coefficients first (pow for every vertex, then the selection: no
+        // branch in the loop).
+        if (shininess_zero_)
+          for (std::size_t i = 0; i < m; ++i) s.spec[i] = 0.0f < sign * s.nl[i] ? 1.0f : 0.0f;
+        else
+          for (std::size_t i = 0; i < m; ++i) {
+            const float p = pow_approx(positive(sign * s.nh[i]), shininess);
+            s.spec[i] = sign * s.nl[i] <= 0.0f ? 0.0f : p;
+          }
+        for (std::size_t i = 0; i < m; ++i) {
+          const float nl = sign * s.nl[i];
+          float diffuse = positive(nl), specular = s.spec[i];
+          const float ar = ta ? la.r * s.cr[i] : pa.r, ag = ta ? la.g * s.cg[i] : pa.g, ab = ta ? la.b * s.cb[i] : pa.b;
+          const float dr = td ? ld.r * s.cr[i] : pd.r, dg = td ? ld.g * s.cg[i] : pd.g, db = td ? ld.b * s.cb[i] : pd.b;
+          const float xr = ts ? ls.r * s.cr[i] : ps.r, xg = ts ? ls.g * s.cg[i] : ps.g, xb = ts ? ls.b * s.cb[i] : ps.b;
+          float cr = pr[i], cg = pg[i], cb = pb[i];
+          // Without attenuation att is 1: the products are exact, so this is Mesa's
+          // unattenuated ADD.
+          const float att = s.att[i];
           diffuse *= att;
           specular *= att;
-          c.primary = att * ambient_p + c.primary;
-        } else {
-          c.primary = ambient_p + c.primary;
+          cr = att * ar + cr, cg = att * ag + cg, cb = att * ab + cb;
+          cr = diffuse * dr + cr, cg = diffuse * dg + cg, cb = diffuse * db + cb;
+          pr[i] = cr, pg[i] = cg, pb[i] = cb;
+          sr[i] = specular * xr + sr[i], sg[i] = specular * xg + sg[i], sb[i] = specular * xb + sb[i];
         }
-        c.primary = diffuse * diffuse_p + c.primary;
-        if (separate_)
-          c.secondary = specular * specular_p + c.secondary;
-        else
-          c.primary = specular * specular_p + c.primary;
       }
     }
+
     for (int face = 0; face < faces; ++face) {
       const int base = face ? kBackVaryingOffset : 0;
-      const FaceColor& c = fc[face];
-      out.varying[base + kVaryingColorR] = clamp_unit(c.primary.r);
-      out.varying[base + kVaryingColorG] = clamp_unit(c.primary.g);
-      out.varying[base + kVaryingColorB] = clamp_unit(c.primary.b);
-      out.varying[base + kVaryingColorA] = clamp_unit(c.alpha);
-      out.varying[base + kVaryingSecondaryR] = clamp_unit(c.secondary.r);
-      out.varying[base + kVaryingSecondaryG] = clamp_unit(c.secondary.g);
-      out.varying[base + kVaryingSecondaryB] = clamp_unit(c.secondary.b);
+      const auto& a = s.acc[face];
+      for (std::size_t i = 0; i < m; ++i) {
+        auto& v = out[first + i].varying;
+        v[base + kVaryingColorR] = clamp_unit(a[0][i]);
+        v[base + kVaryingColorG] = clamp_unit(a[1][i]);
+        v[base + kVaryingColorB] = clamp_unit(a[2][i]);
+        v[base + kVaryingColorA] = clamp_unit(a[6][i]);
+        v[base + kVaryingSecondaryR] = clamp_unit(a[3][i]);
+        v[base + kVaryingSecondaryG] = clamp_unit(a[4][i]);
+        v[base + kVaryingSecondaryB] = clamp_unit(a[5][i]);
+      }
     }
   }
 
@@ -347,10 +464,7 @@ class Lighter {
 
 }  // namespace
 
-float llvmpipe_pow(float x, float y) {
-  if (x == 0.0f) return 0.0f;
-  return exp2_approx(log2_safe(x) * y);
-}
+float llvmpipe_pow(float x, float y) { return pow_approx(x, y); }
 
 void light_vertices(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out) {
   Lighter lighter(ctx, batch);
