@@ -8,6 +8,7 @@
 #pragma once
 
 #include "backend/tiles.hpp"
+#include "state/blend_state.hpp"
 #include "state/capabilities.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
@@ -139,6 +140,7 @@ struct Context {
   TransformState transform;
   ViewportState viewport;
   ColorBufferState color_buffer;
+  BlendState blend;
   DepthBufferState depth;
   PolygonState polygon;
   PointState point;
@@ -151,6 +153,8 @@ struct Context {
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
+  // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
+  bool batch_pending = false;
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;
