@@ -3,6 +3,7 @@
 #   minigl-first-frame     one process start + context + first frame, miniGL only
 #   mesa-first-frame       the same, Mesa only
 #   minigl-bench-launch    runs a program and reports its wall time, CPU time and peak memory
+#   minigl-bandwidth       memset and memcpy bandwidth (the physical limit for clears)
 #   run.sh                 the full run: the bench plain and with Mesa's malloc steady
 #                          state, then the first-frame figures
 # bench_side.cpp is compiled once per side. The Mesa copy must never see miniGL's
@@ -31,6 +32,11 @@ target_compile_definitions(mesa-first-frame PRIVATE MGL_BENCH_SIDE=mesa)
 target_link_libraries(mesa-first-frame PRIVATE minigl_bench_side_mesa PkgConfig::OSMESA)
 
 add_executable(minigl-bench-launch launch.cpp)
+
+# memset/memcpy bandwidth: the physical limit beside the clear and fill figures.
+find_package(Threads REQUIRED)
+add_executable(minigl-bandwidth bandwidth.cpp)
+target_link_libraries(minigl-bandwidth PRIVATE Threads::Threads)
 
 # Only that it runs and prints ratios: there are no speed checks in tests.
 if(MINIGL_BUILD_TESTS)

@@ -9,8 +9,10 @@
 # always against Mesa at its best, and always between figures measured side by side.
 # Then the first frame: minigl-first-frame and mesa-first-frame, each a fresh process
 # linked with only its own library, timed from outside (wall time, CPU time, peak RSS).
+# Last, minigl-bandwidth: memset/memcpy bandwidth, the physical limit for clears.
 #
 # usage: bench/run.sh [-b BUILD_DIR] [-o OUT_DIR] [-n FIRST_FRAME_RUNS] [-F] [-B] [-- BENCH_OPTIONS...]
+#   (results: plain.csv, steady.csv, first-frame.txt, bandwidth.csv, summary.md)
 #   -b  build tree with bench/minigl-bench (default: build-bench, else build, next to bench/)
 #   -o  where plain.csv, steady.csv, first-frame.txt and summary.md go (default BUILD_DIR/bench-results)
 #   -n  timed first-frame runs per side (default 5; the median is reported)
@@ -88,10 +90,18 @@ if ((first_frame)); then
   done
 fi
 
+bandwidth_file="$out/bandwidth.csv"
+if [[ -x $build/bench/minigl-bandwidth ]]; then
+  echo "== memset/memcpy bandwidth ==" >&2
+  "$build/bench/minigl-bandwidth" | tee "$bandwidth_file" >&2
+else
+  : >"$bandwidth_file"
+fi
+
 # Read-only: which commit the build came from (uncommitted changes are not shown).
 commit=$(git -C "$here/.." rev-parse --short HEAD 2>/dev/null || echo unknown)
 
-python3 - "$out/plain.csv" "$out/steady.csv" "$first_frame_file" "$commit" <<'EOF' | tee "$out/summary.md"
+python3 - "$out/plain.csv" "$out/steady.csv" "$first_frame_file" "$commit" "$bandwidth_file" <<'EOF' | tee "$out/summary.md"
 import csv, statistics, sys
 
 def load(path):
@@ -149,5 +159,26 @@ if ff:
         print(f"| {side} | {med[side][0]:.3f} | {med[side][1]:.3f} | {med[side][2]:.1f} | {runs[-1][3]} |")
     m, g = med["minigl"], med["mesa"]
     print(f"| miniGL / Mesa | {m[0] / g[0]:.3f} | {m[1] / g[1]:.3f} | {m[2] / g[2]:.3f} | |")
+
+with open(sys.argv[5]) as f:
+    bw = [r for r in csv.DictReader(l for l in f if not l.startswith("#"))]
+if bw:
+    print()
+    print("Physical limit (minigl-bandwidth: memset/memcpy over a colour + depth buffer, 8 bytes per pixel), "
+          "beside miniGL's clear (from the run where Mesa was faster):")
+    print()
+    print("| size | threads | memset GB/s | memcpy GB/s | clear at memset speed, ms | miniGL clear ms | miniGL clear GB/s |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for r in bw:
+        w, h = (int(v) for v in r["size"].split("x"))
+        p, s = plain.get(("clear", w, h)), steady.get(("clear", w, h))
+        mine = ""
+        if p and s:
+            best = p if float(p["mesa_ms"]) <= float(s["mesa_ms"]) else s
+            ms = float(best["minigl_ms"])
+            mine = f"{ms:.3f} | {int(r['bytes']) / (ms * 1e6):.1f}"
+        else:
+            mine = " | "
+        print(f"| {r['size']} | {r['threads']} | {r['memset_gbs']} | {r['memcpy_gbs']} | {r['clear_bound_ms']} | {mine} |")
 EOF
 echo "run.sh: results in $out" >&2

@@ -12,8 +12,8 @@ namespace {
 // Bin memory limits: past either, the bins are flushed and binning starts again. They
 // bound the memory held for deferred work (primitives of a few hundred bytes each) and
 // keep it small enough to stay in the cache between binning and rasterization.
-constexpr std::size_t kMaxPrimitiveBytes = std::size_t{2} << 20;
-constexpr std::size_t kMaxEntries = std::size_t{1} << 19;
+constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
+constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
 
 raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
   return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
