@@ -43,13 +43,14 @@ class Random {
 struct Vertex {
   float r, g, b;
   float x, y, z;
+  float a = 1.0f;
 };
 
 constexpr int kQuads = 20;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
 
-enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines };
+enum class Workload { none, clear, quads_flat, quads_smooth, quads_blended, triangles, lines };
 
 class GLSide final : public Side {
  public:
@@ -102,6 +103,8 @@ class GLSide final : public Side {
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
     glShadeModel(GL_SMOOTH);
+    glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ZERO);
 
     Random rng(12345);
     if (workload == "clear") {
@@ -124,6 +127,15 @@ class GLSide final : public Side {
             vertices_.push_back({flat[0], flat[1], flat[2], c[0], c[1], z});
         }
       }
+    } else if (workload == "quads_blended") {
+      workload_ = Workload::quads_blended;
+      // Translucent layers over each other, no depth test: every quad blends everywhere.
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      const float corners[4][2] = {{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}};
+      for (int q = 0; q < kQuads; ++q)
+        for (const auto& c : corners)
+          vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), c[0], c[1], 0.0f, 0.25f + 0.5f * rng.unit()});
     } else if (workload == "triangles") {
       workload_ = Workload::triangles;
       glEnable(GL_DEPTH_TEST);
@@ -175,6 +187,7 @@ class GLSide final : public Side {
         break;
       case Workload::quads_flat:
       case Workload::quads_smooth:
+      case Workload::quads_blended:
         draw(GL_QUADS);
         break;
       case Workload::triangles:
@@ -196,7 +209,7 @@ class GLSide final : public Side {
   void draw(GLenum mode) const {
     glBegin(mode);
     for (const Vertex& v : vertices_) {
-      glColor3f(v.r, v.g, v.b);
+      glColor4f(v.r, v.g, v.b, v.a);
       glVertex3f(v.x, v.y, v.z);
     }
     glEnd();

@@ -20,10 +20,11 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 5> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 6> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
+    {"quads_blended", "20 overlapping full-screen quads, smooth colour and alpha, GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
 }};

@@ -52,6 +52,7 @@ add_library(minigl_objects OBJECT
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp
+  raster/span.cpp
   surface/framebuffer.cpp
   surface/png.cpp
   textbook/lines.cpp

@@ -6,6 +6,7 @@
 #include "fragment/fragment_ops.hpp"
 #include "raster/coverage.hpp"
 #include "raster/primitives.hpp"
+#include "raster/span.hpp"
 
 #include <algorithm>
 
@@ -13,6 +14,9 @@ namespace mgl::raster {
 
 namespace {
 
+// The general walk: one pixel at a time, every state. The specialized walks (span.hpp)
+// take the common states and must produce the same bytes.
+//
 // Interpolation uses fused multiply-adds (Plane::at); built for the baseline x86-64
 // they are library calls, so the walk also gets a clone for CPUs with FMA, chosen at
 // load time. Both clones compute the same bits: fma is exactly rounded either way.
@@ -64,6 +68,7 @@ void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Fr
   const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
   const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
   if (x0 >= x1 || y0 >= y1) return;
+  if (draw_specialized(state, prim, fb, x0, x1, y0, y1)) return;
   if (prim.edge_count == 3)
     walk<3>(state, prim, fb, x0, x1, y0, y1);
   else

@@ -26,3 +26,12 @@ add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_d
 mgl_add_scenes(thread_determinism_test ${PROJECT_SOURCE_DIR}/tests/textbook/textbook_scenes.cpp)
 target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes minigl_headers Catch2::Catch2)
 catch_discover_tests(thread_determinism_test TEST_PREFIX "render: ")
+
+# The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
+# against itself, every scene of the core and textbook registries.
+add_executable(raster_path_test $<TARGET_OBJECTS:mgl_catch_main> raster_path_test.cpp)
+mgl_add_scenes(raster_path_test ${PROJECT_SOURCE_DIR}/tests/textbook/textbook_scenes.cpp)
+target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes minigl_headers Catch2::Catch2)
+# Forcing a walk is internal to the library (raster/span.hpp), which links statically.
+target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+catch_discover_tests(raster_path_test TEST_PREFIX "render: ")

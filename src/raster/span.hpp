@@ -1,0 +1,26 @@
+// The specialized pixel walks (span.cpp, span_kernel.inl): a row is walked in spans of
+// 4 (SSE2) or 8 (AVX2) pixels, coverage, depth, colour, blending and the write computed
+// for the whole span at once, with one compiled walk per state key. The general walk in
+// triangle.cpp handles everything; these handle the common states and produce the same
+// bytes.
+#pragma once
+
+#include "raster/primitives.hpp"
+
+namespace mgl::raster {
+
+// Which walk draw_edge_primitive uses. `automatic` picks the widest specialized walk the
+// CPU runs (AVX2 with FMA, else SSE2) when the state has one, the general walk
+// otherwise; the others force a walk, for tests (tests/render/raster_path_test.cpp) and
+// measurements. MINIGL_RASTER_PATH=general|sse2|avx2 sets the process's initial value.
+enum class RasterPath { automatic, general, sse2, avx2 };
+void set_raster_path(RasterPath path);
+RasterPath raster_path();
+bool cpu_has_avx2();
+
+// Draws `prim` over [x0, x1) x [y0, y1) with a specialized walk and returns true, or
+// returns false, drawing nothing, when the state needs the general walk.
+bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+                      int y1);
+
+}  // namespace mgl::raster

@@ -1,0 +1,317 @@
+// The specialized pixel walk, written once for a vector of kLanes pixels of one row and
+// included by span.cpp twice: in namespace sse2 (4 lanes, the x86-64 baseline) and in
+// namespace avx2 (8 lanes, compiled for AVX2 and FMA). No #include here: span.cpp
+// includes everything first, so each copy is plain code in its own namespace.
+//
+// It computes, lane by lane, exactly what the general walk (triangle.cpp) and
+// fragment::write_fragment compute for one pixel: the same fused multiply-adds in the
+// same order, IEEE division, Mesa's conversions and llvmpipe's 8-bit blend arithmetic,
+// all of which are exactly rounded per lane, so the bytes are the same
+// (tests/render/raster_path_test.cpp renders every scene both ways).
+//
+// Expected before inclusion: kLanes, and fma_v(a, b, c), round_v(v) (round to nearest
+// even, as std::lrint) and any_v(mask) for the lane types.
+
+using vf = float __attribute__((vector_size(4 * kLanes)));
+using vi = std::int32_t __attribute__((vector_size(4 * kLanes)));
+using vu = std::uint32_t __attribute__((vector_size(4 * kLanes)));
+
+inline vf lane_index() {
+  vf v{};
+  for (int l = 0; l < kLanes; ++l) v[l] = static_cast<float>(l);
+  return v;
+}
+
+inline vi lane_bits() {
+  vi v{};
+  for (int l = 0; l < kLanes; ++l) v[l] = 1 << l;
+  return v;
+}
+
+// A Plane with its coefficients in every lane, broadcast once per primitive.
+struct PlaneV {
+  vf a0, dadx, dady;
+  explicit PlaneV(const Plane& p) : a0(vf{} + p.a0), dadx(vf{} + p.dadx), dady(vf{} + p.dady) {}
+  PlaneV() = default;
+};
+
+// A plane whose gradients are zero evaluates to the same value at every pixel:
+// fma(0, r, fma(0, x, a0)) is a0 (or its sign-flipped zero, which converts alike) for
+// any finite x and r, so such values are computed once per primitive.
+inline bool constant(const Plane& p) { return p.dadx == 0.0f && p.dady == 0.0f; }
+
+// Plane::at for every lane: fma(dady, r, fma(dadx, x, a0)).
+inline vf at(const PlaneV& p, vf fx, vf r) { return fma_v(p.dady, r, fma_v(p.dadx, fx, p.a0)); }
+
+// Varying k, divided by the interpolated 1/w when perspective-correct. (Not a lambda:
+// a lambda would not inherit span.cpp's target options.)
+template <bool Perspective>
+inline vf varying(const PlaneV& p, vf fx, vf r, vf wc) {
+  const vf v = at(p, fx, r);
+  if constexpr (Perspective)
+    return v * wc;
+  else
+    return v;
+}
+
+// Loads and stores n <= kLanes pixels (the last span of a row may be short).
+template <typename V>
+inline V load(const std::uint32_t* p, int n) {
+  V v{};
+  if (n == kLanes)
+    std::memcpy(&v, p, sizeof v);
+  else
+    for (int l = 0; l < n; ++l) v[l] = static_cast<decltype(v[0] + 0)>(p[l]);
+  return v;
+}
+template <typename V>
+inline void store(std::uint32_t* p, V v, int n) {
+  if (n == kLanes)
+    std::memcpy(p, &v, sizeof v);
+  else
+    for (int l = 0; l < n; ++l) p[l] = static_cast<std::uint32_t>(v[l]);
+}
+
+// float_to_unorm<8> (surface/framebuffer.hpp) per lane.
+inline vu unorm8(vf c) {
+  const vf biased = c * (255.0f / 256.0f) + 32768.0f;  // two roundings, as there
+  vu bits = (vu)biased & 0xFFu;  // a vector cast keeps the bits (std::bit_cast is not compiled for AVX)
+  bits = c > 0.0f ? bits : vu{};  // NaN too
+  bits = c >= 1.0f ? vu{} + 0xFFu : bits;
+  return bits;
+}
+
+// raster::depth_to_fixed for a 24-bit buffer, per lane.
+inline vi depth24(vf z) {
+  vi zi = round_v(z * 16777215.0f);
+  zi = z > 0.0f ? zi : vi{};
+  zi = z >= 1.0f ? vi{} + 0xFFFFFF : zi;
+  return zi;
+}
+
+// fragment::depth_passes per lane (values below 2^24, so signed compares are exact).
+// DepthMode: 0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function (`func`).
+template <int DepthMode>
+inline vi depth_passes_v(GLenum func, vi incoming, vi stored) {
+  if constexpr (DepthMode == 1) return incoming < stored;
+  if constexpr (DepthMode == 2) return incoming <= stored;
+  switch (func) {
+    case GL_NEVER: return vi{};
+    case GL_LESS: return incoming < stored;
+    case GL_EQUAL: return incoming == stored;
+    case GL_LEQUAL: return incoming <= stored;
+    case GL_GREATER: return incoming > stored;
+    case GL_NOTEQUAL: return incoming != stored;
+    case GL_GEQUAL: return incoming >= stored;
+    default: return vi{} - 1;  // GL_ALWAYS
+  }
+}
+
+// fragment::mul_unorm8 per lane.
+inline vu mul8(vu a, vu b) {
+  const vu t = a * b;
+  return (t + (t >> 8) + 0x80u) >> 8;
+}
+
+// fragment::blend_factor per lane; s, d and k are the four channels of source,
+// destination and constant colour.
+inline vu factor(GLenum f, int c, const vu* s, const vu* d, const vu* k) {
+  const vu one = vu{} + 0xFFu;
+  switch (f) {
+    case GL_ZERO: return vu{};
+    case GL_ONE: return one;
+    case GL_SRC_COLOR: return s[c];
+    case GL_ONE_MINUS_SRC_COLOR: return one - s[c];
+    case GL_DST_COLOR: return d[c];
+    case GL_ONE_MINUS_DST_COLOR: return one - d[c];
+    case GL_SRC_ALPHA: return s[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return one - s[3];
+    case GL_DST_ALPHA: return d[3];
+    case GL_ONE_MINUS_DST_ALPHA: return one - d[3];
+    case GL_CONSTANT_COLOR: return k[c];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return one - k[c];
+    case GL_CONSTANT_ALPHA: return k[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return one - k[3];
+    case GL_SRC_ALPHA_SATURATE: {
+      if (c == 3) return one;
+      const vu inv = one - d[3];
+      return s[3] < inv ? s[3] : inv;
+    }
+    default: return vu{};
+  }
+}
+
+// fragment::blend_equation per lane.
+inline vu equation(GLenum eq, vu ts, vu td) {
+  switch (eq) {
+    case GL_FUNC_SUBTRACT: return ts > td ? ts - td : vu{};
+    case GL_FUNC_REVERSE_SUBTRACT: return td > ts ? td - ts : vu{};
+    case GL_MIN: return ts < td ? ts : td;
+    case GL_MAX: return ts > td ? ts : td;
+    default: {
+      const vu sum = ts + td;
+      return sum > 0xFFu ? vu{} + 0xFFu : sum;
+    }
+  }
+}
+
+// fragment::blend_rgba8 per lane for GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA and
+// GL_FUNC_ADD on every channel, the usual transparency, without the state switches.
+inline vu blend_alpha(vu src, vu dst) {
+  const vu a = src >> 24, ia = 0xFFu - a;
+  vu out{};
+  for (int c = 0; c < 4; ++c) {
+    const vu sum = mul8((src >> (8 * c)) & 0xFFu, a) + mul8((dst >> (8 * c)) & 0xFFu, ia);
+    out |= (sum > 0xFFu ? vu{} + 0xFFu : sum) << (8 * c);
+  }
+  return out;
+}
+
+inline bool is_alpha_blend(const BlendSnapshot& b) {
+  return b.src_rgb == GL_SRC_ALPHA && b.src_alpha == GL_SRC_ALPHA && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+         b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
+}
+
+// fragment::blend_rgba8 per lane.
+__attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, vu dst) {
+  vu s[4], d[4], k[4];
+  for (int c = 0; c < 4; ++c) {
+    s[c] = (src >> (8 * c)) & 0xFFu;
+    d[c] = (dst >> (8 * c)) & 0xFFu;
+    k[c] = vu{} + ((b.color >> (8 * c)) & 0xFFu);
+  }
+  vu out{};
+  for (int c = 0; c < 4; ++c) {
+    const GLenum eq = c == 3 ? b.equation_alpha : b.equation_rgb;
+    vu v;
+    if (eq == GL_MIN || eq == GL_MAX) {
+      v = equation(eq, s[c], d[c]);
+    } else {
+      const GLenum sf = c == 3 ? b.src_alpha : b.src_rgb, df = c == 3 ? b.dst_alpha : b.dst_rgb;
+      v = equation(eq, mul8(s[c], factor(sf, c, s, d, k)), mul8(d[c], factor(df, c, s, d, k)));
+    }
+    out |= v << (8 * c);
+  }
+  return out;
+}
+
+// The fragment colours of a span as RGBA8, before blending.
+template <bool Perspective, bool ColorSum>
+inline vu span_color(const PlaneV* color, const PlaneV* secondary, const PlaneV& oow, vf fx, vf r) {
+  vf wc{};
+  if constexpr (Perspective) wc = 1.0f / at(oow, fx, r);
+  vf c[4];
+  for (int k = 0; k < 4; ++k) c[k] = varying<Perspective>(color[k], fx, r, wc);
+  if constexpr (ColorSum)
+    for (int k = 0; k < 3; ++k) c[k] = c[k] + varying<Perspective>(secondary[k], fx, r, wc);
+  return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (unorm8(c[3]) << 24);
+}
+
+// The covered lanes of the span at (x, row) as a bit mask; `w` holds each edge's value
+// at lane 0. Edges are linear, so the two end lanes decide whole spans.
+inline unsigned coverage(const std::int64_t* edge_dx, int edge_count, const std::int64_t* w, int n) {
+  unsigned mask = (1u << n) - 1u;
+  for (int i = 0; i < edge_count; ++i) {
+    const std::int64_t dx = edge_dx[i];
+    const std::int64_t first = w[i], last = w[i] + dx * (n - 1);
+    if (first >= 0 && last >= 0) continue;
+    if (first < 0 && last < 0) return 0;
+    unsigned m = 0;
+    for (int l = 0; l < n; ++l)
+      if (first + dx * l >= 0) m |= 1u << l;
+    mask &= m;
+  }
+  return mask;
+}
+
+// Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
+  constexpr bool Depth = DepthMode != 0;
+  // Everything read per span is copied here first: the framebuffer stores could alias
+  // the state and the primitive, which would reload them for every span.
+  const Interpolants& in = prim.interp;
+  const PlaneV z_plane(in.z), oow_plane(in.oow);
+  const float z_offset = in.z_offset;
+  PlaneV color_planes[4], secondary_planes[3];
+  for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
+  if constexpr (ColorSum)
+    for (int k = 0; k < 3; ++k)
+      secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
+  const GLenum depth_func = state.depth_func;
+  const bool depth_write = state.depth_write;
+  const BlendSnapshot blend_state = state.blend;
+  const int edge_count = prim.edge_count;
+  std::int64_t edge_dx[4];
+  for (int i = 0; i < edge_count; ++i) edge_dx[i] = prim.edge[static_cast<std::size_t>(i)].dx;
+  const int height = fb.height();
+  const vf lanes = lane_index();
+  const vi bits = lane_bits();
+  const std::uint32_t write_mask = state.color_write_mask;
+
+  // Flat colours (and quads at one depth) are the common case of large primitives.
+  bool color_constant = !Perspective || constant(in.oow);
+  for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
+    color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
+  const bool z_constant = constant(in.z);
+  const vu constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes,
+                                                                            oow_plane, lanes, vf{})
+                                         : vu{};
+  const vi constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
+  for (int y = y0; y < y1; ++y) {
+    std::int64_t w[4];
+    for (int i = 0; i < edge_count; ++i) {
+      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+      w[i] = e.c + e.dx * x0 + e.dy * y;
+    }
+    const vf r = vf{} + static_cast<float>(height - 1 - y);
+    std::uint32_t* const color_row = fb.color_row(y);
+    std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+    for (int x = x0; x < x1; x += kLanes) {
+      const int n = std::min(kLanes, x1 - x);
+      const unsigned mask = coverage(edge_dx, edge_count, w, n);
+      for (int i = 0; i < edge_count; ++i) w[i] += edge_dx[i] * kLanes;
+      if (!mask) continue;
+      vi live = (bits & static_cast<int>(mask)) != 0;
+      const vf fx = static_cast<float>(x) + lanes;
+
+      // Early depth: the span's colours are interpolated only if a lane passes.
+      if constexpr (Depth) {
+        const vi zi = z_constant ? constant_z : depth24(at(z_plane, fx, r) + z_offset);
+        const vi stored = load<vi>(depth_row + x, n);
+        live &= depth_passes_v<DepthMode>(depth_func, zi, stored);
+        if (!any_v(live)) continue;
+        if (depth_write) store(depth_row + x, live ? zi : stored, n);
+      }
+
+      vu src = color_constant ? constant_src
+                              : span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane, fx, r);
+      const vu dst = load<vu>(color_row + x, n);
+      if constexpr (Blend == 1) src = blend(blend_state, src, dst);
+      if constexpr (Blend == 2) src = blend_alpha(src, dst);
+      const vu out = (src & write_mask) | (dst & ~write_mask);
+      store(color_row + x, live ? out : dst, n);
+    }
+  }
+}
+
+using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
+
+// The specializations, indexed by the state key: depth mode (bits 0-1), perspective
+// (bit 2), colour sum (bit 3), blend (Key / 16).
+template <int Key>
+constexpr WalkFn walk_for_key() {
+  return &walk<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
+}
+template <int... Keys>
+constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
+  return {walk_for_key<Keys>()...};
+}
+inline constexpr auto kWalks = make_table(std::make_integer_sequence<int, 48>{});
+
+void draw(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1,
+          int depth_mode) {
+  const int blend_mode = !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
+  const int key = depth_mode | (state.perspective ? 4 : 0) | (state.color_sum ? 8 : 0) | 16 * blend_mode;
+  kWalks[static_cast<std::size_t>(key)](state, prim, fb, x0, x1, y0, y1);
+}
