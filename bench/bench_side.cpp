@@ -6,9 +6,12 @@
 // copies build bit-identical inputs.
 #include "bench_side.hpp"
 
+#define GL_GLEXT_PROTOTYPES  // Mesa's side: the GL 1.5 and extension prototypes of glext.h
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
@@ -49,8 +52,20 @@ struct Vertex {
 constexpr int kQuads = 20;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
+constexpr int kSphereSlices = 250, kSphereStacks = 200;  // 2 * 250 * 200 = 100,000 triangles
 
-enum class Workload { none, clear, quads_flat, quads_smooth, quads_blended, triangles, lines };
+// A vertex of a lit workload: its normal, then its position.
+struct LitVertex {
+  float nx, ny, nz;
+  float x, y, z;
+};
+
+enum class Workload {
+  none, clear, quads_flat, quads_smooth, quads_blended, triangles, lines, sphere_lit, lights8,
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware
+};
+
+constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
 
 class GLSide final : public Side {
  public:
@@ -78,6 +93,7 @@ class GLSide final : public Side {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx_);
     ctx_ = nullptr;
+    buffers_[0] = buffers_[1] = 0;  // the names died with the context
   }
 
   std::string gl_string(int which) const override {
@@ -91,6 +107,11 @@ class GLSide final : public Side {
     if (!ctx_) return false;
     workload_ = Workload::none;
     vertices_.clear();
+    indices_.clear();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
 
     // Common state: the whole buffer, identity transforms, clear to a fixed colour.
     glViewport(0, 0, width_, height_);
@@ -102,6 +123,7 @@ class GLSide final : public Side {
     glClearDepth(1.0);
     glDepthFunc(GL_LESS);
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
     glShadeModel(GL_SMOOTH);
     glDisable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ZERO);
@@ -136,8 +158,10 @@ class GLSide final : public Side {
       for (int q = 0; q < kQuads; ++q)
         for (const auto& c : corners)
           vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), c[0], c[1], 0.0f, 0.25f + 0.5f * rng.unit()});
-    } else if (workload == "triangles") {
-      workload_ = Workload::triangles;
+    } else if (workload == "triangles" || workload == "triangles_arrays" || workload == "triangles_elements") {
+      workload_ = workload == "triangles"          ? Workload::triangles
+                  : workload == "triangles_arrays" ? Workload::triangles_arrays
+                                                   : Workload::triangles_elements;
       glEnable(GL_DEPTH_TEST);
       // A mesh over the whole viewport (a saddle in depth, a random colour per grid
       // vertex shared by its neighbours), split into two triangles per cell: about
@@ -160,6 +184,34 @@ class GLSide final : public Side {
           vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
         }
       }
+      if (workload_ == Workload::triangles_arrays) set_arrays(vertices_.data());
+      if (workload_ == Workload::triangles_elements) {
+        // The grid's vertices once, the triangles as indices, both in buffer objects.
+        for (int j = 0; j < kGridRows; ++j)
+          for (int i = 0; i < kGridCols; ++i) {
+            const auto k = [](int x, int y) { return static_cast<GLuint>(y * (kGridCols + 1) + x); };
+            indices_.insert(indices_.end(), {k(i, j), k(i + 1, j), k(i, j + 1), k(i + 1, j), k(i + 1, j + 1), k(i, j + 1)});
+          }
+        if (!buffers_[0]) glGenBuffers(2, buffers_);
+        glBindBuffer(GL_ARRAY_BUFFER, buffers_[0]);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(Vertex)), grid.data(), GL_STATIC_DRAW);
+        set_arrays(nullptr);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_[1]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices_.size() * sizeof(GLuint)), indices_.data(),
+                     GL_STATIC_DRAW);
+      }
+    } else if (workload == "instancing_software" || workload == "instancing_hardware") {
+      workload_ = workload == "instancing_software" ? Workload::instancing_software : Workload::instancing_hardware;
+      // A patch of kPatchCells^2 cells, two triangles each, in [0, 1]^2 with random colours.
+      for (int j = 0; j < kPatchCells; ++j)
+        for (int i = 0; i < kPatchCells; ++i) {
+          const float x0 = static_cast<float>(i) / kPatchCells, x1 = static_cast<float>(i + 1) / kPatchCells;
+          const float y0 = static_cast<float>(j) / kPatchCells, y1 = static_cast<float>(j + 1) / kPatchCells;
+          const Vertex a{rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f}, b{rng.unit(), rng.unit(), rng.unit(), x1, y0, 0.0f};
+          const Vertex c{rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f}, d{rng.unit(), rng.unit(), rng.unit(), x0, y1, 0.0f};
+          vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
+        }
+      set_arrays(vertices_.data());
     } else if (workload == "lines") {
       workload_ = Workload::lines;
       // A random start anywhere in the viewport, the end up to a quarter of the viewport
@@ -173,6 +225,9 @@ class GLSide final : public Side {
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f});
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f});
       }
+    } else if (workload == "sphere_lit" || workload == "lights8") {
+      workload_ = workload == "sphere_lit" ? Workload::sphere_lit : Workload::lights8;
+      prepare_lit(workload_ == Workload::lights8);
     } else {
       return false;
     }
@@ -196,6 +251,39 @@ class GLSide final : public Side {
       case Workload::lines:
         draw(GL_LINES);
         break;
+      case Workload::sphere_lit:
+      case Workload::lights8:
+        draw_lit(GL_TRIANGLES);
+        break;
+      case Workload::triangles_arrays:
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+        break;
+      case Workload::triangles_elements:
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, nullptr);
+        break;
+      case Workload::instancing_software: {
+        // Software instancing: one matrix per copy, the copies tiled over the viewport.
+        const float w = 2.0f / kInstanceCols, h = 2.0f / (kInstances / kInstanceCols);
+        for (int k = 0; k < kInstances; ++k) {
+          glPushMatrix();
+          glTranslatef(-1.0f + w * static_cast<float>(k % kInstanceCols), -1.0f + h * static_cast<float>(k / kInstanceCols), 0.0f);
+          glScalef(w, h, 1.0f);
+          glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+          glPopMatrix();
+        }
+        break;
+      }
+      case Workload::instancing_hardware: {
+        // Fixed-function instancing has no per-instance input: every copy lands in the
+        // first tile of the software workload, the same number of triangles and pixels.
+        const float w = 2.0f / kInstanceCols, h = 2.0f / (kInstances / kInstanceCols);
+        glPushMatrix();
+        glTranslatef(-1.0f, -1.0f, 0.0f);
+        glScalef(w, h, 1.0f);
+        glDrawArraysInstancedARB(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()), kInstances);
+        glPopMatrix();
+        break;
+      }
     }
     glFinish();
   }
@@ -215,11 +303,98 @@ class GLSide final : public Side {
     glEnd();
   }
 
+  // A unit sphere filling most of the view under perspective, lit: GL_LIGHT0 alone
+  // (directional, white) or eight lights of every kind; a shiny material. The sphere is
+  // a latitude-longitude mesh, two triangles per cell, one normal per vertex. The
+  // state is left set for the frames (prepare resets what the other workloads use).
+  void prepare_lit(bool eight) {
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
+    glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    glEnable(GL_LIGHTING);
+    for (int i = 0; i < 8; ++i) glDisable(static_cast<GLenum>(GL_LIGHT0 + i));
+    const GLfloat ambient[4] = {0.2f, 0.15f, 0.1f, 1.0f}, diffuse[4] = {0.7f, 0.45f, 0.25f, 1.0f};
+    const GLfloat specular[4] = {0.9f, 0.9f, 0.8f, 1.0f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30.0f);
+    if (!eight) {
+      glEnable(GL_LIGHT0);
+      const GLfloat position[4] = {0.6f, 0.8f, 1.0f, 0.0f};
+      glLightfv(GL_LIGHT0, GL_POSITION, position);
+    } else {
+      for (int i = 0; i < 8; ++i) {
+        const GLenum l = static_cast<GLenum>(GL_LIGHT0 + i);
+        glEnable(l);
+        const float a = 6.2831853f * static_cast<float>(i) / 8.0f;
+        const float cx = 2.0f * (i % 4 == 0 ? 1.0f : i % 4 == 1 ? 0.0f : i % 4 == 2 ? -1.0f : 0.0f);
+        const float cy = 2.0f * (i % 4 == 1 ? 1.0f : i % 4 == 3 ? -1.0f : 0.0f);
+        const GLfloat position[4] = {cx + 0.3f * static_cast<float>(i % 2), cy + 0.2f * a, 2.0f, i < 4 ? 0.0f : 1.0f};
+        glLightfv(l, GL_POSITION, position);
+        const GLfloat colour[4] = {0.25f + 0.1f * static_cast<float>(i % 3), 0.2f + 0.05f * static_cast<float>(i % 4),
+                                   0.3f - 0.03f * static_cast<float>(i), 1.0f};
+        glLightfv(l, GL_DIFFUSE, colour);
+        glLightfv(l, GL_SPECULAR, colour);
+        if (i >= 4) glLightf(l, GL_QUADRATIC_ATTENUATION, 0.05f * static_cast<float>(i - 3));
+        if (i >= 6) {
+          const GLfloat direction[3] = {-position[0], -position[1], -position[2]};
+          glLightfv(l, GL_SPOT_DIRECTION, direction);
+          glLightf(l, GL_SPOT_CUTOFF, 35.0f);
+          glLightf(l, GL_SPOT_EXPONENT, 4.0f);
+        }
+      }
+    }
+    std::vector<LitVertex> grid;
+    grid.reserve(static_cast<std::size_t>(kSphereSlices + 1) * (kSphereStacks + 1));
+    for (int j = 0; j <= kSphereStacks; ++j)
+      for (int i = 0; i <= kSphereSlices; ++i) {
+        const float phi = 3.14159265f * static_cast<float>(j) / kSphereStacks - 1.5707963f;
+        const float theta = 6.2831853f * static_cast<float>(i) / kSphereSlices;
+        const float nx = std::cos(phi) * std::cos(theta), ny = std::sin(phi), nz = std::cos(phi) * std::sin(theta);
+        grid.push_back({nx, ny, nz, 1.2f * nx, 1.2f * ny, 1.2f * nz});
+      }
+    lit_.clear();
+    lit_.reserve(static_cast<std::size_t>(kSphereSlices) * kSphereStacks * 6);
+    auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (kSphereSlices + 1) + i]; };
+    for (int j = 0; j < kSphereStacks; ++j)
+      for (int i = 0; i < kSphereSlices; ++i) {
+        const LitVertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+        lit_.insert(lit_.end(), {a, d, b, b, d, c});
+      }
+  }
+
+  // Immediate mode, one glBegin/glEnd: normal, then vertex.
+  void draw_lit(GLenum mode) const {
+    glBegin(mode);
+    for (const LitVertex& v : lit_) {
+      glNormal3f(v.nx, v.ny, v.nz);
+      glVertex3f(v.x, v.y, v.z);
+    }
+    glEnd();
+  }
+
+  // Colour and position arrays over Vertex records at `base` (an offset into the bound
+  // array buffer when `base` is null and one is bound).
+  static void set_arrays(const Vertex* base) {
+    const char* p = reinterpret_cast<const char*>(base);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, sizeof(Vertex), p + offsetof(Vertex, r));
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), p + offsetof(Vertex, x));
+  }
+
   OSMesaContext ctx_ = nullptr;
   std::vector<std::uint8_t> buffer_;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   std::vector<Vertex> vertices_;
+  std::vector<GLuint> indices_;
+  GLuint buffers_[2] = {0, 0};
+  std::vector<LitVertex> lit_;
 };
 
 }  // namespace

@@ -40,14 +40,8 @@ MGLAPI GLboolean APIENTRY mglIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   if (!Capabilities::index(cap)) {
-    // The client arrays are capabilities too (table 6.7); none can be enabled until
-    // vertex arrays arrive (issue #5).
-    switch (cap) {
-      case GL_VERTEX_ARRAY: case GL_NORMAL_ARRAY: case GL_COLOR_ARRAY: case GL_INDEX_ARRAY:
-      case GL_TEXTURE_COORD_ARRAY: case GL_EDGE_FLAG_ARRAY: case GL_FOG_COORD_ARRAY:
-      case GL_SECONDARY_COLOR_ARRAY: return GL_FALSE;
-      default: break;
-    }
+    // The client arrays are capabilities of glIsEnabled too (table 6.8).
+    if (const ClientArray* array = ctx->arrays.array_for_capability(cap)) return array->enabled ? GL_TRUE : GL_FALSE;
     record_error(*ctx, GL_INVALID_ENUM);
     return GL_FALSE;
   }
@@ -106,10 +100,10 @@ MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
 // Both complete the deferred rendering: with the rasterization done on the calling
 // thread's flush, glFlush cannot promise less than glFinish without a thread of its own.
 MGLAPI void APIENTRY mglFlush(void) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
 }
 MGLAPI void APIENTRY mglFinish(void) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->bins.flush();
+  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
 }
 
 // --- Viewport and depth range (§ 2.11.1) ---

@@ -1,5 +1,6 @@
-// Colour component conversion of GL 1.5 table 2.9, shared by glColor,
-// glSecondaryColor and the integer forms of glLight, glLightModel and glMaterial.
+// Conversion of integer vertex attributes to float (GL 1.5 § 2.13 and table 2.9), shared
+// by glColor, glSecondaryColor, glNormal, the integer forms of glLight, glLightModel and
+// glMaterial, and the vertex-array fetch, so that arrays and commands give the same bits.
 #pragma once
 
 #include <GL/gl.h>
@@ -7,9 +8,10 @@
 #include <limits>
 #include <type_traits>
 
-namespace mgl::api {
+namespace mgl {
 
-// Unsigned c / (2^n - 1), signed (2c + 1) / (2^n - 1); floating-point values as given.
+// Table 2.9 (colours and normals): unsigned c / (2^n - 1), signed (2c + 1) / (2^n - 1).
+// Computed in double, then rounded once to float.
 template <typename T>
 GLfloat color_component(T c) {
   if constexpr (std::is_floating_point_v<T>) {
@@ -23,4 +25,4 @@ GLfloat color_component(T c) {
   }
 }
 
-}  // namespace mgl::api
+}  // namespace mgl
