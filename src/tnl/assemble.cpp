@@ -94,7 +94,6 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   ClipPlanes planes;
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
-  planes.lines_guard_band = !ctx.enabled[GL_LINE_SMOOTH];
   Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
   const bool pipeline = needs_draw_pipeline(ctx, planes, ctx.clip_vertices);
   constexpr bool kAllEdges[3] = {true, true, true};

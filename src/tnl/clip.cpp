@@ -16,13 +16,12 @@ constexpr int kMaxPolygon = 3 + kPlaneCount;
 // Signed distance to plane p (inside when >= 0), in Mesa's plane order: w - x, w + x,
 // w - y, w + y, w + z, w - z, then the user planes. The order decides which cut
 // comes first where a triangle crosses several planes.
-// `guard` widens the x and y planes (lines and points, see kLineGuardBand).
-float plane_distance(const ClipVertex& v, int p, float guard = 1.0f) {
+float plane_distance(const ClipVertex& v, int p) {
   if (p >= kViewPlanes) return v.clip_distance[static_cast<std::size_t>(p - kViewPlanes)];
   const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
   if (p >= 4) return (p & 1) ? c.w - coord : c.w + coord;
-  return (p & 1) ? guard * c.w + coord : guard * c.w - coord;  // guard * w is exact
+  return (p & 1) ? c.w + coord : c.w - coord;
 }
 
 unsigned outcode(const ClipVertex& v, unsigned active) {
@@ -60,15 +59,6 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
     return -dp < dp_prev ? interpolate(next, prev, dp / denom) : interpolate(prev, next, -dp_prev / denom);
   }
   return -dp_prev < dp ? interpolate(prev, next, -dp_prev / denom) : interpolate(next, prev, dp / denom);
-}
-
-// Lines and points are cut by the x and y planes only far outside the viewport (Mesa
-// gives llvmpipe a guard band for them); the rasterizer's scissor trims the rest, so
-// their ends inside the window are the application's own, not cut ones.
-constexpr float kLineGuardBand = 16.0f;
-
-float guarded_distance(const ClipVertex& v, int p, const ClipPlanes& planes) {
-  return plane_distance(v, p, planes.lines_guard_band ? kLineGuardBand : 1.0f);
 }
 
 }  // namespace
@@ -151,27 +141,46 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   unsigned c0 = 0, c1 = 0;
   for (int p = 0; p < kPlaneCount; ++p) {
     if (!((active >> p) & 1u)) continue;
-    if (!(guarded_distance(v0, p, planes) >= 0.0f)) c0 |= 1u << p;
-    if (!(guarded_distance(v1, p, planes) >= 0.0f)) c1 |= 1u << p;
+    if (!(plane_distance(v0, p) >= 0.0f)) c0 |= 1u << p;
+    if (!(plane_distance(v1, p) >= 0.0f)) c1 |= 1u << p;
   }
   if ((c0 | c1) == 0) {
     setup.line(setup.to_window(v0), setup.to_window(v1), restart_stipple);
     return;
   }
   if (c0 & c1) return;
-  float t0 = 0.0f, t1 = 1.0f;
+  // Mesa 22.3's do_clip_line, against every plane, x and y included (its draw module
+  // gives llvmpipe no guard band for lines): each end's parameter is measured from that
+  // end, the line is dropped once the two meet, and a cut end is interpolated from its
+  // own vertex. Which vertex a cut starts from decides the last bits of the new end, and
+  // at 45 degrees those bits decide between llvmpipe's x-major and y-major quads.
+  float t0 = 0.0f, t1 = 0.0f;
+  bool meet = false;
+  for (int p = 0; p < kPlaneCount && !meet; ++p) {
+    if (!(((c0 | c1) >> p) & 1u)) continue;
+    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
+    if (d1 < 0.0f) t1 = std::max(t1, d1 / (d1 - d0));
+    if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
+    meet = t0 + t1 >= 1.0f;
+  }
+  if (!meet) {
+    setup.line(c0 ? setup.to_window_unfused(interpolate(v0, v1, t0)) : setup.to_window(v0),
+               c1 ? setup.to_window_unfused(interpolate(v1, v0, t1)) : setup.to_window(v1), restart_stipple);
+    return;
+  }
+  // Mesa also drops a line whose far end is so far out (1e30) that its parameter rounds
+  // to 1; § 2.12 still asks for the visible part, so such a line is measured again with
+  // both parameters taken from v0, which does not round away.
+  float enter = 0.0f, leave = 1.0f;
   for (int p = 0; p < kPlaneCount; ++p) {
     if (!(((c0 | c1) >> p) & 1u)) continue;
-    const float d0 = guarded_distance(v0, p, planes), d1 = guarded_distance(v1, p, planes);
-    if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
-    else if (d1 < 0.0f) t1 = std::min(t1, d0 / (d0 - d1));
+    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
+    if (d0 < 0.0f) enter = std::max(enter, d0 / (d0 - d1));
+    else if (d1 < 0.0f) leave = std::min(leave, d0 / (d0 - d1));
   }
-  if (!(t0 <= t1)) return;
-  const bool cut0 = t0 > 0.0f, cut1 = t1 < 1.0f;
-  const ClipVertex a = cut0 ? interpolate(v0, v1, t0) : v0;
-  const ClipVertex b = cut1 ? interpolate(v0, v1, t1) : v1;
-  setup.line(cut0 ? setup.to_window_unfused(a) : setup.to_window(a),
-             cut1 ? setup.to_window_unfused(b) : setup.to_window(b), restart_stipple);
+  if (!(enter <= leave)) return;
+  setup.line(c0 ? setup.to_window_unfused(interpolate(v0, v1, enter)) : setup.to_window(v0),
+             c1 ? setup.to_window_unfused(interpolate(v0, v1, leave)) : setup.to_window(v1), restart_stipple);
 }
 
 void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v) {

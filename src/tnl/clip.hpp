@@ -16,9 +16,6 @@ namespace mgl::tnl {
 // vertices carry in clip_distance[i].
 struct ClipPlanes {
   unsigned user_planes = 0;
-  // Aliased lines get a guard band in x and y (clip.cpp); smooth ones, which Mesa's
-  // draw module turns into quads, are cut at the viewport's edges.
-  bool lines_guard_band = true;
 };
 
 // Whether a vertex lies outside the view volume or an enabled user clip plane.

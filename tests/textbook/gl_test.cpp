@@ -276,11 +276,9 @@ bool at_tie(const tbcase::Line& l, std::pair<int, int> p) {
 }
 
 // GL clips in clip space, before the division by w, against the view volume that the
-// viewport maps onto the window's pixels; llvmpipe skips the geometric cut in x and y
-// (a guard band) and discards the fragments outside the viewport instead. Either way the
-// line's pixels are the unclipped line's pixels inside the window -- rasterize, then clip
-// every pixel as the textbook clips points -- except at ties, which the changed quad may
-// break the other way.
+// viewport maps onto the window's pixels. The line's pixels are the unclipped line's
+// pixels inside the window -- rasterize, then clip every pixel as the textbook clips
+// points -- except at ties, which the cut line's quad may break the other way.
 void check_clipped_lines(Side side) {
   std::size_t inside = 0, outside = 0, tie_changes = 0, textbook_pixels = 0, textbook_only = 0, gl_only = 0;
   for (unsigned batch = 0; batch < tbcase::kClipBatches; ++batch) {
@@ -334,7 +332,6 @@ TEST_CASE("Mesa clips lines to the viewport: the whole line's pixels inside the 
   check_clipped_lines(Side::mesa);
 }
 
-// Lines are not cut in x and y (guard band), so this checks the viewport scissor.
 TEST_CASE("miniGL clips lines to the viewport: the whole line's pixels inside the window",
           "[textbook][gl][clip]") {
   check_clipped_lines(Side::minigl);
