@@ -29,9 +29,10 @@ void normal3(T x, T y, T z) {
 
 template <typename T>
 void secondary_color3(T r, T g, T b) {
-  // The secondary colour has no alpha (§ 2.7); Mesa keeps the fourth component at 1.
+  // The secondary colour has no alpha: GL keeps its fourth component 0 (§ 2.7; Mesa
+  // reports 1).
   if (Context* ctx = api::context())
-    ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 1.0f);
+    ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 0.0f);
 }
 
 // --- Light sources (§ 2.14.1, table 2.10) ---
@@ -211,10 +212,12 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
   glm::vec4 value(0.0f);
   const int n = material_param_count(pname);
   for (int i = 0; i < n; ++i) value[i] = p[i];
-  if (ctx->inside_begin_end())
+  if (ctx->inside_begin_end()) {
     ctx->batch.material_changes.push_back({static_cast<std::uint32_t>(ctx->batch.size()), mask, value});
-  else
+  } else {
+    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);  // drawn with the material so far
     set_material(ctx->lighting.material, mask, value);
+  }
 }
 
 void material_int(GLenum face, GLenum pname, const GLint* p) {
