@@ -25,6 +25,11 @@ TEST_CASE("smooth points", "[antialias]") {
     check_feature(s, exact());
 }
 
+TEST_CASE("smooth points and lines blended (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)", "[antialias][blend]") {
+  for (const char* s : {"smooth_points_blended", "smooth_points_translucent_blended"}) check_feature(s, exact());
+  check_feature("smooth_lines_blended", aliased());
+}
+
 TEST_CASE("smooth lines", "[antialias]") {
   for (const char* s : {"smooth_lines_alpha", "smooth_lines_short_alpha", "smooth_lines_polygon_mode_alpha"})
     check_feature(s, aliased());

@@ -136,7 +136,11 @@ MGL_SCENE(smooth_points_translucent_alpha, "120 smooth points of alpha 0.6, cove
   smooth_points(p, false, 0.6f);
 }
 MGL_SCENE(smooth_points_blended, "120 smooth points blended over a gradient") { smooth_points(p, true, 1.0f); }
-
+// Inside the inner disc llvmpipe's coverage exceeds 1 (raster/coverage.hpp): the alpha
+// that reaches the blender must be clamped first.
+MGL_SCENE(smooth_points_translucent_blended, "120 smooth points of alpha 0.6 blended over a gradient") {
+  smooth_points(p, true, 0.6f);
+}
 
 MGL_SCENE(smooth_points_attenuated_alpha, "Smooth points with distance attenuation, coverage read back as alpha") {
   attenuated_points(p, true);
