@@ -75,3 +75,36 @@ TEST_CASE("vertex-array and buffer-object errors agree with Mesa", "[arrays][err
 TEST_CASE("reads past the end of buffers and null arrays read as llvmpipe reads them", "[arrays][robustness]") {
   render_test::check_scene("arrays_out_of_bounds", harness::SceneParams{64, 32, 1}, render_test::exact());
 }
+
+TEST_CASE("every array type, size and stride renders what the commands render", "[arrays][types]") {
+  // Seed 1: full value ranges (miniGL only: Mesa converts signed colour arrays by c / max,
+  // the GL 4.2 rule, where table 2.9 and its own glColor say (2c + 1) / (2^n - 1)).
+  // Seed 2: signed colours at values where the two rules agree, also checked against Mesa.
+  for (unsigned seed : {1u, 2u}) {
+    const harness::SceneParams p{320, 240, seed};
+    for (const char* s : {"arrays_types_draw_arrays", "arrays_types_buffer"}) {
+      harness::Image a, b;
+      REQUIRE(harness::render(harness::Side::minigl, s, p, {}, a));
+      REQUIRE(harness::render(harness::Side::minigl, "arrays_types_immediate", p, {}, b));
+      std::size_t differing = 0;
+      for (std::size_t i = 0; i < a.rgba.size() && i < b.rgba.size(); ++i) differing += a.rgba[i] != b.rgba[i];
+      std::printf("%-34s vs arrays_types_immediate in miniGL (seed %u): %zu colour bytes differ\n", s, seed, differing);
+      CHECK(a.gl_error == 0);
+      CHECK(differing == 0);
+      if (seed == 2) render_test::check_scene(s, p, render_test::aliased());
+    }
+  }
+  // Not a pass condition: Mesa's immediate mode itself renders two of these cells
+  // differently from its arrays (its vbo module's handling of attribute sizes that change
+  // between merged glBegin/glEnd pairs); printed for the record.
+  const harness::Agreement imm = harness::render_and_compare("arrays_types_immediate", harness::SceneParams{320, 240, 2}, {});
+  std::printf("arrays_types_immediate seed 2 vs Mesa's immediate mode: %s\n", harness::describe(imm).c_str());
+  // The residual of seed 1 against Mesa, for docs/ (not a pass condition).
+  const harness::Agreement a = harness::render_and_compare("arrays_types_draw_arrays", harness::SceneParams{320, 240, 1}, {});
+  std::printf("arrays_types_draw_arrays seed 1 vs Mesa (signed colour rule): %s\n", harness::describe(a).c_str());
+}
+
+TEST_CASE("glInterleavedArrays: all 14 formats render what the commands render", "[arrays][interleaved]") {
+  check_identical("arrays_interleaved", "arrays_interleaved_immediate", harness::SceneParams{350, 200, 1});
+  render_test::check_scene("arrays_interleaved_immediate", harness::SceneParams{350, 200, 1}, render_test::aliased());
+}

@@ -10,8 +10,11 @@
 #include "scene.hpp"
 #include "scene_util.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -520,4 +523,289 @@ MGL_SCENE(arrays_out_of_bounds, "Points whose colours and indices lie past the e
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glDeleteBuffers(2, b);
+}
+
+// --- Every array type and size ------------------------------------------------------------
+namespace {
+
+void vertexv(int n, const GLshort* v) { n == 2 ? glVertex2sv(v) : n == 3 ? glVertex3sv(v) : glVertex4sv(v); }
+void vertexv(int n, const GLint* v) { n == 2 ? glVertex2iv(v) : n == 3 ? glVertex3iv(v) : glVertex4iv(v); }
+void vertexv(int n, const GLfloat* v) { n == 2 ? glVertex2fv(v) : n == 3 ? glVertex3fv(v) : glVertex4fv(v); }
+void vertexv(int n, const GLdouble* v) { n == 2 ? glVertex2dv(v) : n == 3 ? glVertex3dv(v) : glVertex4dv(v); }
+void colorv(int n, const GLbyte* c) { n == 3 ? glColor3bv(c) : glColor4bv(c); }
+void colorv(int n, const GLubyte* c) { n == 3 ? glColor3ubv(c) : glColor4ubv(c); }
+void colorv(int n, const GLshort* c) { n == 3 ? glColor3sv(c) : glColor4sv(c); }
+void colorv(int n, const GLushort* c) { n == 3 ? glColor3usv(c) : glColor4usv(c); }
+void colorv(int n, const GLint* c) { n == 3 ? glColor3iv(c) : glColor4iv(c); }
+void colorv(int n, const GLuint* c) { n == 3 ? glColor3uiv(c) : glColor4uiv(c); }
+void colorv(int n, const GLfloat* c) { n == 3 ? glColor3fv(c) : glColor4fv(c); }
+void colorv(int n, const GLdouble* c) { n == 3 ? glColor3dv(c) : glColor4dv(c); }
+
+// One cell: two triangles whose positions and colours are stored with one array type and
+// size each, `pad` bytes between elements.
+struct TypedArray {
+  GLenum type = GL_FLOAT;
+  int size = 0;
+  GLsizei stride = 0;  // 0 when tightly packed
+  std::vector<std::uint8_t> bytes;
+};
+
+template <typename T>
+void put(TypedArray& a, int element, int component, T value) {
+  const std::size_t elem = static_cast<std::size_t>(a.size) * sizeof(T);
+  const std::size_t stride = a.stride ? static_cast<std::size_t>(a.stride) : elem;
+  const std::size_t at = static_cast<std::size_t>(element) * stride + static_cast<std::size_t>(component) * sizeof(T);
+  if (a.bytes.size() < at + sizeof(T)) a.bytes.resize(at + sizeof(T) + stride);
+  std::memcpy(a.bytes.data() + at, &value, sizeof(T));
+}
+
+template <typename T>
+const T* get(const TypedArray& a, int element) {
+  const std::size_t elem = static_cast<std::size_t>(a.size) * sizeof(T);
+  const std::size_t stride = a.stride ? static_cast<std::size_t>(a.stride) : elem;
+  return reinterpret_cast<const T*>(a.bytes.data() + static_cast<std::size_t>(element) * stride);
+}
+
+constexpr GLenum kVertexTypes[] = {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE};
+constexpr GLenum kColorTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
+                                  GL_INT,  GL_UNSIGNED_INT,  GL_FLOAT, GL_DOUBLE};
+
+// A colour component of type T from a random unit value. With `mesa_safe`, signed types
+// take only their extremes and negative values: there Mesa's array path (c / max) and
+// table 2.9's (2c + 1) / (2^n - 1) give the same clamped colour.
+template <typename T>
+T color_value(Rng& rng, bool mesa_safe) {
+  const float u = rng.uniform();
+  if constexpr (std::is_floating_point_v<T>) {
+    return static_cast<T>(u * 1.2f - 0.1f);
+  } else {
+    constexpr double lo = static_cast<double>(std::numeric_limits<T>::min());
+    constexpr double hi = static_cast<double>(std::numeric_limits<T>::max());
+    if (std::is_signed_v<T> && mesa_safe) return u < 0.4f ? std::numeric_limits<T>::max() : u < 0.7f ? std::numeric_limits<T>::min() : static_cast<T>(-1 - static_cast<int>(u * 100.0f));
+    return static_cast<T>(std::floor(lo + (hi - lo) * static_cast<double>(u)));
+  }
+}
+
+struct TypedCell {
+  TypedArray vertex, color;
+};
+
+template <typename V>
+void fill_vertex(TypedArray& a, int k, float x, float y) {
+  // Integer pixel positions, exact in every type; size 4 doubles them and sets w = 2.
+  const int w = a.size == 4 ? 2 : 1;
+  put<V>(a, k, 0, static_cast<V>(static_cast<int>(x) * w));
+  put<V>(a, k, 1, static_cast<V>(static_cast<int>(y) * w));
+  if (a.size >= 3) put<V>(a, k, 2, static_cast<V>(0));
+  if (a.size == 4) put<V>(a, k, 3, static_cast<V>(w));
+}
+
+template <typename C>
+void fill_color(TypedArray& a, int k, Rng& rng, bool mesa_safe) {
+  for (int i = 0; i < a.size; ++i) put<C>(a, k, i, color_value<C>(rng, mesa_safe));
+}
+
+template <typename F>
+void with_type(GLenum type, F f) {
+  switch (type) {
+    case GL_BYTE: return f(GLbyte{});
+    case GL_UNSIGNED_BYTE: return f(GLubyte{});
+    case GL_SHORT: return f(GLshort{});
+    case GL_UNSIGNED_SHORT: return f(GLushort{});
+    case GL_INT: return f(GLint{});
+    case GL_UNSIGNED_INT: return f(GLuint{});
+    case GL_FLOAT: return f(GLfloat{});
+    default: return f(GLdouble{});
+  }
+}
+
+// 48 cells: every vertex type and size (12) and every colour type and size (16), strides
+// tight or padded. Seed 1: full value ranges; seed 2: Mesa-safe signed colours.
+std::vector<TypedCell> typed_cells(const mgl::harness::SceneParams& p) {
+  Rng rng(p.seed);
+  std::vector<TypedCell> cells;
+  const int cols = 8, rows = 6;
+  const float cw = static_cast<float>(p.width) / cols, ch = static_cast<float>(p.height) / rows;
+  for (int k = 0; k < cols * rows; ++k) {
+    TypedCell c;
+    c.vertex.type = kVertexTypes[(k % 12) / 3];
+    c.vertex.size = 2 + k % 3;
+    c.vertex.stride = (k / 12) % 2 ? static_cast<GLsizei>(c.vertex.size * 8 + 4 * (k % 3)) : 0;
+    c.color.type = kColorTypes[(k % 16) / 2];
+    c.color.size = 3 + k % 2;
+    c.color.stride = (k / 16) % 2 ? static_cast<GLsizei>(c.color.size * 8 + 3) : 0;
+    const float x0 = cw * static_cast<float>(k % cols), y0 = ch * static_cast<float>(k / cols);
+    const float xs[6] = {0.1f, 0.9f, 0.2f, 0.9f, 0.8f, 0.15f}, ys[6] = {0.1f, 0.2f, 0.9f, 0.2f, 0.95f, 0.85f};
+    for (int v = 0; v < 6; ++v) {
+      with_type(c.vertex.type, [&](auto t) { fill_vertex<decltype(t)>(c.vertex, v, x0 + cw * xs[v], y0 + ch * ys[v]); });
+      with_type(c.color.type, [&](auto t) { fill_color<decltype(t)>(c.color, v, rng, p.seed % 2 == 0); });
+    }
+    cells.push_back(std::move(c));
+  }
+  return cells;
+}
+
+void typed_state(const mgl::harness::SceneParams& p) {
+  pixel_projection(p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+}  // namespace
+
+MGL_SCENE(arrays_types_immediate, "48 cells through glVertex{234}{sifd}v and glColor{34}{b,ub,s,us,i,ui,f,d}v (reference)") {
+  typed_state(p);
+  for (const TypedCell& c : typed_cells(p)) {
+    glBegin(GL_TRIANGLES);
+    for (int v = 0; v < 6; ++v) {
+      with_type(c.color.type, [&](auto t) { colorv(c.color.size, get<decltype(t)>(c.color, v)); });
+      with_type(c.vertex.type, [&](auto t) {
+        if constexpr (std::is_same_v<decltype(t), GLshort> || std::is_same_v<decltype(t), GLint> ||
+                      std::is_same_v<decltype(t), GLfloat> || std::is_same_v<decltype(t), GLdouble>)
+          vertexv(c.vertex.size, get<decltype(t)>(c.vertex, v));
+      });
+    }
+    glEnd();
+  }
+}
+
+MGL_SCENE(arrays_types_draw_arrays, "48 cells: every vertex and colour array type and size, tight and padded strides, glDrawArrays") {
+  typed_state(p);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  for (const TypedCell& c : typed_cells(p)) {
+    glVertexPointer(c.vertex.size, c.vertex.type, c.vertex.stride, c.vertex.bytes.data());
+    glColorPointer(c.color.size, c.color.type, c.color.stride, c.color.bytes.data());
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+}
+
+MGL_SCENE(arrays_types_buffer, "The 48 typed cells from one buffer object, each array at its own offset") {
+  typed_state(p);
+  const std::vector<TypedCell> cells = typed_cells(p);
+  std::vector<std::uint8_t> all;
+  std::vector<std::size_t> offsets;
+  for (const TypedCell& c : cells) {
+    for (const TypedArray* a : {&c.vertex, &c.color}) {
+      all.resize((all.size() + 7) / 8 * 8);
+      offsets.push_back(all.size());
+      all.insert(all.end(), a->bytes.begin(), a->bytes.end());
+    }
+  }
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size()), all.data(), GL_STATIC_DRAW);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const TypedCell& c = cells[k];
+    glVertexPointer(c.vertex.size, c.vertex.type, c.vertex.stride, reinterpret_cast<const void*>(offsets[2 * k]));
+    glColorPointer(c.color.size, c.color.type, c.color.stride, reinterpret_cast<const void*>(offsets[2 * k + 1]));
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDeleteBuffers(1, &b);
+}
+
+// --- glInterleavedArrays -------------------------------------------------------------------
+namespace {
+
+struct InterleavedCase {
+  GLenum format;
+  int t, c, n, v;  // texture coordinate, colour (-4: four unsigned bytes), normal and vertex sizes
+};
+constexpr InterleavedCase kInterleavedCases[] = {
+    {GL_V2F, 0, 0, 0, 2},          {GL_V3F, 0, 0, 0, 3},          {GL_C4UB_V2F, 0, -4, 0, 2},
+    {GL_C4UB_V3F, 0, -4, 0, 3},    {GL_C3F_V3F, 0, 3, 0, 3},      {GL_N3F_V3F, 0, 0, 3, 3},
+    {GL_C4F_N3F_V3F, 0, 4, 3, 3},  {GL_T2F_V3F, 2, 0, 0, 3},      {GL_T4F_V4F, 4, 0, 0, 4},
+    {GL_T2F_C4UB_V3F, 2, -4, 0, 3}, {GL_T2F_C3F_V3F, 2, 3, 0, 3}, {GL_T2F_N3F_V3F, 2, 0, 3, 3},
+    {GL_T2F_C4F_N3F_V3F, 2, 4, 3, 3}, {GL_T4F_C4F_N3F_V4F, 4, 4, 3, 4},
+};
+
+// The interleaved records of one case: six vertices of two triangles in cell (x0, y0),
+// in table 2.5's order (t, c, n, v), `extra` spare floats after each record.
+std::vector<float> interleaved_records(const InterleavedCase& f, Rng& rng, float x0, float y0, float cw, float ch, int extra) {
+  std::vector<float> out;
+  const float xs[6] = {0.1f, 0.9f, 0.2f, 0.9f, 0.8f, 0.15f}, ys[6] = {0.1f, 0.2f, 0.9f, 0.2f, 0.95f, 0.85f};
+  for (int v = 0; v < 6; ++v) {
+    for (int i = 0; i < f.t; ++i) out.push_back(rng.uniform());
+    if (f.c == -4) {
+      float packed;
+      const GLubyte ub[4] = {static_cast<GLubyte>(rng.below(256)), static_cast<GLubyte>(rng.below(256)),
+                             static_cast<GLubyte>(rng.below(256)), static_cast<GLubyte>(rng.below(256))};
+      std::memcpy(&packed, ub, 4);
+      out.push_back(packed);
+    }
+    for (int i = 0; i < f.c; ++i) out.push_back(rng.uniform());
+    for (int i = 0; i < f.n; ++i) out.push_back(rng.range(-1.0f, 1.0f));
+    const float w = f.v == 4 ? 2.0f : 1.0f;
+    out.push_back(w * (x0 + cw * xs[v]));
+    out.push_back(w * (y0 + ch * ys[v]));
+    if (f.v >= 3) out.push_back(0.0f);
+    if (f.v == 4) out.push_back(w);
+    for (int i = 0; i < extra; ++i) out.push_back(-7.0f);
+  }
+  return out;
+}
+
+template <typename Draw>
+void for_each_interleaved(const mgl::harness::SceneParams& p, Draw draw) {
+  pixel_projection(p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  Rng rng(p.seed);
+  const int cols = 7, rows = 4;
+  const float cw = static_cast<float>(p.width) / cols, ch = static_cast<float>(p.height) / rows;
+  for (int k = 0; k < 28; ++k) {
+    const InterleavedCase& f = kInterleavedCases[k % 14];
+    const int extra = k < 14 ? 0 : 2;  // the second row of each case: an explicit, padded stride
+    const std::vector<float> rec = interleaved_records(f, rng, cw * static_cast<float>(k % cols),
+                                                       ch * static_cast<float>(k / cols), cw, ch, extra);
+    // Formats without colour draw in the current colour; after an array draw it is
+    // indeterminate (§ 2.8), so it is set again for every cell.
+    glColor4f(0.8f, 0.6f, 0.4f, 1.0f);
+    draw(f, rec, extra);
+  }
+}
+
+}  // namespace
+
+MGL_SCENE(arrays_interleaved, "All 14 glInterleavedArrays formats, default and padded strides, glDrawArrays") {
+  for_each_interleaved(p, [](const InterleavedCase& f, const std::vector<float>& rec, int extra) {
+    const int floats = static_cast<int>(rec.size()) / 6;
+    glInterleavedArrays(f.format, extra ? floats * static_cast<int>(sizeof(float)) : 0, rec.data());
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  });
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+}
+
+MGL_SCENE(arrays_interleaved_immediate, "The glInterleavedArrays cells through glTexCoord, glColor, glNormal, glVertex (reference)") {
+  for_each_interleaved(p, [](const InterleavedCase& f, const std::vector<float>& rec, int) {
+    const std::size_t floats = rec.size() / 6;
+    glBegin(GL_TRIANGLES);
+    for (std::size_t v = 0; v < 6; ++v) {
+      const float* r = &rec[v * floats];
+      if (f.t == 2) glTexCoord2fv(r);
+      if (f.t == 4) glTexCoord4fv(r);
+      r += f.t;
+      if (f.c == -4) glColor4ubv(reinterpret_cast<const GLubyte*>(r++));
+      if (f.c == 3) glColor3fv(r);
+      if (f.c == 4) glColor4fv(r);
+      if (f.c > 0) r += f.c;
+      if (f.n) glNormal3fv(r);
+      r += f.n;
+      if (f.v == 2) glVertex2fv(r);
+      if (f.v == 3) glVertex3fv(r);
+      if (f.v == 4) glVertex4fv(r);
+    }
+    glEnd();
+  });
 }
