@@ -167,6 +167,41 @@ Scratch& scratch() {
 #define MGL_LIGHTING_CLONES
 #endif
 
+// One colour channel of one light's terms: the light's colours (for tracked
+// properties, multiplied by the vertex colour) or the precomputed products.
+struct LightChannel {
+  float light_ambient, light_diffuse, light_specular;
+  float ambient, diffuse, specular;
+  bool tracked_ambient, tracked_diffuse, tracked_specular;
+};
+
+// c = att * ambient + c; c = att * max(n.VP, 0) * diffuse + c; s = att * lit.z *
+// specular + s, for one channel of a chunk. Without attenuation att is 1 and the
+// products are exact: Mesa's unattenuated ADD. `s` is `c` unless the specular colour
+// is separate.
+template <bool Separate>
+[[gnu::always_inline]] inline void accumulate(std::size_t m, float sign, const float* __restrict nl,
+                                              const float* __restrict spec, const float* __restrict att,
+                                              const float* __restrict color, const LightChannel& ch,
+                                              float* __restrict c, float* __restrict sep) {
+  for (std::size_t i = 0; i < m; ++i) {
+    const float a = att[i];
+    const float diffuse = positive(sign * nl[i]) * a, specular = spec[i] * a;
+    const float k = color[i];
+    const float ambient_p = ch.tracked_ambient ? ch.light_ambient * k : ch.ambient;
+    const float diffuse_p = ch.tracked_diffuse ? ch.light_diffuse * k : ch.diffuse;
+    const float specular_p = ch.tracked_specular ? ch.light_specular * k : ch.specular;
+    float v = a * ambient_p + c[i];
+    v = diffuse * diffuse_p + v;
+    if constexpr (Separate) {
+      c[i] = v;
+      sep[i] = specular * specular_p + sep[i];
+    } else {
+      c[i] = specular * specular_p + v;
+    }
+  }
+}
+
 class Lighter {
  public:
   Lighter(const Context& ctx, const VertexBatch& batch) : ctx_(ctx), batch_(batch) {
@@ -397,13 +432,6 @@ class Lighter {
                    ts = tracked(kMaterialSpecular, face);
         const glm::vec3 la(t.source->ambient), ld(t.source->diffuse), ls(t.source->specular);
         const glm::vec3 pa = t.product[face][0], pd = t.product[face][1], ps = t.product[face][2];
-        float* const pr = s.acc[face][0];
-        float* const pg = s.acc[face][1];
-        float* const pb = s.acc[face][2];
-        // The specular sum is the primary colour itself unless it is separate.
-        float* const sr = separate_ ? s.acc[face][3] : pr;
-        float* const sg = separate_ ? s.acc[face][4] : pg;
-        float* const sb = separate_ ? s.acc[face][5] : pb;
         // The LIT coefficients first (pow for every vertex, then the selection: no
         // branch in the loop).
         if (shininess_zero_)
@@ -413,22 +441,15 @@ class Lighter {
             const float p = pow_approx(positive(sign * s.nh[i]), shininess);
             s.spec[i] = sign * s.nl[i] <= 0.0f ? 0.0f : p;
           }
-        for (std::size_t i = 0; i < m; ++i) {
-          const float nl = sign * s.nl[i];
-          float diffuse = positive(nl), specular = s.spec[i];
-          const float ar = ta ? la.r * s.cr[i] : pa.r, ag = ta ? la.g * s.cg[i] : pa.g, ab = ta ? la.b * s.cb[i] : pa.b;
-          const float dr = td ? ld.r * s.cr[i] : pd.r, dg = td ? ld.g * s.cg[i] : pd.g, db = td ? ld.b * s.cb[i] : pd.b;
-          const float xr = ts ? ls.r * s.cr[i] : ps.r, xg = ts ? ls.g * s.cg[i] : ps.g, xb = ts ? ls.b * s.cb[i] : ps.b;
-          float cr = pr[i], cg = pg[i], cb = pb[i];
-          // Without attenuation att is 1: the products are exact, so this is Mesa's
-          // unattenuated ADD.
-          const float att = s.att[i];
-          diffuse *= att;
-          specular *= att;
-          cr = att * ar + cr, cg = att * ag + cg, cb = att * ab + cb;
-          cr = diffuse * dr + cr, cg = diffuse * dg + cg, cb = diffuse * db + cb;
-          pr[i] = cr, pg[i] = cg, pb[i] = cb;
-          sr[i] = specular * xr + sr[i], sg[i] = specular * xg + sg[i], sb[i] = specular * xb + sb[i];
+        const float* const col[3] = {s.cr, s.cg, s.cb};
+        for (int c = 0; c < 3; ++c) {
+          const LightChannel ch{ta ? la[c] : 0.0f, td ? ld[c] : 0.0f, ts ? ls[c] : 0.0f,
+                                ta ? 0.0f : pa[c], td ? 0.0f : pd[c], ts ? 0.0f : ps[c],
+                                ta, td, ts};
+          if (separate_)
+            accumulate<true>(m, sign, s.nl, s.spec, s.att, col[c], ch, s.acc[face][c], s.acc[face][3 + c]);
+          else
+            accumulate<false>(m, sign, s.nl, s.spec, s.att, col[c], ch, s.acc[face][c], s.acc[face][3 + c]);
         }
       }
     }
