@@ -17,6 +17,10 @@ namespace mgl::api {
 // context_outside_begin_end() below draws what is pending (api/begin_end.cpp).
 void draw_pending_vertices(Context& ctx);
 
+// Between glBegin and glEnd: one vertex at `position` with the current attributes, as
+// glVertex and glArrayElement issue it (api/begin_end.cpp).
+void emit_vertex(Context& ctx, const glm::vec4& position);
+
 // Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
 // tile bins flushed. Every read or rebinding of the framebuffer goes through here.
 inline void flush(Context& ctx) {
@@ -38,5 +42,8 @@ inline Context* context_outside_begin_end(std::source_location where = std::sour
   if (ctx && ctx->batch_pending) draw_pending_vertices(*ctx);
   return ctx;
 }
+
+// The primitive modes of glBegin and the array draws (table 2.2's POINTS .. POLYGON).
+inline bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
 }  // namespace mgl::api

@@ -2,16 +2,15 @@
 // glLightModel, glMaterial, glColorMaterial and their queries. Argument checks follow
 // the specification; where it leaves a choice (NaN parameters pass the range checks,
 // glMaterial of a property that colour material tracks is ignored) Mesa's answer.
-#include "api/color_component.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "state/state_query.hpp"
+#include "vertex/convert.hpp"
 
 #include <cmath>
 #include <numbers>
 
 using namespace mgl;
-using api::color_component;
 
 namespace {
 

@@ -38,6 +38,9 @@ struct VertexBatch {
   std::vector<float> fog_coord;     // GL 1.4 fog coordinate
   std::vector<std::uint8_t> edge_flag;
   std::vector<MaterialChange> material_changes;  // in call order
+  // The vertices came through an index list (glDrawElements and its kin). llvmpipe
+  // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
+  bool indexed = false;
 
   std::size_t size() const { return position.size(); }
 
@@ -80,6 +83,7 @@ struct VertexBatch {
     move(edge_flag);
   }
   void clear() {
+    indexed = false;
     position.clear();
     color.clear();
     secondary_color.clear();
