@@ -38,6 +38,9 @@ add_library(minigl_objects OBJECT
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp
+  api/display_lists.cpp
+  api/attrib.cpp
+  lists/compiler.cpp
   api/framebuffer_ops.cpp
   state/state_query.cpp
   tnl/transform.cpp

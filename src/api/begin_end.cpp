@@ -3,6 +3,7 @@
 // glEnd hands the batch to the one vertex path (tnl::draw_batch).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "tnl/assemble.hpp"
 
 #include <limits>
@@ -14,6 +15,7 @@ namespace {
 bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
 void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  MGL_COMPILE_VERTEX(vertex, x, y, z, w);
   Context* ctx = api::context();
   // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
   if (!ctx || !ctx->inside_begin_end()) return;
@@ -25,7 +27,7 @@ void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   b.normal.push_back(c.normal);
   b.texcoord.push_back(c.texcoord);
   b.fog_coord.push_back(c.fog_coord);
-  b.edge_flag.push_back(c.edge_flag ? 1 : 0);
+  b.edge_flag.push_back(c.edge_flag);
 }
 
 template <typename T>
@@ -49,6 +51,7 @@ GLfloat color_component(T c) {
 }
 
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  MGL_COMPILE_VERTEX(color, r, g, b, a);
   if (Context* ctx = api::context()) ctx->current.color = glm::vec4(r, g, b, a);
 }
 
@@ -63,6 +66,7 @@ void color4(T r, T g, T b, T a) {
 
 template <typename T>
 void rect(T x1, T y1, T x2, T y2) {
+  MGL_COMPILE(rect<T>, x1, y1, x2, y2);
   // § 2.10: exactly Begin(POLYGON), the four corners counter-clockwise, End.
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
@@ -77,6 +81,7 @@ void rect(T x1, T y1, T x2, T y2) {
 }  // namespace
 
 MGLAPI void APIENTRY mglBegin(GLenum mode) {
+  if (lists::record_begin(mode)) return;
   Context* ctx = api::context();
   if (!ctx) return;
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
@@ -87,6 +92,7 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglEnd(void) {
+  if (lists::record_end()) return;
   Context* ctx = api::context();
   if (!ctx) return;
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
@@ -138,6 +144,7 @@ MGL_COLOR_VARIANTS(ui, GLuint)
 #undef MGL_COLOR_VARIANTS
 
 MGLAPI void APIENTRY mglEdgeFlag(GLboolean flag) {
+  MGL_COMPILE_VERTEX(mglEdgeFlag, flag);
   if (Context* ctx = api::context()) ctx->current.edge_flag = flag != GL_FALSE;
 }
 MGLAPI void APIENTRY mglEdgeFlagv(const GLboolean* flag) {

@@ -2,6 +2,7 @@
 // the pixel-store parameters that lay out client memory (§ 3.6.1, § 4.3.2).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "raster/raster_state.hpp"
 #include "setup/setup.hpp"
 
@@ -76,6 +77,7 @@ void store_integer(GLenum type, unsigned value, unsigned char* dst) {
 }  // namespace
 
 MGLAPI void APIENTRY mglClear(GLbitfield mask) {
+  MGL_COMPILE(mglClear, mask);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   constexpr GLbitfield kValid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;

@@ -3,6 +3,7 @@
 // Matrices are kept in float, as Mesa keeps them, whatever type they were given in.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -127,64 +128,88 @@ void ortho(double l, double r, double b, double t, double n, double f) {
 }  // namespace
 
 MGLAPI void APIENTRY mglMatrixMode(GLenum mode) {
+  MGL_COMPILE(mglMatrixMode, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->transform.matrix_mode = mode;
 }
 
-MGLAPI void APIENTRY mglLoadIdentity(void) { load(glm::mat4(1.0f)); }
+MGLAPI void APIENTRY mglLoadIdentity(void) {
+  MGL_COMPILE(mglLoadIdentity);
+  load(glm::mat4(1.0f));
+}
 MGLAPI void APIENTRY mglLoadMatrixf(const GLfloat* m) {
+  MGL_COMPILE(mglLoadMatrixf, lists::copy(m, 16));
   if (m) load(from_column_major(m));
 }
 MGLAPI void APIENTRY mglLoadMatrixd(const GLdouble* m) {
+  MGL_COMPILE(mglLoadMatrixd, lists::copy(m, 16));
   if (m) load(from_column_major(m));
 }
 MGLAPI void APIENTRY mglMultMatrixf(const GLfloat* m) {
+  MGL_COMPILE(mglMultMatrixf, lists::copy(m, 16));
   if (m) multiply(from_column_major(m));
 }
 MGLAPI void APIENTRY mglMultMatrixd(const GLdouble* m) {
+  MGL_COMPILE(mglMultMatrixd, lists::copy(m, 16));
   if (m) multiply(from_column_major(m));
 }
 MGLAPI void APIENTRY mglLoadTransposeMatrixf(const GLfloat* m) {
+  MGL_COMPILE(mglLoadTransposeMatrixf, lists::copy(m, 16));
   if (m) load(from_row_major(m));
 }
 MGLAPI void APIENTRY mglLoadTransposeMatrixd(const GLdouble* m) {
+  MGL_COMPILE(mglLoadTransposeMatrixd, lists::copy(m, 16));
   if (m) load(from_row_major(m));
 }
 MGLAPI void APIENTRY mglMultTransposeMatrixf(const GLfloat* m) {
+  MGL_COMPILE(mglMultTransposeMatrixf, lists::copy(m, 16));
   if (m) multiply(from_row_major(m));
 }
 MGLAPI void APIENTRY mglMultTransposeMatrixd(const GLdouble* m) {
+  MGL_COMPILE(mglMultTransposeMatrixd, lists::copy(m, 16));
   if (m) multiply(from_row_major(m));
 }
 
 MGLAPI void APIENTRY mglTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  MGL_COMPILE(mglTranslatef, x, y, z);
   multiply(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)));
 }
 MGLAPI void APIENTRY mglTranslated(GLdouble x, GLdouble y, GLdouble z) {
   mglTranslatef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
-MGLAPI void APIENTRY mglScalef(GLfloat x, GLfloat y, GLfloat z) { multiply(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z))); }
+MGLAPI void APIENTRY mglScalef(GLfloat x, GLfloat y, GLfloat z) {
+  MGL_COMPILE(mglScalef, x, y, z);
+  multiply(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)));
+}
 MGLAPI void APIENTRY mglScaled(GLdouble x, GLdouble y, GLdouble z) {
   mglScalef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
-MGLAPI void APIENTRY mglRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) { rotate(angle, x, y, z); }
+MGLAPI void APIENTRY mglRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
+  MGL_COMPILE(mglRotatef, angle, x, y, z);
+  rotate(angle, x, y, z);
+}
 MGLAPI void APIENTRY mglRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) {
+  MGL_COMPILE(mglRotated, angle, x, y, z);
   rotate(static_cast<float>(angle), static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
 MGLAPI void APIENTRY mglFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  MGL_COMPILE(mglFrustum, l, r, b, t, n, f);
   frustum(l, r, b, t, n, f);
 }
 MGLAPI void APIENTRY mglOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  MGL_COMPILE(mglOrtho, l, r, b, t, n, f);
   ortho(l, r, b, t, n, f);
 }
 
 MGLAPI void APIENTRY mglPushMatrix(void) {
+  MGL_COMPILE(mglPushMatrix);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && !ctx->current_matrix_stack().push()) record_error(*ctx, GL_STACK_OVERFLOW);
 }
 MGLAPI void APIENTRY mglPopMatrix(void) {
+  MGL_COMPILE(mglPopMatrix);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && !ctx->current_matrix_stack().pop()) record_error(*ctx, GL_STACK_UNDERFLOW);
 }

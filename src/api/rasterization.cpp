@@ -2,10 +2,12 @@
 // bounds it (§ 2.12, § 4.1.2): points, lines, polygons, user clip planes, scissor box.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 using namespace mgl;
@@ -28,6 +30,7 @@ std::size_t bitmap_row_stride(const PixelStoreState& ps) {
 // --- Points (§ 3.3) ---
 
 MGLAPI void APIENTRY mglPointSize(GLfloat size) {
+  MGL_COMPILE(mglPointSize, size);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!(size > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
@@ -36,6 +39,7 @@ MGLAPI void APIENTRY mglPointSize(GLfloat size) {
 
 namespace {
 void point_parameter(GLenum pname, const GLfloat* v, bool vector_call) {
+  MGL_COMPILE(point_parameter, pname, lists::copy(v, pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1), vector_call);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !v) return;
   PointState& p = ctx->point;
@@ -72,6 +76,7 @@ MGLAPI void APIENTRY mglPointParameteriv(GLenum pname, const GLint* params) {
 // --- Lines (§ 3.4) ---
 
 MGLAPI void APIENTRY mglLineWidth(GLfloat width) {
+  MGL_COMPILE(mglLineWidth, width);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!(width > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
@@ -79,6 +84,7 @@ MGLAPI void APIENTRY mglLineWidth(GLfloat width) {
 }
 
 MGLAPI void APIENTRY mglLineStipple(GLint factor, GLushort pattern) {
+  MGL_COMPILE(mglLineStipple, factor, pattern);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   ctx->line.stipple_repeat = std::clamp(factor, 1, 256);  // § 3.4.2: clamped, not an error
@@ -88,6 +94,7 @@ MGLAPI void APIENTRY mglLineStipple(GLint factor, GLushort pattern) {
 // --- Polygons (§ 3.5) ---
 
 MGLAPI void APIENTRY mglCullFace(GLenum mode) {
+  MGL_COMPILE(mglCullFace, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_face(mode)) return record_error(*ctx, GL_INVALID_ENUM);
@@ -95,6 +102,7 @@ MGLAPI void APIENTRY mglCullFace(GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
+  MGL_COMPILE(mglFrontFace, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (mode != GL_CW && mode != GL_CCW) return record_error(*ctx, GL_INVALID_ENUM);
@@ -102,6 +110,7 @@ MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
+  MGL_COMPILE(mglPolygonMode, face, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
@@ -111,6 +120,7 @@ MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
+  MGL_COMPILE(mglShadeModel, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(*ctx, GL_INVALID_ENUM);
@@ -118,16 +128,18 @@ MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglPolygonOffset(GLfloat factor, GLfloat units) {
+  MGL_COMPILE(mglPolygonOffset, factor, units);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   ctx->polygon.offset_factor = factor;
   ctx->polygon.offset_units = units;
 }
 
-MGLAPI void APIENTRY mglPolygonStipple(const GLubyte* mask) {
-  Context* ctx = api::context_outside_begin_end();
-  if (!ctx || !mask) return;
-  const PixelStoreState& ps = ctx->unpack;
+namespace {
+// The 32x32 stipple as stored (rows bottom first, MSB leftmost) from a bitmap laid out
+// by the unpack state `ps`.
+std::array<GLubyte, 128> unpack_stipple(const PixelStoreState& ps, const GLubyte* mask) {
+  std::array<GLubyte, 128> bits{};
   const std::size_t stride = bitmap_row_stride(ps);
   for (int row = 0; row < 32; ++row) {
     const GLubyte* src = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
@@ -135,12 +147,25 @@ MGLAPI void APIENTRY mglPolygonStipple(const GLubyte* mask) {
       const int bit_index = ps.skip_pixels + col;
       const GLubyte byte = src[bit_index / 8];
       const int shift = ps.lsb_first ? (bit_index % 8) : 7 - (bit_index % 8);
-      const bool on = (byte >> shift) & 1u;
-      GLubyte& dst = ctx->polygon.stipple[static_cast<std::size_t>(row * 4 + col / 8)];
-      const GLubyte m = static_cast<GLubyte>(0x80u >> (col % 8));
-      dst = on ? static_cast<GLubyte>(dst | m) : static_cast<GLubyte>(dst & ~m);
+      if ((byte >> shift) & 1u) bits[static_cast<std::size_t>(row * 4 + col / 8)] |= static_cast<GLubyte>(0x80u >> (col % 8));
     }
   }
+  return bits;
+}
+
+void set_polygon_stipple(const GLubyte* bits) {
+  Context* ctx = api::context_outside_begin_end();
+  if (ctx && bits) std::copy_n(bits, 128, ctx->polygon.stipple.begin());
+}
+}  // namespace
+
+MGLAPI void APIENTRY mglPolygonStipple(const GLubyte* mask) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  // § 5.4: a compiled glPolygonStipple unpacks its bitmap when it is compiled.
+  const std::array<GLubyte, 128> bits = mask ? unpack_stipple(ctx->unpack, mask) : std::array<GLubyte, 128>{};
+  MGL_COMPILE(set_polygon_stipple, lists::copy(mask ? bits.data() : nullptr, 128));
+  set_polygon_stipple(mask ? bits.data() : nullptr);
 }
 
 MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
@@ -163,6 +188,7 @@ MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
 // --- User clip planes (§ 2.12) ---
 
 MGLAPI void APIENTRY mglClipPlane(GLenum plane, const GLdouble* equation) {
+  MGL_COMPILE(mglClipPlane, plane, lists::copy(equation, 4));
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return record_error(*ctx, GL_INVALID_ENUM);
@@ -185,6 +211,7 @@ MGLAPI void APIENTRY mglGetClipPlane(GLenum plane, GLdouble* equation) {
 // --- Scissor (§ 4.1.2) ---
 
 MGLAPI void APIENTRY mglScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglScissor, x, y, width, height);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);

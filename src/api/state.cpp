@@ -3,6 +3,7 @@
 // glGetString, and the rasterization, depth and viewport state they report.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "state/state_query.hpp"
 #include "util/clamp.hpp"
 
@@ -27,10 +28,12 @@ void get_values(GLenum pname, T* out) {
 }  // namespace
 
 MGLAPI void APIENTRY mglEnable(GLenum cap) {
+  MGL_COMPILE(mglEnable, cap);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && !ctx->enabled.set(cap, true)) record_error(*ctx, GL_INVALID_ENUM);
 }
 MGLAPI void APIENTRY mglDisable(GLenum cap) {
+  MGL_COMPILE(mglDisable, cap);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && !ctx->enabled.set(cap, false)) record_error(*ctx, GL_INVALID_ENUM);
 }
@@ -85,6 +88,7 @@ MGLAPI const GLubyte* APIENTRY mglGetString(GLenum name) {
 }
 
 MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
+  MGL_COMPILE(mglHint, target, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record_error(*ctx, GL_INVALID_ENUM);
@@ -107,6 +111,7 @@ MGLAPI void APIENTRY mglFinish(void) { api::context_outside_begin_end(); }
 // --- Viewport and depth range (§ 2.11.1) ---
 
 MGLAPI void APIENTRY mglViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglViewport, x, y, width, height);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
@@ -118,6 +123,7 @@ MGLAPI void APIENTRY mglViewport(GLint x, GLint y, GLsizei width, GLsizei height
 }
 
 MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
+  MGL_COMPILE(mglDepthRange, near_val, far_val);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   ctx->viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
@@ -127,6 +133,7 @@ MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
 // --- Depth buffer (§ 4.1.5, § 4.2.2) ---
 
 MGLAPI void APIENTRY mglDepthFunc(GLenum func) {
+  MGL_COMPILE(mglDepthFunc, func);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_comparison_func(func)) return record_error(*ctx, GL_INVALID_ENUM);
@@ -134,20 +141,24 @@ MGLAPI void APIENTRY mglDepthFunc(GLenum func) {
 }
 
 MGLAPI void APIENTRY mglDepthMask(GLboolean flag) {
+  MGL_COMPILE(mglDepthMask, flag);
   if (Context* ctx = api::context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
 }
 
 MGLAPI void APIENTRY mglClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  MGL_COMPILE(mglClearColor, r, g, b, a);
   if (Context* ctx = api::context_outside_begin_end())
     ctx->color_buffer.clear_color = glm::vec4(clamp_unit(r), clamp_unit(g), clamp_unit(b), clamp_unit(a));
 }
 
 MGLAPI void APIENTRY mglClearDepth(GLclampd depth) {
+  MGL_COMPILE(mglClearDepth, depth);
   if (Context* ctx = api::context_outside_begin_end()) ctx->depth.clear = std::clamp(depth, 0.0, 1.0);
 }
 
 // glNormal is stored now so that textbook code runs; lighting consumes it (issue #6).
 MGLAPI void APIENTRY mglNormal3f(GLfloat x, GLfloat y, GLfloat z) {
+  MGL_COMPILE_VERTEX(mglNormal3f, x, y, z);
   if (Context* ctx = api::context()) ctx->current.normal = glm::vec3(x, y, z);
 }
 MGLAPI void APIENTRY mglNormal3fv(const GLfloat* v) {

@@ -7,6 +7,8 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
+#include "lists/list_state.hpp"
+#include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
@@ -19,6 +21,7 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace mgl {
@@ -121,7 +124,7 @@ struct CurrentState {
   GLfloat fog_coord = 0.0f;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   glm::vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};
-  bool edge_flag = true;
+  std::uint8_t edge_flag = 1;  // a byte, not bool: the list compiler marks it unset (lists/compiler.hpp)
 };
 
 struct Context {
@@ -147,6 +150,8 @@ struct Context {
   CurrentState current;
   PixelStoreState pack, unpack;
   HintState hints;
+  ListState lists;
+  AttribStacks attrib_stack;
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;

@@ -8,7 +8,8 @@ add_executable(render_tests
   smooth_depth_test.cpp
   feature_test.cpp
   line_point_test.cpp
-  random_lines_test.cpp)
+  random_lines_test.cpp
+  list_test.cpp)
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 # matrix_steps.hpp names the steps of a scene; it is side-neutral.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scenes)

@@ -5,4 +5,5 @@
 # linking it puts the scene objects, miniGL (static) and libOSMesa on the consumer's
 # link line, so every scene registers. Used by the render tests and the gallery.
 add_library(mgl_core_scenes INTERFACE)
-mgl_add_scenes(mgl_core_scenes core_scenes.cpp coverage_scenes.cpp smooth_depth_scenes.cpp line_scenes.cpp)
+mgl_add_scenes(mgl_core_scenes core_scenes.cpp coverage_scenes.cpp smooth_depth_scenes.cpp line_scenes.cpp
+  list_scenes.cpp)

@@ -1,0 +1,182 @@
+// glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib (GL 1.5 § 6.1.14,
+// the "attribute" column of tables 6.5-6.33). `transfer_groups` is the one place that
+// says which state belongs to which group: it copies each group named by the mask from
+// the context into a frame (push) or back (pop).
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "lists/record.hpp"
+#include "state/attrib_stack.hpp"
+
+#include <initializer_list>
+
+namespace mgl {
+
+// Everything a server attribute frame may hold; each group fills its part.
+struct AttribFrame {
+  GLbitfield mask = 0;
+  Capabilities enabled;
+  CurrentState current;
+  PointState point;
+  LineState line;
+  PolygonState polygon;
+  LightingState lighting;
+  DepthBufferState depth;
+  ViewportState viewport;
+  GLenum matrix_mode = GL_MODELVIEW;
+  std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
+  ColorBufferState color_buffer;
+  HintState hints;
+  GLuint list_base = 0;
+  ScissorState scissor;
+};
+
+struct ClientAttribFrame {
+  GLbitfield mask = 0;
+  PixelStoreState pack, unpack;
+};
+
+AttribStacks::AttribStacks() = default;
+AttribStacks::~AttribStacks() = default;
+
+namespace {
+
+enum class Direction { save, restore };
+
+template <typename T>
+void transfer(Direction d, T& in_context, T& in_frame) {
+  if (d == Direction::save)
+    in_frame = in_context;
+  else
+    in_context = in_frame;
+}
+
+void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
+  auto caps = [&](std::initializer_list<GLenum> list) {
+    for (GLenum cap : list) {
+      if (d == Direction::save)
+        f.enabled.set(cap, c.enabled[cap]);
+      else
+        c.enabled.set(cap, f.enabled[cap]);
+    }
+  };
+  if (mask & GL_CURRENT_BIT) transfer(d, c.current, f.current);
+  if (mask & GL_POINT_BIT) {
+    transfer(d, c.point, f.point);
+    caps({GL_POINT_SMOOTH});
+  }
+  if (mask & GL_LINE_BIT) {
+    transfer(d, c.line, f.line);
+    caps({GL_LINE_SMOOTH, GL_LINE_STIPPLE});
+  }
+  if (mask & GL_POLYGON_BIT) {
+    PolygonState& p = c.polygon;
+    PolygonState& q = f.polygon;
+    transfer(d, p.cull_face, q.cull_face);
+    transfer(d, p.front_face, q.front_face);
+    transfer(d, p.front_mode, q.front_mode);
+    transfer(d, p.back_mode, q.back_mode);
+    transfer(d, p.offset_factor, q.offset_factor);
+    transfer(d, p.offset_units, q.offset_units);
+    caps({GL_CULL_FACE, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_POLYGON_OFFSET_POINT, GL_POLYGON_OFFSET_LINE,
+          GL_POLYGON_OFFSET_FILL});
+  }
+  if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
+  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) and GL_ACCUM_BUFFER_BIT (the
+  // accumulation clear value) hold no state miniGL has yet; their masks are accepted.
+  if (mask & GL_LIGHTING_BIT) {
+    transfer(d, c.lighting, f.lighting);
+    caps({GL_COLOR_MATERIAL, GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5,
+          GL_LIGHT6, GL_LIGHT7});
+  }
+  if (mask & GL_FOG_BIT) caps({GL_FOG});
+  if (mask & GL_DEPTH_BUFFER_BIT) {
+    transfer(d, c.depth, f.depth);
+    caps({GL_DEPTH_TEST});
+  }
+  if (mask & GL_STENCIL_BUFFER_BIT) caps({GL_STENCIL_TEST});
+  if (mask & GL_VIEWPORT_BIT) transfer(d, c.viewport, f.viewport);
+  if (mask & GL_TRANSFORM_BIT) {
+    transfer(d, c.transform.matrix_mode, f.matrix_mode);
+    transfer(d, c.transform.clip_plane, f.clip_plane);
+    caps({GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
+          GL_NORMALIZE, GL_RESCALE_NORMAL});
+  }
+  if (mask & GL_ENABLE_BIT) transfer(d, c.enabled, f.enabled);
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    transfer(d, c.color_buffer, f.color_buffer);
+    caps({GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP});
+  }
+  if (mask & GL_HINT_BIT) transfer(d, c.hints, f.hints);
+  if (mask & GL_EVAL_BIT)
+    caps({GL_AUTO_NORMAL, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,
+          GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3,
+          GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1,
+          GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,
+          GL_MAP2_VERTEX_4});
+  if (mask & GL_LIST_BIT) transfer(d, c.lists.base, f.list_base);
+  if (mask & GL_TEXTURE_BIT)
+    caps({GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+          GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q});
+  if (mask & GL_SCISSOR_BIT) {
+    transfer(d, c.scissor, f.scissor);
+    caps({GL_SCISSOR_TEST});
+  }
+  if (mask & GL_MULTISAMPLE_BIT)
+    caps({GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE});
+}
+
+void transfer_client_groups(Context& c, ClientAttribFrame& f, GLbitfield mask, Direction d) {
+  if (mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    transfer(d, c.pack, f.pack);
+    transfer(d, c.unpack, f.unpack);
+  }
+  // GL_CLIENT_VERTEX_ARRAY_BIT: the vertex-array state joins here with vertex arrays.
+}
+
+}  // namespace
+}  // namespace mgl
+
+using namespace mgl;
+
+MGLAPI void APIENTRY mglPushAttrib(GLbitfield mask) {
+  MGL_COMPILE(mglPushAttrib, mask);
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  auto& stack = ctx->attrib_stack.server;
+  if (stack.size() >= std::size_t(kMaxAttribStackDepth)) return record_error(*ctx, GL_STACK_OVERFLOW);
+  auto frame = std::make_unique<AttribFrame>();
+  frame->mask = mask;
+  transfer_groups(*ctx, *frame, mask, Direction::save);
+  stack.push_back(std::move(frame));
+}
+
+MGLAPI void APIENTRY mglPopAttrib(void) {
+  MGL_COMPILE(mglPopAttrib);
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  auto& stack = ctx->attrib_stack.server;
+  if (stack.empty()) return record_error(*ctx, GL_STACK_UNDERFLOW);
+  transfer_groups(*ctx, *stack.back(), stack.back()->mask, Direction::restore);
+  stack.pop_back();
+}
+
+// Client state is never compiled into display lists (§ 5.4).
+MGLAPI void APIENTRY mglPushClientAttrib(GLbitfield mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  auto& stack = ctx->attrib_stack.client;
+  if (stack.size() >= std::size_t(kMaxClientAttribStackDepth)) return record_error(*ctx, GL_STACK_OVERFLOW);
+  auto frame = std::make_unique<ClientAttribFrame>();
+  frame->mask = mask;
+  transfer_client_groups(*ctx, *frame, mask, Direction::save);
+  stack.push_back(std::move(frame));
+}
+
+MGLAPI void APIENTRY mglPopClientAttrib(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  auto& stack = ctx->attrib_stack.client;
+  if (stack.empty()) return record_error(*ctx, GL_STACK_UNDERFLOW);
+  transfer_client_groups(*ctx, *stack.back(), stack.back()->mask, Direction::restore);
+  stack.pop_back();
+}

@@ -1,0 +1,223 @@
+#include "lists/compiler.hpp"
+
+#include "api/unimplemented.hpp"
+#include "lists/record.hpp"
+#include "tnl/assemble.hpp"
+
+#include <bit>
+#include <cstring>
+
+namespace mgl {
+
+ListCommand::ListCommand() = default;
+ListCommand::ListCommand(ListCommand&&) noexcept = default;
+ListCommand& ListCommand::operator=(ListCommand&&) noexcept = default;
+ListCommand::~ListCommand() = default;
+DisplayList::~DisplayList() = default;
+ListState::ListState() : compiler(std::make_unique<ListCompiler>()) {}
+ListState::~ListState() = default;
+
+namespace {
+
+// A quiet NaN with a payload no conversion of § 2.7 produces, and an edge flag that is
+// neither true nor false.
+constexpr float kSentinelFloat = std::bit_cast<float>(0x7FE5A5A5u);
+constexpr std::uint8_t kSentinelFlag = 0xA5;
+
+void set_sentinel(float& f) { f = kSentinelFloat; }
+void set_sentinel(std::uint8_t& f) { f = kSentinelFlag; }
+template <typename V>
+void set_sentinel(V& v) {
+  for (int i = 0; i < V::length(); ++i) v[i] = kSentinelFloat;
+}
+template <typename T>
+bool is_sentinel(const T& v) {
+  T s;
+  set_sentinel(s);
+  return std::memcmp(&s, &v, sizeof(T)) == 0;
+}
+
+void reset_shadow(ListCompiler& c) {
+#define MGL_SHADOW_RESET(cur, vb) set_sentinel(c.shadow.cur);
+  MGL_LIST_VERTEX_ATTRIBS(MGL_SHADOW_RESET)
+#undef MGL_SHADOW_RESET
+}
+
+void open_part(ListCompiler& c) {
+  c.part = std::make_unique<ListVertices>();
+  c.part->vertices.mode = c.mode;
+  reset_shadow(c);
+}
+
+// Ends the run of vertices collected since glBegin or the last other command.
+void close_part(Context& ctx) {
+  ListCompiler& c = *ctx.lists.compiler;
+  ListVertices& v = *c.part;
+  bool any = v.vertices.size() > 0;
+#define MGL_PART_SCAN(cur, vb)                                               \
+  {                                                                          \
+    const auto& a = v.vertices.vb;                                           \
+    std::size_t n = 0;                                                       \
+    while (n < a.size() && is_sentinel(a[n])) ++n;                           \
+    v.inherited_##cur = n;                                                   \
+    v.defined_##cur = !is_sentinel(c.shadow.cur);                            \
+    any = any || v.defined_##cur;                                            \
+  }
+  MGL_LIST_VERTEX_ATTRIBS(MGL_PART_SCAN)
+#undef MGL_PART_SCAN
+  v.final_current = c.shadow;
+  if (any) {
+    ListCommand cmd;
+    cmd.kind = ListCommand::Kind::Vertices;
+    cmd.mode = c.mode;
+    cmd.vertices = std::move(c.part);
+    ctx.lists.building->commands.push_back(std::move(cmd));
+  }
+  open_part(c);
+}
+
+void run_suppressed(Context& ctx, const std::function<void()>& call) {
+  ++ctx.lists.suppress;
+  call();
+  --ctx.lists.suppress;
+}
+
+// Runs a per-vertex command at compile time into the compiler's batch, with the shadow
+// as the current values. Its errors (there are none for valid per-vertex commands
+// inside glBegin/glEnd) belong to execution, not to compilation.
+void run_into_part(Context& ctx, const std::function<void()>& call) {
+  ListCompiler& c = *ctx.lists.compiler;
+  std::swap(ctx.current, c.shadow);
+  std::swap(ctx.batch, c.part->vertices);
+  const GLenum saved_mode = ctx.begin_mode;
+  const GLenum saved_error = ctx.error;
+  ctx.begin_mode = c.mode;
+  run_suppressed(ctx, call);
+  ctx.begin_mode = saved_mode;
+  ctx.error = saved_error;
+  std::swap(ctx.batch, c.part->vertices);
+  std::swap(ctx.current, c.shadow);
+}
+
+void push(Context& ctx, ListCommand cmd) {
+  const bool execute = ctx.lists.mode == GL_COMPILE_AND_EXECUTE;
+  std::vector<ListCommand>& cmds = ctx.lists.building->commands;
+  cmds.push_back(std::move(cmd));
+  if (!execute) return;
+  const ListCommand& c = cmds.back();
+  switch (c.kind) {
+    case ListCommand::Kind::Call: run_suppressed(ctx, c.call); break;
+    case ListCommand::Kind::Begin: run_suppressed(ctx, [&] { mglBegin(c.mode); }); break;
+    case ListCommand::Kind::End: run_suppressed(ctx, [] { mglEnd(); }); break;
+    default: break;
+  }
+}
+
+}  // namespace
+
+namespace lists {
+
+void store(Context& ctx, std::function<void()> call, Role role) {
+  ListCompiler& c = *ctx.lists.compiler;
+  if (c.in_primitive) {
+    if (role == Role::vertex) {
+      run_into_part(ctx, call);
+      if (ctx.lists.mode == GL_COMPILE_AND_EXECUTE) run_suppressed(ctx, call);
+      return;
+    }
+    // Anything else inside glBegin/glEnd (glCallList, glMaterial, an illegal command)
+    // keeps its place between the vertices; what follows inherits afresh.
+    close_part(ctx);
+  }
+  ListCommand cmd;
+  cmd.call = std::move(call);
+  push(ctx, std::move(cmd));
+}
+
+bool record_begin(GLenum mode) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  ListCompiler& c = *ctx->lists.compiler;
+  if (c.in_primitive) close_part(*ctx);
+  ListCommand cmd;
+  cmd.kind = ListCommand::Kind::Begin;
+  cmd.mode = mode;
+  push(*ctx, std::move(cmd));
+  // A nested glBegin is an error at execution and changes nothing here; an invalid mode
+  // opens no primitive (its vertices replay as calls, outside glBegin/glEnd).
+  if (!c.in_primitive && mode <= GL_POLYGON) {
+    c.in_primitive = true;
+    c.mode = mode;
+    open_part(c);
+  }
+  return true;
+}
+
+bool record_end() {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  ListCompiler& c = *ctx->lists.compiler;
+  const bool closing = c.in_primitive;
+  if (closing) {
+    close_part(*ctx);
+    c.in_primitive = false;
+    c.part.reset();
+  }
+  std::vector<ListCommand>& cmds = ctx->lists.building->commands;
+  const std::size_t n = cmds.size();
+  // glBegin, one run of vertices, glEnd: one ready-made batch (already executed under
+  // GL_COMPILE_AND_EXECUTE by the calls as they came).
+  if (closing && n >= 2 && cmds[n - 1].kind == ListCommand::Kind::Vertices &&
+      cmds[n - 2].kind == ListCommand::Kind::Begin) {
+    ListCommand draw = std::move(cmds[n - 1]);
+    draw.kind = ListCommand::Kind::Draw;
+    cmds.pop_back();
+    cmds.pop_back();
+    const bool execute = ctx->lists.mode == GL_COMPILE_AND_EXECUTE;
+    cmds.push_back(std::move(draw));
+    if (execute) run_suppressed(*ctx, [] { mglEnd(); });
+    return true;
+  }
+  ListCommand cmd;
+  cmd.kind = ListCommand::Kind::End;
+  push(*ctx, std::move(cmd));
+  return true;
+}
+
+void finish_compilation(Context& ctx) {
+  ListCompiler& c = *ctx.lists.compiler;
+  if (c.in_primitive) close_part(ctx);
+  c.in_primitive = false;
+  c.part.reset();
+}
+
+void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
+  if (draw && ctx.inside_begin_end()) {
+    // Called between glBegin and glEnd: exactly what the unfused commands do there.
+    mglBegin(mode);
+    execute_vertices(ctx, v, mode, false);
+    mglEnd();
+    return;
+  }
+  VertexBatch& b = v.vertices;
+#define MGL_FILL_INHERITED(cur, vb) \
+  std::fill_n(b.vb.begin(), v.inherited_##cur, ctx.current.cur);
+  MGL_LIST_VERTEX_ATTRIBS(MGL_FILL_INHERITED)
+#undef MGL_FILL_INHERITED
+  if (draw) {
+    tnl::draw_batch(ctx, b);
+  } else if (ctx.inside_begin_end()) {
+    VertexBatch& to = ctx.batch;
+    to.position.insert(to.position.end(), b.position.begin(), b.position.end());
+#define MGL_APPEND(cur, vb) to.vb.insert(to.vb.end(), b.vb.begin(), b.vb.end());
+    MGL_LIST_VERTEX_ATTRIBS(MGL_APPEND)
+#undef MGL_APPEND
+  }
+#define MGL_SET_FINAL(cur, vb) \
+  if (v.defined_##cur) ctx.current.cur = v.final_current.cur;
+  MGL_LIST_VERTEX_ATTRIBS(MGL_SET_FINAL)
+#undef MGL_SET_FINAL
+}
+
+}  // namespace lists
+}  // namespace mgl

@@ -1,0 +1,49 @@
+// The display-list compiler's treatment of glBegin/glEnd (GL 1.5 § 5.4 with § 2.6-2.7).
+//
+// Between a compiled glBegin and glEnd, per-vertex commands run at compile time against
+// a shadow of the current values into a VertexBatch. The shadow starts with every
+// attribute set to a sentinel bit pattern that no GL command produces, so after the run
+// the compiler knows, per attribute, how many leading vertices were issued before the
+// list set it: those take the current value when the list executes.
+#pragma once
+
+#include "lists/list_state.hpp"
+#include "state/context.hpp"
+
+namespace mgl {
+
+// The per-vertex attributes a compiled primitive carries: (member of CurrentState,
+// member of VertexBatch). A new per-vertex attribute is added here and nowhere else in
+// the list compiler.
+#define MGL_LIST_VERTEX_ATTRIBS(X)                                                               \
+  X(color, color) X(secondary_color, secondary_color) X(normal, normal) X(texcoord, texcoord) \
+  X(fog_coord, fog_coord) X(edge_flag, edge_flag)
+
+struct ListVertices {
+  VertexBatch vertices;
+  // Per attribute: how many leading vertices take the current value at execution, and
+  // whether the run set the attribute (its last value then becomes current).
+#define MGL_LIST_ATTRIB_FIELDS(cur, vb) \
+  std::size_t inherited_##cur = 0;      \
+  bool defined_##cur = false;
+  MGL_LIST_VERTEX_ATTRIBS(MGL_LIST_ATTRIB_FIELDS)
+#undef MGL_LIST_ATTRIB_FIELDS
+  CurrentState final_current;
+};
+
+struct ListCompiler {
+  bool in_primitive = false;  // between a compiled glBegin (valid mode) and glEnd
+  GLenum mode = 0;
+  std::unique_ptr<ListVertices> part;  // vertices since glBegin or the last other command
+  CurrentState shadow;
+};
+
+namespace lists {
+// Executes a compiled run of vertices: `draw` submits it as a whole primitive (a fused
+// glBegin/glEnd), otherwise its vertices join the primitive open at execution.
+void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw);
+// Closes the compiler's open primitive at glEndList.
+void finish_compilation(Context& ctx);
+}  // namespace lists
+
+}  // namespace mgl

@@ -1,0 +1,342 @@
+// Display-list scenes (GL 1.5 § 5.4): each draws the same calls either directly or
+// through display lists, chosen by the seed:
+//   bit 0: through lists (glNewList/glCallList/glCallLists) instead of direct calls;
+//   bit 1: definitions execute as they are made (GL_COMPILE_AND_EXECUTE; directly, the
+//          definition's calls are also made at once).
+// The render tests require the list variants to be bit-identical to the direct ones in
+// miniGL and to agree with Mesa.
+#include <GL/gl.h>
+
+#include "scene.hpp"
+#include "scene_util.hpp"
+
+#include <cstring>
+#include <functional>
+#include <map>
+
+namespace {
+
+class Lists {
+ public:
+  explicit Lists(const mgl::harness::SceneParams& p) : through_lists_(p.seed & 1u), execute_(p.seed & 2u) {}
+
+  // Defines list `name` from `body`; `compile_only` for bodies that cannot run alone.
+  void define(GLuint name, std::function<void()> body, bool compile_only = false) {
+    const bool execute = execute_ && !compile_only;
+    if (through_lists_) {
+      glNewList(name, execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE);
+      body();
+      glEndList();
+    } else if (execute) {
+      body();
+    }
+    bodies_[name] = std::move(body);
+  }
+  void call(GLuint name) {
+    if (through_lists_) {
+      glCallList(name);
+    } else if (const auto it = bodies_.find(name); it != bodies_.end()) {
+      it->second();
+    }
+  }
+  // glCallLists(n, type, names) with glListBase(base); directly, the same names.
+  void call_lists(GLuint base, GLsizei n, GLenum type, const void* names, const GLuint* decoded) {
+    if (through_lists_) {
+      glListBase(base);
+      glCallLists(n, type, names);
+      glListBase(0);
+    } else {
+      for (GLsizei i = 0; i < n; ++i) call(base + decoded[i]);
+    }
+  }
+  bool through_lists() const { return through_lists_; }
+
+ private:
+  bool through_lists_, execute_;
+  std::map<GLuint, std::function<void()>> bodies_;
+};
+
+void smooth_fan(float cx, float cy, float r, int n, float hue0) {
+  glBegin(GL_TRIANGLE_FAN);
+  hue_color(hue0);
+  glVertex2f(cx, cy);
+  for (int k = 0; k <= n; ++k) {
+    const float a = 6.2831853f * static_cast<float>(k) / static_cast<float>(n);
+    hue_color(hue0 + static_cast<float>(k) / static_cast<float>(n));
+    glVertex2f(cx + r * std::cos(a), cy + r * std::sin(a));
+  }
+  glEnd();
+}
+
+}  // namespace
+
+MGL_SCENE(lists_primitives, "Primitives, state changes, nested lists and glCallLists of every type, direct or in lists") {
+  Lists L(p);
+  pixel_projection(p.width, p.height);
+  clear_to(0.05f, 0.05f, 0.1f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  L.define(10, [&] { smooth_fan(0.2f * w, 0.75f * h, 0.15f * h, 12, 0.0f); });
+  L.define(11, [&] {
+    glShadeModel(GL_FLAT);
+    glBegin(GL_QUAD_STRIP);
+    for (int k = 0; k < 8; ++k) {
+      hue_color(static_cast<float>(k) / 8.0f);
+      glVertex2f(0.4f * w + 0.05f * w * static_cast<float>(k), 0.6f * h);
+      glVertex2f(0.4f * w + 0.05f * w * static_cast<float>(k), 0.9f * h + (k % 2 ? 4.0f : -4.0f));
+    }
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+  });
+  L.define(12, [&] {
+    glPushMatrix();
+    glTranslatef(0.1f * w, 0.1f * h, 0.0f);
+    glRotatef(12.0f, 0.0f, 0.0f, 1.0f);
+    glColor3ub(200, 40, 90);
+    glRectf(0.0f, 0.0f, 0.2f * w, 0.15f * h);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glLineWidth(2.0f);
+    glColor4f(0.9f, 0.9f, 0.2f, 1.0f);
+    glRecti(4, 4, static_cast<GLint>(0.3f * w), static_cast<GLint>(0.25f * h));
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glLineWidth(1.0f);
+    glPopMatrix();
+  });
+  // A list calling lists, points and lines.
+  L.define(13, [&] {
+    L.call(10);
+    glPointSize(3.0f);
+    glBegin(GL_POINTS);
+    for (int k = 0; k < 20; ++k) {
+      glColor3f(1.0f, static_cast<float>(k) / 20.0f, 0.3f);
+      // Two- and three-component positions mixed inside one primitive.
+      if (k % 2)
+        glVertex3f(0.5f * w + 0.02f * w * static_cast<float>(k), 0.4f * h, 0.0f);
+      else
+        glVertex2f(0.5f * w + 0.02f * w * static_cast<float>(k), 0.4f * h);
+    }
+    glEnd();
+    glPointSize(1.0f);
+    glBegin(GL_LINE_LOOP);
+    for (int k = 0; k < 5; ++k) {
+      hue_color(0.2f * static_cast<float>(k));
+      glVertex2f(0.7f * w + 0.1f * w * std::cos(1.2566f * static_cast<float>(k)),
+                 0.2f * h + 0.1f * h * std::sin(1.2566f * static_cast<float>(k)));
+    }
+    glEnd();
+  });
+  L.call(11);
+  L.call(12);
+  L.call(13);
+
+  // glCallLists: one small triangle list per cell, called through every name type.
+  for (GLuint i = 0; i < 6; ++i) {
+    L.define(100 + i, [=] {
+      glBegin(GL_TRIANGLES);
+      hue_color(static_cast<float>(i) / 6.0f);
+      glVertex2f(0.0f, 0.0f);
+      glVertex2f(10.0f, 0.0f);
+      hue_color(static_cast<float>(i) / 6.0f + 0.3f);
+      glVertex2f(5.0f, 9.0f);
+      glEnd();
+      glTranslatef(12.0f, 0.0f, 0.0f);  // each call advances: the order of names shows
+    });
+  }
+  const GLuint decoded[6] = {0, 5, 2, 3, 1, 4};
+  const GLubyte ub[6] = {0, 5, 2, 3, 1, 4};
+  const GLbyte sb[6] = {0, 5, 2, 3, 1, 4};
+  const GLushort us[6] = {0, 5, 2, 3, 1, 4};
+  const GLshort ss[6] = {0, 5, 2, 3, 1, 4};
+  const GLuint ui[6] = {0, 5, 2, 3, 1, 4};
+  const GLint si[6] = {0, 5, 2, 3, 1, 4};
+  const GLfloat fl[6] = {0.0f, 5.0f, 2.0f, 3.0f, 1.0f, 4.0f};
+  const GLubyte b2[12] = {0, 0, 0, 5, 0, 2, 0, 3, 0, 1, 0, 4};
+  const GLubyte b3[18] = {0, 0, 0, 0, 0, 5, 0, 0, 2, 0, 0, 3, 0, 0, 1, 0, 0, 4};
+  const GLubyte b4[24] = {0, 0, 0, 0, 0, 0, 0, 5, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 1, 0, 0, 0, 4};
+  const std::pair<GLenum, const void*> types[] = {
+      {GL_UNSIGNED_BYTE, ub}, {GL_BYTE, sb},       {GL_UNSIGNED_SHORT, us}, {GL_SHORT, ss}, {GL_UNSIGNED_INT, ui},
+      {GL_INT, si},           {GL_FLOAT, fl},      {GL_2_BYTES, b2},        {GL_3_BYTES, b3}, {GL_4_BYTES, b4}};
+  int row = 0;
+  for (const auto& [type, names] : types) {
+    glLoadIdentity();
+    glTranslatef(0.02f * w + (row % 2) * 0.5f * w, 0.02f * h + 0.05f * h * static_cast<float>(row / 2), 0.0f);
+    L.call_lists(100, 6, type, names, decoded);
+    ++row;
+  }
+  glLoadIdentity();
+}
+
+MGL_SCENE(lists_inherit, "Compiled vertices take unset attributes from the current state when the list runs") {
+  Lists L(p);
+  pixel_projection(p.width, p.height);
+  clear_to(0.0f, 0.0f, 0.0f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  // No colour inside: every call draws with the colour current at the call.
+  L.define(1, [&] {
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.0f, 0.0f);
+    glVertex2f(0.18f * w, 0.0f);
+    glVertex2f(0.09f * w, 0.15f * h);
+    glEnd();
+  });
+  // Colour set after the first vertex: the first inherits, the rest do not; the last
+  // colour stays current after the list. (A quad strip: Mesa 22.3 loses the first
+  // triangle of a compiled triangle strip in this case; lists_late_attribute below.)
+  L.define(2, [&] {
+    glBegin(GL_QUAD_STRIP);
+    glVertex2f(0.0f, 0.0f);
+    glColor3f(0.2f, 0.9f, 0.4f);
+    glVertex2f(0.18f * w, 0.0f);
+    glVertex2f(0.0f, 0.15f * h);
+    glColor3f(0.9f, 0.1f, 0.8f);
+    glVertex2f(0.18f * w, 0.15f * h);
+    glEnd();
+  });
+  // glBegin in one list, vertices in a second, edge flags and glEnd in a third: lists
+  // called between glBegin and glEnd contribute their vertices to the open primitive.
+  // (A list calling such a list from inside the primitive is in lists_mesa_departs.)
+  L.define(3, [&] {
+    glBegin(GL_POLYGON);
+    glVertex2f(0.18f * w, 0.0f);
+  }, true);
+  // A triangle: Mesa 22.3 draws the interior edges of an unfilled polygon of more
+  // vertices when edge flags are given (expected-differences.txt).
+  L.define(4, [&] {
+    glVertex2f(0.09f * w, 0.15f * h);
+    glColor3f(1.0f, 1.0f, 0.0f);
+  }, true);
+  L.define(5, [&] {
+    glEdgeFlag(GL_FALSE);  // hides the bottom edge, back to the first vertex
+    glVertex2f(0.0f, 0.0f);
+    glEdgeFlag(GL_TRUE);
+    glEnd();
+  }, true);
+  const float colors[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    glLoadIdentity();
+    glTranslatef(0.02f * w + 0.24f * w * static_cast<float>(i), 0.05f * h, 0.0f);
+    glColor3fv(colors[i]);
+    L.call(1);
+    glTranslatef(0.0f, 0.2f * h, 0.0f);
+    glColor3fv(colors[(i + 1) % 4]);
+    L.call(2);
+    // The colour list 2 left current draws this one.
+    glTranslatef(0.0f, 0.2f * h, 0.0f);
+    L.call(1);
+    glTranslatef(0.0f, 0.2f * h, 0.0f);
+    glColor3fv(colors[(i + 2) % 4]);
+    glPolygonMode(GL_FRONT_AND_BACK, i % 2 ? GL_LINE : GL_FILL);
+    L.call(3);
+    L.call(4);
+    L.call(5);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  glLoadIdentity();
+}
+
+MGL_SCENE(lists_attrib, "glPushAttrib/glPopAttrib and depth, cull and scissor state inside lists") {
+  Lists L(p);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 1.5, 20.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  clear_to(0.1f, 0.1f, 0.1f);
+  L.define(20, [&] {
+    glPushAttrib(GL_ENABLE_BIT | GL_DEPTH_BUFFER_BIT | GL_POLYGON_BIT | GL_SCISSOR_BIT | GL_CURRENT_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(p.width / 8, p.height / 8, p.width * 3 / 4, p.height * 3 / 4);
+    Rng rng(7);
+    glBegin(GL_TRIANGLES);
+    for (int t = 0; t < 60; ++t) {
+      for (int v = 0; v < 3; ++v) {
+        glColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+        glVertex3f(rng.range(-3.0f, 3.0f), rng.range(-3.0f, 3.0f), rng.range(-8.0f, -3.0f));
+      }
+    }
+    glEnd();
+    glPopAttrib();
+  });
+  glTranslatef(0.0f, 0.0f, -1.0f);
+  L.call(20);
+  // The state the list pushed is back: no depth test, no culling, no scissor.
+  glBegin(GL_TRIANGLES);
+  glVertex3f(-0.5f, -0.5f, -4.0f);
+  glVertex3f(0.5f, -0.5f, -4.0f);
+  glVertex3f(0.0f, 0.5f, -4.0f);
+  glEnd();
+  glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
+  L.call(20);
+}
+
+// Display lists where Mesa 22.3 departs from the specification (tests/render/
+// expected-differences.txt, lists-where-mesa-departs); the render test holds miniGL's
+// lists to its direct calls and compares the direct calls with Mesa:
+// - every primitive mode with its colour first set after its first vertex, so that
+//   compiled vertices inherit the current colour at execution: Mesa splits such a
+//   compiled primitive where the attribute appears, losing the first triangle of a
+//   triangle strip and the closing edge of a line loop;
+// - a list that, between glBegin and glEnd, calls another list of vertices and then
+//   sets edge flags: Mesa loses the edge flags of the polygon.
+MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists called inside glBegin/glEnd") {
+  Lists L(p);
+  pixel_projection(p.width, p.height);
+  clear_to(0.1f, 0.1f, 0.1f);
+  glPointSize(3.0f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  const GLenum modes[] = {GL_POINTS,         GL_LINES,        GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES,
+                          GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,     GL_QUAD_STRIP, GL_POLYGON};
+  // Strips zigzag, the other modes go round a convex hexagon: every quad is convex.
+  const float zigzag[6][2] = {{0.02f, 0.03f}, {0.96f, 0.05f}, {0.04f, 0.52f}, {0.94f, 0.48f}, {0.03f, 0.97f}, {0.97f, 0.95f}};
+  const float round[6][2] = {{0.12f, 0.02f}, {0.91f, 0.04f}, {0.98f, 0.49f}, {0.88f, 0.97f}, {0.1f, 0.95f}, {0.01f, 0.53f}};
+  for (GLuint m = 0; m < 10; ++m) {
+    const float x0 = (0.02f + 0.2f * static_cast<float>(m % 5)) * w, y0 = (0.05f + 0.32f * static_cast<float>(m / 5)) * h;
+    const float sx = 0.16f * w, sy = 0.28f * h;
+    const bool strip = modes[m] == GL_TRIANGLE_STRIP || modes[m] == GL_QUAD_STRIP;
+    const auto& v = strip ? zigzag : round;
+    L.define(200 + m, [=] {
+      glBegin(modes[m]);
+      glVertex2f(x0 + v[0][0] * sx, y0 + v[0][1] * sy);
+      glColor3f(0.2f, 0.9f, 0.4f);
+      glVertex2f(x0 + v[1][0] * sx, y0 + v[1][1] * sy);
+      glVertex2f(x0 + v[2][0] * sx, y0 + v[2][1] * sy);
+      glColor3f(0.9f, 0.1f, 0.8f);
+      for (int k = 3; k < 6; ++k) glVertex2f(x0 + v[k][0] * sx, y0 + v[k][1] * sy);
+      glEnd();
+    });
+  }
+  for (GLuint m = 0; m < 10; ++m) {
+    glColor3f(1.0f, 0.3f * static_cast<float>(m % 3), 0.0f);
+    L.call(200 + m);
+  }
+  glPointSize(1.0f);
+
+  // glBegin in list 210; list 212 adds a vertex, calls list 211 for the second, sets
+  // the edge flag of the third and ends the polygon.
+  L.define(210, [&] { glBegin(GL_POLYGON); }, true);
+  L.define(211, [&] {
+    glVertex2f(0.09f * w, 0.2f * h);
+    glColor3f(1.0f, 1.0f, 0.0f);
+  }, true);
+  L.define(212, [&] {
+    glVertex2f(0.18f * w, 0.0f);
+    L.call(211);
+    glEdgeFlag(GL_FALSE);
+    glVertex2f(0.0f, 0.0f);
+    glEdgeFlag(GL_TRUE);
+    glEnd();
+  }, true);
+  for (int i = 0; i < 4; ++i) {
+    glLoadIdentity();
+    glTranslatef(0.02f * w + 0.24f * w * static_cast<float>(i), 0.72f * h, 0.0f);
+    glColor3f(0.3f * static_cast<float>(i), 0.5f, 1.0f);
+    glPolygonMode(GL_FRONT_AND_BACK, i % 2 ? GL_LINE : GL_FILL);
+    L.call(210);
+    L.call(212);
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glLoadIdentity();
+}
