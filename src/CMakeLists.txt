@@ -42,11 +42,15 @@ add_library(minigl_objects OBJECT
   api/attrib.cpp
   lists/compiler.cpp
   api/framebuffer_ops.cpp
+  api/lighting.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp
+  tnl/lighting.cpp
   setup/setup.cpp
+  backend/tiles.cpp
+  backend/workers.cpp
   raster/triangle.cpp
   surface/framebuffer.cpp
   surface/png.cpp

@@ -91,10 +91,13 @@ void run_into_part(Context& ctx, const std::function<void()>& call) {
   std::swap(ctx.batch, c.part->vertices);
   const GLenum saved_mode = ctx.begin_mode;
   const GLenum saved_error = ctx.error;
+  // glColor under GL_COLOR_MATERIAL also sets the current material: not at compile time.
+  const auto saved_material = ctx.lighting.material;
   ctx.begin_mode = c.mode;
   run_suppressed(ctx, call);
   ctx.begin_mode = saved_mode;
   ctx.error = saved_error;
+  ctx.lighting.material = saved_material;
   std::swap(ctx.batch, c.part->vertices);
   std::swap(ctx.current, c.shadow);
 }
@@ -217,6 +220,8 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   if (v.defined_##cur) ctx.current.cur = v.final_current.cur;
   MGL_LIST_VERTEX_ATTRIBS(MGL_SET_FINAL)
 #undef MGL_SET_FINAL
+  // What glColor does beside setting the colour (§ 2.14.3).
+  if (v.defined_color && ctx.enabled[GL_COLOR_MATERIAL]) track_color_material(ctx.lighting, ctx.current.color);
 }
 
 }  // namespace lists

@@ -47,6 +47,8 @@ Copied<std::remove_cv_t<T>> copy(T* p, std::size_t count) {
   if (p) {
     c.null = false;
     c.data.assign(p, p + count);
+    // A non-null pointer replays as non-null even when nothing was copied.
+    if (c.data.empty()) c.data.resize(1);
   }
   return c;
 }

@@ -18,6 +18,9 @@
 namespace mgl {
 struct Context;
 }
+namespace mgl::backend {
+class TileBins;
+}
 
 namespace mgl::setup {
 
@@ -55,12 +58,19 @@ class Setup {
 
  private:
   // `snapped` are v's positions in fixed point and `area` their signed area (nonzero).
+  // The rest of triangle() once the facing is known and the face's colours chosen.
+  void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
+                      const bool edge[3], bool restart_stipple);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
   float polygon_offset(const WindowVertex* v[3]) const;
+  void emit(const raster::EdgePrimitive& prim);
 
   Framebuffer& fb_;
+  backend::TileBins& bins_;
+  std::uint32_t slot_ = 0;         // state_'s slot in the bins ...
+  std::uint64_t slot_epoch_ = 0;   // ... valid while the bins' epoch is this one
   raster::RasterState state_;
   raster::Rect clip_;
   // Viewport transform, in the y-down form Mesa's state tracker gives gallium.
@@ -71,6 +81,7 @@ class Setup {
   bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
+  bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
   int line_width_ = 1;  // aliased width in pixels
   bool line_stipple_ = false;
   GLushort stipple_pattern_ = 0xFFFF;

@@ -7,9 +7,11 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
+#include "backend/tiles.hpp"
 #include "lists/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
+#include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
 #include "surface/framebuffer.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -93,10 +95,6 @@ struct ScissorState {
   GLsizei width = 0, height = 0;
 };
 
-struct LightingState {
-  GLenum shade_model = GL_SMOOTH;
-};
-
 struct PixelStoreState {
   GLint alignment = 4;
   GLint row_length = 0;
@@ -133,6 +131,9 @@ struct Context {
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
   Framebuffer framebuffer;
+  // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
+  // the framebuffer calls bins.flush() first.
+  backend::TileBins bins{framebuffer};
   bool ever_current = false;  // the first MakeCurrent sets the viewport to the drawable
 
   GLenum error = GL_NO_ERROR;

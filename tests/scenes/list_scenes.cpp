@@ -5,6 +5,8 @@
 //          definition's calls are also made at once).
 // The render tests require the list variants to be bit-identical to the direct ones in
 // miniGL and to agree with Mesa.
+// Mesa's gl.h declares GL 1.4 commands (glSecondaryColor) only with GL_GLEXT_PROTOTYPES.
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 
 #include "scene.hpp"
@@ -339,4 +341,104 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
   }
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glLoadIdentity();
+}
+
+namespace {
+
+// A latitude-longitude sphere, one triangle strip per band; `hue` gives every vertex a
+// colour too (for colour material).
+void list_sphere(float r, int slices, int stacks, bool hue) {
+  for (int j = 0; j < stacks; ++j) {
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i <= slices; ++i) {
+      for (int k = 1; k >= 0; --k) {
+        const float phi = 3.14159265f * static_cast<float>(j + k) / static_cast<float>(stacks) - 1.5707963f;
+        const float theta = 6.2831853f * static_cast<float>(i) / static_cast<float>(slices);
+        const float nx = std::cos(phi) * std::cos(theta), ny = std::sin(phi), nz = std::cos(phi) * std::sin(theta);
+        if (hue) hue_color(static_cast<float>(i) / static_cast<float>(slices) + 0.3f * ny);
+        glNormal3f(nx, ny, nz);
+        glVertex3f(r * nx, r * ny, r * nz);
+      }
+    }
+    glEnd();
+  }
+}
+
+}  // namespace
+
+MGL_SCENE(lists_lighting, "Lights, light model, materials (also inside glBegin/glEnd), colour material and normals in lists") {
+  Lists L(p);
+  const double aspect = static_cast<double>(p.width) / static_cast<double>(p.height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  clear_to(0.05f, 0.05f, 0.1f);
+  glEnable(GL_DEPTH_TEST);
+  L.define(300, [] {
+    const GLfloat pos[4] = {1.5f, 2.0f, 2.5f, 1.0f}, amb[4] = {0.1f, 0.1f, 0.1f, 1.0f};
+    const GLfloat spec[4] = {0.9f, 0.9f, 0.8f, 1.0f}, model_amb[4] = {0.15f, 0.1f, 0.1f, 1.0f};
+    const GLint diffuse_i[4] = {0x7FFFFFFF, 0x5FFFFFFF, 0x3FFFFFFF, 0x7FFFFFFF};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
+    glLightiv(GL_LIGHT0, GL_DIFFUSE, diffuse_i);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.05f);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_amb);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMateriali(GL_FRONT_AND_BACK, GL_SHININESS, 30);
+    glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  });
+  L.define(301, [] {
+    glEnable(GL_COLOR_MATERIAL);
+    list_sphere(0.45f, 24, 12, true);
+    glDisable(GL_COLOR_MATERIAL);  // the diffuse material keeps the last colour
+  });
+  // glMaterial between glBegin and glEnd, and secondary colours under GL_COLOR_SUM.
+  L.define(302, [] {
+    const GLfloat red[4] = {0.9f, 0.1f, 0.1f, 1.0f}, blue[4] = {0.1f, 0.2f, 0.9f, 1.0f};
+    glBegin(GL_TRIANGLES);
+    for (int t = 0; t < 8; ++t) {
+      const float a0 = 0.785398f * static_cast<float>(t), a1 = a0 + 0.785398f;
+      glMaterialfv(GL_FRONT, GL_DIFFUSE, t % 2 ? red : blue);
+      glNormal3f(0.0f, 0.0f, 1.0f);
+      glVertex3f(0.0f, 0.0f, 0.0f);
+      glNormal3f(std::cos(a0) * 0.6f, std::sin(a0) * 0.6f, 0.8f);
+      glVertex3f(0.5f * std::cos(a0), 0.5f * std::sin(a0), 0.0f);
+      glNormal3b(static_cast<GLbyte>(std::cos(a1) * 76.0f), static_cast<GLbyte>(std::sin(a1) * 76.0f), 101);
+      glVertex3f(0.5f * std::cos(a1), 0.5f * std::sin(a1), 0.0f);
+    }
+    glEnd();
+  });
+  L.define(303, [] {
+    glDisable(GL_LIGHTING);
+    glEnable(GL_COLOR_SUM);
+    glBegin(GL_QUADS);
+    glColor3f(0.3f, 0.1f, 0.1f);
+    glSecondaryColor3f(0.0f, 0.4f, 0.1f);
+    glVertex3f(-0.4f, -0.4f, 0.0f);
+    glVertex3f(0.4f, -0.4f, 0.0f);
+    glSecondaryColor3ub(20, 40, 200);
+    glVertex3f(0.4f, 0.4f, 0.0f);
+    glVertex3f(-0.4f, 0.4f, 0.0f);
+    glEnd();
+    glDisable(GL_COLOR_SUM);
+    glEnable(GL_LIGHTING);
+  });
+  L.call(300);
+  const float spots[4][2] = {{-0.55f, 0.3f}, {0.55f, 0.3f}, {-0.55f, -0.35f}, {0.55f, -0.35f}};
+  for (int i = 0; i < 4; ++i) {
+    glLoadIdentity();
+    glTranslatef(spots[i][0], spots[i][1], -3.0f);
+    glRotatef(20.0f * static_cast<float>(i), 1.0f, 0.3f, 0.0f);
+    if (i == 0) L.call(301);
+    if (i == 1) list_sphere(0.45f, 24, 12, false);  // lit with the material list 301 left
+    if (i == 2) L.call(302);
+    if (i == 3) L.call(303);
+  }
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
 }
