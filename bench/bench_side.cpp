@@ -49,7 +49,7 @@ constexpr int kQuads = 20;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
 
-enum class Workload { none, clear, quads_flat, quads_smooth, triangles, lines };
+enum class Workload { none, clear, quads_flat, quads_smooth, triangles, triangles_list, lines };
 
 class GLSide final : public Side {
  public:
@@ -74,6 +74,8 @@ class GLSide final : public Side {
 
   void destroy() override {
     if (!ctx_) return;
+    if (list_) glDeleteLists(list_, 1);
+    list_ = 0;
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx_);
     ctx_ = nullptr;
@@ -90,6 +92,8 @@ class GLSide final : public Side {
     if (!ctx_) return false;
     workload_ = Workload::none;
     vertices_.clear();
+    if (list_) glDeleteLists(list_, 1);
+    list_ = 0;
 
     // Common state: the whole buffer, identity transforms, clear to a fixed colour.
     glViewport(0, 0, width_, height_);
@@ -124,8 +128,8 @@ class GLSide final : public Side {
             vertices_.push_back({flat[0], flat[1], flat[2], c[0], c[1], z});
         }
       }
-    } else if (workload == "triangles") {
-      workload_ = Workload::triangles;
+    } else if (workload == "triangles" || workload == "triangles_list") {
+      workload_ = workload == "triangles" ? Workload::triangles : Workload::triangles_list;
       glEnable(GL_DEPTH_TEST);
       // A mesh over the whole viewport (a saddle in depth, a random colour per grid
       // vertex shared by its neighbours), split into two triangles per cell: about
@@ -147,6 +151,13 @@ class GLSide final : public Side {
           const Vertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
           vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
         }
+      }
+      if (workload_ == Workload::triangles_list) {
+        // The same calls as "triangles", compiled once: a frame replays them.
+        list_ = glGenLists(1);
+        glNewList(list_, GL_COMPILE);
+        draw(GL_TRIANGLES);
+        glEndList();
       }
     } else if (workload == "lines") {
       workload_ = Workload::lines;
@@ -180,6 +191,9 @@ class GLSide final : public Side {
       case Workload::triangles:
         draw(GL_TRIANGLES);
         break;
+      case Workload::triangles_list:
+        glCallList(list_);
+        break;
       case Workload::lines:
         draw(GL_LINES);
         break;
@@ -207,6 +221,7 @@ class GLSide final : public Side {
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   std::vector<Vertex> vertices_;
+  GLuint list_ = 0;  // the display list of triangles_list
 };
 
 }  // namespace

@@ -20,11 +20,12 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 5> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 6> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
+    {"triangles_list", "the triangles workload compiled once into a display list, glCallList per frame"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
 }};
 

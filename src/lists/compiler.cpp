@@ -203,8 +203,13 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     return;
   }
   VertexBatch& b = v.vertices;
-#define MGL_FILL_INHERITED(cur, vb) \
-  std::fill_n(b.vb.begin(), v.inherited_##cur, ctx.current.cur);
+#define MGL_FILL_INHERITED(cur, vb)                                                                    \
+  if (v.inherited_##cur > 0 &&                                                                         \
+      (!v.filled_##cur || std::memcmp(&v.filled_value_##cur, &ctx.current.cur, sizeof ctx.current.cur) != 0)) { \
+    std::fill_n(b.vb.begin(), v.inherited_##cur, ctx.current.cur);                                     \
+    v.filled_##cur = true;                                                                             \
+    v.filled_value_##cur = ctx.current.cur;                                                            \
+  }
   MGL_LIST_VERTEX_ATTRIBS(MGL_FILL_INHERITED)
 #undef MGL_FILL_INHERITED
   if (draw) {

@@ -23,9 +23,13 @@ struct ListVertices {
   VertexBatch vertices;
   // Per attribute: how many leading vertices take the current value at execution, and
   // whether the run set the attribute (its last value then becomes current).
-#define MGL_LIST_ATTRIB_FIELDS(cur, vb) \
-  std::size_t inherited_##cur = 0;      \
-  bool defined_##cur = false;
+// The inherited vertices hold the value of the last execution (`filled_`), so a list
+// replayed under the same current values writes nothing.
+#define MGL_LIST_ATTRIB_FIELDS(cur, vb)                        \
+  std::size_t inherited_##cur = 0;                             \
+  bool defined_##cur = false;                                  \
+  bool filled_##cur = false;                                   \
+  decltype(CurrentState::cur) filled_value_##cur{};
   MGL_LIST_VERTEX_ATTRIBS(MGL_LIST_ATTRIB_FIELDS)
 #undef MGL_LIST_ATTRIB_FIELDS
   CurrentState final_current;
