@@ -7,7 +7,8 @@
 
 set(GEN ${MINIGL_GENERATED_DIR})
 set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
-set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced)
+set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced
+    --extension GL_EXT_blend_equation_separate)
 
 add_custom_command(
   OUTPUT ${GEN}/include/GL/gl.h ${GEN}/proc_table.cpp
@@ -42,6 +43,7 @@ add_library(minigl_objects OBJECT
   api/attrib.cpp
   lists/compiler.cpp
   api/framebuffer_ops.cpp
+  api/blend.cpp
   api/lighting.cpp
   state/state_query.cpp
   tnl/transform.cpp
@@ -49,6 +51,7 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   setup/setup.cpp
+  setup/antialias.cpp
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp

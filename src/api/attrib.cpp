@@ -25,6 +25,7 @@ struct AttribFrame {
   GLenum matrix_mode = GL_MODELVIEW;
   std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
   ColorBufferState color_buffer;
+  BlendState blend;
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
@@ -104,6 +105,7 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
   if (mask & GL_ENABLE_BIT) transfer(d, c.enabled, f.enabled);
   if (mask & GL_COLOR_BUFFER_BIT) {
     transfer(d, c.color_buffer, f.color_buffer);
+    transfer(d, c.blend, f.blend);
     caps({GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP});
   }
   if (mask & GL_HINT_BIT) transfer(d, c.hints, f.hints);

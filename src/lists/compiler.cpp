@@ -1,5 +1,6 @@
 #include "lists/compiler.hpp"
 
+#include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "tnl/assemble.hpp"
@@ -94,7 +95,9 @@ void run_into_part(Context& ctx, const std::function<void()>& call) {
   // glColor under GL_COLOR_MATERIAL also sets the current material: not at compile time.
   const auto saved_material = ctx.lighting.material;
   ctx.begin_mode = c.mode;
+  ctx.lists.compiling_vertices = true;
   run_suppressed(ctx, call);
+  ctx.lists.compiling_vertices = false;
   ctx.begin_mode = saved_mode;
   ctx.error = saved_error;
   ctx.lighting.material = saved_material;
@@ -195,8 +198,11 @@ void finish_compilation(Context& ctx) {
 }
 
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
-  if (draw && ctx.inside_begin_end()) {
-    // Called between glBegin and glEnd: exactly what the unfused commands do there.
+  // Called between glBegin and glEnd, exactly what the unfused commands do there. Quads
+  // too: immediate mode merges consecutive glBegin/glEnd pairs of quads into one batch
+  // and the batch decides how a quad is split (api/begin_end.cpp), so a list's quads
+  // join that batch as direct calls would.
+  if (draw && (ctx.inside_begin_end() || mode == GL_QUADS)) {
     mglBegin(mode);
     execute_vertices(ctx, v, mode, false);
     mglEnd();
@@ -213,6 +219,9 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   MGL_LIST_VERTEX_ATTRIBS(MGL_FILL_INHERITED)
 #undef MGL_FILL_INHERITED
   if (draw) {
+    // After the immediate-mode vertices still pending (a new glBegin of another batch
+    // would draw them first).
+    if (ctx.batch_pending) api::draw_pending_vertices(ctx);
     tnl::draw_batch(ctx, b);
   } else if (ctx.inside_begin_end()) {
     VertexBatch& to = ctx.batch;

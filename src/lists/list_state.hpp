@@ -67,6 +67,9 @@ struct ListState {
   std::unique_ptr<ListCompiler> compiler;
 
   int call_depth = 0;  // nesting of glCallList at execution
+  // True while per-vertex commands run at compile time into a compiled batch: the batch
+  // is not drawn in pieces then (api/begin_end.cpp).
+  bool compiling_vertices = false;
 
   bool recording() const { return building && suppress == 0; }
 

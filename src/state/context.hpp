@@ -8,6 +8,7 @@
 #pragma once
 
 #include "backend/tiles.hpp"
+#include "state/blend_state.hpp"
 #include "lists/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
@@ -142,6 +143,7 @@ struct Context {
   TransformState transform;
   ViewportState viewport;
   ColorBufferState color_buffer;
+  BlendState blend;
   DepthBufferState depth;
   PolygonState polygon;
   PointState point;
@@ -156,6 +158,8 @@ struct Context {
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;
+  // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
+  bool batch_pending = false;
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;
