@@ -134,8 +134,9 @@ MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
   MGL_COMPILE(mglDepthRange, near_val, far_val);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  ctx->viewport.depth_near = std::clamp(near_val, 0.0, 1.0);
-  ctx->viewport.depth_far = std::clamp(far_val, 0.0, 1.0);
+  // Kept in float, as Mesa keeps it (glGetDoublev shows it) and as setup uses it.
+  ctx->viewport.depth_near = static_cast<float>(std::clamp(near_val, 0.0, 1.0));
+  ctx->viewport.depth_far = static_cast<float>(std::clamp(far_val, 0.0, 1.0));
 }
 
 // --- Depth buffer (§ 4.1.5, § 4.2.2) ---

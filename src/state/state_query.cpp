@@ -58,6 +58,23 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       return true;
     }
     case GL_EDGE_FLAG: values(out, K::Boolean, {ctx.current.edge_flag ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_TEXTURE_COORDS: {
+      const glm::vec4& t = ctx.current.texcoord;
+      values(out, K::Float, {t.s, t.t, t.p, t.q});
+      return true;
+    }
+    case GL_CURRENT_FOG_COORD: values(out, K::Float, {ctx.current.fog_coord}); return true;
+
+    // Display lists (table 6.30) and the attribute stacks (table 6.31).
+    case GL_LIST_BASE: values(out, K::Integer, {double(ctx.lists.base)}); return true;
+    // Mesa reports the list and mode being compiled, 0 otherwise.
+    case GL_LIST_INDEX: values(out, K::Integer, {double(ctx.lists.building ? ctx.lists.index : 0)}); return true;
+    case GL_LIST_MODE: values(out, K::Integer, {double(ctx.lists.building ? ctx.lists.mode : 0)}); return true;
+    case GL_MAX_LIST_NESTING: values(out, K::Integer, {double(kMaxListNesting)}); return true;
+    case GL_ATTRIB_STACK_DEPTH: values(out, K::Integer, {double(ctx.attrib_stack.server.size())}); return true;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: values(out, K::Integer, {double(ctx.attrib_stack.client.size())}); return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH: values(out, K::Integer, {double(kMaxAttribStackDepth)}); return true;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: values(out, K::Integer, {double(kMaxClientAttribStackDepth)}); return true;
     case GL_CURRENT_SECONDARY_COLOR: {
       const glm::vec4& c = ctx.current.secondary_color;
       values(out, K::Normalized, {c.r, c.g, c.b, c.a});

@@ -232,6 +232,13 @@ void osmesa_get_integerv(Env&);
 void osmesa_color_buffer(Env&);
 void osmesa_depth_buffer(Env&);
 void osmesa_proc_address(Env&);
+// Part 8, display lists and attribute stacks (diff_lists.cpp).
+void lists_errors(Env&);
+void lists_compile_and_execute(Env&);
+void lists_state_changes(Env&);
+void attrib_stack_errors(Env&);
+void attrib_groups(Env&);
+void attrib_nested_pop(Env&);
 // Part 7, robustness (diff_robustness.cpp).
 void robust_nonfinite_vertices(Env&);
 void robust_nonfinite_state(Env&);
