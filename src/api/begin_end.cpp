@@ -5,20 +5,17 @@
 // needs no memory in proportion to its length. A finished pair of independent
 // primitives stays pending so that the next pair of the same mode joins it, as Mesa's
 // vbo module merges them (api/entry.hpp).
-#include "api/color_component.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "tnl/assemble.hpp"
+#include "vertex/convert.hpp"
 
 #include <limits>
 
 using namespace mgl;
-using api::color_component;
 
 namespace {
-
-bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
 // A multiple of every primitive's vertex count (1, 2, 3, 4) and even, so that pieces
 // of strips keep their winding parity.
@@ -69,11 +66,7 @@ void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   Context* ctx = api::context();
   // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
   if (!ctx || !ctx->inside_begin_end()) return;
-  VertexBatch& b = ctx->batch;
-  const CurrentState& c = ctx->current;
-  b.append(glm::vec4(x, y, z, w), c.color, c.secondary_color, c.normal, c.texcoord, c.fog_coord, c.edge_flag);
-  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0 && !ctx->lists.compiling_vertices) [[unlikely]]
-    batch_full(*ctx);
+  api::emit_vertex(*ctx, glm::vec4(x, y, z, w));
 }
 
 template <typename T>
@@ -120,7 +113,7 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   Context* ctx = api::context();
   if (!ctx) return;
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
-  if (!valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!api::valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->begin_mode = mode;
   if (ctx->batch_pending) {
     if (ctx->batch.mode == mode) {
@@ -148,6 +141,14 @@ MGLAPI void APIENTRY mglEnd(void) {
     return;
   }
   api::draw_pending_vertices(*ctx);
+}
+
+void api::emit_vertex(Context& ctx, const glm::vec4& position) {
+  VertexBatch& b = ctx.batch;
+  const CurrentState& c = ctx.current;
+  b.append(position, c.color, c.secondary_color, c.normal, c.texcoord[0], c.fog_coord, c.edge_flag);
+  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0 && !ctx.lists.compiling_vertices) [[unlikely]]
+    batch_full(ctx);
 }
 
 void api::draw_pending_vertices(Context& ctx) {

@@ -6,6 +6,7 @@
 #include "tnl/assemble.hpp"
 
 #include <bit>
+#include <limits>
 #include <cstring>
 
 namespace mgl {
@@ -39,7 +40,7 @@ bool is_sentinel(const T& v) {
 }
 
 void reset_shadow(ListCompiler& c) {
-#define MGL_SHADOW_RESET(cur, vb) set_sentinel(c.shadow.cur);
+#define MGL_SHADOW_RESET(name, cur, vb) set_sentinel(c.shadow.cur);
   MGL_LIST_VERTEX_ATTRIBS(MGL_SHADOW_RESET)
 #undef MGL_SHADOW_RESET
 }
@@ -55,14 +56,14 @@ void close_part(Context& ctx) {
   ListCompiler& c = *ctx.lists.compiler;
   ListVertices& v = *c.part;
   bool any = v.vertices.size() > 0;
-#define MGL_PART_SCAN(cur, vb)                                               \
+#define MGL_PART_SCAN(name, cur, vb)                                               \
   {                                                                          \
     const auto& a = v.vertices.vb;                                           \
     std::size_t n = 0;                                                       \
     while (n < a.size() && is_sentinel(a[n])) ++n;                           \
-    v.inherited_##cur = n;                                                   \
-    v.defined_##cur = !is_sentinel(c.shadow.cur);                            \
-    any = any || v.defined_##cur;                                            \
+    v.inherited_##name = n;                                                   \
+    v.defined_##name = !is_sentinel(c.shadow.cur);                            \
+    any = any || v.defined_##name;                                            \
   }
   MGL_LIST_VERTEX_ATTRIBS(MGL_PART_SCAN)
 #undef MGL_PART_SCAN
@@ -190,6 +191,18 @@ bool record_end() {
   return true;
 }
 
+bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  mglBegin(mode);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int64_t i = index(k);
+    if (i <= std::numeric_limits<GLint>::max()) mglArrayElement(static_cast<GLint>(i));
+  }
+  mglEnd();
+  return true;
+}
+
 void finish_compilation(Context& ctx) {
   ListCompiler& c = *ctx.lists.compiler;
   if (c.in_primitive) close_part(ctx);
@@ -209,12 +222,12 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     return;
   }
   VertexBatch& b = v.vertices;
-#define MGL_FILL_INHERITED(cur, vb)                                                                    \
-  if (v.inherited_##cur > 0 &&                                                                         \
-      (!v.filled_##cur || std::memcmp(&v.filled_value_##cur, &ctx.current.cur, sizeof ctx.current.cur) != 0)) { \
-    std::fill_n(b.vb.begin(), v.inherited_##cur, ctx.current.cur);                                     \
-    v.filled_##cur = true;                                                                             \
-    v.filled_value_##cur = ctx.current.cur;                                                            \
+#define MGL_FILL_INHERITED(name, cur, vb)                                                                    \
+  if (v.inherited_##name > 0 &&                                                                         \
+      (!v.filled_##name || std::memcmp(&v.filled_value_##name, &ctx.current.cur, sizeof ctx.current.cur) != 0)) { \
+    std::fill_n(b.vb.begin(), v.inherited_##name, ctx.current.cur);                                     \
+    v.filled_##name = true;                                                                             \
+    v.filled_value_##name = ctx.current.cur;                                                            \
   }
   MGL_LIST_VERTEX_ATTRIBS(MGL_FILL_INHERITED)
 #undef MGL_FILL_INHERITED
@@ -226,12 +239,12 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   } else if (ctx.inside_begin_end()) {
     VertexBatch& to = ctx.batch;
     to.position.insert(to.position.end(), b.position.begin(), b.position.end());
-#define MGL_APPEND(cur, vb) to.vb.insert(to.vb.end(), b.vb.begin(), b.vb.end());
+#define MGL_APPEND(name, cur, vb) to.vb.insert(to.vb.end(), b.vb.begin(), b.vb.end());
     MGL_LIST_VERTEX_ATTRIBS(MGL_APPEND)
 #undef MGL_APPEND
   }
-#define MGL_SET_FINAL(cur, vb) \
-  if (v.defined_##cur) ctx.current.cur = v.final_current.cur;
+#define MGL_SET_FINAL(name, cur, vb) \
+  if (v.defined_##name) ctx.current.cur = v.final_current.cur;
   MGL_LIST_VERTEX_ATTRIBS(MGL_SET_FINAL)
 #undef MGL_SET_FINAL
   // What glColor does beside setting the colour (§ 2.14.3).

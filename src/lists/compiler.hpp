@@ -10,14 +10,17 @@
 #include "lists/list_state.hpp"
 #include "state/context.hpp"
 
+#include <type_traits>
+#include <utility>
+
 namespace mgl {
 
-// The per-vertex attributes a compiled primitive carries: (member of CurrentState,
+// The per-vertex attributes a compiled primitive carries: (name, member of CurrentState,
 // member of VertexBatch). A new per-vertex attribute is added here and nowhere else in
-// the list compiler.
-#define MGL_LIST_VERTEX_ATTRIBS(X)                                                               \
-  X(color, color) X(secondary_color, secondary_color) X(normal, normal) X(texcoord, texcoord) \
-  X(fog_coord, fog_coord) X(edge_flag, edge_flag)
+// the list compiler. (Texture units other than 0 do not reach the vertex path.)
+#define MGL_LIST_VERTEX_ATTRIBS(X)                                                                      \
+  X(color, color, color) X(secondary_color, secondary_color, secondary_color) X(normal, normal, normal) \
+  X(texcoord, texcoord[0], texcoord) X(fog_coord, fog_coord, fog_coord) X(edge_flag, edge_flag, edge_flag)
 
 struct ListVertices {
   VertexBatch vertices;
@@ -25,11 +28,11 @@ struct ListVertices {
   // whether the run set the attribute (its last value then becomes current).
 // The inherited vertices hold the value of the last execution (`filled_`), so a list
 // replayed under the same current values writes nothing.
-#define MGL_LIST_ATTRIB_FIELDS(cur, vb)                        \
-  std::size_t inherited_##cur = 0;                             \
-  bool defined_##cur = false;                                  \
-  bool filled_##cur = false;                                   \
-  decltype(CurrentState::cur) filled_value_##cur{};
+#define MGL_LIST_ATTRIB_FIELDS(name, cur, vb) \
+  std::size_t inherited_##name = 0;           \
+  bool defined_##name = false;                \
+  bool filled_##name = false;                 \
+  std::remove_cvref_t<decltype(std::declval<CurrentState&>().cur)> filled_value_##name{};
   MGL_LIST_VERTEX_ATTRIBS(MGL_LIST_ATTRIB_FIELDS)
 #undef MGL_LIST_ATTRIB_FIELDS
   CurrentState final_current;

@@ -25,6 +25,7 @@
 #include "state/context.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <tuple>
 #include <type_traits>
@@ -66,6 +67,12 @@ void store(Context& ctx, std::function<void()> call, Role role);
 // glBegin and glEnd open and close the compiler's primitive; true when recorded.
 bool record_begin(GLenum mode);
 bool record_end();
+
+// An array draw while a list is being compiled: § 5.4 dereferences the arrays now, so
+// it is compiled as glBegin(mode), glArrayElement(index(k)) for k < count, glEnd: the
+// vertices it reads become a ready-made batch. True when recorded. The caller records
+// calls with invalid arguments itself (MGL_COMPILE), so that they fail when executed.
+bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index);
 
 namespace detail {
 template <typename T>

@@ -11,6 +11,7 @@ add_executable(render_tests
   random_lines_test.cpp
   blend_test.cpp
   lighting_test.cpp smooth_test.cpp
+  array_test.cpp
   list_test.cpp)
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 # matrix_steps.hpp names the steps of a scene; it is side-neutral.
