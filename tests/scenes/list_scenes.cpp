@@ -15,6 +15,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <vector>
 
 namespace {
 
@@ -441,4 +442,46 @@ MGL_SCENE(lists_lighting, "Lights, light model, materials (also inside glBegin/g
   }
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
+}
+
+// glDrawArrays, glDrawElements and glArrayElement in lists (§ 5.4): the arrays are read
+// when the list is compiled, so changing them afterwards changes nothing the list draws.
+// Directly, the same draws are made from a copy of the arrays as they were.
+MGL_SCENE(lists_arrays, "glDrawArrays, glDrawElements and glArrayElement compiled into lists, arrays changed afterwards") {
+  Lists L(p);
+  pixel_projection(p.width, p.height);
+  clear_to(0.05f, 0.1f, 0.05f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  std::vector<GLfloat> pos, col;
+  Rng rng(11);
+  for (int k = 0; k < 30; ++k) {
+    pos.push_back(rng.range(0.05f, 0.95f) * w);
+    pos.push_back(rng.range(0.05f, 0.95f) * h);
+    for (int c = 0; c < 4; ++c) col.push_back(rng.uniform());
+  }
+  static const GLushort elements[12] = {0, 1, 2, 5, 4, 3, 9, 10, 11, 29, 28, 27};
+  const std::vector<GLfloat> pos0 = pos, col0 = col;
+  glVertexPointer(2, GL_FLOAT, 0, pos.data());
+  glColorPointer(4, GL_FLOAT, 0, col.data());
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  L.define(400, [] {
+    glDrawArrays(GL_TRIANGLES, 12, 9);
+    glDrawElements(GL_TRIANGLES, 12, GL_UNSIGNED_SHORT, elements);
+    glBegin(GL_LINE_STRIP);
+    for (int k = 20; k < 27; ++k) glArrayElement(k);
+    glEnd();
+  });
+  // Later changes to the arrays: the list keeps what it read, direct calls use a copy.
+  for (GLfloat& x : pos) x = 0.5f * w;
+  for (GLfloat& c : col) c = 1.0f;
+  if (!L.through_lists()) {
+    glVertexPointer(2, GL_FLOAT, 0, pos0.data());
+    glColorPointer(4, GL_FLOAT, 0, col0.data());
+  }
+  L.call(400);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(4, GL_FLOAT, 0, nullptr);
+  glColorPointer(4, GL_FLOAT, 0, nullptr);
 }
