@@ -61,7 +61,7 @@ struct LitVertex {
 };
 
 enum class Workload {
-  none, clear, quads_flat, quads_smooth, quads_blended, triangles, lines, sphere_lit, lights8,
+  none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware
 };
 
@@ -90,6 +90,8 @@ class GLSide final : public Side {
 
   void destroy() override {
     if (!ctx_) return;
+    if (list_) glDeleteLists(list_, 1);
+    list_ = 0;
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx_);
     ctx_ = nullptr;
@@ -107,6 +109,8 @@ class GLSide final : public Side {
     if (!ctx_) return false;
     workload_ = Workload::none;
     vertices_.clear();
+    if (list_) glDeleteLists(list_, 1);
+    list_ = 0;
     indices_.clear();
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
@@ -158,8 +162,10 @@ class GLSide final : public Side {
       for (int q = 0; q < kQuads; ++q)
         for (const auto& c : corners)
           vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), c[0], c[1], 0.0f, 0.25f + 0.5f * rng.unit()});
-    } else if (workload == "triangles" || workload == "triangles_arrays" || workload == "triangles_elements") {
+    } else if (workload == "triangles" || workload == "triangles_list" || workload == "triangles_arrays" ||
+               workload == "triangles_elements") {
       workload_ = workload == "triangles"          ? Workload::triangles
+                  : workload == "triangles_list"   ? Workload::triangles_list
                   : workload == "triangles_arrays" ? Workload::triangles_arrays
                                                    : Workload::triangles_elements;
       glEnable(GL_DEPTH_TEST);
@@ -183,6 +189,13 @@ class GLSide final : public Side {
           const Vertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
           vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
         }
+      }
+      if (workload_ == Workload::triangles_list) {
+        // The same calls as "triangles", compiled once: a frame replays them.
+        list_ = glGenLists(1);
+        glNewList(list_, GL_COMPILE);
+        draw(GL_TRIANGLES);
+        glEndList();
       }
       if (workload_ == Workload::triangles_arrays) set_arrays(vertices_.data());
       if (workload_ == Workload::triangles_elements) {
@@ -247,6 +260,9 @@ class GLSide final : public Side {
         break;
       case Workload::triangles:
         draw(GL_TRIANGLES);
+        break;
+      case Workload::triangles_list:
+        glCallList(list_);
         break;
       case Workload::lines:
         draw(GL_LINES);
@@ -395,6 +411,7 @@ class GLSide final : public Side {
   std::vector<GLuint> indices_;
   GLuint buffers_[2] = {0, 0};
   std::vector<LitVertex> lit_;
+  GLuint list_ = 0;  // the display list of triangles_list
 };
 
 }  // namespace

@@ -39,6 +39,9 @@ add_library(minigl_objects OBJECT
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp
+  api/display_lists.cpp
+  api/attrib.cpp
+  lists/compiler.cpp
   api/texcoord_fog.cpp
   api/vertex_arrays.cpp
   api/draw_arrays.cpp

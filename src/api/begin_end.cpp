@@ -7,6 +7,7 @@
 // vbo module merges them (api/entry.hpp).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "tnl/assemble.hpp"
 #include "vertex/convert.hpp"
 
@@ -61,6 +62,7 @@ void batch_full(Context& ctx) {
 }
 
 void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
+  MGL_COMPILE_VERTEX(vertex, x, y, z, w);
   Context* ctx = api::context();
   // Outside glBegin/glEnd a vertex is undefined behaviour (§ 2.6.3); it is ignored.
   if (!ctx || !ctx->inside_begin_end()) return;
@@ -73,6 +75,7 @@ GLfloat to_float(T v) {
 }
 
 void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  MGL_COMPILE_VERTEX(color, r, g, b, a);
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.color = glm::vec4(r, g, b, a);
@@ -91,6 +94,7 @@ void color4(T r, T g, T b, T a) {
 
 template <typename T>
 void rect(T x1, T y1, T x2, T y2) {
+  MGL_COMPILE(rect<T>, x1, y1, x2, y2);
   // § 2.10: exactly Begin(POLYGON), the four corners counter-clockwise, End.
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
@@ -105,6 +109,7 @@ void rect(T x1, T y1, T x2, T y2) {
 }  // namespace
 
 MGLAPI void APIENTRY mglBegin(GLenum mode) {
+  if (lists::record_begin(mode)) return;
   Context* ctx = api::context();
   if (!ctx) return;
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
@@ -122,6 +127,7 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
 }
 
 MGLAPI void APIENTRY mglEnd(void) {
+  if (lists::record_end()) return;
   Context* ctx = api::context();
   if (!ctx) return;
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
@@ -141,7 +147,7 @@ void api::emit_vertex(Context& ctx, const glm::vec4& position) {
   VertexBatch& b = ctx.batch;
   const CurrentState& c = ctx.current;
   b.append(position, c.color, c.secondary_color, c.normal, c.texcoord[0], c.fog_coord, c.edge_flag);
-  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0) [[unlikely]]
+  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0 && !ctx.lists.compiling_vertices) [[unlikely]]
     batch_full(ctx);
 }
 
@@ -196,6 +202,7 @@ MGL_COLOR_VARIANTS(ui, GLuint)
 #undef MGL_COLOR_VARIANTS
 
 MGLAPI void APIENTRY mglEdgeFlag(GLboolean flag) {
+  MGL_COMPILE_VERTEX(mglEdgeFlag, flag);
   if (Context* ctx = api::context()) ctx->current.edge_flag = flag != GL_FALSE;
 }
 MGLAPI void APIENTRY mglEdgeFlagv(const GLboolean* flag) {

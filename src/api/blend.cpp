@@ -3,6 +3,7 @@
 // imaging subset), glBlendEquationSeparateEXT (EXT_blend_equation_separate, core in
 // GL 2.0), glColorMask. The fragment stage applies them (fragment/blend.hpp).
 #include "api/entry.hpp"
+#include "lists/record.hpp"
 #include "api/unimplemented.hpp"
 #include "util/clamp.hpp"
 
@@ -36,6 +37,7 @@ bool is_blend_equation(GLenum mode) {
 }  // namespace
 
 MGLAPI void APIENTRY mglBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha) {
+  MGL_COMPILE(mglBlendFuncSeparate, src_rgb, dst_rgb, src_alpha, dst_alpha);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_blend_factor(src_rgb, true) || !is_blend_factor(dst_rgb, false) || !is_blend_factor(src_alpha, true) ||
@@ -51,6 +53,7 @@ MGLAPI void APIENTRY mglBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum
 MGLAPI void APIENTRY mglBlendFunc(GLenum src, GLenum dst) { mglBlendFuncSeparate(src, dst, src, dst); }
 
 MGLAPI void APIENTRY mglBlendEquationSeparateEXT(GLenum mode_rgb, GLenum mode_alpha) {
+  MGL_COMPILE(mglBlendEquationSeparateEXT, mode_rgb, mode_alpha);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_blend_equation(mode_rgb) || !is_blend_equation(mode_alpha)) return record_error(*ctx, GL_INVALID_ENUM);
@@ -61,11 +64,13 @@ MGLAPI void APIENTRY mglBlendEquationSeparateEXT(GLenum mode_rgb, GLenum mode_al
 MGLAPI void APIENTRY mglBlendEquation(GLenum mode) { mglBlendEquationSeparateEXT(mode, mode); }
 
 MGLAPI void APIENTRY mglBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  MGL_COMPILE(mglBlendColor, r, g, b, a);
   if (Context* ctx = api::context_outside_begin_end())
     ctx->blend.color = glm::vec4(clamp_unit(r), clamp_unit(g), clamp_unit(b), clamp_unit(a));
 }
 
 MGLAPI void APIENTRY mglColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  MGL_COMPILE(mglColorMask, r, g, b, a);
   if (Context* ctx = api::context_outside_begin_end())
     ctx->blend.color_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
 }

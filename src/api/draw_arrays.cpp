@@ -10,6 +10,7 @@
 // GL_INVALID_OPERATION); it reads the store as it is.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "state/buffer_objects.hpp"
 #include "tnl/assemble.hpp"
 #include "vertex/array_fetch.hpp"
@@ -118,6 +119,7 @@ bool validate_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, GL
 }  // namespace
 
 MGLAPI void APIENTRY mglArrayElement(GLint i) {
+  MGL_COMPILE_VERTEX(mglArrayElement, i);
   Context* ctx = api::context();
   // Mesa records no error for a negative index (GL 1.5 names none) and ignores it.
   if (!ctx || i < 0) return;
@@ -131,11 +133,26 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
 }
 
 MGLAPI void APIENTRY mglDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (count >= 0 && first >= 0 && api::valid_primitive_mode(mode) &&
+      lists::record_array_draw(mode, static_cast<std::size_t>(count), [first](std::size_t k) { return first + std::int64_t(k); }))
+    return;
+  MGL_COMPILE(mglDrawArrays, mode, first, count);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_draw(*ctx, mode, count)) draw_arrays(*ctx, mode, first, count);
 }
 
 MGLAPI void APIENTRY mglDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (Context* ctx = current_context(); ctx && ctx->lists.recording()) {
+    // The indices are read now too (from client memory or the element array buffer).
+    if (count >= 0 && api::valid_primitive_mode(mode) && valid_index_type(type)) {
+      if (count > 0 && gather_indices(*ctx, count, type, indices)) {
+        const std::vector<GLuint> idx = ctx->element_indices;
+        lists::record_array_draw(mode, idx.size(), [&idx](std::size_t k) { return std::int64_t{idx[k]}; });
+      }
+      return;
+    }
+    MGL_COMPILE(mglDrawElements, mode, count, type, lists::copy_bytes(nullptr, 0));  // fails when executed
+  }
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_elements(*ctx, mode, count, type)) draw_elements(*ctx, mode, count, type, indices);
 }

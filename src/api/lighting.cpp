@@ -4,6 +4,7 @@
 // glMaterial of a property that colour material tracks is ignored) Mesa's answer.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 #include "state/state_query.hpp"
 #include "vertex/convert.hpp"
 
@@ -23,11 +24,13 @@ void normal(GLfloat x, GLfloat y, GLfloat z) {
 // Normals are signed normalized values (table 2.9), floating-point ones as given.
 template <typename T>
 void normal3(T x, T y, T z) {
+  MGL_COMPILE_VERTEX(normal3<T>, x, y, z);
   normal(color_component(x), color_component(y), color_component(z));
 }
 
 template <typename T>
 void secondary_color3(T r, T g, T b) {
+  MGL_COMPILE_VERTEX(secondary_color3<T>, r, g, b);
   // The secondary colour has no alpha: GL keeps its fourth component 0 (§ 2.7; Mesa
   // reports 1).
   if (Context* ctx = api::context())
@@ -194,6 +197,20 @@ int material_param_count(GLenum pname) {
   return pname == GL_SHININESS ? 1 : pname == GL_COLOR_INDEXES ? 3 : 4;
 }
 
+// How many values a display list copies from a glLight*v / glLightModel*v / glMaterial*v
+// array: none for a name that is not a parameter (the call fails when it executes).
+std::size_t light_copy_count(GLenum pname) { return static_cast<std::size_t>(light_param_count(pname)); }
+std::size_t light_model_copy_count(GLenum pname) {
+  switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT: return 4;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: case GL_LIGHT_MODEL_TWO_SIDE: case GL_LIGHT_MODEL_COLOR_CONTROL: return 1;
+    default: return 0;
+  }
+}
+std::size_t material_copy_count(GLenum pname) {
+  return property_bits(pname) ? static_cast<std::size_t>(material_param_count(pname)) : 0;
+}
+
 void material(GLenum face, GLenum pname, const GLfloat* p) {
   // Legal between glBegin and glEnd (§ 2.6.3): there it changes the material of the
   // vertices that follow, so it travels with the batch.
@@ -288,6 +305,7 @@ MGL_SECONDARY_COLOR_VARIANTS(ui, GLuint)
 #undef MGL_SECONDARY_COLOR_VARIANTS
 
 MGLAPI void APIENTRY mglLightf(GLenum l, GLenum pname, GLfloat param) {
+  MGL_COMPILE(mglLightf, l, pname, param);
   // The scalar form takes single-valued parameters only.
   if (light_param_count(pname) > 1) {
     if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
@@ -298,8 +316,14 @@ MGLAPI void APIENTRY mglLightf(GLenum l, GLenum pname, GLfloat param) {
 MGLAPI void APIENTRY mglLighti(GLenum l, GLenum pname, GLint param) {
   mglLightf(l, pname, static_cast<GLfloat>(param));
 }
-MGLAPI void APIENTRY mglLightfv(GLenum l, GLenum pname, const GLfloat* params) { light(l, pname, params); }
-MGLAPI void APIENTRY mglLightiv(GLenum l, GLenum pname, const GLint* params) { light_int(l, pname, params); }
+MGLAPI void APIENTRY mglLightfv(GLenum l, GLenum pname, const GLfloat* params) {
+  MGL_COMPILE(mglLightfv, l, pname, lists::copy(params, light_copy_count(pname)));
+  light(l, pname, params);
+}
+MGLAPI void APIENTRY mglLightiv(GLenum l, GLenum pname, const GLint* params) {
+  MGL_COMPILE(mglLightiv, l, pname, lists::copy(params, light_copy_count(pname)));
+  light_int(l, pname, params);
+}
 
 MGLAPI void APIENTRY mglGetLightfv(GLenum l, GLenum pname, GLfloat* params) {
   Context* ctx = api::context_outside_begin_end();
@@ -318,6 +342,7 @@ MGLAPI void APIENTRY mglGetLightiv(GLenum l, GLenum pname, GLint* params) {
 }
 
 MGLAPI void APIENTRY mglLightModelf(GLenum pname, GLfloat param) {
+  MGL_COMPILE(mglLightModelf, pname, param);
   if (pname == GL_LIGHT_MODEL_AMBIENT) {
     if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
     return;
@@ -327,10 +352,17 @@ MGLAPI void APIENTRY mglLightModelf(GLenum pname, GLfloat param) {
 MGLAPI void APIENTRY mglLightModeli(GLenum pname, GLint param) {
   mglLightModelf(pname, static_cast<GLfloat>(param));
 }
-MGLAPI void APIENTRY mglLightModelfv(GLenum pname, const GLfloat* params) { light_model(pname, params); }
-MGLAPI void APIENTRY mglLightModeliv(GLenum pname, const GLint* params) { light_model_int(pname, params); }
+MGLAPI void APIENTRY mglLightModelfv(GLenum pname, const GLfloat* params) {
+  MGL_COMPILE(mglLightModelfv, pname, lists::copy(params, light_model_copy_count(pname)));
+  light_model(pname, params);
+}
+MGLAPI void APIENTRY mglLightModeliv(GLenum pname, const GLint* params) {
+  MGL_COMPILE(mglLightModeliv, pname, lists::copy(params, light_model_copy_count(pname)));
+  light_model_int(pname, params);
+}
 
 MGLAPI void APIENTRY mglMaterialf(GLenum face, GLenum pname, GLfloat param) {
+  MGL_COMPILE(mglMaterialf, face, pname, param);
   if (pname != GL_SHININESS) {
     if (Context* ctx = api::context()) record_error(*ctx, GL_INVALID_ENUM);
     return;
@@ -340,8 +372,12 @@ MGLAPI void APIENTRY mglMaterialf(GLenum face, GLenum pname, GLfloat param) {
 MGLAPI void APIENTRY mglMateriali(GLenum face, GLenum pname, GLint param) {
   mglMaterialf(face, pname, static_cast<GLfloat>(param));
 }
-MGLAPI void APIENTRY mglMaterialfv(GLenum face, GLenum pname, const GLfloat* params) { material(face, pname, params); }
+MGLAPI void APIENTRY mglMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
+  MGL_COMPILE(mglMaterialfv, face, pname, lists::copy(params, material_copy_count(pname)));
+  material(face, pname, params);
+}
 MGLAPI void APIENTRY mglMaterialiv(GLenum face, GLenum pname, const GLint* params) {
+  MGL_COMPILE(mglMaterialiv, face, pname, lists::copy(params, material_copy_count(pname)));
   material_int(face, pname, params);
 }
 
@@ -362,6 +398,7 @@ MGLAPI void APIENTRY mglGetMaterialiv(GLenum face, GLenum pname, GLint* params) 
 }
 
 MGLAPI void APIENTRY mglColorMaterial(GLenum face, GLenum mode) {
+  MGL_COMPILE(mglColorMaterial, face, mode);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const unsigned faces = face_bits(face);

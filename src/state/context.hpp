@@ -10,6 +10,8 @@
 #include "backend/tiles.hpp"
 #include "state/buffer_objects.hpp"
 #include "state/blend_state.hpp"
+#include "lists/list_state.hpp"
+#include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
 #include "state/client_arrays.hpp"
 #include "state/lighting_state.hpp"
@@ -24,6 +26,7 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace mgl {
@@ -127,7 +130,7 @@ struct CurrentState {
     t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     return t;
   }();
-  bool edge_flag = true;
+  std::uint8_t edge_flag = 1;  // a byte, not bool: the list compiler marks it unset (lists/compiler.hpp)
 };
 
 struct Context {
@@ -159,6 +162,8 @@ struct Context {
   HintState hints;
   ClientArrayState arrays;   // client state (glPushClientAttrib)
   BufferObjectTable buffers;  // buffer object names and stores
+  ListState lists;
+  AttribStacks attrib_stack;
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;

@@ -45,14 +45,14 @@ struct VertexBatch {
   std::size_t size() const { return position.size(); }
 
   [[gnu::always_inline]] void append(const glm::vec4& p, const glm::vec4& c, const glm::vec4& secondary, const glm::vec3& n,
-              const glm::vec4& tex, float fog, bool edge) {
+              const glm::vec4& tex, float fog, std::uint8_t edge) {
     position.push_back(p);
     color.push_back(c);
     secondary_color.push_back(secondary);
     normal.push_back(n);
     texcoord.push_back(tex);
     fog_coord.push_back(fog);
-    edge_flag.push_back(edge ? 1 : 0);
+    edge_flag.push_back(edge);  // as given: the list compiler marks unset flags (lists/compiler.hpp)
   }
 
   void truncate(std::size_t n) {
