@@ -36,7 +36,7 @@ add_executable(minigl-bench-launch launch.cpp)
 if(MINIGL_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND minigl-bench --quick --size 64x48)
   set_tests_properties(bench_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "instancing_hardware +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 11 results"
+    PASS_REGULAR_EXPRESSION "instancing_hardware +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 12 results"
     FAIL_REGULAR_EXPRESSION "GL error|cannot create|unknown"
     TIMEOUT 120)
 endif()

@@ -60,7 +60,7 @@ struct LitVertex {
 };
 
 enum class Workload {
-  none, clear, quads_flat, quads_smooth, triangles, lines, sphere_lit, lights8,
+  none, clear, quads_flat, quads_smooth, triangles, lines, sphere_lit, lights8, sphere_lit_elements,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware
 };
 
@@ -109,6 +109,7 @@ class GLSide final : public Side {
     indices_.clear();
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
 
@@ -213,9 +214,11 @@ class GLSide final : public Side {
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f});
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f});
       }
-    } else if (workload == "sphere_lit" || workload == "lights8") {
-      workload_ = workload == "sphere_lit" ? Workload::sphere_lit : Workload::lights8;
-      prepare_lit(workload_ == Workload::lights8);
+    } else if (workload == "sphere_lit" || workload == "lights8" || workload == "sphere_lit_elements") {
+      workload_ = workload == "sphere_lit" ? Workload::sphere_lit
+                  : workload == "lights8"  ? Workload::lights8
+                                           : Workload::sphere_lit_elements;
+      prepare_lit(workload_ == Workload::lights8, workload_ == Workload::sphere_lit_elements);
     } else {
       return false;
     }
@@ -241,6 +244,9 @@ class GLSide final : public Side {
       case Workload::sphere_lit:
       case Workload::lights8:
         draw_lit(GL_TRIANGLES);
+        break;
+      case Workload::sphere_lit_elements:
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, nullptr);
         break;
       case Workload::triangles_arrays:
         glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
@@ -294,7 +300,7 @@ class GLSide final : public Side {
   // (directional, white) or eight lights of every kind; a shiny material. The sphere is
   // a latitude-longitude mesh, two triangles per cell, one normal per vertex. The
   // state is left set for the frames (prepare resets what the other workloads use).
-  void prepare_lit(bool eight) {
+  void prepare_lit(bool eight, bool elements) {
     glEnable(GL_DEPTH_TEST);
     glMatrixMode(GL_PROJECTION);
     const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
@@ -345,6 +351,24 @@ class GLSide final : public Side {
         grid.push_back({nx, ny, nz, 1.2f * nx, 1.2f * ny, 1.2f * nz});
       }
     lit_.clear();
+    if (elements) {
+      // The grid's vertices once, the same triangles as indices, both in buffer objects.
+      const auto k = [](int x, int y) { return static_cast<GLuint>(y * (kSphereSlices + 1) + x); };
+      for (int j = 0; j < kSphereStacks; ++j)
+        for (int i = 0; i < kSphereSlices; ++i)
+          indices_.insert(indices_.end(), {k(i, j), k(i, j + 1), k(i + 1, j), k(i + 1, j), k(i, j + 1), k(i + 1, j + 1)});
+      if (!buffers_[0]) glGenBuffers(2, buffers_);
+      glBindBuffer(GL_ARRAY_BUFFER, buffers_[0]);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(LitVertex)), grid.data(), GL_STATIC_DRAW);
+      glEnableClientState(GL_VERTEX_ARRAY);
+      glEnableClientState(GL_NORMAL_ARRAY);
+      glNormalPointer(GL_FLOAT, sizeof(LitVertex), reinterpret_cast<const void*>(offsetof(LitVertex, nx)));
+      glVertexPointer(3, GL_FLOAT, sizeof(LitVertex), reinterpret_cast<const void*>(offsetof(LitVertex, x)));
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_[1]);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices_.size() * sizeof(GLuint)), indices_.data(),
+                   GL_STATIC_DRAW);
+      return;
+    }
     lit_.reserve(static_cast<std::size_t>(kSphereSlices) * kSphereStacks * 6);
     auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (kSphereSlices + 1) + i]; };
     for (int j = 0; j < kSphereStacks; ++j)

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 11> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 12> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -28,6 +28,7 @@ inline constexpr std::array<WorkloadInfo, 11> kWorkloads = {{
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
     {"sphere_lit", "100k-triangle lit sphere, one directional light, smooth, depth-tested, immediate mode"},
     {"lights8", "the 100k-triangle sphere under 8 lights (directional, positional, attenuated, spot), specular"},
+    {"sphere_lit_elements", "the lit sphere of 'sphere_lit' indexed: 50k shared vertices and normals in buffer objects, one glDrawElements"},
     {"triangles_arrays", "the 100k triangles of 'triangles' from client vertex arrays, one glDrawArrays"},
     {"triangles_elements", "the same mesh indexed: 50k shared vertices and 300k indices in buffer objects, one glDrawElements"},
     {"instancing_software", "one 200-triangle mesh drawn 500 times, a glTranslate/glScale and glDrawArrays each"},
