@@ -30,6 +30,7 @@ inline constexpr std::array<WorkloadInfo, 13> kWorkloads = {{
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
     {"sphere_lit", "100k-triangle lit sphere, one directional light, smooth, depth-tested, immediate mode"},
     {"lights8", "the 100k-triangle sphere under 8 lights (directional, positional, attenuated, spot), specular"},
+    {"sphere_lit_elements", "the lit sphere of 'sphere_lit' indexed: 50k shared vertices and normals in buffer objects, one glDrawElements"},
     {"triangles_arrays", "the 100k triangles of 'triangles' from client vertex arrays, one glDrawArrays"},
     {"triangles_elements", "the same mesh indexed: 50k shared vertices and 300k indices in buffer objects, one glDrawElements"},
     {"instancing_software", "one 200-triangle mesh drawn 500 times, a glTranslate/glScale and glDrawArrays each"},
