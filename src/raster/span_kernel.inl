@@ -157,14 +157,25 @@ inline vu equation(GLenum eq, vu ts, vu td) {
 
 // fragment::blend_rgba8 per lane for GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA and
 // GL_FUNC_ADD on every channel, the usual transparency, without the state switches.
+// All four channels at once in 16-bit lanes: a product of two bytes, plus its high
+// byte and the rounding half, stays below 65536, so mul_unorm8 is exact there too.
+using vb = std::uint8_t __attribute__((vector_size(4 * kLanes)));
+using vh = std::uint16_t __attribute__((vector_size(8 * kLanes)));
+
 inline vu blend_alpha(vu src, vu dst) {
-  const vu a = src >> 24, ia = 0xFFu - a;
-  vu out{};
-  for (int c = 0; c < 4; ++c) {
-    const vu sum = mul8((src >> (8 * c)) & 0xFFu, a) + mul8((dst >> (8 * c)) & 0xFFu, ia);
-    out |= (sum > 0xFFu ? vu{} + 0xFFu : sum) << (8 * c);
-  }
-  return out;
+  // (No helper returns a vh: it is wider than the target's vectors, which changes the ABI.)
+  vh alpha_index{};
+  for (int i = 0; i < 4 * kLanes; ++i) alpha_index[i] = static_cast<std::uint16_t>((i & ~3) | 3);
+  const vh s = __builtin_convertvector((vb)src, vh);
+  const vh d = __builtin_convertvector((vb)dst, vh);
+  const vh a = __builtin_shuffle(s, alpha_index);
+  const vh ia = 0xFF - a;
+  vh ts = s * a, td = d * ia;
+  ts = (ts + (ts >> 8) + 0x80) >> 8;
+  td = (td + (td >> 8) + 0x80) >> 8;
+  vh sum = ts + td;
+  sum = sum > 0xFF ? vh{} + 0xFF : sum;
+  return (vu)__builtin_convertvector(sum, vb);
 }
 
 inline bool is_alpha_blend(const BlendSnapshot& b) {
