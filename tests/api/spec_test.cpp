@@ -213,3 +213,70 @@ TEST_CASE("spec: OSMesaGetProcAddress returns miniGL's entry points", "[spec][os
 }
 
 }  // namespace
+
+TEST_CASE("spec: vertex-array and buffer commands between glBegin and glEnd, and GL 1.5 sizes", "[spec][arrays]") {
+  // Mesa records no error for these (tests/render/expected-differences.txt,
+  // arrays-begin-end-errors); GL 1.5 section 2.6.3 says GL_INVALID_OPERATION.
+  Current c;
+  float v[8] = {};
+  GLuint b = 0;
+  // Each call alone between glBegin and glEnd (glGetError is illegal there too).
+  const auto inside = [](auto call) {
+    glBegin(GL_TRIANGLES);
+    call();
+    glEnd();
+    return glGetError();
+  };
+  CHECK(inside([] { glDrawArrays(GL_TRIANGLES, 0, 3); }) == GL_INVALID_OPERATION);
+  CHECK(inside([&] { glGenBuffers(1, &b); }) == GL_INVALID_OPERATION);
+  CHECK(b == 0);
+  CHECK(inside([&] { glVertexPointer(2, GL_FLOAT, 0, v); }) == GL_INVALID_OPERATION);
+  CHECK(inside([] { glEnableClientState(GL_VERTEX_ARRAY); }) == GL_INVALID_OPERATION);
+  CHECK(inside([&] { glInterleavedArrays(GL_V2F, 0, v); }) == GL_INVALID_OPERATION);
+  CHECK(inside([] { glArrayElement(0); }) == GL_NO_ERROR);  // legal inside
+  CHECK(glIsEnabled(GL_VERTEX_ARRAY) == GL_FALSE);
+  glSecondaryColorPointer(4, GL_FLOAT, 0, v);
+  CHECK(glGetError() == GL_INVALID_VALUE);
+  glDrawArrays(GL_POLYGON + 1, 0, 3);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+}
+
+TEST_CASE("spec: arrays Mesa crashes on draw nothing and do not crash", "[spec][arrays][robustness]") {
+  Current c;
+  float v[8] = {};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, v);
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, nullptr);  // no element buffer, null indices
+  glMultiDrawArrays(GL_TRIANGLES, nullptr, nullptr, 3);
+  glMultiDrawElements(GL_TRIANGLES, nullptr, GL_UNSIGNED_INT, nullptr, 3);
+  // An offset into a buffer deleted since: the array addresses nothing (Mesa reads the
+  // offset as a client address and crashes).
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, 32, v, GL_STATIC_DRAW);
+  glVertexPointer(2, GL_FLOAT, 0, reinterpret_cast<const void*>(std::uintptr_t{8}));
+  glDeleteBuffers(1, &b);
+  CHECK(get_int(GL_VERTEX_ARRAY_BUFFER_BINDING) == 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBegin(GL_POINTS);
+  glArrayElement(1);
+  glEnd();
+  // Huge counts and indices from a small buffer object: every read is bounded.
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, 32, v, GL_STATIC_DRAW);
+  glVertexPointer(2, GL_FLOAT, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDrawArrays(GL_POINTS, 0, 100000);
+  const GLuint far_indices[3] = {0xFFFFFFFFu, 0x7FFFFFFFu, 123456789u};
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, far_indices);
+  glDrawRangeElements(GL_TRIANGLES, 0, 3, 3, GL_UNSIGNED_INT, far_indices);
+  glBindBuffer(GL_ARRAY_BUFFER, b);  // an offset far past the end of the buffer
+  glVertexPointer(2, GL_FLOAT, 1 << 30, reinterpret_cast<const void*>(std::uintptr_t{1} << 40));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDrawArrays(GL_POINTS, 0, 3);
+  glDrawArrays(GL_POINTS, INT_MAX - 1, 2);
+  glDeleteBuffers(1, &b);
+  CHECK(glGetError() == GL_NO_ERROR);
+}

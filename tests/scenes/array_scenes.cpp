@@ -547,7 +547,7 @@ struct TypedArray {
   GLenum type = GL_FLOAT;
   int size = 0;
   GLsizei stride = 0;  // 0 when tightly packed
-  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint8_t> bytes;  // operator new's alignment suits every type
 };
 
 template <typename T>
@@ -630,10 +630,12 @@ std::vector<TypedCell> typed_cells(const mgl::harness::SceneParams& p) {
     TypedCell c;
     c.vertex.type = kVertexTypes[(k % 12) / 3];
     c.vertex.size = 2 + k % 3;
-    c.vertex.stride = (k / 12) % 2 ? static_cast<GLsizei>(c.vertex.size * 8 + 4 * (k % 3)) : 0;
+    // Padded strides stay multiples of 8: the immediate reference reads the same records
+    // through glVertex*v / glColor*v, which need aligned pointers.
+    c.vertex.stride = (k / 12) % 2 ? static_cast<GLsizei>(c.vertex.size * 8 + 8 * (k % 3)) : 0;
     c.color.type = kColorTypes[(k % 16) / 2];
     c.color.size = 3 + k % 2;
-    c.color.stride = (k / 16) % 2 ? static_cast<GLsizei>(c.color.size * 8 + 3) : 0;
+    c.color.stride = (k / 16) % 2 ? static_cast<GLsizei>(c.color.size * 8 + 8) : 0;
     const float x0 = cw * static_cast<float>(k % cols), y0 = ch * static_cast<float>(k / cols);
     const float xs[6] = {0.1f, 0.9f, 0.2f, 0.9f, 0.8f, 0.15f}, ys[6] = {0.1f, 0.2f, 0.9f, 0.2f, 0.95f, 0.85f};
     for (int v = 0; v < 6; ++v) {
