@@ -50,15 +50,17 @@ class Capabilities {
 #undef MGL_CAP_DEFAULT
   }
 
-  // Index of a capability, or nothing if `cap` is not one (GL_INVALID_ENUM).
-  static std::optional<std::size_t> index(GLenum cap) {
-    std::size_t i = 0;
-#define MGL_CAP_INDEX(name, initial) \
-  if (cap == name) return i;         \
-  ++i;
-    MGL_CAPABILITIES(MGL_CAP_INDEX)
-#undef MGL_CAP_INDEX
-    return std::nullopt;
+  // Index of a capability, or nothing if `cap` is not one (GL_INVALID_ENUM). A switch,
+  // not a chain of comparisons: it compiles to a table or a binary search, and a constant
+  // `cap` (the per-vertex GL_COLOR_MATERIAL check of glColor) folds to a constant index.
+  static constexpr std::optional<std::size_t> index(GLenum cap) {
+    switch (cap) {
+#define MGL_CAP_CASE(name, initial) \
+  case name: return kIndex_##name;
+      MGL_CAPABILITIES(MGL_CAP_CASE)
+#undef MGL_CAP_CASE
+      default: return std::nullopt;
+    }
   }
 
   bool operator[](GLenum cap) const {
@@ -73,6 +75,11 @@ class Capabilities {
   }
 
  private:
+  enum : std::size_t {
+#define MGL_CAP_ENUMERATOR(name, initial) kIndex_##name,
+    MGL_CAPABILITIES(MGL_CAP_ENUMERATOR)
+#undef MGL_CAP_ENUMERATOR
+  };
 #define MGL_CAP_COUNT(name, initial) +1
   std::array<bool, 0 MGL_CAPABILITIES(MGL_CAP_COUNT)> enabled_{};
 #undef MGL_CAP_COUNT
