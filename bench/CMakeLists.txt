@@ -2,6 +2,7 @@
 #   minigl-bench           both implementations in one process, alternating rounds
 #   minigl-first-frame     one process start + context + first frame, miniGL only
 #   mesa-first-frame       the same, Mesa only
+#   minigl-profile         one workload through miniGL alone, for profilers
 #   minigl-bench-launch    runs a program and reports its wall time, CPU time and peak memory
 #   minigl-bandwidth       memset and memcpy bandwidth (the physical limit for clears)
 #   run.sh                 the full run: the bench plain and with Mesa's malloc steady
@@ -30,6 +31,10 @@ target_link_libraries(minigl-first-frame PRIVATE minigl_bench_side_minigl minigl
 add_executable(mesa-first-frame first_frame.cpp)
 target_compile_definitions(mesa-first-frame PRIVATE MGL_BENCH_SIDE=mesa)
 target_link_libraries(mesa-first-frame PRIVATE minigl_bench_side_mesa PkgConfig::OSMESA)
+
+# miniGL alone, for perf and callgrind.
+add_executable(minigl-profile profile.cpp)
+target_link_libraries(minigl-profile PRIVATE minigl_bench_side_minigl minigl_static)
 
 add_executable(minigl-bench-launch launch.cpp)
 
