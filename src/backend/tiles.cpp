@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 namespace mgl::backend {
 
@@ -12,6 +13,8 @@ namespace {
 // Bin memory limits: past either, the bins are flushed and binning starts again. They
 // bound the memory held for deferred work (primitives of a few hundred bytes each) and
 // keep it small enough to stay in the cache between binning and rasterization.
+// Primitives are records of their own size (about 150 bytes for a smooth triangle
+// whose setup the workers do, 300 for a full EdgePrimitive).
 constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
 constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
 
@@ -24,9 +27,9 @@ bool empty(const raster::Rect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
 // Whether some pixel centre of r may be inside every edge: each edge function's largest
 // value over r's pixel centres must be non-negative (a necessary condition, exact per
 // edge, so a tile is only skipped when the rasterizer would draw nothing in it).
-bool may_cover(const raster::EdgePrimitive& p, const raster::Rect& r) {
-  for (int i = 0; i < p.edge_count; ++i) {
-    const raster::EdgeFunction& e = p.edge[static_cast<std::size_t>(i)];
+bool may_cover(const raster::EdgeFunction* edges, int edge_count, const raster::Rect& r) {
+  for (int i = 0; i < edge_count; ++i) {
+    const raster::EdgeFunction& e = edges[i];
     const std::int64_t x = e.dx > 0 ? r.x1 - 1 : r.x0, y = e.dy > 0 ? r.y1 - 1 : r.y0;
     if (e.c + e.dx * x + e.dy * y < 0) return false;
   }
@@ -75,13 +78,14 @@ std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster
   return static_cast<std::uint32_t>(states.size() - 1);
 }
 
-void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
+void* TileBins::bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges,
+                           int edge_count, std::size_t bytes, ExpandRecord expand) {
   Commands& c = commands_[filling_];
-  const raster::Rect r = intersect(prim.bounds, c.states[slot].clip);
-  if (empty(r)) return;
+  const raster::Rect r = intersect(bounds, c.states[slot].clip);
+  if (empty(r)) return nullptr;
   const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
   const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
-  const auto index = static_cast<std::uint32_t>(c.prims.size());
+  const auto index = static_cast<std::uint32_t>(c.used);
   if (tx0 == tx1 && ty0 == ty1) {
     // Within one tile a primitive always covers something of it (its bounds are tight).
     c.bins[static_cast<std::size_t>(ty0) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx0)].push_back(index);
@@ -91,17 +95,32 @@ void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& pr
     for (int ty = ty0; ty <= ty1; ++ty) {
       for (int tx = tx0; tx <= tx1; ++tx) {
         // Across tiles, skip those its edges miss.
-        if (!may_cover(prim, intersect(r, tile_rect(tx, ty)))) continue;
+        if (!may_cover(edges, edge_count, intersect(r, tile_rect(tx, ty)))) continue;
         c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
         ++c.entries;
         binned = true;
       }
     }
-    if (!binned) return;
+    if (!binned) return nullptr;
   }
-  c.prims.push_back(BinnedPrimitive{prim, slot});
+  // The arena holds the limit and one record more, so a record never moves.
+  if (!c.arena) c.arena.reset(new std::uint64_t[(kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8]);
+  const std::size_t words = kHeaderWords + (bytes + 7) / 8;
+  std::uint64_t* at = c.arena.get() + c.used;
+  new (at) RecordHeader{expand, slot, static_cast<std::uint32_t>(words)};
+  c.used += words;
+  return at + kHeaderWords;
+}
+
+void TileBins::end_record() {
+  const Commands& c = commands_[filling_];
   // Past the limits, submit; the caller sees the new epoch and adds its state again.
-  if (c.prims.size() * sizeof(BinnedPrimitive) >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) submit();
+  if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) submit();
+}
+
+void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
+  add_record(slot, prim.bounds, prim.edge.data(), prim.edge_count, sizeof(raster::EdgePrimitive), nullptr,
+             [&](void* record) { new (record) raster::EdgePrimitive(prim); });
 }
 
 void TileBins::add_clear(const ClearCommand& clear) {
@@ -126,19 +145,24 @@ void TileBins::add_clear(const ClearCommand& clear) {
   if (c.entries >= kMaxEntries) submit();
 }
 
-void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster::Rect& t) {
+void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster::Rect& t,
+                           raster::EdgePrimitive& scratch) {
   if (entry & kClearBit) {
     const ClearCommand& clear = c.clears[entry & ~kClearBit];
     const raster::Rect r = intersect(clear.rect, t);
     if (!empty(r)) clear_rect(fb_, clear, r);
     return;
   }
-  const BinnedPrimitive& p = c.prims[entry];
-  const StateSlot& s = c.states[p.slot];
-  const raster::Rect r = intersect(intersect(s.clip, t), p.prim.bounds);
+  const std::uint64_t* at = c.arena.get() + entry;
+  const RecordHeader& h = *std::launder(reinterpret_cast<const RecordHeader*>(at));
+  const StateSlot& s = c.states[h.slot];
+  const void* payload = at + kHeaderWords;
+  const raster::EdgePrimitive& prim = h.expand ? h.expand(payload, s.state, fb_.height(), scratch)
+                                               : *std::launder(static_cast<const raster::EdgePrimitive*>(payload));
+  const raster::Rect r = intersect(intersect(s.clip, t), prim.bounds);
   if (empty(r)) return;
-  if (p.prim.edge_count == 4 && r.x1 - r.x0 > kThinSpan && r.y1 - r.y0 > kThinSpan) return draw_by_rows(s.state, p.prim, r);
-  raster::draw_edge_primitive(s.state, p.prim, fb_, r);
+  if (prim.edge_count == 4 && r.x1 - r.x0 > kThinSpan && r.y1 - r.y0 > kThinSpan) return draw_by_rows(s.state, prim, r);
+  raster::draw_edge_primitive(s.state, prim, fb_, r);
 }
 
 // Lines are quads one pixel (or a few) across: most of their bounding box is outside
@@ -193,18 +217,19 @@ void TileBins::run_band(Commands& c, int ty) {
       skip = 1;
     }
   }
+  raster::EdgePrimitive scratch;
   for (int tx = 0; tx < cols_; ++tx) {
     std::vector<std::uint32_t>& bin = bins[tx];
     if (bin.size() > skip) {
       const raster::Rect t = tile_rect(tx, ty);
-      for (std::size_t i = skip; i < bin.size(); ++i) run_command(c, bin[i], t);
+      for (std::size_t i = skip; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
     }
     bin.clear();
   }
 }
 
 void TileBins::reset(Commands& c) {
-  c.prims.clear();
+  c.used = 0;
   c.clears.clear();
   c.states.clear();
   c.entries = 0;

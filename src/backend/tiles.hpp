@@ -18,7 +18,9 @@
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mgl::backend {
@@ -30,6 +32,14 @@ struct ClearCommand {
   std::uint32_t color_value = 0, depth_value = 0;
   std::uint8_t stencil_value = 0;
 };
+
+// How a worker turns a binned record into the primitive the walks read. A record whose
+// expansion is null is an EdgePrimitive; any other is expanded into `scratch` (setup
+// deferred to the workers) and the result returned. It must be a pure function of the
+// record, the state and the drawable's height, so the bytes drawn do not depend on
+// which thread expands it or how often (once per tile the record is binned in).
+using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const raster::RasterState& state,
+                                                     int height, raster::EdgePrimitive& scratch);
 
 class TileBins {
  public:
@@ -47,6 +57,18 @@ class TileBins {
   std::uint32_t add_state(const raster::RasterState& state, const raster::Rect& clip);
   // Bins a primitive drawn with the snapshot in `slot`. May flush when the bins are full.
   void add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim);
+  // Bins a record of `bytes` bytes (at most kMaxRecordBytes, 8-byte aligned) that
+  // `expand` turns into a primitive with these bounds and edges (the edges only decide
+  // which tiles it may cover); write(void*) fills it in. May flush when the bins are full.
+  template <class Write>
+  void add_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges, int edge_count,
+                  std::size_t bytes, ExpandRecord expand, Write&& write) {
+    if (void* record = bin_record(slot, bounds, edges, edge_count, bytes, expand)) {
+      write(record);
+      end_record();
+    }
+  }
+  static constexpr std::size_t kMaxRecordBytes = 1024;
   void add_clear(const ClearCommand& clear);
 
   // Runs every pending command; afterwards the framebuffer holds the result.
@@ -64,11 +86,16 @@ class TileBins {
     raster::RasterState state;
     raster::Rect clip;
   };
-  struct BinnedPrimitive {
-    raster::EdgePrimitive prim;
+  // Every binned primitive is a record in its set's arena: this header, then what
+  // `expand` reads (or an EdgePrimitive).
+  struct RecordHeader {
+    ExpandRecord expand;
     std::uint32_t slot;
+    std::uint32_t words;  // of the whole record, header included
   };
-  // A bin entry is an index into prims, or into clears with kClearBit set.
+  static constexpr std::size_t kHeaderWords = sizeof(RecordHeader) / 8;
+  // A bin entry is a record's offset in the arena (in 8-byte words), or an index into
+  // clears with kClearBit set.
   static constexpr std::uint32_t kClearBit = 0x80000000u;
   // Four-edge primitives wider and taller than this many pixels in a tile go row by row.
   static constexpr int kThinSpan = 6;
@@ -77,12 +104,19 @@ class TileBins {
   struct Commands {
     TileBins* owner = nullptr;
     std::vector<StateSlot> states;
-    std::vector<BinnedPrimitive> prims;
+    std::unique_ptr<std::uint64_t[]> arena;  // records, allocated on first use, never touched ahead
+    std::size_t used = 0;                    // words of arena
     std::vector<ClearCommand> clears;
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
     std::size_t entries = 0;                       // bin entries
-    bool empty() const { return prims.empty() && clears.empty(); }
+    bool empty() const { return used == 0 && clears.empty(); }
   };
+
+  // The tiles' bins get the record's offset; returns where to write it, or null when
+  // it reaches no tile.
+  void* bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges, int edge_count,
+                   std::size_t bytes, ExpandRecord expand);
+  void end_record();  // submits when a limit is reached
 
   void fit_grid();
   // Hands the filling commands to the workers and fills the other set meanwhile.
@@ -91,7 +125,7 @@ class TileBins {
   void land();
   static void reset(Commands& c);
   void run_band(Commands& c, int ty);  // one row of tiles: a job of the worker pool
-  void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile);
+  void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile, raster::EdgePrimitive& scratch);
   void draw_by_rows(const raster::RasterState& state, const raster::EdgePrimitive& prim, const raster::Rect& r);
   raster::Rect tile_rect(int tx, int ty) const;
 

@@ -2,11 +2,13 @@
 
 #include "fragment/blend.hpp"
 
+#include "backend/tiles.hpp"
 #include "state/context.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <new>
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -167,11 +169,15 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
 // the first primitive of this Setup is binned, and again only after a flush.
-void Setup::emit(const raster::EdgePrimitive& prim) {
+void Setup::use_slot() {
   if (slot_epoch_ != bins_.epoch()) {
     slot_ = bins_.add_state(state_, clip_);
     slot_epoch_ = bins_.epoch();
   }
+}
+
+void Setup::emit(const raster::EdgePrimitive& prim) {
+  use_slot();
   bins_.add_primitive(slot_, prim);
 }
 
@@ -295,8 +301,105 @@ std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]) {
   return (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
 }
 
+namespace {
+
+// llvmpipe's interpolation planes of a triangle (lp_setup_tri.c), in float on the
+// unsnapped positions of its (rotated) vertices, in llvmpipe's operation order.
+class PlaneSetup {
+ public:
+  PlaneSetup(float x0, float y0, float x1, float y1, float x2, float y2) {
+    const float dx01 = x0 - x1, dy01 = y0 - y1;
+    const float dx20 = x2 - x0, dy20 = y2 - y0;
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    dy20_ooa_ = dy20 * ooa, dy01_ooa_ = dy01 * ooa, dx20_ooa_ = dx20 * ooa, dx01_ooa_ = dx01 * ooa;
+    x0c_ = x0 - 0.5f, y0c_ = y0 - 0.5f;
+  }
+  raster::Plane operator()(float a0, float a1, float a2) const {
+    const float da01 = a0 - a1, da20 = a2 - a0;
+    raster::Plane pl;
+    pl.dadx = da01 * dy20_ooa_ - da20 * dy01_ooa_;
+    pl.dady = da20 * dx01_ooa_ - da01 * dx20_ooa_;
+    pl.a0 = a0 - (pl.dadx * x0c_ + pl.dady * y0c_);
+    return pl;
+  }
+
+ private:
+  float dy20_ooa_, dy01_ooa_, dx20_ooa_, dx01_ooa_, x0c_, y0c_;
+};
+
+// The edges and bounds of a triangle whose corners are in llvmpipe's order.
+void triangle_edges(const FixedCorner p[3], int height, raster::EdgePrimitive& prim) {
+  prim.edge_count = 3;
+  for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
+  prim.bounds = gl_bounds(p, 3, height);
+}
+
+// Whether the walks read varying k's plane under this state: the secondary colour only
+// when the colour sum adds it. Unread planes are left constant zero.
+bool varying_used(const raster::RasterState& state, int k) {
+  return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
+}
+
+int used_varying_count(const raster::RasterState& state) {
+  int n = 0;
+  for (int k = 0; k < kVaryingCount; ++k) n += varying_used(state, k) ? 1 : 0;
+  return n;
+}
+
+// A filled triangle as binned when the workers do its setup: its snapped corners, then
+// floats: x, y_down, z of each vertex; unless flat-shaded 1/w of each vertex and, for
+// each used varying, its value at each vertex; flat-shaded, each used varying once.
+// The vertices are in llvmpipe's order (rotated when clockwise).
+struct DeferredTriangle {
+  std::int32_t corner[3][2];
+  float z_offset;
+  std::uint32_t polygon_stipple;
+};
+
+int deferred_floats(const raster::RasterState& state) {
+  const int n = used_varying_count(state);
+  return 9 + (state.flat_shading ? n : 3 + 3 * n);
+}
+
+// The worker's half of fill_triangle: exactly the edges, bounds and planes
+// triangle_primitive computes from the same values.
+const raster::EdgePrimitive& expand_triangle(const void* record, const raster::RasterState& state, int height,
+                                             raster::EdgePrimitive& prim) {
+  const auto* t = static_cast<const DeferredTriangle*>(record);
+  const float* f = reinterpret_cast<const float*>(t + 1);
+  const FixedCorner p[3] = {{t->corner[0][0], t->corner[0][1]}, {t->corner[1][0], t->corner[1][1]},
+                            {t->corner[2][0], t->corner[2][1]}};
+  triangle_edges(p, height, prim);
+  prim.polygon_stipple = t->polygon_stipple != 0;
+  prim.coverage.kind = raster::CoverageKind::none;
+  raster::Interpolants& in = prim.interp;
+  const PlaneSetup plane(f[0], f[1], f[3], f[4], f[6], f[7]);
+  in.z = plane(f[2], f[5], f[8]);
+  in.z_offset = t->z_offset;
+  f += 9;
+  if (state.flat_shading) {
+    in.oow = constant_plane(1.0f);
+    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? *f++ : 0.0f);
+  } else {
+    const float* w = f;
+    f += 3;
+    in.oow = plane(w[0], w[1], w[2]);
+    for (int k = 0; k < kVaryingCount; ++k) {
+      if (!varying_used(state, k)) {
+        in.varying[k] = constant_plane(0.0f);
+        continue;
+      }
+      in.varying[k] = plane(f[0] * w[0], f[1] * w[1], f[2] * w[2]);
+      f += 3;
+    }
+  }
+  return prim;
+}
+
+}  // namespace
+
 void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
-                        bool flat_shading, bool perspective, const std::array<float, 4>* coord_in,
+                        const raster::RasterState& state, const std::array<float, 4>* coord_in,
                         raster::EdgePrimitive& prim) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
   FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
@@ -308,54 +411,78 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
     std::swap(coord[0], coord[1]);
   }
 
-  prim.edge_count = 3;
-  for (int i = 0; i < 3; ++i) prim.edge[i] = gl_edge(p[i], p[(i + 1) % 3], height);
-  prim.bounds = gl_bounds(p, 3, height);
-
-  // Interpolation planes in float on unsnapped positions, in llvmpipe's operation order.
-  const float dx01 = v[0]->x - v[1]->x, dy01 = v[0]->y_down - v[1]->y_down;
-  const float dx20 = v[2]->x - v[0]->x, dy20 = v[2]->y_down - v[0]->y_down;
-  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-  const float dy20_ooa = dy20 * ooa, dy01_ooa = dy01 * ooa, dx20_ooa = dx20 * ooa, dx01_ooa = dx01 * ooa;
-  const float x0c = v[0]->x - 0.5f, y0c = v[0]->y_down - 0.5f;
-  const auto plane = [&](float a0, float a1, float a2) {
-    const float da01 = a0 - a1, da20 = a2 - a0;
-    raster::Plane pl;
-    pl.dadx = da01 * dy20_ooa - da20 * dy01_ooa;
-    pl.dady = da20 * dx01_ooa - da01 * dx20_ooa;
-    pl.a0 = a0 - (pl.dadx * x0c + pl.dady * y0c);
-    return pl;
-  };
+  triangle_edges(p, height, prim);
+  const PlaneSetup plane(v[0]->x, v[0]->y_down, v[1]->x, v[1]->y_down, v[2]->x, v[2]->y_down);
   raster::Interpolants& in = prim.interp;
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
-  if (flat_shading) {
+  if (state.flat_shading) {
     in.oow = constant_plane(1.0f);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v[0]->varying[k]);
+    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? v[0]->varying[k] : 0.0f);
   } else {
     in.oow = plane(v[0]->oow, v[1]->oow, v[2]->oow);
     for (int k = 0; k < kVaryingCount; ++k)
-      in.varying[k] = plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
-                            v[2]->varying[k] * v[2]->oow);
+      in.varying[k] = varying_used(state, k) ? plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
+                                                     v[2]->varying[k] * v[2]->oow)
+                                             : constant_plane(0.0f);
   }
   if (coord_in) {
     // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
     // shade model.
     raster::CoverageInputs& cv = prim.coverage;
-    const auto w = [&](int i) { return perspective ? v[i]->oow : 1.0f; };
+    const auto w = [&](int i) { return state.perspective ? v[i]->oow : 1.0f; };
     cv.oow = plane(w(0), w(1), w(2));
     for (std::size_t k = 0; k < 4; ++k)
       cv.coord[k] = plane((*coord[0])[k] * w(0), (*coord[1])[k] * w(1), (*coord[2])[k] * w(2));
   }
 }
 
+// Smooth polygons keep their setup here (the coverage widening needs the edges);
+// every other filled triangle leaves its planes to the workers (expand_triangle), which
+// balances the threads: binning gets smaller records and the workers, idle otherwise
+// while the application's thread transforms and sets up, compute the planes.
 void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area,
                           float z_offset) {
-  raster::EdgePrimitive prim;
-  triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, nullptr, prim);
-  prim.polygon_stipple = polygon_stipple_;
-  prim.interp.z_offset = z_offset;
-  if (polygon_smooth_) antialias::widen_for_coverage(prim);
-  emit(prim);
+  const int height = fb_.height();
+  if (polygon_smooth_) {
+    raster::EdgePrimitive prim;
+    triangle_primitive(v, p, area, height, state_, nullptr, prim);
+    prim.polygon_stipple = polygon_stipple_;
+    prim.interp.z_offset = z_offset;
+    antialias::widen_for_coverage(prim);
+    return emit(prim);
+  }
+  const WindowVertex* w[3] = {v[0], v[1], v[2]};
+  FixedCorner q[3] = {p[0], p[1], p[2]};
+  if (area < 0) {
+    std::swap(q[0], q[1]);
+    std::swap(w[0], w[1]);
+  }
+  raster::EdgeFunction edges[3];
+  for (int i = 0; i < 3; ++i) edges[i] = gl_edge(q[i], q[(i + 1) % 3], height);
+  const std::size_t bytes = sizeof(DeferredTriangle) + sizeof(float) * static_cast<std::size_t>(deferred_floats(state_));
+  const auto write = [&](void* record) {
+    auto* t = new (record) DeferredTriangle;
+    for (int i = 0; i < 3; ++i) {
+      // Snapped positions of snappable vertices fit in 32 bits.
+      t->corner[i][0] = static_cast<std::int32_t>(q[i].x);
+      t->corner[i][1] = static_cast<std::int32_t>(q[i].y);
+    }
+    t->z_offset = z_offset;
+    t->polygon_stipple = polygon_stipple_ ? 1u : 0u;
+    float* f = reinterpret_cast<float*>(t + 1);
+    for (int i = 0; i < 3; ++i) *f++ = w[i]->x, *f++ = w[i]->y_down, *f++ = w[i]->z;
+    if (state_.flat_shading) {
+      for (int k = 0; k < kVaryingCount; ++k)
+        if (varying_used(state_, k)) *f++ = w[0]->varying[k];
+    } else {
+      for (int i = 0; i < 3; ++i) *f++ = w[i]->oow;
+      for (int k = 0; k < kVaryingCount; ++k)
+        if (varying_used(state_, k))
+          for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[k];
+    }
+  };
+  use_slot();
+  bins_.add_record(slot_, gl_bounds(q, 3, height), edges, 3, bytes, &expand_triangle, write);
 }
 
 void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {
@@ -369,7 +496,7 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     const std::int64_t area = snap_triangle(v, p);
     if (area == 0) continue;
     raster::EdgePrimitive prim;
-    triangle_primitive(v, p, area, fb_.height(), state_.flat_shading, state_.perspective, coord, prim);
+    triangle_primitive(v, p, area, fb_.height(), state_, coord, prim);
     prim.coverage.kind = kind;
     emit(prim);
   }
@@ -539,7 +666,9 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
     for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(b.varying[k]);
   } else {
     in.oow = line_plane(a.oow, b.oow);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
+    for (int k = 0; k < kVaryingCount; ++k)
+      in.varying[k] = varying_used(state_, k) ? line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow)
+                                              : constant_plane(0.0f);
   }
   emit(prim);
 }

@@ -39,8 +39,10 @@ std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
 // as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
 // holds the four-component coverage coordinate of each vertex (antialias.hpp) and
 // fills prim.coverage's planes; the coverage kind is the caller's to set.
+// Varyings the state's walks never read (the secondary colour without the colour sum)
+// get constant zero planes.
 void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        bool flat_shading, bool perspective, const std::array<float, 4>* coord,
+                        const raster::RasterState& state, const std::array<float, 4>* coord,
                         raster::EdgePrimitive& prim);
 
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
@@ -82,6 +84,7 @@ class Setup {
   // triangles with coverage.
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
+  void use_slot();  // adds state_ to the bins unless they hold it already
   void emit(const raster::EdgePrimitive& prim);
 
   Framebuffer& fb_;
