@@ -83,8 +83,8 @@ void* TileBins::bin_record(std::uint32_t slot, const raster::Rect& bounds, const
   Commands& c = commands_[filling_];
   const raster::Rect r = intersect(bounds, c.states[slot].clip);
   if (empty(r)) return nullptr;
-  const int tx0 = r.x0 / kTileSize, tx1 = (r.x1 - 1) / kTileSize;
-  const int ty0 = r.y0 / kTileSize, ty1 = (r.y1 - 1) / kTileSize;
+  const int tx0 = r.x0 >> kTileShift, tx1 = (r.x1 - 1) >> kTileShift;
+  const int ty0 = r.y0 >> kTileShift, ty1 = (r.y1 - 1) >> kTileShift;
   const auto index = static_cast<std::uint32_t>(c.used);
   if (tx0 == tx1 && ty0 == ty1) {
     // Within one tile a primitive always covers something of it (its bounds are tight).

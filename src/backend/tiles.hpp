@@ -44,7 +44,8 @@ using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const 
 class TileBins {
  public:
   // Tiles are kTileSize x kTileSize pixels (docs/performance.md has the measurements).
-  static constexpr int kTileSize = 64;
+  static constexpr int kTileShift = 6;
+  static constexpr int kTileSize = 1 << kTileShift;
 
   // Starts with the process's default thread count (backend/workers.hpp).
   explicit TileBins(Framebuffer& fb);
@@ -69,6 +70,10 @@ class TileBins {
     }
   }
   static constexpr std::size_t kMaxRecordBytes = 1024;
+  // Whether bounds lie within one tile, where add_record does not read the edges.
+  static bool within_one_tile(const raster::Rect& b) {
+    return (b.x0 >> kTileShift) == ((b.x1 - 1) >> kTileShift) && (b.y0 >> kTileShift) == ((b.y1 - 1) >> kTileShift);
+  }
   void add_clear(const ClearCommand& clear);
 
   // Runs every pending command; afterwards the framebuffer holds the result.

@@ -66,8 +66,9 @@ raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
     min_x = std::min(min_x, p[i].x), max_x = std::max(max_x, p[i].x);
     min_y = std::min(min_y, p[i].y), max_y = std::max(max_y, p[i].y);
   }
-  const auto lo = [](std::int64_t v) { return floor_div(v, kSubpixelOne); };
-  const auto hi = [](std::int64_t v) { return floor_div(v, kSubpixelOne) + 2; };
+  // Arithmetic shifts divide rounding down, as floor_div does.
+  const auto lo = [](std::int64_t v) { return v >> kSubpixelBits; };
+  const auto hi = [](std::int64_t v) { return (v >> kSubpixelBits) + 2; };
   constexpr std::int64_t kFar = 1 << 30;
   raster::Rect r;
   r.x0 = static_cast<int>(std::clamp<std::int64_t>(lo(min_x), -1, kFar));
@@ -97,6 +98,24 @@ WindowVertex lerp(const WindowVertex& a, const WindowVertex& b, float t) {
   r.oow = a.oow + t * (b.oow - a.oow);
   for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = a.varying[k] + t * (b.varying[k] - a.varying[k]);
   return r;
+}
+
+// Whether the walks read varying k's plane under this state: the secondary colour only
+// when the colour sum adds it. Unread planes are left constant zero.
+bool varying_used(const raster::RasterState& state, int k) {
+  return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
+}
+
+int used_varying_count(const raster::RasterState& state) {
+  int n = 0;
+  for (int k = 0; k < kVaryingCount; ++k) n += varying_used(state, k) ? 1 : 0;
+  return n;
+}
+
+// The floats of a DeferredTriangle (below) under this state.
+int deferred_floats(const raster::RasterState& state) {
+  const int n = used_varying_count(state);
+  return 9 + (state.flat_shading ? n : 3 + 3 * n);
 }
 
 WindowVertex offset_z(const WindowVertex& v, float offset) {
@@ -165,6 +184,10 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
+
+  for (int k = 0; k < kVaryingCount; ++k)
+    if (varying_used(state_, k)) used_varyings_[static_cast<std::size_t>(used_varying_count_++)] = k;
+  deferred_floats_ = deferred_floats(state_);
 }
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
@@ -334,18 +357,6 @@ void triangle_edges(const FixedCorner p[3], int height, raster::EdgePrimitive& p
   prim.bounds = gl_bounds(p, 3, height);
 }
 
-// Whether the walks read varying k's plane under this state: the secondary colour only
-// when the colour sum adds it. Unread planes are left constant zero.
-bool varying_used(const raster::RasterState& state, int k) {
-  return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
-}
-
-int used_varying_count(const raster::RasterState& state) {
-  int n = 0;
-  for (int k = 0; k < kVaryingCount; ++k) n += varying_used(state, k) ? 1 : 0;
-  return n;
-}
-
 // A filled triangle as binned when the workers do its setup: its snapped corners, then
 // floats: x, y_down, z of each vertex; unless flat-shaded 1/w of each vertex and, for
 // each used varying, its value at each vertex; flat-shaded, each used varying once.
@@ -355,11 +366,6 @@ struct DeferredTriangle {
   float z_offset;
   std::uint32_t polygon_stipple;
 };
-
-int deferred_floats(const raster::RasterState& state) {
-  const int n = used_varying_count(state);
-  return 9 + (state.flat_shading ? n : 3 + 3 * n);
-}
 
 // The worker's half of fill_triangle: exactly the edges, bounds and planes
 // triangle_primitive computes from the same values.
@@ -457,9 +463,12 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
     std::swap(q[0], q[1]);
     std::swap(w[0], w[1]);
   }
+  const raster::Rect bounds = gl_bounds(q, 3, height);
+  // The edges only decide which of several tiles it covers.
   raster::EdgeFunction edges[3];
-  for (int i = 0; i < 3; ++i) edges[i] = gl_edge(q[i], q[(i + 1) % 3], height);
-  const std::size_t bytes = sizeof(DeferredTriangle) + sizeof(float) * static_cast<std::size_t>(deferred_floats(state_));
+  if (!backend::TileBins::within_one_tile(bounds))
+    for (int i = 0; i < 3; ++i) edges[i] = gl_edge(q[i], q[(i + 1) % 3], height);
+  const std::size_t bytes = sizeof(DeferredTriangle) + sizeof(float) * static_cast<std::size_t>(deferred_floats_);
   const auto write = [&](void* record) {
     auto* t = new (record) DeferredTriangle;
     for (int i = 0; i < 3; ++i) {
@@ -471,18 +480,17 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
     t->polygon_stipple = polygon_stipple_ ? 1u : 0u;
     float* f = reinterpret_cast<float*>(t + 1);
     for (int i = 0; i < 3; ++i) *f++ = w[i]->x, *f++ = w[i]->y_down, *f++ = w[i]->z;
+    const int* used = used_varyings_.data();
     if (state_.flat_shading) {
-      for (int k = 0; k < kVaryingCount; ++k)
-        if (varying_used(state_, k)) *f++ = w[0]->varying[k];
+      for (int j = 0; j < used_varying_count_; ++j) *f++ = w[0]->varying[used[j]];
     } else {
       for (int i = 0; i < 3; ++i) *f++ = w[i]->oow;
-      for (int k = 0; k < kVaryingCount; ++k)
-        if (varying_used(state_, k))
-          for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[k];
+      for (int j = 0; j < used_varying_count_; ++j)
+        for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[used[j]];
     }
   };
   use_slot();
-  bins_.add_record(slot_, gl_bounds(q, 3, height), edges, 3, bytes, &expand_triangle, write);
+  bins_.add_record(slot_, bounds, edges, 3, bytes, &expand_triangle, write);
 }
 
 void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {

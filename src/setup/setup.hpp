@@ -110,6 +110,10 @@ class Setup {
   GLushort stipple_pattern_ = 0xFFFF;
   int stipple_repeat_ = 1;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
+  // The varyings the walks read under state_, and the floats of a deferred triangle.
+  std::array<int, kVaryingCount> used_varyings_{};
+  int used_varying_count_ = 0;
+  int deferred_floats_ = 0;
 };
 
 }  // namespace mgl::setup
