@@ -15,11 +15,53 @@
 #include "tnl/assemble.hpp"
 #include "vertex/array_fetch.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace mgl;
 
 namespace {
+
+// A draw goes down the vertex path in pieces of at most this many vertices, as
+// immediate mode does (api/begin_end.cpp), so the batch and its transformed vertices
+// stay in the cache. A multiple of every primitive's vertex count (1, 2, 3, 4), even so
+// that pieces of strips keep their winding parity.
+constexpr std::size_t kPieceVertices = 6120;
+
+// Calls piece(with_first, from, to) for each piece of a draw of `count` vertices of
+// `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Strips and
+// fans carry the vertices their next primitive shares into the next piece. Loops and
+// polygons close on their first vertex, a stippled line strip runs its pattern on
+// inside one Setup, and quads not from an index list are split according to the whole
+// batch (tnl/assemble.cpp): those stay in one piece, as do instanced draws (each
+// instance draws every primitive before the next one starts).
+template <typename Piece>
+void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool indexed, GLsizei instances,
+                    Piece&& piece) {
+  std::size_t carry = 0;  // vertices before `to` that the next piece starts with
+  bool fan = false;
+  switch (mode) {
+    case GL_POINTS:
+    case GL_LINES:
+    case GL_TRIANGLES: break;
+    case GL_QUADS:
+      if (!indexed) carry = count;
+      break;
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP: carry = 2; break;
+    case GL_LINE_STRIP: carry = ctx.enabled[GL_LINE_STIPPLE] ? count : 1; break;
+    case GL_TRIANGLE_FAN: carry = 1, fan = true; break;
+    default: carry = count; break;
+  }
+  if (instances != 1 || carry == count || count <= kPieceVertices) return piece(false, 0, count);
+  for (std::size_t from = 0;;) {
+    const bool with_first = fan && from > 0;
+    const std::size_t to = std::min(count, from + kPieceVertices - (with_first ? 1 : 0));
+    piece(with_first, from, to);
+    if (to == count) return;
+    from = to - carry;
+  }
+}
 
 // Draws the vertices of array elements index(0) .. index(count - 1), `instances` times
 // (ARB_draw_instanced without shaders: each instance is the same geometry).
@@ -29,11 +71,73 @@ void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei ins
   // Without the vertex array no vertex is specified (§ 2.8), so nothing is drawn.
   if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
   VertexBatch& b = ctx.batch;
+  for_each_piece(ctx, mode, count, indexed, instances, [&](bool with_first, std::size_t from, std::size_t to) {
+    b.clear();
+    b.mode = mode;
+    b.indexed = indexed;
+    if (with_first) fetch.append(index(0), ctx.current, b);
+    for (std::size_t k = from; k < to; ++k) fetch.append(index(k), ctx.current, b);
+    for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+  });
   b.clear();
-  b.mode = mode;
-  b.indexed = indexed;
-  for (std::size_t k = 0; k < count; ++k) fetch.append(index(k), ctx.current, b);
-  for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+}
+
+// For each array element an index list names, its vertex in the batch being filled:
+// valid where `stamp` holds the current generation. Per thread, reused.
+struct ElementSlots {
+  std::vector<std::uint32_t> slot, stamp;
+  std::uint32_t generation = 0;
+
+  // Forgets every element (a new piece); `max_index` is the largest index to come.
+  void start(std::size_t max_index) {
+    if (stamp.size() <= max_index) {
+      slot.resize(max_index + 1);
+      stamp.resize(max_index + 1, 0);
+    }
+    if (++generation == 0) {
+      std::fill(stamp.begin(), stamp.end(), 0);
+      generation = 1;
+    }
+  }
+};
+
+ElementSlots& element_slots() {
+  static thread_local ElementSlots slots;
+  return slots;
+}
+
+// Draws the vertices of array elements idx[0] .. idx[count - 1] as an indexed batch:
+// each element a piece uses is fetched, transformed and lit once however many indices
+// name it, which gives the same floats as fetching it for every index (fetch, transform
+// and lighting are functions of the element alone: arrays carry no glMaterial calls).
+// Index lists spread over a range much wider than they are long go the way of
+// glDrawArrays, one vertex per index, to keep the bookkeeping in proportion to the draw.
+void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t count, GLsizei instances) {
+  GLuint max_index = 0;
+  for (std::size_t k = 0; k < count; ++k) max_index = std::max(max_index, idx[k]);
+  if (max_index > std::max<std::size_t>(std::size_t{1} << 16, 4 * count))
+    return draw(ctx, mode, count, [idx](std::size_t k) { return std::uint64_t{idx[k]}; }, instances, true);
+  const ArrayFetch fetch(ctx.arrays);
+  if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
+  VertexBatch& b = ctx.batch;
+  ElementSlots& slots = element_slots();
+  for_each_piece(ctx, mode, count, true, instances, [&](bool with_first, std::size_t from, std::size_t to) {
+    b.clear();
+    b.mode = mode;
+    b.indexed = true;
+    slots.start(max_index);
+    const auto use = [&](GLuint i) {
+      if (slots.stamp[i] != slots.generation) {
+        slots.stamp[i] = slots.generation;
+        slots.slot[i] = static_cast<std::uint32_t>(b.size());
+        fetch.append(i, ctx.current, b);
+      }
+      b.elements.push_back(slots.slot[i]);
+    };
+    if (with_first) use(idx[0]);
+    for (std::size_t k = from; k < to; ++k) use(idx[k]);
+    for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+  });
   b.clear();
 }
 
@@ -89,9 +193,7 @@ bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indice
 
 void draw_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances = 1) {
   if (count == 0 || !gather_indices(ctx, count, type, indices)) return;
-  const GLuint* idx = ctx.element_indices.data();
-  draw(ctx, mode, static_cast<std::size_t>(count), [idx](std::size_t k) { return std::uint64_t{idx[k]}; }, instances,
-       true);
+  draw_indexed(ctx, mode, ctx.element_indices.data(), static_cast<std::size_t>(count), instances);
 }
 
 // Checks shared by every draw; false (with the error recorded) if the draw must not run.

@@ -5,24 +5,78 @@
 #include "tnl/clip.hpp"
 #include "tnl/transform.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 namespace mgl::tnl {
 
 namespace {
 
+bool finite(const glm::vec4& c) {
+  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+}
+
+// Window coordinates of the vertices that need no clipping (inside every plane, finite),
+// computed once per vertex instead of once per primitive corner: `direct[i]` marks
+// them. Per thread, reused, so a steady frame allocates nothing.
+struct WindowCache {
+  std::vector<WindowVertex> vertex;
+  std::vector<std::uint8_t> direct;
+};
+
+WindowCache& window_cache() {
+  static thread_local WindowCache cache;
+  return cache;
+}
+
+// Where the i-th vertex of the primitives is stored: in order, or through the batch's
+// elements.
+struct InOrder {
+  std::uint32_t operator()(std::size_t i) const { return static_cast<std::uint32_t>(i); }
+};
+struct ThroughElements {
+  const std::uint32_t* element;
+  std::uint32_t operator()(std::size_t i) const { return element[i]; }
+};
+
+// Positions given to the methods below count the primitives' vertices in GL's order;
+// `at_` turns them into stored vertices. Primitives whose vertices are all direct go to
+// setup with the cached window vertices; the others through the clipper, which does
+// for them what it always did (a primitive with a non-finite vertex is dropped there).
+template <typename Map>
 class Assembler {
  public:
-  Assembler(setup::Setup& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v,
-            const std::vector<std::uint8_t>& edge_flag, bool flat)
-      : setup_(setup), planes_(planes), v_(v), edge_flag_(edge_flag), flat_(flat) {}
+  Assembler(setup::Setup& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v, const WindowCache& w,
+            const std::vector<std::uint8_t>& edge_flag, bool flat, Map at)
+      : setup_(setup),
+        planes_(planes),
+        v_(v.data()),
+        w_(w.vertex.data()),
+        direct_(w.direct.data()),
+        edge_flag_(edge_flag.data()),
+        flat_(flat),
+        at_(at) {}
 
-  void point(std::size_t a) { clip_point(setup_, planes_, v_[a]); }
+  // A vertex that needs clipping is outside: the clipper would drop the point.
+  void point(std::size_t i) {
+    const std::uint32_t a = at_(i);
+    if (direct_[a]) setup_.point(w_[a]);
+  }
 
   // `restart` starts the line stipple pattern again at this segment (§ 3.4.2): at every
   // independent segment, and at the first segment of a strip or loop.
-  void line(std::size_t a, std::size_t b, bool restart) {
+  void line(std::size_t i, std::size_t j, bool restart) {
+    const std::uint32_t a = at_(i), b = at_(j);
+    if (direct_[a] & direct_[b]) {
+      if (!flat_) return setup_.line(w_[a], w_[b], restart);
+      WindowVertex wa = w_[a];
+      wa.varying = w_[b].varying;  // the second vertex provokes (table 2.2)
+      return setup_.line(wa, w_[b], restart);
+    }
     if (!flat_) return clip_line(setup_, planes_, v_[a], v_[b], restart);
     ClipVertex va = v_[a];
-    va.varying = v_[b].varying;  // the second vertex provokes (table 2.2)
+    va.varying = v_[b].varying;
     clip_line(setup_, planes_, va, v_[b], restart);
   }
 
@@ -57,21 +111,33 @@ class Assembler {
 
   // `edge[i]` flags the edge from the i-th to the next vertex of this triangle;
   // `restart` marks the first triangle of a primitive (for the stipple of its outline).
-  void emit(std::size_t a, std::size_t b, std::size_t c, std::size_t provoking, const bool edge[3], bool restart) {
+  void emit(std::size_t i, std::size_t j, std::size_t k, std::size_t provoking, const bool edge[3], bool restart) {
+    const std::uint32_t a = at_(i), b = at_(j), c = at_(k);
+    if (direct_[a] & direct_[b] & direct_[c]) {
+      if (!flat_) return setup_.triangle(w_[a], w_[b], w_[c], edge, restart);
+      // The provoking vertex's varyings (it may be a quad corner outside this triangle).
+      const auto& varying = v_[at_(provoking)].varying;
+      WindowVertex t[3] = {w_[a], w_[b], w_[c]};
+      for (WindowVertex& x : t) x.varying = varying;
+      return setup_.triangle(t[0], t[1], t[2], edge, restart);
+    }
     if (!flat_) return clip_triangle(setup_, planes_, v_[a], v_[b], v_[c], edge, restart);
     ClipVertex t[3] = {v_[a], v_[b], v_[c]};
-    for (ClipVertex& x : t) x.varying = v_[provoking].varying;
+    for (ClipVertex& x : t) x.varying = v_[at_(provoking)].varying;
     clip_triangle(setup_, planes_, t[0], t[1], t[2], edge, restart);
   }
 
-  bool flag(std::size_t i) const { return edge_flag_[i] != 0; }
+  bool flag(std::size_t i) const { return edge_flag_[at_(i)] != 0; }
 
  private:
   setup::Setup& setup_;
   const ClipPlanes& planes_;
-  const std::vector<ClipVertex>& v_;
-  const std::vector<std::uint8_t>& edge_flag_;
+  const ClipVertex* v_;
+  const WindowVertex* w_;
+  const std::uint8_t* direct_;
+  const std::uint8_t* edge_flag_;
   bool flat_;
+  Map at_;
 };
 
 // Whether Mesa's draw module would run this batch through its pipeline stages rather
@@ -84,21 +150,11 @@ bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
   return false;
 }
 
-}  // namespace
-
-void draw_batch(Context& ctx, const VertexBatch& batch) {
-  const std::size_t n = batch.size();
-  if (n == 0 || !ctx.framebuffer.attached()) return;
-  ClipPlanes planes;
-  for (int i = 0; i < kMaxUserClipPlanes; ++i)
-    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
-  transform(ctx, batch, planes, ctx.clip_vertices);
-  setup::Setup setup(ctx);
-  Assembler as(setup, planes, ctx.clip_vertices, batch.edge_flag, ctx.lighting.shade_model == GL_FLAT);
-  const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, ctx.clip_vertices);
+// The primitives of `n` vertices of `mode` (table 2.2).
+template <typename Map>
+void assemble(Assembler<Map>& as, GLenum mode, std::size_t n, bool pipeline) {
   constexpr bool kAllEdges[3] = {true, true, true};
-
-  switch (batch.mode) {
+  switch (mode) {
     case GL_POINTS:
       for (std::size_t i = 0; i < n; ++i) as.point(i);
       break;
@@ -150,6 +206,37 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
       break;
     default:
       break;
+  }
+}
+
+}  // namespace
+
+void draw_batch(Context& ctx, const VertexBatch& batch) {
+  const std::size_t n = batch.primitive_vertices();
+  if (n == 0 || !ctx.framebuffer.attached()) return;
+  ClipPlanes planes;
+  for (int i = 0; i < kMaxUserClipPlanes; ++i)
+    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
+  transform(ctx, batch, planes, ctx.clip_vertices);
+  const std::vector<ClipVertex>& v = ctx.clip_vertices;
+  setup::Setup setup(ctx);
+  // Setup::to_window, as the clipper calls it for a primitive wholly inside.
+  WindowCache& cache = window_cache();
+  cache.vertex.resize(v.size());
+  cache.direct.resize(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const bool direct = !needs_clipping(v[i]) && finite(v[i].position);
+    cache.direct[i] = direct ? 1 : 0;
+    if (direct) cache.vertex[i] = setup.to_window(v[i]);
+  }
+  const bool flat = ctx.lighting.shade_model == GL_FLAT;
+  const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, v);
+  if (batch.elements.empty()) {
+    Assembler as(setup, planes, v, cache, batch.edge_flag, flat, InOrder{});
+    assemble(as, batch.mode, n, pipeline);
+  } else {
+    Assembler as(setup, planes, v, cache, batch.edge_flag, flat, ThroughElements{batch.elements.data()});
+    assemble(as, batch.mode, n, pipeline);
   }
 }
 

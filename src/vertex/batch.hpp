@@ -41,8 +41,15 @@ struct VertexBatch {
   // The vertices came through an index list (glDrawElements and its kin). llvmpipe
   // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
   bool indexed = false;
+  // When not empty, the primitives' vertices in order, as positions in the attribute
+  // arrays above, which then hold each vertex once however often it is used: a shared
+  // vertex is transformed and lit once (glDrawElements). Empty: the vertices in order.
+  std::vector<std::uint32_t> elements;
 
+  // Vertices stored (transformed and lit).
   std::size_t size() const { return position.size(); }
+  // Vertices the primitives are assembled from.
+  std::size_t primitive_vertices() const { return elements.empty() ? position.size() : elements.size(); }
 
   [[gnu::always_inline]] void append(const glm::vec4& p, const glm::vec4& c, const glm::vec4& secondary, const glm::vec3& n,
               const glm::vec4& tex, float fog, std::uint8_t edge) {
@@ -92,6 +99,7 @@ struct VertexBatch {
     fog_coord.clear();
     edge_flag.clear();
     material_changes.clear();
+    elements.clear();
   }
 };
 

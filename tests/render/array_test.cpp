@@ -13,7 +13,8 @@ using namespace mgl;
 namespace {
 
 // The miniGL renderings of `scene` and `reference` must be identical; both checked against Mesa.
-void check_identical(const std::string& scene, const std::string& reference, const harness::SceneParams& params) {
+void check_identical(const std::string& scene, const std::string& reference, const harness::SceneParams& params,
+                     bool against_mesa = true) {
   harness::Image a, b;
   REQUIRE(harness::render(harness::Side::minigl, scene, params, {}, a));
   REQUIRE(harness::render(harness::Side::minigl, reference, params, {}, b));
@@ -28,7 +29,7 @@ void check_identical(const std::string& scene, const std::string& reference, con
   CHECK(differing == 0);
   CHECK(depth_differing == 0);
   if (differing || depth_differing) std::printf("  images: %s\n", harness::write_failure_images(scene + "-vs-immediate", a, b).c_str());
-  if (params.seed % 2) render_test::check_scene(scene, params, render_test::aliased());
+  if (against_mesa && params.seed % 2) render_test::check_scene(scene, params, render_test::aliased());
 }
 
 }  // namespace
@@ -107,4 +108,15 @@ TEST_CASE("every array type, size and stride renders what the commands render", 
 TEST_CASE("glInterleavedArrays: all 14 formats render what the commands render", "[arrays][interleaved]") {
   check_identical("arrays_interleaved", "arrays_interleaved_immediate", harness::SceneParams{350, 200, 1});
   render_test::check_scene("arrays_interleaved_immediate", harness::SceneParams{350, 200, 1}, render_test::aliased());
+}
+
+// Draws longer than a piece of the vertex path, lit, indexed with repeated elements and
+// elements past the end of the buffer (tests/scenes/piece_scenes.cpp): each vertex that
+// the indexed path transforms and lights once renders as when it is given per use.
+// Identity only: the scenes' lines and (0, 0, 0, 0) vertices are not what this is about
+// against Mesa (the other array and lighting tests check agreement).
+TEST_CASE("long lit array draws render what glBegin/glEnd renders", "[arrays][pieces]") {
+  for (unsigned seed : {1u, 2u})
+    for (const char* s : {"arrays_pieces_elements", "arrays_pieces_draw_arrays"})
+      check_identical(s, "arrays_pieces_immediate", harness::SceneParams{250, 120, seed}, false);
 }
