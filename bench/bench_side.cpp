@@ -14,6 +14,9 @@
 #include <cstddef>
 #include <vector>
 
+// Not through an include directory: the Mesa copy must not see miniGL's headers.
+#include "../src/util/large_alloc.hpp"
+
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
 #error "MGL_BENCH_SIDE (minigl or mesa) and MGL_BENCH_SIDE_NAME must be defined by the build"
 #endif
@@ -174,21 +177,30 @@ class GLSide final : public Side {
       // A mesh over the whole viewport (a saddle in depth, a random colour per grid
       // vertex shared by its neighbours), split into two triangles per cell: about
       // 2.6 pixels per triangle at 512x512 and 21 at 1920x1080.
-      std::vector<Vertex> grid;
-      grid.reserve(static_cast<std::size_t>(kGridCols + 1) * (kGridRows + 1));
-      for (int j = 0; j <= kGridRows; ++j) {
+      // Grid rows are made in order (so the generator's sequence is the grid's) and
+      // the cells of each pair of rows emitted at once: only triangles_elements, which
+      // draws from the grid itself, keeps the whole grid.
+      const bool keep_grid = workload_ == Workload::triangles_elements;
+      std::vector<Vertex> grid(static_cast<std::size_t>(keep_grid ? kGridRows + 1 : 2) * (kGridCols + 1));
+      const auto row = [&](int j) {
+        return grid.data() + static_cast<std::size_t>(keep_grid ? j : j % 2) * (kGridCols + 1);
+      };
+      const auto make_row = [&](int j) {
+        Vertex* out = row(j);
         for (int i = 0; i <= kGridCols; ++i) {
           const float x = -1.0f + 2.0f * static_cast<float>(i) / kGridCols;
           const float y = -1.0f + 2.0f * static_cast<float>(j) / kGridRows;
           const float z = 0.3f * (x * x - y * y) + 0.2f * x * y;
-          grid.push_back({rng.unit(), rng.unit(), rng.unit(), x, y, z});
+          out[i] = Vertex{rng.unit(), rng.unit(), rng.unit(), x, y, z};
         }
-      }
+      };
       vertices_.reserve(static_cast<std::size_t>(kGridCols) * kGridRows * 6);
-      auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (kGridCols + 1) + i]; };
+      make_row(0);
       for (int j = 0; j < kGridRows; ++j) {
+        make_row(j + 1);
+        const Vertex *lo = row(j), *hi = row(j + 1);
         for (int i = 0; i < kGridCols; ++i) {
-          const Vertex a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+          const Vertex a = lo[i], b = lo[i + 1], c = hi[i + 1], d = hi[i];
           vertices_.insert(vertices_.end(), {a, b, d, b, c, d});
         }
       }
@@ -429,13 +441,17 @@ class GLSide final : public Side {
   }
 
   OSMesaContext ctx_ = nullptr;
-  std::vector<std::uint8_t> buffer_;
+  // The large arrays are on huge pages where the kernel allows (util/large_alloc.hpp), on
+  // both sides alike: filling them is then not mostly page faults.
+  template <class T>
+  using Array = std::vector<T, util::LargeAllocator<T>>;
+  Array<std::uint8_t> buffer_;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
-  std::vector<Vertex> vertices_;
-  std::vector<GLuint> indices_;
+  Array<Vertex> vertices_;
+  Array<GLuint> indices_;
   GLuint buffers_[2] = {0, 0};
-  std::vector<LitVertex> lit_;
+  Array<LitVertex> lit_;
   GLuint list_ = 0;  // the display list of triangles_list
 };
 

@@ -3,8 +3,11 @@
 // and mesa-first-frame (linked with Mesa only), so each process pays exactly its own
 // library's loading and start-up; bench/run.sh measures their wall time and peak memory
 // from outside. It also prints its own split of the time from main() on, as wall time
-// and as the process's CPU time (all threads), which a loaded machine inflates less.
+// and as the process's CPU time (all threads), which a loaded machine inflates less,
+// and the page faults of each part (ru_minflt: each costs microseconds on these machines).
 #include "bench_side.hpp"
+
+#include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +28,7 @@ int main(int argc, char** argv) {
   }
   struct Stamp {
     double wall_ms, cpu_ms;
+    long faults;
   };
   const auto now = [] {
     timespec wall{}, cpu{};
@@ -33,7 +37,9 @@ int main(int argc, char** argv) {
     const auto ms = [](const timespec& t) {
       return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
     };
-    return Stamp{ms(wall), ms(cpu)};
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return Stamp{ms(wall), ms(cpu), usage.ru_minflt};
   };
 
   const Stamp t0 = now();
@@ -54,9 +60,11 @@ int main(int argc, char** argv) {
   side->destroy();
   const Stamp t4 = now();
   std::printf("%s: ms wall/CPU: context %.1f/%.1f, vertex data %.1f/%.1f, first frame %.1f/%.1f, "
-              "main to exit %.1f/%.1f%s\n",
+              "main to exit %.1f/%.1f; page faults: before main %ld, context %ld, vertex data %ld, first frame %ld, "
+              "exit %ld%s\n",
               side->name(), t1.wall_ms - t0.wall_ms, t1.cpu_ms - t0.cpu_ms, t2.wall_ms - t1.wall_ms,
               t2.cpu_ms - t1.cpu_ms, t3.wall_ms - t2.wall_ms, t3.cpu_ms - t2.cpu_ms, t4.wall_ms - t0.wall_ms,
-              t4.cpu_ms - t0.cpu_ms, error ? ", GL error" : "");
+              t4.cpu_ms - t0.cpu_ms, t0.faults, t1.faults - t0.faults, t2.faults - t1.faults, t3.faults - t2.faults,
+              t4.faults - t3.faults, error ? ", GL error" : "");
   return error ? 1 : 0;
 }

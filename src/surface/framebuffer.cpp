@@ -16,12 +16,11 @@ void Framebuffer::attach(const SurfaceConfig& config, void* external, int width,
 
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   if (external) {
-    owned_color_.clear();
-    owned_color_.shrink_to_fit();
+    owned_color_.reset(0);
     color_base_ = external;
   } else {
     if (owned_color_.size() != static_cast<std::size_t>(row_length_) * static_cast<std::size_t>(height))
-      owned_color_.assign(static_cast<std::size_t>(row_length_) * static_cast<std::size_t>(height), 0u);
+      owned_color_.reset(static_cast<std::size_t>(row_length_) * static_cast<std::size_t>(height));
     color_base_ = owned_color_.data();
   }
   auto* base = static_cast<std::uint32_t*>(color_base_);
@@ -34,9 +33,9 @@ void Framebuffer::attach(const SurfaceConfig& config, void* external, int width,
   }
   // Ancillary buffers keep their contents when the same-sized buffer is re-bound,
   // as OSMesa keeps them across OSMesaMakeCurrent.
-  if (resized || depth_.size() != (depth_bits_ ? pixels : 0)) depth_.assign(depth_bits_ ? pixels : 0, 0u);
-  if (resized || stencil_.size() != (stencil_bits_ ? pixels : 0)) stencil_.assign(stencil_bits_ ? pixels : 0, 0u);
-  if (resized || accum_.size() != (accum_bits_ ? pixels * 4 : 0)) accum_.assign(accum_bits_ ? pixels * 4 : 0, 0);
+  if (resized || depth_.size() != (depth_bits_ ? pixels : 0)) depth_.reset(depth_bits_ ? pixels : 0);
+  if (resized || stencil_.size() != (stencil_bits_ ? pixels : 0)) stencil_.reset(stencil_bits_ ? pixels : 0);
+  if (resized || accum_.size() != (accum_bits_ ? pixels * 4 : 0)) accum_.reset(accum_bits_ ? pixels * 4 : 0);
 }
 
 }  // namespace mgl

@@ -8,12 +8,15 @@
 //
 // Depth is one uint32 per pixel holding the value in the configured bit depth
 // (0 .. 2^bits - 1); stencil one byte per pixel. Both are owned, bottom-up, unpadded.
+// Owned buffers start as zeros without being written (util/large_alloc.hpp): a buffer is
+// faulted in by its first clear, on huge pages when large, and not at all if unused.
 #pragma once
+
+#include "util/large_alloc.hpp"
 
 #include <bit>
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace mgl {
 
@@ -66,10 +69,10 @@ class Framebuffer {
   void* color_base_ = nullptr;
   std::uint32_t* color_origin_ = nullptr;
   std::ptrdiff_t color_stride_ = 0;
-  std::vector<std::uint32_t> owned_color_;
-  std::vector<std::uint32_t> depth_;
-  std::vector<std::uint8_t> stencil_;
-  std::vector<std::int16_t> accum_;
+  util::ZeroedArray<std::uint32_t> owned_color_;
+  util::ZeroedArray<std::uint32_t> depth_;
+  util::ZeroedArray<std::uint8_t> stencil_;
+  util::ZeroedArray<std::int16_t> accum_;
 };
 
 // Converts a float in [0, 1] to an n-bit unsigned normalized value (n <= 23) the way
