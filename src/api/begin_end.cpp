@@ -17,10 +17,6 @@ using namespace mgl;
 
 namespace {
 
-// A multiple of every primitive's vertex count (1, 2, 3, 4) and even, so that pieces
-// of strips keep their winding parity.
-constexpr std::size_t kPieceVertices = 1020;
-
 // Vertices per primitive of the modes whose primitives share no vertex (those Mesa
 // merges across glBegin/glEnd pairs), else 0.
 std::size_t independent_size(GLenum mode) {
@@ -33,32 +29,15 @@ std::size_t independent_size(GLenum mode) {
   }
 }
 
-// Draws the batch and keeps, at its front, vertex 0 if `keep_first` and the last
-// `keep_last` vertices: those the primitives continuing past the piece still need.
-void draw_piece(Context& ctx, bool keep_first, std::size_t keep_last) {
-  tnl::draw_batch(ctx, ctx.batch);
-  ctx.batch.keep(keep_first, keep_last);
-}
-
 // The batch holds a multiple of kPieceVertices: draw it as a piece where the mode allows.
 // Vertices carried over would be lit again in the next piece, so a batch with glMaterial
 // calls in it stays whole.
 void batch_full(Context& ctx) {
   if (!ctx.batch.material_changes.empty()) return;
-  switch (ctx.batch.mode) {
-    case GL_POINTS:
-    case GL_LINES:
-    case GL_TRIANGLES:
-    case GL_QUADS: return draw_piece(ctx, false, 0);  // whole primitives only, by kPieceVertices
-    case GL_TRIANGLE_STRIP:
-    case GL_QUAD_STRIP: return draw_piece(ctx, false, 2);
-    case GL_TRIANGLE_FAN: return draw_piece(ctx, true, 1);
-    case GL_LINE_STRIP:
-      // The stipple pattern runs on along the strip inside one Setup: unsplit.
-      if (ctx.enabled[GL_LINE_STIPPLE]) return;
-      return draw_piece(ctx, false, 1);
-    default: return;  // loops and polygons close on their first vertex: unsplit
-  }
+  const api::PieceCarry carry = api::piece_carry(ctx.batch.mode, ctx.enabled[GL_LINE_STIPPLE]);
+  if (!carry.split) return;
+  tnl::draw_batch(ctx, ctx.batch);
+  ctx.batch.keep(carry.keep_first, carry.keep_last);
 }
 
 void vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
@@ -141,6 +120,21 @@ MGLAPI void APIENTRY mglEnd(void) {
     return;
   }
   api::draw_pending_vertices(*ctx);
+}
+
+api::PieceCarry api::piece_carry(GLenum mode, bool line_stipple) {
+  switch (mode) {
+    case GL_POINTS:
+    case GL_LINES:
+    case GL_TRIANGLES:
+    case GL_QUADS: return {true, false, 0};  // whole primitives only, by kPieceVertices
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP: return {true, false, 2};
+    case GL_TRIANGLE_FAN: return {true, true, 1};
+    // The stipple pattern runs on along the strip inside one Setup: unsplit.
+    case GL_LINE_STRIP: return {!line_stipple, false, 1};
+    default: return {};  // loops and polygons close on their first vertex: unsplit
+  }
 }
 
 void api::emit_vertex(Context& ctx, const glm::vec4& position) {

@@ -21,6 +21,19 @@ void draw_pending_vertices(Context& ctx);
 // glVertex and glArrayElement issue it (api/begin_end.cpp).
 void emit_vertex(Context& ctx, const glm::vec4& position);
 
+// A long glBegin/glEnd goes to the vertex path in pieces of kPieceVertices vertices
+// (a multiple of every primitive's vertex count, and even, so that pieces of strips keep
+// their winding parity). Each piece passes on to the next vertex 0 (`keep_first`) and
+// its last `keep_last` vertices: those the primitives continuing past it still need.
+// Modes that do not `split` go whole (api/begin_end.cpp; lists replay the same pieces).
+inline constexpr std::size_t kPieceVertices = 1020;
+struct PieceCarry {
+  bool split = false;
+  bool keep_first = false;
+  std::size_t keep_last = 0;
+};
+PieceCarry piece_carry(GLenum mode, bool line_stipple);
+
 // Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
 // tile bins flushed. Every read or rebinding of the framebuffer goes through here.
 inline void flush(Context& ctx) {

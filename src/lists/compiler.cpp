@@ -39,6 +39,61 @@ bool is_sentinel(const T& v) {
   return std::memcmp(&s, &v, sizeof(T)) == 0;
 }
 
+// Appends vertices [begin, end) of `from` to `to`.
+void append_range(VertexBatch& to, const VertexBatch& from, std::size_t begin, std::size_t end) {
+  const auto range = [&](auto& t, const auto& f) {
+    t.insert(t.end(), f.begin() + static_cast<std::ptrdiff_t>(begin), f.begin() + static_cast<std::ptrdiff_t>(end));
+  };
+  range(to.position, from.position);
+#define MGL_APPEND_RANGE(name, cur, vb) range(to.vb, from.vb);
+  MGL_LIST_VERTEX_ATTRIBS(MGL_APPEND_RANGE)
+#undef MGL_APPEND_RANGE
+}
+
+// Cuts a fused primitive longer than one piece into the pieces immediate mode draws it
+// in, so that replay keeps each piece's vertices in the cache as glBegin/glEnd does.
+// (Line strips stay whole: whether they split depends on the stipple at execution, and
+// the whole strip draws the same. Quads join the batch open at execution instead: see
+// execute_vertices.)
+void split_into_pieces(ListVertices& v) {
+  const VertexBatch& b = v.vertices;
+  const std::size_t n = b.size(), size = api::kPieceVertices;
+  const api::PieceCarry carry = api::piece_carry(b.mode, true);
+  if (!carry.split || b.mode == GL_QUADS || n <= size) return;
+  std::size_t next = 0;  // the first vertex in no piece yet
+  while (next < n) {
+    ListVertices::Piece p;
+    p.vertices.mode = b.mode;
+    if (next > 0) {
+      p.has_first = carry.keep_first;
+      if (p.has_first) append_range(p.vertices, b, 0, 1);
+      p.source_begin = next - carry.keep_last;
+      p.new_begin = p.vertices.size() + carry.keep_last;
+    }
+    const std::size_t end = std::min(n, next + (size - p.new_begin));
+    append_range(p.vertices, b, p.source_begin, end);
+    next = end;
+    v.pieces.push_back(std::move(p));
+  }
+  v.vertices = VertexBatch{};
+  v.vertices.mode = v.pieces.front().vertices.mode;
+}
+
+// Sets the first `count` vertices of the primitive's `member` to `value`.
+template <typename T, typename V>
+void fill_leading(ListVertices& v, std::vector<T> VertexBatch::*member, std::size_t count, const V& value) {
+  if (v.pieces.empty()) {
+    std::fill_n((v.vertices.*member).begin(), count, value);
+    return;
+  }
+  for (ListVertices::Piece& p : v.pieces) {
+    std::vector<T>& a = p.vertices.*member;
+    const std::size_t offset = p.has_first ? 1 : 0;
+    if (p.has_first) a[0] = value;
+    if (p.source_begin < count) std::fill_n(a.begin() + offset, std::min(count - p.source_begin, a.size() - offset), value);
+  }
+}
+
 void reset_shadow(ListCompiler& c) {
 #define MGL_SHADOW_RESET(name, cur, vb) set_sentinel(c.shadow.cur);
   MGL_LIST_VERTEX_ATTRIBS(MGL_SHADOW_RESET)
@@ -181,6 +236,7 @@ bool record_end() {
     cmds.pop_back();
     cmds.pop_back();
     const bool execute = ctx->lists.mode == GL_COMPILE_AND_EXECUTE;
+    split_into_pieces(*draw.vertices);
     cmds.push_back(std::move(draw));
     if (execute) run_suppressed(*ctx, [] { mglEnd(); });
     return true;
@@ -221,11 +277,10 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     mglEnd();
     return;
   }
-  VertexBatch& b = v.vertices;
 #define MGL_FILL_INHERITED(name, cur, vb)                                                                    \
   if (v.inherited_##name > 0 &&                                                                         \
       (!v.filled_##name || std::memcmp(&v.filled_value_##name, &ctx.current.cur, sizeof ctx.current.cur) != 0)) { \
-    std::fill_n(b.vb.begin(), v.inherited_##name, ctx.current.cur);                                     \
+    fill_leading(v, &VertexBatch::vb, v.inherited_##name, ctx.current.cur);                            \
     v.filled_##name = true;                                                                             \
     v.filled_value_##name = ctx.current.cur;                                                            \
   }
@@ -235,13 +290,11 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     // After the immediate-mode vertices still pending (a new glBegin of another batch
     // would draw them first).
     if (ctx.batch_pending) api::draw_pending_vertices(ctx);
-    tnl::draw_batch(ctx, b);
+    if (v.pieces.empty()) tnl::draw_batch(ctx, v.vertices);
+    for (const ListVertices::Piece& p : v.pieces) tnl::draw_batch(ctx, p.vertices);
   } else if (ctx.inside_begin_end()) {
-    VertexBatch& to = ctx.batch;
-    to.position.insert(to.position.end(), b.position.begin(), b.position.end());
-#define MGL_APPEND(name, cur, vb) to.vb.insert(to.vb.end(), b.vb.begin(), b.vb.end());
-    MGL_LIST_VERTEX_ATTRIBS(MGL_APPEND)
-#undef MGL_APPEND
+    if (v.pieces.empty()) append_range(ctx.batch, v.vertices, 0, v.vertices.size());
+    for (const ListVertices::Piece& p : v.pieces) append_range(ctx.batch, p.vertices, p.new_begin, p.vertices.size());
   }
 #define MGL_SET_FINAL(name, cur, vb) \
   if (v.defined_##name) ctx.current.cur = v.final_current.cur;

@@ -24,6 +24,18 @@ namespace mgl {
 
 struct ListVertices {
   VertexBatch vertices;
+  // A fused glBegin/glEnd longer than one piece is stored as the pieces immediate mode
+  // draws it in (api::piece_carry), ready to replay without copying; `vertices` is then
+  // empty. A piece holds vertex 0 first if `has_first`, then vertices source_begin,
+  // source_begin + 1, … of the primitive; those from `new_begin` on are not carried over
+  // from the previous piece.
+  struct Piece {
+    VertexBatch vertices;
+    bool has_first = false;
+    std::size_t source_begin = 0;
+    std::size_t new_begin = 0;
+  };
+  std::vector<Piece> pieces;
   // Per attribute: how many leading vertices take the current value at execution, and
   // whether the run set the attribute (its last value then becomes current).
 // The inherited vertices hold the value of the last execution (`filled_`), so a list

@@ -38,6 +38,7 @@ TEST_CASE("lists_primitives", "[lists]") { check_list_scene("lists_primitives");
 TEST_CASE("lists_inherit", "[lists]") { check_list_scene("lists_inherit"); }
 TEST_CASE("lists_attrib", "[lists]") { check_list_scene("lists_attrib"); }
 TEST_CASE("lists_lighting", "[lists]") { check_list_scene("lists_lighting"); }
+TEST_CASE("lists_long", "[lists]") { check_list_scene("lists_long"); }
 TEST_CASE("lists_arrays", "[lists]") { check_list_scene("lists_arrays"); }
 TEST_CASE("lists_mesa_departs", "[lists]") {
   check_list_scene("lists_mesa_departs", false);

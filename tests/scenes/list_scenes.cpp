@@ -275,6 +275,50 @@ MGL_SCENE(lists_attrib, "glPushAttrib/glPopAttrib and depth, cull and scissor st
   L.call(20);
 }
 
+namespace {
+
+// A primitive of `mode` with `n` vertices (several of immediate mode's pieces of 1,020)
+// inside the cell (x0, y0, size): spirals, zigzag bands and circles. `hue` colours every
+// vertex; without it the vertices take the colour current when the list runs; with
+// `late` the colour is first set at vertex `late`.
+void long_primitive(GLenum mode, int n, float x0, float y0, float size, bool hue, int late = -1) {
+  glBegin(mode);
+  for (int k = 0; k < n; ++k) {
+    const float t = static_cast<float>(k) / static_cast<float>(n);
+    if (hue || k == late) hue_color(3.0f * t);
+    float x = 0.5f, y = 0.5f;
+    switch (mode) {
+      case GL_TRIANGLE_STRIP:
+      case GL_QUAD_STRIP:
+        // A band folded into rows: 250 vertices a row.
+        x = 0.02f + 0.96f * static_cast<float>((k / 2) % 125) / 124.0f;
+        y = 0.03f + 0.09f * static_cast<float>(k / 250) + (k % 2 ? 0.07f : 0.0f);
+        break;
+      case GL_TRIANGLE_FAN:
+      case GL_POLYGON:
+      case GL_LINE_LOOP:
+        if (k == 0 && mode == GL_TRIANGLE_FAN) break;  // the centre
+        x = 0.5f + 0.48f * std::cos(6.2831853f * t);
+        y = 0.5f + 0.48f * std::sin(6.2831853f * t);
+        break;
+      default: {
+        // A spiral; independent primitives get small shapes along it.
+        const float r = 0.05f + 0.43f * t, a = 40.0f * t;
+        x = 0.5f + r * std::cos(a) + (mode == GL_POINTS ? 0.0f : 0.03f * static_cast<float>(k % 3 == 1));
+        y = 0.5f + r * std::sin(a) + (mode == GL_QUADS ? 0.03f * static_cast<float>(k % 4 >= 2) : 0.03f * static_cast<float>(k % 3 == 2));
+        break;
+      }
+    }
+    glVertex2f(x0 + x * size, y0 + y * size);
+  }
+  glEnd();
+}
+
+constexpr GLenum kLongModes[] = {GL_POINTS,         GL_LINES,        GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES,
+                                 GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,     GL_QUAD_STRIP, GL_POLYGON};
+
+}  // namespace
+
 // Display lists where Mesa 22.3 departs from the specification (tests/render/
 // expected-differences.txt, lists-where-mesa-departs); the render test holds miniGL's
 // lists to its direct calls and compares the direct calls with Mesa:
@@ -316,6 +360,24 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
     L.call(200 + m);
   }
   glPointSize(1.0f);
+  // The same with thousands of vertices: the colour first set at vertex 1,500, so the
+  // inherited vertices span immediate mode's pieces; and a long list called between
+  // glBegin and glEnd.
+  for (GLuint m = 0; m < 10; ++m) {
+    const float x0 = (0.02f + 0.2f * static_cast<float>(m % 5)) * w, y0 = (0.05f + 0.32f * static_cast<float>(m / 5)) * h;
+    L.define(230 + m, [=] { long_primitive(kLongModes[m], 2600, x0, y0, 0.15f * h, false, 1500); });
+    glColor3f(0.2f, 0.3f * static_cast<float>(m % 3), 1.0f);
+    L.call(230 + m);
+  }
+  L.define(240, [=] { long_primitive(GL_TRIANGLE_FAN, 2600, 0.8f * w, 0.75f * h, 0.15f * h, false); });
+  L.define(241, [=] { long_primitive(GL_TRIANGLES, 2600, 0.6f * w, 0.75f * h, 0.15f * h, true); });
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2f(0.75f * w, 0.7f * h);
+  L.call(240);
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  L.call(241);
+  glEnd();
 
   // glBegin in list 210; list 212 adds a vertex, calls list 211 for the second, sets
   // the edge flag of the third and ends the polygon.
@@ -442,6 +504,45 @@ MGL_SCENE(lists_lighting, "Lights, light model, materials (also inside glBegin/g
   }
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
+}
+
+
+// Compiled primitives longer than immediate mode's pieces, in every mode: coloured per
+// vertex, and without colour (every vertex takes the current colour, which changes
+// between calls; a fan's centre is in every piece), smooth and flat, and called between
+// glBegin and glEnd of the same mode (the list's glBegin fails, its vertices join).
+// Not line loops and quads: Mesa 22.3 draws long ones differently in its lists than
+// directly (a line loop's closing, the colours of quads) and long flat quads differently
+// from miniGL; they are in lists_mesa_departs, where miniGL's lists are held to its
+// direct calls only.
+MGL_SCENE(lists_long, "Primitives of thousands of vertices in lists, per-vertex and inherited colours, smooth and flat") {
+  Lists L(p);
+  pixel_projection(p.width, p.height);
+  clear_to(0.05f, 0.05f, 0.05f);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  const float size = std::min(0.12f * w, 0.23f * h);
+  const auto skip = [](GLuint m) { return kLongModes[m] == GL_LINE_LOOP || kLongModes[m] == GL_QUADS; };
+  for (GLuint m = 0, column = 0; m < 10; ++m) {
+    if (skip(m)) continue;
+    const float x0 = (0.005f + 0.124f * static_cast<float>(column++)) * w, y0 = 0.01f * h;
+    L.define(500 + m, [=] { long_primitive(kLongModes[m], 2600, x0, y0, size, true); });
+    L.define(520 + m, [=] { long_primitive(kLongModes[m], 2600, x0, 0.0f, size, false); });
+  }
+  for (GLuint m = 0; m < 10; ++m)
+    if (!skip(m)) L.call(500 + m);
+  for (int row = 1; row < 4; ++row) {
+    glLoadIdentity();
+    glTranslatef(0.0f, (0.01f + 0.24f * static_cast<float>(row)) * h, 0.0f);
+    if (row == 3) glShadeModel(GL_FLAT);
+    for (GLuint m = 0; m < 10; ++m) {
+      if (skip(m)) continue;
+      glColor3f(0.3f * static_cast<float>(row), 1.0f - 0.1f * static_cast<float>(m), 0.5f);
+      L.call(row == 2 ? 520 + m : 500 + m);
+      if (row == 1) L.call(520 + m);
+    }
+    glShadeModel(GL_SMOOTH);
+  }
+  glLoadIdentity();
 }
 
 // glDrawArrays, glDrawElements and glArrayElement in lists (§ 5.4): the arrays are read
