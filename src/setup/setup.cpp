@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <new>
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -40,6 +42,16 @@ std::int64_t round_even(float v) {
 }
 
 std::int64_t snap(float coord) { return round_even((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
+
+// floor() of a snappable coordinate, without a library call on baseline x86-64.
+int floor_int(float x) {
+  const int t = static_cast<int>(x);
+  return t - (x < static_cast<float>(t) ? 1 : 0);
+}
+
+std::int64_t signed_area(const FixedCorner p[3]) {
+  return (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+}
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -188,6 +200,8 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   for (int k = 0; k < kVaryingCount; ++k)
     if (varying_used(state_, k)) used_varyings_[static_cast<std::size_t>(used_varying_count_++)] = k;
   deferred_floats_ = deferred_floats(state_);
+  defer_whole_ = !state_.flat_shading && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
+                 !polygon_smooth_;
 }
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
@@ -264,11 +278,27 @@ float Setup::polygon_offset(const WindowVertex* v[3]) const {
   return std::isfinite(offset) ? offset : 0.0f;
 }
 
+namespace {
+const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState& state, int height,
+                                                   raster::EdgePrimitive& prim);
+}  // namespace
+
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};
   for (const WindowVertex* w : v)
     if (!snappable(w->x, w->y_down)) return;
+  if (defer_whole_) {
+    // Pixel bounds that contain gl_bounds' (snapping moves a corner by half a pixel
+    // and less than a step of 1/256): when they lie in one tile, the edges are not
+    // needed for binning and the workers do everything from snapping on.
+    const float min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
+    const float min_y = std::min({v0.y_down, v1.y_down, v2.y_down}), max_y = std::max({v0.y_down, v1.y_down, v2.y_down});
+    const int height = fb_.height();
+    const raster::Rect bounds{floor_int(min_x) - 1, height - (floor_int(max_y) + 2), floor_int(max_x) + 2,
+                              height - (floor_int(min_y) - 1)};
+    if (backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
+  }
   // Facing (§ 3.5.1) from the sign of the snapped area, as llvmpipe culls; a positive
   // area in this y-down form is counter-clockwise in GL's window space.
   FixedCorner p[3];
@@ -321,7 +351,7 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
 
 std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]) {
   for (int i = 0; i < 3; ++i) p[i] = {snap(v[i]->x), snap(v[i]->y_down)};
-  return (p[0].x - p[1].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[0].y - p[1].y);
+  return signed_area(p);
 }
 
 namespace {
@@ -402,6 +432,59 @@ const raster::EdgePrimitive& expand_triangle(const void* record, const raster::R
   return prim;
 }
 
+// A triangle binned as its vertices (Setup::defer_whole_triangle): then floats, for
+// each vertex in the application's order, x, y_down, z, 1/w and the used varyings.
+static_assert(offsetof(WindowVertex, y_down) == sizeof(float) && offsetof(WindowVertex, z) == 2 * sizeof(float) &&
+                  offsetof(WindowVertex, oow) == 3 * sizeof(float) &&
+                  offsetof(WindowVertex, varying) == 4 * sizeof(float),
+              "defer_whole_triangle copies a vertex's leading floats at once");
+struct WholeTriangle {
+  static constexpr std::uint32_t kStipple = 1, kCullFront = 2, kCullBack = 4, kFrontIsCcw = 8;
+  float z_offset;
+  std::uint32_t flags;
+};
+
+// Setup::triangle's facing and culling and fill_triangle's setup, on the worker. A
+// triangle that draws nothing comes back with empty bounds.
+const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState& state, int height,
+                                                   raster::EdgePrimitive& prim) {
+  const auto* t = static_cast<const WholeTriangle*>(record);
+  const float* f = reinterpret_cast<const float*>(t + 1);
+  const int stride = 4 + used_varying_count(state);
+  const float* v[3] = {f, f + stride, f + 2 * stride};
+  FixedCorner p[3];
+  for (int i = 0; i < 3; ++i) p[i] = {snap(v[i][0]), snap(v[i][1])};
+  const std::int64_t area = signed_area(p);
+  const bool front = (area > 0) == ((t->flags & WholeTriangle::kFrontIsCcw) != 0);
+  if (area == 0 || (t->flags & (front ? WholeTriangle::kCullFront : WholeTriangle::kCullBack))) {
+    prim.bounds = raster::Rect{0, 0, 0, 0};
+    return prim;
+  }
+  if (area < 0) {
+    // llvmpipe (provoking vertex last) rotates a clockwise triangle to (v1, v0, v2).
+    std::swap(p[0], p[1]);
+    std::swap(v[0], v[1]);
+  }
+  triangle_edges(p, height, prim);
+  prim.polygon_stipple = (t->flags & WholeTriangle::kStipple) != 0;
+  prim.coverage.kind = raster::CoverageKind::none;
+  raster::Interpolants& in = prim.interp;
+  const PlaneSetup plane(v[0][0], v[0][1], v[1][0], v[1][1], v[2][0], v[2][1]);
+  in.z = plane(v[0][2], v[1][2], v[2][2]);
+  in.z_offset = t->z_offset;
+  in.oow = plane(v[0][3], v[1][3], v[2][3]);
+  int j = 4;
+  for (int k = 0; k < kVaryingCount; ++k) {
+    if (!varying_used(state, k)) {
+      in.varying[k] = constant_plane(0.0f);
+      continue;
+    }
+    in.varying[k] = plane(v[0][j] * v[0][3], v[1][j] * v[1][3], v[2][j] * v[2][3]);
+    ++j;
+  }
+  return prim;
+}
+
 }  // namespace
 
 void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
@@ -440,6 +523,41 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
     for (std::size_t k = 0; k < 4; ++k)
       cv.coord[k] = plane((*coord[0])[k] * w(0), (*coord[1])[k] * w(1), (*coord[2])[k] * w(2));
   }
+}
+
+// A smooth-shaded triangle filled on both faces, binned as its vertices: the workers
+// snap it, cull it and set it up (expand_whole_triangle), exactly as triangle() and
+// fill_triangle() would have.
+void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds) {
+  const WindowVertex* pv[3] = {v[0], v[1], v[2]};
+  const float z_offset = offset_fill_ ? polygon_offset(pv) : 0.0f;
+  const int stride = 4 + used_varying_count_;
+  const std::size_t bytes = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * stride);
+  const auto write = [&](void* record) {
+    auto* t = new (record) WholeTriangle;
+    t->z_offset = z_offset;
+    t->flags = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
+               (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u);
+    float* f = reinterpret_cast<float*>(t + 1);
+    // x, y_down, z, 1/w and the varyings up to the secondary colour are consecutive
+    // in WindowVertex; the secondary colour follows when used, then the rest.
+    constexpr std::size_t lead = 4 + kVaryingSecondaryR, secondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
+    constexpr std::size_t tail = kVaryingCount - (kVaryingSecondaryB + 1);
+    for (int i = 0; i < 3; ++i) {
+      std::memcpy(f, &v[i]->x, sizeof(float) * lead);
+      f += lead;
+      if (state_.color_sum) {
+        std::memcpy(f, &v[i]->varying[kVaryingSecondaryR], sizeof(float) * secondary);
+        f += secondary;
+      }
+      if constexpr (tail > 0) {
+        std::memcpy(f, &v[i]->varying[kVaryingSecondaryB + 1], sizeof(float) * tail);
+        f += tail;
+      }
+    }
+  };
+  use_slot();
+  bins_.add_record(slot_, bounds, nullptr, 3, bytes, &expand_whole_triangle, write);
 }
 
 // Smooth polygons keep their setup here (the coverage widening needs the edges);

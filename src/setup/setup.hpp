@@ -77,6 +77,7 @@ class Setup {
   // The rest of triangle() once the facing is known and the face's colours chosen.
   void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
                       const bool edge[3], bool restart_stipple);
+  void defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
@@ -114,6 +115,7 @@ class Setup {
   std::array<int, kVaryingCount> used_varyings_{};
   int used_varying_count_ = 0;
   int deferred_floats_ = 0;
+  bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
 };
 
 }  // namespace mgl::setup
