@@ -2,18 +2,50 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
 #include <vector>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace mgl::backend {
 
 namespace {
 
 constexpr int kMaxThreads = 64;
+
+// How long a thread that waits for work (a worker for the next job, a caller for the
+// last tasks of its job) polls before it sleeps on a condition variable. Waking a
+// sleeping thread costs tens of microseconds in a VM (a futex, the scheduler, an
+// interrupt), and the next set of bins usually arrives sooner than that.
+constexpr auto kSpin = std::chrono::microseconds(100);
+
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+// Polls done() for up to kSpin; returns whether it became true.
+template <class Done>
+bool spin_until(Done&& done) {
+  const auto deadline = std::chrono::steady_clock::now() + kSpin;
+  for (;;) {
+    for (int i = 0; i < 16; ++i) {
+      if (done()) return true;
+      relax();
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return done();
+    // On a loaded machine the poller gives way to whatever else can run, the
+    // application's thread of this process among them.
+    std::this_thread::yield();
+  }
+}
 
 std::atomic<int> g_default_threads{0};
 
@@ -37,7 +69,8 @@ int environment_threads() {
 // previous one, claiming its remaining tasks on the publishing thread. Whoever waits
 // for a job claims its remaining tasks too and then waits only for tasks still running,
 // not for workers that have not woken yet (on a loaded machine that may take
-// milliseconds).
+// milliseconds). Waiting threads poll for a while before they sleep (kSpin), and
+// notifications are only sent when someone sleeps.
 class Pool {
  public:
   ~Pool() {
@@ -67,6 +100,8 @@ class Pool {
       wanted_ = workers;
       generation = ++generation_;
       next_.store(generation << 32, std::memory_order_release);
+      published_.store(generation, std::memory_order_release);
+      if (sleepers_ == 0) return generation;
     }
     wake_.notify_all();
     return generation;
@@ -85,8 +120,13 @@ class Pool {
       count = count_;
     }
     claim(ticket, job, data, count);
+    // A count reached under a later generation is fine too: a job starts only once the
+    // previous one is complete.
+    if (spin_until([&] { return done_count_.load(std::memory_order_acquire) == count; })) return;
     std::unique_lock lock(mutex_);
+    ++waiters_;
     done_.wait(lock, [&] { return generation_ != ticket || done_count_.load(std::memory_order_acquire) == count; });
+    --waiters_;
   }
 
  private:
@@ -105,7 +145,7 @@ class Pool {
       job(data, static_cast<int>(word & 0xFFFFFFFFu));
       if (done_count_.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
         std::lock_guard lock(mutex_);
-        done_.notify_all();
+        if (waiters_ > 0) done_.notify_all();
       }
       word = next_.load(std::memory_order_acquire);
     }
@@ -115,7 +155,17 @@ class Pool {
     std::uint64_t seen = 0;
     std::unique_lock lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [&] { return stop_ || (generation_ != seen && index < wanted_); });
+      const auto ready = [&] { return stop_ || (generation_ != seen && index < wanted_); };
+      if (!ready()) {
+        lock.unlock();
+        spin_until([&] { return published_.load(std::memory_order_acquire) != seen; });
+        lock.lock();
+        if (!ready()) {
+          ++sleepers_;
+          wake_.wait(lock, ready);
+          --sleepers_;
+        }
+      }
       if (stop_) return;
       seen = generation_;
       void (*job)(void*, int) = job_;
@@ -134,6 +184,8 @@ class Pool {
   bool stop_ = false;
   std::uint64_t generation_ = 0;  // of the current (or last) job; 0 before the first
   int wanted_ = 0;
+  int sleepers_ = 0, waiters_ = 0;  // threads asleep on wake_ and on done_
+  std::atomic<std::uint64_t> published_{0};  // generation_, for polling without the mutex
   // The current job, written and read under mutex_.
   void (*job_)(void*, int) = nullptr;
   void* data_ = nullptr;
