@@ -1,4 +1,5 @@
-// The binned, deferred back end (issue #4). Setup appends each EdgePrimitive to the
+// The binned, deferred back end (issue #4). Setup appends each primitive, as a record
+// the workers expand into an EdgePrimitive (or as the EdgePrimitive itself), to the
 // bins of the screen tiles it touches, glClear appends a clear command to the bins it
 // covers, and nothing is drawn until a flush point (glFinish, glFlush, glReadPixels, any
 // read or rebinding of the framebuffer, context destruction, or the bins' memory limit).
