@@ -53,7 +53,9 @@ class Capabilities {
   // Index of a capability, or nothing if `cap` is not one (GL_INVALID_ENUM). A switch,
   // not a chain of comparisons: it compiles to a table or a binary search, and a constant
   // `cap` (the per-vertex GL_COLOR_MATERIAL check of glColor) folds to a constant index.
-  static constexpr std::optional<std::size_t> index(GLenum cap) {
+  // Folding needs the switch inlined, which GCC's size heuristics refuse for 60 cases
+  // (it stayed a call, 2-5% of immediate-mode profiles): hence always_inline.
+  [[gnu::always_inline]] static constexpr std::optional<std::size_t> index(GLenum cap) {
     switch (cap) {
 #define MGL_CAP_CASE(name, initial) \
   case name: return kIndex_##name;
@@ -63,7 +65,7 @@ class Capabilities {
     }
   }
 
-  bool operator[](GLenum cap) const {
+  [[gnu::always_inline]] bool operator[](GLenum cap) const {
     const auto i = index(cap);
     return i && enabled_[*i];
   }

@@ -7,15 +7,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 namespace mgl::tnl {
 
 namespace {
-
-bool finite(const glm::vec4& c) {
-  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
-}
 
 // Window coordinates of the vertices that need no clipping (inside every plane, finite),
 // computed once per vertex instead of once per primitive corner: `direct[i]` marks
@@ -224,10 +221,15 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   WindowCache& cache = window_cache();
   cache.vertex.resize(v.size());
   cache.direct.resize(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const bool direct = !needs_clipping(v[i]) && finite(v[i].position);
-    cache.direct[i] = direct ? 1 : 0;
-    if (direct) cache.vertex[i] = setup.to_window(v[i]);
+  WindowVertex* const window = cache.vertex.data();
+  std::uint8_t* const direct = cache.direct.data();
+  const ClipVertex* const clip = v.data();
+  for (std::size_t i = 0, count = v.size(); i < count; ++i) {
+    const bool d = !needs_clipping(clip[i]) && finite(clip[i].position);
+    direct[i] = d ? 1 : 0;
+    // Constructed in place: to_window's result is written straight into the cache (an
+    // assignment would store a temporary and copy it, stalling on store forwarding).
+    if (d) ::new (static_cast<void*>(window + i)) WindowVertex(setup.to_window(clip[i]));
   }
   const bool flat = ctx.lighting.shade_model == GL_FLAT;
   const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, v);

@@ -8,8 +8,6 @@ namespace mgl::tnl {
 
 namespace {
 
-constexpr int kViewPlanes = 6;
-constexpr int kPlaneCount = kViewPlanes + kMaxUserClipPlanes;
 // A triangle cut by every plane has at most 3 + kPlaneCount vertices.
 constexpr int kMaxPolygon = 3 + kPlaneCount;
 
@@ -22,24 +20,6 @@ float plane_distance(const ClipVertex& v, int p) {
   const float coord = c[p >> 1];
   if (p >= 4) return (p & 1) ? c.w - coord : c.w + coord;
   return (p & 1) ? c.w + coord : c.w - coord;
-}
-
-unsigned outcode(const ClipVertex& v, unsigned active) {
-  // The view planes, always active, as plane_distance() has them; NaN counts as outside.
-  const glm::vec4& c = v.position;
-  unsigned code = (!(c.w - c.x >= 0.0f) ? 1u : 0u) | (!(c.w + c.x >= 0.0f) ? 2u : 0u) |
-                  (!(c.w - c.y >= 0.0f) ? 4u : 0u) | (!(c.w + c.y >= 0.0f) ? 8u : 0u) |
-                  (!(c.w + c.z >= 0.0f) ? 16u : 0u) | (!(c.w - c.z >= 0.0f) ? 32u : 0u);
-  for (int p = kViewPlanes; p < kPlaneCount; ++p)
-    if ((active >> p) & 1u)
-      if (!(plane_distance(v, p) >= 0.0f)) code |= 1u << p;
-  return code;
-}
-
-unsigned active_planes(const ClipPlanes& planes) { return ((1u << kViewPlanes) - 1u) | (planes.user_planes << kViewPlanes); }
-
-bool finite(const glm::vec4& c) {
-  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
 }
 
 // Mesa's LINTERP: the vertex at parameter t from `from` towards `to`, every
@@ -66,8 +46,6 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
 }
 
 }  // namespace
-
-unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes) { return outcode(v, active_planes(planes)); }
 
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple) {

@@ -6,6 +6,9 @@
 
 #include "tnl/clip_vertex.hpp"
 
+#include <cmath>
+#include <cstddef>
+
 namespace mgl::setup {
 class Setup;
 }
@@ -18,9 +21,29 @@ struct ClipPlanes {
   unsigned user_planes = 0;
 };
 
+// The clipper's planes: the view volume's, then the user planes (clip.cpp has the order).
+inline constexpr int kViewPlanes = 6;
+inline constexpr int kPlaneCount = kViewPlanes + kMaxUserClipPlanes;
+
 // The outcode of a vertex (ClipVertex::clip_mask), once its clip coordinates and clip
-// distances are known.
-unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes);
+// distances are known: bit p for plane p of plane_distance() in clip.cpp, NaN counting
+// as outside. Inline: transform computes it for every vertex.
+inline unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes) {
+  const glm::vec4& c = v.position;
+  unsigned code = (!(c.w - c.x >= 0.0f) ? 1u : 0u) | (!(c.w + c.x >= 0.0f) ? 2u : 0u) |
+                  (!(c.w - c.y >= 0.0f) ? 4u : 0u) | (!(c.w + c.y >= 0.0f) ? 8u : 0u) |
+                  (!(c.w + c.z >= 0.0f) ? 16u : 0u) | (!(c.w - c.z >= 0.0f) ? 32u : 0u);
+  if (planes.user_planes != 0) [[unlikely]]
+    for (int k = 0; k < kMaxUserClipPlanes; ++k)
+      if ((planes.user_planes >> k) & 1u)
+        if (!(v.clip_distance[static_cast<std::size_t>(k)] >= 0.0f)) code |= 1u << (kViewPlanes + k);
+  return code;
+}
+
+// Whether clip coordinates are finite: primitives with a vertex that is not are dropped.
+inline bool finite(const glm::vec4& c) {
+  return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
+}
 
 // Whether a vertex lies outside the view volume or an enabled user clip plane.
 inline bool needs_clipping(const ClipVertex& v) { return v.clip_mask != 0; }
