@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE__)
+#include <immintrin.h>
+#endif
 
 namespace mgl::tnl {
 
@@ -36,6 +39,16 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
       // (NaN becomes 0).
       const glm::vec4& c = batch.color[i];
       const glm::vec4& s = batch.secondary_color[i];
+#if defined(__SSE__)
+      // clamp_unit four lanes at a time: maxps returns its second operand (0) for NaN
+      // and for -0 against +0, as clamp_unit does; the compiler branches per component.
+      const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+      const __m128 pc = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&c.r), zero), one);
+      const __m128 ps = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&s.r), zero), one);
+      _mm_storeu_ps(&v.varying[kVaryingColorR], pc);
+      _mm_storel_pi(reinterpret_cast<__m64*>(&v.varying[kVaryingSecondaryR]), ps);
+      _mm_store_ss(&v.varying[kVaryingSecondaryB], _mm_movehl_ps(ps, ps));
+#else
       v.varying[kVaryingColorR] = clamp_unit(c.r);
       v.varying[kVaryingColorG] = clamp_unit(c.g);
       v.varying[kVaryingColorB] = clamp_unit(c.b);
@@ -43,6 +56,7 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
       v.varying[kVaryingSecondaryR] = clamp_unit(s.r);
       v.varying[kVaryingSecondaryG] = clamp_unit(s.g);
       v.varying[kVaryingSecondaryB] = clamp_unit(s.b);
+#endif
     }
     v.point_size = fixed_size;
     if (!need_eye) {
