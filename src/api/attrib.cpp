@@ -6,6 +6,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/attrib_stack.hpp"
+#include "state/buffer_objects.hpp"
 
 #include <initializer_list>
 
@@ -34,6 +35,8 @@ struct AttribFrame {
 struct ClientAttribFrame {
   GLbitfield mask = 0;
   PixelStoreState pack, unpack;
+  // The arrays hold their buffer objects: one deleted while pushed stays alive here.
+  ClientArrayState arrays;
 };
 
 AttribStacks::AttribStacks() = default;
@@ -132,7 +135,21 @@ void transfer_client_groups(Context& c, ClientAttribFrame& f, GLbitfield mask, D
     transfer(d, c.pack, f.pack);
     transfer(d, c.unpack, f.unpack);
   }
-  // GL_CLIENT_VERTEX_ARRAY_BIT: the vertex-array state joins here with vertex arrays.
+  if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+    if (d == Direction::save) {
+      f.arrays = c.arrays;
+    } else {
+      // Each array gets back the object its pointer was an offset into (deleted or not,
+      // it keeps the name, and the data, it had), but the two bindings are restored by
+      // name, as Mesa's restore_array_attrib does: a buffer deleted while pushed comes
+      // back as a new, empty object of that name, as glBindBuffer creates it.
+      const auto name = [](const std::shared_ptr<BufferObject>& b) { return b ? b->name : 0u; };
+      const GLuint array_buffer = name(f.arrays.array_buffer), element_array_buffer = name(f.arrays.element_array_buffer);
+      c.arrays = f.arrays;
+      mglBindBuffer(GL_ARRAY_BUFFER, array_buffer);
+      mglBindBuffer(GL_ELEMENT_ARRAY_BUFFER, element_array_buffer);
+    }
+  }
 }
 
 }  // namespace

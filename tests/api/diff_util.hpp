@@ -254,4 +254,9 @@ void lighting_color_material(Env&);
 void lighting_normal_secondary(Env&);
 void lighting_nonfinite(Env&);
 
+// Part 9, vertex arrays and the client attribute stack (diff_arrays.cpp).
+void arrays_state_queries(Env&);
+void arrays_push_pop(Env&);
+void arrays_push_pop_deleted_buffers(Env&);
+
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
