@@ -48,7 +48,7 @@ TEST_CASE("normals: GL_NORMALIZE and GL_RESCALE_NORMAL under scaled modelviews",
 
 TEST_CASE("shapes and pipeline: torus, flat polyhedron, polygon modes, clipping, quads", "[lighting]") {
   check_all("shapes", {"lit_torus", "lit_flat_polyhedron", "lit_flat_sphere", "lit_polygon_modes", "lit_clipped",
-                       "lit_quads"});
+                       "lit_quads", "lit_many_spheres"});
 }
 
 TEST_CASE("colour sum: unlit secondary colour and lighting with GL_COLOR_SUM", "[lighting][color_sum]") {

@@ -1,7 +1,9 @@
 // The binned back end must write the same bytes whatever the number of worker threads
 // (src/backend): every registered scene is rendered by miniGL with 1, 2 and 8 threads,
 // at a size that is a whole number of tiles and at one that is not, and colour and
-// depth must be identical byte for byte.
+// depth must be identical byte for byte. The lighting scenes (lit_*, issue #6) are among
+// them, lit_many_spheres with enough triangles for several sets of bins; the test
+// requires them, so that they cannot drop out of the registry unnoticed.
 #include <catch2/catch.hpp>
 
 #include <minigl/minigl.h>
@@ -10,6 +12,7 @@
 
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 using namespace mgl;
 
@@ -42,8 +45,12 @@ TEST_CASE("the default thread count reaches new contexts", "[threads]") {
 TEST_CASE("every scene renders the same bytes with 1, 2 and 8 threads", "[threads]") {
   const auto& scenes = harness::scene_registry(harness::Side::minigl);
   REQUIRE(scenes.size() > 20);
-  std::size_t compared = 0, differing = 0;
+  std::size_t compared = 0, differing = 0, lit = 0;
+  bool many_lit = false;
   for (const harness::SceneInfo& scene : scenes) {
+    const std::string_view name = scene.name;
+    lit += name.starts_with("lit_");
+    many_lit = many_lit || name == "lit_many_spheres";
     for (const auto& [w, h] : {std::pair{256, 256}, std::pair{161, 97}}) {
       harness::SceneParams params;
       params.width = w;
@@ -66,7 +73,9 @@ TEST_CASE("every scene renders the same bytes with 1, 2 and 8 threads", "[thread
       }
     }
   }
-  std::printf("thread determinism: %zu scenes, %zu renderings compared with 1 thread, %zu differ\n",
-              scenes.size(), compared, differing);
+  std::printf("thread determinism: %zu scenes (%zu lit), %zu renderings compared with 1 thread, %zu differ\n",
+              scenes.size(), lit, compared, differing);
   CHECK(differing == 0);
+  CHECK(lit >= 30);
+  CHECK(many_lit);
 }

@@ -213,6 +213,8 @@ MGL_SCENE(lit_spot_directional, "A spot cutoff on a directional light, and a spo
   glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, dir1);
   glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 35.0f);
   glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 5.0f);
+  light_param(GL_LIGHT1, GL_DIFFUSE, 0.8f, 0.6f, 0.9f, 1.0f);
+  light_param(GL_LIGHT1, GL_SPECULAR, 0.8f, 0.8f, 0.8f, 1.0f);
   glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.3f);
   sphere(1.1f, 48, 32);
 }
@@ -564,4 +566,38 @@ MGL_SCENE(lit_quads, "Lit GL_QUADS and a lit polygon") {
     glVertex3f(std::cos(a), std::sin(a), 0.8f);
   }
   glEnd();
+}
+
+// Enough lit triangles for several sets of bins (src/backend/tiles.*), so lit primitives
+// cross the hand-offs to the worker threads; no depth test and overlapping spheres, so
+// any reordering between threads changes pixels (the thread determinism test renders
+// every scene with 1, 2 and 8 threads). The shade model changes every few spheres, so
+// the bins also see state snapshots change between sets.
+MGL_SCENE(lit_many_spheres, "40 overlapping lit spheres (23,000 triangles), two-sided, three lights, no depth test") {
+  lit_view(p, 4.0f);
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glEnable(GL_LIGHT0);
+  light_param(GL_LIGHT0, GL_POSITION, 0.6f, 0.8f, 1.0f, 0.0f);
+  glEnable(GL_LIGHT1);
+  light_param(GL_LIGHT1, GL_POSITION, -1.5f, 1.0f, 2.0f, 1.0f);
+  light_param(GL_LIGHT1, GL_DIFFUSE, 0.8f, 0.6f, 0.9f, 1.0f);
+  light_param(GL_LIGHT1, GL_SPECULAR, 0.8f, 0.8f, 0.8f, 1.0f);
+  glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.3f);
+  glEnable(GL_LIGHT2);
+  light_param(GL_LIGHT2, GL_POSITION, 0.0f, -2.0f, 2.0f, 1.0f);
+  light_param(GL_LIGHT2, GL_DIFFUSE, 0.9f, 0.9f, 0.5f, 1.0f);
+  light_param(GL_LIGHT2, GL_SPOT_DIRECTION, 0.0f, 1.0f, -1.0f, 0.0f);
+  glLightf(GL_LIGHT2, GL_SPOT_CUTOFF, 40.0f);
+  glLightf(GL_LIGHT2, GL_SPOT_EXPONENT, 3.0f);
+  shiny_material(20.0f);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  Rng rng(p.seed);
+  for (int s = 0; s < 40; ++s) {
+    glShadeModel(s % 5 == 4 ? GL_FLAT : GL_SMOOTH);
+    const float x = rng.range(-1.4f, 1.4f), y = rng.range(-1.0f, 1.0f), z = rng.range(-0.8f, 0.8f);
+    sphere(rng.range(0.25f, 0.6f), 24, 12, true, x, y, z);
+  }
 }
