@@ -63,20 +63,27 @@ void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool ind
   }
 }
 
-// Draws the vertices of array elements index(0) .. index(count - 1), `instances` times
+// Draws the vertices of array elements first .. first + count - 1, or, with `elements`,
+// of elements[0] .. elements[count - 1] (an index list), `instances` times
 // (ARB_draw_instanced without shaders: each instance is the same geometry).
-template <typename Index>
-void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei instances, bool indexed) {
+void draw(Context& ctx, GLenum mode, std::uint64_t first, const GLuint* elements, std::size_t count,
+          GLsizei instances) {
   const ArrayFetch fetch(ctx.arrays);
   // Without the vertex array no vertex is specified (§ 2.8), so nothing is drawn.
   if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
   VertexBatch& b = ctx.batch;
+  const bool indexed = elements != nullptr;
   for_each_piece(ctx, mode, count, indexed, instances, [&](bool with_first, std::size_t from, std::size_t to) {
     b.clear();
     b.mode = mode;
     b.indexed = indexed;
-    if (with_first) fetch.append(index(0), ctx.current, b);
-    for (std::size_t k = from; k < to; ++k) fetch.append(index(k), ctx.current, b);
+    if (indexed) {
+      if (with_first) fetch.append_list(elements, 1, ctx.current, b);
+      fetch.append_list(elements + from, to - from, ctx.current, b);
+    } else {
+      if (with_first) fetch.append_range(first, 1, ctx.current, b);
+      fetch.append_range(first + from, to - from, ctx.current, b);
+    }
     for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
   });
   b.clear();
@@ -87,6 +94,7 @@ void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei ins
 struct ElementSlots {
   std::vector<std::uint32_t> slot, stamp;
   std::uint32_t generation = 0;
+  std::vector<std::uint32_t> unique;  // the piece's elements, each once, in slot order
 
   // Forgets every element (a new piece); `max_index` is the largest index to come.
   void start(std::size_t max_index) {
@@ -116,7 +124,7 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
   GLuint max_index = 0;
   for (std::size_t k = 0; k < count; ++k) max_index = std::max(max_index, idx[k]);
   if (max_index > std::max<std::size_t>(std::size_t{1} << 16, 4 * count))
-    return draw(ctx, mode, count, [idx](std::size_t k) { return std::uint64_t{idx[k]}; }, instances, true);
+    return draw(ctx, mode, 0, idx, count, instances);
   const ArrayFetch fetch(ctx.arrays);
   if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
   VertexBatch& b = ctx.batch;
@@ -126,16 +134,18 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
     b.mode = mode;
     b.indexed = true;
     slots.start(max_index);
+    slots.unique.clear();
     const auto use = [&](GLuint i) {
       if (slots.stamp[i] != slots.generation) {
         slots.stamp[i] = slots.generation;
-        slots.slot[i] = static_cast<std::uint32_t>(b.size());
-        fetch.append(i, ctx.current, b);
+        slots.slot[i] = static_cast<std::uint32_t>(slots.unique.size());
+        slots.unique.push_back(i);
       }
       b.elements.push_back(slots.slot[i]);
     };
     if (with_first) use(idx[0]);
     for (std::size_t k = from; k < to; ++k) use(idx[k]);
+    fetch.append_list(slots.unique.data(), slots.unique.size(), ctx.current, b);
     for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
   });
   b.clear();
@@ -145,8 +155,7 @@ void draw_arrays(Context& ctx, GLenum mode, GLint first, GLsizei count, GLsizei 
   // Mesa accepts a negative first without an error (GL 1.5 names none); there is no
   // element before the first, so nothing is drawn.
   if (first < 0) return;
-  const std::uint64_t base = static_cast<std::uint64_t>(first);
-  draw(ctx, mode, static_cast<std::size_t>(count), [base](std::size_t k) { return base + k; }, instances, false);
+  draw(ctx, mode, static_cast<std::uint64_t>(first), nullptr, static_cast<std::size_t>(count), instances);
 }
 
 bool valid_index_type(GLenum type) {

@@ -4,6 +4,7 @@
 #include "state/context.hpp"
 #include "vertex/convert.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -56,6 +57,7 @@ ArraySource resolve(const ClientArray& a, bool normalized) {
   ArraySource s;
   if (!a.enabled) return s;
   s.read = normalized ? reader<true>(a.type, a.size) : reader<false>(a.type, a.size);
+  if (a.type == GL_FLOAT && s.read) s.float_components = a.size;
   const std::size_t element = a.element_size();
   s.stride = a.effective_stride();
   if (a.buffer) {
@@ -98,25 +100,77 @@ ArrayFetch::ArrayFetch(const ClientArrayState& a)
       secondary_color_(resolve(a.secondary_color, true)),
       fog_coord_(resolve(a.fog_coord, false)),
       edge_flag_(resolve(a.edge_flag, false)) {
-  if (edge_flag_.read) edge_flag_.read = &read_edge_flag;
+  if (edge_flag_.read) {
+    edge_flag_.read = &read_edge_flag;
+    edge_flag_.float_components = 0;
+  }
   for (int u = 0; u < kMaxTextureUnits; ++u) texcoord_[static_cast<std::size_t>(u)] = resolve(a.texcoord[static_cast<std::size_t>(u)], false);
 }
 
-void ArrayFetch::append(std::uint64_t i, const CurrentState& c, VertexBatch& b) const {
-  b.position.push_back(read4(vertex_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
-  b.color.push_back(color_.read ? read4(color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)) : c.color);
-  b.secondary_color.push_back(secondary_color_.read ? read4(secondary_color_, i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f))
-                                                   : c.secondary_color);
-  if (normal_.read) {
-    const glm::vec4 n = read4(normal_, i, glm::vec4(0.0f));
-    b.normal.emplace_back(n.x, n.y, n.z);
-  } else {
-    b.normal.push_back(c.normal);
+namespace {
+
+// Attribute `out[k]` for k < count from element index(k) of `s`, over `defaults`
+// (components the array does not give), as read() gives it; `convert` turns the four
+// floats into the attribute. Float arrays are copied inline instead of through `read`.
+template <typename T, typename Index, typename Convert>
+void fetch_attribute(const ArraySource& s, Index index, std::size_t count, const float (&defaults)[4], T* out,
+                     Convert convert) {
+  const int floats = s.float_components;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint64_t i = index(k);
+    float v[4] = {defaults[0], defaults[1], defaults[2], defaults[3]};
+    if (floats && s.valid(i))
+      std::memcpy(v, s.element(i), static_cast<std::size_t>(floats) * sizeof(float));
+    else
+      read(s, i, v);
+    out[k] = convert(v);
   }
-  b.texcoord.push_back(texcoord_[0].read ? read4(texcoord_[0], i, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)) : c.texcoord[0]);
-  b.fog_coord.push_back(fog_coord_.read ? read4(fog_coord_, i, glm::vec4(0.0f)).x : c.fog_coord);
-  b.edge_flag.push_back(edge_flag_.read ? (read4(edge_flag_, i, glm::vec4(0.0f)).x != 0.0f ? 1 : 0)
-                                        : (c.edge_flag ? 1 : 0));
+}
+
+constexpr float kDefault0001[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+constexpr float kDefault0000[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+
+glm::vec4 as_vec4(const float* v) { return glm::vec4(v[0], v[1], v[2], v[3]); }
+
+}  // namespace
+
+template <typename Index>
+void ArrayFetch::append_many(Index index, std::size_t count, const CurrentState& c, VertexBatch& b) const {
+  const std::size_t base = b.size();
+  b.position.resize(base + count);
+  b.color.resize(base + count);
+  b.secondary_color.resize(base + count);
+  b.normal.resize(base + count);
+  b.texcoord.resize(base + count);
+  b.fog_coord.resize(base + count);
+  b.edge_flag.resize(base + count);
+  const auto vec4 = [](const float* v) { return as_vec4(v); };
+  // The attribute of every vertex: from its array, or the current value.
+  const auto attribute = [&](const ArraySource& s, auto& out, const float (&defaults)[4], const auto& current,
+                             auto convert) {
+    auto* const dst = out.data() + base;
+    if (s.read)
+      fetch_attribute(s, index, count, defaults, dst, convert);
+    else
+      std::fill_n(dst, count, current);
+  };
+  attribute(vertex_, b.position, kDefault0001, glm::vec4(0.0f), vec4);
+  attribute(color_, b.color, kDefault0001, c.color, vec4);
+  attribute(secondary_color_, b.secondary_color, kDefault0001, c.secondary_color, vec4);
+  attribute(normal_, b.normal, kDefault0000, c.normal, [](const float* v) { return glm::vec3(v[0], v[1], v[2]); });
+  attribute(texcoord_[0], b.texcoord, kDefault0001, c.texcoord[0], vec4);
+  attribute(fog_coord_, b.fog_coord, kDefault0000, c.fog_coord, [](const float* v) { return v[0]; });
+  attribute(edge_flag_, b.edge_flag, kDefault0000, static_cast<std::uint8_t>(c.edge_flag ? 1 : 0),
+            [](const float* v) { return static_cast<std::uint8_t>(v[0] != 0.0f ? 1 : 0); });
+}
+
+void ArrayFetch::append_range(std::uint64_t first, std::size_t count, const CurrentState& c, VertexBatch& b) const {
+  append_many([first](std::size_t k) { return first + k; }, count, c, b);
+}
+
+void ArrayFetch::append_list(const std::uint32_t* elements, std::size_t count, const CurrentState& c,
+                             VertexBatch& b) const {
+  append_many([elements](std::size_t k) { return std::uint64_t{elements[k]}; }, count, c, b);
 }
 
 bool ArrayFetch::array_element(std::uint64_t i, CurrentState& c, glm::vec4& position) const {

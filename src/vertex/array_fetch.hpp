@@ -30,6 +30,8 @@ struct ArraySource {
   std::uint64_t count = 0;             // elements that may be read; the rest read as zero
   // Converts one element to floats; missing components are left as the caller preset them.
   void (*read)(const std::uint8_t* element, float* out) = nullptr;
+  // GL_FLOAT elements: their components (1-4), which are copied as they are.
+  int float_components = 0;
 
   bool valid(std::uint64_t i) const { return i < count; }
   const std::uint8_t* element(std::uint64_t i) const { return base + i * stride; }
@@ -43,16 +45,23 @@ class ArrayFetch {
   // Whether the vertex array is enabled: without it a draw specifies no vertices.
   bool has_vertices() const { return vertex_.read != nullptr; }
 
-  // Appends the vertex of array element `i` to `batch`, attributes of disabled arrays
-  // taken from `current` (§ 2.8: as if glArrayElement(i) were called, except that the
-  // current values are not changed).
-  void append(std::uint64_t i, const CurrentState& current, VertexBatch& batch) const;
+  // Appends the vertices of array elements first .. first + count - 1, or of
+  // elements[0 .. count - 1], to `batch`, attributes of disabled arrays taken from
+  // `current` (§ 2.8: as if glArrayElement(i) were called, except that the current
+  // values are not changed). Attribute by attribute, so each array's reader is chosen
+  // once per call, not once per vertex.
+  void append_range(std::uint64_t first, std::size_t count, const CurrentState& current, VertexBatch& batch) const;
+  void append_list(const std::uint32_t* elements, std::size_t count, const CurrentState& current,
+                   VertexBatch& batch) const;
 
   // glArrayElement(i): sets the current values from the enabled attribute arrays; returns
   // the position if the vertex array is enabled (then the caller issues the vertex).
   bool array_element(std::uint64_t i, CurrentState& current, glm::vec4& position) const;
 
  private:
+  template <typename Index>
+  void append_many(Index index, std::size_t count, const CurrentState& current, VertexBatch& batch) const;
+
   ArraySource vertex_, normal_, color_, secondary_color_, fog_coord_, edge_flag_;
   std::array<ArraySource, kMaxTextureUnits> texcoord_;  // the vertex path carries unit 0
 };
