@@ -5,9 +5,12 @@
 #include "lists/record.hpp"
 #include "tnl/assemble.hpp"
 
+#include <array>
 #include <bit>
-#include <limits>
+#include <cstdint>
 #include <cstring>
+#include <limits>
+#include <unordered_map>
 
 namespace mgl {
 
@@ -39,7 +42,7 @@ bool is_sentinel(const T& v) {
   return std::memcmp(&s, &v, sizeof(T)) == 0;
 }
 
-// Appends vertices [begin, end) of `from` to `to`.
+// Appends vertices [begin, end) of `from`'s attribute arrays to `to`.
 void append_range(VertexBatch& to, const VertexBatch& from, std::size_t begin, std::size_t end) {
   const auto range = [&](auto& t, const auto& f) {
     t.insert(t.end(), f.begin() + static_cast<std::ptrdiff_t>(begin), f.begin() + static_cast<std::ptrdiff_t>(end));
@@ -50,16 +53,84 @@ void append_range(VertexBatch& to, const VertexBatch& from, std::size_t begin, s
 #undef MGL_APPEND_RANGE
 }
 
-// Cuts a fused primitive longer than one piece into the pieces immediate mode draws it
-// in, so that replay keeps each piece's vertices in the cache as glBegin/glEnd does.
+// Appends the primitive's vertices from the `begin`-th on (through its elements, if any)
+// to `to`, which has none.
+void append_vertices(VertexBatch& to, const VertexBatch& from, std::size_t begin) {
+  if (from.elements.empty()) return append_range(to, from, begin, from.size());
+  for (std::size_t k = begin; k < from.elements.size(); ++k) append_range(to, from, from.elements[k], from.elements[k] + 1);
+}
+
+// Stores each distinct vertex of `b` (all attributes bit for bit) once and the
+// primitive's vertices as elements, so that replay transforms and lights each once,
+// as Mesa's vbo_save merges a list's identical vertices. A vertex is a function of its
+// attributes alone, so this draws the same bytes.
+void deduplicate(ListVertices::Piece& p) {
+  VertexBatch& b = p.vertices;
+  const std::size_t n = b.size();
+  if (n < 2 || !b.elements.empty()) return;
+  using Key = std::array<std::uint32_t, 21>;
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 0xCBF29CE484222325ull;
+      for (std::uint32_t w : k) h = (h ^ w) * 0x100000001B3ull;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Key, std::uint32_t, Hash> seen;
+  seen.reserve(n);
+  VertexBatch out;
+  out.mode = b.mode;
+  out.elements.reserve(n);
+  std::vector<std::uint32_t> first_use;
+  for (std::size_t k = 0; k < n; ++k) {
+    Key key{};
+    std::size_t at = 0;
+    const auto put = [&](const auto& v) {
+      std::memcpy(key.data() + at, &v, sizeof v);
+      at += (sizeof v + 3) / 4;
+    };
+    put(b.position[k]);
+#define MGL_KEY(name, cur, vb) put(b.vb[k]);
+    MGL_LIST_VERTEX_ATTRIBS(MGL_KEY)
+#undef MGL_KEY
+    const auto [it, added] = seen.try_emplace(key, static_cast<std::uint32_t>(out.size()));
+    if (added) {
+      append_range(out, b, k, k + 1);
+      first_use.push_back(static_cast<std::uint32_t>(k));
+    }
+    out.elements.push_back(it->second);
+  }
+  if (out.size() == n) return;
+  b = std::move(out);
+  p.first_use = std::move(first_use);
+}
+
+// Pieces of a compiled primitive: six of immediate mode's (api::kPieceVertices, whose
+// parity rules they keep), the size the array draws use: a piece's transformed vertices
+// stay in the cache, and more of the vertices it shares fall into one piece.
+constexpr std::size_t kListPieceVertices = 6 * api::kPieceVertices;
+
+// Cuts a fused primitive into pieces of kListPieceVertices the way immediate mode cuts
+// its own (vertices carried over as api::piece_carry says), so that replay keeps each
+// piece in the cache. Where primitives are independent of how the vertices are cut
+// (all modes but quads, whose split Mesa decides per draw), the pieces draw the same as
+// immediate mode's.
 // (Line strips stay whole: whether they split depends on the stipple at execution, and
 // the whole strip draws the same. Quads join the batch open at execution instead: see
 // execute_vertices.)
 void split_into_pieces(ListVertices& v) {
   const VertexBatch& b = v.vertices;
-  const std::size_t n = b.size(), size = api::kPieceVertices;
+  const std::size_t n = b.size(), size = kListPieceVertices;
   const api::PieceCarry carry = api::piece_carry(b.mode, true);
-  if (!carry.split || b.mode == GL_QUADS || n <= size) return;
+  if (b.mode == GL_QUADS || n == 0) return;
+  if (!carry.split || n <= size) {
+    ListVertices::Piece p;
+    p.vertices = std::move(v.vertices);
+    v.pieces.push_back(std::move(p));
+    v.vertices = VertexBatch{};
+    v.vertices.mode = v.pieces.front().vertices.mode;
+    return;
+  }
   std::size_t next = 0;  // the first vertex in no piece yet
   while (next < n) {
     ListVertices::Piece p;
@@ -89,6 +160,15 @@ void fill_leading(ListVertices& v, std::vector<T> VertexBatch::*member, std::siz
   for (ListVertices::Piece& p : v.pieces) {
     std::vector<T>& a = p.vertices.*member;
     const std::size_t offset = p.has_first ? 1 : 0;
+    if (!p.first_use.empty()) {
+      // The vertices first used before the count-th of the primitive: a prefix of the
+      // stored ones, which are in order of first use.
+      const auto source = [&](std::size_t j) { return j < offset ? std::size_t{0} : p.source_begin + (j - offset); };
+      std::size_t stored = 0;
+      while (stored < p.first_use.size() && source(p.first_use[stored]) < count) ++stored;
+      std::fill_n(a.begin(), stored, value);
+      continue;
+    }
     if (p.has_first) a[0] = value;
     if (p.source_begin < count) std::fill_n(a.begin() + offset, std::min(count - p.source_begin, a.size() - offset), value);
   }
@@ -237,6 +317,7 @@ bool record_end() {
     cmds.pop_back();
     const bool execute = ctx->lists.mode == GL_COMPILE_AND_EXECUTE;
     split_into_pieces(*draw.vertices);
+    for (ListVertices::Piece& p : draw.vertices->pieces) deduplicate(p);
     cmds.push_back(std::move(draw));
     if (execute) run_suppressed(*ctx, [] { mglEnd(); });
     return true;
@@ -293,8 +374,8 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     if (v.pieces.empty()) tnl::draw_batch(ctx, v.vertices);
     for (const ListVertices::Piece& p : v.pieces) tnl::draw_batch(ctx, p.vertices);
   } else if (ctx.inside_begin_end()) {
-    if (v.pieces.empty()) append_range(ctx.batch, v.vertices, 0, v.vertices.size());
-    for (const ListVertices::Piece& p : v.pieces) append_range(ctx.batch, p.vertices, p.new_begin, p.vertices.size());
+    if (v.pieces.empty()) append_vertices(ctx.batch, v.vertices, 0);
+    for (const ListVertices::Piece& p : v.pieces) append_vertices(ctx.batch, p.vertices, p.new_begin);
   }
 #define MGL_SET_FINAL(name, cur, vb) \
   if (v.defined_##name) ctx.current.cur = v.final_current.cur;

@@ -24,16 +24,20 @@ namespace mgl {
 
 struct ListVertices {
   VertexBatch vertices;
-  // A fused glBegin/glEnd longer than one piece is stored as the pieces immediate mode
-  // draws it in (api::piece_carry), ready to replay without copying; `vertices` is then
-  // empty. A piece holds vertex 0 first if `has_first`, then vertices source_begin,
+  // A fused glBegin/glEnd (but quads) is stored in pieces cut as immediate mode cuts its
+  // own (api::piece_carry; one piece if it does not split), ready to replay without
+  // copying; `vertices` is then empty. A piece holds vertex 0 first if `has_first`, then vertices source_begin,
   // source_begin + 1, … of the primitive; those from `new_begin` on are not carried over
   // from the previous piece.
+  // A piece's vertices may be stored once each with the primitive as elements
+  // (VertexBatch::elements); `first_use` then gives, per stored vertex, the position in
+  // the piece's primitive of its first use.
   struct Piece {
     VertexBatch vertices;
     bool has_first = false;
     std::size_t source_begin = 0;
     std::size_t new_begin = 0;
+    std::vector<std::uint32_t> first_use;
   };
   std::vector<Piece> pieces;
   // Per attribute: how many leading vertices take the current value at execution, and

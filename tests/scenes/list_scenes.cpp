@@ -277,7 +277,7 @@ MGL_SCENE(lists_attrib, "glPushAttrib/glPopAttrib and depth, cull and scissor st
 
 namespace {
 
-// A primitive of `mode` with `n` vertices (several of immediate mode's pieces of 1,020)
+// A primitive of `mode` with `n` vertices (more than one of a list's pieces of 6,120)
 // inside the cell (x0, y0, size): spirals, zigzag bands and circles. `hue` colours every
 // vertex; without it the vertices take the colour current when the list runs; with
 // `late` the colour is first set at vertex `late`.
@@ -290,10 +290,13 @@ void long_primitive(GLenum mode, int n, float x0, float y0, float size, bool hue
     switch (mode) {
       case GL_TRIANGLE_STRIP:
       case GL_QUAD_STRIP:
-        // A band folded into rows: 250 vertices a row.
+      {
+        // A band folded into rows of 250 vertices.
+        const float row = 0.94f / static_cast<float>((n + 249) / 250);
         x = 0.02f + 0.96f * static_cast<float>((k / 2) % 125) / 124.0f;
-        y = 0.03f + 0.09f * static_cast<float>(k / 250) + (k % 2 ? 0.07f : 0.0f);
+        y = 0.03f + row * static_cast<float>(k / 250) + (k % 2 ? 0.8f * row : 0.0f);
         break;
+      }
       case GL_TRIANGLE_FAN:
       case GL_POLYGON:
       case GL_LINE_LOOP:
@@ -311,6 +314,26 @@ void long_primitive(GLenum mode, int n, float x0, float y0, float size, bool hue
     }
     glVertex2f(x0 + x * size, y0 + y * size);
   }
+  glEnd();
+}
+
+// A grid of cols x rows cells in the cell (x0, y0, size), two triangles each: every
+// inner grid vertex is issued six times (a list stores it once). Colours as above, per
+// grid vertex.
+void grid_triangles(int cols, int rows, float x0, float y0, float size, bool hue, int late = -1) {
+  glBegin(GL_TRIANGLES);
+  int k = 0;
+  const auto vertex = [&](int i, int j) {
+    if (hue || k == late) hue_color(static_cast<float>(i * 7 + j * 3) / static_cast<float>(cols + rows));
+    ++k;
+    glVertex2f(x0 + size * static_cast<float>(i) / static_cast<float>(cols),
+               y0 + size * static_cast<float>(j) / static_cast<float>(rows));
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      vertex(i, j), vertex(i + 1, j), vertex(i, j + 1);
+      vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1);
+    }
   glEnd();
 }
 
@@ -360,17 +383,20 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
     L.call(200 + m);
   }
   glPointSize(1.0f);
-  // The same with thousands of vertices: the colour first set at vertex 1,500, so the
-  // inherited vertices span immediate mode's pieces; and a long list called between
-  // glBegin and glEnd.
+  // The same with thousands of vertices: the colour first set at vertex 6,200, so the
+  // inherited vertices span the list's pieces; and long lists called between glBegin and
+  // glEnd.
   for (GLuint m = 0; m < 10; ++m) {
     const float x0 = (0.02f + 0.2f * static_cast<float>(m % 5)) * w, y0 = (0.05f + 0.32f * static_cast<float>(m / 5)) * h;
-    L.define(230 + m, [=] { long_primitive(kLongModes[m], 2600, x0, y0, 0.15f * h, false, 1500); });
+    L.define(230 + m, [=] { long_primitive(kLongModes[m], 6500, x0, y0, 0.15f * h, false, 6200); });
     glColor3f(0.2f, 0.3f * static_cast<float>(m % 3), 1.0f);
     L.call(230 + m);
   }
-  L.define(240, [=] { long_primitive(GL_TRIANGLE_FAN, 2600, 0.8f * w, 0.75f * h, 0.15f * h, false); });
-  L.define(241, [=] { long_primitive(GL_TRIANGLES, 2600, 0.6f * w, 0.75f * h, 0.15f * h, true); });
+  L.define(242, [=] { grid_triangles(40, 30, 0.4f * w, 0.72f * h, 0.15f * h, false, 6500); });
+  glColor3f(0.9f, 0.9f, 0.2f);
+  L.call(242);
+  L.define(240, [=] { long_primitive(GL_TRIANGLE_FAN, 6500, 0.8f * w, 0.75f * h, 0.15f * h, false); });
+  L.define(241, [=] { long_primitive(GL_TRIANGLES, 6500, 0.6f * w, 0.75f * h, 0.15f * h, true); });
   glBegin(GL_TRIANGLE_FAN);
   glVertex2f(0.75f * w, 0.7f * h);
   L.call(240);
@@ -525,8 +551,8 @@ MGL_SCENE(lists_long, "Primitives of thousands of vertices in lists, per-vertex 
   for (GLuint m = 0, column = 0; m < 10; ++m) {
     if (skip(m)) continue;
     const float x0 = (0.005f + 0.124f * static_cast<float>(column++)) * w, y0 = 0.01f * h;
-    L.define(500 + m, [=] { long_primitive(kLongModes[m], 2600, x0, y0, size, true); });
-    L.define(520 + m, [=] { long_primitive(kLongModes[m], 2600, x0, 0.0f, size, false); });
+    L.define(500 + m, [=] { long_primitive(kLongModes[m], 6500, x0, y0, size, true); });
+    L.define(520 + m, [=] { long_primitive(kLongModes[m], 6500, x0, 0.0f, size, false); });
   }
   for (GLuint m = 0; m < 10; ++m)
     if (!skip(m)) L.call(500 + m);
@@ -542,6 +568,20 @@ MGL_SCENE(lists_long, "Primitives of thousands of vertices in lists, per-vertex 
     }
     glShadeModel(GL_SMOOTH);
   }
+  // Meshes whose vertices repeat, 7,200 vertices of 1,281 distinct: coloured per grid
+  // vertex, and without colour (smooth, then flat).
+  glLoadIdentity();
+  L.define(540, [=] { grid_triangles(40, 30, 0.0f, 0.0f, size, true); });
+  L.define(541, [=] { grid_triangles(40, 30, 0.0f, 0.0f, size, false); });
+  // Over the last column's polygons.
+  for (int row = 0; row < 4; ++row) {
+    glColor3f(0.2f * static_cast<float>(row), 0.7f, 0.3f);
+    if (row == 3) glShadeModel(GL_FLAT);
+    glLoadIdentity();
+    glTranslatef(0.997f * w - size, (0.01f + 0.24f * static_cast<float>(row)) * h, 0.0f);
+    L.call(row % 2 ? 541 : 540);
+  }
+  glShadeModel(GL_SMOOTH);
   glLoadIdentity();
 }
 
