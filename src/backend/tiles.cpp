@@ -104,7 +104,7 @@ void* TileBins::bin_record(std::uint32_t slot, const raster::Rect& bounds, const
     if (!binned) return nullptr;
   }
   // The arena holds the limit and one record more, so a record never moves.
-  if (!c.arena) c.arena.reset(new std::uint64_t[(kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8]);
+  if (!c.arena) c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
   const std::size_t words = kHeaderWords + (bytes + 7) / 8;
   std::uint64_t* at = c.arena.get() + c.used;
   new (at) RecordHeader{expand, slot, static_cast<std::uint32_t>(words)};

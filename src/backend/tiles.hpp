@@ -104,7 +104,7 @@ class TileBins {
   struct Commands {
     TileBins* owner = nullptr;
     std::vector<StateSlot> states;
-    std::unique_ptr<std::uint64_t[]> arena;  // records, allocated on first use, never touched ahead
+    util::ZeroedArray<std::uint64_t> arena;  // records, allocated on first use, never touched ahead
     std::size_t used = 0;                    // words of arena
     std::vector<ClearCommand> clears;
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major

@@ -10,9 +10,12 @@
 // aligned to a huge page. Its length is rounded up to whole huge pages when that adds at
 // most kLargeBytes (so a 1 MiB depth buffer takes one huge page: one fault instead of
 // 256, for 1 MiB more resident memory); otherwise the whole huge pages inside it are
-// huge and the tail has small pages. Smaller requests go to the heap. Mapped
-// memory reads as zeros and costs nothing until touched, so ZeroedArray needs no memset
-// and pages that a frame does not use (a stencil buffer nobody clears) are never faulted.
+// huge and the tail has small pages. ZeroedArray also puts medium requests (from
+// kMediumBytes up to kLargeBytes: the bins' arenas) side by side in shared huge pages,
+// so the two arenas of a context's bins cost one fault, not 256. Smaller requests go to
+// the heap. Mapped memory reads as zeros and costs nothing until touched, so ZeroedArray
+// needs no memset and pages that a frame does not use (a stencil buffer nobody clears)
+// are never faulted.
 //
 // Header-only on purpose: the benchmarks use it on both sides (miniGL's and Mesa's)
 // without linking miniGL.
@@ -21,8 +24,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <new>
 #include <utility>
+#include <vector>
 
 #include <sys/mman.h>
 
@@ -30,6 +35,7 @@ namespace mgl::util {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 inline constexpr std::size_t kLargeBytes = std::size_t{1} << 20;
+inline constexpr std::size_t kMediumBytes = std::size_t{256} << 10;
 
 // The mapping's length for a large request.
 constexpr std::size_t large_mapping_length(std::size_t bytes) {
@@ -61,6 +67,58 @@ inline void unmap_large(void* p, std::size_t bytes) noexcept {
   if (p) munmap(p, large_mapping_length(bytes));
 }
 
+// Medium blocks, carved in order from huge-page slabs of kHugePageBytes. Space is never
+// reused within a slab, so every block is fresh zeros; a slab is unmapped when its last
+// block is freed. The waste is bounded: a slab holds at least two blocks.
+class MediumSlabs {
+ public:
+  static MediumSlabs& instance() {
+    static MediumSlabs slabs;
+    return slabs;
+  }
+
+  void* allocate(std::size_t bytes) noexcept {
+    bytes = (bytes + 4095) & ~std::size_t{4095};
+    std::lock_guard lock(mutex_);
+    if (slabs_.empty() || kHugePageBytes - slabs_.back().used < bytes) {
+      void* base = map_large(kHugePageBytes);
+      if (!base) return nullptr;
+      try {
+        slabs_.push_back(Slab{static_cast<char*>(base), 0, 0});
+      } catch (...) {
+        unmap_large(base, kHugePageBytes);
+        return nullptr;
+      }
+    }
+    Slab& slab = slabs_.back();
+    void* p = slab.base + slab.used;
+    slab.used += bytes;
+    ++slab.live;
+    return p;
+  }
+
+  void free(void* p) noexcept {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < slabs_.size(); ++i) {
+      Slab& slab = slabs_[i];
+      if (static_cast<char*>(p) < slab.base || static_cast<char*>(p) >= slab.base + kHugePageBytes) continue;
+      if (--slab.live == 0) {
+        unmap_large(slab.base, kHugePageBytes);
+        slabs_.erase(slabs_.begin() + static_cast<std::ptrdiff_t>(i));
+      }
+      return;
+    }
+  }
+
+ private:
+  struct Slab {
+    char* base;
+    std::size_t used, live;
+  };
+  std::mutex mutex_;
+  std::vector<Slab> slabs_;
+};
+
 // A std::allocator for std::vector and friends: large requests through map_large.
 template <class T>
 struct LargeAllocator {
@@ -87,7 +145,8 @@ struct LargeAllocator {
 };
 
 // A fixed-size array of trivially copyable T that starts as all zero bytes without being
-// written: large ones are fresh mappings, small ones come from calloc.
+// written: large ones are fresh mappings, medium ones fresh slab space, small ones come
+// from calloc. get() and the bool test are unique_ptr<T[]>'s, for holders of one.
 template <class T>
 class ZeroedArray {
  public:
@@ -108,7 +167,9 @@ class ZeroedArray {
     if (n == 0) return;
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
     const std::size_t bytes = n * sizeof(T);
-    void* p = bytes >= kLargeBytes ? map_large(bytes) : std::calloc(n, sizeof(T));
+    void* p = bytes >= kLargeBytes    ? map_large(bytes)
+              : bytes >= kMediumBytes ? MediumSlabs::instance().allocate(bytes)
+                                      : std::calloc(n, sizeof(T));
     if (!p) throw std::bad_alloc();
     data_ = static_cast<T*>(p);
     size_ = n;
@@ -116,6 +177,8 @@ class ZeroedArray {
 
   T* data() { return data_; }
   const T* data() const { return data_; }
+  T* get() const { return data_; }
+  explicit operator bool() const { return data_ != nullptr; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   T& operator[](std::size_t i) { return data_[i]; }
@@ -126,6 +189,7 @@ class ZeroedArray {
     if (!data_) return;
     const std::size_t bytes = size_ * sizeof(T);
     if (bytes >= kLargeBytes) unmap_large(data_, bytes);
+    else if (bytes >= kMediumBytes) MediumSlabs::instance().free(data_);
     else std::free(data_);
     data_ = nullptr;
     size_ = 0;
