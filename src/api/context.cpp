@@ -19,7 +19,11 @@
 namespace mgl {
 
 namespace {
-thread_local Context* t_current = nullptr;
+// Every GL call reads it. In the shared library the default (general-dynamic) model
+// makes that a call to __tls_get_addr; initial-exec is one %fs-relative load, as Mesa
+// does for its current context (it takes a few bytes of the static TLS that glibc
+// keeps for libraries loaded later with dlopen).
+[[gnu::tls_model("initial-exec")]] thread_local Context* t_current = nullptr;
 
 bool debug_enabled() {
   static const bool enabled = [] {
