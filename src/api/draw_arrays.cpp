@@ -221,6 +221,7 @@ bool validate_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, GL
 }  // namespace
 
 MGLAPI void APIENTRY mglArrayElement(GLint i) {
+  if (lists::record_array_element(i)) return;
   MGL_COMPILE_VERTEX(mglArrayElement, i);
   Context* ctx = api::context();
   // Mesa records no error for a negative index (GL 1.5 names none) and ignores it.
@@ -259,8 +260,21 @@ MGLAPI void APIENTRY mglDrawElements(GLenum mode, GLsizei count, GLenum type, co
   if (ctx && validate_elements(*ctx, mode, count, type)) draw_elements(*ctx, mode, count, type, indices);
 }
 
+// While a list is being compiled, the draws below compile as the glDrawArrays and
+// glDrawElements they make (§ 5.4), which read the arrays now; with invalid arguments
+// they are compiled as they are, to fail when the list runs.
+bool recording() {
+  const Context* ctx = current_context();
+  return ctx && ctx->lists.recording();
+}
+
 MGLAPI void APIENTRY mglDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                           const void* indices) {
+  if (recording()) {
+    if (end >= start && count >= 0 && api::valid_primitive_mode(mode) && valid_index_type(type))
+      return mglDrawElements(mode, count, type, indices);
+    MGL_COMPILE(mglDrawRangeElements, mode, start, end, count, type, lists::copy_bytes(nullptr, 0));
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (end < start) return record_error(*ctx, GL_INVALID_VALUE);
@@ -270,6 +284,17 @@ MGLAPI void APIENTRY mglDrawRangeElements(GLenum mode, GLuint start, GLuint end,
 }
 
 MGLAPI void APIENTRY mglMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  if (recording()) {
+    const std::size_t n = primcount > 0 && first && count ? std::size_t(primcount) : 0;
+    bool valid = primcount >= 0 && api::valid_primitive_mode(mode);
+    for (std::size_t i = 0; i < n; ++i) valid = valid && count[i] >= 0;
+    if (valid) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (count[i] > 0) mglDrawArrays(mode, first[i], count[i]);
+      return;
+    }
+    MGL_COMPILE(mglMultiDrawArrays, mode, lists::copy(first, n), lists::copy(count, n), primcount);
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
@@ -283,6 +308,13 @@ MGLAPI void APIENTRY mglMultiDrawArrays(GLenum mode, const GLint* first, const G
 
 MGLAPI void APIENTRY mglMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                           GLsizei primcount) {
+  if (recording()) {
+    // Compiled as the loop of § 2.8 that defines it, as Mesa compiles it: each
+    // glDrawElements with a positive count, with its own errors.
+    for (GLsizei i = 0; i < primcount && count && indices; ++i)
+      if (count[i] > 0) mglDrawElements(mode, count[i], type, indices[i]);
+    return;
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
@@ -292,13 +324,17 @@ MGLAPI void APIENTRY mglMultiDrawElements(GLenum mode, const GLsizei* count, GLe
   for (GLsizei i = 0; i < primcount; ++i) draw_elements(*ctx, mode, count[i], type, indices[i]);
 }
 
+// Mesa does not compile the instanced draws: during compilation they are an error at
+// once (GL_INVALID_OPERATION) and draw nothing; miniGL does the same.
 MGLAPI void APIENTRY mglDrawArraysInstancedARB(GLenum mode, GLint first, GLsizei count, GLsizei primcount) {
+  if (recording()) return record_error(*current_context(), GL_INVALID_OPERATION);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_draw(*ctx, mode, count, primcount)) draw_arrays(*ctx, mode, first, count, primcount);
 }
 
 MGLAPI void APIENTRY mglDrawElementsInstancedARB(GLenum mode, GLsizei count, GLenum type, const void* indices,
                                                  GLsizei primcount) {
+  if (recording()) return record_error(*current_context(), GL_INVALID_OPERATION);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_elements(*ctx, mode, count, type, primcount))
     draw_elements(*ctx, mode, count, type, indices, primcount);

@@ -4,6 +4,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "tnl/assemble.hpp"
+#include "vertex/array_fetch.hpp"
 
 #include <array>
 #include <bit>
@@ -337,6 +338,27 @@ bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::
     if (i <= std::numeric_limits<GLint>::max()) mglArrayElement(static_cast<GLint>(i));
   }
   mglEnd();
+  return true;
+}
+
+bool record_array_element(GLint i) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording() || ctx->lists.compiler->in_primitive) return false;
+  // A negative index is ignored, as when executed.
+  if (i < 0) return true;
+  CurrentState values = ctx->current;
+  glm::vec4 p;
+  const ClientArrayState& a = ctx->arrays;
+  const bool has_vertex = ArrayFetch(a).array_element(static_cast<std::uint64_t>(i), values, p);
+  // In the order of ArrayFetch: attributes, then the vertex.
+  if (a.color.enabled) mglColor4f(values.color.r, values.color.g, values.color.b, values.color.a);
+  if (a.secondary_color.enabled)
+    mglSecondaryColor3f(values.secondary_color.r, values.secondary_color.g, values.secondary_color.b);
+  if (a.normal.enabled) mglNormal3f(values.normal.x, values.normal.y, values.normal.z);
+  if (a.texcoord[0].enabled) mglTexCoord4f(values.texcoord[0].s, values.texcoord[0].t, values.texcoord[0].p, values.texcoord[0].q);
+  if (a.fog_coord.enabled) mglFogCoordf(values.fog_coord);
+  if (a.edge_flag.enabled) mglEdgeFlag(values.edge_flag ? GL_TRUE : GL_FALSE);
+  if (has_vertex) mglVertex4f(p.x, p.y, p.z, p.w);
   return true;
 }
 

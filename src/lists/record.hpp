@@ -74,6 +74,11 @@ bool record_end();
 // calls with invalid arguments itself (MGL_COMPILE), so that they fail when executed.
 bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index);
 
+// glArrayElement outside a compiled glBegin/glEnd: the arrays are read now too, and it
+// compiles as the glColor, glNormal, … and glVertex calls it makes (the vertex is ignored
+// unless the list runs inside glBegin/glEnd). True when recorded.
+bool record_array_element(GLint i);
+
 namespace detail {
 template <typename T>
 struct is_copied : std::false_type {};

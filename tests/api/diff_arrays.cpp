@@ -10,6 +10,7 @@
 #include "diff_util.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ namespace {
 // Client memory the arrays point into; pointers are logged as offsets from it, so both
 // sides (each with its own copy) log the same numbers.
 alignas(16) unsigned char kData[4096];
+
+// No primitive mode (Mesa accepts GL_LINES_ADJACENCY and its kin, the values after GL_POLYGON).
+constexpr GLenum kBadMode = 0x0020;
 
 #ifndef MGL_VAR
 #define MGL_VAR(name, n, ...) StateVar{#name, name, n __VA_OPT__(, ) __VA_ARGS__}
@@ -308,6 +312,198 @@ void arrays_push_pop_deleted_buffers(Env& env) {
   log_pixels(log, env, "drawn from the restored arrays");
   glDeleteBuffers(3, buffers);
   default_arrays();
+  err(log, "at the end");
+}
+
+
+// Every array draw compiled into a list (§ 5.4: the arrays and indices are read when
+// the list is compiled): drawn by glCallList after the arrays changed, against the same
+// draws made directly from the arrays as they were; invalid arguments at compile time
+// and when the list runs, under GL_COMPILE and GL_COMPILE_AND_EXECUTE; the instanced
+// draws; glArrayElement outside glBegin/glEnd.
+void arrays_in_lists(Env& env) {
+  Log& log = env.log;
+  err(log, "initial");
+  glViewport(0, 0, env.width, env.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  // 12 vertices: four triangles over the window, colours per vertex.
+  GLfloat pos[24], col[48];
+  for (int k = 0; k < 12; ++k) {
+    const float t = static_cast<float>(k) / 12.0f;
+    pos[2 * k] = -0.9f + 1.7f * t + (k % 3 == 1 ? 0.12f : 0.0f);
+    pos[2 * k + 1] = (k % 3 == 2 ? 0.85f : -0.8f) + 0.05f * t;
+    col[4 * k] = t, col[4 * k + 1] = 1.0f - t, col[4 * k + 2] = k % 2 ? 1.0f : 0.25f, col[4 * k + 3] = 1.0f;
+  }
+  GLfloat saved_pos[24], saved_col[48];
+  std::memcpy(saved_pos, pos, sizeof pos);
+  std::memcpy(saved_col, col, sizeof col);
+  const GLint firsts[3] = {0, 6, 3};
+  const GLsizei counts[3] = {3, 6, 0};
+  const GLubyte ub[6] = {0, 1, 2, 9, 10, 11};
+  const GLushort us[6] = {3, 4, 5, 6, 7, 8};
+  const GLuint ui[3] = {11, 5, 0};
+  const GLvoid* multi[2] = {ub, ub + 3};
+  const GLsizei multi_counts[2] = {3, 3};
+  glVertexPointer(2, GL_FLOAT, 0, pos);
+  glColorPointer(4, GL_FLOAT, 0, col);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  struct Draw {
+    const char* name;
+    void (*draw)(const GLint*, const GLsizei*, const GLubyte*, const GLushort*, const GLuint*, const GLvoid* const*,
+                 const GLsizei*);
+  };
+  const Draw draws[] = {
+      {"glDrawRangeElements", [](const GLint*, const GLsizei*, const GLubyte* b, const GLushort* s, const GLuint*,
+                                  const GLvoid* const*, const GLsizei*) {
+         glDrawRangeElements(GL_TRIANGLES, 0, 11, 6, GL_UNSIGNED_BYTE, b);
+         glDrawRangeElements(GL_TRIANGLE_STRIP, 3, 8, 6, GL_UNSIGNED_SHORT, s);
+       }},
+      {"glMultiDrawArrays", [](const GLint* f, const GLsizei* c, const GLubyte*, const GLushort*, const GLuint*,
+                                const GLvoid* const*, const GLsizei*) { glMultiDrawArrays(GL_TRIANGLES, f, c, 3); }},
+      {"glMultiDrawElements", [](const GLint*, const GLsizei*, const GLubyte*, const GLushort*, const GLuint* i,
+                                  const GLvoid* const* m, const GLsizei* mc) {
+         glMultiDrawElements(GL_TRIANGLES, mc, GL_UNSIGNED_BYTE, m, 2);
+         glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_INT, i);
+       }},
+      {"glArrayElement inside glBegin/glEnd", [](const GLint*, const GLsizei*, const GLubyte*, const GLushort*,
+                                                  const GLuint*, const GLvoid* const*, const GLsizei*) {
+         glBegin(GL_TRIANGLE_FAN);
+         for (GLint k : {0, 4, 8, 11}) glArrayElement(k);
+         glEnd();
+       }},
+  };
+  for (const Draw& d : draws) {
+    // Directly, from the arrays as they are.
+    glClear(GL_COLOR_BUFFER_BIT);
+    d.draw(firsts, counts, ub, us, ui, multi, multi_counts);
+    err(log, std::string(d.name) + " directly");
+    glFinish();
+    log_pixels(log, env, std::string(d.name) + " directly");
+    for (GLenum mode : {GL_COMPILE, GL_COMPILE_AND_EXECUTE}) {
+      const std::string m = mode == GL_COMPILE ? " GL_COMPILE" : " GL_COMPILE_AND_EXECUTE";
+      glClear(GL_COLOR_BUFFER_BIT);
+      glNewList(1, mode);
+      d.draw(firsts, counts, ub, us, ui, multi, multi_counts);
+      err(log, std::string(d.name) + m + " compiling");
+      glEndList();
+      glFinish();
+      log_pixels(log, env, std::string(d.name) + m + " while compiling");
+      // The arrays change; the list keeps what it read.
+      for (GLfloat& x : pos) x *= 0.5f;
+      for (GLfloat& c : col) c = 1.0f - c;
+      glClear(GL_COLOR_BUFFER_BIT);
+      glCallList(1);
+      err(log, std::string(d.name) + m + " glCallList");
+      glFinish();
+      log_pixels(log, env, std::string(d.name) + m + " from the list");
+      std::memcpy(pos, saved_pos, sizeof pos);
+      std::memcpy(col, saved_col, sizeof col);
+    }
+  }
+  // Invalid arguments: the error at compile time, and when the list runs.
+  const GLint bad_first[2] = {0, 3};
+  const GLsizei bad_counts[2] = {3, -1};
+  const GLsizei bad_multi_counts[2] = {3, -2};
+  struct Bad {
+    const char* name;
+    void (*call)(const GLint*, const GLsizei*, const GLsizei*, const GLubyte*, const GLvoid* const*);
+  };
+  const Bad bads[] = {
+      {"glDrawRangeElements bad mode", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte* b,
+                                          const GLvoid* const*) { glDrawRangeElements(kBadMode, 0, 11, 3, GL_UNSIGNED_BYTE, b); }},
+      {"glDrawRangeElements negative count", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte* b,
+                                                const GLvoid* const*) { glDrawRangeElements(GL_TRIANGLES, 0, 11, -3, GL_UNSIGNED_BYTE, b); }},
+      {"glDrawRangeElements bad type", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte* b,
+                                          const GLvoid* const*) { glDrawRangeElements(GL_TRIANGLES, 0, 11, 3, GL_FLOAT, b); }},
+      {"glDrawRangeElements end < start", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte* b,
+                                             const GLvoid* const*) { glDrawRangeElements(GL_TRIANGLES, 5, 4, 3, GL_UNSIGNED_BYTE, b); }},
+      {"glMultiDrawArrays bad mode", [](const GLint* f, const GLsizei*, const GLsizei*, const GLubyte*,
+                                        const GLvoid* const*) {
+         const GLsizei c[2] = {3, 3};
+         glMultiDrawArrays(kBadMode, f, c, 2);
+       }},
+      {"glMultiDrawArrays negative primcount", [](const GLint* f, const GLsizei* c, const GLsizei*, const GLubyte*,
+                                                  const GLvoid* const*) { glMultiDrawArrays(GL_TRIANGLES, f, c, -1); }},
+      {"glMultiDrawArrays a negative count", [](const GLint* f, const GLsizei* c, const GLsizei*, const GLubyte*,
+                                                const GLvoid* const*) { glMultiDrawArrays(GL_TRIANGLES, f, c, 2); }},
+      {"glMultiDrawElements bad mode", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte*,
+                                          const GLvoid* const* m) {
+         const GLsizei c[2] = {3, 3};
+         glMultiDrawElements(kBadMode, c, GL_UNSIGNED_BYTE, m, 2);
+       }},
+      {"glMultiDrawElements bad type", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte*,
+                                          const GLvoid* const* m) {
+         const GLsizei c[2] = {3, 3};
+         glMultiDrawElements(GL_TRIANGLES, c, GL_DOUBLE, m, 2);
+       }},
+      {"glMultiDrawElements a negative count", [](const GLint*, const GLsizei*, const GLsizei* mc, const GLubyte*,
+                                                  const GLvoid* const* m) { glMultiDrawElements(GL_TRIANGLES, mc, GL_UNSIGNED_BYTE, m, 2); }},
+      {"glMultiDrawElements negative primcount", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte*,
+                                                    const GLvoid* const* m) {
+         const GLsizei c[2] = {3, 3};
+         glMultiDrawElements(GL_TRIANGLES, c, GL_UNSIGNED_BYTE, m, -1);
+       }},
+      {"glDrawArraysInstancedARB", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte*,
+                                      const GLvoid* const*) { glDrawArraysInstancedARB(GL_TRIANGLES, 0, 6, 2); }},
+      {"glDrawElementsInstancedARB", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte* b,
+                                        const GLvoid* const*) { glDrawElementsInstancedARB(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, b, 2); }},
+      {"glDrawArraysInstancedARB bad mode", [](const GLint*, const GLsizei*, const GLsizei*, const GLubyte*,
+                                               const GLvoid* const*) { glDrawArraysInstancedARB(kBadMode, 0, 6, 2); }},
+  };
+  for (const Bad& b : bads) {
+    for (GLenum mode : {GL_COMPILE, GL_COMPILE_AND_EXECUTE}) {
+      const std::string m = mode == GL_COMPILE ? " GL_COMPILE" : " GL_COMPILE_AND_EXECUTE";
+      glClear(GL_COLOR_BUFFER_BIT);
+      glNewList(1, mode);
+      b.call(bad_first, bad_counts, bad_multi_counts, ub, multi);
+      // Mesa compiles a glDrawElements of a bad type as GL_INVALID_VALUE; GL 1.5 § 2.8
+      // says GL_INVALID_ENUM.
+      const bool bad_type = std::string(b.name) == "glMultiDrawElements bad type";
+      Entry& compiled = err(log, std::string(b.name) + m + " compiling");
+      if (bad_type && mode == GL_COMPILE_AND_EXECUTE) compiled.spec({double(GL_INVALID_ENUM)});
+      glEndList();
+      err(log, std::string(b.name) + m + " glEndList");
+      glFinish();
+      log_pixels(log, env, std::string(b.name) + m + " while compiling");
+      glClear(GL_COLOR_BUFFER_BIT);
+      glCallList(1);
+      Entry& called = err(log, std::string(b.name) + m + " glCallList");
+      if (bad_type) called.spec({double(GL_INVALID_ENUM)});
+      glFinish();
+      log_pixels(log, env, std::string(b.name) + m + " from the list");
+    }
+  }
+  // glArrayElement outside glBegin/glEnd sets the current values from the arrays: in a
+  // list, from the arrays as they were at compile time.
+  glNormalPointer(GL_FLOAT, 0, pos);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  for (GLenum mode : {GL_COMPILE, GL_COMPILE_AND_EXECUTE}) {
+    const std::string m = mode == GL_COMPILE ? " GL_COMPILE" : " GL_COMPILE_AND_EXECUTE";
+    glColor4f(0.5f, 0.5f, 0.5f, 0.5f);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glNewList(1, mode);
+    glArrayElement(5);
+    glEndList();
+    err(log, "glArrayElement outside glBegin/glEnd" + m + " compiling");
+    query_float(log, "GL_CURRENT_COLOR after compiling" + m, GL_CURRENT_COLOR, 4);
+    query_float(log, "GL_CURRENT_NORMAL after compiling" + m, GL_CURRENT_NORMAL, 3);
+    for (GLfloat& c : col) c = 0.125f;
+    for (GLfloat& x : pos) x = 0.75f;
+    glColor4f(0.5f, 0.5f, 0.5f, 0.5f);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glCallList(1);
+    err(log, "glArrayElement outside glBegin/glEnd" + m + " glCallList");
+    query_float(log, "GL_CURRENT_COLOR after glCallList" + m, GL_CURRENT_COLOR, 4);
+    query_float(log, "GL_CURRENT_NORMAL after glCallList" + m, GL_CURRENT_NORMAL, 3);
+    std::memcpy(pos, saved_pos, sizeof pos);
+    std::memcpy(col, saved_col, sizeof col);
+  }
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDeleteLists(1, 1);
+  default_arrays();
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glNormal3f(0.0f, 0.0f, 1.0f);
   err(log, "at the end");
 }
 

@@ -81,6 +81,7 @@ const std::vector<Sequence>& sequences() {
       {"arrays: glPushClientAttrib of the vertex-array state", "[arrays][attrib]", arrays_push_pop, {}},
       {"arrays: buffers deleted while the vertex-array state is pushed", "[arrays][attrib]",
        arrays_push_pop_deleted_buffers, {}},
+      {"arrays: every array draw compiled into lists", "[arrays][lists]", arrays_in_lists, {}},
       {"robustness: non-finite and huge vertices", "[robustness]", robust_nonfinite_vertices, {}},
       {"robustness: non-finite state values", "[robustness]", robust_nonfinite_state, {}},
       {"robustness: glVertex outside glBegin/glEnd", "[robustness]", robust_vertex_outside_begin_end, {}},

@@ -258,5 +258,6 @@ void lighting_nonfinite(Env&);
 void arrays_state_queries(Env&);
 void arrays_push_pop(Env&);
 void arrays_push_pop_deleted_buffers(Env&);
+void arrays_in_lists(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

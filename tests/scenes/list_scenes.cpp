@@ -588,7 +588,7 @@ MGL_SCENE(lists_long, "Primitives of thousands of vertices in lists, per-vertex 
 // glDrawArrays, glDrawElements and glArrayElement in lists (§ 5.4): the arrays are read
 // when the list is compiled, so changing them afterwards changes nothing the list draws.
 // Directly, the same draws are made from a copy of the arrays as they were.
-MGL_SCENE(lists_arrays, "glDrawArrays, glDrawElements and glArrayElement compiled into lists, arrays changed afterwards") {
+MGL_SCENE(lists_arrays, "Every array draw (and glArrayElement) compiled into lists, arrays changed afterwards") {
   Lists L(p);
   pixel_projection(p.width, p.height);
   clear_to(0.05f, 0.1f, 0.05f);
@@ -612,6 +612,16 @@ MGL_SCENE(lists_arrays, "glDrawArrays, glDrawElements and glArrayElement compile
     glBegin(GL_LINE_STRIP);
     for (int k = 20; k < 27; ++k) glArrayElement(k);
     glEnd();
+    // The other array draws compile as the glDrawArrays and glDrawElements they make.
+    static const GLubyte range[6] = {13, 14, 15, 16, 17, 18};
+    glDrawRangeElements(GL_TRIANGLE_STRIP, 13, 18, 6, GL_UNSIGNED_BYTE, range);
+    static const GLint firsts[3] = {0, 3, 24};
+    static const GLsizei counts[3] = {3, 0, 6};
+    glMultiDrawArrays(GL_LINE_LOOP, firsts, counts, 3);
+    static const GLuint a[4] = {1, 7, 13, 19}, b[3] = {28, 2, 9};
+    static const GLvoid* multi[2] = {a, b};
+    static const GLsizei multi_counts[2] = {4, 3};
+    glMultiDrawElements(GL_TRIANGLE_FAN, multi_counts, GL_UNSIGNED_INT, multi, 2);
   });
   // Later changes to the arrays: the list keeps what it read, direct calls use a copy.
   for (GLfloat& x : pos) x = 0.5f * w;
