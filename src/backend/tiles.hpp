@@ -1,4 +1,5 @@
-// The binned, deferred back end (issue #4). Setup appends each EdgePrimitive to the
+// The binned, deferred back end (issue #4). Setup appends each primitive, as a record
+// the workers expand into an EdgePrimitive (or as the EdgePrimitive itself), to the
 // bins of the screen tiles it touches, glClear appends a clear command to the bins it
 // covers, and nothing is drawn until a flush point (glFinish, glFlush, glReadPixels, any
 // read or rebinding of the framebuffer, context destruction, or the bins' memory limit).
@@ -109,7 +110,7 @@ class TileBins {
   struct Commands {
     TileBins* owner = nullptr;
     std::vector<StateSlot> states;
-    std::unique_ptr<std::uint64_t[]> arena;  // records, allocated on first use, never touched ahead
+    util::ZeroedArray<std::uint64_t> arena;  // records, allocated on first use, never touched ahead
     std::size_t used = 0;                    // words of arena
     std::vector<ClearCommand> clears;
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
