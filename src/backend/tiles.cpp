@@ -137,40 +137,7 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
   const StateSlot& s = c.states[p.slot];
   const raster::Rect r = intersect(intersect(s.clip, t), p.prim.bounds);
   if (empty(r)) return;
-  if (p.prim.edge_count == 4 && r.x1 - r.x0 > kThinSpan && r.y1 - r.y0 > kThinSpan) return draw_by_rows(s.state, p.prim, r);
   raster::draw_edge_primitive(s.state, p.prim, fb_, r);
-}
-
-// Lines are quads one pixel (or a few) across: most of their bounding box is outside
-// them. Row by row, each edge bounds the columns where it can be non-negative; the
-// bounds are computed in double and widened by a pixel, which is far more than their
-// rounding error, and the rasterizer still tests every pixel it is given, so the
-// pixels drawn are exactly those of the whole box.
-void TileBins::draw_by_rows(const raster::RasterState& state, const raster::EdgePrimitive& prim,
-                            const raster::Rect& r) {
-  double inverse[4];
-  for (int i = 0; i < 4; ++i) {
-    const std::int64_t dx = prim.edge[static_cast<std::size_t>(i)].dx;
-    inverse[i] = dx != 0 ? 1.0 / static_cast<double>(dx) : 0.0;
-  }
-  const double lo_limit = r.x0, hi_limit = r.x1;
-  for (int y = r.y0; y < r.y1; ++y) {
-    double lo = lo_limit, hi = hi_limit;  // columns [lo, hi)
-    for (int i = 0; i < 4; ++i) {
-      const raster::EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
-      const std::int64_t at_zero = e.c + e.dy * y;  // E at column 0 of this row
-      if (e.dx == 0) {
-        if (at_zero < 0) hi = lo;
-        continue;
-      }
-      // E(x) = at_zero + dx * x >= 0 for x on one side of -at_zero / dx.
-      const double x = -static_cast<double>(at_zero) * inverse[i];
-      if (e.dx > 0) lo = std::max(lo, std::floor(x) - 1.0);
-      else hi = std::min(hi, std::floor(x) + 2.0);
-    }
-    if (lo < hi)
-      raster::draw_edge_primitive(state, prim, fb_, raster::Rect{static_cast<int>(lo), y, static_cast<int>(hi), y + 1});
-  }
 }
 
 // One row of tiles. A clear that every tile it reaches in the row has as its first

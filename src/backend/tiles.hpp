@@ -70,8 +70,6 @@ class TileBins {
   };
   // A bin entry is an index into prims, or into clears with kClearBit set.
   static constexpr std::uint32_t kClearBit = 0x80000000u;
-  // Four-edge primitives wider and taller than this many pixels in a tile go row by row.
-  static constexpr int kThinSpan = 6;
 
   // Commands binned since the last submission, with the storage they reference.
   struct Commands {
@@ -92,7 +90,6 @@ class TileBins {
   static void reset(Commands& c);
   void run_band(Commands& c, int ty);  // one row of tiles: a job of the worker pool
   void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile);
-  void draw_by_rows(const raster::RasterState& state, const raster::EdgePrimitive& prim, const raster::Rect& r);
   raster::Rect tile_rect(int tx, int ty) const;
 
   Framebuffer& fb_;

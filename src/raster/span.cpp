@@ -3,6 +3,7 @@
 #include "raster/span.hpp"
 
 #include "fragment/fragment_ops.hpp"
+#include "raster/row_spans.hpp"
 
 #include <GL/gl.h>
 
@@ -104,7 +105,7 @@ bool cpu_has_avx2() {
 }
 
 bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                      int y1) {
+                      int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;
   // Antialiasing coverage, polygon stipple and 16- or 32-bit depth take the general walk.
@@ -115,11 +116,11 @@ bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Frame
 
 #if MGL_HAVE_AVX2_WALK
   if (path != RasterPath::sse2 && cpu_has_avx2()) {
-    avx2::draw(state, prim, fb, x0, x1, y0, y1, depth_mode);
+    avx2::draw(state, prim, fb, x0, x1, y0, y1, depth_mode, thin);
     return true;
   }
 #endif
-  sse2::draw(state, prim, fb, x0, x1, y0, y1, depth_mode);
+  sse2::draw(state, prim, fb, x0, x1, y0, y1, depth_mode, thin);
   return true;
 }
 

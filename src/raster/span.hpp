@@ -19,8 +19,10 @@ RasterPath raster_path();
 bool cpu_has_avx2();
 
 // Draws `prim` over [x0, x1) x [y0, y1) with a specialized walk and returns true, or
-// returns false, drawing nothing, when the state needs the general walk.
+// returns false, drawing nothing, when the state needs the general walk. `thin` walks
+// only the covered pixels (raster/row_spans.hpp), for primitives that cover little of
+// their bounding box.
 bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                      int y1);
+                      int y1, bool thin);
 
 }  // namespace mgl::raster

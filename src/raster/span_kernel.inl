@@ -22,6 +22,12 @@ inline vf lane_index() {
   return v;
 }
 
+inline vi lane_ints() {
+  vi v{};
+  for (int l = 0; l < kLanes; ++l) v[l] = l;
+  return v;
+}
+
 inline vi lane_bits() {
   vi v{};
   for (int l = 0; l < kLanes; ++l) v[l] = 1 << l;
@@ -235,40 +241,77 @@ inline unsigned coverage(const std::int64_t* edge_dx, int edge_count, const std:
   return mask;
 }
 
-// Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
+// What a walk computes for a span of kLanes fragments, with everything it reads copied
+// from the state and the primitive first: the framebuffer stores could alias them, which
+// would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+struct Shader {
+  static constexpr bool Depth = DepthMode != 0;
+  PlaneV z_plane, oow_plane;
+  PlaneV color_planes[4], secondary_planes[3];
+  float z_offset;
+  GLenum depth_func;
+  bool depth_write;
+  BlendSnapshot blend_state;
+  std::uint32_t write_mask;
+  // Flat colours (and quads at one depth) are the common case of large primitives.
+  bool color_constant, z_constant;
+  vu constant_src;
+  vi constant_z;
+
+  __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
+    const Interpolants& in = prim.interp;
+    z_plane = PlaneV(in.z);
+    oow_plane = PlaneV(in.oow);
+    z_offset = in.z_offset;
+    for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
+    if constexpr (ColorSum)
+      for (int k = 0; k < 3; ++k)
+        secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
+    depth_func = state.depth_func;
+    depth_write = state.depth_write;
+    blend_state = state.blend;
+    write_mask = state.color_write_mask;
+    color_constant = !Perspective || constant(in.oow);
+    for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
+      color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
+    z_constant = constant(in.z);
+    const vf lanes = lane_index();
+    constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane,
+                                                                       lanes, vf{})
+                                  : vu{};
+    constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
+  }
+
+  // The 24-bit window depth of the fragments at (fx, r).
+  __attribute__((always_inline)) vi depth(vf fx, vf r) const {
+    return z_constant ? constant_z : depth24(at(z_plane, fx, r) + z_offset);
+  }
+  __attribute__((always_inline)) vi depth_test(vi incoming, vi stored) const {
+    return depth_passes_v<DepthMode>(depth_func, incoming, stored);
+  }
+  // Whether color() reads `dst`: not when it replaces every byte.
+  __attribute__((always_inline)) bool reads_destination() const { return Blend != 0 || write_mask != 0xFFFFFFFFu; }
+  // The colours to write over `dst`: interpolated, blended, through the write mask.
+  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst) const {
+    vu src = color_constant ? constant_src
+                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane, fx, r);
+    if constexpr (Blend == 1) src = blend(blend_state, src, dst);
+    if constexpr (Blend == 2) src = blend_alpha(src, dst);
+    return (src & write_mask) | (dst & ~write_mask);
+  }
+};
+
 template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
 void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   constexpr bool Depth = DepthMode != 0;
-  // Everything read per span is copied here first: the framebuffer stores could alias
-  // the state and the primitive, which would reload them for every span.
-  const Interpolants& in = prim.interp;
-  const PlaneV z_plane(in.z), oow_plane(in.oow);
-  const float z_offset = in.z_offset;
-  PlaneV color_planes[4], secondary_planes[3];
-  for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
-  if constexpr (ColorSum)
-    for (int k = 0; k < 3; ++k)
-      secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
-  const GLenum depth_func = state.depth_func;
-  const bool depth_write = state.depth_write;
-  const BlendSnapshot blend_state = state.blend;
+  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
   const int edge_count = prim.edge_count;
   std::int64_t edge_dx[4];
   for (int i = 0; i < edge_count; ++i) edge_dx[i] = prim.edge[static_cast<std::size_t>(i)].dx;
   const int height = fb.height();
   const vf lanes = lane_index();
   const vi bits = lane_bits();
-  const std::uint32_t write_mask = state.color_write_mask;
-
-  // Flat colours (and quads at one depth) are the common case of large primitives.
-  bool color_constant = !Perspective || constant(in.oow);
-  for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
-    color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
-  const bool z_constant = constant(in.z);
-  const vu constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes,
-                                                                            oow_plane, lanes, vf{})
-                                         : vu{};
-  const vi constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
   for (int y = y0; y < y1; ++y) {
     std::int64_t w[4];
     for (int i = 0; i < edge_count; ++i) {
@@ -288,41 +331,157 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
 
       // Early depth: the span's colours are interpolated only if a lane passes.
       if constexpr (Depth) {
-        const vi zi = z_constant ? constant_z : depth24(at(z_plane, fx, r) + z_offset);
+        const vi zi = shader.depth(fx, r);
         const vi stored = load<vi>(depth_row + x, n);
-        live &= depth_passes_v<DepthMode>(depth_func, zi, stored);
+        live &= shader.depth_test(zi, stored);
         if (!any_v(live)) continue;
-        if (depth_write) store(depth_row + x, live ? zi : stored, n);
+        if (shader.depth_write) store(depth_row + x, live ? zi : stored, n);
       }
 
-      vu src = color_constant ? constant_src
-                              : span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane, fx, r);
       const vu dst = load<vu>(color_row + x, n);
-      if constexpr (Blend == 1) src = blend(blend_state, src, dst);
-      if constexpr (Blend == 2) src = blend_alpha(src, dst);
-      const vu out = (src & write_mask) | (dst & ~write_mask);
-      store(color_row + x, live ? out : dst, n);
+      store(color_row + x, live ? shader.color(fx, r, dst) : dst, n);
     }
   }
+}
+
+// Fragments of one primitive gathered from anywhere in the tile, kLanes at a time,
+// and shaded together: the pixels of a steep line, one or two per row.
+struct Gathered {
+  std::int32_t x[kLanes] = {}, y[kLanes] = {};
+  int n = 0;
+};
+
+// Shades the n <= kLanes gathered fragments, each read from and written to its own pixel.
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Perspective, Blend, ColorSum>& shader,
+                                                          Framebuffer& fb, const Gathered& g) {
+  const int n = g.n;
+  vi xs, ys;
+  std::memcpy(&xs, g.x, sizeof xs);
+  std::memcpy(&ys, g.y, sizeof ys);
+  const vf fx = __builtin_convertvector(xs, vf);
+  const vf r = __builtin_convertvector((fb.height() - 1) - ys, vf);
+  vi live = lane_ints() < n;
+  if constexpr (DepthMode != 0) {
+    std::uint32_t* depth[kLanes];
+    for (int l = 0; l < n; ++l) depth[l] = fb.depth_row(g.y[l]) + g.x[l];
+    const vi zi = shader.depth(fx, r);
+    vi stored{};
+    for (int l = 0; l < n; ++l) stored[l] = static_cast<std::int32_t>(*depth[l]);
+    live &= shader.depth_test(zi, stored);
+    if (!any_v(live)) return;
+    if (shader.depth_write)
+      for (int l = 0; l < n; ++l)
+        if (live[l]) *depth[l] = static_cast<std::uint32_t>(zi[l]);
+  }
+  std::uint32_t* colour[kLanes];
+  for (int l = 0; l < n; ++l) colour[l] = fb.color_row(g.y[l]) + g.x[l];
+  vu dst{};
+  if (shader.reads_destination())
+    for (int l = 0; l < n; ++l) dst[l] = *colour[l];
+  const vu out = shader.color(fx, r, dst);
+  for (int l = 0; l < n; ++l)
+    if (live[l]) *colour[l] = out[l];
+}
+
+// The walk of thin primitives (row_spans.hpp): only the covered pixels, along the
+// longer side of [x0, x1) x [y0, y1). Along rows, runs of kLanes go straight from the
+// row like the spans of walk(); the pixels left over, and those of column runs, are
+// gathered from several runs into one vector of fragments. Every lane computes what it
+// would compute in walk(), and the pixels of one primitive are distinct, so the order
+// of their writes does not matter.
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+               int y1) {
+  constexpr bool Depth = DepthMode != 0;
+  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  Gathered g;
+  bool seen = false;  // the runs of a convex primitive are consecutive
+  if (y1 - y0 > x1 - x0) {
+    RowSpans<4> columns(prim, x0, true);
+    for (int x = x0; x < x1; ++x, columns.next()) {
+      int lo, hi;
+      columns.span(y0, y1, lo, hi);
+      if (lo >= hi) {
+        if (seen) break;
+        continue;
+      }
+      seen = true;
+      for (int y = lo; y < hi; ++y) {
+        g.x[g.n] = x;
+        g.y[g.n] = y;
+        if (++g.n == kLanes) {
+          shade_gathered(shader, fb, g);
+          g.n = 0;
+        }
+      }
+    }
+  } else {
+    RowSpans<4> rows(prim, y0);
+    const int height = fb.height();
+    const vf lanes = lane_index();
+    for (int y = y0; y < y1; ++y, rows.next()) {
+      int lo, hi;
+      rows.span(x0, x1, lo, hi);
+      if (lo >= hi) {
+        if (seen) break;
+        continue;
+      }
+      seen = true;
+      int x = lo;
+      if (hi - x >= kLanes) {
+        const vf r = vf{} + static_cast<float>(height - 1 - y);
+        std::uint32_t* const color_row = fb.color_row(y);
+        std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+        for (; hi - x >= kLanes; x += kLanes) {
+          const vf fx = static_cast<float>(x) + lanes;
+          vi live = vi{} - 1;
+          if constexpr (Depth) {
+            const vi zi = shader.depth(fx, r);
+            const vi stored = load<vi>(depth_row + x, kLanes);
+            live &= shader.depth_test(zi, stored);
+            if (!any_v(live)) continue;
+            if (shader.depth_write) store(depth_row + x, live ? zi : stored, kLanes);
+          }
+          const vu dst = load<vu>(color_row + x, kLanes);
+          store(color_row + x, live ? shader.color(fx, r, dst) : dst, kLanes);
+        }
+      }
+      for (; x < hi; ++x) {
+        g.x[g.n] = x;
+        g.y[g.n] = y;
+        if (++g.n == kLanes) {
+          shade_gathered(shader, fb, g);
+          g.n = 0;
+        }
+      }
+    }
+  }
+  if (g.n) shade_gathered(shader, fb, g);
 }
 
 using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
 // The specializations, indexed by the state key: depth mode (bits 0-1), perspective
 // (bit 2), colour sum (bit 3), blend (Key / 16).
-template <int Key>
+template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
-  return &walk<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
+  if constexpr (Thin)
+    return &walk_thin<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
+  else
+    return &walk<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
 }
-template <int... Keys>
+template <bool Thin, int... Keys>
 constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
-  return {walk_for_key<Keys>()...};
+  return {walk_for_key<Thin, Keys>()...};
 }
-inline constexpr auto kWalks = make_table(std::make_integer_sequence<int, 48>{});
+inline constexpr auto kWalks = make_table<false>(std::make_integer_sequence<int, 48>{});
+inline constexpr auto kThinWalks = make_table<true>(std::make_integer_sequence<int, 48>{});
 
+// thin: walk only the covered pixels (walk_thin), for thin primitives.
 void draw(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1,
-          int depth_mode) {
+          int depth_mode, bool thin) {
   const int blend_mode = !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
   const int key = depth_mode | (state.perspective ? 4 : 0) | (state.color_sum ? 8 : 0) | 16 * blend_mode;
-  kWalks[static_cast<std::size_t>(key)](state, prim, fb, x0, x1, y0, y1);
+  (thin ? kThinWalks : kWalks)[static_cast<std::size_t>(key)](state, prim, fb, x0, x1, y0, y1);
 }

@@ -6,6 +6,7 @@
 #include "fragment/fragment_ops.hpp"
 #include "raster/coverage.hpp"
 #include "raster/primitives.hpp"
+#include "raster/row_spans.hpp"
 #include "raster/span.hpp"
 
 #include <algorithm>
@@ -68,11 +69,23 @@ void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Fr
   const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
   const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
   if (x0 >= x1 || y0 >= y1) return;
-  if (draw_specialized(state, prim, fb, x0, x1, y0, y1)) return;
-  if (prim.edge_count == 3)
+  // Lines are quads a pixel (or a few) across: most of their bounding box is outside
+  // them, so they are walked over the covered columns of each row only.
+  constexpr int kThinSpan = 6;
+  const bool thin = prim.edge_count == 4 && (x1 - x0 > kThinSpan || y1 - y0 > kThinSpan);
+  if (draw_specialized(state, prim, fb, x0, x1, y0, y1, thin)) return;
+  if (thin) {
+    RowSpans<4> rows(prim, y0);
+    for (int y = y0; y < y1; ++y, rows.next()) {
+      int lo, hi;
+      rows.span(x0, x1, lo, hi);
+      if (lo < hi) walk<4>(state, prim, fb, lo, hi, y, y + 1);
+    }
+  } else if (prim.edge_count == 3) {
     walk<3>(state, prim, fb, x0, x1, y0, y1);
-  else
+  } else {
     walk<4>(state, prim, fb, x0, x1, y0, y1);
+  }
 }
 
 }  // namespace mgl::raster

@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include "harness.hpp"
+#include "raster/row_spans.hpp"
 #include "raster/span.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <utility>
 
@@ -53,4 +55,42 @@ TEST_CASE("every scene renders the same bytes through the general and the specia
   std::printf("raster paths: %zu scenes, %zu renderings compared with the general walk (%s), %zu differ\n",
               scenes.size(), compared, raster::cpu_has_avx2() ? "SSE2 and AVX2" : "SSE2 only", differing);
   CHECK(differing == 0);
+}
+
+// The walk of thin primitives draws only the columns raster::RowSpans gives for each row
+// and trusts them: they must be exactly the pixels inside every edge, and within the
+// rectangle asked for. Random edges, including vertical ones (dx = 0), whose half-plane
+// intersections are empty, bounded or not.
+TEST_CASE("row spans are exactly the covered columns of each row", "[raster]") {
+  std::uint64_t state = 12345;
+  const auto next = [&state](int range) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((state >> 33) % static_cast<std::uint64_t>(range));
+  };
+  std::size_t rows = 0, wrong = 0;
+  for (int t = 0; t < 20000; ++t) {
+    raster::EdgePrimitive prim;
+    prim.edge_count = 4;
+    for (raster::EdgeFunction& e : prim.edge) {
+      e.dx = next(8) == 0 ? 0 : next(2001) - 1000;
+      e.dy = next(2001) - 1000;
+      e.c = next(200001) - 100000;
+    }
+    const int x0 = next(20) - 5, x1 = x0 + next(30), y0 = next(10) - 5, y1 = y0 + 20;
+    raster::RowSpans<4> spans(prim, y0);
+    for (int y = y0; y < y1; ++y, spans.next()) {
+      int lo, hi;
+      spans.span(x0, x1, lo, hi);
+      ++rows;
+      bool ok = lo >= hi || (lo >= x0 && hi <= x1);
+      for (int x = x0; x < x1; ++x) {
+        bool inside = true;
+        for (const raster::EdgeFunction& e : prim.edge) inside = inside && e.c + e.dx * x + e.dy * y >= 0;
+        ok = ok && inside == (x >= lo && x < hi);
+      }
+      if (!ok) ++wrong;
+    }
+  }
+  std::printf("row spans: %zu rows of random four-edge primitives, %zu wrong\n", rows, wrong);
+  CHECK(wrong == 0);
 }
