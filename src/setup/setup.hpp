@@ -39,8 +39,10 @@ std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
 // as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
 // holds the four-component coverage coordinate of each vertex (antialias.hpp) and
 // fills prim.coverage's planes; the coverage kind is the caller's to set.
+// Varyings the state's walks never read (the secondary colour without the colour sum)
+// get constant zero planes.
 void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        bool flat_shading, bool perspective, const std::array<float, 4>* coord,
+                        const raster::RasterState& state, const std::array<float, 4>* coord,
                         raster::EdgePrimitive& prim);
 
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
@@ -75,6 +77,7 @@ class Setup {
   // The rest of triangle() once the facing is known and the face's colours chosen.
   void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
                       const bool edge[3], bool restart_stipple);
+  void defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
   void line_segment(const WindowVertex& v0, const WindowVertex& v1);
@@ -82,6 +85,7 @@ class Setup {
   // triangles with coverage.
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
+  void use_slot();  // adds state_ to the bins unless they hold it already
   void emit(const raster::EdgePrimitive& prim);
 
   Framebuffer& fb_;
@@ -107,6 +111,11 @@ class Setup {
   GLushort stipple_pattern_ = 0xFFFF;
   int stipple_repeat_ = 1;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
+  // The varyings the walks read under state_, and the floats of a deferred triangle.
+  std::array<int, kVaryingCount> used_varyings_{};
+  int used_varying_count_ = 0;
+  int deferred_floats_ = 0;
+  bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
 };
 
 }  // namespace mgl::setup
