@@ -3,8 +3,9 @@
 //
 // Why: on the VMs miniGL is measured on, the first touch of each 4 KiB page costs 9-23
 // microseconds (docs/performance.md, "First frame"), so a fresh process spends much of
-// its first frame in page faults. One huge page replaces 512 of them (about 0.1 ms
-// instead of 5-10 ms per 2 MiB). THP is usually in "madvise" mode, hence the advice.
+// its first frame in page faults. One huge page replaces 512 of them: 0.1 ms to a few
+// ms per 2 MiB (more when the hypervisor must back the memory anew), against 5-12 ms.
+// THP is usually in "madvise" mode, hence the advice.
 //
 // Policy (one place for it): a request of at least kLargeBytes gets its own mapping,
 // aligned to a huge page. Its length is rounded up to whole huge pages when that adds at
@@ -26,6 +27,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -72,9 +74,11 @@ inline void unmap_large(void* p, std::size_t bytes) noexcept {
 // block is freed. The waste is bounded: a slab holds at least two blocks.
 class MediumSlabs {
  public:
+  // Never destroyed: arrays in objects destroyed at exit, after any function-local
+  // static made later, may still free into it.
   static MediumSlabs& instance() {
-    static MediumSlabs slabs;
-    return slabs;
+    static MediumSlabs* const slabs = new MediumSlabs;
+    return *slabs;
   }
 
   void* allocate(std::size_t bytes) noexcept {
@@ -149,6 +153,8 @@ struct LargeAllocator {
 // from calloc. get() and the bool test are unique_ptr<T[]>'s, for holders of one.
 template <class T>
 class ZeroedArray {
+  static_assert(std::is_trivially_copyable_v<T> && alignof(T) <= alignof(std::max_align_t));
+
  public:
   ZeroedArray() = default;
   explicit ZeroedArray(std::size_t n) { reset(n); }
