@@ -63,20 +63,27 @@ void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool ind
   }
 }
 
-// Draws the vertices of array elements index(0) .. index(count - 1), `instances` times
+// Draws the vertices of array elements first .. first + count - 1, or, with `elements`,
+// of elements[0] .. elements[count - 1] (an index list), `instances` times
 // (ARB_draw_instanced without shaders: each instance is the same geometry).
-template <typename Index>
-void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei instances, bool indexed) {
+void draw(Context& ctx, GLenum mode, std::uint64_t first, const GLuint* elements, std::size_t count,
+          GLsizei instances) {
   const ArrayFetch fetch(ctx.arrays);
   // Without the vertex array no vertex is specified (§ 2.8), so nothing is drawn.
   if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
   VertexBatch& b = ctx.batch;
+  const bool indexed = elements != nullptr;
   for_each_piece(ctx, mode, count, indexed, instances, [&](bool with_first, std::size_t from, std::size_t to) {
     b.clear();
     b.mode = mode;
     b.indexed = indexed;
-    if (with_first) fetch.append(index(0), ctx.current, b);
-    for (std::size_t k = from; k < to; ++k) fetch.append(index(k), ctx.current, b);
+    if (indexed) {
+      if (with_first) fetch.append_list(elements, 1, ctx.current, b);
+      fetch.append_list(elements + from, to - from, ctx.current, b);
+    } else {
+      if (with_first) fetch.append_range(first, 1, ctx.current, b);
+      fetch.append_range(first + from, to - from, ctx.current, b);
+    }
     for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
   });
   b.clear();
@@ -87,6 +94,7 @@ void draw(Context& ctx, GLenum mode, std::size_t count, Index index, GLsizei ins
 struct ElementSlots {
   std::vector<std::uint32_t> slot, stamp;
   std::uint32_t generation = 0;
+  std::vector<std::uint32_t> unique;  // the piece's elements, each once, in slot order
 
   // Forgets every element (a new piece); `max_index` is the largest index to come.
   void start(std::size_t max_index) {
@@ -116,7 +124,7 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
   GLuint max_index = 0;
   for (std::size_t k = 0; k < count; ++k) max_index = std::max(max_index, idx[k]);
   if (max_index > std::max<std::size_t>(std::size_t{1} << 16, 4 * count))
-    return draw(ctx, mode, count, [idx](std::size_t k) { return std::uint64_t{idx[k]}; }, instances, true);
+    return draw(ctx, mode, 0, idx, count, instances);
   const ArrayFetch fetch(ctx.arrays);
   if (!fetch.has_vertices() || count == 0 || instances <= 0) return;
   VertexBatch& b = ctx.batch;
@@ -126,16 +134,18 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
     b.mode = mode;
     b.indexed = true;
     slots.start(max_index);
+    slots.unique.clear();
     const auto use = [&](GLuint i) {
       if (slots.stamp[i] != slots.generation) {
         slots.stamp[i] = slots.generation;
-        slots.slot[i] = static_cast<std::uint32_t>(b.size());
-        fetch.append(i, ctx.current, b);
+        slots.slot[i] = static_cast<std::uint32_t>(slots.unique.size());
+        slots.unique.push_back(i);
       }
       b.elements.push_back(slots.slot[i]);
     };
     if (with_first) use(idx[0]);
     for (std::size_t k = from; k < to; ++k) use(idx[k]);
+    fetch.append_list(slots.unique.data(), slots.unique.size(), ctx.current, b);
     for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
   });
   b.clear();
@@ -145,8 +155,7 @@ void draw_arrays(Context& ctx, GLenum mode, GLint first, GLsizei count, GLsizei 
   // Mesa accepts a negative first without an error (GL 1.5 names none); there is no
   // element before the first, so nothing is drawn.
   if (first < 0) return;
-  const std::uint64_t base = static_cast<std::uint64_t>(first);
-  draw(ctx, mode, static_cast<std::size_t>(count), [base](std::size_t k) { return base + k; }, instances, false);
+  draw(ctx, mode, static_cast<std::uint64_t>(first), nullptr, static_cast<std::size_t>(count), instances);
 }
 
 bool valid_index_type(GLenum type) {
@@ -221,6 +230,7 @@ bool validate_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, GL
 }  // namespace
 
 MGLAPI void APIENTRY mglArrayElement(GLint i) {
+  if (lists::record_array_element(i)) return;
   MGL_COMPILE_VERTEX(mglArrayElement, i);
   Context* ctx = api::context();
   // Mesa records no error for a negative index (GL 1.5 names none) and ignores it.
@@ -259,8 +269,21 @@ MGLAPI void APIENTRY mglDrawElements(GLenum mode, GLsizei count, GLenum type, co
   if (ctx && validate_elements(*ctx, mode, count, type)) draw_elements(*ctx, mode, count, type, indices);
 }
 
+// While a list is being compiled, the draws below compile as the glDrawArrays and
+// glDrawElements they make (§ 5.4), which read the arrays now; with invalid arguments
+// they are compiled as they are, to fail when the list runs.
+bool recording() {
+  const Context* ctx = current_context();
+  return ctx && ctx->lists.recording();
+}
+
 MGLAPI void APIENTRY mglDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                           const void* indices) {
+  if (recording()) {
+    if (end >= start && count >= 0 && api::valid_primitive_mode(mode) && valid_index_type(type))
+      return mglDrawElements(mode, count, type, indices);
+    MGL_COMPILE(mglDrawRangeElements, mode, start, end, count, type, lists::copy_bytes(nullptr, 0));
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (end < start) return record_error(*ctx, GL_INVALID_VALUE);
@@ -270,6 +293,17 @@ MGLAPI void APIENTRY mglDrawRangeElements(GLenum mode, GLuint start, GLuint end,
 }
 
 MGLAPI void APIENTRY mglMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  if (recording()) {
+    const std::size_t n = primcount > 0 && first && count ? std::size_t(primcount) : 0;
+    bool valid = primcount >= 0 && api::valid_primitive_mode(mode);
+    for (std::size_t i = 0; i < n; ++i) valid = valid && count[i] >= 0;
+    if (valid) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (count[i] > 0) mglDrawArrays(mode, first[i], count[i]);
+      return;
+    }
+    MGL_COMPILE(mglMultiDrawArrays, mode, lists::copy(first, n), lists::copy(count, n), primcount);
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
@@ -283,6 +317,13 @@ MGLAPI void APIENTRY mglMultiDrawArrays(GLenum mode, const GLint* first, const G
 
 MGLAPI void APIENTRY mglMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                           GLsizei primcount) {
+  if (recording()) {
+    // Compiled as the loop of § 2.8 that defines it, as Mesa compiles it: each
+    // glDrawElements with a positive count, with its own errors.
+    for (GLsizei i = 0; i < primcount && count && indices; ++i)
+      if (count[i] > 0) mglDrawElements(mode, count[i], type, indices[i]);
+    return;
+  }
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (primcount < 0) return record_error(*ctx, GL_INVALID_VALUE);
@@ -292,13 +333,17 @@ MGLAPI void APIENTRY mglMultiDrawElements(GLenum mode, const GLsizei* count, GLe
   for (GLsizei i = 0; i < primcount; ++i) draw_elements(*ctx, mode, count[i], type, indices[i]);
 }
 
+// Mesa does not compile the instanced draws: during compilation they are an error at
+// once (GL_INVALID_OPERATION) and draw nothing; miniGL does the same.
 MGLAPI void APIENTRY mglDrawArraysInstancedARB(GLenum mode, GLint first, GLsizei count, GLsizei primcount) {
+  if (recording()) return record_error(*current_context(), GL_INVALID_OPERATION);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_draw(*ctx, mode, count, primcount)) draw_arrays(*ctx, mode, first, count, primcount);
 }
 
 MGLAPI void APIENTRY mglDrawElementsInstancedARB(GLenum mode, GLsizei count, GLenum type, const void* indices,
                                                  GLsizei primcount) {
+  if (recording()) return record_error(*current_context(), GL_INVALID_OPERATION);
   Context* ctx = api::context_outside_begin_end();
   if (ctx && validate_elements(*ctx, mode, count, type, primcount))
     draw_elements(*ctx, mode, count, type, indices, primcount);

@@ -103,14 +103,12 @@ class TileBins {
   // A bin entry is a record's offset in the arena (in 8-byte words), or an index into
   // clears with kClearBit set.
   static constexpr std::uint32_t kClearBit = 0x80000000u;
-  // Four-edge primitives wider and taller than this many pixels in a tile go row by row.
-  static constexpr int kThinSpan = 6;
 
   // Commands binned since the last submission, with the storage they reference.
   struct Commands {
     TileBins* owner = nullptr;
     std::vector<StateSlot> states;
-    std::unique_ptr<std::uint64_t[]> arena;  // records, allocated on first use, never touched ahead
+    util::ZeroedArray<std::uint64_t> arena;  // records, allocated on first use, never touched ahead
     std::size_t used = 0;                    // words of arena
     std::vector<ClearCommand> clears;
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
@@ -132,7 +130,6 @@ class TileBins {
   static void reset(Commands& c);
   void run_band(Commands& c, int ty);  // one row of tiles: a job of the worker pool
   void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile, raster::EdgePrimitive& scratch);
-  void draw_by_rows(const raster::RasterState& state, const raster::EdgePrimitive& prim, const raster::Rect& r);
   raster::Rect tile_rect(int tx, int ty) const;
 
   Framebuffer& fb_;
