@@ -170,11 +170,13 @@ using vh = std::uint16_t __attribute__((vector_size(8 * kLanes)));
 
 inline vu blend_alpha(vu src, vu dst) {
   // (No helper returns a vh: it is wider than the target's vectors, which changes the ABI.)
-  vh alpha_index{};
-  for (int i = 0; i < 4 * kLanes; ++i) alpha_index[i] = static_cast<std::uint16_t>((i & ~3) | 3);
+  // Each pixel's alpha in all four of its bytes, widened like the colours: a byte
+  // shuffle of 16-bit lanes (__builtin_shuffle) would be compiled lane by lane.
+  const vu alpha = src >> 24;
+  const vu alpha4 = alpha | (alpha << 8) | (alpha << 16) | (alpha << 24);
   const vh s = __builtin_convertvector((vb)src, vh);
   const vh d = __builtin_convertvector((vb)dst, vh);
-  const vh a = __builtin_shuffle(s, alpha_index);
+  const vh a = __builtin_convertvector((vb)alpha4, vh);
   const vh ia = 0xFF - a;
   vh ts = s * a, td = d * ia;
   ts = (ts + (ts >> 8) + 0x80) >> 8;
