@@ -462,6 +462,59 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
   if (g.n) shade_gathered(shader, fb, g);
 }
 
+// The walk of small primitives (a few pixels, the common triangle of a dense mesh): the
+// covered pixels of the whole box are tested one by one and shaded kLanes at a time,
+// where walk() would shade a mostly empty span per row. Coverage is walk()'s (every edge
+// >= 0 at the centre) and every lane computes what it would compute there.
+constexpr int kSmallArea = 3 * kLanes;
+
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+                int y1) {
+  // (x1 - x0) * (y1 - y0) <= kSmallArea: walk_filled's choice.
+  const int edge_count = prim.edge_count;
+  std::int32_t xs[kSmallArea], ys[kSmallArea];
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    std::int64_t w[4];
+    for (int i = 0; i < edge_count; ++i) {
+      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+      w[i] = e.c + e.dx * x0 + e.dy * y;
+    }
+    for (int x = x0; x < x1; ++x) {
+      std::int64_t inside = 0;
+      for (int i = 0; i < edge_count; ++i) {
+        inside |= w[i];
+        w[i] += prim.edge[static_cast<std::size_t>(i)].dx;
+      }
+      if (inside < 0) continue;
+      xs[n] = x;
+      ys[n] = y;
+      ++n;
+    }
+  }
+  if (!n) return;
+  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  Gathered part;
+  for (int first = 0; first < n; first += kLanes) {
+    part.n = std::min(kLanes, n - first);
+    for (int l = 0; l < part.n; ++l) {
+      part.x[l] = xs[first + l];
+      part.y[l] = ys[first + l];
+    }
+    shade_gathered(shader, fb, part);
+  }
+}
+
+// Filled primitives: walk_small for small boxes, walk() otherwise.
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+void walk_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+                 int y1) {
+  if ((x1 - x0) * (y1 - y0) <= kSmallArea)
+    return walk_small<DepthMode, Perspective, Blend, ColorSum>(state, prim, fb, x0, x1, y0, y1);
+  walk<DepthMode, Perspective, Blend, ColorSum>(state, prim, fb, x0, x1, y0, y1);
+}
+
 using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
 // The specializations, indexed by the state key: depth mode (bits 0-1), perspective
@@ -471,7 +524,7 @@ constexpr WalkFn walk_for_key() {
   if constexpr (Thin)
     return &walk_thin<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
   else
-    return &walk<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
+    return &walk_filled<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
 }
 template <bool Thin, int... Keys>
 constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
