@@ -466,7 +466,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
 // covered pixels of the whole box are tested one by one and shaded kLanes at a time,
 // where walk() would shade a mostly empty span per row. Coverage is walk()'s (every edge
 // >= 0 at the centre) and every lane computes what it would compute there.
-constexpr int kSmallArea = 3 * kLanes;
+constexpr int kSmallArea = 8 * kLanes;
 
 template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
 void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
