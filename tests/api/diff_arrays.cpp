@@ -18,12 +18,6 @@ namespace mgl::apitest::MGL_SCENE_SIDE {
 
 namespace {
 
-#define MGL_CALL(log, call) \
-  do {                      \
-    call;                   \
-    err(log, #call);        \
-  } while (0)
-
 // Client memory the arrays point into; pointers are logged as offsets from it, so both
 // sides (each with its own copy) log the same numbers.
 alignas(16) unsigned char kData[4096];

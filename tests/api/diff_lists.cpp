@@ -16,12 +16,6 @@ namespace mgl::apitest::MGL_SCENE_SIDE {
 
 namespace {
 
-#define MGL_CALL(log, call) \
-  do {                      \
-    call;                   \
-    err(log, #call);        \
-  } while (0)
-
 void list_state(Log& log, const std::string& label) {
   query_int(log, label + " GL_LIST_INDEX", GL_LIST_INDEX, 1);
   query_int(log, label + " GL_LIST_MODE", GL_LIST_MODE, 1);

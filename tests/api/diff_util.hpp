@@ -39,6 +39,13 @@ inline std::string num(double v) {
 
 inline Entry& err(Log& log, const std::string& label) { return log.error(label, glGetError()); }
 
+// A call and the error it leaves, logged under the call's own text.
+#define MGL_CALL(log, call) \
+  do {                      \
+    call;                   \
+    err(log, #call);        \
+  } while (0)
+
 // Sentinels that no query answers, so that what a glGet writes can be told apart.
 inline constexpr GLint kIntSentinel = -123456789;
 inline constexpr GLfloat kFloatSentinel = -12345.5f;
