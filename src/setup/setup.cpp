@@ -118,10 +118,10 @@ bool varying_used(const raster::RasterState& state, int k) {
   return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
 }
 
+// varying_used()'s count in closed form: the workers ask for it per triangle.
 int used_varying_count(const raster::RasterState& state) {
-  int n = 0;
-  for (int k = 0; k < kVaryingCount; ++k) n += varying_used(state, k) ? 1 : 0;
-  return n;
+  constexpr int kSecondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
+  return state.color_sum ? kVaryingCount : kVaryingCount - kSecondary;
 }
 
 // The floats of a DeferredTriangle (below) under this state.
