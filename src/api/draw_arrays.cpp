@@ -22,44 +22,29 @@ using namespace mgl;
 
 namespace {
 
-// A draw goes down the vertex path in pieces of at most this many vertices, as
-// immediate mode does (api/begin_end.cpp), so the batch and its transformed vertices
-// stay in the cache. A multiple of every primitive's vertex count (1, 2, 3, 4), even so
-// that pieces of strips keep their winding parity.
-constexpr std::size_t kPieceVertices = 6120;
+// A draw goes down the vertex path in pieces of at most this many vertices, cut as
+// immediate mode cuts its own (api::piece_carry), so the batch and its transformed
+// vertices stay in the cache. Larger than immediate mode's: an array piece costs a
+// fetch per attribute, not a call per vertex. A multiple of api::kPieceVertices.
+constexpr std::size_t kArrayPieceVertices = 6 * api::kPieceVertices;
 
 // Calls piece(with_first, from, to) for each piece of a draw of `count` vertices of
-// `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Strips and
-// fans carry the vertices their next primitive shares into the next piece. Loops and
-// polygons close on their first vertex, a stippled line strip runs its pattern on
-// inside one Setup, and quads not from an index list are split according to the whole
-// batch (tnl/assemble.cpp): those stay in one piece, as do instanced draws (each
-// instance draws every primitive before the next one starts).
+// `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Besides the
+// modes api::piece_carry keeps whole, quads not from an index list are split according
+// to the whole batch (tnl/assemble.cpp) and instanced draws draw every primitive of an
+// instance before the next one starts: those stay in one piece too.
 template <typename Piece>
 void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool indexed, GLsizei instances,
                     Piece&& piece) {
-  std::size_t carry = 0;  // vertices before `to` that the next piece starts with
-  bool fan = false;
-  switch (mode) {
-    case GL_POINTS:
-    case GL_LINES:
-    case GL_TRIANGLES: break;
-    case GL_QUADS:
-      if (!indexed) carry = count;
-      break;
-    case GL_TRIANGLE_STRIP:
-    case GL_QUAD_STRIP: carry = 2; break;
-    case GL_LINE_STRIP: carry = ctx.enabled[GL_LINE_STIPPLE] ? count : 1; break;
-    case GL_TRIANGLE_FAN: carry = 1, fan = true; break;
-    default: carry = count; break;
-  }
-  if (instances != 1 || carry == count || count <= kPieceVertices) return piece(false, 0, count);
+  const api::PieceCarry carry = api::piece_carry(mode, ctx.enabled[GL_LINE_STIPPLE]);
+  const bool split = carry.split && !(mode == GL_QUADS && !indexed);
+  if (instances != 1 || !split || count <= kArrayPieceVertices) return piece(false, 0, count);
   for (std::size_t from = 0;;) {
-    const bool with_first = fan && from > 0;
-    const std::size_t to = std::min(count, from + kPieceVertices - (with_first ? 1 : 0));
+    const bool with_first = carry.keep_first && from > 0;
+    const std::size_t to = std::min(count, from + kArrayPieceVertices - (with_first ? 1 : 0));
     piece(with_first, from, to);
     if (to == count) return;
-    from = to - carry;
+    from = to - carry.keep_last;
   }
 }
 
