@@ -4,6 +4,7 @@
 
 #include "backend/tiles.hpp"
 #include "state/context.hpp"
+#include "util/fma_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -238,7 +239,9 @@ raster::Rect window_rect(const Context& ctx, bool within_viewport) {
   return r;
 }
 
-WindowVertex Setup::to_window(const ClipVertex& v) const {
+// Called for every vertex: its fused multiply-adds are instructions, not calls, where
+// the CPU has FMA.
+MGL_FMA_CLONES WindowVertex Setup::to_window(const ClipVertex& v) const {
   // Multiply by the reciprocal, then scale and translate in one fused multiply-add, as
   // Mesa's draw module does on CPUs with FMA: vertices on pixel centres land on the
   // same side of the centre as Mesa's, which decides diamond-exit and fill-rule ties.

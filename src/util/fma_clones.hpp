@@ -1,0 +1,11 @@
+// Functions whose arithmetic calls fma (or floor) get a second clone for CPUs with FMA
+// (and so AVX), chosen at load time: built for the baseline x86-64 every fma is a call
+// into libm through the PLT. Both clones compute the same bits, since fma, floor, sqrt
+// and division are exactly rounded either way.
+#pragma once
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define MGL_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define MGL_FMA_CLONES
+#endif
