@@ -153,9 +153,13 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   two_side_ = lighting && ctx.lighting.two_side;
   state_.polygon_stipple = ctx.polygon.stipple;
 
-  // Fragments stay inside the viewport (lines and points are not cut in x and y, see
-  // tnl/clip.cpp), the drawable and, when enabled, the scissor box.
-  clip_ = window_rect(ctx, true);
+  // Fragments stay inside the drawable and, when enabled, the scissor box. Lines are
+  // not cut in x and y (tnl/clip.cpp) but llvmpipe keeps their fragments inside the
+  // viewport, where clipping would have put them. A point is discarded only when its
+  // centre lies outside the view volume (§ 2.12): a wide one may cross the viewport's
+  // edge, and llvmpipe draws what lies beyond it.
+  slot_.clip = window_rect(ctx, true);
+  point_slot_.clip = window_rect(ctx, false);
 
   const ViewportState& vp = ctx.viewport;
   const float half_w = 0.5f * static_cast<float>(vp.width);
@@ -206,17 +210,15 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
 // the first primitive of this Setup is binned, and again only after a flush.
-void Setup::use_slot() {
-  if (slot_epoch_ != bins_.epoch()) {
-    slot_ = bins_.add_state(state_, clip_);
-    slot_epoch_ = bins_.epoch();
+std::uint32_t Setup::use_slot(BinSlot& slot) {
+  if (slot.epoch != bins_.epoch()) {
+    slot.index = bins_.add_state(state_, slot.clip);
+    slot.epoch = bins_.epoch();
   }
+  return slot.index;
 }
 
-void Setup::emit(const raster::EdgePrimitive& prim) {
-  use_slot();
-  bins_.add_primitive(slot_, prim);
-}
+void Setup::emit(const raster::EdgePrimitive& prim, BinSlot& slot) { bins_.add_primitive(use_slot(slot), prim); }
 
 raster::Rect window_rect(const Context& ctx, bool within_viewport) {
   const Framebuffer& fb = ctx.framebuffer;
@@ -556,8 +558,7 @@ void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::R
       }
     }
   };
-  use_slot();
-  bins_.add_record(slot_, bounds, nullptr, 3, bytes, &expand_whole_triangle, write);
+  bins_.add_record(use_slot(slot_), bounds, nullptr, 3, bytes, &expand_whole_triangle, write);
 }
 
 // Smooth polygons keep their setup here (the coverage widening needs the edges);
@@ -573,7 +574,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
     prim.polygon_stipple = polygon_stipple_;
     prim.interp.z_offset = z_offset;
     antialias::widen_for_coverage(prim);
-    return emit(prim);
+    return emit(prim, slot_);
   }
   const WindowVertex* w[3] = {v[0], v[1], v[2]};
   FixedCorner q[3] = {p[0], p[1], p[2]};
@@ -607,8 +608,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
         for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[used[j]];
     }
   };
-  use_slot();
-  bins_.add_record(slot_, bounds, edges, 3, bytes, &expand_triangle, write);
+  bins_.add_record(use_slot(slot_), bounds, edges, 3, bytes, &expand_triangle, write);
 }
 
 void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {
@@ -624,7 +624,7 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     raster::EdgePrimitive prim;
     triangle_primitive(v, p, area, fb_.height(), state_, coord, prim);
     prim.coverage.kind = kind;
-    emit(prim);
+    emit(prim, kind == raster::CoverageKind::point ? point_slot_ : slot_);
   }
 }
 
@@ -796,7 +796,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
       in.varying[k] = varying_used(state_, k) ? line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow)
                                               : constant_plane(0.0f);
   }
-  emit(prim);
+  emit(prim, slot_);
 }
 
 // Points as llvmpipe draws GL's legacy (non-sprite) points (§ 3.3): a square of integer
@@ -837,7 +837,7 @@ void Setup::point(const WindowVertex& v) {
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
   for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v.varying[k]);
-  emit(prim);
+  emit(prim, point_slot_);
 }
 
 }  // namespace mgl::setup

@@ -85,15 +85,21 @@ class Setup {
   // triangles with coverage.
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
-  void use_slot();  // adds state_ to the bins unless they hold it already
-  void emit(const raster::EdgePrimitive& prim);
+  // state_ with the pixels its primitives' fragments may reach, as binned.
+  struct BinSlot {
+    raster::Rect clip;
+    std::uint32_t index = 0;  // in the bins ...
+    std::uint64_t epoch = 0;  // ... valid while the bins' epoch is this one
+  };
+  std::uint32_t use_slot(BinSlot& slot);  // adds the slot to the bins unless they hold it already
+  void emit(const raster::EdgePrimitive& prim, BinSlot& slot);
 
   Framebuffer& fb_;
   backend::TileBins& bins_;
-  std::uint32_t slot_ = 0;         // state_'s slot in the bins ...
-  std::uint64_t slot_epoch_ = 0;   // ... valid while the bins' epoch is this one
   raster::RasterState state_;
-  raster::Rect clip_;
+  // Lines and polygons stay inside the viewport; points only inside the drawable and
+  // the scissor box (see the constructor).
+  BinSlot slot_, point_slot_;
   // Viewport transform, in the y-down form Mesa's state tracker gives gallium.
   float scale_[3], translate_[3];
   bool cull_front_ = false, cull_back_ = false;

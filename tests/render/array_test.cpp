@@ -113,10 +113,14 @@ TEST_CASE("glInterleavedArrays: all 14 formats render what the commands render",
 // Draws longer than a piece of the vertex path, lit, indexed with repeated elements and
 // elements past the end of the buffer (tests/scenes/piece_scenes.cpp): each vertex that
 // the indexed path transforms and lights once renders as when it is given per use.
-// Identity only: the scenes' lines and (0, 0, 0, 0) vertices are not what this is about
-// against Mesa (the other array and lighting tests check agreement).
+// Against Mesa, the glBegin/glEnd and glDrawArrays scenes agree as the other aliased
+// scenes do; the elements scene's (0, 0, 0, 0) vertices past the end of the buffer are
+// not what llvmpipe's fetch gives (tests/render/expected-differences.txt).
 TEST_CASE("long lit array draws render what glBegin/glEnd renders", "[arrays][pieces]") {
-  for (unsigned seed : {1u, 2u})
+  for (unsigned seed : {1u, 2u}) {
     for (const char* s : {"arrays_pieces_elements", "arrays_pieces_draw_arrays"})
       check_identical(s, "arrays_pieces_immediate", harness::SceneParams{250, 120, seed}, false);
+    for (const char* s : {"arrays_pieces_immediate", "arrays_pieces_draw_arrays"})
+      render_test::check_scene(s, harness::SceneParams{250, 120, seed}, render_test::aliased());
+  }
 }

@@ -13,6 +13,7 @@ using render_test::aliased;
 using render_test::check_feature;
 
 TEST_CASE("primitive_modes (points and lines included)", "[lines]") { check_feature("primitive_modes", aliased()); }
+TEST_CASE("points_viewport_edges", "[lines]") { check_feature("points_viewport_edges", aliased()); }
 TEST_CASE("polygon_mode_line", "[lines]") { check_feature("polygon_mode_line", aliased()); }
 TEST_CASE("polygon_mode_point", "[lines]") { check_feature("polygon_mode_point", aliased()); }
 TEST_CASE("polygon_mode_mixed", "[lines]") { check_feature("polygon_mode_mixed", aliased()); }

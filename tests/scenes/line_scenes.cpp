@@ -106,3 +106,62 @@ MGL_SCENE(points_sized, "Points of sizes 1 to 20, on centres, corners and anywhe
   }
   glPointSize(1.0f);
 }
+
+// Wide points whose centres lie near a viewport's edges, just inside and just outside:
+// GL discards a point by its centre alone (§ 2.12), so a square that crosses the edge
+// of the viewport is drawn whole, the part beyond it included; only the drawable and
+// the scissor box bound it. Four viewports with margins between them: aliased points,
+// smooth points, points under a scissor box that cuts the viewport, and the GL_POINT
+// polygon mode of triangles whose corners lie near the edges.
+MGL_SCENE(points_viewport_edges, "Wide points centred near the edges of smaller viewports, some of their pixels beyond them") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glDisable(GL_DEPTH_TEST);
+  glShadeModel(GL_FLAT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  Rng rng(p.seed);
+  const int margin = p.width / 16, cell_w = p.width / 2, cell_h = p.height / 2;
+  const int vw = cell_w - 2 * margin, vh = cell_h - 2 * margin;
+  for (int k = 0; k < 4; ++k) {
+    glViewport((k % 2) * cell_w + margin, (k / 2) * cell_h + margin, vw, vh);
+    if (k == 1) glEnable(GL_POINT_SMOOTH);
+    if (k == 2) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(cell_w + margin / 2, 0, vw / 2 + margin, cell_h - margin / 2);
+    }
+    if (k == 3) glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+    // Centres within a few pixels of an edge, on either side; x and y in NDC.
+    const auto near_edge = [&](float& x, float& y) {
+      const float along = rng.range(-1.1f, 1.1f), across = rng.range(-6.0f, 6.0f);
+      switch (rng.below(4)) {
+        case 0: x = -1.0f + 2.0f * across / static_cast<float>(vw), y = along; break;
+        case 1: x = 1.0f + 2.0f * across / static_cast<float>(vw), y = along; break;
+        case 2: x = along, y = -1.0f + 2.0f * across / static_cast<float>(vh); break;
+        default: x = along, y = 1.0f + 2.0f * across / static_cast<float>(vh); break;
+      }
+    };
+    for (int i = 0; i < 60; ++i) {
+      glPointSize(1.0f + static_cast<float>(rng.below(12)));
+      id_color(static_cast<unsigned>(k * 60 + i));
+      float x, y;
+      if (k == 3) {
+        glBegin(GL_TRIANGLES);
+        for (int v = 0; v < 3; ++v) {
+          near_edge(x, y);
+          glVertex2f(x, y);
+        }
+      } else {
+        glBegin(GL_POINTS);
+        near_edge(x, y);
+        glVertex2f(x, y);
+      }
+      glEnd();
+    }
+  }
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_POINT_SMOOTH);
+  glPointSize(1.0f);
+}
