@@ -10,20 +10,6 @@ namespace mgl::backend {
 
 namespace {
 
-// Bin memory limits: past either, the bins are flushed and binning starts again. They
-// bound the memory held for deferred work (primitives of a few hundred bytes each) and
-// keep it small enough to stay in the cache between binning and rasterization.
-// Primitives are records of their own size (about 150 bytes for a smooth triangle
-// whose setup the workers do, 300 for a full EdgePrimitive).
-constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
-constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
-
-raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
-  return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
-}
-
-bool empty(const raster::Rect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
-
 // Whether some pixel centre of r may be inside every edge: each edge function's largest
 // value over r's pixel centres must be non-negative (a necessary condition, exact per
 // edge, so a tile is only skipped when the rasterizer would draw nothing in it).
@@ -78,44 +64,25 @@ std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster
   return static_cast<std::uint32_t>(states.size() - 1);
 }
 
-void* TileBins::bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges,
-                           int edge_count, std::size_t bytes, ExpandRecord expand) {
-  Commands& c = commands_[filling_];
-  const raster::Rect r = intersect(bounds, c.states[slot].clip);
-  if (empty(r)) return nullptr;
+bool TileBins::bin_across(Commands& c, const raster::Rect& r, const raster::EdgeFunction* edges, int edge_count,
+                          std::uint32_t index) {
   const int tx0 = r.x0 >> kTileShift, tx1 = (r.x1 - 1) >> kTileShift;
   const int ty0 = r.y0 >> kTileShift, ty1 = (r.y1 - 1) >> kTileShift;
-  const auto index = static_cast<std::uint32_t>(c.used);
-  if (tx0 == tx1 && ty0 == ty1) {
-    // Within one tile a primitive always covers something of it (its bounds are tight).
-    c.bins[static_cast<std::size_t>(ty0) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx0)].push_back(index);
-    ++c.entries;
-  } else {
-    bool binned = false;
-    for (int ty = ty0; ty <= ty1; ++ty) {
-      for (int tx = tx0; tx <= tx1; ++tx) {
-        // Across tiles, skip those its edges miss.
-        if (!may_cover(edges, edge_count, intersect(r, tile_rect(tx, ty)))) continue;
-        c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
-        ++c.entries;
-        binned = true;
-      }
+  bool binned = false;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      // Skip the tiles its edges miss.
+      if (!may_cover(edges, edge_count, intersect(r, tile_rect(tx, ty)))) continue;
+      c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
+      ++c.entries;
+      binned = true;
     }
-    if (!binned) return nullptr;
   }
-  // The arena holds the limit and one record more, so a record never moves.
-  if (!c.arena) c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
-  const std::size_t words = kHeaderWords + (bytes + 7) / 8;
-  std::uint64_t* at = c.arena.get() + c.used;
-  new (at) RecordHeader{expand, slot, static_cast<std::uint32_t>(words)};
-  c.used += words;
-  return at + kHeaderWords;
+  return binned;
 }
 
-void TileBins::end_record() {
-  const Commands& c = commands_[filling_];
-  // Past the limits, submit; the caller sees the new epoch and adds its state again.
-  if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) submit();
+void TileBins::allocate_arena(Commands& c) {
+  c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
 }
 
 void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {

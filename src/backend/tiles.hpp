@@ -19,9 +19,11 @@
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <vector>
 
 namespace mgl::backend {
@@ -116,11 +118,57 @@ class TileBins {
     bool empty() const { return used == 0 && clears.empty(); }
   };
 
+  static raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
+    return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+  }
+  static bool empty(const raster::Rect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
+
+  // Bin memory limits: past either, the bins are submitted and binning goes on in the
+  // other set. They bound the memory held for deferred work and keep it small enough to
+  // stay in the cache between binning and rasterization. Records are of their own size
+  // (about 150 bytes for a smooth triangle whose setup the workers do, 300 for a full
+  // EdgePrimitive).
+  static constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
+  static constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
+
   // The tiles' bins get the record's offset; returns where to write it, or null when
-  // it reaches no tile.
+  // it reaches no tile. Inline, as end_record(): setup bins every triangle, most of
+  // them within one tile, and the call cost as much as the binning.
   void* bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges, int edge_count,
-                   std::size_t bytes, ExpandRecord expand);
-  void end_record();  // submits when a limit is reached
+                   std::size_t bytes, ExpandRecord expand) {
+    Commands& c = commands_[filling_];
+    const raster::Rect r = intersect(bounds, c.states[slot].clip);
+    if (empty(r)) return nullptr;
+    const auto index = static_cast<std::uint32_t>(c.used);
+    const int tx = r.x0 >> kTileShift, ty = r.y0 >> kTileShift;
+    if (tx == (r.x1 - 1) >> kTileShift && ty == (r.y1 - 1) >> kTileShift) {
+      // Within one tile a primitive always covers something of it (its bounds are tight).
+      c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
+      ++c.entries;
+    } else if (!bin_across(c, r, edges, edge_count, index)) {
+      return nullptr;
+    }
+    // The arena holds the limit and one record more, so a record never moves.
+    if (!c.arena) [[unlikely]]
+      allocate_arena(c);
+    const std::size_t words = kHeaderWords + (bytes + 7) / 8;
+    std::uint64_t* at = c.arena.get() + c.used;
+    new (at) RecordHeader{expand, slot, static_cast<std::uint32_t>(words)};
+    c.used += words;
+    return at + kHeaderWords;
+  }
+  // Submits when a limit is reached.
+  void end_record() {
+    const Commands& c = commands_[filling_];
+    // Past the limits, submit; the caller sees the new epoch and adds its state again.
+    if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) [[unlikely]]
+      submit();
+  }
+  // bin_record's bins for a record across tiles `r` reaches: those its edges may cover.
+  // Returns whether there was one.
+  bool bin_across(Commands& c, const raster::Rect& r, const raster::EdgeFunction* edges, int edge_count,
+                  std::uint32_t index);
+  static void allocate_arena(Commands& c);
 
   void fit_grid();
   // Hands the filling commands to the workers and fills the other set meanwhile.
