@@ -67,9 +67,10 @@ class TileBins {
   template <class Write>
   void add_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges, int edge_count,
                   std::size_t bytes, ExpandRecord expand, Write&& write) {
-    if (void* record = bin_record(slot, bounds, edges, edge_count, bytes, expand)) {
+    Commands& c = commands_[filling_];
+    if (void* record = bin_record(c, slot, bounds, edges, edge_count, bytes, expand)) {
       write(record);
-      end_record();
+      end_record(c);
     }
   }
   static constexpr std::size_t kMaxRecordBytes = 1024;
@@ -132,11 +133,10 @@ class TileBins {
   static constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
 
   // The tiles' bins get the record's offset; returns where to write it, or null when
-  // it reaches no tile. Inline, as end_record(): setup bins every triangle, most of
+  // it reaches no tile. `c` is the filling set. Inline, as end_record(): setup bins every triangle, most of
   // them within one tile, and the call cost as much as the binning.
-  void* bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges, int edge_count,
-                   std::size_t bytes, ExpandRecord expand) {
-    Commands& c = commands_[filling_];
+  void* bin_record(Commands& c, std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges,
+                   int edge_count, std::size_t bytes, ExpandRecord expand) {
     const raster::Rect r = intersect(bounds, c.states[slot].clip);
     if (empty(r)) return nullptr;
     const auto index = static_cast<std::uint32_t>(c.used);
@@ -158,8 +158,7 @@ class TileBins {
     return at + kHeaderWords;
   }
   // Submits when a limit is reached.
-  void end_record() {
-    const Commands& c = commands_[filling_];
+  void end_record(const Commands& c) {
     // Past the limits, submit; the caller sees the new epoch and adds its state again.
     if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) [[unlikely]]
       submit();

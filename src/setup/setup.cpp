@@ -45,7 +45,7 @@ std::int64_t round_even(float v) {
 std::int64_t snap(float coord) { return round_even((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
 
 // floor() of a snappable coordinate, without a library call on baseline x86-64.
-int floor_int(float x) {
+[[maybe_unused]] int floor_int(float x) {
   const int t = static_cast<int>(x);
   return t - (x < static_cast<float>(t) ? 1 : 0);
 }
@@ -119,6 +119,10 @@ bool varying_used(const raster::RasterState& state, int k) {
   return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
 }
 
+// The varyings the walks may leave unread are the last ones, so the used ones are a
+// prefix, k < used_varying_count(state), of every layout that stores them.
+static_assert(kVaryingSecondaryB + 1 == kVaryingCount, "unread varyings come last");
+
 // varying_used()'s count in closed form: the workers ask for it per triangle.
 int used_varying_count(const raster::RasterState& state) {
   constexpr int kSecondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
@@ -130,6 +134,18 @@ int deferred_floats(const raster::RasterState& state) {
   const int n = used_varying_count(state);
   return 9 + (state.flat_shading ? n : 3 + 3 * n);
 }
+
+// A triangle binned as its vertices (Setup::defer_whole_triangle): then floats, for
+// each vertex in the application's order, x, y_down, z, 1/w and the used varyings.
+static_assert(offsetof(WindowVertex, y_down) == sizeof(float) && offsetof(WindowVertex, z) == 2 * sizeof(float) &&
+                  offsetof(WindowVertex, oow) == 3 * sizeof(float) &&
+                  offsetof(WindowVertex, varying) == 4 * sizeof(float),
+              "defer_whole_triangle copies a vertex's leading floats at once");
+struct WholeTriangle {
+  static constexpr std::uint32_t kStipple = 1, kCullFront = 2, kCullBack = 4, kFrontIsCcw = 8;
+  float z_offset;
+  std::uint32_t flags;
+};
 
 WindowVertex offset_z(const WindowVertex& v, float offset) {
   WindowVertex r = v;
@@ -202,11 +218,13 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
 
-  for (int k = 0; k < kVaryingCount; ++k)
-    if (varying_used(state_, k)) used_varyings_[static_cast<std::size_t>(used_varying_count_++)] = k;
+  used_varying_count_ = used_varying_count(state_);
   deferred_floats_ = deferred_floats(state_);
   defer_whole_ = !state_.flat_shading && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
                  !polygon_smooth_;
+  whole_bytes_ = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + used_varying_count_));
+  whole_flags_ = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
+                 (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u);
 }
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
@@ -288,22 +306,65 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
                                                    raster::EdgePrimitive& prim);
 }  // namespace
 
+namespace {
+
+// Whether every corner of the triangle is snappable and, if so, pixel bounds that
+// contain gl_bounds' (snapping moves a corner by half a pixel and less than a step of
+// 1/256), from the floors of the corners' least and greatest x and y_down.
+bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
+                      raster::Rect& bounds) {
+  int floor_min_x, floor_min_y, floor_max_x, floor_max_y;
+#if defined(__x86_64__) && defined(__SSE2__)
+  // Four lanes at once, on every triangle: the same comparisons, minima, maxima (of
+  // finite values, so their order does not matter) and floor_int as the scalar code.
+  static_assert(offsetof(WindowVertex, y_down) == offsetof(WindowVertex, x) + sizeof(float));
+  const auto xy = [](const WindowVertex& w) { return reinterpret_cast<const __m64*>(&w.x); };
+  const __m128 a = _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), xy(v0)), xy(v1));  // x0 y0 x1 y1
+  const __m128 c = _mm_loadl_pi(_mm_setzero_ps(), xy(v2));
+  const __m128 b = _mm_movelh_ps(c, c);  // x2 y2 x2 y2
+  const __m128 sign = _mm_set1_ps(-0.0f), limit = _mm_set1_ps(1.0e6f);
+  const __m128 ok = _mm_and_ps(_mm_cmplt_ps(_mm_andnot_ps(sign, a), limit), _mm_cmplt_ps(_mm_andnot_ps(sign, b), limit));
+  if (_mm_movemask_ps(ok) != 0xF) return false;
+  __m128 lo = _mm_min_ps(a, b), hi = _mm_max_ps(a, b);
+  lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
+  hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
+  const __m128 m = _mm_movelh_ps(lo, hi);  // min x, min y, max x, max y
+  const __m128i t = _mm_cvttps_epi32(m);
+  // floor_int: one less where truncation went up (the comparison's mask is -1).
+  const __m128i f = _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(m, _mm_cvtepi32_ps(t))));
+  alignas(16) int out[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(out), f);
+  floor_min_x = out[0], floor_min_y = out[1], floor_max_x = out[2], floor_max_y = out[3];
+#else
+  const WindowVertex* v[3] = {&v0, &v1, &v2};
+  for (const WindowVertex* w : v)
+    if (!snappable(w->x, w->y_down)) return false;
+  floor_min_x = floor_int(std::min({v0.x, v1.x, v2.x}));
+  floor_min_y = floor_int(std::min({v0.y_down, v1.y_down, v2.y_down}));
+  floor_max_x = floor_int(std::max({v0.x, v1.x, v2.x}));
+  floor_max_y = floor_int(std::max({v0.y_down, v1.y_down, v2.y_down}));
+#endif
+  bounds = raster::Rect{floor_min_x - 1, height - (floor_max_y + 2), floor_max_x + 2, height - (floor_min_y - 1)};
+  return true;
+}
+
+}  // namespace
+
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};
-  for (const WindowVertex* w : v)
-    if (!snappable(w->x, w->y_down)) return;
-  if (defer_whole_) {
-    // Pixel bounds that contain gl_bounds' (snapping moves a corner by half a pixel
-    // and less than a step of 1/256): when they lie in one tile, the edges are not
-    // needed for binning and the workers do everything from snapping on.
-    const float min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
-    const float min_y = std::min({v0.y_down, v1.y_down, v2.y_down}), max_y = std::max({v0.y_down, v1.y_down, v2.y_down});
-    const int height = fb_.height();
-    const raster::Rect bounds{floor_int(min_x) - 1, height - (floor_int(max_y) + 2), floor_int(max_x) + 2,
-                              height - (floor_int(min_y) - 1)};
-    if (backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
-  }
+  raster::Rect bounds;
+  if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds)) return;
+  // Within one tile the edges are not needed for binning and the workers do
+  // everything from snapping on.
+  if (defer_whole_ && backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
+  snapped_triangle(v, edge, restart_stipple);
+}
+
+void Setup::snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple) {
+  const WindowVertex& v0 = *v[0];
+  const WindowVertex& v1 = *v[1];
+  const WindowVertex& v2 = *v[2];
   // Facing (§ 3.5.1) from the sign of the snapped area, as llvmpipe culls; a positive
   // area in this y-down form is counter-clockwise in GL's window space.
   FixedCorner p[3];
@@ -385,6 +446,25 @@ class PlaneSetup {
   float dy20_ooa_, dy01_ooa_, dx20_ooa_, dx01_ooa_, x0c_, y0c_;
 };
 
+// The used varyings' planes, perspective-correct, for every layout that carries a
+// triangle's varyings to its setup: value[i] is vertex i's first varying, each next
+// one `step` floats on, and oow[i] its 1/w. Unused varyings get constant zero planes.
+// Inline, so that each layout gets its own loop (the workers run it per tile).
+[[gnu::always_inline]] inline void varying_planes(const PlaneSetup& plane, const float* const value[3], std::ptrdiff_t step, const float oow[3],
+                    const raster::RasterState& state, raster::Interpolants& in) {
+  for (int k = 0; k < kVaryingCount; ++k) {
+    const std::ptrdiff_t at = k * step;  // the used varyings are a prefix
+    in.varying[k] = varying_used(state, k)
+                        ? plane(value[0][at] * oow[0], value[1][at] * oow[1], value[2][at] * oow[2])
+                        : constant_plane(0.0f);
+  }
+}
+
+// Flat shading: the provoking vertex's used varyings, `value`, as constant planes.
+void flat_varying_planes(const float* value, const raster::RasterState& state, raster::Interpolants& in) {
+  for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? value[k] : 0.0f);
+}
+
 // The edges and bounds of a triangle whose corners are in llvmpipe's order.
 void triangle_edges(const FixedCorner p[3], int height, raster::EdgePrimitive& prim) {
   prim.edge_count = 3;
@@ -420,34 +500,15 @@ const raster::EdgePrimitive& expand_triangle(const void* record, const raster::R
   f += 9;
   if (state.flat_shading) {
     in.oow = constant_plane(1.0f);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? *f++ : 0.0f);
+    flat_varying_planes(f, state, in);
   } else {
     const float* w = f;
-    f += 3;
     in.oow = plane(w[0], w[1], w[2]);
-    for (int k = 0; k < kVaryingCount; ++k) {
-      if (!varying_used(state, k)) {
-        in.varying[k] = constant_plane(0.0f);
-        continue;
-      }
-      in.varying[k] = plane(f[0] * w[0], f[1] * w[1], f[2] * w[2]);
-      f += 3;
-    }
+    const float* const value[3] = {w + 3, w + 4, w + 5};
+    varying_planes(plane, value, 3, w, state, in);
   }
   return prim;
 }
-
-// A triangle binned as its vertices (Setup::defer_whole_triangle): then floats, for
-// each vertex in the application's order, x, y_down, z, 1/w and the used varyings.
-static_assert(offsetof(WindowVertex, y_down) == sizeof(float) && offsetof(WindowVertex, z) == 2 * sizeof(float) &&
-                  offsetof(WindowVertex, oow) == 3 * sizeof(float) &&
-                  offsetof(WindowVertex, varying) == 4 * sizeof(float),
-              "defer_whole_triangle copies a vertex's leading floats at once");
-struct WholeTriangle {
-  static constexpr std::uint32_t kStipple = 1, kCullFront = 2, kCullBack = 4, kFrontIsCcw = 8;
-  float z_offset;
-  std::uint32_t flags;
-};
 
 // Setup::triangle's facing and culling and fill_triangle's setup, on the worker. A
 // triangle that draws nothing comes back with empty bounds.
@@ -478,15 +539,9 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
   in.z = plane(v[0][2], v[1][2], v[2][2]);
   in.z_offset = t->z_offset;
   in.oow = plane(v[0][3], v[1][3], v[2][3]);
-  int j = 4;
-  for (int k = 0; k < kVaryingCount; ++k) {
-    if (!varying_used(state, k)) {
-      in.varying[k] = constant_plane(0.0f);
-      continue;
-    }
-    in.varying[k] = plane(v[0][j] * v[0][3], v[1][j] * v[1][3], v[2][j] * v[2][3]);
-    ++j;
-  }
+  const float* const value[3] = {v[0] + 4, v[1] + 4, v[2] + 4};
+  const float oow[3] = {v[0][3], v[1][3], v[2][3]};
+  varying_planes(plane, value, 1, oow, state, in);
   return prim;
 }
 
@@ -511,13 +566,12 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
   if (state.flat_shading) {
     in.oow = constant_plane(1.0f);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? v[0]->varying[k] : 0.0f);
+    flat_varying_planes(v[0]->varying.data(), state, in);
   } else {
     in.oow = plane(v[0]->oow, v[1]->oow, v[2]->oow);
-    for (int k = 0; k < kVaryingCount; ++k)
-      in.varying[k] = varying_used(state, k) ? plane(v[0]->varying[k] * v[0]->oow, v[1]->varying[k] * v[1]->oow,
-                                                     v[2]->varying[k] * v[2]->oow)
-                                             : constant_plane(0.0f);
+    const float* const value[3] = {v[0]->varying.data(), v[1]->varying.data(), v[2]->varying.data()};
+    const float oow[3] = {v[0]->oow, v[1]->oow, v[2]->oow};
+    varying_planes(plane, value, 1, oow, state, in);
   }
   if (coord_in) {
     // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
@@ -532,22 +586,18 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
 
 // A smooth-shaded triangle filled on both faces, binned as its vertices: the workers
 // snap it, cull it and set it up (expand_whole_triangle), exactly as triangle() and
-// fill_triangle() would have.
-void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds) {
+// fill_triangle() would have. Inline: triangle() calls it for most triangles.
+inline void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds) {
   const WindowVertex* pv[3] = {v[0], v[1], v[2]};
   const float z_offset = offset_fill_ ? polygon_offset(pv) : 0.0f;
-  const int stride = 4 + used_varying_count_;
-  const std::size_t bytes = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * stride);
   const auto write = [&](void* record) {
     auto* t = new (record) WholeTriangle;
     t->z_offset = z_offset;
-    t->flags = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
-               (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u);
+    t->flags = whole_flags_;
     float* f = reinterpret_cast<float*>(t + 1);
-    // x, y_down, z, 1/w and the varyings up to the secondary colour are consecutive
-    // in WindowVertex; the secondary colour follows when used, then the rest.
+    // x, y_down, z, 1/w and the used varyings (a prefix) are consecutive in
+    // WindowVertex: the varyings up to the secondary colour, then that when used.
     constexpr std::size_t lead = 4 + kVaryingSecondaryR, secondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
-    constexpr std::size_t tail = kVaryingCount - (kVaryingSecondaryB + 1);
     for (int i = 0; i < 3; ++i) {
       std::memcpy(f, &v[i]->x, sizeof(float) * lead);
       f += lead;
@@ -555,13 +605,9 @@ void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::R
         std::memcpy(f, &v[i]->varying[kVaryingSecondaryR], sizeof(float) * secondary);
         f += secondary;
       }
-      if constexpr (tail > 0) {
-        std::memcpy(f, &v[i]->varying[kVaryingSecondaryB + 1], sizeof(float) * tail);
-        f += tail;
-      }
     }
   };
-  bins_.add_record(use_slot(slot_), bounds, nullptr, 3, bytes, &expand_whole_triangle, write);
+  bins_.add_record(use_slot(slot_), bounds, nullptr, 3, whole_bytes_, &expand_whole_triangle, write);
 }
 
 // Smooth polygons keep their setup here (the coverage widening needs the edges);
@@ -602,13 +648,12 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
     t->polygon_stipple = polygon_stipple_ ? 1u : 0u;
     float* f = reinterpret_cast<float*>(t + 1);
     for (int i = 0; i < 3; ++i) *f++ = w[i]->x, *f++ = w[i]->y_down, *f++ = w[i]->z;
-    const int* used = used_varyings_.data();
     if (state_.flat_shading) {
-      for (int j = 0; j < used_varying_count_; ++j) *f++ = w[0]->varying[used[j]];
+      for (int k = 0; k < used_varying_count_; ++k) *f++ = w[0]->varying[k];
     } else {
       for (int i = 0; i < 3; ++i) *f++ = w[i]->oow;
-      for (int j = 0; j < used_varying_count_; ++j)
-        for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[used[j]];
+      for (int k = 0; k < used_varying_count_; ++k)
+        for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[k];
     }
   };
   bins_.add_record(use_slot(slot_), bounds, edges, 3, bytes, &expand_triangle, write);

@@ -15,6 +15,7 @@
 #include <GL/gl.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace mgl {
@@ -77,6 +78,8 @@ class Setup {
   // The rest of triangle() once the facing is known and the face's colours chosen.
   void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
                       const bool edge[3], bool restart_stipple);
+  // triangle() for a triangle not deferred whole: snapped, faced and culled here.
+  void snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple);
   void defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
@@ -117,11 +120,14 @@ class Setup {
   GLushort stipple_pattern_ = 0xFFFF;
   int stipple_repeat_ = 1;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
-  // The varyings the walks read under state_, and the floats of a deferred triangle.
-  std::array<int, kVaryingCount> used_varyings_{};
+  // How many varyings the walks read under state_ (the first ones), and the floats of
+  // a deferred triangle.
   int used_varying_count_ = 0;
   int deferred_floats_ = 0;
   bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
+  // The size of those records and the state they carry (WholeTriangle::flags).
+  std::size_t whole_bytes_ = 0;
+  std::uint32_t whole_flags_ = 0;
 };
 
 }  // namespace mgl::setup
