@@ -171,25 +171,25 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
 void TileBins::run_band(Commands& c, int ty) {
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
   const raster::Rect band{0, ty * kTileSize, width_, std::min((ty + 1) * kTileSize, height_)};
-  std::size_t skip = 0;
+  std::uint32_t lead = 0;  // the clear done over the band, if any (kClearBit set)
   if (!bins[0].empty() && (bins[0][0] & kClearBit)) {
-    const std::uint32_t lead = bins[0][0];
+    lead = bins[0][0];
     const ClearCommand& clear = c.clears[lead & ~kClearBit];
-    bool common = true;
-    for (int tx = 1; tx < cols_ && common; ++tx)
-      if (clear.rect.x1 > tx * kTileSize) common = !bins[tx].empty() && bins[tx][0] == lead;
-    if (common) {
+    for (int tx = 1; tx < cols_ && lead; ++tx)
+      if (clear.rect.x1 > tx * kTileSize && (bins[tx].empty() || bins[tx][0] != lead)) lead = 0;
+    if (lead) {
       const raster::Rect r = intersect(clear.rect, band);
       if (!empty(r)) clear_rect(fb_, clear, r);
-      skip = 1;
     }
   }
   raster::EdgePrimitive scratch;
   for (int tx = 0; tx < cols_; ++tx) {
     std::vector<std::uint32_t>& bin = bins[tx];
-    if (bin.size() > skip) {
+    // Tiles the clear does not reach do not start with it: their first command runs.
+    const std::size_t first = lead && !bin.empty() && bin[0] == lead ? 1 : 0;
+    if (bin.size() > first) {
       const raster::Rect t = tile_rect(tx, ty);
-      for (std::size_t i = skip; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
+      for (std::size_t i = first; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
     }
     bin.clear();
   }

@@ -50,6 +50,7 @@ TEST_CASE("clear_color_rounding", "[feature][clear]") {
   render_test::check_scene("clear_color_scissored", harness::SceneParams{64, 64, 1}, exact());
 }
 
+TEST_CASE("clear_scissored_first", "[feature][clear]") { check_feature("clear_scissored_first", exact()); }
 TEST_CASE("clear_depth", "[feature][clear][depth]") { check_feature("clear_depth", aliased()); }
 TEST_CASE("clear_depth_clamped", "[feature][clear][depth]") { check_feature("clear_depth_clamped", exact()); }
 TEST_CASE("clear_depth_masked", "[feature][clear][depth]") { check_feature("clear_depth_masked", exact()); }

@@ -1295,3 +1295,30 @@ MGL_SCENE(quads_merged_batches, "Two glBegin/glEnd quad pairs, the second clippe
 }
 
 MGL_SCENE(quads_separate_batches, "The same two quads with a state change between the pairs (two batches)") { two_quads(true); }
+
+MGL_SCENE(clear_scissored_first, "Scissored clears as the first command after glFinish, then shapes beyond them") {
+  // After glFinish the back end starts empty, so each clear below is the first command
+  // of the tiles it reaches, and the shapes are the first of the tiles it does not.
+  clear_to(0.0f, 0.0f, 0.0f);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  const int w = p.width, h = p.height;
+  const int boxes[3][4] = {{0, 0, w * 2 / 5, h}, {w / 3, h / 4, w / 3, h / 2}, {w * 3 / 4, 0, w - w * 3 / 4, h / 3}};
+  for (int k = 0; k < 3; ++k) {
+    glFinish();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(boxes[k][0], boxes[k][1], boxes[k][2], boxes[k][3]);
+    glClearColor(0.2f * static_cast<float>(k + 1), 0.4f, 0.6f, 1.0f);
+    glClearDepth(0.5 + 0.2 * k);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glColor3f(1.0f, 0.5f * static_cast<float>(k), 0.0f);
+    const float x = -0.9f + 0.6f * static_cast<float>(k);
+    glRectf(x, -0.8f + 0.2f * static_cast<float>(k), x + 1.1f, 0.8f);
+  }
+  glDisable(GL_DEPTH_TEST);
+  glClearDepth(1.0);
+}
