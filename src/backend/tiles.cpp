@@ -164,26 +164,32 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
   raster::draw_edge_primitive(s.state, prim, fb_, r);
 }
 
-// One row of tiles. A clear that every tile it reaches in the row has as its first
-// command is done first over whole rows of pixels: memset speed, where tile-wide rows
-// would cost a page (TLB entry) per row of every tile. The tiles' own commands follow,
-// tile by tile, while the band is still in the cache.
-void TileBins::run_band(Commands& c, int ty) {
+// A job of the worker pool: a run of up to kRunTiles tiles of one row. Jobs smaller
+// than a row of tiles let every thread share the work of a submission whose primitives
+// lie in one or two rows (consecutive primitives usually do: at 1920x1080 a row held
+// 60-100 % of a submission's bin entries). A clear that is the first command of every
+// tile of the run that it reaches is done first over the run's whole rows of pixels,
+// at memset speed, where rows one tile wide would cost a page (TLB entry) per row of
+// every tile; the tiles' own commands follow, tile by tile, while the run is in the cache.
+void TileBins::run_tiles(Commands& c, int job) {
+  const int runs = runs_per_row();
+  const int ty = job / runs, tx0 = job % runs * kRunTiles, tx1 = std::min(cols_, tx0 + kRunTiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
-  const raster::Rect band{0, ty * kTileSize, width_, std::min((ty + 1) * kTileSize, height_)};
-  std::uint32_t lead = 0;  // the clear done over the band, if any (kClearBit set)
-  if (!bins[0].empty() && (bins[0][0] & kClearBit)) {
-    lead = bins[0][0];
+  std::uint32_t lead = 0;  // the clear done over the run, if any (kClearBit set)
+  if (!bins[tx0].empty() && (bins[tx0][0] & kClearBit)) {
+    lead = bins[tx0][0];
     const ClearCommand& clear = c.clears[lead & ~kClearBit];
-    for (int tx = 1; tx < cols_ && lead; ++tx)
-      if (clear.rect.x1 > tx * kTileSize && (bins[tx].empty() || bins[tx][0] != lead)) lead = 0;
+    for (int tx = tx0 + 1; tx < tx1 && lead; ++tx)
+      if (!empty(intersect(clear.rect, tile_rect(tx, ty))) && (bins[tx].empty() || bins[tx][0] != lead)) lead = 0;
     if (lead) {
-      const raster::Rect r = intersect(clear.rect, band);
+      const raster::Rect run{tx0 * kTileSize, ty * kTileSize, std::min(tx1 * kTileSize, width_),
+                             std::min((ty + 1) * kTileSize, height_)};
+      const raster::Rect r = intersect(clear.rect, run);
       if (!empty(r)) clear_rect(fb_, clear, r);
     }
   }
   raster::EdgePrimitive scratch;
-  for (int tx = 0; tx < cols_; ++tx) {
+  for (int tx = tx0; tx < tx1; ++tx) {
     std::vector<std::uint32_t>& bin = bins[tx];
     // Tiles the clear does not reach do not start with it: their first command runs.
     const std::size_t first = lead && !bin.empty() && bin[0] == lead ? 1 : 0;
@@ -212,9 +218,9 @@ void TileBins::land() {
 void TileBins::submit() {
   land();
   Commands& c = commands_[filling_];
-  in_flight_ = start_parallel(threads_, rows_, [](void* d, int ty) {
+  in_flight_ = start_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
     Commands& cmds = *static_cast<Commands*>(d);
-    cmds.owner->run_band(cmds, ty);
+    cmds.owner->run_tiles(cmds, job);
   }, &c);
   if (!in_flight_) reset(c);  // one thread: already done
   filling_ = 1 - filling_;
@@ -225,9 +231,9 @@ void TileBins::flush() {
   land();
   Commands& c = commands_[filling_];
   if (!c.empty()) {
-    run_parallel(threads_, rows_, [](void* d, int ty) {
+    run_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
       Commands& cmds = *static_cast<Commands*>(d);
-      cmds.owner->run_band(cmds, ty);
+      cmds.owner->run_tiles(cmds, job);
     }, &c);
   }
   reset(c);

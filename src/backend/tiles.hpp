@@ -128,7 +128,10 @@ class TileBins {
   // Waits for the commands in flight, if any, and makes their set reusable.
   void land();
   static void reset(Commands& c);
-  void run_band(Commands& c, int ty);  // one row of tiles: a job of the worker pool
+  // The worker pool's jobs: runs of kRunTiles tiles of a row (see run_tiles).
+  static constexpr int kRunTiles = 4;
+  int runs_per_row() const { return (cols_ + kRunTiles - 1) / kRunTiles; }
+  void run_tiles(Commands& c, int job);
   void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile, raster::EdgePrimitive& scratch);
   raster::Rect tile_rect(int tx, int ty) const;
 
