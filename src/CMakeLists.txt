@@ -50,6 +50,7 @@ add_library(minigl_objects OBJECT
   api/framebuffer_ops.cpp
   api/blend.cpp
   api/lighting.cpp
+  state/matrix_inverse.cpp
   state/state_query.cpp
   tnl/transform.cpp
   tnl/assemble.cpp

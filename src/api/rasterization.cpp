@@ -3,8 +3,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
-
-#include <glm/gtc/matrix_inverse.hpp>
+#include "state/matrix_inverse.hpp"
 
 #include <algorithm>
 #include <array>
@@ -193,10 +192,11 @@ MGLAPI void APIENTRY mglClipPlane(GLenum plane, const GLdouble* equation) {
   if (!ctx) return;
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return record_error(*ctx, GL_INVALID_ENUM);
   if (!equation) return;
-  // The plane is kept in eye coordinates: (p1 p2 p3 p4) M^-1 for the current modelview.
+  // The plane is kept in eye coordinates: (p1 p2 p3 p4) M^-1 for the current modelview,
+  // with Mesa's inverse (glGetClipPlane returns it, and the clipper cuts by it).
   const glm::vec4 p(static_cast<float>(equation[0]), static_cast<float>(equation[1]),
                     static_cast<float>(equation[2]), static_cast<float>(equation[3]));
-  ctx->transform.clip_plane[plane - GL_CLIP_PLANE0] = p * glm::inverse(ctx->transform.modelview.top());
+  ctx->transform.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, gl_inverse(ctx->transform.modelview.top()));
 }
 
 MGLAPI void APIENTRY mglGetClipPlane(GLenum plane, GLdouble* equation) {

@@ -213,7 +213,10 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   if (n == 0 || !ctx.framebuffer.attached()) return;
   ClipPlanes planes;
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
-    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) planes.user_planes |= 1u << i;
+    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) {
+      planes.user_planes |= 1u << i;
+      planes.plane[i] = clip_space_plane(ctx.transform.clip_plane[i], ctx.transform.projection.top());
+    }
   transform(ctx, batch, planes, ctx.clip_vertices);
   const std::vector<ClipVertex>& v = ctx.clip_vertices;
   setup::Setup setup(ctx);

@@ -1,6 +1,7 @@
 #include "tnl/clip.hpp"
 
 #include "setup/setup.hpp"
+#include "state/matrix_inverse.hpp"
 
 #include <cmath>
 
@@ -13,9 +14,11 @@ constexpr int kMaxPolygon = 3 + kPlaneCount;
 
 // Signed distance to plane p (inside when >= 0), in Mesa's plane order: w - x, w + x,
 // w - y, w + y, w + z, w - z, then the user planes. The order decides which cut
-// comes first where a triangle crosses several planes.
-float plane_distance(const ClipVertex& v, int p) {
-  if (p >= kViewPlanes) return v.clip_distance[static_cast<std::size_t>(p - kViewPlanes)];
+// comes first where a triangle crosses several planes. A user plane's distance is
+// measured again from the clip position, for a vertex made by an earlier cut too, as
+// draw's getclipdist does (interpolating it would round differently).
+float plane_distance(const ClipVertex& v, int p, const ClipPlanes& planes) {
+  if (p >= kViewPlanes) return user_plane_distance(planes.plane[static_cast<std::size_t>(p - kViewPlanes)], v.position);
   const glm::vec4& c = v.position;
   const float coord = c[p >> 1];
   if (p >= 4) return (p & 1) ? c.w - coord : c.w + coord;
@@ -23,13 +26,11 @@ float plane_distance(const ClipVertex& v, int p) {
 }
 
 // Mesa's LINTERP: the vertex at parameter t from `from` towards `to`, every
-// attribute included.
+// attribute included (its clip distances are not: plane_distance measures them).
 ClipVertex interpolate(const ClipVertex& from, const ClipVertex& to, float t) {
   ClipVertex r;
   r.position = from.position + t * (to.position - from.position);
   for (int k = 0; k < kClipVaryingCount; ++k) r.varying[k] = from.varying[k] + t * (to.varying[k] - from.varying[k]);
-  for (int k = 0; k < kMaxUserClipPlanes; ++k)
-    r.clip_distance[k] = from.clip_distance[k] + t * (to.clip_distance[k] - from.clip_distance[k]);
   r.point_size = from.point_size + t * (to.point_size - from.point_size);
   return r;
 }
@@ -47,10 +48,13 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
 
 }  // namespace
 
+glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection) {
+  return row_times(e, gl_inverse(projection));
+}
+
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position) || !finite(v2.position)) return;
-  (void)planes;  // the outcodes came from transform, with the same planes
   const unsigned c0 = v0.clip_mask, c1 = v1.clip_mask, c2 = v2.clip_mask;
   if ((c0 | c1 | c2) == 0) {
     setup.triangle(setup.to_window(v0), setup.to_window(v1), setup.to_window(v2), edge, restart_stipple);
@@ -81,7 +85,7 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
     for (int i = 0; i < n; ++i) {
       const ClipVertex& a = in[i];
       const ClipVertex& b = in[(i + 1) % n];
-      const float da = plane_distance(a, p), db = plane_distance(b, p);
+      const float da = plane_distance(a, p, planes), db = plane_distance(b, p, planes);
       const bool a_in = da >= 0.0f, b_in = db >= 0.0f;
       if (a_in) {
         out[m] = a;
@@ -117,7 +121,6 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
 void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position)) return;
-  (void)planes;  // the outcodes came from transform, with the same planes
   const unsigned c0 = v0.clip_mask, c1 = v1.clip_mask;
   if ((c0 | c1) == 0) {
     setup.line(setup.to_window(v0), setup.to_window(v1), restart_stipple);
@@ -133,7 +136,7 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   bool meet = false;
   for (int p = 0; p < kPlaneCount && !meet; ++p) {
     if (!(((c0 | c1) >> p) & 1u)) continue;
-    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
+    const float d0 = plane_distance(v0, p, planes), d1 = plane_distance(v1, p, planes);
     if (d1 < 0.0f) t1 = std::max(t1, d1 / (d1 - d0));
     if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
     meet = t0 + t1 >= 1.0f;
@@ -149,7 +152,7 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
   float enter = 0.0f, leave = 1.0f;
   for (int p = 0; p < kPlaneCount; ++p) {
     if (!(((c0 | c1) >> p) & 1u)) continue;
-    const float d0 = plane_distance(v0, p), d1 = plane_distance(v1, p);
+    const float d0 = plane_distance(v0, p, planes), d1 = plane_distance(v1, p, planes);
     if (d0 < 0.0f) enter = std::max(enter, d0 / (d0 - d1));
     else if (d1 < 0.0f) leave = std::min(leave, d0 / (d0 - d1));
   }

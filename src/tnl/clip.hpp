@@ -6,6 +6,9 @@
 
 #include "tnl/clip_vertex.hpp"
 
+#include <glm/mat4x4.hpp>
+
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -16,10 +19,23 @@ class Setup;
 namespace mgl::tnl {
 
 // Bit i of `user_planes` enables user clip plane i, whose signed distances the
-// vertices carry in clip_distance[i].
+// vertices carry in clip_distance[i]. Mesa's draw module clips against user planes in
+// clip coordinates (st_update_clip passes _ClipUserPlane, the eye plane times the
+// inverse projection) and measures every vertex, a cut one included, by dot4 of its
+// clip position with the plane; `plane` holds those clip-space planes.
 struct ClipPlanes {
   unsigned user_planes = 0;
+  std::array<glm::vec4, kMaxUserClipPlanes> plane{};
 };
+
+// Eye-space plane e in clip coordinates: e times the inverse of `projection`, as Mesa's
+// _mesa_update_clip_plane computes _ClipUserPlane (its float inverse, its sum order).
+glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection);
+
+// The signed distance of clip position c to clip-space plane q, in draw's dot4 order.
+inline float user_plane_distance(const glm::vec4& q, const glm::vec4& c) {
+  return c.x * q.x + c.y * q.y + c.z * q.z + c.w * q.w;
+}
 
 // The clipper's planes: the view volume's, then the user planes (clip.cpp has the order).
 inline constexpr int kViewPlanes = 6;

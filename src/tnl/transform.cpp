@@ -20,7 +20,7 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
   const std::size_t n = batch.size();
   out.resize(n);
 
-  // User clip planes and attenuated point sizes need eye coordinates (§ 2.12, § 3.3).
+  // User clip planes need clip distances, attenuated point sizes eye coordinates (§ 2.12, § 3.3).
   unsigned user_planes = 0;
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) user_planes |= 1u << i;
@@ -63,10 +63,10 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
       v.clip_mask = clip_mask(v, planes);
       continue;
     }
-    const glm::vec4 eye = modelview * p;
     for (int k = 0; k < kMaxUserClipPlanes; ++k)
-      v.clip_distance[k] = (user_planes >> k) & 1u ? glm::dot(ctx.transform.clip_plane[k], eye) : 0.0f;
+      v.clip_distance[k] = (user_planes >> k) & 1u ? user_plane_distance(planes.plane[k], v.position) : 0.0f;
     if (attenuated) {
+      const glm::vec4 eye = modelview * p;
       const float d = glm::length(glm::vec3(eye));
       const glm::vec3& a = pt.distance_attenuation;
       const float size = pt.size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));

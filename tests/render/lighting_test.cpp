@@ -1,7 +1,8 @@
 // Lighting agreement (issue #6): every scene of tests/scenes/lighting_scenes.cpp drawn by
 // miniGL and by Mesa, at a square and an odd size. Lit colours must agree within +-1 on
-// at least 99.9% of pixels and cover the same pixels; the lines printed give each
-// scene's exact and +-1 figures.
+// at least 99.9% of pixels and cover the same pixels, and every depth value must be
+// equal (user clip planes included: lit_clipped and lit_color_material cut by them);
+// the lines printed give each scene's exact and +-1 figures.
 #include <catch2/catch.hpp>
 
 #include "render_check.hpp"
@@ -17,8 +18,10 @@ void check_all(const char* group, std::initializer_list<const char*> scenes) {
   for (const char* scene : scenes)
     for (const auto& s : render_test::feature_sizes()) {
       bool passed = false;
-      const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{s.width, s.height, 1},
-                                                            render_test::aliased(), harness::RenderConfig{}, &passed);
+      render_test::Expectation e = render_test::aliased();
+      e.max_depth_diff = 0;
+      const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{s.width, s.height, 1}, e,
+                                                            harness::RenderConfig{}, &passed);
       totals.add(a, passed);
     }
   std::printf("%s: %s\n", group, totals.describe().c_str());

@@ -26,7 +26,7 @@ Agreement check_scene(const std::string& scene, const harness::SceneParams& para
   const bool ok_cov = !e.zero_coverage || a.coverage_mismatches == 0;
   const bool ok_exact = a.exact >= e.min_exact;
   const bool ok_within1 = a.within1 >= e.min_within1;
-  const bool ok_depth = !a.has_depth || a.depth_within2 >= e.min_depth_within2;
+  const bool ok_depth = !a.has_depth || (a.depth_within2 >= e.min_depth_within2 && a.max_depth_diff <= e.max_depth_diff);
   const bool ok_error = m.gl_error == r.gl_error;
   const bool ok = !a.size_mismatch && ok_cov && ok_exact && ok_within1 && ok_depth && ok_error;
   std::printf("%-34s %s%s\n", label.c_str(), harness::describe(a).c_str(), ok ? "" : "  <-- FAIL");
@@ -43,7 +43,10 @@ Agreement check_scene(const std::string& scene, const harness::SceneParams& para
   if (e.zero_coverage) CHECK(a.coverage_mismatches == 0);
   CHECK(a.exact >= e.min_exact);
   CHECK(a.within1 >= e.min_within1);
-  if (a.has_depth) CHECK(a.depth_within2 >= e.min_depth_within2);
+  if (a.has_depth) {
+    CHECK(a.depth_within2 >= e.min_depth_within2);
+    CHECK(a.max_depth_diff <= e.max_depth_diff);
+  }
   if (passed) *passed = ok;
   return a;
 }

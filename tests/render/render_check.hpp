@@ -5,6 +5,7 @@
 
 #include "harness.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ struct Expectation {
   double min_exact = 0.0;        // fraction of pixels exactly equal
   double min_within1 = 0.999;    // fraction within +-1 in every channel
   double min_depth_within2 = 0.999;
+  // Largest depth difference allowed anywhere, in 24-bit units (0: every depth equal).
+  std::uint32_t max_depth_diff = 0xFFFFFFFFu;
 };
 
 // Aliased triangles, colours interpolated: the default.
