@@ -49,8 +49,16 @@ inline auto round_v(vf4 v) {
 #endif
 #if MGL_HAVE_AVX2_WALK
 inline bool any_v(std::int32_t __attribute__((vector_size(16))) m) { return _mm_movemask_ps((__m128)m) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
+  return static_cast<unsigned>(_mm_movemask_ps((__m128)v));
+}
 #else
 inline bool any_v(std::int32_t __attribute__((vector_size(16))) m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
+  unsigned m = 0;
+  for (int l = 0; l < 4; ++l) m |= (v[l] < 0 ? 1u : 0u) << l;
+  return m;
+}
 #endif
 #include "raster/span_kernel.inl"
 }  // namespace sse2
@@ -69,6 +77,9 @@ inline auto round_v(vf8 v) {
   return (vi8)_mm256_cvtps_epi32(v);
 }
 inline bool any_v(std::int32_t __attribute__((vector_size(32))) m) { return _mm256_movemask_ps((__m256)m) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(32))) v) {
+  return static_cast<unsigned>(_mm256_movemask_ps((__m256)v));
+}
 #include "raster/span_kernel.inl"
 }  // namespace avx2
 #pragma GCC pop_options

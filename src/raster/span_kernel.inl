@@ -10,7 +10,8 @@
 // (tests/render/raster_path_test.cpp renders every scene both ways).
 //
 // Expected before inclusion: kLanes, and fma_v(a, b, c), round_v(v) (round to nearest
-// even, as std::lrint) and any_v(mask) for the lane types.
+// even, as std::lrint), any_v(mask) and sign_mask(v) (bit l set when lane l < 0) for
+// the lane types.
 
 using vf = float __attribute__((vector_size(4 * kLanes)));
 using vi = std::int32_t __attribute__((vector_size(4 * kLanes)));
@@ -243,6 +244,55 @@ inline unsigned coverage(const std::int64_t* edge_dx, int edge_count, const std:
   return mask;
 }
 
+// The edge functions of a primitive over a box [x0, x1) x [y0, y1), in 32-bit lanes:
+// one vector per edge holding its values at the kLanes pixels of the current span, so
+// that a span's coverage is an OR and a sign mask instead of a test per lane and edge.
+// Edges that are >= 0 over the whole box are dropped; the others must stay within 32
+// bits over it (they do for triangles of a few tens of pixels: a 20-pixel edge has
+// |dx| about 2^20 in these units), else init() says so and the walk takes the 64-bit
+// coverage(). Values are computed and stepped modulo 2^32 (unsigned lanes), so a lane
+// inside the box, whose true value fits, has it exactly. Dropped edges stay zero
+// vectors (inside everywhere): a span's test is four ORs, with no branch on the count.
+struct BoxEdges {
+  enum Fit { wide = 0, empty = -1, fits = 1 };
+  int count = 0;
+  vu row[4] = {};  // at lanes x0 + l of the current row
+  vu dx_span[4] = {}, dy[4] = {};
+
+  Fit init(const EdgePrimitive& prim, int x0, int x1, int y0, int y1) {
+    const vi lanes = lane_ints();
+    for (int i = 0; i < prim.edge_count; ++i) {
+      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+      const std::int64_t corner = e.c + e.dx * x0 + e.dy * y0;
+      const std::int64_t across = e.dx * (x1 - 1 - x0), down = e.dy * (y1 - 1 - y0);
+      const std::int64_t lo = corner + std::min<std::int64_t>(across, 0) + std::min<std::int64_t>(down, 0);
+      const std::int64_t hi = corner + std::max<std::int64_t>(across, 0) + std::max<std::int64_t>(down, 0);
+      if (lo >= 0) continue;
+      if (hi < 0) return empty;
+      if (lo < INT32_MIN || hi > INT32_MAX) return wide;
+      const auto dx = static_cast<std::uint32_t>(e.dx);
+      row[count] = (vu)lanes * dx + static_cast<std::uint32_t>(corner);
+      dx_span[count] = vu{} + dx * kLanes;
+      dy[count] = vu{} + static_cast<std::uint32_t>(e.dy);
+      ++count;
+    }
+    return fits;
+  }
+  void next_row() {
+    for (int i = 0; i < 4; ++i) row[i] += dy[i];
+  }
+  // The covered lanes, of the first n, of the span whose edge values are w; steps w on
+  // to the next span.
+  unsigned span(vu* w, int n) const {
+    vu outside{};
+    for (int i = 0; i < 4; ++i) {
+      outside |= w[i];
+      w[i] += dx_span[i];
+    }
+    return ~sign_mask((vi)outside) & ((1u << n) - 1u);
+  }
+};
+
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which
 // would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
@@ -314,20 +364,42 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
   const int height = fb.height();
   const vf lanes = lane_index();
   const vi bits = lane_bits();
-  for (int y = y0; y < y1; ++y) {
+  BoxEdges box;
+  const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
+  if (fit == BoxEdges::empty) return;
+  for (int y = y0; y < y1; ++y, box.next_row()) {
     std::int64_t w[4];
-    for (int i = 0; i < edge_count; ++i) {
-      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
-      w[i] = e.c + e.dx * x0 + e.dy * y;
+    vu w32[4] = {};
+    if (fit == BoxEdges::fits) {
+      for (int i = 0; i < 4; ++i) w32[i] = box.row[i];
+    } else {
+      for (int i = 0; i < edge_count; ++i) {
+        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+        w[i] = e.c + e.dx * x0 + e.dy * y;
+      }
     }
     const vf r = vf{} + static_cast<float>(height - 1 - y);
     std::uint32_t* const color_row = fb.color_row(y);
     std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
-    for (int x = x0; x < x1; x += kLanes) {
-      const int n = std::min(kLanes, x1 - x);
-      const unsigned mask = coverage(edge_dx, edge_count, w, n);
-      for (int i = 0; i < edge_count; ++i) w[i] += edge_dx[i] * kLanes;
+    for (int step = x0; step < x1; step += kLanes) {
+      int n = std::min(kLanes, x1 - step);
+      unsigned mask;
+      if (fit == BoxEdges::fits) {
+        mask = box.span(w32, n);
+      } else {
+        mask = coverage(edge_dx, edge_count, w, n);
+        for (int i = 0; i < edge_count; ++i) w[i] += edge_dx[i] * kLanes;
+      }
       if (!mask) continue;
+      // A short last span is moved left to end at x1, over pixels of the previous one
+      // (not live here), so that it is loaded and stored whole: lane by lane copies of
+      // short spans cost more than the span's shading (small triangles).
+      int x = step;
+      if (n < kLanes && x1 - x0 >= kLanes) {
+        x = x1 - kLanes;
+        mask <<= kLanes - n;
+        n = kLanes;
+      }
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
 
@@ -475,22 +547,38 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
   const int edge_count = prim.edge_count;
   std::int32_t xs[kSmallArea], ys[kSmallArea];
   int n = 0;
-  for (int y = y0; y < y1; ++y) {
-    std::int64_t w[4];
-    for (int i = 0; i < edge_count; ++i) {
-      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
-      w[i] = e.c + e.dx * x0 + e.dy * y;
+  BoxEdges box;
+  const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
+  if (fit == BoxEdges::empty) return;
+  if (fit == BoxEdges::fits) {
+    for (int y = y0; y < y1; ++y, box.next_row()) {
+      vu w[4];
+      for (int i = 0; i < 4; ++i) w[i] = box.row[i];
+      for (int x = x0; x < x1; x += kLanes)
+        for (unsigned m = box.span(w, std::min(kLanes, x1 - x)); m; m &= m - 1) {
+          xs[n] = x + std::countr_zero(m);
+          ys[n] = y;
+          ++n;
+        }
     }
-    for (int x = x0; x < x1; ++x) {
-      std::int64_t inside = 0;
+  } else {
+    for (int y = y0; y < y1; ++y) {
+      std::int64_t w[4];
       for (int i = 0; i < edge_count; ++i) {
-        inside |= w[i];
-        w[i] += prim.edge[static_cast<std::size_t>(i)].dx;
+        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+        w[i] = e.c + e.dx * x0 + e.dy * y;
       }
-      if (inside < 0) continue;
-      xs[n] = x;
-      ys[n] = y;
-      ++n;
+      for (int x = x0; x < x1; ++x) {
+        std::int64_t inside = 0;
+        for (int i = 0; i < edge_count; ++i) {
+          inside |= w[i];
+          w[i] += prim.edge[static_cast<std::size_t>(i)].dx;
+        }
+        if (inside < 0) continue;
+        xs[n] = x;
+        ys[n] = y;
+        ++n;
+      }
     }
   }
   if (!n) return;
