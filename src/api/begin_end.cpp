@@ -58,6 +58,7 @@ void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.color = glm::vec4(r, g, b, a);
+  if (ctx->inside_begin_end()) ctx->batch.color.set_next(ctx->batch.size(), ctx->current.color);
   // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
   if (ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
 }
@@ -97,12 +98,12 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   if (ctx->batch_pending) {
     if (ctx->batch.mode == mode) {
       ctx->batch_pending = false;
+      ctx->batch.follow(ctx->current);  // the current values may have changed since glEnd
       return;  // the pending batch goes on
     }
     api::draw_pending_vertices(*ctx);
   }
-  ctx->batch.clear();
-  ctx->batch.mode = mode;
+  ctx->batch.start(mode, ctx->current);
 }
 
 MGLAPI void APIENTRY mglEnd(void) {
@@ -140,7 +141,7 @@ api::PieceCarry api::piece_carry(GLenum mode, bool line_stipple) {
 void api::emit_vertex(Context& ctx, const glm::vec4& position) {
   VertexBatch& b = ctx.batch;
   const CurrentState& c = ctx.current;
-  b.append(position, c.color, c.secondary_color, c.normal, c.texcoord[0], c.fog_coord, c.edge_flag);
+  b.append(position, c);
   if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0 && !ctx.lists.compiling_vertices) [[unlikely]]
     batch_full(ctx);
 }
@@ -197,7 +198,10 @@ MGL_COLOR_VARIANTS(ui, GLuint)
 
 MGLAPI void APIENTRY mglEdgeFlag(GLboolean flag) {
   MGL_COMPILE_VERTEX(mglEdgeFlag, flag);
-  if (Context* ctx = api::context()) ctx->current.edge_flag = flag != GL_FALSE;
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.edge_flag = flag != GL_FALSE;
+  if (ctx->inside_begin_end()) ctx->batch.edge_flag.set_next(ctx->batch.size(), ctx->current.edge_flag);
 }
 MGLAPI void APIENTRY mglEdgeFlagv(const GLboolean* flag) {
   if (flag) mglEdgeFlag(*flag);

@@ -224,9 +224,10 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
   const bool has_vertex = ArrayFetch(ctx->arrays).array_element(static_cast<std::uint64_t>(i), ctx->current, position);
   // As glColor does (§ 2.14.3), the colour array's value drives GL_COLOR_MATERIAL.
   if (ctx->arrays.color.enabled && ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
-  if (!has_vertex) return;
+  if (!ctx->inside_begin_end()) return;
+  ctx->batch.follow(ctx->current);  // the arrays' values from this vertex on
   // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.
-  if (ctx->inside_begin_end()) api::emit_vertex(*ctx, position);
+  if (has_vertex) api::emit_vertex(*ctx, position);
 }
 
 MGLAPI void APIENTRY mglDrawArrays(GLenum mode, GLint first, GLsizei count) {

@@ -18,7 +18,11 @@ namespace {
 // --- Current normal and secondary colour (§ 2.7) ---
 
 void normal(GLfloat x, GLfloat y, GLfloat z) {
-  if (Context* ctx = api::context()) ctx->current.normal = glm::vec3(x, y, z);
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.normal = glm::vec3(x, y, z);
+  // The batch open stores normals per vertex from the first that differs (vertex/batch.hpp).
+  if (ctx->inside_begin_end()) ctx->batch.normal.set_next(ctx->batch.size(), ctx->current.normal);
 }
 
 // Normals are signed normalized values (table 2.9), floating-point ones as given.
@@ -33,8 +37,10 @@ void secondary_color3(T r, T g, T b) {
   MGL_COMPILE_VERTEX(secondary_color3<T>, r, g, b);
   // The secondary colour has no alpha: GL keeps its fourth component 0 (§ 2.7; Mesa
   // reports 1).
-  if (Context* ctx = api::context())
-    ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 0.0f);
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 0.0f);
+  if (ctx->inside_begin_end()) ctx->batch.secondary_color.set_next(ctx->batch.size(), ctx->current.secondary_color);
 }
 
 // --- Light sources (§ 2.14.1, table 2.10) ---

@@ -20,11 +20,17 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   // No error for a unit beyond the implementation's: the specification names none, and
   // Mesa records none either.
   const GLuint u = unit - GL_TEXTURE0;
-  if (u < static_cast<GLuint>(kMaxTextureUnits)) ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
+  if (u >= static_cast<GLuint>(kMaxTextureUnits)) return;
+  ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
+  // The batch open stores the vertices' values from the first that differs (vertex/batch.hpp).
+  if (u == 0 && ctx->inside_begin_end()) ctx->batch.texcoord.set_next(ctx->batch.size(), ctx->current.texcoord[0]);
 }
 
 void fog_coord(GLfloat c) {
-  if (Context* ctx = api::context()) ctx->current.fog_coord = c;
+  Context* ctx = api::context();
+  if (!ctx) return;
+  ctx->current.fog_coord = c;
+  if (ctx->inside_begin_end()) ctx->batch.fog_coord.set_next(ctx->batch.size(), ctx->current.fog_coord);
 }
 
 }  // namespace

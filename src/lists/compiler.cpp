@@ -45,13 +45,7 @@ bool is_sentinel(const T& v) {
 
 // Appends vertices [begin, end) of `from`'s attribute arrays to `to`.
 void append_range(VertexBatch& to, const VertexBatch& from, std::size_t begin, std::size_t end) {
-  const auto range = [&](auto& t, const auto& f) {
-    t.insert(t.end(), f.begin() + static_cast<std::ptrdiff_t>(begin), f.begin() + static_cast<std::ptrdiff_t>(end));
-  };
-  range(to.position, from.position);
-#define MGL_APPEND_RANGE(name, cur, vb) range(to.vb, from.vb);
-  MGL_LIST_VERTEX_ATTRIBS(MGL_APPEND_RANGE)
-#undef MGL_APPEND_RANGE
+  to.append(from, begin, end);
 }
 
 // Appends the primitive's vertices from the `begin`-th on (through its elements, if any)
@@ -151,15 +145,21 @@ void split_into_pieces(ListVertices& v) {
   v.vertices.mode = v.pieces.front().vertices.mode;
 }
 
+// Sets the first `count` vertices of one batch's attribute to `value`. A constant
+// attribute with leading vertices to fill is the sentinel for all of them (pieces and
+// deduplicated vertices keep their source's constant): it takes `value`.
+template <typename T>
+void fill_leading(VertexAttribute<T>& a, std::size_t count, const T& value) {
+  if (!a.per_vertex()) return a.set_constant(value);
+  std::fill_n(a.values().begin(), count, value);
+}
+
 // Sets the first `count` vertices of the primitive's `member` to `value`.
 template <typename T, typename V>
-void fill_leading(ListVertices& v, std::vector<T> VertexBatch::*member, std::size_t count, const V& value) {
-  if (v.pieces.empty()) {
-    std::fill_n((v.vertices.*member).begin(), count, value);
-    return;
-  }
+void fill_leading(ListVertices& v, VertexAttribute<T> VertexBatch::*member, std::size_t count, const V& value) {
+  if (v.pieces.empty()) return fill_leading(v.vertices.*member, count, T(value));
   for (ListVertices::Piece& p : v.pieces) {
-    std::vector<T>& a = p.vertices.*member;
+    VertexAttribute<T>& a = p.vertices.*member;
     const std::size_t offset = p.has_first ? 1 : 0;
     if (!p.first_use.empty()) {
       // The vertices first used before the count-th of the primitive: a prefix of the
@@ -167,12 +167,27 @@ void fill_leading(ListVertices& v, std::vector<T> VertexBatch::*member, std::siz
       const auto source = [&](std::size_t j) { return j < offset ? std::size_t{0} : p.source_begin + (j - offset); };
       std::size_t stored = 0;
       while (stored < p.first_use.size() && source(p.first_use[stored]) < count) ++stored;
-      std::fill_n(a.begin(), stored, value);
+      if (stored > 0) fill_leading(a, stored, T(value));
       continue;
     }
-    if (p.has_first) a[0] = value;
-    if (p.source_begin < count) std::fill_n(a.begin() + offset, std::min(count - p.source_begin, a.size() - offset), value);
+    if (!a.per_vertex()) {
+      fill_leading(a, 0, T(value));
+      continue;
+    }
+    std::vector<T>& values = a.values();
+    if (p.has_first) values[0] = value;
+    if (p.source_begin < count)
+      std::fill_n(values.begin() + offset, std::min(count - p.source_begin, values.size() - offset), value);
   }
+}
+
+// How many leading vertices of `n` have the sentinel in `a`.
+template <typename T>
+std::size_t leading_sentinels(const VertexAttribute<T>& a, std::size_t n) {
+  if (!a.per_vertex()) return is_sentinel(a.constant()) ? n : 0;
+  std::size_t k = 0;
+  while (k < n && is_sentinel(a.values()[k])) ++k;
+  return k;
 }
 
 void reset_shadow(ListCompiler& c) {
@@ -183,8 +198,8 @@ void reset_shadow(ListCompiler& c) {
 
 void open_part(ListCompiler& c) {
   c.part = std::make_unique<ListVertices>();
-  c.part->vertices.mode = c.mode;
   reset_shadow(c);
+  c.part->vertices.start(c.mode, c.shadow);
 }
 
 // Ends the run of vertices collected since glBegin or the last other command.
@@ -194,10 +209,7 @@ void close_part(Context& ctx) {
   bool any = v.vertices.size() > 0;
 #define MGL_PART_SCAN(name, cur, vb)                                               \
   {                                                                          \
-    const auto& a = v.vertices.vb;                                           \
-    std::size_t n = 0;                                                       \
-    while (n < a.size() && is_sentinel(a[n])) ++n;                           \
-    v.inherited_##name = n;                                                   \
+    v.inherited_##name = leading_sentinels(v.vertices.vb, v.vertices.size()); \
     v.defined_##name = !is_sentinel(c.shadow.cur);                            \
     any = any || v.defined_##name;                                            \
   }
@@ -403,6 +415,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   if (v.defined_##name) ctx.current.cur = v.final_current.cur;
   MGL_LIST_VERTEX_ATTRIBS(MGL_SET_FINAL)
 #undef MGL_SET_FINAL
+  if (ctx.inside_begin_end()) ctx.batch.follow(ctx.current);  // the vertices to come have them
   // What glColor does beside setting the colour (§ 2.14.3).
   if (v.defined_color && ctx.enabled[GL_COLOR_MATERIAL]) track_color_material(ctx.lighting, ctx.current.color);
 }

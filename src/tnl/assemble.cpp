@@ -45,13 +45,14 @@ template <typename Map>
 class Assembler {
  public:
   Assembler(setup::Setup& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v, const WindowCache& w,
-            const std::vector<std::uint8_t>& edge_flag, bool flat, Map at)
+            const VertexAttribute<std::uint8_t>& edge_flag, bool flat, Map at)
       : setup_(setup),
         planes_(planes),
         v_(v.data()),
         w_(w.vertex.data()),
         direct_(w.direct.data()),
-        edge_flag_(edge_flag.data()),
+        edge_flag_(edge_flag.base()),
+        edge_flag_mask_(edge_flag.index_mask()),
         flat_(flat),
         at_(at) {}
 
@@ -124,7 +125,7 @@ class Assembler {
     clip_triangle(setup_, planes_, t[0], t[1], t[2], edge, restart);
   }
 
-  bool flag(std::size_t i) const { return edge_flag_[at_(i)] != 0; }
+  bool flag(std::size_t i) const { return edge_flag_[at_(i) & edge_flag_mask_] != 0; }
 
  private:
   setup::Setup& setup_;
@@ -132,7 +133,8 @@ class Assembler {
   const ClipVertex* v_;
   const WindowVertex* w_;
   const std::uint8_t* direct_;
-  const std::uint8_t* edge_flag_;
+  const std::uint8_t* edge_flag_;  // one per vertex, or one for all (mask 0)
+  std::size_t edge_flag_mask_;
   bool flat_;
   Map at_;
 };

@@ -300,14 +300,22 @@ class Lighter {
   MGL_LIGHTING_CLONES void light_chunk(std::size_t first, std::size_t count, std::vector<ClipVertex>& out) {
     Scratch& s = scratch();
     const std::size_t m = count;
-    const glm::vec3* const normal = batch_.normal.data() + first;
     const glm::vec4* const position = batch_.position.data() + first;
-    const glm::vec4* const color = batch_.color.data() + first;
+    // A constant normal or colour (vertex/batch.hpp) is computed for vertex 0 of the
+    // chunk and copied to the others: the same floats.
+    const VertexAttribute<glm::vec3>& normals = batch_.normal;
+    const VertexAttribute<glm::vec4>& colors = batch_.color;
+    const glm::vec3* const normal = normals.per_vertex() ? normals.values().data() + first : &normals.constant();
+    const glm::vec4* const color = colors.per_vertex() ? colors.values().data() + first : &colors.constant();
+    const std::size_t normal_count = normals.per_vertex() ? m : 1, color_count = colors.per_vertex() ? m : 1;
+    const auto spread = [m](float* a, std::size_t computed) {
+      if (computed < m) std::fill_n(a + 1, m - 1, a[0]);
+    };
 
     // Eye-space normals: the rows of the inverse (its transpose's columns).
     {
       const glm::vec3 r0(inverse_[0]), r1(inverse_[1]), r2(inverse_[2]);
-      for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t i = 0; i < normal_count; ++i) {
         const glm::vec3& on = normal[i];
         float x = on.x * r0.x + on.y * r0.y + on.z * r0.z;
         float y = on.x * r1.x + on.y * r1.y + on.z * r1.z;
@@ -320,6 +328,7 @@ class Lighter {
         }
         s.nx[i] = x, s.ny[i] = y, s.nz[i] = z;
       }
+      spread(s.nx, normal_count), spread(s.ny, normal_count), spread(s.nz, normal_count);
     }
     if (need_eye_position_) {
       // glm's order for mat4 * vec4: (c0 x + c1 y) + (c2 z + c3 w).
@@ -337,8 +346,10 @@ class Lighter {
         }
     }
     const bool tracks = tracked_ != 0;
-    if (tracks)
-      for (std::size_t i = 0; i < m; ++i) s.cr[i] = color[i].r, s.cg[i] = color[i].g, s.cb[i] = color[i].b;
+    if (tracks) {
+      for (std::size_t i = 0; i < color_count; ++i) s.cr[i] = color[i].r, s.cg[i] = color[i].g, s.cb[i] = color[i].b;
+      spread(s.cr, color_count), spread(s.cg, color_count), spread(s.cb, color_count);
+    }
 
     // Scene colours and alpha.
     const int faces = two_side_ ? 2 : 1;
@@ -362,9 +373,10 @@ class Lighter {
       }
       for (int k = 3; k < 6; ++k) std::fill_n(s.acc[face][k], m, 0.0f);
       float* const alpha = s.acc[face][6];
-      if (tracked(kMaterialDiffuse, face))
-        for (std::size_t i = 0; i < m; ++i) alpha[i] = color[i].a;
-      else
+      if (tracked(kMaterialDiffuse, face)) {
+        for (std::size_t i = 0; i < color_count; ++i) alpha[i] = color[i].a;
+        spread(alpha, color_count);
+      } else
         std::fill_n(alpha, m, mat.diffuse.a);
     }
 

@@ -29,6 +29,10 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
   const bool need_eye = user_planes != 0 || attenuated;
   const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
   const bool lit = ctx.enabled[GL_LIGHTING];
+  // Constant colours are read at index 0 for every vertex (vertex/batch.hpp).
+  const glm::vec4* const color = batch.color.base();
+  const glm::vec4* const secondary = batch.secondary_color.base();
+  const std::size_t color_mask = batch.color.index_mask(), secondary_mask = batch.secondary_color.index_mask();
 
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec4& p = batch.position[i];
@@ -37,8 +41,8 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
     if (!lit) {
       // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
       // (NaN becomes 0).
-      const glm::vec4& c = batch.color[i];
-      const glm::vec4& s = batch.secondary_color[i];
+      const glm::vec4& c = color[i & color_mask];
+      const glm::vec4& s = secondary[i & secondary_mask];
 #if defined(__SSE__)
       // clamp_unit four lanes at a time: maxps returns its second operand (0) for NaN
       // and for -0 against +0, as clamp_unit does; the compiler branches per component.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace mgl {
 
@@ -109,20 +110,59 @@ ArrayFetch::ArrayFetch(const ClientArrayState& a)
 
 namespace {
 
-// Attribute `out[k]` for k < count from element index(k) of `s`, over `defaults`
-// (components the array does not give), as read() gives it; `convert` turns the four
-// floats into the attribute. Float arrays are copied inline instead of through `read`.
+// The element indices of a draw: a range of the arrays, or an index list.
+struct Range {
+  std::uint64_t first;
+  std::uint64_t operator()(std::size_t k) const { return first + k; }
+};
+struct List {
+  const std::uint32_t* element;
+  std::uint64_t operator()(std::size_t k) const { return element[k]; }
+};
+
+glm::vec4 as_vec4(const float* v) { return glm::vec4(v[0], v[1], v[2], v[3]); }
+
+// Attribute `out[k]` for k < count from element index(k) of a float array of N
+// components, over `defaults` (components the array does not give), as read() gives it;
+// `convert` turns the four floats into the attribute.
+template <int N, typename T, typename Index, typename Convert>
+void fetch_floats(const ArraySource& s, Index index, std::size_t count, const float (&defaults)[4], T* out,
+                  Convert convert) {
+  const auto element = [&](const std::uint8_t* p) {
+    float v[4] = {defaults[0], defaults[1], defaults[2], defaults[3]};
+    std::memcpy(v, p, N * sizeof(float));
+    return convert(v);
+  };
+  constexpr float kZero[4] = {};
+  if constexpr (std::is_same_v<Index, Range>) {
+    // The elements in bounds are a prefix of the range: walked by pointer, unchecked.
+    const std::uint64_t first = index.first;
+    const std::size_t valid = s.count > first ? static_cast<std::size_t>(std::min<std::uint64_t>(count, s.count - first)) : 0;
+    const std::uint8_t* p = valid ? s.element(first) : nullptr;
+    for (std::size_t k = 0; k < valid; ++k, p += s.stride) out[k] = element(p);
+    if (valid < count) std::fill(out + valid, out + count, convert(kZero));
+  } else {
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint64_t i = index(k);
+      out[k] = s.valid(i) ? element(s.element(i)) : convert(kZero);
+    }
+  }
+}
+
+// The same for any array, through its reader.
 template <typename T, typename Index, typename Convert>
 void fetch_attribute(const ArraySource& s, Index index, std::size_t count, const float (&defaults)[4], T* out,
                      Convert convert) {
-  const int floats = s.float_components;
+  switch (s.float_components) {
+    case 1: return fetch_floats<1>(s, index, count, defaults, out, convert);
+    case 2: return fetch_floats<2>(s, index, count, defaults, out, convert);
+    case 3: return fetch_floats<3>(s, index, count, defaults, out, convert);
+    case 4: return fetch_floats<4>(s, index, count, defaults, out, convert);
+    default: break;
+  }
   for (std::size_t k = 0; k < count; ++k) {
-    const std::uint64_t i = index(k);
     float v[4] = {defaults[0], defaults[1], defaults[2], defaults[3]};
-    if (floats && s.valid(i))
-      std::memcpy(v, s.element(i), static_cast<std::size_t>(floats) * sizeof(float));
-    else
-      read(s, i, v);
+    read(s, index(k), v);
     out[k] = convert(v);
   }
 }
@@ -130,31 +170,23 @@ void fetch_attribute(const ArraySource& s, Index index, std::size_t count, const
 constexpr float kDefault0001[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 constexpr float kDefault0000[4] = {0.0f, 0.0f, 0.0f, 0.0f};
 
-glm::vec4 as_vec4(const float* v) { return glm::vec4(v[0], v[1], v[2], v[3]); }
-
 }  // namespace
 
 template <typename Index>
 void ArrayFetch::append_many(Index index, std::size_t count, const CurrentState& c, VertexBatch& b) const {
   const std::size_t base = b.size();
-  b.position.resize(base + count);
-  b.color.resize(base + count);
-  b.secondary_color.resize(base + count);
-  b.normal.resize(base + count);
-  b.texcoord.resize(base + count);
-  b.fog_coord.resize(base + count);
-  b.edge_flag.resize(base + count);
   const auto vec4 = [](const float* v) { return as_vec4(v); };
-  // The attribute of every vertex: from its array, or the current value.
+  b.position.resize(base + count);
+  fetch_attribute(vertex_, index, count, kDefault0001, b.position.data() + base, vec4);
+  // The attribute of every vertex: from its array, or the current value, stored once
+  // (a disabled array is the current value with stride 0).
   const auto attribute = [&](const ArraySource& s, auto& out, const float (&defaults)[4], const auto& current,
                              auto convert) {
-    auto* const dst = out.data() + base;
-    if (s.read)
-      fetch_attribute(s, index, count, defaults, dst, convert);
-    else
-      std::fill_n(dst, count, current);
+    if (!s.read) return out.append(base, count, current);
+    out.make_per_vertex(base);
+    out.values().resize(base + count);
+    fetch_attribute(s, index, count, defaults, out.values().data() + base, convert);
   };
-  attribute(vertex_, b.position, kDefault0001, glm::vec4(0.0f), vec4);
   attribute(color_, b.color, kDefault0001, c.color, vec4);
   attribute(secondary_color_, b.secondary_color, kDefault0001, c.secondary_color, vec4);
   attribute(normal_, b.normal, kDefault0000, c.normal, [](const float* v) { return glm::vec3(v[0], v[1], v[2]); });
@@ -165,12 +197,12 @@ void ArrayFetch::append_many(Index index, std::size_t count, const CurrentState&
 }
 
 void ArrayFetch::append_range(std::uint64_t first, std::size_t count, const CurrentState& c, VertexBatch& b) const {
-  append_many([first](std::size_t k) { return first + k; }, count, c, b);
+  append_many(Range{first}, count, c, b);
 }
 
 void ArrayFetch::append_list(const std::uint32_t* elements, std::size_t count, const CurrentState& c,
                              VertexBatch& b) const {
-  append_many([elements](std::size_t k) { return std::uint64_t{elements[k]}; }, count, c, b);
+  append_many(List{elements}, count, c, b);
 }
 
 bool ArrayFetch::array_element(std::uint64_t i, CurrentState& c, glm::vec4& position) const {

@@ -5,7 +5,9 @@
 //
 // Attributes are stored as structure-of-arrays so the transform stage streams through
 // them; the vectors are reused across batches and never shrink, so a steady frame
-// allocates nothing.
+// allocates nothing. An attribute that does not vary within the batch is stored once
+// (VertexAttribute), as Mesa's vbo module passes attributes not set between glBegin and
+// glEnd, and disabled arrays, as current values with stride 0.
 #pragma once
 
 #include <GL/gl.h>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace mgl {
@@ -28,15 +31,102 @@ struct MaterialChange {
   glm::vec4 value;
 };
 
+// One attribute of a batch's vertices: either one value every vertex has (constant) or
+// a value per vertex. The batch's vertex count is the batch's, not the attribute's: a
+// constant attribute stores nothing per vertex. Values are compared bit for bit, so a
+// constant is exactly what every vertex would have carried (NaN payloads, -0 included).
+template <typename T>
+class VertexAttribute {
+ public:
+  bool per_vertex() const { return per_vertex_; }
+  const T& constant() const { return constant_; }  // every vertex's value, unless per_vertex()
+  std::vector<T>& values() { return values_; }     // one per vertex, if per_vertex()
+  const std::vector<T>& values() const { return values_; }
+  const T& operator[](std::size_t i) const { return per_vertex_ ? values_[i] : constant_; }
+  // Vertex i's value is base()[i & index_mask()]: a branch-free read in loops.
+  const T* base() const { return per_vertex_ ? values_.data() : &constant_; }
+  std::size_t index_mask() const { return per_vertex_ ? ~std::size_t{0} : 0; }
+
+  // Every vertex of the batch, stored or to come, has `v`.
+  void set_constant(const T& v) {
+    per_vertex_ = false;
+    values_.clear();
+    constant_ = v;
+  }
+  // The batch holds `n` vertices; those to come have `v`. The attribute becomes per
+  // vertex only when `v` differs from the constant.
+  void set_next(std::size_t n, const T& v) {
+    if (!per_vertex_ && !same(v, constant_)) make_per_vertex(n);
+  }
+  // Stores the value of each of the `n` vertices the batch holds.
+  void make_per_vertex(std::size_t n) {
+    if (per_vertex_) return;
+    values_.assign(n, constant_);
+    per_vertex_ = true;
+  }
+  // The value of the next vertex, once per vertex while per_vertex() (the batch's
+  // vertices to come have the constant otherwise).
+  [[gnu::always_inline]] void push_back(const T& v) {
+    if (per_vertex_) values_.push_back(v);
+  }
+  // After the batch's `n` vertices, `count` more with `v`.
+  void append(std::size_t n, std::size_t count, const T& v) {
+    if (n == 0) return set_constant(v);
+    if (count == 0 || (!per_vertex_ && same(v, constant_))) return;
+    make_per_vertex(n);
+    values_.insert(values_.end(), count, v);
+  }
+  // After the batch's `n` vertices, vertices [begin, end) of `from`.
+  void append(std::size_t n, const VertexAttribute& from, std::size_t begin, std::size_t end) {
+    if (!from.per_vertex_) return append(n, end - begin, from.constant_);
+    make_per_vertex(n);
+    values_.insert(values_.end(), from.values_.begin() + static_cast<std::ptrdiff_t>(begin),
+                   from.values_.begin() + static_cast<std::ptrdiff_t>(end));
+  }
+  void truncate(std::size_t n) {
+    if (per_vertex_ && n < values_.size()) values_.resize(n);
+  }
+  // Moves vertices [from, n) to `to` and drops those after them (VertexBatch::keep).
+  void keep(std::size_t from, std::size_t to, std::size_t n) {
+    if (!per_vertex_) return;
+    std::copy(values_.begin() + static_cast<std::ptrdiff_t>(from), values_.begin() + static_cast<std::ptrdiff_t>(n),
+              values_.begin() + static_cast<std::ptrdiff_t>(to));
+    values_.resize(to + (n - from));
+  }
+  // No vertices; the constant is left as it is until the next set_constant or append.
+  void clear() {
+    per_vertex_ = false;
+    values_.clear();
+  }
+
+  static bool same(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+ private:
+  std::vector<T> values_;
+  T constant_{};
+  bool per_vertex_ = false;
+};
+
+// Calls f(attribute) for each attribute of `b` but the position (VertexBatch below).
+#define MGL_FOR_EACH_VERTEX_ATTRIBUTE(b, f) \
+  do {                                      \
+    f((b).color);                           \
+    f((b).secondary_color);                 \
+    f((b).normal);                          \
+    f((b).texcoord);                        \
+    f((b).fog_coord);                       \
+    f((b).edge_flag);                       \
+  } while (0)
+
 struct VertexBatch {
   GLenum mode = GL_POINTS;
-  std::vector<glm::vec4> position;  // object coordinates
-  std::vector<glm::vec4> color;     // primary colour, as current when the vertex was issued
-  std::vector<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
-  std::vector<glm::vec3> normal;    // object-space normal (lighting, issue #6)
-  std::vector<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
-  std::vector<float> fog_coord;     // GL 1.4 fog coordinate
-  std::vector<std::uint8_t> edge_flag;
+  std::vector<glm::vec4> position;  // object coordinates, always one per vertex
+  VertexAttribute<glm::vec4> color;  // primary colour, as current when the vertex was issued
+  VertexAttribute<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
+  VertexAttribute<glm::vec3> normal;    // object-space normal (lighting, issue #6)
+  VertexAttribute<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
+  VertexAttribute<float> fog_coord;     // GL 1.4 fog coordinate
+  VertexAttribute<std::uint8_t> edge_flag;  // as given: the list compiler marks unset flags (lists/compiler.hpp)
   std::vector<MaterialChange> material_changes;  // in call order
   // The vertices came through an index list (glDrawElements and its kin). llvmpipe
   // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
@@ -51,53 +141,75 @@ struct VertexBatch {
   // Vertices the primitives are assembled from.
   std::size_t primitive_vertices() const { return elements.empty() ? position.size() : elements.size(); }
 
-  [[gnu::always_inline]] void append(const glm::vec4& p, const glm::vec4& c, const glm::vec4& secondary, const glm::vec3& n,
-              const glm::vec4& tex, float fog, std::uint8_t edge) {
+  // An empty batch of `mode` whose vertices will have the current values `c`
+  // (a CurrentState, state/context.hpp) unless the commands between them change them.
+  template <typename Current>
+  void start(GLenum m, const Current& c) {
+    clear();
+    mode = m;
+    color.set_constant(c.color);
+    secondary_color.set_constant(c.secondary_color);
+    normal.set_constant(c.normal);
+    texcoord.set_constant(c.texcoord[0]);
+    fog_coord.set_constant(c.fog_coord);
+    edge_flag.set_constant(c.edge_flag);
+  }
+  // The vertices to come have the current values `c`, however they were changed since
+  // the last one (glPopAttrib between merged glBegin/glEnd pairs, a list's vertices).
+  template <typename Current>
+  void follow(const Current& c) {
+    const std::size_t n = size();
+    color.set_next(n, c.color);
+    secondary_color.set_next(n, c.secondary_color);
+    normal.set_next(n, c.normal);
+    texcoord.set_next(n, c.texcoord[0]);
+    fog_coord.set_next(n, c.fog_coord);
+    edge_flag.set_next(n, c.edge_flag);
+  }
+  // One vertex at `p` with the current values `c`: only the attributes that vary in the
+  // batch are stored (the others equal `c` by set_next).
+  template <typename Current>
+  [[gnu::always_inline]] void append(const glm::vec4& p, const Current& c) {
     position.push_back(p);
-    color.push_back(c);
-    secondary_color.push_back(secondary);
-    normal.push_back(n);
-    texcoord.push_back(tex);
-    fog_coord.push_back(fog);
-    edge_flag.push_back(edge);  // as given: the list compiler marks unset flags (lists/compiler.hpp)
+    color.push_back(c.color);
+    secondary_color.push_back(c.secondary_color);
+    normal.push_back(c.normal);
+    texcoord.push_back(c.texcoord[0]);
+    fog_coord.push_back(c.fog_coord);
+    edge_flag.push_back(c.edge_flag);
+  }
+  // Appends vertices [begin, end) of `from`.
+  void append(const VertexBatch& from, std::size_t begin, std::size_t end) {
+    const std::size_t n = size();
+    position.insert(position.end(), from.position.begin() + static_cast<std::ptrdiff_t>(begin),
+                    from.position.begin() + static_cast<std::ptrdiff_t>(end));
+    color.append(n, from.color, begin, end);
+    secondary_color.append(n, from.secondary_color, begin, end);
+    normal.append(n, from.normal, begin, end);
+    texcoord.append(n, from.texcoord, begin, end);
+    fog_coord.append(n, from.fog_coord, begin, end);
+    edge_flag.append(n, from.edge_flag, begin, end);
   }
 
   void truncate(std::size_t n) {
     if (n >= size()) return;
     position.resize(n);
-    color.resize(n);
-    secondary_color.resize(n);
-    normal.resize(n);
-    texcoord.resize(n);
-    fog_coord.resize(n);
-    edge_flag.resize(n);
+    MGL_FOR_EACH_VERTEX_ATTRIBUTE(*this, [n](auto& a) { a.truncate(n); });
   }
 
   // Keeps vertex 0 if `first`, then the last `last` vertices, and drops the rest: what
   // a strip or fan drawn so far passes on to the vertices that follow.
   void keep(bool first, std::size_t last) {
     const std::size_t n = size(), from = n - std::min(last, n), to = first && from > 0 ? 1 : 0;
-    const auto move = [&](auto& v) {
-      std::copy(v.begin() + static_cast<std::ptrdiff_t>(from), v.end(), v.begin() + static_cast<std::ptrdiff_t>(to));
-      v.resize(to + (n - from));
-    };
-    move(position);
-    move(color);
-    move(secondary_color);
-    move(normal);
-    move(texcoord);
-    move(fog_coord);
-    move(edge_flag);
+    std::copy(position.begin() + static_cast<std::ptrdiff_t>(from), position.end(),
+              position.begin() + static_cast<std::ptrdiff_t>(to));
+    position.resize(to + (n - from));
+    MGL_FOR_EACH_VERTEX_ATTRIBUTE(*this, [=](auto& a) { a.keep(from, to, n); });
   }
   void clear() {
     indexed = false;
     position.clear();
-    color.clear();
-    secondary_color.clear();
-    normal.clear();
-    texcoord.clear();
-    fog_coord.clear();
-    edge_flag.clear();
+    MGL_FOR_EACH_VERTEX_ATTRIBUTE(*this, [](auto& a) { a.clear(); });
     material_changes.clear();
     elements.clear();
   }
