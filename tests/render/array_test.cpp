@@ -124,3 +124,17 @@ TEST_CASE("long lit array draws render what glBegin/glEnd renders", "[arrays][pi
       render_test::check_scene(s, harness::SceneParams{250, 120, seed}, render_test::aliased());
   }
 }
+
+// Attributes first given after some vertices of long draws, lit and unlit, merged
+// glBegin/glEnd pairs and display lists (tests/scenes/piece_scenes.cpp): the vertex path
+// stores an attribute once while it does not vary, and must render exactly what every
+// vertex given every attribute renders.
+TEST_CASE("attributes first set inside glBegin/glEnd apply from their vertex on", "[arrays][pieces][attributes]") {
+  // Seed 2 compiles two of the draws into display lists, which Mesa draws differently
+  // from its direct calls (expected-differences.txt, lists-where-mesa-departs): against
+  // miniGL's reference only.
+  for (unsigned seed : {1u, 2u})
+    check_identical("attributes_first_set_late", "attributes_first_set_late_arrays", harness::SceneParams{300, 200, seed}, false);
+  for (const char* s : {"attributes_first_set_late", "attributes_first_set_late_arrays"})
+    render_test::check_scene(s, harness::SceneParams{300, 200, 1}, render_test::exact());
+}

@@ -12,6 +12,7 @@
 #include "scene.hpp"
 #include "scene_util.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -205,4 +206,187 @@ MGL_SCENE(arrays_pieces_draw_arrays, "Long lit strips, fans, loops and lists thr
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
+}
+
+// Attributes first given between glBegin and glEnd after some vertices (GL 1.5 § 2.7:
+// the earlier vertices have the value current at glBegin), in draws longer than a piece
+// of the vertex path, lit and unlit, through merged glBegin/glEnd pairs and display
+// lists compiled under other current values. The vertex path stores an attribute once
+// while it does not vary (vertex/batch.hpp); the reference scene gives every vertex
+// every attribute through enabled arrays, so a constant applied to the wrong vertices
+// shows as a difference against it (and against Mesa).
+namespace {
+
+struct AttributeDraw {
+  GLenum mode;
+  bool lit, outline, merged_pairs, in_list;
+  // The first vertex each command is called for (from there on, for every vertex);
+  // kNever: not called in the draw.
+  std::size_t color, secondary, normal, edge;
+};
+constexpr std::size_t kNever = ~std::size_t{0};
+
+const AttributeDraw kAttributeDraws[] = {
+    {GL_TRIANGLES, false, false, false, false, 1500, 2600, kNever, kNever},
+    {GL_TRIANGLES, false, true, false, false, 1100, kNever, kNever, 2000},
+    {GL_TRIANGLE_STRIP, true, false, false, false, 2100, kNever, 1100, kNever},
+    {GL_TRIANGLES, true, false, true, false, 2898, kNever, 1299, kNever},  // first set between glEnd and glBegin
+    {GL_TRIANGLE_STRIP, true, false, false, true, 1021, kNever, 2500, kNever},
+    {GL_TRIANGLES, false, true, false, true, 3000, 1700, kNever, 2040},
+};
+constexpr int kAttributeDrawCount = 6;
+
+// The draw's positions: a 40x30 grid of cells, as independent triangles or as one strip
+// of rows joined by repeated vertices.
+std::vector<float> attribute_positions(GLenum mode) {
+  constexpr int cols = 40, rows = 30;
+  const auto at = [](std::vector<float>& out, int i, int j) {
+    const float x = -0.95f + 1.9f * static_cast<float>(i) / cols, y = -0.95f + 1.9f * static_cast<float>(j) / rows;
+    out.insert(out.end(), {x, y, 0.4f * x * y});
+  };
+  std::vector<float> p;
+  for (int j = 0; j < rows; ++j) {
+    if (mode == GL_TRIANGLE_STRIP) {
+      if (j > 0) at(p, cols, j), at(p, 0, j);
+      for (int i = 0; i <= cols; ++i) at(p, i, j), at(p, i, j + 1);
+      continue;
+    }
+    for (int i = 0; i < cols; ++i) {
+      at(p, i, j), at(p, i + 1, j), at(p, i, j + 1);
+      at(p, i + 1, j), at(p, i + 1, j + 1), at(p, i, j + 1);
+    }
+  }
+  return p;
+}
+
+// The value vertex v is given by its command, and the current values at glBegin.
+void attribute_color(std::size_t v, float* c) {
+  const float f = static_cast<float>(v);
+  c[0] = 0.5f + 0.5f * std::sin(0.37f * f), c[1] = 0.5f + 0.5f * std::cos(0.11f * f), c[2] = std::fmod(0.013f * f, 1.0f),
+  c[3] = 1.0f;
+}
+void attribute_secondary(std::size_t v, float* c) {
+  const float f = static_cast<float>(v);
+  c[0] = 0.3f + 0.3f * std::cos(0.21f * f), c[1] = 0.2f, c[2] = 0.3f + 0.3f * std::sin(0.05f * f);
+}
+void attribute_normal(std::size_t v, float* n) {
+  const float f = static_cast<float>(v);
+  n[0] = std::sin(0.05f * f), n[1] = std::cos(0.07f * f), n[2] = 1.0f;
+}
+GLboolean attribute_edge(std::size_t v) { return (v / 3 + v) % 3 != 0 ? GL_TRUE : GL_FALSE; }
+constexpr float kInitialColor[4] = {0.9f, 0.4f, 0.1f, 1.0f}, kInitialSecondary[3] = {0.1f, 0.5f, 0.2f};
+constexpr float kInitialNormal[3] = {0.3f, -0.2f, 0.9f};
+
+void attribute_state(const mgl::harness::SceneParams& p, int k, const AttributeDraw& d) {
+  const int cw = p.width / 3, ch = p.height / 2;
+  glViewport((k % 3) * cw, (k / 3) * ch, cw, ch);
+  if (k == 0) {
+    clear_to(0.1f, 0.1f, 0.2f);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_COLOR_SUM);
+    const GLfloat position[4] = {0.5f, 0.8f, 1.5f, 1.0f}, white[4] = {0.9f, 0.85f, 0.8f, 1.0f};
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 16.0f);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+  }
+  if (d.lit)
+    glEnable(GL_LIGHTING);
+  else
+    glDisable(GL_LIGHTING);
+  glPolygonMode(GL_FRONT_AND_BACK, d.outline ? GL_LINE : GL_FILL);
+}
+
+void attribute_initial_values() {
+  glColor4fv(kInitialColor);
+  glSecondaryColor3fv(kInitialSecondary);
+  glNormal3fv(kInitialNormal);
+  glEdgeFlag(GL_TRUE);
+}
+
+// The draw through glBegin/glEnd, the commands called from their first vertex on.
+void attribute_draw_immediate(const AttributeDraw& d) {
+  const std::vector<float> pos = attribute_positions(d.mode);
+  const std::size_t n = pos.size() / 3;
+  glBegin(d.mode);
+  for (std::size_t v = 0; v < n; ++v) {
+    // Merged pairs: a triangle's own glBegin/glEnd, the commands before its first vertex
+    // between the previous glEnd and its glBegin.
+    const bool opens = d.merged_pairs && v % 3 == 0 && v > 0;
+    float a[4];
+    if (v >= d.color) attribute_color(v, a), glColor4fv(a);
+    if (v >= d.secondary) attribute_secondary(v, a), glSecondaryColor3fv(a);
+    if (v >= d.normal) attribute_normal(v, a), glNormal3fv(a);
+    if (v >= d.edge) glEdgeFlag(attribute_edge(v));
+    if (opens) glBegin(d.mode);
+    glVertex3fv(&pos[v * 3]);
+    if (d.merged_pairs && v % 3 == 2) glEnd();
+  }
+  if (!d.merged_pairs) glEnd();
+}
+
+}  // namespace
+
+MGL_SCENE(attributes_first_set_late, "Colours, secondary colours, normals and edge flags first set after some vertices of long draws") {
+  for (int k = 0; k < kAttributeDrawCount; ++k) {
+    const AttributeDraw& d = kAttributeDraws[k];
+    attribute_state(p, k, d);
+    if (d.in_list && p.seed % 2 == 0) {
+      // Even seeds: compiled under other current values than those the list runs with;
+      // the leading vertices take the values current at execution. (Mesa's lists depart
+      // from its direct calls here: tests/render/expected-differences.txt,
+      // lists-where-mesa-departs. Odd seeds make the same calls directly.)
+      glColor4f(0.0f, 1.0f, 1.0f, 0.5f);
+      glNormal3f(-1.0f, 0.0f, 0.2f);
+      const GLuint list = glGenLists(1);
+      glNewList(list, GL_COMPILE);
+      attribute_draw_immediate(d);
+      glEndList();
+      attribute_initial_values();
+      glCallList(list);
+      glDeleteLists(list, 1);
+    } else {
+      attribute_initial_values();
+      attribute_draw_immediate(d);
+    }
+  }
+}
+
+MGL_SCENE(attributes_first_set_late_arrays, "attributes_first_set_late with every attribute of every vertex from an array (reference)") {
+  for (int k = 0; k < kAttributeDrawCount; ++k) {
+    const AttributeDraw& d = kAttributeDraws[k];
+    attribute_state(p, k, d);
+    const std::vector<float> pos = attribute_positions(d.mode);
+    const std::size_t n = pos.size() / 3;
+    std::vector<float> color(n * 4), secondary(n * 3), normal(n * 3);
+    std::vector<GLboolean> edge(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      if (v >= d.color) attribute_color(v, &color[v * 4]);
+      else std::copy(kInitialColor, kInitialColor + 4, &color[v * 4]);
+      if (v >= d.secondary) attribute_secondary(v, &secondary[v * 3]);
+      else std::copy(kInitialSecondary, kInitialSecondary + 3, &secondary[v * 3]);
+      if (v >= d.normal) attribute_normal(v, &normal[v * 3]);
+      else std::copy(kInitialNormal, kInitialNormal + 3, &normal[v * 3]);
+      edge[v] = v >= d.edge ? attribute_edge(v) : GL_TRUE;
+    }
+    glVertexPointer(3, GL_FLOAT, 0, pos.data());
+    glColorPointer(4, GL_FLOAT, 0, color.data());
+    glSecondaryColorPointer(3, GL_FLOAT, 0, secondary.data());
+    glNormalPointer(GL_FLOAT, 0, normal.data());
+    glEdgeFlagPointer(0, edge.data());
+    for (GLenum a : {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_EDGE_FLAG_ARRAY})
+      glEnableClientState(a);
+    glDrawArrays(d.mode, 0, static_cast<GLsizei>(n));
+    for (GLenum a : {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_EDGE_FLAG_ARRAY})
+      glDisableClientState(a);
+  }
 }
