@@ -32,7 +32,7 @@ std::size_t independent_size(GLenum mode) {
 // The batch holds a multiple of kPieceVertices: draw it as a piece where the mode allows.
 // Vertices carried over would be lit again in the next piece, so a batch with glMaterial
 // calls in it stays whole.
-void batch_full(Context& ctx) {
+[[gnu::noinline]] void batch_full(Context& ctx) {
   if (!ctx.batch.material_changes.empty()) return;
   const api::PieceCarry carry = api::piece_carry(ctx.batch.mode, ctx.enabled[GL_LINE_STIPPLE]);
   if (!carry.split) return;

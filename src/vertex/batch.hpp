@@ -58,8 +58,9 @@ class VertexAttribute {
   void set_next(std::size_t n, const T& v) {
     if (!per_vertex_ && !same(v, constant_)) make_per_vertex(n);
   }
-  // Stores the value of each of the `n` vertices the batch holds.
-  void make_per_vertex(std::size_t n) {
+  // Stores the value of each of the `n` vertices the batch holds (once per batch at
+  // most: out of line, to keep the per-vertex commands small).
+  [[gnu::noinline]] void make_per_vertex(std::size_t n) {
     if (per_vertex_) return;
     values_.assign(n, constant_);
     per_vertex_ = true;
