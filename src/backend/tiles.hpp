@@ -133,8 +133,8 @@ class TileBins {
   static constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
 
   // The tiles' bins get the record's offset; returns where to write it, or null when
-  // it reaches no tile. `c` is the filling set. Inline, as end_record(): setup bins every triangle, most of
-  // them within one tile, and the call cost as much as the binning.
+  // it reaches no tile. `c` is the filling set. Inline, as end_record(): setup bins
+  // every triangle, most of them within one tile, and the call cost as much as that.
   void* bin_record(Commands& c, std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges,
                    int edge_count, std::size_t bytes, ExpandRecord expand) {
     const raster::Rect r = intersect(bounds, c.states[slot].clip);
