@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <cstring>
 
 using namespace mgl;
 
@@ -27,14 +28,24 @@ glm::mat4 from_row_major(const T* m) {
   return glm::transpose(from_column_major(m));
 }
 
+// Loading the matrix already there changes nothing, its flags included (as in Mesa).
 void load(const glm::mat4& m) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->current_matrix_stack().top() = m;
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  if (std::memcmp(&stack.top(), &m, sizeof m) == 0) return;
+  stack.top() = m;
+  stack.top_flags() = matrix_flag::after_load(stack.top_flags());
 }
 
-void multiply(const glm::mat4& m) {
+// Multiplies the current matrix by m; `flag` is what m is (Mesa's MAT_FLAG_*), 0 for a
+// glMultMatrix matrix, whose kind Mesa finds from the product's entries.
+void multiply(const glm::mat4& m, unsigned flag = 0) {
   if (Context* ctx = api::context_outside_begin_end()) {
-    glm::mat4& top = ctx->current_matrix_stack().top();
-    top = top * m;
+    MatrixStack& stack = ctx->current_matrix_stack();
+    stack.top() = stack.top() * m;
+    unsigned& f = stack.top_flags();
+    f = flag ? matrix_flag::after(f, flag) : matrix_flag::after_mult_matrix(f);
   }
 }
 
@@ -84,8 +95,10 @@ void rotate(float angle, float x, float y, float z) {
     M(1, 0) = (one_c * xy) + zs, M(1, 1) = (one_c * yy) + c, M(1, 2) = (one_c * yz) - xs;
     M(2, 0) = (one_c * zx) - ys, M(2, 1) = (one_c * yz) + xs, M(2, 2) = (one_c * zz) + c;
   }
-  glm::mat4& top = ctx->current_matrix_stack().top();
-  top = top * m;
+  if (angle == 0.0f) return;  // Mesa leaves the matrix (and its flags) alone
+  MatrixStack& stack = ctx->current_matrix_stack();
+  stack.top() = stack.top() * m;
+  stack.top_flags() = matrix_flag::after(stack.top_flags(), matrix_flag::kRotation);
 }
 
 void frustum(double l, double r, double b, double t, double n, double f) {
@@ -103,8 +116,9 @@ void frustum(double l, double r, double b, double t, double n, double f) {
   M(2, 2) = -(farval + nearval) / (farval - nearval);
   M(2, 3) = -(2.0f * farval * nearval) / (farval - nearval);
   M(3, 2) = -1.0f;
-  glm::mat4& top = ctx->current_matrix_stack().top();
-  top = top * m;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  stack.top() = stack.top() * m;
+  stack.top_flags() = matrix_flag::after(stack.top_flags(), matrix_flag::kPerspective);
 }
 
 void ortho(double l, double r, double b, double t, double n, double f) {
@@ -121,8 +135,10 @@ void ortho(double l, double r, double b, double t, double n, double f) {
   M(1, 3) = -(top_ + bottom) / (top_ - bottom);
   M(2, 2) = -2.0f / (farval - nearval);
   M(2, 3) = -(farval + nearval) / (farval - nearval);
-  glm::mat4& top = ctx->current_matrix_stack().top();
-  top = top * m;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  stack.top() = stack.top() * m;
+  stack.top_flags() =
+      matrix_flag::after(stack.top_flags(), matrix_flag::kGeneralScale | matrix_flag::kTranslation);
 }
 
 }  // namespace
@@ -137,7 +153,11 @@ MGLAPI void APIENTRY mglMatrixMode(GLenum mode) {
 
 MGLAPI void APIENTRY mglLoadIdentity(void) {
   MGL_COMPILE(mglLoadIdentity);
-  load(glm::mat4(1.0f));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  stack.top() = glm::mat4(1.0f);
+  stack.top_flags() = matrix_flag::after_load_identity(stack.top_flags());
 }
 MGLAPI void APIENTRY mglLoadMatrixf(const GLfloat* m) {
   MGL_COMPILE(mglLoadMatrixf, lists::copy(m, 16));
@@ -174,14 +194,16 @@ MGLAPI void APIENTRY mglMultTransposeMatrixd(const GLdouble* m) {
 
 MGLAPI void APIENTRY mglTranslatef(GLfloat x, GLfloat y, GLfloat z) {
   MGL_COMPILE(mglTranslatef, x, y, z);
-  multiply(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)));
+  multiply(glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z)), matrix_flag::kTranslation);
 }
 MGLAPI void APIENTRY mglTranslated(GLdouble x, GLdouble y, GLdouble z) {
   mglTranslatef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
 MGLAPI void APIENTRY mglScalef(GLfloat x, GLfloat y, GLfloat z) {
   MGL_COMPILE(mglScalef, x, y, z);
-  multiply(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)));
+  const bool uniform = std::fabs(x - y) < 1e-8f && std::fabs(x - z) < 1e-8f;
+  multiply(glm::scale(glm::mat4(1.0f), glm::vec3(x, y, z)),
+           uniform ? matrix_flag::kUniformScale : matrix_flag::kGeneralScale);
 }
 MGLAPI void APIENTRY mglScaled(GLdouble x, GLdouble y, GLdouble z) {
   mglScalef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));

@@ -196,7 +196,8 @@ MGLAPI void APIENTRY mglClipPlane(GLenum plane, const GLdouble* equation) {
   // with Mesa's inverse (glGetClipPlane returns it, and the clipper cuts by it).
   const glm::vec4 p(static_cast<float>(equation[0]), static_cast<float>(equation[1]),
                     static_cast<float>(equation[2]), static_cast<float>(equation[3]));
-  ctx->transform.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, gl_inverse(ctx->transform.modelview.top()));
+  MatrixStack& mv = ctx->transform.modelview;
+  ctx->transform.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, gl_inverse(mv.top(), mv.top_flags()));
 }
 
 MGLAPI void APIENTRY mglGetClipPlane(GLenum plane, GLdouble* equation) {

@@ -7,15 +7,8 @@ namespace mgl {
 
 namespace {
 
-// Mesa's matrix flags, as far as the choice of inverse needs them.
-enum Flag : unsigned {
-  kGeneral = 1u << 0,
-  kRotation = 1u << 1,
-  kTranslation = 1u << 2,
-  kUniformScale = 1u << 3,
-  kGeneralScale = 1u << 4,
-  kGeneral3D = 1u << 5,
-};
+using namespace matrix_flag;
+
 enum class Kind { general, identity, no_rot_3d, perspective, two_d, no_rot_2d, three_d };
 
 // Entry at row r, column c.
@@ -26,8 +19,8 @@ float sq(float x) { return x * x; }
 float dot3(const glm::vec4& a, const glm::vec4& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 float dot2(const glm::vec4& a, const glm::vec4& b) { return a[0] * b[0] + a[1] * b[1]; }
 
-// The type and flags of m from its entries alone.
-std::pair<Kind, unsigned> analyse(const glm::mat4& m) {
+// The type and geometry flags of m from its entries alone (analyse_from_scratch).
+std::pair<Kind, unsigned> from_scratch(const glm::mat4& m) {
   auto zero = [&](int i) { return m[i / 4][i % 4] == 0.0f; };
   auto one = [&](int i) { return m[i / 4][i % 4] == 1.0f; };
   auto zeros = [&](std::initializer_list<int> is) {
@@ -80,6 +73,34 @@ std::pair<Kind, unsigned> analyse(const glm::mat4& m) {
   }
   if (zeros({1, 2, 3, 4, 6, 7, 12, 13, 15}) && m[2][3] == -1.0f) return {Kind::perspective, flags | kGeneral};
   return {Kind::general, flags | kGeneral};
+}
+
+// The type of m given accurate flags (analyse_from_flags).
+Kind from_flags(const glm::mat4& m, unsigned flags) {
+  const auto only = [&](unsigned allowed) { return (flags & kGeometry & ~allowed) == 0; };
+  const auto e = [&](int i) { return m[i / 4][i % 4]; };
+  if (only(0)) return Kind::identity;
+  if (only(kTranslation | kUniformScale | kGeneralScale))
+    return e(10) == 1.0f && e(14) == 0.0f ? Kind::no_rot_2d : Kind::no_rot_3d;
+  if (only(kRotation | kTranslation | kUniformScale | kGeneralScale | kGeneral3D))
+    return e(8) == 0.0f && e(9) == 0.0f && e(2) == 0.0f && e(6) == 0.0f && e(10) == 1.0f && e(14) == 0.0f
+               ? Kind::two_d
+               : Kind::three_d;
+  if (e(4) == 0.0f && e(12) == 0.0f && e(1) == 0.0f && e(13) == 0.0f && e(2) == 0.0f && e(6) == 0.0f &&
+      e(3) == 0.0f && e(7) == 0.0f && e(11) == -1.0f && e(15) == 0.0f)
+    return Kind::perspective;
+  return Kind::general;
+}
+
+// The type of m, updating its flags where the entries decide them.
+Kind kind_of(const glm::mat4& m, unsigned& flags) {
+  if (flags & kDirtyType) {
+    if (!(flags & kDirtyFlags)) return from_flags(m, flags);
+    const auto [kind, geometry] = from_scratch(m);
+    flags = (flags & ~kGeometry) | geometry;
+    return kind;
+  }
+  return (flags & kIdentityType) ? Kind::identity : from_flags(m, flags);
 }
 
 // Gaussian elimination with partial pivoting on [m | I], rows swapped upwards from the
@@ -157,7 +178,7 @@ bool invert_3d_general(const glm::mat4& in, glm::mat4& out) {
 
 // An affine matrix: rotations (and uniform scales) are transposed (and scaled).
 bool invert_3d(const glm::mat4& in, unsigned flags, glm::mat4& out) {
-  if (flags & ~(kRotation | kTranslation | kUniformScale)) return invert_3d_general(in, out);
+  if (flags & kGeometry & ~(kRotation | kTranslation | kUniformScale)) return invert_3d_general(in, out);
   out = glm::mat4(1.0f);
   if (flags & kUniformScale) {
     float scale = at(in, 0, 0) * at(in, 0, 0) + at(in, 0, 1) * at(in, 0, 1) + at(in, 0, 2) * at(in, 0, 2);
@@ -187,22 +208,34 @@ bool invert_no_rot(const glm::mat4& in, unsigned flags, int dims, glm::mat4& out
   return true;
 }
 
+bool invert(Kind kind, const glm::mat4& m, unsigned flags, glm::mat4& out) {
+  out = glm::mat4(1.0f);
+  switch (kind) {
+    case Kind::identity: return true;
+    case Kind::general:
+    case Kind::perspective: return invert_general(m, out);
+    case Kind::no_rot_3d: return invert_no_rot(m, flags, 3, out);
+    case Kind::no_rot_2d: return invert_no_rot(m, flags, 2, out);
+    case Kind::two_d:
+    case Kind::three_d: return invert_3d(m, flags, out);
+  }
+  return true;
+}
+
 }  // namespace
 
-glm::mat4 gl_inverse(const glm::mat4& m) {
-  const auto [kind, flags] = analyse(m);
-  glm::mat4 out(1.0f);
-  bool ok = true;
-  switch (kind) {
-    case Kind::identity: return out;
-    case Kind::general:
-    case Kind::perspective: ok = invert_general(m, out); break;
-    case Kind::no_rot_3d: ok = invert_no_rot(m, flags, 3, out); break;
-    case Kind::no_rot_2d: ok = invert_no_rot(m, flags, 2, out); break;
-    case Kind::two_d:
-    case Kind::three_d: ok = invert_3d(m, flags, out); break;
-  }
+glm::mat4 gl_inverse(const glm::mat4& m, unsigned& flags) {
+  const Kind kind = kind_of(m, flags);
+  glm::mat4 out;
+  const bool ok = invert(kind, m, flags, out);
+  if (flags & kDirtyInverse) flags = ok ? flags & ~kSingular : flags | kSingular;
+  flags &= ~kDirty;
   return ok ? out : glm::mat4(1.0f);
+}
+
+void analyse(const glm::mat4& m, unsigned& flags) {
+  if (flags & (kDirtyType | kDirtyInverse)) gl_inverse(m, flags);
+  flags &= ~kDirty;
 }
 
 }  // namespace mgl

@@ -210,12 +210,16 @@ void assemble(Assembler<Map>& as, GLenum mode, std::size_t n, bool pipeline) {
 
 void draw_batch(Context& ctx, const VertexBatch& batch) {
   const std::size_t n = batch.primitive_vertices();
+  // Mesa analyses the matrices a draw uses, which settles the flags of loaded ones.
+  MatrixStack& projection = ctx.transform.projection;
+  analyse(ctx.transform.modelview.top(), ctx.transform.modelview.top_flags());
+  analyse(projection.top(), projection.top_flags());
   if (n == 0 || !ctx.framebuffer.attached()) return;
   ClipPlanes planes;
   for (int i = 0; i < kMaxUserClipPlanes; ++i)
     if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) {
       planes.user_planes |= 1u << i;
-      planes.plane[i] = clip_space_plane(ctx.transform.clip_plane[i], ctx.transform.projection.top());
+      planes.plane[i] = clip_space_plane(ctx.transform.clip_plane[i], projection.top(), projection.top_flags());
     }
   transform(ctx, batch, planes, ctx.clip_vertices);
   const std::vector<ClipVertex>& v = ctx.clip_vertices;

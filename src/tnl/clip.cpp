@@ -48,8 +48,8 @@ ClipVertex cut(const ClipVertex& prev, float dp_prev, const ClipVertex& next, fl
 
 }  // namespace
 
-glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection) {
-  return row_times(e, gl_inverse(projection));
+glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection, unsigned& flags) {
+  return row_times(e, gl_inverse(projection, flags));
 }
 
 void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,

@@ -28,9 +28,9 @@ struct ClipPlanes {
   std::array<glm::vec4, kMaxUserClipPlanes> plane{};
 };
 
-// Eye-space plane e in clip coordinates: e times the inverse of `projection`, as Mesa's
-// _mesa_update_clip_plane computes _ClipUserPlane (its float inverse, its sum order).
-glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection);
+// Eye-space plane e in clip coordinates: e times the inverse of `projection` (whose
+// Mesa flags are `flags`), as Mesa's _mesa_update_clip_plane computes _ClipUserPlane.
+glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection, unsigned& flags);
 
 // The signed distance of clip position c to clip-space plane q, in draw's dot4 order.
 inline float user_plane_distance(const glm::vec4& q, const glm::vec4& c) {

@@ -507,4 +507,72 @@ void matrices_push_pop(Env& env) {
   err(log, "push/pop");
 }
 
+// glClipPlane stores the plane times the inverse of the modelview, and Mesa inverts each
+// kind of matrix its own way in float (main/math m_matrix.c): a rotation is transposed,
+// a scale takes reciprocals, a general matrix goes through Gaussian elimination. Which
+// way follows the flags of the commands that built the matrix, and glLoadIdentity keeps
+// them: the cases run in order, so the scales below come after rotations and take the
+// general affine inverse. The planes must come back bit for bit: the clipper cuts by them.
+void matrices_clip_plane_inverse(Env& env) {
+  Log& log = env.log;
+  err(log, "initial");
+  glMatrixMode(GL_MODELVIEW);
+  const GLfloat general[16] = {0.9f, 0.2f, -0.1f, 0.05f, -0.3f, 1.1f, 0.4f, 0.0f,
+                               0.25f, -0.6f, 0.8f, -0.02f, 1.5f, -2.0f, 0.7f, 1.0f};
+  const GLfloat perspective[16] = {1.3f, 0, 0, 0, 0, 1.7f, 0, 0, 0.1f, -0.2f, -1.2f, -1.0f, 0, 0, -2.2f, 0};
+  struct Case {
+    const char* what;
+    void (*load)(const GLfloat*, const GLfloat*);
+  };
+  const Case cases[] = {
+      {"identity", [](const GLfloat*, const GLfloat*) {}},
+      {"translation", [](const GLfloat*, const GLfloat*) { glTranslatef(0.3f, -1.7f, -4.2f); }},
+      {"rotations and a translation",
+       [](const GLfloat*, const GLfloat*) {
+         glTranslatef(0.0f, 0.0f, -1.9f);
+         glRotatef(25.0f, 1.0f, 0.0f, 0.0f);
+         glRotatef(-35.0f, 0.0f, 1.0f, 0.0f);
+       }},
+      {"rotation about z (2D)",
+       [](const GLfloat*, const GLfloat*) {
+         glTranslatef(0.7f, 0.1f, 0.0f);
+         glRotatef(33.0f, 0.0f, 0.0f, 1.0f);
+       }},
+      {"uniform scale and rotation",
+       [](const GLfloat*, const GLfloat*) {
+         glTranslatef(1.0f, 2.0f, -3.0f);
+         glRotatef(40.0f, 1.0f, 2.0f, 3.0f);
+         glScalef(1.7f, 1.7f, 1.7f);
+       }},
+      {"general scale and rotation",
+       [](const GLfloat*, const GLfloat*) {
+         glRotatef(-70.0f, 0.3f, 1.0f, 0.2f);
+         glScalef(0.7f, 1.3f, 2.9f);
+       }},
+      {"scale and translation (3D)",
+       [](const GLfloat*, const GLfloat*) {
+         glTranslatef(0.5f, -0.25f, 3.0f);
+         glScalef(3.0f, 0.7f, 1.1f);
+       }},
+      {"scale and translation (2D)",
+       [](const GLfloat*, const GLfloat*) {
+         glTranslatef(0.5f, -0.25f, 0.0f);
+         glScalef(3.0f, 0.7f, 1.0f);
+       }},
+      {"shear (glLoadMatrixf)", [](const GLfloat* g, const GLfloat*) { glLoadMatrixf(g); }},
+      {"projective (glMultMatrixf)", [](const GLfloat*, const GLfloat* p) { glMultMatrixf(p); }},
+      {"glFrustum", [](const GLfloat*, const GLfloat*) { glFrustum(-0.6, 0.4, -0.5, 0.5, 1.0, 10.0); }},
+      {"singular (scale 0)", [](const GLfloat*, const GLfloat*) { glScalef(1.0f, 0.0f, 1.0f); }},
+  };
+  const GLdouble eq[2][4] = {{1.0, 0.3, 0.0, 0.4}, {-0.2, 0.9, 1.3, -0.15}};
+  for (const Case& c : cases) {
+    glLoadIdentity();
+    c.load(general, perspective);
+    for (int k = 0; k < 2; ++k) glClipPlane(GL_CLIP_PLANE0 + k, eq[k]);
+    glLoadIdentity();
+    for (int k = 0; k < 2; ++k) log_clip_plane(log, std::string(c.what) + ": plane " + std::to_string(k), GL_CLIP_PLANE0 + k);
+  }
+  err(log, "glClipPlane under each modelview");
+}
+
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

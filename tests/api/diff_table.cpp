@@ -60,6 +60,8 @@ const std::vector<Sequence>& sequences() {
       {"matrices: translate and rotate and scale", "[matrix]", matrices_transformations, {}},
       {"matrices: frustum and ortho", "[matrix]", matrices_projection, {}},
       {"matrices: push and pop", "[matrix]", matrices_push_pop, {}},
+      {"matrices: glClipPlane through Mesa's inverse of each kind of modelview", "[matrix]",
+       matrices_clip_plane_inverse, {}},
       {"osmesa: create with each format", "[osmesa]", osmesa_create_formats, own},
       {"osmesa: OSMesaCreateContextExt buffer sizes", "[osmesa]", osmesa_create_ext, own},
       {"osmesa: OSMesaCreateContextAttribs", "[osmesa]", osmesa_create_attribs, own},

@@ -228,6 +228,7 @@ void matrices_load_mult(Env&);
 void matrices_transformations(Env&);
 void matrices_projection(Env&);
 void matrices_push_pop(Env&);
+void matrices_clip_plane_inverse(Env&);
 // Part 5, the OSMesa API (diff_osmesa.cpp).
 void osmesa_create_formats(Env&);
 void osmesa_create_ext(Env&);
