@@ -215,11 +215,10 @@ __attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, v
   return out;
 }
 
-// The fragment colours of a span as RGBA8, before blending.
+// The fragment colours of a span as RGBA8, before blending; wc is 1 / the interpolated
+// 1/w when perspective-correct.
 template <bool Perspective, bool ColorSum>
-inline vu span_color(const PlaneV* color, const PlaneV* secondary, const PlaneV& oow, vf fx, vf r) {
-  vf wc{};
-  if constexpr (Perspective) wc = 1.0f / at(oow, fx, r);
+inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx, vf r) {
   vf c[4];
   for (int k = 0; k < 4; ++k) c[k] = varying<Perspective>(color[k], fx, r, wc);
   if constexpr (ColorSum)
@@ -256,8 +255,8 @@ inline unsigned coverage(const std::int64_t* edge_dx, int edge_count, const std:
 struct BoxEdges {
   enum Fit { wide = 0, empty = -1, fits = 1 };
   int count = 0;
-  vu row[4] = {};  // at lanes x0 + l of the current row
-  vu dx_span[4] = {}, dy[4] = {};
+  vu row[4];  // at lanes x0 + l of the current row
+  vu dx_span[4], dy[4];
 
   Fit init(const EdgePrimitive& prim, int x0, int x1, int y0, int y1) {
     const vi lanes = lane_ints();
@@ -276,6 +275,7 @@ struct BoxEdges {
       dy[count] = vu{} + static_cast<std::uint32_t>(e.dy);
       ++count;
     }
+    for (int i = count; i < 4; ++i) row[i] = dx_span[i] = dy[i] = vu{};
     return fits;
   }
   void next_row() {
@@ -310,6 +310,11 @@ struct Shader {
   bool color_constant, z_constant;
   vu constant_src;
   vi constant_z;
+  // 1/w constant over the primitive (no perspective in the projection): its reciprocal
+  // is taken once, not per span. Plane coordinates are >= 0, so a constant plane has the
+  // same bits at every pixel, its zeros' signs included.
+  bool oow_constant;
+  vf constant_wc;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
     const Interpolants& in = prim.interp;
@@ -329,12 +334,19 @@ struct Shader {
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
     z_constant = constant(in.z);
     const vf lanes = lane_index();
-    constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane,
-                                                                       lanes, vf{})
+    oow_constant = Perspective && constant(in.oow);
+    constant_wc = oow_constant ? 1.0f / at(oow_plane, lanes, vf{}) : vf{};
+    constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes,
+                                                                       reciprocal_w(lanes, vf{}), lanes, vf{})
                                   : vu{};
     constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
   }
 
+  // 1 / the interpolated 1/w at (fx, r) (unused without perspective).
+  __attribute__((always_inline)) vf reciprocal_w(vf fx, vf r) const {
+    if constexpr (!Perspective) return vf{};
+    return oow_constant ? constant_wc : 1.0f / at(oow_plane, fx, r);
+  }
   // The 24-bit window depth of the fragments at (fx, r).
   __attribute__((always_inline)) vi depth(vf fx, vf r) const {
     return z_constant ? constant_z : depth24(at(z_plane, fx, r) + z_offset);
@@ -347,31 +359,31 @@ struct Shader {
   // The colours to write over `dst`: interpolated, blended, through the write mask.
   __attribute__((always_inline)) vu color(vf fx, vf r, vu dst) const {
     vu src = color_constant ? constant_src
-                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, oow_plane, fx, r);
+                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r);
     if constexpr (Blend == 1) src = blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
 };
 
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
-void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
-  constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+// walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage().
+template <bool Fits, class S>
+__attribute__((always_inline)) inline void walk_rows(const S& shader, const EdgePrimitive& prim, BoxEdges& box,
+                                                     Framebuffer& fb, int x0, int x1, int y0, int y1) {
+  constexpr bool Depth = S::Depth;
   const int edge_count = prim.edge_count;
   std::int64_t edge_dx[4];
-  for (int i = 0; i < edge_count; ++i) edge_dx[i] = prim.edge[static_cast<std::size_t>(i)].dx;
+  if constexpr (!Fits)
+    for (int i = 0; i < edge_count; ++i) edge_dx[i] = prim.edge[static_cast<std::size_t>(i)].dx;
   const int height = fb.height();
   const vf lanes = lane_index();
   const vi bits = lane_bits();
-  BoxEdges box;
-  const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
-  if (fit == BoxEdges::empty) return;
-  for (int y = y0; y < y1; ++y, box.next_row()) {
+  for (int y = y0; y < y1; ++y) {
     std::int64_t w[4];
-    vu w32[4] = {};
-    if (fit == BoxEdges::fits) {
+    vu w32[4];
+    if constexpr (Fits) {
       for (int i = 0; i < 4; ++i) w32[i] = box.row[i];
+      box.next_row();
     } else {
       for (int i = 0; i < edge_count; ++i) {
         const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
@@ -384,7 +396,7 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
     for (int step = x0; step < x1; step += kLanes) {
       int n = std::min(kLanes, x1 - step);
       unsigned mask;
-      if (fit == BoxEdges::fits) {
+      if constexpr (Fits) {
         mask = box.span(w32, n);
       } else {
         mask = coverage(edge_dx, edge_count, w, n);
@@ -416,6 +428,18 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
       store(color_row + x, live ? shader.color(fx, r, dst) : dst, n);
     }
   }
+}
+
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
+  BoxEdges box;
+  const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
+  if (fit == BoxEdges::empty) return;
+  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  if (fit == BoxEdges::fits)
+    walk_rows<true>(shader, prim, box, fb, x0, x1, y0, y1);
+  else
+    walk_rows<false>(shader, prim, box, fb, x0, x1, y0, y1);
 }
 
 // Fragments of one primitive gathered from anywhere in the tile, kLanes at a time,
