@@ -10,20 +10,6 @@ namespace mgl::backend {
 
 namespace {
 
-// Bin memory limits: past either, the bins are flushed and binning starts again. They
-// bound the memory held for deferred work (primitives of a few hundred bytes each) and
-// keep it small enough to stay in the cache between binning and rasterization.
-// Primitives are records of their own size (about 150 bytes for a smooth triangle
-// whose setup the workers do, 300 for a full EdgePrimitive).
-constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
-constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
-
-raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
-  return raster::Rect{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
-}
-
-bool empty(const raster::Rect& r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
-
 // Whether some pixel centre of r may be inside every edge: each edge function's largest
 // value over r's pixel centres must be non-negative (a necessary condition, exact per
 // edge, so a tile is only skipped when the rasterizer would draw nothing in it).
@@ -78,44 +64,25 @@ std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster
   return static_cast<std::uint32_t>(states.size() - 1);
 }
 
-void* TileBins::bin_record(std::uint32_t slot, const raster::Rect& bounds, const raster::EdgeFunction* edges,
-                           int edge_count, std::size_t bytes, ExpandRecord expand) {
-  Commands& c = commands_[filling_];
-  const raster::Rect r = intersect(bounds, c.states[slot].clip);
-  if (empty(r)) return nullptr;
+bool TileBins::bin_across(Commands& c, const raster::Rect& r, const raster::EdgeFunction* edges, int edge_count,
+                          std::uint32_t index) {
   const int tx0 = r.x0 >> kTileShift, tx1 = (r.x1 - 1) >> kTileShift;
   const int ty0 = r.y0 >> kTileShift, ty1 = (r.y1 - 1) >> kTileShift;
-  const auto index = static_cast<std::uint32_t>(c.used);
-  if (tx0 == tx1 && ty0 == ty1) {
-    // Within one tile a primitive always covers something of it (its bounds are tight).
-    c.bins[static_cast<std::size_t>(ty0) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx0)].push_back(index);
-    ++c.entries;
-  } else {
-    bool binned = false;
-    for (int ty = ty0; ty <= ty1; ++ty) {
-      for (int tx = tx0; tx <= tx1; ++tx) {
-        // Across tiles, skip those its edges miss.
-        if (!may_cover(edges, edge_count, intersect(r, tile_rect(tx, ty)))) continue;
-        c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
-        ++c.entries;
-        binned = true;
-      }
+  bool binned = false;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      // Skip the tiles its edges miss.
+      if (!may_cover(edges, edge_count, intersect(r, tile_rect(tx, ty)))) continue;
+      c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)].push_back(index);
+      ++c.entries;
+      binned = true;
     }
-    if (!binned) return nullptr;
   }
-  // The arena holds the limit and one record more, so a record never moves.
-  if (!c.arena) c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
-  const std::size_t words = kHeaderWords + (bytes + 7) / 8;
-  std::uint64_t* at = c.arena.get() + c.used;
-  new (at) RecordHeader{expand, slot, static_cast<std::uint32_t>(words)};
-  c.used += words;
-  return at + kHeaderWords;
+  return binned;
 }
 
-void TileBins::end_record() {
-  const Commands& c = commands_[filling_];
-  // Past the limits, submit; the caller sees the new epoch and adds its state again.
-  if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) submit();
+void TileBins::allocate_arena(Commands& c) {
+  c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
 }
 
 void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
@@ -164,32 +131,38 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
   raster::draw_edge_primitive(s.state, prim, fb_, r);
 }
 
-// One row of tiles. A clear that every tile it reaches in the row has as its first
-// command is done first over whole rows of pixels: memset speed, where tile-wide rows
-// would cost a page (TLB entry) per row of every tile. The tiles' own commands follow,
-// tile by tile, while the band is still in the cache.
-void TileBins::run_band(Commands& c, int ty) {
+// A job of the worker pool: a run of up to kRunTiles tiles of one row. Jobs smaller
+// than a row of tiles let every thread share the work of a submission whose primitives
+// lie in one or two rows (consecutive primitives usually do: at 1920x1080 a row held
+// 60-100 % of a submission's bin entries). A clear that is the first command of every
+// tile of the run that it reaches is done first over the run's whole rows of pixels,
+// at memset speed, where rows one tile wide would cost a page (TLB entry) per row of
+// every tile; the tiles' own commands follow, tile by tile, while the run is in the cache.
+void TileBins::run_tiles(Commands& c, int job) {
+  const int runs = runs_per_row();
+  const int ty = job / runs, tx0 = job % runs * kRunTiles, tx1 = std::min(cols_, tx0 + kRunTiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
-  const raster::Rect band{0, ty * kTileSize, width_, std::min((ty + 1) * kTileSize, height_)};
-  std::size_t skip = 0;
-  if (!bins[0].empty() && (bins[0][0] & kClearBit)) {
-    const std::uint32_t lead = bins[0][0];
+  std::uint32_t lead = 0;  // the clear done over the run, if any (kClearBit set)
+  if (!bins[tx0].empty() && (bins[tx0][0] & kClearBit)) {
+    lead = bins[tx0][0];
     const ClearCommand& clear = c.clears[lead & ~kClearBit];
-    bool common = true;
-    for (int tx = 1; tx < cols_ && common; ++tx)
-      if (clear.rect.x1 > tx * kTileSize) common = !bins[tx].empty() && bins[tx][0] == lead;
-    if (common) {
-      const raster::Rect r = intersect(clear.rect, band);
+    for (int tx = tx0 + 1; tx < tx1 && lead; ++tx)
+      if (!empty(intersect(clear.rect, tile_rect(tx, ty))) && (bins[tx].empty() || bins[tx][0] != lead)) lead = 0;
+    if (lead) {
+      const raster::Rect run{tx0 * kTileSize, ty * kTileSize, std::min(tx1 * kTileSize, width_),
+                             std::min((ty + 1) * kTileSize, height_)};
+      const raster::Rect r = intersect(clear.rect, run);
       if (!empty(r)) clear_rect(fb_, clear, r);
-      skip = 1;
     }
   }
   raster::EdgePrimitive scratch;
-  for (int tx = 0; tx < cols_; ++tx) {
+  for (int tx = tx0; tx < tx1; ++tx) {
     std::vector<std::uint32_t>& bin = bins[tx];
-    if (bin.size() > skip) {
+    // Tiles the clear does not reach do not start with it: their first command runs.
+    const std::size_t first = lead && !bin.empty() && bin[0] == lead ? 1 : 0;
+    if (bin.size() > first) {
       const raster::Rect t = tile_rect(tx, ty);
-      for (std::size_t i = skip; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
+      for (std::size_t i = first; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
     }
     bin.clear();
   }
@@ -212,9 +185,9 @@ void TileBins::land() {
 void TileBins::submit() {
   land();
   Commands& c = commands_[filling_];
-  in_flight_ = start_parallel(threads_, rows_, [](void* d, int ty) {
+  in_flight_ = start_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
     Commands& cmds = *static_cast<Commands*>(d);
-    cmds.owner->run_band(cmds, ty);
+    cmds.owner->run_tiles(cmds, job);
   }, &c);
   if (!in_flight_) reset(c);  // one thread: already done
   filling_ = 1 - filling_;
@@ -225,9 +198,9 @@ void TileBins::flush() {
   land();
   Commands& c = commands_[filling_];
   if (!c.empty()) {
-    run_parallel(threads_, rows_, [](void* d, int ty) {
+    run_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
       Commands& cmds = *static_cast<Commands*>(d);
-      cmds.owner->run_band(cmds, ty);
+      cmds.owner->run_tiles(cmds, job);
     }, &c);
   }
   reset(c);
