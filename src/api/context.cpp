@@ -19,11 +19,6 @@
 namespace mgl {
 
 namespace {
-// Every GL call reads it. In the shared library the default (general-dynamic) model
-// makes that a call to __tls_get_addr; initial-exec is one %fs-relative load, as Mesa
-// does for its current context (it takes a few bytes of the static TLS that glibc
-// keeps for libraries loaded later with dlopen).
-[[gnu::tls_model("initial-exec")]] thread_local Context* t_current = nullptr;
 
 bool debug_enabled() {
   static const bool enabled = [] {
@@ -46,8 +41,13 @@ const char* error_name(GLenum e) {
 }
 }  // namespace
 
-Context* current_context() { return t_current; }
-void set_current_context(Context* ctx) { t_current = ctx; }
+// Every GL call reads it. In the shared library the default (general-dynamic) model
+// makes that a call to __tls_get_addr; initial-exec is one %fs-relative load, as Mesa
+// does for its current context (it takes a few bytes of the static TLS that glibc
+// keeps for libraries loaded later with dlopen).
+[[gnu::tls_model("initial-exec")]] constinit thread_local Context* detail::t_current = nullptr;
+
+void set_current_context(Context* ctx) { detail::t_current = ctx; }
 
 MatrixStack& Context::current_matrix_stack() {
   switch (transform.matrix_mode) {

@@ -178,8 +178,12 @@ struct Context {
   MatrixStack& current_matrix_stack();
 };
 
-// The calling thread's current context, or null.
-Context* current_context();
+// The calling thread's current context, or null. Every GL call reads it, so the read is
+// inline: one %fs-relative load (initial-exec, api/context.cpp), no call.
+namespace detail {
+[[gnu::tls_model("initial-exec")]] extern constinit thread_local Context* t_current;
+}
+inline Context* current_context() { return detail::t_current; }
 void set_current_context(Context* ctx);
 
 }  // namespace mgl

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #if defined(__SSE__)
 #include <immintrin.h>
 #endif
@@ -29,55 +30,65 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
   const bool need_eye = user_planes != 0 || attenuated;
   const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
   const bool lit = ctx.enabled[GL_LIGHTING];
-  // Constant colours are read at index 0 for every vertex (vertex/batch.hpp).
+  // A constant colour is read at index 0 for every vertex (vertex/batch.hpp); the loop
+  // is compiled for each combination so that neither case pays for the other.
   const glm::vec4* const color = batch.color.base();
   const glm::vec4* const secondary = batch.secondary_color.base();
-  const std::size_t color_mask = batch.color.index_mask(), secondary_mask = batch.secondary_color.index_mask();
-
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec4& p = batch.position[i];
-    ClipVertex& v = out[i];
-    v.position = mvp[0] * p.x + mvp[1] * p.y + mvp[2] * p.z + mvp[3] * p.w;
-    if (!lit) {
-      // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
-      // (NaN becomes 0).
-      const glm::vec4& c = color[i & color_mask];
-      const glm::vec4& s = secondary[i & secondary_mask];
+  const auto vertices = [&](auto color_varies, auto secondary_varies) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec4& p = batch.position[i];
+      ClipVertex& v = out[i];
+      v.position = mvp[0] * p.x + mvp[1] * p.y + mvp[2] * p.z + mvp[3] * p.w;
+      if (!lit) {
+        // § 2.14.8: vertex colours are clamped to [0, 1] before they are interpolated
+        // (NaN becomes 0).
+        const glm::vec4& c = color[color_varies ? i : 0];
+        const glm::vec4& s = secondary[secondary_varies ? i : 0];
 #if defined(__SSE__)
-      // clamp_unit four lanes at a time: maxps returns its second operand (0) for NaN
-      // and for -0 against +0, as clamp_unit does; the compiler branches per component.
-      const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-      const __m128 pc = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&c.r), zero), one);
-      const __m128 ps = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&s.r), zero), one);
-      _mm_storeu_ps(&v.varying[kVaryingColorR], pc);
-      _mm_storel_pi(reinterpret_cast<__m64*>(&v.varying[kVaryingSecondaryR]), ps);
-      _mm_store_ss(&v.varying[kVaryingSecondaryB], _mm_movehl_ps(ps, ps));
+        // clamp_unit four lanes at a time: maxps returns its second operand (0) for NaN
+        // and for -0 against +0, as clamp_unit does; the compiler branches per component.
+        const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+        const __m128 pc = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&c.r), zero), one);
+        const __m128 ps = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&s.r), zero), one);
+        _mm_storeu_ps(&v.varying[kVaryingColorR], pc);
+        _mm_storel_pi(reinterpret_cast<__m64*>(&v.varying[kVaryingSecondaryR]), ps);
+        _mm_store_ss(&v.varying[kVaryingSecondaryB], _mm_movehl_ps(ps, ps));
 #else
-      v.varying[kVaryingColorR] = clamp_unit(c.r);
-      v.varying[kVaryingColorG] = clamp_unit(c.g);
-      v.varying[kVaryingColorB] = clamp_unit(c.b);
-      v.varying[kVaryingColorA] = clamp_unit(c.a);
-      v.varying[kVaryingSecondaryR] = clamp_unit(s.r);
-      v.varying[kVaryingSecondaryG] = clamp_unit(s.g);
-      v.varying[kVaryingSecondaryB] = clamp_unit(s.b);
+        v.varying[kVaryingColorR] = clamp_unit(c.r);
+        v.varying[kVaryingColorG] = clamp_unit(c.g);
+        v.varying[kVaryingColorB] = clamp_unit(c.b);
+        v.varying[kVaryingColorA] = clamp_unit(c.a);
+        v.varying[kVaryingSecondaryR] = clamp_unit(s.r);
+        v.varying[kVaryingSecondaryG] = clamp_unit(s.g);
+        v.varying[kVaryingSecondaryB] = clamp_unit(s.b);
 #endif
-    }
-    v.point_size = fixed_size;
-    if (!need_eye) {
+      }
+      v.point_size = fixed_size;
+      if (!need_eye) {
+        v.clip_mask = clip_mask(v, planes);
+        continue;
+      }
+      const glm::vec4 eye = modelview * p;
+      for (int k = 0; k < kMaxUserClipPlanes; ++k)
+        v.clip_distance[k] = (user_planes >> k) & 1u ? glm::dot(ctx.transform.clip_plane[k], eye) : 0.0f;
+      if (attenuated) {
+        const float d = glm::length(glm::vec3(eye));
+        const glm::vec3& a = pt.distance_attenuation;
+        const float size = pt.size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
+        v.point_size = std::isfinite(size) ? std::clamp(size, pt.size_min, pt.size_max) : fixed_size;
+      }
       v.clip_mask = clip_mask(v, planes);
-      continue;
     }
-    const glm::vec4 eye = modelview * p;
-    for (int k = 0; k < kMaxUserClipPlanes; ++k)
-      v.clip_distance[k] = (user_planes >> k) & 1u ? glm::dot(ctx.transform.clip_plane[k], eye) : 0.0f;
-    if (attenuated) {
-      const float d = glm::length(glm::vec3(eye));
-      const glm::vec3& a = pt.distance_attenuation;
-      const float size = pt.size * std::sqrt(1.0f / (a.x + a.y * d + a.z * d * d));
-      v.point_size = std::isfinite(size) ? std::clamp(size, pt.size_min, pt.size_max) : fixed_size;
-    }
-    v.clip_mask = clip_mask(v, planes);
-  }
+  };
+  const bool color_varies = !lit && batch.color.per_vertex(), secondary_varies = !lit && batch.secondary_color.per_vertex();
+  if (color_varies && secondary_varies)
+    vertices(std::true_type{}, std::true_type{});
+  else if (color_varies)
+    vertices(std::true_type{}, std::false_type{});
+  else if (secondary_varies)
+    vertices(std::false_type{}, std::true_type{});
+  else
+    vertices(std::false_type{}, std::false_type{});
   if (lit) light_vertices(ctx, batch, out);
 }
 
