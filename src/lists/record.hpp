@@ -98,11 +98,10 @@ const T* unwrap(const Copied<T>& c) {
 }
 }  // namespace detail
 
+// The recording itself, out of line: every entry point inlines record() below, and the
+// closure it builds would otherwise cost each call a full register save.
 template <typename... P, typename... A>
-bool record(Role role, void (*fn)(P...), A&&... args) {
-  Context* ctx = current_context();
-  if (!ctx || !ctx->lists.recording()) [[likely]]
-    return false;
+[[gnu::noinline]] void record_call(Context* ctx, Role role, void (*fn)(P...), A&&... args) {
   static_assert(sizeof...(P) == sizeof...(A), "record every argument");
   static_assert(((!std::is_pointer_v<P> || detail::is_copied<std::decay_t<A>>::value) && ...),
                 "pointer arguments are copied into the list: wrap them in lists::copy(p, count)");
@@ -112,6 +111,14 @@ bool record(Role role, void (*fn)(P...), A&&... args) {
           std::apply([fn](const auto&... a) { fn(detail::unwrap(a)...); }, stored);
         },
         role);
+}
+
+template <typename... P, typename... A>
+bool record(Role role, void (*fn)(P...), A&&... args) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) [[likely]]
+    return false;
+  record_call(ctx, role, fn, std::forward<A>(args)...);
   return true;
 }
 

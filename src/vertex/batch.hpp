@@ -31,6 +31,20 @@ struct MaterialChange {
   glm::vec4 value;
 };
 
+// v.push_back(x) with the reallocation out of line: the per-vertex commands inline only
+// the store (their reallocation paths cost every glVertex a full register save).
+template <typename T>
+[[gnu::noinline]] void push_back_growing(std::vector<T>& v, const T& x) {
+  v.push_back(x);
+}
+template <typename T>
+[[gnu::always_inline]] inline void push_back_fast(std::vector<T>& v, const T& x) {
+  if (v.size() == v.capacity()) [[unlikely]]
+    return push_back_growing(v, x);
+  if (v.size() >= v.capacity()) __builtin_unreachable();
+  v.push_back(x);
+}
+
 // One attribute of a batch's vertices: either one value every vertex has (constant) or
 // a value per vertex. The batch's vertex count is the batch's, not the attribute's: a
 // constant attribute stores nothing per vertex. Values are compared bit for bit, so a
@@ -68,7 +82,7 @@ class VertexAttribute {
   // The value of the next vertex, once per vertex while per_vertex() (the batch's
   // vertices to come have the constant otherwise).
   [[gnu::always_inline]] void push_back(const T& v) {
-    if (per_vertex_) values_.push_back(v);
+    if (per_vertex_) push_back_fast(values_, v);
   }
   // After the batch's `n` vertices, `count` more with `v`.
   void append(std::size_t n, std::size_t count, const T& v) {
@@ -171,7 +185,7 @@ struct VertexBatch {
   // batch are stored (the others equal `c` by set_next).
   template <typename Current>
   [[gnu::always_inline]] void append(const glm::vec4& p, const Current& c) {
-    position.push_back(p);
+    push_back_fast(position, p);
     color.push_back(c.color);
     secondary_color.push_back(c.secondary_color);
     normal.push_back(c.normal);
