@@ -10,7 +10,9 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 using namespace mgl;
 
@@ -29,8 +31,16 @@ TEST_CASE("every scene renders the same bytes through the general and the specia
   std::vector<raster::RasterPath> paths{raster::RasterPath::sse2};
   if (raster::cpu_has_avx2()) paths.push_back(raster::RasterPath::avx2);
   std::size_t compared = 0, differing = 0;
+  // At 256x256 no edge is long enough for the walks' 64-bit edge test (BoxEdges::wide
+  // in span_kernel.inl: an edge crossing a tile's box with values beyond 32 bits); the
+  // triangles of triangle_box_sizes that reach outside the viewport need it at 1280x720.
+  const auto sizes_of = [](const harness::SceneInfo& scene) {
+    std::vector<std::pair<int, int>> sizes{{256, 256}, {163, 97}};
+    if (std::string_view(scene.name) == "triangle_box_sizes") sizes.emplace_back(1280, 720);
+    return sizes;
+  };
   for (const harness::SceneInfo& scene : scenes) {
-    for (const auto& [w, h] : {std::pair{256, 256}, std::pair{163, 97}}) {
+    for (const auto& [w, h] : sizes_of(scene)) {
       harness::SceneParams params;
       params.width = w;
       params.height = h;

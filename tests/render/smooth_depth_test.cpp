@@ -13,7 +13,7 @@ using namespace mgl;
 TEST_CASE("smooth shading and depth agree with Mesa", "[smooth][depth]") {
   const render_test::Size sizes[] = {{61, 47}, {256, 256}, {333, 199}, {512, 512}};
   render_test::Totals totals;
-  for (const char* scene : {"random_smooth_depth", "perspective_mesh", "perspective_tunnel"}) {
+  for (const char* scene : {"random_smooth_depth", "perspective_mesh", "perspective_tunnel", "triangle_box_sizes"}) {
     render_test::Totals per_scene;
     for (const auto& s : sizes)
       for (unsigned seed = 1; seed <= (s.width == 256 ? 3u : 1u); ++seed) {

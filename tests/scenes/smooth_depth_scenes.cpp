@@ -94,3 +94,37 @@ MGL_SCENE(depth_single_slope, "One flat-coloured triangle whose depth rises stee
   glVertex3f(-0.7f, 0.9f, 0.1f);
   glEnd();
 }
+
+// The sizes the specialized walks choose between (raster/span_kernel.inl): boxes of a
+// few pixels (walk_small), of tens (walk, edges in 32-bit lanes), wide and tall slivers
+// (short last spans moved left, boxes narrower than a span), and a few triangles reaching
+// far outside the viewport, whose clipped boxes need the 64-bit edge test.
+MGL_SCENE(triangle_box_sizes, "2000 smooth depth-tested triangles from 1 to 60 pixels, slivers, and huge ones") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  pixel_projection(p.width, p.height);
+  Rng rng(p.seed);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 2000; ++i) {
+    const float cx = rng.range(0.0f, static_cast<float>(p.width)), cy = rng.range(0.0f, static_cast<float>(p.height));
+    float sx = rng.log_range(0.7f, 60.0f), sy = rng.log_range(0.7f, 60.0f);
+    if (i % 7 == 0) sx = rng.range(0.5f, 3.0f);  // tall slivers
+    if (i % 11 == 0) sy = rng.range(0.5f, 3.0f);  // wide slivers
+    for (int v = 0; v < 3; ++v) {
+      glColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+      glVertex3f(cx + sx * rng.range(-0.5f, 0.5f), cy + sy * rng.range(-0.5f, 0.5f), rng.range(-0.95f, 0.95f));
+    }
+  }
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  for (int i = 0; i < 6; ++i) {
+    for (int v = 0; v < 3; ++v) {
+      // One corner inside, so that long edges cross the viewport.
+      const float reach = v == 0 ? 0.5f : 40.0f;
+      glColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+      glVertex3f(w * (0.5f + rng.range(-reach, reach)), h * (0.5f + rng.range(-reach, reach)),
+                 rng.range(-0.95f, 0.95f));
+    }
+  }
+  glEnd();
+}
