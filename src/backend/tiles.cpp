@@ -131,16 +131,23 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
   raster::draw_edge_primitive(s.state, prim, fb_, r);
 }
 
-// A job of the worker pool: a run of up to kRunTiles tiles of one row. Jobs smaller
-// than a row of tiles let every thread share the work of a submission whose primitives
-// lie in one or two rows (consecutive primitives usually do: at 1920x1080 a row held
-// 60-100 % of a submission's bin entries). A clear that is the first command of every
-// tile of the run that it reaches is done first over the run's whole rows of pixels,
-// at memset speed, where rows one tile wide would cost a page (TLB entry) per row of
-// every tile; the tiles' own commands follow, tile by tile, while the run is in the cache.
+// A job of the worker pool is a run of tiles of one row. Runs of kRunTiles tiles let
+// every thread share the work of a submission whose primitives lie in one or two rows
+// (consecutive primitives usually do: at 1920x1080 a row held 60-100 % of a
+// submission's bin entries). A submission with clears has whole rows as jobs instead: a
+// clear that is the first command of every tile of the run that it reaches is done
+// first over the run's whole rows of pixels, and only rows as wide as the drawable are
+// contiguous memory, which memset fills at full speed (runs of 4 tiles made the clear
+// workload 5 times slower at 1920x1080). The tiles' own commands follow, tile by tile,
+// while the run is in the cache.
+int TileBins::plan_jobs(Commands& c) const {
+  c.job_tiles = c.clears.empty() ? std::min(kRunTiles, cols_) : cols_;
+  return rows_ * ((cols_ + c.job_tiles - 1) / c.job_tiles);
+}
+
 void TileBins::run_tiles(Commands& c, int job) {
-  const int runs = runs_per_row();
-  const int ty = job / runs, tx0 = job % runs * kRunTiles, tx1 = std::min(cols_, tx0 + kRunTiles);
+  const int runs = (cols_ + c.job_tiles - 1) / c.job_tiles;
+  const int ty = job / runs, tx0 = job % runs * c.job_tiles, tx1 = std::min(cols_, tx0 + c.job_tiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
   std::uint32_t lead = 0;  // the clear done over the run, if any (kClearBit set)
   if (!bins[tx0].empty() && (bins[tx0][0] & kClearBit)) {
@@ -185,7 +192,7 @@ void TileBins::land() {
 void TileBins::submit() {
   land();
   Commands& c = commands_[filling_];
-  in_flight_ = start_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
+  in_flight_ = start_parallel(threads_, plan_jobs(c), [](void* d, int job) {
     Commands& cmds = *static_cast<Commands*>(d);
     cmds.owner->run_tiles(cmds, job);
   }, &c);
@@ -198,7 +205,7 @@ void TileBins::flush() {
   land();
   Commands& c = commands_[filling_];
   if (!c.empty()) {
-    run_parallel(threads_, rows_ * runs_per_row(), [](void* d, int job) {
+    run_parallel(threads_, plan_jobs(c), [](void* d, int job) {
       Commands& cmds = *static_cast<Commands*>(d);
       cmds.owner->run_tiles(cmds, job);
     }, &c);

@@ -116,6 +116,7 @@ class TileBins {
     std::vector<ClearCommand> clears;
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
     std::size_t entries = 0;                       // bin entries
+    int job_tiles = 0;                             // tiles of a row per job (see run_tiles)
     bool empty() const { return used == 0 && clears.empty(); }
   };
 
@@ -175,9 +176,10 @@ class TileBins {
   // Waits for the commands in flight, if any, and makes their set reusable.
   void land();
   static void reset(Commands& c);
-  // The worker pool's jobs: runs of kRunTiles tiles of a row (see run_tiles).
+  // The worker pool's jobs: runs of c.job_tiles tiles of a row (see run_tiles). Returns
+  // how many jobs `c` makes.
   static constexpr int kRunTiles = 4;
-  int runs_per_row() const { return (cols_ + kRunTiles - 1) / kRunTiles; }
+  int plan_jobs(Commands& c) const;
   void run_tiles(Commands& c, int job);
   void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile, raster::EdgePrimitive& scratch);
   raster::Rect tile_rect(int tx, int ty) const;
