@@ -24,9 +24,10 @@ namespace {
 
 // A draw goes down the vertex path in pieces of at most this many vertices, cut as
 // immediate mode cuts its own (api::piece_carry), so the batch and its transformed
-// vertices stay in the cache. Larger than immediate mode's: an array piece costs a
-// fetch per attribute, not a call per vertex. A multiple of api::kPieceVertices.
-constexpr std::size_t kArrayPieceVertices = 6 * api::kPieceVertices;
+// vertices stay in the cache: the 1,020 vertices of immediate mode's pieces, whose clip
+// and window coordinates (about 150 KB) fit in L2. Pieces of 6,120 (1 MB) were about 2 %
+// slower on the triangles_arrays workload at 512x512 (minigl-profile, 7 pairs).
+constexpr std::size_t kArrayPieceVertices = api::kPieceVertices;
 
 // Calls piece(with_first, from, to) for each piece of a draw of `count` vertices of
 // `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Besides the

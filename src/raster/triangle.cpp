@@ -8,6 +8,7 @@
 #include "raster/primitives.hpp"
 #include "raster/row_spans.hpp"
 #include "raster/span.hpp"
+#include "util/fma_clones.hpp"
 
 #include <algorithm>
 
@@ -18,14 +19,8 @@ namespace {
 // The general walk: one pixel at a time, every state. The specialized walks (span.hpp)
 // take the common states and must produce the same bytes.
 //
-// Interpolation uses fused multiply-adds (Plane::at); built for the baseline x86-64
-// they are library calls, so the walk also gets a clone for CPUs with FMA, chosen at
-// load time. Both clones compute the same bits: fma is exactly rounded either way.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define MGL_FMA_CLONES __attribute__((target_clones("fma", "default")))
-#else
-#define MGL_FMA_CLONES
-#endif
+// Interpolation uses fused multiply-adds (Plane::at), so the walk has an FMA clone
+// (util/fma_clones.hpp).
 
 template <int Edges>
 MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,

@@ -241,7 +241,8 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
     if (d) ::new (static_cast<void*>(window + i)) WindowVertex(setup.to_window(clip[i]));
   }
   const bool flat = ctx.lighting.shade_model == GL_FLAT;
-  const bool pipeline = batch.indexed || needs_draw_pipeline(ctx, v);
+  // Only independent quads split by it (a pass over every vertex otherwise wasted).
+  const bool pipeline = batch.mode == GL_QUADS && (batch.indexed || needs_draw_pipeline(ctx, v));
   if (batch.elements.empty()) {
     Assembler as(setup, planes, v, cache, batch.edge_flag, flat, InOrder{});
     assemble(as, batch.mode, n, pipeline);

@@ -25,6 +25,7 @@
 
 #include "state/context.hpp"
 #include "util/clamp.hpp"
+#include "util/fma_clones.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -157,15 +158,8 @@ Scratch& scratch() {
   return s;
 }
 
-// The per-chunk loops call fma (llvmpipe's pow) and floor: built for the baseline
-// x86-64 these are library calls and the loops do not vectorize, so they also get a
-// clone for CPUs with FMA (and so AVX), chosen at load time. Both clones compute the
-// same bits: fma, floor, sqrt and division are exactly rounded either way.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define MGL_LIGHTING_CLONES __attribute__((target_clones("fma", "default")))
-#else
-#define MGL_LIGHTING_CLONES
-#endif
+// The per-chunk loops call fma (llvmpipe's pow) and floor, and do not vectorize as
+// library calls: they have an FMA clone (util/fma_clones.hpp).
 
 // One colour channel of one light's terms: the light's colours (for tracked
 // properties, multiplied by the vertex colour) or the precomputed products.
@@ -297,7 +291,7 @@ class Lighter {
   // Lights vertices [first, first + count) into `out`. Each step is a loop over the
   // chunk with its per-light decisions hoisted, so that it vectorizes (see light_chunk
   // in the FMA clone); the operations and their order are those of Mesa's program.
-  MGL_LIGHTING_CLONES void light_chunk(std::size_t first, std::size_t count, std::vector<ClipVertex>& out) {
+  MGL_FMA_CLONES void light_chunk(std::size_t first, std::size_t count, std::vector<ClipVertex>& out) {
     Scratch& s = scratch();
     const std::size_t m = count;
     const glm::vec4* const position = batch_.position.data() + first;
