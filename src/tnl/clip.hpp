@@ -18,8 +18,7 @@ class Setup;
 
 namespace mgl::tnl {
 
-// Bit i of `user_planes` enables user clip plane i, whose signed distances the
-// vertices carry in clip_distance[i]. Mesa's draw module clips against user planes in
+// Bit i of `user_planes` enables user clip plane i. Mesa's draw module clips against user planes in
 // clip coordinates (st_update_clip passes _ClipUserPlane, the eye plane times the
 // inverse projection) and measures every vertex, a cut one included, by dot4 of its
 // clip position with the plane; `plane` holds those clip-space planes.
@@ -41,9 +40,9 @@ inline float user_plane_distance(const glm::vec4& q, const glm::vec4& c) {
 inline constexpr int kViewPlanes = 6;
 inline constexpr int kPlaneCount = kViewPlanes + kMaxUserClipPlanes;
 
-// The outcode of a vertex (ClipVertex::clip_mask), once its clip coordinates and clip
-// distances are known: bit p for plane p of plane_distance() in clip.cpp, NaN counting
-// as outside. Inline: transform computes it for every vertex.
+// The outcode of a vertex (ClipVertex::clip_mask), once its clip coordinates are known:
+// bit p for plane p of plane_distance() in clip.cpp, NaN counting as outside. Inline:
+// transform computes it for every vertex.
 inline unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes) {
   const glm::vec4& c = v.position;
   unsigned code = (!(c.w - c.x >= 0.0f) ? 1u : 0u) | (!(c.w + c.x >= 0.0f) ? 2u : 0u) |
@@ -52,7 +51,7 @@ inline unsigned clip_mask(const ClipVertex& v, const ClipPlanes& planes) {
   if (planes.user_planes != 0) [[unlikely]]
     for (int k = 0; k < kMaxUserClipPlanes; ++k)
       if ((planes.user_planes >> k) & 1u)
-        if (!(v.clip_distance[static_cast<std::size_t>(k)] >= 0.0f)) code |= 1u << (kViewPlanes + k);
+        if (!(user_plane_distance(planes.plane[static_cast<std::size_t>(k)], c) >= 0.0f)) code |= 1u << (kViewPlanes + k);
   return code;
 }
 

@@ -43,9 +43,6 @@ inline constexpr int kMaxUserClipPlanes = 6;
 struct ClipVertex {
   glm::vec4 position;  // clip coordinates
   std::array<float, kClipVaryingCount> varying;
-  // Signed distances to the enabled user clip planes (inside when >= 0), from transform;
-  // they give the outcode (the clipper measures every vertex again, tnl/clip.cpp).
-  std::array<float, kMaxUserClipPlanes> clip_distance;
   float point_size;  // the derived point size (GL 1.5 § 3.3, with distance attenuation)
   // Outcode from transform: bit p set when the vertex is outside clip plane p, in the
   // clipper's plane order (tnl/clip.cpp), counting only the planes enabled.

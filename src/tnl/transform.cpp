@@ -21,13 +21,10 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
   const std::size_t n = batch.size();
   out.resize(n);
 
-  // User clip planes need clip distances, attenuated point sizes eye coordinates (§ 2.12, § 3.3).
-  unsigned user_planes = 0;
-  for (int i = 0; i < kMaxUserClipPlanes; ++i)
-    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) user_planes |= 1u << i;
+  // Attenuated point sizes need eye coordinates (§ 3.3); user clip planes are measured
+  // in clip coordinates (`planes`).
   const PointState& pt = ctx.point;
   const bool attenuated = pt.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
-  const bool need_eye = user_planes != 0 || attenuated;
   const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
   const bool lit = ctx.enabled[GL_LIGHTING];
   // A constant colour is read at index 0 for every vertex (vertex/batch.hpp); the loop
@@ -64,13 +61,7 @@ void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& p
 #endif
       }
       v.point_size = fixed_size;
-      if (!need_eye) {
-        v.clip_mask = clip_mask(v, planes);
-        continue;
-      }
-      for (int k = 0; k < kMaxUserClipPlanes; ++k)
-        v.clip_distance[k] = (user_planes >> k) & 1u ? user_plane_distance(planes.plane[k], v.position) : 0.0f;
-      if (attenuated) {
+      if (attenuated) [[unlikely]] {
         const glm::vec4 eye = modelview * p;
         const float d = glm::length(glm::vec3(eye));
         const glm::vec3& a = pt.distance_attenuation;
