@@ -44,6 +44,16 @@ std::int64_t round_even(float v) {
 
 std::int64_t snap(float coord) { return round_even((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
 
+// llvmpipe's line and point setup round with util_iround, which on x86-64 is
+// (int)(f + 0.5f) for f >= 0 and (int)(f - 0.5f) otherwise: halves go away from zero
+// (triangles round them to even). A line end exactly half a step from the grid snaps
+// one step further, which decides a run crossing a pixel-centre line at a pixel edge.
+std::int64_t round_half_away(float v) {
+  return v >= 0.0f ? static_cast<std::int64_t>(v + 0.5f) : static_cast<std::int64_t>(v - 0.5f);
+}
+
+std::int64_t snap_line(float coord) { return round_half_away((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
+
 // floor() of a snappable coordinate, without a library call on baseline x86-64.
 int floor_int(float x) {
   const int t = static_cast<int>(x);
@@ -745,8 +755,8 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
       if (will_draw_start != draw_start) x_off = -x1diff + 0.5f, y_off = x_off * dydx;
       if (will_draw_end != draw_end) x_off_end = -x2diff + 0.5f, y_off_end = x_off_end * dydx;
     }
-    const std::int64_t ax = snap(v1->x + x_off), bx = snap(v2->x + x_off_end);
-    const std::int64_t ay = snap(v1->y_down + y_off), by = snap(v2->y_down + y_off_end);
+    const std::int64_t ax = snap_line(v1->x + x_off), bx = snap_line(v2->x + x_off_end);
+    const std::int64_t ay = snap_line(v1->y_down + y_off), by = snap_line(v2->y_down + y_off_end);
     q[0] = {ax, ay - width / 2};
     q[1] = {bx, by - width / 2};
     q[2] = {bx, by + width / 2};
@@ -781,8 +791,8 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
       if (will_draw_start != draw_start) y_off = -y1diff - 0.5f, x_off = y_off * dxdy;
       if (will_draw_end != draw_end) y_off_end = -y2diff - 0.5f, x_off_end = y_off_end * dxdy;
     }
-    const std::int64_t ax = snap(v1->x + x_off), bx = snap(v2->x + x_off_end);
-    const std::int64_t ay = snap(v1->y_down + y_off), by = snap(v2->y_down + y_off_end);
+    const std::int64_t ax = snap_line(v1->x + x_off), bx = snap_line(v2->x + x_off_end);
+    const std::int64_t ay = snap_line(v1->y_down + y_off), by = snap_line(v2->y_down + y_off_end);
     q[0] = {ax - width / 2, ay};
     q[1] = {bx - width / 2, by};
     q[2] = {bx + width / 2, by};
@@ -832,12 +842,12 @@ void Setup::point(const WindowVertex& v) {
     return smooth_quad(antialias::point_quad(v, antialias::point_radius(requested, point_size_per_vertex_)),
                        raster::CoverageKind::point);
   // Widths round half down to a whole number of pixels, at least one.
-  const std::int64_t fixed = std::lrint(requested * static_cast<float>(kSubpixelOne));
+  const std::int64_t fixed = round_half_away(requested * static_cast<float>(kSubpixelOne));
   const std::int64_t size =
       std::max<std::int64_t>(kSubpixelOne, (fixed + kSubpixelOne / 2 - 1) & ~(kSubpixelOne - 1)) / kSubpixelOne;
-  const std::int64_t x0 = std::lrint(v.x * static_cast<float>(kSubpixelOne));
+  const std::int64_t x0 = round_half_away(v.x * static_cast<float>(kSubpixelOne));
   // The bottom-left fill convention moves y-down positions on a pixel boundary up a row.
-  const std::int64_t y0 = std::lrint(v.y_down * static_cast<float>(kSubpixelOne)) - 1;
+  const std::int64_t y0 = round_half_away(v.y_down * static_cast<float>(kSubpixelOne)) - 1;
   std::int64_t col, row;  // first column and y-down row of the square
   if (size % 2 == 1) {
     col = floor_div(x0, kSubpixelOne) - (size - 1) / 2;

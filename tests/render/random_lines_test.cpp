@@ -49,6 +49,15 @@ TEST_CASE("lines: 1,000 lines at exactly 45 degrees agree with llvmpipe", "[line
   run("lines_diagonal", 250, render_test::exact());
 }
 
+// Arbitrary float ends at 512x512, 30 % shorter than 3 pixels, 10 % at 45 degrees (and
+// at an odd size): before line and point snapping rounded halves away from zero as
+// llvmpipe's does, 6 pixels of 2,000 lines differed here.
+TEST_CASE("lines: 2,000 lines with arbitrary float ends agree with llvmpipe", "[lines][coverage]") {
+  for (const Size size : {Size{512, 512}, Size{333, 199}})
+    render_test::check_scene("lines_float_ends", harness::SceneParams{size.width, size.height, 12}, render_test::exact());
+  render_test::check_scene("lines_edge_ties", harness::SceneParams{512, 512, 1}, render_test::exact());
+}
+
 TEST_CASE("lines: wide and stippled line strips agree with llvmpipe", "[lines]") {
   run("lines_wide_stippled", 24, render_test::exact());
 }

@@ -69,6 +69,53 @@ MGL_SCENE(lines_diagonal, "250 aliased lines at 45 degrees") { random_lines(p, 3
 MGL_SCENE(lines_subpixel, "250 aliased lines shorter than a pixel") { random_lines(p, 4); }
 MGL_SCENE(lines_mixed, "250 aliased lines of every kind") { random_lines(p, 5); }
 
+// Lines with arbitrary float ends, none placed on a centre or a corner on purpose:
+// 30 % shorter than 3 pixels, 10 % at exactly 45 degrees, the rest any length and
+// direction. Ends half a snapping step off the grid, where llvmpipe's line setup rounds
+// away from zero and its triangle setup to even, come from these, not from the
+// hand-placed ends above.
+MGL_SCENE(lines_float_ends, "2,000 aliased lines with arbitrary float ends, 30% shorter than 3 px, 10% at 45 degrees") {
+  setup(p);
+  Rng rng(p.seed);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  glBegin(GL_LINES);
+  for (int i = 0; i < 2000; ++i) {
+    const float x0 = rng.range(0.0f, w), y0 = rng.range(0.0f, h);
+    float x1, y1;
+    const int k = rng.below(10);
+    if (k < 3) {  // shorter than 3 pixels
+      const float len = rng.range(0.05f, 3.0f), a = rng.range(0.0f, 6.2831853f);
+      x1 = x0 + len * std::cos(a), y1 = y0 + len * std::sin(a);
+    } else if (k == 3) {  // 45 degrees
+      const float len = rng.log_range(0.5f, 0.5f * w);
+      x1 = x0 + (rng.below(2) ? len : -len), y1 = y0 + (rng.below(2) ? len : -len);
+    } else {
+      x1 = rng.range(0.0f, w), y1 = rng.range(0.0f, h);
+    }
+    id_color(static_cast<unsigned>(i));
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y1);
+  }
+  glEnd();
+}
+
+// Two lines whose runs cross a pixel-centre line at an exact pixel edge, in window
+// coordinates (exact through the projection at 512x512: its scales are powers of
+// two). A corner of each quad snaps from exactly half a step (y_down 54.455078 - 0.5
+// is 13812.5 / 256): llvmpipe rounds it away from zero and lights (149, 450) for the
+// first and (450, 174), not (449, 174), for the second.
+MGL_SCENE(lines_edge_ties, "Two aliased lines whose runs cross a pixel-centre line at an exact pixel edge") {
+  setup(p);
+  glBegin(GL_LINES);
+  id_color(0);
+  glVertex2f(148.316467f, 457.544922f);
+  glVertex2f(174.428421f, 348.291077f);
+  id_color(1);
+  glVertex2f(468.497375f, 97.8285828f);
+  glVertex2f(442.613403f, 205.117615f);
+  glEnd();
+}
+
 MGL_SCENE(lines_wide_stippled, "Wide (1-10 px) and stippled line strips, one colour each") {
   setup(p);
   Rng rng(p.seed);
