@@ -23,17 +23,18 @@ add_executable(render_compare render_compare.cpp)
 target_link_libraries(render_compare PRIVATE mgl_harness mgl_core_scenes)
 
 # Thread-count determinism of the binned back end: miniGL against itself, every scene of
-# the core and textbook registries with 1, 2 and 8 worker threads.
+# the core and textbook registries with 1, 2 and 8 worker threads, one test per scene.
 add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_determinism_test.cpp)
-mgl_add_scenes(thread_determinism_test ${PROJECT_SOURCE_DIR}/tests/textbook/textbook_scenes.cpp)
-target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes minigl_headers Catch2::Catch2)
+target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
+  Catch2::Catch2)
+target_include_directories(thread_determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 catch_discover_tests(thread_determinism_test TEST_PREFIX "render: ")
 
 # The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
-# against itself, every scene of the core and textbook registries.
+# against itself, every scene of the core and textbook registries, one test per scene.
 add_executable(raster_path_test $<TARGET_OBJECTS:mgl_catch_main> raster_path_test.cpp)
-mgl_add_scenes(raster_path_test ${PROJECT_SOURCE_DIR}/tests/textbook/textbook_scenes.cpp)
-target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes minigl_headers Catch2::Catch2)
+target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
+  Catch2::Catch2)
 # Forcing a walk is internal to the library (raster/span.hpp), which links statically.
-target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 catch_discover_tests(raster_path_test TEST_PREFIX "render: ")

@@ -4,12 +4,14 @@
 // a whole number of spans and one that is not, and colour and depth must be identical.
 #include <catch2/catch.hpp>
 
+#include "catch_hooks.hpp"
 #include "harness.hpp"
 #include "raster/row_spans.hpp"
 #include "raster/span.hpp"
 
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -25,46 +27,58 @@ struct ForcePath {
 
 }  // namespace
 
-TEST_CASE("every scene renders the same bytes through the general and the specialized walks", "[raster]") {
-  const auto& scenes = harness::scene_registry(harness::Side::minigl);
-  REQUIRE(scenes.size() > 20);
+namespace {
+
+// One test case per scene (registered before the session, tests/catch_hooks.hpp), so
+// that CTest runs them in parallel instead of one long pole.
+void check_scene_paths(const harness::SceneInfo& scene) {
   std::vector<raster::RasterPath> paths{raster::RasterPath::sse2};
   if (raster::cpu_has_avx2()) paths.push_back(raster::RasterPath::avx2);
-  std::size_t compared = 0, differing = 0;
   // At 256x256 no edge is long enough for the walks' 64-bit edge test (BoxEdges::wide
   // in span_kernel.inl: an edge crossing a tile's box with values beyond 32 bits); the
   // triangles of triangle_box_sizes that reach outside the viewport need it at 1280x720.
-  const auto sizes_of = [](const harness::SceneInfo& scene) {
-    std::vector<std::pair<int, int>> sizes{{256, 256}, {163, 97}};
-    if (std::string_view(scene.name) == "triangle_box_sizes") sizes.emplace_back(1280, 720);
-    return sizes;
-  };
-  for (const harness::SceneInfo& scene : scenes) {
-    for (const auto& [w, h] : sizes_of(scene)) {
-      harness::SceneParams params;
-      params.width = w;
-      params.height = h;
-      harness::Image reference;
-      {
-        const ForcePath general(raster::RasterPath::general);
-        REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, reference));
-      }
-      for (const raster::RasterPath path : paths) {
-        const ForcePath force(path);
-        harness::Image image;
-        REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, image));
-        ++compared;
-        if (image.rgba != reference.rgba || image.depth != reference.depth) {
-          ++differing;
-          std::printf("%s at %dx%d: the %s walks differ from the general walk\n", scene.name, w, h,
-                      path == raster::RasterPath::avx2 ? "AVX2" : "SSE2");
-        }
-      }
+  std::vector<std::pair<int, int>> sizes{{256, 256}, {163, 97}};
+  if (std::string_view(scene.name) == "triangle_box_sizes") sizes.emplace_back(1280, 720);
+  for (const auto& [w, h] : sizes) {
+    harness::SceneParams params;
+    params.width = w;
+    params.height = h;
+    harness::Image reference;
+    {
+      const ForcePath general(raster::RasterPath::general);
+      REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, reference));
+    }
+    for (const raster::RasterPath path : paths) {
+      const ForcePath force(path);
+      harness::Image image;
+      REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, image));
+      const bool same = image.rgba == reference.rgba && image.depth == reference.depth;
+      if (!same)
+        std::printf("%s at %dx%d: the %s walks differ from the general walk\n", scene.name, w, h,
+                    path == raster::RasterPath::avx2 ? "AVX2" : "SSE2");
+      CHECK(same);
     }
   }
-  std::printf("raster paths: %zu scenes, %zu renderings compared with the general walk (%s), %zu differ\n",
-              scenes.size(), compared, raster::cpu_has_avx2() ? "SSE2 and AVX2" : "SSE2 only", differing);
-  CHECK(differing == 0);
+}
+
+const mgl_test::BeforeSession register_scenes([] {
+  for (const harness::SceneInfo& scene : harness::scene_registry(harness::Side::minigl))
+    mgl_test::add_test_case(std::string("raster paths: ") + scene.name +
+                                " renders the same bytes through the general and the specialized walks",
+                            "[raster]", [&scene] { check_scene_paths(scene); });
+});
+
+}  // namespace
+
+TEST_CASE("the raster path cases cover every scene", "[raster]") {
+  const auto& scenes = harness::scene_registry(harness::Side::minigl);
+  REQUIRE(scenes.size() > 20);
+  std::size_t cases = 0;
+  for (const Catch::TestCase& t : Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
+    cases += std::string_view(t.name).starts_with("raster paths: ");
+  std::printf("raster paths: %zu scenes, one test case each (%s)\n", scenes.size(),
+              raster::cpu_has_avx2() ? "SSE2 and AVX2" : "SSE2 only");
+  CHECK(cases == scenes.size());
 }
 
 // The walk of thin primitives draws only the columns raster::RowSpans gives for each row

@@ -8,6 +8,7 @@
 
 #include <minigl/minigl.h>
 
+#include "catch_hooks.hpp"
 #include "harness.hpp"
 
 #include <cstdio>
@@ -42,40 +43,55 @@ TEST_CASE("the default thread count reaches new contexts", "[threads]") {
   }
 }
 
-TEST_CASE("every scene renders the same bytes with 1, 2 and 8 threads", "[threads]") {
+namespace {
+
+// One test case per scene (registered before the session, tests/catch_hooks.hpp), so
+// that CTest runs them in parallel instead of one long pole.
+void check_scene_threads(const harness::SceneInfo& scene) {
+  for (const auto& [w, h] : {std::pair{256, 256}, std::pair{161, 97}}) {
+    harness::SceneParams params;
+    params.width = w;
+    params.height = h;
+    harness::Image reference;
+    {
+      const DefaultThreads threads(1);
+      REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, reference));
+    }
+    for (const int n : {2, 8}) {
+      const DefaultThreads threads(n);
+      harness::Image image;
+      REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, image));
+      const bool same = image.rgba == reference.rgba && image.depth == reference.depth;
+      if (!same) std::printf("%s at %dx%d: %d threads differ from 1\n", scene.name, w, h, n);
+      CHECK(same);
+    }
+  }
+}
+
+const mgl_test::BeforeSession register_scenes([] {
+  for (const harness::SceneInfo& scene : harness::scene_registry(harness::Side::minigl))
+    mgl_test::add_test_case(std::string("threads: ") + scene.name + " renders the same bytes with 1, 2 and 8 threads",
+                            "[threads]", [&scene] { check_scene_threads(scene); });
+});
+
+}  // namespace
+
+TEST_CASE("the thread determinism cases cover every scene, the lit ones included", "[threads]") {
   const auto& scenes = harness::scene_registry(harness::Side::minigl);
   REQUIRE(scenes.size() > 20);
-  std::size_t compared = 0, differing = 0, lit = 0;
+  std::size_t lit = 0;
   bool many_lit = false;
   for (const harness::SceneInfo& scene : scenes) {
     const std::string_view name = scene.name;
     lit += name.starts_with("lit_");
     many_lit = many_lit || name == "lit_many_spheres";
-    for (const auto& [w, h] : {std::pair{256, 256}, std::pair{161, 97}}) {
-      harness::SceneParams params;
-      params.width = w;
-      params.height = h;
-      harness::Image reference;
-      {
-        const DefaultThreads threads(1);
-        REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, reference));
-      }
-      for (const int n : {2, 8}) {
-        const DefaultThreads threads(n);
-        harness::Image image;
-        REQUIRE(harness::render_scene(harness::Side::minigl, scene.fn, params, harness::RenderConfig{}, image));
-        ++compared;
-        const bool same = image.rgba == reference.rgba && image.depth == reference.depth;
-        if (!same) {
-          ++differing;
-          std::printf("%s at %dx%d: %d threads differ from 1\n", scene.name, w, h, n);
-        }
-      }
-    }
   }
-  std::printf("thread determinism: %zu scenes (%zu lit), %zu renderings compared with 1 thread, %zu differ\n",
-              scenes.size(), lit, compared, differing);
-  CHECK(differing == 0);
+  std::printf("thread determinism: %zu scenes (%zu lit), one test case each\n", scenes.size(), lit);
   CHECK(lit >= 30);
   CHECK(many_lit);
+  // Every scene has its registered case.
+  std::size_t cases = 0;
+  for (const Catch::TestCase& t : Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
+    cases += std::string_view(t.name).starts_with("threads: ");
+  CHECK(cases == scenes.size());
 }

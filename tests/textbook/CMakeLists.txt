@@ -10,7 +10,10 @@ add_executable(textbook_tests
   viewing_test.cpp
   fill_test.cpp
   gl_test.cpp)
-mgl_add_scenes(textbook_tests textbook_scenes.cpp)
+# Both compilations of the textbook scenes, once, for every program that renders them.
+add_library(mgl_textbook_scenes INTERFACE)
+mgl_add_scenes(mgl_textbook_scenes textbook_scenes.cpp)
+target_link_libraries(textbook_tests PRIVATE mgl_textbook_scenes)
 target_include_directories(textbook_tests PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(textbook_tests PRIVATE mgl_harness $<LINK_ONLY:minigl_static> Catch2::Catch2)
 catch_discover_tests(textbook_tests TEST_PREFIX "textbook: ")
