@@ -1,4 +1,4 @@
-// The binned, deferred back end (issue #4). Setup appends each primitive, as a record
+// The binned, deferred back end. Setup appends each primitive, as a record
 // the workers expand into an EdgePrimitive (or as the EdgePrimitive itself), to the
 // bins of the screen tiles it touches, glClear appends a clear command to the bins it
 // covers, and nothing is drawn until a flush point (glFinish, glFlush, glReadPixels, any

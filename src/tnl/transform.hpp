@@ -1,6 +1,6 @@
 // Transform (GL 1.5 § 2.10-2.11): object coordinates to clip coordinates through the
-// combined projection x modelview matrix, and the per-vertex colour (lighting arrives
-// with issue #6). Output goes into a reused array of ClipVertex.
+// combined projection x modelview matrix, and the per-vertex colour (lit or not).
+// Output goes into a reused array of ClipVertex.
 #pragma once
 
 #include "tnl/clip.hpp"

@@ -138,7 +138,7 @@ struct VertexBatch {
   std::vector<glm::vec4> position;  // object coordinates, always one per vertex
   VertexAttribute<glm::vec4> color;  // primary colour, as current when the vertex was issued
   VertexAttribute<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
-  VertexAttribute<glm::vec3> normal;    // object-space normal (lighting, issue #6)
+  VertexAttribute<glm::vec3> normal;    // object-space normal (lighting)
   VertexAttribute<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
   VertexAttribute<float> fog_coord;     // GL 1.4 fog coordinate
   VertexAttribute<std::uint8_t> edge_flag;  // as given: the list compiler marks unset flags (lists/compiler.hpp)

@@ -1,4 +1,4 @@
-// Lighting agreement (issue #6): every scene of tests/scenes/lighting_scenes.cpp drawn by
+// Lighting agreement: every scene of tests/scenes/lighting_scenes.cpp drawn by
 // miniGL and by Mesa, at a square and an odd size. Lit colours must agree within +-1 on
 // at least 99.9% of pixels and cover the same pixels, and every depth value must be
 // equal (user clip planes included: lit_clipped and lit_color_material cut by them);

@@ -1,7 +1,7 @@
 // The binned back end must write the same bytes whatever the number of worker threads
 // (src/backend): every registered scene is rendered by miniGL with 1, 2 and 8 threads,
 // at a size that is a whole number of tiles and at one that is not, and colour and
-// depth must be identical byte for byte. The lighting scenes (lit_*, issue #6) are among
+// depth must be identical byte for byte. The lighting scenes (lit_*) are among
 // them, lit_many_spheres with enough triangles for several sets of bins; the test
 // requires them, so that they cannot drop out of the registry unnoticed.
 #include <catch2/catch.hpp>
