@@ -2,6 +2,7 @@
 // the pixel-store parameters that lay out client memory (§ 3.6.1, § 4.3.2).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "fragment/blend.hpp"
 #include "lists/record.hpp"
 #include "raster/raster_state.hpp"
 #include "setup/setup.hpp"
@@ -84,15 +85,18 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (mask & ~kValid) return record_error(*ctx, GL_INVALID_VALUE);
   Framebuffer& fb = ctx->framebuffer;
   if (!fb.attached()) return;
-  // § 4.2.3: the scissor test bounds the cleared region; the viewport does not.
+  // § 4.2.3: the scissor test bounds the cleared region; the viewport does not. The
+  // write masks of § 4.2.2 apply; a buffer masked whole is not touched.
   const raster::Rect r = setup::window_rect(*ctx, false);
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   backend::ClearCommand clear;
   clear.rect = r;
-  if (mask & GL_COLOR_BUFFER_BIT) {
+  const std::uint32_t color_mask = fragment::color_write_mask(ctx->blend);
+  if ((mask & GL_COLOR_BUFFER_BIT) && color_mask != 0) {
     const glm::vec4& c = ctx->color_buffer.clear_color;
     clear.color = true;
     clear.color_value = pack_rgba8(c.r, c.g, c.b, c.a);
+    clear.color_mask = color_mask;
   }
   // The depth write mask applies to clears too (§ 4.2.3).
   if ((mask & GL_DEPTH_BUFFER_BIT) && fb.has_depth() && ctx->depth.write_mask) {
@@ -101,9 +105,12 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
     clear.depth_value =
         static_cast<std::uint32_t>(std::llround(std::clamp(ctx->depth.clear, 0.0, 1.0) * fb.depth_max()));
   }
+  // glClearStencil and glStencilMask arrive with the stencil test (issue #15): until then
+  // the clear value is 0 and the write mask all ones, their initial values.
   if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil()) {
     clear.stencil = true;
     clear.stencil_value = 0;
+    clear.stencil_mask = 0xFF;
   }
   // Deferred like drawing: a tile command, run in order with the primitives binned.
   if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);

@@ -22,14 +22,29 @@ bool may_cover(const raster::EdgeFunction* edges, int edge_count, const raster::
   return true;
 }
 
+// Keeps the bits of `dst` where `mask` is zero (the write masks of § 4.2.2).
+template <class T>
+void fill_masked(T* dst, std::size_t n, T value, T mask) {
+  const T keep = static_cast<T>(~mask), set = static_cast<T>(value & mask);
+  for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<T>((dst[i] & keep) | set);
+}
+
 void clear_rect(Framebuffer& fb, const ClearCommand& c, const raster::Rect& r) {
   const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
-  if (c.color)
-    for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.color_row(y) + r.x0, w, c.color_value);
+  if (c.color) {
+    if (c.color_mask == 0xFFFFFFFFu)
+      for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.color_row(y) + r.x0, w, c.color_value);
+    else
+      for (int y = r.y0; y < r.y1; ++y) fill_masked(fb.color_row(y) + r.x0, w, c.color_value, c.color_mask);
+  }
   if (c.depth)
     for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.depth_row(y) + r.x0, w, c.depth_value);
-  if (c.stencil)
-    for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.stencil_row(y) + r.x0, w, c.stencil_value);
+  if (c.stencil) {
+    if (c.stencil_mask == 0xFF)
+      for (int y = r.y0; y < r.y1; ++y) std::fill_n(fb.stencil_row(y) + r.x0, w, c.stencil_value);
+    else
+      for (int y = r.y0; y < r.y1; ++y) fill_masked(fb.stencil_row(y) + r.x0, w, c.stencil_value, c.stencil_mask);
+  }
 }
 
 }  // namespace
@@ -97,9 +112,10 @@ void TileBins::add_clear(const ClearCommand& clear) {
   Commands& c = commands_[filling_];
   const auto index = static_cast<std::uint32_t>(c.clears.size()) | kClearBit;
   c.clears.push_back(clear);
-  // A clear of every buffer the drawable has over a whole tile makes what the tile's
-  // bin held so far invisible: the bin restarts with the clear.
-  const bool all = clear.color && (clear.depth || !fb_.has_depth()) && (clear.stencil || !fb_.has_stencil());
+  // A clear of every byte of every buffer the drawable has over a whole tile makes what
+  // the tile's bin held so far invisible: the bin restarts with the clear.
+  const bool all = clear.color && clear.unmasked() && (clear.depth || !fb_.has_depth()) &&
+                   (clear.stencil || !fb_.has_stencil());
   for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
     for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) {
       const raster::Rect t = tile_rect(tx, ty);

@@ -28,12 +28,19 @@
 
 namespace mgl::backend {
 
-// glClear of one rectangle (GL 1.5 § 4.2.3), values already in the buffers' formats.
+// glClear of one rectangle, the scissor box (GL 1.5 § 4.2.3), values already in the
+// buffers' formats. The write masks of § 4.2.2 apply: a buffer is cleared where its mask
+// has ones (colour per byte of the RGBA8 pixel, stencil per bit); a buffer whose mask is
+// all zeros is not cleared at all (its flag is false), and the depth mask is all or
+// nothing.
 struct ClearCommand {
   raster::Rect rect;
   bool color = false, depth = false, stencil = false;
   std::uint32_t color_value = 0, depth_value = 0;
-  std::uint8_t stencil_value = 0;
+  std::uint32_t color_mask = 0xFFFFFFFFu;
+  std::uint8_t stencil_value = 0, stencil_mask = 0xFF;
+  // Whether it overwrites every byte of the buffers it clears (the memset path).
+  bool unmasked() const { return (!color || color_mask == 0xFFFFFFFFu) && (!stencil || stencil_mask == 0xFF); }
 };
 
 // How a worker turns a binned record into the primitive the walks read. A record whose
