@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <new>
 
 namespace mgl::backend {
@@ -29,7 +31,10 @@ void fill_masked(T* dst, std::size_t n, T value, T mask) {
   for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<T>((dst[i] & keep) | set);
 }
 
-void clear_rect(Framebuffer& fb, const ClearCommand& c, const raster::Rect& r) {
+}  // namespace
+
+void run_clear(const void* body, Framebuffer& fb, const raster::Rect& r) {
+  const ClearCommand& c = *static_cast<const ClearCommand*>(body);
   const std::size_t w = static_cast<std::size_t>(r.x1 - r.x0);
   if (c.color) {
     if (c.color_mask == 0xFFFFFFFFu)
@@ -46,8 +51,6 @@ void clear_rect(Framebuffer& fb, const ClearCommand& c, const raster::Rect& r) {
       for (int y = r.y0; y < r.y1; ++y) fill_masked(fb.stencil_row(y) + r.x0, w, c.stencil_value, c.stencil_mask);
   }
 }
-
-}  // namespace
 
 TileBins::TileBins(Framebuffer& fb) : fb_(fb), threads_(default_thread_count()) {
   for (Commands& c : commands_) c.owner = this;
@@ -72,11 +75,64 @@ raster::Rect TileBins::tile_rect(int tx, int ty) const {
                       std::min((ty + 1) * kTileSize, height_)};
 }
 
+namespace {
+
+// A hash of what usually tells snapshots apart (equality still compares all of them).
+std::uint64_t state_hash(const raster::RasterState& s, const raster::Rect& clip) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
+  mix(static_cast<std::uint64_t>(s.depth_test) | static_cast<std::uint64_t>(s.depth_write) << 1 |
+      static_cast<std::uint64_t>(s.flat_shading) << 2 | static_cast<std::uint64_t>(s.color_sum) << 3 |
+      static_cast<std::uint64_t>(s.perspective) << 4 | static_cast<std::uint64_t>(s.blend.enabled) << 5 |
+      static_cast<std::uint64_t>(s.depth_func) << 8 | static_cast<std::uint64_t>(s.color_write_mask) << 32);
+  mix(static_cast<std::uint64_t>(s.blend.src_rgb) | static_cast<std::uint64_t>(s.blend.dst_rgb) << 16 |
+      static_cast<std::uint64_t>(s.blend.src_alpha) << 32 | static_cast<std::uint64_t>(s.blend.dst_alpha) << 48);
+  mix(static_cast<std::uint64_t>(s.blend.equation_rgb) | static_cast<std::uint64_t>(s.blend.equation_alpha) << 16 |
+      static_cast<std::uint64_t>(s.blend.color) << 32);
+  for (std::size_t i = 0; i < s.polygon_stipple.size(); i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, s.polygon_stipple.data() + i, 8);
+    mix(w);
+  }
+  mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(clip.x0)) | static_cast<std::uint64_t>(static_cast<std::uint32_t>(clip.y0)) << 32);
+  mix(static_cast<std::uint64_t>(static_cast<std::uint32_t>(clip.x1)) | static_cast<std::uint64_t>(static_cast<std::uint32_t>(clip.y1)) << 32);
+  return h ^ (h >> 29);
+}
+
+bool same(const raster::Rect& a, const raster::Rect& b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
+}  // namespace
+
+// Each Setup (a piece of up to 1,020 vertices) adds its snapshot; pieces of one draw,
+// and draws of one state, find the slot already there.
 std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster::Rect& clip) {
   fit_grid();
-  std::vector<StateSlot>& states = commands_[filling_].states;
-  states.push_back(StateSlot{state, clip});
-  return static_cast<std::uint32_t>(states.size() - 1);
+  Commands& c = commands_[filling_];
+  std::vector<StateSlot>& states = c.states;
+  std::vector<std::uint32_t>& table = c.state_table;
+  if (2 * (states.size() + 1) > table.size()) [[unlikely]] {
+    // Rehash into twice the room (kept for later submissions).
+    std::vector<std::uint32_t> grown(2 * table.size(), 0);
+    for (std::uint32_t slot = 0; slot < states.size(); ++slot) {
+      std::size_t at = state_hash(states[slot].state, states[slot].clip) & (grown.size() - 1);
+      while (grown[at]) at = (at + 1) & (grown.size() - 1);
+      grown[at] = slot + 1;
+    }
+    table.swap(grown);
+  }
+  const std::size_t mask = table.size() - 1;
+  for (std::size_t at = state_hash(state, clip) & mask;; at = (at + 1) & mask) {
+    const std::uint32_t entry = table[at];
+    if (entry == 0) {
+      states.push_back(StateSlot{state, clip});
+      table[at] = static_cast<std::uint32_t>(states.size());
+      return static_cast<std::uint32_t>(states.size() - 1);
+    }
+    const StateSlot& s = states[entry - 1];
+    if (s.state == state && same(s.clip, clip)) return entry - 1;
+  }
 }
 
 bool TileBins::bin_across(Commands& c, const raster::Rect& r, const raster::EdgeFunction* edges, int edge_count,
@@ -106,34 +162,57 @@ void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& pr
 }
 
 void TileBins::add_clear(const ClearCommand& clear) {
+  // A clear of every byte of every buffer the drawable has makes what the tiles it
+  // covers whole held so far invisible.
+  const bool overwrites = clear.color && clear.unmasked() && (clear.depth || !fb_.has_depth()) &&
+                          (clear.stencil || !fb_.has_stencil());
+  add_command(clear.rect, sizeof(ClearCommand), run_clear, overwrites,
+              [&](void* body) { new (body) ClearCommand(clear); });
+}
+
+void* TileBins::bin_command(const raster::Rect& rect, std::size_t bytes, RunCommand run, bool overwrites) {
   fit_grid();
-  const raster::Rect r = intersect(clear.rect, raster::Rect{0, 0, width_, height_});
-  if (empty(r)) return;
+  const raster::Rect r = intersect(rect, raster::Rect{0, 0, width_, height_});
+  if (empty(r) || bytes > kMaxCommandBytes) return nullptr;
   Commands& c = commands_[filling_];
-  const auto index = static_cast<std::uint32_t>(c.clears.size()) | kClearBit;
-  c.clears.push_back(clear);
-  // A clear of every byte of every buffer the drawable has over a whole tile makes what
-  // the tile's bin held so far invisible: the bin restarts with the clear.
-  const bool all = clear.color && clear.unmasked() && (clear.depth || !fb_.has_depth()) &&
-                   (clear.stencil || !fb_.has_stencil());
-  for (int ty = r.y0 / kTileSize; ty <= (r.y1 - 1) / kTileSize; ++ty) {
-    for (int tx = r.x0 / kTileSize; tx <= (r.x1 - 1) / kTileSize; ++tx) {
+  if (!c.arena) [[unlikely]]
+    allocate_arena(c);
+  const auto index = static_cast<std::uint32_t>(c.used) | kCommandBit;
+  for (int ty = r.y0 >> kTileShift; ty <= (r.y1 - 1) >> kTileShift; ++ty) {
+    for (int tx = r.x0 >> kTileShift; tx <= (r.x1 - 1) >> kTileShift; ++tx) {
       const raster::Rect t = tile_rect(tx, ty);
       std::vector<std::uint32_t>& bin = c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(tx)];
-      if (all && r.x0 <= t.x0 && r.y0 <= t.y0 && r.x1 >= t.x1 && r.y1 >= t.y1) bin.clear();
+      if (overwrites && r.x0 <= t.x0 && r.y0 <= t.y0 && r.x1 >= t.x1 && r.y1 >= t.y1) bin.clear();
       bin.push_back(index);
       ++c.entries;
     }
   }
-  if (c.entries >= kMaxEntries) submit();
+  const std::size_t words = kCommandHeaderWords + (bytes + 7) / 8;
+  std::uint64_t* at = c.arena.get() + c.used;
+  new (at) CommandHeader{run, static_cast<std::uint32_t>(words), 0, r};
+  c.used += words;
+  c.has_commands = true;
+  return at + kCommandHeaderWords;
+}
+
+void* TileBins::add_payload(std::size_t bytes) {
+  Commands& c = commands_[filling_];
+  if (c.payloads_used == c.payloads.size()) c.payloads.emplace_back();
+  std::vector<std::byte>& p = c.payloads[c.payloads_used++];
+  p.resize(bytes + 16);
+  c.payload_bytes += bytes;
+  // vector<byte>'s storage is aligned for new; align the start to 16 for SIMD readers.
+  void* start = p.data();
+  std::size_t space = p.size();
+  return std::align(16, bytes, start, space);
 }
 
 void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster::Rect& t,
                            raster::EdgePrimitive& scratch) {
-  if (entry & kClearBit) {
-    const ClearCommand& clear = c.clears[entry & ~kClearBit];
-    const raster::Rect r = intersect(clear.rect, t);
-    if (!empty(r)) clear_rect(fb_, clear, r);
+  if (entry & kCommandBit) {
+    const CommandHeader& h = command_at(c, entry);
+    const raster::Rect r = intersect(h.rect, t);
+    if (!empty(r)) h.run(&h + 1, fb_, r);
     return;
   }
   const std::uint64_t* at = c.arena.get() + entry;
@@ -157,7 +236,7 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
 // workload 5 times slower at 1920x1080). The tiles' own commands follow, tile by tile,
 // while the run is in the cache.
 int TileBins::plan_jobs(Commands& c) const {
-  c.job_tiles = c.clears.empty() ? std::min(kRunTiles, cols_) : cols_;
+  c.job_tiles = c.has_commands ? cols_ : std::min(kRunTiles, cols_);
   return rows_ * ((cols_ + c.job_tiles - 1) / c.job_tiles);
 }
 
@@ -165,17 +244,17 @@ void TileBins::run_tiles(Commands& c, int job) {
   const int runs = (cols_ + c.job_tiles - 1) / c.job_tiles;
   const int ty = job / runs, tx0 = job % runs * c.job_tiles, tx1 = std::min(cols_, tx0 + c.job_tiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
-  std::uint32_t lead = 0;  // the clear done over the run, if any (kClearBit set)
-  if (!bins[tx0].empty() && (bins[tx0][0] & kClearBit)) {
+  std::uint32_t lead = 0;  // the clear done over the run, if any (kCommandBit set)
+  if (!bins[tx0].empty() && (bins[tx0][0] & kCommandBit) && command_at(c, bins[tx0][0]).run == run_clear) {
     lead = bins[tx0][0];
-    const ClearCommand& clear = c.clears[lead & ~kClearBit];
+    const CommandHeader& clear = command_at(c, lead);
     for (int tx = tx0 + 1; tx < tx1 && lead; ++tx)
       if (!empty(intersect(clear.rect, tile_rect(tx, ty))) && (bins[tx].empty() || bins[tx][0] != lead)) lead = 0;
     if (lead) {
       const raster::Rect run{tx0 * kTileSize, ty * kTileSize, std::min(tx1 * kTileSize, width_),
                              std::min((ty + 1) * kTileSize, height_)};
       const raster::Rect r = intersect(clear.rect, run);
-      if (!empty(r)) clear_rect(fb_, clear, r);
+      if (!empty(r)) run_clear(&clear + 1, fb_, r);
     }
   }
   raster::EdgePrimitive scratch;
@@ -193,8 +272,11 @@ void TileBins::run_tiles(Commands& c, int job) {
 
 void TileBins::reset(Commands& c) {
   c.used = 0;
-  c.clears.clear();
+  c.has_commands = false;
+  if (!c.states.empty()) std::fill(c.state_table.begin(), c.state_table.end(), 0u);
   c.states.clear();
+  c.payloads_used = 0;
+  c.payload_bytes = 0;
   c.entries = 0;
 }
 

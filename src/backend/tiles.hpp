@@ -1,18 +1,26 @@
-// The binned, deferred back end (issue #4). Setup appends each primitive, as a record
-// the workers expand into an EdgePrimitive (or as the EdgePrimitive itself), to the
-// bins of the screen tiles it touches, glClear appends a clear command to the bins it
-// covers, and nothing is drawn until a flush point (glFinish, glFlush, glReadPixels, any
-// read or rebinding of the framebuffer, context destruction, or the bins' memory limit).
-// A flush rasterizes rows of tiles on the worker pool: a tile's commands run in
-// submission order on one thread and tiles share no pixel, so the bytes written do not depend on
-// the thread count or on which thread takes which tile. When the bins fill up before a
-// flush point, their commands go to the worker threads and binning goes on into a
-// second set of bins meanwhile, so the application's thread (transform, setup,
-// binning) and the workers (rasterization) overlap; the next submission or flush waits
-// for them first, so tiles still see their commands in order.
+// The binned, deferred back end. Setup appends each primitive, as a record the workers
+// expand into an EdgePrimitive (or as the EdgePrimitive itself), to the bins of the
+// screen tiles it touches; the other tile commands (a clear, and the pixel images,
+// copies and accumulation operations of the pixel-rectangle work) go to the bins of
+// the tiles their rectangle covers. Nothing is drawn until a flush point (glFinish,
+// glFlush, glReadPixels, any read or rebinding of the framebuffer, context destruction,
+// or the bins' memory limit). A flush rasterizes rows of tiles on the worker pool: a
+// tile's commands run in submission order on one thread and tiles share no pixel, so
+// the bytes written do not depend on the thread count or on which thread takes which
+// tile. When the bins fill up before a flush point, their commands go to the worker
+// threads and binning goes on into a second set of bins meanwhile, so the application's
+// thread (transform, setup, binning) and the workers (rasterization) overlap; the next
+// submission or flush waits for them first, so tiles still see their commands in order.
 //
-// All storage (primitives, state snapshots, bins) is reused from flush to flush and
-// never shrinks, so a steady frame allocates nothing and touches no fresh memory.
+// A bin entry is a tagged offset into its submission's arena: a primitive record, or a
+// tile command (a function run over the part of its rectangle in one tile, with its
+// body after the header). Payloads too large for the arena (a pixel image) live in the
+// submission's payload storage until its commands have run. Equal state snapshots of
+// one submission share one slot.
+//
+// All storage (primitives, commands, state snapshots, payloads, bins) is reused from
+// flush to flush and never shrinks, so a steady frame allocates nothing and touches no
+// fresh memory.
 #pragma once
 
 #include "raster/primitives.hpp"
@@ -51,6 +59,15 @@ struct ClearCommand {
 using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const raster::RasterState& state,
                                                      int height, raster::EdgePrimitive& scratch);
 
+// A tile command other than a primitive: runs `body` over `r`, the part of the command's
+// rectangle within one tile (never empty). Like ExpandRecord it must depend only on its
+// body, the payloads the body references and the pixels of `r`, so that tiles may run it
+// in any order on any thread.
+using RunCommand = void (*)(const void* body, Framebuffer& fb, const raster::Rect& r);
+
+// glClear's command (its body is a ClearCommand).
+void run_clear(const void* body, Framebuffer& fb, const raster::Rect& r);
+
 class TileBins {
  public:
   // Tiles are kTileSize x kTileSize pixels (docs/performance.md has the measurements).
@@ -86,6 +103,22 @@ class TileBins {
     return (b.x0 >> kTileShift) == ((b.x1 - 1) >> kTileShift) && (b.y0 >> kTileShift) == ((b.y1 - 1) >> kTileShift);
   }
   void add_clear(const ClearCommand& clear);
+  // Bins a tile command over `rect` (clipped to the drawable) whose body of `bytes`
+  // bytes (at most kMaxCommandBytes) write(void*) fills in. `overwrites` says that it
+  // sets every byte of every buffer the drawable has over its rectangle, so that a
+  // tile it covers whole can forget its earlier commands. May submit when the bins are full.
+  template <class Write>
+  void add_command(const raster::Rect& rect, std::size_t bytes, RunCommand run, bool overwrites, Write&& write) {
+    if (void* body = bin_command(rect, bytes, run, overwrites)) {
+      write(body);
+      end_record(commands_[filling_]);
+    }
+  }
+  static constexpr std::size_t kMaxCommandBytes = kMaxRecordBytes - 16;
+  // Storage of `bytes` bytes (16-byte aligned) for a payload of the commands binned
+  // next, valid until they have run; the bins are submitted once payloads pass a limit.
+  // Call it right before add_command, which may submit.
+  void* add_payload(std::size_t bytes);
 
   // Runs every pending command; afterwards the framebuffer holds the result.
   void flush();
@@ -110,9 +143,19 @@ class TileBins {
     std::uint32_t words;  // of the whole record, header included
   };
   static constexpr std::size_t kHeaderWords = sizeof(RecordHeader) / 8;
-  // A bin entry is a record's offset in the arena (in 8-byte words), or an index into
-  // clears with kClearBit set.
-  static constexpr std::uint32_t kClearBit = 0x80000000u;
+  // Every other command: this header, then the body `run` reads.
+  struct CommandHeader {
+    RunCommand run;
+    std::uint32_t words;  // of the whole command, header included
+    std::uint32_t unused = 0;
+    raster::Rect rect;  // within the drawable
+  };
+  static constexpr std::size_t kCommandHeaderWords = sizeof(CommandHeader) / 8;
+  static_assert(sizeof(CommandHeader) + kMaxCommandBytes <= sizeof(RecordHeader) + kMaxRecordBytes,
+                "the arena's room past its limit holds the longest command");
+  // A bin entry is an offset in the arena (in 8-byte words), of a command with
+  // kCommandBit set, of a primitive record without it.
+  static constexpr std::uint32_t kCommandBit = 0x80000000u;
 
   // Commands binned since the last submission, with the storage they reference.
   struct Commands {
@@ -120,11 +163,15 @@ class TileBins {
     std::vector<StateSlot> states;
     util::ZeroedArray<std::uint64_t> arena;  // records, allocated on first use, never touched ahead
     std::size_t used = 0;                    // words of arena
-    std::vector<ClearCommand> clears;
+    bool has_commands = false;                     // other than primitives (see plan_jobs)
+    std::vector<std::vector<std::byte>> payloads;  // add_payload's storage; payloads_used of them hold this set's
+    std::size_t payloads_used = 0, payload_bytes = 0;
+    // states' slots by hash, open addressing: slot + 1, 0 where empty; at most half full.
+    std::vector<std::uint32_t> state_table = std::vector<std::uint32_t>(64, 0);
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
     std::size_t entries = 0;                       // bin entries
     int job_tiles = 0;                             // tiles of a row per job (see run_tiles)
-    bool empty() const { return used == 0 && clears.empty(); }
+    bool empty() const { return used == 0; }
   };
 
   static raster::Rect intersect(const raster::Rect& a, const raster::Rect& b) {
@@ -139,6 +186,7 @@ class TileBins {
   // EdgePrimitive).
   static constexpr std::size_t kMaxPrimitiveBytes = std::size_t{512} << 10;
   static constexpr std::size_t kMaxEntries = std::size_t{1} << 17;
+  static constexpr std::size_t kMaxPayloadBytes = std::size_t{64} << 20;
 
   // The tiles' bins get the record's offset; returns where to write it, or null when
   // it reaches no tile. `c` is the filling set. Inline, as end_record(): setup bins
@@ -168,8 +216,12 @@ class TileBins {
   // Submits when a limit is reached.
   void end_record(const Commands& c) {
     // Past the limits, submit; the caller sees the new epoch and adds its state again.
-    if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries) [[unlikely]]
+    if (c.used * 8 >= kMaxPrimitiveBytes || c.entries >= kMaxEntries || c.payload_bytes >= kMaxPayloadBytes) [[unlikely]]
       submit();
+  }
+  void* bin_command(const raster::Rect& rect, std::size_t bytes, RunCommand run, bool overwrites);
+  const CommandHeader& command_at(const Commands& c, std::uint32_t entry) const {
+    return *std::launder(reinterpret_cast<const CommandHeader*>(c.arena.get() + (entry & ~kCommandBit)));
   }
   // bin_record's bins for a record across tiles `r` reaches: those its edges may cover.
   // Returns whether there was one.

@@ -22,6 +22,7 @@ struct BlendSnapshot {
   GLenum src_rgb = GL_ONE, dst_rgb = GL_ZERO, src_alpha = GL_ONE, dst_alpha = GL_ZERO;
   GLenum equation_rgb = GL_FUNC_ADD, equation_alpha = GL_FUNC_ADD;
   std::uint32_t color = 0;  // RGBA8, R in the low byte like the colour buffer
+  bool operator==(const BlendSnapshot&) const = default;
 };
 
 struct RasterState {
@@ -36,6 +37,8 @@ struct RasterState {
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};
+  // Snapshots equal by value share one slot of a submission (backend/tiles.cpp).
+  bool operator==(const RasterState&) const = default;
 };
 
 // Depth value conversion from window z to the buffer's integer format, as llvmpipe

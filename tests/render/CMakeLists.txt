@@ -37,3 +37,9 @@ target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes minig
 # Forcing a walk is internal to the library (raster/span.hpp), which links statically.
 target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 catch_discover_tests(raster_path_test TEST_PREFIX "render: ")
+
+# The back end's tile commands and state slots, driven directly (internal API).
+add_executable(backend_test $<TARGET_OBJECTS:mgl_catch_main> tile_commands_test.cpp)
+target_link_libraries(backend_test PRIVATE minigl_static glm::glm Catch2::Catch2)
+target_include_directories(backend_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+catch_discover_tests(backend_test TEST_PREFIX "render: ")
