@@ -3,6 +3,7 @@
 #include "raster/span.hpp"
 
 #include "fragment/fragment_ops.hpp"
+#include "raster/coverage.hpp"
 #include "raster/row_spans.hpp"
 
 #include <GL/gl.h>
@@ -119,8 +120,7 @@ bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Frame
                       int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;
-  // Antialiasing coverage, polygon stipple and 16- or 32-bit depth take the general walk.
-  if (prim.coverage.kind != CoverageKind::none || prim.polygon_stipple) return false;
+  // 16- and 32-bit depth take the general walk.
   const bool depth = state.depth_test && fb.has_depth();
   if (depth && fb.depth_max() != 0xFFFFFFu) return false;
   const int depth_mode = !depth ? 0 : state.depth_func == GL_LESS ? 1 : state.depth_func == GL_LEQUAL ? 2 : 3;

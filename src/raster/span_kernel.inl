@@ -218,9 +218,11 @@ __attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, v
 // The fragment colours of a span as RGBA8, before blending; wc is 1 / the interpolated
 // 1/w when perspective-correct.
 template <bool Perspective, bool ColorSum>
-inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx, vf r) {
+inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx, vf r, const vf* coverage = nullptr) {
   vf c[4];
   for (int k = 0; k < 4; ++k) c[k] = varying<Perspective>(color[k], fx, r, wc);
+  // Coverage multiplies the alpha (apply_coverage), before the colour sum, which adds to rgb only.
+  if (coverage) c[3] = c[3] * *coverage;
   if constexpr (ColorSum)
     for (int k = 0; k < 3; ++k) c[k] = c[k] + varying<Perspective>(secondary[k], fx, r, wc);
   return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (unorm8(c[3]) << 24);
@@ -293,6 +295,78 @@ struct BoxEdges {
   }
 };
 
+// Polygon stipple (§ 3.5.5) of row y in lane order: bit i for the columns x with
+// x mod 32 = i (the pattern's bytes hold their leftmost pixel in the high bit).
+inline std::uint32_t stipple_row(const std::uint8_t* pattern, int y) {
+  std::uint32_t v;
+  std::memcpy(&v, pattern + (y & 31) * 4, 4);
+  v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+  v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+  return ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
+}
+// The stipple's bits for the kLanes columns from x on, lane l in bit l.
+inline unsigned stipple_lanes(std::uint32_t row, int x) {
+  const std::uint64_t twice = static_cast<std::uint64_t>(row) | (static_cast<std::uint64_t>(row) << 32);
+  return static_cast<unsigned>(twice >> (x & 31)) & ((1u << kLanes) - 1u);
+}
+
+// raster/coverage.hpp's arithmetic per lane, in the same operations and order. Vector
+// compares select as std::min and std::max do, NaN included.
+inline vf saturate_v(vf v) {
+  v = v < 0.0f ? vf{} : v;        // std::max(v, 0.0f)
+  return 1.0f < v ? vf{} + 1.0f : v;  // std::min(v, 1.0f)
+}
+inline vf fabs_v(vf v) { return (vf)((vu)v & 0x7FFFFFFFu); }
+
+// The coverage inputs of an antialiased primitive, broadcast like PlaneV.
+struct CoverageV {
+  CoverageKind kind = CoverageKind::none;
+  bool perspective = false;
+  PlaneV coord[4], oow;
+  const EdgePrimitive* prim = nullptr;
+};
+
+// apply_coverage for the live lanes of pixels (xs, ys) at plane coordinates (fx, r):
+// returns each lane's coverage and takes the discarded fragments out of `live`.
+// Polygons: a pixel square inside every edge has coverage 1 (polygon() of it is the
+// whole square); only the others are clipped, lane by lane.
+__attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, vf r, vi xs, vi ys, vi& live) {
+  const vf one = vf{} + 1.0f;
+  if (cv.kind == CoverageKind::polygon) {
+    const EdgePrimitive& prim = *cv.prim;
+    vf cov = one;
+    for (int l = 0; l < kLanes; ++l) {
+      if (!live[l]) continue;
+      bool inside = true;
+      for (int i = 0; i < prim.edge_count && inside; ++i) {
+        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+        const std::int64_t centre = e.c - half_pixel_reach(e) + e.dx * xs[l] + e.dy * ys[l];
+        inside = 2 * centre >= std::abs(e.dx) + std::abs(e.dy);
+      }
+      if (inside) continue;
+      const float c = prim.edge_count == 3 ? coverage_detail::polygon<3>(prim, xs[l], ys[l])
+                                           : coverage_detail::polygon<4>(prim, xs[l], ys[l]);
+      if (!(c > 0.0f)) live[l] = 0;
+      cov[l] = c;
+    }
+    return cov;
+  }
+  const vf wc = cv.perspective ? 1.0f / at(cv.oow, fx, r) : one;
+  vf c[4];
+  for (int k = 0; k < 4; ++k) c[k] = at(cv.coord[k], fx, r) * wc;
+  if (cv.kind == CoverageKind::line) {
+    const vf length = c[3] * 2.0f + -1.0f;
+    const vf across = saturate_v(c[1] - fabs_v(c[0]));
+    const vf along = saturate_v(c[3] - fabs_v(c[2]));
+    const vf q = length / c[3];
+    return across * (along * (q < 1.0f ? q : one));  // std::min(1.0f, q)
+  }
+  const vf d = c[0] * c[0] + c[1] * c[1];
+  live &= !(c[3] < d);
+  const vf ramp = (1.0f / (c[3] - c[2])) * (c[3] - d);
+  return c[2] >= d ? ramp : one;
+}
+
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which
 // would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
@@ -315,9 +389,22 @@ struct Shader {
   // same bits at every pixel, its zeros' signs included.
   bool oow_constant;
   vf constant_wc;
+  // Dynamic parameters (no key bit): antialiasing coverage and the polygon stipple.
+  CoverageV cov;
+  bool stipple;
+  std::array<std::uint8_t, 128> stipple_pattern;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
     const Interpolants& in = prim.interp;
+    cov.kind = prim.coverage.kind;
+    if (cov.kind != CoverageKind::none) {
+      cov.perspective = state.perspective;
+      for (int k = 0; k < 4; ++k) cov.coord[k] = PlaneV(prim.coverage.coord[static_cast<std::size_t>(k)]);
+      cov.oow = PlaneV(prim.coverage.oow);
+      cov.prim = &prim;
+    }
+    stipple = prim.polygon_stipple;
+    if (stipple) stipple_pattern = state.polygon_stipple;
     z_plane = PlaneV(in.z);
     oow_plane = PlaneV(in.oow);
     z_offset = in.z_offset;
@@ -329,7 +416,7 @@ struct Shader {
     depth_write = state.depth_write;
     blend_state = state.blend;
     write_mask = state.color_write_mask;
-    color_constant = !Perspective || constant(in.oow);
+    color_constant = (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
     z_constant = constant(in.z);
@@ -354,12 +441,20 @@ struct Shader {
   __attribute__((always_inline)) vi depth_test(vi incoming, vi stored) const {
     return depth_passes_v<DepthMode>(depth_func, incoming, stored);
   }
+  // The coverage of the live lanes (1 without antialiasing); takes the fragments it
+  // discards out of `live`. Before the depth test: a discarded fragment writes no depth.
+  __attribute__((always_inline)) vf coverage(vf fx, vf r, vi xs, vi ys, vi& live) const {
+    if (cov.kind == CoverageKind::none) return vf{} + 1.0f;
+    return coverage_lanes(cov, fx, r, xs, ys, live);
+  }
   // Whether color() reads `dst`: not when it replaces every byte.
   __attribute__((always_inline)) bool reads_destination() const { return Blend != 0 || write_mask != 0xFFFFFFFFu; }
-  // The colours to write over `dst`: interpolated, blended, through the write mask.
-  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst) const {
+  // The colours to write over `dst`: interpolated, with alpha times the coverage,
+  // blended, through the write mask.
+  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage) const {
     vu src = color_constant ? constant_src
-                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r);
+                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
+                                                                cov.kind != CoverageKind::none ? &coverage : nullptr);
     if constexpr (Blend == 1) src = blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
     return (src & write_mask) | (dst & ~write_mask);
@@ -393,6 +488,8 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
     const vf r = vf{} + static_cast<float>(height - 1 - y);
     std::uint32_t* const color_row = fb.color_row(y);
     std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+    const std::uint32_t stipple = shader.stipple ? stipple_row(shader.stipple_pattern.data(), y) : ~0u;
+    const vi ys = vi{} + y;
     for (int step = x0; step < x1; step += kLanes) {
       int n = std::min(kLanes, x1 - step);
       unsigned mask;
@@ -412,8 +509,13 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
         mask <<= kLanes - n;
         n = kLanes;
       }
+      if (shader.stipple) {
+        mask &= stipple_lanes(stipple, x);
+        if (!mask) continue;
+      }
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
+      const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live);
 
       // Early depth: the span's colours are interpolated only if a lane passes.
       if constexpr (Depth) {
@@ -425,7 +527,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       }
 
       const vu dst = load<vu>(color_row + x, n);
-      store(color_row + x, live ? shader.color(fx, r, dst) : dst, n);
+      store(color_row + x, live ? shader.color(fx, r, dst, coverage) : dst, n);
     }
   }
 }
@@ -460,6 +562,8 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
   const vf fx = __builtin_convertvector(xs, vf);
   const vf r = __builtin_convertvector((fb.height() - 1) - ys, vf);
   vi live = lane_ints() < n;
+  const vf coverage = shader.coverage(fx, r, xs, ys, live);
+  if (!any_v(live)) return;
   if constexpr (DepthMode != 0) {
     std::uint32_t* depth[kLanes];
     for (int l = 0; l < n; ++l) depth[l] = fb.depth_row(g.y[l]) + g.x[l];
@@ -477,7 +581,7 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
   vu dst{};
   if (shader.reads_destination())
     for (int l = 0; l < n; ++l) dst[l] = *colour[l];
-  const vu out = shader.color(fx, r, dst);
+  const vu out = shader.color(fx, r, dst, coverage);
   for (int l = 0; l < n; ++l)
     if (live[l]) *colour[l] = out[l];
 }
@@ -506,6 +610,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
       }
       seen = true;
       for (int y = lo; y < hi; ++y) {
+        if (shader.stipple && !(stipple_row(shader.stipple_pattern.data(), y) >> (x & 31) & 1u)) continue;
         g.x[g.n] = x;
         g.y[g.n] = y;
         if (++g.n == kLanes) {
@@ -527,13 +632,18 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
       }
       seen = true;
       int x = lo;
+      const std::uint32_t stipple = shader.stipple ? stipple_row(shader.stipple_pattern.data(), y) : ~0u;
       if (hi - x >= kLanes) {
         const vf r = vf{} + static_cast<float>(height - 1 - y);
         std::uint32_t* const color_row = fb.color_row(y);
         std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+        const vi ys = vi{} + y;
         for (; hi - x >= kLanes; x += kLanes) {
           const vf fx = static_cast<float>(x) + lanes;
           vi live = vi{} - 1;
+          if (shader.stipple) live = (lane_bits() & static_cast<int>(stipple_lanes(stipple, x))) != 0;
+          const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live);
+          if (!any_v(live)) continue;
           if constexpr (Depth) {
             const vi zi = shader.depth(fx, r);
             const vi stored = load<vi>(depth_row + x, kLanes);
@@ -542,10 +652,11 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
             if (shader.depth_write) store(depth_row + x, live ? zi : stored, kLanes);
           }
           const vu dst = load<vu>(color_row + x, kLanes);
-          store(color_row + x, live ? shader.color(fx, r, dst) : dst, kLanes);
+          store(color_row + x, live ? shader.color(fx, r, dst, coverage) : dst, kLanes);
         }
       }
       for (; x < hi; ++x) {
+        if (!(stipple >> (x & 31) & 1u)) continue;
         g.x[g.n] = x;
         g.y[g.n] = y;
         if (++g.n == kLanes) {
@@ -604,6 +715,16 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
         ++n;
       }
     }
+  }
+  if (prim.polygon_stipple) {
+    int kept = 0;
+    for (int i = 0; i < n; ++i)
+      if (stipple_row(state.polygon_stipple.data(), ys[i]) >> (xs[i] & 31) & 1u) {
+        xs[kept] = xs[i];
+        ys[kept] = ys[i];
+        ++kept;
+      }
+    n = kept;
   }
   if (!n) return;
   const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);

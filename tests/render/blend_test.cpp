@@ -44,3 +44,9 @@ TEST_CASE("blended smooth depth-tested triangles agree with Mesa", "[blend]") {
     render_test::check_scene("blend_smooth_depth", harness::SceneParams{256, 256, seed}, render_test::aliased());
   render_test::check_scene("blend_smooth_depth", harness::SceneParams{333, 199, 1}, render_test::aliased());
 }
+
+TEST_CASE("stippled blended triangles under colour masks agree with Mesa", "[blend]") {
+  for (unsigned seed = 1; seed <= 3; ++seed)
+    render_test::check_scene("polygon_stipple_blend", harness::SceneParams{256, 256, seed}, render_test::aliased());
+  render_test::check_scene("polygon_stipple_blend", harness::SceneParams{333, 199, 1}, render_test::aliased());
+}

@@ -171,3 +171,44 @@ MGL_SCENE(blend_smooth_depth, "Smooth-coloured translucent triangles, depth-test
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
 }
+
+// Polygon stipple (§ 3.5.5) over triangles from a few pixels (the small-box walk) to most
+// of the window, with depth, blending and colour masks: the stipple is a parameter of
+// every walk, so it is tried under each kind of walk and fragment state.
+MGL_SCENE(polygon_stipple_blend, "Stippled smooth triangles of many sizes, depth-tested, blended, under colour masks") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.3f, 0.2f, 0.1f, 0.6f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_POLYGON_STIPPLE);
+  Rng rng(p.seed);
+  const GLenum funcs[][2] = {{GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA}, {GL_ONE, GL_ONE}, {GL_SRC_ALPHA_SATURATE, GL_ONE},
+                             {GL_ONE, GL_ZERO}};
+  GLubyte pattern[128];
+  for (int i = 0; i < 120; ++i) {
+    if (i % 10 == 0) {
+      for (GLubyte& b : pattern) b = static_cast<GLubyte>(rng.below(256));
+      glPolygonStipple(pattern);
+    }
+    const int f = i % 4;
+    if (f == 3)
+      glDisable(GL_BLEND);
+    else
+      glEnable(GL_BLEND);
+    glBlendFunc(funcs[f][0], funcs[f][1]);
+    const bool masked = rng.below(4) == 0;
+    glColorMask(GL_TRUE, masked ? GL_FALSE : GL_TRUE, GL_TRUE, masked ? GL_FALSE : GL_TRUE);
+    glBegin(GL_TRIANGLES);
+    const float cx = rng.range(-1.0f, 1.0f), cy = rng.range(-1.0f, 1.0f), size = rng.log_range(0.01f, 1.2f);
+    for (int v = 0; v < 3; ++v) {
+      glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+      glVertex3f(cx + size * rng.range(-1.0f, 1.0f), cy + size * rng.range(-1.0f, 1.0f), rng.range(-0.9f, 0.9f));
+    }
+    glEnd();
+  }
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_POLYGON_STIPPLE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+}
