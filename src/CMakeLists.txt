@@ -8,16 +8,23 @@
 set(GEN ${MINIGL_GENERATED_DIR})
 set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
 set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced
-    --extension GL_EXT_blend_equation_separate)
+    --extension GL_EXT_blend_equation_separate --extension GL_ARB_imaging)
 
+# The public headers whose mgl* declarations (besides GL's) the library exports.
+set(MINIGL_EXPORT_HEADERS ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h
+    ${PROJECT_SOURCE_DIR}/include/minigl/textbook.h ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h)
 add_custom_command(
-  OUTPUT ${GEN}/include/GL/gl.h ${GEN}/proc_table.cpp
+  OUTPUT ${GEN}/include/GL/gl.h ${GEN}/include/GL/glext.h ${GEN}/proc_table.cpp
+         ${GEN}/minigl.map ${GEN}/dropin.ld ${GEN}/dropin.map
   COMMAND ${Python3_EXECUTABLE} ${GEN_SCRIPT} --xml ${MINIGL_GL_XML} ${GEN_EXTENSIONS}
-          --out-header ${GEN}/include/GL/gl.h --out-procs ${GEN}/proc_table.cpp
-  DEPENDS ${GEN_SCRIPT} ${MINIGL_GL_XML}
+          --out-header ${GEN}/include/GL/gl.h --out-glext ${GEN}/include/GL/glext.h
+          --out-procs ${GEN}/proc_table.cpp
+          --exports-from ${MINIGL_EXPORT_HEADERS} --out-version-script ${GEN}/minigl.map
+          --out-dropin-script ${GEN}/dropin.ld --out-dropin-version-script ${GEN}/dropin.map
+  DEPENDS ${GEN_SCRIPT} ${MINIGL_GL_XML} ${MINIGL_EXPORT_HEADERS}
   COMMENT "Generating GL/gl.h from gl.xml"
   VERBATIM)
-add_custom_target(minigl_gl_header DEPENDS ${GEN}/include/GL/gl.h)
+add_custom_target(minigl_gl_header DEPENDS ${GEN}/include/GL/gl.h ${GEN}/include/GL/glext.h)
 
 # Include directories shared by the library and everything built against miniGL's
 # headers inside this tree: <minigl/minigl.h>, <GL/osmesa.h>, the generated <GL/gl.h>.
@@ -94,8 +101,37 @@ foreach(kind static shared)
   set_target_properties(minigl_${kind} PROPERTIES OUTPUT_NAME minigl EXPORT_NAME gl_${kind})
 endforeach()
 set_target_properties(minigl_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME gl)
+# Only the API is in the dynamic symbol table: the generated version script names
+# every mgl* export (GL commands, their ARB/EXT aliases, OSMesa, the context and
+# textbook APIs) and makes everything else local -- internal C++ symbols, and the
+# std:: typeinfo and template instances that the hidden visibility preset cannot
+# hide because libstdc++'s headers declare them with default visibility.
+target_link_options(minigl_shared PRIVATE -Wl,--version-script=${GEN}/minigl.map)
+set_property(TARGET minigl_shared APPEND PROPERTY LINK_DEPENDS ${GEN}/minigl.map)
 find_package(Threads REQUIRED)
 target_link_libraries(minigl_shared PRIVATE Threads::Threads)
+
+# The drop-in libraries, for binaries built against Mesa: the same objects, with the
+# standard names (glClear, glActiveTextureARB, OSMesaMakeCurrent) defined as the mgl*
+# functions themselves by a generated linker script, and only those exported.
+# libOSMesa.so.8 holds the implementation; libGL.so.1 is a filter on it (DT_FILTER):
+# the dynamic linker takes every symbol from libOSMesa.so.8, so a process that loads
+# both (a GLU or GLUT program) has one miniGL, not two with separate state.
+add_library(minigl_dropin SHARED $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
+target_include_directories(minigl_dropin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(minigl_dropin PRIVATE minigl_headers glm::glm PNG::PNG Threads::Threads)
+target_link_options(minigl_dropin PRIVATE -Wl,--version-script=${GEN}/dropin.map ${GEN}/dropin.ld)
+set_property(TARGET minigl_dropin APPEND PROPERTY LINK_DEPENDS ${GEN}/dropin.map ${GEN}/dropin.ld)
+set_target_properties(minigl_dropin PROPERTIES OUTPUT_NAME OSMesa VERSION 8.0.0 SOVERSION 8
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/dropin)
+add_library(minigl_dropin_gl SHARED ${GEN}/proc_table.cpp ${GEN}/stubs.cpp $<TARGET_OBJECTS:minigl_objects>)
+target_include_directories(minigl_dropin_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(minigl_dropin_gl PRIVATE minigl_headers glm::glm PNG::PNG Threads::Threads)
+target_link_options(minigl_dropin_gl PRIVATE -Wl,--version-script=${GEN}/dropin.map ${GEN}/dropin.ld
+  -Wl,--filter=libOSMesa.so.8)
+set_target_properties(minigl_dropin_gl PROPERTIES OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/dropin)
+add_dependencies(minigl_dropin_gl minigl_dropin)
 target_link_libraries(minigl_static PUBLIC Threads::Threads)
 # libpng is needed by users of the static library.
 # C programs link the static library with the C driver, which needs the C++ runtime.
@@ -106,7 +142,7 @@ add_library(minigl::gl_static ALIAS minigl_static)
 
 # --- Installation: headers, libraries, pkg-config file, CMake package ---
 install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h ${PROJECT_SOURCE_DIR}/include/minigl/textbook.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl)
-install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h ${GEN}/include/GL/gl.h
+install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h ${GEN}/include/GL/gl.h ${GEN}/include/GL/glext.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl/GL)
 install(TARGETS minigl_static minigl_shared minigl_headers EXPORT miniglTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

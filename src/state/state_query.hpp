@@ -13,7 +13,9 @@ namespace mgl {
 
 struct Context;
 
-inline constexpr const char* kExtensionString = "GL_EXT_compiled_vertex_array GL_ARB_draw_instanced GL_EXT_blend_equation_separate";
+// GL_EXTENSIONS: generated with the stubs (tools/gen/gen_gl.py), since it lists the
+// extensions whose commands are implemented.
+extern const char* const kExtensionString;
 
 struct StateValue {
   enum class Kind {

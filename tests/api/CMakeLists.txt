@@ -13,10 +13,25 @@ add_executable(api_tests
   differential_test.cpp
   context_api_test.cpp
   two_libraries_test.cpp
+  extensions_test.cpp
   spec_test.cpp)
 mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_robustness.cpp diff_table.cpp
                diff_blend.cpp diff_lighting.cpp diff_lists.cpp diff_arrays.cpp)
 # The tests of miniGL's own API see miniGL's headers; the driver sees no GL header.
-target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG)
+target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG ${CMAKE_DL_LIBS})
 add_dependencies(api_tests minigl_gl_header)
 catch_discover_tests(api_tests TEST_PREFIX "api: ")
+
+# Textbook extension names (glActiveTextureARB, GL_TEXTURE0_ARB, GL_ARB_imaging's
+# commands, <GL/glext.h>) compile as C and as C++ against the compat headers, link and
+# reach the core commands.
+foreach(lang c cxx)
+  if(lang STREQUAL c)
+    set(src glext_names.c)
+  else()
+    set(src glext_names_cxx.cpp)
+  endif()
+  add_executable(glext_names_${lang} ${src})
+  target_link_libraries(glext_names_${lang} PRIVATE minigl_static)
+  add_test(NAME api.glext_names_${lang} COMMAND glext_names_${lang})
+endforeach()

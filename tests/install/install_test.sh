@@ -6,6 +6,12 @@
 #   install_test.sh pkgconfig     prog.c built with `cc prog.c $(pkg-config --cflags --libs minigl)`
 #                                 and, unchanged, with `cc prog.c -lOSMesa`; both run, pixels compared
 #   install_test.sh find_package  the consumer/ CMake project: find_package(minigl), minigl::gl
+#   install_test.sh exports       the dynamic symbol tables: libminigl exports exactly the
+#                                 generated API list, the drop-in libraries only gl*/OSMesa*
+#   install_test.sh dropin        binaries built against Debian's libOSMesa (prog.c, glu_prog.c
+#                                 on Debian's libGLU) run unchanged on the drop-in with
+#                                 LD_LIBRARY_PATH; loader_prog.c (GetProcAddress, as GLEW and
+#                                 glad) built against the drop-in; each image against Mesa's
 #
 # Environment (set by CMakeLists.txt): BUILD_DIR, SOURCE_DIR (this directory), WORK,
 # PYTHON, and SANITIZE_FLAGS, the sanitizer flags an instrumented build's users need.
@@ -87,9 +93,85 @@ step_find_package() {
   run "$dir/consumer_static"
 }
 
+# Defined dynamic symbols of a library, one name a line, without version suffixes.
+dynamic_symbols() { nm -D --defined-only "$1" | awk '{print $3}' | sed 's/@.*//' | sort -u; }
+
+step_exports() {
+  local lib="$BUILD_DIR/src/libminigl.so" dropin="$BUILD_DIR/dropin/libOSMesa.so.8" syms expected
+  syms="$(dynamic_symbols "$lib")"
+  expected="$(grep -oE '^ +mgl[A-Za-z0-9_]+;' "$BUILD_DIR/generated/minigl.map" | tr -d ' ;' | sort -u)"
+  echo "libminigl.so exports $(wc -l <<<"$syms") symbols; the generated list has $(wc -l <<<"$expected")"
+  local extra
+  extra="$(comm -23 <(echo "$syms") <(echo "$expected"))"
+  [[ -z "$extra" ]] || { echo "libminigl.so exports symbols outside the API:"; head -20 <<<"$extra"; exit 1; }
+  [[ "$(comm -13 <(echo "$syms") <(echo "$expected") | wc -l)" -lt 10 ]] ||
+    { echo "libminigl.so lacks API symbols:"; comm -13 <(echo "$syms") <(echo "$expected") | head; exit 1; }
+  for name in mglClear mglActiveTextureARB mglOSMesaMakeCurrent mglCreateContext mgltbLineDDA; do
+    grep -qx "$name" <<<"$syms" || { echo "libminigl.so does not export $name"; exit 1; }
+  done
+  local d
+  d="$(dynamic_symbols "$dropin")"
+  echo "drop-in libOSMesa.so.8 exports $(wc -l <<<"$d") symbols"
+  extra="$(grep -vE '^(gl|OSMesa)[A-Za-z0-9_]+$' <<<"$d" || true)"
+  [[ -z "$extra" ]] || { echo "the drop-in exports non-standard names:"; head -20 <<<"$extra"; exit 1; }
+  for name in glClear glActiveTextureARB glBlendEquationEXT glLockArraysEXT OSMesaMakeCurrent OSMesaGetProcAddress; do
+    grep -qx "$name" <<<"$d" || { echo "the drop-in does not export $name"; exit 1; }
+  done
+  local soname filter
+  soname="$(objdump -p "$dropin" | awk '$1 == "SONAME" {print $2}')"
+  [[ "$soname" == libOSMesa.so.8 ]] || { echo "drop-in soname is '$soname'"; exit 1; }
+  soname="$(objdump -p "$BUILD_DIR/dropin/libGL.so.1" | awk '$1 == "SONAME" {print $2}')"
+  filter="$(objdump -p "$BUILD_DIR/dropin/libGL.so.1" | awk '$1 == "FILTER" {print $2}')"
+  [[ "$soname" == libGL.so.1 && "$filter" == libOSMesa.so.8 ]] ||
+    { echo "libGL.so.1: soname '$soname', filter '$filter'"; exit 1; }
+}
+
+# Runs a binary on Mesa and on the drop-in, checks which ran, compares the images.
+run_both() {
+  local bin="$1" dropin="$BUILD_DIR/dropin" on_mesa on_minigl
+  on_mesa="$(./"$bin" "$bin.mesa.rgba")"
+  on_minigl="$(LD_LIBRARY_PATH="$dropin" ./"$bin" "$bin.minigl.rgba")"
+  echo "$bin on Mesa: $on_mesa; with LD_LIBRARY_PATH=$dropin: $on_minigl"
+  [[ "$on_mesa" != *miniGL* && "$on_minigl" == *miniGL* ]] || { echo "$bin: wrong library ran"; exit 1; }
+  run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 "$bin.minigl.rgba" "$bin.mesa.rgba"
+}
+
+step_dropin() {
+  local dir="$WORK/dropin"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cd "$dir"
+  # Built against Debian's headers and libraries, as any existing binary was.
+  # shellcheck disable=SC2086
+  run cc "$SOURCE_DIR/prog.c" -lOSMesa $SANITIZE_FLAGS -o prog
+  # shellcheck disable=SC2086
+  run cc "$SOURCE_DIR/glu_prog.c" -lGLU -lOSMesa $SANITIZE_FLAGS -o glu_prog
+  run_both prog
+  run_both glu_prog
+  # Linked to libGL.so.1 before libOSMesa.so.8, so gl* bind to the drop-in libGL.so.1, a
+  # filter on libOSMesa.so.8: one miniGL serves both. (On Debian's GLVND libGL this
+  # binary has no GL: it runs on the drop-in only, against prog's image on Mesa.)
+  # shellcheck disable=SC2086
+  run cc -Wl,--no-as-needed "$SOURCE_DIR/prog.c" -lGL -lOSMesa $SANITIZE_FLAGS -o prog_gl
+  local on_minigl
+  on_minigl="$(LD_LIBRARY_PATH="$BUILD_DIR/dropin" ./prog_gl prog_gl.minigl.rgba)"
+  [[ "$on_minigl" == *miniGL* ]] || { echo "prog_gl did not run miniGL"; exit 1; }
+  run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 prog_gl.minigl.rgba prog.mesa.rgba
+  # A loader program built against the drop-in's standard names (system headers; the
+  # link needs only the OSMesa* names), run on it and, the same source, on Mesa.
+  # shellcheck disable=SC2086
+  run cc "$SOURCE_DIR/loader_prog.c" -L"$BUILD_DIR/dropin" -lOSMesa $SANITIZE_FLAGS -o loader_prog
+  local needed
+  needed="$(objdump -p loader_prog | awk '$1 == "NEEDED" {print $2}' | tr '\n' ' ')"
+  [[ "$needed" == *libOSMesa.so.8* ]] || { echo "loader_prog needs: $needed"; exit 1; }
+  run_both loader_prog
+}
+
 case "${1:-}" in
   install) step_install ;;
   pkgconfig) step_pkgconfig ;;
   find_package) step_find_package ;;
-  *) echo "usage: $0 install|pkgconfig|find_package" >&2; exit 2 ;;
+  exports) step_exports ;;
+  dropin) step_dropin ;;
+  *) echo "usage: $0 install|pkgconfig|find_package|exports|dropin" >&2; exit 2 ;;
 esac

@@ -44,6 +44,126 @@ CORE_FEATURES = [
 
 API = "gl"
 
+# The extensions whose functionality GL 1.1-1.5 took into the core (GL 1.5
+# specification, appendices C-F), as far as Mesa 22.3.6's OSMesa advertises them,
+# in the order of Mesa's GL_EXTENSIONS string (the order of its extension table),
+# together with the three extensions miniGL offered before.  Each gets its name
+# macro, its enums and its commands in GL/gl.h, as Mesa's headers give them to
+# every program.  GL_EXTENSIONS lists the ones whose commands (and NEEDS below)
+# are all implemented, in this order, so the string is the subsequence of Mesa's
+# that miniGL can honour.
+MESA_EXTENSIONS = [
+    "GL_ARB_multisample",
+    "GL_EXT_bgra",
+    "GL_EXT_blend_color",
+    "GL_EXT_blend_minmax",
+    "GL_EXT_blend_subtract",
+    "GL_EXT_copy_texture",
+    "GL_EXT_subtexture",
+    "GL_EXT_texture_object",
+    "GL_EXT_vertex_array",
+    "GL_EXT_compiled_vertex_array",
+    "GL_EXT_texture",
+    "GL_EXT_texture3D",
+    "GL_ARB_point_parameters",
+    "GL_EXT_draw_range_elements",
+    "GL_EXT_packed_pixels",
+    "GL_EXT_point_parameters",
+    "GL_EXT_rescale_normal",
+    "GL_EXT_separate_specular_color",
+    "GL_EXT_texture_edge_clamp",
+    "GL_SGIS_generate_mipmap",
+    "GL_SGIS_texture_border_clamp",
+    "GL_SGIS_texture_edge_clamp",
+    "GL_SGIS_texture_lod",
+    "GL_ARB_multitexture",
+    "GL_IBM_texture_mirrored_repeat",
+    "GL_ARB_texture_cube_map",
+    "GL_ARB_texture_env_add",
+    "GL_ARB_transpose_matrix",
+    "GL_EXT_blend_func_separate",
+    "GL_EXT_fog_coord",
+    "GL_EXT_multi_draw_arrays",
+    "GL_EXT_secondary_color",
+    "GL_EXT_texture_env_add",
+    "GL_EXT_texture_lod_bias",
+    "GL_INGR_blend_func_separate",
+    "GL_NV_blend_square",
+    "GL_ARB_texture_border_clamp",
+    "GL_ARB_texture_compression",
+    "GL_EXT_texture_env_combine",
+    "GL_ARB_depth_texture",
+    "GL_ARB_occlusion_query",
+    "GL_ARB_shadow",
+    "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_crossbar",
+    "GL_ARB_texture_env_dot3",
+    "GL_ARB_texture_mirrored_repeat",
+    "GL_ARB_window_pos",
+    "GL_EXT_texture_cube_map",
+    "GL_EXT_shadow_funcs",
+    "GL_EXT_stencil_wrap",
+    "GL_ARB_vertex_buffer_object",
+    "GL_EXT_blend_equation_separate",
+    "GL_ARB_draw_instanced",
+]
+
+# Commands Mesa's own registry (src/mapi/glapi/gen/gl_API.xml) treats as the core
+# command and gl.xml does not record as aliases; they forward like aliases.  The
+# EXT_vertex_array pointers take an element count that GL 1.1 dropped and that
+# Mesa ignores: only the parameters the core command names are passed on.
+MESA_ALIASES = {
+    "glAreTexturesResidentEXT": "glAreTexturesResident",
+    "glDeleteTexturesEXT": "glDeleteTextures",
+    "glGenTexturesEXT": "glGenTextures",
+    "glIsTextureEXT": "glIsTexture",
+    "glColorPointerEXT": "glColorPointer",
+    "glEdgeFlagPointerEXT": "glEdgeFlagPointer",
+    "glIndexPointerEXT": "glIndexPointer",
+    "glNormalPointerEXT": "glNormalPointer",
+    "glTexCoordPointerEXT": "glTexCoordPointer",
+    "glVertexPointerEXT": "glVertexPointer",
+}
+
+# What an extension without commands of its own (or with more to it than its
+# commands) needs implemented before GL_EXTENSIONS may name it: the core
+# commands that accept its enums.
+_TEXTURE = ["glTexImage2D", "glTexParameteri", "glTexEnvi"]
+NEEDS = {
+    "GL_ARB_multisample": ["glSampleCoverage"],
+    "GL_EXT_bgra": ["glReadPixels", "glDrawPixels", "glTexImage2D"],
+    "GL_EXT_blend_subtract": ["glBlendEquation"],
+    "GL_EXT_texture_object": ["glGenTextures", "glDeleteTextures", "glIsTexture",
+                              "glAreTexturesResident"],
+    "GL_EXT_texture": _TEXTURE,
+    "GL_EXT_packed_pixels": ["glReadPixels", "glDrawPixels", "glTexImage2D"],
+    "GL_EXT_rescale_normal": ["glEnable"],
+    "GL_EXT_separate_specular_color": ["glLightModeli"],
+    "GL_EXT_texture_edge_clamp": _TEXTURE,
+    "GL_SGIS_generate_mipmap": _TEXTURE,
+    "GL_SGIS_texture_border_clamp": _TEXTURE,
+    "GL_SGIS_texture_edge_clamp": _TEXTURE,
+    "GL_SGIS_texture_lod": _TEXTURE,
+    "GL_IBM_texture_mirrored_repeat": _TEXTURE,
+    "GL_ARB_texture_cube_map": _TEXTURE + ["glTexGeni"],
+    "GL_ARB_texture_env_add": _TEXTURE,
+    "GL_EXT_texture_env_add": _TEXTURE,
+    "GL_EXT_texture_lod_bias": _TEXTURE,
+    "GL_NV_blend_square": ["glBlendFunc"],
+    "GL_ARB_texture_border_clamp": _TEXTURE,
+    "GL_EXT_texture_env_combine": _TEXTURE,
+    "GL_ARB_depth_texture": _TEXTURE,
+    "GL_ARB_shadow": _TEXTURE,
+    "GL_ARB_texture_env_combine": _TEXTURE,
+    "GL_ARB_texture_env_crossbar": _TEXTURE,
+    "GL_ARB_texture_env_dot3": _TEXTURE,
+    "GL_ARB_texture_mirrored_repeat": _TEXTURE,
+    "GL_EXT_texture_cube_map": _TEXTURE + ["glTexGeni"],
+    "GL_EXT_shadow_funcs": _TEXTURE,
+    "GL_EXT_stencil_wrap": ["glStencilOp"],
+    "GL_EXT_fog_coord": ["glFogi"],
+}
+
 # gl.xml defines most types in terms of <KHR/khrplatform.h>.  The header must
 # stand alone (khrplatform.h is not guaranteed to be installed, and including
 # it would drag its own macros into every user), so the khronos_* names are
@@ -102,6 +222,7 @@ class Command:
     ret: str  # return type text, e.g. "void" or "const GLubyte *"
     ptypes: list[str]  # <ptype>s used by the return type
     params: list[Param]
+    alias: str | None = None  # the command gl.xml says this one is an alias of
 
     @property
     def mgl_name(self) -> str:
@@ -136,6 +257,9 @@ class Section:
 
     name: str
     enums: list[str] = field(default_factory=list)
+    # False for the section of aliases gathered from extensions not selected: it
+    # has no name macro.
+    is_extension: bool = True
     commands: list[str] = field(default_factory=list)
     types: list[str] = field(default_factory=list)
 
@@ -229,6 +353,7 @@ class Registry:
                 ret=_norm(_c_text(proto, skip_name=True)),
                 ptypes=[pt.text for pt in proto.iter("ptype")],
                 params=params,
+                alias=c.find("alias").get("name") if c.find("alias") is not None else None,
             )
 
     # -- selection ---------------------------------------------------------
@@ -243,6 +368,8 @@ class Registry:
         ]
 
     def select(self, extensions: list[str]) -> list[Section]:
+        """GL 1.0-1.5, then `extensions`, then MESA_EXTENSIONS; then every alias
+        gl.xml records for a selected command (see select_aliases)."""
         features = {
             f.get("name"): f
             for f in self.root.iterfind("feature")
@@ -250,7 +377,7 @@ class Registry:
         }
         extension_elems = {x.get("name"): x for x in self.root.iterfind("extensions/extension")}
 
-        sources: list[ET.Element] = []
+        sources: list[ET.Element | str] = []
         for name in CORE_FEATURES:
             if name not in features:
                 raise GenError(f"gl.xml has no <feature api=\"gl\" name=\"{name}\">")
@@ -263,12 +390,21 @@ class Registry:
                 raise GenError(f"extension {name} is not supported for api {API!r} "
                                f"(supported=\"{x.get('supported')}\")")
             sources.append(x)
+        for name in MESA_EXTENSIONS:
+            if name in extensions:
+                continue
+            # A few (GL_EXT_texture_edge_clamp) are not in the registry: they
+            # contribute their name macro only.
+            sources.append(extension_elems.get(name, name))
 
         sections: list[Section] = []
         seen_enums: set[str] = set()
         seen_commands: set[str] = set()
         seen_types: set[str] = set()
         for src in sources:
+            if isinstance(src, str):
+                sections.append(Section(src))
+                continue
             sec = Section(src.get("name"))
             for req in self._blocks(src, "require"):
                 for item in req:
@@ -291,6 +427,8 @@ class Registry:
         # GL 1.0-1.5 contain no <remove>, but honour any that an included
         # feature might carry so the selection stays correct if the list grows.
         for src in sources:
+            if isinstance(src, str):
+                continue
             for rem in self._blocks(src, "remove"):
                 for item in rem:
                     name = item.get("name")
@@ -298,7 +436,48 @@ class Registry:
                         for lst in (s.enums, s.commands, s.types):
                             if name in lst:
                                 lst.remove(name)
+        self.select_aliases(sections, extension_elems)
         return sections
+
+    def alias_target(self, name: str) -> str | None:
+        """The command `name` is an alias of, following chains; None if none."""
+        target = self.commands[name].alias or MESA_ALIASES.get(name)
+        seen = {name}
+        while target and self.commands.get(target) and self.commands[target].alias:
+            if target in seen:
+                raise GenError(f"alias cycle through {target}")
+            seen.add(target)
+            target = self.commands[target].alias
+        return target
+
+    def select_aliases(self, sections: list[Section], extension_elems: dict[str, ET.Element]) -> None:
+        """Every command of a gl extension that gl.xml records as an alias of a
+        selected command (glActiveTextureARB -> glActiveTexture) joins the API:
+        in its extension's section when that is selected, else in a last section
+        of its own.  An alias is never a separate implementation: it forwards."""
+        selected = {c for s in sections for c in s.commands}
+        by_name = {s.name: s for s in sections}
+        others = Section("aliases from other extensions", is_extension=False)
+        for x in extension_elems.values():
+            if API not in (x.get("supported") or "").split("|"):
+                continue
+            for req in self._blocks(x, "require"):
+                for item in req:
+                    name = item.get("name")
+                    if item.tag != "command" or name in selected or name not in self.commands:
+                        continue
+                    target = self.alias_target(name)
+                    if target not in selected or self.commands[target].alias:
+                        continue
+                    selected.add(name)
+                    by_name.get(x.get("name"), others).commands.append(name)
+        if others.commands:
+            sections.append(others)
+
+    def forwards_to(self, name: str, selected: set[str]) -> str | None:
+        """For a selected alias, the selected command it forwards to."""
+        target = self.alias_target(name)
+        return target if target in selected and target != name else None
 
     def needed_types(self, sections: list[Section]) -> list[str]:
         """Types named by the features plus everything the commands use,
@@ -423,7 +602,8 @@ def emit_header(reg: Registry, sections: list[Section], extensions: list[str]) -
     w("")
     w("/* Versions and extensions provided; glext.h skips its blocks for these. */")
     for sec in sections:
-        w(f"#define {sec.name} 1")
+        if sec.is_extension:
+            w(f"#define {sec.name} 1")
     w("")
     for sec in sections:
         if not sec.enums:
@@ -460,6 +640,77 @@ def emit_header(reg: Registry, sections: list[Section], extensions: list[str]) -
     return "\n".join(out) + "\n"
 
 
+def _param_name(p: Param) -> str:
+    m = re.search(r"(\w+)\s*$", p.text)
+    if not m:
+        raise GenError(f"parameter without a name: {p.text}")
+    return m.group(1)
+
+
+def emit_glext(sections: list[Section]) -> str:
+    names = [s.name for s in sections if s.is_extension and not s.name.startswith("GL_VERSION_")]
+    out = [
+        "/*",
+        " * GL/glext.h for miniGL -- GENERATED by tools/gen/gen_gl.py from Khronos' gl.xml.",
+        " *",
+        " * Everything miniGL offers beyond GL 1.1 is already in GL/gl.h, declared",
+        " * unconditionally (GL_GLEXT_PROTOTYPES is not needed) and mapped onto the mgl*",
+        " * exports: the GL 1.2-1.5 commands, GL_ARB_imaging, and these extensions with",
+        " * their ARB/EXT command and enum names:",
+        *[f" *   {n}" for n in names],
+        " * This header exists so that programs including <GL/glext.h> find miniGL's",
+        " * declarations instead of a system glext.h that would declare the plain",
+        " * gl* names a second time.",
+        " */",
+        "#ifndef __gl_glext_h_",
+        "#define __gl_glext_h_",
+        "#define __glext_h_",
+        "",
+        "#include <GL/gl.h>",
+        "",
+        "/* The registry revision this header's declarations follow (Mesa 22.3's glext.h). */",
+        "#ifndef GL_GLEXT_VERSION",
+        "#define GL_GLEXT_VERSION 20220530",
+        "#endif",
+        "",
+        "#endif /* __gl_glext_h_ */",
+    ]
+    return "\n".join(out) + "\n"
+
+
+# A declaration of a public non-GL export in miniGL's headers.
+EXPORT_DECL_RE = re.compile(r"^\s*(?:MGL_EXPORT|MGL_CONTEXT_API|MGLTB_API)\b.*?\b(mgl\w+)\s*\(")
+
+
+def header_exports(paths: list[str]) -> list[str]:
+    names: list[str] = []
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8") as f:
+                for line in f:
+                    m = EXPORT_DECL_RE.match(line)
+                    if m and m.group(1) not in names:
+                        names.append(m.group(1))
+        except OSError as exc:
+            raise GenError(f"cannot read {path}: {exc}") from exc
+    return names
+
+
+def emit_version_script(names: list[str], comment: str) -> str:
+    out = [f"/* GENERATED by tools/gen/gen_gl.py -- {comment} */", "{", "  global:"]
+    out += [f"    {n};" for n in names]
+    out += ["  local:", "    *;", "};"]
+    return "\n".join(out) + "\n"
+
+
+def dropin_names(commands: list[str], exports: list[str]) -> list[tuple[str, str]]:
+    """(standard name, miniGL export) for the drop-in libraries: every GL command
+    and the OSMesa API."""
+    pairs = [(c, "m" + c) for c in commands]
+    pairs += [(e[3:], e) for e in exports if e.startswith("mglOSMesa")]
+    return pairs
+
+
 def emit_procs(reg: Registry, sections: list[Section]) -> str:
     # Python's default str ordering is by code point, which for these ASCII
     # names is exactly strcmp order -- the binary search relies on it.
@@ -475,6 +726,28 @@ def emit_procs(reg: Registry, sections: list[Section]) -> str:
     w("#include <algorithm>")
     w("#include <cstddef>")
     w("#include <cstring>")
+    w("")
+    selected = set(names)
+    aliases = [(n, reg.forwards_to(n, selected)) for n in names]
+    aliases = [(n, t) for n, t in aliases if t]
+    w("// The ARB/EXT names gl.xml records as aliases of core commands forward to them.")
+    w('extern "C" {')
+    for name, target in aliases:
+        cmd, tgt = reg.commands[name], reg.commands[target]
+        mine = [_param_name(p) for p in cmd.params]
+        theirs = [_param_name(p) for p in tgt.params]
+        if all(n in mine for n in theirs):
+            args = ", ".join(theirs)  # by name: drops what the core command lost
+        elif len(mine) == len(theirs):
+            args = ", ".join(mine)
+        else:
+            raise GenError(f"{name} and its alias {target} differ in their parameters")
+        ret = "" if cmd.ret == "void" else "return "
+        used = set(args.split(", "))
+        sig = ", ".join(p.text if n in used else p.type_text for p, n in zip(cmd.params, mine)) or "void"
+        w(f"MGL_EXPORT {_decl_ret(cmd.ret)}APIENTRY {cmd.mgl_name}({sig}) "
+          f"{{ {ret}{tgt.mgl_name}({args}); }}")
+    w("}")
     w("")
     w("namespace mgl::api {")
     w("")
@@ -513,21 +786,39 @@ def emit_procs(reg: Registry, sections: list[Section]) -> str:
     return "\n".join(out) + "\n"
 
 
+def implemented_extensions(reg: Registry, sections: list[Section], implemented: set[str]) -> list[str]:
+    """MESA_EXTENSIONS (and the --extension ones, at their place in Mesa's order)
+    whose commands and NEEDS are all implemented: the GL_EXTENSIONS string."""
+    by_name = {s.name: s for s in sections}
+    selected = {c for s in sections for c in s.commands}
+    listed = []
+    for name in MESA_EXTENSIONS:
+        sec = by_name.get(name)
+        needs = list(NEEDS.get(name, [])) + (sec.commands if sec else [])
+        needs = [reg.forwards_to(c, selected) or c for c in needs]
+        if all(c in implemented for c in needs):
+            listed.append(name)
+    return listed
+
+
 def emit_stubs(reg: Registry, sections: list[Section], implemented: set[str]) -> tuple[str, int]:
+    selected = {c for s in sections for c in s.commands}
     out: list[str] = []
     w = out.append
     w("// GENERATED by tools/gen/gen_gl.py from Khronos' gl.xml -- do not edit.")
-    w("// Every selected GL command that no hand-written source defines (no line")
-    w("// starting 'MGLAPI ... mglName(' in the --scan files) gets a stub here that")
-    w("// reports the call and returns a value-initialised result.  Parameter names")
-    w("// are omitted so that -Wunused-parameter stays quiet.")
+    w("// Every selected GL command that no hand-written source defines (no symbol")
+    w("// mglName in the scanned objects) gets a stub here that reports the call and")
+    w("// returns a value-initialised result.  Parameter names are omitted so that")
+    w("// -Wunused-parameter stays quiet.  Aliases (glActiveTextureARB) forward to")
+    w("// their core command in proc_table.cpp and need no stub.  The GL_EXTENSIONS")
+    w("// string is made here too, because only here is it known what is implemented.")
     w("")
     w("#include <GL/gl.h>")
     w("")
     w('#include "api/unimplemented.hpp"')
     n_stubs = 0
     for sec in sections:
-        todo = [c for c in sec.commands if c not in implemented]
+        todo = [c for c in sec.commands if c not in implemented and not reg.forwards_to(c, selected)]
         if not todo:
             continue
         w("")
@@ -541,6 +832,14 @@ def emit_stubs(reg: Registry, sections: list[Section], implemented: set[str]) ->
                 body += " return {};"
             w(f"MGLAPI {_decl_ret(cmd.ret)}APIENTRY {cmd.mgl_name}({cmd.param_list(named=False)}) {{ {body} }}")
             n_stubs += 1
+    w("")
+    w("namespace mgl {")
+    w("// The extensions of Mesa's GL_EXTENSIONS (Mesa's order) whose commands are all")
+    w("// implemented; tools/gen/gen_gl.py's MESA_EXTENSIONS and NEEDS decide.")
+    w("extern const char* const kExtensionString;")
+    listed = implemented_extensions(reg, sections, implemented)
+    w(f'const char* const kExtensionString = "{" ".join(listed)}";')
+    w("}  // namespace mgl")
     return "\n".join(out) + "\n", n_stubs
 
 
@@ -607,6 +906,12 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--xml", required=True, help="path to Khronos gl.xml")
     ap.add_argument("--out-header", help="GL/gl.h to write")
+    ap.add_argument("--out-glext", help="GL/glext.h to write")
+    ap.add_argument("--exports-from", nargs="*", default=[], metavar="HEADER",
+                    help="public headers whose MGL_EXPORT/MGL_CONTEXT_API/MGLTB_API mgl* declarations are exported")
+    ap.add_argument("--out-version-script", help="linker version script exporting exactly the API (mgl* names)")
+    ap.add_argument("--out-dropin-script", help="linker script defining the standard names (glClear = mglClear)")
+    ap.add_argument("--out-dropin-version-script", help="version script exporting exactly the standard names")
     ap.add_argument("--out-procs", help="C++ proc-table source to write")
     ap.add_argument("--out-stubs", help="C++ stub source to write")
     ap.add_argument("--extension", action="append", default=[], metavar="GL_EXT_name",
@@ -638,6 +943,22 @@ def main(argv: list[str]) -> int:
 
         if args.out_header:
             write_if_changed(args.out_header, emit_header(reg, sections, extensions))
+        exports = header_exports(args.exports_from)
+        api_names = ["m" + c for c in commands] + [e for e in exports if "m" + e[1:] not in commands]
+        if args.out_version_script:
+            write_if_changed(args.out_version_script, emit_version_script(
+                list(dict.fromkeys(api_names)), "libminigl exports the API and nothing else"))
+        pairs = dropin_names(commands, exports)
+        if args.out_dropin_script:
+            lines = ["/* GENERATED by tools/gen/gen_gl.py -- the standard names of the drop-in",
+                     "   libraries are the mgl* functions themselves. */"]
+            lines += [f"{std} = {mgl};" for std, mgl in pairs]
+            write_if_changed(args.out_dropin_script, "\n".join(lines) + "\n")
+        if args.out_dropin_version_script:
+            write_if_changed(args.out_dropin_version_script, emit_version_script(
+                [std for std, _ in pairs], "the drop-in libraries export the standard names"))
+        if args.out_glext:
+            write_if_changed(args.out_glext, emit_glext(sections))
         if args.out_procs:
             write_if_changed(args.out_procs, emit_procs(reg, sections))
         if args.out_stubs:
