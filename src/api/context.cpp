@@ -78,8 +78,9 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   c->front = buffer;
   c->width = width;
   c->height = height;
-  if (ctx.config.double_buffer) {
-    // The bound buffer is the front; rendering goes to the framebuffer's own back buffer.
+  if (ctx.config.double_buffer || c->present) {
+    // The bound buffer is the front (or holds another format); rendering goes to the
+    // framebuffer's own buffer.
     ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
   } else {
     ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);

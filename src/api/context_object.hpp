@@ -14,6 +14,12 @@ struct MGLcontext {
   int width = 0, height = 0;
   int row_length = 0;
   bool y_up = true;
+  // Set by OSMesa for a colour buffer other than RGBA8 (OSMESA_BGRA, GL_FLOAT, ...):
+  // rendering then goes to the framebuffer's own buffer, and glFlush, glFinish and
+  // OSMesaGetColorBuffer convert it into the caller's, when Mesa's OSMesa writes it.
+  void (*present)(MGLcontext*) = nullptr;
+  unsigned osmesa_format = 0x1908;  // OSMESA_RGBA
+  unsigned osmesa_type = 0x1401;    // GL_UNSIGNED_BYTE
 
   static MGLcontext* from(mgl::Context* ctx) { return static_cast<MGLcontext*>(ctx->handle); }
 };
@@ -21,4 +27,8 @@ struct MGLcontext {
 namespace mgl {
 // (Re)binds the drawable of `c` after a size, buffer or pixel-store change.
 bool bind_drawable(MGLcontext* c, void* buffer, int width, int height);
+// glFlush and glFinish: the caller's buffer receives a converted copy if it needs one.
+inline void present(Context& ctx) {
+  if (MGLcontext* c = MGLcontext::from(&ctx); c && c->present && c->front) c->present(c);
+}
 }  // namespace mgl

@@ -7,6 +7,7 @@
 #include "api/context_object.hpp"
 #include "api/proc_address.hpp"
 
+#include <cstdint>
 #include <cstring>
 
 namespace {
@@ -20,15 +21,81 @@ int depth_bits_for(GLint requested, GLint stencil) {
   return 0;
 }
 
+bool known_format(GLenum format) {
+  switch (format) {
+    case OSMESA_RGBA: case OSMESA_BGRA: case OSMESA_ARGB: case OSMESA_RGB: case OSMESA_BGR: case OSMESA_RGB_565:
+      return true;
+    default: return false;
+  }
+}
+
+// The format/type pairs Mesa 22.3's OSMesaMakeCurrent accepts (osmesa_choose_format):
+// RGBA, BGRA, ARGB and RGB with unsigned bytes, shorts or floats; RGB_565 with
+// GL_UNSIGNED_SHORT_5_6_5; OSMESA_BGR with nothing (Mesa has no such format).
+bool accepted(GLenum format, GLenum type) {
+  if (format == OSMESA_RGB_565) return type == GL_UNSIGNED_SHORT_5_6_5;
+  if (format == OSMESA_BGR) return false;
+  return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_FLOAT;
+}
+
+// The caller's buffer in its own format, from miniGL's RGBA8 framebuffer. Where the
+// pixel's channels go is Mesa's choice: with shorts and floats BGRA and ARGB are
+// stored in RGBA order (Mesa picks R16G16B16A16 / R32G32B32A32 for all three), and
+// RGB_565 packs red into the high bits, each channel the top bits of its 8-bit value
+// (as llvmpipe converts: a green of 51 is 12, not round(51 * 63 / 255) = 13). Shorts
+// and floats carry the 8-bit values miniGL renders (c * 257, c / 255): Mesa renders
+// at 16 and 32 bits, so colours between the 8-bit steps differ.
+void present_converted(MGLcontext* c) {
+  const mgl::Framebuffer& fb = c->gl.framebuffer;
+  const int w = fb.width(), h = fb.height();
+  const int row_pixels = c->row_length > 0 ? c->row_length : c->width;
+  const GLenum format = c->osmesa_format, type = c->osmesa_type;
+  const int channels = format == OSMESA_RGB ? 3 : format == OSMESA_RGB_565 ? 1 : 4;
+  const std::size_t channel_size = type == GL_FLOAT ? 4 : type == GL_UNSIGNED_BYTE ? 1 : 2;
+  const std::size_t pixel_size = channels * channel_size;
+  auto* base = static_cast<unsigned char*>(c->front);
+  for (int y = 0; y < h; ++y) {
+    const auto* src = reinterpret_cast<const unsigned char*>(fb.color_row(y));
+    unsigned char* dst = base + static_cast<std::size_t>(c->y_up ? y : h - 1 - y) * row_pixels * pixel_size;
+    for (int x = 0; x < w; ++x, src += 4, dst += pixel_size) {
+      const unsigned r = src[0], g = src[1], b = src[2], a = src[3];
+      if (format == OSMESA_RGB_565) {
+        const auto v = static_cast<std::uint16_t>((r >> 3) << 11 | (g >> 2) << 5 | (b >> 3));
+        std::memcpy(dst, &v, 2);
+        continue;
+      }
+      unsigned order[4] = {r, g, b, a};
+      if (type == GL_UNSIGNED_BYTE && format == OSMESA_BGRA) order[0] = b, order[2] = r;
+      if (type == GL_UNSIGNED_BYTE && format == OSMESA_ARGB) order[0] = a, order[1] = r, order[2] = g, order[3] = b;
+      for (int i = 0; i < channels; ++i) {
+        if (type == GL_UNSIGNED_BYTE) {
+          dst[i] = static_cast<unsigned char>(order[i]);
+        } else if (type == GL_UNSIGNED_SHORT) {
+          const auto v = static_cast<std::uint16_t>(order[i] * 257);
+          std::memcpy(dst + 2 * i, &v, 2);
+        } else {
+          const float v = static_cast<float>(order[i]) / 255.0f;
+          std::memcpy(dst + 4 * i, &v, 4);
+        }
+      }
+    }
+  }
+}
+
+bool direct(GLenum format, GLenum type) { return format == OSMESA_RGBA && type == GL_UNSIGNED_BYTE; }
+
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
-  if (format != OSMESA_RGBA) return nullptr;  // the one colour format miniGL renders
+  // Every format creates a context, as in Mesa; OSMesaMakeCurrent decides with the type.
+  if (!known_format(format)) return nullptr;
   if (depth < 0 || stencil < 0 || accum < 0) return nullptr;
   MGLconfig cfg;
   cfg.depth_bits = depth_bits_for(depth, stencil);
   cfg.stencil_bits = stencil > 0 ? 8 : 0;
   cfg.accum_bits = accum > 0 ? 16 : 0;
   cfg.double_buffer = 0;
-  return mglCreateContext(&cfg);
+  MGLcontext* c = mglCreateContext(&cfg);
+  if (c) c->osmesa_format = format;
+  return c;
 }
 
 struct OsmesaProc {
@@ -80,8 +147,15 @@ MGL_EXPORT GLboolean mglOSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenu
     mglMakeCurrent(nullptr, nullptr, 0, 0);
     return GL_TRUE;
   }
-  if (!ctx || !buffer || type != GL_UNSIGNED_BYTE) return GL_FALSE;
-  return mglMakeCurrent(ctx, buffer, width, height) ? GL_TRUE : GL_FALSE;
+  if (!ctx || !buffer || !accepted(ctx->osmesa_format, type)) return GL_FALSE;
+  const GLenum old_type = ctx->osmesa_type;
+  void (*const old_present)(MGLcontext*) = ctx->present;
+  ctx->osmesa_type = type;
+  ctx->present = direct(ctx->osmesa_format, type) ? nullptr : &present_converted;
+  if (mglMakeCurrent(ctx, buffer, width, height)) return GL_TRUE;
+  ctx->osmesa_type = old_type;  // a failed call changes nothing
+  ctx->present = old_present;
+  return GL_FALSE;
 }
 
 MGL_EXPORT OSMesaContext mglOSMesaGetCurrentContext(void) { return mglGetCurrentContext(); }
@@ -99,8 +173,8 @@ MGL_EXPORT void mglOSMesaGetIntegerv(GLint pname, GLint* value) {
   switch (pname) {
     case OSMESA_WIDTH: *value = ctx ? ctx->width : 0; return;
     case OSMESA_HEIGHT: *value = ctx ? ctx->height : 0; return;
-    case OSMESA_FORMAT: *value = OSMESA_RGBA; return;
-    case OSMESA_TYPE: *value = GL_UNSIGNED_BYTE; return;
+    case OSMESA_FORMAT: *value = ctx ? static_cast<GLint>(ctx->osmesa_format) : OSMESA_RGBA; return;
+    case OSMESA_TYPE: *value = ctx ? static_cast<GLint>(ctx->osmesa_type) : GL_UNSIGNED_BYTE; return;
     case OSMESA_ROW_LENGTH: *value = ctx ? ctx->row_length : 0; return;
     case OSMESA_Y_UP: *value = ctx ? (ctx->y_up ? 1 : 0) : 1; return;
     case OSMESA_MAX_WIDTH:
@@ -137,10 +211,11 @@ MGL_EXPORT GLboolean mglOSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLin
     return GL_FALSE;
   }
   mgl::api::flush(c->gl);  // the caller reads the buffer next
+  if (c->present && c->front) c->present(c);
   if (width) *width = c->width;
   if (height) *height = c->height;
-  if (format) *format = OSMESA_RGBA;
-  if (buffer) *buffer = c->gl.framebuffer.color_base();
+  if (format) *format = static_cast<GLint>(c->osmesa_format);
+  if (buffer) *buffer = c->present ? c->front : c->gl.framebuffer.color_base();
   return GL_TRUE;
 }
 

@@ -1,6 +1,7 @@
 // State-setting commands of the core pipeline and the generic queries (GL 1.5 § 6.1):
 // glEnable/glDisable/glIsEnabled, glGetError, glGet{Boolean,Integer,Float,Double}v,
 // glGetString, and the rasterization, depth and viewport state they report.
+#include "api/context_object.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
@@ -104,10 +105,16 @@ MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
 // Both complete the deferred rendering: with the rasterization done on the calling
 // thread's flush, glFlush cannot promise less than glFinish without a thread of its own.
 MGLAPI void APIENTRY mglFlush(void) {
-  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
+  if (Context* ctx = api::context_outside_begin_end()) {
+    api::flush(*ctx);
+    mgl::present(*ctx);
+  }
 }
 MGLAPI void APIENTRY mglFinish(void) {
-  if (Context* ctx = api::context_outside_begin_end()) api::flush(*ctx);
+  if (Context* ctx = api::context_outside_begin_end()) {
+    api::flush(*ctx);
+    mgl::present(*ctx);
+  }
 }
 
 // --- Viewport and depth range (§ 2.11.1) ---

@@ -78,10 +78,13 @@ void osmesa_create_formats(Env& env) {
   };
   const Format formats[] = {
       {OSMESA_RGBA, "OSMESA_RGBA", Rule::exact, GL_UNSIGNED_BYTE, 4},
-      {OSMESA_BGRA, "OSMESA_BGRA", Rule::known_gap, GL_UNSIGNED_BYTE, 4},
-      {OSMESA_ARGB, "OSMESA_ARGB", Rule::known_gap, GL_UNSIGNED_BYTE, 4},
+      {OSMESA_BGRA, "OSMESA_BGRA", Rule::exact, GL_UNSIGNED_BYTE, 4},
+      {OSMESA_ARGB, "OSMESA_ARGB", Rule::exact, GL_UNSIGNED_BYTE, 4},
+      // miniGL renders RGBA8 for every format: Mesa's RGB has no alpha bits and its
+      // RGB_565 5/6/5 bits (the queried sizes differ; the pixels are compared in
+      // osmesa_formats_render).
       {OSMESA_RGB, "OSMESA_RGB", Rule::known_gap, GL_UNSIGNED_BYTE, 3},
-      {OSMESA_BGR, "OSMESA_BGR", Rule::known_gap, GL_UNSIGNED_BYTE, 3},
+      {OSMESA_BGR, "OSMESA_BGR", Rule::exact, GL_UNSIGNED_BYTE, 3},
       {OSMESA_RGB_565, "OSMESA_RGB_565", Rule::known_gap, GL_UNSIGNED_SHORT_5_6_5, 2},
       {OSMESA_COLOR_INDEX, "OSMESA_COLOR_INDEX", Rule::informative, GL_UNSIGNED_BYTE, 1},
       {0, "format 0", Rule::exact, GL_UNSIGNED_BYTE, 4},
@@ -206,9 +209,9 @@ void osmesa_make_current(Env& env) {
       // Beyond OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT (16384 on both): Mesa accepts them anyway.
       {"width 16385", buf.data(), GL_UNSIGNED_BYTE, 16385, 1, Rule::informative},
       {"height 16385", buf.data(), GL_UNSIGNED_BYTE, 1, 16385, Rule::informative},
-      // Other channel types OSMesa renders RGBA into; miniGL has RGBA8 only.
-      {"type GL_UNSIGNED_SHORT", buf.data(), GL_UNSIGNED_SHORT, w, h, Rule::known_gap},
-      {"type GL_FLOAT", buf.data(), GL_FLOAT, w, h, Rule::known_gap},
+      // Other channel types OSMesa renders RGBA into (miniGL converts its RGBA8).
+      {"type GL_UNSIGNED_SHORT", buf.data(), GL_UNSIGNED_SHORT, w, h, Rule::exact},
+      {"type GL_FLOAT", buf.data(), GL_FLOAT, w, h, Rule::exact},
       {"type GL_UNSIGNED_SHORT_5_6_5 with RGBA", buf.data(), GL_UNSIGNED_SHORT_5_6_5, w, h, Rule::exact},
   };
   for (const Bad& b : cases) {
@@ -343,6 +346,115 @@ void osmesa_pixel_store(Env& env) {
   log.integer("OSMESA_ROW_LENGTH after a negative value", v).informative();
   OSMesaPixelStore(OSMESA_ROW_LENGTH, 0);
   err(log, "GL error after bad OSMesaPixelStore calls");
+}
+
+namespace {
+struct PixelFormat {
+  GLenum format;
+  GLenum type;
+  const char* name;
+  int bytes;  // per pixel
+};
+// Every format/type pair of osmesa_choose_format (Mesa 22.3) and a few it refuses.
+constexpr PixelFormat kPixelFormats[] = {
+    {OSMESA_RGBA, GL_UNSIGNED_BYTE, "RGBA/GL_UNSIGNED_BYTE", 4},
+    {OSMESA_RGBA, GL_UNSIGNED_SHORT, "RGBA/GL_UNSIGNED_SHORT", 8},
+    {OSMESA_RGBA, GL_FLOAT, "RGBA/GL_FLOAT", 16},
+    {OSMESA_BGRA, GL_UNSIGNED_BYTE, "BGRA/GL_UNSIGNED_BYTE", 4},
+    {OSMESA_BGRA, GL_UNSIGNED_SHORT, "BGRA/GL_UNSIGNED_SHORT", 8},
+    {OSMESA_BGRA, GL_FLOAT, "BGRA/GL_FLOAT", 16},
+    {OSMESA_ARGB, GL_UNSIGNED_BYTE, "ARGB/GL_UNSIGNED_BYTE", 4},
+    {OSMESA_ARGB, GL_UNSIGNED_SHORT, "ARGB/GL_UNSIGNED_SHORT", 8},
+    {OSMESA_ARGB, GL_FLOAT, "ARGB/GL_FLOAT", 16},
+    {OSMESA_RGB, GL_UNSIGNED_BYTE, "RGB/GL_UNSIGNED_BYTE", 3},
+    {OSMESA_RGB, GL_UNSIGNED_SHORT, "RGB/GL_UNSIGNED_SHORT", 6},
+    {OSMESA_RGB, GL_FLOAT, "RGB/GL_FLOAT", 12},
+    {OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5, "RGB_565/GL_UNSIGNED_SHORT_5_6_5", 2},
+    {OSMESA_RGB_565, GL_UNSIGNED_BYTE, "RGB_565/GL_UNSIGNED_BYTE", 2},
+    {OSMESA_BGR, GL_UNSIGNED_BYTE, "BGR/GL_UNSIGNED_BYTE", 3},
+    {OSMESA_RGBA, GL_UNSIGNED_SHORT_5_6_5, "RGBA/GL_UNSIGNED_SHORT_5_6_5", 2},
+};
+}  // namespace
+
+void osmesa_formats_render(Env& env) {
+  Log& log = env.log;
+  constexpr int w = 12, h = 8, pad = 3;
+  for (const PixelFormat& f : kPixelFormats)
+    for (int y_up : {1, 0})
+      for (int row_length : {0, w + pad}) {
+        const std::string what = std::string(f.name) + " y_up " + std::to_string(y_up) + " row length " +
+                                 std::to_string(row_length);
+        std::vector<std::uint8_t> buf(static_cast<std::size_t>(w + pad) * h * f.bytes, 0xEE);
+        Owned c;
+        c.ctx = OSMesaCreateContextExt(f.format, 24, 8, 0, nullptr);
+        const bool current = c.ctx && OSMesaMakeCurrent(c.ctx, buf.data(), f.type, w, h) == GL_TRUE;
+        log.flag(what + ": MakeCurrent", current);
+        if (!current) continue;
+        if (row_length) OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length);
+        OSMesaPixelStore(OSMESA_Y_UP, y_up);
+        GLint v[2] = {-1, -1};
+        OSMesaGetIntegerv(OSMESA_FORMAT, &v[0]);
+        OSMesaGetIntegerv(OSMESA_TYPE, &v[1]);
+        log.integers(what + ": OSMESA_FORMAT, OSMESA_TYPE", v, 2);
+        // Flat colours made of 0, 1 and 0.2/0.4/0.6/0.8: exact in every channel size.
+        glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+        draw_osmesa_pattern(w, h);
+        glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+        // The buffer is written at glFinish, in the caller's format.
+        // Mesa's llvmpipe cannot render its 24- and 48-bit RGB targets: with RGB and
+        // GL_UNSIGNED_BYTE the pattern comes out scrambled (29 of 360 bytes wrong here,
+        // its own glReadPixels agreeing), with GL_UNSIGNED_SHORT all zeros. miniGL
+        // writes the pattern; RGB with GL_FLOAT agrees exactly.
+        const Rule rule = f.format == OSMESA_RGB && f.type != GL_FLOAT ? Rule::informative : Rule::exact;
+        with_rule(log.bytes(what + ": caller's buffer after glFinish", buf.data(), buf.size()), rule);
+        GLint gw = -1, gh = -1, gf = -1;
+        void* ptr = nullptr;
+        log.flag(what + ": OSMesaGetColorBuffer", OSMesaGetColorBuffer(c.ctx, &gw, &gh, &gf, &ptr) == GL_TRUE);
+        const GLint dims[3] = {gw, gh, gf};
+        log.integers(what + ": width, height, format", dims, 3);
+        log.flag(what + ": the colour buffer is the caller's", ptr == buf.data());
+        std::vector<std::uint8_t> read(w * h * 4, 0);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, read.data());
+        // RGB and RGB_565 have no alpha in Mesa (read back as 1); miniGL keeps it.
+        with_rule(log.bytes(what + ": glReadPixels", read.data(), read.size()),
+                  f.format == OSMESA_RGB && f.type != GL_FLOAT ? Rule::informative
+                  : f.format == OSMESA_RGB || f.format == OSMESA_RGB_565 ? Rule::known_gap
+                                                                         : Rule::exact);
+        err(log, what + ": errors");
+      }
+}
+
+void osmesa_changing_buffers(Env& env) {
+  Log& log = env.log;
+  constexpr int w = 10, h = 6;
+  for (const PixelFormat& f : {kPixelFormats[0], kPixelFormats[3], kPixelFormats[6], kPixelFormats[12]}) {
+    std::vector<std::uint8_t> a(static_cast<std::size_t>(w) * h * f.bytes, 0), b(a.size(), 0);
+    Owned c;
+    c.ctx = OSMesaCreateContextExt(f.format, 16, 0, 0, nullptr);
+    if (!c.ctx) {
+      log.flag(std::string(f.name) + ": context", false);
+      continue;
+    }
+    // Frames alternate between two buffers; each frame draws its own pattern. (The
+    // 8-bit formats: GL_UNSIGNED_SHORT and GL_FLOAT carry 8-bit values, see osmesa.cpp.)
+    for (int frame = 0; frame < 4; ++frame) {
+      std::vector<std::uint8_t>& target = frame % 2 ? b : a;
+      const std::string what = std::string(f.name) + " frame " + std::to_string(frame);
+      log.flag(what + ": MakeCurrent", OSMesaMakeCurrent(c.ctx, target.data(), f.type, w, h) == GL_TRUE);
+      glViewport(0, 0, w, h);
+      glMatrixMode(GL_PROJECTION);
+      glLoadIdentity();
+      glOrtho(0, w, 0, h, -1, 1);
+      glClearColor(frame * 0.25f, 1.0f - frame * 0.25f, 0.5f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glColor3f(1.0f, frame * 0.2f, 0.0f);
+      glRecti(frame, 1, frame + 4, 4);
+      glFinish();
+      log.bytes(what + ": buffer A", a.data(), a.size());
+      log.bytes(what + ": buffer B", b.data(), b.size());
+    }
+    err(log, std::string(f.name) + ": errors");
+  }
 }
 
 void osmesa_get_integerv(Env& env) {

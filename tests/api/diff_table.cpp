@@ -69,6 +69,8 @@ const std::vector<Sequence>& sequences() {
       {"osmesa: current context", "[osmesa]", osmesa_current_context, own},
       {"osmesa: OSMesaPixelStore row length and y-up", "[osmesa]", osmesa_pixel_store, own},
       {"osmesa: OSMesaGetIntegerv", "[osmesa]", osmesa_get_integerv, own},
+      {"osmesa: every colour format and type, y-up and row length", "[osmesa]", osmesa_formats_render, own},
+      {"osmesa: a caller's buffer that changes between frames", "[osmesa]", osmesa_changing_buffers, own},
       {"osmesa: OSMesaGetColorBuffer", "[osmesa]", osmesa_color_buffer, own},
       {"osmesa: OSMesaGetDepthBuffer", "[osmesa][!mayfail]", osmesa_depth_buffer, own},
       {"osmesa: OSMesaGetProcAddress", "[osmesa]", osmesa_proc_address, own},

@@ -237,6 +237,8 @@ void osmesa_make_current(Env&);
 void osmesa_current_context(Env&);
 void osmesa_pixel_store(Env&);
 void osmesa_get_integerv(Env&);
+void osmesa_formats_render(Env&);
+void osmesa_changing_buffers(Env&);
 void osmesa_color_buffer(Env&);
 void osmesa_depth_buffer(Env&);
 void osmesa_proc_address(Env&);

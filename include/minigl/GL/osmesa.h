@@ -3,10 +3,14 @@
  *
  * A program written for Mesa's OSMesa compiles unchanged against this header: each
  * OSMesa name maps onto miniGL's mgl-prefixed export, so miniGL and Mesa's libOSMesa
- * can be linked into one process. Supported: OSMESA_RGBA with GL_UNSIGNED_BYTE, depth
- * 16/24/32, stencil 8, accumulation 16, and the compatibility profile up to GL 1.5.
- * Anything else fails the way OSMesa fails: NULL from the create calls, GL_FALSE from
- * OSMesaMakeCurrent.
+ * can be linked into one process. Colour buffers: what Mesa 22.3 accepts -- OSMESA_RGBA,
+ * OSMESA_BGRA, OSMESA_ARGB and OSMESA_RGB with GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or
+ * GL_FLOAT, OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 (OSMESA_BGR creates a context
+ * that no type makes current, as in Mesa). miniGL renders 8 bits per channel: RGBA8
+ * goes straight into the caller's buffer, the others are converted into it at glFlush,
+ * glFinish and OSMesaGetColorBuffer. Depth 16/24/32, stencil 8, accumulation 16, and
+ * the compatibility profile up to GL 1.5. Anything else fails the way OSMesa fails:
+ * NULL from the create calls, GL_FALSE from OSMesaMakeCurrent.
  */
 #ifndef OSMESA_H
 #define OSMESA_H
