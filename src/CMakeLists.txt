@@ -141,22 +141,23 @@ add_library(minigl::gl ALIAS minigl_shared)
 add_library(minigl::gl_static ALIAS minigl_static)
 
 # --- Installation: headers, libraries, pkg-config file, CMake package ---
+# Further components (GLU, GLUT) join through minigl_install_component (cmake/MiniglPackage.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/MiniglPackage.cmake)
 install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h ${PROJECT_SOURCE_DIR}/include/minigl/textbook.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl)
 install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h ${GEN}/include/GL/gl.h ${GEN}/include/GL/glext.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl/GL)
 install(TARGETS minigl_static minigl_shared minigl_headers EXPORT miniglTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(EXPORT miniglTargets NAMESPACE minigl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+install(EXPORT miniglTargets NAMESPACE minigl:: DESTINATION ${MINIGL_CMAKE_INSTALL_DIR})
+# The drop-in libraries go to a directory of their own (lib/minigl), so that they
+# replace Mesa's only for programs run with LD_LIBRARY_PATH (or linked) pointing there.
+install(TARGETS minigl_dropin minigl_dropin_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/minigl)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/miniglConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
+  ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake INSTALL_DESTINATION ${MINIGL_CMAKE_INSTALL_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/miniglConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/minigl)
-# The .pc file finds its prefix relative to itself, so `cmake --install --prefix DIR`
-# gives a working package wherever DIR is.
-file(RELATIVE_PATH MINIGL_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
-string(REGEX REPLACE "/$" "" MINIGL_PC_TO_PREFIX "${MINIGL_PC_TO_PREFIX}")
+        DESTINATION ${MINIGL_CMAKE_INSTALL_DIR})
 configure_file(${PROJECT_SOURCE_DIR}/cmake/minigl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -38,7 +38,8 @@ step_install() {
   local lib
   lib="$(libdir)"
   for f in "$PREFIX/include/minigl/minigl.h" "$PREFIX/include/minigl/GL/gl.h" \
-           "$PREFIX/include/minigl/GL/osmesa.h" "$lib/libminigl.so" "$lib/libminigl.a" \
+           "$PREFIX/include/minigl/GL/glext.h" "$PREFIX/include/minigl/GL/osmesa.h" \
+           "$lib/libminigl.so" "$lib/libminigl.a" "$lib/minigl/libOSMesa.so.8" "$lib/minigl/libGL.so.1" \
            "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake"; do
     [[ -e "$f" ]] || { echo "missing after install: $f"; exit 1; }
   done
@@ -79,6 +80,13 @@ step_pkgconfig() {
     { echo "prog_minigl does not load the installed libminigl:"; echo "$libs_minigl"; exit 1; }
 
   run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 minigl.rgba mesa.rgba
+
+  # The Mesa build, unchanged, on the installed drop-in.
+  local renderer_dropin
+  renderer_dropin="$(LD_LIBRARY_PATH="$lib/minigl" ./prog_mesa dropin.rgba)"
+  echo "Mesa build with LD_LIBRARY_PATH=$lib/minigl ran on: $renderer_dropin"
+  [[ "$renderer_dropin" == *miniGL* ]] || { echo "the installed drop-in did not run"; exit 1; }
+  run "$PYTHON" "$SOURCE_DIR/compare_rgba.py" 160 120 dropin.rgba mesa.rgba
 }
 
 step_find_package() {
@@ -91,6 +99,33 @@ step_find_package() {
   # The shared one finds the installed library through its RUNPATH, as CMake sets it.
   run "$dir/consumer_shared"
   run "$dir/consumer_static"
+
+  # Components (`gl`, always there, is what the consumer above used): one that is not installed fails find_package; an
+  # installed one (a stand-in minigl-probe-targets.cmake, as minigl_install_component
+  # writes them) is found and loaded.
+  local cmakedir="$lib/cmake/minigl" proj="$WORK/components"
+  rm -rf "$proj"
+  mkdir -p "$proj"
+  cat >"$proj/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(minigl_components LANGUAGES C)
+find_package(minigl REQUIRED COMPONENTS ${WANT})
+if(NOT TARGET minigl::gl)
+  message(FATAL_ERROR "no minigl::gl")
+endif()
+if("probe" IN_LIST WANT AND NOT TARGET minigl::probe)
+  message(FATAL_ERROR "component probe found but minigl::probe not loaded")
+endif()
+CMAKE
+  if cmake -S "$proj" -B "$proj/missing" -DCMAKE_PREFIX_PATH="$PREFIX" -DWANT=probe >/dev/null 2>&1; then
+    echo "find_package(minigl COMPONENTS probe) succeeded without the component"; exit 1
+  fi
+  echo 'add_library(minigl::probe INTERFACE IMPORTED)' >"$cmakedir/minigl-probe-targets.cmake"
+  local ok=0
+  cmake -S "$proj" -B "$proj/probe" -DCMAKE_PREFIX_PATH="$PREFIX" -DWANT="gl;probe" >/dev/null || ok=$?
+  rm -f "$cmakedir/minigl-probe-targets.cmake"
+  [[ $ok -eq 0 ]] || { echo "an installed component was not found"; exit 1; }
+  echo "components: gl found, a missing one refused, an installed one loaded"
 }
 
 # Defined dynamic symbols of a library, one name a line, without version suffixes.
