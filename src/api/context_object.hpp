@@ -6,6 +6,9 @@
 
 #include "state/context.hpp"
 
+#include <cstdint>
+#include <vector>
+
 struct MGLcontext {
   explicit MGLcontext(const mgl::SurfaceConfig& config) : gl(config) { gl.handle = this; }
 
@@ -20,6 +23,9 @@ struct MGLcontext {
   void (*present)(MGLcontext*) = nullptr;
   unsigned osmesa_format = 0x1908;  // OSMESA_RGBA
   unsigned osmesa_type = 0x1401;    // GL_UNSIGNED_BYTE
+  // OSMesaGetDepthBuffer's copy of a 16-bit depth buffer, one uint16 a pixel as Mesa
+  // gives it (miniGL stores every depth in a uint32).
+  std::vector<std::uint16_t> depth16;
 
   static MGLcontext* from(mgl::Context* ctx) { return static_cast<MGLcontext*>(ctx->handle); }
 };

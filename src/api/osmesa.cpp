@@ -196,6 +196,17 @@ MGL_EXPORT GLboolean mglOSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLin
   mgl::Framebuffer& fb = c->gl.framebuffer;
   if (width) *width = fb.width();
   if (height) *height = fb.height();
+  if (fb.depth_bits() == 16) {
+    // Mesa's Z16 buffer: two bytes a value. A copy, as Mesa's is (it reads its depth
+    // texture into memory of its own at each call).
+    const std::size_t n = static_cast<std::size_t>(fb.width()) * fb.height();
+    c->depth16.resize(n);
+    const std::uint32_t* z = fb.depth_data();
+    for (std::size_t i = 0; i < n; ++i) c->depth16[i] = static_cast<std::uint16_t>(z[i]);
+    if (bytesPerValue) *bytesPerValue = 2;
+    if (buffer) *buffer = c->depth16.data();
+    return GL_TRUE;
+  }
   if (bytesPerValue) *bytesPerValue = 4;  // one uint32 per pixel, the value in its low depth_bits
   if (buffer) *buffer = fb.depth_data();
   return GL_TRUE;

@@ -72,7 +72,7 @@ const std::vector<Sequence>& sequences() {
       {"osmesa: every colour format and type, y-up and row length", "[osmesa]", osmesa_formats_render, own},
       {"osmesa: a caller's buffer that changes between frames", "[osmesa]", osmesa_changing_buffers, own},
       {"osmesa: OSMesaGetColorBuffer", "[osmesa]", osmesa_color_buffer, own},
-      {"osmesa: OSMesaGetDepthBuffer", "[osmesa][!mayfail]", osmesa_depth_buffer, own},
+      {"osmesa: OSMesaGetDepthBuffer", "[osmesa]", osmesa_depth_buffer, own},
       {"osmesa: OSMesaGetProcAddress", "[osmesa]", osmesa_proc_address, own},
       {"lists: errors and names", "[lists]", lists_errors, {}},
       {"lists: compiled errors, GL_COMPILE_AND_EXECUTE, nesting, glCallLists types", "[lists]",
