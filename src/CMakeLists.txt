@@ -15,12 +15,13 @@ set(MINIGL_EXPORT_HEADERS ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h
     ${PROJECT_SOURCE_DIR}/include/minigl/textbook.h ${PROJECT_SOURCE_DIR}/include/minigl/GL/osmesa.h)
 add_custom_command(
   OUTPUT ${GEN}/include/GL/gl.h ${GEN}/include/GL/glext.h ${GEN}/proc_table.cpp
-         ${GEN}/minigl.map ${GEN}/dropin.ld ${GEN}/dropin.map
+         ${GEN}/minigl.map ${GEN}/dropin.ld ${GEN}/dropin.map ${GEN}/dropin_filter.c
   COMMAND ${Python3_EXECUTABLE} ${GEN_SCRIPT} --xml ${MINIGL_GL_XML} ${GEN_EXTENSIONS}
           --out-header ${GEN}/include/GL/gl.h --out-glext ${GEN}/include/GL/glext.h
           --out-procs ${GEN}/proc_table.cpp
           --exports-from ${MINIGL_EXPORT_HEADERS} --out-version-script ${GEN}/minigl.map
           --out-dropin-script ${GEN}/dropin.ld --out-dropin-version-script ${GEN}/dropin.map
+          --out-dropin-filter ${GEN}/dropin_filter.c
   DEPENDS ${GEN_SCRIPT} ${MINIGL_GL_XML} ${MINIGL_EXPORT_HEADERS}
   COMMENT "Generating GL/gl.h from gl.xml"
   VERBATIM)
@@ -114,7 +115,8 @@ target_link_libraries(minigl_shared PRIVATE Threads::Threads)
 # The drop-in libraries, for binaries built against Mesa: the same objects, with the
 # standard names (glClear, glActiveTextureARB, OSMesaMakeCurrent) defined as the mgl*
 # functions themselves by a generated linker script, and only those exported.
-# libOSMesa.so.8 holds the implementation; libGL.so.1 is a filter on it (DT_FILTER):
+# libOSMesa.so.8 holds the implementation; libGL.so.1 is a filter on it (DT_FILTER,
+# generated empty functions that only give it the symbol table):
 # the dynamic linker takes every symbol from libOSMesa.so.8, so a process that loads
 # both (a GLU or GLUT program) has one miniGL, not two with separate state.
 add_library(minigl_dropin SHARED $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
@@ -124,11 +126,9 @@ target_link_options(minigl_dropin PRIVATE -Wl,--version-script=${GEN}/dropin.map
 set_property(TARGET minigl_dropin APPEND PROPERTY LINK_DEPENDS ${GEN}/dropin.map ${GEN}/dropin.ld)
 set_target_properties(minigl_dropin PROPERTIES OUTPUT_NAME OSMesa VERSION 8.0.0 SOVERSION 8
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/dropin)
-add_library(minigl_dropin_gl SHARED ${GEN}/proc_table.cpp ${GEN}/stubs.cpp $<TARGET_OBJECTS:minigl_objects>)
-target_include_directories(minigl_dropin_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(minigl_dropin_gl PRIVATE minigl_headers glm::glm PNG::PNG Threads::Threads)
-target_link_options(minigl_dropin_gl PRIVATE -Wl,--version-script=${GEN}/dropin.map ${GEN}/dropin.ld
-  -Wl,--filter=libOSMesa.so.8)
+add_library(minigl_dropin_gl SHARED ${GEN}/dropin_filter.c)
+target_link_options(minigl_dropin_gl PRIVATE -Wl,--version-script=${GEN}/dropin.map -Wl,--filter=libOSMesa.so.8)
+set_property(TARGET minigl_dropin_gl APPEND PROPERTY LINK_DEPENDS ${GEN}/dropin.map)
 set_target_properties(minigl_dropin_gl PROPERTIES OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/dropin)
 add_dependencies(minigl_dropin_gl minigl_dropin)
