@@ -7,6 +7,7 @@
 #include "api/context_object.hpp"
 #include "api/proc_address.hpp"
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -45,6 +46,53 @@ bool accepted(GLenum format, GLenum type) {
 // (as llvmpipe converts: a green of 51 is 12, not round(51 * 63 / 255) = 13). Shorts
 // and floats carry the 8-bit values miniGL renders (c * 257, c / 255): Mesa renders
 // at 16 and 32 bits, so colours between the 8-bit steps differ.
+// Stores through memcpy: the caller's buffer need not be aligned for its pixel type.
+template <typename T>
+void store(unsigned char* dst, std::size_t index, T value) {
+  std::memcpy(dst + index * sizeof(T), &value, sizeof(T));
+}
+
+// One row of RGBA8 pixels (as uint32, red in the low byte) into the caller's format.
+// Each loop is branch-free per pixel so that the compiler vectorizes it.
+void convert_row(const std::uint32_t* src, unsigned char* dst, int n, GLenum format, GLenum type) {
+  if (type == GL_UNSIGNED_BYTE && format != OSMESA_RGB) {
+    if (format == OSMESA_BGRA) {
+      for (int x = 0; x < n; ++x) {
+        const std::uint32_t p = src[x];
+        store<std::uint32_t>(dst, x, (p & 0xFF00FF00u) | ((p >> 16) & 0xFFu) | ((p & 0xFFu) << 16));
+      }
+    } else {  // OSMESA_ARGB: bytes a, r, g, b
+      for (int x = 0; x < n; ++x) store<std::uint32_t>(dst, x, (src[x] >> 24) | (src[x] << 8));
+    }
+    return;
+  }
+  const int channels = format == OSMESA_RGB ? 3 : 4;
+  if (type == GL_UNSIGNED_BYTE) {  // OSMESA_RGB
+    for (int x = 0; x < n; ++x) std::memcpy(dst + 3 * x, &src[x], 3);
+  } else if (format == OSMESA_RGB_565) {
+    for (int x = 0; x < n; ++x) {
+      const std::uint32_t p = src[x];
+      store<std::uint16_t>(dst, x,
+                           static_cast<std::uint16_t>(((p >> 3) & 0x1Fu) << 11 | ((p >> 10) & 0x3Fu) << 5 |
+                                                      ((p >> 19) & 0x1Fu)));
+    }
+  } else if (type == GL_UNSIGNED_SHORT) {
+    for (int x = 0; x < n; ++x)
+      for (int i = 0; i < channels; ++i)
+        store<std::uint16_t>(dst, static_cast<std::size_t>(x) * channels + i,
+                             static_cast<std::uint16_t>(((src[x] >> (8 * i)) & 0xFFu) * 257u));
+  } else {  // GL_FLOAT
+    static const auto kUnit = [] {
+      std::array<float, 256> t{};
+      for (int v = 0; v < 256; ++v) t[v] = static_cast<float>(v) / 255.0f;
+      return t;
+    }();
+    for (int x = 0; x < n; ++x)
+      for (int i = 0; i < channels; ++i)
+        store<float>(dst, static_cast<std::size_t>(x) * channels + i, kUnit[(src[x] >> (8 * i)) & 0xFFu]);
+  }
+}
+
 void present_converted(MGLcontext* c) {
   const mgl::Framebuffer& fb = c->gl.framebuffer;
   const int w = fb.width(), h = fb.height();
@@ -54,32 +102,9 @@ void present_converted(MGLcontext* c) {
   const std::size_t channel_size = type == GL_FLOAT ? 4 : type == GL_UNSIGNED_BYTE ? 1 : 2;
   const std::size_t pixel_size = channels * channel_size;
   auto* base = static_cast<unsigned char*>(c->front);
-  for (int y = 0; y < h; ++y) {
-    const auto* src = reinterpret_cast<const unsigned char*>(fb.color_row(y));
-    unsigned char* dst = base + static_cast<std::size_t>(c->y_up ? y : h - 1 - y) * row_pixels * pixel_size;
-    for (int x = 0; x < w; ++x, src += 4, dst += pixel_size) {
-      const unsigned r = src[0], g = src[1], b = src[2], a = src[3];
-      if (format == OSMESA_RGB_565) {
-        const auto v = static_cast<std::uint16_t>((r >> 3) << 11 | (g >> 2) << 5 | (b >> 3));
-        std::memcpy(dst, &v, 2);
-        continue;
-      }
-      unsigned order[4] = {r, g, b, a};
-      if (type == GL_UNSIGNED_BYTE && format == OSMESA_BGRA) order[0] = b, order[2] = r;
-      if (type == GL_UNSIGNED_BYTE && format == OSMESA_ARGB) order[0] = a, order[1] = r, order[2] = g, order[3] = b;
-      for (int i = 0; i < channels; ++i) {
-        if (type == GL_UNSIGNED_BYTE) {
-          dst[i] = static_cast<unsigned char>(order[i]);
-        } else if (type == GL_UNSIGNED_SHORT) {
-          const auto v = static_cast<std::uint16_t>(order[i] * 257);
-          std::memcpy(dst + 2 * i, &v, 2);
-        } else {
-          const float v = static_cast<float>(order[i]) / 255.0f;
-          std::memcpy(dst + 4 * i, &v, 4);
-        }
-      }
-    }
-  }
+  for (int y = 0; y < h; ++y)
+    convert_row(fb.color_row(y), base + static_cast<std::size_t>(c->y_up ? y : h - 1 - y) * row_pixels * pixel_size,
+                w, format, type);
 }
 
 bool direct(GLenum format, GLenum type) { return format == OSMESA_RGBA && type == GL_UNSIGNED_BYTE; }
