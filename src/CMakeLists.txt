@@ -124,3 +124,6 @@ file(RELATIVE_PATH MINIGL_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${
 string(REGEX REPLACE "/$" "" MINIGL_PC_TO_PREFIX "${MINIGL_PC_TO_PREFIX}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/minigl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# GLU 1.3 on top of the library (src/glu).
+add_subdirectory(glu)

@@ -25,7 +25,8 @@ ASAN_DIR="$ROOT/build-asan"
 
 # Debian 12 package names. chromium is not here: only `gallery-screenshot` needs it.
 PACKAGES=(build-essential g++ cmake ninja-build pkg-config python3 khronos-api
-          libglm-dev libpng-dev catch2 libosmesa6-dev)
+          libglm-dev libpng-dev catch2 libosmesa6-dev
+          libglu1-mesa-dev)  # Debian's libGLU: the reference for tests/glu
 
 log() { printf '\n== %s\n' "$*"; }
 die() { printf 'setup.sh: %s\n' "$*" >&2; exit 1; }

@@ -1,0 +1,39 @@
+// A recording GL for GLU tests: the test executable defines the GL commands GLU calls,
+// under both names (gl* as Debian's libGLU calls them, mgl* as miniGL's GLU calls
+// them), and each records its call with its arguments' bits instead of drawing. The
+// dynamic linker binds both GLU libraries' calls to these definitions (the executable
+// comes first in symbol lookup), so one test sees exactly what each GLU sends to GL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mgl::glu_test {
+
+// One recorded call: the command's name, which library's name was called (gl or mgl),
+// and the arguments as 64-bit patterns (floats widened bit-exactly to their own bits).
+struct Call {
+  const char* name;
+  bool mgl;
+  std::vector<std::uint64_t> args;
+  std::vector<std::uint8_t> data;  // pixel data passed by pointer (glTexImage*)
+  bool operator==(const Call& o) const;
+};
+
+struct Recording {
+  std::vector<Call> calls;
+  // The answers glGetIntegerv gives GLU (pixel-store and size queries); 0 otherwise.
+  int max_texture_size = 1024;
+};
+
+// Starts recording into `r` (nullptr: stop).
+void record_into(Recording* r);
+
+std::string describe(const Call& c);
+
+// The index of the first call where a and b differ (a.size() if equal, i.e. same length
+// and no difference); a readable line about it in `why`.
+std::size_t first_difference(const std::vector<Call>& a, const std::vector<Call>& b, std::string& why);
+
+}  // namespace mgl::glu_test

@@ -1,0 +1,67 @@
+// miniGL + miniGL's GLU against Mesa + Debian's libGLU, in one process: every scene of
+// glu_scenes.cpp rendered by both, images and recorded values compared.
+#include "harness.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace mgl::harness;
+
+namespace {
+
+// Renders `name` on both sides at two sizes; checks the images' agreement and, when
+// `values_exact`, that every recorded value is identical (else within 1e-6 relative).
+void check(const std::string& name, double min_within1, bool zero_coverage, double value_tolerance = 0.0) {
+  for (auto [w, h] : {std::pair{256, 256}, std::pair{333, 199}}) {
+    SceneParams params;
+    params.width = w, params.height = h;
+    Image a, b;
+    const Agreement agr = render_and_compare(name, params, RenderConfig{}, &a, &b);
+    std::printf("%s %dx%d: %s | %zu values\n", name.c_str(), w, h, describe(agr).c_str(), a.values.size());
+    INFO(name << " " << w << "x" << h << ": " << describe(agr));
+    REQUIRE(!agr.size_mismatch);
+    const bool image_ok = agr.within1 >= min_within1 && (!zero_coverage || agr.coverage_mismatches == 0);
+    if (!image_ok) INFO("images: " << write_failure_images("glu_" + name, a, b));
+    CHECK(image_ok);
+    CHECK(a.gl_error == b.gl_error);
+    REQUIRE(a.values.size() == b.values.size());
+    std::size_t bad = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      const double x = a.values[i], y = b.values[i];
+      const double d = std::fabs(x - y) / std::fmax(1.0, std::fabs(y));
+      if (!(x == y) && !(d <= value_tolerance)) ++bad;
+      if (d > worst) worst = d;
+    }
+    INFO("values differing: " << bad << " of " << a.values.size() << ", worst relative " << worst);
+    CHECK(bad == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("render: matrices read back through glGetFloatv equal libGLU's bit for bit", "[glu][matrix]") {
+  check("glu_matrices", 1.0, true);
+  check("glu_matrices_composed", 1.0, true);
+}
+
+TEST_CASE("render: gluProject, gluUnProject, gluUnProject4 agree with libGLU within 1e-6", "[glu][matrix]") {
+  check("glu_project", 0.999, true, 1e-6);
+}
+
+TEST_CASE("render: error strings, version, gluCheckExtension as libGLU's", "[glu][strings]") { check("glu_strings", 1.0, true); }
+
+TEST_CASE("render: quadrics filled, lit, smooth and flat, both orientations, agree with Mesa + libGLU", "[glu][quadric]") {
+  for (const char* s : {"glu_quadric_fill_smooth", "glu_quadric_fill_flat", "glu_quadric_fill_inside",
+                        "glu_quadric_fill_flat_inside", "glu_quadric_fill_none"})
+    check(s, 0.999, true);
+}
+
+TEST_CASE("render: quadrics as lines, points and silhouettes agree with Mesa + libGLU", "[glu][quadric]") {
+  for (const char* s : {"glu_quadric_line_smooth", "glu_quadric_line_flat", "glu_quadric_point_smooth",
+                        "glu_quadric_silhouette_smooth", "glu_quadric_silhouette_none"})
+    check(s, 0.999, true);
+}

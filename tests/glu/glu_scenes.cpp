@@ -1,0 +1,236 @@
+// Scenes using GLU, compiled twice: against miniGL's GL/gl.h and GL/glu.h (glu* mapped
+// onto miniGL's mglu*) and against Mesa's GL/gl.h and Debian's GL/glu.h (libGLU, whose
+// gl* calls reach Mesa). glu_render_test.cpp renders each through both and compares
+// images and recorded values.
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#include "scene.hpp"
+
+#include <cstring>
+#include <initializer_list>
+
+namespace {
+
+using mgl::harness::SceneParams;
+
+void record(const SceneParams& p, double v) {
+  if (p.values) p.values->push_back(v);
+}
+
+void record_matrix(const SceneParams& p, GLenum which) {
+  GLfloat m[16];
+  glGetFloatv(which, m);
+  for (float f : m) record(p, f);
+}
+
+void record_string(const SceneParams& p, const GLubyte* s) {
+  if (!s) return record(p, -1);
+  for (; *s; ++s) record(p, *s);
+  record(p, 0);
+}
+
+// Every matrix helper on the identity and on a matrix already on the stack.
+void matrices(const SceneParams& p, bool on_identity) {
+  auto start = [&](GLenum mode) {
+    glMatrixMode(mode);
+    glLoadIdentity();
+    if (!on_identity) {
+      glTranslatef(0.25f, -0.5f, 1.5f);
+      glRotatef(33.0f, 0.3f, 1.0f, -0.2f);
+      glScalef(1.5f, 0.75f, 2.0f);
+    }
+  };
+  const double lookats[][9] = {{0, 0, 5, 0, 0, 0, 0, 1, 0},
+                               {1.5, -2.25, 7.1, 0.3, 0.7, -1.9, 0.1, 1, 0.2},
+                               {3, 3, 3, 0, 0, 0, 0, 0, 1},
+                               {-10.5, 4.25, 0.125, 1e3, -7, 2, 0, -1, 0}};
+  for (const auto& l : lookats) {
+    start(GL_MODELVIEW);
+    gluLookAt(l[0], l[1], l[2], l[3], l[4], l[5], l[6], l[7], l[8]);
+    record_matrix(p, GL_MODELVIEW_MATRIX);
+  }
+  const double persp[][4] = {{45, 1.333, 0.1, 100}, {60, 1, 1, 10}, {90, 0.5, 0.01, 1e4}, {30.5, 2.4, 3, 3.5}};
+  for (const auto& q : persp) {
+    start(GL_PROJECTION);
+    gluPerspective(q[0], q[1], q[2], q[3]);
+    record_matrix(p, GL_PROJECTION_MATRIX);
+  }
+  start(GL_PROJECTION);
+  gluOrtho2D(-1.5, 2.5, -3, 7.25);
+  record_matrix(p, GL_PROJECTION_MATRIX);
+  GLint vp[4] = {10, 20, 333, 199};
+  start(GL_PROJECTION);
+  gluPickMatrix(100, 50, 5, 5, vp);
+  gluPerspective(50, 333.0 / 199.0, 0.5, 20);
+  record_matrix(p, GL_PROJECTION_MATRIX);
+  record(p, glGetError());
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+}  // namespace
+
+MGL_SCENE(glu_matrices, "gluLookAt, gluPerspective, gluOrtho2D, gluPickMatrix on the identity: matrices read back") {
+  matrices(p, true);
+}
+
+MGL_SCENE(glu_matrices_composed, "The GLU matrix helpers multiplied onto a translated, rotated, scaled matrix") {
+  matrices(p, false);
+}
+
+MGL_SCENE(glu_project, "gluProject, gluUnProject, gluUnProject4 with the matrices GL holds after GLU set them") {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(50, static_cast<double>(p.width) / p.height, 0.5, 30);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  gluLookAt(2, 3, 6, 0.2, -0.1, 0, 0, 1, 0);
+  GLdouble model[16], proj[16];
+  GLint view[4];
+  glGetDoublev(GL_MODELVIEW_MATRIX, model);
+  glGetDoublev(GL_PROJECTION_MATRIX, proj);
+  glGetIntegerv(GL_VIEWPORT, view);
+  const double points[][3] = {{0, 0, 0}, {1, -2, 0.5}, {-3.25, 1.5, -4}, {0.1, 0.2, 5.9}, {100, 50, -200}};
+  for (const auto& o : points) {
+    GLdouble x = 0, y = 0, z = 0, w = 0;
+    record(p, gluProject(o[0], o[1], o[2], model, proj, view, &x, &y, &z));
+    record(p, x), record(p, y), record(p, z);
+    GLdouble ox = 0, oy = 0, oz = 0;
+    record(p, gluUnProject(x, y, z, model, proj, view, &ox, &oy, &oz));
+    record(p, ox), record(p, oy), record(p, oz);
+    record(p, gluUnProject4(x, y, z, 1.0, model, proj, view, 0.0, 1.0, &ox, &oy, &oz, &w));
+    record(p, ox), record(p, oy), record(p, oz), record(p, w);
+    record(p, gluUnProject4(x, y, 0.25, 0.5, model, proj, view, 0.1, 0.9, &ox, &oy, &oz, &w));
+    record(p, ox), record(p, oy), record(p, oz), record(p, w);
+  }
+  // A singular matrix: both refuse.
+  const GLdouble zero[16] = {};
+  GLdouble x = 7, y = 7, z = 7, w = 7;
+  record(p, gluUnProject(1, 2, 0.5, zero, proj, view, &x, &y, &z));
+  record(p, gluUnProject4(1, 2, 0.5, 1, zero, proj, view, 0, 1, &x, &y, &z, &w));
+  record(p, gluProject(1, 2, 3, zero, proj, view, &x, &y, &z));
+  record(p, x), record(p, y), record(p, z), record(p, w);
+  // Draw the projected points' neighbourhood so the image shows the same matrices.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1, 0.5f, 0.25f);
+  glVertex3f(1, -2, 0.5);
+  glVertex3f(-3.25f, 1.5f, -4);
+  glVertex3f(0.1f, 0.2f, 5.9f);
+  glEnd();
+}
+
+MGL_SCENE(glu_strings, "gluErrorString for GL and GLU errors, gluGetString(GLU_VERSION), gluCheckExtension") {
+  const GLenum errors[] = {GL_NO_ERROR, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_STACK_OVERFLOW,
+                   GL_STACK_UNDERFLOW, GL_OUT_OF_MEMORY, 0x8031u, 0x0506u,
+                           GLU_INVALID_ENUM, GLU_INVALID_VALUE,
+                   GLU_OUT_OF_MEMORY, GLU_INCOMPATIBLE_GL_VERSION, GLU_INVALID_OPERATION, 12345u, 0x0507u,
+                   GLU_NURBS_ERROR1, GLU_NURBS_ERROR10, GLU_NURBS_ERROR37, GLU_NURBS_ERROR37 + 1, GLU_TESS_ERROR1,
+                   GLU_TESS_ERROR6, GLU_TESS_ERROR7, GLU_TESS_ERROR8};
+  for (GLenum e : errors)
+    record_string(p, gluErrorString(e));
+  record_string(p, gluGetString(GLU_VERSION));
+  record_string(p, gluGetString(GL_VERSION));  // not a GLU name: NULL
+  auto ext = [](const char* a, const char* b) {
+    return gluCheckExtension(reinterpret_cast<const GLubyte*>(a), reinterpret_cast<const GLubyte*>(b));
+  };
+  record(p, ext("GL_EXT_texture", "GL_EXT_texture3D GL_EXT_texture"));
+  record(p, ext("GL_EXT_texture", "GL_EXT_texture3D GL_EXT_texturex"));
+  record(p, ext("GL_A", "  GL_B   GL_A  "));
+  record(p, ext("GL_A", ""));
+  record(p, ext("", "GL_A"));
+  record(p, ext("GL_A", nullptr));
+  record(p, ext("GL_ARB_multitexture", "GL_ARB_imaging GL_ARB_multitexture"));
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+// --- Quadrics, lit ---
+
+namespace {
+
+void lit_quadric_view(const SceneParams& p, bool smooth) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(40, static_cast<double>(p.width) / p.height, 1, 20);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  gluLookAt(1.5, 2.5, 7, 0, 0, 0, 0, 1, 0);
+  glClearColor(0.05f, 0.05f, 0.1f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const GLfloat pos[4] = {2, 3, 4, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  const GLfloat diffuse[4] = {0.8f, 0.5f, 0.3f, 1}, specular[4] = {0.9f, 0.9f, 0.9f, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 30);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glShadeModel(smooth ? GL_SMOOTH : GL_FLAT);
+}
+
+// The four quadrics in a 2x2 arrangement, each turned so none is seen along an axis.
+void four_quadrics(GLUquadric* q) {
+  glPushMatrix();
+  glTranslatef(-1.3f, 1.1f, 0);
+  gluSphere(q, 1.0, 18, 11);
+  glPopMatrix();
+  glPushMatrix();
+  glTranslatef(1.3f, 0.4f, 0);
+  glRotatef(-70, 1, 0, 0);
+  glRotatef(20, 0, 1, 0);
+  gluCylinder(q, 0.8, 0.3, 1.6, 15, 4);
+  glPopMatrix();
+  glPushMatrix();
+  glTranslatef(-1.3f, -1.4f, 0);
+  glRotatef(-50, 1, 0, 0);
+  gluDisk(q, 0.3, 1.0, 16, 3);
+  glPopMatrix();
+  glPushMatrix();
+  glTranslatef(1.3f, -1.4f, 0.3f);
+  glRotatef(-40, 1, 0, 0);
+  gluPartialDisk(q, 0.0, 1.0, 12, 3, 30, 250);
+  glPopMatrix();
+}
+
+void quadric_scene(const SceneParams& p, GLenum style, GLenum normals, GLenum orientation, bool lit) {
+  lit_quadric_view(p, normals != GLU_FLAT);
+  if (!lit) {
+    glDisable(GL_LIGHTING);
+    glColor3f(0.8f, 0.6f, 0.2f);  // exact in 8 bits: no rounding ties
+  }
+  glPointSize(2);
+  GLUquadric* q = gluNewQuadric();
+  gluQuadricDrawStyle(q, style);
+  gluQuadricNormals(q, normals);
+  gluQuadricOrientation(q, orientation);
+  four_quadrics(q);
+  gluDeleteQuadric(q);
+}
+
+}  // namespace
+
+#define GLU_QUADRIC_SCENE(name, style, normals, orientation, lit, what) \
+  MGL_SCENE(name, what) { quadric_scene(p, style, normals, orientation, lit); }
+
+GLU_QUADRIC_SCENE(glu_quadric_fill_smooth, GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, true,
+                  "Sphere, cylinder, disk, partial disk: filled, smooth normals, lit, smooth shading")
+GLU_QUADRIC_SCENE(glu_quadric_fill_flat, GLU_FILL, GLU_FLAT, GLU_OUTSIDE, true,
+                  "The four quadrics filled with flat normals, lit, flat shading")
+GLU_QUADRIC_SCENE(glu_quadric_fill_inside, GLU_FILL, GLU_SMOOTH, GLU_INSIDE, true,
+                  "The four quadrics filled, oriented inside (normals and winding turned), lit two-sided")
+GLU_QUADRIC_SCENE(glu_quadric_fill_flat_inside, GLU_FILL, GLU_FLAT, GLU_INSIDE, true,
+                  "The four quadrics filled with flat normals oriented inside, lit, flat shading")
+GLU_QUADRIC_SCENE(glu_quadric_fill_none, GLU_FILL, GLU_NONE, GLU_OUTSIDE, false,
+                  "The four quadrics filled without normals, unlit")
+GLU_QUADRIC_SCENE(glu_quadric_line_smooth, GLU_LINE, GLU_SMOOTH, GLU_OUTSIDE, true,
+                  "The four quadrics as lines, smooth normals, lit")
+GLU_QUADRIC_SCENE(glu_quadric_line_flat, GLU_LINE, GLU_FLAT, GLU_OUTSIDE, true,
+                  "The four quadrics as lines, flat normals, lit, flat shading")
+GLU_QUADRIC_SCENE(glu_quadric_point_smooth, GLU_POINT, GLU_SMOOTH, GLU_OUTSIDE, true,
+                  "The four quadrics as points of size 2, smooth normals, lit")
+GLU_QUADRIC_SCENE(glu_quadric_silhouette_smooth, GLU_SILHOUETTE, GLU_SMOOTH, GLU_OUTSIDE, true,
+                  "The four quadrics' silhouettes, smooth normals, lit")
+GLU_QUADRIC_SCENE(glu_quadric_silhouette_none, GLU_SILHOUETTE, GLU_NONE, GLU_INSIDE, false,
+                  "The four quadrics' silhouettes oriented inside, unlit")
