@@ -4,7 +4,15 @@ add_library(minigl_glu_objects OBJECT
   registry.cpp
   error_strings.cpp
   project.cpp
-  quadric.cpp)
+  quadric.cpp
+  tess/mesh.cpp
+  tess/geom.cpp
+  tess/priority_queue.cpp
+  tess/normal.cpp
+  tess/sweep.cpp
+  tess/mono.cpp
+  tess/render.cpp
+  tess/tess.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 

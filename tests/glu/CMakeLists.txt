@@ -21,3 +21,9 @@ mgl_add_scenes(glu_render_test glu_scenes.cpp)
 # Each side's GLU: miniGL's static one under the miniGL compilation, libGLU under Mesa's.
 target_link_libraries(glu_render_test PRIVATE mgl_harness $<LINK_ONLY:minigl_glu_static> PkgConfig::GLU Catch2::Catch2)
 catch_discover_tests(glu_render_test TEST_PREFIX "glu: ")
+
+# The tessellators: callbacks only, no GL at all.
+add_executable(glu_tess_test $<TARGET_OBJECTS:mgl_catch_main> glu_tess_test.cpp)
+target_link_libraries(glu_tess_test PRIVATE $<LINK_ONLY:minigl_glu_static> $<LINK_ONLY:minigl_static>
+                      PkgConfig::GLU Catch2::Catch2)
+catch_discover_tests(glu_tess_test TEST_PREFIX "glu: ")

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 using namespace mgl::harness;
@@ -24,7 +25,7 @@ void check(const std::string& name, double min_within1, bool zero_coverage, doub
     INFO(name << " " << w << "x" << h << ": " << describe(agr));
     REQUIRE(!agr.size_mismatch);
     const bool image_ok = agr.within1 >= min_within1 && (!zero_coverage || agr.coverage_mismatches == 0);
-    if (!image_ok) INFO("images: " << write_failure_images("glu_" + name, a, b));
+    if (!image_ok || std::getenv("MGL_GLU_WRITE_IMAGES")) INFO("images: " << write_failure_images(name, a, b));
     CHECK(image_ok);
     CHECK(a.gl_error == b.gl_error);
     REQUIRE(a.values.size() == b.values.size());
@@ -64,4 +65,10 @@ TEST_CASE("render: quadrics as lines, points and silhouettes agree with Mesa + l
   for (const char* s : {"glu_quadric_line_smooth", "glu_quadric_line_flat", "glu_quadric_point_smooth",
                         "glu_quadric_silhouette_smooth", "glu_quadric_silhouette_none"})
     check(s, 0.999, true);
+}
+
+TEST_CASE("render: tessellated concave, holed, self-intersecting polygons agree with Mesa + libGLU", "[glu][tess]") {
+  for (const char* s : {"glu_tess_odd", "glu_tess_nonzero", "glu_tess_positive", "glu_tess_abs_geq_two"})
+    check(s, 1.0, true);
+  for (const char* s : {"glu_tess_edge_flags", "glu_tess_boundary"}) check(s, 0.999, true);
 }

@@ -7,6 +7,7 @@
 
 #include "scene.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <initializer_list>
 
@@ -234,3 +235,87 @@ GLU_QUADRIC_SCENE(glu_quadric_silhouette_smooth, GLU_SILHOUETTE, GLU_SMOOTH, GLU
                   "The four quadrics' silhouettes, smooth normals, lit")
 GLU_QUADRIC_SCENE(glu_quadric_silhouette_none, GLU_SILHOUETTE, GLU_NONE, GLU_INSIDE, false,
                   "The four quadrics' silhouettes oriented inside, unlit")
+
+// --- Tessellated polygons, drawn through the tessellator's callbacks ---
+
+namespace {
+
+void GLAPIENTRY tess_begin(GLenum type) { glBegin(type); }
+void GLAPIENTRY tess_vertex(void* v) { glVertex3dv(static_cast<const GLdouble*>(v)); }
+void GLAPIENTRY tess_end() { glEnd(); }
+void GLAPIENTRY tess_edge(GLboolean flag) { glEdgeFlag(flag); }
+GLdouble g_combined[64][3];
+int g_combined_count = 0;
+void GLAPIENTRY tess_combine(GLdouble c[3], void*[4], GLfloat[4], void** out) {
+  GLdouble* v = g_combined[g_combined_count++ % 64];
+  v[0] = c[0], v[1] = c[1], v[2] = c[2];
+  *out = v;
+}
+
+// A concave star with a square hole and a self-intersecting pentagram beside it,
+// under `rule`, filled in two colours (or outlined with edge flags).
+void tess_scene(GLenum rule, bool edge_flags, bool boundary) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluOrtho2D(-2.2, 2.2, -1.3, 1.3);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glClearColor(0.1f, 0.1f, 0.15f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (edge_flags) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  static GLdouble star[14][3], hole[4][3], penta[5][3];
+  for (int i = 0; i < 14; ++i) {
+    const double a = 3.14159265358979 * i / 7, r = (i & 1) ? 0.45 : 1.1;
+    star[i][0] = -1.05 + r * std::cos(a), star[i][1] = r * std::sin(a), star[i][2] = 0;
+  }
+  const double sq[4][2] = {{-1.3, -0.25}, {-1.3, 0.25}, {-0.8, 0.25}, {-0.8, -0.25}};  // clockwise
+  for (int i = 0; i < 4; ++i) hole[i][0] = sq[i][0], hole[i][1] = sq[i][1], hole[i][2] = 0;
+  for (int i = 0; i < 5; ++i) {
+    const double a = 3.14159265358979 * (0.5 + 0.8 * i);
+    penta[i][0] = 1.1 + 1.1 * std::cos(a), penta[i][1] = 1.1 * std::sin(a), penta[i][2] = 0;
+  }
+  GLUtesselator* t = gluNewTess();
+  gluTessCallback(t, GLU_TESS_BEGIN, reinterpret_cast<_GLUfuncptr>(&tess_begin));
+  gluTessCallback(t, GLU_TESS_VERTEX, reinterpret_cast<_GLUfuncptr>(&tess_vertex));
+  gluTessCallback(t, GLU_TESS_END, reinterpret_cast<_GLUfuncptr>(&tess_end));
+  gluTessCallback(t, GLU_TESS_COMBINE, reinterpret_cast<_GLUfuncptr>(&tess_combine));
+  if (edge_flags) gluTessCallback(t, GLU_TESS_EDGE_FLAG, reinterpret_cast<_GLUfuncptr>(&tess_edge));
+  gluTessProperty(t, GLU_TESS_WINDING_RULE, rule);
+  gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, boundary);
+  g_combined_count = 0;
+  glColor3f(0.8f, 0.6f, 0.2f);
+  gluTessBeginPolygon(t, nullptr);
+  gluTessBeginContour(t);
+  for (auto& v : star) gluTessVertex(t, v, v);
+  gluTessEndContour(t);
+  gluTessBeginContour(t);
+  for (auto& v : hole) gluTessVertex(t, v, v);
+  gluTessEndContour(t);
+  gluTessEndPolygon(t);
+  glColor3f(0.2f, 0.6f, 1.0f);
+  gluBeginPolygon(t);
+  for (auto& v : penta) gluTessVertex(t, v, v);
+  gluEndPolygon(t);
+  gluDeleteTess(t);
+}
+
+}  // namespace
+
+MGL_SCENE(glu_tess_odd, "Tessellated concave star with a hole and a pentagram, odd winding rule") {
+  tess_scene(GLU_TESS_WINDING_ODD, false, false);
+}
+MGL_SCENE(glu_tess_nonzero, "The star with a hole and the pentagram, nonzero winding rule") {
+  tess_scene(GLU_TESS_WINDING_NONZERO, false, false);
+}
+MGL_SCENE(glu_tess_positive, "The star with a hole and the pentagram, positive winding rule") {
+  tess_scene(GLU_TESS_WINDING_POSITIVE, false, false);
+}
+MGL_SCENE(glu_tess_abs_geq_two, "The star with a hole and the pentagram, ABS_GEQ_TWO: the pentagram's centre") {
+  tess_scene(GLU_TESS_WINDING_ABS_GEQ_TWO, false, false);
+}
+MGL_SCENE(glu_tess_edge_flags, "The tessellation drawn in GL_LINE polygon mode with edge flags: the outline only") {
+  tess_scene(GLU_TESS_WINDING_ODD, true, false);
+}
+MGL_SCENE(glu_tess_boundary, "GLU_TESS_BOUNDARY_ONLY: the contours as line loops") {
+  tess_scene(GLU_TESS_WINDING_NONZERO, false, true);
+}
