@@ -12,7 +12,9 @@ add_library(minigl_glu_objects OBJECT
   tess/sweep.cpp
   tess/mono.cpp
   tess/render.cpp
-  tess/tess.cpp)
+  tess/tess.cpp
+  mipmap/pixels.cpp
+  mipmap/mipmap.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 

@@ -4,9 +4,9 @@
 #include <sstream>
 
 namespace mgl::glu_test {
+Recording* g_recording = nullptr;
 namespace {
 
-Recording* g_recording = nullptr;
 
 std::uint64_t bits(float f) {
   std::uint32_t u;
@@ -37,6 +37,89 @@ void record_matrix(const char* name, bool mgl, const float* m) {
   Call c{name, mgl, {}, {}};
   for (int i = 0; i < 16; ++i) c.args.push_back(bits(m[i]));
   g_recording->calls.push_back(std::move(c));
+}
+
+// Bytes a glTexImage call reads: whole rows at the current unpack alignment and row
+// length, for the formats and types GLU hands over.
+std::size_t image_bytes(int w, int h, int d, unsigned format, unsigned type) {
+  int components = 1;
+  switch (format) {
+    case 0x1907: case 0x80E0: components = 3; break;  // RGB, BGR
+    case 0x1908: case 0x80E1: components = 4; break;  // RGBA, BGRA
+    case 0x190A: components = 2; break;               // LUMINANCE_ALPHA
+    default: break;
+  }
+  int size = 4;
+  switch (type) {
+    case 0x1400: case 0x1401: size = 1; break;  // BYTE, UNSIGNED_BYTE
+    case 0x1402: case 0x1403: size = 2; break;  // SHORT, UNSIGNED_SHORT
+    case 0x8032: case 0x8362: size = 1, components = 1; break;  // 3_3_2, 2_3_3_REV
+    case 0x8363: case 0x8364: case 0x8033: case 0x8365: case 0x8034: case 0x8366: size = 2, components = 1; break;
+    case 0x8035: case 0x8367: case 0x8036: case 0x8368: size = 4, components = 1; break;
+    default: break;
+  }
+  const int* u = g_recording->unpack;
+  const int groups = u[1] > 0 ? u[1] : w;
+  std::size_t row = static_cast<std::size_t>(groups) * components * size;
+  const std::size_t align = static_cast<std::size_t>(u[0] > 0 ? u[0] : 1);
+  row = (row + align - 1) / align * align;
+  return row * static_cast<std::size_t>(h) * static_cast<std::size_t>(d);
+}
+
+void record_tex_image(const char* name, bool mgl, unsigned target, int level, int internal, int w, int h, int d,
+                      unsigned format, unsigned type, const void* pixels) {
+  if (!g_recording) return;
+  const bool proxy = target == 0x8063 || target == 0x8064 || target == 0x8070 || target == 0x851B;
+  if (proxy) {
+    // Fits when every side is within the maximum (level 1 of the size asked for).
+    const int m = g_recording->max_texture_size;
+    g_recording->proxy_width = (w <= m / 2 && h <= m / 2 && d <= m / 2) ? w : 0;
+  }
+  Call c{name, mgl, {bits(target), bits(level), bits(internal), bits(w), bits(h), bits(d), bits(format), bits(type)},
+         {}};
+  for (int i = 0; i < 4; ++i) c.args.push_back(bits(g_recording->unpack[i]));
+  c.args.push_back(bits(g_recording->unpack[5]));
+  if (pixels && !proxy) {
+    const auto* p = static_cast<const std::uint8_t*>(pixels);
+    c.data.assign(p, p + image_bytes(w, h, d, format, type));
+  }
+  g_recording->calls.push_back(std::move(c));
+}
+
+int* store_field(unsigned pname) {
+  switch (pname) {
+    case 0x0CF5: return &g_recording->unpack[0];  // UNPACK_ALIGNMENT
+    case 0x0CF2: return &g_recording->unpack[1];  // UNPACK_ROW_LENGTH
+    case 0x0CF3: return &g_recording->unpack[2];  // UNPACK_SKIP_ROWS
+    case 0x0CF4: return &g_recording->unpack[3];  // UNPACK_SKIP_PIXELS
+    case 0x0CF1: return &g_recording->unpack[4];  // UNPACK_LSB_FIRST
+    case 0x0CF0: return &g_recording->unpack[5];  // UNPACK_SWAP_BYTES
+    case 0x806D: return &g_recording->unpack[6];  // UNPACK_SKIP_IMAGES
+    case 0x806E: return &g_recording->unpack[7];  // UNPACK_IMAGE_HEIGHT
+    case 0x0D05: return &g_recording->pack[0];
+    case 0x0D02: return &g_recording->pack[1];
+    case 0x0D03: return &g_recording->pack[2];
+    case 0x0D04: return &g_recording->pack[3];
+    case 0x0D01: return &g_recording->pack[4];
+    case 0x0D00: return &g_recording->pack[5];
+    case 0x806B: return &g_recording->pack[6];
+    case 0x806C: return &g_recording->pack[7];
+    default: return nullptr;
+  }
+}
+
+void pixel_store(const char* name, bool mgl, unsigned pname, int value) {
+  if (!g_recording) return;
+  if (int* f = store_field(pname)) *f = value;
+  record(name, mgl, pname, value);
+}
+
+void get_integer(unsigned pname, int* out) {
+  if (!g_recording || !out) return;
+  if (pname == 0x0D33) *out = g_recording->max_texture_size;  // MAX_TEXTURE_SIZE
+  else if (pname == 0x8073) *out = g_recording->max_texture_size / 4;  // MAX_3D_TEXTURE_SIZE
+  else if (int* f = store_field(pname)) *out = *f;
+  else *out = 0;
 }
 
 }  // namespace
@@ -111,3 +194,36 @@ RECORDER void glMultMatrixd(const double* m) { mgl::glu_test::record_matrix("Mul
 RECORDER void mglMultMatrixd(const double* m) { mgl::glu_test::record_matrix("MultMatrixd", true, m); }
 RECORDER void glMultMatrixf(const float* m) { mgl::glu_test::record_matrix("MultMatrixf", false, m); }
 RECORDER void mglMultMatrixf(const float* m) { mgl::glu_test::record_matrix("MultMatrixf", true, m); }
+
+RECORDER void glPixelStorei(unsigned p, int v) { mgl::glu_test::pixel_store("PixelStorei", false, p, v); }
+RECORDER void mglPixelStorei(unsigned p, int v) { mgl::glu_test::pixel_store("PixelStorei", true, p, v); }
+RECORDER void glGetIntegerv(unsigned p, int* v) { mgl::glu_test::get_integer(p, v); }
+RECORDER void mglGetIntegerv(unsigned p, int* v) { mgl::glu_test::get_integer(p, v); }
+RECORDER const unsigned char* glGetString(unsigned) { return reinterpret_cast<const unsigned char*>("1.5 recorder"); }
+RECORDER const unsigned char* mglGetString(unsigned) { return reinterpret_cast<const unsigned char*>("1.5 recorder"); }
+RECORDER void glGetTexLevelParameteriv(unsigned, int, unsigned, int* v) {
+  *v = mgl::glu_test::g_recording ? mgl::glu_test::g_recording->proxy_width : 0;
+}
+RECORDER void mglGetTexLevelParameteriv(unsigned, int, unsigned, int* v) {
+  *v = mgl::glu_test::g_recording ? mgl::glu_test::g_recording->proxy_width : 0;
+}
+RECORDER void glTexImage1D(unsigned t, int l, int i, int w, int, unsigned f, unsigned ty, const void* p) {
+  mgl::glu_test::record_tex_image("TexImage1D", false, t, l, i, w, 1, 1, f, ty, p);
+}
+RECORDER void mglTexImage1D(unsigned t, int l, int i, int w, int, unsigned f, unsigned ty, const void* p) {
+  mgl::glu_test::record_tex_image("TexImage1D", true, t, l, i, w, 1, 1, f, ty, p);
+}
+RECORDER void glTexImage2D(unsigned t, int l, int i, int w, int h, int, unsigned f, unsigned ty, const void* p) {
+  mgl::glu_test::record_tex_image("TexImage2D", false, t, l, i, w, h, 1, f, ty, p);
+}
+RECORDER void mglTexImage2D(unsigned t, int l, int i, int w, int h, int, unsigned f, unsigned ty, const void* p) {
+  mgl::glu_test::record_tex_image("TexImage2D", true, t, l, i, w, h, 1, f, ty, p);
+}
+RECORDER void glTexImage3D(unsigned t, int l, int i, int w, int h, int d, int, unsigned f, unsigned ty,
+                           const void* p) {
+  mgl::glu_test::record_tex_image("TexImage3D", false, t, l, i, w, h, d, f, ty, p);
+}
+RECORDER void mglTexImage3D(unsigned t, int l, int i, int w, int h, int d, int, unsigned f, unsigned ty,
+                            const void* p) {
+  mgl::glu_test::record_tex_image("TexImage3D", true, t, l, i, w, h, d, f, ty, p);
+}

@@ -23,9 +23,15 @@ struct Call {
 
 struct Recording {
   std::vector<Call> calls;
-  // The answers glGetIntegerv gives GLU (pixel-store and size queries); 0 otherwise.
+  // The GL state GLU queries: the pixel-store modes (glPixelStorei sets them,
+  // glGetIntegerv reads them), the largest texture, and whether proxies report it.
   int max_texture_size = 1024;
+  int unpack[8] = {4, 0, 0, 0, 0, 0, 0, 0};  // alignment, row length, skip rows, skip pixels, lsb, swap, skip images, image height
+  int pack[8] = {4, 0, 0, 0, 0, 0, 0, 0};
+  int proxy_width = 0;  // what the last proxy glTexImage would hold
 };
+
+extern Recording* g_recording;
 
 // Starts recording into `r` (nullptr: stop).
 void record_into(Recording* r);

@@ -1,0 +1,195 @@
+// gluScaleImage and the mipmap builders (GLU 1.3 §§ 3.1, 3.2), with libGLU's
+// arithmetic (pixels.hpp), so that the images they hand to glTexImage are libGLU's
+// byte for byte.
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#include "pixels.hpp"
+
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+namespace mm = mgl::glu::mipmap;
+
+namespace {
+
+GLint check_mipmap_args(GLenum format, GLenum type) {
+  if (!mm::legal_format(format) || !mm::legal_type(type)) return GLU_INVALID_ENUM;
+  if (format == GL_STENCIL_INDEX) return GLU_INVALID_ENUM;
+  if (!mm::legal_format_for_packed(format, type)) return GLU_INVALID_OPERATION;
+  return 0;
+}
+
+bool legal_levels(GLint user_level, GLint base_level, GLint max_level, GLint total_levels) {
+  return !(base_level < 0 || base_level < user_level || max_level < base_level || total_levels < max_level);
+}
+
+// The largest power-of-two size not above the given one (libGLU's rounding) whose
+// level 1 and below fit, asked of GL through the proxy texture; without one, the
+// rounded size clamped to GL_MAX_TEXTURE_SIZE.
+void closest_fit(GLenum target, GLint width, GLint height, GLint internal_format, GLenum format, GLenum type,
+                 GLint* new_width, GLint* new_height) {
+  const GLubyte* version = glGetString(GL_VERSION);
+  if (version && std::strtod(reinterpret_cast<const char*>(version), nullptr) >= 1.1) {
+    GLint w = mm::nearest_power(static_cast<GLuint>(width));
+    GLint h = mm::nearest_power(static_cast<GLuint>(height));
+    GLint proxy_width;
+    bool fits = true;
+    do {
+      const GLint w1 = w > 1 ? w >> 1 : w;
+      const GLint h1 = h > 1 ? h >> 1 : h;
+      GLenum proxy;
+      if (target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D) {
+        proxy = GL_PROXY_TEXTURE_2D;
+        glTexImage2D(proxy, 1, internal_format, w1, h1, 0, format, type, nullptr);
+      } else if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+        proxy = GL_PROXY_TEXTURE_CUBE_MAP;
+        glTexImage2D(proxy, 1, internal_format, w1, h1, 0, format, type, nullptr);
+      } else {
+        proxy = GL_PROXY_TEXTURE_1D;
+        glTexImage1D(proxy, 1, internal_format, w1, 0, format, type, nullptr);
+      }
+      proxy_width = 0;
+      glGetTexLevelParameteriv(proxy, 1, GL_TEXTURE_WIDTH, &proxy_width);
+      if (proxy_width == 0) {
+        if (w == 1 && h == 1) {
+          fits = false;  // not even 1x1: ask for the maximum size instead
+          break;
+        }
+        w = w1;
+        h = h1;
+      }
+    } while (proxy_width == 0);
+    if (fits) {
+      *new_width = w;
+      *new_height = h;
+      return;
+    }
+  }
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  *new_width = mm::nearest_power(static_cast<GLuint>(width));
+  if (*new_width > max_size) *new_width = max_size;
+  *new_height = mm::nearest_power(static_cast<GLuint>(height));
+  if (*new_height > max_size) *new_height = max_size;
+}
+
+void restore_unpack(const mm::PixelStore& ps) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, ps.unpack_alignment);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, ps.unpack_skip_rows);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, ps.unpack_skip_pixels);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, ps.unpack_row_length);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, ps.unpack_swap_bytes);
+}
+
+// The working-form path (unsigned shorts, GL_UNSIGNED_SHORT to GL): libGLU builds 1D
+// mipmaps and bitmaps this way. Levels user_level.. are made, those in
+// [base_level, max_level] are handed to GL.
+GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLint width, GLint height,
+                          GLint width_pow2, GLint height_pow2, GLenum format, GLenum type, GLint user_level,
+                          GLint base_level, GLint max_level, const void* data) {
+  GLint new_width = width_pow2, new_height = height_pow2;
+  GLint levels = mm::compute_log(static_cast<GLuint>(new_width));
+  if (two_d) {
+    const GLint l = mm::compute_log(static_cast<GLuint>(new_height));
+    if (l > levels) levels = l;
+  }
+  levels += user_level;
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  std::vector<GLushort> image, other;
+  try {
+    image.resize(static_cast<std::size_t>(mm::image_size(width, height, format, GL_UNSIGNED_SHORT)) / 2 + 1);
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
+  GLint image_width = width, image_height = height;
+  mm::fill_image(ps, width, height, format, type, mm::is_index(format), data, image.data());
+  // libGLU scales packed types here as if they had one component (elements_per_group
+  // of the packed type), leaving the rest of each level uninitialized; the working
+  // form holds the format's components, and all of them are scaled.
+  const GLint components = mm::elements_per_group(format, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);  // fill_image has swapped already
+  auto tex_image = [&](GLint level) {
+    if (two_d)
+      glTexImage2D(target, level, internal_format, image_width, image_height, 0, format, GL_UNSIGNED_SHORT,
+                   image.data());
+    else
+      glTexImage1D(target, level, internal_format, image_width, 0, format, GL_UNSIGNED_SHORT, image.data());
+  };
+  for (GLint level = user_level; level <= levels; ++level) {
+    const bool in_range = base_level <= level && level <= max_level;
+    if (image_width != new_width || image_height != new_height) {
+      try {
+        if (other.empty())
+          other.resize(static_cast<std::size_t>(mm::image_size(new_width, new_height, format, GL_UNSIGNED_SHORT)) / 2 +
+                       1);
+      } catch (const std::bad_alloc&) {
+        restore_unpack(ps);
+        return GLU_OUT_OF_MEMORY;
+      }
+      mm::scale_internal(components, image_width, image_height, image.data(), new_width, new_height, other.data());
+      image.swap(other);
+      image_width = new_width;
+      image_height = new_height;
+    }
+    if (in_range) tex_image(level);
+    if (new_width > 1) new_width /= 2;
+    if (two_d && new_height > 1) new_height /= 2;
+  }
+  restore_unpack(ps);
+  return 0;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn,
+                               GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid* dataOut) {
+  if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0) return 0;
+  if (wIn < 0 || hIn < 0 || wOut < 0 || hOut < 0) return GLU_INVALID_VALUE;
+  if (!mm::legal_format(format) || !mm::legal_type(typeIn) || !mm::legal_type(typeOut)) return GLU_INVALID_ENUM;
+  if (!mm::legal_format_for_packed(format, typeIn) || !mm::legal_format_for_packed(format, typeOut))
+    return GLU_INVALID_OPERATION;
+  if (!dataIn || !dataOut) return GLU_INVALID_VALUE;
+  std::vector<GLushort> before, after;
+  try {
+    before.resize(static_cast<std::size_t>(mm::image_size(wIn, hIn, format, GL_UNSIGNED_SHORT)) / 2 + 1);
+    after.resize(static_cast<std::size_t>(mm::image_size(wOut, hOut, format, GL_UNSIGNED_SHORT)) / 2 + 1);
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  mm::fill_image(ps, wIn, hIn, format, typeIn, mm::is_index(format), dataIn, before.data());
+  mm::scale_internal(mm::elements_per_group(format, 0), wIn, hIn, before.data(), wOut, hOut, after.data());
+  mm::empty_image(ps, wOut, hOut, format, typeOut, mm::is_index(format), after.data(), dataOut);
+  return 0;
+}
+
+GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                        GLenum type, GLint level, GLint base, GLint max, const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1) return GLU_INVALID_VALUE;
+  const GLint levels = mm::compute_log(static_cast<GLuint>(width)) + level;
+  if (!legal_levels(level, base, max, levels)) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  return build_levels_ushort(false, target, internalFormat, width, 1, width, 1, format, type, level, base, max, data);
+}
+
+GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
+                                   const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  GLint w, unused;
+  closest_fit(target, width, 1, internalFormat, format, type, &w, &unused);
+  const GLint levels = mm::compute_log(static_cast<GLuint>(w));
+  return build_levels_ushort(false, target, internalFormat, width, 1, w, 1, format, type, 0, 0, levels, data);
+}
+
+}  // extern "C"

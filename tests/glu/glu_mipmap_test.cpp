@@ -1,0 +1,214 @@
+// gluScaleImage and the mipmap builders against Debian's libGLU, on the recording GL
+// of gl_recorder.cpp: the scaled images byte for byte, and every glTexImage call the
+// builders make (target, level, sizes, format, type, the unpack modes in force, and
+// the pixel bytes) together with their glPixelStorei calls. The recorder answers
+// GLU's queries (pixel-store modes, GL_VERSION, proxy textures).
+#include "gl_recorder.hpp"
+
+#include <GL/glu.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+extern "C" {
+GLint mgluScaleImage(GLenum, GLsizei, GLsizei, GLenum, const void*, GLsizei, GLsizei, GLenum, GLvoid*);
+GLint mgluBuild1DMipmaps(GLenum, GLint, GLsizei, GLenum, GLenum, const void*);
+GLint mgluBuild1DMipmapLevels(GLenum, GLint, GLsizei, GLenum, GLenum, GLint, GLint, GLint, const void*);
+}
+
+namespace {
+
+using mgl::glu_test::Recording;
+
+const GLenum kFormats[] = {GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT, GL_RED, GL_GREEN, GL_BLUE,
+                           GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_BGR, GL_BGRA};
+const GLenum kTypes[] = {GL_BITMAP,
+                         GL_BYTE,
+                         GL_UNSIGNED_BYTE,
+                         GL_SHORT,
+                         GL_UNSIGNED_SHORT,
+                         GL_INT,
+                         GL_UNSIGNED_INT,
+                         GL_FLOAT,
+                         GL_UNSIGNED_BYTE_3_3_2,
+                         GL_UNSIGNED_BYTE_2_3_3_REV,
+                         GL_UNSIGNED_SHORT_5_6_5,
+                         GL_UNSIGNED_SHORT_5_6_5_REV,
+                         GL_UNSIGNED_SHORT_4_4_4_4,
+                         GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                         GL_UNSIGNED_SHORT_5_5_5_1,
+                         GL_UNSIGNED_SHORT_1_5_5_5_REV,
+                         GL_UNSIGNED_INT_8_8_8_8,
+                         GL_UNSIGNED_INT_8_8_8_8_REV,
+                         GL_UNSIGNED_INT_10_10_10_2,
+                         GL_UNSIGNED_INT_2_10_10_10_REV};
+
+bool packed3(GLenum t) {
+  return t == GL_UNSIGNED_BYTE_3_3_2 || t == GL_UNSIGNED_BYTE_2_3_3_REV || t == GL_UNSIGNED_SHORT_5_6_5 ||
+         t == GL_UNSIGNED_SHORT_5_6_5_REV;
+}
+bool packed4(GLenum t) { return t >= GL_UNSIGNED_SHORT_4_4_4_4 && !packed3(t) && t != GL_BITMAP && t > GL_FLOAT; }
+bool legal(GLenum f, GLenum t) {
+  if (packed3(t)) return f == GL_RGB;
+  if (packed4(t)) return f == GL_RGBA || f == GL_BGRA;
+  return true;
+}
+
+// Random bytes; floats in [0, 1] (libGLU's float path is for normalized data).
+std::vector<std::uint8_t> random_image(std::size_t bytes, GLenum type, std::mt19937& rng) {
+  std::vector<std::uint8_t> v(bytes + 64);
+  if (type == GL_FLOAT) {
+    std::uniform_real_distribution<float> d(0, 1);
+    for (std::size_t i = 0; i + 4 <= v.size(); i += 4) {
+      const float f = d(rng);
+      std::memcpy(&v[i], &f, 4);
+    }
+  } else {
+    for (auto& b : v) b = static_cast<std::uint8_t>(rng());
+  }
+  return v;
+}
+
+struct Store {
+  int alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0, lsb_first = 0, swap_bytes = 0;
+};
+
+void apply(Recording& r, const Store& u, const Store& p) {
+  r.unpack[0] = u.alignment, r.unpack[1] = u.row_length, r.unpack[2] = u.skip_rows, r.unpack[3] = u.skip_pixels;
+  r.unpack[4] = u.lsb_first, r.unpack[5] = u.swap_bytes;
+  r.pack[0] = p.alignment, r.pack[1] = p.row_length, r.pack[2] = p.skip_rows, r.pack[3] = p.skip_pixels;
+  r.pack[4] = p.lsb_first, r.pack[5] = p.swap_bytes;
+}
+
+}  // namespace
+
+TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type", "[glu][mipmap]") {
+  std::mt19937 rng(7);
+  const std::pair<int, int> sizes[][2] = {{{8, 6}, {4, 3}},   {{5, 7}, {3, 2}},  {{3, 2}, {7, 5}},
+                                          {{16, 1}, {5, 1}},  {{1, 9}, {1, 4}}, {{6, 6}, {6, 6}}};
+  const Store stores[][2] = {{{}, {}},
+                             {{1, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0}},
+                             {{8, 11, 1, 2, 1, 1}, {2, 9, 2, 1, 1, 1}}};
+  int compared = 0;
+  std::size_t bytes_compared = 0;
+  for (GLenum format : kFormats)
+    for (GLenum tin : kTypes)
+      for (GLenum tout : {GL_UNSIGNED_BYTE, GL_FLOAT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_BYTE, GL_UNSIGNED_SHORT,
+                          GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                          GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_BYTE_2_3_3_REV}) {
+        if (!legal(format, tin) || !legal(format, tout)) continue;
+        for (const auto& sz : sizes)
+          for (const auto& st : stores) {
+            const auto [wi, hi] = sz[0];
+            const auto [wo, ho] = sz[1];
+            auto in = random_image(64 * 64 * 16, tin, rng);
+            std::vector<std::uint8_t> a(64 * 64 * 16, 0xA5), b = a;
+            Recording ra, rb;
+            apply(ra, st[0], st[1]);
+            apply(rb, st[0], st[1]);
+            mgl::glu_test::record_into(&ra);
+            const GLint ea = gluScaleImage(format, wi, hi, tin, in.data(), wo, ho, tout, a.data());
+            mgl::glu_test::record_into(&rb);
+            const GLint eb = mgluScaleImage(format, wi, hi, tin, in.data(), wo, ho, tout, b.data());
+            mgl::glu_test::record_into(nullptr);
+            INFO("format " << format << " " << tin << " -> " << tout << " " << wi << "x" << hi << " -> " << wo << "x"
+                           << ho << " alignment " << st[0].alignment);
+            CHECK(ea == eb);
+            std::size_t first = 0;
+            while (first < a.size() && a[first] == b[first]) ++first;
+            INFO("first differing byte " << first);
+            CHECK(a == b);
+            ++compared;
+            bytes_compared += a.size();
+          }
+      }
+  std::printf("gluScaleImage: %d conversions compared\n", compared);
+  CHECK(compared > 2000);
+  // Errors: libGLU's codes, output untouched.
+  std::vector<std::uint8_t> in(256, 1), a(256, 0), b(256, 0);
+  Recording r;
+  mgl::glu_test::record_into(&r);
+  const struct {
+    GLenum f, ti, to;
+    int wi, hi, wo, ho;
+  } bad[] = {{GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, -1, 2, 2, 2},
+             {GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 0, 2, 2, 2},
+             {GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 2, 2, 2, -3},
+             {GL_RGB, GL_DOUBLE, GL_UNSIGNED_BYTE, 2, 2, 2, 2},
+             {GL_INTENSITY, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, 2, 2, 2, 2},
+             {GL_RGBA, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE, 2, 2, 2, 2},
+             {GL_RGB, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT_8_8_8_8, 2, 2, 2, 2}};
+  for (const auto& e : bad) {
+    CHECK(gluScaleImage(e.f, e.wi, e.hi, e.ti, in.data(), e.wo, e.ho, e.to, a.data()) ==
+          mgluScaleImage(e.f, e.wi, e.hi, e.ti, in.data(), e.wo, e.ho, e.to, b.data()));
+  }
+  CHECK(mgluScaleImage(GL_RGB, 2, 2, GL_UNSIGNED_BYTE, nullptr, 2, 2, GL_UNSIGNED_BYTE, b.data()) == GLU_INVALID_VALUE);
+  mgl::glu_test::record_into(nullptr);
+  CHECK(a == b);
+}
+
+TEST_CASE("mipmap: gluBuild1DMipmaps and gluBuild1DMipmapLevels hand GL libGLU's levels", "[glu][mipmap]") {
+  std::mt19937 rng(11);
+  int compared = 0;
+  for (GLenum format : {GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_BGRA, GL_COLOR_INDEX})
+    for (GLenum type : {GL_UNSIGNED_BYTE, GL_FLOAT, GL_SHORT, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_BYTE_3_3_2,
+                        GL_BITMAP, GL_INT})
+      for (int width : {1, 2, 7, 16, 37, 3000}) {
+        if (!legal(format, type)) continue;
+        auto data = random_image(3000 * 16, type, rng);
+        for (int variant = 0; variant < 3; ++variant) {
+          Recording a, b;
+          a.max_texture_size = b.max_texture_size = 1024;
+          if (variant == 2) a.unpack[0] = b.unpack[0] = 1, a.unpack[5] = b.unpack[5] = 1;
+          GLint ea, eb;
+          mgl::glu_test::record_into(&a);
+          if (variant == 1)
+            ea = gluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGBA, width, format, type, 1, 2, 3, data.data());
+          else
+            ea = gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGBA8, width, format, type, data.data());
+          mgl::glu_test::record_into(&b);
+          if (variant == 1)
+            eb = mgluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGBA, width, format, type, 1, 2, 3, data.data());
+          else
+            eb = mgluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGBA8, width, format, type, data.data());
+          mgl::glu_test::record_into(nullptr);
+          INFO("format " << format << " type " << type << " width " << width << " variant " << variant);
+          CHECK(ea == eb);
+          // libGLU's levels after the first are undefined for packed types (it scales
+          // them as one component and leaves the rest uninitialized): compare up to
+          // the first glTexImage1D, and the number of calls.
+          if (packed3(type) || packed4(type)) {
+            CHECK(a.calls.size() == b.calls.size());
+            for (auto* r : {&a, &b}) {
+              std::size_t n = 0;
+              while (n < r->calls.size() && std::strcmp(r->calls[n].name, "TexImage1D") != 0) ++n;
+              if (n < r->calls.size()) r->calls.resize(variant == 1 ? n : n + 1);  // variant 1 starts at level 2
+            }
+          }
+          std::string why;
+          CHECK(mgl::glu_test::first_difference(a.calls, b.calls, why) == a.calls.size());
+          INFO(why);
+          CHECK(why.empty());
+          ++compared;
+        }
+      }
+  std::printf("gluBuild1DMipmaps: %d builds compared\n", compared);
+  // Errors: bad enums, sizes, levels.
+  std::vector<std::uint8_t> d(64, 3);
+  CHECK(gluBuild1DMipmaps(GL_TEXTURE_1D, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
+        mgluBuild1DMipmaps(GL_TEXTURE_1D, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()));
+  CHECK(gluBuild1DMipmaps(GL_TEXTURE_1D, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, d.data()) ==
+        mgluBuild1DMipmaps(GL_TEXTURE_1D, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, d.data()));
+  CHECK(gluBuild1DMipmaps(GL_TEXTURE_1D, 4, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, d.data()) ==
+        mgluBuild1DMipmaps(GL_TEXTURE_1D, 4, 4, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, d.data()));
+  CHECK(gluBuild1DMipmapLevels(GL_TEXTURE_1D, 4, 8, GL_RGB, GL_UNSIGNED_BYTE, 0, 2, 9, d.data()) ==
+        mgluBuild1DMipmapLevels(GL_TEXTURE_1D, 4, 8, GL_RGB, GL_UNSIGNED_BYTE, 0, 2, 9, d.data()));
+  CHECK(gluBuild1DMipmapLevels(GL_TEXTURE_1D, 4, 8, GL_RGB, GL_UNSIGNED_BYTE, 2, 1, 2, d.data()) ==
+        mgluBuild1DMipmapLevels(GL_TEXTURE_1D, 4, 8, GL_RGB, GL_UNSIGNED_BYTE, 2, 1, 2, d.data()));
+}
