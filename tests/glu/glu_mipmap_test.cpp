@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -97,8 +98,10 @@ TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type"
                              {{8, 11, 1, 2, 1, 1}, {2, 9, 2, 1, 1, 1}}};
   int compared = 0;
   std::size_t bytes_compared = 0;
-  for (GLenum format : kFormats)
-    for (GLenum tin : kTypes)
+  std::vector<std::uint8_t> a(4096), b(4096);
+  for (GLenum tin : kTypes) {
+    const auto in = random_image(4096, tin, rng);
+    for (GLenum format : kFormats)
       for (GLenum tout : {GL_UNSIGNED_BYTE, GL_FLOAT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_BYTE, GL_UNSIGNED_SHORT,
                           GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_4_4_4_4_REV,
                           GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_BYTE_2_3_3_REV}) {
@@ -107,8 +110,8 @@ TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type"
           for (const auto& st : stores) {
             const auto [wi, hi] = sz[0];
             const auto [wo, ho] = sz[1];
-            auto in = random_image(64 * 64 * 16, tin, rng);
-            std::vector<std::uint8_t> a(64 * 64 * 16, 0xA5), b = a;
+            std::fill(a.begin(), a.end(), 0xA5);
+            std::fill(b.begin(), b.end(), 0xA5);
             Recording ra, rb;
             apply(ra, st[0], st[1]);
             apply(rb, st[0], st[1]);
@@ -128,10 +131,12 @@ TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type"
             bytes_compared += a.size();
           }
       }
+  }
   std::printf("gluScaleImage: %d conversions compared\n", compared);
   CHECK(compared > 2000);
   // Errors: libGLU's codes, output untouched.
-  std::vector<std::uint8_t> in(256, 1), a(256, 0), b(256, 0);
+  std::vector<std::uint8_t> in(256, 1);
+  a.assign(256, 0), b.assign(256, 0);
   Recording r;
   mgl::glu_test::record_into(&r);
   const struct {
@@ -156,12 +161,14 @@ TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type"
 TEST_CASE("mipmap: gluBuild1DMipmaps and gluBuild1DMipmapLevels hand GL libGLU's levels", "[glu][mipmap]") {
   std::mt19937 rng(11);
   int compared = 0;
+  const auto bytes = random_image(3000 * 16, GL_UNSIGNED_BYTE, rng);
+  const auto floats = random_image(3000 * 16, GL_FLOAT, rng);
   for (GLenum format : {GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_BGRA, GL_COLOR_INDEX})
     for (GLenum type : {GL_UNSIGNED_BYTE, GL_FLOAT, GL_SHORT, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_BYTE_3_3_2,
                         GL_BITMAP, GL_INT})
       for (int width : {1, 2, 7, 16, 37, 3000}) {
         if (!legal(format, type)) continue;
-        auto data = random_image(3000 * 16, type, rng);
+        const auto& data = type == GL_FLOAT ? floats : bytes;
         for (int variant = 0; variant < 3; ++variant) {
           Recording a, b;
           a.max_texture_size = b.max_texture_size = 1024;
