@@ -39,9 +39,10 @@ void record_matrix(const char* name, bool mgl, const float* m) {
   g_recording->calls.push_back(std::move(c));
 }
 
-// Bytes a glTexImage call reads: whole rows at the current unpack alignment and row
-// length, for the formats and types GLU hands over.
-std::size_t image_bytes(int w, int h, int d, unsigned format, unsigned type) {
+// The bytes a glTexImage call uses: each row's pixels (not its padding), rows at
+// the current unpack alignment and row length, for the formats and types GLU hands
+// over.
+std::vector<std::uint8_t> image_bytes(const std::uint8_t* p, int w, int h, int d, unsigned format, unsigned type) {
   int components = 1;
   switch (format) {
     case 0x1907: case 0x80E0: components = 3; break;  // RGB, BGR
@@ -60,10 +61,13 @@ std::size_t image_bytes(int w, int h, int d, unsigned format, unsigned type) {
   }
   const int* u = g_recording->unpack;
   const int groups = u[1] > 0 ? u[1] : w;
+  const std::size_t used = static_cast<std::size_t>(w) * components * size;
   std::size_t row = static_cast<std::size_t>(groups) * components * size;
   const std::size_t align = static_cast<std::size_t>(u[0] > 0 ? u[0] : 1);
   row = (row + align - 1) / align * align;
-  return row * static_cast<std::size_t>(h) * static_cast<std::size_t>(d);
+  std::vector<std::uint8_t> out;
+  for (int r = 0; r < h * d; ++r) out.insert(out.end(), p + r * row, p + r * row + used);
+  return out;
 }
 
 void record_tex_image(const char* name, bool mgl, unsigned target, int level, int internal, int w, int h, int d,
@@ -80,8 +84,7 @@ void record_tex_image(const char* name, bool mgl, unsigned target, int level, in
   for (int i = 0; i < 4; ++i) c.args.push_back(bits(g_recording->unpack[i]));
   c.args.push_back(bits(g_recording->unpack[5]));
   if (pixels && !proxy) {
-    const auto* p = static_cast<const std::uint8_t*>(pixels);
-    c.data.assign(p, p + image_bytes(w, h, d, format, type));
+    c.data = image_bytes(static_cast<const std::uint8_t*>(pixels), w, h, d, format, type);
   }
   g_recording->calls.push_back(std::move(c));
 }

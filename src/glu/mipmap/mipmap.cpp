@@ -5,8 +5,10 @@
 #include <GL/glu.h>
 
 #include "pixels.hpp"
+#include "ubyte2d.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <vector>
 
@@ -145,9 +147,145 @@ GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLin
   return 0;
 }
 
+// gluBuild2DMipmapLevels for GL_UNSIGNED_BYTE, libGLU's way: the user's image itself
+// at the first level if it is already of the power-of-two size (else scaled to it
+// by the box filter, in bytes), then each level halved from the one before, rows
+// re-padded to the unpack alignment where halving unaligned them.
+GLint build_2d_ubyte(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
+                     GLint height_pow2, GLenum format, GLint user_level, GLint base_level, GLint max_level,
+                     const void* data) {
+  const GLenum type = GL_UNSIGNED_BYTE;
+  GLint new_width = width_pow2, new_height = height_pow2;
+  GLint levels = mm::compute_log(static_cast<GLuint>(new_width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(new_height)); l > levels) levels = l;
+  levels += user_level;
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  const GLint components = mm::elements_per_group(format, type);
+  const GLint groups_per_line = ps.unpack_row_length > 0 ? ps.unpack_row_length : width;
+  const GLint element_size = 1;
+  const GLint group_size = element_size * components;
+  GLint rowsize = groups_per_line * group_size;
+  if (const GLint padding = rowsize % ps.unpack_alignment) rowsize += ps.unpack_alignment - padding;
+  const GLubyte* users_image =
+      static_cast<const GLubyte*>(data) + ps.unpack_skip_rows * rowsize + ps.unpack_skip_pixels * group_size;
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
+  auto bytes_for = [&](GLint w, GLint h) {
+    return static_cast<std::size_t>(mm::image_size(w < 1 ? 1 : w, h < 1 ? 1 : h, format, type));
+  };
+  std::vector<GLubyte> src, dst;
+  GLint level = user_level;
+  try {
+    if (width == new_width && height == new_height) {
+      if (in_range(level)) {
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, ps.unpack_row_length);
+        glTexImage2D(target, level, internal_format, width, height, 0, format, type, users_image);
+      }
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+      if (levels == 0) {
+        restore_unpack(ps);
+        return 0;
+      }
+      src.resize(bytes_for(new_width / 2, new_height / 2));
+      mm::halve_image_ubyte(components, static_cast<GLuint>(width), static_cast<GLuint>(height), users_image,
+                            src.data(), element_size, rowsize, group_size);
+      new_width = width / 2 < 1 ? 1 : width / 2;
+      new_height = height / 2 < 1 ? 1 : height / 2;
+      rowsize = new_width * group_size;
+      dst.resize(bytes_for(new_width / 2, new_height / 2));
+      level = user_level + 1;
+    } else {
+      src.resize(bytes_for(new_width, new_height));
+      mm::scale_internal_ubyte(components, width, height, users_image, new_width, new_height, src.data(),
+                               element_size, rowsize, group_size);
+      rowsize = new_width * group_size;
+      if (levels != 0) dst.resize(bytes_for(new_width / 2, new_height / 2));
+    }
+  } catch (const std::bad_alloc&) {
+    restore_unpack(ps);
+    return GLU_OUT_OF_MEMORY;
+  }
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+  // As libGLU: this level goes to GL at the user's unpack alignment, unpadded.
+  if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, src.data());
+  for (++level; level <= levels; ++level) {
+    mm::halve_image_ubyte(components, static_cast<GLuint>(new_width), static_cast<GLuint>(new_height), src.data(),
+                          dst.data(), element_size, rowsize, group_size);
+    src.swap(dst);
+    if (new_width > 1) new_width /= 2, rowsize /= 2;
+    if (new_height > 1) new_height /= 2;
+    const int row_pad = rowsize % ps.unpack_alignment;
+    if (row_pad == 0) {
+      if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, src.data());
+    } else {
+      const int padded = rowsize + ps.unpack_alignment - row_pad;
+      std::vector<GLubyte> copy;
+      try {
+        copy.assign(static_cast<std::size_t>(padded) * static_cast<std::size_t>(new_height), 0);
+      } catch (const std::bad_alloc&) {
+        restore_unpack(ps);
+        return GLU_OUT_OF_MEMORY;
+      }
+      for (int r = 0; r < new_height; ++r)
+        std::memcpy(copy.data() + r * padded, src.data() + r * rowsize, static_cast<std::size_t>(rowsize));
+      if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, copy.data());
+    }
+  }
+  restore_unpack(ps);
+  return 0;
+}
+
+// gluBuild2DMipmapLevels' core: bytes as libGLU's; bitmaps through the working form
+// as libGLU (which then ignores the level arguments); the other types through the
+// working form too, handed to GL as GL_UNSIGNED_SHORT: correct mipmaps, but not
+// libGLU's bytes, which come from a halving and filter per type (not written yet).
+GLint build_2d_core(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
+                    GLint height_pow2, GLenum format, GLenum type, GLint user_level, GLint base_level, GLint max_level,
+                    const void* data) {
+  if (type == GL_UNSIGNED_BYTE)
+    return build_2d_ubyte(target, internal_format, width, height, width_pow2, height_pow2, format, user_level,
+                          base_level, max_level, data);
+  if (type == GL_BITMAP) {
+    GLint w, h;
+    closest_fit(target, width, height, internal_format, format, type, &w, &h);
+    GLint levels = mm::compute_log(static_cast<GLuint>(w));
+    if (const GLint l = mm::compute_log(static_cast<GLuint>(h)); l > levels) levels = l;
+    return build_levels_ushort(true, target, internal_format, width, height, w, h, format, type, 0, 0, levels, data);
+  }
+  return build_levels_ushort(true, target, internal_format, width, height, width_pow2, height_pow2, format, type,
+                             user_level, base_level, max_level, data);
+}
+
 }  // namespace
 
 extern "C" {
+
+GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                        GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                        const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1) return GLU_INVALID_VALUE;
+  GLint levels = mm::compute_log(static_cast<GLuint>(width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
+  levels += level;
+  if (!legal_levels(level, base, max, levels)) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  return build_2d_core(target, internalFormat, width, height, width, height, format, type, level, base, max, data);
+}
+
+GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                   GLenum format, GLenum type, const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  GLint w, h;
+  closest_fit(target, width, height, internalFormat, format, type, &w, &h);
+  GLint levels = mm::compute_log(static_cast<GLuint>(w));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(h)); l > levels) levels = l;
+  return build_2d_core(target, internalFormat, width, height, w, h, format, type, 0, 0, levels, data);
+}
 
 GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn,
                                GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid* dataOut) {
