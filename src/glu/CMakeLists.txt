@@ -15,7 +15,8 @@ add_library(minigl_glu_objects OBJECT
   tess/tess.cpp
   mipmap/pixels.cpp
   mipmap/ubyte2d.cpp
-  mipmap/mipmap.cpp)
+  mipmap/mipmap.cpp
+  nurbs.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 
