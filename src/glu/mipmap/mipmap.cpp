@@ -331,3 +331,39 @@ GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei 
 }
 
 }  // extern "C"
+
+// gluBuild3DMipmaps/Levels: arguments are checked as libGLU checks them; building
+// the levels is not written yet (libGLU's 3D path halves and filters per type), so a
+// valid call hands GL nothing and returns GLU_INVALID_OPERATION rather than
+// pretending. Not done.
+namespace {
+
+GLint check_3d(GLenum format, GLenum type, GLsizei width, GLsizei height, GLsizei depth) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1 || depth < 1) return GLU_INVALID_VALUE;
+  if (type == GL_BITMAP) return GLU_INVALID_ENUM;
+  return 0;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
+                                        GLsizei depth, GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                        const void* /*data*/) {
+  if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
+  GLint levels = mm::compute_log(static_cast<GLuint>(width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(depth)); l > levels) levels = l;
+  if (!legal_levels(level, base, max, levels + level)) return GLU_INVALID_VALUE;
+  return GLU_INVALID_OPERATION;
+}
+
+GLint GLAPIENTRY gluBuild3DMipmaps(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
+                                   GLsizei depth, GLenum format, GLenum type, const void* /*data*/) {
+  if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
+  return GLU_INVALID_OPERATION;
+}
+
+}  // extern "C"
