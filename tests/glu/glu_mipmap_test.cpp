@@ -156,6 +156,10 @@ TEST_CASE("mipmap: gluScaleImage gives libGLU's bytes for every format and type"
           mgluScaleImage(e.f, e.wi, e.hi, e.ti, in.data(), e.wo, e.ho, e.to, b.data()));
   }
   CHECK(mgluScaleImage(GL_RGB, 2, 2, GL_UNSIGNED_BYTE, nullptr, 2, 2, GL_UNSIGNED_BYTE, b.data()) == GLU_INVALID_VALUE);
+  // A size whose working image would overflow libGLU's int arithmetic: refused, no
+  // write through a wrapped-around size.
+  CHECK(mgluScaleImage(GL_RGBA, 70000, 70000, GL_UNSIGNED_BYTE, in.data(), 2, 2, GL_UNSIGNED_BYTE, b.data()) ==
+        GLU_OUT_OF_MEMORY);
   mgl::glu_test::record_into(nullptr);
   CHECK(a == b);
 }

@@ -535,3 +535,35 @@ TEST_CASE("tess: errors and properties as libGLU reports them", "[glu][tess][err
   CHECK(errors == std::vector<GLenum>{GLU_INVALID_VALUE, GLU_INVALID_VALUE, GLU_INVALID_VALUE,
                                       GLU_TESS_COORD_TOO_LARGE, GLU_INVALID_VALUE});
 }
+
+TEST_CASE("tess: hostile input never crashes or hangs miniGL's tessellator", "[glu][tess][robustness]") {
+  // Huge, tiny, infinite, NaN and repeated coordinates, empty contours, very many
+  // contours: only miniGL's tessellator (libGLU may not survive all of them).
+  std::mt19937 rng(99);
+  const double specials[] = {0.0, -0.0, 1e-300, -1e-300, 1e150, -1e150, 1e200, std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), 1.0,
+                             1.0 + 1e-15, 0.5, 3.0};
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(std::size(specials)) - 1);
+  int runs = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Contour> contours;
+    const int ncontours = 1 + trial % 4;
+    for (int c = 0; c < ncontours; ++c) {
+      Contour ct;
+      const int n = trial % 7 == 0 ? 0 : 1 + static_cast<int>(rng() % 8);
+      for (int i = 0; i < n; ++i) ct.push_back({specials[pick(rng)], specials[pick(rng)], trial % 2 ? specials[pick(rng)] : 0});
+      contours.push_back(ct);
+    }
+    Options o;
+    o.winding = kRules[trial % 5];
+    o.boundary_only = trial % 3 == 0;
+    o.edge_flags = trial % 5 == 1;
+    o.combine = trial % 4 != 3;
+    const Record r = run(OurApi{}, contours, o);
+    // Whatever came out is well formed: every vertex is one we gave or combined.
+    for (const auto& [type, ids] : r.prims)
+      for (int id : ids) CHECK((id >= 0 && id < static_cast<int>(r.points.size())));
+    ++runs;
+  }
+  CHECK(runs == 300);
+}

@@ -77,6 +77,17 @@ void closest_fit(GLenum target, GLint width, GLint height, GLint internal_format
   if (*new_height > max_size) *new_height = max_size;
 }
 
+// Unsigned shorts in a working image, computed without overflow; sizes whose bytes
+// would not fit an int (libGLU's image_size) throw bad_alloc, reported as
+// GLU_OUT_OF_MEMORY instead of wrapping to a small buffer.
+std::size_t working_elements(GLint width, GLint height, GLenum format) {
+  const unsigned long long n = static_cast<unsigned long long>(width < 1 ? 1 : width) *
+                               static_cast<unsigned long long>(height < 1 ? 1 : height) *
+                               static_cast<unsigned long long>(mm::elements_per_group(format, 0));
+  if (n * 2 > 0x7fffffffULL) throw std::bad_alloc();
+  return static_cast<std::size_t>(n) + 1;
+}
+
 void restore_unpack(const mm::PixelStore& ps) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, ps.unpack_alignment);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, ps.unpack_skip_rows);
@@ -101,7 +112,7 @@ GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLin
   const mm::PixelStore ps = mm::retrieve_store_modes(false);
   std::vector<GLushort> image, other;
   try {
-    image.resize(static_cast<std::size_t>(mm::image_size(width, height, format, GL_UNSIGNED_SHORT)) / 2 + 1);
+    image.resize(working_elements(width, height, format));
   } catch (const std::bad_alloc&) {
     return GLU_OUT_OF_MEMORY;
   }
@@ -128,8 +139,7 @@ GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLin
     if (image_width != new_width || image_height != new_height) {
       try {
         if (other.empty())
-          other.resize(static_cast<std::size_t>(mm::image_size(new_width, new_height, format, GL_UNSIGNED_SHORT)) / 2 +
-                       1);
+          other.resize(working_elements(new_width, new_height, format));
       } catch (const std::bad_alloc&) {
         restore_unpack(ps);
         return GLU_OUT_OF_MEMORY;
@@ -172,9 +182,7 @@ GLint build_2d_ubyte(GLenum target, GLint internal_format, GLint width, GLint he
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
-  auto bytes_for = [&](GLint w, GLint h) {
-    return static_cast<std::size_t>(mm::image_size(w < 1 ? 1 : w, h < 1 ? 1 : h, format, type));
-  };
+  auto bytes_for = [&](GLint w, GLint h) { return working_elements(w, h, format) * 2; };  // >= the bytes
   std::vector<GLubyte> src, dst;
   GLint level = user_level;
   try {
@@ -297,8 +305,8 @@ GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum t
   if (!dataIn || !dataOut) return GLU_INVALID_VALUE;
   std::vector<GLushort> before, after;
   try {
-    before.resize(static_cast<std::size_t>(mm::image_size(wIn, hIn, format, GL_UNSIGNED_SHORT)) / 2 + 1);
-    after.resize(static_cast<std::size_t>(mm::image_size(wOut, hOut, format, GL_UNSIGNED_SHORT)) / 2 + 1);
+    before.resize(working_elements(wIn, hIn, format));
+    after.resize(working_elements(wOut, hOut, format));
   } catch (const std::bad_alloc&) {
     return GLU_OUT_OF_MEMORY;
   }
