@@ -161,3 +161,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/miniglConfig.cmake ${CMAKE_CURRENT_BIN
         DESTINATION ${MINIGL_CMAKE_INSTALL_DIR})
 configure_file(${PROJECT_SOURCE_DIR}/cmake/minigl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/minigl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# GLU 1.3 on top of the library (src/glu).
+add_subdirectory(glu)

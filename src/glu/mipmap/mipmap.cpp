@@ -1,0 +1,377 @@
+// gluScaleImage and the mipmap builders (GLU 1.3 §§ 3.1, 3.2), with libGLU's
+// arithmetic (pixels.hpp), so that the images they hand to glTexImage are libGLU's
+// byte for byte.
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#include "pixels.hpp"
+#include "ubyte2d.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <vector>
+
+namespace mm = mgl::glu::mipmap;
+
+namespace {
+
+GLint check_mipmap_args(GLenum format, GLenum type) {
+  if (!mm::legal_format(format) || !mm::legal_type(type)) return GLU_INVALID_ENUM;
+  if (format == GL_STENCIL_INDEX) return GLU_INVALID_ENUM;
+  if (!mm::legal_format_for_packed(format, type)) return GLU_INVALID_OPERATION;
+  return 0;
+}
+
+bool legal_levels(GLint user_level, GLint base_level, GLint max_level, GLint total_levels) {
+  return !(base_level < 0 || base_level < user_level || max_level < base_level || total_levels < max_level);
+}
+
+// The largest power-of-two size not above the given one (libGLU's rounding) whose
+// level 1 and below fit, asked of GL through the proxy texture; without one, the
+// rounded size clamped to GL_MAX_TEXTURE_SIZE.
+void closest_fit(GLenum target, GLint width, GLint height, GLint internal_format, GLenum format, GLenum type,
+                 GLint* new_width, GLint* new_height) {
+  const GLubyte* version = glGetString(GL_VERSION);
+  if (version && std::strtod(reinterpret_cast<const char*>(version), nullptr) >= 1.1) {
+    GLint w = mm::nearest_power(static_cast<GLuint>(width));
+    GLint h = mm::nearest_power(static_cast<GLuint>(height));
+    GLint proxy_width;
+    bool fits = true;
+    do {
+      const GLint w1 = w > 1 ? w >> 1 : w;
+      const GLint h1 = h > 1 ? h >> 1 : h;
+      GLenum proxy;
+      if (target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D) {
+        proxy = GL_PROXY_TEXTURE_2D;
+        glTexImage2D(proxy, 1, internal_format, w1, h1, 0, format, type, nullptr);
+      } else if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+        proxy = GL_PROXY_TEXTURE_CUBE_MAP;
+        glTexImage2D(proxy, 1, internal_format, w1, h1, 0, format, type, nullptr);
+      } else {
+        proxy = GL_PROXY_TEXTURE_1D;
+        glTexImage1D(proxy, 1, internal_format, w1, 0, format, type, nullptr);
+      }
+      proxy_width = 0;
+      glGetTexLevelParameteriv(proxy, 1, GL_TEXTURE_WIDTH, &proxy_width);
+      if (proxy_width == 0) {
+        if (w == 1 && h == 1) {
+          fits = false;  // not even 1x1: ask for the maximum size instead
+          break;
+        }
+        w = w1;
+        h = h1;
+      }
+    } while (proxy_width == 0);
+    if (fits) {
+      *new_width = w;
+      *new_height = h;
+      return;
+    }
+  }
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  *new_width = mm::nearest_power(static_cast<GLuint>(width));
+  if (*new_width > max_size) *new_width = max_size;
+  *new_height = mm::nearest_power(static_cast<GLuint>(height));
+  if (*new_height > max_size) *new_height = max_size;
+}
+
+// Unsigned shorts in a working image, computed without overflow; sizes whose bytes
+// would not fit an int (libGLU's image_size) throw bad_alloc, reported as
+// GLU_OUT_OF_MEMORY instead of wrapping to a small buffer.
+std::size_t working_elements(GLint width, GLint height, GLenum format) {
+  const unsigned long long n = static_cast<unsigned long long>(width < 1 ? 1 : width) *
+                               static_cast<unsigned long long>(height < 1 ? 1 : height) *
+                               static_cast<unsigned long long>(mm::elements_per_group(format, 0));
+  if (n * 2 > 0x7fffffffULL) throw std::bad_alloc();
+  return static_cast<std::size_t>(n) + 1;
+}
+
+void restore_unpack(const mm::PixelStore& ps) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, ps.unpack_alignment);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, ps.unpack_skip_rows);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, ps.unpack_skip_pixels);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, ps.unpack_row_length);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, ps.unpack_swap_bytes);
+}
+
+// The working-form path (unsigned shorts, GL_UNSIGNED_SHORT to GL): libGLU builds 1D
+// mipmaps and bitmaps this way. Levels user_level.. are made, those in
+// [base_level, max_level] are handed to GL.
+GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLint width, GLint height,
+                          GLint width_pow2, GLint height_pow2, GLenum format, GLenum type, GLint user_level,
+                          GLint base_level, GLint max_level, const void* data) {
+  GLint new_width = width_pow2, new_height = height_pow2;
+  GLint levels = mm::compute_log(static_cast<GLuint>(new_width));
+  if (two_d) {
+    const GLint l = mm::compute_log(static_cast<GLuint>(new_height));
+    if (l > levels) levels = l;
+  }
+  levels += user_level;
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  std::vector<GLushort> image, other;
+  try {
+    image.resize(working_elements(width, height, format));
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
+  GLint image_width = width, image_height = height;
+  mm::fill_image(ps, width, height, format, type, mm::is_index(format), data, image.data());
+  // libGLU scales packed types here as if they had one component (elements_per_group
+  // of the packed type), leaving the rest of each level uninitialized; the working
+  // form holds the format's components, and all of them are scaled.
+  const GLint components = mm::elements_per_group(format, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);  // fill_image has swapped already
+  auto tex_image = [&](GLint level) {
+    if (two_d)
+      glTexImage2D(target, level, internal_format, image_width, image_height, 0, format, GL_UNSIGNED_SHORT,
+                   image.data());
+    else
+      glTexImage1D(target, level, internal_format, image_width, 0, format, GL_UNSIGNED_SHORT, image.data());
+  };
+  for (GLint level = user_level; level <= levels; ++level) {
+    const bool in_range = base_level <= level && level <= max_level;
+    if (image_width != new_width || image_height != new_height) {
+      try {
+        if (other.empty())
+          other.resize(working_elements(new_width, new_height, format));
+      } catch (const std::bad_alloc&) {
+        restore_unpack(ps);
+        return GLU_OUT_OF_MEMORY;
+      }
+      mm::scale_internal(components, image_width, image_height, image.data(), new_width, new_height, other.data());
+      image.swap(other);
+      image_width = new_width;
+      image_height = new_height;
+    }
+    if (in_range) tex_image(level);
+    if (new_width > 1) new_width /= 2;
+    if (two_d && new_height > 1) new_height /= 2;
+  }
+  restore_unpack(ps);
+  return 0;
+}
+
+// gluBuild2DMipmapLevels for GL_UNSIGNED_BYTE, libGLU's way: the user's image itself
+// at the first level if it is already of the power-of-two size (else scaled to it
+// by the box filter, in bytes), then each level halved from the one before, rows
+// re-padded to the unpack alignment where halving unaligned them.
+GLint build_2d_ubyte(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
+                     GLint height_pow2, GLenum format, GLint user_level, GLint base_level, GLint max_level,
+                     const void* data) {
+  const GLenum type = GL_UNSIGNED_BYTE;
+  GLint new_width = width_pow2, new_height = height_pow2;
+  GLint levels = mm::compute_log(static_cast<GLuint>(new_width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(new_height)); l > levels) levels = l;
+  levels += user_level;
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  const GLint components = mm::elements_per_group(format, type);
+  const GLint groups_per_line = ps.unpack_row_length > 0 ? ps.unpack_row_length : width;
+  const GLint element_size = 1;
+  const GLint group_size = element_size * components;
+  GLint rowsize = groups_per_line * group_size;
+  if (const GLint padding = rowsize % ps.unpack_alignment) rowsize += ps.unpack_alignment - padding;
+  const GLubyte* users_image =
+      static_cast<const GLubyte*>(data) + ps.unpack_skip_rows * rowsize + ps.unpack_skip_pixels * group_size;
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
+  auto bytes_for = [&](GLint w, GLint h) { return working_elements(w, h, format) * 2; };  // >= the bytes
+  std::vector<GLubyte> src, dst;
+  GLint level = user_level;
+  try {
+    if (width == new_width && height == new_height) {
+      if (in_range(level)) {
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, ps.unpack_row_length);
+        glTexImage2D(target, level, internal_format, width, height, 0, format, type, users_image);
+      }
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+      if (levels == 0) {
+        restore_unpack(ps);
+        return 0;
+      }
+      src.resize(bytes_for(new_width / 2, new_height / 2));
+      mm::halve_image_ubyte(components, static_cast<GLuint>(width), static_cast<GLuint>(height), users_image,
+                            src.data(), element_size, rowsize, group_size);
+      new_width = width / 2 < 1 ? 1 : width / 2;
+      new_height = height / 2 < 1 ? 1 : height / 2;
+      rowsize = new_width * group_size;
+      dst.resize(bytes_for(new_width / 2, new_height / 2));
+      level = user_level + 1;
+    } else {
+      src.resize(bytes_for(new_width, new_height));
+      mm::scale_internal_ubyte(components, width, height, users_image, new_width, new_height, src.data(),
+                               element_size, rowsize, group_size);
+      rowsize = new_width * group_size;
+      if (levels != 0) dst.resize(bytes_for(new_width / 2, new_height / 2));
+    }
+  } catch (const std::bad_alloc&) {
+    restore_unpack(ps);
+    return GLU_OUT_OF_MEMORY;
+  }
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+  // As libGLU: this level goes to GL at the user's unpack alignment, unpadded.
+  if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, src.data());
+  for (++level; level <= levels; ++level) {
+    mm::halve_image_ubyte(components, static_cast<GLuint>(new_width), static_cast<GLuint>(new_height), src.data(),
+                          dst.data(), element_size, rowsize, group_size);
+    src.swap(dst);
+    if (new_width > 1) new_width /= 2, rowsize /= 2;
+    if (new_height > 1) new_height /= 2;
+    const int row_pad = rowsize % ps.unpack_alignment;
+    if (row_pad == 0) {
+      if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, src.data());
+    } else {
+      const int padded = rowsize + ps.unpack_alignment - row_pad;
+      std::vector<GLubyte> copy;
+      try {
+        copy.assign(static_cast<std::size_t>(padded) * static_cast<std::size_t>(new_height), 0);
+      } catch (const std::bad_alloc&) {
+        restore_unpack(ps);
+        return GLU_OUT_OF_MEMORY;
+      }
+      for (int r = 0; r < new_height; ++r)
+        std::memcpy(copy.data() + r * padded, src.data() + r * rowsize, static_cast<std::size_t>(rowsize));
+      if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, copy.data());
+    }
+  }
+  restore_unpack(ps);
+  return 0;
+}
+
+// gluBuild2DMipmapLevels' core: bytes as libGLU's; bitmaps through the working form
+// as libGLU (which then ignores the level arguments); the other types through the
+// working form too, handed to GL as GL_UNSIGNED_SHORT: correct mipmaps, but not
+// libGLU's bytes, which come from a halving and filter per type (not written yet).
+GLint build_2d_core(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
+                    GLint height_pow2, GLenum format, GLenum type, GLint user_level, GLint base_level, GLint max_level,
+                    const void* data) {
+  if (type == GL_UNSIGNED_BYTE)
+    return build_2d_ubyte(target, internal_format, width, height, width_pow2, height_pow2, format, user_level,
+                          base_level, max_level, data);
+  if (type == GL_BITMAP) {
+    GLint w, h;
+    closest_fit(target, width, height, internal_format, format, type, &w, &h);
+    GLint levels = mm::compute_log(static_cast<GLuint>(w));
+    if (const GLint l = mm::compute_log(static_cast<GLuint>(h)); l > levels) levels = l;
+    return build_levels_ushort(true, target, internal_format, width, height, w, h, format, type, 0, 0, levels, data);
+  }
+  return build_levels_ushort(true, target, internal_format, width, height, width_pow2, height_pow2, format, type,
+                             user_level, base_level, max_level, data);
+}
+
+}  // namespace
+
+extern "C" {
+
+GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                        GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                        const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1) return GLU_INVALID_VALUE;
+  GLint levels = mm::compute_log(static_cast<GLuint>(width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
+  levels += level;
+  if (!legal_levels(level, base, max, levels)) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  return build_2d_core(target, internalFormat, width, height, width, height, format, type, level, base, max, data);
+}
+
+GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                   GLenum format, GLenum type, const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  GLint w, h;
+  closest_fit(target, width, height, internalFormat, format, type, &w, &h);
+  GLint levels = mm::compute_log(static_cast<GLuint>(w));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(h)); l > levels) levels = l;
+  return build_2d_core(target, internalFormat, width, height, w, h, format, type, 0, 0, levels, data);
+}
+
+GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn, const void* dataIn,
+                               GLsizei wOut, GLsizei hOut, GLenum typeOut, GLvoid* dataOut) {
+  if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0) return 0;
+  if (wIn < 0 || hIn < 0 || wOut < 0 || hOut < 0) return GLU_INVALID_VALUE;
+  if (!mm::legal_format(format) || !mm::legal_type(typeIn) || !mm::legal_type(typeOut)) return GLU_INVALID_ENUM;
+  if (!mm::legal_format_for_packed(format, typeIn) || !mm::legal_format_for_packed(format, typeOut))
+    return GLU_INVALID_OPERATION;
+  if (!dataIn || !dataOut) return GLU_INVALID_VALUE;
+  std::vector<GLushort> before, after;
+  try {
+    before.resize(working_elements(wIn, hIn, format));
+    after.resize(working_elements(wOut, hOut, format));
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
+  const mm::PixelStore ps = mm::retrieve_store_modes(false);
+  mm::fill_image(ps, wIn, hIn, format, typeIn, mm::is_index(format), dataIn, before.data());
+  mm::scale_internal(mm::elements_per_group(format, 0), wIn, hIn, before.data(), wOut, hOut, after.data());
+  mm::empty_image(ps, wOut, hOut, format, typeOut, mm::is_index(format), after.data(), dataOut);
+  return 0;
+}
+
+GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                        GLenum type, GLint level, GLint base, GLint max, const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1) return GLU_INVALID_VALUE;
+  const GLint levels = mm::compute_log(static_cast<GLuint>(width)) + level;
+  if (!legal_levels(level, base, max, levels)) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  return build_levels_ushort(false, target, internalFormat, width, 1, width, 1, format, type, level, base, max, data);
+}
+
+GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
+                                   const void* data) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  GLint w, unused;
+  closest_fit(target, width, 1, internalFormat, format, type, &w, &unused);
+  const GLint levels = mm::compute_log(static_cast<GLuint>(w));
+  return build_levels_ushort(false, target, internalFormat, width, 1, w, 1, format, type, 0, 0, levels, data);
+}
+
+}  // extern "C"
+
+// gluBuild3DMipmaps/Levels: arguments are checked as libGLU checks them; building
+// the levels is not written yet (libGLU's 3D path halves and filters per type), so a
+// valid call hands GL nothing and returns GLU_INVALID_OPERATION rather than
+// pretending. Not done.
+namespace {
+
+GLint check_3d(GLenum format, GLenum type, GLsizei width, GLsizei height, GLsizei depth) {
+  if (const GLint rc = check_mipmap_args(format, type)) return rc;
+  if (width < 1 || height < 1 || depth < 1) return GLU_INVALID_VALUE;
+  if (type == GL_BITMAP) return GLU_INVALID_ENUM;
+  return 0;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
+                                        GLsizei depth, GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                        const void* /*data*/) {
+  if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
+  GLint levels = mm::compute_log(static_cast<GLuint>(width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(depth)); l > levels) levels = l;
+  if (!legal_levels(level, base, max, levels + level)) return GLU_INVALID_VALUE;
+  return GLU_INVALID_OPERATION;
+}
+
+GLint GLAPIENTRY gluBuild3DMipmaps(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
+                                   GLsizei depth, GLenum format, GLenum type, const void* /*data*/) {
+  if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
+  return GLU_INVALID_OPERATION;
+}
+
+}  // extern "C"
