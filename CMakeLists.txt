@@ -44,6 +44,8 @@ add_subdirectory(src)
 if(MINIGL_BUILD_TESTS OR MINIGL_BUILD_BENCH)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
+# GLUT after OSMesa is known: its Mesa build (miniglut_mesa) comes with the tests.
+add_subdirectory(src/glut)
 if(MINIGL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -5,6 +5,7 @@
 #   api/      errors, state queries, contexts, OSMesa, linking both libraries
 #   install/  the installed package used through pkg-config and find_package
 #   textbook/ the textbook algorithms (include/minigl/textbook.h) and their worked examples
+#   glut/     GLUT programs run headless through miniGL's GLUT and its Mesa build, compared
 find_package(Catch2 REQUIRED)
 include(Catch)
 
@@ -18,7 +19,7 @@ target_compile_options(mgl_catch_main PRIVATE -Wno-maybe-uninitialized)
 if(MINIGL_SANITIZE)
   target_compile_options(mgl_catch_main PRIVATE -fno-sanitize=all -O1)
 endif()
-foreach(dir harness scenes render api install textbook)
+foreach(dir harness scenes render api install textbook glut)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,40 @@
+# miniGL's GLUT (include/minigl/GL/glut.h), built twice from the same sources:
+#   miniglut       on miniGL's context API: the library GLUT programs link (miniglut.pc,
+#                  minigl::glut);
+#   miniglut_mesa  compiled against Mesa's headers, on OSMesa: the same GLUT layer over
+#                  the reference, so any GLUT program renders through both and compares
+#                  (build tree only; needs OSMesa, as the tests do).
+set(MINIGLUT_SOURCES window.cpp main_loop.cpp)
+
+add_library(miniglut SHARED ${MINIGLUT_SOURCES} context_minigl.cpp)
+target_link_libraries(miniglut PUBLIC minigl_shared PRIVATE PNG::PNG)
+if(TARGET minigl::glu)
+  target_link_libraries(miniglut PUBLIC minigl::glu)
+endif()
+set_target_properties(miniglut PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME glut)
+add_library(minigl::glut ALIAS miniglut)
+
+if(TARGET PkgConfig::OSMESA)
+  # GLUT's headers copied where no miniGL header is: GL/gl.h, GL/glu.h and GL/osmesa.h
+  # then come from Mesa (the system's include directory).
+  set(mesa_include ${CMAKE_CURRENT_BINARY_DIR}/mesa_include)
+  foreach(h glut.h freeglut.h freeglut_std.h freeglut_ext.h)
+    configure_file(${PROJECT_SOURCE_DIR}/include/minigl/GL/${h} ${mesa_include}/GL/${h} COPYONLY)
+  endforeach()
+  add_library(miniglut_mesa STATIC ${MINIGLUT_SOURCES} context_osmesa.cpp)
+  target_include_directories(miniglut_mesa BEFORE PUBLIC ${mesa_include})
+  target_compile_definitions(miniglut_mesa PRIVATE MINIGLUT_ON_MESA=1)
+  target_link_libraries(miniglut_mesa PUBLIC PkgConfig::OSMESA PRIVATE PNG::PNG)
+  # GLUT programs call GLU; on Mesa that is Debian's libGLU (after OSMesa, so that its
+  # GL calls resolve to OSMesa's), and C programs need the C++ runtime of this library.
+  target_link_libraries(miniglut_mesa INTERFACE GLU stdc++ m)
+endif()
+
+install(FILES ${PROJECT_SOURCE_DIR}/include/minigl/GL/glut.h ${PROJECT_SOURCE_DIR}/include/minigl/GL/freeglut.h
+              ${PROJECT_SOURCE_DIR}/include/minigl/GL/freeglut_std.h ${PROJECT_SOURCE_DIR}/include/minigl/GL/freeglut_ext.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minigl/GL)
+install(TARGETS miniglut EXPORT miniglTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH MINIGL_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" MINIGL_PC_TO_PREFIX "${MINIGL_PC_TO_PREFIX}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/miniglut.pc.in ${CMAKE_CURRENT_BINARY_DIR}/miniglut.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/miniglut.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

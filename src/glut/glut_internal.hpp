@@ -1,0 +1,136 @@
+// miniGL's GLUT: the state behind GL/freeglut_std.h. One translation of this layer runs on
+// miniGL's context API, a second one (the same sources compiled against Mesa's headers,
+// MINIGLUT_ON_MESA) on OSMesa, so a GLUT program renders through either and compares.
+#pragma once
+
+#include <GL/freeglut.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace miniglut {
+
+// A window's drawable: a context with its own colour buffer. Contexts are single
+// buffered underneath; double buffering is modelled by Window::presented (what the last
+// glutSwapBuffers showed).
+class Surface {
+public:
+  virtual ~Surface() = default;
+  virtual bool make_current() = 0;
+  // Reallocates the buffers at the new size (contents are undefined after, as a window's).
+  virtual bool resize(int width, int height) = 0;
+  // Completes rendering and copies width*height RGBA8 pixels, bottom row first.
+  virtual void read(std::vector<std::uint8_t> &rgba) = 0;
+};
+std::unique_ptr<Surface> create_surface(unsigned display_mode, int width, int height, std::string &error);
+void release_current();
+const char *backend_name();
+
+struct MenuEntry {
+  std::string label;
+  int value = 0;      // the callback's value, or the submenu's id
+  bool submenu = false;
+};
+
+struct Menu {
+  int id = 0;
+  void (*callback)(int) = nullptr;
+  void (*destroy)() = nullptr;
+  std::vector<MenuEntry> entries;
+  void *data = nullptr;
+};
+
+struct Window {
+  int id = 0;
+  int parent = 0; // 0 for a top-level window
+  std::vector<int> children;
+  std::string title;
+  int x = 0, y = 0, width = 0, height = 0;
+  unsigned display_mode = 0;
+  std::unique_ptr<Surface> surface;
+  bool visible = true, mapped = false;
+  bool redisplay = true, size_changed = false, position_changed = false;
+  bool fullscreen = false;
+  int saved_x = 0, saved_y = 0, saved_width = 0, saved_height = 0;
+  int cursor = GLUT_CURSOR_INHERIT;
+  int menu[3] = {0, 0, 0};
+  int buttons_down = 0; // bit per button
+  void *data = nullptr;
+  std::vector<std::uint8_t> presented; // bottom row first, presented_width x presented_height
+  int presented_width = 0, presented_height = 0;
+
+  void (*display)() = nullptr;
+  void (*reshape)(int, int) = nullptr;
+  void (*keyboard)(unsigned char, int, int) = nullptr;
+  void (*keyboard_up)(unsigned char, int, int) = nullptr;
+  void (*special)(int, int, int) = nullptr;
+  void (*special_up)(int, int, int) = nullptr;
+  void (*mouse)(int, int, int, int) = nullptr;
+  void (*motion)(int, int) = nullptr;
+  void (*passive_motion)(int, int) = nullptr;
+  void (*entry)(int) = nullptr;
+  void (*visibility)(int) = nullptr;
+  void (*window_status)(int) = nullptr;
+  void (*mouse_wheel)(int, int, int, int) = nullptr;
+  void (*close)() = nullptr;
+  void (*position)(int, int) = nullptr;
+  void (*overlay_display)() = nullptr;
+  void (*joystick)(unsigned int, int, int, int) = nullptr;
+  void (*spaceball_motion)(int, int, int) = nullptr;
+  void (*spaceball_rotate)(int, int, int) = nullptr;
+  void (*spaceball_button)(int, int) = nullptr;
+  void (*button_box)(int, int) = nullptr;
+  void (*dials)(int, int) = nullptr;
+  void (*tablet_motion)(int, int) = nullptr;
+  void (*tablet_button)(int, int, int, int) = nullptr;
+};
+
+struct Timer {
+  long long due = 0;
+  long long order = 0; // registration order breaks ties, as freeglut's sorted list does
+  void (*callback)(int) = nullptr;
+  int value = 0;
+};
+
+struct State {
+  bool initialised = false;
+  std::string program = "miniglut";
+  int init_x = -1, init_y = -1, init_width = 300, init_height = 300;
+  unsigned init_mode = GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH;
+  std::vector<std::unique_ptr<Window>> windows; // index id - 1; null once destroyed
+  std::vector<std::unique_ptr<Menu>> menus;     // index id - 1
+  int current_window = 0, current_menu = 0;
+  void (*idle)() = nullptr;
+  void (*menu_status)(int, int, int) = nullptr;
+  void (*menu_state)(int) = nullptr;
+  std::vector<Timer> timers;
+  long long timer_order = 0;
+  long long clock_ms = 0; // the virtual clock behind GLUT_ELAPSED_TIME
+  int modifiers = -1;     // -1 outside input callbacks
+  int key_repeat = GLUT_KEY_REPEAT_ON;
+  bool ignore_key_repeat = false;
+  int action_on_close = GLUT_ACTION_EXIT;
+  bool leave_loop = false, in_loop = false;
+};
+State &state();
+
+[[noreturn]] void fatal(const char *format, ...) __attribute__((format(printf, 1, 2)));
+void warning(const char *format, ...) __attribute__((format(printf, 1, 2)));
+void require_init(const char *function);
+Window *window(int id);          // null if no such window
+Window *current_window(const char *function); // fatal without one, as freeglut
+void make_current(Window *w);
+// Makes w current, then reports a GL error the callback left pending (fatal unless
+// MINIGLUT_IGNORE_GL_ERRORS=1).
+void check_gl_errors(Window *w, const char *after);
+void destroy_window(int id);
+
+// The main loop (main_loop.cpp).
+void run_frame();
+void write_outputs();
+bool write_png(const std::string &path, int width, int height, const std::vector<std::uint8_t> &rgba_bottom_up,
+               bool alpha);
+
+} // namespace miniglut
