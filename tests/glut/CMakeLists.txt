@@ -29,3 +29,10 @@ add_test(NAME glut.bad_event_reported
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gl_error> "-DEXPECT=MINIGLUT_EVENTS: cannot read .*unknown event"
                  -DEVENTS=jump 3 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(glut.gl_error_reported glut.bad_event_reported PROPERTIES LABELS glut)
+
+# Every shape, solid and lit, and wire, against the same program on Mesa.
+mglut_pair(shapes SOURCES programs/shapes.c ARGS solid)
+add_test(NAME glut.shapes_wire
+         COMMAND bash ${MGLUT_TEST_DIR}/run_pair.sh ${Python3_EXECUTABLE} ${MGLUT_TEST_DIR}/compare_png.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/output shapes_wire $<TARGET_FILE:shapes> $<TARGET_FILE:shapes_mesa> -- wire)
+set_tests_properties(glut.shapes_wire PROPERTIES LABELS glut)

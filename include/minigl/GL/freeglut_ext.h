@@ -88,8 +88,6 @@ extern "C" {
 #define glutSetMenuData mglutSetMenuData
 #define glutWireRhombicDodecahedron mglutWireRhombicDodecahedron
 #define glutSolidRhombicDodecahedron mglutSolidRhombicDodecahedron
-#define glutWireCylinder mglutWireCylinder
-#define glutSolidCylinder mglutSolidCylinder
 #define glutInitContextVersion mglutInitContextVersion
 #define glutInitContextFlags mglutInitContextFlags
 #define glutInitContextProfile mglutInitContextProfile
@@ -111,8 +109,6 @@ FGAPI void *FGAPIENTRY glutGetMenuData(void);
 FGAPI void FGAPIENTRY glutSetMenuData(void *data);
 FGAPI void FGAPIENTRY glutWireRhombicDodecahedron(void);
 FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron(void);
-FGAPI void FGAPIENTRY glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
-FGAPI void FGAPIENTRY glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
 FGAPI void FGAPIENTRY glutInitContextVersion(int majorVersion, int minorVersion);
 FGAPI void FGAPIENTRY glutInitContextFlags(int flags);
 FGAPI void FGAPIENTRY glutInitContextProfile(int profile);
