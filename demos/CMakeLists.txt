@@ -24,3 +24,23 @@ if(MINIGL_BUILD_TESTS)
     set_tests_properties(demo.textbook_${mode} PROPERTIES LABELS demo)
   endforeach()
 endif()
+
+# Textbook-style GLUT programs (docs/porting.md): each runs in a window or headless
+# (MINIGLUT_HEADLESS=1, MINIGLUT_OUTPUT=file.png). With the tests, each is also built on
+# the Mesa build of the GLUT layer and the test glut.demo_NAME compares the two images;
+# the programs that call GLU are registered disabled until miniGL's GLU is built.
+if(MINIGL_BUILD_TESTS AND TARGET miniglut_mesa)
+  include(${PROJECT_SOURCE_DIR}/tests/glut/GlutPrograms.cmake)
+  mglut_pair(demo_cube SOURCES cube.c NEEDS_GLU LABELS demo)
+  mglut_pair(demo_lit_scene SOURCES lit_scene.c LABELS demo)
+  mglut_pair(demo_robot_arm SOURCES robot_arm.c LABELS demo ENV "MINIGLUT_EVENTS=@2 key s|@2 key s|@3 key E")
+  mglut_pair(demo_solar_system SOURCES solar_system.c LABELS demo ENV "MINIGLUT_FRAMES=30")
+  mglut_pair(demo_blending SOURCES blending.c LABELS demo ENV "MINIGLUT_EVENTS=@2 key t")
+  mglut_pair(demo_display_lists SOURCES display_lists.c LABELS demo)
+  mglut_pair(demo_aalines SOURCES aalines.c LABELS demo ENV "MINIGLUT_EVENTS=@2 key r")
+else()
+  foreach(demo lit_scene robot_arm solar_system blending display_lists aalines)
+    add_executable(demo_${demo} ${demo}.c)
+    target_link_libraries(demo_${demo} PRIVATE miniglut m)
+  endforeach()
+endif()
