@@ -6,14 +6,16 @@ set(MINIGL_INSTALL_TEST_ENV
   BUILD_DIR=${PROJECT_BINARY_DIR}
   SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
   WORK=${MINIGL_INSTALL_TEST_WORK}
-  PYTHON=${Python3_EXECUTABLE})
+  PYTHON=${Python3_EXECUTABLE}
+  DEMOS_DIR=${PROJECT_SOURCE_DIR}/demos
+  COMPARE_PNG=${PROJECT_SOURCE_DIR}/tests/glut/compare_png.py)
 if(MINIGL_SANITIZE)
   list(APPEND MINIGL_INSTALL_TEST_ENV "SANITIZE_FLAGS=-fsanitize=address,undefined")
 endif()
 
-foreach(step install pkgconfig find_package)
+foreach(step install pkgconfig find_package glut)
   add_test(NAME install.${step} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${step})
   set_tests_properties(install.${step} PROPERTIES ENVIRONMENT "${MINIGL_INSTALL_TEST_ENV}" LABELS install)
 endforeach()
 set_tests_properties(install.install PROPERTIES FIXTURES_SETUP minigl_installed)
-set_tests_properties(install.pkgconfig install.find_package PROPERTIES FIXTURES_REQUIRED minigl_installed)
+set_tests_properties(install.pkgconfig install.find_package install.glut PROPERTIES FIXTURES_REQUIRED minigl_installed)

@@ -6,6 +6,9 @@
 #   install_test.sh pkgconfig     prog.c built with `cc prog.c $(pkg-config --cflags --libs minigl)`
 #                                 and, unchanged, with `cc prog.c -lOSMesa`; both run, pixels compared
 #   install_test.sh find_package  the consumer/ CMake project: find_package(minigl), minigl::gl
+#   install_test.sh glut          GLUT programs from demos/ built with
+#                                 `cc prog.c $(pkg-config --cflags --libs miniglut)`, run headless,
+#                                 compared with the build tree's Mesa build of the same program
 #
 # Environment (set by CMakeLists.txt): BUILD_DIR, SOURCE_DIR (this directory), WORK,
 # PYTHON, and SANITIZE_FLAGS, the sanitizer flags an instrumented build's users need.
@@ -33,7 +36,9 @@ step_install() {
   lib="$(libdir)"
   for f in "$PREFIX/include/minigl/minigl.h" "$PREFIX/include/minigl/GL/gl.h" \
            "$PREFIX/include/minigl/GL/osmesa.h" "$lib/libminigl.so" "$lib/libminigl.a" \
-           "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake"; do
+           "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake" \
+           "$PREFIX/include/minigl/GL/glut.h" "$PREFIX/include/minigl/GL/freeglut.h" "$lib/libminiglut.so" \
+           "$lib/pkgconfig/miniglut.pc"; do
     [[ -e "$f" ]] || { echo "missing after install: $f"; exit 1; }
   done
   echo "installed into $PREFIX"
@@ -87,9 +92,31 @@ step_find_package() {
   run "$dir/consumer_static"
 }
 
+step_glut() {
+  local dir="$WORK/glut" lib
+  lib="$(libdir)"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cd "$dir"
+  export PKG_CONFIG_PATH="$lib/pkgconfig"
+  echo "pkg-config --cflags --libs miniglut: $(pkg-config --cflags --libs miniglut)"
+  # Example 8-1 (demos/cube.c) needs GLU: it joins once the installed miniGL has one.
+  local programs=(robot_arm)
+  [[ -e "$PREFIX/include/minigl/GL/glu.h" && -x "$BUILD_DIR/demos/demo_cube_mesa" ]] && programs+=(cube)
+  for p in "${programs[@]}"; do
+    cp "$DEMOS_DIR/$p.c" .
+    # shellcheck disable=SC2046,SC2086
+    run cc "$p.c" $(pkg-config --cflags --libs miniglut) $SANITIZE_FLAGS -o "$p"
+    LD_LIBRARY_PATH="$lib" MINIGLUT_HEADLESS=1 MINIGLUT_OUTPUT="$p.minigl.png" "./$p"
+    MINIGLUT_HEADLESS=1 MINIGLUT_OUTPUT="$p.mesa.png" "$BUILD_DIR/demos/demo_${p}_mesa"
+    run "$PYTHON" "$COMPARE_PNG" "$p.minigl.png" "$p.mesa.png"
+  done
+}
+
 case "${1:-}" in
   install) step_install ;;
   pkgconfig) step_pkgconfig ;;
   find_package) step_find_package ;;
-  *) echo "usage: $0 install|pkgconfig|find_package" >&2; exit 2 ;;
+  glut) step_glut ;;
+  *) echo "usage: $0 install|pkgconfig|find_package|glut" >&2; exit 2 ;;
 esac
