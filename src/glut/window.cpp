@@ -167,6 +167,7 @@ void parse_geometry(const char *text) {
 }
 
 constexpr int kScreenWidth = 1920, kScreenHeight = 1080; // the headless screen
+constexpr int kMaxWindowSize = 16384;                     // keeps a window's buffers allocatable
 
 int create_window(const char *title, int parent, int x, int y, int width, int height) {
   State &s = state();
@@ -179,6 +180,8 @@ int create_window(const char *title, int parent, int x, int y, int width, int he
   w->width = width > 0 ? width : 300;
   w->height = height > 0 ? height : 300;
   w->display_mode = s.init_mode;
+  if (w->width > kMaxWindowSize || w->height > kMaxWindowSize)
+    fatal("cannot create a %dx%d window: at most %d pixels a side", w->width, w->height, kMaxWindowSize);
   if (w->display_mode & GLUT_INDEX)
     fatal("colour index windows (GLUT_INDEX) are not supported: miniGL renders RGBA only");
   std::string error;
@@ -351,8 +354,8 @@ void glutSetIconTitle(const char *) { current_window("glutSetIconTitle"); }
 
 void glutReshapeWindow(int width, int height) {
   Window *w = current_window("glutReshapeWindow");
-  if (width <= 0 || height <= 0)
-    fatal("glutReshapeWindow(): width and height must be positive, not %d x %d", width, height);
+  if (width <= 0 || height <= 0 || width > kMaxWindowSize || height > kMaxWindowSize)
+    fatal("glutReshapeWindow(): %d x %d: width and height must be 1 to %d", width, height, kMaxWindowSize);
   w->fullscreen = false;
   if (width != w->width || height != w->height) {
     w->width = width;
