@@ -4,7 +4,7 @@
 #   miniglut_mesa  compiled against Mesa's headers, on OSMesa: the same GLUT layer over
 #                  the reference, so any GLUT program renders through both and compares
 #                  (build tree only; needs OSMesa, as the tests do).
-set(MINIGLUT_SOURCES window.cpp main_loop.cpp geometry.cpp)
+set(MINIGLUT_SOURCES window.cpp main_loop.cpp geometry.cpp teapot.cpp)
 
 add_library(miniglut SHARED ${MINIGLUT_SOURCES} context_minigl.cpp)
 target_link_libraries(miniglut PUBLIC minigl_shared PRIVATE PNG::PNG)

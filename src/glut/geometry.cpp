@@ -25,11 +25,10 @@ constexpr float cube_normals[] = {0, 0, 1, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0,
 constexpr unsigned char cube_faces[] = {0, 1, 2, 3, 0, 3, 4, 5, 0, 5, 6, 1, 1, 6, 7, 2, 7, 4, 3, 2, 4, 7, 6, 5};
 constexpr Polyhedron cube = {cube_vertices, cube_normals, cube_faces, 6, 4};
 
-using Floats = std::vector<GLfloat>;
-using Indices = std::vector<GLushort>;
+} // namespace
 
 void draw_wire(const Floats &v, const Floats &n, const Indices *idx, int parts, int per_part, GLenum mode,
-               const Indices *idx2 = nullptr, int parts2 = 0, int per_part2 = 0) {
+               const Indices *idx2, int parts2, int per_part2) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, v.data());
@@ -48,11 +47,16 @@ void draw_wire(const Floats &v, const Floats &n, const Indices *idx, int parts, 
 
 // Without indices: separate triangles. With one part: indexed triangles; with several:
 // one indexed strip per part.
-void draw_solid(const Floats &v, const Floats &n, int vertex_count, const Indices *idx, int parts, int per_part) {
+void draw_solid(const Floats &v, const Floats &n, int vertex_count, const Indices *idx, int parts, int per_part,
+                const Floats *texcoords) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, v.data());
   glNormalPointer(GL_FLOAT, 0, n.data());
+  if (texcoords) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords->data());
+  }
   if (!idx)
     glDrawArrays(GL_TRIANGLES, 0, vertex_count);
   else if (parts > 1)
@@ -62,7 +66,11 @@ void draw_solid(const Floats &v, const Floats &n, int vertex_count, const Indice
     glDrawElements(GL_TRIANGLES, per_part, GL_UNSIGNED_SHORT, idx->data());
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
+  if (texcoords)
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
 }
+
+namespace {
 
 // A polyhedron's faces unshared (each vertex with its face's normal); quads and pentagons
 // split into triangles as freeglut splits them: 0,1,2 0,2,3 and 0,1,2 0,2,4 4,2,3.

@@ -127,6 +127,16 @@ void make_current(Window *w);
 void check_gl_errors(Window *w, const char *after);
 void destroy_window(int id);
 
+// Shapes are drawn as freeglut draws them on GL 1.1 (geometry.cpp): client arrays, then
+// glDrawArrays per part (no indices) or glDrawElements; the wire form's second index
+// set as line loops; the solid form as triangles (one part) or one strip per part.
+using Floats = std::vector<GLfloat>;
+using Indices = std::vector<GLushort>;
+void draw_wire(const Floats &v, const Floats &n, const Indices *idx, int parts, int per_part, GLenum mode,
+               const Indices *idx2 = nullptr, int parts2 = 0, int per_part2 = 0);
+void draw_solid(const Floats &v, const Floats &n, int vertex_count, const Indices *idx, int parts, int per_part,
+                const Floats *texcoords = nullptr);
+
 // The main loop (main_loop.cpp).
 void run_frame();
 void write_outputs();

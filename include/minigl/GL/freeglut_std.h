@@ -292,6 +292,8 @@ extern "C" {
 #define glutSolidTetrahedron mglutSolidTetrahedron
 #define glutWireIcosahedron mglutWireIcosahedron
 #define glutSolidIcosahedron mglutSolidIcosahedron
+#define glutWireTeapot mglutWireTeapot
+#define glutSolidTeapot mglutSolidTeapot
 #define glutVideoResizeGet mglutVideoResizeGet
 #define glutSetupVideoResizing mglutSetupVideoResizing
 #define glutStopVideoResizing mglutStopVideoResizing
@@ -394,7 +396,7 @@ FGAPI int FGAPIENTRY glutDeviceGet(GLenum query);
 FGAPI int FGAPIENTRY glutGetModifiers(void);
 FGAPI int FGAPIENTRY glutLayerGet(GLenum query);
 
-/* Shapes, with freeglut 3.4's vertex order and normals. (The teapot is not offered yet.) */
+/* Shapes, with freeglut 3.4's vertex order and normals */
 FGAPI void FGAPIENTRY glutWireCube(double size);
 FGAPI void FGAPIENTRY glutSolidCube(double size);
 FGAPI void FGAPIENTRY glutWireSphere(double radius, GLint slices, GLint stacks);
@@ -411,6 +413,8 @@ FGAPI void FGAPIENTRY glutWireTetrahedron(void);
 FGAPI void FGAPIENTRY glutSolidTetrahedron(void);
 FGAPI void FGAPIENTRY glutWireIcosahedron(void);
 FGAPI void FGAPIENTRY glutSolidIcosahedron(void);
+FGAPI void FGAPIENTRY glutWireTeapot(double size);
+FGAPI void FGAPIENTRY glutSolidTeapot(double size);
 
 /* Video resizing: never possible (GLUT_VIDEO_RESIZE_POSSIBLE is 0). */
 FGAPI int FGAPIENTRY glutVideoResizeGet(GLenum query);

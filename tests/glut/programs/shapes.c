@@ -17,7 +17,7 @@ static void place(int i) {
 
 static void display(void) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (int i = 0; i < 11; ++i) {
+  for (int i = 0; i < 12; ++i) {
     place(i);
     switch (i) {
     case 0: wire ? glutWireCube(1.2) : glutSolidCube(1.2); break;
@@ -31,6 +31,7 @@ static void display(void) {
     case 8: glScalef(0.7f, 0.7f, 0.7f); wire ? glutWireRhombicDodecahedron() : glutSolidRhombicDodecahedron(); break;
     case 9: wire ? glutWireSphere(0.8, 7, 3) : glutSolidSphere(0.8, 7, 3); break;
     case 10: wire ? glutWireTorus(0.1, 0.7, 4, 30) : glutSolidTorus(0.1, 0.7, 4, 30); break;
+    case 11: wire ? glutWireTeapot(0.6) : glutSolidTeapot(0.6); break;
     }
   }
   glFlush();
