@@ -24,8 +24,11 @@ RELEASE_DIR="$ROOT/build-release"
 ASAN_DIR="$ROOT/build-asan"
 
 # Debian 12 package names. chromium is not here: only `gallery-screenshot` needs it.
+# libglu1-mesa-dev: GLU for GLUT programs on Mesa (miniglut_mesa); libglut-dev, libgl-dev,
+# xvfb: the real-client check (freeglut programs on Mesa's GLX under Xvfb).
 PACKAGES=(build-essential g++ cmake ninja-build pkg-config python3 khronos-api
-          libglm-dev libpng-dev catch2 libosmesa6-dev)
+          libglm-dev libpng-dev catch2 libosmesa6-dev
+          libglu1-mesa-dev libglut-dev libgl-dev xvfb)
 
 log() { printf '\n== %s\n' "$*"; }
 die() { printf 'setup.sh: %s\n' "$*" >&2; exit 1; }

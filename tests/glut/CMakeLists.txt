@@ -36,3 +36,51 @@ add_test(NAME glut.shapes_wire
          COMMAND bash ${MGLUT_TEST_DIR}/run_pair.sh ${Python3_EXECUTABLE} ${MGLUT_TEST_DIR}/compare_png.py
                  ${CMAKE_CURRENT_BINARY_DIR}/output shapes_wire $<TARGET_FILE:shapes> $<TARGET_FILE:shapes_mesa> -- wire)
 set_tests_properties(glut.shapes_wire PROPERTIES LABELS glut)
+
+# The real-client check: the same sources built with Debian's freeglut and libGL, run under
+# Xvfb (llvmpipe through GLX) and read back by an LD_PRELOAD shim, against miniglut
+# headless: +-1 on at least 99.9% of the pixels. Needs Xvfb, freeglut, libGL and libGLU
+# (tools/setup.sh installs them); not under the sanitizers, whose runtime must come before
+# a preloaded library.
+find_program(MGLUT_XVFB Xvfb)
+find_library(MGLUT_FREEGLUT glut)
+find_library(MGLUT_LIBGL GL)
+find_library(MGLUT_LIBGLU GLU)
+if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL_SANITIZE)
+  add_library(readback_shim SHARED real_client/readback_shim.c)
+  target_link_libraries(readback_shim PRIVATE ${MGLUT_LIBGL} PNG::PNG ${CMAKE_DL_LIBS})
+  set(real_client_specs)
+  # name, source, miniglut executable (built above or by demos/), window size, argument
+  set(real_client_programs
+    "shapes_solid|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|solid"
+    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire"
+    "lit_scene|${PROJECT_SOURCE_DIR}/demos/lit_scene.c|demo_lit_scene|480x320|"
+    "robot_arm|${PROJECT_SOURCE_DIR}/demos/robot_arm.c|demo_robot_arm|400x400|"
+    "display_lists|${PROJECT_SOURCE_DIR}/demos/display_lists.c|demo_display_lists|480x240|"
+    "blending|${PROJECT_SOURCE_DIR}/demos/blending.c|demo_blending|300x300|"
+    "aalines|${PROJECT_SOURCE_DIR}/demos/aalines.c|demo_aalines|300x300|")
+  foreach(entry ${real_client_programs})
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 name)
+    list(GET fields 1 source)
+    list(GET fields 2 minigl_target)
+    list(GET fields 3 size)
+    list(LENGTH fields n)
+    set(arg "")
+    if(n GREATER 4)
+      list(GET fields 4 arg)
+    endif()
+    if(NOT TARGET ${name}_freeglut AND NOT TARGET freeglut_${minigl_target})
+      add_executable(freeglut_${minigl_target} ${source})
+      target_link_libraries(freeglut_${minigl_target} PRIVATE ${MGLUT_FREEGLUT} ${MGLUT_LIBGLU} ${MGLUT_LIBGL} m)
+    endif()
+    list(APPEND real_client_specs "${name}:$<TARGET_FILE:freeglut_${minigl_target}>:$<TARGET_FILE:${minigl_target}>:${size}:${arg}")
+  endforeach()
+  add_test(NAME glut.real_client
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/run_real_client.sh ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py $<TARGET_FILE:readback_shim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/real_client ${real_client_specs})
+  set_tests_properties(glut.real_client PROPERTIES LABELS glut)
+else()
+  message(STATUS "glut.real_client: not registered (needs Xvfb, freeglut, libGL, libGLU; not with MINIGL_SANITIZE)")
+endif()
