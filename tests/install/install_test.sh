@@ -12,6 +12,9 @@
 #                                 on Debian's libGLU) run unchanged on the drop-in with
 #                                 LD_LIBRARY_PATH; loader_prog.c (GetProcAddress, as GLEW and
 #                                 glad) built against the drop-in; each image against Mesa's
+#   install_test.sh glut          GLUT programs from demos/ built with
+#                                 `cc prog.c $(pkg-config --cflags --libs miniglut)`, run headless,
+#                                 compared with the build tree's Mesa build of the same program
 #
 # Environment (set by CMakeLists.txt): BUILD_DIR, SOURCE_DIR (this directory), WORK,
 # PYTHON, and SANITIZE_FLAGS, the sanitizer flags an instrumented build's users need.
@@ -40,7 +43,9 @@ step_install() {
   for f in "$PREFIX/include/minigl/minigl.h" "$PREFIX/include/minigl/GL/gl.h" \
            "$PREFIX/include/minigl/GL/glext.h" "$PREFIX/include/minigl/GL/osmesa.h" \
            "$lib/libminigl.so" "$lib/libminigl.a" "$lib/minigl/libOSMesa.so.8" "$lib/minigl/libGL.so.1" \
-           "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake"; do
+           "$lib/pkgconfig/minigl.pc" "$lib/cmake/minigl/miniglConfig.cmake" \
+           "$PREFIX/include/minigl/GL/glut.h" "$PREFIX/include/minigl/GL/freeglut.h" "$lib/libminiglut.so" \
+           "$lib/pkgconfig/miniglut.pc"; do
     [[ -e "$f" ]] || { echo "missing after install: $f"; exit 1; }
   done
   echo "installed into $PREFIX"
@@ -202,11 +207,33 @@ step_dropin() {
   run_both loader_prog
 }
 
+step_glut() {
+  local dir="$WORK/glut" lib
+  lib="$(libdir)"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cd "$dir"
+  export PKG_CONFIG_PATH="$lib/pkgconfig"
+  echo "pkg-config --cflags --libs miniglut: $(pkg-config --cflags --libs miniglut)"
+  # Example 8-1 (demos/cube.c) needs GLU: it joins once the installed miniGL has one.
+  local programs=(robot_arm)
+  [[ -e "$PREFIX/include/minigl/GL/glu.h" && -x "$BUILD_DIR/demos/demo_cube_mesa" ]] && programs+=(cube)
+  for p in "${programs[@]}"; do
+    cp "$DEMOS_DIR/$p.c" .
+    # shellcheck disable=SC2046,SC2086
+    run cc "$p.c" $(pkg-config --cflags --libs miniglut) $SANITIZE_FLAGS -o "$p"
+    LD_LIBRARY_PATH="$lib" MINIGLUT_HEADLESS=1 MINIGLUT_OUTPUT="$p.minigl.png" "./$p"
+    MINIGLUT_HEADLESS=1 MINIGLUT_OUTPUT="$p.mesa.png" "$BUILD_DIR/demos/demo_${p}_mesa"
+    run "$PYTHON" "$COMPARE_PNG" "$p.minigl.png" "$p.mesa.png"
+  done
+}
+
 case "${1:-}" in
   install) step_install ;;
   pkgconfig) step_pkgconfig ;;
   find_package) step_find_package ;;
   exports) step_exports ;;
   dropin) step_dropin ;;
-  *) echo "usage: $0 install|pkgconfig|find_package|exports|dropin" >&2; exit 2 ;;
+  glut) step_glut ;;
+  *) echo "usage: $0 install|pkgconfig|find_package|exports|dropin|glut" >&2; exit 2 ;;
 esac

@@ -1,0 +1,86 @@
+# GLUT programs run headless on miniGL's GLUT and on its Mesa build (miniglut_mesa),
+# images compared (run_pair.sh, compare_png.py); and GLUT's own behaviour.
+include(GlutPrograms.cmake)
+
+# Scripted input: keys (one with shift), a special key, a drag, a menu choice through a
+# submenu, a reshape; the timer and idle callbacks animate on the virtual clock.
+mglut_pair(interactive SOURCES programs/interactive.c
+  ENV "MINIGLUT_FRAMES=12" "MINIGLUT_EVENTS=@2 key g|@3 mods shift|@3 key b|@4 mods none|@4 special LEFT|@5 drag left 120 90 150 60|@7 menu right 2 1|@9 reshape 260 200")
+
+# GLUT's behaviour (argument parsing, queries, menus, callback order), checked by the
+# program itself on both builds of the layer.
+foreach(variant minigl mesa)
+  set(target api_check_${variant})
+  add_executable(${target} programs/api_check.c)
+  target_link_libraries(${target} PRIVATE $<IF:$<STREQUAL:${variant},minigl>,miniglut,miniglut_mesa>)
+  add_test(NAME glut.api_check.${variant} COMMAND ${target})
+  set_tests_properties(glut.api_check.${variant} PROPERTIES LABELS glut
+    PASS_REGULAR_EXPRESSION "api_check: [0-9]+ checks passed"
+    ENVIRONMENT "MINIGLUT_HEADLESS=1;MINIGLUT_FRAMES=6;MINIGLUT_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/api_check_${variant}.png;MINIGLUT_EVENTS=key a 3 4|mods shift|key A|mods none|@2 special UP|@2 drag left 5 6 9 6 2|@2 passive 1 2|@3 menu right 2 2 at 9 6|@3 reshape 100 80|@4 key z")
+endforeach()
+
+# A failing program fails clearly: a GL error left pending is reported, exit status 1.
+add_executable(gl_error programs/gl_error.c)
+target_link_libraries(gl_error PRIVATE miniglut)
+add_test(NAME glut.gl_error_reported
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gl_error> -DEXPECT=GL_INVALID_ENUM.*display callback of window 1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+add_test(NAME glut.bad_event_reported
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gl_error> "-DEXPECT=MINIGLUT_EVENTS: cannot read .*unknown event"
+                 -DEVENTS=jump 3 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+set_tests_properties(glut.gl_error_reported glut.bad_event_reported PROPERTIES LABELS glut)
+
+# Every shape, solid and lit, and wire, against the same program on Mesa.
+mglut_pair(shapes SOURCES programs/shapes.c ARGS solid)
+add_test(NAME glut.shapes_wire
+         COMMAND bash ${MGLUT_TEST_DIR}/run_pair.sh ${Python3_EXECUTABLE} ${MGLUT_TEST_DIR}/compare_png.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/output shapes_wire $<TARGET_FILE:shapes> $<TARGET_FILE:shapes_mesa> -- wire)
+set_tests_properties(glut.shapes_wire PROPERTIES LABELS glut)
+
+# The real-client check: the same sources built with Debian's freeglut and libGL, run under
+# Xvfb (llvmpipe through GLX) and read back by an LD_PRELOAD shim, against miniglut
+# headless: +-1 on at least 99.9% of the pixels. Needs Xvfb, freeglut, libGL and libGLU
+# (tools/setup.sh installs them); not under the sanitizers, whose runtime must come before
+# a preloaded library.
+find_program(MGLUT_XVFB Xvfb)
+find_library(MGLUT_FREEGLUT glut)
+find_library(MGLUT_LIBGL GL)
+find_library(MGLUT_LIBGLU GLU)
+if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL_SANITIZE)
+  add_library(readback_shim SHARED real_client/readback_shim.c)
+  target_link_libraries(readback_shim PRIVATE ${MGLUT_LIBGL} PNG::PNG ${CMAKE_DL_LIBS})
+  set(real_client_specs)
+  # name, source, miniglut executable (built above or by demos/), window size, argument
+  set(real_client_programs
+    "shapes_solid|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|solid"
+    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire"
+    "lit_scene|${PROJECT_SOURCE_DIR}/demos/lit_scene.c|demo_lit_scene|480x320|"
+    "robot_arm|${PROJECT_SOURCE_DIR}/demos/robot_arm.c|demo_robot_arm|400x400|"
+    "display_lists|${PROJECT_SOURCE_DIR}/demos/display_lists.c|demo_display_lists|480x240|"
+    "blending|${PROJECT_SOURCE_DIR}/demos/blending.c|demo_blending|300x300|"
+    "aalines|${PROJECT_SOURCE_DIR}/demos/aalines.c|demo_aalines|300x300|")
+  foreach(entry ${real_client_programs})
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 name)
+    list(GET fields 1 source)
+    list(GET fields 2 minigl_target)
+    list(GET fields 3 size)
+    list(LENGTH fields n)
+    set(arg "")
+    if(n GREATER 4)
+      list(GET fields 4 arg)
+    endif()
+    if(NOT TARGET ${name}_freeglut AND NOT TARGET freeglut_${minigl_target})
+      add_executable(freeglut_${minigl_target} ${source})
+      target_link_libraries(freeglut_${minigl_target} PRIVATE ${MGLUT_FREEGLUT} ${MGLUT_LIBGLU} ${MGLUT_LIBGL} m)
+    endif()
+    list(APPEND real_client_specs "${name}:$<TARGET_FILE:freeglut_${minigl_target}>:$<TARGET_FILE:${minigl_target}>:${size}:${arg}")
+  endforeach()
+  add_test(NAME glut.real_client
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/run_real_client.sh ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py $<TARGET_FILE:readback_shim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/real_client ${real_client_specs})
+  set_tests_properties(glut.real_client PROPERTIES LABELS glut)
+else()
+  message(STATUS "glut.real_client: not registered (needs Xvfb, freeglut, libGL, libGLU; not with MINIGL_SANITIZE)")
+endif()
