@@ -43,6 +43,8 @@ add_library(minigl_objects OBJECT
   api/attrib.cpp
   lists/compiler.cpp
   api/texcoord_fog.cpp
+  api/texture_objects.cpp
+  api/texture_params.cpp
   api/vertex_arrays.cpp
   api/draw_arrays.cpp
   api/buffer_objects.cpp
@@ -52,6 +54,7 @@ add_library(minigl_objects OBJECT
   api/lighting.cpp
   state/matrix_inverse.cpp
   state/state_query.cpp
+  state/texture_state.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp

@@ -3,6 +3,7 @@
 #   scenes/   GL scenes written once and compiled twice, against miniGL's and Mesa's headers
 #   render/   agreement tests against Mesa rendered in the same run
 #   api/      errors, state queries, contexts, OSMesa, linking both libraries
+#   texture/  texture objects, parameters, images and their errors against Mesa
 #   install/  the installed package used through pkg-config and find_package
 #   textbook/ the textbook algorithms (include/minigl/textbook.h) and their worked examples
 find_package(Catch2 REQUIRED)
@@ -18,7 +19,7 @@ target_compile_options(mgl_catch_main PRIVATE -Wno-maybe-uninitialized)
 if(MINIGL_SANITIZE)
   target_compile_options(mgl_catch_main PRIVATE -fno-sanitize=all -O1)
 endif()
-foreach(dir harness scenes render api install textbook)
+foreach(dir harness scenes render api texture install textbook)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

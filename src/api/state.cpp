@@ -31,17 +31,20 @@ MGLAPI void APIENTRY mglEnable(GLenum cap) {
   MGL_COMPILE(mglEnable, cap);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  if (set_texture_capability(ctx->texture, cap, true)) return;
   if (!ctx->enabled.set(cap, true)) return record_error(*ctx, GL_INVALID_ENUM);
   if (cap == GL_COLOR_MATERIAL) track_color_material(ctx->lighting, ctx->current.color);
 }
 MGLAPI void APIENTRY mglDisable(GLenum cap) {
   MGL_COMPILE(mglDisable, cap);
   Context* ctx = api::context_outside_begin_end();
-  if (ctx && !ctx->enabled.set(cap, false)) record_error(*ctx, GL_INVALID_ENUM);
+  if (ctx && !set_texture_capability(ctx->texture, cap, false) && !ctx->enabled.set(cap, false))
+    record_error(*ctx, GL_INVALID_ENUM);
 }
 MGLAPI GLboolean APIENTRY mglIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_FALSE;
+  if (const auto on = texture_capability(ctx->texture, cap)) return *on ? GL_TRUE : GL_FALSE;
   if (!Capabilities::index(cap)) {
     // The client arrays are capabilities of glIsEnabled too (table 6.8).
     if (const ClientArray* array = ctx->arrays.array_for_capability(cap)) return array->enabled ? GL_TRUE : GL_FALSE;

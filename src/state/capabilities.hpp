@@ -1,7 +1,9 @@
 // The capabilities of glEnable / glDisable / glIsEnabled (GL 1.5 § 6.1.3 and the state
 // tables). Every GL 1.5 capability is accepted and remembered, so programs that enable
 // a feature before miniGL implements it still run and query consistently; the pipeline
-// reads the ones it implements from here, the single place where they live.
+// reads the ones it implements from here, the single place where they live. The
+// texture enables (TEXTURE_1D .. CUBE_MAP, TEXTURE_GEN_S .. Q) belong to each texture
+// unit and live there (state/texture_state.hpp).
 #pragma once
 
 #include <GL/gl.h>
@@ -35,10 +37,7 @@ namespace mgl {
   X(GL_POLYGON_OFFSET_POINT, false) X(GL_POLYGON_SMOOTH, false)                          \
   X(GL_POLYGON_STIPPLE, false) X(GL_RESCALE_NORMAL, false)                               \
   X(GL_SAMPLE_ALPHA_TO_COVERAGE, false) X(GL_SAMPLE_ALPHA_TO_ONE, false)                 \
-  X(GL_SAMPLE_COVERAGE, false) X(GL_SCISSOR_TEST, false) X(GL_STENCIL_TEST, false)       \
-  X(GL_TEXTURE_1D, false) X(GL_TEXTURE_2D, false) X(GL_TEXTURE_3D, false)                \
-  X(GL_TEXTURE_CUBE_MAP, false) X(GL_TEXTURE_GEN_Q, false) X(GL_TEXTURE_GEN_R, false)    \
-  X(GL_TEXTURE_GEN_S, false) X(GL_TEXTURE_GEN_T, false)
+  X(GL_SAMPLE_COVERAGE, false) X(GL_SCISSOR_TEST, false) X(GL_STENCIL_TEST, false)
 // clang-format on
 
 class Capabilities {

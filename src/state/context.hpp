@@ -16,6 +16,7 @@
 #include "state/client_arrays.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
+#include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
 #include "tnl/clip_vertex.hpp"
 #include "vertex/batch.hpp"
@@ -157,6 +158,7 @@ struct Context {
   LineState line;
   ScissorState scissor;
   LightingState lighting;
+  TextureState texture;
   CurrentState current;
   PixelStoreState pack, unpack;
   HintState hints;

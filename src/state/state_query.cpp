@@ -91,6 +91,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     return true;
   }
   if (query_array_state(ctx.arrays, pname, out)) return true;
+  if (query_texture_state(ctx, pname, out)) return true;
   const Framebuffer& fb = ctx.framebuffer;
   const TransformState& t = ctx.transform;
   switch (pname) {
@@ -124,8 +125,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     }
     case GL_EDGE_FLAG: values(out, K::Boolean, {ctx.current.edge_flag ? 1.0 : 0.0}); return true;
     case GL_CURRENT_TEXTURE_COORDS: {
-      // The active texture unit's; glActiveTexture arrives with texturing, until then unit 0.
-      const glm::vec4& t = ctx.current.texcoord[0];
+      const glm::vec4& t = ctx.current.texcoord[ctx.texture.active];
       values(out, K::Float, {t.s, t.t, t.p, t.q});
       return true;
     }

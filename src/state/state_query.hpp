@@ -56,4 +56,8 @@ struct StateValue {
 // Fills `out` for `pname`; false when pname names no state variable (GL_INVALID_ENUM).
 bool query_state(Context& ctx, GLenum pname, StateValue& out);
 
+// The texture part of it (state/texture_state.cpp): the active unit's enables and
+// bindings, the texture limits.
+bool query_texture_state(const Context& ctx, GLenum pname, StateValue& out);
+
 }  // namespace mgl

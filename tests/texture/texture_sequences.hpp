@@ -1,0 +1,19 @@
+// The texture sequences (diff_texture_*.cpp) and what they share. Include after
+// <GL/gl.h>.
+#pragma once
+
+#include "../api/diff_util.hpp"
+
+#include <string>
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+void texture_defaults(Env&);
+void texture_objects(Env&);
+void texture_priorities(Env&);
+void texture_parameters(Env&);
+void texture_environment(Env&);
+void texture_coordinate_generation(Env&);
+void texture_units(Env&);
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE
