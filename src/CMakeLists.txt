@@ -45,6 +45,10 @@ add_library(minigl_objects OBJECT
   api/texcoord_fog.cpp
   api/texture_objects.cpp
   api/texture_params.cpp
+  api/texture_images.cpp
+  pixel/pixel_format.cpp
+  pixel/convert.cpp
+  texture/formats.cpp
   api/vertex_arrays.cpp
   api/draw_arrays.cpp
   api/buffer_objects.cpp

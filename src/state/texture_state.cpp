@@ -24,6 +24,8 @@ TextureState::TextureState() {
   for (int t = 0; t < kTextureTargets; ++t) {
     defaults[std::size_t(t)] = std::make_shared<TextureObject>(0);
     defaults[std::size_t(t)]->target = TextureTarget(t);
+    proxies[std::size_t(t)] = std::make_shared<TextureObject>(0);
+    proxies[std::size_t(t)]->target = TextureTarget(t);
   }
   for (TextureUnit& u : units) {
     u.bound = defaults;

@@ -103,6 +103,9 @@ struct TextureState {
   std::unordered_map<GLuint, std::shared_ptr<TextureObject>> objects;  // generated, unbound names map to null
   GLuint max_name = 0;  // names come after the highest ever used, as Mesa's (no reuse)
   std::array<std::shared_ptr<TextureObject>, kTextureTargets> defaults;
+  // The proxy targets' state (§ 3.8.1): images without texels, or none where the last
+  // proxy query failed.
+  std::array<std::shared_ptr<TextureObject>, kTextureTargets> proxies;
   std::array<TextureUnit, kMaxTextureUnits> units;
   GLuint active = 0;  // ACTIVE_TEXTURE - TEXTURE0
 

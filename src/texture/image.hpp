@@ -8,18 +8,34 @@
 // samples the images it was given.
 #pragma once
 
+#include "texture/formats.hpp"
+
 #include <GL/gl.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace mgl {
 
 struct TextureImage {
-  GLint width = 0, height = 0, depth = 0;  // without the border
-  GLint border = 0;                        // as specified (Mesa strips it from the texels)
-  GLenum internal_format = 1;              // as the application named it (TEXTURE_INTERNAL_FORMAT)
+  // Mesa strips a border on upload (teximage.c strip_texture_border): the stored image
+  // is the inside, and its border is 0 from then on. Proxies keep what was asked.
+  GLint width = 0, height = 0, depth = 0;
+  GLint border = 0;
+  GLint internal_format = 1;  // as the application named it (TEXTURE_INTERNAL_FORMAT)
+  GLenum base = GL_RGBA;       // its base internal format
+  TexelFormat format = TexelFormat::rgba8;
+  // Rows of `width` texels of texel_format_info(format).desc, bottom row first, then
+  // the images of a 3D texture; tightly packed.
   std::vector<std::uint8_t> texels;
+
+  std::size_t texel_bytes() const { return std::size_t(texel_format_info(format).desc.bytes()); }
+  std::size_t row_bytes() const { return std::size_t(width) * texel_bytes(); }
+  std::uint8_t* row(int y, int z) { return texels.data() + (std::size_t(z) * std::size_t(height) + std::size_t(y)) * row_bytes(); }
+  const std::uint8_t* row(int y, int z) const {
+    return texels.data() + (std::size_t(z) * std::size_t(height) + std::size_t(y)) * row_bytes();
+  }
 };
 
 }  // namespace mgl

@@ -15,5 +15,7 @@ void texture_parameters(Env&);
 void texture_environment(Env&);
 void texture_coordinate_generation(Env&);
 void texture_units(Env&);
+void texture_image_formats(Env&);
+void texture_image_depth_formats(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -22,6 +22,8 @@ const std::vector<Sequence>& sequences() {
       {"texture: glTexEnv values and errors", "[texture][errors]", texture_environment, {}},
       {"texture: glTexGen values and errors", "[texture][errors]", texture_coordinate_generation, {}},
       {"texture: units, enables and bindings", "[texture][state]", texture_units, {}},
+      {"texture: internal formats from every format and type and read back", "[texture][images]", texture_image_formats, {}},
+      // Depth conversions are not Mesa's yet: {"texture: depth formats uploaded and read back", ..., texture_image_depth_formats}
   };
   return table;
 }

@@ -1,0 +1,436 @@
+// Texture images (GL 1.5 § 3.8.1-3.8.3, § 6.1.4): glTexImage1D/2D/3D,
+// glTexSubImage1D/2D/3D, glGetTexImage, glGetTexLevelParameter*, and the compressed
+// commands (no compressed internal format is offered, so they reject every format).
+//
+// Errors in Mesa's order (teximage.c texture_error_check, texsubimage_error_check,
+// texgetimage.c): the target (GL_INVALID_ENUM), the level, the border and negative
+// sizes (GL_INVALID_VALUE), format and type (pixel/pixel_format.hpp), the internal
+// format (GL_INVALID_VALUE), depth against colour (GL_INVALID_OPERATION), then the
+// dimensions. GL 1.5 asks for power-of-two sizes (Mesa accepts any: it has
+// ARB_texture_non_power_of_two). Images too large for a proxy leave it cleared; for a
+// real target they are GL_INVALID_VALUE (beyond the maximum size) or GL_OUT_OF_MEMORY
+// (beyond llvmpipe's 2 GiB per texture, or when the memory is not there).
+//
+// Pixels are converted as Mesa converts them (pixel/convert.hpp) into the texel format
+// llvmpipe would store (texture/formats.hpp); a border is stripped as Mesa strips it.
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "lists/record.hpp"
+#include "pixel/convert.hpp"
+#include "pixel/pixel_format.hpp"
+#include "state/texture_state.hpp"
+#include "texture/formats.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <new>
+
+using namespace mgl;
+
+namespace {
+
+struct ImageTarget {
+  TextureTarget target;
+  int face = 0;
+  bool proxy = false;
+};
+
+enum class Use { tex_image, sub_image, get_image, level_parameter };
+
+std::optional<ImageTarget> image_target(GLenum target, int dims, Use use) {
+  const bool proxies = use == Use::tex_image || use == Use::level_parameter;
+  auto proxy = [&](TextureTarget t) -> std::optional<ImageTarget> {
+    if (!proxies) return std::nullopt;
+    return ImageTarget{t, 0, true};
+  };
+  if (dims == 1 || use == Use::get_image || use == Use::level_parameter) {
+    if (target == GL_TEXTURE_1D && (dims == 1 || dims == 0)) return ImageTarget{TextureTarget::t1D};
+    if (target == GL_PROXY_TEXTURE_1D && (dims == 1 || dims == 0)) return proxy(TextureTarget::t1D);
+  }
+  if (dims == 2 || dims == 0) {
+    if (target == GL_TEXTURE_2D) return ImageTarget{TextureTarget::t2D};
+    if (target == GL_PROXY_TEXTURE_2D) return proxy(TextureTarget::t2D);
+    if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+      return ImageTarget{TextureTarget::cube, int(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)};
+    if (target == GL_PROXY_TEXTURE_CUBE_MAP) return proxy(TextureTarget::cube);
+  }
+  if (dims == 3 || dims == 0) {
+    if (target == GL_TEXTURE_3D) return ImageTarget{TextureTarget::t3D};
+    if (target == GL_PROXY_TEXTURE_3D) return proxy(TextureTarget::t3D);
+  }
+  return std::nullopt;
+}
+
+int dims_of(TextureTarget t) { return t == TextureTarget::t1D ? 1 : t == TextureTarget::t3D ? 3 : 2; }
+int max_levels(TextureTarget t) { return t == TextureTarget::t3D ? 12 : kMaxTextureLevels; }
+int max_size(TextureTarget t) {
+  return t == TextureTarget::t3D ? kMax3DTextureSize : t == TextureTarget::cube ? kMaxCubeMapTextureSize : kMaxTextureSize;
+}
+// llvmpipe's limit on one texture's storage (lp_limits.h LP_MAX_TEXTURE_SIZE).
+constexpr std::uint64_t kMaxTextureBytes = 2ull * 1024 * 1024 * 1024;
+
+TextureObject& object_for(Context& ctx, const ImageTarget& t) {
+  return t.proxy ? *ctx.texture.proxies[std::size_t(t.target)] : ctx.texture.bound(t.target);
+}
+
+bool is_depth_format(GLenum f) { return f == GL_DEPTH_COMPONENT; }
+
+// Mesa's texture_formats_agree: depth data for depth textures only; stencil data never.
+bool formats_agree(GLenum base, GLenum format) {
+  if (format == GL_STENCIL_INDEX) return false;
+  return (base == GL_DEPTH_COMPONENT) == is_depth_format(format);
+}
+
+// GL 1.5: each size is 2^n + 2 * border (0 names the null image).
+bool power_of_two_size(GLint size, GLint border) {
+  const GLint s = size - 2 * border;
+  if (size == 0) return true;
+  return s > 0 && (s & (s - 1)) == 0;
+}
+
+// A client rectangle into `img` at (x0, y0, z0), under `store` (§ 3.6.4).
+void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int x0, int y0, int z0, int w, int h, int d,
+                 GLenum format, GLenum type, const void* pixels) {
+  if (!pixels || w <= 0 || h <= 0 || d <= 0) return;
+  const TexelFormatInfo& info = texel_format_info(img.format);
+  std::optional<pixel::PixelDesc> src = pixel::client_desc(format, type);
+  std::vector<std::uint8_t> zeros;
+  if (!src) {
+    // GL_COLOR_INDEX: through the default (one-entry, zero) index-to-RGBA maps, every
+    // index is (0, 0, 0, 0).
+    src = pixel::client_desc(GL_RGBA, GL_UNSIGNED_BYTE);
+    zeros.assign(std::size_t(w) * 4, 0);
+  }
+  const pixel::ImageLayout layout = pixel::image_layout(store, *src, w, h, dims);
+  const auto* base = static_cast<const std::uint8_t*>(pixels);
+  std::vector<std::uint8_t> swapped;
+  const std::size_t texel = img.texel_bytes();
+  for (int z = 0; z < d; ++z)
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* row = zeros.empty() ? base + layout.offset + std::size_t(z) * layout.image_stride +
+                                                    std::size_t(y) * layout.row_stride
+                                              : zeros.data();
+      if (store.swap_bytes && zeros.empty()) {
+        swapped.assign(row, row + std::size_t(w) * layout.pixel_bytes);
+        pixel::swap_bytes(swapped.data(), *src, std::size_t(w));
+        row = swapped.data();
+      }
+      pixel::convert_row(*src, row, info.desc, img.row(y0 + y, z0 + z) + std::size_t(x0) * texel, std::size_t(w));
+    }
+}
+
+void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLsizei depth,
+               GLint border, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::tex_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (border < 0 || border > 1) return record_error(*ctx, GL_INVALID_VALUE);
+  if (width < 0 || height < 0 || depth < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
+  const auto base = base_internal_format(internal_format);
+  if (!base) return record_error(*ctx, GL_INVALID_VALUE);
+  if (!formats_agree(*base, format)) return record_error(*ctx, GL_INVALID_OPERATION);
+  // Depth textures are 1D and 2D only (ARB_depth_texture; Mesa also takes cube maps).
+  if (*base == GL_DEPTH_COMPONENT && t->target != TextureTarget::t1D && t->target != TextureTarget::t2D)
+    return record_error(*ctx, GL_INVALID_OPERATION);
+  if (!power_of_two_size(width, border) || (dims > 1 && !power_of_two_size(height, border)) ||
+      (dims > 2 && !power_of_two_size(depth, border)))
+    return record_error(*ctx, GL_INVALID_VALUE);
+  if (dims < 2) height = 1;
+  if (dims < 3) depth = 1;
+  // The dimensions Mesa accepts (_mesa_legal_texture_dimensions) and the storage it can
+  // make (llvmpipe's 2 GiB).
+  const GLint limit = max_size(t->target) >> level;
+  bool fits = width - 2 * border <= limit && (dims < 2 || height - 2 * border <= limit) &&
+              (dims < 3 || depth - 2 * border <= limit);
+  if (t->target == TextureTarget::cube && width != height) fits = false;
+  const TexelFormat tf = choose_texel_format(internal_format, format, type);
+  const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(depth) *
+                              std::uint64_t(texel_format_info(tf).desc.bytes());
+  const bool memory_ok = bytes <= kMaxTextureBytes;
+  TextureObject& object = object_for(*ctx, *t);
+  auto& slot = object.images[std::size_t(t->face)][std::size_t(level)];
+  if (t->proxy) {
+    if (!fits || !memory_ok) {
+      slot.reset();
+      return;
+    }
+    auto img = std::make_shared<TextureImage>();
+    img->width = width;
+    img->height = height;
+    img->depth = depth;
+    img->border = border;
+    img->internal_format = internal_format;
+    img->base = *base;
+    img->format = tf;
+    slot = std::move(img);
+    return;
+  }
+  if (!fits) return record_error(*ctx, GL_INVALID_VALUE);
+  if (!memory_ok) return record_error(*ctx, GL_OUT_OF_MEMORY);
+  // The border is stripped, as Mesa strips it: the inside is read from one pixel in.
+  PixelStoreState unpack = ctx->unpack;
+  if (border) {
+    if (width > 0) unpack.skip_pixels += 1;
+    width -= 2;
+    if (dims > 1) {
+      if (height > 0) unpack.skip_rows += 1;
+      height -= 2;
+    }
+    if (dims > 2) {
+      if (depth > 0) unpack.skip_images += 1;
+      depth -= 2;
+    }
+    if (unpack.row_length == 0) unpack.row_length = width + 2;
+    if (dims > 2 && unpack.image_height == 0) unpack.image_height = height + 2;
+  }
+  auto img = std::make_shared<TextureImage>();
+  img->width = std::max(width, 0);
+  img->height = std::max(height, 0);
+  img->depth = std::max(depth, 0);
+  img->internal_format = internal_format;
+  img->base = *base;
+  img->format = tf;
+  try {
+    img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * std::size_t(img->depth) * img->texel_bytes(), 0);
+  } catch (const std::bad_alloc&) {
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  }
+  unpack_into(unpack, *img, dims, 0, 0, 0, img->width, img->height, img->depth, format, type, pixels);
+  slot = std::move(img);
+}
+
+void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei width, GLsizei height,
+                   GLsizei depth, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (width < 0 || (dims > 1 && height < 0) || (dims > 2 && depth < 0)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (dims < 2) y = 0, height = 1;
+  if (dims < 3) z = 0, depth = 1;
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  if (!slot) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
+  if (!formats_agree(slot->base, format)) return record_error(*ctx, GL_INVALID_OPERATION);
+  const auto outside = [](GLint offset, GLsizei size, GLint extent) {
+    return offset < 0 || std::int64_t(offset) + size > extent;
+  };
+  if (outside(x, width, slot->width) || outside(y, height, slot->height) || outside(z, depth, slot->depth))
+    return record_error(*ctx, GL_INVALID_VALUE);
+  if (width == 0 || height == 0 || depth == 0 || !pixels) return;
+  // A draw may still hold this image (texture/image.hpp): write a copy unless the
+  // object is its only holder.
+  if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
+  unpack_into(ctx->unpack, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+}
+
+// The rebase of glGetTexImage (Mesa's teximage_needs_rebase): luminance and intensity
+// read back in red, with green and blue 0.
+const std::array<std::uint8_t, 4>* readback_rebase(GLenum base) {
+  static const std::array<std::uint8_t, 4> kL{0, pixel::kZero, pixel::kZero, pixel::kOne};
+  static const std::array<std::uint8_t, 4> kLA{0, pixel::kZero, pixel::kZero, 3};
+  if (base == GL_LUMINANCE || base == GL_INTENSITY) return &kL;
+  if (base == GL_LUMINANCE_ALPHA) return &kLA;
+  return nullptr;
+}
+
+bool is_color_format(GLenum f) {
+  switch (f) {
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA:
+    case GL_RGB:
+    case GL_BGR:
+    case GL_RGBA:
+    case GL_BGRA: return true;
+    default: return false;
+  }
+}
+
+const TextureImage* level_image(Context& ctx, const ImageTarget& t, GLint level) {
+  return object_for(ctx, t).images[std::size_t(t.face)][std::size_t(level)].get();
+}
+
+template <typename T>
+void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, 0, Use::level_parameter);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  const TextureImage* img = level_image(*ctx, *t, level);
+  GLint v = 0;
+  const auto has = [&](GLenum channel) {
+    if (!img) return false;
+    switch (channel) {
+      case GL_TEXTURE_RED_SIZE:
+      case GL_TEXTURE_GREEN_SIZE:
+      case GL_TEXTURE_BLUE_SIZE: return img->base == GL_RGB || img->base == GL_RGBA;
+      case GL_TEXTURE_ALPHA_SIZE: return img->base == GL_ALPHA || img->base == GL_LUMINANCE_ALPHA || img->base == GL_RGBA;
+      case GL_TEXTURE_LUMINANCE_SIZE: return img->base == GL_LUMINANCE || img->base == GL_LUMINANCE_ALPHA;
+      case GL_TEXTURE_INTENSITY_SIZE: return img->base == GL_INTENSITY;
+      case GL_TEXTURE_DEPTH_SIZE: return img->base == GL_DEPTH_COMPONENT;
+      default: return false;
+    }
+  };
+  const TexelFormatInfo* info = img ? &texel_format_info(img->format) : nullptr;
+  switch (pname) {
+    case GL_TEXTURE_WIDTH: v = img ? img->width : 0; break;
+    case GL_TEXTURE_HEIGHT: v = img ? img->height : 0; break;
+    case GL_TEXTURE_DEPTH: v = img ? img->depth : 0; break;
+    case GL_TEXTURE_BORDER: v = img ? img->border : 0; break;
+    case GL_TEXTURE_INTERNAL_FORMAT: v = img ? img->internal_format : 1; break;
+    case GL_TEXTURE_RED_SIZE: v = has(pname) ? info->red : 0; break;
+    case GL_TEXTURE_GREEN_SIZE: v = has(pname) ? info->green : 0; break;
+    case GL_TEXTURE_BLUE_SIZE: v = has(pname) ? info->blue : 0; break;
+    case GL_TEXTURE_ALPHA_SIZE: v = has(pname) ? info->alpha : 0; break;
+    case GL_TEXTURE_LUMINANCE_SIZE: v = has(pname) ? info->luminance : 0; break;
+    case GL_TEXTURE_INTENSITY_SIZE: v = has(pname) ? info->intensity : 0; break;
+    case GL_TEXTURE_DEPTH_SIZE: v = has(pname) ? info->depth : 0; break;
+    case GL_TEXTURE_COMPRESSED: v = 0; break;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+      // Only compressed images have one.
+      if (img) return record_error(*ctx, GL_INVALID_OPERATION);
+      break;
+    default: return record_error(*ctx, GL_INVALID_ENUM);
+  }
+  if (out) out[0] = static_cast<T>(v);
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
+                                   GLenum format, GLenum type, const void* pixels) {
+  tex_image(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
+}
+MGLAPI void APIENTRY mglTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                                   GLint border, GLenum format, GLenum type, const void* pixels) {
+  tex_image(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
+}
+MGLAPI void APIENTRY mglTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                                   GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
+  tex_image(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
+}
+MGLAPI void APIENTRY mglTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                                      GLenum type, const void* pixels) {
+  tex_sub_image(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
+}
+MGLAPI void APIENTRY mglTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                                      GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  tex_sub_image(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
+}
+MGLAPI void APIENTRY mglTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                      GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
+                                      const void* pixels) {
+  tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
+}
+
+MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, 0, Use::get_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
+  const TextureImage* img = level_image(*ctx, *t, level);
+  if (!img || img->width == 0 || img->height == 0 || img->depth == 0) return;
+  if (is_color_format(format) && img->base == GL_DEPTH_COMPONENT) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (is_depth_format(format) && img->base != GL_DEPTH_COMPONENT) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (format == GL_STENCIL_INDEX) return record_error(*ctx, GL_INVALID_OPERATION);
+  const auto dst = pixel::client_desc(format, type);
+  if (!dst || !pixels) return;  // GL_COLOR_INDEX: nothing to read in RGBA mode
+  const pixel::ImageLayout layout = pixel::image_layout(ctx->pack, *dst, img->width, img->height, dims_of(t->target));
+  const pixel::PixelDesc& src = texel_format_info(img->format).desc;
+  const auto* rebase = readback_rebase(img->base);
+  // Luminance into a type without negative values goes through clamped RGBA floats
+  // (Mesa's IMAGE_CLAMP_BIT transfer operation in get_tex_rgba), which rounds otherwise.
+  const bool via_float = (format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA) && type != GL_BYTE &&
+                         type != GL_SHORT && type != GL_INT && type != GL_FLOAT;
+  const pixel::PixelDesc rgba_float = *pixel::client_desc(GL_RGBA, GL_FLOAT);
+  std::vector<float> floats(via_float ? std::size_t(img->width) * 4 : 0);
+  auto* base = static_cast<std::uint8_t*>(pixels);
+  for (int z = 0; z < img->depth; ++z)
+    for (int y = 0; y < img->height; ++y) {
+      std::uint8_t* row = base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride;
+      if (via_float) {
+        auto* f = reinterpret_cast<std::uint8_t*>(floats.data());
+        pixel::convert_row(src, img->row(y, z), rgba_float, f, std::size_t(img->width), rebase);
+        for (float& x : floats) x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
+        pixel::convert_row(rgba_float, f, *dst, row, std::size_t(img->width));
+      } else {
+        pixel::convert_row(src, img->row(y, z), *dst, row, std::size_t(img->width), rebase);
+      }
+      if (ctx->pack.swap_bytes) pixel::swap_bytes(row, *dst, std::size_t(img->width));
+    }
+}
+
+MGLAPI void APIENTRY mglGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+  get_level_parameter(target, level, pname, params);
+}
+MGLAPI void APIENTRY mglGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+  get_level_parameter(target, level, pname, params);
+}
+
+// --- Compressed images: no compressed internal format is offered ---
+
+namespace {
+
+void compressed_image(int dims, GLenum target, GLint level) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::tex_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  (void)level;
+  record_error(*ctx, GL_INVALID_ENUM);  // the internal format: none is compressed
+}
+
+void compressed_sub_image(int dims, GLenum target, GLint level) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  (void)level;
+  record_error(*ctx, GL_INVALID_ENUM);  // the format: none is compressed
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglCompressedTexImage1D(GLenum target, GLint level, GLenum, GLsizei, GLint, GLsizei, const void*) {
+  compressed_image(1, target, level);
+}
+MGLAPI void APIENTRY mglCompressedTexImage2D(GLenum target, GLint level, GLenum, GLsizei, GLsizei, GLint, GLsizei,
+                                             const void*) {
+  compressed_image(2, target, level);
+}
+MGLAPI void APIENTRY mglCompressedTexImage3D(GLenum target, GLint level, GLenum, GLsizei, GLsizei, GLsizei, GLint,
+                                             GLsizei, const void*) {
+  compressed_image(3, target, level);
+}
+MGLAPI void APIENTRY mglCompressedTexSubImage1D(GLenum target, GLint level, GLint, GLsizei, GLenum, GLsizei,
+                                                const void*) {
+  compressed_sub_image(1, target, level);
+}
+MGLAPI void APIENTRY mglCompressedTexSubImage2D(GLenum target, GLint level, GLint, GLint, GLsizei, GLsizei, GLenum,
+                                                GLsizei, const void*) {
+  compressed_sub_image(2, target, level);
+}
+MGLAPI void APIENTRY mglCompressedTexSubImage3D(GLenum target, GLint level, GLint, GLint, GLint, GLsizei, GLsizei,
+                                                GLsizei, GLenum, GLsizei, const void*) {
+  compressed_sub_image(3, target, level);
+}
+MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void*) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, 0, Use::get_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  // Every image is uncompressed.
+  record_error(*ctx, GL_INVALID_OPERATION);
+}
