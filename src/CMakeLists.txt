@@ -9,6 +9,8 @@ set(GEN ${MINIGL_GENERATED_DIR})
 set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
 set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced
     --extension GL_EXT_blend_equation_separate)
+# The test generators (tests/reliability) select the same commands.
+set(MINIGL_GEN_EXTENSIONS ${GEN_EXTENSIONS} CACHE INTERNAL "gen_gl.py --extension arguments")
 
 add_custom_command(
   OUTPUT ${GEN}/include/GL/gl.h ${GEN}/proc_table.cpp
