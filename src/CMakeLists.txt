@@ -9,6 +9,8 @@ set(GEN ${MINIGL_GENERATED_DIR})
 set(GEN_SCRIPT ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py)
 set(GEN_EXTENSIONS --extension GL_EXT_compiled_vertex_array --extension GL_ARB_draw_instanced
     --extension GL_EXT_blend_equation_separate --extension GL_ARB_imaging)
+# The test generators (tests/reliability) select the same commands.
+set(MINIGL_GEN_EXTENSIONS ${GEN_EXTENSIONS} CACHE INTERNAL "gen_gl.py --extension arguments")
 
 # The public headers whose mgl* declarations (besides GL's) the library exports.
 set(MINIGL_EXPORT_HEADERS ${PROJECT_SOURCE_DIR}/include/minigl/minigl.h
