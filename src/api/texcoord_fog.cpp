@@ -1,9 +1,10 @@
 // The current texture coordinates and fog coordinate (GL 1.5 § 2.7): glTexCoord*,
 // glMultiTexCoord*, glFogCoord*. They only set current values; each glVertex carries
 // them into the vertex batch (unit 0's texture coordinates, the fog coordinate), where
-// texturing and fog will read them.
+// texturing and fog will read them. Display lists compile them (§ 5.4).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "lists/record.hpp"
 
 using namespace mgl;
 
@@ -15,6 +16,10 @@ GLfloat f(T v) {
 }
 
 void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+  // Unit 0 is a vertex attribute of the compiled batches (lists/compiler.hpp); the other
+  // units are recorded as calls, replayed in their place.
+  if (lists::record(unit == GL_TEXTURE0 ? lists::Role::vertex : lists::Role::command, texcoord, unit, s, t, r, q))
+    return;
   Context* ctx = api::context();
   if (!ctx) return;
   // No error for a unit beyond the implementation's: the specification names none, and
@@ -27,6 +32,7 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
 }
 
 void fog_coord(GLfloat c) {
+  MGL_COMPILE_VERTEX(fog_coord, c);
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.fog_coord = c;

@@ -12,4 +12,8 @@
 
 namespace mgl::api {
 void unimplemented(const char* gl_name);
+// A stub of a command that display lists compile (GL 1.5 § 5.4) is compiled too, so that
+// the list keeps its place and the gap is reported when the list executes: true when the
+// call was recorded into the list being compiled (the stub then returns).
+bool compile_unimplemented(const char* gl_name);
 }

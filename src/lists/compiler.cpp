@@ -353,6 +353,13 @@ bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::
   return true;
 }
 
+bool record_unimplemented(const char* gl_name) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  store(*ctx, [gl_name] { api::unimplemented(gl_name); }, Role::command);
+  return true;
+}
+
 bool record_array_element(GLint i) {
   Context* ctx = current_context();
   if (!ctx || !ctx->lists.recording() || ctx->lists.compiler->in_primitive) return false;
@@ -421,4 +428,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
 }
 
 }  // namespace lists
+
+bool api::compile_unimplemented(const char* gl_name) { return lists::record_unimplemented(gl_name); }
+
 }  // namespace mgl

@@ -79,6 +79,9 @@ bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::
 // unless the list runs inside glBegin/glEnd). True when recorded.
 bool record_array_element(GLint i);
 
+// A generated stub of a command that lists compile (api/unimplemented.hpp). True when recorded.
+bool record_unimplemented(const char* gl_name);
+
 namespace detail {
 template <typename T>
 struct is_copied : std::false_type {};

@@ -20,3 +20,22 @@ mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_rob
 target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG)
 add_dependencies(api_tests minigl_gl_header)
 catch_discover_tests(api_tests TEST_PREFIX "api: ")
+
+# The display-list tests generated from gl.xml (tools/gen/gen_gl.py): every GL 1.0-1.5
+# command in or out of a list as § 5.4 says (list_recording_test, miniGL alone: it
+# counts the commands compiled), and the current-value commands against Mesa
+# (the sequence "lists: current vertex attributes ...").
+set(LIST_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${LIST_GEN}/list_cases.inc ${LIST_GEN}/diff_list_current.cpp
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py --xml ${MINIGL_GL_XML}
+          --out-list-cases ${LIST_GEN}/list_cases.inc --out-list-current ${LIST_GEN}/diff_list_current.cpp
+  DEPENDS ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py ${MINIGL_GL_XML}
+  COMMENT "Generating the display-list test tables from gl.xml"
+  VERBATIM)
+mgl_add_scenes(api_tests ${LIST_GEN}/diff_list_current.cpp)
+
+add_executable(list_recording_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp ${LIST_GEN}/list_cases.inc)
+target_include_directories(list_recording_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
+target_link_libraries(list_recording_test PRIVATE minigl_static minigl_headers glm::glm Catch2::Catch2)
+catch_discover_tests(list_recording_test TEST_PREFIX "api: ")

@@ -416,6 +416,94 @@ void attrib_nested_pop(Env& env) {
 
 // The core state after a list that changes it, compiled and then called, against the
 // same calls made directly (in Mesa and miniGL alike).
+namespace {
+
+// The current vertex attributes (§ 2.7): colour, secondary colour (red, green, blue:
+// alpha is 0 by § 2.7, Mesa keeps 1; see log_secondary), normal, texture coordinates of
+// unit 0, fog coordinate, edge flag.
+std::vector<float> current_values() {
+  std::vector<float> v(17, kFloatSentinel);
+  glGetFloatv(GL_CURRENT_COLOR, v.data());
+  GLfloat secondary[4];
+  glGetFloatv(GL_CURRENT_SECONDARY_COLOR, secondary);
+  std::copy(secondary, secondary + 3, v.begin() + 4);
+  glGetFloatv(GL_CURRENT_NORMAL, v.data() + 7);
+  glGetFloatv(GL_CURRENT_TEXTURE_COORDS, v.data() + 10);
+  glGetFloatv(GL_CURRENT_FOG_COORD, v.data() + 14);
+  GLboolean edge = GL_TRUE;
+  glGetBooleanv(GL_EDGE_FLAG, &edge);
+  v[15] = edge ? 1.0f : 0.0f;
+  v[16] = 0.0f;
+  return v;
+}
+
+void reset_current_values() {
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glSecondaryColor3f(0.0f, 0.0f, 0.0f);
+  glNormal3f(0.0f, 0.0f, 1.0f);
+  glTexCoord4f(0.0f, 0.0f, 0.0f, 1.0f);
+  glFogCoordf(0.0f);
+  glEdgeFlag(GL_TRUE);
+}
+
+// glColor, glSecondaryColor and glNormal of bytes and shorts: Mesa's vbo converts them in
+// float times the reciprocal of 2^n - 1, one ulp from table 2.9's quotient for some
+// values (glColor3b of 60: 0.474509835, miniGL 0.474509805); miniGL's commands give the
+// bits its arrays give (render: "every array type ... renders what the commands render").
+bool converts_by_reciprocal(const std::string& name) {
+  const bool normalized = name.starts_with("glColor") || name.starts_with("glSecondaryColor") ||
+                          name.starts_with("glNormal");
+  const std::size_t digit = name.find_first_of("1234");
+  if (digit == std::string::npos) return false;
+  const std::string type = name.substr(digit + 1);
+  return normalized && (type == "b" || type == "bv" || type == "s" || type == "sv" || type == "us" || type == "usv");
+}
+
+}  // namespace
+
+// Every command that sets a current vertex attribute (the table is generated from the
+// registry), compiled outside and inside glBegin/glEnd (before the primitive's vertex:
+// Mesa's replay of a primitive without vertices loses the values): under GL_COMPILE the
+// current values stay until glCallList (§ 5.4), then become what the command gives when
+// called directly; under GL_COMPILE_AND_EXECUTE they change at once.
+void lists_current_values(Env& env) {
+  Log& log = env.log;
+  for (const CommandCase& c : current_value_commands()) {
+    const std::string name = c.name;
+    reset_current_values();
+    const std::vector<float> before = current_values();
+    c.call();
+    const std::vector<float> direct = current_values();
+    Entry& e = log.floats(name + " called directly", direct.data(), int(direct.size()));
+    if (converts_by_reciprocal(name)) e.informative();
+    log.flag(name + " changes the current values", direct != before);
+    err(log, name + " called directly");
+    for (const GLenum mode : {GL_COMPILE, GL_COMPILE_AND_EXECUTE}) {
+      for (const bool inside : {false, true}) {
+        const std::string label = name + (mode == GL_COMPILE ? " GL_COMPILE" : " GL_COMPILE_AND_EXECUTE") +
+                                  (inside ? " inside glBegin/glEnd" : "");
+        reset_current_values();
+        glNewList(1, mode);
+        if (inside) glBegin(GL_POINTS);
+        c.call();
+        if (inside) {
+          glVertex2f(0.0f, 0.0f);
+          glEnd();
+        }
+        glEndList();
+        err(log, label + " compiled");
+        const std::vector<float> compiled = current_values();
+        log.flag(label + ": after compiling, the values before", compiled == before);
+        log.flag(label + ": after compiling, the command's values", compiled == direct);
+        reset_current_values();
+        glCallList(1);
+        err(log, label + " called");
+        log.flag(label + ": after glCallList, the command's values", current_values() == direct);
+      }
+    }
+  }
+}
+
 void lists_state_changes(Env& env) {
   Log& log = env.log;
   err(log, "initial");

@@ -76,6 +76,7 @@ const std::vector<Sequence>& sequences() {
       {"lists: compiled errors, GL_COMPILE_AND_EXECUTE, nesting, glCallLists types", "[lists]",
        lists_compile_and_execute, {}},
       {"lists: state after a list", "[lists]", lists_state_changes, {}},
+      {"lists: current vertex attributes are compiled, set only at glCallList", "[lists]", lists_current_values, {}},
       {"attrib: stack overflow and underflow", "[attrib]", attrib_stack_errors, {}},
       {"attrib: every attribute group pushed and popped", "[attrib]", attrib_groups, {}},
       {"attrib: a change under two pushed levels", "[attrib]", attrib_nested_pop, {}},

@@ -244,6 +244,14 @@ void osmesa_proc_address(Env&);
 void lists_errors(Env&);
 void lists_compile_and_execute(Env&);
 void lists_state_changes(Env&);
+void lists_current_values(Env&);
+// A GL command called once with fixed arguments (a table generated from gl.xml).
+struct CommandCase {
+  const char* name;
+  void (*call)();
+};
+// Every command that sets a current vertex attribute (generated: diff_list_current.cpp).
+const std::vector<CommandCase>& current_value_commands();
 void attrib_stack_errors(Env&);
 void attrib_groups(Env&);
 void attrib_nested_pop(Env&);
