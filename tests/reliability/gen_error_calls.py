@@ -45,12 +45,13 @@ SKIP = {
 NO_BEGIN_END_CASE = {"glBegin", "glEnd", "glNewList", "glEndList", "glGetError"}
 
 # Commands that read or write as much client memory as a size argument says: a huge
-# size there is not an error for GL, it is a buffer overrun in the test.
+# size there is not an error for GL, it is a buffer overrun in the test. The ARB/EXT
+# aliases (glPrioritizeTexturesEXT, ...) read as much as their core commands.
 NO_HUGE = re.compile(
     r"^gl(CallLists|GenLists|ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|"
     r"PrioritizeTextures|Draw\w+|MultiDraw\w+|BufferData|BufferSubData|GetBufferSubData|SelectBuffer|"
     r"FeedbackBuffer|Map[12][fd]|GetMap\w+|PixelMap\w+|GetPixelMap\w+|\w+Pointer|InterleavedArrays|"
-    r"LockArraysEXT|TexImage\w+|TexSubImage\w+|CopyTex\w+|GetTexImage)$")
+    r"LockArraysEXT|TexImage\w+|TexSubImage\w+|CopyTex\w+|GetTexImage)(ARB|EXT)?$")
 SIZE_NAMES = {"width", "height", "depth", "size", "stride", "count", "n", "range", "mapsize", "order",
               "uorder", "vorder", "ustride", "vstride", "drawcount", "primcount", "instancecount"}
 
