@@ -16,6 +16,10 @@ struct SceneParams {
   // Where a scene may record values it queried (glGet*, glGetError); the harness points
   // it at Image::values, so query results can be compared between the two sides too.
   std::vector<double>* values = nullptr;
+  // Scenes made of numbered batches (the random-state scenes) draw only batches
+  // first_batch to end_batch - 1: reducing a disagreement asks for a prefix, then one.
+  int first_batch = 0;
+  int end_batch = 1 << 30;
 };
 
 using SceneFn = void (*)(const SceneParams&);

@@ -16,7 +16,13 @@ add_executable(render_tests
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 # matrix_steps.hpp names the steps of a scene; it is side-neutral.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scenes)
-catch_discover_tests(render_tests TEST_PREFIX "render: ")
+catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES LABELS agreement)
+
+# Random differential scenes (#19): seeded batches of random state, miniGL against Mesa.
+add_executable(random_state_test $<TARGET_OBJECTS:mgl_catch_main> random_state_test.cpp)
+target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
+target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
+catch_discover_tests(random_state_test TEST_PREFIX "render: ")
 
 # A command-line companion for investigating failures by hand (not a test).
 add_executable(render_compare render_compare.cpp)
@@ -28,7 +34,7 @@ add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_d
 target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
   Catch2::Catch2)
 target_include_directories(thread_determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(thread_determinism_test TEST_PREFIX "render: ")
+catch_discover_tests(thread_determinism_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
 
 # The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
 # against itself, every scene of the core and textbook registries, one test per scene.
@@ -37,4 +43,4 @@ target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes mgl_t
   Catch2::Catch2)
 # Forcing a walk is internal to the library (raster/span.hpp), which links statically.
 target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(raster_path_test TEST_PREFIX "render: ")
+catch_discover_tests(raster_path_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
