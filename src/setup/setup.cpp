@@ -55,7 +55,7 @@ std::int64_t round_half_away(float v) {
 std::int64_t snap_line(float coord) { return round_half_away((coord - 0.5f) * static_cast<float>(kSubpixelOne)); }
 
 // floor() of a snappable coordinate, without a library call on baseline x86-64.
-int floor_int(float x) {
+[[maybe_unused]] int floor_int(float x) {
   const int t = static_cast<int>(x);
   return t - (x < static_cast<float>(t) ? 1 : 0);
 }
@@ -323,13 +323,38 @@ namespace {
 // 1/256), from the floors of the corners' least and greatest x and y_down.
 bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
                       raster::Rect& bounds) {
+  int floor_min_x, floor_min_y, floor_max_x, floor_max_y;
+#if defined(__x86_64__) && defined(__SSE2__)
+  // Four lanes at once, on every triangle: the same comparisons, minima, maxima (of
+  // finite values, so their order does not matter) and floor_int as the scalar code.
+  static_assert(offsetof(WindowVertex, y_down) == offsetof(WindowVertex, x) + sizeof(float));
+  const auto xy = [](const WindowVertex& w) { return reinterpret_cast<const __m64*>(&w.x); };
+  const __m128 a = _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), xy(v0)), xy(v1));  // x0 y0 x1 y1
+  const __m128 c = _mm_loadl_pi(_mm_setzero_ps(), xy(v2));
+  const __m128 b = _mm_movelh_ps(c, c);  // x2 y2 x2 y2
+  const __m128 sign = _mm_set1_ps(-0.0f), limit = _mm_set1_ps(1.0e6f);
+  const __m128 ok = _mm_and_ps(_mm_cmplt_ps(_mm_andnot_ps(sign, a), limit), _mm_cmplt_ps(_mm_andnot_ps(sign, b), limit));
+  if (_mm_movemask_ps(ok) != 0xF) return false;
+  __m128 lo = _mm_min_ps(a, b), hi = _mm_max_ps(a, b);
+  lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
+  hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
+  const __m128 m = _mm_movelh_ps(lo, hi);  // min x, min y, max x, max y
+  const __m128i t = _mm_cvttps_epi32(m);
+  // floor_int: one less where truncation went up (the comparison's mask is -1).
+  const __m128i f = _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(m, _mm_cvtepi32_ps(t))));
+  alignas(16) int out[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(out), f);
+  floor_min_x = out[0], floor_min_y = out[1], floor_max_x = out[2], floor_max_y = out[3];
+#else
   const WindowVertex* v[3] = {&v0, &v1, &v2};
   for (const WindowVertex* w : v)
     if (!snappable(w->x, w->y_down)) return false;
-  const float min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
-  const float min_y = std::min({v0.y_down, v1.y_down, v2.y_down}), max_y = std::max({v0.y_down, v1.y_down, v2.y_down});
-  bounds = raster::Rect{floor_int(min_x) - 1, height - (floor_int(max_y) + 2), floor_int(max_x) + 2,
-                        height - (floor_int(min_y) - 1)};
+  floor_min_x = floor_int(std::min({v0.x, v1.x, v2.x}));
+  floor_min_y = floor_int(std::min({v0.y_down, v1.y_down, v2.y_down}));
+  floor_max_x = floor_int(std::max({v0.x, v1.x, v2.x}));
+  floor_max_y = floor_int(std::max({v0.y_down, v1.y_down, v2.y_down}));
+#endif
+  bounds = raster::Rect{floor_min_x - 1, height - (floor_max_y + 2), floor_max_x + 2, height - (floor_min_y - 1)};
   return true;
 }
 
