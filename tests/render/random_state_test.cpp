@@ -27,7 +27,7 @@ namespace {
 
 constexpr int kCases = 6;
 constexpr int kSeedsPerCase = 50;
-constexpr int kBatches = 3;
+constexpr int kBatches = random_state::kBatches;
 constexpr int kSize = 64;
 
 int env_int(const char* name, int fallback) {

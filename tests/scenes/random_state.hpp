@@ -64,6 +64,7 @@ inline constexpr const char* kProjections[] = {"glOrtho(-1.3, 1.3, -1.3, 1.3, -2
                                                "glFrustum with vertices behind the eye (w < 0 before clipping)"};
 
 inline constexpr int kMaxVertices = 24;
+inline constexpr int kBatches = 3;  // per seed
 inline constexpr int kMaxLights = 8;
 
 struct Light {
@@ -174,10 +175,10 @@ inline Batch make_batch(unsigned seed, int index) {
   b.emission = r.below(5);
   b.projection = r.below(4);
   b.rotation = r.range(0.0f, 360.0f);
-  // Kept out: smooth lines under GL_FLAT. After them Mesa draws later smooth-shaded
-  // primitives flat, against § 2.14.7 (expected-differences.txt, flat-smooth-lines:
-  // seed 20 of this generator, 12.1 % of the pixels of the next batch, up to 193).
-  if (b.flat) b.line_smooth = false;
+  // Smooth points and lines only in a seed's last batch: after them Mesa keeps drawing
+  // with the shade model they were drawn with, against § 2.14.7 (expected-differences.txt,
+  // shade-model-after-smooth: seeds 20, 25, 30, 46 and 59, 1.5-13.4 % of the pixels).
+  if (index != kBatches - 1) b.point_smooth = b.line_smooth = false;
   b.lighting = r.chance(40);
   b.light_count = 1 + (r.chance(70) ? r.below(2) : r.below(kMaxLights));
   for (int i = 0; i < b.light_count; ++i) {

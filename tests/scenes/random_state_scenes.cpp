@@ -195,6 +195,5 @@ void draw_batch(const Batch& b, const mgl::harness::SceneParams& p) {
 
 MGL_SCENE(random_state, "Three batches of random state and primitives from the seed (random_state.hpp)") {
   clear_to(0.0f, 0.0f, 0.0f);
-  constexpr int kBatches = 3;
-  for (int i = p.first_batch; i < kBatches && i < p.end_batch; ++i) draw_batch(random_state::make_batch(p.seed, i), p);
+  for (int i = p.first_batch; i < random_state::kBatches && i < p.end_batch; ++i) draw_batch(random_state::make_batch(p.seed, i), p);
 }
