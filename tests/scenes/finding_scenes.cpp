@@ -1,0 +1,85 @@
+// Scenes of #19's findings where Mesa departs from GL 1.5: each draws the finding's
+// calls so that the gallery shows the two sides and the figures in
+// tests/render/expected-differences.txt can be measured again (render_compare NAME).
+#define GL_GLEXT_PROTOTYPES 1  // Mesa's side: glMultiDrawArrays (GL 1.4) is in glext.h
+#include <GL/gl.h>
+
+#include "scene.hpp"
+#include "scene_util.hpp"
+
+// The Red Book's colormat.c: GL_COLOR_MATERIAL enabled after glMaterial, the current
+// colour left at its default white; a head-on lit quad. § 2.14.3: once enabled, the
+// tracked diffuse is the current colour (1.0); Mesa keeps the glMaterial value (0.5).
+MGL_SCENE(finding_color_material_after_material, "GL_COLOR_MATERIAL enabled after glMaterial (colormat.c)") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const GLfloat diffuse[] = {0.5f, 0.5f, 0.5f, 1.0f}, specular[] = {1.0f, 1.0f, 1.0f, 1.0f};
+  const GLfloat position[] = {1.0f, 1.0f, 1.0f, 0.0f};
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT, GL_SHININESS, 25.0f);
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glColorMaterial(GL_FRONT, GL_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  GLfloat now[4] = {};
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, now);
+  for (GLfloat v : now) record(p, v);
+  glNormal3f(0.0f, 0.0f, 1.0f);
+  glBegin(GL_QUADS);
+  glVertex2f(-0.8f, -0.8f);
+  glVertex2f(0.8f, -0.8f);
+  glVertex2f(0.8f, 0.8f);
+  glVertex2f(-0.8f, 0.8f);
+  glEnd();
+  glDisable(GL_COLOR_MATERIAL);
+  glDisable(GL_LIGHTING);
+}
+
+// glRect under flat lighting with a local light, so each corner's lit colour differs:
+// § 2.9 makes a rect a polygon, whose flat colour is its first vertex's (table 2.2);
+// Mesa draws it as GL_QUADS, whose flat colour is the fourth's.
+MGL_SCENE(finding_rect_flat_lit, "glRect under flat lighting with a local light") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const GLfloat position[] = {-0.9f, -0.9f, 0.3f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glShadeModel(GL_FLAT);
+  glNormal3f(0.0f, 0.0f, 1.0f);
+  glRectf(-0.9f, -0.9f, -0.1f, -0.1f);
+  glRectf(0.1f, 0.1f, 0.9f, 0.9f);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_LIGHTING);
+}
+
+// glMultiDrawArrays(GL_QUADS) with counts that leave incomplete quads (5, 8, 7 over 24
+// vertices), compiled into a list and called: § 5.4 makes the list draw what the direct
+// call draws (its left half here); Mesa's list draws more.
+MGL_SCENE(finding_multidraw_quads_list, "glMultiDrawArrays(GL_QUADS) with incomplete quads, direct and in a list") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  GLfloat pos[24][2];
+  for (int i = 0; i < 24; ++i) {
+    const int q = i / 4, c = i % 4;
+    const float x = static_cast<float>(q % 3) * 0.15f, y = static_cast<float>(q / 3) * 0.3f;
+    pos[i][0] = (x + (c == 1 || c == 2 ? 0.12f : 0.0f)) * static_cast<float>(p.width);
+    pos[i][1] = (y + (c >= 2 ? 0.25f : 0.0f)) * static_cast<float>(p.height);
+  }
+  static const GLint firsts[3] = {0, 5, 13};
+  static const GLsizei counts[3] = {5, 8, 7};
+  glVertexPointer(2, GL_FLOAT, 0, pos);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glColor3f(1.0f, 0.5f, 0.2f);
+  glMultiDrawArrays(GL_QUADS, firsts, counts, 3);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glMultiDrawArrays(GL_QUADS, firsts, counts, 3);
+  glEndList();
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.5f * static_cast<float>(p.width), 0.0f, 0.0f);
+  glColor3f(0.2f, 0.6f, 1.0f);
+  glCallList(list);
+  glDeleteLists(list, 1);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
