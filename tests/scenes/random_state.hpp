@@ -179,6 +179,11 @@ inline Batch make_batch(unsigned seed, int index) {
   // with the shade model they were drawn with, against § 2.14.7 (expected-differences.txt,
   // shade-model-after-smooth: seeds 20, 25, 30, 46 and 59, 1.5-13.4 % of the pixels).
   if (index != kBatches - 1) b.point_smooth = b.line_smooth = false;
+  // Kept out: polygon stipple when one face is filled and the other is not. Mesa's draw
+  // module binds its stipple shader at the first filled triangle and leaves it bound, so
+  // the points and lines of unfilled faces drawn after it are stippled, against § 3.5.4
+  // (expected-differences.txt, stipple-on-unfilled-faces: 7 of 10 seeds of 1-102).
+  if (b.polygon_stipple && (b.front_mode == 0) != (b.back_mode == 0)) b.polygon_stipple = false;
   b.lighting = r.chance(40);
   b.light_count = 1 + (r.chance(70) ? r.below(2) : r.below(kMaxLights));
   for (int i = 0; i < b.light_count; ++i) {
