@@ -111,10 +111,12 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
   // arithmetic in Mesa, the original ones from the vertex pipeline's.
   WindowVertex w[kMaxPolygon];
   for (int i = 0; i < n; ++i) w[i] = in_is_cut[i] ? setup.to_window_unfused(in[i]) : setup.to_window(in[i]);
-  // Emit as a fan around vertex 0, flagging only the polygon's own edges.
+  // Emit as a fan around vertex 0, flagging only the polygon's own edges. A cut triangle
+  // is a polygon of its own to Mesa's clipper, which starts the line stipple of its
+  // outline again whatever the primitive it came from (the second triangle of a quad).
   for (int i = 1; i + 1 < n; ++i) {
     const bool fan_edge[3] = {in_edge[i], i + 2 == n ? in_edge[n - 1] : false, i == 1 ? in_edge[0] : false};
-    setup.triangle(w[i], w[i + 1], w[0], fan_edge, restart_stipple && i == 1);
+    setup.triangle(w[i], w[i + 1], w[0], fan_edge, i == 1);
   }
 }
 

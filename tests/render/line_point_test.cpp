@@ -18,4 +18,7 @@ TEST_CASE("polygon_mode_line", "[lines]") { check_feature("polygon_mode_line", a
 TEST_CASE("polygon_mode_point", "[lines]") { check_feature("polygon_mode_point", aliased()); }
 TEST_CASE("polygon_mode_mixed", "[lines]") { check_feature("polygon_mode_mixed", aliased()); }
 TEST_CASE("polygon_mode_point_line", "[lines]") { check_feature("polygon_mode_point_line", aliased()); }
+TEST_CASE("polygon_mode_line_stipple_clipped", "[lines]") {
+  check_feature("polygon_mode_line_stipple_clipped", aliased());
+}
 TEST_CASE("polygon_mode_culled", "[lines]") { check_feature("polygon_mode_culled", aliased()); }

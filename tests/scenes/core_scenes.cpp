@@ -974,6 +974,32 @@ MGL_SCENE(polygon_mode_culled, "Polygon mode LINE with back faces culled: cullin
   polygon_mode_shapes(p);
 }
 
+// Stippled outlines of quads whose second triangle (q1, q2, q3) crosses the window's
+// right edge, so the clipper cuts it: Mesa's clipper starts the stipple pattern again at
+// every polygon it cuts (a clipped triangle is a polygon of its own), the first
+// triangle's edges (q3-q0, q0-q1) are drawn before it. Random state seed 48's finding.
+MGL_SCENE(polygon_mode_line_stipple_clipped, "Stippled GL_LINE quads whose second triangle is clipped") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x0F3F);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 12; ++i) {
+    const float y = h * (0.04f + 0.08f * static_cast<float>(i)), x = w * (0.2f + 0.05f * static_cast<float>(i % 5));
+    const float side = h * 0.06f + static_cast<float>(i) * 1.7f;
+    glColor3f(0.3f + 0.05f * static_cast<float>(i), 1.0f - 0.06f * static_cast<float>(i), 0.6f);
+    glVertex2f(x, y);
+    glVertex2f(x + side * 1.3f, y + 0.3f);
+    glVertex2f(w * 1.1f, y + side * 0.9f);
+    glVertex2f(x - 0.4f, y + side);
+  }
+  glEnd();
+  glDisable(GL_LINE_STIPPLE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 // --- Command variants -------------------------------------------------------------------
 
 MGL_SCENE(vertex_variants, "glVertex{2,3,4}{s,i,f,d}[v]: 24 triangles in a 6x4 grid, one per command") {
