@@ -23,6 +23,18 @@ add_executable(random_state_test $<TARGET_OBJECTS:mgl_catch_main> random_state_t
 target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
 catch_discover_tests(random_state_test TEST_PREFIX "render: ")
+# CI's seeds: 1-47, the range from the first seed on in which every seed agrees (seed 48
+# is the first that does not; docs/random-state.md lists the open seeds), in two shards
+# of one case each. Widen the range as the open seeds are settled, never skip a seed.
+foreach(shard IN ITEMS "1;24" "25;23")
+  list(GET shard 0 first)
+  list(GET shard 1 count)
+  math(EXPR last "${first} + ${count} - 1")
+  add_test(NAME "render: random state seeds ${first}-${last} agree with Mesa"
+           COMMAND random_state_test "random state: seeds of case 1 agree with Mesa")
+  set_tests_properties("render: random state seeds ${first}-${last} agree with Mesa" PROPERTIES
+                       ENVIRONMENT "MGL_RANDOM_FIRST_SEED=${first};MGL_RANDOM_SEEDS=${count}" LABELS agreement)
+endforeach()
 
 # A command-line companion for investigating failures by hand (not a test).
 add_executable(render_compare render_compare.cpp)

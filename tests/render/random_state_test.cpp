@@ -5,9 +5,9 @@
 // to the first batch at which the images part, then to that batch alone, and printed as
 // the GL state that reproduces it.
 //
-// The cases are hidden ([.]) until the disagreements they find are settled
-// (docs/random-state.md lists them); then CI runs kSeedsPerCase seeds in each of kCases
-// cases, one CTest test each. Run by hand:
+// The cases are hidden ([.]): CI runs case 1 over the seeds in which every seed agrees
+// (tests/render/CMakeLists.txt sets MGL_RANDOM_FIRST_SEED and MGL_RANDOM_SEEDS per
+// shard); the disagreements that keep the range short are in docs/random-state.md. Run by hand:
 //   build-release/tests/render/random_state_test "[random]"
 //   MGL_RANDOM_SEEDS=2000 MGL_RANDOM_FIRST_SEED=1 build-release/tests/render/random_state_test "[random]"
 // (MGL_RANDOM_SEEDS seeds per case, from MGL_RANDOM_FIRST_SEED on).
