@@ -16,7 +16,25 @@ add_executable(render_tests
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 # matrix_steps.hpp names the steps of a scene; it is side-neutral.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scenes)
-catch_discover_tests(render_tests TEST_PREFIX "render: ")
+catch_discover_tests(render_tests TEST_PREFIX "render: " PROPERTIES LABELS agreement)
+
+# Random differential scenes (#19): seeded batches of random state, miniGL against Mesa.
+add_executable(random_state_test $<TARGET_OBJECTS:mgl_catch_main> random_state_test.cpp)
+target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
+target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
+catch_discover_tests(random_state_test TEST_PREFIX "render: ")
+# CI's seeds: 1-47, the range from the first seed on in which every seed agrees (seed 48
+# is the first that does not; docs/random-state.md lists the open seeds), in two shards
+# of one case each. Widen the range as the open seeds are settled, never skip a seed.
+foreach(shard IN ITEMS "1;24" "25;23")
+  list(GET shard 0 first)
+  list(GET shard 1 count)
+  math(EXPR last "${first} + ${count} - 1")
+  add_test(NAME "render: random state seeds ${first}-${last} agree with Mesa"
+           COMMAND random_state_test "random state: seeds of case 1 agree with Mesa")
+  set_tests_properties("render: random state seeds ${first}-${last} agree with Mesa" PROPERTIES
+                       ENVIRONMENT "MGL_RANDOM_FIRST_SEED=${first};MGL_RANDOM_SEEDS=${count}" LABELS agreement)
+endforeach()
 
 # A command-line companion for investigating failures by hand (not a test).
 add_executable(render_compare render_compare.cpp)
@@ -28,7 +46,7 @@ add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_d
 target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
   Catch2::Catch2)
 target_include_directories(thread_determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(thread_determinism_test TEST_PREFIX "render: ")
+catch_discover_tests(thread_determinism_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
 
 # The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
 # against itself, every scene of the core and textbook registries, one test per scene.
@@ -37,7 +55,7 @@ target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes mgl_t
   Catch2::Catch2)
 # Forcing a walk is internal to the library (raster/span.hpp), which links statically.
 target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(raster_path_test TEST_PREFIX "render: ")
+catch_discover_tests(raster_path_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
 
 # The back end's tile commands and state slots, driven directly (internal API).
 add_executable(backend_test $<TARGET_OBJECTS:mgl_catch_main> tile_commands_test.cpp)
