@@ -136,8 +136,31 @@ class GLSide final : public Side {
     glShadeModel(GL_SMOOTH);
     glDisable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ZERO);
+    glDisable(GL_POLYGON_SMOOTH);
+    glDisable(GL_LINE_SMOOTH);
+    glDisable(GL_POLYGON_STIPPLE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
     Random rng(12345);
+    // The variants of other workloads: the same geometry under one more state.
+    if (workload == "quads_stipple" || workload == "quads_blended_stipple" ||
+        workload == "quads_blended_stipple_masked") {
+      if (!prepare(workload == "quads_stipple" ? "quads_smooth" : "quads_blended")) return false;
+      // A checkerboard of 4x4-pixel squares, half the pixels.
+      GLubyte pattern[128];
+      for (int row = 0; row < 32; ++row)
+        for (int b = 0; b < 4; ++b) pattern[row * 4 + b] = (row / 4) % 2 ? 0x0F : 0xF0;
+      glPolygonStipple(pattern);
+      glEnable(GL_POLYGON_STIPPLE);
+      if (workload == "quads_blended_stipple_masked") glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_smooth_saturate") {
+      if (!prepare("quads_blended")) return false;
+      glEnable(GL_POLYGON_SMOOTH);
+      glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+      return glGetError() == GL_NO_ERROR;
+    }
     if (workload == "clear") {
       workload_ = Workload::clear;
     } else if (workload == "quads_flat" || workload == "quads_smooth") {
@@ -252,6 +275,16 @@ class GLSide final : public Side {
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x0, y0, 0.0f});
         vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), x1, y1, 0.0f});
       }
+    } else if (workload == "lines_smooth_blended") {
+      workload_ = Workload::lines;
+      // Long lines: both ends anywhere in the viewport (a third of its width on average).
+      glEnable(GL_LINE_SMOOTH);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      constexpr int kLongLines = 20000;
+      vertices_.reserve(2 * kLongLines);
+      for (int i = 0; i < 2 * kLongLines; ++i)
+        vertices_.push_back({rng.unit(), rng.unit(), rng.unit(), rng.signed_unit(), rng.signed_unit(), 0.0f});
     } else if (workload == "sphere_lit" || workload == "lights8" || workload == "sphere_lit_elements") {
       workload_ = workload == "sphere_lit" ? Workload::sphere_lit
                   : workload == "lights8"  ? Workload::lights8

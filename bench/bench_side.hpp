@@ -20,14 +20,19 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 14> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 19> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
     {"quads_blended", "20 overlapping full-screen quads, smooth colour and alpha, GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA"},
+    {"quads_smooth_saturate", "the quads of 'quads_blended' under GL_POLYGON_SMOOTH, GL_SRC_ALPHA_SATURATE/GL_ONE"},
+    {"quads_stipple", "the quads of 'quads_smooth' (depth-tested) under GL_POLYGON_STIPPLE"},
+    {"quads_blended_stipple", "the quads of 'quads_blended' under GL_POLYGON_STIPPLE"},
+    {"quads_blended_stipple_masked", "'quads_blended_stipple' with glColorMask(TRUE, FALSE, TRUE, TRUE)"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"triangles_list", "the triangles workload compiled once into a display list, glCallList per frame"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
+    {"lines_smooth_blended", "20k long GL_LINE_SMOOTH lines, ends anywhere in the viewport, GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA"},
     {"sphere_lit", "100k-triangle lit sphere, one directional light, smooth, depth-tested, immediate mode"},
     {"lights8", "the 100k-triangle sphere under 8 lights (directional, positional, attenuated, spot), specular"},
     {"sphere_lit_elements", "the lit sphere of 'sphere_lit' indexed: 50k shared vertices and normals in buffer objects, one glDrawElements"},

@@ -330,10 +330,23 @@ struct CoverageV {
 // returns each lane's coverage and takes the discarded fragments out of `live`.
 // Polygons: a pixel square inside every edge has coverage 1 (polygon() of it is the
 // whole square); only the others are clipped, lane by lane.
-__attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, vf r, vi xs, vi ys, vi& live) {
+__attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, vf r, vi xs, vi ys, vi& live,
+                                                   bool row) {
   const vf one = vf{} + 1.0f;
   if (cv.kind == CoverageKind::polygon) {
     const EdgePrimitive& prim = *cv.prim;
+    // A span of one row (xs consecutive) lies inside when both of its end lanes do: the
+    // edges are linear along the row.
+    if (row) {
+      bool inside = true;
+      for (int i = 0; i < prim.edge_count && inside; ++i) {
+        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+        const std::int64_t first = e.c - half_pixel_reach(e) + e.dx * xs[0] + e.dy * ys[0];
+        const std::int64_t last = first + e.dx * (kLanes - 1), reach = std::abs(e.dx) + std::abs(e.dy);
+        inside = 2 * first >= reach && 2 * last >= reach;
+      }
+      if (inside) return one;
+    }
     vf cov = one;
     for (int l = 0; l < kLanes; ++l) {
       if (!live[l]) continue;
@@ -443,9 +456,10 @@ struct Shader {
   }
   // The coverage of the live lanes (1 without antialiasing); takes the fragments it
   // discards out of `live`. Before the depth test: a discarded fragment writes no depth.
-  __attribute__((always_inline)) vf coverage(vf fx, vf r, vi xs, vi ys, vi& live) const {
+  // `row`: the lanes are consecutive pixels of one row.
+  __attribute__((always_inline)) vf coverage(vf fx, vf r, vi xs, vi ys, vi& live, bool row) const {
     if (cov.kind == CoverageKind::none) return vf{} + 1.0f;
-    return coverage_lanes(cov, fx, r, xs, ys, live);
+    return coverage_lanes(cov, fx, r, xs, ys, live, row);
   }
   // Whether color() reads `dst`: not when it replaces every byte.
   __attribute__((always_inline)) bool reads_destination() const { return Blend != 0 || write_mask != 0xFFFFFFFFu; }
@@ -515,7 +529,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       }
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
-      const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live);
+      const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
 
       // Early depth: the span's colours are interpolated only if a lane passes.
       if constexpr (Depth) {
@@ -562,7 +576,7 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
   const vf fx = __builtin_convertvector(xs, vf);
   const vf r = __builtin_convertvector((fb.height() - 1) - ys, vf);
   vi live = lane_ints() < n;
-  const vf coverage = shader.coverage(fx, r, xs, ys, live);
+  const vf coverage = shader.coverage(fx, r, xs, ys, live, false);
   if (!any_v(live)) return;
   if constexpr (DepthMode != 0) {
     std::uint32_t* depth[kLanes];
@@ -642,7 +656,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
           const vf fx = static_cast<float>(x) + lanes;
           vi live = vi{} - 1;
           if (shader.stipple) live = (lane_bits() & static_cast<int>(stipple_lanes(stipple, x))) != 0;
-          const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live);
+          const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
           if (!any_v(live)) continue;
           if constexpr (Depth) {
             const vi zi = shader.depth(fx, r);
