@@ -379,18 +379,26 @@ constexpr PixelFormat kPixelFormats[] = {
 void osmesa_formats_render(Env& env) {
   Log& log = env.log;
   constexpr int w = 12, h = 8, pad = 3;
-  for (const PixelFormat& f : kPixelFormats)
+  for (const PixelFormat& f : kPixelFormats) {
+    // One context per format (creating a Mesa context costs ~30 ms), a fresh buffer
+    // for each layout. The buffers outlive the context: Mesa may write to the buffer
+    // it was bound to when it is next made current.
+    std::vector<std::vector<std::uint8_t>> buffers;
+    buffers.reserve(4);
+    Owned c;
+    c.ctx = OSMesaCreateContextExt(f.format, 24, 8, 0, nullptr);
+    log.flag(std::string(f.name) + ": context", c.ctx != nullptr);
+    if (!c.ctx) continue;
     for (int y_up : {1, 0})
       for (int row_length : {0, w + pad}) {
         const std::string what = std::string(f.name) + " y_up " + std::to_string(y_up) + " row length " +
                                  std::to_string(row_length);
-        std::vector<std::uint8_t> buf(static_cast<std::size_t>(w + pad) * h * f.bytes, 0xEE);
-        Owned c;
-        c.ctx = OSMesaCreateContextExt(f.format, 24, 8, 0, nullptr);
-        const bool current = c.ctx && OSMesaMakeCurrent(c.ctx, buf.data(), f.type, w, h) == GL_TRUE;
+        buffers.emplace_back(static_cast<std::size_t>(w + pad) * h * f.bytes, 0xEE);
+        std::vector<std::uint8_t>& buf = buffers.back();
+        const bool current = OSMesaMakeCurrent(c.ctx, buf.data(), f.type, w, h) == GL_TRUE;
         log.flag(what + ": MakeCurrent", current);
         if (!current) continue;
-        if (row_length) OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length);
+        OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length);
         OSMesaPixelStore(OSMESA_Y_UP, y_up);
         GLint v[2] = {-1, -1};
         OSMesaGetIntegerv(OSMESA_FORMAT, &v[0]);
@@ -422,6 +430,7 @@ void osmesa_formats_render(Env& env) {
                                                                          : Rule::exact);
         err(log, what + ": errors");
       }
+  }
 }
 
 void osmesa_changing_buffers(Env& env) {
