@@ -99,6 +99,9 @@ class GLSide final : public Side {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(ctx_);
     ctx_ = nullptr;
+    if (bgra_ctx_) OSMesaDestroyContext(bgra_ctx_);
+    bgra_ctx_ = nullptr;
+    bgra_ = false;
     buffers_[0] = buffers_[1] = 0;  // the names died with the context
   }
 
@@ -115,6 +118,7 @@ class GLSide final : public Side {
     vertices_.clear();
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
+    if ((workload == "clear_bgra") != bgra_ && !use_bgra(!bgra_)) return false;
     indices_.clear();
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
@@ -138,7 +142,7 @@ class GLSide final : public Side {
     glBlendFunc(GL_ONE, GL_ZERO);
 
     Random rng(12345);
-    if (workload == "clear") {
+    if (workload == "clear" || workload == "clear_bgra") {
       workload_ = Workload::clear;
     } else if (workload == "quads_flat" || workload == "quads_smooth") {
       const bool smooth = workload == "quads_smooth";
@@ -325,9 +329,23 @@ class GLSide final : public Side {
 
   unsigned error() override { return ctx_ ? static_cast<unsigned>(glGetError()) : 0u; }
 
-  const std::uint8_t* pixels() const override { return buffer_.data(); }
+  const std::uint8_t* pixels() const override { return bgra_ ? bgra_buffer_.data() : buffer_.data(); }
 
  private:
+  // clear_bgra renders through a second context whose colour buffer is OSMESA_BGRA: the
+  // cost of a format that is not the renderer's own (both libraries convert at glFinish).
+  bool use_bgra(bool on) {
+    if (on && !bgra_ctx_) {
+      bgra_ctx_ = OSMesaCreateContextExt(OSMESA_BGRA, 24, 8, 0, nullptr);
+      if (!bgra_ctx_) return false;
+      bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
+    }
+    const bool ok = on ? OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)
+                       : OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
+    if (ok) bgra_ = on;
+    return ok;
+  }
+
   // Immediate mode, one glBegin/glEnd for the whole workload: colour, then vertex.
   void draw(GLenum mode) const {
     glBegin(mode);
@@ -446,6 +464,9 @@ class GLSide final : public Side {
   template <class T>
   using Array = std::vector<T, util::LargeAllocator<T>>;
   Array<std::uint8_t> buffer_;
+  OSMesaContext bgra_ctx_ = nullptr;
+  Array<std::uint8_t> bgra_buffer_;
+  bool bgra_ = false;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   Array<Vertex> vertices_;
