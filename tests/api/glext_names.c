@@ -52,6 +52,11 @@ static const any_proc every_name[] = {
     (any_proc)glResetHistogram, (any_proc)glSeparableFilter2D, (any_proc)glGetColorTableParameteriv,
 };
 
+/* glext.h's function-pointer types, as loaders declare them. */
+static PFNGLACTIVETEXTUREARBPROC p_active_texture = glActiveTextureARB;
+static PFNGLBLENDEQUATIONEXTPROC p_blend_equation = glBlendEquationEXT;
+static PFNGLCOLORTABLEPROC p_color_table = glColorTable;
+
 static int has_extension(const char *list, const char *name) {
   size_t n = strlen(name);
   for (const char *p = list; (p = strstr(p, name)) != NULL; p += n)
@@ -67,6 +72,7 @@ int main(void) {
     return 1;
   }
   for (size_t i = 0; i < sizeof every_name / sizeof every_name[0]; ++i) EXPECT(every_name[i] != NULL);
+  EXPECT(p_active_texture != NULL && p_blend_equation != NULL && p_color_table != NULL);
 
   /* The aliases reach the core commands: what they set, the core queries read. */
   glBlendEquationEXT(GL_FUNC_REVERSE_SUBTRACT_EXT);
