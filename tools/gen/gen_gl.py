@@ -678,8 +678,9 @@ def emit_glext(sections: list[Section]) -> str:
     return "\n".join(out) + "\n"
 
 
-# A declaration of a public non-GL export in miniGL's headers.
-EXPORT_DECL_RE = re.compile(r"^\s*(?:MGL_EXPORT|MGL_CONTEXT_API|MGLTB_API)\b.*?\b(mgl\w+)\s*\(")
+# A declaration of a public non-GL export in miniGL's headers: MGL_EXPORT or any
+# MGL*_API macro (MGL_CONTEXT_API, MGLTB_API, ...) before an mgl* (mglu*, mgltb*) name.
+EXPORT_DECL_RE = re.compile(r"^\s*(?:MGL_EXPORT|MGL\w*_API)\b.*?\b(mgl\w+)\s*\(")
 
 
 def header_exports(paths: list[str]) -> list[str]:
@@ -908,7 +909,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     ap.add_argument("--out-header", help="GL/gl.h to write")
     ap.add_argument("--out-glext", help="GL/glext.h to write")
     ap.add_argument("--exports-from", nargs="*", default=[], metavar="HEADER",
-                    help="public headers whose MGL_EXPORT/MGL_CONTEXT_API/MGLTB_API mgl* declarations are exported")
+                    help="public headers whose MGL_EXPORT / MGL*_API mgl* declarations are exported")
     ap.add_argument("--out-version-script", help="linker version script exporting exactly the API (mgl* names)")
     ap.add_argument("--out-dropin-script", help="linker script defining the standard names (glClear = mglClear)")
     ap.add_argument("--out-dropin-filter", help="C source of libGL.so.1, the filter: one empty function per standard name")
