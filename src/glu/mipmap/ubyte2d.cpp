@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace mgl::glu::mipmap {
 namespace {
-
-GLubyte at(const GLubyte* p) { return *p; }
 
 // float -> GLubyte as the x86-64 code libGLU runs converts (truncation, low bits).
 GLubyte to_ubyte(float f) {
@@ -15,41 +14,83 @@ GLubyte to_ubyte(float f) {
   return static_cast<GLubyte>(static_cast<std::uint32_t>(static_cast<std::int32_t>(x)));
 }
 
-void halve_1d(GLint components, GLuint width, GLuint height, const GLubyte* in, GLubyte* out, GLint element_size,
-              GLint ysize, GLint group_size) {
+// The per-type arithmetic of libGLU's halving and filter. Pointers are to bytes: the
+// images are addressed by byte strides.
+struct UbyteOps {
+  using T = GLubyte;
+  static GLubyte at(const GLubyte* p) { return *p; }
+  static float value(const GLubyte* p) { return static_cast<float>(*p); }
+  static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
+    return static_cast<T>((*a + *b + *c + *d + 2) / 4);
+  }
+  static T halve2(const GLubyte* a, const GLubyte* b, bool) { return static_cast<T>((*a + *b) / 2); }
+  static T store(float v) { return to_ubyte(v); }
+};
+
+struct FloatOps {
+  using T = GLfloat;
+  static float at(const GLubyte* p) {
+    float f;
+    std::memcpy(&f, p, 4);
+    return f;
+  }
+  static float value(const GLubyte* p) { return at(p); }
+  static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
+    return (at(a) + at(b) + at(c) + at(d)) / 4;
+  }
+  // With swap_bytes libGLU converts the assembled 32-bit integer to float by value (its
+  // "swap" is no swap on a little-endian host): kept.
+  static T halve2(const GLubyte* a, const GLubyte* b, bool swap) {
+    float x, y;
+    if (swap) {
+      std::uint32_t u, v;
+      std::memcpy(&u, a, 4);
+      std::memcpy(&v, b, 4);
+      x = static_cast<float>(u), y = static_cast<float>(v);
+    } else {
+      x = at(a), y = at(b);
+    }
+    return static_cast<float>((x + y) / 2.0);
+  }
+  static T store(float v) { return v; }
+};
+
+template <class Ops>
+void halve_1d(GLint components, GLuint width, GLuint height, const GLubyte* in, typename Ops::T* out,
+              GLint element_size, GLint ysize, GLint group_size, bool swap) {
   const GLint half_width = static_cast<GLint>(width / 2), half_height = static_cast<GLint>(height / 2);
   const GLubyte* src = in;
-  GLubyte* dest = out;
+  typename Ops::T* dest = out;
   if (height == 1) {
     for (GLint j = 0; j < half_width; ++j) {
       for (GLint k = 0; k < components; ++k, src += element_size, ++dest)
-        *dest = static_cast<GLubyte>((at(src) + at(src + group_size)) / 2);
+        *dest = Ops::halve2(src, src + group_size, swap);
       src += group_size;
     }
   } else if (width == 1) {
     const GLint pad = ysize - static_cast<GLint>(width) * group_size;
     for (GLint j = 0; j < half_height; ++j) {
       for (GLint k = 0; k < components; ++k, src += element_size, ++dest)
-        *dest = static_cast<GLubyte>((at(src) + at(src + ysize)) / 2);
+        *dest = Ops::halve2(src, src + ysize, swap);
       src += pad;
       src += ysize;
     }
   }
 }
 
-}  // namespace
-
-void halve_image_ubyte(GLint components, GLuint width, GLuint height, const GLubyte* in, GLubyte* out,
-                       GLint element_size, GLint ysize, GLint group_size) {
-  if (width == 1 || height == 1) return halve_1d(components, width, height, in, out, element_size, ysize, group_size);
+template <class Ops>
+void halve_image(GLint components, GLuint width, GLuint height, const GLubyte* in, typename Ops::T* out,
+                 GLint element_size, GLint ysize, GLint group_size, bool swap) {
+  if (width == 1 || height == 1)
+    return halve_1d<Ops>(components, width, height, in, out, element_size, ysize, group_size, swap);
   const int new_width = static_cast<int>(width / 2), new_height = static_cast<int>(height / 2);
   const int pad = ysize - static_cast<int>(width) * group_size;
-  GLubyte* s = out;
+  typename Ops::T* s = out;
   const GLubyte* t = in;
   for (int i = 0; i < new_height; ++i) {
     for (int j = 0; j < new_width; ++j) {
       for (int k = 0; k < components; ++k, ++s, t += element_size)
-        s[0] = static_cast<GLubyte>((at(t) + at(t + group_size) + at(t + ysize) + at(t + ysize + group_size) + 2) / 4);
+        s[0] = Ops::halve4(t, t + group_size, t + ysize, t + ysize + group_size);
       t += group_size;
     }
     t += pad;
@@ -57,11 +98,13 @@ void halve_image_ubyte(GLint components, GLuint width, GLuint height, const GLub
   }
 }
 
-void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
-                          GLint height_out, GLubyte* out, GLint element_size, GLint ysize, GLint group_size) {
+template <class Ops>
+void scale_internal(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
+                    GLint height_out, typename Ops::T* out, GLint element_size, GLint ysize, GLint group_size,
+                    bool swap) {
   if (width_in == width_out * 2 && height_in == height_out * 2)
-    return halve_image_ubyte(components, static_cast<GLuint>(width_in), static_cast<GLuint>(height_in), in, out,
-                             element_size, ysize, group_size);
+    return halve_image<Ops>(components, static_cast<GLuint>(width_in), static_cast<GLuint>(height_in), in, out,
+                            element_size, ysize, group_size, swap);
   const float convy = static_cast<float>(height_in) / static_cast<float>(height_out);
   const float convx = static_cast<float>(width_in) / static_cast<float>(width_out);
   const int convy_int = static_cast<int>(std::floor(convy));
@@ -81,7 +124,7 @@ void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, con
       const int xindex = lowx_int * group_size;
       auto add = [&](const GLubyte* p, float weight) {
         const GLubyte* q = p;
-        for (int k = 0; k < components; ++k, q += element_size) totals[k] += static_cast<float>(at(q)) * weight;
+        for (int k = 0; k < components; ++k, q += element_size) totals[k] += Ops::value(q) * weight;
       };
       if (highy_int > lowy_int && highx_int > lowx_int) {
         // First row.
@@ -113,7 +156,15 @@ void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, con
           left += ysize;
           right += ysize;
           for (int k = 0; k < components; ++k, left += element_size, right += element_size)
-            totals[k] += static_cast<float>(at(left)) * (1 - lowx_float) + static_cast<float>(at(right)) * highx_float;
+          {
+            // libGLU's swapped-bytes path adds the two terms one at a time.
+            if (swap) {
+              totals[k] += Ops::value(left) * (1 - lowx_float);
+              totals[k] += Ops::value(right) * highx_float;
+            } else {
+              totals[k] += Ops::value(left) * (1 - lowx_float) + Ops::value(right) * highx_float;
+            }
+          }
         }
       } else if (highy_int > lowy_int) {
         const float x_percent = highx_float - lowx_float;
@@ -144,13 +195,13 @@ void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, con
         const GLubyte* temp = temp0;
         for (int l = lowx_int + 1; l < highx_int; ++l) {
           const GLubyte* q = temp;
-          for (int k = 0; k < components; ++k, q += element_size) totals[k] += static_cast<float>(at(q));
+          for (int k = 0; k < components; ++k, q += element_size) totals[k] += Ops::value(q);
           temp += group_size;
         }
         temp0 += ysize;
       }
       const int outindex = (j + i * width_out) * components;
-      for (int k = 0; k < components; ++k) out[outindex + k] = to_ubyte(totals[k] / area);
+      for (int k = 0; k < components; ++k) out[outindex + k] = Ops::store(totals[k] / area);
       lowx_int = highx_int;
       lowx_float = highx_float;
       highx_int += convx_int;
@@ -169,6 +220,28 @@ void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, con
       ++highy_int;
     }
   }
+}
+
+}  // namespace
+
+void halve_image_ubyte(GLint components, GLuint width, GLuint height, const GLubyte* in, GLubyte* out,
+                       GLint element_size, GLint ysize, GLint group_size) {
+  halve_image<UbyteOps>(components, width, height, in, out, element_size, ysize, group_size, false);
+}
+void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
+                          GLint height_out, GLubyte* out, GLint element_size, GLint ysize, GLint group_size) {
+  scale_internal<UbyteOps>(components, width_in, height_in, in, width_out, height_out, out, element_size, ysize,
+                           group_size, false);
+}
+void halve_image_float(GLint components, GLuint width, GLuint height, const GLubyte* in, GLfloat* out,
+                       GLint element_size, GLint ysize, GLint group_size, bool swap) {
+  halve_image<FloatOps>(components, width, height, in, out, element_size, ysize, group_size, swap);
+}
+void scale_internal_float(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
+                          GLint height_out, GLfloat* out, GLint element_size, GLint ysize, GLint group_size,
+                          bool swap) {
+  scale_internal<FloatOps>(components, width_in, height_in, in, width_out, height_out, out, element_size, ysize,
+                           group_size, swap);
 }
 
 }  // namespace mgl::glu::mipmap
