@@ -14,7 +14,7 @@ add_library(minigl_glu_objects OBJECT
   tess/render.cpp
   tess/tess.cpp
   mipmap/pixels.cpp
-  mipmap/ubyte2d.cpp
+  mipmap/native2d.cpp
   mipmap/mipmap.cpp
   nurbs.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)

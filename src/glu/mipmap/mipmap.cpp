@@ -5,7 +5,7 @@
 #include <GL/glu.h>
 
 #include "pixels.hpp"
-#include "ubyte2d.hpp"
+#include "native2d.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -157,27 +157,10 @@ GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLin
   return 0;
 }
 
-// gluBuild2DMipmapLevels for GL_UNSIGNED_BYTE and GL_FLOAT, libGLU's way: the user's image itself
+// gluBuild2DMipmapLevels for the seven basic types, libGLU's way: the user's image itself
 // at the first level if it is already of the power-of-two size (else scaled to it
 // by the box filter, in bytes), then each level halved from the one before, rows
 // re-padded to the unpack alignment where halving unaligned them.
-void halve_native(GLint c, GLuint w, GLuint h, const GLubyte* in, GLubyte* out, GLint es, GLint ys, GLint gs, bool) {
-  mm::halve_image_ubyte(c, w, h, in, out, es, ys, gs);
-}
-void halve_native(GLint c, GLuint w, GLuint h, const GLubyte* in, GLfloat* out, GLint es, GLint ys, GLint gs,
-                  bool swap) {
-  mm::halve_image_float(c, w, h, in, out, es, ys, gs, swap);
-}
-void scale_native(GLint c, GLint wi, GLint hi, const GLubyte* in, GLint wo, GLint ho, GLubyte* out, GLint es, GLint ys,
-                  GLint gs, bool) {
-  mm::scale_internal_ubyte(c, wi, hi, in, wo, ho, out, es, ys, gs);
-}
-void scale_native(GLint c, GLint wi, GLint hi, const GLubyte* in, GLint wo, GLint ho, GLfloat* out, GLint es, GLint ys,
-                  GLint gs, bool swap) {
-  mm::scale_internal_float(c, wi, hi, in, wo, ho, out, es, ys, gs, swap);
-}
-
-template <class T>
 GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
                       GLint height_pow2, GLenum format, GLenum type, GLint user_level, GLint base_level,
                       GLint max_level, const void* data) {
@@ -188,7 +171,7 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   const mm::PixelStore ps = mm::retrieve_store_modes(false);
   const GLint components = mm::elements_per_group(format, type);
   const GLint groups_per_line = ps.unpack_row_length > 0 ? ps.unpack_row_length : width;
-  const GLint element_size = static_cast<GLint>(sizeof(T));
+  const GLint element_size = static_cast<GLint>(mm::bytes_per_element(type));
   const GLint group_size = element_size * components;
   bool swap = element_size != 1 && ps.unpack_swap_bytes;
   GLint rowsize = groups_per_line * group_size;
@@ -199,10 +182,14 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
-  // Elements of T for a w x h image (working_elements is at least the component count).
-  auto bytes_for = [&](GLint w, GLint h) { return working_elements(w, h, format); };
-  auto bytes_of = [](const std::vector<T>& v) { return reinterpret_cast<const GLubyte*>(v.data()); };
-  std::vector<T> src, dst;
+  // Storage for a w x h image of the type (working_elements counts its components).
+  auto bytes_for = [&](GLint w, GLint h) {
+    return working_elements(w, h, format) * static_cast<std::size_t>(element_size) / sizeof(double) + 1;
+  };
+  // Images of the user's type, in 8-byte-aligned storage.
+  using Buffer = std::vector<double>;
+  auto bytes_of = [](const Buffer& v) { return reinterpret_cast<const GLubyte*>(v.data()); };
+  Buffer src, dst;
   GLint level = user_level;
   try {
     if (width == new_width && height == new_height) {
@@ -216,8 +203,8 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
         return 0;
       }
       src.resize(bytes_for(new_width / 2, new_height / 2));
-      halve_native(components, static_cast<GLuint>(width), static_cast<GLuint>(height), users_image, src.data(),
-                   element_size, rowsize, group_size, swap);
+      mm::halve_native_image(type, components, static_cast<GLuint>(width), static_cast<GLuint>(height), users_image,
+                             src.data(), element_size, rowsize, group_size, swap);
       new_width = width / 2 < 1 ? 1 : width / 2;
       new_height = height / 2 < 1 ? 1 : height / 2;
       rowsize = new_width * group_size;
@@ -226,8 +213,8 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
       swap = false;
     } else {
       src.resize(bytes_for(new_width, new_height));
-      scale_native(components, width, height, users_image, new_width, new_height, src.data(), element_size, rowsize,
-                   group_size, swap);
+      mm::scale_native_image(type, components, width, height, users_image, new_width, new_height, src.data(),
+                             element_size, rowsize, group_size, swap);
       rowsize = new_width * group_size;
       if (levels != 0) dst.resize(bytes_for(new_width / 2, new_height / 2));
       swap = false;
@@ -240,8 +227,8 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   // As libGLU: this level goes to GL at the user's unpack alignment, unpadded.
   if (in_range(level)) glTexImage2D(target, level, internal_format, new_width, new_height, 0, format, type, src.data());
   for (++level; level <= levels; ++level) {
-    halve_native(components, static_cast<GLuint>(new_width), static_cast<GLuint>(new_height), bytes_of(src),
-                 dst.data(), element_size, rowsize, group_size, false);
+    mm::halve_native_image(type, components, static_cast<GLuint>(new_width), static_cast<GLuint>(new_height),
+                           bytes_of(src), dst.data(), element_size, rowsize, group_size, false);
     src.swap(dst);
     if (new_width > 1) new_width /= 2, rowsize /= 2;
     if (new_height > 1) new_height /= 2;
@@ -266,20 +253,26 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   return 0;
 }
 
-// gluBuild2DMipmapLevels' core: bytes and floats as libGLU's; bitmaps through the working form
-// as libGLU (which then ignores the level arguments); the other types through the
-// working form too, handed to GL as GL_UNSIGNED_SHORT: correct mipmaps, but not
-// libGLU's bytes, which come from a halving and filter per type (written for bytes
-// and floats only, ubyte2d.cpp).
+// gluBuild2DMipmapLevels' core: the seven basic types in their own type, as libGLU
+// (native2d.cpp); bitmaps through the working form, as libGLU (which then ignores the
+// level arguments); the packed-pixel types through the working form too, handed to GL
+// as GL_UNSIGNED_SHORT: correct mipmaps, but not libGLU's bytes (its packed-pixel
+// halving and filter are not written).
 GLint build_2d_core(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
                     GLint height_pow2, GLenum format, GLenum type, GLint user_level, GLint base_level, GLint max_level,
                     const void* data) {
-  if (type == GL_UNSIGNED_BYTE)
-    return build_2d_native<GLubyte>(target, internal_format, width, height, width_pow2, height_pow2, format, type,
-                                    user_level, base_level, max_level, data);
-  if (type == GL_FLOAT)
-    return build_2d_native<GLfloat>(target, internal_format, width, height, width_pow2, height_pow2, format, type,
-                                    user_level, base_level, max_level, data);
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
+      return build_2d_native(target, internal_format, width, height, width_pow2, height_pow2, format, type,
+                             user_level, base_level, max_level, data);
+    default: break;
+  }
   if (type == GL_BITMAP) {
     GLint w, h;
     closest_fit(target, width, height, internal_format, format, type, &w, &h);

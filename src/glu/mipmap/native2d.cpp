@@ -1,8 +1,9 @@
-#include "ubyte2d.hpp"
+#include "native2d.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace mgl::glu::mipmap {
 namespace {
@@ -16,8 +17,79 @@ GLubyte to_ubyte(float f) {
 
 // The per-type arithmetic of libGLU's halving and filter. Pointers are to bytes: the
 // images are addressed by byte strides.
+template <class U>
+U load(const GLubyte* p) {
+  U v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// C's conversions of out-of-range floats are undefined; these are x86-64's (a 32-bit
+// truncation for types up to int, 64-bit for unsigned int), as libGLU's code runs.
+template <class T>
+T from_real(double x) {
+  if constexpr (sizeof(T) == 4 && !std::is_signed_v<T>) {
+    if (!(x > -9223372036854775808.0 && x < 9223372036854775808.0)) return 0;
+    return static_cast<T>(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)));
+  } else {
+    if (!(x > -2147483649.0 && x < 2147483648.0)) return static_cast<T>(static_cast<std::uint32_t>(INT32_MIN));
+    return static_cast<T>(static_cast<std::uint32_t>(static_cast<std::int32_t>(x)));
+  }
+}
+
+// The integer types whose halving is (a + b + c + d + 2) / 4 in int and whose filter
+// result converts straight to the type.
+template <class U, bool SeparateSwapColumns>
+struct SmallIntOps {
+  using T = U;
+  static constexpr bool separate_swap_columns = SeparateSwapColumns;
+  static float value(const GLubyte* p) { return static_cast<float>(load<U>(p)); }
+  static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
+    return static_cast<T>((load<U>(a) + load<U>(b) + load<U>(c) + load<U>(d) + 2) / 4);
+  }
+  static T halve2(const GLubyte* a, const GLubyte* b, bool) { return static_cast<T>((load<U>(a) + load<U>(b)) / 2); }
+  static T store(float v) { return from_real<T>(v); }
+};
+using ByteOps = SmallIntOps<GLbyte, false>;
+using UshortOps = SmallIntOps<GLushort, false>;
+using ShortOps = SmallIntOps<GLshort, true>;
+
+struct UintOps {
+  using T = GLuint;
+  static constexpr bool separate_swap_columns = false;
+  static float value(const GLubyte* p) { return static_cast<float>(load<GLuint>(p)); }
+  static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
+    return from_real<T>((static_cast<double>(load<GLuint>(a)) + static_cast<double>(load<GLuint>(b)) +
+                         static_cast<double>(load<GLuint>(c)) + static_cast<double>(load<GLuint>(d))) /
+                            4 +
+                        0.5);
+  }
+  static T halve2(const GLubyte* a, const GLubyte* b, bool) {
+    return from_real<T>((static_cast<double>(load<GLuint>(a)) + static_cast<double>(load<GLuint>(b))) / 2.0);
+  }
+  // Clamped at UINT_MAX, as libGLU's filter does.
+  static T store(float v) { return v >= static_cast<float>(UINT32_MAX) ? UINT32_MAX : from_real<T>(v); }
+};
+
+struct IntOps {
+  using T = GLint;
+  static constexpr bool separate_swap_columns = true;
+  static float value(const GLubyte* p) { return static_cast<float>(load<GLint>(p)); }
+  static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
+    const float sum = static_cast<float>(load<GLint>(a)) + static_cast<float>(load<GLint>(b)) +
+                      static_cast<float>(load<GLint>(c)) + static_cast<float>(load<GLint>(d));
+    return from_real<T>(sum / 4 + 0.5);
+  }
+  // libGLU's one-row and one-column halving reads the ints as unsigned.
+  static T halve2(const GLubyte* a, const GLubyte* b, bool) {
+    return from_real<T>((static_cast<float>(load<GLuint>(a)) + static_cast<float>(load<GLuint>(b))) / 2.0);
+  }
+  static T store(float v) { return from_real<T>(v); }
+};
+
 struct UbyteOps {
   using T = GLubyte;
+  static constexpr bool separate_swap_columns = false;
   static GLubyte at(const GLubyte* p) { return *p; }
   static float value(const GLubyte* p) { return static_cast<float>(*p); }
   static T halve4(const GLubyte* a, const GLubyte* b, const GLubyte* c, const GLubyte* d) {
@@ -29,6 +101,7 @@ struct UbyteOps {
 
 struct FloatOps {
   using T = GLfloat;
+  static constexpr bool separate_swap_columns = true;
   static float at(const GLubyte* p) {
     float f;
     std::memcpy(&f, p, 4);
@@ -157,8 +230,9 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
           right += ysize;
           for (int k = 0; k < components; ++k, left += element_size, right += element_size)
           {
-            // libGLU's swapped-bytes path adds the two terms one at a time.
-            if (swap) {
+            // libGLU's swapped-bytes paths for short, int and float add the two terms
+            // one at a time.
+            if (Ops::separate_swap_columns && swap) {
               totals[k] += Ops::value(left) * (1 - lowx_float);
               totals[k] += Ops::value(right) * highx_float;
             } else {
@@ -224,24 +298,61 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
 
 }  // namespace
 
-void halve_image_ubyte(GLint components, GLuint width, GLuint height, const GLubyte* in, GLubyte* out,
-                       GLint element_size, GLint ysize, GLint group_size) {
-  halve_image<UbyteOps>(components, width, height, in, out, element_size, ysize, group_size, false);
+void halve_native_image(GLenum type, GLint components, GLuint width, GLuint height, const GLubyte* in, void* out,
+                        GLint element_size, GLint ysize, GLint group_size, bool swap) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      return halve_image<UbyteOps>(components, width, height, in, static_cast<GLubyte*>(out), element_size, ysize,
+                                   group_size, swap);
+    case GL_BYTE:
+      return halve_image<ByteOps>(components, width, height, in, static_cast<GLbyte*>(out), element_size, ysize,
+                                  group_size, swap);
+    case GL_UNSIGNED_SHORT:
+      return halve_image<UshortOps>(components, width, height, in, static_cast<GLushort*>(out), element_size, ysize,
+                                    group_size, swap);
+    case GL_SHORT:
+      return halve_image<ShortOps>(components, width, height, in, static_cast<GLshort*>(out), element_size, ysize,
+                                   group_size, swap);
+    case GL_UNSIGNED_INT:
+      return halve_image<UintOps>(components, width, height, in, static_cast<GLuint*>(out), element_size, ysize,
+                                  group_size, swap);
+    case GL_INT:
+      return halve_image<IntOps>(components, width, height, in, static_cast<GLint*>(out), element_size, ysize,
+                                 group_size, swap);
+    case GL_FLOAT:
+      return halve_image<FloatOps>(components, width, height, in, static_cast<GLfloat*>(out), element_size, ysize,
+                                   group_size, swap);
+    default: return;
+  }
 }
-void scale_internal_ubyte(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
-                          GLint height_out, GLubyte* out, GLint element_size, GLint ysize, GLint group_size) {
-  scale_internal<UbyteOps>(components, width_in, height_in, in, width_out, height_out, out, element_size, ysize,
-                           group_size, false);
-}
-void halve_image_float(GLint components, GLuint width, GLuint height, const GLubyte* in, GLfloat* out,
-                       GLint element_size, GLint ysize, GLint group_size, bool swap) {
-  halve_image<FloatOps>(components, width, height, in, out, element_size, ysize, group_size, swap);
-}
-void scale_internal_float(GLint components, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out,
-                          GLint height_out, GLfloat* out, GLint element_size, GLint ysize, GLint group_size,
-                          bool swap) {
-  scale_internal<FloatOps>(components, width_in, height_in, in, width_out, height_out, out, element_size, ysize,
-                           group_size, swap);
+
+void scale_native_image(GLenum type, GLint components, GLint width_in, GLint height_in, const GLubyte* in,
+                        GLint width_out, GLint height_out, void* out, GLint element_size, GLint ysize,
+                        GLint group_size, bool swap) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      return scale_internal<UbyteOps>(components, width_in, height_in, in, width_out, height_out,
+                                      static_cast<GLubyte*>(out), element_size, ysize, group_size, swap);
+    case GL_BYTE:
+      return scale_internal<ByteOps>(components, width_in, height_in, in, width_out, height_out,
+                                     static_cast<GLbyte*>(out), element_size, ysize, group_size, swap);
+    case GL_UNSIGNED_SHORT:
+      return scale_internal<UshortOps>(components, width_in, height_in, in, width_out, height_out,
+                                       static_cast<GLushort*>(out), element_size, ysize, group_size, swap);
+    case GL_SHORT:
+      return scale_internal<ShortOps>(components, width_in, height_in, in, width_out, height_out,
+                                      static_cast<GLshort*>(out), element_size, ysize, group_size, swap);
+    case GL_UNSIGNED_INT:
+      return scale_internal<UintOps>(components, width_in, height_in, in, width_out, height_out,
+                                     static_cast<GLuint*>(out), element_size, ysize, group_size, swap);
+    case GL_INT:
+      return scale_internal<IntOps>(components, width_in, height_in, in, width_out, height_out,
+                                    static_cast<GLint*>(out), element_size, ysize, group_size, swap);
+    case GL_FLOAT:
+      return scale_internal<FloatOps>(components, width_in, height_in, in, width_out, height_out,
+                                      static_cast<GLfloat*>(out), element_size, ysize, group_size, swap);
+    default: return;
+  }
 }
 
 }  // namespace mgl::glu::mipmap
