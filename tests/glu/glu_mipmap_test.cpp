@@ -269,7 +269,28 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of byte, short, 
         ++compared;
         calls += static_cast<int>(a.calls.size());
       }
-  std::printf("gluBuild2DMipmaps (7 types): %d builds, %d GL calls compared\n", compared, calls);
+  // Bitmaps: through the working form, all levels whatever the level arguments.
+  for (GLenum format : {GL_COLOR_INDEX, GL_LUMINANCE, GL_RGB})
+    for (auto [w, h] : {std::pair{16, 16}, std::pair{13, 5}, std::pair{1, 32}})
+      for (int variant = 0; variant < 2; ++variant) {
+        Recording a, b;
+        a.unpack[0] = b.unpack[0] = 1;
+        if (variant == 1) a.unpack[4] = b.unpack[4] = 1;  // lsb first
+        mgl::glu_test::record_into(&a);
+        const GLint ea = gluBuild2DMipmaps(GL_TEXTURE_2D, 1, w, h, format, GL_BITMAP, bytes.data());
+        mgl::glu_test::record_into(&b);
+        const GLint eb = mgluBuild2DMipmaps(GL_TEXTURE_2D, 1, w, h, format, GL_BITMAP, bytes.data());
+        mgl::glu_test::record_into(nullptr);
+        INFO("bitmap format " << format << " " << w << "x" << h << " variant " << variant);
+        CHECK(ea == eb);
+        std::string why;
+        mgl::glu_test::first_difference(a.calls, b.calls, why);
+        INFO(why);
+        CHECK(why.empty());
+        ++compared;
+        calls += static_cast<int>(a.calls.size());
+      }
+  std::printf("gluBuild2DMipmaps (7 types and bitmaps): %d builds, %d GL calls compared\n", compared, calls);
   std::vector<std::uint8_t> d(64, 3);
   CHECK(gluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
         mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()));
