@@ -56,6 +56,8 @@ struct Window {
   int saved_x = 0, saved_y = 0, saved_width = 0, saved_height = 0;
   int cursor = GLUT_CURSOR_INHERIT;
   int menu[3] = {0, 0, 0};
+  bool damaged = false;    // displayed since last presented (windowed)
+  void *native = nullptr;  // the windowed backend's window
   int buttons_down = 0; // bit per button
   void *data = nullptr;
   std::vector<std::uint8_t> presented; // bottom row first, presented_width x presented_height
@@ -113,6 +115,7 @@ struct State {
   bool ignore_key_repeat = false;
   int action_on_close = GLUT_ACTION_EXIT;
   bool leave_loop = false, in_loop = false;
+  bool windowed = false; // chosen at glutInit
 };
 State &state();
 
@@ -140,6 +143,27 @@ void draw_solid(const Floats &v, const Floats &n, int vertex_count, const Indice
 // The main loop (main_loop.cpp).
 void run_frame();
 void write_outputs();
+bool any_redisplay_pending();
+// What the window shows: the last presented image of a double-buffered window, else its
+// buffer, with the subwindows composited; bottom row first.
+void window_image(Window *w, std::vector<std::uint8_t> &rgba);
+// Input delivery shared with the windowed backend: calls an input callback of w with w
+// current and the modifiers valid, then checks for GL errors.
+void deliver_keyboard(Window *w, unsigned char key, bool down, int x, int y, int modifiers);
+void deliver_special(Window *w, int key, bool down, int x, int y, int modifiers);
+void deliver_mouse(Window *w, int button, int state, int x, int y, int modifiers);
+void deliver_motion(Window *w, int x, int y);
+void deliver_wheel(Window *w, int direction, int x, int y, int modifiers);
+void deliver_entry(Window *w, int state);
+void deliver_close(Window *w);
+
+// The windowed backend (window_glfw.cpp; window_none.cpp where GLFW is not built in).
+bool windowed_start();                     // true if a window system can be used
+long long windowed_elapsed_ms();           // real time since windowed_start
+void windowed_poll(double timeout_seconds); // delivers input; < 0 waits for it
+void windowed_present(Window &w, const std::vector<std::uint8_t> &rgba);
+bool windowed_screenshot(Window &w, std::vector<std::uint8_t> &rgba, int &width, int &height);
+void windowed_destroy(Window &w);
 bool write_png(const std::string &path, int width, int height, const std::vector<std::uint8_t> &rgba_bottom_up,
                bool alpha);
 

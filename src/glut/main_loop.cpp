@@ -36,6 +36,7 @@ struct Script {
   std::vector<Event> events;
   int last_frame = 0;
   int frames = 1, frame_ms = 16;
+  bool frames_limited = true; // windowed without MINIGLUT_FRAMES: until the program ends
   int frame = 0; // iterations run
   int target = 0;
   int pointer_x = 0, pointer_y = 0;
@@ -252,6 +253,8 @@ void parse_environment() {
     std::stable_sort(s.events.begin(), s.events.end(), [](const Event &a, const Event &b) { return a.frame < b.frame; });
   }
   s.frames = std::max(1, s.last_frame);
+  if (state().windowed && !std::getenv("MINIGLUT_FRAMES") && !s.last_frame)
+    s.frames_limited = false;
   if (const char *text = std::getenv("MINIGLUT_FRAMES")) {
     s.frames = std::atoi(text);
     if (s.frames < 1)
@@ -280,10 +283,10 @@ Window *target_window(const Event &e) {
 }
 
 // Calls an input callback in w as freeglut does: w current, the modifiers valid during the call.
-template <class F> void input(Window *w, const char *name, F &&call) {
+template <class F> void input(Window *w, const char *name, F &&call, int modifiers = -1) {
   State &st = state();
   make_current(w);
-  st.modifiers = script().modifiers;
+  st.modifiers = modifiers >= 0 ? modifiers : script().modifiers;
   call();
   st.modifiers = -1;
   check_gl_errors(window(w->id), name);
@@ -299,7 +302,7 @@ void pointer(const Event &e, int &x, int &y) {
   y = s.pointer_y;
 }
 
-void mouse_button(Window *w, int button, int down, int x, int y) {
+void mouse_button(Window *w, int button, int down, int x, int y, int modifiers = -1) {
   if (button < 3 && w->menu[button]) {
     // The button opens a menu: freeglut passes no mouse callback for it.
     return;
@@ -309,7 +312,7 @@ void mouse_button(Window *w, int button, int down, int x, int y) {
   else
     w->buttons_down &= ~(1 << button);
   if (w->mouse)
-    input(w, "mouse", [&] { w->mouse(button, down, x, y); });
+    input(w, "mouse", [&] { w->mouse(button, down, x, y); }, modifiers);
 }
 
 void motion(Window *w, int x, int y) {
@@ -444,16 +447,7 @@ void deliver(const Event &e) {
     if (w->entry)
       input(w, "entry", [&] { w->entry(e.code); });
     break;
-  case Kind::Close: {
-    State &st = state();
-    if (st.action_on_close == GLUT_ACTION_EXIT) {
-      destroy_window(w->id);
-      write_outputs();
-      std::exit(0);
-    }
-    destroy_window(w->id);
-    break;
-  }
+  case Kind::Close: deliver_close(w); break;
   case Kind::Mods:
   case Kind::Target: break;
   }
@@ -496,6 +490,9 @@ void process_work(Window *w) {
     make_current(w);
     w->display();
     check_gl_errors(window(id), "display");
+    if ((w = window(id)))
+      for (Window *top = w; top; top = window(top->parent))
+        top->damaged = true;
   }
 }
 
@@ -535,6 +532,55 @@ std::string output_name(const Window &w) {
   return stem + "-" + std::to_string(w.id) + ext;
 }
 
+} // namespace
+
+void deliver_keyboard(Window *w, unsigned char key, bool down, int x, int y, int modifiers) {
+  if (down && w->keyboard)
+    input(w, "keyboard", [&] { w->keyboard(key, x, y); }, modifiers);
+  else if (!down && w->keyboard_up)
+    input(w, "keyboard up", [&] { w->keyboard_up(key, x, y); }, modifiers);
+}
+
+void deliver_special(Window *w, int key, bool down, int x, int y, int modifiers) {
+  if (down && w->special)
+    input(w, "special", [&] { w->special(key, x, y); }, modifiers);
+  else if (!down && w->special_up)
+    input(w, "special up", [&] { w->special_up(key, x, y); }, modifiers);
+}
+
+void deliver_mouse(Window *w, int button, int down, int x, int y, int modifiers) {
+  mouse_button(w, button, down, x, y, modifiers);
+}
+
+void deliver_motion(Window *w, int x, int y) { motion(w, x, y); }
+
+void deliver_wheel(Window *w, int direction, int x, int y, int modifiers) {
+  if (w->mouse_wheel) {
+    input(w, "mouse wheel", [&] { w->mouse_wheel(0, direction, x, y); }, modifiers);
+  } else if (w->mouse) {
+    int button = direction > 0 ? 3 : 4;
+    int id = w->id;
+    input(w, "mouse", [&] { w->mouse(button, GLUT_DOWN, x, y); }, modifiers);
+    if ((w = window(id)) && w->mouse)
+      input(w, "mouse", [&] { w->mouse(button, GLUT_UP, x, y); }, modifiers);
+  }
+}
+
+void deliver_entry(Window *w, int entry) {
+  if (w->entry)
+    input(w, "entry", [&] { w->entry(entry); });
+}
+
+void deliver_close(Window *w) {
+  if (state().action_on_close == GLUT_ACTION_EXIT) {
+    destroy_window(w->id);
+    if (script().frames_limited)
+      write_outputs();
+    std::exit(0);
+  }
+  destroy_window(w->id);
+}
+
 // What the window shows: the last presented image for a double-buffered window that
 // swapped, else its buffer; subwindows composited over it at their positions.
 void window_image(Window *w, std::vector<std::uint8_t> &rgba) {
@@ -566,8 +612,6 @@ void window_image(Window *w, std::vector<std::uint8_t> &rgba) {
     }
   }
 }
-
-} // namespace
 
 bool write_png(const std::string &path, int width, int height, const std::vector<std::uint8_t> &rgba, bool alpha) {
   FILE *file = std::fopen(path.c_str(), "wb");
@@ -615,22 +659,33 @@ void write_outputs() {
     std::printf("miniglut: wrote %s (%dx%d, window %d, %d frames, %s)\n", path.c_str(), w->width, w->height, w->id,
                 script().frame, backend_name());
     std::fflush(stdout);
+    // Windowed, also what the window system shows of the window, for comparison.
+    if (const char *shot = std::getenv("MINIGLUT_SCREENSHOT"); shot && state().windowed) {
+      std::vector<std::uint8_t> screen;
+      int sw = 0, sh = 0;
+      std::string shot_path = w->id == 1 ? std::string(shot) : std::string(shot) + "-" + std::to_string(w->id);
+      if (!windowed_screenshot(*w, screen, sw, sh) || !write_png(shot_path, sw, sh, screen, false))
+        fatal("cannot take or write the screenshot %s", shot_path.c_str());
+      std::printf("miniglut: wrote %s (%dx%d, the window as the window system shows it)\n", shot_path.c_str(), sw, sh);
+      std::fflush(stdout);
+    }
     any = true;
   }
   if (!any)
     warning("no window is left to write an image of");
 }
 
-void run_frame() {
+bool any_redisplay_pending() {
+  for (auto &w : state().windows)
+    if (w && (w->redisplay || w->size_changed || !w->mapped))
+      return true;
+  return false;
+}
+
+// Timers, window work and idle: the part of an iteration after the input, shared by both
+// backends.
+void run_iteration() {
   State &st = state();
-  Script &s = script();
-  parse_environment();
-  ++s.frame;
-  st.clock_ms = static_cast<long long>(s.frame - 1) * s.frame_ms;
-  // Input first, as freeglut processes the event queue first.
-  for (const Event &e : s.events)
-    if (e.frame == s.frame)
-      deliver(e);
   // Timers due by now, earliest first; those they register wait for the next frame.
   std::vector<Timer> due;
   for (auto it = st.timers.begin(); it != st.timers.end();) {
@@ -662,6 +717,43 @@ void run_frame() {
   }
 }
 
+void run_frame() {
+  State &st = state();
+  Script &s = script();
+  parse_environment();
+  ++s.frame;
+  if (st.windowed)
+    st.clock_ms = windowed_elapsed_ms();
+  else
+    st.clock_ms = static_cast<long long>(s.frame - 1) * s.frame_ms;
+  // Input first, as freeglut processes the event queue first.
+  if (st.windowed) {
+    // Poll while there is work; otherwise sleep until input or the next timer.
+    double timeout = 0.0;
+    if (!st.idle && !any_redisplay_pending() && !s.frames_limited) {
+      timeout = -1.0;
+      for (const Timer &t : st.timers)
+        timeout = std::max(0.0, timeout < 0 ? (t.due - st.clock_ms) / 1000.0 : std::min(timeout, (t.due - st.clock_ms) / 1000.0));
+    }
+    windowed_poll(timeout);
+    st.clock_ms = windowed_elapsed_ms();
+  }
+  for (const Event &e : s.events)
+    if (e.frame == s.frame)
+      deliver(e);
+  run_iteration();
+  if (st.windowed)
+    for (auto &slot : st.windows)
+      if (Window *w = slot.get(); w && !w->parent && w->damaged) {
+        w->damaged = false;
+        std::vector<std::uint8_t> rgba;
+        window_image(w, rgba);
+        windowed_present(*w, rgba);
+      }
+}
+
+bool frames_done() { return script().frames_limited && script().frame >= script().frames; }
+
 } // namespace miniglut
 
 using namespace miniglut;
@@ -671,7 +763,7 @@ extern "C" {
 void glutMainLoopEvent(void) {
   require_init("glutMainLoopEvent");
   parse_environment();
-  if (script().frame >= script().frames) {
+  if (frames_done()) {
     // A program driving its own loop: the frames are done, as at the end of glutMainLoop.
     write_outputs();
     std::exit(0);
@@ -690,7 +782,7 @@ void glutMainLoop(void) {
     fatal(" ERROR:  glutMainLoop called with no windows created.");
   st.in_loop = true;
   st.leave_loop = false;
-  while (!st.leave_loop && script().frame < script().frames) {
+  while (!st.leave_loop && !frames_done()) {
     run_frame();
     bool open = false;
     for (auto &w : st.windows)
@@ -699,7 +791,8 @@ void glutMainLoop(void) {
       break;
   }
   st.in_loop = false;
-  write_outputs();
+  if (script().frames_limited)
+    write_outputs();
   // freeglut returns from glutMainLoop only when the program asked for it.
   if (st.action_on_close == GLUT_ACTION_EXIT)
     std::exit(0);

@@ -117,6 +117,8 @@ void destroy_window(int id) {
   }
   if (Window *parent = window(w->parent))
     std::erase(parent->children, id);
+  if (w->native)
+    windowed_destroy(*w);
   if (state().current_window == id) {
     release_current();
     state().current_window = 0;
@@ -235,6 +237,15 @@ void glutInit(int *pargc, char **argv) {
     s.program = argv[0];
   s.initialised = true;
   s.clock_ms = 0;
+  // The backend: headless when asked or without a display, else a window if one opens.
+  const char *headless = std::getenv("MINIGLUT_HEADLESS");
+  const char *display = std::getenv("DISPLAY");
+  const char *wayland = std::getenv("WAYLAND_DISPLAY");
+  bool want_window = !(headless && std::strcmp(headless, "1") == 0) && ((display && *display) || (wayland && *wayland));
+  s.windowed = want_window && windowed_start();
+  if (want_window && !s.windowed)
+    warning("no window can be opened (the windowed backend is not built in, or GLFW cannot reach the display): "
+            "rendering headless");
   // freeglut's arguments, removed from argv (the X ones are accepted and have no effect
   // headless: -display, -direct, -indirect, -iconic, -sync; -gldebug reports GL errors).
   if (pargc && argv) {

@@ -84,3 +84,18 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
 else()
   message(STATUS "glut.real_client: not registered (needs Xvfb, freeglut, libGL, libGLU; not with MINIGL_SANITIZE)")
 endif()
+
+# The window test: miniglut's windowed backend under Xvfb (double buffered with scripted
+# keys, single buffered, a subwindow with a drag and a menu choice): the window shows
+# exactly miniGL's framebuffer.
+if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND)
+  add_test(NAME glut.window
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/window_test.sh ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${CMAKE_CURRENT_BINARY_DIR}/output/window
+                   "robot_arm:$<TARGET_FILE:demo_robot_arm>:4:@2 key s|@3 key e"
+                   "blending:$<TARGET_FILE:demo_blending>:2:@2 key t"
+                   "interactive:$<TARGET_FILE:interactive>:6:@2 key g|@3 drag left 120 90 150 60|@4 menu right 2 1")
+  set_tests_properties(glut.window PROPERTIES LABELS glut)
+else()
+  message(STATUS "glut.window: not registered (needs Xvfb and GLFW)")
+endif()

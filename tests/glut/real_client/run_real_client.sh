@@ -8,15 +8,9 @@ set -euo pipefail
 python=$1 compare=$2 shim=$3 outdir=$4
 shift 4
 mkdir -p "$outdir"
-export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 status=0
-# One X server for all the programs; its display number is found by Xvfb itself.
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$outdir/display" 2>"$outdir/xvfb.log" &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true' EXIT
-for _ in $(seq 50); do [[ -s "$outdir/display" ]] && break; sleep 0.1; done
-[[ -s "$outdir/display" ]] || { echo "Xvfb did not start:"; cat "$outdir/xvfb.log"; exit 1; }
-export DISPLAY=":$(cat "$outdir/display")"
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 for spec in "$@"; do
   IFS=: read -r name freeglut miniglut size arg <<<"$spec"
   echo "== $name"
