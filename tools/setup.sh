@@ -26,10 +26,11 @@ ASAN_DIR="$ROOT/build-asan"
 # Debian 12 package names. chromium is not here: only `gallery-screenshot` needs it.
 # libglu1-mesa-dev: GLU for GLUT programs on Mesa (miniglut_mesa); libglut-dev, libgl-dev,
 # xvfb: the real-client check (freeglut programs on Mesa's GLX under Xvfb); libglfw3-dev,
-# libx11-dev: miniglut's windowed backend.
+# libx11-dev: miniglut's windowed backend; xfonts-base, xfonts-75dpi: GLUT's bitmap fonts.
 PACKAGES=(build-essential g++ cmake ninja-build pkg-config python3 khronos-api
           libglm-dev libpng-dev catch2 libosmesa6-dev
-          libglu1-mesa-dev libglut-dev libgl-dev xvfb libglfw3-dev libx11-dev)
+          libglu1-mesa-dev libglut-dev libgl-dev xvfb libglfw3-dev libx11-dev
+          xfonts-base xfonts-75dpi)
 
 log() { printf '\n== %s\n' "$*"; }
 die() { printf 'setup.sh: %s\n' "$*" >&2; exit 1; }

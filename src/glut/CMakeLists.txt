@@ -4,7 +4,30 @@
 #   miniglut_mesa  compiled against Mesa's headers, on OSMesa: the same GLUT layer over
 #                  the reference, so any GLUT program renders through both and compares
 #                  (build tree only; needs OSMesa, as the tests do).
-set(MINIGLUT_SOURCES window.cpp main_loop.cpp geometry.cpp teapot.cpp)
+# The bitmap fonts, made at build time from the X fonts of xfonts-base and xfonts-75dpi.
+set(X_FONTS /usr/share/fonts/X11 CACHE PATH "X11 font directory (xfonts-base, xfonts-75dpi)")
+set(x ${X_FONTS}/75dpi)
+set(q 39:${x}/FONT.pcf.gz:0x2019,45:${x}/FONT.pcf.gz:0x2212,96:${x}/FONT.pcf.gz:0x2018)
+set(font_specs fixed8x13=${X_FONTS}/misc/8x13-ISO8859-1.pcf.gz fixed9x15=${X_FONTS}/misc/9x15-ISO8859-1.pcf.gz)
+set(font_files ${X_FONTS}/misc/8x13-ISO8859-1.pcf.gz ${X_FONTS}/misc/9x15-ISO8859-1.pcf.gz)
+foreach(pair times_roman10:timR10 times_roman24:timR24 helvetica10:helvR10 helvetica12:helvR12 helvetica18:helvR18)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  string(REPLACE FONT ${file} overrides "${q}")
+  list(APPEND font_specs "${name}=${x}/${file}-ISO8859-1.pcf.gz,${overrides}")
+  list(APPEND font_files ${x}/${file}-ISO8859-1.pcf.gz ${x}/${file}.pcf.gz)
+endforeach()
+foreach(f ${font_files})
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "GLUT's bitmap fonts are made from ${f}: install xfonts-base and xfonts-75dpi (tools/setup.sh deps)")
+  endif()
+endforeach()
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bitmap_fonts.inc
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen_bitmap_fonts.py ${CMAKE_CURRENT_BINARY_DIR}/bitmap_fonts.inc ${font_specs}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_bitmap_fonts.py ${font_files}
+  COMMENT "Making GLUT's bitmap fonts from the X fonts" VERBATIM)
+set(MINIGLUT_SOURCES window.cpp main_loop.cpp geometry.cpp teapot.cpp fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/bitmap_fonts.inc)
 
 # The windowed backend needs GLFW (libglfw3-dev) on X11; without it every run is headless.
 find_package(glfw3 3.3 QUIET)
@@ -19,6 +42,7 @@ else()
 endif()
 add_library(miniglut SHARED ${MINIGLUT_SOURCES} context_minigl.cpp ${MINIGLUT_WINDOWED})
 target_link_libraries(miniglut PUBLIC minigl_shared PRIVATE PNG::PNG)
+target_include_directories(miniglut PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 if(glfw3_FOUND AND X11_FOUND)
   target_link_libraries(miniglut PRIVATE glfw X11::X11)
 endif()
@@ -38,6 +62,7 @@ if(TARGET PkgConfig::OSMESA)
   add_library(miniglut_mesa STATIC ${MINIGLUT_SOURCES} context_osmesa.cpp window_none.cpp)
   target_include_directories(miniglut_mesa BEFORE PUBLIC ${mesa_include})
   target_compile_definitions(miniglut_mesa PRIVATE MINIGLUT_ON_MESA=1)
+  target_include_directories(miniglut_mesa PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(miniglut_mesa PUBLIC PkgConfig::OSMESA PRIVATE PNG::PNG)
   # GLUT programs call GLU; on Mesa that is Debian's libGLU (after OSMesa, so that its
   # GL calls resolve to OSMesa's), and C programs need the C++ runtime of this library.

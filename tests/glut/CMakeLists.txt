@@ -58,7 +58,10 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
     "robot_arm|${PROJECT_SOURCE_DIR}/demos/robot_arm.c|demo_robot_arm|400x400|"
     "display_lists|${PROJECT_SOURCE_DIR}/demos/display_lists.c|demo_display_lists|480x240|"
     "blending|${PROJECT_SOURCE_DIR}/demos/blending.c|demo_blending|300x300|"
-    "aalines|${PROJECT_SOURCE_DIR}/demos/aalines.c|demo_aalines|300x300|")
+    "aalines|${PROJECT_SOURCE_DIR}/demos/aalines.c|demo_aalines|300x300|"
+    # Until glBitmap renders on miniGL (issue #15), the text runs on the Mesa build of the
+    # GLUT layer: its glyphs and glBitmap calls against freeglut's, on the same llvmpipe.
+    "bitmap_text|${PROJECT_SOURCE_DIR}/demos/bitmap_text.c|demo_bitmap_text_mesa|520x280|")
   foreach(entry ${real_client_programs})
     string(REPLACE "|" ";" fields "${entry}")
     list(GET fields 0 name)
@@ -70,11 +73,12 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
     if(n GREATER 4)
       list(GET fields 4 arg)
     endif()
-    if(NOT TARGET ${name}_freeglut AND NOT TARGET freeglut_${minigl_target})
-      add_executable(freeglut_${minigl_target} ${source})
-      target_link_libraries(freeglut_${minigl_target} PRIVATE ${MGLUT_FREEGLUT} ${MGLUT_LIBGLU} ${MGLUT_LIBGL} m)
+    string(REGEX REPLACE "_mesa$" "" freeglut_name ${minigl_target})
+    if(NOT TARGET freeglut_${freeglut_name})
+      add_executable(freeglut_${freeglut_name} ${source})
+      target_link_libraries(freeglut_${freeglut_name} PRIVATE ${MGLUT_FREEGLUT} ${MGLUT_LIBGLU} ${MGLUT_LIBGL} m)
     endif()
-    list(APPEND real_client_specs "${name}:$<TARGET_FILE:freeglut_${minigl_target}>:$<TARGET_FILE:${minigl_target}>:${size}:${arg}")
+    list(APPEND real_client_specs "${name}:$<TARGET_FILE:freeglut_${freeglut_name}>:$<TARGET_FILE:${minigl_target}>:${size}:${arg}")
   endforeach()
   add_test(NAME glut.real_client
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/run_real_client.sh ${Python3_EXECUTABLE}
@@ -98,4 +102,15 @@ if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND)
   set_tests_properties(glut.window PROPERTIES LABELS glut)
 else()
   message(STATUS "glut.window: not registered (needs Xvfb and GLFW)")
+endif()
+
+# The bitmap fonts' glyphs against freeglut's tables (Debian's libglut exports them).
+if(MGLUT_FREEGLUT)
+  add_executable(check_fonts programs/check_fonts.cpp)
+  target_include_directories(check_fonts PRIVATE ${PROJECT_BINARY_DIR}/src/glut)
+  target_link_libraries(check_fonts PRIVATE miniglut ${CMAKE_DL_LIBS})
+  target_compile_definitions(check_fonts PRIVATE FREEGLUT_LIBRARY="${MGLUT_FREEGLUT}")
+  add_dependencies(check_fonts miniglut)
+  add_test(NAME glut.fonts COMMAND check_fonts)
+  set_tests_properties(glut.fonts PROPERTIES LABELS glut ENVIRONMENT MINIGLUT_HEADLESS=1)
 endif()

@@ -72,6 +72,8 @@ extern "C" {
 #endif
 
 #define glutMainLoopEvent mglutMainLoopEvent
+#define glutBitmapString mglutBitmapString
+#define glutBitmapHeight mglutBitmapHeight
 #define glutLeaveMainLoop mglutLeaveMainLoop
 #define glutExit mglutExit
 #define glutFullScreenToggle mglutFullScreenToggle
@@ -93,6 +95,8 @@ extern "C" {
 #define glutInitContextProfile mglutInitContextProfile
 
 FGAPI void FGAPIENTRY glutMainLoopEvent(void);
+FGAPI void FGAPIENTRY glutBitmapString(void *font, const unsigned char *string);
+FGAPI int FGAPIENTRY glutBitmapHeight(void *font);
 FGAPI void FGAPIENTRY glutLeaveMainLoop(void);
 FGAPI void FGAPIENTRY glutExit(void);
 FGAPI void FGAPIENTRY glutFullScreenToggle(void);

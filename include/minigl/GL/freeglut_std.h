@@ -276,6 +276,9 @@ extern "C" {
 #define glutDeviceGet mglutDeviceGet
 #define glutGetModifiers mglutGetModifiers
 #define glutLayerGet mglutLayerGet
+#define glutBitmapCharacter mglutBitmapCharacter
+#define glutBitmapWidth mglutBitmapWidth
+#define glutBitmapLength mglutBitmapLength
 #define glutWireCube mglutWireCube
 #define glutSolidCube mglutSolidCube
 #define glutWireSphere mglutWireSphere
@@ -395,6 +398,26 @@ FGAPI int FGAPIENTRY glutGet(GLenum query);
 FGAPI int FGAPIENTRY glutDeviceGet(GLenum query);
 FGAPI int FGAPIENTRY glutGetModifiers(void);
 FGAPI int FGAPIENTRY glutLayerGet(GLenum query);
+
+/* Bitmap fonts, with freeglut's glyphs (made from the X fonts GLUT's came from). Stroke
+ * fonts are not offered yet. */
+MGLUT_API extern void *mglutBitmap8By13;
+MGLUT_API extern void *mglutBitmap9By15;
+MGLUT_API extern void *mglutBitmapTimesRoman10;
+MGLUT_API extern void *mglutBitmapTimesRoman24;
+MGLUT_API extern void *mglutBitmapHelvetica10;
+MGLUT_API extern void *mglutBitmapHelvetica12;
+MGLUT_API extern void *mglutBitmapHelvetica18;
+#define GLUT_BITMAP_8_BY_13 ((void *)&mglutBitmap8By13)
+#define GLUT_BITMAP_9_BY_15 ((void *)&mglutBitmap9By15)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)&mglutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)&mglutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)&mglutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)&mglutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)&mglutBitmapHelvetica18)
+FGAPI void FGAPIENTRY glutBitmapCharacter(void *font, int character);
+FGAPI int FGAPIENTRY glutBitmapWidth(void *font, int character);
+FGAPI int FGAPIENTRY glutBitmapLength(void *font, const unsigned char *string);
 
 /* Shapes, with freeglut 3.4's vertex order and normals */
 FGAPI void FGAPIENTRY glutWireCube(double size);
