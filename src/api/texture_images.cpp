@@ -149,12 +149,16 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   const TexelFormat tf = choose_texel_format(internal_format, format, type);
   const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(depth) *
                               std::uint64_t(texel_format_info(tf).desc.bytes());
-  const bool memory_ok = bytes <= kMaxTextureBytes;
+  const bool memory_ok = bytes < kMaxTextureBytes;  // llvmpipe's layout pads: 2 GiB exactly fails
   TextureObject& object = object_for(*ctx, *t);
   auto& slot = object.images[std::size_t(t->face)][std::size_t(level)];
   if (t->proxy) {
     if (!fits || !memory_ok) {
-      slot.reset();
+      // § 3.8.1: every image state value of a failed proxy is 0.
+      auto failed = std::make_shared<TextureImage>();
+      failed->internal_format = 0;
+      failed->base = 0;
+      slot = std::move(failed);
       return;
     }
     auto img = std::make_shared<TextureImage>();
@@ -396,8 +400,9 @@ void compressed_sub_image(int dims, GLenum target, GLint level) {
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
-  (void)level;
-  record_error(*ctx, GL_INVALID_ENUM);  // the format: none is compressed
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  // No image is compressed (Mesa checks the image before the format).
+  record_error(*ctx, GL_INVALID_OPERATION);
 }
 
 }  // namespace

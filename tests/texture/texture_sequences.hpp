@@ -17,5 +17,9 @@ void texture_coordinate_generation(Env&);
 void texture_units(Env&);
 void texture_image_formats(Env&);
 void texture_image_depth_formats(Env&);
+void texture_image_errors(Env&);
+void texture_proxies(Env&);
+void texture_sub_image_and_queries(Env&);
+void texture_pixel_store(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -23,6 +23,10 @@ const std::vector<Sequence>& sequences() {
       {"texture: glTexGen values and errors", "[texture][errors]", texture_coordinate_generation, {}},
       {"texture: units, enables and bindings", "[texture][state]", texture_units, {}},
       {"texture: internal formats from every format and type and read back", "[texture][images]", texture_image_formats, {}},
+      {"texture: glTexImage errors and borders and cube faces", "[texture][errors]", texture_image_errors, {}},
+      {"texture: proxy targets", "[texture][errors]", texture_proxies, {}},
+      {"texture: glTexSubImage and the image queries", "[texture][errors]", texture_sub_image_and_queries, {}},
+      {"texture: unpack and pack rules", "[texture][images]", texture_pixel_store, {}},
       // Depth conversions are not Mesa's yet: {"texture: depth formats uploaded and read back", ..., texture_image_depth_formats}
   };
   return table;
