@@ -6,8 +6,11 @@ find_package(Threads REQUIRED)
 add_executable(texture_tests
   $<TARGET_OBJECTS:mgl_catch_main>
   ${CMAKE_CURRENT_SOURCE_DIR}/../api/api_log.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../api/differential_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/../api/differential_test.cpp
+  storage_test.cpp)
 mgl_add_scenes(texture_tests texture_table.cpp diff_texture_state.cpp diff_texture_images.cpp diff_texture_errors.cpp)
 target_include_directories(texture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../api)
-target_link_libraries(texture_tests PRIVATE minigl_static Catch2::Catch2 Threads::Threads)
+# storage_test.cpp sees miniGL's headers and its internals (it links statically).
+target_include_directories(texture_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(texture_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads)
 catch_discover_tests(texture_tests TEST_PREFIX "texture: ")
