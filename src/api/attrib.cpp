@@ -30,6 +30,14 @@ struct AttribFrame {
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
+  // GL_TEXTURE_BIT: the units (bindings, enables, environments, texgen), the active
+  // unit, and the parameters of every object bound then (GL 1.5 table 6.20's "texture"
+  // attribute). GL_ENABLE_BIT: the units' enables alone.
+  GLuint active_texture = 0;
+  std::array<TextureUnit, kMaxTextureUnits> texture_units{};
+  std::array<std::array<TextureParams, kTextureTargets>, kMaxTextureUnits> texture_params{};
+  std::array<std::array<bool, kTextureTargets>, kMaxTextureUnits> texture_enabled{};
+  std::array<std::array<bool, 4>, kMaxTextureUnits> texgen_enabled{};
 };
 
 struct ClientAttribFrame {
@@ -105,7 +113,14 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     caps({GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
           GL_NORMALIZE, GL_RESCALE_NORMAL});
   }
-  if (mask & GL_ENABLE_BIT) transfer(d, c.enabled, f.enabled);
+  if (mask & GL_ENABLE_BIT) {
+    transfer(d, c.enabled, f.enabled);
+    for (int u = 0; u < kMaxTextureUnits; ++u) {
+      TextureUnit& unit = c.texture.units[std::size_t(u)];
+      transfer(d, unit.enabled, f.texture_enabled[std::size_t(u)]);
+      transfer(d, unit.gen_enabled, f.texgen_enabled[std::size_t(u)]);
+    }
+  }
   if (mask & GL_COLOR_BUFFER_BIT) {
     transfer(d, c.color_buffer, f.color_buffer);
     transfer(d, c.blend, f.blend);
@@ -119,9 +134,15 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
           GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,
           GL_MAP2_VERTEX_4});
   if (mask & GL_LIST_BIT) transfer(d, c.lists.base, f.list_base);
-  if (mask & GL_TEXTURE_BIT)
-    caps({GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
-          GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q});
+  if (mask & GL_TEXTURE_BIT) {
+    transfer(d, c.texture.active, f.active_texture);
+    // Units first (their bindings), then the parameters into the objects bound.
+    transfer(d, c.texture.units, f.texture_units);
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      for (int t = 0; t < kTextureTargets; ++t)
+        transfer(d, c.texture.units[std::size_t(u)].bound[std::size_t(t)]->params,
+                 f.texture_params[std::size_t(u)][std::size_t(t)]);
+  }
   if (mask & GL_SCISSOR_BIT) {
     transfer(d, c.scissor, f.scissor);
     caps({GL_SCISSOR_TEST});

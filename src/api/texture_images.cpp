@@ -119,8 +119,8 @@ void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int 
     }
 }
 
-void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLsizei depth,
-               GLint border, GLenum format, GLenum type, const void* pixels) {
+void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
+               GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::tex_image);
@@ -175,7 +175,7 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   if (!fits) return record_error(*ctx, GL_INVALID_VALUE);
   if (!memory_ok) return record_error(*ctx, GL_OUT_OF_MEMORY);
   // The border is stripped, as Mesa strips it: the inside is read from one pixel in.
-  PixelStoreState unpack = ctx->unpack;
+  PixelStoreState unpack = store;
   if (border) {
     if (width > 0) unpack.skip_pixels += 1;
     width -= 2;
@@ -206,8 +206,8 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   slot = std::move(img);
 }
 
-void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei width, GLsizei height,
-                   GLsizei depth, GLenum format, GLenum type, const void* pixels) {
+void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint x, GLint y, GLint z,
+                   GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
@@ -229,7 +229,7 @@ void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint
   // A draw may still hold this image (texture/image.hpp): write a copy unless the
   // object is its only holder.
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
-  unpack_into(ctx->unpack, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+  unpack_into(store, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
 }
 
 // The rebase of glGetTexImage (Mesa's teximage_needs_rebase): luminance and intensity
@@ -308,32 +308,110 @@ void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
   if (out) out[0] = static_cast<T>(v);
 }
 
+// § 5.4: a glTexImage or glTexSubImage compiled into a display list keeps its pixels as
+// the unpack state in force now selects them: copied tightly (alignment 1, bytes
+// swapped), replayed with the default unpack state. Null when there is nothing to copy
+// (no pixels, or arguments whose execution fails before reading them).
+std::shared_ptr<const std::vector<std::uint8_t>> copy_client_pixels(const PixelStoreState& store, int dims, GLsizei w,
+                                                                    GLsizei h, GLsizei d, GLenum format, GLenum type,
+                                                                    const void* pixels) {
+  if (!pixels || w < 0 || h < 0 || d < 0 || pixel::check_format_and_type(format, type) != GL_NO_ERROR) return nullptr;
+  const auto desc = pixel::client_desc(format, type);
+  if (!desc) return nullptr;
+  const std::uint64_t bytes = std::uint64_t(w) * std::uint64_t(h) * std::uint64_t(d) * std::uint64_t(desc->bytes());
+  if (bytes > kMaxTextureBytes) return nullptr;
+  const pixel::ImageLayout layout = pixel::image_layout(store, *desc, w, h, dims);
+  auto out = std::make_shared<std::vector<std::uint8_t>>(std::size_t(bytes));
+  const std::size_t row = std::size_t(w) * layout.pixel_bytes;
+  const auto* base = static_cast<const std::uint8_t*>(pixels);
+  for (GLsizei z = 0; z < d; ++z)
+    for (GLsizei y = 0; y < h; ++y) {
+      std::uint8_t* dst = out->data() + (std::size_t(z) * std::size_t(h) + std::size_t(y)) * row;
+      std::memcpy(dst, base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride, row);
+      if (store.swap_bytes) pixel::swap_bytes(dst, *desc, std::size_t(w));
+    }
+  return out;
+}
+
+PixelStoreState tight_store() {
+  PixelStoreState s;
+  s.alignment = 1;
+  return s;
+}
+
+bool is_proxy(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
+         target == GL_PROXY_TEXTURE_CUBE_MAP;
+}
+
+// Compiles glTexImage (proxies execute at once, § 5.4): true when recorded.
+bool compile_tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d,
+                       GLint border, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording() || is_proxy(target)) return false;
+  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  lists::store(*ctx,
+               [=] {
+                 tex_image(tight_store(), dims, target, level, internal_format, w, h, d, border, format, type,
+                           data ? data->data() : nullptr);
+               },
+               lists::Role::command);
+  return true;
+}
+
+bool compile_tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                           GLsizei d, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  lists::store(*ctx,
+               [=] {
+                 tex_sub_image(tight_store(), dims, target, level, x, y, z, w, h, d, format, type,
+                               data ? data->data() : nullptr);
+               },
+               lists::Role::command);
+  return true;
+}
+
+void tex_image_now(int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d,
+                   GLint border, GLenum format, GLenum type, const void* pixels) {
+  if (compile_tex_image(dims, target, level, internal_format, w, h, d, border, format, type, pixels)) return;
+  if (Context* ctx = current_context())
+    tex_image(ctx->unpack, dims, target, level, internal_format, w, h, d, border, format, type, pixels);
+}
+
+void tex_sub_image_now(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h, GLsizei d,
+                       GLenum format, GLenum type, const void* pixels) {
+  if (compile_tex_sub_image(dims, target, level, x, y, z, w, h, d, format, type, pixels)) return;
+  if (Context* ctx = current_context()) tex_sub_image(ctx->unpack, dims, target, level, x, y, z, w, h, d, format, type, pixels);
+}
+
 }  // namespace
 
 MGLAPI void APIENTRY mglTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
                                    GLenum format, GLenum type, const void* pixels) {
-  tex_image(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
+  tex_image_now(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
                                    GLint border, GLenum format, GLenum type, const void* pixels) {
-  tex_image(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
+  tex_image_now(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
                                    GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
-  tex_image(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
+  tex_image_now(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
                                       GLenum type, const void* pixels) {
-  tex_sub_image(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
+  tex_sub_image_now(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
                                       GLsizei height, GLenum format, GLenum type, const void* pixels) {
-  tex_sub_image(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
+  tex_sub_image_now(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
                                       GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
                                       const void* pixels) {
-  tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
+  tex_sub_image_now(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
 }
 
 MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {

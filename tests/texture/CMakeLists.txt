@@ -8,7 +8,7 @@ add_executable(texture_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../api/api_log.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../api/differential_test.cpp
   storage_test.cpp)
-mgl_add_scenes(texture_tests texture_table.cpp diff_texture_state.cpp diff_texture_images.cpp diff_texture_errors.cpp)
+mgl_add_scenes(texture_tests texture_table.cpp diff_texture_state.cpp diff_texture_images.cpp diff_texture_errors.cpp diff_texture_lists.cpp)
 target_include_directories(texture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../api)
 # storage_test.cpp sees miniGL's headers and its internals (it links statically).
 target_include_directories(texture_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -21,5 +21,7 @@ void texture_image_errors(Env&);
 void texture_proxies(Env&);
 void texture_sub_image_and_queries(Env&);
 void texture_pixel_store(Env&);
+void texture_attrib_stack(Env&);
+void texture_display_lists(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

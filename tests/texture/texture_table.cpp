@@ -27,6 +27,8 @@ const std::vector<Sequence>& sequences() {
       {"texture: proxy targets", "[texture][errors]", texture_proxies, {}},
       {"texture: glTexSubImage and the image queries", "[texture][errors]", texture_sub_image_and_queries, {}},
       {"texture: unpack and pack rules", "[texture][images]", texture_pixel_store, {}},
+      {"texture: attribute stacks", "[texture][state]", texture_attrib_stack, {}},
+      {"texture: display lists", "[texture][lists]", texture_display_lists, {}},
       // Depth conversions are not Mesa's yet: {"texture: depth formats uploaded and read back", ..., texture_image_depth_formats}
   };
   return table;

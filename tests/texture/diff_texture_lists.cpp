@@ -1,0 +1,185 @@
+// Differential sequences of texture state in the attribute stacks (GL 1.5 § 6.1.14:
+// GL_TEXTURE_BIT, GL_ENABLE_BIT) and of texture commands in display lists (§ 5.4: which
+// are compiled, with their pixels unpacked at compile time, which execute at once).
+// Compiled twice like tests/api's sequences.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+
+#include "texture_sequences.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+namespace {
+
+void log_texture_state(Log& log, const std::string& label) {
+  GLint active = 0;
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+  for (int u = 0; u < 4; ++u) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + u));
+    const std::string n = label + " unit " + std::to_string(u);
+    const GLenum ints[] = {GL_TEXTURE_BINDING_1D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_BINDING_3D,
+                           GL_TEXTURE_BINDING_CUBE_MAP, GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP,
+                           GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+    int v[12];
+    for (int k = 0; k < 12; ++k) glGetIntegerv(ints[k], &v[k]);
+    log.integers(n + " bindings and enables", v, 12);
+    GLint e[4];
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, e);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, e + 1);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, e + 2);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_RGB_SCALE, e + 3);
+    log.integers(n + " env", e, 4);
+    GLfloat c[4];
+    glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
+    log.floats(n + " env colour", c, 4);
+    GLint g[2];
+    glGetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE, g);
+    glGetTexGeniv(GL_Q, GL_TEXTURE_GEN_MODE, g + 1);
+    log.integers(n + " texgen modes", g, 2);
+    GLfloat plane[4];
+    glGetTexGenfv(GL_T, GL_EYE_PLANE, plane);
+    log.floats(n + " eye plane", plane, 4);
+    GLint p[4];
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, p);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, p + 1);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, p + 2);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, p + 3);
+    log.integers(n + " 2D parameters", p, 4);
+    GLfloat b[4];
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, b);
+    log.floats(n + " 2D border colour", b, 4);
+  }
+  glActiveTexture(GLenum(active));
+  log.integer(label + " active texture", active);
+  err(log, label + " error");
+}
+
+void set_unit_state(int u, GLuint name, GLenum mode, float k) {
+  glActiveTexture(GLenum(GL_TEXTURE0 + u));
+  glBindTexture(GL_TEXTURE_2D, name);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, k > 0.5f ? GL_LINEAR : GL_NEAREST_MIPMAP_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, k > 0.5f ? GL_CLAMP : GL_MIRRORED_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, int(k * 10));
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, k > 0.5f);
+  const GLfloat border[4] = {k, k / 2, k / 4, 1 - k};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLint(mode));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, k > 0.5f ? GL_DOT3_RGB : GL_SUBTRACT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_ALPHA, k > 0.5f ? GL_CONSTANT : GL_TEXTURE);
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, k > 0.5f ? 4.0f : 2.0f);
+  const GLfloat colour[4] = {1 - k, k, 0.25f, 0.5f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, colour);
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, k > 0.5f ? GL_SPHERE_MAP : GL_OBJECT_LINEAR);
+  glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, k > 0.5f ? GL_EYE_LINEAR : GL_OBJECT_LINEAR);
+  const GLfloat plane[4] = {k, 2 * k, 3, 4};
+  glTexGenfv(GL_T, GL_EYE_PLANE, plane);
+  if (k > 0.5f) {
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glDisable(GL_TEXTURE_3D);
+  } else {
+    glDisable(GL_TEXTURE_2D);
+    glEnable(GL_TEXTURE_3D);
+    glEnable(GL_TEXTURE_GEN_S);
+  }
+}
+
+}  // namespace
+
+void texture_attrib_stack(Env& env) {
+  Log& log = env.log;
+  GLuint names[4];
+  glGenTextures(4, names);
+  set_unit_state(0, names[0], GL_DECAL, 0.75f);
+  set_unit_state(2, names[1], GL_ADD, 0.25f);
+  glActiveTexture(GL_TEXTURE2);
+  log_texture_state(log, "before push");
+  MGL_CALL(log, glPushAttrib(GL_TEXTURE_BIT));
+  set_unit_state(0, names[2], GL_REPLACE, 0.25f);
+  set_unit_state(2, names[3], GL_COMBINE, 0.75f);
+  set_unit_state(3, names[0], GL_BLEND, 0.75f);
+  glActiveTexture(GL_TEXTURE1);
+  log_texture_state(log, "changed");
+  MGL_CALL(log, glPopAttrib());
+  log_texture_state(log, "after GL_TEXTURE_BIT pop");
+  // GL_ENABLE_BIT holds the enables of every unit, and nothing else of texturing.
+  MGL_CALL(log, glPushAttrib(GL_ENABLE_BIT));
+  set_unit_state(0, names[2], GL_REPLACE, 0.25f);
+  set_unit_state(1, names[3], GL_MODULATE, 0.75f);
+  MGL_CALL(log, glPopAttrib());
+  log_texture_state(log, "after GL_ENABLE_BIT pop");
+  // Other groups leave texturing alone.
+  MGL_CALL(log, glPushAttrib(GL_ALL_ATTRIB_BITS & ~(GL_TEXTURE_BIT | GL_ENABLE_BIT)));
+  set_unit_state(2, names[2], GL_DECAL, 0.75f);
+  MGL_CALL(log, glPopAttrib());
+  log_texture_state(log, "after other groups pop");
+  glDeleteTextures(4, names);
+}
+
+void texture_display_lists(Env& env) {
+  Log& log = env.log;
+  std::vector<std::uint8_t> px(1024);
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint8_t(i * 7 + 3);
+  GLuint names[2];
+  glGenTextures(2, names);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glBindTexture(GL_TEXTURE_2D, names[0]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  glEnable(GL_TEXTURE_2D);
+  // Pixels are taken now, as the unpack state now selects them.
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 5);  // pixel store executes at once
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 2, 0, GL_RGB, GL_UNSIGNED_BYTE, px.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 2, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, px.data() + 100);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_ALPHA, 8, 0, GL_ALPHA, GL_UNSIGNED_BYTE, px.data() + 200);
+  // Executed at once: proxies, glGenTextures, glDeleteTextures, glIsTexture, glGet.
+  glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  GLuint gen = 0;
+  glGenTextures(1, &gen);
+  log.integer("glIsTexture(names[0]) while compiling", glIsTexture(names[0]));
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, names[1]);
+  glActiveTexture(GL_TEXTURE0);
+  glEndList();
+  err(log, "compiled");
+  log.integer("generated while compiling", gen != 0);
+  GLint w = -1;
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  log.integer("proxy width after compiling", w);
+  log_texture_state(log, "after compiling");
+  // The unpack state at execution does not matter.
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, 1);
+  glCallList(list);
+  err(log, "called");
+  log_texture_state(log, "after calling");
+  std::vector<std::uint8_t> out(64, 0xA5);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("2D image from the list", out.data(), out.size());
+  std::fill(out.begin(), out.end(), 0xA5);
+  glGetTexImage(GL_TEXTURE_1D, 0, GL_ALPHA, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("1D image from the list", out.data(), out.size());
+  // GL_COMPILE_AND_EXECUTE runs them at once too; errors happen at execution.
+  glNewList(list + 1, GL_COMPILE_AND_EXECUTE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 3, 3, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glEndList();
+  log.error("compile and execute errors", glGetError()).spec({GL_INVALID_VALUE});  // 3x3: Mesa accepts NPOT
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, 0);
+  glDeleteLists(list, 2);
+  glDeleteTextures(2, names);
+  glDeleteTextures(1, &gen);
+}
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE
