@@ -460,6 +460,121 @@ MGLAPI void APIENTRY mglGetTexLevelParameterfv(GLenum target, GLint level, GLenu
   get_level_parameter(target, level, pname, params);
 }
 
+// --- Copies from the framebuffer (§ 3.8.2) ---
+
+namespace {
+
+// The colour (or depth) buffer's pixels (x, y) .. (x + w - 1, y + h - 1) into `img` at
+// (x0, y0, z0), clipped to the framebuffer as Mesa clips them (texels whose source is
+// outside keep their contents). Colour goes through RGBA/UNSIGNED_BYTE, the buffer's
+// own format (R3_G3_B2 rounds otherwise in Mesa, by a rule not found yet: its
+// thresholds are uneven, 24/255 to 1 but 43/255 to 0 in blue). Depth goes through
+// normalized floats.
+void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int z0, GLint x, GLint y, GLsizei w, GLsizei h) {
+  api::flush(ctx);
+  const Framebuffer& fb = ctx.framebuffer;
+  if (!fb.attached()) return;
+  const TexelFormatInfo& info = texel_format_info(img.format);
+  const bool depth = img.base == GL_DEPTH_COMPONENT;
+  const pixel::PixelDesc src = *pixel::client_desc(depth ? GL_DEPTH_COMPONENT : GL_RGBA, depth ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  const std::int64_t sx0 = std::max<std::int64_t>(x, 0), sx1 = std::min<std::int64_t>(std::int64_t(x) + w, fb.width());
+  if (sx1 <= sx0) return;
+  std::vector<float> depths(std::size_t(sx1 - sx0));
+  for (GLsizei j = 0; j < h; ++j) {
+    const std::int64_t fy = std::int64_t(y) + j;
+    if (fy < 0 || fy >= fb.height()) continue;
+    std::uint8_t* dst = img.row(y0 + j, z0) + std::size_t(x0 + (sx0 - x)) * img.texel_bytes();
+    const std::uint8_t* row;
+    if (depth) {
+      const std::uint32_t* d = fb.depth_row(int(fy)) + sx0;
+      for (std::size_t i = 0; i < depths.size(); ++i) depths[i] = float(double(d[i]) / fb.depth_max());
+      row = reinterpret_cast<const std::uint8_t*>(depths.data());
+    } else {
+      row = reinterpret_cast<const std::uint8_t*>(fb.color_row(int(fy)) + sx0);
+    }
+    pixel::convert_row(src, row, info.desc, dst, std::size_t(sx1 - sx0));
+  }
+}
+
+void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei width,
+                    GLsizei height, GLint border) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (border < 0 || border > 1) return record_error(*ctx, GL_INVALID_VALUE);
+  // § 3.8.2: not 1, 2, 3 or 4; Mesa's errors are GL_INVALID_ENUM.
+  const auto base = internal_format >= 1 && internal_format <= 4 ? std::nullopt : base_internal_format(GLint(internal_format));
+  if (!base) return record_error(*ctx, GL_INVALID_ENUM);
+  if (*base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (*base == GL_DEPTH_COMPONENT && t->target != TextureTarget::t1D && t->target != TextureTarget::t2D)
+    return record_error(*ctx, GL_INVALID_OPERATION);
+  const GLenum format = *base == GL_DEPTH_COMPONENT ? GL_DEPTH_COMPONENT : GL_RGBA;
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  const auto before = slot;
+  tex_image(tight_store(), dims, target, level, GLint(internal_format), width, dims > 1 ? height : 1, 1, border, format,
+            GL_UNSIGNED_BYTE, nullptr);
+  if (slot == before || !slot) return;  // an error was recorded
+  // No client data to match: Mesa's table choice (format and type GL_NONE).
+  auto img = std::make_shared<TextureImage>(*slot);
+  img->format = choose_texel_format(GLint(internal_format), GL_NONE, GL_NONE);
+  img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * img->texel_bytes(), 0);
+  // The border is stripped as glTexImage strips it: the inside is read.
+  copy_from_framebuffer(*ctx, *img, 0, 0, 0, x + border, y + (dims > 1 ? border : 0), img->width, dims > 1 ? img->height : 1);
+  slot = std::move(img);
+}
+
+void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x,
+                        GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (dims < 2) yoffset = 0, height = 1;
+  if (dims < 3) zoffset = 0;
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  if (!slot) return record_error(*ctx, GL_INVALID_OPERATION);
+  const auto outside = [](GLint offset, GLsizei size, GLint extent) {
+    return offset < 0 || std::int64_t(offset) + size > extent;
+  };
+  if (outside(xoffset, width, slot->width) || outside(yoffset, height, slot->height) || outside(zoffset, 1, slot->depth))
+    return record_error(*ctx, GL_INVALID_VALUE);
+  if (slot->base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (width == 0 || height == 0) return;
+  if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
+  copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                       GLsizei width, GLint border) {
+  MGL_COMPILE(mglCopyTexImage1D, target, level, internalformat, x, y, width, border);
+  copy_tex_image(1, target, level, internalformat, x, y, width, 1, border);
+}
+MGLAPI void APIENTRY mglCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                       GLsizei width, GLsizei height, GLint border) {
+  MGL_COMPILE(mglCopyTexImage2D, target, level, internalformat, x, y, width, height, border);
+  copy_tex_image(2, target, level, internalformat, x, y, width, height, border);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) {
+  MGL_COMPILE(mglCopyTexSubImage1D, target, level, xoffset, x, y, width);
+  copy_tex_sub_image(1, target, level, xoffset, 0, 0, x, y, width, 1);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                                          GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglCopyTexSubImage2D, target, level, xoffset, yoffset, x, y, width, height);
+  copy_tex_sub_image(2, target, level, xoffset, yoffset, 0, x, y, width, height);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                          GLint x, GLint y, GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglCopyTexSubImage3D, target, level, xoffset, yoffset, zoffset, x, y, width, height);
+  copy_tex_sub_image(3, target, level, xoffset, yoffset, zoffset, x, y, width, height);
+}
+
 // --- Compressed images: no compressed internal format is offered ---
 
 namespace {

@@ -183,3 +183,96 @@ void texture_display_lists(Env& env) {
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+// glCopyTexImage and glCopyTexSubImage (§ 3.8.2) from a drawn framebuffer (32 x 32):
+// every internal format, clipping at the window's edges, borders, errors.
+void texture_copy_images(Env& env) {
+  Log& log = env.log;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glBegin(GL_TRIANGLES);
+  glColor4f(1, 0, 0, 1);
+  glVertex2f(-1, -1);
+  glColor4f(0, 1, 0, 0.5f);
+  glVertex2f(1, -1);
+  glColor4f(0, 0, 1, 0.25f);
+  glVertex2f(-1, 1);
+  glEnd();
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const GLenum formats[] = {GL_ALPHA, GL_ALPHA8, GL_ALPHA16, GL_LUMINANCE, GL_LUMINANCE4, GL_LUMINANCE16,
+                            GL_LUMINANCE_ALPHA, GL_LUMINANCE4_ALPHA4, GL_LUMINANCE12_ALPHA12, GL_INTENSITY,
+                            GL_INTENSITY16, GL_RGB, GL_R3_G3_B2, GL_RGB4, GL_RGB5, GL_RGB8, GL_RGB10, GL_RGB16,
+                            GL_RGBA, GL_RGBA2, GL_RGBA4, GL_RGB5_A1, GL_RGBA8, GL_RGB10_A2, GL_RGBA16};
+  for (GLenum f : formats) {
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, f, 4, 6, 8, 4, 0);
+    err(log, "copy " + hex(f));
+    std::vector<std::uint8_t> out(8 * 4 * 16 + 16, 0xA5);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, out.data());
+    Entry& e = log.bytes("copy " + hex(f) + " as RGBA/FLOAT", out.data(), out.size());
+    // Mesa's rounding into R3_G3_B2 from the framebuffer is not found yet (its
+    // thresholds along a ramp are uneven): a known gap.
+    if (f == GL_R3_G3_B2) e.gap();
+  }
+  // Partly outside the window: the outside texels are undefined, so only the inside
+  // is compared, through a sub image of a cleared texture.
+  std::vector<std::uint8_t> zeros(16 * 16 * 4, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, zeros.data());
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 2, 3, 24, 20, 16, 8));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -4, -2, 8, 8));
+  std::vector<std::uint8_t> out(16 * 16 * 4, 0xA5);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("sub copies", out.data(), out.size());
+  // A border: the inside is copied.
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 3, 3, 6, 6, 1));
+  GLint w = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  log.integer("border copy width", w);
+  std::fill(out.begin(), out.end(), 0xA5);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGB, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("border copy", out.data(), 64);
+  // 1D.
+  GLuint t1;
+  glGenTextures(1, &t1);
+  glBindTexture(GL_TEXTURE_1D, t1);
+  MGL_CALL(log, glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 5, 16, 0));
+  MGL_CALL(log, glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 4, 10, 20, 8));
+  std::fill(out.begin(), out.end(), 0xA5);
+  glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("1D copies", out.data(), 80);
+  // Errors.
+  glBindTexture(GL_TEXTURE_2D, tex);
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, -1, GL_RGBA, 0, 0, 4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 2));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, 4, 0, 0, 4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 0, 0, 4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, -4, 4, 0));
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 32768, 4, 0));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 1, 0, 0, 0, 0, 1, 1));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 5, 0, 0, 0, 2, 1));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, -1, 0, 0, 0, 1, 1));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, -1, 1));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 1, 1));
+  MGL_CALL(log, glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1, 1));
+  glBegin(GL_POINTS);
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+  glEnd();
+  err(log, "glCopyTexImage2D inside glBegin/glEnd");
+  // What a draw wrote before the copy is what it reads (the bins are flushed first).
+  glClearColor(1, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  MGL_CALL(log, glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 2, 2, 0));
+  std::fill(out.begin(), out.end(), 0xA5);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+  log.bytes("copy after clear", out.data(), 20);
+  glDeleteTextures(1, &tex);
+  glDeleteTextures(1, &t1);
+}
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -23,5 +23,6 @@ void texture_sub_image_and_queries(Env&);
 void texture_pixel_store(Env&);
 void texture_attrib_stack(Env&);
 void texture_display_lists(Env&);
+void texture_copy_images(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
