@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <emmintrin.h>
 #include <new>
 
 using namespace mgl;
@@ -88,6 +89,139 @@ bool power_of_two_size(GLint size, GLint border) {
   return s > 0 && (s & (s - 1)) == 0;
 }
 
+// Depth images convert as Mesa's _mesa_unpack_depth_span and _mesa_pack_depth_span do
+// (main/pack.c), with the macros of main/macros.h, not through _mesa_format_convert.
+float depth_to_float(GLenum type, const std::uint8_t* p, bool& clamp) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return float(*p) / 255.0f;
+    case GL_BYTE: {
+      clamp = true;
+      const auto b = std::int8_t(*p);
+      return b == 0 ? 0.0f : (2.0f * float(b) + 1.0f) * (1.0f / 255.0f);
+    }
+    case GL_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return float(v) * (1.0f / 65535.0f);
+    }
+    case GL_SHORT: {
+      clamp = true;
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return v == 0 ? 0.0f : (2.0f * float(v) + 1.0f) * (1.0f / 65535.0f);
+    }
+    case GL_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return float(double(v) * double(1.0f / 4294967295.0));
+    }
+    case GL_INT: {
+      clamp = true;
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      return float(double(2.0f * float(v) + 1.0f) * double(1.0f / 4294967294.0));
+    }
+    default: {
+      clamp = true;
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+// C's float-to-unsigned conversion as x86-64 does it (NaN and out of range give 0 in
+// the low bits), without the undefined behaviour.
+std::uint64_t trunc_u64(double v) {
+  if (!(v > -9.2e18 && v < 9.2e18)) return 0;
+  return std::uint64_t(std::int64_t(v));
+}
+
+void unpack_depth_row(GLenum type, const std::uint8_t* src, TexelFormat f, std::uint8_t* dst, std::size_t n) {
+  const int size = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_UNSIGNED_SHORT || type == GL_SHORT ? 2 : 4;
+  // Data already in the stored format is copied (Mesa's _mesa_texstore_memcpy).
+  if ((type == GL_UNSIGNED_INT && f == TexelFormat::z32) || (type == GL_UNSIGNED_SHORT && f == TexelFormat::z16)) {
+    std::memcpy(dst, src, n * std::size_t(size));
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i, src += size) {
+    // The special cases Mesa takes before converting through float.
+    if (type == GL_UNSIGNED_INT && f == TexelFormat::z16) {
+      std::uint32_t v;
+      std::memcpy(&v, src, 4);
+      const auto z = std::uint16_t(v >> 16);
+      std::memcpy(dst + 2 * i, &z, 2);
+      continue;
+    }
+    if (type == GL_UNSIGNED_SHORT && f == TexelFormat::z32) {
+      std::uint16_t v;
+      std::memcpy(&v, src, 2);
+      const std::uint32_t z = v | (std::uint32_t(v) << 16);
+      std::memcpy(dst + 4 * i, &z, 4);
+      continue;
+    }
+    bool clamp = false;
+    float d = depth_to_float(type, src, clamp);
+    if (clamp) d = d < 0.0f ? 0.0f : (d > 1.0f ? 1.0f : d);
+    if (f == TexelFormat::z16) {
+      const auto z = std::uint16_t(trunc_u64(d * 65535.0f));
+      std::memcpy(dst + 2 * i, &z, 2);
+    } else if (f == TexelFormat::z24x8) {
+      const auto z = std::uint32_t(trunc_u64(d * float(0xffffff)));
+      std::memcpy(dst + 4 * i, &z, 4);
+    } else {
+      const double z = double(d) * 4294967295.0;
+      const std::uint32_t v = z >= 4294967295.0 ? 0xffffffffu : std::uint32_t(trunc_u64(z));
+      std::memcpy(dst + 4 * i, &v, 4);
+    }
+  }
+}
+
+void pack_depth_row(TexelFormat f, const std::uint8_t* src, GLenum type, std::uint8_t* dst, std::size_t n) {
+  // Read back in the stored format: copied (Mesa's get_tex_memcpy).
+  if ((type == GL_UNSIGNED_INT && f == TexelFormat::z32) || (type == GL_UNSIGNED_SHORT && f == TexelFormat::z16)) {
+    std::memcpy(dst, src, n * (f == TexelFormat::z16 ? 2 : 4));
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    float d;
+    if (f == TexelFormat::z16) {
+      std::uint16_t z;
+      std::memcpy(&z, src + 2 * i, 2);
+      d = float(z) * float(1.0 / 0xffff);
+    } else {
+      std::uint32_t z;
+      std::memcpy(&z, src + 4 * i, 4);
+      d = f == TexelFormat::z24x8 ? float(double(z & 0xffffff) * (1.0 / 0xffffff)) : float(double(z) * (1.0 / 0xffffffff));
+    }
+    switch (type) {
+      case GL_UNSIGNED_BYTE: dst[i] = std::uint8_t(trunc_u64(d * 255.0f)); break;
+      case GL_BYTE: dst[i] = std::uint8_t((std::int32_t(trunc_u64(255.0f * d)) - 1) / 2); break;
+      case GL_UNSIGNED_SHORT: {
+        const auto v = std::uint16_t(_mm_cvtss_si64(_mm_set_ss(d * 65535.0f)));
+        std::memcpy(dst + 2 * i, &v, 2);
+        break;
+      }
+      case GL_SHORT: {
+        const auto v = std::int16_t((std::int32_t(trunc_u64(65535.0f * d)) - 1) / 2);
+        std::memcpy(dst + 2 * i, &v, 2);
+        break;
+      }
+      case GL_UNSIGNED_INT: {
+        const auto v = std::uint32_t(trunc_u64(double(d) * 4294967295.0));
+        std::memcpy(dst + 4 * i, &v, 4);
+        break;
+      }
+      case GL_INT: {
+        const auto v = std::int32_t(trunc_u64(2147483647.0 * double(d)));
+        std::memcpy(dst + 4 * i, &v, 4);
+        break;
+      }
+      default: std::memcpy(dst + 4 * i, &d, 4); break;
+    }
+  }
+}
+
 // A client rectangle into `img` at (x0, y0, z0), under `store` (§ 3.6.4).
 void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int x0, int y0, int z0, int w, int h, int d,
                  GLenum format, GLenum type, const void* pixels) {
@@ -115,7 +249,11 @@ void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int 
         pixel::swap_bytes(swapped.data(), *src, std::size_t(w));
         row = swapped.data();
       }
-      pixel::convert_row(*src, row, info.desc, img.row(y0 + y, z0 + z) + std::size_t(x0) * texel, std::size_t(w));
+      std::uint8_t* out = img.row(y0 + y, z0 + z) + std::size_t(x0) * texel;
+      if (img.base == GL_DEPTH_COMPONENT)
+        unpack_depth_row(type, row, img.format, out, std::size_t(w));
+      else
+        pixel::convert_row(*src, row, info.desc, out, std::size_t(w));
     }
 }
 
@@ -441,7 +579,9 @@ MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, G
   for (int z = 0; z < img->depth; ++z)
     for (int y = 0; y < img->height; ++y) {
       std::uint8_t* row = base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride;
-      if (via_float) {
+      if (img->base == GL_DEPTH_COMPONENT) {
+        pack_depth_row(img->format, img->row(y, z), type, row, std::size_t(img->width));
+      } else if (via_float) {
         auto* f = reinterpret_cast<std::uint8_t*>(floats.data());
         pixel::convert_row(src, img->row(y, z), rgba_float, f, std::size_t(img->width), rebase);
         for (float& x : floats) x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
