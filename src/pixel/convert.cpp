@@ -176,6 +176,12 @@ std::uint64_t util_float_to_unorm(float f, unsigned bits) {
 void convert_row(const PixelDesc& from, const std::uint8_t* src, const PixelDesc& to, std::uint8_t* dst, std::size_t n,
                  const std::array<std::uint8_t, 4>* rebase) {
   const std::size_t sb = std::size_t(from.bytes()), db = std::size_t(to.bytes());
+  // The same layout on both sides: a copy (Mesa's memcpy paths give the same bytes).
+  if (!rebase && from.packed == to.packed && from.elem == to.elem && from.count == to.count &&
+      from.swizzle == to.swizzle && from.depth == to.depth && (!from.packed || (from.shift == to.shift && from.bits == to.bits))) {
+    std::memcpy(dst, src, n * sb);
+    return;
+  }
   const int se = elem_bytes(from.elem), de = elem_bytes(to.elem);
   const auto holds = to.holds();
   // _mesa_format_convert's fast paths into a mesa_format: from RGBA8 through util_format's
