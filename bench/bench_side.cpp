@@ -53,6 +53,7 @@ struct Vertex {
 };
 
 constexpr int kQuads = 20;
+constexpr int kUploadSize = 256;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
 constexpr int kSphereSlices = 250, kSphereStacks = 200;  // 2 * 250 * 200 = 100,000 triangles
@@ -66,7 +67,7 @@ struct LitVertex {
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements,
-  triangles_arrays, triangles_elements, instancing_software, instancing_hardware
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -257,6 +258,13 @@ class GLSide final : public Side {
                   : workload == "lights8"  ? Workload::lights8
                                            : Workload::sphere_lit_elements;
       prepare_lit(workload_ == Workload::lights8, workload_ == Workload::sphere_lit_elements);
+    } else if (workload == "texture_upload") {
+      workload_ = Workload::texture_upload;
+      texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
+      for (std::size_t i = 0; i < texels_.size(); ++i) texels_[i] = static_cast<std::uint8_t>(i * 31 + (i >> 10));
+      if (!texture_) glGenTextures(1, &texture_);
+      glBindTexture(GL_TEXTURE_2D, texture_);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     } else {
       return false;
     }
@@ -308,6 +316,15 @@ class GLSide final : public Side {
         }
         break;
       }
+      case Workload::texture_upload:
+        // As a textbook program loads its textures: RGBA bytes into RGBA8, RGB bytes
+        // into RGB (stored RGBX), a sub image of luminance bytes; mipmap-sized levels.
+        for (int level = 0, size = kUploadSize; size >= 1; ++level, size /= 2) {
+          glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+          glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, texels_.data());
+          glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels_.data());
+        }
+        break;
       case Workload::instancing_hardware: {
         // Fixed-function instancing has no per-instance input: every copy lands in the
         // first tile of the software workload, the same number of triangles and pixels.
@@ -453,6 +470,8 @@ class GLSide final : public Side {
   GLuint buffers_[2] = {0, 0};
   Array<LitVertex> lit_;
   GLuint list_ = 0;  // the display list of triangles_list
+  std::vector<std::uint8_t> texels_;  // texture_upload's client data
+  GLuint texture_ = 0;
 };
 
 }  // namespace

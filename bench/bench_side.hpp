@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 14> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 15> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -35,6 +35,7 @@ inline constexpr std::array<WorkloadInfo, 14> kWorkloads = {{
     {"triangles_elements", "the same mesh indexed: 50k shared vertices and 300k indices in buffer objects, one glDrawElements"},
     {"instancing_software", "one 200-triangle mesh drawn 500 times, a glTranslate/glScale and glDrawArrays each"},
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
+    {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
 }};
 
 class Side {
