@@ -128,6 +128,11 @@ void texture_image_errors(Env& env) {
   MGL_CALL(log, glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, 4, 4, 4, 1, GL_RGB, GL_UNSIGNED_BYTE, p));
   log_level(log, "3D border", GL_TEXTURE_3D, 0);
   log_image(log, "3D border", GL_TEXTURE_3D, 0, GL_RGB, GL_UNSIGNED_BYTE, 40);
+  // Colour indices through the default index-to-RGBA maps (one entry, 0): all zero.
+  MGL_CALL(log, glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, p));
+  log_image(log, "colour indices", GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, 40);
+  MGL_CALL(log, glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 4, 2, 0, GL_COLOR_INDEX, GL_FLOAT, p));
+  log_image(log, "colour indices into luminance", GL_TEXTURE_2D, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, 16);
   // Null pixels: an image of undefined contents, sized.
   MGL_CALL(log, glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr));
   log_level(log, "null pixels", GL_TEXTURE_2D, 1);
