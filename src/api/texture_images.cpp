@@ -610,18 +610,19 @@ namespace {
 // own format (R3_G3_B2 rounds otherwise in Mesa, by a rule not found yet: its
 // thresholds are uneven, 24/255 to 1 but 43/255 to 0 in blue). Depth goes through
 // normalized floats.
-void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int z0, GLint x, GLint y, GLsizei w, GLsizei h) {
+void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int z0, std::int64_t x, std::int64_t y,
+                           GLsizei w, GLsizei h) {
   api::flush(ctx);
   const Framebuffer& fb = ctx.framebuffer;
   if (!fb.attached()) return;
   const TexelFormatInfo& info = texel_format_info(img.format);
   const bool depth = img.base == GL_DEPTH_COMPONENT;
   const pixel::PixelDesc src = *pixel::client_desc(depth ? GL_DEPTH_COMPONENT : GL_RGBA, depth ? GL_FLOAT : GL_UNSIGNED_BYTE);
-  const std::int64_t sx0 = std::max<std::int64_t>(x, 0), sx1 = std::min<std::int64_t>(std::int64_t(x) + w, fb.width());
+  const std::int64_t sx0 = std::max<std::int64_t>(x, 0), sx1 = std::min<std::int64_t>(x + w, fb.width());
   if (sx1 <= sx0) return;
   std::vector<float> depths(std::size_t(sx1 - sx0));
   for (GLsizei j = 0; j < h; ++j) {
-    const std::int64_t fy = std::int64_t(y) + j;
+    const std::int64_t fy = y + j;
     if (fy < 0 || fy >= fb.height()) continue;
     std::uint8_t* dst = img.row(y0 + j, z0) + std::size_t(x0 + (sx0 - x)) * img.texel_bytes();
     const std::uint8_t* row;
@@ -661,7 +662,8 @@ void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format
   img->format = choose_texel_format(GLint(internal_format), GL_NONE, GL_NONE);
   img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * img->texel_bytes(), 0);
   // The border is stripped as glTexImage strips it: the inside is read.
-  copy_from_framebuffer(*ctx, *img, 0, 0, 0, x + border, y + (dims > 1 ? border : 0), img->width, dims > 1 ? img->height : 1);
+  copy_from_framebuffer(*ctx, *img, 0, 0, 0, std::int64_t(x) + border, std::int64_t(y) + (dims > 1 ? border : 0),
+                        img->width, dims > 1 ? img->height : 1);
   slot = std::move(img);
 }
 

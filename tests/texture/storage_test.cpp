@@ -108,6 +108,10 @@ TEST_CASE("bad texture input gets an error, never a crash", "[texture][robustnes
   GLint i[4];
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, i);
   CHECK(i[0] == 2147483647);
+  // Copies from far outside the window read nothing.
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2147483647, -2147483647 - 1, 4, 4, 1);
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 2147483647, 2147483647, 2, 2);
+  CHECK(glGetError() == GL_NO_ERROR);
   // Null output pointers and null inputs are ignored.
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, nullptr);
