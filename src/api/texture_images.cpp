@@ -257,6 +257,8 @@ void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int 
     }
 }
 
+void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level);
+
 void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
                GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_outside_begin_end();
@@ -342,6 +344,7 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
   }
   unpack_into(unpack, *img, dims, 0, 0, 0, img->width, img->height, img->depth, format, type, pixels);
   slot = std::move(img);
+  generate_mipmaps(object, *t, level);
 }
 
 void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint x, GLint y, GLint z,
@@ -368,6 +371,7 @@ void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint 
   // object is its only holder.
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
   unpack_into(store, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
 // The rebase of glGetTexImage (Mesa's teximage_needs_rebase): luminance and intensity
@@ -600,6 +604,69 @@ MGLAPI void APIENTRY mglGetTexLevelParameterfv(GLenum target, GLint level, GLenu
   get_level_parameter(target, level, pname, params);
 }
 
+// --- GL_GENERATE_MIPMAP (§ 3.8.8) ---
+
+namespace {
+
+// Texel formats whose levels Mesa generates as llvmpipe's bilinear blit of the level
+// above at its texel centres (st_gen_mipmap.c, u_blitter.c): for 2:1 sizes each texel
+// is avg(avg(a, b), avg(c, d)), avg(p, q) = p + ((128 (q - p) + 128) >> 8), pairs in x
+// first; a dimension of 1 stays one texel. 8-bit channels only; the others (16-bit,
+// packed) are not generated yet.
+bool generates_mipmaps(TexelFormat f) {
+  switch (f) {
+    case TexelFormat::rgba8:
+    case TexelFormat::rgbx8:
+    case TexelFormat::a8:
+    case TexelFormat::l8:
+    case TexelFormat::i8:
+    case TexelFormat::l8a8: return true;
+    default: return false;
+  }
+}
+
+int lerp_half(int p, int q) { return p + ((128 * (q - p) + 128) >> 8); }
+
+std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
+  auto dst = std::make_shared<TextureImage>(src);
+  dst->width = std::max(src.width / 2, 1);
+  dst->height = std::max(src.height / 2, 1);
+  dst->depth = 1;
+  dst->texels.assign(std::size_t(dst->width) * std::size_t(dst->height) * dst->texel_bytes(), 0);
+  const std::size_t bytes = src.texel_bytes();
+  const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
+  for (int y = 0; y < dst->height; ++y) {
+    const std::uint8_t* r0 = src.row(y * sy, 0);
+    const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
+    std::uint8_t* out = dst->row(y, 0);
+    for (int x = 0; x < dst->width; ++x)
+      for (std::size_t c = 0; c < bytes; ++c) {
+        const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
+        const int top = sx > 1 ? lerp_half(r0[a], r0[b]) : r0[a];
+        const int bottom = sx > 1 ? lerp_half(r1[a], r1[b]) : r1[a];
+        out[std::size_t(x) * bytes + c] = std::uint8_t(sy > 1 ? lerp_half(top, bottom) : top);
+      }
+  }
+  return dst;
+}
+
+// After `level` of a 1D, 2D or cube-face image changed: the levels below it, when the
+// object generates them (Mesa's check_gen_mipmap: at the base level, below MAX_LEVEL).
+void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level) {
+  const TextureParams& p = object.params;
+  if (!p.generate_mipmap || level != p.base_level || level >= p.max_level || t.target == TextureTarget::t3D) return;
+  auto& levels = object.images[std::size_t(t.face)];
+  const TextureImage* base = levels[std::size_t(level)].get();
+  if (!base || !generates_mipmaps(base->format) || base->width == 0 || base->height == 0) return;
+  for (GLint l = level + 1; l < kMaxTextureLevels && l <= p.max_level; ++l) {
+    const TextureImage& above = *levels[std::size_t(l - 1)];
+    if (above.width == 1 && above.height == 1) break;
+    levels[std::size_t(l)] = half_image(above);
+  }
+}
+
+}  // namespace
+
 // --- Copies from the framebuffer (§ 3.8.2) ---
 
 namespace {
@@ -665,6 +732,7 @@ void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format
   copy_from_framebuffer(*ctx, *img, 0, 0, 0, std::int64_t(x) + border, std::int64_t(y) + (dims > 1 ? border : 0),
                         img->width, dims > 1 ? img->height : 1);
   slot = std::move(img);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
 void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x,
@@ -688,6 +756,7 @@ void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLi
   if (width == 0 || height == 0) return;
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
   copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
 }  // namespace

@@ -276,3 +276,61 @@ void texture_copy_images(Env& env) {
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+// GL_GENERATE_MIPMAP (§ 3.8.8) for the 8-bit formats: every generated level's size and
+// texels, after glTexImage and glTexSubImage of the base level, with BASE_LEVEL and
+// MAX_LEVEL in play.
+void texture_generate_mipmap(Env& env) {
+  Log& log = env.log;
+  std::vector<std::uint8_t> px(4096);
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint8_t((i * 89 + 17 + (i >> 5) * 3) & 0xFF);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  MGL_CALL(log, glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE));
+  const GLenum formats[] = {GL_RGBA, GL_RGBA8, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_INTENSITY};
+  // Levels past the new chain keep older images, which Mesa's storage reallocation
+  // handles its own way: only the chain is compared.
+  auto log_levels = [&](const std::string& label, GLenum target, int levels, int first = 0) {
+    for (int l = first; l < levels; ++l) {
+      GLint wh[2] = {-1, -1};
+      glGetTexLevelParameteriv(target, l, GL_TEXTURE_WIDTH, &wh[0]);
+      glGetTexLevelParameteriv(target, l, GL_TEXTURE_HEIGHT, &wh[1]);
+      log.integers(label + " level " + std::to_string(l) + " size", wh, 2);
+      std::vector<std::uint8_t> out(16 * 8 * 4 + 8, 0xA5);
+      glGetTexImage(target, l, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+      log.bytes(label + " level " + std::to_string(l), out.data(), out.size());
+    }
+    err(log, label + " error");
+  };
+  for (GLenum f : formats) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f), 16, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    err(log, "generate " + hex(f));
+    log_levels("generate " + hex(f), GL_TEXTURE_2D, 6);
+  }
+  // A sub image of the base level generates again.
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 3, GL_RGB, GL_UNSIGNED_BYTE, px.data() + 300));
+  log_levels("after a sub image", GL_TEXTURE_2D, 4);
+  // Only from BASE_LEVEL, and up to MAX_LEVEL.
+  MGL_CALL(log, glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1));
+  MGL_CALL(log, glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 2));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data() + 1000);
+  glTexImage2D(GL_TEXTURE_2D, 1, GL_LUMINANCE, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data() + 2000);
+  log_levels("base 1 max 2", GL_TEXTURE_2D, 3, 1);
+  // 1D.
+  GLuint t1;
+  glGenTextures(1, &t1);
+  glBindTexture(GL_TEXTURE_1D, t1);
+  glTexParameteri(GL_TEXTURE_1D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data() + 77);
+  log_levels("1D", GL_TEXTURE_1D, 6);
+  glDeleteTextures(1, &tex);
+  glDeleteTextures(1, &t1);
+}
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE

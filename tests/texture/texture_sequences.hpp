@@ -24,5 +24,6 @@ void texture_pixel_store(Env&);
 void texture_attrib_stack(Env&);
 void texture_display_lists(Env&);
 void texture_copy_images(Env&);
+void texture_generate_mipmap(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

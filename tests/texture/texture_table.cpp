@@ -30,6 +30,7 @@ const std::vector<Sequence>& sequences() {
       {"texture: attribute stacks", "[texture][state]", texture_attrib_stack, {}},
       {"texture: display lists", "[texture][lists]", texture_display_lists, {}},
       {"texture: glCopyTexImage and glCopyTexSubImage", "[texture][copy]", texture_copy_images, {}},
+      {"texture: GL_GENERATE_MIPMAP", "[texture][images]", texture_generate_mipmap, {}},
       {"texture: depth formats uploaded and read back", "[texture][images]", texture_image_depth_formats, {}},
   };
   return table;
