@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <emmintrin.h>
 #include <new>
 
 using namespace mgl;
@@ -88,6 +89,139 @@ bool power_of_two_size(GLint size, GLint border) {
   return s > 0 && (s & (s - 1)) == 0;
 }
 
+// Depth images convert as Mesa's _mesa_unpack_depth_span and _mesa_pack_depth_span do
+// (main/pack.c), with the macros of main/macros.h, not through _mesa_format_convert.
+float depth_to_float(GLenum type, const std::uint8_t* p, bool& clamp) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return float(*p) / 255.0f;
+    case GL_BYTE: {
+      clamp = true;
+      const auto b = std::int8_t(*p);
+      return b == 0 ? 0.0f : (2.0f * float(b) + 1.0f) * (1.0f / 255.0f);
+    }
+    case GL_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return float(v) * (1.0f / 65535.0f);
+    }
+    case GL_SHORT: {
+      clamp = true;
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return v == 0 ? 0.0f : (2.0f * float(v) + 1.0f) * (1.0f / 65535.0f);
+    }
+    case GL_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return float(double(v) * double(1.0f / 4294967295.0));
+    }
+    case GL_INT: {
+      clamp = true;
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      return float(double(2.0f * float(v) + 1.0f) * double(1.0f / 4294967294.0));
+    }
+    default: {
+      clamp = true;
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+// C's float-to-unsigned conversion as x86-64 does it (NaN and out of range give 0 in
+// the low bits), without the undefined behaviour.
+std::uint64_t trunc_u64(double v) {
+  if (!(v > -9.2e18 && v < 9.2e18)) return 0;
+  return std::uint64_t(std::int64_t(v));
+}
+
+void unpack_depth_row(GLenum type, const std::uint8_t* src, TexelFormat f, std::uint8_t* dst, std::size_t n) {
+  const int size = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_UNSIGNED_SHORT || type == GL_SHORT ? 2 : 4;
+  // Data already in the stored format is copied (Mesa's _mesa_texstore_memcpy).
+  if ((type == GL_UNSIGNED_INT && f == TexelFormat::z32) || (type == GL_UNSIGNED_SHORT && f == TexelFormat::z16)) {
+    std::memcpy(dst, src, n * std::size_t(size));
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i, src += size) {
+    // The special cases Mesa takes before converting through float.
+    if (type == GL_UNSIGNED_INT && f == TexelFormat::z16) {
+      std::uint32_t v;
+      std::memcpy(&v, src, 4);
+      const auto z = std::uint16_t(v >> 16);
+      std::memcpy(dst + 2 * i, &z, 2);
+      continue;
+    }
+    if (type == GL_UNSIGNED_SHORT && f == TexelFormat::z32) {
+      std::uint16_t v;
+      std::memcpy(&v, src, 2);
+      const std::uint32_t z = v | (std::uint32_t(v) << 16);
+      std::memcpy(dst + 4 * i, &z, 4);
+      continue;
+    }
+    bool clamp = false;
+    float d = depth_to_float(type, src, clamp);
+    if (clamp) d = d < 0.0f ? 0.0f : (d > 1.0f ? 1.0f : d);
+    if (f == TexelFormat::z16) {
+      const auto z = std::uint16_t(trunc_u64(d * 65535.0f));
+      std::memcpy(dst + 2 * i, &z, 2);
+    } else if (f == TexelFormat::z24x8) {
+      const auto z = std::uint32_t(trunc_u64(d * float(0xffffff)));
+      std::memcpy(dst + 4 * i, &z, 4);
+    } else {
+      const double z = double(d) * 4294967295.0;
+      const std::uint32_t v = z >= 4294967295.0 ? 0xffffffffu : std::uint32_t(trunc_u64(z));
+      std::memcpy(dst + 4 * i, &v, 4);
+    }
+  }
+}
+
+void pack_depth_row(TexelFormat f, const std::uint8_t* src, GLenum type, std::uint8_t* dst, std::size_t n) {
+  // Read back in the stored format: copied (Mesa's get_tex_memcpy).
+  if ((type == GL_UNSIGNED_INT && f == TexelFormat::z32) || (type == GL_UNSIGNED_SHORT && f == TexelFormat::z16)) {
+    std::memcpy(dst, src, n * (f == TexelFormat::z16 ? 2 : 4));
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    float d;
+    if (f == TexelFormat::z16) {
+      std::uint16_t z;
+      std::memcpy(&z, src + 2 * i, 2);
+      d = float(z) * float(1.0 / 0xffff);
+    } else {
+      std::uint32_t z;
+      std::memcpy(&z, src + 4 * i, 4);
+      d = f == TexelFormat::z24x8 ? float(double(z & 0xffffff) * (1.0 / 0xffffff)) : float(double(z) * (1.0 / 0xffffffff));
+    }
+    switch (type) {
+      case GL_UNSIGNED_BYTE: dst[i] = std::uint8_t(trunc_u64(d * 255.0f)); break;
+      case GL_BYTE: dst[i] = std::uint8_t((std::int32_t(trunc_u64(255.0f * d)) - 1) / 2); break;
+      case GL_UNSIGNED_SHORT: {
+        const auto v = std::uint16_t(_mm_cvtss_si64(_mm_set_ss(d * 65535.0f)));
+        std::memcpy(dst + 2 * i, &v, 2);
+        break;
+      }
+      case GL_SHORT: {
+        const auto v = std::int16_t((std::int32_t(trunc_u64(65535.0f * d)) - 1) / 2);
+        std::memcpy(dst + 2 * i, &v, 2);
+        break;
+      }
+      case GL_UNSIGNED_INT: {
+        const auto v = std::uint32_t(trunc_u64(double(d) * 4294967295.0));
+        std::memcpy(dst + 4 * i, &v, 4);
+        break;
+      }
+      case GL_INT: {
+        const auto v = std::int32_t(trunc_u64(2147483647.0 * double(d)));
+        std::memcpy(dst + 4 * i, &v, 4);
+        break;
+      }
+      default: std::memcpy(dst + 4 * i, &d, 4); break;
+    }
+  }
+}
+
 // A client rectangle into `img` at (x0, y0, z0), under `store` (§ 3.6.4).
 void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int x0, int y0, int z0, int w, int h, int d,
                  GLenum format, GLenum type, const void* pixels) {
@@ -115,12 +249,18 @@ void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int 
         pixel::swap_bytes(swapped.data(), *src, std::size_t(w));
         row = swapped.data();
       }
-      pixel::convert_row(*src, row, info.desc, img.row(y0 + y, z0 + z) + std::size_t(x0) * texel, std::size_t(w));
+      std::uint8_t* out = img.row(y0 + y, z0 + z) + std::size_t(x0) * texel;
+      if (img.base == GL_DEPTH_COMPONENT)
+        unpack_depth_row(type, row, img.format, out, std::size_t(w));
+      else
+        pixel::convert_row(*src, row, info.desc, out, std::size_t(w));
     }
 }
 
-void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLsizei depth,
-               GLint border, GLenum format, GLenum type, const void* pixels) {
+void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level);
+
+void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
+               GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::tex_image);
@@ -149,12 +289,16 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   const TexelFormat tf = choose_texel_format(internal_format, format, type);
   const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(depth) *
                               std::uint64_t(texel_format_info(tf).desc.bytes());
-  const bool memory_ok = bytes <= kMaxTextureBytes;
+  const bool memory_ok = bytes < kMaxTextureBytes;  // llvmpipe's layout pads: 2 GiB exactly fails
   TextureObject& object = object_for(*ctx, *t);
   auto& slot = object.images[std::size_t(t->face)][std::size_t(level)];
   if (t->proxy) {
     if (!fits || !memory_ok) {
-      slot.reset();
+      // § 3.8.1: every image state value of a failed proxy is 0.
+      auto failed = std::make_shared<TextureImage>();
+      failed->internal_format = 0;
+      failed->base = 0;
+      slot = std::move(failed);
       return;
     }
     auto img = std::make_shared<TextureImage>();
@@ -171,7 +315,7 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   if (!fits) return record_error(*ctx, GL_INVALID_VALUE);
   if (!memory_ok) return record_error(*ctx, GL_OUT_OF_MEMORY);
   // The border is stripped, as Mesa strips it: the inside is read from one pixel in.
-  PixelStoreState unpack = ctx->unpack;
+  PixelStoreState unpack = store;
   if (border) {
     if (width > 0) unpack.skip_pixels += 1;
     width -= 2;
@@ -200,10 +344,11 @@ void tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsi
   }
   unpack_into(unpack, *img, dims, 0, 0, 0, img->width, img->height, img->depth, format, type, pixels);
   slot = std::move(img);
+  generate_mipmaps(object, *t, level);
 }
 
-void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei width, GLsizei height,
-                   GLsizei depth, GLenum format, GLenum type, const void* pixels) {
+void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint x, GLint y, GLint z,
+                   GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
@@ -225,7 +370,8 @@ void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint
   // A draw may still hold this image (texture/image.hpp): write a copy unless the
   // object is its only holder.
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
-  unpack_into(ctx->unpack, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+  unpack_into(store, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
 // The rebase of glGetTexImage (Mesa's teximage_needs_rebase): luminance and intensity
@@ -304,32 +450,110 @@ void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
   if (out) out[0] = static_cast<T>(v);
 }
 
+// § 5.4: a glTexImage or glTexSubImage compiled into a display list keeps its pixels as
+// the unpack state in force now selects them: copied tightly (alignment 1, bytes
+// swapped), replayed with the default unpack state. Null when there is nothing to copy
+// (no pixels, or arguments whose execution fails before reading them).
+std::shared_ptr<const std::vector<std::uint8_t>> copy_client_pixels(const PixelStoreState& store, int dims, GLsizei w,
+                                                                    GLsizei h, GLsizei d, GLenum format, GLenum type,
+                                                                    const void* pixels) {
+  if (!pixels || w < 0 || h < 0 || d < 0 || pixel::check_format_and_type(format, type) != GL_NO_ERROR) return nullptr;
+  const auto desc = pixel::client_desc(format, type);
+  if (!desc) return nullptr;
+  const std::uint64_t bytes = std::uint64_t(w) * std::uint64_t(h) * std::uint64_t(d) * std::uint64_t(desc->bytes());
+  if (bytes > kMaxTextureBytes) return nullptr;
+  const pixel::ImageLayout layout = pixel::image_layout(store, *desc, w, h, dims);
+  auto out = std::make_shared<std::vector<std::uint8_t>>(std::size_t(bytes));
+  const std::size_t row = std::size_t(w) * layout.pixel_bytes;
+  const auto* base = static_cast<const std::uint8_t*>(pixels);
+  for (GLsizei z = 0; z < d; ++z)
+    for (GLsizei y = 0; y < h; ++y) {
+      std::uint8_t* dst = out->data() + (std::size_t(z) * std::size_t(h) + std::size_t(y)) * row;
+      std::memcpy(dst, base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride, row);
+      if (store.swap_bytes) pixel::swap_bytes(dst, *desc, std::size_t(w));
+    }
+  return out;
+}
+
+PixelStoreState tight_store() {
+  PixelStoreState s;
+  s.alignment = 1;
+  return s;
+}
+
+bool is_proxy(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
+         target == GL_PROXY_TEXTURE_CUBE_MAP;
+}
+
+// Compiles glTexImage (proxies execute at once, § 5.4): true when recorded.
+bool compile_tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d,
+                       GLint border, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording() || is_proxy(target)) return false;
+  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  lists::store(*ctx,
+               [=] {
+                 tex_image(tight_store(), dims, target, level, internal_format, w, h, d, border, format, type,
+                           data ? data->data() : nullptr);
+               },
+               lists::Role::command);
+  return true;
+}
+
+bool compile_tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                           GLsizei d, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  lists::store(*ctx,
+               [=] {
+                 tex_sub_image(tight_store(), dims, target, level, x, y, z, w, h, d, format, type,
+                               data ? data->data() : nullptr);
+               },
+               lists::Role::command);
+  return true;
+}
+
+void tex_image_now(int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d,
+                   GLint border, GLenum format, GLenum type, const void* pixels) {
+  if (compile_tex_image(dims, target, level, internal_format, w, h, d, border, format, type, pixels)) return;
+  if (Context* ctx = current_context())
+    tex_image(ctx->unpack, dims, target, level, internal_format, w, h, d, border, format, type, pixels);
+}
+
+void tex_sub_image_now(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h, GLsizei d,
+                       GLenum format, GLenum type, const void* pixels) {
+  if (compile_tex_sub_image(dims, target, level, x, y, z, w, h, d, format, type, pixels)) return;
+  if (Context* ctx = current_context()) tex_sub_image(ctx->unpack, dims, target, level, x, y, z, w, h, d, format, type, pixels);
+}
+
 }  // namespace
 
 MGLAPI void APIENTRY mglTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
                                    GLenum format, GLenum type, const void* pixels) {
-  tex_image(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
+  tex_image_now(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
                                    GLint border, GLenum format, GLenum type, const void* pixels) {
-  tex_image(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
+  tex_image_now(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
                                    GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
-  tex_image(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
+  tex_image_now(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
                                       GLenum type, const void* pixels) {
-  tex_sub_image(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
+  tex_sub_image_now(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
                                       GLsizei height, GLenum format, GLenum type, const void* pixels) {
-  tex_sub_image(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
+  tex_sub_image_now(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
 }
 MGLAPI void APIENTRY mglTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
                                       GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
                                       const void* pixels) {
-  tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
+  tex_sub_image_now(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
 }
 
 MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
@@ -359,7 +583,9 @@ MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, G
   for (int z = 0; z < img->depth; ++z)
     for (int y = 0; y < img->height; ++y) {
       std::uint8_t* row = base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride;
-      if (via_float) {
+      if (img->base == GL_DEPTH_COMPONENT) {
+        pack_depth_row(img->format, img->row(y, z), type, row, std::size_t(img->width));
+      } else if (via_float) {
         auto* f = reinterpret_cast<std::uint8_t*>(floats.data());
         pixel::convert_row(src, img->row(y, z), rgba_float, f, std::size_t(img->width), rebase);
         for (float& x : floats) x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
@@ -376,6 +602,188 @@ MGLAPI void APIENTRY mglGetTexLevelParameteriv(GLenum target, GLint level, GLenu
 }
 MGLAPI void APIENTRY mglGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
   get_level_parameter(target, level, pname, params);
+}
+
+// --- GL_GENERATE_MIPMAP (§ 3.8.8) ---
+
+namespace {
+
+// Texel formats whose levels Mesa generates as llvmpipe's bilinear blit of the level
+// above at its texel centres (st_gen_mipmap.c, u_blitter.c): for 2:1 sizes each texel
+// is avg(avg(a, b), avg(c, d)), avg(p, q) = p + ((128 (q - p) + 128) >> 8), pairs in x
+// first; a dimension of 1 stays one texel. 8-bit channels only; the others (16-bit,
+// packed) are not generated yet.
+bool generates_mipmaps(TexelFormat f) {
+  switch (f) {
+    case TexelFormat::rgba8:
+    case TexelFormat::rgbx8:
+    case TexelFormat::a8:
+    case TexelFormat::l8:
+    case TexelFormat::i8:
+    case TexelFormat::l8a8: return true;
+    default: return false;
+  }
+}
+
+int lerp_half(int p, int q) { return p + ((128 * (q - p) + 128) >> 8); }
+
+std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
+  auto dst = std::make_shared<TextureImage>(src);
+  dst->width = std::max(src.width / 2, 1);
+  dst->height = std::max(src.height / 2, 1);
+  dst->depth = 1;
+  dst->texels.assign(std::size_t(dst->width) * std::size_t(dst->height) * dst->texel_bytes(), 0);
+  const std::size_t bytes = src.texel_bytes();
+  const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
+  for (int y = 0; y < dst->height; ++y) {
+    const std::uint8_t* r0 = src.row(y * sy, 0);
+    const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
+    std::uint8_t* out = dst->row(y, 0);
+    for (int x = 0; x < dst->width; ++x)
+      for (std::size_t c = 0; c < bytes; ++c) {
+        const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
+        const int top = sx > 1 ? lerp_half(r0[a], r0[b]) : r0[a];
+        const int bottom = sx > 1 ? lerp_half(r1[a], r1[b]) : r1[a];
+        out[std::size_t(x) * bytes + c] = std::uint8_t(sy > 1 ? lerp_half(top, bottom) : top);
+      }
+  }
+  return dst;
+}
+
+// After `level` of a 1D, 2D or cube-face image changed: the levels below it, when the
+// object generates them (Mesa's check_gen_mipmap: at the base level, below MAX_LEVEL).
+void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level) {
+  const TextureParams& p = object.params;
+  if (!p.generate_mipmap || level != p.base_level || level >= p.max_level || t.target == TextureTarget::t3D) return;
+  auto& levels = object.images[std::size_t(t.face)];
+  const TextureImage* base = levels[std::size_t(level)].get();
+  if (!base || !generates_mipmaps(base->format) || base->width == 0 || base->height == 0) return;
+  for (GLint l = level + 1; l < kMaxTextureLevels && l <= p.max_level; ++l) {
+    const TextureImage& above = *levels[std::size_t(l - 1)];
+    if (above.width == 1 && above.height == 1) break;
+    levels[std::size_t(l)] = half_image(above);
+  }
+}
+
+}  // namespace
+
+// --- Copies from the framebuffer (§ 3.8.2) ---
+
+namespace {
+
+// The colour (or depth) buffer's pixels (x, y) .. (x + w - 1, y + h - 1) into `img` at
+// (x0, y0, z0), clipped to the framebuffer as Mesa clips them (texels whose source is
+// outside keep their contents). Colour goes through RGBA/UNSIGNED_BYTE, the buffer's
+// own format (R3_G3_B2 rounds otherwise in Mesa, by a rule not found yet: its
+// thresholds are uneven, 24/255 to 1 but 43/255 to 0 in blue). Depth goes through
+// normalized floats.
+void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int z0, std::int64_t x, std::int64_t y,
+                           GLsizei w, GLsizei h) {
+  api::flush(ctx);
+  const Framebuffer& fb = ctx.framebuffer;
+  if (!fb.attached()) return;
+  const TexelFormatInfo& info = texel_format_info(img.format);
+  const bool depth = img.base == GL_DEPTH_COMPONENT;
+  const pixel::PixelDesc src = *pixel::client_desc(depth ? GL_DEPTH_COMPONENT : GL_RGBA, depth ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  const std::int64_t sx0 = std::max<std::int64_t>(x, 0), sx1 = std::min<std::int64_t>(x + w, fb.width());
+  if (sx1 <= sx0) return;
+  std::vector<float> depths(std::size_t(sx1 - sx0));
+  for (GLsizei j = 0; j < h; ++j) {
+    const std::int64_t fy = y + j;
+    if (fy < 0 || fy >= fb.height()) continue;
+    std::uint8_t* dst = img.row(y0 + j, z0) + std::size_t(x0 + (sx0 - x)) * img.texel_bytes();
+    const std::uint8_t* row;
+    if (depth) {
+      const std::uint32_t* d = fb.depth_row(int(fy)) + sx0;
+      for (std::size_t i = 0; i < depths.size(); ++i) depths[i] = float(double(d[i]) / fb.depth_max());
+      row = reinterpret_cast<const std::uint8_t*>(depths.data());
+    } else {
+      row = reinterpret_cast<const std::uint8_t*>(fb.color_row(int(fy)) + sx0);
+    }
+    pixel::convert_row(src, row, info.desc, dst, std::size_t(sx1 - sx0));
+  }
+}
+
+void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei width,
+                    GLsizei height, GLint border) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (border < 0 || border > 1) return record_error(*ctx, GL_INVALID_VALUE);
+  // § 3.8.2: not 1, 2, 3 or 4; Mesa's errors are GL_INVALID_ENUM.
+  const auto base = internal_format >= 1 && internal_format <= 4 ? std::nullopt : base_internal_format(GLint(internal_format));
+  if (!base) return record_error(*ctx, GL_INVALID_ENUM);
+  if (*base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (*base == GL_DEPTH_COMPONENT && t->target != TextureTarget::t1D && t->target != TextureTarget::t2D)
+    return record_error(*ctx, GL_INVALID_OPERATION);
+  const GLenum format = *base == GL_DEPTH_COMPONENT ? GL_DEPTH_COMPONENT : GL_RGBA;
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  const auto before = slot;
+  tex_image(tight_store(), dims, target, level, GLint(internal_format), width, dims > 1 ? height : 1, 1, border, format,
+            GL_UNSIGNED_BYTE, nullptr);
+  if (slot == before || !slot) return;  // an error was recorded
+  // No client data to match: Mesa's table choice (format and type GL_NONE).
+  auto img = std::make_shared<TextureImage>(*slot);
+  img->format = choose_texel_format(GLint(internal_format), GL_NONE, GL_NONE);
+  img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * img->texel_bytes(), 0);
+  // The border is stripped as glTexImage strips it: the inside is read.
+  copy_from_framebuffer(*ctx, *img, 0, 0, 0, std::int64_t(x) + border, std::int64_t(y) + (dims > 1 ? border : 0),
+                        img->width, dims > 1 ? img->height : 1);
+  slot = std::move(img);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
+}
+
+void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x,
+                        GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (dims < 2) yoffset = 0, height = 1;
+  if (dims < 3) zoffset = 0;
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  if (!slot) return record_error(*ctx, GL_INVALID_OPERATION);
+  const auto outside = [](GLint offset, GLsizei size, GLint extent) {
+    return offset < 0 || std::int64_t(offset) + size > extent;
+  };
+  if (outside(xoffset, width, slot->width) || outside(yoffset, height, slot->height) || outside(zoffset, 1, slot->depth))
+    return record_error(*ctx, GL_INVALID_VALUE);
+  if (slot->base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (width == 0 || height == 0) return;
+  if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
+  copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                       GLsizei width, GLint border) {
+  MGL_COMPILE(mglCopyTexImage1D, target, level, internalformat, x, y, width, border);
+  copy_tex_image(1, target, level, internalformat, x, y, width, 1, border);
+}
+MGLAPI void APIENTRY mglCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                       GLsizei width, GLsizei height, GLint border) {
+  MGL_COMPILE(mglCopyTexImage2D, target, level, internalformat, x, y, width, height, border);
+  copy_tex_image(2, target, level, internalformat, x, y, width, height, border);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) {
+  MGL_COMPILE(mglCopyTexSubImage1D, target, level, xoffset, x, y, width);
+  copy_tex_sub_image(1, target, level, xoffset, 0, 0, x, y, width, 1);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                                          GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglCopyTexSubImage2D, target, level, xoffset, yoffset, x, y, width, height);
+  copy_tex_sub_image(2, target, level, xoffset, yoffset, 0, x, y, width, height);
+}
+MGLAPI void APIENTRY mglCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                          GLint x, GLint y, GLsizei width, GLsizei height) {
+  MGL_COMPILE(mglCopyTexSubImage3D, target, level, xoffset, yoffset, zoffset, x, y, width, height);
+  copy_tex_sub_image(3, target, level, xoffset, yoffset, zoffset, x, y, width, height);
 }
 
 // --- Compressed images: no compressed internal format is offered ---
@@ -396,8 +804,9 @@ void compressed_sub_image(int dims, GLenum target, GLint level) {
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
-  (void)level;
-  record_error(*ctx, GL_INVALID_ENUM);  // the format: none is compressed
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  // No image is compressed (Mesa checks the image before the format).
+  record_error(*ctx, GL_INVALID_OPERATION);
 }
 
 }  // namespace

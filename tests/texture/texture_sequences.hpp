@@ -17,5 +17,13 @@ void texture_coordinate_generation(Env&);
 void texture_units(Env&);
 void texture_image_formats(Env&);
 void texture_image_depth_formats(Env&);
+void texture_image_errors(Env&);
+void texture_proxies(Env&);
+void texture_sub_image_and_queries(Env&);
+void texture_pixel_store(Env&);
+void texture_attrib_stack(Env&);
+void texture_display_lists(Env&);
+void texture_copy_images(Env&);
+void texture_generate_mipmap(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
