@@ -20,6 +20,7 @@ option(MINIGL_BUILD_TESTS "Build the test suite (needs Catch2 and OSMesa)" ON)
 option(MINIGL_BUILD_BENCH "Build the benchmarks (needs OSMesa)" ON)
 option(MINIGL_BUILD_DEMOS "Build the demos" ON)
 option(MINIGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MINIGL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with MINIGL_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # Agreement with Mesa depends on where multiply-adds are fused: explicitly (std::fma)
@@ -28,6 +29,10 @@ add_compile_options(-ffp-contract=off)
 if(MINIGL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MINIGL_FUZZ)
+  # Coverage for libFuzzer in the library and the decoder; the fuzz targets add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)

@@ -45,6 +45,7 @@ typedef struct MGLconfig {
 #define MGL_ACCUM_BITS 0x24
 #define MGL_DOUBLE_BUFFER 0x25
 #define MGL_THREADS 0x26 /* worker threads that rasterize the context's tiles */
+#define MGL_UNIMPLEMENTED_CALLS 0x27 /* calls so far, in the process, that reached a feature not implemented yet */
 
 /* Fills *config with the default: depth 24, stencil 8, no accumulation, single buffered. */
 MGL_CONTEXT_API void mglDefaultConfig(MGLconfig *config);

@@ -10,6 +10,7 @@
 #include "state/errors.hpp"
 #include "surface/png.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -57,7 +58,7 @@ MatrixStack& Context::current_matrix_stack() {
   }
 }
 
-void record_error(Context& ctx, GLenum error, std::source_location where) {
+void record_error(Context& ctx, GLenum error, SourceLocation where) {
   if (debug_enabled())
     std::fprintf(stderr, "miniGL: %s in %s (%s:%u)\n", error_name(error), where.function_name(), where.file_name(),
                  static_cast<unsigned>(where.line()));
@@ -65,7 +66,11 @@ void record_error(Context& ctx, GLenum error, std::source_location where) {
 }
 
 namespace api {
+// Process-wide, for MGL_UNIMPLEMENTED_CALLS: the fuzzers tell a gap from a wrong error.
+std::atomic<int> g_unimplemented_calls{0};
+
 void unimplemented(const char* gl_name) {
+  g_unimplemented_calls.fetch_add(1, std::memory_order_relaxed);
   if (debug_enabled()) std::fprintf(stderr, "miniGL: %s is not implemented yet\n", gl_name);
   if (Context* ctx = current_context()) record_error(*ctx, GL_INVALID_OPERATION);
 }
@@ -187,6 +192,7 @@ MGL_CONTEXT_API int mglGetContextInfo(MGLcontext* ctx, int pname, int* value) {
     case MGL_ROW_LENGTH: *value = ctx->row_length; return 1;
     case MGL_Y_UP: *value = ctx->y_up ? 1 : 0; return 1;
     case MGL_THREADS: *value = ctx->gl.bins.threads(); return 1;
+    case MGL_UNIMPLEMENTED_CALLS: *value = mgl::api::g_unimplemented_calls.load(std::memory_order_relaxed); return 1;
     default: return 0;
   }
 }

@@ -46,7 +46,7 @@ inline Context* context() { return current_context(); }
 
 // The current context for a command that is illegal between glBegin and glEnd
 // (GL 1.5 § 2.6.3): there it records GL_INVALID_OPERATION and returns null.
-inline Context* context_outside_begin_end(std::source_location where = std::source_location::current()) {
+inline Context* context_outside_begin_end(SourceLocation where = SourceLocation::current()) {
   Context* ctx = current_context();
   if (ctx && ctx->inside_begin_end()) {
     record_error(*ctx, GL_INVALID_OPERATION, where);

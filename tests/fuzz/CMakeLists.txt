@@ -1,0 +1,36 @@
+# Fuzzing the GL command stream. The decoder (fuzz_stream.cpp and the command table
+# gen_fuzz_calls.py writes from gl.xml for every implemented command) is compiled twice,
+# against miniGL's and Mesa's headers, like the scenes.
+#   fuzz_replay          every build: the corpus (tests/fuzz/corpus) as a regression test
+#   minigl_fuzz          MINIGL_FUZZ=ON (clang): libFuzzer on miniGL alone, ASan+UBSan
+#   minigl_fuzz_diff     MINIGL_FUZZ=ON: libFuzzer on Mesa and miniGL, flags miniGL errors
+# tools/setup.sh fuzz runs both for a bounded time; docs/reliability.md has the figures.
+set(FUZZ_GEN ${CMAKE_CURRENT_SOURCE_DIR}/gen_fuzz_calls.py)
+set(FUZZ_CALLS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_calls.cpp)
+add_custom_command(
+  OUTPUT ${FUZZ_CALLS}
+  COMMAND ${Python3_EXECUTABLE} ${FUZZ_GEN} --xml ${MINIGL_GL_XML} ${MINIGL_GEN_EXTENSIONS}
+          --stubs ${MINIGL_GENERATED_DIR}/stubs.cpp --out ${FUZZ_CALLS}
+  DEPENDS ${FUZZ_GEN} ${PROJECT_SOURCE_DIR}/tests/reliability/gen_error_calls.py
+          ${PROJECT_SOURCE_DIR}/tools/gen/gen_gl.py ${MINIGL_GL_XML} ${MINIGL_GENERATED_DIR}/stubs.cpp
+  COMMENT "Generating the fuzzers' command table from gl.xml"
+  VERBATIM)
+
+add_library(mgl_fuzz_stream INTERFACE)
+mgl_add_scenes(mgl_fuzz_stream fuzz_stream.cpp ${FUZZ_CALLS})
+target_sources(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gaps.cpp)
+target_include_directories(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mgl_fuzz_stream INTERFACE minigl_headers)
+
+add_executable(fuzz_replay fuzz_replay.cpp fuzz_check.cpp)
+target_link_libraries(fuzz_replay PRIVATE mgl_fuzz_stream)
+add_test(NAME "fuzz: corpus replay" COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+
+if(MINIGL_FUZZ)
+  add_executable(minigl_fuzz fuzz_minigl.cpp)
+  add_executable(minigl_fuzz_diff fuzz_differential.cpp fuzz_check.cpp)
+  foreach(t minigl_fuzz minigl_fuzz_diff)
+    target_link_libraries(${t} PRIVATE mgl_fuzz_stream)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

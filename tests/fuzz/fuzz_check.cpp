@@ -1,0 +1,80 @@
+#include "fuzz_check.hpp"
+
+#include "fuzz_stream.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace mgl::fuzz {
+
+namespace {
+// Besides the operations that reach a feature miniGL does not implement yet (Trace::gap):
+// operations whose errors differ by design, each for a documented reason:
+// the glGet family and glIsEnabled answer GL_INVALID_ENUM for state of features miniGL
+// does not have yet (the invalid-call sweep counts them as known gaps); glMatrixMode
+// (GL_TEXTUREi) is INVALID_ENUM by GL 1.5 § 2.11.2 where Mesa ignores it.
+// The scalar forms of the parameter commands (glMaterialf, glLighti, ...) take only the
+// single-valued names (GL 1.5 § 2.14.2, tests/api/diff_lighting.cpp), where Mesa
+// accepts a vector name too and reads past the scalar.
+bool excused(const char* name, const std::string& call, unsigned error) {
+  auto is = [&](const char* n) { return std::strcmp(name, n) == 0; };
+  auto first_arg = [&](const char* a) { return call.find(std::string("(") + a + ",") != std::string::npos; };
+  // Table 6.32: stack depths are the implementation's; miniGL has GL 1.5's minimums for
+  // projection and texture (2, tests/api/spec_test.cpp), Mesa 32 and 10.
+  if (error == 0x0503 && (is("glPushMatrix") || is("deepstack"))) return true;
+  // GL 1.5 table 4.2 has no SRC1 factors (Mesa exposes ARB_blend_func_extended).
+  if ((is("glBlendFunc") || is("glBlendFuncSeparate")) &&
+      (call.find("0x8589") != std::string::npos || call.find("0x88F9") != std::string::npos ||
+       call.find("0x88FA") != std::string::npos || call.find("0x88FB") != std::string::npos))
+    return true;
+  // GL 1.5 § 2.8: a secondary colour array has size 3 (Mesa takes 4, as GL 3 does).
+  if (is("glSecondaryColorPointer") && first_arg("0x4")) return true;
+  // GL 1.5 § 2.1.1 leaves non-finite arguments open (they must not crash); miniGL rejects
+  // a NaN size or frustum as INVALID_VALUE (tests/api/diff_robustness.cpp).
+  if (error == 0x0501 && call.find("nan") != std::string::npos) return true;
+  // GL 1.5 table 4.2: SRC_ALPHA_SATURATE is a source factor only (Mesa takes it as a
+  // destination, as GL 4 does); EXT_blend_func_separate follows the table.
+  if ((std::strcmp(name, "glBlendFunc") == 0 || std::strcmp(name, "glBlendFuncSeparate") == 0) &&
+      call.find("0x308") != std::string::npos)
+    return true;
+  // GL 1.5 § 2.8: arrays are enabled by glEnableClientState; glEnable(GL_VERTEX_ARRAY) is
+  // not a capability (Mesa's compatibility profile accepts it).
+  if (std::strcmp(name, "glEnable") == 0 || std::strcmp(name, "glDisable") == 0) {
+    static const char* const arrays[] = {"(0x8074)", "(0x8075)", "(0x8076)", "(0x8077)", "(0x8078)",
+                                         "(0x8079)", "(0x807A)", "(0x8457)", "(0x845E)"};
+    for (const char* a : arrays)
+      if (call.find(a) != std::string::npos) return true;
+  }
+  static const char* const scalar_forms[] = {
+      "glMaterialf", "glMateriali", "glLightf", "glLighti", "glLightModelf", "glLightModeli", "glFogf", "glFogi",
+      "glTexEnvf", "glTexEnvi", "glTexGenf", "glTexGeni", "glTexGend", "glTexParameterf", "glTexParameteri",
+      "glPointParameterf", "glPointParameteri"};
+  // GL 1.5 has primitives 0-9; 0xA-0xE are geometry-shader adjacency modes Mesa takes.
+  if (error == 0x0500 && (is("glBegin") || std::strncmp(name, "glDraw", 6) == 0))
+    for (const char* m : {"(0xA", "(0xB", "(0xC", "(0xD", "(0xE"})
+      if (call.find(m) != std::string::npos) return true;
+  for (const char* s : scalar_forms)
+    if (std::strcmp(name, s) == 0) return true;
+  return std::strncmp(name, "glGet", 5) == 0 || std::strcmp(name, "glIsEnabled") == 0 ||
+         std::strcmp(name, "glMatrixMode") == 0;
+}
+}  // namespace
+
+std::string differential_finding(const std::uint8_t* data, std::size_t size) {
+  Trace on_mesa, on_minigl;
+  mesa::run(data, size, true, &on_mesa);
+  minigl::run(data, size, true, &on_minigl);
+  if (on_mesa.ops != on_minigl.ops) return "the two sides decoded different operations";
+  for (std::size_t i = 0; i < on_mesa.errors.size(); ++i) {
+    const char* name = minigl::op_name(on_minigl.ops[i]);
+    if (on_minigl.errors[i] != 0 && on_mesa.errors[i] == 0 && !on_minigl.gap[i] && !excused(name, on_minigl.calls[i], on_minigl.errors[i])) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "operation %zu (%s): miniGL error 0x%X, Mesa none: ", i, name,
+                    on_minigl.errors[i]);
+      return buf + on_minigl.calls[i];
+    }
+  }
+  return {};
+}
+
+}  // namespace mgl::fuzz

@@ -1,0 +1,452 @@
+// The fuzzers' stream of GL calls on one side (compiled twice; see fuzz_stream.hpp).
+// An operation is one generated command of gl.xml (fuzz_calls.cpp) or one of the
+// hand-written operations below, which bound what the registry cannot: display-list
+// recursion, the buffer bindings later pointers depend on, pixel storage, element
+// indices, contexts.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include "fuzz_stream.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#define MGL_FUZZ_STR2(x) #x
+#define MGL_FUZZ_STR(x) MGL_FUZZ_STR2(x)
+#define MGL_FUZZ_SIDE MGL_FUZZ_STR(MGL_SCENE_SIDE)
+#include <string_view>
+
+namespace mgl::fuzz::MGL_SCENE_SIDE {
+
+extern const Command kCommands[];
+extern const int kCommandCount;
+
+namespace {
+
+constexpr bool kMiniGL = std::string_view(MGL_FUZZ_SIDE) == "minigl";
+
+struct Slot {
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> buffer;
+  int width = 0, height = 0;
+};
+
+enum HandOp : int {
+  kNewList,
+  kEndList,
+  kCallList,
+  kCallLists,
+  kBindBuffer,
+  kBufferData,
+  kBufferSubData,
+  kMapBuffer,
+  kBufferScene,
+  kPixelStore,
+  kDrawElements,
+  kInterleaved,
+  kContext,
+  kDeepStack,
+  kFillScratch,
+  kMultiDrawArrays,
+  kReadBack,
+  kHandOpCount
+};
+const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
+                                    "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
+                                    "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
+                                    "multidrawarrays", "readback"};
+
+// An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
+// same operations as commands are added (a new one takes over only the codes between its
+// hash and the next lower one): the first operation whose hash is >= the code.
+std::uint16_t name_hash(const char* s) {
+  std::uint32_t h = 2166136261u;  // FNV-1a
+  for (; *s; ++s) h = (h ^ static_cast<unsigned char>(*s)) * 16777619u;
+  return static_cast<std::uint16_t>(h ^ (h >> 16));
+}
+
+int decode_op(std::uint16_t code) {
+  static const std::vector<std::pair<std::uint16_t, int>> table = [] {
+    std::vector<std::pair<std::uint16_t, int>> t;
+    for (int i = 0; i < kCommandCount; ++i) t.emplace_back(name_hash(kCommands[i].name), i);
+    for (int i = 0; i < kHandOpCount; ++i) t.emplace_back(name_hash(kHandOpNames[i]), kCommandCount + i);
+    std::sort(t.begin(), t.end());
+    return t;
+  }();
+  auto it = std::lower_bound(table.begin(), table.end(), std::make_pair(code, -1));
+  return it == table.end() ? table.front().second : it->second;
+}
+
+class Stream {
+ public:
+  Stream(Input& in, bool differential) : in_(in), differential_(differential) {}
+  ~Stream() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    for (Slot& s : slots_)
+      if (s.ctx) OSMesaDestroyContext(s.ctx);
+  }
+
+  void run(Trace* trace) {
+    open(0, 16, 16, 24, 8);
+    int gaps_before = kMiniGL ? minigl_unimplemented_calls() : 0;
+    g_record = trace != nullptr;
+    for (int ops = 0; !in_.done() && ops < 4096; ++ops) {
+      const int op = decode_op(in_.u16());
+      g_last_call.clear();
+      if (op < kCommandCount)
+        kCommands[op].invoke(in_);
+      else
+        hand(op - kCommandCount);
+      if (trace && current_ >= 0) {
+        trace->errors.push_back(glGetError());
+        trace->ops.push_back(static_cast<std::uint16_t>(op));
+        trace->calls.push_back(g_last_call);
+        const int gaps = kMiniGL ? minigl_unimplemented_calls() : 0;
+        trace->gap.push_back(gaps != gaps_before);
+        gaps_before = gaps;
+        if (g_trace)
+          std::fprintf(stderr, "  [%s] %s -> 0x%X\n", MGL_FUZZ_SIDE,
+                       op < kCommandCount ? "" : kHandOpNames[op - kCommandCount], trace->errors.back());
+      }
+    }
+    g_record = false;
+  }
+
+ private:
+  Input& in_;
+  bool differential_;
+  Slot slots_[3];
+  int current_ = -1;
+  // List recursion is bounded without asking the GL whether a list is being compiled
+  // (that answer may differ between the sides): every call names a list below the lowest
+  // name ever opened, so no list reaches itself, and between two lowerings at most two
+  // calls are issued, so a run's lists hold at most 2 x 9 references in all.
+  unsigned lowest_opened_ = 9;
+  int calls_in_window_ = 0;
+
+  void open(int k, int w, int h, int depth, int stencil) {
+    Slot& s = slots_[k];
+    if (s.ctx) return;
+    s.ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, 0, nullptr);
+    if (!s.ctx) return;
+    s.buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
+    s.width = w;
+    s.height = h;
+    make_current(k);
+  }
+  void make_current(int k) {
+    Slot& s = slots_[k];
+    if (!s.ctx) return;
+    if (OSMesaMakeCurrent(s.ctx, s.buffer.data(), GL_UNSIGNED_BYTE, s.width, s.height)) current_ = k;
+  }
+  void close(int k) {
+    Slot& s = slots_[k];
+    if (!s.ctx) return;
+    if (current_ == k) {
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      current_ = -1;
+    }
+    OSMesaDestroyContext(s.ctx);
+    s.ctx = nullptr;
+  }
+
+  bool may_call() {
+    if (calls_in_window_ >= 2 || lowest_opened_ <= 1) return false;
+    ++calls_in_window_;
+    return true;
+  }
+  unsigned callable_name() { return 1 + in_.u8() % (lowest_opened_ - 1); }
+
+  // `count` list names (each relative to the list base 0) in the encoding of `type`.
+  static void encode_names(GLenum type, const unsigned* names, int count, unsigned char* out) {
+    for (int i = 0; i < count; ++i) {
+      const unsigned n = names[i];
+      switch (type) {
+        case GL_BYTE:
+        case GL_UNSIGNED_BYTE: out[i] = static_cast<unsigned char>(n); break;
+        case GL_SHORT:
+        case GL_UNSIGNED_SHORT: {
+          const std::uint16_t v = static_cast<std::uint16_t>(n);
+          std::memcpy(out + 2 * i, &v, 2);
+          break;
+        }
+        case GL_INT:
+        case GL_UNSIGNED_INT: std::memcpy(out + 4 * i, &n, 4); break;
+        case GL_FLOAT: {
+          const float f = static_cast<float>(n);
+          std::memcpy(out + 4 * i, &f, 4);
+          break;
+        }
+        case GL_2_BYTES: out[2 * i] = 0, out[2 * i + 1] = static_cast<unsigned char>(n); break;
+        case GL_3_BYTES: out[3 * i] = 0, out[3 * i + 1] = 0, out[3 * i + 2] = static_cast<unsigned char>(n); break;
+        case GL_4_BYTES: std::memset(out + 4 * i, 0, 3), out[4 * i + 3] = static_cast<unsigned char>(n); break;
+        default: std::memset(out + 4 * i, 0, 4); break;  // rejected types read nothing
+      }
+    }
+  }
+
+  // A primitive mode, or a bad one; the differential stream keeps to GL 1.5's (Mesa
+  // also takes the adjacency modes 0xA-0xE).
+  GLenum mode_arg() { return in_.enumerant(nullptr, 0) % (differential_ ? 10 : 16); }
+
+  GLenum buffer_target() {
+    static const GLenum targets[] = {GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER};
+    return in_.enumerant(targets, 2);
+  }
+
+  void hand(int op) {
+    unsigned char* scratch = scratch_block();
+    unsigned char* fixed = scratch + kScratchBytes - kFixedRegion;
+    switch (op) {
+      case kNewList: {
+        static const GLenum modes[] = {GL_COMPILE, GL_COMPILE_AND_EXECUTE};
+        const unsigned name = in_.object_name();
+        const GLenum mode = in_.enumerant(modes, 2);
+        if (name < lowest_opened_) {
+          lowest_opened_ = name;
+          calls_in_window_ = 0;
+        }
+        glNewList(name, mode);
+        break;
+      }
+      case kEndList: glEndList(); break;
+      case kCallList:
+        if (in_.u8() & 1) {
+          glCallList(0);  // never a list: no effect (Mesa: INVALID_VALUE)
+        } else if (may_call()) {
+          glCallList(callable_name());
+        }
+        break;
+      case kCallLists: {
+        static const GLenum types[] = {GL_BYTE,  GL_UNSIGNED_BYTE, GL_SHORT,   GL_UNSIGNED_SHORT, GL_INT,
+                                       GL_UNSIGNED_INT, GL_FLOAT, GL_2_BYTES, GL_3_BYTES, GL_4_BYTES};
+        const GLenum type = in_.enumerant(types, 10);
+        const int n = static_cast<int>(in_.u8() % 4) - 1;  // -1 .. 2
+        unsigned names[2] = {0, 0};
+        if (n > 0 && !may_call()) break;
+        for (int i = 0; i < std::max(n, 0); ++i) names[i] = callable_name();
+        encode_names(type, names, 2, fixed);
+        glCallLists(n, type, fixed);
+        break;
+      }
+      case kBindBuffer: {
+        // Client-memory pointers stay valid only while no array or element buffer is
+        // bound: those bindings are made inside kBufferScene alone.
+        const GLenum target = in_.enumerant(nullptr, 0);
+        const unsigned name = in_.object_name();
+        const bool array_target = target == GL_ARRAY_BUFFER || target == GL_ELEMENT_ARRAY_BUFFER;
+        glBindBuffer(target, array_target ? 0 : name);
+        break;
+      }
+      case kBufferData: {
+        static const GLenum usages[] = {GL_STATIC_DRAW, GL_DYNAMIC_DRAW, GL_STREAM_READ, GL_STATIC_COPY};
+        const GLenum target = buffer_target();
+        const std::uint8_t how = in_.u8();
+        const GLenum usage = in_.enumerant(usages, 4);
+        if (how & 1) {
+          glBufferData(target, static_cast<GLsizeiptr>(in_.u8()) * 16, scratch, usage);
+        } else {
+          // Sizes past any memory, without data: GL_OUT_OF_MEMORY or GL_INVALID_VALUE.
+          static const GLsizeiptr sizes[] = {-1, 0, GLsizeiptr(1) << 40, std::numeric_limits<GLsizeiptr>::max(),
+                                             std::numeric_limits<GLsizeiptr>::min()};
+          if (!differential_) glBufferData(target, sizes[(how >> 1) % 5], nullptr, usage);
+        }
+        break;
+      }
+      case kBufferSubData: {
+        const GLenum target = buffer_target();
+        const GLintptr offset = static_cast<GLintptr>(in_.integer());
+        const GLsizeiptr size = static_cast<GLsizeiptr>(in_.size(kSized)) * 16;
+        glBufferSubData(target, offset, size, scratch);
+        break;
+      }
+      case kMapBuffer: {
+        static const GLenum access[] = {GL_READ_ONLY, GL_WRITE_ONLY, GL_READ_WRITE};
+        const GLenum target = buffer_target();
+        if (in_.u8() & 1)
+          (void)glMapBuffer(target, in_.enumerant(access, 3));
+        else
+          (void)glUnmapBuffer(target);
+        break;
+      }
+      case kBufferScene: buffer_scene(); break;
+      case kPixelStore: {
+        static const GLenum pnames[] = {GL_PACK_ALIGNMENT,   GL_UNPACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,
+                                        GL_UNPACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,     GL_UNPACK_SKIP_ROWS,
+                                        GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES,
+                                        GL_PACK_LSB_FIRST,   GL_UNPACK_LSB_FIRST};
+        const GLenum pname = in_.enumerant(pnames, 11);
+        const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
+        if (in_.u8() & 1)
+          glPixelStorei(pname, value);
+        else
+          glPixelStoref(pname, static_cast<float>(value) + 0.25f);
+        break;
+      }
+      case kDrawElements: draw_elements(); break;
+      case kInterleaved: {
+        static const GLenum formats[] = {GL_V2F, GL_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_C3F_V3F, GL_N3F_V3F,
+                                         GL_C4F_N3F_V3F, GL_T2F_V3F, GL_T4F_V4F, GL_T2F_C4UB_V3F,
+                                         GL_T2F_C3F_V3F, GL_T2F_N3F_V3F, GL_T2F_C4F_N3F_V3F, GL_T4F_C4F_N3F_V4F};
+        const GLenum format = in_.enumerant(formats, 14);
+        glInterleavedArrays(format, static_cast<GLsizei>(in_.size(kSized)) * 4, scratch);
+        break;
+      }
+      case kContext: {
+        static const int sizes[] = {1, 2, 3, 16, 33, 64};
+        const std::uint8_t b = in_.u8();
+        const int k = b % 3;
+        switch (b >> 2 & 3) {
+          case 0: open(k, sizes[in_.u8() % 6], sizes[in_.u8() % 6], (in_.u8() & 1) ? 24 : 0, (b & 0x40) ? 8 : 0); break;
+          case 1: make_current(k); break;
+          case 2: close(k); break;
+          default:
+            OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+            current_ = -1;
+            break;
+        }
+        break;
+      }
+      case kDeepStack: {
+        const int n = in_.u8();
+        switch (in_.u8() % 6) {
+          case 0: for (int i = 0; i < n; ++i) glPushMatrix(); break;
+          case 1: for (int i = 0; i < n; ++i) glPopMatrix(); break;
+          case 2: for (int i = 0; i < n; ++i) glPushAttrib(GL_ALL_ATTRIB_BITS); break;
+          case 3: for (int i = 0; i < n; ++i) glPopAttrib(); break;
+          case 4: for (int i = 0; i < n; ++i) glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); break;
+          default: for (int i = 0; i < n; ++i) glPopClientAttrib(); break;
+        }
+        break;
+      }
+      case kFillScratch: {
+        // Sixteen values for the fixed-size pointers (matrices, vectors), as floats,
+        // doubles or integers; or a stretch of raw bytes at the block's start.
+        const std::uint8_t how = in_.u8();
+        if (how % 4 == 0) {
+          for (int i = 0; i < 16; ++i) {
+            const float f = static_cast<float>(in_.real());
+            std::memcpy(fixed + 4 * i, &f, 4);
+          }
+        } else if (how % 4 == 1) {
+          for (int i = 0; i < 16; ++i) {
+            const double d = in_.real();
+            std::memcpy(fixed + 8 * i, &d, 8);
+          }
+        } else if (how % 4 == 2) {
+          for (int i = 0; i < 16; ++i) {
+            const std::int32_t v = static_cast<std::int32_t>(in_.integer());
+            std::memcpy(fixed + 4 * i, &v, 4);
+          }
+        } else {
+          const int n = in_.u8();
+          for (int i = 0; i < n; ++i) scratch[(how >> 2) * 64 + i] = in_.u8();
+        }
+        break;
+      }
+      case kMultiDrawArrays: {
+        GLint first[4];
+        GLsizei count[4];
+        for (int i = 0; i < 4; ++i) {
+          first[i] = static_cast<GLint>(in_.size(kSized));
+          count[i] = static_cast<GLsizei>(in_.size(kSized));
+        }
+        const GLenum mode = mode_arg();
+        glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in_.u8() % 6) - 1);
+        break;
+      }
+      case kReadBack: {
+        // The whole colour buffer when it fits the block, as the tests read it.
+        glFinish();
+        const Slot* s = current_ >= 0 ? &slots_[current_] : nullptr;
+        if (s && s->width <= 16 && s->height <= 16)
+          glReadPixels(0, 0, s->width, s->height, GL_RGBA, GL_UNSIGNED_BYTE, output_block());
+        break;
+      }
+      default: break;
+    }
+  }
+
+  // Indices below 17 in every encoding, so a client-memory draw reads at most 17
+  // vertices of at most 16 x 4 bytes' stride.
+  void draw_elements() {
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT};
+    const GLenum mode = mode_arg();
+    const GLenum type = in_.enumerant(types, 3);
+    const GLsizei count = static_cast<GLsizei>(in_.size(kSized));
+    unsigned char* idx = scratch_block() + kScratchBytes - kFixedRegion;
+    for (int i = 0; i < 16; ++i) {
+      const unsigned v = in_.u8() % 17;
+      if (type == GL_UNSIGNED_SHORT) {
+        const std::uint16_t s = static_cast<std::uint16_t>(v);
+        std::memcpy(idx + 2 * i, &s, 2);
+      } else if (type == GL_UNSIGNED_INT) {
+        std::memcpy(idx + 4 * i, &v, 4);
+      } else {
+        idx[i] = static_cast<unsigned char>(v);
+      }
+    }
+    switch (in_.u8() % 3) {
+      case 0: glDrawElements(mode, count, type, idx); break;
+      case 1: glDrawRangeElements(mode, in_.u8() % 17, in_.u8() % 17, count, type, idx); break;
+      default: {
+        const GLsizei counts[2] = {count, count};
+        const void* lists[2] = {idx, idx};
+        glMultiDrawElements(mode, counts, type, lists, static_cast<GLsizei>(in_.u8() % 4) - 1);
+        break;
+      }
+    }
+  }
+
+  // Vertex and element data in buffer objects, with offsets and ranges past the
+  // buffer's end (the GL knows its size: nothing outside it may be read). Both bindings
+  // are undone before the operation ends.
+  void buffer_scene() {
+    const unsigned vb = 1 + in_.u8() % 8, eb = 1 + in_.u8() % 8;
+    const GLsizeiptr bytes = static_cast<GLsizeiptr>(in_.u8()) * 16;
+    const GLint size = 2 + in_.u8() % 3;
+    const GLsizei stride = static_cast<GLsizei>(in_.u8() % 5) * 8;
+    // Offsets past the end only where Mesa is not along: it reads whatever lies there.
+    const std::uint8_t ob = in_.u8();
+    const std::size_t offset = differential_ ? 0 : static_cast<std::size_t>(ob) * 16;
+    const GLenum mode = mode_arg();
+    const GLint first = static_cast<GLint>(in_.size(kSized));
+    const GLsizei count = static_cast<GLsizei>(in_.size(kSized));
+    const bool elements = in_.u8() & 1;
+    glBindBuffer(GL_ARRAY_BUFFER, vb);
+    glBufferData(GL_ARRAY_BUFFER, bytes, scratch_block(), GL_STATIC_DRAW);
+    glVertexPointer(size, GL_FLOAT, stride, reinterpret_cast<const void*>(offset));
+    glEnableClientState(GL_VERTEX_ARRAY);
+    if (differential_ && bytes < (first + count) * std::max<GLsizei>(stride, size * 4)) {
+      // Mesa reads past the buffer: stay inside it there.
+    } else if (elements) {
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, eb);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, 64, scratch_block() + kScratchBytes - kFixedRegion, GL_STATIC_DRAW);
+      if (!differential_) glDrawElements(mode, count, GL_UNSIGNED_BYTE, reinterpret_cast<const void*>(offset / 4));
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    } else {
+      glDrawArrays(mode, first, count);
+    }
+    // Later arrays read client memory again (the pointer captures the binding).
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glVertexPointer(4, GL_FLOAT, 0, scratch_block());
+  }
+};
+
+}  // namespace
+
+const char* op_name(std::uint16_t op) {
+  return op < kCommandCount ? kCommands[op].name : kHandOpNames[op - kCommandCount];
+}
+
+void run(const std::uint8_t* data, std::size_t size, bool differential, Trace* trace) {
+  std::memset(scratch_block(), 0, kScratchBytes);
+  std::memset(output_block(), 0, kScratchBytes);
+  Input in(data, size, differential);
+  Stream s(in, differential);
+  s.run(trace);
+}
+
+}  // namespace mgl::fuzz::MGL_SCENE_SIDE
