@@ -9,6 +9,7 @@
 #   tools/setup.sh test               build and run the whole suite, then again under ASan+UBSan
 #   tools/setup.sh test-release       only the Release suite
 #   tools/setup.sh test-sanitize      only the ASan+UBSan suite (dir build-asan)
+#   tools/setup.sh reliability        the fuzzers for a bounded time and the thread tests under TSan
 #   tools/setup.sh gallery [outdir]   render the gallery through miniGL and Mesa, write the report
 #   tools/setup.sh demo [outdir]      build and run the demos, writing their PNGs
 #   tools/setup.sh install PREFIX     install the library, headers, pkg-config and CMake files
@@ -25,7 +26,8 @@ ASAN_DIR="$ROOT/build-asan"
 
 # Debian 12 package names. chromium is not here: only `gallery-screenshot` needs it.
 PACKAGES=(build-essential g++ cmake ninja-build pkg-config python3 khronos-api
-          libglm-dev libpng-dev catch2 libosmesa6-dev)
+          libglm-dev libpng-dev catch2 libosmesa6-dev
+          clang-14 libclang-rt-14-dev)  # the fuzzers (tests/fuzz) need clang's libFuzzer
 
 log() { printf '\n== %s\n' "$*"; }
 die() { printf 'setup.sh: %s\n' "$*" >&2; exit 1; }
@@ -106,15 +108,52 @@ cmd_test_sanitize() {
     run_ctest "$ASAN_DIR"
 }
 
+# The reliability checks (tests/fuzz, tests/reliability, docs/reliability.md): both
+# libFuzzer targets, built with clang and ASan+UBSan, run from the corpus for a bounded
+# time (MINIGL_FUZZ_SECONDS in all, default 120: two thirds on miniGL alone, one third
+# against Mesa), and the thread tests built and run under ThreadSanitizer. Only the
+# targets these need are built; -O1 and line tables keep the extra builds small.
+cmd_reliability() {
+  cmd_deps
+  local fuzz_dir="$ROOT/build-fuzz" tsan_dir="$ROOT/build-tsan" seconds="${MINIGL_FUZZ_SECONDS:-120}" start=$SECONDS
+  log "Configuring and building the fuzzers in $fuzz_dir (clang 14, ASan+UBSan+libFuzzer)"
+  CC=clang-14 CXX=clang++-14 configure "$fuzz_dir" None -DCMAKE_C_FLAGS="-O1 -gline-tables-only" \
+    -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DMINIGL_SANITIZE=ON -DMINIGL_FUZZ=ON \
+    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
+  cmake --build "$fuzz_dir" --parallel "$JOBS" --target minigl_fuzz minigl_fuzz_diff
+  log "Built in $((SECONDS - start)) s; fuzzing for $seconds s"
+  # New inputs go to a scratch directory; the corpus in the tree is only read.
+  local work
+  work="$(mktemp -d)"
+  local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1)
+  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) \
+    -artifact_prefix="$work/" "$work" "$ROOT/tests/fuzz/corpus"
+  mkdir -p "$work/diff"
+  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    "$fuzz_dir/tests/fuzz/minigl_fuzz_diff" "${opts[@]}" -max_total_time=$((seconds / 3)) \
+    -artifact_prefix="$work/" "$work/diff" "$ROOT/tests/fuzz/corpus"
+  rm -rf "$work"
+  local tsan_start=$SECONDS
+  log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
+  configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
+    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
+  cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" "$tsan_dir/tests/reliability/reliability_contexts" "[threads]"
+  log "Reliability checks passed in $((SECONDS - start)) s (thread tests under TSan: $((SECONDS - tsan_start)) s)"
+}
+
 # Both runs happen even when the first fails, so one run reports every failure. Each
 # is its own process: inside `cmd || ...` bash would ignore set -e in cmd.
 cmd_test() {
-  local start=$SECONDS release=0 sanitize=0
+  local start=$SECONDS release=0 sanitize=0 reliability=0
   bash "$ROOT/tools/setup.sh" test-release || release=$?
   bash "$ROOT/tools/setup.sh" test-sanitize || sanitize=$?
+  bash "$ROOT/tools/setup.sh" reliability || reliability=$?
   log "Release suite: $( ((release)) && echo FAILED || echo passed);" \
-      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
-  ((release == 0 && sanitize == 0))
+      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed);" \
+      "fuzzing and TSan: $( ((reliability)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
+  ((release == 0 && sanitize == 0 && reliability == 0))
 }
 
 cmd_gallery() {
@@ -175,6 +214,7 @@ main() {
     test) cmd_test "$@" ;;
     test-release) cmd_test_release "$@" ;;
     test-sanitize) cmd_test_sanitize "$@" ;;
+    reliability) cmd_reliability "$@" ;;
     gallery) cmd_gallery "$@" ;;
     gallery-screenshot) cmd_gallery_screenshot "$@" ;;
     demo) cmd_demo "$@" ;;

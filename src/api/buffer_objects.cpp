@@ -11,6 +11,9 @@
 #include "state/buffer_objects.hpp"
 
 #include <cstring>
+#include <new>
+#include <stdexcept>
+#include <vector>
 
 using namespace mgl;
 
@@ -132,9 +135,19 @@ MGLAPI void APIENTRY mglBufferData(GLenum target, GLsizeiptr size, const void* d
   if (!b) return;
   if (size < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!valid_usage(usage)) return record_error(*ctx, GL_INVALID_ENUM);
+  // § 2.5: a store that cannot be had is GL_OUT_OF_MEMORY (never an exception through
+  // the C entry point); the buffer keeps its old store and mapping.
+  std::vector<std::uint8_t> store;
+  try {
+    store.assign(static_cast<std::size_t>(size), 0);
+  } catch (const std::bad_alloc&) {
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  } catch (const std::length_error&) {
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  }
   // A mapped buffer is unmapped first, as Mesa does.
   unmap(*b);
-  b->data.assign(static_cast<std::size_t>(size), 0);
+  b->data = std::move(store);
   if (data && size > 0) std::memcpy(b->data.data(), data, static_cast<std::size_t>(size));
   b->usage = usage;
 }

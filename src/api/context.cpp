@@ -83,11 +83,20 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   c->front = buffer;
   c->width = width;
   c->height = height;
-  if (ctx.config.double_buffer) {
-    // The bound buffer is the front; rendering goes to the framebuffer's own back buffer.
-    ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
-  } else {
-    ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
+  try {
+    if (ctx.config.double_buffer) {
+      // The bound buffer is the front; rendering goes to the framebuffer's own back buffer.
+      ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
+    } else {
+      ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
+    }
+  } catch (const std::bad_alloc&) {
+    // Buffers that do not fit in memory: a refusal, never an exception through the C
+    // API. The context is left without a drawable, usable again at a size that fits.
+    ctx.framebuffer.attach(ctx.config, nullptr, 0, 0, 0, true);
+    c->front = nullptr;
+    c->width = c->height = 0;
+    return false;
   }
   if (!ctx.ever_current) {
     // GL 1.5 § 2.11.1 and § 4.1.2: viewport and scissor box start as the whole window.
@@ -127,7 +136,11 @@ MGL_CONTEXT_API MGLcontext* mglCreateContext(const MGLconfig* config) {
   sc.stencil_bits = cfg.stencil_bits;
   sc.accum_bits = cfg.accum_bits;
   sc.double_buffer = cfg.double_buffer != 0;
-  return new (std::nothrow) MGLcontext(sc);
+  try {
+    return new MGLcontext(sc);
+  } catch (const std::bad_alloc&) {
+    return nullptr;  // out of memory: no context, no exception through the C API
+  }
 }
 
 MGL_CONTEXT_API void mglDestroyContext(MGLcontext* ctx) {
@@ -144,7 +157,12 @@ MGL_CONTEXT_API int mglMakeCurrent(MGLcontext* ctx, void* buffer, int width, int
     mgl::set_current_context(nullptr);
     return 1;
   }
-  if (!mgl::bind_drawable(ctx, buffer, width, height)) return 0;
+  if (!mgl::bind_drawable(ctx, buffer, width, height)) {
+    // Refused sizes leave the old drawable bound (and the context current); a context
+    // that lost its drawable to an allocation failure is not left current.
+    if (mgl::current_context() == &ctx->gl && !ctx->gl.framebuffer.attached()) mgl::set_current_context(nullptr);
+    return 0;
+  }
   mgl::set_current_context(&ctx->gl);
   return 1;
 }

@@ -162,10 +162,14 @@ void light_model(GLenum pname, const GLfloat* p) {
   }
 }
 
+std::size_t light_model_copy_count(GLenum pname);
+
 void light_model_int(GLenum pname, const GLint* p) {
   GLfloat f[4] = {0, 0, 0, 0};
   if (p) {
-    const int n = pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1;
+    // As many values as a display list copies: none for a bad name (found by fuzzing:
+    // a compiled glLightModeliv with a bad name read past its empty copy).
+    const int n = static_cast<int>(light_model_copy_count(pname));
     for (int i = 0; i < n; ++i)
       f[i] = pname == GL_LIGHT_MODEL_AMBIENT ? color_component(p[i]) : static_cast<GLfloat>(p[i]);
   }
@@ -245,7 +249,9 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
 void material_int(GLenum face, GLenum pname, const GLint* p) {
   GLfloat f[4] = {0, 0, 0, 0};
   if (p) {
-    const int n = material_param_count(pname);
+    // As many values as a display list copies: none for a bad name (found by fuzzing:
+    // a compiled glMaterialiv with a bad name read past its empty copy).
+    const int n = static_cast<int>(material_copy_count(pname));
     const bool color = pname != GL_SHININESS && pname != GL_COLOR_INDEXES;
     for (int i = 0; i < n; ++i) f[i] = color ? color_component(p[i]) : static_cast<GLfloat>(p[i]);
   }

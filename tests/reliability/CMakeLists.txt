@@ -21,12 +21,14 @@ mgl_add_scenes(reliability_tests error_sweep.cpp ${SWEEP_OUT})
 target_link_libraries(reliability_tests PRIVATE Catch2::Catch2 Threads::Threads)
 catch_discover_tests(reliability_tests TEST_PREFIX "reliability: ")
 
-# Threads, context lifetimes and memory: miniGL alone, through its context API. The
+# Threads, context lifetimes, memory and extreme values: miniGL alone, through its context API. The
 # [threads] cases are also what the ThreadSanitizer build runs (tools/setup.sh reliability).
 add_executable(reliability_contexts
   $<TARGET_OBJECTS:mgl_catch_main>
   thread_test.cpp
-  lifetime_test.cpp)
+  lifetime_test.cpp
+  extremes_test.cpp
+  findings_test.cpp)
 target_link_libraries(reliability_contexts PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads)
 add_dependencies(reliability_contexts minigl_gl_header)
 catch_discover_tests(reliability_contexts TEST_PREFIX "reliability: ")

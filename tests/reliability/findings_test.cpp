@@ -1,0 +1,56 @@
+// Regression tests of what the fuzzers found (docs/reliability.md, "Findings"), each
+// written out as plain calls; the suite's ASan build turns a read outside the exactly
+// sized arrays into a failure. The inputs that found them are in tests/fuzz/corpus
+// (finding-*), replayed by the "fuzz: corpus replay" test.
+#include <catch2/catch.hpp>
+
+#include <GL/gl.h>
+#include <minigl/minigl.h>
+
+#include <memory>
+#include <vector>
+
+namespace {
+struct Current {
+  MGLcontext* ctx = mglCreateContext(nullptr);
+  std::vector<unsigned char> pixels = std::vector<unsigned char>(16 * 16 * 4);
+  Current() { REQUIRE((ctx && mglMakeCurrent(ctx, pixels.data(), 16, 16))); }
+  ~Current() {
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+    mglDestroyContext(ctx);
+  }
+};
+}  // namespace
+
+// Finding 1: a display list compiling glMaterialiv or glLightModeliv with a name that is
+// not a parameter copied no values, and executing it converted four (one) of them.
+TEST_CASE("reliability: finding 1, compiled glMaterialiv/glLightModeliv with a bad name", "[reliability][findings]") {
+  Current c;
+  const auto one = std::make_unique<GLint[]>(1);  // exactly one value: ASan sees any read past it
+  one[0] = 7;
+  glNewList(1, GL_COMPILE_AND_EXECUTE);
+  glMaterialiv(GL_FRONT, 0x1D2A, one.get());
+  glLightModeliv(0x1D2A, one.get());
+  glEndList();
+  CHECK(glGetError() == GL_INVALID_ENUM);
+  glCallList(1);
+  CHECK(glGetError() == GL_INVALID_ENUM);
+  // Outside a list the same calls read nothing either.
+  glMaterialiv(GL_FRONT, 0x1D2A, one.get());
+  CHECK(glGetError() == GL_INVALID_ENUM);
+}
+
+// Findings 2 and 3 (extremes_test.cpp): glBufferData of 2^46 bytes and a 16384 x 16384
+// context under a 1 GiB address-space limit threw std::bad_alloc through the C API; they
+// are GL_OUT_OF_MEMORY and a refusing mglMakeCurrent now.
+TEST_CASE("reliability: findings 2 and 3, allocations that fail", "[reliability][findings]") {
+  Current c;
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(1) << 46, nullptr, GL_STATIC_DRAW);
+  CHECK(glGetError() == GL_OUT_OF_MEMORY);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(~0ull >> 1), nullptr, GL_STATIC_DRAW);
+  CHECK(glGetError() == GL_OUT_OF_MEMORY);
+  glDeleteBuffers(1, &b);
+}
