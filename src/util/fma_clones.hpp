@@ -4,7 +4,9 @@
 // and division are exactly rounded either way.
 #pragma once
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// Not under ThreadSanitizer: the loader runs the clones' ifunc resolvers before TSan's
+// runtime is up, and the instrumented resolver crashes (tools/setup.sh reliability).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define MGL_FMA_CLONES __attribute__((target_clones("fma", "default")))
 #else
 #define MGL_FMA_CLONES

@@ -32,7 +32,7 @@ HAND_WRITTEN = {"glCallList", "glCallLists", "glNewList", "glBindBuffer", "glPix
 # Commands that read or write client memory in proportion to a size argument: those
 # arguments are bounded (Input::size(kSized)) and their pointers point at the start of
 # the scratch memory.
-SIZED = re.compile(r"^gl(ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|PrioritizeTextures|"
+SIZED = re.compile(r"^gl(ArrayElement|ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|PrioritizeTextures|"
                    r"Draw\w+|GetBufferSubData|SelectBuffer|FeedbackBuffer|Map[12][fd]|GetMap\w+|PixelMap\w+|"
                    r"GetPixelMap\w+|\w+Pointer|LockArraysEXT|TexImage\w+|TexSubImage\w+|CopyTex\w+|"
                    r"GetTexImage|PolygonStipple|GetPolygonStipple)$")

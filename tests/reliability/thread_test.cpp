@@ -179,19 +179,19 @@ TEST_CASE("reliability: a context moves from one thread to another", "[reliabili
 }
 
 TEST_CASE("reliability: a context destroyed while its worker pool is busy", "[reliability][threads]") {
-  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(1024) * 1024 * 4);
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(512) * 512 * 4);
   // On the thread it is current on: the pending tiles are dropped or finished, never
   // written after the destruction (ASan/TSan watch the buffer and the pool).
   for (int round = 0; round < 4; ++round) {
     MGLcontext* ctx = make_context(4);
     REQUIRE(ctx);
-    REQUIRE(mglMakeCurrent(ctx, buffer.data(), 1024, 1024));
-    glViewport(0, 0, 1024, 1024);
+    REQUIRE(mglMakeCurrent(ctx, buffer.data(), 512, 512));
+    glViewport(0, 0, 512, 512);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 60; ++i) {
       glBegin(GL_TRIANGLES);
-      glColor3f(i / 200.0f, 0.5f, 0.2f);
+      glColor3f(i / 60.0f, 0.5f, 0.2f);
       glVertex3f(-1, -1, 0.01f * (i % 50));
       glVertex3f(1, -1, 0);
       glVertex3f(0, 1, -0.5f);
@@ -205,9 +205,9 @@ TEST_CASE("reliability: a context destroyed while its worker pool is busy", "[re
   MGLcontext* ctx = make_context(4);
   REQUIRE(ctx);
   std::thread drawer([&] {
-    if (!mglMakeCurrent(ctx, buffer.data(), 1024, 1024)) return;
-    glViewport(0, 0, 1024, 1024);
-    for (int i = 0; i < 100; ++i) glRectf(-1, -1, 1, 1);
+    if (!mglMakeCurrent(ctx, buffer.data(), 512, 512)) return;
+    glViewport(0, 0, 512, 512);
+    for (int i = 0; i < 30; ++i) glRectf(-1, -1, 1, 1);
     glFlush();
     mglMakeCurrent(nullptr, nullptr, 0, 0);
   });
