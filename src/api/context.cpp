@@ -10,6 +10,7 @@
 #include "state/errors.hpp"
 #include "surface/png.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -57,7 +58,7 @@ MatrixStack& Context::current_matrix_stack() {
   }
 }
 
-void record_error(Context& ctx, GLenum error, std::source_location where) {
+void record_error(Context& ctx, GLenum error, SourceLocation where) {
   if (debug_enabled())
     std::fprintf(stderr, "miniGL: %s in %s (%s:%u)\n", error_name(error), where.function_name(), where.file_name(),
                  static_cast<unsigned>(where.line()));
@@ -65,7 +66,11 @@ void record_error(Context& ctx, GLenum error, std::source_location where) {
 }
 
 namespace api {
+// Process-wide, for MGL_UNIMPLEMENTED_CALLS: the fuzzers tell a gap from a wrong error.
+std::atomic<int> g_unimplemented_calls{0};
+
 void unimplemented(const char* gl_name) {
+  g_unimplemented_calls.fetch_add(1, std::memory_order_relaxed);
   if (debug_enabled()) std::fprintf(stderr, "miniGL: %s is not implemented yet\n", gl_name);
   if (Context* ctx = current_context()) record_error(*ctx, GL_INVALID_OPERATION);
 }
@@ -78,12 +83,21 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   c->front = buffer;
   c->width = width;
   c->height = height;
-  if (ctx.config.double_buffer || c->present) {
-    // The bound buffer is the front (or holds another format); rendering goes to the
-    // framebuffer's own buffer.
-    ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
-  } else {
-    ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
+  try {
+    if (ctx.config.double_buffer || c->present) {
+      // The bound buffer is the front (or holds another format); rendering goes to the
+      // framebuffer's own buffer.
+      ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
+    } else {
+      ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
+    }
+  } catch (const std::bad_alloc&) {
+    // Buffers that do not fit in memory: a refusal, never an exception through the C
+    // API. The context is left without a drawable, usable again at a size that fits.
+    ctx.framebuffer.attach(ctx.config, nullptr, 0, 0, 0, true);
+    c->front = nullptr;
+    c->width = c->height = 0;
+    return false;
   }
   if (!ctx.ever_current) {
     // GL 1.5 § 2.11.1 and § 4.1.2: viewport and scissor box start as the whole window.
@@ -123,7 +137,11 @@ MGL_CONTEXT_API MGLcontext* mglCreateContext(const MGLconfig* config) {
   sc.stencil_bits = cfg.stencil_bits;
   sc.accum_bits = cfg.accum_bits;
   sc.double_buffer = cfg.double_buffer != 0;
-  return new (std::nothrow) MGLcontext(sc);
+  try {
+    return new MGLcontext(sc);
+  } catch (const std::bad_alloc&) {
+    return nullptr;  // out of memory: no context, no exception through the C API
+  }
 }
 
 MGL_CONTEXT_API void mglDestroyContext(MGLcontext* ctx) {
@@ -140,7 +158,12 @@ MGL_CONTEXT_API int mglMakeCurrent(MGLcontext* ctx, void* buffer, int width, int
     mgl::set_current_context(nullptr);
     return 1;
   }
-  if (!mgl::bind_drawable(ctx, buffer, width, height)) return 0;
+  if (!mgl::bind_drawable(ctx, buffer, width, height)) {
+    // Refused sizes leave the old drawable bound (and the context current); a context
+    // that lost its drawable to an allocation failure is not left current.
+    if (mgl::current_context() == &ctx->gl && !ctx->gl.framebuffer.attached()) mgl::set_current_context(nullptr);
+    return 0;
+  }
   mgl::set_current_context(&ctx->gl);
   return 1;
 }
@@ -188,6 +211,7 @@ MGL_CONTEXT_API int mglGetContextInfo(MGLcontext* ctx, int pname, int* value) {
     case MGL_ROW_LENGTH: *value = ctx->row_length; return 1;
     case MGL_Y_UP: *value = ctx->y_up ? 1 : 0; return 1;
     case MGL_THREADS: *value = ctx->gl.bins.threads(); return 1;
+    case MGL_UNIMPLEMENTED_CALLS: *value = mgl::api::g_unimplemented_calls.load(std::memory_order_relaxed); return 1;
     default: return 0;
   }
 }
