@@ -52,6 +52,7 @@ add_library(minigl_objects OBJECT
   api/lighting.cpp
   state/matrix_inverse.cpp
   state/state_query.cpp
+  state/validate.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp

@@ -40,7 +40,11 @@ struct Interpolants {
   Plane z;
   float z_offset = 0.0f;  // polygon offset, added to the interpolated depth as llvmpipe does
   Plane oow;
+  // Indexed by the varying slots of tnl/clip_vertex.hpp; setup fills those of the draw's
+  // layout (state/validate.hpp) and gives the others constant zero planes.
   std::array<Plane, kVaryingCount> varying;
+  const Plane& color(int c) const { return varying[static_cast<std::size_t>(kVaryingColorR + c)]; }
+  const Plane& secondary_color(int c) const { return varying[static_cast<std::size_t>(kVaryingSecondaryR + c)]; }
 };
 
 // Antialiasing (GL 1.5 § 3.3.2, 3.4.2, 3.5.6): which coverage function

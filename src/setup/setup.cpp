@@ -4,6 +4,7 @@
 
 #include "backend/tiles.hpp"
 #include "state/context.hpp"
+#include "state/validate.hpp"
 #include "util/fma_clones.hpp"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <type_traits>
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -113,34 +115,28 @@ WindowVertex lerp(const WindowVertex& a, const WindowVertex& b, float t) {
   return r;
 }
 
-// Whether the walks read varying k's plane under this state: the secondary colour only
-// when the colour sum adds it. Unread planes are left constant zero.
-bool varying_used(const raster::RasterState& state, int k) {
-  return state.color_sum || k < kVaryingSecondaryR || k > kVaryingSecondaryB;
+// The records below name their varying layout (state/validate.hpp) in the bits of
+// their flags from kLayoutShift on, and its smooth_prefix (0 if above 15) in the four
+// from kPrefixShift: the workers expand the common layouts without looking them up.
+constexpr int kPrefixShift = 4, kLayoutShift = 8;
+std::uint32_t layout_flags(std::uint32_t index, const VaryingLayout& layout) {
+  const std::uint32_t prefix = layout.smooth_prefix < 16 ? static_cast<std::uint32_t>(layout.smooth_prefix) : 0u;
+  return index << kLayoutShift | prefix << kPrefixShift;
+}
+static_assert(kMaxVaryingLayouts <= (1u << (32 - kLayoutShift)), "a layout index fits the flags");
+
+// The floats of a DeferredTriangle (below) under this layout.
+int deferred_floats(const VaryingLayout& layout) {
+  return 9 + layout.flat_count + (layout.smooth_count > 0 ? 3 + 3 * layout.smooth_count : 0);
 }
 
-// The varyings the walks may leave unread are the last ones, so the used ones are a
-// prefix, k < used_varying_count(state), of every layout that stores them.
-static_assert(kVaryingSecondaryB + 1 == kVaryingCount, "unread varyings come last");
-
-// varying_used()'s count in closed form: the workers ask for it per triangle.
-int used_varying_count(const raster::RasterState& state) {
-  constexpr int kSecondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
-  return state.color_sum ? kVaryingCount : kVaryingCount - kSecondary;
-}
-
-// The floats of a DeferredTriangle (below) under this state.
-int deferred_floats(const raster::RasterState& state) {
-  const int n = used_varying_count(state);
-  return 9 + (state.flat_shading ? n : 3 + 3 * n);
-}
-
-// A triangle binned as its vertices (Setup::defer_whole_triangle): then floats, for
-// each vertex in the application's order, x, y_down, z, 1/w and the used varyings.
+// A triangle binned as its vertices (Setup::defer_whole_triangle), under a layout
+// without flat varyings: then floats, for each vertex in the application's order, x,
+// y_down, z, 1/w and the layout's varyings in its order.
 static_assert(offsetof(WindowVertex, y_down) == sizeof(float) && offsetof(WindowVertex, z) == 2 * sizeof(float) &&
                   offsetof(WindowVertex, oow) == 3 * sizeof(float) &&
                   offsetof(WindowVertex, varying) == 4 * sizeof(float),
-              "defer_whole_triangle copies a vertex's leading floats at once");
+              "defer_whole_triangle copies a vertex's leading floats, with a layout's prefix, at once");
 struct WholeTriangle {
   static constexpr std::uint32_t kStipple = 1, kCullFront = 2, kCullBack = 4, kFrontIsCcw = 8;
   float z_offset;
@@ -218,13 +214,16 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
 
-  used_varying_count_ = used_varying_count(state_);
-  deferred_floats_ = deferred_floats(state_);
-  defer_whole_ = !state_.flat_shading && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
+  const std::uint32_t layout_index = intern(varying_layout(state_.flat_shading, state_.color_sum));
+  layout_ = &interned_varying_layout(layout_index);
+  layout_flags_ = layout_flags(layout_index, *layout_);
+  deferred_floats_ = deferred_floats(*layout_);
+  defer_whole_ = layout_->flat_count == 0 && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
                  !polygon_smooth_;
-  whole_bytes_ = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + used_varying_count_));
+  whole_bytes_ = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + layout_->smooth_count));
   whole_flags_ = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
-                 (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u);
+                 (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u) |
+                 layout_flags_;
 }
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
@@ -302,7 +301,7 @@ float Setup::polygon_offset(const WindowVertex* v[3]) const {
 }
 
 namespace {
-const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState& state, int height,
+const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState&, int height,
                                                    raster::EdgePrimitive& prim);
 }  // namespace
 
@@ -421,23 +420,31 @@ class PlaneSetup {
   float dy20_ooa_, dy01_ooa_, dx20_ooa_, dx01_ooa_, x0c_, y0c_;
 };
 
-// The used varyings' planes, perspective-correct, for every layout that carries a
-// triangle's varyings to its setup: value[i] is vertex i's first varying, each next
-// one `step` floats on, and oow[i] its 1/w. Unused varyings get constant zero planes.
-// Inline, so that each layout gets its own loop (the workers run it per tile).
-[[gnu::always_inline]] inline void varying_planes(const PlaneSetup& plane, const float* const value[3], std::ptrdiff_t step, const float oow[3],
-                    const raster::RasterState& state, raster::Interpolants& in) {
-  for (int k = 0; k < kVaryingCount; ++k) {
-    const std::ptrdiff_t at = k * step;  // the used varyings are a prefix
-    in.varying[k] = varying_used(state, k)
-                        ? plane(value[0][at] * oow[0], value[1][at] * oow[1], value[2][at] * oow[2])
-                        : constant_plane(0.0f);
-  }
+// The planes of a layout's varyings, for every record that carries a triangle's
+// varyings to its setup: flat(j) is the j-th flat varying's value (the provoking
+// vertex's), smooth(j, i) the j-th interpolated varying's at vertex i, whose 1/w is
+// oow[i] (perspective-correct planes of value/w). The varyings no slot holds get
+// constant zero planes. Inline, so that each record gets its own loops (the workers
+// run them per tile).
+template <int N, class Smooth>
+[[gnu::always_inline]] inline void prefix_planes(const PlaneSetup& plane, const float oow[3], Smooth&& smooth,
+                                                 raster::Interpolants& in) {
+  for (int k = 0; k < N; ++k) in.varying[k] = plane(smooth(k, 0) * oow[0], smooth(k, 1) * oow[1], smooth(k, 2) * oow[2]);
+  for (int k = N; k < kVaryingCount; ++k) in.varying[k] = constant_plane(0.0f);
 }
 
-// Flat shading: the provoking vertex's used varyings, `value`, as constant planes.
-void flat_varying_planes(const float* value, const raster::RasterState& state, raster::Interpolants& in) {
-  for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(varying_used(state, k) ? value[k] : 0.0f);
+// `prefix` is the layout's smooth_prefix, or 0 to take the general loops.
+template <class Flat, class Smooth>
+[[gnu::always_inline]] inline void layout_planes(int prefix, const VaryingLayout& layout, const PlaneSetup& plane,
+                                                 const float oow[3], Flat&& flat, Smooth&& smooth,
+                                                 raster::Interpolants& in) {
+  // The common layouts, unrolled: the primary colour, with the secondary or without.
+  if (prefix == kVaryingColorA + 1) return prefix_planes<kVaryingColorA + 1>(plane, oow, smooth, in);
+  if (prefix == kVaryingSecondaryB + 1) return prefix_planes<kVaryingSecondaryB + 1>(plane, oow, smooth, in);
+  for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
+  for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = constant_plane(flat(j));
+  for (int j = 0; j < layout.smooth_count; ++j)
+    in.varying[layout.smooth[j]] = plane(smooth(j, 0) * oow[0], smooth(j, 1) * oow[1], smooth(j, 2) * oow[2]);
 }
 
 // The edges and bounds of a triangle whose corners are in llvmpipe's order.
@@ -448,50 +455,55 @@ void triangle_edges(const FixedCorner p[3], int height, raster::EdgePrimitive& p
 }
 
 // A filled triangle as binned when the workers do its setup: its snapped corners, then
-// floats: x, y_down, z of each vertex; unless flat-shaded 1/w of each vertex and, for
-// each used varying, its value at each vertex; flat-shaded, each used varying once.
-// The vertices are in llvmpipe's order (rotated when clockwise).
+// floats: x, y_down, z of each vertex; each flat varying of the layout once; if the
+// layout interpolates any, 1/w of each vertex and, for each interpolated varying, its
+// value at each vertex. The vertices are in llvmpipe's order (rotated when clockwise).
 struct DeferredTriangle {
+  static constexpr std::uint32_t kStipple = 1;
   std::int32_t corner[3][2];
   float z_offset;
-  std::uint32_t polygon_stipple;
+  std::uint32_t flags;  // kStipple, and the layout from kLayoutShift on
 };
 
 // The worker's half of fill_triangle: exactly the edges, bounds and planes
 // triangle_primitive computes from the same values.
-const raster::EdgePrimitive& expand_triangle(const void* record, const raster::RasterState& state, int height,
+const raster::EdgePrimitive& expand_triangle(const void* record, const raster::RasterState&, int height,
                                              raster::EdgePrimitive& prim) {
   const auto* t = static_cast<const DeferredTriangle*>(record);
+  const int prefix = static_cast<int>((t->flags >> kPrefixShift) & 15u);
+  const VaryingLayout& layout = interned_varying_layout(t->flags >> kLayoutShift);
+  const int flat_count = prefix > 0 ? 0 : layout.flat_count;
+  const int smooth_count = prefix > 0 ? prefix : layout.smooth_count;
   const float* f = reinterpret_cast<const float*>(t + 1);
   const FixedCorner p[3] = {{t->corner[0][0], t->corner[0][1]}, {t->corner[1][0], t->corner[1][1]},
                             {t->corner[2][0], t->corner[2][1]}};
   triangle_edges(p, height, prim);
-  prim.polygon_stipple = t->polygon_stipple != 0;
+  prim.polygon_stipple = (t->flags & DeferredTriangle::kStipple) != 0;
   prim.coverage.kind = raster::CoverageKind::none;
   raster::Interpolants& in = prim.interp;
   const PlaneSetup plane(f[0], f[1], f[3], f[4], f[6], f[7]);
   in.z = plane(f[2], f[5], f[8]);
   in.z_offset = t->z_offset;
-  f += 9;
-  if (state.flat_shading) {
-    in.oow = constant_plane(1.0f);
-    flat_varying_planes(f, state, in);
-  } else {
-    const float* w = f;
-    in.oow = plane(w[0], w[1], w[2]);
-    const float* const value[3] = {w + 3, w + 4, w + 5};
-    varying_planes(plane, value, 3, w, state, in);
-  }
+  const float* flat = f + 9;
+  const float* w = flat + flat_count;  // 1/w, then the interpolated values
+  static constexpr float kNoW[3] = {1.0f, 1.0f, 1.0f};
+  if (smooth_count == 0) w = kNoW;
+  in.oow = smooth_count > 0 ? plane(w[0], w[1], w[2]) : constant_plane(1.0f);
+  const float* value = w + 3;
+  layout_planes(
+      prefix, layout, plane, w, [&](int j) { return flat[j]; }, [&](int j, int i) { return value[3 * j + i]; }, in);
   return prim;
 }
 
 // Setup::triangle's facing and culling and fill_triangle's setup, on the worker. A
 // triangle that draws nothing comes back with empty bounds.
-const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState& state, int height,
+const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState&, int height,
                                                    raster::EdgePrimitive& prim) {
   const auto* t = static_cast<const WholeTriangle*>(record);
+  const int prefix = static_cast<int>((t->flags >> kPrefixShift) & 15u);
+  const VaryingLayout& layout = interned_varying_layout(t->flags >> kLayoutShift);
   const float* f = reinterpret_cast<const float*>(t + 1);
-  const int stride = 4 + used_varying_count(state);
+  const int stride = 4 + (prefix > 0 ? prefix : layout.smooth_count);
   const float* v[3] = {f, f + stride, f + 2 * stride};
   FixedCorner p[3];
   for (int i = 0; i < 3; ++i) p[i] = {snap(v[i][0]), snap(v[i][1])};
@@ -514,17 +526,17 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
   in.z = plane(v[0][2], v[1][2], v[2][2]);
   in.z_offset = t->z_offset;
   in.oow = plane(v[0][3], v[1][3], v[2][3]);
-  const float* const value[3] = {v[0] + 4, v[1] + 4, v[2] + 4};
   const float oow[3] = {v[0][3], v[1][3], v[2][3]};
-  varying_planes(plane, value, 1, oow, state, in);
+  layout_planes(
+      prefix, layout, plane, oow, [](int) { return 0.0f; }, [&](int j, int i) { return v[i][4 + j]; }, in);
   return prim;
 }
 
 }  // namespace
 
 void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const std::array<float, 4>* coord_in,
-                        raster::EdgePrimitive& prim) {
+                        const raster::RasterState& state, const VaryingLayout& layout,
+                        const std::array<float, 4>* coord_in, raster::EdgePrimitive& prim) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
   FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
   const std::array<float, 4>* coord[3] = {coord_in, coord_in + 1, coord_in + 2};
@@ -539,15 +551,12 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
   const PlaneSetup plane(v[0]->x, v[0]->y_down, v[1]->x, v[1]->y_down, v[2]->x, v[2]->y_down);
   raster::Interpolants& in = prim.interp;
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
-  if (state.flat_shading) {
-    in.oow = constant_plane(1.0f);
-    flat_varying_planes(v[0]->varying.data(), state, in);
-  } else {
-    in.oow = plane(v[0]->oow, v[1]->oow, v[2]->oow);
-    const float* const value[3] = {v[0]->varying.data(), v[1]->varying.data(), v[2]->varying.data()};
-    const float oow[3] = {v[0]->oow, v[1]->oow, v[2]->oow};
-    varying_planes(plane, value, 1, oow, state, in);
-  }
+  const float oow[3] = {v[0]->oow, v[1]->oow, v[2]->oow};
+  in.oow = layout.smooth_count > 0 ? plane(oow[0], oow[1], oow[2]) : constant_plane(1.0f);
+  // Flat varyings from v[0]: assembly gave every vertex the provoking vertex's colours.
+  layout_planes(
+      layout.smooth_prefix, layout, plane, oow, [&](int j) { return v[0]->varying[layout.flat[j]]; },
+      [&](int j, int i) { return v[i]->varying[layout.smooth[j]]; }, in);
   if (coord_in) {
     // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
     // shade model.
@@ -570,16 +579,20 @@ inline void Setup::defer_whole_triangle(const WindowVertex* const v[3], const ra
     t->z_offset = z_offset;
     t->flags = whole_flags_;
     float* f = reinterpret_cast<float*>(t + 1);
-    // x, y_down, z, 1/w and the used varyings (a prefix) are consecutive in
-    // WindowVertex: the varyings up to the secondary colour, then that when used.
-    constexpr std::size_t lead = 4 + kVaryingSecondaryR, secondary = kVaryingSecondaryB + 1 - kVaryingSecondaryR;
+    const VaryingLayout& layout = *layout_;
+    // The common layouts: x, y_down, z, 1/w and the varyings are consecutive in
+    // WindowVertex (copies of a constant size, inline).
+    const auto copy_prefix = [&]<std::size_t N>(std::integral_constant<std::size_t, N>) {
+      for (int i = 0; i < 3; ++i, f += 4 + N) std::memcpy(f, &v[i]->x, sizeof(float) * (4 + N));
+    };
+    if (layout.smooth_prefix == kVaryingColorA + 1)
+      return copy_prefix(std::integral_constant<std::size_t, kVaryingColorA + 1>{});
+    if (layout.smooth_prefix == kVaryingSecondaryB + 1)
+      return copy_prefix(std::integral_constant<std::size_t, kVaryingSecondaryB + 1>{});
     for (int i = 0; i < 3; ++i) {
-      std::memcpy(f, &v[i]->x, sizeof(float) * lead);
-      f += lead;
-      if (state_.color_sum) {
-        std::memcpy(f, &v[i]->varying[kVaryingSecondaryR], sizeof(float) * secondary);
-        f += secondary;
-      }
+      std::memcpy(f, &v[i]->x, sizeof(float) * 4);  // x, y_down, z, 1/w
+      f += 4;
+      for (int j = 0; j < layout.smooth_count; ++j) *f++ = v[i]->varying[layout.smooth[j]];
     }
   };
   bins_.add_record(use_slot(slot_), bounds, nullptr, 3, whole_bytes_, &expand_whole_triangle, write);
@@ -594,7 +607,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
   const int height = fb_.height();
   if (polygon_smooth_) {
     raster::EdgePrimitive prim;
-    triangle_primitive(v, p, area, height, state_, nullptr, prim);
+    triangle_primitive(v, p, area, height, state_, *layout_, nullptr, prim);
     prim.polygon_stipple = polygon_stipple_;
     prim.interp.z_offset = z_offset;
     antialias::widen_for_coverage(prim);
@@ -620,15 +633,15 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
       t->corner[i][1] = static_cast<std::int32_t>(q[i].y);
     }
     t->z_offset = z_offset;
-    t->polygon_stipple = polygon_stipple_ ? 1u : 0u;
+    t->flags = (polygon_stipple_ ? DeferredTriangle::kStipple : 0u) | layout_flags_;
     float* f = reinterpret_cast<float*>(t + 1);
     for (int i = 0; i < 3; ++i) *f++ = w[i]->x, *f++ = w[i]->y_down, *f++ = w[i]->z;
-    if (state_.flat_shading) {
-      for (int k = 0; k < used_varying_count_; ++k) *f++ = w[0]->varying[k];
-    } else {
+    const VaryingLayout& layout = *layout_;
+    for (int j = 0; j < layout.flat_count; ++j) *f++ = w[0]->varying[layout.flat[j]];
+    if (layout.smooth_count > 0) {
       for (int i = 0; i < 3; ++i) *f++ = w[i]->oow;
-      for (int k = 0; k < used_varying_count_; ++k)
-        for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[k];
+      for (int j = 0; j < layout.smooth_count; ++j)
+        for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[layout.smooth[j]];
     }
   };
   bins_.add_record(use_slot(slot_), bounds, edges, 3, bytes, &expand_triangle, write);
@@ -645,7 +658,7 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     const std::int64_t area = snap_triangle(v, p);
     if (area == 0) continue;
     raster::EdgePrimitive prim;
-    triangle_primitive(v, p, area, fb_.height(), state_, coord, prim);
+    triangle_primitive(v, p, area, fb_.height(), state_, *layout_, coord, prim);
     prim.coverage.kind = kind;
     emit(prim, kind == raster::CoverageKind::point ? point_slot_ : slot_);
   }
@@ -810,14 +823,14 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   };
   raster::Interpolants& in = prim.interp;
   in.z = line_plane(a.z, b.z);
-  if (state_.flat_shading) {
-    in.oow = constant_plane(1.0f);
-    for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(b.varying[k]);
-  } else {
-    in.oow = line_plane(a.oow, b.oow);
-    for (int k = 0; k < kVaryingCount; ++k)
-      in.varying[k] = varying_used(state_, k) ? line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow)
-                                              : constant_plane(0.0f);
+  const VaryingLayout& layout = *layout_;
+  in.oow = layout.smooth_count > 0 ? line_plane(a.oow, b.oow) : constant_plane(1.0f);
+  for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
+  // Flat varyings from the second vertex, which provokes (table 2.2).
+  for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = constant_plane(b.varying[layout.flat[j]]);
+  for (int j = 0; j < layout.smooth_count; ++j) {
+    const int k = layout.smooth[j];
+    in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
   }
   emit(prim, slot_);
 }
@@ -859,7 +872,10 @@ void Setup::point(const WindowVertex& v) {
   raster::Interpolants& in = prim.interp;
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
-  for (int k = 0; k < kVaryingCount; ++k) in.varying[k] = constant_plane(v.varying[k]);
+  const VaryingLayout& layout = *layout_;
+  for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
+  for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = constant_plane(v.varying[layout.flat[j]]);
+  for (int j = 0; j < layout.smooth_count; ++j) in.varying[layout.smooth[j]] = constant_plane(v.varying[layout.smooth[j]]);
   emit(prim, point_slot_);
 }
 

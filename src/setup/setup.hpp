@@ -20,6 +20,7 @@
 
 namespace mgl {
 struct Context;
+struct VaryingLayout;
 }
 namespace mgl::backend {
 class TileBins;
@@ -40,11 +41,11 @@ std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
 // as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
 // holds the four-component coverage coordinate of each vertex (antialias.hpp) and
 // fills prim.coverage's planes; the coverage kind is the caller's to set.
-// Varyings the state's walks never read (the secondary colour without the colour sum)
-// get constant zero planes.
+// The varyings follow `layout` (state/validate.hpp): flat ones from v[0], the others
+// perspective-correct; those no slot holds get constant zero planes.
 void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const std::array<float, 4>* coord,
-                        raster::EdgePrimitive& prim);
+                        const raster::RasterState& state, const VaryingLayout& layout,
+                        const std::array<float, 4>* coord, raster::EdgePrimitive& prim);
 
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
 // or not (glClear), within the scissor box when the scissor test is on.
@@ -120,9 +121,10 @@ class Setup {
   GLushort stipple_pattern_ = 0xFFFF;
   int stipple_repeat_ = 1;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
-  // How many varyings the walks read under state_ (the first ones), and the floats of
-  // a deferred triangle.
-  int used_varying_count_ = 0;
+  // The varyings the primitives carry and how they interpolate (interned: records name
+  // it in their flags), and the floats of a deferred triangle.
+  const VaryingLayout* layout_ = nullptr;
+  std::uint32_t layout_flags_ = 0;
   int deferred_floats_ = 0;
   bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
   // The size of those records and the state they carry (WholeTriangle::flags).

@@ -69,12 +69,12 @@ class Assembler {
     if (direct_[a] & direct_[b]) {
       if (!flat_) return setup_.line(w_[a], w_[b], restart);
       WindowVertex wa = w_[a];
-      wa.varying = w_[b].varying;  // the second vertex provokes (table 2.2)
+      copy_colors(wa.varying, w_[b].varying);  // the second vertex provokes (table 2.2)
       return setup_.line(wa, w_[b], restart);
     }
     if (!flat_) return clip_line(setup_, planes_, v_[a], v_[b], restart);
     ClipVertex va = v_[a];
-    va.varying = v_[b].varying;
+    copy_colors(va.varying, v_[b].varying);
     clip_line(setup_, planes_, va, v_[b], restart);
   }
 
@@ -113,15 +113,15 @@ class Assembler {
     const std::uint32_t a = at_(i), b = at_(j), c = at_(k);
     if (direct_[a] & direct_[b] & direct_[c]) {
       if (!flat_) return setup_.triangle(w_[a], w_[b], w_[c], edge, restart);
-      // The provoking vertex's varyings (it may be a quad corner outside this triangle).
+      // The provoking vertex's colours (it may be a quad corner outside this triangle).
       const auto& varying = v_[at_(provoking)].varying;
       WindowVertex t[3] = {w_[a], w_[b], w_[c]};
-      for (WindowVertex& x : t) x.varying = varying;
+      for (WindowVertex& x : t) copy_colors(x.varying, varying);
       return setup_.triangle(t[0], t[1], t[2], edge, restart);
     }
     if (!flat_) return clip_triangle(setup_, planes_, v_[a], v_[b], v_[c], edge, restart);
     ClipVertex t[3] = {v_[a], v_[b], v_[c]};
-    for (ClipVertex& x : t) x.varying = v_[at_(provoking)].varying;
+    for (ClipVertex& x : t) copy_colors(x.varying, v_[at_(provoking)].varying);
     clip_triangle(setup_, planes_, t[0], t[1], t[2], edge, restart);
   }
 

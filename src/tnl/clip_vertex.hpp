@@ -38,6 +38,15 @@ inline constexpr int kFaceColorVaryings = kVaryingSecondaryB + 1;
 inline constexpr int kBackVaryingOffset = kVaryingBackColorR - kVaryingColorR;
 static_assert(kBackVaryingOffset + kFaceColorVaryings == kClipVaryingCount, "one back slot per colour slot");
 
+// Flat shading (GL 1.5 § 2.14.7) gives every vertex of a primitive the provoking
+// vertex's colours, front and back; any other varying keeps its own value.
+inline void copy_colors(std::array<float, kClipVaryingCount>& to, const std::array<float, kClipVaryingCount>& from) {
+  for (int k = 0; k < kFaceColorVaryings; ++k) {
+    to[static_cast<std::size_t>(kVaryingColorR + k)] = from[static_cast<std::size_t>(kVaryingColorR + k)];
+    to[static_cast<std::size_t>(kVaryingBackColorR + k)] = from[static_cast<std::size_t>(kVaryingBackColorR + k)];
+  }
+}
+
 inline constexpr int kMaxUserClipPlanes = 6;
 
 struct ClipVertex {
