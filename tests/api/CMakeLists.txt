@@ -22,7 +22,7 @@ add_dependencies(api_tests minigl_gl_header)
 catch_discover_tests(api_tests TEST_PREFIX "api: ")
 
 # The display-list tests generated from gl.xml (tools/gen/gen_gl.py): every GL 1.0-1.5
-# command in or out of a list as § 5.4 says (list_recording_test, miniGL alone: it
+# command in or out of a list as § 5.4 says (internal_api_test, miniGL alone: it
 # counts the commands compiled), and the current-value commands against Mesa
 # (the sequence "lists: current vertex attributes ...").
 set(LIST_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -35,7 +35,10 @@ add_custom_command(
   VERBATIM)
 mgl_add_scenes(api_tests ${LIST_GEN}/diff_list_current.cpp)
 
-add_executable(list_recording_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp ${LIST_GEN}/list_cases.inc)
-target_include_directories(list_recording_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
-target_link_libraries(list_recording_test PRIVATE minigl_static minigl_headers glm::glm Catch2::Catch2)
-catch_discover_tests(list_recording_test TEST_PREFIX "api: ")
+# internal_api_test: miniGL alone, reading its internals (the compiled lists, the
+# varying layout).
+add_executable(internal_api_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp varying_layout_test.cpp
+               ${LIST_GEN}/list_cases.inc)
+target_include_directories(internal_api_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
+target_link_libraries(internal_api_test PRIVATE minigl_static minigl_headers glm::glm Catch2::Catch2)
+catch_discover_tests(internal_api_test TEST_PREFIX "api: ")

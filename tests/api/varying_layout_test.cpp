@@ -1,0 +1,46 @@
+// The varying layout (state/validate.hpp) and flat shading's copy (§ 2.14.7), miniGL
+// alone: every varying is held by exactly one slot or is unused, flat slots only under
+// GL_FLAT, the common layouts keep their unrolled prefix, and interning gives one index
+// per distinct layout.
+#include "state/validate.hpp"
+#include "tnl/clip_vertex.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <set>
+
+using namespace mgl;
+
+TEST_CASE("varying layout: slots, interpolation and the unused varyings", "[layout]") {
+  for (const bool flat : {false, true}) {
+    for (const bool color_sum : {false, true}) {
+      INFO("flat " << flat << " color_sum " << color_sum);
+      const VaryingLayout l = varying_layout(flat, color_sum);
+      std::multiset<int> seen;
+      for (int j = 0; j < l.flat_count; ++j) seen.insert(l.flat[j]);
+      for (int j = 0; j < l.smooth_count; ++j) seen.insert(l.smooth[j]);
+      for (int j = 0; j < l.unused_count; ++j) seen.insert(l.unused[j]);
+      CHECK(seen.size() == std::size_t(kVaryingCount));
+      CHECK(std::set<int>(seen.begin(), seen.end()).size() == std::size_t(kVaryingCount));
+      const int held = kVaryingColorA + 1 + (color_sum ? kVaryingSecondaryB + 1 - kVaryingSecondaryR : 0);
+      CHECK(l.count() == held);
+      CHECK(l.flat_count == (flat ? held : 0));
+      CHECK(l.smooth_prefix == (flat ? 0 : held));
+      // Without the colour sum the walks never read the secondary colour.
+      for (int j = 0; j < l.unused_count; ++j) CHECK((l.unused[j] >= kVaryingSecondaryR && !color_sum));
+      CHECK(interned_varying_layout(intern(l)) == l);
+      CHECK(intern(l) == intern(varying_layout(flat, color_sum)));
+    }
+  }
+  CHECK(intern(varying_layout(false, false)) != intern(varying_layout(true, false)));
+}
+
+TEST_CASE("flat shading copies the provoking vertex's colours, front and back, only", "[layout]") {
+  std::array<float, kClipVaryingCount> to{}, from{};
+  for (int k = 0; k < kClipVaryingCount; ++k) from[std::size_t(k)] = float(k + 1);
+  copy_colors(to, from);
+  for (int k = 0; k < kFaceColorVaryings; ++k) {
+    CHECK(to[std::size_t(kVaryingColorR + k)] == from[std::size_t(kVaryingColorR + k)]);
+    CHECK(to[std::size_t(kVaryingBackColorR + k)] == from[std::size_t(kVaryingBackColorR + k)]);
+  }
+}
