@@ -69,6 +69,7 @@ add_library(minigl_objects OBJECT
   state/matrix_inverse.cpp
   state/state_query.cpp
   state/texture_state.cpp
+  state/validate.cpp
   tnl/transform.cpp
   tnl/assemble.cpp
   tnl/clip.cpp
