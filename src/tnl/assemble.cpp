@@ -242,7 +242,9 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   }
   const bool flat = ctx.lighting.shade_model == GL_FLAT;
   // Only independent quads split by it (a pass over every vertex otherwise wasted).
-  const bool pipeline = batch.mode == GL_QUADS && (batch.indexed || needs_draw_pipeline(ctx, v));
+  // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
+  // when no input is interpolated as a constant; flat shading takes the q1-q3 split.
+  const bool pipeline = batch.mode == GL_QUADS && (batch.indexed || flat || needs_draw_pipeline(ctx, v));
   if (batch.elements.empty()) {
     Assembler as(setup, planes, v, cache, batch.edge_flag, flat, InOrder{});
     assemble(as, batch.mode, n, pipeline);

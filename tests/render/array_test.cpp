@@ -138,3 +138,7 @@ TEST_CASE("attributes first set inside glBegin/glEnd apply from their vertex on"
   for (const char* s : {"attributes_first_set_late", "attributes_first_set_late_arrays"})
     render_test::check_scene(s, harness::SceneParams{300, 200, 1}, render_test::exact());
 }
+
+TEST_CASE("quads_flat_concave_arrays", "[arrays]") {
+  render_test::check_scene("quads_flat_concave_arrays", harness::SceneParams{320, 200, 1}, render_test::aliased());
+}

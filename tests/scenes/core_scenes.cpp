@@ -1000,6 +1000,41 @@ MGL_SCENE(polygon_mode_line_stipple_clipped, "Stippled GL_LINE quads whose secon
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+// Flat-shaded concave quads from glDrawArrays: llvmpipe splits a non-indexed quad along
+// q0-q2 only when no input is interpolated as a constant, so under GL_FLAT the two
+// triangles are (q0, q1, q3), (q1, q2, q3) and a quad whose q1-q3 diagonal lies outside
+// it covers other pixels. Random state seed 189's finding.
+MGL_SCENE(quads_flat_concave_arrays, "Flat-shaded concave GL_QUADS through glDrawArrays") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  glShadeModel(GL_FLAT);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  GLfloat xy[16 * 8], rgb[16 * 12];
+  for (int i = 0; i < 16; ++i) {
+    const float cx = w * (0.125f + 0.25f * static_cast<float>(i % 4)), cy = h * (0.125f + 0.25f * static_cast<float>(i / 4));
+    const float r = 0.11f * std::min(w, h);
+    // Darts: concave at q1 (even i) or at q3 (odd i), the dent inside the triangle of the
+    // other three corners.
+    const float d = 0.1f * static_cast<float>(1 + i % 3);
+    const GLfloat q[8] = {cx - r, cy - r, i % 2 ? cx + r : cx - d * r, i % 2 ? cy - r : cy + d * r, cx + r, cy + r,
+                          i % 2 ? cx + d * r : cx - r, i % 2 ? cy - d * r : cy + r};
+    for (int k = 0; k < 8; ++k) xy[i * 8 + k] = q[k];
+    for (int k = 0; k < 4; ++k) {
+      rgb[i * 12 + k * 3 + 0] = 0.2f + 0.2f * static_cast<float>(k);
+      rgb[i * 12 + k * 3 + 1] = 0.05f * static_cast<float>(i);
+      rgb[i * 12 + k * 3 + 2] = 1.0f - 0.2f * static_cast<float>(k);
+    }
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, xy);
+  glColorPointer(3, GL_FLOAT, 0, rgb);
+  glDrawArrays(GL_QUADS, 0, 64);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glShadeModel(GL_SMOOTH);
+}
+
 // --- Command variants -------------------------------------------------------------------
 
 MGL_SCENE(vertex_variants, "glVertex{2,3,4}{s,i,f,d}[v]: 24 triangles in a 6x4 grid, one per command") {
