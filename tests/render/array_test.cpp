@@ -35,14 +35,15 @@ void check_identical(const std::string& scene, const std::string& reference, con
 }  // namespace
 
 // Seeds: odd smooth, even flat; from 10 on without GL_QUADS (see array_scenes.cpp).
-// Against Mesa the smooth seeds are checked: flat shading of these non-planar quads and
-// strips differs from Mesa in immediate mode already (a core residual, not the arrays').
+// Against Mesa both are checked (flat quads split as llvmpipe splits them under constant
+// interpolation: seed 2's depth agreed on 94.4 % of the pixels with the q0-q2 split).
 TEST_CASE("array draws render what glBegin/glEnd renders", "[arrays]") {
   const char* in_order[] = {"arrays_modes_draw_arrays", "arrays_modes_array_element"};
   const char* indexed[] = {"arrays_modes_elements_ubyte", "arrays_modes_elements_ushort", "arrays_modes_elements_uint",
                            "arrays_modes_range_elements", "arrays_modes_multi_draw", "arrays_modes_buffer_objects"};
-  const harness::SceneParams smooth{320, 200, 1}, smooth_no_quads{320, 200, 11};
-  for (const harness::SceneParams& p : {smooth, smooth_no_quads})
+  const harness::SceneParams smooth{320, 200, 1}, smooth_no_quads{320, 200, 11}, flat{320, 200, 2},
+      flat_no_quads{320, 200, 12};
+  for (const harness::SceneParams& p : {smooth, smooth_no_quads, flat, flat_no_quads})
     render_test::check_scene("arrays_modes_immediate", p, render_test::aliased());
   for (unsigned seed : {1u, 2u, 11u, 12u})
     for (const char* s : in_order) check_identical(s, "arrays_modes_immediate", harness::SceneParams{320, 200, seed});
