@@ -26,6 +26,13 @@ extern const int kCommandCount;
 namespace {
 
 constexpr bool kMiniGL = std::string_view(MGL_FUZZ_SIDE) == "minigl";
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+constexpr bool kAddressSanitizer = __has_feature(address_sanitizer);
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 
 struct Slot {
   OSMesaContext ctx = nullptr;
@@ -251,7 +258,8 @@ class Stream {
           // Sizes past any memory, without data: GL_OUT_OF_MEMORY or GL_INVALID_VALUE.
           static const GLsizeiptr sizes[] = {-1, 0, GLsizeiptr(1) << 40, std::numeric_limits<GLsizeiptr>::max(),
                                              std::numeric_limits<GLsizeiptr>::min()};
-          if (!differential_) glBufferData(target, sizes[(how >> 1) % 5], nullptr, usage);
+          // Not under ASan, whose operator new aborts instead of throwing.
+          if (!differential_ && !kAddressSanitizer) glBufferData(target, sizes[(how >> 1) % 5], nullptr, usage);
         }
         break;
       }

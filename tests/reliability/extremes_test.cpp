@@ -293,7 +293,9 @@ TEST_CASE("reliability: the largest context and allocations that fail", "[reliab
   mglMakeCurrent(nullptr, nullptr, 0, 0);
   mglDestroyContext(ctx);
 
-  // Buffer objects larger than any memory: GL_OUT_OF_MEMORY, the buffer unchanged.
+#ifndef MGL_SANITIZED
+  // Buffer objects larger than any memory: GL_OUT_OF_MEMORY, the buffer unchanged. Not
+  // under ASan, whose operator new aborts where it would throw.
   Fixture f;
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);
@@ -308,7 +310,6 @@ TEST_CASE("reliability: the largest context and allocations that fail", "[reliab
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glDeleteBuffers(1, &buffer);
 
-#ifndef MGL_SANITIZED
   // Where memory does not allow: the same context in a process limited to 1 GiB of
   // address space gets a clear refusal (mglMakeCurrent 0), never a crash. In a child, as
   // the limit is the process's.

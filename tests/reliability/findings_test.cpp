@@ -10,6 +10,14 @@
 #include <memory>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define MGL_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MGL_ASAN 1
+#endif
+#endif
+
 namespace {
 struct Current {
   MGLcontext* ctx = mglCreateContext(nullptr);
@@ -44,6 +52,10 @@ TEST_CASE("reliability: finding 1, compiled glMaterialiv/glLightModeliv with a b
 // context under a 1 GiB address-space limit threw std::bad_alloc through the C API; they
 // are GL_OUT_OF_MEMORY and a refusing mglMakeCurrent now.
 TEST_CASE("reliability: findings 2 and 3, allocations that fail", "[reliability][findings]") {
+#ifdef MGL_ASAN
+  WARN("not under ASan: its operator new aborts where it would throw");
+  return;
+#endif
   Current c;
   GLuint b = 0;
   glGenBuffers(1, &b);
