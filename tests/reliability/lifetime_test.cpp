@@ -32,7 +32,7 @@ std::size_t heap_in_use() {
 
 // Resident bytes (/proc/self/statm): the frame buffers are mapped directly
 // (src/util/large_alloc.hpp), out of the allocator's sight, and count once touched.
-std::size_t resident() {
+[[maybe_unused]] std::size_t resident() {
   std::FILE* f = std::fopen("/proc/self/statm", "r");
   unsigned long pages = 0, rss = 0;
   if (f) {
