@@ -809,29 +809,50 @@ void compressed_sub_image(int dims, GLenum target, GLint level) {
   record_error(*ctx, GL_INVALID_OPERATION);
 }
 
+// The bytes a compiled glCompressedTexImage copies (§ 5.4: the image is taken at
+// compile time, as Mesa's list compiler takes imageSize bytes); a negative size copies
+// nothing and fails at execution with GL_INVALID_VALUE, as it would outside a list.
+std::size_t compiled_size(GLsizei size) { return size > 0 ? std::size_t(size) : 0; }
+
 }  // namespace
 
-MGLAPI void APIENTRY mglCompressedTexImage1D(GLenum target, GLint level, GLenum, GLsizei, GLint, GLsizei, const void*) {
+MGLAPI void APIENTRY mglCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                             GLint border, GLsizei size, const void* data) {
+  MGL_COMPILE(mglCompressedTexImage1D, target, level, internalformat, width, border, size,
+              lists::copy_bytes(data, compiled_size(size)));
   compressed_image(1, target, level);
 }
-MGLAPI void APIENTRY mglCompressedTexImage2D(GLenum target, GLint level, GLenum, GLsizei, GLsizei, GLint, GLsizei,
-                                             const void*) {
+MGLAPI void APIENTRY mglCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                             GLsizei height, GLint border, GLsizei size, const void* data) {
+  MGL_COMPILE(mglCompressedTexImage2D, target, level, internalformat, width, height, border, size,
+              lists::copy_bytes(data, compiled_size(size)));
   compressed_image(2, target, level);
 }
-MGLAPI void APIENTRY mglCompressedTexImage3D(GLenum target, GLint level, GLenum, GLsizei, GLsizei, GLsizei, GLint,
-                                             GLsizei, const void*) {
+MGLAPI void APIENTRY mglCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                             GLsizei height, GLsizei depth, GLint border, GLsizei size,
+                                             const void* data) {
+  MGL_COMPILE(mglCompressedTexImage3D, target, level, internalformat, width, height, depth, border, size,
+              lists::copy_bytes(data, compiled_size(size)));
   compressed_image(3, target, level);
 }
-MGLAPI void APIENTRY mglCompressedTexSubImage1D(GLenum target, GLint level, GLint, GLsizei, GLenum, GLsizei,
-                                                const void*) {
+MGLAPI void APIENTRY mglCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width,
+                                                GLenum format, GLsizei size, const void* data) {
+  MGL_COMPILE(mglCompressedTexSubImage1D, target, level, xoffset, width, format, size,
+              lists::copy_bytes(data, compiled_size(size)));
   compressed_sub_image(1, target, level);
 }
-MGLAPI void APIENTRY mglCompressedTexSubImage2D(GLenum target, GLint level, GLint, GLint, GLsizei, GLsizei, GLenum,
-                                                GLsizei, const void*) {
+MGLAPI void APIENTRY mglCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                                GLsizei width, GLsizei height, GLenum format, GLsizei size,
+                                                const void* data) {
+  MGL_COMPILE(mglCompressedTexSubImage2D, target, level, xoffset, yoffset, width, height, format, size,
+              lists::copy_bytes(data, compiled_size(size)));
   compressed_sub_image(2, target, level);
 }
-MGLAPI void APIENTRY mglCompressedTexSubImage3D(GLenum target, GLint level, GLint, GLint, GLint, GLsizei, GLsizei,
-                                                GLsizei, GLenum, GLsizei, const void*) {
+MGLAPI void APIENTRY mglCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                                GLint zoffset, GLsizei width, GLsizei height, GLsizei depth,
+                                                GLenum format, GLsizei size, const void* data) {
+  MGL_COMPILE(mglCompressedTexSubImage3D, target, level, xoffset, yoffset, zoffset, width, height, depth, format,
+              size, lists::copy_bytes(data, compiled_size(size)));
   compressed_sub_image(3, target, level);
 }
 MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void*) {

@@ -51,7 +51,7 @@ NO_HUGE = re.compile(
     r"^gl(CallLists|GenLists|ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|"
     r"PrioritizeTextures|Draw\w+|MultiDraw\w+|BufferData|BufferSubData|GetBufferSubData|SelectBuffer|"
     r"FeedbackBuffer|Map[12][fd]|GetMap\w+|PixelMap\w+|GetPixelMap\w+|\w+Pointer|InterleavedArrays|"
-    r"LockArraysEXT|TexImage\w+|TexSubImage\w+|CopyTex\w+|GetTexImage)(ARB|EXT)?$")
+    r"LockArraysEXT|TexImage\w+|TexSubImage\w+|CompressedTex\w+|CopyTex\w+|GetTexImage)(ARB|EXT)?$")
 SIZE_NAMES = {"width", "height", "depth", "size", "stride", "count", "n", "range", "mapsize", "order",
               "uorder", "vorder", "ustride", "vstride", "drawcount", "primcount", "instancecount"}
 
