@@ -16,8 +16,16 @@ namespace {
 // The scalar forms of the parameter commands (glMaterialf, glLighti, ...) take only the
 // single-valued names (GL 1.5 § 2.14.2, tests/api/diff_lighting.cpp), where Mesa
 // accepts a vector name too and reads past the scalar.
-bool excused(const char* name, const std::string& call, unsigned error) {
+bool excused(const char* alias_name, const std::string& call, unsigned error) {
+  // An ARB/EXT alias (glBlendFuncSeparateEXT) answers as its core command does.
+  std::string core = alias_name;
+  for (const char* suffix : {"ARB", "EXT"})
+    if (core.size() > 3 && core.compare(core.size() - 3, 3, suffix) == 0) core.resize(core.size() - 3);
+  const char* name = core.c_str();
   auto is = [&](const char* n) { return std::strcmp(name, n) == 0; };
+  // GL 1.5 § 2.7: a texture unit at or past GL_MAX_TEXTURE_UNITS (8) is INVALID_ENUM;
+  // Mesa accepts units up to its combined image units.
+  if (error == 0x0500 && (is("glActiveTexture") || is("glClientActiveTexture"))) return true;
   auto first_arg = [&](const char* a) { return call.find(std::string("(") + a + ",") != std::string::npos; };
   // Table 6.32: stack depths are the implementation's; miniGL has GL 1.5's minimums for
   // projection and texture (2, tests/api/spec_test.cpp), Mesa 32 and 10.

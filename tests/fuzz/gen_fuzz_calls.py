@@ -31,16 +31,23 @@ HAND_WRITTEN = {"glCallList", "glCallLists", "glNewList", "glBindBuffer", "glPix
                 "glMultiDrawArrays"}
 # Commands that read or write client memory in proportion to a size argument: those
 # arguments are bounded (Input::size(kSized)) and their pointers point at the start of
-# the scratch memory.
+# the scratch memory; their ARB/EXT aliases read as much.
 SIZED = re.compile(r"^gl(ArrayElement|ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|PrioritizeTextures|"
                    r"Draw\w+|GetBufferSubData|SelectBuffer|FeedbackBuffer|Map[12][fd]|GetMap\w+|PixelMap\w+|"
                    r"GetPixelMap\w+|\w+Pointer|LockArraysEXT|TexImage\w+|TexSubImage\w+|CopyTex\w+|"
-                   r"GetTexImage|PolygonStipple|GetPolygonStipple)$")
+                   r"GetTexImage|CompressedTex\w+|GetCompressedTexImage|PolygonStipple|GetPolygonStipple)(ARB|EXT)?$")
 # Calls Mesa 22.3.6 aborts on, left out of the differential fuzzer's stream (the miniGL
 # fuzzer makes them): a condition on the decoded arguments a0, a1, ...
 MESA_ABORTS = {
     # "Unexpected format 0x1900 in renderbuffer_exists" (tests/api/spec_test.cpp)
     "glReadPixels": "a4 == GL_COLOR_INDEX",
+    # Not an abort, a departure that would spread: Mesa accepts units past
+    # GL_MAX_TEXTURE_UNITS (GL 1.5 § 2.7: INVALID_ENUM) and then ignores the texture
+    # environment, texgen and matrix calls of the whole stream.
+    "glActiveTexture": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
+    "glActiveTextureARB": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
+    "glClientActiveTexture": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
+    "glClientActiveTextureARB": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
 }
 NAME_PARAMS = {"list", "texture", "buffer", "id", "name"}
 
@@ -63,7 +70,13 @@ def main(argv):
     core = {c for s in sections if s.name.startswith("GL_VERSION_") for c in s.commands}
     selected_enums = [e for s in sections for e in s.enums]
     stubbed = load_stubbed(args.stubs)
-    implemented = [c for c in commands if c not in stubbed and c not in HAND_WRITTEN]
+    # An ARB/EXT alias forwards to its core command: generated only when that command is
+    # implemented and not hand-written (glMultiDrawElementsEXT's pointer array needs the
+    # hand-written bounds as much as glMultiDrawElements's).
+    def core_of(c):
+        return reg.alias_target(c) or c
+    implemented = [c for c in commands if c not in stubbed and c not in HAND_WRITTEN
+                   and core_of(c) not in stubbed and core_of(c) not in HAND_WRITTEN]
     pgroups = param_groups(reg.root)
     groups = enum_groups(reg.root, set(selected_enums))
 

@@ -109,7 +109,10 @@ void log_snapshot(Log& log, const std::string& prefix) {
 // clause decides. A case whose label starts with `prefix` is judged by it.
 struct Justification {
   const char* prefix;
-  enum { spec_error, spec_unchanged, open } what;
+  // spec_error: the specification's answer is `error`; spec_unchanged: the state must
+  // not change; open: the specification leaves the effect open; any_error: the call
+  // has several errors and either may be recorded (the state must still not change).
+  enum { spec_error, spec_unchanged, open, any_error } what;
   GLenum error;  // spec_error: the specification's answer
   const char* clause;
 };
@@ -120,6 +123,24 @@ const Justification kJustified[] = {
      "GL_TEXTUREi silently, for EXT_direct_state_access)"},
     {"glCallList(0)", Justification::spec_error, GL_NO_ERROR,
      "GL 1.5 § 5.4: calling a list that is not defined has no effect and no error (Mesa: INVALID_VALUE)"},
+    {"glActiveTexture(GL_TRANSPOSE_TEXTURE_MATRIX)", Justification::spec_error, GL_INVALID_ENUM,
+     "GL 1.5 § 2.7: ActiveTexture takes TEXTUREi with i < MAX_TEXTURE_UNITS, anything else INVALID_ENUM (Mesa "
+     "accepts units up to its combined image units, here TEXTURE0 + 37)"},
+    {"glActiveTextureARB(GL_TRANSPOSE_TEXTURE_MATRIX)", Justification::spec_error, GL_INVALID_ENUM,
+     "GL 1.5 § 2.7, as glActiveTexture"},
+    {"glLightf(GL_LIGHT0, GL_SPECULAR", Justification::spec_error, GL_INVALID_ENUM,
+     "GL 1.5 § 2.14.1, table 2.10: Light{if} takes the scalar parameters only (Mesa sets the vector's first "
+     "component; tests/api/diff_lighting.cpp documents the same departure)"},
+    {"glLighti(GL_LIGHT0, GL_SPECULAR", Justification::spec_error, GL_INVALID_ENUM, "GL 1.5 § 2.14.1, as glLightf"},
+    {"glCopyTexSubImage2D(GL_TEXTURE_2D, 2, 3, 4, 5, 6, (GLsizei)(-", Justification::any_error, 0,
+     "GL 1.5 § 2.5: a call with two errors (no level 2, a negative size) records one of them; miniGL reports the "
+     "size (INVALID_VALUE), Mesa the missing image (INVALID_OPERATION); state unchanged on both"},
+    {"glCopyTexSubImage2D(GL_TEXTURE_2D, 2, 3, 4, 5, 6, 7, (GLsizei)(-", Justification::any_error, 0,
+     "GL 1.5 § 2.5, as above"},
+    {"glCopyTexSubImage2DEXT(GL_TEXTURE_2D, 2, 3, 4, 5, 6, (GLsizei)(-", Justification::any_error, 0,
+     "GL 1.5 § 2.5, as above"},
+    {"glCopyTexSubImage2DEXT(GL_TEXTURE_2D, 2, 3, 4, 5, 6, 7, (GLsizei)(-", Justification::any_error, 0,
+     "GL 1.5 § 2.5, as above"},
     {"glMultiTexCoord", Justification::open, 0,
      "GL 1.5 § 2.7: an invalid texture unit in MultiTexCoord is undefined behaviour, no error (Mesa writes unit "
      "target & 7, miniGL ignores the call)"},
@@ -138,8 +159,17 @@ static const Justification* justification(const char* label) {
     if (starts_with(label, j.prefix)) return &j;
   static const Justification pointer_stride{"", Justification::spec_unchanged, 0,
                                             "GL 1.5 § 2.5: an error has no other effect"};
-  for (const char* p : kPointerCommands)
-    if (starts_with(label, p) && std::strstr(label, "(GLsizei)(-")) return &pointer_stride;
+  // EXT_vertex_array's forms (glVertexPointerEXT) also take a count, the argument before
+  // the pointer, which neither Mesa nor miniGL checks: a negative count is compared with
+  // Mesa as it is, a negative stride justified as for the core commands.
+  for (const char* p : kPointerCommands) {
+    if (!starts_with(label, p)) continue;
+    const char* negative = std::strstr(label, "(GLsizei)(-");
+    if (!negative) continue;
+    const char* end = std::strchr(negative + std::strlen("(GLsizei)("), ')');
+    const bool is_count = label[std::strlen(p)] != '(' && end && starts_with(end + 1, ", (const");
+    if (!is_count) return &pointer_stride;
+  }
   return nullptr;
 }
 
@@ -162,6 +192,9 @@ void Sweep::run(const char* label, bool begin_end, void (*call)()) {
       if (j->error != GL_NO_ERROR) u.spec({1.0});
     } else if (j->what == Justification::spec_unchanged) {
       u.spec({1.0});
+    } else if (j->what == Justification::any_error) {
+      e.informative();
+      u.spec({1.0});
     } else {
       u.informative();
     }
@@ -178,10 +211,15 @@ void Sweep::run(const char* label, bool begin_end, void (*call)()) {
   }
   ++cases_;
   if (!keep_state) {
-    // Back to the base: outside Begin/End and list compilation, modelview current.
+    // Back to the base: outside Begin/End and list compilation, modelview current,
+    // texture unit 0 active (a justified unit that Mesa accepts must not move the rest).
     glEnd();
     glEndList();
     glMatrixMode(GL_MODELVIEW);
+    glActiveTexture(GL_TEXTURE0);
+    glClientActiveTexture(GL_TEXTURE0);
+    static const GLfloat light0_specular[] = {1, 1, 1, 1};  // glLightf(GL_SPECULAR): Mesa sets it
+    glLightfv(GL_LIGHT0, GL_SPECULAR, light0_specular);
     drain_errors();
   }
 }

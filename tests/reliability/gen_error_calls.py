@@ -200,7 +200,9 @@ def main(argv):
     selected_enums = [e for s in sections for e in s.enums]
     enum_values = {e: int(reg.enums[e].value.rstrip("uUlL"), 0) for e in selected_enums}
     stubbed = load_stubbed(args.stubs)
-    implemented = [c for c in commands if c not in stubbed]
+    # An alias (glBeginQueryARB) forwards to its core command: it is as implemented as
+    # that command is, and a stub's alias answers GL_INVALID_OPERATION like the stub.
+    implemented = [c for c in commands if c not in stubbed and (reg.alias_target(c) or c) not in stubbed]
     core = {c for s in sections if s.name.startswith("GL_VERSION_") for c in s.commands}
     pgroups = param_groups(reg.root)
     groups = enum_groups(reg.root, set(selected_enums))
