@@ -91,8 +91,8 @@ endif()
 
 # The window test: miniglut's windowed backend under Xvfb (double buffered with scripted
 # keys, single buffered, a subwindow with a drag and a menu choice): the window shows
-# exactly miniGL's framebuffer.
-if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND)
+# exactly miniGL's framebuffer. It runs two of the demos, so only where they are built.
+if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND AND MINIGL_BUILD_DEMOS)
   add_test(NAME glut.window
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/window_test.sh ${Python3_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${CMAKE_CURRENT_BINARY_DIR}/output/window
@@ -101,7 +101,7 @@ if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND)
                    "interactive:$<TARGET_FILE:interactive>:6:@2 key g|@3 drag left 120 90 150 60|@4 menu right 2 1")
   set_tests_properties(glut.window PROPERTIES LABELS glut)
 else()
-  message(STATUS "glut.window: not registered (needs Xvfb and GLFW)")
+  message(STATUS "glut.window: not registered (needs Xvfb, GLFW and the demos)")
 endif()
 
 # The bitmap fonts' glyphs against freeglut's tables (Debian's libglut exports them).
