@@ -462,8 +462,9 @@ std::shared_ptr<const std::vector<std::uint8_t>> copy_client_pixels(const PixelS
   if (!desc) return nullptr;
   const std::uint64_t bytes = std::uint64_t(w) * std::uint64_t(h) * std::uint64_t(d) * std::uint64_t(desc->bytes());
   if (bytes > kMaxTextureBytes) return nullptr;
-  const pixel::ImageLayout layout = pixel::image_layout(store, *desc, w, h, dims);
   auto out = std::make_shared<std::vector<std::uint8_t>>(std::size_t(bytes));
+  if (bytes == 0) return out;  // an empty image: nothing to copy (and no memcpy into null)
+  const pixel::ImageLayout layout = pixel::image_layout(store, *desc, w, h, dims);
   const std::size_t row = std::size_t(w) * layout.pixel_bytes;
   const auto* base = static_cast<const std::uint8_t*>(pixels);
   for (GLsizei z = 0; z < d; ++z)

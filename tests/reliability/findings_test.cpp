@@ -66,3 +66,21 @@ TEST_CASE("reliability: findings 2 and 3, allocations that fail", "[reliability]
   CHECK(glGetError() == GL_OUT_OF_MEMORY);
   glDeleteBuffers(1, &b);
 }
+
+// Finding 4 (CI's bounded fuzz run): a zero-size glTexImage compiled into a display list
+// copied its pixels with memcpy into the empty copy's null data (undefined behaviour,
+// UBSan's nonnull-attribute check), for every row of a 0 x N image.
+TEST_CASE("reliability: finding 4, a zero-size texture image compiled into a list", "[reliability][findings]") {
+  Current c;
+  const unsigned char texel[4] = {1, 2, 3, 4};
+  glNewList(1, GL_COMPILE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 4, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glEndList();
+  CHECK(glGetError() == GL_NO_ERROR);
+  glCallList(1);
+  glGetError();  // the sub-image's error (no level 0 of that size) is not the point
+  GLint width = -1;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
+  CHECK(width == 0);
+}
