@@ -130,7 +130,9 @@ cmd_reliability() {
   # New inputs go to a scratch directory; the corpus in the tree is only read.
   local work
   work="$(mktemp -d)"
-  local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1)
+  # A fixed seed (MINIGL_FUZZ_SEED, default 1) makes CI's run the same sequence of inputs on
+  # every machine, cut only by the time limit; a longer run picks its own (seed 0: random).
+  local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1 -seed="${MINIGL_FUZZ_SEED:-1}")
   ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
     "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) \
     -artifact_prefix="$work/" "$work" "$ROOT/tests/fuzz/corpus"
