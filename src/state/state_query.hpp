@@ -41,6 +41,7 @@ struct StateValue {
       if (kind == Kind::Normalized) {
         // (2^32 - 1) c - 1) / 2, as § 6.1.2 gives for normalized values.
         const double r = (4294967295.0 * x - 1.0) / 2.0;
+        if (!(r == r)) return 0;  // a NaN colour (a NaN material, say) converts to 0, not UB
         return static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
       }
       if (kind == Kind::Float) {
@@ -48,7 +49,8 @@ struct StateValue {
         if (!(r == r)) return 0;
         return static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
       }
-      return static_cast<GLint>(static_cast<long long>(x));
+      if (!(x == x)) return 0;
+      return static_cast<GLint>(static_cast<long long>(std::clamp(x, -9.2e18, 9.2e18)));
     } else {
       return static_cast<T>(x);
     }

@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 #include <minigl/minigl.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -83,4 +84,20 @@ TEST_CASE("reliability: finding 4, a zero-size texture image compiled into a lis
   GLint width = -1;
   glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &width);
   CHECK(width == 0);
+}
+
+// Finding 5 (CI's bounded minigl_fuzz run, seed 1): glGetMaterialiv of a NaN colour
+// converted NaN to GLint (undefined behaviour, UBSan's float-cast-overflow check); GL
+// 1.5 § 6.1.2 leaves the value open, miniGL answers 0.
+TEST_CASE("reliability: finding 5, integer queries of NaN colours", "[reliability][findings]") {
+  Current c;
+  const GLfloat nan4[4] = {NAN, NAN, NAN, NAN};
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, nan4);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, nan4);
+  GLint v[4] = {-1, -1, -1, -1};
+  glGetMaterialiv(GL_FRONT, GL_DIFFUSE, v);
+  glGetLightiv(GL_LIGHT0, GL_AMBIENT, v);
+  glClearColor(NAN, NAN, NAN, NAN);
+  glGetIntegerv(GL_COLOR_CLEAR_VALUE, v);
+  CHECK(glGetError() == GL_NO_ERROR);
 }
