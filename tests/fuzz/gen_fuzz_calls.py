@@ -49,6 +49,14 @@ MESA_ABORTS = {
     "glClientActiveTexture": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
     "glClientActiveTextureARB": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
 }
+# Mesa 22.3.6 reads and writes outside its arrays for glMultiTexCoord with a unit past
+# GL_MAX_TEXTURE_UNITS (AddressSanitizer: heap-buffer-overflow in libOSMesa, found by CI's
+# bounded differential run); GL 1.5 § 2.7 leaves that call undefined.
+for _n in (1, 2, 3, 4):
+    for _t in "sifd":
+        for _v in ("", "v"):
+            for _suffix in ("", "ARB"):
+                MESA_ABORTS[f"glMultiTexCoord{_n}{_t}{_v}{_suffix}"] = "a0 >= GL_TEXTURE0 + 8"
 NAME_PARAMS = {"list", "texture", "buffer", "id", "name"}
 
 
