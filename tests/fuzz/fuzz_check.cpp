@@ -26,6 +26,11 @@ bool excused(const char* alias_name, const std::string& call, unsigned error) {
   // GL 1.5 § 2.7: a texture unit at or past GL_MAX_TEXTURE_UNITS (8) is INVALID_ENUM;
   // Mesa accepts units up to its combined image units.
   if (error == 0x0500 && (is("glActiveTexture") || is("glClientActiveTexture"))) return true;
+  // GL 1.5 § 3.8.1: TexImage3D takes TEXTURE_3D or PROXY_TEXTURE_3D only, anything else
+  // INVALID_ENUM (Mesa 22.3.6 lets glTexImage3D(GL_PROXY_TEXTURE_1D, ...) through).
+  if (error == 0x0500 && is("glTexImage3D") && call.find("(0x8070,") == std::string::npos &&
+      call.find("(0x806F,") == std::string::npos)
+    return true;
   auto first_arg = [&](const char* a) { return call.find(std::string("(") + a + ",") != std::string::npos; };
   // Table 6.32: stack depths are the implementation's; miniGL has GL 1.5's minimums for
   // projection and texture (2, tests/api/spec_test.cpp), Mesa 32 and 10.
