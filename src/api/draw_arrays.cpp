@@ -243,7 +243,8 @@ MGLAPI void APIENTRY mglDrawArrays(GLenum mode, GLint first, GLsizei count) {
 MGLAPI void APIENTRY mglDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
   if (Context* ctx = current_context(); ctx && ctx->lists.recording()) {
     // The indices are read now too (from client memory or the element array buffer).
-    if (count >= 0 && api::valid_primitive_mode(mode) && valid_index_type(type)) {
+    if (count >= 0 && api::valid_primitive_mode(mode) && valid_index_type(type) &&
+        !lists::inside_begin_end_while_compiling(*ctx)) {
       if (count > 0 && gather_indices(*ctx, count, type, indices)) {
         const std::vector<GLuint> idx = ctx->element_indices;
         lists::record_array_draw(mode, idx.size(), [&idx](std::size_t k) { return std::int64_t{idx[k]}; });

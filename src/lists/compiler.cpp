@@ -341,9 +341,13 @@ bool record_end() {
   return true;
 }
 
+bool inside_begin_end_while_compiling(const Context& ctx) {
+  return ctx.lists.recording() && (ctx.lists.compiler->in_primitive || ctx.inside_begin_end());
+}
+
 bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index) {
   Context* ctx = current_context();
-  if (!ctx || !ctx->lists.recording()) return false;
+  if (!ctx || !ctx->lists.recording() || inside_begin_end_while_compiling(*ctx)) return false;
   mglBegin(mode);
   for (std::size_t k = 0; k < count; ++k) {
     const std::int64_t i = index(k);

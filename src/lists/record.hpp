@@ -71,8 +71,15 @@ bool record_end();
 // An array draw while a list is being compiled: § 5.4 dereferences the arrays now, so
 // it is compiled as glBegin(mode), glArrayElement(index(k)) for k < count, glEnd: the
 // vertices it reads become a ready-made batch. True when recorded. The caller records
-// calls with invalid arguments itself (MGL_COMPILE), so that they fail when executed.
+// calls with invalid arguments itself (MGL_COMPILE), so that they fail when executed;
+// so too between glBegin and glEnd, where nothing is read (false).
 bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index);
+
+// True while a list is compiled between a glBegin and its glEnd, compiled or executed
+// (under GL_COMPILE_AND_EXECUTE a called list may leave one open). An array draw there
+// is an error where it runs (§ 2.8), so it compiles as a call and reads nothing: its
+// pointer may be anything (an element-array-buffer offset whose glBindBuffer failed).
+bool inside_begin_end_while_compiling(const Context& ctx);
 
 // glArrayElement outside a compiled glBegin/glEnd: the arrays are read now too, and it
 // compiles as the glColor, glNormal, … and glVertex calls it makes (the vertex is ignored

@@ -101,3 +101,26 @@ TEST_CASE("reliability: finding 5, integer queries of NaN colours", "[reliabilit
   glGetIntegerv(GL_COLOR_CLEAR_VALUE, v);
   CHECK(glGetError() == GL_NO_ERROR);
 }
+
+// Finding 6 (CI's bounded minigl_fuzz run, seed 1): glDrawElements compiled between a
+// compiled glBegin and glEnd read its indices, here from an element-array-buffer offset
+// with no buffer bound: client address 0x1d8. The draw is an error where it runs
+// (§ 2.8), so while compiling there it reads nothing.
+TEST_CASE("reliability: finding 6, array draws compiled between glBegin and glEnd", "[reliability][findings]") {
+  Current c;
+  const GLfloat vertices[] = {0, 0, 1, 0, 0, 1};
+  glVertexPointer(2, GL_FLOAT, 0, vertices);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  const void* offset = reinterpret_cast<const void*>(0x1d8);  // no buffer bound: a bad client pointer
+  // Mesa 22.3.6 answers the same (with a valid pointer).
+  glNewList(1, GL_COMPILE);
+  glBegin(GL_TRIANGLES);
+  glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, offset);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnd();
+  glEndList();
+  CHECK(glGetError() == GL_NO_ERROR);
+  glCallList(1);
+  CHECK(glGetError() == GL_INVALID_OPERATION);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
