@@ -114,6 +114,7 @@ struct State {
   int key_repeat = GLUT_KEY_REPEAT_ON;
   bool ignore_key_repeat = false;
   int action_on_close = GLUT_ACTION_EXIT;
+  bool stroke_join_dots = false; // GLUT_STROKE_FONT_DRAW_JOIN_DOTS
   bool leave_loop = false, in_loop = false;
   bool windowed = false; // chosen at glutInit
 };

@@ -670,6 +670,7 @@ int glutGet(GLenum query) {
     return m ? static_cast<int>(m->entries.size()) : 0;
   }
   case GLUT_ACTION_ON_WINDOW_CLOSE: return s.action_on_close;
+  case GLUT_STROKE_FONT_DRAW_JOIN_DOTS: return s.stroke_join_dots;
   case GLUT_VERSION: return 30400;
   case GLUT_RENDERING_CONTEXT: return GLUT_CREATE_NEW_CONTEXT;
   case GLUT_DIRECT_RENDERING: return GLUT_FORCE_DIRECT_CONTEXT;
@@ -818,6 +819,7 @@ void glutSetOption(GLenum option, int value) {
   case GLUT_INIT_WINDOW_WIDTH: state().init_width = value; break;
   case GLUT_INIT_WINDOW_HEIGHT: state().init_height = value; break;
   case GLUT_INIT_DISPLAY_MODE: state().init_mode = static_cast<unsigned>(value); break;
+  case GLUT_STROKE_FONT_DRAW_JOIN_DOTS: state().stroke_join_dots = value != 0; break;
   default: break; // freeglut ignores options that have no meaning here
   }
 }

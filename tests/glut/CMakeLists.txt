@@ -53,7 +53,11 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
   # name, source, miniglut executable (built above or by demos/), window size, argument
   set(real_client_programs
     "shapes_solid|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|solid"
-    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire"
+    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire")
+  # The demos, where they are built (not in the fuzz and TSan builds).
+  if(MINIGL_BUILD_DEMOS)
+    list(APPEND real_client_programs
+    "stroke_text|${PROJECT_SOURCE_DIR}/demos/stroke_text.c|demo_stroke_text|480x300|"
     "lit_scene|${PROJECT_SOURCE_DIR}/demos/lit_scene.c|demo_lit_scene|480x320|"
     "robot_arm|${PROJECT_SOURCE_DIR}/demos/robot_arm.c|demo_robot_arm|400x400|"
     "display_lists|${PROJECT_SOURCE_DIR}/demos/display_lists.c|demo_display_lists|480x240|"
@@ -62,6 +66,7 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
     # Until glBitmap renders on miniGL (issue #15), the text runs on the Mesa build of the
     # GLUT layer: its glyphs and glBitmap calls against freeglut's, on the same llvmpipe.
     "bitmap_text|${PROJECT_SOURCE_DIR}/demos/bitmap_text.c|demo_bitmap_text_mesa|520x280|")
+  endif()
   foreach(entry ${real_client_programs})
     string(REPLACE "|" ";" fields "${entry}")
     list(GET fields 0 name)
@@ -107,7 +112,7 @@ endif()
 # The bitmap fonts' glyphs against freeglut's tables (Debian's libglut exports them).
 if(MGLUT_FREEGLUT)
   add_executable(check_fonts programs/check_fonts.cpp)
-  target_include_directories(check_fonts PRIVATE ${PROJECT_BINARY_DIR}/src/glut)
+  target_include_directories(check_fonts PRIVATE ${PROJECT_BINARY_DIR}/src/glut ${PROJECT_SOURCE_DIR}/src/glut)
   target_link_libraries(check_fonts PRIVATE miniglut ${CMAKE_DL_LIBS})
   target_compile_definitions(check_fonts PRIVATE FREEGLUT_LIBRARY="${MGLUT_FREEGLUT}")
   add_dependencies(check_fonts miniglut)

@@ -74,6 +74,10 @@ extern "C" {
 #define glutMainLoopEvent mglutMainLoopEvent
 #define glutBitmapString mglutBitmapString
 #define glutBitmapHeight mglutBitmapHeight
+#define glutStrokeString mglutStrokeString
+#define glutStrokeHeight mglutStrokeHeight
+#define glutStrokeWidthf mglutStrokeWidthf
+#define glutStrokeLengthf mglutStrokeLengthf
 #define glutLeaveMainLoop mglutLeaveMainLoop
 #define glutExit mglutExit
 #define glutFullScreenToggle mglutFullScreenToggle
@@ -97,6 +101,10 @@ extern "C" {
 FGAPI void FGAPIENTRY glutMainLoopEvent(void);
 FGAPI void FGAPIENTRY glutBitmapString(void *font, const unsigned char *string);
 FGAPI int FGAPIENTRY glutBitmapHeight(void *font);
+FGAPI void FGAPIENTRY glutStrokeString(void *font, const unsigned char *string);
+FGAPI GLfloat FGAPIENTRY glutStrokeHeight(void *font);
+FGAPI GLfloat FGAPIENTRY glutStrokeWidthf(void *font, int character);
+FGAPI GLfloat FGAPIENTRY glutStrokeLengthf(void *font, const unsigned char *string);
 FGAPI void FGAPIENTRY glutLeaveMainLoop(void);
 FGAPI void FGAPIENTRY glutExit(void);
 FGAPI void FGAPIENTRY glutFullScreenToggle(void);

@@ -279,6 +279,9 @@ extern "C" {
 #define glutBitmapCharacter mglutBitmapCharacter
 #define glutBitmapWidth mglutBitmapWidth
 #define glutBitmapLength mglutBitmapLength
+#define glutStrokeCharacter mglutStrokeCharacter
+#define glutStrokeWidth mglutStrokeWidth
+#define glutStrokeLength mglutStrokeLength
 #define glutWireCube mglutWireCube
 #define glutSolidCube mglutSolidCube
 #define glutWireSphere mglutWireSphere
@@ -399,8 +402,8 @@ FGAPI int FGAPIENTRY glutDeviceGet(GLenum query);
 FGAPI int FGAPIENTRY glutGetModifiers(void);
 FGAPI int FGAPIENTRY glutLayerGet(GLenum query);
 
-/* Bitmap fonts, with freeglut's glyphs (made from the X fonts GLUT's came from). Stroke
- * fonts are not offered yet. */
+/* Bitmap fonts, with freeglut's glyphs (made from the X fonts GLUT's came from), and
+ * stroke fonts, with freeglut's strokes. */
 MGLUT_API extern void *mglutBitmap8By13;
 MGLUT_API extern void *mglutBitmap9By15;
 MGLUT_API extern void *mglutBitmapTimesRoman10;
@@ -418,6 +421,13 @@ MGLUT_API extern void *mglutBitmapHelvetica18;
 FGAPI void FGAPIENTRY glutBitmapCharacter(void *font, int character);
 FGAPI int FGAPIENTRY glutBitmapWidth(void *font, int character);
 FGAPI int FGAPIENTRY glutBitmapLength(void *font, const unsigned char *string);
+MGLUT_API extern void *mglutStrokeRoman;
+MGLUT_API extern void *mglutStrokeMonoRoman;
+#define GLUT_STROKE_ROMAN ((void *)&mglutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *)&mglutStrokeMonoRoman)
+FGAPI void FGAPIENTRY glutStrokeCharacter(void *font, int character);
+FGAPI int FGAPIENTRY glutStrokeWidth(void *font, int character);
+FGAPI int FGAPIENTRY glutStrokeLength(void *font, const unsigned char *string);
 
 /* Shapes, with freeglut 3.4's vertex order and normals */
 FGAPI void FGAPIENTRY glutWireCube(double size);

@@ -1,7 +1,8 @@
-// GLUT's bitmap fonts against freeglut's own tables: Debian's libglut exports them
-// (fgFontFixed8x13, ...), so this compares each of the 7 x 256 glyphs made at build time
-// from the X fonts with freeglut's, byte for byte, and glutBitmapWidth / Height / Length
-// with the tables. The glyphs in which the X fonts Debian ships differ from those freeglut
+// GLUT's fonts against freeglut's own tables: Debian's libglut exports them
+// (fgFontFixed8x13, ..., fgStrokeRoman), so this compares each of the 7 x 256 glyphs made
+// at build time from the X fonts with freeglut's, byte for byte, and glutBitmapWidth /
+// Height / Length with the tables; and both stroke fonts, stroke by stroke and vertex by
+// vertex, with glutStrokeWidth(f) / Length(f) / Height. The glyphs in which the X fonts Debian ships differ from those freeglut
 // captured (mostly 8x13's and 9x15's redrawn letters) are listed: any other difference,
 // or one of these going away, fails.
 #include <GL/freeglut.h>
@@ -19,6 +20,7 @@ struct BitmapFont {
   const unsigned char *const *chars;
 };
 #include "bitmap_fonts.inc"
+#include "stroke_fonts.inc"
 
 struct FreeglutFont { // fg_internal.h's SFG_Font
   const char *name;
@@ -26,6 +28,86 @@ struct FreeglutFont { // fg_internal.h's SFG_Font
   const unsigned char **characters;
   float xorig, yorig;
 };
+
+// fg_internal.h's SFG_StrokeVertex, SFG_StrokeStrip, SFG_StrokeChar, SFG_StrokeFont.
+struct FreeglutVertex {
+  float x, y;
+};
+struct FreeglutStrip {
+  int number;
+  const FreeglutVertex *vertices;
+};
+struct FreeglutStrokeChar {
+  float right;
+  int number;
+  const FreeglutStrip *strips;
+};
+struct FreeglutStrokeFont {
+  const char *name;
+  int quantity;
+  float height;
+  const FreeglutStrokeChar **characters;
+};
+
+// Counts the differences between miniglut's stroke font `handle` and freeglut's `ref`:
+// what the API reports, then the tables glutStrokeCharacter draws, stroke by stroke.
+int compare_stroke_font(const char *symbol, void *handle, const FreeglutStrokeFont &ref, int &vertices) {
+  int failures = 0;
+  if (glutStrokeHeight(handle) != ref.height) {
+    std::printf("%s: glutStrokeHeight = %g, freeglut %g\n", symbol, glutStrokeHeight(handle), ref.height);
+    ++failures;
+  }
+  std::string all;
+  float longest = 0.0f;
+  for (int ch = 0; ch < 256; ++ch) {
+    const FreeglutStrokeChar *c = ch < ref.quantity ? ref.characters[ch] : nullptr;
+    const float right = c ? c->right : 0.0f;
+    if (glutStrokeWidthf(handle, ch) != right || glutStrokeWidth(handle, ch) != static_cast<int>(right + 0.5f)) {
+      std::printf("%s: glutStrokeWidthf(%d) = %g, freeglut %g\n", symbol, ch, glutStrokeWidthf(handle, ch), right);
+      ++failures;
+    }
+    if (ch >= 32 && ch < 127) {
+      all += static_cast<char>(ch);
+      longest += right;
+    }
+  }
+  const unsigned char *text = reinterpret_cast<const unsigned char *>(all.c_str());
+  if (glutStrokeLengthf(handle, text) != longest) {
+    std::printf("%s: glutStrokeLengthf = %g, freeglut's table %g\n", symbol, glutStrokeLengthf(handle, text), longest);
+    ++failures;
+  }
+  const StrokeFont &ours = handle == GLUT_STROKE_ROMAN ? stroke_roman : stroke_mono_roman;
+  if (ours.quantity != ref.quantity) {
+    std::printf("%s: %d characters, freeglut %d\n", symbol, ours.quantity, ref.quantity);
+    return failures + 1;
+  }
+  for (int ch = 0; ch < ref.quantity; ++ch) {
+    const FreeglutStrokeChar *c = ref.characters[ch];
+    const StrokeChar &o = ours.chars[ch];
+    if (!c) {
+      if (o.strips != -1) {
+        std::printf("%s: character %d exists here, not in freeglut\n", symbol, ch);
+        ++failures;
+      }
+      continue;
+    }
+    bool same = o.strips == c->number && o.right == c->right;
+    for (int k = 0; same && k < c->number; ++k) {
+      const StrokeStrip &strip = ours.strips[o.first + k];
+      same = strip.count == c->strips[k].number;
+      for (int j = 0; same && j < strip.count; ++j) {
+        const StrokeVertex &v = ours.vertices[strip.first + j];
+        same = v.x == c->strips[k].vertices[j].x && v.y == c->strips[k].vertices[j].y;
+        ++vertices;
+      }
+    }
+    if (!same) {
+      std::printf("%s: character %d differs from freeglut's\n", symbol, ch);
+      ++failures;
+    }
+  }
+  return failures;
+}
 } // namespace
 
 int main(int argc, char **argv) {
@@ -101,7 +183,17 @@ int main(int argc, char **argv) {
     total_same += 256 - static_cast<int>(differing.size());
     std::printf("%s: %zu of 256 glyphs differ from freeglut's (listed)\n", c.symbol, differing.size());
   }
-  std::printf("check_fonts: %d of %d glyphs identical to freeglut's; %s\n", total_same, 7 * 256,
-              failures ? "FAILED" : "passed");
+  int stroke_vertices = 0;
+  for (auto [symbol, handle] : {std::pair<const char *, void *>{"fgStrokeRoman", GLUT_STROKE_ROMAN},
+                                {"fgStrokeMonoRoman", GLUT_STROKE_MONO_ROMAN}}) {
+    auto *ref = static_cast<const FreeglutStrokeFont *>(dlsym(lib, symbol));
+    if (!ref) {
+      std::printf("%s: not exported by libglut\n", symbol);
+      return 1;
+    }
+    failures += compare_stroke_font(symbol, handle, *ref, stroke_vertices);
+  }
+  std::printf("check_fonts: %d of %d glyphs identical to freeglut's, stroke fonts compared (%d vertices); %s\n",
+              total_same, 7 * 256, stroke_vertices, failures ? "FAILED" : "passed");
   return failures ? 1 : 0;
 }
