@@ -150,17 +150,19 @@ cmd_reliability() {
   log "Reliability checks passed in $((SECONDS - start)) s (thread tests under TSan: $((SECONDS - tsan_start)) s)"
 }
 
-# Both runs happen even when the first fails, so one run reports every failure. Each
-# is its own process: inside `cmd || ...` bash would ignore set -e in cmd.
-# The bounded fuzz run (`setup.sh reliability`) is not part of it yet: it finds an open
-# crash in glDrawElements from an element-array buffer (docs/reliability.md, "Open").
+# The three runs happen even when one fails, so one run reports every failure. Each is
+# its own process: inside `cmd || ...` bash would ignore set -e in cmd. The bounded fuzz
+# run gets half its default budget here (CI's 25 minutes; `setup.sh reliability` alone
+# runs the whole 120 s).
 cmd_test() {
-  local start=$SECONDS release=0 sanitize=0
+  local start=$SECONDS release=0 sanitize=0 reliability=0
   bash "$ROOT/tools/setup.sh" test-release || release=$?
   bash "$ROOT/tools/setup.sh" test-sanitize || sanitize=$?
+  MINIGL_FUZZ_SECONDS="${MINIGL_FUZZ_SECONDS:-60}" bash "$ROOT/tools/setup.sh" reliability || reliability=$?
   log "Release suite: $( ((release)) && echo FAILED || echo passed);" \
-      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
-  ((release == 0 && sanitize == 0))
+      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed);" \
+      "fuzzers and TSan: $( ((reliability)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
+  ((release == 0 && sanitize == 0 && reliability == 0))
 }
 
 cmd_gallery() {
