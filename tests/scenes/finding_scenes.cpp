@@ -83,3 +83,38 @@ MGL_SCENE(finding_multidraw_quads_list, "glMultiDrawArrays(GL_QUADS) with incomp
   glDeleteLists(list, 1);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
+
+// Two-sided lighting with colour material tracking the back face only: a back-facing
+// triangle lit head-on, front diffuse green, back diffuse blue, the tracked colour red.
+// § 2.14.3 makes the back diffuse red, so the face is red. Mesa 22.3.6's fixed-function
+// vertex program (ffvertex_prog.c, back-face lighting) multiplies the light by the
+// tracked back material with write mask 1 (x only) when the colour comes per vertex, so
+// only red is the product and the other channels keep what the temporary held before.
+MGL_SCENE(finding_color_material_back_only, "two-sided lighting, glColorMaterial(GL_BACK, GL_DIFFUSE)") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const GLfloat green[] = {0.0f, 1.0f, 0.0f, 1.0f}, blue[] = {0.0f, 0.0f, 1.0f, 1.0f};
+  const GLfloat black[] = {0.0f, 0.0f, 0.0f, 1.0f}, position[] = {0.0f, 0.0f, 1.0f, 0.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, green);
+  glMaterialfv(GL_BACK, GL_DIFFUSE, blue);
+  glColorMaterial(GL_BACK, GL_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  glNormal3f(0.0f, 0.0f, -1.0f);  // back faces light with the reversed normal, toward the light
+  glBegin(GL_TRIANGLES);          // clockwise: back-facing
+  const GLfloat corners[3][2] = {{-0.8f, -0.8f}, {-0.8f, 0.8f}, {0.8f, 0.8f}};
+  for (const auto& c : corners) {
+    glColor3f(1.0f, 0.0f, 0.0f);  // a colour per vertex: Mesa's program then reads it as an input
+    glVertex2fv(c);
+  }
+  glEnd();
+  GLfloat now[4] = {};
+  glGetMaterialfv(GL_BACK, GL_DIFFUSE, now);
+  for (GLfloat v : now) record(p, v);
+  glDisable(GL_COLOR_MATERIAL);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  glDisable(GL_LIGHTING);
+}

@@ -205,6 +205,11 @@ inline Batch make_batch(unsigned seed, int index) {
   b.color_material = r.chance(30);
   b.color_material_face = r.below(3);
   b.color_material_mode = r.below(5);
+  // Kept out: colour material on the back face alone under two-sided lighting. Mesa's
+  // vertex program writes only the red channel of the tracked back products
+  // (expected-differences.txt, color-material-back-only: seed 278, 96.95 % exact). Both
+  // faces are tracked instead (no random number is drawn for it).
+  if (b.two_side && b.color_material_face == 1) b.color_material_face = 2;
   random_color(r, b.material_diffuse), random_color(r, b.material_specular), random_color(r, b.material_ambient);
   random_color(r, b.material_emission);
   for (int i = 0; i < 3; ++i) b.material_emission[i] *= 0.3f;
