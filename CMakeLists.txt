@@ -62,6 +62,7 @@ if(MINIGL_BUILD_TESTS)
   # The side-by-side gallery report: the main job of the README. It renders the scenes
   # of tests/scenes through the comparison harness, so it is built with the tests.
   add_subdirectory(tools/gallery)
+  add_subdirectory(tools/compare)
 endif()
 if(MINIGL_BUILD_BENCH)
   add_subdirectory(bench)
