@@ -24,7 +24,7 @@ JOBS="${MINIGL_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 RELEASE_DIR="$ROOT/build-release"
 ASAN_DIR="$ROOT/build-asan"
 
-# Debian 12 package names. chromium is not here: only `gallery-screenshot` needs it.
+# Debian 12 package names. chromium: the gallery test opens the report in headless Chromium.
 # libglu1-mesa-dev: GLU for GLUT programs on Mesa (miniglut_mesa); libglut-dev, libgl-dev,
 # xvfb: the real-client check (freeglut programs on Mesa's GLX under Xvfb); libglfw3-dev,
 # libx11-dev: miniglut's windowed backend; xfonts-base, xfonts-75dpi: GLUT's bitmap fonts.
@@ -32,6 +32,7 @@ PACKAGES=(build-essential g++ cmake ninja-build pkg-config python3 khronos-api
           libglm-dev libpng-dev catch2 libosmesa6-dev
           libglu1-mesa-dev libglut-dev libgl-dev xvfb libglfw3-dev libx11-dev
           xfonts-base xfonts-75dpi
+          chromium
           clang-14 libclang-rt-14-dev)  # the fuzzers (tests/fuzz) need clang's libFuzzer
 
 log() { printf '\n== %s\n' "$*"; }

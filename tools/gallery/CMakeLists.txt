@@ -16,4 +16,16 @@ target_link_libraries(minigl-gallery PRIVATE mgl_harness mgl_core_scenes)
 add_test(NAME gallery.report
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:minigl-gallery> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake)
-set_tests_properties(gallery.report PROPERTIES LABELS gallery)
+set_tests_properties(gallery.report PROPERTIES LABELS gallery FIXTURES_SETUP gallery_report)
+
+# The same report in headless Chromium (Debian's chromium, tools/setup.sh installs it):
+# no console errors, every image loaded, the first screen kept as report/screenshot.png.
+find_program(MINIGL_CHROMIUM chromium)
+if(MINIGL_CHROMIUM)
+  add_test(NAME gallery.browser
+           COMMAND ${CMAKE_COMMAND} -DCHROMIUM=${MINIGL_CHROMIUM} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_browser.cmake)
+  set_tests_properties(gallery.browser PROPERTIES LABELS gallery FIXTURES_REQUIRED gallery_report)
+else()
+  message(STATUS "gallery.browser: not run (no chromium; tools/setup.sh deps installs it)")
+endif()

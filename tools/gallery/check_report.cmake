@@ -1,6 +1,7 @@
 # The gallery's CTest check (cmake -DEXE=minigl-gallery -DOUT=dir -P check_report.cmake):
-# runs the gallery into a fresh OUT, then requires index.html, at least one scene
-# section, and that every image the page refers to exists and is a PNG file.
+# runs the gallery into a fresh OUT, then requires index.html, at least one scene row,
+# each scene's full-size page, and that every image the pages refer to exists and is a
+# PNG file.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${EXE} ${OUT} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -10,16 +11,22 @@ if(NOT EXISTS ${OUT}/index.html)
   message(FATAL_ERROR "no ${OUT}/index.html")
 endif()
 file(READ ${OUT}/index.html page)
-string(REGEX MATCHALL "<section id=\"[^\"]+\"" sections "${page}")
+string(REGEX MATCHALL "<tr class=\"scene-row\" id=\"[^\"]+\"" sections "${page}")
 list(LENGTH sections scene_count)
 string(REGEX MATCHALL "<img src=\"[^\"]+\"" images "${page}")
 list(LENGTH images image_count)
+foreach(row ${sections})
+  string(REGEX REPLACE ".* id=\"([^\"]+)\"" "\\1" name "${row}")
+  if(NOT EXISTS ${OUT}/scenes/${name}.html)
+    message(FATAL_ERROR "no full-size page scenes/${name}.html")
+  endif()
+endforeach()
 if(scene_count EQUAL 0)
   message(FATAL_ERROR "the report shows no scene")
 endif()
 math(EXPR least "${scene_count} * 3")
 if(image_count LESS least)
-  message(FATAL_ERROR "${scene_count} scenes but only ${image_count} images (3 or 4 expected per scene)")
+  message(FATAL_ERROR "${scene_count} scenes but only ${image_count} images (3 expected per scene)")
 endif()
 foreach(img ${images})
   string(REGEX REPLACE "<img src=\"([^\"]+)\"" "\\1" path "${img}")

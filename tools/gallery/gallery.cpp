@@ -4,13 +4,14 @@
 //
 //   minigl-gallery [--size WxH] [--scene NAME]... [--list] [OUTDIR]
 //
-// OUTDIR (default ./gallery-report) receives index.html and scenes/<name>/{minigl,mesa,
-// diff,depth_diff}.png. The exit status is 0 when every scene rendered on both sides,
+// OUTDIR (default ./gallery-report) receives index.html, scenes/<name>.html (full size)
+// and scenes/<name>/{minigl,mesa,diff,depth_diff}.png. The exit status is 0 when every scene rendered on both sides,
 // whatever the agreement: the report shows that, the render tests assert it.
 #include "harness.hpp"
 #include "report.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -88,8 +89,14 @@ gallery::SceneResult run_scene(const harness::SceneInfo& mine, const harness::Sc
   }
   harness::Image ours, ref;
   const harness::RenderConfig config;
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
   const bool ok_ours = harness::render_scene(harness::Side::minigl, mine.fn, o.params, config, ours);
+  auto t1 = clock::now();
   const bool ok_ref = harness::render_scene(harness::Side::mesa, theirs->fn, o.params, config, ref);
+  auto t2 = clock::now();
+  r.ms_minigl = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  r.ms_mesa = std::chrono::duration<double, std::milli>(t2 - t1).count();
   if (info.renderer_minigl.empty()) info.renderer_minigl = ours.renderer;
   if (info.renderer_mesa.empty()) info.renderer_mesa = ref.renderer;
   r.gl_error_minigl = ours.gl_error;

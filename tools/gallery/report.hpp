@@ -1,6 +1,7 @@
-// The gallery's data model and its HTML page. gallery.cpp renders the scenes and fills
+// The gallery's data model and its HTML pages. gallery.cpp renders the scenes and fills
 // in one SceneResult per scene; write_report() turns them into index.html beside the
-// images, with a summary table on top and one section per scene.
+// images (the summary and one row of thumbnails and figures per scene, differing scenes
+// first, filters by verdict and feature area) and one full-size page per scene.
 #pragma once
 
 #include "harness.hpp"
@@ -20,6 +21,7 @@ struct SceneResult {
   harness::Agreement agreement;
   std::uint32_t background = 0;   // RGBA8 in memory order, used for coverage
   unsigned gl_error_minigl = 0, gl_error_mesa = 0;
+  double ms_minigl = 0, ms_mesa = 0;  // wall time of each side's render (context, scene, read-back)
   // Image paths relative to the report directory; depth_diff is empty without depth.
   std::string minigl_png, mesa_png, diff_png, depth_diff_png;
 };
@@ -36,5 +38,8 @@ bool write_report(const std::filesystem::path& dir, const ReportInfo& info, cons
 // for either of those with some depth off by more than 2 units "depth differs", and
 // "differs" (colour beyond +-1, coverage or the GL error) or "not rendered".
 std::string verdict(const SceneResult& r);
+
+// The feature area a scene belongs to, from its name's prefix ("lit_" -> "lighting").
+std::string feature_area(const std::string& scene_name);
 
 }  // namespace mgl::gallery
