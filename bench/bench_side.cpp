@@ -16,6 +16,8 @@
 
 // Not through an include directory: the Mesa copy must not see miniGL's headers.
 #include "../src/util/large_alloc.hpp"
+// mgl-mesh's view: <minigl/mesh.h>'s drawing, compiled here against this side's GL.
+#include "../tools/mesh/mesh_view.h"
 
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
 #error "MGL_BENCH_SIDE (minigl or mesa) and MGL_BENCH_SIDE_NAME must be defined by the build"
@@ -66,7 +68,7 @@ struct LitVertex {
 
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
-  sphere_lit_elements,
+  sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload
 };
 
@@ -95,6 +97,7 @@ class GLSide final : public Side {
 
   void destroy() override {
     if (!ctx_) return;
+    release_mesh();
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
@@ -115,6 +118,7 @@ class GLSide final : public Side {
 
   bool prepare(std::string_view workload) override {
     if (!ctx_) return false;
+    release_mesh();
     workload_ = Workload::none;
     vertices_.clear();
     if (list_) glDeleteLists(list_, 1);
@@ -295,6 +299,17 @@ class GLSide final : public Side {
                   : workload == "lights8"  ? Workload::lights8
                                            : Workload::sphere_lit_elements;
       prepare_lit(workload_ == Workload::lights8, workload_ == Workload::sphere_lit_elements);
+    } else if (workload == "mesh_1m") {
+      // A 1,000,000-triangle torus as mgl-mesh draws it: buffer objects, two lights.
+      workload_ = Workload::mesh_1m;
+      mesh_ = mglMeshTorus(1.0f, 0.35f, 500, 1000);
+      if (!mesh_) return false;
+      mesh_view_ = mglMeshViewDefault();
+      glPushAttrib(GL_ALL_ATTRIB_BITS);  // the view's lights and material stay its own
+      mesh_attrib_pushed_ = true;
+      mglMeshViewSetup(mesh_, &mesh_view_, width_, height_);
+      mglMeshUpload(mesh_, &mesh_state_.buffers);
+      mesh_state_.ready = 1;
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -353,6 +368,9 @@ class GLSide final : public Side {
         }
         break;
       }
+      case Workload::mesh_1m:
+        mglMeshViewDraw(mesh_, &mesh_view_, &mesh_state_);
+        break;
       case Workload::texture_upload:
         // As a textbook program loads its textures: RGBA bytes into RGBA8, RGB bytes
         // into RGB (stored RGBX), a sub image of luminance bytes; mipmap-sized levels.
@@ -524,6 +542,18 @@ class GLSide final : public Side {
   GLuint buffers_[2] = {0, 0};
   Array<LitVertex> lit_;
   GLuint list_ = 0;  // the display list of triangles_list
+  // mesh_1m: the mesh, its view and buffers, and the attributes pushed before its state.
+  mglMesh* mesh_ = nullptr;
+  mglMeshView mesh_view_{};
+  mglMeshViewState mesh_state_{};
+  bool mesh_attrib_pushed_ = false;
+  void release_mesh() {
+    mglMeshViewRelease(&mesh_state_);
+    mglMeshFree(mesh_);
+    mesh_ = nullptr;
+    if (mesh_attrib_pushed_) glPopAttrib();
+    mesh_attrib_pushed_ = false;
+  }
   std::vector<std::uint8_t> texels_;  // texture_upload's client data
   GLuint texture_ = 0;
 };

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <new>
 #include <numbers>
 
@@ -110,7 +112,17 @@ mglMesh* publish(Mesh&& m, const std::string& warning) {
 void compute_normals(Mesh& m) {
   std::vector<double> acc(m.positions.size(), 0.0);
   // Vertices at one position share a normal: smooth across the split of texcoords.
-  std::map<std::array<float, 3>, unsigned> first_at;
+  struct PositionHash {
+    std::size_t operator()(const std::array<float, 3>& p) const {
+      // +0.0f folds -0 onto 0, which compare equal and so must hash equal.
+      const float q[3] = {p[0] + 0.0f, p[1] + 0.0f, p[2] + 0.0f};
+      std::uint32_t b[3];
+      std::memcpy(b, q, sizeof b);
+      return (b[0] * 0x9E3779B97F4A7C15ull) ^ (b[1] * 0xBF58476D1CE4E5B9ull) ^ (b[2] * 0x94D049BB133111EBull);
+    }
+  };
+  std::unordered_map<std::array<float, 3>, unsigned, PositionHash> first_at;
+  first_at.reserve(m.positions.size() / 3);
   std::vector<unsigned> rep(m.positions.size() / 3);
   for (unsigned i = 0; i < rep.size(); ++i)
     rep[i] = first_at.try_emplace({m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]}, i).first->second;

@@ -7,6 +7,7 @@
 #include "mesh_internal.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -61,11 +62,14 @@ class Reader {
   }
 
   float number(std::string_view w, const char* what) const {
-    std::string s(w);
-    char* end = nullptr;
-    errno = 0;
-    const float v = std::strtof(s.c_str(), &end);
-    if (s.empty() || *end) fail(std::string(what) + ": \"" + s + "\" is not a number");
+    std::string_view digits = w;
+    if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+    float v = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+    // Out of range is read as the nearest float (inf or 0), as strtof does; junk is an error.
+    if (digits.empty() || end != digits.data() + digits.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
+      fail(std::string(what) + ": \"" + std::string(w.substr(0, 40)) + "\" is not a number");
+    if (ec == std::errc::result_out_of_range) v = std::strtof(std::string(digits).c_str(), nullptr);
     return v;
   }
 
@@ -83,11 +87,11 @@ class Reader {
 
   // An index of a face corner: 1-based, or negative counting back from the end.
   std::size_t index(std::string_view w, std::size_t count, const char* what) const {
-    std::string s(w);
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || *end || errno == ERANGE) fail(std::string("face: \"") + s + "\" is not a " + what + " index");
+    const std::string s(w.substr(0, 40));
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (w.empty() || end != w.data() + w.size() || ec != std::errc())
+      fail(std::string("face: \"") + s + "\" is not a " + what + " index");
     if (v == 0) fail(std::string("face: ") + what + " index 0 (OBJ counts from 1)");
     if (v > 0 && static_cast<unsigned long long>(v) <= count) return static_cast<std::size_t>(v - 1);
     if (v < 0 && static_cast<unsigned long long>(-(v + 1)) < count) return count - static_cast<std::size_t>(-v);

@@ -43,9 +43,9 @@ static inline void mglMeshViewDraw_(const mglMesh *m, const mglMeshView *v, mglM
   else mglMeshDrawArraysWith(m, materials);
 }
 
-/* Sets all the state the view needs and draws one frame into the current viewport of
- * width x height pixels. */
-static inline void mglMeshViewRender(const mglMesh *m, const mglMeshView *v, mglMeshViewState *s, int width, int height) {
+/* Sets all the state the view needs (viewport of width x height, camera, lights,
+ * material, clear colour): everything but the clear and the drawing. */
+static inline void mglMeshViewSetup(const mglMesh *m, const mglMeshView *v, int width, int height) {
   static const GLfloat key[4] = {-0.5f, 0.8f, 1.0f, 0.0f}, fill[4] = {1.0f, 0.2f, 0.4f, 0.0f};
   static const GLfloat white[4] = {1, 1, 1, 1}, dim[4] = {0.35f, 0.35f, 0.4f, 1}, none[4] = {0, 0, 0, 1};
   static const GLfloat grey[4] = {0.8f, 0.8f, 0.8f, 1}, spec[4] = {0.3f, 0.3f, 0.3f, 1}, ambient[4] = {0.15f, 0.15f, 0.15f, 1};
@@ -83,7 +83,6 @@ static inline void mglMeshViewRender(const mglMesh *m, const mglMeshView *v, mgl
 
   glViewport(0, 0, width, height);
   glClearColor(v->background[0], v->background[1], v->background[2], v->background[3]);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glFrustum(-n * t * aspect, n * t * aspect, -n * t, n * t, n, f);
@@ -115,6 +114,12 @@ static inline void mglMeshViewRender(const mglMesh *m, const mglMeshView *v, mgl
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+/* The model, after mglMeshViewSetup: the lit fill, then the wireframe over it. */
+static inline void mglMeshViewDraw(const mglMesh *m, const mglMeshView *v, mglMeshViewState *s) {
+  static const GLfloat grey[4] = {0.8f, 0.8f, 0.8f, 1};
   if (v->wireframe) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
@@ -127,7 +132,16 @@ static inline void mglMeshViewRender(const mglMesh *m, const mglMeshView *v, mgl
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     mglMeshViewDraw_(m, v, s, 0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glEnable(GL_LIGHTING);
+    glColor4fv(grey);
   }
+}
+
+/* One whole frame: setup, clear, draw. */
+static inline void mglMeshViewRender(const mglMesh *m, const mglMeshView *v, mglMeshViewState *s, int width, int height) {
+  mglMeshViewSetup(m, v, width, height);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  mglMeshViewDraw(m, v, s);
 }
 
 static inline void mglMeshViewRelease(mglMeshViewState *s) {
