@@ -114,10 +114,10 @@ cmd_test_sanitize() {
     run_ctest "$ASAN_DIR"
 }
 
-# The reliability checks (tests/fuzz, tests/reliability, docs/reliability.md): both
+# The reliability checks (tests/fuzz, tests/reliability, docs/reliability.md): the
 # libFuzzer targets, built with clang and ASan+UBSan, run from the corpus for a bounded
 # time (MINIGL_FUZZ_SECONDS in all, default 120: two thirds on miniGL alone, one third
-# against Mesa), and the thread tests built and run under ThreadSanitizer. Only the
+# against Mesa, a tenth more on the OBJ reader), and the thread tests built and run under ThreadSanitizer. Only the
 # targets these need are built; -O1 and line tables keep the extra builds small.
 cmd_reliability() {
   cmd_deps
@@ -126,7 +126,7 @@ cmd_reliability() {
   CC=clang-14 CXX=clang++-14 configure "$fuzz_dir" None -DCMAKE_C_FLAGS="-O1 -gline-tables-only" \
     -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DMINIGL_SANITIZE=ON -DMINIGL_FUZZ=ON \
     -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
-  cmake --build "$fuzz_dir" --parallel "$JOBS" --target minigl_fuzz minigl_fuzz_diff
+  cmake --build "$fuzz_dir" --parallel "$JOBS" --target minigl_fuzz minigl_fuzz_diff mesh_obj_fuzz
   log "Built in $((SECONDS - start)) s; fuzzing for $seconds s"
   # New inputs go to a scratch directory; the corpus in the tree is only read.
   local work
@@ -141,6 +141,11 @@ cmd_reliability() {
   ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
     "$fuzz_dir/tests/fuzz/minigl_fuzz_diff" "${opts[@]}" -max_total_time=$((seconds / 3)) \
     -artifact_prefix="$work/" "$work/diff" "$ROOT/tests/fuzz/corpus"
+  # The OBJ reader (src/mesh), from the test models, a tenth of the time more.
+  mkdir -p "$work/obj"
+  ASAN_OPTIONS="allocator_may_return_null=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    "$fuzz_dir/tests/fuzz/mesh_obj_fuzz" "${opts[@]}" -max_total_time=$((seconds / 10 + 1)) \
+    -artifact_prefix="$work/" "$work/obj" "$ROOT/tools/mesh/tests/models"
   rm -rf "$work"
   local tsan_start=$SECONDS
   log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"

@@ -4,6 +4,7 @@
 #   fuzz_replay          every build: the corpus (tests/fuzz/corpus) as a regression test
 #   minigl_fuzz          MINIGL_FUZZ=ON (clang): libFuzzer on miniGL alone, ASan+UBSan
 #   minigl_fuzz_diff     MINIGL_FUZZ=ON: libFuzzer on Mesa and miniGL, flags miniGL errors
+#   mesh_obj_fuzz        MINIGL_FUZZ=ON: libFuzzer on the OBJ reader (src/mesh)
 # tools/setup.sh fuzz runs both for a bounded time; docs/reliability.md has the figures.
 set(FUZZ_GEN ${CMAKE_CURRENT_SOURCE_DIR}/gen_fuzz_calls.py)
 set(FUZZ_CALLS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_calls.cpp)
@@ -33,4 +34,7 @@ if(MINIGL_FUZZ)
     target_link_libraries(${t} PRIVATE mgl_fuzz_stream)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   endforeach()
+  add_executable(mesh_obj_fuzz fuzz_obj.cpp)
+  target_link_libraries(mesh_obj_fuzz PRIVATE minigl_mesh)
+  target_link_options(mesh_obj_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
