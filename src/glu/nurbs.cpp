@@ -5,6 +5,7 @@
 // checks of curve and surface arguments, reported through GLU_NURBS_ERROR with
 // libGLU's numbered errors (GLU_NURBS_ERROR1 + n - 1, texts in gluErrorString).
 // A valid curve or surface draws nothing; this is not a finished NURBS renderer.
+// partial: gluNurbsCurve, gluNurbsSurface, gluPwlCurve: the geometry is checked but not evaluated or drawn
 #include <GL/gl.h>
 #include <GL/glu.h>
 

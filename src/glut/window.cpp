@@ -184,6 +184,7 @@ int create_window(const char *title, int parent, int x, int y, int width, int he
   w->display_mode = s.init_mode;
   if (w->width > kMaxWindowSize || w->height > kMaxWindowSize)
     fatal("cannot create a %dx%d window: at most %d pixels a side", w->width, w->height, kMaxWindowSize);
+  // partial: glutInitDisplayMode, glutInitDisplayString: colour index (GLUT_INDEX) windows are refused
   if (w->display_mode & GLUT_INDEX)
     fatal("colour index windows (GLUT_INDEX) are not supported: miniGL renders RGBA only");
   std::string error;
