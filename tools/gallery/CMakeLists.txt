@@ -10,6 +10,8 @@ endif()
 
 add_executable(minigl-gallery gallery.cpp report.cpp)
 target_link_libraries(minigl-gallery PRIVATE mgl_harness mgl_core_scenes)
+target_compile_definitions(minigl-gallery PRIVATE
+  MGL_EXPECTED_DIFFERENCES="${PROJECT_SOURCE_DIR}/tests/render/expected-differences.txt")
 
 # Renders the whole gallery into the build tree and checks that the page and every
 # image it shows exist. Agreement itself is asserted by the render tests.

@@ -11,6 +11,7 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,7 @@ namespace {
 
 struct Options {
   fs::path out = "gallery-report";
+  fs::path differences = MGL_EXPECTED_DIFFERENCES;
   harness::SceneParams params;
   std::vector<std::string> only;
   bool list = false;
@@ -34,9 +36,10 @@ struct Options {
 
 int usage(const char* argv0, int status) {
   std::fprintf(status ? stderr : stdout,
-               "usage: %s [--size WxH] [--scene NAME]... [--list] [OUTDIR]\n"
+               "usage: %s [--size WxH] [--scene NAME]... [--differences FILE] [--list] [OUTDIR]\n"
                "Renders the gallery's scenes through miniGL and Mesa and writes OUTDIR/index.html\n"
-               "(default OUTDIR: gallery-report; default size 256x256).\n",
+               "(default OUTDIR: gallery-report; default size 256x256). Scenes named in the entries\n"
+               "of FILE (default: the tree's tests/render/expected-differences.txt) show them.\n",
                argv0);
   return status;
 }
@@ -54,6 +57,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.params.height = h;
     } else if (arg == "--scene" && i + 1 < argc) {
       o.only.emplace_back(argv[++i]);
+    } else if (arg == "--differences" && i + 1 < argc) {
+      o.differences = argv[++i];
     } else if (arg == "--list") {
       o.list = true;
     } else if (!arg.empty() && arg[0] != '-' && !have_out) {
@@ -151,6 +156,17 @@ int main(int argc, char** argv) {
   std::map<std::string, const harness::SceneInfo*> mesa_by_name;
   for (const auto& s : theirs) mesa_by_name[s.name] = &s;
 
+  const auto known = gallery::read_known_differences(o.differences);
+  auto names_scene = [](const std::string& text, const std::string& scene) {
+    for (std::size_t at = text.find(scene); at != std::string::npos; at = text.find(scene, at + 1)) {
+      auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+      const bool starts = at == 0 || !word(text[at - 1]);
+      const bool ends = at + scene.size() == text.size() || !word(text[at + scene.size()]);
+      if (starts && ends) return true;
+    }
+    return false;
+  };
+
   gallery::ReportInfo info;
   info.width = o.params.width;
   info.height = o.params.height;
@@ -160,6 +176,8 @@ int main(int argc, char** argv) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), s.name) == o.only.end()) continue;
     auto it = mesa_by_name.find(s.name);
     results.push_back(run_scene(s, it == mesa_by_name.end() ? nullptr : it->second, o, info));
+    for (const auto& [entry, text] : known)
+      if (names_scene(entry + " " + text, s.name)) results.back().known_differences.emplace_back(entry, text);
     mesa_by_name.erase(s.name);
     const gallery::SceneResult& r = results.back();
     all_rendered = all_rendered && r.rendered;

@@ -106,6 +106,7 @@ img.full { image-rendering: pixelated; }
 table.figures td { border: none; padding: 0 0.6em 0 0; font-size: 0.85em; white-space: nowrap; }
 table.figures td:first-child { color: #555; }
 .problem { color: #900; font-weight: bold; }
+.known { font-size: 0.8em; margin-top: 0.3em; }
 .hidden { display: none; }
 )";
 
@@ -178,6 +179,13 @@ bool write_scene_page(const std::filesystem::path& dir, const ReportInfo& info, 
     << verdict_key(v) << "\">" << verdict_html(v) << "</span></h1>\n<p>" << escape(r.description) << " <span class=\"area\">("
     << escape(feature_area(r.name)) << ")</span></p>\n<p id=\"broken\" class=\"problem\"></p>\n";
   if (!r.problem.empty()) h << "<p class=\"problem\">" << escape(r.problem) << "</p>\n";
+  if (!r.known_differences.empty()) {
+    h << "<div id=\"known\" class=\"note\">";
+    for (const auto& [entry, text] : r.known_differences)
+      h << "<p><b>Known difference " << escape(entry) << "</b> (tests/render/expected-differences.txt): " << escape(text)
+        << "</p>";
+    h << "</div>\n";
+  }
   figures(h, r);
   if (r.rendered && !r.agreement.size_mismatch)
     h << "<p class=\"note\">background " << colour(r.background) << " (Mesa's corners), used for coverage</p>\n";
@@ -207,6 +215,24 @@ std::string verdict(const SceneResult& r) {
   if (r.gl_error_minigl != r.gl_error_mesa || a.coverage_mismatches > 0 || a.within1 < 1.0) return "differs";
   if (a.has_depth && a.depth_within2 < 1.0) return "depth differs";
   return a.exact == 1.0 ? "exact" : "within +-1";
+}
+
+std::vector<std::pair<std::string, std::string>> read_known_differences(const std::filesystem::path& file) {
+  std::vector<std::pair<std::string, std::string>> entries;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] != ' ' && line[0] != '\t') {
+      entries.emplace_back(line, std::string());
+    } else if (!entries.empty()) {
+      const std::size_t start = line.find_first_not_of(" \t");
+      if (start == std::string::npos) continue;
+      std::string& text = entries.back().second;
+      if (!text.empty()) text.push_back(' ');
+      text.append(line, start, std::string::npos);
+    }
+  }
+  return entries;
 }
 
 std::string feature_area(const std::string& name) {
@@ -282,7 +308,11 @@ bool write_report(const std::filesystem::path& dir, const ReportInfo& info, cons
       << escape(feature_area(r.name)) << "\"><td class=\"scene\"><a class=\"name\" href=\"" << escape(scene_page(r))
       << "\">" << escape(r.name) << "</a><br><span class=\"verdict " << verdict_key(v) << "\">" << verdict_html(v)
       << "</span> <span class=\"area\">" << escape(feature_area(r.name)) << "</span><div class=\"desc\">"
-      << escape(r.description) << "</div></td><td class=\"pics\">";
+      << escape(r.description) << "</div>";
+    for (const auto& [entry, text] : r.known_differences)
+      h << "<div class=\"known\" title=\"" << escape(text) << "\">known difference: <a href=\"" << escape(scene_page(r))
+        << "#known\">" << escape(entry) << "</a></div>";
+    h << "</td><td class=\"pics\">";
     auto thumb = [&](const std::string& src, const char* caption) {
       if (src.empty()) return;
       h << "<figure><a href=\"" << escape(scene_page(r)) << "\"><img src=\"" << escape(src) << "\" width=\"" << tw

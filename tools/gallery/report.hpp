@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mgl::gallery {
@@ -22,6 +23,8 @@ struct SceneResult {
   std::uint32_t background = 0;   // RGBA8 in memory order, used for coverage
   unsigned gl_error_minigl = 0, gl_error_mesa = 0;
   double ms_minigl = 0, ms_mesa = 0;  // wall time of each side's render (context, scene, read-back)
+  // Entries of tests/render/expected-differences.txt that name this scene: name, text.
+  std::vector<std::pair<std::string, std::string>> known_differences;
   // Image paths relative to the report directory; depth_diff is empty without depth.
   std::string minigl_png, mesa_png, diff_png, depth_diff_png;
 };
@@ -38,6 +41,10 @@ bool write_report(const std::filesystem::path& dir, const ReportInfo& info, cons
 // for either of those with some depth off by more than 2 units "depth differs", and
 // "differs" (colour beyond +-1, coverage or the GL error) or "not rendered".
 std::string verdict(const SceneResult& r);
+
+// The entries of an expected-differences file (a name at the start of a line, its text
+// indented below; # comments), as name and text; empty if the file cannot be read.
+std::vector<std::pair<std::string, std::string>> read_known_differences(const std::filesystem::path& file);
 
 // The feature area a scene belongs to, from its name's prefix ("lit_" -> "lighting").
 std::string feature_area(const std::string& scene_name);
