@@ -230,13 +230,20 @@ def performance(a):
     if not rows:
         sys.exit("gen_docs.py performance: no rows in " + a.csv)
     header, data = rows[0], rows[1:]
+    col = {name: i for i, name in enumerate(header)}
+    need = ["workload", "width", "height", "minigl_ms", "mesa_ms", "ratio", "equal_pixels_pct", "rounds", "frames"]
+    if any(n not in col for n in need):
+        sys.exit("gen_docs.py performance: %s lacks the columns %s" % (a.csv, ", ".join(n for n in need if n not in col)))
     table = ["<!-- bench-table:begin -->\n", GENERATED.replace("copies it into docs/", "writes it here"),
-             "The latest full run (`minigl-bench --csv`, then `cmake --build build-release --target update-docs "
-             "-DMINIGL_BENCH_CSV=...`):\n\n"]
-    table += [f"- {c}\n" for c in comments if c.startswith(("minigl-bench", "machine", "Mesa", "miniGL", "load"))]
-    table.append("\n| " + " | ".join(header) + " |\n|" + "|".join("---" if i < 2 else "---:" for i in range(len(header))) + "|\n")
+             "The latest full run: `minigl-bench --csv > FILE`, then `cmake -DMINIGL_BENCH_CSV=FILE build-release` "
+             "and `cmake --build build-release --target update-docs`.\n\n"]
+    table += [f"- {c}\n" for c in comments if c.startswith(("minigl-bench", "machine", "Mesa", "miniGL"))]
+    table.append("\n| workload | size | miniGL ms | Mesa ms | ratio | equal px | rounds x frames |\n"
+                 "|---|---|---:|---:|---:|---:|---:|\n")
     for r in data:
-        table.append("| " + " | ".join(r) + " |\n")
+        v = lambda n: r[col[n]]
+        table.append(f"| {v('workload')} | {v('width')}x{v('height')} | {v('minigl_ms')} | {v('mesa_ms')} | "
+                     f"{v('ratio')} | {v('equal_pixels_pct')} % | {v('rounds')}x{v('frames')} |\n")
     table.append("<!-- bench-table:end -->\n")
     doc = open(a.doc, encoding="utf-8").read()
     begin, end = doc.find("<!-- bench-table:begin -->"), doc.find("<!-- bench-table:end -->")
