@@ -80,6 +80,7 @@ mgl_compare_test(gl_error_pending 3
 mgl_compare_test(directory 0
   "\\[1/2\\] two_files +exact.*\\[2/2\\] user_program +(exact|within).*2 programs: [12] exact, [01] within \\+-1, 0 differ, 0 failed"
   ARGS ${T}/dir
-  FILES two_files/side_by_side.png user_program/side_by_side.png "report.json:\"programs\": 2, \"exact\": [12].*\"name\": \"two_files\"")
+  FILES two_files/side_by_side.png user_program/side_by_side.png "index.html:two_files/side_by_side.png"
+        "report.json:\"programs\": 2, \"exact\": [12].*\"name\": \"two_files\"")
 mgl_compare_test(scene 0 "smooth_triangle \\(64x48\\): (exact|within)"
   ARGS --scene smooth_triangle --size 64x48 FILES side_by_side.png summary.json)

@@ -49,7 +49,8 @@ frames. Writes OUT/side_by_side.png (miniGL | Mesa | difference: grey = largest 
 difference x32, red = drawn by miniGL only, green = by Mesa only), OUT/minigl.png,
 OUT/mesa.png and OUT/summary.json, and prints the figures.
 A DIRECTORY compares every program in it (each C/C++ file on its own, each subdirectory
-as one program of all its sources) into OUT/<name>/, with OUT/report.json over all.
+as one program of all its sources) into OUT/<name>/, with OUT/report.json and
+OUT/index.html over all.
 
   -o, --output DIR     where to write (default mgl-compare-out)
   -f, --flags FLAGS    extra compiler flags for both sides (repeatable), e.g. "-DFAST -O2"
@@ -524,6 +525,55 @@ bool write_text(const fs::path& p, const std::string& text) {
   return static_cast<bool>(f.flush());
 }
 
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+// The directory's report as a page: one row per program, worst first, its side-by-side
+// picture and figures, or what failed. Relative paths, no network: opens from the disk.
+std::string html_report(std::vector<const Outcome*> rows, const fs::path& out) {
+  auto rank = [](const Outcome* o) {
+    const std::string v = verdict(*o);
+    return v == "failed" ? 0 : v == "differs" ? 1 : v == "within +-1" ? 2 : 3;
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](const Outcome* a, const Outcome* b) { return rank(a) < rank(b); });
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>mgl-compare: miniGL vs Mesa</title>"
+    << "<style>body{font-family:sans-serif;margin:1em}td{border-bottom:1px solid #ddd;padding:4px 8px;vertical-align:top}"
+    << "img{image-rendering:pixelated;max-width:900px}.failed,.differs{background:#f8d0d0}.close{background:#f5f0c8}"
+    << ".exact{background:#d8f5d8}pre{white-space:pre-wrap;max-width:60em}</style></head><body>\n"
+    << "<h1>mgl-compare: miniGL vs Mesa</h1><p>" << rows.size()
+    << " programs; each picture is miniGL | Mesa | difference (grey: largest channel difference &times;32, red: drawn by "
+       "miniGL only, green: by Mesa only).</p>\n<table>\n";
+  for (const Outcome* o : rows) {
+    const std::string v = verdict(*o);
+    const std::string cls = v == "exact" ? "exact" : v == "within +-1" ? "close" : v;
+    h << "<tr><td class=\"" << cls << "\"><b>" << html_escape(o->name) << "</b><br>" << html_escape(v) << "</td><td>";
+    if (o->compared) {
+      h << html_escape(one_line(*o)) << "<br>render time (the whole run): miniGL " << number(o->side[0].ms) << " ms, Mesa "
+        << number(o->side[1].ms) << " ms<br>stdout: "
+        << (o->stdout_equal ? std::string("equal") : html_escape("differs, " + o->stdout_difference)) << "<br><img src=\""
+        << html_escape(fs::relative(o->dir / "side_by_side.png", out).generic_string()) << "\" alt=\"" << html_escape(o->name)
+        << "\">";
+    } else {
+      for (const SideOutcome& s : o->side)
+        if (!s.failure.empty()) h << "<pre>" << html_escape(s.failure) << "</pre>";
+      if (!o->problem.empty()) h << "<pre>" << html_escape(o->problem) << "</pre>";
+    }
+    h << "</td></tr>\n";
+  }
+  h << "</table></body></html>\n";
+  return h.str();
+}
+
 // The programs of a directory: each source file alone, each subdirectory of sources as one.
 std::vector<std::pair<std::string, std::vector<fs::path>>> programs_in(const fs::path& dir) {
   std::vector<std::pair<std::string, std::vector<fs::path>>> list;
@@ -667,8 +717,12 @@ int main(int argc, char** argv) {
         << ", \"differ\": " << results.size() - exact - close - n_failed << ", \"failed\": " << n_failed
         << ", \"below_threshold\": " << n_below << ",\n  \"results\": [\n" << body << "\n  ]\n}\n";
     write_text(o.out / "report.json", rep.str());
-    std::printf("%zu programs: %zu exact, %zu within +-1, %zu differ, %zu failed\nReport: %s\n", results.size(), exact,
-                close, results.size() - exact - close - n_failed, n_failed, (o.out / "report.json").c_str());
+    std::vector<const Outcome*> rows;
+    for (const Outcome& r : results) rows.push_back(&r);
+    write_text(o.out / "index.html", html_report(rows, o.out));
+    std::printf("%zu programs: %zu exact, %zu within +-1, %zu differ, %zu failed\nReport: %s and %s\n", results.size(),
+                exact, close, results.size() - exact - close - n_failed, n_failed, (o.out / "report.json").c_str(),
+                (o.out / "index.html").c_str());
     return n_failed ? 3 : n_below ? 1 : 0;
   }
 
