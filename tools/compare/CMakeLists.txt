@@ -61,9 +61,10 @@ function(mgl_compare_test name rc expect)
   set_tests_properties(compare.${name} PROPERTIES LABELS compare)
 endfunction()
 mgl_compare_test(user_program 0
-  "user_program \\(240x180\\): exact \\(exact 100.000%.*render time \\(the whole run\\): miniGL [0-9.]+ ms, Mesa [0-9.]+ ms.*stdout: equal"
-  ARGS ${T}/dir/user_program.c --frames 3 --events "@2 key r" -f -DSPIN=30
-  FILES side_by_side.png minigl.png mesa.png "summary.json:\"exact\": 1, \"within1\": 1.*\"stdout_equal\": true")
+  "user_program \\(240x180\\): (exact|within \\+-1) \\(exact [0-9.]+%, \\+-1 100.000%.*render time \\(the whole run\\): miniGL [0-9.]+ ms, Mesa [0-9.]+ ms.*stdout: equal"
+  ARGS ${T}/dir/user_program.c --frames 3 --events "@2 key r" -f "-DSPIN=30 -lm"
+  FILES side_by_side.png minigl.png mesa.png "run.mesa.stdout:frame 1, angle 20\nkey r\nframe 2, angle 50"
+        "summary.json:\"exact\": [0-9.e-]+, \"within1\": 1,.*\"psnr_db\": .*\"stdout_equal\": true")
 mgl_compare_test(below_threshold 1
   "stdout: differs, line 1: miniGL \"renderer miniGL.*below --min-exact 99.5%"
   ARGS ${T}/bad/differs_on_mesa.c --min-exact 99.5

@@ -53,7 +53,9 @@ as one program of all its sources) into OUT/<name>/, with OUT/report.json and
 OUT/index.html over all.
 
   -o, --output DIR     where to write (default mgl-compare-out)
-  -f, --flags FLAGS    extra compiler flags for both sides (repeatable), e.g. "-DFAST -O2"
+  -f, --flags FLAGS    extra compiler flags for both sides (repeatable), e.g. "-DFAST -O2";
+                       libraries and objects among them (-lX, -Wl,..., .a, .so, .o) are
+                       linked after the sources
   --frames N           MINIGLUT_FRAMES: frames to run (default: the environment's, else 1)
   --events SCRIPT      MINIGLUT_EVENTS: the scripted input (see src/glut/main_loop.cpp)
   --min-exact P        exit 1 when fewer than P % of the pixels are exactly equal
@@ -277,11 +279,17 @@ SideOutcome build_and_run(SideId id, const Config& cfg, const std::vector<fs::pa
   const auto& cflags = id == SideId::minigl ? cfg.minigl_cflags : cfg.mesa_cflags;
   const auto& libs = id == SideId::minigl ? cfg.minigl_libs : cfg.mesa_libs;
   cmd.insert(cmd.end(), cflags.begin(), cflags.end());
-  for (const std::string& f : o.flags) {
-    const auto words = split_words(f);
-    cmd.insert(cmd.end(), words.begin(), words.end());
-  }
+  // The user's libraries and objects go after the sources (a linker reads in order), the
+  // other flags before them.
+  std::vector<std::string> link_items;
+  for (const std::string& f : o.flags)
+    for (const std::string& w : split_words(f)) {
+      const bool link = w.rfind("-l", 0) == 0 || w.rfind("-Wl,", 0) == 0 || w.ends_with(".a") || w.ends_with(".so") ||
+                        w.ends_with(".o");
+      (link ? link_items : cmd).push_back(w);
+    }
   for (const fs::path& src : sources) cmd.push_back(fs::absolute(src).string());
+  cmd.insert(cmd.end(), link_items.begin(), link_items.end());
   cmd.push_back("-o");
   cmd.push_back(exe.string());
   cmd.insert(cmd.end(), libs.begin(), libs.end());
