@@ -294,7 +294,7 @@ class Reader {
   }
 
   void finish(Mesh& m) {
-    if (m.indices.empty()) fail("no faces");
+    if (m.indices.empty()) throw ParseError{name_ + ": no faces in its " + std::to_string(line_) + " lines"};
     if (!m.groups.empty() && m.groups.back().triangle_count == 0) m.groups.pop_back();
     const std::size_t n = keys_.size();
     m.positions.resize(n * 3);

@@ -101,7 +101,7 @@ TEST_CASE("OBJ: malformed files name the file and the line") {
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 1 2\n", "model.obj:4: face: vertex index -4 but only 3 vertices"},
       {"v 0 0\n", "model.obj:1: vertex needs 3 numbers (x y z), not 2"},
       {"v 1 2 3\nbogus 1\n", "model.obj:2: unknown statement \"bogus\""},
-      {"v 1 2 3\n", "model.obj:1: no faces"},
+      {"v 1 2 3\n", "model.obj: no faces in its 1 lines"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n", "model.obj:4: face: corner \"1/2/3/4\" has more than v/vt/vn"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999999\n", "model.obj:4: face: \"99999999999999999999999\" is not a vertex index"},
   };

@@ -23,4 +23,15 @@ add_test(NAME mesh.tool_malformed_obj
                  "-DARGS=${T}/models/malformed.obj;${O}/malformed.png"
                  "-DEXPECT=^mgl-mesh: [^\n]*/malformed.obj:7: face: vertex index 5 but only 4 vertices are defined so far"
                  -P ${T}/expect_tool.cmake)
-set_tests_properties(mesh.tool_renders_obj mesh.tool_turntable mesh.tool_malformed_obj PROPERTIES LABELS mesh)
+add_test(NAME mesh.tool_extremes
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mgl-mesh> -DRC=0
+                 "-DARGS=--size;48x32;--wireframe;${T}/models/extremes.obj;${O}/extremes.png"
+                 "-DEXPECT=wrote .*extremes.png \\(48x32, 1 view, 2 triangles" -DPNG=${O}/extremes.png -DPNG_SIZE=48x32
+                 -P ${T}/expect_tool.cmake)
+add_test(NAME mesh.tool_nan_inf
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mgl-mesh> -DRC=0
+                 "-DARGS=--size;48x32;${T}/models/nan_inf.obj;${O}/nan_inf.png"
+                 "-DEXPECT=wrote .*nan_inf.png \\(48x32, 1 view, 2 triangles" -DPNG=${O}/nan_inf.png -DPNG_SIZE=48x32
+                 -P ${T}/expect_tool.cmake)
+set_tests_properties(mesh.tool_renders_obj mesh.tool_turntable mesh.tool_malformed_obj mesh.tool_extremes
+                     mesh.tool_nan_inf PROPERTIES LABELS mesh)

@@ -49,13 +49,18 @@ static inline void mglMeshViewSetup(const mglMesh *m, const mglMeshView *v, int 
   static const GLfloat key[4] = {-0.5f, 0.8f, 1.0f, 0.0f}, fill[4] = {1.0f, 0.2f, 0.4f, 0.0f};
   static const GLfloat white[4] = {1, 1, 1, 1}, dim[4] = {0.35f, 0.35f, 0.4f, 1}, none[4] = {0, 0, 0, 1};
   static const GLfloat grey[4] = {0.8f, 0.8f, 0.8f, 1}, spec[4] = {0.3f, 0.3f, 0.3f, 1}, ambient[4] = {0.15f, 0.15f, 0.15f, 1};
-  float lo[3], hi[3], c[3], r;
+  float lo[3], hi[3], c[3];
+  double r;
   double aspect = height > 0 ? (double)width / height : 1.0, d, n, f, t;
   int k;
   mglMeshBounds(m, lo, hi);
   for (k = 0; k < 3; ++k) c[k] = 0.5f * (lo[k] + hi[k]);
-  r = 0.5f * sqrtf((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  if (!(r > 1e-20f) || !isfinite(r)) r = 1.0f;
+  {
+    double s = 0.0;
+    for (k = 0; k < 3; ++k) s += ((double)hi[k] - lo[k]) * ((double)hi[k] - lo[k]);
+    r = 0.5 * sqrt(s);
+  }
+  if (!(r > 1e-20) || !isfinite(r)) r = 1.0; /* a point, or infinite or NaN coordinates */
   /* A 30-degree vertical field of view. The distance is the least at which every vertex,
    * turned to the view, projects inside it (with a 5 % margin); near and far planes
    * enclose the bounding sphere. */
@@ -80,7 +85,7 @@ static inline void mglMeshViewSetup(const mglMesh *m, const mglMeshView *v, int 
   n = d - 1.1 * r;
   if (n < d * 0.01) n = d * 0.01;
   f = d + 1.1 * r;
-
+  if (!(f > n)) f = 2.0 * n; /* glFrustum needs far beyond near */
   glViewport(0, 0, width, height);
   glClearColor(v->background[0], v->background[1], v->background[2], v->background[3]);
   glMatrixMode(GL_PROJECTION);
