@@ -133,6 +133,13 @@ window.addEventListener('load', function () {
   document.documentElement.dataset.imagesOk = ok;
   document.documentElement.dataset.imagesBad = bad;
   if (bad) document.getElementById('broken').textContent = bad + ' images failed to load.';
+  // A link may choose the filters: index.html#verdict=differs&area=lighting
+  var params = new URLSearchParams(location.hash.slice(1));
+  ['verdict', 'area'].forEach(function (k) {
+    var el = document.getElementById(k);
+    if (el && params.get(k) && Array.prototype.some.call(el.options, function (o) { return o.value === params.get(k); }))
+      el.value = params.get(k);
+  });
   if (document.getElementById('verdict')) applyFilters();
 });
 )";
