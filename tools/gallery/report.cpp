@@ -84,6 +84,7 @@ h1 { font-size: 1.4em; margin: 0 0 0.3em; }
 .summary { display: flex; gap: 0.8em; align-items: stretch; flex-wrap: wrap; margin-bottom: 0.6em; }
 .count { padding: 0.3em 0.9em; border-radius: 4px; font-size: 1.1em; }
 .count b { font-size: 1.5em; }
+a.count { color: inherit; text-decoration: none; }
 .filters { margin: 0.4em 0 0.8em; display: flex; gap: 1.5em; flex-wrap: wrap; align-items: center; }
 .note { color: #555; font-size: 0.85em; max-width: 80em; margin: 0.3em 0; }
 .exact { background: #d8f5d8; }
@@ -114,7 +115,8 @@ const char* kScript = R"(
 function applyFilters() {
   var v = document.getElementById('verdict').value, a = document.getElementById('area').value, shown = 0;
   document.querySelectorAll('tr.scene-row').forEach(function (row) {
-    var ok = (v === 'all' || row.dataset.verdict === v || (v === 'notexact' && row.dataset.verdict !== 'exact'))
+    var d = row.dataset.verdict;
+    var ok = (v === 'all' || d === v || (v === 'notexact' && d !== 'exact') || (v === 'worse' && d !== 'exact' && d !== 'close'))
           && (a === 'all' || row.dataset.area === a);
     row.classList.toggle('hidden', !ok);
     if (ok) shown++;
@@ -133,14 +135,20 @@ window.addEventListener('load', function () {
   document.documentElement.dataset.imagesOk = ok;
   document.documentElement.dataset.imagesBad = bad;
   if (bad) document.getElementById('broken').textContent = bad + ' images failed to load.';
-  // A link may choose the filters: index.html#verdict=differs&area=lighting
+  if (document.getElementById('verdict')) applyHash();
+});
+// A link may choose the filters: index.html#verdict=differs&area=lighting
+function applyHash() {
   var params = new URLSearchParams(location.hash.slice(1));
   ['verdict', 'area'].forEach(function (k) {
     var el = document.getElementById(k);
     if (el && params.get(k) && Array.prototype.some.call(el.options, function (o) { return o.value === params.get(k); }))
       el.value = params.get(k);
   });
-  if (document.getElementById('verdict')) applyFilters();
+  applyFilters();
+}
+window.addEventListener('hashchange', function () {
+  if (document.getElementById('verdict')) applyHash();
 });
 )";
 
@@ -278,16 +286,16 @@ bool write_report(const std::filesystem::path& dir, const ReportInfo& info, cons
   std::ostringstream h;
   page_head(h, "miniGL gallery: miniGL vs Mesa");
   h << "<h1>miniGL gallery: miniGL vs Mesa</h1>\n<div class=\"summary\">"
-    << "<div class=\"count exact\"><b>" << n_exact << "</b> exact</div>"
-    << "<div class=\"count close\"><b>" << n_close << "</b> within &plusmn;1</div>"
-    << "<div class=\"count differs\"><b>" << n_other << "</b> differ</div>"
+    << "<a class=\"count exact\" href=\"#verdict=exact\"><b>" << n_exact << "</b> exact</a>"
+    << "<a class=\"count close\" href=\"#verdict=close\"><b>" << n_close << "</b> within &plusmn;1</a>"
+    << "<a class=\"count differs\" href=\"#verdict=worse\"><b>" << n_other << "</b> differ</a>"
     << "<div class=\"note\">" << scenes.size() << " scenes at " << info.width << "&times;" << info.height
     << ", each rendered in one run by <b>miniGL</b> (" << escape(info.renderer_minigl) << ") and <b>Mesa</b> ("
     << escape(info.renderer_mesa) << ") through the same OSMesa calls; render time in all: miniGL " << ms(total_minigl)
     << ", Mesa " << ms(total_mesa) << ".</div></div>\n<p id=\"broken\" class=\"problem\"></p>\n";
   h << "<div class=\"filters\"><label>verdict <select id=\"verdict\" onchange=\"applyFilters()\">"
     << "<option value=\"all\">all (" << scenes.size() << ")</option><option value=\"notexact\">not exact ("
-    << scenes.size() - n_exact << ")</option>";
+    << scenes.size() - n_exact << ")</option><option value=\"worse\">beyond &plusmn;1 (" << n_other << ")</option>";
   for (const auto& [key, label] : std::vector<std::pair<std::string, std::string>>{
            {"exact", "exact"}, {"close", "within &plusmn;1"}, {"depth", "depth differs"}, {"differs", "differs"},
            {"failed", "not rendered"}})
