@@ -13,12 +13,13 @@ if(MINIGL_SANITIZE)
   list(APPEND MINIGL_INSTALL_TEST_ENV "SANITIZE_FLAGS=-fsanitize=address,undefined")
 endif()
 
-foreach(step install pkgconfig find_package glut)
+foreach(step install pkgconfig find_package glut tools)
   add_test(NAME install.${step} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${step})
   set_tests_properties(install.${step} PROPERTIES ENVIRONMENT "${MINIGL_INSTALL_TEST_ENV}" LABELS install)
 endforeach()
 set_tests_properties(install.install PROPERTIES FIXTURES_SETUP minigl_installed)
-set_tests_properties(install.pkgconfig install.find_package install.glut PROPERTIES FIXTURES_REQUIRED minigl_installed)
+set_tests_properties(install.pkgconfig install.find_package install.glut install.tools PROPERTIES
+                     FIXTURES_REQUIRED minigl_installed)
 
 # The dynamic symbol tables and the drop-in libraries, from the build tree.
 foreach(step exports dropin)

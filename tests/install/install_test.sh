@@ -12,6 +12,8 @@
 #                                 on Debian's libGLU) run unchanged on the drop-in with
 #                                 LD_LIBRARY_PATH; loader_prog.c (GetProcAddress, as GLEW and
 #                                 glad) built against the drop-in; each image against Mesa's
+#   install_test.sh tools         the installed mgl-compare on a demo, mgl-mesh on a primitive,
+#                                 and <minigl/mesh.h> from C99 (mesh_prog.c, -pedantic)
 #   install_test.sh glut          GLUT programs from demos/ built with
 #                                 `cc prog.c $(pkg-config --cflags --libs miniglut)`, run headless,
 #                                 compared with the build tree's Mesa build of the same program
@@ -228,12 +230,32 @@ step_glut() {
   done
 }
 
+step_tools() {
+  local dir="$WORK/tools" lib
+  lib="$(libdir)"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  cd "$dir"
+  run "$PREFIX/bin/mgl-compare" -o compare "$DEMOS_DIR/robot_arm.c" | tee compare.log
+  grep -q "^robot_arm (" compare.log
+  [[ -s compare/side_by_side.png && -s compare/summary.json ]]
+  run "$PREFIX/bin/mgl-mesh" --primitive icosphere --size 64x64 ico.png
+  [[ -s ico.png ]]
+  # shellcheck disable=SC2086
+  run cc -std=c99 -Wall -Wextra -pedantic -Werror "$SOURCE_DIR/mesh_prog.c" -I"$PREFIX/include" -I"$PREFIX/include/minigl" \
+      -L"$lib" -lminigl_mesh -lminigl $SANITIZE_FLAGS -o mesh_prog
+  LD_LIBRARY_PATH="$lib" ./mesh_prog "$SOURCE_DIR/../../tools/mesh/tests/models/two_boxes.obj" | tee mesh.log
+  grep -q "^24 triangles, area 12, volume 2, centroid (1.5, 0.5, 0.5); torus 576 triangles" mesh.log
+  grep -q "^GL error 0x0000" mesh.log
+}
+
 case "${1:-}" in
   install) step_install ;;
+  tools) step_tools ;;
   pkgconfig) step_pkgconfig ;;
   find_package) step_find_package ;;
   exports) step_exports ;;
   dropin) step_dropin ;;
   glut) step_glut ;;
-  *) echo "usage: $0 install|pkgconfig|find_package|exports|dropin|glut" >&2; exit 2 ;;
+  *) echo "usage: $0 install|pkgconfig|find_package|exports|dropin|glut|tools" >&2; exit 2 ;;
 esac

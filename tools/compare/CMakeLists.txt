@@ -36,10 +36,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/mgl-compare.installed.conf
 "# mgl-compare: how to build a GLUT program against each side (installed)
 cc=cc
 cxx=c++
-minigl_cflags=-I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR}/minigl -I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR}
-minigl_libs=-L@PREFIX@/${L} -Wl,-rpath,@PREFIX@/${L} -lminiglut -lminigl_glu -lminigl -lm
-mesa_cflags=-I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR}/minigl/mesa
-mesa_libs=@PREFIX@/${L}/minigl/libminiglut_mesa.a ${mesa_lib_flags}
+minigl_cflags=-I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR}/minigl -I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR} ${sanitize}
+minigl_libs=-L@PREFIX@/${L} -Wl,-rpath,@PREFIX@/${L} -lminiglut -lminigl_glu -lminigl -lm ${sanitize}
+mesa_cflags=-I@PREFIX@/${CMAKE_INSTALL_INCLUDEDIR}/minigl/mesa ${sanitize}
+mesa_libs=@PREFIX@/${L}/minigl/libminiglut_mesa.a ${mesa_lib_flags} ${sanitize}
 ")
 install(TARGETS mgl-compare RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mgl-compare.installed.conf DESTINATION ${CMAKE_INSTALL_DATADIR}/minigl

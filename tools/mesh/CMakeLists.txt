@@ -3,6 +3,8 @@
 # the benchmark's mesh workload).
 add_executable(mgl-mesh mgl_mesh.cpp)
 target_link_libraries(mgl-mesh PRIVATE minigl_shared minigl_headers minigl_mesh PNG::PNG)
+# Installed, it finds libminigl and libminigl_mesh beside it, wherever the prefix is.
+set_target_properties(mgl-mesh PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS mgl-mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The tool itself: an OBJ file to a PNG, a turntable sheet, the message for a malformed file.
