@@ -56,16 +56,21 @@ if(MINIGL_BUILD_TESTS OR MINIGL_BUILD_BENCH)
 endif()
 # GLUT after OSMesa is known: its Mesa build (miniglut_mesa) comes with the tests.
 add_subdirectory(src/glut)
+add_subdirectory(src/mesh)
 if(MINIGL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   # The side-by-side gallery report: the main job of the README. It renders the scenes
   # of tests/scenes through the comparison harness, so it is built with the tests.
   add_subdirectory(tools/gallery)
+  add_subdirectory(tools/compare)
 endif()
+# mgl-mesh, the mesh thumbnailer (its render test needs the harness, added above).
+add_subdirectory(tools/mesh)
 if(MINIGL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(MINIGL_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()
+add_subdirectory(docs)

@@ -4,13 +4,15 @@
 //
 //   minigl-gallery [--size WxH] [--scene NAME]... [--list] [OUTDIR]
 //
-// OUTDIR (default ./gallery-report) receives index.html and scenes/<name>/{minigl,mesa,
-// diff,depth_diff}.png. The exit status is 0 when every scene rendered on both sides,
+// OUTDIR (default ./gallery-report) receives index.html, scenes/<name>.html (full size)
+// and scenes/<name>/{minigl,mesa,diff,depth_diff}.png. The exit status is 0 when every scene rendered on both sides,
 // whatever the agreement: the report shows that, the render tests assert it.
 #include "harness.hpp"
 #include "report.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +28,7 @@ namespace {
 
 struct Options {
   fs::path out = "gallery-report";
+  fs::path differences = MGL_EXPECTED_DIFFERENCES;
   harness::SceneParams params;
   std::vector<std::string> only;
   bool list = false;
@@ -33,9 +36,10 @@ struct Options {
 
 int usage(const char* argv0, int status) {
   std::fprintf(status ? stderr : stdout,
-               "usage: %s [--size WxH] [--scene NAME]... [--list] [OUTDIR]\n"
+               "usage: %s [--size WxH] [--scene NAME]... [--differences FILE] [--list] [OUTDIR]\n"
                "Renders the gallery's scenes through miniGL and Mesa and writes OUTDIR/index.html\n"
-               "(default OUTDIR: gallery-report; default size 256x256).\n",
+               "(default OUTDIR: gallery-report; default size 256x256). Scenes named in the entries\n"
+               "of FILE (default: the tree's tests/render/expected-differences.txt) show them.\n",
                argv0);
   return status;
 }
@@ -53,6 +57,8 @@ bool parse(int argc, char** argv, Options& o) {
       o.params.height = h;
     } else if (arg == "--scene" && i + 1 < argc) {
       o.only.emplace_back(argv[++i]);
+    } else if (arg == "--differences" && i + 1 < argc) {
+      o.differences = argv[++i];
     } else if (arg == "--list") {
       o.list = true;
     } else if (!arg.empty() && arg[0] != '-' && !have_out) {
@@ -88,8 +94,14 @@ gallery::SceneResult run_scene(const harness::SceneInfo& mine, const harness::Sc
   }
   harness::Image ours, ref;
   const harness::RenderConfig config;
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
   const bool ok_ours = harness::render_scene(harness::Side::minigl, mine.fn, o.params, config, ours);
+  auto t1 = clock::now();
   const bool ok_ref = harness::render_scene(harness::Side::mesa, theirs->fn, o.params, config, ref);
+  auto t2 = clock::now();
+  r.ms_minigl = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  r.ms_mesa = std::chrono::duration<double, std::milli>(t2 - t1).count();
   if (info.renderer_minigl.empty()) info.renderer_minigl = ours.renderer;
   if (info.renderer_mesa.empty()) info.renderer_mesa = ref.renderer;
   r.gl_error_minigl = ours.gl_error;
@@ -144,6 +156,17 @@ int main(int argc, char** argv) {
   std::map<std::string, const harness::SceneInfo*> mesa_by_name;
   for (const auto& s : theirs) mesa_by_name[s.name] = &s;
 
+  const auto known = gallery::read_known_differences(o.differences);
+  auto names_scene = [](const std::string& text, const std::string& scene) {
+    for (std::size_t at = text.find(scene); at != std::string::npos; at = text.find(scene, at + 1)) {
+      auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+      const bool starts = at == 0 || !word(text[at - 1]);
+      const bool ends = at + scene.size() == text.size() || !word(text[at + scene.size()]);
+      if (starts && ends) return true;
+    }
+    return false;
+  };
+
   gallery::ReportInfo info;
   info.width = o.params.width;
   info.height = o.params.height;
@@ -153,6 +176,8 @@ int main(int argc, char** argv) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), s.name) == o.only.end()) continue;
     auto it = mesa_by_name.find(s.name);
     results.push_back(run_scene(s, it == mesa_by_name.end() ? nullptr : it->second, o, info));
+    for (const auto& [entry, text] : known)
+      if (names_scene(entry + " " + text, s.name)) results.back().known_differences.emplace_back(entry, text);
     mesa_by_name.erase(s.name);
     const gallery::SceneResult& r = results.back();
     all_rendered = all_rendered && r.rendered;
