@@ -59,6 +59,8 @@ add_library(minigl_objects OBJECT
   pixel/pixel_format.cpp
   pixel/convert.cpp
   texture/formats.cpp
+  texture/sample.cpp
+  fragment/shade.cpp
   api/vertex_arrays.cpp
   api/draw_arrays.cpp
   api/buffer_objects.cpp

@@ -19,6 +19,7 @@ struct AttribFrame {
   CurrentState current;
   PointState point;
   LineState line;
+  FogState fog;
   PolygonState polygon;
   LightingState lighting;
   DepthBufferState depth;
@@ -100,7 +101,10 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     caps({GL_COLOR_MATERIAL, GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5,
           GL_LIGHT6, GL_LIGHT7});
   }
-  if (mask & GL_FOG_BIT) caps({GL_FOG});
+  if (mask & GL_FOG_BIT) {
+    transfer(d, c.fog, f.fog);
+    caps({GL_FOG});
+  }
   if (mask & GL_DEPTH_BUFFER_BIT) {
     transfer(d, c.depth, f.depth);
     caps({GL_DEPTH_TEST});

@@ -53,7 +53,7 @@ void set_current_context(Context* ctx) { detail::t_current = ctx; }
 MatrixStack& Context::current_matrix_stack() {
   switch (transform.matrix_mode) {
     case GL_PROJECTION: return transform.projection;
-    case GL_TEXTURE: return transform.texture;
+    case GL_TEXTURE: return transform.texture[texture.active];
     default: return transform.modelview;
   }
 }

@@ -1,10 +1,12 @@
 // The current texture coordinates and fog coordinate (GL 1.5 § 2.7): glTexCoord*,
 // glMultiTexCoord*, glFogCoord*. They only set current values; each glVertex carries
-// them into the vertex batch (unit 0's texture coordinates, the fog coordinate), where
-// texturing and fog will read them. Display lists compile them (§ 5.4).
+// them into the vertex batch, where transform reads them. Display lists compile them
+// (§ 5.4). glFog* set the fog state.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
+
+#include <algorithm>
 
 using namespace mgl;
 
@@ -28,7 +30,7 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   if (u >= static_cast<GLuint>(kMaxTextureUnits)) return;
   ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
   // The batch open stores the vertices' values from the first that differs (vertex/batch.hpp).
-  if (u == 0 && ctx->inside_begin_end()) ctx->batch.texcoord.set_next(ctx->batch.size(), ctx->current.texcoord[0]);
+  if (ctx->inside_begin_end()) ctx->batch.texcoords(int(u)).set_next(ctx->batch.size(), ctx->current.texcoord[u]);
 }
 
 void fog_coord(GLfloat c) {
@@ -90,4 +92,90 @@ MGLAPI void APIENTRY mglFogCoordfv(const GLfloat* c) {
 }
 MGLAPI void APIENTRY mglFogCoorddv(const GLdouble* c) {
   if (c) fog_coord(f(*c));
+}
+
+// glFog (GL 1.5 § 3.10): the fog state, read by the fragment stage (fragment/shade.hpp).
+namespace {
+
+// The values a fog parameter takes: 4 for the colour, 1 for the others, 0 for a name
+// that is none (GL_INVALID_ENUM).
+int fog_param_count(GLenum pname) {
+  switch (pname) {
+    case GL_FOG_MODE:
+    case GL_FOG_DENSITY:
+    case GL_FOG_START:
+    case GL_FOG_END:
+    case GL_FOG_INDEX:
+    case GL_FOG_COORD_SRC: return 1;
+    case GL_FOG_COLOR: return 4;
+    default: return 0;
+  }
+}
+std::size_t fog_copy_count(GLenum pname) { return static_cast<std::size_t>(fog_param_count(pname)); }
+
+// Mesa's INT_TO_FLOAT for colours given as integers.
+GLfloat int_color(GLint i) { return static_cast<GLfloat>((2.0f * float(i) + 1.0f) * (1.0f / 4294967294.0)); }
+
+void fog(GLenum pname, const GLfloat* p) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (fog_param_count(pname) == 0) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!p) return;
+  FogState& f = ctx->fog;
+  switch (pname) {
+    case GL_FOG_MODE: {
+      const auto m = static_cast<GLenum>(p[0]);
+      if (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2) return record_error(*ctx, GL_INVALID_ENUM);
+      f.mode = m;
+      break;
+    }
+    case GL_FOG_DENSITY:
+      if (p[0] < 0.0f) return record_error(*ctx, GL_INVALID_VALUE);
+      f.density = p[0];
+      break;
+    case GL_FOG_START: f.start = p[0]; break;
+    case GL_FOG_END: f.end = p[0]; break;
+    case GL_FOG_INDEX: f.index = p[0]; break;
+    case GL_FOG_COORD_SRC: {
+      const auto s = static_cast<GLenum>(p[0]);
+      if (s != GL_FOG_COORD && s != GL_FRAGMENT_DEPTH) return record_error(*ctx, GL_INVALID_ENUM);
+      f.coord_src = s;
+      break;
+    }
+    case GL_FOG_COLOR:
+      for (int k = 0; k < 4; ++k) f.color[k] = std::clamp(p[k], 0.0f, 1.0f);
+      break;
+  }
+}
+
+void fog_scalar(GLenum pname, GLfloat param) {
+  // The scalar forms take single-valued parameters only.
+  if (fog_param_count(pname) > 1) {
+    if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
+    return;
+  }
+  fog(pname, &param);
+}
+
+}  // namespace
+
+MGLAPI void APIENTRY mglFogf(GLenum pname, GLfloat param) {
+  MGL_COMPILE(mglFogf, pname, param);
+  fog_scalar(pname, param);
+}
+MGLAPI void APIENTRY mglFogi(GLenum pname, GLint param) {
+  MGL_COMPILE(mglFogi, pname, param);
+  fog_scalar(pname, static_cast<GLfloat>(param));
+}
+MGLAPI void APIENTRY mglFogfv(GLenum pname, const GLfloat* params) {
+  MGL_COMPILE(mglFogfv, pname, lists::copy(params, fog_copy_count(pname)));
+  fog(pname, params);
+}
+MGLAPI void APIENTRY mglFogiv(GLenum pname, const GLint* params) {
+  MGL_COMPILE(mglFogiv, pname, lists::copy(params, fog_copy_count(pname)));
+  GLfloat f[4] = {0, 0, 0, 0};
+  const int n = fog_param_count(pname);
+  if (params)
+    for (int i = 0; i < n; ++i) f[i] = pname == GL_FOG_COLOR ? int_color(params[i]) : static_cast<GLfloat>(params[i]);
+  fog(pname, params ? f : nullptr);
 }

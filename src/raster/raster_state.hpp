@@ -11,6 +11,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+
+namespace mgl::fragment {
+struct ShadeState;
+bool same_shading(const ShadeState& a, const ShadeState& b);
+}  // namespace mgl::fragment
 
 namespace mgl::raster {
 
@@ -25,6 +31,16 @@ struct BlendSnapshot {
   bool operator==(const BlendSnapshot&) const = default;
 };
 
+// Texturing, the colour sum and fog of a draw that uses texturing or fog
+// (fragment/shade.hpp), shared by the draw's pieces; null otherwise. Compared by value.
+struct ShadeRef {
+  std::shared_ptr<const fragment::ShadeState> state;
+  explicit operator bool() const { return state != nullptr; }
+  bool operator==(const ShadeRef& o) const {
+    return state == o.state || (state && o.state && fragment::same_shading(*state, *o.state));
+  }
+};
+
 struct RasterState {
   // Per-fragment operations (GL 1.5 chapter 4).
   bool depth_test = false;
@@ -33,7 +49,8 @@ struct RasterState {
   BlendSnapshot blend;
   std::uint32_t color_write_mask = 0xFFFFFFFFu;  // per byte: 0xFF where glColorMask allows writing
   bool flat_shading = false;
-  bool color_sum = false;  // add the secondary colour to the primary (§ 3.9)
+  bool color_sum = false;  // add the secondary colour to the primary (§ 3.9), unless `shade` does
+  ShadeRef shade;
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};

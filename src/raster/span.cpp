@@ -120,6 +120,8 @@ bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Frame
                       int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;
+  // Texturing and fog take the general walk (fragment/shade.hpp).
+  if (state.shade) return false;
   // 16- and 32-bit depth take the general walk.
   const bool depth = state.depth_test && fb.has_depth();
   if (depth && fb.depth_max() != 0xFFFFFFu) return false;

@@ -4,6 +4,7 @@
 // the fill rule that setup folded into each edge constant. Varyings are evaluated from
 // their plane equations at each covered pixel centre.
 #include "fragment/fragment_ops.hpp"
+#include "fragment/shade.hpp"
 #include "raster/coverage.hpp"
 #include "raster/primitives.hpp"
 #include "raster/row_spans.hpp"
@@ -46,7 +47,12 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
       }
       const float fx = static_cast<float>(x);
       const float z = in.z.at(fx, r) + in.z_offset;
-      if (state.perspective) {
+      if (state.shade) {
+        // Texturing, the colour sum and fog (fragment/shade.hpp) on the varyings of the
+        // draw's layout, before coverage and the per-fragment operations.
+        fragment::interpolate(*state.shade.state, in, fx, r, values);
+        fragment::shade(*state.shade.state, in, x, height - 1 - y, values);
+      } else if (state.perspective) {
         const float wc = 1.0f / in.oow.at(fx, r);
         for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r) * wc;
       } else {

@@ -1,5 +1,7 @@
 #include "setup/setup.hpp"
 
+#include "fragment/shade.hpp"
+
 #include "fragment/blend.hpp"
 
 #include "backend/tiles.hpp"
@@ -224,7 +226,17 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   stipple_pattern_ = ctx.line.stipple_pattern;
   stipple_repeat_ = ctx.line.stipple_repeat;
 
-  const std::uint32_t layout_index = intern(varying_layout(state_.flat_shading, state_.color_sum));
+  // Texturing and fog (fragment/shade.hpp) add their varyings, and take the colour sum
+  // over: it comes after texturing (§ 3.9).
+  std::shared_ptr<fragment::ShadeState> shade = fragment::shade_state(ctx, state_.color_sum);
+  const std::uint32_t layout_index =
+      intern(shade ? varying_layout(state_.flat_shading, state_.color_sum, fragment::sampled_units(*shade), shade->fog)
+                   : varying_layout(state_.flat_shading, state_.color_sum));
+  if (shade) {
+    shade->layout = layout_index;
+    state_.color_sum = false;
+    state_.shade.state = std::move(shade);
+  }
   layout_ = &interned_varying_layout(layout_index);
   layout_flags_ = layout_flags(layout_index, *layout_);
   deferred_floats_ = deferred_floats(*layout_);
@@ -465,7 +477,7 @@ template <int N, class Smooth>
 [[gnu::always_inline]] inline void prefix_planes(const PlaneSetup& plane, const float oow[3], Smooth&& smooth,
                                                  raster::Interpolants& in) {
   for (int k = 0; k < N; ++k) in.varying[k] = plane(smooth(k, 0) * oow[0], smooth(k, 1) * oow[1], smooth(k, 2) * oow[2]);
-  for (int k = N; k < kVaryingCount; ++k) in.varying[k] = constant_plane(0.0f);
+  for (int k = N; k < kVaryingColorCount; ++k) in.varying[k] = constant_plane(0.0f);
 }
 
 // `prefix` is the layout's smooth_prefix, or 0 to take the general loops.

@@ -27,6 +27,7 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <utility>
 #include <cstdint>
 #include <vector>
 
@@ -48,7 +49,12 @@ struct TransformState {
   GLenum matrix_mode = GL_MODELVIEW;
   MatrixStack modelview{kMaxModelviewStackDepth};
   MatrixStack projection{kMaxProjectionStackDepth};
-  MatrixStack texture{kMaxTextureStackDepth};
+  // One texture matrix stack per unit (§ 2.11.2): GL_TEXTURE mode addresses the active unit's.
+  std::array<MatrixStack, kMaxTextureUnits> texture = [] {
+    return []<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<MatrixStack, kMaxTextureUnits>{((void)I, MatrixStack{kMaxTextureStackDepth})...};
+    }(std::make_index_sequence<kMaxTextureUnits>{});
+  }();
   // User clip planes in eye coordinates (transformed by the inverse modelview when given).
   std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
 };
@@ -120,12 +126,21 @@ struct HintState {
   GLenum texture_compression = GL_DONT_CARE;
 };
 
+// Fog (GL 1.5 § 3.10, table 6.14).
+struct FogState {
+  GLenum mode = GL_EXP;
+  GLfloat density = 1.0f, start = 0.0f, end = 1.0f;
+  GLfloat index = 0.0f;
+  glm::vec4 color{0.0f};  // clamped to [0, 1] when specified
+  GLenum coord_src = GL_FRAGMENT_DEPTH;
+};
+
 struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
   GLfloat fog_coord = 0.0f;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
-  // Per texture unit (glMultiTexCoord); the vertex path carries unit 0.
+  // Per texture unit (glMultiTexCoord).
   std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
     std::array<glm::vec4, kMaxTextureUnits> t;
     t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
@@ -156,6 +171,7 @@ struct Context {
   PolygonState polygon;
   PointState point;
   LineState line;
+  FogState fog;
   ScissorState scissor;
   LightingState lighting;
   TextureState texture;

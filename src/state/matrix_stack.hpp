@@ -21,6 +21,7 @@ class MatrixStack {
   const glm::mat4& top() const { return entries_[depth_ - 1]; }
   // The top's flags: every command that changes top() updates them (api/matrix.cpp).
   unsigned& top_flags() { return flags_[depth_ - 1]; }
+  unsigned top_flags() const { return flags_[depth_ - 1]; }
   int depth() const { return static_cast<int>(depth_); }
   int max_depth() const { return static_cast<int>(entries_.size()); }
 

@@ -99,13 +99,13 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_MATRIX_MODE: values(out, K::Integer, {double(t.matrix_mode)}); return true;
     case GL_MODELVIEW_MATRIX: matrix(out, t.modelview.top(), false); return true;
     case GL_PROJECTION_MATRIX: matrix(out, t.projection.top(), false); return true;
-    case GL_TEXTURE_MATRIX: matrix(out, t.texture.top(), false); return true;
+    case GL_TEXTURE_MATRIX: matrix(out, t.texture[ctx.texture.active].top(), false); return true;
     case GL_TRANSPOSE_MODELVIEW_MATRIX: matrix(out, t.modelview.top(), true); return true;
     case GL_TRANSPOSE_PROJECTION_MATRIX: matrix(out, t.projection.top(), true); return true;
-    case GL_TRANSPOSE_TEXTURE_MATRIX: matrix(out, t.texture.top(), true); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX: matrix(out, t.texture[ctx.texture.active].top(), true); return true;
     case GL_MODELVIEW_STACK_DEPTH: values(out, K::Integer, {double(t.modelview.depth())}); return true;
     case GL_PROJECTION_STACK_DEPTH: values(out, K::Integer, {double(t.projection.depth())}); return true;
-    case GL_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(t.texture.depth())}); return true;
+    case GL_TEXTURE_STACK_DEPTH: values(out, K::Integer, {double(t.texture[ctx.texture.active].depth())}); return true;
     case GL_VIEWPORT:
       values(out, K::Integer,
              {double(ctx.viewport.x), double(ctx.viewport.y), double(ctx.viewport.width), double(ctx.viewport.height)});
@@ -175,6 +175,18 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       return true;
     }
     case GL_LINE_WIDTH: values(out, K::Float, {ctx.line.width}); return true;
+    // Fog (table 6.14).
+    case GL_FOG_MODE: values(out, K::Integer, {double(ctx.fog.mode)}); return true;
+    case GL_FOG_DENSITY: values(out, K::Float, {ctx.fog.density}); return true;
+    case GL_FOG_START: values(out, K::Float, {ctx.fog.start}); return true;
+    case GL_FOG_END: values(out, K::Float, {ctx.fog.end}); return true;
+    case GL_FOG_INDEX: values(out, K::Float, {ctx.fog.index}); return true;
+    case GL_FOG_COORD_SRC: values(out, K::Integer, {double(ctx.fog.coord_src)}); return true;
+    case GL_FOG_COLOR: {
+      const glm::vec4& c = ctx.fog.color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
     case GL_LINE_STIPPLE_PATTERN: values(out, K::Integer, {double(ctx.line.stipple_pattern)}); return true;
     case GL_LINE_STIPPLE_REPEAT: values(out, K::Integer, {double(ctx.line.stipple_repeat)}); return true;
     case GL_POLYGON_OFFSET_FACTOR: values(out, K::Float, {ctx.polygon.offset_factor}); return true;

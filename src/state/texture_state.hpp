@@ -78,6 +78,7 @@ struct TextureEnv {
   std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
   GLint rgb_scale = 1, alpha_scale = 1;
   GLfloat lod_bias = 0.0f;  // TEXTURE_FILTER_CONTROL's TEXTURE_LOD_BIAS
+  bool operator==(const TextureEnv&) const = default;
 };
 
 struct TextureUnit {

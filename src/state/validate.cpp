@@ -7,11 +7,16 @@
 
 namespace mgl {
 
-VaryingLayout varying_layout(bool flat_shading, bool color_sum) {
+VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units, bool fog) {
   VaryingLayout l;
   const Interpolation colors = flat_shading ? Interpolation::flat : Interpolation::perspective;
   l.slot[l.slot_count++] = {VaryingAttribute::primary_color, kVaryingColorR, 4, colors};
   if (color_sum) l.slot[l.slot_count++] = {VaryingAttribute::secondary_color, kVaryingSecondaryR, 3, colors};
+  for (int u = 0; u < kVaryingTextureUnits; ++u)
+    if (texture_units >> u & 1u)
+      l.slot[l.slot_count++] = {VaryingAttribute::texcoord, std::uint8_t(kVaryingTexCoord0 + 4 * u), 4,
+                                Interpolation::perspective};
+  if (fog) l.slot[l.slot_count++] = {VaryingAttribute::fog_coord, kVaryingFogCoord, 1, Interpolation::perspective};
   std::array<bool, kVaryingCount> held{};
   for (int s = 0; s < l.slot_count; ++s) {
     const VaryingSlot& slot = l.slot[static_cast<std::size_t>(s)];
@@ -21,7 +26,7 @@ VaryingLayout varying_layout(bool flat_shading, bool color_sum) {
       else l.smooth[static_cast<std::size_t>(l.smooth_count++)] = std::uint8_t(k);
     }
   }
-  for (int k = 0; k < kVaryingCount; ++k)
+  for (int k = 0; k < kVaryingColorCount; ++k)
     if (!held[static_cast<std::size_t>(k)]) l.unused[static_cast<std::size_t>(l.unused_count++)] = std::uint8_t(k);
   bool prefix = l.flat_count == 0;
   for (int j = 0; j < l.smooth_count; ++j) prefix = prefix && l.smooth[static_cast<std::size_t>(j)] == j;

@@ -22,7 +22,7 @@ enum class Interpolation : std::uint8_t {
   perspective,  // planes of value/w, divided by the interpolated 1/w (§ 3.5.1)
 };
 
-enum class VaryingAttribute : std::uint8_t { primary_color, secondary_color };
+enum class VaryingAttribute : std::uint8_t { primary_color, secondary_color, texcoord, fog_coord };
 
 struct VaryingSlot {
   VaryingAttribute attribute;
@@ -33,11 +33,12 @@ struct VaryingSlot {
 };
 
 struct VaryingLayout {
-  std::array<VaryingSlot, 2> slot{};
+  std::array<VaryingSlot, 3 + kVaryingTextureUnits> slot{};
   int slot_count = 0;
   // The slots flattened into varying indices, flat ones and interpolated ones apart
   // (the loops of setup and of the workers run over these), and the varyings no slot
-  // holds: the walks never read them, their planes are constant zero.
+  // holds among the colours: the walks read the colours they do not use as constant
+  // zero planes; they read the other varyings only when the layout holds them.
   std::array<std::uint8_t, kVaryingCount> flat{}, smooth{}, unused{};
   int flat_count = 0, smooth_count = 0, unused_count = 0;
   // The common layouts hold only interpolated varyings, the first ones: then this is
@@ -49,8 +50,10 @@ struct VaryingLayout {
 };
 
 // The layout of a draw: the primary colour always; the secondary colour when the colour
-// sum adds it (§ 3.9), since the walks read it only then; colours flat under GL_FLAT.
-VaryingLayout varying_layout(bool flat_shading, bool color_sum);
+// sum adds it (§ 3.9), since the walks read it only then; colours flat under GL_FLAT;
+// the texture coordinates of the units in `texture_units` (bit u: unit u samples) and
+// the fog coordinate when `fog`, perspective-correct whatever the shade model.
+VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units = 0, bool fog = false);
 
 // Interning: the index of an equal layout, added if new (few layouts ever exist, one per
 // combination of the state above), and the layout of an index. Thread-safe; a layout

@@ -10,10 +10,15 @@
 
 namespace mgl {
 
+// Texture units whose coordinates are varyings (GL_MAX_TEXTURE_UNITS, as Mesa's OSMesa
+// reports it; state/client_arrays.hpp checks the two agree).
+inline constexpr int kVaryingTextureUnits = 8;
+
 // Varying slots. The first kVaryingCount reach the rasterizer; the back-facing colours
 // of two-sided lighting follow them, carried through clipping until setup knows the
-// facing and puts them in the front slots (as llvmpipe's setup does). Texture
-// coordinates and the fog coordinate take slots before kVaryingCount when they arrive.
+// facing and puts them in the front slots (as llvmpipe's setup does). A draw's varying
+// layout (state/validate.hpp) names the slots it carries: the colours, the coordinates
+// (s, t, r, q) of each enabled texture unit, the fog coordinate when fog is on.
 enum Varying : int {
   kVaryingColorR = 0,
   kVaryingColorG,
@@ -22,6 +27,9 @@ enum Varying : int {
   kVaryingSecondaryR,  // GL 1.4 secondary colour (alpha has no use, § 3.9)
   kVaryingSecondaryG,
   kVaryingSecondaryB,
+  kVaryingColorCount,  // the colour slots, which flat shading affects (§ 2.14.7)
+  kVaryingTexCoord0 = kVaryingColorCount,  // unit u's s, t, r, q at kVaryingTexCoord0 + 4u
+  kVaryingFogCoord = kVaryingTexCoord0 + 4 * kVaryingTextureUnits,  // eye distance or glFogCoord (§ 3.10)
   kVaryingCount,
   kVaryingBackColorR = kVaryingCount,
   kVaryingBackColorG,

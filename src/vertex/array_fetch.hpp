@@ -63,7 +63,7 @@ class ArrayFetch {
   void append_many(Index index, std::size_t count, const CurrentState& current, VertexBatch& batch) const;
 
   ArraySource vertex_, normal_, color_, secondary_color_, fog_coord_, edge_flag_;
-  std::array<ArraySource, kMaxTextureUnits> texcoord_;  // the vertex path carries unit 0
+  std::array<ArraySource, kMaxTextureUnits> texcoord_;
 };
 
 }  // namespace mgl

@@ -10,11 +10,14 @@
 // glEnd, and disabled arrays, as current values with stride 0.
 #pragma once
 
+#include "tnl/clip_vertex.hpp"
+
 #include <GL/gl.h>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -129,6 +132,7 @@ class VertexAttribute {
     f((b).secondary_color);                 \
     f((b).normal);                          \
     f((b).texcoord);                        \
+    for (auto& t_ : (b).multi_texcoord) f(t_); \
     f((b).fog_coord);                       \
     f((b).edge_flag);                       \
   } while (0)
@@ -140,6 +144,8 @@ struct VertexBatch {
   VertexAttribute<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
   VertexAttribute<glm::vec3> normal;    // object-space normal (lighting)
   VertexAttribute<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
+  // Units 1 and up (glMultiTexCoord, their arrays); display lists carry unit 0 only.
+  std::array<VertexAttribute<glm::vec4>, kVaryingTextureUnits - 1> multi_texcoord;
   VertexAttribute<float> fog_coord;     // GL 1.4 fog coordinate
   VertexAttribute<std::uint8_t> edge_flag;  // as given: the list compiler marks unset flags (lists/compiler.hpp)
   std::vector<MaterialChange> material_changes;  // in call order
@@ -150,6 +156,13 @@ struct VertexBatch {
   // arrays above, which then hold each vertex once however often it is used: a shared
   // vertex is transformed and lit once (glDrawElements). Empty: the vertices in order.
   std::vector<std::uint32_t> elements;
+
+  const VertexAttribute<glm::vec4>& texcoords(int unit) const {
+    return unit == 0 ? texcoord : multi_texcoord[static_cast<std::size_t>(unit - 1)];
+  }
+  VertexAttribute<glm::vec4>& texcoords(int unit) {
+    return unit == 0 ? texcoord : multi_texcoord[static_cast<std::size_t>(unit - 1)];
+  }
 
   // Vertices stored (transformed and lit).
   std::size_t size() const { return position.size(); }
@@ -166,6 +179,7 @@ struct VertexBatch {
     secondary_color.set_constant(c.secondary_color);
     normal.set_constant(c.normal);
     texcoord.set_constant(c.texcoord[0]);
+    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].set_constant(c.texcoord[u]);
     fog_coord.set_constant(c.fog_coord);
     edge_flag.set_constant(c.edge_flag);
   }
@@ -178,6 +192,7 @@ struct VertexBatch {
     secondary_color.set_next(n, c.secondary_color);
     normal.set_next(n, c.normal);
     texcoord.set_next(n, c.texcoord[0]);
+    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].set_next(n, c.texcoord[u]);
     fog_coord.set_next(n, c.fog_coord);
     edge_flag.set_next(n, c.edge_flag);
   }
@@ -190,6 +205,7 @@ struct VertexBatch {
     secondary_color.push_back(c.secondary_color);
     normal.push_back(c.normal);
     texcoord.push_back(c.texcoord[0]);
+    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].push_back(c.texcoord[u]);
     fog_coord.push_back(c.fog_coord);
     edge_flag.push_back(c.edge_flag);
   }
@@ -202,6 +218,7 @@ struct VertexBatch {
     secondary_color.append(n, from.secondary_color, begin, end);
     normal.append(n, from.normal, begin, end);
     texcoord.append(n, from.texcoord, begin, end);
+    for (std::size_t u = 0; u < multi_texcoord.size(); ++u) multi_texcoord[u].append(n, from.multi_texcoord[u], begin, end);
     fog_coord.append(n, from.fog_coord, begin, end);
     edge_flag.append(n, from.edge_flag, begin, end);
   }

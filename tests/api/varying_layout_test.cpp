@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <set>
 
 using namespace mgl;
@@ -20,8 +21,9 @@ TEST_CASE("varying layout: slots, interpolation and the unused varyings", "[layo
       for (int j = 0; j < l.flat_count; ++j) seen.insert(l.flat[j]);
       for (int j = 0; j < l.smooth_count; ++j) seen.insert(l.smooth[j]);
       for (int j = 0; j < l.unused_count; ++j) seen.insert(l.unused[j]);
-      CHECK(seen.size() == std::size_t(kVaryingCount));
-      CHECK(std::set<int>(seen.begin(), seen.end()).size() == std::size_t(kVaryingCount));
+      // Every colour varying is held or unused (the walks read unused colours as zero).
+      CHECK(seen.size() == std::size_t(kVaryingColorCount));
+      CHECK(std::set<int>(seen.begin(), seen.end()).size() == std::size_t(kVaryingColorCount));
       const int held = kVaryingColorA + 1 + (color_sum ? kVaryingSecondaryB + 1 - kVaryingSecondaryR : 0);
       CHECK(l.count() == held);
       CHECK(l.flat_count == (flat ? held : 0));
@@ -33,6 +35,22 @@ TEST_CASE("varying layout: slots, interpolation and the unused varyings", "[layo
     }
   }
   CHECK(intern(varying_layout(false, false)) != intern(varying_layout(true, false)));
+}
+
+TEST_CASE("varying layout: texture coordinates and fog are perspective-correct under GL_FLAT", "[layout]") {
+  for (const unsigned units : {1u, 0x5u, 0xFFu}) {
+    for (const bool fog : {false, true}) {
+      INFO("units " << units << " fog " << fog);
+      const VaryingLayout l = varying_layout(true, false, units, fog);
+      std::set<int> smooth(l.smooth.begin(), l.smooth.begin() + l.smooth_count);
+      for (int u = 0; u < kVaryingTextureUnits; ++u)
+        for (int c = 0; c < 4; ++c) CHECK(smooth.count(kVaryingTexCoord0 + 4 * u + c) == ((units >> u) & 1u));
+      CHECK(smooth.count(kVaryingFogCoord) == (fog ? 1u : 0u));
+      CHECK(l.flat_count == kVaryingColorA + 1);
+      CHECK(l.smooth_count == 4 * std::popcount(units) + (fog ? 1 : 0));
+      CHECK(intern(l) != intern(varying_layout(true, false)));
+    }
+  }
 }
 
 TEST_CASE("flat shading copies the provoking vertex's colours, front and back, only", "[layout]") {

@@ -1,0 +1,519 @@
+#include "texture/sample.hpp"
+
+#include "util/fma_clones.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace mgl::texture {
+
+namespace {
+
+bool mip_filter(GLenum min) { return min != GL_NEAREST && min != GL_LINEAR; }
+bool linear_image(GLenum f) { return f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR; }
+bool linear_mip(GLenum f) { return f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR; }
+
+int floor_log2(int v) { return v > 0 ? std::bit_width(static_cast<unsigned>(v)) - 1 : 0; }
+
+// util_quantize_lod_bias: clamped to [-16, 16], rounded to 1/256.
+float quantize_bias(float b) {
+  b = std::clamp(b, -16.0f, 16.0f);
+  return std::round(b * 256.0f) * (1.0f / 256.0f);
+}
+
+// util_format_fits_8unorm over the stored formats: unorm, at most 8 bits per channel.
+bool fits_8unorm(TexelFormat f) {
+  const TexelFormatInfo& info = texel_format_info(f);
+  return !info.desc.depth && info.desc.max_bits() <= 8;
+}
+
+// st_translate_color: the border colour as the base format reads it.
+glm::vec4 translate_border(glm::vec4 c, GLenum base) {
+  switch (base) {
+    case GL_ALPHA: return {0.0f, 0.0f, 0.0f, c.a};
+    case GL_LUMINANCE: return {c.r, c.r, c.r, 1.0f};
+    case GL_LUMINANCE_ALPHA: return {c.r, c.r, c.r, c.a};
+    case GL_INTENSITY: return {c.r, c.r, c.r, c.r};
+    case GL_RGB: return {c.r, c.g, c.b, 1.0f};
+    default: return c;
+  }
+}
+
+}  // namespace
+
+std::optional<SamplerView> make_view(const TextureUnit& unit) {
+  const std::optional<TextureTarget> target = unit.enabled_target();
+  if (!target) return std::nullopt;
+  const TextureObject& obj = *unit.bound[std::size_t(*target)];
+  const TextureParams& p = obj.params;
+  SamplerView v;
+  v.target = *target;
+  v.faces = *target == TextureTarget::cube ? 6 : 1;
+  v.dims = *target == TextureTarget::t1D ? 1 : *target == TextureTarget::t3D ? 3 : 2;
+  const int base = p.base_level;
+  if (base < 0 || base >= kMaxTextureLevels || base > p.max_level) return std::nullopt;
+  const std::shared_ptr<const TextureImage>& b = obj.images[0][std::size_t(base)];
+  if (!b || b->width <= 0 || b->height <= 0 || b->depth <= 0) return std::nullopt;
+  const int size = std::max({b->width, v.dims >= 2 ? b->height : 1, v.dims == 3 ? b->depth : 1});
+  // Mesa's _MaxLevel: the last level the base level's size allows, within MAX_LEVEL.
+  const int last = std::min({p.max_level, base + floor_log2(size), kMaxTextureLevels - 1});
+  const bool mipmapped = mip_filter(p.min_filter);
+  // § 3.8.10 completeness: the levels the filter reads, each half the last, one format.
+  for (int f = 0; f < v.faces; ++f) {
+    for (int l = base; l <= (mipmapped ? last : base); ++l) {
+      const std::shared_ptr<const TextureImage>& img = obj.images[std::size_t(f)][std::size_t(l)];
+      const int k = l - base;
+      if (!img || img->format != b->format || img->internal_format != b->internal_format) return std::nullopt;
+      if (img->width != std::max(1, b->width >> k)) return std::nullopt;
+      if (v.dims >= 2 && img->height != std::max(1, b->height >> k)) return std::nullopt;
+      if (v.dims == 3 && img->depth != std::max(1, b->depth >> k)) return std::nullopt;
+      if (v.faces == 6 && img->width != img->height) return std::nullopt;
+      v.levels[std::size_t(f)][std::size_t(k)] = img;
+    }
+  }
+  v.first_level = base;
+  v.last_level = mipmapped ? last : base;
+  v.format = b->format;
+  const TexelFormatInfo& info = texel_format_info(b->format);
+  v.base = info.desc.depth ? p.depth_texture_mode : b->base;
+  v.min_filter = p.min_filter;
+  v.mag_filter = p.mag_filter;
+  // A texture of one level samples it whatever the mip filter (st_sampler_view: the
+  // mip filter becomes NONE).
+  if (v.last_level == v.first_level && mipmapped)
+    v.min_filter = linear_image(p.min_filter) ? GL_LINEAR : GL_NEAREST;
+  v.wrap_s = p.wrap_s;
+  v.wrap_t = p.wrap_t;
+  v.wrap_r = p.wrap_r;
+  if (v.faces == 6) v.wrap_s = v.wrap_t = v.wrap_r = GL_CLAMP_TO_EDGE;
+  v.border = translate_border(p.border_color, info.desc.depth ? GL_LUMINANCE : b->base);
+  v.compare = info.desc.depth && p.compare_mode == GL_COMPARE_R_TO_TEXTURE;
+  v.compare_func = p.compare_func;
+  v.depth_mode = p.depth_texture_mode;
+  // The sampler state as st_convert_sampler and lp_sampler_static_sampler_state key it.
+  v.lod_bias = quantize_bias(p.lod_bias) + quantize_bias(unit.env.lod_bias);
+  v.min_lod = std::max(p.min_lod, 0.0f);
+  v.max_lod = p.max_lod;
+  if (mip_filter(v.min_filter) || v.min_filter != v.mag_filter) {
+    if (v.min_lod == v.max_lod) {
+      v.min_max_lod_equal = true;
+    } else {
+      v.apply_min_lod = v.min_lod > 0.0f;
+      v.apply_max_lod = v.max_lod < 15.0f;
+    }
+  }
+  const auto aos_wrap = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
+  v.aos = fits_8unorm(v.format) && !v.compare && aos_wrap(v.wrap_s) && (v.dims < 2 || aos_wrap(v.wrap_t)) &&
+          (v.dims < 3 || aos_wrap(v.wrap_r));
+  return v;
+}
+
+namespace {
+
+// ---- Texels ---------------------------------------------------------------------------
+
+std::uint32_t load(const std::uint8_t* p, pixel::Elem e) {
+  switch (e) {
+    case pixel::Elem::u8: return p[0];
+    case pixel::Elem::u16: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    default: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+  }
+}
+
+int elem_bits(pixel::Elem e) { return e == pixel::Elem::u8 ? 8 : e == pixel::Elem::u16 ? 16 : 32; }
+
+// The raw channels of a texel: value and width of each element or field.
+struct Raw {
+  std::array<std::uint32_t, 4> v{};
+  std::array<int, 4> bits{};
+};
+
+Raw raw_texel(const TextureImage& img, const pixel::PixelDesc& d, int x, int y, int z) {
+  const std::uint8_t* p = img.row(y, z) + std::size_t(x) * std::size_t(d.bytes());
+  Raw r;
+  if (d.packed) {
+    const std::uint32_t word = load(p, d.elem);
+    for (int i = 0; i < d.count; ++i) {
+      r.bits[i] = d.bits[i];
+      r.v[i] = (word >> d.shift[i]) & ((d.bits[i] >= 32 ? 0u : 1u << d.bits[i]) - 1u);
+    }
+  } else {
+    const int eb = elem_bits(d.elem);
+    for (int i = 0; i < d.count; ++i) {
+      r.bits[i] = eb;
+      r.v[i] = load(p + i * (eb / 8), d.elem);
+    }
+  }
+  return r;
+}
+
+using Texel8 = std::array<int, 4>;  // 0..255 per channel, RGBA
+
+// llvmpipe's widening of narrow unorm channels to 8 bits: bit replication
+// (lp_bld_format_aos.c scale_bits_up).
+int widen8(std::uint32_t v, int bits) {
+  switch (bits) {
+    case 8: return int(v);
+    case 1: return v ? 255 : 0;
+    case 2: return int(v * 0x55u);
+    case 3: return int((v << 5) | (v << 2) | (v >> 1));
+    case 4: return int(v << 4 | v);
+    case 5: return int(v << 3 | v >> 2);
+    case 6: return int(v << 2 | v >> 4);
+    default: return int(v >> (bits - 8));
+  }
+}
+
+Texel8 fetch8(const SamplerView& view, const TextureImage& img, int x, int y, int z) {
+  const pixel::PixelDesc& d = texel_format_info(view.format).desc;
+  if (view.format == TexelFormat::rgba8 || view.format == TexelFormat::rgbx8) {
+    const std::uint8_t* p = img.row(y, z) + std::size_t(x) * 4;
+    return {p[0], p[1], p[2], view.format == TexelFormat::rgba8 ? p[3] : 255};
+  }
+  const Raw r = raw_texel(img, d, x, y, z);
+  Texel8 t;
+  for (int c = 0; c < 4; ++c) {
+    const std::uint8_t s = d.swizzle[std::size_t(c)];
+    t[std::size_t(c)] = s == pixel::kZero ? 0 : s == pixel::kOne ? 255 : widen8(r.v[s], r.bits[s]);
+  }
+  return t;
+}
+
+// The float sampler's conversion: c * f32(1 / (2^n - 1)) (lp_build_unsigned_norm_to_float);
+// 32-bit depth keeps its top 24 bits' worth through the float conversion.
+float unorm_to_float(std::uint32_t v, int bits) {
+  if (bits >= 32) return static_cast<float>(static_cast<double>(v) * (1.0 / 4294967295.0));
+  const float scale = 1.0f / static_cast<float>((1u << bits) - 1u);
+  return static_cast<float>(v) * scale;
+}
+
+glm::vec4 fetchf(const SamplerView& view, const TextureImage& img, int x, int y, int z) {
+  const pixel::PixelDesc& d = texel_format_info(view.format).desc;
+  const Raw r = raw_texel(img, d, x, y, z);
+  glm::vec4 t;
+  for (int c = 0; c < 4; ++c) {
+    const std::uint8_t s = d.swizzle[std::size_t(c)];
+    t[c] = s == pixel::kZero ? 0.0f : s == pixel::kOne ? 1.0f : unorm_to_float(r.v[s], r.bits[s]);
+  }
+  return t;
+}
+
+glm::vec4 to_float(const Texel8& t) {
+  const float k = 1.0f / 255.0f;
+  return {float(t[0]) * k, float(t[1]) * k, float(t[2]) * k, float(t[3]) * k};
+}
+
+// ---- Integer helpers with x86 semantics (cvtps2dq, cvttps2dq: out of range is INT_MIN) --
+
+int iround(float x) {
+  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
+  return static_cast<int>(std::nearbyint(x));
+}
+int itrunc(float x) {
+  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
+  return static_cast<int>(x);
+}
+int ifloor(float x) {
+  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
+  return static_cast<int>(std::floor(x));
+}
+float fract(float x) { return x - std::floor(x); }
+bool pot(int n) { return (n & (n - 1)) == 0; }
+
+// ---- The 8-bit sampler (lp_bld_sample_aos.c) ------------------------------------------
+
+int nearest_aos(float s, int size, GLenum wrap) {
+  if (wrap == GL_REPEAT) {
+    if (pot(size)) return ifloor(s * static_cast<float>(size)) & (size - 1);
+    const float f = std::min(fract(s), 1.0f - 0x1p-24f);
+    return std::clamp(itrunc(f * static_cast<float>(size)), 0, size - 1);
+  }
+  return std::clamp(ifloor(s * static_cast<float>(size)), 0, size - 1);  // CLAMP_TO_EDGE
+}
+
+struct Linear8 {
+  int i0, i1, w;
+};
+
+Linear8 linear_aos(float s, int size, GLenum wrap) {
+  Linear8 l;
+  if (wrap == GL_REPEAT && !pot(size)) {
+    const int u = iround(fract(s) * static_cast<float>(size) * 256.0f) - 128;
+    l.i0 = u >> 8;
+    l.w = u & 255;
+    if (l.i0 < 0) l.i0 = size - 1;
+    l.i0 = std::min(l.i0, size - 1);
+    l.i1 = l.i0 == size - 1 ? 0 : l.i0 + 1;
+    return l;
+  }
+  const int u = iround(s * static_cast<float>(size * 256)) - 128;
+  l.i0 = u >> 8;
+  l.w = u & 255;
+  if (wrap == GL_REPEAT) {
+    l.i0 &= size - 1;
+    l.i1 = l.i0 == size - 1 ? 0 : l.i0 + 1;
+  } else {
+    const int c = std::clamp(l.i0, 0, size - 1);
+    l.i1 = l.i0 >= 0 && l.i0 < size - 1 ? c + 1 : c;
+    l.i0 = c;
+  }
+  return l;
+}
+
+// lp_build_lerp_simple on 8-bit values: v0 + floor((w (v1 - v0) + 128) / 256).
+int lerp8(int w, int v0, int v1) { return v0 + ((w * (v1 - v0) + 128) >> 8); }
+Texel8 lerp8(int w, const Texel8& a, const Texel8& b) {
+  return {lerp8(w, a[0], b[0]), lerp8(w, a[1], b[1]), lerp8(w, a[2], b[2]), lerp8(w, a[3], b[3])};
+}
+
+Texel8 sample_aos(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
+  const int w = img.width, h = v.dims >= 2 ? img.height : 1, d = v.dims == 3 ? img.depth : 1;
+  if (!linear) {
+    const int x = nearest_aos(c.s, w, v.wrap_s);
+    const int y = v.dims >= 2 ? nearest_aos(c.t, h, v.wrap_t) : 0;
+    const int z = v.dims == 3 ? nearest_aos(c.r, d, v.wrap_r) : 0;
+    return fetch8(v, img, x, y, z);
+  }
+  const Linear8 ls = linear_aos(c.s, w, v.wrap_s);
+  const auto plane = [&](int z, const Linear8& lt) {
+    const Texel8 row0 = lerp8(ls.w, fetch8(v, img, ls.i0, lt.i0, z), fetch8(v, img, ls.i1, lt.i0, z));
+    if (v.dims < 2) return row0;
+    const Texel8 row1 = lerp8(ls.w, fetch8(v, img, ls.i0, lt.i1, z), fetch8(v, img, ls.i1, lt.i1, z));
+    return lerp8(lt.w, row0, row1);
+  };
+  const Linear8 lt = v.dims >= 2 ? linear_aos(c.t, h, v.wrap_t) : Linear8{0, 0, 0};
+  if (v.dims < 3) return plane(0, lt);
+  const Linear8 lr = linear_aos(c.r, d, v.wrap_r);
+  return lerp8(lr.w, plane(lr.i0, lt), plane(lr.i1, lt));
+}
+
+// ---- The float sampler (lp_bld_sample_soa.c) ------------------------------------------
+
+// A texel index or "the border colour" (-1 meaning outside when `border` is set).
+struct Index {
+  int i;
+  bool border;
+};
+
+Index nearest_soa(float s, int size, GLenum wrap) {
+  const float fs = static_cast<float>(size);
+  switch (wrap) {
+    case GL_REPEAT:
+      if (pot(size)) return {ifloor(s * fs) & (size - 1), false};
+      return {std::clamp(itrunc(std::min(fract(s), 1.0f - 0x1p-24f) * fs), 0, size - 1), false};
+    case GL_CLAMP_TO_BORDER: {
+      const int i = ifloor(s * fs);
+      return {i, i < 0 || i > size - 1};
+    }
+    case GL_MIRRORED_REPEAT: {
+      const float half = s * 0.5f;
+      const float m = std::fabs(2.0f * (half - std::nearbyint(half)));
+      return {std::clamp(itrunc(m * fs), 0, size - 1), false};
+    }
+    default:  // CLAMP, CLAMP_TO_EDGE
+      return {std::clamp(itrunc(s * fs), 0, size - 1), false};
+  }
+}
+
+struct LinearF {
+  Index i0, i1;
+  float w;
+};
+
+LinearF linear_soa(float s, int size, GLenum wrap) {
+  const float fs = static_cast<float>(size);
+  float u;
+  switch (wrap) {
+    case GL_REPEAT: u = pot(size) ? s * fs - 0.5f : fract(s) * fs - 0.5f; break;
+    case GL_CLAMP_TO_EDGE: u = std::max(std::min(s * fs, fs) - 0.5f, 0.0f); break;
+    case GL_CLAMP: u = std::clamp(s * fs, 0.0f, fs) - 0.5f; break;
+    case GL_MIRRORED_REPEAT: {
+      const float half = s * 0.5f;
+      u = std::fabs(2.0f * (half - std::nearbyint(half))) * fs - 0.5f;
+      break;
+    }
+    default: u = s * fs - 0.5f; break;  // CLAMP_TO_BORDER
+  }
+  const float f = std::floor(u);
+  LinearF l;
+  l.w = u - f;
+  int i0 = ifloor(u), i1 = i0 + 1;
+  switch (wrap) {
+    case GL_REPEAT:
+      if (pot(size)) {
+        i0 &= size - 1;
+        i1 &= size - 1;
+      } else {
+        if (u < 0.0f) i0 = size - 1;
+        i1 = i0 == size - 1 ? 0 : i0 + 1;
+      }
+      l.i0 = {i0, false};
+      l.i1 = {i1, false};
+      break;
+    case GL_CLAMP_TO_EDGE:
+      l.i0 = {i0, false};
+      l.i1 = {std::min(i1, size - 1), false};
+      break;
+    case GL_MIRRORED_REPEAT:
+      l.i0 = {std::max(i0, 0), false};
+      l.i1 = {std::min(i1, size - 1), false};
+      break;
+    default:  // CLAMP, CLAMP_TO_BORDER: texels outside the image are the border colour
+      l.i0 = {i0, i0 < 0 || i0 > size - 1};
+      l.i1 = {i1, i1 < 0 || i1 > size - 1};
+      break;
+  }
+  return l;
+}
+
+MGL_FMA_CLONES float lerpf(float w, float a, float b) { return std::fma(w, b - a, a); }
+glm::vec4 lerpf(float w, const glm::vec4& a, const glm::vec4& b) {
+  return {lerpf(w, a.x, b.x), lerpf(w, a.y, b.y), lerpf(w, a.z, b.z), lerpf(w, a.w, b.w)};
+}
+
+glm::vec4 sample_soa(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
+  const int w = img.width, h = v.dims >= 2 ? img.height : 1, d = v.dims == 3 ? img.depth : 1;
+  const auto texel = [&](const Index& x, const Index& y, const Index& z) {
+    if (x.border || y.border || z.border) return v.border;
+    return fetchf(v, img, x.i, y.i, z.i);
+  };
+  if (!linear) {
+    const Index x = nearest_soa(c.s, w, v.wrap_s);
+    const Index y = v.dims >= 2 ? nearest_soa(c.t, h, v.wrap_t) : Index{0, false};
+    const Index z = v.dims == 3 ? nearest_soa(c.r, d, v.wrap_r) : Index{0, false};
+    return texel(x, y, z);
+  }
+  const LinearF ls = linear_soa(c.s, w, v.wrap_s);
+  const LinearF lt = v.dims >= 2 ? linear_soa(c.t, h, v.wrap_t) : LinearF{{0, false}, {0, false}, 0.0f};
+  const auto plane = [&](const Index& z) {
+    const glm::vec4 row0 = lerpf(ls.w, texel(ls.i0, lt.i0, z), texel(ls.i1, lt.i0, z));
+    if (v.dims < 2) return row0;
+    const glm::vec4 row1 = lerpf(ls.w, texel(ls.i0, lt.i1, z), texel(ls.i1, lt.i1, z));
+    return lerpf(lt.w, row0, row1);
+  };
+  if (v.dims < 3) return plane(Index{0, false});
+  const LinearF lr = linear_soa(c.r, d, v.wrap_r);
+  return lerpf(lr.w, plane(lr.i0), plane(lr.i1));
+}
+
+// ---- Level of detail (lp_bld_sample.c lp_build_lod_selector) ------------------------
+
+int exponent(float x) { return int((std::bit_cast<std::uint32_t>(x) >> 23) & 0xFFu) - 127; }
+
+float fast_log2(float x) {
+  const std::uint32_t b = std::bit_cast<std::uint32_t>(x);
+  const float m = std::bit_cast<float>((b & 0x007FFFFFu) | 0x3F800000u);
+  return static_cast<float>(exponent(x) - 1) + m;
+}
+
+// Which levels to sample and how: level0 (and level1 with weight `frac` when two).
+struct LevelChoice {
+  int level0 = 0, level1 = 0;
+  float frac = 0.0f;
+  bool minified = false;
+};
+
+LevelChoice choose_level(const SamplerView& v, const QuadCoords& q) {
+  LevelChoice out;
+  out.level0 = out.level1 = v.first_level;
+  const bool mip = mip_filter(v.min_filter);
+  if (!mip && v.min_filter == v.mag_filter) return out;
+  const bool nearest_mip = mip && !linear_mip(v.min_filter);
+  float lod;
+  if (v.min_max_lod_equal) {
+    lod = v.min_lod;
+  } else {
+    // rho: the texel-space scale of the quad's derivatives, on the base level.
+    const TextureImage& b = *v.levels[0][0];
+    const float ws = static_cast<float>(b.width), hs = static_cast<float>(b.height),
+                ds = static_cast<float>(b.depth);
+    float rho;
+    bool squared = v.dims > 1;
+    if (v.dims == 1) {
+      rho = std::max(std::fabs(q.tr.s - q.tl.s), std::fabs(q.bl.s - q.tl.s)) * ws;
+    } else {
+      const float sx = (q.tr.s - q.tl.s) * ws, tx = (q.tr.t - q.tl.t) * hs;
+      const float sy = (q.bl.s - q.tl.s) * ws, ty = (q.bl.t - q.tl.t) * hs;
+      float rx = sx * sx + tx * tx, ry = sy * sy + ty * ty;
+      if (v.dims == 3) {
+        const float rxz = (q.tr.r - q.tl.r) * ds, ryz = (q.bl.r - q.tl.r) * ds;
+        rx = rx + rxz * rxz;
+        ry = ry + ryz * ryz;
+      }
+      rho = std::max(rx, ry);
+    }
+    if (!std::isfinite(rho)) rho = 0.0f;
+    const bool fast = v.lod_bias == 0.0f && !v.apply_max_lod && !v.apply_min_lod && (!mip || nearest_mip);
+    if (fast) {
+      const int ipart = squared ? (exponent(rho) + 1) >> 1 : exponent(rho * 1.41421356f);
+      out.minified = rho > 1.0f;
+      if (!out.minified && v.min_filter != v.mag_filter) return out;
+      if (mip) out.level0 = out.level1 = std::clamp(v.first_level + ipart, v.first_level, v.last_level);
+      return out;
+    }
+    if (!squared) rho = rho * rho;
+    lod = fast_log2(rho) * 0.5f;
+    lod = lod + v.lod_bias;
+    if (v.apply_max_lod) lod = std::min(lod, v.max_lod);
+    if (v.apply_min_lod) lod = std::max(lod, v.min_lod);
+  }
+  out.minified = lod > 0.0f;
+  if (!out.minified && v.min_filter != v.mag_filter) return out;
+  if (!mip) return out;
+  if (nearest_mip) {
+    out.level0 = out.level1 = std::clamp(v.first_level + iround(lod), v.first_level, v.last_level);
+    return out;
+  }
+  const float f = std::floor(lod);
+  const int i = ifloor(lod);
+  const int l0 = v.first_level + i;
+  if (i < 0 || l0 < v.first_level) {
+    out.level0 = out.level1 = v.first_level;
+  } else if (l0 >= v.last_level) {
+    out.level0 = out.level1 = v.last_level;
+  } else {
+    out.level0 = l0;
+    out.level1 = l0 + 1;
+    out.frac = lod - f;
+  }
+  return out;
+}
+
+}  // namespace
+
+glm::vec4 sample(const SamplerView& v, const Coord& c, const QuadCoords& quad) {
+  const LevelChoice lc = choose_level(v, quad);
+  const GLenum filter = lc.minified ? v.min_filter : v.mag_filter;
+  const bool linear = linear_image(filter);
+  const TextureImage& img0 = *v.levels[0][std::size_t(lc.level0 - v.first_level)];
+  const bool two = lc.level1 != lc.level0 && lc.minified;
+  if (v.aos) {
+    Texel8 t = sample_aos(v, img0, c, linear);
+    if (two) {
+      const TextureImage& img1 = *v.levels[0][std::size_t(lc.level1 - v.first_level)];
+      const int wl = std::max(itrunc(lc.frac * 256.0f), 0);
+      t = lerp8(wl, t, sample_aos(v, img1, c, linear));
+    }
+    return to_float(t);
+  }
+  glm::vec4 t = sample_soa(v, img0, c, linear);
+  if (two) {
+    const TextureImage& img1 = *v.levels[0][std::size_t(lc.level1 - v.first_level)];
+    t = lerpf(std::max(lc.frac, 0.0f), t, sample_soa(v, img1, c, linear));
+  }
+  return t;
+}
+
+}  // namespace mgl::texture

@@ -1,0 +1,66 @@
+// Texture sampling (GL 1.5 § 3.8.8-3.8.10) as llvmpipe samples: pure functions of a
+// SamplerView, the immutable per-draw snapshot of one unit's texture (its images are
+// shared, so a binned draw keeps sampling what it was given, texture/image.hpp).
+//
+// llvmpipe has two samplers that round differently (lp_bld_sample_aos.c, _soa.c): unorm
+// formats of at most 8 bits under REPEAT or CLAMP_TO_EDGE take the 8-bit fixed-point
+// path, everything else the float path; the view records which one (`aos`). The level
+// of detail is computed once per 2x2 quad of llvmpipe's y-down pixel grid from the
+// coordinates of its top-left, top-right and bottom-left pixels (lp_bld_sample.c).
+#pragma once
+
+#include "state/texture_state.hpp"
+#include "texture/image.hpp"
+
+#include <GL/gl.h>
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <memory>
+
+namespace mgl::texture {
+
+struct SamplerView {
+  TextureTarget target = TextureTarget::t2D;
+  int dims = 2;  // coordinates that address texels: 1, 2 or 3 (cube maps: 2 per face)
+  GLenum base = GL_RGBA;  // the base internal format the environment sees (depth: DEPTH_TEXTURE_MODE)
+  TexelFormat format = TexelFormat::rgba8;
+  int faces = 1;
+  // levels[face][k] is level first_level + k.
+  std::array<std::array<std::shared_ptr<const TextureImage>, kMaxTextureLevels>, 6> levels{};
+  int first_level = 0, last_level = 0;  // absolute level numbers
+  GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
+  glm::vec4 border{0.0f};  // expanded by the base format, clamped
+  // The LOD state as llvmpipe's sampler keys it (lp_sampler_static_sampler_state).
+  float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
+  bool apply_min_lod = false, apply_max_lod = false, min_max_lod_equal = false;
+  bool compare = false;
+  GLenum compare_func = GL_LEQUAL;
+  GLenum depth_mode = GL_LUMINANCE;
+  bool aos = false;  // the 8-bit fixed-point sampler
+
+  // Views are equal when they sample the same images the same way (images by identity:
+  // an image never changes once stored).
+  bool operator==(const SamplerView&) const = default;
+};
+
+// The view of `unit`'s enabled target, or no view when the target is incomplete (§ 3.8.10:
+// then the unit is as if disabled, as Mesa treats it).
+std::optional<SamplerView> make_view(const TextureUnit& unit);
+
+// The texture coordinates of one pixel after the projective divide.
+struct Coord {
+  float s = 0.0f, t = 0.0f, r = 0.0f;
+};
+
+// One 2x2 quad of coordinates: top-left, top-right, bottom-left on llvmpipe's y-down grid
+// (the derivatives are TR - TL and BL - TL), and the pixel's own.
+struct QuadCoords {
+  Coord tl, tr, bl;
+};
+
+// The texel value (RGBA, swizzled by the base format) at `c`, the level chosen from `quad`.
+glm::vec4 sample(const SamplerView& v, const Coord& c, const QuadCoords& quad);
+
+}  // namespace mgl::texture

@@ -1,0 +1,52 @@
+// Textured rendering and fog against Mesa (fragment/shade.hpp, texture/sample.hpp):
+// each scene of tests/scenes/texture_scenes.cpp rendered by miniGL and by llvmpipe in
+// the same run. Filtering rounds in llvmpipe's own ways (8-bit lerps, float lerps, its
+// LOD); where miniGL follows them the images agree to the bit.
+#include <catch2/catch.hpp>
+
+#include "render_check.hpp"
+
+#include <cstdio>
+
+using namespace mgl;
+
+namespace {
+
+// Textured scenes: every pixel within +-1, almost all equal.
+render_test::Expectation textured() { return render_test::Expectation{true, 0.99, 0.999, 0.999}; }
+
+void check_seeds(const char* scene, unsigned first, unsigned last, int w, int h, const render_test::Expectation& e) {
+  render_test::Totals totals;
+  for (unsigned seed = first; seed <= last; ++seed) {
+    bool passed = false;
+    const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{w, h, seed}, e, {}, &passed);
+    totals.add(a, passed);
+  }
+  std::printf("%s: %s\n", scene, totals.describe().c_str());
+}
+
+}  // namespace
+
+TEST_CASE("texture filters by wrap modes agree with Mesa, every upload format", "[texture]") {
+  check_seeds("texture_filter_wrap", 0, 23, 200, 160, textured());
+}
+
+TEST_CASE("mipmapped receding planes agree with Mesa, every minification filter", "[texture]") {
+  check_seeds("texture_mipmap_plane", 0, 11, 240, 180, textured());
+}
+
+TEST_CASE("legacy texture environments agree with Mesa, every base format", "[texture]") {
+  check_seeds("texture_env_modes", 0, 3, 180, 150, textured());
+}
+
+TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
+  check_seeds("texture_combine", 0, 5, 180, 150, textured());
+}
+
+TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
+  check_seeds("fog_modes", 0, 5, 200, 200, textured());
+}
+
+TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[texture]") {
+  check_seeds("texture_texgen", 0, 3, 200, 200, textured());
+}

@@ -1,0 +1,474 @@
+// Textured rendering (GL 1.5 § 3.8) and fog (§ 3.10) against llvmpipe: the samplers'
+// filters and wrap modes magnified and minified, mipmapped minification on receding
+// planes, the texture environments and combiners over every base format, multitexture,
+// the colour sum after texturing, and every fog mode with each coordinate source.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+
+#include "scene.hpp"
+#include "scene_util.hpp"
+
+#include <cstdint>
+#include <iterator>
+#include <vector>
+
+namespace {
+
+// The image formats a scene's seed picks from: the 8-bit sampler's (unorm, at most 8
+// bits per channel) and the float sampler's (wider channels).
+struct UploadFormat {
+  GLint internal;
+  GLenum format, type;
+};
+constexpr UploadFormat kFormats[] = {
+    {GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE},           {GL_RGB, GL_RGB, GL_UNSIGNED_BYTE},
+    {GL_LUMINANCE, GL_LUMINANCE, GL_UNSIGNED_BYTE}, {GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE},
+    {GL_INTENSITY, GL_LUMINANCE, GL_UNSIGNED_BYTE}, {GL_ALPHA, GL_ALPHA, GL_UNSIGNED_BYTE},
+    {GL_RGB5, GL_RGB, GL_UNSIGNED_BYTE},            {GL_RGBA4, GL_RGBA, GL_UNSIGNED_BYTE},
+    {GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT},         {GL_LUMINANCE16, GL_LUMINANCE, GL_UNSIGNED_SHORT},
+    {GL_RGB10_A2, GL_RGBA, GL_UNSIGNED_SHORT},       {GL_R3_G3_B2, GL_RGB, GL_UNSIGNED_BYTE},
+};
+
+// Random texels, 4 components per texel of `type` (the scenes upload RGBA-sized data
+// and let the format pick the components).
+void upload_random(Rng& rng, GLenum target, GLint level, const UploadFormat& f, int w, int h) {
+  if (f.type == GL_UNSIGNED_SHORT) {
+    std::vector<GLushort> t(static_cast<std::size_t>(w * h * 4));
+    for (GLushort& v : t) v = static_cast<GLushort>(rng.below(65536));
+    glTexImage2D(target, level, f.internal, w, h, 0, f.format, f.type, t.data());
+  } else {
+    std::vector<GLubyte> t(static_cast<std::size_t>(w * h * 4));
+    for (GLubyte& v : t) v = static_cast<GLubyte>(rng.below(256));
+    glTexImage2D(target, level, f.internal, w, h, 0, f.format, f.type, t.data());
+  }
+}
+
+constexpr GLenum kWraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+
+void textured_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1) {
+  glBegin(GL_QUADS);
+  glTexCoord2f(s0, t0);
+  glVertex2f(x0, y0);
+  glTexCoord2f(s1, t0);
+  glVertex2f(x1, y0);
+  glTexCoord2f(s1, t1);
+  glVertex2f(x1, y1);
+  glTexCoord2f(s0, t1);
+  glVertex2f(x0, y1);
+  glEnd();
+}
+
+}  // namespace
+
+// Every wrap mode by NEAREST and LINEAR, magnified (top rows) and minified without
+// mipmaps (bottom rows), on an 8x8 (or 16x4) random texture of the seed's format, REPLACE.
+// Columns: the five wrap modes; rows: magnified NEAREST, LINEAR, minified NEAREST, LINEAR.
+MGL_SCENE(texture_filter_wrap, "Every wrap mode by NEAREST and LINEAR filters, magnified and minified") {
+  glViewport(0, 0, p.width, p.height);
+  pixel_projection(p.width, p.height);
+  glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  const UploadFormat& f = kFormats[p.seed % std::size(kFormats)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int tw = p.seed % 2 ? 8 : 16, th = p.seed % 2 ? 8 : 4;
+  upload_random(rng, GL_TEXTURE_2D, 0, f, tw, th);
+  const GLfloat border[4] = {0.9f, 0.25f, 0.6f, 0.7f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  const float cw = static_cast<float>(p.width) / 5.0f, ch = static_cast<float>(p.height) / 4.0f;
+  for (int row = 0; row < 4; ++row) {
+    const GLenum filter = row % 2 ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    for (int col = 0; col < 5; ++col) {
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, kWraps[col]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, kWraps[(col + row) % 5]);
+      const float x0 = col * cw + 1.0f, y0 = row * ch + 1.0f, x1 = (col + 1) * cw - 1.0f, y1 = (row + 1) * ch - 1.0f;
+      if (row < 2) {
+        // Magnified: a little outside [0, 1] on every side, at a random offset.
+        const float o = rng.range(-0.3f, 0.3f);
+        textured_quad(x0, y0, x1, y1, -0.35f + o, -0.3f - o, 1.4f + o, 1.33f - o);
+      } else {
+        // Minified: several repetitions in a cell.
+        const float o = rng.range(-2.0f, 2.0f);
+        textured_quad(x0, y0, x1, y1, o - 3.0f, -2.5f - o, o + 4.0f, 3.7f - o);
+      }
+    }
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &tex);
+}
+
+namespace {
+
+// A mipmapped 64x64 (or 32x128 / 128x16 by seed) texture of random levels, each level
+// its own random texels so that a level chosen differently shows.
+void mipmapped_texture(Rng& rng, const UploadFormat& f, int w, int h) {
+  for (int level = 0;; ++level) {
+    upload_random(rng, GL_TEXTURE_2D, level, f, w, h);
+    if (w == 1 && h == 1) break;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
+  }
+}
+
+constexpr GLenum kMinFilters[] = {GL_NEAREST,
+                                  GL_LINEAR,
+                                  GL_NEAREST_MIPMAP_NEAREST,
+                                  GL_LINEAR_MIPMAP_NEAREST,
+                                  GL_NEAREST_MIPMAP_LINEAR,
+                                  GL_LINEAR_MIPMAP_LINEAR};
+
+}  // namespace
+
+// Receding planes under a perspective projection, one per minification filter (the
+// magnification filter alternating), mipmapped; odd seeds add LOD bias, MIN/MAX_LOD and
+// BASE/MAX_LEVEL. The LOD is llvmpipe's per 2x2 quad, so every window size and plane
+// angle puts quads differently.
+MGL_SCENE(texture_mipmap_plane, "Mipmapped receding planes, every minification filter, LOD clamps and bias") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 60.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  Rng rng(p.seed);
+  const UploadFormat& f = kFormats[(p.seed / 2) % std::size(kFormats)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
+  const int* size = sizes[p.seed % 3];
+  mipmapped_texture(rng, f, size[0], size[1]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  const bool clamps = p.seed % 2 == 1;
+  for (int i = 0; i < 6; ++i) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[i]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, i % 2 ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, i % 3 == 2 ? GL_MIRRORED_REPEAT : GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, i % 3 == 1 ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+    if (clamps) {
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, rng.range(-1.5f, 1.5f));
+      glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, rng.range(-1.0f, 1.0f));
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, rng.range(-1.0f, 2.0f));
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, rng.range(2.0f, 6.0f));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, rng.below(2));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 2 + rng.below(6));
+    }
+    // A strip of the window, the plane going away from the viewer.
+    const float x0 = -1.0f + static_cast<float>(i) / 3.0f, x1 = x0 + 1.0f / 3.0f;
+    const float reps = rng.range(2.0f, 12.0f);
+    glPushMatrix();
+    glRotatef(rng.range(-8.0f, 8.0f), 0.0f, 0.0f, 1.0f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f);
+    glVertex3f(x0 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, 0.0f);
+    glVertex3f(x1 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, reps);
+    glVertex3f(x1 * 40.0f, 1.0f, -55.0f);
+    glTexCoord2f(0.0f, reps);
+    glVertex3f(x0 * 40.0f, 1.0f, -55.0f);
+    glEnd();
+    glPopMatrix();
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &tex);
+}
+
+namespace {
+
+// One texture per base format, random texels (alpha and luminance in the middle of the
+// range mostly, so that sums saturate only sometimes).
+constexpr UploadFormat kBaseFormats[] = {
+    {GL_ALPHA, GL_ALPHA, GL_UNSIGNED_BYTE},       {GL_LUMINANCE, GL_LUMINANCE, GL_UNSIGNED_BYTE},
+    {GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE}, {GL_INTENSITY, GL_LUMINANCE, GL_UNSIGNED_BYTE},
+    {GL_RGB, GL_RGB, GL_UNSIGNED_BYTE},           {GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE},
+};
+
+void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale) {
+  glBegin(GL_QUADS);
+  const float st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const float xy[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  for (int v = 0; v < 4; ++v) {
+    glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+    glSecondaryColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+    glMultiTexCoord2f(GL_TEXTURE0, st[v][0] * s_scale, st[v][1]);
+    glMultiTexCoord2f(GL_TEXTURE1, st[v][1] * 0.7f, st[v][0] * 1.3f);
+    glVertex2f(xy[v][0], xy[v][1]);
+  }
+  glEnd();
+}
+
+}  // namespace
+
+// The five legacy environments (REPLACE, MODULATE, DECAL, BLEND, ADD) by the six base
+// formats, smooth colours, a random environment colour; odd seeds add the secondary
+// colour (GL_COLOR_SUM) after texturing. Columns: formats; rows: modes.
+MGL_SCENE(texture_env_modes, "Every legacy texture environment by every base format, with the colour sum") {
+  glViewport(0, 0, p.width, p.height);
+  pixel_projection(p.width, p.height);
+  glClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex[6];
+  glGenTextures(6, tex);
+  for (int i = 0; i < 6; ++i) {
+    glBindTexture(GL_TEXTURE_2D, tex[i]);
+    upload_random(rng, GL_TEXTURE_2D, 0, kBaseFormats[i], 4, 4);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, i % 2 ? GL_NEAREST : GL_LINEAR);
+  }
+  if (p.seed % 2) glEnable(GL_COLOR_SUM);
+  glEnable(GL_TEXTURE_2D);
+  const GLenum modes[] = {GL_REPLACE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_ADD};
+  const float cw = static_cast<float>(p.width) / 6.0f, ch = static_cast<float>(p.height) / 5.0f;
+  for (int m = 0; m < 5; ++m) {
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, modes[m]);
+    const GLfloat env[4] = {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env);
+    for (int i = 0; i < 6; ++i) {
+      glBindTexture(GL_TEXTURE_2D, tex[i]);
+      smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
+    }
+  }
+  glDisable(GL_COLOR_SUM);
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(6, tex);
+}
+
+namespace {
+
+constexpr GLenum kCombineRgb[] = {GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE,
+                                  GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA};
+constexpr GLenum kCombineAlpha[] = {GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT};
+constexpr GLenum kSources[] = {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0, GL_TEXTURE1};
+constexpr GLenum kRgbOperands[] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
+constexpr GLenum kAlphaOperands[] = {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
+
+template <typename T, std::size_t N>
+T pick(Rng& rng, const T (&a)[N]) {
+  return a[rng.below(static_cast<int>(N))];
+}
+
+void random_combiner(Rng& rng) {
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, pick(rng, kCombineRgb));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, pick(rng, kCombineAlpha));
+  for (int i = 0; i < 3; ++i) {
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB + i, pick(rng, kSources));
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA + i, pick(rng, kSources));
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB + i, pick(rng, kRgbOperands));
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA + i, pick(rng, kAlphaOperands));
+  }
+  const GLint scales[] = {1, 1, 2, 4};
+  glTexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, pick(rng, scales));
+  glTexEnvi(GL_TEXTURE_ENV, GL_ALPHA_SCALE, pick(rng, scales));
+  const GLfloat env[4] = {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env);
+}
+
+}  // namespace
+
+// GL_COMBINE on two units: random functions, sources (the crossbar's TEXTUREn
+// included), operands and scales per cell, textures of random base formats, a legacy
+// mode now and then on one unit. A grid of 6x5 cells.
+MGL_SCENE(texture_combine, "Two-unit GL_COMBINE with random functions, sources, operands and scales") {
+  glViewport(0, 0, p.width, p.height);
+  pixel_projection(p.width, p.height);
+  glClearColor(0.2f, 0.1f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex[2];
+  glGenTextures(2, tex);
+  for (int u = 0; u < 2; ++u) {
+    glActiveTexture(GL_TEXTURE0 + u);
+    glBindTexture(GL_TEXTURE_2D, tex[u]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_2D);
+  }
+  const float cw = static_cast<float>(p.width) / 6.0f, ch = static_cast<float>(p.height) / 5.0f;
+  for (int cell = 0; cell < 30; ++cell) {
+    for (int u = 0; u < 2; ++u) {
+      glActiveTexture(GL_TEXTURE0 + u);
+      upload_random(rng, GL_TEXTURE_2D, 0, pick(rng, kBaseFormats), 4, 4);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, rng.below(2) ? GL_NEAREST : GL_LINEAR);
+      if (rng.below(6) == 0) {
+        const GLenum legacy[] = {GL_REPLACE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_ADD};
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, pick(rng, legacy));
+      } else {
+        random_combiner(rng);
+      }
+    }
+    const int i = cell % 6, m = cell / 6;
+    smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
+  }
+  for (int u = 1; u >= 0; --u) {
+    glActiveTexture(GL_TEXTURE0 + u);
+    glDisable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  }
+  glDeleteTextures(2, tex);
+}
+
+// Fog: LINEAR, EXP and EXP2 over depth-tested smooth triangles under a perspective
+// projection, the fog coordinate from the fragment depth (seed even) or from glFogCoord
+// (seed odd, values of both signs: Mesa uses their absolute value), lit or unlit, with
+// a texture on half of them.
+MGL_SCENE(fog_modes, "Every fog mode with each coordinate source, over textured and lit triangles") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.05f, 0.1f, 0.15f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 30.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  Rng rng(p.seed);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[0], 8, 8);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glEnable(GL_FOG);
+  const GLfloat fog_color[4] = {0.7f, 0.6f, 0.5f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glFogi(GL_FOG_COORD_SRC, p.seed % 2 ? GL_FOG_COORD : GL_FRAGMENT_DEPTH);
+  const GLenum modes[] = {GL_LINEAR, GL_EXP, GL_EXP2};
+  for (int i = 0; i < 60; ++i) {
+    glFogi(GL_FOG_MODE, modes[i % 3]);
+    glFogf(GL_FOG_DENSITY, rng.range(0.02f, 0.4f));
+    glFogf(GL_FOG_START, rng.range(-2.0f, 6.0f));
+    glFogf(GL_FOG_END, rng.range(8.0f, 30.0f));
+    if (i % 2)
+      glEnable(GL_TEXTURE_2D);
+    else
+      glDisable(GL_TEXTURE_2D);
+    const bool lit = i % 5 == 4;
+    if (lit) {
+      glEnable(GL_LIGHTING);
+      glEnable(GL_LIGHT0);
+      const GLfloat pos[4] = {1.0f, 1.0f, 1.0f, i % 10 == 4 ? 1.0f : 0.0f};
+      glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    }
+    glBegin(GL_TRIANGLES);
+    const float cx = rng.range(-8.0f, 8.0f), cy = rng.range(-8.0f, 8.0f), cz = rng.range(-28.0f, -1.5f);
+    const float size = rng.range(1.0f, 8.0f);
+    for (int v = 0; v < 3; ++v) {
+      glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), 1.0f);
+      glNormal3f(rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), 1.0f);
+      glTexCoord2f(rng.range(0.0f, 2.0f), rng.range(0.0f, 2.0f));
+      glFogCoordf(rng.range(-12.0f, 12.0f));
+      glVertex3f(cx + size * rng.range(-1.0f, 1.0f), cy + size * rng.range(-1.0f, 1.0f),
+                 std::max(cz + rng.range(-3.0f, 3.0f), -29.0f));
+    }
+    glEnd();
+    glDisable(GL_LIGHTING);
+  }
+  glDisable(GL_FOG);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_DEPTH_TEST);
+  glDeleteTextures(1, &tex);
+}
+
+namespace {
+
+// A sphere of `rings` x `segments` quads with unit normals, drawn with glBegin.
+void sphere(float radius, int rings, int segments) {
+  const float pi = 3.14159265f;
+  for (int i = 0; i < rings; ++i) {
+    const float a0 = pi * (static_cast<float>(i) / rings - 0.5f), a1 = pi * (static_cast<float>(i + 1) / rings - 0.5f);
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= segments; ++j) {
+      const float b = 2.0f * pi * static_cast<float>(j) / segments;
+      for (const float a : {a1, a0}) {
+        const float x = std::cos(a) * std::cos(b), y = std::sin(a), z = std::cos(a) * std::sin(b);
+        glNormal3f(x, y, z);
+        glVertex3f(radius * x, radius * y, radius * z);
+      }
+    }
+    glEnd();
+  }
+}
+
+}  // namespace
+
+// glTexGen: SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP on spheres, OBJECT_LINEAR and
+// EYE_LINEAR planes on spheres and on a tilted quad, under a perspective projection and
+// a rotated modelview (GL_NORMALIZE on odd seeds), with a texture matrix on some.
+MGL_SCENE(texture_texgen, "Every texgen mode on spheres and planes, with a texture matrix") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 2.0, 20.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  if (p.seed % 2) glEnable(GL_NORMALIZE);
+  Rng rng(p.seed);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[p.seed % 2], 16, 16);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  const GLenum modes[] = {GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP, GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR};
+  for (int i = 0; i < 6; ++i) {
+    glPushMatrix();
+    glTranslatef(-3.0f + 3.0f * static_cast<float>(i % 3), i < 3 ? 1.6f : -1.6f, -9.0f);
+    glRotatef(rng.range(0.0f, 360.0f), rng.range(-1.0f, 1.0f), 1.0f, rng.range(-1.0f, 1.0f));
+    for (const GLenum c : {GL_S, GL_T}) {
+      glTexGeni(c, GL_TEXTURE_GEN_MODE, modes[i]);
+      const GLfloat plane[4] = {rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f),
+                                rng.range(-0.5f, 0.5f)};
+      glTexGenfv(c, modes[i] == GL_OBJECT_LINEAR ? GL_OBJECT_PLANE : GL_EYE_PLANE, plane);
+    }
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    if (i % 2) {
+      glMatrixMode(GL_TEXTURE);
+      glLoadIdentity();
+      glRotatef(rng.range(0.0f, 90.0f), 0.0f, 0.0f, 1.0f);
+      glScalef(rng.range(0.5f, 3.0f), rng.range(0.5f, 3.0f), 1.0f);
+      glMatrixMode(GL_MODELVIEW);
+    }
+    if (i == 5) {
+      glBegin(GL_QUADS);
+      glNormal3f(0.0f, 0.0f, 1.0f);
+      glVertex3f(-1.2f, -1.2f, 0.0f);
+      glVertex3f(1.2f, -1.2f, 0.0f);
+      glVertex3f(1.2f, 1.2f, 0.0f);
+      glVertex3f(-1.2f, 1.2f, 0.0f);
+      glEnd();
+    } else {
+      sphere(1.2f, 12, 18);
+    }
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    glPopMatrix();
+  }
+  glDisable(GL_NORMALIZE);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_DEPTH_TEST);
+  glDeleteTextures(1, &tex);
+}
