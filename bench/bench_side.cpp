@@ -67,7 +67,8 @@ struct LitVertex {
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements,
-  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
+  quads_textured, plane_mipmapped, quads_multitexture
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -145,6 +146,14 @@ class GLSide final : public Side {
     glDisable(GL_LINE_SMOOTH);
     glDisable(GL_POLYGON_STIPPLE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_FOG);
+    for (int u = 1; u >= 0; --u) {
+      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + u));
+      glDisable(GL_TEXTURE_2D);
+      glDisable(GL_TEXTURE_GEN_S);
+      glDisable(GL_TEXTURE_GEN_T);
+      glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    }
 
     Random rng(12345);
     // The variants of other workloads: the same geometry under one more state.
@@ -164,6 +173,46 @@ class GLSide final : public Side {
       if (!prepare("quads_blended")) return false;
       glEnable(GL_POLYGON_SMOOTH);
       glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_textured" || workload == "quads_multitexture") {
+      if (!prepare("quads_smooth")) return false;
+      // Half the quads of 'quads_smooth', textured: a 256x256 RGBA texture, LINEAR,
+      // MODULATE (a second unit's 64x64 light map, MODULATE, for the multitexture one).
+      vertices_.resize(vertices_.size() / 2);
+      workload_ = workload == "quads_textured" ? Workload::quads_textured : Workload::quads_multitexture;
+      bind_texture(0, kUploadSize, GL_LINEAR, GL_LINEAR);
+      if (workload_ == Workload::quads_multitexture) bind_texture(1, 64, GL_LINEAR, GL_LINEAR);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "plane_mipmapped") {
+      // A floor receding to the horizon under perspective, LINEAR_MIPMAP_LINEAR over a
+      // 256x256 mipmap chain repeated 40 times along it: every level is sampled.
+      workload_ = Workload::plane_mipmapped;
+      glEnable(GL_DEPTH_TEST);
+      glMatrixMode(GL_PROJECTION);
+      const double aspect = static_cast<double>(width_) / static_cast<double>(height_);
+      glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 1.0, 100.0);
+      glMatrixMode(GL_MODELVIEW);
+      bind_texture(0, kUploadSize, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "sphere_lit_fogged") {
+      // The lit sphere mipmapped (texgen, LINEAR_MIPMAP_LINEAR) and fogged (EXP).
+      if (!prepare("sphere_lit")) return false;
+      bind_texture(0, kUploadSize, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+      glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+      glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+      const GLfloat s_plane[4] = {4.0f, 0.0f, 0.0f, 0.0f}, t_plane[4] = {0.0f, 4.0f, 0.0f, 0.0f};
+      glTexGenfv(GL_S, GL_OBJECT_PLANE, s_plane);
+      glTexGenfv(GL_T, GL_OBJECT_PLANE, t_plane);
+      glEnable(GL_TEXTURE_GEN_S);
+      glEnable(GL_TEXTURE_GEN_T);
+      glEnable(GL_FOG);
+      glFogi(GL_FOG_MODE, GL_EXP);
+      glFogf(GL_FOG_DENSITY, 0.25f);
+      const GLfloat fog_color[4] = {0.5f, 0.5f, 0.6f, 1.0f};
+      glFogfv(GL_FOG_COLOR, fog_color);
       return glGetError() == GL_NO_ERROR;
     }
     if (workload == "clear" || workload == "clear_bgra") {
@@ -319,6 +368,35 @@ class GLSide final : public Side {
       case Workload::quads_blended:
         draw(GL_QUADS);
         break;
+      case Workload::quads_textured:
+      case Workload::quads_multitexture: {
+        // Texture coordinates by corner: each quad covers the texture once.
+        static constexpr float kCorner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        const bool multi = workload_ == Workload::quads_multitexture;
+        glBegin(GL_QUADS);
+        for (std::size_t i = 0; i < vertices_.size(); ++i) {
+          const Vertex& v = vertices_[i];
+          glColor4f(v.r, v.g, v.b, v.a);
+          glMultiTexCoord2f(GL_TEXTURE0, kCorner[i % 4][0], kCorner[i % 4][1]);
+          if (multi) glMultiTexCoord2f(GL_TEXTURE1, 3.0f * kCorner[i % 4][0], 3.0f * kCorner[i % 4][1]);
+          glVertex3f(v.x, v.y, v.z);
+        }
+        glEnd();
+        break;
+      }
+      case Workload::plane_mipmapped:
+        glBegin(GL_QUADS);
+        glColor3f(1.0f, 1.0f, 1.0f);
+        glTexCoord2f(0.0f, 0.0f);
+        glVertex3f(-3.0f, -1.0f, -1.0f);
+        glTexCoord2f(6.0f, 0.0f);
+        glVertex3f(3.0f, -1.0f, -1.0f);
+        glTexCoord2f(6.0f, 40.0f);
+        glVertex3f(3.0f, -1.0f, -99.0f);
+        glTexCoord2f(0.0f, 40.0f);
+        glVertex3f(-3.0f, -1.0f, -99.0f);
+        glEnd();
+        break;
       case Workload::triangles:
         draw(GL_TRIANGLES);
         break;
@@ -394,6 +472,33 @@ class GLSide final : public Side {
                        : OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
     if (ok) bgra_ = on;
     return ok;
+  }
+
+  // A size x size RGBA texture of a fixed pattern on `unit` with its mipmap chain
+  // (glTexImage2D per level), enabled, the unit's filters set; unit 0 is active after.
+  void bind_texture(int unit, int size, GLenum min_filter, GLenum mag_filter) {
+    if (!textures_[unit]) glGenTextures(1, &textures_[unit]);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_2D, textures_[unit]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::vector<std::uint8_t> t(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 4);
+    for (int level = 0, s = size; s >= 1; ++level, s /= 2) {
+      for (int y = 0; y < s; ++y)
+        for (int x = 0; x < s; ++x) {
+          std::uint8_t* p = t.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(s) + x) * 4;
+          const bool check = ((x * 8 / s) + (y * 8 / s)) % 2 != 0;
+          p[0] = static_cast<std::uint8_t>(check ? 230 : 40 + level * 20);
+          p[1] = static_cast<std::uint8_t>((x * 255) / s);
+          p[2] = static_cast<std::uint8_t>((y * 255) / s);
+          p[3] = 255;
+        }
+      glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag_filter));
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE0);
   }
 
   // Immediate mode, one glBegin/glEnd for the whole workload: colour, then vertex.
@@ -518,6 +623,7 @@ class GLSide final : public Side {
   Array<std::uint8_t> bgra_buffer_;
   bool bgra_ = false;
   int width_ = 0, height_ = 0;
+  GLuint textures_[2] = {0, 0};
   Workload workload_ = Workload::none;
   Array<Vertex> vertices_;
   Array<GLuint> indices_;

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 25> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -42,6 +42,10 @@ inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
     {"clear_bgra", "glClear of colour+depth into an OSMESA_BGRA buffer: the conversion at glFinish"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
+    {"quads_textured", "10 full-screen depth-tested smooth quads, 256x256 RGBA texture, LINEAR, MODULATE"},
+    {"quads_multitexture", "'quads_textured' with a second unit: a 64x64 texture repeated 3 times, LINEAR, MODULATE"},
+    {"plane_mipmapped", "a floor receding to the horizon, 256x256 mipmapped texture repeated 40 times, LINEAR_MIPMAP_LINEAR"},
+    {"sphere_lit_fogged", "the lit sphere of 'sphere_lit' with an OBJECT_LINEAR texgen LINEAR_MIPMAP_LINEAR texture and EXP fog"},
 }};
 
 class Side {
