@@ -239,10 +239,15 @@ void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, fl
       const ShadeUnit& su = s.unit[std::size_t(u)];
       if (!su.enabled) continue;
       texture::QuadCoords quad;
-      quad.tl = unit_coord(l, in, u, qx, qr);
-      quad.tr = unit_coord(l, in, u, qx + 1.0f, qr);
-      quad.bl = unit_coord(l, in, u, qx, qr + 1.0f);
-      const texture::Coord c = unit_coord(l, in, u, static_cast<float>(x), static_cast<float>(r));
+      if (su.view.needs_lod) {
+        quad.tl = unit_coord(l, in, u, qx, qr);
+        quad.tr = unit_coord(l, in, u, qx + 1.0f, qr);
+        quad.bl = unit_coord(l, in, u, qx, qr + 1.0f);
+      }
+      // The pixel's own coordinates, as interpolate() computed them, projected.
+      const float* t = values + kVaryingTexCoord0 + 4 * u;
+      const float rq = 1.0f / t[3];
+      const texture::Coord c{t[0] * rq, t[1] * rq, t[2] * rq};
       tex[std::size_t(u)] = texture::sample(su.view, c, quad);
     }
     for (int u = 0; u < s.units; ++u) {

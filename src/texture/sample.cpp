@@ -9,6 +9,8 @@
 #include <cstring>
 #include <limits>
 
+#include <immintrin.h>
+
 namespace mgl::texture {
 
 namespace {
@@ -106,6 +108,7 @@ std::optional<SamplerView> make_view(const TextureUnit& unit) {
       v.apply_max_lod = v.max_lod < 15.0f;
     }
   }
+  v.needs_lod = mip_filter(v.min_filter) || v.min_filter != v.mag_filter;
   const auto aos_wrap = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
   v.aos = fits_8unorm(v.format) && !v.compare && aos_wrap(v.wrap_s) && (v.dims < 2 || aos_wrap(v.wrap_t)) &&
           (v.dims < 3 || aos_wrap(v.wrap_r));
@@ -177,11 +180,11 @@ int widen8(std::uint32_t v, int bits) {
 }
 
 Texel8 fetch8(const SamplerView& view, const TextureImage& img, int x, int y, int z) {
-  const pixel::PixelDesc& d = texel_format_info(view.format).desc;
   if (view.format == TexelFormat::rgba8 || view.format == TexelFormat::rgbx8) {
     const std::uint8_t* p = img.row(y, z) + std::size_t(x) * 4;
     return {p[0], p[1], p[2], view.format == TexelFormat::rgba8 ? p[3] : 255};
   }
+  const pixel::PixelDesc& d = texel_format_info(view.format).desc;
   const Raw r = raw_texel(img, d, x, y, z);
   Texel8 t;
   for (int c = 0; c < 4; ++c) {
@@ -217,19 +220,26 @@ glm::vec4 to_float(const Texel8& t) {
 
 // ---- Integer helpers with x86 semantics (cvtps2dq, cvttps2dq: out of range is INT_MIN) --
 
-int iround(float x) {
-  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
-  return static_cast<int>(std::nearbyint(x));
-}
-int itrunc(float x) {
-  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
-  return static_cast<int>(x);
+// The conversions as SSE does them (cvtss2si rounds to nearest-even, cvttss2si
+// truncates; both give INT_MIN out of range), and floor from a truncation, without
+// library calls.
+int iround(float x) { return _mm_cvtss_si32(_mm_set_ss(x)); }
+int itrunc(float x) { return _mm_cvttss_si32(_mm_set_ss(x)); }
+float ffloor(float x) {
+  if (!(std::fabs(x) < 8388608.0f)) return x;  // integral already (or NaN)
+  const float t = static_cast<float>(static_cast<int>(x));
+  return t > x ? t - 1.0f : t;
 }
 int ifloor(float x) {
-  if (!(std::fabs(x) < 2147483520.0f)) return std::numeric_limits<int>::min();
-  return static_cast<int>(std::floor(x));
+  const int t = itrunc(x);
+  if (t == std::numeric_limits<int>::min()) return t;
+  return static_cast<float>(t) > x ? t - 1 : t;
 }
-float fract(float x) { return x - std::floor(x); }
+float nearest_even(float x) {
+  if (!(std::fabs(x) < 8388608.0f)) return x;
+  return static_cast<float>(iround(x));
+}
+float fract(float x) { return x - ffloor(x); }
 bool pot(int n) { return (n & (n - 1)) == 0; }
 
 // ---- The 8-bit sampler (lp_bld_sample_aos.c) ------------------------------------------
@@ -319,7 +329,7 @@ Index nearest_soa(float s, int size, GLenum wrap) {
     }
     case GL_MIRRORED_REPEAT: {
       const float half = s * 0.5f;
-      const float m = std::fabs(2.0f * (half - std::nearbyint(half)));
+      const float m = std::fabs(2.0f * (half - nearest_even(half)));
       return {std::clamp(itrunc(m * fs), 0, size - 1), false};
     }
     default:  // CLAMP, CLAMP_TO_EDGE
@@ -341,12 +351,12 @@ LinearF linear_soa(float s, int size, GLenum wrap) {
     case GL_CLAMP: u = std::clamp(s * fs, 0.0f, fs) - 0.5f; break;
     case GL_MIRRORED_REPEAT: {
       const float half = s * 0.5f;
-      u = std::fabs(2.0f * (half - std::nearbyint(half))) * fs - 0.5f;
+      u = std::fabs(2.0f * (half - nearest_even(half))) * fs - 0.5f;
       break;
     }
     default: u = s * fs - 0.5f; break;  // CLAMP_TO_BORDER
   }
-  const float f = std::floor(u);
+  const float f = ffloor(u);
   LinearF l;
   l.w = u - f;
   int i0 = ifloor(u), i1 = i0 + 1;
@@ -476,7 +486,7 @@ LevelChoice choose_level(const SamplerView& v, const QuadCoords& q) {
     out.level0 = out.level1 = std::clamp(v.first_level + iround(lod), v.first_level, v.last_level);
     return out;
   }
-  const float f = std::floor(lod);
+  const float f = ffloor(lod);
   const int i = ifloor(lod);
   const int l0 = v.first_level + i;
   if (i < 0 || l0 < v.first_level) {

@@ -39,6 +39,9 @@ struct SamplerView {
   GLenum compare_func = GL_LEQUAL;
   GLenum depth_mode = GL_LUMINANCE;
   bool aos = false;  // the 8-bit fixed-point sampler
+  // Whether a level of detail is computed (a mip filter, or min and mag filters that
+  // differ): only then are the quad's neighbours read.
+  bool needs_lod = false;
 
   // Views are equal when they sample the same images the same way (images by identity:
   // an image never changes once stored).
