@@ -243,6 +243,11 @@ void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, fl
         quad.tl = unit_coord(l, in, u, qx, qr);
         quad.tr = unit_coord(l, in, u, qx + 1.0f, qr);
         quad.bl = unit_coord(l, in, u, qx, qr + 1.0f);
+        if (su.view.faces == 6) {
+          quad.br = unit_coord(l, in, u, qx + 1.0f, qr + 1.0f);
+          quad.right = (x & 1) != 0;
+          quad.bottom = (r & 1) != 0;
+        }
       }
       // The pixel's own coordinates, as interpolate() computed them, projected.
       const float* t = values + kVaryingTexCoord0 + 4 * u;

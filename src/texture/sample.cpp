@@ -93,6 +93,7 @@ std::optional<SamplerView> make_view(const TextureUnit& unit) {
   v.wrap_r = p.wrap_r;
   if (v.faces == 6) v.wrap_s = v.wrap_t = v.wrap_r = GL_CLAMP_TO_EDGE;
   v.border = translate_border(p.border_color, info.desc.depth ? GL_LUMINANCE : b->base);
+  v.depth = info.desc.depth;
   v.compare = info.desc.depth && p.compare_mode == GL_COMPARE_R_TO_TEXTURE;
   v.compare_func = p.compare_func;
   v.depth_mode = p.depth_texture_mode;
@@ -111,7 +112,10 @@ std::optional<SamplerView> make_view(const TextureUnit& unit) {
   v.needs_lod = mip_filter(v.min_filter) || v.min_filter != v.mag_filter;
   const auto aos_wrap = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
   v.aos = fits_8unorm(v.format) && !v.compare && aos_wrap(v.wrap_s) && (v.dims < 2 || aos_wrap(v.wrap_t)) &&
-          (v.dims < 3 || aos_wrap(v.wrap_r));
+          (v.dims < 3 || aos_wrap(v.wrap_r)) &&
+          // Cube maps with a mip filter have a LOD per pixel: the 8-bit sampler takes
+          // them only when one filter serves both minification and magnification.
+          !(v.faces == 6 && mip_filter(v.min_filter) && linear_image(v.min_filter) != linear_image(v.mag_filter));
   return v;
 }
 
@@ -435,7 +439,13 @@ struct LevelChoice {
   bool minified = false;
 };
 
-LevelChoice choose_level(const SamplerView& v, const QuadCoords& q) {
+// The quad's derivatives, in the coordinates that address the level (cube faces: the
+// face's, per pixel).
+struct Derivatives {
+  float sx = 0.0f, tx = 0.0f, rx = 0.0f, sy = 0.0f, ty = 0.0f, ry = 0.0f;
+};
+
+LevelChoice choose_level(const SamplerView& v, const Derivatives& q) {
   LevelChoice out;
   out.level0 = out.level1 = v.first_level;
   const bool mip = mip_filter(v.min_filter);
@@ -452,13 +462,13 @@ LevelChoice choose_level(const SamplerView& v, const QuadCoords& q) {
     float rho;
     bool squared = v.dims > 1;
     if (v.dims == 1) {
-      rho = std::max(std::fabs(q.tr.s - q.tl.s), std::fabs(q.bl.s - q.tl.s)) * ws;
+      rho = std::max(std::fabs(q.sx), std::fabs(q.sy)) * ws;
     } else {
-      const float sx = (q.tr.s - q.tl.s) * ws, tx = (q.tr.t - q.tl.t) * hs;
-      const float sy = (q.bl.s - q.tl.s) * ws, ty = (q.bl.t - q.tl.t) * hs;
+      const float sx = q.sx * ws, tx = q.tx * hs;
+      const float sy = q.sy * ws, ty = q.ty * hs;
       float rx = sx * sx + tx * tx, ry = sy * sy + ty * ty;
       if (v.dims == 3) {
-        const float rxz = (q.tr.r - q.tl.r) * ds, ryz = (q.bl.r - q.tl.r) * ds;
+        const float rxz = q.rx * ds, ryz = q.ry * ds;
         rx = rx + rxz * rxz;
         ry = ry + ryz * ryz;
       }
@@ -503,27 +513,155 @@ LevelChoice choose_level(const SamplerView& v, const QuadCoords& q) {
 
 }  // namespace
 
-glm::vec4 sample(const SamplerView& v, const Coord& c, const QuadCoords& quad) {
-  const LevelChoice lc = choose_level(v, quad);
+namespace {
+
+// lp_build_cube_lookup: the face of (s, t, r), its coordinates in [0, 1] and, when a LOD
+// is needed, the face's derivatives from the quad's derivatives of s, t, r.
+struct CubeLookup {
+  int face;
+  Coord c;
+  Derivatives d;
+};
+
+CubeLookup cube_lookup(const Coord& c, const Derivatives& raw, bool derivs) {
+  const float as = std::fabs(c.s), at = std::fabs(c.t), ar = std::fabs(c.r);
+  // z wins ties against x and y, y against x (the comparisons llvmpipe makes).
+  const int axis = ar >= std::max(as, at) ? 2 : as > at ? 0 : 1;
+  const float ma = axis == 0 ? c.s : axis == 1 ? c.t : c.r;
+  const bool negative = std::signbit(ma);
+  float sc, tc, dscx, dtcx, dscy, dtcy, dmax, dmay;
+  switch (axis) {
+    case 0:  // +X (-r, -t), -X (r, -t)
+      sc = negative ? c.r : -c.r, tc = -c.t;
+      dscx = negative ? raw.rx : -raw.rx, dtcx = -raw.tx, dscy = negative ? raw.ry : -raw.ry, dtcy = -raw.ty;
+      dmax = raw.sx, dmay = raw.sy;
+      break;
+    case 1:  // +Y (s, r), -Y (s, -r)
+      sc = c.s, tc = negative ? -c.r : c.r;
+      dscx = raw.sx, dtcx = negative ? -raw.rx : raw.rx, dscy = raw.sy, dtcy = negative ? -raw.ry : raw.ry;
+      dmax = raw.tx, dmay = raw.ty;
+      break;
+    default:  // +Z (s, -t), -Z (-s, -t)
+      sc = negative ? -c.s : c.s, tc = -c.t;
+      dscx = negative ? -raw.sx : raw.sx, dtcx = -raw.tx, dscy = negative ? -raw.sy : raw.sy, dtcy = -raw.ty;
+      dmax = raw.rx, dmay = raw.ry;
+      break;
+  }
+  CubeLookup out;
+  out.face = 2 * axis + (negative ? 1 : 0);
+  const float ima = 1.0f / ma;
+  const float imahalf = 0.5f * ima;
+  const float k = ma == 0.0f ? 0.0f : std::fabs(imahalf);
+  out.c = {sc * k + 0.5f, tc * k + 0.5f, 0.0f};
+  if (derivs) {
+    const float mx = dmax * ima, my = dmay * ima;
+    out.d.sx = (dscx - mx * sc) * imahalf;
+    out.d.tx = (dtcx - mx * tc) * imahalf;
+    out.d.sy = (dscy - my * sc) * imahalf;
+    out.d.ty = (dtcy - my * tc) * imahalf;
+  }
+  return out;
+}
+
+bool compare(GLenum func, float ref, float texel) {
+  switch (func) {
+    case GL_LEQUAL: return ref <= texel;
+    case GL_GEQUAL: return ref >= texel;
+    case GL_LESS: return ref < texel;
+    case GL_GREATER: return ref > texel;
+    case GL_EQUAL: return ref == texel;
+    case GL_NOTEQUAL: return !(ref == texel);
+    case GL_ALWAYS: return true;
+    default: return false;  // NEVER
+  }
+}
+
+// Depth textures (lp_bld_sample_soa.c lp_build_sample_comparefunc): the reference r
+// clamped to [0, 1] against each texel, 1 or 0; LINEAR weights the results of a row as
+// (c01 ? fs : 0) + (c00 ? 1 - fs : 0), then the rows by an fma lerp.
+MGL_FMA_CLONES float sample_shadow(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
+  const float ref = std::clamp(c.r, 0.0f, 1.0f);
+  const int w = img.width, h = v.dims >= 2 ? img.height : 1;
+  const auto test = [&](const Index& x, const Index& y) {
+    const float d = x.border || y.border ? v.border.r : fetchf(v, img, x.i, y.i, 0).r;
+    return compare(v.compare_func, ref, d);
+  };
+  if (!linear) {
+    const Index x = nearest_soa(c.s, w, v.wrap_s);
+    const Index y = v.dims >= 2 ? nearest_soa(c.t, h, v.wrap_t) : Index{0, false};
+    return test(x, y) ? 1.0f : 0.0f;
+  }
+  const LinearF ls = linear_soa(c.s, w, v.wrap_s);
+  const auto row = [&](const Index& y) {
+    return (test(ls.i1, y) ? ls.w : 0.0f) + (test(ls.i0, y) ? 1.0f - ls.w : 0.0f);
+  };
+  if (v.dims < 2) return row(Index{0, false});
+  const LinearF lt = linear_soa(c.t, h, v.wrap_t);
+  return std::fma(lt.w, row(lt.i1) - row(lt.i0), row(lt.i0));
+}
+
+// A depth value or comparison result through DEPTH_TEXTURE_MODE.
+glm::vec4 depth_swizzle(GLenum mode, float d) {
+  switch (mode) {
+    case GL_INTENSITY: return glm::vec4(d);
+    case GL_ALPHA: return {0.0f, 0.0f, 0.0f, d};
+    default: return {d, d, d, 1.0f};  // LUMINANCE
+  }
+}
+
+}  // namespace
+
+glm::vec4 sample(const SamplerView& v, const Coord& pixel, const QuadCoords& quad) {
+  Derivatives d;
+  if (v.needs_lod && v.faces == 6) {
+    const Coord& l = quad.bottom ? quad.bl : quad.tl;
+    const Coord& r = quad.bottom ? quad.br : quad.tr;
+    const Coord& t = quad.right ? quad.tr : quad.tl;
+    const Coord& b = quad.right ? quad.br : quad.bl;
+    d = {r.s - l.s, r.t - l.t, r.r - l.r, b.s - t.s, b.t - t.t, b.r - t.r};
+  } else if (v.needs_lod) {
+    d = {quad.tr.s - quad.tl.s, quad.tr.t - quad.tl.t, quad.tr.r - quad.tl.r,
+         quad.bl.s - quad.tl.s, quad.bl.t - quad.tl.t, quad.bl.r - quad.tl.r};
+  }
+  Coord c = pixel;
+  int face = 0;
+  if (v.faces == 6) {
+    const CubeLookup cl = cube_lookup(pixel, d, v.needs_lod);
+    face = cl.face;
+    c = cl.c;
+    d = cl.d;
+  }
+  const LevelChoice lc = choose_level(v, d);
   const GLenum filter = lc.minified ? v.min_filter : v.mag_filter;
   const bool linear = linear_image(filter);
-  const TextureImage& img0 = *v.levels[0][std::size_t(lc.level0 - v.first_level)];
+  const auto& levels = v.levels[std::size_t(face)];
+  const TextureImage& img0 = *levels[std::size_t(lc.level0 - v.first_level)];
   const bool two = lc.level1 != lc.level0 && lc.minified;
   if (v.aos) {
     Texel8 t = sample_aos(v, img0, c, linear);
     if (two) {
-      const TextureImage& img1 = *v.levels[0][std::size_t(lc.level1 - v.first_level)];
+      const TextureImage& img1 = *levels[std::size_t(lc.level1 - v.first_level)];
       const int wl = std::max(itrunc(lc.frac * 256.0f), 0);
       t = lerp8(wl, t, sample_aos(v, img1, c, linear));
     }
     return to_float(t);
   }
+  if (v.depth) {
+    if (v.compare) {
+      float r = sample_shadow(v, img0, c, linear);
+      if (two) {
+        const TextureImage& img1 = *levels[std::size_t(lc.level1 - v.first_level)];
+        r = lerpf(std::max(lc.frac, 0.0f), r, sample_shadow(v, img1, c, linear));
+      }
+      return depth_swizzle(v.depth_mode, r);
+    }
+  }
   glm::vec4 t = sample_soa(v, img0, c, linear);
   if (two) {
-    const TextureImage& img1 = *v.levels[0][std::size_t(lc.level1 - v.first_level)];
+    const TextureImage& img1 = *levels[std::size_t(lc.level1 - v.first_level)];
     t = lerpf(std::max(lc.frac, 0.0f), t, sample_soa(v, img1, c, linear));
   }
-  return t;
+  return v.depth ? depth_swizzle(v.depth_mode, t.r) : t;
 }
 
 }  // namespace mgl::texture

@@ -35,6 +35,7 @@ struct SamplerView {
   // The LOD state as llvmpipe's sampler keys it (lp_sampler_static_sampler_state).
   float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
   bool apply_min_lod = false, apply_max_lod = false, min_max_lod_equal = false;
+  bool depth = false;  // a depth texture (then `base` is DEPTH_TEXTURE_MODE)
   bool compare = false;
   GLenum compare_func = GL_LEQUAL;
   GLenum depth_mode = GL_LUMINANCE;
@@ -57,10 +58,13 @@ struct Coord {
   float s = 0.0f, t = 0.0f, r = 0.0f;
 };
 
-// One 2x2 quad of coordinates: top-left, top-right, bottom-left on llvmpipe's y-down grid
-// (the derivatives are TR - TL and BL - TL), and the pixel's own.
+// One 2x2 quad of coordinates on llvmpipe's y-down grid, and where the pixel is in it.
+// The derivatives are TR - TL and BL - TL for the quad, except for cube maps, whose
+// per-pixel LOD takes the pixel's row and column (lp_build_ddx, lp_build_ddy): then the
+// bottom-right corner is read too.
 struct QuadCoords {
-  Coord tl, tr, bl;
+  Coord tl, tr, bl, br;
+  bool right = false, bottom = false;
 };
 
 // The texel value (RGBA, swizzled by the base format) at `c`, the level chosen from `quad`.

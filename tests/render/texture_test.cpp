@@ -50,3 +50,7 @@ TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
 TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[texture]") {
   check_seeds("texture_texgen", 0, 3, 200, 200, textured());
 }
+
+TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
+  check_seeds("texture_targets", 0, 7, 200, 200, textured());
+}

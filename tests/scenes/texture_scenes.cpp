@@ -472,3 +472,118 @@ MGL_SCENE(texture_texgen, "Every texgen mode on spheres and planes, with a textu
   glDisable(GL_DEPTH_TEST);
   glDeleteTextures(1, &tex);
 }
+
+// The other targets and depth textures, one per quarter of the window: a 1D texture, a
+// 3D texture with r varying across the quad, a cube map on a sphere through
+// REFLECTION_MAP (NORMAL_MAP on even seeds; mipmapped on odd seeds), and a depth texture
+// compared with r (GL_COMPARE_R_TO_TEXTURE, the function and DEPTH_TEXTURE_MODE by seed).
+MGL_SCENE(texture_targets, "1D, 3D, cube-map and depth-compare textures") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const int w2 = p.width / 2, h2 = p.height / 2;
+  const GLenum filter = p.seed % 2 ? GL_LINEAR : GL_NEAREST;
+  GLuint tex[4];
+  glGenTextures(4, tex);
+  const auto bytes = [&](int n) {
+    std::vector<GLubyte> t(static_cast<std::size_t>(n) * 4);
+    for (GLubyte& v : t) v = static_cast<GLubyte>(rng.below(256));
+    return t;
+  };
+  const auto quad = [&](float s0, float t0, float r0, float s1, float t1, float r1) {
+    glBegin(GL_QUADS);
+    glTexCoord3f(s0, t0, r0);
+    glVertex2f(-1.0f, -1.0f);
+    glTexCoord3f(s1, t0, r1);
+    glVertex2f(1.0f, -1.0f);
+    glTexCoord3f(s1, t1, r1);
+    glVertex2f(1.0f, 1.0f);
+    glTexCoord3f(s0, t1, r0);
+    glVertex2f(-1.0f, 1.0f);
+    glEnd();
+  };
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+
+  // 1D, magnified and repeated.
+  glViewport(0, 0, w2, h2);
+  glBindTexture(GL_TEXTURE_1D, tex[0]);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes(16).data());
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, filter);
+  glEnable(GL_TEXTURE_1D);
+  quad(-0.3f, 0.0f, 0.0f, 2.2f, 1.0f, 0.0f);
+  glDisable(GL_TEXTURE_1D);
+
+  // 3D, r across the quad.
+  glViewport(w2, 0, p.width - w2, h2);
+  glBindTexture(GL_TEXTURE_3D, tex[1]);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, 8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes(8 * 4 * 4).data());
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, p.seed % 4 < 2 ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+  glEnable(GL_TEXTURE_3D);
+  quad(-0.2f, -0.1f, -0.3f, 1.3f, 1.1f, 1.4f);
+  glDisable(GL_TEXTURE_3D);
+
+  // A cube map on a sphere.
+  glViewport(0, h2, w2, p.height - h2);
+  glMatrixMode(GL_PROJECTION);
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 2.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.0f, 0.0f, -4.5f);
+  glRotatef(rng.range(0.0f, 360.0f), rng.range(-1.0f, 1.0f), 1.0f, 0.3f);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, tex[2]);
+  const bool mip = p.seed % 2 == 1;
+  for (int f = 0; f < 6; ++f)
+    for (int level = 0, size = 16; size >= 1 && (mip || level == 0); ++level, size /= 2)
+      glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), level, GL_RGBA, size, size, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, bytes(size * size).data());
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : filter);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, filter);
+  const GLenum gen = p.seed % 2 ? GL_REFLECTION_MAP : GL_NORMAL_MAP;
+  for (const GLenum c : {GL_S, GL_T, GL_R}) glTexGeni(c, GL_TEXTURE_GEN_MODE, gen);
+  glEnable(GL_TEXTURE_GEN_S);
+  glEnable(GL_TEXTURE_GEN_T);
+  glEnable(GL_TEXTURE_GEN_R);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  glEnable(GL_DEPTH_TEST);
+  sphere(1.6f, 14, 20);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_TEXTURE_CUBE_MAP);
+  glDisable(GL_TEXTURE_GEN_S);
+  glDisable(GL_TEXTURE_GEN_T);
+  glDisable(GL_TEXTURE_GEN_R);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+
+  // A depth texture compared with r.
+  glViewport(w2, h2, p.width - w2, p.height - h2);
+  glBindTexture(GL_TEXTURE_2D, tex[3]);
+  std::vector<GLfloat> depth(64);
+  for (GLfloat& d : depth) d = rng.uniform();
+  glTexImage2D(GL_TEXTURE_2D, 0, p.seed % 3 == 0 ? GL_DEPTH_COMPONENT16 : GL_DEPTH_COMPONENT24, 8, 8, 0,
+               GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, p.seed % 4 == 3 ? GL_NONE : GL_COMPARE_R_TO_TEXTURE);
+  // GL 1.5's two functions (Mesa's other six are EXT_shadow_funcs').
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, p.seed % 5 < 3 ? GL_LEQUAL : GL_GEQUAL);
+  const GLenum depth_modes[] = {GL_LUMINANCE, GL_INTENSITY, GL_ALPHA};
+  glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, depth_modes[p.seed % 3]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glColor4f(0.9f, 0.7f, 0.5f, 0.8f);
+  glEnable(GL_TEXTURE_2D);
+  quad(-0.2f, -0.2f, -0.1f, 1.2f, 1.2f, 1.1f);
+  glDisable(GL_TEXTURE_2D);
+  glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+  glViewport(0, 0, p.width, p.height);
+  glDeleteTextures(4, tex);
+}
