@@ -198,12 +198,15 @@ Vec4 operand(const Vec4& x, GLenum op) {
 }
 
 // emit_combine: the combiner function on three arguments, plain float, as written.
-Vec4 combine(GLenum mode, const Vec4 (&a)[3]) {
+// `one_minus0`: the first argument is 1 - x0 (a ONE_MINUS operand of `x0`), which NIR's
+// inexact reassociation folds with ADD_SIGNED's constant (nir_opt_algebraic: (1 - x0) +
+// -0.5 becomes 0.5 - x0; otherwise (a0 + b) + -0.5 becomes (a0 + -0.5) + b).
+Vec4 combine(GLenum mode, const Vec4 (&a)[3], bool one_minus0 = false, const Vec4& x0 = Vec4(0.0f)) {
   switch (mode) {
     case GL_REPLACE: return a[0];
     case GL_MODULATE: return a[0] * a[1];
     case GL_ADD: return a[0] + a[1];
-    case GL_ADD_SIGNED: return (a[0] + a[1]) + Vec4(-0.5f);
+    case GL_ADD_SIGNED: return (one_minus0 ? Vec4(0.5f) - x0 : a[0] + Vec4(-0.5f)) + a[1];
     case GL_SUBTRACT: return a[0] - a[1];
     case GL_INTERPOLATE: return a[0] * a[2] + a[1] * (Vec4(1.0f) - a[2]);
     case GL_DOT3_RGB:
@@ -279,12 +282,19 @@ void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, fl
         alpha_args[i] = operand(source(cb.source_alpha[std::size_t(i)]), cb.operand_alpha[std::size_t(i)]);
       const bool shifted = cb.shift_rgb != 0 || cb.shift_alpha != 0;
       Vec4 out;
-      const Vec4 rgb = combine(cb.mode_rgb, rgb_args);
+      const auto one_minus = [](GLenum op) { return op == GL_ONE_MINUS_SRC_COLOR || op == GL_ONE_MINUS_SRC_ALPHA; };
+      const auto raw = [&](GLenum src, GLenum op) {
+        const Vec4 x = source(src);
+        return op == GL_ONE_MINUS_SRC_ALPHA ? Vec4(x.a) : x;
+      };
+      const Vec4 rgb = combine(cb.mode_rgb, rgb_args, one_minus(cb.operand_rgb[0]),
+                               raw(cb.source_rgb[0], cb.operand_rgb[0]));
       if (cb.mode_rgb == GL_DOT3_RGBA) {
         out = rgb;
         if (!shifted) out = Vec4(sat(out.r), sat(out.g), sat(out.b), sat(out.a));
       } else {
-        const Vec4 a = combine(cb.mode_alpha, alpha_args);
+        const Vec4 a = combine(cb.mode_alpha, alpha_args, one_minus(cb.operand_alpha[0]),
+                               raw(cb.source_alpha[0], cb.operand_alpha[0]));
         out = Vec4(rgb.r, rgb.g, rgb.b, a.a);
         if (!cb.shift_rgb && needs_saturate(cb.mode_rgb)) out = Vec4(sat(out.r), sat(out.g), sat(out.b), out.a);
         if (!cb.shift_alpha && needs_saturate(cb.mode_alpha)) out.a = sat(out.a);

@@ -40,7 +40,7 @@ TEST_CASE("legacy texture environments agree with Mesa, every base format", "[te
 }
 
 TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
-  check_seeds("texture_combine", 0, 5, 180, 150, textured());
+  check_seeds("texture_combine", 0, 11, 180, 150, textured());
 }
 
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
