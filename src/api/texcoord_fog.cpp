@@ -18,10 +18,8 @@ GLfloat f(T v) {
 }
 
 void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
-  // Unit 0 is a vertex attribute of the compiled batches (lists/compiler.hpp); the other
-  // units are recorded as calls, replayed in their place.
-  if (lists::record(unit == GL_TEXTURE0 ? lists::Role::vertex : lists::Role::command, texcoord, unit, s, t, r, q))
-    return;
+  // Every unit's coordinates are vertex attributes of the compiled batches (lists/compiler.hpp).
+  if (lists::record(lists::Role::vertex, texcoord, unit, s, t, r, q)) return;
   Context* ctx = api::context();
   if (!ctx) return;
   // No error for a unit beyond the implementation's: the specification names none, and

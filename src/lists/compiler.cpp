@@ -63,7 +63,7 @@ void deduplicate(ListVertices::Piece& p) {
   VertexBatch& b = p.vertices;
   const std::size_t n = b.size();
   if (n < 2 || !b.elements.empty()) return;
-  using Key = std::array<std::uint32_t, 21>;
+  using Key = std::array<std::uint32_t, 21 + 4 * (kMaxTextureUnits - 1)>;  // every attribute, in words
   struct Hash {
     std::size_t operator()(const Key& k) const {
       std::uint64_t h = 0xCBF29CE484222325ull;
@@ -156,10 +156,10 @@ void fill_leading(VertexAttribute<T>& a, std::size_t count, const T& value) {
 
 // Sets the first `count` vertices of the primitive's `member` to `value`.
 template <typename T, typename V>
-void fill_leading(ListVertices& v, VertexAttribute<T> VertexBatch::*member, std::size_t count, const V& value) {
-  if (v.pieces.empty()) return fill_leading(v.vertices.*member, count, T(value));
+void fill_leading(ListVertices& v, VertexAttribute<T>& (*member)(VertexBatch&), std::size_t count, const V& value) {
+  if (v.pieces.empty()) return fill_leading(member(v.vertices), count, T(value));
   for (ListVertices::Piece& p : v.pieces) {
-    VertexAttribute<T>& a = p.vertices.*member;
+    VertexAttribute<T>& a = member(p.vertices);
     const std::size_t offset = p.has_first ? 1 : 0;
     if (!p.first_use.empty()) {
       // The vertices first used before the count-th of the primitive: a prefix of the
@@ -374,7 +374,10 @@ bool record_array_element(GLint i) {
   if (a.secondary_color.enabled)
     mglSecondaryColor3f(values.secondary_color.r, values.secondary_color.g, values.secondary_color.b);
   if (a.normal.enabled) mglNormal3f(values.normal.x, values.normal.y, values.normal.z);
-  if (a.texcoord[0].enabled) mglTexCoord4f(values.texcoord[0].s, values.texcoord[0].t, values.texcoord[0].p, values.texcoord[0].q);
+  for (std::size_t u = 0; u < a.texcoord.size(); ++u)
+    if (a.texcoord[u].enabled)
+      mglMultiTexCoord4f(GLenum(GL_TEXTURE0 + u), values.texcoord[u].s, values.texcoord[u].t, values.texcoord[u].p,
+                         values.texcoord[u].q);
   if (a.fog_coord.enabled) mglFogCoordf(values.fog_coord);
   if (a.edge_flag.enabled) mglEdgeFlag(values.edge_flag ? GL_TRUE : GL_FALSE);
   if (has_vertex) mglVertex4f(p.x, p.y, p.z, p.w);
@@ -402,7 +405,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
 #define MGL_FILL_INHERITED(name, cur, vb)                                                                    \
   if (v.inherited_##name > 0 &&                                                                         \
       (!v.filled_##name || std::memcmp(&v.filled_value_##name, &ctx.current.cur, sizeof ctx.current.cur) != 0)) { \
-    fill_leading(v, &VertexBatch::vb, v.inherited_##name, ctx.current.cur);                            \
+    fill_leading(v, +[](VertexBatch& b) -> auto& { return b.vb; }, v.inherited_##name, ctx.current.cur); \
     v.filled_##name = true;                                                                             \
     v.filled_value_##name = ctx.current.cur;                                                            \
   }
