@@ -606,3 +606,69 @@ MGL_SCENE(texture_targets, "1D, 3D, cube-map and depth-compare textures") {
   glViewport(0, 0, p.width, p.height);
   glDeleteTextures(4, tex);
 }
+
+// Textures changed between the draws of one frame (the draws before a change keep
+// sampling what they were given, texture/image.hpp): glTexSubImage2D, glTexImage2D,
+// glTexParameter, glCopyTexSubImage2D of what was drawn, glDeleteTextures after a draw,
+// each followed by more textured quads; then a display list of textured quads (unit 0).
+MGL_SCENE(texture_changes, "Textures modified, replaced, copied into and deleted between the draws of a frame") {
+  glViewport(0, 0, p.width, p.height);
+  pixel_projection(p.width, p.height);
+  glClearColor(0.3f, 0.3f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex[2];
+  glGenTextures(2, tex);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[0], 16, 16);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_TEXTURE_2D);
+  const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 3.0f;
+  int cell = 0;
+  const auto draw = [&] {
+    const int i = cell % 4, j = cell / 4;
+    glColor4f(rng.range(0.5f, 1.0f), rng.range(0.5f, 1.0f), rng.range(0.5f, 1.0f), 1.0f);
+    textured_quad(i * cw + 1.0f, j * ch + 1.0f, (i + 1) * cw - 1.0f, (j + 1) * ch - 1.0f, 0.0f, 0.0f, 1.0f, 1.0f);
+    ++cell;
+  };
+  draw();
+  std::vector<GLubyte> patch(8 * 8 * 4);
+  for (GLubyte& b : patch) b = static_cast<GLubyte>(rng.below(256));
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, patch.data());
+  draw();
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  draw();
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[p.seed % std::size(kFormats)], 8, 8);
+  draw();
+  // What the first cells drew, copied into a texture and drawn again.
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 32, 32, 0);
+  draw();
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 8, 8, static_cast<GLint>(cw) + 4, 4, 16, 16);
+  draw();
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  draw();
+  glDeleteTextures(1, &tex[0]);  // the default texture (incomplete: no texturing) from here
+  draw();
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glBegin(GL_TRIANGLES);
+  for (int v = 0; v < 12; ++v) {
+    glTexCoord2f(rng.range(-0.5f, 1.5f), rng.range(-0.5f, 1.5f));
+    glVertex2f(static_cast<float>(p.width) * rng.range(0.5f, 1.0f), static_cast<float>(p.height) * rng.range(0.66f, 1.0f));
+  }
+  glEnd();
+  glEndList();
+  glCallList(list);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+  glTranslatef(-static_cast<float>(p.width) * 0.5f, 0.0f, 0.0f);
+  glCallList(list);
+  glDeleteLists(list, 1);
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &tex[1]);
+}
