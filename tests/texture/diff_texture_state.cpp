@@ -530,3 +530,83 @@ void texture_units(Env& env) {
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+// glFog (§ 3.10, table 6.14): every parameter through every form, the errors, the
+// queries, GL_FOG_BIT, display lists; and the texture matrix stack of each unit.
+void fog_state(Env& env) {
+  Log& log = env.log;
+  const auto state = [&](const std::string& label) {
+    query_int(log, label + " mode", GL_FOG_MODE, 1);
+    query_float(log, label + " density", GL_FOG_DENSITY, 1);
+    query_float(log, label + " start", GL_FOG_START, 1);
+    query_float(log, label + " end", GL_FOG_END, 1);
+    query_float(log, label + " index", GL_FOG_INDEX, 1);
+    query_float(log, label + " color", GL_FOG_COLOR, 4);
+    query_int(log, label + " color as integers", GL_FOG_COLOR, 4);
+    query_int(log, label + " coordinate source", GL_FOG_COORD_SRC, 1);
+  };
+  state("defaults");
+  for (const GLenum m : {GL_LINEAR, GL_EXP2, GL_EXP}) {
+    glFogi(GL_FOG_MODE, GLint(m));
+    err(log, "mode " + hex(m));
+  }
+  MGL_CALL(log, glFogi(GL_FOG_MODE, GL_LINEAR_MIPMAP_LINEAR));
+  MGL_CALL(log, glFogf(GL_FOG_MODE, float(GL_EXP2)));
+  MGL_CALL(log, glFogf(GL_FOG_DENSITY, -0.5f));
+  MGL_CALL(log, glFogf(GL_FOG_DENSITY, 0.75f));
+  MGL_CALL(log, glFogf(GL_FOG_START, -3.5f));
+  MGL_CALL(log, glFogi(GL_FOG_END, 40));
+  MGL_CALL(log, glFogf(GL_FOG_INDEX, 3.0f));
+  MGL_CALL(log, glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD));
+  MGL_CALL(log, glFogi(GL_FOG_COORD_SRC, GL_TEXTURE));
+  MGL_CALL(log, glFogf(GL_TEXTURE_ENV_MODE, 1.0f));
+  const GLfloat color[4] = {0.25f, -1.0f, 2.0f, 0.5f};
+  MGL_CALL(log, glFogfv(GL_FOG_COLOR, color));
+  state("after glFogf");
+  const GLint icolor[4] = {0x7FFFFFFF, 0, 0x40000000, -5};
+  MGL_CALL(log, glFogiv(GL_FOG_COLOR, icolor));
+  const GLint iend = 12;
+  MGL_CALL(log, glFogiv(GL_FOG_END, &iend));
+  state("after glFogiv");
+  glPushAttrib(GL_FOG_BIT);
+  glFogf(GL_FOG_DENSITY, 0.125f);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glEnable(GL_FOG);
+  glPopAttrib();
+  err(log, "fog bit");
+  state("after glPopAttrib");
+  const GLint fog_enabled = glIsEnabled(GL_FOG);
+  log.integers("fog enabled after glPopAttrib", &fog_enabled, 1);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glFogf(GL_FOG_START, 7.0f);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glEndList();
+  state("after compiling");
+  glCallList(list);
+  state("after glCallList");
+  glDeleteLists(list, 1);
+  // One texture matrix stack per unit.
+  glMatrixMode(GL_TEXTURE);
+  for (int u = 0; u < 3; ++u) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + u));
+    glLoadIdentity();
+    glTranslatef(float(u + 1), 0.0f, 0.0f);
+    glPushMatrix();
+    glScalef(2.0f, 3.0f, 4.0f);
+    err(log, "unit " + std::to_string(u) + " texture matrix");
+  }
+  for (int u = 0; u < 3; ++u) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + u));
+    log_matrix(log, "unit " + std::to_string(u) + " texture matrix", GL_TEXTURE_MATRIX);
+    query_int(log, "unit " + std::to_string(u) + " stack depth", GL_TEXTURE_STACK_DEPTH, 1);
+    glPopMatrix();
+    MGL_CALL(log, glPopMatrix());
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glMatrixMode(GL_MODELVIEW);
+}
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE
