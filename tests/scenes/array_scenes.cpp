@@ -302,6 +302,8 @@ MGL_SCENE(arrays_modes_immediate_lequal, "The mode scene through glBegin/glEnd d
   } while (0)
 
 MGL_SCENE(arrays_errors, "glGetError after every vertex-array and buffer-object call, invalid ones included") {
+  clear_to(0.0f, 0.0f, 0.0f);  // it draws nothing: without this the picture is whatever the buffer held
+  record(p, static_cast<double>(glGetError()));
   float v[64] = {};
   const GLuint idx[4] = {0, 1, 2, 3};
   constexpr GLenum kBad = 0x1234;
