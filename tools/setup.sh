@@ -85,9 +85,9 @@ build_dir() {
 }
 
 run_ctest() {
-  local dir="$1"
+  local dir="$1"; shift
   log "Running the test suite in $dir"
-  ctest --test-dir "$dir" --output-on-failure --parallel "$JOBS" --no-tests=error
+  ctest --test-dir "$dir" --output-on-failure --parallel "$JOBS" --no-tests=error "$@"
 }
 
 cmd_build() {
@@ -109,8 +109,12 @@ cmd_test_sanitize() {
   # the few blocks Mesa's OSMesa never frees are suppressed (tools/lsan-mesa.supp).
   ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+  # The identity tests (label identity: each scene through every pixel walk and thread
+  # count, compared with itself) run in the Release suite only: the agreement tests take
+  # the same walks and threads in other combinations, and under the sanitizers the
+  # identity tests would take a third of CI's time.
   LSAN_OPTIONS="suppressions=$ROOT/tools/lsan-mesa.supp:print_suppressions=0" \
-    run_ctest "$ASAN_DIR"
+    run_ctest "$ASAN_DIR" -LE identity
 }
 
 # The reliability checks (tests/fuzz, tests/reliability, docs/reliability.md): both
