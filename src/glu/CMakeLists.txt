@@ -15,6 +15,7 @@ add_library(minigl_glu_objects OBJECT
   tess/tess.cpp
   mipmap/pixels.cpp
   mipmap/native2d.cpp
+  mipmap/native3d.cpp
   mipmap/mipmap.cpp
   nurbs.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)

@@ -40,8 +40,8 @@ void record_matrix(const char* name, bool mgl, const float* m) {
 }
 
 // The bytes a glTexImage call uses: each row's pixels (not its padding), rows at
-// the current unpack alignment and row length, for the formats and types GLU hands
-// over.
+// the current unpack alignment and row length, images at the image height, after the
+// skips, for the formats and types GLU hands over.
 std::vector<std::uint8_t> image_bytes(const std::uint8_t* p, int w, int h, int d, unsigned format, unsigned type) {
   int components = 1;
   switch (format) {
@@ -61,12 +61,20 @@ std::vector<std::uint8_t> image_bytes(const std::uint8_t* p, int w, int h, int d
   }
   const int* u = g_recording->unpack;
   const int groups = u[1] > 0 ? u[1] : w;
-  const std::size_t used = static_cast<std::size_t>(w) * components * size;
-  std::size_t row = static_cast<std::size_t>(groups) * components * size;
+  const std::size_t group = static_cast<std::size_t>(components) * size;
+  const std::size_t used = static_cast<std::size_t>(w) * group;
+  std::size_t row = static_cast<std::size_t>(groups) * group;
   const std::size_t align = static_cast<std::size_t>(u[0] > 0 ? u[0] : 1);
   row = (row + align - 1) / align * align;
+  const std::size_t image = row * static_cast<std::size_t>(u[7] > 0 ? u[7] : h);
+  const std::uint8_t* start = p + static_cast<std::size_t>(u[6]) * image + static_cast<std::size_t>(u[2]) * row +
+                              static_cast<std::size_t>(u[3]) * group;
   std::vector<std::uint8_t> out;
-  for (int r = 0; r < h * d; ++r) out.insert(out.end(), p + r * row, p + r * row + used);
+  for (int i = 0; i < d; ++i)
+    for (int r = 0; r < h; ++r) {
+      const std::uint8_t* q = start + i * image + r * row;
+      out.insert(out.end(), q, q + used);
+    }
   return out;
 }
 
@@ -75,14 +83,17 @@ void record_tex_image(const char* name, bool mgl, unsigned target, int level, in
   if (!g_recording) return;
   const bool proxy = target == 0x8063 || target == 0x8064 || target == 0x8070 || target == 0x851B;
   if (proxy) {
-    // Fits when every side is within the maximum (level 1 of the size asked for).
-    const int m = g_recording->max_texture_size;
+    // Fits when every side is within the maximum (level 1 of the size asked for);
+    // volumes against GL_MAX_3D_TEXTURE_SIZE.
+    const int m = target == 0x8070 ? g_recording->max_texture_size / 4 : g_recording->max_texture_size;
     g_recording->proxy_width = (w <= m / 2 && h <= m / 2 && d <= m / 2) ? w : 0;
   }
   Call c{name, mgl, {bits(target), bits(level), bits(internal), bits(w), bits(h), bits(d), bits(format), bits(type)},
          {}};
   for (int i = 0; i < 4; ++i) c.args.push_back(bits(g_recording->unpack[i]));
   c.args.push_back(bits(g_recording->unpack[5]));
+  c.args.push_back(bits(g_recording->unpack[6]));
+  c.args.push_back(bits(g_recording->unpack[7]));
   if (pixels && !proxy) {
     c.data = image_bytes(static_cast<const std::uint8_t*>(pixels), w, h, d, format, type);
   }
@@ -160,6 +171,17 @@ std::size_t first_difference(const std::vector<Call>& a, const std::vector<Call>
   for (std::size_t i = 0; i < n; ++i)
     if (!(a[i] == b[i])) {
       why = "call " + std::to_string(i) + ": " + describe(a[i]) + " vs " + describe(b[i]);
+      const auto& x = a[i].data;
+      const auto& y = b[i].data;
+      std::size_t k = 0;
+      while (k < x.size() && k < y.size() && x[k] == y[k]) ++k;
+      if (k < x.size() && k < y.size()) {
+        std::ostringstream s;
+        s << "; first differing byte " << k << ":";
+        for (std::size_t j = k - k % 4; j < k - k % 4 + 8 && j < x.size() && j < y.size(); ++j)
+          s << " " << std::hex << int(x[j]) << "/" << int(y[j]);
+        why += s.str();
+      }
       return i;
     }
   if (a.size() != b.size()) {

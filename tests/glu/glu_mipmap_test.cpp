@@ -23,6 +23,9 @@ GLint mgluBuild1DMipmaps(GLenum, GLint, GLsizei, GLenum, GLenum, const void*);
 GLint mgluBuild1DMipmapLevels(GLenum, GLint, GLsizei, GLenum, GLenum, GLint, GLint, GLint, const void*);
 GLint mgluBuild2DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void*);
 GLint mgluBuild2DMipmapLevels(GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, GLint, GLint, GLint, const void*);
+GLint mgluBuild3DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLenum, const void*);
+GLint mgluBuild3DMipmapLevels(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLenum, GLint, GLint, GLint,
+                              const void*);
 }
 
 namespace {
@@ -298,4 +301,157 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of byte, short, 
         mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, d.data()));
   CHECK(gluBuild2DMipmapLevels(GL_TEXTURE_2D, 4, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, 0, 1, 5, d.data()) ==
         mgluBuild2DMipmapLevels(GL_TEXTURE_2D, 4, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, 0, 1, 5, d.data()));
+}
+
+namespace {
+
+int nearest_power(int v) {
+  for (int i = 1;; i *= 2, v >>= 1) {
+    if (v == 1) return i;
+    if (v == 3) return i * 4;
+  }
+}
+
+// Whether libGLU's 3D build of this volume is defined. It is not where (a) its level
+// loop keeps a wider level's image stride once the height is 1 and then halves a
+// volume deeper than 1 with it (it reads an image past the level), (b) its packed
+// one-row or one-column slices hold more than one output pixel per image pair (they
+// read other images, past the volume), or (c) it halves the user's padded rows in a
+// volume of 4 or more images (its walk to the next image pair skips the padding twice
+// and leaves the image). miniGL walks the volume as the halving means in all three
+// (docs/glu.md); the comparison leaves them out.
+bool libglu_3d_defined(int w, int h, int d, int fw, int fh, int fd, bool packed, bool padded_user_rows) {
+  bool from_user = w == fw && h == fh && d == fd;
+  bool stale = false;
+  int levels = 0;
+  for (int v : {fw, fh, fd}) {
+    int l = 0;
+    while ((1 << l) < v) ++l;
+    if ((1 << l) == v) levels = std::max(levels, l);
+  }
+  w = fw, h = fh, d = fd;
+  for (int level = 0; level < levels; ++level) {
+    if (packed && d > 1 && ((h == 1 && w >= 4) || (w == 1 && h >= 4))) return false;
+    if (from_user && level == 0) {
+      if (!packed && padded_user_rows && d >= 4 && h > 1) return false;
+      w = std::max(1, w / 2), h = std::max(1, h / 2), d = std::max(1, d / 2);
+      continue;
+    }
+    if (stale && d > 1) return false;
+    if (h > 1) stale = false, h /= 2;
+    else if (w > 1) stale = true;
+    w = std::max(1, w / 2), d = std::max(1, d / 2);
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("mipmap: gluBuild3DMipmaps and gluBuild3DMipmapLevels hand GL libGLU's levels", "[glu][mipmap]") {
+  std::mt19937 rng(17);
+  const auto bytes = random_image(1 << 16, GL_UNSIGNED_BYTE, rng);
+  const auto floats = random_image(1 << 16, GL_FLOAT, rng);
+  const struct {
+    int w, h, d;
+  } sizes[] = {{4, 4, 4}, {8, 4, 2}, {2, 8, 4}, {1, 1, 8}, {1, 4, 4}, {4, 1, 2}, {8, 8, 1}, {16, 2, 1},
+               {1, 1, 1}, {2, 2, 2}, {5, 3, 6}, {3, 7, 2}, {6, 1, 5}, {3, 4, 4}, {6, 4, 8}, {7, 9, 1}};
+  int compared = 0, calls = 0, undefined = 0;
+  for (GLenum type : kTypes) {
+    if (type == GL_BITMAP) continue;
+    const bool packed = packed3(type) || packed4(type);
+    for (GLenum format : {GL_RGBA, GL_BGRA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_COLOR_INDEX}) {
+      if (!legal(format, type)) continue;
+      if (format == GL_COLOR_INDEX && type != GL_UNSIGNED_BYTE && type != GL_FLOAT) continue;
+      for (const auto& sz : sizes)
+        for (int variant = 0; variant < 6; ++variant) {
+          const auto& data = type == GL_FLOAT ? floats : bytes;
+          Recording a, b;
+          // libGLU hands its levels to GL unpadded at the unpack alignment and writes
+          // scaled ones under the pack alignment: alignment 1 unless rows of every
+          // level are 4-byte multiples.
+          const bool aligned = (type == GL_FLOAT || type == GL_INT || type == GL_UNSIGNED_INT ||
+                                type == GL_UNSIGNED_INT_8_8_8_8 || type == GL_UNSIGNED_INT_8_8_8_8_REV ||
+                                type == GL_UNSIGNED_INT_10_10_10_2 || type == GL_UNSIGNED_INT_2_10_10_10_REV) ||
+                               ((format == GL_RGBA || format == GL_BGRA) && !packed);
+          if (!aligned) a.unpack[0] = b.unpack[0] = a.pack[0] = b.pack[0] = 1;
+          bool padded = false;
+          if (variant == 2) {
+            for (auto* r : {&a, &b}) {
+              r->unpack[1] = sz.w + 3, r->unpack[2] = 1, r->unpack[3] = 2;
+              r->unpack[6] = 1, r->unpack[7] = sz.h + 2;
+            }
+            padded = true;
+          }
+          if (variant == 3) a.max_texture_size = b.max_texture_size = 16;  // 3D maximum 4
+          if (variant == 4) a.unpack[5] = b.unpack[5] = 1;                 // swap bytes
+          // Pack swap bytes (the scaled level is written swapped); not for floats, whose
+          // swapped patterns halve to NaNs with payloads IEEE leaves to operand order.
+          if (variant == 5 && type == GL_FLOAT) continue;
+          if (variant == 5) a.pack[5] = b.pack[5] = 1;
+          const bool levels = variant == 1;
+          int fw = sz.w, fh = sz.h, fd = sz.d;
+          if (!levels) {
+            fw = nearest_power(sz.w), fh = nearest_power(sz.h), fd = nearest_power(sz.d);
+            const int m = (variant == 3 ? 16 : 1024) / 4;
+            while ((fw > 1 || fh > 1 || fd > 1) &&
+                   !(std::max(1, fw / 2) <= m / 2 && std::max(1, fh / 2) <= m / 2 && std::max(1, fd / 2) <= m / 2))
+              fw = std::max(1, fw / 2), fh = std::max(1, fh / 2), fd = std::max(1, fd / 2);
+          }
+          if (!libglu_3d_defined(sz.w, sz.h, sz.d, fw, fh, fd, packed, padded)) {
+            ++undefined;
+            continue;
+          }
+          GLint ea, eb;
+          mgl::glu_test::record_into(&a);
+          if (levels)
+            ea = gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, sz.w, sz.h, sz.d, format, type, 1, 1, 3, data.data());
+          else
+            ea = gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA8, sz.w, sz.h, sz.d, format, type, data.data());
+          mgl::glu_test::record_into(&b);
+          if (levels)
+            eb = mgluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, sz.w, sz.h, sz.d, format, type, 1, 1, 3, data.data());
+          else
+            eb = mgluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA8, sz.w, sz.h, sz.d, format, type, data.data());
+          mgl::glu_test::record_into(nullptr);
+          INFO("type " << type << " format " << format << " " << sz.w << "x" << sz.h << "x" << sz.d << " variant "
+                       << variant);
+          CHECK(ea == eb);
+          std::string why;
+          mgl::glu_test::first_difference(a.calls, b.calls, why);
+          INFO(why);
+          CHECK(why.empty());
+          ++compared;
+          calls += static_cast<int>(a.calls.size());
+        }
+    }
+  }
+  std::printf("gluBuild3DMipmaps: %d builds, %d GL calls compared (%d left out where libGLU is undefined)\n",
+              compared, calls, undefined);
+  CHECK(compared > 1500);
+  // Errors: libGLU's codes, nothing handed to GL.
+  std::vector<std::uint8_t> d(64, 3);
+  const struct {
+    GLsizei w, h, d;
+    GLenum f, t;
+    GLint user, base, max;
+  } bad[] = {{0, 2, 2, GL_RGB, GL_UNSIGNED_BYTE, 0, 0, 1},       {2, 2, -1, GL_RGB, GL_UNSIGNED_BYTE, 0, 0, 1},
+             {2, 2, 2, GL_RGB, GL_BITMAP, 0, 0, 1},              {2, 2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, 0, 0, 1},
+             {2, 2, 2, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, 0, 0, 1}, {2, 2, 2, GL_RGB, GL_DOUBLE, 0, 0, 1},
+             {4, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, 0, 1, 3},       {4, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, 2, 1, 2},
+             {3, 5, 7, GL_RGB, GL_UNSIGNED_BYTE, 0, 0, 0}};
+  for (const auto& e : bad) {
+    Recording ra, rb;
+    mgl::glu_test::record_into(&ra);
+    const GLint ea = gluBuild3DMipmapLevels(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, e.user, e.base, e.max, d.data());
+    const GLint ea2 = gluBuild3DMipmaps(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, d.data());
+    mgl::glu_test::record_into(&rb);
+    const GLint eb = mgluBuild3DMipmapLevels(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, e.user, e.base, e.max, d.data());
+    const GLint eb2 = mgluBuild3DMipmaps(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, d.data());
+    mgl::glu_test::record_into(nullptr);
+    INFO(e.w << "x" << e.h << "x" << e.d << " format " << e.f << " type " << e.t);
+    CHECK(ea == eb);
+    CHECK(ea2 == eb2);
+    if (ea != 0) CHECK(rb.calls.empty() == ra.calls.empty());
+  }
+  CHECK(mgluBuild3DMipmaps(GL_TEXTURE_3D, 4, 2, 2, 2, GL_RGB, GL_UNSIGNED_BYTE, nullptr) == GLU_INVALID_VALUE);
 }

@@ -6,7 +6,9 @@
 
 #include "pixels.hpp"
 #include "native2d.hpp"
+#include "native3d.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -358,10 +360,10 @@ GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei 
 
 }  // extern "C"
 
-// gluBuild3DMipmaps/Levels: arguments are checked as libGLU checks them; building
-// the levels is not written yet (libGLU's 3D path halves and filters per type), so a
-// valid call hands GL nothing and returns GLU_INVALID_OPERATION rather than
-// pretending. Not done.
+// gluBuild3DMipmaps and gluBuild3DMipmapLevels, libGLU's way (gluBuild3DMipmapLevelsCore):
+// the user's image itself at the first level if it is already of the size asked for,
+// else scaled to it through the working form; then each level halved from the one
+// before in the user's type (native3d.cpp).
 namespace {
 
 GLint check_3d(GLenum format, GLenum type, GLsizei width, GLsizei height, GLsizei depth) {
@@ -371,25 +373,214 @@ GLint check_3d(GLenum format, GLenum type, GLsizei width, GLsizei height, GLsize
   return 0;
 }
 
+GLint levels_3d(GLint width, GLint height, GLint depth) {
+  GLint levels = mm::compute_log(static_cast<GLuint>(width));
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
+  if (const GLint l = mm::compute_log(static_cast<GLuint>(depth)); l > levels) levels = l;
+  return levels;
+}
+
+// The largest power-of-two volume not above libGLU's rounding of the size whose level 1
+// and below fit, asked of GL through the 3D proxy (libGLU asks whatever the GL
+// version); 1x1x1 if nothing fits.
+void closest_fit_3d(GLint width, GLint height, GLint depth, GLint internal_format, GLenum format, GLenum type,
+                    GLint* new_width, GLint* new_height, GLint* new_depth) {
+  GLint w = mm::nearest_power(static_cast<GLuint>(width));
+  GLint h = mm::nearest_power(static_cast<GLuint>(height));
+  GLint d = mm::nearest_power(static_cast<GLuint>(depth));
+  GLint proxy_width;
+  do {
+    const GLint w1 = w > 1 ? w >> 1 : w, h1 = h > 1 ? h >> 1 : h, d1 = d > 1 ? d >> 1 : d;
+    glTexImage3D(GL_PROXY_TEXTURE_3D, 1, internal_format, w1, h1, d1, 0, format, type, nullptr);
+    proxy_width = 0;
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 1, GL_TEXTURE_WIDTH, &proxy_width);
+    if (proxy_width == 0) {
+      if (w == 1 && h == 1 && d == 1) {
+        *new_width = *new_height = *new_depth = 1;
+        return;
+      }
+      w = w1, h = h1, d = d1;
+    }
+  } while (proxy_width == 0);
+  *new_width = w, *new_height = h, *new_depth = d;
+}
+
+void restore_unpack_3d(const mm::PixelStore& ps) {
+  restore_unpack(ps);
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, ps.unpack_skip_images);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, ps.unpack_image_height);
+}
+
+// Byte counts refused above libGLU's int arithmetic (GLU_OUT_OF_MEMORY).
+long long checked(long long n) {
+  if (n < 0 || n > 0x7fffffffLL) throw std::bad_alloc();
+  return n;
+}
+
+long long padded_row(long long groups, long long group_size, long long alignment) {
+  long long row = groups * group_size;
+  if (const long long padding = row % alignment) row += alignment - padding;
+  return row;
+}
+
+// Images of the user's type in 8-byte-aligned storage. Each holds at least a tightly
+// packed w x h x d volume, plus a margin: libGLU hands its levels to GL unpadded at
+// the user's unpack alignment, so GL may read up to 7 bytes past each row.
+using Buffer = std::vector<double>;
+void resize_volume(Buffer& b, long long w, long long h, long long d, long long group_size, long long at_least = 0) {
+  const long long bytes = std::max(checked(w * h * d * group_size), at_least) + checked(h * d * 8 + 8);
+  b.assign(static_cast<std::size_t>(checked(bytes) / 8 + 1), 0.0);
+}
+
+// libGLU's gluScaleImage3D from the user's type to the same type, through the working
+// form: unpacked under the unpack modes, box-filtered, packed under the pack modes.
+// libGLU calls it after setting the unpack skips, row length and image height to 0,
+// and asks GL for the modes again, so those apply as 0 to an image whose start
+// already has the user's skips applied; and it writes the result under the user's
+// pack modes into a buffer it then reads as tightly packed. Both kept: the bytes are
+// libGLU's (the buffer here is large enough for what the pack modes write).
+void scale_image_3d(GLenum format, GLint width, GLint height, GLint depth, GLenum type, const void* in,
+                    GLint width_out, GLint height_out, GLint depth_out, Buffer& out) {
+  const mm::PixelStore ps = mm::retrieve_store_modes(true);
+  const GLint working = mm::elements_per_group(format, 0);
+  std::vector<GLushort> before(static_cast<std::size_t>(checked(1LL * width * height * depth * working)) + 1);
+  std::vector<GLushort> after(static_cast<std::size_t>(checked(1LL * width_out * height_out * depth_out * working)) +
+                              1);
+  const GLint components = mm::elements_per_group(format, type);
+  const long long group_size = static_cast<long long>(mm::bytes_per_element(type)) * components;
+  const bool index = mm::is_index(format);
+  // One image at a time: fill_image and empty_image apply the row modes, the image
+  // modes are applied here.
+  mm::PixelStore image_ps = ps;
+  image_ps.unpack_skip_images = image_ps.pack_skip_images = 0;
+  const long long unpack_row =
+      padded_row(ps.unpack_row_length > 0 ? ps.unpack_row_length : width, group_size, ps.unpack_alignment);
+  const long long unpack_image = checked((ps.unpack_image_height > 0 ? ps.unpack_image_height : height) * unpack_row);
+  for (GLint d = 0; d < depth; ++d)
+    mm::fill_image(image_ps, width, height, format, type, index,
+                   static_cast<const GLubyte*>(in) + (ps.unpack_skip_images + d) * unpack_image,
+                   before.data() + static_cast<std::size_t>(d) * width * height * working);
+  mm::scale_internal_3d(working, width, height, depth, before.data(), width_out, height_out, depth_out, after.data());
+  const long long pack_row = padded_row(ps.pack_row_length > 0 ? ps.pack_row_length : width_out, group_size,
+                                        ps.pack_alignment);
+  const long long pack_image =
+      checked((ps.pack_image_height > 0 ? ps.pack_image_height : height_out) * pack_row);
+  const long long extent = checked((ps.pack_skip_images + depth_out) * pack_image +
+                                   (ps.pack_skip_rows + height_out) * pack_row +
+                                   (ps.pack_skip_pixels + width_out) * group_size);
+  resize_volume(out, width_out, height_out, depth_out, group_size, extent);
+  auto* bytes = reinterpret_cast<GLubyte*>(out.data());
+  for (GLint d = 0; d < depth_out; ++d)
+    mm::empty_image(image_ps, width_out, height_out, format, type, index,
+                    after.data() + static_cast<std::size_t>(d) * width_out * height_out * working,
+                    bytes + (ps.pack_skip_images + d) * pack_image);
+}
+
+GLint build_3d_core(GLenum target, GLint internal_format, GLint width, GLint height, GLint depth, GLint width_pow2,
+                    GLint height_pow2, GLint depth_pow2, GLenum format, GLenum type, GLint user_level,
+                    GLint base_level, GLint max_level, const void* data) {
+  GLint new_width = width_pow2, new_height = height_pow2, new_depth = depth_pow2;
+  const GLint levels = levels_3d(new_width, new_height, new_depth) + user_level;
+  const mm::PixelStore ps = mm::retrieve_store_modes(true);
+  const GLint components = mm::elements_per_group(format, type);
+  const GLint element_size = static_cast<GLint>(mm::bytes_per_element(type));
+  const GLint group_size = element_size * components;
+  bool swap = element_size != 1 && ps.unpack_swap_bytes;
+  long long row_size, image_size;
+  const GLubyte* users_image;
+  try {
+    row_size = checked(padded_row(ps.unpack_row_length > 0 ? ps.unpack_row_length : width, group_size,
+                                  ps.unpack_alignment));
+    image_size = checked((ps.unpack_image_height > 0 ? ps.unpack_image_height : height) * row_size);
+    users_image = static_cast<const GLubyte*>(data) + checked(ps.unpack_skip_rows * row_size) +
+                  checked(1LL * ps.unpack_skip_pixels * group_size) + checked(ps.unpack_skip_images * image_size);
+  } catch (const std::bad_alloc&) {
+    return GLU_OUT_OF_MEMORY;
+  }
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
+  auto bytes_of = [](const Buffer& v) { return reinterpret_cast<const GLubyte*>(v.data()); };
+  Buffer src, dst;
+  GLint level = user_level;
+  try {
+    if (width == new_width && height == new_height && depth == new_depth) {
+      // libGLU hands GL the user's image with the row length and image height at 0.
+      if (in_range(level))
+        glTexImage3D(target, level, internal_format, width, height, depth, 0, format, type, users_image);
+      if (levels == 0) {
+        restore_unpack_3d(ps);
+        return 0;
+      }
+      resize_volume(src, std::max(1, width / 2), std::max(1, height / 2), std::max(1, depth / 2), group_size);
+      mm::halve_image_3d(type, components, width, height, depth, users_image, src.data(), element_size, group_size,
+                         static_cast<GLint>(row_size), static_cast<GLint>(image_size), swap);
+      new_width = std::max(1, width / 2);
+      new_height = std::max(1, height / 2);
+      new_depth = std::max(1, depth / 2);
+      level = user_level + 1;
+    } else {
+      scale_image_3d(format, width, height, depth, type, users_image, new_width, new_height, new_depth, src);
+      level = user_level;
+    }
+    if (level < levels)
+      resize_volume(dst, std::max(1, new_width / 2), std::max(1, new_height / 2), std::max(1, new_depth / 2),
+                    group_size);
+  } catch (const std::bad_alloc&) {
+    restore_unpack_3d(ps);
+    return GLU_OUT_OF_MEMORY;
+  }
+  swap = false;
+  row_size = 1LL * new_width * group_size;
+  image_size = row_size * new_height;
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+  // As libGLU: every further level goes to GL unpadded at the user's unpack alignment.
+  if (in_range(level))
+    glTexImage3D(target, level, internal_format, new_width, new_height, new_depth, 0, format, type, src.data());
+  for (++level; level <= levels; ++level) {
+    mm::halve_image_3d(type, components, new_width, new_height, new_depth, bytes_of(src), dst.data(), element_size,
+                       group_size, static_cast<GLint>(row_size), static_cast<GLint>(image_size), swap);
+    src.swap(dst);
+    if (new_width > 1) new_width /= 2, row_size /= 2;
+    // libGLU updates the image stride only when the height halves, so once the height
+    // is 1 a narrower level keeps the wider one's stride and its next halving reads an
+    // image past the level's end (memory libGLU never wrote): here the stride is the
+    // level's own.
+    if (new_height > 1) new_height /= 2;
+    image_size = row_size * new_height;
+    if (new_depth > 1) new_depth /= 2;
+    if (in_range(level))
+      glTexImage3D(target, level, internal_format, new_width, new_height, new_depth, 0, format, type, src.data());
+  }
+  restore_unpack_3d(ps);
+  return 0;
+}
+
 }  // namespace
 
 extern "C" {
 
-GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
+GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
                                         GLsizei depth, GLenum format, GLenum type, GLint level, GLint base, GLint max,
-                                        const void* /*data*/) {
+                                        const void* data) {
   if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
-  GLint levels = mm::compute_log(static_cast<GLuint>(width));
-  if (const GLint l = mm::compute_log(static_cast<GLuint>(height)); l > levels) levels = l;
-  if (const GLint l = mm::compute_log(static_cast<GLuint>(depth)); l > levels) levels = l;
-  if (!legal_levels(level, base, max, levels + level)) return GLU_INVALID_VALUE;
-  return GLU_INVALID_OPERATION;
+  if (!legal_levels(level, base, max, levels_3d(width, height, depth) + level)) return GLU_INVALID_VALUE;
+  if (!data) return GLU_INVALID_VALUE;
+  return build_3d_core(target, internalFormat, width, height, depth, width, height, depth, format, type, level, base,
+                       max, data);
 }
 
-GLint GLAPIENTRY gluBuild3DMipmaps(GLenum /*target*/, GLint /*internalFormat*/, GLsizei width, GLsizei height,
-                                   GLsizei depth, GLenum format, GLenum type, const void* /*data*/) {
+GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                   GLsizei depth, GLenum format, GLenum type, const void* data) {
   if (const GLint rc = check_3d(format, type, width, height, depth)) return rc;
-  return GLU_INVALID_OPERATION;
+  if (!data) return GLU_INVALID_VALUE;
+  GLint w, h, d;
+  closest_fit_3d(width, height, depth, internalFormat, format, type, &w, &h, &d);
+  return build_3d_core(target, internalFormat, width, height, depth, w, h, d, format, type, 0, 0, levels_3d(w, h, d),
+                       data);
 }
 
 }  // extern "C"

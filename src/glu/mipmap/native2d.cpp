@@ -1,5 +1,7 @@
 #include "native2d.hpp"
 
+#include "pixels.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -296,6 +298,151 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
   }
 }
 
+// libGLU's packed-pixel halving (halveImagePackedPixel, halve1DimagePackedPixel): each
+// pixel's fields extracted to floats, averaged in float, shoved back into a pixel.
+// Rows are row_size bytes apart on input, unpadded on output.
+void halve_packed(GLenum type, GLint width, GLint height, const GLubyte* in, GLubyte* out, GLint pixel_size,
+                  GLint row_size) {
+  const int n = packed_components(type);
+  GLubyte* dest = out;
+  auto average = [&](const GLubyte* const* pixels, int count) {
+    float e[4][4], totals[4];
+    for (int p = 0; p < count; ++p) extract_packed_pixel(type, pixels[p], e[p]);
+    for (int c = 0; c < n; ++c) {
+      totals[c] = 0;
+      for (int p = 0; p < count; ++p) totals[c] += e[p][c];
+      totals[c] /= static_cast<float>(count);
+    }
+    shove_packed_pixel(type, totals, dest);
+    dest += pixel_size;
+  };
+  const GLubyte* src = in;
+  if (width == 1 || height == 1) {
+    const GLint step = height == 1 ? pixel_size : row_size;
+    const GLint half = (height == 1 ? width : height) / 2;
+    for (GLint j = 0; j < half; ++j, src += step + step) {
+      const GLubyte* p[2] = {src, src + step};
+      average(p, 2);
+    }
+    return;
+  }
+  const GLint pad = row_size - width * pixel_size;
+  for (GLint i = 0; i < height / 2; ++i) {
+    for (GLint j = 0; j < width / 2; ++j, src += pixel_size + pixel_size) {
+      const GLubyte* p[4] = {src, src + pixel_size, src + row_size, src + row_size + pixel_size};
+      average(p, 4);
+    }
+    src += pad;
+    src += row_size;
+  }
+}
+
+// libGLU's box filter for packed pixels (scaleInternalPackedPixel): the same walk as
+// scale_internal below, a whole pixel at a time, without the native filters' clamp of
+// the last row. Where that walk reaches past the image (the row or pixel after the
+// last, with a weight of zero when the sizes divide evenly) libGLU reads memory
+// beyond the image; here such a term is left out.
+void scale_packed(GLenum type, GLint width_in, GLint height_in, const GLubyte* in, GLint width_out, GLint height_out,
+                  GLubyte* out, GLint pixel_size, GLint row_size) {
+  if (width_in == width_out * 2 && height_in == height_out * 2)
+    return halve_packed(type, width_in, height_in, in, out, pixel_size, row_size);
+  const int n = packed_components(type);
+  const long end = static_cast<long>(row_size) * (height_in - 1) + static_cast<long>(width_in) * pixel_size;
+  const float convy = static_cast<float>(height_in) / static_cast<float>(height_out);
+  const float convx = static_cast<float>(width_in) / static_cast<float>(width_out);
+  const int convy_int = static_cast<int>(std::floor(convy));
+  const float convy_float = convy - static_cast<float>(convy_int);
+  const int convx_int = static_cast<int>(std::floor(convx));
+  const float convx_float = convx - static_cast<float>(convx_int);
+  const float area = convx * convy;
+  int lowy_int = 0, highy_int = convy_int;
+  float lowy_float = 0, highy_float = convy_float;
+  for (int i = 0; i < height_out; ++i) {
+    int lowx_int = 0, highx_int = convx_int;
+    float lowx_float = 0, highx_float = convx_float;
+    for (int j = 0; j < width_out; ++j) {
+      float totals[4] = {0, 0, 0, 0};
+      float e[4], f[4];
+      auto read = [&](long offset, float c[4]) {
+        if (offset + pixel_size > end) return false;
+        extract_packed_pixel(type, in + offset, c);
+        return true;
+      };
+      auto add = [&](long offset, float weight) {
+        if (read(offset, e))
+          for (int k = 0; k < n; ++k) totals[k] += e[k] * weight;
+      };
+      const long xindex = static_cast<long>(lowx_int) * pixel_size;
+      if (highy_int > lowy_int && highx_int > lowx_int) {
+        float y_percent = 1 - lowy_float;
+        long temp = xindex + static_cast<long>(lowy_int) * row_size;
+        add(temp, y_percent * (1 - lowx_float));
+        long left = temp;
+        for (int l = lowx_int + 1; l < highx_int; ++l) add(temp += pixel_size, y_percent);
+        temp += pixel_size;
+        long right = temp;
+        add(temp, y_percent * highx_float);
+        y_percent = highy_float;
+        temp = xindex + static_cast<long>(highy_int) * row_size;
+        add(temp, y_percent * (1 - lowx_float));
+        for (int l = lowx_int + 1; l < highx_int; ++l) add(temp += pixel_size, y_percent);
+        temp += pixel_size;
+        add(temp, y_percent * highx_float);
+        for (int m = lowy_int + 1; m < highy_int; ++m) {
+          left += row_size;
+          right += row_size;
+          const bool have_left = read(left, e), have_right = read(right, f);
+          for (int k = 0; k < n; ++k)
+            totals[k] += (have_left ? e[k] : 0.0f) * (1 - lowx_float) + (have_right ? f[k] : 0.0f) * highx_float;
+        }
+      } else if (highy_int > lowy_int) {
+        const float x_percent = highx_float - lowx_float;
+        long temp = xindex + static_cast<long>(lowy_int) * row_size;
+        add(temp, (1 - lowy_float) * x_percent);
+        for (int m = lowy_int + 1; m < highy_int; ++m) add(temp += row_size, x_percent);
+        temp += row_size;
+        add(temp, x_percent * highy_float);
+      } else if (highx_int > lowx_int) {
+        const float y_percent = highy_float - lowy_float;
+        long temp = xindex + static_cast<long>(lowy_int) * row_size;
+        add(temp, (1 - lowx_float) * y_percent);
+        for (int l = lowx_int + 1; l < highx_int; ++l) add(temp += pixel_size, y_percent);
+        temp += pixel_size;
+        add(temp, y_percent * highx_float);
+      } else {
+        add(xindex + static_cast<long>(lowy_int) * row_size,
+            (highy_float - lowy_float) * (highx_float - lowx_float));
+      }
+      long temp0 = xindex + pixel_size + static_cast<long>(lowy_int + 1) * row_size;
+      for (int m = lowy_int + 1; m < highy_int; ++m, temp0 += row_size) {
+        long temp = temp0;
+        for (int l = lowx_int + 1; l < highx_int; ++l, temp += pixel_size)
+          if (read(temp, e))
+            for (int k = 0; k < n; ++k) totals[k] += e[k];
+      }
+      float shove[4];
+      for (int k = 0; k < n; ++k) shove[k] = totals[k] / area;
+      shove_packed_pixel(type, shove, out + static_cast<long>(j + i * width_out) * pixel_size);
+      lowx_int = highx_int;
+      lowx_float = highx_float;
+      highx_int += convx_int;
+      highx_float += convx_float;
+      if (highx_float > 1) {
+        highx_float -= 1.0f;
+        ++highx_int;
+      }
+    }
+    lowy_int = highy_int;
+    lowy_float = highy_float;
+    highy_int += convy_int;
+    highy_float += convy_float;
+    if (highy_float > 1) {
+      highy_float -= 1.0f;
+      ++highy_int;
+    }
+  }
+}
+
 }  // namespace
 
 void halve_native_image(GLenum type, GLint components, GLuint width, GLuint height, const GLubyte* in, void* out,
@@ -322,7 +469,12 @@ void halve_native_image(GLenum type, GLint components, GLuint width, GLuint heig
     case GL_FLOAT:
       return halve_image<FloatOps>(components, width, height, in, static_cast<GLfloat*>(out), element_size, ysize,
                                    group_size, swap);
-    default: return;
+    default:
+      // libGLU's packed "swapped" reads are no swap on a little-endian host.
+      if (packed_components(type))
+        halve_packed(type, static_cast<GLint>(width), static_cast<GLint>(height), in, static_cast<GLubyte*>(out),
+                     group_size, ysize);
+      return;
   }
 }
 
@@ -351,7 +503,11 @@ void scale_native_image(GLenum type, GLint components, GLint width_in, GLint hei
     case GL_FLOAT:
       return scale_internal<FloatOps>(components, width_in, height_in, in, width_out, height_out,
                                       static_cast<GLfloat*>(out), element_size, ysize, group_size, swap);
-    default: return;
+    default:
+      if (packed_components(type))
+        scale_packed(type, width_in, height_in, in, width_out, height_out, static_cast<GLubyte*>(out), group_size,
+                     ysize);
+      return;
   }
 }
 

@@ -182,6 +182,29 @@ bool legal_type(GLenum type) {
 
 bool is_packed(GLenum type) { return packed_layout(type) != nullptr; }
 
+int packed_components(GLenum type) {
+  const PackedLayout* l = packed_layout(type);
+  return l ? l->count : 0;
+}
+
+void extract_packed_pixel(GLenum type, const GLubyte* pixel, float components[4]) {
+  if (const PackedLayout* l = packed_layout(type)) extract_packed(*l, pixel, components);
+}
+
+void shove_packed_pixel(GLenum type, const float components[4], GLubyte* pixel) {
+  const PackedLayout* l = packed_layout(type);
+  if (!l) return;
+  const std::uint32_t v = shove_packed(*l, components);
+  if (l->bytes == 1) {
+    pixel[0] = static_cast<GLubyte>(v);
+  } else if (l->bytes == 2) {
+    const GLushort u = static_cast<GLushort>(v);
+    std::memcpy(pixel, &u, 2);
+  } else {
+    std::memcpy(pixel, &v, 4);
+  }
+}
+
 bool legal_format_for_packed(GLenum format, GLenum type) {
   const PackedLayout* l = packed_layout(type);
   if (!l) return true;
@@ -469,6 +492,75 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
       }
       const int temp = (j + i * width_out) * components;
       for (int k = 0; k < components; ++k) out[temp + k] = to_ushort((totals[k] + 0.5) / area);
+    }
+  }
+}
+
+void scale_internal_3d(GLint components, GLint width_in, GLint height_in, GLint depth_in, const GLushort* in,
+                       GLint width_out, GLint height_out, GLint depth_out, GLushort* out) {
+  // libGLU's arithmetic: float throughout, each centre computed in double and
+  // rounded to float, out-of-range source texels wrapped.
+  const float convz = static_cast<float>(depth_in) / static_cast<float>(depth_out);
+  const float convy = static_cast<float>(height_in) / static_cast<float>(height_out);
+  const float convx = static_cast<float>(width_in) / static_cast<float>(width_out);
+  const float halfconvx = convx / 2, halfconvy = convy / 2, halfconvz = convz / 2;
+  auto bounds = [](float conv, float half, int i, bool shrinking, float& low, float& high) {
+    const float c = static_cast<float>(conv * (i + 0.5));
+    if (shrinking) {
+      high = c + half;
+      low = c - half;
+    } else {
+      high = static_cast<float>(c + 0.5);
+      low = static_cast<float>(c - 0.5);
+    }
+  };
+  for (int d = 0; d < depth_out; ++d) {
+    float lowz, highz;
+    bounds(convz, halfconvz, d, depth_in > depth_out, lowz, highz);
+    for (int i = 0; i < height_out; ++i) {
+      float lowy, highy;
+      bounds(convy, halfconvy, i, height_in > height_out, lowy, highy);
+      for (int j = 0; j < width_out; ++j) {
+        float lowx, highx;
+        bounds(convx, halfconvx, j, width_in > width_out, lowx, highx);
+        float totals[4] = {0, 0, 0, 0};
+        float volume = 0;
+        float z = lowz;
+        int zint = static_cast<int>(std::floor(z));
+        while (z < highz) {
+          const int zindex = (zint + depth_in) % depth_in;
+          const float zpercent = highz < static_cast<float>(zint + 1) ? highz - z : static_cast<float>(zint + 1) - z;
+          float y = lowy;
+          int yint = static_cast<int>(std::floor(y));
+          while (y < highy) {
+            const int yindex = (yint + height_in) % height_in;
+            const float ypercent =
+                highy < static_cast<float>(yint + 1) ? highy - y : static_cast<float>(yint + 1) - y;
+            float x = lowx;
+            int xint = static_cast<int>(std::floor(x));
+            while (x < highx) {
+              const int xindex = (xint + width_in) % width_in;
+              const float xpercent =
+                  highx < static_cast<float>(xint + 1) ? highx - x : static_cast<float>(xint + 1) - x;
+              const float percent = xpercent * ypercent * zpercent;
+              volume += percent;
+              const long temp = (xindex + static_cast<long>(yindex) * width_in +
+                                 static_cast<long>(zindex) * width_in * height_in) *
+                                components;
+              for (int k = 0; k < components; ++k) totals[k] += static_cast<float>(in[temp + k]) * percent;
+              ++xint;
+              x = static_cast<float>(xint);
+            }
+            ++yint;
+            y = static_cast<float>(yint);
+          }
+          ++zint;
+          z = static_cast<float>(zint);
+        }
+        const long temp =
+            (j + static_cast<long>(i) * width_out + static_cast<long>(d) * width_out * height_out) * components;
+        for (int k = 0; k < components; ++k) out[temp + k] = to_ushort((totals[k] + 0.5) / volume);
+      }
     }
   }
 }

@@ -39,6 +39,17 @@ void empty_image(const PixelStore& ps, GLint width, GLint height, GLenum format,
 // Box-filters a working image to a new size (halving exactly when it can).
 void scale_internal(GLint components, GLint width_in, GLint height_in, const GLushort* in, GLint width_out,
                     GLint height_out, GLushort* out);
+// The same for volumes (libGLU's scaleInternal3D: always the box filter, no halving
+// shortcut).
+void scale_internal_3d(GLint components, GLint width_in, GLint height_in, GLint depth_in, const GLushort* in,
+                       GLint width_out, GLint height_out, GLint depth_out, GLushort* out);
+
+// A packed-pixel type's fields as libGLU's extract and shove functions see them: the
+// number of components (0 for other types), each as a float in [0, 1], and a pixel
+// made of them (rounded per field, stored in host order).
+int packed_components(GLenum type);
+void extract_packed_pixel(GLenum type, const GLubyte* pixel, float components[4]);
+void shove_packed_pixel(GLenum type, const float components[4], GLubyte* pixel);
 
 int compute_log(GLuint value);   // log2 of a power of two, else -1
 int nearest_power(GLuint value);  // libGLU's rounding to a power of two
