@@ -229,8 +229,7 @@ TEST_CASE("mipmap: gluBuild1DMipmaps and gluBuild1DMipmapLevels hand GL libGLU's
         mgluBuild1DMipmapLevels(GL_TEXTURE_1D, 4, 8, GL_RGB, GL_UNSIGNED_BYTE, 2, 1, 2, d.data()));
 }
 
-TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of byte, short, int and float images hand GL "
-          "libGLU's levels",
+TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type hand GL libGLU's levels",
           "[glu][mipmap]") {
   std::mt19937 rng(13);
   const auto bytes = random_image(2000 * 300 * 16, GL_UNSIGNED_BYTE, rng);
@@ -238,16 +237,20 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of byte, short, 
   int compared = 0, calls = 0;
   // RGBA at the default alignment; the others at alignment 1 (libGLU hands its first
   // scaled level to GL unpadded, which is only well defined when rows stay aligned).
-  for (GLenum type : {GL_UNSIGNED_BYTE, GL_FLOAT, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT})
+  for (GLenum type : kTypes)
   for (GLenum format : {GL_RGBA, GL_BGRA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA})
     for (auto [w, h] : {std::pair{64, 64}, std::pair{16, 4}, std::pair{1, 8}, std::pair{32, 1}, std::pair{37, 21},
                         std::pair{5, 300}, std::pair{100, 3}, std::pair{6, 6}, std::pair{1, 1}, std::pair{2000, 7}})
       for (int variant = 0; variant < 5; ++variant) {
+        if (type == GL_BITMAP || !legal(format, type)) continue;
         const auto& data = type == GL_FLOAT ? floats : bytes;
         Recording a, b;
         const bool rgba = format == GL_RGBA || format == GL_BGRA;
-        const bool narrow = type != GL_FLOAT && type != GL_INT && type != GL_UNSIGNED_INT;
-        if (!rgba && narrow) a.unpack[0] = b.unpack[0] = 1;
+        const bool packed = packed3(type) || packed4(type);
+        const bool wide = type == GL_FLOAT || type == GL_INT || type == GL_UNSIGNED_INT ||
+                          type == GL_UNSIGNED_INT_8_8_8_8 || type == GL_UNSIGNED_INT_8_8_8_8_REV ||
+                          type == GL_UNSIGNED_INT_10_10_10_2 || type == GL_UNSIGNED_INT_2_10_10_10_REV;
+        if (!wide && (!rgba || packed)) a.unpack[0] = b.unpack[0] = 1;
         if (variant == 4) a.unpack[5] = b.unpack[5] = 1;  // swap bytes
         if (variant == 2) a.unpack[1] = b.unpack[1] = w + 3, a.unpack[2] = b.unpack[2] = 1, a.unpack[3] = b.unpack[3] = 2;
         if (variant == 3) a.max_texture_size = b.max_texture_size = 16;
@@ -293,7 +296,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of byte, short, 
         ++compared;
         calls += static_cast<int>(a.calls.size());
       }
-  std::printf("gluBuild2DMipmaps (7 types and bitmaps): %d builds, %d GL calls compared\n", compared, calls);
+  std::printf("gluBuild2DMipmaps (every type): %d builds, %d GL calls compared\n", compared, calls);
   std::vector<std::uint8_t> d(64, 3);
   CHECK(gluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
         mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()));

@@ -159,7 +159,7 @@ GLint build_levels_ushort(bool two_d, GLenum target, GLint internal_format, GLin
   return 0;
 }
 
-// gluBuild2DMipmapLevels for the seven basic types, libGLU's way: the user's image itself
+// gluBuild2DMipmapLevels for the seven basic types and the packed ones, libGLU's way: the user's image itself
 // at the first level if it is already of the power-of-two size (else scaled to it
 // by the box filter, in bytes), then each level halved from the one before, rows
 // re-padded to the unpack alignment where halving unaligned them.
@@ -255,26 +255,12 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   return 0;
 }
 
-// gluBuild2DMipmapLevels' core: the seven basic types in their own type, as libGLU
-// (native2d.cpp); bitmaps through the working form, as libGLU (which then ignores the
-// level arguments); the packed-pixel types through the working form too, handed to GL
-// as GL_UNSIGNED_SHORT: correct mipmaps, but not libGLU's bytes (its packed-pixel
-// halving and filter are not written).
+// gluBuild2DMipmapLevels' core: the seven basic types and the packed-pixel types in
+// their own type, as libGLU (native2d.cpp); bitmaps through the working form, as
+// libGLU (which then ignores the level arguments).
 GLint build_2d_core(GLenum target, GLint internal_format, GLint width, GLint height, GLint width_pow2,
                     GLint height_pow2, GLenum format, GLenum type, GLint user_level, GLint base_level, GLint max_level,
                     const void* data) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE:
-    case GL_BYTE:
-    case GL_UNSIGNED_SHORT:
-    case GL_SHORT:
-    case GL_UNSIGNED_INT:
-    case GL_INT:
-    case GL_FLOAT:
-      return build_2d_native(target, internal_format, width, height, width_pow2, height_pow2, format, type,
-                             user_level, base_level, max_level, data);
-    default: break;
-  }
   if (type == GL_BITMAP) {
     GLint w, h;
     closest_fit(target, width, height, internal_format, format, type, &w, &h);
@@ -282,8 +268,8 @@ GLint build_2d_core(GLenum target, GLint internal_format, GLint width, GLint hei
     if (const GLint l = mm::compute_log(static_cast<GLuint>(h)); l > levels) levels = l;
     return build_levels_ushort(true, target, internal_format, width, height, w, h, format, type, 0, 0, levels, data);
   }
-  return build_levels_ushort(true, target, internal_format, width, height, width_pow2, height_pow2, format, type,
-                             user_level, base_level, max_level, data);
+  return build_2d_native(target, internal_format, width, height, width_pow2, height_pow2, format, type, user_level,
+                         base_level, max_level, data);
 }
 
 }  // namespace
