@@ -72,3 +72,7 @@ TEST_CASE("render: tessellated concave, holed, self-intersecting polygons agree 
     check(s, 1.0, true);
   for (const char* s : {"glu_tess_edge_flags", "glu_tess_boundary"}) check(s, 0.999, true);
 }
+
+TEST_CASE("render: mipmaps built by each GLU into its GL read back equal, level by level", "[glu][mipmap]") {
+  check("glu_mipmaps_read_back", 1.0, true);
+}

@@ -319,3 +319,76 @@ MGL_SCENE(glu_tess_edge_flags, "The tessellation drawn in GL_LINE polygon mode w
 MGL_SCENE(glu_tess_boundary, "GLU_TESS_BOUNDARY_ONLY: the contours as line loops") {
   tess_scene(GLU_TESS_WINDING_NONZERO, false, true);
 }
+
+// --- Mipmaps built by each GLU into each GL, read back ---
+
+namespace {
+
+// Deterministic bytes (a small LCG), floats in [0, 1].
+void fill_bytes(unsigned char* p, int n, unsigned seed) {
+  for (int i = 0; i < n; ++i) {
+    seed = seed * 1103515245u + 12345u;
+    p[i] = static_cast<unsigned char>(seed >> 16);
+  }
+}
+void fill_floats(float* p, int n, unsigned seed) {
+  for (int i = 0; i < n; ++i) {
+    seed = seed * 1103515245u + 12345u;
+    p[i] = static_cast<float>((seed >> 8) & 0xffff) / 65535.0f;
+  }
+}
+
+// Every level GL holds for the bound texture: its size and its texels as RGBA bytes.
+void record_levels(const SceneParams& p, GLenum target) {
+  static unsigned char texels[64 * 64 * 16 * 4];
+  for (GLint level = 0; level < 8; ++level) {
+    GLint w = 0, h = 0, d = 0;
+    glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &w);
+    glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, &h);
+    glGetTexLevelParameteriv(target, level, GL_TEXTURE_DEPTH, &d);
+    record(p, w), record(p, h), record(p, d);
+    if (w == 0 || w * h * d * 4 > static_cast<GLint>(sizeof texels)) continue;
+    std::memset(texels, 0xA5, sizeof texels);
+    glGetTexImage(target, level, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    for (GLint i = 0; i < w * h * d * 4; ++i) record(p, texels[i]);
+  }
+  record(p, glGetError());
+}
+
+}  // namespace
+
+MGL_SCENE(glu_mipmaps_read_back,
+          "gluBuild2DMipmaps of packed types and gluBuild3DMipmaps/Levels built into GL: every level read back") {
+  static unsigned char bytes[16 * 16 * 16 * 4];
+  static float floats[8 * 8 * 8 * 4];
+  fill_bytes(bytes, sizeof bytes, 5);
+  fill_floats(floats, 8 * 8 * 8 * 4, 9);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // GLU hands its levels unpadded
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  GLuint tex[6];
+  glGenTextures(6, tex);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  record(p, gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA8, 13, 7, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, bytes));
+  record_levels(p, GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  record(p, gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGB8, 16, 8, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 0, 1, 3, bytes));
+  record_levels(p, GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_3D, tex[2]);
+  record(p, gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGB8, 5, 3, 6, GL_RGB, GL_UNSIGNED_BYTE, bytes));
+  record_levels(p, GL_TEXTURE_3D);
+  glBindTexture(GL_TEXTURE_3D, tex[3]);
+  record(p, gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA8, 8, 8, 4, GL_RGBA, GL_FLOAT, floats));
+  record_levels(p, GL_TEXTURE_3D);
+  glBindTexture(GL_TEXTURE_3D, tex[4]);
+  record(p, gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA8, 4, 4, 8, GL_BGRA, GL_UNSIGNED_SHORT_1_5_5_5_REV, 1, 1,
+                                   3, bytes));
+  record_levels(p, GL_TEXTURE_3D);
+  glBindTexture(GL_TEXTURE_3D, tex[5]);
+  record(p, gluBuild3DMipmaps(GL_TEXTURE_3D, GL_LUMINANCE8_ALPHA8, 16, 4, 4, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE,
+                              bytes));
+  record_levels(p, GL_TEXTURE_3D);
+  glDeleteTextures(6, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
