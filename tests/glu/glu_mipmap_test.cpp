@@ -457,4 +457,13 @@ TEST_CASE("mipmap: gluBuild3DMipmaps and gluBuild3DMipmapLevels hand GL libGLU's
     if (ea != 0) CHECK(rb.calls.empty() == ra.calls.empty());
   }
   CHECK(mgluBuild3DMipmaps(GL_TEXTURE_3D, 4, 2, 2, 2, GL_RGB, GL_UNSIGNED_BYTE, nullptr) == GLU_INVALID_VALUE);
+  // Sizes libGLU cannot fit (a rounding past INT_MAX, on which it loops for ever) or
+  // allocate: the proxy walks down to what fits, or the volume is refused.
+  Recording r;
+  mgl::glu_test::record_into(&r);
+  CHECK(mgluBuild3DMipmaps(GL_TEXTURE_3D, 4, 0x7fffffff, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
+        GLU_OUT_OF_MEMORY);
+  CHECK(mgluBuild3DMipmapLevels(GL_TEXTURE_3D, 4, 1 << 20, 1 << 20, 1 << 20, GL_RGBA, GL_FLOAT, 0, 0, 20,
+                                d.data()) == GLU_OUT_OF_MEMORY);
+  mgl::glu_test::record_into(nullptr);
 }

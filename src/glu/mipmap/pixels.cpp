@@ -2,6 +2,7 @@
 
 #include <GL/glu.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -573,9 +574,11 @@ int compute_log(GLuint value) {
 
 int nearest_power(GLuint value) {
   if (value == 0) return -1;
-  for (int i = 1;; i *= 2, value >>= 1) {
-    if (value == 1) return i;
-    if (value == 3) return i * 4;
+  // Sizes from 3 * 2^29 up round to 2^31, which overflows libGLU's int (it then loops
+  // for ever fitting a negative size): held at 2^30, which no GL accepts either.
+  for (long long i = 1;; i *= 2, value >>= 1) {
+    if (value == 1) return static_cast<int>(i);
+    if (value == 3) return static_cast<int>(std::min(i * 4, 1LL << 30));
   }
 }
 
