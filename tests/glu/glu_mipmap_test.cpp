@@ -431,8 +431,9 @@ TEST_CASE("mipmap: gluBuild3DMipmaps and gluBuild3DMipmapLevels hand GL libGLU's
   std::printf("gluBuild3DMipmaps: %d builds, %d GL calls compared (%d left out where libGLU is undefined)\n",
               compared, calls, undefined);
   CHECK(compared > 1500);
-  // Errors: libGLU's codes, nothing handed to GL.
-  std::vector<std::uint8_t> d(64, 3);
+  // Errors: libGLU's codes, nothing handed to GL (the entries that are valid for
+  // gluBuild3DMipmaps build from d).
+  std::vector<std::uint8_t> d(4096, 3);
   const struct {
     GLsizei w, h, d;
     GLenum f, t;
@@ -444,6 +445,7 @@ TEST_CASE("mipmap: gluBuild3DMipmaps and gluBuild3DMipmapLevels hand GL libGLU's
              {3, 5, 7, GL_RGB, GL_UNSIGNED_BYTE, 0, 0, 0}};
   for (const auto& e : bad) {
     Recording ra, rb;
+    ra.unpack[0] = rb.unpack[0] = ra.pack[0] = rb.pack[0] = 1;  // RGB levels: rows of 3 bytes
     mgl::glu_test::record_into(&ra);
     const GLint ea = gluBuild3DMipmapLevels(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, e.user, e.base, e.max, d.data());
     const GLint ea2 = gluBuild3DMipmaps(GL_TEXTURE_3D, 4, e.w, e.h, e.d, e.f, e.t, d.data());
