@@ -48,6 +48,9 @@ add_library(minigl_objects OBJECT
   api/state.cpp
   api/matrix.cpp
   api/rasterization.cpp
+  api/render_mode.cpp
+  api/evaluators.cpp
+  vertex/evaluator.cpp
   api/begin_end.cpp
   api/display_lists.cpp
   api/attrib.cpp
@@ -75,6 +78,8 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   setup/setup.cpp
+  setup/viewport.cpp
+  setup/feedback.cpp
   setup/antialias.cpp
   backend/tiles.cpp
   backend/workers.cpp

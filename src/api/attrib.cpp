@@ -30,6 +30,7 @@ struct AttribFrame {
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
+  MapGrids map_grids;  // GL_EVAL_BIT, with the evaluator enables
   // GL_TEXTURE_BIT: the units (bindings, enables, environments, texgen), the active
   // unit, and the parameters of every object bound then (GL 1.5 table 6.20's "texture"
   // attribute). GL_ENABLE_BIT: the units' enables alone.
@@ -127,12 +128,14 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     caps({GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP});
   }
   if (mask & GL_HINT_BIT) transfer(d, c.hints, f.hints);
-  if (mask & GL_EVAL_BIT)
+  if (mask & GL_EVAL_BIT) {
+    transfer(d, c.eval.grids, f.map_grids);
     caps({GL_AUTO_NORMAL, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,
           GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3,
           GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1,
           GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3,
           GL_MAP2_VERTEX_4});
+  }
   if (mask & GL_LIST_BIT) transfer(d, c.lists.base, f.list_base);
   if (mask & GL_TEXTURE_BIT) {
     transfer(d, c.texture.active, f.active_texture);

@@ -123,9 +123,8 @@ MGLAPI void APIENTRY mglGetPointerv(GLenum pname, void** params) {
     case GL_TEXTURE_COORD_ARRAY_POINTER: array = &a.active_texcoord(); break;
     case GL_FOG_COORD_ARRAY_POINTER: array = &a.fog_coord; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: array = &a.edge_flag; break;
-    // Feedback and selection buffers: none can be given yet, so the pointer is null.
-    case GL_FEEDBACK_BUFFER_POINTER:
-    case GL_SELECTION_BUFFER_POINTER: *params = nullptr; return;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->render_mode.feedback.buffer; return;
+    case GL_SELECTION_BUFFER_POINTER: *params = ctx->render_mode.select.buffer; return;
     default: return record_error(*ctx, GL_INVALID_ENUM);
   }
   *params = const_cast<void*>(array->pointer);

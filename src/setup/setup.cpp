@@ -5,7 +5,6 @@
 #include "backend/tiles.hpp"
 #include "state/context.hpp"
 #include "state/validate.hpp"
-#include "util/fma_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -110,8 +109,6 @@ bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) 
 
 bool non_negative(float x) { return x >= 0.0f; }
 
-// a * b + c rounded twice (the build passes -ffp-contract=off, so it is never fused).
-float mul_add(float a, float b, float c) { return a * b + c; }
 float fraction(float f) { return f - std::floor(f); }
 
 // draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included.
@@ -161,7 +158,7 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
 
 }  // namespace
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
+Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), viewport_(ctx) {
   state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
   state_.depth_func = ctx.depth.func;
   state_.depth_write = ctx.depth.write_mask;
@@ -183,18 +180,6 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   // edge, and llvmpipe draws what lies beyond it.
   slot_.clip = window_rect(ctx, true);
   point_slot_.clip = window_rect(ctx, false);
-
-  const ViewportState& vp = ctx.viewport;
-  const float half_w = 0.5f * static_cast<float>(vp.width);
-  const float half_h = 0.5f * static_cast<float>(vp.height);
-  const float n = static_cast<float>(vp.depth_near), f = static_cast<float>(vp.depth_far);
-  const float half_d = (f - n) * 0.5f;
-  scale_[0] = half_w;
-  translate_[0] = half_w + static_cast<float>(vp.x);
-  scale_[1] = -half_h;
-  translate_[1] = static_cast<float>(fb_.height()) - (half_h + static_cast<float>(vp.y));
-  scale_[2] = half_d;
-  translate_[2] = n + half_d;
 
   const PolygonState& poly = ctx.polygon;
   if (ctx.enabled[GL_CULL_FACE]) {
@@ -266,35 +251,6 @@ raster::Rect window_rect(const Context& ctx, bool within_viewport) {
     r = raster::Rect{std::max(r.x0, b.x0), std::max(r.y0, b.y0), std::min(r.x1, b.x1), std::min(r.y1, b.y1)};
   }
   return r;
-}
-
-// Called for every vertex: its fused multiply-adds are instructions, not calls, where
-// the CPU has FMA.
-MGL_FMA_CLONES WindowVertex Setup::to_window(const ClipVertex& v) const {
-  // Multiply by the reciprocal, then scale and translate in one fused multiply-add, as
-  // Mesa's draw module does on CPUs with FMA: vertices on pixel centres land on the
-  // same side of the centre as Mesa's, which decides diamond-exit and fill-rule ties.
-  const float oow = 1.0f / v.position.w;
-  WindowVertex w;
-  w.x = std::fma(v.position.x * oow, scale_[0], translate_[0]);
-  w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
-  w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
-  w.oow = oow;
-  w.varying = v.varying;
-  w.point_size = v.point_size;
-  return w;
-}
-
-WindowVertex Setup::to_window_unfused(const ClipVertex& v) const {
-  const float oow = 1.0f / v.position.w;
-  WindowVertex w;
-  w.x = mul_add(v.position.x * oow, scale_[0], translate_[0]);
-  w.y_down = mul_add(v.position.y * oow, scale_[1], translate_[1]);
-  w.z = mul_add(v.position.z * oow, scale_[2], translate_[2]);
-  w.oow = oow;
-  w.varying = v.varying;
-  w.point_size = v.point_size;
-  return w;
 }
 
 // The depth offset of a polygon (§ 3.5.5): factor * max |dz/dx|, |dz/dy| + units * r,

@@ -9,6 +9,7 @@
 
 #include "raster/primitives.hpp"
 #include "setup/antialias.hpp"
+#include "setup/viewport.hpp"
 #include "setup/window_vertex.hpp"
 #include "tnl/clip_vertex.hpp"
 
@@ -55,11 +56,10 @@ class Setup {
  public:
   explicit Setup(Context& ctx);
 
-  // Perspective division and viewport transform of a vertex from the vertex pipeline
-  // (fused multiply-add, as Mesa's generated code) and of a vertex made by clipping
-  // (separate multiply and add, as Mesa's clipper in C).
-  WindowVertex to_window(const ClipVertex& v) const;
-  WindowVertex to_window_unfused(const ClipVertex& v) const;
+  // Window coordinates of a vertex from the vertex pipeline and of one made by
+  // clipping (viewport.hpp).
+  WindowVertex to_window(const ClipVertex& v) const { return viewport_.to_window(v); }
+  WindowVertex to_window_unfused(const ClipVertex& v) const { return viewport_.to_window_unfused(v); }
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading
@@ -104,8 +104,7 @@ class Setup {
   // Lines and polygons stay inside the viewport; points only inside the drawable and
   // the scissor box (see the constructor).
   BinSlot slot_, point_slot_;
-  // Viewport transform, in the y-down form Mesa's state tracker gives gallium.
-  float scale_[3], translate_[3];
+  ViewportTransform viewport_;
   bool cull_front_ = false, cull_back_ = false;
   bool front_is_ccw_ = true;
   GLenum front_mode_ = GL_FILL, back_mode_ = GL_FILL;

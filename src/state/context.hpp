@@ -14,8 +14,10 @@
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
 #include "state/client_arrays.hpp"
+#include "state/eval_state.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
+#include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -166,6 +168,8 @@ struct Context {
   BufferObjectTable buffers;  // buffer object names and stores
   ListState lists;
   AttribStacks attrib_stack;
+  RenderModeState render_mode;  // selection and feedback (§ 5.2, 5.3)
+  EvalState eval;               // evaluators (§ 5.1)
 
   GLenum begin_mode = kOutsideBeginEnd;
   VertexBatch batch;

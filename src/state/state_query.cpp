@@ -159,6 +159,27 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_COLOR_MATERIAL_FACE: values(out, K::Integer, {double(ctx.lighting.color_material_face)}); return true;
     case GL_COLOR_MATERIAL_PARAMETER: values(out, K::Integer, {double(ctx.lighting.color_material_mode)}); return true;
 
+    // Render modes (table 6.29).
+    case GL_RENDER_MODE: values(out, K::Integer, {double(ctx.render_mode.mode)}); return true;
+    case GL_NAME_STACK_DEPTH: values(out, K::Integer, {double(ctx.render_mode.select.depth)}); return true;
+    case GL_MAX_NAME_STACK_DEPTH: values(out, K::Integer, {double(kMaxNameStackDepth)}); return true;
+    case GL_SELECTION_BUFFER_SIZE: values(out, K::Integer, {double(ctx.render_mode.select.size)}); return true;
+    case GL_FEEDBACK_BUFFER_SIZE: values(out, K::Integer, {double(ctx.render_mode.feedback.size)}); return true;
+    case GL_FEEDBACK_BUFFER_TYPE: values(out, K::Integer, {double(ctx.render_mode.feedback.type)}); return true;
+
+    // Evaluator grids (table 6.25).
+    case GL_MAP1_GRID_DOMAIN: values(out, K::Float, {ctx.eval.grids.u1_1, ctx.eval.grids.u2_1}); return true;
+    case GL_MAP1_GRID_SEGMENTS: values(out, K::Integer, {double(ctx.eval.grids.un1)}); return true;
+    case GL_MAP2_GRID_DOMAIN: {
+      const MapGrids& g = ctx.eval.grids;
+      values(out, K::Float, {g.u1_2, g.u2_2, g.v1_2, g.v2_2});
+      return true;
+    }
+    case GL_MAP2_GRID_SEGMENTS:
+      values(out, K::Integer, {double(ctx.eval.grids.un2), double(ctx.eval.grids.vn2)});
+      return true;
+    case GL_MAX_EVAL_ORDER: values(out, K::Integer, {30.0}); return true;
+
     // Rasterization (tables 6.11-6.12).
     case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;
     case GL_FRONT_FACE: values(out, K::Integer, {double(ctx.polygon.front_face)}); return true;

@@ -1,5 +1,6 @@
 #include "tnl/assemble.hpp"
 
+#include "setup/feedback.hpp"
 #include "setup/setup.hpp"
 #include "state/context.hpp"
 #include "tnl/clip.hpp"
@@ -41,11 +42,20 @@ struct ThroughElements {
 // `at_` turns them into stored vertices. Primitives whose vertices are all direct go to
 // setup with the cached window vertices; the others through the clipper, which does
 // for them what it always did (a primitive with a non-finite vertex is dropped there).
-template <typename Map>
+//
+// Under flat shading the provoking vertex's colours are copied before clipping (the
+// clipper keeps them). The sinks differ for primitives that need no clipping: setup
+// flat-shades them all; Mesa's selection and feedback path only while polygons are
+// unfilled (`Flat::unclipped_lines`, `unclipped_triangles`).
+struct Flat {
+  bool clipped = false, unclipped_lines = false, unclipped_triangles = false;
+};
+
+template <typename Sink, typename Map>
 class Assembler {
  public:
-  Assembler(setup::Setup& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v, const WindowCache& w,
-            const VertexAttribute<std::uint8_t>& edge_flag, bool flat, Map at)
+  Assembler(Sink& setup, const ClipPlanes& planes, const std::vector<ClipVertex>& v, const WindowCache& w,
+            const VertexAttribute<std::uint8_t>& edge_flag, Flat flat, Map at)
       : setup_(setup),
         planes_(planes),
         v_(v.data()),
@@ -67,12 +77,12 @@ class Assembler {
   void line(std::size_t i, std::size_t j, bool restart) {
     const std::uint32_t a = at_(i), b = at_(j);
     if (direct_[a] & direct_[b]) {
-      if (!flat_) return setup_.line(w_[a], w_[b], restart);
+      if (!flat_.unclipped_lines) return setup_.line(w_[a], w_[b], restart);
       WindowVertex wa = w_[a];
       copy_colors(wa.varying, w_[b].varying);  // the second vertex provokes (table 2.2)
       return setup_.line(wa, w_[b], restart);
     }
-    if (!flat_) return clip_line(setup_, planes_, v_[a], v_[b], restart);
+    if (!flat_.clipped) return clip_line(setup_, planes_, v_[a], v_[b], restart);
     ClipVertex va = v_[a];
     copy_colors(va.varying, v_[b].varying);
     clip_line(setup_, planes_, va, v_[b], restart);
@@ -112,14 +122,14 @@ class Assembler {
   void emit(std::size_t i, std::size_t j, std::size_t k, std::size_t provoking, const bool edge[3], bool restart) {
     const std::uint32_t a = at_(i), b = at_(j), c = at_(k);
     if (direct_[a] & direct_[b] & direct_[c]) {
-      if (!flat_) return setup_.triangle(w_[a], w_[b], w_[c], edge, restart);
+      if (!flat_.unclipped_triangles) return setup_.triangle(w_[a], w_[b], w_[c], edge, restart);
       // The provoking vertex's colours (it may be a quad corner outside this triangle).
       const auto& varying = v_[at_(provoking)].varying;
       WindowVertex t[3] = {w_[a], w_[b], w_[c]};
       for (WindowVertex& x : t) copy_colors(x.varying, varying);
       return setup_.triangle(t[0], t[1], t[2], edge, restart);
     }
-    if (!flat_) return clip_triangle(setup_, planes_, v_[a], v_[b], v_[c], edge, restart);
+    if (!flat_.clipped) return clip_triangle(setup_, planes_, v_[a], v_[b], v_[c], edge, restart);
     ClipVertex t[3] = {v_[a], v_[b], v_[c]};
     for (ClipVertex& x : t) copy_colors(x.varying, v_[at_(provoking)].varying);
     clip_triangle(setup_, planes_, t[0], t[1], t[2], edge, restart);
@@ -128,14 +138,14 @@ class Assembler {
   bool flag(std::size_t i) const { return edge_flag_[at_(i) & edge_flag_mask_] != 0; }
 
  private:
-  setup::Setup& setup_;
+  Sink& setup_;
   const ClipPlanes& planes_;
   const ClipVertex* v_;
   const WindowVertex* w_;
   const std::uint8_t* direct_;
   const std::uint8_t* edge_flag_;  // one per vertex, or one for all (mask 0)
   std::size_t edge_flag_mask_;
-  bool flat_;
+  Flat flat_;
   Map at_;
 };
 
@@ -150,8 +160,8 @@ bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
 }
 
 // The primitives of `n` vertices of `mode` (table 2.2).
-template <typename Map>
-void assemble(Assembler<Map>& as, GLenum mode, std::size_t n, bool pipeline) {
+template <typename Sink, typename Map>
+void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipeline) {
   constexpr bool kAllEdges[3] = {true, true, true};
   switch (mode) {
     case GL_POINTS:
@@ -208,6 +218,36 @@ void assemble(Assembler<Map>& as, GLenum mode, std::size_t n, bool pipeline) {
   }
 }
 
+// The vertices of `v` (transformed, with their outcodes) through assembly and clipping
+// into `sink`, which makes window coordinates of them (`WindowCache`, computed once per
+// vertex that needs no clipping).
+template <typename Sink>
+void assemble_into(Sink& sink, Context& ctx, const VertexBatch& batch, const ClipPlanes& planes, Flat flat,
+                   bool pipeline) {
+  const std::vector<ClipVertex>& v = ctx.clip_vertices;
+  const std::size_t n = batch.primitive_vertices();
+  WindowCache& cache = window_cache();
+  cache.vertex.resize(v.size());
+  cache.direct.resize(v.size());
+  WindowVertex* const window = cache.vertex.data();
+  std::uint8_t* const direct = cache.direct.data();
+  const ClipVertex* const clip = v.data();
+  for (std::size_t i = 0, count = v.size(); i < count; ++i) {
+    const bool d = !needs_clipping(clip[i]) && finite(clip[i].position);
+    direct[i] = d ? 1 : 0;
+    // Constructed in place: to_window's result is written straight into the cache (an
+    // assignment would store a temporary and copy it, stalling on store forwarding).
+    if (d) ::new (static_cast<void*>(window + i)) WindowVertex(sink.to_window(clip[i]));
+  }
+  if (batch.elements.empty()) {
+    Assembler as(sink, planes, v, cache, batch.edge_flag, flat, InOrder{});
+    assemble(as, batch.mode, n, pipeline);
+  } else {
+    Assembler as(sink, planes, v, cache, batch.edge_flag, flat, ThroughElements{batch.elements.data()});
+    assemble(as, batch.mode, n, pipeline);
+  }
+}
+
 }  // namespace
 
 void draw_batch(Context& ctx, const VertexBatch& batch) {
@@ -224,34 +264,22 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
       planes.plane[i] = clip_space_plane(ctx.transform.clip_plane[i], projection.top(), projection.top_flags());
     }
   transform(ctx, batch, planes, ctx.clip_vertices);
-  const std::vector<ClipVertex>& v = ctx.clip_vertices;
-  setup::Setup setup(ctx);
-  // Setup::to_window, as the clipper calls it for a primitive wholly inside.
-  WindowCache& cache = window_cache();
-  cache.vertex.resize(v.size());
-  cache.direct.resize(v.size());
-  WindowVertex* const window = cache.vertex.data();
-  std::uint8_t* const direct = cache.direct.data();
-  const ClipVertex* const clip = v.data();
-  for (std::size_t i = 0, count = v.size(); i < count; ++i) {
-    const bool d = !needs_clipping(clip[i]) && finite(clip[i].position);
-    direct[i] = d ? 1 : 0;
-    // Constructed in place: to_window's result is written straight into the cache (an
-    // assignment would store a temporary and copy it, stalling on store forwarding).
-    if (d) ::new (static_cast<void*>(window + i)) WindowVertex(setup.to_window(clip[i]));
-  }
   const bool flat = ctx.lighting.shade_model == GL_FLAT;
+  // The primitive sink: setup and rasterization, or selection and feedback (§ 5.2, 5.3).
+  if (ctx.render_mode.mode != GL_RENDER) [[unlikely]] {
+    setup::FeedbackSink sink(ctx);
+    // Mesa's draw module always runs its pipeline here, which splits quads along q1-q3.
+    const bool unclipped = flat && sink.flat_shades_unclipped();
+    const Flat f{flat, unclipped, unclipped};
+    return assemble_into(sink, ctx, batch, planes, f, true);
+  }
+  setup::Setup setup(ctx);
   // Only independent quads split by it (a pass over every vertex otherwise wasted).
   // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
   // when no input is interpolated as a constant; flat shading takes the q1-q3 split.
-  const bool pipeline = batch.mode == GL_QUADS && (batch.indexed || flat || needs_draw_pipeline(ctx, v));
-  if (batch.elements.empty()) {
-    Assembler as(setup, planes, v, cache, batch.edge_flag, flat, InOrder{});
-    assemble(as, batch.mode, n, pipeline);
-  } else {
-    Assembler as(setup, planes, v, cache, batch.edge_flag, flat, ThroughElements{batch.elements.data()});
-    assemble(as, batch.mode, n, pipeline);
-  }
+  const bool pipeline =
+      batch.mode == GL_QUADS && (batch.indexed || flat || needs_draw_pipeline(ctx, ctx.clip_vertices));
+  assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 
 }  // namespace mgl::tnl

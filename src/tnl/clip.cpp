@@ -1,5 +1,6 @@
 #include "tnl/clip.hpp"
 
+#include "setup/feedback.hpp"
 #include "setup/setup.hpp"
 #include "state/matrix_inverse.hpp"
 
@@ -52,7 +53,8 @@ glm::vec4 clip_space_plane(const glm::vec4& e, const glm::mat4& projection, unsi
   return row_times(e, gl_inverse(projection, flags));
 }
 
-void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+template <typename Sink>
+void clip_triangle(Sink& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position) || !finite(v2.position)) return;
   const unsigned c0 = v0.clip_mask, c1 = v1.clip_mask, c2 = v2.clip_mask;
@@ -120,7 +122,8 @@ void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVert
   }
 }
 
-void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+template <typename Sink>
+void clip_line(Sink& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                bool restart_stipple) {
   if (!finite(v0.position) || !finite(v1.position)) return;
   const unsigned c0 = v0.clip_mask, c1 = v1.clip_mask;
@@ -163,10 +166,21 @@ void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& 
              c1 ? setup.to_window_unfused(interpolate(v0, v1, leave)) : setup.to_window(v1), restart_stipple);
 }
 
-void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v) {
+template <typename Sink>
+void clip_point(Sink& setup, const ClipPlanes& planes, const ClipVertex& v) {
   (void)planes;
   if (!finite(v.position) || v.clip_mask != 0) return;
   setup.point(setup.to_window(v));
 }
+
+// The two primitive sinks: setup for GL_RENDER, the selection and feedback sink.
+#define MGL_CLIP_INSTANCES(Sink)                                                                                 \
+  template void clip_triangle(Sink&, const ClipPlanes&, const ClipVertex&, const ClipVertex&, const ClipVertex&, \
+                              const bool[3], bool);                                                              \
+  template void clip_line(Sink&, const ClipPlanes&, const ClipVertex&, const ClipVertex&, bool);                 \
+  template void clip_point(Sink&, const ClipPlanes&, const ClipVertex&);
+MGL_CLIP_INSTANCES(setup::Setup)
+MGL_CLIP_INSTANCES(setup::FeedbackSink)
+#undef MGL_CLIP_INSTANCES
 
 }  // namespace mgl::tnl

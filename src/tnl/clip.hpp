@@ -14,6 +14,7 @@
 
 namespace mgl::setup {
 class Setup;
+class FeedbackSink;
 }
 
 namespace mgl::tnl {
@@ -63,12 +64,17 @@ inline bool finite(const glm::vec4& c) {
 // Whether a vertex lies outside the view volume or an enabled user clip plane.
 inline bool needs_clipping(const ClipVertex& v) { return v.clip_mask != 0; }
 
+// The clipper hands what survives to a primitive sink: setup::Setup (GL_RENDER) or
+// setup::FeedbackSink (GL_SELECT, GL_FEEDBACK), both instantiated in clip.cpp.
 // `edge[i]` flags the polygon edge from vertex i to vertex i + 1 (mod 3);
 // `restart_stipple` is passed on to the first triangle or segment that comes out.
-void clip_triangle(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+template <typename Sink>
+void clip_triangle(Sink& sink, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                    const ClipVertex& v2, const bool edge[3], bool restart_stipple);
-void clip_line(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
+template <typename Sink>
+void clip_line(Sink& sink, const ClipPlanes& planes, const ClipVertex& v0, const ClipVertex& v1,
                bool restart_stipple);
-void clip_point(setup::Setup& setup, const ClipPlanes& planes, const ClipVertex& v);
+template <typename Sink>
+void clip_point(Sink& sink, const ClipPlanes& planes, const ClipVertex& v);
 
 }  // namespace mgl::tnl

@@ -106,6 +106,22 @@ bool matrices_close(const Entry& a, const Entry& b, std::string& detail) {
   return ok;
 }
 
+bool values_within(const Entry& a, const Entry& b, std::string& detail) {
+  if (a.values.size() != b.values.size()) return false;
+  bool ok = true;
+  for (std::size_t i = 0; i < a.values.size(); ++i) {
+    if (same(a.values[i], b.values[i]) || std::fabs(a.values[i] - b.values[i]) <= a.tolerance) continue;
+    if (ok) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " [first at value %zu: %.9g vs %.9g, tolerance %.3g]", i, a.values[i],
+                    b.values[i], a.tolerance);
+      detail += buf;
+    }
+    ok = false;
+  }
+  return ok;
+}
+
 std::string byte_difference(const Entry& a, const Entry& b) {
   std::size_t differing = 0, first = 0;
   const std::size_t n = std::min(a.values.size(), b.values.size());
@@ -204,6 +220,7 @@ CompareResult compare_logs(const Log& minigl, const Log& mesa) {
     bool equal = false;
     switch (x.rule) {
       case Rule::matrix_ulps: equal = matrices_close(x, y, detail); break;
+      case Rule::absolute: equal = values_within(x, y, detail); break;
       case Rule::as_float: equal = x.kind == Kind::text ? values_equal(x, y) : equal_as_float(x, y); break;
       default: equal = values_equal(x, y); break;
     }

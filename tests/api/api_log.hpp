@@ -24,6 +24,7 @@ enum class Rule {
   exact,        // identical values (NaN equals NaN)
   as_float,     // identical once rounded to float: state Mesa keeps in float, miniGL in double
   matrix_ulps,  // each element within `ulps` float ulps of the largest magnitude of either matrix
+  absolute,     // each value within `tolerance` of the other side's (feedback buffers: 1e-4)
   spec,         // miniGL must equal `expected` (the specification); Mesa's value is only reported
   informative,  // implementation-defined: printed when the sides differ, never a failure
   known_gap,    // a documented miniGL limitation (Mesa succeeds, miniGL refuses): printed, not failed
@@ -36,6 +37,7 @@ struct Entry {
   Kind kind = Kind::integer;
   Rule rule = Rule::exact;
   int ulps = 0;
+  double tolerance = 0.0;  // Rule::absolute
   std::vector<double> values;
   std::vector<double> expected;  // Rule::spec only
   std::string text;
@@ -56,6 +58,11 @@ struct Entry {
   }
   Entry& as_float() {
     rule = Rule::as_float;
+    return *this;
+  }
+  Entry& within(double tol) {
+    rule = Rule::absolute;
+    tolerance = tol;
     return *this;
   }
   Entry& within_ulps(int n) {

@@ -22,6 +22,9 @@ const std::vector<Sequence>& sequences() {
   no_depth.stencil_bits = 0;
   SequenceConfig own;
   own.own_context = true;
+  SequenceConfig render_modes;  // not square, so that a flipped y shows
+  render_modes.width = 64;
+  render_modes.height = 48;
   static const std::vector<Sequence> table = {
       {"errors: glEnable/glDisable/glIsEnabled", "[errors]", errors_enable, {}},
       {"errors: glMatrixMode", "[errors]", errors_matrix_mode, {}},
@@ -88,6 +91,13 @@ const std::vector<Sequence>& sequences() {
       {"arrays: buffers deleted while the vertex-array state is pushed", "[arrays][attrib]",
        arrays_push_pop_deleted_buffers, {}},
       {"arrays: every array draw compiled into lists", "[arrays][lists]", arrays_in_lists, {}},
+      {"render modes: glRenderMode, glSelectBuffer, the name stack, glFeedbackBuffer errors", "[rendermode][errors]",
+       render_mode_errors, {}},
+      {"render modes: selection hit records", "[rendermode][select]", select_hits, render_modes},
+      {"render modes: feedback buffers", "[rendermode][feedback]", feedback_buffers, render_modes},
+      {"render modes: edge flags in selection and feedback", "[rendermode]", render_mode_edge_flags, render_modes},
+      {"evaluators: glMap errors, glGetMap, grids, GL_EVAL_BIT", "[eval][errors]", eval_errors_and_queries, {}},
+      {"evaluators: evaluated vertices through feedback", "[eval]", eval_feedback_values, render_modes},
       {"robustness: non-finite and huge vertices", "[robustness]", robust_nonfinite_vertices, {}},
       {"robustness: non-finite state values", "[robustness]", robust_nonfinite_state, {}},
       {"robustness: glVertex outside glBegin/glEnd", "[robustness]", robust_vertex_outside_begin_end, {}},

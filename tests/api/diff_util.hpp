@@ -279,4 +279,14 @@ void arrays_push_pop(Env&);
 void arrays_push_pop_deleted_buffers(Env&);
 void arrays_in_lists(Env&);
 
+// Part 10, render modes: selection and feedback (diff_render_modes.cpp).
+void render_mode_errors(Env&);
+void select_hits(Env&);
+void feedback_buffers(Env&);
+void render_mode_edge_flags(Env&);
+
+// Part 11, evaluators (diff_eval.cpp).
+void eval_errors_and_queries(Env&);
+void eval_feedback_values(Env&);
+
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -1,0 +1,29 @@
+// Perspective division and the viewport transform (GL 1.5 § 2.11.1), in the y-down
+// form Mesa's state tracker gives gallium: the one place both primitive sinks (setup
+// for GL_RENDER, the selection and feedback sink) get window coordinates from.
+#pragma once
+
+#include "setup/window_vertex.hpp"
+#include "tnl/clip_vertex.hpp"
+
+namespace mgl {
+struct Context;
+}
+
+namespace mgl::setup {
+
+struct ViewportTransform {
+  explicit ViewportTransform(const Context& ctx);
+
+  // A vertex from the vertex pipeline: x·(1/w), then one fused multiply-add with the
+  // scale and translate, as Mesa's generated draw code does on CPUs with FMA. Vertices
+  // on pixel centres land on the same side of the centre as Mesa's, which decides
+  // diamond-exit and fill-rule ties.
+  WindowVertex to_window(const ClipVertex& v) const;
+  // A vertex made by clipping: separate multiply and add, as Mesa's clipper in C.
+  WindowVertex to_window_unfused(const ClipVertex& v) const;
+
+  float scale[3], translate[3];
+};
+
+}  // namespace mgl::setup
