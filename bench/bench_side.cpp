@@ -67,10 +67,13 @@ struct LitVertex {
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements,
-  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload, bezier_surface,
+  select_names
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
+constexpr int kBezierGrid = 64;     // bezier_surface: 64 x 64 cells, 8,192 triangles
+constexpr int kSelectNames = 10000;  // select_names
 
 class GLSide final : public Side {
  public:
@@ -145,6 +148,9 @@ class GLSide final : public Side {
     glDisable(GL_LINE_SMOOTH);
     glDisable(GL_POLYGON_STIPPLE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_MAP2_VERTEX_3);
+    glDisable(GL_AUTO_NORMAL);
+    glDisable(GL_CULL_FACE);
 
     Random rng(12345);
     // The variants of other workloads: the same geometry under one more state.
@@ -295,6 +301,39 @@ class GLSide final : public Side {
                   : workload == "lights8"  ? Workload::lights8
                                            : Workload::sphere_lit_elements;
       prepare_lit(workload_ == Workload::lights8, workload_ == Workload::sphere_lit_elements);
+    } else if (workload == "bezier_surface") {
+      workload_ = Workload::bezier_surface;
+      prepare_lit(false, false);
+      lit_.clear();
+      // A bicubic patch over [-1.2, 1.2]^2 with a bump and a dip, seen at an angle.
+      GLfloat cp[4][4][3];
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          cp[i][j][0] = -1.2f + 0.8f * static_cast<float>(j);
+          cp[i][j][1] = -1.2f + 0.8f * static_cast<float>(i);
+          const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
+          cp[i][j][2] = inner ? (i == j ? 1.5f : -1.0f) : 0.2f * static_cast<float>(i - j);
+        }
+      glRotatef(-50.0f, 1.0f, 0.0f, 0.0f);
+      glMap2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 3, 4, 0.0f, 1.0f, 12, 4, &cp[0][0][0]);
+      glEnable(GL_MAP2_VERTEX_3);
+      glEnable(GL_AUTO_NORMAL);
+      glMapGrid2f(kBezierGrid, 0.0f, 1.0f, kBezierGrid, 0.0f, 1.0f);
+    } else if (workload == "select_names") {
+      workload_ = Workload::select_names;
+      // 10,000 small quads tiled over the view, every fourth one clockwise (culled).
+      glEnable(GL_CULL_FACE);
+      select_buffer_.assign(4 * kSelectNames + 16, 0);
+      for (int k = 0; k < kSelectNames; ++k) {
+        const float x = -1.0f + 0.02f * static_cast<float>(k % 100), y = -1.0f + 0.02f * static_cast<float>(k / 100);
+        const float z = rng.signed_unit() * 0.9f;
+        const bool cw = k % 4 == 3;
+        const float cx[4] = {0.0f, 0.015f, 0.015f, 0.0f}, cy[4] = {0.0f, 0.0f, 0.015f, 0.015f};
+        for (int c = 0; c < 4; ++c) {
+          const int m = cw ? 3 - c : c;
+          vertices_.push_back({1.0f, 1.0f, 1.0f, x + cx[m], y + cy[m], z});
+        }
+      }
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -362,6 +401,27 @@ class GLSide final : public Side {
           glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels_.data());
         }
         break;
+      case Workload::bezier_surface:
+        glEvalMesh2(GL_FILL, 0, kBezierGrid, 0, kBezierGrid);
+        break;
+      case Workload::select_names: {
+        // A picking pass: one name per object, the hits read back (the frame's result).
+        glSelectBuffer(static_cast<GLsizei>(select_buffer_.size()), select_buffer_.data());
+        glRenderMode(GL_SELECT);
+        glInitNames();
+        glPushName(0);
+        for (int k = 0; k < kSelectNames; ++k) {
+          glLoadName(static_cast<GLuint>(k));
+          glBegin(GL_QUADS);
+          for (int c = 0; c < 4; ++c) {
+            const Vertex& v = vertices_[static_cast<std::size_t>(4 * k + c)];
+            glVertex3f(v.x, v.y, v.z);
+          }
+          glEnd();
+        }
+        hits_ = glRenderMode(GL_RENDER);
+        break;
+      }
       case Workload::instancing_hardware: {
         // Fixed-function instancing has no per-instance input: every copy lands in the
         // first tile of the software workload, the same number of triangles and pixels.
@@ -525,6 +585,8 @@ class GLSide final : public Side {
   Array<LitVertex> lit_;
   GLuint list_ = 0;  // the display list of triangles_list
   std::vector<std::uint8_t> texels_;  // texture_upload's client data
+  std::vector<GLuint> select_buffer_;  // select_names' hit records
+  GLint hits_ = 0;
   GLuint texture_ = 0;
 };
 

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 23> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -42,6 +42,8 @@ inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
     {"clear_bgra", "glClear of colour+depth into an OSMESA_BGRA buffer: the conversion at glFinish"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
+    {"bezier_surface", "a lit bicubic Bezier patch, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL) over a 64x64 grid"},
+    {"select_names", "GL_SELECT of 10,000 named quads (glLoadName each, a quarter of them culled), glRenderMode back"},
 }};
 
 class Side {

@@ -62,16 +62,31 @@ int vertex_map(const Context& ctx, bool two_d) {
   return -1;
 }
 
-// A vertex at `position` with the evaluated attributes `attributes` (their current
-// values meanwhile), then the current values as they were.
-void emit_evaluated(Context& ctx, const glm::vec4& position, const CurrentState& attributes) {
+// The attributes one evaluation produced, each flagged when its map is enabled.
+struct Evaluated {
+  bool has_color = false, has_texcoord = false, has_normal = false;
+  glm::vec4 color{}, texcoord{};
+  glm::vec3 normal{};
+};
+
+// A vertex at `position` with the evaluated attributes (their current values while it
+// is issued), then the current values as they were. Only the evaluated attributes are
+// touched: the others stay constant over the batch.
+void emit_evaluated(Context& ctx, const glm::vec4& position, const Evaluated& e) {
   if (!ctx.inside_begin_end()) return;  // as glVertex outside glBegin/glEnd: ignored
-  const CurrentState saved = ctx.current;
-  ctx.current = attributes;
-  ctx.batch.follow(ctx.current);
+  CurrentState& c = ctx.current;
+  VertexBatch& b = ctx.batch;
+  const glm::vec4 color = c.color, texcoord = c.texcoord[0];
+  const glm::vec3 normal = c.normal;
+  std::size_t n = b.size();
+  if (e.has_color) b.color.set_next(n, c.color = e.color);
+  if (e.has_texcoord) b.texcoord.set_next(n, c.texcoord[0] = e.texcoord);
+  if (e.has_normal) b.normal.set_next(n, c.normal = e.normal);
   api::emit_vertex(ctx, position);
-  ctx.current = saved;
-  ctx.batch.follow(ctx.current);
+  n = b.size();
+  if (e.has_color) b.color.set_next(n, c.color = color);
+  if (e.has_texcoord) b.texcoord.set_next(n, c.texcoord[0] = texcoord);
+  if (e.has_normal) b.normal.set_next(n, c.normal = normal);
 }
 
 glm::vec4 as_vec4(const float (&v)[4]) { return glm::vec4(v[0], v[1], v[2], v[3]); }
@@ -80,7 +95,7 @@ void eval_coord1(Context& ctx, float u) {
   const int vm = vertex_map(ctx, false);
   if (vm < 0) return;  // no vertex: nothing at all
   const EvalState& e = ctx.eval;
-  CurrentState a = ctx.current;
+  Evaluated a;
   auto evaluate = [&](int index, float (&out)[4]) {
     const Map1& m = e.map1[static_cast<std::size_t>(index)];
     out[0] = out[1] = out[2] = 0.0f;
@@ -91,14 +106,17 @@ void eval_coord1(Context& ctx, float u) {
   if (enabled(ctx, MapTarget::color4, false)) {
     evaluate(static_cast<int>(MapTarget::color4), v);
     a.color = as_vec4(v);
+    a.has_color = true;
   }
   if (const int t = texcoord_map(ctx, false); t >= 0) {
     evaluate(t, v);
-    a.texcoord[0] = as_vec4(v);
+    a.texcoord = as_vec4(v);
+    a.has_texcoord = true;
   }
   if (enabled(ctx, MapTarget::normal, false)) {
     evaluate(static_cast<int>(MapTarget::normal), v);
     a.normal = glm::vec3(v[0], v[1], v[2]);
+    a.has_normal = true;
   }
   evaluate(vm, v);
   if (vm == static_cast<int>(MapTarget::vertex3)) v[3] = 1.0f;
@@ -109,7 +127,7 @@ void eval_coord2(Context& ctx, float u, float w) {
   const int vm = vertex_map(ctx, true);
   if (vm < 0) return;
   const EvalState& e = ctx.eval;
-  CurrentState a = ctx.current;
+  Evaluated a;
   auto evaluate = [&](int index, float (&out)[4]) {
     const Map2& m = e.map2[static_cast<std::size_t>(index)];
     out[0] = out[1] = out[2] = 0.0f;
@@ -121,14 +139,17 @@ void eval_coord2(Context& ctx, float u, float w) {
   if (enabled(ctx, MapTarget::color4, true)) {
     evaluate(static_cast<int>(MapTarget::color4), v);
     a.color = as_vec4(v);
+    a.has_color = true;
   }
   if (const int t = texcoord_map(ctx, true); t >= 0) {
     evaluate(t, v);
-    a.texcoord[0] = as_vec4(v);
+    a.texcoord = as_vec4(v);
+    a.has_texcoord = true;
   }
   if (enabled(ctx, MapTarget::normal, true)) {
     evaluate(static_cast<int>(MapTarget::normal), v);
     a.normal = glm::vec3(v[0], v[1], v[2]);
+    a.has_normal = true;
   }
   if (ctx.enabled[GL_AUTO_NORMAL]) {
     // § 5.1: the normal is the cross product of the partial derivatives, normalized;
@@ -154,6 +175,7 @@ void eval_coord2(Context& ctx, float u, float w) {
       for (float& x : n) x *= inv;
     }
     a.normal = glm::vec3(n[0], n[1], n[2]);
+    a.has_normal = true;
   } else {
     evaluate(vm, v);
   }

@@ -63,74 +63,79 @@ void horner_surface(const float* cp, float* out, float u, float v, int dim, int 
   horner_curve(curve, out, u, dim, uorder);
 }
 
-// Mesa's _math_de_casteljau_surf, one component at a time, with its branches: orders
-// below 3 (bilinear, or linear steps along the longer direction), equal orders, and
-// uorder < vorder or vorder < uorder (bilinear steps down to the lower order, then
-// linear ones). The working array d[i][j] has vorder columns.
+// Mesa's _math_de_casteljau_surf with its branches: orders below 3 (bilinear, or linear
+// steps along the longer direction), equal orders, and uorder < vorder or vorder <
+// uorder (bilinear steps down to the lower order, then linear ones). Mesa runs it one
+// component at a time; here the components are the lanes of a vec4, each computed by
+// the same operations in the same order, so every lane rounds as Mesa's loop does.
+// The working array d[i][j] has vorder columns.
 void de_casteljau_surface(const float* cp, float* out, float* du, float* dv, float u, float v, int dim, int uorder,
                           int vorder) {
-  float d[kMaxOrder * kMaxOrder];
+  // A GCC vector: each operation is one SSE instruction on the four lanes.
+  typedef float V __attribute__((vector_size(16)));
+  V c[kMaxOrder * kMaxOrder];
+  V d[kMaxOrder * kMaxOrder];
+  for (int i = 0; i < uorder; ++i)
+    for (int j = 0; j < vorder; ++j) {
+      const float* q = cp + (i * vorder + j) * dim;
+      V x = {0.0f, 0.0f, 0.0f, 0.0f};
+      for (int k = 0; k < dim; ++k) x[k] = q[k];
+      c[i * vorder + j] = x;
+    }
   const float us = 1.0f - u, vs = 1.0f - v;
   const int lower = uorder < vorder ? uorder : vorder;
-  const int row = vorder * dim;
-  auto P = [&](int i, int j, int k) { return cp[i * row + j * dim + k]; };
-  auto D = [&](int i, int j) -> float& { return d[i * vorder + j]; };
+  // Mesa reads a second row or column of an order-1 map (past its points): zeros here.
+  const V zero = {0.0f, 0.0f, 0.0f, 0.0f};
+  auto P = [&](int i, int j) -> const V& { return i < uorder && j < vorder ? c[i * vorder + j] : zero; };
+  auto D = [&](int i, int j) -> V& { return d[i * vorder + j]; };
+  V o, ou, ov;
 
   if (lower < 3) {
-    if (uorder == vorder) {  // both 2 (or 1: Mesa reads the same corner terms)
-      for (int k = 0; k < dim; ++k) {
-        du[k] = vs * (P(1, 0, k) - P(0, 0, k)) + v * (P(1, 1, k) - P(0, 1, k));
-        dv[k] = us * (P(0, 1, k) - P(0, 0, k)) + u * (P(1, 1, k) - P(1, 0, k));
-        out[k] = us * (vs * P(0, 0, k) + v * P(0, 1, k)) + u * (vs * P(1, 0, k) + v * P(1, 1, k));
-      }
+    if (uorder == vorder) {  // both 2 (or both 1)
+      ou = vs * (P(1, 0) - P(0, 0)) + v * (P(1, 1) - P(0, 1));
+      ov = us * (P(0, 1) - P(0, 0)) + u * (P(1, 1) - P(1, 0));
+      o = us * (vs * P(0, 0) + v * P(0, 1)) + u * (vs * P(1, 0) + v * P(1, 1));
     } else if (lower == uorder) {
-      for (int k = 0; k < dim; ++k) {
-        D(1, 0) = P(1, 0, k) - P(0, 0, k);
-        D(0, 0) = us * P(0, 0, k) + u * P(1, 0, k);
-        for (int j = 0; j < vorder - 1; ++j) {
-          D(1, j + 1) = P(1, j + 1, k) - P(0, j + 1, k);
+      D(1, 0) = P(1, 0) - P(0, 0);
+      D(0, 0) = us * P(0, 0) + u * P(1, 0);
+      for (int j = 0; j < vorder - 1; ++j) {
+        D(1, j + 1) = P(1, j + 1) - P(0, j + 1);
+        D(1, j) = vs * D(1, j) + v * D(1, j + 1);
+        D(0, j + 1) = us * P(0, j + 1) + u * P(1, j + 1);
+        D(0, j) = vs * D(0, j) + v * D(0, j + 1);
+      }
+      for (int h = lower; h < vorder - 1; ++h)
+        for (int j = 0; j < vorder - h; ++j) {
           D(1, j) = vs * D(1, j) + v * D(1, j + 1);
-          D(0, j + 1) = us * P(0, j + 1, k) + u * P(1, j + 1, k);
           D(0, j) = vs * D(0, j) + v * D(0, j + 1);
         }
-        for (int h = lower; h < vorder - 1; ++h)
-          for (int j = 0; j < vorder - h; ++j) {
-            D(1, j) = vs * D(1, j) + v * D(1, j + 1);
-            D(0, j) = vs * D(0, j) + v * D(0, j + 1);
-          }
-        dv[k] = D(0, 1) - D(0, 0);
-        du[k] = vs * D(1, 0) + v * D(1, 1);
-        out[k] = vs * D(0, 0) + v * D(0, 1);
-      }
+      ov = D(0, 1) - D(0, 0);
+      ou = vs * D(1, 0) + v * D(1, 1);
+      o = vs * D(0, 0) + v * D(0, 1);
     } else {  // lower == vorder
-      for (int k = 0; k < dim; ++k) {
-        D(0, 1) = P(0, 1, k) - P(0, 0, k);
-        D(0, 0) = vs * P(0, 0, k) + v * P(0, 1, k);
-        for (int i = 0; i < uorder - 1; ++i) {
-          D(i + 1, 1) = P(i + 1, 1, k) - P(i + 1, 0, k);
+      D(0, 1) = P(0, 1) - P(0, 0);
+      D(0, 0) = vs * P(0, 0) + v * P(0, 1);
+      for (int i = 0; i < uorder - 1; ++i) {
+        D(i + 1, 1) = P(i + 1, 1) - P(i + 1, 0);
+        D(i, 1) = us * D(i, 1) + u * D(i + 1, 1);
+        D(i + 1, 0) = vs * P(i + 1, 0) + v * P(i + 1, 1);
+        D(i, 0) = us * D(i, 0) + u * D(i + 1, 0);
+      }
+      for (int h = lower; h < uorder - 1; ++h)
+        for (int i = 0; i < uorder - h; ++i) {
           D(i, 1) = us * D(i, 1) + u * D(i + 1, 1);
-          D(i + 1, 0) = vs * P(i + 1, 0, k) + v * P(i + 1, 1, k);
           D(i, 0) = us * D(i, 0) + u * D(i + 1, 0);
         }
-        for (int h = lower; h < uorder - 1; ++h)
-          for (int i = 0; i < uorder - h; ++i) {
-            D(i, 1) = us * D(i, 1) + u * D(i + 1, 1);
-            D(i, 0) = us * D(i, 0) + u * D(i + 1, 0);
-          }
-        du[k] = D(1, 0) - D(0, 0);
-        dv[k] = us * D(0, 1) + u * D(1, 1);
-        out[k] = us * D(0, 0) + u * D(1, 0);
-      }
+      ou = D(1, 0) - D(0, 0);
+      ov = us * D(0, 1) + u * D(1, 1);
+      o = us * D(0, 0) + u * D(1, 0);
     }
-    return;
-  }
-
-  // Both orders 3 or more: bilinear steps until the lower order is down to 2.
-  auto bilinear_steps = [&](int k) {
+  } else {
+    // Both orders 3 or more: bilinear steps until the lower order is down to 2.
     for (int i = 0; i < uorder - 1; ++i) {
-      D(i, 0) = us * P(i, 0, k) + u * P(i + 1, 0, k);
+      D(i, 0) = us * P(i, 0) + u * P(i + 1, 0);
       for (int j = 0; j < vorder - 1; ++j) {
-        D(i, j + 1) = us * P(i, j + 1, k) + u * P(i + 1, j + 1, k);
+        D(i, j + 1) = us * P(i, j + 1) + u * P(i + 1, j + 1);
         D(i, j) = vs * D(i, j) + v * D(i, j + 1);
       }
     }
@@ -142,17 +147,11 @@ void de_casteljau_surface(const float* cp, float* out, float* du, float* dv, flo
           D(i, j) = vs * D(i, j) + v * D(i, j + 1);
         }
       }
-  };
-  if (uorder == vorder) {
-    for (int k = 0; k < dim; ++k) {
-      bilinear_steps(k);
-      du[k] = vs * (D(1, 0) - D(0, 0)) + v * (D(1, 1) - D(0, 1));
-      dv[k] = us * (D(0, 1) - D(0, 0)) + u * (D(1, 1) - D(1, 0));
-      out[k] = us * (vs * D(0, 0) + v * D(0, 1)) + u * (vs * D(1, 0) + v * D(1, 1));
-    }
-  } else if (lower == uorder) {
-    for (int k = 0; k < dim; ++k) {
-      bilinear_steps(k);
+    if (uorder == vorder) {
+      ou = vs * (D(1, 0) - D(0, 0)) + v * (D(1, 1) - D(0, 1));
+      ov = us * (D(0, 1) - D(0, 0)) + u * (D(1, 1) - D(1, 0));
+      o = us * (vs * D(0, 0) + v * D(0, 1)) + u * (vs * D(1, 0) + v * D(1, 1));
+    } else if (lower == uorder) {
       D(2, 0) = D(1, 0) - D(0, 0);
       D(0, 0) = us * D(0, 0) + u * D(1, 0);
       for (int j = 0; j < vorder - 1; ++j) {
@@ -166,13 +165,10 @@ void de_casteljau_surface(const float* cp, float* out, float* du, float* dv, flo
           D(2, j) = vs * D(2, j) + v * D(2, j + 1);
           D(0, j) = vs * D(0, j) + v * D(0, j + 1);
         }
-      dv[k] = D(0, 1) - D(0, 0);
-      du[k] = vs * D(2, 0) + v * D(2, 1);
-      out[k] = vs * D(0, 0) + v * D(0, 1);
-    }
-  } else {  // lower == vorder
-    for (int k = 0; k < dim; ++k) {
-      bilinear_steps(k);
+      ov = D(0, 1) - D(0, 0);
+      ou = vs * D(2, 0) + v * D(2, 1);
+      o = vs * D(0, 0) + v * D(0, 1);
+    } else {  // lower == vorder
       D(0, 2) = D(0, 1) - D(0, 0);
       D(0, 0) = vs * D(0, 0) + v * D(0, 1);
       for (int i = 0; i < uorder - 1; ++i) {
@@ -186,10 +182,15 @@ void de_casteljau_surface(const float* cp, float* out, float* du, float* dv, flo
           D(i, 2) = us * D(i, 2) + u * D(i + 1, 2);
           D(i, 0) = us * D(i, 0) + u * D(i + 1, 0);
         }
-      du[k] = D(1, 0) - D(0, 0);
-      dv[k] = us * D(0, 2) + u * D(1, 2);
-      out[k] = us * D(0, 0) + u * D(1, 0);
+      ou = D(1, 0) - D(0, 0);
+      ov = us * D(0, 2) + u * D(1, 2);
+      o = us * D(0, 0) + u * D(1, 0);
     }
+  }
+  for (int k = 0; k < dim; ++k) {
+    out[k] = o[k];
+    du[k] = ou[k];
+    dv[k] = ov[k];
   }
 }
 
