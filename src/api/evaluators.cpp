@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace mgl;
@@ -123,11 +124,19 @@ void eval_coord1(Context& ctx, float u) {
   emit_evaluated(ctx, as_vec4(v), a);
 }
 
-void eval_coord2(Context& ctx, float u, float w) {
+// An evaluated vertex: its position and attributes.
+struct EvalVertex {
+  glm::vec4 position{};
+  Evaluated attributes;
+};
+
+// The vertex of the two-dimensional maps at (u, w); false without a vertex map.
+bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
   const int vm = vertex_map(ctx, true);
-  if (vm < 0) return;
+  if (vm < 0) return false;
   const EvalState& e = ctx.eval;
-  Evaluated a;
+  Evaluated& a = out.attributes;
+  a = Evaluated{};
   auto evaluate = [&](int index, float (&out)[4]) {
     const Map2& m = e.map2[static_cast<std::size_t>(index)];
     out[0] = out[1] = out[2] = 0.0f;
@@ -180,7 +189,13 @@ void eval_coord2(Context& ctx, float u, float w) {
     evaluate(vm, v);
   }
   if (vm == static_cast<int>(MapTarget::vertex3)) v[3] = 1.0f;
-  emit_evaluated(ctx, as_vec4(v), a);
+  out.position = as_vec4(v);
+  return true;
+}
+
+void eval_coord2(Context& ctx, float u, float w) {
+  EvalVertex e;
+  if (evaluate2(ctx, u, w, e)) emit_evaluated(ctx, e.position, e.attributes);
 }
 
 template <typename T>
@@ -478,15 +493,29 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
         mglEnd();
       }
       return;
-    default:
+    default: {
+      // A strip per row of (u, v) and (u, v + dv). The next row's v is this row's v + dv
+      // (v += dv), the same float, so its lower vertices are this row's upper ones,
+      // evaluated once.
+      static thread_local std::vector<EvalVertex> lower, upper;
+      const std::size_t columns = i2 >= i1 ? static_cast<std::size_t>(i2 - i1) + 1 : 0;
+      bool have_lower = false;
       for (v = v1, j = j1; j < j2; ++j, v += dv) {
+        lower.resize(columns);
+        upper.resize(columns);
         mglBegin(GL_TRIANGLE_STRIP);
-        for (u = u1, i = i1; i <= i2; ++i, u += du) {
-          eval_coord2(*ctx, u, v);
-          eval_coord2(*ctx, u, v + dv);
+        std::size_t k = 0;
+        for (u = u1, i = i1; i <= i2; ++i, u += du, ++k) {
+          if (!have_lower) evaluate2(*ctx, u, v, lower[k]);
+          evaluate2(*ctx, u, v + dv, upper[k]);
+          emit_evaluated(*ctx, lower[k].position, lower[k].attributes);
+          emit_evaluated(*ctx, upper[k].position, upper[k].attributes);
         }
         mglEnd();
+        std::swap(lower, upper);
+        have_lower = true;
       }
       return;
+    }
   }
 }
