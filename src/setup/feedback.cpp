@@ -37,7 +37,7 @@ FeedbackSink::FeedbackSink(Context& ctx)
   }
   // The vertex path carries no texture coordinates yet: the current ones through the
   // texture matrix, which is what every vertex gets when it gives none of its own.
-  const glm::vec4 t = ctx.transform.texture.top() * ctx.current.texcoord[0];
+  const glm::vec4 t = ctx.transform.texture[0].top() * ctx.current.texcoord[0];
   for (int i = 0; i < 4; ++i) texcoord_[i] = t[i];
 
   const PolygonState& poly = ctx.polygon;
