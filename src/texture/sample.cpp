@@ -292,8 +292,34 @@ Texel8 lerp8(int w, const Texel8& a, const Texel8& b) {
   return {lerp8(w, a[0], b[0]), lerp8(w, a[1], b[1]), lerp8(w, a[2], b[2]), lerp8(w, a[3], b[3])};
 }
 
+// RGBA8 texels as four 16-bit lanes of a word: the 8-bit lerp of all four channels at
+// once, v0 + floor((w (v1 - v0) + 128) / 256) = ((256 - w) v0 + w v1 + 128) >> 8, whose
+// lanes stay below 65,536 (at most 256 * 255 + 128).
+std::uint64_t spread(std::uint32_t c) {
+  return (c & 0xFFu) | std::uint64_t(c & 0xFF00u) << 8 | std::uint64_t(c & 0xFF0000u) << 16 |
+         std::uint64_t(c & 0xFF000000u) << 24;
+}
+std::uint64_t lerp_lanes(int w, std::uint64_t a, std::uint64_t b) {
+  return ((std::uint64_t(256 - w) * a + std::uint64_t(w) * b + 0x0080008000800080ull) >> 8) & 0x00FF00FF00FF00FFull;
+}
+
+Texel8 bilinear_rgba8(const SamplerView& v, const TextureImage& img, const Linear8& ls, const Linear8& lt) {
+  const std::uint32_t alpha = v.format == TexelFormat::rgbx8 ? 0xFF000000u : 0u;
+  const auto texel = [&](int x, int y) {
+    std::uint32_t c;
+    std::memcpy(&c, img.row(y, 0) + std::size_t(x) * 4, 4);
+    return spread(c | alpha);
+  };
+  const std::uint64_t row0 = lerp_lanes(ls.w, texel(ls.i0, lt.i0), texel(ls.i1, lt.i0));
+  const std::uint64_t row1 = lerp_lanes(ls.w, texel(ls.i0, lt.i1), texel(ls.i1, lt.i1));
+  const std::uint64_t t = lerp_lanes(lt.w, row0, row1);
+  return {int(t & 0xFF), int(t >> 16 & 0xFF), int(t >> 32 & 0xFF), int(t >> 48 & 0xFF)};
+}
+
 Texel8 sample_aos(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
   const int w = img.width, h = v.dims >= 2 ? img.height : 1, d = v.dims == 3 ? img.depth : 1;
+  if (linear && v.dims == 2 && (v.format == TexelFormat::rgba8 || v.format == TexelFormat::rgbx8))
+    return bilinear_rgba8(v, img, linear_aos(c.s, w, v.wrap_s), linear_aos(c.t, h, v.wrap_t));
   if (!linear) {
     const int x = nearest_aos(c.s, w, v.wrap_s);
     const int y = v.dims >= 2 ? nearest_aos(c.t, h, v.wrap_t) : 0;
