@@ -238,6 +238,7 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
     state_.shade.state = std::move(shade);
   }
   layout_ = &interned_varying_layout(layout_index);
+  for (int j = 0; j < layout_->smooth_count; ++j) coordinates_ = coordinates_ || layout_->smooth[j] >= kVaryingTexCoord0;
   layout_flags_ = layout_flags(layout_index, *layout_);
   deferred_floats_ = deferred_floats(*layout_);
   defer_whole_ = layout_->flat_count == 0 && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
@@ -280,6 +281,19 @@ raster::Rect window_rect(const Context& ctx, bool within_viewport) {
   return r;
 }
 
+// The varyings a window vertex needs: the colours, the back colours under two-sided
+// lighting, the texture and fog coordinates when the layout holds any (the others are
+// never read).
+void Setup::copy_varyings(const ClipVertex& v, WindowVertex& w) const {
+  std::memcpy(w.varying.data(), v.varying.data(), sizeof(float) * kVaryingColorCount);
+  if (two_side_)
+    std::memcpy(w.varying.data() + kVaryingBackColorR, v.varying.data() + kVaryingBackColorR,
+                sizeof(float) * kFaceColorVaryings);
+  if (coordinates_)
+    std::memcpy(w.varying.data() + kVaryingTexCoord0, v.varying.data() + kVaryingTexCoord0,
+                sizeof(float) * (kVaryingCount - kVaryingTexCoord0));
+}
+
 // Called for every vertex: its fused multiply-adds are instructions, not calls, where
 // the CPU has FMA.
 MGL_FMA_CLONES WindowVertex Setup::to_window(const ClipVertex& v) const {
@@ -292,7 +306,7 @@ MGL_FMA_CLONES WindowVertex Setup::to_window(const ClipVertex& v) const {
   w.y_down = std::fma(v.position.y * oow, scale_[1], translate_[1]);
   w.z = std::fma(v.position.z * oow, scale_[2], translate_[2]);
   w.oow = oow;
-  w.varying = v.varying;
+  copy_varyings(v, w);
   w.point_size = v.point_size;
   return w;
 }
@@ -304,7 +318,7 @@ WindowVertex Setup::to_window_unfused(const ClipVertex& v) const {
   w.y_down = mul_add(v.position.y * oow, scale_[1], translate_[1]);
   w.z = mul_add(v.position.z * oow, scale_[2], translate_[2]);
   w.oow = oow;
-  w.varying = v.varying;
+  copy_varyings(v, w);
   w.point_size = v.point_size;
   return w;
 }

@@ -60,6 +60,7 @@ class Setup {
   // (separate multiply and add, as Mesa's clipper in C).
   WindowVertex to_window(const ClipVertex& v) const;
   WindowVertex to_window_unfused(const ClipVertex& v) const;
+  void copy_varyings(const ClipVertex& v, WindowVertex& w) const;
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading
@@ -113,6 +114,7 @@ class Setup {
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
   bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
+  bool coordinates_ = false;  // the layout holds texture or fog coordinates (copy_varyings)
   bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
   bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
   float smooth_line_width_ = 1.0f;

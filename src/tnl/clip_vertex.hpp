@@ -57,13 +57,15 @@ inline void copy_colors(std::array<float, kClipVaryingCount>& to, const std::arr
 
 inline constexpr int kMaxUserClipPlanes = 6;
 
+// The varyings come last: a draw without texturing or fog touches only the colours at
+// their front.
 struct ClipVertex {
   glm::vec4 position;  // clip coordinates
-  std::array<float, kClipVaryingCount> varying;
   float point_size;  // the derived point size (GL 1.5 § 3.3, with distance attenuation)
   // Outcode from transform: bit p set when the vertex is outside clip plane p, in the
   // clipper's plane order (tnl/clip.cpp), counting only the planes enabled.
   unsigned clip_mask;
+  std::array<float, kClipVaryingCount> varying;
 };
 
 }  // namespace mgl
