@@ -223,6 +223,9 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), viewport_(ct
     state_.shade.state = std::move(shade);
   }
   layout_ = &interned_varying_layout(layout_index);
+  for (int j = 0; j < layout_->smooth_count; ++j) coordinates_ = coordinates_ || layout_->smooth[j] >= kVaryingTexCoord0;
+  viewport_.back_colors = two_side_;
+  viewport_.coordinates = coordinates_;
   layout_flags_ = layout_flags(layout_index, *layout_);
   deferred_floats_ = deferred_floats(*layout_);
   defer_whole_ = layout_->flat_count == 0 && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&

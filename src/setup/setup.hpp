@@ -112,6 +112,7 @@ class Setup {
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
   bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
+  bool coordinates_ = false;  // the layout holds texture or fog coordinates (viewport_ copies them)
   bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
   bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
   float smooth_line_width_ = 1.0f;

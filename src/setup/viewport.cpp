@@ -4,6 +4,7 @@
 #include "util/fma_clones.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace mgl::setup {
 
@@ -26,6 +27,16 @@ ViewportTransform::ViewportTransform(const Context& ctx) {
   translate[2] = n + half_d;
 }
 
+void ViewportTransform::copy_varyings(const ClipVertex& v, WindowVertex& w) const {
+  std::memcpy(w.varying.data(), v.varying.data(), sizeof(float) * kVaryingColorCount);
+  if (back_colors)
+    std::memcpy(w.varying.data() + kVaryingBackColorR, v.varying.data() + kVaryingBackColorR,
+                sizeof(float) * kFaceColorVaryings);
+  if (coordinates)
+    std::memcpy(w.varying.data() + kVaryingTexCoord0, v.varying.data() + kVaryingTexCoord0,
+                sizeof(float) * (kVaryingCount - kVaryingTexCoord0));
+}
+
 // Called for every vertex: its fused multiply-adds are instructions, not calls, where
 // the CPU has FMA.
 MGL_FMA_CLONES WindowVertex ViewportTransform::to_window(const ClipVertex& v) const {
@@ -35,7 +46,7 @@ MGL_FMA_CLONES WindowVertex ViewportTransform::to_window(const ClipVertex& v) co
   w.y_down = std::fma(v.position.y * oow, scale[1], translate[1]);
   w.z = std::fma(v.position.z * oow, scale[2], translate[2]);
   w.oow = oow;
-  w.varying = v.varying;
+  copy_varyings(v, w);
   w.point_size = v.point_size;
   return w;
 }
@@ -47,7 +58,7 @@ WindowVertex ViewportTransform::to_window_unfused(const ClipVertex& v) const {
   w.y_down = mul_add(v.position.y * oow, scale[1], translate[1]);
   w.z = mul_add(v.position.z * oow, scale[2], translate[2]);
   w.oow = oow;
-  w.varying = v.varying;
+  copy_varyings(v, w);
   w.point_size = v.point_size;
   return w;
 }

@@ -24,6 +24,13 @@ struct ViewportTransform {
   WindowVertex to_window_unfused(const ClipVertex& v) const;
 
   float scale[3], translate[3];
+  // Which varyings a window vertex takes beyond the colours: the back colours (two-sided
+  // lighting) and the texture and fog coordinates. Setup leaves out those its draw never
+  // reads; the selection and feedback sink takes them all.
+  bool back_colors = true, coordinates = true;
+
+ private:
+  void copy_varyings(const ClipVertex& v, WindowVertex& w) const;
 };
 
 }  // namespace mgl::setup
