@@ -145,6 +145,9 @@ class GLSide final : public Side {
     glDisable(GL_LINE_SMOOTH);
     glDisable(GL_POLYGON_STIPPLE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
 
     Random rng(12345);
     // The variants of other workloads: the same geometry under one more state.
@@ -158,6 +161,25 @@ class GLSide final : public Side {
       glPolygonStipple(pattern);
       glEnable(GL_POLYGON_STIPPLE);
       if (workload == "quads_blended_stipple_masked") glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_alpha_test") {
+      if (!prepare("quads_blended")) return false;
+      glEnable(GL_ALPHA_TEST);
+      glAlphaFunc(GL_GREATER, 0.5f);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_stencil") {
+      if (!prepare("quads_smooth")) return false;
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_ALWAYS, 1, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_logic_op") {
+      if (!prepare("quads_smooth")) return false;
+      glEnable(GL_COLOR_LOGIC_OP);
+      glLogicOp(GL_XOR);
       return glGetError() == GL_NO_ERROR;
     }
     if (workload == "quads_smooth_saturate") {

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 24> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -29,6 +29,9 @@ inline constexpr std::array<WorkloadInfo, 21> kWorkloads = {{
     {"quads_stipple", "the quads of 'quads_smooth' (depth-tested) under GL_POLYGON_STIPPLE"},
     {"quads_blended_stipple", "the quads of 'quads_blended' under GL_POLYGON_STIPPLE"},
     {"quads_blended_stipple_masked", "'quads_blended_stipple' with glColorMask(TRUE, FALSE, TRUE, TRUE)"},
+    {"quads_alpha_test", "the quads of 'quads_blended' with glAlphaFunc(GL_GREATER, 0.5): about half the fragments killed"},
+    {"quads_stencil", "the quads of 'quads_smooth' (depth-tested) with the stencil test, GL_INCR_WRAP on every fragment"},
+    {"quads_logic_op", "the quads of 'quads_smooth' (depth-tested) through glLogicOp(GL_XOR)"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"triangles_list", "the triangles workload compiled once into a display list, glCallList per frame"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},

@@ -46,6 +46,7 @@ add_library(minigl_objects OBJECT
   api/context.cpp
   api/osmesa.cpp
   api/state.cpp
+  api/fragment_tests.cpp
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp

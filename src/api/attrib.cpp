@@ -27,6 +27,10 @@ struct AttribFrame {
   std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
   ColorBufferState color_buffer;
   BlendState blend;
+  AlphaTestState alpha_test;
+  LogicOpState logic_op;
+  ColorIndexState color_index;
+  StencilState stencil;
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
@@ -105,7 +109,10 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     transfer(d, c.depth, f.depth);
     caps({GL_DEPTH_TEST});
   }
-  if (mask & GL_STENCIL_BUFFER_BIT) caps({GL_STENCIL_TEST});
+  if (mask & GL_STENCIL_BUFFER_BIT) {
+    transfer(d, c.stencil, f.stencil);
+    caps({GL_STENCIL_TEST});
+  }
   if (mask & GL_VIEWPORT_BIT) transfer(d, c.viewport, f.viewport);
   if (mask & GL_TRANSFORM_BIT) {
     transfer(d, c.transform.matrix_mode, f.matrix_mode);
@@ -124,6 +131,9 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
   if (mask & GL_COLOR_BUFFER_BIT) {
     transfer(d, c.color_buffer, f.color_buffer);
     transfer(d, c.blend, f.blend);
+    transfer(d, c.alpha_test, f.alpha_test);
+    transfer(d, c.logic_op, f.logic_op);
+    transfer(d, c.color_index, f.color_index);
     caps({GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP});
   }
   if (mask & GL_HINT_BIT) transfer(d, c.hints, f.hints);

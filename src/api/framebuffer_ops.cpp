@@ -105,12 +105,12 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
     clear.depth_value =
         static_cast<std::uint32_t>(std::llround(std::clamp(ctx->depth.clear, 0.0, 1.0) * fb.depth_max()));
   }
-  // glClearStencil and glStencilMask arrive with the stencil test (issue #15): until then
-  // the clear value is 0 and the write mask all ones, their initial values.
-  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil()) {
+  // The stencil write mask applies too; the value is the clear value's low 8 bits (Mesa's
+  // pipe clear and its clear quad's REPLACE both store it so).
+  if ((mask & GL_STENCIL_BUFFER_BIT) && fb.has_stencil() && (ctx->stencil.write_mask & 0xFFu) != 0) {
     clear.stencil = true;
-    clear.stencil_value = 0;
-    clear.stencil_mask = 0xFF;
+    clear.stencil_value = static_cast<std::uint8_t>(ctx->stencil.clear & 0xFF);
+    clear.stencil_mask = static_cast<std::uint8_t>(ctx->stencil.write_mask & 0xFFu);
   }
   // Deferred like drawing: a tile command, run in order with the primitives binned.
   if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);

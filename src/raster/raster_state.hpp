@@ -25,12 +25,36 @@ struct BlendSnapshot {
   bool operator==(const BlendSnapshot&) const = default;
 };
 
+// The alpha test (GL 1.5 § 4.1.4) as llvmpipe runs it on RGBA8: the reference already in
+// 8 bits, compared with the fragment's alpha byte (fragment/stages.hpp).
+struct AlphaSnapshot {
+  bool enabled = false;
+  GLenum func = GL_ALWAYS;
+  std::uint32_t ref = 0;
+  bool operator==(const AlphaSnapshot&) const = default;
+};
+
+// The stencil test (§ 4.1.5) on an 8-bit stencil buffer: the reference clamped to
+// [0, 255], the masks cut to 8 bits, as Mesa's state tracker hands them to llvmpipe.
+// Enabled only when the framebuffer has stencil bits.
+struct StencilSnapshot {
+  bool enabled = false;
+  GLenum func = GL_ALWAYS;
+  std::uint32_t ref = 0, value_mask = 0xFF, write_mask = 0xFF;
+  GLenum fail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
+  bool operator==(const StencilSnapshot&) const = default;
+};
+
 struct RasterState {
   // Per-fragment operations (GL 1.5 chapter 4).
   bool depth_test = false;
   GLenum depth_func = GL_LESS;
   bool depth_write = true;
-  BlendSnapshot blend;
+  AlphaSnapshot alpha;
+  StencilSnapshot stencil;
+  BlendSnapshot blend;  // disabled while the logic op is on (§ 4.1.10)
+  bool logic_op = false;  // GL_COLOR_LOGIC_OP
+  GLenum logic_op_mode = GL_COPY;
   std::uint32_t color_write_mask = 0xFFFFFFFFu;  // per byte: 0xFF where glColorMask allows writing
   bool flat_shading = false;
   bool color_sum = false;  // add the secondary colour to the primary (§ 3.9)

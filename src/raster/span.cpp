@@ -61,6 +61,7 @@ inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
   return m;
 }
 #endif
+#include "fragment/stages.inl"
 #include "raster/span_kernel.inl"
 }  // namespace sse2
 
@@ -81,6 +82,7 @@ inline bool any_v(std::int32_t __attribute__((vector_size(32))) m) { return _mm2
 inline unsigned sign_mask(std::int32_t __attribute__((vector_size(32))) v) {
   return static_cast<unsigned>(_mm256_movemask_ps((__m256)v));
 }
+#include "fragment/stages.inl"
 #include "raster/span_kernel.inl"
 }  // namespace avx2
 #pragma GCC pop_options

@@ -393,6 +393,13 @@ struct Shader {
   bool depth_write;
   BlendSnapshot blend_state;
   std::uint32_t write_mask;
+  // The tests that can kill a fragment after its colour is known (dynamic parameters):
+  // with either on, shade() runs the stages in § 4.1's order, else depth first.
+  AlphaSnapshot alpha;
+  StencilSnapshot stencil;
+  bool late;
+  bool logic;
+  GLenum logic_mode;
   // Flat colours (and quads at one depth) are the common case of large primitives.
   bool color_constant, z_constant;
   vu constant_src;
@@ -429,6 +436,11 @@ struct Shader {
     depth_write = state.depth_write;
     blend_state = state.blend;
     write_mask = state.color_write_mask;
+    alpha = state.alpha;
+    stencil = state.stencil;
+    late = alpha.enabled || stencil.enabled;
+    logic = state.logic_op;
+    logic_mode = state.logic_op_mode;
     color_constant = (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
@@ -462,18 +474,129 @@ struct Shader {
     return coverage_lanes(cov, fx, r, xs, ys, live, row);
   }
   // Whether color() reads `dst`: not when it replaces every byte.
-  __attribute__((always_inline)) bool reads_destination() const { return Blend != 0 || write_mask != 0xFFFFFFFFu; }
-  // The colours to write over `dst`: interpolated, with alpha times the coverage,
-  // blended, through the write mask.
-  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage) const {
-    vu src = color_constant ? constant_src
-                            : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
-                                                                cov.kind != CoverageKind::none ? &coverage : nullptr);
+  __attribute__((always_inline)) bool reads_destination() const {
+    return Blend != 0 || logic || write_mask != 0xFFFFFFFFu;
+  }
+  // The fragments' colours (fragment::fragment_color): interpolated, with alpha times
+  // the coverage, as RGBA8.
+  __attribute__((always_inline)) vu source(vf fx, vf r, vf coverage) const {
+    return color_constant ? constant_src
+                          : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
+                                                              cov.kind != CoverageKind::none ? &coverage : nullptr);
+  }
+  // The colours to write over `dst`: blended or through the logic op, through the
+  // write mask.
+  __attribute__((always_inline)) vu finish(vu src, vu dst) const {
     if constexpr (Blend == 1) src = blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
+    if (logic) src = logic_op(logic_mode, src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
+  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage) const {
+    return finish(source(fx, r, coverage), dst);
+  }
 };
+
+// The buffers under kLanes consecutive pixels of a row, n of them inside the walk: the
+// whole span is loaded and stored, unchanged lanes with their old values.
+struct RowPixels {
+  std::uint32_t* color;
+  std::uint32_t* depth;
+  std::uint8_t* stencil;
+  int n;
+  vu load_color(bool) const { return load<vu>(color, n); }
+  void store_color(vi live, vu v, vu old) const { store(color, live ? v : old, n); }
+  vi load_depth() const { return load<vi>(depth, n); }
+  void store_depth(vi live, vi v, vi old) const { store(depth, live ? v : old, n); }
+  vi load_stencil() const {
+    vi v{};
+    for (int l = 0; l < n; ++l) v[l] = stencil[l];
+    return v;
+  }
+  void store_stencil(vi v) const {
+    for (int l = 0; l < n; ++l) stencil[l] = static_cast<std::uint8_t>(v[l]);
+  }
+};
+
+// n <= kLanes fragments gathered from anywhere in the tile, each its own pixel: only
+// the live lanes are written.
+struct GatheredPixels {
+  std::uint32_t* color[kLanes];
+  std::uint32_t* depth[kLanes];
+  std::uint8_t* stencil[kLanes];
+  int n;
+  vu load_color(bool needed) const {
+    vu v{};
+    if (needed)
+      for (int l = 0; l < n; ++l) v[l] = *color[l];
+    return v;
+  }
+  void store_color(vi live, vu v, vu) const {
+    for (int l = 0; l < n; ++l)
+      if (live[l]) *color[l] = v[l];
+  }
+  vi load_depth() const {
+    vi v{};
+    for (int l = 0; l < n; ++l) v[l] = static_cast<std::int32_t>(*depth[l]);
+    return v;
+  }
+  void store_depth(vi live, vi v, vi) const {
+    for (int l = 0; l < n; ++l)
+      if (live[l]) *depth[l] = static_cast<std::uint32_t>(v[l]);
+  }
+  vi load_stencil() const {
+    vi v{};
+    for (int l = 0; l < n; ++l) v[l] = *stencil[l];
+    return v;
+  }
+  void store_stencil(vi v) const {
+    for (int l = 0; l < n; ++l) *stencil[l] = static_cast<std::uint8_t>(v[l]);
+  }
+};
+
+// The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage: the alpha
+// test, stencil and depth tests, blending or the logic op, the masks (fragment/stages.hpp,
+// as fragment::write_fragment runs them). Without alpha or stencil test the depth test
+// runs first, so that the colours are interpolated only if a lane passes it.
+template <class S, class P>
+__attribute__((always_inline)) inline void shade(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
+  constexpr bool Depth = S::Depth;
+  if (!shader.late) {
+    if constexpr (Depth) {
+      const vi zi = shader.depth(fx, r);
+      const vi stored = px.load_depth();
+      live &= shader.depth_test(zi, stored);
+      if (!any_v(live)) return;
+      if (shader.depth_write) px.store_depth(live, zi, stored);
+    }
+    const vu dst = px.load_color(shader.reads_destination());
+    px.store_color(live, shader.color(fx, r, dst, coverage), dst);
+    return;
+  }
+  const vu src = shader.source(fx, r, coverage);
+  if (shader.alpha.enabled) {
+    live &= alpha_passes<vi>(shader.alpha, src);
+    if (!any_v(live)) return;
+  }
+  vi zi{}, stored{}, depth_pass = vi{} - 1;
+  if constexpr (Depth) {
+    zi = shader.depth(fx, r);
+    stored = px.load_depth();
+    depth_pass = shader.depth_test(zi, stored);
+  }
+  if (shader.stencil.enabled) {
+    vi s = px.load_stencil();
+    live = stencil_depth(shader.stencil, live, s, depth_pass);
+    px.store_stencil(s);
+  } else {
+    live &= depth_pass;
+  }
+  if (!any_v(live)) return;
+  if constexpr (Depth)
+    if (shader.depth_write) px.store_depth(live, zi, stored);
+  const vu dst = px.load_color(shader.reads_destination());
+  px.store_color(live, shader.finish(src, dst), dst);
+}
 
 // walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage().
 template <bool Fits, class S>
@@ -502,6 +625,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
     const vf r = vf{} + static_cast<float>(height - 1 - y);
     std::uint32_t* const color_row = fb.color_row(y);
     std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+    std::uint8_t* const stencil_row = shader.stencil.enabled ? fb.stencil_row(y) : nullptr;
     const std::uint32_t stipple = shader.stipple ? stipple_row(shader.stipple_pattern.data(), y) : ~0u;
     const vi ys = vi{} + y;
     for (int step = x0; step < x1; step += kLanes) {
@@ -530,18 +654,8 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
       const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
-
-      // Early depth: the span's colours are interpolated only if a lane passes.
-      if constexpr (Depth) {
-        const vi zi = shader.depth(fx, r);
-        const vi stored = load<vi>(depth_row + x, n);
-        live &= shader.depth_test(zi, stored);
-        if (!any_v(live)) continue;
-        if (shader.depth_write) store(depth_row + x, live ? zi : stored, n);
-      }
-
-      const vu dst = load<vu>(color_row + x, n);
-      store(color_row + x, live ? shader.color(fx, r, dst, coverage) : dst, n);
+      const RowPixels px{color_row + x, Depth ? depth_row + x : nullptr, stencil_row ? stencil_row + x : nullptr, n};
+      shade(shader, px, live, fx, r, coverage);
     }
   }
 }
@@ -578,26 +692,14 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
   vi live = lane_ints() < n;
   const vf coverage = shader.coverage(fx, r, xs, ys, live, false);
   if (!any_v(live)) return;
-  if constexpr (DepthMode != 0) {
-    std::uint32_t* depth[kLanes];
-    for (int l = 0; l < n; ++l) depth[l] = fb.depth_row(g.y[l]) + g.x[l];
-    const vi zi = shader.depth(fx, r);
-    vi stored{};
-    for (int l = 0; l < n; ++l) stored[l] = static_cast<std::int32_t>(*depth[l]);
-    live &= shader.depth_test(zi, stored);
-    if (!any_v(live)) return;
-    if (shader.depth_write)
-      for (int l = 0; l < n; ++l)
-        if (live[l]) *depth[l] = static_cast<std::uint32_t>(zi[l]);
+  GatheredPixels px;
+  px.n = n;
+  for (int l = 0; l < n; ++l) {
+    px.color[l] = fb.color_row(g.y[l]) + g.x[l];
+    if constexpr (DepthMode != 0) px.depth[l] = fb.depth_row(g.y[l]) + g.x[l];
+    if (shader.stencil.enabled) px.stencil[l] = fb.stencil_row(g.y[l]) + g.x[l];
   }
-  std::uint32_t* colour[kLanes];
-  for (int l = 0; l < n; ++l) colour[l] = fb.color_row(g.y[l]) + g.x[l];
-  vu dst{};
-  if (shader.reads_destination())
-    for (int l = 0; l < n; ++l) dst[l] = *colour[l];
-  const vu out = shader.color(fx, r, dst, coverage);
-  for (int l = 0; l < n; ++l)
-    if (live[l]) *colour[l] = out[l];
+  shade(shader, px, live, fx, r, coverage);
 }
 
 // The walk of thin primitives (row_spans.hpp): only the covered pixels, along the
@@ -651,6 +753,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
         const vf r = vf{} + static_cast<float>(height - 1 - y);
         std::uint32_t* const color_row = fb.color_row(y);
         std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
+        std::uint8_t* const stencil_row = shader.stencil.enabled ? fb.stencil_row(y) : nullptr;
         const vi ys = vi{} + y;
         for (; hi - x >= kLanes; x += kLanes) {
           const vf fx = static_cast<float>(x) + lanes;
@@ -658,15 +761,9 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
           if (shader.stipple) live = (lane_bits() & static_cast<int>(stipple_lanes(stipple, x))) != 0;
           const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
           if (!any_v(live)) continue;
-          if constexpr (Depth) {
-            const vi zi = shader.depth(fx, r);
-            const vi stored = load<vi>(depth_row + x, kLanes);
-            live &= shader.depth_test(zi, stored);
-            if (!any_v(live)) continue;
-            if (shader.depth_write) store(depth_row + x, live ? zi : stored, kLanes);
-          }
-          const vu dst = load<vu>(color_row + x, kLanes);
-          store(color_row + x, live ? shader.color(fx, r, dst, coverage) : dst, kLanes);
+          const RowPixels px{color_row + x, Depth ? depth_row + x : nullptr, stencil_row ? stencil_row + x : nullptr,
+                             kLanes};
+          shade(shader, px, live, fx, r, coverage);
         }
       }
       for (; x < hi; ++x) {

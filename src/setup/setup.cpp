@@ -1,6 +1,7 @@
 #include "setup/setup.hpp"
 
 #include "fragment/blend.hpp"
+#include "fragment/snapshot.hpp"
 
 #include "backend/tiles.hpp"
 #include "state/context.hpp"
@@ -168,6 +169,7 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins) {
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
   state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
   state_.color_write_mask = fragment::color_write_mask(ctx.blend);
+  fragment::snapshot_fragment_tests(ctx, state_);
   // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
   // lighting produces a separate specular colour.
   const bool lighting = ctx.enabled[GL_LIGHTING];

@@ -13,6 +13,7 @@
 #include "lists/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
+#include "state/fragment_state.hpp"
 #include "state/client_arrays.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
@@ -124,6 +125,7 @@ struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
   GLfloat fog_coord = 0.0f;
+  GLfloat index = 1.0f;  // glIndex: kept, unused by an RGBA context
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   // Per texture unit (glMultiTexCoord); the vertex path carries unit 0.
   std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
@@ -153,6 +155,10 @@ struct Context {
   ColorBufferState color_buffer;
   BlendState blend;
   DepthBufferState depth;
+  AlphaTestState alpha_test;
+  StencilState stencil;
+  LogicOpState logic_op;
+  ColorIndexState color_index;
   PolygonState polygon;
   PointState point;
   LineState line;

@@ -207,6 +207,27 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       values(out, K::Boolean, {double(m[0]), double(m[1]), double(m[2]), double(m[3])});
       return true;
     }
+    case GL_ALPHA_TEST_FUNC: values(out, K::Integer, {double(ctx.alpha_test.func)}); return true;
+    case GL_ALPHA_TEST_REF: values(out, K::Normalized, {ctx.alpha_test.ref}); return true;
+    // The reference as the test uses it: clamped to the buffer's stencil range (Mesa's
+    // _mesa_get_stencil_ref); the masks as given.
+    case GL_STENCIL_FUNC: values(out, K::Integer, {double(ctx.stencil.func)}); return true;
+    case GL_STENCIL_REF: {
+      const GLint max = (1 << ctx.config.stencil_bits) - 1;
+      values(out, K::Integer, {double(std::clamp(ctx.stencil.ref, 0, max))});
+      return true;
+    }
+    // Masks are unsigned: glGetIntegerv clamps them to INT_MAX as Mesa's TYPE_UINT does.
+    case GL_STENCIL_VALUE_MASK: values(out, K::Float, {double(ctx.stencil.value_mask)}); return true;
+    case GL_STENCIL_FAIL: values(out, K::Integer, {double(ctx.stencil.fail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: values(out, K::Integer, {double(ctx.stencil.zfail)}); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: values(out, K::Integer, {double(ctx.stencil.zpass)}); return true;
+    case GL_STENCIL_WRITEMASK: values(out, K::Float, {double(ctx.stencil.write_mask)}); return true;
+    case GL_STENCIL_CLEAR_VALUE: values(out, K::Integer, {double(ctx.stencil.clear)}); return true;
+    case GL_LOGIC_OP_MODE: values(out, K::Integer, {double(ctx.logic_op.op)}); return true;
+    case GL_INDEX_WRITEMASK: values(out, K::Integer, {double(GLint(ctx.color_index.write_mask))}); return true;
+    case GL_INDEX_CLEAR_VALUE: values(out, K::Integer, {double(GLint(ctx.color_index.clear))}); return true;
+    case GL_CURRENT_INDEX: values(out, K::Float, {ctx.current.index}); return true;
     case GL_DEPTH_WRITEMASK: values(out, K::Boolean, {ctx.depth.write_mask ? 1.0 : 0.0}); return true;
     case GL_DEPTH_CLEAR_VALUE: values(out, K::Normalized, {ctx.depth.clear}); return true;
     case GL_COLOR_CLEAR_VALUE: {

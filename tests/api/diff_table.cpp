@@ -42,6 +42,8 @@ const std::vector<Sequence>& sequences() {
       {"errors: clip planes", "[errors]", errors_clip_plane, {}},
       {"errors: first error kept and bad glGet names", "[errors]", errors_first_kept, {}},
       {"blend: state, errors and queries", "[errors][state][blend]", blend_state, {}},
+      {"fragment: alpha, stencil, logic op and index state, errors and queries", "[errors][state][fragment]",
+       fragment_state, {}},
       {"clear: write masks and the scissor", "[clear]", clear_masks_scissor, {}},
       {"lighting: defaults of lights, materials and the light model", "[lighting]", lighting_defaults, {}},
       {"lighting: glLight values in eye coordinates", "[lighting]", lighting_light_values, {}},

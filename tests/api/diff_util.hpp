@@ -200,6 +200,7 @@ const std::vector<StateVar>& other_gl15_state_vars();
 // The sequences. Part 1, errors (diff_errors.cpp).
 void errors_enable(Env&);
 void blend_state(Env&);
+void fragment_state(Env&);
 void clear_masks_scissor(Env&);
 void errors_matrix_mode(Env&);
 void errors_matrix_stacks(Env&);

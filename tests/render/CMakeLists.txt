@@ -10,6 +10,7 @@ add_executable(render_tests
   line_point_test.cpp
   random_lines_test.cpp
   blend_test.cpp
+  fragment_test.cpp
   lighting_test.cpp smooth_test.cpp
   array_test.cpp
   list_test.cpp)
