@@ -47,6 +47,7 @@ add_library(minigl_objects OBJECT
   api/osmesa.cpp
   api/state.cpp
   api/fragment_tests.cpp
+  api/raster_pos.cpp
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp
@@ -59,6 +60,7 @@ add_library(minigl_objects OBJECT
   api/texture_images.cpp
   pixel/pixel_format.cpp
   pixel/convert.cpp
+  pixel/bitmap.cpp
   texture/formats.cpp
   api/vertex_arrays.cpp
   api/draw_arrays.cpp
@@ -80,6 +82,7 @@ add_library(minigl_objects OBJECT
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp
+  raster/bitmap.cpp
   raster/span.cpp
   surface/framebuffer.cpp
   surface/png.cpp

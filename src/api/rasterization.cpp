@@ -3,26 +3,19 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
+#include "pixel/bitmap.hpp"
 #include "state/matrix_inverse.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 using namespace mgl;
 
 namespace {
 
 bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
-
-// A 32x32 bitmap in client memory laid out by the pixel-store state `ps` (§ 3.6.4,
-// as glBitmap reads it): rows of bits, MSB first unless lsb_first.
-std::size_t bitmap_row_stride(const PixelStoreState& ps) {
-  const std::size_t row_pixels = static_cast<std::size_t>(ps.row_length > 0 ? ps.row_length : 32);
-  const std::size_t bytes = (row_pixels + 7) / 8;
-  const std::size_t align = static_cast<std::size_t>(ps.alignment);
-  return (bytes + align - 1) / align * align;
-}
 
 }  // namespace
 
@@ -139,16 +132,11 @@ namespace {
 // by the unpack state `ps`.
 std::array<GLubyte, 128> unpack_stipple(const PixelStoreState& ps, const GLubyte* mask) {
   std::array<GLubyte, 128> bits{};
-  const std::size_t stride = bitmap_row_stride(ps);
-  for (int row = 0; row < 32; ++row) {
-    const GLubyte* src = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
-    for (int col = 0; col < 32; ++col) {
-      const int bit_index = ps.skip_pixels + col;
-      const GLubyte byte = src[bit_index / 8];
-      const int shift = ps.lsb_first ? (bit_index % 8) : 7 - (bit_index % 8);
-      if ((byte >> shift) & 1u) bits[static_cast<std::size_t>(row * 4 + col / 8)] |= static_cast<GLubyte>(0x80u >> (col % 8));
-    }
-  }
+  const std::vector<std::uint8_t> pixels = pixel::unpack_bitmap(ps, mask, 32, 32);
+  for (int row = 0; row < 32; ++row)
+    for (int col = 0; col < 32; ++col)
+      if (pixels[static_cast<std::size_t>(row * 32 + col)])
+        bits[static_cast<std::size_t>(row * 4 + col / 8)] |= static_cast<GLubyte>(0x80u >> (col % 8));
   return bits;
 }
 
@@ -171,7 +159,7 @@ MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !mask) return;
   const PixelStoreState& ps = ctx->pack;
-  const std::size_t stride = bitmap_row_stride(ps);
+  const std::size_t stride = pixel::bitmap_row_stride(ps, 32);
   for (int row = 0; row < 32; ++row) {
     GLubyte* dst = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
     for (int col = 0; col < 32; ++col) {

@@ -508,12 +508,24 @@ struct RowPixels {
   void store_color(vi live, vu v, vu old) const { store(color, live ? v : old, n); }
   vi load_depth() const { return load<vi>(depth, n); }
   void store_depth(vi live, vi v, vi old) const { store(depth, live ? v : old, n); }
+  // Whole spans move as one vector of kLanes bytes, widened to 32-bit lanes.
+  using StencilBytes = std::uint8_t __attribute__((vector_size(kLanes)));
   vi load_stencil() const {
+    if (n == kLanes) {
+      StencilBytes b;
+      std::memcpy(&b, stencil, sizeof b);
+      return __builtin_convertvector(b, vi);
+    }
     vi v{};
     for (int l = 0; l < n; ++l) v[l] = stencil[l];
     return v;
   }
   void store_stencil(vi v) const {
+    if (n == kLanes) {
+      const StencilBytes b = __builtin_convertvector(v, StencilBytes);
+      std::memcpy(stencil, &b, sizeof b);
+      return;
+    }
     for (int l = 0; l < n; ++l) stencil[l] = static_cast<std::uint8_t>(v[l]);
   }
 };

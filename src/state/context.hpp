@@ -121,6 +121,22 @@ struct HintState {
   GLenum texture_compression = GL_DONT_CARE;
 };
 
+// The current raster position (GL 1.5 § 2.13): window coordinates with the clip w, and
+// the attributes glRasterPos / glWindowPos computed for it.
+struct RasterPosState {
+  glm::vec4 position{0.0f, 0.0f, 0.0f, 1.0f};
+  bool valid = true;
+  GLfloat distance = 0.0f;
+  glm::vec4 color{1.0f};
+  glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};
+  std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
+    std::array<glm::vec4, kMaxTextureUnits> t;
+    t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    return t;
+  }();
+  GLfloat index = 1.0f;
+};
+
 struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
@@ -133,6 +149,7 @@ struct CurrentState {
     t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     return t;
   }();
+  RasterPosState raster;  // in GL_CURRENT_BIT with the rest
   std::uint8_t edge_flag = 1;  // a byte, not bool: the list compiler marks it unset (lists/compiler.hpp)
 };
 

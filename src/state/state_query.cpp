@@ -129,6 +129,24 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       values(out, K::Float, {t.s, t.t, t.p, t.q});
       return true;
     }
+    case GL_CURRENT_RASTER_POSITION: {
+      const glm::vec4& r = ctx.current.raster.position;
+      values(out, K::Float, {r.x, r.y, r.z, r.w});
+      return true;
+    }
+    case GL_CURRENT_RASTER_POSITION_VALID: values(out, K::Boolean, {ctx.current.raster.valid ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_RASTER_DISTANCE: values(out, K::Float, {ctx.current.raster.distance}); return true;
+    case GL_CURRENT_RASTER_INDEX: values(out, K::Float, {ctx.current.raster.index}); return true;
+    case GL_CURRENT_RASTER_COLOR: {
+      const glm::vec4& c = ctx.current.raster.color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: {
+      const glm::vec4& t = ctx.current.raster.texcoord[ctx.texture.active];
+      values(out, K::Float, {t.s, t.t, t.p, t.q});
+      return true;
+    }
     case GL_CURRENT_FOG_COORD: values(out, K::Float, {ctx.current.fog_coord}); return true;
 
     // Display lists (table 6.30) and the attribute stacks (table 6.31).

@@ -59,9 +59,7 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
     "display_lists|${PROJECT_SOURCE_DIR}/demos/display_lists.c|demo_display_lists|480x240|"
     "blending|${PROJECT_SOURCE_DIR}/demos/blending.c|demo_blending|300x300|"
     "aalines|${PROJECT_SOURCE_DIR}/demos/aalines.c|demo_aalines|300x300|"
-    # Until glBitmap renders on miniGL (issue #15), the text runs on the Mesa build of the
-    # GLUT layer: its glyphs and glBitmap calls against freeglut's, on the same llvmpipe.
-    "bitmap_text|${PROJECT_SOURCE_DIR}/demos/bitmap_text.c|demo_bitmap_text_mesa|520x280|")
+    "bitmap_text|${PROJECT_SOURCE_DIR}/demos/bitmap_text.c|demo_bitmap_text|520x280|")
   foreach(entry ${real_client_programs})
     string(REPLACE "|" ";" fields "${entry}")
     list(GET fields 0 name)

@@ -46,3 +46,30 @@ TEST_CASE("every logic op agrees with Mesa bit for bit", "[fragment]") {
     render_test::check_scene("logic_ops", harness::SceneParams{256, 128, seed}, render_test::exact());
   render_test::check_scene("logic_ops_smooth", harness::SceneParams{256, 256, 1}, render_test::exact());
 }
+
+namespace {
+// The values a scene recorded (glGet results), equal on both sides.
+void check_values(const char* scene, const harness::SceneParams& params) {
+  harness::Image m, r;
+  REQUIRE(harness::render(harness::Side::minigl, scene, params, {}, m));
+  REQUIRE(harness::render(harness::Side::mesa, scene, params, {}, r));
+  REQUIRE(m.values.size() == r.values.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < m.values.size(); ++i) {
+    if (m.values[i] == r.values[i] || (m.values[i] != m.values[i] && r.values[i] != r.values[i])) continue;
+    if (++differing <= 10) std::printf("  value %zu: miniGL %.9g, Mesa %.9g\n", i, m.values[i], r.values[i]);
+  }
+  std::printf("%s: %zu values compared, %zu differ\n", scene, m.values.size(), differing);
+  CHECK(differing == 0);
+}
+}  // namespace
+
+TEST_CASE("glRasterPos and glWindowPos set the raster position and its attributes as Mesa does", "[bitmap]") {
+  for (unsigned seed = 1; seed <= 2; ++seed) check_values("raster_pos_queries", harness::SceneParams{160, 120, seed});
+}
+
+TEST_CASE("glBitmap text agrees with Mesa bit for bit", "[bitmap]") {
+  for (unsigned seed = 1; seed <= 2; ++seed)
+    render_test::check_scene("bitmap_text", harness::SceneParams{256, 192, seed}, render_test::exact());
+  check_values("bitmap_text", harness::SceneParams{256, 192, 1});
+}

@@ -1,0 +1,20 @@
+// Bitmaps in client memory (GL 1.5 § 3.6.4, the GL_BITMAP type of table 3.5): rows of
+// bits laid out by the unpack state, MSB first unless GL_UNPACK_LSB_FIRST. glBitmap and
+// glPolygonStipple read them.
+#pragma once
+
+#include "state/context.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mgl::pixel {
+
+// Bytes per row of a bitmap `width` bits wide under `ps` (ROW_LENGTH, ALIGNMENT).
+std::size_t bitmap_row_stride(const PixelStoreState& ps, int width);
+
+// The width x height bitmap at `data` as one byte (0 or 1) per pixel, rows bottom
+// first, honouring SKIP_PIXELS, SKIP_ROWS, ROW_LENGTH, ALIGNMENT and LSB_FIRST.
+std::vector<std::uint8_t> unpack_bitmap(const PixelStoreState& ps, const GLubyte* data, int width, int height);
+
+}  // namespace mgl::pixel

@@ -1,0 +1,16 @@
+#include "raster/bitmap.hpp"
+
+#include "fragment/fragment_ops.hpp"
+
+namespace mgl::raster {
+
+void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
+  const auto& c = *static_cast<const BitmapCommand*>(body);
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::uint8_t* row = c.bits + static_cast<std::ptrdiff_t>(y - c.y0) * c.width;
+    for (int x = r.x0; x < r.x1; ++x)
+      if (row[x - c.x0]) fragment::write_fragment(c.state, fb, x, y, c.z, c.color);
+  }
+}
+
+}  // namespace mgl::raster
