@@ -67,7 +67,7 @@ struct LitVertex {
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements,
-  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload, bitmap_text
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -317,6 +317,10 @@ class GLSide final : public Side {
                   : workload == "lights8"  ? Workload::lights8
                                            : Workload::sphere_lit_elements;
       prepare_lit(workload_ == Workload::lights8, workload_ == Workload::sphere_lit_elements);
+    } else if (workload == "bitmap_text") {
+      workload_ = Workload::bitmap_text;
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glColor3f(1.0f, 1.0f, 0.5f);
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -372,6 +376,15 @@ class GLSide final : public Side {
           glScalef(w, h, 1.0f);
           glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
           glPopMatrix();
+        }
+        break;
+      }
+      case Workload::bitmap_text: {
+        // 2,000 glyphs of 8x13 (GLUT's 8x13 font size), 40 rows of 50, advancing.
+        static const GLubyte glyph[13] = {0x00, 0x7E, 0x42, 0x42, 0x7E, 0x42, 0x42, 0x24, 0x18, 0xFF, 0x81, 0x81, 0xFF};
+        for (int row = 0; row < 40; ++row) {
+          glWindowPos2i(4, height_ - 16 - row * (height_ - 20) / 40);
+          for (int c = 0; c < 50; ++c) glBitmap(8, 13, 0.0f, 2.0f, static_cast<float>(width_ - 8) / 50.0f, 0.0f, glyph);
         }
         break;
       }

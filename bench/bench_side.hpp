@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 24> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 25> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -44,6 +44,7 @@ inline constexpr std::array<WorkloadInfo, 24> kWorkloads = {{
     {"instancing_software", "one 200-triangle mesh drawn 500 times, a glTranslate/glScale and glDrawArrays each"},
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
     {"clear_bgra", "glClear of colour+depth into an OSMESA_BGRA buffer: the conversion at glFinish"},
+    {"bitmap_text", "2,000 8x13 glBitmap glyphs in 40 rows from glWindowPos, advancing the raster position"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
 }};
 
