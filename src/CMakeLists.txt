@@ -48,6 +48,7 @@ add_library(minigl_objects OBJECT
   api/state.cpp
   api/fragment_tests.cpp
   api/raster_pos.cpp
+  api/accum.cpp
   api/matrix.cpp
   api/rasterization.cpp
   api/begin_end.cpp

@@ -31,6 +31,7 @@ struct AttribFrame {
   LogicOpState logic_op;
   ColorIndexState color_index;
   StencilState stencil;
+  AccumBufferState accum;
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
@@ -97,8 +98,9 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
           GL_POLYGON_OFFSET_FILL});
   }
   if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
-  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) and GL_ACCUM_BUFFER_BIT (the
-  // accumulation clear value) hold no state miniGL has yet; their masks are accepted.
+  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) holds no state miniGL has yet;
+  // its mask is accepted.
+  if (mask & GL_ACCUM_BUFFER_BIT) transfer(d, c.accum, f.accum);
   if (mask & GL_LIGHTING_BIT) {
     transfer(d, c.lighting, f.lighting);
     caps({GL_COLOR_MATERIAL, GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5,

@@ -13,6 +13,10 @@
 
 using namespace mgl;
 
+namespace mgl::api {
+void clear_accum(Context& ctx, const raster::Rect& r);  // api/accum.cpp
+}
+
 namespace {
 
 int components(GLenum format) {
@@ -114,6 +118,7 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   }
   // Deferred like drawing: a tile command, run in order with the primitives binned.
   if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);
+  if (mask & GL_ACCUM_BUFFER_BIT) api::clear_accum(*ctx, r);
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

@@ -176,6 +176,7 @@ struct Context {
   StencilState stencil;
   LogicOpState logic_op;
   ColorIndexState color_index;
+  AccumBufferState accum;
   PolygonState polygon;
   PointState point;
   LineState line;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <GL/gl.h>
+#include <glm/vec4.hpp>
 
 namespace mgl {
 
@@ -38,6 +39,11 @@ struct LogicOpState {
 struct ColorIndexState {
   GLuint write_mask = 0xFFFFFFFFu;  // glIndexMask
   GLuint clear = 0;                 // glClearIndex, truncated as Mesa converts it
+};
+
+// glClearAccum's value, clamped to [-1, 1] (§ 4.2.3; the GL_ACCUM_BUFFER_BIT group).
+struct AccumBufferState {
+  glm::vec4 clear{0.0f};
 };
 
 }  // namespace mgl

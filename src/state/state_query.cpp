@@ -225,6 +225,11 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       values(out, K::Boolean, {double(m[0]), double(m[1]), double(m[2]), double(m[3])});
       return true;
     }
+    case GL_ACCUM_CLEAR_VALUE: {
+      const glm::vec4& c = ctx.accum.clear;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
     case GL_ALPHA_TEST_FUNC: values(out, K::Integer, {double(ctx.alpha_test.func)}); return true;
     case GL_ALPHA_TEST_REF: values(out, K::Normalized, {ctx.alpha_test.ref}); return true;
     // The reference as the test uses it: clamped to the buffer's stencil range (Mesa's

@@ -46,6 +46,9 @@ class Framebuffer {
   std::uint32_t* depth_row(int y) { return depth_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
   const std::uint32_t* depth_row(int y) const { return depth_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
   std::uint8_t* stencil_row(int y) { return stencil_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
+  // The accumulation buffer: four int16 per pixel (RGBA, value / 32767), as Mesa's RGBA16_SNORM.
+  std::int16_t* accum_row(int y) { return accum_.data() + static_cast<std::ptrdiff_t>(y) * width_ * 4; }
+  bool has_accum() const { return accum_bits_ > 0; }
 
   bool has_depth() const { return depth_bits_ > 0; }
   bool has_stencil() const { return stencil_bits_ > 0; }

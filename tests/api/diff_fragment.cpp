@@ -25,7 +25,7 @@ const StateVar kFragmentVars[] = {
     MGL_FRAG_VAR(GL_COLOR_LOGIC_OP, 1),      MGL_FRAG_VAR(GL_INDEX_LOGIC_OP, 1),
     MGL_FRAG_VAR(GL_LOGIC_OP_MODE, 1),       MGL_FRAG_VAR(GL_DITHER, 1),
     MGL_FRAG_VAR(GL_INDEX_WRITEMASK, 1),     MGL_FRAG_VAR(GL_INDEX_CLEAR_VALUE, 1),
-    MGL_FRAG_VAR(GL_CURRENT_INDEX, 1)};
+    MGL_FRAG_VAR(GL_CURRENT_INDEX, 1),       MGL_FRAG_VAR(GL_ACCUM_CLEAR_VALUE, 4)};
 #undef MGL_FRAG_VAR
 
 // One value by every glGet, under a label made at run time.
@@ -102,6 +102,23 @@ void fragment_state(Env& env) {
   err(log, "enables");
   log_state(log);
 
+  // glClearAccum clamps to [-1, 1]; glAccum without an accumulation buffer (this
+  // context has none) is INVALID_OPERATION, after the op's INVALID_ENUM.
+  // (Negative values by glGetFloatv only: Mesa's integer conversion of negative
+  // normalized values departs from § 6.1.2, see "state: glGet conversions ...".)
+  glClearAccum(-2.0f, 0.25f, 1.5f, -0.5f);
+  err(log, "glClearAccum");
+  GLfloat accum_clear[4];
+  glGetFloatv(GL_ACCUM_CLEAR_VALUE, accum_clear);
+  log.floats("GL_ACCUM_CLEAR_VALUE clamped, glGetFloatv", accum_clear, 4);
+  glClearAccum(0.0f, 0.25f, 1.5f, 0.5f);
+  for (GLenum op : {GLenum(GL_ACCUM), GLenum(GL_LOAD), GLenum(GL_RETURN), GLenum(GL_MULT), GLenum(GL_ADD), GLenum(0),
+                    GLenum(GL_ACCUM + 0x10), GLenum(GL_RGBA)}) {
+    glAccum(op, 0.5f);
+    err(log, "glAccum(" + hex(op) + ")");
+  }
+  glClear(GL_ACCUM_BUFFER_BIT);
+  err(log, "glClear(GL_ACCUM_BUFFER_BIT) without the buffer");
   // Rejected values change nothing.
   for (GLenum b : kBad) {
     glAlphaFunc(b, 0.75f);
@@ -121,7 +138,8 @@ void fragment_state(Env& env) {
 
   // glPushAttrib: the stencil state with GL_STENCIL_BUFFER_BIT, the alpha test, logic op
   // and index state with GL_COLOR_BUFFER_BIT, the current index with GL_CURRENT_BIT.
-  glPushAttrib(GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_CURRENT_BIT);
+  glPushAttrib(GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_CURRENT_BIT | GL_ACCUM_BUFFER_BIT);
+  glClearAccum(0.1f, 0.2f, 0.3f, 0.4f);
   glAlphaFunc(GL_LESS, 0.125f);
   glStencilFunc(GL_EQUAL, 9, 0xF0);
   glStencilOp(GL_INVERT, GL_INCR, GL_DECR_WRAP);
@@ -209,6 +227,14 @@ void fragment_state(Env& env) {
   glClearIndex(1);
   glEnd();
   err(log, "glClearIndex inside glBegin/glEnd");
+  glBegin(GL_POINTS);
+  glAccum(GL_ACCUM, 1.0f);
+  glEnd();
+  err(log, "glAccum inside glBegin/glEnd");
+  glBegin(GL_POINTS);
+  glClearAccum(1, 1, 1, 1);
+  glEnd();
+  err(log, "glClearAccum inside glBegin/glEnd");
   glBegin(GL_POINTS);
   glIndexf(2.5f);
   glEnd();

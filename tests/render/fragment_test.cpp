@@ -73,3 +73,13 @@ TEST_CASE("glBitmap text agrees with Mesa bit for bit", "[bitmap]") {
     render_test::check_scene("bitmap_text", harness::SceneParams{256, 192, seed}, render_test::exact());
   check_values("bitmap_text", harness::SceneParams{256, 192, 1});
 }
+
+TEST_CASE("the accumulation buffer agrees with Mesa bit for bit", "[accum]") {
+  harness::RenderConfig with_accum;
+  with_accum.accum_bits = 16;
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    render_test::check_scene("accum_motion_blur", harness::SceneParams{192, 144, seed}, render_test::exact(), with_accum);
+    render_test::check_scene("accum_ops", harness::SceneParams{192, 144, seed}, render_test::exact(), with_accum);
+  }
+  render_test::check_scene("accum_load_return", harness::SceneParams{128, 128, 1}, render_test::exact(), with_accum);
+}
