@@ -67,7 +67,7 @@ struct LitVertex {
 enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements,
-  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload, bitmap_text
+  triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload, bitmap_text, accum_motion_blur
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -102,7 +102,7 @@ class GLSide final : public Side {
     ctx_ = nullptr;
     if (bgra_ctx_) OSMesaDestroyContext(bgra_ctx_);
     bgra_ctx_ = nullptr;
-    bgra_ = false;
+    second_ = Second::none;
     buffers_[0] = buffers_[1] = 0;  // the names died with the context
   }
 
@@ -119,7 +119,19 @@ class GLSide final : public Side {
     vertices_.clear();
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
-    if ((workload == "clear_bgra") != bgra_ && !use_bgra(!bgra_)) return false;
+    if (!use_second(workload == "clear_bgra"          ? Second::bgra
+                    : workload == "accum_motion_blur" ? Second::accum
+                                                      : Second::none))
+      return false;
+    if (workload == "accum_motion_blur") {
+      if (!prepare_geometry("quads_smooth")) return false;
+      workload_ = Workload::accum_motion_blur;
+      return glGetError() == GL_NO_ERROR;
+    }
+    return prepare_geometry(workload);
+  }
+
+  bool prepare_geometry(std::string_view workload) {
     indices_.clear();
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
@@ -379,6 +391,15 @@ class GLSide final : public Side {
         }
         break;
       }
+      case Workload::accum_motion_blur:
+        // 8 passes of the smooth quads, each accumulated with weight 1/8, then returned.
+        for (int pass = 0; pass < 8; ++pass) {
+          if (pass) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+          draw(GL_QUADS);
+          glAccum(pass ? GL_ACCUM : GL_LOAD, 1.0f / 8.0f);
+        }
+        glAccum(GL_RETURN, 1.0f);
+        break;
       case Workload::bitmap_text: {
         // 2,000 glyphs of 8x13 (GLUT's 8x13 font size), 40 rows of 50, advancing.
         static const GLubyte glyph[13] = {0x00, 0x7E, 0x42, 0x42, 0x7E, 0x42, 0x42, 0x24, 0x18, 0xFF, 0x81, 0x81, 0xFF};
@@ -414,21 +435,32 @@ class GLSide final : public Side {
 
   unsigned error() override { return ctx_ ? static_cast<unsigned>(glGetError()) : 0u; }
 
-  const std::uint8_t* pixels() const override { return bgra_ ? bgra_buffer_.data() : buffer_.data(); }
+  const std::uint8_t* pixels() const override {
+    return second_ != Second::none ? bgra_buffer_.data() : buffer_.data();
+  }
 
  private:
   // clear_bgra renders through a second context whose colour buffer is OSMESA_BGRA: the
   // cost of a format that is not the renderer's own (both libraries convert at glFinish).
-  bool use_bgra(bool on) {
-    if (on && !bgra_ctx_) {
-      bgra_ctx_ = OSMesaCreateContextExt(OSMESA_BGRA, 24, 8, 0, nullptr);
-      if (!bgra_ctx_) return false;
-      bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
-    }
-    const bool ok = on ? OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)
-                       : OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
-    if (ok) bgra_ = on;
-    return ok;
+  // accum_motion_blur likewise renders through an RGBA context with an accumulation
+  // buffer, so that the other workloads' context has none (as a program without one).
+  enum class Second { none, bgra, accum };
+  bool use_second(Second kind) {
+    if (kind == second_) return true;
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;
+    if (bgra_ctx_) OSMesaDestroyContext(bgra_ctx_);
+    bgra_ctx_ = nullptr;
+    second_ = Second::none;
+    buffers_[0] = buffers_[1] = 0;
+    if (kind == Second::none) return true;
+    bgra_ctx_ = OSMesaCreateContextExt(kind == Second::bgra ? OSMESA_BGRA : OSMESA_RGBA, 24, 8,
+                                       kind == Second::accum ? 16 : 0, nullptr);
+    if (!bgra_ctx_) return false;
+    bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
+    if (!OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;
+    glViewport(0, 0, width_, height_);
+    second_ = kind;
+    return true;
   }
 
   // Immediate mode, one glBegin/glEnd for the whole workload: colour, then vertex.
@@ -551,7 +583,7 @@ class GLSide final : public Side {
   Array<std::uint8_t> buffer_;
   OSMesaContext bgra_ctx_ = nullptr;
   Array<std::uint8_t> bgra_buffer_;
-  bool bgra_ = false;
+  Second second_ = Second::none;
   int width_ = 0, height_ = 0;
   Workload workload_ = Workload::none;
   Array<Vertex> vertices_;

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 25> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 26> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -45,6 +45,7 @@ inline constexpr std::array<WorkloadInfo, 25> kWorkloads = {{
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
     {"clear_bgra", "glClear of colour+depth into an OSMESA_BGRA buffer: the conversion at glFinish"},
     {"bitmap_text", "2,000 8x13 glBitmap glyphs in 40 rows from glWindowPos, advancing the raster position"},
+    {"accum_motion_blur", "8 passes of 'quads_smooth' (20 depth-tested quads) through glAccum(LOAD/ACCUM, 1/8), then GL_RETURN"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
 }};
 
