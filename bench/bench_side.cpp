@@ -70,7 +70,7 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names
+  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -108,7 +108,7 @@ class GLSide final : public Side {
     ctx_ = nullptr;
     if (bgra_ctx_) OSMesaDestroyContext(bgra_ctx_);
     bgra_ctx_ = nullptr;
-    bgra_ = false;
+    second_ = Second::none;
     buffers_[0] = buffers_[1] = 0;  // the names died with the context
   }
 
@@ -126,7 +126,19 @@ class GLSide final : public Side {
     vertices_.clear();
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
-    if ((workload == "clear_bgra") != bgra_ && !use_bgra(!bgra_)) return false;
+    if (!use_second(workload == "clear_bgra"          ? Second::bgra
+                    : workload == "accum_motion_blur" ? Second::accum
+                                                      : Second::none))
+      return false;
+    if (workload == "accum_motion_blur") {
+      if (!prepare_geometry("quads_smooth")) return false;
+      workload_ = Workload::accum_motion_blur;
+      return glGetError() == GL_NO_ERROR;
+    }
+    return prepare_geometry(workload);
+  }
+
+  bool prepare_geometry(std::string_view workload) {
     indices_.clear();
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
@@ -163,6 +175,9 @@ class GLSide final : public Side {
     glDisable(GL_MAP2_VERTEX_3);
     glDisable(GL_AUTO_NORMAL);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
 
     Random rng(12345);
     // The variants of other workloads: the same geometry under one more state.
@@ -176,6 +191,25 @@ class GLSide final : public Side {
       glPolygonStipple(pattern);
       glEnable(GL_POLYGON_STIPPLE);
       if (workload == "quads_blended_stipple_masked") glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_alpha_test") {
+      if (!prepare("quads_blended")) return false;
+      glEnable(GL_ALPHA_TEST);
+      glAlphaFunc(GL_GREATER, 0.5f);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_stencil") {
+      if (!prepare("quads_smooth")) return false;
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_ALWAYS, 1, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_logic_op") {
+      if (!prepare("quads_smooth")) return false;
+      glEnable(GL_COLOR_LOGIC_OP);
+      glLogicOp(GL_XOR);
       return glGetError() == GL_NO_ERROR;
     }
     if (workload == "quads_smooth_saturate") {
@@ -397,6 +431,10 @@ class GLSide final : public Side {
           vertices_.push_back({1.0f, 1.0f, 1.0f, x + cx[m], y + cy[m], z});
         }
       }
+    } else if (workload == "bitmap_text") {
+      workload_ = Workload::bitmap_text;
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glColor3f(1.0f, 1.0f, 0.5f);
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -487,6 +525,24 @@ class GLSide final : public Side {
       case Workload::mesh_1m:
         mglMeshViewDraw(mesh_, &mesh_view_, &mesh_state_);
         break;
+      case Workload::accum_motion_blur:
+        // 8 passes of the smooth quads, each accumulated with weight 1/8, then returned.
+        for (int pass = 0; pass < 8; ++pass) {
+          if (pass) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+          draw(GL_QUADS);
+          glAccum(pass ? GL_ACCUM : GL_LOAD, 1.0f / 8.0f);
+        }
+        glAccum(GL_RETURN, 1.0f);
+        break;
+      case Workload::bitmap_text: {
+        // 2,000 glyphs of 8x13 (GLUT's 8x13 font size), 40 rows of 50, advancing.
+        static const GLubyte glyph[13] = {0x00, 0x7E, 0x42, 0x42, 0x7E, 0x42, 0x42, 0x24, 0x18, 0xFF, 0x81, 0x81, 0xFF};
+        for (int row = 0; row < 40; ++row) {
+          glWindowPos2i(4, height_ - 16 - row * (height_ - 20) / 40);
+          for (int c = 0; c < 50; ++c) glBitmap(8, 13, 0.0f, 2.0f, static_cast<float>(width_ - 8) / 50.0f, 0.0f, glyph);
+        }
+        break;
+      }
       case Workload::texture_upload:
         // As a textbook program loads its textures: RGBA bytes into RGBA8, RGB bytes
         // into RGB (stored RGBX), a sub image of luminance bytes; mipmap-sized levels.
@@ -534,21 +590,32 @@ class GLSide final : public Side {
 
   unsigned error() override { return ctx_ ? static_cast<unsigned>(glGetError()) : 0u; }
 
-  const std::uint8_t* pixels() const override { return bgra_ ? bgra_buffer_.data() : buffer_.data(); }
+  const std::uint8_t* pixels() const override {
+    return second_ != Second::none ? bgra_buffer_.data() : buffer_.data();
+  }
 
  private:
   // clear_bgra renders through a second context whose colour buffer is OSMESA_BGRA: the
   // cost of a format that is not the renderer's own (both libraries convert at glFinish).
-  bool use_bgra(bool on) {
-    if (on && !bgra_ctx_) {
-      bgra_ctx_ = OSMesaCreateContextExt(OSMESA_BGRA, 24, 8, 0, nullptr);
-      if (!bgra_ctx_) return false;
-      bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
-    }
-    const bool ok = on ? OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)
-                       : OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
-    if (ok) bgra_ = on;
-    return ok;
+  // accum_motion_blur likewise renders through an RGBA context with an accumulation
+  // buffer, so that the other workloads' context has none (as a program without one).
+  enum class Second { none, bgra, accum };
+  bool use_second(Second kind) {
+    if (kind == second_) return true;
+    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;
+    if (bgra_ctx_) OSMesaDestroyContext(bgra_ctx_);
+    bgra_ctx_ = nullptr;
+    second_ = Second::none;
+    buffers_[0] = buffers_[1] = 0;
+    if (kind == Second::none) return true;
+    bgra_ctx_ = OSMesaCreateContextExt(kind == Second::bgra ? OSMESA_BGRA : OSMESA_RGBA, 24, 8,
+                                       kind == Second::accum ? 16 : 0, nullptr);
+    if (!bgra_ctx_) return false;
+    bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
+    if (!OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;
+    glViewport(0, 0, width_, height_);
+    second_ = kind;
+    return true;
   }
 
   // A size x size RGBA texture of a fixed pattern on `unit` with its mipmap chain
@@ -698,7 +765,7 @@ class GLSide final : public Side {
   Array<std::uint8_t> buffer_;
   OSMesaContext bgra_ctx_ = nullptr;
   Array<std::uint8_t> bgra_buffer_;
-  bool bgra_ = false;
+  Second second_ = Second::none;
   int width_ = 0, height_ = 0;
   GLuint textures_[2] = {0, 0};
   Workload workload_ = Workload::none;

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 28> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 33> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -29,6 +29,9 @@ inline constexpr std::array<WorkloadInfo, 28> kWorkloads = {{
     {"quads_stipple", "the quads of 'quads_smooth' (depth-tested) under GL_POLYGON_STIPPLE"},
     {"quads_blended_stipple", "the quads of 'quads_blended' under GL_POLYGON_STIPPLE"},
     {"quads_blended_stipple_masked", "'quads_blended_stipple' with glColorMask(TRUE, FALSE, TRUE, TRUE)"},
+    {"quads_alpha_test", "the quads of 'quads_blended' with glAlphaFunc(GL_GREATER, 0.5): about half the fragments killed"},
+    {"quads_stencil", "the quads of 'quads_smooth' (depth-tested) with the stencil test, GL_INCR_WRAP on every fragment"},
+    {"quads_logic_op", "the quads of 'quads_smooth' (depth-tested) through glLogicOp(GL_XOR)"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"triangles_list", "the triangles workload compiled once into a display list, glCallList per frame"},
     {"lines", "100k random 1-pixel smooth-coloured lines (GL_LINES), ends within 1/4 viewport of starts"},
@@ -42,6 +45,8 @@ inline constexpr std::array<WorkloadInfo, 28> kWorkloads = {{
     {"instancing_hardware", "the same mesh once with glDrawArraysInstancedARB(primcount 500): same matrix for all"},
     {"clear_bgra", "glClear of colour+depth into an OSMESA_BGRA buffer: the conversion at glFinish"},
     {"mesh_1m", "mgl-mesh's view of a 1M-triangle torus (tools/mesh/mesh_view.h): buffer objects, 2 lights, smooth"},
+    {"bitmap_text", "2,000 8x13 glBitmap glyphs in 40 rows from glWindowPos, advancing the raster position"},
+    {"accum_motion_blur", "8 passes of 'quads_smooth' (20 depth-tested quads) through glAccum(LOAD/ACCUM, 1/8), then GL_RETURN"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
     {"quads_textured", "10 full-screen depth-tested smooth quads, 256x256 RGBA texture, LINEAR, MODULATE"},
     {"quads_multitexture", "'quads_textured' with a second unit: a 64x64 texture repeated 3 times, LINEAR, MODULATE"},

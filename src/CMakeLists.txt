@@ -46,6 +46,9 @@ add_library(minigl_objects OBJECT
   api/context.cpp
   api/osmesa.cpp
   api/state.cpp
+  api/fragment_tests.cpp
+  api/raster_pos.cpp
+  api/accum.cpp
   api/matrix.cpp
   api/rasterization.cpp
   api/render_mode.cpp
@@ -61,6 +64,7 @@ add_library(minigl_objects OBJECT
   api/texture_images.cpp
   pixel/pixel_format.cpp
   pixel/convert.cpp
+  pixel/bitmap.cpp
   texture/formats.cpp
   texture/sample.cpp
   fragment/shade.cpp
@@ -86,6 +90,7 @@ add_library(minigl_objects OBJECT
   backend/tiles.cpp
   backend/workers.cpp
   raster/triangle.cpp
+  raster/bitmap.cpp
   raster/span.cpp
   surface/framebuffer.cpp
   surface/png.cpp

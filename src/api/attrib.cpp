@@ -28,6 +28,11 @@ struct AttribFrame {
   std::array<glm::vec4, kMaxClipPlanes> clip_plane{};
   ColorBufferState color_buffer;
   BlendState blend;
+  AlphaTestState alpha_test;
+  LogicOpState logic_op;
+  ColorIndexState color_index;
+  StencilState stencil;
+  AccumBufferState accum;
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
@@ -95,8 +100,9 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
           GL_POLYGON_OFFSET_FILL});
   }
   if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
-  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) and GL_ACCUM_BUFFER_BIT (the
-  // accumulation clear value) hold no state miniGL has yet; their masks are accepted.
+  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) holds no state miniGL has yet;
+  // its mask is accepted.
+  if (mask & GL_ACCUM_BUFFER_BIT) transfer(d, c.accum, f.accum);
   if (mask & GL_LIGHTING_BIT) {
     transfer(d, c.lighting, f.lighting);
     caps({GL_COLOR_MATERIAL, GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5,
@@ -110,7 +116,10 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     transfer(d, c.depth, f.depth);
     caps({GL_DEPTH_TEST});
   }
-  if (mask & GL_STENCIL_BUFFER_BIT) caps({GL_STENCIL_TEST});
+  if (mask & GL_STENCIL_BUFFER_BIT) {
+    transfer(d, c.stencil, f.stencil);
+    caps({GL_STENCIL_TEST});
+  }
   if (mask & GL_VIEWPORT_BIT) transfer(d, c.viewport, f.viewport);
   if (mask & GL_TRANSFORM_BIT) {
     transfer(d, c.transform.matrix_mode, f.matrix_mode);
@@ -129,6 +138,9 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
   if (mask & GL_COLOR_BUFFER_BIT) {
     transfer(d, c.color_buffer, f.color_buffer);
     transfer(d, c.blend, f.blend);
+    transfer(d, c.alpha_test, f.alpha_test);
+    transfer(d, c.logic_op, f.logic_op);
+    transfer(d, c.color_index, f.color_index);
     caps({GL_ALPHA_TEST, GL_BLEND, GL_DITHER, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP});
   }
   if (mask & GL_HINT_BIT) transfer(d, c.hints, f.hints);

@@ -13,6 +13,7 @@
 #include "lists/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
+#include "state/fragment_state.hpp"
 #include "state/client_arrays.hpp"
 #include "state/eval_state.hpp"
 #include "state/lighting_state.hpp"
@@ -137,10 +138,27 @@ struct FogState {
   GLenum coord_src = GL_FRAGMENT_DEPTH;
 };
 
+// The current raster position (GL 1.5 § 2.13): window coordinates with the clip w, and
+// the attributes glRasterPos / glWindowPos computed for it.
+struct RasterPosState {
+  glm::vec4 position{0.0f, 0.0f, 0.0f, 1.0f};
+  bool valid = true;
+  GLfloat distance = 0.0f;
+  glm::vec4 color{1.0f};
+  glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};
+  std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
+    std::array<glm::vec4, kMaxTextureUnits> t;
+    t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    return t;
+  }();
+  GLfloat index = 1.0f;
+};
+
 struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
   GLfloat fog_coord = 0.0f;
+  GLfloat index = 1.0f;  // glIndex: kept, unused by an RGBA context
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   // Per texture unit (glMultiTexCoord).
   std::array<glm::vec4, kMaxTextureUnits> texcoord = [] {
@@ -148,6 +166,7 @@ struct CurrentState {
     t.fill(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     return t;
   }();
+  RasterPosState raster;  // in GL_CURRENT_BIT with the rest
   std::uint8_t edge_flag = 1;  // a byte, not bool: the list compiler marks it unset (lists/compiler.hpp)
 };
 
@@ -170,6 +189,11 @@ struct Context {
   ColorBufferState color_buffer;
   BlendState blend;
   DepthBufferState depth;
+  AlphaTestState alpha_test;
+  StencilState stencil;
+  LogicOpState logic_op;
+  ColorIndexState color_index;
+  AccumBufferState accum;
   PolygonState polygon;
   PointState point;
   LineState line;
