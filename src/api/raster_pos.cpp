@@ -66,11 +66,10 @@ void raster_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   rp.color = ctx->current.color;
   rp.secondary_color = ctx->current.secondary_color;
   rp.index = ctx->current.index;
-  // The current texture coordinates through the texture matrix (one stack, unit 0's).
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    const glm::vec4& tc = ctx->current.texcoord[static_cast<std::size_t>(u)];
-    rp.texcoord[static_cast<std::size_t>(u)] = u == 0 ? transform_point(ctx->transform.texture.top(), tc) : tc;
-  }
+  // The current texture coordinates through each unit's texture matrix (texgen is not
+  // applied to raster positions yet).
+  for (std::size_t u = 0; u < kMaxTextureUnits; ++u)
+    rp.texcoord[u] = transform_point(ctx->transform.texture[u].top(), ctx->current.texcoord[u]);
 }
 
 void window_pos(GLfloat x, GLfloat y, GLfloat z) {
