@@ -61,6 +61,7 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
     "quadrics|${PROJECT_SOURCE_DIR}/demos/quadrics.c|demo_quadrics|480x300|"
     "checker|${PROJECT_SOURCE_DIR}/demos/checker.c|demo_checker|400x250|"
     "fog|${PROJECT_SOURCE_DIR}/demos/fog.c|demo_fog|400x300|"
+    "stencil_mirror|${PROJECT_SOURCE_DIR}/demos/stencil_mirror.c|demo_stencil_mirror|400x300|"
     "tess_polygon|${PROJECT_SOURCE_DIR}/demos/tess_polygon.c|demo_tess_polygon|420x250|"
     "lit_scene|${PROJECT_SOURCE_DIR}/demos/lit_scene.c|demo_lit_scene|480x320|"
     "robot_arm|${PROJECT_SOURCE_DIR}/demos/robot_arm.c|demo_robot_arm|400x400|"
