@@ -20,6 +20,10 @@ target_compile_options(mgl_catch_main PRIVATE -Wno-maybe-uninitialized)
 if(MINIGL_SANITIZE)
   target_compile_options(mgl_catch_main PRIVATE -fno-sanitize=all -O1)
 endif()
+# The tests' own code (scenes, harness, comparisons) is compiled at -O1 whatever the build
+# type: the library under test keeps its own flags, GCC's -O1 computes the same floats as
+# -O3 here (no fast-math, -ffp-contract=off), and compiling the suite is most of CI's time.
+add_compile_options(-O1)
 foreach(dir harness scenes render api texture install textbook glu glut reliability fuzz mesh)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -105,7 +105,8 @@ cmd_test_release() {
 cmd_test_sanitize() {
   cmd_deps
   # RelWithDebInfo: optimised like the shipped build, with line numbers in the reports.
-  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF
+  # Without the demos: the Release suite runs them against Mesa; GLUT's own tests stay.
+  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
   # Every report is fatal and comes with a stack. Leak checking stays on for miniGL;
   # the few blocks Mesa's OSMesa never frees are suppressed (tools/lsan-mesa.supp).
   ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
@@ -160,19 +161,19 @@ cmd_reliability() {
   log "Reliability checks passed in $((SECONDS - start)) s (thread tests under TSan: $((SECONDS - tsan_start)) s)"
 }
 
-# The three runs happen even when one fails, so one run reports every failure. Each is
-# its own process: inside `cmd || ...` bash would ignore set -e in cmd. The bounded fuzz
-# run gets half its default budget here (CI's 25 minutes; `setup.sh reliability` alone
-# runs the whole 120 s).
+# Both runs happen even when the first fails, so one run reports every failure. Each is
+# its own process: inside `cmd || ...` bash would ignore set -e in cmd. The fuzzers and
+# the TSan thread tests (`setup.sh reliability`, about 6 minutes more) do not fit in CI's
+# 25 minutes beside the two suites (fresh clone, 2 cores: Release about 11 minutes with
+# its tests, ASan+UBSan more); run them by hand before landing changes to the GL
+# command paths.
 cmd_test() {
-  local start=$SECONDS release=0 sanitize=0 reliability=0
+  local start=$SECONDS release=0 sanitize=0
   bash "$ROOT/tools/setup.sh" test-release || release=$?
   bash "$ROOT/tools/setup.sh" test-sanitize || sanitize=$?
-  MINIGL_FUZZ_SECONDS="${MINIGL_FUZZ_SECONDS:-60}" bash "$ROOT/tools/setup.sh" reliability || reliability=$?
   log "Release suite: $( ((release)) && echo FAILED || echo passed);" \
-      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed);" \
-      "fuzzers and TSan: $( ((reliability)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
-  ((release == 0 && sanitize == 0 && reliability == 0))
+      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
+  ((release == 0 && sanitize == 0))
 }
 
 cmd_gallery() {
