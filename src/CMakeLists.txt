@@ -103,6 +103,12 @@ target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 # need not preserve floating-point traps; no value changes (nothing reads errno or
 # the exception flags).
 set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The span walks instantiate their kernel for every state key and lane width: at -O3 the
+# file alone takes 154 s of a CI core, more under the sanitizers. There -O1 keeps it in
+# CI's budget; the instrumentation is the same, and so are the bytes (no fast-math).
+if(MINIGL_SANITIZE)
+  set_source_files_properties(raster/span.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+endif()
 add_dependencies(minigl_objects minigl_gl_header)
 
 add_custom_command(
