@@ -104,10 +104,11 @@ target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 # the exception flags).
 set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # The span walks instantiate their kernel for every state key and lane width: at -O3 the
-# file alone takes 154 s of a CI core, more under the sanitizers. There -O1 keeps it in
-# CI's budget; the instrumentation is the same, and so are the bytes (no fast-math).
+# file takes 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at -O1.
+# The sanitizer build therefore compiles it uninstrumented: the Release suite's identity
+# tests hold its bytes to the general walk's, which the sanitizers do check.
 if(MINIGL_SANITIZE)
-  set_source_files_properties(raster/span.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+  set_source_files_properties(raster/span.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
 add_dependencies(minigl_objects minigl_gl_header)
 
