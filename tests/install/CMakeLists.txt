@@ -13,13 +13,20 @@ if(MINIGL_SANITIZE)
   list(APPEND MINIGL_INSTALL_TEST_ENV "SANITIZE_FLAGS=-fsanitize=address,undefined")
 endif()
 
-foreach(step install pkgconfig find_package glut tools)
+# The glut step compares an installed-package build of demos/robot_arm.c with the demo's
+# Mesa build from this tree, so it exists only where the demos are built.
+set(install_steps install pkgconfig find_package tools)
+if(MINIGL_BUILD_DEMOS)
+  list(APPEND install_steps glut)
+endif()
+foreach(step ${install_steps})
   add_test(NAME install.${step} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${step})
   set_tests_properties(install.${step} PROPERTIES ENVIRONMENT "${MINIGL_INSTALL_TEST_ENV}" LABELS install)
 endforeach()
 set_tests_properties(install.install PROPERTIES FIXTURES_SETUP minigl_installed)
-set_tests_properties(install.pkgconfig install.find_package install.glut install.tools PROPERTIES
-                     FIXTURES_REQUIRED minigl_installed)
+list(REMOVE_ITEM install_steps install)
+list(TRANSFORM install_steps PREPEND install.)
+set_tests_properties(${install_steps} PROPERTIES FIXTURES_REQUIRED minigl_installed)
 
 # The dynamic symbol tables and the drop-in libraries, from the build tree.
 foreach(step exports dropin)
