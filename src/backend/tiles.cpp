@@ -156,11 +156,6 @@ void TileBins::allocate_arena(Commands& c) {
   c.arena.reset((kMaxPrimitiveBytes + sizeof(RecordHeader) + kMaxRecordBytes) / 8);
 }
 
-void TileBins::add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim) {
-  add_record(slot, prim.bounds, prim.edge.data(), prim.edge_count, sizeof(raster::EdgePrimitive), nullptr,
-             [&](void* record) { new (record) raster::EdgePrimitive(prim); });
-}
-
 void TileBins::add_clear(const ClearCommand& clear) {
   // A clear of every byte of every buffer the drawable has makes what the tiles it
   // covers whole held so far invisible.
@@ -219,8 +214,7 @@ void TileBins::run_command(const Commands& c, std::uint32_t entry, const raster:
   const RecordHeader& h = *std::launder(reinterpret_cast<const RecordHeader*>(at));
   const StateSlot& s = c.states[h.slot];
   const void* payload = at + kHeaderWords;
-  const raster::EdgePrimitive& prim = h.expand ? h.expand(payload, s.state, fb_.height(), scratch)
-                                               : *std::launder(static_cast<const raster::EdgePrimitive*>(payload));
+  const raster::EdgePrimitive& prim = h.expand(payload, s.state, fb_.height(), scratch);
   const raster::Rect r = intersect(intersect(s.clip, t), prim.bounds);
   if (empty(r)) return;
   raster::draw_edge_primitive(s.state, prim, fb_, r);

@@ -1,5 +1,5 @@
 // The binned, deferred back end. Setup appends each primitive, as a record the workers
-// expand into an EdgePrimitive (or as the EdgePrimitive itself), to the bins of the
+// expand into an EdgePrimitive, to the bins of the
 // screen tiles it touches; the other tile commands (a clear, and the pixel images,
 // copies and accumulation operations of the pixel-rectangle work) go to the bins of
 // the tiles their rectangle covers. Nothing is drawn until a flush point (glFinish,
@@ -51,9 +51,9 @@ struct ClearCommand {
   bool unmasked() const { return (!color || color_mask == 0xFFFFFFFFu) && (!stencil || stencil_mask == 0xFF); }
 };
 
-// How a worker turns a binned record into the primitive the walks read. A record whose
-// expansion is null is an EdgePrimitive; any other is expanded into `scratch` (setup
-// deferred to the workers) and the result returned. It must be a pure function of the
+// How a worker turns a binned record into the primitive the walks read: expanded into
+// `scratch` (records are smaller than EdgePrimitives; setup may be deferred to the
+// workers) and the result returned. It must be a pure function of the
 // record, the state and the drawable's height, so the bytes drawn do not depend on
 // which thread expands it or how often (once per tile the record is binned in).
 using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const raster::RasterState& state,
@@ -83,8 +83,6 @@ class TileBins {
   // A state snapshot and the clip rectangle of the primitives that will reference it;
   // returns its slot. Slots stay valid until the next flush (see epoch()).
   std::uint32_t add_state(const raster::RasterState& state, const raster::Rect& clip);
-  // Bins a primitive drawn with the snapshot in `slot`. May flush when the bins are full.
-  void add_primitive(std::uint32_t slot, const raster::EdgePrimitive& prim);
   // Bins a record of `bytes` bytes (at most kMaxRecordBytes, 8-byte aligned) that
   // `expand` turns into a primitive with these bounds and edges (the edges only decide
   // which tiles it may cover); write(void*) fills it in. May flush when the bins are full.
@@ -136,7 +134,7 @@ class TileBins {
     raster::Rect clip;
   };
   // Every binned primitive is a record in its set's arena: this header, then what
-  // `expand` reads (or an EdgePrimitive).
+  // `expand` reads.
   struct RecordHeader {
     ExpandRecord expand;
     std::uint32_t slot;

@@ -397,9 +397,12 @@ struct Shader {
   // with either on, shade() runs the stages in § 4.1's order, else depth first.
   AlphaSnapshot alpha;
   StencilSnapshot stencil;
-  bool late;
   bool logic;
   GLenum logic_mode;
+  // Any of the three: shade() then runs them out of line (shade_tested), so that the
+  // common loop stays as small as it was without them (lines took 21 % longer with
+  // them inline: the instruction cache, not the instruction count, 8 % more).
+  bool tested;
   // Flat colours (and quads at one depth) are the common case of large primitives.
   bool color_constant, z_constant;
   vu constant_src;
@@ -438,9 +441,9 @@ struct Shader {
     write_mask = state.color_write_mask;
     alpha = state.alpha;
     stencil = state.stencil;
-    late = alpha.enabled || stencil.enabled;
     logic = state.logic_op;
     logic_mode = state.logic_op_mode;
+    tested = alpha.enabled || stencil.enabled || logic;
     color_constant = (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
@@ -486,14 +489,17 @@ struct Shader {
   }
   // The colours to write over `dst`: blended or through the logic op, through the
   // write mask.
+  template <bool Logic = true>
   __attribute__((always_inline)) vu finish(vu src, vu dst) const {
     if constexpr (Blend == 1) src = blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
-    if (logic) src = logic_op(logic_mode, src, dst);
+    if constexpr (Logic)
+      if (logic) src = logic_op(logic_mode, src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
+  // Without the logic op (shade()'s common path).
   __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage) const {
-    return finish(source(fx, r, coverage), dst);
+    return finish<false>(source(fx, r, coverage), dst);
   }
 };
 
@@ -566,25 +572,13 @@ struct GatheredPixels {
   }
 };
 
-// The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage: the alpha
-// test, stencil and depth tests, blending or the logic op, the masks (fragment/stages.hpp,
-// as fragment::write_fragment runs them). Without alpha or stencil test the depth test
-// runs first, so that the colours are interpolated only if a lane passes it.
+// The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage, with the
+// alpha test, the stencil test or the logic op: the alpha test, stencil and depth tests,
+// blending or the logic op, the masks (fragment/stages.hpp, as fragment::write_fragment
+// runs them).
 template <class S, class P>
-__attribute__((always_inline)) inline void shade(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
+__attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
   constexpr bool Depth = S::Depth;
-  if (!shader.late) {
-    if constexpr (Depth) {
-      const vi zi = shader.depth(fx, r);
-      const vi stored = px.load_depth();
-      live &= shader.depth_test(zi, stored);
-      if (!any_v(live)) return;
-      if (shader.depth_write) px.store_depth(live, zi, stored);
-    }
-    const vu dst = px.load_color(shader.reads_destination());
-    px.store_color(live, shader.color(fx, r, dst, coverage), dst);
-    return;
-  }
   const vu src = shader.source(fx, r, coverage);
   if (shader.alpha.enabled) {
     live &= alpha_passes<vi>(shader.alpha, src);
@@ -608,6 +602,23 @@ __attribute__((always_inline)) inline void shade(const S& shader, const P& px, v
     if (shader.depth_write) px.store_depth(live, zi, stored);
   const vu dst = px.load_color(shader.reads_destination());
   px.store_color(live, shader.finish(src, dst), dst);
+}
+
+// The same without those three: no later test can kill a fragment, so the depth test
+// runs first and the colours are interpolated only if a lane passes it.
+template <class S, class P>
+__attribute__((always_inline)) inline void shade(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
+  if (shader.tested) [[unlikely]]
+    return shade_tested(shader, px, live, fx, r, coverage);
+  if constexpr (S::Depth) {
+    const vi zi = shader.depth(fx, r);
+    const vi stored = px.load_depth();
+    live &= shader.depth_test(zi, stored);
+    if (!any_v(live)) return;
+    if (shader.depth_write) px.store_depth(live, zi, stored);
+  }
+  const vu dst = px.load_color(shader.reads_destination());
+  px.store_color(live, shader.color(fx, r, dst, coverage), dst);
 }
 
 // walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage().
@@ -709,8 +720,9 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
   for (int l = 0; l < n; ++l) {
     px.color[l] = fb.color_row(g.y[l]) + g.x[l];
     if constexpr (DepthMode != 0) px.depth[l] = fb.depth_row(g.y[l]) + g.x[l];
-    if (shader.stencil.enabled) px.stencil[l] = fb.stencil_row(g.y[l]) + g.x[l];
   }
+  if (shader.stencil.enabled) [[unlikely]]
+    for (int l = 0; l < n; ++l) px.stencil[l] = fb.stencil_row(g.y[l]) + g.x[l];
   shade(shader, px, live, fx, r, coverage);
 }
 

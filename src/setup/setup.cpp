@@ -248,8 +248,6 @@ std::uint32_t Setup::use_slot(BinSlot& slot) {
   return slot.index;
 }
 
-void Setup::emit(const raster::EdgePrimitive& prim, BinSlot& slot) { bins_.add_primitive(use_slot(slot), prim); }
-
 raster::Rect window_rect(const Context& ctx, bool within_viewport) {
   const Framebuffer& fb = ctx.framebuffer;
   const auto clamp_x = [&](long v) { return static_cast<int>(std::clamp<long>(v, 0, fb.width())); };
@@ -540,7 +538,70 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
   return prim;
 }
 
+// The record of a primitive set up on the application's thread (lines, points, smooth
+// polygons): an EdgePrimitive without the varyings its layout leaves out, which are most
+// of them (a colour-only line carries 4 of 40 planes; binning whole EdgePrimitives made
+// lines 21 % slower once the texture and fog slots existed).
+struct PackedPrimitive {
+  static constexpr std::uint32_t kStipple = 1;
+  std::int32_t edge_count;
+  std::uint32_t flags;  // kStipple, and the layout from kLayoutShift on
+  std::array<raster::EdgeFunction, 4> edge;
+  raster::Rect bounds;
+  raster::Plane z, oow;
+  float z_offset;
+  raster::CoverageInputs coverage;
+  // Then the layout's planes: the flat ones, then the interpolated ones.
+  static std::size_t bytes(const VaryingLayout& layout) {
+    const std::size_t b = sizeof(PackedPrimitive) + sizeof(raster::Plane) * static_cast<std::size_t>(layout.count());
+    return (b + 7) & ~std::size_t{7};
+  }
+};
+
+const raster::EdgePrimitive& expand_packed(const void* record, const raster::RasterState&, int,
+                                           raster::EdgePrimitive& prim) {
+  const auto* t = static_cast<const PackedPrimitive*>(record);
+  const VaryingLayout& layout = interned_varying_layout(t->flags >> kLayoutShift);
+  prim.edge_count = t->edge_count;
+  prim.polygon_stipple = (t->flags & PackedPrimitive::kStipple) != 0;
+  std::copy_n(t->edge.begin(), t->edge_count, prim.edge.begin());
+  prim.bounds = t->bounds;
+  // Expanded once per tile the record touches (ten times for a long line): only what
+  // the walks will read.
+  prim.coverage.kind = t->coverage.kind;
+  if (t->coverage.kind != raster::CoverageKind::none) prim.coverage = t->coverage;
+  raster::Interpolants& in = prim.interp;
+  in.z = t->z;
+  in.oow = t->oow;
+  in.z_offset = t->z_offset;
+  const auto* plane = reinterpret_cast<const raster::Plane*>(t + 1);
+  for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
+  for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = *plane++;
+  for (int j = 0; j < layout.smooth_count; ++j) in.varying[layout.smooth[j]] = *plane++;
+  return prim;
+}
+
 }  // namespace
+
+void Setup::emit(const raster::EdgePrimitive& prim, BinSlot& slot) {
+  const VaryingLayout& layout = *layout_;
+  const auto write = [&](void* record) {
+    auto* t = new (record) PackedPrimitive;
+    t->edge_count = prim.edge_count;
+    t->flags = (prim.polygon_stipple ? PackedPrimitive::kStipple : 0u) | layout_flags_;
+    t->edge = prim.edge;
+    t->bounds = prim.bounds;
+    t->z = prim.interp.z;
+    t->oow = prim.interp.oow;
+    t->z_offset = prim.interp.z_offset;
+    t->coverage = prim.coverage;
+    auto* plane = reinterpret_cast<raster::Plane*>(t + 1);
+    for (int j = 0; j < layout.flat_count; ++j) *plane++ = prim.interp.varying[layout.flat[j]];
+    for (int j = 0; j < layout.smooth_count; ++j) *plane++ = prim.interp.varying[layout.smooth[j]];
+  };
+  bins_.add_record(use_slot(slot), prim.bounds, prim.edge.data(), prim.edge_count, PackedPrimitive::bytes(layout),
+                   &expand_packed, write);
+}
 
 void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
                         const raster::RasterState& state, const VaryingLayout& layout,
@@ -614,7 +675,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
                           float z_offset) {
   const int height = fb_.height();
   if (polygon_smooth_) {
-    raster::EdgePrimitive prim;
+    raster::EdgePrimitive& prim = new_primitive();
     triangle_primitive(v, p, area, height, state_, *layout_, nullptr, prim);
     prim.polygon_stipple = polygon_stipple_;
     prim.interp.z_offset = z_offset;
@@ -665,7 +726,7 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     FixedCorner p[3];
     const std::int64_t area = snap_triangle(v, p);
     if (area == 0) continue;
-    raster::EdgePrimitive prim;
+    raster::EdgePrimitive& prim = new_primitive();
     triangle_primitive(v, p, area, fb_.height(), state_, *layout_, coord, prim);
     prim.coverage.kind = kind;
     emit(prim, kind == raster::CoverageKind::point ? point_slot_ : slot_);
@@ -811,7 +872,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   }
 
   const int height = fb_.height();
-  raster::EdgePrimitive prim;
+  raster::EdgePrimitive& prim = new_primitive();
   prim.edge_count = 4;
   for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
   prim.bounds = gl_bounds(q, 4, height);
@@ -873,7 +934,7 @@ void Setup::point(const WindowVertex& v) {
   const std::int64_t t = row * kSubpixelOne - half, b = (row + size - 1) * kSubpixelOne + half;
   const FixedCorner q[4] = {{l, t}, {l, b}, {r, b}, {r, t}};
   const int height = fb_.height();
-  raster::EdgePrimitive prim;
+  raster::EdgePrimitive& prim = new_primitive();
   prim.edge_count = 4;
   for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
   prim.bounds = gl_bounds(q, 4, height);

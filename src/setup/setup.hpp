@@ -97,6 +97,16 @@ class Setup {
   };
   std::uint32_t use_slot(BinSlot& slot);  // adds the slot to the bins unless they hold it already
   void emit(const raster::EdgePrimitive& prim, BinSlot& slot);
+  // The primitive the application's thread sets up next, before emit(): reused, as
+  // value-initializing its 40 varying planes for every line cost more than setting it up.
+  // Fields outside the header below are set by each primitive's setup as its layout needs.
+  raster::EdgePrimitive& new_primitive() {
+    prim_.polygon_stipple = false;
+    prim_.coverage.kind = raster::CoverageKind::none;
+    prim_.interp.z_offset = 0.0f;
+    return prim_;
+  }
+  raster::EdgePrimitive prim_;
 
   Framebuffer& fb_;
   backend::TileBins& bins_;
