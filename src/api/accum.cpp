@@ -19,9 +19,17 @@ namespace {
 
 // (GLshort) f, as C converts on x86-64: truncation through a 32-bit integer, then the
 // low 16 bits (out-of-range values are Mesa's undefined behaviour; this is what it does).
-std::int16_t to_short(float f) {
-  if (!(f > -2147483648.0f && f < 2147483648.0f)) return 0;  // cvttss2si's indefinite value
-  return static_cast<std::int16_t>(static_cast<std::int32_t>(f));
+std::int32_t to_int(float f) {
+  if (!(f > -2147483648.0f && f < 2147483648.0f)) return INT32_MIN;  // cvttss2si's indefinite value
+  return static_cast<std::int32_t>(f);
+}
+std::int16_t to_short(float f) { return static_cast<std::int16_t>(to_int(f)); }
+
+// Mesa's FLOAT_TO_SHORT, ((GLint) (65535 * f) - 1) / 2, with the subtraction wrapping as
+// it does on x86-64 (a NaN clear value, which glClearAccum keeps, reaches it).
+std::int16_t float_to_short(float f) {
+  const auto i = static_cast<std::int32_t>(static_cast<std::uint32_t>(to_int(65535.0f * f)) - 1u);
+  return static_cast<std::int16_t>(i / 2);
 }
 
 std::int16_t wrap_add(std::int16_t a, std::int16_t b) {
@@ -42,7 +50,7 @@ void clear_accum(Context& ctx, const raster::Rect& r) {
   if (!fb.has_accum()) return;
   std::int16_t v[4];
   for (int c = 0; c < 4; ++c)
-    v[c] = static_cast<std::int16_t>((static_cast<std::int32_t>(65535.0f * ctx.accum.clear[c]) - 1) / 2);
+    v[c] = float_to_short(ctx.accum.clear[c]);
   for (int y = r.y0; y < r.y1; ++y) {
     std::int16_t* row = fb.accum_row(y);
     for (int x = r.x0; x < r.x1; ++x) std::copy_n(v, 4, row + 4 * x);
@@ -67,6 +75,7 @@ MGLAPI void APIENTRY mglAccum(GLenum op, GLfloat value) {
     return record_error(*ctx, GL_INVALID_ENUM);
   Framebuffer& fb = ctx->framebuffer;
   if (!fb.has_accum()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (ctx->render_mode.mode != GL_RENDER) return;  // as glClear (Mesa's accum.c)
   if (!fb.attached()) return;
   const raster::Rect r = setup::window_rect(*ctx, false);
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;

@@ -350,17 +350,24 @@ void eval_coord2_command(GLfloat u, GLfloat v) {
 }  // namespace
 
 // glMap is compiled with its control points copied (§ 5.4): every float the strides
-// reach, so the replay reads the copy with the same strides.
-MGLAPI void APIENTRY mglMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+// reach, so the replay reads the copy with the same strides. Arguments glMap rejects
+// (INVALID_VALUE) copy nothing: an order or stride out of range must not size a read.
+namespace {
+std::size_t map1_extent(GLenum target, GLint stride, GLint order, const void* points) {
   const int index = map_index(target, false);
-  const std::size_t n = index >= 0 && order > 0 && stride > 0 && points ? static_cast<std::size_t>((order - 1) * stride + kComponents[index]) : 0;
+  if (index < 0 || order < 1 || order > eval::kMaxOrder || stride < kComponents[index] || !points) return 0;
+  return static_cast<std::size_t>(order - 1) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(kComponents[index]);
+}
+}  // namespace
+
+MGLAPI void APIENTRY mglMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* points) {
+  const std::size_t n = map1_extent(target, stride, order, points);
   MGL_COMPILE(mglMap1f, target, u1, u2, stride, order, lists::copy(points, n));
   map1(target, u1, u2, stride, order, points);
 }
 MGLAPI void APIENTRY mglMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order,
                               const GLdouble* points) {
-  const int index = map_index(target, false);
-  const std::size_t n = index >= 0 && order > 0 && stride > 0 && points ? static_cast<std::size_t>((order - 1) * stride + kComponents[index]) : 0;
+  const std::size_t n = map1_extent(target, stride, order, points);
   MGL_COMPILE(mglMap1d, target, u1, u2, stride, order, lists::copy(points, n));
   map1(target, u1, u2, stride, order, points);
 }
@@ -368,7 +375,9 @@ MGLAPI void APIENTRY mglMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint str
 namespace {
 std::size_t map2_extent(GLenum target, GLint ustride, GLint uorder, GLint vstride, GLint vorder, const void* points) {
   const int index = map_index(target, true);
-  if (index < 0 || uorder < 1 || vorder < 1 || ustride < 1 || vstride < 1 || !points) return 0;
+  if (index < 0 || uorder < 1 || uorder > eval::kMaxOrder || vorder < 1 || vorder > eval::kMaxOrder ||
+      ustride < kComponents[index] || vstride < kComponents[index] || !points)
+    return 0;
   return static_cast<std::size_t>(uorder - 1) * static_cast<std::size_t>(ustride) +
          static_cast<std::size_t>(vorder - 1) * static_cast<std::size_t>(vstride) + static_cast<std::size_t>(kComponents[index]);
 }
@@ -442,7 +451,15 @@ MGLAPI void APIENTRY mglEvalPoint2(GLint i, GLint j) {
 }
 
 // glEvalMesh (§ 5.1): the grid's points as glBegin/glEnd primitives, u stepped by
-// adding du (Mesa's draw.c), which rounds differently from i * du.
+// adding du (Mesa's draw.c), which rounds differently from i * du. The indices count in
+// 64 bits (i2 = INT_MAX must end), and a mesh of more than kMaxMeshPoints points is
+// GL_OUT_OF_MEMORY rather than minutes of evaluation (Mesa would run it; no program
+// means it).
+namespace {
+constexpr std::int64_t kMaxMeshPoints = std::int64_t{1} << 22;
+std::int64_t span(GLint a, GLint b) { return b >= a ? std::int64_t{b} - a + 1 : 0; }
+}  // namespace
+
 MGLAPI void APIENTRY mglEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   MGL_COMPILE(mglEvalMesh1, mode, i1, i2);
   Context* ctx = api::context_outside_begin_end();
@@ -455,10 +472,11 @@ MGLAPI void APIENTRY mglEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   }
   if (vertex_map(*ctx, false) < 0) return;
   const MapGrids& g = ctx->eval.grids;
+  if (span(i1, i2) > kMaxMeshPoints) return record_error(*ctx, GL_OUT_OF_MEMORY);
   const float du = g.du1;
   float u = g.u1_1 + static_cast<float>(i1) * du;
   mglBegin(prim);
-  for (GLint i = i1; i <= i2; ++i, u += du) eval_coord1(*ctx, u);
+  for (std::int64_t i = i1; i <= i2; ++i, u += du) eval_coord1(*ctx, u);
   mglEnd();
 }
 
@@ -468,12 +486,14 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
   if (!ctx) return;
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return record_error(*ctx, GL_INVALID_ENUM);
   if (vertex_map(*ctx, true) < 0) return;
+  if (span(i1, i2) > kMaxMeshPoints || span(j1, j2) > kMaxMeshPoints || span(i1, i2) * span(j1, j2) > kMaxMeshPoints)
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
   const MapGrids& g = ctx->eval.grids;
   const float du = g.du2, dv = g.dv2;
   const float v1 = g.v1_2 + static_cast<float>(j1) * dv;
   const float u1 = g.u1_2 + static_cast<float>(i1) * du;
   float u, v;
-  GLint i, j;
+  std::int64_t i, j;
   switch (mode) {
     case GL_POINT:
       mglBegin(GL_POINTS);
@@ -498,7 +518,7 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
       // (v += dv), the same float, so its lower vertices are this row's upper ones,
       // evaluated once.
       static thread_local std::vector<EvalVertex> lower, upper;
-      const std::size_t columns = i2 >= i1 ? static_cast<std::size_t>(i2 - i1) + 1 : 0;
+      const auto columns = static_cast<std::size_t>(span(i1, i2));
       bool have_lower = false;
       for (v = v1, j = j1; j < j2; ++j, v += dv) {
         lower.resize(columns);

@@ -90,6 +90,8 @@ void window_pos(GLfloat x, GLfloat y, GLfloat z) {
   for (int u = 0; u < kMaxTextureUnits; ++u) rp.texcoord[static_cast<std::size_t>(u)] = ctx->current.texcoord[static_cast<std::size_t>(u)];
 }
 
+constexpr std::size_t kMaxBitmapBits = std::size_t{1} << 28;
+
 // glBitmap with its bits already unpacked (at compile time in a list, § 5.4).
 void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
             const std::uint8_t* bits) {
@@ -108,8 +110,11 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
     const raster::Rect window = setup::window_rect(*ctx, false);
     if (std::fabs(fx) < 1e9f && std::fabs(fy) < 1e9f) {
       const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-      raster::Rect r{std::max(x0, window.x0), std::max(y0, window.y0), std::min(x0 + width, window.x1),
-                     std::min(y0 + height, window.y1)};
+      const auto end = [](int origin, GLsizei size, int limit) {
+        return static_cast<int>(std::min<std::int64_t>(std::int64_t{origin} + size, limit));
+      };
+      raster::Rect r{std::max(x0, window.x0), std::max(y0, window.y0), end(x0, width, window.x1),
+                     end(y0, height, window.y1)};
       if (r.x0 < r.x1 && r.y0 < r.y1) {
         raster::BitmapCommand cmd;
         cmd.state = setup::Setup(*ctx).state();
@@ -141,8 +146,12 @@ MGLAPI void APIENTRY mglBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
   Context* ctx = api::context();
   if (!ctx) return;
   const bool sized = width > 0 && height > 0;
-  const std::vector<std::uint8_t> bits = sized ? pixel::unpack_bitmap(ctx->unpack, data, width, height)
-                                               : std::vector<std::uint8_t>{};
+  // The bits are unpacked to a byte each: a bitmap beyond 2^28 of them is refused as
+  // memory Mesa too would fail to find for its copy, rather than an exception.
+  if (sized && data && std::size_t(width) * std::size_t(height) > kMaxBitmapBits)
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  const std::vector<std::uint8_t> bits = sized && data ? pixel::unpack_bitmap(ctx->unpack, data, width, height)
+                                                       : std::vector<std::uint8_t>{};
   bitmap(width, height, xorig, yorig, xmove, ymove, sized && data ? bits.data() : nullptr);
 }
 

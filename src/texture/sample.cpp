@@ -261,10 +261,14 @@ struct Linear8 {
   int i0, i1, w;
 };
 
+// u - 128 in 1/256 texels, wrapping as llvmpipe's vector subtract does: iround gives
+// INT_MIN for huge and NaN coordinates, where a signed subtraction would overflow.
+int minus_half_texel(int u) { return static_cast<int>(static_cast<std::uint32_t>(u) - 128u); }
+
 Linear8 linear_aos(float s, int size, GLenum wrap) {
   Linear8 l;
   if (wrap == GL_REPEAT && !pot(size)) {
-    const int u = iround(fract(s) * static_cast<float>(size) * 256.0f) - 128;
+    const int u = minus_half_texel(iround(fract(s) * static_cast<float>(size) * 256.0f));
     l.i0 = u >> 8;
     l.w = u & 255;
     if (l.i0 < 0) l.i0 = size - 1;
@@ -272,7 +276,7 @@ Linear8 linear_aos(float s, int size, GLenum wrap) {
     l.i1 = l.i0 == size - 1 ? 0 : l.i0 + 1;
     return l;
   }
-  const int u = iround(s * static_cast<float>(size * 256)) - 128;
+  const int u = minus_half_texel(iround(s * static_cast<float>(size * 256)));
   l.i0 = u >> 8;
   l.w = u & 255;
   if (wrap == GL_REPEAT) {
@@ -413,8 +417,13 @@ LinearF linear_soa(float s, int size, GLenum wrap) {
     default:  // CLAMP, CLAMP_TO_BORDER: texels outside the image are the border colour
       l.i0 = {i0, i0 < 0 || i0 > size - 1};
       l.i1 = {i1, i1 < 0 || i1 > size - 1};
-      break;
+      return l;
   }
+  // Every finite coordinate gives indices inside the image here; a NaN or huge one gives
+  // ifloor's INT_MIN (found by the extremes test: a read far before the image under
+  // MIRRORED_REPEAT), which the clamp keeps inside.
+  l.i0.i = std::clamp(l.i0.i, 0, size - 1);
+  l.i1.i = std::clamp(l.i1.i, 0, size - 1);
   return l;
 }
 

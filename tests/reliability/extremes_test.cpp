@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -139,6 +140,30 @@ TEST_CASE("reliability: non-finite and huge values", "[reliability][extremes]") 
     glTexCoord4f(v, v, 0, v);
     triangle(0, 0.5f, 0);
     report("texture coordinates (" + n + ", " + n + ", 0, " + n + ")", glGetError(), f.drawn());
+    // Sampled: the 8-bit bilinear path rounds s * size * 256 to an integer (found in
+    // review: a signed overflow there for huge and NaN coordinates).
+    for (const GLenum wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT}) {
+      for (const GLint size : {4, 2}) {
+        Fixture::reset();
+        const GLubyte texels[9 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        for (GLint level = 1; (size >> level) > 0; ++level)
+          glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, size >> level, size >> level, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                       texels);
+        // The 4x4 texture mipmapped (the level of detail from NaN derivatives), the 2x2 not.
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, size == 4 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
+        glEnable(GL_TEXTURE_2D);
+        glTexCoord4f(v, v, 0, 1);
+        triangle(0, 0.5f, 0);
+        glDisable(GL_TEXTURE_2D);
+        report("sampled " + std::to_string(size) + "x" + std::to_string(size) + " texture, wrap " +
+                   std::to_string(wrap) + ", coordinates (" + n + ", " + n + ")",
+               glGetError(), f.drawn());
+      }
+    }
     Fixture::reset();
     GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     m[5] = v;
@@ -240,6 +265,70 @@ TEST_CASE("reliability: ten million vertices in one glBegin/glEnd", "[reliabilit
   for (int i = 0; i < 10000000; ++i) glVertex2f(i % 1000000 == 0 ? 0.0f : 3.0f, 0);
   glEnd();
   report("10,000,000 points in one glBegin/glEnd (10 inside the view)", glGetError(), f.drawn());
+}
+
+// Found in review: glEvalMesh looped on GLint indices (i2 = INT_MAX never ended) and
+// sized its rows from i2 - i1 + 1 (overflow, then a 4-billion-vertex allocation); a
+// compiled glMap sized its copy from an order and stride glMap then rejects.
+TEST_CASE("reliability: evaluator grids and maps of extreme sizes", "[reliability][extremes]") {
+  Fixture f;
+  const GLfloat points[2 * 4] = {-0.5f, -0.5f, 0, 1, 0.5f, 0.5f, 0, 1};
+  glMap1f(GL_MAP1_VERTEX_4, 0, 1, 4, 2, points);
+  glEnable(GL_MAP1_VERTEX_4);
+  glMapGrid1f(2, 0, 1);
+  glEvalMesh1(GL_LINE, 0, INT_MAX);
+  report("glEvalMesh1(GL_LINE, 0, INT_MAX)", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glEvalMesh1(GL_POINT, INT_MIN, INT_MAX);
+  report("glEvalMesh1(GL_POINT, INT_MIN, INT_MAX)", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glEvalMesh1(GL_LINE, 0, 2);
+  report("glEvalMesh1(GL_LINE, 0, 2)", glGetError(), f.drawn());
+  const GLfloat patch[2 * 2 * 3] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, -0.5f, 0.5f, 0, 0.5f, 0.5f, 0};
+  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, patch);
+  glEnable(GL_MAP2_VERTEX_3);
+  glMapGrid2f(2, 0, 1, 2, 0, 1);
+  for (const GLenum mode : {GL_POINT, GL_LINE, GL_FILL}) {
+    glEvalMesh2(mode, INT_MIN, INT_MAX, 0, 1);
+    report("glEvalMesh2(" + std::to_string(mode) + ", INT_MIN, INT_MAX, 0, 1)", glGetError(), f.drawn(),
+           GL_OUT_OF_MEMORY);
+    glEvalMesh2(mode, 0, 65536, 0, 65536);
+    report("glEvalMesh2(" + std::to_string(mode) + ", 0, 65536, 0, 65536)", glGetError(), f.drawn(),
+           GL_OUT_OF_MEMORY);
+  }
+  glEvalMesh2(GL_FILL, 0, 2, 0, 2);
+  report("glEvalMesh2(GL_FILL, 0, 2, 0, 2)", glGetError(), f.drawn());
+  // Compiled with orders and strides glMap rejects: nothing is read past the 8 floats
+  // (before, the copy read (order - 1) * stride floats, with the product overflowing).
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glMap1f(GL_MAP1_VERTEX_4, 0, 1, 4, 1 << 20, points);
+  glMap1f(GL_MAP1_VERTEX_4, 0, 1, 1 << 30, 1 << 20, points);
+  glMap1f(GL_MAP1_VERTEX_4, 0, 1, 1, 2, points);
+  glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 1 << 20, 0, 1, 6, 2, patch);
+  glEndList();
+  report("glMap1f/glMap2f compiled with huge or short orders and strides", glGetError(), f.drawn());
+  glCallList(list);
+  report("the list called: its glMap calls rejected", glGetError(), f.drawn(), GL_INVALID_VALUE);
+  glDeleteLists(list, 1);
+}
+
+// Found in review: glBitmap unpacked width * height bytes whatever the size (an
+// exception through the C API for 65536 x 65536), and its window rectangle added the
+// width to the origin in int.
+TEST_CASE("reliability: glBitmap of extreme sizes and positions", "[reliability][extremes]") {
+  Fixture f;
+  const GLubyte one[4] = {0xFF, 0xFF, 0xFF, 0xFF};
+  glWindowPos2f(4, 4);
+  glBitmap(65536, 65536, 0, 0, 0, 0, one);
+  report("glBitmap(65536, 65536, ...)", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glBitmap(65536, 65536, 0, 0, 1, 0, nullptr);
+  report("glBitmap(65536, 65536, ...) of no bits", glGetError(), f.drawn());
+  glWindowPos2f(2.0e9f, 4);
+  glBitmap(8, 1, 0, 0, 0, 0, one);
+  report("glBitmap at window x = 2e9", glGetError(), f.drawn());
+  glWindowPos2f(4, 4);
+  glBitmap(8, 1, 0, 0, 0, 0, one);
+  report("glBitmap(8, 1) at (4, 4)", glGetError(), f.drawn());
+  CHECK(f.drawn() == 8);
 }
 
 TEST_CASE("reliability: element indices past a buffer object's arrays", "[reliability][extremes]") {

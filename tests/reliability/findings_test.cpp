@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <algorithm>
 #include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -94,12 +95,38 @@ TEST_CASE("reliability: finding 5, integer queries of NaN colours", "[reliabilit
   const GLfloat nan4[4] = {NAN, NAN, NAN, NAN};
   glMaterialfv(GL_FRONT, GL_DIFFUSE, nan4);
   glLightfv(GL_LIGHT0, GL_AMBIENT, nan4);
+  const auto zeros = [](const GLint* v) { return v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0; };
   GLint v[4] = {-1, -1, -1, -1};
   glGetMaterialiv(GL_FRONT, GL_DIFFUSE, v);
+  CHECK(zeros(v));
+  std::fill_n(v, 4, -1);
   glGetLightiv(GL_LIGHT0, GL_AMBIENT, v);
+  CHECK(zeros(v));
+  std::fill_n(v, 4, -1);
   glClearColor(NAN, NAN, NAN, NAN);
   glGetIntegerv(GL_COLOR_CLEAR_VALUE, v);
+  CHECK(zeros(v));
   CHECK(glGetError() == GL_NO_ERROR);
+}
+
+// Found in review: glClear of the accumulation buffer converted a NaN clear value (which
+// glClearAccum keeps, as Mesa does) to an integer and subtracted from it: undefined
+// behaviour, which UBSan reports. Now x86-64's wrapping arithmetic, Mesa's result.
+TEST_CASE("reliability: a NaN accumulation clear value", "[reliability][findings]") {
+  MGLconfig config;
+  mglDefaultConfig(&config);
+  config.accum_bits = 16;
+  MGLcontext* ctx = mglCreateContext(&config);
+  REQUIRE(ctx);
+  std::vector<unsigned char> pixels(16 * 16 * 4, 7);
+  REQUIRE(mglMakeCurrent(ctx, pixels.data(), 16, 16));
+  glClearAccum(NAN, NAN, NAN, NAN);
+  glClear(GL_ACCUM_BUFFER_BIT);
+  glAccum(GL_RETURN, 1.0f);
+  glFinish();
+  CHECK(glGetError() == GL_NO_ERROR);
+  mglMakeCurrent(nullptr, nullptr, 0, 0);
+  mglDestroyContext(ctx);
 }
 
 // Finding 6 (CI's bounded minigl_fuzz run, seed 1): glDrawElements compiled between a
