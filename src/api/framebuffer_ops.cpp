@@ -87,6 +87,9 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (!ctx) return;
   constexpr GLbitfield kValid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
   if (mask & ~kValid) return record_error(*ctx, GL_INVALID_VALUE);
+  // § 5.2, 5.3: in selection and feedback no fragments are produced (Mesa clears only
+  // under GL_RENDER).
+  if (ctx->render_mode.mode != GL_RENDER) return;
   Framebuffer& fb = ctx->framebuffer;
   if (!fb.attached()) return;
   // § 4.2.3: the scissor test bounds the cleared region; the viewport does not. The

@@ -371,6 +371,37 @@ void feedback_buffers(Env& env) {
 // reads no edge flag in these modes: a feedback buffer stays empty, and later draws of
 // the context lose primitives too), so the counts are checked against the
 // specification and the buffers only reported. Last in its own context for that reason.
+// glClear and glAccum write no pixels in selection or feedback (§ 5.2, 5.3; found in
+// review: miniGL cleared), nor does a draw; the colour buffer afterwards is compared.
+void render_mode_pixels(Env& env) {
+  Log& log = env.log;
+  glClearColor(0.8f, 0.2f, 0.2f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const auto clear_and_draw = [](float g) {
+    glClearColor(0.1f, g, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glAccum(GL_LOAD, 1.0f);
+    glAccum(GL_RETURN, 1.0f);
+    glBegin(GL_TRIANGLES);  // (not glRect: Mesa splits it as quads, rect-flat-provoking-vertex)
+    glVertex2f(-0.5f, -0.5f);
+    glVertex2f(0.5f, -0.5f);
+    glVertex2f(0.0f, 0.5f);
+    glEnd();
+  };
+  select_run(log, "glClear, glAccum and a triangle in selection", 64, [&] {
+    glInitNames();
+    glPushName(1);
+    clear_and_draw(0.9f);
+  });
+  feedback_run(log, "glClear, glAccum and a triangle in feedback", GL_2D, 64, [&] { clear_and_draw(0.6f); });
+  glFinish();
+  log_pixels(log, env, "colour buffer after selection and feedback");
+  clear_and_draw(0.4f);
+  glFinish();
+  err(log, "the same in GL_RENDER: errors");
+  log_pixels(log, env, "colour buffer after the same in GL_RENDER");
+}
+
 void render_mode_edge_flags(Env& env) {
   Log& log = env.log;
   perspective_view();

@@ -25,6 +25,8 @@ const std::vector<Sequence>& sequences() {
   SequenceConfig render_modes;  // not square, so that a flipped y shows
   render_modes.width = 64;
   render_modes.height = 48;
+  SequenceConfig render_modes_accum = render_modes;
+  render_modes_accum.accum_bits = 16;
   static const std::vector<Sequence> table = {
       {"errors: glEnable/glDisable/glIsEnabled", "[errors]", errors_enable, {}},
       {"errors: glMatrixMode", "[errors]", errors_matrix_mode, {}},
@@ -97,6 +99,8 @@ const std::vector<Sequence>& sequences() {
        render_mode_errors, {}},
       {"render modes: selection hit records", "[rendermode][select]", select_hits, render_modes},
       {"render modes: feedback buffers", "[rendermode][feedback]", feedback_buffers, render_modes},
+      {"render modes: no pixels written by glClear, glAccum or draws in selection and feedback", "[rendermode]",
+       render_mode_pixels, render_modes_accum},
       {"render modes: edge flags in selection and feedback", "[rendermode]", render_mode_edge_flags, render_modes},
       {"evaluators: glMap errors, glGetMap, grids, GL_EVAL_BIT", "[eval][errors]", eval_errors_and_queries, {}},
       {"evaluators: evaluated vertices through feedback", "[eval]", eval_feedback_values, render_modes},

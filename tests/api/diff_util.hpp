@@ -284,6 +284,7 @@ void arrays_in_lists(Env&);
 void render_mode_errors(Env&);
 void select_hits(Env&);
 void feedback_buffers(Env&);
+void render_mode_pixels(Env&);
 void render_mode_edge_flags(Env&);
 
 // Part 11, evaluators (diff_eval.cpp).
