@@ -89,6 +89,16 @@ std::uint64_t state_hash(const raster::RasterState& s, const raster::Rect& clip)
       static_cast<std::uint64_t>(s.blend.src_alpha) << 32 | static_cast<std::uint64_t>(s.blend.dst_alpha) << 48);
   mix(static_cast<std::uint64_t>(s.blend.equation_rgb) | static_cast<std::uint64_t>(s.blend.equation_alpha) << 16 |
       static_cast<std::uint64_t>(s.blend.color) << 32);
+  // Draws that change only the alpha test, the stencil test or the logic op (80 alpha
+  // functions in one frame of alpha_test_functions) must not all probe one chain.
+  mix(static_cast<std::uint64_t>(s.alpha.enabled) | static_cast<std::uint64_t>(s.stencil.enabled) << 1 |
+      static_cast<std::uint64_t>(s.logic_op) << 2 | static_cast<std::uint64_t>(static_cast<bool>(s.shade)) << 3 |
+      static_cast<std::uint64_t>(s.alpha.func) << 8 | static_cast<std::uint64_t>(s.alpha.ref) << 24 |
+      static_cast<std::uint64_t>(s.logic_op_mode) << 40);
+  mix(static_cast<std::uint64_t>(s.stencil.func) | static_cast<std::uint64_t>(s.stencil.ref) << 16 |
+      static_cast<std::uint64_t>(s.stencil.value_mask) << 32 | static_cast<std::uint64_t>(s.stencil.write_mask) << 48);
+  mix(static_cast<std::uint64_t>(s.stencil.fail) | static_cast<std::uint64_t>(s.stencil.zfail) << 16 |
+      static_cast<std::uint64_t>(s.stencil.zpass) << 32);
   for (std::size_t i = 0; i < s.polygon_stipple.size(); i += 8) {
     std::uint64_t w;
     std::memcpy(&w, s.polygon_stipple.data() + i, 8);

@@ -4,6 +4,10 @@
 
 namespace mgl::raster {
 
+// The fragments take the raster colour and go through the per-fragment operations; the
+// texturing and fog that § 3.7 applies to them (llvmpipe runs its current fragment
+// program over the bitmap) are not applied yet.
+// partial: glBitmap: texturing and fog of its fragments are not applied
 void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
   const auto& c = *static_cast<const BitmapCommand*>(body);
   for (int y = r.y0; y < r.y1; ++y) {

@@ -114,14 +114,17 @@ bool non_negative(float x) { return x >= 0.0f; }
 
 float fraction(float f) { return f - std::floor(f); }
 
-// draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included.
-WindowVertex lerp(const WindowVertex& a, const WindowVertex& b, float t) {
+// draw_pipe_stipple's screen-space interpolation: every attribute linearly, 1/w included
+// (the layout's varyings: the others are not even copied into window vertices).
+WindowVertex lerp(const WindowVertex& a, const WindowVertex& b, float t, const VaryingLayout& layout) {
   WindowVertex r = a;
   r.x = a.x + t * (b.x - a.x);
   r.y_down = a.y_down + t * (b.y_down - a.y_down);
   r.z = a.z + t * (b.z - a.z);
   r.oow = a.oow + t * (b.oow - a.oow);
-  for (int k = 0; k < kVaryingCount; ++k) r.varying[k] = a.varying[k] + t * (b.varying[k] - a.varying[k]);
+  const auto mix = [&](int k) { r.varying[k] = a.varying[k] + t * (b.varying[k] - a.varying[k]); };
+  for (int j = 0; j < layout.flat_count; ++j) mix(layout.flat[j]);
+  for (int j = 0; j < layout.smooth_count; ++j) mix(layout.smooth[j]);
   return r;
 }
 
@@ -697,7 +700,7 @@ void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
     return ((stipple_pattern_ >> bit) & 1u) != 0;
   };
   const auto emit = [&](float t0, float t1) {
-    line_segment(t0 > 0.0f ? lerp(v0, v1, t0) : v0, t1 < 1.0f ? lerp(v0, v1, t1) : v1);
+    line_segment(t0 > 0.0f ? lerp(v0, v1, t0, *layout_) : v0, t1 < 1.0f ? lerp(v0, v1, t1, *layout_) : v1);
   };
   bool state = false;
   float start = 0.0f;

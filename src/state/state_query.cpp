@@ -1,6 +1,7 @@
 #include "state/state_query.hpp"
 
 #include "state/context.hpp"
+#include "vertex/evaluator.hpp"
 
 namespace mgl {
 
@@ -196,7 +197,7 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_MAP2_GRID_SEGMENTS:
       values(out, K::Integer, {double(ctx.eval.grids.un2), double(ctx.eval.grids.vn2)});
       return true;
-    case GL_MAX_EVAL_ORDER: values(out, K::Integer, {30.0}); return true;
+    case GL_MAX_EVAL_ORDER: values(out, K::Integer, {double(eval::kMaxOrder)}); return true;
 
     // Rasterization (tables 6.11-6.12).
     case GL_CULL_FACE_MODE: values(out, K::Integer, {double(ctx.polygon.cull_face)}); return true;

@@ -144,7 +144,7 @@ struct VertexBatch {
   VertexAttribute<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
   VertexAttribute<glm::vec3> normal;    // object-space normal (lighting)
   VertexAttribute<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
-  // Units 1 and up (glMultiTexCoord, their arrays); display lists carry unit 0 only.
+  // Units 1 and up (glMultiTexCoord, their arrays, their list attributes).
   std::array<VertexAttribute<glm::vec4>, kVaryingTextureUnits - 1> multi_texcoord;
   VertexAttribute<float> fog_coord;     // GL 1.4 fog coordinate
   VertexAttribute<std::uint8_t> edge_flag;  // as given: the list compiler marks unset flags (lists/compiler.hpp)
