@@ -50,6 +50,8 @@ if(TARGET minigl::glu)
   target_link_libraries(miniglut PUBLIC minigl::glu)
 endif()
 set_target_properties(miniglut PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 EXPORT_NAME glut)
+target_link_options(miniglut PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/miniglut.map)
+set_property(TARGET miniglut APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/miniglut.map)
 add_library(minigl::glut ALIAS miniglut)
 
 if(TARGET PkgConfig::OSMESA)

@@ -146,11 +146,21 @@ step_exports() {
   local extra
   extra="$(comm -23 <(echo "$syms") <(echo "$expected"))"
   [[ -z "$extra" ]] || { echo "libminigl.so exports symbols outside the API:"; head -20 <<<"$extra"; exit 1; }
-  [[ "$(comm -13 <(echo "$syms") <(echo "$expected") | wc -l)" -lt 10 ]] ||
+  [[ "$(comm -13 <(echo "$syms") <(echo "$expected") | wc -l)" -eq 0 ]] ||
     { echo "libminigl.so lacks API symbols:"; comm -13 <(echo "$syms") <(echo "$expected") | head; exit 1; }
   for name in mglClear mglActiveTextureARB mglOSMesaMakeCurrent mglCreateContext mgltbLineDDA; do
     grep -qx "$name" <<<"$syms" || { echo "libminigl.so does not export $name"; exit 1; }
   done
+  local mesh="$BUILD_DIR/src/mesh/libminigl_mesh.so"
+  extra="$(dynamic_symbols "$mesh" | grep -vE '^mglMesh[A-Za-z0-9_]*$' || true)"
+  [[ -z "$extra" ]] || { echo "libminigl_mesh.so exports symbols outside the mesh API:"; head -20 <<<"$extra"; exit 1; }
+  grep -qx mglMeshLoadOBJ <(dynamic_symbols "$mesh") || { echo "libminigl_mesh.so does not export mglMeshLoadOBJ"; exit 1; }
+  local glut="$BUILD_DIR/src/glut/libminiglut.so" glu="$BUILD_DIR/src/glu/libminigl_glu.so"
+  extra="$(dynamic_symbols "$glut" | grep -vE '^mglut[A-Za-z0-9_]*$' || true)"
+  [[ -z "$extra" ]] || { echo "libminiglut.so exports symbols outside the GLUT API:"; head -20 <<<"$extra"; exit 1; }
+  extra="$(dynamic_symbols "$glu" | grep -vE '^mglu[A-Za-z0-9_]*$' || true)"
+  [[ -z "$extra" ]] || { echo "libminigl_glu.so exports symbols outside the GLU API:"; head -20 <<<"$extra"; exit 1; }
+  echo "libminigl_mesh.so, libminiglut.so and libminigl_glu.so export their APIs alone"
   local d
   d="$(dynamic_symbols "$dropin")"
   echo "drop-in libOSMesa.so.8 exports $(wc -l <<<"$d") symbols"
