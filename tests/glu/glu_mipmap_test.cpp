@@ -215,6 +215,7 @@ TEST_CASE("mipmap: gluBuild1DMipmaps and gluBuild1DMipmapLevels hand GL libGLU's
         }
       }
   std::printf("gluBuild1DMipmaps: %d builds compared\n", compared);
+  CHECK(compared > 600);  // 684: a filter that rejected every build would compare none
   // Errors: bad enums, sizes, levels.
   std::vector<std::uint8_t> d(64, 3);
   CHECK(gluBuild1DMipmaps(GL_TEXTURE_1D, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
@@ -297,6 +298,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         calls += static_cast<int>(a.calls.size());
       }
   std::printf("gluBuild2DMipmaps (every type): %d builds, %d GL calls compared\n", compared, calls);
+  CHECK(compared > 3000);  // 3,118
   std::vector<std::uint8_t> d(64, 3);
   CHECK(gluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
         mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()));

@@ -22,6 +22,7 @@ constexpr unsigned kSeedsPerSize = 1;  // each render costs a Mesa context: keep
 struct Batch {
   const char* scene;
   int triangles;  // triangles submitted per render (some are degenerate on purpose)
+  bool may_be_blank = false;  // at the smallest size a batch may cover no pixel at all
 };
 
 void run_batches(const Batch* batches, std::size_t count, const render_test::Expectation& e, const char* what) {
@@ -33,8 +34,10 @@ void run_batches(const Batch* batches, std::size_t count, const render_test::Exp
       for (unsigned k = 0; k < kSeedsPerSize; ++k) {
         const unsigned seed = static_cast<unsigned>(1000 * (b + 1) + 10 * s + k);
         bool passed = false;
+        render_test::Expectation eb = e;
+        eb.may_be_blank = batches[b].may_be_blank;
         const harness::Agreement a =
-            render_test::check_scene(batches[b].scene, harness::SceneParams{kSizes[s].width, kSizes[s].height, seed}, e,
+            render_test::check_scene(batches[b].scene, harness::SceneParams{kSizes[s].width, kSizes[s].height, seed}, eb,
                                      harness::RenderConfig{}, &passed);
         totals.add(a, passed);
         per_scene.add(a, passed);
@@ -50,7 +53,7 @@ void run_batches(const Batch* batches, std::size_t count, const render_test::Exp
 
 TEST_CASE("coverage: white triangles cover exactly the pixels Mesa covers", "[coverage]") {
   static const Batch batches[] = {
-      {"cov_random", 100},    {"cov_tiny", 100},     {"cov_sliver", 100},   {"cov_near_degenerate", 100},
+      {"cov_random", 100},    {"cov_tiny", 100},     {"cov_sliver", 100},   {"cov_near_degenerate", 100, true},
       {"cov_grid_mesh", 98},  {"cov_fans", 100},     {"cov_aligned", 100},  {"cov_crossing", 100},
       {"cov_ndc_random", 100},
   };

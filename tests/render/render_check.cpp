@@ -28,7 +28,8 @@ Agreement check_scene(const std::string& scene, const harness::SceneParams& para
   const bool ok_within1 = a.within1 >= e.min_within1;
   const bool ok_depth = !a.has_depth || (a.depth_within2 >= e.min_depth_within2 && a.max_depth_diff <= e.max_depth_diff);
   const bool ok_error = m.gl_error == r.gl_error;
-  const bool ok = !a.size_mismatch && ok_cov && ok_exact && ok_within1 && ok_depth && ok_error;
+  const bool ok_drawn = e.may_be_blank || a.covered > 0;
+  const bool ok = !a.size_mismatch && ok_cov && ok_exact && ok_within1 && ok_depth && ok_error && ok_drawn;
   std::printf("%-34s %s%s\n", label.c_str(), harness::describe(a).c_str(), ok ? "" : "  <-- FAIL");
   if (!ok) {
     const std::string dir = harness::write_failure_images(label, m, r);
@@ -38,6 +39,8 @@ Agreement check_scene(const std::string& scene, const harness::SceneParams& para
   std::fflush(stdout);
   INFO(harness::describe(a));
   CHECK_FALSE(a.size_mismatch);
+  if (!ok_drawn) UNSCOPED_INFO("both images are the background alone: the scene drew nothing");
+  CHECK(ok_drawn);
   CHECK(ok_error);
   if (!ok_error) UNSCOPED_INFO("glGetError: miniGL " << m.gl_error << ", Mesa " << r.gl_error);
   if (e.zero_coverage) CHECK(a.coverage_mismatches == 0);

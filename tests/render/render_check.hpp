@@ -18,6 +18,9 @@ struct Expectation {
   double min_depth_within2 = 0.999;
   // Largest depth difference allowed anywhere, in 24-bit units (0: every depth equal).
   std::uint32_t max_depth_diff = 0xFFFFFFFFu;
+  // Whether both images may be the background alone: a scene that draws nothing agrees
+  // trivially, so only the scenes meant to draw nothing say so.
+  bool may_be_blank = false;
 };
 
 // Aliased triangles, colours interpolated: the default.

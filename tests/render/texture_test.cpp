@@ -12,8 +12,11 @@ using namespace mgl;
 
 namespace {
 
-// Textured scenes: every pixel within +-1, almost all equal.
-render_test::Expectation textured() { return render_test::Expectation{true, 0.99, 0.999, 0.999}; }
+// Textured scenes agree to the bit (render_test::exact()), but for the two families with
+// a documented residual (tests/render/expected-differences.txt): texgen's eye-space
+// arithmetic leaves 2 pixels of 160,000 one step apart, fog 1 of 240,000. The bound is
+// that figure's order, per image: 4 pixels in 40,000 exact-but-one, none beyond +-1.
+render_test::Expectation last_bit() { return render_test::Expectation{true, 0.9999, 1.0, 0.999}; }
 
 void check_seeds(const char* scene, unsigned first, unsigned last, int w, int h, const render_test::Expectation& e) {
   render_test::Totals totals;
@@ -28,33 +31,33 @@ void check_seeds(const char* scene, unsigned first, unsigned last, int w, int h,
 }  // namespace
 
 TEST_CASE("texture filters by wrap modes agree with Mesa, every upload format", "[texture]") {
-  check_seeds("texture_filter_wrap", 0, 23, 200, 160, textured());
+  check_seeds("texture_filter_wrap", 0, 23, 200, 160, render_test::exact());
 }
 
 TEST_CASE("mipmapped receding planes agree with Mesa, every minification filter", "[texture]") {
-  check_seeds("texture_mipmap_plane", 0, 11, 240, 180, textured());
+  check_seeds("texture_mipmap_plane", 0, 11, 240, 180, render_test::exact());
 }
 
 TEST_CASE("legacy texture environments agree with Mesa, every base format", "[texture]") {
-  check_seeds("texture_env_modes", 0, 3, 180, 150, textured());
+  check_seeds("texture_env_modes", 0, 3, 180, 150, render_test::exact());
 }
 
 TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
-  check_seeds("texture_combine", 0, 11, 180, 150, textured());
+  check_seeds("texture_combine", 0, 11, 180, 150, render_test::exact());
 }
 
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
-  check_seeds("fog_modes", 0, 5, 200, 200, textured());
+  check_seeds("fog_modes", 0, 5, 200, 200, last_bit());
 }
 
 TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[texture]") {
-  check_seeds("texture_texgen", 0, 3, 200, 200, textured());
+  check_seeds("texture_texgen", 0, 3, 200, 200, last_bit());
 }
 
 TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
-  check_seeds("texture_targets", 0, 7, 200, 200, textured());
+  check_seeds("texture_targets", 0, 7, 200, 200, render_test::exact());
 }
 
 TEST_CASE("textures changed between the draws of a frame, and textured lists, agree with Mesa", "[texture]") {
-  check_seeds("texture_changes", 0, 3, 160, 120, textured());
+  check_seeds("texture_changes", 0, 3, 160, 120, render_test::exact());
 }

@@ -20,7 +20,7 @@ void check(const char* scene) {
   std::printf("%-24s %s\n", scene, describe(a).c_str());
   INFO(scene << ": " << describe(a));
   const bool ok = !a.size_mismatch && ours.gl_error == 0 && ref.gl_error == 0 &&
-                  a.coverage_mismatches == 0 && a.within1 >= 0.999;
+                  a.coverage_mismatches == 0 && a.within1 >= 0.999 && a.covered > 0;
   if (!ok) std::printf("images: %s\n", write_failure_images(scene, ours, ref, 0xFF332B26u).c_str());
   CHECK(ok);
 }

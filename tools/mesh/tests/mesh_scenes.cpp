@@ -5,10 +5,17 @@
 #include "../mesh_view.h"  // <minigl/mesh.h>, then <GL/gl.h> with the GL 1.5 prototypes
 #include "scene.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace {
 
 void draw(mglMesh* m, mglViewDraw how, int wireframe, float azimuth, const mgl::harness::SceneParams& p) {
-  if (!m) return;
+  // A mesh that failed to load would leave both sides' images blank, and equal.
+  if (!m) {
+    std::fprintf(stderr, "mesh scene: the mesh did not load\n");
+    std::abort();
+  }
   mglMeshView v = mglMeshViewDefault();
   v.draw = how;
   v.wireframe = wireframe;
