@@ -65,6 +65,10 @@ add_library(minigl_objects OBJECT
   pixel/pixel_format.cpp
   pixel/convert.cpp
   pixel/bitmap.cpp
+  pixel/depth.cpp
+  pixel/pack.cpp
+  pixel/transfer.cpp
+  pixel/unpack.cpp
   texture/formats.cpp
   texture/sample.cpp
   fragment/shade.cpp
@@ -73,6 +77,8 @@ add_library(minigl_objects OBJECT
   api/buffer_objects.cpp
   vertex/array_fetch.cpp
   api/framebuffer_ops.cpp
+  api/pixel_rectangles.cpp
+  api/pixel_transfer.cpp
   api/blend.cpp
   api/lighting.cpp
   state/matrix_inverse.cpp
@@ -91,6 +97,7 @@ add_library(minigl_objects OBJECT
   backend/workers.cpp
   raster/triangle.cpp
   raster/bitmap.cpp
+  raster/pixels.cpp
   raster/span.cpp
   surface/framebuffer.cpp
   surface/png.cpp

@@ -33,6 +33,7 @@ struct AttribFrame {
   ColorIndexState color_index;
   StencilState stencil;
   AccumBufferState accum;
+  PixelTransferState pixel;
   HintState hints;
   GLuint list_base = 0;
   ScissorState scissor;
@@ -100,8 +101,8 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
           GL_POLYGON_OFFSET_FILL});
   }
   if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
-  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) holds no state miniGL has yet;
-  // its mask is accepted.
+  // GL_PIXEL_MODE_BIT: the pixel transfer state and the zoom (not the maps).
+  if (mask & GL_PIXEL_MODE_BIT) transfer(d, c.pixel, f.pixel);
   if (mask & GL_ACCUM_BUFFER_BIT) transfer(d, c.accum, f.accum);
   if (mask & GL_LIGHTING_BIT) {
     transfer(d, c.lighting, f.lighting);

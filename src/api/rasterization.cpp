@@ -158,18 +158,10 @@ MGLAPI void APIENTRY mglPolygonStipple(const GLubyte* mask) {
 MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !mask) return;
-  const PixelStoreState& ps = ctx->pack;
-  const std::size_t stride = pixel::bitmap_row_stride(ps, 32);
-  for (int row = 0; row < 32; ++row) {
-    GLubyte* dst = mask + static_cast<std::size_t>(ps.skip_rows + row) * stride;
-    for (int col = 0; col < 32; ++col) {
-      const bool on = (ctx->polygon.stipple[static_cast<std::size_t>(row * 4 + col / 8)] >> (7 - col % 8)) & 1u;
-      const int bit_index = ps.skip_pixels + col;
-      const int shift = ps.lsb_first ? (bit_index % 8) : 7 - (bit_index % 8);
-      GLubyte& byte = dst[bit_index / 8];
-      byte = on ? static_cast<GLubyte>(byte | (1u << shift)) : static_cast<GLubyte>(byte & ~(1u << shift));
-    }
-  }
+  std::array<std::uint8_t, 32 * 32> bits{};
+  for (std::size_t i = 0; i < bits.size(); ++i)
+    bits[i] = (ctx->polygon.stipple[i / 8] >> (7 - i % 8)) & 1u;
+  pixel::pack_bitmap(ctx->pack, bits.data(), 32, 32, mask);
 }
 
 // --- User clip planes (§ 2.12) ---

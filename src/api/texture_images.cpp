@@ -17,6 +17,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "pixel/convert.hpp"
+#include "pixel/depth.hpp"
 #include "pixel/pixel_format.hpp"
 #include "state/texture_state.hpp"
 #include "texture/formats.hpp"
@@ -90,52 +91,9 @@ bool power_of_two_size(GLint size, GLint border) {
 }
 
 // Depth images convert as Mesa's _mesa_unpack_depth_span and _mesa_pack_depth_span do
-// (main/pack.c), with the macros of main/macros.h, not through _mesa_format_convert.
-float depth_to_float(GLenum type, const std::uint8_t* p, bool& clamp) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE: return float(*p) / 255.0f;
-    case GL_BYTE: {
-      clamp = true;
-      const auto b = std::int8_t(*p);
-      return b == 0 ? 0.0f : (2.0f * float(b) + 1.0f) * (1.0f / 255.0f);
-    }
-    case GL_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return float(v) * (1.0f / 65535.0f);
-    }
-    case GL_SHORT: {
-      clamp = true;
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return v == 0 ? 0.0f : (2.0f * float(v) + 1.0f) * (1.0f / 65535.0f);
-    }
-    case GL_UNSIGNED_INT: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return float(double(v) * double(1.0f / 4294967295.0));
-    }
-    case GL_INT: {
-      clamp = true;
-      std::int32_t v;
-      std::memcpy(&v, p, 4);
-      return float(double(2.0f * float(v) + 1.0f) * double(1.0f / 4294967294.0));
-    }
-    default: {
-      clamp = true;
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-  }
-}
-
-// C's float-to-unsigned conversion as x86-64 does it (NaN and out of range give 0 in
-// the low bits), without the undefined behaviour.
-std::uint64_t trunc_u64(double v) {
-  if (!(v > -9.2e18 && v < 9.2e18)) return 0;
-  return std::uint64_t(std::int64_t(v));
-}
+// (pixel/depth.hpp), not through _mesa_format_convert.
+using pixel::depth_to_float;
+using pixel::trunc_u64;
 
 void unpack_depth_row(GLenum type, const std::uint8_t* src, TexelFormat f, std::uint8_t* dst, std::size_t n) {
   const int size = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_UNSIGNED_SHORT || type == GL_SHORT ? 2 : 4;
@@ -183,43 +141,13 @@ void pack_depth_row(TexelFormat f, const std::uint8_t* src, GLenum type, std::ui
     std::memcpy(dst, src, n * (f == TexelFormat::z16 ? 2 : 4));
     return;
   }
+  std::vector<float> d(n);
   for (std::size_t i = 0; i < n; ++i) {
-    float d;
-    if (f == TexelFormat::z16) {
-      std::uint16_t z;
-      std::memcpy(&z, src + 2 * i, 2);
-      d = float(z) * float(1.0 / 0xffff);
-    } else {
-      std::uint32_t z;
-      std::memcpy(&z, src + 4 * i, 4);
-      d = f == TexelFormat::z24x8 ? float(double(z & 0xffffff) * (1.0 / 0xffffff)) : float(double(z) * (1.0 / 0xffffffff));
-    }
-    switch (type) {
-      case GL_UNSIGNED_BYTE: dst[i] = std::uint8_t(trunc_u64(d * 255.0f)); break;
-      case GL_BYTE: dst[i] = std::uint8_t((std::int32_t(trunc_u64(255.0f * d)) - 1) / 2); break;
-      case GL_UNSIGNED_SHORT: {
-        const auto v = std::uint16_t(_mm_cvtss_si64(_mm_set_ss(d * 65535.0f)));
-        std::memcpy(dst + 2 * i, &v, 2);
-        break;
-      }
-      case GL_SHORT: {
-        const auto v = std::int16_t((std::int32_t(trunc_u64(65535.0f * d)) - 1) / 2);
-        std::memcpy(dst + 2 * i, &v, 2);
-        break;
-      }
-      case GL_UNSIGNED_INT: {
-        const auto v = std::uint32_t(trunc_u64(double(d) * 4294967295.0));
-        std::memcpy(dst + 4 * i, &v, 4);
-        break;
-      }
-      case GL_INT: {
-        const auto v = std::int32_t(trunc_u64(2147483647.0 * double(d)));
-        std::memcpy(dst + 4 * i, &v, 4);
-        break;
-      }
-      default: std::memcpy(dst + 4 * i, &d, 4); break;
-    }
+    std::uint32_t z = 0;
+    std::memcpy(&z, src + (f == TexelFormat::z16 ? 2 : 4) * i, f == TexelFormat::z16 ? 2 : 4);
+    d[i] = pixel::stored_depth_to_float(z, f == TexelFormat::z16 ? 16 : f == TexelFormat::z24x8 ? 24 : 32);
   }
+  pixel::pack_depth_span(d.data(), n, type, dst);
 }
 
 // A client rectangle into `img` at (x0, y0, z0), under `store` (§ 3.6.4).

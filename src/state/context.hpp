@@ -18,6 +18,7 @@
 #include "state/eval_state.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
+#include "state/pixel_state.hpp"
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
@@ -203,6 +204,8 @@ struct Context {
   TextureState texture;
   CurrentState current;
   PixelStoreState pack, unpack;
+  PixelTransferState pixel;
+  PixelMaps pixel_maps;
   HintState hints;
   ClientArrayState arrays;   // client state (glPushClientAttrib)
   BufferObjectTable buffers;  // buffer object names and stores

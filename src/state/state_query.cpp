@@ -310,6 +310,31 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_UNPACK_SWAP_BYTES: values(out, K::Boolean, {ctx.unpack.swap_bytes ? 1.0 : 0.0}); return true;
     case GL_UNPACK_LSB_FIRST: values(out, K::Boolean, {ctx.unpack.lsb_first ? 1.0 : 0.0}); return true;
 
+    // Pixel transfer and zoom (tables 6.17-6.18), the pixel maps' sizes.
+    case GL_MAP_COLOR: values(out, K::Boolean, {ctx.pixel.map_color ? 1.0 : 0.0}); return true;
+    case GL_MAP_STENCIL: values(out, K::Boolean, {ctx.pixel.map_stencil ? 1.0 : 0.0}); return true;
+    case GL_INDEX_SHIFT: values(out, K::Integer, {double(ctx.pixel.index_shift)}); return true;
+    case GL_INDEX_OFFSET: values(out, K::Integer, {double(ctx.pixel.index_offset)}); return true;
+    case GL_RED_SCALE: values(out, K::Float, {ctx.pixel.scale[0]}); return true;
+    case GL_GREEN_SCALE: values(out, K::Float, {ctx.pixel.scale[1]}); return true;
+    case GL_BLUE_SCALE: values(out, K::Float, {ctx.pixel.scale[2]}); return true;
+    case GL_ALPHA_SCALE: values(out, K::Float, {ctx.pixel.scale[3]}); return true;
+    case GL_RED_BIAS: values(out, K::Float, {ctx.pixel.bias[0]}); return true;
+    case GL_GREEN_BIAS: values(out, K::Float, {ctx.pixel.bias[1]}); return true;
+    case GL_BLUE_BIAS: values(out, K::Float, {ctx.pixel.bias[2]}); return true;
+    case GL_ALPHA_BIAS: values(out, K::Float, {ctx.pixel.bias[3]}); return true;
+    case GL_DEPTH_SCALE: values(out, K::Float, {ctx.pixel.depth_scale}); return true;
+    case GL_DEPTH_BIAS: values(out, K::Float, {ctx.pixel.depth_bias}); return true;
+    case GL_ZOOM_X: values(out, K::Float, {ctx.pixel.zoom_x}); return true;
+    case GL_ZOOM_Y: values(out, K::Float, {ctx.pixel.zoom_y}); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+      values(out, K::Integer, {double(ctx.pixel_maps[GLenum(GL_PIXEL_MAP_I_TO_I + (pname - GL_PIXEL_MAP_I_TO_I_SIZE))].size)});
+      return true;
+    case GL_MAX_PIXEL_MAP_TABLE: values(out, K::Integer, {double(kMaxPixelMapTable)}); return true;
+
     // Hints (table 6.28).
     case GL_PERSPECTIVE_CORRECTION_HINT: values(out, K::Integer, {double(ctx.hints.perspective_correction)}); return true;
     case GL_POINT_SMOOTH_HINT: values(out, K::Integer, {double(ctx.hints.point_smooth)}); return true;

@@ -605,15 +605,15 @@ void read_pixels_values(Env& env) {
       log_typed(log, "glReadPixels " + what + " values", out.data(), type, 2 * ncomp + 1);
     }
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  // Packed types miniGL does not read back yet (Mesa does).
+  // Packed types.
   std::fill(out.begin(), out.end(), 0xA5);
   glReadPixels(0, 0, 2, 2, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, out.data());
-  err(log, "glReadPixels GL_RGB/GL_UNSIGNED_SHORT_5_6_5").gap();
-  log_typed(log, "glReadPixels GL_RGB/GL_UNSIGNED_SHORT_5_6_5 values", out.data(), GL_UNSIGNED_SHORT, 4).gap();
+  err(log, "glReadPixels GL_RGB/GL_UNSIGNED_SHORT_5_6_5");
+  log_typed(log, "glReadPixels GL_RGB/GL_UNSIGNED_SHORT_5_6_5 values", out.data(), GL_UNSIGNED_SHORT, 4);
   std::fill(out.begin(), out.end(), 0xA5);
   glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, out.data());
-  err(log, "glReadPixels GL_RGBA/GL_UNSIGNED_INT_8_8_8_8_REV").gap();
-  log_typed(log, "glReadPixels GL_RGBA/GL_UNSIGNED_INT_8_8_8_8_REV values", out.data(), GL_UNSIGNED_INT, 4).gap();
+  err(log, "glReadPixels GL_RGBA/GL_UNSIGNED_INT_8_8_8_8_REV");
+  log_typed(log, "glReadPixels GL_RGBA/GL_UNSIGNED_INT_8_8_8_8_REV values", out.data(), GL_UNSIGNED_INT, 4);
   // Depth reads of the depth buffer cleared to 0.25.
   for (const auto& [type, tname] : types) {
     std::fill(out.begin(), out.end(), 0xA5);

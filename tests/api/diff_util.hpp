@@ -286,6 +286,14 @@ void select_hits(Env&);
 void feedback_buffers(Env&);
 void render_mode_edge_flags(Env&);
 
+// Part 12, pixel rectangles and pixel transfer (diff_pixels.cpp).
+void read_pixels_formats(Env&);
+void read_pixels_pack_state(Env&);
+void read_pixels_transfer(Env&);
+void errors_pixel_transfer(Env&);
+void errors_draw_copy_pixels(Env&);
+void errors_draw_copy_pixels_no_depth(Env&);
+
 // Part 11, evaluators (diff_eval.cpp).
 void eval_errors_and_queries(Env&);
 void eval_feedback_values(Env&);

@@ -280,3 +280,44 @@ TEST_CASE("spec: arrays Mesa crashes on draw nothing and do not crash", "[spec][
   glDeleteBuffers(1, &b);
   CHECK(glGetError() == GL_NO_ERROR);
 }
+
+// Mesa 22.3.6 prints "Unsupported format/type" and loops for minutes on this read, so
+// it is checked here by § 4.3.2: one bit per index, set where the index (after the
+// transfer operations) is not 0, from bit SKIP_PIXELS on, MSB first unless LSB_FIRST.
+TEST_CASE("spec: glReadPixels of stencil indices as GL_BITMAP", "[spec][readpixels]") {
+  Current c;
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(1, 0, 2, 8);  // columns 1 and 2
+  glClearStencil(5);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glScissor(7, 3, 1, 1);
+  glClearStencil(2);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  std::uint8_t out[16];
+  std::memset(out, 0xA5, sizeof out);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 2, 8, 2, GL_STENCIL_INDEX, GL_BITMAP, out);
+  CHECK(glGetError() == GL_NO_ERROR);
+  CHECK(out[0] == 0x60);  // row 2: columns 1 and 2
+  CHECK(out[1] == 0x61);  // row 3: and column 7
+  CHECK(out[2] == 0xA5);
+  // LSB first, skipping 3 bits: the other bits of the bytes keep their values.
+  std::memset(out, 0, sizeof out);
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 3);
+  glReadPixels(0, 3, 8, 1, GL_STENCIL_INDEX, GL_BITMAP, out);
+  CHECK(out[0] == ((1u << 4) | (1u << 5)));
+  CHECK(out[1] == (1u << 2));
+  // Through the index offset: 0 - 2 wraps to 254 (not 0), 5 and 2 to 3 and 0.
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_FALSE);
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  glPixelTransferi(GL_INDEX_OFFSET, -2);
+  std::memset(out, 0, sizeof out);
+  glReadPixels(0, 3, 8, 1, GL_STENCIL_INDEX, GL_BITMAP, out);
+  CHECK(out[0] == 0xFE);  // column 0 (254), 1-2 (3), 3-6 (254) set, 7 (0) not
+  glPixelTransferi(GL_INDEX_OFFSET, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+}

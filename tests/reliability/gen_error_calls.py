@@ -48,7 +48,7 @@ NO_BEGIN_END_CASE = {"glBegin", "glEnd", "glNewList", "glEndList", "glGetError"}
 # size there is not an error for GL, it is a buffer overrun in the test. The ARB/EXT
 # aliases (glPrioritizeTexturesEXT, ...) read as much as their core commands.
 NO_HUGE = re.compile(
-    r"^gl(CallLists|GenLists|ReadPixels|DrawPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|"
+    r"^gl(CallLists|GenLists|ReadPixels|DrawPixels|CopyPixels|Bitmap|Gen\w+|Delete\w+|AreTexturesResident|"
     r"PrioritizeTextures|Draw\w+|MultiDraw\w+|BufferData|BufferSubData|GetBufferSubData|SelectBuffer|"
     r"FeedbackBuffer|Map[12][fd]|GetMap\w+|PixelMap\w+|GetPixelMap\w+|\w+Pointer|InterleavedArrays|"
     r"LockArraysEXT|TexImage\w+|TexSubImage\w+|CompressedTex\w+|CopyTex\w+|GetTexImage)(ARB|EXT)?$")

@@ -14,7 +14,7 @@ add_executable(render_tests
   lighting_test.cpp smooth_test.cpp
   array_test.cpp
   list_test.cpp
-  texture_test.cpp eval_test.cpp)
+  texture_test.cpp eval_test.cpp pixel_test.cpp)
 target_link_libraries(render_tests PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 # matrix_steps.hpp names the steps of a scene; it is side-neutral.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scenes)

@@ -8,4 +8,4 @@ add_library(mgl_core_scenes INTERFACE)
 mgl_add_scenes(mgl_core_scenes core_scenes.cpp coverage_scenes.cpp smooth_depth_scenes.cpp line_scenes.cpp
   blend_scenes.cpp lighting_scenes.cpp smooth_scenes.cpp array_scenes.cpp list_scenes.cpp
   piece_scenes.cpp random_state_scenes.cpp finding_scenes.cpp texture_scenes.cpp eval_scenes.cpp
-  fragment_scenes.cpp bitmap_scenes.cpp accum_scenes.cpp)
+  fragment_scenes.cpp bitmap_scenes.cpp accum_scenes.cpp pixel_scenes.cpp)
