@@ -70,7 +70,8 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur
+  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
+  drawpixels_rgba, readpixels_frame
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -431,6 +432,10 @@ class GLSide final : public Side {
           vertices_.push_back({1.0f, 1.0f, 1.0f, x + cx[m], y + cy[m], z});
         }
       }
+    } else if (workload == "drawpixels_rgba" || workload == "readpixels_frame") {
+      workload_ = workload == "drawpixels_rgba" ? Workload::drawpixels_rgba : Workload::readpixels_frame;
+      texels_.resize(std::size_t(width_) * std::size_t(height_) * 4);
+      for (std::size_t i = 0; i < texels_.size(); ++i) texels_[i] = static_cast<std::uint8_t>(i * 31 + (i >> 10));
     } else if (workload == "bitmap_text") {
       workload_ = Workload::bitmap_text;
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -533,6 +538,13 @@ class GLSide final : public Side {
           glAccum(pass ? GL_ACCUM : GL_LOAD, 1.0f / 8.0f);
         }
         glAccum(GL_RETURN, 1.0f);
+        break;
+      case Workload::drawpixels_rgba:
+        glWindowPos2i(0, 0);
+        glDrawPixels(width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+        break;
+      case Workload::readpixels_frame:
+        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
         break;
       case Workload::bitmap_text: {
         // 2,000 glyphs of 8x13 (GLUT's 8x13 font size), 40 rows of 50, advancing.

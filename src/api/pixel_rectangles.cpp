@@ -231,18 +231,25 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
                         [&](void* body) { new (body) raster::DrawPixelsCommand(cmd); });
 }
 
+// glDrawPixels' checks in Mesa's order; true when there is something to draw.
+bool draw_pixels_begins(Context& ctx, GLsizei width, GLsizei height, GLenum format, GLenum type) {
+  if (width < 0 || height < 0) return record_error(ctx, GL_INVALID_VALUE), false;
+  if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(ctx, e), false;
+  const Framebuffer& fb = ctx.framebuffer;
+  if ((format == GL_STENCIL_INDEX && !fb.has_stencil()) || (format == GL_DEPTH_COMPONENT && !fb.has_depth()))
+    return record_error(ctx, GL_INVALID_OPERATION), false;
+  if (!ctx.current.raster.valid || ctx.render_mode.mode != GL_RENDER) return false;
+  return width > 0 && height > 0 && fb.attached();
+}
+
 // glDrawPixels with its image already unpacked (at compile time in a list, § 5.4).
 void draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const float* image) {
-  MGL_COMPILE(draw_pixels, width, height, format, type, lists::copy(image, image ? image_values(format, width, height) : 0));
+  const Context* current = current_context();
+  const bool recording = current && current->lists.recording();
+  MGL_COMPILE(draw_pixels, width, height, format, type,
+              lists::copy(image, image && recording ? image_values(format, width, height) : 0));
   Context* ctx = api::context_outside_begin_end();
-  if (!ctx) return;
-  if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
-  if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
-  Framebuffer& fb = ctx->framebuffer;
-  if ((format == GL_STENCIL_INDEX && !fb.has_stencil()) || (format == GL_DEPTH_COMPONENT && !fb.has_depth()))
-    return record_error(*ctx, GL_INVALID_OPERATION);
-  if (!ctx->current.raster.valid || ctx->render_mode.mode != GL_RENDER) return;
-  if (!image || width == 0 || height == 0 || !fb.attached()) return;
+  if (!ctx || !draw_pixels_begins(*ctx, width, height, format, type) || !image) return;
   Source src;
   src.values = image;
   draw_image(*ctx, width, height, format, type, src);
@@ -266,6 +273,24 @@ bool copy_is_blit(const Context& ctx) {
 MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
+  // RGBA bytes without transfer outside a list: the rows as they are, RGBA8 texels.
+  if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && pixels && !ctx->lists.recording() &&
+      !pixel::rgba_transfer(ctx->pixel) && !ctx->inside_begin_end()) {
+    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);
+    if (!draw_pixels_begins(*ctx, width, height, format, type)) return;
+    const pixel::PixelDesc desc = *pixel::client_desc(format, type);
+    const pixel::ImageLayout layout = pixel::image_layout(ctx->unpack, desc, width, height, 2);
+    thread_local std::vector<std::uint32_t> rgba8;
+    rgba8.resize(std::size_t(width) * std::size_t(height));
+    for (GLsizei y = 0; y < height; ++y)
+      std::memcpy(rgba8.data() + std::size_t(y) * std::size_t(width),
+                  static_cast<const std::uint8_t*>(pixels) + layout.offset + std::size_t(y) * layout.row_stride,
+                  std::size_t(width) * 4);
+    Source src;
+    src.rgba8 = rgba8.data();
+    draw_image(*ctx, width, height, format, type, src);
+    return;
+  }
   const bool decodable = width > 0 && height > 0 && pixels &&
                          pixel::check_format_and_type(format, type) == GL_NO_ERROR;
   const std::vector<float> image =
