@@ -28,6 +28,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <new>
 #include <vector>
 
 using namespace mgl;
@@ -56,6 +57,8 @@ bool clip_to_buffer(const Framebuffer& fb, GLint& x, GLint& y, GLsizei& w, GLsiz
   h = GLsizei(y1 - y0);
   return true;
 }
+
+constexpr GLsizei kMaxDrawPixelsSize = 16384;
 
 std::size_t image_values(GLenum format, GLsizei width, GLsizei height) {
   if (width <= 0 || height <= 0) return 0;
@@ -275,6 +278,7 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
   if (!ctx) return;
   // RGBA bytes without transfer outside a list: the rows as they are, RGBA8 texels.
   if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && pixels && !ctx->lists.recording() &&
+      width <= kMaxDrawPixelsSize && height <= kMaxDrawPixelsSize &&
       !pixel::rgba_transfer(ctx->pixel) && !ctx->inside_begin_end()) {
     if (ctx->batch_pending) api::draw_pending_vertices(*ctx);
     if (!draw_pixels_begins(*ctx, width, height, format, type)) return;
@@ -293,8 +297,20 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
   }
   const bool decodable = width > 0 && height > 0 && pixels &&
                          pixel::check_format_and_type(format, type) == GL_NO_ERROR;
-  const std::vector<float> image =
-      decodable ? pixel::unpack_image(ctx->unpack, format, type, width, height, pixels) : std::vector<float>{};
+  // Mesa's clamp_size: an image wider or taller than llvmpipe's largest texture (16384)
+  // is cut to it, rows keeping their length.
+  PixelStoreState unpack = ctx->unpack;
+  if (width > kMaxDrawPixelsSize) {
+    if (unpack.row_length == 0) unpack.row_length = width;
+    width = kMaxDrawPixelsSize;
+  }
+  height = std::min(height, kMaxDrawPixelsSize);
+  std::vector<float> image;
+  try {
+    if (decodable) image = pixel::unpack_image(unpack, format, type, width, height, pixels);
+  } catch (const std::bad_alloc&) {
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  }
   draw_pixels(width, height, format, type, decodable ? image.data() : nullptr);
 }
 

@@ -321,3 +321,18 @@ TEST_CASE("spec: glReadPixels of stencil indices as GL_BITMAP", "[spec][readpixe
   glPixelTransferi(GL_INDEX_OFFSET, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
 }
+
+// Wider than llvmpipe's largest texture: cut to 16384 columns as Mesa's clamp_size cuts
+// it (rows keep their length), no error, nothing read past the rows given.
+TEST_CASE("spec: glDrawPixels wider than the largest texture", "[spec][pixels][robustness]") {
+  Current c;
+  std::vector<std::uint8_t> wide(std::size_t(20000) * 2 * 4, 0x7F);
+  glWindowPos2i(0, 0);
+  glDrawPixels(20000, 2, GL_RGBA, GL_UNSIGNED_BYTE, wide.data());
+  CHECK(glGetError() == GL_NO_ERROR);
+  glDrawPixels(20000, 2, GL_LUMINANCE, GL_FLOAT, wide.data());
+  CHECK(glGetError() == GL_NO_ERROR);
+  std::uint8_t px[4] = {};
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[3] == 255);  // the luminance image's alpha
+}
