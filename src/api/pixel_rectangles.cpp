@@ -10,7 +10,7 @@
 // scene with a scale of 1/3 differed on 5 pixels), the colour
 // maps through its 256x256 RGBA8 map texture, depth scale and bias on the CPU at upload,
 // stencil images written under the stencil write mask alone.
-// partial: glDrawPixels, glCopyPixels: texturing and fog are not applied to their fragments, and GL_FEEDBACK gets no token
+// partial: glDrawPixels, glCopyPixels: GL_FEEDBACK gets no token
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "pixel/bitmap.hpp"
@@ -135,6 +135,7 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
   // The quad's z to normalized coordinates and back through a 0.5/0.5 viewport, the
   // second step fused in the draw module's generated code (as for glBitmap).
   cmd.z = std::fma(rp.position.z * 2.0f - 1.0f, 0.5f, 0.5f);
+  for (int k = 0; k < 4; ++k) cmd.texcoord[k] = ctx->current.texcoord[0][k];
   // A depth copy is coloured by the current colour, a depth image by the raster colour.
   for (int k = 0; k < 4; ++k) cmd.color[k] = src.copy ? ctx->current.color[k] : rp.color[k];
   covered_columns(float(cmd.x), float(cmd.x) + float(width) * t.zoom_x, cmd.covered.x0, cmd.covered.x1);

@@ -1,6 +1,7 @@
 #include "raster/pixels.hpp"
 
 #include "fragment/fragment_ops.hpp"
+#include "fragment/shade.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,9 +37,15 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
   thread_local std::vector<int> columns;
   columns.resize(std::size_t(px1 - px0));
   for (int px = px0; px < px1; ++px) columns[std::size_t(px - px0)] = texel(px, c.x, c.zoom_x, c.width);
-  const bool plain = c.kind == DrawPixelsCommand::Kind::color && c.rgba8 && (c.raw || plain_write(c.state, fb));
+  const bool plain = c.kind == DrawPixelsCommand::Kind::color && c.rgba8 && (c.raw || (!c.state.shade && plain_write(c.state, fb)));
   float varyings[kVaryingCount];
   std::memcpy(varyings, c.color, sizeof varyings);
+  const fragment::ShadeState* shading = c.kind == DrawPixelsCommand::Kind::color ? c.state.shade.state.get() : nullptr;
+  Interpolants planes{};
+  if (shading) {
+    planes.oow.a0 = 1.0f;
+    for (int k = 0; k < 4; ++k) planes.varying[std::size_t(kVaryingTexCoord0 + k)].a0 = c.texcoord[k];
+  }
   for (int py = py0; py < py1; ++py) {
     const std::size_t row = std::size_t(texel(py, c.y, c.zoom_y, c.height)) * std::size_t(c.width);
     if (plain) {
@@ -59,6 +66,14 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
             for (int k = 0; k < 4; ++k) varyings[k] = float((v >> (8 * k)) & 0xFF) * (1.0f / 255.0f);
           } else {
             std::memcpy(varyings, c.rgba + 4 * t, 4 * sizeof(float));
+          }
+          if (shading) {
+            float v[kVaryingCount] = {};
+            std::memcpy(v, varyings, 4 * sizeof(float));
+            for (int k = 0; k < 4; ++k) v[kVaryingTexCoord0 + k] = c.texcoord[k];
+            fragment::shade(*shading, planes, px, fb.height() - 1 - py, v);
+            fragment::write_fragment(c.state, fb, px, py, c.z, v);
+            break;
           }
           fragment::write_fragment(c.state, fb, px, py, c.z, varyings);
           break;

@@ -35,6 +35,10 @@ struct DrawPixelsCommand {
   // glCopyPixels' blit (colour, zoom 1, no fragment state that changes the copy): the
   // texels written as they are, every channel, whatever the colour mask.
   bool raw = false;
+  // Texturing and fog (state.shade) as Mesa's drawpixels shader runs them: the texel as
+  // the primary colour, unit 0 at the current texture coordinates (constant over the
+  // quad), the other units' coordinates and the fog coordinate 0.
+  float texcoord[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 };
 
 // backend::RunCommand for a DrawPixelsCommand body.

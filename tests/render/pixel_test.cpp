@@ -26,3 +26,7 @@ TEST_CASE("glDrawPixels of depth and stencil images agrees with Mesa", "[pixels]
 TEST_CASE("glCopyPixels of colour, depth and stencil agrees with Mesa", "[pixels]") {
   render_test::check_scene("copypixels", harness::SceneParams{256, 192, 1}, render_test::exact());
 }
+
+TEST_CASE("glDrawPixels under texturing and fog agrees with Mesa", "[pixels]") {
+  render_test::check_scene("drawpixels_textured", harness::SceneParams{128, 64, 1}, render_test::exact());
+}

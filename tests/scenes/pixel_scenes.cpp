@@ -383,3 +383,46 @@ MGL_SCENE(copypixels, "glCopyPixels of colour (blit, overlapping, zoomed, transf
   }
   glDisable(GL_STENCIL_TEST);
 }
+
+MGL_SCENE(drawpixels_textured, "glDrawPixels under texturing (unit 0 at the current coordinates) and fog (the fog coordinate 0)") {
+  background(p);
+  Rng rng(p.seed);
+  const int w = 24, h = 16;
+  std::vector<std::uint8_t> img = random_image(rng, std::size_t(w * h * 4), GL_UNSIGNED_BYTE);
+  std::vector<std::uint8_t> tex = random_image(rng, 4 * 4 * 4, GL_UNSIGNED_BYTE);
+  std::vector<std::uint8_t> fimg = random_image(rng, std::size_t(w * h * 12), GL_FLOAT);
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex.data());
+  glEnable(GL_TEXTURE_2D);
+  const GLenum modes[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_ADD};
+  int slot = 0;
+  for (GLenum mode : modes) {
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode);
+    glTexCoord2f(0.1f + 0.25f * float(slot), 0.6f);
+    glWindowPos2i(4 + slot * (w + 4), 4);
+    glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    glWindowPos2i(4 + slot * (w + 4), 24);
+    glDrawPixels(w, h, GL_RGB, GL_FLOAT, fimg.data());
+    ++slot;
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &name);
+  // Fog: LINEAR with the start beyond the end, so that a fog coordinate of 0 gives the fog colour.
+  const GLfloat fog_color[4] = {0.2f, 0.9f, 0.4f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogf(GL_FOG_START, 0.5f);
+  glFogf(GL_FOG_END, 0.25f);
+  glEnable(GL_FOG);
+  glWindowPos2i(4, 44);
+  glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glFogf(GL_FOG_START, 0.0f);
+  glFogf(GL_FOG_END, 0.6f);
+  glWindowPos2i(32, 44);
+  glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glDisable(GL_FOG);
+}
