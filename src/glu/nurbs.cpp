@@ -1,15 +1,21 @@
-// NURBS objects (GLU 1.3 § 7) without geometry: evaluating and drawing curves and
-// surfaces awaits GL evaluators (issue #16). What exists: the objects, every property
-// with libGLU's defaults, validation and queries; the callbacks and callback data;
-// gluLoadSamplingMatrices; the begin/end nesting of curves, surfaces and trims and the
-// checks of curve and surface arguments, reported through GLU_NURBS_ERROR with
-// libGLU's numbered errors (GLU_NURBS_ERROR1 + n - 1, texts in gluErrorString).
-// A valid curve or surface draws nothing; this is not a finished NURBS renderer.
-// partial: gluNurbsCurve, gluNurbsSurface, gluPwlCurve: the geometry is checked but not evaluated or drawn
+// NURBS objects (GLU 1.3 § 7): every property with libGLU's defaults, validation and
+// queries; the callbacks and callback data; gluLoadSamplingMatrices; the begin/end
+// nesting of curves, surfaces and trims and the checks of curve and surface arguments,
+// reported through GLU_NURBS_ERROR with libGLU's numbered errors (GLU_NURBS_ERROR1 +
+// n - 1, texts in gluErrorString). Geometry: nurbs/bezier.* converts each map to
+// libGLU's Bezier segments, nurbs/render.* samples and draws them through GL's
+// evaluators as libGLU's renderer does (docs/glu.md: what is exact and what is not).
+// partial: gluNurbsSurface: under GLU_PATH_LENGTH and GLU_PARAMETRIC_ERROR (not GLU_DOMAIN_DISTANCE) a filled surface is an evaluator grid of libGLU's density, not libGLU's own tessellation; in GLU_NURBS_TESSELLATOR mode surfaces report nothing
+// partial: gluBeginTrim, gluEndTrim, gluPwlCurve, gluNurbsCurve: trimming curves (GLU_MAP1_TRIM_2/3) are checked and nested but not applied (the surface is drawn untrimmed)
 #include <GL/gl.h>
 #include <GL/glu.h>
 
 #include <new>
+#include <vector>
+
+#include "nurbs/render.hpp"
+
+namespace nurbs = mgl::glu::nurbs;
 
 struct GLUnurbs {
   // Properties, as libGLU initializes them.
@@ -29,6 +35,10 @@ struct GLUnurbs {
   void* callback_data = nullptr;
 
   bool in_curve = false, in_surface = false, in_trim = false;
+  bool implicit_curve = false;  // gluNurbsCurve outside gluBeginCurve: a curve of its own
+  bool data_valid = true;       // false once a curve or surface of this begin/end had an error
+  std::vector<nurbs::Quilt> curve_maps, surface_maps;
+  nurbs::Sampling sampling;
 
   void post(GLenum e) const {
     if (error) error(e);
@@ -69,9 +79,60 @@ int validate_knots(GLint count, const GLfloat* knots, GLint order) {
   return 0;
 }
 
+nurbs::Method method_of(GLenum m) {
+  switch (m) {
+    case GLU_PARAMETRIC_ERROR: return nurbs::Method::ParametricError;
+    case GLU_DOMAIN_DISTANCE: return nurbs::Method::DomainDistance;
+    case GLU_OBJECT_PATH_LENGTH: return nurbs::Method::ObjectPathLength;
+    case GLU_OBJECT_PARAMETRIC_ERROR: return nurbs::Method::ObjectParametricError;
+    default: return nurbs::Method::PathLength;
+  }
+}
+
+// The ncoords and rationality libGLU's maps are defined with (glrenderer.cc).
+bool map_layout(GLenum type, int& ncoords, bool& rational) {
+  rational = false;
+  switch (type) {
+    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3: ncoords = 3; return true;
+    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4:
+      ncoords = 4, rational = true; return true;
+    case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4: ncoords = 4; return true;
+    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: ncoords = 2; return true;
+    case GL_MAP1_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_1: case GL_MAP1_INDEX: case GL_MAP2_INDEX:
+      ncoords = 1; return true;
+    default: return false;
+  }
+}
+
+bool is_map1(GLenum type) { return type >= GL_MAP1_COLOR_4 && type <= GL_MAP1_VERTEX_4; }
+
+// libGLU's bgnrender: with GLU_AUTO_LOAD_MATRIX the sampling and culling matrices come
+// from GL's at each gluBeginCurve / gluBeginSurface.
+void begin_render(GLUnurbs* n) {
+  n->data_valid = true;
+  if (!n->auto_load_matrix) return;
+  GLfloat model[16], projection[16];
+  GLint viewport[4];
+  glGetFloatv(GL_MODELVIEW_MATRIX, model);
+  glGetFloatv(GL_PROJECTION_MATRIX, projection);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  nurbs::load_matrices(n->sampling, model, projection, viewport);
+}
+
+nurbs::Callbacks callbacks_of(const GLUnurbs* n) {
+  nurbs::Callbacks cb;
+  for (int i = 0; i < 12; ++i) cb.fn[i] = n->callbacks[i];
+  cb.data = n->callback_data;
+  return cb;
+}
+
 }  // namespace
 
 extern "C" {
+
+void GLAPIENTRY gluBeginCurve(GLUnurbs* n);
+void GLAPIENTRY gluEndCurve(GLUnurbs* n);
 
 GLUnurbs* GLAPIENTRY gluNewNurbsRenderer(void) { return new (std::nothrow) GLUnurbs; }
 
@@ -81,24 +142,34 @@ void GLAPIENTRY gluNurbsProperty(GLUnurbs* n, GLenum property, GLfloat value) {
   if (!n) return;
   switch (property) {
     case GLU_AUTO_LOAD_MATRIX: n->auto_load_matrix = value != 0.0f; return;
-    case GLU_CULLING: n->culling = value != 0.0f; return;
+    case GLU_CULLING:
+      n->culling = value != 0.0f;
+      n->sampling.culling = n->culling;
+      return;
     case GLU_SAMPLING_METHOD:
       if (value == GLU_PATH_LENGTH || value == GLU_PARAMETRIC_ERROR || value == GLU_DOMAIN_DISTANCE) {
         n->sampling_method = static_cast<GLenum>(value);
+        if (value == GLU_DOMAIN_DISTANCE) n->sampling.domain_shortcut = true;
       } else if (value == GLU_OBJECT_PARAMETRIC_ERROR || value == GLU_OBJECT_PATH_LENGTH) {
         n->sampling_method = static_cast<GLenum>(value);
         n->auto_load_matrix = false;  // object-space sampling needs no matrices
+        const nurbs::Sampling identity;
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) n->sampling.smat[r][c] = identity.smat[r][c];
       } else {
-        n->post(GLU_INVALID_VALUE);
+        return n->post(GLU_INVALID_VALUE);
       }
+      n->sampling.method = method_of(n->sampling_method);
       return;
     case GLU_SAMPLING_TOLERANCE:
       if (!(value > 0.0f)) return n->nurbs_error(26);  // invalid property
       n->sampling_tolerance = value;
+      n->sampling.pixel_tolerance = value;
       return;
     case GLU_PARAMETRIC_TOLERANCE:
       if (!(value > 0.0f)) return n->nurbs_error(26);
       n->parametric_tolerance = value;
+      n->sampling.error_tolerance = value;
       return;
     case GLU_DISPLAY_MODE:
       if (value == GLU_FILL || value == GLU_OUTLINE_POLYGON || value == GLU_OUTLINE_PATCH)
@@ -109,10 +180,12 @@ void GLAPIENTRY gluNurbsProperty(GLUnurbs* n, GLenum property, GLfloat value) {
     case GLU_U_STEP:
       if (!(value >= 1.0f)) return n->nurbs_error(26);
       n->u_step = value;
+      n->sampling.s_steps = n->sampling.u_rate = value;
       return;
     case GLU_V_STEP:
       if (!(value >= 1.0f)) return n->nurbs_error(26);
       n->v_step = value;
+      n->sampling.t_steps = n->sampling.v_rate = value;
       return;
     case GLU_NURBS_MODE:
       if (value == GLU_NURBS_RENDERER || value == GLU_NURBS_TESSELLATOR)
@@ -161,24 +234,39 @@ void GLAPIENTRY gluLoadSamplingMatrices(GLUnurbs* n, const GLfloat* model, const
   if (!n || !model || !perspective || !view) return;
   for (int i = 0; i < 16; ++i) n->model[i] = model[i], n->projection[i] = perspective[i];
   for (int i = 0; i < 4; ++i) n->viewport[i] = view[i];
+  nurbs::load_matrices(n->sampling, model, perspective, view);
 }
 
 void GLAPIENTRY gluBeginCurve(GLUnurbs* n) {
   if (!n) return;
   if (n->in_curve) return n->nurbs_error(6);  // gluEndCurve() must follow gluBeginCurve()
   n->in_curve = true;
+  n->curve_maps.clear();
+  if (!n->in_trim) begin_render(n);
 }
 
 void GLAPIENTRY gluEndCurve(GLUnurbs* n) {
   if (!n) return;
   if (!n->in_curve) return n->nurbs_error(7);  // gluBeginCurve() must precede gluEndCurve()
   n->in_curve = false;
+  if (n->in_trim) return;
+  if (n->data_valid) {
+    if (n->nurbs_mode == GLU_NURBS_RENDERER) {
+      nurbs::draw_curve(n->sampling, n->curve_maps);
+    } else {
+      const nurbs::Callbacks cb = callbacks_of(n);
+      nurbs::draw_curve(n->sampling, n->curve_maps, &cb);
+    }
+  }
+  n->curve_maps.clear();
 }
 
 void GLAPIENTRY gluBeginSurface(GLUnurbs* n) {
   if (!n) return;
   if (n->in_surface) return n->nurbs_error(27);  // gluEndSurface() must follow gluBeginSurface()
   n->in_surface = true;
+  n->surface_maps.clear();
+  begin_render(n);
 }
 
 void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
@@ -189,6 +277,13 @@ void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
   }
   if (!n->in_surface) return n->nurbs_error(13);  // gluBeginSurface() must precede gluEndSurface()
   n->in_surface = false;
+  if (n->data_valid && n->nurbs_mode == GLU_NURBS_RENDERER) {
+    const nurbs::Display d = n->display_mode == GLU_OUTLINE_POLYGON ? nurbs::Display::OutlinePolygon
+                             : n->display_mode == GLU_OUTLINE_PATCH ? nurbs::Display::OutlinePatch
+                                                                     : nurbs::Display::Fill;
+    nurbs::draw_surface(n->sampling, d, n->surface_maps);
+  }
+  n->surface_maps.clear();
 }
 
 void GLAPIENTRY gluBeginTrim(GLUnurbs* n) {
@@ -207,25 +302,47 @@ void GLAPIENTRY gluEndTrim(GLUnurbs* n) {
 void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLint stride, GLfloat* control,
                               GLint order, GLenum type) {
   if (!n) return;
-  if (!known_map_type(type) && type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) return n->nurbs_error(35);
-  if (knotCount < 0) return n->nurbs_error(33);
-  if (stride < 0) return n->nurbs_error(34);
-  if (!control) return n->nurbs_error(36);
-  if (const int e = validate_knots(knotCount, knots, order)) return n->nurbs_error(e);
-  // Evaluation and drawing await GL evaluators (issue #16).
+  int e = 0;
+  if (!known_map_type(type) && type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) e = 35;
+  else if (knotCount < 0) e = 33;
+  else if (stride < 0) e = 34;
+  else if (!control) e = 36;
+  else e = validate_knots(knotCount, knots, order);
+  if (e) {
+    n->data_valid = false;  // the curve or surface being specified is not drawn
+    return n->nurbs_error(e);
+  }
+  const bool implicit = !n->in_curve;  // libGLU wraps a lone curve in its own begin/end
+  if (implicit) gluBeginCurve(n);
+  if (is_map1(type)) {
+    nurbs::Quilt q;
+    q.type = type;
+    map_layout(type, q.ncoords, q.rational);
+    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order)) n->curve_maps.push_back(std::move(q));
+  }
+  if (implicit) gluEndCurve(n);
 }
 
 void GLAPIENTRY gluNurbsSurface(GLUnurbs* n, GLint sKnotCount, GLfloat* sKnots, GLint tKnotCount, GLfloat* tKnots,
                                 GLint sStride, GLint tStride, GLfloat* control, GLint sOrder, GLint tOrder,
                                 GLenum type) {
   if (!n) return;
-  if (!known_map_type(type)) return n->nurbs_error(35);
-  if (sKnotCount < 0 || tKnotCount < 0) return n->nurbs_error(33);
-  if (sStride < 0 || tStride < 0) return n->nurbs_error(34);
-  if (!control) return n->nurbs_error(36);
-  if (const int e = validate_knots(sKnotCount, sKnots, sOrder)) return n->nurbs_error(e);
-  if (const int e = validate_knots(tKnotCount, tKnots, tOrder)) return n->nurbs_error(e);
-  // Evaluation and drawing await GL evaluators (issue #16).
+  int e = 0;
+  if (!known_map_type(type)) e = 35;
+  else if (sKnotCount < 0 || tKnotCount < 0) e = 33;
+  else if (sStride < 0 || tStride < 0) e = 34;
+  else if (!control) e = 36;
+  else if ((e = validate_knots(sKnotCount, sKnots, sOrder)) == 0) e = validate_knots(tKnotCount, tKnots, tOrder);
+  if (e) {
+    n->data_valid = false;
+    return n->nurbs_error(e);
+  }
+  if (is_map1(type) || !n->in_surface) return;
+  nurbs::Quilt q;
+  q.type = type;
+  map_layout(type, q.ncoords, q.rational);
+  if (nurbs::make_surface_quilt(q, sKnots, sKnotCount, tKnots, tKnotCount, control, sStride, tStride, sOrder, tOrder))
+    n->surface_maps.push_back(std::move(q));
 }
 
 void GLAPIENTRY gluPwlCurve(GLUnurbs* n, GLint count, GLfloat* data, GLint stride, GLenum type) {

@@ -9,7 +9,8 @@ pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 # The recorder defines gl* and mgl* commands itself: this executable links neither GL
 # library directly, only the two GLUs (miniGL's shared, so that its mgl* calls bind to
 # the recorder's definitions as Debian's gl* calls do).
-add_executable(glu_stream_test $<TARGET_OBJECTS:mgl_catch_main> gl_recorder.cpp glu_stream_test.cpp glu_mipmap_test.cpp glu_nurbs_test.cpp)
+add_executable(glu_stream_test $<TARGET_OBJECTS:mgl_catch_main> gl_recorder.cpp glu_stream_test.cpp glu_mipmap_test.cpp glu_nurbs_test.cpp
+               glu_nurbs_geometry_test.cpp)
 target_link_libraries(glu_stream_test PRIVATE $<LINK_ONLY:minigl_glu_shared> PkgConfig::GLU Catch2::Catch2)
 # minigl_glu_shared's interface would put miniGL's include directory (its GL/glu.h)
 # before the system one; this test includes Debian's.

@@ -132,8 +132,30 @@ void get_integer(unsigned pname, int* out) {
   if (!g_recording || !out) return;
   if (pname == 0x0D33) *out = g_recording->max_texture_size;  // MAX_TEXTURE_SIZE
   else if (pname == 0x8073) *out = g_recording->max_texture_size / 4;  // MAX_3D_TEXTURE_SIZE
+  else if (pname == 0x0BA2) std::memcpy(out, g_recording->viewport, sizeof g_recording->viewport);  // VIEWPORT
+  else if (pname == 0x0B40) out[0] = g_recording->polygon_mode[0], out[1] = g_recording->polygon_mode[1];
   else if (int* f = store_field(pname)) *out = *f;
   else *out = 0;
+}
+
+void get_float(unsigned pname, float* out) {
+  if (!g_recording || !out) return;
+  if (pname == 0x0BA6) std::memcpy(out, g_recording->modelview, 64);        // MODELVIEW_MATRIX
+  else if (pname == 0x0BA7) std::memcpy(out, g_recording->projection, 64);  // PROJECTION_MATRIX
+  else *out = 0;
+}
+
+// An evaluator map with its control points (each point's first `size` floats).
+void record_map(const char* name, bool mgl, std::vector<std::uint64_t> args, const float* p, int size, int ui,
+                int uo, int vi, int vo) {
+  if (!g_recording) return;
+  Call c{name, mgl, std::move(args), {}};
+  for (int j = 0; j < vo; ++j)
+    for (int i = 0; i < uo; ++i) {
+      const auto* b = reinterpret_cast<const std::uint8_t*>(p + i * ui + j * vi);
+      c.data.insert(c.data.end(), b, b + size * sizeof(float));
+    }
+  g_recording->calls.push_back(std::move(c));
 }
 
 }  // namespace
@@ -210,9 +232,45 @@ MGL_RECORD_BOTH(void, TexCoord2f, (float s, float t), s, t)
 MGL_RECORD_BOTH(void, Translated, (double x, double y, double z), x, y, z)
 MGL_RECORD_BOTH(void, Translatef, (float x, float y, float z), x, y, z)
 MGL_RECORD_BOTH(void, Scalef, (float x, float y, float z), x, y, z)
+MGL_RECORD_BOTH(void, PushAttrib, (unsigned mask), mask)
+MGL_RECORD_BOTH(void, Enable, (unsigned cap), cap)
+MGL_RECORD_BOTH(void, Disable, (unsigned cap), cap)
+MGL_RECORD_BOTH(void, MapGrid1f, (int n, float u1, float u2), n, u1, u2)
+MGL_RECORD_BOTH(void, MapGrid2f, (int n, float u1, float u2, int m, float v1, float v2), n, u1, u2, m, v1, v2)
+MGL_RECORD_BOTH(void, MapGrid2d, (int n, double u1, double u2, int m, double v1, double v2), n, u1, u2, m, v1, v2)
+MGL_RECORD_BOTH(void, EvalMesh1, (unsigned mode, int i1, int i2), mode, i1, i2)
+MGL_RECORD_BOTH(void, EvalMesh2, (unsigned mode, int i1, int i2, int j1, int j2), mode, i1, i2, j1, j2)
+MGL_RECORD_BOTH(void, EvalPoint1, (int i), i)
+MGL_RECORD_BOTH(void, EvalPoint2, (int i, int j), i, j)
+MGL_RECORD_BOTH(void, EvalCoord1f, (float u), u)
+MGL_RECORD_BOTH(void, EvalCoord2f, (float u, float v), u, v)
+MGL_RECORD_BOTH(void, PolygonMode, (unsigned face, unsigned mode), face, mode)
 MGL_RECORD_BOTH(void, Ortho, (double l, double r, double b, double t, double n, double f), l, r, b, t, n, f)
 }  // namespace mgl::glu_test
 
+RECORDER void glPopAttrib() { mgl::glu_test::record("PopAttrib", false); }
+RECORDER void mglPopAttrib() { mgl::glu_test::record("PopAttrib", true); }
+RECORDER void glGetFloatv(unsigned p, float* v) { mgl::glu_test::get_float(p, v); }
+RECORDER void mglGetFloatv(unsigned p, float* v) { mgl::glu_test::get_float(p, v); }
+#define MGL_RECORD_MAP1(prefix, is_mgl)                                                                   \
+  RECORDER void prefix##Map1f(unsigned t, float u1, float u2, int stride, int order, const float* p) { \
+    mgl::glu_test::record_map("Map1f", is_mgl, {t, bits(u1), bits(u2), bits(stride), bits(order)}, p,    \
+                              stride, stride, order, 0, 1);                                            \
+  }
+#define MGL_RECORD_MAP2(prefix, is_mgl)                                                                  \
+  RECORDER void prefix##Map2f(unsigned t, float u1, float u2, int us, int uo, float v1, float v2,    \
+                              int vs, int vo, const float* p) {                                      \
+    mgl::glu_test::record_map("Map2f", is_mgl,                                                           \
+                              {t, bits(u1), bits(u2), bits(us), bits(uo), bits(v1), bits(v2), bits(vs), \
+                               bits(vo)},                                                             \
+                              p, us, us, uo, vs, vo);                                                 \
+  }
+namespace mgl::glu_test {
+MGL_RECORD_MAP1(gl, false)
+MGL_RECORD_MAP1(mgl, true)
+MGL_RECORD_MAP2(gl, false)
+MGL_RECORD_MAP2(mgl, true)
+}  // namespace mgl::glu_test
 RECORDER void glEnd() { mgl::glu_test::record("End", false); }
 RECORDER void mglEnd() { mgl::glu_test::record("End", true); }
 RECORDER void glMultMatrixd(const double* m) { mgl::glu_test::record_matrix("MultMatrixd", false, m); }

@@ -29,6 +29,11 @@ struct Recording {
   int unpack[8] = {4, 0, 0, 0, 0, 0, 0, 0};  // alignment, row length, skip rows, skip pixels, lsb, swap, skip images, image height
   int pack[8] = {4, 0, 0, 0, 0, 0, 0, 0};
   int proxy_width = 0;  // what the last proxy glTexImage would hold
+  // What NURBS asks GL for (GLU_AUTO_LOAD_MATRIX): the matrices and the viewport.
+  float modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  int viewport[4] = {0, 0, 100, 100};
+  int polygon_mode[2] = {0x1B02, 0x1B02};  // GL_FILL
 };
 
 extern Recording* g_recording;

@@ -1,6 +1,6 @@
 // NURBS objects against Debian's libGLU: property defaults, setting and querying,
 // callbacks, and the errors of bad properties, bad nesting and bad curve arguments.
-// Geometry awaits GL evaluators (issue #16) and is not compared.
+// The geometry is compared by glu_nurbs_geometry_test.cpp.
 #include "gl_recorder.hpp"
 
 #include <GL/glu.h>
@@ -111,7 +111,7 @@ struct OurNurbs {
 
 }  // namespace
 
-TEST_CASE("nurbs: properties, callbacks and errors as libGLU's (geometry awaits #16)", "[glu][nurbs]") {
+TEST_CASE("nurbs: properties, callbacks and errors as libGLU's", "[glu][nurbs]") {
   const auto a = session<GLUnurbs>(DebianNurbs{});
   const auto b = session<MglNurbs>(OurNurbs{});
   INFO("values and errors: " << a.size() << " vs " << b.size());

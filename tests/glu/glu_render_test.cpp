@@ -76,3 +76,25 @@ TEST_CASE("render: tessellated concave, holed, self-intersecting polygons agree 
 TEST_CASE("render: mipmaps built by each GLU into its GL read back equal, level by level", "[glu][mipmap]") {
   check("glu_mipmaps_read_back", 1.0, true);
 }
+
+TEST_CASE("render: NURBS curves through the evaluators agree with Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_curves", 1.0, true);
+}
+
+TEST_CASE("render: NURBS surfaces, GLU_DOMAIN_DISTANCE filled and outlined, agree with Mesa + libGLU",
+          "[glu][nurbs]") {
+  check("glu_nurbs_surface_domain", 1.0, true);
+  check("glu_nurbs_surface_outline_polygon", 1.0, true);
+}
+
+TEST_CASE("render: NURBS surfaces as GLU_OUTLINE_PATCH agree with Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_surface_outline_patch", 1.0, true);
+}
+
+// libGLU fills a surface sampled by path length with its own tessellation of the domain
+// (a grid inside each patch, fans along its border); miniGL draws an evaluator grid of
+// the same density, so the triangles differ (docs/glu.md: measured 94.0 and 94.3 %
+// within +-1). The threshold guards the density and the shape, not the tessellation.
+TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled, near Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_surface_path_length", 0.93, false);
+}

@@ -392,3 +392,124 @@ MGL_SCENE(glu_mipmaps_read_back,
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glClear(GL_COLOR_BUFFER_BIT);
 }
+
+// ---- NURBS ---------------------------------------------------------------------------
+namespace {
+
+GLfloat g_curve_knots[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+GLfloat g_curve_ctl[] = {-2.2f, -1.6f, 0, -1.2f, 1.7f, 0.5f, 0, -1.5f, 0.3f,
+                         0.9f, 2.2f, -0.8f, 1.6f, -0.6f, 0, 2.3f, 1.8f, 1.0f};
+
+void nurbs_curve_scene(const SceneParams& p) {
+  lit_quadric_view(p, true);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);
+  GLUnurbs* n = gluNewNurbsRenderer();
+  const struct {
+    GLenum method;
+    float value;
+    float r, g, b;
+  } runs[] = {{GLU_PATH_LENGTH, 50, 1, 1, 1},    {GLU_PATH_LENGTH, 2, 1, 0.4f, 0.2f},
+              {GLU_PARAMETRIC_ERROR, 0.5f, 0.3f, 1, 0.3f}, {GLU_DOMAIN_DISTANCE, 5, 0.3f, 0.5f, 1},
+              {GLU_OBJECT_PATH_LENGTH, 0, 1, 1, 0.2f}};
+  float dy = 0;
+  for (const auto& r : runs) {
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, static_cast<GLfloat>(r.method));
+    if (r.method == GLU_DOMAIN_DISTANCE || r.method == GLU_OBJECT_PATH_LENGTH) {
+      gluNurbsProperty(n, GLU_U_STEP, r.method == GLU_DOMAIN_DISTANCE ? r.value : 7);
+    } else {
+      gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, r.value);
+    }
+    glColor3f(r.r, r.g, r.b);
+    glPushMatrix();
+    glTranslatef(0, dy, 0);
+    gluBeginCurve(n);
+    gluNurbsCurve(n, 10, g_curve_knots, 3, g_curve_ctl, 4, GL_MAP1_VERTEX_3);
+    gluEndCurve(n);
+    glPopMatrix();
+    dy += 0.35f;
+  }
+  // A colour curve beside the vertex curve, and a rational circle.
+  GLfloat col[24];
+  for (int i = 0; i < 24; ++i) col[i] = static_cast<float>((i * 7) % 11) / 10.0f;
+  gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
+  gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 10);
+  glPushMatrix();
+  glTranslatef(0, -0.8f, 0.5f);
+  gluBeginCurve(n);
+  gluNurbsCurve(n, 10, g_curve_knots, 4, col, 4, GL_MAP1_COLOR_4);
+  gluNurbsCurve(n, 10, g_curve_knots, 3, g_curve_ctl, 4, GL_MAP1_VERTEX_3);
+  gluEndCurve(n);
+  glPopMatrix();
+  const float w = std::sqrt(0.5f);
+  GLfloat ck[] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+  GLfloat cc[] = {1, 0, 0, 1, w, w, 0, w, 0, 1, 0, 1, -w, w, 0, w, -1, 0, 0, 1,
+                  -w, -w, 0, w, 0, -1, 0, 1, w, -w, 0, w, 1, 0, 0, 1};
+  glColor3f(0.9f, 0.2f, 0.9f);
+  gluBeginCurve(n);
+  gluNurbsCurve(n, 12, ck, 4, cc, 3, GL_MAP1_VERTEX_4);
+  gluEndCurve(n);
+  gluDeleteNurbsRenderer(n);
+}
+
+// A bicubic surface of 3x2 patches: a wave, with colour (GL_COLOR_MATERIAL) or normals.
+GLfloat g_sk[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+GLfloat g_tk[] = {0, 0, 0, 0, 1.5f, 3, 3, 3, 3};
+GLfloat g_surf[6][5][3];
+
+void fill_surface() {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 5; ++j) {
+      g_surf[i][j][0] = -2.0f + 0.8f * i;
+      g_surf[i][j][1] = -1.6f + 0.8f * j;
+      g_surf[i][j][2] = ((i + j) % 3 == 0 ? 1.2f : -0.4f) * (i == 0 || i == 5 ? 0.3f : 1.0f);
+    }
+}
+
+void nurbs_surface_scene(const SceneParams& p, GLenum method, GLenum display, bool extra_maps) {
+  lit_quadric_view(p, true);
+  glEnable(GL_AUTO_NORMAL);
+  glEnable(GL_NORMALIZE);
+  fill_surface();
+  glRotatef(-55, 1, 0, 0);
+  GLUnurbs* n = gluNewNurbsRenderer();
+  gluNurbsProperty(n, GLU_SAMPLING_METHOD, static_cast<GLfloat>(method));
+  if (method == GLU_DOMAIN_DISTANCE) {
+    gluNurbsProperty(n, GLU_U_STEP, 6);
+    gluNurbsProperty(n, GLU_V_STEP, 5);
+  } else {
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 25);
+  }
+  gluNurbsProperty(n, GLU_DISPLAY_MODE, static_cast<GLfloat>(display));
+  if (display != GLU_FILL) glDisable(GL_LIGHTING);
+  gluBeginSurface(n);
+  if (extra_maps) {
+    static GLfloat col[6][5][4];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 5; ++j)
+        col[i][j][0] = i / 5.0f, col[i][j][1] = j / 4.0f, col[i][j][2] = 0.5f, col[i][j][3] = 1;
+    glEnable(GL_COLOR_MATERIAL);
+    gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 4, 4, &col[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+  }
+  gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 3, 3, &g_surf[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluEndSurface(n);
+  gluDeleteNurbsRenderer(n);
+}
+
+}  // namespace
+
+MGL_SCENE(glu_nurbs_curves, "NURBS curves by every sampling method, a colour curve, a rational circle") {
+  nurbs_curve_scene(p);
+}
+MGL_SCENE(glu_nurbs_surface_domain, "A lit bicubic NURBS surface of 3x2 patches, GLU_DOMAIN_DISTANCE, with a colour map") {
+  nurbs_surface_scene(p, GLU_DOMAIN_DISTANCE, GLU_FILL, true);
+}
+MGL_SCENE(glu_nurbs_surface_outline_polygon, "The NURBS surface as GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE") {
+  nurbs_surface_scene(p, GLU_DOMAIN_DISTANCE, GLU_OUTLINE_POLYGON, false);
+}
+MGL_SCENE(glu_nurbs_surface_path_length, "The lit NURBS surface, GLU_PATH_LENGTH (libGLU tessellates the domain itself)") {
+  nurbs_surface_scene(p, GLU_PATH_LENGTH, GLU_FILL, false);
+}
+MGL_SCENE(glu_nurbs_surface_outline_patch, "The NURBS surface as GLU_OUTLINE_PATCH: each patch's border") {
+  nurbs_surface_scene(p, GLU_PATH_LENGTH, GLU_OUTLINE_PATCH, false);
+}

@@ -1,0 +1,704 @@
+#include "render.hpp"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace mgl::glu::nurbs {
+namespace {
+
+constexpr int kMaxOrder = 24;
+
+enum Cull { kReject, kTrivialAccept, kAccept };
+
+bool is_vertex_map(unsigned type) {
+  return type == GL_MAP1_VERTEX_3 || type == GL_MAP1_VERTEX_4 || type == GL_MAP2_VERTEX_3 ||
+         type == GL_MAP2_VERTEX_4;
+}
+
+// C's conversion of a float to long as x86-64 performs it (out of range: LONG_MIN),
+// which is what libGLU's sample counts go through.
+long to_long(float x) {
+  if (!(x >= -9.2233715e18f && x < 9.2233715e18f)) return LONG_MIN;
+  return static_cast<long>(x);
+}
+int to_int(float x) {
+  if (!(x >= -2147483648.0f && x < 2147483648.0f)) return INT_MIN;
+  return static_cast<int>(x);
+}
+
+// A control point into sampling or culling space: libGLU's xformNonrational (w = 1
+// implied) or xformRational, in float, terms left to right.
+void transform(const float m[4][4], const float* s, bool rational, float d[4]) {
+  const float x = s[0], y = s[1], z = s[2];
+  if (rational) {
+    const float w = s[3];
+    for (int i = 0; i < 4; ++i) d[i] = x * m[0][i] + y * m[1][i] + z * m[2][i] + w * m[3][i];
+  } else {
+    for (int i = 0; i < 4; ++i) d[i] = x * m[0][i] + y * m[1][i] + z * m[2][i] + m[3][i];
+  }
+}
+
+int sign(float x) { return x > 0 ? 1 : (x < 0.0f ? -1 : 0); }
+
+// Mapdesc::clipbits for three inhomogeneous coordinates.
+unsigned clipbits(const float* p) {
+  const float pw = p[3], nw = -pw;
+  unsigned bits = 0;
+  if (pw == 0.0f) return 63;
+  for (int k = 2; k >= 0; --k) {
+    if (pw > 0.0f) {
+      if (p[k] <= pw) bits |= 1u << (2 * k + 1);
+      if (p[k] >= nw) bits |= 1u << (2 * k);
+    } else {
+      if (p[k] <= nw) bits |= 1u << (2 * k + 1);
+      if (p[k] >= pw) bits |= 1u << (2 * k);
+    }
+  }
+  return bits;
+}
+
+// Mapdesc::cullCheck over points given by index.
+template <class Points>
+int cull_check(int count, const Points& point) {
+  unsigned in = 63, out = 0;
+  for (int i = 0; i < count; ++i) {
+    const unsigned b = clipbits(point(i));
+    out |= b;
+    in &= b;
+    if (out == 63 && in != 63) return kAccept;
+  }
+  if (out != 63) return kReject;
+  return in == 63 ? kTrivialAccept : kAccept;
+}
+
+// GLU_NURBS_TESSELLATOR mode for curves: libGLU's own evaluator (incurveeval.cc), one
+// machine per kind of map, the last map of a kind loaded winning.
+struct CurveMachine {
+  bool on = false;
+  int k = 0, order = 0;
+  float u1 = 0, u2 = 0;
+  float pts[kMaxOrder * 4] = {};
+  float uprime = -1.0f;
+  float coeff[kMaxOrder] = {};
+};
+
+struct CurveTess {
+  const Callbacks* cb = nullptr;
+  CurveMachine m[4];  // vertex, normal, colour, texture
+  int grid_n = 0;
+  float grid_u0 = 0, grid_u1 = 0;
+};
+
+// The Bernstein coefficients at u, built up order by order (inPreEvaluate).
+void bernstein(int order, float u, float* c) {
+  if (order == 1) {
+    c[0] = 1.0f;
+    return;
+  }
+  const float mu = 1 - u;
+  c[0] = mu;
+  c[1] = u;
+  for (int i = 2; i < order; ++i) {
+    float old = c[0] * u;
+    c[0] = mu * c[0];
+    int j = 1;
+    for (; j < i; ++j) {
+      const float t = old;
+      old = c[j] * u;
+      c[j] = t + mu * c[j];
+    }
+    c[j] = old;
+  }
+}
+
+bool eval_machine(CurveMachine& m, float u, float* out) {
+  if (m.u2 == m.u1) return false;  // libGLU leaves the point unset and still reports it
+  const float up = (u - m.u1) / (m.u2 - m.u1);
+  if (m.uprime != up) {
+    bernstein(m.order, up, m.coeff);
+    m.uprime = up;
+  }
+  for (int j = 0; j < m.k; ++j) {
+    out[j] = 0.0f;
+    for (int r = 0; r < m.order; ++r) out[j] += m.coeff[r] * m.pts[r * m.k + j];
+  }
+  return true;
+}
+
+int machine_of(unsigned type, int& k) {
+  switch (type) {
+    case GL_MAP1_VERTEX_3: k = 3; return 0;
+    case GL_MAP1_VERTEX_4: k = 4; return 0;
+    case GL_MAP1_NORMAL: k = 3; return 1;
+    case GL_MAP1_INDEX: k = 1; return 2;
+    case GL_MAP1_COLOR_4: k = 4; return 2;
+    case GL_MAP1_TEXTURE_COORD_1: k = 1; return 3;
+    case GL_MAP1_TEXTURE_COORD_2: k = 2; return 3;
+    case GL_MAP1_TEXTURE_COORD_3: k = 3; return 3;
+    default: k = 4; return 3;
+  }
+}
+
+void tess_mesh1(CurveTess& t, int from, int to) {
+  if (t.grid_n == 0) return;
+  const float du = (t.grid_u1 - t.grid_u0) / static_cast<float>(t.grid_n);
+  t.cb->begin(GL_LINE_STRIP);
+  for (int i = from; i <= to; ++i) {
+    const float u = i == t.grid_n ? t.grid_u1 : t.grid_u0 + i * du;
+    float v[4] = {0, 0, 0, 0};
+    // Texture coordinates, colour, normal, then the vertex, as libGLU reports them.
+    if (t.m[3].on) eval_machine(t.m[3], u, v), t.cb->texcoord(v);
+    if (t.m[2].on) eval_machine(t.m[2], u, v), t.cb->color(v);
+    if (t.m[1].on) eval_machine(t.m[1], u, v), t.cb->normal(v);
+    if (t.m[0].on) eval_machine(t.m[0], u, v), t.cb->vertex(v);
+  }
+  t.cb->end();
+}
+
+// ---- curves ---------------------------------------------------------------------
+
+// libGLU's Curve: one map's Bezier segment over the current range, its control points
+// in sampling space (spts) and culling space (cpts), and its step size.
+struct Curve {
+  bool vertex = false;  // sampled and culled
+  int order = 0;
+  int cull = kTrivialAccept;
+  float spts[kMaxOrder][4] = {};
+  float cpts[kMaxOrder][4] = {};
+  float range[3] = {};
+  float stepsize = 0, minstepsize = 0;
+};
+
+// Mapdesc::subdivide: de Casteljau at v, the lower part into dst, the upper in place.
+void subdivide(float (*src)[4], float (*dst)[4], float v, int order) {
+  const float mv = 1.0f - v;
+  for (int end = order, di = 0; end > 0; --end, ++di) {
+    for (int c = 0; c < 4; ++c) dst[di][c] = src[0][c];
+    for (int q = 0; q + 1 < end; ++q)
+      for (int c = 0; c < 4; ++c) src[q][c] = src[q][c] * mv + src[q + 1][c] * v;
+  }
+}
+
+// Curve(upper, value): `upper` keeps [value, end], the result is [start, value].
+Curve split(Curve& upper, float value) {
+  Curve lower;
+  lower.vertex = upper.vertex;
+  lower.order = upper.order;
+  lower.cull = upper.cull;
+  const float d = (value - upper.range[0]) / upper.range[2];
+  if (upper.vertex) subdivide(upper.spts, lower.spts, d, upper.order);
+  if (upper.cull == kAccept) subdivide(upper.cpts, lower.cpts, d, upper.order);
+  lower.range[0] = upper.range[0];
+  lower.range[1] = value;
+  lower.range[2] = value - upper.range[0];
+  upper.range[0] = value;
+  upper.range[2] = upper.range[1] - value;
+  return lower;
+}
+
+// Mapdesc::calcPartialVelocity of one row of points (projected, three coordinates).
+float partial_velocity(const float (*p)[3], int n, int partial, float range) {
+  float tmp[kMaxOrder][3];
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < 3; ++k) tmp[j][k] = p[j][k];
+  for (int t = 0; t < partial; ++t)
+    for (int j = 0; j < n - t - 1; ++j)
+      for (int k = 0; k < 3; ++k) tmp[j][k] = tmp[j + 1][k] - tmp[j][k];
+  float max = 0.0f;
+  for (int j = 0; j < n - partial; ++j) {
+    float mag = 0.0f;
+    for (int k = 0; k < 3; ++k) mag += tmp[j][k] * tmp[j][k];
+    if (mag > max) max = mag;
+  }
+  float fac = 1;
+  const float invt = static_cast<float>(1.0 / range);
+  for (int t = n - 1; t != n - 1 - partial; --t) fac *= t * invt;
+  return fac * std::sqrt(max);
+}
+
+void set_stepsize(Curve& c, float max) {
+  c.stepsize = max >= 1.0f ? c.range[2] / max : c.range[2];
+  c.minstepsize = c.stepsize;
+}
+
+// Curve::getstepsize.
+void curve_stepsize(Curve& c, const Sampling& s) {
+  c.minstepsize = 0;
+  const float maxrate = c.vertex ? s.s_steps : 0.0f;
+  if (c.vertex && s.method == Method::DomainDistance) return set_stepsize(c, maxrate * c.range[2]);
+  // The other maps are not sampled: their points are zeros, whose projection is
+  // valid, and no method applies, so their step is the whole range.
+  float proj[kMaxOrder][3];
+  const int sg = sign(c.spts[0][3]);
+  for (int j = 0; j < c.order; ++j) {
+    if (sign(c.spts[j][3]) != sg) return set_stepsize(c, maxrate);
+    for (int k = 0; k < 3; ++k) proj[j][k] = c.spts[j][k] / c.spts[j][3];
+  }
+  if (!c.vertex) return set_stepsize(c, maxrate);
+  const float t = s.pixel_tolerance;
+  if (s.method == Method::ParametricError) {
+    const float d = partial_velocity(proj, c.order, 2, c.range[2]);
+    c.stepsize = d > 0.0f ? std::sqrt(static_cast<float>(8.0 * t / d)) : c.range[2];
+    c.minstepsize = maxrate > 0.0f ? c.range[2] / maxrate : 0.0f;
+  } else if (s.method == Method::PathLength) {
+    const float d = partial_velocity(proj, c.order, 1, c.range[2]);
+    c.stepsize = d > 0.0f ? t / d : c.range[2];
+    c.minstepsize = maxrate > 0.0f ? c.range[2] / maxrate : 0.0f;
+  } else {
+    set_stepsize(c, maxrate);  // object-space methods: curves take U_STEP per segment
+  }
+}
+
+struct Curvelist {
+  std::vector<Curve> curves;
+  float range[3];
+  float stepsize = 0;
+  bool needs_subdivision = false;
+};
+
+void curvelist_stepsize(Curvelist& l, const Sampling& s) {
+  l.stepsize = l.range[2];
+  std::size_t i = 0;
+  for (; i < l.curves.size(); ++i) {
+    Curve& c = l.curves[i];
+    curve_stepsize(c, s);
+    if (c.stepsize < c.minstepsize) c.stepsize = 0.0f * c.minstepsize;  // libGLU's clamp, factor 0
+    l.stepsize = c.stepsize < l.stepsize ? c.stepsize : l.stepsize;
+    if (c.stepsize < c.minstepsize) break;
+  }
+  l.needs_subdivision = i < l.curves.size();
+}
+
+bool curvelist_rejected(Curvelist& l) {
+  for (Curve& c : l.curves) {
+    if (c.cull == kAccept) c.cull = cull_check(c.order, [&](int i) { return c.cpts[i]; });
+    if (c.cull == kReject) return true;
+  }
+  return false;
+}
+
+void sampling_split(Curvelist& l, const Sampling& s, int subdivisions, CurveTess* tess) {
+  if (curvelist_rejected(l)) return;
+  curvelist_stepsize(l, s);
+  if (l.needs_subdivision && subdivisions > 0) {
+    const float mid = static_cast<float>((l.range[0] + l.range[1]) * 0.5);
+    Curvelist lower;
+    for (Curve& c : l.curves) lower.curves.push_back(split(c, mid));
+    // libGLU builds the lower list by prepending.
+    std::reverse(lower.curves.begin(), lower.curves.end());
+    lower.range[0] = l.range[0];
+    lower.range[1] = mid;
+    lower.range[2] = mid - l.range[0];
+    l.range[0] = mid;
+    l.range[2] = l.range[1] - mid;
+    sampling_split(lower, s, subdivisions - 1, tess);
+    sampling_split(l, s, subdivisions - 1, tess);
+  } else {
+    const long nu = 1 + to_long(l.range[2] / l.stepsize);
+    if (CurveTess* t = tess) {
+      t->grid_n = static_cast<int>(nu);
+      t->grid_u0 = l.range[0];
+      t->grid_u1 = l.range[1];
+      return tess_mesh1(*t, 0, static_cast<int>(nu));
+    }
+    glMapGrid1f(static_cast<GLint>(nu), l.range[0], l.range[1]);
+    glEvalMesh1(GL_LINE, 0, static_cast<GLint>(nu));
+  }
+}
+
+// Quilt::getRange: the breakpoints of every map within the range they all cover.
+std::vector<float> breakpoints(const std::vector<Quilt>& quilts, int dir, float& from, float& to) {
+  const auto& b0 = quilts.back().dir[dir].breaks;  // libGLU's list starts with the last map given
+  from = b0.front().value;
+  to = b0.back().value;
+  std::vector<float> all;
+  for (auto it = quilts.rbegin(); it != quilts.rend(); ++it) {
+    const auto& b = it->dir[dir].breaks;
+    from = std::max(from, b.front().value);
+    to = std::min(to, b.back().value);
+  }
+  for (auto it = quilts.rbegin(); it != quilts.rend(); ++it)
+    for (const auto& b : it->dir[dir].breaks) all.push_back(b.value);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  const auto first = std::find(all.begin(), all.end(), from);
+  auto last = std::find(all.begin(), all.end(), to);
+  if (first == all.end() || last == all.end() || last < first) return {};
+  return std::vector<float>(first, last + 1);
+}
+
+// Quilt::select: the segment holding [a, b].
+int select_segment(const KnotDirection& d, float a, float b) {
+  for (int j = d.segments() - 1; j >= 0; --j)
+    if (d.breaks[j].value <= a && b <= d.breaks[j + 1].value) return j;
+  return 0;
+}
+
+}  // namespace
+
+void load_matrices(Sampling& s, const float model[16], const float projection[16], const int viewport[4]) {
+  // GLUnurbs::multmatrix4d: each row of modelview (as GL stores it) times projection.
+  float v[4][4];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      v[r][c] = model[r * 4 + 0] * projection[0 * 4 + c] + model[r * 4 + 1] * projection[1 * 4 + c] +
+                model[r * 4 + 2] * projection[2 * 4 + c] + model[r * 4 + 3] * projection[3 * 4 + c];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) s.cmat[r][c] = v[r][c];
+  const float xsize = static_cast<float>(0.5 * static_cast<float>(viewport[2]));
+  const float ysize = static_cast<float>(0.5 * static_cast<float>(viewport[3]));
+  for (int r = 0; r < 4; ++r) {
+    s.smat[r][0] = v[r][0] * xsize;
+    s.smat[r][1] = v[r][1] * ysize;
+    s.smat[r][2] = 0.0f;
+    s.smat[r][3] = v[r][3];
+  }
+}
+
+void Callbacks::begin(unsigned type) const {
+  if (fn[6]) return reinterpret_cast<void(GLAPIENTRY*)(GLenum, void*)>(fn[6])(type, data);
+  if (fn[0]) reinterpret_cast<void(GLAPIENTRY*)(GLenum)>(fn[0])(type);
+}
+void Callbacks::end() const {
+  if (fn[11]) return reinterpret_cast<void(GLAPIENTRY*)(void*)>(fn[11])(data);
+  if (fn[5]) reinterpret_cast<void(GLAPIENTRY*)()>(fn[5])();
+}
+void Callbacks::emit(int which, const float* v) const {
+  if (fn[which + 6]) return reinterpret_cast<void(GLAPIENTRY*)(const GLfloat*, void*)>(fn[which + 6])(v, data);
+  if (fn[which]) reinterpret_cast<void(GLAPIENTRY*)(const GLfloat*)>(fn[which])(v);
+}
+
+void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callbacks* cb) {
+  if (quilts.empty()) return;
+  float from, to;
+  const std::vector<float> bpts = breakpoints(quilts, 0, from, to);
+  CurveTess tess;
+  tess.cb = cb;
+  if (!cb) glPushAttrib(GL_EVAL_BIT);
+  for (std::size_t i = 0; i + 1 < bpts.size(); ++i) {
+    const float pta = bpts[i], ptb = bpts[i + 1];
+    for (auto it = quilts.rbegin(); it != quilts.rend(); ++it) {
+      const KnotDirection& d = it->dir[0];
+      const int j = select_segment(d, pta, ptb);
+      if (cb) {
+        int k;
+        CurveMachine& m = tess.m[machine_of(it->type, k)];
+        m.on = true;
+        m.k = k;
+        m.order = d.order;
+        m.u1 = d.breaks[j].value;
+        m.u2 = d.breaks[j + 1].value;
+        m.uprime = -1;
+        for (int r = 0; r < d.order; ++r)
+          for (int c = 0; c < k; ++c) m.pts[r * k + c] = it->segment(j)[r * it->ncoords + c];
+      } else {
+        glMap1f(it->type, d.breaks[j].value, d.breaks[j + 1].value, it->ncoords, d.order, it->segment(j));
+      }
+      glEnable(it->type);
+    }
+    Curvelist list;
+    for (const Quilt& q : quilts) {  // libGLU's Curvelist: the maps in the order given
+      Curve c;
+      c.vertex = is_vertex_map(q.type);
+      c.order = q.dir[0].order;
+      c.cull = c.vertex && s.culling ? kAccept : kTrivialAccept;
+      const int j = select_segment(q.dir[0], pta, ptb);
+      const float* p = q.segment(j);
+      for (int k = 0; k < c.order; ++k) {
+        if (c.vertex) transform(s.smat, p + k * q.ncoords, q.rational, c.spts[k]);
+        if (c.cull == kAccept) transform(s.cmat, p + k * q.ncoords, q.rational, c.cpts[k]);
+      }
+      c.range[0] = q.dir[0].breaks[j].value;
+      c.range[1] = q.dir[0].breaks[j + 1].value;
+      c.range[2] = c.range[1] - c.range[0];
+      // Where this map's segment is wider than [pta, ptb], libGLU keeps the part
+      // below pta, then the part above ptb (its Curve constructor), as here.
+      if (c.range[0] != pta) c = split(c, pta);
+      if (c.range[1] != ptb) split(c, ptb);
+      list.curves.push_back(c);
+    }
+    list.range[0] = pta;
+    list.range[1] = ptb;
+    list.range[2] = ptb - pta;
+    sampling_split(list, s, 6, cb ? &tess : nullptr);
+  }
+  if (!cb) glPopAttrib();
+}
+
+namespace {
+
+// ---- surfaces --------------------------------------------------------------------
+
+// One direction of libGLU's Patchspec: the step inside and along each side.
+struct PatchStep {
+  float range = 0, stepsize = 0, sidestep[2] = {0, 0};
+  void single() { stepsize = sidestep[0] = sidestep[1] = std::fabs(range); }
+  void fixed(float max) {
+    stepsize = max >= 1.0f ? range / max : range;
+    if (stepsize < 0.0f) stepsize = -stepsize;
+    sidestep[0] = sidestep[1] = stepsize;
+  }
+};
+
+// Mapdesc::calcPartialVelocity of a patch (projected points p[i][j], i along u):
+// the largest magnitude of the (sp, tp) partial's control points, and in side[] the
+// largest along the first and last column (side 0) or row (side 1).
+float patch_velocity(const float (*p)[kMaxOrder][3], int rows, int cols, int sp, int tp, float srange, float trange,
+                     int which_side, float side[2]) {
+  float t[kMaxOrder][kMaxOrder][3];
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      for (int k = 0; k < 3; ++k) t[i][j][k] = p[i][j][k];
+  for (int last = rows - 1; last != rows - 1 - sp; --last)
+    for (int i = 0; i < last; ++i)
+      for (int j = 0; j < cols; ++j)
+        for (int k = 0; k < 3; ++k) t[i][j][k] = t[i + 1][j][k] - t[i][j][k];
+  for (int last = cols - 1; last != cols - 1 - tp; --last)
+    for (int j = 0; j < last; ++j)
+      for (int i = 0; i < rows - sp; ++i)
+        for (int k = 0; k < 3; ++k) t[i][j][k] = t[i][j + 1][k] - t[i][j][k];
+  float mag[kMaxOrder][kMaxOrder] = {};
+  float max = 0.0f;
+  for (int i = 0; i < rows - sp; ++i)
+    for (int j = 0; j < cols - tp; ++j) {
+      for (int k = 0; k < 3; ++k) mag[i][j] += t[i][j][k] * t[i][j][k];
+      if (mag[i][j] > max) max = mag[i][j];
+    }
+  float fac = 1.0f;
+  const float invs = static_cast<float>(1.0 / srange), invt = static_cast<float>(1.0 / trange);
+  for (int a = rows - 1, e = a - sp; a != e; --a) fac *= a * invs;
+  for (int a = cols - 1, e = a - tp; a != e; --a) fac *= a * invt;
+  if (side && which_side == 0) {
+    side[0] = side[1] = 0.0f;
+    for (int i = 0; i != rows - sp; ++i) {
+      if (mag[i][0] > side[0]) side[0] = mag[i][0];
+      if (mag[i][cols - tp - 1] > side[1]) side[1] = mag[i][cols - tp - 1];
+    }
+  } else if (side && which_side == 1) {
+    side[0] = side[1] = 0.0f;
+    for (int j = 0; j != cols - tp; ++j) {
+      if (mag[0][j] > side[0]) side[0] = mag[0][j];
+      if (mag[rows - sp - 1][j] > side[1]) side[1] = mag[rows - sp - 1][j];
+    }
+  }
+  if (side) side[0] = fac * std::sqrt(side[0]), side[1] = fac * std::sqrt(side[1]);
+  return fac * std::sqrt(max);
+}
+
+// Patch::getstepsize for the vertex map's Bezier patch over its whole range.
+void patch_stepsize(const Sampling& s, const Quilt& q, int a, int b, PatchStep st[2]) {
+  const KnotDirection& u = q.dir[0];
+  const KnotDirection& v = q.dir[1];
+  st[0].range = u.breaks[a + 1].value - u.breaks[a].value;
+  st[1].range = v.breaks[b + 1].value - v.breaks[b].value;
+  if (s.method == Method::DomainDistance) {
+    st[0].fixed(s.s_steps * st[0].range);
+    st[1].fixed(s.t_steps * st[1].range);
+    return;
+  }
+  static thread_local float proj[kMaxOrder][kMaxOrder][3];
+  const float* base = q.segment(a, b);
+  int sg = 2;
+  for (int i = 0; i < u.order; ++i)
+    for (int j = 0; j < v.order; ++j) {
+      float h[4];
+      transform(s.smat, base + i * q.ustride() + j * q.vstride(), q.rational, h);
+      if (sg == 2) sg = sign(h[3]);
+      if (sign(h[3]) != sg) {
+        st[0].fixed(s.s_steps);
+        st[1].fixed(s.t_steps);
+        return;
+      }
+      for (int k = 0; k < 3; ++k) proj[i][j][k] = h[k] / h[3];
+    }
+  const float r0 = st[0].range, r1 = st[1].range;
+  if (s.method == Method::ParametricError || s.method == Method::ObjectParametricError) {
+    const float t2 = s.error_tolerance;
+    float ssv[2], ttv[2];
+    float ss = patch_velocity(proj, u.order, v.order, 2, 0, r0, r1, 0, ssv);
+    float stv = patch_velocity(proj, u.order, v.order, 1, 1, r0, r1, -1, nullptr);
+    float tt = patch_velocity(proj, u.order, v.order, 0, 2, r0, r1, 1, ttv);
+    ss = std::fabs(ss), stv = std::fabs(stv), tt = std::fabs(tt);
+    auto side = [&](PatchStep& p, const float vel[2]) {
+      const float cutoff = static_cast<float>(2.0 * t2 / (p.range * p.range));
+      for (int k = 0; k < 2; ++k)
+        p.sidestep[k] = vel[k] > cutoff ? std::sqrt(static_cast<float>(2.0 * t2 / vel[k])) : p.range;
+    };
+    if (ss != 0.0f && tt != 0.0f) {
+      const float ttq = std::sqrt(ss), ssq = std::sqrt(tt);
+      const float ds = std::sqrt(4 * t2 * ttq / (ss * ttq + stv * ssq));
+      const float dt = std::sqrt(4 * t2 * ssq / (tt * ssq + stv * ttq));
+      st[0].stepsize = ds < r0 ? ds : r0;
+      side(st[0], ssv);
+      st[1].stepsize = dt < r1 ? dt : r1;
+      side(st[1], ttv);
+    } else if (ss != 0.0f) {
+      const float x = r1 * stv;
+      const float ds = static_cast<float>((std::sqrt(static_cast<float>(x * x + 8.0 * t2 * ss)) - x) / ss);
+      st[0].stepsize = ds < r0 ? ds : r0;
+      side(st[0], ssv);
+      st[1].single();
+    } else if (tt != 0.0f) {
+      const float x = r0 * stv;
+      const float dt = static_cast<float>((std::sqrt(static_cast<float>(x * x + 8.0 * t2 * tt)) - x) / tt);
+      st[0].single();
+      st[1].stepsize = dt < r1 ? dt : r1;
+      side(st[1], ttv);
+    } else if (4.0 * t2 > stv * r0 * r1) {
+      st[0].single();
+      st[1].single();
+    } else {
+      const float area = static_cast<float>(4.0 * t2 / stv);
+      const float ds = std::sqrt(area * r0 / r1), dt = std::sqrt(area * r1 / r0);
+      st[0].stepsize = ds < r0 ? ds : r0;
+      st[0].sidestep[0] = st[0].sidestep[1] = r0;
+      st[1].stepsize = dt < r1 ? dt : r1;
+      st[1].sidestep[0] = st[1].sidestep[1] = r1;
+    }
+    return;
+  }
+  // Path length, in window pixels or (object-space methods) in object units.
+  const float t1 = s.pixel_tolerance;
+  float msv[2], mtv[2];
+  const float ms = patch_velocity(proj, u.order, v.order, 1, 0, r0, r1, 0, msv);
+  const float mt = patch_velocity(proj, u.order, v.order, 0, 1, r0, r1, 1, mtv);
+  auto side = [&](PatchStep& p, const float vel[2]) {
+    for (int k = 0; k < 2; ++k) p.sidestep[k] = vel[k] * p.range > t1 ? t1 / vel[k] : p.range;
+  };
+  if (ms != 0.0f && mt != 0.0f) {
+    const float ds = static_cast<float>(t1 / (2.0 * ms)), dt = static_cast<float>(t1 / (2.0 * mt));
+    st[0].stepsize = ds < r0 ? ds : r0;
+    side(st[0], msv);
+    st[1].stepsize = dt < r1 ? dt : r1;
+    side(st[1], mtv);
+  } else if (ms != 0.0f) {
+    st[0].stepsize = t1 < ms * r0 ? t1 / ms : r0;
+    side(st[0], msv);
+    st[1].single();
+  } else if (mt != 0.0f) {
+    st[0].single();
+    st[1].stepsize = t1 < mt * r1 ? t1 / mt : r1;
+    side(st[1], mtv);
+  } else {
+    st[0].single();
+    st[1].single();
+  }
+}
+
+// The sample count for a step: libGLU subdivides a patch whose step is below
+// range / U_STEP up to 6 times, so its density is kept down to 1/64 of that.
+int grid_steps(float range, float step, float max_rate) {
+  const float floor_step = max_rate > 0.0f ? range / (max_rate * 64.0f) : 0.0f;
+  if (!(step > floor_step)) step = floor_step;
+  if (!(step > 0.0f)) return 1;
+  const float n = std::ceil(range / step);
+  return n >= 1.0f && n < 65536.0f ? static_cast<int>(n) : (n >= 65536.0f ? 65536 : 1);
+}
+
+// Backend::surfmesh as Debian builds it (NOWIREFRAME): a GL_FILL mesh, or GL_LINE
+// under the outline modes.
+void surface_mesh(bool wire, int nu, int nv) { glEvalMesh2(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv); }
+
+// ArcTessellator's pwl sides: `n` steps of (to - from) / n from `from`, the end exact.
+void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse) {
+  const float len = reverse ? from - to : to - from;
+  int n = 1 + to_int(len / rate);
+  if (n < 1) n = 1;
+  if (n > 65536) n = 65536;
+  const float step = len / static_cast<float>(n);
+  std::vector<float> t(static_cast<std::size_t>(n) + 1);
+  // The sides are built from their low end (pwl_right, pwl_bottom: from `from`
+  // upwards; pwl_left, pwl_top: from `to` upwards) and drawn from their last vertex.
+  if (!reverse) {
+    float x = from;
+    for (int i = 0; i < n; ++i, x += step) t[i] = x;
+    t[n] = to;
+  } else {
+    float x = to;
+    for (int i = n; i > 0; --i, x += step) t[i] = x;
+    t[0] = from;
+  }
+  glBegin(GL_LINE_STRIP);
+  for (int i = n; i >= 0; --i) along_u ? glEvalCoord2f(t[i], fixed) : glEvalCoord2f(fixed, t[i]);
+  glEnd();
+}
+
+}  // namespace
+
+void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts) {
+  if (quilts.empty()) return;
+  for (const Quilt& q : quilts) {
+    if (!is_vertex_map(q.type) || !s.culling) continue;
+    // Quilt::isCulled: every control point of every patch.
+    const int nu = q.dir[0].segments() * q.dir[0].order, nv = q.dir[1].segments() * q.dir[1].order;
+    const float* base = q.segment(0, 0);
+    float h[4];
+    const int c = cull_check(nu * nv, [&](int k) {
+      transform(s.cmat, base + (k / nv) * q.ustride() + (k % nv) * q.vstride(), q.rational, h);
+      return h;
+    });
+    if (c == kReject) return;
+  }
+  float from[2], to[2];
+  const std::vector<float> sb = breakpoints(quilts, 0, from[0], to[0]);
+  const std::vector<float> tb = breakpoints(quilts, 1, from[1], to[1]);
+  const bool wire = display != Display::Fill;
+  const bool shortcut = s.domain_shortcut && display != Display::OutlinePatch;
+  const Quilt* vertex = nullptr;
+  for (const Quilt& q : quilts)
+    if (is_vertex_map(q.type)) vertex = &q;
+
+  glPushAttrib(GL_EVAL_BIT);
+  GLint saved[2] = {GL_FILL, GL_FILL};
+  glGetIntegerv(GL_POLYGON_MODE, saved);
+  glPolygonMode(GL_FRONT_AND_BACK, wire ? GL_LINE : GL_FILL);
+  for (std::size_t i = 0; i + 1 < sb.size(); ++i)
+    for (std::size_t j = 0; j + 1 < tb.size(); ++j) {
+      const float pta[2] = {sb[i], tb[j]}, ptb[2] = {sb[i + 1], tb[j + 1]};
+      for (auto it = quilts.rbegin(); it != quilts.rend(); ++it) {
+        const KnotDirection& u = it->dir[0];
+        const KnotDirection& v = it->dir[1];
+        const int a = select_segment(u, pta[0], ptb[0]), b = select_segment(v, pta[1], ptb[1]);
+        glMap2f(it->type, u.breaks[a].value, u.breaks[a + 1].value, it->ustride(), u.order, v.breaks[b].value,
+                v.breaks[b + 1].value, it->vstride(), v.order, it->segment(a, b));
+        glEnable(it->type);
+      }
+      if (shortcut) {
+        // libGLU's untrimmed shortcut under GLU_DOMAIN_DISTANCE: one grid per patch,
+        // v from the top.
+        int nu = to_int(s.u_rate * (ptb[0] - pta[0]));
+        int nv = to_int(s.v_rate * (ptb[1] - pta[1]));
+        if (nu <= 0) nu = 1;
+        if (nv <= 0) nv = 1;
+        glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
+        surface_mesh(wire, nu, nv);
+        continue;
+      }
+      if (!vertex) continue;
+      PatchStep st[2];
+      patch_stepsize(s, *vertex, select_segment(vertex->dir[0], pta[0], ptb[0]),
+                     select_segment(vertex->dir[1], pta[1], ptb[1]), st);
+      if (display == Display::OutlinePatch) {
+        // The patch's border loop as libGLU outlines it: left, top, right, bottom.
+        outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true);
+        outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true);
+        outline_side(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], false);
+        outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false);
+        continue;
+      }
+      // libGLU tessellates the patch's domain itself (a grid inside, fans along the
+      // border); this is a grid of the same density through the evaluator.
+      const int nu = grid_steps(st[0].range, st[0].stepsize, s.s_steps);
+      const int nv = grid_steps(st[1].range, st[1].stepsize, s.t_steps);
+      glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
+      surface_mesh(wire, nu, nv);
+    }
+  glPopAttrib();
+  glPolygonMode(GL_FRONT, static_cast<GLenum>(saved[0]));
+  glPolygonMode(GL_BACK, static_cast<GLenum>(saved[1]));
+}
+
+}  // namespace mgl::glu::nurbs

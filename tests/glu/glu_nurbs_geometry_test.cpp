@@ -1,0 +1,419 @@
+// NURBS geometry against Debian's libGLU, call for call: both GLUs draw the same curves
+// and surfaces on the recording GL (gl_recorder.cpp) and every GL call they make is
+// compared, arguments and control points bit for bit.
+#include "gl_recorder.hpp"
+
+#include <GL/glu.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+struct MglNurbs;
+extern "C" {
+MglNurbs* mgluNewNurbsRenderer(void);
+void mgluDeleteNurbsRenderer(MglNurbs*);
+void mgluNurbsProperty(MglNurbs*, GLenum, GLfloat);
+void mgluNurbsCallback(MglNurbs*, GLenum, _GLUfuncptr);
+void mgluBeginCurve(MglNurbs*);
+void mgluEndCurve(MglNurbs*);
+void mgluBeginSurface(MglNurbs*);
+void mgluEndSurface(MglNurbs*);
+void mgluNurbsCurve(MglNurbs*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLenum);
+void mgluNurbsSurface(MglNurbs*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLint, GLfloat*, GLint, GLint, GLenum);
+void mgluLoadSamplingMatrices(MglNurbs*, const GLfloat*, const GLfloat*, const GLint*);
+}
+
+namespace {
+
+using mgl::glu_test::Recording;
+
+// One GLU's NURBS entry points, so that a scene is written once for both.
+struct Glu {
+  void* (*create)();
+  void (*destroy)(void*);
+  void (*property)(void*, GLenum, GLfloat);
+  void (*callback)(void*, GLenum, _GLUfuncptr);
+  void (*begin_curve)(void*);
+  void (*end_curve)(void*);
+  void (*begin_surface)(void*);
+  void (*end_surface)(void*);
+  void (*curve)(void*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLenum);
+  void (*surface)(void*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLint, GLfloat*, GLint, GLint, GLenum);
+  void (*load)(void*, const GLfloat*, const GLfloat*, const GLint*);
+};
+
+template <class N>
+N* as(void* p) {
+  return static_cast<N*>(p);
+}
+
+const Glu kDebian = {
+    [] { return static_cast<void*>(gluNewNurbsRenderer()); },
+    [](void* n) { gluDeleteNurbsRenderer(as<GLUnurbs>(n)); },
+    [](void* n, GLenum p, GLfloat v) { gluNurbsProperty(as<GLUnurbs>(n), p, v); },
+    [](void* n, GLenum w, _GLUfuncptr f) { gluNurbsCallback(as<GLUnurbs>(n), w, f); },
+    [](void* n) { gluBeginCurve(as<GLUnurbs>(n)); },
+    [](void* n) { gluEndCurve(as<GLUnurbs>(n)); },
+    [](void* n) { gluBeginSurface(as<GLUnurbs>(n)); },
+    [](void* n) { gluEndSurface(as<GLUnurbs>(n)); },
+    [](void* n, GLint kc, GLfloat* k, GLint s, GLfloat* c, GLint o, GLenum t) {
+      gluNurbsCurve(as<GLUnurbs>(n), kc, k, s, c, o, t);
+    },
+    [](void* n, GLint sc, GLfloat* sk, GLint tc, GLfloat* tk, GLint ss, GLint ts, GLfloat* c, GLint so, GLint to,
+       GLenum t) { gluNurbsSurface(as<GLUnurbs>(n), sc, sk, tc, tk, ss, ts, c, so, to, t); },
+    [](void* n, const GLfloat* m, const GLfloat* p, const GLint* v) { gluLoadSamplingMatrices(as<GLUnurbs>(n), m, p, v); },
+};
+const Glu kOurs = {
+    [] { return static_cast<void*>(mgluNewNurbsRenderer()); },
+    [](void* n) { mgluDeleteNurbsRenderer(as<MglNurbs>(n)); },
+    [](void* n, GLenum p, GLfloat v) { mgluNurbsProperty(as<MglNurbs>(n), p, v); },
+    [](void* n, GLenum w, _GLUfuncptr f) { mgluNurbsCallback(as<MglNurbs>(n), w, f); },
+    [](void* n) { mgluBeginCurve(as<MglNurbs>(n)); },
+    [](void* n) { mgluEndCurve(as<MglNurbs>(n)); },
+    [](void* n) { mgluBeginSurface(as<MglNurbs>(n)); },
+    [](void* n) { mgluEndSurface(as<MglNurbs>(n)); },
+    [](void* n, GLint kc, GLfloat* k, GLint s, GLfloat* c, GLint o, GLenum t) {
+      mgluNurbsCurve(as<MglNurbs>(n), kc, k, s, c, o, t);
+    },
+    [](void* n, GLint sc, GLfloat* sk, GLint tc, GLfloat* tk, GLint ss, GLint ts, GLfloat* c, GLint so, GLint to,
+       GLenum t) { mgluNurbsSurface(as<MglNurbs>(n), sc, sk, tc, tk, ss, ts, c, so, to, t); },
+    [](void* n, const GLfloat* m, const GLfloat* p, const GLint* v) {
+      mgluLoadSamplingMatrices(as<MglNurbs>(n), m, p, v);
+    },
+};
+
+// The GL state both GLUs see: a perspective view of a 256x256 viewport.
+void setup_view(Recording& r, float scale) {
+  const float n = 1, f = 10, l = -0.5f, rt = 0.5f;
+  float* p = r.projection;
+  for (int i = 0; i < 16; ++i) p[i] = 0;
+  p[0] = 2 * n / (rt - l);
+  p[5] = 2 * n / (rt - l);
+  p[10] = -(f + n) / (f - n);
+  p[11] = -1;
+  p[14] = -2 * f * n / (f - n);
+  float* m = r.modelview;
+  for (int i = 0; i < 16; ++i) m[i] = 0;
+  m[0] = m[5] = m[10] = scale;
+  m[15] = 1;
+  m[12] = 0.1f, m[13] = -0.05f, m[14] = -3.0f;
+  r.viewport[2] = r.viewport[3] = 256;
+}
+
+using Scene = std::function<void(const Glu&, void*)>;
+
+std::vector<mgl::glu_test::Call> run(const Glu& glu, const Scene& scene, float scale) {
+  Recording rec;
+  setup_view(rec, scale);
+  mgl::glu_test::record_into(&rec);
+  void* n = glu.create();
+  scene(glu, n);
+  glu.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  return rec.calls;
+}
+
+std::size_t g_total_calls = 0;
+
+void compare(const char* what, const Scene& scene, float scale = 1.0f) {
+  const auto a = run(kDebian, scene, scale);
+  const auto b = run(kOurs, scene, scale);
+  std::string why;
+  const std::size_t at = mgl::glu_test::first_difference(a, b, why);
+  INFO(what << ": " << a.size() << " calls from libGLU, " << b.size() << " from miniGL's GLU; " << why);
+  CHECK(a.size() > 3);  // something was drawn
+  CHECK(at == a.size());
+  g_total_calls += a.size();
+}
+
+// A planar cubic through six points over knots 0 0 0 0 1 2 3 3 3 3.
+GLfloat kKnots[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+GLfloat kCtl[] = {-0.8f, -0.8f, 0, -0.4f, 0.6f, 0.2f, 0, -0.5f, 0.1f, 0.3f, 0.9f, -0.3f, 0.6f, -0.2f, 0, 0.9f, 0.7f, 0.4f};
+
+void cubic(const Glu& g, void* n) {
+  g.begin_curve(n);
+  g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+  g.end_curve(n);
+}
+
+}  // namespace
+
+TEST_CASE("nurbs curves: every GL call as libGLU's", "[glu][nurbs]") {
+  g_total_calls = 0;
+  compare("path length, default tolerance", cubic);
+  compare("path length, tolerance 5", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 5);
+    cubic(g, n);
+  });
+  compare("path length, subdivided (tolerance 0.3, U_STEP 20)", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 0.3f);
+    g.property(n, GLU_U_STEP, 20);
+    cubic(g, n);
+  });
+  compare("parametric error", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    g.property(n, GLU_SAMPLING_TOLERANCE, 0.5f);
+    cubic(g, n);
+  });
+  compare("domain distance", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    g.property(n, GLU_U_STEP, 13);
+    cubic(g, n);
+  });
+  compare("object path length", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH);
+    g.property(n, GLU_U_STEP, 9);
+    cubic(g, n);
+  });
+  compare("object parametric error", [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_OBJECT_PARAMETRIC_ERROR);
+    cubic(g, n);
+  });
+  compare("close up (scale 4)", cubic, 4.0f);
+  compare("sampling matrices loaded by hand", [](const Glu& g, void* n) {
+    const GLfloat m[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 0.5f, 0, -4, 1};
+    const GLfloat p[16] = {1.5f, 0, 0, 0, 0, 1.5f, 0, 0, 0, 0, -1.2f, -1, 0, 0, -2.2f, 0};
+    const GLint v[4] = {0, 0, 640, 480};
+    g.property(n, GLU_AUTO_LOAD_MATRIX, 0);
+    g.load(n, m, p, v);
+    cubic(g, n);
+  });
+  compare("unclamped uniform quadratic and a lone gluNurbsCurve", [](const Glu& g, void* n) {
+    GLfloat k[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    g.curve(n, 9, k, 3, kCtl, 3, GL_MAP1_VERTEX_3);
+  });
+  compare("rational circle quarter arcs (GL_MAP1_VERTEX_4, double knots)", [](const Glu& g, void* n) {
+    const float w = std::sqrt(0.5f);
+    GLfloat k[] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    GLfloat c[] = {1, 0, 0, 1, w, w, 0, w, 0, 1, 0, 1, -w, w, 0, w, -1, 0, 0, 1,
+                   -w, -w, 0, w, 0, -1, 0, 1, w, -w, 0, w, 1, 0, 0, 1};
+    g.begin_curve(n);
+    g.curve(n, 12, k, 4, c, 3, GL_MAP1_VERTEX_4);
+    g.end_curve(n);
+  });
+  compare("colour, normal and texture curves beside the vertex curve", [](const Glu& g, void* n) {
+    GLfloat col[24], nor[18];
+    for (int i = 0; i < 24; ++i) col[i] = static_cast<float>(i % 5) / 4.0f;
+    for (int i = 0; i < 18; ++i) nor[i] = static_cast<float>(i % 3) - 1.0f;
+    GLfloat k2[] = {0, 0, 0, 1.5f, 3, 3, 3};  // other breakpoints: the segments split at 1.5 too
+    GLfloat t2[] = {0, 0, 1, 0.5f, 0.2f, 1, 1, 1};
+    g.begin_curve(n);
+    g.curve(n, 10, kKnots, 4, col, 4, GL_MAP1_COLOR_4);
+    g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+    g.curve(n, 10, kKnots, 3, nor, 4, GL_MAP1_NORMAL);
+    g.curve(n, 7, k2, 2, t2, 3, GL_MAP1_TEXTURE_COORD_2);
+    g.end_curve(n);
+  });
+  compare("culling, a curve partly outside", [](const Glu& g, void* n) {
+    GLfloat c[18];
+    for (int i = 0; i < 18; ++i) c[i] = kCtl[i] * (i % 3 == 0 ? 3.0f : 1.0f);
+    g.property(n, GLU_CULLING, 1);
+    g.begin_curve(n);
+    g.curve(n, 10, kKnots, 3, c, 4, GL_MAP1_VERTEX_3);
+    g.end_curve(n);
+    g.begin_curve(n);  // wholly outside: maps loaded, nothing evaluated
+    for (int i = 0; i < 18; i += 3) c[i] += 30;
+    g.curve(n, 10, kKnots, 3, c, 4, GL_MAP1_VERTEX_3);
+    g.end_curve(n);
+  });
+  compare("an invalid curve draws nothing, the next one does", [](const Glu& g, void* n) {
+    GLfloat bad[] = {0, 0, 0, 0, 2, 1, 3, 3, 3, 3};
+    g.begin_curve(n);
+    g.curve(n, 10, bad, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+    g.end_curve(n);
+    cubic(g, n);
+  });
+  WARN("curves: " << g_total_calls << " GL calls compared");
+}
+
+namespace {
+
+GLfloat kSk[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+GLfloat kTk[] = {0, 0, 0, 0.5f, 1.5f, 1.5f, 2, 2, 2};  // quadratic in v, a double knot
+GLfloat kBez[] = {0, 0, 0, 0, 1, 1, 1, 1};
+GLfloat kSurf[6][6][4];
+
+void fill_surf() {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      kSurf[i][j][0] = -0.9f + 0.35f * i;
+      kSurf[i][j][1] = -0.8f + 0.3f * j;
+      kSurf[i][j][2] = 0.1f * static_cast<float>((i * 3 + j * 5) % 7) - 0.3f;
+      kSurf[i][j][3] = 1.0f + 0.1f * static_cast<float>((i + j) % 3);
+    }
+}
+
+void surface(const Glu& g, void* n, GLenum type = GL_MAP2_VERTEX_3) {
+  fill_surf();
+  g.begin_surface(n);
+  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, type);
+  g.end_surface(n);
+}
+
+void bezier_patch(const Glu& g, void* n) {
+  fill_surf();
+  g.begin_surface(n);
+  g.surface(n, 8, kBez, 8, kBez, 6 * 4, 4, &kSurf[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  g.end_surface(n);
+}
+
+}  // namespace
+
+TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evaluator mesh", "[glu][nurbs]") {
+  g_total_calls = 0;
+  auto domain = [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    g.property(n, GLU_U_STEP, 4.5f);
+    g.property(n, GLU_V_STEP, 3);
+  };
+  compare("domain distance, 3x3 patches", [&](const Glu& g, void* n) {
+    domain(g, n);
+    surface(g, n);
+  });
+  compare("domain distance, rational (GL_MAP2_VERTEX_4)", [&](const Glu& g, void* n) {
+    domain(g, n);
+    surface(g, n, GL_MAP2_VERTEX_4);
+  });
+  compare("domain distance, GLU_OUTLINE_POLYGON", [&](const Glu& g, void* n) {
+    domain(g, n);
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
+    surface(g, n);
+  });
+  compare("domain distance chosen once, then path length (libGLU keeps the shortcut)", [&](const Glu& g, void* n) {
+    domain(g, n);
+    g.property(n, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
+    surface(g, n);
+  });
+  compare("normal, colour and texture maps with the vertex map", [&](const Glu& g, void* n) {
+    domain(g, n);
+    fill_surf();
+    static GLfloat other[6][6][4];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        for (int k = 0; k < 4; ++k) other[i][j][k] = static_cast<float>((i * 7 + j * 3 + k) % 10) / 9.0f;
+    GLfloat tk2[] = {0, 0, 1, 2, 2};  // linear texture coordinates: other breakpoints
+    g.begin_surface(n);
+    g.surface(n, 10, kSk, 5, tk2, 6 * 4, 4, &other[0][0][0], 4, 2, GL_MAP2_TEXTURE_COORD_2);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_NORMAL);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
+    g.end_surface(n);
+  });
+  compare("GLU_OUTLINE_PATCH of one Bezier patch, path length", [&](const Glu& g, void* n) {
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    bezier_patch(g, n);
+  }, 3.0f);
+  compare("GLU_OUTLINE_PATCH of one Bezier patch, parametric error", [&](const Glu& g, void* n) {
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    g.property(n, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    g.property(n, GLU_PARAMETRIC_TOLERANCE, 0.05f);
+    bezier_patch(g, n);
+  }, 3.0f);
+  WARN("surfaces: " << g_total_calls << " GL calls compared");
+}
+
+TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {
+  auto scene = [](const Glu& g, void* n) {
+    fill_surf();
+    for (auto& row : kSurf)
+      for (auto& pt : row) pt[0] += 50;
+    g.property(n, GLU_CULLING, 1);
+    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    g.begin_surface(n);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    g.end_surface(n);
+  };
+  const auto a = run(kDebian, scene, 1.0f);
+  const auto b = run(kOurs, scene, 1.0f);
+  CHECK(a.empty());
+  CHECK(b.empty());
+}
+
+namespace {
+
+// GLU_NURBS_TESSELLATOR mode: what each GLU reports through the callbacks.
+std::vector<double>* g_tess = nullptr;
+void push(double tag, const GLfloat* v, int n) {
+  g_tess->push_back(tag);
+  for (int i = 0; i < n; ++i) g_tess->push_back(v[i]);
+}
+void GLAPIENTRY t_begin(GLenum t) { g_tess->push_back(1000 + t); }
+void GLAPIENTRY t_vertex(const GLfloat* v) { push(-1, v, 3); }
+void GLAPIENTRY t_normal(const GLfloat* v) { push(-2, v, 3); }
+void GLAPIENTRY t_color(const GLfloat* v) { push(-3, v, 4); }
+void GLAPIENTRY t_tex(const GLfloat* v) { push(-4, v, 2); }
+void GLAPIENTRY t_end() { g_tess->push_back(-5); }
+void GLAPIENTRY t_begin_d(GLenum t, void* d) { g_tess->push_back(2000 + t + (d == &g_tess ? 1 : 0)); }
+void GLAPIENTRY t_vertex_d(const GLfloat* v, void* d) { push(d == &g_tess ? -11 : -12, v, 3); }
+void GLAPIENTRY t_end_d(void* d) { g_tess->push_back(d == &g_tess ? -15 : -16); }
+
+extern "C" void mgluNurbsCallbackData(MglNurbs*, GLvoid*);
+
+std::vector<double> tess_run(const Glu& g, bool data_callbacks, const Scene& scene, std::size_t& gl_calls) {
+  std::vector<double> log;
+  g_tess = &log;
+  Recording rec;
+  setup_view(rec, 1.0f);
+  mgl::glu_test::record_into(&rec);
+  void* n = g.create();
+  g.property(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+  if (data_callbacks) {
+    g.callback(n, GLU_NURBS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&t_begin_d));
+    g.callback(n, GLU_NURBS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&t_vertex_d));
+    g.callback(n, GLU_NURBS_END_DATA, reinterpret_cast<_GLUfuncptr>(&t_end_d));
+    g.callback(n, GLU_NURBS_VERTEX, reinterpret_cast<_GLUfuncptr>(&t_vertex));  // the _DATA form wins
+    if (&g == &kDebian)
+      gluNurbsCallbackData(as<GLUnurbs>(n), &g_tess);
+    else
+      mgluNurbsCallbackData(as<MglNurbs>(n), &g_tess);
+  } else {
+    g.callback(n, GLU_NURBS_BEGIN, reinterpret_cast<_GLUfuncptr>(&t_begin));
+    g.callback(n, GLU_NURBS_VERTEX, reinterpret_cast<_GLUfuncptr>(&t_vertex));
+    g.callback(n, GLU_NURBS_NORMAL, reinterpret_cast<_GLUfuncptr>(&t_normal));
+    g.callback(n, GLU_NURBS_COLOR, reinterpret_cast<_GLUfuncptr>(&t_color));
+    g.callback(n, GLU_NURBS_TEXTURE_COORD, reinterpret_cast<_GLUfuncptr>(&t_tex));
+    g.callback(n, GLU_NURBS_END, reinterpret_cast<_GLUfuncptr>(&t_end));
+  }
+  scene(g, n);
+  g.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  g_tess = nullptr;
+  gl_calls = rec.calls.size();
+  return log;
+}
+
+void compare_tess(const char* what, bool data_callbacks, const Scene& scene) {
+  std::size_t ca = 0, cb = 0;
+  const auto a = tess_run(kDebian, data_callbacks, scene, ca);
+  const auto b = tess_run(kOurs, data_callbacks, scene, cb);
+  std::size_t first = 0;
+  while (first < a.size() && first < b.size() && a[first] == b[first]) ++first;
+  INFO(what << ": " << a.size() << " values from libGLU, " << b.size() << " from miniGL's GLU, first difference at "
+            << first);
+  CHECK(a.size() > 10);
+  CHECK(a == b);
+  CHECK(ca == cb);  // the GL calls libGLU still makes (glEnable of each map)
+}
+
+}  // namespace
+
+TEST_CASE("nurbs GLU_NURBS_TESSELLATOR curves: every callback value as libGLU's", "[glu][nurbs]") {
+  compare_tess("cubic, plain callbacks", false, cubic);
+  compare_tess("cubic, _DATA callbacks and callback data", true, cubic);
+  compare_tess("with colour, normal and texture curves", false, [](const Glu& g, void* n) {
+    GLfloat col[24], nor[18], tex[12];
+    for (int i = 0; i < 24; ++i) col[i] = static_cast<float>(i % 5) / 4.0f;
+    for (int i = 0; i < 18; ++i) nor[i] = static_cast<float>(i % 3) - 1.0f;
+    for (int i = 0; i < 12; ++i) tex[i] = static_cast<float>(i) / 11.0f;
+    g.property(n, GLU_SAMPLING_TOLERANCE, 4);
+    g.begin_curve(n);
+    g.curve(n, 10, kKnots, 2, tex, 4, GL_MAP1_TEXTURE_COORD_2);
+    g.curve(n, 10, kKnots, 4, col, 4, GL_MAP1_COLOR_4);
+    g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+    g.curve(n, 10, kKnots, 3, nor, 4, GL_MAP1_NORMAL);
+    g.end_curve(n);
+  });
+}
