@@ -19,7 +19,8 @@ add_library(minigl_glu_objects OBJECT
   mipmap/mipmap.cpp
   nurbs.cpp
   nurbs/bezier.cpp
-  nurbs/render.cpp)
+  nurbs/render.cpp
+  nurbs/trim.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 

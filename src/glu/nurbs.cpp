@@ -6,7 +6,7 @@
 // libGLU's Bezier segments, nurbs/render.* samples and draws them through GL's
 // evaluators as libGLU's renderer does (docs/glu.md: what is exact and what is not).
 // partial: gluNurbsSurface: under GLU_PATH_LENGTH and GLU_PARAMETRIC_ERROR (not GLU_DOMAIN_DISTANCE) a filled surface is an evaluator grid of libGLU's density, not libGLU's own tessellation; in GLU_NURBS_TESSELLATOR mode surfaces report nothing
-// partial: gluBeginTrim, gluEndTrim, gluPwlCurve, gluNurbsCurve: trimming curves (GLU_MAP1_TRIM_2/3) are checked and nested but not applied (the surface is drawn untrimmed)
+// partial: gluBeginTrim, gluEndTrim, gluPwlCurve, gluNurbsCurve: trimmed surfaces keep libGLU's region but not its tessellation of the domain (docs/glu.md)
 #include <GL/gl.h>
 #include <GL/glu.h>
 
@@ -38,6 +38,7 @@ struct GLUnurbs {
   bool implicit_curve = false;  // gluNurbsCurve outside gluBeginCurve: a curve of its own
   bool data_valid = true;       // false once a curve or surface of this begin/end had an error
   std::vector<nurbs::Quilt> curve_maps, surface_maps;
+  std::vector<nurbs::TrimLoop> trims;  // the surface's trimming loops, in the domain
   nurbs::Sampling sampling;
 
   void post(GLenum e) const {
@@ -266,6 +267,7 @@ void GLAPIENTRY gluBeginSurface(GLUnurbs* n) {
   if (n->in_surface) return n->nurbs_error(27);  // gluEndSurface() must follow gluBeginSurface()
   n->in_surface = true;
   n->surface_maps.clear();
+  n->trims.clear();
   begin_render(n);
 }
 
@@ -281,9 +283,10 @@ void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
     const nurbs::Display d = n->display_mode == GLU_OUTLINE_POLYGON ? nurbs::Display::OutlinePolygon
                              : n->display_mode == GLU_OUTLINE_PATCH ? nurbs::Display::OutlinePatch
                                                                      : nurbs::Display::Fill;
-    nurbs::draw_surface(n->sampling, d, n->surface_maps);
+    nurbs::draw_surface(n->sampling, d, n->surface_maps, n->trims);
   }
   n->surface_maps.clear();
+  n->trims.clear();
 }
 
 void GLAPIENTRY gluBeginTrim(GLUnurbs* n) {
@@ -291,12 +294,18 @@ void GLAPIENTRY gluBeginTrim(GLUnurbs* n) {
   if (n->in_trim) return n->nurbs_error(16);  // gluEndTrim() must follow gluBeginTrim()
   if (!n->in_surface) return n->nurbs_error(15);  // gluBeginSurface() must precede gluBeginTrim()
   n->in_trim = true;
+  n->trims.emplace_back();
 }
 
 void GLAPIENTRY gluEndTrim(GLUnurbs* n) {
   if (!n) return;
   if (!n->in_trim) return n->nurbs_error(17);  // gluBeginTrim() must precede gluEndTrim()
   n->in_trim = false;
+  if (!n->trims.empty()) {
+    nurbs::TrimLoop& l = n->trims.back();
+    if (l.size() < 3) n->trims.pop_back();
+    else if (l.front() != l.back()) l.push_back(l.front());  // libGLU wants it closed; close it
+  }
 }
 
 void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLint stride, GLfloat* control,
@@ -314,7 +323,13 @@ void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLin
   }
   const bool implicit = !n->in_curve;  // libGLU wraps a lone curve in its own begin/end
   if (implicit) gluBeginCurve(n);
-  if (is_map1(type)) {
+  if ((type == GLU_MAP1_TRIM_2 || type == GLU_MAP1_TRIM_3) && n->in_trim && !n->trims.empty()) {
+    nurbs::Quilt q;
+    q.type = type;
+    q.ncoords = type == GLU_MAP1_TRIM_3 ? 3 : 2;
+    q.rational = type == GLU_MAP1_TRIM_3;
+    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order)) nurbs::append_nurbs(n->trims.back(), q);
+  } else if (is_map1(type) && !n->in_trim) {
     nurbs::Quilt q;
     q.type = type;
     map_layout(type, q.ncoords, q.rational);
@@ -352,6 +367,7 @@ void GLAPIENTRY gluPwlCurve(GLUnurbs* n, GLint count, GLfloat* data, GLint strid
   if (stride < 0) return n->nurbs_error(34);
   if (!data) return n->nurbs_error(36);
   if (!n->in_trim) return n->nurbs_error(19);  // gluBeginTrim() must precede gluPwlCurve()
+  if (!n->trims.empty()) nurbs::append_pwl(n->trims.back(), data, count, stride, type == GLU_MAP1_TRIM_3);
 }
 
 }  // extern "C"

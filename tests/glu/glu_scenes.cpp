@@ -513,3 +513,47 @@ MGL_SCENE(glu_nurbs_surface_path_length, "The lit NURBS surface, GLU_PATH_LENGTH
 MGL_SCENE(glu_nurbs_surface_outline_patch, "The NURBS surface as GLU_OUTLINE_PATCH: each patch's border") {
   nurbs_surface_scene(p, GLU_PATH_LENGTH, GLU_OUTLINE_PATCH, false);
 }
+
+namespace {
+
+// The wave surface trimmed as the Red Book's trim.c trims its patch: the domain's
+// border counter-clockwise, and a hole of a NURBS arc closed by a polyline clockwise.
+void nurbs_trimmed_scene(const SceneParams& p, GLenum display) {
+  lit_quadric_view(p, true);
+  glEnable(GL_AUTO_NORMAL);
+  glEnable(GL_NORMALIZE);
+  fill_surface();
+  glRotatef(-55, 1, 0, 0);
+  GLUnurbs* n = gluNewNurbsRenderer();
+  gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 25);
+  gluNurbsProperty(n, GLU_DISPLAY_MODE, static_cast<GLfloat>(display));
+  if (display != GLU_FILL) glDisable(GL_LIGHTING);
+  GLfloat edge[5][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 0}};
+  GLfloat arc[4][2] = {{0.6f, 1.2f}, {0.8f, 2.6f}, {2.3f, 2.6f}, {2.4f, 1.2f}};
+  GLfloat arc_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+  GLfloat back[3][2] = {{2.4f, 1.2f}, {1.5f, 0.5f}, {0.6f, 1.2f}};
+  GLfloat island[4][2] = {{1.3f, 1.5f}, {1.8f, 1.5f}, {1.55f, 2.1f}, {1.3f, 1.5f}};
+  gluBeginSurface(n);
+  gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 3, 3, &g_surf[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluBeginTrim(n);
+  gluPwlCurve(n, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+  gluEndTrim(n);
+  gluBeginTrim(n);
+  gluNurbsCurve(n, 8, arc_knots, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
+  gluPwlCurve(n, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+  gluEndTrim(n);
+  gluBeginTrim(n);  // an island inside the hole, counter-clockwise again
+  gluPwlCurve(n, 4, &island[0][0], 2, GLU_MAP1_TRIM_2);
+  gluEndTrim(n);
+  gluEndSurface(n);
+  gluDeleteNurbsRenderer(n);
+}
+
+}  // namespace
+
+MGL_SCENE(glu_nurbs_trimmed, "The lit NURBS surface trimmed: a hole of a NURBS arc and a polyline, an island in it") {
+  nurbs_trimmed_scene(p, GLU_FILL);
+}
+MGL_SCENE(glu_nurbs_trimmed_outline_patch, "The trimmed NURBS surface as GLU_OUTLINE_PATCH: the trimming curves") {
+  nurbs_trimmed_scene(p, GLU_OUTLINE_PATCH);
+}

@@ -595,7 +595,9 @@ int grid_steps(float range, float step, float max_rate) {
   if (!(step > floor_step)) step = floor_step;
   if (!(step > 0.0f)) return 1;
   const float n = std::ceil(range / step);
-  return n >= 1.0f && n < 65536.0f ? static_cast<int>(n) : (n >= 65536.0f ? 65536 : 1);
+  // At most 1024 steps a patch side (libGLU's own limit depends on U_STEP; this keeps
+  // an extreme zoom from asking for billions of quads).
+  return n >= 1.0f && n < 1024.0f ? static_cast<int>(n) : (n >= 1024.0f ? 1024 : 1);
 }
 
 // Backend::surfmesh as Debian builds it (NOWIREFRAME): a GL_FILL mesh, or GL_LINE
@@ -628,7 +630,8 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
 
 }  // namespace
 
-void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts) {
+void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
+                  const std::vector<TrimLoop>& loops) {
   if (quilts.empty()) return;
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
@@ -646,7 +649,8 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   const std::vector<float> sb = breakpoints(quilts, 0, from[0], to[0]);
   const std::vector<float> tb = breakpoints(quilts, 1, from[1], to[1]);
   const bool wire = display != Display::Fill;
-  const bool shortcut = s.domain_shortcut && display != Display::OutlinePatch;
+  const bool trimmed = !loops.empty();
+  const bool shortcut = s.domain_shortcut && display != Display::OutlinePatch && !trimmed;
   const Quilt* vertex = nullptr;
   for (const Quilt& q : quilts)
     if (is_vertex_map(q.type)) vertex = &q;
@@ -681,6 +685,25 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       PatchStep st[2];
       patch_stepsize(s, *vertex, select_segment(vertex->dir[0], pta[0], ptb[0]),
                      select_segment(vertex->dir[1], pta[1], ptb[1]), st);
+      if (trimmed) {
+        if (display == Display::OutlinePatch) {
+          outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops);
+          // The cuts between patches, where the region crosses them.
+          if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops);
+          if (ptb[0] != to[0]) outline_side_inside(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], loops);
+          if (pta[1] != from[1]) outline_side_inside(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], loops);
+          if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], loops);
+          continue;
+        }
+        int nu = grid_steps(st[0].range, st[0].stepsize, s.s_steps);
+        int nv = grid_steps(st[1].range, st[1].stepsize, s.t_steps);
+        if (s.method == Method::DomainDistance) {
+          nu = std::max(1, to_int(s.u_rate * (ptb[0] - pta[0])));
+          nv = std::max(1, to_int(s.v_rate * (ptb[1] - pta[1])));
+        }
+        draw_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], nu, nv, loops);
+        continue;
+      }
       if (display == Display::OutlinePatch) {
         // The patch's border loop as libGLU outlines it: left, top, right, bottom.
         outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bezier.hpp"
+#include "trim.hpp"
 
 namespace mgl::glu::nurbs {
 
@@ -55,6 +56,8 @@ struct Callbacks {
 // `quilts` in the order gluNurbsCurve/gluNurbsSurface gave them; with `tess`, the
 // evaluated points go to its callbacks instead of GL's evaluators.
 void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callbacks* tess = nullptr);
-void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts);
+// `loops`: the trimming loops in the domain (none: the whole surface).
+void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
+                  const std::vector<TrimLoop>& loops = {});
 
 }  // namespace mgl::glu::nurbs

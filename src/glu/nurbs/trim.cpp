@@ -1,0 +1,204 @@
+#include "trim.hpp"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#include <cmath>
+#include <deque>
+
+namespace mgl::glu::nurbs {
+namespace {
+
+void add_point(TrimLoop& loop, float u, float v) {
+  if (!std::isfinite(u) || !std::isfinite(v)) return;
+  if (!loop.empty() && loop.back()[0] == u && loop.back()[1] == v) return;
+  loop.push_back({u, v});
+}
+
+// Winding number of the loops around (u, v).
+int winding(const std::vector<TrimLoop>& loops, float u, float v) {
+  int w = 0;
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const float* a = l[i].data();
+      const float* b = l[i + 1].data();
+      const float cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
+      if (a[1] <= v) {
+        if (b[1] > v && cross > 0) ++w;
+      } else if (b[1] <= v && cross < 0) {
+        --w;
+      }
+    }
+  return w;
+}
+
+// Whether any loop segment's bounding box meets the cell.
+bool crossed(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& a = l[i];
+      const auto& b = l[i + 1];
+      if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) continue;
+      if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) continue;
+      return true;
+    }
+  return false;
+}
+
+struct Tess {
+  GLUtesselator* t = nullptr;
+  std::deque<std::array<GLdouble, 3>> points;  // stable addresses for the tessellator
+};
+
+void GLAPIENTRY on_begin(GLenum type) { glBegin(type); }
+void GLAPIENTRY on_vertex(void* p) {
+  const GLdouble* d = static_cast<const GLdouble*>(p);
+  glEvalCoord2f(static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]));
+}
+void GLAPIENTRY on_end() { glEnd(); }
+void GLAPIENTRY on_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void* data) {
+  Tess* t = static_cast<Tess*>(data);
+  t->points.push_back({c[0], c[1], 0});
+  *out = t->points.back().data();
+}
+
+void contour(Tess& t, const std::array<float, 2>* pts, std::size_t n) {
+  gluTessBeginContour(t.t);
+  for (std::size_t i = 0; i < n; ++i) {
+    t.points.push_back({pts[i][0], pts[i][1], 0});
+    gluTessVertex(t.t, t.points.back().data(), t.points.back().data());
+  }
+  gluTessEndContour(t.t);
+}
+
+// The part of segment a-b inside the rectangle (Liang-Barsky); false if none.
+bool clip(std::array<float, 2>& a, std::array<float, 2>& b, float u0, float u1, float v0, float v1) {
+  float t0 = 0, t1 = 1;
+  const float du = b[0] - a[0], dv = b[1] - a[1];
+  const float p[4] = {-du, du, -dv, dv}, q[4] = {a[0] - u0, u1 - a[0], a[1] - v0, v1 - a[1]};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const float r = q[k] / p[k];
+    if (p[k] < 0) t0 = std::fmax(t0, r);
+    else t1 = std::fmin(t1, r);
+    if (t0 > t1) return false;
+  }
+  const std::array<float, 2> s = a;
+  if (t1 < 1) b = {s[0] + t1 * du, s[1] + t1 * dv};
+  if (t0 > 0) a = {s[0] + t0 * du, s[1] + t0 * dv};
+  return true;
+}
+
+}  // namespace
+
+void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool rational) {
+  for (int i = 0; i < count; ++i) {
+    const float* p = data + static_cast<std::ptrdiff_t>(i) * stride;
+    if (rational) add_point(loop, p[0] / p[2], p[1] / p[2]);
+    else add_point(loop, p[0], p[1]);
+  }
+}
+
+void append_nurbs(TrimLoop& loop, const Quilt& q) {
+  // Each Bezier segment at 4 x order + 1 points, de Casteljau in float.
+  const KnotDirection& d = q.dir[0];
+  const int k = q.ncoords, n = 4 * d.order;
+  for (int s = 0; s < d.segments(); ++s) {
+    const float* p = q.segment(s);
+    for (int i = (s == 0 ? 0 : 1); i <= n; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(n);
+      float w[24][3];
+      for (int j = 0; j < d.order; ++j)
+        for (int c = 0; c < k; ++c) w[j][c] = p[j * k + c];
+      for (int r = d.order - 1; r > 0; --r)
+        for (int j = 0; j < r; ++j)
+          for (int c = 0; c < k; ++c) w[j][c] = (1 - t) * w[j][c] + t * w[j + 1][c];
+      if (q.rational) add_point(loop, w[0][0] / w[0][2], w[0][1] / w[0][2]);
+      else add_point(loop, w[0][0], w[0][1]);
+    }
+  }
+}
+
+void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops) {
+  Tess t;
+  t.t = gluNewTess();
+  if (!t.t) return;
+  gluTessCallback(t.t, GLU_TESS_BEGIN, reinterpret_cast<_GLUfuncptr>(&on_begin));
+  gluTessCallback(t.t, GLU_TESS_VERTEX, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+  gluTessCallback(t.t, GLU_TESS_END, reinterpret_cast<_GLUfuncptr>(&on_end));
+  gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
+  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
+  gluTessNormal(t.t, 0, 0, 1);
+  auto at = [](float a, float b, int i, int n) { return i == n ? b : a + (b - a) * static_cast<float>(i) / n; };
+  for (int j = 0; j < nv; ++j) {
+    const float c0 = at(v0, v1, j, nv), c1 = at(v0, v1, j + 1, nv);
+    for (int i = 0; i < nu; ++i) {
+      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
+      if (!crossed(loops, a0, a1, c0, c1)) {
+        if (winding(loops, 0.5f * (a0 + a1), 0.5f * (c0 + c1)) < 1) continue;
+        glBegin(GL_QUADS);
+        glEvalCoord2f(a0, c0);
+        glEvalCoord2f(a1, c0);
+        glEvalCoord2f(a1, c1);
+        glEvalCoord2f(a0, c1);
+        glEnd();
+        continue;
+      }
+      gluTessBeginPolygon(t.t, &t);
+      const std::array<float, 2> cell[4] = {{a0, c0}, {a1, c0}, {a1, c1}, {a0, c1}};
+      contour(t, cell, 4);
+      for (const TrimLoop& l : loops)
+        if (l.size() > 3) contour(t, l.data(), l.size() - 1);
+      gluTessEndPolygon(t.t);
+      t.points.clear();
+    }
+  }
+  gluDeleteTess(t.t);
+}
+
+void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops) {
+  for (const TrimLoop& l : loops) {
+    bool open = false;
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      std::array<float, 2> a = l[i], b = l[i + 1];
+      if (!clip(a, b, u0, u1, v0, v1)) {
+        if (open) glEnd(), open = false;
+        continue;
+      }
+      if (!open || a != l[i]) {
+        if (open) glEnd();
+        glBegin(GL_LINE_STRIP);
+        glEvalCoord2f(a[0], a[1]);
+        open = true;
+      }
+      glEvalCoord2f(b[0], b[1]);
+      if (b != l[i + 1]) glEnd(), open = false;
+    }
+    if (open) glEnd();
+  }
+}
+
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops) {
+  const float len = std::fabs(b - a);
+  int n = rate > 0 && len / rate < 65536.0f ? 1 + static_cast<int>(len / rate) : 65536;
+  const float step = (b - a) / static_cast<float>(n);
+  auto point = [&](int i) { return i == n ? b : a + static_cast<float>(i) * step; };
+  auto eval = [&](float t) { along_u ? glEvalCoord2f(t, fixed) : glEvalCoord2f(fixed, t); };
+  bool open = false;
+  for (int i = 0; i < n; ++i) {
+    const float t0 = point(i), t1 = point(i + 1), m = 0.5f * (t0 + t1);
+    const bool inside = along_u ? winding(loops, m, fixed) >= 1 : winding(loops, fixed, m) >= 1;
+    if (!inside) {
+      if (open) glEnd(), open = false;
+      continue;
+    }
+    if (!open) glBegin(GL_LINE_STRIP), eval(t0), open = true;
+    eval(t1);
+  }
+  if (open) glEnd();
+}
+
+}  // namespace mgl::glu::nurbs

@@ -1,0 +1,33 @@
+// Trimmed NURBS surfaces. libGLU tessellates a trimmed patch's domain itself (its
+// slicer and monotone triangulation); this is a simpler scheme with the same region:
+// the patch's sample grid, cells wholly inside the trim region drawn as quads, cells
+// crossed by a trim loop cut by GLU's polygon tessellator (the cell, counted once,
+// with the loops; GLU_TESS_WINDING_ABS_GEQ_TWO keeps the cell's part where the loops
+// wind once or more), every domain point evaluated by glEvalCoord2f.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "bezier.hpp"
+
+namespace mgl::glu::nurbs {
+
+using TrimLoop = std::vector<std::array<float, 2>>;  // closed: the last point equals the first
+
+// Appends a trimming curve's points to `loop` (consecutive duplicates dropped):
+// gluPwlCurve's, or a GLU_MAP1_TRIM_2/3 NURBS curve sampled along its segments.
+void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool rational);
+void append_nurbs(TrimLoop& loop, const Quilt& q);
+
+// Draws [u0, u1] x [v0, v1] (its maps loaded) as an nu x nv grid cut by the loops.
+void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops);
+
+// GLU_OUTLINE_PATCH of a trimmed patch: the loops' parts inside the patch, as line strips.
+void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops);
+
+// The part inside the trim region of a patch side from a to b at `fixed` (u = fixed
+// unless along_u), in steps of `rate`: libGLU outlines the cuts between patches too.
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops);
+
+}  // namespace mgl::glu::nurbs
