@@ -10,13 +10,19 @@
 # bench_side.cpp is compiled once per side. The Mesa copy must never see miniGL's
 # include directories, so it gets only the system headers and PkgConfig::OSMESA.
 
+# Each side's GLU for the NURBS workload: miniGL's, or Debian's libGLU (whose gl* calls
+# reach the libOSMesa loaded before libGL).
+pkg_check_modules(BENCH_GLU REQUIRED IMPORTED_TARGET glu)
+
 add_library(minigl_bench_side_minigl OBJECT bench_side.cpp)
 target_compile_definitions(minigl_bench_side_minigl PRIVATE MGL_BENCH_SIDE=minigl MGL_BENCH_SIDE_NAME="miniGL")
-target_link_libraries(minigl_bench_side_minigl PRIVATE minigl_headers INTERFACE $<LINK_ONLY:minigl_mesh>)
+target_link_libraries(minigl_bench_side_minigl PRIVATE minigl_headers
+                      INTERFACE $<LINK_ONLY:minigl_mesh> $<LINK_ONLY:minigl_glu_static>)
 
 add_library(minigl_bench_side_mesa OBJECT bench_side.cpp)
 target_compile_definitions(minigl_bench_side_mesa PRIVATE MGL_BENCH_SIDE=mesa MGL_BENCH_SIDE_NAME="Mesa")
-target_link_libraries(minigl_bench_side_mesa PRIVATE PkgConfig::OSMESA INTERFACE $<LINK_ONLY:minigl_mesh>)
+target_link_libraries(minigl_bench_side_mesa PRIVATE PkgConfig::OSMESA
+                      INTERFACE $<LINK_ONLY:minigl_mesh> PkgConfig::OSMESA PkgConfig::BENCH_GLU)
 
 add_executable(minigl-bench bench_main.cpp)
 target_link_libraries(minigl-bench PRIVATE minigl_bench_side_minigl minigl_bench_side_mesa minigl_static
@@ -47,7 +53,7 @@ target_link_libraries(minigl-bandwidth PRIVATE Threads::Threads)
 if(MINIGL_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND minigl-bench --quick --size 64x48)
   set_tests_properties(bench_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "select_names +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 33 results"
+    PASS_REGULAR_EXPRESSION "nurbs_trimmed +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 34 results"
     FAIL_REGULAR_EXPRESSION "GL error|cannot create|unknown"
     TIMEOUT 120)
 endif()

@@ -9,6 +9,7 @@
 #define GL_GLEXT_PROTOTYPES  // Mesa's side: the GL 1.5 and extension prototypes of glext.h
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <GL/glu.h>  // each side's own GLU: miniGL's, or Debian's libGLU on Mesa's side
 
 #include <cmath>
 #include <cstddef>
@@ -70,7 +71,8 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur
+  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
+  nurbs_trimmed
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -101,6 +103,8 @@ class GLSide final : public Side {
   void destroy() override {
     if (!ctx_) return;
     release_mesh();
+    if (nurbs_) gluDeleteNurbsRenderer(nurbs_);
+    nurbs_ = nullptr;
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
@@ -416,6 +420,21 @@ class GLSide final : public Side {
       glEnable(GL_MAP2_VERTEX_3);
       glEnable(GL_AUTO_NORMAL);
       glMapGrid2f(kBezierGrid, 0.0f, 1.0f, kBezierGrid, 0.0f, 1.0f);
+    } else if (workload == "nurbs_trimmed") {
+      workload_ = Workload::nurbs_trimmed;
+      prepare_lit(false, false);
+      lit_.clear();
+      glRotatef(-55.0f, 1.0f, 0.0f, 0.0f);
+      glEnable(GL_AUTO_NORMAL);
+      glEnable(GL_NORMALIZE);
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+          nurbs_ctl_[i][j][0] = -1.25f + 0.5f * static_cast<float>(i);
+          nurbs_ctl_[i][j][1] = -1.25f + 0.5f * static_cast<float>(j);
+          nurbs_ctl_[i][j][2] = (i + j) % 3 == 0 ? 0.5f : -0.2f;
+        }
+      if (!nurbs_) nurbs_ = gluNewNurbsRenderer();
+      gluNurbsProperty(nurbs_, GLU_SAMPLING_TOLERANCE, 10.0f);
     } else if (workload == "select_names") {
       workload_ = Workload::select_names;
       // 10,000 small quads tiled over the view, every fourth one clockwise (culled).
@@ -555,6 +574,24 @@ class GLSide final : public Side {
       case Workload::bezier_surface:
         glEvalMesh2(GL_FILL, 0, kBezierGrid, 0, kBezierGrid);
         break;
+      case Workload::nurbs_trimmed: {
+        static GLfloat knots[10] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+        static GLfloat border[5][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 0}};
+        static GLfloat arc[4][2] = {{0.7f, 1.3f}, {0.9f, 2.6f}, {2.2f, 2.6f}, {2.3f, 1.3f}};
+        static GLfloat arc_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+        static GLfloat back[3][2] = {{2.3f, 1.3f}, {1.5f, 0.6f}, {0.7f, 1.3f}};
+        gluBeginSurface(nurbs_);
+        gluNurbsSurface(nurbs_, 10, knots, 10, knots, 6 * 3, 3, &nurbs_ctl_[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        gluBeginTrim(nurbs_);
+        gluPwlCurve(nurbs_, 5, &border[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nurbs_);
+        gluBeginTrim(nurbs_);
+        gluNurbsCurve(nurbs_, 8, arc_knots, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
+        gluPwlCurve(nurbs_, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nurbs_);
+        gluEndSurface(nurbs_);
+        break;
+      }
       case Workload::select_names: {
         // A picking pass: one name per object, the hits read back (the frame's result).
         glSelectBuffer(static_cast<GLsizei>(select_buffer_.size()), select_buffer_.data());
@@ -769,6 +806,8 @@ class GLSide final : public Side {
   int width_ = 0, height_ = 0;
   GLuint textures_[2] = {0, 0};
   Workload workload_ = Workload::none;
+  GLUnurbs* nurbs_ = nullptr;  // nurbs_trimmed
+  GLfloat nurbs_ctl_[6][6][3] = {};
   Array<Vertex> vertices_;
   Array<GLuint> indices_;
   GLuint buffers_[2] = {0, 0};

@@ -101,7 +101,7 @@ TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled, near Mesa + libGLU", 
 
 // libGLU tessellates a trimmed domain with its slicer; miniGL cuts its sample grid by the
 // trimming loops with the polygon tessellator: the same region, other triangles
-// (docs/glu.md: 89.2 and 91.9 % within +-1 filled, 99.86 and 99.92 % outlined). The
+// (docs/glu.md: 89.1 and 91.8 % within +-1 filled, 99.86 and 99.92 % outlined). The
 // thresholds guard the region and the density: without the hole and the island in the
 // cut cells the filled scene falls to 86.0 %.
 TEST_CASE("render: trimmed NURBS surfaces near Mesa + libGLU", "[glu][nurbs]") {

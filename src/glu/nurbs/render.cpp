@@ -488,39 +488,78 @@ float patch_velocity(const float (*p)[kMaxOrder][3], int rows, int cols, int sp,
   return fac * std::sqrt(max);
 }
 
-// Patch::getstepsize for the vertex map's Bezier patch over its whole range.
-void patch_stepsize(const Sampling& s, const Quilt& q, int a, int b, PatchStep st[2]) {
-  const KnotDirection& u = q.dir[0];
-  const KnotDirection& v = q.dir[1];
-  st[0].range = u.breaks[a + 1].value - u.breaks[a].value;
-  st[1].range = v.breaks[b + 1].value - v.breaks[b].value;
+// A Bezier patch of the vertex map in sampling space (libGLU's Patch): its control points
+// through the sampling matrix, and the part of the domain it covers.
+struct SampledPatch {
+  int uo = 0, vo = 0;
+  float spts[kMaxOrder][kMaxOrder][4];
+  float lo[2] = {0, 0}, hi[2] = {0, 0};
+};
+
+void make_sampled_patch(const Sampling& s, const Quilt& q, int a, int b, SampledPatch& p) {
+  p.uo = q.dir[0].order;
+  p.vo = q.dir[1].order;
+  p.lo[0] = q.dir[0].breaks[a].value, p.hi[0] = q.dir[0].breaks[a + 1].value;
+  p.lo[1] = q.dir[1].breaks[b].value, p.hi[1] = q.dir[1].breaks[b + 1].value;
+  const float* base = q.segment(a, b);
+  for (int i = 0; i < p.uo; ++i)
+    for (int j = 0; j < p.vo; ++j) transform(s.smat, base + i * q.ustride() + j * q.vstride(), q.rational, p.spts[i][j]);
+}
+
+// Patch(upper, param, value): the part below `value` along `param` into the result, the
+// part above kept in `upper` (Mapdesc::subdivide on each row of the other direction).
+SampledPatch split_patch(SampledPatch& upper, int param, float value) {
+  SampledPatch lower = upper;
+  const float d = (value - upper.lo[param]) / (upper.hi[param] - upper.lo[param]);
+  const float md = 1.0f - d;
+  const int n = param == 0 ? upper.uo : upper.vo, rows = param == 0 ? upper.vo : upper.uo;
+  for (int r = 0; r < rows; ++r) {
+    auto at = [&](SampledPatch& p, int k) -> float* { return param == 0 ? p.spts[k][r] : p.spts[r][k]; };
+    for (int end = n, di = 0; end > 0; --end, ++di) {
+      for (int c = 0; c < 4; ++c) at(lower, di)[c] = at(upper, 0)[c];
+      for (int q = 0; q + 1 < end; ++q)
+        for (int c = 0; c < 4; ++c) at(upper, q)[c] = at(upper, q)[c] * md + at(upper, q + 1)[c] * d;
+    }
+  }
+  lower.hi[param] = value;
+  upper.lo[param] = value;
+  return lower;
+}
+
+// Patch::getstepsize: the steps inside and along the sides, and in minstep the steps
+// below which libGLU subdivides (range / U_STEP; for fixed rates the step itself).
+void patch_steps(const Sampling& s, const SampledPatch& p, PatchStep st[2], float minstep[2]) {
+  st[0].range = p.hi[0] - p.lo[0];
+  st[1].range = p.hi[1] - p.lo[1];
+  minstep[0] = minstep[1] = 0;
   if (s.method == Method::DomainDistance) {
     st[0].fixed(s.s_steps * st[0].range);
     st[1].fixed(s.t_steps * st[1].range);
+    minstep[0] = st[0].stepsize, minstep[1] = st[1].stepsize;
     return;
   }
   static thread_local float proj[kMaxOrder][kMaxOrder][3];
-  const float* base = q.segment(a, b);
-  int sg = 2;
-  for (int i = 0; i < u.order; ++i)
-    for (int j = 0; j < v.order; ++j) {
-      float h[4];
-      transform(s.smat, base + i * q.ustride() + j * q.vstride(), q.rational, h);
-      if (sg == 2) sg = sign(h[3]);
+  const int sg = sign(p.spts[0][0][3]);
+  for (int i = 0; i < p.uo; ++i)
+    for (int j = 0; j < p.vo; ++j) {
+      const float* h = p.spts[i][j];
       if (sign(h[3]) != sg) {
         st[0].fixed(s.s_steps);
         st[1].fixed(s.t_steps);
+        minstep[0] = st[0].stepsize, minstep[1] = st[1].stepsize;
         return;
       }
       for (int k = 0; k < 3; ++k) proj[i][j][k] = h[k] / h[3];
     }
+  minstep[0] = s.s_steps > 0.0f ? st[0].range / s.s_steps : 0.0f;
+  minstep[1] = s.t_steps > 0.0f ? st[1].range / s.t_steps : 0.0f;
   const float r0 = st[0].range, r1 = st[1].range;
   if (s.method == Method::ParametricError || s.method == Method::ObjectParametricError) {
     const float t2 = s.error_tolerance;
     float ssv[2], ttv[2];
-    float ss = patch_velocity(proj, u.order, v.order, 2, 0, r0, r1, 0, ssv);
-    float stv = patch_velocity(proj, u.order, v.order, 1, 1, r0, r1, -1, nullptr);
-    float tt = patch_velocity(proj, u.order, v.order, 0, 2, r0, r1, 1, ttv);
+    float ss = patch_velocity(proj, p.uo, p.vo, 2, 0, r0, r1, 0, ssv);
+    float stv = patch_velocity(proj, p.uo, p.vo, 1, 1, r0, r1, -1, nullptr);
+    float tt = patch_velocity(proj, p.uo, p.vo, 0, 2, r0, r1, 1, ttv);
     ss = std::fabs(ss), stv = std::fabs(stv), tt = std::fabs(tt);
     auto side = [&](PatchStep& p, const float vel[2]) {
       const float cutoff = static_cast<float>(2.0 * t2 / (p.range * p.range));
@@ -563,8 +602,8 @@ void patch_stepsize(const Sampling& s, const Quilt& q, int a, int b, PatchStep s
   // Path length, in window pixels or (object-space methods) in object units.
   const float t1 = s.pixel_tolerance;
   float msv[2], mtv[2];
-  const float ms = patch_velocity(proj, u.order, v.order, 1, 0, r0, r1, 0, msv);
-  const float mt = patch_velocity(proj, u.order, v.order, 0, 1, r0, r1, 1, mtv);
+  const float ms = patch_velocity(proj, p.uo, p.vo, 1, 0, r0, r1, 0, msv);
+  const float mt = patch_velocity(proj, p.uo, p.vo, 0, 1, r0, r1, 1, mtv);
   auto side = [&](PatchStep& p, const float vel[2]) {
     for (int k = 0; k < 2; ++k) p.sidestep[k] = vel[k] * p.range > t1 ? t1 / vel[k] : p.range;
   };
@@ -586,6 +625,31 @@ void patch_stepsize(const Sampling& s, const Quilt& q, int a, int b, PatchStep s
     st[0].single();
     st[1].single();
   }
+}
+
+void patch_stepsize(const Sampling& s, const SampledPatch& p, PatchStep st[2], bool needs[2] = nullptr) {
+  float minstep[2];
+  patch_steps(s, p, st, minstep);
+  if (needs) needs[0] = st[0].stepsize < minstep[0], needs[1] = st[1].stepsize < minstep[1];
+}
+
+// Subdivider::samplingSplit for one Bezier patch: halve it (alternating directions,
+// as libGLU chooses them) while a step is below range / U_STEP, at most `depth` times,
+// and hand each part and its steps to `emit`.
+template <class Emit>
+void sampling_split(const Sampling& s, SampledPatch& p, int depth, int param, const Emit& emit) {
+  PatchStep st[2];
+  bool needs[2];
+  patch_stepsize(s, p, st, needs);
+  if ((needs[0] || needs[1]) && depth > 0) {
+    param = !needs[0] ? 1 : !needs[1] ? 0 : 1 - param;
+    const float mid = static_cast<float>((p.lo[param] + p.hi[param]) * 0.5);
+    SampledPatch lower = split_patch(p, param, mid);
+    sampling_split(s, lower, depth - 1, param, emit);
+    sampling_split(s, p, depth - 1, param, emit);
+    return;
+  }
+  emit(p, st);
 }
 
 // The sample count for a step: libGLU subdivides a patch whose step is below
@@ -682,11 +746,13 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         continue;
       }
       if (!vertex) continue;
+      SampledPatch whole;
+      make_sampled_patch(s, *vertex, select_segment(vertex->dir[0], pta[0], ptb[0]),
+                         select_segment(vertex->dir[1], pta[1], ptb[1]), whole);
       PatchStep st[2];
-      patch_stepsize(s, *vertex, select_segment(vertex->dir[0], pta[0], ptb[0]),
-                     select_segment(vertex->dir[1], pta[1], ptb[1]), st);
-      if (trimmed) {
-        if (display == Display::OutlinePatch) {
+      patch_stepsize(s, whole, st);
+      if (display == Display::OutlinePatch) {
+        if (trimmed) {
           outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops);
           // The cuts between patches, where the region crosses them.
           if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops);
@@ -695,16 +761,6 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
           if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], loops);
           continue;
         }
-        int nu = grid_steps(st[0].range, st[0].stepsize, s.s_steps);
-        int nv = grid_steps(st[1].range, st[1].stepsize, s.t_steps);
-        if (s.method == Method::DomainDistance) {
-          nu = std::max(1, to_int(s.u_rate * (ptb[0] - pta[0])));
-          nv = std::max(1, to_int(s.v_rate * (ptb[1] - pta[1])));
-        }
-        draw_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], nu, nv, loops);
-        continue;
-      }
-      if (display == Display::OutlinePatch) {
         // The patch's border loop as libGLU outlines it: left, top, right, bottom.
         outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true);
         outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true);
@@ -713,11 +769,16 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         continue;
       }
       // libGLU tessellates the patch's domain itself (a grid inside, fans along the
-      // border); this is a grid of the same density through the evaluator.
-      const int nu = grid_steps(st[0].range, st[0].stepsize, s.s_steps);
-      const int nv = grid_steps(st[1].range, st[1].stepsize, s.t_steps);
-      glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
-      surface_mesh(wire, nu, nv);
+      // border, its own triangulation where trimmed), after halving the patch where the
+      // step is below range / U_STEP (samplingSplit); this draws a grid of the same
+      // density on each part, cut by the trimming loops.
+      sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
+        const int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
+        const int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
+        if (trimmed) return draw_trimmed_patch(part.lo[0], part.hi[0], part.lo[1], part.hi[1], nu, nv, loops);
+        glMapGrid2d(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
+        surface_mesh(wire, nu, nv);
+      });
     }
   glPopAttrib();
   glPolygonMode(GL_FRONT, static_cast<GLenum>(saved[0]));

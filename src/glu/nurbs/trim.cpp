@@ -4,6 +4,7 @@
 #include <GL/glu.h>
 
 #include <cmath>
+#include <algorithm>
 #include <deque>
 
 namespace mgl::glu::nurbs {
@@ -13,6 +14,38 @@ void add_point(TrimLoop& loop, float u, float v) {
   if (!std::isfinite(u) || !std::isfinite(v)) return;
   if (!loop.empty() && loop.back()[0] == u && loop.back()[1] == v) return;
   loop.push_back({u, v});
+}
+
+// Winding number of a loop around (u, v).
+int winding_of(const TrimLoop& l, float u, float v) {
+  int w = 0;
+  for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+    const float* a = l[i].data();
+    const float* b = l[i + 1].data();
+    const float cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
+    if (a[1] <= v) {
+      if (b[1] > v && cross > 0) ++w;
+    } else if (b[1] <= v && cross < 0) {
+      --w;
+    }
+  }
+  return w;
+}
+
+bool clip(std::array<float, 2>& a, std::array<float, 2>& b, float u0, float u1, float v0, float v1);
+
+// Whether the loop passes through the cell's interior (a loop along the cell's edges,
+// as the domain border along the border cells, does not cut it).
+bool crossed_by(const TrimLoop& l, float u0, float u1, float v0, float v1) {
+  for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+    std::array<float, 2> a = l[i], b = l[i + 1];
+    if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) continue;
+    if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) continue;
+    if (!clip(a, b, u0, u1, v0, v1)) continue;
+    const float mu = 0.5f * (a[0] + b[0]), mv = 0.5f * (a[1] + b[1]);
+    if (mu > u0 && mu < u1 && mv > v0 && mv < v1) return true;
+  }
+  return false;
 }
 
 // Winding number of the loops around (u, v).
@@ -30,19 +63,6 @@ int winding(const std::vector<TrimLoop>& loops, float u, float v) {
       }
     }
   return w;
-}
-
-// Whether any loop segment's bounding box meets the cell.
-bool crossed(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
-  for (const TrimLoop& l : loops)
-    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
-      const auto& a = l[i];
-      const auto& b = l[i + 1];
-      if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) continue;
-      if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) continue;
-      return true;
-    }
-  return false;
 }
 
 struct Tess {
@@ -133,29 +153,106 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
   gluTessNormal(t.t, 0, 0, 1);
   auto at = [](float a, float b, int i, int n) { return i == n ? b : a + (b - a) * static_cast<float>(i) / n; };
+  std::vector<const TrimLoop*> near;
+  std::vector<std::array<float, 4>> box;  // each loop's u and v extent
+  for (const TrimLoop& l : loops) {
+    std::array<float, 4> b = {l[0][0], l[0][0], l[0][1], l[0][1]};
+    for (const auto& p : l) b = {std::fmin(b[0], p[0]), std::fmax(b[1], p[0]), std::fmin(b[2], p[1]), std::fmax(b[3], p[1])};
+    box.push_back(b);
+  }
+  std::vector<const TrimLoop*> row_loops;
+  std::vector<std::pair<float, int>> crossings;  // where the row's centre line crosses the loops
+  int block = -1;                                // the first row of the pending block
+  auto flush = [&](int end) {
+    if (block < 0) return;
+    glMapGrid2d(nu, u0, u1, end - block, at(v0, v1, end, nv), at(v0, v1, block, nv));
+    glEvalMesh2(GL_FILL, 0, nu, 0, end - block);
+    block = -1;
+  };
   for (int j = 0; j < nv; ++j) {
     const float c0 = at(v0, v1, j, nv), c1 = at(v0, v1, j + 1, nv);
+    const float vc = 0.5f * (c0 + c1);
+    // The loops that reach into this row (most rows meet few of them).
+    row_loops.clear();
+    for (std::size_t k = 0; k < loops.size(); ++k)
+      if (loops[k].size() > 3 && box[k][3] > c0 && box[k][2] < c1) row_loops.push_back(&loops[k]);
+    crossings.clear();
+    for (const TrimLoop& l : loops)
+      for (std::size_t k = 0; k + 1 < l.size(); ++k) {
+        const float* p = l[k].data();
+        const float* q = l[k + 1].data();
+        const int dir = p[1] <= vc ? (q[1] > vc ? 1 : 0) : (q[1] <= vc ? -1 : 0);
+        if (dir) crossings.push_back({p[0] + (vc - p[1]) * (q[0] - p[0]) / (q[1] - p[1]), dir});
+      }
+    std::sort(crossings.begin(), crossings.end());
+    // The winding number at (u, vc): the loops' crossings to the right of u.
+    std::size_t next = 0;
+    int right = 0;
+    for (const auto& c : crossings) right += c.second;
+    auto winding_at = [&](float u) {
+      while (next < crossings.size() && crossings[next].first <= u) right -= crossings[next++].second;
+      return right;
+    };
+    // A row wholly inside joins the block of such rows above it, drawn by one evaluator
+    // mesh (each grid point evaluated once; v from the top, as libGLU orients its meshes).
+    bool full = true;
+    for (int i = 0; i < nu && full; ++i) {
+      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
+      for (const TrimLoop* l : row_loops)
+        if (crossed_by(*l, a0, a1, c0, c1)) full = false;
+      if (full && winding_at(0.5f * (a0 + a1)) < 1) full = false;
+    }
+    next = 0;
+    right = 0;
+    for (const auto& c : crossings) right += c.second;
+    if (full) {
+      if (block < 0) block = j;
+      continue;
+    }
+    flush(j);
+    int run = -1;  // first cell of the current run of cells wholly inside: one quad strip
+    auto close_run = [&](int end) {
+      if (run < 0) return;
+      glBegin(GL_QUAD_STRIP);
+      for (int i = run; i <= end; ++i) {
+        const float a = at(u0, u1, i, nu);
+        glEvalCoord2f(a, c1);
+        glEvalCoord2f(a, c0);
+      }
+      glEnd();
+      run = -1;
+    };
     for (int i = 0; i < nu; ++i) {
       const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
-      if (!crossed(loops, a0, a1, c0, c1)) {
-        if (winding(loops, 0.5f * (a0 + a1), 0.5f * (c0 + c1)) < 1) continue;
-        glBegin(GL_QUADS);
-        glEvalCoord2f(a0, c0);
-        glEvalCoord2f(a1, c0);
-        glEvalCoord2f(a1, c1);
-        glEvalCoord2f(a0, c1);
-        glEnd();
+      near.clear();
+      for (const TrimLoop* l : row_loops)
+        if (crossed_by(*l, a0, a1, c0, c1)) near.push_back(l);
+      if (near.empty()) {
+        if (winding_at(0.5f * (a0 + a1)) >= 1) {
+          if (run < 0) run = i;
+        } else {
+          close_run(i);
+        }
         continue;
       }
+      close_run(i);
+      // The loops that miss the cell wind a constant w0 around it: the cell is counted
+      // 1 + w0 times, so that ABS_GEQ_TWO keeps where all loops wind once or more.
+      int w0 = 0;
+      for (const TrimLoop& l : loops)
+        if (l.size() > 3 && std::find(near.begin(), near.end(), &l) == near.end())
+          w0 += winding_of(l, 0.5f * (a0 + a1), 0.5f * (c0 + c1));
+      if (w0 < 0) continue;
       gluTessBeginPolygon(t.t, &t);
       const std::array<float, 2> cell[4] = {{a0, c0}, {a1, c0}, {a1, c1}, {a0, c1}};
-      contour(t, cell, 4);
-      for (const TrimLoop& l : loops)
-        if (l.size() > 3) contour(t, l.data(), l.size() - 1);
+      for (int k = 0; k <= w0 && k < 4; ++k) contour(t, cell, 4);
+      for (const TrimLoop* l : near) contour(t, l->data(), l->size() - 1);
       gluTessEndPolygon(t.t);
       t.points.clear();
     }
+    close_run(nu);
   }
+  flush(nv);
   gluDeleteTess(t.t);
 }
 
