@@ -20,7 +20,8 @@ add_library(minigl_glu_objects OBJECT
   nurbs.cpp
   nurbs/bezier.cpp
   nurbs/render.cpp
-  nurbs/trim.cpp)
+  nurbs/trim.cpp
+  nurbs/surface_tess.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 

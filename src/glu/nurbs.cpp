@@ -5,7 +5,7 @@
 // n - 1, texts in gluErrorString). Geometry: nurbs/bezier.* converts each map to
 // libGLU's Bezier segments, nurbs/render.* samples and draws them through GL's
 // evaluators as libGLU's renderer does (docs/glu.md: what is exact and what is not).
-// partial: gluNurbsSurface: under GLU_PATH_LENGTH and GLU_PARAMETRIC_ERROR (not GLU_DOMAIN_DISTANCE) a filled surface is an evaluator grid of libGLU's density, not libGLU's own tessellation; in GLU_NURBS_TESSELLATOR mode surfaces report nothing
+// partial: gluNurbsSurface: under GLU_PATH_LENGTH and GLU_PARAMETRIC_ERROR (not GLU_DOMAIN_DISTANCE) a filled surface is an evaluator grid of libGLU's density, not libGLU's own tessellation; trimmed surfaces report nothing in GLU_NURBS_TESSELLATOR mode
 // partial: gluBeginTrim, gluEndTrim, gluPwlCurve, gluNurbsCurve: trimmed surfaces keep libGLU's region but not its tessellation of the domain (docs/glu.md)
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -279,11 +279,16 @@ void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
   }
   if (!n->in_surface) return n->nurbs_error(13);  // gluBeginSurface() must precede gluEndSurface()
   n->in_surface = false;
-  if (n->data_valid && n->nurbs_mode == GLU_NURBS_RENDERER) {
+  if (n->data_valid) {
     const nurbs::Display d = n->display_mode == GLU_OUTLINE_POLYGON ? nurbs::Display::OutlinePolygon
                              : n->display_mode == GLU_OUTLINE_PATCH ? nurbs::Display::OutlinePatch
                                                                      : nurbs::Display::Fill;
-    nurbs::draw_surface(n->sampling, d, n->surface_maps, n->trims);
+    if (n->nurbs_mode == GLU_NURBS_RENDERER) {
+      nurbs::draw_surface(n->sampling, d, n->surface_maps, n->trims);
+    } else {
+      const nurbs::Callbacks cb = callbacks_of(n);
+      nurbs::draw_surface(n->sampling, d, n->surface_maps, n->trims, &cb);
+    }
   }
   n->surface_maps.clear();
   n->trims.clear();

@@ -417,3 +417,43 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR curves: every callback value as libGLU's"
     g.end_curve(n);
   });
 }
+
+TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU's", "[glu][nurbs]") {
+  auto domain = [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    g.property(n, GLU_U_STEP, 4.5f);
+    g.property(n, GLU_V_STEP, 3);
+  };
+  compare_tess("domain distance, normals from the derivatives", false, [&](const Glu& g, void* n) {
+    domain(g, n);
+    surface(g, n);
+  });
+  compare_tess("domain distance, rational, _DATA callbacks (no normal callback)", true, [&](const Glu& g, void* n) {
+    domain(g, n);
+    surface(g, n, GL_MAP2_VERTEX_4);
+  });
+  compare_tess("more v steps than u steps: strips along v", false, [&](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    g.property(n, GLU_U_STEP, 2);
+    g.property(n, GLU_V_STEP, 7);
+    surface(g, n, GL_MAP2_VERTEX_4);
+  });
+  compare_tess("normal, colour and texture maps", false, [&](const Glu& g, void* n) {
+    domain(g, n);
+    fill_surf();
+    static GLfloat other[6][6][4];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        for (int k = 0; k < 4; ++k) other[i][j][k] = static_cast<float>((i * 7 + j * 3 + k) % 10) / 9.0f;
+    g.begin_surface(n);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_TEXTURE_COORD_2);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_NORMAL);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
+    g.end_surface(n);
+  });
+  compare_tess("GLU_OUTLINE_PATCH of one Bezier patch", false, [&](const Glu& g, void* n) {
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    bezier_patch(g, n);
+  });
+}

@@ -1,10 +1,13 @@
 #include "render.hpp"
 
+#include "surface_tess.hpp"
+
 #include <GL/gl.h>
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 namespace mgl::glu::nurbs {
 namespace {
@@ -669,7 +672,7 @@ int grid_steps(float range, float step, float max_rate) {
 void surface_mesh(bool wire, int nu, int nv) { glEvalMesh2(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv); }
 
 // ArcTessellator's pwl sides: `n` steps of (to - from) / n from `from`, the end exact.
-void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse) {
+void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse, SurfaceTess* tess) {
   const float len = reverse ? from - to : to - from;
   int n = 1 + to_int(len / rate);
   if (n < 1) n = 1;
@@ -687,6 +690,11 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
     for (int i = n; i > 0; --i, x += step) t[i] = x;
     t[0] = from;
   }
+  if (tess) {
+    tess->begin(GL_LINE_STRIP);
+    for (int i = n; i >= 0; --i) along_u ? tess->coord(t[i], fixed) : tess->coord(fixed, t[i]);
+    return tess->end();
+  }
   glBegin(GL_LINE_STRIP);
   for (int i = n; i >= 0; --i) along_u ? glEvalCoord2f(t[i], fixed) : glEvalCoord2f(fixed, t[i]);
   glEnd();
@@ -695,7 +703,7 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
 }  // namespace
 
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
-                  const std::vector<TrimLoop>& loops) {
+                  const std::vector<TrimLoop>& loops, const Callbacks* cb) {
   if (quilts.empty()) return;
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
@@ -719,10 +727,17 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   for (const Quilt& q : quilts)
     if (is_vertex_map(q.type)) vertex = &q;
 
+  // GLU_NURBS_TESSELLATOR mode: the same walk, recorded instead of drawn; libGLU
+  // leaves the polygon mode alone then but still pushes GL_EVAL_BIT and enables maps.
+  SurfaceTess* tess = nullptr;
+  std::optional<SurfaceTess> recorder;
+  if (cb) tess = &recorder.emplace(*cb, cb->fn[2] || cb->fn[8]);
   glPushAttrib(GL_EVAL_BIT);
   GLint saved[2] = {GL_FILL, GL_FILL};
-  glGetIntegerv(GL_POLYGON_MODE, saved);
-  glPolygonMode(GL_FRONT_AND_BACK, wire ? GL_LINE : GL_FILL);
+  if (!tess) {
+    glGetIntegerv(GL_POLYGON_MODE, saved);
+    glPolygonMode(GL_FRONT_AND_BACK, wire ? GL_LINE : GL_FILL);
+  }
   for (std::size_t i = 0; i + 1 < sb.size(); ++i)
     for (std::size_t j = 0; j + 1 < tb.size(); ++j) {
       const float pta[2] = {sb[i], tb[j]}, ptb[2] = {sb[i + 1], tb[j + 1]};
@@ -730,8 +745,11 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         const KnotDirection& u = it->dir[0];
         const KnotDirection& v = it->dir[1];
         const int a = select_segment(u, pta[0], ptb[0]), b = select_segment(v, pta[1], ptb[1]);
-        glMap2f(it->type, u.breaks[a].value, u.breaks[a + 1].value, it->ustride(), u.order, v.breaks[b].value,
-                v.breaks[b + 1].value, it->vstride(), v.order, it->segment(a, b));
+        if (tess)
+          tess->put(*it, a, b);
+        else
+          glMap2f(it->type, u.breaks[a].value, u.breaks[a + 1].value, it->ustride(), u.order, v.breaks[b].value,
+                  v.breaks[b + 1].value, it->vstride(), v.order, it->segment(a, b));
         glEnable(it->type);
       }
       if (shortcut) {
@@ -741,6 +759,11 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         int nv = to_int(s.v_rate * (ptb[1] - pta[1]));
         if (nu <= 0) nu = 1;
         if (nv <= 0) nv = 1;
+        if (tess) {
+          tess->grid(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
+          tess->mesh(0, nu, 0, nv);
+          continue;
+        }
         glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
         surface_mesh(wire, nu, nv);
         continue;
@@ -753,6 +776,7 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       patch_stepsize(s, whole, st);
       if (display == Display::OutlinePatch) {
         if (trimmed) {
+          if (tess) continue;  // not reported in GLU_NURBS_TESSELLATOR mode yet
           outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops);
           // The cuts between patches, where the region crosses them.
           if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops);
@@ -762,10 +786,10 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
           continue;
         }
         // The patch's border loop as libGLU outlines it: left, top, right, bottom.
-        outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true);
-        outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true);
-        outline_side(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], false);
-        outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false);
+        outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true, tess);
+        outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true, tess);
+        outline_side(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], false, tess);
+        outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false, tess);
         continue;
       }
       // libGLU tessellates the patch's domain itself (a grid inside, fans along the
@@ -775,11 +799,20 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
         const int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         const int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
+        if (tess) {
+          if (trimmed) return;  // not reported in GLU_NURBS_TESSELLATOR mode yet
+          tess->grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
+          return tess->mesh(0, nu, 0, nv);
+        }
         if (trimmed) return draw_trimmed_patch(part.lo[0], part.hi[0], part.lo[1], part.hi[1], nu, nv, loops);
         glMapGrid2d(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
         surface_mesh(wire, nu, nv);
       });
     }
+  if (tess) {
+    tess->finish();
+    return glPopAttrib();
+  }
   glPopAttrib();
   glPolygonMode(GL_FRONT, static_cast<GLenum>(saved[0]));
   glPolygonMode(GL_BACK, static_cast<GLenum>(saved[1]));

@@ -58,6 +58,6 @@ struct Callbacks {
 void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callbacks* tess = nullptr);
 // `loops`: the trimming loops in the domain (none: the whole surface).
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
-                  const std::vector<TrimLoop>& loops = {});
+                  const std::vector<TrimLoop>& loops = {}, const Callbacks* tess = nullptr);
 
 }  // namespace mgl::glu::nurbs
