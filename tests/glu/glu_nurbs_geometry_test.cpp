@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <vector>
 
@@ -24,6 +25,9 @@ void mgluEndSurface(MglNurbs*);
 void mgluNurbsCurve(MglNurbs*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLenum);
 void mgluNurbsSurface(MglNurbs*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLint, GLfloat*, GLint, GLint, GLenum);
 void mgluLoadSamplingMatrices(MglNurbs*, const GLfloat*, const GLfloat*, const GLint*);
+void mgluBeginTrim(MglNurbs*);
+void mgluEndTrim(MglNurbs*);
+void mgluPwlCurve(MglNurbs*, GLint, GLfloat*, GLint, GLenum);
 }
 
 namespace {
@@ -456,4 +460,49 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU'
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     bezier_patch(g, n);
   });
+}
+
+TEST_CASE("nurbs: NaN, infinite and huge input never crashes or hangs miniGL's GLU", "[glu][nurbs]") {
+  // Not compared: libGLU's result is undefined here (it loops or reads past arrays).
+  const float nan = std::nanf(""), inf = INFINITY;
+  std::size_t calls = 0;
+  for (int variant = 0; variant < 8; ++variant) {
+    const auto rec = run(kOurs, [&](const Glu& g, void* n) {
+      GLfloat k[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+      GLfloat c[18];
+      for (int i = 0; i < 18; ++i) c[i] = kCtl[i];
+      if (variant == 0) k[4] = nan;
+      if (variant == 1) c[4] = nan;
+      if (variant == 2) c[7] = inf;
+      if (variant == 3) c[1] = 1e30f, c[2] = -1e30f;
+      if (variant == 4) k[5] = inf, k[6] = inf, k[7] = inf, k[8] = inf, k[9] = inf;
+      if (variant == 5) g.property(n, GLU_SAMPLING_TOLERANCE, 1e-30f);
+      if (variant == 6) g.property(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+      if (variant == 7) g.property(n, GLU_CULLING, 1), c[3] = nan;
+      g.begin_curve(n);
+      g.curve(n, 10, k, 3, c, 4, GL_MAP1_VERTEX_3);
+      g.end_curve(n);
+      fill_surf();
+      if (variant == 1) kSurf[2][3][1] = nan;
+      if (variant == 2) kSurf[1][1][2] = inf;
+      if (variant == 3) kSurf[4][4][0] = 1e30f;
+      GLfloat sk[10];
+      for (int i = 0; i < 10; ++i) sk[i] = kSk[i];
+      if (variant == 0) sk[5] = nan;
+      g.begin_surface(n);
+      g.surface(n, 10, sk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_4);
+      // A trimming loop with a NaN point, and one of huge coordinates.
+      GLfloat loop[5][2] = {{0, 0}, {3, 0}, {3, nan}, {0, 2}, {0, 0}};
+      GLfloat big[4][2] = {{-1e30f, -1e30f}, {1e30f, -1e30f}, {0, 1e30f}, {-1e30f, -1e30f}};
+      mgluBeginTrim(as<MglNurbs>(n));
+      mgluPwlCurve(as<MglNurbs>(n), 5, &loop[0][0], 2, GLU_MAP1_TRIM_2);
+      mgluEndTrim(as<MglNurbs>(n));
+      mgluBeginTrim(as<MglNurbs>(n));
+      mgluPwlCurve(as<MglNurbs>(n), 4, &big[0][0], 2, GLU_MAP1_TRIM_2);
+      mgluEndTrim(as<MglNurbs>(n));
+      g.end_surface(n);
+    }, 1.0f);
+    calls += rec.size();
+  }
+  CHECK(calls > 0);
 }

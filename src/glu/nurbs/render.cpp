@@ -149,6 +149,8 @@ void tess_mesh1(CurveTess& t, int from, int to) {
   if (t.grid_n == 0) return;
   const float du = (t.grid_u1 - t.grid_u0) / static_cast<float>(t.grid_n);
   t.cb->begin(GL_LINE_STRIP);
+  // libGLU reports every point of U_STEP; past four million a segment this stops.
+  if (to - from > (1 << 22)) to = from + (1 << 22);
   for (int i = from; i <= to; ++i) {
     const float u = i == t.grid_n ? t.grid_u1 : t.grid_u0 + i * du;
     float v[4] = {0, 0, 0, 0};
@@ -667,6 +669,17 @@ int grid_steps(float range, float step, float max_rate) {
   return n >= 1.0f && n < 1024.0f ? static_cast<int>(n) : (n >= 1024.0f ? 1024 : 1);
 }
 
+void fit_budget(long& budget, int& nu, int& nv) {
+  const long cells = static_cast<long>(nu) * nv;
+  const long avail = budget > 1 ? budget : 1;
+  if (cells > avail) {
+    const double f = std::sqrt(static_cast<double>(avail) / static_cast<double>(cells));
+    nu = std::max(1, static_cast<int>(nu * f));
+    nv = std::max(1, static_cast<int>(nv * f));
+  }
+  budget -= static_cast<long>(nu) * nv;
+}
+
 // Backend::surfmesh as Debian builds it (NOWIREFRAME): a GL_FILL mesh, or GL_LINE
 // under the outline modes.
 void surface_mesh(bool wire, int nu, int nv) { glEvalMesh2(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv); }
@@ -732,6 +745,9 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   SurfaceTess* tess = nullptr;
   std::optional<SurfaceTess> recorder;
   if (cb) tess = &recorder.emplace(*cb, cb->fn[2] || cb->fn[8]);
+  // At most about a million grid cells a surface, however extreme the sampling (huge
+  // coordinates, a tiny tolerance): later parts get coarser grids once it is spent.
+  long budget = 1L << 20;
   glPushAttrib(GL_EVAL_BIT);
   GLint saved[2] = {GL_FILL, GL_FILL};
   if (!tess) {
@@ -797,8 +813,9 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       // step is below range / U_STEP (samplingSplit); this draws a grid of the same
       // density on each part, cut by the trimming loops.
       sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
-        const int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
-        const int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
+        int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
+        int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
+        fit_budget(budget, nu, nv);
         if (tess) {
           if (trimmed) return;  // not reported in GLU_NURBS_TESSELLATOR mode yet
           tess->grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);

@@ -176,13 +176,13 @@ void SurfaceTess::mesh(int umin, int umax, int vmin, int vmax) {
   auto v_at = [&](int j) { return j == nv_ ? v1_ : v0_ + j * dv; };
   // Strips along the longer side, as libGLU's mapmesh2f lays them.
   if (nu_ >= nv_) {
-    for (int i = umin; i < umax; ++i) {
+    for (int i = umin; i < umax && points_ < (1L << 22); ++i) {
       begin(GL_QUAD_STRIP);
       for (int j = vmax; j >= vmin; --j) coord(u_at(i), v_at(j)), coord(u_at(i + 1), v_at(j));
       end();
     }
   } else {
-    for (int i = vmin; i < vmax; ++i) {
+    for (int i = vmin; i < vmax && points_ < (1L << 22); ++i) {
       begin(GL_QUAD_STRIP);
       for (int j = umax; j >= umin; --j) coord(u_at(j), v_at(i + 1)), coord(u_at(j), v_at(i));
       end();
@@ -197,7 +197,9 @@ void SurfaceTess::begin(GLenum type) {
 }
 
 void SurfaceTess::coord(float u, float v) {
-  if (!open_) return;
+  // At most four million points a surface (libGLU records whatever U_STEP asks for).
+  if (!open_ || points_ >= (1L << 22)) return;
+  ++points_;
   meshes_.back().strips.back().uv.push_back(u);
   meshes_.back().strips.back().uv.push_back(v);
 }
@@ -280,6 +282,7 @@ void SurfaceTess::finish() {
     }
   }
   meshes_.clear();
+  points_ = 0;
 }
 
 }  // namespace mgl::glu::nurbs

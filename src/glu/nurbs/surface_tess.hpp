@@ -46,6 +46,7 @@ class SurfaceTess {
   int nu_ = 0, nv_ = 0;
   float u0_ = 0, u1_ = 0, v0_ = 0, v1_ = 0;
   bool open_ = false;
+  long points_ = 0;
 };
 
 }  // namespace mgl::glu::nurbs
