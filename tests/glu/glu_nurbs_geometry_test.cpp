@@ -306,6 +306,18 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
     g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
     g.end_surface(n);
   });
+  compare("path length, filled: libGLU's border fans and inner grid, 3x3 patches", [&](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    surface(g, n);
+  }, 2.0f);
+  compare("path length, GLU_OUTLINE_POLYGON, one Bezier patch", [&](const Glu& g, void* n) {
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
+    bezier_patch(g, n);
+  }, 3.0f);
+  compare("parametric error, filled, one Bezier patch", [&](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    bezier_patch(g, n);
+  }, 3.0f);
   compare("GLU_OUTLINE_PATCH of one Bezier patch, path length", [&](const Glu& g, void* n) {
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     bezier_patch(g, n);

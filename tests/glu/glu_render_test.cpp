@@ -91,12 +91,9 @@ TEST_CASE("render: NURBS surfaces as GLU_OUTLINE_PATCH agree with Mesa + libGLU"
   check("glu_nurbs_surface_outline_patch", 1.0, true);
 }
 
-// libGLU fills a surface sampled by path length with its own tessellation of the domain
-// (a grid inside each patch, fans along its border); miniGL draws an evaluator grid of
-// the same density, so the triangles differ (docs/glu.md: measured 94.0 and 94.3 %
-// within +-1). The threshold guards the density and the shape, not the tessellation.
-TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled, near Mesa + libGLU", "[glu][nurbs]") {
-  check("glu_nurbs_surface_path_length", 0.93, false);
+TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled (libGLU's border fans), agree with Mesa + libGLU",
+          "[glu][nurbs]") {
+  check("glu_nurbs_surface_path_length", 1.0, true);
 }
 
 // libGLU tessellates a trimmed domain with its slicer; miniGL cuts its sample grid by the

@@ -684,16 +684,16 @@ void fit_budget(long& budget, int& nu, int& nv) {
 // under the outline modes.
 void surface_mesh(bool wire, int nu, int nv) { glEvalMesh2(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv); }
 
-// ArcTessellator's pwl sides: `n` steps of (to - from) / n from `from`, the end exact.
-void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse, SurfaceTess* tess) {
+// ArcTessellator's pwl sides: `n` steps of (to - from) / n, the end exact. pwl_right
+// and pwl_bottom build from `from` upwards, pwl_left and pwl_top (reverse) from `to`
+// upwards; either way t[0] is `from` and t[n] is `to`.
+std::vector<float> side_points(float from, float to, float rate, bool reverse) {
   const float len = reverse ? from - to : to - from;
   int n = 1 + to_int(len / rate);
   if (n < 1) n = 1;
   if (n > 65536) n = 65536;
   const float step = len / static_cast<float>(n);
   std::vector<float> t(static_cast<std::size_t>(n) + 1);
-  // The sides are built from their low end (pwl_right, pwl_bottom: from `from`
-  // upwards; pwl_left, pwl_top: from `to` upwards) and drawn from their last vertex.
   if (!reverse) {
     float x = from;
     for (int i = 0; i < n; ++i, x += step) t[i] = x;
@@ -703,6 +703,13 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
     for (int i = n; i > 0; --i, x += step) t[i] = x;
     t[0] = from;
   }
+  return t;
+}
+
+// A patch side as libGLU outlines it: a line strip from its last vertex.
+void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse, SurfaceTess* tess) {
+  const std::vector<float> t = side_points(from, to, rate, reverse);
+  const int n = static_cast<int>(t.size()) - 1;
   if (tess) {
     tess->begin(GL_LINE_STRIP);
     for (int i = n; i >= 0; --i) along_u ? tess->coord(t[i], fixed) : tess->coord(fixed, t[i]);
@@ -711,6 +718,100 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
   glBegin(GL_LINE_STRIP);
   for (int i = n; i >= 0; --i) along_u ? glEvalCoord2f(t[i], fixed) : glEvalCoord2f(fixed, t[i]);
   glEnd();
+}
+
+// OpenGLSurfaceEvaluator::evalUStrip (evalVStrip with `vertical`): triangle fans between
+// two rows of domain points, `upper` at `v_upper`, `lower` at `v_lower`, scanned from
+// the left (the fans' vertex order is libGLU's, reversed in places for two-sided lighting).
+void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, float v_lower, const float* lower,
+                bool vertical) {
+  auto at = [&](float x, float line) { vertical ? glEvalCoord2f(line, x) : glEvalCoord2f(x, line); };
+  int i, j;
+  float left[2];  // the leftmost remaining point: (x, line)
+  if (upper[0] <= lower[0]) {
+    i = 1, j = 0, left[0] = upper[0], left[1] = v_upper;
+  } else {
+    i = 0, j = 1, left[0] = lower[0], left[1] = v_lower;
+  }
+  for (;;) {
+    if (i >= n_upper) {
+      if (j < n_lower - 1) {
+        glBegin(GL_TRIANGLE_FAN);
+        at(left[0], left[1]);
+        for (; j < n_lower; ++j) at(lower[j], v_lower);
+        glEnd();
+      }
+      return;
+    }
+    if (j >= n_lower) {
+      if (i < n_upper - 1) {
+        glBegin(GL_TRIANGLE_FAN);
+        at(left[0], left[1]);
+        for (int k = n_upper - 1; k >= i; --k) at(upper[k], v_upper);
+        glEnd();
+      }
+      return;
+    }
+    if (upper[i] <= lower[j]) {
+      glBegin(GL_TRIANGLE_FAN);
+      at(lower[j], v_lower);
+      int k = i;
+      while (k < n_upper && !(upper[k] > lower[j])) ++k;
+      --k;
+      for (int l = k; l >= i; --l) at(upper[l], v_upper);
+      at(left[0], left[1]);
+      glEnd();
+      i = k + 1;
+      left[0] = upper[k], left[1] = v_upper;
+    } else {
+      glBegin(GL_TRIANGLE_FAN);
+      at(upper[i], v_upper);
+      at(left[0], left[1]);
+      int k = j;
+      for (; k < n_lower && !(lower[k] >= upper[i]); ++k) at(lower[k], v_lower);
+      glEnd();
+      j = k;
+      left[0] = lower[j - 1], left[1] = v_lower;
+    }
+  }
+}
+
+// libGLU's tessellation of an untrimmed, unsubdivided patch (Slicer::slice_new on its
+// rectangular border loop, triangulateRectGen): the border sides cut at the side steps,
+// interior lines at even spacing, fans between each side and the nearest interior line,
+// a grid between the interior lines. False where libGLU takes another path (fewer than
+// three lines in a direction: triangulateRect), left to the grid approximation.
+bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire) {
+  const float du = std::fabs(st[0].stepsize), dv = std::fabs(st[1].stepsize);
+  const float ru = ptb[0] - pta[0], rv = ptb[1] - pta[1];
+  if (!(ru > 0.0f) || !(rv > 0.0f)) return false;
+  const int num_u = du > ru ? 2 : 3 + to_int(ru / du);
+  const int num_v = dv >= rv ? 2 : 2 + to_int(rv / dv);
+  if (num_u <= 2 || num_v <= 2 || num_u > 4098 || num_v > 4098) return false;
+  const int nu = num_u - 2, nv = num_v - 2;
+  // The border loop's sides (Subdivider::tessellate's rates: bottom and top from the u
+  // side steps, left and right from the v ones).
+  const std::vector<float> top = side_points(ptb[0], pta[0], st[0].sidestep[1], true);     // u from max to min
+  const std::vector<float> bottom = side_points(pta[0], ptb[0], st[0].sidestep[0], false);  // u from min to max
+  const std::vector<float> left = side_points(ptb[1], pta[1], st[1].sidestep[0], true);     // v from max to min
+  const std::vector<float> right = side_points(pta[1], ptb[1], st[1].sidestep[1], false);  // v from min to max
+  std::vector<float> uv(static_cast<std::size_t>(nu)), vv(static_cast<std::size_t>(nv));
+  const float ustep = (ptb[0] - pta[0]) / (static_cast<float>(nu) + 1);
+  const float vstep = (ptb[1] - pta[1]) / (static_cast<float>(nv) + 1);
+  float x = pta[0] + ustep;
+  for (int i = 0; i < nu; ++i, x += ustep) uv[i] = x;
+  x = pta[1] + vstep;
+  for (int i = 0; i < nv; ++i, x += vstep) vv[i] = x;
+  const std::vector<float> top_lr(top.rbegin(), top.rend()), left_bt(left.rbegin(), left.rend());
+  strip_fans(static_cast<int>(top_lr.size()), ptb[1], top_lr.data(), nu, vv[nv - 1], uv.data(), false);
+  strip_fans(nu, vv[0], uv.data(), static_cast<int>(bottom.size()), pta[1], bottom.data(), false);
+  strip_fans(static_cast<int>(left_bt.size()), pta[0], left_bt.data(), nv, uv[0], vv.data(), true);
+  strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), ptb[0], right.data(), true);
+  if (nu > 1 && nv > 1) {
+    glMapGrid2d(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
+    surface_mesh(wire, nu - 1, nv - 1);
+  }
+  return true;
 }
 
 }  // namespace
@@ -808,10 +909,13 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false, tess);
         continue;
       }
-      // libGLU tessellates the patch's domain itself (a grid inside, fans along the
-      // border, its own triangulation where trimmed), after halving the patch where the
-      // step is below range / U_STEP (samplingSplit); this draws a grid of the same
-      // density on each part, cut by the trimming loops.
+      bool needs[2];
+      patch_stepsize(s, whole, st, needs);
+      if (!tess && !trimmed && !needs[0] && !needs[1] && rect_tessellation(st, pta, ptb, wire)) continue;
+      // Elsewhere libGLU tessellates the patch's domain its own way (after halving the
+      // patch where the step is below range / U_STEP: samplingSplit; with its own
+      // triangulation where trimmed); this draws a grid of the same density on each
+      // part, cut by the trimming loops.
       sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
         int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
