@@ -468,6 +468,10 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU'
     g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
     g.end_surface(n);
   });
+  compare_tess("path length: libGLU's border fans and inner grid, 3x3 patches", false, [&](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    surface(g, n);
+  });
   compare_tess("GLU_OUTLINE_PATCH of one Bezier patch", false, [&](const Glu& g, void* n) {
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     bezier_patch(g, n);

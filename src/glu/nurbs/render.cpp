@@ -723,9 +723,17 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
 // OpenGLSurfaceEvaluator::evalUStrip (evalVStrip with `vertical`): triangle fans between
 // two rows of domain points, `upper` at `v_upper`, `lower` at `v_lower`, scanned from
 // the left (the fans' vertex order is libGLU's, reversed in places for two-sided lighting).
+// Where the domain points go: GL's evaluators, or GLU_NURBS_TESSELLATOR mode's recorder.
+struct Emit {
+  SurfaceTess* tess;
+  void begin(GLenum type) const { tess ? tess->begin(type) : glBegin(type); }
+  void coord(float u, float v) const { tess ? tess->coord(u, v) : glEvalCoord2f(u, v); }
+  void end() const { tess ? tess->end() : glEnd(); }
+};
+
 void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, float v_lower, const float* lower,
-                bool vertical) {
-  auto at = [&](float x, float line) { vertical ? glEvalCoord2f(line, x) : glEvalCoord2f(x, line); };
+                bool vertical, const Emit& e) {
+  auto at = [&](float x, float line) { vertical ? e.coord(line, x) : e.coord(x, line); };
   int i, j;
   float left[2];  // the leftmost remaining point: (x, line)
   if (upper[0] <= lower[0]) {
@@ -736,40 +744,40 @@ void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, flo
   for (;;) {
     if (i >= n_upper) {
       if (j < n_lower - 1) {
-        glBegin(GL_TRIANGLE_FAN);
+        e.begin(GL_TRIANGLE_FAN);
         at(left[0], left[1]);
         for (; j < n_lower; ++j) at(lower[j], v_lower);
-        glEnd();
+        e.end();
       }
       return;
     }
     if (j >= n_lower) {
       if (i < n_upper - 1) {
-        glBegin(GL_TRIANGLE_FAN);
+        e.begin(GL_TRIANGLE_FAN);
         at(left[0], left[1]);
         for (int k = n_upper - 1; k >= i; --k) at(upper[k], v_upper);
-        glEnd();
+        e.end();
       }
       return;
     }
     if (upper[i] <= lower[j]) {
-      glBegin(GL_TRIANGLE_FAN);
+      e.begin(GL_TRIANGLE_FAN);
       at(lower[j], v_lower);
       int k = i;
       while (k < n_upper && !(upper[k] > lower[j])) ++k;
       --k;
       for (int l = k; l >= i; --l) at(upper[l], v_upper);
       at(left[0], left[1]);
-      glEnd();
+      e.end();
       i = k + 1;
       left[0] = upper[k], left[1] = v_upper;
     } else {
-      glBegin(GL_TRIANGLE_FAN);
+      e.begin(GL_TRIANGLE_FAN);
       at(upper[i], v_upper);
       at(left[0], left[1]);
       int k = j;
       for (; k < n_lower && !(lower[k] >= upper[i]); ++k) at(lower[k], v_lower);
-      glEnd();
+      e.end();
       j = k;
       left[0] = lower[j - 1], left[1] = v_lower;
     }
@@ -781,7 +789,8 @@ void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, flo
 // interior lines at even spacing, fans between each side and the nearest interior line,
 // a grid between the interior lines. False where libGLU takes another path (fewer than
 // three lines in a direction: triangulateRect), left to the grid approximation.
-bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire) {
+bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire, SurfaceTess* tess) {
+  const Emit e{tess};
   const float du = std::fabs(st[0].stepsize), dv = std::fabs(st[1].stepsize);
   const float ru = ptb[0] - pta[0], rv = ptb[1] - pta[1];
   if (!(ru > 0.0f) || !(rv > 0.0f)) return false;
@@ -803,13 +812,18 @@ bool rect_tessellation(const PatchStep st[2], const float pta[2], const float pt
   x = pta[1] + vstep;
   for (int i = 0; i < nv; ++i, x += vstep) vv[i] = x;
   const std::vector<float> top_lr(top.rbegin(), top.rend()), left_bt(left.rbegin(), left.rend());
-  strip_fans(static_cast<int>(top_lr.size()), ptb[1], top_lr.data(), nu, vv[nv - 1], uv.data(), false);
-  strip_fans(nu, vv[0], uv.data(), static_cast<int>(bottom.size()), pta[1], bottom.data(), false);
-  strip_fans(static_cast<int>(left_bt.size()), pta[0], left_bt.data(), nv, uv[0], vv.data(), true);
-  strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), ptb[0], right.data(), true);
+  strip_fans(static_cast<int>(top_lr.size()), ptb[1], top_lr.data(), nu, vv[nv - 1], uv.data(), false, e);
+  strip_fans(nu, vv[0], uv.data(), static_cast<int>(bottom.size()), pta[1], bottom.data(), false, e);
+  strip_fans(static_cast<int>(left_bt.size()), pta[0], left_bt.data(), nv, uv[0], vv.data(), true, e);
+  strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), ptb[0], right.data(), true, e);
   if (nu > 1 && nv > 1) {
-    glMapGrid2d(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
-    surface_mesh(wire, nu - 1, nv - 1);
+    if (tess) {
+      tess->grid(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
+      tess->mesh(0, nu - 1, 0, nv - 1);
+    } else {
+      glMapGrid2d(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
+      surface_mesh(wire, nu - 1, nv - 1);
+    }
   }
   return true;
 }
@@ -911,7 +925,7 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       }
       bool needs[2];
       patch_stepsize(s, whole, st, needs);
-      if (!tess && !trimmed && !needs[0] && !needs[1] && rect_tessellation(st, pta, ptb, wire)) continue;
+      if (!trimmed && !needs[0] && !needs[1] && rect_tessellation(st, pta, ptb, wire, tess)) continue;
       // Elsewhere libGLU tessellates the patch's domain its own way (after halving the
       // patch where the step is below range / U_STEP: samplingSplit; with its own
       // triangulation where trimmed); this draws a grid of the same density on each
