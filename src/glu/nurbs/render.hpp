@@ -1,8 +1,12 @@
 // Drawing converted NURBS through GL's evaluators, as libGLU's renderer does in
 // GLU_NURBS_RENDERER mode: per Bezier segment (or patch) glMap1f/glMap2f and
-// glEnable of each map, then a grid and a mesh whose sample counts come from
-// libGLU's sampling rules (internals/curve.cc, subdivider.cc), all inside
-// glPushAttrib(GL_EVAL_BIT).
+// glEnable of each map, then what libGLU evaluates with them, all inside
+// glPushAttrib(GL_EVAL_BIT): for curves a grid and a mesh whose sample counts come
+// from libGLU's sampling rules (internals/curve.cc); for surfaces a grid per patch
+// under GLU_DOMAIN_DISTANCE, otherwise libGLU's slicer for the rectangular patch
+// (border fans of glEvalCoord2f around an inner grid), GLU_OUTLINE_PATCH's border
+// strips, or, where libGLU subdivides or trims, grids of its density (trim.hpp).
+// With Callbacks the same points go to GLU_NURBS_TESSELLATOR mode's callbacks.
 #pragma once
 
 #include <GL/gl.h>
