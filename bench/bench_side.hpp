@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 35> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 36> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -56,6 +56,7 @@ inline constexpr std::array<WorkloadInfo, 35> kWorkloads = {{
     {"select_names", "GL_SELECT of 10,000 named quads (glLoadName each, a quarter of them culled), glRenderMode back"},
     {"drawpixels_rgba", "glDrawPixels of a full-screen RGBA/UNSIGNED_BYTE image from glWindowPos2i(0, 0)"},
     {"readpixels_frame", "glReadPixels of the whole cleared frame as RGBA/UNSIGNED_BYTE into client memory"},
+    {"nurbs_trimmed", "a lit bicubic NURBS surface of 3x3 patches with a hole trimmed out, gluBeginSurface..gluEndSurface each frame"},
 }};
 
 class Side {

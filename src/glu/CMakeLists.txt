@@ -17,7 +17,11 @@ add_library(minigl_glu_objects OBJECT
   mipmap/native2d.cpp
   mipmap/native3d.cpp
   mipmap/mipmap.cpp
-  nurbs.cpp)
+  nurbs.cpp
+  nurbs/bezier.cpp
+  nurbs/render.cpp
+  nurbs/trim.cpp
+  nurbs/surface_tess.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)
 add_dependencies(minigl_glu_objects minigl_gl_header)
 

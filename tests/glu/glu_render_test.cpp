@@ -76,3 +76,32 @@ TEST_CASE("render: tessellated concave, holed, self-intersecting polygons agree 
 TEST_CASE("render: mipmaps built by each GLU into its GL read back equal, level by level", "[glu][mipmap]") {
   check("glu_mipmaps_read_back", 1.0, true);
 }
+
+TEST_CASE("render: NURBS curves through the evaluators agree with Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_curves", 1.0, true);
+}
+
+TEST_CASE("render: NURBS surfaces, GLU_DOMAIN_DISTANCE filled and outlined, agree with Mesa + libGLU",
+          "[glu][nurbs]") {
+  check("glu_nurbs_surface_domain", 1.0, true);
+  check("glu_nurbs_surface_outline_polygon", 1.0, true);
+}
+
+TEST_CASE("render: NURBS surfaces as GLU_OUTLINE_PATCH agree with Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_surface_outline_patch", 1.0, true);
+}
+
+TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled (libGLU's border fans), agree with Mesa + libGLU",
+          "[glu][nurbs]") {
+  check("glu_nurbs_surface_path_length", 1.0, true);
+}
+
+// libGLU tessellates a trimmed domain with its slicer; miniGL cuts its sample grid by the
+// trimming loops with the polygon tessellator: the same region, other triangles
+// (docs/glu.md: 89.1 and 91.8 % within +-1 filled, 99.86 and 99.92 % outlined). The
+// thresholds guard the region and the density: without the hole and the island in the
+// cut cells the filled scene falls to 86.0 %.
+TEST_CASE("render: trimmed NURBS surfaces near Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_trimmed", 0.88, false);
+  check("glu_nurbs_trimmed_outline_patch", 0.998, false);
+}
