@@ -73,6 +73,7 @@ add_library(minigl_objects OBJECT
   api/buffer_objects.cpp
   vertex/array_fetch.cpp
   api/framebuffer_ops.cpp
+  api/buffers.cpp
   api/blend.cpp
   api/lighting.cpp
   state/matrix_inverse.cpp

@@ -87,6 +87,7 @@ MGLAPI void APIENTRY mglAccum(GLenum op, GLfloat value) {
     case GL_ACCUM:
     case GL_LOAD: {
       if (op == GL_ACCUM && value == 0.0f) return;
+      if (ctx->read_buffer == GL_NONE) return;  // no colour to read: Mesa does nothing
       const float scale = value * 32767.0f;
       for (int y = r.y0; y < r.y1; ++y) {
         std::int16_t* acc = fb.accum_row(y);
@@ -102,7 +103,7 @@ MGLAPI void APIENTRY mglAccum(GLenum op, GLfloat value) {
     }
     default: {  // GL_RETURN
       const float scale = value / 32767.0f;
-      const std::uint32_t mask = fragment::color_write_mask(ctx->blend);
+      const std::uint32_t mask = fragment::color_write_mask(ctx->blend, ctx->color_buffer.draw_buffer);
       for (int y = r.y0; y < r.y1; ++y) {
         const std::int16_t* acc = fb.accum_row(y);
         std::uint32_t* color = fb.color_row(y);

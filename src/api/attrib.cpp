@@ -35,6 +35,7 @@ struct AttribFrame {
   AccumBufferState accum;
   HintState hints;
   GLuint list_base = 0;
+  GLenum read_buffer = GL_FRONT;
   ScissorState scissor;
   MapGrids map_grids;  // GL_EVAL_BIT, with the evaluator enables
   // GL_TEXTURE_BIT: the units (bindings, enables, environments, texgen), the active
@@ -100,8 +101,7 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
           GL_POLYGON_OFFSET_FILL});
   }
   if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
-  // GL_PIXEL_MODE_BIT (pixel transfer, zoom, read buffer) holds no state miniGL has yet;
-  // its mask is accepted.
+  if (mask & GL_PIXEL_MODE_BIT) transfer(d, c.read_buffer, f.read_buffer);
   if (mask & GL_ACCUM_BUFFER_BIT) transfer(d, c.accum, f.accum);
   if (mask & GL_LIGHTING_BIT) {
     transfer(d, c.lighting, f.lighting);

@@ -95,7 +95,7 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   backend::ClearCommand clear;
   clear.rect = r;
-  const std::uint32_t color_mask = fragment::color_write_mask(ctx->blend);
+  const std::uint32_t color_mask = fragment::color_write_mask(ctx->blend, ctx->color_buffer.draw_buffer);
   if ((mask & GL_COLOR_BUFFER_BIT) && color_mask != 0) {
     const glm::vec4& c = ctx->color_buffer.clear_color;
     clear.color = true;
@@ -135,6 +135,9 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   Framebuffer& fb = ctx->framebuffer;
   if (format == GL_DEPTH_COMPONENT && !fb.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
   if (format == GL_STENCIL_INDEX && !fb.has_stencil()) return record_error(*ctx, GL_INVALID_OPERATION);
+  // glReadBuffer(GL_NONE): no colour to read (Mesa's "no readbuffer").
+  if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && ctx->read_buffer == GL_NONE)
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (type_size(type) == 0) {
     // Packed pixel types and bitmaps arrive with the pixel-rectangle work.
     api::unimplemented("glReadPixels with a packed or bitmap type");

@@ -716,7 +716,9 @@ void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format
   // § 3.8.2: not 1, 2, 3 or 4; Mesa's errors are GL_INVALID_ENUM.
   const auto base = internal_format >= 1 && internal_format <= 4 ? std::nullopt : base_internal_format(GLint(internal_format));
   if (!base) return record_error(*ctx, GL_INVALID_ENUM);
-  if (*base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  // Mesa's _mesa_source_buffer_exists: the depth buffer, or a colour read buffer (not GL_NONE).
+  if (*base == GL_DEPTH_COMPONENT ? !ctx->framebuffer.has_depth() : ctx->read_buffer == GL_NONE)
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (*base == GL_DEPTH_COMPONENT && t->target != TextureTarget::t1D && t->target != TextureTarget::t2D)
     return record_error(*ctx, GL_INVALID_OPERATION);
   const GLenum format = *base == GL_DEPTH_COMPONENT ? GL_DEPTH_COMPONENT : GL_RGBA;
@@ -753,7 +755,8 @@ void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLi
   };
   if (outside(xoffset, width, slot->width) || outside(yoffset, height, slot->height) || outside(zoffset, 1, slot->depth))
     return record_error(*ctx, GL_INVALID_VALUE);
-  if (slot->base == GL_DEPTH_COMPONENT && !ctx->framebuffer.has_depth()) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (slot->base == GL_DEPTH_COMPONENT ? !ctx->framebuffer.has_depth() : ctx->read_buffer == GL_NONE)
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0) return;
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
   copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);

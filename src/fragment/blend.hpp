@@ -99,8 +99,10 @@ inline raster::BlendSnapshot blend_snapshot(const BlendState& b, bool enabled) {
   return s;
 }
 
-// glColorMask as a per-byte mask of the RGBA8 pixel.
-inline std::uint32_t color_write_mask(const BlendState& b) {
+// glColorMask as a per-byte mask of the RGBA8 pixel; nothing under glDrawBuffer(GL_NONE)
+// (§ 4.2.1: fragments still update depth and stencil, and count in occlusion queries).
+inline std::uint32_t color_write_mask(const BlendState& b, GLenum draw_buffer) {
+  if (draw_buffer == GL_NONE) return 0;
   std::uint32_t m = 0;
   for (int c = 0; c < 4; ++c)
     if (b.color_mask[static_cast<std::size_t>(c)]) m |= 0xFFu << (8 * c);

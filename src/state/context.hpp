@@ -70,6 +70,9 @@ struct ViewportState {
 
 struct ColorBufferState {
   glm::vec4 clear_color{0.0f};
+  // glDrawBuffer's argument as given (§ 4.2.1; Mesa reports GL_BACK of a single-buffered
+  // context as GL_BACK although it draws into the front). GL_NONE writes no colour.
+  GLenum draw_buffer = GL_FRONT;
 };
 
 struct DepthBufferState {
@@ -171,7 +174,10 @@ struct CurrentState {
 };
 
 struct Context {
-  explicit Context(const SurfaceConfig& config) : config(config) {}
+  explicit Context(const SurfaceConfig& config) : config(config) {
+    // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
+    color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
+  }
 
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
@@ -203,6 +209,7 @@ struct Context {
   TextureState texture;
   CurrentState current;
   PixelStoreState pack, unpack;
+  GLenum read_buffer = GL_FRONT;  // glReadBuffer's argument as given (GL_PIXEL_MODE_BIT)
   HintState hints;
   ClientArrayState arrays;   // client state (glPushClientAttrib)
   BufferObjectTable buffers;  // buffer object names and stores

@@ -286,6 +286,8 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_CURRENT_INDEX: values(out, K::Float, {ctx.current.index}); return true;
     case GL_DEPTH_WRITEMASK: values(out, K::Boolean, {ctx.depth.write_mask ? 1.0 : 0.0}); return true;
     case GL_DEPTH_CLEAR_VALUE: values(out, K::Normalized, {ctx.depth.clear}); return true;
+    case GL_DRAW_BUFFER: values(out, K::Integer, {double(ctx.color_buffer.draw_buffer)}); return true;
+    case GL_READ_BUFFER: values(out, K::Integer, {double(ctx.read_buffer)}); return true;
     case GL_COLOR_CLEAR_VALUE: {
       const glm::vec4& c = ctx.color_buffer.clear_color;
       values(out, K::Normalized, {c.r, c.g, c.b, c.a});

@@ -22,6 +22,8 @@ const std::vector<Sequence>& sequences() {
   no_depth.stencil_bits = 0;
   SequenceConfig own;
   own.own_context = true;
+  SequenceConfig accum;
+  accum.accum_bits = 16;
   SequenceConfig render_modes;  // not square, so that a flipped y shows
   render_modes.width = 64;
   render_modes.height = 48;
@@ -100,6 +102,10 @@ const std::vector<Sequence>& sequences() {
       {"render modes: edge flags in selection and feedback", "[rendermode]", render_mode_edge_flags, render_modes},
       {"evaluators: glMap errors, glGetMap, grids, GL_EVAL_BIT", "[eval][errors]", eval_errors_and_queries, {}},
       {"evaluators: evaluated vertices through feedback", "[eval]", eval_feedback_values, render_modes},
+      {"buffers: glDrawBuffer and glReadBuffer names, queries, groups and lists", "[buffers][errors]",
+       buffers_draw_read_state, {}},
+      {"buffers: drawing into and reading from GL_NONE", "[buffers]", buffers_draw_read_none, {}},
+      {"buffers: glAccum with GL_NONE read and draw buffers", "[buffers]", buffers_accum_none, accum},
       {"robustness: non-finite and huge vertices", "[robustness]", robust_nonfinite_vertices, {}},
       {"robustness: non-finite state values", "[robustness]", robust_nonfinite_state, {}},
       {"robustness: glVertex outside glBegin/glEnd", "[robustness]", robust_vertex_outside_begin_end, {}},

@@ -290,4 +290,9 @@ void render_mode_edge_flags(Env&);
 void eval_errors_and_queries(Env&);
 void eval_feedback_values(Env&);
 
+// Part 12, the colour buffers (diff_buffers.cpp).
+void buffers_draw_read_state(Env&);
+void buffers_draw_read_none(Env&);
+void buffers_accum_none(Env&);
+
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

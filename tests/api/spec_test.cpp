@@ -280,3 +280,29 @@ TEST_CASE("spec: arrays Mesa crashes on draw nothing and do not crash", "[spec][
   glDeleteBuffers(1, &b);
   CHECK(glGetError() == GL_NO_ERROR);
 }
+
+// Mesa 22.3.6 crashes in glCopyTexImage2D when GL_READ_BUFFER is GL_NONE (it looks at
+// the read buffer's format before it checks that there is one); its own check, and
+// § 4.3.2, make it GL_INVALID_OPERATION, the texture untouched.
+TEST_CASE("spec: glCopyTexImage from GL_READ_BUFFER GL_NONE", "[spec][buffers][robustness]") {
+  Current c;
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glReadBuffer(GL_NONE);
+  CHECK(glGetError() == GL_NO_ERROR);
+  for (GLenum format : {GL_RGBA, GL_RGBA8, GL_LUMINANCE}) {
+    CAPTURE(format);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, format, 0, 0, 4, 4, 0);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glCopyTexImage1D(GL_TEXTURE_1D, 0, format, 0, 0, 4, 0);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+  }
+  GLint w = -1;
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  CHECK(w == 0);
+  // Depth needs no colour read buffer.
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, 0, 4, 4, 0);
+  CHECK(glGetError() == GL_NO_ERROR);
+  glDeleteTextures(1, &tex);
+}

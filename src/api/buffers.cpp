@@ -1,0 +1,68 @@
+// glDrawBuffer and glReadBuffer (GL 1.5 § 4.2.1, § 4.3.2) for the window-system
+// framebuffer of an OSMesa or miniGL context: one left colour buffer, no stereo, no aux
+// buffers, a back buffer only when the context is double-buffered.
+//
+// The errors are Mesa's (main/buffers.c): a name GL knows that selects none of the
+// buffers the visual has is GL_INVALID_OPERATION (RIGHT, the AUXi, the FBO colour
+// attachments), anything else GL_INVALID_ENUM. A single-buffered context takes BACK for
+// FRONT (_mesa_back_to_front_if_single_buffered), and the query reports the name as
+// given.
+#include "api/entry.hpp"
+#include "api/unimplemented.hpp"
+#include "lists/record.hpp"
+
+using namespace mgl;
+
+namespace {
+
+// The GL_COLOR_ATTACHMENTi names of framebuffer objects (GL 3.0): Mesa knows them here.
+constexpr GLenum kColorAttachment0 = 0x8CE0, kColorAttachment31 = 0x8CFF;
+
+enum class Selects { none_of_ours, some, unknown };
+
+// Whether `buffer` names one of the context's buffers (reading and drawing agree here).
+Selects classify(GLenum buffer, bool double_buffered) {
+  if (!double_buffered) {
+    if (buffer == GL_BACK) buffer = GL_FRONT;
+    else if (buffer == GL_BACK_LEFT) buffer = GL_FRONT_LEFT;
+    else if (buffer == GL_BACK_RIGHT) buffer = GL_FRONT_RIGHT;
+  }
+  switch (buffer) {
+    case GL_FRONT: case GL_LEFT: case GL_FRONT_LEFT: case GL_FRONT_AND_BACK: return Selects::some;
+    case GL_BACK: case GL_BACK_LEFT: return double_buffered ? Selects::some : Selects::none_of_ours;
+    case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT:
+    case GL_AUX0: case GL_AUX1: case GL_AUX2: case GL_AUX3: return Selects::none_of_ours;
+    default:
+      if (buffer >= kColorAttachment0 && buffer <= kColorAttachment31) return Selects::none_of_ours;
+      return Selects::unknown;
+  }
+}
+
+bool select_buffer(Context& ctx, GLenum buffer) {
+  if (buffer == GL_NONE) return true;
+  switch (classify(buffer, ctx.config.double_buffer)) {
+    case Selects::some: return true;
+    case Selects::none_of_ours: record_error(ctx, GL_INVALID_OPERATION); return false;
+    default: record_error(ctx, GL_INVALID_ENUM); return false;
+  }
+}
+
+}  // namespace
+
+// Drawing goes where the framebuffer's colour buffer is: with GL_NONE, fragments update
+// depth and stencil but write no colour (fragment::color_write_mask).
+MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
+  MGL_COMPILE(mglDrawBuffer, buffer);
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !select_buffer(*ctx, buffer)) return;
+  ctx->color_buffer.draw_buffer = buffer;
+}
+
+// With GL_NONE, colour reads (glReadPixels, glCopyPixels, glCopyTexImage) are
+// GL_INVALID_OPERATION and glAccum's LOAD and ACCUM read nothing.
+MGLAPI void APIENTRY mglReadBuffer(GLenum buffer) {
+  MGL_COMPILE(mglReadBuffer, buffer);
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !select_buffer(*ctx, buffer)) return;
+  ctx->read_buffer = buffer;
+}
