@@ -70,12 +70,14 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur
+  quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
+  occlusion_boxes
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
 constexpr int kBezierGrid = 64;     // bezier_surface: 64 x 64 cells, 8,192 triangles
 constexpr int kSelectNames = 10000;  // select_names
+constexpr int kOcclusionBoxes = 1000;  // occlusion_boxes
 
 class GLSide final : public Side {
  public:
@@ -431,6 +433,29 @@ class GLSide final : public Side {
           vertices_.push_back({1.0f, 1.0f, 1.0f, x + cx[m], y + cy[m], z});
         }
       }
+    } else if (workload == "occlusion_boxes") {
+      workload_ = Workload::occlusion_boxes;
+      // 1,000 depth-tested boxes of 6 quads, each in an occlusion query; the nearer
+      // hide parts of the farther.
+      glEnable(GL_DEPTH_TEST);
+      queries_.assign(kOcclusionBoxes, 0);
+      glGenQueries(kOcclusionBoxes, queries_.data());
+      samples_.assign(kOcclusionBoxes, 0);
+      for (int k = 0; k < kOcclusionBoxes; ++k) {
+        const float cx = rng.signed_unit() * 0.9f, cy = rng.signed_unit() * 0.9f, cz = rng.signed_unit() * 0.8f;
+        const float h = 0.04f + 0.06f * (rng.signed_unit() * 0.5f + 0.5f);
+        const float r = rng.signed_unit() * 0.5f + 0.5f, g = rng.signed_unit() * 0.5f + 0.5f;
+        // The six faces, each a quad (x, y, z signs of its corners).
+        static const int face[6][4][3] = {
+            {{-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}},     {{1, -1, -1}, {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}},
+            {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}}, {{1, -1, 1}, {1, -1, -1}, {1, 1, -1}, {1, 1, 1}},
+            {{-1, 1, 1}, {1, 1, 1}, {1, 1, -1}, {-1, 1, -1}},     {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1}, {-1, -1, 1}}};
+        for (int f = 0; f < 6; ++f)
+          for (int c = 0; c < 4; ++c)
+            vertices_.push_back({r, g, 0.2f + static_cast<float>(f) * 0.1f, cx + h * static_cast<float>(face[f][c][0]),
+                                 cy + h * static_cast<float>(face[f][c][1]),
+                                 cz + 0.5f * h * static_cast<float>(face[f][c][2])});
+      }
     } else if (workload == "bitmap_text") {
       workload_ = Workload::bitmap_text;
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -555,6 +580,23 @@ class GLSide final : public Side {
       case Workload::bezier_surface:
         glEvalMesh2(GL_FILL, 0, kBezierGrid, 0, kBezierGrid);
         break;
+      case Workload::occlusion_boxes: {
+        // A query per box, then every result read back (the frame's result).
+        for (int k = 0; k < kOcclusionBoxes; ++k) {
+          glBeginQuery(GL_SAMPLES_PASSED, queries_[static_cast<std::size_t>(k)]);
+          glBegin(GL_QUADS);
+          for (int c = 0; c < 24; ++c) {
+            const Vertex& v = vertices_[static_cast<std::size_t>(24 * k + c)];
+            glColor3f(v.r, v.g, v.b);
+            glVertex3f(v.x, v.y, v.z);
+          }
+          glEnd();
+          glEndQuery(GL_SAMPLES_PASSED);
+        }
+        for (int k = 0; k < kOcclusionBoxes; ++k)
+          glGetQueryObjectuiv(queries_[static_cast<std::size_t>(k)], GL_QUERY_RESULT, &samples_[static_cast<std::size_t>(k)]);
+        break;
+      }
       case Workload::select_names: {
         // A picking pass: one name per object, the hits read back (the frame's result).
         glSelectBuffer(static_cast<GLsizei>(select_buffer_.size()), select_buffer_.data());
@@ -788,6 +830,7 @@ class GLSide final : public Side {
   }
   std::vector<std::uint8_t> texels_;  // texture_upload's client data
   std::vector<GLuint> select_buffer_;  // select_names' hit records
+  std::vector<GLuint> queries_, samples_;  // occlusion_boxes' query names and results
   GLint hits_ = 0;
   GLuint texture_ = 0;
 };

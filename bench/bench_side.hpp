@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 33> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 34> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
@@ -53,6 +53,7 @@ inline constexpr std::array<WorkloadInfo, 33> kWorkloads = {{
     {"plane_mipmapped", "a floor receding to the horizon, 256x256 mipmapped texture repeated 40 times, LINEAR_MIPMAP_LINEAR"},
     {"sphere_lit_fogged", "the lit sphere of 'sphere_lit' with an OBJECT_LINEAR texgen LINEAR_MIPMAP_LINEAR texture and EXP fog"},
     {"bezier_surface", "a lit bicubic Bezier patch, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL) over a 64x64 grid"},
+    {"occlusion_boxes", "1,000 depth-tested boxes of 6 quads, each in a GL_SAMPLES_PASSED query, every result read back"},
     {"select_names", "GL_SELECT of 10,000 named quads (glLoadName each, a quarter of them culled), glRenderMode back"},
 }};
 

@@ -37,10 +37,11 @@ inline std::uint32_t fragment_color(const raster::RasterState& state, const floa
 
 // Runs one fragment through § 4.1 in order (alpha test, stencil test, depth test,
 // blending or the logic op, the write masks) and writes it. `z` is window depth.
-inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
+// Returns whether it passed the tests (what an occlusion query counts).
+inline bool write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
   std::uint32_t color = fragment_color(state, rgba);
-  if (state.alpha.enabled && !alpha_passes<Lane1>(state.alpha, ULane1{color})[0]) return;
+  if (state.alpha.enabled && !alpha_passes<Lane1>(state.alpha, ULane1{color})[0]) return false;
   const bool depth = state.depth_test && fb.has_depth();
   std::uint32_t* zp = nullptr;
   std::uint32_t zi = 0;
@@ -56,13 +57,14 @@ inline void write_fragment(const raster::RasterState& state, Framebuffer& fb, in
     pass = stencil_depth(state.stencil, Lane1{-1}, s, Lane1{pass ? -1 : 0})[0] != 0;
     *sp = static_cast<std::uint8_t>(s[0]);
   }
-  if (!pass) return;
+  if (!pass) return false;
   if (depth && state.depth_write) *zp = zi;
   std::uint32_t* cp = fb.color_row(y) + x;
   if (state.blend.enabled) color = blend_rgba8(state.blend, color, *cp);
   if (state.logic_op) color = logic_op(state.logic_op_mode, ULane1{color}, ULane1{*cp})[0];
   const std::uint32_t mask = state.color_write_mask;
   *cp = (color & mask) | (*cp & ~mask);
+  return true;
 }
 
 }  // namespace mgl::fragment

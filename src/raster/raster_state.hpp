@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -78,6 +79,9 @@ struct RasterState {
   bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};
+  // The active occlusion query's counter (state/query_state.hpp), null when none: the
+  // walks add the fragments that pass every test of § 4.1 to it.
+  std::atomic<std::uint64_t>* samples_passed = nullptr;
   // Snapshots equal by value share one slot of a submission (backend/tiles.cpp).
   bool operator==(const RasterState&) const = default;
 };

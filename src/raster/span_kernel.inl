@@ -413,8 +413,13 @@ struct Shader {
   CoverageV cov;
   bool stipple;
   std::array<std::uint8_t, 128> stipple_pattern;
+  // An occlusion query's counter, and the fragments of this walk that passed: added
+  // once, when the walk's shader goes away.
+  std::atomic<std::uint64_t>* samples;
+  mutable std::uint64_t passed = 0;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
+    samples = state.samples_passed;
     const Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
@@ -452,6 +457,16 @@ struct Shader {
                                                                        reciprocal_w(lanes, vf{}), lanes, vf{})
                                   : vu{};
     constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
+  }
+
+  Shader(const Shader&) = delete;
+  Shader& operator=(const Shader&) = delete;
+  ~Shader() {
+    if (samples && passed) samples->fetch_add(passed, std::memory_order_relaxed);
+  }
+  // The live lanes pass every test: counted when a query is active.
+  __attribute__((always_inline)) void count(vi live) const {
+    if (samples) passed += static_cast<unsigned>(std::popcount(sign_mask(live)));
   }
 
   // 1 / the interpolated 1/w at (fx, r) (unused without perspective).
@@ -581,6 +596,7 @@ __attribute__((always_inline)) inline void shade(const S& shader, const P& px, v
       if (!any_v(live)) return;
       if (shader.depth_write) px.store_depth(live, zi, stored);
     }
+    shader.count(live);
     const vu dst = px.load_color(shader.reads_destination());
     px.store_color(live, shader.color(fx, r, dst, coverage), dst);
     return;
@@ -604,6 +620,7 @@ __attribute__((always_inline)) inline void shade(const S& shader, const P& px, v
     live &= depth_pass;
   }
   if (!any_v(live)) return;
+  shader.count(live);
   if constexpr (Depth)
     if (shader.depth_write) px.store_depth(live, zi, stored);
   const vu dst = px.load_color(shader.reads_destination());

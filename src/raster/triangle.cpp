@@ -32,6 +32,7 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
   float values[kVaryingCount];
   // The secondary colour is only interpolated when the colour sum uses it.
   const int count = state.color_sum ? kVaryingCount : kVaryingColorA + 1;
+  std::uint64_t passed = 0;  // for an occlusion query
   for (int y = y0; y < y1; ++y) {
     std::int64_t w[Edges];
     for (int i = 0; i < Edges; ++i) w[i] = e[i].c + e[i].dx * x0 + e[i].dy * y;
@@ -59,9 +60,10 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
         for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r);
       }
       if (prim.coverage.kind != CoverageKind::none && !apply_coverage(state, prim, x, y, fx, r, values)) continue;
-      fragment::write_fragment(state, fb, x, y, z, values);
+      passed += fragment::write_fragment(state, fb, x, y, z, values);
     }
   }
+  if (state.samples_passed && passed) state.samples_passed->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace

@@ -168,6 +168,7 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), viewport_(ct
   state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
   state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
   state_.color_write_mask = fragment::color_write_mask(ctx.blend, ctx.color_buffer.draw_buffer);
+  state_.samples_passed = ctx.queries.counter;
   fragment::snapshot_fragment_tests(ctx, state_);
   // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
   // lighting produces a separate specular colour.

@@ -18,6 +18,7 @@
 #include "state/eval_state.hpp"
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
+#include "state/query_state.hpp"
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
@@ -132,6 +133,12 @@ struct HintState {
   GLenum texture_compression = GL_DONT_CARE;
 };
 
+// glSampleCoverage (GL 1.5 § 4.1.3, table 6.16): the value clamped to [0, 1].
+struct MultisampleState {
+  GLfloat coverage_value = 1.0f;
+  bool coverage_invert = false;
+};
+
 // Fog (GL 1.5 § 3.10, table 6.14).
 struct FogState {
   GLenum mode = GL_EXP;
@@ -182,6 +189,8 @@ struct Context {
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
   Framebuffer framebuffer;
+  // Before `bins`: binned draws hold the active query's counter, so the objects outlive them.
+  QueryState queries;
   // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
   // the framebuffer calls bins.flush() first.
   backend::TileBins bins{framebuffer};
@@ -204,6 +213,7 @@ struct Context {
   PointState point;
   LineState line;
   FogState fog;
+  MultisampleState multisample;
   ScissorState scissor;
   LightingState lighting;
   TextureState texture;

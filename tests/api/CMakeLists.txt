@@ -17,7 +17,7 @@ add_executable(api_tests
   spec_test.cpp)
 mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_robustness.cpp diff_table.cpp
                diff_blend.cpp diff_fragment.cpp diff_clear.cpp diff_lighting.cpp diff_lists.cpp diff_arrays.cpp
-               diff_render_modes.cpp diff_eval.cpp diff_buffers.cpp)
+               diff_render_modes.cpp diff_eval.cpp diff_buffers.cpp diff_queries.cpp)
 # The tests of miniGL's own API see miniGL's headers; the driver sees no GL header.
 target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG ${CMAKE_DL_LIBS})
 add_dependencies(api_tests minigl_gl_header)
@@ -54,6 +54,7 @@ mgl_add_scenes(api_tests ${LIST_GEN}/diff_list_current.cpp)
 # internal_api_test: miniGL alone, reading its internals (the compiled lists, the
 # varying layout).
 add_executable(internal_api_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp varying_layout_test.cpp
+               query_paths_test.cpp
                ${LIST_GEN}/list_cases.inc)
 target_include_directories(internal_api_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
 target_link_libraries(internal_api_test PRIVATE minigl_static minigl_headers glm::glm Catch2::Catch2)

@@ -422,6 +422,43 @@ TEST_CASE("context: mglSwapBuffers", "[context]") {
   }
 }
 
+// § 4.2.1, § 4.3.2 for a double-buffered context: the back buffer is the default, and
+// the names Mesa's buffers.c accepts for a double-buffered, non-stereo visual.
+TEST_CASE("context: glDrawBuffer and glReadBuffer of single- and double-buffered contexts", "[context][buffers]") {
+  for (int double_buffer : {0, 1}) {
+    CAPTURE(double_buffer);
+    Context c = make_context(24, 8, 0, double_buffer);
+    REQUIRE(c);
+    REQUIRE(mglMakeCurrent(c.get(), nullptr, 4, 4) == 1);
+    GLint v = 0;
+    glGetIntegerv(GL_DRAW_BUFFER, &v);
+    CHECK(v == (double_buffer ? GL_BACK : GL_FRONT));
+    glGetIntegerv(GL_READ_BUFFER, &v);
+    CHECK(v == (double_buffer ? GL_BACK : GL_FRONT));
+    GLboolean db = GL_FALSE;
+    glGetBooleanv(GL_DOUBLEBUFFER, &db);
+    CHECK(db == (double_buffer ? GL_TRUE : GL_FALSE));
+    for (GLenum ok : {GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT, GL_FRONT_AND_BACK, GL_NONE}) {
+      CAPTURE(ok);
+      glDrawBuffer(ok);
+      glReadBuffer(ok);
+      CHECK(glGetError() == GL_NO_ERROR);
+      glGetIntegerv(GL_DRAW_BUFFER, &v);
+      CHECK(v == static_cast<GLint>(ok));
+    }
+    for (GLenum bad : {GL_RIGHT, GL_FRONT_RIGHT, GL_BACK_RIGHT, GL_AUX0, GL_AUX3}) {
+      CAPTURE(bad);
+      glDrawBuffer(bad);
+      CHECK(glGetError() == GL_INVALID_OPERATION);
+      glReadBuffer(bad);
+      CHECK(glGetError() == GL_INVALID_OPERATION);
+    }
+    glDrawBuffer(GL_RGBA);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+  }
+}
+
 TEST_CASE("context: current context per thread", "[context][threads]") {
   Context a = make_context(), b = make_context();
   REQUIRE(mglMakeCurrent(a.get(), nullptr, 4, 4) == 1);

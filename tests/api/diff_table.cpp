@@ -106,6 +106,8 @@ const std::vector<Sequence>& sequences() {
        buffers_draw_read_state, {}},
       {"buffers: drawing into and reading from GL_NONE", "[buffers]", buffers_draw_read_none, {}},
       {"buffers: glAccum with GL_NONE read and draw buffers", "[buffers]", buffers_accum_none, accum},
+      {"queries: occlusion query objects, errors and names", "[queries][errors]", queries_errors, {}},
+      {"queries: GL_SAMPLES_PASSED counts", "[queries]", queries_counts, {}},
       {"robustness: non-finite and huge vertices", "[robustness]", robust_nonfinite_vertices, {}},
       {"robustness: non-finite state values", "[robustness]", robust_nonfinite_state, {}},
       {"robustness: glVertex outside glBegin/glEnd", "[robustness]", robust_vertex_outside_begin_end, {}},

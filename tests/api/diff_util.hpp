@@ -294,5 +294,8 @@ void eval_feedback_values(Env&);
 void buffers_draw_read_state(Env&);
 void buffers_draw_read_none(Env&);
 void buffers_accum_none(Env&);
+// Part 13, occlusion queries (diff_queries.cpp).
+void queries_errors(Env&);
+void queries_counts(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
