@@ -74,6 +74,7 @@ add_library(minigl_objects OBJECT
   vertex/array_fetch.cpp
   api/framebuffer_ops.cpp
   api/buffers.cpp
+  api/multisample.cpp
   api/queries.cpp
   api/blend.cpp
   api/lighting.cpp

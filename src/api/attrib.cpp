@@ -37,6 +37,7 @@ struct AttribFrame {
   GLuint list_base = 0;
   GLenum read_buffer = GL_FRONT;
   ScissorState scissor;
+  MultisampleState multisample;
   MapGrids map_grids;  // GL_EVAL_BIT, with the evaluator enables
   // GL_TEXTURE_BIT: the units (bindings, enables, environments, texgen), the active
   // unit, and the parameters of every object bound then (GL 1.5 table 6.20's "texture"
@@ -166,8 +167,10 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     transfer(d, c.scissor, f.scissor);
     caps({GL_SCISSOR_TEST});
   }
-  if (mask & GL_MULTISAMPLE_BIT)
+  if (mask & GL_MULTISAMPLE_BIT) {
+    transfer(d, c.multisample, f.multisample);
     caps({GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE});
+  }
 }
 
 void transfer_client_groups(Context& c, ClientAttribFrame& f, GLbitfield mask, Direction d) {

@@ -142,6 +142,12 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
       values(out, K::Normalized, {c.r, c.g, c.b, c.a});
       return true;
     }
+    // GL 2.1's GL_CURRENT_RASTER_SECONDARY_COLOR, which Mesa answers in every context.
+    case 0x845F: {
+      const glm::vec4& c = ctx.current.raster.secondary_color;
+      values(out, K::Normalized, {c.r, c.g, c.b, c.a});
+      return true;
+    }
     case GL_CURRENT_RASTER_TEXTURE_COORDS: {
       const glm::vec4& t = ctx.current.raster.texcoord[ctx.texture.active];
       values(out, K::Float, {t.s, t.t, t.p, t.q});
@@ -340,6 +346,11 @@ bool query_state(Context& ctx, GLenum pname, StateValue& out) {
     case GL_LINE_WIDTH_GRANULARITY: values(out, K::Float, {0.1f}); return true;
     case GL_SUBPIXEL_BITS: values(out, K::Integer, {8.0}); return true;
     case GL_AUX_BUFFERS: values(out, K::Integer, {0.0}); return true;
+    // Single-sample buffers (GL 1.5 § 3.2.1); the coverage state of table 6.16.
+    case GL_SAMPLE_BUFFERS:
+    case GL_SAMPLES: values(out, K::Integer, {0.0}); return true;
+    case GL_SAMPLE_COVERAGE_VALUE: values(out, K::Float, {ctx.multisample.coverage_value}); return true;
+    case GL_SAMPLE_COVERAGE_INVERT: values(out, K::Boolean, {ctx.multisample.coverage_invert ? 1.0 : 0.0}); return true;
     case GL_RGBA_MODE: values(out, K::Boolean, {1.0}); return true;
     case GL_INDEX_MODE: values(out, K::Boolean, {0.0}); return true;
     case GL_DOUBLEBUFFER: values(out, K::Boolean, {ctx.config.double_buffer ? 1.0 : 0.0}); return true;

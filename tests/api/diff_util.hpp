@@ -297,5 +297,9 @@ void buffers_accum_none(Env&);
 // Part 13, occlusion queries (diff_queries.cpp).
 void queries_errors(Env&);
 void queries_counts(Env&);
+// Part 14, multisample state (diff_multisample.cpp) and GL_ARB_imaging (diff_imaging.cpp).
+void multisample_state(Env&);
+void multisample_rendering(Env&);
+void imaging_commands(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
