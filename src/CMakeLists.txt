@@ -75,6 +75,7 @@ add_library(minigl_objects OBJECT
   api/framebuffer_ops.cpp
   api/buffers.cpp
   api/multisample.cpp
+  api/imaging.cpp
   api/queries.cpp
   api/blend.cpp
   api/lighting.cpp

@@ -111,6 +111,8 @@ const std::vector<Sequence>& sequences() {
       {"multisample: enables, glSampleCoverage, queries, GL_MULTISAMPLE_BIT", "[multisample][errors]",
        multisample_state, {}},
       {"multisample: no effect on single-sample buffers", "[multisample]", multisample_rendering, {}},
+      {"imaging: GL_ARB_imaging's commands and enums as Mesa 22.3 answers", "[imaging][errors]", imaging_commands,
+       {}},
       {"robustness: non-finite and huge vertices", "[robustness]", robust_nonfinite_vertices, {}},
       {"robustness: non-finite state values", "[robustness]", robust_nonfinite_state, {}},
       {"robustness: glVertex outside glBegin/glEnd", "[robustness]", robust_vertex_outside_begin_end, {}},

@@ -204,6 +204,10 @@ def main(argv):
     # that command is, and a stub's alias answers GL_INVALID_OPERATION like the stub.
     implemented = [c for c in commands if c not in stubbed and (reg.alias_target(c) or c) not in stubbed]
     core = {c for s in sections if s.name.startswith("GL_VERSION_") for c in s.commands}
+    # GL_ARB_imaging's commands are declared by Mesa's gl.h (which defines GL_ARB_imaging,
+    # so its glext.h declares no PFN types for them) and exported by libOSMesa: called
+    # directly, like the core commands.
+    core |= {c for s in sections if s.name == "GL_ARB_imaging" for c in s.commands}
     pgroups = param_groups(reg.root)
     groups = enum_groups(reg.root, set(selected_enums))
     # Distinct-valued enums, for the wrong-group picks.
