@@ -35,11 +35,6 @@ FeedbackSink::FeedbackSink(Context& ctx)
     case GL_4D_COLOR_TEXTURE: with_z_ = with_w_ = with_color_ = with_texture_ = true; break;
     default: break;
   }
-  // The vertex path carries no texture coordinates yet: the current ones through the
-  // texture matrix, which is what every vertex gets when it gives none of its own.
-  const glm::vec4 t = ctx.transform.texture[0].top() * ctx.current.texcoord[0];
-  for (int i = 0; i < 4; ++i) texcoord_[i] = t[i];
-
   const PolygonState& poly = ctx.polygon;
   if (ctx.enabled[GL_CULL_FACE]) {
     cull_front_ = poly.cull_face == GL_FRONT || poly.cull_face == GL_FRONT_AND_BACK;
@@ -115,12 +110,7 @@ void FeedbackSink::line(const WindowVertex& v0, const WindowVertex& v1, bool) { 
 
 void FeedbackSink::point(const WindowVertex& v) { emit_point(v); }
 
-void FeedbackSink::hit(float z) {
-  SelectionState& s = out_.select;
-  s.hit = true;
-  if (z < s.min_z) s.min_z = z;
-  if (z > s.max_z) s.max_z = z;
-}
+void FeedbackSink::hit(float z) { out_.select.hit_at(z); }
 
 void FeedbackSink::emit_vertex(const WindowVertex& v) {
   FeedbackState& f = out_.feedback;
@@ -131,7 +121,7 @@ void FeedbackSink::emit_vertex(const WindowVertex& v) {
   if (with_color_)
     for (int k = 0; k < 4; ++k) f.write(v.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
   if (with_texture_)
-    for (float t : texcoord_) f.write(t);
+    for (int k = 0; k < 4; ++k) f.write(v.varying[static_cast<std::size_t>(kVaryingTexCoord0 + k)]);
 }
 
 void FeedbackSink::emit_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2) {

@@ -56,7 +56,6 @@ class FeedbackSink {
   // What a feedback vertex holds (glFeedbackBuffer's type).
   bool with_z_ = false, with_w_ = false, with_color_ = false, with_texture_ = false;
   float height_;  // of the drawable: feedback y is measured from the bottom
-  float texcoord_[4];
   // The stages' state, as Mesa's rasterizer state gives it to the draw module.
   bool cull_front_ = false, cull_back_ = false, front_ccw_ = true;
   GLenum fill_front_ = GL_FILL, fill_back_ = GL_FILL;

@@ -31,6 +31,12 @@ struct SelectionState {
     if (count < size && buffer) buffer[count] = v;
     ++count;
   }
+  // Mesa's _mesa_update_hitflag: something reached the sink at window depth z.
+  void hit_at(float z) {
+    hit = true;
+    if (z < min_z) min_z = z;
+    if (z > max_z) max_z = z;
+  }
 };
 
 // glFeedbackBuffer's buffer and type, and what has been written to it.
@@ -46,6 +52,24 @@ struct FeedbackState {
   void write(GLfloat v) {
     if (count < size && buffer) buffer[count] = v;
     ++count;
+  }
+  // Mesa's _mesa_feedback_vertex: x, y, then z, w, the colour and the texture
+  // coordinates as the buffer's type has them.
+  void write_vertex(const float window[4], const float color[4], const float texcoord[4]) {
+    write(window[0]);
+    write(window[1]);
+    if (type != GL_2D) write(window[2]);
+    if (type == GL_4D_COLOR_TEXTURE) write(window[3]);
+    if (type != GL_2D && type != GL_3D)
+      for (int k = 0; k < 4; ++k) write(color[k]);
+    if (type == GL_3D_COLOR_TEXTURE || type == GL_4D_COLOR_TEXTURE)
+      for (int k = 0; k < 4; ++k) write(texcoord[k]);
+  }
+  // GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN, then the current raster
+  // position with its colour and unit 0's coordinates (§ 5.3).
+  void write_pixel_token(GLenum token, const float window[4], const float color[4], const float texcoord[4]) {
+    write(static_cast<GLfloat>(token));
+    write_vertex(window, color, texcoord);
   }
 };
 

@@ -91,7 +91,18 @@ void texcoords_and_fog(const Context& ctx, const VertexBatch& batch, std::vector
   const std::size_t n = batch.size();
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const TextureUnit& unit = ctx.texture.units[static_cast<std::size_t>(u)];
-    if (!unit.enabled_target()) continue;
+    if (!unit.enabled_target()) {
+      // Feedback reports unit 0's coordinates whatever the unit's state: Mesa's
+      // fixed-function program then passes them through, without texgen or matrix.
+      if (u == 0 && ctx.render_mode.mode == GL_FEEDBACK) {
+        const VertexAttribute<glm::vec4>& tc = batch.texcoords(0);
+        for (std::size_t i = 0; i < n; ++i) {
+          float* v = &out[i].varying[kVaryingTexCoord0];
+          v[0] = tc[i].x, v[1] = tc[i].y, v[2] = tc[i].z, v[3] = tc[i].w;
+        }
+      }
+      continue;
+    }
     const VertexAttribute<glm::vec4>& tc = batch.texcoords(u);
     const MatrixStack& stack = ctx.transform.texture[static_cast<std::size_t>(u)];
     unsigned flags = stack.top_flags();

@@ -18,7 +18,7 @@ add_executable(api_tests
 mgl_add_scenes(api_tests diff_errors.cpp diff_state.cpp diff_osmesa.cpp diff_robustness.cpp diff_table.cpp
                diff_blend.cpp diff_fragment.cpp diff_clear.cpp diff_lighting.cpp diff_lists.cpp diff_arrays.cpp
                diff_render_modes.cpp diff_eval.cpp diff_buffers.cpp diff_queries.cpp
-               diff_multisample.cpp diff_imaging.cpp)
+               diff_multisample.cpp diff_imaging.cpp diff_raster_pos.cpp)
 # The tests of miniGL's own API see miniGL's headers; the driver sees no GL header.
 target_link_libraries(api_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads PNG::PNG ${CMAKE_DL_LIBS})
 add_dependencies(api_tests minigl_gl_header)

@@ -433,3 +433,116 @@ void render_mode_edge_flags(Env& env) {
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
+
+namespace mgl::apitest::MGL_SCENE_SIDE {
+
+namespace {
+const GLubyte kBitmapBits[8] = {0xF0, 0x0F, 0xAA, 0x55, 0xFF, 0x00, 0x81, 0x7E};
+}  // namespace
+
+// Raster positions and bitmaps in the render modes (§ 5.2, § 5.3): a valid glRasterPos
+// or glWindowPos is a hit at its z, an invalid one is nothing; glBitmap records no hit
+// and writes GL_BITMAP_TOKEN with the raster position, colour and unit 0's coordinates
+// in feedback, then moves the position as in GL_RENDER.
+void render_modes_raster_pos(Env& env) {
+  Log& log = env.log;
+  perspective_view();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  select_run(log, "select: raster positions", 64, [] {
+    glInitNames();
+    glPushName(1);
+    glRasterPos3f(0.1f, 0.2f, 0.3f);
+    glLoadName(2);
+    glRasterPos3f(0.0f, 0.0f, -20.0f);  // behind the far plane: invalid, no hit
+    glLoadName(3);
+    glRasterPos3f(-0.4f, 0.1f, 0.9f);
+    glRasterPos3f(0.4f, -0.2f, -1.5f);
+    glLoadName(4);
+    glWindowPos3f(5.0f, 6.0f, 0.25f);
+    glWindowPos3f(7.0f, 6.0f, 0.75f);
+    glLoadName(5);
+    glBitmap(8, 8, 0.0f, 0.0f, 3.0f, 1.0f, kBitmapBits);  // no hit
+    glLoadName(6);
+  });
+  for (GLenum type : {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE}) {
+    feedback_run(log, "feedback: bitmaps, type " + hex(type), type, 200, [] {
+      glColor4f(0.2f, 0.4f, 0.6f, 0.8f);
+      glTexCoord4f(0.5f, 0.25f, 0.125f, 2.0f);
+      glRasterPos3f(0.1f, 0.2f, 0.3f);
+      glBitmap(8, 8, 1.5f, 0.5f, 3.0f, -2.0f, kBitmapBits);
+      glBitmap(0, 0, 0.0f, 0.0f, 4.0f, 1.0f, nullptr);
+      glColor4f(1.0f, 0.0f, 0.0f, 1.0f);  // the raster colour stays
+      glBitmap(8, 8, 0.0f, 0.0f, 0.0f, 0.0f, kBitmapBits);
+      glPassThrough(99.0f);
+      glRasterPos3f(0.0f, 0.0f, -20.0f);  // invalid: no token
+      glBitmap(8, 8, 0.0f, 0.0f, 1.0f, 1.0f, kBitmapBits);
+      glWindowPos2f(3.0f, 4.0f);
+      glBitmap(8, 8, 0.0f, 0.0f, 1.0f, 1.0f, kBitmapBits);
+    });
+    query_float(log, "raster position after feedback", GL_CURRENT_RASTER_POSITION, 4);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+// Each vertex's own texture coordinates in feedback, interpolated where the clipper
+// cuts: unit 0 disabled passes them through (no texture matrix), enabled with a texture
+// applies texgen and the texture matrix.
+void feedback_texcoords(Env& env) {
+  Log& log = env.log;
+  perspective_view();
+  auto triangles = [] {
+    glBegin(GL_TRIANGLES);
+    glTexCoord2f(0.0f, 0.0f);
+    glVertex3f(-0.5f, -0.5f, 0.0f);
+    glTexCoord3f(1.0f, 0.5f, 0.25f);
+    glVertex3f(0.5f, -0.4f, 0.2f);
+    glTexCoord4f(0.5f, 1.0f, 0.0f, 2.0f);
+    glVertex3f(0.0f, 0.6f, -0.1f);
+    // Across the left edge: cut, the coordinates interpolated.
+    glTexCoord2f(0.0f, 1.0f);
+    glVertex3f(-3.0f, 0.0f, 0.0f);
+    glTexCoord2f(1.0f, 1.0f);
+    glVertex3f(0.2f, 0.1f, 0.0f);
+    glTexCoord2f(0.5f, 0.0f);
+    glVertex3f(0.0f, -0.3f, 0.5f);
+    glEnd();
+    glBegin(GL_LINES);
+    glTexCoord1f(0.75f);
+    glVertex3f(-0.2f, 0.3f, 0.0f);
+    glTexCoord2f(0.25f, 0.5f);
+    glVertex3f(5.0f, 0.3f, 0.0f);
+    glEnd();
+    glBegin(GL_POINTS);
+    glTexCoord4f(9.0f, 8.0f, 7.0f, 6.0f);
+    glVertex3f(0.1f, 0.1f, 0.1f);
+    glEnd();
+  };
+  feedback_run(log, "feedback: texture coordinates, unit 0 disabled", GL_4D_COLOR_TEXTURE, 400, triangles);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glScalef(2.0f, 3.0f, 1.0f);
+  glTranslatef(0.5f, 0.0f, 0.0f);
+  glMatrixMode(GL_MODELVIEW);
+  feedback_run(log, "feedback: texture matrix, unit 0 disabled", GL_3D_COLOR_TEXTURE, 400, triangles);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_2D);
+  feedback_run(log, "feedback: texture matrix, unit 0 textured", GL_3D_COLOR_TEXTURE, 400, triangles);
+  const GLfloat plane[4] = {0.5f, 0.25f, 0.0f, 0.125f};
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  glTexGenfv(GL_S, GL_OBJECT_PLANE, plane);
+  glEnable(GL_TEXTURE_GEN_S);
+  feedback_run(log, "feedback: texgen and matrix, unit 0 textured", GL_4D_COLOR_TEXTURE, 400, triangles);
+  glDisable(GL_TEXTURE_GEN_S);
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &tex);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+}
+
+}  // namespace mgl::apitest::MGL_SCENE_SIDE

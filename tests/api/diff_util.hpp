@@ -285,6 +285,8 @@ void render_mode_errors(Env&);
 void select_hits(Env&);
 void feedback_buffers(Env&);
 void render_mode_edge_flags(Env&);
+void render_modes_raster_pos(Env&);
+void feedback_texcoords(Env&);
 
 // Part 11, evaluators (diff_eval.cpp).
 void eval_errors_and_queries(Env&);
@@ -301,5 +303,8 @@ void queries_counts(Env&);
 void multisample_state(Env&);
 void multisample_rendering(Env&);
 void imaging_commands(Env&);
+// Part 15, the raster position's attributes (diff_raster_pos.cpp).
+void raster_pos_lit(Env&);
+void raster_pos_textured_fogged(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
