@@ -79,6 +79,10 @@ add_library(minigl_objects OBJECT
   api/framebuffer_ops.cpp
   api/pixel_rectangles.cpp
   api/pixel_transfer.cpp
+  api/buffers.cpp
+  api/multisample.cpp
+  api/imaging.cpp
+  api/queries.cpp
   api/blend.cpp
   api/lighting.cpp
   state/matrix_inverse.cpp

@@ -36,7 +36,9 @@ struct AttribFrame {
   PixelTransferState pixel;
   HintState hints;
   GLuint list_base = 0;
+  GLenum read_buffer = GL_FRONT;
   ScissorState scissor;
+  MultisampleState multisample;
   MapGrids map_grids;  // GL_EVAL_BIT, with the evaluator enables
   // GL_TEXTURE_BIT: the units (bindings, enables, environments, texgen), the active
   // unit, and the parameters of every object bound then (GL 1.5 table 6.20's "texture"
@@ -103,6 +105,7 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
   if (mask & GL_POLYGON_STIPPLE_BIT) transfer(d, c.polygon.stipple, f.polygon.stipple);
   // GL_PIXEL_MODE_BIT: the pixel transfer state and the zoom (not the maps).
   if (mask & GL_PIXEL_MODE_BIT) transfer(d, c.pixel, f.pixel);
+  if (mask & GL_PIXEL_MODE_BIT) transfer(d, c.read_buffer, f.read_buffer);
   if (mask & GL_ACCUM_BUFFER_BIT) transfer(d, c.accum, f.accum);
   if (mask & GL_LIGHTING_BIT) {
     transfer(d, c.lighting, f.lighting);
@@ -167,8 +170,10 @@ void transfer_groups(Context& c, AttribFrame& f, GLbitfield mask, Direction d) {
     transfer(d, c.scissor, f.scissor);
     caps({GL_SCISSOR_TEST});
   }
-  if (mask & GL_MULTISAMPLE_BIT)
+  if (mask & GL_MULTISAMPLE_BIT) {
+    transfer(d, c.multisample, f.multisample);
     caps({GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE});
+  }
 }
 
 void transfer_client_groups(Context& c, ClientAttribFrame& f, GLbitfield mask, Direction d) {

@@ -35,7 +35,7 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
   backend::ClearCommand clear;
   clear.rect = r;
-  const std::uint32_t color_mask = fragment::color_write_mask(ctx->blend);
+  const std::uint32_t color_mask = fragment::color_write_mask(ctx->blend, ctx->color_buffer.draw_buffer);
   if ((mask & GL_COLOR_BUFFER_BIT) && color_mask != 0) {
     const glm::vec4& c = ctx->color_buffer.clear_color;
     clear.color = true;

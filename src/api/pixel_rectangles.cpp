@@ -10,7 +10,6 @@
 // scene with a scale of 1/3 differed on 5 pixels), the colour
 // maps through its 256x256 RGBA8 map texture, depth scale and bias on the CPU at upload,
 // stencil images written under the stencil write mask alone.
-// partial: glDrawPixels, glCopyPixels: GL_FEEDBACK gets no token
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "pixel/bitmap.hpp"
@@ -243,7 +242,12 @@ bool draw_pixels_begins(Context& ctx, GLsizei width, GLsizei height, GLenum form
   const Framebuffer& fb = ctx.framebuffer;
   if ((format == GL_STENCIL_INDEX && !fb.has_stencil()) || (format == GL_DEPTH_COMPONENT && !fb.has_depth()))
     return record_error(ctx, GL_INVALID_OPERATION), false;
-  if (!ctx.current.raster.valid || ctx.render_mode.mode != GL_RENDER) return false;
+  const RasterPosState& rp = ctx.current.raster;
+  if (!rp.valid) return false;
+  // § 5.3: the raster position as a GL_DRAW_PIXEL_TOKEN vertex, whatever the size (Mesa).
+  if (ctx.render_mode.mode == GL_FEEDBACK)
+    ctx.render_mode.feedback.write_pixel_token(GL_DRAW_PIXEL_TOKEN, &rp.position[0], &rp.color[0], &rp.texcoord[0][0]);
+  if (ctx.render_mode.mode != GL_RENDER) return false;
   return width > 0 && height > 0 && fb.attached();
 }
 
@@ -267,10 +271,12 @@ bool copy_is_blit(const Context& ctx) {
   const bool depth_ok = !ctx.enabled[GL_DEPTH_TEST] || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask);
   const bool stencil_ok = !ctx.enabled[GL_STENCIL_TEST] ||
                           (ctx.stencil.fail == GL_KEEP && ctx.stencil.zfail == GL_KEEP && ctx.stencil.zpass == GL_KEEP);
-  return ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f && !pixel::rgba_transfer(ctx.pixel) &&
+  // An active occlusion query counts the copy's fragments (Mesa then draws them too).
+  return ctx.queries.samples_passed == 0 && ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f &&
+         !pixel::rgba_transfer(ctx.pixel) &&
          !ctx.enabled[GL_BLEND] && !ctx.enabled[GL_ALPHA_TEST] &&
          (!ctx.enabled[GL_COLOR_LOGIC_OP] || ctx.logic_op.op == GL_COPY) && depth_ok && !ctx.enabled[GL_FOG] &&
-         stencil_ok && fragment::color_write_mask(ctx.blend) == 0xFFFFFFFFu;
+         stencil_ok && fragment::color_write_mask(ctx.blend, ctx.color_buffer.draw_buffer) == 0xFFFFFFFFu;
 }
 
 }  // namespace
@@ -330,7 +336,13 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   Framebuffer& fb = ctx->framebuffer;
   if ((type == GL_DEPTH && !fb.has_depth()) || (type == GL_STENCIL && !fb.has_stencil()))
     return record_error(*ctx, GL_INVALID_OPERATION);
-  if (!ctx->current.raster.valid || ctx->render_mode.mode != GL_RENDER) return;
+  if (type == GL_COLOR && ctx->read_buffer == GL_NONE) return record_error(*ctx, GL_INVALID_OPERATION);
+  const RasterPosState& rp = ctx->current.raster;
+  if (!rp.valid) return;
+  // § 5.3: a GL_COPY_PIXEL_TOKEN vertex, for a copy of some size (Mesa).
+  if (ctx->render_mode.mode == GL_FEEDBACK && width > 0 && height > 0)
+    ctx->render_mode.feedback.write_pixel_token(GL_COPY_PIXEL_TOKEN, &rp.position[0], &rp.color[0], &rp.texcoord[0][0]);
+  if (ctx->render_mode.mode != GL_RENDER) return;
   if (width == 0 || height == 0 || !fb.attached()) return;
   api::flush(*ctx);
   // The source cut to the buffer; the rest of the image (Mesa: an uninitialized texture) is 0.
@@ -383,6 +395,9 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
   // § 4.3.2: colour indices cannot be read from an RGBA framebuffer.
   if (format == GL_COLOR_INDEX) return record_error(*ctx, GL_INVALID_OPERATION);
+  // glReadBuffer(GL_NONE): no colour to read (Mesa's "no readbuffer").
+  if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && ctx->read_buffer == GL_NONE)
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (!pixels || !fb.attached()) return;
   PixelStoreState ps = ctx->pack;
   if (!clip_to_buffer(fb, x, y, width, height, ps)) return;

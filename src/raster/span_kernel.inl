@@ -399,9 +399,10 @@ struct Shader {
   StencilSnapshot stencil;
   bool logic;
   GLenum logic_mode;
-  // Any of the three: shade() then runs them out of line (shade_tested), so that the
-  // common loop stays as small as it was without them (lines took 21 % longer with
-  // them inline: the instruction cache, not the instruction count, 8 % more).
+  // Any of the three, or an occlusion query to count for: shade() then runs them out of
+  // line (shade_tested), so that the common loop stays as small as it was without them
+  // (lines took 21 % longer with them inline: the instruction cache, not the instruction
+  // count, 8 % more).
   bool tested;
   // Flat colours (and quads at one depth) are the common case of large primitives.
   bool color_constant, z_constant;
@@ -416,8 +417,13 @@ struct Shader {
   CoverageV cov;
   bool stipple;
   std::array<std::uint8_t, 128> stipple_pattern;
+  // An occlusion query's counter, and the fragments of this walk that passed: added
+  // once, when the walk's shader goes away.
+  std::atomic<std::uint64_t>* samples;
+  mutable std::uint64_t passed = 0;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
+    samples = state.samples_passed;
     const Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
@@ -443,7 +449,7 @@ struct Shader {
     stencil = state.stencil;
     logic = state.logic_op;
     logic_mode = state.logic_op_mode;
-    tested = alpha.enabled || stencil.enabled || logic;
+    tested = alpha.enabled || stencil.enabled || logic || samples != nullptr;
     color_constant = (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
@@ -455,6 +461,16 @@ struct Shader {
                                                                        reciprocal_w(lanes, vf{}), lanes, vf{})
                                   : vu{};
     constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
+  }
+
+  Shader(const Shader&) = delete;
+  Shader& operator=(const Shader&) = delete;
+  ~Shader() {
+    if (samples && passed) samples->fetch_add(passed, std::memory_order_relaxed);
+  }
+  // The live lanes pass every test: counted when a query is active.
+  __attribute__((always_inline)) void count(vi live) const {
+    if (samples) passed += static_cast<unsigned>(std::popcount(sign_mask(live)));
   }
 
   // 1 / the interpolated 1/w at (fx, r) (unused without perspective).
@@ -598,6 +614,7 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
     live &= depth_pass;
   }
   if (!any_v(live)) return;
+  shader.count(live);
   if constexpr (Depth)
     if (shader.depth_write) px.store_depth(live, zi, stored);
   const vu dst = px.load_color(shader.reads_destination());

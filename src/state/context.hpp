@@ -19,6 +19,7 @@
 #include "state/lighting_state.hpp"
 #include "state/matrix_stack.hpp"
 #include "state/pixel_state.hpp"
+#include "state/query_state.hpp"
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
@@ -71,6 +72,9 @@ struct ViewportState {
 
 struct ColorBufferState {
   glm::vec4 clear_color{0.0f};
+  // glDrawBuffer's argument as given (§ 4.2.1; Mesa reports GL_BACK of a single-buffered
+  // context as GL_BACK although it draws into the front). GL_NONE writes no colour.
+  GLenum draw_buffer = GL_FRONT;
 };
 
 struct DepthBufferState {
@@ -130,6 +134,12 @@ struct HintState {
   GLenum texture_compression = GL_DONT_CARE;
 };
 
+// glSampleCoverage (GL 1.5 § 4.1.3, table 6.16): the value clamped to [0, 1].
+struct MultisampleState {
+  GLfloat coverage_value = 1.0f;
+  bool coverage_invert = false;
+};
+
 // Fog (GL 1.5 § 3.10, table 6.14).
 struct FogState {
   GLenum mode = GL_EXP;
@@ -172,11 +182,16 @@ struct CurrentState {
 };
 
 struct Context {
-  explicit Context(const SurfaceConfig& config) : config(config) {}
+  explicit Context(const SurfaceConfig& config) : config(config) {
+    // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
+    color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
+  }
 
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
   Framebuffer framebuffer;
+  // Before `bins`: binned draws hold the active query's counter, so the objects outlive them.
+  QueryState queries;
   // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
   // the framebuffer calls bins.flush() first.
   backend::TileBins bins{framebuffer};
@@ -199,6 +214,7 @@ struct Context {
   PointState point;
   LineState line;
   FogState fog;
+  MultisampleState multisample;
   ScissorState scissor;
   LightingState lighting;
   TextureState texture;
@@ -206,6 +222,7 @@ struct Context {
   PixelStoreState pack, unpack;
   PixelTransferState pixel;
   PixelMaps pixel_maps;
+  GLenum read_buffer = GL_FRONT;  // glReadBuffer's argument as given (GL_PIXEL_MODE_BIT)
   HintState hints;
   ClientArrayState arrays;   // client state (glPushClientAttrib)
   BufferObjectTable buffers;  // buffer object names and stores

@@ -286,6 +286,8 @@ void select_hits(Env&);
 void feedback_buffers(Env&);
 void render_mode_pixels(Env&);
 void render_mode_edge_flags(Env&);
+void render_modes_raster_pos(Env&);
+void feedback_texcoords(Env&);
 
 // Part 12, pixel rectangles and pixel transfer (diff_pixels.cpp).
 void read_pixels_formats(Env&);
@@ -298,5 +300,20 @@ void errors_draw_copy_pixels_no_depth(Env&);
 // Part 11, evaluators (diff_eval.cpp).
 void eval_errors_and_queries(Env&);
 void eval_feedback_values(Env&);
+
+// Part 12, the colour buffers (diff_buffers.cpp).
+void buffers_draw_read_state(Env&);
+void buffers_draw_read_none(Env&);
+void buffers_accum_none(Env&);
+// Part 13, occlusion queries (diff_queries.cpp).
+void queries_errors(Env&);
+void queries_counts(Env&);
+// Part 14, multisample state (diff_multisample.cpp) and GL_ARB_imaging (diff_imaging.cpp).
+void multisample_state(Env&);
+void multisample_rendering(Env&);
+void imaging_commands(Env&);
+// Part 15, the raster position's attributes (diff_raster_pos.cpp).
+void raster_pos_lit(Env&);
+void raster_pos_textured_fogged(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE
