@@ -42,6 +42,11 @@ add_dependencies(minigl_headers minigl_gl_header)
 
 # In data-flow order: entry points and state, the vertex path, transform and
 # clipping, setup, rasterization, per-fragment operations, surfaces.
+# The span walks, one translation unit per instruction set and part of the state key
+# (raster/span_walks.hpp), so that they compile in parallel.
+set(MGL_SPAN_WALK_SOURCES
+  raster/span_walks_sse2_filled.cpp raster/span_walks_sse2_thin.cpp raster/span_walks_sse2_shaded.cpp
+  raster/span_walks_avx2_filled.cpp raster/span_walks_avx2_thin.cpp raster/span_walks_avx2_shaded.cpp)
 add_library(minigl_objects OBJECT
   api/context.cpp
   api/osmesa.cpp
@@ -92,6 +97,7 @@ add_library(minigl_objects OBJECT
   raster/triangle.cpp
   raster/bitmap.cpp
   raster/span.cpp
+  ${MGL_SPAN_WALK_SOURCES}
   surface/framebuffer.cpp
   surface/png.cpp
   textbook/lines.cpp
@@ -108,7 +114,7 @@ set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-ma
 # The sanitizer build therefore compiles it uninstrumented: the Release suite's identity
 # tests hold its bytes to the general walk's, which the sanitizers do check.
 if(MINIGL_SANITIZE)
-  set_source_files_properties(raster/span.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+  set_source_files_properties(${MGL_SPAN_WALK_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
 add_dependencies(minigl_objects minigl_gl_header)
 

@@ -1,9 +1,10 @@
-// The specialized pixel walks (span.cpp, span_kernel.inl): a row is walked in spans of
-// 4 (SSE2) or 8 (AVX2) pixels, coverage, depth, colour, blending and the write computed
-// for the whole span at once, with one compiled walk per state key and the polygon
-// stipple and antialiasing coverage as run-time parameters. The general walk in
-// triangle.cpp handles everything; these handle every state but 16- and 32-bit depth
-// and produce the same bytes.
+// The specialized pixel walks (span.cpp, span_walks.hpp, span_kernel.inl): a row is
+// walked in spans of 4 (SSE2) or 8 (AVX2) pixels, coverage, shading (texturing, the
+// colour sum, fog: fragment/shade_lanes.inl), depth, colour, blending and the write
+// computed for the whole span at once, with one compiled walk per state key and the
+// polygon stipple, antialiasing coverage and the texture state as run-time parameters.
+// The general walk in triangle.cpp handles everything; these handle every state but
+// 16- and 32-bit depth and produce the same bytes.
 #pragma once
 
 #include "raster/primitives.hpp"

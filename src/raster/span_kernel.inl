@@ -1,17 +1,19 @@
 // The specialized pixel walk, written once for a vector of kLanes pixels of one row and
-// included by span.cpp twice: in namespace sse2 (4 lanes, the x86-64 baseline) and in
-// namespace avx2 (8 lanes, compiled for AVX2 and FMA). No #include here: span.cpp
-// includes everything first, so each copy is plain code in its own namespace.
+// included by raster/span_walks.inl in each walk's namespace: sse2 (4 lanes, the x86-64
+// baseline) and avx2 (8 lanes, compiled for AVX2 and FMA), one translation unit per
+// instruction set and part of the key. No system #include here: span_walks.inl includes
+// everything first, so each copy is plain code in its own namespace.
 //
 // It computes, lane by lane, exactly what the general walk (triangle.cpp) and
 // fragment::write_fragment compute for one pixel: the same fused multiply-adds in the
 // same order, IEEE division, Mesa's conversions and llvmpipe's 8-bit blend arithmetic,
 // all of which are exactly rounded per lane, so the bytes are the same
-// (tests/render/raster_path_test.cpp renders every scene both ways).
+// (tests/render/raster_path_test.cpp renders every scene both ways). Texturing, the
+// colour sum and fog of shaded draws are fragment/shade_lanes.inl's.
 //
 // Expected before inclusion: kLanes, and fma_v(a, b, c), round_v(v) (round to nearest
 // even, as std::lrint), any_v(mask) and sign_mask(v) (bit l set when lane l < 0) for
-// the lane types.
+// the lane types (raster/span_lanes_*.inl).
 
 using vf = float __attribute__((vector_size(4 * kLanes)));
 using vi = std::int32_t __attribute__((vector_size(4 * kLanes)));
@@ -380,10 +382,12 @@ __attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, v
   return c[2] >= d ? ramp : one;
 }
 
+#include "fragment/shade_lanes.inl"
+
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which
 // would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
 struct Shader {
   static constexpr bool Depth = DepthMode != 0;
   PlaneV z_plane, oow_plane;
@@ -413,6 +417,8 @@ struct Shader {
   CoverageV cov;
   bool stipple;
   std::array<std::uint8_t, 128> stipple_pattern;
+  // Texturing, the colour sum and fog (Shaded: the draw has a ShadeState).
+  ShadeLanes shading;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
     const Interpolants& in = prim.interp;
@@ -441,7 +447,8 @@ struct Shader {
     late = alpha.enabled || stencil.enabled;
     logic = state.logic_op;
     logic_mode = state.logic_op_mode;
-    color_constant = (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
+    if constexpr (Shaded) shading.init(*state.shade.state, in);
+    color_constant = !Shaded && (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
     z_constant = constant(in.z);
@@ -479,7 +486,13 @@ struct Shader {
   }
   // The fragments' colours (fragment::fragment_color): interpolated, with alpha times
   // the coverage, as RGBA8.
-  __attribute__((always_inline)) vu source(vf fx, vf r, vf coverage) const {
+  __attribute__((always_inline)) vu source(vf fx, vf r, vf coverage, vi live) const {
+    if constexpr (Shaded) {
+      // shade() computes the colour (the colour sum included), then coverage multiplies its alpha.
+      Vec4V c = shading.run(fx, r, live);
+      if (cov.kind != CoverageKind::none) c.c[3] = c.c[3] * coverage;
+      return unorm8(c.c[0]) | (unorm8(c.c[1]) << 8) | (unorm8(c.c[2]) << 16) | (unorm8(c.c[3]) << 24);
+    }
     return color_constant ? constant_src
                           : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
                                                               cov.kind != CoverageKind::none ? &coverage : nullptr);
@@ -492,8 +505,8 @@ struct Shader {
     if (logic) src = logic_op(logic_mode, src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
-  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage) const {
-    return finish(source(fx, r, coverage), dst);
+  __attribute__((always_inline)) vu color(vf fx, vf r, vu dst, vf coverage, vi live) const {
+    return finish(source(fx, r, coverage, live), dst);
   }
 };
 
@@ -582,10 +595,10 @@ __attribute__((always_inline)) inline void shade(const S& shader, const P& px, v
       if (shader.depth_write) px.store_depth(live, zi, stored);
     }
     const vu dst = px.load_color(shader.reads_destination());
-    px.store_color(live, shader.color(fx, r, dst, coverage), dst);
+    px.store_color(live, shader.color(fx, r, dst, coverage, live), dst);
     return;
   }
-  const vu src = shader.source(fx, r, coverage);
+  const vu src = shader.source(fx, r, coverage, live);
   if (shader.alpha.enabled) {
     live &= alpha_passes<vi>(shader.alpha, src);
     if (!any_v(live)) return;
@@ -672,12 +685,12 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
   }
 }
 
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
 void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
   if (fit == BoxEdges::fits)
     walk_rows<true>(shader, prim, box, fb, x0, x1, y0, y1);
   else
@@ -692,8 +705,8 @@ struct Gathered {
 };
 
 // Shades the n <= kLanes gathered fragments, each read from and written to its own pixel.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
-__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Perspective, Blend, ColorSum>& shader,
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded>& shader,
                                                           Framebuffer& fb, const Gathered& g) {
   const int n = g.n;
   vi xs, ys;
@@ -720,11 +733,11 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
 // gathered from several runs into one vector of fragments. Every lane computes what it
 // would compute in walk(), and the pixels of one primitive are distinct, so the order
 // of their writes does not matter.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
 void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
   Gathered g;
   bool seen = false;  // the runs of a convex primitive are consecutive
   if (y1 - y0 > x1 - x0) {
@@ -798,7 +811,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
 // >= 0 at the centre) and every lane computes what it would compute there.
 constexpr int kSmallArea = 8 * kLanes;
 
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
 void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                 int y1) {
   // (x1 - x0) * (y1 - y0) <= kSmallArea: walk_filled's choice.
@@ -850,7 +863,7 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
     n = kept;
   }
   if (!n) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
   Gathered part;
   for (int first = 0; first < n; first += kLanes) {
     part.n = std::min(kLanes, n - first);
@@ -863,36 +876,45 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
 }
 
 // Filled primitives: walk_small for small boxes, walk() otherwise.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum>
+template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
 void walk_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                  int y1) {
   if ((x1 - x0) * (y1 - y0) <= kSmallArea)
-    return walk_small<DepthMode, Perspective, Blend, ColorSum>(state, prim, fb, x0, x1, y0, y1);
-  walk<DepthMode, Perspective, Blend, ColorSum>(state, prim, fb, x0, x1, y0, y1);
+    return walk_small<DepthMode, Perspective, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
+  walk<DepthMode, Perspective, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
 }
 
 using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
 // The specializations, indexed by the state key: depth mode (bits 0-1), perspective
-// (bit 2), colour sum (bit 3), blend (Key / 16).
+// (bit 2), colour sum (bit 3), blend (Key / 16) up to kPlainKeys; after them the shaded
+// walks (texturing or fog: fragment/shade_lanes.inl), by depth mode (bits 0-1) and blend
+// (bits 2-3), for which perspective and the colour sum do not apply (the shading
+// interpolates by the varying layout and adds the secondary colour itself).
+inline constexpr int kPlainKeys = 48, kShadedKeys = 12;
 template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
-  if constexpr (Thin)
-    return &walk_thin<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
-  else
-    return &walk_filled<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0>;
+  if constexpr (Key >= kPlainKeys) {
+    constexpr int K = Key - kPlainKeys;
+    if constexpr (Thin)
+      return &walk_thin<(K & 3), true, K / 4, false, true>;
+    else
+      return &walk_filled<(K & 3), true, K / 4, false, true>;
+  } else if constexpr (Thin) {
+    return &walk_thin<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0, false>;
+  } else {
+    return &walk_filled<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0, false>;
+  }
 }
-template <bool Thin, int... Keys>
+template <bool Thin, int First, int... Keys>
 constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
-  return {walk_for_key<Thin, Keys>()...};
+  return {walk_for_key<Thin, First + Keys>()...};
 }
-inline constexpr auto kWalks = make_table<false>(std::make_integer_sequence<int, 48>{});
-inline constexpr auto kThinWalks = make_table<true>(std::make_integer_sequence<int, 48>{});
 
-// thin: walk only the covered pixels (walk_thin), for thin primitives.
-void draw(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1,
-          int depth_mode, bool thin) {
-  const int blend_mode = !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
-  const int key = depth_mode | (state.perspective ? 4 : 0) | (state.color_sum ? 8 : 0) | 16 * blend_mode;
-  (thin ? kThinWalks : kWalks)[static_cast<std::size_t>(key)](state, prim, fb, x0, x1, y0, y1);
+inline int blend_key(const RasterState& state) {
+  return !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
 }
+inline int plain_key(const RasterState& state, int depth_mode) {
+  return depth_mode | (state.perspective ? 4 : 0) | (state.color_sum ? 8 : 0) | 16 * blend_key(state);
+}
+inline int shaded_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }

@@ -1,0 +1,469 @@
+// Texturing, the colour sum and fog (fragment/shade.hpp) for kLanes fragments at once:
+// the span walks' shading stage. Included by raster/span_kernel.inl in each walk's
+// namespace (after its lane types, PlaneV, at(), saturate_v and fabs_v), so that the
+// AVX2 copy is compiled for AVX2 and FMA; no #include here.
+//
+// Every lane computes what fragment::interpolate and fragment::shade compute for its
+// pixel, operation for operation (the same roundings, fused where they fuse), so the
+// bytes are the general walk's (tests/render/raster_path_test.cpp, every texture and fog
+// scene). The units that llvmpipe's 8-bit sampler serves from a 2D RGBA8 or RGBX8 image
+// (the common textures: every filter and LOD state, REPEAT and CLAMP_TO_EDGE) are
+// sampled in lanes; a draw with any other unit (other formats, the float sampler, cube
+// maps, 1D and 3D) shades each live lane with the scalar functions instead, still inside
+// the span walk.
+
+// The four channels of kLanes colours.
+struct Vec4V {
+  vf c[4];
+};
+
+inline Vec4V splat4(const glm::vec4& v) { return {{vf{} + v.r, vf{} + v.g, vf{} + v.b, vf{} + v.a}}; }
+inline Vec4V splat4(vf v) { return {{v, v, v, v}}; }
+
+// texture/sample.cpp's conversions per lane: cvttps2dq and cvtps2dq (INT_MIN out of
+// range), floor from a truncation for |x| < 2^23 (the sign of a zero is lost as there).
+inline vi itrunc_v(vf x) { return __builtin_convertvector(x, vi); }
+inline vf ffloor_v(vf x) {
+  const vf t = __builtin_convertvector(itrunc_v(x), vf);
+  const vf f = t > x ? t - 1.0f : t;
+  return fabs_v(x) < 8388608.0f ? f : x;
+}
+inline vi ifloor_v(vf x) {
+  const vi t = itrunc_v(x);
+  const vi f = __builtin_convertvector(t, vf) > x ? t - 1 : t;
+  return t == INT32_MIN ? t : f;
+}
+inline bool all_v(vi m) { return sign_mask(m) == (1u << kLanes) - 1u; }
+inline vf fract_v(vf x) { return x - ffloor_v(x); }
+inline vi clamp_v(vi v, vi lo, vi hi) { return v < lo ? lo : (hi < v ? hi : v); }  // std::clamp
+inline vi exponent_v(vf x) { return (((vi)x >> 23) & 0xFF) - 127; }
+
+// The 8-bit sampler's texel coordinates (sample.cpp linear_aos, nearest_aos) per lane,
+// for sizes that may differ from lane to lane (each lane's level).
+inline void linear_aos_v(vf s, vi size, GLenum wrap, vi& i0, vi& i1, vi& w) {
+  const vi last = size - 1;
+  vi u = round_v(s * __builtin_convertvector(size * 256, vf)) - 128;
+  if (wrap == GL_REPEAT) {
+    const vi pot = (size & last) == 0;
+    if (!all_v(pot)) {
+      const vi un = round_v(fract_v(s) * __builtin_convertvector(size, vf) * 256.0f) - 128;
+      u = pot ? u : un;
+    }
+    vi i = u >> 8;
+    w = u & 255;
+    vi in = i < 0 ? last : i;
+    in = in < last ? in : last;
+    i = pot ? (i & last) : in;
+    i0 = i;
+    i1 = i == last ? vi{} : i + 1;
+    return;
+  }
+  const vi i = u >> 8;
+  w = u & 255;
+  const vi c = clamp_v(i, vi{}, last);
+  i1 = (i >= 0) & (i < last) ? c + 1 : c;
+  i0 = c;
+}
+
+inline vi nearest_aos_v(vf s, vi size, GLenum wrap) {
+  const vi last = size - 1;
+  const vf fs = __builtin_convertvector(size, vf);
+  if (wrap == GL_REPEAT) {
+    const vi pot = (size & last) == 0;
+    vi i = ifloor_v(s * fs) & last;
+    if (!all_v(pot)) {
+      vf f = fract_v(s);
+      const vf top = vf{} + (1.0f - 0x1p-24f);
+      f = top < f ? top : f;  // std::min(f, top)
+      i = pot ? i : clamp_v(itrunc_v(f * fs), vi{}, last);
+    }
+    return i;
+  }
+  return clamp_v(ifloor_v(s * fs), vi{}, last);
+}
+
+// lerp8 on four channels of RGBA8 at once, in 16-bit lanes:
+// v0 + floor((w (v1 - v0) + 128) / 256) = ((256 - w) v0 + w v1 + 128) >> 8, below 65,536.
+inline vu lerp_rgba8(vu w, vu a, vu b) {
+  const vh wh = __builtin_convertvector((vb)(w * 0x01010101u), vh);
+  const vh ah = __builtin_convertvector((vb)a, vh), bh = __builtin_convertvector((vb)b, vh);
+  const vh r = ((256 - wh) * ah + wh * bh + 0x80) >> 8;
+  return (vu)__builtin_convertvector(r, vb);
+}
+
+// One texture unit of a shaded draw.
+struct UnitLanes {
+  const texture::SamplerView* view = nullptr;
+  PlaneV coord[4];
+  std::uint32_t alpha_or = 0;  // RGBX8: alpha reads as 255
+  float base_w = 0.0f, base_h = 0.0f;
+};
+
+// Level index (from the first level) of each lane, with the second level and weight of
+// a LINEAR mip filter (texture/sample.cpp choose_level).
+struct LevelsV {
+  vi level0{}, level1{};
+  vf frac{};
+  vi minified{};
+};
+
+inline bool mip_filter_v(GLenum f) { return f != GL_NEAREST && f != GL_LINEAR; }
+inline bool linear_image_v(GLenum f) {
+  return f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+// choose_level for 2D views, lane by lane.
+inline LevelsV choose_level_v(const UnitLanes& u, vf dsx, vf dtx, vf dsy, vf dty) {
+  const texture::SamplerView& v = *u.view;
+  LevelsV out;
+  const bool mip = mip_filter_v(v.min_filter);
+  if (!mip && v.min_filter == v.mag_filter) return out;
+  const bool nearest_mip = mip && v.min_filter != GL_NEAREST_MIPMAP_LINEAR && v.min_filter != GL_LINEAR_MIPMAP_LINEAR;
+  const vi last = vi{} + (v.last_level - v.first_level);
+  const bool filters_differ = v.min_filter != v.mag_filter;
+  vf lod;
+  if (v.min_max_lod_equal) {
+    lod = vf{} + v.min_lod;
+  } else {
+    const vf sx = dsx * u.base_w, tx = dtx * u.base_h;
+    const vf sy = dsy * u.base_w, ty = dty * u.base_h;
+    const vf rx = sx * sx + tx * tx, ry = sy * sy + ty * ty;
+    vf rho = rx < ry ? ry : rx;  // std::max(rx, ry)
+    rho = ((vi)rho & 0x7F800000) != 0x7F800000 ? rho : vf{};  // not finite: 0
+    const bool fast = v.lod_bias == 0.0f && !v.apply_max_lod && !v.apply_min_lod && (!mip || nearest_mip);
+    if (fast) {
+      const vi ipart = (exponent_v(rho) + 1) >> 1;
+      out.minified = rho > 1.0f;
+      if (mip) {
+        vi level = clamp_v(ipart, vi{}, last);
+        if (filters_differ) level = out.minified ? level : vi{};
+        out.level0 = out.level1 = level;
+      }
+      return out;
+    }
+    const vi b = (vi)rho;
+    const vf m = (vf)((b & 0x007FFFFF) | 0x3F800000);
+    lod = (__builtin_convertvector(exponent_v(rho) - 1, vf) + m) * 0.5f;  // fast_log2(rho) * 0.5
+    lod = lod + v.lod_bias;
+    if (v.apply_max_lod) lod = v.max_lod < lod ? vf{} + v.max_lod : lod;
+    if (v.apply_min_lod) lod = lod < v.min_lod ? vf{} + v.min_lod : lod;
+  }
+  out.minified = lod > 0.0f;
+  if (!mip) return out;
+  const vi keep = filters_differ ? out.minified : vi{} - 1;  // else the first level, unfiltered
+  if (nearest_mip) {
+    out.level0 = out.level1 = clamp_v(round_v(lod), vi{}, last) & keep;
+    return out;
+  }
+  const vf f = ffloor_v(lod);
+  const vi i = ifloor_v(lod);
+  const vi below = i < 0, above = i >= last;
+  out.level0 = below ? vi{} : above ? last : i;
+  out.level1 = below ? vi{} : above ? last : i + 1;
+  out.frac = (below | above) ? vf{} : lod - f;
+  out.level0 &= keep;
+  out.level1 &= keep;
+  out.frac = keep ? out.frac : vf{};
+  return out;
+}
+
+// The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
+// where `linear` is set, NEAREST elsewhere. Texels are read lane by lane; the rest is in
+// lanes.
+inline vu sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
+  const texture::SamplerView& v = *u.view;
+  const std::uint8_t* texels[kLanes];
+  vi w, h;
+  for (int l = 0; l < kLanes; ++l) {
+    const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[l])];
+    texels[l] = img.texels.data();
+    w[l] = img.width;
+    h[l] = img.height;
+  }
+  const auto fetch = [&](vi x, vi y) {
+    const vi index = (y * w + x) * 4;
+    vu c;
+    for (int l = 0; l < kLanes; ++l) std::memcpy(&c[l], texels[l] + index[l], 4);
+    return c | u.alpha_or;
+  };
+  vu nearest{}, filtered{};
+  const bool any_linear = any_v(linear), all_linear = all_v(linear);
+  if (!all_linear) nearest = fetch(nearest_aos_v(s, w, v.wrap_s), nearest_aos_v(t, h, v.wrap_t));
+  if (any_linear) {
+    vi s0, s1, sw, t0, t1, tw;
+    linear_aos_v(s, w, v.wrap_s, s0, s1, sw);
+    linear_aos_v(t, h, v.wrap_t, t0, t1, tw);
+    const vu row0 = lerp_rgba8((vu)sw, fetch(s0, t0), fetch(s1, t0));
+    const vu row1 = lerp_rgba8((vu)sw, fetch(s0, t1), fetch(s1, t1));
+    filtered = lerp_rgba8((vu)tw, row0, row1);
+  }
+  return all_linear ? filtered : linear ? filtered : nearest;
+}
+
+inline Vec4V rgba8_to_float(vu t) {
+  const float k = 1.0f / 255.0f;
+  Vec4V out;
+  for (int c = 0; c < 4; ++c) out.c[c] = __builtin_convertvector((vi)((t >> (8 * c)) & 0xFFu), vf) * k;
+  return out;
+}
+
+// lp_build_exp2 (shade.cpp llvmpipe_exp2) per lane.
+inline vf exp2_v(vf x) {
+  x = 128.0f < x ? vf{} + 128.0f : x;              // std::min(x, 128)
+  x = x < -126.99999f ? vf{} - 126.99999f : x;     // std::max(x, -126.99999)
+  const vf fi = ffloor_v(x);  // std::floor in this range, but for the sign of a zero, which the sum below absorbs
+  const vi i = itrunc_v(fi);
+  const vf g = x - fi;
+  const vf c0 = vf{} + 1.0f, c1 = vf{} + 0.693153073200168932794f, c2 = vf{} + 0.240153617044375388211f,
+           c3 = vf{} + 0.0558263180532956664775f, c4 = vf{} + 0.00898934009049466391101f,
+           c5 = vf{} + 0.00187757667519147912699f;
+  const vf g2 = g * g;
+  vf o = fma_v(g2, c5, c3);
+  vf e = fma_v(g2, c4, c2);
+  o = fma_v(g2, o, c1);
+  e = fma_v(g2, e, c0);
+  const vf p = fma_v(o, g, e);
+  return (vf)((i + 127) << 23) * p;
+}
+
+inline Vec4V operand_v(const Vec4V& x, GLenum op) {
+  switch (op) {
+    case GL_ONE_MINUS_SRC_COLOR: return {{1.0f - x.c[0], 1.0f - x.c[1], 1.0f - x.c[2], 1.0f - x.c[3]}};
+    case GL_SRC_ALPHA: return splat4(x.c[3]);
+    case GL_ONE_MINUS_SRC_ALPHA: return splat4(1.0f - x.c[3]);
+    default: return x;
+  }
+}
+
+// shade.cpp combine(), channel by channel.
+inline Vec4V combine_v(GLenum mode, const Vec4V (&a)[3], bool one_minus0, const Vec4V& x0) {
+  Vec4V o;
+  switch (mode) {
+    case GL_REPLACE: return a[0];
+    case GL_MODULATE:
+      for (int c = 0; c < 4; ++c) o.c[c] = a[0].c[c] * a[1].c[c];
+      return o;
+    case GL_ADD:
+      for (int c = 0; c < 4; ++c) o.c[c] = a[0].c[c] + a[1].c[c];
+      return o;
+    case GL_ADD_SIGNED:
+      for (int c = 0; c < 4; ++c) o.c[c] = (one_minus0 ? 0.5f - x0.c[c] : a[0].c[c] + -0.5f) + a[1].c[c];
+      return o;
+    case GL_SUBTRACT:
+      for (int c = 0; c < 4; ++c) o.c[c] = a[0].c[c] - a[1].c[c];
+      return o;
+    case GL_INTERPOLATE:
+      for (int c = 0; c < 4; ++c) o.c[c] = a[0].c[c] * a[2].c[c] + a[1].c[c] * (1.0f - a[2].c[c]);
+      return o;
+    case GL_DOT3_RGB:
+    case GL_DOT3_RGBA: {
+      vf t0[3], t1[3];
+      for (int c = 0; c < 3; ++c) {
+        t0[c] = a[0].c[c] * 2.0f + -1.0f;
+        t1[c] = a[1].c[c] * 2.0f + -1.0f;
+      }
+      return splat4((t0[2] * t1[2] + t0[1] * t1[1]) + t0[0] * t1[0]);
+    }
+    default: return a[0];
+  }
+}
+
+// What a span walk needs to shade the fragments of one primitive.
+struct ShadeLanes {
+  const fragment::ShadeState* state = nullptr;
+  const Interpolants* in = nullptr;
+  // Every enabled unit samples in lanes; else each live lane goes through
+  // fragment::interpolate and fragment::shade.
+  bool lanes = false;
+  PlaneV oow;
+  // The colours (primary, secondary): 0 unused (zero), 1 flat, 2 interpolated.
+  std::array<std::uint8_t, 7> color_kind{};
+  PlaneV color[7];
+  PlaneV fog;
+  std::array<UnitLanes, kMaxTextureUnits> unit;
+
+  void init(const fragment::ShadeState& s, const Interpolants& interp) {
+    state = &s;
+    in = &interp;
+    const VaryingLayout& l = interned_varying_layout(s.layout);
+    const auto kind = [&](int k) -> std::uint8_t {
+      for (int j = 0; j < l.flat_count; ++j)
+        if (l.flat[static_cast<std::size_t>(j)] == k) return 1;
+      for (int j = 0; j < l.smooth_count; ++j)
+        if (l.smooth[static_cast<std::size_t>(j)] == k) return 2;
+      return 0;
+    };
+    lanes = true;
+    for (int u = 0; u < s.units; ++u) {
+      const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
+      if (!su.enabled) continue;
+      const texture::SamplerView& v = su.view;
+      const bool rgba8 = v.format == TexelFormat::rgba8 || v.format == TexelFormat::rgbx8;
+      const int k0 = kVaryingTexCoord0 + 4 * u;
+      if (!(v.aos && v.dims == 2 && v.faces == 1 && rgba8 && kind(k0) == 2)) {
+        lanes = false;
+        return;
+      }
+      UnitLanes& ul = unit[static_cast<std::size_t>(u)];
+      ul.view = &v;
+      for (int c = 0; c < 4; ++c) ul.coord[c] = PlaneV(interp.varying[static_cast<std::size_t>(k0 + c)]);
+      ul.alpha_or = v.format == TexelFormat::rgbx8 ? 0xFF000000u : 0u;
+      ul.base_w = static_cast<float>(v.levels[0][0]->width);
+      ul.base_h = static_cast<float>(v.levels[0][0]->height);
+    }
+    if (s.fog && kind(kVaryingFogCoord) != 2) {
+      lanes = false;
+      return;
+    }
+    oow = PlaneV(interp.oow);
+    for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
+      color_kind[static_cast<std::size_t>(k)] = kind(k);
+      color[k] = PlaneV(interp.varying[static_cast<std::size_t>(k)]);
+    }
+    if (s.fog) fog = PlaneV(interp.varying[kVaryingFogCoord]);
+  }
+
+  // A unit's (s, t) at (fx, r) after the projective divide (shade.cpp unit_coord).
+  __attribute__((always_inline)) void unit_st(const UnitLanes& u, vf fx, vf r, vf& s, vf& t) const {
+    const vf wc = 1.0f / at(oow, fx, r);
+    const vf rq = 1.0f / (at(u.coord[3], fx, r) * wc);
+    s = (at(u.coord[0], fx, r) * wc) * rq;
+    t = (at(u.coord[1], fx, r) * wc) * rq;
+  }
+
+  // The texel values of unit u at the lanes' pixels (texture::sample).
+  Vec4V sample(const UnitLanes& u, vf fx, vf r, vf wc) const {
+    const texture::SamplerView& v = *u.view;
+    const vf rq = 1.0f / (at(u.coord[3], fx, r) * wc);
+    const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
+    LevelsV lv;
+    if (v.needs_lod) {
+      // The quad's top-left, top-right and bottom-left pixels of llvmpipe's grid.
+      const vf qx = __builtin_convertvector(itrunc_v(fx) & ~1, vf), qr = __builtin_convertvector(itrunc_v(r) & ~1, vf);
+      vf tls, tlt, trs, trt, bls, blt;
+      unit_st(u, qx, qr, tls, tlt);
+      unit_st(u, qx + 1.0f, qr, trs, trt);
+      unit_st(u, qx, qr + 1.0f, bls, blt);
+      lv = choose_level_v(u, trs - tls, trt - tlt, bls - tls, blt - tlt);
+    }
+    const vi min_linear = vi{} - (linear_image_v(v.min_filter) ? 1 : 0);
+    const vi mag_linear = vi{} - (linear_image_v(v.mag_filter) ? 1 : 0);
+    const vi lin = lv.minified ? min_linear : mag_linear;
+    vu texel = sample_rgba8_v(u, lv.level0, s, t, lin);
+    const vi two = (lv.level1 != lv.level0) & lv.minified;
+    if (any_v(two)) {
+      const vu second = sample_rgba8_v(u, lv.level1, s, t, lin);
+      vi wl = itrunc_v(lv.frac * 256.0f);
+      wl = wl < 0 ? vi{} : wl;
+      texel = two ? lerp_rgba8((vu)wl, texel, second) : texel;
+    }
+    return rgba8_to_float(texel);
+  }
+
+  // The colours of the fragments at (fx, r), unclamped (shade.cpp shade()).
+  Vec4V run(vf fx, vf r, vi live) const {
+    const fragment::ShadeState& s = *state;
+    Vec4V out;
+    if (!lanes) {
+      float values[kVaryingCount];
+      for (int c = 0; c < 4; ++c) out.c[c] = vf{};
+      for (int l = 0; l < kLanes; ++l) {
+        if (!live[l]) continue;
+        fragment::interpolate(s, *in, fx[l], r[l], values);
+        fragment::shade(s, *in, static_cast<int>(fx[l]), static_cast<int>(r[l]), values);
+        for (int c = 0; c < 4; ++c) out.c[c][l] = values[c];
+      }
+      return out;
+    }
+    const vf wc = 1.0f / at(oow, fx, r);
+    vf v[7];
+    for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
+      const std::uint8_t kind = color_kind[static_cast<std::size_t>(k)];
+      v[k] = kind == 0 ? vf{} : kind == 1 ? at(color[k], fx, r) : at(color[k], fx, r) * wc;
+    }
+    const Vec4V primary{{v[0], v[1], v[2], v[3]}};
+    Vec4V color = primary;
+    if (s.units > 0) {
+      std::array<Vec4V, kMaxTextureUnits> tex;
+      for (int u = 0; u < s.units; ++u)
+        if (s.unit[static_cast<std::size_t>(u)].enabled)
+          tex[static_cast<std::size_t>(u)] = sample(unit[static_cast<std::size_t>(u)], fx, r, wc);
+      for (int u = 0; u < s.units; ++u) {
+        const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
+        if (!su.enabled) continue;
+        const fragment::Combiner& cb = su.combiner;
+        const auto source = [&](GLenum src) -> Vec4V {
+          switch (src) {
+            case GL_TEXTURE: return tex[static_cast<std::size_t>(u)];
+            case GL_CONSTANT: return splat4(su.env_color);
+            case GL_PRIMARY_COLOR: return primary;
+            case GL_PREVIOUS: return color;
+            default: {
+              const GLuint n = src - GL_TEXTURE0;
+              if (n < GLuint(kMaxTextureUnits) && s.unit[n].enabled) return tex[n];
+              return splat4(vf{});
+            }
+          }
+        };
+        const auto count = [](GLenum mode) { return mode == GL_REPLACE ? 1 : mode == GL_INTERPOLATE ? 3 : 2; };
+        Vec4V rgb_args[3], alpha_args[3];
+        const int nr = count(cb.mode_rgb), na = count(cb.mode_alpha);
+        for (int i = 0; i < nr; ++i)
+          rgb_args[i] = operand_v(source(cb.source_rgb[static_cast<std::size_t>(i)]), cb.operand_rgb[static_cast<std::size_t>(i)]);
+        for (int i = 0; i < na; ++i)
+          alpha_args[i] =
+              operand_v(source(cb.source_alpha[static_cast<std::size_t>(i)]), cb.operand_alpha[static_cast<std::size_t>(i)]);
+        const auto one_minus = [](GLenum op) { return op == GL_ONE_MINUS_SRC_COLOR || op == GL_ONE_MINUS_SRC_ALPHA; };
+        const auto raw = [&](GLenum src, GLenum op) {
+          const Vec4V x = source(src);
+          return op == GL_ONE_MINUS_SRC_ALPHA ? splat4(x.c[3]) : x;
+        };
+        const bool shifted = cb.shift_rgb != 0 || cb.shift_alpha != 0;
+        const bool add_signed_rgb = cb.mode_rgb == GL_ADD_SIGNED, add_signed_alpha = cb.mode_alpha == GL_ADD_SIGNED;
+        const Vec4V rgb = combine_v(cb.mode_rgb, rgb_args, one_minus(cb.operand_rgb[0]),
+                                    add_signed_rgb ? raw(cb.source_rgb[0], cb.operand_rgb[0]) : Vec4V{});
+        Vec4V o;
+        if (cb.mode_rgb == GL_DOT3_RGBA) {
+          o = rgb;
+          if (!shifted)
+            for (int c = 0; c < 4; ++c) o.c[c] = saturate_v(o.c[c]);
+        } else {
+          const Vec4V a = combine_v(cb.mode_alpha, alpha_args, one_minus(cb.operand_alpha[0]),
+                                    add_signed_alpha ? raw(cb.source_alpha[0], cb.operand_alpha[0]) : Vec4V{});
+          o = {{rgb.c[0], rgb.c[1], rgb.c[2], a.c[3]}};
+          const auto saturates = [](GLenum m) {
+            return m == GL_ADD || m == GL_ADD_SIGNED || m == GL_SUBTRACT || m == GL_DOT3_RGB || m == GL_DOT3_RGBA;
+          };
+          if (!cb.shift_rgb && saturates(cb.mode_rgb))
+            for (int c = 0; c < 3; ++c) o.c[c] = saturate_v(o.c[c]);
+          if (!cb.shift_alpha && saturates(cb.mode_alpha)) o.c[3] = saturate_v(o.c[3]);
+        }
+        if (shifted) {
+          const float fr = float(1 << cb.shift_rgb), fa = float(1 << cb.shift_alpha);
+          for (int c = 0; c < 3; ++c) o.c[c] = saturate_v(o.c[c] * fr);
+          o.c[3] = saturate_v(o.c[3] * fa);
+        }
+        color = o;
+      }
+    }
+    if (s.color_sum)
+      for (int c = 0; c < 3; ++c) color.c[c] = color.c[c] + v[4 + c];
+    if (s.fog) {
+      const vf z = at(fog, fx, r) * wc;
+      vf f;
+      switch (s.fog_mode) {
+        case GL_LINEAR: f = z * s.fog_params[0] + s.fog_params[1]; break;
+        case GL_EXP: f = exp2_v(-(z * s.fog_params[2])); break;
+        default: {
+          const vf t = z * s.fog_params[3];
+          f = exp2_v(-(t * t));
+          break;
+        }
+      }
+      f = saturate_v(f);
+      const vf g = 1.0f - f;
+      for (int c = 0; c < 3; ++c) color.c[c] = s.fog_color[c] * g + color.c[c] * f;
+    }
+    return color;
+  }
+};

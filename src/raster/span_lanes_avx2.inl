@@ -1,0 +1,16 @@
+// The lane helpers of the AVX2 (8-lane) span walks, included by raster/span_walks.inl inside
+// namespace mgl::raster::avx2, compiled for AVX2 and FMA: kLanes, fma_v, round_v (round to nearest even, as
+// std::lrint), any_v and sign_mask (bit l set when lane l < 0), as span_kernel.inl expects.
+constexpr int kLanes = 8;
+using vf8 = float __attribute__((vector_size(32)));
+inline vf8 fma_v(vf8 a, vf8 b, vf8 c) {
+  return _mm256_fmadd_ps(a, b, c);
+}
+inline auto round_v(vf8 v) {
+  using vi8 = std::int32_t __attribute__((vector_size(32)));
+  return (vi8)_mm256_cvtps_epi32(v);
+}
+inline bool any_v(std::int32_t __attribute__((vector_size(32))) m) { return _mm256_movemask_ps((__m256)m) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(32))) v) {
+  return static_cast<unsigned>(_mm256_movemask_ps((__m256)v));
+}

@@ -1,0 +1,37 @@
+// The lane helpers of the SSE2 (4-lane, the x86-64 baseline) span walks, included by raster/span_walks.inl inside
+// namespace mgl::raster::sse2: kLanes, fma_v, round_v (round to nearest even, as
+// std::lrint), any_v and sign_mask (bit l set when lane l < 0), as span_kernel.inl expects.
+constexpr int kLanes = 4;
+using vf4 = float __attribute__((vector_size(16)));
+// Without FMA instructions, fma is the exactly rounded library function, lane by lane.
+inline vf4 fma_v(vf4 a, vf4 b, vf4 c) {
+  vf4 r;
+  for (int l = 0; l < 4; ++l) r[l] = std::fma(a[l], b[l], c[l]);
+  return r;
+}
+#if MGL_HAVE_AVX2_WALK
+inline auto round_v(vf4 v) {
+  using vi4 = std::int32_t __attribute__((vector_size(16)));
+  return (vi4)_mm_cvtps_epi32(v);
+}
+#else
+inline auto round_v(vf4 v) {
+  using vi4 = std::int32_t __attribute__((vector_size(16)));
+  vi4 r;
+  for (int l = 0; l < 4; ++l) r[l] = static_cast<std::int32_t>(std::lrint(v[l]));
+  return r;
+}
+#endif
+#if MGL_HAVE_AVX2_WALK
+inline bool any_v(std::int32_t __attribute__((vector_size(16))) m) { return _mm_movemask_ps((__m128)m) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
+  return static_cast<unsigned>(_mm_movemask_ps((__m128)v));
+}
+#else
+inline bool any_v(std::int32_t __attribute__((vector_size(16))) m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
+  unsigned m = 0;
+  for (int l = 0; l < 4; ++l) m |= (v[l] < 0 ? 1u : 0u) << l;
+  return m;
+}
+#endif

@@ -1,0 +1,4 @@
+// The SSE2 span walks of untextured, unfogged states, thin primitives (span_walks.inl).
+#define MGL_SPAN_AVX2 0
+#define MGL_SPAN_PART 2
+#include "raster/span_walks.inl"
