@@ -91,6 +91,9 @@ inline vu lerp_rgba8(vu w, vu a, vu b) {
   return (vu)__builtin_convertvector(r, vb);
 }
 
+// 0, 0, 2, 2, ...: each lane's even neighbour (a shuffle mask).
+inline vi even_lanes() { return lane_ints() & ~1; }
+
 // One texture unit of a shaded draw.
 struct UnitLanes {
   const texture::SamplerView* view = nullptr;
@@ -172,18 +175,31 @@ inline LevelsV choose_level_v(const UnitLanes& u, vf dsx, vf dtx, vf dsy, vf dty
 // lanes.
 inline vu sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   const texture::SamplerView& v = *u.view;
+  // One level for every lane (always without a LOD): gathers from one image.
+  const bool one_level = all_v(k == k[0]);
   const std::uint8_t* texels[kLanes];
   vi w, h;
-  for (int l = 0; l < kLanes; ++l) {
-    const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[l])];
-    texels[l] = img.texels.data();
-    w[l] = img.width;
-    h[l] = img.height;
+  if (one_level) {
+    const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[0])];
+    texels[0] = img.texels.data();
+    w = vi{} + img.width;
+    h = vi{} + img.height;
+  } else {
+    for (int l = 0; l < kLanes; ++l) {
+      const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[l])];
+      texels[l] = img.texels.data();
+      w[l] = img.width;
+      h[l] = img.height;
+    }
   }
   const auto fetch = [&](vi x, vi y) {
-    const vi index = (y * w + x) * 4;
+    const vi offset = (y * w + x) * 4;
     vu c;
-    for (int l = 0; l < kLanes; ++l) std::memcpy(&c[l], texels[l] + index[l], 4);
+    if (one_level) {
+      c = gather_v(texels[0], offset);
+    } else {
+      for (int l = 0; l < kLanes; ++l) std::memcpy(&c[l], texels[l] + offset[l], 4);
+    }
     return c | u.alpha_or;
   };
   vu nearest{}, filtered{};
@@ -339,11 +355,28 @@ struct ShadeLanes {
     LevelsV lv;
     if (v.needs_lod) {
       // The quad's top-left, top-right and bottom-left pixels of llvmpipe's grid.
-      const vf qx = __builtin_convertvector(itrunc_v(fx) & ~1, vf), qr = __builtin_convertvector(itrunc_v(r) & ~1, vf);
       vf tls, tlt, trs, trt, bls, blt;
-      unit_st(u, qx, qr, tls, tlt);
-      unit_st(u, qx + 1.0f, qr, trs, trt);
-      unit_st(u, qx, qr + 1.0f, bls, blt);
+      const vi ix = itrunc_v(fx), ir = itrunc_v(r);
+      if ((ix[0] & 1) == 0 && all_v(ix == ix[0] + lane_ints()) && all_v(ir == ir[0])) {
+        // Lanes along a row from an even column: the quads' top-left and top-right pixels
+        // are the even and odd lanes of their top row, the bottom-left the even lanes of
+        // the bottom row, and one of the two rows is the lanes' own.
+        vf os, ot;
+        const bool top = (ir[0] & 1) == 0;
+        unit_st(u, fx, top ? r + 1.0f : r - 1.0f, os, ot);
+        const vf ts = top ? s : os, tt = top ? t : ot, bs = top ? os : s, bt = top ? ot : t;
+        tls = __builtin_shuffle(ts, even_lanes());
+        tlt = __builtin_shuffle(tt, even_lanes());
+        trs = __builtin_shuffle(ts, even_lanes() + 1);
+        trt = __builtin_shuffle(tt, even_lanes() + 1);
+        bls = __builtin_shuffle(bs, even_lanes());
+        blt = __builtin_shuffle(bt, even_lanes());
+      } else {
+        const vf qx = __builtin_convertvector(ix & ~1, vf), qr = __builtin_convertvector(ir & ~1, vf);
+        unit_st(u, qx, qr, tls, tlt);
+        unit_st(u, qx + 1.0f, qr, trs, trt);
+        unit_st(u, qx, qr + 1.0f, bls, blt);
+      }
       lv = choose_level_v(u, trs - tls, trt - tlt, bls - tls, blt - tlt);
     }
     const vi min_linear = vi{} - (linear_image_v(v.min_filter) ? 1 : 0);

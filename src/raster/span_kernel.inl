@@ -382,7 +382,19 @@ __attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, v
   return c[2] >= d ? ramp : one;
 }
 
+// Only the shaded walks' unit (MGL_SPAN_PART 3, span_walks.inl) shades; the plain walks
+// see ShadeLanes's interface alone, so that they neither compile nor depend on it.
+#if MGL_SPAN_PART == 3
 #include "fragment/shade_lanes.inl"
+#else
+struct Vec4V {
+  vf c[4];
+};
+struct ShadeLanes {
+  void init(const fragment::ShadeState&, const Interpolants&) {}
+  Vec4V run(vf, vf, vi) const { return {}; }
+};
+#endif
 
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which

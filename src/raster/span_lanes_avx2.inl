@@ -14,3 +14,8 @@ inline bool any_v(std::int32_t __attribute__((vector_size(32))) m) { return _mm2
 inline unsigned sign_mask(std::int32_t __attribute__((vector_size(32))) v) {
   return static_cast<unsigned>(_mm256_movemask_ps((__m256)v));
 }
+// The 32-bit words at base + offset (bytes), one per lane.
+inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vector_size(32))) offset) {
+  using vu8 = std::uint32_t __attribute__((vector_size(32)));
+  return (vu8)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)offset, 1);
+}

@@ -35,3 +35,10 @@ inline unsigned sign_mask(std::int32_t __attribute__((vector_size(16))) v) {
   return m;
 }
 #endif
+// The 32-bit words at base + offset (bytes), one per lane.
+inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vector_size(16))) offset) {
+  using vu4 = std::uint32_t __attribute__((vector_size(16)));
+  vu4 v;
+  for (int l = 0; l < 4; ++l) std::memcpy(&v[l], base + offset[l], 4);
+  return v;
+}
