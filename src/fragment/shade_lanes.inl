@@ -100,6 +100,10 @@ struct UnitLanes {
   PlaneV coord[4];
   std::uint32_t alpha_or = 0;  // RGBX8: alpha reads as 255
   float base_w = 0.0f, base_h = 0.0f;
+  // The combiner GL_MODULATE makes of an RGBA, LA or I texture: every channel the
+  // texture's times the previous colour's (the generic combiner's products, without its
+  // switches).
+  bool modulate = false;
 };
 
 // Level index (from the first level) of each lane, with the second level and weight of
@@ -326,6 +330,12 @@ struct ShadeLanes {
       ul.alpha_or = v.format == TexelFormat::rgbx8 ? 0xFF000000u : 0u;
       ul.base_w = static_cast<float>(v.levels[0][0]->width);
       ul.base_h = static_cast<float>(v.levels[0][0]->height);
+      const fragment::Combiner& cb = su.combiner;
+      ul.modulate = cb.mode_rgb == GL_MODULATE && cb.mode_alpha == GL_MODULATE && cb.shift_rgb == 0 &&
+                    cb.shift_alpha == 0 && cb.source_rgb[0] == GL_TEXTURE && cb.source_rgb[1] == GL_PREVIOUS &&
+                    cb.source_alpha[0] == GL_TEXTURE && cb.source_alpha[1] == GL_PREVIOUS &&
+                    cb.operand_rgb[0] == GL_SRC_COLOR && cb.operand_rgb[1] == GL_SRC_COLOR &&
+                    cb.operand_alpha[0] == GL_SRC_ALPHA && cb.operand_alpha[1] == GL_SRC_ALPHA;
     }
     if (s.fog && kind(kVaryingFogCoord) != 2) {
       lanes = false;
@@ -424,6 +434,11 @@ struct ShadeLanes {
       for (int u = 0; u < s.units; ++u) {
         const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
         if (!su.enabled) continue;
+        if (unit[static_cast<std::size_t>(u)].modulate) {
+          const Vec4V& t = tex[static_cast<std::size_t>(u)];
+          for (int c = 0; c < 4; ++c) color.c[c] = t.c[c] * color.c[c];
+          continue;
+        }
         const fragment::Combiner& cb = su.combiner;
         const auto source = [&](GLenum src) -> Vec4V {
           switch (src) {
