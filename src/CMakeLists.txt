@@ -109,10 +109,12 @@ target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 # need not preserve floating-point traps; no value changes (nothing reads errno or
 # the exception flags).
 set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-# The span walks instantiate their kernel for every state key and lane width: at -O3 the
-# file takes 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at -O1.
-# The sanitizer build therefore compiles it uninstrumented: the Release suite's identity
-# tests hold its bytes to the general walk's, which the sanitizers do check.
+# The span walks instantiate their kernel for every state key and lane width: at -O3 one
+# span.cpp took 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at
+# -O1; split in six units, one of them (sse2_filled) instrumented at -O2 still took more
+# than 3 minutes of a core. The sanitizer build therefore compiles them uninstrumented:
+# the Release suite's identity tests hold their bytes to the general walk's, which the
+# sanitizers do check (span.cpp, the dispatch, is instrumented).
 if(MINIGL_SANITIZE)
   set_source_files_properties(${MGL_SPAN_WALK_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
