@@ -111,8 +111,8 @@ target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # The span walks instantiate their kernel for every state key and lane width: at -O3 one
 # span.cpp took 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at
-# -O1; split in six units, one of them (sse2_filled) instrumented at -O2 still took more
-# than 3 minutes of a core. The sanitizer build therefore compiles them uninstrumented:
+# -O1; split in six units (260 s of CPU at -O3 in all, 60 s the longest), one of them
+# (sse2_filled) instrumented at -O2 -g still took 259 s of a core. The sanitizer build therefore compiles them uninstrumented:
 # the Release suite's identity tests hold their bytes to the general walk's, which the
 # sanitizers do check (span.cpp, the dispatch, is instrumented).
 if(MINIGL_SANITIZE)
