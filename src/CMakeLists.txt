@@ -42,6 +42,11 @@ add_dependencies(minigl_headers minigl_gl_header)
 
 # In data-flow order: entry points and state, the vertex path, transform and
 # clipping, setup, rasterization, per-fragment operations, surfaces.
+# The span walks, one translation unit per instruction set and part of the state key
+# (raster/span_walks.hpp), so that they compile in parallel.
+set(MGL_SPAN_WALK_SOURCES
+  raster/span_walks_sse2_filled.cpp raster/span_walks_sse2_thin.cpp raster/span_walks_sse2_shaded.cpp
+  raster/span_walks_avx2_filled.cpp raster/span_walks_avx2_thin.cpp raster/span_walks_avx2_shaded.cpp)
 add_library(minigl_objects OBJECT
   api/context.cpp
   api/osmesa.cpp
@@ -103,6 +108,7 @@ add_library(minigl_objects OBJECT
   raster/bitmap.cpp
   raster/pixels.cpp
   raster/span.cpp
+  ${MGL_SPAN_WALK_SOURCES}
   surface/framebuffer.cpp
   surface/png.cpp
   textbook/lines.cpp
@@ -114,12 +120,14 @@ target_link_libraries(minigl_objects PUBLIC minigl_headers glm::glm PNG::PNG)
 # need not preserve floating-point traps; no value changes (nothing reads errno or
 # the exception flags).
 set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
-# The span walks instantiate their kernel for every state key and lane width: at -O3 the
-# file takes 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at -O1.
-# The sanitizer build therefore compiles it uninstrumented: the Release suite's identity
-# tests hold its bytes to the general walk's, which the sanitizers do check.
+# The span walks instantiate their kernel for every state key and lane width: at -O3 one
+# span.cpp took 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at
+# -O1; split in six units (260 s of CPU at -O3 in all, 60 s the longest), one of them
+# (sse2_filled) instrumented at -O2 -g still took 259 s of a core. The sanitizer build therefore compiles them uninstrumented:
+# the Release suite's identity tests hold their bytes to the general walk's, which the
+# sanitizers do check (span.cpp, the dispatch, is instrumented).
 if(MINIGL_SANITIZE)
-  set_source_files_properties(raster/span.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+  set_source_files_properties(${MGL_SPAN_WALK_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
 endif()
 add_dependencies(minigl_objects minigl_gl_header)
 
