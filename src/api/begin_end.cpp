@@ -75,10 +75,14 @@ void color4(T r, T g, T b, T a) {
 template <typename T>
 void rect(T x1, T y1, T x2, T y2) {
   MGL_COMPILE(rect<T>, x1, y1, x2, y2);
-  // § 2.10: exactly Begin(POLYGON), the four corners counter-clockwise, End.
+  // § 2.10: exactly Begin(POLYGON), the four corners counter-clockwise, End; split as
+  // Mesa splits the quad it makes of it, through an index buffer in a list
+  // (lists/compiler.hpp, ListState::executing_indexed).
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   mglBegin(GL_POLYGON);
+  ctx->batch.rect = true;
+  ctx->batch.indexed = ctx->lists.executing_indexed;
   vertex(to_float(x1), to_float(y1), 0.0f, 1.0f);
   vertex(to_float(x2), to_float(y1), 0.0f, 1.0f);
   vertex(to_float(x2), to_float(y2), 0.0f, 1.0f);

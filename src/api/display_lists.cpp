@@ -21,15 +21,27 @@ void execute_list(Context& ctx, GLuint name) {
   // Held for the duration: nothing a list executes can delete lists, but keep it sure.
   const std::shared_ptr<DisplayList> list = it->second;
   ++L.call_depth;
+  const bool outer_indexed = L.executing_indexed;
+  L.executing_indexed = list->indexed;
   for (ListCommand& c : list->commands) {
     switch (c.kind) {
       case ListCommand::Kind::Call: c.call(); break;
-      case ListCommand::Kind::Begin: mglBegin(c.mode); break;
-      case ListCommand::Kind::End: mglEnd(); break;
+      case ListCommand::Kind::Begin:
+        // Quads of an indexed list are a draw of their own (lists::execute_vertices).
+        if (c.mode == GL_QUADS && L.executing_indexed && !ctx.inside_begin_end() && ctx.batch_pending)
+          api::draw_pending_vertices(ctx);
+        mglBegin(c.mode);
+        if (c.mode == GL_QUADS && L.executing_indexed && ctx.inside_begin_end()) ctx.batch.indexed = true;
+        break;
+      case ListCommand::Kind::End:
+        mglEnd();
+        if (ctx.batch_pending && ctx.batch.indexed) api::draw_pending_vertices(ctx);
+        break;
       case ListCommand::Kind::Vertices: lists::execute_vertices(ctx, *c.vertices, c.mode, false); break;
       case ListCommand::Kind::Draw: lists::execute_vertices(ctx, *c.vertices, c.mode, true); break;
     }
   }
+  L.executing_indexed = outer_indexed;
   --L.call_depth;
 }
 
@@ -82,6 +94,7 @@ MGLAPI void APIENTRY mglNewList(GLuint list, GLenum mode) {
   if (L.building) return record_error(*ctx, GL_INVALID_OPERATION);
   // The list is replaced only at glEndList: until then glCallList(list) runs the old one.
   L.building = std::make_shared<DisplayList>();
+  lists::start_compilation(*ctx);
   L.index = list;
   L.mode = mode;
 }
@@ -100,11 +113,13 @@ MGLAPI void APIENTRY mglEndList(void) {
 }
 
 MGLAPI void APIENTRY mglCallList(GLuint list) {
+  if (Context* ctx = current_context(); ctx && ctx->lists.recording()) lists::note_call_list(*ctx);
   MGL_COMPILE(mglCallList, list);
   if (Context* ctx = api::context()) execute_list(*ctx, list);
 }
 
 MGLAPI void APIENTRY mglCallLists(GLsizei n, GLenum type, const GLvoid* names) {
+  if (Context* ctx = current_context(); ctx && ctx->lists.recording()) lists::note_call_list(*ctx);
   MGL_COMPILE(mglCallLists, n, type, lists::copy_bytes(names, n > 0 ? std::size_t(n) * list_name_size(type) : 0));
   Context* ctx = api::context();
   if (!ctx) return;

@@ -6,6 +6,7 @@
 #include "tnl/assemble.hpp"
 #include "vertex/array_fetch.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -190,10 +191,55 @@ std::size_t leading_sentinels(const VertexAttribute<T>& a, std::size_t n) {
   return k;
 }
 
-void reset_shadow(ListCompiler& c) {
-#define MGL_SHADOW_RESET(name, cur, vb) set_sentinel(c.shadow.cur);
+void reset_sentinels(CurrentState& s) {
+#define MGL_SHADOW_RESET(name, cur, vb) set_sentinel(s.cur);
   MGL_LIST_VERTEX_ATTRIBS(MGL_SHADOW_RESET)
 #undef MGL_SHADOW_RESET
+}
+void reset_shadow(ListCompiler& c) { reset_sentinels(c.shadow); }
+
+// The attributes of MGL_LIST_VERTEX_ATTRIBS as bits of ListCompiler::defined_attribs.
+enum AttribBit : std::uint32_t {
+#define MGL_ATTRIB_INDEX(name, cur, vb) attrib_index_##name,
+  MGL_LIST_VERTEX_ATTRIBS(MGL_ATTRIB_INDEX)
+#undef MGL_ATTRIB_INDEX
+};
+
+// How many vertices of an unfinished primitive of `mode` with `count` vertices Mesa's
+// list compiler carries over into the next vertex list (vbo_copy_vertices): when an
+// attribute first appears in a list with such vertices before it, Mesa replays the list
+// as immediate-mode calls.
+std::size_t carried_vertices(GLenum mode, std::size_t count) {
+  switch (mode) {
+    case GL_POINTS: return 0;
+    case GL_LINES: return count % 2;
+    case GL_TRIANGLES: return count % 3;
+    case GL_QUADS: return count % 4;
+    case GL_LINE_STRIP: return std::min<std::size_t>(count, 1);
+    default: return std::min<std::size_t>(count, 2);  // strips, fans, loops, polygons
+  }
+}
+
+// Which attributes the run of `call` sets (a per-vertex command outside glBegin/glEnd,
+// compiled): run against sentinels, with nothing else kept.
+std::uint32_t attributes_set_by(Context& ctx, const std::function<void()>& call) {
+  CurrentState probe = ctx.current;
+  reset_sentinels(probe);
+  std::swap(ctx.current, probe);
+  const GLenum saved_error = ctx.error;
+  const auto saved_material = ctx.lighting.material;
+  ++ctx.lists.suppress;
+  call();
+  --ctx.lists.suppress;
+  ctx.error = saved_error;
+  ctx.lighting.material = saved_material;
+  std::swap(ctx.current, probe);
+  std::uint32_t bits = 0;
+#define MGL_ATTRIB_SET(name, cur, vb) \
+  if (!is_sentinel(probe.cur)) bits |= 1u << attrib_index_##name;
+  MGL_LIST_VERTEX_ATTRIBS(MGL_ATTRIB_SET)
+#undef MGL_ATTRIB_SET
+  return bits;
 }
 
 void open_part(ListCompiler& c) {
@@ -215,6 +261,19 @@ void close_part(Context& ctx) {
   }
   MGL_LIST_VERTEX_ATTRIBS(MGL_PART_SCAN)
 #undef MGL_PART_SCAN
+  // Mesa's loopback (ListCompiler::loopback): an attribute first set in the list after
+  // vertices of this primitive that it would carry over.
+#define MGL_PART_LOOPBACK(name, cur, vb)                                                                  \
+  if (v.defined_##name) {                                                                               \
+    const std::uint32_t bit = 1u << attrib_index_##name;                                                \
+    if (v.inherited_##name > 0 && !(c.defined_attribs & bit) &&                                         \
+        carried_vertices(c.mode, c.primitive_vertices + v.inherited_##name) > 0)                        \
+      c.loopback = true;                                                                                \
+    c.defined_attribs |= bit;                                                                           \
+  }
+  MGL_LIST_VERTEX_ATTRIBS(MGL_PART_LOOPBACK)
+#undef MGL_PART_LOOPBACK
+  c.primitive_vertices += v.vertices.size();
   v.final_current = c.shadow;
   if (any) {
     ListCommand cmd;
@@ -283,6 +342,8 @@ void store(Context& ctx, std::function<void()> call, Role role) {
     // Anything else inside glBegin/glEnd (glCallList, glMaterial, an illegal command)
     // keeps its place between the vertices; what follows inherits afresh.
     close_part(ctx);
+  } else if (role == Role::vertex) {
+    c.defined_attribs |= attributes_set_by(ctx, call);
   }
   ListCommand cmd;
   cmd.call = std::move(call);
@@ -303,6 +364,7 @@ bool record_begin(GLenum mode) {
   if (!c.in_primitive && mode <= GL_POLYGON) {
     c.in_primitive = true;
     c.mode = mode;
+    c.primitive_vertices = 0;
     open_part(c);
   }
   return true;
@@ -388,22 +450,49 @@ bool record_array_element(GLint i) {
   return true;
 }
 
+void start_compilation(Context& ctx) {
+  ListCompiler& c = *ctx.lists.compiler;
+  c.loopback = false;
+  c.defined_attribs = 0;
+}
+
+void note_call_list(Context& ctx) {
+  if (ctx.lists.compiler->in_primitive) ctx.lists.compiler->loopback = true;
+}
+
 void finish_compilation(Context& ctx) {
   ListCompiler& c = *ctx.lists.compiler;
-  if (c.in_primitive) close_part(ctx);
+  if (c.in_primitive) {
+    close_part(ctx);
+    c.loopback = true;
+  }
   c.in_primitive = false;
   c.part.reset();
+  ctx.lists.building->indexed = !c.loopback;
 }
 
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
-  // Called between glBegin and glEnd, exactly what the unfused commands do there. Quads
-  // too: immediate mode merges consecutive glBegin/glEnd pairs of quads into one batch
-  // and the batch decides how a quad is split (api/begin_end.cpp), so a list's quads
-  // join that batch as direct calls would.
-  if (draw && (ctx.inside_begin_end() || mode == GL_QUADS)) {
+  // Called between glBegin and glEnd, exactly what the unfused commands do there.
+  if (draw && ctx.inside_begin_end()) {
     mglBegin(mode);
     execute_vertices(ctx, v, mode, false);
     mglEnd();
+    return;
+  }
+  // Quads go through a batch (a quad's vertices are not stored in pieces). In an indexed
+  // list (DisplayList::indexed) they are a draw of their own, drawn at once and marked
+  // indexed: llvmpipe splits indexed quads along q1-q3 (tnl/assemble.cpp), and Mesa
+  // draws the immediate-mode vertices pending before the list first. Replayed as
+  // immediate-mode calls (Mesa's loopback) they join the batch open at execution as
+  // direct calls would: the batch decides how they are split (api/begin_end.cpp).
+  if (draw && mode == GL_QUADS) {
+    const bool indexed = ctx.lists.executing_indexed;
+    if (indexed && ctx.batch_pending) api::draw_pending_vertices(ctx);
+    mglBegin(mode);
+    if (indexed) ctx.batch.indexed = true;
+    execute_vertices(ctx, v, mode, false);
+    mglEnd();
+    if (indexed && ctx.batch_pending) api::draw_pending_vertices(ctx);
     return;
   }
 #define MGL_FILL_INHERITED(name, cur, vb)                                                                    \

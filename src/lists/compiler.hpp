@@ -63,6 +63,15 @@ struct ListCompiler {
   GLenum mode = 0;
   std::unique_ptr<ListVertices> part;  // vertices since glBegin or the last other command
   CurrentState shadow;
+  // Mesa replays a list's vertices as immediate-mode calls (vbo_save's "loopback", which
+  // splits quads as glBegin/glEnd does) when the list has a vertex that takes an attribute
+  // from the current state while a later vertex of its primitive gives it
+  // (upgrade_vertex's dangling_attr_ref: the attribute first set in the list with
+  // vertices of an unfinished primitive before it, vbo_copy_vertices' count), glCallList
+  // between glBegin and glEnd (dlist_fallback), or glEndList inside glBegin/glEnd.
+  bool loopback = false;
+  std::uint32_t defined_attribs = 0;
+  std::size_t primitive_vertices = 0;  // of the open primitive, in parts closed so far  // the attributes the list has set so far, one bit each
 };
 
 namespace lists {
@@ -71,6 +80,11 @@ namespace lists {
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw);
 // Closes the compiler's open primitive at glEndList.
 void finish_compilation(Context& ctx);
+// glNewList: a new list sets no attributes yet.
+void start_compilation(Context& ctx);
+// glCallList or glCallLists while compiling: between glBegin and glEnd Mesa replays the
+// list as immediate-mode calls.
+void note_call_list(Context& ctx);
 }  // namespace lists
 
 }  // namespace mgl

@@ -50,6 +50,11 @@ struct ListCommand {
 
 struct DisplayList {
   std::vector<ListCommand> commands;
+  // Whether Mesa draws the list's vertices through an index buffer, as it draws every
+  // list (vbo_save_api.c, compile_vertex_list), which decides how quads are split; false
+  // when it replays them as immediate-mode calls instead (vbo's "loopback"; see
+  // ListCompiler::loopback).
+  bool indexed = true;
   ~DisplayList();
 };
 
@@ -67,6 +72,7 @@ struct ListState {
   std::unique_ptr<ListCompiler> compiler;
 
   int call_depth = 0;  // nesting of glCallList at execution
+  bool executing_indexed = false;  // the innermost list executing is DisplayList::indexed
   // True while per-vertex commands run at compile time into a compiled batch: the batch
   // is not drawn in pieces then (api/begin_end.cpp).
   bool compiling_vertices = false;

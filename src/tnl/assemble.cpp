@@ -161,7 +161,7 @@ bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
 
 // The primitives of `n` vertices of `mode` (table 2.2).
 template <typename Sink, typename Map>
-void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipeline) {
+void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipeline, bool rect) {
   constexpr bool kAllEdges[3] = {true, true, true};
   switch (mode) {
     case GL_POINTS:
@@ -207,6 +207,11 @@ void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipelin
       for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i);
       break;
     case GL_POLYGON:
+      if (rect && n == 4) {
+        const bool f[4] = {as.flag(0), as.flag(1), as.flag(2), as.flag(3)};
+        as.quad(0, 1, 2, 3, 0, f, pipeline);
+        break;
+      }
       // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.
       for (std::size_t i = 0; i + 2 < n; ++i) {
         const bool e[3] = {as.flag(i + 1), i + 3 == n && as.flag(n - 1), i == 0 && as.flag(0)};
@@ -241,10 +246,10 @@ void assemble_into(Sink& sink, Context& ctx, const VertexBatch& batch, const Cli
   }
   if (batch.elements.empty()) {
     Assembler as(sink, planes, v, cache, batch.edge_flag, flat, InOrder{});
-    assemble(as, batch.mode, n, pipeline);
+    assemble(as, batch.mode, n, pipeline, batch.rect);
   } else {
     Assembler as(sink, planes, v, cache, batch.edge_flag, flat, ThroughElements{batch.elements.data()});
-    assemble(as, batch.mode, n, pipeline);
+    assemble(as, batch.mode, n, pipeline, batch.rect);
   }
 }
 
@@ -277,8 +282,9 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   // Only independent quads split by it (a pass over every vertex otherwise wasted).
   // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
   // when no input is interpolated as a constant; flat shading takes the q1-q3 split.
-  const bool pipeline =
-      batch.mode == GL_QUADS && (batch.indexed || flat || needs_draw_pipeline(ctx, ctx.clip_vertices));
+  // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
+  const bool pipeline = (batch.mode == GL_QUADS || batch.rect) &&
+                        (batch.indexed || flat || needs_draw_pipeline(ctx, ctx.clip_vertices));
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

@@ -152,6 +152,9 @@ struct VertexBatch {
   // The vertices came through an index list (glDrawElements and its kin). llvmpipe
   // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
   bool indexed = false;
+  // A glRect (§ 2.10): a polygon of four vertices that Mesa draws as a quad, so it is
+  // split as quads are split (the first vertex still provokes, as § 2.9's polygon).
+  bool rect = false;
   // When not empty, the primitives' vertices in order, as positions in the attribute
   // arrays above, which then hold each vertex once however often it is used: a shared
   // vertex is transformed and lit once (glDrawElements). Empty: the vertices in order.
@@ -240,6 +243,7 @@ struct VertexBatch {
   }
   void clear() {
     indexed = false;
+    rect = false;
     position.clear();
     MGL_FOR_EACH_VERTEX_ATTRIBUTE(*this, [](auto& a) { a.clear(); });
     material_changes.clear();

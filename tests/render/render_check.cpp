@@ -21,6 +21,11 @@ Agreement check_scene(const std::string& scene, const harness::SceneParams& para
   INFO("scene " << label);
   REQUIRE(rendered_m);
   REQUIRE(rendered_r);
+  return check_images(label, m, r, e, passed);
+}
+
+Agreement check_images(const std::string& label, const Image& m, const Image& r, const Expectation& e, bool* passed) {
+  INFO("scene " << label);
   const Agreement a = harness::compare(m, r);
 
   const bool ok_cov = !e.zero_coverage || a.coverage_mismatches == 0;

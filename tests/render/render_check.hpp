@@ -42,6 +42,10 @@ inline const std::vector<Size>& feature_sizes() {
 harness::Agreement check_scene(const std::string& scene, const harness::SceneParams& params, const Expectation& e,
                                const harness::RenderConfig& config = {}, bool* passed = nullptr);
 
+// The same for images already rendered (miniGL's `m`, Mesa's `r`); `label` names them.
+harness::Agreement check_images(const std::string& label, const harness::Image& m, const harness::Image& r,
+                                const Expectation& e, bool* passed = nullptr);
+
 // check_scene at every size of feature_sizes() with seed 1.
 void check_feature(const std::string& scene, const Expectation& e);
 

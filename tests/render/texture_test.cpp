@@ -37,10 +37,12 @@ TEST_CASE("mipmapped receding planes agree with Mesa, every minification filter"
 
 TEST_CASE("legacy texture environments agree with Mesa, every base format", "[texture]") {
   check_seeds("texture_env_modes", 0, 3, 180, 150, textured());
+  check_seeds("texture_env_modes", 100, 102, 180, 150, textured());  // through display lists
 }
 
 TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
   check_seeds("texture_combine", 0, 11, 180, 150, textured());
+  check_seeds("texture_combine", 100, 103, 180, 150, textured());  // through display lists
 }
 
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {

@@ -351,6 +351,10 @@ constexpr GLenum kLongModes[] = {GL_POINTS,         GL_LINES,        GL_LINE_LOO
 //   triangle strip and the closing edge of a line loop;
 // - a list that, between glBegin and glEnd, calls another list of vertices and then
 //   sets edge flags: Mesa loses the edge flags of the polygon.
+// Not quads: Mesa splits a list's quads along the other diagonal unless it replays the
+// list as immediate-mode calls, which these late colours may or may not make it do
+// (lists/compiler.hpp, ListCompiler::loopback); lists_split and lists_long hold miniGL's
+// listed quads to Mesa's.
 MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists called inside glBegin/glEnd") {
   Lists L(p);
   pixel_projection(p.width, p.height);
@@ -363,6 +367,7 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
   const float zigzag[6][2] = {{0.02f, 0.03f}, {0.96f, 0.05f}, {0.04f, 0.52f}, {0.94f, 0.48f}, {0.03f, 0.97f}, {0.97f, 0.95f}};
   const float round[6][2] = {{0.12f, 0.02f}, {0.91f, 0.04f}, {0.98f, 0.49f}, {0.88f, 0.97f}, {0.1f, 0.95f}, {0.01f, 0.53f}};
   for (GLuint m = 0; m < 10; ++m) {
+    if (modes[m] == GL_QUADS) continue;
     const float x0 = (0.02f + 0.2f * static_cast<float>(m % 5)) * w, y0 = (0.05f + 0.32f * static_cast<float>(m / 5)) * h;
     const float sx = 0.16f * w, sy = 0.28f * h;
     const bool strip = modes[m] == GL_TRIANGLE_STRIP || modes[m] == GL_QUAD_STRIP;
@@ -379,6 +384,7 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
     });
   }
   for (GLuint m = 0; m < 10; ++m) {
+    if (modes[m] == GL_QUADS) continue;
     glColor3f(1.0f, 0.3f * static_cast<float>(m % 3), 0.0f);
     L.call(200 + m);
   }
@@ -387,6 +393,7 @@ MGL_SCENE(lists_mesa_departs, "Late attributes in every primitive mode and lists
   // inherited vertices span the list's pieces; and long lists called between glBegin and
   // glEnd.
   for (GLuint m = 0; m < 10; ++m) {
+    if (kLongModes[m] == GL_QUADS) continue;
     const float x0 = (0.02f + 0.2f * static_cast<float>(m % 5)) * w, y0 = (0.05f + 0.32f * static_cast<float>(m / 5)) * h;
     L.define(230 + m, [=] { long_primitive(kLongModes[m], 6500, x0, y0, 0.15f * h, false, 6200); });
     glColor3f(0.2f, 0.3f * static_cast<float>(m % 3), 1.0f);
@@ -538,7 +545,8 @@ MGL_SCENE(lists_lighting, "Lights, light model, materials (also inside glBegin/g
 // between calls; a fan's centre is in every piece), smooth and flat, and called between
 // glBegin and glEnd of the same mode (the list's glBegin fails, its vertices join).
 // Not line loops and quads: Mesa 22.3 draws long ones differently in its lists than
-// directly (a line loop's closing, the colours of quads) and long flat quads differently
+// directly (a line loop's closing; quads split along the other diagonal, which lists_split
+// holds to Mesa's lists) and long flat quads differently
 // from miniGL; they are in lists_mesa_departs, where miniGL's lists are held to its
 // direct calls only.
 MGL_SCENE(lists_long, "Primitives of thousands of vertices in lists, per-vertex and inherited colours, smooth and flat") {
@@ -635,4 +643,167 @@ MGL_SCENE(lists_arrays, "Every array draw (and glArrayElement) compiled into lis
   glDisableClientState(GL_COLOR_ARRAY);
   glVertexPointer(4, GL_FLOAT, 0, nullptr);
   glColorPointer(4, GL_FLOAT, 0, nullptr);
+}
+
+// How Mesa's lists split what they draw (tests/render/list_test.cpp, "lists_split"):
+// one way of issuing four-sided primitives per case (seed >> 2; 0: every case), each
+// with a colour per vertex and a depth slope per vertex, so that the diagonal a quad is
+// split along shows in colour and depth. Seed bit 0 draws through a list.
+MGL_SCENE(lists_split, "Quads, quad strips, polygons, array draws and glRect in lists, smooth and lit, by case") {
+  Lists L(p);
+  const unsigned only = p.seed >> 2;
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 1.5, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  clear_to(0.05f, 0.05f, 0.1f);
+  glEnable(GL_DEPTH_TEST);
+  Rng rng(29);
+  // Four non-planar, convex-looking quads per cell, corners jittered.
+  std::vector<GLfloat> pos, col;
+  for (int q = 0; q < 4; ++q) {
+    const float x0 = -0.9f + 0.45f * static_cast<float>(q % 2), y0 = -0.9f + 0.45f * static_cast<float>(q / 2);
+    const float c[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& k : c) {
+      pos.push_back(x0 + 0.4f * k[0] + rng.range(-0.06f, 0.06f));
+      pos.push_back(y0 + 0.4f * k[1] + rng.range(-0.06f, 0.06f));
+      pos.push_back(rng.range(-0.4f, 0.4f));
+      for (int ch = 0; ch < 3; ++ch) col.push_back(rng.uniform());
+      col.push_back(1.0f);
+    }
+  }
+  static const GLushort order[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  const auto cell = [&](unsigned k) {
+    glLoadIdentity();
+    glTranslatef(-1.0f + 1.0f * static_cast<float>((k - 1) % 3), 1.05f - 1.0f * static_cast<float>((k - 1) / 3), -3.0f);
+    glRotatef(25.0f, 1.0f, 0.4f, 0.0f);
+    glScalef(0.8f, 0.8f, 0.8f);
+  };
+  const auto quad_vertices = [&](int first, int count) {
+    for (int v = first; v < first + count; ++v) {
+      glColor4fv(&col[4 * static_cast<std::size_t>(v)]);
+      glVertex3fv(&pos[3 * static_cast<std::size_t>(v)]);
+    }
+  };
+  // 1: glBegin(GL_QUADS); 2: GL_QUAD_STRIP over the same corners; 3: one GL_POLYGON per
+  // quad; 4: glDrawArrays(GL_QUADS); 5: glDrawElements(GL_QUADS); 6: glRect under fog
+  // (the eye distance differs per corner); 7: GL_QUADS flat-shaded and lit with a local
+  // light (each corner's colour its own); 8: GL_QUADS whose colour is first set after
+  // vertices that take the current one: after the first vertex (Mesa replays such a list
+  // as immediate-mode calls) and after the first quad (it does not).
+  // (glRect lit and flat under a local viewer differs by its provoking vertex:
+  // finding_rect_flat_lit, expected-differences.txt rect-flat-provoking-vertex.)
+  const std::function<void()> cases[8] = {
+      [&] {
+        glBegin(GL_QUADS);
+        quad_vertices(0, 16);
+        glEnd();
+      },
+      [&] {
+        glBegin(GL_QUAD_STRIP);
+        for (int q = 0; q < 4; ++q) {
+          quad_vertices(4 * q + 0, 2);
+          // Corners 3, 2 of each quad: the strip's second pair.
+          glColor4fv(&col[4 * static_cast<std::size_t>(4 * q + 3)]);
+          glVertex3fv(&pos[3 * static_cast<std::size_t>(4 * q + 3)]);
+          glColor4fv(&col[4 * static_cast<std::size_t>(4 * q + 2)]);
+          glVertex3fv(&pos[3 * static_cast<std::size_t>(4 * q + 2)]);
+        }
+        glEnd();
+      },
+      [&] {
+        for (int q = 0; q < 4; ++q) {
+          glBegin(GL_POLYGON);
+          quad_vertices(4 * q, 4);
+          glEnd();
+        }
+      },
+      [&] {
+        glVertexPointer(3, GL_FLOAT, 0, pos.data());
+        glColorPointer(4, GL_FLOAT, 0, col.data());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glDrawArrays(GL_QUADS, 0, 16);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+      },
+      [&] {
+        glVertexPointer(3, GL_FLOAT, 0, pos.data());
+        glColorPointer(4, GL_FLOAT, 0, col.data());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glDrawElements(GL_QUADS, 16, GL_UNSIGNED_SHORT, order);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+      },
+      [&] {
+        const GLfloat fog[4] = {0.7f, 0.6f, 0.9f, 1.0f};
+        glFogi(GL_FOG_MODE, GL_LINEAR);
+        glFogf(GL_FOG_START, 2.0f);
+        glFogf(GL_FOG_END, 4.5f);
+        glFogfv(GL_FOG_COLOR, fog);
+        glEnable(GL_FOG);
+        glColor3f(0.9f, 0.3f, 0.1f);
+        glRotatef(50.0f, 0.2f, 1.0f, 0.0f);
+        glRectf(-0.9f, -0.9f, 0.9f, 0.8f);
+        glDisable(GL_FOG);
+      },
+      [&] {
+        const GLfloat light[4] = {0.2f, 0.1f, 0.6f, 1.0f};
+        glShadeModel(GL_FLAT);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glLightfv(GL_LIGHT0, GL_POSITION, light);
+        glBegin(GL_QUADS);
+        for (int v = 0; v < 16; ++v) {
+          glNormal3f(pos[3 * static_cast<std::size_t>(v)], pos[3 * static_cast<std::size_t>(v) + 1], 1.0f);
+          glVertex3fv(&pos[3 * static_cast<std::size_t>(v)]);
+        }
+        glEnd();
+        glDisable(GL_LIGHTING);
+        glShadeModel(GL_SMOOTH);
+      },
+      [&] {
+        glColor3f(0.9f, 0.8f, 0.1f);
+        glBegin(GL_QUADS);
+        glVertex3fv(&pos[0]);
+        quad_vertices(1, 7);
+        glEnd();
+        glBegin(GL_QUADS);
+        for (int v = 8; v < 12; ++v) glVertex3fv(&pos[3 * static_cast<std::size_t>(v)]);
+        glSecondaryColor3f(0.1f, 0.2f, 0.3f);  // the secondary colour is first set here
+        glEnd();
+      },
+  };
+  for (unsigned k = 1; k <= 8; ++k) {
+    if (only != 0 && only != k) continue;
+    L.define(600 + k, cases[k - 1]);
+    cell(k);
+    L.call(600 + k);
+  }
+  // 9: 6,500 quads' vertices, coloured per vertex, and without colour until vertex 6,200.
+  if (only == 0 || only == 9) {
+    L.define(630, [] { long_primitive(GL_QUADS, 6500, -0.5f, -0.5f, 1.0f, true); });
+    L.define(631, [] { long_primitive(GL_QUADS, 6500, -0.5f, -0.5f, 1.0f, false, 6200); });
+    cell(9);
+    L.call(630);
+    glTranslatef(0.0f, 0.0f, 0.3f);
+    glColor3f(0.2f, 0.5f, 0.9f);
+    L.call(631);
+  }
+  // Case 8's second primitive: quads after a whole quad without colour.
+  if (only == 0 || only == 8) {
+    L.define(620, [&] {
+      glBegin(GL_QUADS);
+      for (int v = 12; v < 16; ++v) glVertex3fv(&pos[3 * static_cast<std::size_t>(v)]);
+      quad_vertices(4, 8);
+      glEnd();
+    });
+    cell(8);
+    glColor3f(0.2f, 0.5f, 0.9f);
+    L.call(620);
+  }
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
 }

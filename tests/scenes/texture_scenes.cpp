@@ -239,8 +239,7 @@ MGL_SCENE(texture_env_modes, "Every legacy texture environment by every base for
     glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env);
     for (int i = 0; i < 6; ++i) {
       glBindTexture(GL_TEXTURE_2D, tex[i]);
-      // Seeds from 100 on compile each quad into a display list and call it (not in the
-      // tests yet: see texture_combine).
+      // Seeds from 100 on compile each quad into a display list and call it.
       const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
       if (list) glNewList(list, GL_COMPILE);
       smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
@@ -322,8 +321,7 @@ MGL_SCENE(texture_combine, "Two-unit GL_COMBINE with random functions, sources, 
     }
     const int i = cell % 6, m = cell / 6;
     // Seeds from 100 on draw each cell through a display list (its texture coordinates
-    // of both units compiled with the vertices). Not in the tests yet: smooth GL_QUADS
-    // called from a list differ from Mesa's even untextured (see the report of 2026-12-23).
+    // of both units compiled with the vertices; its quads split as Mesa's lists split them).
     const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
     if (list) glNewList(list, GL_COMPILE);
     smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
