@@ -19,6 +19,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 
 using namespace mgl;
@@ -41,13 +42,21 @@ bool agrees(const harness::Agreement& a, bool flat) {
   return a.within1 >= 0.999;
 }
 
-harness::Agreement run(unsigned seed, int first, int end) {
+// A feature group's scene (random_state.hpp): the first group's batches plus its state.
+struct Group {
+  unsigned bits;
+  std::string scene;
+};
+
+harness::Agreement run(const Group& g, unsigned seed, int first, int end) {
   harness::SceneParams params;
   params.width = params.height = kSize;
   params.seed = seed;
   params.first_batch = first;
   params.end_batch = end;
-  return harness::render_and_compare("random_state", params, harness::RenderConfig{});
+  harness::RenderConfig config;
+  if (g.bits & random_state::kRaster) config.accum_bits = 16;
+  return harness::render_and_compare(g.scene, params, config);
 }
 
 // Whether batches first..end-1 of the seed are all flat-shaded.
@@ -58,22 +67,40 @@ bool all_flat(unsigned seed, int first, int end) {
 }
 
 // Returns whether the seed agrees; prints the reduced state when it does not.
-bool check_seed(unsigned seed) {
-  const harness::Agreement whole = run(seed, 0, kBatches);
+// For a group's seed, the reduction goes one step further: the reduced batch without
+// the group's state, which tells whether the group's state is needed for the disagreement.
+bool check_seed(const Group& g, unsigned seed) {
+  const harness::Agreement whole = run(g, seed, 0, kBatches);
   if (agrees(whole, all_flat(seed, 0, kBatches))) return true;
   int part = kBatches - 1;
   for (int k = 1; k <= kBatches; ++k)
-    if (!agrees(run(seed, 0, k), all_flat(seed, 0, k))) {
+    if (!agrees(run(g, seed, 0, k), all_flat(seed, 0, k))) {
       part = k - 1;
       break;
     }
-  const harness::Agreement alone = run(seed, part, part + 1);
+  const harness::Agreement alone = run(g, seed, part, part + 1);
   const bool alone_agrees = agrees(alone, all_flat(seed, part, part + 1));
-  std::printf("random state seed %u disagrees: %s\n  first at batch %d; that batch alone %s: %s\n%s", seed,
+  const random_state::Batch batch = random_state::make_batch(seed, part);
+  std::printf("%s seed %u disagrees: %s\n  first at batch %d; that batch alone %s: %s\n", g.scene.c_str(), seed,
               harness::describe(whole).c_str(), part, alone_agrees ? "agrees" : "disagrees",
-              harness::describe(alone).c_str(), random_state::describe(random_state::make_batch(seed, part)).c_str());
+              harness::describe(alone).c_str());
+  if (g.bits != 0) {
+    const harness::Agreement base = run(Group{0, "random_state"}, seed, part, part + 1);
+    std::printf("  without the group's state it %s: %s\n", agrees(base, batch.flat) ? "agrees" : "disagrees",
+                harness::describe(base).c_str());
+  }
+  std::printf("%s%s", random_state::describe(batch).c_str(),
+              random_state::describe(random_state::make_extras(seed, part, g.bits, batch)).c_str());
   std::fflush(stdout);
   return false;
+}
+
+int check_seeds(const Group& g, int first, int count) {
+  int failed = 0;
+  for (int s = first; s < first + count; ++s) failed += check_seed(g, static_cast<unsigned>(s)) ? 0 : 1;
+  std::printf("%s: seeds %d-%d, %d disagree\n", g.scene.c_str(), first, first + count - 1, failed);
+  std::fflush(stdout);
+  return failed;
 }
 
 const mgl_test::BeforeSession register_cases([] {
@@ -82,13 +109,19 @@ const mgl_test::BeforeSession register_cases([] {
                             "[.][random]", [c] {
                               const int per_case = env_int("MGL_RANDOM_SEEDS", kSeedsPerCase);
                               const int first = env_int("MGL_RANDOM_FIRST_SEED", 1) + c * per_case;
-                              int failed = 0;
-                              for (int s = first; s < first + per_case; ++s)
-                                failed += check_seed(static_cast<unsigned>(s)) ? 0 : 1;
-                              std::printf("random state: seeds %d-%d, %d disagree\n", first, first + per_case - 1,
-                                          failed);
-                              CHECK(failed == 0);
+                              CHECK(check_seeds(Group{0, "random_state"}, first, per_case) == 0);
                             });
+  // The feature groups that joined later, one case each: MGL_RANDOM_SEEDS seeds from
+  // MGL_RANDOM_FIRST_SEED on.
+  for (std::size_t i = 1; i < std::size(random_state::kGroups); ++i) {
+    const Group g{random_state::kGroups[i], std::string("random_state_") + random_state::kGroupNames[i]};
+    mgl_test::add_test_case("random state " + std::string(random_state::kGroupNames[i]) + ": seeds agree with Mesa",
+                            "[.][random][" + std::string(random_state::kGroupNames[i]) + "]", [g] {
+                              const int count = env_int("MGL_RANDOM_SEEDS", kSeedsPerCase);
+                              const int first = env_int("MGL_RANDOM_FIRST_SEED", 1);
+                              CHECK(check_seeds(g, first, count) == 0);
+                            });
+  }
 });
 
 }  // namespace

@@ -227,6 +227,204 @@ inline Batch make_batch(unsigned seed, int index) {
   return b;
 }
 
+// The feature groups that joined the generator after the first one (#19): each adds its
+// state to a batch from a stream of its own, so the first group's batches (and every seed
+// number recorded for them) stay what they were. A group's scene (random_state_<name>)
+// draws make_batch's state plus its extras; "all" draws every group's extras together.
+enum Group : unsigned { kBase = 0, kTexture = 1, kFog = 2, kFragment = 4, kRaster = 8, kAll = 15 };
+inline constexpr const char* kGroupNames[] = {"base", "texture", "fog", "fragment", "raster", "all"};
+inline constexpr unsigned kGroups[] = {kBase, kTexture, kFog, kFragment, kRaster, kAll};
+
+inline constexpr const char* kTargets[] = {"GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP"};
+inline constexpr const char* kInternalFormats[] = {"GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA",
+                                                   "GL_INTENSITY", "GL_ALPHA", "GL_RGB5", "GL_RGBA4"};
+inline constexpr const char* kMinFilters[] = {"GL_NEAREST",
+                                              "GL_LINEAR",
+                                              "GL_NEAREST_MIPMAP_NEAREST",
+                                              "GL_LINEAR_MIPMAP_NEAREST",
+                                              "GL_NEAREST_MIPMAP_LINEAR",
+                                              "GL_LINEAR_MIPMAP_LINEAR"};
+inline constexpr const char* kWraps[] = {"GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER",
+                                         "GL_MIRRORED_REPEAT"};
+inline constexpr const char* kEnvModes[] = {"GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD",
+                                            "GL_COMBINE"};
+inline constexpr const char* kCombineRgb[] = {"GL_REPLACE",  "GL_MODULATE", "GL_ADD",      "GL_ADD_SIGNED",
+                                              "GL_INTERPOLATE", "GL_SUBTRACT", "GL_DOT3_RGB", "GL_DOT3_RGBA"};
+inline constexpr const char* kSources[] = {"GL_TEXTURE", "GL_CONSTANT", "GL_PRIMARY_COLOR", "GL_PREVIOUS",
+                                           "GL_TEXTURE0", "GL_TEXTURE1"};
+inline constexpr const char* kRgbOperands[] = {"GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA",
+                                               "GL_ONE_MINUS_SRC_ALPHA"};
+inline constexpr const char* kTexGenModes[] = {"GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_NORMAL_MAP",
+                                               "GL_REFLECTION_MAP"};
+inline constexpr const char* kFogModes[] = {"GL_LINEAR", "GL_EXP", "GL_EXP2"};
+inline constexpr const char* kHints[] = {"GL_DONT_CARE", "GL_FASTEST", "GL_NICEST"};
+inline constexpr const char* kStencilOps[] = {"GL_KEEP", "GL_ZERO",      "GL_REPLACE",  "GL_INCR",
+                                              "GL_DECR", "GL_INVERT",    "GL_INCR_WRAP", "GL_DECR_WRAP"};
+inline constexpr const char* kLogicOps[] = {"GL_CLEAR", "GL_AND",   "GL_AND_REVERSE", "GL_COPY",
+                                            "GL_AND_INVERTED", "GL_NOOP", "GL_XOR", "GL_OR",
+                                            "GL_NOR",   "GL_EQUIV", "GL_INVERT", "GL_OR_REVERSE",
+                                            "GL_COPY_INVERTED", "GL_OR_INVERTED", "GL_NAND", "GL_SET"};
+inline constexpr const char* kAccumOps[] = {"GL_ACCUM", "GL_LOAD", "GL_ADD", "GL_MULT"};
+
+inline constexpr int kUnits = 2;
+
+struct TextureUnit {
+  bool enabled = false;
+  int target = 1;
+  int size_log2[3] = {2, 2, 1};
+  int internal_format = 0;
+  bool mipmapped = false;
+  int min_filter = 1;
+  bool mag_linear = false;
+  int wrap[3] = {};
+  float border[4] = {};
+  int env_mode = 0;
+  float env_color[4] = {};
+  int combine_rgb = 1, combine_alpha = 1;
+  int source_rgb[3] = {}, source_alpha[3] = {};
+  int operand_rgb[3] = {}, operand_alpha[3] = {};
+  int rgb_scale = 1, alpha_scale = 1;
+  bool texgen[4] = {};  // s, t, r, q
+  int texgen_mode[4] = {};
+  float texgen_plane[4][4] = {};
+  bool matrix = false;
+  float matrix_rotation = 0.0f, matrix_scale[3] = {1, 1, 1}, matrix_translate[3] = {};
+  std::uint32_t image_seed = 0;
+  float coord[kMaxVertices][4] = {};
+};
+
+struct Extras {
+  unsigned groups = 0;
+  TextureUnit unit[kUnits];
+  bool fog = false;
+  int fog_mode = 0, fog_hint = 0;
+  bool fog_coord_source = false;  // GL_FOG_COORD from glFogCoord, else the fragment depth
+  float fog_color[4] = {}, fog_density = 1.0f, fog_start = 0.0f, fog_end = 1.0f;
+  float fog_coord[kMaxVertices] = {};
+  bool alpha_test = false;
+  int alpha_func = 0;
+  float alpha_ref = 0.0f;
+  bool stencil_test = false;
+  int stencil_func = 0, stencil_ref = 0;
+  unsigned stencil_value_mask = 0xFF, stencil_write_mask = 0xFF;
+  int stencil_ops[3] = {};  // sfail, zfail, zpass
+  bool logic_op = false;
+  int logic_op_mode = 3;
+  int bitmaps = 0;  // glBitmap calls after the batch's primitives
+  bool window_pos = false;
+  float raster_pos[3] = {};
+  int bitmap_size[2] = {8, 8};
+  float bitmap_origin[2] = {}, bitmap_move[2] = {};
+  std::uint32_t bitmap_seed = 0;
+  float raster_color[4] = {};
+  int accum_op = -1;  // after the batch, with accum_value; -1: none
+  float accum_value = 1.0f;
+  bool accum_return = false;
+  float return_value = 1.0f;
+};
+
+// The extras of batch `index` of `seed` for the groups in `groups`: each group draws
+// from its own stream, so a group's state is the same whichever others join it.
+inline Extras make_extras(unsigned seed, int index, unsigned groups, const Batch& b) {
+  Extras e;
+  e.groups = groups;
+  const auto stream = [&](std::uint64_t salt) {
+    return Random(((static_cast<std::uint64_t>(seed) << 8) + static_cast<std::uint64_t>(index) + 1) ^ (salt << 40));
+  };
+  if (groups & kTexture) {
+    Random r = stream(1);
+    for (int u = 0; u < kUnits; ++u) {
+      TextureUnit& t = e.unit[u];
+      t.enabled = u == 0 ? r.chance(85) : r.chance(40);
+      t.target = r.chance(55) ? 1 : r.below(4);
+      for (int& s : t.size_log2) s = r.below(t.target == 2 ? 3 : 5);
+      if (t.target == 3) t.size_log2[1] = t.size_log2[0];  // cube faces are square
+      t.internal_format = r.below(8);
+      t.mipmapped = r.chance(50);
+      t.min_filter = r.below(t.mipmapped ? 6 : 2);
+      t.mag_linear = r.chance(50);
+      for (int& w : t.wrap) w = r.below(5);
+      random_color(r, t.border);
+      t.env_mode = r.below(6);
+      random_color(r, t.env_color);
+      t.combine_rgb = r.below(8);
+      t.combine_alpha = r.below(6);
+      for (int i = 0; i < 3; ++i) {
+        // TEXTUREn only of a unit that samples: GL_ARB_texture_env_crossbar leaves a
+        // disabled unit's colour undefined.
+        t.source_rgb[i] = r.below(6), t.source_alpha[i] = r.below(6);
+        t.operand_rgb[i] = r.below(4), t.operand_alpha[i] = r.below(2);
+      }
+      static constexpr int kScales[] = {1, 1, 2, 4};
+      t.rgb_scale = kScales[r.below(4)], t.alpha_scale = kScales[r.below(4)];
+      for (int c = 0; c < 4; ++c) {
+        t.texgen[c] = r.chance(c < 3 ? 25 : 10);
+        // SPHERE_MAP only for s and t, NORMAL_MAP and REFLECTION_MAP for s, t, r (§ 2.11.4).
+        t.texgen_mode[c] = r.below(c < 2 ? 5 : c == 2 ? 5 : 2);
+        if (c == 2 && t.texgen_mode[c] == 2) t.texgen_mode[c] = 3;
+        for (float& x : t.texgen_plane[c]) x = r.range(-1.5f, 1.5f);
+      }
+      t.matrix = r.chance(30);
+      t.matrix_rotation = r.range(0.0f, 360.0f);
+      for (float& x : t.matrix_scale) x = r.range(-2.0f, 2.0f);
+      for (float& x : t.matrix_translate) x = r.range(-1.0f, 1.0f);
+      t.image_seed = static_cast<std::uint32_t>(r.next());
+      const float spread = r.chance(30) ? 4.0f : 1.5f;
+      for (int v = 0; v < b.vertex_count; ++v) {
+        for (int c = 0; c < 3; ++c) t.coord[v][c] = r.range(-0.5f * spread + 0.5f, 0.5f * spread + 0.5f);
+        t.coord[v][3] = r.chance(80) ? 1.0f : r.range(0.5f, 2.0f);
+      }
+    }
+    for (int u = 0; u < kUnits; ++u)
+      for (int i = 0; i < 3; ++i)
+        for (int* s : {&e.unit[u].source_rgb[i], &e.unit[u].source_alpha[i]})
+          if (*s >= 4 && !e.unit[*s - 4].enabled) *s = 0;
+  }
+  if (groups & kFog) {
+    Random r = stream(2);
+    e.fog = r.chance(85);
+    e.fog_mode = r.below(3);
+    e.fog_hint = r.below(3);
+    e.fog_coord_source = r.chance(40);
+    random_color(r, e.fog_color);
+    e.fog_density = r.range(0.0f, 2.0f);
+    e.fog_start = r.range(-1.0f, 3.0f);
+    e.fog_end = e.fog_start + (r.chance(10) ? 0.0f : r.range(-1.0f, 4.0f));
+    for (int v = 0; v < b.vertex_count; ++v) e.fog_coord[v] = r.range(-1.0f, 4.0f);
+  }
+  if (groups & kFragment) {
+    Random r = stream(3);
+    e.alpha_test = r.chance(40);
+    e.alpha_func = r.below(8);
+    e.alpha_ref = r.chance(20) ? static_cast<float>(r.below(256)) / 255.0f : r.range(-0.1f, 1.1f);
+    e.stencil_test = r.chance(50);
+    e.stencil_func = r.below(8);
+    e.stencil_ref = r.chance(10) ? r.below(600) - 100 : r.below(256);
+    e.stencil_value_mask = r.chance(60) ? 0xFFu : static_cast<unsigned>(r.next());
+    e.stencil_write_mask = r.chance(60) ? 0xFFu : static_cast<unsigned>(r.next());
+    for (int& op : e.stencil_ops) op = r.below(8);
+    e.logic_op = r.chance(25);
+    e.logic_op_mode = r.below(16);
+  }
+  if (groups & kRaster) {
+    Random r = stream(4);
+    e.bitmaps = r.chance(60) ? 1 + r.below(6) : 0;
+    e.window_pos = r.chance(30);
+    for (int k = 0; k < 2; ++k) e.raster_pos[k] = e.window_pos ? r.range(-4.0f, 68.0f) : r.range(-1.4f, 1.4f);
+    e.raster_pos[2] = e.window_pos ? r.range(0.0f, 1.0f) : r.range(-1.0f, 1.0f);
+    e.bitmap_size[0] = 1 + r.below(20), e.bitmap_size[1] = 1 + r.below(20);
+    for (float& x : e.bitmap_origin) x = r.range(-4.0f, 8.0f);
+    for (float& x : e.bitmap_move) x = r.range(-3.0f, 12.0f);
+    e.bitmap_seed = static_cast<std::uint32_t>(r.next());
+    random_color(r, e.raster_color);
+    e.accum_op = r.chance(40) ? r.below(4) : -1;
+    e.accum_value = r.range(-1.0f, 2.0f);
+    e.accum_return = r.chance(50);
+    e.return_value = r.range(0.0f, 2.0f);
+  }
+  return e;
+}
+
 // The GL state of a batch as the calls that set it, for reproducing a disagreement.
 inline std::string describe(const Batch& b) {
   std::string s;
@@ -264,6 +462,57 @@ inline std::string describe(const Batch& b) {
   } else {
     add("  no lighting\n");
   }
+  return s;
+}
+
+
+inline std::string describe(const Extras& e) {
+  std::string s;
+  char buf[320];
+  const auto add = [&](const char* fmt, auto... args) {
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    s += buf;
+  };
+  const auto d = [](float f) { return static_cast<double>(f); };
+  if (e.groups & kTexture)
+    for (int u = 0; u < kUnits; ++u) {
+      const TextureUnit& t = e.unit[u];
+      if (!t.enabled) {
+        add("  unit %d: no texture\n", u);
+        continue;
+      }
+      add("  unit %d: %s %dx%dx%d %s, %s, min %s, mag %s, wrap %s %s %s; env %s", u, kTargets[t.target],
+          1 << t.size_log2[0], 1 << t.size_log2[1], 1 << t.size_log2[2], kInternalFormats[t.internal_format],
+          t.mipmapped ? "mipmapped" : "one level", kMinFilters[t.min_filter], t.mag_linear ? "GL_LINEAR" : "GL_NEAREST",
+          kWraps[t.wrap[0]], kWraps[t.wrap[1]], kWraps[t.wrap[2]], kEnvModes[t.env_mode]);
+      if (t.env_mode == 5)
+        add(" (%s/%s, rgb %s %s %s (%s %s %s), alpha %s %s %s, scales %d %d)", kCombineRgb[t.combine_rgb],
+            kCombineRgb[t.combine_alpha], kSources[t.source_rgb[0]], kSources[t.source_rgb[1]],
+            kSources[t.source_rgb[2]], kRgbOperands[t.operand_rgb[0]], kRgbOperands[t.operand_rgb[1]],
+            kRgbOperands[t.operand_rgb[2]], kSources[t.source_alpha[0]], kSources[t.source_alpha[1]],
+            kSources[t.source_alpha[2]], t.rgb_scale, t.alpha_scale);
+      add("\n    texgen");
+      for (int c = 0; c < 4; ++c) add(" %c:%s", "strq"[c], t.texgen[c] ? kTexGenModes[t.texgen_mode[c]] : "off");
+      add("; texture matrix %s (rotation %.3f, scale %.3f %.3f %.3f)\n", t.matrix ? "on" : "off", d(t.matrix_rotation),
+          d(t.matrix_scale[0]), d(t.matrix_scale[1]), d(t.matrix_scale[2]));
+    }
+  if (e.groups & kFog)
+    add("  %s(GL_FOG) %s, density %.4f, start %.4f, end %.4f, source %s, hint %s\n", e.fog ? "glEnable" : "glDisable",
+        kFogModes[e.fog_mode], d(e.fog_density), d(e.fog_start), d(e.fog_end),
+        e.fog_coord_source ? "GL_FOG_COORD" : "GL_FRAGMENT_DEPTH", kHints[e.fog_hint]);
+  if (e.groups & kFragment)
+    add("  alpha test %d (%s, %.4f); stencil test %d (%s, ref %d, mask 0x%02X, write 0x%02X, ops %s %s %s); "
+        "logic op %d (%s)\n",
+        e.alpha_test, kDepthFuncs[e.alpha_func], d(e.alpha_ref), e.stencil_test, kDepthFuncs[e.stencil_func],
+        e.stencil_ref, e.stencil_value_mask & 0xFF, e.stencil_write_mask & 0xFF, kStencilOps[e.stencil_ops[0]],
+        kStencilOps[e.stencil_ops[1]], kStencilOps[e.stencil_ops[2]], e.logic_op, kLogicOps[e.logic_op_mode]);
+  if (e.groups & kRaster)
+    add("  %d bitmaps %dx%d at %s(%.3f, %.3f, %.3f), origin (%.3f, %.3f), move (%.3f, %.3f); accum %s %.4f, "
+        "return %d %.4f\n",
+        e.bitmaps, e.bitmap_size[0], e.bitmap_size[1], e.window_pos ? "glWindowPos" : "glRasterPos",
+        d(e.raster_pos[0]), d(e.raster_pos[1]), d(e.raster_pos[2]), d(e.bitmap_origin[0]), d(e.bitmap_origin[1]),
+        d(e.bitmap_move[0]), d(e.bitmap_move[1]), e.accum_op < 0 ? "none" : kAccumOps[e.accum_op], d(e.accum_value),
+        e.accum_return, d(e.return_value));
   return s;
 }
 
