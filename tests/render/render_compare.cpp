@@ -2,10 +2,12 @@
 // agreement, for investigating a failing test by hand.
 //
 //   render_compare --list
-//   render_compare [--size WxH] [--seed N] [--depth-bits N] [--stencil-bits N] [--images] [--pixels N] scene...
+//   render_compare [--size WxH] [--seed N] [--depth-bits N] [--stencil-bits N] [--accum-bits N]
+//                  [--batches FIRST END] [--images] [--pixels N] scene...
 //
 // --images writes minigl.png, mesa.png and diff.png under the test-output directory;
-// --pixels N prints the first N differing pixels (colour or depth) with both values.
+// --pixels N prints the first N differing pixels (colour or depth) with both values;
+// --batches draws only batches FIRST to END - 1 of a random-state scene.
 #include "harness.hpp"
 
 #include <cstdio>
@@ -60,12 +62,17 @@ int main(int argc, char** argv) {
       config.depth_bits = std::atoi(argv[++i]);
     } else if (a == "--stencil-bits" && i + 1 < argc) {
       config.stencil_bits = std::atoi(argv[++i]);
+    } else if (a == "--batches" && i + 2 < argc) {
+      params.first_batch = std::atoi(argv[++i]);
+      params.end_batch = std::atoi(argv[++i]);
+    } else if (a == "--accum-bits" && i + 1 < argc) {
+      config.accum_bits = std::atoi(argv[++i]);
     } else if (a == "--images") {
       images = true;
     } else if (a == "--pixels" && i + 1 < argc) {
       pixels = std::atoi(argv[++i]);
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "usage: %s --list | [--size WxH] [--seed N] [--depth-bits N] [--stencil-bits N] [--images] [--pixels N] scene...\n",
+      std::fprintf(stderr, "usage: %s --list | [--size WxH] [--seed N] [--depth-bits N] [--stencil-bits N] [--accum-bits N] [--batches FIRST END] [--images] [--pixels N] scene...\n",
                    argv[0]);
       return 2;
     } else {

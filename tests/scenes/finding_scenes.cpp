@@ -118,3 +118,34 @@ MGL_SCENE(finding_color_material_back_only, "two-sided lighting, glColorMaterial
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   glDisable(GL_LIGHTING);
 }
+
+// GL_LINE_SMOOTH with one face filled and the other drawn as lines (the random-state
+// scenes, seed 234): three triangles in one glBegin/glEnd, the first and last clockwise
+// (back faces, GL_FILL), the middle one counter-clockwise (front, GL_LINE), no blending,
+// alpha read back. § 3.5's filled polygons have no line coverage, so both filled
+// triangles keep alpha 1. Mesa 22.3.6's draw module binds its aaline fragment shader at
+// the first smooth line of a draw and keeps it until the draw ends, so the filled
+// triangle after the outline gets the coverage of a line it is not.
+MGL_SCENE(finding_smooth_lines_filled_faces, "GL_LINE_SMOOTH, front faces GL_LINE, back faces GL_FILL, one draw") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  // Seeds 3 and 4: the same with front faces GL_POINT and GL_POINT_SMOOTH (size 4).
+  const bool points = p.seed >= 3;
+  glPolygonMode(GL_FRONT, points ? GL_POINT : GL_LINE);
+  glPolygonMode(GL_BACK, GL_FILL);
+  glEnable(points ? GL_POINT_SMOOTH : GL_LINE_SMOOTH);
+  glPointSize(4.0f);
+  // Seeds 2 and 4: the outline (or corners) alone.
+  const bool filled = p.seed != 2 && p.seed != 4;
+  glBegin(GL_TRIANGLES);
+  glColor3f(0.9f, 0.5f, 0.2f);
+  if (filled) glVertex2f(-0.9f, -0.9f), glVertex2f(-0.9f, -0.1f), glVertex2f(-0.1f, -0.9f);  // clockwise
+  glColor3f(0.2f, 0.9f, 0.5f);
+  glVertex2f(0.1f, -0.9f), glVertex2f(0.9f, -0.9f), glVertex2f(0.5f, -0.1f);  // counter-clockwise
+  glColor3f(0.3f, 0.4f, 0.9f);
+  if (filled) glVertex2f(-0.9f, 0.1f), glVertex2f(-0.9f, 0.9f), glVertex2f(0.8f, 0.5f);  // clockwise
+  glEnd();
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_POINT_SMOOTH);
+  glPointSize(1.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
