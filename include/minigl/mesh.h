@@ -32,7 +32,8 @@ extern "C" {
 typedef struct mglMeshMaterial {
   char name[64];
   float diffuse[4];   /* Kd and d (opacity); (0.8, 0.8, 0.8, 1) when none is given */
-  char texture[256];  /* map_Kd as written in the .mtl file (relative to it), or "" */
+  char texture[256];  /* map_Kd's image file, relative to the OBJ file's directory (as
+                         written when absolute), or "" */
 } mglMeshMaterial;
 
 typedef struct mglMeshGroup {
@@ -97,33 +98,109 @@ MGL_MESH_API void mglMeshComputeNormals(mglMesh *mesh);
 #define GL_GLEXT_PROTOTYPES /* Mesa's <GL/gl.h> declares the GL 1.5 buffer calls only so */
 #endif
 #include <GL/gl.h>
+#include <stdlib.h>
+
+/* Textures (map_Kd). libminigl_mesh reads no image files: the caller decodes each
+ * material's image (mgl-mesh uses libpng) into 8-bit RGBA, rows top first as image files
+ * store them, and mglMeshCreateTextures makes texture object textures[i] of material i
+ * (0 where images[i].rgba is NULL): rows flipped, so that an OBJ file's vt v = 0 is the
+ * image's bottom row, sizes that are not powers of two resampled (nearest) to the next
+ * power of two (GL 1.5 section 3.8.1), LINEAR filtering, REPEAT. The drawing below
+ * modulates the material's colour, lit or not, by the texture (OBJ's Kd times map_Kd). */
+typedef struct mglMeshImage {
+  int width, height;
+  const unsigned char *rgba; /* width * height * 4 bytes, top row first; NULL: no image */
+} mglMeshImage;
+
+static inline int mglMeshPowerOfTwo_(int n) {
+  int p = 1;
+  while (p < n && p < 4096) p *= 2;
+  return p;
+}
+
+static inline void mglMeshCreateTextures(const mglMesh *m, const mglMeshImage *images, GLuint *textures) {
+  unsigned i;
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  for (i = 0; i < m->material_count; ++i) {
+    const mglMeshImage *im = &images[i];
+    textures[i] = 0;
+    if (!im->rgba || im->width <= 0 || im->height <= 0) continue;
+    {
+      const int w = mglMeshPowerOfTwo_(im->width), h = mglMeshPowerOfTwo_(im->height);
+      unsigned char *t = (unsigned char *)malloc((size_t)w * (size_t)h * 4);
+      GLint saved = 0;
+      int x, y, c;
+      if (!t) continue;
+      for (y = 0; y < h; ++y) {
+        const int sy = im->height - 1 - (int)((long long)y * im->height / h);
+        for (x = 0; x < w; ++x) {
+          const int sx = (int)((long long)x * im->width / w);
+          for (c = 0; c < 4; ++c) t[((size_t)y * w + x) * 4 + c] = im->rgba[((size_t)sy * im->width + sx) * 4 + c];
+        }
+      }
+      glGetIntegerv(GL_TEXTURE_BINDING_2D, &saved);
+      glGenTextures(1, &textures[i]);
+      glBindTexture(GL_TEXTURE_2D, textures[i]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, t);
+      glBindTexture(GL_TEXTURE_2D, (GLuint)saved);
+      free(t);
+    }
+  }
+  glPopClientAttrib();
+}
+
+static inline void mglMeshDeleteTextures(const mglMesh *m, GLuint *textures) {
+  unsigned i;
+  for (i = 0; i < m->material_count; ++i)
+    if (textures[i]) glDeleteTextures(1, &textures[i]), textures[i] = 0;
+}
 
 /* Per group: the material's diffuse colour as the current colour and as the ambient and
- * diffuse material, so it shows lit or unlit. */
-static inline void mglMeshApplyMaterial_(const mglMesh *m, const mglMeshGroup *g) {
-  if (g->material >= 0 && (unsigned)g->material < m->material_count) {
+ * diffuse material, so it shows lit or unlit; its texture, if `textures` has one. */
+static inline void mglMeshApplyMaterial_(const mglMesh *m, const mglMeshGroup *g, const GLuint *textures) {
+  const int has = g->material >= 0 && (unsigned)g->material < m->material_count;
+  if (has) {
     const float *c = m->materials[g->material].diffuse;
     glColor4fv(c);
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, c);
   }
+  if (!textures) return;
+  if (has && textures[g->material] && m->texcoords) {
+    glBindTexture(GL_TEXTURE_2D, textures[g->material]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+  } else {
+    glDisable(GL_TEXTURE_2D);
+  }
 }
 
 /* indices: the client array, or NULL for offsets into the bound element buffer. */
-static inline void mglMeshDrawGroups_(const mglMesh *m, const unsigned *indices, int materials) {
+static inline void mglMeshDrawGroups_(const mglMesh *m, const unsigned *indices, int materials,
+                                      const GLuint *textures) {
   unsigned i;
   for (i = 0; i < m->group_count; ++i) {
     const mglMeshGroup *g = &m->groups[i];
     const size_t first = 3 * (size_t)g->first_triangle;
     if (!g->triangle_count) continue;
-    if (materials) mglMeshApplyMaterial_(m, g);
+    if (materials) mglMeshApplyMaterial_(m, g, textures);
     glDrawElements(GL_TRIANGLES, (GLsizei)(3 * g->triangle_count), GL_UNSIGNED_INT,
                    indices ? (const void *)(indices + first) : (const void *)(first * sizeof(unsigned)));
   }
+  if (materials && textures) glDisable(GL_TEXTURE_2D);
 }
 
 /* Client vertex arrays: one glDrawElements per group, each group's material applied
- * unless `materials` is 0 (drawing in one colour, as a wireframe over the model). */
-static inline void mglMeshDrawArraysWith(const mglMesh *m, int materials) {
+ * unless `materials` is 0 (drawing in one colour, as a wireframe over the model), with
+ * its texture when `textures` (from mglMeshCreateTextures, or NULL) has one. */
+static inline void mglMeshDrawArraysTextured(const mglMesh *m, int materials, const GLuint *textures) {
   glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
   glEnableClientState(GL_VERTEX_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, m->positions);
@@ -133,10 +210,11 @@ static inline void mglMeshDrawArraysWith(const mglMesh *m, int materials) {
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glTexCoordPointer(2, GL_FLOAT, 0, m->texcoords);
   }
-  mglMeshDrawGroups_(m, m->indices, materials);
+  mglMeshDrawGroups_(m, m->indices, materials, textures);
   glPopClientAttrib();
 }
 
+static inline void mglMeshDrawArraysWith(const mglMesh *m, int materials) { mglMeshDrawArraysTextured(m, materials, NULL); }
 static inline void mglMeshDrawArrays(const mglMesh *m) { mglMeshDrawArraysWith(m, 1); }
 
 /* Buffer objects: vertices (positions, normals, texture coordinates one after the other)
@@ -159,7 +237,8 @@ static inline void mglMeshUpload(const mglMesh *m, mglMeshBuffers *b) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
 }
 
-static inline void mglMeshDrawBuffersWith(const mglMesh *m, const mglMeshBuffers *b, int materials) {
+static inline void mglMeshDrawBuffersTextured(const mglMesh *m, const mglMeshBuffers *b, int materials,
+                                              const GLuint *textures) {
   const size_t p = (size_t)m->vertex_count * 3 * sizeof(float);
   glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
   glBindBuffer(GL_ARRAY_BUFFER, b->buffers[0]);
@@ -172,12 +251,15 @@ static inline void mglMeshDrawBuffersWith(const mglMesh *m, const mglMeshBuffers
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glTexCoordPointer(2, GL_FLOAT, 0, (const void *)(2 * p));
   }
-  mglMeshDrawGroups_(m, (const unsigned *)0, materials);
+  mglMeshDrawGroups_(m, (const unsigned *)0, materials, textures);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   glPopClientAttrib();
 }
 
+static inline void mglMeshDrawBuffersWith(const mglMesh *m, const mglMeshBuffers *b, int materials) {
+  mglMeshDrawBuffersTextured(m, b, materials, NULL);
+}
 static inline void mglMeshDrawBuffers(const mglMesh *m, const mglMeshBuffers *b) { mglMeshDrawBuffersWith(m, b, 1); }
 
 static inline void mglMeshDeleteBuffers(mglMeshBuffers *b) {
@@ -185,16 +267,18 @@ static inline void mglMeshDeleteBuffers(mglMeshBuffers *b) {
   b->buffers[0] = b->buffers[1] = 0;
 }
 
-/* A display list of the vertex-array drawing (the arrays are read when it compiles). */
-static inline GLuint mglMeshCompileList(const mglMesh *m) {
+/* A display list of the vertex-array drawing (the arrays are read when it compiles),
+ * binding `textures` (or NULL) as it goes. */
+static inline GLuint mglMeshCompileListTextured(const mglMesh *m, const GLuint *textures) {
   GLuint list = glGenLists(1);
   if (list) {
     glNewList(list, GL_COMPILE);
-    mglMeshDrawArrays(m);
+    mglMeshDrawArraysTextured(m, 1, textures);
     glEndList();
   }
   return list;
 }
+static inline GLuint mglMeshCompileList(const mglMesh *m) { return mglMeshCompileListTextured(m, NULL); }
 #endif /* MGL_MESH_NO_GL */
 
 #endif /* MINIGL_MESH_H */

@@ -281,7 +281,13 @@ class Reader {
           for (int c = 0; c < 3; ++c) cur->diffuse[c] = number(w[1 + c], "Kd");
         } else if (w[0] == "map_Kd") {
           if (w.size() < 2) fail("map_Kd needs a file name");
-          std::snprintf(cur->texture, sizeof cur->texture, "%s", std::string(w.back()).c_str());
+          // Relative to the .mtl file, which is relative to the OBJ file: made relative to the
+          // OBJ file's directory.
+          const std::string image(w.back());
+          const std::size_t slash = file.find_last_of('/');
+          const std::string from_obj =
+              image[0] == '/' || slash == std::string::npos ? image : file.substr(0, slash + 1) + image;
+          std::snprintf(cur->texture, sizeof cur->texture, "%s", from_obj.c_str());
         } else {
           if (w.size() != 2) fail(std::string(w[0]) + " needs 1 number");
           const float v = number(w[1], w[0] == "d" ? "d" : "Tr");

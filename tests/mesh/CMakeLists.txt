@@ -10,7 +10,7 @@ catch_discover_tests(mesh_test TEST_PREFIX "mesh: ")
 set(MESH_TOOL_DIR ${PROJECT_SOURCE_DIR}/tools/mesh)
 add_executable(mesh_render_test ${MESH_TOOL_DIR}/tests/mesh_render_test.cpp $<TARGET_OBJECTS:mgl_catch_main>)
 mgl_add_scenes(mesh_render_test ${MESH_TOOL_DIR}/tests/mesh_scenes.cpp)
-target_link_libraries(mesh_render_test PRIVATE mgl_harness minigl_mesh Catch2::Catch2)
+target_link_libraries(mesh_render_test PRIVATE mgl_harness minigl_mesh PNG::PNG Catch2::Catch2)
 set_source_files_properties(${MESH_TOOL_DIR}/tests/mesh_scenes.cpp PROPERTIES
                             COMPILE_DEFINITIONS MGL_MESH_TEST_DIR="${MESH_TOOL_DIR}/tests")
 catch_discover_tests(mesh_render_test TEST_PREFIX "mesh: " PROPERTIES LABELS agreement)

@@ -13,7 +13,7 @@ set(O ${CMAKE_CURRENT_BINARY_DIR}/test-output)
 add_test(NAME mesh.tool_renders_obj
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mgl-mesh> -DRC=0
                  "-DARGS=--info;--wireframe;--size;160x120;${T}/models/two_boxes.obj;${O}/two_boxes.png"
-                 "-DEXPECT=16 vertices, 24 triangles, 2 groups, 2 materials.*area 12, volume 2,.*wrote .*two_boxes.png \\(160x120, 1 view, 24 triangles"
+                 "-DEXPECT=16 vertices, 24 triangles, 2 groups, 2 materials, 0 textures.*area 12, volume 2,.*wrote .*two_boxes.png \\(160x120, 1 view, 24 triangles"
                  -DPNG=${O}/two_boxes.png -DPNG_SIZE=160x120 -P ${T}/expect_tool.cmake)
 add_test(NAME mesh.tool_turntable
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mgl-mesh> -DRC=0
@@ -35,5 +35,11 @@ add_test(NAME mesh.tool_nan_inf
                  "-DARGS=--size;48x32;${T}/models/nan_inf.obj;${O}/nan_inf.png"
                  "-DEXPECT=wrote .*nan_inf.png \\(48x32, 1 view, 2 triangles" -DPNG=${O}/nan_inf.png -DPNG_SIZE=48x32
                  -P ${T}/expect_tool.cmake)
+add_test(NAME mesh.tool_textured_obj
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:mgl-mesh> -DRC=0
+                 "-DARGS=--info;--size;96x72;${T}/models/textured_box.obj;${O}/textured_box.png"
+                 "-DEXPECT=2 groups, 2 materials, 1 textures\n.*wrote .*textured_box.png \\(96x72, 1 view, 12 triangles"
+                 -DPNG=${O}/textured_box.png -DPNG_SIZE=96x72 -P ${T}/expect_tool.cmake)
+set_tests_properties(mesh.tool_textured_obj PROPERTIES LABELS mesh)
 set_tests_properties(mesh.tool_renders_obj mesh.tool_turntable mesh.tool_malformed_obj mesh.tool_extremes
                      mesh.tool_nan_inf PROPERTIES LABELS mesh)

@@ -18,10 +18,11 @@ typedef struct mglMeshView {
   int wireframe;             /* black edges over the lit fill */
   float background[4];
   mglViewDraw draw;
+  const GLuint *textures;    /* per material (mglMeshCreateTextures), or NULL: untextured */
 } mglMeshView;
 
 static inline mglMeshView mglMeshViewDefault(void) {
-  mglMeshView v = {30.0f, 20.0f, 2, 0, {0.15f, 0.17f, 0.2f, 1.0f}, MGL_VIEW_BUFFERS};
+  mglMeshView v = {30.0f, 20.0f, 2, 0, {0.15f, 0.17f, 0.2f, 1.0f}, MGL_VIEW_BUFFERS, NULL};
   return v;
 }
 
@@ -35,12 +36,12 @@ typedef struct mglMeshViewState {
 static inline void mglMeshViewDraw_(const mglMesh *m, const mglMeshView *v, mglMeshViewState *s, int materials) {
   if (!s->ready) {
     if (v->draw == MGL_VIEW_BUFFERS) mglMeshUpload(m, &s->buffers);
-    if (v->draw == MGL_VIEW_LIST) s->list = mglMeshCompileList(m);
+    if (v->draw == MGL_VIEW_LIST) s->list = mglMeshCompileListTextured(m, v->textures);
     s->ready = 1;
   }
-  if (v->draw == MGL_VIEW_BUFFERS) mglMeshDrawBuffersWith(m, &s->buffers, materials);
+  if (v->draw == MGL_VIEW_BUFFERS) mglMeshDrawBuffersTextured(m, &s->buffers, materials, materials ? v->textures : NULL);
   else if (v->draw == MGL_VIEW_LIST && materials) glCallList(s->list);
-  else mglMeshDrawArraysWith(m, materials);
+  else mglMeshDrawArraysTextured(m, materials, materials ? v->textures : NULL);
 }
 
 /* Sets all the state the view needs (viewport of width x height, camera, lights,

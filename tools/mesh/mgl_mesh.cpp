@@ -1,6 +1,7 @@
 // mgl-mesh: renders a mesh file (Wavefront OBJ) or a built-in primitive headlessly
 // through miniGL into a PNG: the thumbnail job of a CI pipeline. See usage().
 #include "mesh_view.h"  // <minigl/mesh.h> and <GL/gl.h>
+#include "mesh_png.h"   // map_Kd images
 
 #include <minigl/minigl.h>
 
@@ -29,6 +30,8 @@ Renders the model headlessly through miniGL, the camera framing it, and writes a
   --background R,G,B  0-255 each (default 38,43,51)
   --draw arrays|buffers|list   how the mesh reaches GL (default buffers)
   --info              print the mesh's counts and measurements
+A material's map_Kd image (PNG, relative to its .mtl file) textures its faces, modulating
+the lit colour, where the model has texture coordinates.
   --primitive NAME    cube, pyramid, cylinder, cone, uvsphere, icosphere, torus, disk
                       instead of a file
 Exit status: 0 written, 1 the model cannot be read (the message names the file and
@@ -135,14 +138,23 @@ int main(int argc, char** argv) {
     }
     if (mesh->warning[0]) std::fprintf(stderr, "mgl-mesh: warning: %s\n", mesh->warning);
   }
+  // The materials' map_Kd images (PNG), applied as textures where the mesh has texture
+  // coordinates.
+  mgl_mesh_png::Images images;
+  if (prim.empty()) {
+    images = mgl_mesh_png::read_images(mesh, files[0]);
+    if (!images.warning.empty())
+      std::fprintf(stderr, "mgl-mesh: warning: %s: the material is drawn untextured\n", images.warning.c_str());
+  }
   const auto t1 = std::chrono::steady_clock::now();
   if (info) {
     float lo[3], hi[3];
     double c[3];
     mglMeshBounds(mesh, lo, hi);
     mglMeshCentroid(mesh, c);
-    std::printf("%u vertices, %u triangles, %u groups, %u materials\n", mesh->vertex_count, mesh->triangle_count,
-                mesh->group_count, mesh->material_count);
+    std::printf("%u vertices, %u triangles, %u groups, %u materials, %d textures%s\n", mesh->vertex_count,
+                mesh->triangle_count, mesh->group_count, mesh->material_count, images.loaded,
+                images.loaded && !mesh->texcoords ? " (unused: no texture coordinates)" : "");
     std::printf("area %.6g, volume %.6g, centroid (%.6g, %.6g, %.6g)\n", mglMeshArea(mesh), mglMeshVolume(mesh), c[0],
                 c[1], c[2]);
     std::printf("bounds (%.6g, %.6g, %.6g) - (%.6g, %.6g, %.6g)\n", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
@@ -161,6 +173,11 @@ int main(int argc, char** argv) {
     mglMeshFree(mesh);
     return 3;
   }
+  std::vector<GLuint> textures(mesh->material_count, 0);
+  if (images.loaded) {
+    mglMeshCreateTextures(mesh, images.images.data(), textures.data());
+    view.textures = textures.data();
+  }
   mglMeshViewState state{};
   const float azimuth0 = view.azimuth;
   for (int v = 0; v < views; ++v) {
@@ -176,6 +193,7 @@ int main(int argc, char** argv) {
   const GLenum error = glGetError();
   const auto t2 = std::chrono::steady_clock::now();
   mglMeshViewRelease(&state);
+  mglMeshDeleteTextures(mesh, textures.data());
   mglMakeCurrent(nullptr, nullptr, 0, 0);
   mglDestroyContext(ctx);
   const unsigned triangles = mesh->triangle_count;

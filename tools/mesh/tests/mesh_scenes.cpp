@@ -3,16 +3,21 @@
 // OBJ file with groups and materials. The meshes come from libminigl_mesh, which has no
 // GL in it, so both sides draw the same vertices.
 #include "../mesh_view.h"  // <minigl/mesh.h>, then <GL/gl.h> with the GL 1.5 prototypes
+#include "../mesh_png.h"
 #include "scene.hpp"
+
+#include <vector>
 
 namespace {
 
-void draw(mglMesh* m, mglViewDraw how, int wireframe, float azimuth, const mgl::harness::SceneParams& p) {
+void draw(mglMesh* m, mglViewDraw how, int wireframe, float azimuth, const mgl::harness::SceneParams& p,
+          const GLuint* textures = nullptr) {
   if (!m) return;
   mglMeshView v = mglMeshViewDefault();
   v.draw = how;
   v.wireframe = wireframe;
   v.azimuth = azimuth;
+  v.textures = textures;
   mglMeshViewState s{};
   mglMeshViewRender(m, &v, &s, p.width, p.height);
   glFinish();
@@ -36,4 +41,18 @@ MGL_SCENE(mesh_torus_wireframe, "the torus with its wireframe over the fill (pol
 MGL_SCENE(mesh_obj_materials, "two_boxes.obj: two groups with .mtl colours, quads, negative indices") {
   char error[256];
   draw(mglMeshLoadOBJ(MGL_MESH_TEST_DIR "/models/two_boxes.obj", error, sizeof error), MGL_VIEW_BUFFERS, 1, 35, p);
+}
+// Seed 1: buffer objects, 2: vertex arrays, 3: a display list; 4: without the textures
+// (the test checks that they show).
+MGL_SCENE(mesh_obj_textured, "textured_box.obj: map_Kd (a 6x5 PNG beside the .mtl) on five faces, a plain sixth") {
+  const char* path = MGL_MESH_TEST_DIR "/models/textured_box.obj";
+  char error[256];
+  mglMesh* m = mglMeshLoadOBJ(path, error, sizeof error);
+  if (!m) return;
+  const mgl_mesh_png::Images images = mgl_mesh_png::read_images(m, path);
+  std::vector<GLuint> textures(m->material_count, 0);
+  if (p.seed != 4) mglMeshCreateTextures(m, images.images.data(), textures.data());
+  const mglViewDraw how[] = {MGL_VIEW_BUFFERS, MGL_VIEW_ARRAYS, MGL_VIEW_LIST, MGL_VIEW_BUFFERS};
+  draw(m, how[(p.seed - 1) % 4], 0, 35, p, textures.data());  // frees the mesh
+  glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
 }
