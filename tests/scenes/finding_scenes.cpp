@@ -125,13 +125,16 @@ MGL_SCENE(finding_color_material_back_only, "two-sided lighting, glColorMaterial
 // alpha read back. § 3.5's filled polygons have no line coverage, so both filled
 // triangles keep alpha 1. Mesa 22.3.6's draw module binds its aaline fragment shader at
 // the first smooth line of a draw and keeps it until the draw ends, so the filled
-// triangle after the outline gets the coverage of a line it is not.
+// triangle after the outline gets the coverage of a line it is not (all of the draw's
+// primitives do, measured: the filled triangle before the outline too, and points of
+// GL_POINT faces are lost).
 MGL_SCENE(finding_smooth_lines_filled_faces, "GL_LINE_SMOOTH, front faces GL_LINE, back faces GL_FILL, one draw") {
   clear_to(0.0f, 0.0f, 0.0f);
-  // Seeds 3 and 4: the same with front faces GL_POINT and GL_POINT_SMOOTH (size 4).
-  const bool points = p.seed >= 3;
+  // Seeds 3 and 4: the same with front faces GL_POINT and GL_POINT_SMOOTH (size 4);
+  // seed 5: smooth lines, the back faces GL_POINT instead of GL_FILL.
+  const bool points = p.seed == 3 || p.seed == 4;
   glPolygonMode(GL_FRONT, points ? GL_POINT : GL_LINE);
-  glPolygonMode(GL_BACK, GL_FILL);
+  glPolygonMode(GL_BACK, p.seed == 5 ? GL_POINT : GL_FILL);
   glEnable(points ? GL_POINT_SMOOTH : GL_LINE_SMOOTH);
   glPointSize(4.0f);
   // Seeds 2 and 4: the outline (or corners) alone.

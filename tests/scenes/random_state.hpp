@@ -185,12 +185,13 @@ inline Batch make_batch(unsigned seed, int index) {
   // (expected-differences.txt, stipple-on-unfilled-faces: 7 of 10 seeds of 1-102).
   if (b.polygon_stipple && (b.front_mode == 0) != (b.back_mode == 0)) b.polygon_stipple = false;
   // Kept out: smooth lines with faces drawn as lines, or smooth points with faces drawn as
-  // points, when the other face is filled. Mesa's draw module renders the whole draw with
-  // its aaline or aapoint fragment shader once the first such primitive passes, so filled
-  // faces get a coverage they do not have, or are discarded (expected-differences.txt,
-  // smooth-outlines-with-filled-faces: finding_smooth_lines_filled_faces 74.22 and 75.10 %
-  // exact; seeds 59 and 234).
-  if (b.mode >= 4 && (b.front_mode == 0) != (b.back_mode == 0)) {
+  // points, when the other face is drawn otherwise. Mesa's draw module renders the whole
+  // draw with its aaline or aapoint fragment shader once the first such primitive passes,
+  // so the other face's triangles or points get a coverage they do not have, or are
+  // discarded (expected-differences.txt, smooth-outlines-with-filled-faces:
+  // finding_smooth_lines_filled_faces 74.22, 75.10 and 99.85 % exact; seeds 59, 234, 237,
+  // 319 and 344).
+  if (b.mode >= 4 && b.front_mode != b.back_mode) {
     if (b.front_mode == 1 || b.back_mode == 1) b.line_smooth = false;
     if (b.front_mode == 2 || b.back_mode == 2) b.point_smooth = false;
   }
