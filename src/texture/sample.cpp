@@ -651,11 +651,20 @@ glm::vec4 sample(const SamplerView& v, const Coord& pixel, const QuadCoords& qua
   }
   Coord c = pixel;
   int face = 0;
+  // A cube map's LOD is per pixel with a mip filter; without one (a LOD only to choose
+  // between different min and mag filters) it is per quad, the top-left pixel's
+  // (lp_build_rho packs element 0 of each quad).
+  const bool quad_lod = v.faces == 6 && v.needs_lod && !mip_filter(v.min_filter);
   if (v.faces == 6) {
-    const CubeLookup cl = cube_lookup(pixel, d, v.needs_lod);
+    const CubeLookup cl = cube_lookup(pixel, d, v.needs_lod && !quad_lod);
     face = cl.face;
     c = cl.c;
     d = cl.d;
+  }
+  if (quad_lod) {
+    const Derivatives tl = {quad.tr.s - quad.tl.s, quad.tr.t - quad.tl.t, quad.tr.r - quad.tl.r,
+                            quad.bl.s - quad.tl.s, quad.bl.t - quad.tl.t, quad.bl.r - quad.tl.r};
+    d = cube_lookup(quad.tl, tl, true).d;
   }
   const LevelChoice lc = choose_level(v, d);
   const GLenum filter = lc.minified ? v.min_filter : v.mag_filter;

@@ -54,7 +54,7 @@ TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[textur
 }
 
 TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
-  check_seeds("texture_targets", 0, 7, 200, 200, textured());
+  check_seeds("texture_targets", 0, 11, 200, 200, textured());
 }
 
 TEST_CASE("textures changed between the draws of a frame, and textured lists, agree with Mesa", "[texture]") {

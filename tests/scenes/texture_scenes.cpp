@@ -556,13 +556,16 @@ MGL_SCENE(texture_targets, "1D, 3D, cube-map and depth-compare textures") {
   glTranslatef(0.0f, 0.0f, -4.5f);
   glRotatef(rng.range(0.0f, 360.0f), rng.range(-1.0f, 1.0f), 1.0f, 0.3f);
   glBindTexture(GL_TEXTURE_CUBE_MAP, tex[2]);
-  const bool mip = p.seed % 2 == 1;
+  // Seeds from 8 on: one level, the magnification filter the other one (a LOD per quad,
+  // only to choose between them).
+  const bool mip = p.seed % 2 == 1 && p.seed < 8;
   for (int f = 0; f < 6; ++f)
     for (int level = 0, size = 16; size >= 1 && (mip || level == 0); ++level, size /= 2)
       glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), level, GL_RGBA, size, size, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, bytes(size * size).data());
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : filter);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER,
+                  p.seed < 8 ? filter : filter == GL_LINEAR ? GL_NEAREST : GL_LINEAR);
   const GLenum gen = p.seed % 2 ? GL_REFLECTION_MAP : GL_NORMAL_MAP;
   for (const GLenum c : {GL_S, GL_T, GL_R}) glTexGeni(c, GL_TEXTURE_GEN_MODE, gen);
   glEnable(GL_TEXTURE_GEN_S);
