@@ -378,7 +378,12 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   const WindowVertex& v2 = *v[2];
 
   const GLenum mode = front ? front_mode_ : back_mode_;
+  // Mesa's line stipple stage, which the outlines of unfilled faces pass through, starts
+  // its pattern again at every triangle and point that passes it too (draw_pipe_stipple.c,
+  // stipple_reset_tri and stipple_reset_point): a filled face or a face's corner drawn
+  // between the edges of one polygon restarts the pattern of the edges after it.
   if (mode == GL_FILL) {
+    stipple_counter_ = 0.0f;
     if (area != 0) fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
     return;
   }
@@ -393,7 +398,10 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
     if (edge[1]) line(o[1], o[2], false);
   } else {
     for (int i = 0; i < 3; ++i)
-      if (edge[i]) point(o[i]);
+      if (edge[i]) {
+        stipple_counter_ = 0.0f;
+        point(o[i]);
+      }
   }
 }
 

@@ -21,4 +21,8 @@ TEST_CASE("polygon_mode_point_line", "[lines]") { check_feature("polygon_mode_po
 TEST_CASE("polygon_mode_line_stipple_clipped", "[lines]") {
   check_feature("polygon_mode_line_stipple_clipped", aliased());
 }
+TEST_CASE("polygon_mode_line_stipple_mixed_faces", "[lines]") {
+  for (const render_test::Size s : render_test::feature_sizes())
+    for (unsigned seed : {0u, 1u}) render_test::check_scene("polygon_mode_line_stipple_mixed_faces", {s.width, s.height, seed}, aliased());
+}
 TEST_CASE("polygon_mode_culled", "[lines]") { check_feature("polygon_mode_culled", aliased()); }

@@ -1000,6 +1000,46 @@ MGL_SCENE(polygon_mode_line_stipple_clipped, "Stippled GL_LINE quads whose secon
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+// Stippled outlines of self-intersecting quads and polygons whose triangles face opposite
+// ways, front faces GL_FILL or GL_POINT (seed even or odd), back faces GL_LINE: Mesa's
+// line stipple stage starts its pattern again at every filled triangle and every point
+// that passes it, so the edges of a polygon after its other-facing triangle start the
+// pattern afresh. (A polygon that is not convex is the implementation's to draw, GL 1.5
+// section 2.6.1.) Random state seeds 48 and 256's finding.
+MGL_SCENE(polygon_mode_line_stipple_mixed_faces, "Stippled GL_LINE back faces of self-intersecting quads, fronts filled or as points") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  glPolygonMode(GL_FRONT, p.seed % 2 ? GL_POINT : GL_FILL);
+  glPolygonMode(GL_BACK, GL_LINE);
+  glPointSize(3.0f);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(2, 0x33F7);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  // Bow ties: (q0, q1, q3) counter-clockwise, (q1, q2, q3) clockwise.
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 10; ++i) {
+    const float x = w * (0.05f + 0.09f * static_cast<float>(i)), y = h * (0.05f + 0.03f * static_cast<float>(i % 4));
+    const float s = h * (0.2f + 0.015f * static_cast<float>(i));
+    glColor3f(0.3f + 0.07f * static_cast<float>(i), 0.9f - 0.05f * static_cast<float>(i), 0.5f);
+    glVertex2f(x, y);
+    glVertex2f(x + 0.8f * s, y + 0.1f * s);
+    glVertex2f(x + 0.1f * s, y + 1.2f * s);
+    glVertex2f(x + 0.9f * s, y + 0.9f * s);
+  }
+  glEnd();
+  // A star polygon: its fan's triangles face both ways.
+  glBegin(GL_POLYGON);
+  for (int k = 0; k < 7; ++k) {
+    const float a = 6.2831853f * static_cast<float>(k * 3) / 7.0f;
+    glColor3f(0.5f + 0.5f * std::cos(a), 0.6f, 0.5f + 0.5f * std::sin(a));
+    glVertex2f(w * (0.5f + 0.3f * std::cos(a)), h * (0.65f + 0.3f * std::sin(a)));
+  }
+  glEnd();
+  glDisable(GL_LINE_STIPPLE);
+  glPointSize(1.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 // Flat-shaded concave quads from glDrawArrays: llvmpipe splits a non-indexed quad along
 // q0-q2 only when no input is interpolated as a constant, so under GL_FLAT the two
 // triangles are (q0, q1, q3), (q1, q2, q3) and a quad whose q1-q3 diagonal lies outside
