@@ -143,6 +143,45 @@ std::shared_ptr<ShadeState> shade_state(const Context& ctx, bool color_sum) {
 
 bool same_shading(const ShadeState& a, const ShadeState& b) { return a == b; }
 
+namespace {
+
+int combiner_arguments(GLenum mode) {
+  switch (mode) {
+    case GL_REPLACE: return 1;
+    case GL_INTERPOLATE: return 3;
+    default: return 2;
+  }
+}
+
+}  // namespace
+
+bool reads_colors(const ShadeState& s) {
+  if (s.color_sum) return true;
+  // Backwards from the result: which parts (rgb, alpha) of the previous unit's result the
+  // units after it read; unit 0's previous is the primary colour.
+  bool rgb = true, alpha = true, primary = false;
+  for (int u = s.units - 1; u >= 0; --u) {
+    const ShadeUnit& unit = s.unit[std::size_t(u)];
+    if (!unit.enabled) continue;
+    const Combiner& c = unit.combiner;
+    bool prev_rgb = false, prev_alpha = false;
+    const auto read = [&](GLenum source, bool of_alpha) {
+      if (source == GL_PRIMARY_COLOR) primary = true;
+      if (source == GL_PREVIOUS) (of_alpha ? prev_alpha : prev_rgb) = true;
+    };
+    const bool dot3_alpha = c.mode_rgb == GL_DOT3_RGBA;
+    if (rgb || (alpha && dot3_alpha))
+      for (int i = 0; i < combiner_arguments(c.mode_rgb); ++i)
+        read(c.source_rgb[std::size_t(i)],
+             c.operand_rgb[std::size_t(i)] == GL_SRC_ALPHA || c.operand_rgb[std::size_t(i)] == GL_ONE_MINUS_SRC_ALPHA);
+    if (alpha && !dot3_alpha)
+      for (int i = 0; i < combiner_arguments(c.mode_alpha); ++i) read(c.source_alpha[std::size_t(i)], true);
+    rgb = prev_rgb;
+    alpha = prev_alpha;
+  }
+  return primary || rgb || alpha;
+}
+
 unsigned sampled_units(const ShadeState& s) {
   unsigned m = 0;
   for (int u = 0; u < s.units; ++u)

@@ -66,6 +66,12 @@ std::shared_ptr<ShadeState> shade_state(const Context& ctx, bool color_sum);
 // The texture units whose coordinates a shading reads (bit u: unit u), for the layout.
 unsigned sampled_units(const ShadeState& s);
 
+// Whether the shading reads the fragment's colours (the primary colour through the
+// units' combiners, or the secondary colour of the colour sum): the fragment shader Mesa
+// generates keeps only the inputs its result depends on, and llvmpipe splits flat-shaded
+// quads otherwise only when a constant-interpolated input is left (tnl/assemble.cpp).
+bool reads_colors(const ShadeState& s);
+
 // Evaluates the fragment at pixel (x, row r of llvmpipe's y-down grid, `height` rows) of
 // a primitive with interpolants `in`: `values` holds its varyings (perspective-divided,
 // as the walk computed them); on return values[0..3] hold its colour, unclamped.

@@ -332,6 +332,8 @@ bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const Wind
 
 }  // namespace
 
+bool Setup::reads_colors() const { return !state_.shade.state || fragment::reads_colors(*state_.shade.state); }
+
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};

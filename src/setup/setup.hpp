@@ -73,6 +73,8 @@ class Setup {
   void point(const WindowVertex& v);
 
   const raster::RasterState& state() const { return state_; }
+  // Whether the draw's fragments read a flat-shaded input (fragment::reads_colors).
+  bool reads_colors() const;
 
  private:
   // `snapped` are v's positions in fixed point and `area` their signed area (nonzero).

@@ -281,10 +281,12 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   setup::Setup setup(ctx);
   // Only independent quads split by it (a pass over every vertex otherwise wasted).
   // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
-  // when no input is interpolated as a constant; flat shading takes the q1-q3 split.
+  // when no input is interpolated as a constant; flat shading takes the q1-q3 split when
+  // the fragment shader reads a colour (a texture that replaces it leaves none to read).
   // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
-  const bool pipeline = (batch.mode == GL_QUADS || batch.rect) &&
-                        (batch.indexed || flat || needs_draw_pipeline(ctx, ctx.clip_vertices));
+  const bool quads = batch.mode == GL_QUADS || batch.rect;
+  const bool pipeline =
+      quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, ctx.clip_vertices));
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

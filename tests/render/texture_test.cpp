@@ -45,6 +45,10 @@ TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
   check_seeds("texture_combine", 100, 103, 180, 150, textured());  // through display lists
 }
 
+TEST_CASE("flat-shaded textured quads agree with Mesa, colour read or not", "[texture]") {
+  check_seeds("texture_flat_quads", 0, 3, 200, 160, textured());
+}
+
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
   check_seeds("fog_modes", 0, 5, 200, 200, textured());
 }

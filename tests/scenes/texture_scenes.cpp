@@ -673,3 +673,59 @@ MGL_SCENE(texture_changes, "Textures modified, replaced, copied into and deleted
   glDisable(GL_TEXTURE_2D);
   glDeleteTextures(1, &tex[1]);
 }
+
+// Flat-shaded, textured, non-affine quads from glBegin(GL_QUADS) and glDrawArrays, with
+// GL_REPLACE on an RGBA texture (seed even: the fragment colour is not read) or
+// GL_MODULATE (odd): llvmpipe splits non-indexed quads along q1-q3 only when the fragment
+// shader reads a constant-interpolated (flat) input, and Mesa's generated shader keeps no
+// colour input that REPLACE ignores. Random state (texture group) seed 64's finding.
+MGL_SCENE(texture_flat_quads, "Flat-shaded textured quads, GL_REPLACE (colour unread) or GL_MODULATE, immediate and arrays") {
+  clear_to(0.1f, 0.1f, 0.15f);
+  pixel_projection(p.width, p.height);
+  Rng rng(p.seed + 40);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[0], 8, 8);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, p.seed % 2 ? GL_MODULATE : GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  glShadeModel(GL_FLAT);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  std::vector<GLfloat> pos, tc, col;
+  for (int q = 0; q < 12; ++q) {
+    const float x = w * (0.03f + 0.16f * static_cast<float>(q % 6)), y = h * (0.05f + 0.48f * static_cast<float>(q / 6));
+    const float corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& c : corners) {
+      pos.push_back(x + w * 0.14f * c[0] + rng.range(-4.0f, 4.0f));
+      pos.push_back(y + h * 0.42f * c[1] + rng.range(-4.0f, 4.0f));
+      tc.push_back(c[0] * rng.range(0.5f, 2.0f));
+      tc.push_back(c[1] * rng.range(0.5f, 2.0f));
+      for (int k = 0; k < 3; ++k) col.push_back(rng.uniform());
+    }
+  }
+  // The left half through glBegin/glEnd, the right half through glDrawArrays.
+  glBegin(GL_QUADS);
+  for (int v = 0; v < 24; ++v) {
+    glColor3fv(&col[3 * static_cast<std::size_t>(v)]);
+    glTexCoord2fv(&tc[2 * static_cast<std::size_t>(v)]);
+    glVertex2fv(&pos[2 * static_cast<std::size_t>(v)]);
+  }
+  glEnd();
+  glVertexPointer(2, GL_FLOAT, 0, pos.data() + 48);
+  glTexCoordPointer(2, GL_FLOAT, 0, tc.data() + 48);
+  glColorPointer(3, GL_FLOAT, 0, col.data() + 72);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glDrawArrays(GL_QUADS, 0, 24);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
+}
