@@ -109,10 +109,17 @@ class Assembler {
   }
 
   // Quad i of a quad strip, from its first vertex a = 2i: in GL's order the quad is
-  // (a, a+1, a+3, a+2); Mesa emits it as (a+2, a, a+3) and (a, a+1, a+3).
-  void strip_quad(std::size_t a) {
+  // (a, a+1, a+3, a+2); Mesa's draw pipeline emits it as (a+2, a, a+3) and (a, a+1, a+3),
+  // llvmpipe without it (lp_setup_vbuf.c) the same triangles the other way round, which
+  // decides the pixels where a self-intersecting quad's triangles overlap.
+  void strip_quad(std::size_t a, bool pipeline) {
     constexpr bool first[3] = {true, false, true};
     constexpr bool second[3] = {true, true, false};
+    if (!pipeline) {
+      emit(a, a + 1, a + 3, a + 3, second, true);
+      emit(a + 2, a, a + 3, a + 3, first, false);
+      return;
+    }
     emit(a + 2, a, a + 3, a + 3, first, true);
     emit(a, a + 1, a + 3, a + 3, second, false);
   }
@@ -204,7 +211,7 @@ void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipelin
     case GL_QUAD_STRIP:
       // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order, split like any quad; all strip
       // edges are boundary edges.
-      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i);
+      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i, pipeline);
       break;
     case GL_POLYGON:
       if (rect && n == 4) {
@@ -284,9 +291,11 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   // when no input is interpolated as a constant; flat shading takes the q1-q3 split when
   // the fragment shader reads a colour (a texture that replaces it leaves none to read).
   // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
+  // Quad strips split the same both ways, but emit their two triangles in another order.
   const bool quads = batch.mode == GL_QUADS || batch.rect;
   const bool pipeline =
-      quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, ctx.clip_vertices));
+      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, ctx.clip_vertices))) ||
+      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, ctx.clip_vertices));
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

@@ -140,6 +140,10 @@ TEST_CASE("attributes first set inside glBegin/glEnd apply from their vertex on"
     render_test::check_scene(s, harness::SceneParams{300, 200, 1}, render_test::exact());
 }
 
+TEST_CASE("quad_strip_twisted", "[arrays]") {
+  for (unsigned seed : {1u, 2u, 3u, 4u})
+    render_test::check_scene("quad_strip_twisted", harness::SceneParams{200, 200, seed}, render_test::aliased());
+}
 TEST_CASE("quads_flat_concave_arrays", "[arrays]") {
   render_test::check_scene("quads_flat_concave_arrays", harness::SceneParams{320, 200, 1}, render_test::aliased());
 }

@@ -1040,6 +1040,40 @@ MGL_SCENE(polygon_mode_line_stipple_mixed_faces, "Stippled GL_LINE back faces of
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
 
+// Self-intersecting quads of quad strips, smooth, blended (seed 1) or depth-tested with
+// GL_NOTEQUAL (seed 2), unclipped (seed 3: some vertices outside the window, so the draw
+// pipeline runs): llvmpipe draws a strip's quad as (a, a+1, a+3), then (a+2, a, a+3),
+// its draw pipeline the other way round, and where the two triangles overlap the second
+// decides. Random state seeds 634, 793, 1281 and 1349's finding.
+MGL_SCENE(quad_strip_twisted, "Self-intersecting GL_QUAD_STRIP quads, blended or depth-tested, unclipped and clipped") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-1.0, 1.0, -1.0, 1.0, -2.0, 2.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  if (p.seed % 2) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_NOTEQUAL);
+  }
+  Rng rng(p.seed + 17);
+  const float reach = p.seed >= 3 ? 1.3f : 0.9f;
+  for (int s = 0; s < 4; ++s) {
+    glBegin(GL_QUAD_STRIP);
+    for (int k = 0; k < 10; ++k) {
+      glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform());
+      glVertex3f(rng.range(-reach, reach), rng.range(-reach, reach), rng.range(-1.0f, 1.0f));
+    }
+    glEnd();
+  }
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
 // Flat-shaded concave quads from glDrawArrays: llvmpipe splits a non-indexed quad along
 // q0-q2 only when no input is interpolated as a constant, so under GL_FLAT the two
 // triangles are (q0, q1, q3), (q1, q2, q3) and a quad whose q1-q3 diagonal lies outside
