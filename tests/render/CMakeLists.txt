@@ -25,10 +25,10 @@ add_executable(random_state_test $<TARGET_OBJECTS:mgl_catch_main> random_state_t
 target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catch2::Catch2)
 target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
 catch_discover_tests(random_state_test TEST_PREFIX "render: ")
-# CI's seeds: 1-70, the range from the first seed on in which every seed agrees (seed 71
-# is the first that does not; docs/random-state.md lists the open seeds), in two shards
-# of one case each. Widen the range as the open seeds are settled, never skip a seed.
-foreach(shard IN ITEMS "1;35" "36;35")
+# CI's seeds: 1-150, from the first seed on, every seed agreeing (the first that does not
+# is 676; docs/random-state.md lists the open seeds), in two shards of one case each.
+# Widen the range as the open seeds are settled, never skip a seed.
+foreach(shard IN ITEMS "1;75" "76;75")
   list(GET shard 0 first)
   list(GET shard 1 count)
   math(EXPR last "${first} + ${count} - 1")
