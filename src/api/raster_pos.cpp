@@ -5,6 +5,7 @@
 // without fused multiply-adds; the bitmap is drawn by a tile command (raster/bitmap.hpp).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "fragment/shade.hpp"
 #include "lists/record.hpp"
 #include "pixel/bitmap.hpp"
 #include "raster/bitmap.hpp"
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 using namespace mgl;
 
@@ -114,6 +116,21 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
         raster::BitmapCommand cmd;
         cmd.state = setup::Setup(*ctx).state();
         cmd.state.color_sum = false;  // llvmpipe's bitmap quad carries no secondary colour
+        if (cmd.state.shade) {
+          // Texturing with the raster position's coordinates, as Mesa's bitmap quad is
+          // textured; fog stays off as before (bitmaps are drawn unfogged).
+          auto shade = std::make_shared<fragment::ShadeState>(*cmd.state.shade.state);
+          shade->fog = false;
+          shade->color_sum = false;
+          if (shade->units > 0) {
+            for (int u = 0; u < std::min(kMaxTextureUnits, kVaryingTextureUnits); ++u)
+              for (int i = 0; i < 4; ++i)
+                cmd.color[kVaryingTexCoord0 + 4 * u + i] = rp.texcoord[static_cast<std::size_t>(u)][i];
+            cmd.state.shade.state = std::move(shade);
+          } else {
+            cmd.state.shade.state.reset();
+          }
+        }
         cmd.x0 = x0;
         cmd.y0 = y0;
         cmd.width = width;

@@ -72,6 +72,10 @@ TEST_CASE("glBitmap text agrees with Mesa bit for bit", "[bitmap]") {
   for (unsigned seed = 1; seed <= 2; ++seed)
     render_test::check_scene("bitmap_text", harness::SceneParams{256, 192, seed}, render_test::exact());
   check_values("bitmap_text", harness::SceneParams{256, 192, 1});
+  // Textured bitmaps: the raster position's texture coordinates (miniGL drew them
+  // untextured before: 93.75 % exact, every bitmap pixel white where Mesa's is the texel).
+  for (unsigned seed : {1u, 2u})
+    render_test::check_scene("bitmap_textured", harness::SceneParams{256, 256, seed}, render_test::exact());
 }
 
 TEST_CASE("the accumulation buffer agrees with Mesa bit for bit", "[accum]") {

@@ -8,6 +8,8 @@
 #include "scene.hpp"
 #include "scene_util.hpp"
 
+#include <vector>
+
 namespace {
 
 void record_raster(const mgl::harness::SceneParams& p) {
@@ -150,4 +152,31 @@ MGL_SCENE(bitmap_text, "glBitmap runs of glyphs advancing the raster position, u
   GLfloat pos[4];
   glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
   for (GLfloat v : pos) record(p, v);
+}
+
+// glBitmap with a texture enabled (the random-state scenes' group of every feature):
+// GL 1.5 section 3.7 gives each bitmap fragment the raster position's texture
+// coordinates, so a 2x2 texture under GL_REPLACE paints every bitmap in the one texel at
+// the raster position's (0.25, 0.25), or (0.75, 0.75) with seed 2, as Mesa does.
+MGL_SCENE(bitmap_textured, "glBitmap with GL_TEXTURE_2D enabled (GL_REPLACE, a 2x2 texture)") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  std::vector<GLubyte> bits(4 * 32, 0xFF);  // a solid 32x32 bitmap
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexCoord2f(p.seed == 2 ? 0.75f : 0.25f, p.seed == 2 ? 0.75f : 0.25f);
+  glRasterPos2f(0.2f * static_cast<float>(p.width), 0.2f * static_cast<float>(p.height));
+  for (int i = 0; i < 4; ++i) glBitmap(32, 32, 0.0f, 0.0f, 40.0f, 0.0f, bits.data());
+  glFlush();
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
 }
