@@ -627,6 +627,8 @@ class GLSide final : public Side {
         gluPwlCurve(nurbs_, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
         gluEndTrim(nurbs_);
         gluEndSurface(nurbs_);
+        break;
+      }
       case Workload::occlusion_boxes: {
         // A query per box, then every result read back (the frame's result).
         for (int k = 0; k < kOcclusionBoxes; ++k) {

@@ -334,6 +334,8 @@ bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const Wind
 
 }  // namespace
 
+bool Setup::reads_colors() const { return !state_.shade.state || fragment::reads_colors(*state_.shade.state); }
+
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};
@@ -380,7 +382,12 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   const WindowVertex& v2 = *v[2];
 
   const GLenum mode = front ? front_mode_ : back_mode_;
+  // Mesa's line stipple stage, which the outlines of unfilled faces pass through, starts
+  // its pattern again at every triangle and point that passes it too (draw_pipe_stipple.c,
+  // stipple_reset_tri and stipple_reset_point): a filled face or a face's corner drawn
+  // between the edges of one polygon restarts the pattern of the edges after it.
   if (mode == GL_FILL) {
+    stipple_counter_ = 0.0f;
     if (area != 0) fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
     return;
   }
@@ -395,7 +402,10 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
     if (edge[1]) line(o[1], o[2], false);
   } else {
     for (int i = 0; i < 3; ++i)
-      if (edge[i]) point(o[i]);
+      if (edge[i]) {
+        stipple_counter_ = 0.0f;
+        point(o[i]);
+      }
   }
 }
 

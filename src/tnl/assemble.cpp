@@ -109,10 +109,17 @@ class Assembler {
   }
 
   // Quad i of a quad strip, from its first vertex a = 2i: in GL's order the quad is
-  // (a, a+1, a+3, a+2); Mesa emits it as (a+2, a, a+3) and (a, a+1, a+3).
-  void strip_quad(std::size_t a) {
+  // (a, a+1, a+3, a+2); Mesa's draw pipeline emits it as (a+2, a, a+3) and (a, a+1, a+3),
+  // llvmpipe without it (lp_setup_vbuf.c) the same triangles the other way round, which
+  // decides the pixels where a self-intersecting quad's triangles overlap.
+  void strip_quad(std::size_t a, bool pipeline) {
     constexpr bool first[3] = {true, false, true};
     constexpr bool second[3] = {true, true, false};
+    if (!pipeline) {
+      emit(a, a + 1, a + 3, a + 3, second, true);
+      emit(a + 2, a, a + 3, a + 3, first, false);
+      return;
+    }
     emit(a + 2, a, a + 3, a + 3, first, true);
     emit(a, a + 1, a + 3, a + 3, second, false);
   }
@@ -161,7 +168,7 @@ bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
 
 // The primitives of `n` vertices of `mode` (table 2.2).
 template <typename Sink, typename Map>
-void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipeline) {
+void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipeline, bool rect) {
   constexpr bool kAllEdges[3] = {true, true, true};
   switch (mode) {
     case GL_POINTS:
@@ -204,9 +211,14 @@ void assemble(Assembler<Sink, Map>& as, GLenum mode, std::size_t n, bool pipelin
     case GL_QUAD_STRIP:
       // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order, split like any quad; all strip
       // edges are boundary edges.
-      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i);
+      for (std::size_t i = 0; i + 3 < n; i += 2) as.strip_quad(i, pipeline);
       break;
     case GL_POLYGON:
+      if (rect && n == 4) {
+        const bool f[4] = {as.flag(0), as.flag(1), as.flag(2), as.flag(3)};
+        as.quad(0, 1, 2, 3, 0, f, pipeline);
+        break;
+      }
       // A fan emitted as (i+1, i+2, 0) so the first vertex, which provokes, comes last.
       for (std::size_t i = 0; i + 2 < n; ++i) {
         const bool e[3] = {as.flag(i + 1), i + 3 == n && as.flag(n - 1), i == 0 && as.flag(0)};
@@ -241,10 +253,10 @@ void assemble_into(Sink& sink, Context& ctx, const VertexBatch& batch, const Cli
   }
   if (batch.elements.empty()) {
     Assembler as(sink, planes, v, cache, batch.edge_flag, flat, InOrder{});
-    assemble(as, batch.mode, n, pipeline);
+    assemble(as, batch.mode, n, pipeline, batch.rect);
   } else {
     Assembler as(sink, planes, v, cache, batch.edge_flag, flat, ThroughElements{batch.elements.data()});
-    assemble(as, batch.mode, n, pipeline);
+    assemble(as, batch.mode, n, pipeline, batch.rect);
   }
 }
 
@@ -276,9 +288,14 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   setup::Setup setup(ctx);
   // Only independent quads split by it (a pass over every vertex otherwise wasted).
   // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
-  // when no input is interpolated as a constant; flat shading takes the q1-q3 split.
+  // when no input is interpolated as a constant; flat shading takes the q1-q3 split when
+  // the fragment shader reads a colour (a texture that replaces it leaves none to read).
+  // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
+  // Quad strips split the same both ways, but emit their two triangles in another order.
+  const bool quads = batch.mode == GL_QUADS || batch.rect;
   const bool pipeline =
-      batch.mode == GL_QUADS && (batch.indexed || flat || needs_draw_pipeline(ctx, ctx.clip_vertices));
+      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, ctx.clip_vertices))) ||
+      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, ctx.clip_vertices));
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

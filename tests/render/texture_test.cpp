@@ -40,10 +40,16 @@ TEST_CASE("mipmapped receding planes agree with Mesa, every minification filter"
 
 TEST_CASE("legacy texture environments agree with Mesa, every base format", "[texture]") {
   check_seeds("texture_env_modes", 0, 3, 180, 150, render_test::exact());
+  check_seeds("texture_env_modes", 100, 102, 180, 150, render_test::exact());  // through display lists
 }
 
 TEST_CASE("two-unit GL_COMBINE agrees with Mesa", "[texture]") {
   check_seeds("texture_combine", 0, 11, 180, 150, render_test::exact());
+  check_seeds("texture_combine", 100, 103, 180, 150, render_test::exact());  // through display lists
+}
+
+TEST_CASE("flat-shaded textured quads agree with Mesa, colour read or not", "[texture]") {
+  check_seeds("texture_flat_quads", 0, 3, 200, 160, render_test::exact());
 }
 
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
@@ -55,7 +61,7 @@ TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[textur
 }
 
 TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
-  check_seeds("texture_targets", 0, 7, 200, 200, render_test::exact());
+  check_seeds("texture_targets", 0, 11, 200, 200, render_test::exact());
 }
 
 TEST_CASE("textures changed between the draws of a frame, and textured lists, agree with Mesa", "[texture]") {

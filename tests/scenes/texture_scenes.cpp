@@ -239,8 +239,7 @@ MGL_SCENE(texture_env_modes, "Every legacy texture environment by every base for
     glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env);
     for (int i = 0; i < 6; ++i) {
       glBindTexture(GL_TEXTURE_2D, tex[i]);
-      // Seeds from 100 on compile each quad into a display list and call it (not in the
-      // tests yet: see texture_combine).
+      // Seeds from 100 on compile each quad into a display list and call it.
       const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
       if (list) glNewList(list, GL_COMPILE);
       smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
@@ -322,8 +321,7 @@ MGL_SCENE(texture_combine, "Two-unit GL_COMBINE with random functions, sources, 
     }
     const int i = cell % 6, m = cell / 6;
     // Seeds from 100 on draw each cell through a display list (its texture coordinates
-    // of both units compiled with the vertices). Not in the tests yet: smooth GL_QUADS
-    // called from a list differ from Mesa's even untextured (see the report of 2026-12-23).
+    // of both units compiled with the vertices; its quads split as Mesa's lists split them).
     const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
     if (list) glNewList(list, GL_COMPILE);
     smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
@@ -558,13 +556,16 @@ MGL_SCENE(texture_targets, "1D, 3D, cube-map and depth-compare textures") {
   glTranslatef(0.0f, 0.0f, -4.5f);
   glRotatef(rng.range(0.0f, 360.0f), rng.range(-1.0f, 1.0f), 1.0f, 0.3f);
   glBindTexture(GL_TEXTURE_CUBE_MAP, tex[2]);
-  const bool mip = p.seed % 2 == 1;
+  // Seeds from 8 on: one level, the magnification filter the other one (a LOD per quad,
+  // only to choose between them).
+  const bool mip = p.seed % 2 == 1 && p.seed < 8;
   for (int f = 0; f < 6; ++f)
     for (int level = 0, size = 16; size >= 1 && (mip || level == 0); ++level, size /= 2)
       glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), level, GL_RGBA, size, size, 0, GL_RGBA,
                    GL_UNSIGNED_BYTE, bytes(size * size).data());
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : filter);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER,
+                  p.seed < 8 ? filter : filter == GL_LINEAR ? GL_NEAREST : GL_LINEAR);
   const GLenum gen = p.seed % 2 ? GL_REFLECTION_MAP : GL_NORMAL_MAP;
   for (const GLenum c : {GL_S, GL_T, GL_R}) glTexGeni(c, GL_TEXTURE_GEN_MODE, gen);
   glEnable(GL_TEXTURE_GEN_S);
@@ -671,4 +672,60 @@ MGL_SCENE(texture_changes, "Textures modified, replaced, copied into and deleted
   glDeleteLists(list, 1);
   glDisable(GL_TEXTURE_2D);
   glDeleteTextures(1, &tex[1]);
+}
+
+// Flat-shaded, textured, non-affine quads from glBegin(GL_QUADS) and glDrawArrays, with
+// GL_REPLACE on an RGBA texture (seed even: the fragment colour is not read) or
+// GL_MODULATE (odd): llvmpipe splits non-indexed quads along q1-q3 only when the fragment
+// shader reads a constant-interpolated (flat) input, and Mesa's generated shader keeps no
+// colour input that REPLACE ignores. Random state (texture group) seed 64's finding.
+MGL_SCENE(texture_flat_quads, "Flat-shaded textured quads, GL_REPLACE (colour unread) or GL_MODULATE, immediate and arrays") {
+  clear_to(0.1f, 0.1f, 0.15f);
+  pixel_projection(p.width, p.height);
+  Rng rng(p.seed + 40);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[0], 8, 8);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, p.seed % 2 ? GL_MODULATE : GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  glShadeModel(GL_FLAT);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  std::vector<GLfloat> pos, tc, col;
+  for (int q = 0; q < 12; ++q) {
+    const float x = w * (0.03f + 0.16f * static_cast<float>(q % 6)), y = h * (0.05f + 0.48f * static_cast<float>(q / 6));
+    const float corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& c : corners) {
+      pos.push_back(x + w * 0.14f * c[0] + rng.range(-4.0f, 4.0f));
+      pos.push_back(y + h * 0.42f * c[1] + rng.range(-4.0f, 4.0f));
+      tc.push_back(c[0] * rng.range(0.5f, 2.0f));
+      tc.push_back(c[1] * rng.range(0.5f, 2.0f));
+      for (int k = 0; k < 3; ++k) col.push_back(rng.uniform());
+    }
+  }
+  // The left half through glBegin/glEnd, the right half through glDrawArrays.
+  glBegin(GL_QUADS);
+  for (int v = 0; v < 24; ++v) {
+    glColor3fv(&col[3 * static_cast<std::size_t>(v)]);
+    glTexCoord2fv(&tc[2 * static_cast<std::size_t>(v)]);
+    glVertex2fv(&pos[2 * static_cast<std::size_t>(v)]);
+  }
+  glEnd();
+  glVertexPointer(2, GL_FLOAT, 0, pos.data() + 48);
+  glTexCoordPointer(2, GL_FLOAT, 0, tc.data() + 48);
+  glColorPointer(3, GL_FLOAT, 0, col.data() + 72);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glDrawArrays(GL_QUADS, 0, 24);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
 }
