@@ -76,6 +76,10 @@ def main(argv):
     sections = reg.select(args.extension)
     commands = [c for s in sections for c in s.commands]
     core = {c for s in sections if s.name.startswith("GL_VERSION_") for c in s.commands}
+    # GL_ARB_imaging's commands are declared by Mesa's gl.h (which defines GL_ARB_imaging,
+    # so its glext.h declares no PFN types for them) and exported by libOSMesa: called
+    # directly, like the core commands (as tests/reliability/gen_error_calls.py does).
+    core |= {c for s in sections if s.name == "GL_ARB_imaging" for c in s.commands}
     selected_enums = [e for s in sections for e in s.enums]
     stubbed = load_stubbed(args.stubs)
     # An ARB/EXT alias forwards to its core command: generated only when that command is
