@@ -1,7 +1,7 @@
 # docs.feature_table (cmake -DPAGE=features.md -DSTUBS=stubs.cpp -P check_features.cmake):
 # the generated table must have all six GL versions, GLU and GLUT, and give every GL
-# command that stubs.cpp stubs the status "not yet", and a hand-written one (glBegin)
-# "implemented".
+# command that stubs.cpp stubs the status "not yet" (none, once every command exists:
+# then no GL command may be "not yet"), and a hand-written one (glBegin) "implemented".
 file(READ ${PAGE} page)
 foreach(heading "### GL 1.0 commands" "### GL 1.5 commands" "## GL enum groups" "## GLU 1.3" "## GLUT 3.7")
   string(FIND "${page}" "${heading}" at)
@@ -25,6 +25,11 @@ foreach(line ${stubs})
   endif()
 endforeach()
 if(checked EQUAL 0)
-  message(FATAL_ERROR "no stubbed command of stubs.cpp is in the table")
+  # Every GL 1.x command implemented: then the table must say so of every one.
+  if(page MATCHES "\\| `gl[A-Z][A-Za-z0-9]*` \\| not yet \\|")
+    message(FATAL_ERROR "stubs.cpp stubs no command, but the table lists a GL command as \"not yet\"")
+  endif()
+  message(STATUS "stubs.cpp stubs no GL 1.x command; the table lists none as not yet")
+  return()
 endif()
 message(STATUS "${checked} stubbed GL 1.x commands listed as not yet")
