@@ -27,6 +27,29 @@ struct KnotDirection {
   bool valid = false;
 };
 
+// The Bernstein coefficients of `order` at u in [0, 1], built up order by order as
+// libGLU's inPreEvaluate builds them (its float arithmetic, so the same bits).
+inline void bernstein(int order, float u, float* c) {
+  if (order == 1) {
+    c[0] = 1.0f;
+    return;
+  }
+  const float mu = 1 - u;
+  c[0] = mu;
+  c[1] = u;
+  for (int i = 2; i < order; ++i) {
+    float old = c[0] * u;
+    c[0] = mu * c[0];
+    int j = 1;
+    for (; j < i; ++j) {
+      const float t = old;
+      old = c[j] * u;
+      c[j] = t + mu * c[j];
+    }
+    c[j] = old;
+  }
+}
+
 // Selects the segments of a knot vector (already validated as libGLU validates it).
 KnotDirection select_knots(const float* knots, int count, int order);
 

@@ -95,28 +95,6 @@ struct CurveTess {
   float grid_u0 = 0, grid_u1 = 0;
 };
 
-// The Bernstein coefficients at u, built up order by order (inPreEvaluate).
-void bernstein(int order, float u, float* c) {
-  if (order == 1) {
-    c[0] = 1.0f;
-    return;
-  }
-  const float mu = 1 - u;
-  c[0] = mu;
-  c[1] = u;
-  for (int i = 2; i < order; ++i) {
-    float old = c[0] * u;
-    c[0] = mu * c[0];
-    int j = 1;
-    for (; j < i; ++j) {
-      const float t = old;
-      old = c[j] * u;
-      c[j] = t + mu * c[j];
-    }
-    c[j] = old;
-  }
-}
-
 bool eval_machine(CurveMachine& m, float u, float* out) {
   if (m.u2 == m.u1) return false;  // libGLU leaves the point unset and still reports it
   const float up = (u - m.u1) / (m.u2 - m.u1);

@@ -31,27 +31,6 @@ struct Machine {
   float p(int row, int col, int j) const { return pts[(row * vo + col) * k + j]; }
 };
 
-void coefficients(int order, float t, float* c) {
-  if (order == 1) {
-    c[0] = 1.0f;
-    return;
-  }
-  const float mt = 1 - t;
-  c[0] = mt;
-  c[1] = t;
-  for (int i = 2; i < order; ++i) {
-    float old = c[0] * t;
-    c[0] = mt * c[0];
-    int j = 1;
-    for (; j < i; ++j) {
-      const float tmp = old;
-      old = c[j] * t;
-      c[j] = tmp + mt * c[j];
-    }
-    c[j] = old;
-  }
-}
-
 // inPreEvaluateWithDeriv: the coefficients and their derivatives (unscaled).
 void coefficients_deriv(int order, float t, float* c, float* d) {
   const float mt = 1 - t;
@@ -100,8 +79,8 @@ void coefficients_deriv(int order, float t, float* c, float* d) {
 void domain(const Machine& m, float u, float v, float* out) {
   if (m.u2 == m.u1 || m.v2 == m.v1) return;
   float uc[kMaxOrder], vc[kMaxOrder];
-  coefficients(m.uo, (u - m.u1) / (m.u2 - m.u1), uc);
-  coefficients(m.vo, (v - m.v1) / (m.v2 - m.v1), vc);
+  bernstein(m.uo, (u - m.u1) / (m.u2 - m.u1), uc);
+  bernstein(m.vo, (v - m.v1) / (m.v2 - m.v1), vc);
   for (int j = 0; j < m.k; ++j) {
     out[j] = 0.0f;
     for (int row = 0; row < m.uo; ++row) {

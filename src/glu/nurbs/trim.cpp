@@ -51,17 +51,7 @@ bool crossed_by(const TrimLoop& l, float u0, float u1, float v0, float v1) {
 // Winding number of the loops around (u, v).
 int winding(const std::vector<TrimLoop>& loops, float u, float v) {
   int w = 0;
-  for (const TrimLoop& l : loops)
-    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
-      const float* a = l[i].data();
-      const float* b = l[i + 1].data();
-      const float cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
-      if (a[1] <= v) {
-        if (b[1] > v && cross > 0) ++w;
-      } else if (b[1] <= v && cross < 0) {
-        --w;
-      }
-    }
+  for (const TrimLoop& l : loops) w += winding_of(l, u, v);
   return w;
 }
 
