@@ -203,6 +203,8 @@ void transfer_client_groups(Context& c, ClientAttribFrame& f, GLbitfield mask, D
 
 using namespace mgl;
 
+// A mask is any set of the groups' bits (GL_ALL_ATTRIB_BITS all of them; bits no group
+// has are ignored, as in Mesa): each group is saved when its bit is set.
 MGLAPI void APIENTRY mglPushAttrib(GLbitfield mask) {
   MGL_COMPILE(mglPushAttrib, mask);
   Context* ctx = api::context_outside_begin_end();
@@ -225,7 +227,8 @@ MGLAPI void APIENTRY mglPopAttrib(void) {
   stack.pop_back();
 }
 
-// Client state is never compiled into display lists (§ 5.4).
+// Client state is never compiled into display lists (§ 5.4). GL_CLIENT_ALL_ATTRIB_BITS
+// holds both groups' bits.
 MGLAPI void APIENTRY mglPushClientAttrib(GLbitfield mask) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;

@@ -24,7 +24,7 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   if (!ctx) return;
   // No error for a unit beyond the implementation's: the specification names none, and
   // Mesa records none either.
-  const GLuint u = unit - GL_TEXTURE0;
+  const GLuint u = unit - GL_TEXTURE0;  // enums: GL_TEXTURE0 .. GL_TEXTURE31
   if (u >= static_cast<GLuint>(kMaxTextureUnits)) return;
   ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
   // The batch open stores the vertices' values from the first that differs (vertex/batch.hpp).

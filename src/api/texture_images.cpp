@@ -53,6 +53,7 @@ std::optional<ImageTarget> image_target(GLenum target, int dims, Use use) {
     if (target == GL_TEXTURE_2D) return ImageTarget{TextureTarget::t2D};
     if (target == GL_PROXY_TEXTURE_2D) return proxy(TextureTarget::t2D);
     if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+      // enums: GL_TEXTURE_CUBE_MAP_POSITIVE_X .. GL_TEXTURE_CUBE_MAP_NEGATIVE_Z
       return ImageTarget{TextureTarget::cube, int(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)};
     if (target == GL_PROXY_TEXTURE_CUBE_MAP) return proxy(TextureTarget::cube);
   }

@@ -363,7 +363,7 @@ TexGenCoord* gen_coord(Context& ctx, GLenum coord) {
     record_error(ctx, GL_INVALID_ENUM);
     return nullptr;
   }
-  return &ctx.texture.unit().gen[coord - GL_S];
+  return &ctx.texture.unit().gen[coord - GL_S];  // enums: GL_S .. GL_Q
 }
 
 // `v` holds four values for the planes, `vector` says whether the call was a v form

@@ -15,7 +15,7 @@ void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rg
   }
   if (t.map_color) {
     for (std::size_t c = 0; c < 4; ++c) {
-      const PixelMap& m = maps[GLenum(GL_PIXEL_MAP_R_TO_R + c)];
+      const PixelMap& m = maps[GLenum(GL_PIXEL_MAP_R_TO_R + c)];  // enums: GL_PIXEL_MAP_R_TO_R .. GL_PIXEL_MAP_A_TO_A
       const float scale = float(m.size - 1);
       for (std::size_t i = 0; i < n; ++i) {
         // _mesa_lroundevenf: cvtss2si under the default rounding mode.

@@ -61,12 +61,17 @@ def partial_markers(root):
 
 
 def named_enums(root):
-    names = set()
+    """GL_ names in the sources, and the ranges `// enums: GL_A .. GL_B` that mark code
+    reaching a run of consecutive enums by arithmetic (GL_TEXTURE0 + i)."""
+    names, ranges = set(), []
     token = re.compile(r"\bGL_[A-Z0-9_]+\b")
+    span = re.compile(r"//\s*enums:\s*(GL_[A-Z0-9_]+)\s*\.\.\s*(GL_[A-Z0-9_]+)")
     for path in source_files(root):
         with open(path, encoding="utf-8", errors="replace") as f:
-            names.update(token.findall(f.read()))
-    return names
+            text = f.read()
+        names.update(token.findall(text))
+        ranges += span.findall(text)
+    return names, ranges
 
 
 def exported(lib, prefix):
@@ -89,7 +94,16 @@ def features(a):
     root = ET.parse(a.xml).getroot()
     stubbed = set(re.findall(r"\bmgl([A-Za-z0-9]+)\(", open(a.stubs, encoding="utf-8").read()))
     missing = partial_markers(a.src)
-    in_src = named_enums(a.src)
+    in_src, ranges = named_enums(a.src)
+    value = {}
+    for enums in root.findall("enums"):
+        for e in enums.findall("enum"):
+            if e.get("api") in (None, "gl"):
+                value.setdefault(e.get("name"), int(e.get("value").rstrip("uUlL"), 0))
+    range_values = set()
+    for lo, hi in ranges:
+        if lo in value and hi in value:
+            range_values.update(range(value[lo], value[hi] + 1))
 
     by_version, enum_version = collections.OrderedDict(), {}
     for feat in root.findall("feature"):
@@ -145,15 +159,18 @@ def features(a):
             body.append(f"| `{x}` | {status_cell(s)} | {why} |\n")
 
     gbody = ["\n## GL enum groups\n\nThe groups of gl.xml that GL 1.0-1.5 commands take, their enums that GL 1.0-1.5 "
-             "define, and how many miniGL's sources (src/) name. A name the code reaches by arithmetic "
-             "(`GL_TEXTURE0 + i`, `GL_LIGHT0 + i`, a mask of all bits) counts as not named.\n\n| group | enums | named | status | not named |\n|---|---:|---:|---|---|\n"]
+             "define, and how many miniGL's sources (src/) name: by name, by another name of the same value, or "
+             "in a run the code reaches by arithmetic and marks `// enums: GL_TEXTURE0 .. GL_TEXTURE31`.\n\n| group | enums | named | status | not named |\n|---|---:|---:|---|---|\n"]
     gc = collections.Counter()
     for g in sorted(groups):
         names = sorted(groups[g])
-        have = [n for n in names if n in in_src]
+        # Named by name, by another name of the same value in the group (GL 1.5's
+        # GL_SRC1_ALPHA is GL 1.3's GL_SOURCE1_ALPHA), or in a marked run.
+        values = {value.get(n) for n in names if n in in_src}
+        have = [n for n in names if n in in_src or value.get(n) in values or value.get(n) in range_values]
         s = "implemented" if len(have) == len(names) else "partial" if have else "not"
         gc[s] += 1
-        absent = [n for n in names if n not in in_src]
+        absent = [n for n in names if n not in have]
         shown = ", ".join(f"`{n}`" for n in absent[:12]) + (f" and {len(absent) - 12} more" if len(absent) > 12 else "")
         gbody.append(f"| {g} | {len(names)} | {len(have)} | {status_cell(s)} | {shown} |\n")
     counts.append(f"GL enum groups: {len(groups)}, {gc['implemented']} implemented, {gc['partial']} partial, "
