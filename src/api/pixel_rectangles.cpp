@@ -231,8 +231,7 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
       cmd.rgba = c;
     }
   }
-  ctx->bins.add_command(r, sizeof cmd, raster::run_draw_pixels, false,
-                        [&](void* body) { new (body) raster::DrawPixelsCommand(cmd); });
+  ctx->bins.add_command_object(r, raster::run_draw_pixels, false, cmd);
 }
 
 // glDrawPixels' checks in Mesa's order; true when there is something to draw.

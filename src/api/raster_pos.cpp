@@ -380,8 +380,7 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
         void* payload = ctx->bins.add_payload(bytes);
         std::memcpy(payload, bits, bytes);
         cmd.bits = static_cast<const std::uint8_t*>(payload);
-        ctx->bins.add_command(r, sizeof cmd, raster::run_bitmap, false,
-                              [&](void* body) { new (body) raster::BitmapCommand(cmd); });
+        ctx->bins.add_command_object(r, raster::run_bitmap, false, cmd);
       }
     }
   }

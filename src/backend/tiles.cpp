@@ -56,7 +56,10 @@ TileBins::TileBins(Framebuffer& fb) : fb_(fb), threads_(default_thread_count()) 
   for (Commands& c : commands_) c.owner = this;
 }
 
-TileBins::~TileBins() { land(); }
+TileBins::~TileBins() {
+  land();
+  for (Commands& c : commands_) reset(c);  // what was never flushed still owns its bodies' state
+}
 
 void TileBins::set_threads(int threads) { threads_ = threads > 0 ? threads : default_thread_count(); }
 
@@ -275,6 +278,8 @@ void TileBins::run_tiles(Commands& c, int job) {
 }
 
 void TileBins::reset(Commands& c) {
+  for (const auto& [body, destroy] : c.destroy) destroy(body);
+  c.destroy.clear();
   c.used = 0;
   c.has_commands = false;
   if (!c.states.empty()) std::fill(c.state_table.begin(), c.state_table.end(), 0u);

@@ -32,6 +32,8 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace mgl::backend {
@@ -113,6 +115,18 @@ class TileBins {
     }
   }
   static constexpr std::size_t kMaxCommandBytes = kMaxRecordBytes - 16;
+  // add_command with a body that is a copy of `body`. Its destructor runs when the set
+  // of commands it is in has run (a body may own what it references: a RasterState's
+  // ShadeState; the arena itself is never destroyed object by object).
+  template <class T>
+  void add_command_object(const raster::Rect& rect, RunCommand run, bool overwrites, const T& body) {
+    static_assert(sizeof(T) <= kMaxCommandBytes, "a command body fits a record");
+    add_command(rect, sizeof(T), run, overwrites, [&](void* at) {
+      new (at) T(body);
+      if constexpr (!std::is_trivially_destructible_v<T>)
+        commands_[filling_].destroy.push_back({at, [](void* p) { std::destroy_at(static_cast<T*>(p)); }});
+    });
+  }
   // Storage of `bytes` bytes (16-byte aligned) for a payload of the commands binned
   // next, valid until they have run; the bins are submitted once payloads pass a limit.
   // Call it right before add_command, which may submit.
@@ -164,6 +178,8 @@ class TileBins {
     bool has_commands = false;                     // other than primitives (see plan_jobs)
     std::vector<std::vector<std::byte>> payloads;  // add_payload's storage; payloads_used of them hold this set's
     std::size_t payloads_used = 0, payload_bytes = 0;
+    // The command bodies to destroy when the set is reset (add_command_object).
+    std::vector<std::pair<void*, void (*)(void*)>> destroy;
     // states' slots by hash, open addressing: slot + 1, 0 where empty; at most half full.
     std::vector<std::uint32_t> state_table = std::vector<std::uint32_t>(64, 0);
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major

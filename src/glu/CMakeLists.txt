@@ -32,6 +32,8 @@ target_link_libraries(minigl_glu_shared PUBLIC minigl_shared PRIVATE m)
 set_target_properties(minigl_glu_static PROPERTIES OUTPUT_NAME minigl_glu EXPORT_NAME glu_static)
 set_target_properties(minigl_glu_shared PROPERTIES OUTPUT_NAME minigl_glu EXPORT_NAME glu
                       VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_link_options(minigl_glu_shared PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/minigl_glu.map)
+set_property(TARGET minigl_glu_shared APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/minigl_glu.map)
 add_library(minigl::glu ALIAS minigl_glu_shared)
 add_library(minigl::glu_static ALIAS minigl_glu_static)
 

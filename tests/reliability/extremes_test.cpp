@@ -145,7 +145,7 @@ TEST_CASE("reliability: non-finite and huge values", "[reliability][extremes]") 
     for (const GLenum wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT}) {
       for (const GLint size : {4, 2}) {
         Fixture::reset();
-        const GLubyte texels[9 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255};
+        const GLubyte texels[16 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255};  // 4x4 RGBA
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
         for (GLint level = 1; (size >> level) > 0; ++level)
           glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, size >> level, size >> level, 0, GL_RGBA, GL_UNSIGNED_BYTE,
