@@ -89,6 +89,16 @@ bool check_seed(const Group& g, unsigned seed) {
     std::printf("  without the group's state it %s: %s\n", agrees(base, batch.flat) ? "agrees" : "disagrees",
                 harness::describe(base).c_str());
   }
+  // The group of every feature: the reduced batch with each group's state alone, which
+  // sorts the disagreements by the group they need (none alone: an interaction).
+  for (std::size_t i = 1; i + 1 < std::size(random_state::kGroups); ++i) {
+    const unsigned bit = random_state::kGroups[i];
+    if (g.bits == bit || (g.bits & bit) == 0) continue;
+    const Group one{bit, std::string("random_state_") + random_state::kGroupNames[i]};
+    const harness::Agreement a = run(one, seed, part, part + 1);
+    std::printf("  with the %s state alone it %s: %s\n", random_state::kGroupNames[i],
+                agrees(a, batch.flat) ? "agrees" : "disagrees", harness::describe(a).c_str());
+  }
   std::printf("%s%s", random_state::describe(batch).c_str(),
               random_state::describe(random_state::make_extras(seed, part, g.bits, batch)).c_str());
   std::fflush(stdout);
