@@ -356,18 +356,18 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
         cmd.state.color_sum = false;  // llvmpipe's bitmap quad carries no secondary colour
         if (cmd.state.shade) {
           // Texturing with the raster position's coordinates, as Mesa's bitmap quad is
-          // textured; fog stays off as before (bitmaps are drawn unfogged).
+          // textured, and fog with the fog coordinate 0: llvmpipe runs the current
+          // fragment program over the quad, whose vertex shader writes position, colour
+          // and one texture coordinate (st_make_passthrough_vertex_shader), and a
+          // fragment input no output matches reads 0 (lp_state_derived.c). § 3.10 fogs
+          // them with the raster distance (expected-differences.txt, bitmap-fog).
           auto shade = std::make_shared<fragment::ShadeState>(*cmd.state.shade.state);
-          shade->fog = false;
           shade->color_sum = false;
-          if (shade->units > 0) {
-            for (int u = 0; u < std::min(kMaxTextureUnits, kVaryingTextureUnits); ++u)
-              for (int i = 0; i < 4; ++i)
-                cmd.color[kVaryingTexCoord0 + 4 * u + i] = rp.texcoord[static_cast<std::size_t>(u)][i];
-            cmd.state.shade.state = std::move(shade);
-          } else {
-            cmd.state.shade.state.reset();
-          }
+          for (int u = 0; u < std::min(kMaxTextureUnits, kVaryingTextureUnits); ++u)
+            for (int i = 0; i < 4; ++i)
+              cmd.color[kVaryingTexCoord0 + 4 * u + i] = rp.texcoord[static_cast<std::size_t>(u)][i];
+          cmd.color[kVaryingFogCoord] = 0.0f;
+          cmd.state.shade.state = std::move(shade);
         }
         cmd.x0 = x0;
         cmd.y0 = y0;

@@ -5,10 +5,9 @@
 
 namespace mgl::raster {
 
-// The fragments take the raster colour (textured, § 3.7, as llvmpipe runs its current
-// fragment program over the bitmap quad) and go through the per-fragment operations.
-// Fog is not applied yet.
-// partial: glBitmap: fog of its fragments is not applied
+// The fragments take the raster colour (textured and fogged, § 3.7, as llvmpipe runs its
+// current fragment program over the bitmap quad: api/raster_pos.cpp gives the command
+// the coordinates) and go through the per-fragment operations.
 void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
   const auto& c = *static_cast<const BitmapCommand*>(body);
   std::uint64_t passed = 0;  // for an occlusion query

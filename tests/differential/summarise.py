@@ -68,6 +68,7 @@ def features(t):
     if re.search(r'return 1', t): tags.append('return')
     if 'glEnable(GL_FOG)' in t: tags.append('fog')
     if 'GL_TEXTURE_CUBE_MAP' in t: tags.append('cube')
+    if re.search(r'unit \d: GL_TEXTURE', t): tags.append('textured')
     if re.search(r'stencil test 1', t): tags.append('stencil')
     if re.search(r'alpha test 1', t): tags.append('alpha test')
     if re.search(r'logic op 1', t): tags.append('logic op')

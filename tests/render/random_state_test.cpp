@@ -113,6 +113,36 @@ int check_seeds(const Group& g, int first, int count) {
   return failed;
 }
 
+// The scenes of the generator's findings (tests/scenes/finding_scenes.cpp) at 128x128:
+// each settled one must agree with Mesa pixel for pixel, and each documented departure
+// must still depart by its recorded figure (expected-differences.txt), so that the figure
+// is measured again when either side changes.
+struct Finding {
+  const char* scene;
+  unsigned seed;
+  double exact;  // 1: settled in miniGL; below 1: the departure's recorded fraction
+};
+
+constexpr Finding kFindings[] = {
+    {"finding_bitmap_fog", 1, 1.0},  // 88.892 % exact before bitmaps were fogged
+    {"finding_bitmap_fog", 2, 1.0},  // 88.892 %
+    {"finding_bitmap_fog", 3, 1.0},
+    {"finding_bitmap_textured_varying", 1, 0.9150390625},  // bitmap-texture-coordinates
+    {"finding_bitmap_textured_varying", 2, 0.830078125},
+};
+
+TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {
+  for (const Finding& f : kFindings) {
+    harness::SceneParams params;
+    params.width = params.height = 128;
+    params.seed = f.seed;
+    const harness::Agreement a = harness::render_and_compare(f.scene, params, {});
+    std::printf("%s seed %u: %s\n", f.scene, f.seed, harness::describe(a).c_str());
+    CHECK_FALSE(a.size_mismatch);
+    CHECK(a.exact == Approx(f.exact).margin(1e-9));
+  }
+}
+
 const mgl_test::BeforeSession register_cases([] {
   for (int c = 0; c < kCases; ++c)
     mgl_test::add_test_case("random state: seeds of case " + std::to_string(c + 1) + " agree with Mesa",

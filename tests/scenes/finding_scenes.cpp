@@ -7,6 +7,9 @@
 #include "scene.hpp"
 #include "scene_util.hpp"
 
+#include <cstddef>
+#include <vector>
+
 // The Red Book's colormat.c: GL_COLOR_MATERIAL enabled after glMaterial, the current
 // colour left at its default white; a head-on lit quad. § 2.14.3: once enabled, the
 // tracked diffuse is the current colour (1.0); Mesa keeps the glMaterial value (0.5).
@@ -151,4 +154,88 @@ MGL_SCENE(finding_smooth_lines_filled_faces, "GL_LINE_SMOOTH, front faces GL_LIN
   glDisable(GL_POINT_SMOOTH);
   glPointSize(1.0f);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+// Bitmaps under fog (the random-state scenes' group of every feature). § 3.10 fogs a
+// bitmap's fragments with the raster distance; Mesa 22.3.6 draws the bitmap as a quad
+// whose vertex shader writes no fog coordinate, so the fog factor is that of coordinate
+// 0, as it is for glDrawPixels (expected-differences.txt, bitmap-fog). Seed 1: LINEAR
+// from -1 to 1 (f = 0.5), seed 2: LINEAR from 2 to 1 (f clamped to 0), seed 3: EXP
+// (f = 1); the raster position is 2 units from the eye, where § 3.10 would give 0, 0
+// and e^-1.4.
+MGL_SCENE(finding_bitmap_fog, "glBitmap under GL_FOG (LINEAR, EXP), the raster position 2 units away") {
+  clear_to(0.1f, 0.1f, 0.1f);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 4.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat fog_color[4] = {0.0f, 0.2f, 1.0f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glFogi(GL_FOG_MODE, p.seed == 3 ? GL_EXP : GL_LINEAR);
+  glFogf(GL_FOG_DENSITY, 0.7f);
+  glFogf(GL_FOG_START, p.seed == 2 ? 2.0f : -1.0f);
+  glFogf(GL_FOG_END, 1.0f);
+  glEnable(GL_FOG);
+  std::vector<GLubyte> bits(4 * 24);
+  for (std::size_t i = 0; i < bits.size(); ++i) bits[i] = static_cast<GLubyte>(0x5A ^ (i * 37));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glColor3f(1.0f, 0.8f, 0.2f);
+  glRasterPos3f(-1.5f, -1.5f, -2.0f);
+  for (int i = 0; i < 5; ++i) glBitmap(32, 24, 0.0f, 0.0f, 0.0f, static_cast<float>(p.height) / 6.0f, bits.data());
+  glFlush();
+  glDisable(GL_FOG);
+}
+
+// A textured bitmap after a draw that gave unit 0 its coordinates from an array. § 3.7
+// textures a bitmap's fragments at the raster position's coordinates (0.25, 0.25): one
+// texel of the 2x2 texture. Mesa 22.3.6's fixed-function fragment program reads the
+// coordinates of a unit whose coordinates the last draw varied (or that has texgen or a
+// texture matrix) from the varying, and the bitmap quad's vertex shader writes there the
+// quad's own coordinates over its bitmap cache (st_cb_bitmap.c): the bitmap is painted
+// with the texture stretched over the 512x32 cache (expected-differences.txt,
+// bitmap-texture-coordinates). Seed 2: no array, a texture matrix instead (a translation
+// by (0.5, 0.5): the raster position's coordinates are (0.75, 0.75)).
+MGL_SCENE(finding_bitmap_textured_varying, "glBitmap textured after a texture-coordinate array draw") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  if (p.seed == 2) {
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glTranslatef(0.5f, 0.5f, 0.0f);
+    glMatrixMode(GL_MODELVIEW);
+  } else {
+    // A small triangle in a corner, its coordinates from an array.
+    const GLfloat v[6] = {0.0f, 0.0f, 0.1f * w, 0.0f, 0.0f, 0.1f * h};
+    const GLfloat t[6] = {0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f};
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glTexCoordPointer(2, GL_FLOAT, 0, t);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  }
+  std::vector<GLubyte> bits(4 * 32, 0xFF);  // a solid 32x32 bitmap
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexCoord2f(0.25f, 0.25f);
+  glRasterPos2f(0.2f * w, 0.2f * h);
+  for (int i = 0; i < 4; ++i) glBitmap(32, 32, 0.0f, 0.0f, 40.0f, 0.0f, bits.data());
+  glFlush();
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
 }

@@ -245,6 +245,17 @@ void raster(const Batch& b, const Extras& e) {
     Rng rng(e.bitmap_seed);
     for (GLubyte& v : bits) v = static_cast<GLubyte>(rng.below(256));
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Kept out: textured bitmaps. § 3.7 textures them at the raster position's
+    // coordinates; Mesa's fragment program reads a unit whose coordinates the batch's
+    // draw varied from the bitmap quad's own coordinates, stretching the texture over its
+    // bitmap cache (expected-differences.txt, bitmap-texture-coordinates: 37 of the 43
+    // disagreeing seeds of the first 250 of the group of every feature;
+    // finding_bitmap_textured_varying, 91.50 and 83.01 % exact). The bitmaps are drawn
+    // with the units' targets disabled.
+    for (GLenum u = random_state::kUnits; u-- > 0;) {
+      glActiveTexture(GL_TEXTURE0 + u);
+      for (GLenum target : kTargets) glDisable(target);
+    }
     for (int i = 0; i < e.bitmaps; ++i)
       glBitmap(w, h, e.bitmap_origin[0], e.bitmap_origin[1], e.bitmap_move[0], e.bitmap_move[1], bits.data());
     // Mesa draws its cached bitmaps with the state of the next draw, not their own
