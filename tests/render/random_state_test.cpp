@@ -129,6 +129,8 @@ constexpr Finding kFindings[] = {
     {"finding_bitmap_fog", 3, 1.0},
     {"finding_bitmap_textured_varying", 1, 0.9150390625},  // bitmap-texture-coordinates
     {"finding_bitmap_textured_varying", 2, 0.830078125},
+    {"finding_bitmap_overlap", 1, 0.98828125},  // bitmap-cache-overlap
+    {"finding_bitmap_overlap", 2, 1.0},         // with a glFlush after each bitmap
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -239,3 +239,26 @@ MGL_SCENE(finding_bitmap_textured_varying, "glBitmap textured after a texture-co
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glDeleteTextures(1, &tex);
 }
+
+// Overlapping bitmaps under additive blending. § 3.7: each glBitmap generates its own
+// fragments, so where two bitmaps overlap the colour is blended twice. Mesa 22.3.6 ORs the
+// bits of consecutive bitmaps of one raster colour and depth into its 512x32 bitmap
+// cache (st_cb_bitmap.c, accum_bitmap) and draws the cache once, so an overlap is drawn
+// once (expected-differences.txt, bitmap-cache-overlap). Seed 2: a glFlush after each
+// glBitmap, which draws Mesa's cache bitmap by bitmap.
+MGL_SCENE(finding_bitmap_overlap, "overlapping glBitmap calls under GL_ONE, GL_ONE blending") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  std::vector<GLubyte> bits(2 * 16, 0xFF);  // a solid 16x16 bitmap
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glColor4f(0.3f, 0.2f, 0.1f, 1.0f);
+  glRasterPos2f(0.25f * static_cast<float>(p.width), 0.5f * static_cast<float>(p.height));
+  for (int i = 0; i < 4; ++i) {
+    glBitmap(16, 16, 0.0f, 0.0f, 8.0f, 4.0f, bits.data());  // each overlaps the one before
+    if (p.seed == 2) glFlush();
+  }
+  glFlush();
+  glDisable(GL_BLEND);
+}

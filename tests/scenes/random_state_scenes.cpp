@@ -256,12 +256,17 @@ void raster(const Batch& b, const Extras& e) {
       glActiveTexture(GL_TEXTURE0 + u);
       for (GLenum target : kTargets) glDisable(target);
     }
-    for (int i = 0; i < e.bitmaps; ++i)
-      glBitmap(w, h, e.bitmap_origin[0], e.bitmap_origin[1], e.bitmap_move[0], e.bitmap_move[1], bits.data());
     // Mesa draws its cached bitmaps with the state of the next draw, not their own
     // (expected-differences.txt, bitmap-cache-state: 2.07 and 8.17 % of bitmap_text's
     // pixels without a flush between state changes); the flush draws them under theirs.
-    glFlush();
+    // It follows every bitmap: Mesa ORs the bits of consecutive bitmaps into one cache
+    // and draws an overlap once, where § 3.7 draws each bitmap's fragments
+    // (bitmap-cache-overlap: finding_bitmap_overlap 98.83 % exact; seeds 21, 148 and 180
+    // of the raster group, blended bitmaps that overlap, 98.39-99.78 %).
+    for (int i = 0; i < e.bitmaps; ++i) {
+      glBitmap(w, h, e.bitmap_origin[0], e.bitmap_origin[1], e.bitmap_move[0], e.bitmap_move[1], bits.data());
+      glFlush();
+    }
     set(GL_LIGHTING, b.lighting);
   }
   if (e.accum_op >= 0) glAccum(kAccumOps[e.accum_op], e.accum_value);
