@@ -157,12 +157,18 @@ class Assembler {
 };
 
 // Whether Mesa's draw module would run this batch through its pipeline stages rather
-// than hand it straight to llvmpipe, which changes how it splits quads.
-bool needs_draw_pipeline(const Context& ctx, const std::vector<ClipVertex>& v) {
+// than hand it straight to llvmpipe, which changes how it splits quads. Clipping counts
+// only for the vertices of whole primitives: the draw module trims an incomplete last
+// quad (draw_pt_trim_count) before it shades and clip-tests the vertices.
+bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
   if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
   if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
-  for (const ClipVertex& x : v)
-    if (needs_clipping(x)) return true;
+  std::size_t n = batch.primitive_vertices();
+  n -= batch.mode == GL_QUADS ? n % 4 : batch.mode == GL_QUAD_STRIP ? n % 2 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = batch.elements.empty() ? i : std::size_t(batch.elements[i]);
+    if (k < v.size() && needs_clipping(v[k])) return true;
+  }
   return false;
 }
 
@@ -294,8 +300,8 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   // Quad strips split the same both ways, but emit their two triangles in another order.
   const bool quads = batch.mode == GL_QUADS || batch.rect;
   const bool pipeline =
-      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, ctx.clip_vertices))) ||
-      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, ctx.clip_vertices));
+      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, batch, ctx.clip_vertices))) ||
+      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, batch, ctx.clip_vertices));
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

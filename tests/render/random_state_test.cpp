@@ -131,6 +131,9 @@ constexpr Finding kFindings[] = {
     {"finding_bitmap_textured_varying", 2, 0.830078125},
     {"finding_bitmap_overlap", 1, 0.98828125},  // bitmap-cache-overlap
     {"finding_bitmap_overlap", 2, 1.0},         // with a glFlush after each bitmap
+    {"finding_quads_trailing_clipped", 1, 1.0},
+    {"finding_quads_trailing_clipped", 2, 1.0},
+    {"finding_quads_trailing_clipped", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

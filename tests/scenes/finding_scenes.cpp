@@ -1,6 +1,8 @@
-// Scenes of #19's findings where Mesa departs from GL 1.5: each draws the finding's
-// calls so that the gallery shows the two sides and the figures in
-// tests/render/expected-differences.txt can be measured again (render_compare NAME).
+// Scenes of #19's findings (textbook programs and the random-state scenes): where Mesa
+// departs from GL 1.5, each draws the finding's calls so that the gallery shows the two
+// sides and the figures in tests/render/expected-differences.txt can be measured again
+// (render_compare NAME); where miniGL was wrong, the scene failed before its fix.
+// tests/render/random_state_test.cpp checks both kinds ([random-findings]).
 #define GL_GLEXT_PROTOTYPES 1  // Mesa's side: glMultiDrawArrays (GL 1.4) is in glext.h
 #include <GL/gl.h>
 
@@ -261,4 +263,31 @@ MGL_SCENE(finding_bitmap_overlap, "overlapping glBitmap calls under GL_ONE, GL_O
   }
   glFlush();
   glDisable(GL_BLEND);
+}
+
+// Smooth GL_QUADS from glDrawArrays whose incomplete last quad lies outside the view
+// volume (the random-state base group's seeds 1175, 3701, 9932, ...). Mesa's draw module
+// trims the incomplete quad before it clip-tests the vertices, so no clipping is needed,
+// the draw bypasses its pipeline and llvmpipe splits each quad along q0-q2; counting the
+// trimmed vertices as clipped split them along q1-q3, and the colours of a quad with four
+// different corners are interpolated over the other diagonal. Seed 2: the trailing
+// vertices inside, seed 3: a user clip plane that only they cross.
+MGL_SCENE(finding_quads_trailing_clipped, "smooth GL_QUADS, glDrawArrays, the incomplete last quad outside") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const float far = p.seed == 2 ? 0.5f : 3.0f;
+  const GLfloat v[] = {-0.9f, -0.9f, 0.0f, -0.1f, -0.8f, 0.0f, -0.2f, -0.1f, 0.0f, -0.8f, -0.3f, 0.0f,  // quad 1
+                       0.1f,  0.1f,  0.0f, 0.9f,  0.2f,  0.0f, 0.8f,  0.9f,  0.0f, 0.2f,  0.7f,  0.0f,  // quad 2
+                       far,   far,   0.0f, -far,  far,   0.0f, far,   -far,  0.0f};                      // 3 left over
+  const GLfloat c[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0.2f, 0.2f, 0.2f,
+                       1, 1, 1, 1, 1, 1, 1, 1, 1};
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glColorPointer(3, GL_FLOAT, 0, c);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  const GLdouble plane[4] = {-1.0, -1.0, 0.0, 2.5};  // x + y <= 2.5
+  if (p.seed == 3) glClipPlane(GL_CLIP_PLANE0, plane), glEnable(GL_CLIP_PLANE0);
+  glDrawArrays(GL_QUADS, 0, 11);
+  glDisable(GL_CLIP_PLANE0);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
 }
