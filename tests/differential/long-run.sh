@@ -18,6 +18,8 @@ for ((s = first; s <= last; s += chunk)); do
   e=$((s + chunk - 1)); ((e > last)) && e=$last
   log=$logdir/$group-$(printf %05d "$s")-$(printf %05d "$e").log
   if [ -f "$log" ] && grep -q "^$scene: seeds $s-$e, [0-9]* disagree" "$log"; then continue; fi
-  MGL_RANDOM_FIRST_SEED=$s MGL_RANDOM_SEEDS=$((e - s + 1)) nice -n 19 "$exe" "$case_name" > "$log.part" 2>&1 || true
+  # The commit the binary was built from, when the build directory records it (COMMIT).
+  [ -f "$build/COMMIT" ] && echo "binary of $(cat "$build/COMMIT")" > "$log.part" || : > "$log.part"
+  MGL_RANDOM_FIRST_SEED=$s MGL_RANDOM_SEEDS=$((e - s + 1)) nice -n 19 "$exe" "$case_name" >> "$log.part" 2>&1 || true
   mv "$log.part" "$log"
 done
