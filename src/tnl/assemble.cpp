@@ -160,9 +160,20 @@ class Assembler {
 // than hand it straight to llvmpipe, which changes how it splits quads. Clipping counts
 // only for the vertices of whole primitives: the draw module trims an incomplete last
 // quad (draw_pt_trim_count) before it shades and clip-tests the vertices.
+//
+// llvmpipe hands polygon offset and two-sided colour selection to the draw module when
+// its rasterizer state needs the module for something else (smooth points or lines, line
+// stipple: lp_state_rasterizer.c), and then draw_need_pipeline runs filled triangles
+// through the pipeline for them too.
 bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
   if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
   if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
+  if (ctx.enabled[GL_LINE_STIPPLE] || ctx.enabled[GL_LINE_SMOOTH] || ctx.enabled[GL_POINT_SMOOTH]) {
+    if (ctx.enabled[GL_POLYGON_OFFSET_FILL] || ctx.enabled[GL_POLYGON_OFFSET_LINE] ||
+        ctx.enabled[GL_POLYGON_OFFSET_POINT])
+      return true;
+    if (ctx.enabled[GL_LIGHTING] && ctx.lighting.two_side) return true;
+  }
   std::size_t n = batch.primitive_vertices();
   n -= batch.mode == GL_QUADS ? n % 4 : batch.mode == GL_QUAD_STRIP ? n % 2 : 0;
   for (std::size_t i = 0; i < n; ++i) {

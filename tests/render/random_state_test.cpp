@@ -134,6 +134,9 @@ constexpr Finding kFindings[] = {
     {"finding_quads_trailing_clipped", 1, 1.0},
     {"finding_quads_trailing_clipped", 2, 1.0},
     {"finding_quads_trailing_clipped", 3, 1.0},
+    {"finding_quads_stipple_offset", 1, 1.0},
+    {"finding_quads_stipple_offset", 2, 1.0},
+    {"finding_quads_stipple_offset", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -291,3 +291,45 @@ MGL_SCENE(finding_quads_trailing_clipped, "smooth GL_QUADS, glDrawArrays, the in
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
 }
+
+// Smooth filled GL_QUADS with GL_LINE_STIPPLE enabled (no line is drawn) and polygon
+// offset (seed 1) or two-sided lighting (seed 2); seed 3 without either. llvmpipe leaves
+// offset and two-sided colours to Mesa's draw module once its rasterizer state needs the
+// module for line stipple or smooth points and lines (lp_state_rasterizer.c), and the
+// module then runs the filled quads through its pipeline, which splits them along q1-q3
+// (the random-state base group's seeds 2563, 6256, 6358, 6992, ...).
+MGL_SCENE(finding_quads_stipple_offset, "smooth GL_QUADS with line stipple on, and polygon offset or two-sided lighting") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const GLfloat v[] = {-0.9f, -0.9f, 0.0f, -0.1f, -0.8f, 0.0f, -0.2f, -0.1f, 0.0f, -0.8f, -0.3f, 0.0f,
+                       0.1f,  0.1f,  0.0f, 0.9f,  0.2f,  0.0f, 0.8f,  0.9f,  0.0f, 0.2f,  0.7f,  0.0f};
+  const GLfloat c[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0.2f, 0.2f, 0.2f};
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glColorPointer(3, GL_FLOAT, 0, c);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x0F0F);
+  if (p.seed == 1) {
+    glPolygonOffset(1.0f, 2.0f);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+  }
+  if (p.seed == 2) {
+    // Lit by the ambient light alone, each vertex's colour through GL_AMBIENT_AND_DIFFUSE.
+    const GLfloat ambient[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_LIGHTING);
+  }
+  glDrawArrays(GL_QUADS, 0, 8);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_COLOR_MATERIAL);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  const GLfloat default_ambient[4] = {0.2f, 0.2f, 0.2f, 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, default_ambient);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_LINE_STIPPLE);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+}
