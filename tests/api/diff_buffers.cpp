@@ -40,13 +40,7 @@ void draw_quad(float z) {
 void log_color_depth_stencil(Log& log, Env& env, const std::string& label) {
   glFinish();
   log_pixels(log, env, label);
-  const std::size_t n = static_cast<std::size_t>(env.width) * env.height;
-  std::vector<GLuint> depth(n, 0xA5A5A5A5u);
-  glReadPixels(0, 0, env.width, env.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
-  log_typed(log, label + " depth", depth.data(), GL_UNSIGNED_INT, static_cast<int>(n));
-  std::vector<GLubyte> stencil(n, 0xA5);
-  glReadPixels(0, 0, env.width, env.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
-  log.bytes(label + " stencil", stencil.data(), stencil.size());
+  log_depth_stencil(log, env, label);
   err(log, label + " reads");
 }
 

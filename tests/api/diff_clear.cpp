@@ -18,16 +18,6 @@ namespace mgl::apitest::MGL_SCENE_SIDE {
 
 namespace {
 
-void log_depth_stencil(Log& log, Env& env, const std::string& label) {
-  const std::size_t n = static_cast<std::size_t>(env.width) * env.height;
-  std::vector<GLuint> depth(n, 0xA5A5A5A5u);
-  glReadPixels(0, 0, env.width, env.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
-  log_typed(log, label + " depth", depth.data(), GL_UNSIGNED_INT, static_cast<int>(n));
-  std::vector<GLubyte> stencil(n, 0xA5);
-  glReadPixels(0, 0, env.width, env.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
-  log.bytes(label + " stencil", stencil.data(), stencil.size());
-}
-
 // Colour (0.2, 0.4, 0.6, 0.8) and depth 0.25 everywhere, with every mask open and no scissor.
 void reset() {
   glDisable(GL_SCISSOR_TEST);

@@ -122,6 +122,17 @@ inline Entry& log_typed(Log& log, const std::string& label, const void* data, GL
   return log.integers(label, iv.data(), count);
 }
 
+// The whole depth buffer (as 32-bit integers) and stencil buffer, read back.
+inline void log_depth_stencil(Log& log, Env& env, const std::string& label) {
+  const std::size_t n = static_cast<std::size_t>(env.width) * env.height;
+  std::vector<GLuint> depth(n, 0xA5A5A5A5u);
+  glReadPixels(0, 0, env.width, env.height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
+  log_typed(log, label + " depth", depth.data(), GL_UNSIGNED_INT, static_cast<int>(n));
+  std::vector<GLubyte> stencil(n, 0xA5);
+  glReadPixels(0, 0, env.width, env.height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+  log.bytes(label + " stencil", stencil.data(), stencil.size());
+}
+
 // A state variable for query_all: its glGet name, value count and comparison rules.
 struct StateVar {
   const char* name;
@@ -130,6 +141,9 @@ struct StateVar {
   Rule rule = Rule::exact;      // floats and doubles
   Rule int_rule = Rule::exact;  // integers and booleans; Rule::spec: rounded floats, as § 6.1.2 says
 };
+
+// One StateVar named by its enum: MGL_STATE_VAR(GL_FOG_MODE, 1[, rule[, int_rule]]).
+#define MGL_STATE_VAR(name, n, ...) StateVar{#name, name, n __VA_OPT__(, ) __VA_ARGS__}
 
 // How many leading elements a glGet wrote: each query runs twice into buffers holding
 // two different sentinels, so a value equal to one sentinel is still seen.
