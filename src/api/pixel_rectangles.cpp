@@ -60,10 +60,11 @@ bool clip_to_buffer(const Framebuffer& fb, GLint& x, GLint& y, GLsizei& w, GLsiz
 
 constexpr GLsizei kMaxDrawPixelsSize = 16384;
 
+// The values unpack_image gives a width x height image of `format`.
 std::size_t image_values(GLenum format, GLsizei width, GLsizei height) {
   if (width <= 0 || height <= 0) return 0;
-  const bool one = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX;
-  return (one ? 1u : 4u) * std::size_t(width) * std::size_t(height);
+  const std::size_t per = format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX ? 1 : format == GL_DEPTH_COMPONENT ? 2 : 4;
+  return per * std::size_t(width) * std::size_t(height);
 }
 
 // Mesa's lroundf: halves away from zero; huge or NaN positions give LONG_MIN (x86-64).
@@ -157,7 +158,7 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
       std::uint8_t v = std::uint8_t(std::uint32_t(image[i]));
       if (map) {
         const float f = m.values[v & std::uint32_t(m.size - 1)];
-        v = std::uint8_t(f > -2147483648.0f && f < 2147483648.0f ? std::int32_t(f) : INT32_MIN);
+        v = std::uint8_t(pixel::trunc_u64(f));  // (GLuint) of the entry, as x86-64 converts it
       }
       s[i] = v;
     }
@@ -166,20 +167,15 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
     cmd.kind = raster::DrawPixelsCommand::Kind::depth;
     auto* d = static_cast<float*>(ctx->bins.add_payload(n * sizeof(float)));
     const bool scale_bias = t.depth_scale != 1.0f || t.depth_bias != 0.0f;
-    // Mesa's depth texture: Z16 for GL_UNSIGNED_SHORT, Z32 for GL_UNSIGNED_INT, Z32F for
-    // GL_FLOAT, 24 bits (stored truncated) for the other types.
-    const bool z24 = !src.copy && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT && type != GL_FLOAT;
+    const auto transfer = [&](float v) {
+      v = v * t.depth_scale + t.depth_bias;
+      return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
+    };
     for (std::size_t i = 0; i < n; ++i) {
-      float v = image[i];
-      if (scale_bias) {
-        v = v * t.depth_scale + t.depth_bias;
-        v = v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
-      }
-      if (z24) v = float(double(pixel::trunc_u64(v * float(0xffffff))) * (1.0 / double(0xffffff)));
-      // Scaled or biased 16-bit depths are stored again in Mesa's Z16 texture, truncated.
-      if (scale_bias && type == GL_UNSIGNED_SHORT && !src.copy)
-        v = float(pixel::trunc_u64(v * 65535.0f)) * (1.0f / 65535.0f);
-      d[i] = v;
+      if (src.copy)  // the depth buffer as llvmpipe samples it, then § 4.3.3's transfer
+        d[i] = scale_bias ? transfer(image[i]) : image[i];
+      else  // an image: unpack_image's pair (Mesa's value, the depth drawn without transfer)
+        d[i] = scale_bias ? pixel::drawpixels_depth(type, transfer(image[2 * i])) : image[2 * i + 1];
     }
     cmd.depth = d;
   } else {
@@ -362,7 +358,7 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     for (long long sx = sx0; sx < sx1; ++sx) {
       const std::size_t i = std::size_t(sy - y) * std::size_t(width) + std::size_t(sx - x);
       if (type == GL_COLOR) rgba8[i] = fb.color_row(int(sy))[sx];
-      if (type == GL_DEPTH) values[i] = pixel::stored_depth_to_float(fb.depth_row(int(sy))[sx], fb.depth_bits());
+      if (type == GL_DEPTH) values[i] = pixel::sampled_depth(fb.depth_row(int(sy))[sx], fb.depth_bits());
       if (type == GL_STENCIL) stencil[i] = fb.stencil_row(int(sy))[sx];
     }
   if (type == GL_STENCIL && ctx->pixel.stencil_transfer())

@@ -93,4 +93,39 @@ float stored_depth_to_float(std::uint32_t z, int bits) {
   return float(double(z) * (1.0 / 0xffffffff));
 }
 
+float sampled_depth(std::uint32_t z, int bits) {
+  if (bits == 16) return float(z & 0xffff) * float(1.0 / 65535.0);
+  if (bits == 24) return float(z & 0xffffff) * float(1.0 / 16777215.0);
+  // 1.0 with the top 23 bits as mantissa, less 1.0: exact, then one rounding.
+  return float(z >> 9) * 0x1p-23f * float(8388608.0 / 8388607.0);
+}
+
+float drawpixels_depth(GLenum type, float v) {
+  switch (type) {
+    case GL_UNSIGNED_SHORT: return sampled_depth(std::uint32_t(trunc_u64(v * 65535.0f)) & 0xffffu, 16);
+    case GL_UNSIGNED_INT: {
+      const double z = double(v) * 4294967295.0;
+      return sampled_depth(z >= 4294967295.0 ? 0xffffffffu : std::uint32_t(trunc_u64(z)), 32);
+    }
+    case GL_FLOAT: return v;
+    default: return sampled_depth(std::uint32_t(trunc_u64(v * 16777215.0f)), 24);
+  }
+}
+
+float drawpixels_depth(GLenum type, const std::uint8_t* p) {
+  if (type == GL_UNSIGNED_SHORT) {
+    std::uint16_t z;
+    std::memcpy(&z, p, 2);
+    return sampled_depth(z, 16);
+  }
+  if (type == GL_UNSIGNED_INT) {
+    std::uint32_t z;
+    std::memcpy(&z, p, 4);
+    return sampled_depth(z, 32);
+  }
+  bool clamp = false;
+  const float v = depth_to_float(type, p, clamp);
+  return drawpixels_depth(type, v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v));  // NaN stays, as Mesa's CLAMP keeps it
+}
+
 }  // namespace mgl::pixel

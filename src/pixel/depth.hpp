@@ -25,6 +25,21 @@ void scale_and_bias_depth(float* d, std::size_t n, float scale, float bias);
 // _mesa_unpack_float_z_row reads it.
 float stored_depth_to_float(std::uint32_t z, int bits);
 
+// The same word as llvmpipe's sampler reads a UNORM depth texel
+// (lp_build_unsigned_norm_to_float): z times the float nearest 1 / (2^bits - 1) for 16
+// and 24 bits; for 32, the top 23 bits times the float nearest 2^23 / (2^23 - 1).
+float sampled_depth(std::uint32_t z, int bits);
+
+// glDrawPixels' depth as llvmpipe samples it from the texture Mesa's state tracker
+// stores the image in (st_cb_drawpixels.c make_texture): Z16 for GL_UNSIGNED_SHORT, Z32
+// for GL_UNSIGNED_INT, Z32F for GL_FLOAT and Z24X8 for the other types, each filled by
+// _mesa_unpack_depth_span (truncating). `v` is the client value as depth_to_float gives
+// it after the depth scale and bias and the clamp to [0, 1].
+float drawpixels_depth(GLenum type, float v);
+// The same for the client value at `p` when no scale or bias applies: Mesa then copies
+// GL_UNSIGNED_SHORT and GL_UNSIGNED_INT images into Z16 and Z32 as they are.
+float drawpixels_depth(GLenum type, const std::uint8_t* p);
+
 // C's double-to-unsigned conversion as x86-64 does it (NaN and out of range give 0 in
 // the low bits), without the undefined behaviour.
 std::uint64_t trunc_u64(double v);

@@ -11,22 +11,25 @@ namespace mgl::pixel {
 
 namespace {
 
-// An index of `type` at `p` (already byte-swapped) as Mesa's extract_uint_indexes reads it.
+// An index of `type` at `p` (already byte-swapped) as Mesa's extract_uint_indexes reads it,
+// kept to its low 24 bits, which a float holds exactly: stencil indices keep 8, and
+// colour indices and the maps (of at most 256 entries) use no more.
 float read_index(GLenum type, const std::uint8_t* p) {
+  std::uint32_t v = 0;
   switch (type) {
-    case GL_UNSIGNED_BYTE: return float(*p);
-    case GL_BYTE: return float(std::uint32_t(std::int32_t(std::int8_t(*p))));
-    case GL_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return float(v); }
-    case GL_SHORT: { std::int16_t v; std::memcpy(&v, p, 2); return float(std::uint32_t(std::int32_t(v))); }
+    case GL_UNSIGNED_BYTE: v = *p; break;
+    case GL_BYTE: v = std::uint32_t(std::int32_t(std::int8_t(*p))); break;
+    case GL_UNSIGNED_SHORT: { std::uint16_t u; std::memcpy(&u, p, 2); v = u; break; }
+    case GL_SHORT: { std::int16_t u; std::memcpy(&u, p, 2); v = std::uint32_t(std::int32_t(u)); break; }
     case GL_UNSIGNED_INT:
-    case GL_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return float(v); }
+    case GL_INT: std::memcpy(&v, p, 4); break;
     default: {
       float f;
       std::memcpy(&f, p, 4);
-      // (GLuint) of the float, as x86-64 converts it.
-      return float(std::uint32_t(f > -9.2e18f && f < 9.2e18f ? std::int64_t(f) : 0));
+      v = std::uint32_t(trunc_u64(f));  // (GLuint) of the float, as x86-64 converts it
     }
   }
+  return float(v & 0xffffffu);
 }
 
 }  // namespace
@@ -36,7 +39,7 @@ std::vector<float> unpack_image(const PixelStoreState& store, GLenum format, GLe
   const std::size_t w = std::size_t(width), h = std::size_t(height);
   const bool index = format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX;
   const bool depth = format == GL_DEPTH_COMPONENT;
-  std::vector<float> out((index || depth ? 1 : 4) * w * h, 0.0f);
+  std::vector<float> out((index ? 1 : depth ? 2 : 4) * w * h, 0.0f);
   if (!pixels || w == 0 || h == 0) return out;
   if (type == GL_BITMAP) {
     const std::vector<std::uint8_t> bits = unpack_bitmap(store, static_cast<const GLubyte*>(pixels), width, height);
@@ -65,9 +68,10 @@ std::vector<float> unpack_image(const PixelStoreState& store, GLenum format, GLe
       for (std::size_t x = 0; x < w; ++x) out[y * w + x] = read_index(type, row.data() + x * layout.pixel_bytes);
     } else if (depth) {
       for (std::size_t x = 0; x < w; ++x) {
+        const std::uint8_t* v = row.data() + x * layout.pixel_bytes;
         bool clamp = false;
-        float d = depth_to_float(type, row.data() + x * layout.pixel_bytes, clamp);
-        out[y * w + x] = d < 0.0f ? 0.0f : (d > 1.0f ? 1.0f : d);  // NaN stays (Mesa's CLAMP keeps it)
+        out[2 * (y * w + x)] = depth_to_float(type, v, clamp);
+        out[2 * (y * w + x) + 1] = drawpixels_depth(type, v);
       }
     } else {
       const std::uint8_t* src = row.data();

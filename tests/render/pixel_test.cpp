@@ -20,7 +20,12 @@ TEST_CASE("glDrawPixels through scale, bias, colour maps and colour indices agre
 }
 
 TEST_CASE("glDrawPixels of depth and stencil images agrees with Mesa", "[pixels]") {
-  render_test::check_scene("drawpixels_depth_stencil", harness::SceneParams{128, 96, 1}, render_test::exact());
+  // Every colour and every depth value equal.
+  render_test::Expectation e = render_test::exact();
+  e.min_depth_within2 = 1.0;
+  e.max_depth_diff = 0;
+  for (unsigned seed = 1; seed <= 2; ++seed)
+    render_test::check_scene("drawpixels_depth_stencil", harness::SceneParams{160, 120, seed}, e);
 }
 
 TEST_CASE("glCopyPixels of colour, depth and stencil agrees with Mesa", "[pixels]") {

@@ -236,45 +236,49 @@ MGL_SCENE(drawpixels_transfer, "glDrawPixels through scale and bias, GL_MAP_COLO
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
-MGL_SCENE(drawpixels_depth_stencil, "glDrawPixels of depth images of every type under the depth test and scale/bias, and of stencil images shown by stencil-tested quads") {
+MGL_SCENE(drawpixels_depth_stencil, "glDrawPixels of depth images of every type, plain and under depth scale and bias, and of stencil images of every type, under a full and a partial write mask, each stencil bit shown by its own stencil-tested quad") {
   background(p);
   Rng rng(p.seed);
   const int w = 20, h = 14;
-  // GL_UNSIGNED_SHORT depth (Mesa's Z16 texture, exact): the other types differ in 2-57 %
-  // of their pixels (expected-differences.txt, drawpixels-depth-types).
-  const GLenum types[] = {GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT};
+  // Every type through each of Mesa's depth textures (Z16, Z32, Z32F, Z24X8), plain, then
+  // under a scale and bias that keep values inside [0, 1] and under one that pushes
+  // them out (the clamp comes after the scale and bias).
+  const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT};
+  const float transfer[][2] = {{1.0f, 0.0f}, {0.5f, 0.25f}, {2.0f, -0.5f}};
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
   int slot = 0;
-  for (GLenum type : types) {
-    std::vector<std::uint8_t> img = random_image(rng, std::size_t(w * h * 4), type);
-    glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), 1.0f);
-    glWindowPos2i(4 + (slot % 4) * (w + 4), 4 + (slot / 4) * (h + 4));
-    glDrawPixels(w, h, GL_DEPTH_COMPONENT, type, img.data());
-    if (slot == 3) {
-      glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
-      glPixelTransferf(GL_DEPTH_BIAS, 0.25f);
+  for (const auto& t : transfer) {
+    glPixelTransferf(GL_DEPTH_SCALE, t[0]);
+    glPixelTransferf(GL_DEPTH_BIAS, t[1]);
+    for (GLenum type : types) {
+      std::vector<std::uint8_t> img = random_image(rng, std::size_t(w * h * 4), type);
+      glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), 1.0f);
+      glWindowPos2i(4 + (slot % 6) * (w + 4), 4 + (slot / 6) * (h + 4));
+      glDrawPixels(w, h, GL_DEPTH_COMPONENT, type, img.data());
+      ++slot;
     }
-    ++slot;
   }
   glPixelTransferf(GL_DEPTH_SCALE, 1.0f);
   glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
-  // The depth test against what was drawn: a quad at depth 0.5 in front where the image is deeper.
+  // The depth test against what was drawn: a quad at depth 0.5 in front where the image is
+  // deeper (the depth buffers are compared too, every value).
   glDepthFunc(GL_LESS);
   glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
   glBegin(GL_QUADS);
   glVertex3f(0, 0, 0.0f);
-  glVertex3f(float(4 * (w + 4)), 0, 0.0f);
-  glVertex3f(float(4 * (w + 4)), float(2 * (h + 4)), 0.0f);
-  glVertex3f(0, float(2 * (h + 4)), 0.0f);
+  glVertex3f(float(6 * (w + 4)), 0, 0.0f);
+  glVertex3f(float(6 * (w + 4)), float(4 * (h + 4)), 0.0f);
+  glVertex3f(0, float(4 * (h + 4)), 0.0f);
   glEnd();
   glDisable(GL_DEPTH_TEST);
-  // Stencil images of several types (one under a write mask), then quads coloured by
-  // stencil value ranges.
-  // (Not GL_BITMAP: Mesa 22.3.6 prints "Unsupported format/type" and runs for minutes;
-  // GL_INT and GL_FLOAT indices and the write mask: expected-differences.txt,
-  // drawpixels-stencil.)
-  const GLenum stypes[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_BYTE};
+  // Stencil images of every type (indices of 32 bits from random bytes, float indices
+  // from -20 to 279), the last three again under glStencilMask(0x3C) over the first
+  // images. (Not GL_BITMAP: Mesa 22.3.6 prints "Unsupported format/type" and runs for
+  // minutes.)
+  const GLenum stypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT,
+                           GL_UNSIGNED_INT, GL_INT, GL_FLOAT};
+  const int top = 4 * (h + 4) + 4;
   slot = 0;
   for (GLenum type : stypes) {
     std::vector<std::uint8_t> img = random_image(rng, std::size_t(w * h * 4), type == GL_FLOAT ? GL_UNSIGNED_BYTE : type);
@@ -284,18 +288,26 @@ MGL_SCENE(drawpixels_depth_stencil, "glDrawPixels of depth images of every type 
         std::memcpy(img.data() + i, &f, 4);
       }
     }
-    glWindowPos2i(4 + slot * (w + 4), p.height - h - 4);
+    if (slot == 7) glStencilMask(0x3C);
+    const int at = slot < 7 ? slot : slot - 7;
+    glWindowPos2i(4 + (at % 6) * (w + 4), top + (at / 6) * (h + 4));
     glDrawPixels(w, h, GL_STENCIL_INDEX, type, img.data());
     ++slot;
   }
   glStencilMask(0xFF);
+  // Each stencil bit adds its own weight to red: red is the stencil value.
+  glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
+  glRecti(0, top - 2, p.width, p.height);
   glEnable(GL_STENCIL_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   for (int k = 0; k < 8; ++k) {
-    glStencilFunc(GL_LEQUAL, k * 32, 0xFF);
-    glColor4f(float(k) / 7.0f, float(k % 3) / 2.0f, float(7 - k) / 7.0f, 1.0f);
-    glRecti(0, p.height - h - 8, p.width, p.height);
+    glStencilFunc(GL_EQUAL, 1 << k, 1u << k);
+    glColor4f(float(1 << k) / 255.0f, 0.0f, 0.0f, 0.0f);
+    glRecti(0, top - 2, p.width, p.height);
   }
+  glDisable(GL_BLEND);
   glDisable(GL_STENCIL_TEST);
 }
 
