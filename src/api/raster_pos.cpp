@@ -355,19 +355,17 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
         cmd.state = setup::Setup(*ctx).state();
         cmd.state.color_sum = false;  // llvmpipe's bitmap quad carries no secondary colour
         if (cmd.state.shade) {
-          // Texturing with the raster position's coordinates, as Mesa's bitmap quad is
-          // textured; fog stays off as before (bitmaps are drawn unfogged).
+          // Texturing with the raster position's coordinates and fog, as llvmpipe runs the
+          // fragment program over Mesa's bitmap quad (st_cb_bitmap.c): the quad's vertices
+          // carry no fog coordinate, and an input no vertex writes reads 0 (the draw
+          // module's DRAW_ATTR_NONEXIST), so the fog coordinate is 0, not the raster
+          // distance § 3.7 gives the fragments.
           auto shade = std::make_shared<fragment::ShadeState>(*cmd.state.shade.state);
-          shade->fog = false;
           shade->color_sum = false;
-          if (shade->units > 0) {
-            for (int u = 0; u < std::min(kMaxTextureUnits, kVaryingTextureUnits); ++u)
-              for (int i = 0; i < 4; ++i)
-                cmd.color[kVaryingTexCoord0 + 4 * u + i] = rp.texcoord[static_cast<std::size_t>(u)][i];
-            cmd.state.shade.state = std::move(shade);
-          } else {
-            cmd.state.shade.state.reset();
-          }
+          for (int u = 0; u < std::min({shade->units, kMaxTextureUnits, kVaryingTextureUnits}); ++u)
+            for (int i = 0; i < 4; ++i)
+              cmd.color[kVaryingTexCoord0 + 4 * u + i] = rp.texcoord[static_cast<std::size_t>(u)][i];
+          cmd.state.shade.state = std::move(shade);
         }
         cmd.x0 = x0;
         cmd.y0 = y0;

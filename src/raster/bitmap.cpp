@@ -5,16 +5,16 @@
 
 namespace mgl::raster {
 
-// The fragments take the raster colour (textured, § 3.7, as llvmpipe runs its current
-// fragment program over the bitmap quad) and go through the per-fragment operations.
-// Fog is not applied yet.
-// partial: glBitmap: fog of its fragments is not applied
+// The fragments take the raster colour (textured and fogged, § 3.7, as llvmpipe runs its
+// current fragment program over the bitmap quad) and go through the per-fragment
+// operations.
 void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
   const auto& c = *static_cast<const BitmapCommand*>(body);
   std::uint64_t passed = 0;  // for an occlusion query
   if (c.state.shade) {
     // Textured with the raster position's texture coordinates, constant over the
-    // bitmap, so the LOD is that of magnification.
+    // bitmap, so the LOD is that of magnification; fogged at the constant fog
+    // coordinate the command carries.
     Interpolants in;
     in.oow.a0 = 1.0f;
     for (std::size_t k = 0; k < kVaryingCount; ++k) in.varying[k].a0 = c.color[k];

@@ -78,6 +78,11 @@ TEST_CASE("glBitmap text agrees with Mesa bit for bit", "[bitmap]") {
     render_test::check_scene("bitmap_textured", harness::SceneParams{256, 256, seed}, render_test::exact());
 }
 
+TEST_CASE("glBitmap and glDrawPixels under fog agree with Mesa bit for bit", "[bitmap]") {
+  for (unsigned seed : {1u, 2u})
+    render_test::check_scene("bitmap_fog", harness::SceneParams{256, 144, seed}, render_test::exact());
+}
+
 TEST_CASE("the accumulation buffer agrees with Mesa bit for bit", "[accum]") {
   harness::RenderConfig with_accum;
   with_accum.accum_bits = 16;

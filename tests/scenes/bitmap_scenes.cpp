@@ -180,3 +180,64 @@ MGL_SCENE(bitmap_textured, "glBitmap with GL_TEXTURE_2D enabled (GL_REPLACE, a 2
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glDeleteTextures(1, &tex);
 }
+
+MGL_SCENE(bitmap_fog, "glBitmap and glDrawPixels under every fog mode, at raster positions of several eye distances and fog coordinates, plain and textured") {
+  clear_to(0.1f, 0.1f, 0.15f);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, double(p.width), 0.0, double(p.height), 0.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat fog_color[4] = {0.2f, 0.9f, 0.4f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  Rng rng(p.seed);
+  std::vector<GLubyte> img(12 * 10 * 4);
+  for (auto& b : img) b = static_cast<GLubyte>(rng.below(256));
+  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_FOG);
+  // LINEAR with the start beyond the end and with a start below 0 (where a fog
+  // coordinate of 0 is fogged), then inside [0, 1]; EXP and EXP2 dense enough that eye
+  // distances of 1 to 8 fog visibly.
+  struct Fog {
+    GLenum mode;
+    float start, end, density;
+  };
+  const Fog fogs[] = {{GL_LINEAR, 0.5f, 0.25f, 1.0f}, {GL_LINEAR, -2.0f, 6.0f, 1.0f}, {GL_LINEAR, 0.0f, 9.0f, 1.0f},
+                      {GL_EXP, 0.0f, 1.0f, 0.3f},     {GL_EXP2, 0.0f, 1.0f, 0.25f}};
+  int row = 0;
+  for (const Fog& f : fogs) {
+    glFogi(GL_FOG_MODE, f.mode);
+    glFogf(GL_FOG_START, f.start);
+    glFogf(GL_FOG_END, f.end);
+    glFogf(GL_FOG_DENSITY, f.density);
+    for (int k = 0; k < 8; ++k) {
+      // Eye distances 1..8 (glRasterPos), glFogCoord as the source (k = 6) and glWindowPos (k = 7).
+      glFogi(GL_FOG_COORDINATE_SOURCE, k == 6 ? GL_FOG_COORDINATE : GL_FRAGMENT_DEPTH);
+      glFogCoordf(2.5f);
+      if (k % 2) glEnable(GL_TEXTURE_2D);
+      glColor4f(0.3f + 0.08f * float(k), 0.2f, 0.9f - 0.1f * float(k), 1.0f);
+      glTexCoord2f(k % 4 < 2 ? 0.25f : 0.75f, k < 4 ? 0.25f : 0.75f);
+      const float x = 4.0f + 30.0f * float(k), y = 4.0f + 26.0f * float(row);
+      if (k == 7)
+        glWindowPos3f(x, y, 0.3f);
+      else
+        glRasterPos3f(x, y, -1.0f - float(k));
+      glBitmap(19, 13, 0.0f, 0.0f, 0.0f, 13.0f, kGlyph);
+      glFlush();  // Mesa draws its cached bitmaps at a flush, under the state then
+      glDrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+      glDisable(GL_TEXTURE_2D);
+    }
+    ++row;
+  }
+  glDisable(GL_FOG);
+  glFogi(GL_FOG_COORDINATE_SOURCE, GL_FRAGMENT_DEPTH);
+  glDeleteTextures(1, &tex);
+}
