@@ -360,7 +360,7 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
           // fragment program over the quad, whose vertex shader writes position, colour
           // and one texture coordinate (st_make_passthrough_vertex_shader), and a
           // fragment input no output matches reads 0 (lp_state_derived.c). § 3.10 fogs
-          // them with the raster distance (expected-differences.txt, bitmap-fog).
+          // them with the raster distance (expected-differences.txt, pixel-rectangle-fog).
           auto shade = std::make_shared<fragment::ShadeState>(*cmd.state.shade.state);
           shade->color_sum = false;
           for (int u = 0; u < std::min(kMaxTextureUnits, kVaryingTextureUnits); ++u)

@@ -161,7 +161,7 @@ MGL_SCENE(finding_smooth_lines_filled_faces, "GL_LINE_SMOOTH, front faces GL_LIN
 // Bitmaps under fog (the random-state scenes' group of every feature). § 3.10 fogs a
 // bitmap's fragments with the raster distance; Mesa 22.3.6 draws the bitmap as a quad
 // whose vertex shader writes no fog coordinate, so the fog factor is that of coordinate
-// 0, as it is for glDrawPixels (expected-differences.txt, bitmap-fog). Seed 1: LINEAR
+// 0, as it is for glDrawPixels (expected-differences.txt, pixel-rectangle-fog). Seed 1: LINEAR
 // from -1 to 1 (f = 0.5), seed 2: LINEAR from 2 to 1 (f clamped to 0), seed 3: EXP
 // (f = 1); the raster position is 2 units from the eye, where § 3.10 would give 0, 0
 // and e^-1.4.
