@@ -1,5 +1,7 @@
 #include "pixel/transfer.hpp"
 
+#include "util/clamp.hpp"
+
 #include <emmintrin.h>
 
 namespace mgl::pixel {
@@ -18,8 +20,9 @@ void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rg
       const PixelMap& m = maps[GLenum(GL_PIXEL_MAP_R_TO_R + c)];  // enums: GL_PIXEL_MAP_R_TO_R .. GL_PIXEL_MAP_A_TO_A
       const float scale = float(m.size - 1);
       for (std::size_t i = 0; i < n; ++i) {
-        // _mesa_lroundevenf: cvtss2si under the default rounding mode.
-        const int k = _mm_cvtss_si32(_mm_set_ss(clamp01(rgba[4 * i + c]) * scale));
+        // _mesa_lroundevenf: cvtss2si under the default rounding mode. A NaN (an infinite scale
+        // times 0, a NaN bias) takes entry 0, as Mesa's 64-bit conversion truncated to int does.
+        const int k = _mm_cvtss_si32(_mm_set_ss(clamp_unit(rgba[4 * i + c]) * scale));
         rgba[4 * i + c] = m.values[std::size_t(k)];
       }
     }

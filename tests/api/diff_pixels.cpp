@@ -8,6 +8,7 @@
 #include "api_log.hpp"
 #include "diff_util.hpp"
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -263,6 +264,24 @@ void read_pixels_transfer(Env& env) {
   read_and_log(log, "stencil map", 0, 0, 32, 16, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE);
   glPixelTransferi(GL_INDEX_OFFSET, 5);
   read_and_log(log, "stencil map and offset, SHORT", 0, 0, 32, 16, GL_STENCIL_INDEX, GL_SHORT);
+  reset_transfer();
+  // Non-finite scales and biases before the colour maps: a NaN (Inf times a 0 component,
+  // a NaN bias) looks up entry 0 (it once indexed the map at INT_MIN). Not drawn: Mesa's
+  // glDrawPixels looks red and green up at one (R, G) texture coordinate, where a NaN in
+  // one component moves the other's lookup (the extremes test draws them, for crashes).
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glPixelTransferf(GL_RED_SCALE, inf);
+  glPixelTransferf(GL_GREEN_BIAS, nan);
+  glPixelTransferf(GL_BLUE_SCALE, -inf);
+  glPixelTransferf(GL_ALPHA_BIAS, inf);
+  read_and_log(log, "Inf and NaN scale and bias, colour maps, RGBA/FLOAT", 13, 3, 9, 5, GL_RGBA, GL_FLOAT);
+  read_and_log(log, "Inf and NaN scale and bias, colour maps, RGBA/UNSIGNED_BYTE", 0, 0, 9, 5, GL_RGBA,
+               GL_UNSIGNED_BYTE);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+  glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+  glPixelTransferf(GL_ALPHA_BIAS, 0.0f);
   reset_transfer();
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
 }

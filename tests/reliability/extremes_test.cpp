@@ -331,6 +331,47 @@ TEST_CASE("reliability: glBitmap of extreme sizes and positions", "[reliability]
   CHECK(f.drawn() == 8);
 }
 
+// Found in review: a NaN reaching the colour maps (an infinite scale times 0, a NaN
+// bias) indexed the map at INT_MIN in glReadPixels.
+TEST_CASE("reliability: pixel rectangles through non-finite transfers", "[reliability][extremes]") {
+  Fixture f;
+  const std::pair<GLenum, float> transfers[] = {{GL_RED_SCALE, kInf},  {GL_RED_SCALE, -kInf}, {GL_GREEN_SCALE, kNaN},
+                                                {GL_BLUE_BIAS, kNaN},  {GL_ALPHA_BIAS, kInf}, {GL_RED_BIAS, -1e30f}};
+  const GLfloat map[4] = {0.25f, kNaN, kInf, 0.75f};
+  for (const bool nan_map : {false, true}) {
+    if (nan_map)
+      for (GLenum m = GL_PIXEL_MAP_R_TO_R; m <= GL_PIXEL_MAP_A_TO_A; ++m) glPixelMapfv(m, 4, map);
+    for (const auto& [pname, v] : transfers) {
+      const std::string what = std::string(nan_map ? "maps of NaN and Inf, " : "") + "pixel transfer " +
+                               std::to_string(pname) + " = " + std::to_string(v) + ", GL_MAP_COLOR";
+      Fixture::reset();
+      glPixelTransferf(pname, v);
+      glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+      GLfloat px[16];
+      glReadPixels(0, 0, 2, 2, GL_RGBA, GL_FLOAT, px);
+      report("glReadPixels, " + what, glGetError(), f.drawn());
+      const GLfloat image[16] = {kNaN, kInf, -kInf, 0.5f, 1e30f, -1e30f, kNaN, 1, 0, 0, 0, 0, 1, 1, 1, 1};
+      glWindowPos2i(4, 4);
+      glDrawPixels(2, 2, GL_RGBA, GL_FLOAT, image);
+      report("glDrawPixels of NaN and Inf, " + what, glGetError(), f.drawn());
+      glCopyPixels(0, 0, 8, 8, GL_COLOR);
+      report("glCopyPixels, " + what, glGetError(), f.drawn());
+      glPixelTransferf(pname, pname == GL_RED_SCALE || pname == GL_GREEN_SCALE ? 1.0f : 0.0f);
+      glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    }
+  }
+  // Without NaN maps, a NaN looks up entry 0 of the default one-entry maps: 0.
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, map);
+  glPixelTransferf(GL_RED_SCALE, kInf);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  GLfloat px[4] = {-1, -1, -1, -1};
+  Fixture::reset();
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+  CHECK(px[0] == 0.25f);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+}
+
 TEST_CASE("reliability: element indices past a buffer object's arrays", "[reliability][extremes]") {
   Fixture f;
   GLuint buffers[2];
