@@ -13,6 +13,7 @@
 #include <new>
 #include <vector>
 
+#include "nurbs/bezier.hpp"
 #include "nurbs/render.hpp"
 
 namespace nurbs = mgl::glu::nurbs;
@@ -69,12 +70,14 @@ int validate_knots(GLint count, const GLfloat* knots, GLint order) {
   if (order < 1 || order > kMaxOrder) return 1;  // spline order un-supported
   if (count < 2 * order) return 2;               // too few knots
   if (!knots) return 36;                         // null reference
-  if (knots[count - 1 - (order - 1)] == knots[order - 1]) return 3;  // valid knot range is empty
+  if (nurbs::identical(knots[count - 1 - (order - 1)], knots[order - 1])) return 3;  // valid knot range is empty
   for (GLint i = 0; i + 1 < count; ++i)
     if (knots[i] > knots[i + 1]) return 4;  // decreasing knot sequence
-  // Multiplicity above the order, ignoring the ends.
-  for (GLint i = 1, run = 1; i < count - 1; ++i) {
-    run = knots[i] == knots[i - 1] ? run + 1 : 1;
+  // Multiplicity above the order: runs of knots each within the tolerance of the one
+  // before, every pair counted, the ends too (Knotvector::validate's comment says it
+  // ignores them; its loop does not).
+  for (GLint i = 1, run = 1; i < count; ++i) {
+    run = nurbs::identical(knots[i], knots[i - 1]) ? run + 1 : 1;
     if (run > order) return 5;
   }
   return 0;

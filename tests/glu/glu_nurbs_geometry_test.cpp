@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 #include <vector>
 
 struct MglNurbs;
@@ -521,4 +522,152 @@ TEST_CASE("nurbs: NaN, infinite and huge input never crashes or hangs miniGL's G
     calls += rec.size();
   }
   CHECK(calls > 0);
+}
+
+namespace {
+
+std::vector<GLenum>* g_errors = nullptr;
+void GLAPIENTRY on_error(GLenum e) { g_errors->push_back(e); }
+
+// The NURBS errors one GLU reports for a scene (its GL calls are not compared).
+std::vector<GLenum> errors_of(const Glu& glu, const Scene& scene) {
+  std::vector<GLenum> errors;
+  g_errors = &errors;
+  Recording rec;
+  setup_view(rec, 1.0f);
+  mgl::glu_test::record_into(&rec);
+  void* n = glu.create();
+  glu.callback(n, GLU_NURBS_ERROR, reinterpret_cast<_GLUfuncptr>(&on_error));
+  scene(glu, n);
+  glu.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  g_errors = nullptr;
+  return errors;
+}
+
+std::string error_list(const std::vector<GLenum>& e) {
+  std::string s;
+  for (GLenum v : e) s += std::to_string(v - GLU_NURBS_ERROR1 + 1) + " ";
+  return s;
+}
+
+// A curve and surfaces over `knots` (the other direction order 3). The curve is a lone
+// gluNurbsCurve: inside gluBeginCurve/gluEndCurve libGLU adds error 9 at gluEndCurve
+// after a rejected knot vector, which miniGL's GLU does not (a difference of its own).
+void knot_scene(const Glu& g, void* n, GLfloat* knots, GLint count, GLint order) {
+  GLfloat ctl[12 * 12 * 3];
+  for (int i = 0; i < 12 * 12 * 3; ++i) ctl[i] = float((i * 7) % 5) * 0.3f - 0.6f;
+  g.curve(n, count, knots, 3, ctl, order, GL_MAP1_VERTEX_3);
+  GLfloat tk[6] = {0, 0, 0, 1, 1, 1};
+  g.begin_surface(n);
+  g.surface(n, count, knots, 6, tk, 3 * 3, 3, ctl, order, 3, GL_MAP2_VERTEX_3);
+  g.end_surface(n);
+  g.begin_surface(n);
+  g.surface(n, 6, tk, count, knots, 3, 3 * 3, ctl, 3, order, GL_MAP2_VERTEX_3);
+  g.end_surface(n);
+}
+
+}  // namespace
+
+// Found in review: the last pair of knots was never counted towards a multiplicity and
+// knots were compared with ==, where libGLU's Knotvector::validate counts every pair and
+// takes knots within 1e-5 as one; the vectors it let through overran insert_knots.
+TEST_CASE("nurbs: knot vectors libGLU rejects, rejected as libGLU does", "[glu][nurbs]") {
+  struct Case {
+    const char* what;
+    std::vector<GLfloat> knots;
+    GLint order;
+  };
+  const Case cases[] = {
+      {"order 3, last knot 4 times", {0, 0, 0, 1, 2, 2, 2, 2}, 3},
+      {"order 3, last knot 4 times within 1e-5", {0, 0, 0, 1, 2, 2.000002f, 2.000004f, 2.000006f}, 3},
+      {"order 3, first knot 4 times", {0, 0, 0, 0, 1, 2, 2, 2}, 3},
+      {"order 2, inner knot 3 times within 1e-5", {0, 0, 1, 1.000003f, 1.000006f, 2, 2}, 2},
+      {"order 2, a valid range under 1e-5 wide", {0, 0, 0.000004f, 0.000004f}, 2},
+      {"order 3, valid: knots 2e-5 apart", {0, 0, 0, 1, 1.00002f, 1.00004f, 2, 2, 2}, 3},
+  };
+  for (const Case& c : cases) {
+    std::vector<GLfloat> k = c.knots;
+    const Scene scene = [&](const Glu& g, void* n) { knot_scene(g, n, k.data(), GLint(k.size()), c.order); };
+    const auto a = errors_of(kDebian, scene);
+    const auto b = errors_of(kOurs, scene);
+    INFO(c.what << ": libGLU's errors " << error_list(a) << "; miniGL's " << error_list(b));
+    CHECK(a == b);
+  }
+}
+
+// Random surfaces, some trimmed, of orders 1 to 6 under every sampling method (the
+// review's fuzzer found a crash within 10 of these): the errors must be libGLU's.
+// Order 1 under the parametric error methods crashes libGLU: not drawn here.
+TEST_CASE("nurbs: random knot vectors and surfaces, errors as libGLU's", "[glu][nurbs]") {
+  unsigned seed = 1;
+  auto rnd = [&] { return (seed = seed * 1103515245u + 12345u) >> 8; };
+  auto fr = [&](float a, float b) { return a + (b - a) * float(rnd() % 10000) / 10000.0f; };
+  static const GLenum methods[] = {GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE,
+                                   GLU_OBJECT_PATH_LENGTH, GLU_OBJECT_PARAMETRIC_ERROR};
+  int rejected = 0;
+  for (int it = 0; it < 60; ++it) {
+    const GLenum method = methods[rnd() % 5];
+    const bool parametric = method == GLU_PARAMETRIC_ERROR || method == GLU_OBJECT_PARAMETRIC_ERROR;
+    const float tolerance = fr(5, 60), ptolerance = fr(0.2f, 1), step = fr(1, 12);
+    const int so = (parametric ? 2 : 1) + int(rnd() % (parametric ? 5 : 6));
+    const int to = (parametric ? 2 : 1) + int(rnd() % (parametric ? 5 : 6));
+    const int sn = so + int(rnd() % 6), tn = to + int(rnd() % 6);
+    const int skc = sn + so, tkc = tn + to;
+    std::vector<GLfloat> sk(static_cast<std::size_t>(skc)), tk(static_cast<std::size_t>(tkc));
+    float v = 0;
+    for (auto& k : sk) k = v += rnd() % 3 ? fr(0, 1.5f) : 0.0f;
+    v = 0;
+    for (auto& k : tk) k = v += rnd() % 3 ? fr(0, 1.5f) : 0.0f;
+    const bool rational = rnd() % 2;
+    const int nc = rational ? 4 : 3;
+    std::vector<GLfloat> ctl(std::size_t(sn * tn * nc));
+    for (auto& c : ctl) c = fr(-1.5f, 1.5f);
+    if (rational)
+      for (int i = 0; i < sn * tn; ++i) ctl[std::size_t(i * 4 + 3)] = fr(0.2f, 2.0f);
+    const bool trimmed = rnd() % 2;
+    std::vector<GLfloat> loop;
+    if (trimmed) {
+      const float u0 = sk[std::size_t(so - 1)], u1 = sk[std::size_t(skc - so)];
+      const float v0 = tk[std::size_t(to - 1)], v1 = tk[std::size_t(tkc - to)];
+      const int m = 3 + int(rnd() % 12);
+      for (int i = 0; i <= m; ++i) {
+        const float a = 6.2831853f * float(i % m) / float(m), r = i == m ? 1.0f : fr(0.3f, 1.2f);
+        loop.push_back((u0 + u1) / 2 + (u1 - u0) * 0.4f * std::cos(a) * r);
+        loop.push_back((v0 + v1) / 2 + (v1 - v0) * 0.4f * std::sin(a) * r);
+      }
+      loop[loop.size() - 2] = loop[0], loop[loop.size() - 1] = loop[1];
+    }
+    const Scene scene = [&](const Glu& g, void* n) {
+      g.property(n, GLU_SAMPLING_METHOD, float(method));
+      g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
+      g.property(n, GLU_PARAMETRIC_TOLERANCE, ptolerance);
+      g.property(n, GLU_U_STEP, step);
+      g.property(n, GLU_V_STEP, step);
+      g.begin_surface(n);
+      g.surface(n, skc, sk.data(), tkc, tk.data(), tn * nc, nc, ctl.data(), so, to,
+                rational ? GL_MAP2_VERTEX_4 : GL_MAP2_VERTEX_3);
+      if (trimmed) {
+        void* fn = n;
+        if (&g == &kOurs) {
+          mgluBeginTrim(as<MglNurbs>(fn));
+          mgluPwlCurve(as<MglNurbs>(fn), GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
+          mgluEndTrim(as<MglNurbs>(fn));
+        } else {
+          gluBeginTrim(as<GLUnurbs>(fn));
+          gluPwlCurve(as<GLUnurbs>(fn), GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
+          gluEndTrim(as<GLUnurbs>(fn));
+        }
+      }
+      g.end_surface(n);
+    };
+    const auto a = errors_of(kDebian, scene);
+    const auto b = errors_of(kOurs, scene);
+    rejected += !a.empty();
+    INFO("surface " << it << ": orders " << so << "x" << to << ", " << sn << "x" << tn << " points; libGLU's errors "
+                    << error_list(a) << "; miniGL's " << error_list(b));
+    CHECK(a == b);
+  }
+  std::printf("[nurbs] random surfaces: 60 drawn, %d rejected by both GLUs\n", rejected);
+  CHECK(rejected > 0);
 }

@@ -1,12 +1,6 @@
 #include "bezier.hpp"
 
 namespace mgl::glu::nurbs {
-namespace {
-
-// libGLU's knot coincidence test: one-sided, knots being sorted.
-bool identical(float x, float y) { return (x - y) < 1.0e-5; }
-
-}  // namespace
 
 KnotDirection select_knots(const float* knots, int n, int order) {
   KnotDirection d;

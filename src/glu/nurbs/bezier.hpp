@@ -50,6 +50,9 @@ inline void bernstein(int order, float u, float* c) {
   }
 }
 
+// libGLU's knot coincidence test (knotvector.h, TOLERANCE 1e-5): one-sided, knots being sorted.
+inline bool identical(float x, float y) { return (x - y) < 1.0e-5; }
+
 // Selects the segments of a knot vector (already validated as libGLU validates it).
 KnotDirection select_knots(const float* knots, int count, int order);
 
