@@ -671,3 +671,36 @@ TEST_CASE("nurbs: random knot vectors and surfaces, errors as libGLU's", "[glu][
   std::printf("[nurbs] random surfaces: 60 drawn, %d rejected by both GLUs\n", rejected);
   CHECK(rejected > 0);
 }
+
+// Order-1 patches under GLU_PARAMETRIC_ERROR: libGLU's partial velocities run away
+// there (it crashes), so miniGL's GLU alone, which must draw the patch as it does under
+// GLU_PATH_LENGTH's sampling of the other direction: something, and no crash.
+TEST_CASE("nurbs: order-1 patches and accepted odd knot vectors never crash miniGL's GLU", "[glu][nurbs]") {
+  for (const GLenum method : {GLU_PARAMETRIC_ERROR, GLU_OBJECT_PARAMETRIC_ERROR, GLU_PATH_LENGTH}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      const auto rec = run(kOurs, [&](const Glu& g, void* n) {
+        g.property(n, GLU_SAMPLING_METHOD, float(method));
+        GLfloat k1[2] = {0, 1}, k4[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+        GLfloat ctl[4 * 4 * 3];
+        for (int i = 0; i < 4 * 4 * 3; ++i) ctl[i] = float((i * 7) % 5) * 0.3f - 0.6f;
+        g.begin_surface(n);
+        if (variant == 0) g.surface(n, 2, k1, 8, k4, 4 * 3, 3, ctl, 1, 4, GL_MAP2_VERTEX_3);
+        if (variant == 1) g.surface(n, 8, k4, 2, k1, 3, 4 * 3, ctl, 4, 1, GL_MAP2_VERTEX_3);
+        if (variant == 2) g.surface(n, 2, k1, 2, k1, 3, 3, ctl, 1, 1, GL_MAP2_VERTEX_3);
+        g.end_surface(n);
+      }, 1.0f);
+      INFO("sampling method " << method << ", variant " << variant << ": " << rec.size() << " GL calls");
+      CHECK(rec.size() > 3);
+    }
+  }
+  // Knot vectors libGLU accepts that are odd: every inner knot of full multiplicity,
+  // knots 1e-5 apart, a huge range.
+  const std::vector<GLfloat> odd[] = {{0, 0, 0, 1, 1, 1, 2, 2, 2},
+                                      {0, 0, 0, 1, 1.00001f, 1.00002f, 1.00003f, 2, 2, 2},
+                                      {0, 0, 0, 1e-3f, 1e30f, 1e30f, 1e30f}};
+  for (const auto& knots : odd) {
+    std::vector<GLfloat> k = knots;
+    const auto rec = run(kOurs, [&](const Glu& g, void* n) { knot_scene(g, n, k.data(), GLint(k.size()), 3); }, 1.0f);
+    CHECK(rec.size() > 0);
+  }
+}

@@ -431,6 +431,12 @@ struct PatchStep {
 // largest along the first and last column (side 0) or row (side 1).
 float patch_velocity(const float (*p)[kMaxOrder][3], int rows, int cols, int sp, int tp, float srange, float trange,
                      int which_side, float side[2]) {
+  // A partial of an order above the patch's is 0 (libGLU's loops run away there: an
+  // order-1 patch under GLU_PARAMETRIC_ERROR crashes it).
+  if (sp > rows || tp > cols) {
+    if (side) side[0] = side[1] = 0.0f;
+    return 0.0f;
+  }
   float t[kMaxOrder][kMaxOrder][3];
   for (int i = 0; i < rows; ++i)
     for (int j = 0; j < cols; ++j)
