@@ -270,7 +270,8 @@ bool copy_is_blit(const Context& ctx) {
   const bool depth_ok = !ctx.enabled[GL_DEPTH_TEST] || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask);
   const bool stencil_ok = !ctx.enabled[GL_STENCIL_TEST] ||
                           (ctx.stencil.fail == GL_KEEP && ctx.stencil.zfail == GL_KEEP && ctx.stencil.zpass == GL_KEEP);
-  // An active occlusion query counts the copy's fragments (Mesa then draws them too).
+  // Under an active occlusion query Mesa draws the copy as a quad, whose fragments the
+  // query counts (run_draw_pixels counts the blit's pixels too).
   return ctx.queries.samples_passed == 0 && ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f &&
          !pixel::rgba_transfer(ctx.pixel) &&
          !ctx.enabled[GL_BLEND] && !ctx.enabled[GL_ALPHA_TEST] &&

@@ -46,6 +46,11 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
     planes.oow.a0 = 1.0f;
     for (int k = 0; k < 4; ++k) planes.varying[std::size_t(kVaryingTexCoord0 + k)].a0 = c.texcoord[k];
   }
+  // The fragments that pass, for an active occlusion query (§ 4.1.7): the plain and
+  // stencil writes pass every one.
+  std::uint64_t passed = 0;
+  if (c.state.samples_passed && (plain || c.kind == DrawPixelsCommand::Kind::stencil))
+    passed = std::uint64_t(px1 - px0) * std::uint64_t(py1 - py0);
   for (int py = py0; py < py1; ++py) {
     const std::size_t row = std::size_t(texel(py, c.y, c.zoom_y, c.height)) * std::size_t(c.width);
     if (plain) {
@@ -72,12 +77,14 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
             std::memcpy(v, varyings, 4 * sizeof(float));
             for (int k = 0; k < 4; ++k) v[kVaryingTexCoord0 + k] = c.texcoord[k];
             fragment::shade(*shading, planes, px, fb.height() - 1 - py, v);
-            fragment::write_fragment(c.state, fb, px, py, c.z, v);
+            passed += fragment::write_fragment(c.state, fb, px, py, c.z, v);
             break;
           }
-          fragment::write_fragment(c.state, fb, px, py, c.z, varyings);
+          passed += fragment::write_fragment(c.state, fb, px, py, c.z, varyings);
           break;
-        case DrawPixelsCommand::Kind::depth: fragment::write_fragment(c.state, fb, px, py, c.depth[t], varyings); break;
+        case DrawPixelsCommand::Kind::depth:
+          passed += fragment::write_fragment(c.state, fb, px, py, c.depth[t], varyings);
+          break;
         case DrawPixelsCommand::Kind::stencil: {
           std::uint8_t* sp = fb.stencil_row(py) + px;
           *sp = std::uint8_t((c.stencil[t] & c.stencil_write_mask) | (*sp & ~c.stencil_write_mask));
@@ -86,6 +93,7 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
       }
     }
   }
+  if (c.state.samples_passed && passed) c.state.samples_passed->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace mgl::raster

@@ -3,7 +3,8 @@
 // glGetQueryObject{i,ui}v, names, display lists, glBegin/glEnd; and the counts of
 // GL_SAMPLES_PASSED for draws whose fragments the scissor, polygon stipple, alpha,
 // stencil and depth tests kill, with colour writes masked or into GL_NONE, points, wide
-// and smooth lines, bitmaps, many small triangles over every tile, and a result asked
+// and smooth lines, bitmaps, pixel rectangles (glDrawPixels, glCopyPixels), many small
+// triangles over every tile, and a result asked
 // for right after glEndQuery (the count of draws still binned must not be partial).
 // Compiled twice like the other diff_*.cpp files.
 #define GL_GLEXT_PROTOTYPES 1
@@ -372,6 +373,71 @@ void queries_counts(Env& env) {
     // so a pixel two of them set is one fragment there, two here (§ 3.7 draws each).
     glBitmap(16, 8, 0, 0, 17, 2, bits);
     glBitmap(16, 8, 0, 0, 0, 0, bits);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  });
+
+  // Pixel rectangles: glDrawPixels of every kind of image (8-bit colour as it is, float
+  // colour, colour under the alpha and depth tests, depth, stencil), zoomed, partly
+  // outside the window, and glCopyPixels of colour, depth and stencil.
+  count(log, "glDrawPixels RGBA/UNSIGNED_BYTE", q, [] {
+    std::vector<GLubyte> img(8 * 8 * 4, 200);
+    glRasterPos2f(-0.75f, -0.75f);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glDrawPixels RGBA/FLOAT, zoomed and partly outside", q, [] {
+    std::vector<GLfloat> img(8 * 8 * 4, 0.5f);
+    glPixelZoom(1.5f, 2.0f);
+    glRasterPos2f(0.5f, 0.25f);
+    glDrawPixels(8, 8, GL_RGBA, GL_FLOAT, img.data());
+    glPixelZoom(1.0f, 1.0f);
+  });
+  count(log, "glDrawPixels under the alpha test", q, [] {
+    std::vector<GLubyte> img(8 * 8 * 4);
+    for (std::size_t i = 0; i < img.size(); ++i) img[i] = GLubyte(i * 7);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glRasterPos2f(-0.5f, 0.0f);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    glDisable(GL_ALPHA_TEST);
+  });
+  count(log, "glDrawPixels DEPTH_COMPONENT", q, [] {
+    std::vector<GLfloat> img(4 * 4, 0.5f);
+    glRasterPos2f(0.25f, -0.5f);
+    glDrawPixels(4, 4, GL_DEPTH_COMPONENT, GL_FLOAT, img.data());
+  });
+  glEnable(GL_DEPTH_TEST);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  quad(-1, -1, 0, 1, -0.5f);
+  count(log, "glDrawPixels of colour, half behind the depth", q, [] {
+    std::vector<GLubyte> img(16 * 8 * 4, 90);
+    glRasterPos2f(-0.5f, -0.25f);
+    glDrawPixels(16, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glCopyPixels GL_DEPTH, half behind the depth", q, [] {
+    glRasterPos2f(-0.5f, 0.25f);
+    glCopyPixels(0, 0, 16, 6, GL_DEPTH);
+  });
+  glDisable(GL_DEPTH_TEST);
+  count(log, "glDrawPixels STENCIL_INDEX", q, [] {
+    std::vector<GLubyte> img(5 * 3, 7);
+    glRasterPos2f(0.0f, 0.5f);
+    glDrawPixels(5, 3, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glCopyPixels GL_COLOR", q, [] {
+    glRasterPos2f(0.0f, 0.0f);
+    glCopyPixels(0, 0, 8, 8, GL_COLOR);
+  });
+  count(log, "glCopyPixels GL_STENCIL", q, [] {
+    glRasterPos2f(-1.0f, 0.5f);
+    glCopyPixels(0, 0, 6, 4, GL_STENCIL);
+  });
+  count(log, "glDrawPixels and glBitmap together", q, [] {
+    static const GLubyte bits[8] = {0xFF, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xFF};
+    std::vector<GLubyte> img(3 * 3 * 4, 250);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2f(0.5f, -0.75f);
+    glBitmap(8, 8, 0, 0, 0, 0, bits);
+    glDrawPixels(3, 3, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   });
 
