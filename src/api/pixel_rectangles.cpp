@@ -111,9 +111,10 @@ struct Source {
 
 // Bins the command drawing a width x height image at the raster position (§ 3.6.4's
 // rasterization, § 4.3.3's for glCopyPixels). `format` is the image's (GL_RGBA for a
-// colour copy), `type` its client type (GL_UNSIGNED_BYTE for a copy).
+// colour copy), `type` its client type (GL_UNSIGNED_BYTE for a copy). A raw copy (a blit)
+// writes only the pixels in `only`.
 void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, GLenum type, const Source& src,
-                bool raw = false) {
+                bool raw = false, const raster::Rect* only = nullptr) {
   Context* ctx = &context;
   Framebuffer& fb = ctx->framebuffer;
   const RasterPosState& rp = ctx->current.raster;
@@ -139,6 +140,9 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
   for (int k = 0; k < 4; ++k) cmd.color[k] = src.copy ? ctx->current.color[k] : rp.color[k];
   covered_columns(float(cmd.x), float(cmd.x) + float(width) * t.zoom_x, cmd.covered.x0, cmd.covered.x1);
   covered_rows(float(cmd.y), float(cmd.y) + float(height) * t.zoom_y, fb.height(), cmd.covered.y0, cmd.covered.y1);
+  if (only)
+    cmd.covered = {std::max(cmd.covered.x0, only->x0), std::max(cmd.covered.y0, only->y0),
+                   std::min(cmd.covered.x1, only->x1), std::min(cmd.covered.y1, only->y1)};
   const raster::Rect window = setup::window_rect(*ctx, false);
   const raster::Rect r{std::max(cmd.covered.x0, window.x0), std::max(cmd.covered.y0, window.y0),
                        std::min(cmd.covered.x1, window.x1), std::min(cmd.covered.y1, window.y1)};
@@ -346,9 +350,11 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   if (width == 0 || height == 0 || !fb.attached()) return;
   api::flush(*ctx);
   // The source cut to the buffer; the rest of the image (Mesa: an uninitialized texture) is 0.
+  // Nothing of it inside: nothing drawn (st_CopyPixels returns).
   const long long sx0 = std::max<long long>(x, 0), sy0 = std::max<long long>(y, 0);
   const long long sx1 = std::min<long long>(x + (long long)width, fb.width());
   const long long sy1 = std::min<long long>(y + (long long)height, fb.height());
+  if (sx1 <= sx0 || sy1 <= sy0) return;
   const std::size_t n = std::size_t(width) * std::size_t(height);
   if (n > (std::size_t(1) << 28)) return;
   Source src;
@@ -373,14 +379,18 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   src.stencil = stencil.empty() ? nullptr : stencil.data();
   const GLenum format = type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX;
   bool raw = false;
+  raster::Rect only{};
   if (type == GL_COLOR && copy_is_blit(*ctx)) {
-    // Mesa blits unless the clipped source and destination overlap.
+    // Mesa blits unless the clipped source and destination overlap; its blit writes the
+    // clipped source's pixels only.
     const long dx = round_position(ctx->current.raster.position.x), dy = round_position(ctx->current.raster.position.y);
     const long long dx0 = dx + (sx0 - x), dy0 = dy + (sy0 - y);
     const long long dx1 = dx0 + (sx1 - sx0), dy1 = dy0 + (sy1 - sy0);
     raw = !(dx0 < sx1 && sx0 < dx1 && dy0 < sy1 && sy0 < dy1);
+    const auto to_int = [](long long v) { return int(std::clamp<long long>(v, INT_MIN, INT_MAX)); };
+    only = {to_int(dx0), to_int(dy0), to_int(dx1), to_int(dy1)};
   }
-  draw_image(*ctx, width, height, format, GL_UNSIGNED_BYTE, src, raw);
+  draw_image(*ctx, width, height, format, GL_UNSIGNED_BYTE, src, raw, raw ? &only : nullptr);
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

@@ -487,6 +487,30 @@ void errors_draw_copy_pixels(Env& env) {
   glPixelTransferf(GL_GREEN_SCALE, 1.0f);
   glPixelZoom(1.0f, 1.0f);
   glDeleteLists(list, 1);
+
+  // Sources outside the buffer (§ 4.3.3 leaves them undefined; Mesa's): wholly outside,
+  // nothing is drawn; partly, a blit writes the part inside.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2i(10, 10);
+  MGL_CALL(log, glCopyPixels(-100, -100, 10, 10, GL_COLOR));
+  glWindowPos2i(20, 2);
+  MGL_CALL(log, glCopyPixels(100, 100, 10, 10, GL_COLOR));
+  glWindowPos2i(2, 2);
+  MGL_CALL(log, glCopyPixels(-2000000000, 5, 10, 10, GL_DEPTH));
+  MGL_CALL(log, glCopyPixels(5, 40, 10, 10, GL_STENCIL));
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glWindowPos2i(4, 22);
+  MGL_CALL(log, glCopyPixels(-64, 0, 10, 10, GL_COLOR));
+  glDisable(GL_BLEND);
+  glFinish();
+  log_pixels(log, env, "copies of sources wholly outside the buffer");
+  glWindowPos2i(4, 20);
+  MGL_CALL(log, glCopyPixels(-5, -5, 10, 10, GL_COLOR));
+  glWindowPos2i(20, 4);
+  MGL_CALL(log, glCopyPixels(27, 28, 10, 10, GL_COLOR));
+  glFinish();
+  log_pixels(log, env, "blits of sources partly outside the buffer");
 }
 
 // Without depth and stencil buffers.

@@ -427,6 +427,10 @@ void queries_counts(Env& env) {
     glRasterPos2f(0.0f, 0.0f);
     glCopyPixels(0, 0, 8, 8, GL_COLOR);
   });
+  count(log, "glCopyPixels GL_COLOR, source partly outside", q, [] {
+    glRasterPos2f(-0.25f, -0.25f);
+    glCopyPixels(-4, 28, 8, 8, GL_COLOR);
+  });
   count(log, "glCopyPixels GL_STENCIL", q, [] {
     glRasterPos2f(-1.0f, 0.5f);
     glCopyPixels(0, 0, 6, 4, GL_STENCIL);
