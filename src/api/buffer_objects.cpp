@@ -9,7 +9,9 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "state/buffer_objects.hpp"
+#include "util/names.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -72,12 +74,14 @@ MGLAPI void APIENTRY mglGenBuffers(GLsizei n, GLuint* buffers) {
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!buffers) return;
   BufferObjectTable& t = ctx->buffers;
+  if (n == 0) return;
+  const GLuint first = free_name_block(t.max_name, GLuint(n), [&](GLuint k) { return t.objects.count(k) != 0; });
+  if (first == 0) return record_error(*ctx, GL_OUT_OF_MEMORY);
   for (GLsizei i = 0; i < n; ++i) {
-    // Names are never reused while in use (glBindBuffer may have taken any name).
-    while (t.next_name == 0 || t.objects.count(t.next_name)) ++t.next_name;
-    t.objects.emplace(t.next_name, nullptr);
-    buffers[i] = t.next_name++;
+    t.objects.emplace(first + GLuint(i), nullptr);
+    buffers[i] = first + GLuint(i);
   }
+  t.max_name = std::max(t.max_name, first + GLuint(n - 1));
 }
 
 MGLAPI void APIENTRY mglDeleteBuffers(GLsizei n, const GLuint* buffers) {
@@ -125,6 +129,7 @@ MGLAPI void APIENTRY mglBindBuffer(GLenum target, GLuint buffer) {
   std::shared_ptr<BufferObject>& object = ctx->buffers.objects[buffer];
   // § 2.9: binding an unused name (or one only generated) creates the object.
   if (!object) object = std::make_shared<BufferObject>(buffer);
+  ctx->buffers.max_name = std::max(ctx->buffers.max_name, buffer);
   *b = object;
 }
 

@@ -5,6 +5,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/compiler.hpp"
 #include "lists/record.hpp"
+#include "util/names.hpp"
 
 #include <cstring>
 
@@ -147,12 +148,13 @@ MGLAPI GLuint APIENTRY mglGenLists(GLsizei range) {
     return 0;
   }
   ListState& L = ctx->lists;
-  if (range == 0 || std::uint64_t(L.max_name) + std::uint64_t(range) > 0xFFFFFFFEull) return 0;
+  if (range == 0) return 0;
   // Names continue after the largest ever used, as Mesa allocates them; each becomes an
   // empty list (glIsList is true for it).
-  const GLuint first = L.max_name + 1;
+  const GLuint first = free_name_block(L.max_name, GLuint(range), [&](GLuint k) { return L.lists.count(k) != 0; });
+  if (first == 0) return 0;
   for (GLsizei i = 0; i < range; ++i) L.lists[first + GLuint(i)] = std::make_shared<DisplayList>();
-  L.max_name = first + GLuint(range) - 1;
+  L.max_name = std::max(L.max_name, first + GLuint(range) - 1);
   return first;
 }
 

@@ -11,6 +11,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
+#include "util/names.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -71,12 +72,15 @@ MGLAPI void APIENTRY mglGenQueries(GLsizei n, GLuint* ids) {
   if (!ctx) return;
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   QueryState& qs = ctx->queries;
-  if (n == 0 || std::uint64_t(qs.max_name) + std::uint64_t(n) > std::numeric_limits<GLuint>::max()) return;
+  if (n == 0) return;
+  const GLuint first = free_name_block(qs.max_name, GLuint(n), [&](GLuint k) { return qs.objects.count(k) != 0; });
+  if (first == 0) return record_error(*ctx, GL_OUT_OF_MEMORY);
   for (GLsizei i = 0; i < n; ++i) {
-    const GLuint name = ++qs.max_name;
+    const GLuint name = first + GLuint(i);
     qs.objects.try_emplace(name);
     if (ids) ids[i] = name;
   }
+  qs.max_name = std::max(qs.max_name, first + GLuint(n - 1));
 }
 
 MGLAPI void APIENTRY mglDeleteQueries(GLsizei n, const GLuint* ids) {

@@ -8,6 +8,7 @@
 #include "lists/record.hpp"
 #include "state/texture_state.hpp"
 #include "util/clamp.hpp"
+#include "util/names.hpp"
 
 #include <algorithm>
 
@@ -25,13 +26,16 @@ MGLAPI void APIENTRY mglGenTextures(GLsizei n, GLuint* textures) {
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!textures) return;
   TextureState& s = ctx->texture;
-  // Past the last name, the names run out: GL_OUT_OF_MEMORY, none generated.
-  if (GLuint(n) > 0xFFFFFFFEu - s.max_name) return record_error(*ctx, GL_OUT_OF_MEMORY);
+  if (n == 0) return;
+  const GLuint first = free_name_block(s.max_name, GLuint(n), [&](GLuint k) { return s.objects.count(k) != 0; });
+  // No run of n unused names: GL_OUT_OF_MEMORY, none generated.
+  if (first == 0) return record_error(*ctx, GL_OUT_OF_MEMORY);
   for (GLsizei i = 0; i < n; ++i) {
-    const GLuint name = ++s.max_name;
+    const GLuint name = first + GLuint(i);
     s.objects[name] = std::make_shared<TextureObject>(name);
     textures[i] = name;
   }
+  s.max_name = std::max(s.max_name, first + GLuint(n - 1));
 }
 
 MGLAPI void APIENTRY mglBindTexture(GLenum target, GLuint texture) {

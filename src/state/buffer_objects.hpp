@@ -31,7 +31,7 @@ struct BufferObject {
 // creates the object) and the objects behind them.
 struct BufferObjectTable {
   std::unordered_map<GLuint, std::shared_ptr<BufferObject>> objects;  // a name marked by glGenBuffers maps to null
-  GLuint next_name = 1;
+  GLuint max_name = 0;  // the largest name ever used: glGenBuffers continues after it, as Mesa
 
   // The object `name` names, or null (name 0, unused names, names only generated).
   std::shared_ptr<BufferObject> find(GLuint name) const {

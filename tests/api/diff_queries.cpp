@@ -5,7 +5,8 @@
 // stencil and depth tests kill, with colour writes masked or into GL_NONE, points, wide
 // and smooth lines, bitmaps, pixel rectangles (glDrawPixels, glCopyPixels), many small
 // triangles over every tile, and a result asked
-// for right after glEndQuery (the count of draws still binned must not be partial).
+// for right after glEndQuery (the count of draws still binned must not be partial); the
+// names glGenQueries, glGenTextures, glGenLists and glGenBuffers give after 0xFFFFFFFF was used.
 // Compiled twice like the other diff_*.cpp files.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -480,6 +481,59 @@ void queries_counts(Env& env) {
   err(log, "deleted");
   glFinish();
   log_pixels(log, env, "image");
+}
+
+// Names after one of the largest: Mesa hands out the block after the largest name ever
+// used while it fits below 0xFFFFFFFF, else the first free run from 1.
+void object_names_near_max(Env& env) {
+  Log& log = env.log;
+  auto names = [&](const std::string& label, const GLuint* v) {
+    err(log, label + " error");
+    log.integers(label, reinterpret_cast<const int*>(v), 3);
+  };
+  GLuint q[3] = {12345, 12345, 12345};
+  glBeginQuery(GL_SAMPLES_PASSED, 0xFFFFFFF0u);
+  glEndQuery(GL_SAMPLES_PASSED);
+  glGenQueries(3, q);
+  names("glGenQueries after query 0xFFFFFFF0", q);
+  glBeginQuery(GL_SAMPLES_PASSED, 0xFFFFFFFFu);
+  glEndQuery(GL_SAMPLES_PASSED);
+  glGenQueries(3, q);
+  names("glGenQueries after query 0xFFFFFFFF", q);
+  glGenQueries(3, q);
+  names("glGenQueries again", q);
+  glDeleteQueries(1, &q[1]);
+  glGenQueries(1, q);
+  names("glGenQueries(1) after deleting one", q);
+
+  GLuint t[3] = {12345, 12345, 12345};
+  glBindTexture(GL_TEXTURE_2D, 5);
+  glGenTextures(3, t);
+  names("glGenTextures after binding texture 5", t);
+  glBindTexture(GL_TEXTURE_2D, 0xFFFFFFFFu);
+  glGenTextures(3, t);
+  names("glGenTextures after binding texture 0xFFFFFFFF", t);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  GLuint l[3] = {12345, 12345, 12345};
+  glNewList(0xFFFFFFFEu, GL_COMPILE);
+  glEndList();
+  l[0] = glGenLists(2);
+  names("glGenLists(2) after list 0xFFFFFFFE", l);
+  glNewList(0xFFFFFFFFu, GL_COMPILE);
+  glEndList();
+  l[0] = glGenLists(2);
+  names("glGenLists(2) after list 0xFFFFFFFF", l);
+  log.integer("glIsList(first generated + 1)", glIsList(l[0] + 1));
+
+  GLuint b[3] = {12345, 12345, 12345};
+  glBindBuffer(GL_ARRAY_BUFFER, 7);
+  glGenBuffers(3, b);
+  names("glGenBuffers after binding buffer 7", b);
+  glBindBuffer(GL_ARRAY_BUFFER, 0xFFFFFFFFu);
+  glGenBuffers(3, b);
+  names("glGenBuffers after binding buffer 0xFFFFFFFF", b);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

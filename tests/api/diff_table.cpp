@@ -123,6 +123,8 @@ const std::vector<Sequence>& sequences() {
       {"buffers: glAccum with GL_NONE read and draw buffers", "[buffers]", buffers_accum_none, accum},
       {"queries: occlusion query objects, errors and names", "[queries][errors]", queries_errors, {}},
       {"queries: GL_SAMPLES_PASSED counts", "[queries]", queries_counts, {}},
+      {"queries: names generated after 0xFFFFFFFF was used, of queries, textures, lists, buffers", "[queries]",
+       object_names_near_max, {}},
       {"multisample: enables, glSampleCoverage, queries, GL_MULTISAMPLE_BIT", "[multisample][errors]",
        multisample_state, {}},
       {"multisample: no effect on single-sample buffers", "[multisample]", multisample_rendering, {}},

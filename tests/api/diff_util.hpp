@@ -322,6 +322,7 @@ void buffers_accum_none(Env&);
 // Part 13, occlusion queries (diff_queries.cpp).
 void queries_errors(Env&);
 void queries_counts(Env&);
+void object_names_near_max(Env&);
 // Part 14, multisample state (diff_multisample.cpp) and GL_ARB_imaging (diff_imaging.cpp).
 void multisample_state(Env&);
 void multisample_rendering(Env&);
