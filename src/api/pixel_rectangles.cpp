@@ -264,7 +264,11 @@ void draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, cons
   if (!ctx || !draw_pixels_begins(*ctx, width, height, format, type) || !image) return;
   Source src;
   src.values = image;
-  draw_image(*ctx, width, height, format, type, src);
+  try {
+    draw_image(*ctx, width, height, format, type, src);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // the image's payload (§ 2.5: no exception through GL)
+  }
 }
 
 // Whether glCopyPixels of colour may be a blit, as Mesa's is (st_cb_drawpixels.c
@@ -288,6 +292,7 @@ bool copy_is_blit(const Context& ctx) {
 MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
+  try {
   // RGBA bytes without transfer outside a list: the rows as they are, RGBA8 texels.
   if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && pixels && !ctx->lists.recording() &&
       width <= kMaxDrawPixelsSize && height <= kMaxDrawPixelsSize &&
@@ -296,7 +301,9 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
     if (!draw_pixels_begins(*ctx, width, height, format, type)) return;
     const pixel::PixelDesc desc = *pixel::client_desc(format, type);
     const pixel::ImageLayout layout = pixel::image_layout(ctx->unpack, desc, width, height, 2);
+    // Kept between calls up to 4 MiB (1024 x 1024 texels); a larger image's is let go.
     thread_local std::vector<std::uint32_t> rgba8;
+    if (rgba8.capacity() > (std::size_t(1) << 20)) std::vector<std::uint32_t>().swap(rgba8);
     rgba8.resize(std::size_t(width) * std::size_t(height));
     for (GLsizei y = 0; y < height; ++y)
       std::memcpy(rgba8.data() + std::size_t(y) * std::size_t(width),
@@ -318,12 +325,11 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
   }
   height = std::min(height, kMaxDrawPixelsSize);
   std::vector<float> image;
-  try {
-    if (decodable) image = pixel::unpack_image(unpack, format, type, width, height, pixels);
-  } catch (const std::bad_alloc&) {
-    return record_error(*ctx, GL_OUT_OF_MEMORY);
-  }
+  if (decodable) image = pixel::unpack_image(unpack, format, type, width, height, pixels);
   draw_pixels(width, height, format, type, decodable ? image.data() : nullptr);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // § 2.5: no exception through GL
+  }
 }
 
 // glCopyPixels (§ 4.3.3): the source rectangle read back as it is now (the bins are
@@ -335,6 +341,7 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   MGL_COMPILE(mglCopyPixels, x, y, width, height, type);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  try {
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) return record_error(*ctx, GL_INVALID_ENUM);
   Framebuffer& fb = ctx->framebuffer;
@@ -355,8 +362,9 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   const long long sx1 = std::min<long long>(x + (long long)width, fb.width());
   const long long sy1 = std::min<long long>(y + (long long)height, fb.height());
   if (sx1 <= sx0 || sy1 <= sy0) return;
+  // glDrawPixels' largest image (16384 x 16384) and glBitmap's: beyond it, GL_OUT_OF_MEMORY.
   const std::size_t n = std::size_t(width) * std::size_t(height);
-  if (n > (std::size_t(1) << 28)) return;
+  if (n > std::size_t(kMaxDrawPixelsSize) * std::size_t(kMaxDrawPixelsSize)) return record_error(*ctx, GL_OUT_OF_MEMORY);
   Source src;
   src.copy = true;
   std::vector<std::uint32_t> rgba8;
@@ -391,6 +399,9 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     only = {to_int(dx0), to_int(dy0), to_int(dx1), to_int(dy1)};
   }
   draw_image(*ctx, width, height, format, GL_UNSIGNED_BYTE, src, raw, raw ? &only : nullptr);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // § 2.5: no exception through GL
+  }
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

@@ -372,6 +372,20 @@ TEST_CASE("reliability: pixel rectangles through non-finite transfers", "[reliab
   glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
 }
 
+// Found in review: glCopyPixels of more than 2^28 pixels returned silently, where
+// glBitmap (and glDrawPixels, whose images stop at 16384 x 16384) record
+// GL_OUT_OF_MEMORY: one rule now.
+TEST_CASE("reliability: glCopyPixels beyond the largest image", "[reliability][extremes]") {
+  Fixture f;
+  glWindowPos2i(0, 0);
+  glCopyPixels(0, 0, 65536, 65536, GL_COLOR);
+  report("glCopyPixels of 65536 x 65536", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glCopyPixels(-16384, 0, 16385, 16384, GL_COLOR);
+  report("glCopyPixels of 16385 x 16384", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glCopyPixels(0, 0, 8, 8, GL_COLOR);
+  report("glCopyPixels of 8 x 8 after them", glGetError(), f.drawn());
+}
+
 TEST_CASE("reliability: element indices past a buffer object's arrays", "[reliability][extremes]") {
   Fixture f;
   GLuint buffers[2];
