@@ -40,12 +40,15 @@ namespace {
 bool clip_to_buffer(const Framebuffer& fb, GLint& x, GLint& y, GLsizei& w, GLsizei& h, PixelStoreState& ps) {
   if (ps.row_length == 0) ps.row_length = w;
   long long x0 = x, y0 = y, x1 = x0 + w, y1 = y0 + h;
+  // The skips added in 64 bits and kept to GLint's range (only a skip already near INT_MAX
+  // gets there).
+  const auto skip = [](GLint s, long long by) { return GLint(std::min<long long>(s + by, INT_MAX)); };
   if (x0 < 0) {
-    ps.skip_pixels += GLint(-x0);
+    ps.skip_pixels = skip(ps.skip_pixels, -x0);
     x0 = 0;
   }
   if (y0 < 0) {
-    ps.skip_rows += GLint(-y0);
+    ps.skip_rows = skip(ps.skip_rows, -y0);
     y0 = 0;
   }
   x1 = std::min<long long>(x1, fb.width());

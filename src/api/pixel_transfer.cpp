@@ -116,14 +116,17 @@ MGLAPI void APIENTRY mglGetPixelMapuiv(GLenum map, GLuint* values) {
     // § 6.1.3: index maps return their integers. (Mesa copies S_TO_S's float bits and
     // scales I_TO_I as a colour.) Colours: FLOAT_TO_UINT, in double, truncated.
     if (index_map(m)) return v >= 4294967295.0f ? 0xFFFFFFFFu : v > 0.0f ? GLuint(v) : 0u;
-    return GLuint(double(v) * 4294967295.0);
+    // A NaN entry (glPixelMapfv keeps it): 0, as Mesa's conversion gives on x86-64.
+    return !(v > 0.0f) ? 0u : GLuint(double(v) * 4294967295.0);
   });
 }
 MGLAPI void APIENTRY mglGetPixelMapusv(GLenum map, GLushort* values) {
   get_pixel_map(map, values, [](GLfloat v, GLenum m) -> GLushort {
-    if (index_map(m)) return GLushort(std::clamp(v, 0.0f, 65535.0f));
+    // NaN entries (glPixelMapfv keeps them) give 0, as Mesa's conversions do on x86-64.
+    if (!(v > 0.0f)) return 0;
+    if (index_map(m)) return GLushort(std::min(v, 65535.0f));
     // CLAMPED_FLOAT_TO_USHORT: the clamped value times 65535, rounded (_mesa_lroundevenf).
-    const float c = std::clamp(v, 0.0f, 1.0f) * 65535.0f;
+    const float c = std::min(v, 1.0f) * 65535.0f;
     return GLushort(std::nearbyint(c));
   });
 }

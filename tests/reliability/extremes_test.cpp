@@ -386,6 +386,46 @@ TEST_CASE("reliability: glCopyPixels beyond the largest image", "[reliability][e
   report("glCopyPixels of 8 x 8 after them", glGetError(), f.drawn());
 }
 
+// Found in review: the skips glReadPixels advances by the part of the rectangle left of
+// or below the buffer were added in int (an overflow for a skip near INT_MAX), and NaN
+// entries of the pixel maps were converted to integers by glGetPixelMapu{s,i}v.
+TEST_CASE("reliability: pixel rectangles with huge skips and NaN map entries", "[reliability][extremes]") {
+  Fixture f;
+  GLubyte px[64] = {};
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 2000000000);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 2000000000);
+  glReadPixels(-2000000000, -2000000000, 100, 100, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glReadPixels at (-2e9, -2e9) with skips of 2e9", glGetError(), f.drawn());
+  glReadPixels(INT_MIN, INT_MIN, INT_MAX, INT_MAX, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glReadPixels at (INT_MIN, INT_MIN), INT_MAX wide, with skips of 2e9", glGetError(), f.drawn());
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, INT_MAX);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, INT_MAX);
+  glWindowPos2i(-1000000000, 4);
+  glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glDrawPixels of 0 x 0 under skips of INT_MAX", glGetError(), f.drawn());
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+
+  const GLfloat nan_map[4] = {kNaN, 0.5f, kNaN, kInf};
+  for (const GLenum m : {GLenum(GL_PIXEL_MAP_I_TO_I), GLenum(GL_PIXEL_MAP_S_TO_S), GLenum(GL_PIXEL_MAP_I_TO_R),
+                         GLenum(GL_PIXEL_MAP_R_TO_R)}) {
+    glPixelMapfv(m, 4, nan_map);
+    GLuint ui[4] = {7, 7, 7, 7};
+    GLushort us[4] = {7, 7, 7, 7};
+    glGetPixelMapuiv(m, ui);
+    glGetPixelMapusv(m, us);
+    const std::string what = "glGetPixelMapu{i,s}v of NaN entries, map " + std::to_string(m);
+    report(what, glGetError(), f.drawn());
+    INFO(what);
+    CHECK(ui[0] == 0);
+    CHECK(us[0] == 0);
+    CHECK(ui[2] == 0);
+    CHECK(us[2] == 0);
+  }
+}
+
 TEST_CASE("reliability: element indices past a buffer object's arrays", "[reliability][extremes]") {
   Fixture f;
   GLuint buffers[2];
