@@ -27,19 +27,8 @@ void execute_list(Context& ctx, GLuint name) {
   for (ListCommand& c : list->commands) {
     switch (c.kind) {
       case ListCommand::Kind::Call: c.call(); break;
-      case ListCommand::Kind::Begin: {
-        // Quads of an indexed list are a draw of their own (lists::execute_vertices); a
-        // glBegin inside glBegin/glEnd fails and marks nothing.
-        const bool own_draw = c.mode == GL_QUADS && L.executing_indexed && !ctx.inside_begin_end();
-        if (own_draw && ctx.batch_pending) api::draw_pending_vertices(ctx);
-        mglBegin(c.mode);
-        if (own_draw && ctx.inside_begin_end()) ctx.batch.indexed = true;
-        break;
-      }
-      case ListCommand::Kind::End:
-        mglEnd();
-        if (ctx.batch_pending && ctx.batch.indexed) api::draw_pending_vertices(ctx);
-        break;
+      case ListCommand::Kind::Begin: lists::begin_list_primitive(ctx, c.mode); break;
+      case ListCommand::Kind::End: lists::end_list_primitive(ctx); break;
       case ListCommand::Kind::Vertices: lists::execute_vertices(ctx, *c.vertices, c.mode, false); break;
       case ListCommand::Kind::Draw: lists::execute_vertices(ctx, *c.vertices, c.mode, true); break;
     }

@@ -471,6 +471,19 @@ void finish_compilation(Context& ctx) {
   ctx.lists.building->indexed = !c.loopback;
 }
 
+void begin_list_primitive(Context& ctx, GLenum mode) {
+  // A glBegin inside glBegin/glEnd fails and marks nothing.
+  const bool own_draw = mode == GL_QUADS && ctx.lists.executing_indexed && !ctx.inside_begin_end();
+  if (own_draw && ctx.batch_pending) api::draw_pending_vertices(ctx);
+  mglBegin(mode);
+  if (own_draw && ctx.inside_begin_end()) ctx.batch.indexed = true;
+}
+
+void end_list_primitive(Context& ctx) {
+  mglEnd();
+  if (ctx.batch_pending && ctx.batch.indexed) api::draw_pending_vertices(ctx);
+}
+
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   // Called between glBegin and glEnd, exactly what the unfused commands do there.
   if (draw && ctx.inside_begin_end()) {
@@ -486,13 +499,9 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   // immediate-mode calls (Mesa's loopback) they join the batch open at execution as
   // direct calls would: the batch decides how they are split (api/begin_end.cpp).
   if (draw && mode == GL_QUADS) {
-    const bool indexed = ctx.lists.executing_indexed;
-    if (indexed && ctx.batch_pending) api::draw_pending_vertices(ctx);
-    mglBegin(mode);
-    if (indexed) ctx.batch.indexed = true;
+    begin_list_primitive(ctx, mode);
     execute_vertices(ctx, v, mode, false);
-    mglEnd();
-    if (indexed && ctx.batch_pending) api::draw_pending_vertices(ctx);
+    end_list_primitive(ctx);
     return;
   }
 #define MGL_FILL_INHERITED(name, cur, vb)                                                                    \

@@ -78,6 +78,10 @@ namespace lists {
 // Executes a compiled run of vertices: `draw` submits it as a whole primitive (a fused
 // glBegin/glEnd), otherwise its vertices join the primitive open at execution.
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw);
+// glBegin and glEnd as an executing list calls them: quads of an indexed list are a draw
+// of their own (see execute_vertices).
+void begin_list_primitive(Context& ctx, GLenum mode);
+void end_list_primitive(Context& ctx);
 // Closes the compiler's open primitive at glEndList.
 void finish_compilation(Context& ctx);
 // glNewList: a new list sets no attributes yet.
