@@ -13,6 +13,7 @@
 #include "state/matrix_inverse.hpp"
 #include "texture/sample.hpp"
 #include "tnl/clip.hpp"
+#include "util/clamp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -195,7 +196,7 @@ RasterLit shade_raster_pos(Context& ctx, const glm::vec4& obj, const Vec3& norma
       specular[std::size_t(c)] += attenuation * specular_contrib[std::size_t(c)];
     }
   }
-  const auto sat = [](float x) { return x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; };  // CLAMP: NaN stays
+  const auto sat = clamp_unit_keep_nan;
   return {glm::vec4(sat(diffuse[0]), sat(diffuse[1]), sat(diffuse[2]), sat(diffuse_alpha)),
           glm::vec4(sat(specular[0]), sat(specular[1]), sat(specular[2]), 1.0f)};
 }

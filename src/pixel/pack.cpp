@@ -4,6 +4,7 @@
 #include "pixel/depth.hpp"
 #include "pixel/transfer.hpp"
 #include "texture/formats.hpp"
+#include "util/clamp.hpp"
 
 #include <cstring>
 #include <vector>
@@ -13,8 +14,6 @@ namespace mgl::pixel {
 const PixelDesc& framebuffer_color_desc() { return texel_format_info(TexelFormat::rgba8).desc; }
 
 namespace {
-
-float clamp01(float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); }
 
 // Mesa's float-to-32-bit conversions overflow at 1.0 (x * 4294967295.0f rounds to 2^32,
 // which wraps to 0; the signed one to INT_MIN). § 4.3.2's table 4.7 gives the largest
@@ -62,7 +61,7 @@ void pack_color_row(const PixelTransferState& t, const PixelMaps& maps, const st
   thread_local std::vector<float> lum;
   lum.resize(k * n);
   for (std::size_t i = 0; i < n; ++i) {
-    lum[k * i] = clamp01(rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2]);
+    lum[k * i] = clamp_unit_keep_nan(rgba[4 * i] + rgba[4 * i + 1] + rgba[4 * i + 2]);
     if (k == 2) lum[k * i + 1] = rgba[4 * i + 3];
   }
   convert_row(lum_float, reinterpret_cast<const std::uint8_t*>(lum.data()), dst, out, n);

@@ -6,10 +6,6 @@
 
 namespace mgl::pixel {
 
-namespace {
-float clamp01(float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); }
-}  // namespace
-
 void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rgba, std::size_t n, bool clamp) {
   for (std::size_t c = 0; c < 4; ++c) {
     if (t.scale[c] == 1.0f && t.bias[c] == 0.0f) continue;
@@ -28,7 +24,7 @@ void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rg
     }
   }
   if (clamp)
-    for (std::size_t i = 0; i < 4 * n; ++i) rgba[i] = clamp01(rgba[i]);
+    for (std::size_t i = 0; i < 4 * n; ++i) rgba[i] = clamp_unit_keep_nan(rgba[i]);
 }
 
 void transfer_stencil(const PixelTransferState& t, const PixelMaps& maps, std::uint8_t* s, std::size_t n) {
