@@ -6,8 +6,8 @@
 // glDrawPixels follows Mesa's state tracker (st_cb_drawpixels.c), which draws the image
 // as a NEAREST-sampled texture on a quad: the raster position rounded by lroundf, the
 // quad [x, x + w zoom_x] x [y, y + h zoom_y] through llvmpipe's snapping and fill rule,
-// the colour's scale and bias in the fragment shader (a multiply and an add: fused, a
-// scene with a scale of 1/3 differed on 5 pixels), the colour
+// the colour's scale and bias in the fragment shader (a multiply, then an add, each
+// rounded: fusing them made 5 pixels of drawpixels_transfer, scale 1/3, differ), the colour
 // maps through its 256x256 RGBA8 map texture, depth scale and bias on the CPU at upload,
 // stencil images written under the stencil write mask alone.
 #include "api/entry.hpp"

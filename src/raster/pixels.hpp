@@ -1,4 +1,4 @@
-// glDrawPixels' tile command (GL 1.5 § 3.6.4-3.6.5, § 4.3.1's glCopyPixels drawn the
+// glDrawPixels' tile command (GL 1.5 § 3.6.4-3.6.5, § 4.3.3's glCopyPixels drawn the
 // same way): the image's fragments as llvmpipe draws them, as a quad from the raster
 // position to (x + w zoom_x, y + h zoom_y) whose pixels take the texel under their
 // centre (the image is a NEAREST-sampled texture to Mesa's state tracker), through the
