@@ -5,6 +5,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/compiler.hpp"
 #include "lists/record.hpp"
+#include "util/names.hpp"
 
 #include <cstring>
 
@@ -26,19 +27,8 @@ void execute_list(Context& ctx, GLuint name) {
   for (ListCommand& c : list->commands) {
     switch (c.kind) {
       case ListCommand::Kind::Call: c.call(); break;
-      case ListCommand::Kind::Begin: {
-        // Quads of an indexed list are a draw of their own (lists::execute_vertices); a
-        // glBegin inside glBegin/glEnd fails and marks nothing.
-        const bool own_draw = c.mode == GL_QUADS && L.executing_indexed && !ctx.inside_begin_end();
-        if (own_draw && ctx.batch_pending) api::draw_pending_vertices(ctx);
-        mglBegin(c.mode);
-        if (own_draw && ctx.inside_begin_end()) ctx.batch.indexed = true;
-        break;
-      }
-      case ListCommand::Kind::End:
-        mglEnd();
-        if (ctx.batch_pending && ctx.batch.indexed) api::draw_pending_vertices(ctx);
-        break;
+      case ListCommand::Kind::Begin: lists::begin_list_primitive(ctx, c.mode); break;
+      case ListCommand::Kind::End: lists::end_list_primitive(ctx); break;
       case ListCommand::Kind::Vertices: lists::execute_vertices(ctx, *c.vertices, c.mode, false); break;
       case ListCommand::Kind::Draw: lists::execute_vertices(ctx, *c.vertices, c.mode, true); break;
     }
@@ -147,12 +137,13 @@ MGLAPI GLuint APIENTRY mglGenLists(GLsizei range) {
     return 0;
   }
   ListState& L = ctx->lists;
-  if (range == 0 || std::uint64_t(L.max_name) + std::uint64_t(range) > 0xFFFFFFFEull) return 0;
+  if (range == 0) return 0;
   // Names continue after the largest ever used, as Mesa allocates them; each becomes an
   // empty list (glIsList is true for it).
-  const GLuint first = L.max_name + 1;
+  const GLuint first = free_name_block(L.max_name, GLuint(range), [&](GLuint k) { return L.lists.count(k) != 0; });
+  if (first == 0) return 0;
   for (GLsizei i = 0; i < range; ++i) L.lists[first + GLuint(i)] = std::make_shared<DisplayList>();
-  L.max_name = first + GLuint(range) - 1;
+  L.max_name = std::max(L.max_name, first + GLuint(range) - 1);
   return first;
 }
 

@@ -6,8 +6,8 @@
 // glDrawPixels follows Mesa's state tracker (st_cb_drawpixels.c), which draws the image
 // as a NEAREST-sampled texture on a quad: the raster position rounded by lroundf, the
 // quad [x, x + w zoom_x] x [y, y + h zoom_y] through llvmpipe's snapping and fill rule,
-// the colour's scale and bias in the fragment shader (a multiply and an add: fused, a
-// scene with a scale of 1/3 differed on 5 pixels), the colour
+// the colour's scale and bias in the fragment shader (a multiply, then an add, each
+// rounded: fusing them made 5 pixels of drawpixels_transfer, scale 1/3, differ), the colour
 // maps through its 256x256 RGBA8 map texture, depth scale and bias on the CPU at upload,
 // stencil images written under the stencil write mask alone.
 #include "api/entry.hpp"
@@ -40,12 +40,15 @@ namespace {
 bool clip_to_buffer(const Framebuffer& fb, GLint& x, GLint& y, GLsizei& w, GLsizei& h, PixelStoreState& ps) {
   if (ps.row_length == 0) ps.row_length = w;
   long long x0 = x, y0 = y, x1 = x0 + w, y1 = y0 + h;
+  // The skips added in 64 bits and kept to GLint's range (only a skip already near INT_MAX
+  // gets there).
+  const auto skip = [](GLint s, long long by) { return GLint(std::min<long long>(s + by, INT_MAX)); };
   if (x0 < 0) {
-    ps.skip_pixels += GLint(-x0);
+    ps.skip_pixels = skip(ps.skip_pixels, -x0);
     x0 = 0;
   }
   if (y0 < 0) {
-    ps.skip_rows += GLint(-y0);
+    ps.skip_rows = skip(ps.skip_rows, -y0);
     y0 = 0;
   }
   x1 = std::min<long long>(x1, fb.width());
@@ -112,9 +115,10 @@ struct Source {
 
 // Bins the command drawing a width x height image at the raster position (§ 3.6.4's
 // rasterization, § 4.3.3's for glCopyPixels). `format` is the image's (GL_RGBA for a
-// colour copy), `type` its client type (GL_UNSIGNED_BYTE for a copy).
+// colour copy), `type` its client type (GL_UNSIGNED_BYTE for a copy). A raw copy (a blit)
+// writes only the pixels in `only`.
 void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, GLenum type, const Source& src,
-                bool raw = false) {
+                bool raw = false, const raster::Rect* only = nullptr) {
   Context* ctx = &context;
   Framebuffer& fb = ctx->framebuffer;
   const RasterPosState& rp = ctx->current.raster;
@@ -140,6 +144,9 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
   for (int k = 0; k < 4; ++k) cmd.color[k] = src.copy ? ctx->current.color[k] : rp.color[k];
   covered_columns(float(cmd.x), float(cmd.x) + float(width) * t.zoom_x, cmd.covered.x0, cmd.covered.x1);
   covered_rows(float(cmd.y), float(cmd.y) + float(height) * t.zoom_y, fb.height(), cmd.covered.y0, cmd.covered.y1);
+  if (only)
+    cmd.covered = {std::max(cmd.covered.x0, only->x0), std::max(cmd.covered.y0, only->y0),
+                   std::min(cmd.covered.x1, only->x1), std::min(cmd.covered.y1, only->y1)};
   const raster::Rect window = setup::window_rect(*ctx, false);
   const raster::Rect r{std::max(cmd.covered.x0, window.x0), std::max(cmd.covered.y0, window.y0),
                        std::min(cmd.covered.x1, window.x1), std::min(cmd.covered.y1, window.y1)};
@@ -256,7 +263,11 @@ void draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, cons
   if (!ctx || !draw_pixels_begins(*ctx, width, height, format, type) || !image) return;
   Source src;
   src.values = image;
-  draw_image(*ctx, width, height, format, type, src);
+  try {
+    draw_image(*ctx, width, height, format, type, src);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // the image's payload (§ 2.5: no exception through GL)
+  }
 }
 
 // Whether glCopyPixels of colour may be a blit, as Mesa's is (st_cb_drawpixels.c
@@ -266,7 +277,8 @@ bool copy_is_blit(const Context& ctx) {
   const bool depth_ok = !ctx.enabled[GL_DEPTH_TEST] || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask);
   const bool stencil_ok = !ctx.enabled[GL_STENCIL_TEST] ||
                           (ctx.stencil.fail == GL_KEEP && ctx.stencil.zfail == GL_KEEP && ctx.stencil.zpass == GL_KEEP);
-  // An active occlusion query counts the copy's fragments (Mesa then draws them too).
+  // Under an active occlusion query Mesa draws the copy as a quad, whose fragments the
+  // query counts (run_draw_pixels counts the blit's pixels too).
   return ctx.queries.samples_passed == 0 && ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f &&
          !pixel::rgba_transfer(ctx.pixel) &&
          !ctx.enabled[GL_BLEND] && !ctx.enabled[GL_ALPHA_TEST] &&
@@ -279,6 +291,7 @@ bool copy_is_blit(const Context& ctx) {
 MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
+  try {
   // RGBA bytes without transfer outside a list: the rows as they are, RGBA8 texels.
   if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && pixels && !ctx->lists.recording() &&
       width <= kMaxDrawPixelsSize && height <= kMaxDrawPixelsSize &&
@@ -287,7 +300,9 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
     if (!draw_pixels_begins(*ctx, width, height, format, type)) return;
     const pixel::PixelDesc desc = *pixel::client_desc(format, type);
     const pixel::ImageLayout layout = pixel::image_layout(ctx->unpack, desc, width, height, 2);
+    // Kept between calls up to 4 MiB (1024 x 1024 texels); a larger image's is let go.
     thread_local std::vector<std::uint32_t> rgba8;
+    if (rgba8.capacity() > (std::size_t(1) << 20)) std::vector<std::uint32_t>().swap(rgba8);
     rgba8.resize(std::size_t(width) * std::size_t(height));
     for (GLsizei y = 0; y < height; ++y)
       std::memcpy(rgba8.data() + std::size_t(y) * std::size_t(width),
@@ -309,12 +324,11 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
   }
   height = std::min(height, kMaxDrawPixelsSize);
   std::vector<float> image;
-  try {
-    if (decodable) image = pixel::unpack_image(unpack, format, type, width, height, pixels);
-  } catch (const std::bad_alloc&) {
-    return record_error(*ctx, GL_OUT_OF_MEMORY);
-  }
+  if (decodable) image = pixel::unpack_image(unpack, format, type, width, height, pixels);
   draw_pixels(width, height, format, type, decodable ? image.data() : nullptr);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // § 2.5: no exception through GL
+  }
 }
 
 // glCopyPixels (§ 4.3.3): the source rectangle read back as it is now (the bins are
@@ -326,6 +340,7 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   MGL_COMPILE(mglCopyPixels, x, y, width, height, type);
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  try {
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) return record_error(*ctx, GL_INVALID_ENUM);
   Framebuffer& fb = ctx->framebuffer;
@@ -341,11 +356,14 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   if (width == 0 || height == 0 || !fb.attached()) return;
   api::flush(*ctx);
   // The source cut to the buffer; the rest of the image (Mesa: an uninitialized texture) is 0.
+  // Nothing of it inside: nothing drawn (st_CopyPixels returns).
   const long long sx0 = std::max<long long>(x, 0), sy0 = std::max<long long>(y, 0);
   const long long sx1 = std::min<long long>(x + (long long)width, fb.width());
   const long long sy1 = std::min<long long>(y + (long long)height, fb.height());
+  if (sx1 <= sx0 || sy1 <= sy0) return;
+  // glDrawPixels' largest image (16384 x 16384) and glBitmap's: beyond it, GL_OUT_OF_MEMORY.
   const std::size_t n = std::size_t(width) * std::size_t(height);
-  if (n > (std::size_t(1) << 28)) return;
+  if (n > std::size_t(kMaxDrawPixelsSize) * std::size_t(kMaxDrawPixelsSize)) return record_error(*ctx, GL_OUT_OF_MEMORY);
   Source src;
   src.copy = true;
   std::vector<std::uint32_t> rgba8;
@@ -368,14 +386,21 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   src.stencil = stencil.empty() ? nullptr : stencil.data();
   const GLenum format = type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX;
   bool raw = false;
+  raster::Rect only{};
   if (type == GL_COLOR && copy_is_blit(*ctx)) {
-    // Mesa blits unless the clipped source and destination overlap.
+    // Mesa blits unless the clipped source and destination overlap; its blit writes the
+    // clipped source's pixels only.
     const long dx = round_position(ctx->current.raster.position.x), dy = round_position(ctx->current.raster.position.y);
     const long long dx0 = dx + (sx0 - x), dy0 = dy + (sy0 - y);
     const long long dx1 = dx0 + (sx1 - sx0), dy1 = dy0 + (sy1 - sy0);
     raw = !(dx0 < sx1 && sx0 < dx1 && dy0 < sy1 && sy0 < dy1);
+    const auto to_int = [](long long v) { return int(std::clamp<long long>(v, INT_MIN, INT_MAX)); };
+    only = {to_int(dx0), to_int(dy0), to_int(dx1), to_int(dy1)};
   }
-  draw_image(*ctx, width, height, format, GL_UNSIGNED_BYTE, src, raw);
+  draw_image(*ctx, width, height, format, GL_UNSIGNED_BYTE, src, raw, raw ? &only : nullptr);
+  } catch (const std::bad_alloc&) {
+    record_error(*ctx, GL_OUT_OF_MEMORY);  // § 2.5: no exception through GL
+  }
 }
 
 MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

@@ -1,12 +1,10 @@
 #include "pixel/transfer.hpp"
 
+#include "util/clamp.hpp"
+
 #include <emmintrin.h>
 
 namespace mgl::pixel {
-
-namespace {
-float clamp01(float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); }
-}  // namespace
 
 void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rgba, std::size_t n, bool clamp) {
   for (std::size_t c = 0; c < 4; ++c) {
@@ -18,14 +16,15 @@ void transfer_rgba(const PixelTransferState& t, const PixelMaps& maps, float* rg
       const PixelMap& m = maps[GLenum(GL_PIXEL_MAP_R_TO_R + c)];  // enums: GL_PIXEL_MAP_R_TO_R .. GL_PIXEL_MAP_A_TO_A
       const float scale = float(m.size - 1);
       for (std::size_t i = 0; i < n; ++i) {
-        // _mesa_lroundevenf: cvtss2si under the default rounding mode.
-        const int k = _mm_cvtss_si32(_mm_set_ss(clamp01(rgba[4 * i + c]) * scale));
+        // _mesa_lroundevenf: cvtss2si under the default rounding mode. A NaN (an infinite scale
+        // times 0, a NaN bias) takes entry 0, as Mesa's 64-bit conversion truncated to int does.
+        const int k = _mm_cvtss_si32(_mm_set_ss(clamp_unit(rgba[4 * i + c]) * scale));
         rgba[4 * i + c] = m.values[std::size_t(k)];
       }
     }
   }
   if (clamp)
-    for (std::size_t i = 0; i < 4 * n; ++i) rgba[i] = clamp01(rgba[i]);
+    for (std::size_t i = 0; i < 4 * n; ++i) rgba[i] = clamp_unit_keep_nan(rgba[i]);
 }
 
 void transfer_stencil(const PixelTransferState& t, const PixelMaps& maps, std::uint8_t* s, std::size_t n) {

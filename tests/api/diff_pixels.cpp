@@ -8,6 +8,7 @@
 #include "api_log.hpp"
 #include "diff_util.hpp"
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -264,6 +265,24 @@ void read_pixels_transfer(Env& env) {
   glPixelTransferi(GL_INDEX_OFFSET, 5);
   read_and_log(log, "stencil map and offset, SHORT", 0, 0, 32, 16, GL_STENCIL_INDEX, GL_SHORT);
   reset_transfer();
+  // Non-finite scales and biases before the colour maps: a NaN (Inf times a 0 component,
+  // a NaN bias) looks up entry 0 (it once indexed the map at INT_MIN). Not drawn: Mesa's
+  // glDrawPixels looks red and green up at one (R, G) texture coordinate, where a NaN in
+  // one component moves the other's lookup (the extremes test draws them, for crashes).
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glPixelTransferf(GL_RED_SCALE, inf);
+  glPixelTransferf(GL_GREEN_BIAS, nan);
+  glPixelTransferf(GL_BLUE_SCALE, -inf);
+  glPixelTransferf(GL_ALPHA_BIAS, inf);
+  read_and_log(log, "Inf and NaN scale and bias, colour maps, RGBA/FLOAT", 13, 3, 9, 5, GL_RGBA, GL_FLOAT);
+  read_and_log(log, "Inf and NaN scale and bias, colour maps, RGBA/UNSIGNED_BYTE", 0, 0, 9, 5, GL_RGBA,
+               GL_UNSIGNED_BYTE);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+  glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+  glPixelTransferf(GL_ALPHA_BIAS, 0.0f);
+  reset_transfer();
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
 }
 
@@ -468,6 +487,30 @@ void errors_draw_copy_pixels(Env& env) {
   glPixelTransferf(GL_GREEN_SCALE, 1.0f);
   glPixelZoom(1.0f, 1.0f);
   glDeleteLists(list, 1);
+
+  // Sources outside the buffer (§ 4.3.3 leaves them undefined; Mesa's): wholly outside,
+  // nothing is drawn; partly, a blit writes the part inside.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2i(10, 10);
+  MGL_CALL(log, glCopyPixels(-100, -100, 10, 10, GL_COLOR));
+  glWindowPos2i(20, 2);
+  MGL_CALL(log, glCopyPixels(100, 100, 10, 10, GL_COLOR));
+  glWindowPos2i(2, 2);
+  MGL_CALL(log, glCopyPixels(-2000000000, 5, 10, 10, GL_DEPTH));
+  MGL_CALL(log, glCopyPixels(5, 40, 10, 10, GL_STENCIL));
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glWindowPos2i(4, 22);
+  MGL_CALL(log, glCopyPixels(-64, 0, 10, 10, GL_COLOR));
+  glDisable(GL_BLEND);
+  glFinish();
+  log_pixels(log, env, "copies of sources wholly outside the buffer");
+  glWindowPos2i(4, 20);
+  MGL_CALL(log, glCopyPixels(-5, -5, 10, 10, GL_COLOR));
+  glWindowPos2i(20, 4);
+  MGL_CALL(log, glCopyPixels(27, 28, 10, 10, GL_COLOR));
+  glFinish();
+  log_pixels(log, env, "blits of sources partly outside the buffer");
 }
 
 // Without depth and stencil buffers.

@@ -3,8 +3,10 @@
 // glGetQueryObject{i,ui}v, names, display lists, glBegin/glEnd; and the counts of
 // GL_SAMPLES_PASSED for draws whose fragments the scissor, polygon stipple, alpha,
 // stencil and depth tests kill, with colour writes masked or into GL_NONE, points, wide
-// and smooth lines, bitmaps, many small triangles over every tile, and a result asked
-// for right after glEndQuery (the count of draws still binned must not be partial).
+// and smooth lines, bitmaps, pixel rectangles (glDrawPixels, glCopyPixels), many small
+// triangles over every tile, and a result asked
+// for right after glEndQuery (the count of draws still binned must not be partial); the
+// names glGenQueries, glGenTextures, glGenLists and glGenBuffers give after 0xFFFFFFFF was used.
 // Compiled twice like the other diff_*.cpp files.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -375,6 +377,75 @@ void queries_counts(Env& env) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   });
 
+  // Pixel rectangles: glDrawPixels of every kind of image (8-bit colour as it is, float
+  // colour, colour under the alpha and depth tests, depth, stencil), zoomed, partly
+  // outside the window, and glCopyPixels of colour, depth and stencil.
+  count(log, "glDrawPixels RGBA/UNSIGNED_BYTE", q, [] {
+    std::vector<GLubyte> img(8 * 8 * 4, 200);
+    glRasterPos2f(-0.75f, -0.75f);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glDrawPixels RGBA/FLOAT, zoomed and partly outside", q, [] {
+    std::vector<GLfloat> img(8 * 8 * 4, 0.5f);
+    glPixelZoom(1.5f, 2.0f);
+    glRasterPos2f(0.5f, 0.25f);
+    glDrawPixels(8, 8, GL_RGBA, GL_FLOAT, img.data());
+    glPixelZoom(1.0f, 1.0f);
+  });
+  count(log, "glDrawPixels under the alpha test", q, [] {
+    std::vector<GLubyte> img(8 * 8 * 4);
+    for (std::size_t i = 0; i < img.size(); ++i) img[i] = GLubyte(i * 7);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glRasterPos2f(-0.5f, 0.0f);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    glDisable(GL_ALPHA_TEST);
+  });
+  count(log, "glDrawPixels DEPTH_COMPONENT", q, [] {
+    std::vector<GLfloat> img(4 * 4, 0.5f);
+    glRasterPos2f(0.25f, -0.5f);
+    glDrawPixels(4, 4, GL_DEPTH_COMPONENT, GL_FLOAT, img.data());
+  });
+  glEnable(GL_DEPTH_TEST);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  quad(-1, -1, 0, 1, -0.5f);
+  count(log, "glDrawPixels of colour, half behind the depth", q, [] {
+    std::vector<GLubyte> img(16 * 8 * 4, 90);
+    glRasterPos2f(-0.5f, -0.25f);
+    glDrawPixels(16, 8, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glCopyPixels GL_DEPTH, half behind the depth", q, [] {
+    glRasterPos2f(-0.5f, 0.25f);
+    glCopyPixels(0, 0, 16, 6, GL_DEPTH);
+  });
+  glDisable(GL_DEPTH_TEST);
+  count(log, "glDrawPixels STENCIL_INDEX", q, [] {
+    std::vector<GLubyte> img(5 * 3, 7);
+    glRasterPos2f(0.0f, 0.5f);
+    glDrawPixels(5, 3, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, img.data());
+  });
+  count(log, "glCopyPixels GL_COLOR", q, [] {
+    glRasterPos2f(0.0f, 0.0f);
+    glCopyPixels(0, 0, 8, 8, GL_COLOR);
+  });
+  count(log, "glCopyPixels GL_COLOR, source partly outside", q, [] {
+    glRasterPos2f(-0.25f, -0.25f);
+    glCopyPixels(-4, 28, 8, 8, GL_COLOR);
+  });
+  count(log, "glCopyPixels GL_STENCIL", q, [] {
+    glRasterPos2f(-1.0f, 0.5f);
+    glCopyPixels(0, 0, 6, 4, GL_STENCIL);
+  });
+  count(log, "glDrawPixels and glBitmap together", q, [] {
+    static const GLubyte bits[8] = {0xFF, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xFF};
+    std::vector<GLubyte> img(3 * 3 * 4, 250);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2f(0.5f, -0.75f);
+    glBitmap(8, 8, 0, 0, 0, 0, bits);
+    glDrawPixels(3, 3, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  });
+
   // Many small triangles over the whole window, some hidden: a count of binned draws.
   glEnable(GL_DEPTH_TEST);
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -410,6 +481,59 @@ void queries_counts(Env& env) {
   err(log, "deleted");
   glFinish();
   log_pixels(log, env, "image");
+}
+
+// Names after one of the largest: Mesa hands out the block after the largest name ever
+// used while it fits below 0xFFFFFFFF, else the first free run from 1.
+void object_names_near_max(Env& env) {
+  Log& log = env.log;
+  auto names = [&](const std::string& label, const GLuint* v) {
+    err(log, label + " error");
+    log.integers(label, reinterpret_cast<const int*>(v), 3);
+  };
+  GLuint q[3] = {12345, 12345, 12345};
+  glBeginQuery(GL_SAMPLES_PASSED, 0xFFFFFFF0u);
+  glEndQuery(GL_SAMPLES_PASSED);
+  glGenQueries(3, q);
+  names("glGenQueries after query 0xFFFFFFF0", q);
+  glBeginQuery(GL_SAMPLES_PASSED, 0xFFFFFFFFu);
+  glEndQuery(GL_SAMPLES_PASSED);
+  glGenQueries(3, q);
+  names("glGenQueries after query 0xFFFFFFFF", q);
+  glGenQueries(3, q);
+  names("glGenQueries again", q);
+  glDeleteQueries(1, &q[1]);
+  glGenQueries(1, q);
+  names("glGenQueries(1) after deleting one", q);
+
+  GLuint t[3] = {12345, 12345, 12345};
+  glBindTexture(GL_TEXTURE_2D, 5);
+  glGenTextures(3, t);
+  names("glGenTextures after binding texture 5", t);
+  glBindTexture(GL_TEXTURE_2D, 0xFFFFFFFFu);
+  glGenTextures(3, t);
+  names("glGenTextures after binding texture 0xFFFFFFFF", t);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  GLuint l[3] = {12345, 12345, 12345};
+  glNewList(0xFFFFFFFEu, GL_COMPILE);
+  glEndList();
+  l[0] = glGenLists(2);
+  names("glGenLists(2) after list 0xFFFFFFFE", l);
+  glNewList(0xFFFFFFFFu, GL_COMPILE);
+  glEndList();
+  l[0] = glGenLists(2);
+  names("glGenLists(2) after list 0xFFFFFFFF", l);
+  log.integer("glIsList(first generated + 1)", glIsList(l[0] + 1));
+
+  GLuint b[3] = {12345, 12345, 12345};
+  glBindBuffer(GL_ARRAY_BUFFER, 7);
+  glGenBuffers(3, b);
+  names("glGenBuffers after binding buffer 7", b);
+  glBindBuffer(GL_ARRAY_BUFFER, 0xFFFFFFFFu);
+  glGenBuffers(3, b);
+  names("glGenBuffers after binding buffer 0xFFFFFFFF", b);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

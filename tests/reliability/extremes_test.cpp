@@ -331,6 +331,101 @@ TEST_CASE("reliability: glBitmap of extreme sizes and positions", "[reliability]
   CHECK(f.drawn() == 8);
 }
 
+// Found in review: a NaN reaching the colour maps (an infinite scale times 0, a NaN
+// bias) indexed the map at INT_MIN in glReadPixels.
+TEST_CASE("reliability: pixel rectangles through non-finite transfers", "[reliability][extremes]") {
+  Fixture f;
+  const std::pair<GLenum, float> transfers[] = {{GL_RED_SCALE, kInf},  {GL_RED_SCALE, -kInf}, {GL_GREEN_SCALE, kNaN},
+                                                {GL_BLUE_BIAS, kNaN},  {GL_ALPHA_BIAS, kInf}, {GL_RED_BIAS, -1e30f}};
+  const GLfloat map[4] = {0.25f, kNaN, kInf, 0.75f};
+  for (const bool nan_map : {false, true}) {
+    if (nan_map)
+      for (GLenum m = GL_PIXEL_MAP_R_TO_R; m <= GL_PIXEL_MAP_A_TO_A; ++m) glPixelMapfv(m, 4, map);
+    for (const auto& [pname, v] : transfers) {
+      const std::string what = std::string(nan_map ? "maps of NaN and Inf, " : "") + "pixel transfer " +
+                               std::to_string(pname) + " = " + std::to_string(v) + ", GL_MAP_COLOR";
+      Fixture::reset();
+      glPixelTransferf(pname, v);
+      glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+      GLfloat px[16];
+      glReadPixels(0, 0, 2, 2, GL_RGBA, GL_FLOAT, px);
+      report("glReadPixels, " + what, glGetError(), f.drawn());
+      const GLfloat image[16] = {kNaN, kInf, -kInf, 0.5f, 1e30f, -1e30f, kNaN, 1, 0, 0, 0, 0, 1, 1, 1, 1};
+      glWindowPos2i(4, 4);
+      glDrawPixels(2, 2, GL_RGBA, GL_FLOAT, image);
+      report("glDrawPixels of NaN and Inf, " + what, glGetError(), f.drawn());
+      glCopyPixels(0, 0, 8, 8, GL_COLOR);
+      report("glCopyPixels, " + what, glGetError(), f.drawn());
+      glPixelTransferf(pname, pname == GL_RED_SCALE || pname == GL_GREEN_SCALE ? 1.0f : 0.0f);
+      glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    }
+  }
+  // Without NaN maps, a NaN looks up entry 0 of the default one-entry maps: 0.
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, map);
+  glPixelTransferf(GL_RED_SCALE, kInf);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  GLfloat px[4] = {-1, -1, -1, -1};
+  Fixture::reset();
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+  CHECK(px[0] == 0.25f);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+}
+
+// Found in review: glCopyPixels of more than 2^28 pixels returned silently, where
+// glBitmap (and glDrawPixels, whose images stop at 16384 x 16384) record
+// GL_OUT_OF_MEMORY: one rule now.
+TEST_CASE("reliability: glCopyPixels beyond the largest image", "[reliability][extremes]") {
+  Fixture f;
+  glWindowPos2i(0, 0);
+  glCopyPixels(0, 0, 65536, 65536, GL_COLOR);
+  report("glCopyPixels of 65536 x 65536", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glCopyPixels(-16384, 0, 16385, 16384, GL_COLOR);
+  report("glCopyPixels of 16385 x 16384", glGetError(), f.drawn(), GL_OUT_OF_MEMORY);
+  glCopyPixels(0, 0, 8, 8, GL_COLOR);
+  report("glCopyPixels of 8 x 8 after them", glGetError(), f.drawn());
+}
+
+// Found in review: the skips glReadPixels advances by the part of the rectangle left of
+// or below the buffer were added in int (an overflow for a skip near INT_MAX), and NaN
+// entries of the pixel maps were converted to integers by glGetPixelMapu{s,i}v.
+TEST_CASE("reliability: pixel rectangles with huge skips and NaN map entries", "[reliability][extremes]") {
+  Fixture f;
+  GLubyte px[64] = {};
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 2000000000);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 2000000000);
+  glReadPixels(-2000000000, -2000000000, 100, 100, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glReadPixels at (-2e9, -2e9) with skips of 2e9", glGetError(), f.drawn());
+  glReadPixels(INT_MIN, INT_MIN, INT_MAX, INT_MAX, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glReadPixels at (INT_MIN, INT_MIN), INT_MAX wide, with skips of 2e9", glGetError(), f.drawn());
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, INT_MAX);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, INT_MAX);
+  glWindowPos2i(-1000000000, 4);
+  glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  report("glDrawPixels of 0 x 0 under skips of INT_MAX", glGetError(), f.drawn());
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+
+  const GLfloat nan_map[4] = {kNaN, 0.5f, kNaN, kInf};
+  for (const GLenum m : {GLenum(GL_PIXEL_MAP_I_TO_I), GLenum(GL_PIXEL_MAP_S_TO_S), GLenum(GL_PIXEL_MAP_I_TO_R),
+                         GLenum(GL_PIXEL_MAP_R_TO_R)}) {
+    glPixelMapfv(m, 4, nan_map);
+    GLuint ui[4] = {7, 7, 7, 7};
+    GLushort us[4] = {7, 7, 7, 7};
+    glGetPixelMapuiv(m, ui);
+    glGetPixelMapusv(m, us);
+    const std::string what = "glGetPixelMapu{i,s}v of NaN entries, map " + std::to_string(m);
+    report(what, glGetError(), f.drawn());
+    INFO(what);
+    CHECK(ui[0] == 0);
+    CHECK(us[0] == 0);
+    CHECK(ui[2] == 0);
+    CHECK(us[2] == 0);
+  }
+}
+
 TEST_CASE("reliability: element indices past a buffer object's arrays", "[reliability][extremes]") {
   Fixture f;
   GLuint buffers[2];
