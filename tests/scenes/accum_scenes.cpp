@@ -81,3 +81,41 @@ MGL_SCENE(accum_load_return, "glAccum(GL_LOAD, 1) then GL_RETURN 1 gives back ev
   glClear(GL_COLOR_BUFFER_BIT);
   glAccum(GL_RETURN, 1.0f);
 }
+
+MGL_SCENE(accum_depth_of_field, "Accumulation-buffer depth of field (the textbook's jittered frustum about a focal plane): 8 passes of depth-tested smooth quads at several depths") {
+  glViewport(0, 0, p.width, p.height);
+  glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_ACCUM_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  // The eye moves over a small aperture; each pass's frustum is sheared so that the plane
+  // at the focal distance stays put, and nearer and farther planes blur.
+  const float jitter[8][2] = {{-0.33f, 0.17f}, {0.29f, -0.41f}, {0.12f, 0.38f},  {-0.44f, -0.23f},
+                              {0.41f, 0.09f},  {-0.07f, -0.47f}, {-0.21f, 0.45f}, {0.36f, -0.12f}};
+  const double near_plane = 1.0, far_plane = 20.0, focus = 6.0, aperture = 0.15;
+  const double aspect = double(p.width) / double(p.height);
+  for (const auto& j : jitter) {
+    glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const double dx = aperture * j[0], dy = aperture * j[1];
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    const double sx = dx * near_plane / focus, sy = dy * near_plane / focus;
+    glFrustum(-0.5 * aspect - sx, 0.5 * aspect - sx, -0.5 - sy, 0.5 - sy, near_plane, far_plane);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslated(-dx, -dy, 0.0);
+    Rng rng(p.seed);  // the same scene each pass
+    for (int k = 0; k < 5; ++k) {
+      const float z = -3.0f - 2.0f * float(k), x = rng.range(-1.5f, 1.5f), y = rng.range(-1.0f, 1.0f);
+      glBegin(GL_QUADS);
+      for (int v = 0; v < 4; ++v) {
+        glColor4f(rng.uniform(), rng.uniform(), rng.uniform(), 1.0f);
+        glVertex3f(x + (v == 1 || v == 2 ? 1.2f : -1.2f), y + (v >= 2 ? 0.9f : -0.9f), z);
+      }
+      glEnd();
+    }
+    glAccum(GL_ACCUM, 1.0f / 8.0f);
+  }
+  glAccum(GL_RETURN, 1.0f);
+  glDisable(GL_DEPTH_TEST);
+}
