@@ -70,8 +70,9 @@ MGL_CONTEXT_API int mglContextPixelStore(MGLcontext *ctx, int pname, int value);
 /* Reads MGL_WIDTH, MGL_HEIGHT, MGL_DEPTH_BITS and the like. */
 MGL_CONTEXT_API int mglGetContextInfo(MGLcontext *ctx, int pname, int *value);
 
-/* Completes all rendering, then copies the colour buffer as width*height RGBA8 pixels,
- * bottom row first, into rgba (4 * width * height bytes). */
+/* Completes all rendering, then copies the colour buffer GL_READ_BUFFER names (for a
+ * double-buffered context the back unless glReadBuffer chose the front) as
+ * width*height RGBA8 pixels, bottom row first, into rgba (4 * width * height bytes). */
 MGL_CONTEXT_API int mglReadColor(MGLcontext *ctx, unsigned char *rgba);
 
 /* Completes all rendering, then copies the depth buffer, bottom row first, as values
@@ -87,7 +88,9 @@ MGL_CONTEXT_API int mglSetThreads(MGLcontext *ctx, int threads);
 /* Writes the colour buffer to a PNG file (top row first, as images are viewed). */
 MGL_CONTEXT_API int mglWritePNG(MGLcontext *ctx, const char *path);
 
-/* For a double-buffered context, copies the back buffer to the front (the bound buffer). */
+/* For a double-buffered context, copies the back buffer to the front: the buffer
+ * mglMakeCurrent bound, or the context's own front when it bound NULL (glReadBuffer
+ * and glDrawBuffer(GL_FRONT) reach it). The back keeps its pixels. */
 MGL_CONTEXT_API void mglSwapBuffers(MGLcontext *ctx);
 
 #ifdef __cplusplus

@@ -100,7 +100,7 @@ MGLAPI void APIENTRY mglAccum(GLenum op, GLfloat value) {
       const float scale = value * 32767.0f;
       for (int y = r.y0; y < r.y1; ++y) {
         std::int16_t* acc = fb.accum_row(y);
-        const std::uint32_t* color = fb.color_row(y);
+        const std::uint32_t* color = fb.read_row(y);
         for (int x = r.x0; x < r.x1; ++x)
           for (int c = 0; c < 4; ++c) {
             const std::int16_t v = to_short(unorm8_to_float((color[x] >> (8 * c)) & 0xFFu) * scale);

@@ -225,6 +225,7 @@ MGLAPI void APIENTRY mglPopAttrib(void) {
   if (stack.empty()) return record_error(*ctx, GL_STACK_UNDERFLOW);
   transfer_groups(*ctx, *stack.back(), stack.back()->mask, Direction::restore);
   stack.pop_back();
+  api::select_color_buffers(*ctx);  // GL_DRAW_BUFFER and GL_READ_BUFFER may be restored
 }
 
 // Client state is never compiled into display lists (§ 5.4). GL_CLIENT_ALL_ATTRIB_BITS

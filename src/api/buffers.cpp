@@ -1,6 +1,10 @@
 // glDrawBuffer and glReadBuffer (GL 1.5 § 4.2.1, § 4.3.2) for the window-system
 // framebuffer of an OSMesa or miniGL context: one left colour buffer, no stereo, no aux
-// buffers, a back buffer only when the context is double-buffered.
+// buffers, a back buffer only when the context is double-buffered (miniGL's context API;
+// OSMesa's are single-buffered). There the front is the buffer mglMakeCurrent bound and
+// the back the framebuffer's own: GL_FRONT draws into and reads the front, GL_BACK the
+// back, and GL_FRONT_AND_BACK and GL_LEFT read the front and clear both.
+// partial: glDrawBuffer: GL_FRONT_AND_BACK and GL_LEFT of a double-buffered context clear both colour buffers, but primitives, pixel rectangles and glAccum(GL_RETURN) go to the back alone
 //
 // The errors are Mesa's (main/buffers.c): a name GL knows that selects none of the
 // buffers the visual has is GL_INVALID_OPERATION (RIGHT, the AUXi, the FBO colour
@@ -9,6 +13,7 @@
 // given.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
+#include "backend/tiles.hpp"
 #include "lists/record.hpp"
 
 using namespace mgl;
@@ -47,7 +52,36 @@ bool select_buffer(Context& ctx, GLenum buffer) {
   }
 }
 
+// The names that draw into or read the front of a double-buffered context.
+bool draws_front(GLenum b) { return b == GL_FRONT || b == GL_FRONT_LEFT; }
+bool reads_front(GLenum b) { return b == GL_FRONT || b == GL_FRONT_LEFT || b == GL_LEFT || b == GL_FRONT_AND_BACK; }
+
 }  // namespace
+
+namespace mgl::api {
+
+void select_color_buffers(Context& ctx) {
+  Framebuffer& fb = ctx.framebuffer;
+  if (!fb.has_front()) return;
+  const bool draw = draws_front(ctx.color_buffer.draw_buffer), read = reads_front(ctx.read_buffer);
+  if (draw != fb.draws_front()) flush(ctx);  // binned work draws where it was meant to
+  fb.select_color(draw, read);
+}
+
+bool clears_front_too(const Context& ctx) {
+  const GLenum b = ctx.color_buffer.draw_buffer;
+  return ctx.framebuffer.has_front() && (b == GL_FRONT_AND_BACK || b == GL_LEFT);
+}
+
+void clear_front(Context& ctx, const backend::ClearCommand& clear) {
+  flush(ctx);  // the back's clear and what came before it
+  ctx.framebuffer.select_color(true, reads_front(ctx.read_buffer));
+  ctx.bins.add_clear(clear);
+  flush(ctx);
+  select_color_buffers(ctx);
+}
+
+}  // namespace mgl::api
 
 // Drawing goes where the framebuffer's colour buffer is: with GL_NONE, fragments update
 // depth and stencil but write no colour (fragment::color_write_mask).
@@ -56,6 +90,7 @@ MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->color_buffer.draw_buffer = buffer;
+  api::select_color_buffers(*ctx);
 }
 
 // With GL_NONE, colour reads (glReadPixels, glCopyPixels, glCopyTexImage) are
@@ -65,4 +100,5 @@ MGLAPI void APIENTRY mglReadBuffer(GLenum buffer) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->read_buffer = buffer;
+  api::select_color_buffers(*ctx);
 }

@@ -84,9 +84,13 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   c->width = width;
   c->height = height;
   try {
-    if (ctx.config.double_buffer || c->present) {
-      // The bound buffer is the front (or holds another format); rendering goes to the
-      // framebuffer's own buffer.
+    if (ctx.config.double_buffer) {
+      // The back is the framebuffer's own buffer, the front the bound one (or another of
+      // its own).
+      ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
+      ctx.framebuffer.attach_front(buffer, c->row_length, c->y_up);
+    } else if (c->present) {
+      // The bound buffer holds another format: rendering goes to the framebuffer's own.
       ctx.framebuffer.attach(ctx.config, nullptr, width, height, 0, true);
     } else {
       ctx.framebuffer.attach(ctx.config, buffer, width, height, c->row_length, c->y_up);
@@ -99,6 +103,7 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
     c->width = c->height = 0;
     return false;
   }
+  mgl::api::select_color_buffers(ctx);
   if (!ctx.ever_current) {
     // GL 1.5 § 2.11.1 and § 4.1.2: viewport and scissor box start as the whole window.
     ctx.viewport.width = width;
@@ -222,7 +227,7 @@ MGL_CONTEXT_API int mglReadColor(MGLcontext* ctx, unsigned char* rgba) {
   mgl::Framebuffer& fb = ctx->gl.framebuffer;
   const std::size_t row_bytes = static_cast<std::size_t>(fb.width()) * 4;
   for (int y = 0; y < fb.height(); ++y)
-    std::memcpy(rgba + static_cast<std::size_t>(y) * row_bytes, fb.color_row(y), row_bytes);
+    std::memcpy(rgba + static_cast<std::size_t>(y) * row_bytes, fb.read_row(y), row_bytes);
   return 1;
 }
 
@@ -247,16 +252,9 @@ MGL_CONTEXT_API int mglWritePNG(MGLcontext* ctx, const char* path) {
 }
 
 MGL_CONTEXT_API void mglSwapBuffers(MGLcontext* ctx) {
-  if (!ctx || !ctx->gl.config.double_buffer || !ctx->front) return;
+  if (!ctx || !ctx->gl.config.double_buffer || !ctx->gl.framebuffer.attached()) return;
   mgl::api::flush(ctx->gl);
-  mgl::Framebuffer& fb = ctx->gl.framebuffer;
-  const int row_length = ctx->row_length > 0 ? ctx->row_length : ctx->width;
-  auto* front = static_cast<std::uint32_t*>(ctx->front);
-  for (int y = 0; y < fb.height(); ++y) {
-    const int dst_row = ctx->y_up ? y : fb.height() - 1 - y;
-    std::memcpy(front + static_cast<std::size_t>(dst_row) * row_length, fb.color_row(y),
-                static_cast<std::size_t>(fb.width()) * 4);
-  }
+  ctx->gl.framebuffer.copy_back_to_front();
 }
 
 }  // extern "C"

@@ -41,6 +41,10 @@ inline void flush(Context& ctx) {
   ctx.bins.flush();
 }
 
+// Points the framebuffer's drawing and reading at the colour buffers GL_DRAW_BUFFER and
+// GL_READ_BUFFER name (api/buffers.cpp), flushing first when that changes them.
+void select_color_buffers(Context& ctx);
+
 // The current context for a command that is legal anywhere (inside glBegin/glEnd too).
 inline Context* context() { return current_context(); }
 

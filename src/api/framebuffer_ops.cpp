@@ -15,6 +15,10 @@ using namespace mgl;
 
 namespace mgl::api {
 void clear_accum(Context& ctx, const raster::Rect& r);  // api/accum.cpp
+// GL_FRONT_AND_BACK and GL_LEFT of a double-buffered context, and the front's clear
+// (the colour of `clear` alone) that they add (api/buffers.cpp).
+bool clears_front_too(const Context& ctx);
+void clear_front(Context& ctx, const backend::ClearCommand& clear);
 }
 
 
@@ -58,6 +62,11 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
   }
   // Deferred like drawing: a tile command, run in order with the primitives binned.
   if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);
+  if (clear.color && api::clears_front_too(*ctx)) {
+    backend::ClearCommand front = clear;
+    front.depth = front.stencil = false;
+    api::clear_front(*ctx, front);
+  }
   if (mask & GL_ACCUM_BUFFER_BIT) api::clear_accum(*ctx, r);
 }
 

@@ -357,7 +357,7 @@ MGLAPI void APIENTRY mglCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
   for (long long sy = sy0; sy < sy1; ++sy)
     for (long long sx = sx0; sx < sx1; ++sx) {
       const std::size_t i = std::size_t(sy - y) * std::size_t(width) + std::size_t(sx - x);
-      if (type == GL_COLOR) rgba8[i] = fb.color_row(int(sy))[sx];
+      if (type == GL_COLOR) rgba8[i] = fb.read_row(int(sy))[sx];
       if (type == GL_DEPTH) values[i] = pixel::sampled_depth(fb.depth_row(int(sy))[sx], fb.depth_bits());
       if (type == GL_STENCIL) stencil[i] = fb.stencil_row(int(sy))[sx];
     }
@@ -420,7 +420,7 @@ MGLAPI void APIENTRY mglReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     else if (format == GL_STENCIL_INDEX)
       pixel::pack_stencil_row(ctx->pixel, ctx->pixel_maps, fb.stencil_row(y + j) + x, n, type, row);
     else
-      pixel::pack_color_row(ctx->pixel, ctx->pixel_maps, reinterpret_cast<const std::uint8_t*>(fb.color_row(y + j) + x),
+      pixel::pack_color_row(ctx->pixel, ctx->pixel_maps, reinterpret_cast<const std::uint8_t*>(fb.read_row(y + j) + x),
                             n, format, desc, row);
     if (ps.swap_bytes) pixel::swap_bytes(row, desc, n);
   }

@@ -628,7 +628,7 @@ void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int 
       for (std::size_t i = 0; i < depths.size(); ++i) depths[i] = float(double(d[i]) / fb.depth_max());
       row = reinterpret_cast<const std::uint8_t*>(depths.data());
     } else {
-      row = reinterpret_cast<const std::uint8_t*>(fb.color_row(int(fy)) + sx0);
+      row = reinterpret_cast<const std::uint8_t*>(fb.read_row(int(fy)) + sx0);
     }
     pixel::convert_row(src, row, info.desc, dst, std::size_t(sx1 - sx0));
   }

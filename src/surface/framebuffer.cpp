@@ -1,5 +1,7 @@
 #include "surface/framebuffer.hpp"
 
+#include <cstring>
+
 namespace mgl {
 
 void Framebuffer::attach(const SurfaceConfig& config, void* external, int width, int height,
@@ -31,11 +33,45 @@ void Framebuffer::attach(const SurfaceConfig& config, void* external, int width,
     color_origin_ = base + static_cast<std::ptrdiff_t>(height - 1) * row_length_;
     color_stride_ = -static_cast<std::ptrdiff_t>(row_length_);
   }
+  back_ = ColorView{color_origin_, color_stride_};
+  front_ = ColorView{};
+  read_origin_ = color_origin_;
+  read_stride_ = color_stride_;
   // Ancillary buffers keep their contents when the same-sized buffer is re-bound,
   // as OSMesa keeps them across OSMesaMakeCurrent.
   if (resized || depth_.size() != (depth_bits_ ? pixels : 0)) depth_.reset(depth_bits_ ? pixels : 0);
   if (resized || stencil_.size() != (stencil_bits_ ? pixels : 0)) stencil_.reset(stencil_bits_ ? pixels : 0);
   if (resized || accum_.size() != (accum_bits_ ? pixels * 4 : 0)) accum_.reset(accum_bits_ ? pixels * 4 : 0);
+}
+
+void Framebuffer::attach_front(void* external, int row_length, bool y_up) {
+  const std::ptrdiff_t length = row_length > 0 ? row_length : width_;
+  std::uint32_t* base = static_cast<std::uint32_t*>(external);
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  if (base) {
+    owned_front_.reset(0);
+  } else {
+    // Kept across a re-bind at the same size, as the back is.
+    if (owned_front_.size() != pixels) owned_front_.reset(pixels);
+    base = owned_front_.data();
+  }
+  front_ = y_up ? ColorView{base, length} : ColorView{base + static_cast<std::ptrdiff_t>(height_ - 1) * length, -length};
+}
+
+void Framebuffer::copy_back_to_front() {
+  if (!has_front()) return;
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(front_.origin + static_cast<std::ptrdiff_t>(y) * front_.stride,
+                back_.origin + static_cast<std::ptrdiff_t>(y) * back_.stride, static_cast<std::size_t>(width_) * 4);
+}
+
+void Framebuffer::select_color(bool draw_front, bool read_front) {
+  const ColorView& draw = draw_front && has_front() ? front_ : back_;
+  const ColorView& read = read_front && has_front() ? front_ : back_;
+  color_origin_ = draw.origin;
+  color_stride_ = draw.stride;
+  read_origin_ = read.origin;
+  read_stride_ = read.stride;
 }
 
 }  // namespace mgl

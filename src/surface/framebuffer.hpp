@@ -37,6 +37,20 @@ class Framebuffer {
   void attach(const SurfaceConfig& config, void* external, int width, int height,
               int row_length, bool y_up);
 
+  // A double-buffered drawable's front colour buffer, after attach() made the back
+  // (owned): the caller's memory laid out as `row_length` and `y_up` say, or owned when
+  // `external` is null. Drawing and reading go to the back until select_color().
+  void attach_front(void* external, int row_length, bool y_up);
+  bool has_front() const { return front_.origin != nullptr; }
+  // The colour buffers color_row() (drawing) and read_row() (reading) address: the
+  // front or the back of a double-buffered drawable (a single-buffered one has only its
+  // front, which both always address). Binned work must be flushed before a change.
+  void select_color(bool draw_front, bool read_front);
+  bool draws_front() const { return color_origin_ == front_.origin && has_front(); }
+  const std::uint32_t* read_row(int y) const { return read_origin_ + static_cast<std::ptrdiff_t>(y) * read_stride_; }
+  // A double-buffered drawable's swap: the back's pixels copied to the front.
+  void copy_back_to_front();
+
   int width() const { return width_; }
   int height() const { return height_; }
   bool attached() const { return width_ > 0; }
@@ -70,8 +84,16 @@ class Framebuffer {
   int depth_bits_ = 0, stencil_bits_ = 0, accum_bits_ = 0;
   std::uint32_t depth_max_ = 0;
   void* color_base_ = nullptr;
-  std::uint32_t* color_origin_ = nullptr;
+  std::uint32_t* color_origin_ = nullptr;  // the colour buffer drawn into
   std::ptrdiff_t color_stride_ = 0;
+  const std::uint32_t* read_origin_ = nullptr;  // the colour buffer read
+  std::ptrdiff_t read_stride_ = 0;
+  struct ColorView {
+    std::uint32_t* origin = nullptr;
+    std::ptrdiff_t stride = 0;
+  };
+  ColorView back_, front_;  // of a double-buffered drawable (front_ empty otherwise)
+  util::ZeroedArray<std::uint32_t> owned_front_;
   util::ZeroedArray<std::uint32_t> owned_color_;
   util::ZeroedArray<std::uint32_t> depth_;
   util::ZeroedArray<std::uint8_t> stencil_;

@@ -459,6 +459,162 @@ TEST_CASE("context: glDrawBuffer and glReadBuffer of single- and double-buffered
   }
 }
 
+// The front of a double-buffered context (§ 4.2.1, § 4.3.2): OSMesa's contexts are
+// single-buffered, so these check the specification's behaviour directly.
+namespace {
+
+// Every pixel of a w x h colour buffer of `row_length`-pixel rows equal to `p`.
+bool all_pixels(const std::uint8_t* buf, int w, int h, int row_length, Pixel p) {
+  for (int row = 0; row < h; ++row)
+    for (int x = 0; x < w; ++x)
+      if (pixel(buf + (static_cast<std::size_t>(row) * row_length + x) * 4) != p) return false;
+  return true;
+}
+
+Pixel read_pixel(int x, int y) {
+  Pixel p{};
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.data());
+  return p;
+}
+
+void clear_to(Pixel p) {
+  glClearColor(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, p[3] / 255.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+}  // namespace
+
+TEST_CASE("context: drawing into and reading the front of a double-buffered context", "[context][buffers]") {
+  const int w = 8, h = 6;
+  const Pixel kWhite{255, 255, 255, 255}, kBlack{0, 0, 0, 0};
+  for (int y_up : {1, 0}) {
+    CAPTURE(y_up);
+    Context c = make_context(24, 8, 16, 1);
+    REQUIRE(c);
+    const int row_length = w + 2;
+    std::vector<std::uint8_t> front(static_cast<std::size_t>(row_length) * h * 4, 0xEE);
+    REQUIRE(mglContextPixelStore(c.get(), MGL_ROW_LENGTH, row_length) == 1);
+    REQUIRE(mglContextPixelStore(c.get(), MGL_Y_UP, y_up) == 1);
+    REQUIRE(mglMakeCurrent(c.get(), front.data(), w, h) == 1);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, w, 0, h, -1, 1);
+    const auto front_at = [&](int x, int y) {
+      const int row = y_up ? y : h - 1 - y;
+      return pixel(front.data() + (static_cast<std::size_t>(row) * row_length + x) * 4);
+    };
+    const auto padding_intact = [&] {
+      for (int row = 0; row < h; ++row)
+        for (int x = w * 4; x < row_length * 4; ++x)
+          if (front[static_cast<std::size_t>(row) * row_length * 4 + x] != 0xEE) return false;
+      return true;
+    };
+    clear_to(kRed);  // the back (GL_BACK is the default)
+    // Drawn before glDrawBuffer changes, binned: it must land in the back.
+    glColor4f(0, 1, 0, 1);
+    glRecti(0, 0, 2, 2);
+    glDrawBuffer(GL_FRONT);
+    clear_to(kBlue);
+    glColor4f(1, 1, 1, 1);
+    glRecti(4, 3, 6, 5);
+    glFinish();
+    // The front is the bound buffer, drawn into at once; its padding stays.
+    CHECK(front_at(0, 0) == kBlue);
+    CHECK(front_at(4, 3) == kWhite);
+    CHECK(front_at(6, 5) == kBlue);
+    CHECK(padding_intact());
+    // glReadBuffer picks which one glReadPixels and mglReadColor read.
+    CHECK(read_pixel(0, 0) == kGreen);  // GL_BACK, the default
+    CHECK(read_pixel(4, 3) == kRed);
+    glReadBuffer(GL_FRONT);
+    CHECK(read_pixel(0, 0) == kBlue);
+    CHECK(read_pixel(4, 3) == kWhite);
+    std::vector<std::uint8_t> rgba(w * h * 4);
+    REQUIRE(mglReadColor(c.get(), rgba.data()) == 1);
+    CHECK(pixel(rgba.data() + (3 * w + 4) * 4) == kWhite);
+    glReadBuffer(GL_BACK);
+    REQUIRE(mglReadColor(c.get(), rgba.data()) == 1);
+    CHECK(pixel(rgba.data() + (3 * w + 4) * 4) == kRed);
+    // glCopyPixels from the front into the back, glCopyTexSubImage2D and glAccum(GL_LOAD)
+    // reading the front.
+    glReadBuffer(GL_FRONT);
+    glDrawBuffer(GL_BACK);
+    glWindowPos2i(0, 3);
+    glCopyPixels(4, 3, 2, 2, GL_COLOR);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glReadBuffer(GL_BACK);
+    CHECK(read_pixel(0, 3) == kWhite);
+    CHECK(read_pixel(1, 4) == kWhite);
+    CHECK(read_pixel(2, 3) == kRed);
+    glReadBuffer(GL_FRONT);
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 3, 3, 2, 2);  // blue, white / blue, white
+    std::array<std::uint8_t, 16> texels{};
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    CHECK(pixel(texels.data()) == kBlue);
+    CHECK(pixel(texels.data() + 4) == kWhite);
+    glDeleteTextures(1, &tex);
+    glAccum(GL_LOAD, 1.0f);
+    glReadBuffer(GL_BACK);
+    glAccum(GL_RETURN, 1.0f);  // into the back: the front's pixels
+    CHECK(read_pixel(4, 3) == kWhite);
+    CHECK(read_pixel(0, 0) == kBlue);
+    CHECK(glGetError() == GL_NO_ERROR);
+    // GL_FRONT_AND_BACK clears both; glPopAttrib restores where drawing goes.
+    glDrawBuffer(GL_FRONT_AND_BACK);
+    clear_to(kBlack);
+    glFinish();
+    CHECK(all_pixels(front.data(), w, h, row_length, kBlack));
+    CHECK(padding_intact());
+    CHECK(read_pixel(2, 2) == kBlack);
+    glPushAttrib(GL_COLOR_BUFFER_BIT);
+    glDrawBuffer(GL_FRONT);
+    glPopAttrib();
+    GLint v = 0;
+    glGetIntegerv(GL_DRAW_BUFFER, &v);
+    CHECK(v == GL_FRONT_AND_BACK);
+    glDrawBuffer(GL_FRONT);
+    glPushAttrib(GL_COLOR_BUFFER_BIT);
+    glDrawBuffer(GL_BACK);
+    glPopAttrib();
+    clear_to(kGreen);  // the front again
+    glFinish();
+    CHECK(all_pixels(front.data(), w, h, row_length, kGreen));
+    CHECK(read_pixel(2, 2) == kBlack);  // GL_BACK
+    // The swap copies the back to the front and leaves the back as it was.
+    glDrawBuffer(GL_BACK);
+    glColor4f(1, 1, 1, 1);
+    glRecti(1, 1, 3, 2);
+    mglSwapBuffers(c.get());
+    CHECK(front_at(1, 1) == kWhite);
+    CHECK(front_at(0, 0) == kBlack);
+    CHECK(padding_intact());
+    CHECK(read_pixel(1, 1) == kWhite);
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+  }
+  SECTION("a front of the context's own") {
+    Context c = make_context(24, 8, 0, 1);
+    REQUIRE(c);
+    REQUIRE(mglMakeCurrent(c.get(), nullptr, w, h) == 1);
+    clear_to(kRed);
+    glDrawBuffer(GL_FRONT);
+    clear_to(kBlue);
+    glReadBuffer(GL_FRONT);
+    CHECK(read_pixel(3, 3) == kBlue);
+    // Kept when the context is bound again at the same size.
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+    REQUIRE(mglMakeCurrent(c.get(), nullptr, w, h) == 1);
+    CHECK(read_pixel(3, 3) == kBlue);
+    mglSwapBuffers(c.get());
+    CHECK(read_pixel(3, 3) == kRed);
+    glReadBuffer(GL_BACK);
+    CHECK(read_pixel(3, 3) == kRed);
+    mglMakeCurrent(nullptr, nullptr, 0, 0);
+  }
+}
+
 TEST_CASE("context: current context per thread", "[context][threads]") {
   Context a = make_context(), b = make_context();
   REQUIRE(mglMakeCurrent(a.get(), nullptr, 4, 4) == 1);

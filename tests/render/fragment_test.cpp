@@ -89,6 +89,8 @@ TEST_CASE("the accumulation buffer agrees with Mesa bit for bit", "[accum]") {
   for (unsigned seed = 1; seed <= 2; ++seed) {
     render_test::check_scene("accum_motion_blur", harness::SceneParams{192, 144, seed}, render_test::exact(), with_accum);
     render_test::check_scene("accum_ops", harness::SceneParams{192, 144, seed}, render_test::exact(), with_accum);
+    render_test::check_scene("accum_depth_of_field", harness::SceneParams{192, 144, seed}, render_test::exact(),
+                             with_accum);
   }
   render_test::check_scene("accum_load_return", harness::SceneParams{128, 128, 1}, render_test::exact(), with_accum);
 }
