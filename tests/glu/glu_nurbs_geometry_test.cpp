@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -47,6 +48,9 @@ struct Glu {
   void (*curve)(void*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLenum);
   void (*surface)(void*, GLint, GLfloat*, GLint, GLfloat*, GLint, GLint, GLfloat*, GLint, GLint, GLenum);
   void (*load)(void*, const GLfloat*, const GLfloat*, const GLint*);
+  void (*begin_trim)(void*);
+  void (*end_trim)(void*);
+  void (*pwl)(void*, GLint, GLfloat*, GLint, GLenum);
 };
 
 template <class N>
@@ -69,6 +73,9 @@ const Glu kDebian = {
     [](void* n, GLint sc, GLfloat* sk, GLint tc, GLfloat* tk, GLint ss, GLint ts, GLfloat* c, GLint so, GLint to,
        GLenum t) { gluNurbsSurface(as<GLUnurbs>(n), sc, sk, tc, tk, ss, ts, c, so, to, t); },
     [](void* n, const GLfloat* m, const GLfloat* p, const GLint* v) { gluLoadSamplingMatrices(as<GLUnurbs>(n), m, p, v); },
+    [](void* n) { gluBeginTrim(as<GLUnurbs>(n)); },
+    [](void* n) { gluEndTrim(as<GLUnurbs>(n)); },
+    [](void* n, GLint c, GLfloat* p, GLint s, GLenum t) { gluPwlCurve(as<GLUnurbs>(n), c, p, s, t); },
 };
 const Glu kOurs = {
     [] { return static_cast<void*>(mgluNewNurbsRenderer()); },
@@ -87,6 +94,9 @@ const Glu kOurs = {
     [](void* n, const GLfloat* m, const GLfloat* p, const GLint* v) {
       mgluLoadSamplingMatrices(as<MglNurbs>(n), m, p, v);
     },
+    [](void* n) { mgluBeginTrim(as<MglNurbs>(n)); },
+    [](void* n) { mgluEndTrim(as<MglNurbs>(n)); },
+    [](void* n, GLint c, GLfloat* p, GLint s, GLenum t) { mgluPwlCurve(as<MglNurbs>(n), c, p, s, t); },
 };
 
 // The GL state both GLUs see: a perspective view of a 256x256 viewport.
@@ -264,15 +274,62 @@ void bezier_patch(const Glu& g, void* n) {
   g.end_surface(n);
 }
 
+void domain_distance(const Glu& g, void* n) {
+  g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+  g.property(n, GLU_U_STEP, 4.5f);
+  g.property(n, GLU_V_STEP, 3);
+}
+
+// The vertex map among texture-coordinate, normal and colour maps (given around it, so
+// that libGLU's map order matters); `tk_tex` gives the texture map its own v knots.
+void surface_with_maps(const Glu& g, void* n, bool linear_tex) {
+  fill_surf();
+  static GLfloat other[6][6][4];
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 4; ++k) other[i][j][k] = static_cast<float>((i * 7 + j * 3 + k) % 10) / 9.0f;
+  static GLfloat tk2[] = {0, 0, 1, 2, 2};  // linear texture coordinates: other breakpoints
+  g.begin_surface(n);
+  if (linear_tex)
+    g.surface(n, 10, kSk, 5, tk2, 6 * 4, 4, &other[0][0][0], 4, 2, GL_MAP2_TEXTURE_COORD_2);
+  else
+    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_TEXTURE_COORD_2);
+  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_NORMAL);
+  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
+  g.end_surface(n);
+}
+
+// The surface over [0, 3] x [0, 2] trimmed by its border, a hole (a NURBS arc closed by
+// a polyline, clockwise) and an island in the hole; `hole` false leaves the border alone.
+void trimmed_surface(const Glu& g, void* n, bool hole = true) {
+  fill_surf();
+  static GLfloat edge[5][2] = {{0, 0}, {3, 0}, {3, 2}, {0, 2}, {0, 0}};
+  static GLfloat arc[4][2] = {{0.6f, 0.8f}, {0.8f, 1.8f}, {2.3f, 1.8f}, {2.4f, 0.8f}};
+  static GLfloat back[3][2] = {{2.4f, 0.8f}, {1.5f, 0.3f}, {0.6f, 0.8f}};
+  static GLfloat island[4][2] = {{1.3f, 1.0f}, {1.8f, 1.0f}, {1.55f, 1.4f}, {1.3f, 1.0f}};
+  g.begin_surface(n);
+  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+  g.begin_trim(n);
+  g.pwl(n, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+  g.end_trim(n);
+  if (hole) {
+    g.begin_trim(n);
+    g.curve(n, 8, kBez, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
+    g.pwl(n, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+    g.end_trim(n);
+    g.begin_trim(n);
+    g.pwl(n, 4, &island[0][0], 2, GLU_MAP1_TRIM_2);
+    g.end_trim(n);
+  }
+  g.end_surface(n);
+}
+
 }  // namespace
 
 TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evaluator mesh", "[glu][nurbs]") {
   g_total_calls = 0;
-  auto domain = [](const Glu& g, void* n) {
-    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
-    g.property(n, GLU_U_STEP, 4.5f);
-    g.property(n, GLU_V_STEP, 3);
-  };
+  const auto domain = domain_distance;
   compare("domain distance, 3x3 patches", [&](const Glu& g, void* n) {
     domain(g, n);
     surface(g, n);
@@ -293,18 +350,7 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
   });
   compare("normal, colour and texture maps with the vertex map", [&](const Glu& g, void* n) {
     domain(g, n);
-    fill_surf();
-    static GLfloat other[6][6][4];
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j)
-        for (int k = 0; k < 4; ++k) other[i][j][k] = static_cast<float>((i * 7 + j * 3 + k) % 10) / 9.0f;
-    GLfloat tk2[] = {0, 0, 1, 2, 2};  // linear texture coordinates: other breakpoints
-    g.begin_surface(n);
-    g.surface(n, 10, kSk, 5, tk2, 6 * 4, 4, &other[0][0][0], 4, 2, GL_MAP2_TEXTURE_COORD_2);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_NORMAL);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
-    g.end_surface(n);
+    surface_with_maps(g, n, true);
   });
   compare("path length, filled: libGLU's border fans and inner grid, 3x3 patches", [&](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
@@ -435,11 +481,7 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR curves: every callback value as libGLU's"
 }
 
 TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU's", "[glu][nurbs]") {
-  auto domain = [](const Glu& g, void* n) {
-    g.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
-    g.property(n, GLU_U_STEP, 4.5f);
-    g.property(n, GLU_V_STEP, 3);
-  };
+  const auto domain = domain_distance;
   compare_tess("domain distance, normals from the derivatives", false, [&](const Glu& g, void* n) {
     domain(g, n);
     surface(g, n);
@@ -456,17 +498,7 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU'
   });
   compare_tess("normal, colour and texture maps", false, [&](const Glu& g, void* n) {
     domain(g, n);
-    fill_surf();
-    static GLfloat other[6][6][4];
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j)
-        for (int k = 0; k < 4; ++k) other[i][j][k] = static_cast<float>((i * 7 + j * 3 + k) % 10) / 9.0f;
-    g.begin_surface(n);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_TEXTURE_COORD_2);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_NORMAL);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
-    g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &other[0][0][0], 4, 3, GL_MAP2_COLOR_4);
-    g.end_surface(n);
+    surface_with_maps(g, n, false);
   });
   compare_tess("path length: libGLU's border fans and inner grid, 3x3 patches", false, [&](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
@@ -476,6 +508,119 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR surfaces: every callback value as libGLU'
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     bezier_patch(g, n);
   });
+}
+
+namespace {
+
+// What a callback log covers: the area of its triangles (fans, strips, quad strips and
+// triangle lists, in object space) and the length of its line strips; with the counts
+// of vertices and of the other attributes reported with them.
+struct Coverage {
+  double area = 0, flat = 0, length = 0, flat_length = 0;
+  std::size_t vertices = 0, normals = 0, primitives = 0;
+};
+
+Coverage coverage_of(const std::vector<double>& log) {
+  Coverage c;
+  std::vector<std::array<double, 3>> prim;
+  GLenum type = 0;
+  auto tri = [&](const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& d) {
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2], z = u[0] * v[1] - u[1] * v[0];
+    c.area += 0.5 * std::sqrt(x * x + y * y + z * z);
+    c.flat += 0.5 * std::fabs(z);
+  };
+  auto close = [&] {
+    const std::size_t n = prim.size();
+    if (type == GL_TRIANGLES)
+      for (std::size_t i = 0; i + 2 < n; i += 3) tri(prim[i], prim[i + 1], prim[i + 2]);
+    if (type == GL_TRIANGLE_FAN)
+      for (std::size_t i = 1; i + 1 < n; ++i) tri(prim[0], prim[i], prim[i + 1]);
+    if (type == GL_TRIANGLE_STRIP)
+      for (std::size_t i = 0; i + 2 < n; ++i) tri(prim[i], prim[i + 1], prim[i + 2]);
+    if (type == GL_QUAD_STRIP)
+      for (std::size_t i = 0; i + 3 < n; i += 2) tri(prim[i], prim[i + 1], prim[i + 3]), tri(prim[i], prim[i + 3], prim[i + 2]);
+    if (type == GL_LINE_STRIP)
+      for (std::size_t i = 0; i + 1 < n; ++i)
+        c.length += std::hypot(prim[i + 1][0] - prim[i][0], prim[i + 1][1] - prim[i][1], prim[i + 1][2] - prim[i][2]),
+            c.flat_length += std::hypot(prim[i + 1][0] - prim[i][0], prim[i + 1][1] - prim[i][1]);
+    prim.clear();
+  };
+  for (std::size_t i = 0; i < log.size();) {
+    const double tag = log[i++];
+    if (tag >= 1000) {
+      // t_begin_d adds 1 for the right callback data, which tess_run always sets.
+      type = static_cast<GLenum>(tag >= 2000 ? tag - 2001 : tag - 1000);
+      ++c.primitives;
+    } else if (tag == -1 || tag == -11 || tag == -12) {
+      prim.push_back({log[i], log[i + 1], log[i + 2]});
+      ++c.vertices;
+      i += 3;
+    } else if (tag == -2) {
+      ++c.normals;
+      i += 3;
+    } else if (tag == -3) {
+      i += 4;
+    } else if (tag == -4) {
+      i += 2;
+    } else {
+      close();
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+// libGLU tessellates a trimmed domain its own way (docs/glu.md), so these compare what
+// the callbacks cover rather than value for value: the area of the triangles projected
+// on the xy plane (the surface's x and y grow with u and v, so this is the region's
+// area; in space the two tessellations' areas differ by their triangles, libGLU's 6.5 %
+// larger), and the outline's length in that plane.
+TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU reports", "[glu][nurbs]") {
+  auto fill = [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    trimmed_surface(g, n);
+  };
+  for (bool data : {false, true}) {
+    std::size_t ca = 0, cb = 0;
+    const Coverage a = coverage_of(tess_run(kDebian, data, fill, ca));
+    const Coverage b = coverage_of(tess_run(kOurs, data, fill, cb));
+    INFO((data ? "_DATA callbacks" : "plain callbacks") << ": region " << a.flat << " from libGLU, " << b.flat
+                                                        << " from miniGL's GLU; " << a.vertices << " and " << b.vertices
+                                                        << " vertices");
+    CHECK(a.flat > 1);
+    CHECK(std::fabs(a.flat - b.flat) <= 0.005 * a.flat);
+    // The density: vertex counts within a factor of two.
+    CHECK(b.vertices > a.vertices / 2);
+    CHECK(b.vertices < a.vertices * 2);
+    // A normal with each vertex (from the derivatives) where the callback is set.
+    CHECK(a.normals == (data ? 0 : a.vertices));
+    CHECK(b.normals == (data ? 0 : b.vertices));
+  }
+  // Without the hole the region is larger by far more than the tolerance above.
+  std::size_t c0 = 0, c1 = 0;
+  const Coverage holed = coverage_of(tess_run(kOurs, false, fill, c0));
+  const Coverage whole = coverage_of(tess_run(kOurs, false, [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    trimmed_surface(g, n, false);
+  }, c1));
+  CHECK(whole.flat > holed.flat * 1.1);
+  // GLU_OUTLINE_PATCH: the trimming curves and the cuts between patches inside the
+  // region. libGLU's lines are 4.5 % longer here (without the hole both are 19.5
+  // exactly); in pictures the two agree on 99.86 % of pixels (glu_render_test).
+  auto outline = [](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    trimmed_surface(g, n);
+  };
+  std::size_t ca = 0, cb = 0;
+  const Coverage a = coverage_of(tess_run(kDebian, false, outline, ca));
+  const Coverage b = coverage_of(tess_run(kOurs, false, outline, cb));
+  INFO("outline " << a.flat_length << " long from libGLU, " << b.flat_length << " from miniGL's GLU");
+  CHECK(a.flat_length > 10);
+  CHECK(std::fabs(a.flat_length - b.flat_length) <= 0.05 * a.flat_length);
+  CHECK(b.area == 0);
 }
 
 TEST_CASE("nurbs: NaN, infinite and huge input never crashes or hangs miniGL's GLU", "[glu][nurbs]") {

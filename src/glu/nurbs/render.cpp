@@ -109,20 +109,6 @@ bool eval_machine(CurveMachine& m, float u, float* out) {
   return true;
 }
 
-int machine_of(unsigned type, int& k) {
-  switch (type) {
-    case GL_MAP1_VERTEX_3: k = 3; return 0;
-    case GL_MAP1_VERTEX_4: k = 4; return 0;
-    case GL_MAP1_NORMAL: k = 3; return 1;
-    case GL_MAP1_INDEX: k = 1; return 2;
-    case GL_MAP1_COLOR_4: k = 4; return 2;
-    case GL_MAP1_TEXTURE_COORD_1: k = 1; return 3;
-    case GL_MAP1_TEXTURE_COORD_2: k = 2; return 3;
-    case GL_MAP1_TEXTURE_COORD_3: k = 3; return 3;
-    default: k = 4; return 3;
-  }
-}
-
 void tess_mesh1(CurveTess& t, int from, int to) {
   if (t.grid_n == 0) return;
   const float du = (t.grid_u1 - t.grid_u0) / static_cast<float>(t.grid_n);
@@ -322,6 +308,16 @@ int select_segment(const KnotDirection& d, float a, float b) {
 
 }  // namespace
 
+int map_kind(unsigned type, int& k) {
+  // GL_MAP2_* are GL_MAP1_* + 0x20, in the same order.
+  const unsigned i = type >= GL_MAP2_COLOR_4 ? type - GL_MAP2_COLOR_4 : type - GL_MAP1_COLOR_4;
+  static constexpr int kKind[9] = {2, 2, 1, 3, 3, 3, 3, 0, 0};  // COLOR_4 .. VERTEX_4
+  static constexpr int kCount[9] = {4, 1, 3, 1, 2, 3, 4, 3, 4};
+  if (i > 8) return k = 4, 3;
+  k = kCount[i];
+  return kKind[i];
+}
+
 void load_matrices(Sampling& s, const float model[16], const float projection[16], const int viewport[4]) {
   // GLUnurbs::multmatrix4d: each row of modelview (as GL stores it) times projection.
   float v[4][4];
@@ -368,7 +364,7 @@ void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callb
       const int j = select_segment(d, pta, ptb);
       if (cb) {
         int k;
-        CurveMachine& m = tess.m[machine_of(it->type, k)];
+        CurveMachine& m = tess.m[map_kind(it->type, k)];
         m.on = true;
         m.k = k;
         m.order = d.order;
@@ -658,10 +654,6 @@ void fit_budget(long& budget, int& nu, int& nv) {
   budget -= static_cast<long>(nu) * nv;
 }
 
-// Backend::surfmesh as Debian builds it (NOWIREFRAME): a GL_FILL mesh, or GL_LINE
-// under the outline modes.
-void surface_mesh(bool wire, int nu, int nv) { glEvalMesh2(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv); }
-
 // ArcTessellator's pwl sides: `n` steps of (to - from) / n, the end exact. pwl_right
 // and pwl_bottom build from `from` upwards, pwl_left and pwl_top (reverse) from `to`
 // upwards; either way t[0] is `from` and t[n] is `to`.
@@ -685,32 +677,18 @@ std::vector<float> side_points(float from, float to, float rate, bool reverse) {
 }
 
 // A patch side as libGLU outlines it: a line strip from its last vertex.
-void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse, SurfaceTess* tess) {
+void outline_side(float fixed, bool along_u, float from, float to, float rate, bool reverse, const DomainSink& e) {
   const std::vector<float> t = side_points(from, to, rate, reverse);
-  const int n = static_cast<int>(t.size()) - 1;
-  if (tess) {
-    tess->begin(GL_LINE_STRIP);
-    for (int i = n; i >= 0; --i) along_u ? tess->coord(t[i], fixed) : tess->coord(fixed, t[i]);
-    return tess->end();
-  }
-  glBegin(GL_LINE_STRIP);
-  for (int i = n; i >= 0; --i) along_u ? glEvalCoord2f(t[i], fixed) : glEvalCoord2f(fixed, t[i]);
-  glEnd();
+  e.begin(GL_LINE_STRIP);
+  for (int i = static_cast<int>(t.size()) - 1; i >= 0; --i) along_u ? e.coord(t[i], fixed) : e.coord(fixed, t[i]);
+  e.end();
 }
 
 // OpenGLSurfaceEvaluator::evalUStrip (evalVStrip with `vertical`): triangle fans between
 // two rows of domain points, `upper` at `v_upper`, `lower` at `v_lower`, scanned from
 // the left (the fans' vertex order is libGLU's, reversed in places for two-sided lighting).
-// Where the domain points go: GL's evaluators, or GLU_NURBS_TESSELLATOR mode's recorder.
-struct Emit {
-  SurfaceTess* tess;
-  void begin(GLenum type) const { tess ? tess->begin(type) : glBegin(type); }
-  void coord(float u, float v) const { tess ? tess->coord(u, v) : glEvalCoord2f(u, v); }
-  void end() const { tess ? tess->end() : glEnd(); }
-};
-
 void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, float v_lower, const float* lower,
-                bool vertical, const Emit& e) {
+                bool vertical, const DomainSink& e) {
   auto at = [&](float x, float line) { vertical ? e.coord(line, x) : e.coord(x, line); };
   int i, j;
   float left[2];  // the leftmost remaining point: (x, line)
@@ -768,7 +746,7 @@ void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, flo
 // a grid between the interior lines. False where libGLU takes another path (fewer than
 // three lines in a direction: triangulateRect), left to the grid approximation.
 bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire, SurfaceTess* tess) {
-  const Emit e{tess};
+  const DomainSink e{tess};
   const float du = std::fabs(st[0].stepsize), dv = std::fabs(st[1].stepsize);
   const float ru = ptb[0] - pta[0], rv = ptb[1] - pta[1];
   if (!(ru > 0.0f) || !(rv > 0.0f)) return false;
@@ -795,13 +773,8 @@ bool rect_tessellation(const PatchStep st[2], const float pta[2], const float pt
   strip_fans(static_cast<int>(left_bt.size()), pta[0], left_bt.data(), nv, uv[0], vv.data(), true, e);
   strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), ptb[0], right.data(), true, e);
   if (nu > 1 && nv > 1) {
-    if (tess) {
-      tess->grid(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
-      tess->mesh(0, nu - 1, 0, nv - 1);
-    } else {
-      glMapGrid2d(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
-      surface_mesh(wire, nu - 1, nv - 1);
-    }
+    e.grid(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
+    e.mesh(wire ? GL_LINE : GL_FILL, 0, nu - 1, 0, nv - 1);
   }
   return true;
 }
@@ -838,6 +811,7 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   SurfaceTess* tess = nullptr;
   std::optional<SurfaceTess> recorder;
   if (cb) tess = &recorder.emplace(*cb, cb->fn[2] || cb->fn[8]);
+  const DomainSink sink{tess};
   // At most about a million grid cells a surface, however extreme the sampling (huge
   // coordinates, a tiny tolerance): later parts get coarser grids once it is spent.
   long budget = 1L << 20;
@@ -868,13 +842,8 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         int nv = to_int(s.v_rate * (ptb[1] - pta[1]));
         if (nu <= 0) nu = 1;
         if (nv <= 0) nv = 1;
-        if (tess) {
-          tess->grid(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
-          tess->mesh(0, nu, 0, nv);
-          continue;
-        }
-        glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
-        surface_mesh(wire, nu, nv);
+        sink.grid(nu, pta[0], ptb[0], nv, ptb[1], pta[1]);
+        sink.mesh(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv);
         continue;
       }
       if (!vertex) continue;
@@ -885,20 +854,19 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       patch_stepsize(s, whole, st);
       if (display == Display::OutlinePatch) {
         if (trimmed) {
-          if (tess) continue;  // not reported in GLU_NURBS_TESSELLATOR mode yet
-          outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops);
+          outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops, sink);
           // The cuts between patches, where the region crosses them.
-          if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops);
-          if (ptb[0] != to[0]) outline_side_inside(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], loops);
-          if (pta[1] != from[1]) outline_side_inside(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], loops);
-          if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], loops);
+          if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops, sink);
+          if (ptb[0] != to[0]) outline_side_inside(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], loops, sink);
+          if (pta[1] != from[1]) outline_side_inside(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], loops, sink);
+          if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], loops, sink);
           continue;
         }
         // The patch's border loop as libGLU outlines it: left, top, right, bottom.
-        outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true, tess);
-        outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true, tess);
-        outline_side(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], false, tess);
-        outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false, tess);
+        outline_side(pta[0], false, ptb[1], pta[1], st[1].sidestep[0], true, sink);
+        outline_side(ptb[1], true, ptb[0], pta[0], st[0].sidestep[1], true, sink);
+        outline_side(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], false, sink);
+        outline_side(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], false, sink);
         continue;
       }
       bool needs[2];
@@ -912,14 +880,9 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
         fit_budget(budget, nu, nv);
-        if (tess) {
-          if (trimmed) return;  // not reported in GLU_NURBS_TESSELLATOR mode yet
-          tess->grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
-          return tess->mesh(0, nu, 0, nv);
-        }
-        if (trimmed) return draw_trimmed_patch(part.lo[0], part.hi[0], part.lo[1], part.hi[1], nu, nv, loops);
-        glMapGrid2d(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
-        surface_mesh(wire, nu, nv);
+        if (trimmed) return draw_trimmed_patch(part.lo[0], part.hi[0], part.lo[1], part.hi[1], nu, nv, loops, sink);
+        sink.grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
+        sink.mesh(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv);
       });
     }
   if (tess) {

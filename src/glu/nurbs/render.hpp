@@ -18,6 +18,11 @@
 
 namespace mgl::glu::nurbs {
 
+// The evaluator machine libGLU's GLU_NURBS_TESSELLATOR mode gives a GL map target
+// (0 vertex, 1 normal, 2 colour or index, 3 texture coordinates; GL_MAP1_* and GL_MAP2_*
+// alike), with its component count in k.
+int map_kind(unsigned type, int& k);
+
 // libGLU's sampling methods (N_* in nurbsconsts.h).
 enum class Method { PathLength, ParametricError, DomainDistance, ObjectPathLength, ObjectParametricError };
 

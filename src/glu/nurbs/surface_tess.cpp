@@ -9,20 +9,6 @@ namespace {
 
 constexpr int kMaxOrder = 24;
 
-int kind_of(unsigned type, int& k) {
-  switch (type) {
-    case GL_MAP2_VERTEX_3: k = 3; return 0;
-    case GL_MAP2_VERTEX_4: k = 4; return 0;
-    case GL_MAP2_NORMAL: k = 3; return 1;
-    case GL_MAP2_INDEX: k = 1; return 2;
-    case GL_MAP2_COLOR_4: k = 4; return 2;
-    case GL_MAP2_TEXTURE_COORD_1: k = 1; return 3;
-    case GL_MAP2_TEXTURE_COORD_2: k = 2; return 3;
-    case GL_MAP2_TEXTURE_COORD_3: k = 3; return 3;
-    default: k = 4; return 3;
-  }
-}
-
 // libGLU's surfEvalMachine: one patch of one kind of map.
 struct Machine {
   int k = 0, uo = 0, vo = 0;
@@ -133,9 +119,19 @@ bool tiny(const float* d) {
 
 }  // namespace
 
+void DomainSink::begin(GLenum type) const { tess ? tess->begin(type) : glBegin(type); }
+void DomainSink::coord(float u, float v) const { tess ? tess->coord(u, v) : glEvalCoord2f(u, v); }
+void DomainSink::end() const { tess ? tess->end() : glEnd(); }
+void DomainSink::grid(int nu, float u0, float u1, int nv, float v0, float v1) const {
+  tess ? tess->grid(nu, u0, u1, nv, v0, v1) : glMapGrid2d(nu, u0, u1, nv, v0, v1);
+}
+void DomainSink::mesh(GLenum mode, int i1, int i2, int j1, int j2) const {
+  tess ? tess->mesh(i1, i2, j1, j2) : glEvalMesh2(mode, i1, i2, j1, j2);
+}
+
 void SurfaceTess::put(const Quilt& q, int a, int b) {
   int k;
-  const int kind = kind_of(q.type, k);
+  const int kind = map_kind(q.type, k);
   if (meshes_.empty() || meshes_.back().map[kind]) meshes_.emplace_back();
   Mesh& m = meshes_.back();
   m.map[kind] = &q;
@@ -196,7 +192,7 @@ void SurfaceTess::finish() {
       const Quilt* q = it->map[kind];
       if (!q) continue;
       Machine& m = em[kind];
-      kind_of(q->type, m.k);
+      map_kind(q->type, m.k);
       const KnotDirection& u = q->dir[0];
       const KnotDirection& v = q->dir[1];
       const int a = it->a[kind], b = it->b[kind];

@@ -49,4 +49,17 @@ class SurfaceTess {
   long points_ = 0;
 };
 
+// Where a surface's domain points go: GL's evaluators (glEvalCoord2f, glMapGrid2d,
+// glEvalMesh2), or with `tess` GLU_NURBS_TESSELLATOR mode's recorder. One walk of the
+// domain serves both modes.
+struct DomainSink {
+  SurfaceTess* tess = nullptr;
+  void begin(GLenum type) const;
+  void coord(float u, float v) const;
+  void end() const;
+  void grid(int nu, float u0, float u1, int nv, float v0, float v1) const;
+  // The recorder lays its strips as libGLU's mapmesh2f does, whatever `mode`.
+  void mesh(GLenum mode, int i1, int i2, int j1, int j2) const;
+};
+
 }  // namespace mgl::glu::nurbs

@@ -57,15 +57,16 @@ int winding(const std::vector<TrimLoop>& loops, float u, float v) {
 
 struct Tess {
   GLUtesselator* t = nullptr;
+  const DomainSink* out = nullptr;
   std::deque<std::array<GLdouble, 3>> points;  // stable addresses for the tessellator
 };
 
-void GLAPIENTRY on_begin(GLenum type) { glBegin(type); }
-void GLAPIENTRY on_vertex(void* p) {
+void GLAPIENTRY on_begin(GLenum type, void* data) { static_cast<Tess*>(data)->out->begin(type); }
+void GLAPIENTRY on_vertex(void* p, void* data) {
   const GLdouble* d = static_cast<const GLdouble*>(p);
-  glEvalCoord2f(static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]));
+  static_cast<Tess*>(data)->out->coord(static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]));
 }
-void GLAPIENTRY on_end() { glEnd(); }
+void GLAPIENTRY on_end(void* data) { static_cast<Tess*>(data)->out->end(); }
 void GLAPIENTRY on_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void* data) {
   Tess* t = static_cast<Tess*>(data);
   t->points.push_back({c[0], c[1], 0});
@@ -132,13 +133,15 @@ void append_nurbs(TrimLoop& loop, const Quilt& q) {
   }
 }
 
-void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops) {
+void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
+                        const DomainSink& out) {
   Tess t;
+  t.out = &out;
   t.t = gluNewTess();
   if (!t.t) return;
-  gluTessCallback(t.t, GLU_TESS_BEGIN, reinterpret_cast<_GLUfuncptr>(&on_begin));
-  gluTessCallback(t.t, GLU_TESS_VERTEX, reinterpret_cast<_GLUfuncptr>(&on_vertex));
-  gluTessCallback(t.t, GLU_TESS_END, reinterpret_cast<_GLUfuncptr>(&on_end));
+  gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
+  gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+  gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
   gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
   gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
   gluTessNormal(t.t, 0, 0, 1);
@@ -155,8 +158,8 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   int block = -1;                                // the first row of the pending block
   auto flush = [&](int end) {
     if (block < 0) return;
-    glMapGrid2d(nu, u0, u1, end - block, at(v0, v1, end, nv), at(v0, v1, block, nv));
-    glEvalMesh2(GL_FILL, 0, nu, 0, end - block);
+    out.grid(nu, u0, u1, end - block, at(v0, v1, end, nv), at(v0, v1, block, nv));
+    out.mesh(GL_FILL, 0, nu, 0, end - block);
     block = -1;
   };
   for (int j = 0; j < nv; ++j) {
@@ -203,13 +206,13 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     int run = -1;  // first cell of the current run of cells wholly inside: one quad strip
     auto close_run = [&](int end) {
       if (run < 0) return;
-      glBegin(GL_QUAD_STRIP);
+      out.begin(GL_QUAD_STRIP);
       for (int i = run; i <= end; ++i) {
         const float a = at(u0, u1, i, nu);
-        glEvalCoord2f(a, c1);
-        glEvalCoord2f(a, c0);
+        out.coord(a, c1);
+        out.coord(a, c0);
       }
-      glEnd();
+      out.end();
       run = -1;
     };
     for (int i = 0; i < nu; ++i) {
@@ -246,46 +249,48 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   gluDeleteTess(t.t);
 }
 
-void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops) {
+void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops,
+                           const DomainSink& out) {
   for (const TrimLoop& l : loops) {
     bool open = false;
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
       if (!clip(a, b, u0, u1, v0, v1)) {
-        if (open) glEnd(), open = false;
+        if (open) out.end(), open = false;
         continue;
       }
       if (!open || a != l[i]) {
-        if (open) glEnd();
-        glBegin(GL_LINE_STRIP);
-        glEvalCoord2f(a[0], a[1]);
+        if (open) out.end();
+        out.begin(GL_LINE_STRIP);
+        out.coord(a[0], a[1]);
         open = true;
       }
-      glEvalCoord2f(b[0], b[1]);
-      if (b != l[i + 1]) glEnd(), open = false;
+      out.coord(b[0], b[1]);
+      if (b != l[i + 1]) out.end(), open = false;
     }
-    if (open) glEnd();
+    if (open) out.end();
   }
 }
 
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops) {
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops,
+                         const DomainSink& out) {
   const float len = std::fabs(b - a);
   int n = rate > 0 && len / rate < 65536.0f ? 1 + static_cast<int>(len / rate) : 65536;
   const float step = (b - a) / static_cast<float>(n);
   auto point = [&](int i) { return i == n ? b : a + static_cast<float>(i) * step; };
-  auto eval = [&](float t) { along_u ? glEvalCoord2f(t, fixed) : glEvalCoord2f(fixed, t); };
+  auto eval = [&](float t) { along_u ? out.coord(t, fixed) : out.coord(fixed, t); };
   bool open = false;
   for (int i = 0; i < n; ++i) {
     const float t0 = point(i), t1 = point(i + 1), m = 0.5f * (t0 + t1);
     const bool inside = along_u ? winding(loops, m, fixed) >= 1 : winding(loops, fixed, m) >= 1;
     if (!inside) {
-      if (open) glEnd(), open = false;
+      if (open) out.end(), open = false;
       continue;
     }
-    if (!open) glBegin(GL_LINE_STRIP), eval(t0), open = true;
+    if (!open) out.begin(GL_LINE_STRIP), eval(t0), open = true;
     eval(t1);
   }
-  if (open) glEnd();
+  if (open) out.end();
 }
 
 }  // namespace mgl::glu::nurbs

@@ -3,13 +3,15 @@
 // the patch's sample grid, cells wholly inside the trim region drawn as quads, cells
 // crossed by a trim loop cut by GLU's polygon tessellator (the cell, counted once,
 // with the loops; GLU_TESS_WINDING_ABS_GEQ_TWO keeps the cell's part where the loops
-// wind once or more), every domain point evaluated by glEvalCoord2f.
+// wind once or more), every domain point evaluated by glEvalCoord2f (or, in
+// GLU_NURBS_TESSELLATOR mode, recorded for the callbacks).
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "bezier.hpp"
+#include "surface_tess.hpp"
 
 namespace mgl::glu::nurbs {
 
@@ -21,13 +23,16 @@ void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool r
 void append_nurbs(TrimLoop& loop, const Quilt& q);
 
 // Draws [u0, u1] x [v0, v1] (its maps loaded) as an nu x nv grid cut by the loops.
-void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops);
+void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
+                        const DomainSink& out);
 
 // GLU_OUTLINE_PATCH of a trimmed patch: the loops' parts inside the patch, as line strips.
-void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops);
+void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops,
+                           const DomainSink& out);
 
 // The part inside the trim region of a patch side from a to b at `fixed` (u = fixed
 // unless along_u), in steps of `rate`: libGLU outlines the cuts between patches too.
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops);
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops,
+                         const DomainSink& out);
 
 }  // namespace mgl::glu::nurbs
