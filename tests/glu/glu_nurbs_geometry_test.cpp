@@ -368,6 +368,11 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     bezier_patch(g, n);
   }, 3.0f);
+  compare("trimmed by the domain's border alone: each patch libGLU's rectangle, the trim's own side points",
+          [&](const Glu& g, void* n) {
+            g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+            trimmed_surface(g, n, false);
+          });
   compare("GLU_OUTLINE_PATCH of one Bezier patch, parametric error", [&](const Glu& g, void* n) {
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     g.property(n, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);

@@ -744,9 +744,16 @@ void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, flo
 // rectangular border loop, triangulateRectGen): the border sides cut at the side steps,
 // interior lines at even spacing, fans between each side and the nearest interior line,
 // a grid between the interior lines. False where libGLU takes another path (fewer than
-// three lines in a direction: triangulateRect), left to the grid approximation.
-bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire, SurfaceTess* tess) {
-  const DomainSink e{tess};
+// three lines in a direction: triangulateRect), left to the grid approximation. A patch
+// the trim region covers wholly is such a loop too, its sides on the trimming curves
+// keeping their own points: `trim_sides` (top, bottom, left, right, each from its first
+// to its last point as below) where given.
+struct Sides {
+  std::vector<float> side[4];
+  bool given[4] = {false, false, false, false};
+};
+bool rect_tessellation(const PatchStep st[2], const float pta[2], const float ptb[2], bool wire, const DomainSink& e,
+                       const Sides* trim_sides = nullptr) {
   const float du = std::fabs(st[0].stepsize), dv = std::fabs(st[1].stepsize);
   const float ru = ptb[0] - pta[0], rv = ptb[1] - pta[1];
   if (!(ru > 0.0f) || !(rv > 0.0f)) return false;
@@ -756,10 +763,11 @@ bool rect_tessellation(const PatchStep st[2], const float pta[2], const float pt
   const int nu = num_u - 2, nv = num_v - 2;
   // The border loop's sides (Subdivider::tessellate's rates: bottom and top from the u
   // side steps, left and right from the v ones).
-  const std::vector<float> top = side_points(ptb[0], pta[0], st[0].sidestep[1], true);     // u from max to min
-  const std::vector<float> bottom = side_points(pta[0], ptb[0], st[0].sidestep[0], false);  // u from min to max
-  const std::vector<float> left = side_points(ptb[1], pta[1], st[1].sidestep[0], true);     // v from max to min
-  const std::vector<float> right = side_points(pta[1], ptb[1], st[1].sidestep[1], false);  // v from min to max
+  auto pick = [&](int k, std::vector<float>&& cut) { return trim_sides && trim_sides->given[k] ? trim_sides->side[k] : cut; };
+  const std::vector<float> top = pick(0, side_points(ptb[0], pta[0], st[0].sidestep[1], true));     // u from max to min
+  const std::vector<float> bottom = pick(1, side_points(pta[0], ptb[0], st[0].sidestep[0], false));  // u from min to max
+  const std::vector<float> left = pick(2, side_points(ptb[1], pta[1], st[1].sidestep[0], true));     // v from max to min
+  const std::vector<float> right = pick(3, side_points(pta[1], ptb[1], st[1].sidestep[1], false));  // v from min to max
   std::vector<float> uv(static_cast<std::size_t>(nu)), vv(static_cast<std::size_t>(nv));
   const float ustep = (ptb[0] - pta[0]) / (static_cast<float>(nu) + 1);
   const float vstep = (ptb[1] - pta[1]) / (static_cast<float>(nv) + 1);
@@ -871,7 +879,20 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       }
       bool needs[2];
       patch_stepsize(s, whole, st, needs);
-      if (!trimmed && !needs[0] && !needs[1] && rect_tessellation(st, pta, ptb, wire, tess)) continue;
+      if (!trimmed && !needs[0] && !needs[1] && rect_tessellation(st, pta, ptb, wire, sink)) continue;
+      if (trimmed && !needs[0] && !needs[1] && covers_patch(loops, pta[0], ptb[0], pta[1], ptb[1])) {
+        // libGLU's loop for this patch is its rectangle: the sides on the domain's cuts
+        // tessellated at the side steps, those on a trimming curve with its points.
+        Sides sides;
+        const float fixed[4] = {ptb[1], pta[1], pta[0], ptb[0]};
+        for (int k = 0; k < 4; ++k) {
+          const bool along_u = k < 2;
+          const float a = along_u ? pta[0] : pta[1], b = along_u ? ptb[0] : ptb[1];
+          sides.given[k] = trim_side_points(loops, fixed[k], along_u, a, b, sides.side[k]);
+          if (sides.given[k] && (k == 0 || k == 2)) std::reverse(sides.side[k].begin(), sides.side[k].end());
+        }
+        if (rect_tessellation(st, pta, ptb, wire, sink, &sides)) continue;
+      }
       // Elsewhere libGLU tessellates the patch's domain its own way (after halving the
       // patch where the step is below range / U_STEP: samplingSplit; with its own
       // triangulation where trimmed); this draws a grid of the same density on each

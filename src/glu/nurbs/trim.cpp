@@ -133,6 +133,34 @@ void append_nurbs(TrimLoop& loop, const Quilt& q) {
   }
 }
 
+bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
+  for (const TrimLoop& l : loops)
+    if (crossed_by(l, u0, u1, v0, v1)) return false;
+  return winding(loops, 0.5f * (u0 + u1), 0.5f * (v0 + v1)) >= 1;
+}
+
+bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool along_u, float a, float b,
+                      std::vector<float>& out) {
+  const int f = along_u ? 1 : 0, t = 1 - f;  // the fixed coordinate, the one along the side
+  bool along = false;
+  out.clear();
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      if (p[f] != fixed || q[f] != fixed) continue;
+      if (std::fmax(p[t], q[t]) <= a || std::fmin(p[t], q[t]) >= b) continue;
+      along = true;
+      if (p[t] > a && p[t] < b) out.push_back(p[t]);
+    }
+  if (!along) return false;
+  out.push_back(a);
+  out.push_back(b);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return true;
+}
+
 void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
                         const DomainSink& out) {
   Tess t;

@@ -22,6 +22,16 @@ using TrimLoop = std::vector<std::array<float, 2>>;  // closed: the last point e
 void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool rational);
 void append_nurbs(TrimLoop& loop, const Quilt& q);
 
+// Whether the trim region holds the whole of [u0, u1] x [v0, v1]: no loop passes through
+// its interior, and the loops wind once or more there.
+bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1);
+
+// Where a loop runs along the side at `fixed` (u = fixed unless along_u) from a to b:
+// the side's ends and the loop's points between them, ascending, in `out`; false if no
+// loop does.
+bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool along_u, float a, float b,
+                      std::vector<float>& out);
+
 // Draws [u0, u1] x [v0, v1] (its maps loaded) as an nu x nv grid cut by the loops.
 void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
                         const DomainSink& out);
