@@ -900,8 +900,21 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
         int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
+        if (trimmed) {
+          // Slicer::slice_new's grid: over the bounding box of the region's part, with
+          // 3 + (int)(width / du) u lines and 2 + (int)(height / dv) v lines.
+          float box[4];
+          if (!region_box(loops, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) || !(box[1] > box[0])) return;
+          const float du = std::fabs(ps[0].stepsize), dv = std::fabs(ps[1].stepsize);
+          const float ru = box[1] - box[0], rv = box[3] - box[2];
+          const float lines_u = du > ru ? 2.0f : 3.0f + std::floor(ru / du);
+          const float lines_v = dv >= rv ? 2.0f : 2.0f + std::floor(rv / dv);
+          nu = lines_u < 1025.0f ? static_cast<int>(lines_u) - 1 : 1024;
+          nv = lines_v < 1025.0f ? static_cast<int>(lines_v) - 1 : 1024;
+          fit_budget(budget, nu, nv);
+          return draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, loops, sink);
+        }
         fit_budget(budget, nu, nv);
-        if (trimmed) return draw_trimmed_patch(part.lo[0], part.hi[0], part.lo[1], part.hi[1], nu, nv, loops, sink);
         sink.grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
         sink.mesh(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv);
       });

@@ -139,6 +139,28 @@ bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float 
   return winding(loops, 0.5f * (u0 + u1), 0.5f * (v0 + v1)) >= 1;
 }
 
+bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1, float box[4]) {
+  bool any = false;
+  auto add = [&](float u, float v) {
+    if (!any) box[0] = box[1] = u, box[2] = box[3] = v, any = true;
+    box[0] = std::fmin(box[0], u), box[1] = std::fmax(box[1], u);
+    box[2] = std::fmin(box[2], v), box[3] = std::fmax(box[3], v);
+  };
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      std::array<float, 2> a = l[i], b = l[i + 1];
+      if (!clip(a, b, u0, u1, v0, v1)) continue;
+      add(a[0], a[1]);
+      add(b[0], b[1]);
+    }
+  const float corner[4][2] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+  // A corner on a loop is in the box already; one inside the region by its winding.
+  for (const auto& c : corner)
+    if (winding(loops, c[0] + (c[0] == u0 ? 1e-6f : -1e-6f) * (u1 - u0), c[1] + (c[1] == v0 ? 1e-6f : -1e-6f) * (v1 - v0)) >= 1)
+      add(c[0], c[1]);
+  return any;
+}
+
 bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool along_u, float a, float b,
                       std::vector<float>& out) {
   const int f = along_u ? 1 : 0, t = 1 - f;  // the fixed coordinate, the one along the side

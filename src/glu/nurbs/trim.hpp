@@ -26,6 +26,11 @@ void append_nurbs(TrimLoop& loop, const Quilt& q);
 // its interior, and the loops wind once or more there.
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1);
 
+// The bounding box (u0, u1, v0, v1) of the trim region's part in [u0, u1] x [v0, v1]:
+// the loop points inside, where the loops cross the rectangle's sides, the corners the
+// region holds. False where the region misses the rectangle.
+bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1, float box[4]);
+
 // Where a loop runs along the side at `fixed` (u = fixed unless along_u) from a to b:
 // the side's ends and the loop's points between them, ascending, in `out`; false if no
 // loop does.
