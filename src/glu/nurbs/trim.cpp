@@ -195,7 +195,21 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
   gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
   gluTessNormal(t.t, 0, 0, 1);
-  auto at = [](float a, float b, int i, int n) { return i == n ? b : a + (b - a) * static_cast<float>(i) / n; };
+  // The grid lines as libGLU's gridWrap places them: the step added up in float, the
+  // last line exact.
+  auto lines = [](float a, float b, int n) {
+    std::vector<float> x(static_cast<std::size_t>(n) + 1);
+    const float step = (b - a) / static_cast<float>(n);
+    float t = a;
+    x[0] = a;
+    for (int i = 1; i < n; ++i) x[i] = (t += step);
+    x[n] = b;
+    return x;
+  };
+  const std::vector<float> us = lines(u0, u1, nu), vs = lines(v0, v1, nv);
+  // One evaluator grid for the patch, v from the top as libGLU's Slicer::evalRBArray
+  // lays it; the cells wholly inside go through it row by row.
+  out.grid(nu, u0, u1, nv, v1, v0);
   std::vector<const TrimLoop*> near;
   std::vector<std::array<float, 4>> box;  // each loop's u and v extent
   for (const TrimLoop& l : loops) {
@@ -208,12 +222,11 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   int block = -1;                                // the first row of the pending block
   auto flush = [&](int end) {
     if (block < 0) return;
-    out.grid(nu, u0, u1, end - block, at(v0, v1, end, nv), at(v0, v1, block, nv));
-    out.mesh(GL_FILL, 0, nu, 0, end - block);
+    out.mesh(GL_FILL, 0, nu, nv - end, nv - block);
     block = -1;
   };
   for (int j = 0; j < nv; ++j) {
-    const float c0 = at(v0, v1, j, nv), c1 = at(v0, v1, j + 1, nv);
+    const float c0 = vs[j], c1 = vs[j + 1];
     const float vc = 0.5f * (c0 + c1);
     // The loops that reach into this row (most rows meet few of them).
     row_loops.clear();
@@ -240,7 +253,7 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     // mesh (each grid point evaluated once; v from the top, as libGLU orients its meshes).
     bool full = true;
     for (int i = 0; i < nu && full; ++i) {
-      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
+      const float a0 = us[i], a1 = us[i + 1];
       for (const TrimLoop* l : row_loops)
         if (crossed_by(*l, a0, a1, c0, c1)) full = false;
       if (full && winding_at(0.5f * (a0 + a1)) < 1) full = false;
@@ -253,20 +266,14 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
       continue;
     }
     flush(j);
-    int run = -1;  // first cell of the current run of cells wholly inside: one quad strip
+    int run = -1;  // first cell of the current run of cells wholly inside: one mesh row
     auto close_run = [&](int end) {
       if (run < 0) return;
-      out.begin(GL_QUAD_STRIP);
-      for (int i = run; i <= end; ++i) {
-        const float a = at(u0, u1, i, nu);
-        out.coord(a, c1);
-        out.coord(a, c0);
-      }
-      out.end();
+      out.mesh(GL_FILL, run, end, nv - 1 - j, nv - j);
       run = -1;
     };
     for (int i = 0; i < nu; ++i) {
-      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
+      const float a0 = us[i], a1 = us[i + 1];
       near.clear();
       for (const TrimLoop* l : row_loops)
         if (crossed_by(*l, a0, a1, c0, c1)) near.push_back(l);
