@@ -18,6 +18,7 @@
 // Not through an include directory: the Mesa copy must not see miniGL's headers.
 #include "../src/util/large_alloc.hpp"
 // mgl-mesh's view: <minigl/mesh.h>'s drawing, compiled here against this side's GL.
+#include "../demos/trimmed_surface.h"
 #include "../tools/mesh/mesh_view.h"
 
 #if !defined(MGL_BENCH_SIDE) || !defined(MGL_BENCH_SIDE_NAME)
@@ -430,12 +431,7 @@ class GLSide final : public Side {
       glRotatef(-55.0f, 1.0f, 0.0f, 0.0f);
       glEnable(GL_AUTO_NORMAL);
       glEnable(GL_NORMALIZE);
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) {
-          nurbs_ctl_[i][j][0] = -1.25f + 0.5f * static_cast<float>(i);
-          nurbs_ctl_[i][j][1] = -1.25f + 0.5f * static_cast<float>(j);
-          nurbs_ctl_[i][j][2] = (i + j) % 3 == 0 ? 0.5f : -0.2f;
-        }
+      mgl_trimmed_wave(&wave_);
       if (!nurbs_) nurbs_ = gluNewNurbsRenderer();
       gluNurbsProperty(nurbs_, GLU_SAMPLING_TOLERANCE, 10.0f);
     } else if (workload == "select_names") {
@@ -612,19 +608,18 @@ class GLSide final : public Side {
         glEvalMesh2(GL_FILL, 0, kBezierGrid, 0, kBezierGrid);
         break;
       case Workload::nurbs_trimmed: {
-        static GLfloat knots[10] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
-        static GLfloat border[5][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 0}};
-        static GLfloat arc[4][2] = {{0.7f, 1.3f}, {0.9f, 2.6f}, {2.2f, 2.6f}, {2.3f, 1.3f}};
-        static GLfloat arc_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-        static GLfloat back[3][2] = {{2.3f, 1.3f}, {1.5f, 0.6f}, {0.7f, 1.3f}};
+        MglTrimmedWave& w = wave_;
         gluBeginSurface(nurbs_);
-        gluNurbsSurface(nurbs_, 10, knots, 10, knots, 6 * 3, 3, &nurbs_ctl_[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        gluNurbsSurface(nurbs_, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
         gluBeginTrim(nurbs_);
-        gluPwlCurve(nurbs_, 5, &border[0][0], 2, GLU_MAP1_TRIM_2);
+        gluPwlCurve(nurbs_, 5, &w.border[0][0], 2, GLU_MAP1_TRIM_2);
         gluEndTrim(nurbs_);
         gluBeginTrim(nurbs_);
-        gluNurbsCurve(nurbs_, 8, arc_knots, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
-        gluPwlCurve(nurbs_, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+        gluNurbsCurve(nurbs_, 8, w.arc_knots, 2, &w.arc[0][0], 4, GLU_MAP1_TRIM_2);
+        gluPwlCurve(nurbs_, 3, &w.back[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nurbs_);
+        gluBeginTrim(nurbs_);
+        gluPwlCurve(nurbs_, 4, &w.island[0][0], 2, GLU_MAP1_TRIM_2);
         gluEndTrim(nurbs_);
         gluEndSurface(nurbs_);
         break;
@@ -861,7 +856,7 @@ class GLSide final : public Side {
   GLuint textures_[2] = {0, 0};
   Workload workload_ = Workload::none;
   GLUnurbs* nurbs_ = nullptr;  // nurbs_trimmed
-  GLfloat nurbs_ctl_[6][6][3] = {};
+  MglTrimmedWave wave_ = {};  // nurbs_trimmed: demos/trimmed_surface.h
   Array<Vertex> vertices_;
   Array<GLuint> indices_;
   GLuint buffers_[2] = {0, 0};

@@ -8,23 +8,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "trimmed_surface.h"
+
 #ifndef CALLBACK
 #define CALLBACK
 #endif
 
-static GLfloat hill[4][4][3];
+static MglTrimmedHill hill;
 static GLUnurbs *nurbs;
 static int trimmed = 1, mode = 0, turn = 0;
 static const GLenum modes[] = {GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH};
-
-static void make_hill(void) {
-  for (int u = 0; u < 4; ++u)
-    for (int v = 0; v < 4; ++v) {
-      hill[u][v][0] = 2.0f * ((GLfloat)u - 1.5f);
-      hill[u][v][1] = 2.0f * ((GLfloat)v - 1.5f);
-      hill[u][v][2] = ((u == 1 || u == 2) && (v == 1 || v == 2)) ? 3.0f : -3.0f;
-    }
-}
 
 static void CALLBACK on_error(GLenum error) {
   fprintf(stderr, "NURBS error: %s\n", (const char *)gluErrorString(error));
@@ -42,17 +35,13 @@ static void init(void) {
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_AUTO_NORMAL);
   glEnable(GL_NORMALIZE);
-  make_hill();
+  mgl_trimmed_hill(&hill);
   nurbs = gluNewNurbsRenderer();
   gluNurbsProperty(nurbs, GLU_SAMPLING_TOLERANCE, 25.0f);
   gluNurbsCallback(nurbs, GLU_ERROR, (void (CALLBACK *)(void))on_error);
 }
 
 static void display(void) {
-  static GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-  static GLfloat border[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  static GLfloat arc[4][2] = {{0.25f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.75f}, {0.75f, 0.5f}};
-  static GLfloat closing[3][2] = {{0.75f, 0.5f}, {0.5f, 0.25f}, {0.25f, 0.5f}};
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glPushMatrix();
   glRotatef(330.0f, 1.0f, 0.0f, 0.0f);
@@ -62,14 +51,14 @@ static void display(void) {
   else glDisable(GL_LIGHTING);
   gluNurbsProperty(nurbs, GLU_DISPLAY_MODE, (GLfloat)modes[mode]);
   gluBeginSurface(nurbs);
-  gluNurbsSurface(nurbs, 8, knots, 8, knots, 4 * 3, 3, &hill[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluNurbsSurface(nurbs, 8, hill.knots, 8, hill.knots, 4 * 3, 3, &hill.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
   if (trimmed) {
     gluBeginTrim(nurbs);
-    gluPwlCurve(nurbs, 5, &border[0][0], 2, GLU_MAP1_TRIM_2);
+    gluPwlCurve(nurbs, 5, &hill.border[0][0], 2, GLU_MAP1_TRIM_2);
     gluEndTrim(nurbs);
     gluBeginTrim(nurbs);
-    gluNurbsCurve(nurbs, 8, knots, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
-    gluPwlCurve(nurbs, 3, &closing[0][0], 2, GLU_MAP1_TRIM_2);
+    gluNurbsCurve(nurbs, 8, hill.knots, 2, &hill.arc[0][0], 4, GLU_MAP1_TRIM_2);
+    gluPwlCurve(nurbs, 3, &hill.back[0][0], 2, GLU_MAP1_TRIM_2);
     gluEndTrim(nurbs);
   }
   gluEndSurface(nurbs);

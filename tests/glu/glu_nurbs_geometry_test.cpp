@@ -2,6 +2,7 @@
 // and surfaces on the recording GL (gl_recorder.cpp) and every GL call they make is
 // compared, arguments and control points bit for bit.
 #include "gl_recorder.hpp"
+#include "../../demos/trimmed_surface.h"
 
 #include <GL/glu.h>
 
@@ -300,26 +301,23 @@ void surface_with_maps(const Glu& g, void* n, bool linear_tex) {
   g.end_surface(n);
 }
 
-// The surface over [0, 3] x [0, 2] trimmed by its border, a hole (a NURBS arc closed by
-// a polyline, clockwise) and an island in the hole; `hole` false leaves the border alone.
+// The trimmed wave of demos/trimmed_surface.h (3x2 patches over [0, 3]^2): its
+// border, the hole and the island in it; `hole` false leaves the border alone.
 void trimmed_surface(const Glu& g, void* n, bool hole = true) {
-  fill_surf();
-  static GLfloat edge[5][2] = {{0, 0}, {3, 0}, {3, 2}, {0, 2}, {0, 0}};
-  static GLfloat arc[4][2] = {{0.6f, 0.8f}, {0.8f, 1.8f}, {2.3f, 1.8f}, {2.4f, 0.8f}};
-  static GLfloat back[3][2] = {{2.4f, 0.8f}, {1.5f, 0.3f}, {0.6f, 0.8f}};
-  static GLfloat island[4][2] = {{1.3f, 1.0f}, {1.8f, 1.0f}, {1.55f, 1.4f}, {1.3f, 1.0f}};
+  static MglTrimmedWave w;
+  mgl_trimmed_wave(&w);
   g.begin_surface(n);
-  g.surface(n, 10, kSk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+  g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
   g.begin_trim(n);
-  g.pwl(n, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+  g.pwl(n, 5, &w.border[0][0], 2, GLU_MAP1_TRIM_2);
   g.end_trim(n);
   if (hole) {
     g.begin_trim(n);
-    g.curve(n, 8, kBez, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
-    g.pwl(n, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+    g.curve(n, 8, w.arc_knots, 2, &w.arc[0][0], 4, GLU_MAP1_TRIM_2);
+    g.pwl(n, 3, &w.back[0][0], 2, GLU_MAP1_TRIM_2);
     g.end_trim(n);
     g.begin_trim(n);
-    g.pwl(n, 4, &island[0][0], 2, GLU_MAP1_TRIM_2);
+    g.pwl(n, 4, &w.island[0][0], 2, GLU_MAP1_TRIM_2);
     g.end_trim(n);
   }
   g.end_surface(n);
@@ -580,8 +578,8 @@ Coverage coverage_of(const std::vector<double>& log) {
 // libGLU tessellates a trimmed domain its own way (docs/glu.md), so these compare what
 // the callbacks cover rather than value for value: the area of the triangles projected
 // on the xy plane (the surface's x and y grow with u and v, so this is the region's
-// area; in space the two tessellations' areas differ by their triangles, libGLU's 6.5 %
-// larger), and the outline's length in that plane.
+// area: 11.183 against libGLU's 11.169; in space the areas differ by the triangles),
+// and the outline's length in that plane.
 TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU reports", "[glu][nurbs]") {
   auto fill = [](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
@@ -612,8 +610,9 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU repor
   }, c1));
   CHECK(whole.flat > holed.flat * 1.1);
   // GLU_OUTLINE_PATCH: the trimming curves and the cuts between patches inside the
-  // region. libGLU's lines are 4.5 % longer here (without the hole both are 19.5
-  // exactly); in pictures the two agree on 99.86 % of pixels (glu_render_test).
+  // region. libGLU's lines are 4.6 % longer here (34.48 against 32.89: where it draws
+  // twice, not settled); in pictures the two agree on 99.86 % of pixels
+  // (glu_render_test).
   auto outline = [](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);

@@ -6,6 +6,7 @@
 #include <GL/glu.h>
 
 #include "scene.hpp"
+#include "../../demos/trimmed_surface.h"
 
 #include <cmath>
 #include <cstring>
@@ -452,25 +453,15 @@ void nurbs_curve_scene(const SceneParams& p) {
   gluDeleteNurbsRenderer(n);
 }
 
-// A bicubic surface of 3x2 patches: a wave, with colour (GL_COLOR_MATERIAL) or normals.
-GLfloat g_sk[] = {0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
-GLfloat g_tk[] = {0, 0, 0, 0, 1.5f, 3, 3, 3, 3};
-GLfloat g_surf[6][5][3];
-
-void fill_surface() {
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 5; ++j) {
-      g_surf[i][j][0] = -2.0f + 0.8f * i;
-      g_surf[i][j][1] = -1.6f + 0.8f * j;
-      g_surf[i][j][2] = ((i + j) % 3 == 0 ? 1.2f : -0.4f) * (i == 0 || i == 5 ? 0.3f : 1.0f);
-    }
-}
+// The wave of demos/trimmed_surface.h (3x2 bicubic patches), with colour
+// (GL_COLOR_MATERIAL) or normals.
+MglTrimmedWave g_wave;
 
 void nurbs_surface_scene(const SceneParams& p, GLenum method, GLenum display, bool extra_maps) {
   lit_quadric_view(p, true);
   glEnable(GL_AUTO_NORMAL);
   glEnable(GL_NORMALIZE);
-  fill_surface();
+  mgl_trimmed_wave(&g_wave);
   glRotatef(-55, 1, 0, 0);
   GLUnurbs* n = gluNewNurbsRenderer();
   gluNurbsProperty(n, GLU_SAMPLING_METHOD, static_cast<GLfloat>(method));
@@ -489,9 +480,9 @@ void nurbs_surface_scene(const SceneParams& p, GLenum method, GLenum display, bo
       for (int j = 0; j < 5; ++j)
         col[i][j][0] = i / 5.0f, col[i][j][1] = j / 4.0f, col[i][j][2] = 0.5f, col[i][j][3] = 1;
     glEnable(GL_COLOR_MATERIAL);
-    gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 4, 4, &col[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+    gluNurbsSurface(n, 10, g_wave.s_knots, 9, g_wave.t_knots, 5 * 4, 4, &col[0][0][0], 4, 4, GL_MAP2_COLOR_4);
   }
-  gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 3, 3, &g_surf[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluNurbsSurface(n, 10, g_wave.s_knots, 9, g_wave.t_knots, 5 * 3, 3, &g_wave.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
   gluEndSurface(n);
   gluDeleteNurbsRenderer(n);
 }
@@ -516,34 +507,29 @@ MGL_SCENE(glu_nurbs_surface_outline_patch, "The NURBS surface as GLU_OUTLINE_PAT
 
 namespace {
 
-// The wave surface trimmed as the Red Book's trim.c trims its patch: the domain's
-// border counter-clockwise, and a hole of a NURBS arc closed by a polyline clockwise.
+// The wave trimmed by its border, the hole and the island in it.
 void nurbs_trimmed_scene(const SceneParams& p, GLenum display) {
   lit_quadric_view(p, true);
   glEnable(GL_AUTO_NORMAL);
   glEnable(GL_NORMALIZE);
-  fill_surface();
+  MglTrimmedWave& w = g_wave;
+  mgl_trimmed_wave(&w);
   glRotatef(-55, 1, 0, 0);
   GLUnurbs* n = gluNewNurbsRenderer();
   gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 25);
   gluNurbsProperty(n, GLU_DISPLAY_MODE, static_cast<GLfloat>(display));
   if (display != GLU_FILL) glDisable(GL_LIGHTING);
-  GLfloat edge[5][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 0}};
-  GLfloat arc[4][2] = {{0.6f, 1.2f}, {0.8f, 2.6f}, {2.3f, 2.6f}, {2.4f, 1.2f}};
-  GLfloat arc_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-  GLfloat back[3][2] = {{2.4f, 1.2f}, {1.5f, 0.5f}, {0.6f, 1.2f}};
-  GLfloat island[4][2] = {{1.3f, 1.5f}, {1.8f, 1.5f}, {1.55f, 2.1f}, {1.3f, 1.5f}};
   gluBeginSurface(n);
-  gluNurbsSurface(n, 10, g_sk, 9, g_tk, 5 * 3, 3, &g_surf[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  gluNurbsSurface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
   gluBeginTrim(n);
-  gluPwlCurve(n, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+  gluPwlCurve(n, 5, &w.border[0][0], 2, GLU_MAP1_TRIM_2);
   gluEndTrim(n);
   gluBeginTrim(n);
-  gluNurbsCurve(n, 8, arc_knots, 2, &arc[0][0], 4, GLU_MAP1_TRIM_2);
-  gluPwlCurve(n, 3, &back[0][0], 2, GLU_MAP1_TRIM_2);
+  gluNurbsCurve(n, 8, w.arc_knots, 2, &w.arc[0][0], 4, GLU_MAP1_TRIM_2);
+  gluPwlCurve(n, 3, &w.back[0][0], 2, GLU_MAP1_TRIM_2);
   gluEndTrim(n);
-  gluBeginTrim(n);  // an island inside the hole, counter-clockwise again
-  gluPwlCurve(n, 4, &island[0][0], 2, GLU_MAP1_TRIM_2);
+  gluBeginTrim(n);
+  gluPwlCurve(n, 4, &w.island[0][0], 2, GLU_MAP1_TRIM_2);
   gluEndTrim(n);
   gluEndSurface(n);
   gluDeleteNurbsRenderer(n);
