@@ -38,7 +38,7 @@ struct GLUnurbs {
   bool implicit_curve = false;  // gluNurbsCurve outside gluBeginCurve: a curve of its own
   bool data_valid = true;       // false once a curve or surface of this begin/end had an error
   std::vector<nurbs::Quilt> curve_maps, surface_maps;
-  std::vector<nurbs::TrimLoop> trims;  // the surface's trimming loops, in the domain
+  std::vector<nurbs::Trim> trims;  // the surface's trims, as given
   nurbs::Sampling sampling;
 
   void post(GLenum e) const {
@@ -306,11 +306,6 @@ void GLAPIENTRY gluEndTrim(GLUnurbs* n) {
   if (!n) return;
   if (!n->in_trim) return n->nurbs_error(17);  // gluBeginTrim() must precede gluEndTrim()
   n->in_trim = false;
-  if (!n->trims.empty()) {
-    nurbs::TrimLoop& l = n->trims.back();
-    if (l.size() < 3) n->trims.pop_back();
-    else if (l.front() != l.back()) l.push_back(l.front());  // libGLU wants it closed; close it
-  }
 }
 
 void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLint stride, GLfloat* control,
@@ -333,7 +328,8 @@ void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLin
     q.type = type;
     q.ncoords = type == GLU_MAP1_TRIM_3 ? 3 : 2;
     q.rational = type == GLU_MAP1_TRIM_3;
-    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order)) nurbs::append_nurbs(n->trims.back(), q);
+    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order))
+      n->trims.back().push_back({true, std::move(q), {}});
   } else if (is_map1(type) && !n->in_trim) {
     nurbs::Quilt q;
     q.type = type;
@@ -372,7 +368,10 @@ void GLAPIENTRY gluPwlCurve(GLUnurbs* n, GLint count, GLfloat* data, GLint strid
   if (stride < 0) return n->nurbs_error(34);
   if (!data) return n->nurbs_error(36);
   if (!n->in_trim) return n->nurbs_error(19);  // gluBeginTrim() must precede gluPwlCurve()
-  if (!n->trims.empty()) nurbs::append_pwl(n->trims.back(), data, count, stride, type == GLU_MAP1_TRIM_3);
+  if (n->trims.empty()) return;
+  nurbs::TrimCurve c;
+  nurbs::append_pwl(c.pwl, data, count, stride, type == GLU_MAP1_TRIM_3);
+  n->trims.back().push_back(std::move(c));
 }
 
 }  // extern "C"

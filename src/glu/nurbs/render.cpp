@@ -789,9 +789,41 @@ bool rect_tessellation(const PatchStep st[2], const float pta[2], const float pt
 
 }  // namespace
 
+// libGLU's geo_stepsize for trimming curves (Quilt::findRates, findSampleRates): per
+// direction 0.4 x the map's range, lowered to each patch's step over its side (the side
+// taken as at most 1); the smaller of the two.
+float trim_rate(const Sampling& s, const std::vector<Quilt>& quilts) {
+  float from[2], to[2];
+  const std::vector<float> sb = breakpoints(quilts, 0, from[0], to[0]);
+  const std::vector<float> tb = breakpoints(quilts, 1, from[1], to[1]);
+  float rate[2] = {INFINITY, INFINITY};
+  for (const Quilt& q : quilts)
+    for (int d = 0; d < 2; ++d) {
+      const auto& b = q.dir[d].breaks;
+      if (!b.empty()) rate[d] = std::fmin(rate[d], 0.4f * (b.back().value - b.front().value));
+    }
+  for (const Quilt& q : quilts) {
+    if (!is_vertex_map(q.type)) continue;
+    for (std::size_t i = 0; i + 1 < sb.size(); ++i)
+      for (std::size_t j = 0; j + 1 < tb.size(); ++j) {
+        SampledPatch p;
+        make_sampled_patch(s, q, select_segment(q.dir[0], sb[i], sb[i + 1]), select_segment(q.dir[1], tb[j], tb[j + 1]),
+                           p);
+        p.lo[0] = sb[i], p.hi[0] = sb[i + 1], p.lo[1] = tb[j], p.hi[1] = tb[j + 1];
+        PatchStep st[2];
+        patch_stepsize(s, p, st);
+        const float edge[2] = {std::fmin(std::fabs(sb[i + 1] - sb[i]), 1.0f), std::fmin(std::fabs(tb[j + 1] - tb[j]), 1.0f)};
+        for (int d = 0; d < 2; ++d)
+          if (st[d].stepsize / edge[d] < rate[d]) rate[d] = st[d].stepsize / edge[d];
+      }
+  }
+  return std::fmin(rate[0], rate[1]);
+}
+
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
-                  const std::vector<TrimLoop>& loops, const Callbacks* cb) {
+                  const std::vector<Trim>& trims, const Callbacks* cb) {
   if (quilts.empty()) return;
+  const std::vector<TrimLoop> loops = trims.empty() ? std::vector<TrimLoop>{} : trim_loops(trims, trim_rate(s, quilts));
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
     // Quilt::isCulled: every control point of every patch.

@@ -65,8 +65,8 @@ struct Callbacks {
 // `quilts` in the order gluNurbsCurve/gluNurbsSurface gave them; with `tess`, the
 // evaluated points go to its callbacks instead of GL's evaluators.
 void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callbacks* tess = nullptr);
-// `loops`: the trimming loops in the domain (none: the whole surface).
+// `trims`: the surface's trims as given (none: the whole surface).
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
-                  const std::vector<TrimLoop>& loops = {}, const Callbacks* tess = nullptr);
+                  const std::vector<Trim>& trims = {}, const Callbacks* tess = nullptr);
 
 }  // namespace mgl::glu::nurbs

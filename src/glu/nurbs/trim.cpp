@@ -113,24 +113,112 @@ void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool r
   }
 }
 
-void append_nurbs(TrimLoop& loop, const Quilt& q) {
-  // Each Bezier segment at 4 x order + 1 points, de Casteljau in float.
-  const KnotDirection& d = q.dir[0];
-  const int k = q.ncoords, n = 4 * d.order;
-  for (int s = 0; s < d.segments(); ++s) {
-    const float* p = q.segment(s);
-    for (int i = (s == 0 ? 0 : 1); i <= n; ++i) {
-      const float t = static_cast<float>(i) / static_cast<float>(n);
-      float w[24][3];
-      for (int j = 0; j < d.order; ++j)
-        for (int c = 0; c < k; ++c) w[j][c] = p[j * k + c];
-      for (int r = d.order - 1; r > 0; --r)
-        for (int j = 0; j < r; ++j)
-          for (int c = 0; c < k; ++c) w[j][c] = (1 - t) * w[j][c] + t * w[j + 1][c];
-      if (q.rational) add_point(loop, w[0][0] / w[0][2], w[0][1] / w[0][2]);
-      else add_point(loop, w[0][0], w[0][1]);
-    }
+namespace {
+
+// ArcTessellator::tessellateNonlinear for one Bezier segment of order `order` (p: its
+// control points, k floats each; rational: (u w, v w, w)).
+void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational, float rate) {
+  // Mapdesc::calcVelocityNonrational/Rational: (order - 1) x the largest step between
+  // the (projected) control points.
+  float q[24][2];
+  for (int j = 0; j < order; ++j) {
+    q[j][0] = rational ? p[j * k] / p[j * k + 2] : p[j * k];
+    q[j][1] = rational ? p[j * k + 1] / p[j * k + 2] : p[j * k + 1];
   }
+  float max = 0.0f;
+  for (int j = 0; j + 1 < order; ++j) {
+    const float du = q[j + 1][0] - q[j][0], dv = q[j + 1][1] - q[j][1];
+    const float mag = du * du + dv * dv;
+    if (mag > max) max = mag;
+  }
+  const float velocity = static_cast<float>(order - 1) * std::sqrt(max);
+  const float arc_step = velocity > 1.0f ? static_cast<float>(1.0 / velocity) : 1.0f;
+  const float step = rate * arc_step;
+  // The steps come from the control points' bounding box, homogeneous as given.
+  float lo[2] = {p[0], p[1]}, hi[2] = {p[0], p[1]};
+  for (int j = 1; j < order; ++j)
+    for (int c = 0; c < 2; ++c) lo[c] = std::fmin(lo[c], p[j * k + c]), hi[c] = std::fmax(hi[c], p[j * k + c]);
+  const float size = std::fmax(hi[0] - lo[0], hi[1] - lo[1]);
+  const float ratio = size / step;
+  int nsteps = ratio >= 1.0f && ratio < 65536.0f ? static_cast<int>(ratio) : (ratio >= 65536.0f ? 65536 : 1);
+  // The power basis (trim_power_coeffs): coefficient of t^(n - r) in the Bernstein form.
+  const int n = order - 1;
+  float pw[3][24];
+  const int comps = rational ? 3 : 2;
+  auto binom = [](int a, int b) {
+    float r = 1.0f;
+    for (int i = 1; i <= b; ++i) r = r * static_cast<float>(a - b + i) / static_cast<float>(i);
+    return r;
+  };
+  for (int c = 0; c < comps; ++c)
+    for (int r = 0; r <= n; ++r) {
+      const int e = n - r;
+      float sum = 0.0f;
+      for (int j = 0; j <= n; ++j) {
+        const float m = j > e ? 0.0f : binom(n, j) * binom(n - j, e - j) * ((e - j) % 2 ? -1.0f : 1.0f);
+        sum += m * p[j * k + c];
+      }
+      pw[c][r] = sum;
+    }
+  const float dp = static_cast<float>(1.0 / nsteps);
+  std::vector<std::array<float, 2>> pts;
+  pts.reserve(static_cast<std::size_t>(nsteps) + 1);
+  pts.push_back({q[0][0], q[0][1]});
+  for (int i = 1; i < nsteps; ++i) {
+    const float t = dp * static_cast<float>(i);
+    float x[3];
+    for (int c = 0; c < comps; ++c) {
+      x[c] = pw[c][0];
+      for (int r = 1; r <= n; ++r) x[c] = x[c] * t + pw[c][r];
+    }
+    const std::array<float, 2> pt = rational ? std::array<float, 2>{x[0] / x[2], x[1] / x[2]}
+                                             : std::array<float, 2>{x[0], x[1]};
+    pts.push_back(pt);
+  }
+  pts.push_back({q[n][0], q[n][1]});
+  for (const auto& pt : pts) add_point(loop, pt[0], pt[1]);
+}
+
+// ArcTessellator::tessellateLinear's general case (pwl): an order 2 segment in equal
+// steps of at most `rate` in u and v. (libGLU's axis-parallel segments take pwl_left
+// and its kin, whose step counts differ slightly.)
+void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate) {
+  float s1 = rational ? p[0] / p[2] : p[0], t1 = rational ? p[1] / p[2] : p[1];
+  const float s2 = rational ? p[k] / p[k + 2] : p[k], t2 = rational ? p[k + 1] / p[k + 2] : p[k + 1];
+  auto steps = [&](float d) {
+    const float r = std::fabs(d) / rate;
+    return r >= 0.0f && r < 65535.0f ? 1 + static_cast<int>(r) : (r >= 65535.0f ? 65536 : 1);
+  };
+  const int n = std::max(steps(s2 - s1), steps(t2 - t1));
+  const float ds = (s2 - s1) / static_cast<float>(n), dt = (t2 - t1) / static_cast<float>(n);
+  for (int i = 0; i < n; ++i, s1 += ds, t1 += dt) add_point(loop, s1, t1);
+  add_point(loop, s2, t2);
+}
+
+}  // namespace
+
+std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate) {
+  std::vector<TrimLoop> loops;
+  for (const Trim& trim : trims) {
+    TrimLoop l;
+    for (const TrimCurve& c : trim) {
+      if (!c.is_nurbs) {
+        for (const auto& pt : c.pwl) add_point(l, pt[0], pt[1]);
+        continue;
+      }
+      const KnotDirection& d = c.nurbs.dir[0];
+      if (d.order < 2 || d.order > 24) continue;
+      for (int seg = 0; seg < d.segments(); ++seg) {
+        const float* p = c.nurbs.segment(seg);
+        if (d.order == 2) linear_arc(l, p, c.nurbs.ncoords, c.nurbs.rational, rate);
+        else sample_arc(l, p, c.nurbs.ncoords, d.order, c.nurbs.rational, rate);
+      }
+    }
+    if (l.size() < 3) continue;
+    if (l.front() != l.back()) l.push_back(l.front());  // libGLU wants it closed; close it
+    loops.push_back(std::move(l));
+  }
+  return loops;
 }
 
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {

@@ -17,10 +17,26 @@ namespace mgl::glu::nurbs {
 
 using TrimLoop = std::vector<std::array<float, 2>>;  // closed: the last point equals the first
 
-// Appends a trimming curve's points to `loop` (consecutive duplicates dropped):
-// gluPwlCurve's, or a GLU_MAP1_TRIM_2/3 NURBS curve sampled along its segments.
+// A trim as given (gluBeginTrim .. gluEndTrim): its curves in order, NURBS curves kept
+// as converted maps until gluEndSurface knows the rate libGLU samples them at.
+struct TrimCurve {
+  bool is_nurbs = false;
+  Quilt nurbs;   // GLU_MAP1_TRIM_2/3 through gluNurbsCurve
+  TrimLoop pwl;  // gluPwlCurve's points
+};
+using Trim = std::vector<TrimCurve>;
+
+// Appends gluPwlCurve's points to `loop` (consecutive duplicates and non-finite points
+// dropped).
 void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool rational);
-void append_nurbs(TrimLoop& loop, const Quilt& q);
+
+// The closed loops of `trims` (each closed if the user did not close it; fewer than
+// three points: none), NURBS curves sampled as libGLU's ArcTessellator samples them
+// (tessellateNonlinear: per Bezier segment (int)(size / (rate / velocity)) equal steps
+// of the power basis in float; every point kept, as Debian's libGLU reports them,
+// though arctess.cc's thinning reads as if it dropped close ones) at `rate`, libGLU's
+// geo_stepsize (trim_rate in render.cpp).
+std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate);
 
 // Whether the trim region holds the whole of [u0, u1] x [v0, v1]: no loop passes through
 // its interior, and the loops wind once or more there.
