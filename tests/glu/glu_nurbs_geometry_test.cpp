@@ -578,7 +578,7 @@ Coverage coverage_of(const std::vector<double>& log) {
 // libGLU tessellates a trimmed domain its own way (docs/glu.md), so these compare what
 // the callbacks cover rather than value for value: the area of the triangles projected
 // on the xy plane (the surface's x and y grow with u and v, so this is the region's
-// area: 11.183 against libGLU's 11.169; in space the areas differ by the triangles),
+// area: 11.175 against libGLU's 11.169; in space the areas differ by the triangles),
 // and the outline's length in that plane.
 TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU reports", "[glu][nurbs]") {
   auto fill = [](const Glu& g, void* n) {
@@ -610,9 +610,9 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU repor
   }, c1));
   CHECK(whole.flat > holed.flat * 1.1);
   // GLU_OUTLINE_PATCH: the trimming curves and the cuts between patches inside the
-  // region. libGLU's lines are 4.6 % longer here (34.48 against 32.89: where it draws
-  // twice, not settled); in pictures the two agree on 99.86 % of pixels
-  // (glu_render_test).
+  // region. libGLU reports 4.0 % more length here (34.48 against 33.12) though the
+  // renderer mode's pictures are identical (glu_render_test): more of it twice in this
+  // mode, not settled.
   auto outline = [](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);

@@ -99,10 +99,10 @@ TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled (libGLU's border fans)
 // libGLU tessellates a trimmed domain with its slicer; miniGL cuts libGLU's slicer grid
 // by the trimming loops with the polygon tessellator: the same region, other triangles
 // near the loops (expected-differences.txt, glu-nurbs-trimmed: 90.5 and 93.0 % within
-// +-1 filled, 99.86 and 99.92 % outlined). The thresholds guard the region and the
-// grid: without the hole and the island in the cut cells the filled scene falls to
-// 89.4 % at 256x256.
+// +-1 filled). The filled threshold guards the region and the grid: without the hole
+// and the island in the cut cells the filled scene falls to 89.4 % at 256x256. The
+// outline (libGLU's trimming-curve points, the cuts between patches) is exact.
 TEST_CASE("render: trimmed NURBS surfaces near Mesa + libGLU", "[glu][nurbs]") {
   check("glu_nurbs_trimmed", 0.90, false);
-  check("glu_nurbs_trimmed_outline_patch", 0.998, false);
+  check("glu_nurbs_trimmed_outline_patch", 1.0, true);
 }

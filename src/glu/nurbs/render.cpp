@@ -896,10 +896,10 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         if (trimmed) {
           outline_trimmed_patch(pta[0], ptb[0], pta[1], ptb[1], loops, sink);
           // The cuts between patches, where the region crosses them.
-          if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], loops, sink);
-          if (ptb[0] != to[0]) outline_side_inside(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], loops, sink);
-          if (pta[1] != from[1]) outline_side_inside(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], loops, sink);
-          if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], loops, sink);
+          if (pta[0] != from[0]) outline_side_inside(pta[0], false, pta[1], ptb[1], st[1].sidestep[0], false, loops, sink);
+          if (ptb[0] != to[0]) outline_side_inside(ptb[0], false, pta[1], ptb[1], st[1].sidestep[1], true, loops, sink);
+          if (pta[1] != from[1]) outline_side_inside(pta[1], true, pta[0], ptb[0], st[0].sidestep[0], true, loops, sink);
+          if (ptb[1] != to[1]) outline_side_inside(ptb[1], true, pta[0], ptb[0], st[0].sidestep[1], false, loops, sink);
           continue;
         }
         // The patch's border loop as libGLU outlines it: left, top, right, bottom.

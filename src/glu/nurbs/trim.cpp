@@ -396,46 +396,69 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
 
 void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops,
                            const DomainSink& out) {
+  // Each run of a loop inside the patch, drawn against the loop's direction as libGLU
+  // outlines its arcs (Subdivider::outline walks them backwards).
+  std::vector<std::array<float, 2>> run;
+  auto flush = [&] {
+    if (run.size() >= 2) {
+      out.begin(GL_LINE_STRIP);
+      for (auto it = run.rbegin(); it != run.rend(); ++it) out.coord((*it)[0], (*it)[1]);
+      out.end();
+    }
+    run.clear();
+  };
   for (const TrimLoop& l : loops) {
-    bool open = false;
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
       if (!clip(a, b, u0, u1, v0, v1)) {
-        if (open) out.end(), open = false;
+        flush();
         continue;
       }
-      if (!open || a != l[i]) {
-        if (open) out.end();
-        out.begin(GL_LINE_STRIP);
-        out.coord(a[0], a[1]);
-        open = true;
+      if (run.empty() || a != l[i]) {
+        flush();
+        run.push_back(a);
       }
-      out.coord(b[0], b[1]);
-      if (b != l[i + 1]) out.end(), open = false;
+      run.push_back(b);
+      if (b != l[i + 1]) flush();
     }
-    if (open) out.end();
+    flush();
   }
 }
 
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops,
-                         const DomainSink& out) {
-  const float len = std::fabs(b - a);
-  int n = rate > 0 && len / rate < 65536.0f ? 1 + static_cast<int>(len / rate) : 65536;
-  const float step = (b - a) / static_cast<float>(n);
-  auto point = [&](int i) { return i == n ? b : a + static_cast<float>(i) * step; };
-  auto eval = [&](float t) { along_u ? out.coord(t, fixed) : out.coord(fixed, t); };
-  bool open = false;
-  for (int i = 0; i < n; ++i) {
-    const float t0 = point(i), t1 = point(i + 1), m = 0.5f * (t0 + t1);
-    const bool inside = along_u ? winding(loops, m, fixed) >= 1 : winding(loops, fixed, m) >= 1;
-    if (!inside) {
-      if (open) out.end(), open = false;
-      continue;
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
+                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  // Where the loops cross the side: the cut's pieces inside the region run between them.
+  const int f = along_u ? 1 : 0, t = 1 - f;
+  std::vector<float> cuts = {a, b};
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      if ((p[f] < fixed && q[f] < fixed) || (p[f] > fixed && q[f] > fixed) || p[f] == q[f]) continue;
+      const float x = p[f] == fixed ? p[t] : q[f] == fixed ? q[t] : p[t] + (fixed - p[f]) * (q[t] - p[t]) / (q[f] - p[f]);
+      if (x > a && x < b) cuts.push_back(x);
     }
-    if (!open) out.begin(GL_LINE_STRIP), eval(t0), open = true;
-    eval(t1);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const float lo = cuts[k], hi = cuts[k + 1], m = 0.5f * (lo + hi);
+    if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1) continue;
+    // ArcTessellator::pwl_left and its kin: steps_function's count, from the low end.
+    const float r = (hi - lo) / rate;
+    const int n = r >= 0.0f && r < 65535.0f ? 1 + static_cast<int>(r) : (r >= 65535.0f ? 65536 : 1);
+    const float step = (hi - lo) / static_cast<float>(n);
+    std::vector<float> x(static_cast<std::size_t>(n) + 1);
+    float acc = lo;
+    for (int i = 0; i < n; ++i, acc += step) x[i] = acc;
+    x[n] = hi;
+    out.begin(GL_LINE_STRIP);
+    if (downwards)
+      for (int i = n; i >= 0; --i) eval(x[i]);
+    else
+      for (int i = 0; i <= n; ++i) eval(x[i]);
+    out.end();
   }
-  if (open) out.end();
 }
 
 }  // namespace mgl::glu::nurbs

@@ -61,9 +61,11 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
 void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops,
                            const DomainSink& out);
 
-// The part inside the trim region of a patch side from a to b at `fixed` (u = fixed
-// unless along_u), in steps of `rate`: libGLU outlines the cuts between patches too.
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops,
-                         const DomainSink& out);
+// The parts inside the trim region of a patch side from a to b (a < b) at `fixed`
+// (u = fixed unless along_u): libGLU outlines the cuts between patches too, each piece
+// between the loops' crossings in steps of at most `rate`, drawn from b to a when
+// `downwards` (the patch's right and bottom sides).
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
+                         const std::vector<TrimLoop>& loops, const DomainSink& out);
 
 }  // namespace mgl::glu::nurbs
