@@ -53,7 +53,7 @@ if(MINIGL_BUILD_TESTS AND TARGET miniglut_mesa)
   # libGLU tessellates the trimmed domain its own way (docs/glu.md): 98.27 % within +-1
   # filled, 99.96 % as GLU_OUTLINE_PATCH (measured).
   mglut_pair(demo_trimmed_nurbs SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 98)
-  mglut_pair(demo_trimmed_nurbs_outline SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 99.9
+  mglut_pair(demo_trimmed_nurbs_outline SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 100
              ENV "MINIGLUT_FRAMES=3" "MINIGLUT_EVENTS=@2 key m|@3 key m")
 else()
   foreach(demo lit_scene robot_arm solar_system blending display_lists aalines bitmap_text stroke_text fog bezier_surface stencil_mirror)
