@@ -140,7 +140,9 @@ void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational,
     for (int c = 0; c < 2; ++c) lo[c] = std::fmin(lo[c], p[j * k + c]), hi[c] = std::fmax(hi[c], p[j * k + c]);
   const float size = std::fmax(hi[0] - lo[0], hi[1] - lo[1]);
   const float ratio = size / step;
-  int nsteps = ratio >= 1.0f && ratio < 65536.0f ? static_cast<int>(ratio) : (ratio >= 65536.0f ? 65536 : 1);
+  // (int) of a ratio past INT_MAX is INT_MIN on x86, which libGLU takes as 1 step;
+  // miniGL stops at 65,536 a segment.
+  int nsteps = ratio >= 1.0f && ratio < 2147483648.0f ? static_cast<int>(std::fmin(ratio, 65536.0f)) : 1;
   // The power basis (trim_power_coeffs): coefficient of t^(n - r) in the Bernstein form.
   const int n = order - 1;
   float pw[3][24];
@@ -187,7 +189,7 @@ void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate
   const float s2 = rational ? p[k] / p[k + 2] : p[k], t2 = rational ? p[k + 1] / p[k + 2] : p[k + 1];
   auto steps = [&](float d) {
     const float r = std::fabs(d) / rate;
-    return r >= 0.0f && r < 65535.0f ? 1 + static_cast<int>(r) : (r >= 65535.0f ? 65536 : 1);
+    return r >= 0.0f && r < 2147483647.0f ? 1 + static_cast<int>(std::fmin(r, 65535.0f)) : 1;
   };
   const int n = std::max(steps(s2 - s1), steps(t2 - t1));
   const float ds = (s2 - s1) / static_cast<float>(n), dt = (t2 - t1) / static_cast<float>(n);
