@@ -823,7 +823,11 @@ float trim_rate(const Sampling& s, const std::vector<Quilt>& quilts) {
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
                   const std::vector<Trim>& trims, const Callbacks* cb) {
   if (quilts.empty()) return;
-  const std::vector<TrimLoop> loops = trims.empty() ? std::vector<TrimLoop>{} : trim_loops(trims, trim_rate(s, quilts));
+  const float rate = trims.empty() ? 0.0f : trim_rate(s, quilts);
+  std::vector<TrimLoop> loops = trims.empty() ? std::vector<TrimLoop>{} : trim_loops(trims, rate);
+  // The outline draws libGLU's points; the filled surface, whose triangles near the
+  // loops are miniGL's own, takes about one a geo_stepsize.
+  if (display != Display::OutlinePatch && rate > 0.0f) loops = thin_loops(loops, rate);
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
     // Quilt::isCulled: every control point of every patch.

@@ -36,16 +36,84 @@ bool clip(std::array<float, 2>& a, std::array<float, 2>& b, float u0, float u1, 
 
 // Whether the loop passes through the cell's interior (a loop along the cell's edges,
 // as the domain border along the border cells, does not cut it).
+bool segment_crosses(std::array<float, 2> a, std::array<float, 2> b, float u0, float u1, float v0, float v1) {
+  if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) return false;
+  if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) return false;
+  if (!clip(a, b, u0, u1, v0, v1)) return false;
+  const float mu = 0.5f * (a[0] + b[0]), mv = 0.5f * (a[1] + b[1]);
+  return mu > u0 && mu < u1 && mv > v0 && mv < v1;
+}
+
 bool crossed_by(const TrimLoop& l, float u0, float u1, float v0, float v1) {
-  for (std::size_t i = 0; i + 1 < l.size(); ++i) {
-    std::array<float, 2> a = l[i], b = l[i + 1];
-    if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) continue;
-    if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) continue;
-    if (!clip(a, b, u0, u1, v0, v1)) continue;
-    const float mu = 0.5f * (a[0] + b[0]), mv = 0.5f * (a[1] + b[1]);
-    if (mu > u0 && mu < u1 && mv > v0 && mv < v1) return true;
-  }
+  for (std::size_t i = 0; i + 1 < l.size(); ++i)
+    if (segment_crosses(l[i], l[i + 1], u0, u1, v0, v1)) return true;
   return false;
+}
+
+// A loop's part in a row of cells: the loop clipped to the row, whose winding numbers
+// there are the loop's.
+struct RowLoop {
+  const TrimLoop* loop;
+  std::vector<std::array<float, 2>> band;  // closed, the first point not repeated
+  bool crosses(float u0, float u1, float v0, float v1) const {
+    const std::size_t n = band.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (segment_crosses(band[i], band[(i + 1) % n], u0, u1, v0, v1)) return true;
+    return false;
+  }
+  int winding(float u, float v) const {
+    int w = 0;
+    const std::size_t n = band.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = band[i];
+      const auto& b = band[(i + 1) % n];
+      const float cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
+      if (a[1] <= v) {
+        if (b[1] > v && cross > 0) ++w;
+      } else if (b[1] <= v && cross < 0) {
+        --w;
+      }
+    }
+    return w;
+  }
+};
+
+// Sutherland-Hodgman: the closed polygon `in` (last point not repeated) on the side of
+// coordinate c where (x[c] - value) * sign >= 0. Inside a convex clip region the winding
+// numbers stay those of the whole polygon.
+void clip_polygon(const std::vector<std::array<float, 2>>& in, int c, float value, float sign,
+                  std::vector<std::array<float, 2>>& out) {
+  out.clear();
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = in[i];
+    const auto& q = in[(i + 1) % n];
+    const bool pin = (p[c] - value) * sign >= 0.0f, qin = (q[c] - value) * sign >= 0.0f;
+    if (pin) out.push_back(p);
+    if (pin != qin) {
+      const float t = (value - p[c]) / (q[c] - p[c]);
+      std::array<float, 2> x = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
+      x[c] = value;
+      out.push_back(x);
+    }
+  }
+}
+
+// The polygon's parts in the rows [j0, j1) between the lines vs: halved and clipped
+// recursively, so that each point is clipped about log(rows) times, not once a row.
+void split_bands(const std::vector<std::array<float, 2>>& poly, const std::vector<float>& vs, int j0, int j1,
+                 std::vector<std::vector<std::array<float, 2>>>& bands) {
+  if (poly.size() < 3) return;
+  if (j1 - j0 == 1) {
+    bands[static_cast<std::size_t>(j0)] = poly;
+    return;
+  }
+  const int jm = j0 + (j1 - j0) / 2;
+  std::vector<std::array<float, 2>> part;
+  clip_polygon(poly, 1, vs[jm], -1.0f, part);
+  split_bands(part, vs, j0, jm, bands);
+  clip_polygon(poly, 1, vs[jm], 1.0f, part);
+  split_bands(part, vs, jm, j1, bands);
 }
 
 // Winding number of the loops around (u, v).
@@ -117,7 +185,7 @@ namespace {
 
 // ArcTessellator::tessellateNonlinear for one Bezier segment of order `order` (p: its
 // control points, k floats each; rational: (u w, v w, w)).
-void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational, float rate) {
+void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational, float rate, int max_steps) {
   // Mapdesc::calcVelocityNonrational/Rational: (order - 1) x the largest step between
   // the (projected) control points.
   float q[24][2];
@@ -141,8 +209,8 @@ void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational,
   const float size = std::fmax(hi[0] - lo[0], hi[1] - lo[1]);
   const float ratio = size / step;
   // (int) of a ratio past INT_MAX is INT_MIN on x86, which libGLU takes as 1 step;
-  // miniGL stops at 65,536 a segment.
-  int nsteps = ratio >= 1.0f && ratio < 2147483648.0f ? static_cast<int>(std::fmin(ratio, 65536.0f)) : 1;
+  // miniGL stops at max_steps (about 65,536 points for all of a surface's trims).
+  int nsteps = ratio >= 1.0f && ratio < 2147483648.0f ? static_cast<int>(std::fmin(ratio, static_cast<float>(max_steps))) : 1;
   // The power basis (trim_power_coeffs): coefficient of t^(n - r) in the Bernstein form.
   const int n = order - 1;
   float pw[3][24];
@@ -184,12 +252,12 @@ void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational,
 // ArcTessellator::tessellateLinear's general case (pwl): an order 2 segment in equal
 // steps of at most `rate` in u and v. (libGLU's axis-parallel segments take pwl_left
 // and its kin, whose step counts differ slightly.)
-void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate) {
+void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate, int max_steps) {
   float s1 = rational ? p[0] / p[2] : p[0], t1 = rational ? p[1] / p[2] : p[1];
   const float s2 = rational ? p[k] / p[k + 2] : p[k], t2 = rational ? p[k + 1] / p[k + 2] : p[k + 1];
   auto steps = [&](float d) {
     const float r = std::fabs(d) / rate;
-    return r >= 0.0f && r < 2147483647.0f ? 1 + static_cast<int>(std::fmin(r, 65535.0f)) : 1;
+    return r >= 0.0f && r < 2147483647.0f ? 1 + static_cast<int>(std::fmin(r, static_cast<float>(max_steps - 1))) : 1;
   };
   const int n = std::max(steps(s2 - s1), steps(t2 - t1));
   const float ds = (s2 - s1) / static_cast<float>(n), dt = (t2 - t1) / static_cast<float>(n);
@@ -200,6 +268,13 @@ void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate
 }  // namespace
 
 std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate) {
+  // A tiny rate (huge coordinates, a tiny tolerance) asks for millions of points: the
+  // surface's NURBS trim segments share about 65,536.
+  long segments = 0;
+  for (const Trim& trim : trims)
+    for (const TrimCurve& c : trim)
+      if (c.is_nurbs) segments += c.nurbs.dir[0].segments();
+  const int max_steps = static_cast<int>(std::max(1L, 65536L / std::max(1L, segments)));
   std::vector<TrimLoop> loops;
   for (const Trim& trim : trims) {
     TrimLoop l;
@@ -212,8 +287,8 @@ std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate) {
       if (d.order < 2 || d.order > 24) continue;
       for (int seg = 0; seg < d.segments(); ++seg) {
         const float* p = c.nurbs.segment(seg);
-        if (d.order == 2) linear_arc(l, p, c.nurbs.ncoords, c.nurbs.rational, rate);
-        else sample_arc(l, p, c.nurbs.ncoords, d.order, c.nurbs.rational, rate);
+        if (d.order == 2) linear_arc(l, p, c.nurbs.ncoords, c.nurbs.rational, rate, max_steps);
+        else sample_arc(l, p, c.nurbs.ncoords, d.order, c.nurbs.rational, rate, max_steps);
       }
     }
     if (l.size() < 3) continue;
@@ -221,6 +296,22 @@ std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate) {
     loops.push_back(std::move(l));
   }
   return loops;
+}
+
+std::vector<TrimLoop> thin_loops(const std::vector<TrimLoop>& loops, float eps) {
+  std::vector<TrimLoop> out;
+  for (const TrimLoop& l : loops) {
+    TrimLoop t;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const bool last = i + 1 == l.size();
+      if (!t.empty() && !last && std::fabs(l[i][0] - t.back()[0]) < eps && std::fabs(l[i][1] - t.back()[1]) < eps)
+        continue;
+      t.push_back(l[i]);
+    }
+    if (t.size() > 3) out.push_back(std::move(t));
+    else out.push_back(l);
+  }
+  return out;
 }
 
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
@@ -300,14 +391,22 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   // One evaluator grid for the patch, v from the top as libGLU's Slicer::evalRBArray
   // lays it; the cells wholly inside go through it row by row.
   out.grid(nu, u0, u1, nv, v1, v0);
-  std::vector<const TrimLoop*> near;
-  std::vector<std::array<float, 4>> box;  // each loop's u and v extent
-  for (const TrimLoop& l : loops) {
-    std::array<float, 4> b = {l[0][0], l[0][0], l[0][1], l[0][1]};
-    for (const auto& p : l) b = {std::fmin(b[0], p[0]), std::fmax(b[1], p[0]), std::fmin(b[2], p[1]), std::fmax(b[3], p[1])};
-    box.push_back(b);
+  std::vector<const RowLoop*> near;
+  // Each loop's part in each row, clipped to the patch first.
+  std::vector<std::vector<std::vector<std::array<float, 2>>>> bands(loops.size());
+  std::vector<std::array<float, 2>> clip_a, clip_b;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const TrimLoop& l = loops[k];
+    if (l.size() <= 3) continue;
+    bands[k].resize(static_cast<std::size_t>(nv));
+    clip_a.assign(l.begin(), l.end() - 1);
+    clip_polygon(clip_a, 0, u0, 1.0f, clip_b);
+    clip_polygon(clip_b, 0, u1, -1.0f, clip_a);
+    clip_polygon(clip_a, 1, v0, 1.0f, clip_b);
+    clip_polygon(clip_b, 1, v1, -1.0f, clip_a);
+    split_bands(clip_a, vs, 0, nv, bands[k]);
   }
-  std::vector<const TrimLoop*> row_loops;
+  std::vector<RowLoop> row_loops;
   std::vector<std::pair<float, int>> crossings;  // where the row's centre line crosses the loops
   int block = -1;                                // the first row of the pending block
   auto flush = [&](int end) {
@@ -321,12 +420,13 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     // The loops that reach into this row (most rows meet few of them).
     row_loops.clear();
     for (std::size_t k = 0; k < loops.size(); ++k)
-      if (loops[k].size() > 3 && box[k][3] > c0 && box[k][2] < c1) row_loops.push_back(&loops[k]);
+      if (!bands[k].empty() && bands[k][static_cast<std::size_t>(j)].size() >= 3)
+        row_loops.push_back({&loops[k], std::move(bands[k][static_cast<std::size_t>(j)])});
     crossings.clear();
-    for (const TrimLoop& l : loops)
-      for (std::size_t k = 0; k + 1 < l.size(); ++k) {
-        const float* p = l[k].data();
-        const float* q = l[k + 1].data();
+    for (const RowLoop& r : row_loops)
+      for (std::size_t k = 0, n = r.band.size(); k < n; ++k) {
+        const float* p = r.band[k].data();
+        const float* q = r.band[(k + 1) % n].data();
         const int dir = p[1] <= vc ? (q[1] > vc ? 1 : 0) : (q[1] <= vc ? -1 : 0);
         if (dir) crossings.push_back({p[0] + (vc - p[1]) * (q[0] - p[0]) / (q[1] - p[1]), dir});
       }
@@ -344,8 +444,8 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     bool full = true;
     for (int i = 0; i < nu && full; ++i) {
       const float a0 = us[i], a1 = us[i + 1];
-      for (const TrimLoop* l : row_loops)
-        if (crossed_by(*l, a0, a1, c0, c1)) full = false;
+      for (const RowLoop& l : row_loops)
+        if (l.crosses(a0, a1, c0, c1)) full = false;
       if (full && winding_at(0.5f * (a0 + a1)) < 1) full = false;
     }
     next = 0;
@@ -365,8 +465,8 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     for (int i = 0; i < nu; ++i) {
       const float a0 = us[i], a1 = us[i + 1];
       near.clear();
-      for (const TrimLoop* l : row_loops)
-        if (crossed_by(*l, a0, a1, c0, c1)) near.push_back(l);
+      for (const RowLoop& l : row_loops)
+        if (l.crosses(a0, a1, c0, c1)) near.push_back(&l);
       if (near.empty()) {
         if (winding_at(0.5f * (a0 + a1)) >= 1) {
           if (run < 0) run = i;
@@ -379,14 +479,19 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
       // The loops that miss the cell wind a constant w0 around it: the cell is counted
       // 1 + w0 times, so that ABS_GEQ_TWO keeps where all loops wind once or more.
       int w0 = 0;
-      for (const TrimLoop& l : loops)
-        if (l.size() > 3 && std::find(near.begin(), near.end(), &l) == near.end())
-          w0 += winding_of(l, 0.5f * (a0 + a1), 0.5f * (c0 + c1));
+      for (const RowLoop& l : row_loops)
+        if (std::find(near.begin(), near.end(), &l) == near.end()) w0 += l.winding(0.5f * (a0 + a1), 0.5f * (c0 + c1));
       if (w0 < 0) continue;
       gluTessBeginPolygon(t.t, &t);
       const std::array<float, 2> cell[4] = {{a0, c0}, {a1, c0}, {a1, c1}, {a0, c1}};
       for (int k = 0; k <= w0 && k < 4; ++k) contour(t, cell, 4);
-      for (const TrimLoop* l : near) contour(t, l->data(), l->size() - 1);
+      // Each loop through the cell clipped to it (its winding inside unchanged), so
+      // that the tessellator sees the cell's few points, not the whole loop.
+      for (const RowLoop* l : near) {
+        clip_polygon(l->band, 0, a0, 1.0f, clip_b);
+        clip_polygon(clip_b, 0, a1, -1.0f, clip_a);
+        if (clip_a.size() >= 3) contour(t, clip_a.data(), clip_a.size());
+      }
       gluTessEndPolygon(t.t);
       t.points.clear();
     }

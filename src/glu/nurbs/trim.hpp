@@ -38,6 +38,11 @@ void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool r
 // geo_stepsize (trim_rate in render.cpp).
 std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate);
 
+// The loops with points closer than `eps` (in u and v) to the last one kept dropped,
+// each loop's last point kept: what the filled surface needs of libGLU's dense
+// trimming-curve points (a few per grid cell, not hundreds).
+std::vector<TrimLoop> thin_loops(const std::vector<TrimLoop>& loops, float eps);
+
 // Whether the trim region holds the whole of [u0, u1] x [v0, v1]: no loop passes through
 // its interior, and the loops wind once or more there.
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1);
