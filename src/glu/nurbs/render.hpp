@@ -18,6 +18,11 @@
 
 namespace mgl::glu::nurbs {
 
+// The evaluator machine libGLU's GLU_NURBS_TESSELLATOR mode gives a GL map target
+// (0 vertex, 1 normal, 2 colour or index, 3 texture coordinates; GL_MAP1_* and GL_MAP2_*
+// alike), with its component count in k.
+int map_kind(unsigned type, int& k);
+
 // libGLU's sampling methods (N_* in nurbsconsts.h).
 enum class Method { PathLength, ParametricError, DomainDistance, ObjectPathLength, ObjectParametricError };
 
@@ -60,8 +65,8 @@ struct Callbacks {
 // `quilts` in the order gluNurbsCurve/gluNurbsSurface gave them; with `tess`, the
 // evaluated points go to its callbacks instead of GL's evaluators.
 void draw_curve(const Sampling& s, const std::vector<Quilt>& quilts, const Callbacks* tess = nullptr);
-// `loops`: the trimming loops in the domain (none: the whole surface).
+// `trims`: the surface's trims as given (none: the whole surface).
 void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& quilts,
-                  const std::vector<TrimLoop>& loops = {}, const Callbacks* tess = nullptr);
+                  const std::vector<Trim>& trims = {}, const Callbacks* tess = nullptr);
 
 }  // namespace mgl::glu::nurbs

@@ -36,16 +36,84 @@ bool clip(std::array<float, 2>& a, std::array<float, 2>& b, float u0, float u1, 
 
 // Whether the loop passes through the cell's interior (a loop along the cell's edges,
 // as the domain border along the border cells, does not cut it).
+bool segment_crosses(std::array<float, 2> a, std::array<float, 2> b, float u0, float u1, float v0, float v1) {
+  if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) return false;
+  if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) return false;
+  if (!clip(a, b, u0, u1, v0, v1)) return false;
+  const float mu = 0.5f * (a[0] + b[0]), mv = 0.5f * (a[1] + b[1]);
+  return mu > u0 && mu < u1 && mv > v0 && mv < v1;
+}
+
 bool crossed_by(const TrimLoop& l, float u0, float u1, float v0, float v1) {
-  for (std::size_t i = 0; i + 1 < l.size(); ++i) {
-    std::array<float, 2> a = l[i], b = l[i + 1];
-    if (std::fmax(a[0], b[0]) < u0 || std::fmin(a[0], b[0]) > u1) continue;
-    if (std::fmax(a[1], b[1]) < v0 || std::fmin(a[1], b[1]) > v1) continue;
-    if (!clip(a, b, u0, u1, v0, v1)) continue;
-    const float mu = 0.5f * (a[0] + b[0]), mv = 0.5f * (a[1] + b[1]);
-    if (mu > u0 && mu < u1 && mv > v0 && mv < v1) return true;
-  }
+  for (std::size_t i = 0; i + 1 < l.size(); ++i)
+    if (segment_crosses(l[i], l[i + 1], u0, u1, v0, v1)) return true;
   return false;
+}
+
+// A loop's part in a row of cells: the loop clipped to the row, whose winding numbers
+// there are the loop's.
+struct RowLoop {
+  const TrimLoop* loop;
+  std::vector<std::array<float, 2>> band;  // closed, the first point not repeated
+  bool crosses(float u0, float u1, float v0, float v1) const {
+    const std::size_t n = band.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (segment_crosses(band[i], band[(i + 1) % n], u0, u1, v0, v1)) return true;
+    return false;
+  }
+  int winding(float u, float v) const {
+    int w = 0;
+    const std::size_t n = band.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = band[i];
+      const auto& b = band[(i + 1) % n];
+      const float cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
+      if (a[1] <= v) {
+        if (b[1] > v && cross > 0) ++w;
+      } else if (b[1] <= v && cross < 0) {
+        --w;
+      }
+    }
+    return w;
+  }
+};
+
+// Sutherland-Hodgman: the closed polygon `in` (last point not repeated) on the side of
+// coordinate c where (x[c] - value) * sign >= 0. Inside a convex clip region the winding
+// numbers stay those of the whole polygon.
+void clip_polygon(const std::vector<std::array<float, 2>>& in, int c, float value, float sign,
+                  std::vector<std::array<float, 2>>& out) {
+  out.clear();
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = in[i];
+    const auto& q = in[(i + 1) % n];
+    const bool pin = (p[c] - value) * sign >= 0.0f, qin = (q[c] - value) * sign >= 0.0f;
+    if (pin) out.push_back(p);
+    if (pin != qin) {
+      const float t = (value - p[c]) / (q[c] - p[c]);
+      std::array<float, 2> x = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
+      x[c] = value;
+      out.push_back(x);
+    }
+  }
+}
+
+// The polygon's parts in the rows [j0, j1) between the lines vs: halved and clipped
+// recursively, so that each point is clipped about log(rows) times, not once a row.
+void split_bands(const std::vector<std::array<float, 2>>& poly, const std::vector<float>& vs, int j0, int j1,
+                 std::vector<std::vector<std::array<float, 2>>>& bands) {
+  if (poly.size() < 3) return;
+  if (j1 - j0 == 1) {
+    bands[static_cast<std::size_t>(j0)] = poly;
+    return;
+  }
+  const int jm = j0 + (j1 - j0) / 2;
+  std::vector<std::array<float, 2>> part;
+  clip_polygon(poly, 1, vs[jm], -1.0f, part);
+  split_bands(part, vs, j0, jm, bands);
+  clip_polygon(poly, 1, vs[jm], 1.0f, part);
+  split_bands(part, vs, jm, j1, bands);
 }
 
 // Winding number of the loops around (u, v).
@@ -57,15 +125,16 @@ int winding(const std::vector<TrimLoop>& loops, float u, float v) {
 
 struct Tess {
   GLUtesselator* t = nullptr;
+  const DomainSink* out = nullptr;
   std::deque<std::array<GLdouble, 3>> points;  // stable addresses for the tessellator
 };
 
-void GLAPIENTRY on_begin(GLenum type) { glBegin(type); }
-void GLAPIENTRY on_vertex(void* p) {
+void GLAPIENTRY on_begin(GLenum type, void* data) { static_cast<Tess*>(data)->out->begin(type); }
+void GLAPIENTRY on_vertex(void* p, void* data) {
   const GLdouble* d = static_cast<const GLdouble*>(p);
-  glEvalCoord2f(static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]));
+  static_cast<Tess*>(data)->out->coord(static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]));
 }
-void GLAPIENTRY on_end() { glEnd(); }
+void GLAPIENTRY on_end(void* data) { static_cast<Tess*>(data)->out->end(); }
 void GLAPIENTRY on_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void* data) {
   Tess* t = static_cast<Tess*>(data);
   t->points.push_back({c[0], c[1], 0});
@@ -112,65 +181,252 @@ void append_pwl(TrimLoop& loop, const float* data, int count, int stride, bool r
   }
 }
 
-void append_nurbs(TrimLoop& loop, const Quilt& q) {
-  // Each Bezier segment at 4 x order + 1 points, de Casteljau in float.
-  const KnotDirection& d = q.dir[0];
-  const int k = q.ncoords, n = 4 * d.order;
-  for (int s = 0; s < d.segments(); ++s) {
-    const float* p = q.segment(s);
-    for (int i = (s == 0 ? 0 : 1); i <= n; ++i) {
-      const float t = static_cast<float>(i) / static_cast<float>(n);
-      float w[24][3];
-      for (int j = 0; j < d.order; ++j)
-        for (int c = 0; c < k; ++c) w[j][c] = p[j * k + c];
-      for (int r = d.order - 1; r > 0; --r)
-        for (int j = 0; j < r; ++j)
-          for (int c = 0; c < k; ++c) w[j][c] = (1 - t) * w[j][c] + t * w[j + 1][c];
-      if (q.rational) add_point(loop, w[0][0] / w[0][2], w[0][1] / w[0][2]);
-      else add_point(loop, w[0][0], w[0][1]);
-    }
+namespace {
+
+// ArcTessellator::tessellateNonlinear for one Bezier segment of order `order` (p: its
+// control points, k floats each; rational: (u w, v w, w)).
+void sample_arc(TrimLoop& loop, const float* p, int k, int order, bool rational, float rate, int max_steps) {
+  // Mapdesc::calcVelocityNonrational/Rational: (order - 1) x the largest step between
+  // the (projected) control points.
+  float q[24][2];
+  for (int j = 0; j < order; ++j) {
+    q[j][0] = rational ? p[j * k] / p[j * k + 2] : p[j * k];
+    q[j][1] = rational ? p[j * k + 1] / p[j * k + 2] : p[j * k + 1];
   }
+  float max = 0.0f;
+  for (int j = 0; j + 1 < order; ++j) {
+    const float du = q[j + 1][0] - q[j][0], dv = q[j + 1][1] - q[j][1];
+    const float mag = du * du + dv * dv;
+    if (mag > max) max = mag;
+  }
+  const float velocity = static_cast<float>(order - 1) * std::sqrt(max);
+  const float arc_step = velocity > 1.0f ? static_cast<float>(1.0 / velocity) : 1.0f;
+  const float step = rate * arc_step;
+  // The steps come from the control points' bounding box, homogeneous as given.
+  float lo[2] = {p[0], p[1]}, hi[2] = {p[0], p[1]};
+  for (int j = 1; j < order; ++j)
+    for (int c = 0; c < 2; ++c) lo[c] = std::fmin(lo[c], p[j * k + c]), hi[c] = std::fmax(hi[c], p[j * k + c]);
+  const float size = std::fmax(hi[0] - lo[0], hi[1] - lo[1]);
+  const float ratio = size / step;
+  // (int) of a ratio past INT_MAX is INT_MIN on x86, which libGLU takes as 1 step;
+  // miniGL stops at max_steps (about 65,536 points for all of a surface's trims).
+  int nsteps = ratio >= 1.0f && ratio < 2147483648.0f ? static_cast<int>(std::fmin(ratio, static_cast<float>(max_steps))) : 1;
+  // The power basis (trim_power_coeffs): coefficient of t^(n - r) in the Bernstein form.
+  const int n = order - 1;
+  float pw[3][24];
+  const int comps = rational ? 3 : 2;
+  auto binom = [](int a, int b) {
+    float r = 1.0f;
+    for (int i = 1; i <= b; ++i) r = r * static_cast<float>(a - b + i) / static_cast<float>(i);
+    return r;
+  };
+  for (int c = 0; c < comps; ++c)
+    for (int r = 0; r <= n; ++r) {
+      const int e = n - r;
+      float sum = 0.0f;
+      for (int j = 0; j <= n; ++j) {
+        const float m = j > e ? 0.0f : binom(n, j) * binom(n - j, e - j) * ((e - j) % 2 ? -1.0f : 1.0f);
+        sum += m * p[j * k + c];
+      }
+      pw[c][r] = sum;
+    }
+  const float dp = static_cast<float>(1.0 / nsteps);
+  std::vector<std::array<float, 2>> pts;
+  pts.reserve(static_cast<std::size_t>(nsteps) + 1);
+  pts.push_back({q[0][0], q[0][1]});
+  for (int i = 1; i < nsteps; ++i) {
+    const float t = dp * static_cast<float>(i);
+    float x[3];
+    for (int c = 0; c < comps; ++c) {
+      x[c] = pw[c][0];
+      for (int r = 1; r <= n; ++r) x[c] = x[c] * t + pw[c][r];
+    }
+    const std::array<float, 2> pt = rational ? std::array<float, 2>{x[0] / x[2], x[1] / x[2]}
+                                             : std::array<float, 2>{x[0], x[1]};
+    pts.push_back(pt);
+  }
+  pts.push_back({q[n][0], q[n][1]});
+  for (const auto& pt : pts) add_point(loop, pt[0], pt[1]);
 }
 
-void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops) {
+// ArcTessellator::tessellateLinear's general case (pwl): an order 2 segment in equal
+// steps of at most `rate` in u and v. (libGLU's axis-parallel segments take pwl_left
+// and its kin, whose step counts differ slightly.)
+void linear_arc(TrimLoop& loop, const float* p, int k, bool rational, float rate, int max_steps) {
+  float s1 = rational ? p[0] / p[2] : p[0], t1 = rational ? p[1] / p[2] : p[1];
+  const float s2 = rational ? p[k] / p[k + 2] : p[k], t2 = rational ? p[k + 1] / p[k + 2] : p[k + 1];
+  auto steps = [&](float d) {
+    const float r = std::fabs(d) / rate;
+    return r >= 0.0f && r < 2147483647.0f ? 1 + static_cast<int>(std::fmin(r, static_cast<float>(max_steps - 1))) : 1;
+  };
+  const int n = std::max(steps(s2 - s1), steps(t2 - t1));
+  const float ds = (s2 - s1) / static_cast<float>(n), dt = (t2 - t1) / static_cast<float>(n);
+  for (int i = 0; i < n; ++i, s1 += ds, t1 += dt) add_point(loop, s1, t1);
+  add_point(loop, s2, t2);
+}
+
+}  // namespace
+
+std::vector<TrimLoop> trim_loops(const std::vector<Trim>& trims, float rate) {
+  // A tiny rate (huge coordinates, a tiny tolerance) asks for millions of points: the
+  // surface's NURBS trim segments share about 65,536.
+  long segments = 0;
+  for (const Trim& trim : trims)
+    for (const TrimCurve& c : trim)
+      if (c.is_nurbs) segments += c.nurbs.dir[0].segments();
+  const int max_steps = static_cast<int>(std::max(1L, 65536L / std::max(1L, segments)));
+  std::vector<TrimLoop> loops;
+  for (const Trim& trim : trims) {
+    TrimLoop l;
+    for (const TrimCurve& c : trim) {
+      if (!c.is_nurbs) {
+        for (const auto& pt : c.pwl) add_point(l, pt[0], pt[1]);
+        continue;
+      }
+      const KnotDirection& d = c.nurbs.dir[0];
+      if (d.order < 2 || d.order > 24) continue;
+      for (int seg = 0; seg < d.segments(); ++seg) {
+        const float* p = c.nurbs.segment(seg);
+        if (d.order == 2) linear_arc(l, p, c.nurbs.ncoords, c.nurbs.rational, rate, max_steps);
+        else sample_arc(l, p, c.nurbs.ncoords, d.order, c.nurbs.rational, rate, max_steps);
+      }
+    }
+    if (l.size() < 3) continue;
+    if (l.front() != l.back()) l.push_back(l.front());  // libGLU wants it closed; close it
+    loops.push_back(std::move(l));
+  }
+  return loops;
+}
+
+std::vector<TrimLoop> thin_loops(const std::vector<TrimLoop>& loops, float eps) {
+  std::vector<TrimLoop> out;
+  for (const TrimLoop& l : loops) {
+    TrimLoop t;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const bool last = i + 1 == l.size();
+      if (!t.empty() && !last && std::fabs(l[i][0] - t.back()[0]) < eps && std::fabs(l[i][1] - t.back()[1]) < eps)
+        continue;
+      t.push_back(l[i]);
+    }
+    if (t.size() > 3) out.push_back(std::move(t));
+    else out.push_back(l);
+  }
+  return out;
+}
+
+bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
+  for (const TrimLoop& l : loops)
+    if (crossed_by(l, u0, u1, v0, v1)) return false;
+  return winding(loops, 0.5f * (u0 + u1), 0.5f * (v0 + v1)) >= 1;
+}
+
+bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1, float box[4]) {
+  bool any = false;
+  auto add = [&](float u, float v) {
+    if (!any) box[0] = box[1] = u, box[2] = box[3] = v, any = true;
+    box[0] = std::fmin(box[0], u), box[1] = std::fmax(box[1], u);
+    box[2] = std::fmin(box[2], v), box[3] = std::fmax(box[3], v);
+  };
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      std::array<float, 2> a = l[i], b = l[i + 1];
+      if (!clip(a, b, u0, u1, v0, v1)) continue;
+      add(a[0], a[1]);
+      add(b[0], b[1]);
+    }
+  const float corner[4][2] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+  // A corner on a loop is in the box already; one inside the region by its winding.
+  for (const auto& c : corner)
+    if (winding(loops, c[0] + (c[0] == u0 ? 1e-6f : -1e-6f) * (u1 - u0), c[1] + (c[1] == v0 ? 1e-6f : -1e-6f) * (v1 - v0)) >= 1)
+      add(c[0], c[1]);
+  return any;
+}
+
+bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool along_u, float a, float b,
+                      std::vector<float>& out) {
+  const int f = along_u ? 1 : 0, t = 1 - f;  // the fixed coordinate, the one along the side
+  bool along = false;
+  out.clear();
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      if (p[f] != fixed || q[f] != fixed) continue;
+      if (std::fmax(p[t], q[t]) <= a || std::fmin(p[t], q[t]) >= b) continue;
+      along = true;
+      if (p[t] > a && p[t] < b) out.push_back(p[t]);
+    }
+  if (!along) return false;
+  out.push_back(a);
+  out.push_back(b);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return true;
+}
+
+void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
+                        const DomainSink& out) {
   Tess t;
+  t.out = &out;
   t.t = gluNewTess();
   if (!t.t) return;
-  gluTessCallback(t.t, GLU_TESS_BEGIN, reinterpret_cast<_GLUfuncptr>(&on_begin));
-  gluTessCallback(t.t, GLU_TESS_VERTEX, reinterpret_cast<_GLUfuncptr>(&on_vertex));
-  gluTessCallback(t.t, GLU_TESS_END, reinterpret_cast<_GLUfuncptr>(&on_end));
+  gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
+  gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+  gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
   gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
   gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
   gluTessNormal(t.t, 0, 0, 1);
-  auto at = [](float a, float b, int i, int n) { return i == n ? b : a + (b - a) * static_cast<float>(i) / n; };
-  std::vector<const TrimLoop*> near;
-  std::vector<std::array<float, 4>> box;  // each loop's u and v extent
-  for (const TrimLoop& l : loops) {
-    std::array<float, 4> b = {l[0][0], l[0][0], l[0][1], l[0][1]};
-    for (const auto& p : l) b = {std::fmin(b[0], p[0]), std::fmax(b[1], p[0]), std::fmin(b[2], p[1]), std::fmax(b[3], p[1])};
-    box.push_back(b);
+  // The grid lines as libGLU's gridWrap places them: the step added up in float, the
+  // last line exact.
+  auto lines = [](float a, float b, int n) {
+    std::vector<float> x(static_cast<std::size_t>(n) + 1);
+    const float step = (b - a) / static_cast<float>(n);
+    float t = a;
+    x[0] = a;
+    for (int i = 1; i < n; ++i) x[i] = (t += step);
+    x[n] = b;
+    return x;
+  };
+  const std::vector<float> us = lines(u0, u1, nu), vs = lines(v0, v1, nv);
+  // One evaluator grid for the patch, v from the top as libGLU's Slicer::evalRBArray
+  // lays it; the cells wholly inside go through it row by row.
+  out.grid(nu, u0, u1, nv, v1, v0);
+  std::vector<const RowLoop*> near;
+  // Each loop's part in each row, clipped to the patch first.
+  std::vector<std::vector<std::vector<std::array<float, 2>>>> bands(loops.size());
+  std::vector<std::array<float, 2>> clip_a, clip_b;
+  for (std::size_t k = 0; k < loops.size(); ++k) {
+    const TrimLoop& l = loops[k];
+    if (l.size() <= 3) continue;
+    bands[k].resize(static_cast<std::size_t>(nv));
+    clip_a.assign(l.begin(), l.end() - 1);
+    clip_polygon(clip_a, 0, u0, 1.0f, clip_b);
+    clip_polygon(clip_b, 0, u1, -1.0f, clip_a);
+    clip_polygon(clip_a, 1, v0, 1.0f, clip_b);
+    clip_polygon(clip_b, 1, v1, -1.0f, clip_a);
+    split_bands(clip_a, vs, 0, nv, bands[k]);
   }
-  std::vector<const TrimLoop*> row_loops;
+  std::vector<RowLoop> row_loops;
   std::vector<std::pair<float, int>> crossings;  // where the row's centre line crosses the loops
   int block = -1;                                // the first row of the pending block
   auto flush = [&](int end) {
     if (block < 0) return;
-    glMapGrid2d(nu, u0, u1, end - block, at(v0, v1, end, nv), at(v0, v1, block, nv));
-    glEvalMesh2(GL_FILL, 0, nu, 0, end - block);
+    out.mesh(GL_FILL, 0, nu, nv - end, nv - block);
     block = -1;
   };
   for (int j = 0; j < nv; ++j) {
-    const float c0 = at(v0, v1, j, nv), c1 = at(v0, v1, j + 1, nv);
+    const float c0 = vs[j], c1 = vs[j + 1];
     const float vc = 0.5f * (c0 + c1);
     // The loops that reach into this row (most rows meet few of them).
     row_loops.clear();
     for (std::size_t k = 0; k < loops.size(); ++k)
-      if (loops[k].size() > 3 && box[k][3] > c0 && box[k][2] < c1) row_loops.push_back(&loops[k]);
+      if (!bands[k].empty() && bands[k][static_cast<std::size_t>(j)].size() >= 3)
+        row_loops.push_back({&loops[k], std::move(bands[k][static_cast<std::size_t>(j)])});
     crossings.clear();
-    for (const TrimLoop& l : loops)
-      for (std::size_t k = 0; k + 1 < l.size(); ++k) {
-        const float* p = l[k].data();
-        const float* q = l[k + 1].data();
+    for (const RowLoop& r : row_loops)
+      for (std::size_t k = 0, n = r.band.size(); k < n; ++k) {
+        const float* p = r.band[k].data();
+        const float* q = r.band[(k + 1) % n].data();
         const int dir = p[1] <= vc ? (q[1] > vc ? 1 : 0) : (q[1] <= vc ? -1 : 0);
         if (dir) crossings.push_back({p[0] + (vc - p[1]) * (q[0] - p[0]) / (q[1] - p[1]), dir});
       }
@@ -187,9 +443,9 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
     // mesh (each grid point evaluated once; v from the top, as libGLU orients its meshes).
     bool full = true;
     for (int i = 0; i < nu && full; ++i) {
-      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
-      for (const TrimLoop* l : row_loops)
-        if (crossed_by(*l, a0, a1, c0, c1)) full = false;
+      const float a0 = us[i], a1 = us[i + 1];
+      for (const RowLoop& l : row_loops)
+        if (l.crosses(a0, a1, c0, c1)) full = false;
       if (full && winding_at(0.5f * (a0 + a1)) < 1) full = false;
     }
     next = 0;
@@ -200,23 +456,17 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
       continue;
     }
     flush(j);
-    int run = -1;  // first cell of the current run of cells wholly inside: one quad strip
+    int run = -1;  // first cell of the current run of cells wholly inside: one mesh row
     auto close_run = [&](int end) {
       if (run < 0) return;
-      glBegin(GL_QUAD_STRIP);
-      for (int i = run; i <= end; ++i) {
-        const float a = at(u0, u1, i, nu);
-        glEvalCoord2f(a, c1);
-        glEvalCoord2f(a, c0);
-      }
-      glEnd();
+      out.mesh(GL_FILL, run, end, nv - 1 - j, nv - j);
       run = -1;
     };
     for (int i = 0; i < nu; ++i) {
-      const float a0 = at(u0, u1, i, nu), a1 = at(u0, u1, i + 1, nu);
+      const float a0 = us[i], a1 = us[i + 1];
       near.clear();
-      for (const TrimLoop* l : row_loops)
-        if (crossed_by(*l, a0, a1, c0, c1)) near.push_back(l);
+      for (const RowLoop& l : row_loops)
+        if (l.crosses(a0, a1, c0, c1)) near.push_back(&l);
       if (near.empty()) {
         if (winding_at(0.5f * (a0 + a1)) >= 1) {
           if (run < 0) run = i;
@@ -229,14 +479,19 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
       // The loops that miss the cell wind a constant w0 around it: the cell is counted
       // 1 + w0 times, so that ABS_GEQ_TWO keeps where all loops wind once or more.
       int w0 = 0;
-      for (const TrimLoop& l : loops)
-        if (l.size() > 3 && std::find(near.begin(), near.end(), &l) == near.end())
-          w0 += winding_of(l, 0.5f * (a0 + a1), 0.5f * (c0 + c1));
+      for (const RowLoop& l : row_loops)
+        if (std::find(near.begin(), near.end(), &l) == near.end()) w0 += l.winding(0.5f * (a0 + a1), 0.5f * (c0 + c1));
       if (w0 < 0) continue;
       gluTessBeginPolygon(t.t, &t);
       const std::array<float, 2> cell[4] = {{a0, c0}, {a1, c0}, {a1, c1}, {a0, c1}};
       for (int k = 0; k <= w0 && k < 4; ++k) contour(t, cell, 4);
-      for (const TrimLoop* l : near) contour(t, l->data(), l->size() - 1);
+      // Each loop through the cell clipped to it (its winding inside unchanged), so
+      // that the tessellator sees the cell's few points, not the whole loop.
+      for (const RowLoop* l : near) {
+        clip_polygon(l->band, 0, a0, 1.0f, clip_b);
+        clip_polygon(clip_b, 0, a1, -1.0f, clip_a);
+        if (clip_a.size() >= 3) contour(t, clip_a.data(), clip_a.size());
+      }
       gluTessEndPolygon(t.t);
       t.points.clear();
     }
@@ -246,46 +501,71 @@ void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, 
   gluDeleteTess(t.t);
 }
 
-void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops) {
+void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::vector<TrimLoop>& loops,
+                           const DomainSink& out) {
+  // Each run of a loop inside the patch, drawn against the loop's direction as libGLU
+  // outlines its arcs (Subdivider::outline walks them backwards).
+  std::vector<std::array<float, 2>> run;
+  auto flush = [&] {
+    if (run.size() >= 2) {
+      out.begin(GL_LINE_STRIP);
+      for (auto it = run.rbegin(); it != run.rend(); ++it) out.coord((*it)[0], (*it)[1]);
+      out.end();
+    }
+    run.clear();
+  };
   for (const TrimLoop& l : loops) {
-    bool open = false;
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
       if (!clip(a, b, u0, u1, v0, v1)) {
-        if (open) glEnd(), open = false;
+        flush();
         continue;
       }
-      if (!open || a != l[i]) {
-        if (open) glEnd();
-        glBegin(GL_LINE_STRIP);
-        glEvalCoord2f(a[0], a[1]);
-        open = true;
+      if (run.empty() || a != l[i]) {
+        flush();
+        run.push_back(a);
       }
-      glEvalCoord2f(b[0], b[1]);
-      if (b != l[i + 1]) glEnd(), open = false;
+      run.push_back(b);
+      if (b != l[i + 1]) flush();
     }
-    if (open) glEnd();
+    flush();
   }
 }
 
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, const std::vector<TrimLoop>& loops) {
-  const float len = std::fabs(b - a);
-  int n = rate > 0 && len / rate < 65536.0f ? 1 + static_cast<int>(len / rate) : 65536;
-  const float step = (b - a) / static_cast<float>(n);
-  auto point = [&](int i) { return i == n ? b : a + static_cast<float>(i) * step; };
-  auto eval = [&](float t) { along_u ? glEvalCoord2f(t, fixed) : glEvalCoord2f(fixed, t); };
-  bool open = false;
-  for (int i = 0; i < n; ++i) {
-    const float t0 = point(i), t1 = point(i + 1), m = 0.5f * (t0 + t1);
-    const bool inside = along_u ? winding(loops, m, fixed) >= 1 : winding(loops, fixed, m) >= 1;
-    if (!inside) {
-      if (open) glEnd(), open = false;
-      continue;
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
+                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  // Where the loops cross the side: the cut's pieces inside the region run between them.
+  const int f = along_u ? 1 : 0, t = 1 - f;
+  std::vector<float> cuts = {a, b};
+  for (const TrimLoop& l : loops)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      if ((p[f] < fixed && q[f] < fixed) || (p[f] > fixed && q[f] > fixed) || p[f] == q[f]) continue;
+      const float x = p[f] == fixed ? p[t] : q[f] == fixed ? q[t] : p[t] + (fixed - p[f]) * (q[t] - p[t]) / (q[f] - p[f]);
+      if (x > a && x < b) cuts.push_back(x);
     }
-    if (!open) glBegin(GL_LINE_STRIP), eval(t0), open = true;
-    eval(t1);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const float lo = cuts[k], hi = cuts[k + 1], m = 0.5f * (lo + hi);
+    if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1) continue;
+    // ArcTessellator::pwl_left and its kin: steps_function's count, from the low end.
+    const float r = (hi - lo) / rate;
+    const int n = r >= 0.0f && r < 65535.0f ? 1 + static_cast<int>(r) : (r >= 65535.0f ? 65536 : 1);
+    const float step = (hi - lo) / static_cast<float>(n);
+    std::vector<float> x(static_cast<std::size_t>(n) + 1);
+    float acc = lo;
+    for (int i = 0; i < n; ++i, acc += step) x[i] = acc;
+    x[n] = hi;
+    out.begin(GL_LINE_STRIP);
+    if (downwards)
+      for (int i = n; i >= 0; --i) eval(x[i]);
+    else
+      for (int i = 0; i <= n; ++i) eval(x[i]);
+    out.end();
   }
-  if (open) glEnd();
 }
 
 }  // namespace mgl::glu::nurbs
