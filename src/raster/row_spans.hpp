@@ -21,8 +21,13 @@ namespace mgl::raster {
 template <int Edges>
 class RowSpans {
  public:
+  // Edges past the primitive's edge_count are inside everywhere.
   RowSpans(const EdgePrimitive& prim, int y0, bool columns = false) {
     for (int i = 0; i < Edges; ++i) {
+      if (i >= prim.edge_count) {
+        edge_[i] = Edge{0, 0, 0, 0, 0, false};
+        continue;
+      }
       const EdgeFunction& f = prim.edge[static_cast<std::size_t>(i)];
       const EdgeFunction e = columns ? EdgeFunction{f.c, f.dy, f.dx} : f;
       const std::int64_t at0 = e.c + e.dy * y0;

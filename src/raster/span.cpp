@@ -47,9 +47,7 @@ bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Frame
                       int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;
-  // 16- and 32-bit depth take the general walk.
   const bool depth = state.depth_test && fb.has_depth();
-  if (depth && fb.depth_max() != 0xFFFFFFu) return false;
   const int depth_mode = !depth ? 0 : state.depth_func == GL_LESS ? 1 : state.depth_func == GL_LEQUAL ? 2 : 3;
 
 #if MGL_HAVE_AVX2_WALK

@@ -3,8 +3,8 @@
 // colour sum, fog: fragment/shade_lanes.inl), depth, colour, blending and the write
 // computed for the whole span at once, with one compiled walk per state key and the
 // polygon stipple, antialiasing coverage and the texture state as run-time parameters.
-// The general walk in triangle.cpp handles everything; these handle every state but
-// 16- and 32-bit depth and produce the same bytes.
+// The general walk in triangle.cpp handles everything; these handle every state (16-,
+// 24- and 32-bit depth included) and produce the same bytes.
 #pragma once
 
 #include "raster/primitives.hpp"

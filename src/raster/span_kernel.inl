@@ -98,7 +98,32 @@ inline vi depth24(vf z) {
   return zi;
 }
 
-// fragment::depth_passes per lane (values below 2^24, so signed compares are exact).
+// depth_to_fixed for a 16-bit buffer (float_to_unorm<16>, as unorm8()), per lane.
+inline vi depth16(vf z) {
+  const vf biased = z * (65535.0f / 65536.0f) + 128.0f;  // two roundings, as there
+  vi zi = (vi)biased & 0xFFFF;
+  zi = z > 0.0f ? zi : vi{};
+  zi = z >= 1.0f ? vi{} + 0xFFFF : zi;
+  return zi;
+}
+
+// depth_to_fixed for a 32-bit buffer, per lane: through double precision, truncated.
+// Values of 2^31 and above are truncated less 2^31 (exact there: both in [2^31, 2^32))
+// so that the conversion is the signed one the instruction sets have.
+inline vi depth32(vf z) {
+  using vd = double __attribute__((vector_size(8 * kLanes)));
+  constexpr double kHalfRange = 2147483648.0;
+  const vd v = __builtin_convertvector(z, vd) * 4294967295.0 + 0.5;
+  const auto high = v >= kHalfRange;
+  const vi low = __builtin_convertvector(high ? v - kHalfRange : v, vi);
+  vi zi = low | (__builtin_convertvector(high, vi) & INT32_MIN);
+  zi = z > 0.0f ? zi : vi{};
+  zi = z >= 1.0f ? vi{} - 1 : zi;
+  return zi;
+}
+
+// fragment::depth_passes per lane (values below 2^24, so signed compares are exact;
+// 32-bit values are compared with their sign bits flipped, Shader::depth_test).
 // DepthMode: 0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function (`func`).
 template <int DepthMode>
 inline vi depth_passes_v(GLenum func, vi incoming, vi stored) {
@@ -116,54 +141,6 @@ inline vi depth_passes_v(GLenum func, vi incoming, vi stored) {
   }
 }
 
-// fragment::mul_unorm8 per lane.
-inline vu mul8(vu a, vu b) {
-  const vu t = a * b;
-  return (t + (t >> 8) + 0x80u) >> 8;
-}
-
-// fragment::blend_factor per lane; s, d and k are the four channels of source,
-// destination and constant colour.
-inline vu factor(GLenum f, int c, const vu* s, const vu* d, const vu* k) {
-  const vu one = vu{} + 0xFFu;
-  switch (f) {
-    case GL_ZERO: return vu{};
-    case GL_ONE: return one;
-    case GL_SRC_COLOR: return s[c];
-    case GL_ONE_MINUS_SRC_COLOR: return one - s[c];
-    case GL_DST_COLOR: return d[c];
-    case GL_ONE_MINUS_DST_COLOR: return one - d[c];
-    case GL_SRC_ALPHA: return s[3];
-    case GL_ONE_MINUS_SRC_ALPHA: return one - s[3];
-    case GL_DST_ALPHA: return d[3];
-    case GL_ONE_MINUS_DST_ALPHA: return one - d[3];
-    case GL_CONSTANT_COLOR: return k[c];
-    case GL_ONE_MINUS_CONSTANT_COLOR: return one - k[c];
-    case GL_CONSTANT_ALPHA: return k[3];
-    case GL_ONE_MINUS_CONSTANT_ALPHA: return one - k[3];
-    case GL_SRC_ALPHA_SATURATE: {
-      if (c == 3) return one;
-      const vu inv = one - d[3];
-      return s[3] < inv ? s[3] : inv;
-    }
-    default: return vu{};
-  }
-}
-
-// fragment::blend_equation per lane.
-inline vu equation(GLenum eq, vu ts, vu td) {
-  switch (eq) {
-    case GL_FUNC_SUBTRACT: return ts > td ? ts - td : vu{};
-    case GL_FUNC_REVERSE_SUBTRACT: return td > ts ? td - ts : vu{};
-    case GL_MIN: return ts < td ? ts : td;
-    case GL_MAX: return ts > td ? ts : td;
-    default: {
-      const vu sum = ts + td;
-      return sum > 0xFFu ? vu{} + 0xFFu : sum;
-    }
-  }
-}
-
 // fragment::blend_rgba8 per lane for GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA and
 // GL_FUNC_ADD on every channel, the usual transparency, without the state switches.
 // All four channels at once in 16-bit lanes: a product of two bytes, plus its high
@@ -171,15 +148,19 @@ inline vu equation(GLenum eq, vu ts, vu td) {
 using vb = std::uint8_t __attribute__((vector_size(4 * kLanes)));
 using vh = std::uint16_t __attribute__((vector_size(8 * kLanes)));
 
+// Each pixel's alpha in all four of its bytes.
+inline vu splat_alpha(vu rgba) {
+  const vu alpha = rgba >> 24;
+  return alpha | (alpha << 8) | (alpha << 16) | (alpha << 24);
+}
+
 inline vu blend_alpha(vu src, vu dst) {
   // (No helper returns a vh: it is wider than the target's vectors, which changes the ABI.)
-  // Each pixel's alpha in all four of its bytes, widened like the colours: a byte
-  // shuffle of 16-bit lanes (__builtin_shuffle) would be compiled lane by lane.
-  const vu alpha = src >> 24;
-  const vu alpha4 = alpha | (alpha << 8) | (alpha << 16) | (alpha << 24);
+  // The alpha widened like the colours: a byte shuffle of 16-bit lanes
+  // (__builtin_shuffle) would be compiled lane by lane.
   const vh s = __builtin_convertvector((vb)src, vh);
   const vh d = __builtin_convertvector((vb)dst, vh);
-  const vh a = __builtin_convertvector((vb)alpha4, vh);
+  const vh a = __builtin_convertvector((vb)splat_alpha(src), vh);
   const vh ia = 0xFF - a;
   vh ts = s * a, td = d * ia;
   ts = (ts + (ts >> 8) + 0x80) >> 8;
@@ -194,27 +175,70 @@ inline bool is_alpha_blend(const BlendSnapshot& b) {
          b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
 }
 
-// fragment::blend_rgba8 per lane.
-__attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, vu dst) {
-  vu s[4], d[4], k[4];
-  for (int c = 0; c < 4; ++c) {
-    s[c] = (src >> (8 * c)) & 0xFFu;
-    d[c] = (dst >> (8 * c)) & 0xFFu;
-    k[c] = vu{} + ((b.color >> (8 * c)) & 0xFFu);
-  }
-  vu out{};
-  for (int c = 0; c < 4; ++c) {
-    const GLenum eq = c == 3 ? b.equation_alpha : b.equation_rgb;
-    vu v;
-    if (eq == GL_MIN || eq == GL_MAX) {
-      v = equation(eq, s[c], d[c]);
-    } else {
-      const GLenum sf = c == 3 ? b.src_alpha : b.src_rgb, df = c == 3 ? b.dst_alpha : b.dst_rgb;
-      v = equation(eq, mul8(s[c], factor(sf, c, s, d, k)), mul8(d[c], factor(df, c, s, d, k)));
+// fragment::blend_factor for the four channels at once, as the bytes of an RGBA8
+// vector (255 - x is ~x in a byte); s, d and k are the packed source, destination and
+// constant colours. Byte 3 is the factor's alpha, as blend_factor gives it for c = 3.
+inline vu factor_bytes(GLenum f, vu s, vu d, vu k) {
+  switch (f) {
+    case GL_ZERO: return vu{};
+    case GL_ONE: return ~vu{};
+    case GL_SRC_COLOR: return s;
+    case GL_ONE_MINUS_SRC_COLOR: return ~s;
+    case GL_DST_COLOR: return d;
+    case GL_ONE_MINUS_DST_COLOR: return ~d;
+    case GL_SRC_ALPHA: return splat_alpha(s);
+    case GL_ONE_MINUS_SRC_ALPHA: return ~splat_alpha(s);
+    case GL_DST_ALPHA: return splat_alpha(d);
+    case GL_ONE_MINUS_DST_ALPHA: return ~splat_alpha(d);
+    case GL_CONSTANT_COLOR: return k;
+    case GL_ONE_MINUS_CONSTANT_COLOR: return ~k;
+    case GL_CONSTANT_ALPHA: return splat_alpha(k);
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return ~splat_alpha(k);
+    case GL_SRC_ALPHA_SATURATE: {
+      const vb as = (vb)splat_alpha(s), inv = (vb)~splat_alpha(d);
+      return ((vu)(as < inv ? as : inv) & 0x00FFFFFFu) | 0xFF000000u;  // min(As, 1 - Ad), 1 for alpha
     }
-    out |= v << (8 * c);
+    default: return vu{};
   }
-  return out;
+}
+
+// fragment::blend_rgba8 per lane, every factor and equation: the four channels at once
+// in 16-bit lanes, as blend_alpha() computes them.
+__attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, vu dst) {
+  const vu k = vu{} + b.color;
+  vu fs = factor_bytes(b.src_rgb, src, dst, k), fd = factor_bytes(b.dst_rgb, src, dst, k);
+  if (b.src_alpha != b.src_rgb) fs = (fs & 0x00FFFFFFu) | (factor_bytes(b.src_alpha, src, dst, k) & 0xFF000000u);
+  if (b.dst_alpha != b.dst_rgb) fd = (fd & 0x00FFFFFFu) | (factor_bytes(b.dst_alpha, src, dst, k) & 0xFF000000u);
+  const vh s = __builtin_convertvector((vb)src, vh);
+  const vh d = __builtin_convertvector((vb)dst, vh);
+  vh ts = s * __builtin_convertvector((vb)fs, vh), td = d * __builtin_convertvector((vb)fd, vh);
+  ts = (ts + (ts >> 8) + 0x80) >> 8;
+  td = (td + (td >> 8) + 0x80) >> 8;
+  // fragment::blend_equation for the rgb lanes, then the alpha lanes if theirs differs.
+  vh out{};
+  for (int group = 0; group < 2; ++group) {
+    const GLenum eq = group == 0 ? b.equation_rgb : b.equation_alpha;
+    if (group == 1 && eq == b.equation_rgb) break;
+    vh v;
+    switch (eq) {
+      case GL_FUNC_SUBTRACT: v = ts > td ? ts - td : vh{}; break;
+      case GL_FUNC_REVERSE_SUBTRACT: v = td > ts ? td - ts : vh{}; break;
+      case GL_MIN: v = s < d ? s : d; break;  // MIN and MAX ignore the factors
+      case GL_MAX: v = s > d ? s : d; break;
+      default: {
+        const vh sum = ts + td;
+        v = sum > 0xFF ? vh{} + 0xFF : sum;
+      }
+    }
+    if (group == 0) {
+      out = v;
+    } else {
+      vh alpha_lanes{};
+      for (int l = 3; l < 4 * kLanes; l += 4) alpha_lanes[l] = 0xFFFF;
+      out = (v & alpha_lanes) | (out & ~alpha_lanes);
+    }
+  }
+  return (vu)__builtin_convertvector(out, vb);
 }
 
 // The fragment colours of a span as RGBA8, before blending; wc is 1 / the interpolated
@@ -263,9 +287,12 @@ struct BoxEdges {
   vu dx_span[4], dy[4];
 
   Fit init(const EdgePrimitive& prim, int x0, int x1, int y0, int y1) {
+    return init(prim.edge.data(), prim.edge_count, x0, x1, y0, y1);
+  }
+  Fit init(const EdgeFunction* edges, int edge_count, int x0, int x1, int y0, int y1) {
     const vi lanes = lane_ints();
-    for (int i = 0; i < prim.edge_count; ++i) {
-      const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
+    for (int i = 0; i < edge_count; ++i) {
+      const EdgeFunction& e = edges[i];
       const std::int64_t corner = e.c + e.dx * x0 + e.dy * y0;
       const std::int64_t across = e.dx * (x1 - 1 - x0), down = e.dy * (y1 - 1 - y0);
       const std::int64_t lo = corner + std::min<std::int64_t>(across, 0) + std::min<std::int64_t>(down, 0);
@@ -326,39 +353,44 @@ struct CoverageV {
   bool perspective = false;
   PlaneV coord[4], oow;
   const EdgePrimitive* prim = nullptr;
+  // Polygons: the edges moved in so that E >= 0 where the pixel's whole square is
+  // inside the edge. polygon_coverage()'s test 2 * E_centre >= |dx| + |dy| (E_centre
+  // without the widening half_pixel_reach) is E_centre >= ceil((|dx| + |dy|) / 2).
+  std::array<EdgeFunction, 4> inner;
+
+  void set_inner(const EdgePrimitive& p) {
+    for (int i = 0; i < p.edge_count; ++i) {
+      const EdgeFunction& e = p.edge[static_cast<std::size_t>(i)];
+      const std::int64_t reach = std::abs(e.dx) + std::abs(e.dy);
+      inner[static_cast<std::size_t>(i)] = {e.c - half_pixel_reach(e) - (reach + 1) / 2, e.dx, e.dy};
+    }
+  }
+  bool square_inside(int x, int y) const {
+    for (int i = 0; i < prim->edge_count; ++i) {
+      const EdgeFunction& e = inner[static_cast<std::size_t>(i)];
+      if (e.c + e.dx * x + e.dy * y < 0) return false;
+    }
+    return true;
+  }
 };
 
 // apply_coverage for the live lanes of pixels (xs, ys) at plane coordinates (fx, r):
 // returns each lane's coverage and takes the discarded fragments out of `live`.
 // Polygons: a pixel square inside every edge has coverage 1 (polygon() of it is the
-// whole square); only the others are clipped, lane by lane.
+// whole square); only the others are clipped, lane by lane. `inside`: when `known`, the
+// lanes whose squares are inside (the walk's BoxEdges of CoverageV::inner), else unknown.
 __attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, vf r, vi xs, vi ys, vi& live,
-                                                   bool row) {
+                                                   bool row, bool known, unsigned inside) {
   const vf one = vf{} + 1.0f;
   if (cv.kind == CoverageKind::polygon) {
     const EdgePrimitive& prim = *cv.prim;
     // A span of one row (xs consecutive) lies inside when both of its end lanes do: the
     // edges are linear along the row.
-    if (row) {
-      bool inside = true;
-      for (int i = 0; i < prim.edge_count && inside; ++i) {
-        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
-        const std::int64_t first = e.c - half_pixel_reach(e) + e.dx * xs[0] + e.dy * ys[0];
-        const std::int64_t last = first + e.dx * (kLanes - 1), reach = std::abs(e.dx) + std::abs(e.dy);
-        inside = 2 * first >= reach && 2 * last >= reach;
-      }
-      if (inside) return one;
-    }
+    if (row && !known && cv.square_inside(xs[0], ys[0]) && cv.square_inside(xs[kLanes - 1], ys[0])) return one;
     vf cov = one;
     for (int l = 0; l < kLanes; ++l) {
       if (!live[l]) continue;
-      bool inside = true;
-      for (int i = 0; i < prim.edge_count && inside; ++i) {
-        const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
-        const std::int64_t centre = e.c - half_pixel_reach(e) + e.dx * xs[l] + e.dy * ys[l];
-        inside = 2 * centre >= std::abs(e.dx) + std::abs(e.dy);
-      }
-      if (inside) continue;
+      if (known ? (inside >> l & 1u) != 0 : cv.square_inside(xs[l], ys[l])) continue;
       const float c = prim.edge_count == 3 ? coverage_detail::polygon<3>(prim, xs[l], ys[l])
                                            : coverage_detail::polygon<4>(prim, xs[l], ys[l]);
       if (!(c > 0.0f)) live[l] = 0;
@@ -405,6 +437,8 @@ struct Shader {
   PlaneV z_plane, oow_plane;
   PlaneV color_planes[4], secondary_planes[3];
   float z_offset;
+  // The depth buffer's bits (16, 24 or 32): a dynamic parameter, 24 the common case.
+  int depth_bits;
   GLenum depth_func;
   bool depth_write;
   BlendSnapshot blend_state;
@@ -440,8 +474,9 @@ struct Shader {
   // Texturing, the colour sum and fog (Shaded: the draw has a ShadeState).
   ShadeLanes shading;
 
-  __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim) {
+  __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim, const Framebuffer& fb) {
     samples = state.samples_passed;
+    depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
     const Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
@@ -449,6 +484,7 @@ struct Shader {
       for (int k = 0; k < 4; ++k) cov.coord[k] = PlaneV(prim.coverage.coord[static_cast<std::size_t>(k)]);
       cov.oow = PlaneV(prim.coverage.oow);
       cov.prim = &prim;
+      if (cov.kind == CoverageKind::polygon) cov.set_inner(prim);
     }
     stipple = prim.polygon_stipple;
     if (stipple) stipple_pattern = state.polygon_stipple;
@@ -479,7 +515,7 @@ struct Shader {
     constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes,
                                                                        reciprocal_w(lanes, vf{}), lanes, vf{})
                                   : vu{};
-    constant_z = Depth && z_constant ? depth24(at(z_plane, lanes, vf{}) + z_offset) : vi{};
+    constant_z = Depth && z_constant ? depth_fixed(at(z_plane, lanes, vf{}) + z_offset) : vi{};
   }
 
   Shader(const Shader&) = delete;
@@ -497,19 +533,30 @@ struct Shader {
     if constexpr (!Perspective) return vf{};
     return oow_constant ? constant_wc : 1.0f / at(oow_plane, fx, r);
   }
-  // The 24-bit window depth of the fragments at (fx, r).
+  // Window depth z in the depth buffer's format.
+  __attribute__((always_inline)) vi depth_fixed(vf z) const {
+    if (depth_bits == 24) [[likely]]
+      return depth24(z);
+    return depth_bits == 16 ? depth16(z) : depth32(z);
+  }
+  // The window depth of the fragments at (fx, r), in the depth buffer's format.
   __attribute__((always_inline)) vi depth(vf fx, vf r) const {
-    return z_constant ? constant_z : depth24(at(z_plane, fx, r) + z_offset);
+    return z_constant ? constant_z : depth_fixed(at(z_plane, fx, r) + z_offset);
   }
   __attribute__((always_inline)) vi depth_test(vi incoming, vi stored) const {
+    if (depth_bits == 32) [[unlikely]]
+      return depth_passes_v<DepthMode>(depth_func, incoming ^ INT32_MIN, stored ^ INT32_MIN);
     return depth_passes_v<DepthMode>(depth_func, incoming, stored);
   }
   // The coverage of the live lanes (1 without antialiasing); takes the fragments it
   // discards out of `live`. Before the depth test: a discarded fragment writes no depth.
   // `row`: the lanes are consecutive pixels of one row.
-  __attribute__((always_inline)) vf coverage(vf fx, vf r, vi xs, vi ys, vi& live, bool row) const {
+  // `known`: `inside` holds the lanes whose pixel squares are inside a polygon.
+  __attribute__((always_inline)) vf coverage(vf fx, vf r, vi xs, vi ys, vi& live, bool row, bool known = false,
+                                             unsigned inside = 0) const {
     if (cov.kind == CoverageKind::none) return vf{} + 1.0f;
-    return coverage_lanes(cov, fx, r, xs, ys, live, row);
+    if (known && (sign_mask(live) & ~inside) == 0) return vf{} + 1.0f;
+    return coverage_lanes(cov, fx, r, xs, ys, live, row, known, inside);
   }
   // Whether color() reads `dst`: not when it replaces every byte.
   __attribute__((always_inline)) bool reads_destination() const {
@@ -675,9 +722,20 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
   const int height = fb.height();
   const vf lanes = lane_index();
   const vi bits = lane_bits();
+  // Smooth polygons: the lanes whose whole pixel square is inside (coverage 1), from
+  // the edges moved in (CoverageV::inner), when they fit in 32 bits over the box.
+  BoxEdges inner;
+  BoxEdges::Fit inner_fit = BoxEdges::wide;
+  if (shader.cov.kind == CoverageKind::polygon)
+    inner_fit = inner.init(shader.cov.inner.data(), edge_count, x0, x1, y0, y1);
+  const bool inner_known = inner_fit != BoxEdges::wide;
   for (int y = y0; y < y1; ++y) {
     std::int64_t w[4];
-    vu w32[4];
+    vu w32[4], w_inner[4] = {};
+    if (inner_fit == BoxEdges::fits) {
+      for (int i = 0; i < 4; ++i) w_inner[i] = inner.row[i];
+      inner.next_row();
+    }
     if constexpr (Fits) {
       for (int i = 0; i < 4; ++i) w32[i] = box.row[i];
       box.next_row();
@@ -702,6 +760,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
         mask = coverage(edge_dx, edge_count, w, n);
         for (int i = 0; i < edge_count; ++i) w[i] += edge_dx[i] * kLanes;
       }
+      unsigned inside = inner_fit == BoxEdges::fits ? inner.span(w_inner, n) : 0u;
       if (!mask) continue;
       // A short last span is moved left to end at x1, over pixels of the previous one
       // (not live here), so that it is loaded and stored whole: lane by lane copies of
@@ -710,6 +769,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       if (n < kLanes && x1 - x0 >= kLanes) {
         x = x1 - kLanes;
         mask <<= kLanes - n;
+        inside <<= kLanes - n;
         n = kLanes;
       }
       if (shader.stipple) {
@@ -718,7 +778,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       }
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
-      const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
+      const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true, inner_known, inside);
       const RowPixels px{color_row + x, Depth ? depth_row + x : nullptr, stencil_row ? stencil_row + x : nullptr, n};
       shade(shader, px, live, fx, r, coverage);
     }
@@ -730,7 +790,7 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
   if (fit == BoxEdges::fits)
     walk_rows<true>(shader, prim, box, fb, x0, x1, y0, y1);
   else
@@ -778,11 +838,11 @@ template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded
 void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
   Gathered g;
   bool seen = false;  // the runs of a convex primitive are consecutive
   if (y1 - y0 > x1 - x0) {
-    RowSpans<4> columns(prim, x0, true);
+    RowSpans<4> columns(prim, x0, true);  // (a triangle's fourth edge is inside everywhere)
     for (int x = x0; x < x1; ++x, columns.next()) {
       int lo, hi;
       columns.span(y0, y1, lo, hi);
@@ -904,7 +964,7 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
     n = kept;
   }
   if (!n) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim);
+  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
   Gathered part;
   for (int first = 0; first < n; first += kLanes) {
     part.n = std::min(kLanes, n - first);

@@ -12,7 +12,8 @@
 
 namespace mgl::raster {
 
-// depth_mode: 0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function (24-bit depth).
+// depth_mode: 0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function (16-, 24- or
+// 32-bit depth, a dynamic parameter of the walks).
 // The plain walks take untextured, unfogged states; the shaded walks every state with a
 // ShadeState (texturing or fog). thin: walk only the covered pixels (row_spans.hpp).
 #define MGL_SPAN_WALK_ENTRIES                                                                                      \

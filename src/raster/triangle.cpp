@@ -82,7 +82,11 @@ void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Fr
     for (int y = y0; y < y1; ++y, rows.next()) {
       int lo, hi;
       rows.span(x0, x1, lo, hi);
-      if (lo < hi) walk<4>(state, prim, fb, lo, hi, y, y + 1);
+      if (lo >= hi) continue;
+      if (prim.edge_count == 3)
+        walk<3>(state, prim, fb, lo, hi, y, y + 1);
+      else
+        walk<4>(state, prim, fb, lo, hi, y, y + 1);
     }
   } else if (prim.edge_count == 3) {
     walk<3>(state, prim, fb, x0, x1, y0, y1);

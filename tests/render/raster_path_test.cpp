@@ -9,6 +9,9 @@
 #include "raster/row_spans.hpp"
 #include "raster/span.hpp"
 
+#include <GL/gl.h>
+#include <minigl/minigl.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -79,6 +82,73 @@ TEST_CASE("the raster path cases cover every scene", "[raster]") {
   std::printf("raster paths: %zu scenes, one test case each (%s)\n", scenes.size(),
               raster::cpu_has_avx2() ? "SSE2 and AVX2" : "SSE2 only");
   CHECK(cases == scenes.size());
+}
+
+namespace {
+
+// A scene drawn by miniGL into a context of `depth_bits` (16 or 32: OSMesa, hence the
+// harness, gives 16 or 24), read back as colour and depth.
+harness::Image render_with_depth(const harness::SceneInfo& scene, int w, int h, int depth_bits) {
+  MGLconfig cfg;
+  mglDefaultConfig(&cfg);
+  cfg.depth_bits = depth_bits;
+  cfg.stencil_bits = 0;
+  MGLcontext* c = mglCreateContext(&cfg);
+  REQUIRE(c);
+  REQUIRE(mglMakeCurrent(c, nullptr, w, h) == 1);
+  harness::SceneParams params;
+  params.width = w;
+  params.height = h;
+  scene.fn(params);
+  glFinish();
+  harness::Image out;
+  out.rgba.assign(std::size_t(w) * std::size_t(h) * 4, 0);
+  out.depth.assign(std::size_t(w) * std::size_t(h), 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, out.depth.data());
+  GLint bits = 0;
+  glGetIntegerv(GL_DEPTH_BITS, &bits);
+  out.depth_bits = bits;
+  CHECK(glGetError() == GL_NO_ERROR);
+  mglMakeCurrent(nullptr, nullptr, 0, 0);
+  mglDestroyContext(c);
+  return out;
+}
+
+}  // namespace
+
+// The span walks convert depth to 16-, 24- and 32-bit buffers (a dynamic parameter);
+// the 24-bit case is every other test's, these are the other two.
+TEST_CASE("depth formats: 16- and 32-bit depth buffers get the same bytes through every walk", "[raster]") {
+  std::vector<raster::RasterPath> paths{raster::RasterPath::sse2};
+  if (raster::cpu_has_avx2()) paths.push_back(raster::RasterPath::avx2);
+  std::size_t compared = 0;
+  for (const char* name : {"depth_funcs", "depth_range", "depth_mask", "depth_interpenetrating", "random_smooth_depth",
+                           "perspective_mesh", "perspective_tunnel", "perspective_cube_noculling"}) {
+    const harness::SceneInfo* scene = harness::find_scene(harness::Side::minigl, name);
+    REQUIRE(scene);
+    for (const int bits : {16, 32})
+      for (const auto& [w, h] : {std::pair{256, 256}, std::pair{163, 97}}) {
+        harness::Image reference;
+        {
+          const ForcePath general(raster::RasterPath::general);
+          reference = render_with_depth(*scene, w, h, bits);
+        }
+        REQUIRE(reference.depth_bits == bits);
+        for (const raster::RasterPath path : paths) {
+          const ForcePath force(path);
+          const harness::Image image = render_with_depth(*scene, w, h, bits);
+          const bool same = image.rgba == reference.rgba && image.depth == reference.depth;
+          if (!same)
+            std::printf("%s at %dx%d, %d-bit depth: the %s walks differ from the general walk\n", name, w, h, bits,
+                        path == raster::RasterPath::avx2 ? "AVX2" : "SSE2");
+          CHECK(same);
+          ++compared;
+        }
+      }
+  }
+  std::printf("raster paths, 16- and 32-bit depth: %zu renders compared\n", compared);
 }
 
 // The walk of thin primitives draws only the columns raster::RowSpans gives for each row
