@@ -133,10 +133,12 @@ class GLSide final : public Side {
     vertices_.clear();
     if (list_) glDeleteLists(list_, 1);
     list_ = 0;
-    if (!use_second(workload == "clear_bgra"          ? Second::bgra
-                    : workload == "accum_motion_blur" ? Second::accum
-                                                      : Second::none))
+    if (!use_second(workload == "clear_bgra"           ? Second::bgra
+                    : workload == "accum_motion_blur"  ? Second::accum
+                    : workload == "quads_flat_depth16" ? Second::depth16
+                                                       : Second::none))
       return false;
+    if (workload == "quads_flat_depth16") return prepare_geometry("quads_flat");
     if (workload == "accum_motion_blur") {
       if (!prepare_geometry("quads_smooth")) return false;
       workload_ = Workload::accum_motion_blur;
@@ -689,8 +691,9 @@ class GLSide final : public Side {
   // clear_bgra renders through a second context whose colour buffer is OSMESA_BGRA: the
   // cost of a format that is not the renderer's own (both libraries convert at glFinish).
   // accum_motion_blur likewise renders through an RGBA context with an accumulation
-  // buffer, so that the other workloads' context has none (as a program without one).
-  enum class Second { none, bgra, accum };
+  // buffer, so that the other workloads' context has none (as a program without one);
+  // quads_flat_depth16 through one with a 16-bit depth buffer and no stencil.
+  enum class Second { none, bgra, accum, depth16 };
   bool use_second(Second kind) {
     if (kind == second_) return true;
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;
@@ -699,8 +702,9 @@ class GLSide final : public Side {
     second_ = Second::none;
     buffers_[0] = buffers_[1] = 0;
     if (kind == Second::none) return true;
-    bgra_ctx_ = OSMesaCreateContextExt(kind == Second::bgra ? OSMESA_BGRA : OSMESA_RGBA, 24, 8,
-                                       kind == Second::accum ? 16 : 0, nullptr);
+    const bool depth16 = kind == Second::depth16;
+    bgra_ctx_ = OSMesaCreateContextExt(kind == Second::bgra ? OSMESA_BGRA : OSMESA_RGBA, depth16 ? 16 : 24,
+                                       depth16 ? 0 : 8, kind == Second::accum ? 16 : 0, nullptr);
     if (!bgra_ctx_) return false;
     bgra_buffer_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u, 0);
     if (!OSMesaMakeCurrent(bgra_ctx_, bgra_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) return false;

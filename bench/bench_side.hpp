@@ -20,9 +20,10 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 37> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 38> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
+    {"quads_flat_depth16", "the quads of 'quads_flat' in a context with a 16-bit depth buffer (no stencil)"},
     {"quads_smooth", "20 overlapping full-screen depth-tested quads, smooth colour"},
     {"quads_blended", "20 overlapping full-screen quads, smooth colour and alpha, GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA"},
     {"quads_smooth_saturate", "the quads of 'quads_blended' under GL_POLYGON_SMOOTH, GL_SRC_ALPHA_SATURATE/GL_ONE"},
