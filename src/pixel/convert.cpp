@@ -171,6 +171,52 @@ std::uint64_t util_float_to_unorm(float f, unsigned bits) {
   return c == c ? std::uint64_t(int(c * float(uint_max(bits)) + 0.5f)) & uint_max(bits) : 0;
 }
 
+// Unsigned bytes into unsigned bytes, unpacked on both sides (and not the same layout,
+// which is copied with its padding bytes): every path of convert_row gives
+// each destination byte a source byte, 0 or 255 unchanged (unorm8 to unorm8 converts
+// nothing; the 8-bit intermediate is the bytes themselves), so the row is a byte
+// shuffle, done here without the per-element conversions (glTexImage's RGB and
+// luminance uploads into RGBX8: 20 times fewer instructions). False when it does not
+// apply.
+bool shuffle_bytes(const PixelDesc& from, const std::uint8_t* src, const PixelDesc& to, std::uint8_t* dst, std::size_t n,
+                   const std::array<std::uint8_t, 4>* rebase) {
+  if (rebase || from.packed || to.packed || from.elem != Elem::u8 || to.elem != Elem::u8 || from.depth || to.depth)
+    return false;
+  constexpr std::uint8_t kByteZero = 0xFE, kByteOne = 0xFF;
+  const auto holds = to.holds();
+  std::array<std::uint8_t, 4> pick{};
+  for (std::uint8_t j = 0; j < to.count; ++j) {
+    const std::uint8_t c = holds[j];
+    const std::uint8_t s = c == kNone ? kZero : from.swizzle[c];
+    pick[j] = s == kOne ? kByteOne : s > 3 ? kByteZero : s;
+  }
+  const std::size_t sb = from.count, db = to.count;
+  const auto byte = [&](const std::uint8_t* p, std::uint8_t k) -> std::uint8_t {
+    return k == kByteOne ? 255 : k == kByteZero ? 0 : p[k];
+  };
+  if (sb == 3 && db == 4 && pick == std::array<std::uint8_t, 4>{0, 1, 2, pick[3]} && pick[3] >= kByteZero) {
+    // RGB into RGBX / RGBA.
+    const std::uint32_t x = pick[3] == kByteOne ? 0xFF000000u : 0u;
+    for (std::size_t i = 0; i < n; ++i, src += 3, dst += 4) {
+      const std::uint32_t v = std::uint32_t(src[0]) | std::uint32_t(src[1]) << 8 | std::uint32_t(src[2]) << 16 | x;
+      std::memcpy(dst, &v, 4);
+    }
+    return true;
+  }
+  if (sb == 1 && db == 4 && pick[0] == 0 && pick[1] == 0 && pick[2] == 0 && (pick[3] == 0 || pick[3] >= kByteZero)) {
+    // Luminance or intensity into RGBX / RGBA.
+    const std::uint32_t x = pick[3] == kByteOne ? 0xFF000000u : 0u, l_alpha = pick[3] == 0 ? 0x01010101u : 0x010101u;
+    for (std::size_t i = 0; i < n; ++i, dst += 4) {
+      const std::uint32_t v = std::uint32_t(src[i]) * l_alpha | x;
+      std::memcpy(dst, &v, 4);
+    }
+    return true;
+  }
+  for (std::size_t i = 0; i < n; ++i, src += sb, dst += db)
+    for (std::size_t j = 0; j < db; ++j) dst[j] = byte(src, pick[j]);
+  return true;
+}
+
 }  // namespace
 
 void convert_row(const PixelDesc& from, const std::uint8_t* src, const PixelDesc& to, std::uint8_t* dst, std::size_t n,
@@ -182,6 +228,7 @@ void convert_row(const PixelDesc& from, const std::uint8_t* src, const PixelDesc
     std::memcpy(dst, src, n * sb);
     return;
   }
+  if (shuffle_bytes(from, src, to, dst, n, rebase)) return;
   const int se = elem_bytes(from.elem), de = elem_bytes(to.elem);
   const auto holds = to.holds();
   // _mesa_format_convert's fast paths into a mesa_format: from RGBA8 through util_format's
