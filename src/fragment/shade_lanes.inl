@@ -91,6 +91,19 @@ inline vu lerp_rgba8(vu w, vu a, vu b) {
   return (vu)__builtin_convertvector(r, vb);
 }
 
+// The bilinear filter of four texels (row 0: a, b; row 1: c, d) by lerp_rgba8 in s,
+// then in t, with the rows kept in 16-bit lanes: their values are at most 255, so
+// narrowing and widening them again between the lerps changes nothing.
+inline vu bilinear_rgba8(vu sw, vu tw, vu a, vu b, vu c, vu d) {
+  const vh ws = __builtin_convertvector((vb)(sw * 0x01010101u), vh);
+  const vh wt = __builtin_convertvector((vb)(tw * 0x01010101u), vh);
+  const vh ha = __builtin_convertvector((vb)a, vh), hb = __builtin_convertvector((vb)b, vh);
+  const vh hc = __builtin_convertvector((vb)c, vh), hd = __builtin_convertvector((vb)d, vh);
+  const vh row0 = ((256 - ws) * ha + ws * hb + 0x80) >> 8;
+  const vh row1 = ((256 - ws) * hc + ws * hd + 0x80) >> 8;
+  return (vu)__builtin_convertvector(((256 - wt) * row0 + wt * row1 + 0x80) >> 8, vb);
+}
+
 // 0, 0, 2, 2, ...: each lane's even neighbour (a shuffle mask).
 inline vi even_lanes() { return lane_ints() & ~1; }
 
@@ -104,6 +117,16 @@ struct UnitLanes {
   // texture's times the previous colour's (the generic combiner's products, without its
   // switches).
   bool modulate = false;
+  // Without a level of detail (no mip filter, one filter for minification and
+  // magnification) every lane samples the first level with the magnification filter:
+  // its texels and sizes, read once per primitive.
+  const std::uint8_t* texels0 = nullptr;
+  vi w0{}, h0{};
+  bool linear0 = false;
+  // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
+  // same bits at every pixel, as Shader's constant 1/w).
+  bool rq_constant = false;
+  vf rq{};
 };
 
 // Level index (from the first level) of each lane, with the second level and weight of
@@ -220,6 +243,17 @@ inline vu sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   return all_linear ? filtered : linear ? filtered : nearest;
 }
 
+// sample_rgba8_v for a view without a level of detail: one image, one filter.
+__attribute__((always_inline)) inline vu sample_single_v(const UnitLanes& u, vf s, vf t) {
+  const texture::SamplerView& v = *u.view;
+  const auto fetch = [&](vi x, vi y) { return gather_v(u.texels0, (y * u.w0 + x) * 4) | u.alpha_or; };
+  if (!u.linear0) return fetch(nearest_aos_v(s, u.w0, v.wrap_s), nearest_aos_v(t, u.h0, v.wrap_t));
+  vi s0, s1, sw, t0, t1, tw;
+  linear_aos_v(s, u.w0, v.wrap_s, s0, s1, sw);
+  linear_aos_v(t, u.h0, v.wrap_t, t0, t1, tw);
+  return bilinear_rgba8((vu)sw, (vu)tw, fetch(s0, t0), fetch(s1, t0), fetch(s0, t1), fetch(s1, t1));
+}
+
 inline Vec4V rgba8_to_float(vu t) {
   const float k = 1.0f / 255.0f;
   Vec4V out;
@@ -296,6 +330,11 @@ struct ShadeLanes {
   // fragment::interpolate and fragment::shade.
   bool lanes = false;
   PlaneV oow;
+  // 1/w constant over the primitive: its reciprocal taken once (as Shader's).
+  bool oow_constant = false;
+  vf constant_wc{};
+  // Every enabled unit modulates: each is sampled and applied in turn.
+  bool all_modulate = false;
   // The colours (primary, secondary): 0 unused (zero), 1 flat, 2 interpolated.
   std::array<std::uint8_t, 7> color_kind{};
   PlaneV color[7];
@@ -330,6 +369,16 @@ struct ShadeLanes {
       ul.alpha_or = v.format == TexelFormat::rgbx8 ? 0xFF000000u : 0u;
       ul.base_w = static_cast<float>(v.levels[0][0]->width);
       ul.base_h = static_cast<float>(v.levels[0][0]->height);
+      ul.texels0 = v.levels[0][0]->texels.data();
+      ul.w0 = vi{} + v.levels[0][0]->width;
+      ul.h0 = vi{} + v.levels[0][0]->height;
+      ul.linear0 = linear_image_v(v.mag_filter);
+      const Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
+      ul.rq_constant = constant(q) && constant(interp.oow);
+      if (ul.rq_constant) {
+        const vf lanes = lane_index();
+        ul.rq = 1.0f / (at(ul.coord[3], lanes, vf{}) * (1.0f / at(PlaneV(interp.oow), lanes, vf{})));
+      }
       const fragment::Combiner& cb = su.combiner;
       ul.modulate = cb.mode_rgb == GL_MODULATE && cb.mode_alpha == GL_MODULATE && cb.shift_rgb == 0 &&
                     cb.shift_alpha == 0 && cb.source_rgb[0] == GL_TEXTURE && cb.source_rgb[1] == GL_PREVIOUS &&
@@ -342,6 +391,11 @@ struct ShadeLanes {
       return;
     }
     oow = PlaneV(interp.oow);
+    oow_constant = constant(interp.oow);
+    if (oow_constant) constant_wc = 1.0f / at(oow, lane_index(), vf{});
+    all_modulate = true;
+    for (int u = 0; u < s.units; ++u)
+      if (s.unit[static_cast<std::size_t>(u)].enabled && !unit[static_cast<std::size_t>(u)].modulate) all_modulate = false;
     for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
       color_kind[static_cast<std::size_t>(k)] = kind(k);
       color[k] = PlaneV(interp.varying[static_cast<std::size_t>(k)]);
@@ -358,10 +412,11 @@ struct ShadeLanes {
   }
 
   // The texel values of unit u at the lanes' pixels (texture::sample).
-  Vec4V sample(const UnitLanes& u, vf fx, vf r, vf wc) const {
+  __attribute__((always_inline)) Vec4V sample(const UnitLanes& u, vf fx, vf r, vf wc) const {
     const texture::SamplerView& v = *u.view;
-    const vf rq = 1.0f / (at(u.coord[3], fx, r) * wc);
+    const vf rq = u.rq_constant ? u.rq : 1.0f / (at(u.coord[3], fx, r) * wc);
     const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
+    if (!v.needs_lod) return rgba8_to_float(sample_single_v(u, s, t));
     LevelsV lv;
     if (v.needs_lod) {
       // The quad's top-left, top-right and bottom-left pixels of llvmpipe's grid.
@@ -403,28 +458,41 @@ struct ShadeLanes {
     return rgba8_to_float(texel);
   }
 
-  // The colours of the fragments at (fx, r), unclamped (shade.cpp shade()).
-  Vec4V run(vf fx, vf r, vi live) const {
+  // A colour varying k at (fx, r): zero, flat or interpolated.
+  __attribute__((always_inline)) vf color_varying(int k, vf fx, vf r, vf wc) const {
+    const std::uint8_t kind = color_kind[static_cast<std::size_t>(k)];
+    return kind == 0 ? vf{} : kind == 1 ? at(color[k], fx, r) : at(color[k], fx, r) * wc;
+  }
+
+  // The colour sum and fog on the combined colour.
+  __attribute__((always_inline)) void sum_and_fog(Vec4V& color, vf fx, vf r, vf wc) const {
     const fragment::ShadeState& s = *state;
-    Vec4V out;
-    if (!lanes) {
-      float values[kVaryingCount];
-      for (int c = 0; c < 4; ++c) out.c[c] = vf{};
-      for (int l = 0; l < kLanes; ++l) {
-        if (!live[l]) continue;
-        fragment::interpolate(s, *in, fx[l], r[l], values);
-        fragment::shade(s, *in, static_cast<int>(fx[l]), static_cast<int>(r[l]), values);
-        for (int c = 0; c < 4; ++c) out.c[c][l] = values[c];
+    if (s.color_sum)
+      for (int c = 0; c < 3; ++c) color.c[c] = color.c[c] + color_varying(4 + c, fx, r, wc);
+    if (s.fog) {
+      const vf z = at(fog, fx, r) * wc;
+      vf f;
+      switch (s.fog_mode) {
+        case GL_LINEAR: f = z * s.fog_params[0] + s.fog_params[1]; break;
+        case GL_EXP: f = exp2_v(-(z * s.fog_params[2])); break;
+        default: {
+          const vf t = z * s.fog_params[3];
+          f = exp2_v(-(t * t));
+          break;
+        }
       }
-      return out;
+      f = saturate_v(f);
+      const vf g = 1.0f - f;
+      for (int c = 0; c < 3; ++c) color.c[c] = s.fog_color[c] * g + color.c[c] * f;
     }
-    const vf wc = 1.0f / at(oow, fx, r);
-    vf v[7];
-    for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
-      const std::uint8_t kind = color_kind[static_cast<std::size_t>(k)];
-      v[k] = kind == 0 ? vf{} : kind == 1 ? at(color[k], fx, r) : at(color[k], fx, r) * wc;
-    }
-    const Vec4V primary{{v[0], v[1], v[2], v[3]}};
+  }
+
+  // Units that do not all modulate: every unit sampled first (a combiner may read any
+  // unit's texture), then the combiners in order.
+  __attribute__((noinline)) Vec4V run_combiners(vf fx, vf r, vf wc) const {
+    const fragment::ShadeState& s = *state;
+    const Vec4V primary{{color_varying(0, fx, r, wc), color_varying(1, fx, r, wc), color_varying(2, fx, r, wc),
+                         color_varying(3, fx, r, wc)}};
     Vec4V color = primary;
     if (s.units > 0) {
       std::array<Vec4V, kMaxTextureUnits> tex;
@@ -494,24 +562,37 @@ struct ShadeLanes {
         color = o;
       }
     }
-    if (s.color_sum)
-      for (int c = 0; c < 3; ++c) color.c[c] = color.c[c] + v[4 + c];
-    if (s.fog) {
-      const vf z = at(fog, fx, r) * wc;
-      vf f;
-      switch (s.fog_mode) {
-        case GL_LINEAR: f = z * s.fog_params[0] + s.fog_params[1]; break;
-        case GL_EXP: f = exp2_v(-(z * s.fog_params[2])); break;
-        default: {
-          const vf t = z * s.fog_params[3];
-          f = exp2_v(-(t * t));
-          break;
-        }
+    sum_and_fog(color, fx, r, wc);
+    return color;
+  }
+
+  // The colours of the fragments at (fx, r), unclamped (shade.cpp shade()).
+  Vec4V run(vf fx, vf r, vi live) const {
+    const fragment::ShadeState& s = *state;
+    if (!lanes) {
+      Vec4V out;
+      float values[kVaryingCount];
+      for (int c = 0; c < 4; ++c) out.c[c] = vf{};
+      for (int l = 0; l < kLanes; ++l) {
+        if (!live[l]) continue;
+        fragment::interpolate(s, *in, fx[l], r[l], values);
+        fragment::shade(s, *in, static_cast<int>(fx[l]), static_cast<int>(r[l]), values);
+        for (int c = 0; c < 4; ++c) out.c[c][l] = values[c];
       }
-      f = saturate_v(f);
-      const vf g = 1.0f - f;
-      for (int c = 0; c < 3; ++c) color.c[c] = s.fog_color[c] * g + color.c[c] * f;
+      return out;
     }
+    const vf wc = oow_constant ? constant_wc : 1.0f / at(oow, fx, r);
+    if (!all_modulate) return run_combiners(fx, r, wc);
+    // Every enabled unit modulates: each sampled and applied in turn.
+    vf c0 = color_varying(0, fx, r, wc), c1 = color_varying(1, fx, r, wc), c2 = color_varying(2, fx, r, wc),
+       c3 = color_varying(3, fx, r, wc);
+    for (int u = 0; u < s.units; ++u) {
+      if (!s.unit[static_cast<std::size_t>(u)].enabled) continue;
+      const Vec4V t = sample(unit[static_cast<std::size_t>(u)], fx, r, wc);
+      c0 = t.c[0] * c0, c1 = t.c[1] * c1, c2 = t.c[2] * c2, c3 = t.c[3] * c3;
+    }
+    Vec4V color{{c0, c1, c2, c3}};
+    sum_and_fog(color, fx, r, wc);
     return color;
   }
 };
