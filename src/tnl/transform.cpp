@@ -41,9 +41,18 @@ class TexGen {
       if (f < 1e-12f) f = 1.0f;
       rescale_ = 1.0f / std::sqrt(f);
     }
+    for (int c = 0; c < 4; ++c)
+      if (unit.gen_enabled[std::size_t(c)] && unit.gen[std::size_t(c)].mode != GL_OBJECT_LINEAR) object_only_ = false;
   }
 
   void apply(const glm::vec4& p, const glm::vec3& object_normal, glm::vec4& t) const {
+    if (object_only_) {
+      // Object-linear planes read the object position alone: the eye position, normal and
+      // reflection below (two square roots and divisions a vertex) are not needed.
+      for (int c = 0; c < 4; ++c)
+        if (unit_->gen_enabled[std::size_t(c)]) t[c] = dot4_last_first(p, unit_->gen[std::size_t(c)].object_plane);
+      return;
+    }
     const glm::mat4& m = modelview_;
     const glm::vec4 eye = ((m[0] * p.x + m[1] * p.y) + m[2] * p.z) + m[3] * p.w;
     glm::vec3 n(dot3_last_first(object_normal, glm::vec3(inverse_[0])),
@@ -82,6 +91,7 @@ class TexGen {
   glm::mat4 modelview_{1.0f}, inverse_{1.0f};
   bool normalize_ = false;
   float rescale_ = 1.0f;
+  bool object_only_ = true;  // every generated coordinate is OBJECT_LINEAR
 };
 
 // Texture coordinates (§ 2.10.2, § 2.11.4) and the fog coordinate (§ 3.10) of the
