@@ -345,13 +345,12 @@ struct ShadeLanes {
     state = &s;
     in = &interp;
     const VaryingLayout& l = interned_varying_layout(s.layout);
-    const auto kind = [&](int k) -> std::uint8_t {
-      for (int j = 0; j < l.flat_count; ++j)
-        if (l.flat[static_cast<std::size_t>(j)] == k) return 1;
-      for (int j = 0; j < l.smooth_count; ++j)
-        if (l.smooth[static_cast<std::size_t>(j)] == k) return 2;
-      return 0;
-    };
+    // Each varying's kind in one pass over the layout's lists (a flat entry wins), not a
+    // search per varying: small triangles make this once per primitive.
+    std::array<std::uint8_t, kVaryingCount> kinds{};
+    for (int j = 0; j < l.smooth_count; ++j) kinds[static_cast<std::size_t>(l.smooth[static_cast<std::size_t>(j)])] = 2;
+    for (int j = 0; j < l.flat_count; ++j) kinds[static_cast<std::size_t>(l.flat[static_cast<std::size_t>(j)])] = 1;
+    const auto kind = [&](int k) -> std::uint8_t { return kinds[static_cast<std::size_t>(k)]; };
     lanes = true;
     for (int u = 0; u < s.units; ++u) {
       const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
