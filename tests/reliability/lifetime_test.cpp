@@ -1,5 +1,5 @@
-// Lifetimes and memory: 10,000 contexts, display lists, buffer objects (and texture
-// objects, through whatever glGenTextures does today) created and destroyed, with
+// Lifetimes and memory: 10,000 contexts, display lists, buffer objects and texture
+// objects created and destroyed, and 10,000 textures in one context, with
 // LeakSanitizer watching in the suite's ASan build (detect_leaks=1); the memory an idle
 // context and a 1920x1080 context hold, measured by glibc's allocator statistics in the
 // Release build and printed (docs/reliability.md records the figures).
@@ -44,10 +44,12 @@ std::size_t heap_in_use() {
 
 }  // namespace
 
-TEST_CASE("reliability: 10,000 contexts, lists and buffers created and destroyed", "[reliability][lifetime]") {
+TEST_CASE("reliability: 10,000 contexts, lists, buffers and textures created and destroyed",
+          "[reliability][lifetime]") {
   std::vector<unsigned char> pixels(8 * 8 * 4);
+  const unsigned char texels[4 * 4 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
   const std::size_t before = heap_in_use();
-  int failures = 0;
+  int failures = 0, errors = 0;
   for (int i = 0; i < 10000; ++i) {
     // One in 50 with its worker pool (thread creation dominates the time), the others
     // rasterizing on the calling thread.
@@ -76,23 +78,118 @@ TEST_CASE("reliability: 10,000 contexts, lists and buffers created and destroyed
     if ((i & 1) == 0) (void)glMapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY);  // destroyed while mapped
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, 64, nullptr, GL_STATIC_DRAW);
+    // Texture objects with images: a mipmapped 2D texture bound on unit 1, a 1D one
+    // replaced by a compiled glTexImage1D, and a list holding a copy of an image;
+    // one in four deleted, the rest destroyed with the context (some still bound).
     GLuint textures[2] = {0, 0};
-    glGenTextures(2, textures);  // GL_INVALID_OPERATION until textures land
+    glGenTextures(2, textures);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, textures[0]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 1, 1, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_1D, textures[1]);
+    glNewList(list + 1, GL_COMPILE);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE, 8, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels);
+    glEndList();
+    glCallList(list + 1);
+    glEnable(GL_TEXTURE_1D);
+    glBegin(GL_POINTS);
+    glTexCoord1f(0.5f);
+    glVertex2f(0, 0);
+    glEnd();
+    if (i % 4 == 0) glDeleteTextures(2, textures);
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);  // left pushed: destroyed with the context
     if (i % 3 == 0) glDeleteLists(list, 2);
     if (i % 5 == 0) glDeleteBuffers(2, buffers);
-    (void)glGetError();
+    if (glGetError() != GL_NO_ERROR) ++errors;
     if (i % 2) mglMakeCurrent(nullptr, nullptr, 0, 0);  // destroyed current or not
     mglDestroyContext(ctx);
   }
   mglSetThreads(nullptr, 0);
   CHECK(failures == 0);
+  CHECK(errors == 0);
   CHECK(mglGetCurrentContext() == nullptr);
 #ifndef MGL_SANITIZED
   // Nothing accumulates: what 10,000 contexts leave behind is below one context's worth.
   const std::size_t after = heap_in_use();
   std::printf("[lifetime] heap in use before %zu, after 10,000 contexts %zu bytes\n", before, after);
+  CHECK(after < before + 256 * 1024);
+#else
+  (void)before;  // LeakSanitizer checks at exit
+#endif
+}
+
+// 10,000 texture objects in one context: images of every level count, respecified,
+// replaced from the frame buffer, sampled, deleted in batches while bound or still named
+// by a list, and the last 500 left for the context's destruction.
+TEST_CASE("reliability: 10,000 textures created and destroyed in one context", "[reliability][lifetime]") {
+  std::vector<unsigned char> pixels(16 * 16 * 4);
+  std::vector<unsigned char> texels(32 * 32 * 4);
+  for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<unsigned char>(i * 37);
+  const std::size_t before = heap_in_use();
+  MGLcontext* ctx = mglCreateContext(nullptr);
+  REQUIRE(ctx);
+  REQUIRE(mglMakeCurrent(ctx, pixels.data(), 16, 16));
+  int errors = 0;
+  const GLuint list = glGenLists(1);
+  std::vector<GLuint> names(100);
+  for (int round = 0; round < 100; ++round) {
+    glGenTextures(100, names.data());
+    for (int k = 0; k < 100; ++k) {
+      const int size = 1 << (k % 6);  // 1 to 32
+      const GLenum target = k % 3 == 0 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
+      glBindTexture(target, names[k]);
+      if (target == GL_TEXTURE_1D) {
+        for (int level = 0, s = size; s >= 1; ++level, s /= 2)
+          glTexImage1D(target, level, GL_RGB, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+      } else {
+        for (int level = 0, s = size; s >= 1; ++level, s /= 2)
+          glTexImage2D(target, level, k % 2 ? GL_RGBA : GL_LUMINANCE_ALPHA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                       texels.data());
+        if (k % 5 == 0) glCopyTexImage2D(target, 0, GL_RGBA, 0, 0, 8, 8, 0);  // respecified smaller or larger
+        if (k % 7 == 0) glTexImage2D(target, 0, GL_RGBA, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);  // emptied
+      }
+      glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+      if (k == 98) {  // a 2D texture's list that names the texture and holds an image copy outlives it
+        glNewList(list, GL_COMPILE);
+        glBindTexture(GL_TEXTURE_2D, names[k]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        glEndList();
+      }
+    }
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_TRIANGLES);
+    glTexCoord2f(0, 0);
+    glVertex2f(-1, -1);
+    glTexCoord2f(1, 0);
+    glVertex2f(1, -1);
+    glTexCoord2f(0, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+    glCallList(list);
+    if (round < 95) glDeleteTextures(100, names.data());  // the bound ones among them too
+    if (glGetError() != GL_NO_ERROR) ++errors;
+  }
+  glFinish();
+  glDeleteLists(list, 1);
+  CHECK(errors == 0);
+#ifndef MGL_SANITIZED
+  // The 500 live textures hold at most 32x32 texels and their mipmaps each: the 9,500
+  // deleted ones are gone while the context lives, not only when it dies.
+  const std::size_t live = heap_in_use();
+  std::printf("[lifetime] heap in use with 500 of 10,000 textures live: %zu bytes more\n", live - before);
+  CHECK(live < before + std::size_t(500) * 32 * 32 * 4 * 2 * 2);
+#endif
+  mglMakeCurrent(nullptr, nullptr, 0, 0);
+  mglDestroyContext(ctx);  // with the 500 textures still named and some bound
+#ifndef MGL_SANITIZED
+  // Nothing of the 10,000 textures stays behind once the context is gone.
+  const std::size_t after = heap_in_use();
+  std::printf("[lifetime] heap in use before %zu, after 10,000 textures and their context %zu bytes\n", before, after);
   CHECK(after < before + 256 * 1024);
 #else
   (void)before;  // LeakSanitizer checks at exit
