@@ -114,6 +114,15 @@ std::size_t fog_copy_count(GLenum pname) { return static_cast<std::size_t>(fog_p
 // Mesa's INT_TO_FLOAT for colours given as integers.
 GLfloat int_color(GLint i) { return static_cast<GLfloat>((2.0f * float(i) + 1.0f) * (1.0f / 4294967294.0)); }
 
+// An enum given as a float (GL_FOG_MODE, GL_FOG_COORD_SRC): truncated to an integer as
+// Mesa's (GLenum)(GLint) conversion does; NaN and values outside GLint name no enum
+// (0 is neither a fog mode nor a coordinate source). Converting those directly is
+// undefined behaviour (minigl_fuzz, UBSan float-cast-overflow).
+GLenum float_enum(GLfloat v) {
+  if (!(v > -2147483649.0 && v < 2147483648.0)) return 0;
+  return static_cast<GLenum>(static_cast<GLint>(v));
+}
+
 void fog(GLenum pname, const GLfloat* p) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
@@ -122,7 +131,7 @@ void fog(GLenum pname, const GLfloat* p) {
   FogState& f = ctx->fog;
   switch (pname) {
     case GL_FOG_MODE: {
-      const auto m = static_cast<GLenum>(p[0]);
+      const GLenum m = float_enum(p[0]);
       if (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2) return record_error(*ctx, GL_INVALID_ENUM);
       f.mode = m;
       break;
@@ -135,7 +144,7 @@ void fog(GLenum pname, const GLfloat* p) {
     case GL_FOG_END: f.end = p[0]; break;
     case GL_FOG_INDEX: f.index = p[0]; break;
     case GL_FOG_COORD_SRC: {
-      const auto s = static_cast<GLenum>(p[0]);
+      const GLenum s = float_enum(p[0]);
       if (s != GL_FOG_COORD && s != GL_FRAGMENT_DEPTH) return record_error(*ctx, GL_INVALID_ENUM);
       f.coord_src = s;
       break;

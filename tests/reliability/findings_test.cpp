@@ -151,3 +151,28 @@ TEST_CASE("reliability: finding 6, array draws compiled between glBegin and glEn
   CHECK(glGetError() == GL_INVALID_OPERATION);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
+
+// Finding 10 (the 30-minute minigl_fuzz run): glFogf(GL_FOG_MODE, -1.5e9) converted the
+// float to GLenum directly, undefined for a value outside the type (UBSan
+// float-cast-overflow). Such a value names no enum: GL_INVALID_ENUM, the mode unchanged,
+// as Mesa answers ((GLenum)(GLint) of it is no mode either). UBSan fails the suite's
+// sanitizer build on the old conversion.
+TEST_CASE("reliability: finding 10, fog enums given as floats outside GLint", "[reliability][findings]") {
+  Current c;
+  const GLfloat bad[] = {-1.539e9f, 1e30f, -1e30f, 4e9f, INFINITY, -INFINITY, NAN};
+  for (GLfloat v : bad) {
+    glFogf(GL_FOG_MODE, v);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glFogfv(GL_FOG_COORD_SRC, &v);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+  }
+  GLint mode = 0, src = 0;
+  glGetIntegerv(GL_FOG_MODE, &mode);
+  glGetIntegerv(GL_FOG_COORD_SRC, &src);
+  CHECK(mode == GL_EXP);
+  CHECK(src == GL_FRAGMENT_DEPTH);
+  glFogf(GL_FOG_MODE, static_cast<GLfloat>(GL_LINEAR));  // in range: the enum it names
+  CHECK(glGetError() == GL_NO_ERROR);
+  glGetIntegerv(GL_FOG_MODE, &mode);
+  CHECK(mode == GL_LINEAR);
+}
