@@ -71,6 +71,14 @@ bool query_array_state(const ClientArrayState& a, GLenum pname, StateValue& out)
     case GL_ELEMENT_ARRAY_BUFFER_BINDING: values(out, K::Integer, {buffer_name(a.element_array_buffer)}); return true;
     case GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: values(out, K::Integer, {double(a.lock_first)}); return true;
     case GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: values(out, K::Integer, {double(a.lock_count)}); return true;
+    // GL_EXT_vertex_array (advertised): its glXxxPointerEXT take a count that neither
+    // Mesa nor miniGL keeps; Mesa 22.3 answers 0 for every count.
+    case GL_VERTEX_ARRAY_COUNT_EXT:
+    case GL_NORMAL_ARRAY_COUNT_EXT:
+    case GL_COLOR_ARRAY_COUNT_EXT:
+    case GL_INDEX_ARRAY_COUNT_EXT:
+    case GL_TEXTURE_COORD_ARRAY_COUNT_EXT:
+    case GL_EDGE_FLAG_ARRAY_COUNT_EXT: values(out, K::Integer, {0.0}); return true;
     default: return false;
   }
   switch (field) {
