@@ -108,7 +108,6 @@ add_library(minigl_objects OBJECT
   raster/bitmap.cpp
   raster/pixels.cpp
   raster/span.cpp
-  ${MGL_SPAN_WALK_SOURCES}
   surface/framebuffer.cpp
   surface/png.cpp
   textbook/lines.cpp
@@ -123,11 +122,29 @@ set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-ma
 # The span walks instantiate their kernel for every state key and lane width: at -O3 one
 # span.cpp took 154 s of a CI core, and instrumented by ASan+UBSan 9.5 minutes even at
 # -O1; split in six units (260 s of CPU at -O3 in all, 60 s the longest), one of them
-# (sse2_filled) instrumented at -O2 -g still took 259 s of a core. The sanitizer build therefore compiles them uninstrumented:
-# the Release suite's identity tests hold their bytes to the general walk's, which the
-# sanitizers do check (span.cpp, the dispatch, is instrumented).
-if(MINIGL_SANITIZE)
-  set_source_files_properties(${MGL_SPAN_WALK_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+# (sse2_filled) instrumented at -O2 -g still took 259 s of a core. The sanitizer builds
+# (ASan+UBSan, TSan, the fuzzers) therefore compile them uninstrumented: the Release
+# suite's identity tests hold their bytes to the general walk's, which the sanitizers do
+# check (span.cpp, the dispatch, is instrumented); under TSan a race on a tile's pixels
+# shows only in the thread tests' byte comparison. Uninstrumented, a sanitizer build may
+# as well link another tree's objects of them (MINIGL_SPAN_WALKS_FROM: the Release tree
+# of the same sources, which tools/setup.sh builds first): CI then compiles them once.
+add_library(minigl_span_walks OBJECT ${MGL_SPAN_WALK_SOURCES})
+target_include_directories(minigl_span_walks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(minigl_span_walks PUBLIC minigl_headers glm::glm)
+add_dependencies(minigl_span_walks minigl_gl_header)
+if(MINIGL_SANITIZE OR MINIGL_TSAN)
+  target_compile_options(minigl_span_walks PRIVATE -fno-sanitize=all)
+endif()
+set(MINIGL_SPAN_WALKS_FROM "" CACHE PATH "A build tree of these sources whose span-walk objects to link (sanitizer builds)")
+if(MINIGL_SPAN_WALKS_FROM)
+  set(MGL_SPAN_WALK_OBJECTS)
+  foreach(src ${MGL_SPAN_WALK_SOURCES})
+    list(APPEND MGL_SPAN_WALK_OBJECTS ${MINIGL_SPAN_WALKS_FROM}/src/CMakeFiles/minigl_span_walks.dir/${src}.o)
+  endforeach()
+  set_source_files_properties(${MGL_SPAN_WALK_OBJECTS} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+else()
+  set(MGL_SPAN_WALK_OBJECTS $<TARGET_OBJECTS:minigl_span_walks>)
 endif()
 add_dependencies(minigl_objects minigl_gl_header)
 
@@ -142,7 +159,8 @@ add_custom_command(
 
 foreach(kind static shared)
   string(TOUPPER ${kind} KIND)
-  add_library(minigl_${kind} ${KIND} $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
+  add_library(minigl_${kind} ${KIND} $<TARGET_OBJECTS:minigl_objects> ${MGL_SPAN_WALK_OBJECTS}
+              ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
   target_include_directories(minigl_${kind} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # GLM is header-only and used inside the library only: it is not part of the
   # installed link interface.
@@ -167,7 +185,8 @@ target_link_libraries(minigl_shared PRIVATE Threads::Threads)
 # generated empty functions that only give it the symbol table):
 # the dynamic linker takes every symbol from libOSMesa.so.8, so a process that loads
 # both (a GLU or GLUT program) has one miniGL, not two with separate state.
-add_library(minigl_dropin SHARED $<TARGET_OBJECTS:minigl_objects> ${GEN}/proc_table.cpp ${GEN}/stubs.cpp)
+add_library(minigl_dropin SHARED $<TARGET_OBJECTS:minigl_objects> ${MGL_SPAN_WALK_OBJECTS} ${GEN}/proc_table.cpp
+            ${GEN}/stubs.cpp)
 target_include_directories(minigl_dropin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(minigl_dropin PRIVATE minigl_headers glm::glm PNG::PNG Threads::Threads)
 target_link_options(minigl_dropin PRIVATE -Wl,--version-script=${GEN}/dropin.map ${GEN}/dropin.ld)

@@ -17,7 +17,8 @@ include(Catch)
 add_library(mgl_catch_main OBJECT catch_main.cpp)
 target_link_libraries(mgl_catch_main PUBLIC Catch2::Catch2)
 target_compile_options(mgl_catch_main PRIVATE -Wno-maybe-uninitialized)
-if(MINIGL_SANITIZE)
+if(MINIGL_SANITIZE OR MINIGL_TSAN)
+  # Under TSan it took 92 s of a core instrumented; it runs on the main thread only.
   target_compile_options(mgl_catch_main PRIVATE -fno-sanitize=all -O1)
 endif()
 # The tests' own code (scenes, harness, comparisons) is compiled at -O1 whatever the build

@@ -6,10 +6,11 @@
 #
 #   tools/setup.sh deps               install the Debian packages the build needs
 #   tools/setup.sh build [dir]        configure and build (Release; default dir build-release)
-#   tools/setup.sh test               build and run the whole suite, then again under ASan+UBSan
+#   tools/setup.sh test               what CI runs: the whole suite, then again under ASan+UBSan,
+#                                     then the fuzzers for 2 minutes and the thread tests under TSan
 #   tools/setup.sh test-release       only the Release suite
 #   tools/setup.sh test-sanitize      only the ASan+UBSan suite (dir build-asan)
-#   tools/setup.sh reliability        the fuzzers for a bounded time and the thread tests under TSan
+#   tools/setup.sh reliability        only the fuzzers (build-fuzz) and the TSan thread tests (build-tsan)
 #   tools/setup.sh gallery [outdir]   render the gallery through miniGL and Mesa, write the report
 #   tools/setup.sh demo [outdir]      build and run the demos, writing their PNGs
 #   tools/setup.sh install PREFIX     install the library, headers, pkg-config and CMake files
@@ -98,82 +99,143 @@ cmd_build() {
 
 cmd_test_release() {
   cmd_deps
+  local start=$SECONDS
   build_dir "$RELEASE_DIR" Release
+  stage_done "Release build" "$start"
+  start=$SECONDS
   run_ctest "$RELEASE_DIR"
+  stage_done "Release suite" "$start"
 }
+
+# The span walks are compiled without instrumentation in every sanitizer build
+# (src/CMakeLists.txt), so those builds link the Release tree's objects of them rather
+# than compile them again (about 135 s of CPU each). Builds those objects in the Release
+# tree when it exists and prints the configure argument; otherwise the argument that
+# makes the build compile its own.
+span_walks_from_release() {
+  if [[ -f "$RELEASE_DIR/build.ninja" ]] && cmake --build "$RELEASE_DIR" --parallel "$JOBS" --target minigl_span_walks >&2; then
+    echo "-DMINIGL_SPAN_WALKS_FROM=$RELEASE_DIR"
+  else
+    echo "-DMINIGL_SPAN_WALKS_FROM="
+  fi
+}
+
+# Prints how long a stage took, in a form cmd_test collects into CI's budget.
+stage_done() { printf '== stage %-28s %4d s\n' "$1" "$((SECONDS - $2))"; }
 
 cmd_test_sanitize() {
   cmd_deps
+  local walks start=$SECONDS
+  walks="$(span_walks_from_release)"
   # RelWithDebInfo: optimised like the shipped build, with line numbers in the reports.
   # Without the demos: the Release suite runs them against Mesa; GLUT's own tests stay.
-  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
+  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
+  stage_done "ASan+UBSan build" "$start"
+  start=$SECONDS
   # Every report is fatal and comes with a stack. Leak checking stays on for miniGL;
   # the few blocks Mesa's OSMesa never frees are suppressed (tools/lsan-mesa.supp).
-  ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
-  UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
   # The identity tests (label identity: each scene through every pixel walk and thread
   # count, compared with itself) run in the Release suite only: the agreement tests take
   # the same walks and threads in other combinations, and under the sanitizers the
   # identity tests would take a third of CI's time.
+  ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
+  UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
   LSAN_OPTIONS="suppressions=$ROOT/tools/lsan-mesa.supp:print_suppressions=0" \
     run_ctest "$ASAN_DIR" -LE identity
+  stage_done "ASan+UBSan suite" "$start"
 }
 
 # The reliability checks (tests/fuzz, tests/reliability, docs/reliability.md): the
 # libFuzzer targets, built with clang and ASan+UBSan, run from the corpus for a bounded
-# time (MINIGL_FUZZ_SECONDS in all, default 120: two thirds on miniGL alone, one third
-# against Mesa, a tenth more on the OBJ reader), and the thread tests built and run under ThreadSanitizer. Only the
-# targets these need are built; -O1 and line tables keep the extra builds small.
+# time, and the thread tests built and run under ThreadSanitizer. Only the targets these
+# need are built; -O1 and line tables keep the extra builds small. MINIGL_FUZZ_SECONDS
+# (default 120) is the fuzzing time in all: two thirds on miniGL alone (minigl_fuzz), one
+# third against Mesa (minigl_fuzz_diff) and a tenth more on the OBJ reader; with two or
+# more jobs minigl_fuzz runs beside the other two, so the stage takes two thirds of it.
+# Any finding (crash, sanitizer report, timeout, out of memory) fails the stage; its
+# input is kept in build-fuzz/findings/ (and printed in Base64 by libFuzzer when short).
 cmd_reliability() {
   cmd_deps
-  local fuzz_dir="$ROOT/build-fuzz" tsan_dir="$ROOT/build-tsan" seconds="${MINIGL_FUZZ_SECONDS:-120}" start=$SECONDS
+  local fuzz_dir="$ROOT/build-fuzz" tsan_dir="$ROOT/build-tsan" seconds="${MINIGL_FUZZ_SECONDS:-120}"
+  local start=$SECONDS stage=$SECONDS walks
+  walks="$(span_walks_from_release)"
   log "Configuring and building the fuzzers in $fuzz_dir (clang 14, ASan+UBSan+libFuzzer)"
   CC=clang-14 CXX=clang++-14 configure "$fuzz_dir" None -DCMAKE_C_FLAGS="-O1 -gline-tables-only" \
     -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DMINIGL_SANITIZE=ON -DMINIGL_FUZZ=ON \
-    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
+    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
   cmake --build "$fuzz_dir" --parallel "$JOBS" --target minigl_fuzz minigl_fuzz_diff mesh_obj_fuzz
-  log "Built in $((SECONDS - start)) s; fuzzing for $seconds s"
+  stage_done "fuzzer build" "$stage"
+  stage=$SECONDS
+  log "Fuzzing for $seconds s"
   # New inputs go to a scratch directory; the corpus in the tree is only read.
-  local work
+  local work findings="$fuzz_dir/findings"
   work="$(mktemp -d)"
+  rm -rf "$findings"
+  mkdir -p "$work/gl" "$work/diff" "$work/obj" "$findings"
   # A fixed seed (MINIGL_FUZZ_SEED, default 1) makes CI's run the same sequence of inputs on
   # every machine, cut only by the time limit; a longer run picks its own (seed 0: random).
-  local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1 -seed="${MINIGL_FUZZ_SEED:-1}")
-  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) \
-    -artifact_prefix="$work/" "$work" "$ROOT/tests/fuzz/corpus"
-  mkdir -p "$work/diff"
-  ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    "$fuzz_dir/tests/fuzz/minigl_fuzz_diff" "${opts[@]}" -max_total_time=$((seconds / 3)) \
-    -artifact_prefix="$work/" "$work/diff" "$ROOT/tests/fuzz/corpus"
-  # The OBJ reader (src/mesh), from the test models, a tenth of the time more.
-  mkdir -p "$work/obj"
-  ASAN_OPTIONS="allocator_may_return_null=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    "$fuzz_dir/tests/fuzz/mesh_obj_fuzz" "${opts[@]}" -max_total_time=$((seconds / 10 + 1)) \
-    -artifact_prefix="$work/" "$work/obj" "$ROOT/tools/mesh/tests/models"
+  local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1 -seed="${MINIGL_FUZZ_SEED:-1}"
+              -artifact_prefix="$findings/")
+  local gl_status=0 diff_status=0 obj_status=0 gl_pid=""
+  export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  run_gl() {
+    "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) "$work/gl" "$ROOT/tests/fuzz/corpus"
+  }
+  if ((JOBS >= 2)); then
+    run_gl > "$work/gl.log" 2>&1 &
+    gl_pid=$!
+  else
+    run_gl || gl_status=$?
+  fi
+  "$fuzz_dir/tests/fuzz/minigl_fuzz_diff" "${opts[@]}" -max_total_time=$((seconds / 3)) \
+    "$work/diff" "$ROOT/tests/fuzz/corpus" || diff_status=$?
+  # The OBJ reader (src/mesh), from the test models.
+  ASAN_OPTIONS="allocator_may_return_null=1" "$fuzz_dir/tests/fuzz/mesh_obj_fuzz" "${opts[@]}" \
+    -max_total_time=$((seconds / 10 + 1)) "$work/obj" "$ROOT/tools/mesh/tests/models" || obj_status=$?
+  if [[ -n "$gl_pid" ]]; then
+    wait "$gl_pid" || gl_status=$?
+    log "minigl_fuzz (beside the others)"
+    cat "$work/gl.log"
+  fi
+  unset ASAN_OPTIONS UBSAN_OPTIONS
   rm -rf "$work"
-  local tsan_start=$SECONDS
+  log "Fuzzers: minigl_fuzz $( ((gl_status)) && echo FOUND || echo clean)," \
+      "minigl_fuzz_diff $( ((diff_status)) && echo FOUND || echo clean)," \
+      "mesh_obj_fuzz $( ((obj_status)) && echo FOUND || echo clean); findings in $findings: $(ls "$findings" | wc -l)"
+  stage_done "fuzzing" "$stage"
+  stage=$SECONDS
   log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
   configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
-    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF
+    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
   cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
-  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" "$tsan_dir/tests/reliability/reliability_contexts" "[threads]"
-  log "Reliability checks passed in $((SECONDS - start)) s (thread tests under TSan: $((SECONDS - tsan_start)) s)"
+  stage_done "TSan build" "$stage"
+  stage=$SECONDS
+  local tsan_status=0
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
+    "$tsan_dir/tests/reliability/reliability_contexts" "[threads]" || tsan_status=$?
+  stage_done "TSan thread tests" "$stage"
+  log "Reliability checks $( ((gl_status || diff_status || obj_status || tsan_status)) && echo FAILED || echo passed)" \
+      "in $((SECONDS - start)) s"
+  ((gl_status == 0 && diff_status == 0 && obj_status == 0 && tsan_status == 0))
 }
 
-# Both runs happen even when the first fails, so one run reports every failure. Each is
-# its own process: inside `cmd || ...` bash would ignore set -e in cmd. The fuzzers and
-# the TSan thread tests (`setup.sh reliability`, about 6 minutes more) do not fit in CI's
-# 25 minutes beside the two suites (fresh clone, 2 cores: Release about 11 minutes with
-# its tests, ASan+UBSan more); run them by hand before landing changes to the GL
-# command paths.
+# The three runs happen even when one fails, so one run reports every failure. Each is
+# its own process: inside `cmd || ...` bash would ignore set -e in cmd. The stages' times
+# are printed at the end: CI's budget is 25 minutes on 2 cores (docs/reliability.md, "Cost
+# in CI").
 cmd_test() {
-  local start=$SECONDS release=0 sanitize=0
-  bash "$ROOT/tools/setup.sh" test-release || release=$?
-  bash "$ROOT/tools/setup.sh" test-sanitize || sanitize=$?
+  local start=$SECONDS release=0 sanitize=0 reliability=0 out
+  out="$(mktemp)"
+  bash "$ROOT/tools/setup.sh" test-release 2>&1 | tee -a "$out" || release=$?
+  bash "$ROOT/tools/setup.sh" test-sanitize 2>&1 | tee -a "$out" || sanitize=$?
+  bash "$ROOT/tools/setup.sh" reliability 2>&1 | tee -a "$out" || reliability=$?
+  log "Stages:"
+  grep '^== stage ' "$out" || true
+  rm -f "$out"
   log "Release suite: $( ((release)) && echo FAILED || echo passed);" \
-      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
-  ((release == 0 && sanitize == 0))
+      "ASan+UBSan suite: $( ((sanitize)) && echo FAILED || echo passed);" \
+      "fuzzers and TSan: $( ((reliability)) && echo FAILED || echo passed) ($((SECONDS - start)) s in all)"
+  ((release == 0 && sanitize == 0 && reliability == 0))
 }
 
 cmd_gallery() {

@@ -14,6 +14,9 @@ add_dependencies(mgl_harness_render_minigl minigl_gl_header)
 add_library(mgl_harness_render_mesa OBJECT render_side.cpp)
 target_compile_definitions(mgl_harness_render_mesa PRIVATE MGL_SCENE_SIDE=mesa)
 target_link_libraries(mgl_harness_render_mesa PRIVATE PkgConfig::OSMESA)
+if(MINIGL_SANITIZE)
+  target_compile_options(mgl_harness_render_mesa PRIVATE -fno-sanitize=all)  # as in mgl_add_scenes
+endif()
 
 add_library(mgl_harness STATIC
   harness.cpp

@@ -48,6 +48,12 @@ function(mgl_add_scenes target)
       # Mesa's headers are the system ones; the imported target adds any flags osmesa.pc has.
       target_link_libraries(${lib} PRIVATE PkgConfig::OSMESA)
       set(runtime PkgConfig::OSMESA)
+      # The sanitizer builds leave the Mesa side uninstrumented: it is the miniGL side's
+      # source, which they do instrument, calling into Mesa, which they do not (a third
+      # of the ASan+UBSan build's time otherwise).
+      if(MINIGL_SANITIZE)
+        target_compile_options(${lib} PRIVATE -fno-sanitize=all)
+      endif()
     endif()
     if(type STREQUAL "INTERFACE_LIBRARY")
       target_link_libraries(${target} INTERFACE $<TARGET_OBJECTS:${lib}> $<LINK_ONLY:${runtime}>)
