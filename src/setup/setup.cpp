@@ -234,8 +234,13 @@ Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), viewport_(ct
   viewport_.coordinates = coordinates_;
   layout_flags_ = layout_flags(layout_index, *layout_);
   deferred_floats_ = deferred_floats(*layout_);
+  // llvmpipe leaves polygon offset to Mesa's draw module, whose offset stage moves the
+  // vertices, when its rasterizer state needs the module anyway (lp_state_rasterizer.c;
+  // a stipple pattern of all ones is no stipple to Mesa).
+  offset_in_draw_ = front_mode_ != GL_FILL || back_mode_ != GL_FILL || polygon_stipple_ || line_smooth_ ||
+                    point_smooth_ || (ctx.enabled[GL_LINE_STIPPLE] && ctx.line.stipple_pattern != 0xFFFF);
   defer_whole_ = layout_->flat_count == 0 && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
-                 !polygon_smooth_;
+                 !polygon_smooth_ && !(offset_fill_ && offset_in_draw_);
   whole_bytes_ = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + layout_->smooth_count));
   whole_flags_ = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
                  (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u) |
@@ -282,6 +287,18 @@ float Setup::polygon_offset(const WindowVertex* v[3]) const {
   const float dzdy = std::fabs((dx20 * dz01 - dz20 * dx01) * ooa);
   const float slope = dzdx > dzdy ? dzdx : dzdy;
   const float offset = offset_units_ + slope * offset_factor_;
+  return std::isfinite(offset) ? offset : 0.0f;
+}
+
+// The offset of Mesa's draw module (draw_pipe_offset.c, do_offset_tri), from the edges
+// v0 - v2 and v1 - v2 and the determinant its cull stage computed from them.
+float Setup::draw_polygon_offset(const WindowVertex* v[3]) const {
+  const float ex = v[0]->x - v[2]->x, ey = v[0]->y_down - v[2]->y_down, ez = v[0]->z - v[2]->z;
+  const float fx = v[1]->x - v[2]->x, fy = v[1]->y_down - v[2]->y_down, fz = v[1]->z - v[2]->z;
+  const float inv_det = 1.0f / (ex * fy - ey * fx);
+  const float a = ey * fz - ez * fy, b = ez * fx - ex * fz;
+  const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
+  const float offset = offset_units_ + std::max(dzdx, dzdy) * offset_factor_;
   return std::isfinite(offset) ? offset : 0.0f;
 }
 
@@ -388,11 +405,17 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   // between the edges of one polygon restarts the pattern of the edges after it.
   if (mode == GL_FILL) {
     stipple_counter_ = 0.0f;
-    if (area != 0) fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
-    return;
+    if (area == 0) return;
+    if (!offset_fill_ || !offset_in_draw_) return fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
+    // The draw module's offset stage moves and clamps each vertex's z (then llvmpipe
+    // interpolates them); the corners stay where they were snapped.
+    const float offset = draw_polygon_offset(v);
+    const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
+    const WindowVertex* const ov[3] = {&o[0], &o[1], &o[2]};
+    return fill_triangle(ov, p, area, 0.0f);
   }
   const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
-  const float offset = use_offset ? polygon_offset(v) : 0.0f;
+  const float offset = use_offset ? draw_polygon_offset(v) : 0.0f;
   const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
   if (mode == GL_LINE) {
     if (restart_stipple) stipple_counter_ = 0.0f;

@@ -91,6 +91,7 @@ class Setup {
   // triangles with coverage.
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
+  float draw_polygon_offset(const WindowVertex* v[3]) const;
   // state_ with the pixels its primitives' fragments may reach, as binned.
   struct BinSlot {
     raster::Rect clip;
@@ -121,6 +122,7 @@ class Setup {
   bool front_is_ccw_ = true;
   GLenum front_mode_ = GL_FILL, back_mode_ = GL_FILL;
   bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
+  bool offset_in_draw_ = false;  // the draw module's offset stage, not llvmpipe's setup
   float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
   bool polygon_stipple_ = false;
   bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours

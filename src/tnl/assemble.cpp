@@ -164,11 +164,13 @@ class Assembler {
 // llvmpipe hands polygon offset and two-sided colour selection to the draw module when
 // its rasterizer state needs the module for something else (smooth points or lines, line
 // stipple: lp_state_rasterizer.c), and then draw_need_pipeline runs filled triangles
-// through the pipeline for them too.
+// through the pipeline for them too. A stipple pattern of all ones is no stipple to Mesa
+// (st_atom_rasterizer.c).
 bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
   if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
   if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
-  if (ctx.enabled[GL_LINE_STIPPLE] || ctx.enabled[GL_LINE_SMOOTH] || ctx.enabled[GL_POINT_SMOOTH]) {
+  const bool line_stipple = ctx.enabled[GL_LINE_STIPPLE] && ctx.line.stipple_pattern != 0xFFFF;
+  if (line_stipple || ctx.enabled[GL_LINE_SMOOTH] || ctx.enabled[GL_POINT_SMOOTH]) {
     if (ctx.enabled[GL_POLYGON_OFFSET_FILL] || ctx.enabled[GL_POLYGON_OFFSET_LINE] ||
         ctx.enabled[GL_POLYGON_OFFSET_POINT])
       return true;

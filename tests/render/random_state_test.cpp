@@ -137,6 +137,9 @@ constexpr Finding kFindings[] = {
     {"finding_quads_stipple_offset", 1, 1.0},
     {"finding_quads_stipple_offset", 2, 1.0},
     {"finding_quads_stipple_offset", 3, 1.0},
+    {"finding_offset_draw_stage", 1, 1.0},  // 97.479 % before the draw module's offset stage
+    {"finding_offset_draw_stage", 2, 1.0},
+    {"finding_offset_draw_stage", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -333,3 +333,38 @@ MGL_SCENE(finding_quads_stipple_offset, "smooth GL_QUADS with line stipple on, a
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
 }
+
+// Filled triangles under a large polygon offset with GL_LINE_STIPPLE on (seed 1), off
+// (seed 2) or on with the pattern 0xFFFF (seed 3), depth-tested against a plane at window depth 0.6. With line stipple on,
+// llvmpipe leaves the offset to Mesa's draw module (lp_state_rasterizer.c), whose offset
+// stage adds it to each vertex's z and clamps there (draw_pipe_offset.c), so a triangle
+// whose corner passes 1 is interpolated from the clamped corner; llvmpipe's own setup
+// offsets the depth plane (the random-state base group's seeds 676, 3874, 5604, 7154).
+MGL_SCENE(finding_offset_draw_stage, "filled triangles, a large polygon offset, line stipple on or off, depth-tested") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);  // window z = (1 - z) / 2
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glColor3f(0.2f, 0.2f, 0.6f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);  // z 0: window depth 0.5
+  glDepthFunc(GL_LESS);
+  glLineStipple(1, p.seed == 3 ? 0xFFFF : 0x0F0F);  // seed 3: a pattern of ones is no stipple to Mesa
+  if (p.seed != 2) glEnable(GL_LINE_STIPPLE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(0.5f, 1000000.0f);  // units * 2 / (2^24 - 1): about 0.12
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 0.5f, 0.0f);
+  glVertex3f(-0.9f, -0.9f, 0.9f), glVertex3f(0.9f, -0.7f, -0.95f), glVertex3f(-0.2f, 0.9f, 0.1f);
+  glColor3f(0.0f, 0.9f, 0.3f);
+  glVertex3f(0.9f, 0.9f, 0.95f), glVertex3f(-0.9f, 0.6f, 0.2f), glVertex3f(0.5f, -0.9f, -0.9f);
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0xFFFF);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
