@@ -26,7 +26,7 @@ target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catc
 target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
 catch_discover_tests(random_state_test TEST_PREFIX "render: ")
 # CI's seeds: 1-150, from the first seed on, every seed agreeing (the first that does not
-# is 676; docs/random-state.md lists the open seeds), in two shards of one case each.
+# is 1147; docs/random-state.md lists the open seeds), in two shards of one case each.
 # Widen the range as the open seeds are settled, never skip a seed.
 foreach(shard IN ITEMS "1;75" "76;75")
   list(GET shard 0 first)
@@ -39,9 +39,8 @@ foreach(shard IN ITEMS "1;75" "76;75")
 endforeach()
 # The feature groups that joined the generator later (random_state.hpp): 16 seeds each
 # from the first, in which every seed agrees. The texture group starts at seed 2 (its
-# seed 1 is open) and the group of every feature stops at 9 (its seed 10 is open):
-# docs/random-state.md.
-foreach(group IN ITEMS "texture;2;16" "fog;1;16" "fragment;1;16" "raster;1;16" "all;1;9")
+# seed 1 is open): docs/random-state.md.
+foreach(group IN ITEMS "texture;2;16" "fog;1;16" "fragment;1;16" "raster;1;16" "all;1;16")
   list(GET group 0 name)
   list(GET group 1 first)
   list(GET group 2 count)
