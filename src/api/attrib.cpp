@@ -219,7 +219,7 @@ MGLAPI void APIENTRY mglPushAttrib(GLbitfield mask) {
 
 MGLAPI void APIENTRY mglPopAttrib(void) {
   MGL_COMPILE(mglPopAttrib);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kAll);
   if (!ctx) return;
   auto& stack = ctx->attrib_stack.server;
   if (stack.empty()) return record_error(*ctx, GL_STACK_UNDERFLOW);

@@ -60,7 +60,10 @@ void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   ctx->current.color = glm::vec4(r, g, b, a);
   if (ctx->inside_begin_end()) ctx->batch.color.set_next(ctx->batch.size(), ctx->current.color);
   // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
-  if (ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
+  if (ctx->enabled[GL_COLOR_MATERIAL]) {
+    track_color_material(ctx->lighting, ctx->current.color);
+    ctx->dirty |= dirty::kLighting;
+  }
 }
 
 template <typename T>
@@ -155,6 +158,7 @@ void api::draw_pending_vertices(Context& ctx) {
   tnl::draw_batch(ctx, ctx.batch);
   // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
   for (const MaterialChange& c : ctx.batch.material_changes) set_material(ctx.lighting.material, c.mask, c.value);
+  if (!ctx.batch.material_changes.empty()) ctx.dirty |= dirty::kLighting;
   ctx.batch.clear();
 }
 

@@ -38,7 +38,7 @@ bool is_blend_equation(GLenum mode) {
 
 MGLAPI void APIENTRY mglBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha) {
   MGL_COMPILE(mglBlendFuncSeparate, src_rgb, dst_rgb, src_alpha, dst_alpha);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_blend_factor(src_rgb, true) || !is_blend_factor(dst_rgb, false) || !is_blend_factor(src_alpha, true) ||
       !is_blend_factor(dst_alpha, false))
@@ -54,7 +54,7 @@ MGLAPI void APIENTRY mglBlendFunc(GLenum src, GLenum dst) { mglBlendFuncSeparate
 
 MGLAPI void APIENTRY mglBlendEquationSeparateEXT(GLenum mode_rgb, GLenum mode_alpha) {
   MGL_COMPILE(mglBlendEquationSeparateEXT, mode_rgb, mode_alpha);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_blend_equation(mode_rgb) || !is_blend_equation(mode_alpha)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->blend.equation_rgb = mode_rgb;
@@ -65,12 +65,12 @@ MGLAPI void APIENTRY mglBlendEquation(GLenum mode) { mglBlendEquationSeparateEXT
 
 MGLAPI void APIENTRY mglBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   MGL_COMPILE(mglBlendColor, r, g, b, a);
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::context_changing(dirty::kRaster))
     ctx->blend.color = glm::vec4(clamp_unit(r), clamp_unit(g), clamp_unit(b), clamp_unit(a));
 }
 
 MGLAPI void APIENTRY mglColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   MGL_COMPILE(mglColorMask, r, g, b, a);
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::context_changing(dirty::kRaster))
     ctx->blend.color_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
 }

@@ -53,7 +53,7 @@ bool select_buffer(Context& ctx, GLenum buffer) {
 // depth and stencil but write no colour (fragment::color_write_mask).
 MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
   MGL_COMPILE(mglDrawBuffer, buffer);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->color_buffer.draw_buffer = buffer;
 }
@@ -62,7 +62,7 @@ MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
 // GL_INVALID_OPERATION and glAccum's LOAD and ACCUM read nothing.
 MGLAPI void APIENTRY mglReadBuffer(GLenum buffer) {
   MGL_COMPILE(mglReadBuffer, buffer);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->read_buffer = buffer;
 }

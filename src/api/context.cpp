@@ -80,6 +80,7 @@ bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxViewportDim || height > kMaxViewportDim) return false;
   Context& ctx = c->gl;
   mgl::api::flush(ctx);  // pending work belongs to the buffer bound so far
+  ctx.dirty = mgl::dirty::kAll;  // the drawable decides the viewport transform and the snapshot
   c->front = buffer;
   c->width = width;
   c->height = height;

@@ -224,7 +224,10 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
   glm::vec4 position;
   const bool has_vertex = ArrayFetch(ctx->arrays).array_element(static_cast<std::uint64_t>(i), ctx->current, position);
   // As glColor does (§ 2.14.3), the colour array's value drives GL_COLOR_MATERIAL.
-  if (ctx->arrays.color.enabled && ctx->enabled[GL_COLOR_MATERIAL]) track_color_material(ctx->lighting, ctx->current.color);
+  if (ctx->arrays.color.enabled && ctx->enabled[GL_COLOR_MATERIAL]) {
+    track_color_material(ctx->lighting, ctx->current.color);
+    ctx->dirty |= dirty::kLighting;
+  }
   if (!ctx->inside_begin_end()) return;
   ctx->batch.follow(ctx->current);  // the arrays' values from this vertex on
   // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.

@@ -56,6 +56,15 @@ inline Context* context_outside_begin_end(SourceLocation where = SourceLocation:
   return ctx;
 }
 
+// context_outside_begin_end() for a command that changes the state of the attribute
+// `groups` (state/dirty.hpp): validation derives them again before the next draw. The
+// vertices pending are drawn first, under the state they were given with.
+inline Context* context_changing(std::uint32_t groups, SourceLocation where = SourceLocation::current()) {
+  Context* ctx = context_outside_begin_end(where);
+  if (ctx) ctx->dirty |= groups;
+  return ctx;
+}
+
 // The primitive modes of glBegin and the array draws (table 2.2's POINTS .. POLYGON).
 inline bool valid_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }
 

@@ -39,7 +39,7 @@ GLfloat f(T v) {
 
 MGLAPI void APIENTRY mglAlphaFunc(GLenum func, GLclampf ref) {
   MGL_COMPILE(mglAlphaFunc, func, ref);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_comparison_func(func)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->alpha_test.func = func;
@@ -48,7 +48,7 @@ MGLAPI void APIENTRY mglAlphaFunc(GLenum func, GLclampf ref) {
 
 MGLAPI void APIENTRY mglStencilFunc(GLenum func, GLint ref, GLuint mask) {
   MGL_COMPILE(mglStencilFunc, func, ref, mask);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_comparison_func(func)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->stencil.func = func;
@@ -58,7 +58,7 @@ MGLAPI void APIENTRY mglStencilFunc(GLenum func, GLint ref, GLuint mask) {
 
 MGLAPI void APIENTRY mglStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
   MGL_COMPILE(mglStencilOp, fail, zfail, zpass);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass))
     return record_error(*ctx, GL_INVALID_ENUM);
@@ -69,17 +69,17 @@ MGLAPI void APIENTRY mglStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
 
 MGLAPI void APIENTRY mglStencilMask(GLuint mask) {
   MGL_COMPILE(mglStencilMask, mask);
-  if (Context* ctx = api::context_outside_begin_end()) ctx->stencil.write_mask = mask;
+  if (Context* ctx = api::context_changing(dirty::kRaster)) ctx->stencil.write_mask = mask;
 }
 
 MGLAPI void APIENTRY mglClearStencil(GLint s) {
   MGL_COMPILE(mglClearStencil, s);
-  if (Context* ctx = api::context_outside_begin_end()) ctx->stencil.clear = s;
+  if (Context* ctx = api::context_changing(dirty::kRaster)) ctx->stencil.clear = s;
 }
 
 MGLAPI void APIENTRY mglLogicOp(GLenum opcode) {
   MGL_COMPILE(mglLogicOp, opcode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   // The 16 operations are GL_CLEAR (0x1500) .. GL_SET (0x150F).
   if (opcode < GL_CLEAR || opcode > GL_SET) return record_error(*ctx, GL_INVALID_ENUM);
@@ -88,12 +88,12 @@ MGLAPI void APIENTRY mglLogicOp(GLenum opcode) {
 
 MGLAPI void APIENTRY mglIndexMask(GLuint mask) {
   MGL_COMPILE(mglIndexMask, mask);
-  if (Context* ctx = api::context_outside_begin_end()) ctx->color_index.write_mask = mask;
+  if (Context* ctx = api::context_changing(dirty::kRaster)) ctx->color_index.write_mask = mask;
 }
 
 MGLAPI void APIENTRY mglClearIndex(GLfloat c) {
   MGL_COMPILE(mglClearIndex, c);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   // Mesa stores (GLuint) c: on x86-64 a truncation through a 64-bit integer, so small
   // negative values wrap; out of range (and NaN) it is the indefinite integer's low bits.

@@ -67,7 +67,7 @@ int light_param_count(GLenum pname) {
 bool is_light_color(GLenum pname) { return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR; }
 
 void light(GLenum which, GLenum pname, const GLfloat* p) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kLighting);
   if (!ctx) return;
   LightSource* l = light_source(*ctx, which);
   if (!l) return;
@@ -136,7 +136,7 @@ int get_light(Context& ctx, GLenum which, GLenum pname, GLfloat* out) {
 // --- Light model (§ 2.14.1, table 2.11) ---
 
 void light_model(GLenum pname, const GLfloat* p) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kLighting | dirty::kRaster);
   if (!ctx) return;
   LightingState& ls = ctx->lighting;
   switch (pname) {
@@ -243,6 +243,7 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
   } else {
     if (ctx->batch_pending) api::draw_pending_vertices(*ctx);  // drawn with the material so far
     set_material(ctx->lighting.material, mask, value);
+    ctx->dirty |= dirty::kLighting;
   }
 }
 
@@ -320,7 +321,7 @@ MGLAPI void APIENTRY mglLightf(GLenum l, GLenum pname, GLfloat param) {
   MGL_COMPILE(mglLightf, l, pname, param);
   // The scalar form takes single-valued parameters only.
   if (light_param_count(pname) > 1) {
-    if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
+    if (Context* ctx = api::context_changing(dirty::kLighting)) record_error(*ctx, GL_INVALID_ENUM);
     return;
   }
   light(l, pname, &param);
@@ -356,7 +357,7 @@ MGLAPI void APIENTRY mglGetLightiv(GLenum l, GLenum pname, GLint* params) {
 MGLAPI void APIENTRY mglLightModelf(GLenum pname, GLfloat param) {
   MGL_COMPILE(mglLightModelf, pname, param);
   if (pname == GL_LIGHT_MODEL_AMBIENT) {
-    if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
+    if (Context* ctx = api::context_changing(dirty::kLighting | dirty::kRaster)) record_error(*ctx, GL_INVALID_ENUM);
     return;
   }
   light_model(pname, &param);
@@ -411,7 +412,7 @@ MGLAPI void APIENTRY mglGetMaterialiv(GLenum face, GLenum pname, GLint* params) 
 
 MGLAPI void APIENTRY mglColorMaterial(GLenum face, GLenum mode) {
   MGL_COMPILE(mglColorMaterial, face, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kLighting);
   if (!ctx) return;
   const unsigned faces = face_bits(face);
   const unsigned props = mode == GL_SHININESS || mode == GL_COLOR_INDEXES ? 0u : property_bits(mode);

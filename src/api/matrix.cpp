@@ -30,7 +30,7 @@ glm::mat4 from_row_major(const T* m) {
 
 // Loading the matrix already there changes nothing, its flags included (as in Mesa).
 void load(const glm::mat4& m) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   MatrixStack& stack = ctx->current_matrix_stack();
   if (std::memcmp(&stack.top(), &m, sizeof m) == 0) return;
@@ -41,7 +41,7 @@ void load(const glm::mat4& m) {
 // Multiplies the current matrix by m; `flag` is what m is (Mesa's MAT_FLAG_*), 0 for a
 // glMultMatrix matrix, whose kind Mesa finds from the product's entries.
 void multiply(const glm::mat4& m, unsigned flag = 0) {
-  if (Context* ctx = api::context_outside_begin_end()) {
+  if (Context* ctx = api::context_changing(dirty::kTransform)) {
     MatrixStack& stack = ctx->current_matrix_stack();
     stack.top() = stack.top() * m;
     unsigned& f = stack.top_flags();
@@ -56,7 +56,7 @@ void multiply(const glm::mat4& m, unsigned flag = 0) {
 // § 2.11.2: rotation by `angle` degrees about (x, y, z), normalized. A zero axis
 // leaves the matrix unchanged, as in Mesa.
 void rotate(float angle, float x, float y, float z) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   // Mesa passes the double-precision radians to sinf/cosf, so they are rounded to float first.
   const float radians = static_cast<float>(static_cast<double>(angle) * M_PI / 180.0);
@@ -102,7 +102,7 @@ void rotate(float angle, float x, float y, float z) {
 }
 
 void frustum(double l, double r, double b, double t, double n, double f) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) return record_error(*ctx, GL_INVALID_VALUE);
   const float left = static_cast<float>(l), right = static_cast<float>(r), bottom = static_cast<float>(b);
@@ -122,7 +122,7 @@ void frustum(double l, double r, double b, double t, double n, double f) {
 }
 
 void ortho(double l, double r, double b, double t, double n, double f) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   if (l == r || b == t || n == f) return record_error(*ctx, GL_INVALID_VALUE);
   const float left = static_cast<float>(l), right = static_cast<float>(r), bottom = static_cast<float>(b);
@@ -153,7 +153,7 @@ MGLAPI void APIENTRY mglMatrixMode(GLenum mode) {
 
 MGLAPI void APIENTRY mglLoadIdentity(void) {
   MGL_COMPILE(mglLoadIdentity);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   MatrixStack& stack = ctx->current_matrix_stack();
   stack.top() = glm::mat4(1.0f);
@@ -227,11 +227,11 @@ MGLAPI void APIENTRY mglOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GL
 
 MGLAPI void APIENTRY mglPushMatrix(void) {
   MGL_COMPILE(mglPushMatrix);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (ctx && !ctx->current_matrix_stack().push()) record_error(*ctx, GL_STACK_OVERFLOW);
 }
 MGLAPI void APIENTRY mglPopMatrix(void) {
   MGL_COMPILE(mglPopMatrix);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (ctx && !ctx->current_matrix_stack().pop()) record_error(*ctx, GL_STACK_UNDERFLOW);
 }

@@ -15,7 +15,7 @@ using namespace mgl;
 
 MGLAPI void APIENTRY mglSampleCoverage(GLfloat value, GLboolean invert) {
   MGL_COMPILE(mglSampleCoverage, value, invert);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   // Mesa's SATURATE: NaN stays NaN.
   ctx->multisample.coverage_value = value < 0.0f ? 0.0f : value > 1.0f ? 1.0f : value;

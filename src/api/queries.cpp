@@ -80,7 +80,7 @@ MGLAPI void APIENTRY mglGenQueries(GLsizei n, GLuint* ids) {
 }
 
 MGLAPI void APIENTRY mglDeleteQueries(GLsizei n, const GLuint* ids) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!ids) return;
@@ -103,7 +103,7 @@ MGLAPI GLboolean APIENTRY mglIsQuery(GLuint id) {
 
 MGLAPI void APIENTRY mglBeginQuery(GLenum target, GLuint id) {
   MGL_COMPILE(mglBeginQuery, target, id);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (target != GL_SAMPLES_PASSED) return record_error(*ctx, GL_INVALID_ENUM);
   QueryState& qs = ctx->queries;
@@ -122,7 +122,7 @@ MGLAPI void APIENTRY mglBeginQuery(GLenum target, GLuint id) {
 
 MGLAPI void APIENTRY mglEndQuery(GLenum target) {
   MGL_COMPILE(mglEndQuery, target);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (target != GL_SAMPLES_PASSED) return record_error(*ctx, GL_INVALID_ENUM);
   QueryObject* q = ctx->queries.samples_passed ? lookup(*ctx, ctx->queries.samples_passed) : nullptr;

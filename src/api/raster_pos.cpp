@@ -11,6 +11,7 @@
 #include "raster/bitmap.hpp"
 #include "setup/setup.hpp"
 #include "state/matrix_inverse.hpp"
+#include "state/validate.hpp"
 #include "texture/sample.hpp"
 #include "tnl/clip.hpp"
 
@@ -342,7 +343,10 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
     // Mesa's drawpix.c: the lower left pixel is floor(raster position + 1e-4 - origin).
     constexpr float kEpsilon = 0.0001f;
     const float fx = std::floor(rp.position.x + kEpsilon - xorig), fy = std::floor(rp.position.y + kEpsilon - yorig);
-    const raster::Rect window = setup::window_rect(*ctx, false);
+    // The derived state's snapshot and the pixels a point may reach (the drawable and
+    // the scissor box), as every draw's.
+    const setup::SetupState& derived = validate(*ctx).setup;
+    const raster::Rect window = derived.point_slot.clip;
     if (std::fabs(fx) < 1e9f && std::fabs(fy) < 1e9f) {
       const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
       const auto end = [](int origin, GLsizei size, int limit) {
@@ -352,7 +356,7 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
                      end(y0, height, window.y1)};
       if (r.x0 < r.x1 && r.y0 < r.y1) {
         raster::BitmapCommand cmd;
-        cmd.state = setup::Setup(*ctx).state();
+        cmd.state = derived.state;
         cmd.state.color_sum = false;  // llvmpipe's bitmap quad carries no secondary colour
         if (cmd.state.shade) {
           // Texturing with the raster position's coordinates, as Mesa's bitmap quad is

@@ -23,7 +23,7 @@ bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_A
 
 MGLAPI void APIENTRY mglPointSize(GLfloat size) {
   MGL_COMPILE(mglPointSize, size);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!(size > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
   ctx->point.size = size;
@@ -32,7 +32,7 @@ MGLAPI void APIENTRY mglPointSize(GLfloat size) {
 namespace {
 void point_parameter(GLenum pname, const GLfloat* v, bool vector_call) {
   MGL_COMPILE(point_parameter, pname, lists::copy(v, pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1), vector_call);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !v) return;
   PointState& p = ctx->point;
   switch (pname) {
@@ -69,7 +69,7 @@ MGLAPI void APIENTRY mglPointParameteriv(GLenum pname, const GLint* params) {
 
 MGLAPI void APIENTRY mglLineWidth(GLfloat width) {
   MGL_COMPILE(mglLineWidth, width);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!(width > 0.0f)) return record_error(*ctx, GL_INVALID_VALUE);
   ctx->line.width = width;
@@ -77,7 +77,7 @@ MGLAPI void APIENTRY mglLineWidth(GLfloat width) {
 
 MGLAPI void APIENTRY mglLineStipple(GLint factor, GLushort pattern) {
   MGL_COMPILE(mglLineStipple, factor, pattern);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   ctx->line.stipple_repeat = std::clamp(factor, 1, 256);  // § 3.4.2: clamped, not an error
   ctx->line.stipple_pattern = pattern;
@@ -87,7 +87,7 @@ MGLAPI void APIENTRY mglLineStipple(GLint factor, GLushort pattern) {
 
 MGLAPI void APIENTRY mglCullFace(GLenum mode) {
   MGL_COMPILE(mglCullFace, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_face(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->polygon.cull_face = mode;
@@ -95,7 +95,7 @@ MGLAPI void APIENTRY mglCullFace(GLenum mode) {
 
 MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
   MGL_COMPILE(mglFrontFace, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (mode != GL_CW && mode != GL_CCW) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->polygon.front_face = mode;
@@ -103,7 +103,7 @@ MGLAPI void APIENTRY mglFrontFace(GLenum mode) {
 
 MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
   MGL_COMPILE(mglPolygonMode, face, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_face(face) || (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
     return record_error(*ctx, GL_INVALID_ENUM);
@@ -113,7 +113,7 @@ MGLAPI void APIENTRY mglPolygonMode(GLenum face, GLenum mode) {
 
 MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
   MGL_COMPILE(mglShadeModel, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->lighting.shade_model = mode;
@@ -121,7 +121,7 @@ MGLAPI void APIENTRY mglShadeModel(GLenum mode) {
 
 MGLAPI void APIENTRY mglPolygonOffset(GLfloat factor, GLfloat units) {
   MGL_COMPILE(mglPolygonOffset, factor, units);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   ctx->polygon.offset_factor = factor;
   ctx->polygon.offset_units = units;
@@ -141,7 +141,7 @@ std::array<GLubyte, 128> unpack_stipple(const PixelStoreState& ps, const GLubyte
 }
 
 void set_polygon_stipple(const GLubyte* bits) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (ctx && bits) std::copy_n(bits, 128, ctx->polygon.stipple.begin());
 }
 }  // namespace
@@ -168,7 +168,7 @@ MGLAPI void APIENTRY mglGetPolygonStipple(GLubyte* mask) {
 
 MGLAPI void APIENTRY mglClipPlane(GLenum plane, const GLdouble* equation) {
   MGL_COMPILE(mglClipPlane, plane, lists::copy(equation, 4));
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kTransform);
   if (!ctx) return;
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return record_error(*ctx, GL_INVALID_ENUM);
   if (!equation) return;
@@ -193,7 +193,7 @@ MGLAPI void APIENTRY mglGetClipPlane(GLenum plane, GLdouble* equation) {
 
 MGLAPI void APIENTRY mglScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   MGL_COMPILE(mglScissor, x, y, width, height);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kViewport);
   if (!ctx) return;
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
   ctx->scissor = ScissorState{x, y, width, height};

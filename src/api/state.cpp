@@ -30,7 +30,7 @@ void get_values(GLenum pname, T* out) {
 
 MGLAPI void APIENTRY mglEnable(GLenum cap) {
   MGL_COMPILE(mglEnable, cap);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kAll);
   if (!ctx) return;
   if (set_texture_capability(ctx->texture, cap, true)) return;
   if (!ctx->enabled.set(cap, true)) return record_error(*ctx, GL_INVALID_ENUM);
@@ -38,7 +38,7 @@ MGLAPI void APIENTRY mglEnable(GLenum cap) {
 }
 MGLAPI void APIENTRY mglDisable(GLenum cap) {
   MGL_COMPILE(mglDisable, cap);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kAll);
   if (ctx && !set_texture_capability(ctx->texture, cap, false) && !ctx->enabled.set(cap, false))
     record_error(*ctx, GL_INVALID_ENUM);
 }
@@ -89,7 +89,7 @@ MGLAPI const GLubyte* APIENTRY mglGetString(GLenum name) {
 
 MGLAPI void APIENTRY mglHint(GLenum target, GLenum mode) {
   MGL_COMPILE(mglHint, target, mode);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return record_error(*ctx, GL_INVALID_ENUM);
   HintState& h = ctx->hints;
@@ -124,7 +124,7 @@ MGLAPI void APIENTRY mglFinish(void) {
 
 MGLAPI void APIENTRY mglViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   MGL_COMPILE(mglViewport, x, y, width, height);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kViewport);
   if (!ctx) return;
   if (width < 0 || height < 0) return record_error(*ctx, GL_INVALID_VALUE);
   ctx->viewport.x = x;
@@ -136,7 +136,7 @@ MGLAPI void APIENTRY mglViewport(GLint x, GLint y, GLsizei width, GLsizei height
 
 MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
   MGL_COMPILE(mglDepthRange, near_val, far_val);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kViewport);
   if (!ctx) return;
   // Kept in float, as Mesa keeps it (glGetDoublev shows it) and as setup uses it.
   ctx->viewport.depth_near = static_cast<float>(std::clamp(near_val, 0.0, 1.0));
@@ -147,7 +147,7 @@ MGLAPI void APIENTRY mglDepthRange(GLclampd near_val, GLclampd far_val) {
 
 MGLAPI void APIENTRY mglDepthFunc(GLenum func) {
   MGL_COMPILE(mglDepthFunc, func);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (!is_comparison_func(func)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->depth.func = func;
@@ -155,7 +155,7 @@ MGLAPI void APIENTRY mglDepthFunc(GLenum func) {
 
 MGLAPI void APIENTRY mglDepthMask(GLboolean flag) {
   MGL_COMPILE(mglDepthMask, flag);
-  if (Context* ctx = api::context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
+  if (Context* ctx = api::context_changing(dirty::kRaster)) ctx->depth.write_mask = flag != GL_FALSE;
 }
 
 MGLAPI void APIENTRY mglClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {

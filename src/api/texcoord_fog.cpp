@@ -115,7 +115,7 @@ std::size_t fog_copy_count(GLenum pname) { return static_cast<std::size_t>(fog_p
 GLfloat int_color(GLint i) { return static_cast<GLfloat>((2.0f * float(i) + 1.0f) * (1.0f / 4294967294.0)); }
 
 void fog(GLenum pname, const GLfloat* p) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (fog_param_count(pname) == 0) return record_error(*ctx, GL_INVALID_ENUM);
   if (!p) return;
@@ -149,7 +149,7 @@ void fog(GLenum pname, const GLfloat* p) {
 void fog_scalar(GLenum pname, GLfloat param) {
   // The scalar forms take single-valued parameters only.
   if (fog_param_count(pname) > 1) {
-    if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
+    if (Context* ctx = api::context_changing(dirty::kRaster)) record_error(*ctx, GL_INVALID_ENUM);
     return;
   }
   fog(pname, &param);

@@ -14,6 +14,7 @@
 // Pixels are converted as Mesa converts them (pixel/convert.hpp) into the texel format
 // llvmpipe would store (texture/formats.hpp); a border is stripped as Mesa strips it.
 #include "api/entry.hpp"
+#include "state/validate.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "pixel/convert.hpp"
@@ -190,7 +191,7 @@ void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level);
 
 void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
                GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::tex_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -278,7 +279,7 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
 
 void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint x, GLint y, GLint z,
                    GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void* pixels) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -298,6 +299,7 @@ void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint 
   if (width == 0 || height == 0 || depth == 0 || !pixels) return;
   // A draw may still hold this image (texture/image.hpp): write a copy unless the
   // object is its only holder.
+  release_images(*ctx);
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
   unpack_into(store, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
   generate_mipmaps(object_for(*ctx, *t), *t, level);
@@ -335,7 +337,7 @@ const TextureImage* level_image(Context& ctx, const ImageTarget& t, GLint level)
 
 template <typename T>
 void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, 0, Use::level_parameter);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -636,7 +638,7 @@ void copy_from_framebuffer(Context& ctx, TextureImage& img, int x0, int y0, int 
 
 void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei width,
                     GLsizei height, GLint border) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -669,7 +671,7 @@ void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format
 
 void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x,
                         GLint y, GLsizei width, GLsizei height) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -687,6 +689,7 @@ void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLi
   if (slot->base == GL_DEPTH_COMPONENT ? !ctx->framebuffer.has_depth() : ctx->read_buffer == GL_NONE)
     return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0) return;
+  release_images(*ctx);
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
   copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);
   generate_mipmaps(object_for(*ctx, *t), *t, level);
@@ -724,7 +727,7 @@ MGLAPI void APIENTRY mglCopyTexSubImage3D(GLenum target, GLint level, GLint xoff
 namespace {
 
 void compressed_image(int dims, GLenum target, GLint level) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::tex_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -733,7 +736,7 @@ void compressed_image(int dims, GLenum target, GLint level) {
 }
 
 void compressed_sub_image(int dims, GLenum target, GLint level) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::sub_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);

@@ -4,6 +4,7 @@
 // highest ever used; an object exists from glGenTextures on, but is a texture for
 // glIsTexture only once bound, when its target is fixed.
 #include "api/entry.hpp"
+#include "state/validate.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/texture_state.hpp"
@@ -24,6 +25,7 @@ MGLAPI void APIENTRY mglGenTextures(GLsizei n, GLuint* textures) {
   if (!ctx) return;
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!textures) return;
+  release_images(*ctx);
   TextureState& s = ctx->texture;
   // Past the last name, the names run out: GL_OUT_OF_MEMORY, none generated.
   if (GLuint(n) > 0xFFFFFFFEu - s.max_name) return record_error(*ctx, GL_OUT_OF_MEMORY);
@@ -36,7 +38,7 @@ MGLAPI void APIENTRY mglGenTextures(GLsizei n, GLuint* textures) {
 
 MGLAPI void APIENTRY mglBindTexture(GLenum target, GLuint texture) {
   MGL_COMPILE(mglBindTexture, target, texture);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = texture_target(target);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
@@ -62,7 +64,7 @@ MGLAPI void APIENTRY mglBindTexture(GLenum target, GLuint texture) {
 }
 
 MGLAPI void APIENTRY mglDeleteTextures(GLsizei n, const GLuint* textures) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!textures) return;
@@ -90,7 +92,7 @@ MGLAPI GLboolean APIENTRY mglIsTexture(GLuint texture) {
 
 MGLAPI void APIENTRY mglPrioritizeTextures(GLsizei n, const GLuint* textures, const GLclampf* priorities) {
   MGL_COMPILE(mglPrioritizeTextures, n, lists::copy(textures, count_of(n)), lists::copy(priorities, count_of(n)));
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (n < 0) return record_error(*ctx, GL_INVALID_VALUE);
   if (!textures || !priorities) return;
@@ -122,7 +124,7 @@ MGLAPI GLboolean APIENTRY mglAreTexturesResident(GLsizei n, const GLuint* textur
 
 MGLAPI void APIENTRY mglActiveTexture(GLenum texture) {
   MGL_COMPILE(mglActiveTexture, texture);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   // GL 1.5 § 2.7: TEXTUREi for i below MAX_TEXTURE_UNITS. (Mesa accepts up to its 192
   // combined image units, which have no fixed-function state.)

@@ -146,7 +146,7 @@ void set_parameter_f(Context& ctx, TextureParams& p, GLenum pname, const GLfloat
 enum class Call { f, fv, i, iv };
 
 void tex_parameter(GLenum target, GLenum pname, Call call, const GLfloat* fv, const GLint* iv) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   TextureObject* object = parameter_object(*ctx, target);
   if (!object) return;
@@ -217,7 +217,7 @@ bool get_parameter(const TextureParams& p, GLenum pname, T* out) {
 
 template <typename T>
 void get_tex_parameter(GLenum target, GLenum pname, T* out) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   TextureObject* object = parameter_object(*ctx, target);
   if (!object || !out) return;
@@ -248,7 +248,7 @@ bool valid_source(GLint v) {
 
 // `v` holds four values for the colour; scalars come as v[0].
 void tex_env(GLenum target, GLenum pname, const GLfloat* v) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   TextureEnv& env = ctx->texture.unit().env;
   const auto bad = [&](GLenum e) { record_error(*ctx, e); };
@@ -333,7 +333,7 @@ GLint env_integer(const TextureEnv& env, GLenum pname) {
 
 template <typename T>
 void get_tex_env(GLenum target, GLenum pname, T* out) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !out) return;
   const TextureEnv& env = ctx->texture.unit().env;
   constexpr bool kInt = std::is_same_v<T, GLint>;
@@ -369,7 +369,7 @@ TexGenCoord* gen_coord(Context& ctx, GLenum coord) {
 // `v` holds four values for the planes, `vector` says whether the call was a v form
 // (§ 2.10.4: the planes only through those).
 void tex_gen(GLenum coord, GLenum pname, const GLfloat* v, bool vector) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   TexGenCoord* g = gen_coord(*ctx, coord);
   if (!g) return;
@@ -400,7 +400,7 @@ void tex_gen(GLenum coord, GLenum pname, const GLfloat* v, bool vector) {
 
 template <typename T>
 void get_tex_gen(GLenum coord, GLenum pname, T* out) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   TexGenCoord* g = gen_coord(*ctx, coord);
   if (!g || !out) return;

@@ -164,89 +164,95 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
 
 }  // namespace
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), viewport_(ctx) {
-  state_.depth_test = ctx.enabled[GL_DEPTH_TEST];
-  state_.depth_func = ctx.depth.func;
-  state_.depth_write = ctx.depth.write_mask;
-  state_.flat_shading = ctx.lighting.shade_model == GL_FLAT;
-  state_.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
-  state_.color_write_mask = fragment::color_write_mask(ctx.blend, ctx.color_buffer.draw_buffer);
-  state_.samples_passed = ctx.queries.counter;
-  fragment::snapshot_fragment_tests(ctx, state_);
+void derive_setup(const Context& ctx, SetupState& s) {
+  s = SetupState{};
+  s.viewport = ViewportTransform(ctx);
+  const Framebuffer& fb = ctx.framebuffer;
+  s.state.depth_test = ctx.enabled[GL_DEPTH_TEST];
+  s.state.depth_func = ctx.depth.func;
+  s.state.depth_write = ctx.depth.write_mask;
+  s.state.flat_shading = ctx.lighting.shade_model == GL_FLAT;
+  s.state.blend = fragment::blend_snapshot(ctx.blend, ctx.enabled[GL_BLEND]);
+  s.state.color_write_mask = fragment::color_write_mask(ctx.blend, ctx.color_buffer.draw_buffer);
+  s.state.samples_passed = ctx.queries.counter;
+  fragment::snapshot_fragment_tests(ctx, s.state);
   // § 3.9: the secondary colour is added when GL_COLOR_SUM is on, and always when
   // lighting produces a separate specular colour.
   const bool lighting = ctx.enabled[GL_LIGHTING];
-  state_.color_sum =
+  s.state.color_sum =
       ctx.enabled[GL_COLOR_SUM] || (lighting && ctx.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
-  two_side_ = lighting && ctx.lighting.two_side;
-  state_.polygon_stipple = ctx.polygon.stipple;
+  s.two_side = lighting && ctx.lighting.two_side;
+  s.state.polygon_stipple = ctx.polygon.stipple;
 
   // Fragments stay inside the drawable and, when enabled, the scissor box. Lines are
   // not cut in x and y (tnl/clip.cpp) but llvmpipe keeps their fragments inside the
   // viewport, where clipping would have put them. A point is discarded only when its
   // centre lies outside the view volume (§ 2.12): a wide one may cross the viewport's
   // edge, and llvmpipe draws what lies beyond it.
-  slot_.clip = window_rect(ctx, true);
-  point_slot_.clip = window_rect(ctx, false);
+  s.slot.clip = window_rect(ctx, true);
+  s.point_slot.clip = window_rect(ctx, false);
 
   const PolygonState& poly = ctx.polygon;
   if (ctx.enabled[GL_CULL_FACE]) {
-    cull_front_ = poly.cull_face == GL_FRONT || poly.cull_face == GL_FRONT_AND_BACK;
-    cull_back_ = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
+    s.cull_front = poly.cull_face == GL_FRONT || poly.cull_face == GL_FRONT_AND_BACK;
+    s.cull_back = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
   }
-  front_is_ccw_ = poly.front_face == GL_CCW;
-  front_mode_ = poly.front_mode;
-  back_mode_ = poly.back_mode;
-  offset_fill_ = ctx.enabled[GL_POLYGON_OFFSET_FILL];
-  offset_line_ = ctx.enabled[GL_POLYGON_OFFSET_LINE];
-  offset_point_ = ctx.enabled[GL_POLYGON_OFFSET_POINT];
-  offset_factor_ = poly.offset_factor;
+  s.front_is_ccw = poly.front_face == GL_CCW;
+  s.front_mode = poly.front_mode;
+  s.back_mode = poly.back_mode;
+  s.offset_fill = ctx.enabled[GL_POLYGON_OFFSET_FILL];
+  s.offset_line = ctx.enabled[GL_POLYGON_OFFSET_LINE];
+  s.offset_point = ctx.enabled[GL_POLYGON_OFFSET_POINT];
+  s.offset_factor = poly.offset_factor;
   // Mesa scales units by twice the minimum resolvable difference of the depth format.
-  const double mrd = fb_.depth_max() ? 1.0 / static_cast<double>(fb_.depth_max()) : 0.0;
-  offset_units_ = static_cast<float>(static_cast<double>(poly.offset_units) * mrd * 2.0);
-  polygon_stipple_ = ctx.enabled[GL_POLYGON_STIPPLE];
-  polygon_smooth_ = ctx.enabled[GL_POLYGON_SMOOTH];
-  line_smooth_ = ctx.enabled[GL_LINE_SMOOTH];
-  point_smooth_ = ctx.enabled[GL_POINT_SMOOTH];
-  point_size_per_vertex_ = ctx.point.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
-  smooth_line_width_ = std::clamp(ctx.line.width, 0.0f, kMaxLineWidth);
+  const double mrd = fb.depth_max() ? 1.0 / static_cast<double>(fb.depth_max()) : 0.0;
+  s.offset_units = static_cast<float>(static_cast<double>(poly.offset_units) * mrd * 2.0);
+  s.polygon_stipple = ctx.enabled[GL_POLYGON_STIPPLE];
+  s.polygon_smooth = ctx.enabled[GL_POLYGON_SMOOTH];
+  s.line_smooth = ctx.enabled[GL_LINE_SMOOTH];
+  s.point_smooth = ctx.enabled[GL_POINT_SMOOTH];
+  s.point_size_per_vertex = ctx.point.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+  s.smooth_line_width = std::clamp(ctx.line.width, 0.0f, kMaxLineWidth);
 
   // Aliased widths round to whole pixels, halves up (llvmpipe).
-  line_width_ = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
-  line_stipple_ = ctx.enabled[GL_LINE_STIPPLE];
-  stipple_pattern_ = ctx.line.stipple_pattern;
-  stipple_repeat_ = ctx.line.stipple_repeat;
+  s.line_width = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
+  s.line_stipple = ctx.enabled[GL_LINE_STIPPLE];
+  s.stipple_pattern = ctx.line.stipple_pattern;
+  s.stipple_repeat = ctx.line.stipple_repeat;
 
   // Texturing and fog (fragment/shade.hpp) add their varyings, and take the colour sum
   // over: it comes after texturing (§ 3.9).
-  std::shared_ptr<fragment::ShadeState> shade = fragment::shade_state(ctx, state_.color_sum);
+  std::shared_ptr<fragment::ShadeState> shade = fragment::shade_state(ctx, s.state.color_sum);
   const std::uint32_t layout_index =
-      intern(shade ? varying_layout(state_.flat_shading, state_.color_sum, fragment::sampled_units(*shade), shade->fog)
-                   : varying_layout(state_.flat_shading, state_.color_sum));
+      intern(shade ? varying_layout(s.state.flat_shading, s.state.color_sum, fragment::sampled_units(*shade), shade->fog)
+                   : varying_layout(s.state.flat_shading, s.state.color_sum));
   if (shade) {
     shade->layout = layout_index;
-    state_.color_sum = false;
-    state_.shade.state = std::move(shade);
+    s.state.color_sum = false;
+    s.state.shade.state = std::move(shade);
   }
-  layout_ = &interned_varying_layout(layout_index);
-  for (int j = 0; j < layout_->smooth_count; ++j) coordinates_ = coordinates_ || layout_->smooth[j] >= kVaryingTexCoord0;
-  viewport_.back_colors = two_side_;
-  viewport_.coordinates = coordinates_;
-  layout_flags_ = layout_flags(layout_index, *layout_);
-  deferred_floats_ = deferred_floats(*layout_);
-  defer_whole_ = layout_->flat_count == 0 && front_mode_ == GL_FILL && back_mode_ == GL_FILL && !two_side_ &&
-                 !polygon_smooth_;
-  whole_bytes_ = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + layout_->smooth_count));
-  whole_flags_ = (polygon_stipple_ ? WholeTriangle::kStipple : 0u) | (cull_front_ ? WholeTriangle::kCullFront : 0u) |
-                 (cull_back_ ? WholeTriangle::kCullBack : 0u) | (front_is_ccw_ ? WholeTriangle::kFrontIsCcw : 0u) |
-                 layout_flags_;
+  s.layout = &interned_varying_layout(layout_index);
+  bool coordinates = false;
+  for (int j = 0; j < s.layout->smooth_count; ++j) coordinates = coordinates || s.layout->smooth[j] >= kVaryingTexCoord0;
+  s.viewport.back_colors = s.two_side;
+  s.viewport.coordinates = coordinates;
+  s.layout_flags = layout_flags(layout_index, *s.layout);
+  s.deferred_floats = deferred_floats(*s.layout);
+  s.defer_whole = s.layout->flat_count == 0 && s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.two_side &&
+                 !s.polygon_smooth;
+  s.whole_bytes = sizeof(WholeTriangle) + sizeof(float) * static_cast<std::size_t>(3 * (4 + s.layout->smooth_count));
+  s.whole_flags = (s.polygon_stipple ? WholeTriangle::kStipple : 0u) | (s.cull_front ? WholeTriangle::kCullFront : 0u) |
+                 (s.cull_back ? WholeTriangle::kCullBack : 0u) | (s.front_is_ccw ? WholeTriangle::kFrontIsCcw : 0u) |
+                 s.layout_flags;
 }
+
+Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), s_(validate(ctx).setup) {}
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
 // the first primitive of this Setup is binned, and again only after a flush.
 std::uint32_t Setup::use_slot(BinSlot& slot) {
   if (slot.epoch != bins_.epoch()) {
-    slot.index = bins_.add_state(state_, slot.clip);
+    slot.index = bins_.add_state(s_.state, slot.clip);
     slot.epoch = bins_.epoch();
   }
   return slot.index;
@@ -281,7 +287,7 @@ float Setup::polygon_offset(const WindowVertex* v[3]) const {
   const float dzdx = std::fabs((dz20 * dy01 - dy20 * dz01) * ooa);
   const float dzdy = std::fabs((dx20 * dz01 - dz20 * dx01) * ooa);
   const float slope = dzdx > dzdy ? dzdx : dzdy;
-  const float offset = offset_units_ + slope * offset_factor_;
+  const float offset = s_.offset_units + slope * s_.offset_factor;
   return std::isfinite(offset) ? offset : 0.0f;
 }
 
@@ -334,7 +340,7 @@ bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const Wind
 
 }  // namespace
 
-bool Setup::reads_colors() const { return !state_.shade.state || fragment::reads_colors(*state_.shade.state); }
+bool Setup::reads_colors() const { return !s_.state.shade.state || fragment::reads_colors(*s_.state.shade.state); }
 
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
@@ -343,7 +349,7 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds)) return;
   // Within one tile the edges are not needed for binning and the workers do
   // everything from snapping on.
-  if (defer_whole_ && backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
+  if (s_.defer_whole && backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
   snapped_triangle(v, edge, restart_stipple);
 }
 
@@ -360,9 +366,9 @@ void Setup::snapped_triangle(const WindowVertex* const v[3], const bool edge[3],
     const float det = (v0.x - v1.x) * (v2.y_down - v0.y_down) - (v2.x - v0.x) * (v0.y_down - v1.y_down);
     ccw = det > 0.0f;
   }
-  const bool front = ccw == front_is_ccw_;
-  if (front ? cull_front_ : cull_back_) return;
-  if (two_side_ && !front) {
+  const bool front = ccw == s_.front_is_ccw;
+  if (front ? s_.cull_front : s_.cull_back) return;
+  if (s_.two_side && !front) {
     // Two-sided lighting (§ 2.14.1): a back-facing polygon takes the back colours, as
     // llvmpipe's setup substitutes them once it knows the facing.
     WindowVertex back[3] = {v0, v1, v2};
@@ -381,17 +387,17 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   const WindowVertex& v1 = *v[1];
   const WindowVertex& v2 = *v[2];
 
-  const GLenum mode = front ? front_mode_ : back_mode_;
+  const GLenum mode = front ? s_.front_mode : s_.back_mode;
   // Mesa's line stipple stage, which the outlines of unfilled faces pass through, starts
   // its pattern again at every triangle and point that passes it too (draw_pipe_stipple.c,
   // stipple_reset_tri and stipple_reset_point): a filled face or a face's corner drawn
   // between the edges of one polygon restarts the pattern of the edges after it.
   if (mode == GL_FILL) {
     stipple_counter_ = 0.0f;
-    if (area != 0) fill_triangle(v, p, area, offset_fill_ ? polygon_offset(v) : 0.0f);
+    if (area != 0) fill_triangle(v, p, area, s_.offset_fill ? polygon_offset(v) : 0.0f);
     return;
   }
-  const bool use_offset = mode == GL_LINE ? offset_line_ : offset_point_;
+  const bool use_offset = mode == GL_LINE ? s_.offset_line : s_.offset_point;
   const float offset = use_offset ? polygon_offset(v) : 0.0f;
   const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
   if (mode == GL_LINE) {
@@ -598,11 +604,11 @@ const raster::EdgePrimitive& expand_packed(const void* record, const raster::Ras
 }  // namespace
 
 void Setup::emit(const raster::EdgePrimitive& prim, BinSlot& slot) {
-  const VaryingLayout& layout = *layout_;
+  const VaryingLayout& layout = *s_.layout;
   const auto write = [&](void* record) {
     auto* t = new (record) PackedPrimitive;
     t->edge_count = prim.edge_count;
-    t->flags = (prim.polygon_stipple ? PackedPrimitive::kStipple : 0u) | layout_flags_;
+    t->flags = (prim.polygon_stipple ? PackedPrimitive::kStipple : 0u) | s_.layout_flags;
     t->edge = prim.edge;
     t->bounds = prim.bounds;
     t->z = prim.interp.z;
@@ -656,13 +662,13 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
 // fill_triangle() would have. Inline: triangle() calls it for most triangles.
 inline void Setup::defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds) {
   const WindowVertex* pv[3] = {v[0], v[1], v[2]};
-  const float z_offset = offset_fill_ ? polygon_offset(pv) : 0.0f;
+  const float z_offset = s_.offset_fill ? polygon_offset(pv) : 0.0f;
   const auto write = [&](void* record) {
     auto* t = new (record) WholeTriangle;
     t->z_offset = z_offset;
-    t->flags = whole_flags_;
+    t->flags = s_.whole_flags;
     float* f = reinterpret_cast<float*>(t + 1);
-    const VaryingLayout& layout = *layout_;
+    const VaryingLayout& layout = *s_.layout;
     // The common layouts: x, y_down, z, 1/w and the varyings are consecutive in
     // WindowVertex (copies of a constant size, inline).
     const auto copy_prefix = [&]<std::size_t N>(std::integral_constant<std::size_t, N>) {
@@ -678,7 +684,7 @@ inline void Setup::defer_whole_triangle(const WindowVertex* const v[3], const ra
       for (int j = 0; j < layout.smooth_count; ++j) *f++ = v[i]->varying[layout.smooth[j]];
     }
   };
-  bins_.add_record(use_slot(slot_), bounds, nullptr, 3, whole_bytes_, &expand_whole_triangle, write);
+  bins_.add_record(use_slot(s_.slot), bounds, nullptr, 3, s_.whole_bytes, &expand_whole_triangle, write);
 }
 
 // Smooth polygons keep their setup here (the coverage widening needs the edges);
@@ -688,13 +694,13 @@ inline void Setup::defer_whole_triangle(const WindowVertex* const v[3], const ra
 void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area,
                           float z_offset) {
   const int height = fb_.height();
-  if (polygon_smooth_) {
+  if (s_.polygon_smooth) {
     raster::EdgePrimitive& prim = new_primitive();
-    triangle_primitive(v, p, area, height, state_, *layout_, nullptr, prim);
-    prim.polygon_stipple = polygon_stipple_;
+    triangle_primitive(v, p, area, height, s_.state, *s_.layout, nullptr, prim);
+    prim.polygon_stipple = s_.polygon_stipple;
     prim.interp.z_offset = z_offset;
     antialias::widen_for_coverage(prim);
-    return emit(prim, slot_);
+    return emit(prim, s_.slot);
   }
   const WindowVertex* w[3] = {v[0], v[1], v[2]};
   FixedCorner q[3] = {p[0], p[1], p[2]};
@@ -707,7 +713,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
   raster::EdgeFunction edges[3];
   if (!backend::TileBins::within_one_tile(bounds))
     for (int i = 0; i < 3; ++i) edges[i] = gl_edge(q[i], q[(i + 1) % 3], height);
-  const std::size_t bytes = sizeof(DeferredTriangle) + sizeof(float) * static_cast<std::size_t>(deferred_floats_);
+  const std::size_t bytes = sizeof(DeferredTriangle) + sizeof(float) * static_cast<std::size_t>(s_.deferred_floats);
   const auto write = [&](void* record) {
     auto* t = new (record) DeferredTriangle;
     for (int i = 0; i < 3; ++i) {
@@ -716,10 +722,10 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
       t->corner[i][1] = static_cast<std::int32_t>(q[i].y);
     }
     t->z_offset = z_offset;
-    t->flags = (polygon_stipple_ ? DeferredTriangle::kStipple : 0u) | layout_flags_;
+    t->flags = (s_.polygon_stipple ? DeferredTriangle::kStipple : 0u) | s_.layout_flags;
     float* f = reinterpret_cast<float*>(t + 1);
     for (int i = 0; i < 3; ++i) *f++ = w[i]->x, *f++ = w[i]->y_down, *f++ = w[i]->z;
-    const VaryingLayout& layout = *layout_;
+    const VaryingLayout& layout = *s_.layout;
     for (int j = 0; j < layout.flat_count; ++j) *f++ = w[0]->varying[layout.flat[j]];
     if (layout.smooth_count > 0) {
       for (int i = 0; i < 3; ++i) *f++ = w[i]->oow;
@@ -727,7 +733,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
         for (int i = 0; i < 3; ++i) *f++ = w[i]->varying[layout.smooth[j]];
     }
   };
-  bins_.add_record(use_slot(slot_), bounds, edges, 3, bytes, &expand_triangle, write);
+  bins_.add_record(use_slot(s_.slot), bounds, edges, 3, bytes, &expand_triangle, write);
 }
 
 void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) {
@@ -741,15 +747,15 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     const std::int64_t area = snap_triangle(v, p);
     if (area == 0) continue;
     raster::EdgePrimitive& prim = new_primitive();
-    triangle_primitive(v, p, area, fb_.height(), state_, *layout_, coord, prim);
+    triangle_primitive(v, p, area, fb_.height(), s_.state, *s_.layout, coord, prim);
     prim.coverage.kind = kind;
-    emit(prim, kind == raster::CoverageKind::point ? point_slot_ : slot_);
+    emit(prim, kind == raster::CoverageKind::point ? s_.point_slot : s_.slot);
   }
 }
 
 void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
   if (restart_stipple) stipple_counter_ = 0.0f;
-  if (line_stipple_) return stippled_line(v0, v1);
+  if (s_.line_stipple) return stippled_line(v0, v1);
   line_segment(v0, v1);
 }
 
@@ -759,7 +765,7 @@ void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_st
 void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
   // The pattern runs along the major axis, or along the line itself when it is smooth.
   float length;
-  if (line_smooth_) {
+  if (s_.line_smooth) {
     const float dx = v1.x - v0.x, dy = v1.y_down - v0.y_down;
     length = std::sqrt(dx * dx + dy * dy);
   } else {
@@ -768,11 +774,11 @@ void Setup::stippled_line(const WindowVertex& v0, const WindowVertex& v1) {
   const int count = std::isfinite(length) ? static_cast<int>(std::ceil(length)) : 0;
   const int base = static_cast<int>(stipple_counter_);
   const auto on = [&](int i) {
-    const int bit = ((base + i) / stipple_repeat_) & 0xF;
-    return ((stipple_pattern_ >> bit) & 1u) != 0;
+    const int bit = ((base + i) / s_.stipple_repeat) & 0xF;
+    return ((s_.stipple_pattern >> bit) & 1u) != 0;
   };
   const auto emit = [&](float t0, float t1) {
-    line_segment(t0 > 0.0f ? lerp(v0, v1, t0, *layout_) : v0, t1 < 1.0f ? lerp(v0, v1, t1, *layout_) : v1);
+    line_segment(t0 > 0.0f ? lerp(v0, v1, t0, *s_.layout) : v0, t1 < 1.0f ? lerp(v0, v1, t1, *s_.layout) : v1);
   };
   bool state = false;
   float start = 0.0f;
@@ -797,13 +803,13 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   const float dx = v1->x - v2->x, dy = v1->y_down - v2->y_down;
   const float len2 = dx * dx + dy * dy;
   if (len2 == 0.0f) return;
-  if (line_smooth_)
-    return smooth_quad(antialias::line_quad(w1, w2, antialias::line_half_width(smooth_line_width_)),
+  if (s_.line_smooth)
+    return smooth_quad(antialias::line_quad(w1, w2, antialias::line_half_width(s_.smooth_line_width)),
                        raster::CoverageKind::line);
 
   const float x1diff = v1->x - std::floor(v1->x) - 0.5f, y1diff = v1->y_down - std::floor(v1->y_down) - 0.5f;
   float x2diff = v2->x - std::floor(v2->x) - 0.5f, y2diff = v2->y_down - std::floor(v2->y_down) - 0.5f;
-  const std::int64_t width = line_width_ * kSubpixelOne;
+  const std::int64_t width = s_.line_width * kSubpixelOne;
   float x_off = 0, y_off = 0, x_off_end = 0, y_off_end = 0;
   // Interpolation runs along the major axis only ("the preferred wide-lines formula").
   float grad_x = dx, grad_y = dy;
@@ -906,7 +912,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   };
   raster::Interpolants& in = prim.interp;
   in.z = line_plane(a.z, b.z);
-  const VaryingLayout& layout = *layout_;
+  const VaryingLayout& layout = *s_.layout;
   in.oow = layout.smooth_count > 0 ? line_plane(a.oow, b.oow) : constant_plane(1.0f);
   for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
   // Flat varyings from the second vertex, which provokes (table 2.2).
@@ -915,7 +921,7 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
     const int k = layout.smooth[j];
     in.varying[k] = line_plane(a.varying[k] * a.oow, b.varying[k] * b.oow);
   }
-  emit(prim, slot_);
+  emit(prim, s_.slot);
 }
 
 // Points as llvmpipe draws GL's legacy (non-sprite) points (§ 3.3): a square of integer
@@ -924,8 +930,8 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
 void Setup::point(const WindowVertex& v) {
   if (!snappable(v.x, v.y_down)) return;
   const float requested = std::isfinite(v.point_size) ? std::min(v.point_size, kMaxPointSize) : 1.0f;
-  if (point_smooth_)
-    return smooth_quad(antialias::point_quad(v, antialias::point_radius(requested, point_size_per_vertex_)),
+  if (s_.point_smooth)
+    return smooth_quad(antialias::point_quad(v, antialias::point_radius(requested, s_.point_size_per_vertex)),
                        raster::CoverageKind::point);
   // Widths round half down to a whole number of pixels, at least one.
   const std::int64_t fixed = round_half_away(requested * static_cast<float>(kSubpixelOne));
@@ -955,11 +961,11 @@ void Setup::point(const WindowVertex& v) {
   raster::Interpolants& in = prim.interp;
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
-  const VaryingLayout& layout = *layout_;
+  const VaryingLayout& layout = *s_.layout;
   for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
   for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = constant_plane(v.varying[layout.flat[j]]);
   for (int j = 0; j < layout.smooth_count; ++j) in.varying[layout.smooth[j]] = constant_plane(v.varying[layout.smooth[j]]);
-  emit(prim, point_slot_);
+  emit(prim, s_.point_slot);
 }
 
 }  // namespace mgl::setup

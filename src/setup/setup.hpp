@@ -52,14 +52,60 @@ void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], 
 // or not (glClear), within the scissor box when the scissor test is on.
 raster::Rect window_rect(const Context& ctx, bool within_viewport);
 
+// Setup's parameters of a draw: derived from the state at validation
+// (state/validate.hpp) and shared by every piece of every draw until the state changes.
+// `slot` and `point_slot` intern the snapshot per submission: the pieces and draws of an
+// unchanged state name the slot of the first, without comparing or copying it again.
+struct BinSlot {
+  raster::Rect clip;        // the pixels the primitives' fragments may reach
+  std::uint32_t index = 0;  // in the bins ...
+  std::uint64_t epoch = 0;  // ... valid while the bins' epoch is this one
+};
+
+struct SetupState {
+  raster::RasterState state;
+  // Lines and polygons stay inside the viewport; points only inside the drawable and
+  // the scissor box (see derive_setup).
+  BinSlot slot, point_slot;
+  ViewportTransform viewport;
+  bool cull_front = false, cull_back = false;
+  bool front_is_ccw = true;
+  GLenum front_mode = GL_FILL, back_mode = GL_FILL;
+  bool offset_fill = false, offset_line = false, offset_point = false;
+  float offset_factor = 0.0f, offset_units = 0.0f;  // units already scaled to depth values
+  bool polygon_stipple = false;
+  bool two_side = false;  // two-sided lighting: back-facing polygons take the back colours
+  bool polygon_smooth = false, line_smooth = false, point_smooth = false;
+  bool point_size_per_vertex = false;  // distance attenuation gives each vertex its size
+  float smooth_line_width = 1.0f;
+  int line_width = 1;  // aliased width in pixels
+  bool line_stipple = false;
+  GLushort stipple_pattern = 0xFFFF;
+  int stipple_repeat = 1;
+  // The varyings the primitives carry and how they interpolate (interned: records name
+  // it in their flags), and the floats of a deferred triangle.
+  const VaryingLayout* layout = nullptr;
+  std::uint32_t layout_flags = 0;
+  int deferred_floats = 0;
+  bool defer_whole = false;  // triangles within one tile go to the workers unsnapped
+  // The size of those records and the state they carry (WholeTriangle::flags).
+  std::size_t whole_bytes = 0;
+  std::uint32_t whole_flags = 0;
+};
+
+// The parameters of the context's state as it stands.
+void derive_setup(const Context& ctx, SetupState& out);
+
 class Setup {
  public:
+  // Validates the context's state (state/validate.hpp) and draws with its derived
+  // parameters.
   explicit Setup(Context& ctx);
 
   // Window coordinates of a vertex from the vertex pipeline and of one made by
   // clipping (viewport.hpp).
-  WindowVertex to_window(const ClipVertex& v) const { return viewport_.to_window(v); }
-  WindowVertex to_window_unfused(const ClipVertex& v) const { return viewport_.to_window_unfused(v); }
+  WindowVertex to_window(const ClipVertex& v) const { return s_.viewport.to_window(v); }
+  WindowVertex to_window_unfused(const ClipVertex& v) const { return s_.viewport.to_window_unfused(v); }
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading
@@ -72,7 +118,7 @@ class Setup {
   void line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple);
   void point(const WindowVertex& v);
 
-  const raster::RasterState& state() const { return state_; }
+  const raster::RasterState& state() const { return s_.state; }
   // Whether the draw's fragments read a flat-shaded input (fragment::reads_colors).
   bool reads_colors() const;
 
@@ -91,12 +137,6 @@ class Setup {
   // triangles with coverage.
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
-  // state_ with the pixels its primitives' fragments may reach, as binned.
-  struct BinSlot {
-    raster::Rect clip;
-    std::uint32_t index = 0;  // in the bins ...
-    std::uint64_t epoch = 0;  // ... valid while the bins' epoch is this one
-  };
   std::uint32_t use_slot(BinSlot& slot);  // adds the slot to the bins unless they hold it already
   void emit(const raster::EdgePrimitive& prim, BinSlot& slot);
   // The primitive the application's thread sets up next, before emit(): reused, as
@@ -112,36 +152,8 @@ class Setup {
 
   Framebuffer& fb_;
   backend::TileBins& bins_;
-  raster::RasterState state_;
-  // Lines and polygons stay inside the viewport; points only inside the drawable and
-  // the scissor box (see the constructor).
-  BinSlot slot_, point_slot_;
-  ViewportTransform viewport_;
-  bool cull_front_ = false, cull_back_ = false;
-  bool front_is_ccw_ = true;
-  GLenum front_mode_ = GL_FILL, back_mode_ = GL_FILL;
-  bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
-  float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
-  bool polygon_stipple_ = false;
-  bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
-  bool coordinates_ = false;  // the layout holds texture or fog coordinates (viewport_ copies them)
-  bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
-  bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
-  float smooth_line_width_ = 1.0f;
-  int line_width_ = 1;  // aliased width in pixels
-  bool line_stipple_ = false;
-  GLushort stipple_pattern_ = 0xFFFF;
-  int stipple_repeat_ = 1;
+  SetupState& s_;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
-  // The varyings the primitives carry and how they interpolate (interned: records name
-  // it in their flags), and the floats of a deferred triangle.
-  const VaryingLayout* layout_ = nullptr;
-  std::uint32_t layout_flags_ = 0;
-  int deferred_floats_ = 0;
-  bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
-  // The size of those records and the state they carry (WholeTriangle::flags).
-  std::size_t whole_bytes_ = 0;
-  std::uint32_t whole_flags_ = 0;
 };
 
 }  // namespace mgl::setup

@@ -13,6 +13,7 @@ struct Context;
 namespace mgl::setup {
 
 struct ViewportTransform {
+  ViewportTransform() = default;
   explicit ViewportTransform(const Context& ctx);
 
   // A vertex from the vertex pipeline: x·(1/w), then one fused multiply-add with the
@@ -23,7 +24,7 @@ struct ViewportTransform {
   // A vertex made by clipping: separate multiply and add, as Mesa's clipper in C.
   WindowVertex to_window_unfused(const ClipVertex& v) const;
 
-  float scale[3], translate[3];
+  float scale[3] = {}, translate[3] = {};
   // Which varyings a window vertex takes beyond the colours: the back colours (two-sided
   // lighting) and the texture and fog coordinates. Setup leaves out those its draw never
   // reads; the selection and feedback sink takes them all.

@@ -13,6 +13,7 @@
 #include "lists/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
+#include "state/dirty.hpp"
 #include "state/fragment_state.hpp"
 #include "state/client_arrays.hpp"
 #include "state/eval_state.hpp"
@@ -32,6 +33,7 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <cstdint>
 #include <vector>
@@ -165,6 +167,12 @@ struct RasterPosState {
   GLfloat index = 1.0f;
 };
 
+// The state derived from the rest at validation (state/validate.hpp).
+struct DerivedState;
+struct DerivedStateDeleter {
+  void operator()(DerivedState* d) const;
+};
+
 struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
@@ -236,6 +244,11 @@ struct Context {
   std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
   // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
   bool batch_pending = false;
+
+  // The attribute groups changed since the last validation (state/dirty.hpp), and what
+  // validation derived from them, made at the first draw.
+  std::uint32_t dirty = dirty::kAll;
+  std::unique_ptr<DerivedState, DerivedStateDeleter> derived;
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;

@@ -1,5 +1,8 @@
 // State derived at validation, before a draw's vertices go down the pipeline: what the
 // stages would otherwise re-derive from the live context for every piece of a draw.
+// Entry points mark the attribute groups they change (state/dirty.hpp); validate()
+// recomputes the derived values of the dirty groups only, so that the pieces of a draw,
+// and the draws between two state changes, share one DerivedState.
 //
 // The varying layout: which of ClipVertex's varying slots a draw's primitives carry to
 // the rasterizer and how each is interpolated (GL 1.5 § 2.14.7, § 3.5.1). Setup's
@@ -8,7 +11,13 @@
 // a record can carry.
 #pragma once
 
+#include "setup/setup.hpp"
+#include "state/dirty.hpp"
+#include "tnl/clip.hpp"
 #include "tnl/clip_vertex.hpp"
+#include "tnl/lighting.hpp"
+
+#include <glm/mat4x4.hpp>
 
 #include <array>
 #include <cstdint>
@@ -65,5 +74,29 @@ extern std::array<VaryingLayout, kMaxVaryingLayouts> interned_layouts;
 }
 // Inline: the workers look a layout up for every record they expand.
 inline const VaryingLayout& interned_varying_layout(std::uint32_t index) { return detail::interned_layouts[index]; }
+
+// What the stages read of the state, derived from it.
+struct DerivedState {
+  // dirty::kTransform: the combined projection x modelview matrix, in float as Mesa's
+  // fixed-function program multiplies by it, and the enabled user clip planes in clip
+  // coordinates (tnl/clip.hpp).
+  glm::mat4 mvp{1.0f};
+  tnl::ClipPlanes planes;
+  // dirty::kLighting and kTransform, while lighting is on.
+  tnl::LightingConstants lighting;
+  // dirty::kRaster and kViewport: setup's parameters, the RasterState snapshot (with the
+  // fragment key's state and the texture and fog state) and the varying layout.
+  setup::SetupState setup;
+};
+
+// The derived state of the context's state as it stands: recomputes the dirty groups.
+// Called before every draw (tnl::draw_batch, glBitmap, glDrawPixels); the same object
+// until the context is destroyed.
+DerivedState& validate(Context& ctx);
+
+// Drops the derived state's references to texture images (marking it dirty): called
+// before a texture image is modified in place, which it is only when nothing but its
+// object holds it (texture/image.hpp), and when textures are deleted.
+void release_images(Context& ctx);
 
 }  // namespace mgl

@@ -3,6 +3,7 @@
 #include "setup/feedback.hpp"
 #include "setup/setup.hpp"
 #include "state/context.hpp"
+#include "state/validate.hpp"
 #include "tnl/clip.hpp"
 #include "tnl/transform.hpp"
 
@@ -264,18 +265,10 @@ void assemble_into(Sink& sink, Context& ctx, const VertexBatch& batch, const Cli
 
 void draw_batch(Context& ctx, const VertexBatch& batch) {
   const std::size_t n = batch.primitive_vertices();
-  // Mesa analyses the matrices a draw uses, which settles the flags of loaded ones.
-  MatrixStack& projection = ctx.transform.projection;
-  analyse(ctx.transform.modelview.top(), ctx.transform.modelview.top_flags());
-  analyse(projection.top(), projection.top_flags());
+  const DerivedState& derived = validate(ctx);
   if (n == 0 || !ctx.framebuffer.attached()) return;
-  ClipPlanes planes;
-  for (int i = 0; i < kMaxUserClipPlanes; ++i)
-    if (ctx.enabled[static_cast<GLenum>(GL_CLIP_PLANE0 + i)]) {
-      planes.user_planes |= 1u << i;
-      planes.plane[i] = clip_space_plane(ctx.transform.clip_plane[i], projection.top(), projection.top_flags());
-    }
-  transform(ctx, batch, planes, ctx.clip_vertices);
+  const ClipPlanes& planes = derived.planes;
+  transform(ctx, derived, batch, ctx.clip_vertices);
   const bool flat = ctx.lighting.shade_model == GL_FLAT;
   // The primitive sink: setup and rasterization, or selection and feedback (§ 5.2, 5.3).
   if (ctx.render_mode.mode != GL_RENDER) [[unlikely]] {

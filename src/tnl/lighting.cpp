@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 namespace mgl::tnl {
 
@@ -122,23 +123,6 @@ bool length_preserving(const glm::mat4& m) {
   return true;
 }
 
-// What a light contributes that does not depend on the vertex.
-struct LightTerms {
-  bool positional = false;
-  bool spot = false;
-  bool attenuated = false;  // distance attenuation (positional lights only)
-  glm::vec3 position{0.0f};  // positional: eye position divided by w
-  glm::vec3 vp{0.0f};        // directional: unit direction to the light
-  glm::vec3 half{0.0f};      // directional with an infinite viewer: unit half vector
-  glm::vec3 spot_direction{0.0f};
-  float cos_cutoff = 0.0f, spot_exponent = 0.0f;
-  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};
-  const LightSource* source = nullptr;
-  // Products with the material, per face: ambient, diffuse, specular.
-  std::array<std::array<glm::vec3, 3>, 2> product{};
-};
-
-
 // Vertices are lit in chunks of this many, each step a loop over the chunk.
 constexpr std::size_t kChunk = 128;
 
@@ -196,58 +180,32 @@ template <bool Separate>
   }
 }
 
+// Products and scene colours for the material as it stands (Mesa's STATE_LIGHTPROD
+// and STATE_LIGHTMODEL_SCENECOLOR), for the properties colour material does not track.
+void update_material_terms(const Context& ctx, LightingConstants& k) {
+  const glm::vec3 model_ambient(ctx.lighting.model_ambient);
+  for (int face = 0; face < 2; ++face) {
+    const Material& m = k.material[static_cast<std::size_t>(face)];
+    k.scene[static_cast<std::size_t>(face)] = model_ambient * glm::vec3(m.ambient) + glm::vec3(m.emission);
+    for (int l = 0; l < k.light_count; ++l) {
+      LightTerms& t = k.lights[static_cast<std::size_t>(l)];
+      t.product[face][0] = glm::vec3(t.source->ambient) * glm::vec3(m.ambient);
+      t.product[face][1] = glm::vec3(t.source->diffuse) * glm::vec3(m.diffuse);
+      t.product[face][2] = glm::vec3(t.source->specular) * glm::vec3(m.specular);
+    }
+  }
+}
+
 class Lighter {
  public:
-  Lighter(const Context& ctx, const VertexBatch& batch) : ctx_(ctx), batch_(batch) {
-    const LightingState& ls = ctx.lighting;
-    const glm::mat4& mv = ctx.transform.modelview.top();
-    material_ = ls.material;
-    two_side_ = ls.two_side;
-    separate_ = ls.color_control == GL_SEPARATE_SPECULAR_COLOR;
-    local_viewer_ = ls.local_viewer;
-    if (ctx.enabled[GL_COLOR_MATERIAL]) tracked_ = ls.color_material_mask;
-    normalize_ = ctx.enabled[GL_NORMALIZE];
-    inverse_ = glm::inverse(mv);
-    if (!normalize_ && ctx.enabled[GL_RESCALE_NORMAL] && !length_preserving(mv)) {
-      float f = inverse_[0][2] * inverse_[0][2] + inverse_[1][2] * inverse_[1][2] + inverse_[2][2] * inverse_[2][2];
-      if (f < 1e-12f) f = 1.0f;
-      rescale_ = 1.0f / std::sqrt(f);
-      rescaled_ = true;
-    }
+  // Batches with glMaterial calls in them change the products as they go: on a copy.
+  Lighter(const Context& ctx, const LightingConstants& constants, const VertexBatch& batch)
+      : ctx_(ctx), batch_(batch), k_(&constants) {
     bool shininess_changes = false;
     for (const MaterialChange& c : batch.material_changes)
       if (c.mask & (material_bit(kMaterialShininess, 0) | material_bit(kMaterialShininess, 1))) shininess_changes = true;
-    shininess_zero_ = !shininess_changes && material_[0].shininess == 0.0f &&
-                      (!two_side_ || material_[1].shininess == 0.0f);
-
-    for (int i = 0; i < kMaxLights; ++i) {
-      if (!ctx.enabled[static_cast<GLenum>(GL_LIGHT0 + i)]) continue;
-      const LightSource& src = ls.light[static_cast<std::size_t>(i)];
-      LightTerms t;
-      t.source = &src;
-      t.positional = src.position.w != 0.0f;
-      if (t.positional) {
-        const float w_inv = 1.0f / src.position.w;
-        t.position = glm::vec3(src.position.x * w_inv, src.position.y * w_inv, src.position.z * w_inv);
-        need_eye_position_ = true;
-        t.attenuated = src.constant_attenuation != 1.0f || src.linear_attenuation != 0.0f ||
-                       src.quadratic_attenuation != 0.0f;
-      } else {
-        t.vp = normalize_cpu(glm::vec3(src.position));
-        t.half = normalize_cpu(t.vp + glm::vec3(0.0f, 0.0f, 1.0f));
-      }
-      if (src.spot_cutoff != 180.0f) {
-        t.spot = true;
-        // Mesa normalizes the eye-space spot direction twice.
-        t.spot_direction = normalize_cpu(normalize_cpu(src.spot_direction));
-        t.cos_cutoff = src.cos_cutoff;
-        t.spot_exponent = src.spot_exponent;
-      }
-      t.attenuation = glm::vec3(src.constant_attenuation, src.linear_attenuation, src.quadratic_attenuation);
-      lights_[light_count_++] = t;
-    }
-    if (local_viewer_) need_eye_position_ = true;
-    update_material_terms();
+    shininess_zero_ = constants.shininess_zero && !shininess_changes;
+    if (!batch.material_changes.empty()) k_ = &own_.emplace(constants);
   }
 
   void run(std::vector<ClipVertex>& out) {
@@ -258,9 +216,9 @@ class Lighter {
       // Material changes take effect at their vertex: ranges between them share the
       // products and scene colours.
       while (next_change < changes.size() && changes[next_change].vertex <= begin) {
-        set_material(material_, changes[next_change].mask & ~tracked_, changes[next_change].value);
+        set_material(own_->material, changes[next_change].mask & ~own_->tracked, changes[next_change].value);
         ++next_change;
-        update_material_terms();
+        update_material_terms(ctx_, *own_);
       }
       std::size_t end = std::min(n, begin + kChunk);
       if (next_change < changes.size()) end = std::min<std::size_t>(end, changes[next_change].vertex);
@@ -270,29 +228,14 @@ class Lighter {
   }
 
  private:
-  // Products and scene colours for the material as it stands (Mesa's STATE_LIGHTPROD
-  // and STATE_LIGHTMODEL_SCENECOLOR), for the properties colour material does not track.
-  void update_material_terms() {
-    const glm::vec3 model_ambient(ctx_.lighting.model_ambient);
-    for (int face = 0; face < 2; ++face) {
-      const Material& m = material_[static_cast<std::size_t>(face)];
-      scene_[face] = model_ambient * glm::vec3(m.ambient) + glm::vec3(m.emission);
-      for (int l = 0; l < light_count_; ++l) {
-        LightTerms& t = lights_[l];
-        t.product[face][0] = glm::vec3(t.source->ambient) * glm::vec3(m.ambient);
-        t.product[face][1] = glm::vec3(t.source->diffuse) * glm::vec3(m.diffuse);
-        t.product[face][2] = glm::vec3(t.source->specular) * glm::vec3(m.specular);
-      }
-    }
-  }
-
-  bool tracked(int property, int face) const { return (tracked_ & material_bit(property, face)) != 0; }
+  bool tracked(int property, int face) const { return (k_->tracked & material_bit(property, face)) != 0; }
 
   // Lights vertices [first, first + count) into `out`. Each step is a loop over the
   // chunk with its per-light decisions hoisted, so that it vectorizes (see light_chunk
   // in the FMA clone); the operations and their order are those of Mesa's program.
   MGL_FMA_CLONES void light_chunk(std::size_t first, std::size_t count, std::vector<ClipVertex>& out) {
     Scratch& s = scratch();
+    const LightingConstants& lc = *k_;
     const std::size_t m = count;
     const glm::vec4* const position = batch_.position.data() + first;
     // A constant normal or colour (vertex/batch.hpp) is computed for vertex 0 of the
@@ -308,23 +251,23 @@ class Lighter {
 
     // Eye-space normals: the rows of the inverse (its transpose's columns).
     {
-      const glm::vec3 r0(inverse_[0]), r1(inverse_[1]), r2(inverse_[2]);
+      const glm::vec3 r0(lc.inverse[0]), r1(lc.inverse[1]), r2(lc.inverse[2]);
       for (std::size_t i = 0; i < normal_count; ++i) {
         const glm::vec3& on = normal[i];
         float x = on.x * r0.x + on.y * r0.y + on.z * r0.z;
         float y = on.x * r1.x + on.y * r1.y + on.z * r1.z;
         float z = on.x * r2.x + on.y * r2.y + on.z * r2.z;
-        if (normalize_) {
+        if (lc.normalize) {
           const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
           x *= k, y *= k, z *= k;
-        } else if (rescaled_) {
-          x *= rescale_, y *= rescale_, z *= rescale_;
+        } else if (lc.rescaled) {
+          x *= lc.rescale, y *= lc.rescale, z *= lc.rescale;
         }
         s.nx[i] = x, s.ny[i] = y, s.nz[i] = z;
       }
       spread(s.nx, normal_count), spread(s.ny, normal_count), spread(s.nz, normal_count);
     }
-    if (need_eye_position_) {
+    if (lc.need_eye_position) {
       // glm's order for mat4 * vec4: (c0 x + c1 y) + (c2 z + c3 w).
       const glm::mat4& mv = ctx_.transform.modelview.top();
       for (std::size_t i = 0; i < m; ++i) {
@@ -333,26 +276,26 @@ class Lighter {
         s.ey[i] = (mv[0].y * p.x + mv[1].y * p.y) + (mv[2].y * p.z + mv[3].y * p.w);
         s.ez[i] = (mv[0].z * p.x + mv[1].z * p.y) + (mv[2].z * p.z + mv[3].z * p.w);
       }
-      if (local_viewer_)
+      if (lc.local_viewer)
         for (std::size_t i = 0; i < m; ++i) {
           const float k = 1.0f / std::sqrt(s.ex[i] * s.ex[i] + s.ey[i] * s.ey[i] + s.ez[i] * s.ez[i]);
           s.hx[i] = s.ex[i] * k, s.hy[i] = s.ey[i] * k, s.hz[i] = s.ez[i] * k;
         }
     }
-    const bool tracks = tracked_ != 0;
+    const bool tracks = lc.tracked != 0;
     if (tracks) {
       for (std::size_t i = 0; i < color_count; ++i) s.cr[i] = color[i].r, s.cg[i] = color[i].g, s.cb[i] = color[i].b;
       spread(s.cr, color_count), spread(s.cg, color_count), spread(s.cb, color_count);
     }
 
     // Scene colours and alpha.
-    const int faces = two_side_ ? 2 : 1;
+    const int faces = lc.two_side ? 2 : 1;
     const glm::vec3 model_ambient(ctx_.lighting.model_ambient);
     for (int face = 0; face < faces; ++face) {
       float* const pr = s.acc[face][0];
       float* const pg = s.acc[face][1];
       float* const pb = s.acc[face][2];
-      const Material& mat = material_[static_cast<std::size_t>(face)];
+      const Material& mat = lc.material[static_cast<std::size_t>(face)];
       const bool ta = tracked(kMaterialAmbient, face), te = tracked(kMaterialEmission, face);
       if (ta || te) {
         for (std::size_t i = 0; i < m; ++i) {
@@ -362,7 +305,7 @@ class Lighter {
           pr[i] = model_ambient.r * ar + er, pg[i] = model_ambient.g * ag + eg, pb[i] = model_ambient.b * ab + eb;
         }
       } else {
-        const glm::vec3& c = scene_[face];
+        const glm::vec3& c = lc.scene[face];
         std::fill_n(pr, m, c.r), std::fill_n(pg, m, c.g), std::fill_n(pb, m, c.b);
       }
       for (int k = 3; k < 6; ++k) std::fill_n(s.acc[face][k], m, 0.0f);
@@ -374,8 +317,8 @@ class Lighter {
         std::fill_n(alpha, m, mat.diffuse.a);
     }
 
-    for (int l = 0; l < light_count_; ++l) {
-      const LightTerms& t = lights_[l];
+    for (int l = 0; l < lc.light_count; ++l) {
+      const LightTerms& t = lc.lights[l];
       // VP (unit direction to the light) and the attenuation.
       bool has_att = false;
       if (t.positional) {
@@ -414,7 +357,7 @@ class Lighter {
       if (!has_att) std::fill_n(s.att, m, 1.0f);
       for (std::size_t i = 0; i < m; ++i) s.nl[i] = s.nx[i] * s.vx[i] + s.ny[i] * s.vy[i] + s.nz[i] * s.vz[i];
       if (!shininess_zero_) {
-        if (local_viewer_) {
+        if (lc.local_viewer) {
           for (std::size_t i = 0; i < m; ++i) {
             const float x = s.vx[i] - s.hx[i], y = s.vy[i] - s.hy[i], z = s.vz[i] - s.hz[i];
             const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
@@ -433,7 +376,7 @@ class Lighter {
       }
       for (int face = 0; face < faces; ++face) {
         const float sign = face ? -1.0f : 1.0f;
-        const float shininess = std::fmax(std::fmin(material_[static_cast<std::size_t>(face)].shininess, 128.0f), -128.0f);
+        const float shininess = std::fmax(std::fmin(lc.material[static_cast<std::size_t>(face)].shininess, 128.0f), -128.0f);
         const bool ta = tracked(kMaterialAmbient, face), td = tracked(kMaterialDiffuse, face),
                    ts = tracked(kMaterialSpecular, face);
         const glm::vec3 la(t.source->ambient), ld(t.source->diffuse), ls(t.source->specular);
@@ -452,7 +395,7 @@ class Lighter {
           const LightChannel ch{ta ? la[c] : 0.0f, td ? ld[c] : 0.0f, ts ? ls[c] : 0.0f,
                                 ta ? 0.0f : pa[c], td ? 0.0f : pd[c], ts ? 0.0f : ps[c],
                                 ta, td, ts};
-          if (separate_)
+          if (lc.separate)
             accumulate<true>(m, sign, s.nl, s.spec, s.att, col[c], ch, s.acc[face][c], s.acc[face][3 + c]);
           else
             accumulate<false>(m, sign, s.nl, s.spec, s.att, col[c], ch, s.acc[face][c], s.acc[face][3 + c]);
@@ -478,23 +421,66 @@ class Lighter {
 
   const Context& ctx_;
   const VertexBatch& batch_;
-  std::array<Material, 2> material_;
-  unsigned tracked_ = 0;
-  bool two_side_ = false, separate_ = false, local_viewer_ = false, normalize_ = false;
-  bool rescaled_ = false, shininess_zero_ = true, need_eye_position_ = false;
-  float rescale_ = 1.0f;
-  glm::mat4 inverse_{1.0f};
-  std::array<glm::vec3, 2> scene_{};
-  std::array<LightTerms, kMaxLights> lights_{};
-  int light_count_ = 0;
+  const LightingConstants* k_;
+  std::optional<LightingConstants> own_;
+  bool shininess_zero_ = true;
 };
 
 }  // namespace
 
+void derive_lighting(const Context& ctx, LightingConstants& k) {
+  const LightingState& ls = ctx.lighting;
+  const glm::mat4& mv = ctx.transform.modelview.top();
+  k = LightingConstants{};
+  k.material = ls.material;
+  k.two_side = ls.two_side;
+  k.separate = ls.color_control == GL_SEPARATE_SPECULAR_COLOR;
+  k.local_viewer = ls.local_viewer;
+  if (ctx.enabled[GL_COLOR_MATERIAL]) k.tracked = ls.color_material_mask;
+  k.normalize = ctx.enabled[GL_NORMALIZE];
+  k.inverse = glm::inverse(mv);
+  if (!k.normalize && ctx.enabled[GL_RESCALE_NORMAL] && !length_preserving(mv)) {
+    float f = k.inverse[0][2] * k.inverse[0][2] + k.inverse[1][2] * k.inverse[1][2] + k.inverse[2][2] * k.inverse[2][2];
+    if (f < 1e-12f) f = 1.0f;
+    k.rescale = 1.0f / std::sqrt(f);
+    k.rescaled = true;
+  }
+  k.shininess_zero = k.material[0].shininess == 0.0f && (!k.two_side || k.material[1].shininess == 0.0f);
+  for (int i = 0; i < kMaxLights; ++i) {
+    if (!ctx.enabled[static_cast<GLenum>(GL_LIGHT0 + i)]) continue;
+    const LightSource& src = ls.light[static_cast<std::size_t>(i)];
+    LightTerms t;
+    t.source = &src;
+    t.positional = src.position.w != 0.0f;
+    if (t.positional) {
+      const float w_inv = 1.0f / src.position.w;
+      t.position = glm::vec3(src.position.x * w_inv, src.position.y * w_inv, src.position.z * w_inv);
+      k.need_eye_position = true;
+      t.attenuated = src.constant_attenuation != 1.0f || src.linear_attenuation != 0.0f ||
+                     src.quadratic_attenuation != 0.0f;
+    } else {
+      t.vp = normalize_cpu(glm::vec3(src.position));
+      t.half = normalize_cpu(t.vp + glm::vec3(0.0f, 0.0f, 1.0f));
+    }
+    if (src.spot_cutoff != 180.0f) {
+      t.spot = true;
+      // Mesa normalizes the eye-space spot direction twice.
+      t.spot_direction = normalize_cpu(normalize_cpu(src.spot_direction));
+      t.cos_cutoff = src.cos_cutoff;
+      t.spot_exponent = src.spot_exponent;
+    }
+    t.attenuation = glm::vec3(src.constant_attenuation, src.linear_attenuation, src.quadratic_attenuation);
+    k.lights[static_cast<std::size_t>(k.light_count++)] = t;
+  }
+  if (k.local_viewer) k.need_eye_position = true;
+  update_material_terms(ctx, k);
+}
+
 float llvmpipe_pow(float x, float y) { return pow_approx(x, y); }
 
-void light_vertices(const Context& ctx, const VertexBatch& batch, std::vector<ClipVertex>& out) {
-  Lighter lighter(ctx, batch);
+void light_vertices(const Context& ctx, const LightingConstants& constants, const VertexBatch& batch,
+                    std::vector<ClipVertex>& out) {
+  Lighter lighter(ctx, constants, batch);
   lighter.run(out);
 }
 

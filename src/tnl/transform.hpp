@@ -11,11 +11,13 @@
 
 namespace mgl {
 struct Context;
+struct DerivedState;
 }
 
 namespace mgl::tnl {
 
-// `planes` are the clip planes enabled, for each vertex's outcode.
-void transform(const Context& ctx, const VertexBatch& batch, const ClipPlanes& planes, std::vector<ClipVertex>& out);
+// `derived` is the context's validated state (state/validate.hpp): the combined matrix,
+// the clip planes of each vertex's outcode, the lighting constants.
+void transform(const Context& ctx, const DerivedState& derived, const VertexBatch& batch, std::vector<ClipVertex>& out);
 
 }  // namespace mgl::tnl
