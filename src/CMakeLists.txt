@@ -99,6 +99,9 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   setup/setup.cpp
+  setup/triangle.cpp
+  setup/line.cpp
+  setup/point.cpp
   setup/viewport.cpp
   setup/feedback.cpp
   setup/antialias.cpp

@@ -1,14 +1,17 @@
 // Primitive setup: from clipped vertices to back-end primitives (GL 1.5 § 2.11 and
 // § 3.3-3.5). Perspective division and the viewport transform, facing and culling,
 // polygon mode and offset, line stipple, fixed-point snapping with the fill rule, and
-// plane equations for interpolation.
+// plane equations for interpolation: by primitive kind in triangle.cpp, line.cpp and
+// point.cpp, on fixed_point.hpp and planes.hpp; each record binned for the workers has
+// its writer and its reader in the file of its primitive kind.
 //
-// One Setup is made per batch from the context's state; it owns the RasterState
-// snapshot that the primitives it emits are drawn with.
+// One Setup is made per batch; it draws with the SetupState derived at validation,
+// which holds the RasterState snapshot its primitives are drawn with.
 #pragma once
 
 #include "raster/primitives.hpp"
 #include "setup/antialias.hpp"
+#include "setup/fixed_point.hpp"
 #include "setup/viewport.hpp"
 #include "setup/window_vertex.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -28,25 +31,6 @@ class TileBins;
 }
 
 namespace mgl::setup {
-
-// A window position snapped to llvmpipe's fixed point: 1/256 pixel, y down.
-struct FixedCorner {
-  std::int64_t x, y;
-};
-
-// Snaps a triangle's corners and returns their signed area in fixed point (positive:
-// counter-clockwise in GL's window space).
-std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
-
-// The edges, bounds and interpolation planes of a triangle with nonzero snapped `area`,
-// as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
-// holds the four-component coverage coordinate of each vertex (antialias.hpp) and
-// fills prim.coverage's planes; the coverage kind is the caller's to set.
-// The varyings follow `layout` (state/validate.hpp): flat ones from v[0], the others
-// perspective-correct; those no slot holds get constant zero planes.
-void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const VaryingLayout& layout,
-                        const std::array<float, 4>* coord, raster::EdgePrimitive& prim);
 
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
 // or not (glClear), within the scissor box when the scissor test is on.
@@ -93,8 +77,10 @@ struct SetupState {
   std::uint32_t whole_flags = 0;
 };
 
-// The parameters of the context's state as it stands.
+// The parameters of the context's state as it stands (setup.cpp), and the sizes and
+// flags of the triangle records under them (triangle.cpp).
 void derive_setup(const Context& ctx, SetupState& out);
+void derive_triangle_records(SetupState& s);
 
 class Setup {
  public:
