@@ -87,7 +87,7 @@ void clear_front(Context& ctx, const backend::ClearCommand& clear) {
 // depth and stencil but write no colour (fragment::color_write_mask).
 MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
   MGL_COMPILE(mglDrawBuffer, buffer);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->color_buffer.draw_buffer = buffer;
   api::select_color_buffers(*ctx);
@@ -97,7 +97,7 @@ MGLAPI void APIENTRY mglDrawBuffer(GLenum buffer) {
 // GL_INVALID_OPERATION and glAccum's LOAD and ACCUM read nothing.
 MGLAPI void APIENTRY mglReadBuffer(GLenum buffer) {
   MGL_COMPILE(mglReadBuffer, buffer);
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx || !select_buffer(*ctx, buffer)) return;
   ctx->read_buffer = buffer;
   api::select_color_buffers(*ctx);

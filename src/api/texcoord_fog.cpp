@@ -124,7 +124,7 @@ GLenum float_enum(GLfloat v) {
 }
 
 void fog(GLenum pname, const GLfloat* p) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   if (fog_param_count(pname) == 0) return record_error(*ctx, GL_INVALID_ENUM);
   if (!p) return;
@@ -158,7 +158,7 @@ void fog(GLenum pname, const GLfloat* p) {
 void fog_scalar(GLenum pname, GLfloat param) {
   // The scalar forms take single-valued parameters only.
   if (fog_param_count(pname) > 1) {
-    if (Context* ctx = api::context_outside_begin_end()) record_error(*ctx, GL_INVALID_ENUM);
+    if (Context* ctx = api::context_changing(dirty::kRaster)) record_error(*ctx, GL_INVALID_ENUM);
     return;
   }
   fog(pname, &param);

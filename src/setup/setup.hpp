@@ -1,14 +1,17 @@
 // Primitive setup: from clipped vertices to back-end primitives (GL 1.5 § 2.11 and
 // § 3.3-3.5). Perspective division and the viewport transform, facing and culling,
 // polygon mode and offset, line stipple, fixed-point snapping with the fill rule, and
-// plane equations for interpolation.
+// plane equations for interpolation: by primitive kind in triangle.cpp, line.cpp and
+// point.cpp, on fixed_point.hpp and planes.hpp; each record binned for the workers has
+// its writer and its reader in the file of its primitive kind.
 //
-// One Setup is made per batch from the context's state; it owns the RasterState
-// snapshot that the primitives it emits are drawn with.
+// One Setup is made per batch; it draws with the SetupState derived at validation,
+// which holds the RasterState snapshot its primitives are drawn with.
 #pragma once
 
 #include "raster/primitives.hpp"
 #include "setup/antialias.hpp"
+#include "setup/fixed_point.hpp"
 #include "setup/viewport.hpp"
 #include "setup/window_vertex.hpp"
 #include "tnl/clip_vertex.hpp"
@@ -29,37 +32,67 @@ class TileBins;
 
 namespace mgl::setup {
 
-// A window position snapped to llvmpipe's fixed point: 1/256 pixel, y down.
-struct FixedCorner {
-  std::int64_t x, y;
-};
-
-// Snaps a triangle's corners and returns their signed area in fixed point (positive:
-// counter-clockwise in GL's window space).
-std::int64_t snap_triangle(const WindowVertex* const v[3], FixedCorner p[3]);
-
-// The edges, bounds and interpolation planes of a triangle with nonzero snapped `area`,
-// as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
-// holds the four-component coverage coordinate of each vertex (antialias.hpp) and
-// fills prim.coverage's planes; the coverage kind is the caller's to set.
-// The varyings follow `layout` (state/validate.hpp): flat ones from v[0], the others
-// perspective-correct; those no slot holds get constant zero planes.
-void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const VaryingLayout& layout,
-                        const std::array<float, 4>* coord, raster::EdgePrimitive& prim);
-
 // The pixels fragments may reach: the drawable, within the viewport if asked (drawing)
 // or not (glClear), within the scissor box when the scissor test is on.
 raster::Rect window_rect(const Context& ctx, bool within_viewport);
 
+// Setup's parameters of a draw: derived from the state at validation
+// (state/validate.hpp) and shared by every piece of every draw until the state changes.
+// `slot` and `point_slot` intern the snapshot per submission: the pieces and draws of an
+// unchanged state name the slot of the first, without comparing or copying it again.
+struct BinSlot {
+  raster::Rect clip;        // the pixels the primitives' fragments may reach
+  std::uint32_t index = 0;  // in the bins ...
+  std::uint64_t epoch = 0;  // ... valid while the bins' epoch is this one
+};
+
+struct SetupState {
+  raster::RasterState state;
+  // Lines and polygons stay inside the viewport; points only inside the drawable and
+  // the scissor box (see derive_setup).
+  BinSlot slot, point_slot;
+  ViewportTransform viewport;
+  bool cull_front = false, cull_back = false;
+  bool front_is_ccw = true;
+  GLenum front_mode = GL_FILL, back_mode = GL_FILL;
+  bool offset_fill = false, offset_line = false, offset_point = false;
+  bool offset_in_draw = false;  // the draw module's offset stage, not llvmpipe's setup
+  float offset_factor = 0.0f, offset_units = 0.0f;  // units already scaled to depth values
+  bool polygon_stipple = false;
+  bool two_side = false;  // two-sided lighting: back-facing polygons take the back colours
+  bool polygon_smooth = false, line_smooth = false, point_smooth = false;
+  bool point_size_per_vertex = false;  // distance attenuation gives each vertex its size
+  float smooth_line_width = 1.0f;
+  int line_width = 1;  // aliased width in pixels
+  bool line_stipple = false;
+  GLushort stipple_pattern = 0xFFFF;
+  int stipple_repeat = 1;
+  // The varyings the primitives carry and how they interpolate (interned: records name
+  // it in their flags), and the floats of a deferred triangle.
+  const VaryingLayout* layout = nullptr;
+  std::uint32_t layout_flags = 0;
+  int deferred_floats = 0;
+  bool defer_whole = false;  // triangles within one tile go to the workers unsnapped
+  // The size of those records and the state they carry (WholeTriangle::flags).
+  std::size_t whole_bytes = 0;
+  std::uint32_t whole_flags = 0;
+};
+
+// The parameters of the context's state as it stands (setup.cpp), and the sizes and
+// flags of the triangle records under them (triangle.cpp).
+void derive_setup(const Context& ctx, SetupState& out);
+void derive_triangle_records(SetupState& s);
+
 class Setup {
  public:
+  // Validates the context's state (state/validate.hpp) and draws with its derived
+  // parameters.
   explicit Setup(Context& ctx);
 
   // Window coordinates of a vertex from the vertex pipeline and of one made by
   // clipping (viewport.hpp).
-  WindowVertex to_window(const ClipVertex& v) const { return viewport_.to_window(v); }
-  WindowVertex to_window_unfused(const ClipVertex& v) const { return viewport_.to_window_unfused(v); }
+  WindowVertex to_window(const ClipVertex& v) const { return s_.viewport.to_window(v); }
+  WindowVertex to_window_unfused(const ClipVertex& v) const { return s_.viewport.to_window_unfused(v); }
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading
@@ -72,7 +105,7 @@ class Setup {
   void line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple);
   void point(const WindowVertex& v);
 
-  const raster::RasterState& state() const { return state_; }
+  const raster::RasterState& state() const { return s_.state; }
   // Whether the draw's fragments read a flat-shaded input (fragment::reads_colors).
   bool reads_colors() const;
 
@@ -92,12 +125,6 @@ class Setup {
   void smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind);
   float polygon_offset(const WindowVertex* v[3]) const;
   float draw_polygon_offset(const WindowVertex* v[3]) const;
-  // state_ with the pixels its primitives' fragments may reach, as binned.
-  struct BinSlot {
-    raster::Rect clip;
-    std::uint32_t index = 0;  // in the bins ...
-    std::uint64_t epoch = 0;  // ... valid while the bins' epoch is this one
-  };
   std::uint32_t use_slot(BinSlot& slot);  // adds the slot to the bins unless they hold it already
   void emit(const raster::EdgePrimitive& prim, BinSlot& slot);
   // The primitive the application's thread sets up next, before emit(): reused, as
@@ -113,37 +140,8 @@ class Setup {
 
   Framebuffer& fb_;
   backend::TileBins& bins_;
-  raster::RasterState state_;
-  // Lines and polygons stay inside the viewport; points only inside the drawable and
-  // the scissor box (see the constructor).
-  BinSlot slot_, point_slot_;
-  ViewportTransform viewport_;
-  bool cull_front_ = false, cull_back_ = false;
-  bool front_is_ccw_ = true;
-  GLenum front_mode_ = GL_FILL, back_mode_ = GL_FILL;
-  bool offset_fill_ = false, offset_line_ = false, offset_point_ = false;
-  bool offset_in_draw_ = false;  // the draw module's offset stage, not llvmpipe's setup
-  float offset_factor_ = 0.0f, offset_units_ = 0.0f;  // units already scaled to depth values
-  bool polygon_stipple_ = false;
-  bool two_side_ = false;  // two-sided lighting: back-facing polygons take the back colours
-  bool coordinates_ = false;  // the layout holds texture or fog coordinates (viewport_ copies them)
-  bool polygon_smooth_ = false, line_smooth_ = false, point_smooth_ = false;
-  bool point_size_per_vertex_ = false;  // distance attenuation gives each vertex its size
-  float smooth_line_width_ = 1.0f;
-  int line_width_ = 1;  // aliased width in pixels
-  bool line_stipple_ = false;
-  GLushort stipple_pattern_ = 0xFFFF;
-  int stipple_repeat_ = 1;
+  SetupState& s_;
   float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
-  // The varyings the primitives carry and how they interpolate (interned: records name
-  // it in their flags), and the floats of a deferred triangle.
-  const VaryingLayout* layout_ = nullptr;
-  std::uint32_t layout_flags_ = 0;
-  int deferred_floats_ = 0;
-  bool defer_whole_ = false;  // triangles within one tile go to the workers unsnapped
-  // The size of those records and the state they carry (WholeTriangle::flags).
-  std::size_t whole_bytes_ = 0;
-  std::uint32_t whole_flags_ = 0;
 };
 
 }  // namespace mgl::setup
