@@ -48,11 +48,11 @@ const GLubyte* GLAPIENTRY gluErrorString(GLenum error) {
   return nullptr;
 }
 
-// GLU 1.3. No GLU extension is advertised: libGLU's two (GLU_EXT_nurbs_tessellator,
-// GLU_EXT_object_space_tess) are NURBS features, which await evaluators (issue #16).
+// GLU 1.3 with libGLU's two extensions, both NURBS features miniGL's GLU has: the
+// GLU_NURBS_TESSELLATOR mode and the object-space sampling methods.
 const GLubyte* GLAPIENTRY gluGetString(GLenum name) {
   if (name == GLU_VERSION) return bytes("1.3");
-  if (name == GLU_EXTENSIONS) return bytes("");
+  if (name == GLU_EXTENSIONS) return bytes("GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ");
   return nullptr;
 }
 

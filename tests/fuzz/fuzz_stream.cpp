@@ -5,6 +5,7 @@
 // indices, contexts.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <GL/osmesa.h>
 
 #include "fuzz_stream.hpp"
@@ -58,12 +59,13 @@ enum HandOp : int {
   kFillScratch,
   kMultiDrawArrays,
   kReadBack,
+  kGlu,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback"};
+                                    "multidrawarrays", "readback", "glu"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -373,8 +375,255 @@ class Stream {
           glReadPixels(0, 0, s->width, s->height, GL_RGBA, GL_UNSIGNED_BYTE, output_block());
         break;
       }
+      case kGlu:
+        if constexpr (kMiniGL) {
+          if (!differential_) glu();
+        }
+        break;
       default: break;
     }
+  }
+
+  // GLU (miniGL's: mglu*) on miniGL's side alone: GLU reports its errors as return values
+  // and through callbacks, not through glGetError, so the differential check has nothing
+  // to compare, and Debian's libGLU crashes on inputs miniGL's must survive (order-1 NURBS
+  // patches under GLU_PARAMETRIC_ERROR). Sizes are bounded as the GL commands' are: what
+  // GLU may legitimately read stays inside the client block.
+  static void APIENTRY glu_enum(GLenum) {}
+  static void APIENTRY glu_floats(GLfloat*) {}
+  static void APIENTRY glu_none() {}
+  static void APIENTRY glu_enum_data(GLenum, void*) {}
+  static void APIENTRY glu_floats_data(GLfloat*, void*) {}
+  static void APIENTRY glu_data(void*) {}
+  // The GL commands as the tessellator calls its callbacks (a vertex's data is a void*):
+  // clang's -fsanitize=function reports glVertex3dv called through another type.
+  static void APIENTRY glu_begin(GLenum mode) { glBegin(mode); }
+  static void APIENTRY glu_vertex(void* v) { glVertex3dv(static_cast<const GLdouble*>(v)); }
+  static void APIENTRY glu_edge_flag(GLboolean flag) { glEdgeFlag(flag); }
+  static void APIENTRY glu_end() { glEnd(); }
+  static void APIENTRY glu_combine(GLdouble coords[3], void*[4], GLfloat[4], void** out) {
+    static GLdouble pool[64][3];
+    static int next = 0;
+    GLdouble* v = pool[next++ % 64];
+    for (int i = 0; i < 3; ++i) v[i] = coords[i];
+    *out = v;
+  }
+  template <typename F>
+  static _GLUfuncptr callback(F f) {
+    return reinterpret_cast<_GLUfuncptr>(f);
+  }
+
+  float* fixed_floats() { return reinterpret_cast<float*>(scratch_block() + kScratchBytes - kFixedRegion); }
+  double* fixed_doubles() { return reinterpret_cast<double*>(scratch_block() + kScratchBytes - kFixedRegion); }
+  int* fixed_ints() { return reinterpret_cast<int*>(scratch_block() + kScratchBytes - kFixedRegion); }
+  int small_count(int most) { return static_cast<int>(in_.u8() % (most + 3)) - 2; }  // -2 .. most
+
+  void glu() {
+    static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_BGRA,
+                                     GL_BGR,  GL_RED, GL_DEPTH_COMPONENT, GL_COLOR_INDEX, GL_STENCIL_INDEX};
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT,
+                                   GL_FLOAT, GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                   GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_BYTE_3_3_2};
+    static const GLenum internals[] = {GL_RGBA, GL_RGB, 4, 3, 2, 1, GL_LUMINANCE, GL_ALPHA, GL_RGBA8, GL_INTENSITY};
+    unsigned char* in = scratch_block();
+    unsigned char* out = output_block();
+    const auto real = [&] { return in_.real(); };
+    const auto format = [&] { return in_.enumerant(formats, std::size(formats)); };
+    const auto type = [&] { return in_.enumerant(types, std::size(types)); };
+    const auto internal = [&] { return static_cast<GLint>(in_.enumerant(internals, std::size(internals))); };
+    const auto size = [&] { return static_cast<GLsizei>(in_.size(kSized)); };
+    switch (in_.u8() % 16) {
+      case 0: gluPerspective(real(), real(), real(), real()); break;
+      case 1: gluOrtho2D(real(), real(), real(), real()); break;
+      case 2: gluLookAt(real(), real(), real(), real(), real(), real(), real(), real(), real()); break;
+      case 3: {
+        GLint viewport[4];
+        for (int& v : viewport) v = static_cast<GLint>(in_.integer());
+        gluPickMatrix(real(), real(), real(), real(), viewport);
+        break;
+      }
+      case 4: {
+        // Matrices from the fixed region (which kFillScratch fills with doubles, NaN and
+        // huge values among them), answers into the output block.
+        const double* m = fixed_doubles();
+        GLint viewport[4];
+        for (int& v : viewport) v = static_cast<GLint>(in_.integer());
+        double* r = reinterpret_cast<double*>(out);
+        switch (in_.u8() % 3) {
+          case 0: gluProject(real(), real(), real(), m, m + 16, viewport, r, r + 1, r + 2); break;
+          case 1: gluUnProject(real(), real(), real(), m, m + 16, viewport, r, r + 1, r + 2); break;
+          default: gluUnProject4(real(), real(), real(), real(), m, m + 16, viewport, real(), real(), r, r + 1, r + 2, r + 3);
+        }
+        break;
+      }
+      case 5: {
+        const GLenum f = format();
+        const GLsizei wi = size(), hi = size();
+        const GLenum ti = type();
+        const GLsizei wo = size(), ho = size();
+        gluScaleImage(f, wi, hi, ti, in, wo, ho, type(), out);
+        break;
+      }
+      case 6: gluBuild1DMipmaps(in_.enumerant(nullptr, 0) % 2 ? GL_TEXTURE_1D : GL_TEXTURE_2D, internal(), size(),
+                                format(), type(), in);
+        break;
+      case 7: {
+        const GLenum target = in_.u8() % 4 ? GL_TEXTURE_2D : GL_PROXY_TEXTURE_2D;
+        const GLint fmt = internal();
+        const GLsizei w = size(), h = size();
+        const GLenum f = format(), t = type();
+        if (in_.u8() & 1)
+          gluBuild2DMipmaps(target, fmt, w, h, f, t, in);
+        else
+          gluBuild2DMipmapLevels(target, fmt, w, h, f, t, small_count(8), small_count(8), small_count(8), in);
+        break;
+      }
+      case 8: {
+        const GLint fmt = internal();
+        const GLsizei w = small_count(8), h = small_count(8), d = small_count(8);
+        const GLenum f = format(), t = type();
+        gluBuild3DMipmaps(GL_TEXTURE_3D, fmt, w, h, d, f, t, in);
+        break;
+      }
+      case 9:
+      case 10: quadric(); break;
+      case 11:
+      case 12: tessellate(); break;
+      case 13:
+      case 14: nurbs(); break;
+      default: {
+        const GLubyte* e = gluErrorString(in_.enumerant(nullptr, 0));
+        const GLubyte* g = gluGetString(in_.u8() % 3 ? GLU_VERSION : GLU_EXTENSIONS);
+        if (e && g) (void)gluCheckExtension(reinterpret_cast<const GLubyte*>("GLU_EXT_nurbs_tessellator"), g);
+      }
+    }
+  }
+
+  void quadric() {
+    static const GLenum styles[] = {GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE};
+    static const GLenum normals[] = {GLU_NONE, GLU_FLAT, GLU_SMOOTH};
+    static const GLenum orientations[] = {GLU_OUTSIDE, GLU_INSIDE};
+    GLUquadric* q = gluNewQuadric();
+    if (!q) return;
+    gluQuadricDrawStyle(q, in_.enumerant(styles, 4));
+    gluQuadricNormals(q, in_.enumerant(normals, 3));
+    gluQuadricOrientation(q, in_.enumerant(orientations, 2));
+    gluQuadricTexture(q, in_.boolean());
+    if (in_.u8() % 8 == 0) gluQuadricCallback(q, GLU_ERROR, callback(glu_enum));
+    const int slices = small_count(40), stacks = small_count(40);
+    switch (in_.u8() % 4) {
+      case 0: gluSphere(q, in_.real(), slices, stacks); break;
+      case 1: gluCylinder(q, in_.real(), in_.real(), in_.real(), slices, stacks); break;
+      case 2: gluDisk(q, in_.real(), in_.real(), slices, stacks); break;
+      default: gluPartialDisk(q, in_.real(), in_.real(), slices, stacks, in_.real(), in_.real());
+    }
+    gluDeleteQuadric(q);
+  }
+
+  // Up to three contours of up to 16 vertices, their coordinates the client block's
+  // first doubles (kFillScratch writes raw bytes there: NaN, Inf and huge values too).
+  void tessellate() {
+    static const GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
+                                   GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
+    GLUtesselator* t = gluNewTess();
+    if (!t) return;
+    gluTessProperty(t, GLU_TESS_WINDING_RULE, in_.enumerant(rules, 5));
+    if (in_.u8() & 1) gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, in_.u8() & 1);
+    if (in_.u8() % 4 == 0) gluTessProperty(t, GLU_TESS_TOLERANCE, in_.real());
+    if (in_.u8() & 1) gluTessNormal(t, in_.real(), in_.real(), in_.real());
+    const std::uint8_t calls = in_.u8();
+    if (calls & 1) gluTessCallback(t, GLU_TESS_BEGIN, callback(glu_begin));
+    if (calls & 2) gluTessCallback(t, GLU_TESS_VERTEX, callback(glu_vertex));
+    if (calls & 4) gluTessCallback(t, GLU_TESS_END, callback(glu_end));
+    if (calls & 8) gluTessCallback(t, GLU_TESS_COMBINE, callback(glu_combine));
+    if (calls & 16) gluTessCallback(t, GLU_TESS_EDGE_FLAG, callback(glu_edge_flag));
+    if (calls & 32) gluTessCallback(t, GLU_TESS_ERROR, callback(glu_enum));
+    if (calls & 64) gluTessCallback(t, GLU_TESS_BEGIN_DATA, callback(glu_enum_data));
+    double* v = reinterpret_cast<double*>(scratch_block());
+    const bool balanced = in_.u8() % 8 != 0;
+    gluTessBeginPolygon(t, nullptr);
+    const int contours = 1 + in_.u8() % 3;
+    for (int c = 0; c < contours; ++c) {
+      gluTessBeginContour(t);
+      const int n = in_.u8() % 17;
+      for (int i = 0; i < n; ++i) {
+        double* p = v + 3 * (in_.u8() % 48);
+        gluTessVertex(t, p, p);
+      }
+      if (balanced || c + 1 < contours) gluTessEndContour(t);
+    }
+    if (balanced) gluTessEndPolygon(t);
+    gluDeleteTess(t);
+  }
+
+  // A curve or a trimmed surface of up to 16 knots per direction, knots from the fixed
+  // region, control points from the client block's first floats.
+  void nurbs() {
+    static const GLenum properties[] = {GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE,     GLU_CULLING,
+                                        GLU_AUTO_LOAD_MATRIX,   GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
+                                        GLU_U_STEP,             GLU_V_STEP,           GLU_NURBS_MODE};
+    static const GLenum values[] = {GLU_FILL,          GLU_OUTLINE_POLYGON,  GLU_OUTLINE_PATCH, GLU_PATH_LENGTH,
+                                    GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE, GLU_OBJECT_PATH_LENGTH,
+                                    GLU_OBJECT_PARAMETRIC_ERROR, GLU_NURBS_RENDERER, GLU_NURBS_TESSELLATOR};
+    static const GLenum curves[] = {GL_MAP1_VERTEX_3,         GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4, GL_MAP1_NORMAL,
+                                    GL_MAP1_TEXTURE_COORD_2,  GL_MAP1_INDEX,    GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3};
+    static const GLenum surfaces[] = {GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_NORMAL,
+                                      GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_4};
+    GLUnurbs* n = gluNewNurbsRenderer();
+    if (!n) return;
+    for (int i = in_.u8() % 4; i > 0; --i) {
+      const GLenum property = in_.enumerant(properties, std::size(properties));
+      const float value = in_.u8() & 1 ? static_cast<float>(in_.enumerant(values, std::size(values)))
+                                       : static_cast<float>(in_.real());
+      gluNurbsProperty(n, property, value);
+    }
+    const std::uint8_t calls = in_.u8();
+    if (calls & 1) gluNurbsCallback(n, GLU_NURBS_ERROR, callback(glu_enum));
+    if (calls & 2) gluNurbsCallback(n, GLU_NURBS_BEGIN, callback(glu_enum));
+    if (calls & 4) gluNurbsCallback(n, GLU_NURBS_VERTEX, callback(glu_floats));
+    if (calls & 8) gluNurbsCallback(n, GLU_NURBS_NORMAL_DATA, callback(glu_floats_data));
+    if (calls & 16) gluNurbsCallback(n, GLU_NURBS_END, callback(glu_none));
+    if (calls & 32) gluNurbsCallback(n, GLU_NURBS_END_DATA, callback(glu_data));
+    if (calls & 64) gluNurbsCallback(n, GLU_NURBS_BEGIN_DATA, callback(glu_enum_data));
+    if (calls & 128) {
+      GLint viewport[4];
+      for (int& v : viewport) v = static_cast<GLint>(in_.integer());
+      gluLoadSamplingMatrices(n, fixed_floats(), fixed_floats() + 16, viewport);
+    }
+    float* knots = fixed_floats();
+    float* control = reinterpret_cast<float*>(scratch_block());
+    const auto order = [&] { return static_cast<GLint>(in_.u8() % 10) - 1; };     // -1 .. 8
+    const auto stride = [&] { return static_cast<GLint>(in_.u8() % 18) - 1; };    // -1 .. 16
+    const auto knot_count = [&] { return static_cast<GLint>(in_.u8() % 19) - 2; };  // -2 .. 16
+    const bool balanced = in_.u8() % 8 != 0;
+    if (in_.u8() & 1) {
+      gluBeginCurve(n);
+      for (int i = 1 + in_.u8() % 2; i > 0; --i) {
+        const GLint k = knot_count(), s = stride(), o = order();
+        gluNurbsCurve(n, k, knots, s, control, o, in_.enumerant(curves, std::size(curves)));
+      }
+      if (balanced) gluEndCurve(n);
+    } else {
+      gluBeginSurface(n);
+      const GLint sk = knot_count(), tk = knot_count();
+      const GLint ss = stride() * 4, ts = stride();
+      const GLint so = order(), to = order();
+      gluNurbsSurface(n, sk, knots, tk, knots + 16, ss, ts, control, so, to,
+                      in_.enumerant(surfaces, std::size(surfaces)));
+      for (int trims = in_.u8() % 3; trims > 0; --trims) {
+        gluBeginTrim(n);
+        if (in_.u8() & 1) {
+          const GLint count = small_count(16), s = stride();
+          gluPwlCurve(n, count, control + 64, s, in_.u8() & 1 ? GLU_MAP1_TRIM_2 : GLU_MAP1_TRIM_3);
+        } else {
+          const GLint k = knot_count(), s = stride(), o = order();
+          gluNurbsCurve(n, k, knots + 32, s, control + 64, o, in_.u8() & 1 ? GLU_MAP1_TRIM_2 : GLU_MAP1_TRIM_3);
+        }
+        if (balanced) gluEndTrim(n);
+      }
+      if (balanced) gluEndSurface(n);
+    }
+    gluDeleteNurbsRenderer(n);
   }
 
   // Indices below 17 in every encoding, so a client-memory draw reads at most 17

@@ -122,7 +122,7 @@ MGL_SCENE(glu_project, "gluProject, gluUnProject, gluUnProject4 with the matrice
   glEnd();
 }
 
-MGL_SCENE(glu_strings, "gluErrorString for GL and GLU errors, gluGetString(GLU_VERSION), gluCheckExtension") {
+MGL_SCENE(glu_strings, "gluErrorString for GL and GLU errors, gluGetString(GLU_VERSION, GLU_EXTENSIONS), gluCheckExtension") {
   const GLenum errors[] = {GL_NO_ERROR, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_STACK_OVERFLOW,
                    GL_STACK_UNDERFLOW, GL_OUT_OF_MEMORY, 0x8031u, 0x0506u,
                            GLU_INVALID_ENUM, GLU_INVALID_VALUE,
@@ -132,6 +132,7 @@ MGL_SCENE(glu_strings, "gluErrorString for GL and GLU errors, gluGetString(GLU_V
   for (GLenum e : errors)
     record_string(p, gluErrorString(e));
   record_string(p, gluGetString(GLU_VERSION));
+  record_string(p, gluGetString(GLU_EXTENSIONS));
   record_string(p, gluGetString(GL_VERSION));  // not a GLU name: NULL
   auto ext = [](const char* a, const char* b) {
     return gluCheckExtension(reinterpret_cast<const GLubyte*>(a), reinterpret_cast<const GLubyte*>(b));

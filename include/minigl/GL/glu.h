@@ -8,9 +8,9 @@
  * signatures are those of GLU 1.3 (SGI's glu.h). Link with minigl_glu
  * (CMake: minigl::glu; pkg-config: minigl-glu).
  *
- * NURBS (gluNewNurbsRenderer ...) awaits evaluators (issue #16): the objects exist,
- * their properties and callbacks are kept, and every gluNurbsCurve, gluNurbsSurface
- * and gluPwlCurve reports GLU_INVALID_OPERATION through the NURBS error callback.
+ * NURBS curves and trimmed surfaces are drawn through the evaluators (GLU_NURBS_RENDERER)
+ * or handed to the GLU 1.3 tessellation callbacks (GLU_NURBS_TESSELLATOR); how their
+ * tessellation relates to libGLU's is in docs/glu.md.
  */
 #ifndef __glu_h__
 #define __glu_h__

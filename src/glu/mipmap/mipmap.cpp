@@ -73,6 +73,9 @@ void closest_fit(GLenum target, GLint width, GLint height, GLint internal_format
   }
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  // The query fails between glBegin and glEnd (libGLU then reads an uninitialized size):
+  // 1x1 still scales, where 0 would divide by zero.
+  if (max_size < 1) max_size = 1;
   *new_width = mm::nearest_power(static_cast<GLuint>(width));
   if (*new_width > max_size) *new_width = max_size;
   *new_height = mm::nearest_power(static_cast<GLuint>(height));
