@@ -161,14 +161,7 @@ MGL_SCENE(bitmap_text, "glBitmap runs of glyphs advancing the raster position, u
 MGL_SCENE(bitmap_textured, "glBitmap with GL_TEXTURE_2D enabled (GL_REPLACE, a 2x2 texture)") {
   clear_to(0.0f, 0.0f, 0.0f);
   pixel_projection(p.width, p.height);
-  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
-  GLuint tex = 0;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const GLuint tex = bind_quad_texture(GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
   std::vector<GLubyte> bits(4 * 32, 0xFF);  // a solid 32x32 bitmap
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -194,14 +187,7 @@ MGL_SCENE(bitmap_fog, "glBitmap and glDrawPixels under every fog mode, at raster
   Rng rng(p.seed);
   std::vector<GLubyte> img(12 * 10 * 4);
   for (auto& b : img) b = static_cast<GLubyte>(rng.below(256));
-  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
-  GLuint tex = 0;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  const GLuint tex = bind_quad_texture(GL_MODULATE);
   glEnable(GL_FOG);
   // LINEAR with the start beyond the end and with a start below 0 (where a fog
   // coordinate of 0 is fogged), then inside [0, 1]; EXP and EXP2 dense enough that eye

@@ -201,14 +201,7 @@ MGL_SCENE(finding_bitmap_fog, "glBitmap under GL_FOG (LINEAR, EXP), the raster p
 MGL_SCENE(finding_bitmap_textured_varying, "glBitmap textured after a texture-coordinate array draw") {
   clear_to(0.0f, 0.0f, 0.0f);
   pixel_projection(p.width, p.height);
-  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
-  GLuint tex = 0;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const GLuint tex = bind_quad_texture(GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
   const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
   if (p.seed == 2) {

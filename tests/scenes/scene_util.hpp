@@ -56,6 +56,20 @@ inline void pixel_projection(int w, int h) {
   glLoadIdentity();
 }
 
+// A new 2x2 RGBA texture (red, green / blue, yellow), bound to GL_TEXTURE_2D with
+// NEAREST filtering, under the environment `env`; returns its name.
+inline GLuint bind_quad_texture(GLenum env) {
+  const GLubyte texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, static_cast<GLint>(env));
+  return tex;
+}
+
 // Records a value for the harness to compare between the sides (Image::values).
 inline void record(const mgl::harness::SceneParams& p, double v) {
   if (p.values) p.values->push_back(v);
