@@ -420,7 +420,8 @@ void queries_counts(Env& env) {
   });
   glDisable(GL_DEPTH_TEST);
   count(log, "glDrawPixels STENCIL_INDEX", q, [] {
-    std::vector<GLubyte> img(5 * 3, 7);
+    // Rows of 5 indices start 8 bytes apart at the default unpack alignment of 4.
+    std::vector<GLubyte> img(8 * 3, 7);
     glRasterPos2f(0.0f, 0.5f);
     glDrawPixels(5, 3, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, img.data());
   });
