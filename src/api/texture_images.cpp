@@ -413,16 +413,15 @@ PixelStoreState tight_store() {
   return s;
 }
 
-bool is_proxy(GLenum target) {
-  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
-         target == GL_PROXY_TEXTURE_CUBE_MAP;
-}
-
-// Compiles glTexImage (proxies execute at once, § 5.4): true when recorded.
+// Compiles glTexImage: true when recorded. The proxy of the command's own dimensions
+// executes at once (§ 5.4); any other target is recorded and raises its error when the
+// list runs, as Mesa's dlist.c does (glTexImage1D(GL_PROXY_TEXTURE_2D) in a list: no
+// error at compile time).
 bool compile_tex_image(int dims, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d,
                        GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = current_context();
-  if (!ctx || !ctx->lists.recording() || is_proxy(target)) return false;
+  const GLenum own_proxy = dims == 1 ? GL_PROXY_TEXTURE_1D : dims == 2 ? GL_PROXY_TEXTURE_2D : GL_PROXY_TEXTURE_3D;
+  if (!ctx || !ctx->lists.recording() || target == own_proxy) return false;
   auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
   lists::store(*ctx,
                [=] {
