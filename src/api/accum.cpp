@@ -113,15 +113,20 @@ MGLAPI void APIENTRY mglAccum(GLenum op, GLfloat value) {
     default: {  // GL_RETURN
       const float scale = value / 32767.0f;
       const std::uint32_t mask = fragment::color_write_mask(ctx->blend, ctx->color_buffer.draw_buffer);
-      for (int y = r.y0; y < r.y1; ++y) {
-        const std::int16_t* acc = fb.accum_row(y);
-        std::uint32_t* color = fb.color_row(y);
-        for (int x = r.x0; x < r.x1; ++x) {
-          const std::int16_t* a = acc + 4 * x;
-          const std::uint32_t v = pack_rgba8(a[0] * scale, a[1] * scale, a[2] * scale, a[3] * scale);
-          color[x] = (v & mask) | (color[x] & ~mask);
+      // Into each colour buffer drawing writes (accum.c's loop over _NumColorDrawBuffers).
+      for (int i = 0; i < fb.draw_color_count(); ++i) {
+        fb.draw_color(i);
+        for (int y = r.y0; y < r.y1; ++y) {
+          const std::int16_t* acc = fb.accum_row(y);
+          std::uint32_t* color = fb.color_row(y);
+          for (int x = r.x0; x < r.x1; ++x) {
+            const std::int16_t* a = acc + 4 * x;
+            const std::uint32_t v = pack_rgba8(a[0] * scale, a[1] * scale, a[2] * scale, a[3] * scale);
+            color[x] = (v & mask) | (color[x] & ~mask);
+          }
         }
       }
+      fb.draw_color(0);
       return;
     }
   }

@@ -3,8 +3,8 @@
 // buffers, a back buffer only when the context is double-buffered (miniGL's context API;
 // OSMesa's are single-buffered). There the front is the buffer mglMakeCurrent bound and
 // the back the framebuffer's own: GL_FRONT draws into and reads the front, GL_BACK the
-// back, and GL_FRONT_AND_BACK and GL_LEFT read the front and clear both.
-// partial: glDrawBuffer: GL_FRONT_AND_BACK and GL_LEFT of a double-buffered context clear both colour buffers, but primitives, pixel rectangles and glAccum(GL_RETURN) go to the back alone
+// back, and GL_FRONT_AND_BACK and GL_LEFT read the front and draw into both (the back
+// end runs the commands once per buffer: backend/tiles.hpp).
 //
 // The errors are Mesa's (main/buffers.c): a name GL knows that selects none of the
 // buffers the visual has is GL_INVALID_OPERATION (RIGHT, the AUXi, the FBO colour
@@ -52,8 +52,10 @@ bool select_buffer(Context& ctx, GLenum buffer) {
   }
 }
 
-// The names that draw into or read the front of a double-buffered context.
-bool draws_front(GLenum b) { return b == GL_FRONT || b == GL_FRONT_LEFT; }
+// The names that draw into the front, into the back, or read the front of a
+// double-buffered context (LEFT and FRONT_AND_BACK select both, § 4.2.1 table 4.4).
+bool draws_front(GLenum b) { return b == GL_FRONT || b == GL_FRONT_LEFT || b == GL_LEFT || b == GL_FRONT_AND_BACK; }
+bool draws_back(GLenum b) { return b == GL_BACK || b == GL_BACK_LEFT || b == GL_LEFT || b == GL_FRONT_AND_BACK; }
 bool reads_front(GLenum b) { return b == GL_FRONT || b == GL_FRONT_LEFT || b == GL_LEFT || b == GL_FRONT_AND_BACK; }
 
 }  // namespace
@@ -63,22 +65,10 @@ namespace mgl::api {
 void select_color_buffers(Context& ctx) {
   Framebuffer& fb = ctx.framebuffer;
   if (!fb.has_front()) return;
-  const bool draw = draws_front(ctx.color_buffer.draw_buffer), read = reads_front(ctx.read_buffer);
-  if (draw != fb.draws_front()) flush(ctx);  // binned work draws where it was meant to
-  fb.select_color(draw, read);
-}
-
-bool clears_front_too(const Context& ctx) {
-  const GLenum b = ctx.color_buffer.draw_buffer;
-  return ctx.framebuffer.has_front() && (b == GL_FRONT_AND_BACK || b == GL_LEFT);
-}
-
-void clear_front(Context& ctx, const backend::ClearCommand& clear) {
-  flush(ctx);  // the back's clear and what came before it
-  ctx.framebuffer.select_color(true, reads_front(ctx.read_buffer));
-  ctx.bins.add_clear(clear);
-  flush(ctx);
-  select_color_buffers(ctx);
+  const GLenum d = ctx.color_buffer.draw_buffer;
+  const bool front = draws_front(d), back = draws_back(d);
+  if (front != fb.draws_front() || back != fb.draws_back()) flush(ctx);  // binned work draws where it was meant to
+  fb.select_color(front, back, reads_front(ctx.read_buffer));
 }
 
 }  // namespace mgl::api

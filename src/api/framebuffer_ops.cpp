@@ -15,10 +15,6 @@ using namespace mgl;
 
 namespace mgl::api {
 void clear_accum(Context& ctx, const raster::Rect& r);  // api/accum.cpp
-// GL_FRONT_AND_BACK and GL_LEFT of a double-buffered context, and the front's clear
-// (the colour of `clear` alone) that they add (api/buffers.cpp).
-bool clears_front_too(const Context& ctx);
-void clear_front(Context& ctx, const backend::ClearCommand& clear);
 }
 
 
@@ -60,13 +56,9 @@ MGLAPI void APIENTRY mglClear(GLbitfield mask) {
     clear.stencil_value = static_cast<std::uint8_t>(ctx->stencil.clear & 0xFF);
     clear.stencil_mask = static_cast<std::uint8_t>(ctx->stencil.write_mask & 0xFFu);
   }
-  // Deferred like drawing: a tile command, run in order with the primitives binned.
+  // Deferred like drawing: a tile command, run in order with the primitives binned (and
+  // like them once per colour buffer glDrawBuffer selects).
   if (clear.color || clear.depth || clear.stencil) ctx->bins.add_clear(clear);
-  if (clear.color && api::clears_front_too(*ctx)) {
-    backend::ClearCommand front = clear;
-    front.depth = front.stencil = false;
-    api::clear_front(*ctx, front);
-  }
   if (mask & GL_ACCUM_BUFFER_BIT) api::clear_accum(*ctx, r);
 }
 

@@ -271,15 +271,16 @@ void draw_pixels(GLsizei width, GLsizei height, GLenum format, GLenum type, cons
 }
 
 // Whether glCopyPixels of colour may be a blit, as Mesa's is (st_cb_drawpixels.c
-// blit_copy_pixels): zoom 1 and no state that would change the copied values. Mesa's
-// blit also ignores the colour mask, which § 4.3.3 applies: miniGL blits only without one.
+// blit_copy_pixels): zoom 1, one colour buffer drawn, and no state that would change the
+// copied values. Mesa's blit also ignores the colour mask, which § 4.3.3 applies: miniGL
+// blits only without one.
 bool copy_is_blit(const Context& ctx) {
   const bool depth_ok = !ctx.enabled[GL_DEPTH_TEST] || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask);
   const bool stencil_ok = !ctx.enabled[GL_STENCIL_TEST] ||
                           (ctx.stencil.fail == GL_KEEP && ctx.stencil.zfail == GL_KEEP && ctx.stencil.zpass == GL_KEEP);
   // Under an active occlusion query Mesa draws the copy as a quad, whose fragments the
   // query counts (run_draw_pixels counts the blit's pixels too).
-  return ctx.queries.samples_passed == 0 && ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f &&
+  return ctx.queries.samples_passed == 0 && ctx.framebuffer.draw_color_count() == 1 && ctx.pixel.zoom_x == 1.0f && ctx.pixel.zoom_y == 1.0f &&
          !pixel::rgba_transfer(ctx.pixel) &&
          !ctx.enabled[GL_BLEND] && !ctx.enabled[GL_ALPHA_TEST] &&
          (!ctx.enabled[GL_COLOR_LOGIC_OP] || ctx.logic_op.op == GL_COPY) && depth_ok && !ctx.enabled[GL_FOG] &&

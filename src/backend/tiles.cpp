@@ -248,6 +248,9 @@ int TileBins::plan_jobs(Commands& c) const {
 }
 
 void TileBins::run_tiles(Commands& c, int job) {
+  // A repeat for another colour buffer: its fragments were counted by the first run.
+  const bool repeat = c.pass > 0, last = c.pass + 1 == c.passes;
+  if (repeat) raster::count_samples = false;
   const int runs = (cols_ + c.job_tiles - 1) / c.job_tiles;
   const int ty = job / runs, tx0 = job % runs * c.job_tiles, tx1 = std::min(cols_, tx0 + c.job_tiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
@@ -273,8 +276,28 @@ void TileBins::run_tiles(Commands& c, int job) {
       const raster::Rect t = tile_rect(tx, ty);
       for (std::size_t i = first; i < bin.size(); ++i) run_command(c, bin[i], t, scratch);
     }
-    bin.clear();
+    if (last) bin.clear();
   }
+  if (repeat) raster::count_samples = true;
+}
+
+void TileBins::run_all(Commands& c) {
+  const auto job = [](void* d, int index) {
+    Commands& cmds = *static_cast<Commands*>(d);
+    cmds.owner->run_tiles(cmds, index);
+  };
+  c.passes = fb_.draw_color_count();
+  if (c.passes == 1) {
+    run_parallel(threads_, plan_jobs(c), job, &c);
+    return;
+  }
+  fb_.save_depth_stencil();
+  for (c.pass = 0; c.pass < c.passes; ++c.pass) {
+    if (c.pass > 0) fb_.restore_depth_stencil();
+    fb_.draw_color(c.pass);
+    run_parallel(threads_, plan_jobs(c), job, &c);
+  }
+  fb_.draw_color(0);
 }
 
 void TileBins::reset(Commands& c) {
@@ -287,6 +310,8 @@ void TileBins::reset(Commands& c) {
   c.payloads_used = 0;
   c.payload_bytes = 0;
   c.entries = 0;
+  c.pass = 0;
+  c.passes = 1;
 }
 
 void TileBins::land() {
@@ -299,6 +324,13 @@ void TileBins::land() {
 void TileBins::submit() {
   land();
   Commands& c = commands_[filling_];
+  if (fb_.draw_color_count() > 1) {
+    // The runs for each colour buffer are not overlapped with binning (see above).
+    run_all(c);
+    reset(c);
+    ++epoch_;
+    return;
+  }
   in_flight_ = start_parallel(threads_, plan_jobs(c), [](void* d, int job) {
     Commands& cmds = *static_cast<Commands*>(d);
     cmds.owner->run_tiles(cmds, job);
@@ -311,12 +343,7 @@ void TileBins::submit() {
 void TileBins::flush() {
   land();
   Commands& c = commands_[filling_];
-  if (!c.empty()) {
-    run_parallel(threads_, plan_jobs(c), [](void* d, int job) {
-      Commands& cmds = *static_cast<Commands*>(d);
-      cmds.owner->run_tiles(cmds, job);
-    }, &c);
-  }
+  if (!c.empty()) run_all(c);
   reset(c);
   ++epoch_;
 }

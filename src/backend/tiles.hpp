@@ -12,6 +12,14 @@
 // thread (transform, setup, binning) and the workers (rasterization) overlap; the next
 // submission or flush waits for them first, so tiles still see their commands in order.
 //
+// With two colour buffers selected (glDrawBuffer(GL_FRONT_AND_BACK) or GL_LEFT of a
+// double-buffered drawable, § 4.2.1) a submission runs twice, once per buffer, each run
+// starting from the depth and stencil buffers as they were (Framebuffer::save_depth_stencil)
+// and only the first counting for occlusion queries: what llvmpipe's fragment shader
+// does in one run, testing and updating depth and stencil once and blending its colour
+// into each buffer with that buffer's pixels. Such submissions run at once, not
+// overlapped with binning.
+//
 // A bin entry is a tagged offset into its submission's arena: a primitive record, or a
 // tile command (a function run over the part of its rectangle in one tile, with its
 // body after the header). Payloads too large for the arena (a pixel image) live in the
@@ -185,6 +193,7 @@ class TileBins {
     std::vector<std::vector<std::uint32_t>> bins;  // per tile, row-major
     std::size_t entries = 0;                       // bin entries
     int job_tiles = 0;                             // tiles of a row per job (see run_tiles)
+    int pass = 0, passes = 1;                      // the run of the commands, of how many (one per colour buffer)
     bool empty() const { return used == 0; }
   };
 
@@ -254,6 +263,9 @@ class TileBins {
   static constexpr int kRunTiles = 4;
   int plan_jobs(Commands& c) const;
   void run_tiles(Commands& c, int job);
+  // Runs every command of `c` on the worker pool (once per colour buffer drawn) and
+  // returns when they have run.
+  void run_all(Commands& c);
   void run_command(const Commands& c, std::uint32_t entry, const raster::Rect& tile, raster::EdgePrimitive& scratch);
   raster::Rect tile_rect(int tx, int ty) const;
 

@@ -34,7 +34,8 @@ void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
         if (row[x - c.x0]) passed += fragment::write_fragment(c.state, fb, x, y, c.z, c.color);
     }
   }
-  if (c.state.samples_passed && passed) c.state.samples_passed->fetch_add(passed, std::memory_order_relaxed);
+  if (std::atomic<std::uint64_t>* counter = samples_counter(c.state); counter && passed)
+    counter->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace mgl::raster

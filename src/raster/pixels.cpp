@@ -93,7 +93,8 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
       }
     }
   }
-  if (c.state.samples_passed && passed) c.state.samples_passed->fetch_add(passed, std::memory_order_relaxed);
+  if (std::atomic<std::uint64_t>* counter = samples_counter(c.state); counter && passed)
+    counter->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace mgl::raster

@@ -98,4 +98,13 @@ inline std::uint32_t depth_to_fixed(float z, std::uint32_t depth_max) {
   return float_to_unorm<16>(z);  // the remaining format: 16 bits
 }
 
+// False on a worker while it runs a submission's commands again for a second colour
+// buffer (backend/tiles.hpp): a fragment counts once in an occlusion query (§ 4.1.7).
+inline thread_local bool count_samples = true;
+
+// The counter a walk adds the fragments that pass to: null when nothing counts them.
+inline std::atomic<std::uint64_t>* samples_counter(const RasterState& s) {
+  return count_samples ? s.samples_passed : nullptr;
+}
+
 }  // namespace mgl::raster

@@ -475,7 +475,7 @@ struct Shader {
   ShadeLanes shading;
 
   __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim, const Framebuffer& fb) {
-    samples = state.samples_passed;
+    samples = samples_counter(state);
     depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
     const Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;

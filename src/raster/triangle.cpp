@@ -63,7 +63,8 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
       passed += fragment::write_fragment(state, fb, x, y, z, values);
     }
   }
-  if (state.samples_passed && passed) state.samples_passed->fetch_add(passed, std::memory_order_relaxed);
+  if (std::atomic<std::uint64_t>* counter = samples_counter(state); counter && passed)
+    counter->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace

@@ -35,6 +35,10 @@ void Framebuffer::attach(const SurfaceConfig& config, void* external, int width,
   }
   back_ = ColorView{color_origin_, color_stride_};
   front_ = ColorView{};
+  draw_views_[0] = back_;
+  draw_count_ = 1;
+  draw_front_ = false;
+  draw_back_ = true;
   read_origin_ = color_origin_;
   read_stride_ = color_stride_;
   // Ancillary buffers keep their contents when the same-sized buffer is re-bound,
@@ -65,13 +69,29 @@ void Framebuffer::copy_back_to_front() {
                 back_.origin + static_cast<std::ptrdiff_t>(y) * back_.stride, static_cast<std::size_t>(width_) * 4);
 }
 
-void Framebuffer::select_color(bool draw_front, bool read_front) {
-  const ColorView& draw = draw_front && has_front() ? front_ : back_;
+void Framebuffer::select_color(bool draw_front, bool draw_back, bool read_front) {
+  draw_front_ = draw_front && has_front();
+  draw_back_ = draw_back || !has_front();
+  draw_count_ = 0;
+  if (draw_back_) draw_views_[draw_count_++] = back_;
+  if (draw_front_) draw_views_[draw_count_++] = front_;
+  if (draw_count_ == 0) draw_views_[draw_count_++] = back_;  // GL_NONE: the colour mask writes nothing
+  draw_color(0);
   const ColorView& read = read_front && has_front() ? front_ : back_;
-  color_origin_ = draw.origin;
-  color_stride_ = draw.stride;
   read_origin_ = read.origin;
   read_stride_ = read.stride;
+}
+
+void Framebuffer::save_depth_stencil() {
+  if (saved_depth_.size() != depth_.size()) saved_depth_.reset(depth_.size());
+  if (saved_stencil_.size() != stencil_.size()) saved_stencil_.reset(stencil_.size());
+  if (!depth_.empty()) std::memcpy(saved_depth_.data(), depth_.data(), depth_.size() * sizeof(std::uint32_t));
+  if (!stencil_.empty()) std::memcpy(saved_stencil_.data(), stencil_.data(), stencil_.size());
+}
+
+void Framebuffer::restore_depth_stencil() {
+  if (!depth_.empty()) std::memcpy(depth_.data(), saved_depth_.data(), depth_.size() * sizeof(std::uint32_t));
+  if (!stencil_.empty()) std::memcpy(stencil_.data(), saved_stencil_.data(), stencil_.size());
 }
 
 }  // namespace mgl

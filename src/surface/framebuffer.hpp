@@ -42,11 +42,25 @@ class Framebuffer {
   // `external` is null. Drawing and reading go to the back until select_color().
   void attach_front(void* external, int row_length, bool y_up);
   bool has_front() const { return front_.origin != nullptr; }
-  // The colour buffers color_row() (drawing) and read_row() (reading) address: the
-  // front or the back of a double-buffered drawable (a single-buffered one has only its
-  // front, which both always address). Binned work must be flushed before a change.
-  void select_color(bool draw_front, bool read_front);
-  bool draws_front() const { return color_origin_ == front_.origin && has_front(); }
+  // The colour buffers drawing writes (§ 4.2.1: the front, the back or both of a
+  // double-buffered drawable; a single-buffered one has only its front, which it always
+  // writes) and the one read_row() reads. Binned work must be flushed before a change.
+  void select_color(bool draw_front, bool draw_back, bool read_front);
+  bool draws_front() const { return draw_front_; }
+  bool draws_back() const { return draw_back_; }
+  // How many colour buffers drawing writes (2 only for the front and back together),
+  // and the one color_row() addresses: the i-th of them (0 the back when both).
+  int draw_color_count() const { return draw_count_; }
+  void draw_color(int i) {
+    color_origin_ = draw_views_[i].origin;
+    color_stride_ = draw_views_[i].stride;
+  }
+  // Drawing into two colour buffers runs the same commands once per buffer from the same
+  // depth and stencil (a fragment is tested and updates them once, then is written to
+  // each buffer): these keep a copy of both before the first run and put it back before
+  // the next. The copy's storage is kept for the next time.
+  void save_depth_stencil();
+  void restore_depth_stencil();
   const std::uint32_t* read_row(int y) const { return read_origin_ + static_cast<std::ptrdiff_t>(y) * read_stride_; }
   // A double-buffered drawable's swap: the back's pixels copied to the front.
   void copy_back_to_front();
@@ -93,6 +107,11 @@ class Framebuffer {
     std::ptrdiff_t stride = 0;
   };
   ColorView back_, front_;  // of a double-buffered drawable (front_ empty otherwise)
+  ColorView draw_views_[2];  // the draw_count_ buffers drawing writes, back first
+  int draw_count_ = 1;
+  bool draw_front_ = false, draw_back_ = true;
+  util::ZeroedArray<std::uint32_t> saved_depth_;
+  util::ZeroedArray<std::uint8_t> saved_stencil_;
   util::ZeroedArray<std::uint32_t> owned_front_;
   util::ZeroedArray<std::uint32_t> owned_color_;
   util::ZeroedArray<std::uint32_t> depth_;

@@ -569,6 +569,14 @@ TEST_CASE("context: drawing into and reading the front of a double-buffered cont
     CHECK(all_pixels(front.data(), w, h, row_length, kBlack));
     CHECK(padding_intact());
     CHECK(read_pixel(2, 2) == kBlack);
+    // glAccum(GL_RETURN) writes each buffer drawn into (Mesa's accum.c loops over them).
+    glClearAccum(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glAccum(GL_RETURN, 1.0f);
+    CHECK(all_pixels(front.data(), w, h, row_length, kGreen));
+    CHECK(read_pixel(2, 2) == kGreen);
+    CHECK(padding_intact());
+    clear_to(kBlack);
     glPushAttrib(GL_COLOR_BUFFER_BIT);
     glDrawBuffer(GL_FRONT);
     glPopAttrib();

@@ -10,6 +10,7 @@
 #include "api_log.hpp"
 #include "diff_util.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -201,6 +202,108 @@ void buffers_accum_none(Env& env) {
   glAccum(GL_LOAD, 0.5f);
   glAccum(GL_RETURN, 1.0f);
   log_read_pixels(log, env, "after LOAD and RETURN");
+}
+
+// The pieces of "two libraries: GL_FRONT_AND_BACK" (two_libraries_test.cpp): OSMesa's
+// contexts have one colour buffer, so Mesa draws the scene twice, into a buffer prepared
+// as miniGL's front is and into one prepared as its back, and miniGL once into both.
+
+// Fills the colour buffer with background k (0 or 1: two different ones) and clears
+// depth and stencil.
+void buffers_prepare(int k, int width, int height) {
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(k ? 0.2f : 0.9f, 0.4f, k ? 0.7f : 0.1f, k ? 0.25f : 0.75f);
+  glClearDepth(1.0);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, k ? 5 : height / 2, width, 8);
+  glClearColor(k ? 1.0f : 0.0f, 0.5f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void buffers_select(unsigned draw, unsigned read) {
+  glDrawBuffer(draw);
+  glReadBuffer(read);
+}
+
+// Primitives blended with what each buffer holds, at two depths under the stencil test
+// with INCR (a fragment tested twice would fail the second time, or count 2), a logic
+// op, a scissored clear, glBitmap, glDrawPixels and glCopyPixels (from a region equal
+// in every buffer), inside an occlusion query. Returns the query's count.
+unsigned buffers_scene(int width, int height) {
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  GLuint query = 0;
+  glGenQueries(1, &query);
+  glBeginQuery(GL_SAMPLES_PASSED, query);
+  glColor4f(0.1f, 0.8f, 0.3f, 1.0f);
+  glRectf(1.25f, 1.25f, 9.75f, 7.75f);  // opaque: the copy's source
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_INCR, GL_INCR);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glShadeModel(GL_SMOOTH);
+  for (int pass = 0; pass < 2; ++pass) {  // the second at the same depth fails GL_LESS
+    glBegin(GL_TRIANGLES);
+    glColor4f(1.0f, 0.2f, 0.1f, 0.6f);
+    glVertex3f(3.3f, 2.2f, 0.2f);
+    glColor4f(0.1f, 1.0f, 0.9f, 0.3f);
+    glVertex3f(float(width) - 2.6f, 9.4f, 0.2f);
+    glColor4f(0.4f, 0.3f, 1.0f, 0.8f);
+    glVertex3f(12.1f, float(height) - 3.3f, 0.2f);
+    glEnd();
+  }
+  glColor4f(0.9f, 0.9f, 0.2f, 0.5f);
+  glRectf(6.3f, 6.2f, float(width) - 8.6f, float(height) - 12.7f);  // behind in part (z = 0)
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_COLOR_LOGIC_OP);
+  glLogicOp(GL_XOR);
+  glColor4f(0.5f, 0.25f, 1.0f, 0.5f);
+  glRectf(2.2f, float(height) - 9.3f, 14.4f, float(height) - 1.2f);
+  glDisable(GL_COLOR_LOGIC_OP);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(width - 7, 0, 7, 6);
+  glClearColor(0.3f, 0.3f, 0.9f, 0.5f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  static const GLubyte bits[32] = {0xF0, 0x0F, 0xCC, 0x33, 0xAA, 0x55, 0xFF, 0x00, 0x81, 0x42, 0x24, 0x18,
+                                   0x3C, 0x7E, 0xE7, 0xC3, 0xF0, 0x0F, 0xCC, 0x33, 0xAA, 0x55, 0xFF, 0x00,
+                                   0x81, 0x42, 0x24, 0x18, 0x3C, 0x7E, 0xE7, 0xC3};
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glColor4f(0.2f, 0.1f, 0.9f, 0.4f);
+  glRasterPos2f(float(width) - 20.0f, 3.5f);
+  glBitmap(16, 16, 0, 0, 0, 0, bits);
+  std::vector<GLubyte> image(8 * 6 * 4);
+  for (std::size_t i = 0; i < image.size(); ++i) image[i] = static_cast<GLubyte>(37 * i + 11);
+  glWindowPos2i(width / 2, height / 3);
+  glDrawPixels(8, 6, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  glDisable(GL_BLEND);
+  glDisable(GL_STENCIL_TEST);
+  glWindowPos2i(width - 11, height - 9);
+  glCopyPixels(2, 2, 7, 5, GL_COLOR);
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint samples = 0;
+  glGetQueryObjectuiv(query, GL_QUERY_RESULT, &samples);
+  glDeleteQueries(1, &query);
+  return samples;
+}
+
+// The read buffer's colour, depth and stencil, tightly packed.
+void buffers_read(int width, int height, std::uint8_t* rgba, std::uint32_t* depth, std::uint8_t* stencil) {
+  glFinish();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
+  glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

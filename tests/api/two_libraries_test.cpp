@@ -6,11 +6,25 @@
 // This file sees no GL header: it drives each side through api_log.hpp.
 #include "api_log.hpp"
 
+#include <minigl/minigl.h>
+
 #include <catch2/catch.hpp>
 
 #include <cstdint>
 #include <cstdio>
 #include <vector>
+
+// The pieces of the two-buffer scene (diff_buffers.cpp), on each side.
+#define MGL_BUFFERS_SCENE(side)                                                                     \
+  namespace mgl::apitest::side {                                                                   \
+  void buffers_prepare(int k, int width, int height);                                              \
+  void buffers_select(unsigned draw, unsigned read);                                               \
+  unsigned buffers_scene(int width, int height);                                                   \
+  void buffers_read(int width, int height, std::uint8_t* rgba, std::uint32_t* depth, std::uint8_t* stencil); \
+  }
+MGL_BUFFERS_SCENE(minigl)
+MGL_BUFFERS_SCENE(mesa)
+#undef MGL_BUFFERS_SCENE
 
 namespace {
 
@@ -86,3 +100,81 @@ TEST_CASE("two libraries: both current at once, calls interleaved", "[two-librar
 }
 
 }  // namespace
+
+// § 4.2.1: with GL_FRONT_AND_BACK (or GL_LEFT) a double-buffered context writes every
+// fragment into both colour buffers, blended and logic-op'ed with each one's own pixels,
+// and tests and updates depth and stencil once (llvmpipe's fragment shader runs once and
+// blends into each colour buffer). OSMesa's contexts are single-buffered, so Mesa draws
+// the scene twice, on the front's background and on the back's; miniGL draws it once
+// into a double-buffered context, and each of its buffers must equal Mesa's drawing on
+// that background byte for byte, depth, stencil and the occlusion query's count too.
+// Not compared (Mesa has no such context here): glReadPixels of GL_FRONT_AND_BACK
+// itself, and a glCopyPixels whose source differs between the buffers.
+TEST_CASE("two libraries: GL_FRONT_AND_BACK and GL_LEFT draw into both buffers as Mesa draws into each",
+          "[two-libraries][buffers]") {
+  constexpr unsigned kFront = 0x0404, kBack = 0x0405, kLeft = 0x0406, kFrontAndBack = 0x0408;
+  const int w = 72, h = 66;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  struct Buffers {
+    std::vector<std::uint8_t> rgba, stencil;
+    std::vector<std::uint32_t> depth;
+    unsigned samples = 0;
+  };
+  const auto sized = [n] {
+    Buffers b;
+    b.rgba.assign(n * 4, 0);
+    b.stencil.assign(n, 0);
+    b.depth.assign(n, 0);
+    return b;
+  };
+  Buffers mesa_buffers[2];
+  for (int k = 0; k < 2; ++k) {
+    Buffers& b = mesa_buffers[k] = sized();
+    std::vector<std::uint8_t> bound(n * 4, 0);
+    void* c = mesa::open_context(w, h, bound.data());
+    REQUIRE(c);
+    mesa::buffers_prepare(k, w, h);
+    b.samples = mesa::buffers_scene(w, h);
+    CHECK(mesa::gl_error() == 0);
+    mesa::buffers_read(w, h, b.rgba.data(), b.depth.data(), b.stencil.data());
+    mesa::close_context(c);
+  }
+  // The backgrounds differ, and so do the blended results; depth and stencil do not.
+  REQUIRE(differing_pixels(mesa_buffers[0].rgba, mesa_buffers[1].rgba) > n / 2);
+  REQUIRE(mesa_buffers[0].depth == mesa_buffers[1].depth);
+  REQUIRE(mesa_buffers[0].stencil == mesa_buffers[1].stencil);
+  REQUIRE(mesa_buffers[0].samples == mesa_buffers[1].samples);
+  REQUIRE(mesa_buffers[0].samples > 0);
+  for (const unsigned draw : {kFrontAndBack, kLeft})
+    for (const int threads : {1, 2}) {
+      CAPTURE(draw, threads);
+      MGLconfig cfg{24, 8, 0, 1};
+      MGLcontext* c = mglCreateContext(&cfg);
+      REQUIRE(c);
+      REQUIRE(mglSetThreads(c, threads) == 1);
+      REQUIRE(mglMakeCurrent(c, nullptr, w, h) == 1);
+      minigl::buffers_select(kFront, kFront);
+      minigl::buffers_prepare(0, w, h);
+      minigl::buffers_select(kBack, kBack);
+      minigl::buffers_prepare(1, w, h);
+      minigl::buffers_select(draw, kBack);
+      const unsigned samples = minigl::buffers_scene(w, h);
+      CHECK(minigl::gl_error() == 0);
+      CHECK(samples == mesa_buffers[0].samples);
+      for (int k = 0; k < 2; ++k) {
+        CAPTURE(k);
+        Buffers b = sized();
+        minigl::buffers_select(draw, k ? kBack : kFront);
+        minigl::buffers_read(w, h, b.rgba.data(), b.depth.data(), b.stencil.data());
+        CHECK(minigl::gl_error() == 0);
+        const std::size_t diff = differing_pixels(b.rgba, mesa_buffers[k].rgba);
+        std::printf("[two libraries] GL_FRONT_AND_BACK (0x%X, %d threads), %s: %zu of %zu pixels differ from Mesa\n",
+                    draw, threads, k ? "back" : "front", diff, n);
+        CHECK(diff == 0);
+        CHECK(b.depth == mesa_buffers[k].depth);
+        CHECK(b.stencil == mesa_buffers[k].stencil);
+      }
+      mglMakeCurrent(nullptr, nullptr, 0, 0);
+      mglDestroyContext(c);
+    }
+}

@@ -26,16 +26,20 @@ struct ImageBody {
   std::uint32_t xor_value;
 };
 
+// It counts its pixels in the depth buffer too, as a fragment's depth write would.
 void run_image(const void* body, Framebuffer& fb, const raster::Rect& r) {
   const ImageBody& b = *static_cast<const ImageBody*>(body);
   const int w = b.rect.x1 - b.rect.x0;
   for (int y = r.y0; y < r.y1; ++y)
-    for (int x = r.x0; x < r.x1; ++x)
+    for (int x = r.x0; x < r.x1; ++x) {
       fb.color_row(y)[x] ^= b.image[(y - b.rect.y0) * w + (x - b.rect.x0)] ^ b.xor_value;
+      ++fb.depth_row(y)[x];
+    }
 }
 
 struct Reference {
   std::vector<std::uint32_t> color = std::vector<std::uint32_t>(kW * kH, 0);
+  std::vector<std::uint32_t> depth = std::vector<std::uint32_t>(kW * kH, 0);
   void clear(const raster::Rect& r, std::uint32_t value, std::uint32_t mask) {
     for (int y = std::max(r.y0, 0); y < std::min(r.y1, kH); ++y)
       for (int x = std::max(r.x0, 0); x < std::min(r.x1, kW); ++x)
@@ -43,10 +47,19 @@ struct Reference {
   }
 };
 
-std::vector<std::uint32_t> draw(int threads, Reference& ref, int commands) {
+struct Drawn {
+  std::vector<std::uint32_t> color, front, depth;  // front: with both buffers drawn
+};
+
+Drawn draw(int threads, Reference& ref, int commands, bool both_buffers = false) {
   Framebuffer fb;
   SurfaceConfig cfg;
+  cfg.double_buffer = both_buffers;
   fb.attach(cfg, nullptr, kW, kH, 0, true);
+  if (both_buffers) {
+    fb.attach_front(nullptr, 0, true);
+    fb.select_color(true, true, false);
+  }
   backend::TileBins bins(fb);
   bins.set_threads(threads);
   ref = Reference{};
@@ -72,12 +85,24 @@ std::vector<std::uint32_t> draw(int threads, Reference& ref, int commands) {
     const ImageBody body{r, image, next()};
     for (int y = std::max(r.y0, 0); y < std::min(r.y1, kH); ++y)
       for (int x = std::max(r.x0, 0); x < std::min(r.x1, kW); ++x)
+      {
         ref.color[y * kW + x] ^= image[(y - r.y0) * w + (x - r.x0)] ^ body.xor_value;
+        ++ref.depth[y * kW + x];
+      }
     bins.add_command(r, sizeof body, run_image, false, [&](void* at) { new (at) ImageBody(body); });
   }
   bins.flush();
-  std::vector<std::uint32_t> out(kW * kH);
-  for (int y = 0; y < kH; ++y) std::memcpy(&out[y * kW], fb.color_row(y), kW * sizeof(std::uint32_t));
+  Drawn out;
+  const auto rows = [](std::vector<std::uint32_t>& v, auto row) {
+    v.resize(kW * kH);
+    for (int y = 0; y < kH; ++y) std::memcpy(&v[y * kW], row(y), kW * sizeof(std::uint32_t));
+  };
+  rows(out.color, [&](int y) { return fb.color_row(y); });
+  rows(out.depth, [&](int y) { return fb.depth_row(y); });
+  if (both_buffers) {
+    fb.select_color(true, false, true);
+    rows(out.front, [&](int y) { return fb.read_row(y); });
+  }
   return out;
 }
 
@@ -88,11 +113,30 @@ TEST_CASE("backend: tile commands with payloads, in order with masked clears", "
     // 3,000 commands pass the entry limit (2^17 bin entries), so the bins are
     // submitted on the way and binning goes on in the other set.
     Reference ref;
-    const std::vector<std::uint32_t> got = draw(threads, ref, 3000);
+    const Drawn got = draw(threads, ref, 3000);
     int differ = 0;
-    for (std::size_t i = 0; i < got.size(); ++i) differ += got[i] != ref.color[i];
+    for (std::size_t i = 0; i < got.color.size(); ++i) differ += got.color[i] != ref.color[i];
     INFO("threads " << threads);
     CHECK(differ == 0);
+    CHECK(got.depth == ref.depth);
+  }
+}
+
+// Two colour buffers drawn (GL_FRONT_AND_BACK): every command reaches each buffer once,
+// through the submissions forced on the way too, and the depth buffer once.
+TEST_CASE("backend: commands run once per colour buffer with two drawn", "[backend]") {
+  for (int threads : {1, 2}) {
+    Reference ref;
+    const Drawn got = draw(threads, ref, 3000, true);
+    int differ_back = 0, differ_front = 0;
+    for (std::size_t i = 0; i < ref.color.size(); ++i) {
+      differ_back += got.color[i] != ref.color[i];
+      differ_front += got.front[i] != ref.color[i];
+    }
+    INFO("threads " << threads);
+    CHECK(differ_back == 0);
+    CHECK(differ_front == 0);
+    CHECK(got.depth == ref.depth);
   }
 }
 
