@@ -513,6 +513,131 @@ void errors_draw_copy_pixels(Env& env) {
   log_pixels(log, env, "blits of sources partly outside the buffer");
 }
 
+// glBitmap's errors (Mesa's drawpix.c): a negative width or height is
+// GL_INVALID_VALUE whether the raster position is valid or not, and neither draws nor
+// moves it; a null bitmap or a zero size moves it alone; between glBegin and glEnd it is
+// GL_INVALID_OPERATION; in a list the size is checked when the list runs, and the
+// list's later commands still run; in feedback an erroneous call writes no token.
+void errors_bitmap(Env& env) {
+  Log& log = env.log;
+  err(log, "initial");
+  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  static const GLubyte bits[16] = {0xF0, 0x0F, 0xAA, 0x55, 0xFF, 0x00, 0x81, 0x7E,
+                                   0x3C, 0xC3, 0x66, 0x99, 0x18, 0xE7, 0x24, 0xDB};
+  const auto raster = [&log](const std::string& label) {
+    query_float(log, label + ": GL_CURRENT_RASTER_POSITION", GL_CURRENT_RASTER_POSITION, 4);
+    query_int(log, label + ": GL_CURRENT_RASTER_POSITION_VALID", GL_CURRENT_RASTER_POSITION_VALID, 1);
+  };
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glColor4f(1.0f, 0.5f, 0.25f, 1.0f);
+  glWindowPos2i(3, 4);
+  MGL_CALL(log, glBitmap(-1, 8, 0, 0, 5, 6, bits));
+  raster("after width -1");
+  MGL_CALL(log, glBitmap(8, -1, 0, 0, 5, 6, bits));
+  raster("after height -1");
+  MGL_CALL(log, glBitmap(-1, -1, 0, 0, 5, 6, nullptr));
+  raster("after -1 x -1 without bits");
+  MGL_CALL(log, glBitmap(0, 0, 0, 0, 5, 6, nullptr));
+  raster("after 0 x 0");
+  MGL_CALL(log, glBitmap(0, 8, 0, 0, -1, 0.5f, bits));
+  raster("after 0 x 8");
+  MGL_CALL(log, glBitmap(8, 8, 0, 0, 1, 2, nullptr));
+  raster("after 8 x 8 without bits");
+  MGL_CALL(log, glBitmap(8, 2, 0.5f, 0.5f, -2.5f, 1.5f, bits));
+  raster("after 8 x 2");
+  glBegin(GL_POINTS);
+  glBitmap(8, 8, 0, 0, 3, 3, bits);
+  glEnd();
+  err(log, "glBitmap between glBegin and glEnd");
+  raster("after glBitmap between glBegin and glEnd");
+  glFinish();
+  log_pixels(log, env, "after the bitmaps");
+
+  // An invalid raster position: the size is still checked first.
+  glRasterPos4f(0.0f, 0.0f, 0.0f, -1.0f);
+  raster("invalid");
+  MGL_CALL(log, glBitmap(-3, 8, 0, 0, 5, 6, bits));
+  MGL_CALL(log, glBitmap(8, 8, 0, 0, 5, 6, bits));
+  raster("after glBitmap at an invalid raster position");
+
+  // Lists: the error is the call's, and the list goes on after it.
+  glWindowPos2i(10, 10);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glBitmap(-2, 8, 0, 0, 4, 4, bits);
+  glBitmap(8, 2, 0, 0, 2, 3, bits);
+  glBegin(GL_POINTS);
+  glBitmap(8, 8, 0, 0, 3, 3, bits);
+  glEnd();
+  glEndList();
+  err(log, "list compiled");
+  raster("after compiling");
+  glCallList(list);
+  err(log, "list called");
+  raster("after the list");
+  glNewList(list, GL_COMPILE_AND_EXECUTE);
+  glBitmap(-2, 8, 0, 0, 4, 4, bits);
+  err(log, "negative width compiled and executed");
+  glBitmap(8, 2, 0, 0, 2, 3, bits);
+  glEndList();
+  raster("after compiling and executing");
+  glCallList(list);
+  err(log, "list called again");
+  raster("after the list again");
+  glDeleteLists(list, 1);
+  // A null bitmap compiled: § 5.4 records the command (the raster position moves when
+  // the list runs). Mesa makes the bitmap's texture at compile time, finds no image,
+  // raises GL_OUT_OF_MEMORY and records nothing.
+  const GLuint null_list = glGenLists(1);
+  glNewList(null_list, GL_COMPILE);
+  glBitmap(8, 8, 0, 0, 2, 3, nullptr);
+  err(log, "8 x 8 without bits compiled").spec({double(GL_NO_ERROR)});
+  glEndList();
+  glWindowPos2i(1, 1);
+  glCallList(null_list);
+  err(log, "8 x 8 without bits called");
+  const float moved[4] = {3.0f, 4.0f, 0.0f, 1.0f};
+  GLfloat position[4] = {-1, -1, -1, -1};
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, position);
+  log.floats("after the list of 8 x 8 without bits: GL_CURRENT_RASTER_POSITION", position, 4)
+      .spec({moved[0], moved[1], moved[2], moved[3]});
+  glDeleteLists(null_list, 1);
+  glFinish();
+  log_pixels(log, env, "after the lists");
+
+  // Feedback: a bitmap is a GL_BITMAP_TOKEN and its raster position; an erroneous one
+  // writes nothing.
+  GLfloat feedback[64];
+  std::fill(std::begin(feedback), std::end(feedback), -7.0f);
+  glFeedbackBuffer(64, GL_3D_COLOR, feedback);
+  glRenderMode(GL_FEEDBACK);
+  glWindowPos2i(5, 6);
+  MGL_CALL(log, glBitmap(-1, 8, 0, 0, 1, 1, bits));
+  MGL_CALL(log, glBitmap(8, 8, 0, 0, 1, 1, bits));
+  const GLint values = glRenderMode(GL_RENDER);
+  log.integer("feedback values", values);
+  log.floats("feedback buffer", feedback, 16).within(1e-4);
+  raster("after feedback");
+  // Selection: no hit, the size still checked, the raster position still moved.
+  GLuint select[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  glSelectBuffer(8, select);
+  glRenderMode(GL_SELECT);
+  glInitNames();
+  glPushName(7);
+  MGL_CALL(log, glBitmap(8, -2, 0, 0, 1, 1, bits));
+  MGL_CALL(log, glBitmap(8, 2, 0, 0, 2, 1, bits));
+  log.integer("selection hits", glRenderMode(GL_RENDER));
+  raster("after selection");
+  // Wider than the largest texture (Mesa's bitmap is one; it still draws it whole).
+  std::vector<GLubyte> wide(2500 * 2, 0xA5);
+  glWindowPos2i(-19990, 20);
+  MGL_CALL(log, glBitmap(20000, 2, 0, 0, 1, 1, wide.data()));
+  raster("after a bitmap 20000 wide");
+  glFinish();
+  log_pixels(log, env, "after a bitmap 20000 wide");
+}
+
 // Without depth and stencil buffers.
 void errors_draw_copy_pixels_no_depth(Env& env) {
   Log& log = env.log;

@@ -47,6 +47,7 @@ const std::vector<Sequence>& sequences() {
       {"readpixels: pixel transfer", "[readpixels]", read_pixels_transfer, {}},
       {"errors: glPixelTransfer, glPixelMap, glPixelZoom", "[errors]", errors_pixel_transfer, {}},
       {"errors: glDrawPixels and glCopyPixels, in lists", "[errors][pixels]", errors_draw_copy_pixels, {}},
+      {"errors: glBitmap, in lists, between glBegin and glEnd, in feedback", "[errors][pixels]", errors_bitmap, {}},
       {"errors: glDrawPixels and glCopyPixels without depth and stencil", "[errors][pixels]",
        errors_draw_copy_pixels_no_depth, no_depth},
       {"errors: glReadPixels without depth and stencil", "[errors]", errors_read_pixels_no_depth, no_depth},

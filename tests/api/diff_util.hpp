@@ -309,6 +309,7 @@ void read_pixels_pack_state(Env&);
 void read_pixels_transfer(Env&);
 void errors_pixel_transfer(Env&);
 void errors_draw_copy_pixels(Env&);
+void errors_bitmap(Env&);
 void errors_draw_copy_pixels_no_depth(Env&);
 
 // Part 11, evaluators (diff_eval.cpp).
