@@ -1,6 +1,7 @@
 // Window surfaces on miniGL's own context API (include/minigl/minigl.h): each window a
-// context rendering into a buffer this surface owns, so rebinding it (glutSetWindow)
-// keeps the pixels.
+// context rendering into a buffer this surface owns (the front of a double-buffered
+// context, whose back the context owns), so rebinding it (glutSetWindow) keeps the
+// pixels.
 #include "glut_internal.hpp"
 
 #include <minigl.h>
@@ -25,6 +26,11 @@ public:
     rgba.resize(static_cast<size_t>(width_) * height_ * 4);
     mglReadColor(ctx_, rgba.data());
   }
+  // The front is buffer_, bottom row first and tightly packed as read() returns pixels.
+  void swap(std::vector<std::uint8_t> &rgba) override {
+    mglSwapBuffers(ctx_);
+    rgba = buffer_;
+  }
 
 private:
   void allocate(int w, int h) {
@@ -45,7 +51,7 @@ std::unique_ptr<Surface> create_surface(unsigned mode, int width, int height, st
   config.depth_bits = (mode & GLUT_DEPTH) ? 24 : 0;
   config.stencil_bits = (mode & GLUT_STENCIL) ? 8 : 0;
   config.accum_bits = (mode & GLUT_ACCUM) ? 16 : 0;
-  config.double_buffer = 0; // see Surface: double buffering is GLUT's presented image
+  config.double_buffer = (mode & GLUT_DOUBLE) ? 1 : 0;
   MGLcontext *ctx = mglCreateContext(&config);
   if (!ctx) {
     error = "mglCreateContext refused the configuration";

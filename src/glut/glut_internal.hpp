@@ -12,17 +12,22 @@
 
 namespace miniglut {
 
-// A window's drawable: a context with its own colour buffer. Contexts are single
-// buffered underneath; double buffering is modelled by Window::presented (what the last
-// glutSwapBuffers showed).
+// A window's drawable: a context with its own colour buffers. On miniGL a GLUT_DOUBLE
+// window's context is double-buffered (drawing goes to GL_BACK, glutSwapBuffers presents
+// it, GL_FRONT reads what was swapped); OSMesa's contexts are single-buffered, so there
+// the swap presents the one buffer. Window::presented keeps what the last swap showed.
 class Surface {
 public:
   virtual ~Surface() = default;
   virtual bool make_current() = 0;
   // Reallocates the buffers at the new size (contents are undefined after, as a window's).
   virtual bool resize(int width, int height) = 0;
-  // Completes rendering and copies width*height RGBA8 pixels, bottom row first.
+  // Completes rendering and copies width*height RGBA8 pixels of the read buffer, bottom
+  // row first.
   virtual void read(std::vector<std::uint8_t> &rgba) = 0;
+  // glutSwapBuffers of a double-buffered window: presents the back buffer and copies
+  // what is now shown into `rgba` as read() does.
+  virtual void swap(std::vector<std::uint8_t> &rgba) { read(rgba); }
 };
 std::unique_ptr<Surface> create_surface(unsigned display_mode, int width, int height, std::string &error);
 void release_current();

@@ -450,7 +450,7 @@ void glutSwapBuffers(void) {
   glFlush();
   if (!(w->display_mode & GLUT_DOUBLE))
     return; // freeglut: a flush for single-buffered windows
-  w->surface->read(w->presented);
+  w->surface->swap(w->presented);
   w->presented_width = w->width;
   w->presented_height = w->height;
 }

@@ -19,6 +19,14 @@ foreach(variant minigl mesa)
     ENVIRONMENT "MINIGLUT_HEADLESS=1;MINIGLUT_FRAMES=6;MINIGLUT_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/api_check_${variant}.png;MINIGLUT_EVENTS=key a 3 4|mods shift|key A|mods none|@2 special UP|@2 drag left 5 6 9 6 2|@2 passive 1 2|@3 menu right 2 2 at 9 6|@3 reshape 100 80|@4 key z")
 endforeach()
 
+# GLUT_DOUBLE windows have a back buffer that glutSwapBuffers presents, checked by the
+# program itself (on freeglut and Mesa's GLX too: glut.double_buffer_freeglut below).
+add_executable(double_buffer programs/double_buffer.c)
+target_link_libraries(double_buffer PRIVATE miniglut)
+add_test(NAME glut.double_buffer COMMAND double_buffer)
+set_tests_properties(glut.double_buffer PROPERTIES LABELS glut
+  PASS_REGULAR_EXPRESSION "double_buffer: [0-9]+ checks passed" ENVIRONMENT "MINIGLUT_HEADLESS=1;MINIGLUT_FRAMES=2")
+
 # A failing program fails clearly: a GL error left pending is reported, exit status 1.
 add_executable(gl_error programs/gl_error.c)
 target_link_libraries(gl_error PRIVATE miniglut)
@@ -93,6 +101,13 @@ if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL
                    ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py $<TARGET_FILE:readback_shim>
                    ${CMAKE_CURRENT_BINARY_DIR}/output/real_client ${real_client_specs})
   set_tests_properties(glut.real_client PROPERTIES LABELS glut)
+  add_executable(freeglut_double_buffer programs/double_buffer.c)
+  target_link_libraries(freeglut_double_buffer PRIVATE ${MGLUT_FREEGLUT} ${MGLUT_LIBGL})
+  add_test(NAME glut.double_buffer_freeglut
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/real_client/run_self_check.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/output/double_buffer_freeglut $<TARGET_FILE:freeglut_double_buffer> mesa-glx)
+  set_tests_properties(glut.double_buffer_freeglut PROPERTIES LABELS glut
+    PASS_REGULAR_EXPRESSION "double_buffer: [0-9]+ checks passed")
 else()
   message(STATUS "glut.real_client: not registered (needs Xvfb, freeglut, libGL, libGLU; not with MINIGL_SANITIZE)")
 endif()
