@@ -35,9 +35,18 @@ struct GLUnurbs {
   _GLUfuncptr callbacks[12] = {};  // GLU_NURBS_BEGIN .. GLU_NURBS_END_DATA
   void* callback_data = nullptr;
 
-  bool in_curve = false, in_surface = false, in_trim = false;
-  bool implicit_curve = false;  // gluNurbsCurve outside gluBeginCurve: a curve of its own
-  bool data_valid = true;       // false once a curve or surface of this begin/end had an error
+  // libGLU's nesting (NurbsTessellator's inCurve, inSurface, inTrim): 2 marks the
+  // curve or surface a lone gluNurbsCurve, gluPwlCurve, gluNurbsSurface or gluBeginTrim
+  // opened itself, closed again by the call that opened it (a surface: by its
+  // gluNurbsSurface or gluEndSurface).
+  int in_curve = 0, in_surface = 0;
+  bool in_trim = false;
+  enum class CurveType { None, Nurbs, Pwl } curve_type = CurveType::None;  // the open curve's pieces
+  bool trim_has_curve = false;  // the open trim holds a curve (else error 18 at gluEndTrim)
+  // libGLU's isDataValid: set at each gluBeginCurve outside a trim and gluBeginSurface,
+  // cleared by a bad map type, stride or control array or by mixed curve kinds. A knot
+  // vector libGLU rejects only drops its own map.
+  bool data_valid = true;
   std::vector<nurbs::Quilt> curve_maps, surface_maps;
   std::vector<nurbs::Trim> trims;  // the surface's trims, as given
   nurbs::Sampling sampling;
@@ -137,6 +146,8 @@ extern "C" {
 
 void GLAPIENTRY gluBeginCurve(GLUnurbs* n);
 void GLAPIENTRY gluEndCurve(GLUnurbs* n);
+void GLAPIENTRY gluEndSurface(GLUnurbs* n);
+void GLAPIENTRY gluEndTrim(GLUnurbs* n);
 
 GLUnurbs* GLAPIENTRY gluNewNurbsRenderer(void) { return new (std::nothrow) GLUnurbs; }
 
@@ -243,23 +254,37 @@ void GLAPIENTRY gluLoadSamplingMatrices(GLUnurbs* n, const GLfloat* model, const
 
 void GLAPIENTRY gluBeginCurve(GLUnurbs* n) {
   if (!n) return;
-  if (n->in_curve) return n->nurbs_error(6);  // gluEndCurve() must follow gluBeginCurve()
-  n->in_curve = true;
-  n->curve_maps.clear();
-  if (!n->in_trim) begin_render(n);
+  if (n->in_curve) {
+    n->nurbs_error(6);  // gluEndCurve() must follow gluBeginCurve(): libGLU ends the open one
+    gluEndCurve(n);
+  }
+  n->in_curve = 1;
+  n->curve_type = GLUnurbs::CurveType::None;
+  if (n->in_trim) {
+    n->trim_has_curve = true;
+  } else {
+    n->curve_maps.clear();
+    begin_render(n);
+  }
 }
 
 void GLAPIENTRY gluEndCurve(GLUnurbs* n) {
   if (!n) return;
   if (!n->in_curve) return n->nurbs_error(7);  // gluBeginCurve() must precede gluEndCurve()
-  n->in_curve = false;
+  n->in_curve = 0;
   if (n->in_trim) return;
   if (n->data_valid) {
-    if (n->nurbs_mode == GLU_NURBS_RENDERER) {
-      nurbs::draw_curve(n->sampling, n->curve_maps);
+    if (n->curve_type == GLUnurbs::CurveType::Nurbs) {
+      if (n->nurbs_mode == GLU_NURBS_RENDERER) {
+        nurbs::draw_curve(n->sampling, n->curve_maps);
+      } else {
+        const nurbs::Callbacks cb = callbacks_of(n);
+        nurbs::draw_curve(n->sampling, n->curve_maps, &cb);
+      }
     } else {
-      const nurbs::Callbacks cb = callbacks_of(n);
-      nurbs::draw_curve(n->sampling, n->curve_maps, &cb);
+      // No map accepted (every knot vector rejected), or piecewise linear pieces:
+      // libGLU draws nothing and reports that it cannot draw pwl curves.
+      n->nurbs_error(9);
     }
   }
   n->curve_maps.clear();
@@ -267,8 +292,11 @@ void GLAPIENTRY gluEndCurve(GLUnurbs* n) {
 
 void GLAPIENTRY gluBeginSurface(GLUnurbs* n) {
   if (!n) return;
-  if (n->in_surface) return n->nurbs_error(27);  // gluEndSurface() must follow gluBeginSurface()
-  n->in_surface = true;
+  if (n->in_surface) {
+    n->nurbs_error(27);  // gluEndSurface() must follow gluBeginSurface(): libGLU ends the open one
+    gluEndSurface(n);
+  }
+  n->in_surface = 1;
   n->surface_maps.clear();
   n->trims.clear();
   begin_render(n);
@@ -278,10 +306,10 @@ void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
   if (!n) return;
   if (n->in_trim) {
     n->nurbs_error(12);  // gluEndTrim() must precede gluEndSurface()
-    n->in_trim = false;
+    gluEndTrim(n);
   }
   if (!n->in_surface) return n->nurbs_error(13);  // gluBeginSurface() must precede gluEndSurface()
-  n->in_surface = false;
+  n->in_surface = 0;
   if (n->data_valid) {
     const nurbs::Display d = n->display_mode == GLU_OUTLINE_POLYGON ? nurbs::Display::OutlinePolygon
                              : n->display_mode == GLU_OUTLINE_PATCH ? nurbs::Display::OutlinePatch
@@ -299,9 +327,17 @@ void GLAPIENTRY gluEndSurface(GLUnurbs* n) {
 
 void GLAPIENTRY gluBeginTrim(GLUnurbs* n) {
   if (!n) return;
-  if (n->in_trim) return n->nurbs_error(16);  // gluEndTrim() must follow gluBeginTrim()
-  if (!n->in_surface) return n->nurbs_error(15);  // gluBeginSurface() must precede gluBeginTrim()
+  if (!n->in_surface) {
+    n->nurbs_error(15);  // gluBeginSurface() must precede gluBeginTrim(): libGLU opens one
+    gluBeginSurface(n);
+    n->in_surface = 2;
+  }
+  if (n->in_trim) {
+    n->nurbs_error(16);  // gluEndTrim() must follow gluBeginTrim()
+    gluEndTrim(n);
+  }
   n->in_trim = true;
+  n->trim_has_curve = false;
   n->trims.emplace_back();
 }
 
@@ -309,37 +345,70 @@ void GLAPIENTRY gluEndTrim(GLUnurbs* n) {
   if (!n) return;
   if (!n->in_trim) return n->nurbs_error(17);  // gluBeginTrim() must precede gluEndTrim()
   n->in_trim = false;
+  if (!n->trim_has_curve) {
+    n->nurbs_error(18);  // a trim with no curve: the surface is not drawn
+    n->data_valid = false;
+  }
 }
+
+}  // extern "C"
+
+namespace {
+
+// libGLU's do_nurbscurve and do_pwlcurve: a piece outside gluBeginCurve is a curve of
+// its own; the pieces of one curve are all NURBS or all piecewise linear. False when
+// the piece is refused (the error reported); `opened` says to close the curve after.
+bool begin_piece(GLUnurbs* n, GLUnurbs::CurveType type, bool& opened) {
+  opened = !n->in_curve;
+  if (opened) {
+    gluBeginCurve(n);
+    n->in_curve = 2;
+  }
+  if (n->curve_type == GLUnurbs::CurveType::None) {
+    n->curve_type = type;
+  } else if (n->curve_type != type) {
+    n->nurbs_error(type == GLUnurbs::CurveType::Nurbs ? 24 : 21);  // mixed NURBS and pwl pieces
+    n->data_valid = false;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" {
 
 void GLAPIENTRY gluNurbsCurve(GLUnurbs* n, GLint knotCount, GLfloat* knots, GLint stride, GLfloat* control,
                               GLint order, GLenum type) {
   if (!n) return;
+  // libGLU's order of checks; a bad type, control array or stride invalidates the
+  // curve or surface, a rejected knot vector drops this map alone.
   int e = 0;
   if (!known_map_type(type) && type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) e = 35;
-  else if (knotCount < 0) e = 33;
-  else if (stride < 0) e = 34;
   else if (!control) e = 36;
-  else e = validate_knots(knotCount, knots, order);
+  else if (stride < 0) e = 34;
   if (e) {
-    n->data_valid = false;  // the curve or surface being specified is not drawn
+    n->data_valid = false;
     return n->nurbs_error(e);
   }
-  const bool implicit = !n->in_curve;  // libGLU wraps a lone curve in its own begin/end
-  if (implicit) gluBeginCurve(n);
-  if ((type == GLU_MAP1_TRIM_2 || type == GLU_MAP1_TRIM_3) && n->in_trim && !n->trims.empty()) {
-    nurbs::Quilt q;
-    q.type = type;
-    q.ncoords = type == GLU_MAP1_TRIM_3 ? 3 : 2;
-    q.rational = type == GLU_MAP1_TRIM_3;
-    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order))
-      n->trims.back().push_back({true, std::move(q), {}});
-  } else if (is_map1(type) && !n->in_trim) {
-    nurbs::Quilt q;
-    q.type = type;
-    map_layout(type, q.ncoords, q.rational);
-    if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order)) n->curve_maps.push_back(std::move(q));
+  if ((e = knotCount < 0 ? 33 : validate_knots(knotCount, knots, order))) return n->nurbs_error(e);
+  bool opened = false;
+  if (begin_piece(n, GLUnurbs::CurveType::Nurbs, opened)) {
+    if ((type == GLU_MAP1_TRIM_2 || type == GLU_MAP1_TRIM_3) && n->in_trim && !n->trims.empty()) {
+      nurbs::Quilt q;
+      q.type = type;
+      q.ncoords = type == GLU_MAP1_TRIM_3 ? 3 : 2;
+      q.rational = type == GLU_MAP1_TRIM_3;
+      if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order))
+        n->trims.back().push_back({true, std::move(q), {}});
+    } else if (is_map1(type) && !n->in_trim) {
+      nurbs::Quilt q;
+      q.type = type;
+      map_layout(type, q.ncoords, q.rational);
+      if (nurbs::make_curve_quilt(q, knots, knotCount, control, stride, order)) n->curve_maps.push_back(std::move(q));
+    }
   }
-  if (implicit) gluEndCurve(n);
+  if (opened) gluEndCurve(n);
 }
 
 void GLAPIENTRY gluNurbsSurface(GLUnurbs* n, GLint sKnotCount, GLfloat* sKnots, GLint tKnotCount, GLfloat* tKnots,
@@ -348,33 +417,52 @@ void GLAPIENTRY gluNurbsSurface(GLUnurbs* n, GLint sKnotCount, GLfloat* sKnots, 
   if (!n) return;
   int e = 0;
   if (!known_map_type(type)) e = 35;
-  else if (sKnotCount < 0 || tKnotCount < 0) e = 33;
   else if (sStride < 0 || tStride < 0) e = 34;
   else if (!control) e = 36;
-  else if ((e = validate_knots(sKnotCount, sKnots, sOrder)) == 0) e = validate_knots(tKnotCount, tKnots, tOrder);
   if (e) {
     n->data_valid = false;
     return n->nurbs_error(e);
   }
-  if (is_map1(type) || !n->in_surface) return;
+  if (sKnotCount < 0 || tKnotCount < 0) return n->nurbs_error(33);
+  if ((e = validate_knots(sKnotCount, sKnots, sOrder)) || (e = validate_knots(tKnotCount, tKnots, tOrder)))
+    return n->nurbs_error(e);
+  // A lone gluNurbsSurface is a surface of its own (libGLU's do_nurbssurface).
+  const bool opened = !n->in_surface;
+  if (opened) {
+    gluBeginSurface(n);
+    n->in_surface = 2;
+  }
   nurbs::Quilt q;
   q.type = type;
   map_layout(type, q.ncoords, q.rational);
-  if (nurbs::make_surface_quilt(q, sKnots, sKnotCount, tKnots, tKnotCount, control, sStride, tStride, sOrder, tOrder))
+  if (!is_map1(type) &&
+      nurbs::make_surface_quilt(q, sKnots, sKnotCount, tKnots, tKnotCount, control, sStride, tStride, sOrder, tOrder))
     n->surface_maps.push_back(std::move(q));
+  if (n->in_surface == 2) gluEndSurface(n);
 }
 
 void GLAPIENTRY gluPwlCurve(GLUnurbs* n, GLint count, GLfloat* data, GLint stride, GLenum type) {
   if (!n) return;
-  if (type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) return n->nurbs_error(35);
-  if (count < 0) return n->nurbs_error(33);
-  if (stride < 0) return n->nurbs_error(34);
-  if (!data) return n->nurbs_error(36);
+  // libGLU's checks, each invalidating the surface; a map type other than the trims'
+  // is "pwl curve must be GLU_MAP1_TRIM_2 or GLU_MAP1_TRIM_3".
+  int e = 0;
+  if (!known_map_type(type) && type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) e = 35;
+  else if (type != GLU_MAP1_TRIM_2 && type != GLU_MAP1_TRIM_3) e = 22;
+  else if (count < 0) e = 33;
+  else if (stride < 0) e = 34;
+  else if (!data) e = 36;
+  if (e) {
+    n->data_valid = false;
+    return n->nurbs_error(e);
+  }
   if (!n->in_trim) return n->nurbs_error(19);  // gluBeginTrim() must precede gluPwlCurve()
-  if (n->trims.empty()) return;
-  nurbs::TrimCurve c;
-  nurbs::append_pwl(c.pwl, data, count, stride, type == GLU_MAP1_TRIM_3);
-  n->trims.back().push_back(std::move(c));
+  bool opened = false;
+  if (begin_piece(n, GLUnurbs::CurveType::Pwl, opened) && !n->trims.empty()) {
+    nurbs::TrimCurve c;
+    nurbs::append_pwl(c.pwl, data, count, stride, type == GLU_MAP1_TRIM_3);
+    n->trims.back().push_back(std::move(c));
+  }
+  if (opened) gluEndCurve(n);
 }
 
 }  // extern "C"

@@ -700,13 +700,16 @@ std::string error_list(const std::vector<GLenum>& e) {
   return s;
 }
 
-// A curve and surfaces over `knots` (the other direction order 3). The curve is a lone
-// gluNurbsCurve: inside gluBeginCurve/gluEndCurve libGLU adds error 9 at gluEndCurve
-// after a rejected knot vector, which miniGL's GLU does not (a difference of its own).
+// A curve and surfaces over `knots` (the other direction order 3). The curve once
+// alone and once inside gluBeginCurve/gluEndCurve, where a rejected knot vector leaves
+// the curve with no map and libGLU reports error 9 at gluEndCurve as well.
 void knot_scene(const Glu& g, void* n, GLfloat* knots, GLint count, GLint order) {
   GLfloat ctl[12 * 12 * 3];
   for (int i = 0; i < 12 * 12 * 3; ++i) ctl[i] = float((i * 7) % 5) * 0.3f - 0.6f;
   g.curve(n, count, knots, 3, ctl, order, GL_MAP1_VERTEX_3);
+  g.begin_curve(n);
+  g.curve(n, count, knots, 3, ctl, order, GL_MAP1_VERTEX_3);
+  g.end_curve(n);
   GLfloat tk[6] = {0, 0, 0, 1, 1, 1};
   g.begin_surface(n);
   g.surface(n, count, knots, 6, tk, 3 * 3, 3, ctl, order, 3, GL_MAP2_VERTEX_3);
@@ -743,6 +746,238 @@ TEST_CASE("nurbs: knot vectors libGLU rejects, rejected as libGLU does", "[glu][
     INFO(c.what << ": libGLU's errors " << error_list(a) << "; miniGL's " << error_list(b));
     CHECK(a == b);
   }
+}
+
+namespace {
+
+// One log of a scene's errors and what it draws, in the order they come: in renderer
+// mode each error with the number of GL calls before it (the calls compared apart), in
+// GLU_NURBS_TESSELLATOR mode the errors among the callbacks.
+std::vector<double>* g_order = nullptr;
+Recording* g_order_rec = nullptr;
+void GLAPIENTRY o_error(GLenum e) {
+  g_order->push_back(-100.0 - double(e - GLU_NURBS_ERROR1 + 1));
+  g_order->push_back(g_order_rec ? double(g_order_rec->calls.size()) : 0.0);
+}
+void GLAPIENTRY o_begin(GLenum t) { g_order->push_back(1000 + t); }
+void GLAPIENTRY o_vertex(const GLfloat* v) { g_order->insert(g_order->end(), {-1.0, v[0], v[1], v[2]}); }
+void GLAPIENTRY o_end() { g_order->push_back(-5); }
+
+std::vector<double> order_of(const Glu& glu, bool tessellator, bool domain_distance, const Scene& scene,
+                             std::vector<mgl::glu_test::Call>& calls) {
+  std::vector<double> log;
+  g_order = &log;
+  Recording rec;
+  setup_view(rec, 1.0f);
+  g_order_rec = tessellator ? nullptr : &rec;
+  mgl::glu_test::record_into(&rec);
+  void* n = glu.create();
+  glu.callback(n, GLU_NURBS_ERROR, reinterpret_cast<_GLUfuncptr>(&o_error));
+  if (tessellator) {
+    glu.property(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    glu.callback(n, GLU_NURBS_BEGIN, reinterpret_cast<_GLUfuncptr>(&o_begin));
+    glu.callback(n, GLU_NURBS_VERTEX, reinterpret_cast<_GLUfuncptr>(&o_vertex));
+    glu.callback(n, GLU_NURBS_END, reinterpret_cast<_GLUfuncptr>(&o_end));
+  }
+  if (domain_distance) {  // once set, libGLU keeps its shortcut for surfaces
+    glu.property(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    glu.property(n, GLU_U_STEP, 3);
+    glu.property(n, GLU_V_STEP, 2);
+  } else {
+    glu.property(n, GLU_SAMPLING_TOLERANCE, 20);
+  }
+  scene(glu, n);
+  glu.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  g_order = nullptr;
+  g_order_rec = nullptr;
+  calls = rec.calls;
+  return log;
+}
+
+std::string order_list(const std::vector<double>& log) {
+  std::string s;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i] <= -100 && i + 1 < log.size()) s += "e" + std::to_string(int(-log[i] - 100)) + "@" +
+                                                   std::to_string(int(log[i + 1])) + " ";
+  return s;
+}
+
+}  // namespace
+
+// The nesting and argument errors around drawing: which error, and what libGLU still
+// draws before and after it (found: a curve whose knot vectors were all rejected
+// reported nothing at gluEndCurve where libGLU reports error 9; one rejected knot
+// vector dropped the whole curve or surface where libGLU drops that map alone).
+TEST_CASE("nurbs: errors among the calls and callbacks as libGLU's", "[glu][nurbs]") {
+  static GLfloat bad[] = {0, 0, 0, 0, 2, 1, 3, 3, 3, 3};  // decreasing: error 4
+  static GLfloat nor[18];
+  for (int i = 0; i < 18; ++i) nor[i] = float(i % 3) - 1.0f;
+  // Trims on the domain's border, where libGLU's tessellation is miniGL's call for call.
+  // (the trimmed cases' wave of demos/trimmed_surface.h, path length at tolerance 20).
+  static GLfloat sq[5][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {0, 0}};
+  static GLfloat hole[5][2] = {{1, 0.5f}, {1, 1.5f}, {2, 1.5f}, {2, 0.5f}, {1, 0.5f}};
+  static GLfloat tk2[6] = {0, 0, 0, 1, 1, 1}, arc[3][2] = {{0.5f, 1.5f}, {0.2f, 1.0f}, {0.5f, 0.5f}};
+  // Trimmed cases (marked "trim") draw GLU_OUTLINE_PATCH, libGLU's lines exactly in
+  // renderer mode; in GLU_NURBS_TESSELLATOR mode their callbacks differ (docs/glu.md),
+  // so there only their errors are compared.
+  struct Case {
+    const char* what;
+    Scene scene;
+    bool trim = false;  // the wave under path length, trimmed
+    bool errors_only = false;
+  };
+  auto pwl = [](const Glu& g, void* n) { g.pwl(n, 5, &sq[0][0], 2, GLU_MAP1_TRIM_2); };
+  auto surf = [](const Glu& g, void* n, GLfloat* sk) {
+    fill_surf();
+    g.surface(n, 10, sk, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+  };
+  auto wave = [](const Glu& g, void* n, GLfloat*) {
+    static MglTrimmedWave w;
+    mgl_trimmed_wave(&w);
+    g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+  };
+  const Case cases[] = {
+      {"a curve of one rejected knot vector: 4, then 9 at gluEndCurve",
+       [](const Glu& g, void* n) {
+         g.begin_curve(n);
+         g.curve(n, 10, bad, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+         g.end_curve(n);
+         cubic(g, n);
+       }},
+      {"a rejected normal curve beside the vertex curve: the vertex curve drawn",
+       [](const Glu& g, void* n) {
+         g.begin_curve(n);
+         g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+         g.curve(n, 10, bad, 3, nor, 4, GL_MAP1_NORMAL);
+         g.end_curve(n);
+       }},
+      {"gluBeginCurve twice: 6 ends the first (empty: 9), the second drawn",
+       [](const Glu& g, void* n) {
+         g.begin_curve(n);
+         g.begin_curve(n);
+         g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+         g.end_curve(n);
+         g.end_curve(n);
+       }},
+      {"bad stride and null control points: 34 and 36 in libGLU's order, the curve dropped",
+       [](const Glu& g, void* n) {
+         g.begin_curve(n);
+         g.curve(n, 10, kKnots, -3, nullptr, 4, GL_MAP1_VERTEX_3);
+         g.curve(n, 10, kKnots, -3, kCtl, 4, GL_MAP1_VERTEX_3);
+         g.curve(n, 10, kKnots, 3, kCtl, 4, GL_MAP1_VERTEX_3);
+         g.end_curve(n);
+         cubic(g, n);
+       }},
+      {"gluBeginSurface twice: 27 draws the first",
+       [=](const Glu& g, void* n) {
+         g.begin_surface(n);
+         surf(g, n, kSk);
+         g.begin_surface(n);
+         surf(g, n, kSk);
+         g.end_surface(n);
+       }},
+      {"a lone gluNurbsSurface is a surface of its own", [=](const Glu& g, void* n) { surf(g, n, kSk); }},
+      {"a rejected map beside the vertex map: the surface drawn",
+       [=](const Glu& g, void* n) {
+         g.begin_surface(n);
+         surf(g, n, kSk);
+         g.surface(n, 10, bad, 9, kTk, 6 * 4, 4, &kSurf[0][0][0], 4, 3, GL_MAP2_NORMAL);
+         g.end_surface(n);
+       }},
+      {"an empty trim: 18, the surface not drawn; the next one is",
+       [=](const Glu& g, void* n) {
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.begin_trim(n);
+         g.end_trim(n);
+         g.end_surface(n);
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.begin_trim(n);
+         pwl(g, n);
+         g.end_trim(n);
+         g.end_surface(n);
+       },
+       true},
+      {"nesting: gluBeginTrim twice (16), gluEndSurface in a trim (12), gluEndTrim outside (17)",
+       [=](const Glu& g, void* n) {
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.begin_trim(n);
+         pwl(g, n);
+         g.begin_trim(n);
+         g.pwl(n, 5, &hole[0][0], 2, GLU_MAP1_TRIM_2);
+         g.end_surface(n);
+         g.end_trim(n);
+         g.end_surface(n);
+       },
+       true, true},
+      {"gluBeginTrim outside a surface: 15 opens one, closed by its gluNurbsSurface",
+       [=](const Glu& g, void* n) {
+         g.begin_trim(n);
+         pwl(g, n);
+         g.end_trim(n);
+         wave(g, n, kSk);
+         g.end_surface(n);
+       },
+       true},
+      {"trims: a pwl curve of a map type (22), pwl and NURBS pieces in one curve (24, 21), pwl outside a trim (19)",
+       [=](const Glu& g, void* n) {
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.pwl(n, 5, &sq[0][0], 2, GL_MAP1_VERTEX_3);
+         g.pwl(n, 5, &sq[0][0], 2, GLU_MAP1_TRIM_2);
+         g.end_surface(n);
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.begin_trim(n);
+         g.begin_curve(n);
+         g.pwl(n, 3, &sq[0][0], 2, GLU_MAP1_TRIM_2);
+         g.curve(n, 6, tk2, 2, &arc[0][0], 3, GLU_MAP1_TRIM_2);
+         g.end_curve(n);
+         g.end_trim(n);
+         g.end_surface(n);
+         g.begin_surface(n);
+         wave(g, n, kSk);
+         g.begin_trim(n);
+         g.begin_curve(n);
+         g.curve(n, 6, tk2, 2, &arc[0][0], 3, GLU_MAP1_TRIM_2);
+         g.pwl(n, 3, &sq[0][0], 2, GLU_MAP1_TRIM_2);
+         g.end_curve(n);
+         g.end_trim(n);
+         g.end_surface(n);
+         wave(g, n, kSk);
+       },
+       true},
+  };
+  int errors = 0;
+  for (bool tessellator : {false, true})
+    for (const Case& c : cases) {
+      std::vector<mgl::glu_test::Call> ca, cb;
+      auto a = order_of(kDebian, tessellator, !c.trim, c.scene, ca);
+      auto b = order_of(kOurs, tessellator, !c.trim, c.scene, cb);
+      if (c.errors_only || (c.trim && tessellator)) {
+        auto errors_only = [](std::vector<double>& v) {
+          std::vector<double> e;
+          for (std::size_t i = 0; i + 1 < v.size(); ++i)
+            if (v[i] <= -100) e.push_back(v[i]), e.push_back(0);  // not where: the calls differ
+          v = e;
+        };
+        errors_only(a), errors_only(b);
+        ca.clear(), cb.clear();
+      }
+      std::string why;
+      const std::size_t first = mgl::glu_test::first_difference(ca, cb, why);
+      INFO(c.what << (tessellator ? " (GLU_NURBS_TESSELLATOR)" : " (renderer)") << ": libGLU's errors "
+                  << order_list(a) << "; miniGL's " << order_list(b) << "; " << a.size() << " and " << b.size()
+                  << " values; GL calls " << ca.size() << " and " << cb.size() << ", first difference at " << first
+                  << " " << why);
+      CHECK(a == b);
+      CHECK(first == ca.size());
+      for (double v : a) errors += v <= -100;
+    }
+  CHECK(errors >= 30);
 }
 
 // Random surfaces, some trimmed, of orders 1 to 6 under every sampling method (the
