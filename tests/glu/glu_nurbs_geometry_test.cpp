@@ -574,6 +574,39 @@ Coverage coverage_of(const std::vector<double>& log) {
   return c;
 }
 
+// The line segments of a callback log's line strips (end points in space to 1e-4, in
+// the strip's direction), sorted. To 1e-4: where a segment lies on the cut between two
+// patches, GLUs evaluate its points with one patch's map or the other's, a bit apart.
+std::vector<std::array<double, 6>> segments_of(const std::vector<double>& log) {
+  std::vector<std::array<double, 6>> s;
+  std::vector<std::array<double, 3>> strip;
+  auto q = [](double v) { return std::round(v * 1e4); };
+  GLenum type = 0;
+  for (std::size_t i = 0; i < log.size();) {
+    const double tag = log[i++];
+    if (tag >= 1000) {
+      type = static_cast<GLenum>(tag >= 2000 ? tag - 2001 : tag - 1000);
+    } else if (tag == -1 || tag == -11 || tag == -12) {
+      strip.push_back({log[i], log[i + 1], log[i + 2]});
+      i += 3;
+    } else if (tag == -2) {
+      i += 3;
+    } else if (tag == -3) {
+      i += 4;
+    } else if (tag == -4) {
+      i += 2;
+    } else {
+      if (type == GL_LINE_STRIP)
+        for (std::size_t k = 0; k + 1 < strip.size(); ++k)
+          s.push_back({q(strip[k][0]), q(strip[k][1]), q(strip[k][2]), q(strip[k + 1][0]), q(strip[k + 1][1]),
+                       q(strip[k + 1][2])});
+      strip.clear();
+    }
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
 }  // namespace
 
 // libGLU tessellates a trimmed domain its own way (docs/glu.md), so these compare what
@@ -611,20 +644,26 @@ TEST_CASE("nurbs GLU_NURBS_TESSELLATOR trimmed surfaces: the region libGLU repor
   }, c1));
   CHECK(whole.flat > holed.flat * 1.1);
   // GLU_OUTLINE_PATCH: the trimming curves and the cuts between patches inside the
-  // region. libGLU reports 4.0 % more length here (34.48 against 33.12) though the
-  // renderer mode's pictures are identical (glu_render_test): more of it twice in this
-  // mode, not settled.
+  // region, every line segment libGLU's (its end points' values, its direction),
+  // though libGLU breaks its strips at more places (where its monotone splitting cuts
+  // the loops). Found here: the island's edge along the cut between two patches was
+  // drawn by both patches and again as a piece of the cut (4.0 % more length).
   auto outline = [](const Glu& g, void* n) {
     g.property(n, GLU_SAMPLING_TOLERANCE, 20);
     g.property(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     trimmed_surface(g, n);
   };
   std::size_t ca = 0, cb = 0;
-  const Coverage a = coverage_of(tess_run(kDebian, false, outline, ca));
-  const Coverage b = coverage_of(tess_run(kOurs, false, outline, cb));
-  INFO("outline " << a.flat_length << " long from libGLU, " << b.flat_length << " from miniGL's GLU");
+  const auto la = tess_run(kDebian, false, outline, ca), lb = tess_run(kOurs, false, outline, cb);
+  const Coverage a = coverage_of(la), b = coverage_of(lb);
+  const auto sa = segments_of(la), sb = segments_of(lb);
+  std::size_t first = 0;
+  while (first < sa.size() && first < sb.size() && sa[first] == sb[first]) ++first;
+  INFO("outline " << a.flat_length << " long from libGLU, " << b.flat_length << " from miniGL's GLU; " << sa.size()
+                  << " and " << sb.size() << " segments, the sorted lists equal up to " << first);
   CHECK(a.flat_length > 10);
-  CHECK(std::fabs(a.flat_length - b.flat_length) <= 0.05 * a.flat_length);
+  CHECK(sa.size() > 300);
+  CHECK(sa == sb);
   CHECK(b.area == 0);
 }
 

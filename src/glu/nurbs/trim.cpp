@@ -514,10 +514,18 @@ void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::ve
     }
     run.clear();
   };
+  // A piece on one of the patch's sides belongs to the patch on its left, where the
+  // region is (libGLU splits such arcs to that side): the other patch leaves it out.
+  auto outside_side = [&](const std::array<float, 2>& a, const std::array<float, 2>& b) {
+    if (a[1] == b[1] && a[0] != b[0]) return (a[1] == v0 && b[0] < a[0]) || (a[1] == v1 && b[0] > a[0]);
+    if (a[0] == b[0] && a[1] != b[1]) return (a[0] == u0 && b[1] > a[1]) || (a[0] == u1 && b[1] < a[1]);
+    return false;
+  };
   for (const TrimLoop& l : loops) {
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
-      if (!clip(a, b, u0, u1, v0, v1)) {
+      // (An edge that only touches the patch at a point is not in it either.)
+      if (!clip(a, b, u0, u1, v0, v1) || outside_side(a, b) || (a == b && l[i] != l[i + 1])) {
         flush();
         continue;
       }
@@ -548,9 +556,18 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
+  // A loop's own edge along the side is the region's border there, drawn with the loop.
+  auto on_loop = [&](float m) {
+    for (const TrimLoop& l : loops)
+      for (std::size_t i = 0; i + 1 < l.size(); ++i)
+        if (l[i][f] == fixed && l[i + 1][f] == fixed && std::min(l[i][t], l[i + 1][t]) < m &&
+            m < std::max(l[i][t], l[i + 1][t]))
+          return true;
+    return false;
+  };
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const float lo = cuts[k], hi = cuts[k + 1], m = 0.5f * (lo + hi);
-    if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1) continue;
+    if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1 || on_loop(m)) continue;
     // ArcTessellator::pwl_left and its kin: steps_function's count, from the low end.
     const float r = (hi - lo) / rate;
     const int n = r >= 0.0f && r < 65535.0f ? 1 + static_cast<int>(r) : (r >= 65535.0f ? 65536 : 1);
