@@ -132,14 +132,19 @@ set_source_files_properties(tnl/lighting.cpp PROPERTIES COMPILE_OPTIONS "-fno-ma
 # shows only in the thread tests' byte comparison. Uninstrumented, a sanitizer build may
 # as well link another tree's objects of them (MINIGL_SPAN_WALKS_FROM: the Release tree
 # of the same sources, which tools/setup.sh builds first): CI then compiles them once.
-add_library(minigl_span_walks OBJECT ${MGL_SPAN_WALK_SOURCES})
+set(MINIGL_SPAN_WALKS_FROM "" CACHE PATH "A build tree of these sources whose span-walk objects to link (sanitizer builds)")
+# Linking another tree's objects, this tree's own are never built (not even by `all`:
+# the ASan+UBSan build of everything spent 80 s of CI compiling objects it did not link).
+if(MINIGL_SPAN_WALKS_FROM)
+  set(MGL_SPAN_WALKS_EXCLUDE EXCLUDE_FROM_ALL)
+endif()
+add_library(minigl_span_walks OBJECT ${MGL_SPAN_WALKS_EXCLUDE} ${MGL_SPAN_WALK_SOURCES})
 target_include_directories(minigl_span_walks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(minigl_span_walks PUBLIC minigl_headers glm::glm)
 add_dependencies(minigl_span_walks minigl_gl_header)
 if(MINIGL_SANITIZE OR MINIGL_TSAN)
   target_compile_options(minigl_span_walks PRIVATE -fno-sanitize=all)
 endif()
-set(MINIGL_SPAN_WALKS_FROM "" CACHE PATH "A build tree of these sources whose span-walk objects to link (sanitizer builds)")
 if(MINIGL_SPAN_WALKS_FROM)
   set(MGL_SPAN_WALK_OBJECTS)
   foreach(src ${MGL_SPAN_WALK_SOURCES})

@@ -127,9 +127,12 @@ cmd_test_sanitize() {
   cmd_deps
   local walks start=$SECONDS
   walks="$(span_walks_from_release)"
-  # RelWithDebInfo: optimised like the shipped build, with line numbers in the reports.
+  # RelWithDebInfo: optimised like the shipped build, with line numbers in the reports;
+  # -g1 (line tables, no variables) compiled error_calls.cpp, the longest unit, in 79 %
+  # of -g's time and lighting.cpp in 64 %; the reports' stacks still name file and line.
   # Without the demos: the Release suite runs them against Mesa; GLUT's own tests stay.
-  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
+  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
   stage_done "ASan+UBSan build" "$start"
   start=$SECONDS
   # Every report is fatal and comes with a stack. Leak checking stays on for miniGL;
