@@ -1,6 +1,7 @@
 # miniGL's GLUT (include/minigl/GL/glut.h), built twice from the same sources:
 #   miniglut       on miniGL's context API: the library GLUT programs link (miniglut.pc,
 #                  minigl::glut);
+#   miniglut_static the same objects on miniGL's static library, headless (the fuzzers);
 #   miniglut_mesa  compiled against Mesa's headers, on OSMesa: the same GLUT layer over
 #                  the reference, so any GLUT program renders through both and compares
 #                  (build tree only; needs OSMesa, as the tests do).
@@ -40,9 +41,13 @@ else()
   set(MINIGLUT_WINDOWED window_none.cpp)
   message(STATUS "miniglut: GLFW or X11 not found: headless only")
 endif()
-add_library(miniglut SHARED ${MINIGLUT_SOURCES} context_minigl.cpp ${MINIGLUT_WINDOWED})
+# The layer's objects, compiled once for the library and for miniglut_static.
+add_library(miniglut_objects OBJECT ${MINIGLUT_SOURCES} context_minigl.cpp)
+set_target_properties(miniglut_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(miniglut_objects PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(miniglut_objects PRIVATE minigl_headers PNG::PNG)
+add_library(miniglut SHARED $<TARGET_OBJECTS:miniglut_objects> ${MINIGLUT_WINDOWED})
 target_link_libraries(miniglut PUBLIC minigl_shared PRIVATE PNG::PNG)
-target_include_directories(miniglut PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 if(glfw3_FOUND AND X11_FOUND)
   target_link_libraries(miniglut PRIVATE glfw X11::X11)
 endif()
@@ -53,6 +58,10 @@ set_target_properties(miniglut PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
 target_link_options(miniglut PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/miniglut.map)
 set_property(TARGET miniglut APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/miniglut.map)
 add_library(minigl::glut ALIAS miniglut)
+# Headless only, on miniGL's static library: for the fuzzers (tests/fuzz), whose command
+# stream and GLUT windows must share one miniGL (build tree only).
+add_library(miniglut_static STATIC $<TARGET_OBJECTS:miniglut_objects> window_none.cpp)
+target_link_libraries(miniglut_static PUBLIC minigl_static PRIVATE PNG::PNG)
 
 if(TARGET PkgConfig::OSMESA)
   # GLUT's headers copied where no miniGL header is: GL/gl.h, GL/glu.h and GL/osmesa.h

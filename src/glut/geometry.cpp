@@ -107,6 +107,18 @@ void polyhedron(const Polyhedron &p, float scale, bool wire) {
   draw_solid(v, n, count, &idx, 1, static_cast<int>(idx.size()));
 }
 
+// freeglut mallocs a shape's vertex arrays and ends the program when that fails (fgError
+// "Failed to allocate memory in fghGenerateSphere"), which its int arithmetic makes happen
+// for negative counts too. Here the count is reckoned in 64 bits and anything negative or
+// past kMaxShapeVertices takes that exit before anything is allocated. Between 65536 and
+// the bound the 16-bit indices wrap, as freeglut's do (it warns): wrong pictures, but
+// every index inside the arrays.
+constexpr long long kMaxShapeVertices = 1 << 22;
+void require_vertices(long long count, const char *generator) {
+  if (count < 0 || count > kMaxShapeVertices)
+    fatal("Failed to allocate memory in %s", generator);
+}
+
 // sin and cos around a circle of |n| samples plus the first repeated (or, for half a
 // circle, ending at pi); a negative n runs the other way. Float arithmetic as freeglut's.
 void circle_table(Floats &sint, Floats &cost, int n, bool half) {
@@ -133,6 +145,7 @@ void circle_table(Floats &sint, Floats &cost, int n, bool half) {
 void sphere(GLfloat radius, GLint slices, GLint stacks, bool wire) {
   if (slices == 0 || stacks < 2)
     return;
+  require_vertices(static_cast<long long>(slices) * (stacks - 1) + 2, "fghGenerateSphere");
   const int count = slices * (stacks - 1) + 2;
   Floats s1, c1, s2, c2;
   circle_table(s1, c1, -slices, false);
@@ -186,6 +199,7 @@ void sphere(GLfloat radius, GLint slices, GLint stacks, bool wire) {
 void cone(GLfloat base, GLfloat height, GLint slices, GLint stacks, bool wire) {
   if (slices == 0 || stacks < 1)
     return;
+  require_vertices(static_cast<long long>(slices) * (stacks + 2) + 1, "fghGenerateCone");
   GLfloat z = 0, r = base;
   const GLfloat z_step = height / static_cast<GLfloat>(stacks > 0 ? stacks : 1);
   const GLfloat r_step = base / static_cast<GLfloat>(stacks > 0 ? stacks : 1);
@@ -237,6 +251,7 @@ void cone(GLfloat base, GLfloat height, GLint slices, GLint stacks, bool wire) {
 void torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings, bool wire) {
   if (sides < 2 || rings < 2)
     return;
+  require_vertices(static_cast<long long>(sides) * rings, "fghGenerateTorus");
   Floats spsi, cpsi, sphi, cphi;
   circle_table(spsi, cpsi, rings, false);
   circle_table(sphi, cphi, -sides, false);

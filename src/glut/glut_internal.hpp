@@ -5,6 +5,7 @@
 
 #include <GL/freeglut.h>
 
+#include <cstdarg>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -40,6 +41,7 @@ struct Menu {
   void (*destroy)() = nullptr;
   std::vector<MenuEntry> entries;
   void *data = nullptr;
+  bool destroying = false; // in its destroy callback, which may destroy it again
 };
 
 struct Window {
@@ -57,6 +59,7 @@ struct Window {
   int cursor = GLUT_CURSOR_INHERIT;
   int menu[3] = {0, 0, 0};
   bool damaged = false;    // displayed since last presented (windowed)
+  bool destroying = false; // in its close callback, which may destroy it again
   void *native = nullptr;  // the windowed backend's window
   int buttons_down = 0; // bit per button
   void *data = nullptr;
@@ -117,6 +120,9 @@ struct State {
   bool stroke_join_dots = false; // GLUT_STROKE_FONT_DRAW_JOIN_DOTS
   bool leave_loop = false, in_loop = false;
   bool windowed = false; // chosen at glutInit
+  // glutInitErrorFunc, glutInitWarningFunc: kept through glutExit, as freeglut keeps them.
+  void (*error_func)(const char *, va_list) = nullptr;
+  void (*warning_func)(const char *, va_list) = nullptr;
 };
 State &state();
 

@@ -458,9 +458,9 @@ void deliver(const Event &e) {
 void process_work(Window *w) {
   int id = w->id;
   if (!w->mapped) {
-    w->mapped = true;
     if (!w->display)
       fatal(" ERROR:  No display callback registered for window %d\n", id);
+    w->mapped = true;
     w->size_changed = true;
   }
   if (w->position_changed) {
@@ -708,7 +708,8 @@ void run_iteration() {
       continue;
     bool first = !w->mapped;
     process_work(w);
-    if (first && (w = st.windows[i].get()))
+    // A callback may have destroyed windows, or all of them (glutExit).
+    if (first && i < st.windows.size() && (w = st.windows[i].get()))
       announce_visibility(w);
   }
   if (st.idle) {
@@ -803,13 +804,19 @@ void glutLeaveMainLoop(void) {
   state().leave_loop = true;
 }
 
+// As freeglut's fgDeinitialize: windows, menus and timers go, the settings return to their
+// defaults and window and menu ids start again at 1, so glutInit may be called again.
 void glutExit(void) {
   State &st = state();
+  if (!st.initialised)
+    return;
   for (size_t i = st.windows.size(); i > 0; --i)
     destroy_window(static_cast<int>(i));
-  st.menus.clear();
-  st.timers.clear();
-  st.initialised = false;
+  State fresh;
+  fresh.error_func = st.error_func;
+  fresh.warning_func = st.warning_func;
+  fresh.stroke_join_dots = st.stroke_join_dots;
+  st = std::move(fresh);
 }
 
 } // extern "C"

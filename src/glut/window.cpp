@@ -17,23 +17,36 @@ State &state() {
   return *s;
 }
 
+// With a handler (glutInitErrorFunc) the message goes to it instead. freeglut returns to the
+// failing function when the handler returns; miniglut's callers rely on fatal() not
+// returning, so it exits then, and a handler that leaves by throwing finds GLUT's state as
+// it was before the failing call (every check comes before the change it guards). The
+// va_end is skipped on that path: a no-op on the ABIs miniGL supports.
 void fatal(const char *format, ...) {
-  std::fprintf(stderr, "miniglut (%s): ", state().program.c_str());
   va_list args;
   va_start(args, format);
-  std::vfprintf(stderr, format, args);
+  if (auto *handler = state().error_func) {
+    handler(format, args);
+  } else {
+    std::fprintf(stderr, "miniglut (%s): ", state().program.c_str());
+    std::vfprintf(stderr, format, args);
+    std::fputc('\n', stderr);
+  }
   va_end(args);
-  std::fputc('\n', stderr);
   std::exit(1);
 }
 
 void warning(const char *format, ...) {
-  std::fprintf(stderr, "miniglut (%s): ", state().program.c_str());
   va_list args;
   va_start(args, format);
-  std::vfprintf(stderr, format, args);
+  if (auto *handler = state().warning_func) {
+    handler(format, args);
+  } else {
+    std::fprintf(stderr, "miniglut (%s): ", state().program.c_str());
+    std::vfprintf(stderr, format, args);
+    std::fputc('\n', stderr);
+  }
   va_end(args);
-  std::fputc('\n', stderr);
 }
 
 void require_init(const char *function) {
@@ -104,16 +117,32 @@ void check_gl_errors(Window *w, const char *after) {
     make_current(now);
 }
 
+// A close callback that destroys its own window again (or its parent) finds the window
+// already going: freeglut defers destruction to a list for the same reason.
 void destroy_window(int id) {
   Window *w = window(id);
-  if (!w)
+  if (!w || w->destroying)
     return;
+  w->destroying = true;
+  // A callback that fails (a fatal error its handler throws from) leaves the window alive.
+  struct Unwound {
+    int id;
+    ~Unwound() {
+      if (Window *w = window(id))
+        w->destroying = false;
+    }
+  } unwound{id};
   auto children = w->children;
   for (int child : children)
     destroy_window(child);
+  // The callbacks may have ended GLUT (glutExit): re-fetched after each.
+  if (!(w = window(id)))
+    return;
   if (w->close) {
     make_current(w);
     w->close();
+    if (!(w = window(id)))
+      return;
   }
   if (Window *parent = window(w->parent))
     std::erase(parent->children, id);
@@ -558,12 +587,29 @@ void glutDestroyMenu(int id) {
   Menu *m = menu_by_id(id);
   if (!m)
     fatal(" ERROR:  Function <%s> called with invalid menu %d.", "glutDestroyMenu", id);
+  if (m->destroying)
+    return; // its destroy callback destroying it again
   State &s = state();
   if (m->destroy) {
-    int saved = s.current_menu;
+    // As for windows: a failing callback leaves the menu, and the current menu, as they were.
+    struct Unwound {
+      int id, saved;
+      bool done = false;
+      ~Unwound() {
+        if (done)
+          return;
+        state().current_menu = saved;
+        if (Menu *m = menu_by_id(id))
+          m->destroying = false;
+      }
+    } unwound{id, s.current_menu};
+    m->destroying = true;
     s.current_menu = id;
     m->destroy();
-    s.current_menu = saved;
+    unwound.done = true;
+    if (!(m = menu_by_id(id)))
+      return; // the callback ended GLUT (glutExit)
+    s.current_menu = unwound.saved;
   }
   for (auto &w : s.windows)
     if (w)
@@ -824,6 +870,9 @@ void glutSetOption(GLenum option, int value) {
   default: break; // freeglut ignores options that have no meaning here
   }
 }
+
+void glutInitErrorFunc(void (*callback)(const char *, va_list)) { state().error_func = callback; }
+void glutInitWarningFunc(void (*callback)(const char *, va_list)) { state().warning_func = callback; }
 
 void glutInitContextVersion(int, int) {}
 void glutInitContextFlags(int) {}

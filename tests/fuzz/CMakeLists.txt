@@ -1,4 +1,4 @@
-# Fuzzing the GL (and GLU) command stream. The decoder (fuzz_stream.cpp and the command table
+# Fuzzing the GL (and GLU and GLUT) command stream. The decoder (fuzz_stream.cpp and the command table
 # gen_fuzz_calls.py writes from gl.xml for every implemented command) is compiled twice,
 # against miniGL's and Mesa's headers, like the scenes.
 #   fuzz_replay          every build: the corpus (tests/fuzz/corpus) as a regression test
@@ -19,12 +19,14 @@ add_custom_command(
 
 add_library(mgl_fuzz_stream INTERFACE)
 mgl_add_scenes(mgl_fuzz_stream fuzz_stream.cpp ${FUZZ_CALLS})
-target_sources(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gaps.cpp)
+target_sources(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gaps.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_glut.cpp)
 target_include_directories(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mgl_fuzz_stream INTERFACE minigl_headers)
 # miniGL's GLU on miniGL's side (the "glu" operation); LINK_ONLY keeps its headers out of
 # the Mesa side's compilation.
 target_link_libraries(mgl_fuzz_stream INTERFACE $<LINK_ONLY:minigl_glu_static>)
+# miniGL's GLUT (the "glut" operation), headless, on the same static miniGL as the stream.
+target_link_libraries(mgl_fuzz_stream INTERFACE $<LINK_ONLY:miniglut_static>)
 
 add_executable(fuzz_replay fuzz_replay.cpp fuzz_check.cpp)
 target_link_libraries(fuzz_replay PRIVATE mgl_fuzz_stream)

@@ -60,12 +60,13 @@ enum HandOp : int {
   kMultiDrawArrays,
   kReadBack,
   kGlu,
+  kGlut,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu"};
+                                    "multidrawarrays", "readback", "glu", "glut"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -92,6 +93,8 @@ class Stream {
  public:
   Stream(Input& in, bool differential) : in_(in), differential_(differential) {}
   ~Stream() {
+    if constexpr (kMiniGL)
+      if (glut_used_) glut_end();
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     for (Slot& s : slots_)
       if (s.ctx) OSMesaDestroyContext(s.ctx);
@@ -134,6 +137,7 @@ class Stream {
   // calls are issued, so a run's lists hold at most 2 x 9 references in all.
   unsigned lowest_opened_ = 9;
   int calls_in_window_ = 0;
+  bool glut_used_ = false;
 
   void open(int k, int w, int h, int depth, int stencil) {
     Slot& s = slots_[k];
@@ -378,6 +382,17 @@ class Stream {
       case kGlu:
         if constexpr (kMiniGL) {
           if (!differential_) glu();
+        }
+        break;
+      case kGlut:
+        // miniGL's side alone, as GLU. GLUT makes its windows' contexts current: the
+        // calls that follow go there until a kContext operation makes a slot current.
+        if constexpr (kMiniGL) {
+          if (!differential_) {
+            glut_operation(in_);
+            glut_used_ = true;
+            current_ = -1;
+          }
         }
         break;
       default: break;

@@ -193,6 +193,10 @@ struct Trace {
 };
 
 int minigl_unimplemented_calls();  // fuzz_gaps.cpp
+// miniGL's GLUT, headless (fuzz_glut.cpp): one decoded GLUT operation, and the end of a
+// run that used any (glutExit: every window and menu destroyed).
+void glut_operation(Input& in);
+void glut_end();
 
 // The command table's entries (generated).
 struct Command {

@@ -30,6 +30,14 @@ add_test(NAME glut.bad_event_reported
                  -DEVENTS=jump 3 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 set_tests_properties(glut.gl_error_reported glut.bad_event_reported PROPERTIES LABELS glut)
 
+# Misuse with an error handler that throws (glutInitErrorFunc), glutExit, callbacks that
+# destroy their own window or menu: miniGL's GLUT goes on (the fuzzers rely on it).
+add_executable(glut_errors programs/errors.cpp)
+target_link_libraries(glut_errors PRIVATE miniglut)
+add_test(NAME glut.errors COMMAND glut_errors)
+set_tests_properties(glut.errors PROPERTIES LABELS glut PASS_REGULAR_EXPRESSION "errors: [0-9]+ checks passed"
+  ENVIRONMENT "MINIGLUT_HEADLESS=1;MINIGLUT_FRAMES=10;MINIGLUT_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/output/errors.png")
+
 # Every shape, solid and lit, and wire, against the same program on Mesa.
 mglut_pair(shapes SOURCES programs/shapes.c ARGS solid)
 add_test(NAME glut.shapes_wire

@@ -8,6 +8,8 @@
 
 #include <GL/freeglut_std.h>
 
+#include <stdarg.h>
+
 #define GLUT_KEY_NUM_LOCK                  0x006D
 #define GLUT_KEY_BEGIN                     0x006E
 #define GLUT_KEY_DELETE                    0x006F
@@ -97,6 +99,8 @@ extern "C" {
 #define glutInitContextVersion mglutInitContextVersion
 #define glutInitContextFlags mglutInitContextFlags
 #define glutInitContextProfile mglutInitContextProfile
+#define glutInitErrorFunc mglutInitErrorFunc
+#define glutInitWarningFunc mglutInitWarningFunc
 
 FGAPI void FGAPIENTRY glutMainLoopEvent(void);
 FGAPI void FGAPIENTRY glutBitmapString(void *font, const unsigned char *string);
@@ -124,6 +128,12 @@ FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron(void);
 FGAPI void FGAPIENTRY glutInitContextVersion(int majorVersion, int minorVersion);
 FGAPI void FGAPIENTRY glutInitContextFlags(int flags);
 FGAPI void FGAPIENTRY glutInitContextProfile(int profile);
+/* freeglut's handlers for its error and warning messages. A warning handler replaces the
+   message on stderr. miniglut's errors are fatal whatever the handler does: if it returns
+   the program exits with status 1, as without one; a C++ handler may throw instead, and
+   GLUT's state stays consistent for the program to go on (the fuzzers do). */
+FGAPI void FGAPIENTRY glutInitErrorFunc(void (*callback)(const char *fmt, va_list ap));
+FGAPI void FGAPIENTRY glutInitWarningFunc(void (*callback)(const char *fmt, va_list ap));
 
 #ifdef __cplusplus
 }
