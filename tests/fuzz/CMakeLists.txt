@@ -19,7 +19,11 @@ add_custom_command(
 
 add_library(mgl_fuzz_stream INTERFACE)
 mgl_add_scenes(mgl_fuzz_stream fuzz_stream.cpp ${FUZZ_CALLS})
-target_sources(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_gaps.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_glut.cpp)
+# The side-independent parts, on miniGL's headers, compiled once for every fuzzer.
+add_library(mgl_fuzz_minigl_only OBJECT fuzz_gaps.cpp fuzz_glut.cpp)
+target_link_libraries(mgl_fuzz_minigl_only PRIVATE minigl_headers)
+target_link_libraries(mgl_fuzz_stream INTERFACE $<TARGET_OBJECTS:mgl_fuzz_minigl_only>)
+add_dependencies(mgl_fuzz_stream mgl_fuzz_minigl_only)
 target_include_directories(mgl_fuzz_stream INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mgl_fuzz_stream INTERFACE minigl_headers)
 # miniGL's GLU on miniGL's side (the "glu" operation); LINK_ONLY keeps its headers out of
