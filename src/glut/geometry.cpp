@@ -199,7 +199,7 @@ void sphere(GLfloat radius, GLint slices, GLint stacks, bool wire) {
 void cone(GLfloat base, GLfloat height, GLint slices, GLint stacks, bool wire) {
   if (slices == 0 || stacks < 1)
     return;
-  require_vertices(static_cast<long long>(slices) * (stacks + 2) + 1, "fghGenerateCone");
+  require_vertices(static_cast<long long>(slices) * (static_cast<long long>(stacks) + 2) + 1, "fghGenerateCone");
   GLfloat z = 0, r = base;
   const GLfloat z_step = height / static_cast<GLfloat>(stacks > 0 ? stacks : 1);
   const GLfloat r_step = base / static_cast<GLfloat>(stacks > 0 ? stacks : 1);

@@ -34,6 +34,30 @@ struct Run {
 };
 Run g_run;
 
+// GLUT's shapes draw from client arrays, as freeglut's do: any other array the stream left
+// enabled is read for as many vertices as the shape has, past the client block the
+// stream sized for its own draws (a program's short arrays would be read past by freeglut
+// too). So they are disabled in the current context before GLUT draws.
+void client_arrays_off() {
+  GLint unit = GL_TEXTURE0;
+  glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &unit);
+  for (GLenum u = GL_TEXTURE0; u < GL_TEXTURE0 + 8; ++u) {
+    glClientActiveTexture(u);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  }
+  glClientActiveTexture(static_cast<GLenum>(unit));
+  for (GLenum a : {GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY})
+    glDisableClientState(a);
+}
+
+// And after, the arrays GLUT pointed at its own vertices (freed when the shape is drawn)
+// point at the client block again, as the stream's pointers do.
+void client_pointers_back() {
+  glVertexPointer(4, GL_FLOAT, 0, scratch_block());
+  glNormalPointer(GL_FLOAT, 0, scratch_block());
+  glTexCoordPointer(4, GL_FLOAT, 0, scratch_block());
+}
+
 const unsigned char *text(const char *s) { return reinterpret_cast<const unsigned char *>(s); }
 
 // Callbacks. The display callbacks are where GLUT calls back into GLUT, the paths a
@@ -44,8 +68,10 @@ void display_clear() {
 }
 void display_shapes() {
   display_clear();
+  client_arrays_off();
   glutSolidTeapot(0.5);
   glutWireTorus(0.1, 0.4, 6, 8);
+  client_pointers_back();
   glutSwapBuffers();
 }
 void display_text() {
@@ -331,7 +357,18 @@ void glyphs(Input &in) {
   }
 }
 
+void draw_shape(Input &in);
 void shapes(Input &in) {
+  client_arrays_off();
+  try {
+    draw_shape(in);
+  } catch (const GlutFatal &) {
+    client_pointers_back();
+    throw;
+  }
+  client_pointers_back();
+}
+void draw_shape(Input &in) {
   const bool wire = in.u8() & 1;
   const double a = in.real(), b = in.real();
   switch (in.u8() % 10) {

@@ -82,6 +82,8 @@ int main(int argc, char **argv) {
         "glutSolidSphere(1, INT_MAX, 3)");
   check(fails_with([] { glutWireCone(1.0, 1.0, -5, 4); }, "Failed to allocate memory in fghGenerateCone"),
         "glutWireCone(1, 1, -5, 4)");
+  check(fails_with([] { glutSolidCone(1.0, 1.0, 3, INT_MAX); }, "Failed to allocate memory in fghGenerateCone"),
+        "glutSolidCone(1, 1, 3, INT_MAX)");
   check(fails_with([] { glutSolidTorus(0.2, 1.0, 1 << 16, 1 << 16); }, "Failed to allocate memory in fghGenerateTorus"),
         "glutSolidTorus(0.2, 1, 65536, 65536)");
   glutSolidSphere(1.0, 8, 4);
