@@ -41,9 +41,9 @@ FeedbackSink::FeedbackSink(Context& ctx)
     cull_back_ = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
   }
   front_ccw_ = poly.front_face == GL_CCW;
-  // st_atom_rasterizer: a culled face takes the other face's mode.
-  fill_front_ = cull_front_ ? poly.back_mode : poly.front_mode;
-  fill_back_ = cull_back_ ? fill_front_ : poly.back_mode;
+  const PolygonState::DrawnModes modes = poly.drawn_modes(ctx.enabled[GL_CULL_FACE]);
+  fill_front_ = modes.front;
+  fill_back_ = modes.back;
   unfilled_ = fill_front_ != GL_FILL || fill_back_ != GL_FILL;
   two_side_ = ctx.enabled[GL_LIGHTING] && ctx.lighting.two_side;
   offset_fill_ = ctx.enabled[GL_POLYGON_OFFSET_FILL];

@@ -58,8 +58,9 @@ void derive_setup(const Context& ctx, SetupState& s) {
     s.cull_back = poly.cull_face == GL_BACK || poly.cull_face == GL_FRONT_AND_BACK;
   }
   s.front_is_ccw = poly.front_face == GL_CCW;
-  s.front_mode = poly.front_mode;
-  s.back_mode = poly.back_mode;
+  const PolygonState::DrawnModes modes = poly.drawn_modes(ctx.enabled[GL_CULL_FACE]);
+  s.front_mode = modes.front;
+  s.back_mode = modes.back;
   s.offset_fill = ctx.enabled[GL_POLYGON_OFFSET_FILL];
   s.offset_line = ctx.enabled[GL_POLYGON_OFFSET_LINE];
   s.offset_point = ctx.enabled[GL_POLYGON_OFFSET_POINT];

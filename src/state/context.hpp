@@ -94,6 +94,19 @@ struct PolygonState {
   GLfloat offset_units = 0.0f;
   std::array<GLubyte, 128> stipple;  // 32 rows of 32 bits, bottom row first, MSB leftmost
   PolygonState() { stipple.fill(0xFF); }
+
+  // The modes faces are drawn in once culling is applied: a culled face takes the other
+  // face's mode (Mesa's st_atom_rasterizer), so a culled GL_LINE face does not bring in
+  // Mesa's draw module (its unfilled stage, its q1-q3 quad split, its offset stage).
+  struct DrawnModes {
+    GLenum front, back;
+  };
+  DrawnModes drawn_modes(bool cull_enabled) const {
+    const bool cull_front = cull_enabled && (cull_face == GL_FRONT || cull_face == GL_FRONT_AND_BACK);
+    const bool cull_back = cull_enabled && (cull_face == GL_BACK || cull_face == GL_FRONT_AND_BACK);
+    const GLenum front = cull_front ? back_mode : front_mode;
+    return {front, cull_back ? front : back_mode};
+  }
 };
 
 struct PointState {

@@ -168,7 +168,8 @@ class Assembler {
 // through the pipeline for them too. A stipple pattern of all ones is no stipple to Mesa
 // (st_atom_rasterizer.c).
 bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
-  if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
+  const PolygonState::DrawnModes modes = ctx.polygon.drawn_modes(ctx.enabled[GL_CULL_FACE]);
+  if (modes.front != GL_FILL || modes.back != GL_FILL) return true;
   if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
   const bool line_stipple = ctx.enabled[GL_LINE_STIPPLE] && ctx.line.stipple_pattern != 0xFFFF;
   if (line_stipple || ctx.enabled[GL_LINE_SMOOTH] || ctx.enabled[GL_POINT_SMOOTH]) {

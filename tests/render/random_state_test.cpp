@@ -140,6 +140,9 @@ constexpr Finding kFindings[] = {
     {"finding_offset_draw_stage", 1, 1.0},  // 97.479 % before the draw module's offset stage
     {"finding_offset_draw_stage", 2, 1.0},
     {"finding_offset_draw_stage", 3, 1.0},
+    {"finding_quads_culled_unfilled", 1, 1.0},  // 77.350 % exact before: a culled face takes the other face's mode
+    {"finding_quads_culled_unfilled", 2, 1.0},
+    {"finding_quads_culled_unfilled", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

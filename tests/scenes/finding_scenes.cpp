@@ -361,3 +361,38 @@ MGL_SCENE(finding_offset_draw_stage, "filled triangles, a large polygon offset, 
   glDisable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
 }
+
+// Smooth filled GL_QUADS from glDrawArrays with the culled face unfilled: back faces
+// culled and GL_LINE (seed 1) or GL_POINT (seed 2), or front faces culled and GL_LINE with
+// the quads facing back (seed 3). Mesa's state tracker gives a culled face the other
+// face's mode (st_atom_rasterizer.c), so nothing unfilled is drawn, the draw bypasses
+// its pipeline and llvmpipe splits the quads along q0-q2; miniGL took the unfilled mode
+// as needing the pipeline and split them along q1-q3 (the random-state base group's seeds
+// 1147, 2108, 2035, 2522, 5484, 7837, 8942).
+MGL_SCENE(finding_quads_culled_unfilled, "smooth GL_QUADS, glDrawArrays, the culled face GL_LINE or GL_POINT") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  const GLfloat v[] = {-0.9f, -0.9f, 0.0f, -0.1f, -0.8f, 0.0f, -0.2f, -0.1f, 0.0f, -0.8f, -0.3f, 0.0f,
+                       0.1f,  0.1f,  0.0f, 0.9f,  0.2f,  0.0f, 0.8f,  0.9f,  0.0f, 0.2f,  0.7f,  0.0f};
+  const GLfloat c[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0.2f, 0.2f, 0.2f};
+  glVertexPointer(3, GL_FLOAT, 0, v);
+  glColorPointer(3, GL_FLOAT, 0, c);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnable(GL_CULL_FACE);
+  glPointSize(3.0f);
+  if (p.seed == 3) {
+    glFrontFace(GL_CW);
+    glCullFace(GL_FRONT);
+    glPolygonMode(GL_FRONT, GL_LINE);
+  } else {
+    glPolygonMode(GL_BACK, p.seed == 1 ? GL_LINE : GL_POINT);
+  }
+  glDrawArrays(GL_QUADS, 0, 8);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  glDisable(GL_CULL_FACE);
+  glPointSize(1.0f);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+}
