@@ -52,7 +52,7 @@ if(MINIGL_BUILD_TESTS AND TARGET miniglut_mesa)
   mglut_pair(demo_bitmap_text SOURCES bitmap_text.c LABELS demo)
   # libGLU tessellates the trimmed domain its own way (docs/glu.md): 98.27 % within +-1
   # filled, 99.96 % as GLU_OUTLINE_PATCH (measured).
-  mglut_pair(demo_trimmed_nurbs SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 98)
+  mglut_pair(demo_trimmed_nurbs SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 98.4)
   mglut_pair(demo_trimmed_nurbs_outline SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 100
              ENV "MINIGLUT_FRAMES=3" "MINIGLUT_EVENTS=@2 key m|@3 key m")
 else()

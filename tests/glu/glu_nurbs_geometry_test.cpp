@@ -8,7 +8,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -379,6 +381,31 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
     bezier_patch(g, n);
   }, 3.0f);
   WARN("surfaces: " << g_total_calls << " GL calls compared");
+}
+
+// The filled trimmed wave: libGLU splits each crossed patch in u where the region is
+// not monotone in v and slices each connected piece with a grid over its own bounding
+// box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's.
+// The triangles between the grids and the loops are not compared (libGLU's own
+// monotone triangulation: expected-differences.txt, glu-nurbs-trimmed). Before the
+// pieces miniGL laid 6 of libGLU's 10 grids.
+TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]") {
+  auto grids = [](const Glu& glu) {
+    const auto calls = run(glu, [](const Glu& g, void* n) {
+      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+      trimmed_surface(g, n);
+    }, 1.0f);
+    std::vector<std::vector<std::uint64_t>> out;
+    for (const auto& c : calls)
+      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
+    return out;
+  };
+  const auto a = grids(kDebian), b = grids(kOurs);
+  std::size_t same = 0;
+  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
+  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
+  CHECK(a.size() == 10);
+  CHECK(a == b);
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {

@@ -96,13 +96,15 @@ TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled (libGLU's border fans)
   check("glu_nurbs_surface_path_length", 1.0, true);
 }
 
-// libGLU tessellates a trimmed domain with its slicer; miniGL cuts libGLU's slicer grid
-// by the trimming loops with the polygon tessellator: the same region, other triangles
-// near the loops (expected-differences.txt, glu-nurbs-trimmed: 90.5 and 93.0 % within
-// +-1 filled). The filled threshold guards the region and the grid: without the hole
-// and the island in the cut cells the filled scene falls to 89.4 % at 256x256. The
-// outline (libGLU's trimming-curve points, the cuts between patches) is exact.
+// libGLU tessellates a trimmed domain with its slicer; miniGL cuts libGLU's slicer grids
+// (its pieces' grids, each glMapGrid2d equal) by the trimming loops with the polygon
+// tessellator: the same region, other triangles near the loops (expected-differences.txt,
+// glu-nurbs-trimmed: 91.1 and 93.5 % within +-1 filled). The filled threshold guards
+// the region and the grids: with one grid a crossed patch (not libGLU's pieces) the
+// filled scene falls to 90.6 % at 256x256, without the hole and the island in the cut
+// cells to 89.4 %. The outline (libGLU's trimming-curve points, the cuts between
+// patches) is exact.
 TEST_CASE("render: trimmed NURBS surfaces near Mesa + libGLU", "[glu][nurbs]") {
-  check("glu_nurbs_trimmed", 0.90, false);
+  check("glu_nurbs_trimmed", 0.9108, false);
   check("glu_nurbs_trimmed_outline_patch", 1.0, true);
 }

@@ -833,7 +833,9 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   std::vector<TrimLoop> loops = trims.empty() ? std::vector<TrimLoop>{} : trim_loops(trims, rate);
   // The outline draws libGLU's points; the filled surface, whose triangles near the
   // loops are miniGL's own, takes about one a geo_stepsize.
-  if (display != Display::OutlinePatch && rate > 0.0f) loops = thin_loops(loops, rate);
+  // The grids' bounding boxes come from libGLU's points.
+  std::vector<TrimLoop> full_loops;
+  if (display != Display::OutlinePatch && rate > 0.0f) full_loops = loops, loops = thin_loops(loops, rate);
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
     // Quilt::isCulled: every control point of every patch.
@@ -943,18 +945,35 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
         if (trimmed) {
-          // Slicer::slice_new's grid: over the bounding box of the region's part, with
-          // 3 + (int)(width / du) u lines and 2 + (int)(height / dv) v lines.
-          float box[4];
-          if (!region_box(loops, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) || !(box[1] > box[0])) return;
+          // Slicer::slice_new's grid: over the bounding box of each of libGLU's pieces
+          // of the region's part, with 3 + (int)(width / du) u lines and
+          // 2 + (int)(height / dv) v lines (libGLU's points, not the thinned ones).
           const float du = std::fabs(ps[0].stepsize), dv = std::fabs(ps[1].stepsize);
-          const float ru = box[1] - box[0], rv = box[3] - box[2];
-          const float lines_u = du > ru ? 2.0f : 3.0f + std::floor(ru / du);
-          const float lines_v = dv >= rv ? 2.0f : 2.0f + std::floor(rv / dv);
-          nu = lines_u < 1025.0f ? static_cast<int>(lines_u) - 1 : 1024;
-          nv = lines_v < 1025.0f ? static_cast<int>(lines_v) - 1 : 1024;
-          fit_budget(budget, nu, nv);
-          return draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, loops, sink);
+          bool split = false;  // the part is in libGLU's pieces
+          auto slice = [&](const float box[4], const std::vector<TrimLoop>& piece) {
+            const float ru = box[1] - box[0], rv = box[3] - box[2];
+            const float lines_u = du > ru ? 2.0f : 3.0f + std::floor(ru / du);
+            const float lines_v = dv >= rv ? 2.0f : 2.0f + std::floor(rv / dv);
+            nu = lines_u < 1025.0f ? static_cast<int>(lines_u) - 1 : 1024;
+            nv = lines_v < 1025.0f ? static_cast<int>(lines_v) - 1 : 1024;
+            if (split && (nu == 1 || nv == 1)) return draw_trimmed_polygon(piece, sink);
+            fit_budget(budget, nu, nv);
+            draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, piece, sink);
+          };
+          const std::vector<TrimLoop>& exact = full_loops.empty() ? loops : full_loops;
+          const auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1]);
+          if (pieces.size() > 1) {
+            split = true;
+            for (const auto& piece : pieces) {
+              float box[4];
+              if (region_box(piece, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) && box[1] > box[0])
+                slice(box, piece);
+            }
+            return;
+          }
+          float box[4];
+          if (!region_box(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) || !(box[1] > box[0])) return;
+          return slice(box, loops);
         }
         fit_budget(budget, nu, nv);
         sink.grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);

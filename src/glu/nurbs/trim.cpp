@@ -91,9 +91,13 @@ void clip_polygon(const std::vector<std::array<float, 2>>& in, int c, float valu
     const bool pin = (p[c] - value) * sign >= 0.0f, qin = (q[c] - value) * sign >= 0.0f;
     if (pin) out.push_back(p);
     if (pin != qin) {
-      const float t = (value - p[c]) / (q[c] - p[c]);
-      std::array<float, 2> x = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
+      // libGLU's vert_interp: from the end with the lower coordinate, in float.
+      const auto& l = p[c] < q[c] ? p : q;
+      const auto& r = p[c] < q[c] ? q : p;
+      const int o = 1 - c;
+      std::array<float, 2> x;
       x[c] = value;
+      x[o] = l[o] == r[o] ? l[o] : l[o] + (value - l[c]) / (r[c] - l[c]) * (r[o] - l[o]);
       out.push_back(x);
     }
   }
@@ -314,6 +318,17 @@ std::vector<TrimLoop> thin_loops(const std::vector<TrimLoop>& loops, float eps) 
   return out;
 }
 
+// Whether a loop's piece a-b (clipped to the patch) is no part of the region's border
+// in the patch: a piece on one of the patch's sides belongs to the patch on its left,
+// where the region is (libGLU splits such arcs to that side), and a piece that only
+// touches the patch at a point is not in it.
+static bool outside_patch(const std::array<float, 2>& a, const std::array<float, 2>& b, float u0, float u1, float v0,
+                   float v1) {
+  if (a[1] == b[1] && a[0] != b[0]) return (a[1] == v0 && b[0] < a[0]) || (a[1] == v1 && b[0] > a[0]);
+  if (a[0] == b[0] && a[1] != b[1]) return (a[0] == u0 && b[1] > a[1]) || (a[0] == u1 && b[1] < a[1]);
+  return false;
+}
+
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
   for (const TrimLoop& l : loops)
     if (crossed_by(l, u0, u1, v0, v1)) return false;
@@ -330,7 +345,8 @@ bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0
   for (const TrimLoop& l : loops)
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
-      if (!clip(a, b, u0, u1, v0, v1)) continue;
+      if (!clip(a, b, u0, u1, v0, v1) || outside_patch(a, b, u0, u1, v0, v1) || (a == b && l[i] != l[i + 1]))
+        continue;
       add(a[0], a[1]);
       add(b[0], b[1]);
     }
@@ -362,6 +378,130 @@ bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool alon
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return true;
+}
+
+namespace {
+
+// The region's border contours in a rectangle, from the tessellator's boundary output.
+struct Boundary {
+  std::deque<std::array<GLdouble, 3>> points;
+  std::vector<TrimLoop> contours;
+};
+void GLAPIENTRY b_begin(GLenum, void* data) { static_cast<Boundary*>(data)->contours.emplace_back(); }
+void GLAPIENTRY b_vertex(void* p, void* data) {
+  const GLdouble* d = static_cast<const GLdouble*>(p);
+  static_cast<Boundary*>(data)->contours.back().push_back({static_cast<float>(d[0]), static_cast<float>(d[1])});
+}
+void GLAPIENTRY b_end(void* data) {
+  TrimLoop& l = static_cast<Boundary*>(data)->contours.back();
+  if (!l.empty()) l.push_back(l.front());
+}
+void GLAPIENTRY b_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void* data) {
+  Boundary* b = static_cast<Boundary*>(data);
+  b->points.push_back({c[0], c[1], 0});
+  *out = b->points.back().data();
+}
+
+double signed_area(const TrimLoop& l) {
+  double a = 0;
+  for (std::size_t i = 0; i + 1 < l.size(); ++i) a += double(l[i][0]) * l[i + 1][1] - double(l[i + 1][0]) * l[i][1];
+  return 0.5 * a;
+}
+
+}  // namespace
+
+std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
+                                                 float v1) {
+  // Subdivider::findIrregularS: the region's border points that are extremes in v and
+  // turn clockwise (the region on the loops' left) split the patch in u there.
+  std::vector<float> cuts;
+  for (const TrimLoop& l : loops) {
+    const std::size_t n = l.size() - 1;  // closed: l[n] == l[0]
+    if (l.size() < 4) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = l[(i + n - 1) % n];
+      const auto& b = l[i];
+      const auto& c = l[i + 1];
+      if (!(b[0] > u0 && b[0] < u1 && b[1] > v0 && b[1] < v1)) continue;
+      if (b[1] == a[1] && b[1] == c[1]) continue;
+      if (!((b[1] <= a[1] && b[1] <= c[1]) || (b[1] >= a[1] && b[1] >= c[1]))) continue;
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+      if (area < 0) cuts.push_back(b[0]);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  std::vector<float> xs = {u0};
+  xs.insert(xs.end(), cuts.begin(), cuts.end());
+  xs.push_back(u1);
+  std::vector<std::vector<TrimLoop>> pieces;
+  std::vector<std::array<float, 2>> ca, cb;
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+    // The region's connected parts in the slab: the tessellator's boundary contours
+    // of the loops clipped to it, each counter-clockwise one with the holes in it.
+    Boundary bd;
+    GLUtesselator* t = gluNewTess();
+    if (!t) return {};
+    gluTessCallback(t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&b_begin));
+    gluTessCallback(t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&b_vertex));
+    gluTessCallback(t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&b_end));
+    gluTessCallback(t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&b_combine));
+    gluTessProperty(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+    gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
+    gluTessNormal(t, 0, 0, 1);
+    gluTessBeginPolygon(t, &bd);
+    for (const TrimLoop& l : loops) {
+      if (l.size() < 4) continue;
+      ca.assign(l.begin(), l.end() - 1);
+      clip_polygon(ca, 0, xs[k], 1.0f, cb);
+      clip_polygon(cb, 0, xs[k + 1], -1.0f, ca);
+      clip_polygon(ca, 1, v0, 1.0f, cb);
+      clip_polygon(cb, 1, v1, -1.0f, ca);
+      if (ca.size() < 3) continue;
+      gluTessBeginContour(t);
+      for (const auto& q : ca) {
+        bd.points.push_back({q[0], q[1], 0});
+        gluTessVertex(t, bd.points.back().data(), bd.points.back().data());
+      }
+      gluTessEndContour(t);
+    }
+    gluTessEndPolygon(t);
+    gluDeleteTess(t);
+    const std::size_t first = pieces.size();
+    std::vector<const TrimLoop*> holes;
+    for (const TrimLoop& c : bd.contours) {
+      if (c.size() < 4) continue;
+      if (signed_area(c) > 0)
+        pieces.push_back({c});
+      else
+        holes.push_back(&c);
+    }
+    for (const TrimLoop* h : holes)
+      for (std::size_t p = first; p < pieces.size(); ++p)
+        if (winding_of(pieces[p][0], (*h)[0][0], (*h)[0][1]) != 0) {
+          pieces[p].push_back(*h);
+          break;
+        }
+  }
+  return pieces;
+}
+
+void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  Tess t;
+  t.out = &out;
+  t.t = gluNewTess();
+  if (!t.t) return;
+  gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
+  gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+  gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
+  gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
+  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+  gluTessNormal(t.t, 0, 0, 1);
+  gluTessBeginPolygon(t.t, &t);
+  for (const TrimLoop& l : loops)
+    if (l.size() >= 4) contour(t, l.data(), l.size() - 1);
+  gluTessEndPolygon(t.t);
+  gluDeleteTess(t.t);
 }
 
 void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
@@ -514,12 +654,8 @@ void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::ve
     }
     run.clear();
   };
-  // A piece on one of the patch's sides belongs to the patch on its left, where the
-  // region is (libGLU splits such arcs to that side): the other patch leaves it out.
   auto outside_side = [&](const std::array<float, 2>& a, const std::array<float, 2>& b) {
-    if (a[1] == b[1] && a[0] != b[0]) return (a[1] == v0 && b[0] < a[0]) || (a[1] == v1 && b[0] > a[0]);
-    if (a[0] == b[0] && a[1] != b[1]) return (a[0] == u0 && b[1] > a[1]) || (a[0] == u1 && b[1] < a[1]);
-    return false;
+    return outside_patch(a, b, u0, u1, v0, v1);
   };
   for (const TrimLoop& l : loops) {
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {

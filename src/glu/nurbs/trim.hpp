@@ -52,6 +52,18 @@ bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float 
 // region holds. False where the region misses the rectangle.
 bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1, float box[4]);
 
+// The trim region's part in [u0, u1] x [v0, v1] in libGLU's pieces: split in u at the
+// points where the region is not monotone in v (Subdivider::findIrregularS and
+// monosplitInS), each connected part its loops (its border first, then its holes).
+// libGLU slices each piece with a grid over the piece's own bounding box.
+std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
+                                                 float v1);
+
+// A piece narrower than two grid steps, which libGLU triangulates without a grid
+// (Slicer::slice_new's monoTriangulationFunBackend): its loops through the polygon
+// tessellator, each point through glEvalCoord2f.
+void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& out);
+
 // Where a loop runs along the side at `fixed` (u = fixed unless along_u) from a to b:
 // the side's ends and the loop's points between them, ascending, in `out`; false if no
 // loop does.
