@@ -5,7 +5,7 @@
 // n - 1, texts in gluErrorString). Geometry: nurbs/bezier.* converts each map to
 // libGLU's Bezier segments, nurbs/render.* samples and draws them through GL's
 // evaluators as libGLU's renderer does (docs/glu.md: what is exact and what is not).
-// partial: gluNurbsSurface: a patch libGLU subdivides for sampling (or covers with bare fans) is an evaluator grid of libGLU's density, not libGLU's own tessellation; trimmed surfaces report nothing in GLU_NURBS_TESSELLATOR mode
+// partial: gluNurbsSurface: a patch libGLU subdivides for sampling (or covers with bare fans) is an evaluator grid of libGLU's density, not libGLU's own tessellation; a trimmed patch a loop crosses has libGLU's pieces and grids but not its triangles between them and the loops (docs/glu.md)
 // partial: gluBeginTrim, gluEndTrim, gluPwlCurve, gluNurbsCurve: trimmed surfaces keep libGLU's region but not its tessellation of the domain (docs/glu.md)
 #include <GL/gl.h>
 #include <GL/glu.h>
