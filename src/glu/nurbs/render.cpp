@@ -961,9 +961,30 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
             draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, piece, sink);
           };
           const std::vector<TrimLoop>& exact = full_loops.empty() ? loops : full_loops;
-          const auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1]);
+          auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv);
           if (pieces.size() > 1) {
             split = true;
+            // The cuts between patches carry the side steps (Subdivider::tessellation),
+            // before libGLU's monotone split adds its points.
+            struct Side {
+              float fixed;
+              bool along_u, cut;
+              float a, b, rate;
+            };
+            const Side sides[4] = {
+                {pta[0], false, pta[0] != from[0], pta[1], ptb[1], st[1].sidestep[0]},
+                {ptb[0], false, ptb[0] != to[0], pta[1], ptb[1], st[1].sidestep[1]},
+                {pta[1], true, pta[1] != from[1], pta[0], ptb[0], st[0].sidestep[0]},
+                {ptb[1], true, ptb[1] != to[1], pta[0], ptb[0], st[0].sidestep[1]},
+            };
+            for (const Side& sd : sides) {
+              if (!sd.cut || !(sd.rate > 0.0f)) continue;
+              std::vector<float> points;
+              for (const auto& run : side_runs(sd.fixed, sd.along_u, sd.a, sd.b, sd.rate, exact))
+                points.insert(points.end(), run.begin(), run.end());
+              std::sort(points.begin(), points.end());
+              for (auto& piece : pieces) add_side_points(piece, sd.fixed, sd.along_u, points);
+            }
             for (const auto& piece : pieces) {
               float box[4];
               if (region_box(piece, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) && box[1] > box[0])

@@ -411,7 +411,7 @@ double signed_area(const TrimLoop& l) {
 }  // namespace
 
 std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
-                                                 float v1) {
+                                                 float v1, float v_rate) {
   // Subdivider::findIrregularS: the region's border points that are extremes in v and
   // turn clockwise (the region on the loops' left) split the patch in u there.
   std::vector<float> cuts;
@@ -431,6 +431,9 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
   }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  // Each slab clips every loop: a loop of thousands of extremes (a zigzag) is drawn as
+  // one piece instead, in bounded time.
+  if (cuts.size() > 256) cuts.clear();
   std::vector<float> xs = {u0};
   xs.insert(xs.end(), cuts.begin(), cuts.end());
   xs.push_back(u1);
@@ -467,6 +470,32 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
     }
     gluTessEndPolygon(t);
     gluDeleteTess(t);
+    // The split lines carry points at the interior v step from the low end
+    // (Subdivider::join_s: ArcTessellator::pwl_left, pwl_right).
+    for (TrimLoop& c : bd.contours) {
+      if (!(v_rate > 0.0f) || c.size() < 2) continue;
+      TrimLoop out;
+      for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        const auto& p = c[i];
+        const auto& q = c[i + 1];
+        out.push_back(p);
+        const bool on_split = p[0] == q[0] && ((k > 0 && p[0] == xs[k]) || (k + 2 < xs.size() && p[0] == xs[k + 1]));
+        if (!on_split || p[1] == q[1]) continue;
+        const float lo = std::min(p[1], q[1]), hi = std::max(p[1], q[1]);
+        const float r = (hi - lo) / v_rate;
+        const int n = r >= 0.0f && r < 4096.0f ? 1 + static_cast<int>(r) : 1;
+        const float step = (hi - lo) / static_cast<float>(n);
+        std::vector<float> ts(static_cast<std::size_t>(n) > 0 ? static_cast<std::size_t>(n) - 1 : 0);
+        float acc = lo;
+        for (int j = 1; j < n; ++j) ts[static_cast<std::size_t>(j - 1)] = (acc += step);
+        if (p[1] < q[1])
+          for (float t : ts) out.push_back({p[0], t});
+        else
+          for (auto it = ts.rbegin(); it != ts.rend(); ++it) out.push_back({p[0], *it});
+      }
+      out.push_back(c.back());
+      c = std::move(out);
+    }
     const std::size_t first = pieces.size();
     std::vector<const TrimLoop*> holes;
     for (const TrimLoop& c : bd.contours) {
@@ -676,8 +705,8 @@ void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::ve
   }
 }
 
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
-                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+std::vector<std::vector<float>> side_runs(float fixed, bool along_u, float a, float b, float rate,
+                                          const std::vector<TrimLoop>& loops) {
   // Where the loops cross the side: the cut's pieces inside the region run between them.
   const int f = along_u ? 1 : 0, t = 1 - f;
   std::vector<float> cuts = {a, b};
@@ -691,7 +720,6 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
     }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
   // A loop's own edge along the side is the region's border there, drawn with the loop.
   auto on_loop = [&](float m) {
     for (const TrimLoop& l : loops)
@@ -701,6 +729,7 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
           return true;
     return false;
   };
+  std::vector<std::vector<float>> runs;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const float lo = cuts[k], hi = cuts[k + 1], m = 0.5f * (lo + hi);
     if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1 || on_loop(m)) continue;
@@ -712,12 +741,46 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
     float acc = lo;
     for (int i = 0; i < n; ++i, acc += step) x[i] = acc;
     x[n] = hi;
+    runs.push_back(std::move(x));
+  }
+  return runs;
+}
+
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
+                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
+  for (const std::vector<float>& x : side_runs(fixed, along_u, a, b, rate, loops)) {
     out.begin(GL_LINE_STRIP);
     if (downwards)
-      for (int i = n; i >= 0; --i) eval(x[i]);
+      for (auto it = x.rbegin(); it != x.rend(); ++it) eval(*it);
     else
-      for (int i = 0; i <= n; ++i) eval(x[i]);
+      for (float v : x) eval(v);
     out.end();
+  }
+}
+
+void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, const std::vector<float>& points) {
+  const int f = along_u ? 1 : 0, t = 1 - f;
+  for (TrimLoop& l : piece) {
+    TrimLoop out;
+    out.reserve(l.size());
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      out.push_back(p);
+      if (p[f] != fixed || q[f] != fixed || p[t] == q[t]) continue;
+      const float lo = std::min(p[t], q[t]), hi = std::max(p[t], q[t]);
+      auto first = std::upper_bound(points.begin(), points.end(), lo);
+      auto last = std::lower_bound(points.begin(), points.end(), hi);
+      std::array<float, 2> x;
+      x[f] = fixed;
+      if (p[t] < q[t])
+        for (auto it = first; it < last; ++it) x[t] = *it, out.push_back(x);
+      else
+        for (auto it = last; it > first;) x[t] = *--it, out.push_back(x);
+    }
+    out.push_back(l.back());
+    l = std::move(out);
   }
 }
 

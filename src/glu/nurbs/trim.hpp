@@ -56,8 +56,20 @@ bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0
 // points where the region is not monotone in v (Subdivider::findIrregularS and
 // monosplitInS), each connected part its loops (its border first, then its holes).
 // libGLU slices each piece with a grid over the piece's own bounding box.
+// The split lines carry points at `v_rate`, the patch's interior v step.
 std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
-                                                 float v1);
+                                                 float v1, float v_rate);
+
+// The runs of the side at `fixed` (u = fixed unless along_u) from a to b inside the
+// region, each at libGLU's side steps of `rate` (ArcTessellator::pwl_left and its kin:
+// 1 + (int)(length / rate) equal steps from the low end), leaving out where a loop runs
+// along the side.
+std::vector<std::vector<float>> side_runs(float fixed, bool along_u, float a, float b, float rate,
+                                          const std::vector<TrimLoop>& loops);
+
+// Inserts `points` (ascending) into the piece's edges along the side at `fixed`, as
+// libGLU's cut arcs between patches carry the side steps.
+void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, const std::vector<float>& points);
 
 // A piece narrower than two grid steps, which libGLU triangulates without a grid
 // (Slicer::slice_new's monoTriangulationFunBackend): its loops through the polygon
