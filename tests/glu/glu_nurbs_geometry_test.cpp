@@ -388,7 +388,7 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
 // box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's.
 // The triangles between the grids and the loops are not compared (libGLU's own
 // monotone triangulation: expected-differences.txt, glu-nurbs-trimmed). Before the
-// pieces miniGL laid 6 of libGLU's 10 grids.
+// pieces miniGL laid 6 grids, 4 of them libGLU's.
 TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]") {
   auto grids = [](const Glu& glu) {
     const auto calls = run(glu, [](const Glu& g, void* n) {
@@ -406,6 +406,42 @@ TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]
   INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
   CHECK(a.size() == 10);
   CHECK(a == b);
+}
+
+// A trim of 100 teeth along the bottom patches: libGLU splits them into a piece a
+// tooth, with grids where a piece is two steps wide, its split lines sampled at the
+// v step. 32 of libGLU's 35 grids are miniGL's bit for bit (the others differ in a
+// line: libGLU's pieces are not all found); before the pieces miniGL laid 6 grids,
+// none of them libGLU's.
+TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids near libGLU's", "[glu][nurbs]") {
+  std::vector<GLfloat> loop;
+  const int m = 100;
+  for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
+  for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
+  auto grids = [&](const Glu& glu) {
+    const auto calls = run(glu, [&](const Glu& g, void* n) {
+      static MglTrimmedWave w;
+      mgl_trimmed_wave(&w);
+      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+      g.begin_surface(n);
+      g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+      g.begin_trim(n);
+      g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
+      g.end_trim(n);
+      g.end_surface(n);
+    }, 1.0f);
+    std::vector<std::vector<std::uint64_t>> out;
+    for (const auto& c : calls)
+      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
+    return out;
+  };
+  const auto a = grids(kDebian), b = grids(kOurs);
+  std::size_t same = 0;
+  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
+  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
+  CHECK(a.size() == 35);
+  CHECK(b.size() == a.size());
+  CHECK(same >= 32);
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {
