@@ -91,9 +91,13 @@ void clip_polygon(const std::vector<std::array<float, 2>>& in, int c, float valu
     const bool pin = (p[c] - value) * sign >= 0.0f, qin = (q[c] - value) * sign >= 0.0f;
     if (pin) out.push_back(p);
     if (pin != qin) {
-      const float t = (value - p[c]) / (q[c] - p[c]);
-      std::array<float, 2> x = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
+      // libGLU's vert_interp: from the end with the lower coordinate, in float.
+      const auto& l = p[c] < q[c] ? p : q;
+      const auto& r = p[c] < q[c] ? q : p;
+      const int o = 1 - c;
+      std::array<float, 2> x;
       x[c] = value;
+      x[o] = l[o] == r[o] ? l[o] : l[o] + (value - l[c]) / (r[c] - l[c]) * (r[o] - l[o]);
       out.push_back(x);
     }
   }
@@ -314,6 +318,17 @@ std::vector<TrimLoop> thin_loops(const std::vector<TrimLoop>& loops, float eps) 
   return out;
 }
 
+// Whether a loop's piece a-b (clipped to the patch) is no part of the region's border
+// in the patch: a piece on one of the patch's sides belongs to the patch on its left,
+// where the region is (libGLU splits such arcs to that side), and a piece that only
+// touches the patch at a point is not in it.
+static bool outside_patch(const std::array<float, 2>& a, const std::array<float, 2>& b, float u0, float u1, float v0,
+                   float v1) {
+  if (a[1] == b[1] && a[0] != b[0]) return (a[1] == v0 && b[0] < a[0]) || (a[1] == v1 && b[0] > a[0]);
+  if (a[0] == b[0] && a[1] != b[1]) return (a[0] == u0 && b[1] > a[1]) || (a[0] == u1 && b[1] < a[1]);
+  return false;
+}
+
 bool covers_patch(const std::vector<TrimLoop>& loops, float u0, float u1, float v0, float v1) {
   for (const TrimLoop& l : loops)
     if (crossed_by(l, u0, u1, v0, v1)) return false;
@@ -330,7 +345,8 @@ bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0
   for (const TrimLoop& l : loops)
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
       std::array<float, 2> a = l[i], b = l[i + 1];
-      if (!clip(a, b, u0, u1, v0, v1)) continue;
+      if (!clip(a, b, u0, u1, v0, v1) || outside_patch(a, b, u0, u1, v0, v1) || (a == b && l[i] != l[i + 1]))
+        continue;
       add(a[0], a[1]);
       add(b[0], b[1]);
     }
@@ -362,6 +378,159 @@ bool trim_side_points(const std::vector<TrimLoop>& loops, float fixed, bool alon
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return true;
+}
+
+namespace {
+
+// The region's border contours in a rectangle, from the tessellator's boundary output.
+struct Boundary {
+  std::deque<std::array<GLdouble, 3>> points;
+  std::vector<TrimLoop> contours;
+};
+void GLAPIENTRY b_begin(GLenum, void* data) { static_cast<Boundary*>(data)->contours.emplace_back(); }
+void GLAPIENTRY b_vertex(void* p, void* data) {
+  const GLdouble* d = static_cast<const GLdouble*>(p);
+  static_cast<Boundary*>(data)->contours.back().push_back({static_cast<float>(d[0]), static_cast<float>(d[1])});
+}
+void GLAPIENTRY b_end(void* data) {
+  TrimLoop& l = static_cast<Boundary*>(data)->contours.back();
+  if (!l.empty()) l.push_back(l.front());
+}
+void GLAPIENTRY b_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void* data) {
+  Boundary* b = static_cast<Boundary*>(data);
+  b->points.push_back({c[0], c[1], 0});
+  *out = b->points.back().data();
+}
+
+double signed_area(const TrimLoop& l) {
+  double a = 0;
+  for (std::size_t i = 0; i + 1 < l.size(); ++i) a += double(l[i][0]) * l[i + 1][1] - double(l[i + 1][0]) * l[i][1];
+  return 0.5 * a;
+}
+
+}  // namespace
+
+std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
+                                                 float v1, float v_rate) {
+  // Subdivider::findIrregularS: the region's border points that are extremes in v and
+  // turn clockwise (the region on the loops' left) split the patch in u there.
+  std::vector<float> cuts;
+  for (const TrimLoop& l : loops) {
+    const std::size_t n = l.size() - 1;  // closed: l[n] == l[0]
+    if (l.size() < 4) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = l[(i + n - 1) % n];
+      const auto& b = l[i];
+      const auto& c = l[i + 1];
+      if (!(b[0] > u0 && b[0] < u1 && b[1] > v0 && b[1] < v1)) continue;
+      if (b[1] == a[1] && b[1] == c[1]) continue;
+      if (!((b[1] <= a[1] && b[1] <= c[1]) || (b[1] >= a[1] && b[1] >= c[1]))) continue;
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+      if (area < 0) cuts.push_back(b[0]);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  // Each slab clips every loop: a loop of thousands of extremes (a zigzag) is drawn as
+  // one piece instead, in bounded time.
+  if (cuts.size() > 256) cuts.clear();
+  std::vector<float> xs = {u0};
+  xs.insert(xs.end(), cuts.begin(), cuts.end());
+  xs.push_back(u1);
+  std::vector<std::vector<TrimLoop>> pieces;
+  std::vector<std::array<float, 2>> ca, cb;
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+    // The region's connected parts in the slab: the tessellator's boundary contours
+    // of the loops clipped to it, each counter-clockwise one with the holes in it.
+    Boundary bd;
+    GLUtesselator* t = gluNewTess();
+    if (!t) return {};
+    gluTessCallback(t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&b_begin));
+    gluTessCallback(t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&b_vertex));
+    gluTessCallback(t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&b_end));
+    gluTessCallback(t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&b_combine));
+    gluTessProperty(t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+    gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
+    gluTessNormal(t, 0, 0, 1);
+    gluTessBeginPolygon(t, &bd);
+    for (const TrimLoop& l : loops) {
+      if (l.size() < 4) continue;
+      ca.assign(l.begin(), l.end() - 1);
+      clip_polygon(ca, 0, xs[k], 1.0f, cb);
+      clip_polygon(cb, 0, xs[k + 1], -1.0f, ca);
+      clip_polygon(ca, 1, v0, 1.0f, cb);
+      clip_polygon(cb, 1, v1, -1.0f, ca);
+      if (ca.size() < 3) continue;
+      gluTessBeginContour(t);
+      for (const auto& q : ca) {
+        bd.points.push_back({q[0], q[1], 0});
+        gluTessVertex(t, bd.points.back().data(), bd.points.back().data());
+      }
+      gluTessEndContour(t);
+    }
+    gluTessEndPolygon(t);
+    gluDeleteTess(t);
+    // The split lines carry points at the interior v step from the low end
+    // (Subdivider::join_s: ArcTessellator::pwl_left, pwl_right).
+    for (TrimLoop& c : bd.contours) {
+      if (!(v_rate > 0.0f) || c.size() < 2) continue;
+      TrimLoop out;
+      for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        const auto& p = c[i];
+        const auto& q = c[i + 1];
+        out.push_back(p);
+        const bool on_split = p[0] == q[0] && ((k > 0 && p[0] == xs[k]) || (k + 2 < xs.size() && p[0] == xs[k + 1]));
+        if (!on_split || p[1] == q[1]) continue;
+        const float lo = std::min(p[1], q[1]), hi = std::max(p[1], q[1]);
+        const float r = (hi - lo) / v_rate;
+        const int n = r >= 0.0f && r < 4096.0f ? 1 + static_cast<int>(r) : 1;
+        const float step = (hi - lo) / static_cast<float>(n);
+        std::vector<float> ts(static_cast<std::size_t>(n) > 0 ? static_cast<std::size_t>(n) - 1 : 0);
+        float acc = lo;
+        for (int j = 1; j < n; ++j) ts[static_cast<std::size_t>(j - 1)] = (acc += step);
+        if (p[1] < q[1])
+          for (float t : ts) out.push_back({p[0], t});
+        else
+          for (auto it = ts.rbegin(); it != ts.rend(); ++it) out.push_back({p[0], *it});
+      }
+      out.push_back(c.back());
+      c = std::move(out);
+    }
+    const std::size_t first = pieces.size();
+    std::vector<const TrimLoop*> holes;
+    for (const TrimLoop& c : bd.contours) {
+      if (c.size() < 4) continue;
+      if (signed_area(c) > 0)
+        pieces.push_back({c});
+      else
+        holes.push_back(&c);
+    }
+    for (const TrimLoop* h : holes)
+      for (std::size_t p = first; p < pieces.size(); ++p)
+        if (winding_of(pieces[p][0], (*h)[0][0], (*h)[0][1]) != 0) {
+          pieces[p].push_back(*h);
+          break;
+        }
+  }
+  return pieces;
+}
+
+void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  Tess t;
+  t.out = &out;
+  t.t = gluNewTess();
+  if (!t.t) return;
+  gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
+  gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
+  gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
+  gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
+  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+  gluTessNormal(t.t, 0, 0, 1);
+  gluTessBeginPolygon(t.t, &t);
+  for (const TrimLoop& l : loops)
+    if (l.size() >= 4) contour(t, l.data(), l.size() - 1);
+  gluTessEndPolygon(t.t);
+  gluDeleteTess(t.t);
 }
 
 void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
@@ -514,12 +683,8 @@ void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::ve
     }
     run.clear();
   };
-  // A piece on one of the patch's sides belongs to the patch on its left, where the
-  // region is (libGLU splits such arcs to that side): the other patch leaves it out.
   auto outside_side = [&](const std::array<float, 2>& a, const std::array<float, 2>& b) {
-    if (a[1] == b[1] && a[0] != b[0]) return (a[1] == v0 && b[0] < a[0]) || (a[1] == v1 && b[0] > a[0]);
-    if (a[0] == b[0] && a[1] != b[1]) return (a[0] == u0 && b[1] > a[1]) || (a[0] == u1 && b[1] < a[1]);
-    return false;
+    return outside_patch(a, b, u0, u1, v0, v1);
   };
   for (const TrimLoop& l : loops) {
     for (std::size_t i = 0; i + 1 < l.size(); ++i) {
@@ -540,8 +705,8 @@ void outline_trimmed_patch(float u0, float u1, float v0, float v1, const std::ve
   }
 }
 
-void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
-                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+std::vector<std::vector<float>> side_runs(float fixed, bool along_u, float a, float b, float rate,
+                                          const std::vector<TrimLoop>& loops) {
   // Where the loops cross the side: the cut's pieces inside the region run between them.
   const int f = along_u ? 1 : 0, t = 1 - f;
   std::vector<float> cuts = {a, b};
@@ -555,7 +720,6 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
     }
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
   // A loop's own edge along the side is the region's border there, drawn with the loop.
   auto on_loop = [&](float m) {
     for (const TrimLoop& l : loops)
@@ -565,6 +729,7 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
           return true;
     return false;
   };
+  std::vector<std::vector<float>> runs;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const float lo = cuts[k], hi = cuts[k + 1], m = 0.5f * (lo + hi);
     if ((along_u ? winding(loops, m, fixed) : winding(loops, fixed, m)) < 1 || on_loop(m)) continue;
@@ -576,12 +741,46 @@ void outline_side_inside(float fixed, bool along_u, float a, float b, float rate
     float acc = lo;
     for (int i = 0; i < n; ++i, acc += step) x[i] = acc;
     x[n] = hi;
+    runs.push_back(std::move(x));
+  }
+  return runs;
+}
+
+void outline_side_inside(float fixed, bool along_u, float a, float b, float rate, bool downwards,
+                         const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  auto eval = [&](float x) { along_u ? out.coord(x, fixed) : out.coord(fixed, x); };
+  for (const std::vector<float>& x : side_runs(fixed, along_u, a, b, rate, loops)) {
     out.begin(GL_LINE_STRIP);
     if (downwards)
-      for (int i = n; i >= 0; --i) eval(x[i]);
+      for (auto it = x.rbegin(); it != x.rend(); ++it) eval(*it);
     else
-      for (int i = 0; i <= n; ++i) eval(x[i]);
+      for (float v : x) eval(v);
     out.end();
+  }
+}
+
+void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, const std::vector<float>& points) {
+  const int f = along_u ? 1 : 0, t = 1 - f;
+  for (TrimLoop& l : piece) {
+    TrimLoop out;
+    out.reserve(l.size());
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      out.push_back(p);
+      if (p[f] != fixed || q[f] != fixed || p[t] == q[t]) continue;
+      const float lo = std::min(p[t], q[t]), hi = std::max(p[t], q[t]);
+      auto first = std::upper_bound(points.begin(), points.end(), lo);
+      auto last = std::lower_bound(points.begin(), points.end(), hi);
+      std::array<float, 2> x;
+      x[f] = fixed;
+      if (p[t] < q[t])
+        for (auto it = first; it < last; ++it) x[t] = *it, out.push_back(x);
+      else
+        for (auto it = last; it > first;) x[t] = *--it, out.push_back(x);
+    }
+    out.push_back(l.back());
+    l = std::move(out);
   }
 }
 
