@@ -404,9 +404,13 @@ MGLAPI void APIENTRY mglBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
   // memory Mesa too would fail to find for its copy, rather than an exception.
   if (sized && data && std::size_t(width) * std::size_t(height) > kMaxBitmapBits)
     return record_error(*ctx, GL_OUT_OF_MEMORY);
-  const std::vector<std::uint8_t> bits = sized && data ? pixel::unpack_bitmap(ctx->unpack, data, width, height)
-                                                       : std::vector<std::uint8_t>{};
-  bitmap(width, height, xorig, yorig, xmove, ymove, sized && data ? bits.data() : nullptr);
+  // Between glBegin and glEnd, executed or compiled, the command fails and reads nothing
+  // (Mesa's answer): there glPixelStore fails too, so the unpack state is not the one the
+  // bits were laid out for (GLUT's glyphs, read past their ends).
+  const bool fails = ctx->lists.recording() ? lists::inside_begin_end_while_compiling(*ctx) : ctx->inside_begin_end();
+  const std::vector<std::uint8_t> bits = sized && data && !fails ? pixel::unpack_bitmap(ctx->unpack, data, width, height)
+                                                                 : std::vector<std::uint8_t>{};
+  bitmap(width, height, xorig, yorig, xmove, ymove, sized && data && !fails ? bits.data() : nullptr);
 }
 
 MGLAPI void APIENTRY mglRasterPos2f(GLfloat x, GLfloat y) { raster_pos(x, y, 0.0f, 1.0f); }

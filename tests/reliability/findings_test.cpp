@@ -176,3 +176,32 @@ TEST_CASE("reliability: finding 10, fog enums given as floats outside GLint", "[
   glGetIntegerv(GL_FOG_MODE, &mode);
   CHECK(mode == GL_LINEAR);
 }
+
+// Finding 13 (minigl_fuzz's glut operation): glutBitmapString between glBegin and glEnd.
+// GLUT sets the unpack state for its glyphs, but there glPixelStorei fails, and glBitmap,
+// which fails there too, still unpacked its bits under the program's state (here rows
+// skipped far past the one byte given). It reads nothing now, executed or compiled, as
+// Mesa answers: GL_INVALID_OPERATION.
+TEST_CASE("reliability: finding 13, glBitmap between glBegin and glEnd reads nothing", "[reliability][findings]") {
+  Current c;
+  const auto one = std::make_unique<GLubyte[]>(1);
+  one[0] = 0xFF;
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 1 << 30);  // a read there faults, sanitizer or not
+  glRasterPos2i(0, 0);
+  GLfloat before[4] = {}, after[4] = {};
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, before);
+  glBegin(GL_POINTS);
+  glBitmap(8, 8, 0, 0, 1, 0, one.get());
+  glEnd();
+  CHECK(glGetError() == GL_INVALID_OPERATION);
+  glNewList(1, GL_COMPILE);
+  glBegin(GL_POINTS);
+  glBitmap(8, 8, 0, 0, 1, 0, one.get());
+  glEnd();
+  glEndList();
+  CHECK(glGetError() == GL_NO_ERROR);
+  glCallList(1);
+  CHECK(glGetError() == GL_INVALID_OPERATION);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, after);
+  CHECK(after[0] == before[0]);  // the raster position did not move
+}
