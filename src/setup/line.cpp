@@ -41,9 +41,9 @@ float fraction(float f) { return f - std::floor(f); }
 }  // namespace
 
 void Setup::line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple) {
+  if (!s_.line_stipple) return line_segment(v0, v1);
   if (restart_stipple) stipple_counter_ = 0.0f;
-  if (s_.line_stipple) return stippled_line(v0, v1);
-  line_segment(v0, v1);
+  stippled_line(v0, v1);
 }
 
 // Line stipple (§ 3.4.2) as Mesa's draw module applies it before rasterization: the

@@ -22,6 +22,7 @@ namespace mgl::setup {
 // size around the pixel that contains the point, found from the position snapped
 // without the half-pixel offset; every varying is the vertex's own.
 void Setup::point(const WindowVertex& v) {
+  if (stipple_resets_) stipple_counter_ = 0.0f;
   if (!snappable(v.x, v.y_down)) return;
   const float requested = std::isfinite(v.point_size) ? std::min(v.point_size, kMaxPointSize) : 1.0f;
   if (s_.point_smooth)

@@ -77,7 +77,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
 
   // Aliased widths round to whole pixels, halves up (llvmpipe).
   s.line_width = static_cast<int>(std::floor(std::clamp(ctx.line.width, 1.0f, kMaxLineWidth) + 0.5f));
-  s.line_stipple = ctx.enabled[GL_LINE_STIPPLE];
+  s.line_stipple = ctx.enabled[GL_LINE_STIPPLE] && ctx.line.stipple_pattern != 0xFFFF;
   s.stipple_pattern = ctx.line.stipple_pattern;
   s.stipple_repeat = ctx.line.stipple_repeat;
 
@@ -102,13 +102,14 @@ void derive_setup(const Context& ctx, SetupState& s) {
   // vertices, when its rasterizer state needs the module anyway (lp_state_rasterizer.c;
   // a stipple pattern of all ones is no stipple to Mesa).
   s.offset_in_draw = s.front_mode != GL_FILL || s.back_mode != GL_FILL || s.polygon_stipple || s.line_smooth ||
-                     s.point_smooth || (s.line_stipple && s.stipple_pattern != 0xFFFF);
+                     s.point_smooth || s.line_stipple;
   s.defer_whole = s.layout->flat_count == 0 && s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.two_side &&
                   !s.polygon_smooth && !(s.offset_fill && s.offset_in_draw);
   derive_triangle_records(s);
 }
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), s_(validate(ctx).setup) {}
+Setup::Setup(Context& ctx)
+    : fb_(ctx.framebuffer), bins_(ctx.bins), s_(validate(ctx).setup), stipple_counter_(ctx.line_stipple_counter) {}
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
 // the first primitive of this Setup is binned, and again only after a flush.

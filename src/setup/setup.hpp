@@ -64,7 +64,7 @@ struct SetupState {
   bool point_size_per_vertex = false;  // distance attenuation gives each vertex its size
   float smooth_line_width = 1.0f;
   int line_width = 1;  // aliased width in pixels
-  bool line_stipple = false;
+  bool line_stipple = false;  // enabled with a pattern other than 0xFFFF (no stipple to Mesa)
   GLushort stipple_pattern = 0xFFFF;
   int stipple_repeat = 1;
   // The varyings the primitives carry and how they interpolate (interned: records name
@@ -104,6 +104,13 @@ class Setup {
   // A line segment; `restart_stipple` restarts the stipple pattern at its first vertex.
   void line(const WindowVertex& v0, const WindowVertex& v1, bool restart_stipple);
   void point(const WindowVertex& v);
+  // Whether the draw runs through Mesa's draw pipeline (for triangles: an unfilled face,
+  // polygon stipple, offset or two-sided lighting left to the module, or a vertex that
+  // needs clipping; for points: smooth points or clipping), where each triangle and
+  // point that passes the stipple stage restarts its pattern (stipple_reset_tri and
+  // stipple_reset_point). Only matters, and only set, under line stipple.
+  void set_draw_pipeline(bool pipeline) { stipple_resets_ = pipeline && s_.line_stipple; }
+  bool line_stipple() const { return s_.line_stipple; }
 
   const raster::RasterState& state() const { return s_.state; }
   // Whether the draw's fragments read a flat-shaded input (fragment::reads_colors).
@@ -141,7 +148,8 @@ class Setup {
   Framebuffer& fb_;
   backend::TileBins& bins_;
   SetupState& s_;
-  float stipple_counter_ = 0.0f;  // pixels of pattern consumed since the last restart
+  float& stipple_counter_;       // the context's line_stipple_counter
+  bool stipple_resets_ = false;  // see set_draw_pipeline
 };
 
 }  // namespace mgl::setup

@@ -211,7 +211,9 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds)) return;
   // Within one tile the edges are not needed for binning and the workers do
   // everything from snapping on.
-  if (s_.defer_whole && backend::TileBins::within_one_tile(bounds)) return defer_whole_triangle(v, bounds);
+  // (Not when the stipple stage sees the triangles: culled ones do not restart it.)
+  if (s_.defer_whole && !stipple_resets_ && backend::TileBins::within_one_tile(bounds))
+    return defer_whole_triangle(v, bounds);
   snapped_triangle(v, edge, restart_stipple);
 }
 
@@ -252,10 +254,11 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   const GLenum mode = front ? s_.front_mode : s_.back_mode;
   // Mesa's line stipple stage, which the outlines of unfilled faces pass through, starts
   // its pattern again at every triangle and point that passes it too (draw_pipe_stipple.c,
-  // stipple_reset_tri and stipple_reset_point): a filled face or a face's corner drawn
-  // between the edges of one polygon restarts the pattern of the edges after it.
+  // stipple_reset_tri and stipple_reset_point; set_draw_pipeline): a filled face or a
+  // face's corner drawn between the edges of one polygon restarts the pattern of the
+  // edges after it.
   if (mode == GL_FILL) {
-    stipple_counter_ = 0.0f;
+    if (stipple_resets_) stipple_counter_ = 0.0f;
     if (area == 0) return;
     if (!s_.offset_fill || !s_.offset_in_draw)
       return fill_triangle(v, p, area, s_.offset_fill ? polygon_offset(v) : 0.0f);
@@ -270,17 +273,14 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
   const float offset = use_offset ? draw_polygon_offset(v) : 0.0f;
   const WindowVertex o[3] = {offset_z(v0, offset), offset_z(v1, offset), offset_z(v2, offset)};
   if (mode == GL_LINE) {
-    if (restart_stipple) stipple_counter_ = 0.0f;
+    if (restart_stipple && s_.line_stipple) stipple_counter_ = 0.0f;
     // Mesa's unfilled stage draws the closing edge first.
     if (edge[2]) line(o[2], o[0], false);
     if (edge[0]) line(o[0], o[1], false);
     if (edge[1]) line(o[1], o[2], false);
   } else {
     for (int i = 0; i < 3; ++i)
-      if (edge[i]) {
-        stipple_counter_ = 0.0f;
-        point(o[i]);
-      }
+      if (edge[i]) point(o[i]);
   }
 }
 

@@ -265,6 +265,11 @@ struct Context {
 
   // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
   std::vector<ClipVertex> clip_vertices;
+  // The pixels of line stipple pattern consumed since the last restart (§ 3.4.2). It
+  // outlives a draw, as the counter of Mesa's stipple stage does (draw_pipe_stipple.c):
+  // a strip whose first segment is clipped away continues the last stippled line's
+  // pattern (setup/line.cpp).
+  float line_stipple_counter = 0.0f;
 
   bool inside_begin_end() const { return begin_mode != kOutsideBeginEnd; }
   MatrixStack& current_matrix_stack();

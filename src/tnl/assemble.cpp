@@ -167,6 +167,18 @@ class Assembler {
 // stipple: lp_state_rasterizer.c), and then draw_need_pipeline runs filled triangles
 // through the pipeline for them too. A stipple pattern of all ones is no stipple to Mesa
 // (st_atom_rasterizer.c).
+// Whether a vertex of the batch's primitives needs clipping, which runs the whole draw
+// through Mesa's pipeline.
+bool any_clipped(const VertexBatch& batch, const std::vector<ClipVertex>& v) {
+  std::size_t n = batch.primitive_vertices();
+  n -= batch.mode == GL_QUADS ? n % 4 : batch.mode == GL_QUAD_STRIP ? n % 2 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = batch.elements.empty() ? i : std::size_t(batch.elements[i]);
+    if (k < v.size() && needs_clipping(v[k])) return true;
+  }
+  return false;
+}
+
 bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
   const PolygonState::DrawnModes modes = ctx.polygon.drawn_modes(ctx.enabled[GL_CULL_FACE]);
   if (modes.front != GL_FILL || modes.back != GL_FILL) return true;
@@ -178,13 +190,7 @@ bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std
       return true;
     if (ctx.enabled[GL_LIGHTING] && ctx.lighting.two_side) return true;
   }
-  std::size_t n = batch.primitive_vertices();
-  n -= batch.mode == GL_QUADS ? n % 4 : batch.mode == GL_QUAD_STRIP ? n % 2 : 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = batch.elements.empty() ? i : std::size_t(batch.elements[i]);
-    if (k < v.size() && needs_clipping(v[k])) return true;
-  }
-  return false;
+  return any_clipped(batch, v);
 }
 
 // The primitives of `n` vertices of `mode` (table 2.2).
@@ -309,6 +315,13 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   const bool pipeline =
       (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, batch, ctx.clip_vertices))) ||
       (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, batch, ctx.clip_vertices));
+  // Under line stipple, whether the draw's triangles and points pass Mesa's stipple stage.
+  if (setup.line_stipple()) {
+    if (batch.mode == GL_POINTS)
+      setup.set_draw_pipeline(ctx.enabled[GL_POINT_SMOOTH] || any_clipped(batch, ctx.clip_vertices));
+    else if (batch.mode >= GL_TRIANGLES)
+      setup.set_draw_pipeline(pipeline || needs_draw_pipeline(ctx, batch, ctx.clip_vertices));
+  }
   assemble_into(setup, ctx, batch, planes, Flat{flat, flat, flat}, pipeline);
 }
 

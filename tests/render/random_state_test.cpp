@@ -143,6 +143,9 @@ constexpr Finding kFindings[] = {
     {"finding_quads_culled_unfilled", 1, 1.0},  // 77.350 % exact before: a culled face takes the other face's mode
     {"finding_quads_culled_unfilled", 2, 1.0},
     {"finding_quads_culled_unfilled", 3, 1.0},
+    {"finding_stipple_counter_across_draws", 1, 1.0},  // 99.316 % exact with a counter per draw
+    {"finding_stipple_counter_across_draws", 2, 1.0},
+    {"finding_stipple_counter_across_draws", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -396,3 +396,37 @@ MGL_SCENE(finding_quads_culled_unfilled, "smooth GL_QUADS, glDrawArrays, the cul
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
 }
+
+// Two stippled line strips in two draws, the second's first segment wholly outside the
+// view volume. Mesa's stipple stage keeps its counter from draw to draw and restarts it
+// only at a line that starts a strip, or at a triangle or point that passes the stage
+// (draw_pipe_stipple.c): the clipper drops the restarting segment, so the second strip
+// continues the first's pattern (seed 1). Between them, filled triangles under polygon
+// offset, which Mesa's draw pipeline sees, restart it (seed 2); filled triangles it does
+// not see leave it (seed 3). (The random-state base group's seeds 2954 and 8309.)
+MGL_SCENE(finding_stipple_counter_across_draws, "two stippled GL_LINE_STRIP draws, the second's first segment clipped") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(2, 0x33F5);
+  glColor3f(1.0f, 0.6f, 0.2f);
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(-0.9f, -0.9f), glVertex2f(0.83f, -0.6f), glVertex2f(-0.77f, -0.2f);
+  glEnd();
+  if (p.seed != 1) {
+    if (p.seed == 2) glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    glColor3f(0.2f, 0.2f, 0.7f);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.5f, 0.5f), glVertex2f(0.9f, 0.5f), glVertex2f(0.7f, 0.9f);
+    glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0.0f, 0.0f);
+  }
+  glColor3f(0.3f, 1.0f, 0.5f);
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(-1.5f, 0.1f), glVertex2f(-1.2f, 0.8f), glVertex2f(-0.85f, 0.1f), glVertex2f(0.9f, 0.3f),
+      glVertex2f(-0.6f, 0.85f);
+  glEnd();
+  glDisable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0xFFFF);
+}
