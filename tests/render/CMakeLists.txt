@@ -26,7 +26,7 @@ target_link_libraries(random_state_test PRIVATE mgl_harness mgl_core_scenes Catc
 target_include_directories(random_state_test PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/scenes)
 catch_discover_tests(random_state_test TEST_PREFIX "render: ")
 # CI's seeds: 1-150, from the first seed on, every seed agreeing (the first that does not
-# is 1147; docs/random-state.md lists the open seeds), in two shards of one case each.
+# is 2124; docs/random-state.md lists the open seeds), in two shards of one case each.
 # Widen the range as the open seeds are settled, never skip a seed.
 foreach(shard IN ITEMS "1;75" "76;75")
   list(GET shard 0 first)
