@@ -91,17 +91,31 @@ inline vu lerp_rgba8(vu w, vu a, vu b) {
   return (vu)__builtin_convertvector(r, vb);
 }
 
-// The bilinear filter of four texels (row 0: a, b; row 1: c, d) by lerp_rgba8 in s,
-// then in t, with the rows kept in 16-bit lanes: their values are at most 255, so
-// narrowing and widening them again between the lerps changes nothing.
-inline vu bilinear_rgba8(vu sw, vu tw, vu a, vu b, vu c, vu d) {
-  const vh ws = __builtin_convertvector((vb)(sw * 0x01010101u), vh);
-  const vh wt = __builtin_convertvector((vb)(tw * 0x01010101u), vh);
-  const vh ha = __builtin_convertvector((vb)a, vh), hb = __builtin_convertvector((vb)b, vh);
-  const vh hc = __builtin_convertvector((vb)c, vh), hd = __builtin_convertvector((vb)d, vh);
-  const vh row0 = ((256 - ws) * ha + ws * hb + 0x80) >> 8;
-  const vh row1 = ((256 - ws) * hc + ws * hd + 0x80) >> 8;
-  return (vu)__builtin_convertvector(((256 - wt) * row0 + wt * row1 + 0x80) >> 8, vb);
+// One axis of a level known for the whole primitive: its size, and whether REPEAT
+// wraps it by a mask (a power-of-two size).
+struct AxisLanes {
+  vi size{}, last{};
+  vf size256{};
+  bool repeat_pot = false;
+  void init(int n, GLenum wrap) {
+    size = vi{} + n;
+    last = vi{} + (n - 1);
+    size256 = vf{} + static_cast<float>(n * 256);
+    repeat_pot = wrap == GL_REPEAT && (n & (n - 1)) == 0;
+  }
+};
+
+// linear_aos_v on such an axis: for REPEAT of a power of two, the index masked and its
+// neighbour the next one masked (sample.cpp linear_aos).
+inline void linear_axis_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1, vi& w) {
+  if (a.repeat_pot) {
+    const vi u = round_v(s * a.size256) - 128;
+    i0 = (u >> 8) & a.last;
+    i1 = (i0 + 1) & a.last;
+    w = u & 255;
+    return;
+  }
+  linear_aos_v(s, a.size, wrap, i0, i1, w);
 }
 
 // 0, 0, 2, 2, ...: each lane's even neighbour (a shuffle mask).
@@ -121,7 +135,7 @@ struct UnitLanes {
   // magnification) every lane samples the first level with the magnification filter:
   // its texels and sizes, read once per primitive.
   const std::uint8_t* texels0 = nullptr;
-  vi w0{}, h0{};
+  AxisLanes s0, t0;
   bool linear0 = false;
   // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
   // same bits at every pixel, as Shader's constant 1/w).
@@ -243,15 +257,44 @@ inline vu sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   return all_linear ? filtered : linear ? filtered : nearest;
 }
 
+// RGBA8 texels as two vectors of 16-bit lanes: `rb` holds red and blue, `ga` green and
+// alpha, each value at most 255. The filters run on these without widening: the
+// 8-bit lerp ((256 - w) v0 + w v1 + 128) >> 8 stays below 65,536 in a 16-bit lane.
+struct SplitV {
+  vw rb, ga;
+};
+inline SplitV split(vu c) { return {(vw)(c & 0x00FF00FFu), (vw)c >> 8}; }
+// A weight of 0..255 per 32-bit lane in both of its 16-bit lanes.
+inline vw weight_w(vi w) { return (vw)(w | (w << 16)); }
+inline vw lerp_w(vw w, vw a, vw b) { return ((256 - w) * a + w * b + 0x80) >> 8; }
+inline SplitV lerp_split(vw w, const SplitV& a, const SplitV& b) { return {lerp_w(w, a.rb, b.rb), lerp_w(w, a.ga, b.ga)}; }
+inline SplitV select_split(vi m, const SplitV& a, const SplitV& b) {
+  return {(vw)(m ? (vu)a.rb : (vu)b.rb), (vw)(m ? (vu)a.ga : (vu)b.ga)};
+}
+
 // sample_rgba8_v for a view without a level of detail: one image, one filter.
-__attribute__((always_inline)) inline vu sample_single_v(const UnitLanes& u, vf s, vf t) {
+__attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u, vf s, vf t) {
   const texture::SamplerView& v = *u.view;
-  const auto fetch = [&](vi x, vi y) { return gather_v(u.texels0, (y * u.w0 + x) * 4) | u.alpha_or; };
-  if (!u.linear0) return fetch(nearest_aos_v(s, u.w0, v.wrap_s), nearest_aos_v(t, u.h0, v.wrap_t));
+  const auto* texels = reinterpret_cast<const std::uint32_t*>(u.texels0);
+  if (!u.linear0) {
+    const vi x = nearest_aos_v(s, u.s0.size, v.wrap_s), y = nearest_aos_v(t, u.t0.size, v.wrap_t);
+    return split(gather4_v(texels, y * u.s0.size + x) | u.alpha_or);
+  }
   vi s0, s1, sw, t0, t1, tw;
-  linear_aos_v(s, u.w0, v.wrap_s, s0, s1, sw);
-  linear_aos_v(t, u.h0, v.wrap_t, t0, t1, tw);
-  return bilinear_rgba8((vu)sw, (vu)tw, fetch(s0, t0), fetch(s1, t0), fetch(s0, t1), fetch(s1, t1));
+  linear_axis_v(s, u.s0, v.wrap_s, s0, s1, sw);
+  linear_axis_v(t, u.t0, v.wrap_t, t0, t1, tw);
+  const vi row0 = t0 * u.s0.size, row1 = t1 * u.s0.size;
+  const SplitV a = split(gather4_v(texels, row0 + s0) | u.alpha_or), b = split(gather4_v(texels, row0 + s1) | u.alpha_or);
+  const SplitV c = split(gather4_v(texels, row1 + s0) | u.alpha_or), d = split(gather4_v(texels, row1 + s1) | u.alpha_or);
+  const vw ws = weight_w(sw);
+  return lerp_split(weight_w(tw), lerp_split(ws, a, b), lerp_split(ws, c, d));
+}
+
+// The texel values as floats: c * (1 / 255) per channel, as texture::sample's to_float.
+inline Vec4V split_to_float(const SplitV& t) {
+  const float k = 1.0f / 255.0f;
+  const auto f = [&](vu c) { return __builtin_convertvector((vi)c, vf) * k; };
+  return {{f((vu)t.rb & 0xFFFFu), f((vu)t.ga & 0xFFFFu), f((vu)t.rb >> 16), f((vu)t.ga >> 16)}};
 }
 
 inline Vec4V rgba8_to_float(vu t) {
@@ -369,8 +412,8 @@ struct ShadeLanes {
       ul.base_w = static_cast<float>(v.levels[0][0]->width);
       ul.base_h = static_cast<float>(v.levels[0][0]->height);
       ul.texels0 = v.levels[0][0]->texels.data();
-      ul.w0 = vi{} + v.levels[0][0]->width;
-      ul.h0 = vi{} + v.levels[0][0]->height;
+      ul.s0.init(v.levels[0][0]->width, v.wrap_s);
+      ul.t0.init(v.levels[0][0]->height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);
       const Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
       ul.rq_constant = constant(q) && constant(interp.oow);
@@ -415,7 +458,7 @@ struct ShadeLanes {
     const texture::SamplerView& v = *u.view;
     const vf rq = u.rq_constant ? u.rq : 1.0f / (at(u.coord[3], fx, r) * wc);
     const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
-    if (!v.needs_lod) return rgba8_to_float(sample_single_v(u, s, t));
+    if (!v.needs_lod) return split_to_float(sample_single_v(u, s, t));
     LevelsV lv;
     if (v.needs_lod) {
       // The quad's top-left, top-right and bottom-left pixels of llvmpipe's grid.

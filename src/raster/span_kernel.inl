@@ -147,6 +147,7 @@ inline vi depth_passes_v(GLenum func, vi incoming, vi stored) {
 // byte and the rounding half, stays below 65536, so mul_unorm8 is exact there too.
 using vb = std::uint8_t __attribute__((vector_size(4 * kLanes)));
 using vh = std::uint16_t __attribute__((vector_size(8 * kLanes)));
+using vw = std::uint16_t __attribute__((vector_size(4 * kLanes)));  // two 16-bit lanes per pixel
 
 // Each pixel's alpha in all four of its bytes.
 inline vu splat_alpha(vu rgba) {

@@ -19,3 +19,8 @@ inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vecto
   using vu8 = std::uint32_t __attribute__((vector_size(32)));
   return (vu8)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)offset, 1);
 }
+// The 32-bit words base[index], one per lane.
+inline auto gather4_v(const std::uint32_t* base, std::int32_t __attribute__((vector_size(32))) index) {
+  using vu8 = std::uint32_t __attribute__((vector_size(32)));
+  return (vu8)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)index, 4);
+}

@@ -42,3 +42,10 @@ inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vecto
   for (int l = 0; l < 4; ++l) std::memcpy(&v[l], base + offset[l], 4);
   return v;
 }
+// The 32-bit words base[index], one per lane.
+inline auto gather4_v(const std::uint32_t* base, std::int32_t __attribute__((vector_size(16))) index) {
+  using vu4 = std::uint32_t __attribute__((vector_size(16)));
+  vu4 v;
+  for (int l = 0; l < 4; ++l) v[l] = base[index[l]];
+  return v;
+}
