@@ -110,10 +110,10 @@ void polyhedron(const Polyhedron &p, float scale, bool wire) {
 // freeglut mallocs a shape's vertex arrays and ends the program when that fails (fgError
 // "Failed to allocate memory in fghGenerateSphere"), which its int arithmetic makes happen
 // for negative counts too. Here the count is reckoned in 64 bits and anything negative or
-// past kMaxShapeVertices takes that exit before anything is allocated. Between 65536 and
-// the bound the 16-bit indices wrap, as freeglut's do (it warns): wrong pictures, but
-// every index inside the arrays.
-constexpr long long kMaxShapeVertices = 1 << 22;
+// past kMaxShapeVertices (1M: the 16-bit indices wrapped long before, as freeglut's do, so
+// such shapes draw wrong but within their arrays) takes that exit before anything is
+// allocated.
+constexpr long long kMaxShapeVertices = 1 << 20;
 void require_vertices(long long count, const char *generator) {
   if (count < 0 || count > kMaxShapeVertices)
     fatal("Failed to allocate memory in %s", generator);

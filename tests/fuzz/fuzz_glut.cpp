@@ -131,7 +131,7 @@ int menu_id(Input &in) {
 }
 // Counts: small, negative, past GLUT's 16-bit indices, or absurd.
 int count(Input &in) {
-  static const int pool[] = {-3, -1, 0, 1, 2, 3, 4, 8, 17, 40, 300, 70000, INT_MAX, INT_MIN};
+  static const int pool[] = {-3, -1, 0, 1, 2, 3, 4, 8, 17, 40, 100, 70000, INT_MAX, INT_MIN};
   return pool[in.u8() % std::size(pool)];
 }
 void *font(Input &in) {
