@@ -17,10 +17,12 @@ namespace {
 // single-valued names (GL 1.5 § 2.14.2, tests/api/diff_lighting.cpp), where Mesa
 // accepts a vector name too and reads past the scalar.
 bool excused(const char* alias_name, const std::string& call, unsigned error) {
-  // An ARB/EXT alias (glBlendFuncSeparateEXT) answers as its core command does.
+  // An alias (glBlendFuncSeparateEXT, glBlendFuncSeparateINGR, glPointParameteriNV)
+  // answers as its core command does.
   std::string core = alias_name;
-  for (const char* suffix : {"ARB", "EXT"})
-    if (core.size() > 3 && core.compare(core.size() - 3, 3, suffix) == 0) core.resize(core.size() - 3);
+  for (std::string suffix : {"ARB", "EXT", "INGR", "SGIS", "SGI", "NV", "MESA"})
+    if (core.size() > suffix.size() && core.compare(core.size() - suffix.size(), suffix.size(), suffix) == 0)
+      core.resize(core.size() - suffix.size());
   const char* name = core.c_str();
   auto is = [&](const char* n) { return std::strcmp(name, n) == 0; };
   // GL 1.5 § 2.7: a texture unit at or past GL_MAX_TEXTURE_UNITS (8) is INVALID_ENUM;
