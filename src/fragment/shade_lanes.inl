@@ -82,15 +82,6 @@ inline vi nearest_aos_v(vf s, vi size, GLenum wrap) {
   return clamp_v(ifloor_v(s * fs), vi{}, last);
 }
 
-// lerp8 on four channels of RGBA8 at once, in 16-bit lanes:
-// v0 + floor((w (v1 - v0) + 128) / 256) = ((256 - w) v0 + w v1 + 128) >> 8, below 65,536.
-inline vu lerp_rgba8(vu w, vu a, vu b) {
-  const vh wh = __builtin_convertvector((vb)(w * 0x01010101u), vh);
-  const vh ah = __builtin_convertvector((vb)a, vh), bh = __builtin_convertvector((vb)b, vh);
-  const vh r = ((256 - wh) * ah + wh * bh + 0x80) >> 8;
-  return (vu)__builtin_convertvector(r, vb);
-}
-
 // One axis of a level known for the whole primitive: its size, and whether REPEAT
 // wraps it by a mask (a power-of-two size).
 struct AxisLanes {
@@ -135,6 +126,9 @@ struct UnitLanes {
   // magnification) every lane samples the first level with the magnification filter:
   // its texels and sizes, read once per primitive.
   const std::uint8_t* texels0 = nullptr;
+  // Every level's texels and size, indexed by level from the first.
+  std::array<const std::uint32_t*, kMaxTextureLevels> level_texels{};
+  std::array<std::int32_t, kMaxTextureLevels> level_w{}, level_h{};
   AxisLanes s0, t0;
   bool linear0 = false;
   // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
@@ -211,52 +205,6 @@ inline LevelsV choose_level_v(const UnitLanes& u, vf dsx, vf dtx, vf dsy, vf dty
   return out;
 }
 
-// The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
-// where `linear` is set, NEAREST elsewhere. Texels are read lane by lane; the rest is in
-// lanes.
-inline vu sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
-  const texture::SamplerView& v = *u.view;
-  // One level for every lane (always without a LOD): gathers from one image.
-  const bool one_level = all_v(k == k[0]);
-  const std::uint8_t* texels[kLanes];
-  vi w, h;
-  if (one_level) {
-    const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[0])];
-    texels[0] = img.texels.data();
-    w = vi{} + img.width;
-    h = vi{} + img.height;
-  } else {
-    for (int l = 0; l < kLanes; ++l) {
-      const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k[l])];
-      texels[l] = img.texels.data();
-      w[l] = img.width;
-      h[l] = img.height;
-    }
-  }
-  const auto fetch = [&](vi x, vi y) {
-    const vi offset = (y * w + x) * 4;
-    vu c;
-    if (one_level) {
-      c = gather_v(texels[0], offset);
-    } else {
-      for (int l = 0; l < kLanes; ++l) std::memcpy(&c[l], texels[l] + offset[l], 4);
-    }
-    return c | u.alpha_or;
-  };
-  vu nearest{}, filtered{};
-  const bool any_linear = any_v(linear), all_linear = all_v(linear);
-  if (!all_linear) nearest = fetch(nearest_aos_v(s, w, v.wrap_s), nearest_aos_v(t, h, v.wrap_t));
-  if (any_linear) {
-    vi s0, s1, sw, t0, t1, tw;
-    linear_aos_v(s, w, v.wrap_s, s0, s1, sw);
-    linear_aos_v(t, h, v.wrap_t, t0, t1, tw);
-    const vu row0 = lerp_rgba8((vu)sw, fetch(s0, t0), fetch(s1, t0));
-    const vu row1 = lerp_rgba8((vu)sw, fetch(s0, t1), fetch(s1, t1));
-    filtered = lerp_rgba8((vu)tw, row0, row1);
-  }
-  return all_linear ? filtered : linear ? filtered : nearest;
-}
-
 // RGBA8 texels as two vectors of 16-bit lanes: `rb` holds red and blue, `ga` green and
 // alpha, each value at most 255. The filters run on these without widening: the
 // 8-bit lerp ((256 - w) v0 + w v1 + 128) >> 8 stays below 65,536 in a 16-bit lane.
@@ -290,18 +238,47 @@ __attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u,
   return lerp_split(weight_w(tw), lerp_split(ws, a, b), lerp_split(ws, c, d));
 }
 
+// The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
+// where `linear` is set, NEAREST elsewhere. Lanes on one level gather from its image;
+// lanes on several levels gather each from its own level's texels (gather_levels_v).
+inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
+  const texture::SamplerView& v = *u.view;
+  const bool one_level = all_v(k == k[0]);
+  const std::uint32_t* texels = u.level_texels[static_cast<std::size_t>(k[0])];
+  LaneBases bases{};
+  vi w, h;
+  if (one_level) {
+    w = vi{} + u.level_w[static_cast<std::size_t>(k[0])];
+    h = vi{} + u.level_h[static_cast<std::size_t>(k[0])];
+  } else {
+    bases = lane_bases(u.level_texels.data(), k);
+    w = gather_int_v(u.level_w.data(), k);
+    h = gather_int_v(u.level_h.data(), k);
+  }
+  const auto fetch = [&](vi x, vi y) {
+    const vi index = y * w + x;
+    return split((one_level ? gather4_v(texels, index) : gather_levels_v(bases, index)) | u.alpha_or);
+  };
+  SplitV nearest{}, filtered{};
+  const bool any_linear = any_v(linear), all_linear = all_v(linear);
+  if (!all_linear) nearest = fetch(nearest_aos_v(s, w, v.wrap_s), nearest_aos_v(t, h, v.wrap_t));
+  if (any_linear) {
+    vi s0, s1, sw, t0, t1, tw;
+    linear_aos_v(s, w, v.wrap_s, s0, s1, sw);
+    linear_aos_v(t, h, v.wrap_t, t0, t1, tw);
+    const vw ws = weight_w(sw);
+    const SplitV row0 = lerp_split(ws, fetch(s0, t0), fetch(s1, t0));
+    const SplitV row1 = lerp_split(ws, fetch(s0, t1), fetch(s1, t1));
+    filtered = lerp_split(weight_w(tw), row0, row1);
+  }
+  return all_linear ? filtered : select_split(linear, filtered, nearest);
+}
+
 // The texel values as floats: c * (1 / 255) per channel, as texture::sample's to_float.
 inline Vec4V split_to_float(const SplitV& t) {
   const float k = 1.0f / 255.0f;
   const auto f = [&](vu c) { return __builtin_convertvector((vi)c, vf) * k; };
   return {{f((vu)t.rb & 0xFFFFu), f((vu)t.ga & 0xFFFFu), f((vu)t.rb >> 16), f((vu)t.ga >> 16)}};
-}
-
-inline Vec4V rgba8_to_float(vu t) {
-  const float k = 1.0f / 255.0f;
-  Vec4V out;
-  for (int c = 0; c < 4; ++c) out.c[c] = __builtin_convertvector((vi)((t >> (8 * c)) & 0xFFu), vf) * k;
-  return out;
 }
 
 // lp_build_exp2 (shade.cpp llvmpipe_exp2) per lane.
@@ -412,6 +389,12 @@ struct ShadeLanes {
       ul.base_w = static_cast<float>(v.levels[0][0]->width);
       ul.base_h = static_cast<float>(v.levels[0][0]->height);
       ul.texels0 = v.levels[0][0]->texels.data();
+      for (int k = 0; k <= (v.needs_lod ? v.last_level - v.first_level : 0); ++k) {
+        const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k)];
+        ul.level_texels[static_cast<std::size_t>(k)] = reinterpret_cast<const std::uint32_t*>(img.texels.data());
+        ul.level_w[static_cast<std::size_t>(k)] = img.width;
+        ul.level_h[static_cast<std::size_t>(k)] = img.height;
+      }
       ul.s0.init(v.levels[0][0]->width, v.wrap_s);
       ul.t0.init(v.levels[0][0]->height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);
@@ -489,15 +472,15 @@ struct ShadeLanes {
     const vi min_linear = vi{} - (linear_image_v(v.min_filter) ? 1 : 0);
     const vi mag_linear = vi{} - (linear_image_v(v.mag_filter) ? 1 : 0);
     const vi lin = lv.minified ? min_linear : mag_linear;
-    vu texel = sample_rgba8_v(u, lv.level0, s, t, lin);
+    SplitV texel = sample_rgba8_v(u, lv.level0, s, t, lin);
     const vi two = (lv.level1 != lv.level0) & lv.minified;
     if (any_v(two)) {
-      const vu second = sample_rgba8_v(u, lv.level1, s, t, lin);
+      const SplitV second = sample_rgba8_v(u, lv.level1, s, t, lin);
       vi wl = itrunc_v(lv.frac * 256.0f);
       wl = wl < 0 ? vi{} : wl;
-      texel = two ? lerp_rgba8((vu)wl, texel, second) : texel;
+      texel = select_split(two, lerp_split(weight_w(wl), texel, second), texel);
     }
-    return rgba8_to_float(texel);
+    return split_to_float(texel);
   }
 
   // A colour varying k at (fx, r): zero, flat or interpolated.

@@ -24,3 +24,28 @@ inline auto gather4_v(const std::uint32_t* base, std::int32_t __attribute__((vec
   using vu8 = std::uint32_t __attribute__((vector_size(32)));
   return (vu8)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)index, 4);
 }
+// Each lane's texel pointer bases[level] (lane_bases), and the 32-bit words at those
+// pointers + index: mipmap levels are separate allocations, so 64-bit addresses.
+struct LaneBases {
+  __m256i lo, hi;
+};
+inline LaneBases lane_bases(const std::uint32_t* const* bases, std::int32_t __attribute__((vector_size(32))) level) {
+  const auto* table = reinterpret_cast<const long long*>(bases);
+  const __m256i l = (__m256i)level;
+  return {_mm256_i32gather_epi64(table, _mm256_castsi256_si128(l), 8),
+          _mm256_i32gather_epi64(table, _mm256_extracti128_si256(l, 1), 8)};
+}
+inline auto gather_levels_v(const LaneBases& b, std::int32_t __attribute__((vector_size(32))) index) {
+  using vu8 = std::uint32_t __attribute__((vector_size(32)));
+  const __m256i i = (__m256i)index;
+  const __m256i lo = _mm256_add_epi64(b.lo, _mm256_slli_epi64(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(i)), 2));
+  const __m256i hi = _mm256_add_epi64(b.hi, _mm256_slli_epi64(_mm256_cvtepi32_epi64(_mm256_extracti128_si256(i, 1)), 2));
+  const __m128i wlo = _mm256_i64gather_epi32(static_cast<const int*>(nullptr), lo, 1);
+  const __m128i whi = _mm256_i64gather_epi32(static_cast<const int*>(nullptr), hi, 1);
+  return (vu8)_mm256_inserti128_si256(_mm256_castsi128_si256(wlo), whi, 1);
+}
+// table[index], one per lane.
+inline auto gather_int_v(const std::int32_t* table, std::int32_t __attribute__((vector_size(32))) index) {
+  using vi8 = std::int32_t __attribute__((vector_size(32)));
+  return (vi8)_mm256_i32gather_epi32(table, (__m256i)index, 4);
+}

@@ -49,3 +49,24 @@ inline auto gather4_v(const std::uint32_t* base, std::int32_t __attribute__((vec
   for (int l = 0; l < 4; ++l) v[l] = base[index[l]];
   return v;
 }
+// Each lane's texel pointer bases[level] (lane_bases), and the 32-bit words at those
+// pointers + index.
+struct LaneBases {
+  const std::uint32_t* p[4];
+};
+inline LaneBases lane_bases(const std::uint32_t* const* bases, std::int32_t __attribute__((vector_size(16))) level) {
+  return {{bases[level[0]], bases[level[1]], bases[level[2]], bases[level[3]]}};
+}
+inline auto gather_levels_v(const LaneBases& b, std::int32_t __attribute__((vector_size(16))) index) {
+  using vu4 = std::uint32_t __attribute__((vector_size(16)));
+  vu4 v;
+  for (int l = 0; l < 4; ++l) v[l] = b.p[l][index[l]];
+  return v;
+}
+// table[index], one per lane.
+inline auto gather_int_v(const std::int32_t* table, std::int32_t __attribute__((vector_size(16))) index) {
+  using vi4 = std::int32_t __attribute__((vector_size(16)));
+  vi4 v;
+  for (int l = 0; l < 4; ++l) v[l] = table[index[l]];
+  return v;
+}
