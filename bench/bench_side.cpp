@@ -72,6 +72,7 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
+  texture_generate_mipmap16,
   quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
   drawpixels_rgba, readpixels_frame,
   nurbs_trimmed,
@@ -482,12 +483,20 @@ class GLSide final : public Side {
       workload_ = Workload::bitmap_text;
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
       glColor3f(1.0f, 1.0f, 0.5f);
+    } else if (workload == "texture_generate_mipmap16") {
+      workload_ = Workload::texture_generate_mipmap16;
+      texels_.resize(std::size_t(kUploadSize) * kUploadSize * 8);
+      for (std::size_t i = 0; i < texels_.size(); ++i) texels_[i] = static_cast<std::uint8_t>(i * 29 + (i >> 9));
+      if (!texture_) glGenTextures(1, &texture_);
+      glBindTexture(GL_TEXTURE_2D, texture_);
+      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
       for (std::size_t i = 0; i < texels_.size(); ++i) texels_[i] = static_cast<std::uint8_t>(i * 31 + (i >> 10));
       if (!texture_) glGenTextures(1, &texture_);
       glBindTexture(GL_TEXTURE_2D, texture_);
+      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     } else {
       return false;
@@ -605,6 +614,9 @@ class GLSide final : public Side {
           glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, texels_.data());
           glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels_.data());
         }
+        break;
+      case Workload::texture_generate_mipmap16:
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16, kUploadSize, kUploadSize, 0, GL_RGBA, GL_UNSIGNED_SHORT, texels_.data());
         break;
       case Workload::bezier_surface:
         glEvalMesh2(GL_FILL, 0, kBezierGrid, 0, kBezierGrid);

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 38> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 39> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_flat_depth16", "the quads of 'quads_flat' in a context with a 16-bit depth buffer (no stencil)"},
@@ -49,6 +49,7 @@ inline constexpr std::array<WorkloadInfo, 38> kWorkloads = {{
     {"bitmap_text", "2,000 8x13 glBitmap glyphs in 40 rows from glWindowPos, advancing the raster position"},
     {"accum_motion_blur", "8 passes of 'quads_smooth' (20 depth-tested quads) through glAccum(LOAD/ACCUM, 1/8), then GL_RETURN"},
     {"texture_upload", "glTexImage2D of a 256x256 mipmap chain from RGBA and RGB bytes, glTexSubImage2D from luminance"},
+    {"texture_generate_mipmap16", "glTexImage2D of a 256x256 GL_RGBA16 image from unsigned shorts, GL_GENERATE_MIPMAP: its levels below"},
     {"quads_textured", "10 full-screen depth-tested smooth quads, 256x256 RGBA texture, LINEAR, MODULATE"},
     {"quads_multitexture", "'quads_textured' with a second unit: a 64x64 texture repeated 3 times, LINEAR, MODULATE"},
     {"plane_mipmapped", "a floor receding to the horizon, 256x256 mipmapped texture repeated 40 times, LINEAR_MIPMAP_LINEAR"},

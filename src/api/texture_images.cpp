@@ -539,12 +539,15 @@ MGLAPI void APIENTRY mglGetTexLevelParameterfv(GLenum target, GLint level, GLenu
 
 namespace {
 
-// Texel formats whose levels Mesa generates as llvmpipe's bilinear blit of the level
-// above at its texel centres (st_gen_mipmap.c, u_blitter.c): for 2:1 sizes each texel
-// is avg(avg(a, b), avg(c, d)), avg(p, q) = p + ((128 (q - p) + 128) >> 8), pairs in x
-// first; a dimension of 1 stays one texel. 8-bit channels only; the others (16-bit,
-// packed) are not generated yet.
-bool generates_mipmaps(TexelFormat f) {
+// Mesa generates levels as llvmpipe's bilinear blit of the level above at its texel
+// centres (st_gen_mipmap.c, util_gen_mipmap): every format llvmpipe renders to or
+// writes as depth, which is every stored format here. Each destination texel samples
+// the 2x2 texels under it at weights 1/2 (a dimension of 1 stays one texel), through
+// the sampler llvmpipe uses for the format (texture/sample.hpp).
+//
+// The 8-bit sampler (unorm formats of at most 8 bits): avg(avg(a, b), avg(c, d)),
+// avg(p, q) = p + ((128 (q - p) + 128) >> 8), pairs in x first.
+bool eight_bit_generation(TexelFormat f) {
   switch (f) {
     case TexelFormat::rgba8:
     case TexelFormat::rgbx8:
@@ -556,7 +559,75 @@ bool generates_mipmaps(TexelFormat f) {
   }
 }
 
+// The float sampler and the store (16-bit channels, 16- and 24-bit depth): each
+// channel c * f32(1 / (2^n - 1)), lerped a + (b - a) / 2 in x, then in y (halving is
+// exact, so fused or not alike), and written back by lp_build_clamped_float_to_
+// unsigned_norm. Measured against Mesa: every texel of RGBA16, RGB16, L16, A16, I16,
+// L16A16, DEPTH_COMPONENT16 and DEPTH_COMPONENT24 equal (tests/texture, "texture:
+// GL_GENERATE_MIPMAP"). 32-bit depth is not generated: llvmpipe's 32-bit depth write
+// (fptoui of v * 2^31, shifted) matched 10 of 16 texels in that probe, the cause not
+// found; nor are the packed formats, not measured yet (tests/render/
+// expected-differences.txt, generate-mipmap-unmeasured-formats).
+bool float_generation(TexelFormat f) {
+  switch (f) {
+    case TexelFormat::rgba16:
+    case TexelFormat::rgbx16:
+    case TexelFormat::a16:
+    case TexelFormat::l16:
+    case TexelFormat::i16:
+    case TexelFormat::l16a16:
+    case TexelFormat::z16:
+    case TexelFormat::z24x8: return true;
+    default: return false;
+  }
+}
+bool generates_mipmaps(TexelFormat f) { return eight_bit_generation(f) || float_generation(f); }
+
 int lerp_half(int p, int q) { return p + ((128 * (q - p) + 128) >> 8); }
+
+// lp_build_clamped_float_to_unsigned_norm for n <= 24 bits: below 24, the magic
+// addition that rounds v (2^n - 1) / 2^n into the mantissa's low n bits; at 24, the
+// product rounded to nearest even.
+std::uint32_t float_to_unorm_lp(float v, int n) {
+  if (n < 24) {
+    const float scale = static_cast<float>(static_cast<double>((1u << n) - 1u) / static_cast<double>(1u << n));
+    const float bias = static_cast<float>(1u << (23 - n));
+    const float m = v * scale + bias;
+    std::uint32_t bits;
+    std::memcpy(&bits, &m, 4);
+    return bits & ((1u << n) - 1u);
+  }
+  return static_cast<std::uint32_t>(_mm_cvtss_si32(_mm_set_ss(v * 16777215.0f)));
+}
+
+// The channels of one texel: element i of an array format, field i of a packed one.
+struct Channels {
+  const pixel::PixelDesc& d;
+  int bits(int i) const { return d.packed ? d.bits[std::size_t(i)] : pixel::elem_bytes(d.elem) * 8; }
+  std::uint32_t get(const std::uint8_t* p, int i) const {
+    if (d.packed) {
+      std::uint32_t w = 0;
+      std::memcpy(&w, p, std::size_t(pixel::elem_bytes(d.elem)));
+      return (w >> d.shift[std::size_t(i)]) & ((1u << d.bits[std::size_t(i)]) - 1u);
+    }
+    std::uint32_t v = 0;
+    const int b = pixel::elem_bytes(d.elem);
+    std::memcpy(&v, p + i * b, std::size_t(b));
+    return v;
+  }
+  void put(std::uint8_t* p, int i, std::uint32_t v) const {
+    if (d.packed) {
+      std::uint32_t w = 0;
+      std::memcpy(&w, p, std::size_t(pixel::elem_bytes(d.elem)));
+      const std::uint32_t mask = ((1u << d.bits[std::size_t(i)]) - 1u) << d.shift[std::size_t(i)];
+      w = (w & ~mask) | ((v << d.shift[std::size_t(i)]) & mask);
+      std::memcpy(p, &w, std::size_t(pixel::elem_bytes(d.elem)));
+      return;
+    }
+    const int b = pixel::elem_bytes(d.elem);
+    std::memcpy(p + i * b, &v, std::size_t(b));
+  }
+};
 
 std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   auto dst = std::make_shared<TextureImage>(src);
@@ -566,17 +637,33 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   dst->texels.assign(std::size_t(dst->width) * std::size_t(dst->height) * dst->texel_bytes(), 0);
   const std::size_t bytes = src.texel_bytes();
   const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
+  const bool eight = eight_bit_generation(src.format);
+  const Channels ch{texel_format_info(src.format).desc};
   for (int y = 0; y < dst->height; ++y) {
     const std::uint8_t* r0 = src.row(y * sy, 0);
     const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
     std::uint8_t* out = dst->row(y, 0);
-    for (int x = 0; x < dst->width; ++x)
-      for (std::size_t c = 0; c < bytes; ++c) {
-        const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
-        const int top = sx > 1 ? lerp_half(r0[a], r0[b]) : r0[a];
-        const int bottom = sx > 1 ? lerp_half(r1[a], r1[b]) : r1[a];
-        out[std::size_t(x) * bytes + c] = std::uint8_t(sy > 1 ? lerp_half(top, bottom) : top);
+    for (int x = 0; x < dst->width; ++x) {
+      if (eight) {
+        for (std::size_t c = 0; c < bytes; ++c) {
+          const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
+          const int top = sx > 1 ? lerp_half(r0[a], r0[b]) : r0[a];
+          const int bottom = sx > 1 ? lerp_half(r1[a], r1[b]) : r1[a];
+          out[std::size_t(x) * bytes + c] = std::uint8_t(sy > 1 ? lerp_half(top, bottom) : top);
+        }
+        continue;
       }
+      const std::size_t a = std::size_t(x * sx) * bytes, b = std::size_t(x * sx + (sx - 1)) * bytes;
+      for (int c = 0; c < ch.d.count; ++c) {
+        const int n = ch.bits(c);
+        const float k = 1.0f / static_cast<float>((1u << n) - 1u);
+        const auto texel = [&](const std::uint8_t* p) { return static_cast<float>(ch.get(p, c)) * k; };
+        const auto half = [](float p, float q) { return p + 0.5f * (q - p); };
+        const float top = half(texel(r0 + a), texel(r0 + b));
+        const float bottom = half(texel(r1 + a), texel(r1 + b));
+        ch.put(out + std::size_t(x) * bytes, c, float_to_unorm_lp(half(top, bottom), n));
+      }
+    }
   }
   return dst;
 }

@@ -312,6 +312,36 @@ void texture_generate_mipmap(Env& env) {
     err(log, "generate " + hex(f));
     log_levels("generate " + hex(f), GL_TEXTURE_2D, 6);
   }
+  // Formats beyond 8 bits per channel go through llvmpipe's float sampler and its
+  // store: 16-bit data in and out (32-bit for depth), so every stored bit shows.
+  std::vector<GLuint> wide(16 * 4 * 4);
+  for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = GLuint(i * 2654435761u + 0x9E3779B9u * (i >> 3));
+  std::vector<GLushort> wide16(wide.size());
+  for (std::size_t i = 0; i < wide.size(); ++i) wide16[i] = GLushort(wide[i] >> 16);
+  struct Wide {
+    GLenum internal, format;
+  };
+  const Wide wide_formats[] = {{GL_RGBA16, GL_RGBA},         {GL_RGBA12, GL_RGBA},
+                               {GL_RGB16, GL_RGB},           {GL_LUMINANCE16, GL_LUMINANCE},
+                               {GL_ALPHA12, GL_ALPHA},       {GL_INTENSITY16, GL_LUMINANCE},
+                               {GL_LUMINANCE16_ALPHA16, GL_LUMINANCE_ALPHA},
+                               {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT},
+                               {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT}};
+  for (const Wide& w : wide_formats) {
+    const bool depth = w.format == GL_DEPTH_COMPONENT;
+    const GLenum type = depth ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT;
+    const std::string label = "generate " + hex(w.internal);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(w.internal), 16, 4, 0, w.format, type,
+                 depth ? static_cast<const void*>(wide.data()) : static_cast<const void*>(wide16.data()));
+    err(log, label);
+    for (int l = 0; l < 5; ++l) {
+      std::vector<GLuint> out(16 * 4 * 4 + 2, 0xA5A5A5A5u);
+      glGetTexImage(GL_TEXTURE_2D, l, w.format, type, out.data());
+      log.bytes(label + " level " + std::to_string(l), reinterpret_cast<const std::uint8_t*>(out.data()),
+                out.size() * sizeof(GLuint));
+    }
+    err(log, label + " error");
+  }
   // A sub image of the base level generates again.
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
   MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 3, GL_RGB, GL_UNSIGNED_BYTE, px.data() + 300));
