@@ -335,6 +335,30 @@ const TextureImage* level_image(Context& ctx, const ImageTarget& t, GLint level)
   return object_for(ctx, t).images[std::size_t(t.face)][std::size_t(level)].get();
 }
 
+namespace {
+
+// GL 1.3's generic compressed formats (GL_COMPRESSED_ALPHA ... GL_COMPRESSED_RGBA) are
+// accepted and stored uncompressed, which section 3.8.1 permits (texture/formats.cpp).
+// llvmpipe stores COMPRESSED_ALPHA and COMPRESSED_INTENSITY uncompressed too (A8, I8:
+// st_format.c format_map), but LUMINANCE, LUMINANCE_ALPHA, RGB and RGBA as LATC1, LATC2,
+// DXT1 and DXT5 (tests/render/expected-differences.txt, generic-compressed-formats).
+// GL_TEXTURE_INTERNAL_FORMAT of an image stored uncompressed: a generic compressed
+// format reads as its base format (section 3.8.1; Mesa's
+// get_tex_level_parameter_image), any other format as the application named it.
+GLint reported_internal_format(GLint internal_format) {
+  switch (internal_format) {
+    case GL_COMPRESSED_ALPHA:
+    case GL_COMPRESSED_LUMINANCE:
+    case GL_COMPRESSED_LUMINANCE_ALPHA:
+    case GL_COMPRESSED_INTENSITY:
+    case GL_COMPRESSED_RGB:
+    case GL_COMPRESSED_RGBA: return static_cast<GLint>(*base_internal_format(internal_format));
+    default: return internal_format;
+  }
+}
+
+}  // namespace
+
 template <typename T>
 void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
   Context* ctx = api::context_changing(dirty::kRaster);
@@ -363,7 +387,7 @@ void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
     case GL_TEXTURE_HEIGHT: v = img ? img->height : 0; break;
     case GL_TEXTURE_DEPTH: v = img ? img->depth : 0; break;
     case GL_TEXTURE_BORDER: v = img ? img->border : 0; break;
-    case GL_TEXTURE_INTERNAL_FORMAT: v = img ? img->internal_format : 1; break;
+    case GL_TEXTURE_INTERNAL_FORMAT: v = img ? reported_internal_format(img->internal_format) : 1; break;
     case GL_TEXTURE_RED_SIZE: v = has(pname) ? info->red : 0; break;
     case GL_TEXTURE_GREEN_SIZE: v = has(pname) ? info->green : 0; break;
     case GL_TEXTURE_BLUE_SIZE: v = has(pname) ? info->blue : 0; break;

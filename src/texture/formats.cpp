@@ -13,13 +13,15 @@ std::optional<GLenum> base_internal_format(GLint f) {
     case GL_ALPHA4:
     case GL_ALPHA8:
     case GL_ALPHA12:
-    case GL_ALPHA16: return GL_ALPHA;
+    case GL_ALPHA16:
+    case GL_COMPRESSED_ALPHA: return GL_ALPHA;
     case 1:
     case GL_LUMINANCE:
     case GL_LUMINANCE4:
     case GL_LUMINANCE8:
     case GL_LUMINANCE12:
-    case GL_LUMINANCE16: return GL_LUMINANCE;
+    case GL_LUMINANCE16:
+    case GL_COMPRESSED_LUMINANCE: return GL_LUMINANCE;
     case 2:
     case GL_LUMINANCE_ALPHA:
     case GL_LUMINANCE4_ALPHA4:
@@ -27,12 +29,14 @@ std::optional<GLenum> base_internal_format(GLint f) {
     case GL_LUMINANCE8_ALPHA8:
     case GL_LUMINANCE12_ALPHA4:
     case GL_LUMINANCE12_ALPHA12:
-    case GL_LUMINANCE16_ALPHA16: return GL_LUMINANCE_ALPHA;
+    case GL_LUMINANCE16_ALPHA16:
+    case GL_COMPRESSED_LUMINANCE_ALPHA: return GL_LUMINANCE_ALPHA;
     case GL_INTENSITY:
     case GL_INTENSITY4:
     case GL_INTENSITY8:
     case GL_INTENSITY12:
-    case GL_INTENSITY16: return GL_INTENSITY;
+    case GL_INTENSITY16:
+    case GL_COMPRESSED_INTENSITY: return GL_INTENSITY;
     case 3:
     case GL_RGB:
     case GL_R3_G3_B2:
@@ -41,7 +45,8 @@ std::optional<GLenum> base_internal_format(GLint f) {
     case GL_RGB8:
     case GL_RGB10:
     case GL_RGB12:
-    case GL_RGB16: return GL_RGB;
+    case GL_RGB16:
+    case GL_COMPRESSED_RGB: return GL_RGB;
     case 4:
     case GL_RGBA:
     case GL_RGBA2:
@@ -50,7 +55,8 @@ std::optional<GLenum> base_internal_format(GLint f) {
     case GL_RGBA8:
     case GL_RGB10_A2:
     case GL_RGBA12:
-    case GL_RGBA16: return GL_RGBA;
+    case GL_RGBA16:
+    case GL_COMPRESSED_RGBA: return GL_RGBA;
     case GL_DEPTH_COMPONENT:
     case GL_DEPTH_COMPONENT16:
     case GL_DEPTH_COMPONENT24:
@@ -139,26 +145,30 @@ TexelFormat choose_texel_format(GLint internal_format, GLenum format, GLenum typ
   switch (internal_format) {
     case GL_ALPHA:
     case GL_ALPHA4:
-    case GL_ALPHA8: return TexelFormat::a8;
+    case GL_ALPHA8:
+    case GL_COMPRESSED_ALPHA: return TexelFormat::a8;
     case GL_ALPHA12:
     case GL_ALPHA16: return TexelFormat::a16;
     case 1:
     case GL_LUMINANCE:
     case GL_LUMINANCE4:
-    case GL_LUMINANCE8: return TexelFormat::l8;
+    case GL_LUMINANCE8:
+    case GL_COMPRESSED_LUMINANCE: return TexelFormat::l8;
     case GL_LUMINANCE12:
     case GL_LUMINANCE16: return TexelFormat::l16;
     case GL_LUMINANCE4_ALPHA4: return TexelFormat::l4a4;
     case 2:
     case GL_LUMINANCE_ALPHA:
     case GL_LUMINANCE6_ALPHA2:
-    case GL_LUMINANCE8_ALPHA8: return TexelFormat::l8a8;
+    case GL_LUMINANCE8_ALPHA8:
+    case GL_COMPRESSED_LUMINANCE_ALPHA: return TexelFormat::l8a8;
     case GL_LUMINANCE12_ALPHA4:
     case GL_LUMINANCE12_ALPHA12:
     case GL_LUMINANCE16_ALPHA16: return TexelFormat::l16a16;
     case GL_INTENSITY:
     case GL_INTENSITY4:
-    case GL_INTENSITY8: return TexelFormat::i8;
+    case GL_INTENSITY8:
+    case GL_COMPRESSED_INTENSITY: return TexelFormat::i8;
     case GL_INTENSITY12:
     case GL_INTENSITY16: return TexelFormat::i16;
     case GL_R3_G3_B2: return TexelFormat::b2g3r3;
@@ -179,7 +189,8 @@ TexelFormat choose_texel_format(GLint internal_format, GLenum format, GLenum typ
     case GL_DEPTH_COMPONENT24: return TexelFormat::z24x8;
     case 3:
     case GL_RGB:
-    case GL_RGB8: return TexelFormat::rgbx8;
+    case GL_RGB8:
+    case GL_COMPRESSED_RGB: return TexelFormat::rgbx8;
     default: return TexelFormat::rgba8;
   }
 }

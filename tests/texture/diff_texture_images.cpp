@@ -32,7 +32,9 @@ const Named kInternalFormats[] = {
     MGL_N(GL_RGB), MGL_N(GL_R3_G3_B2), MGL_N(GL_RGB4), MGL_N(GL_RGB5), MGL_N(GL_RGB8), MGL_N(GL_RGB10),
     MGL_N(GL_RGB12), MGL_N(GL_RGB16),
     MGL_N(GL_RGBA), MGL_N(GL_RGBA2), MGL_N(GL_RGBA4), MGL_N(GL_RGB5_A1), MGL_N(GL_RGBA8), MGL_N(GL_RGB10_A2),
-    MGL_N(GL_RGBA12), MGL_N(GL_RGBA16)};
+    MGL_N(GL_RGBA12), MGL_N(GL_RGBA16),
+    // Generic compressed formats that llvmpipe stores uncompressed, as miniGL stores them all.
+    MGL_N(GL_COMPRESSED_ALPHA), MGL_N(GL_COMPRESSED_INTENSITY)};
 const Named kDepthFormats[] = {MGL_N(GL_DEPTH_COMPONENT), MGL_N(GL_DEPTH_COMPONENT16), MGL_N(GL_DEPTH_COMPONENT24),
                                MGL_N(GL_DEPTH_COMPONENT32)};
 
