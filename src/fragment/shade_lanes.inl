@@ -126,9 +126,11 @@ struct UnitLanes {
   // magnification) every lane samples the first level with the magnification filter:
   // its texels and sizes, read once per primitive.
   const std::uint8_t* texels0 = nullptr;
-  // Every level's texels and size, indexed by level from the first.
-  std::array<const std::uint32_t*, kMaxTextureLevels> level_texels{};
-  std::array<std::int32_t, kMaxTextureLevels> level_w{}, level_h{};
+  // Every level's texels, indexed by level from the first, filled for views with a
+  // level of detail only (not zeroed: a primitive's setup would pay for every unit).
+  std::array<const std::uint32_t*, kMaxTextureLevels> level_texels;
+  // The first level's size: level k's is max(1, size >> k) (make_view checks the chain).
+  std::int32_t base_wi = 0, base_hi = 0;
   AxisLanes s0, t0;
   bool linear0 = false;
   // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
@@ -248,12 +250,14 @@ inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   LaneBases bases{};
   vi w, h;
   if (one_level) {
-    w = vi{} + u.level_w[static_cast<std::size_t>(k[0])];
-    h = vi{} + u.level_h[static_cast<std::size_t>(k[0])];
+    w = vi{} + std::max(u.base_wi >> k[0], 1);
+    h = vi{} + std::max(u.base_hi >> k[0], 1);
   } else {
     bases = lane_bases(u.level_texels.data(), k);
-    w = gather_int_v(u.level_w.data(), k);
-    h = gather_int_v(u.level_h.data(), k);
+    w = (vi{} + u.base_wi) >> k;
+    h = (vi{} + u.base_hi) >> k;
+    w = w < 1 ? vi{} + 1 : w;
+    h = h < 1 ? vi{} + 1 : h;
   }
   const auto fetch = [&](vi x, vi y) {
     const vi index = y * w + x;
@@ -392,9 +396,9 @@ struct ShadeLanes {
       for (int k = 0; k <= (v.needs_lod ? v.last_level - v.first_level : 0); ++k) {
         const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k)];
         ul.level_texels[static_cast<std::size_t>(k)] = reinterpret_cast<const std::uint32_t*>(img.texels.data());
-        ul.level_w[static_cast<std::size_t>(k)] = img.width;
-        ul.level_h[static_cast<std::size_t>(k)] = img.height;
       }
+      ul.base_wi = v.levels[0][0]->width;
+      ul.base_hi = v.levels[0][0]->height;
       ul.s0.init(v.levels[0][0]->width, v.wrap_s);
       ul.t0.init(v.levels[0][0]->height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);

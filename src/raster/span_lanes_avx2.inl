@@ -44,8 +44,3 @@ inline auto gather_levels_v(const LaneBases& b, std::int32_t __attribute__((vect
   const __m128i whi = _mm256_i64gather_epi32(static_cast<const int*>(nullptr), hi, 1);
   return (vu8)_mm256_inserti128_si256(_mm256_castsi128_si256(wlo), whi, 1);
 }
-// table[index], one per lane.
-inline auto gather_int_v(const std::int32_t* table, std::int32_t __attribute__((vector_size(32))) index) {
-  using vi8 = std::int32_t __attribute__((vector_size(32)));
-  return (vi8)_mm256_i32gather_epi32(table, (__m256i)index, 4);
-}

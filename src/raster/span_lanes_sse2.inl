@@ -63,10 +63,3 @@ inline auto gather_levels_v(const LaneBases& b, std::int32_t __attribute__((vect
   for (int l = 0; l < 4; ++l) v[l] = b.p[l][index[l]];
   return v;
 }
-// table[index], one per lane.
-inline auto gather_int_v(const std::int32_t* table, std::int32_t __attribute__((vector_size(16))) index) {
-  using vi4 = std::int32_t __attribute__((vector_size(16)));
-  vi4 v;
-  for (int l = 0; l < 4; ++l) v[l] = table[index[l]];
-  return v;
-}
