@@ -533,18 +533,23 @@ struct Shader {
     if constexpr (!Perspective) return vf{};
     return oow_constant ? constant_wc : 1.0f / at(oow_plane, fx, r);
   }
-  // Window depth z in the depth buffer's format.
+  // Window depth z in the depth buffer's format. Bits: the format when the caller is
+  // compiled for one (16, 24 or 32), else 0 and depth_bits decides.
+  template <int Bits = 0>
   __attribute__((always_inline)) vi depth_fixed(vf z) const {
-    if (depth_bits == 24) [[likely]]
+    const int bits = Bits ? Bits : depth_bits;
+    if (bits == 24) [[likely]]
       return depth24(z);
-    return depth_bits == 16 ? depth16(z) : depth32(z);
+    return bits == 16 ? depth16(z) : depth32(z);
   }
   // The window depth of the fragments at (fx, r), in the depth buffer's format.
+  template <int Bits = 0>
   __attribute__((always_inline)) vi depth(vf fx, vf r) const {
-    return z_constant ? constant_z : depth_fixed(at(z_plane, fx, r) + z_offset);
+    return z_constant ? constant_z : depth_fixed<Bits>(at(z_plane, fx, r) + z_offset);
   }
+  template <int Bits = 0>
   __attribute__((always_inline)) vi depth_test(vi incoming, vi stored) const {
-    if (depth_bits == 32) [[unlikely]]
+    if ((Bits ? Bits : depth_bits) == 32) [[unlikely]]
       return depth_passes_v<DepthMode>(depth_func, incoming ^ INT32_MIN, stored ^ INT32_MIN);
     return depth_passes_v<DepthMode>(depth_func, incoming, stored);
   }
@@ -591,36 +596,28 @@ struct Shader {
   }
 };
 
-// The buffers under kLanes consecutive pixels of a row, n of them inside the walk: the
-// whole span is loaded and stored, unchanged lanes with their old values.
+// The buffers under kLanes consecutive pixels from column x of a row, n of them inside
+// the walk: the whole span is loaded and stored, unchanged lanes with their old values.
+// The rows, not the pixels' addresses, so that building one costs nothing where only
+// the out-of-line shade_tested() would read the stencil row (null without a stencil test).
 struct RowPixels {
-  std::uint32_t* color;
-  std::uint32_t* depth;
-  std::uint8_t* stencil;
-  int n;
-  vu load_color(bool) const { return load<vu>(color, n); }
-  void store_color(vi live, vu v, vu old) const { store(color, live ? v : old, n); }
-  vi load_depth() const { return load<vi>(depth, n); }
-  void store_depth(vi live, vi v, vi old) const { store(depth, live ? v : old, n); }
-  // Whole spans move as one vector of kLanes bytes, widened to 32-bit lanes.
-  using StencilBytes = std::uint8_t __attribute__((vector_size(kLanes)));
+  std::uint32_t* color_row;
+  std::uint32_t* depth_row;
+  std::uint8_t* stencil_row;
+  int x, n;
+  vu load_color(bool) const { return load<vu>(color_row + x, n); }
+  void store_color(vi live, vu v, vu old) const { store(color_row + x, live ? v : old, n); }
+  vi load_depth() const { return load<vi>(depth_row + x, n); }
+  void store_depth(vi live, vi v, vi old) const { store(depth_row + x, live ? v : old, n); }
   vi load_stencil() const {
-    if (n == kLanes) {
-      StencilBytes b;
-      std::memcpy(&b, stencil, sizeof b);
-      return __builtin_convertvector(b, vi);
-    }
+    if (n == kLanes) return widen_bytes(stencil_row + x);
     vi v{};
-    for (int l = 0; l < n; ++l) v[l] = stencil[l];
+    for (int l = 0; l < n; ++l) v[l] = stencil_row[x + l];
     return v;
   }
   void store_stencil(vi v) const {
-    if (n == kLanes) {
-      const StencilBytes b = __builtin_convertvector(v, StencilBytes);
-      std::memcpy(stencil, &b, sizeof b);
-      return;
-    }
-    for (int l = 0; l < n; ++l) stencil[l] = static_cast<std::uint8_t>(v[l]);
+    if (n == kLanes) return narrow_bytes(v, stencil_row + x);
+    for (int l = 0; l < n; ++l) stencil_row[x + l] = static_cast<std::uint8_t>(v[l]);
   }
 };
 
@@ -660,6 +657,11 @@ struct GatheredPixels {
   }
 };
 
+// What shade_tested() reads `px` through: a copy of a RowPixels, made in memory on that
+// branch only, so that the span loop keeps its rows and column in registers.
+inline RowPixels tested_pixels(const RowPixels& px) { return px; }
+inline const GatheredPixels& tested_pixels(const GatheredPixels& px) { return px; }
+
 // The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage, with the
 // alpha test, the stencil test or the logic op: the alpha test, stencil and depth tests,
 // blending or the logic op, the masks (fragment/stages.hpp, as fragment::write_fragment
@@ -694,15 +696,16 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
 }
 
 // The same without those three: no later test can kill a fragment, so the depth test
-// runs first and the colours are interpolated only if a lane passes it.
-template <class S, class P>
+// runs first and the colours are interpolated only if a lane passes it. DepthBits: the
+// depth buffer's format when the walk is compiled for one, else 0 (Shader::depth_fixed).
+template <int DepthBits = 0, class S, class P>
 __attribute__((always_inline)) inline void shade(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
   if (shader.tested) [[unlikely]]
-    return shade_tested(shader, px, live, fx, r, coverage);
+    return shade_tested(shader, tested_pixels(px), live, fx, r, coverage);
   if constexpr (S::Depth) {
-    const vi zi = shader.depth(fx, r);
+    const vi zi = shader.template depth<DepthBits>(fx, r);
     const vi stored = px.load_depth();
-    live &= shader.depth_test(zi, stored);
+    live &= shader.template depth_test<DepthBits>(zi, stored);
     if (!any_v(live)) return;
     if (shader.depth_write) px.store_depth(live, zi, stored);
   }
@@ -710,8 +713,9 @@ __attribute__((always_inline)) inline void shade(const S& shader, const P& px, v
   px.store_color(live, shader.color(fx, r, dst, coverage, live), dst);
 }
 
-// walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage().
-template <bool Fits, class S>
+// walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage(),
+// for the depth format DepthBits (0: any, Shader::depth_bits).
+template <bool Fits, int DepthBits, class S>
 __attribute__((always_inline)) inline void walk_rows(const S& shader, const EdgePrimitive& prim, BoxEdges& box,
                                                      Framebuffer& fb, int x0, int x1, int y0, int y1) {
   constexpr bool Depth = S::Depth;
@@ -779,8 +783,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
       vi live = (bits & static_cast<int>(mask)) != 0;
       const vf fx = static_cast<float>(x) + lanes;
       const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true, inner_known, inside);
-      const RowPixels px{color_row + x, Depth ? depth_row + x : nullptr, stencil_row ? stencil_row + x : nullptr, n};
-      shade(shader, px, live, fx, r, coverage);
+      shade<DepthBits>(shader, RowPixels{color_row, depth_row, stencil_row, x, n}, live, fx, r, coverage);
     }
   }
 }
@@ -791,10 +794,13 @@ void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, 
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
   const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
-  if (fit == BoxEdges::fits)
-    walk_rows<true>(shader, prim, box, fb, x0, x1, y0, y1);
-  else
-    walk_rows<false>(shader, prim, box, fb, x0, x1, y0, y1);
+  // The common 24-bit depth buffer has its own copy of the rows (the format's tests out
+  // of the span loop: quads_flat's walk 83.5 M -> 75.9 M instructions a frame); other
+  // formats, and edges too long for 32 bits, share one that tests it per span.
+  if (fit != BoxEdges::fits) return walk_rows<false, 0>(shader, prim, box, fb, x0, x1, y0, y1);
+  if constexpr (DepthMode != 0)
+    if (shader.depth_bits == 24) return walk_rows<true, 24>(shader, prim, box, fb, x0, x1, y0, y1);
+  walk_rows<true, 0>(shader, prim, box, fb, x0, x1, y0, y1);
 }
 
 // Fragments of one primitive gathered from anywhere in the tile, kLanes at a time,
@@ -887,9 +893,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
           if (shader.stipple) live = (lane_bits() & static_cast<int>(stipple_lanes(stipple, x))) != 0;
           const vf coverage = shader.coverage(fx, r, x + lane_ints(), ys, live, true);
           if (!any_v(live)) continue;
-          const RowPixels px{color_row + x, Depth ? depth_row + x : nullptr, stencil_row ? stencil_row + x : nullptr,
-                             kLanes};
-          shade(shader, px, live, fx, r, coverage);
+          shade(shader, RowPixels{color_row, depth_row, stencil_row, x, kLanes}, live, fx, r, coverage);
         }
       }
       for (; x < hi; ++x) {

@@ -19,3 +19,20 @@ inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vecto
   using vu8 = std::uint32_t __attribute__((vector_size(32)));
   return (vu8)_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), (__m256i)offset, 1);
 }
+// Eight stencil bytes widened to 32-bit lanes, and the low bytes of eight lanes stored:
+// vpmovzxbd and a byte shuffle, where GCC compiles a vector conversion of bytes lane by lane.
+inline auto widen_bytes(const std::uint8_t* p) {
+  using vi8 = std::int32_t __attribute__((vector_size(32)));
+  long long bytes;
+  std::memcpy(&bytes, p, 8);
+  return (vi8)_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(bytes));
+}
+inline void narrow_bytes(std::int32_t __attribute__((vector_size(32))) v, std::uint8_t* p) {
+  // Each 128-bit half's four low bytes to its bytes 0-3, then the halves side by side.
+  const __m256i order = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,  //
+                                         0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+  const __m256i low = _mm256_shuffle_epi8((__m256i)v, order);
+  const __m128i both = _mm_unpacklo_epi32(_mm256_castsi256_si128(low), _mm256_extracti128_si256(low, 1));
+  const long long bytes = _mm_cvtsi128_si64(both);
+  std::memcpy(p, &bytes, 8);
+}

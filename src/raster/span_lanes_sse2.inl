@@ -42,3 +42,30 @@ inline auto gather_v(const std::uint8_t* base, std::int32_t __attribute__((vecto
   for (int l = 0; l < 4; ++l) std::memcpy(&v[l], base + offset[l], 4);
   return v;
 }
+// Four stencil bytes widened to 32-bit lanes, and the low bytes of four lanes stored:
+// a shuffle, where GCC compiles a vector conversion of bytes lane by lane.
+#if MGL_HAVE_AVX2_WALK
+inline auto widen_bytes(const std::uint8_t* p) {
+  using vi4 = std::int32_t __attribute__((vector_size(16)));
+  std::int32_t word;
+  std::memcpy(&word, p, 4);
+  const __m128i zero = _mm_setzero_si128();
+  return (vi4)_mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
+}
+inline void narrow_bytes(std::int32_t __attribute__((vector_size(16))) v, std::uint8_t* p) {
+  __m128i m = _mm_and_si128((__m128i)v, _mm_set1_epi32(0xFF));  // exact in the saturating packs
+  m = _mm_packs_epi32(m, m);
+  const std::int32_t word = _mm_cvtsi128_si32(_mm_packus_epi16(m, m));
+  std::memcpy(p, &word, 4);
+}
+#else
+inline auto widen_bytes(const std::uint8_t* p) {
+  using vi4 = std::int32_t __attribute__((vector_size(16)));
+  vi4 v;
+  for (int l = 0; l < 4; ++l) v[l] = p[l];
+  return v;
+}
+inline void narrow_bytes(std::int32_t __attribute__((vector_size(16))) v, std::uint8_t* p) {
+  for (int l = 0; l < 4; ++l) p[l] = static_cast<std::uint8_t>(v[l]);
+}
+#endif
