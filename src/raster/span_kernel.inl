@@ -846,14 +846,19 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
   constexpr bool Depth = DepthMode != 0;
   const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
   Gathered g;
-  bool seen = false;  // the runs of a convex primitive are consecutive
+  // The rows (columns) of a quad at least a pixel across are consecutive, so its walk
+  // ends at the first empty one after a run; a triangle's are not (a smooth line's half,
+  // a sliver narrowing to a point, passes between the centres of a row and covers some
+  // of the next), so its walk goes on to the box's end.
+  const bool runs_consecutive = prim.edge_count == 4;
+  bool seen = false;
   if (y1 - y0 > x1 - x0) {
     RowSpans<4> columns(prim, x0, true);  // (a triangle's fourth edge is inside everywhere)
     for (int x = x0; x < x1; ++x, columns.next()) {
       int lo, hi;
       columns.span(y0, y1, lo, hi);
       if (lo >= hi) {
-        if (seen) break;
+        if (seen && runs_consecutive) break;
         continue;
       }
       seen = true;
@@ -875,7 +880,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
       int lo, hi;
       rows.span(x0, x1, lo, hi);
       if (lo >= hi) {
-        if (seen) break;
+        if (seen && runs_consecutive) break;
         continue;
       }
       seen = true;

@@ -72,10 +72,12 @@ void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Fr
   const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
   const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
   if (x0 >= x1 || y0 >= y1) return;
-  // Lines are quads a pixel (or a few) across: most of their bounding box is outside
-  // them, so they are walked over the covered columns of each row only.
+  // Lines are quads a pixel (or a few) across, and smooth lines two triangles of such a
+  // quad: most of their bounding box is outside them, so they are walked over the
+  // covered columns of each row only.
   constexpr int kThinSpan = 6;
-  const bool thin = prim.edge_count == 4 && (x1 - x0 > kThinSpan || y1 - y0 > kThinSpan);
+  const bool line_like = prim.edge_count == 4 || prim.coverage.kind == CoverageKind::line;
+  const bool thin = line_like && (x1 - x0 > kThinSpan || y1 - y0 > kThinSpan);
   if (draw_specialized(state, prim, fb, x0, x1, y0, y1, thin)) return;
   if (thin) {
     RowSpans<4> rows(prim, y0);
