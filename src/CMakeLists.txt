@@ -93,16 +93,19 @@ add_library(minigl_objects OBJECT
   state/matrix_inverse.cpp
   state/state_query.cpp
   state/texture_state.cpp
-  state/validate.cpp
+  state/context.cpp
+  state/errors.cpp
+  state/varyings.cpp
   tnl/transform.cpp
-  tnl/assemble.cpp
   tnl/clip.cpp
   tnl/lighting.cpp
+  tnl/viewport.cpp
+  pipeline/validate.cpp
+  pipeline/draw.cpp
   setup/setup.cpp
   setup/triangle.cpp
   setup/line.cpp
   setup/point.cpp
-  setup/viewport.cpp
   setup/feedback.cpp
   setup/antialias.cpp
   backend/tiles.cpp

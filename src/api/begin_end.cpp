@@ -1,6 +1,6 @@
 // Immediate mode (GL 1.5 § 2.6-2.7): glBegin/glEnd and the per-vertex commands, glRect.
 // Each glVertex captures the current attributes into the context's vertex batch, which
-// goes to the one vertex path (tnl::draw_batch) in pieces of at most kPieceVertices:
+// goes to the one vertex path (pipeline::draw_batch) in pieces of at most kPieceVertices:
 // the batch and its transformed vertices stay in the cache and a long glBegin/glEnd
 // needs no memory in proportion to its length. A finished pair of independent
 // primitives stays pending so that the next pair of the same mode joins it, as Mesa's
@@ -8,7 +8,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
-#include "tnl/assemble.hpp"
+#include "pipeline/draw.hpp"
 #include "vertex/convert.hpp"
 
 #include <limits>
@@ -36,7 +36,7 @@ std::size_t independent_size(GLenum mode) {
   if (!ctx.batch.material_changes.empty()) return;
   const api::PieceCarry carry = api::piece_carry(ctx.batch.mode, ctx.enabled[GL_LINE_STIPPLE]);
   if (!carry.split) return;
-  tnl::draw_batch(ctx, ctx.batch);
+  pipeline::draw_batch(ctx, ctx.batch);
   ctx.batch.keep(carry.keep_first, carry.keep_last);
 }
 
@@ -155,7 +155,7 @@ void api::emit_vertex(Context& ctx, const glm::vec4& position) {
 
 void api::draw_pending_vertices(Context& ctx) {
   ctx.batch_pending = false;
-  tnl::draw_batch(ctx, ctx.batch);
+  pipeline::draw_batch(ctx, ctx.batch);
   // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
   for (const MaterialChange& c : ctx.batch.material_changes) set_material(ctx.lighting.material, c.mask, c.value);
   if (!ctx.batch.material_changes.empty()) ctx.dirty |= dirty::kLighting;

@@ -19,52 +19,6 @@
 
 namespace mgl {
 
-namespace {
-
-bool debug_enabled() {
-  static const bool enabled = [] {
-    const char* v = std::getenv("MINIGL_DEBUG");
-    return v && *v && std::strcmp(v, "0") != 0;
-  }();
-  return enabled;
-}
-
-const char* error_name(GLenum e) {
-  switch (e) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
-    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "GL error";
-  }
-}
-}  // namespace
-
-// Every GL call reads it. In the shared library the default (general-dynamic) model
-// makes that a call to __tls_get_addr; initial-exec is one %fs-relative load, as Mesa
-// does for its current context (it takes a few bytes of the static TLS that glibc
-// keeps for libraries loaded later with dlopen).
-[[gnu::tls_model("initial-exec")]] constinit thread_local Context* detail::t_current = nullptr;
-
-void set_current_context(Context* ctx) { detail::t_current = ctx; }
-
-MatrixStack& Context::current_matrix_stack() {
-  switch (transform.matrix_mode) {
-    case GL_PROJECTION: return transform.projection;
-    case GL_TEXTURE: return transform.texture[texture.active];
-    default: return transform.modelview;
-  }
-}
-
-void record_error(Context& ctx, GLenum error, SourceLocation where) {
-  if (debug_enabled())
-    std::fprintf(stderr, "miniGL: %s in %s (%s:%u)\n", error_name(error), where.function_name(), where.file_name(),
-                 static_cast<unsigned>(where.line()));
-  if (ctx.error == GL_NO_ERROR) ctx.error = error;
-}
-
 namespace api {
 // Process-wide, for MGL_UNIMPLEMENTED_CALLS: the fuzzers tell a gap from a wrong error.
 std::atomic<int> g_unimplemented_calls{0};

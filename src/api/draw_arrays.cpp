@@ -2,7 +2,7 @@
 // glDrawArrays, glDrawElements, glDrawRangeElements, glMultiDrawArrays,
 // glMultiDrawElements, glInterleavedArrays, and the instanced draws of
 // GL_ARB_draw_instanced. Each fills the context's VertexBatch from the arrays
-// (vertex/array_fetch.hpp) and hands it to tnl::draw_batch, exactly as glEnd does.
+// (vertex/array_fetch.hpp) and hands it to pipeline::draw_batch, exactly as glEnd does.
 //
 // Errors are checked in Mesa's order: a negative count (or primitive count) first
 // (GL_INVALID_VALUE), then the mode and the index type (GL_INVALID_ENUM). Like Mesa,
@@ -12,7 +12,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/buffer_objects.hpp"
-#include "tnl/assemble.hpp"
+#include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
 
 #include <algorithm>
@@ -70,7 +70,7 @@ void draw(Context& ctx, GLenum mode, std::uint64_t first, const GLuint* elements
       if (with_first) fetch.append_range(first, 1, ctx.current, b);
       fetch.append_range(first + from, to - from, ctx.current, b);
     }
-    for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+    for (GLsizei i = 0; i < instances; ++i) pipeline::draw_batch(ctx, b);
   });
   b.clear();
 }
@@ -132,7 +132,7 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
     if (with_first) use(idx[0]);
     for (std::size_t k = from; k < to; ++k) use(idx[k]);
     fetch.append_list(slots.unique.data(), slots.unique.size(), ctx.current, b);
-    for (GLsizei i = 0; i < instances; ++i) tnl::draw_batch(ctx, b);
+    for (GLsizei i = 0; i < instances; ++i) pipeline::draw_batch(ctx, b);
   });
   b.clear();
 }

@@ -21,7 +21,7 @@
 #include "fragment/blend.hpp"
 #include "lists/record.hpp"
 #include "raster/pixels.hpp"
-#include "setup/setup.hpp"
+#include "pipeline/validate.hpp"
 #include "surface/framebuffer.hpp"
 
 #include <algorithm>
@@ -128,7 +128,7 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
   const float* image = src.values;
   raster::DrawPixelsCommand cmd;
   cmd.raw = raw;
-  cmd.state = setup::Setup(*ctx).state();
+  cmd.state = validate(*ctx).setup.state;
   cmd.state.color_sum = false;  // the quad carries no secondary colour
   cmd.x = int(lx);
   cmd.y = int(ly);

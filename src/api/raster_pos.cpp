@@ -11,7 +11,7 @@
 #include "raster/bitmap.hpp"
 #include "setup/setup.hpp"
 #include "state/matrix_inverse.hpp"
-#include "state/validate.hpp"
+#include "pipeline/validate.hpp"
 #include "texture/sample.hpp"
 #include "tnl/clip.hpp"
 #include "util/clamp.hpp"

@@ -14,7 +14,7 @@
 // Pixels are converted as Mesa converts them (pixel/convert.hpp) into the texel format
 // llvmpipe would store (texture/formats.hpp); a border is stripped as Mesa strips it.
 #include "api/entry.hpp"
-#include "state/validate.hpp"
+#include "pipeline/validate.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "pixel/convert.hpp"

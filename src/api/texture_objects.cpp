@@ -4,7 +4,7 @@
 // highest ever used; an object exists from glGenTextures on, but is a texture for
 // glIsTexture only once bound, when its target is fixed.
 #include "api/entry.hpp"
-#include "state/validate.hpp"
+#include "pipeline/validate.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/texture_state.hpp"

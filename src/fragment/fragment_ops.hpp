@@ -8,7 +8,7 @@
 #include "fragment/stages.hpp"
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <GL/gl.h>
 

@@ -1,7 +1,7 @@
 #include "fragment/shade.hpp"
 
 #include "state/context.hpp"
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 #include "util/fma_clones.hpp"
 
 #include <algorithm>

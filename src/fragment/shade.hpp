@@ -45,7 +45,7 @@ struct ShadeUnit {
 };
 
 struct ShadeState {
-  std::uint32_t layout = 0;  // the draw's interned varying layout (state/validate.hpp)
+  std::uint32_t layout = 0;  // the draw's interned varying layout (state/varyings.hpp)
   int units = 0;             // units up to the last enabled one
   std::array<ShadeUnit, kMaxTextureUnits> unit{};
   bool color_sum = false;

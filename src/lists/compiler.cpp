@@ -3,7 +3,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
-#include "tnl/assemble.hpp"
+#include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
 
 #include <algorithm>
@@ -517,8 +517,8 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     // After the immediate-mode vertices still pending (a new glBegin of another batch
     // would draw them first).
     if (ctx.batch_pending) api::draw_pending_vertices(ctx);
-    if (v.pieces.empty()) tnl::draw_batch(ctx, v.vertices);
-    for (const ListVertices::Piece& p : v.pieces) tnl::draw_batch(ctx, p.vertices);
+    if (v.pieces.empty()) pipeline::draw_batch(ctx, v.vertices);
+    for (const ListVertices::Piece& p : v.pieces) pipeline::draw_batch(ctx, p.vertices);
   } else if (ctx.inside_begin_end()) {
     if (v.pieces.empty()) append_vertices(ctx.batch, v.vertices, 0);
     for (const ListVertices::Piece& p : v.pieces) append_vertices(ctx.batch, p.vertices, p.new_begin);

@@ -11,7 +11,7 @@
 #include "raster/primitives.hpp"
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <cstdint>
 

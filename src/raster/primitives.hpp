@@ -9,7 +9,7 @@
 
 #include "raster/raster_state.hpp"
 #include "surface/framebuffer.hpp"
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <array>
 #include <cmath>
@@ -41,7 +41,7 @@ struct Interpolants {
   float z_offset = 0.0f;  // polygon offset, added to the interpolated depth as llvmpipe does
   Plane oow;
   // Indexed by the varying slots of tnl/clip_vertex.hpp; setup fills those of the draw's
-  // layout (state/validate.hpp) and gives the others constant zero planes.
+  // layout (state/varyings.hpp) and gives the others constant zero planes.
   std::array<Plane, kVaryingCount> varying;
   const Plane& color(int c) const { return varying[static_cast<std::size_t>(kVaryingColorR + c)]; }
   const Plane& secondary_color(int c) const { return varying[static_cast<std::size_t>(kVaryingSecondaryR + c)]; }

@@ -8,7 +8,7 @@
 #include "fragment/shade.hpp"
 #include "raster/coverage.hpp"
 #include "raster/row_spans.hpp"
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 #include "texture/sample.hpp"
 
 #include <GL/gl.h>

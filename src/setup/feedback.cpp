@@ -25,7 +25,6 @@ WindowVertex back_colors(const WindowVertex& v) {
 
 FeedbackSink::FeedbackSink(Context& ctx)
     : out_(ctx.render_mode),
-      viewport_(ctx),
       select_(ctx.render_mode.mode == GL_SELECT),
       height_(static_cast<float>(ctx.framebuffer.height())) {
   switch (out_.feedback.type) {

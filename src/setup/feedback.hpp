@@ -12,7 +12,7 @@
 // corners. Wide points and lines are not expanded and line stipple is off.
 #pragma once
 
-#include "setup/viewport.hpp"
+#include "setup/window_vertex.hpp"
 
 #include <GL/gl.h>
 
@@ -26,9 +26,6 @@ namespace mgl::setup {
 class FeedbackSink {
  public:
   explicit FeedbackSink(Context& ctx);
-
-  WindowVertex to_window(const ClipVertex& v) const { return viewport_.to_window(v); }
-  WindowVertex to_window_unfused(const ClipVertex& v) const { return viewport_.to_window_unfused(v); }
 
   // As Setup's: vertices in the application's order, `edge[i]` the edge from vertex i,
   // `restart` set on the triangles Mesa marks DRAW_PIPE_RESET_STIPPLE.
@@ -51,7 +48,6 @@ class FeedbackSink {
   void hit(float z);
 
   RenderModeState& out_;
-  ViewportTransform viewport_;
   bool select_;  // GL_SELECT, else GL_FEEDBACK
   // What a feedback vertex holds (glFeedbackBuffer's type).
   bool with_z_ = false, with_w_ = false, with_color_ = false, with_texture_ = false;

@@ -5,7 +5,7 @@
 
 #include "raster/primitives.hpp"
 #include "setup/fixed_point.hpp"
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 
 #include <cstdint>
 
@@ -13,7 +13,7 @@ namespace mgl::setup {
 
 inline raster::Plane constant_plane(float a) { return raster::Plane{a, 0.0f, 0.0f}; }
 
-// The records below name their varying layout (state/validate.hpp) in the bits of
+// The records below name their varying layout (state/varyings.hpp) in the bits of
 // their flags from kLayoutShift on, and its smooth_prefix (0 if above 15) in the four
 // from kPrefixShift: the workers expand the common layouts without looking them up.
 constexpr int kPrefixShift = 4, kLayoutShift = 8;
@@ -78,7 +78,7 @@ template <class Flat, class Smooth>
 // as llvmpipe sets it up (a clockwise triangle is rotated first). `coord`, if given,
 // holds the four-component coverage coordinate of each vertex (antialias.hpp) and
 // fills prim.coverage's planes; the coverage kind is the caller's to set.
-// The varyings follow `layout` (state/validate.hpp): flat ones from v[0], the others
+// The varyings follow `layout` (state/varyings.hpp): flat ones from v[0], the others
 // perspective-correct; those no slot holds get constant zero planes.
 void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
                         const raster::RasterState& state, const VaryingLayout& layout,

@@ -12,7 +12,7 @@
 #include "backend/tiles.hpp"
 #include "setup/fixed_point.hpp"
 #include "setup/planes.hpp"
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,6 @@ namespace mgl::setup {
 
 void derive_setup(const Context& ctx, SetupState& s) {
   s = SetupState{};
-  s.viewport = ViewportTransform(ctx);
   const Framebuffer& fb = ctx.framebuffer;
   s.state.depth_test = ctx.enabled[GL_DEPTH_TEST];
   s.state.depth_func = ctx.depth.func;
@@ -45,7 +44,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
   s.state.polygon_stipple = ctx.polygon.stipple;
 
   // Fragments stay inside the drawable and, when enabled, the scissor box. Lines are
-  // not cut in x and y (tnl/clip.cpp) but llvmpipe keeps their fragments inside the
+  // not cut in x and y (tnl/clip.hpp) but llvmpipe keeps their fragments inside the
   // viewport, where clipping would have put them. A point is discarded only when its
   // centre lies outside the view volume (§ 2.12): a wide one may cross the viewport's
   // edge, and llvmpipe draws what lies beyond it.
@@ -92,10 +91,8 @@ void derive_setup(const Context& ctx, SetupState& s) {
     s.state.shade.state = std::move(shade);
   }
   s.layout = &interned_varying_layout(layout_index);
-  bool coordinates = false;
-  for (int j = 0; j < s.layout->smooth_count; ++j) coordinates = coordinates || s.layout->smooth[j] >= kVaryingTexCoord0;
-  s.viewport.back_colors = s.two_side;
-  s.viewport.coordinates = coordinates;
+  for (int j = 0; j < s.layout->smooth_count; ++j)
+    s.reads_coordinates = s.reads_coordinates || s.layout->smooth[j] >= kVaryingTexCoord0;
   s.layout_flags = layout_flags(layout_index, *s.layout);
   // llvmpipe leaves polygon offset to Mesa's draw module, whose offset stage moves the
   // vertices, when its rasterizer state needs the module anyway (lp_state_rasterizer.c;
@@ -107,7 +104,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
   derive_triangle_records(s);
 }
 
-Setup::Setup(Context& ctx) : fb_(ctx.framebuffer), bins_(ctx.bins), s_(validate(ctx).setup) {}
+Setup::Setup(Context& ctx, SetupState& s) : fb_(ctx.framebuffer), bins_(ctx.bins), s_(s) {}
 
 // Primitives go to the tile bins (src/backend); the state snapshot is added once, when
 // the first primitive of this Setup is binned, and again only after a flush.

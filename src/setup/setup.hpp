@@ -12,9 +12,7 @@
 #include "raster/primitives.hpp"
 #include "setup/antialias.hpp"
 #include "setup/fixed_point.hpp"
-#include "setup/viewport.hpp"
 #include "setup/window_vertex.hpp"
-#include "tnl/clip_vertex.hpp"
 
 #include <GL/gl.h>
 
@@ -37,7 +35,7 @@ namespace mgl::setup {
 raster::Rect window_rect(const Context& ctx, bool within_viewport);
 
 // Setup's parameters of a draw: derived from the state at validation
-// (state/validate.hpp) and shared by every piece of every draw until the state changes.
+// (pipeline/validate.hpp) and shared by every piece of every draw until the state changes.
 // `slot` and `point_slot` intern the snapshot per submission: the pieces and draws of an
 // unchanged state name the slot of the first, without comparing or copying it again.
 struct BinSlot {
@@ -51,7 +49,6 @@ struct SetupState {
   // Lines and polygons stay inside the viewport; points only inside the drawable and
   // the scissor box (see derive_setup).
   BinSlot slot, point_slot;
-  ViewportTransform viewport;
   bool cull_front = false, cull_back = false;
   bool front_is_ccw = true;
   GLenum front_mode = GL_FILL, back_mode = GL_FILL;
@@ -60,6 +57,7 @@ struct SetupState {
   float offset_factor = 0.0f, offset_units = 0.0f;  // units already scaled to depth values
   bool polygon_stipple = false;
   bool two_side = false;  // two-sided lighting: back-facing polygons take the back colours
+  bool reads_coordinates = false;  // the layout holds texture or fog coordinates
   bool polygon_smooth = false, line_smooth = false, point_smooth = false;
   bool point_size_per_vertex = false;  // distance attenuation gives each vertex its size
   float smooth_line_width = 1.0f;
@@ -85,14 +83,9 @@ void derive_triangle_records(SetupState& s);
 
 class Setup {
  public:
-  // Validates the context's state (state/validate.hpp) and draws with its derived
-  // parameters.
-  explicit Setup(Context& ctx);
-
-  // Window coordinates of a vertex from the vertex pipeline and of one made by
-  // clipping (viewport.hpp).
-  WindowVertex to_window(const ClipVertex& v) const { return s_.viewport.to_window(v); }
-  WindowVertex to_window_unfused(const ClipVertex& v) const { return s_.viewport.to_window_unfused(v); }
+  // Draws with `s`, the parameters validation derived (pipeline/validate.hpp), into the
+  // context's bins.
+  Setup(Context& ctx, SetupState& s);
 
   // Vertices are in the order the application gave them. `edge` flags the edge that
   // starts at each vertex (for GL_LINE and GL_POINT polygon modes). Under flat shading

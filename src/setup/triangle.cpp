@@ -9,7 +9,7 @@
 #include "backend/tiles.hpp"
 #include "setup/fixed_point.hpp"
 #include "setup/planes.hpp"
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // snapping and interpolation use the latter so that rounding matches.
 #pragma once
 
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <array>
 

@@ -13,6 +13,9 @@
 
 namespace mgl {
 
+// GL_CLIP_PLANE0 .. GL_CLIP_PLANE5 below (GL_MAX_CLIP_PLANES).
+inline constexpr int kMaxUserClipPlanes = 6;
+
 // clang-format off
 #define MGL_CAPABILITIES(X)                                                              \
   X(GL_ALPHA_TEST, false) X(GL_AUTO_NORMAL, false) X(GL_BLEND, false)                    \

@@ -10,7 +10,7 @@
 // reference is dropped, and a later glGenBuffers that reuses its name never aliases it.
 #pragma once
 
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <GL/gl.h>
 
@@ -24,7 +24,7 @@ struct BufferObject;
 
 // Texture units whose coordinates the arrays and glMultiTexCoord address (GL_MAX_TEXTURE_UNITS,
 // as Mesa's llvmpipe reports it).
-inline constexpr int kMaxTextureUnits = kVaryingTextureUnits;  // tnl/clip_vertex.hpp
+inline constexpr int kMaxTextureUnits = kVaryingTextureUnits;  // state/varyings.hpp
 
 // One vertex array: glXxxPointer's arguments, the buffer bound to GL_ARRAY_BUFFER when it
 // was given (then `pointer` is an offset into that buffer), and glEnableClientState's flag.

@@ -24,7 +24,6 @@
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
-#include "tnl/clip_vertex.hpp"
 #include "vertex/batch.hpp"
 
 #include <GL/gl.h>
@@ -45,7 +44,7 @@ inline constexpr int kMaxModelviewStackDepth = 32;
 inline constexpr int kMaxProjectionStackDepth = 2;
 inline constexpr int kMaxTextureStackDepth = 2;
 inline constexpr int kMaxViewportDim = 16384;
-inline constexpr int kMaxClipPlanes = kMaxUserClipPlanes;
+inline constexpr int kMaxClipPlanes = kMaxUserClipPlanes;  // state/capabilities.hpp
 inline constexpr float kMaxPointSize = 255.0f;  // as llvmpipe
 inline constexpr float kMaxLineWidth = 255.0f;
 
@@ -167,7 +166,7 @@ struct RasterPosState {
   GLfloat index = 1.0f;
 };
 
-// The state derived from the rest at validation (state/validate.hpp).
+// The state derived from the rest at validation (pipeline/validate.hpp).
 struct DerivedState;
 struct DerivedStateDeleter {
   void operator()(DerivedState* d) const;
@@ -250,15 +249,12 @@ struct Context {
   std::uint32_t dirty = dirty::kAll;
   std::unique_ptr<DerivedState, DerivedStateDeleter> derived;
 
-  // Per-batch scratch for the transform stage, kept to avoid allocation per frame.
-  std::vector<ClipVertex> clip_vertices;
-
   bool inside_begin_end() const { return begin_mode != kOutsideBeginEnd; }
   MatrixStack& current_matrix_stack();
 };
 
 // The calling thread's current context, or null. Every GL call reads it, so the read is
-// inline: one %fs-relative load (initial-exec, api/context.cpp), no call.
+// inline: one %fs-relative load (initial-exec, state/context.cpp), no call.
 namespace detail {
 [[gnu::tls_model("initial-exec")]] extern constinit thread_local Context* t_current;
 }

@@ -1,4 +1,4 @@
-// The attribute groups whose derived state (state/validate.hpp) validation recomputes.
+// The attribute groups whose derived state (pipeline/validate.hpp) validation recomputes.
 // An entry point that changes state of a group sets its bit in Context::dirty
 // (api::context_changing); validation, before a draw, recomputes only the groups whose
 // bits are set and clears them. glPopAttrib, glEnable/glDisable and a new drawable set

@@ -32,4 +32,7 @@ struct SourceLocation {
 
 void record_error(Context& ctx, GLenum error, SourceLocation where = SourceLocation::current());
 
+// Whether MINIGL_DEBUG asks for errors and unimplemented calls to be logged.
+bool debug_enabled();
+
 }  // namespace mgl

@@ -36,7 +36,7 @@ struct LightTerms {
 };
 
 // The lighting state derived once per change of the lights, the light model, the
-// materials or the modelview (state/validate.hpp), computed on the CPU in float as
+// materials or the modelview (pipeline/validate.hpp), computed on the CPU in float as
 // Mesa's state code computes its constants: what every batch lit under it shares.
 struct LightingConstants {
   std::array<Material, 2> material;

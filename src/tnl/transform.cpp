@@ -2,7 +2,6 @@
 
 #include "state/context.hpp"
 #include "state/matrix_inverse.hpp"
-#include "state/validate.hpp"
 #include "tnl/lighting.hpp"
 #include "util/clamp.hpp"
 
@@ -160,12 +159,13 @@ void texcoords_and_fog(const Context& ctx, const VertexBatch& batch, std::vector
 
 }  // namespace
 
-void transform(const Context& ctx, const DerivedState& derived, const VertexBatch& batch, std::vector<ClipVertex>& out) {
+void transform(const Context& ctx, const VertexConstants& constants, const VertexBatch& batch,
+               std::vector<ClipVertex>& out) {
   // Mesa's fixed-function vertex program multiplies by one combined matrix, computed
   // in float; doing the same keeps clip coordinates rounded as its are.
   const glm::mat4& modelview = ctx.transform.modelview.top();
-  const glm::mat4& mvp = derived.mvp;
-  const ClipPlanes& planes = derived.planes;
+  const glm::mat4& mvp = constants.mvp;
+  const ClipPlanes& planes = constants.planes;
   const std::size_t n = batch.size();
   out.resize(n);
 
@@ -228,7 +228,7 @@ void transform(const Context& ctx, const DerivedState& derived, const VertexBatc
     vertices(std::false_type{}, std::true_type{});
   else
     vertices(std::false_type{}, std::false_type{});
-  if (lit) light_vertices(ctx, derived.lighting, batch, out);
+  if (lit) light_vertices(ctx, constants.lighting, batch, out);
   texcoords_and_fog(ctx, batch, out);
 }
 

@@ -5,19 +5,30 @@
 
 #include "tnl/clip.hpp"
 #include "tnl/clip_vertex.hpp"
+#include "tnl/lighting.hpp"
 #include "vertex/batch.hpp"
+
+#include <glm/mat4x4.hpp>
 
 #include <vector>
 
 namespace mgl {
 struct Context;
-struct DerivedState;
 }
 
 namespace mgl::tnl {
 
-// `derived` is the context's validated state (state/validate.hpp): the combined matrix,
-// the clip planes of each vertex's outcode, the lighting constants.
-void transform(const Context& ctx, const DerivedState& derived, const VertexBatch& batch, std::vector<ClipVertex>& out);
+// What the vertex stages read of the state, derived at validation
+// (pipeline/validate.hpp): the combined projection x modelview matrix, in float as
+// Mesa's fixed-function program multiplies by it; the enabled user clip planes in clip
+// coordinates, for each vertex's outcode; the lighting constants, while lighting is on.
+struct VertexConstants {
+  glm::mat4 mvp{1.0f};
+  ClipPlanes planes;
+  LightingConstants lighting;
+};
+
+void transform(const Context& ctx, const VertexConstants& constants, const VertexBatch& batch,
+               std::vector<ClipVertex>& out);
 
 }  // namespace mgl::tnl

@@ -1,7 +1,7 @@
 // Vertex-array fetch (GL 1.5 § 2.8): reads array elements into the one vertex path's
 // VertexBatch, or into the current values for glArrayElement. Every draw command
 // (glDrawArrays, glDrawElements, glDrawRangeElements, the multi and instanced draws)
-// fills a batch through ArrayFetch and hands it to tnl::draw_batch like glEnd does.
+// fills a batch through ArrayFetch and hands it to pipeline::draw_batch like glEnd does.
 //
 // Conversions are those of the immediate-mode commands (vertex/convert.hpp), so an
 // array renders exactly what the same values given through glVertex/glColor render.

@@ -10,7 +10,7 @@
 // glEnd, and disabled arrays, as current values with stride 0.
 #pragma once
 
-#include "tnl/clip_vertex.hpp"
+#include "state/varyings.hpp"
 
 #include <GL/gl.h>
 #include <glm/vec3.hpp>

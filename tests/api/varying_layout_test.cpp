@@ -1,8 +1,8 @@
-// The varying layout (state/validate.hpp) and flat shading's copy (§ 2.14.7), miniGL
+// The varying layout (state/varyings.hpp) and flat shading's copy (§ 2.14.7), miniGL
 // alone: every varying is held by exactly one slot or is unused, flat slots only under
 // GL_FLAT, the common layouts keep their unrolled prefix, and interning gives one index
 // per distinct layout.
-#include "state/validate.hpp"
+#include "state/varyings.hpp"
 #include "tnl/clip_vertex.hpp"
 
 #include <catch2/catch.hpp>

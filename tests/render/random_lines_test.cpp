@@ -44,7 +44,7 @@ TEST_CASE("lines: 5,000 aliased lines agree with llvmpipe pixel for pixel", "[li
 
 // Exactly 45-degree lines sit on the x-major / y-major boundary, where one float ulp in
 // a window coordinate changes the quad llvmpipe builds; a line cut at the viewport gets
-// its new end from Mesa's clipper arithmetic (tnl/clip.cpp), ulp for ulp.
+// its new end from Mesa's clipper arithmetic (tnl/clip.hpp), ulp for ulp.
 TEST_CASE("lines: 1,000 lines at exactly 45 degrees agree with llvmpipe", "[lines]") {
   run("lines_diagonal", 250, render_test::exact());
 }

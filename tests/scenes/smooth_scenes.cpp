@@ -251,7 +251,7 @@ MGL_SCENE(smooth_lines_short_alpha, "200 smooth lines 0.02-1.6 px long, coverage
 }
 
 // Smooth lines and points reaching past the window's edges, flat and smooth shaded:
-// Mesa cuts smooth lines at the viewport (tnl/clip.cpp) and drops points whose centre
+// Mesa cuts smooth lines at the viewport (tnl/clip.hpp) and drops points whose centre
 // is outside.
 MGL_SCENE(smooth_edges_alpha, "Smooth lines and points across the window's edges, coverage read back as alpha") {
   setup(p, false);

@@ -1,4 +1,4 @@
-#include "setup/viewport.hpp"
+#include "tnl/viewport.hpp"
 
 #include "state/context.hpp"
 #include "util/fma_clones.hpp"
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace mgl::setup {
+namespace mgl::tnl {
 
 namespace {
 // a * b + c rounded twice (the build passes -ffp-contract=off, so it is never fused).
@@ -63,4 +63,4 @@ WindowVertex ViewportTransform::to_window_unfused(const ClipVertex& v) const {
   return w;
 }
 
-}  // namespace mgl::setup
+}  // namespace mgl::tnl

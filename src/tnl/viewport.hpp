@@ -10,7 +10,7 @@ namespace mgl {
 struct Context;
 }
 
-namespace mgl::setup {
+namespace mgl::tnl {
 
 struct ViewportTransform {
   ViewportTransform() = default;
@@ -34,4 +34,4 @@ struct ViewportTransform {
   void copy_varyings(const ClipVertex& v, WindowVertex& w) const;
 };
 
-}  // namespace mgl::setup
+}  // namespace mgl::tnl

@@ -1,30 +1,53 @@
-// State derived at validation, before a draw's vertices go down the pipeline: what the
-// stages would otherwise re-derive from the live context for every piece of a draw.
-// Entry points mark the attribute groups they change (state/dirty.hpp); validate()
-// recomputes the derived values of the dirty groups only, so that the pieces of a draw,
-// and the draws between two state changes, share one DerivedState.
-//
-// The varying layout: which of ClipVertex's varying slots a draw's primitives carry to
-// the rasterizer and how each is interpolated (GL 1.5 § 2.14.7, § 3.5.1). Setup's
-// records hold the active varyings only, in the layout's order, and the workers expand
-// them with the same layout: a layout is interned once and named by a small index that
-// a record can carry.
+// The varyings: the attributes of a vertex that the rasterizer interpolates, their slots
+// in the flat float array that transform fills and clipping interpolates
+// (tnl/clip_vertex.hpp), setup turns into planes (raster/primitives.hpp) and the
+// fragment stages read; and a draw's varying layout, which of those slots its
+// primitives carry and how each is interpolated (GL 1.5 § 2.14.7, § 3.5.1). The layout
+// is built at validation (pipeline/validate.cpp); setup's records hold the active
+// varyings only, in the layout's order, and the workers expand them with the same
+// layout: a layout is interned once and named by a small index that a record can carry.
 #pragma once
-
-#include "setup/setup.hpp"
-#include "state/dirty.hpp"
-#include "tnl/clip.hpp"
-#include "tnl/clip_vertex.hpp"
-#include "tnl/lighting.hpp"
-
-#include <glm/mat4x4.hpp>
 
 #include <array>
 #include <cstdint>
 
 namespace mgl {
 
-struct Context;
+// Texture units whose coordinates are varyings (GL_MAX_TEXTURE_UNITS, as Mesa's OSMesa
+// reports it; state/client_arrays.hpp checks the two agree).
+inline constexpr int kVaryingTextureUnits = 8;
+
+// Varying slots. The first kVaryingCount reach the rasterizer; the back-facing colours
+// of two-sided lighting follow them, carried through clipping until setup knows the
+// facing and puts them in the front slots (as llvmpipe's setup does). A draw's varying
+// layout (below) names the slots it carries: the colours, the coordinates
+// (s, t, r, q) of each enabled texture unit, the fog coordinate when fog is on.
+enum Varying : int {
+  kVaryingColorR = 0,
+  kVaryingColorG,
+  kVaryingColorB,
+  kVaryingColorA,
+  kVaryingSecondaryR,  // GL 1.4 secondary colour (alpha has no use, § 3.9)
+  kVaryingSecondaryG,
+  kVaryingSecondaryB,
+  kVaryingColorCount,  // the colour slots, which flat shading affects (§ 2.14.7)
+  kVaryingTexCoord0 = kVaryingColorCount,  // unit u's s, t, r, q at kVaryingTexCoord0 + 4u
+  kVaryingFogCoord = kVaryingTexCoord0 + 4 * kVaryingTextureUnits,  // eye distance or glFogCoord (§ 3.10)
+  kVaryingCount,
+  kVaryingBackColorR = kVaryingCount,
+  kVaryingBackColorG,
+  kVaryingBackColorB,
+  kVaryingBackColorA,
+  kVaryingBackSecondaryR,
+  kVaryingBackSecondaryG,
+  kVaryingBackSecondaryB,
+  kClipVaryingCount
+};
+// The colour slots (primary and secondary) that have back counterparts, and how far
+// after its front slot each back slot is.
+inline constexpr int kFaceColorVaryings = kVaryingSecondaryB + 1;
+inline constexpr int kBackVaryingOffset = kVaryingBackColorR - kVaryingColorR;
+static_assert(kBackVaryingOffset + kFaceColorVaryings == kClipVaryingCount, "one back slot per colour slot");
 
 enum class Interpolation : std::uint8_t {
   flat,         // the provoking vertex's value (flat shading of colours, § 2.14.7)
@@ -74,29 +97,5 @@ extern std::array<VaryingLayout, kMaxVaryingLayouts> interned_layouts;
 }
 // Inline: the workers look a layout up for every record they expand.
 inline const VaryingLayout& interned_varying_layout(std::uint32_t index) { return detail::interned_layouts[index]; }
-
-// What the stages read of the state, derived from it.
-struct DerivedState {
-  // dirty::kTransform: the combined projection x modelview matrix, in float as Mesa's
-  // fixed-function program multiplies by it, and the enabled user clip planes in clip
-  // coordinates (tnl/clip.hpp).
-  glm::mat4 mvp{1.0f};
-  tnl::ClipPlanes planes;
-  // dirty::kLighting and kTransform, while lighting is on.
-  tnl::LightingConstants lighting;
-  // dirty::kRaster and kViewport: setup's parameters, the RasterState snapshot (with the
-  // fragment key's state and the texture and fog state) and the varying layout.
-  setup::SetupState setup;
-};
-
-// The derived state of the context's state as it stands: recomputes the dirty groups.
-// Called before every draw (tnl::draw_batch, glBitmap, glDrawPixels); the same object
-// until the context is destroyed.
-DerivedState& validate(Context& ctx);
-
-// Drops the derived state's references to texture images (marking it dirty): called
-// before a texture image is modified in place, which it is only when nothing but its
-// object holds it (texture/image.hpp), and when textures are deleted.
-void release_images(Context& ctx);
 
 }  // namespace mgl

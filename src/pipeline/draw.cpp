@@ -1,0 +1,81 @@
+#include "pipeline/draw.hpp"
+
+#include "pipeline/validate.hpp"
+#include "setup/feedback.hpp"
+#include "setup/setup.hpp"
+#include "state/context.hpp"
+#include "tnl/assemble.hpp"
+#include "tnl/clip.hpp"
+#include "tnl/transform.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace mgl::pipeline {
+
+namespace {
+
+// Whether Mesa's draw module would run this batch through its pipeline stages rather
+// than hand it straight to llvmpipe, which changes how it splits quads. Clipping counts
+// only for the vertices of whole primitives: the draw module trims an incomplete last
+// quad (draw_pt_trim_count) before it shades and clip-tests the vertices.
+//
+// llvmpipe hands polygon offset and two-sided colour selection to the draw module when
+// its rasterizer state needs the module for something else (smooth points or lines, line
+// stipple: lp_state_rasterizer.c), and then draw_need_pipeline runs filled triangles
+// through the pipeline for them too. A stipple pattern of all ones is no stipple to Mesa
+// (st_atom_rasterizer.c).
+bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std::vector<ClipVertex>& v) {
+  if (ctx.polygon.front_mode != GL_FILL || ctx.polygon.back_mode != GL_FILL) return true;
+  if (ctx.enabled[GL_POLYGON_STIPPLE]) return true;
+  const bool line_stipple = ctx.enabled[GL_LINE_STIPPLE] && ctx.line.stipple_pattern != 0xFFFF;
+  if (line_stipple || ctx.enabled[GL_LINE_SMOOTH] || ctx.enabled[GL_POINT_SMOOTH]) {
+    if (ctx.enabled[GL_POLYGON_OFFSET_FILL] || ctx.enabled[GL_POLYGON_OFFSET_LINE] ||
+        ctx.enabled[GL_POLYGON_OFFSET_POINT])
+      return true;
+    if (ctx.enabled[GL_LIGHTING] && ctx.lighting.two_side) return true;
+  }
+  std::size_t n = batch.primitive_vertices();
+  n -= batch.mode == GL_QUADS ? n % 4 : batch.mode == GL_QUAD_STRIP ? n % 2 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = batch.elements.empty() ? i : std::size_t(batch.elements[i]);
+    if (k < v.size() && tnl::needs_clipping(v[k])) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void draw_batch(Context& ctx, const VertexBatch& batch) {
+  const std::size_t n = batch.primitive_vertices();
+  DerivedState& derived = validate(ctx);
+  if (n == 0 || !ctx.framebuffer.attached()) return;
+  static thread_local tnl::AssemblyVertices v;
+  tnl::transform(ctx, derived.vertex, batch, v.clip);
+  const tnl::ClipPlanes& planes = derived.vertex.planes;
+  const bool flat = ctx.lighting.shade_model == GL_FLAT;
+  // The primitive sink: setup and rasterization, or selection and feedback (§ 5.2, 5.3).
+  if (ctx.render_mode.mode != GL_RENDER) [[unlikely]] {
+    setup::FeedbackSink sink(ctx);
+    // Feedback vertices carry every varying.
+    const tnl::ViewportTransform viewport(ctx);
+    // Mesa's draw module always runs its pipeline here, which splits quads along q1-q3.
+    const bool unclipped = flat && sink.flat_shades_unclipped();
+    const tnl::Flat f{flat, unclipped, unclipped};
+    return tnl::assemble_into(sink, planes, viewport, batch, v, f, true);
+  }
+  setup::Setup setup(ctx, derived.setup);
+  // Only independent quads split by it (a pass over every vertex otherwise wasted).
+  // llvmpipe's own split of non-indexed quads (lp_setup_draw_arrays) is along q0-q2 only
+  // when no input is interpolated as a constant; flat shading takes the q1-q3 split when
+  // the fragment shader reads a colour (a texture that replaces it leaves none to read).
+  // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
+  // Quad strips split the same both ways, but emit their two triangles in another order.
+  const bool quads = batch.mode == GL_QUADS || batch.rect;
+  const bool pipeline =
+      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, batch, v.clip))) ||
+      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, batch, v.clip));
+  tnl::assemble_into(setup, planes, derived.viewport, batch, v, tnl::Flat{flat, flat, flat}, pipeline);
+}
+
+}  // namespace mgl::pipeline
