@@ -100,6 +100,7 @@ add_library(minigl_objects OBJECT
   tnl/clip.cpp
   tnl/lighting.cpp
   tnl/viewport.cpp
+  tnl/eye_space.cpp
   pipeline/validate.cpp
   pipeline/draw.cpp
   setup/setup.cpp

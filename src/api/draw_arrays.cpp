@@ -32,7 +32,7 @@ constexpr std::size_t kArrayPieceVertices = api::kPieceVertices;
 // Calls piece(with_first, from, to) for each piece of a draw of `count` vertices of
 // `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Besides the
 // modes api::piece_carry keeps whole, quads not from an index list are split according
-// to the whole batch (tnl/assemble.cpp) and instanced draws draw every primitive of an
+// to the whole batch (pipeline/draw.cpp) and instanced draws draw every primitive of an
 // instance before the next one starts: those stay in one piece too.
 template <typename Piece>
 void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool indexed, GLsizei instances,

@@ -81,12 +81,12 @@ void emit_evaluated(Context& ctx, const glm::vec4& position, const Evaluated& e)
   const glm::vec3 normal = c.normal;
   std::size_t n = b.size();
   if (e.has_color) b.color.set_next(n, c.color = e.color);
-  if (e.has_texcoord) b.texcoord.set_next(n, c.texcoord[0] = e.texcoord);
+  if (e.has_texcoord) b.texcoord[0].set_next(n, c.texcoord[0] = e.texcoord);
   if (e.has_normal) b.normal.set_next(n, c.normal = e.normal);
   api::emit_vertex(ctx, position);
   n = b.size();
   if (e.has_color) b.color.set_next(n, c.color = color);
-  if (e.has_texcoord) b.texcoord.set_next(n, c.texcoord[0] = texcoord);
+  if (e.has_texcoord) b.texcoord[0].set_next(n, c.texcoord[0] = texcoord);
   if (e.has_normal) b.normal.set_next(n, c.normal = normal);
 }
 

@@ -14,6 +14,7 @@
 #include "pipeline/validate.hpp"
 #include "texture/sample.hpp"
 #include "tnl/clip.hpp"
+#include "tnl/eye_space.hpp"
 #include "util/clamp.hpp"
 
 #include <algorithm>
@@ -64,23 +65,6 @@ void normalize3(Vec3& v) {  // NORMALIZE_3FV
 Vec3 transform_normal(const glm::mat4& m, const Vec3& n) {
   return {n[0] * m[0][0] + n[1] * m[0][1] + n[2] * m[0][2], n[0] * m[1][0] + n[1] * m[1][1] + n[2] * m[1][2],
           n[0] * m[2][0] + n[1] * m[2][1] + n[2] * m[2][2]};
-}
-
-// Mesa's _math_matrix_is_length_preserving: built of rotations and translations only.
-bool length_preserving(unsigned flags) {
-  using namespace matrix_flag;
-  return (flags & kGeometry & ~(kRotation | kTranslation)) == 0;
-}
-
-// Whether any unit with an enabled, complete texture generates a coordinate needing eye
-// space (Mesa's TEXGEN_NEED_EYE_COORD over _EnabledCoordUnits).
-bool texgen_needs_eye(const TextureState& ts) {
-  for (const TextureUnit& u : ts.units) {
-    if (!u.enabled_target() || !texture::make_view(u)) continue;
-    for (int c = 0; c < 4; ++c)
-      if (u.gen_enabled[std::size_t(c)] && u.gen[std::size_t(c)].mode != GL_OBJECT_LINEAR) return true;
-  }
-  return false;
 }
 
 struct RasterLit {
@@ -233,7 +217,7 @@ void raster_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   if (!ctx) return;
   RasterPosState& rp = ctx->current.raster;
   const glm::vec4 obj(x, y, z, w);
-  const glm::vec4 eye = transform_point(ctx->transform.modelview.top(), obj);
+  const glm::vec4 eye = tnl::eye_position(ctx->transform.modelview.top(), obj);  // TRANSFORM_POINT's order
   MatrixStack& projection = ctx->transform.projection;
   const glm::vec4 clip = transform_point(projection.top(), eye);
   // § 2.13: valid only inside the view volume (its boundary included) and every
@@ -263,18 +247,7 @@ void raster_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   // Lighting and texgen see the normal in eye space when Mesa's _NeedEyeCoords says so,
   // else the object-space normal with the lights carried into object space.
   const bool lighting = ctx->enabled[GL_LIGHTING];
-  bool need_eye = texgen_needs_eye(ctx->texture) || ctx->point.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
-  if (lighting) {
-    need_eye = need_eye || ctx->lighting.local_viewer || ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
-    for (int i = 0; i < kMaxLights; ++i)
-      if (ctx->enabled[static_cast<GLenum>(GL_LIGHT0 + i)]) {
-        const LightSource& l = ctx->lighting.light[std::size_t(i)];
-        need_eye = need_eye || l.position.w != 0.0f || l.spot_cutoff != 180.0f;
-      }
-    unsigned flags = ctx->transform.modelview.top_flags();
-    analyse(ctx->transform.modelview.top(), flags);
-    need_eye = need_eye || !length_preserving(flags);
-  }
+  const bool need_eye = tnl::needs_eye_coordinates(*ctx);
   const glm::vec3& current_normal = ctx->current.normal;
   Vec3 normal{current_normal.x, current_normal.y, current_normal.z};
   if (need_eye) {

@@ -28,7 +28,7 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   if (u >= static_cast<GLuint>(kMaxTextureUnits)) return;
   ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
   // The batch open stores the vertices' values from the first that differs (vertex/batch.hpp).
-  if (ctx->inside_begin_end()) ctx->batch.texcoords(int(u)).set_next(ctx->batch.size(), ctx->current.texcoord[u]);
+  if (ctx->inside_begin_end()) ctx->batch.texcoord[u].set_next(ctx->batch.size(), ctx->current.texcoord[u]);
 }
 
 void fog_coord(GLfloat c) {

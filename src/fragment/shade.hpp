@@ -69,7 +69,7 @@ unsigned sampled_units(const ShadeState& s);
 // Whether the shading reads the fragment's colours (the primary colour through the
 // units' combiners, or the secondary colour of the colour sum): the fragment shader Mesa
 // generates keeps only the inputs its result depends on, and llvmpipe splits flat-shaded
-// quads otherwise only when a constant-interpolated input is left (tnl/assemble.cpp).
+// quads otherwise only when a constant-interpolated input is left (pipeline/draw.cpp).
 bool reads_colors(const ShadeState& s);
 
 // Evaluates the fragment at pixel (x, row r of llvmpipe's y-down grid, `height` rows) of

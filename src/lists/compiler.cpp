@@ -494,7 +494,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   }
   // Quads go through a batch (a quad's vertices are not stored in pieces). In an indexed
   // list (DisplayList::indexed) they are a draw of their own, drawn at once and marked
-  // indexed: llvmpipe splits indexed quads along q1-q3 (tnl/assemble.cpp), and Mesa
+  // indexed: llvmpipe splits indexed quads along q1-q3 (pipeline/draw.cpp), and Mesa
   // draws the immediate-mode vertices pending before the list first. Replayed as
   // immediate-mode calls (Mesa's loopback) they join the batch open at execution as
   // direct calls would: the batch decides how they are split (api/begin_end.cpp).

@@ -20,10 +20,10 @@ namespace mgl {
 // the list compiler.
 #define MGL_LIST_VERTEX_ATTRIBS(X)                                                                      \
   X(color, color, color) X(secondary_color, secondary_color, secondary_color) X(normal, normal, normal) \
-  X(texcoord, texcoord[0], texcoord) X(texcoord1, texcoord[1], multi_texcoord[0])                       \
-  X(texcoord2, texcoord[2], multi_texcoord[1]) X(texcoord3, texcoord[3], multi_texcoord[2])             \
-  X(texcoord4, texcoord[4], multi_texcoord[3]) X(texcoord5, texcoord[5], multi_texcoord[4])             \
-  X(texcoord6, texcoord[6], multi_texcoord[5]) X(texcoord7, texcoord[7], multi_texcoord[6])             \
+  X(texcoord, texcoord[0], texcoord[0]) X(texcoord1, texcoord[1], texcoord[1])                         \
+  X(texcoord2, texcoord[2], texcoord[2]) X(texcoord3, texcoord[3], texcoord[3])                         \
+  X(texcoord4, texcoord[4], texcoord[4]) X(texcoord5, texcoord[5], texcoord[5])                         \
+  X(texcoord6, texcoord[6], texcoord[6]) X(texcoord7, texcoord[7], texcoord[7])                         \
   X(fog_coord, fog_coord, fog_coord) X(edge_flag, edge_flag, edge_flag)
 
 struct ListVertices {

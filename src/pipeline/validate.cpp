@@ -37,9 +37,14 @@ DerivedState& validate(Context& ctx) {
                                   projection.top_flags());
       }
   }
-  // Unlit draws need no lighting constants; enabling lighting marks the group dirty.
-  if ((bits & (dirty::kTransform | dirty::kLighting)) && ctx.enabled[GL_LIGHTING])
-    tnl::derive_lighting(ctx, d.vertex.lighting);
+  if (bits & (dirty::kTransform | dirty::kLighting | dirty::kRaster)) {
+    // Texturing state decides the space lighting works in too (tnl/eye_space.hpp).
+    const bool was_eye = d.vertex.normals.eye;
+    tnl::derive_texcoords_and_fog(ctx, d.vertex);
+    // Unlit draws need no lighting constants; enabling lighting marks every group dirty.
+    if (ctx.enabled[GL_LIGHTING] && ((bits & (dirty::kTransform | dirty::kLighting)) || d.vertex.normals.eye != was_eye))
+      tnl::derive_lighting(ctx, d.vertex.normals, d.vertex.lighting);
+  }
   if (bits & (dirty::kRaster | dirty::kViewport)) {
     setup::derive_setup(ctx, d.setup);
     d.viewport = tnl::ViewportTransform(ctx);

@@ -6,10 +6,9 @@
 // - Per-batch constants are computed on the CPU in float, as Mesa's state code does:
 //   light x material products, the scene colour a_cm * a_cs + e_cm, normalized
 //   directions (x * (1 / sqrtf(x . x))), the infinite-viewer half vector.
-// - Per vertex: normals by the rows of the inverse transpose of the modelview;
-//   GL_NORMALIZE and every normalization as x * rsq(x . x) with rsq = 1 / sqrt (gallivm
-//   divides; it does not use rsqrtps); GL_RESCALE_NORMAL by 1 / |third row of the
-//   inverse|, only when the modelview does not preserve lengths.
+// - Per vertex: the eye-space normal and position of tnl/eye_space.hpp, which texgen
+//   shares; every normalization as x * rsq(x . x) with rsq = 1 / sqrt (gallivm divides;
+//   it does not use rsqrtps).
 // - Positional lights: VP = P - V, distance attenuation 1 / (c + l d + q d^2) with
 //   d = 1 / rsq(VP . VP) and the constant term multiplied by d * rsq (Mesa's DP3 trick);
 //   spot attenuation (dir . -VP > cos cutoff) * pow(|dir . -VP|, exponent).
@@ -24,6 +23,7 @@
 #include "tnl/lighting.hpp"
 
 #include "state/context.hpp"
+#include "tnl/eye_space.hpp"
 #include "util/clamp.hpp"
 #include "util/fma_clones.hpp"
 
@@ -110,19 +110,6 @@ glm::vec3 normalize_cpu(const glm::vec3& v) {
   return len2 != 0.0f ? v * (1.0f / std::sqrt(len2)) : v;
 }
 
-// Whether a matrix only rotates and translates (Mesa's "length preserving" matrices,
-// for which it neither rescales normals nor needs eye-space lighting).
-bool length_preserving(const glm::mat4& m) {
-  constexpr float kEps = 1e-6f;
-  if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f) return false;
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j) {
-      const float d = dot3(glm::vec3(m[i]), glm::vec3(m[j])) - (i == j ? 1.0f : 0.0f);
-      if (!(std::fabs(d) < kEps)) return false;
-    }
-  return true;
-}
-
 // Vertices are lit in chunks of this many, each step a loop over the chunk.
 constexpr std::size_t kChunk = 128;
 
@@ -199,8 +186,9 @@ void update_material_terms(const Context& ctx, LightingConstants& k) {
 class Lighter {
  public:
   // Batches with glMaterial calls in them change the products as they go: on a copy.
-  Lighter(const Context& ctx, const LightingConstants& constants, const VertexBatch& batch)
-      : ctx_(ctx), batch_(batch), k_(&constants) {
+  Lighter(const Context& ctx, const LightingConstants& constants, const NormalTransform& normals,
+          const VertexBatch& batch)
+      : ctx_(ctx), batch_(batch), normals_(normals), k_(&constants) {
     bool shininess_changes = false;
     for (const MaterialChange& c : batch.material_changes)
       if (c.mask & (material_bit(kMaterialShininess, 0) | material_bit(kMaterialShininess, 1))) shininess_changes = true;
@@ -249,36 +237,33 @@ class Lighter {
       if (computed < m) std::fill_n(a + 1, m - 1, a[0]);
     };
 
-    // Eye-space normals: the rows of the inverse (its transpose's columns).
+    // Eye-space normals and positions (tnl/eye_space.hpp), the loops apart so that each
+    // vectorizes.
     {
-      const glm::vec3 r0(lc.inverse[0]), r1(lc.inverse[1]), r2(lc.inverse[2]);
+      const NormalTransform& nt = normals_;
       for (std::size_t i = 0; i < normal_count; ++i) {
-        const glm::vec3& on = normal[i];
-        float x = on.x * r0.x + on.y * r0.y + on.z * r0.z;
-        float y = on.x * r1.x + on.y * r1.y + on.z * r1.z;
-        float z = on.x * r2.x + on.y * r2.y + on.z * r2.z;
-        if (lc.normalize) {
-          const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
-          x *= k, y *= k, z *= k;
-        } else if (lc.rescaled) {
-          x *= lc.rescale, y *= lc.rescale, z *= lc.rescale;
+        const glm::vec3 e = nt.rows(normal[i]);
+        s.nx[i] = e.x, s.ny[i] = e.y, s.nz[i] = e.z;
+      }
+      if (nt.normalize) {
+        for (std::size_t i = 0; i < normal_count; ++i) {
+          const float k = rsq((s.nz[i] * s.nz[i] + s.ny[i] * s.ny[i]) + s.nx[i] * s.nx[i]);
+          s.nx[i] *= k, s.ny[i] *= k, s.nz[i] *= k;
         }
-        s.nx[i] = x, s.ny[i] = y, s.nz[i] = z;
+      } else if (nt.rescaled) {
+        for (std::size_t i = 0; i < normal_count; ++i) s.nx[i] *= nt.rescale, s.ny[i] *= nt.rescale, s.nz[i] *= nt.rescale;
       }
       spread(s.nx, normal_count), spread(s.ny, normal_count), spread(s.nz, normal_count);
     }
     if (lc.need_eye_position) {
-      // glm's order for mat4 * vec4: (c0 x + c1 y) + (c2 z + c3 w).
       const glm::mat4& mv = ctx_.transform.modelview.top();
       for (std::size_t i = 0; i < m; ++i) {
-        const glm::vec4& p = position[i];
-        s.ex[i] = (mv[0].x * p.x + mv[1].x * p.y) + (mv[2].x * p.z + mv[3].x * p.w);
-        s.ey[i] = (mv[0].y * p.x + mv[1].y * p.y) + (mv[2].y * p.z + mv[3].y * p.w);
-        s.ez[i] = (mv[0].z * p.x + mv[1].z * p.y) + (mv[2].z * p.z + mv[3].z * p.w);
+        const glm::vec4 e = eye_position(mv, position[i]);
+        s.ex[i] = e.x, s.ey[i] = e.y, s.ez[i] = e.z;
       }
       if (lc.local_viewer)
         for (std::size_t i = 0; i < m; ++i) {
-          const float k = 1.0f / std::sqrt(s.ex[i] * s.ex[i] + s.ey[i] * s.ey[i] + s.ez[i] * s.ez[i]);
+          const float k = rsq((s.ez[i] * s.ez[i] + s.ey[i] * s.ey[i]) + s.ex[i] * s.ex[i]);
           s.hx[i] = s.ex[i] * k, s.hy[i] = s.ey[i] * k, s.hz[i] = s.ez[i] * k;
         }
     }
@@ -421,6 +406,7 @@ class Lighter {
 
   const Context& ctx_;
   const VertexBatch& batch_;
+  const NormalTransform& normals_;
   const LightingConstants* k_;
   std::optional<LightingConstants> own_;
   bool shininess_zero_ = true;
@@ -428,7 +414,7 @@ class Lighter {
 
 }  // namespace
 
-void derive_lighting(const Context& ctx, LightingConstants& k) {
+void derive_lighting(const Context& ctx, const NormalTransform& normals, LightingConstants& k) {
   const LightingState& ls = ctx.lighting;
   const glm::mat4& mv = ctx.transform.modelview.top();
   k = LightingConstants{};
@@ -437,14 +423,6 @@ void derive_lighting(const Context& ctx, LightingConstants& k) {
   k.separate = ls.color_control == GL_SEPARATE_SPECULAR_COLOR;
   k.local_viewer = ls.local_viewer;
   if (ctx.enabled[GL_COLOR_MATERIAL]) k.tracked = ls.color_material_mask;
-  k.normalize = ctx.enabled[GL_NORMALIZE];
-  k.inverse = glm::inverse(mv);
-  if (!k.normalize && ctx.enabled[GL_RESCALE_NORMAL] && !length_preserving(mv)) {
-    float f = k.inverse[0][2] * k.inverse[0][2] + k.inverse[1][2] * k.inverse[1][2] + k.inverse[2][2] * k.inverse[2][2];
-    if (f < 1e-12f) f = 1.0f;
-    k.rescale = 1.0f / std::sqrt(f);
-    k.rescaled = true;
-  }
   k.shininess_zero = k.material[0].shininess == 0.0f && (!k.two_side || k.material[1].shininess == 0.0f);
   for (int i = 0; i < kMaxLights; ++i) {
     if (!ctx.enabled[static_cast<GLenum>(GL_LIGHT0 + i)]) continue;
@@ -458,9 +436,18 @@ void derive_lighting(const Context& ctx, LightingConstants& k) {
       k.need_eye_position = true;
       t.attenuated = src.constant_attenuation != 1.0f || src.linear_attenuation != 0.0f ||
                      src.quadratic_attenuation != 0.0f;
-    } else {
+    } else if (normals.eye) {
       t.vp = normalize_cpu(glm::vec3(src.position));
       t.half = normalize_cpu(t.vp + glm::vec3(0.0f, 0.0f, 1.0f));
+    } else {
+      // Object space (tnl/eye_space.hpp): the direction by the inverse modelview
+      // (TRANSFORM_POINT) and the eye's z axis by the modelview (TRANSFORM_NORMAL of
+      // (0, 0, 1)), as light.c's compute_light_positions carries them.
+      const glm::vec3 eye_z((0.0f * mv[0][0] + 0.0f * mv[0][1]) + 1.0f * mv[0][2],
+                            (0.0f * mv[1][0] + 0.0f * mv[1][1]) + 1.0f * mv[1][2],
+                            (0.0f * mv[2][0] + 0.0f * mv[2][1]) + 1.0f * mv[2][2]);
+      t.vp = normalize_cpu(glm::vec3(eye_position(normals.inverse, src.position)));
+      t.half = normalize_cpu(t.vp + eye_z);
     }
     if (src.spot_cutoff != 180.0f) {
       t.spot = true;
@@ -478,9 +465,10 @@ void derive_lighting(const Context& ctx, LightingConstants& k) {
 
 float llvmpipe_pow(float x, float y) { return pow_approx(x, y); }
 
-void light_vertices(const Context& ctx, const LightingConstants& constants, const VertexBatch& batch,
+void light_vertices(const Context& ctx, const LightingConstants& constants, const NormalTransform& normals,
+                    const VertexBatch& batch,
                     std::vector<ClipVertex>& out) {
-  Lighter lighter(ctx, constants, batch);
+  Lighter lighter(ctx, constants, normals, batch);
   lighter.run(out);
 }
 

@@ -5,6 +5,7 @@
 
 #include "state/lighting_state.hpp"
 #include "tnl/clip_vertex.hpp"
+#include "tnl/eye_space.hpp"
 #include "vertex/batch.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -41,25 +42,23 @@ struct LightTerms {
 struct LightingConstants {
   std::array<Material, 2> material;
   unsigned tracked = 0;  // the properties GL_COLOR_MATERIAL tracks
-  bool two_side = false, separate = false, local_viewer = false, normalize = false;
-  bool rescaled = false, need_eye_position = false;
+  bool two_side = false, separate = false, local_viewer = false, need_eye_position = false;
   bool shininess_zero = true;  // of the materials as they stand (a batch may change them)
-  float rescale = 1.0f;
-  glm::mat4 inverse{1.0f};  // of the modelview: its rows transform normals
   std::array<glm::vec3, 2> scene{};
   std::array<LightTerms, kMaxLights> lights{};
   int light_count = 0;
 };
 
 // The constants of the context's state as it stands.
-void derive_lighting(const Context& ctx, LightingConstants& out);
+// `normals` says the space (eye or object) lighting works in.
+void derive_lighting(const Context& ctx, const NormalTransform& normals, LightingConstants& out);
 
 // Writes the lit front colours (primary, and secondary under
 // GL_SEPARATE_SPECULAR_COLOR) of every vertex of `batch` into `out`, and the back
 // colours too under two-sided lighting; clamped to [0, 1]. `out` already holds the
-// batch's clip positions.
-void light_vertices(const Context& ctx, const LightingConstants& constants, const VertexBatch& batch,
-                    std::vector<ClipVertex>& out);
+// batch's clip positions. `normals` take the normals to eye space (VertexConstants).
+void light_vertices(const Context& ctx, const LightingConstants& constants, const NormalTransform& normals,
+                    const VertexBatch& batch, std::vector<ClipVertex>& out);
 
 // pow(x, y) as llvmpipe computes it: exp2(y * log2(x)) with gallivm's polynomial
 // approximations, and 0 for x == 0.

@@ -191,7 +191,7 @@ void ArrayFetch::append_many(Index index, std::size_t count, const CurrentState&
   attribute(secondary_color_, b.secondary_color, kDefault0001, c.secondary_color, vec4);
   attribute(normal_, b.normal, kDefault0000, c.normal, [](const float* v) { return glm::vec3(v[0], v[1], v[2]); });
   for (int u = 0; u < kMaxTextureUnits; ++u)
-    attribute(texcoord_[static_cast<std::size_t>(u)], b.texcoords(u), kDefault0001, c.texcoord[static_cast<std::size_t>(u)], vec4);
+    attribute(texcoord_[static_cast<std::size_t>(u)], b.texcoord[static_cast<std::size_t>(u)], kDefault0001, c.texcoord[static_cast<std::size_t>(u)], vec4);
   attribute(fog_coord_, b.fog_coord, kDefault0000, c.fog_coord, [](const float* v) { return v[0]; });
   attribute(edge_flag_, b.edge_flag, kDefault0000, static_cast<std::uint8_t>(c.edge_flag ? 1 : 0),
             [](const float* v) { return static_cast<std::uint8_t>(v[0] != 0.0f ? 1 : 0); });

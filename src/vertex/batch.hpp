@@ -131,8 +131,7 @@ class VertexAttribute {
     f((b).color);                           \
     f((b).secondary_color);                 \
     f((b).normal);                          \
-    f((b).texcoord);                        \
-    for (auto& t_ : (b).multi_texcoord) f(t_); \
+    for (auto& t_ : (b).texcoord) f(t_);    \
     f((b).fog_coord);                       \
     f((b).edge_flag);                       \
   } while (0)
@@ -143,14 +142,14 @@ struct VertexBatch {
   VertexAttribute<glm::vec4> color;  // primary colour, as current when the vertex was issued
   VertexAttribute<glm::vec4> secondary_color;  // GL 1.4 secondary colour (alpha unused, kept 0 as Mesa)
   VertexAttribute<glm::vec3> normal;    // object-space normal (lighting)
-  VertexAttribute<glm::vec4> texcoord;  // texture unit 0's coordinates (s, t, r, q)
-  // Units 1 and up (glMultiTexCoord, their arrays, their list attributes).
-  std::array<VertexAttribute<glm::vec4>, kVaryingTextureUnits - 1> multi_texcoord;
+  // Each texture unit's coordinates (s, t, r, q): glTexCoord sets unit 0's,
+  // glMultiTexCoord any unit's.
+  std::array<VertexAttribute<glm::vec4>, kVaryingTextureUnits> texcoord;
   VertexAttribute<float> fog_coord;     // GL 1.4 fog coordinate
   VertexAttribute<std::uint8_t> edge_flag;  // as given: the list compiler marks unset flags (lists/compiler.hpp)
   std::vector<MaterialChange> material_changes;  // in call order
   // The vertices came through an index list (glDrawElements and its kin). llvmpipe
-  // splits indexed quads along the other diagonal (see tnl/assemble.cpp).
+  // splits indexed quads along the other diagonal (see pipeline/draw.cpp).
   bool indexed = false;
   // A glRect (§ 2.10): a polygon of four vertices that Mesa draws as a quad, so it is
   // split as quads are split (the first vertex still provokes, as § 2.9's polygon).
@@ -159,13 +158,6 @@ struct VertexBatch {
   // arrays above, which then hold each vertex once however often it is used: a shared
   // vertex is transformed and lit once (glDrawElements). Empty: the vertices in order.
   std::vector<std::uint32_t> elements;
-
-  const VertexAttribute<glm::vec4>& texcoords(int unit) const {
-    return unit == 0 ? texcoord : multi_texcoord[static_cast<std::size_t>(unit - 1)];
-  }
-  VertexAttribute<glm::vec4>& texcoords(int unit) {
-    return unit == 0 ? texcoord : multi_texcoord[static_cast<std::size_t>(unit - 1)];
-  }
 
   // Vertices stored (transformed and lit).
   std::size_t size() const { return position.size(); }
@@ -181,8 +173,7 @@ struct VertexBatch {
     color.set_constant(c.color);
     secondary_color.set_constant(c.secondary_color);
     normal.set_constant(c.normal);
-    texcoord.set_constant(c.texcoord[0]);
-    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].set_constant(c.texcoord[u]);
+    for (std::size_t u = 0; u < texcoord.size(); ++u) texcoord[u].set_constant(c.texcoord[u]);
     fog_coord.set_constant(c.fog_coord);
     edge_flag.set_constant(c.edge_flag);
   }
@@ -194,8 +185,7 @@ struct VertexBatch {
     color.set_next(n, c.color);
     secondary_color.set_next(n, c.secondary_color);
     normal.set_next(n, c.normal);
-    texcoord.set_next(n, c.texcoord[0]);
-    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].set_next(n, c.texcoord[u]);
+    for (std::size_t u = 0; u < texcoord.size(); ++u) texcoord[u].set_next(n, c.texcoord[u]);
     fog_coord.set_next(n, c.fog_coord);
     edge_flag.set_next(n, c.edge_flag);
   }
@@ -207,8 +197,7 @@ struct VertexBatch {
     color.push_back(c.color);
     secondary_color.push_back(c.secondary_color);
     normal.push_back(c.normal);
-    texcoord.push_back(c.texcoord[0]);
-    for (std::size_t u = 1; u < c.texcoord.size(); ++u) multi_texcoord[u - 1].push_back(c.texcoord[u]);
+    for (std::size_t u = 0; u < texcoord.size(); ++u) texcoord[u].push_back(c.texcoord[u]);
     fog_coord.push_back(c.fog_coord);
     edge_flag.push_back(c.edge_flag);
   }
@@ -220,8 +209,7 @@ struct VertexBatch {
     color.append(n, from.color, begin, end);
     secondary_color.append(n, from.secondary_color, begin, end);
     normal.append(n, from.normal, begin, end);
-    texcoord.append(n, from.texcoord, begin, end);
-    for (std::size_t u = 0; u < multi_texcoord.size(); ++u) multi_texcoord[u].append(n, from.multi_texcoord[u], begin, end);
+    for (std::size_t u = 0; u < texcoord.size(); ++u) texcoord[u].append(n, from.texcoord[u], begin, end);
     fog_coord.append(n, from.fog_coord, begin, end);
     edge_flag.append(n, from.edge_flag, begin, end);
   }
