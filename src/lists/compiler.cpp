@@ -3,7 +3,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
-#include "tnl/assemble.hpp"
+#include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
 
 #include <algorithm>
@@ -494,7 +494,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   }
   // Quads go through a batch (a quad's vertices are not stored in pieces). In an indexed
   // list (DisplayList::indexed) they are a draw of their own, drawn at once and marked
-  // indexed: llvmpipe splits indexed quads along q1-q3 (tnl/assemble.cpp), and Mesa
+  // indexed: llvmpipe splits indexed quads along q1-q3 (pipeline/draw.cpp), and Mesa
   // draws the immediate-mode vertices pending before the list first. Replayed as
   // immediate-mode calls (Mesa's loopback) they join the batch open at execution as
   // direct calls would: the batch decides how they are split (api/begin_end.cpp).
@@ -517,8 +517,8 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
     // After the immediate-mode vertices still pending (a new glBegin of another batch
     // would draw them first).
     if (ctx.batch_pending) api::draw_pending_vertices(ctx);
-    if (v.pieces.empty()) tnl::draw_batch(ctx, v.vertices);
-    for (const ListVertices::Piece& p : v.pieces) tnl::draw_batch(ctx, p.vertices);
+    if (v.pieces.empty()) pipeline::draw_batch(ctx, v.vertices);
+    for (const ListVertices::Piece& p : v.pieces) pipeline::draw_batch(ctx, p.vertices);
   } else if (ctx.inside_begin_end()) {
     if (v.pieces.empty()) append_vertices(ctx.batch, v.vertices, 0);
     for (const ListVertices::Piece& p : v.pieces) append_vertices(ctx.batch, p.vertices, p.new_begin);
