@@ -654,7 +654,11 @@ struct Channels {
 };
 
 std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
-  auto dst = std::make_shared<TextureImage>(src);
+  auto dst = std::make_shared<TextureImage>();
+  dst->border = src.border;
+  dst->internal_format = src.internal_format;
+  dst->base = src.base;
+  dst->format = src.format;
   dst->width = std::max(src.width / 2, 1);
   dst->height = std::max(src.height / 2, 1);
   dst->depth = 1;
@@ -663,6 +667,11 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
   const bool eight = eight_bit_generation(src.format);
   const Channels ch{texel_format_info(src.format).desc};
+  const auto half = [](float p, float q) { return p + 0.5f * (q - p); };
+  // Channels of 16-bit words (RGBA16, L16, ...; not the packed depth formats).
+  const bool sixteen = !eight && !ch.d.packed && ch.d.elem == pixel::Elem::u16 && ch.d.count <= 4 &&
+                       bytes == 2 * std::size_t(ch.d.count);
+  const float k16 = 1.0f / 65535.0f;
   for (int y = 0; y < dst->height; ++y) {
     const std::uint8_t* r0 = src.row(y * sy, 0);
     const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
@@ -677,12 +686,29 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
         }
         continue;
       }
+      if (sixteen) {
+        // The same operations on the channels as 16-bit words, without a per-channel
+        // decode (the texture_generate_mipmap16 bench: 160 instructions a channel before).
+        const int n = ch.d.count;
+        const std::size_t a = std::size_t(x * sx) * std::size_t(n), b = std::size_t(x * sx + (sx - 1)) * std::size_t(n);
+        std::uint16_t t0[4], t1[4], b0[4], b1[4], o[4];
+        std::memcpy(t0, r0 + 2 * a, 2 * std::size_t(n));
+        std::memcpy(t1, r0 + 2 * b, 2 * std::size_t(n));
+        std::memcpy(b0, r1 + 2 * a, 2 * std::size_t(n));
+        std::memcpy(b1, r1 + 2 * b, 2 * std::size_t(n));
+        for (int c = 0; c < n; ++c) {
+          const float top = half(float(t0[c]) * k16, float(t1[c]) * k16);
+          const float bottom = half(float(b0[c]) * k16, float(b1[c]) * k16);
+          o[c] = static_cast<std::uint16_t>(float_to_unorm_lp(half(top, bottom), 16));
+        }
+        std::memcpy(out + std::size_t(x) * bytes, o, 2 * std::size_t(n));
+        continue;
+      }
       const std::size_t a = std::size_t(x * sx) * bytes, b = std::size_t(x * sx + (sx - 1)) * bytes;
       for (int c = 0; c < ch.d.count; ++c) {
         const int n = ch.bits(c);
         const float k = 1.0f / static_cast<float>((1u << n) - 1u);
         const auto texel = [&](const std::uint8_t* p) { return static_cast<float>(ch.get(p, c)) * k; };
-        const auto half = [](float p, float q) { return p + 0.5f * (q - p); };
         const float top = half(texel(r0 + a), texel(r0 + b));
         const float bottom = half(texel(r1 + a), texel(r1 + b));
         ch.put(out + std::size_t(x) * bytes, c, float_to_unorm_lp(half(top, bottom), n));
