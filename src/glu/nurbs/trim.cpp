@@ -515,17 +515,27 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
   return pieces;
 }
 
-void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& out) {
-  Tess t;
+namespace {
+
+// A tessellator of domain polygons into `out` under `winding`; false when GLU has no memory.
+bool begin_tess(Tess& t, const DomainSink& out, GLenum winding) {
   t.out = &out;
   t.t = gluNewTess();
-  if (!t.t) return;
+  if (!t.t) return false;
   gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
   gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
   gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
   gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
-  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_POSITIVE);
+  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, winding);
   gluTessNormal(t.t, 0, 0, 1);
+  return true;
+}
+
+}  // namespace
+
+void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& out) {
+  Tess t;
+  if (!begin_tess(t, out, GLU_TESS_WINDING_POSITIVE)) return;
   gluTessBeginPolygon(t.t, &t);
   for (const TrimLoop& l : loops)
     if (l.size() >= 4) contour(t, l.data(), l.size() - 1);
@@ -536,15 +546,7 @@ void draw_trimmed_polygon(const std::vector<TrimLoop>& loops, const DomainSink& 
 void draw_trimmed_patch(float u0, float u1, float v0, float v1, int nu, int nv, const std::vector<TrimLoop>& loops,
                         const DomainSink& out) {
   Tess t;
-  t.out = &out;
-  t.t = gluNewTess();
-  if (!t.t) return;
-  gluTessCallback(t.t, GLU_TESS_BEGIN_DATA, reinterpret_cast<_GLUfuncptr>(&on_begin));
-  gluTessCallback(t.t, GLU_TESS_VERTEX_DATA, reinterpret_cast<_GLUfuncptr>(&on_vertex));
-  gluTessCallback(t.t, GLU_TESS_END_DATA, reinterpret_cast<_GLUfuncptr>(&on_end));
-  gluTessCallback(t.t, GLU_TESS_COMBINE_DATA, reinterpret_cast<_GLUfuncptr>(&on_combine));
-  gluTessProperty(t.t, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ABS_GEQ_TWO);
-  gluTessNormal(t.t, 0, 0, 1);
+  if (!begin_tess(t, out, GLU_TESS_WINDING_ABS_GEQ_TWO)) return;
   // The grid lines as libGLU's gridWrap places them: the step added up in float, the
   // last line exact.
   auto lines = [](float a, float b, int n) {
