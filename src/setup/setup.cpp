@@ -100,6 +100,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
   // a stipple pattern of all ones is no stipple to Mesa).
   s.offset_in_draw = s.front_mode != GL_FILL || s.back_mode != GL_FILL || s.polygon_stipple || s.line_smooth ||
                      s.point_smooth || s.line_stipple;
+  s.fill_covers_centres = s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.polygon_smooth;
   s.defer_whole = s.layout->flat_count == 0 && s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.two_side &&
                   !s.polygon_smooth && !(s.offset_fill && s.offset_in_draw);
   derive_triangle_records(s);

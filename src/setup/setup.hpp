@@ -70,6 +70,7 @@ struct SetupState {
   const VaryingLayout* layout = nullptr;
   std::uint32_t layout_flags = 0;
   int deferred_floats = 0;
+  bool fill_covers_centres = false;  // every triangle is filled, covering pixel centres only
   bool defer_whole = false;  // triangles within one tile go to the workers unsnapped
   // The size of those records and the state they carry (WholeTriangle::flags).
   std::size_t whole_bytes = 0;

@@ -52,9 +52,15 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
 
 // Whether every corner of the triangle is snappable and, if so, pixel bounds that
 // contain gl_bounds' (snapping moves a corner by half a pixel and less than a step of
-// 1/256), from the floors of the corners' least and greatest x and y_down.
+// 1/256), from the floors of the corners' least and greatest x and y_down; and whether
+// the box of its snapped corners may hold a pixel centre. A filled triangle covers only
+// centres inside that box, and most triangles of a dense mesh hold none (llvmpipe's
+// setup culls them by the same box, lp_setup_tri.c); the test is made on the unsnapped
+// corners, widened by more than snapping and the float arithmetic can move them, and
+// only where that arithmetic is exact enough (corners within 8192 pixels).
 bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
-                      raster::Rect& bounds) {
+                      raster::Rect& bounds, bool& may_hold_centre) {
+  constexpr float kWiden = 1.0f / 256.0f, kExact = 8192.0f;
   int floor_min_x, floor_min_y, floor_max_x, floor_max_y;
 #if defined(__x86_64__) && defined(__SSE2__)
   // Four lanes at once, on every triangle: the same comparisons, minima, maxima (of
@@ -71,12 +77,21 @@ bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const Wind
   lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
   hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
   const __m128 m = _mm_movelh_ps(lo, hi);  // min x, min y, max x, max y
-  const __m128i t = _mm_cvttps_epi32(m);
   // floor_int: one less where truncation went up (the comparison's mask is -1).
-  const __m128i f = _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(m, _mm_cvtepi32_ps(t))));
+  const auto floor_lanes = [](__m128 v) {
+    const __m128i t = _mm_cvttps_epi32(v);
+    return _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(v, _mm_cvtepi32_ps(t))));
+  };
   alignas(16) int out[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(out), f);
+  _mm_store_si128(reinterpret_cast<__m128i*>(out), floor_lanes(m));
   floor_min_x = out[0], floor_min_y = out[1], floor_max_x = out[2], floor_max_y = out[3];
+  // Centres on the integer grid; the least corners moved down, the greatest up. No
+  // integer lies in [lo, hi] when floor(hi) < lo.
+  const __m128 grid = _mm_add_ps(m, _mm_set_ps(kWiden - 0.5f, kWiden - 0.5f, -kWiden - 0.5f, -kWiden - 0.5f));
+  const __m128 floors = _mm_cvtepi32_ps(floor_lanes(grid));
+  const __m128 exact = _mm_cmplt_ps(_mm_andnot_ps(sign, m), _mm_set1_ps(kExact));
+  const int empty = _mm_movemask_ps(_mm_cmplt_ps(_mm_movehl_ps(floors, floors), grid)) & 3;
+  may_hold_centre = empty == 0 || _mm_movemask_ps(exact) != 0xF;
 #else
   const WindowVertex* v[3] = {&v0, &v1, &v2};
   for (const WindowVertex* w : v)
@@ -85,6 +100,12 @@ bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const Wind
   floor_min_y = floor_int(std::min({v0.y_down, v1.y_down, v2.y_down}));
   floor_max_x = floor_int(std::max({v0.x, v1.x, v2.x}));
   floor_max_y = floor_int(std::max({v0.y_down, v1.y_down, v2.y_down}));
+  const float lo_x = std::min({v0.x, v1.x, v2.x}) - 0.5f - kWiden, hi_x = std::max({v0.x, v1.x, v2.x}) - 0.5f + kWiden;
+  const float lo_y = std::min({v0.y_down, v1.y_down, v2.y_down}) - 0.5f - kWiden;
+  const float hi_y = std::max({v0.y_down, v1.y_down, v2.y_down}) - 0.5f + kWiden;
+  bool exact = true;
+  for (const WindowVertex* w : v) exact = exact && std::fabs(w->x) < kExact && std::fabs(w->y_down) < kExact;
+  may_hold_centre = !exact || (floor_int(hi_x) >= lo_x && floor_int(hi_y) >= lo_y);
 #endif
   bounds = raster::Rect{floor_min_x - 1, height - (floor_max_y + 2), floor_max_x + 2, height - (floor_min_y - 1)};
   return true;
@@ -208,7 +229,11 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};
   raster::Rect bounds;
-  if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds)) return;
+  bool may_hold_centre;
+  if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds, may_hold_centre)) return;
+  // A triangle filled on both faces that holds no pixel centre draws nothing (unless
+  // the stipple stage sees it, which it restarts; smooth polygons cover more).
+  if (!may_hold_centre && s_.fill_covers_centres && !stipple_resets_) return;
   // Within one tile the edges are not needed for binning and the workers do
   // everything from snapping on.
   // (Not when the stipple stage sees the triangles: culled ones do not restart it.)
