@@ -97,6 +97,26 @@ inline raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
   return r;
 }
 
+// The pixels whose centres lie in the box of fixed-point corners, in GL rows: the only
+// pixels a filled triangle can cover (tighter than gl_bounds by the pixel on each side
+// whose centre the box misses; empty when it holds no centre, as llvmpipe's setup finds).
+inline raster::Rect centre_bounds(const FixedCorner* p, int n, int height) {
+  std::int64_t min_x = p[0].x, max_x = p[0].x, min_y = p[0].y, max_y = p[0].y;
+  for (int i = 1; i < n; ++i) {
+    min_x = std::min(min_x, p[i].x), max_x = std::max(max_x, p[i].x);
+    min_y = std::min(min_y, p[i].y), max_y = std::max(max_y, p[i].y);
+  }
+  constexpr std::int64_t kUp = kSubpixelOne - 1;
+  const auto clamp = [](std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, -1, 1 << 30)); };
+  // Columns [ceil(min_x), floor(max_x)], y-down rows [ceil(min_y), floor(max_y)].
+  raster::Rect r;
+  r.x0 = clamp((min_x + kUp) >> kSubpixelBits);
+  r.x1 = clamp((max_x >> kSubpixelBits) + 1);
+  r.y0 = clamp(height - 1 - (max_y >> kSubpixelBits));
+  r.y1 = clamp(height - ((min_y + kUp) >> kSubpixelBits));
+  return r;
+}
+
 // Outside this range fixed-point products could overflow; clipping keeps every real
 // primitive far inside it, so only degenerate input is dropped.
 inline bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) < 1.0e6f; }

@@ -135,6 +135,8 @@ const raster::EdgePrimitive& expand_triangle(const void* record, const raster::R
   const FixedCorner p[3] = {{t->corner[0][0], t->corner[0][1]}, {t->corner[1][0], t->corner[1][1]},
                             {t->corner[2][0], t->corner[2][1]}};
   triangle_edges(p, height, prim);
+  prim.bounds = centre_bounds(p, 3, height);
+  if (prim.bounds.x0 >= prim.bounds.x1 || prim.bounds.y0 >= prim.bounds.y1) return prim;
   prim.polygon_stipple = (t->flags & DeferredTriangle::kStipple) != 0;
   prim.coverage.kind = raster::CoverageKind::none;
   raster::Interpolants& in = prim.interp;
@@ -176,6 +178,8 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
     std::swap(v[0], v[1]);
   }
   triangle_edges(p, height, prim);
+  prim.bounds = centre_bounds(p, 3, height);
+  if (prim.bounds.x0 >= prim.bounds.x1 || prim.bounds.y0 >= prim.bounds.y1) return prim;
   prim.polygon_stipple = (t->flags & WholeTriangle::kStipple) != 0;
   prim.coverage.kind = raster::CoverageKind::none;
   raster::Interpolants& in = prim.interp;
