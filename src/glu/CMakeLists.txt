@@ -20,6 +20,7 @@ add_library(minigl_glu_objects OBJECT
   nurbs.cpp
   nurbs/bezier.cpp
   nurbs/render.cpp
+  nurbs/mono_poly.cpp
   nurbs/trim.cpp
   nurbs/surface_tess.cpp)
 target_link_libraries(minigl_glu_objects PUBLIC minigl_headers)

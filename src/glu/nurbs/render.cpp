@@ -1,5 +1,6 @@
 #include "render.hpp"
 
+#include "mono_poly.hpp"
 #include "surface_tess.hpp"
 
 #include <GL/gl.h>
@@ -962,39 +963,45 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
           };
           const std::vector<TrimLoop>& exact = full_loops.empty() ? loops : full_loops;
           auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv);
-          if (pieces.size() > 1) {
-            split = true;
-            // The cuts between patches carry the side steps (Subdivider::tessellation),
-            // before libGLU's monotone split adds its points.
-            struct Side {
-              float fixed;
-              bool along_u, cut;
-              float a, b, rate;
-            };
-            const Side sides[4] = {
-                {pta[0], false, pta[0] != from[0], pta[1], ptb[1], st[1].sidestep[0]},
-                {ptb[0], false, ptb[0] != to[0], pta[1], ptb[1], st[1].sidestep[1]},
-                {pta[1], true, pta[1] != from[1], pta[0], ptb[0], st[0].sidestep[0]},
-                {ptb[1], true, ptb[1] != to[1], pta[0], ptb[0], st[0].sidestep[1]},
-            };
-            for (const Side& sd : sides) {
-              if (!sd.cut || !(sd.rate > 0.0f)) continue;
-              std::vector<float> points;
-              for (const auto& run : side_runs(sd.fixed, sd.along_u, sd.a, sd.b, sd.rate, exact))
-                points.insert(points.end(), run.begin(), run.end());
-              std::sort(points.begin(), points.end());
-              for (auto& piece : pieces) add_side_points(piece, sd.fixed, sd.along_u, points);
-            }
-            for (const auto& piece : pieces) {
-              float box[4];
-              if (region_box(piece, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) && box[1] > box[0])
-                slice(box, piece);
-            }
-            return;
+          split = pieces.size() > 1;
+          // The cuts between patches carry the side steps (Subdivider::tessellation),
+          // before libGLU's monotone split adds its points.
+          struct Side {
+            float fixed;
+            bool along_u, cut;
+            float a, b, rate;
+          };
+          const Side sides[4] = {
+              {pta[0], false, pta[0] != from[0], pta[1], ptb[1], st[1].sidestep[0]},
+              {ptb[0], false, ptb[0] != to[0], pta[1], ptb[1], st[1].sidestep[1]},
+              {pta[1], true, pta[1] != from[1], pta[0], ptb[0], st[0].sidestep[0]},
+              {ptb[1], true, ptb[1] != to[1], pta[0], ptb[0], st[0].sidestep[1]},
+          };
+          for (const Side& sd : sides) {
+            if (!sd.cut || !(sd.rate > 0.0f)) continue;
+            std::vector<float> points;
+            for (const auto& run : side_runs(sd.fixed, sd.along_u, sd.a, sd.b, sd.rate, exact))
+              points.insert(points.end(), run.begin(), run.end());
+            std::sort(points.begin(), points.end());
+            for (auto& piece : pieces) add_side_points(piece, sd.fixed, sd.along_u, points);
           }
-          float box[4];
-          if (!region_box(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) || !(box[1] > box[0])) return;
-          return slice(box, loops);
+          const bool ulinear = vertex->dir[0].order == 2, vlinear = vertex->dir[1].order == 2;
+          for (const auto& piece : pieces) {
+            // One loop: libGLU's own triangulation of it (Slicer::slice_new).
+            if (piece.size() == 1) {
+              float box[4];
+              if (!region_box(piece, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) || !(box[1] > box[0]))
+                continue;
+              const float cells = std::fmin(box[1] - box[0], 1024 * du) / du * std::fmin(box[3] - box[2], 1024 * dv) / dv;
+              budget -= cells < 1e9f ? static_cast<long>(cells) : 1L << 30;
+              slice_loop(piece[0], budget >= 0 ? du : 1024 * du, budget >= 0 ? dv : 1024 * dv, ulinear, vlinear, sink);
+              continue;
+            }
+            float box[4];
+            if (region_box(piece, part.lo[0], part.hi[0], part.lo[1], part.hi[1], box) && box[1] > box[0])
+              slice(box, piece);
+          }
+          return;
         }
         fit_budget(budget, nu, nv);
         sink.grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);

@@ -717,7 +717,13 @@ std::vector<std::vector<float>> side_runs(float fixed, bool along_u, float a, fl
       const auto& p = l[i];
       const auto& q = l[i + 1];
       if ((p[f] < fixed && q[f] < fixed) || (p[f] > fixed && q[f] > fixed) || p[f] == q[f]) continue;
-      const float x = p[f] == fixed ? p[t] : q[f] == fixed ? q[t] : p[t] + (fixed - p[f]) * (q[t] - p[t]) / (q[f] - p[f]);
+      // libGLU's vert_interp, as the bin split computes the crossing.
+      const auto& lo = p[f] < q[f] ? p : q;
+      const auto& hi = p[f] < q[f] ? q : p;
+      const float x = p[f] == fixed   ? p[t]
+                      : q[f] == fixed ? q[t]
+                      : lo[t] == hi[t] ? lo[t]
+                                       : lo[t] + (fixed - lo[f]) / (hi[f] - lo[f]) * (hi[t] - lo[t]);
       if (x > a && x < b) cuts.push_back(x);
     }
   std::sort(cuts.begin(), cuts.end());
