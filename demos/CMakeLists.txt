@@ -50,9 +50,9 @@ if(MINIGL_BUILD_TESTS AND TARGET miniglut_mesa)
   mglut_pair(demo_fog_modes SOURCES fog.c LABELS demo ENV "MINIGLUT_FRAMES=4" "MINIGLUT_EVENTS=@2 key f|@3 key f|@4 key c")
   mglut_pair(demo_tess_polygon SOURCES tess_polygon.c NEEDS_GLU LABELS demo ENV "MINIGLUT_FRAMES=3" "MINIGLUT_EVENTS=@2 key w|@3 key w")
   mglut_pair(demo_bitmap_text SOURCES bitmap_text.c LABELS demo)
-  # libGLU tessellates the trimmed domain its own way (docs/glu.md): 98.27 % within +-1
-  # filled, 99.96 % as GLU_OUTLINE_PATCH (measured).
-  mglut_pair(demo_trimmed_nurbs SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 98.4)
+  # miniGL's GLU triangulates the trimmed domain as libGLU does (docs/glu.md): exact
+  # filled and as GLU_OUTLINE_PATCH (measured).
+  mglut_pair(demo_trimmed_nurbs SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 100)
   mglut_pair(demo_trimmed_nurbs_outline SOURCES trimmed_nurbs.c NEEDS_GLU LABELS demo MIN_WITHIN1 100
              ENV "MINIGLUT_FRAMES=3" "MINIGLUT_EVENTS=@2 key m|@3 key m")
 else()

@@ -408,6 +408,53 @@ TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]
   CHECK(a == b);
 }
 
+// The filled trimmed wave's triangles: each patch's primitives (each glBegin .. glEnd with
+// its glEvalCoord2f points, each glMapGrid2d and glEvalMesh2) those of libGLU, bit for
+// bit: its pieces, sampleMonoPoly's fans between each grid and the piece's border, the
+// inner cells row by row, and the zero-area loops its split leaves (drawn first; their
+// order among themselves is not libGLU's, so each patch's primitives are compared
+// sorted). At two tolerances, which lay other grids and pieces.
+TEST_CASE("nurbs trimmed surfaces filled: every triangle libGLU draws", "[glu][nurbs]") {
+  using Prim = std::vector<std::uint64_t>;
+  auto patches = [](const Glu& glu, float tolerance) {
+    const auto calls = run(glu, [&](const Glu& g, void* n) {
+      g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
+      trimmed_surface(g, n);
+    }, 1.0f);
+    std::vector<std::vector<Prim>> out;
+    Prim cur;
+    bool open = false;
+    for (const auto& c : calls) {
+      const std::string name = c.name;
+      if (name == "Map2f") out.emplace_back();
+      if (out.empty()) continue;
+      if (name == "Begin") open = true, cur = c.args;
+      if (name == "EvalCoord2f" && open) cur.insert(cur.end(), c.args.begin(), c.args.end());
+      if (name == "End") open = false, out.back().push_back(cur);
+      if (name == "MapGrid2d" || name == "EvalMesh2") {
+        Prim p = c.args;
+        p.push_back(name.size());
+        out.back().push_back(p);
+      }
+    }
+    for (auto& p : out) std::sort(p.begin(), p.end());
+    return out;
+  };
+  for (float tolerance : {20.0f, 25.0f}) {
+    const auto a = patches(kDebian, tolerance), b = patches(kOurs, tolerance);
+    std::size_t prims = 0, same = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+      prims += a[i].size();
+      same += a[i] == b[i];
+    }
+    INFO("tolerance " << tolerance << ": " << a.size() << " patches from libGLU (" << prims << " primitives), "
+                      << b.size() << " from miniGL's GLU, " << same << " of them equal");
+    CHECK(a.size() == 6);
+    CHECK(prims > 900);
+    CHECK(a == b);
+  }
+}
+
 // A trim of 100 teeth along the bottom patches: libGLU splits them into a piece a
 // tooth, with grids where a piece is two steps wide, its split lines sampled at the
 // v step. 32 of libGLU's 35 grids are miniGL's bit for bit (the others differ in a

@@ -96,15 +96,13 @@ TEST_CASE("render: NURBS surfaces, GLU_PATH_LENGTH filled (libGLU's border fans)
   check("glu_nurbs_surface_path_length", 1.0, true);
 }
 
-// libGLU tessellates a trimmed domain with its slicer; miniGL cuts libGLU's slicer grids
-// (its pieces' grids, each glMapGrid2d equal) by the trimming loops with the polygon
-// tessellator: the same region, other triangles near the loops (expected-differences.txt,
-// glu-nurbs-trimmed: 91.1 and 93.5 % within +-1 filled). The filled threshold guards
-// the region and the grids: with one grid a crossed patch (not libGLU's pieces) the
-// filled scene falls to 90.6 % at 256x256, without the hole and the island in the cut
-// cells to 89.4 %. The outline (libGLU's trimming-curve points, the cuts between
-// patches) is exact.
-TEST_CASE("render: trimmed NURBS surfaces near Mesa + libGLU", "[glu][nurbs]") {
-  check("glu_nurbs_trimmed", 0.9108, false);
+// libGLU tessellates a trimmed domain with its slicer; miniGL follows it (libGLU's pieces
+// of each crossed patch, each piece's grid and sampleMonoPoly's triangles, the
+// zero-area loops its split leaves): the filled surface is exact at both sizes, the
+// outline (libGLU's trimming-curve points, the cuts between patches) too. Without the
+// split's zero-area loops the filled scene falls to 99.85 % at 256x256, with the
+// polygon tessellator's triangles instead of libGLU's near the loops to 91.1 %.
+TEST_CASE("render: trimmed NURBS surfaces agree with Mesa + libGLU", "[glu][nurbs]") {
+  check("glu_nurbs_trimmed", 1.0, true);
   check("glu_nurbs_trimmed_outline_patch", 1.0, true);
 }

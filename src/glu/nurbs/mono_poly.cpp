@@ -1489,6 +1489,144 @@ void emit(const Prims& ps, const DomainSink& out) {
   }
 }
 
+// is_rect: a loop of four straight arcs along its bounding box, split at its corners
+// (top, left, bottom, right, each from its counter-clockwise start); false otherwise.
+bool rect_arcs(const TrimLoop& loop, float umin, float umax, float vmin, float vmax, std::array<Line, 4>& arcs) {
+  const std::size_t n = loop.size() - 1;
+  std::size_t start = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pt& p = loop[i];
+    if (p[0] != umin && p[0] != umax && p[1] != vmin && p[1] != vmax) return false;
+    if (p[0] == umax && p[1] == vmax) start = i;
+  }
+  if (start == n) return false;
+  const Pt corners[4] = {{umin, vmax}, {umin, vmin}, {umax, vmin}, {umax, vmax}};
+  int side = 0;
+  arcs[0].push_back(loop[start]);
+  for (std::size_t k = 1; k <= n; ++k) {
+    const Pt& p = loop[(start + k) % n];
+    arcs[static_cast<std::size_t>(side)].push_back(p);
+    if (side < 3 && p == corners[side]) arcs[static_cast<std::size_t>(++side)].push_back(p);
+  }
+  if (side != 3 || arcs[3].back() != corners[3]) return false;
+  // Each arc straight along its side.
+  for (const Pt& p : arcs[0])
+    if (p[1] != vmax) return false;
+  for (const Pt& p : arcs[1])
+    if (p[0] != umin) return false;
+  for (const Pt& p : arcs[2])
+    if (p[1] != vmin) return false;
+  for (const Pt& p : arcs[3])
+    if (p[0] != umax) return false;
+  return true;
+}
+
+// triangulateRectAux: fans from the ends of `top` and `bot` to the sides, the middle as
+// one quad strip.
+void rect_aux(const Line& top, const Line& bot, const Line& left, const Line& right, const DomainSink& out) {
+  auto fan = [&](auto&& body) {
+    out.begin(GL_TRIANGLE_FAN);
+    body();
+    out.end();
+  };
+  auto v = [&](const Pt& p) { out.coord(p[0], p[1]); };
+  const int tn = static_cast<int>(top.size()), bn = static_cast<int>(bot.size());
+  const int ln = static_cast<int>(left.size()), rn = static_cast<int>(right.size());
+  auto T = [&](int i) { return top[static_cast<std::size_t>(i)]; };
+  auto B = [&](int i) { return bot[static_cast<std::size_t>(i)]; };
+  auto L = [&](int i) { return left[static_cast<std::size_t>(i)]; };
+  auto R = [&](int i) { return right[static_cast<std::size_t>(i)]; };
+  int d = ln / 2;
+  if (tn == 2) {
+    fan([&] {
+      for (int i = 0; i < ln; ++i) v(L(i));
+      for (int i = 1; i <= bn - 2; ++i) v(B(i));
+    });
+    fan([&] {
+      v(B(bn - 2));
+      for (int i = 0; i < rn; ++i) v(R(i));
+    });
+    return;
+  }
+  if (bn == 2) {
+    fan([&] {
+      v(B(0));
+      for (int i = 0; i < rn; ++i) v(R(i));
+      for (int i = 1; i <= tn - 2; ++i) v(T(i));
+    });
+    fan([&] {
+      v(T(tn - 2));
+      for (int i = 0; i < ln; ++i) v(L(i));
+    });
+    return;
+  }
+  fan([&] {
+    v(T(tn - 2));
+    for (int i = 0; i <= d; ++i) v(L(i));
+  });
+  fan([&] {
+    v(B(1));
+    v(T(tn - 2));
+    for (int i = d; i < ln; ++i) v(L(i));
+  });
+  d = rn / 2;
+  if (d < rn - 1)
+    fan([&] {
+      v(T(1));
+      for (int i = d; i < rn; ++i) v(R(i));
+    });
+  fan([&] {
+    v(B(bn - 2));
+    for (int i = 0; i <= d; ++i) v(R(i));
+    v(T(1));
+  });
+  int tdl = tn - 2, tdr = 1, bdl = 1, bdr = bn - 2;
+  if (tn < bn) {
+    const int delta = bn - tn, u = delta / 2;
+    bdl = 1 + u;
+    bdr = bn - 2 - (delta - u);
+    if (bdl > 1)
+      fan([&] {
+        v(T(tn - 2));
+        for (int i = 1; i <= bdl; ++i) v(B(i));
+      });
+    if (bdr < bn - 2)
+      fan([&] {
+        v(T(1));
+        for (int i = bdr; i <= bn - 2; ++i) v(B(i));
+      });
+  } else if (tn > bn) {
+    const int delta = tn - bn, u = delta / 2;
+    tdl = tn - 2 - u;
+    tdr = 1 + delta - u;
+    if (tdl < tn - 2)
+      fan([&] {
+        v(B(1));
+        for (int i = tdl; i <= tn - 2; ++i) v(T(i));
+      });
+    if (tdr > 1)
+      fan([&] {
+        v(B(bn - 2));
+        for (int i = 1; i <= tdr; ++i) v(T(i));
+      });
+  }
+  if (tdl <= tdr) return;
+  out.begin(GL_QUAD_STRIP);
+  for (int j = bdl, i = tdl; i >= tdr; --i, ++j) v(T(i)), v(B(j));
+  out.end();
+}
+
+// triangulateRect: a rectangle less than two steps across.
+void triangulate_rect(const std::array<Line, 4>& a, bool ulinear, bool vlinear, const DomainSink& out) {
+  const Line &top = a[0], &left = a[1], &bot = a[2], &right = a[3];
+  if (vlinear)
+    rect_aux(top, bot, left, right, out);
+  else if (ulinear || top.size() + bot.size() < left.size() + right.size())
+    rect_aux(left, right, bot, top, out);
+  else
+    rect_aux(top, bot, left, right, out);
+}
+
 }  // namespace
 
 void slice_loop(const TrimLoop& loop, float du, float dv, bool ulinear, bool vlinear, const DomainSink& out) {
@@ -1509,6 +1647,9 @@ void slice_loop(const TrimLoop& loop, float du, float dv, bool ulinear, bool vli
   const float fv = mdv >= vmax - vmin ? 2.0f : 2.0f + std::floor((vmax - vmin) / mdv);
   const int nul = fu < 1025.0f ? static_cast<int>(fu) : 1025;
   const int nvl = fv < 1025.0f ? static_cast<int>(fv) : 1025;
+  std::array<Line, 4> arcs;
+  if ((nul <= 2 || nvl <= 2) && rect_arcs(loop, umin, umax, vmin, vmax, arcs))
+    return triangulate_rect(arcs, ulinear, vlinear, out);
   Prims ps;
   if (((nul <= 2 || nvl <= 2) && ulinear) || (!ulinear && !vlinear && nul == 2 && nvl > 2)) {
     mono_fun(ring, comp_y, ps);  // monoTriangulationFunBackend

@@ -962,8 +962,11 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
             draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, piece, sink);
           };
           const std::vector<TrimLoop>& exact = full_loops.empty() ? loops : full_loops;
-          auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv);
+          std::vector<float> cuts;
+          auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv, &cuts);
           split = pieces.size() > 1;
+          std::vector<std::vector<TrimLoop>> whole;
+          if (!cuts.empty()) whole = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv, nullptr, true);
           // The cuts between patches carry the side steps (Subdivider::tessellation),
           // before libGLU's monotone split adds its points.
           struct Side {
@@ -984,6 +987,12 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
               points.insert(points.end(), run.begin(), run.end());
             std::sort(points.begin(), points.end());
             for (auto& piece : pieces) add_side_points(piece, sd.fixed, sd.along_u, points);
+            for (auto& piece : whole) add_side_points(piece, sd.fixed, sd.along_u, points);
+          }
+          for (const auto& f : split_crossings(whole, cuts)) {
+            sink.begin(GL_TRIANGLE_FAN);
+            for (const auto& q : f) sink.coord(q[0], q[1]);
+            sink.end();
           }
           const bool ulinear = vertex->dir[0].order == 2, vlinear = vertex->dir[1].order == 2;
           for (const auto& piece : pieces) {

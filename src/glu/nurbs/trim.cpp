@@ -411,7 +411,7 @@ double signed_area(const TrimLoop& l) {
 }  // namespace
 
 std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
-                                                 float v1, float v_rate) {
+                                                 float v1, float v_rate, std::vector<float>* split_at, bool whole) {
   // Subdivider::findIrregularS: the region's border points that are extremes in v and
   // turn clockwise (the region on the loops' left) split the patch in u there.
   std::vector<float> cuts;
@@ -434,6 +434,8 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
   // Each slab clips every loop: a loop of thousands of extremes (a zigzag) is drawn as
   // one piece instead, in bounded time.
   if (cuts.size() > 256) cuts.clear();
+  if (split_at) *split_at = cuts;
+  if (whole) cuts.clear();
   std::vector<float> xs = {u0};
   xs.insert(xs.end(), cuts.begin(), cuts.end());
   xs.push_back(u1);
@@ -790,6 +792,44 @@ void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, co
     out.push_back(l.back());
     l = std::move(out);
   }
+}
+
+std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vector<std::vector<TrimLoop>>& region,
+                                                                 const std::vector<float>& cuts) {
+  // monosplitInS(start, end) splits at break point start + (end - start) / 2, then each
+  // half; each split's crossings become vertices of the region for the later splits.
+  std::vector<float> order;
+  auto pre = [&](auto&& self, std::size_t a, std::size_t b) -> void {
+    if (a >= b) return;
+    const std::size_t m = a + (b - a) / 2;
+    if (m < cuts.size()) order.push_back(cuts[m]);
+    self(self, a, m);
+    self(self, m + 1, b);
+  };
+  pre(pre, 0, cuts.size());
+  std::vector<TrimLoop> loops;
+  for (const auto& piece : region) loops.insert(loops.end(), piece.begin(), piece.end());
+  std::vector<std::array<std::array<float, 2>, 3>> out;
+  for (float c : order)
+    for (TrimLoop& l : loops) {
+      TrimLoop next;
+      next.reserve(l.size());
+      for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+        const auto& p = l[i];
+        const auto& q = l[i + 1];
+        next.push_back(p);
+        if (!((p[0] < c && c < q[0]) || (q[0] < c && c < p[0]))) continue;
+        const auto& lo = p[0] < q[0] ? p : q;
+        const auto& hi = p[0] < q[0] ? q : p;
+        const float v = lo[1] == hi[1] ? lo[1] : lo[1] + (c - lo[0]) / (hi[0] - lo[0]) * (hi[1] - lo[1]);
+        const std::array<float, 2> x = {c, v};
+        out.push_back({q, x, p});
+        next.push_back(x);
+      }
+      if (!l.empty()) next.push_back(l.back());
+      l = std::move(next);
+    }
+  return out;
 }
 
 }  // namespace mgl::glu::nurbs

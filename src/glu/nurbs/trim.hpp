@@ -57,8 +57,19 @@ bool region_box(const std::vector<TrimLoop>& loops, float u0, float u1, float v0
 // monosplitInS), each connected part its loops (its border first, then its holes).
 // libGLU slices each piece with a grid over the piece's own bounding box.
 // The split lines carry points at `v_rate`, the patch's interior v step.
+// `split_at` receives the split values; `whole` leaves the region unsplit (its
+// connected parts).
 std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& loops, float u0, float u1, float v0,
-                                                 float v1, float v_rate);
+                                                 float v1, float v_rate, std::vector<float>* split_at = nullptr,
+                                                 bool whole = false);
+
+// Where libGLU's monotone split in u crosses an edge of the region's border strictly
+// inside it, the split leaves a loop of zero area in the domain, (end, crossing,
+// start), which libGLU triangulates and draws first: a sliver on the surface between
+// the edge's chord and the crossing's point. The splits in libGLU's order
+// (monosplitInS: the middle break point first), each crossing in the region's order.
+std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vector<std::vector<TrimLoop>>& region,
+                                                                 const std::vector<float>& cuts);
 
 // The runs of the side at `fixed` (u = fixed unless along_u) from a to b inside the
 // region, each at libGLU's side steps of `rate` (ArcTessellator::pwl_left and its kin:
