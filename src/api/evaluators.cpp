@@ -9,6 +9,7 @@
 #include "lists/record.hpp"
 #include "vertex/evaluator.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -480,6 +481,56 @@ MGLAPI void APIENTRY mglEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   mglEnd();
 }
 
+namespace {
+
+// The last row glEvalMesh2 evaluated (GL_FILL), kept for the next call: GLU's trimmed
+// surfaces mesh one grid row a call (as libGLU does), so each inner grid line would be
+// evaluated twice. Reused only when the next call's lower row is this one bit for bit:
+// the same u start, step and count, the same v, the same enabled maps with the same
+// contents and GL_AUTO_NORMAL; the vertices are then the ones evaluation would give.
+struct RowCache {
+  const Context* ctx = nullptr;
+  float u1 = 0, du = 0, v = 0;
+  std::size_t columns = 0;
+  bool auto_normal = false;
+  std::array<bool, kMapTargets> on{};
+  std::array<Map2, kMapTargets> maps;
+  std::vector<EvalVertex> row;
+};
+
+bool same_map(const Map2& a, const Map2& b) {
+  return a.uorder == b.uorder && a.vorder == b.vorder && a.u1 == b.u1 && a.v1 == b.v1 && a.du == b.du &&
+         a.dv == b.dv && a.points == b.points;
+}
+
+bool row_cache_matches(const RowCache& c, const Context& ctx, float u1, float du, float v, std::size_t columns) {
+  if (c.ctx != &ctx || c.columns != columns || c.row.size() != columns) return false;
+  if (!(c.u1 == u1 && c.du == du && c.v == v)) return false;
+  if (c.auto_normal != ctx.enabled[GL_AUTO_NORMAL]) return false;
+  for (int t = 0; t < kMapTargets; ++t) {
+    const bool on = enabled(ctx, static_cast<MapTarget>(t), true);
+    if (on != c.on[static_cast<std::size_t>(t)]) return false;
+    if (on && !same_map(c.maps[static_cast<std::size_t>(t)], ctx.eval.map2[static_cast<std::size_t>(t)])) return false;
+  }
+  return true;
+}
+
+void keep_row(RowCache& c, const Context& ctx, float u1, float du, float v, const std::vector<EvalVertex>& row) {
+  c.ctx = &ctx;
+  c.u1 = u1, c.du = du, c.v = v;
+  c.columns = row.size();
+  c.auto_normal = ctx.enabled[GL_AUTO_NORMAL];
+  for (int t = 0; t < kMapTargets; ++t) {
+    const bool on = enabled(ctx, static_cast<MapTarget>(t), true);
+    c.on[static_cast<std::size_t>(t)] = on;
+    if (on && !same_map(c.maps[static_cast<std::size_t>(t)], ctx.eval.map2[static_cast<std::size_t>(t)]))
+      c.maps[static_cast<std::size_t>(t)] = ctx.eval.map2[static_cast<std::size_t>(t)];
+  }
+  c.row = row;
+}
+
+}  // namespace
+
 MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   MGL_COMPILE(mglEvalMesh2, mode, i1, i2, j1, j2);
   Context* ctx = api::context_outside_begin_end();
@@ -518,8 +569,13 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
       // (v += dv), the same float, so its lower vertices are this row's upper ones,
       // evaluated once.
       static thread_local std::vector<EvalVertex> lower, upper;
+      static thread_local RowCache cache;
       const auto columns = static_cast<std::size_t>(span(i1, i2));
       bool have_lower = false;
+      if (j1 < j2 && row_cache_matches(cache, *ctx, u1, du, v1, columns)) {
+        lower = cache.row;
+        have_lower = true;
+      }
       for (v = v1, j = j1; j < j2; ++j, v += dv) {
         lower.resize(columns);
         upper.resize(columns);
@@ -535,6 +591,7 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
         std::swap(lower, upper);
         have_lower = true;
       }
+      if (have_lower && j1 < j2) keep_row(cache, *ctx, u1, du, v, lower);
       return;
     }
   }
