@@ -131,9 +131,24 @@ struct EvalVertex {
   Evaluated attributes;
 };
 
+// Which two-dimensional maps an evaluation uses: looked up once a glEvalMesh2, not a point.
+struct Plan2 {
+  int vm = -1, texcoord = -1;
+  bool color = false, normal = false, auto_normal = false;
+};
+Plan2 plan2(const Context& ctx) {
+  Plan2 p;
+  p.vm = vertex_map(ctx, true);
+  p.texcoord = texcoord_map(ctx, true);
+  p.color = enabled(ctx, MapTarget::color4, true);
+  p.normal = enabled(ctx, MapTarget::normal, true);
+  p.auto_normal = ctx.enabled[GL_AUTO_NORMAL];
+  return p;
+}
+
 // The vertex of the two-dimensional maps at (u, w); false without a vertex map.
-bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
-  const int vm = vertex_map(ctx, true);
+bool evaluate2(const Context& ctx, const Plan2& plan, float u, float w, EvalVertex& out) {
+  const int vm = plan.vm;
   if (vm < 0) return false;
   const EvalState& e = ctx.eval;
   Evaluated& a = out.attributes;
@@ -146,22 +161,22 @@ bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
                          m.vorder);
   };
   float v[4];
-  if (enabled(ctx, MapTarget::color4, true)) {
+  if (plan.color) {
     evaluate(static_cast<int>(MapTarget::color4), v);
     a.color = as_vec4(v);
     a.has_color = true;
   }
-  if (const int t = texcoord_map(ctx, true); t >= 0) {
+  if (const int t = plan.texcoord; t >= 0) {
     evaluate(t, v);
     a.texcoord = as_vec4(v);
     a.has_texcoord = true;
   }
-  if (enabled(ctx, MapTarget::normal, true)) {
+  if (plan.normal) {
     evaluate(static_cast<int>(MapTarget::normal), v);
     a.normal = glm::vec3(v[0], v[1], v[2]);
     a.has_normal = true;
   }
-  if (ctx.enabled[GL_AUTO_NORMAL]) {
+  if (plan.auto_normal) {
     // § 5.1: the normal is the cross product of the partial derivatives, normalized;
     // Mesa takes the position from the same de Casteljau construction.
     const Map2& m = e.map2[static_cast<std::size_t>(vm)];
@@ -193,6 +208,8 @@ bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
   out.position = as_vec4(v);
   return true;
 }
+
+bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) { return evaluate2(ctx, plan2(ctx), u, w, out); }
 
 void eval_coord2(Context& ctx, float u, float w) {
   EvalVertex e;
@@ -576,14 +593,15 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
         lower = cache.row;
         have_lower = true;
       }
+      const Plan2 plan = plan2(*ctx);
       for (v = v1, j = j1; j < j2; ++j, v += dv) {
         lower.resize(columns);
         upper.resize(columns);
         mglBegin(GL_TRIANGLE_STRIP);
         std::size_t k = 0;
         for (u = u1, i = i1; i <= i2; ++i, u += du, ++k) {
-          if (!have_lower) evaluate2(*ctx, u, v, lower[k]);
-          evaluate2(*ctx, u, v + dv, upper[k]);
+          if (!have_lower) evaluate2(*ctx, plan, u, v, lower[k]);
+          evaluate2(*ctx, plan, u, v + dv, upper[k]);
           emit_evaluated(*ctx, lower[k].position, lower[k].attributes);
           emit_evaluated(*ctx, upper[k].position, upper[k].attributes);
         }
