@@ -385,10 +385,9 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
 
 // The filled trimmed wave: libGLU splits each crossed patch in u where the region is
 // not monotone in v and slices each connected piece with a grid over its own bounding
-// box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's.
-// The triangles between the grids and the loops are not compared (libGLU's own
-// monotone triangulation: expected-differences.txt, glu-nurbs-trimmed). Before the
-// pieces miniGL laid 6 grids, 4 of them libGLU's.
+// box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's
+// (the triangles: the next test). Before the pieces miniGL laid 6 grids, 4 of them
+// libGLU's.
 TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]") {
   auto grids = [](const Glu& glu) {
     const auto calls = run(glu, [](const Glu& g, void* n) {
