@@ -9,6 +9,7 @@
 #include "lists/record.hpp"
 #include "vertex/evaluator.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -130,9 +131,24 @@ struct EvalVertex {
   Evaluated attributes;
 };
 
+// Which two-dimensional maps an evaluation uses: looked up once a glEvalMesh2, not a point.
+struct Plan2 {
+  int vm = -1, texcoord = -1;
+  bool color = false, normal = false, auto_normal = false;
+};
+Plan2 plan2(const Context& ctx) {
+  Plan2 p;
+  p.vm = vertex_map(ctx, true);
+  p.texcoord = texcoord_map(ctx, true);
+  p.color = enabled(ctx, MapTarget::color4, true);
+  p.normal = enabled(ctx, MapTarget::normal, true);
+  p.auto_normal = ctx.enabled[GL_AUTO_NORMAL];
+  return p;
+}
+
 // The vertex of the two-dimensional maps at (u, w); false without a vertex map.
-bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
-  const int vm = vertex_map(ctx, true);
+bool evaluate2(const Context& ctx, const Plan2& plan, float u, float w, EvalVertex& out) {
+  const int vm = plan.vm;
   if (vm < 0) return false;
   const EvalState& e = ctx.eval;
   Evaluated& a = out.attributes;
@@ -145,22 +161,22 @@ bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
                          m.vorder);
   };
   float v[4];
-  if (enabled(ctx, MapTarget::color4, true)) {
+  if (plan.color) {
     evaluate(static_cast<int>(MapTarget::color4), v);
     a.color = as_vec4(v);
     a.has_color = true;
   }
-  if (const int t = texcoord_map(ctx, true); t >= 0) {
+  if (const int t = plan.texcoord; t >= 0) {
     evaluate(t, v);
     a.texcoord = as_vec4(v);
     a.has_texcoord = true;
   }
-  if (enabled(ctx, MapTarget::normal, true)) {
+  if (plan.normal) {
     evaluate(static_cast<int>(MapTarget::normal), v);
     a.normal = glm::vec3(v[0], v[1], v[2]);
     a.has_normal = true;
   }
-  if (ctx.enabled[GL_AUTO_NORMAL]) {
+  if (plan.auto_normal) {
     // § 5.1: the normal is the cross product of the partial derivatives, normalized;
     // Mesa takes the position from the same de Casteljau construction.
     const Map2& m = e.map2[static_cast<std::size_t>(vm)];
@@ -192,6 +208,8 @@ bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) {
   out.position = as_vec4(v);
   return true;
 }
+
+bool evaluate2(const Context& ctx, float u, float w, EvalVertex& out) { return evaluate2(ctx, plan2(ctx), u, w, out); }
 
 void eval_coord2(Context& ctx, float u, float w) {
   EvalVertex e;
@@ -480,6 +498,56 @@ MGLAPI void APIENTRY mglEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   mglEnd();
 }
 
+namespace {
+
+// The last row glEvalMesh2 evaluated (GL_FILL), kept for the next call: GLU's trimmed
+// surfaces mesh one grid row a call (as libGLU does), so each inner grid line would be
+// evaluated twice. Reused only when the next call's lower row is this one bit for bit:
+// the same u start, step and count, the same v, the same enabled maps with the same
+// contents and GL_AUTO_NORMAL; the vertices are then the ones evaluation would give.
+struct RowCache {
+  const Context* ctx = nullptr;
+  float u1 = 0, du = 0, v = 0;
+  std::size_t columns = 0;
+  bool auto_normal = false;
+  std::array<bool, kMapTargets> on{};
+  std::array<Map2, kMapTargets> maps;
+  std::vector<EvalVertex> row;
+};
+
+bool same_map(const Map2& a, const Map2& b) {
+  return a.uorder == b.uorder && a.vorder == b.vorder && a.u1 == b.u1 && a.v1 == b.v1 && a.du == b.du &&
+         a.dv == b.dv && a.points == b.points;
+}
+
+bool row_cache_matches(const RowCache& c, const Context& ctx, float u1, float du, float v, std::size_t columns) {
+  if (c.ctx != &ctx || c.columns != columns || c.row.size() != columns) return false;
+  if (!(c.u1 == u1 && c.du == du && c.v == v)) return false;
+  if (c.auto_normal != ctx.enabled[GL_AUTO_NORMAL]) return false;
+  for (int t = 0; t < kMapTargets; ++t) {
+    const bool on = enabled(ctx, static_cast<MapTarget>(t), true);
+    if (on != c.on[static_cast<std::size_t>(t)]) return false;
+    if (on && !same_map(c.maps[static_cast<std::size_t>(t)], ctx.eval.map2[static_cast<std::size_t>(t)])) return false;
+  }
+  return true;
+}
+
+void keep_row(RowCache& c, const Context& ctx, float u1, float du, float v, const std::vector<EvalVertex>& row) {
+  c.ctx = &ctx;
+  c.u1 = u1, c.du = du, c.v = v;
+  c.columns = row.size();
+  c.auto_normal = ctx.enabled[GL_AUTO_NORMAL];
+  for (int t = 0; t < kMapTargets; ++t) {
+    const bool on = enabled(ctx, static_cast<MapTarget>(t), true);
+    c.on[static_cast<std::size_t>(t)] = on;
+    if (on && !same_map(c.maps[static_cast<std::size_t>(t)], ctx.eval.map2[static_cast<std::size_t>(t)]))
+      c.maps[static_cast<std::size_t>(t)] = ctx.eval.map2[static_cast<std::size_t>(t)];
+  }
+  c.row = row;
+}
+
+}  // namespace
+
 MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   MGL_COMPILE(mglEvalMesh2, mode, i1, i2, j1, j2);
   Context* ctx = api::context_outside_begin_end();
@@ -518,16 +586,22 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
       // (v += dv), the same float, so its lower vertices are this row's upper ones,
       // evaluated once.
       static thread_local std::vector<EvalVertex> lower, upper;
+      static thread_local RowCache cache;
       const auto columns = static_cast<std::size_t>(span(i1, i2));
       bool have_lower = false;
+      if (j1 < j2 && row_cache_matches(cache, *ctx, u1, du, v1, columns)) {
+        lower = cache.row;
+        have_lower = true;
+      }
+      const Plan2 plan = plan2(*ctx);
       for (v = v1, j = j1; j < j2; ++j, v += dv) {
         lower.resize(columns);
         upper.resize(columns);
         mglBegin(GL_TRIANGLE_STRIP);
         std::size_t k = 0;
         for (u = u1, i = i1; i <= i2; ++i, u += du, ++k) {
-          if (!have_lower) evaluate2(*ctx, u, v, lower[k]);
-          evaluate2(*ctx, u, v + dv, upper[k]);
+          if (!have_lower) evaluate2(*ctx, plan, u, v, lower[k]);
+          evaluate2(*ctx, plan, u, v + dv, upper[k]);
           emit_evaluated(*ctx, lower[k].position, lower[k].attributes);
           emit_evaluated(*ctx, upper[k].position, upper[k].attributes);
         }
@@ -535,6 +609,7 @@ MGLAPI void APIENTRY mglEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLi
         std::swap(lower, upper);
         have_lower = true;
       }
+      if (have_lower && j1 < j2) keep_row(cache, *ctx, u1, du, v, lower);
       return;
     }
   }
