@@ -79,15 +79,17 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   // glRect is a quad to Mesa (its _mesa_Rectf and the list compiler's save_Rectf).
   // Quad strips split the same both ways, but emit their two triangles in another order.
   const bool quads = batch.mode == GL_QUADS || batch.rect;
-  const bool pipeline =
-      (quads && (batch.indexed || (flat && setup.reads_colors()) || needs_draw_pipeline(ctx, batch, v.clip))) ||
-      (batch.mode == GL_QUAD_STRIP && needs_draw_pipeline(ctx, batch, v.clip));
+  const bool triangles = batch.mode >= GL_TRIANGLES;
+  const bool draw_pipeline = triangles && needs_draw_pipeline(ctx, batch, v.clip);
+  const bool pipeline = (quads && (batch.indexed || (flat && setup.reads_colors()) || draw_pipeline)) ||
+                        (batch.mode == GL_QUAD_STRIP && draw_pipeline);
+  if (triangles) setup.set_triangle_pipeline(draw_pipeline);
   // Under line stipple, whether the draw's triangles and points pass Mesa's stipple stage.
   if (setup.line_stipple()) {
     if (batch.mode == GL_POINTS)
       setup.set_draw_pipeline(ctx.enabled[GL_POINT_SMOOTH] || any_clipped(batch, v.clip));
     else if (batch.mode >= GL_TRIANGLES)
-      setup.set_draw_pipeline(pipeline || needs_draw_pipeline(ctx, batch, v.clip));
+      setup.set_draw_pipeline(pipeline || draw_pipeline);
   }
   tnl::assemble_into(setup, planes, derived.viewport, batch, v, tnl::Flat{flat, flat, flat}, pipeline);
 }

@@ -103,6 +103,13 @@ class Setup {
   // point that passes the stipple stage restarts its pattern (stipple_reset_tri and
   // stipple_reset_point). Only matters, and only set, under line stipple.
   void set_draw_pipeline(bool pipeline) { stipple_resets_ = pipeline && s_.line_stipple; }
+  // Whether a draw's triangles run through Mesa's draw pipeline (as above), where its cull
+  // stage gives each triangle (each piece of a clipped one too) a determinant in floating
+  // point, from which the unfilled stage takes the face's polygon mode, the two-side
+  // stage its colours and the cull stage its culling; llvmpipe's setup then culls the
+  // filled ones again by the sign of their snapped area. The stage runs when culling is
+  // on or a later stage needs the determinant (draw_pipe_validate.c).
+  void set_triangle_pipeline(bool pipeline);
   bool line_stipple() const { return s_.line_stipple; }
 
   const raster::RasterState& state() const { return s_.state; }
@@ -115,7 +122,8 @@ class Setup {
   void faced_triangle(const WindowVertex* const v[3], const FixedCorner (&p)[3], std::int64_t area, bool front,
                       const bool edge[3], bool restart_stipple);
   // triangle() for a triangle not deferred whole: snapped, faced and culled here.
-  void snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple);
+  // `det` is the draw module's determinant when draw_facing_.
+  void snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple, float det);
   void defer_whole_triangle(const WindowVertex* const v[3], const raster::Rect& bounds);
   void fill_triangle(const WindowVertex* const v[3], const FixedCorner snapped[3], std::int64_t area, float z_offset);
   void stippled_line(const WindowVertex& v0, const WindowVertex& v1);
@@ -143,6 +151,7 @@ class Setup {
   SetupState& s_;
   float& stipple_counter_;       // the context's line_stipple_counter
   bool stipple_resets_ = false;  // see set_draw_pipeline
+  bool draw_facing_ = false;     // see set_triangle_pipeline
 };
 
 }  // namespace mgl::setup

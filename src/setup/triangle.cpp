@@ -204,9 +204,25 @@ float Setup::draw_polygon_offset(const WindowVertex* v[3]) const {
   return std::isfinite(offset) ? offset : 0.0f;
 }
 
+void Setup::set_triangle_pipeline(bool pipeline) {
+  const bool offset = s_.offset_in_draw && (s_.offset_fill || s_.offset_line || s_.offset_point);
+  const bool needs_det = s_.front_mode != GL_FILL || s_.back_mode != GL_FILL || offset || (s_.offset_in_draw && s_.two_side);
+  draw_facing_ = pipeline && (needs_det || s_.cull_front || s_.cull_back);
+}
+
 void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, const bool edge[3],
                      bool restart_stipple) {
   const WindowVertex* v[3] = {&v0, &v1, &v2};
+  float det = 0.0f;
+  if (draw_facing_) {
+    // draw_pipe_cull.c: e = v0 - v2, f = v1 - v2; negative is counter-clockwise in its
+    // y-down window space, and a zero determinant is a back face to culling.
+    const float ex = v0.x - v2.x, ey = v0.y_down - v2.y_down, fx = v1.x - v2.x, fy = v1.y_down - v2.y_down;
+    det = ex * fy - ey * fx;
+    if (!std::isfinite(det)) return;
+    const bool front = det != 0.0f && (det < 0.0f) == s_.front_is_ccw;
+    if (front ? s_.cull_front : s_.cull_back) return;
+  }
   raster::Rect bounds;
   if (!snappable_bounds(v0, v1, v2, fb_.height(), bounds)) return;
   // Within one tile the edges are not needed for binning and the workers do
@@ -214,10 +230,10 @@ void Setup::triangle(const WindowVertex& v0, const WindowVertex& v1, const Windo
   // (Not when the stipple stage sees the triangles: culled ones do not restart it.)
   if (s_.defer_whole && !stipple_resets_ && backend::TileBins::within_one_tile(bounds))
     return defer_whole_triangle(v, bounds);
-  snapped_triangle(v, edge, restart_stipple);
+  snapped_triangle(v, edge, restart_stipple, det);
 }
 
-void Setup::snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple) {
+void Setup::snapped_triangle(const WindowVertex* const v[3], const bool edge[3], bool restart_stipple, float det) {
   const WindowVertex& v0 = *v[0];
   const WindowVertex& v1 = *v[1];
   const WindowVertex& v2 = *v[2];
@@ -230,9 +246,24 @@ void Setup::snapped_triangle(const WindowVertex* const v[3], const bool edge[3],
     const float det = (v0.x - v1.x) * (v2.y_down - v0.y_down) - (v2.x - v0.x) * (v0.y_down - v1.y_down);
     ccw = det > 0.0f;
   }
-  const bool front = ccw == s_.front_is_ccw;
-  if (front ? s_.cull_front : s_.cull_back) return;
-  if (s_.two_side && !front) {
+  bool front = ccw == s_.front_is_ccw;
+  bool back_colors = !front;
+  if (draw_facing_) {
+    // The draw module's facing (set_triangle_pipeline): the unfilled stage takes a zero
+    // determinant for clockwise, the two-side stage (when llvmpipe leaves two-sided
+    // colours to the module) for a front face.
+    const bool snapped_front = front;
+    front = (det < 0.0f) == s_.front_is_ccw;
+    if (s_.offset_in_draw) back_colors = det != 0.0f && !front;
+    const GLenum mode = front ? s_.front_mode : s_.back_mode;
+    if (mode == GL_FILL && (snapped_front ? s_.cull_front : s_.cull_back)) {
+      if (stipple_resets_) stipple_counter_ = 0.0f;  // the stipple stage saw it before llvmpipe culled it
+      return;
+    }
+  } else if (front ? s_.cull_front : s_.cull_back) {
+    return;
+  }
+  if (s_.two_side && back_colors) {
     // Two-sided lighting (§ 2.14.1): a back-facing polygon takes the back colours, as
     // llvmpipe's setup substitutes them once it knows the facing.
     WindowVertex back[3] = {v0, v1, v2};

@@ -146,6 +146,9 @@ constexpr Finding kFindings[] = {
     {"finding_stipple_counter_across_draws", 1, 1.0},  // 99.316 % exact with a counter per draw
     {"finding_stipple_counter_across_draws", 2, 1.0},
     {"finding_stipple_counter_across_draws", 3, 1.0},
+    {"finding_sliver_facing", 1, 1.0},  // 98.169 % exact when the snapped area chose the face
+    {"finding_sliver_facing", 2, 1.0},  // 97.778 %
+    {"finding_sliver_facing", 3, 1.0},  // 97.778 %
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -9,6 +9,7 @@
 #include "scene.hpp"
 #include "scene_util.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -429,4 +430,56 @@ MGL_SCENE(finding_stipple_counter_across_draws, "two stippled GL_LINE_STRIP draw
   glEnd();
   glDisable(GL_LINE_STIPPLE);
   glLineStipple(1, 0xFFFF);
+}
+
+// Slivers whose third corner lies within 1/1024 of a pixel from the line through the
+// other two, so that the sign of the triangle's area in floating point and the sign of
+// its area once snapped to llvmpipe's 1/256-pixel grid differ: the first sliver is
+// counter-clockwise (front) unsnapped and clockwise snapped, its mirror image the other
+// way. Each draw runs through Mesa's draw pipeline, whose cull stage takes the facing
+// from the floating-point determinant (draw_pipe_cull.c) for the unfilled stage, the
+// two-side stage and culling; miniGL took it from the snapped area. Seed 1: front faces
+// GL_POINT (size 5), back faces GL_FILL; seed 2: both GL_LINE under two-sided lighting
+// (the front colour tracked, the back one the default material's ambient); seed 3: both
+// GL_LINE with back faces culled. (The random-state base group's seeds 2124 and 6679,
+// pieces of triangles cut by a user clip plane, and the fragment group's 7885.)
+MGL_SCENE(finding_sliver_facing, "slivers whose snapped area and floating-point area face opposite ways") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  const float w = static_cast<float>(p.width);
+  if (p.seed == 1) {
+    glPolygonMode(GL_FRONT, GL_POINT);
+    glPointSize(5.0f);
+  } else {
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  }
+  if (p.seed == 2) {
+    const GLfloat ambient[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_LIGHTING);
+  }
+  if (p.seed == 3) glEnable(GL_CULL_FACE);
+  glBegin(GL_TRIANGLES);
+  for (int mirror = 0; mirror < 2; ++mirror) {
+    // In pixels of a 128-pixel window: the line from (10, 10) to (100, 50.3) passes
+    // x = 55 at y = 30.15, snapped at 30.1504 (7718.5 / 256); the corner's y of 30.1502
+    // is above the one and snaps below the other (to 7718 / 256).
+    const auto x = [&](float px) { return mirror ? w - px : px; };
+    glColor3f(1.0f, mirror ? 0.3f : 0.9f, 0.2f);
+    glVertex2f(x(10.0f), 10.0f), glVertex2f(x(100.0f), 50.3f), glVertex2f(x(55.0f), 30.1502f);
+    glColor3f(0.3f, 0.8f, mirror ? 0.4f : 1.0f);
+    glVertex2f(x(10.0f), 70.0f), glVertex2f(x(100.0f), 110.3f), glVertex2f(x(55.0f), 90.1502f);
+  }
+  glEnd();
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_COLOR_MATERIAL);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  const GLfloat default_ambient[4] = {0.2f, 0.2f, 0.2f, 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, default_ambient);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glPointSize(1.0f);
 }
