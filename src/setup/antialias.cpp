@@ -10,9 +10,13 @@ float line_half_width(float width) { return width <= 1.0f ? 1.0f : 0.5f * width 
 
 Quad line_quad(const WindowVertex& a, const WindowVertex& b, float half_width) {
   const float dx = b.x - a.x, dy = b.y_down - a.y_down;
-  const float length = std::sqrt(dx * dx + dy * dy);
-  const float c = dx / length, s = dy / length;
-  const float half_length = 0.5f * length + 0.5f;
+  // The direction as Mesa's aaline stage takes it, through the angle (atan2f, cosf and
+  // sinf of the C library both sides call): dx / length differs in the last bits, which
+  // move the corners and so the depth plane, and a line drawn twice in opposite
+  // directions (each edge of a wireframe) then passes the depth test where Mesa's fails.
+  const float angle = std::atan2(dy, dx);
+  const float c = std::cos(angle), s = std::sin(angle);
+  const float half_length = 0.5f * std::sqrt(dx * dx + dy * dy) + 0.5f;
   const float t_l = 0.5f, t_w = half_width;
   Quad q;
   // Corners 0 and 1 start at a, 2 and 3 at b; 0 and 2 lie on the side of +(-s, c).

@@ -149,6 +149,9 @@ constexpr Finding kFindings[] = {
     {"finding_sliver_facing", 1, 1.0},  // 98.169 % exact when the snapped area chose the face
     {"finding_sliver_facing", 2, 1.0},  // 97.778 %
     {"finding_sliver_facing", 3, 1.0},  // 97.778 %
+    {"finding_anti_lines_twice", 1, 1.0},  // 99.731 % exact (max 64) with the direction as dx / length
+    {"finding_anti_lines_twice", 2, 1.0},  // 99.597 %
+    {"finding_anti_lines_twice", 3, 1.0},  // 99.677 %
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -483,3 +483,49 @@ MGL_SCENE(finding_sliver_facing, "slivers whose snapped area and floating-point 
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glPointSize(1.0f);
 }
+
+// The Red Book's anti.c: a white wireframe icosahedron as one GL_LINE_LOOP per face,
+// antialiased lines of width 1.5 blended with SRC_ALPHA / ONE_MINUS_SRC_ALPHA, depth
+// test GL_LESS: every edge is drawn twice, in opposite directions, and where the second
+// pass's depth equals the first's it fails the test. Mesa's aaline stage takes the
+// line's direction through its angle (cosf and sinf of atan2f: draw_pipe_aaline.c);
+// miniGL took dx / length, whose last bits moved the quad's corners and so its depth
+// plane by one in 2^24, and 109 pixels of the program's image (0.27-0.40 % here, by up
+// to 64) then blended twice or once where Mesa's did not.
+MGL_SCENE(finding_anti_lines_twice, "antialiased depth-tested line loops over an icosahedron's faces (anti.c)") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -3.0f);
+  glRotatef(20.0f + 10.0f * static_cast<float>(p.seed), 1.0f, 0.6f, 0.2f);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glHint(GL_LINE_SMOOTH_HINT, GL_DONT_CARE);
+  glLineWidth(1.5f);
+  glShadeModel(GL_FLAT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  const float t = (1.0f + std::sqrt(5.0f)) * 0.5f;
+  const float v[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  const int f[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  glColor3f(1.0f, 1.0f, 1.0f);
+  for (const auto& face : f) {
+    glBegin(GL_LINE_LOOP);
+    for (int k = 0; k < 3; ++k) glVertex3f(0.5f * v[face[k]][0], 0.5f * v[face[k]][1], 0.5f * v[face[k]][2]);
+    glEnd();
+  }
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ZERO);
+  glLineWidth(1.0f);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_DEPTH_TEST);
+}
