@@ -6,6 +6,7 @@
 // diff_*.cpp files.
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include "api_log.hpp"
 #include "diff_util.hpp"
@@ -304,6 +305,127 @@ void buffers_read(int width, int height, std::uint8_t* rgba, std::uint32_t* dept
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
   glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
   glReadPixels(0, 0, width, height, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil);
+}
+
+
+// The pieces of "two libraries: glCopyPixels between the front and the back buffer"
+// (two_libraries_test.cpp). OSMesa's contexts are single-buffered, so on Mesa the two
+// colour buffers are the two colour attachments of a framebuffer object (front 0, back
+// 1) sharing one depth/stencil renderbuffer, selected with glReadBuffer and
+// glDrawBuffers: glCopyPixels reads the read buffer and writes every draw buffer there
+// as in a window's front and back (GL 1.5 § 4.3.3, ARB_framebuffer_object's § 4.4.2).
+// Mesa's framebuffer objects are not y-flipped as its window buffers are, and a
+// minifying negative y zoom rounds its texture coordinates apart there (zoom (1, -0.6):
+// 112 of 2,867 pixels, also with one buffer as both source and destination; (3.13,
+// -0.47) agrees in the window buffer of drawpixels_zoom), so the copies here zoom by
+// factors the two orientations agree on.
+
+namespace {
+
+using GenFn = void(APIENTRY*)(GLsizei, GLuint*);
+using BindFn = void(APIENTRY*)(GLenum, GLuint);
+using StorageFn = void(APIENTRY*)(GLenum, GLenum, GLsizei, GLsizei);
+using AttachFn = void(APIENTRY*)(GLenum, GLenum, GLenum, GLuint);
+using StatusFn = GLenum(APIENTRY*)(GLenum);
+using DrawBuffersFn = void(APIENTRY*)(GLsizei, const GLenum*);
+constexpr GLenum kFramebuffer = 0x8D40, kRenderbuffer = 0x8D41, kComplete = 0x8CD5, kAttachment0 = 0x8CE0,
+                 kDepthStencilAttachment = 0x821A, kDepth24Stencil8 = 0x88F0;
+
+DrawBuffersFn draw_buffers = nullptr;  // set while the framebuffer object is in use
+
+}  // namespace
+
+// Binds a framebuffer object with two RGBA8 colour renderbuffers and a depth/stencil
+// one, the two colour buffers of a double-buffered window (Mesa's side). Returns 1 if
+// it is complete.
+int buffers_fbo_open(int width, int height) {
+  const auto gen_fb = reinterpret_cast<GenFn>(OSMesaGetProcAddress("glGenFramebuffers"));
+  const auto gen_rb = reinterpret_cast<GenFn>(OSMesaGetProcAddress("glGenRenderbuffers"));
+  const auto bind_fb = reinterpret_cast<BindFn>(OSMesaGetProcAddress("glBindFramebuffer"));
+  const auto bind_rb = reinterpret_cast<BindFn>(OSMesaGetProcAddress("glBindRenderbuffer"));
+  const auto storage = reinterpret_cast<StorageFn>(OSMesaGetProcAddress("glRenderbufferStorage"));
+  const auto attach = reinterpret_cast<AttachFn>(OSMesaGetProcAddress("glFramebufferRenderbuffer"));
+  const auto status = reinterpret_cast<StatusFn>(OSMesaGetProcAddress("glCheckFramebufferStatus"));
+  draw_buffers = reinterpret_cast<DrawBuffersFn>(OSMesaGetProcAddress("glDrawBuffers"));
+  if (!gen_fb || !gen_rb || !bind_fb || !bind_rb || !storage || !attach || !status || !draw_buffers) return 0;
+  GLuint fb = 0, rb[3] = {0, 0, 0};
+  gen_fb(1, &fb);
+  gen_rb(3, rb);
+  bind_fb(kFramebuffer, fb);
+  for (int i = 0; i < 3; ++i) {
+    bind_rb(kRenderbuffer, rb[i]);
+    storage(kRenderbuffer, i < 2 ? GL_RGBA8 : kDepth24Stencil8, width, height);
+    attach(kFramebuffer, i < 2 ? kAttachment0 + i : kDepthStencilAttachment, kRenderbuffer, rb[i]);
+  }
+  return status(kFramebuffer) == kComplete ? 1 : 0;
+}
+
+// Draws into the front (draw 1), the back (2) or both (3), reads the front (read 0) or
+// the back (1): a window's buffers, or with fbo the framebuffer object's attachments.
+void buffers_copy_select(int draw, int read, bool fbo) {
+  if (!fbo) {
+    glDrawBuffer(draw == 3 ? GL_FRONT_AND_BACK : draw == 2 ? GL_BACK : GL_FRONT);
+    glReadBuffer(read ? GL_BACK : GL_FRONT);
+    return;
+  }
+  const GLenum both[2] = {kAttachment0, kAttachment0 + 1}, one = kAttachment0 + (draw == 2 ? 1 : 0);
+  draw_buffers(draw == 3 ? 2 : 1, draw == 3 ? both : &one);
+  glReadBuffer(kAttachment0 + read);
+}
+
+// Gives the two buffers different pictures, then makes the first `copies` of these
+// copies between them (0 to 4): front to back
+// plainly (a blit on Mesa), back to front with negative and fractional zoom, pixel
+// transfer scale and bias and blending with the front's own pixels, the front into both
+// buffers zoomed up and blended, and the back onto itself overlapping.
+void buffers_copy_scene(int width, int height, bool fbo, int copies) {
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glShadeModel(GL_SMOOTH);
+  for (int k = 0; k < 2; ++k) {
+    buffers_copy_select(k + 1, k, fbo);
+    buffers_prepare(k, width, height);
+    glBegin(GL_TRIANGLES);
+    glColor4f(k ? 0.1f : 1.0f, 0.9f, k ? 1.0f : 0.2f, 0.5f);
+    glVertex2f(k ? 2.3f : float(width) - 1.7f, 1.4f);
+    glColor4f(0.8f, k ? 0.1f : 0.6f, 0.3f, 1.0f);
+    glVertex2f(float(width) / 2 + 0.3f, float(height) - 2.2f);
+    glColor4f(0.3f, 0.2f, k ? 0.4f : 0.9f, 0.25f);
+    glVertex2f(k ? float(width) - 3.1f : 4.6f, float(height) / 3 + 0.4f);
+    glEnd();
+  }
+  if (copies < 1) return;
+  buffers_copy_select(2, 0, fbo);
+  glWindowPos2i(3, 4);
+  glCopyPixels(10, 8, 30, 20, GL_COLOR);
+  if (copies < 2) return;
+  buffers_copy_select(1, 1, fbo);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+  glPixelTransferf(GL_ALPHA_SCALE, 0.75f);
+  glPixelZoom(-0.8f, 2.0f);
+  glWindowPos2i(width - 5, 6);
+  glCopyPixels(1, 3, 25, 30, GL_COLOR);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+  glPixelTransferf(GL_ALPHA_SCALE, 1.0f);
+  if (copies < 3) return;
+  buffers_copy_select(3, 0, fbo);
+  glPixelZoom(2.0f, -2.0f);
+  glWindowPos2i(7, height - 3);
+  glCopyPixels(width / 2, 2, 14, 17, GL_COLOR);
+  glDisable(GL_BLEND);
+  glPixelZoom(1.0f, 1.0f);
+  if (copies < 4) return;
+  buffers_copy_select(2, 1, fbo);
+  glWindowPos2i(5, 9);
+  glCopyPixels(2, 3, width - 9, height - 14, GL_COLOR);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

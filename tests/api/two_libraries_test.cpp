@@ -21,6 +21,9 @@
   void buffers_select(unsigned draw, unsigned read);                                               \
   unsigned buffers_scene(int width, int height);                                                   \
   void buffers_read(int width, int height, std::uint8_t* rgba, std::uint32_t* depth, std::uint8_t* stencil); \
+  int buffers_fbo_open(int width, int height);                                                     \
+  void buffers_copy_select(int draw, int read, bool fbo);                                          \
+  void buffers_copy_scene(int width, int height, bool fbo, int copies);                                    \
   }
 MGL_BUFFERS_SCENE(minigl)
 MGL_BUFFERS_SCENE(mesa)
@@ -109,7 +112,7 @@ TEST_CASE("two libraries: both current at once, calls interleaved", "[two-librar
 // into a double-buffered context, and each of its buffers must equal Mesa's drawing on
 // that background byte for byte, depth, stencil and the occlusion query's count too.
 // Not compared (Mesa has no such context here): glReadPixels of GL_FRONT_AND_BACK
-// itself, and a glCopyPixels whose source differs between the buffers.
+// itself (the front, by Mesa's read_buffer_enum_to_index; context_api_test checks it).
 TEST_CASE("two libraries: GL_FRONT_AND_BACK and GL_LEFT draw into both buffers as Mesa draws into each",
           "[two-libraries][buffers]") {
   constexpr unsigned kFront = 0x0404, kBack = 0x0405, kLeft = 0x0406, kFrontAndBack = 0x0408;
@@ -177,4 +180,61 @@ TEST_CASE("two libraries: GL_FRONT_AND_BACK and GL_LEFT draw into both buffers a
       mglMakeCurrent(nullptr, nullptr, 0, 0);
       mglDestroyContext(c);
     }
+}
+
+// A glCopyPixels whose source is the other colour buffer (§ 4.3.3: it reads the read
+// buffer and writes the draw buffers): front to back, back to front zoomed, transferred
+// and blended, the front into both, the back onto itself, compared after each. Mesa's
+// OSMesa contexts are single-buffered, so its two buffers are a framebuffer object's two
+// colour attachments (diff_buffers.cpp); miniGL's are a double-buffered context's front
+// and back. Both buffers, depth and stencil must be equal byte for byte.
+TEST_CASE("two libraries: glCopyPixels between the front and the back buffer as Mesa copies between two buffers",
+          "[two-libraries][buffers]") {
+  const int w = 61, h = 47;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  for (int copies = 0; copies <= 4; ++copies) {
+    CAPTURE(copies);
+    std::vector<std::uint8_t> mesa_rgba[2], mesa_stencil(n);
+    std::vector<std::uint32_t> mesa_depth(n);
+    std::vector<std::uint8_t> bound(n * 4, 0);
+    void* c = mesa::open_context(w, h, bound.data());
+    REQUIRE(c);
+    REQUIRE(mesa::buffers_fbo_open(w, h) == 1);
+    mesa::buffers_copy_scene(w, h, true, copies);
+    CHECK(mesa::gl_error() == 0);
+    for (int k = 0; k < 2; ++k) {
+      mesa_rgba[k].assign(n * 4, 0);
+      mesa::buffers_copy_select(2, k, true);
+      mesa::buffers_read(w, h, mesa_rgba[k].data(), mesa_depth.data(), mesa_stencil.data());
+    }
+    CHECK(mesa::gl_error() == 0);
+    mesa::close_context(c);
+    REQUIRE(differing_pixels(mesa_rgba[0], mesa_rgba[1]) > n / 2);
+    for (const int threads : {1, 2}) {
+      CAPTURE(threads);
+      MGLconfig cfg{24, 8, 0, 1};
+      MGLcontext* ctx = mglCreateContext(&cfg);
+      REQUIRE(ctx);
+      REQUIRE(mglSetThreads(ctx, threads) == 1);
+      REQUIRE(mglMakeCurrent(ctx, nullptr, w, h) == 1);
+      minigl::buffers_copy_scene(w, h, false, copies);
+      CHECK(minigl::gl_error() == 0);
+      for (int k = 0; k < 2; ++k) {
+        CAPTURE(k);
+        std::vector<std::uint8_t> rgba(n * 4, 0), stencil(n);
+        std::vector<std::uint32_t> depth(n);
+        minigl::buffers_copy_select(2, k, false);
+        minigl::buffers_read(w, h, rgba.data(), depth.data(), stencil.data());
+        CHECK(minigl::gl_error() == 0);
+        const std::size_t diff = differing_pixels(rgba, mesa_rgba[k]);
+        std::printf("[two libraries] glCopyPixels between buffers, %d copies (%d threads), %s: %zu of %zu pixels "
+                    "differ from Mesa\n", copies, threads, k ? "back" : "front", diff, n);
+        CHECK(diff == 0);
+        CHECK(depth == mesa_depth);
+        CHECK(stencil == mesa_stencil);
+      }
+      mglMakeCurrent(nullptr, nullptr, 0, 0);
+      mglDestroyContext(ctx);
+    }
+  }
 }
