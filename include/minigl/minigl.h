@@ -93,6 +93,15 @@ MGL_CONTEXT_API int mglWritePNG(MGLcontext *ctx, const char *path);
  * and glDrawBuffer(GL_FRONT) reach it). The back keeps its pixels. */
 MGL_CONTEXT_API void mglSwapBuffers(MGLcontext *ctx);
 
+/* For a double-buffered context, fn(ctx, data) is called at glFlush and glFinish, once
+ * the rendering before them is complete, when the draw buffer includes the front or did
+ * since the last call: where a window system shows what was drawn into the front (Mesa
+ * presents the front buffer then: st_manager_flush_frontbuffer). The front's pixels are
+ * in the buffer mglMakeCurrent bound (or mglReadColor after glReadBuffer(GL_FRONT)).
+ * fn NULL removes it. */
+typedef void (*MGLfrontfunc)(MGLcontext *ctx, void *data);
+MGL_CONTEXT_API void mglFrontBufferFunc(MGLcontext *ctx, MGLfrontfunc fn, void *data);
+
 #ifdef __cplusplus
 }
 #endif

@@ -11,6 +11,7 @@
 // attachments), anything else GL_INVALID_ENUM. A single-buffered context takes BACK for
 // FRONT (_mesa_back_to_front_if_single_buffered), and the query reports the name as
 // given.
+#include "api/context_object.hpp"
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "backend/tiles.hpp"
@@ -68,6 +69,8 @@ void select_color_buffers(Context& ctx) {
   const GLenum d = ctx.color_buffer.draw_buffer;
   const bool front = draws_front(d), back = draws_back(d);
   if (front != fb.draws_front() || back != fb.draws_back()) flush(ctx);  // binned work draws where it was meant to
+  if (fb.draws_front() && !front)  // the next glFlush still shows the front (mglFrontBufferFunc)
+    if (MGLcontext* c = MGLcontext::from(&ctx)) c->front_drawn = true;
   fb.select_color(front, back, reads_front(ctx.read_buffer));
 }
 

@@ -206,6 +206,13 @@ MGL_CONTEXT_API int mglWritePNG(MGLcontext* ctx, const char* path) {
   return mgl::write_png(path, ctx->width, ctx->height, rgba.data(), true) ? 1 : 0;
 }
 
+MGL_CONTEXT_API void mglFrontBufferFunc(MGLcontext* ctx, MGLfrontfunc fn, void* data) {
+  if (!ctx) return;
+  ctx->front_flushed = fn;
+  ctx->front_flushed_data = data;
+  ctx->front_drawn = false;
+}
+
 MGL_CONTEXT_API void mglSwapBuffers(MGLcontext* ctx) {
   if (!ctx || !ctx->gl.config.double_buffer || !ctx->gl.framebuffer.attached()) return;
   mgl::api::flush(ctx->gl);

@@ -26,6 +26,11 @@ struct MGLcontext {
   // OSMesaGetDepthBuffer's copy of a 16-bit depth buffer, one uint16 a pixel as Mesa
   // gives it (miniGL stores every depth in a uint32).
   std::vector<std::uint16_t> depth16;
+  // mglFrontBufferFunc: called at glFlush and glFinish while the front is drawn into, or
+  // when it was since the last call (front_drawn).
+  void (*front_flushed)(MGLcontext*, void*) = nullptr;
+  void* front_flushed_data = nullptr;
+  bool front_drawn = false;
 
   static MGLcontext* from(mgl::Context* ctx) { return static_cast<MGLcontext*>(ctx->handle); }
 };
@@ -34,7 +39,14 @@ namespace mgl {
 // (Re)binds the drawable of `c` after a size, buffer or pixel-store change.
 bool bind_drawable(MGLcontext* c, void* buffer, int width, int height);
 // glFlush and glFinish: the caller's buffer receives a converted copy if it needs one.
+// A double-buffered context's front-buffer callback runs too when the front was drawn.
 inline void present(Context& ctx) {
-  if (MGLcontext* c = MGLcontext::from(&ctx); c && c->present && c->front) c->present(c);
+  MGLcontext* c = MGLcontext::from(&ctx);
+  if (!c) return;
+  if (c->present && c->front) c->present(c);
+  if (c->front_flushed && ctx.framebuffer.has_front() && (ctx.framebuffer.draws_front() || c->front_drawn)) {
+    c->front_drawn = false;
+    c->front_flushed(c, c->front_flushed_data);
+  }
 }
 }  // namespace mgl

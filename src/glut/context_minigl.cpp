@@ -1,7 +1,8 @@
 // Window surfaces on miniGL's own context API (include/minigl/minigl.h): each window a
 // context rendering into a buffer this surface owns (the front of a double-buffered
 // context, whose back the context owns), so rebinding it (glutSetWindow) keeps the
-// pixels.
+// pixels. A glFlush of front-buffer drawing hands the front to the window
+// (mglFrontBufferFunc), as GLX presents it.
 #include "glut_internal.hpp"
 
 #include <minigl.h>
@@ -11,7 +12,10 @@ namespace {
 
 class MiniglSurface final : public Surface {
 public:
-  MiniglSurface(MGLcontext *ctx, int w, int h) : ctx_(ctx) { allocate(w, h); }
+  MiniglSurface(MGLcontext *ctx, int w, int h) : ctx_(ctx) {
+    allocate(w, h);
+    mglFrontBufferFunc(ctx_, front_flushed, this);
+  }
   ~MiniglSurface() override {
     if (mglGetCurrentContext() == ctx_)
       mglMakeCurrent(nullptr, nullptr, 0, 0);
@@ -30,10 +34,25 @@ public:
   void swap(std::vector<std::uint8_t> &rgba) override {
     mglSwapBuffers(ctx_);
     rgba = buffer_;
+    front_pending_ = false;
+  }
+  bool take_front(std::vector<std::uint8_t> &rgba) override {
+    if (!front_pending_)
+      return false;
+    front_pending_ = false;
+    rgba.swap(front_);
+    return true;
   }
 
 private:
+  // glFlush or glFinish with the front drawn into: what the window shows now.
+  static void front_flushed(MGLcontext *, void *data) {
+    auto *self = static_cast<MiniglSurface *>(data);
+    self->front_ = self->buffer_;
+    self->front_pending_ = true;
+  }
   void allocate(int w, int h) {
+    front_pending_ = false;
     width_ = w;
     height_ = h;
     buffer_.assign(static_cast<size_t>(w) * h * 4, 0);
@@ -41,6 +60,8 @@ private:
   MGLcontext *ctx_;
   int width_ = 0, height_ = 0;
   std::vector<std::uint8_t> buffer_;
+  std::vector<std::uint8_t> front_; // the front as the last glFlush of front drawing left it
+  bool front_pending_ = false;
 };
 
 } // namespace

@@ -16,7 +16,8 @@ namespace miniglut {
 // A window's drawable: a context with its own colour buffers. On miniGL a GLUT_DOUBLE
 // window's context is double-buffered (drawing goes to GL_BACK, glutSwapBuffers presents
 // it, GL_FRONT reads what was swapped); OSMesa's contexts are single-buffered, so there
-// the swap presents the one buffer. Window::presented keeps what the last swap showed.
+// the swap presents the one buffer. Window::presented keeps what the last swap (or a
+// glFlush of front-buffer drawing since) showed.
 class Surface {
 public:
   virtual ~Surface() = default;
@@ -29,6 +30,11 @@ public:
   // glutSwapBuffers of a double-buffered window: presents the back buffer and copies
   // what is now shown into `rgba` as read() does.
   virtual void swap(std::vector<std::uint8_t> &rgba) { read(rgba); }
+  // What a glFlush or glFinish since the last call or swap showed of the front buffer
+  // (drawn into with glDrawBuffer(GL_FRONT) or GL_FRONT_AND_BACK), as read() lays it out:
+  // true and `rgba` filled if there was one. A window shows front-buffer drawing at
+  // glFlush, not only at the next swap.
+  virtual bool take_front(std::vector<std::uint8_t> &) { return false; }
 };
 std::unique_ptr<Surface> create_surface(unsigned display_mode, int width, int height, std::string &error);
 void release_current();

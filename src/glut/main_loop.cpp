@@ -581,9 +581,21 @@ void deliver_close(Window *w) {
   destroy_window(w->id);
 }
 
+// A double-buffered window's front drawn into and flushed since its last swap: the
+// window shows it (GLX presents the front at glFlush). True if there was such a flush.
+static bool take_front(Window *w) {
+  if (!(w->display_mode & GLUT_DOUBLE) || !w->surface || !w->surface->take_front(w->presented))
+    return false;
+  w->presented_width = w->width;
+  w->presented_height = w->height;
+  return true;
+}
+
 // What the window shows: the last presented image for a double-buffered window that
-// swapped, else its buffer; subwindows composited over it at their positions.
+// swapped (or flushed its front since), else its buffer; subwindows composited over it
+// at their positions.
 void window_image(Window *w, std::vector<std::uint8_t> &rgba) {
+  take_front(w);
   if ((w->display_mode & GLUT_DOUBLE) && w->presented_width == w->width && w->presented_height == w->height &&
       !w->presented.empty()) {
     rgba = w->presented;
@@ -745,7 +757,7 @@ void run_frame() {
   run_iteration();
   if (st.windowed)
     for (auto &slot : st.windows)
-      if (Window *w = slot.get(); w && !w->parent && w->damaged) {
+      if (Window *w = slot.get(); w && !w->parent && (take_front(w) || w->damaged)) {
         w->damaged = false;
         std::vector<std::uint8_t> rgba;
         window_image(w, rgba);

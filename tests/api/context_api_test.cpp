@@ -422,6 +422,60 @@ TEST_CASE("context: mglSwapBuffers", "[context]") {
   }
 }
 
+// mglFrontBufferFunc: a double-buffered context calls it at glFlush and glFinish while
+// the front is a draw buffer, or once after it stopped being one, with the front's
+// pixels complete in the bound buffer; never for drawing into the back alone.
+TEST_CASE("context: mglFrontBufferFunc at glFlush and glFinish of front-buffer drawing", "[context][buffers]") {
+  const int w = 12, h = 9;
+  struct Seen {
+    int calls = 0;
+    std::vector<std::uint8_t>* front = nullptr;
+    std::vector<std::uint8_t> at_call;
+  } seen;
+  const auto record = [](MGLcontext*, void* data) {
+    auto* s = static_cast<Seen*>(data);
+    ++s->calls;
+    s->at_call = *s->front;
+  };
+  Context c = make_context(24, 8, 0, 1);
+  REQUIRE(c);
+  std::vector<std::uint8_t> front(static_cast<std::size_t>(w) * h * 4, 0xEE);
+  seen.front = &front;
+  REQUIRE(mglMakeCurrent(c.get(), front.data(), w, h) == 1);
+  mglFrontBufferFunc(c.get(), record, &seen);
+  draw_pattern(w, h);  // into the back, ending in glFinish
+  glFlush();
+  CHECK(seen.calls == 0);
+  glDrawBuffer(GL_FRONT);
+  draw_pattern(w, h);
+  CHECK(seen.calls == 1);
+  CHECK(pattern_mismatches(seen.at_call.data(), w, h, w, true) == 0);
+  glDrawBuffer(GL_BACK);  // drawn since the last call: one more
+  glFlush();
+  glFlush();
+  CHECK(seen.calls == 2);
+  glDrawBuffer(GL_FRONT_AND_BACK);
+  glClearColor(0, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFlush();
+  CHECK(seen.calls == 3);
+  CHECK(pixel(seen.at_call.data()) == Pixel{0, 0, 255, 255});
+  mglFrontBufferFunc(c.get(), nullptr, nullptr);
+  glFinish();
+  CHECK(seen.calls == 3);
+  mglMakeCurrent(nullptr, nullptr, 0, 0);
+  // A single-buffered context has no separate front: no calls.
+  Context single = make_context();
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(w) * h * 4, 0);
+  REQUIRE(mglMakeCurrent(single.get(), buf.data(), w, h) == 1);
+  mglFrontBufferFunc(single.get(), record, &seen);
+  glDrawBuffer(GL_FRONT);
+  draw_pattern(w, h);
+  CHECK(seen.calls == 3);
+  mglFrontBufferFunc(nullptr, record, &seen);
+  mglMakeCurrent(nullptr, nullptr, 0, 0);
+}
+
 // § 4.2.1, § 4.3.2 for a double-buffered context: the back buffer is the default, and
 // the names Mesa's buffers.c accepts for a double-buffered, non-stereo visual.
 TEST_CASE("context: glDrawBuffer and glReadBuffer of single- and double-buffered contexts", "[context][buffers]") {

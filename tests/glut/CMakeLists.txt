@@ -27,6 +27,11 @@ add_test(NAME glut.double_buffer COMMAND double_buffer)
 set_tests_properties(glut.double_buffer PROPERTIES LABELS glut
   PASS_REGULAR_EXPRESSION "double_buffer: [0-9]+ checks passed" ENVIRONMENT "MINIGLUT_HEADLESS=1;MINIGLUT_FRAMES=2")
 
+# Front-buffer drawing in a GLUT_DOUBLE window shows at glFlush (compared with freeglut on
+# Mesa's GLX in glut.real_client, and with the GLFW window in glut.window).
+add_executable(front_flush programs/front_flush.c)
+target_link_libraries(front_flush PRIVATE miniglut)
+
 # A failing program fails clearly: a GL error left pending is reported, exit status 1.
 add_executable(gl_error programs/gl_error.c)
 target_link_libraries(gl_error PRIVATE miniglut)
@@ -62,14 +67,17 @@ find_program(MGLUT_XVFB Xvfb)
 find_library(MGLUT_FREEGLUT glut)
 find_library(MGLUT_LIBGL GL)
 find_library(MGLUT_LIBGLU GLU)
-if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND NOT MINIGL_SANITIZE)
+find_library(MGLUT_LIBX11 X11)
+if(MGLUT_XVFB AND MGLUT_FREEGLUT AND MGLUT_LIBGL AND MGLUT_LIBGLU AND MGLUT_LIBX11 AND NOT MINIGL_SANITIZE)
   add_library(readback_shim SHARED real_client/readback_shim.c)
-  target_link_libraries(readback_shim PRIVATE ${MGLUT_LIBGL} PNG::PNG ${CMAKE_DL_LIBS})
+  target_link_libraries(readback_shim PRIVATE ${MGLUT_LIBGL} ${MGLUT_LIBX11} PNG::PNG ${CMAKE_DL_LIBS})
   set(real_client_specs)
   # name, source, miniglut executable (built above or by demos/), window size, argument
   set(real_client_programs
     "shapes_solid|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|solid"
-    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire")
+    "shapes_wire|${CMAKE_CURRENT_SOURCE_DIR}/programs/shapes.c|shapes|400x300|wire"
+    # what the window shows after a glFlush of front-buffer drawing (the shim's XGetImage)
+    "front_flush|${CMAKE_CURRENT_SOURCE_DIR}/programs/front_flush.c|front_flush|160x120|front-flush")
   # The demos, where they are built (not in the fuzz and TSan builds).
   if(MINIGL_BUILD_DEMOS)
     list(APPEND real_client_programs
@@ -129,7 +137,8 @@ if(MGLUT_XVFB AND MINIGLUT_WINDOWED_BACKEND AND MINIGL_BUILD_DEMOS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py ${CMAKE_CURRENT_BINARY_DIR}/output/window
                    "robot_arm:$<TARGET_FILE:demo_robot_arm>:4:@2 key s|@3 key e"
                    "blending:$<TARGET_FILE:demo_blending>:2:@2 key t"
-                   "interactive:$<TARGET_FILE:interactive>:6:@2 key g|@3 drag left 120 90 150 60|@4 menu right 2 1")
+                   "interactive:$<TARGET_FILE:interactive>:6:@2 key g|@3 drag left 120 90 150 60|@4 menu right 2 1"
+                   "front_flush:$<TARGET_FILE:front_flush>:1:")
   set_tests_properties(glut.window PROPERTIES LABELS glut)
 else()
   message(STATUS "glut.window: not registered (needs Xvfb, GLFW and the demos)")

@@ -14,7 +14,9 @@ source "$(dirname "$0")/xvfb.sh"
 for spec in "$@"; do
   IFS=: read -r name freeglut miniglut size arg <<<"$spec"
   echo "== $name"
-  SHIM_OUTPUT="$outdir/$name.freeglut.png" SHIM_SIZE="$size" LD_PRELOAD="$shim" timeout 60 "$freeglut" ${arg:+"$arg"}
+  # ARG is the program's argument, and tells the shim what to catch (front-flush).
+  SHIM_OUTPUT="$outdir/$name.freeglut.png" SHIM_SIZE="$size" SHIM_CAPTURE="$arg" LD_PRELOAD="$shim" \
+    timeout 60 "$freeglut" ${arg:+"$arg"}
   MINIGLUT_HEADLESS=1 MINIGLUT_OUTPUT="$outdir/$name.miniglut.png" "$miniglut" ${arg:+"$arg"}
   "$python" "$compare" --min-within1 99.9 "$outdir/$name.miniglut.png" "$outdir/$name.freeglut.png" || status=1
 done
