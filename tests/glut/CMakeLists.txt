@@ -1,6 +1,10 @@
 # GLUT programs run headless on miniGL's GLUT and on its Mesa build (miniglut_mesa),
 # images compared (run_pair.sh, compare_png.py); and GLUT's own behaviour.
 include(GlutPrograms.cmake)
+# The programs run by add_test write their images here; the scripts make their own
+# subdirectories, but api_check and errors would find none if they ran first (both
+# api_check tests failed so, together, in a -j2 run: "cannot write .../output/...png").
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # Scripted input: keys (one with shift), a special key, a drag, a menu choice through a
 # submenu, a reshape; the timer and idle callbacks animate on the virtual clock.
