@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
 
 namespace mgl {
 
@@ -65,19 +64,21 @@ void deduplicate(ListVertices::Piece& p) {
   const std::size_t n = b.size();
   if (n < 2 || !b.elements.empty()) return;
   using Key = std::array<std::uint32_t, 21 + 4 * (kMaxTextureUnits - 1)>;  // every attribute, in words
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      std::uint64_t h = 0xCBF29CE484222325ull;
-      for (std::uint32_t w : k) h = (h ^ w) * 0x100000001B3ull;
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
+  const auto hash = [](const Key& k) {
+    std::uint64_t h = 0xCBF29CE484222325ull;
+    for (std::uint32_t w : k) h = (h ^ w) * 0x100000001B3ull;
+    return h ^ (h >> 29);
   };
-  std::unordered_map<Key, std::uint32_t, Hash> seen;
-  seen.reserve(n);
-  VertexBatch out;
-  out.mode = b.mode;
-  out.elements.reserve(n);
-  std::vector<std::uint32_t> first_use;
+  // An open-addressed table of indices into `keys` (the distinct vertices' keys, in order
+  // of first use): no allocation a vertex, as a node-based map would make.
+  std::size_t slots = 16;
+  while (slots < 2 * n) slots *= 2;
+  constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
+  std::vector<std::uint32_t> table(slots, kEmpty);
+  std::vector<Key> keys;
+  keys.reserve(n);
+  std::vector<std::uint32_t> elements(n), first_use;
+  first_use.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     Key key{};
     std::size_t at = 0;
@@ -89,14 +90,26 @@ void deduplicate(ListVertices::Piece& p) {
 #define MGL_KEY(name, cur, vb) put(b.vb[k]);
     MGL_LIST_VERTEX_ATTRIBS(MGL_KEY)
 #undef MGL_KEY
-    const auto [it, added] = seen.try_emplace(key, static_cast<std::uint32_t>(out.size()));
-    if (added) {
-      append_range(out, b, k, k + 1);
+    std::size_t slot = static_cast<std::size_t>(hash(key)) & (slots - 1);
+    while (table[slot] != kEmpty && keys[table[slot]] != key) slot = (slot + 1) & (slots - 1);
+    if (table[slot] == kEmpty) {
+      table[slot] = static_cast<std::uint32_t>(keys.size());
+      keys.push_back(key);
       first_use.push_back(static_cast<std::uint32_t>(k));
     }
-    out.elements.push_back(it->second);
+    elements[k] = table[slot];
   }
-  if (out.size() == n) return;
+  if (keys.size() == n) return;  // all distinct: the batch stays as it is
+  VertexBatch out;
+  out.mode = b.mode;
+  // The distinct vertices in order of first use, in runs of consecutive ones.
+  for (std::size_t j = 0; j < first_use.size();) {
+    std::size_t e = j + 1;
+    while (e < first_use.size() && first_use[e] == first_use[e - 1] + 1) ++e;
+    append_range(out, b, first_use[j], first_use[e - 1] + 1);
+    j = e;
+  }
+  out.elements = std::move(elements);
   b = std::move(out);
   p.first_use = std::move(first_use);
 }
@@ -410,10 +423,22 @@ bool inside_begin_end_while_compiling(const Context& ctx) {
 bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::int64_t(std::size_t)>& index) {
   Context* ctx = current_context();
   if (!ctx || !ctx->lists.recording() || inside_begin_end_while_compiling(*ctx)) return false;
+  const auto elements = [count, &index] {
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::int64_t i = index(k);
+      if (i <= std::numeric_limits<GLint>::max()) mglArrayElement(static_cast<GLint>(i));
+    }
+  };
   mglBegin(mode);
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::int64_t i = index(k);
-    if (i <= std::numeric_limits<GLint>::max()) mglArrayElement(static_cast<GLint>(i));
+  // The glArrayElement calls fold into the open primitive as store() folds each one, but
+  // with the compile-time state swapped in once for the whole draw, not once a vertex (a
+  // closure, two state swaps and a material copy each: 2,000 instructions a vertex, 8 s
+  // of CPU under ASan for one fuzz input's draws).
+  if (ctx->lists.compiler->in_primitive) {
+    run_into_part(*ctx, elements);
+    if (ctx->lists.mode == GL_COMPILE_AND_EXECUTE) run_suppressed(*ctx, elements);
+  } else {
+    elements();
   }
   mglEnd();
   return true;
