@@ -76,7 +76,7 @@ enum class Workload {
   quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
   drawpixels_rgba, readpixels_frame,
   nurbs_trimmed,
-  occlusion_boxes
+  occlusion_boxes, stencil_mirror
 };
 
 constexpr int kInstances = 500, kInstanceCols = 25, kPatchCells = 10;  // 500 x 2 x 10 x 10 = 100k triangles
@@ -479,6 +479,14 @@ class GLSide final : public Side {
                                  cy + h * static_cast<float>(face[f][c][1]),
                                  cz + 0.5f * h * static_cast<float>(face[f][c][2])});
       }
+    } else if (workload == "stencil_mirror") {
+      workload_ = Workload::stencil_mirror;
+      // 400 smooth triangles above the mirror's line y = -0.2, reflected in it.
+      glEnable(GL_DEPTH_TEST);
+      for (int k = 0; k < 3 * 400; ++k)
+        vertices_.push_back({rng.signed_unit() * 0.5f + 0.5f, rng.signed_unit() * 0.5f + 0.5f,
+                             rng.signed_unit() * 0.5f + 0.5f, rng.signed_unit() * 0.9f,
+                             -0.15f + (rng.signed_unit() * 0.5f + 0.5f) * 1.1f, rng.signed_unit() * 0.8f});
     } else if (workload == "bitmap_text") {
       workload_ = Workload::bitmap_text;
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -636,6 +644,52 @@ class GLSide final : public Side {
         gluPwlCurve(nurbs_, 4, &w.island[0][0], 2, GLU_MAP1_TRIM_2);
         gluEndTrim(nurbs_);
         gluEndSurface(nurbs_);
+        break;
+      }
+      case Workload::stencil_mirror: {
+        glClear(GL_STENCIL_BUFFER_BIT);
+        const auto floor = [](float a) {
+          glBegin(GL_QUADS);
+          glColor4f(0.3f, 0.4f, 0.8f, a);
+          glVertex3f(-0.9f, -0.95f, 0.0f);
+          glVertex3f(0.9f, -0.95f, 0.0f);
+          glColor4f(0.6f, 0.7f, 0.9f, a);
+          glVertex3f(0.9f, -0.2f, 0.0f);
+          glVertex3f(-0.9f, -0.2f, 0.0f);
+          glEnd();
+        };
+        const auto objects = [this] {
+          glBegin(GL_TRIANGLES);
+          for (const Vertex& v : vertices_) {
+            glColor3f(v.r, v.g, v.b);
+            glVertex3f(v.x, v.y, v.z);
+          }
+          glEnd();
+        };
+        // The floor into the stencil alone.
+        glEnable(GL_STENCIL_TEST);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDepthMask(GL_FALSE);
+        glStencilFunc(GL_ALWAYS, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        floor(1.0f);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+        // The reflection where the floor is.
+        glStencilFunc(GL_EQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glPushMatrix();
+        glTranslatef(0.0f, -0.4f, 0.0f);
+        glScalef(1.0f, -1.0f, 1.0f);
+        objects();
+        glPopMatrix();
+        glDisable(GL_STENCIL_TEST);
+        // The floor blended over it, then the objects themselves.
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        floor(0.6f);
+        glDisable(GL_BLEND);
+        objects();
         break;
       }
       case Workload::occlusion_boxes: {

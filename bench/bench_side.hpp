@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 39> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 40> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_flat_depth16", "the quads of 'quads_flat' in a context with a 16-bit depth buffer (no stencil)"},
@@ -32,6 +32,7 @@ inline constexpr std::array<WorkloadInfo, 39> kWorkloads = {{
     {"quads_blended_stipple_masked", "'quads_blended_stipple' with glColorMask(TRUE, FALSE, TRUE, TRUE)"},
     {"quads_alpha_test", "the quads of 'quads_blended' with glAlphaFunc(GL_GREATER, 0.5): about half the fragments killed"},
     {"quads_stencil", "the quads of 'quads_smooth' (depth-tested) with the stencil test, GL_INCR_WRAP on every fragment"},
+    {"stencil_mirror", "a stencil mirror: a floor marks the stencil, 400 smooth triangles reflected where it is 1, the floor blended over them, the triangles above"},
     {"quads_logic_op", "the quads of 'quads_smooth' (depth-tested) through glLogicOp(GL_XOR)"},
     {"triangles", "100k small smooth-coloured depth-tested triangles, immediate mode"},
     {"triangles_list", "the triangles workload compiled once into a display list, glCallList per frame"},
