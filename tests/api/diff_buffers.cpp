@@ -315,10 +315,10 @@ void buffers_read(int width, int height, std::uint8_t* rgba, std::uint32_t* dept
 // glDrawBuffers: glCopyPixels reads the read buffer and writes every draw buffer there
 // as in a window's front and back (GL 1.5 § 4.3.3, ARB_framebuffer_object's § 4.4.2).
 // Mesa's framebuffer objects are not y-flipped as its window buffers are, and a
-// minifying negative y zoom rounds its texture coordinates apart there (zoom (1, -0.6):
-// 112 of 2,867 pixels, also with one buffer as both source and destination; (3.13,
-// -0.47) agrees in the window buffer of drawpixels_zoom), so the copies here zoom by
-// factors the two orientations agree on.
+// minifying negative y zoom rounds its texture coordinates apart there: the front copied
+// onto itself at zoom (1, -0.6) differs on 112 of 2,867 pixels in the framebuffer object
+// and on none in a single-buffered OSMesa window buffer (the same copy, probe of
+// 2026-12-24), so the copies here zoom by factors the two orientations agree on.
 
 namespace {
 
