@@ -87,10 +87,16 @@ inline vi nearest_aos_v(vf s, vi size, GLenum wrap) {
 struct AxisLanes {
   vi size{}, last{};
   vf size256{};
+  // linear_axis_v's constants, read from here: as literals GCC rebuilds each of them
+  // (mov, movd, broadcast) at every use.
+  vi one{}, half{}, fraction{};
   bool repeat_pot = false;
   void init(int n, GLenum wrap) {
     size = vi{} + n;
     last = vi{} + (n - 1);
+    one = vi{} + 1;
+    half = vi{} + 128;
+    fraction = vi{} + 255;
     size256 = vf{} + static_cast<float>(n * 256);
     repeat_pot = wrap == GL_REPEAT && (n & (n - 1)) == 0;
   }
@@ -100,10 +106,10 @@ struct AxisLanes {
 // neighbour the next one masked (sample.cpp linear_aos).
 inline void linear_axis_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1, vi& w) {
   if (a.repeat_pot) {
-    const vi u = round_v(s * a.size256) - 128;
+    const vi u = round_v(s * a.size256) - a.half;
     i0 = (u >> 8) & a.last;
-    i1 = (i0 + 1) & a.last;
-    w = u & 255;
+    i1 = (i0 + a.one) & a.last;
+    w = u & a.fraction;
     return;
   }
   linear_aos_v(s, a.size, wrap, i0, i1, w);
@@ -214,9 +220,22 @@ struct SplitV {
   vw rb, ga;
 };
 inline SplitV split(vu c) { return {(vw)(c & 0x00FF00FFu), (vw)c >> 8}; }
-// A weight of 0..255 per 32-bit lane in both of its 16-bit lanes.
+#if MGL_SPAN_AVX2
+// A weight w of 0..255 per 32-bit lane, as 128 w in both of its 16-bit lanes; the lerp
+// a + ((b - a) 128 w + 2^14) >> 15 (pmulhrsw), which equals ((256 - w) a + w b + 128) >> 8
+// for all 8-bit a, b and w (checked exhaustively) in three operations instead of five.
+// The weight's byte in both 16-bit lanes by one shuffle (w is below 256 everywhere).
+inline vw weight_w(vi w) {
+  const __m256i low_byte = _mm256_setr_epi8(0, -1, 0, -1, 4, -1, 4, -1, 8, -1, 8, -1, 12, -1, 12, -1, 0, -1, 0, -1, 4,
+                                            -1, 4, -1, 8, -1, 8, -1, 12, -1, 12, -1);
+  return (vw)_mm256_slli_epi16(_mm256_shuffle_epi8((__m256i)w, low_byte), 7);
+}
+inline vw lerp_w(vw w, vw a, vw b) { return a + (vw)_mm256_mulhrs_epi16((__m256i)(b - a), (__m256i)w); }
+#else
+// A weight of 0..255 per 32-bit lane in both of its 16-bit lanes (SSE2 has no pmulhrsw).
 inline vw weight_w(vi w) { return (vw)(w | (w << 16)); }
 inline vw lerp_w(vw w, vw a, vw b) { return ((256 - w) * a + w * b + 0x80) >> 8; }
+#endif
 inline SplitV lerp_split(vw w, const SplitV& a, const SplitV& b) { return {lerp_w(w, a.rb, b.rb), lerp_w(w, a.ga, b.ga)}; }
 inline SplitV select_split(vi m, const SplitV& a, const SplitV& b) {
   return {(vw)(m ? (vu)a.rb : (vu)b.rb), (vw)(m ? (vu)a.ga : (vu)b.ga)};
@@ -234,10 +253,13 @@ __attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u,
   linear_axis_v(s, u.s0, v.wrap_s, s0, s1, sw);
   linear_axis_v(t, u.t0, v.wrap_t, t0, t1, tw);
   const vi row0 = t0 * u.s0.size, row1 = t1 * u.s0.size;
-  const SplitV a = split(gather4_v(texels, row0 + s0) | u.alpha_or), b = split(gather4_v(texels, row0 + s1) | u.alpha_or);
-  const SplitV c = split(gather4_v(texels, row1 + s0) | u.alpha_or), d = split(gather4_v(texels, row1 + s1) | u.alpha_or);
+  const SplitV a = split(gather4_v(texels, row0 + s0)), b = split(gather4_v(texels, row0 + s1));
+  const SplitV c = split(gather4_v(texels, row1 + s0)), d = split(gather4_v(texels, row1 + s1));
   const vw ws = weight_w(sw);
-  return lerp_split(weight_w(tw), lerp_split(ws, a, b), lerp_split(ws, c, d));
+  SplitV out = lerp_split(weight_w(tw), lerp_split(ws, a, b), lerp_split(ws, c, d));
+  // RGBX8's alpha set once after the filter: the lerps of 255 and 255 are 255.
+  out.ga = (vw)((vu)out.ga | (u.alpha_or >> 8));
+  return out;
 }
 
 // The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
@@ -359,6 +381,15 @@ struct ShadeLanes {
   vf constant_wc{};
   // Every enabled unit modulates: each is sampled and applied in turn.
   bool all_modulate = false;
+  // ... and samples one level with one filter (no level of detail): the common textured
+  // draw, shaded by a function of its own that pays for none of the general path's
+  // frame, spills and switches (quads_textured: 308 instructions a call to 154).
+  bool single_level = false;
+  // How run() shades: 0 the general path, else run_single_level for one unit (1) or two
+  // (2) and four interpolated colours, or for any other single_level draw (3).
+  int single_kind = 0;
+  std::array<const UnitLanes*, kMaxTextureUnits> enabled{};  // the enabled units, in order
+  int enabled_count = 0;
   // The colours (primary, secondary): 0 unused (zero), 1 flat, 2 interpolated.
   std::array<std::uint8_t, 7> color_kind{};
   PlaneV color[7];
@@ -376,6 +407,8 @@ struct ShadeLanes {
     for (int j = 0; j < l.flat_count; ++j) kinds[static_cast<std::size_t>(l.flat[static_cast<std::size_t>(j)])] = 1;
     const auto kind = [&](int k) -> std::uint8_t { return kinds[static_cast<std::size_t>(k)]; };
     lanes = true;
+    single_level = false;
+    single_kind = 0;
     for (int u = 0; u < s.units; ++u) {
       const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
       if (!su.enabled) continue;
@@ -423,13 +456,23 @@ struct ShadeLanes {
     oow_constant = constant(interp.oow);
     if (oow_constant) constant_wc = 1.0f / at(oow, lane_index(), vf{});
     all_modulate = true;
-    for (int u = 0; u < s.units; ++u)
-      if (s.unit[static_cast<std::size_t>(u)].enabled && !unit[static_cast<std::size_t>(u)].modulate) all_modulate = false;
+    single_level = true;
+    enabled_count = 0;
+    for (int u = 0; u < s.units; ++u) {
+      if (!s.unit[static_cast<std::size_t>(u)].enabled) continue;
+      const UnitLanes& ul = unit[static_cast<std::size_t>(u)];
+      if (!ul.modulate) all_modulate = false;
+      if (ul.view->needs_lod) single_level = false;
+      enabled[static_cast<std::size_t>(enabled_count++)] = &ul;
+    }
+    single_level = single_level && all_modulate;
     for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
       color_kind[static_cast<std::size_t>(k)] = kind(k);
       color[k] = PlaneV(interp.varying[static_cast<std::size_t>(k)]);
     }
     if (s.fog) fog = PlaneV(interp.varying[kVaryingFogCoord]);
+    const bool smooth = color_kind[0] == 2 && color_kind[1] == 2 && color_kind[2] == 2 && color_kind[3] == 2;
+    single_kind = !single_level ? 0 : smooth && enabled_count == 1 ? 1 : smooth && enabled_count == 2 ? 2 : 3;
   }
 
   // A unit's (s, t) at (fx, r) after the projective divide (shade.cpp unit_coord).
@@ -595,8 +638,37 @@ struct ShadeLanes {
     return color;
   }
 
+  // run() for single_level draws: Units of them (0: enabled_count) and, when Smooth,
+  // the four colours interpolated.
+  template <int Units, bool Smooth>
+  __attribute__((noinline)) Vec4V run_single_level(vf fx, vf r) const {
+    const vf wc = oow_constant ? constant_wc : 1.0f / at(oow, fx, r);
+    vf c[4];  // not the returned Vec4V, which GCC would store at every unit
+    for (int k = 0; k < 4; ++k) c[k] = Smooth ? at(color[k], fx, r) * wc : color_varying(k, fx, r, wc);
+    const int n = Units > 0 ? Units : enabled_count;
+    for (int i = 0; i < n; ++i) {
+      const UnitLanes& u = *enabled[static_cast<std::size_t>(i)];
+      const vf rq = u.rq_constant ? u.rq : 1.0f / (at(u.coord[3], fx, r) * wc);
+      const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
+      const Vec4V x = split_to_float(sample_single_v(u, s, t));
+      for (int k = 0; k < 4; ++k) c[k] = x.c[k] * c[k];
+    }
+    Vec4V out{{c[0], c[1], c[2], c[3]}};
+    sum_and_fog(out, fx, r, wc);
+    return out;
+  }
+
   // The colours of the fragments at (fx, r), unclamped (shade.cpp shade()).
-  Vec4V run(vf fx, vf r, vi live) const {
+  __attribute__((always_inline)) Vec4V run(vf fx, vf r, vi live) const {
+    switch (single_kind) {
+      case 1: return run_single_level<1, true>(fx, r);
+      case 2: return run_single_level<2, true>(fx, r);
+      case 3: return run_single_level<0, false>(fx, r);
+      default: return run_general(fx, r, live);
+    }
+  }
+
+  __attribute__((noinline)) Vec4V run_general(vf fx, vf r, vi live) const {
     const fragment::ShadeState& s = *state;
     if (!lanes) {
       Vec4V out;
