@@ -653,6 +653,40 @@ struct Channels {
   }
 };
 
+// The float filter on 16-bit words (the `sixteen` case of half_image) for four words of
+// the new row at once, SSE2: `from` points at the eight words of row y0 and of row y1
+// under them. The words are a texel's n channels (n = 1, 2 or 4), so the words a new
+// word filters are the pattern's even and odd words (n = 1), pairs (2) or halves (4).
+// The operations are the scalar ones, each as a single rounding, in the same order.
+inline void half_words4(const std::uint16_t* r0, const std::uint16_t* r1, std::uint16_t* out, int n) {
+  const __m128i zero = _mm_setzero_si128();
+  const auto split = [&](__m128i v, __m128i& a, __m128i& b) {
+    if (n == 1) {
+      a = _mm_and_si128(v, _mm_set1_epi32(0xFFFF));
+      b = _mm_srli_epi32(v, 16);
+    } else if (n == 2) {
+      a = _mm_unpacklo_epi16(_mm_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 2, 0)), zero);
+      b = _mm_unpackhi_epi16(_mm_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 2, 0)), zero);
+    } else {
+      a = _mm_unpacklo_epi16(v, zero);
+      b = _mm_unpackhi_epi16(v, zero);
+    }
+  };
+  const __m128 k = _mm_set1_ps(1.0f / 65535.0f), half = _mm_set1_ps(0.5f);
+  const auto lerp_half = [&](__m128 p, __m128 q) { return _mm_add_ps(p, _mm_mul_ps(half, _mm_sub_ps(q, p))); };
+  __m128i a0, b0, a1, b1;
+  split(_mm_loadu_si128(reinterpret_cast<const __m128i*>(r0)), a0, b0);
+  split(_mm_loadu_si128(reinterpret_cast<const __m128i*>(r1)), a1, b1);
+  const auto f = [&](__m128i v) { return _mm_mul_ps(_mm_cvtepi32_ps(v), k); };
+  const __m128 top = lerp_half(f(a0), f(b0)), bottom = lerp_half(f(a1), f(b1));
+  // float_to_unorm_lp(v, 16): v (2^16 - 1) / 2^16 + 2^7, the mantissa's low 16 bits.
+  const float scale = static_cast<float>(65535.0 / 65536.0);
+  const __m128 m = _mm_add_ps(_mm_mul_ps(lerp_half(top, bottom), _mm_set1_ps(scale)), _mm_set1_ps(128.0f));
+  __m128i w = _mm_and_si128(_mm_castps_si128(m), _mm_set1_epi32(0xFFFF));
+  w = _mm_shufflehi_epi16(_mm_shufflelo_epi16(w, _MM_SHUFFLE(3, 3, 2, 0)), _MM_SHUFFLE(3, 3, 2, 0));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_shuffle_epi32(w, _MM_SHUFFLE(3, 3, 2, 0)));
+}
+
 std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   auto dst = std::make_shared<TextureImage>();
   dst->border = src.border;
@@ -672,11 +706,22 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   const bool sixteen = !eight && !ch.d.packed && ch.d.elem == pixel::Elem::u16 && ch.d.count <= 4 &&
                        bytes == 2 * std::size_t(ch.d.count);
   const float k16 = 1.0f / 65535.0f;
+  const int n16 = sixteen ? ch.d.count : 0;
   for (int y = 0; y < dst->height; ++y) {
     const std::uint8_t* r0 = src.row(y * sy, 0);
     const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
     std::uint8_t* out = dst->row(y, 0);
-    for (int x = 0; x < dst->width; ++x) {
+    int x = 0;
+    if (sx == 2 && (n16 == 1 || n16 == 2 || n16 == 4)) {
+      // Four words of the new row at a time (the texture_generate_mipmap16 bench: 178
+      // instructions a texel of RGBA16 before).
+      const int words = dst->width * n16;
+      for (int j = 0; j + 4 <= words; j += 4)
+        half_words4(reinterpret_cast<const std::uint16_t*>(r0) + 2 * j, reinterpret_cast<const std::uint16_t*>(r1) + 2 * j,
+                    reinterpret_cast<std::uint16_t*>(out) + j, n16);
+      x = (words & ~3) / n16;
+    }
+    for (; x < dst->width; ++x) {
       if (eight) {
         for (std::size_t c = 0; c < bytes; ++c) {
           const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
