@@ -22,8 +22,10 @@
 #include "pixel/pixel_format.hpp"
 #include "state/texture_state.hpp"
 #include "texture/formats.hpp"
+#include "texture/sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <emmintrin.h>
 #include <new>
@@ -588,10 +590,7 @@ bool eight_bit_generation(TexelFormat f) {
 // exact, so fused or not alike), and written back by lp_build_clamped_float_to_
 // unsigned_norm. Measured against Mesa: every texel of RGBA16, RGB16, L16, A16, I16,
 // L16A16, DEPTH_COMPONENT16 and DEPTH_COMPONENT24 equal (tests/texture, "texture:
-// GL_GENERATE_MIPMAP"). 32-bit depth is not generated: llvmpipe's 32-bit depth write
-// (fptoui of v * 2^31, shifted) matched 10 of 16 texels in that probe, the cause not
-// found; nor are the packed formats, not measured yet (tests/render/
-// expected-differences.txt, generate-mipmap-unmeasured-formats).
+// GL_GENERATE_MIPMAP").
 bool float_generation(TexelFormat f) {
   switch (f) {
     case TexelFormat::rgba16:
@@ -605,7 +604,58 @@ bool float_generation(TexelFormat f) {
     default: return false;
   }
 }
-bool generates_mipmaps(TexelFormat f) { return eight_bit_generation(f) || float_generation(f); }
+
+// The packed colour formats: llvmpipe renders the blit to them through its
+// "arithmetic" formats' store (lp_state_fs.c convert_from_blend_type): the colour as
+// unorm8 (fields of at most 8 bits) or unorm16 (10-bit fields), then each field scaled
+// down by scale_bits. Fields of at most 8 bits are sampled by the 8-bit sampler (each
+// widened to 8 bits by replication, the 8-bit filter above); RGB10_A2 by the float
+// sampler, stored to 16 bits as the 16-bit formats are.
+bool packed8_generation(TexelFormat f) {
+  switch (f) {
+    case TexelFormat::l4a4:
+    case TexelFormat::b5g6r5:
+    case TexelFormat::b5g5r5x1:
+    case TexelFormat::b5g5r5a1:
+    case TexelFormat::b4g4r4x4:
+    case TexelFormat::b4g4r4a4:
+    case TexelFormat::b2g3r3: return true;
+    default: return false;
+  }
+}
+bool packed10_generation(TexelFormat f) { return f == TexelFormat::r10g10b10x2 || f == TexelFormat::r10g10b10a2; }
+
+bool generates_mipmaps(TexelFormat f) {
+  return eight_bit_generation(f) || float_generation(f) || packed8_generation(f) || packed10_generation(f) ||
+         f == TexelFormat::z32;
+}
+
+// lp_state_fs.c scale_bits from src to dst < src bits: a shift where it drops no more
+// bits than it keeps (4 bits through floats), else the rescale with a rounding term.
+std::uint32_t float_to_unorm_lp(float v, int n);
+std::uint32_t scale_bits_down(std::uint32_t v, int src, int dst) {
+  if (dst >= src) return v;
+  const int delta = src - dst;
+  if (delta <= dst) {
+    if (dst == 4) return float_to_unorm_lp(static_cast<float>(v) * (1.0f / static_cast<float>((1u << src) - 1u)), 4);
+    return v >> delta;
+  }
+  return ((v >> dst) * ((1u << dst) - 1u) + (1u << (delta - 1))) >> delta;
+}
+
+// 32-bit depth: the float sampler reads the top 23 bits (lp_build_unsigned_norm_to_
+// float beyond the mantissa: (v >> 9 | 1.0f) - 1, times f32(2^23 / (2^23 - 1))), and
+// the depth write is lp_build_clamped_float_to_unsigned_norm at 32 bits: u = fptoui
+// (z 2^31), then (u << 1) - (u >> 31).
+float z32_to_float(std::uint32_t v) {
+  const float scale = static_cast<float>(8388608.0 / 8388607.0);
+  return (std::bit_cast<float>((v >> 9) | 0x3F800000u) - 1.0f) * scale;
+}
+std::uint32_t float_to_z32(float z) {
+  z = std::clamp(z, 0.0f, 1.0f);
+  const auto u = static_cast<std::uint32_t>(z * 2147483648.0f);
+  return (u << 1) - (u >> 31);
+}
 
 int lerp_half(int p, int q) { return p + ((128 * (q - p) + 128) >> 8); }
 
@@ -700,6 +750,7 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   const std::size_t bytes = src.texel_bytes();
   const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
   const bool eight = eight_bit_generation(src.format);
+  const bool packed8 = packed8_generation(src.format), packed10 = packed10_generation(src.format);
   const Channels ch{texel_format_info(src.format).desc};
   const auto half = [](float p, float q) { return p + 0.5f * (q - p); };
   // Channels of 16-bit words (RGBA16, L16, ...; not the packed depth formats).
@@ -750,13 +801,31 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
         continue;
       }
       const std::size_t a = std::size_t(x * sx) * bytes, b = std::size_t(x * sx + (sx - 1)) * bytes;
+      if (packed8) {
+        for (int c = 0; c < ch.d.count; ++c) {
+          const int n = ch.bits(c);
+          const auto texel = [&](const std::uint8_t* p) { return texture::widen8(ch.get(p, c), n); };
+          const int top = sx > 1 ? lerp_half(texel(r0 + a), texel(r0 + b)) : texel(r0 + a);
+          const int bottom = sx > 1 ? lerp_half(texel(r1 + a), texel(r1 + b)) : texel(r1 + a);
+          const int v = sy > 1 ? lerp_half(top, bottom) : top;
+          ch.put(out + std::size_t(x) * bytes, c, scale_bits_down(std::uint32_t(v), 8, n));
+        }
+        continue;
+      }
+      if (src.format == TexelFormat::z32) {
+        const auto texel = [&](const std::uint8_t* p) { return z32_to_float(ch.get(p, 0)); };
+        const float top = half(texel(r0 + a), texel(r0 + b)), bottom = half(texel(r1 + a), texel(r1 + b));
+        ch.put(out + std::size_t(x) * bytes, 0, float_to_z32(half(top, bottom)));
+        continue;
+      }
       for (int c = 0; c < ch.d.count; ++c) {
         const int n = ch.bits(c);
         const float k = 1.0f / static_cast<float>((1u << n) - 1u);
         const auto texel = [&](const std::uint8_t* p) { return static_cast<float>(ch.get(p, c)) * k; };
         const float top = half(texel(r0 + a), texel(r0 + b));
         const float bottom = half(texel(r1 + a), texel(r1 + b));
-        ch.put(out + std::size_t(x) * bytes, c, float_to_unorm_lp(half(top, bottom), n));
+        const float v = half(top, bottom);
+        ch.put(out + std::size_t(x) * bytes, c, packed10 ? scale_bits_down(float_to_unorm_lp(v, 16), 16, n) : float_to_unorm_lp(v, n));
       }
     }
   }

@@ -168,21 +168,6 @@ Raw raw_texel(const TextureImage& img, const pixel::PixelDesc& d, int x, int y, 
 
 using Texel8 = std::array<int, 4>;  // 0..255 per channel, RGBA
 
-// llvmpipe's widening of narrow unorm channels to 8 bits: bit replication
-// (lp_bld_format_aos.c scale_bits_up).
-int widen8(std::uint32_t v, int bits) {
-  switch (bits) {
-    case 8: return int(v);
-    case 1: return v ? 255 : 0;
-    case 2: return int(v * 0x55u);
-    case 3: return int((v << 5) | (v << 2) | (v >> 1));
-    case 4: return int(v << 4 | v);
-    case 5: return int(v << 3 | v >> 2);
-    case 6: return int(v << 2 | v >> 4);
-    default: return int(v >> (bits - 8));
-  }
-}
-
 Texel8 fetch8(const SamplerView& view, const TextureImage& img, int x, int y, int z) {
   if (view.format == TexelFormat::rgba8 || view.format == TexelFormat::rgbx8) {
     const std::uint8_t* p = img.row(y, z) + std::size_t(x) * 4;

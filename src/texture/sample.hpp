@@ -16,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 
 namespace mgl::texture {
@@ -66,6 +67,21 @@ struct QuadCoords {
   Coord tl, tr, bl, br;
   bool right = false, bottom = false;
 };
+
+// llvmpipe's widening of a unorm channel of at most 8 bits to 8: bit replication
+// (lp_bld_format_aos.c scale_bits_up).
+inline int widen8(std::uint32_t v, int bits) {
+  switch (bits) {
+    case 8: return int(v);
+    case 1: return v ? 255 : 0;
+    case 2: return int(v * 0x55u);
+    case 3: return int((v << 5) | (v << 2) | (v >> 1));
+    case 4: return int(v << 4 | v);
+    case 5: return int(v << 3 | v >> 2);
+    case 6: return int(v << 2 | v >> 4);
+    default: return int(v >> (bits - 8));
+  }
+}
 
 // The texel value (RGBA, swizzled by the base format) at `c`, the level chosen from `quad`.
 glm::vec4 sample(const SamplerView& v, const Coord& c, const QuadCoords& quad);

@@ -279,7 +279,7 @@ void texture_copy_images(Env& env) {
 
 namespace mgl::apitest::MGL_SCENE_SIDE {
 
-// GL_GENERATE_MIPMAP (§ 3.8.8) for the 8-bit formats: every generated level's size and
+// GL_GENERATE_MIPMAP (§ 3.8.8) for every stored format: every generated level's size and
 // texels, after glTexImage and glTexSubImage of the base level, with BASE_LEVEL and
 // MAX_LEVEL in play.
 void texture_generate_mipmap(Env& env) {
@@ -339,6 +339,37 @@ void texture_generate_mipmap(Env& env) {
       glGetTexImage(GL_TEXTURE_2D, l, w.format, type, out.data());
       log.bytes(label + " level " + std::to_string(l), reinterpret_cast<const std::uint8_t*>(out.data()),
                 out.size() * sizeof(GLuint));
+    }
+    err(log, label + " error");
+  }
+  // The packed formats and 32-bit depth, uploaded and read back in a packed type that
+  // carries every stored bit (32-bit depth as UNSIGNED_INT).
+  struct Packed {
+    GLenum internal, format, type;
+    int bytes;  // per texel in `type`
+  };
+  const Packed packed_formats[] = {{GL_RGB5_A1, GL_BGRA, GL_UNSIGNED_SHORT_1_5_5_5_REV, 2},
+                                   {GL_RGBA4, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, 2},
+                                   {GL_RGBA2, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, 2},
+                                   {GL_RGB5, GL_BGRA, GL_UNSIGNED_SHORT_1_5_5_5_REV, 2},
+                                   {GL_RGB4, GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, 2},
+                                   {GL_RGB, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 2},
+                                   {GL_R3_G3_B2, GL_RGB, GL_UNSIGNED_BYTE_3_3_2, 1},
+                                   {GL_LUMINANCE4_ALPHA4, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, 2},
+                                   {GL_RGB10_A2, GL_RGBA, GL_UNSIGNED_INT_2_10_10_10_REV, 4},
+                                   {GL_RGB10, GL_RGBA, GL_UNSIGNED_INT_2_10_10_10_REV, 4},
+                                   {GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4}};
+  for (const Packed& f : packed_formats) {
+    const std::string label = "generate " + hex(f.internal) + " " + hex(f.type);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internal), 16, 4, 0, f.format, f.type, wide.data());
+    err(log, label);
+    GLint stored = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &stored);
+    log.integers(label + " internal format", &stored, 1);
+    for (int l = 0; l < 5; ++l) {
+      std::vector<std::uint8_t> out(16 * 4 * 4 + 8, 0xA5);
+      glGetTexImage(GL_TEXTURE_2D, l, f.format, f.type, out.data());
+      log.bytes(label + " level " + std::to_string(l), out.data(), std::size_t((16 >> l) * std::max(4 >> l, 1) * f.bytes));
     }
     err(log, label + " error");
   }
