@@ -22,8 +22,10 @@
 #include "pixel/pixel_format.hpp"
 #include "state/texture_state.hpp"
 #include "texture/formats.hpp"
+#include "texture/sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <emmintrin.h>
 #include <new>
@@ -588,10 +590,7 @@ bool eight_bit_generation(TexelFormat f) {
 // exact, so fused or not alike), and written back by lp_build_clamped_float_to_
 // unsigned_norm. Measured against Mesa: every texel of RGBA16, RGB16, L16, A16, I16,
 // L16A16, DEPTH_COMPONENT16 and DEPTH_COMPONENT24 equal (tests/texture, "texture:
-// GL_GENERATE_MIPMAP"). 32-bit depth is not generated: llvmpipe's 32-bit depth write
-// (fptoui of v * 2^31, shifted) matched 10 of 16 texels in that probe, the cause not
-// found; nor are the packed formats, not measured yet (tests/render/
-// expected-differences.txt, generate-mipmap-unmeasured-formats).
+// GL_GENERATE_MIPMAP").
 bool float_generation(TexelFormat f) {
   switch (f) {
     case TexelFormat::rgba16:
@@ -605,7 +604,58 @@ bool float_generation(TexelFormat f) {
     default: return false;
   }
 }
-bool generates_mipmaps(TexelFormat f) { return eight_bit_generation(f) || float_generation(f); }
+
+// The packed colour formats: llvmpipe renders the blit to them through its
+// "arithmetic" formats' store (lp_state_fs.c convert_from_blend_type): the colour as
+// unorm8 (fields of at most 8 bits) or unorm16 (10-bit fields), then each field scaled
+// down by scale_bits. Fields of at most 8 bits are sampled by the 8-bit sampler (each
+// widened to 8 bits by replication, the 8-bit filter above); RGB10_A2 by the float
+// sampler, stored to 16 bits as the 16-bit formats are.
+bool packed8_generation(TexelFormat f) {
+  switch (f) {
+    case TexelFormat::l4a4:
+    case TexelFormat::b5g6r5:
+    case TexelFormat::b5g5r5x1:
+    case TexelFormat::b5g5r5a1:
+    case TexelFormat::b4g4r4x4:
+    case TexelFormat::b4g4r4a4:
+    case TexelFormat::b2g3r3: return true;
+    default: return false;
+  }
+}
+bool packed10_generation(TexelFormat f) { return f == TexelFormat::r10g10b10x2 || f == TexelFormat::r10g10b10a2; }
+
+bool generates_mipmaps(TexelFormat f) {
+  return eight_bit_generation(f) || float_generation(f) || packed8_generation(f) || packed10_generation(f) ||
+         f == TexelFormat::z32;
+}
+
+// lp_state_fs.c scale_bits from src to dst < src bits: a shift where it drops no more
+// bits than it keeps (4 bits through floats), else the rescale with a rounding term.
+std::uint32_t float_to_unorm_lp(float v, int n);
+std::uint32_t scale_bits_down(std::uint32_t v, int src, int dst) {
+  if (dst >= src) return v;
+  const int delta = src - dst;
+  if (delta <= dst) {
+    if (dst == 4) return float_to_unorm_lp(static_cast<float>(v) * (1.0f / static_cast<float>((1u << src) - 1u)), 4);
+    return v >> delta;
+  }
+  return ((v >> dst) * ((1u << dst) - 1u) + (1u << (delta - 1))) >> delta;
+}
+
+// 32-bit depth: the float sampler reads the top 23 bits (lp_build_unsigned_norm_to_
+// float beyond the mantissa: (v >> 9 | 1.0f) - 1, times f32(2^23 / (2^23 - 1))), and
+// the depth write is lp_build_clamped_float_to_unsigned_norm at 32 bits: u = fptoui
+// (z 2^31), then (u << 1) - (u >> 31).
+float z32_to_float(std::uint32_t v) {
+  const float scale = static_cast<float>(8388608.0 / 8388607.0);
+  return (std::bit_cast<float>((v >> 9) | 0x3F800000u) - 1.0f) * scale;
+}
+std::uint32_t float_to_z32(float z) {
+  z = std::clamp(z, 0.0f, 1.0f);
+  const auto u = static_cast<std::uint32_t>(z * 2147483648.0f);
+  return (u << 1) - (u >> 31);
+}
 
 int lerp_half(int p, int q) { return p + ((128 * (q - p) + 128) >> 8); }
 
@@ -653,6 +703,40 @@ struct Channels {
   }
 };
 
+// The float filter on 16-bit words (the `sixteen` case of half_image) for four words of
+// the new row at once, SSE2: `from` points at the eight words of row y0 and of row y1
+// under them. The words are a texel's n channels (n = 1, 2 or 4), so the words a new
+// word filters are the pattern's even and odd words (n = 1), pairs (2) or halves (4).
+// The operations are the scalar ones, each as a single rounding, in the same order.
+inline void half_words4(const std::uint16_t* r0, const std::uint16_t* r1, std::uint16_t* out, int n) {
+  const __m128i zero = _mm_setzero_si128();
+  const auto split = [&](__m128i v, __m128i& a, __m128i& b) {
+    if (n == 1) {
+      a = _mm_and_si128(v, _mm_set1_epi32(0xFFFF));
+      b = _mm_srli_epi32(v, 16);
+    } else if (n == 2) {
+      a = _mm_unpacklo_epi16(_mm_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 2, 0)), zero);
+      b = _mm_unpackhi_epi16(_mm_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 2, 0)), zero);
+    } else {
+      a = _mm_unpacklo_epi16(v, zero);
+      b = _mm_unpackhi_epi16(v, zero);
+    }
+  };
+  const __m128 k = _mm_set1_ps(1.0f / 65535.0f), half = _mm_set1_ps(0.5f);
+  const auto lerp_half = [&](__m128 p, __m128 q) { return _mm_add_ps(p, _mm_mul_ps(half, _mm_sub_ps(q, p))); };
+  __m128i a0, b0, a1, b1;
+  split(_mm_loadu_si128(reinterpret_cast<const __m128i*>(r0)), a0, b0);
+  split(_mm_loadu_si128(reinterpret_cast<const __m128i*>(r1)), a1, b1);
+  const auto f = [&](__m128i v) { return _mm_mul_ps(_mm_cvtepi32_ps(v), k); };
+  const __m128 top = lerp_half(f(a0), f(b0)), bottom = lerp_half(f(a1), f(b1));
+  // float_to_unorm_lp(v, 16): v (2^16 - 1) / 2^16 + 2^7, the mantissa's low 16 bits.
+  const float scale = static_cast<float>(65535.0 / 65536.0);
+  const __m128 m = _mm_add_ps(_mm_mul_ps(lerp_half(top, bottom), _mm_set1_ps(scale)), _mm_set1_ps(128.0f));
+  __m128i w = _mm_and_si128(_mm_castps_si128(m), _mm_set1_epi32(0xFFFF));
+  w = _mm_shufflehi_epi16(_mm_shufflelo_epi16(w, _MM_SHUFFLE(3, 3, 2, 0)), _MM_SHUFFLE(3, 3, 2, 0));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_shuffle_epi32(w, _MM_SHUFFLE(3, 3, 2, 0)));
+}
+
 std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   auto dst = std::make_shared<TextureImage>();
   dst->border = src.border;
@@ -666,17 +750,29 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   const std::size_t bytes = src.texel_bytes();
   const int sx = src.width > 1 ? 2 : 1, sy = src.height > 1 ? 2 : 1;
   const bool eight = eight_bit_generation(src.format);
+  const bool packed8 = packed8_generation(src.format), packed10 = packed10_generation(src.format);
   const Channels ch{texel_format_info(src.format).desc};
   const auto half = [](float p, float q) { return p + 0.5f * (q - p); };
   // Channels of 16-bit words (RGBA16, L16, ...; not the packed depth formats).
   const bool sixteen = !eight && !ch.d.packed && ch.d.elem == pixel::Elem::u16 && ch.d.count <= 4 &&
                        bytes == 2 * std::size_t(ch.d.count);
   const float k16 = 1.0f / 65535.0f;
+  const int n16 = sixteen ? ch.d.count : 0;
   for (int y = 0; y < dst->height; ++y) {
     const std::uint8_t* r0 = src.row(y * sy, 0);
     const std::uint8_t* r1 = src.row(y * sy + (sy - 1), 0);
     std::uint8_t* out = dst->row(y, 0);
-    for (int x = 0; x < dst->width; ++x) {
+    int x = 0;
+    if (sx == 2 && (n16 == 1 || n16 == 2 || n16 == 4)) {
+      // Four words of the new row at a time (the texture_generate_mipmap16 bench: 178
+      // instructions a texel of RGBA16 before).
+      const int words = dst->width * n16;
+      for (int j = 0; j + 4 <= words; j += 4)
+        half_words4(reinterpret_cast<const std::uint16_t*>(r0) + 2 * j, reinterpret_cast<const std::uint16_t*>(r1) + 2 * j,
+                    reinterpret_cast<std::uint16_t*>(out) + j, n16);
+      x = (words & ~3) / n16;
+    }
+    for (; x < dst->width; ++x) {
       if (eight) {
         for (std::size_t c = 0; c < bytes; ++c) {
           const std::size_t a = std::size_t(x * sx) * bytes + c, b = std::size_t(x * sx + (sx - 1)) * bytes + c;
@@ -705,13 +801,31 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
         continue;
       }
       const std::size_t a = std::size_t(x * sx) * bytes, b = std::size_t(x * sx + (sx - 1)) * bytes;
+      if (packed8) {
+        for (int c = 0; c < ch.d.count; ++c) {
+          const int n = ch.bits(c);
+          const auto texel = [&](const std::uint8_t* p) { return texture::widen8(ch.get(p, c), n); };
+          const int top = sx > 1 ? lerp_half(texel(r0 + a), texel(r0 + b)) : texel(r0 + a);
+          const int bottom = sx > 1 ? lerp_half(texel(r1 + a), texel(r1 + b)) : texel(r1 + a);
+          const int v = sy > 1 ? lerp_half(top, bottom) : top;
+          ch.put(out + std::size_t(x) * bytes, c, scale_bits_down(std::uint32_t(v), 8, n));
+        }
+        continue;
+      }
+      if (src.format == TexelFormat::z32) {
+        const auto texel = [&](const std::uint8_t* p) { return z32_to_float(ch.get(p, 0)); };
+        const float top = half(texel(r0 + a), texel(r0 + b)), bottom = half(texel(r1 + a), texel(r1 + b));
+        ch.put(out + std::size_t(x) * bytes, 0, float_to_z32(half(top, bottom)));
+        continue;
+      }
       for (int c = 0; c < ch.d.count; ++c) {
         const int n = ch.bits(c);
         const float k = 1.0f / static_cast<float>((1u << n) - 1u);
         const auto texel = [&](const std::uint8_t* p) { return static_cast<float>(ch.get(p, c)) * k; };
         const float top = half(texel(r0 + a), texel(r0 + b));
         const float bottom = half(texel(r1 + a), texel(r1 + b));
-        ch.put(out + std::size_t(x) * bytes, c, float_to_unorm_lp(half(top, bottom), n));
+        const float v = half(top, bottom);
+        ch.put(out + std::size_t(x) * bytes, c, packed10 ? scale_bits_down(float_to_unorm_lp(v, 16), 16, n) : float_to_unorm_lp(v, n));
       }
     }
   }
