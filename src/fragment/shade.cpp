@@ -143,6 +143,33 @@ std::shared_ptr<ShadeState> shade_state(const Context& ctx, bool color_sum) {
 
 bool same_shading(const ShadeState& a, const ShadeState& b) { return a == b; }
 
+void derive_lanes(ShadeState& s) {
+  const VaryingLayout& l = interned_varying_layout(s.layout);
+  // Each varying's kind in one pass over the layout's lists (a flat entry wins).
+  std::array<std::uint8_t, kVaryingCount> kinds{};
+  for (int j = 0; j < l.smooth_count; ++j) kinds[l.smooth[std::size_t(j)]] = 2;
+  for (int j = 0; j < l.flat_count; ++j) kinds[l.flat[std::size_t(j)]] = 1;
+  s.lanes = !s.fog || kinds[kVaryingFogCoord] == 2;
+  s.all_modulate = true;
+  for (int u = 0; u < s.units; ++u) {
+    const ShadeUnit& su = s.unit[std::size_t(u)];
+    s.modulate[std::size_t(u)] = false;
+    if (!su.enabled) continue;
+    const texture::SamplerView& v = su.view;
+    const bool rgba8 = v.format == TexelFormat::rgba8 || v.format == TexelFormat::rgbx8;
+    if (!(v.aos && v.dims == 2 && v.faces == 1 && rgba8 && kinds[std::size_t(kVaryingTexCoord0 + 4 * u)] == 2))
+      s.lanes = false;
+    const Combiner& cb = su.combiner;
+    s.modulate[std::size_t(u)] =
+        cb.mode_rgb == GL_MODULATE && cb.mode_alpha == GL_MODULATE && cb.shift_rgb == 0 && cb.shift_alpha == 0 &&
+        cb.source_rgb[0] == GL_TEXTURE && cb.source_rgb[1] == GL_PREVIOUS && cb.source_alpha[0] == GL_TEXTURE &&
+        cb.source_alpha[1] == GL_PREVIOUS && cb.operand_rgb[0] == GL_SRC_COLOR && cb.operand_rgb[1] == GL_SRC_COLOR &&
+        cb.operand_alpha[0] == GL_SRC_ALPHA && cb.operand_alpha[1] == GL_SRC_ALPHA;
+    s.all_modulate = s.all_modulate && s.modulate[std::size_t(u)];
+  }
+  for (std::size_t k = 0; k < s.color_kind.size(); ++k) s.color_kind[k] = kinds[k];
+}
+
 namespace {
 
 int combiner_arguments(GLenum mode) {

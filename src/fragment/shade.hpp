@@ -55,8 +55,22 @@ struct ShadeState {
   // density/ln 2, density/sqrt(ln 2).
   std::array<float, 4> fog_params{};
   glm::vec4 fog_color{0.0f};
+  // Derived with the layout (derive_lanes), for the span walks' shading
+  // (fragment/shade_lanes.inl), which would otherwise derive them for every primitive:
+  // whether every enabled unit samples in lanes (a 2D RGBA8/RGBX8 image with
+  // interpolated coordinates) and fog is interpolated; each unit's combiner is
+  // GL_MODULATE of the texture and the previous colour; every enabled unit's is; each
+  // colour's kind (0 not in the layout, 1 flat, 2 interpolated).
+  bool lanes = false;
+  bool all_modulate = false;
+  std::array<bool, kMaxTextureUnits> modulate{};
+  std::array<std::uint8_t, 7> color_kind{};
   bool operator==(const ShadeState&) const = default;
 };
+
+// Fills the derived fields above from the rest and `layout`: called once the layout is
+// interned (setup::derive_setup, at validation).
+void derive_lanes(ShadeState& s);
 
 // The shading a context's state asks for, or null when neither texturing nor fog is on
 // (then the walks' colour path applies the colour sum itself). `color_sum` is the § 3.9

@@ -85,9 +85,9 @@ inline vi nearest_aos_v(vf s, vi size, GLenum wrap) {
 // One axis of a level known for the whole primitive: its size, and whether REPEAT
 // wraps it by a mask (a power-of-two size).
 struct AxisLanes {
-  vi size{}, last{};
-  vf size256{};
-  bool repeat_pot = false;
+  vi size, last;
+  vf size256;
+  bool repeat_pot;
   void init(int n, GLenum wrap) {
     size = vi{} + n;
     last = vi{} + (n - 1);
@@ -113,30 +113,33 @@ inline void linear_axis_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1,
 inline vi even_lanes() { return lane_ints() & ~1; }
 
 // One texture unit of a shaded draw.
+// Its fields are set by ShadeLanes::init for the enabled units only, and have no
+// initializers: a Shader is made for every primitive, and zeroing all eight units for
+// each cost sphere_lit_fogged's walk_small 10 M instructions a frame (102.1 M -> 92.1 M).
 struct UnitLanes {
-  const texture::SamplerView* view = nullptr;
+  const texture::SamplerView* view;
   PlaneV coord[4];
-  std::uint32_t alpha_or = 0;  // RGBX8: alpha reads as 255
-  float base_w = 0.0f, base_h = 0.0f;
+  std::uint32_t alpha_or;  // RGBX8: alpha reads as 255
+  float base_w, base_h;
   // The combiner GL_MODULATE makes of an RGBA, LA or I texture: every channel the
   // texture's times the previous colour's (the generic combiner's products, without its
   // switches).
-  bool modulate = false;
+  bool modulate;
   // Without a level of detail (no mip filter, one filter for minification and
   // magnification) every lane samples the first level with the magnification filter:
   // its texels and sizes, read once per primitive.
-  const std::uint8_t* texels0 = nullptr;
+  const std::uint8_t* texels0;
   // Every level's texels, indexed by level from the first, filled for views with a
   // level of detail only (not zeroed: a primitive's setup would pay for every unit).
   std::array<const std::uint32_t*, kMaxTextureLevels> level_texels;
   // The first level's size: level k's is max(1, size >> k) (make_view checks the chain).
-  std::int32_t base_wi = 0, base_hi = 0;
+  std::int32_t base_wi, base_hi;
   AxisLanes s0, t0;
-  bool linear0 = false;
+  bool linear0;
   // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
   // same bits at every pixel, as Shader's constant 1/w).
-  bool rq_constant = false;
-  vf rq{};
+  bool rq_constant;
+  vf rq;
 };
 
 // Level index (from the first level) of each lane, with the second level and weight of
@@ -365,42 +368,36 @@ struct ShadeLanes {
   PlaneV fog;
   std::array<UnitLanes, kMaxTextureUnits> unit;
 
+  // Per primitive: the planes and images only; what the state decides (which path,
+  // the combiners, the colours' kinds) ShadeState holds from validation (derive_lanes).
   void init(const fragment::ShadeState& s, const Interpolants& interp) {
     state = &s;
     in = &interp;
-    const VaryingLayout& l = interned_varying_layout(s.layout);
-    // Each varying's kind in one pass over the layout's lists (a flat entry wins), not a
-    // search per varying: small triangles make this once per primitive.
-    std::array<std::uint8_t, kVaryingCount> kinds{};
-    for (int j = 0; j < l.smooth_count; ++j) kinds[static_cast<std::size_t>(l.smooth[static_cast<std::size_t>(j)])] = 2;
-    for (int j = 0; j < l.flat_count; ++j) kinds[static_cast<std::size_t>(l.flat[static_cast<std::size_t>(j)])] = 1;
-    const auto kind = [&](int k) -> std::uint8_t { return kinds[static_cast<std::size_t>(k)]; };
-    lanes = true;
+    lanes = s.lanes;
+    if (!lanes) return;
+    all_modulate = s.all_modulate;
+    color_kind = s.color_kind;
     for (int u = 0; u < s.units; ++u) {
       const fragment::ShadeUnit& su = s.unit[static_cast<std::size_t>(u)];
       if (!su.enabled) continue;
       const texture::SamplerView& v = su.view;
-      const bool rgba8 = v.format == TexelFormat::rgba8 || v.format == TexelFormat::rgbx8;
       const int k0 = kVaryingTexCoord0 + 4 * u;
-      if (!(v.aos && v.dims == 2 && v.faces == 1 && rgba8 && kind(k0) == 2)) {
-        lanes = false;
-        return;
-      }
       UnitLanes& ul = unit[static_cast<std::size_t>(u)];
       ul.view = &v;
       for (int c = 0; c < 4; ++c) ul.coord[c] = PlaneV(interp.varying[static_cast<std::size_t>(k0 + c)]);
       ul.alpha_or = v.format == TexelFormat::rgbx8 ? 0xFF000000u : 0u;
-      ul.base_w = static_cast<float>(v.levels[0][0]->width);
-      ul.base_h = static_cast<float>(v.levels[0][0]->height);
-      ul.texels0 = v.levels[0][0]->texels.data();
+      const TextureImage& base = *v.levels[0][0];
+      ul.base_w = static_cast<float>(base.width);
+      ul.base_h = static_cast<float>(base.height);
+      ul.texels0 = base.texels.data();
       for (int k = 0; k <= (v.needs_lod ? v.last_level - v.first_level : 0); ++k) {
         const TextureImage& img = *v.levels[0][static_cast<std::size_t>(k)];
         ul.level_texels[static_cast<std::size_t>(k)] = reinterpret_cast<const std::uint32_t*>(img.texels.data());
       }
-      ul.base_wi = v.levels[0][0]->width;
-      ul.base_hi = v.levels[0][0]->height;
-      ul.s0.init(v.levels[0][0]->width, v.wrap_s);
-      ul.t0.init(v.levels[0][0]->height, v.wrap_t);
+      ul.base_wi = base.width;
+      ul.base_hi = base.height;
+      ul.s0.init(base.width, v.wrap_s);
+      ul.t0.init(base.height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);
       const Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
       ul.rq_constant = constant(q) && constant(interp.oow);
@@ -408,27 +405,12 @@ struct ShadeLanes {
         const vf lanes = lane_index();
         ul.rq = 1.0f / (at(ul.coord[3], lanes, vf{}) * (1.0f / at(PlaneV(interp.oow), lanes, vf{})));
       }
-      const fragment::Combiner& cb = su.combiner;
-      ul.modulate = cb.mode_rgb == GL_MODULATE && cb.mode_alpha == GL_MODULATE && cb.shift_rgb == 0 &&
-                    cb.shift_alpha == 0 && cb.source_rgb[0] == GL_TEXTURE && cb.source_rgb[1] == GL_PREVIOUS &&
-                    cb.source_alpha[0] == GL_TEXTURE && cb.source_alpha[1] == GL_PREVIOUS &&
-                    cb.operand_rgb[0] == GL_SRC_COLOR && cb.operand_rgb[1] == GL_SRC_COLOR &&
-                    cb.operand_alpha[0] == GL_SRC_ALPHA && cb.operand_alpha[1] == GL_SRC_ALPHA;
-    }
-    if (s.fog && kind(kVaryingFogCoord) != 2) {
-      lanes = false;
-      return;
+      ul.modulate = s.modulate[static_cast<std::size_t>(u)];
     }
     oow = PlaneV(interp.oow);
     oow_constant = constant(interp.oow);
     if (oow_constant) constant_wc = 1.0f / at(oow, lane_index(), vf{});
-    all_modulate = true;
-    for (int u = 0; u < s.units; ++u)
-      if (s.unit[static_cast<std::size_t>(u)].enabled && !unit[static_cast<std::size_t>(u)].modulate) all_modulate = false;
-    for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) {
-      color_kind[static_cast<std::size_t>(k)] = kind(k);
-      color[k] = PlaneV(interp.varying[static_cast<std::size_t>(k)]);
-    }
+    for (int k = 0; k < (s.color_sum ? 7 : 4); ++k) color[k] = PlaneV(interp.varying[static_cast<std::size_t>(k)]);
     if (s.fog) fog = PlaneV(interp.varying[kVaryingFogCoord]);
   }
 

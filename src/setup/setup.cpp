@@ -88,6 +88,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
                    : varying_layout(s.state.flat_shading, s.state.color_sum));
   if (shade) {
     shade->layout = layout_index;
+    fragment::derive_lanes(*shade);
     s.state.color_sum = false;
     s.state.shade.state = std::move(shade);
   }
