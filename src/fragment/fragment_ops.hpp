@@ -54,7 +54,7 @@ inline bool write_fragment(const raster::RasterState& state, Framebuffer& fb, in
   if (state.stencil.enabled) {
     std::uint8_t* sp = fb.stencil_row(y) + x;
     Lane1 s{*sp};
-    pass = stencil_depth(state.stencil, Lane1{-1}, s, Lane1{pass ? -1 : 0})[0] != 0;
+    pass = stencil_depth(StencilLanes<Lane1>(state.stencil, depth), Lane1{-1}, s, Lane1{pass ? -1 : 0})[0] != 0;
     *sp = static_cast<std::uint8_t>(s[0]);
   }
   if (!pass) return false;

@@ -69,6 +69,12 @@ float polygon(const EdgePrimitive& prim, int x, int y) {
     const EdgeFunction& e = prim.edge[static_cast<std::size_t>(i)];
     const double centre = static_cast<double>(e.c - half_pixel_reach(e) + e.dx * x + e.dy * y);
     const double ex = static_cast<double>(e.dx), ey = static_cast<double>(e.dy);
+    // An edge with the whole square strictly inside clips nothing: every vertex left
+    // (the square's, or a clipped one inside it, whose value here is at least the
+    // nearest corner's, 0.5 or more, far above the rounding) is kept as it is, so
+    // skipping it changes no bit. Most pixels a smooth polygon's edge crosses lie
+    // inside its other edges.
+    if (centre - 0.5 * (std::fabs(ex) + std::fabs(ey)) > 0.0) continue;
     int m = 0;
     for (int j = 0; j < n; ++j) {
       const int k = (j + 1) % n;

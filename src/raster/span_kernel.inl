@@ -81,13 +81,19 @@ inline void store(std::uint32_t* p, V v, int n) {
     for (int l = 0; l < n; ++l) p[l] = static_cast<std::uint32_t>(v[l]);
 }
 
-// float_to_unorm<8> (surface/framebuffer.hpp) per lane.
-inline vu unorm8(vf c) {
-  const vf biased = c * (255.0f / 256.0f) + 32768.0f;  // two roundings, as there
-  vu bits = (vu)biased & 0xFFu;  // a vector cast keeps the bits (std::bit_cast is not compiled for AVX)
-  bits = c > 0.0f ? bits : vu{};  // NaN too
-  bits = c >= 1.0f ? vu{} + 0xFFu : bits;
-  return bits;
+// float_to_unorm<8> (surface/framebuffer.hpp) of four channels per lane, packed as
+// RGBA8. The channel is clamped to [0, 1] first (NaN to 0), which gives the two ends
+// their results 0 and 255 through the same two roundings: 1 * (255/256) + 32768 is
+// exactly 32768 + 255/256. Each biased float is 0x47000000 plus its byte, so only red
+// needs a mask: the shifts of the others push the exponent out. (GCC compiles the clamps
+// as compares and selects: as many instructions as the selects on the result before.)
+inline vu unorm8_biased(vf c) {
+  c = c > 0.0f ? c : vf{};         // NaN and negatives to 0
+  c = c < 1.0f ? c : vf{} + 1.0f;  // above 1 to 1
+  return (vu)(c * (255.0f / 256.0f) + 32768.0f);  // two roundings, as there
+}
+inline vu pack_unorm8(vf r, vf g, vf b, vf a) {
+  return (unorm8_biased(r) & 0xFFu) | (unorm8_biased(g) << 8) | (unorm8_biased(b) << 16) | (unorm8_biased(a) << 24);
 }
 
 // raster::depth_to_fixed for a 24-bit buffer, per lane.
@@ -98,7 +104,7 @@ inline vi depth24(vf z) {
   return zi;
 }
 
-// depth_to_fixed for a 16-bit buffer (float_to_unorm<16>, as unorm8()), per lane.
+// depth_to_fixed for a 16-bit buffer (float_to_unorm<16>, as unorm8_biased()), per lane.
 inline vi depth16(vf z) {
   const vf biased = z * (65535.0f / 65536.0f) + 128.0f;  // two roundings, as there
   vi zi = (vi)biased & 0xFFFF;
@@ -196,8 +202,11 @@ inline vu factor_bytes(GLenum f, vu s, vu d, vu k) {
     case GL_CONSTANT_ALPHA: return splat_alpha(k);
     case GL_ONE_MINUS_CONSTANT_ALPHA: return ~splat_alpha(k);
     case GL_SRC_ALPHA_SATURATE: {
-      const vb as = (vb)splat_alpha(s), inv = (vb)~splat_alpha(d);
-      return ((vu)(as < inv ? as : inv) & 0x00FFFFFFu) | 0xFF000000u;  // min(As, 1 - Ad), 1 for alpha
+      // min(As, 1 - Ad) for rgb, 1 for alpha: one 32-bit minimum, spread to three bytes.
+      // (Signed lanes: both below 256, and SSE2 has no unsigned compare.)
+      const vi as = (vi)(s >> 24), inv = (vi)(~d >> 24);
+      const vu f = (vu)(as < inv ? as : inv);
+      return f * 0x010101u | 0xFF000000u;
     }
     default: return vu{};
   }
@@ -252,7 +261,7 @@ inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx,
   if (coverage) c[3] = c[3] * *coverage;
   if constexpr (ColorSum)
     for (int k = 0; k < 3; ++k) c[k] = c[k] + varying<Perspective>(secondary[k], fx, r, wc);
-  return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (unorm8(c[3]) << 24);
+  return pack_unorm8(c[0], c[1], c[2], c[3]);
 }
 
 // The covered lanes of the span at (x, row) as a bit mask; `w` holds each edge's value
@@ -448,6 +457,7 @@ struct Shader {
   // with either on, shade() runs the stages in § 4.1's order, else depth first.
   AlphaSnapshot alpha;
   StencilSnapshot stencil;
+  StencilLanes<vi> stencil_lanes;
   bool logic;
   GLenum logic_mode;
   // Any of the three, or an occlusion query to count for: shade() then runs them out of
@@ -502,6 +512,7 @@ struct Shader {
     write_mask = state.color_write_mask;
     alpha = state.alpha;
     stencil = state.stencil;
+    if (stencil.enabled) stencil_lanes = StencilLanes<vi>(stencil, Depth);
     logic = state.logic_op;
     logic_mode = state.logic_op_mode;
     tested = alpha.enabled || stencil.enabled || logic || samples != nullptr;
@@ -575,7 +586,7 @@ struct Shader {
       // shade() computes the colour (the colour sum included), then coverage multiplies its alpha.
       Vec4V c = shading.run(fx, r, live);
       if (cov.kind != CoverageKind::none) c.c[3] = c.c[3] * coverage;
-      return unorm8(c.c[0]) | (unorm8(c.c[1]) << 8) | (unorm8(c.c[2]) << 16) | (unorm8(c.c[3]) << 24);
+      return pack_unorm8(c.c[0], c.c[1], c.c[2], c.c[3]);
     }
     return color_constant ? constant_src
                           : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
@@ -666,12 +677,15 @@ inline const GatheredPixels& tested_pixels(const GatheredPixels& px) { return px
 // The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage, with the
 // alpha test, the stencil test or the logic op: the alpha test, stencil and depth tests,
 // blending or the logic op, the masks (fragment/stages.hpp, as fragment::write_fragment
-// runs them).
+// runs them). Without the alpha test the colours are computed after the tests, only
+// for a span with a lane left: nothing before them reads the colour.
 template <class S, class P>
 __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
   constexpr bool Depth = S::Depth;
-  const vu src = shader.source(fx, r, coverage, live);
-  if (shader.alpha.enabled) {
+  const bool alpha_test = shader.alpha.enabled;
+  vu src{};
+  if (alpha_test) {
+    src = shader.source(fx, r, coverage, live);
     live &= alpha_passes<vi>(shader.alpha, src);
     if (!any_v(live)) return;
   }
@@ -683,7 +697,7 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
   }
   if (shader.stencil.enabled) {
     vi s = px.load_stencil();
-    live = stencil_depth(shader.stencil, live, s, depth_pass);
+    live = stencil_depth(shader.stencil_lanes, live, s, depth_pass);
     px.store_stencil(s);
   } else {
     live &= depth_pass;
@@ -692,6 +706,7 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
   shader.count(live);
   if constexpr (Depth)
     if (shader.depth_write) px.store_depth(live, zi, stored);
+  if (!alpha_test) src = shader.source(fx, r, coverage, live);
   const vu dst = px.load_color(shader.reads_destination());
   px.store_color(live, shader.finish(src, dst), dst);
 }
