@@ -86,7 +86,7 @@ std::uint64_t state_hash(const raster::RasterState& s, const raster::Rect& clip)
   const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
   mix(static_cast<std::uint64_t>(s.depth_test) | static_cast<std::uint64_t>(s.depth_write) << 1 |
       static_cast<std::uint64_t>(s.flat_shading) << 2 | static_cast<std::uint64_t>(s.color_sum) << 3 |
-      static_cast<std::uint64_t>(s.perspective) << 4 | static_cast<std::uint64_t>(s.blend.enabled) << 5 |
+      static_cast<std::uint64_t>(s.blend.enabled) << 5 |
       static_cast<std::uint64_t>(s.depth_func) << 8 | static_cast<std::uint64_t>(s.color_write_mask) << 32);
   mix(static_cast<std::uint64_t>(s.blend.src_rgb) | static_cast<std::uint64_t>(s.blend.dst_rgb) << 16 |
       static_cast<std::uint64_t>(s.blend.src_alpha) << 32 | static_cast<std::uint64_t>(s.blend.dst_alpha) << 48);

@@ -98,15 +98,14 @@ float polygon(const EdgePrimitive& prim, int x, int y) {
 // coverage at pixel (x, y), whose plane coordinates are (fx, r). Returns false when
 // the fragment is discarded. Smooth lines keep their zero-coverage fragments, as
 // Mesa's do (their colour is written with alpha 0).
-inline bool apply_coverage(const RasterState& state, const EdgePrimitive& prim, int x, int y, float fx, float r,
-                           float* rgba) {
+inline bool apply_coverage(const EdgePrimitive& prim, int x, int y, float fx, float r, float* rgba) {
   const CoverageInputs& in = prim.coverage;
   float coverage;
   if (in.kind == CoverageKind::polygon) {
     coverage = prim.edge_count == 3 ? coverage_detail::polygon<3>(prim, x, y) : coverage_detail::polygon<4>(prim, x, y);
     if (!(coverage > 0.0f)) return false;
   } else {
-    const float wc = state.perspective ? 1.0f / in.oow.at(fx, r) : 1.0f;
+    const float wc = 1.0f / in.oow.at(fx, r);
     float c[4];
     for (int k = 0; k < 4; ++k) c[k] = in.coord[static_cast<std::size_t>(k)].at(fx, r) * wc;
     if (in.kind == CoverageKind::line) {

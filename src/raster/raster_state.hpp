@@ -76,7 +76,6 @@ struct RasterState {
   bool flat_shading = false;
   bool color_sum = false;  // add the secondary colour to the primary (§ 3.9), unless `shade` does
   ShadeRef shade;
-  bool perspective = true;  // perspective-correct varyings (GL's default hint)
   // Polygon stipple (§ 3.5.5): 32 rows of 32 bits, bottom row first, MSB leftmost.
   std::array<std::uint8_t, 128> polygon_stipple{};
   // The active occlusion query's counter (state/query_state.hpp), null when none: the

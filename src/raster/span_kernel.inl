@@ -52,16 +52,9 @@ inline bool constant(const Plane& p) { return p.dadx == 0.0f && p.dady == 0.0f; 
 // Plane::at for every lane: fma(dady, r, fma(dadx, x, a0)).
 inline vf at(const PlaneV& p, vf fx, vf r) { return fma_v(p.dady, r, fma_v(p.dadx, fx, p.a0)); }
 
-// Varying k, divided by the interpolated 1/w when perspective-correct. (Not a lambda:
-// a lambda would not inherit span.cpp's target options.)
-template <bool Perspective>
-inline vf varying(const PlaneV& p, vf fx, vf r, vf wc) {
-  const vf v = at(p, fx, r);
-  if constexpr (Perspective)
-    return v * wc;
-  else
-    return v;
-}
+// Varying k, divided by the interpolated 1/w (wc: its reciprocal). (Not a lambda: a
+// lambda would not inherit span.cpp's target options.)
+inline vf varying(const PlaneV& p, vf fx, vf r, vf wc) { return at(p, fx, r) * wc; }
 
 // Loads and stores n <= kLanes pixels (the last span of a row may be short).
 template <typename V>
@@ -243,15 +236,15 @@ __attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, v
 }
 
 // The fragment colours of a span as RGBA8, before blending; wc is 1 / the interpolated
-// 1/w when perspective-correct.
-template <bool Perspective, bool ColorSum>
+// 1/w; `secondary`: the secondary colour's planes when the colour sum adds them, else
+// null (a dynamic parameter: one branch a span, where a key bit doubled the walks).
 inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx, vf r, const vf* coverage = nullptr) {
   vf c[4];
-  for (int k = 0; k < 4; ++k) c[k] = varying<Perspective>(color[k], fx, r, wc);
+  for (int k = 0; k < 4; ++k) c[k] = varying(color[k], fx, r, wc);
   // Coverage multiplies the alpha (apply_coverage), before the colour sum, which adds to rgb only.
   if (coverage) c[3] = c[3] * *coverage;
-  if constexpr (ColorSum)
-    for (int k = 0; k < 3; ++k) c[k] = c[k] + varying<Perspective>(secondary[k], fx, r, wc);
+  if (secondary)
+    for (int k = 0; k < 3; ++k) c[k] = c[k] + varying(secondary[k], fx, r, wc);
   return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (unorm8(c[3]) << 24);
 }
 
@@ -351,7 +344,6 @@ inline vf fabs_v(vf v) { return (vf)((vu)v & 0x7FFFFFFFu); }
 // The coverage inputs of an antialiased primitive, broadcast like PlaneV.
 struct CoverageV {
   CoverageKind kind = CoverageKind::none;
-  bool perspective = false;
   PlaneV coord[4], oow;
   const EdgePrimitive* prim = nullptr;
   // Polygons: the edges moved in so that E >= 0 where the pixel's whole square is
@@ -399,7 +391,7 @@ __attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, v
     }
     return cov;
   }
-  const vf wc = cv.perspective ? 1.0f / at(cv.oow, fx, r) : one;
+  const vf wc = 1.0f / at(cv.oow, fx, r);
   vf c[4];
   for (int k = 0; k < 4; ++k) c[k] = at(cv.coord[k], fx, r) * wc;
   if (cv.kind == CoverageKind::line) {
@@ -432,11 +424,13 @@ struct ShadeLanes {
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which
 // would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool Shaded>
 struct Shader {
   static constexpr bool Depth = DepthMode != 0;
   PlaneV z_plane, oow_plane;
   PlaneV color_planes[4], secondary_planes[3];
+  // The colour sum adds secondary_planes (plain walks only: shading adds it itself).
+  bool color_sum;
   float z_offset;
   // The depth buffer's bits (16, 24 or 32): a dynamic parameter, 24 the common case.
   int depth_bits;
@@ -481,7 +475,6 @@ struct Shader {
     const Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
-      cov.perspective = state.perspective;
       for (int k = 0; k < 4; ++k) cov.coord[k] = PlaneV(prim.coverage.coord[static_cast<std::size_t>(k)]);
       cov.oow = PlaneV(prim.coverage.oow);
       cov.prim = &prim;
@@ -493,7 +486,8 @@ struct Shader {
     oow_plane = PlaneV(in.oow);
     z_offset = in.z_offset;
     for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
-    if constexpr (ColorSum)
+    color_sum = !Shaded && state.color_sum;
+    if (color_sum)
       for (int k = 0; k < 3; ++k)
         secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
     depth_func = state.depth_func;
@@ -506,15 +500,14 @@ struct Shader {
     logic_mode = state.logic_op_mode;
     tested = alpha.enabled || stencil.enabled || logic || samples != nullptr;
     if constexpr (Shaded) shading.init(*state.shade.state, in);
-    color_constant = !Shaded && (!Perspective || constant(in.oow)) && cov.kind == CoverageKind::none;
-    for (int k = 0; k < (ColorSum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
+    color_constant = !Shaded && constant(in.oow) && cov.kind == CoverageKind::none;
+    for (int k = 0; k < (color_sum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
     z_constant = constant(in.z);
     const vf lanes = lane_index();
-    oow_constant = Perspective && constant(in.oow);
+    oow_constant = constant(in.oow);
     constant_wc = oow_constant ? 1.0f / at(oow_plane, lanes, vf{}) : vf{};
-    constant_src = color_constant ? span_color<Perspective, ColorSum>(color_planes, secondary_planes,
-                                                                       reciprocal_w(lanes, vf{}), lanes, vf{})
+    constant_src = color_constant ? span_color(color_planes, secondary(), reciprocal_w(lanes, vf{}), lanes, vf{})
                                   : vu{};
     constant_z = Depth && z_constant ? depth_fixed(at(z_plane, lanes, vf{}) + z_offset) : vi{};
   }
@@ -529,9 +522,10 @@ struct Shader {
     if (samples) passed += static_cast<unsigned>(std::popcount(sign_mask(live)));
   }
 
-  // 1 / the interpolated 1/w at (fx, r) (unused without perspective).
+  // The planes the colour sum adds, null without it.
+  __attribute__((always_inline)) const PlaneV* secondary() const { return color_sum ? secondary_planes : nullptr; }
+  // 1 / the interpolated 1/w at (fx, r).
   __attribute__((always_inline)) vf reciprocal_w(vf fx, vf r) const {
-    if constexpr (!Perspective) return vf{};
     return oow_constant ? constant_wc : 1.0f / at(oow_plane, fx, r);
   }
   // Window depth z in the depth buffer's format. Bits: the format when the caller is
@@ -578,7 +572,7 @@ struct Shader {
       return unorm8(c.c[0]) | (unorm8(c.c[1]) << 8) | (unorm8(c.c[2]) << 16) | (unorm8(c.c[3]) << 24);
     }
     return color_constant ? constant_src
-                          : span_color<Perspective, ColorSum>(color_planes, secondary_planes, reciprocal_w(fx, r), fx, r,
+                          : span_color(color_planes, secondary(), reciprocal_w(fx, r), fx, r,
                                                               cov.kind != CoverageKind::none ? &coverage : nullptr);
   }
   // The colours to write over `dst`: blended or through the logic op, through the
@@ -789,12 +783,12 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
   }
 }
 
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool Shaded>
 void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
   // The common 24-bit depth buffer has its own copy of the rows (the format's tests out
   // of the span loop: quads_flat's walk 83.5 M -> 75.9 M instructions a frame); other
   // formats, and edges too long for 32 bits, share one that tests it per span.
@@ -812,8 +806,8 @@ struct Gathered {
 };
 
 // Shades the n <= kLanes gathered fragments, each read from and written to its own pixel.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
-__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded>& shader,
+template <int DepthMode, int Blend, bool Shaded>
+__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Blend, Shaded>& shader,
                                                           Framebuffer& fb, const Gathered& g) {
   const int n = g.n;
   vi xs, ys;
@@ -841,11 +835,11 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
 // gathered from several runs into one vector of fragments. Every lane computes what it
 // would compute in walk(), and the pixels of one primitive are distinct, so the order
 // of their writes does not matter.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool Shaded>
 void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
   Gathered g;
   // The rows (columns) of a quad at least a pixel across are consecutive, so its walk
   // ends at the first empty one after a run; a triangle's are not (a smooth line's half,
@@ -922,7 +916,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
 // >= 0 at the centre) and every lane computes what it would compute there.
 constexpr int kSmallArea = 8 * kLanes;
 
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool Shaded>
 void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                 int y1) {
   // (x1 - x0) * (y1 - y0) <= kSmallArea: walk_filled's choice.
@@ -974,7 +968,7 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
     n = kept;
   }
   if (!n) return;
-  const Shader<DepthMode, Perspective, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
   Gathered part;
   for (int first = 0; first < n; first += kLanes) {
     part.n = std::min(kLanes, n - first);
@@ -987,35 +981,31 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
 }
 
 // Filled primitives: walk_small for small boxes, walk() otherwise.
-template <int DepthMode, bool Perspective, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool Shaded>
 void walk_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                  int y1) {
   if ((x1 - x0) * (y1 - y0) <= kSmallArea)
-    return walk_small<DepthMode, Perspective, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
-  walk<DepthMode, Perspective, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
+    return walk_small<DepthMode, Blend, Shaded>(state, prim, fb, x0, x1, y0, y1);
+  walk<DepthMode, Blend, Shaded>(state, prim, fb, x0, x1, y0, y1);
 }
 
 using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
-// The specializations, indexed by the state key: depth mode (bits 0-1), perspective
-// (bit 2), colour sum (bit 3), blend (Key / 16) up to kPlainKeys; after them the shaded
-// walks (texturing or fog: fragment/shade_lanes.inl), by depth mode (bits 0-1) and blend
-// (bits 2-3), for which perspective and the colour sum do not apply (the shading
-// interpolates by the varying layout and adds the secondary colour itself).
-inline constexpr int kPlainKeys = 48, kShadedKeys = 12;
+// The specializations, indexed by the state key: depth mode (bits 0-1), blend (Key / 4)
+// up to kPlainKeys; after them the shaded walks (texturing or fog:
+// fragment/shade_lanes.inl), by the same key. The colour sum, stipple, coverage, the
+// alpha and stencil tests, the logic op and the depth format are dynamic parameters of
+// the same code. Every varying is perspective-correct, as llvmpipe interpolates them
+// whatever GL_PERSPECTIVE_CORRECTION_HINT says.
+inline constexpr int kPlainKeys = 12, kShadedKeys = 12;
 template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
-  if constexpr (Key >= kPlainKeys) {
-    constexpr int K = Key - kPlainKeys;
-    if constexpr (Thin)
-      return &walk_thin<(K & 3), true, K / 4, false, true>;
-    else
-      return &walk_filled<(K & 3), true, K / 4, false, true>;
-  } else if constexpr (Thin) {
-    return &walk_thin<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0, false>;
-  } else {
-    return &walk_filled<(Key & 3), (Key & 4) != 0, Key / 16, (Key & 8) != 0, false>;
-  }
+  constexpr bool Shaded = Key >= kPlainKeys;
+  constexpr int K = Shaded ? Key - kPlainKeys : Key;
+  if constexpr (Thin)
+    return &walk_thin<(K & 3), K / 4, Shaded>;
+  else
+    return &walk_filled<(K & 3), K / 4, Shaded>;
 }
 template <bool Thin, int First, int... Keys>
 constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
@@ -1025,7 +1015,4 @@ constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<i
 inline int blend_key(const RasterState& state) {
   return !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
 }
-inline int plain_key(const RasterState& state, int depth_mode) {
-  return depth_mode | (state.perspective ? 4 : 0) | (state.color_sum ? 8 : 0) | 16 * blend_key(state);
-}
-inline int shaded_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
+inline int walk_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }

@@ -53,13 +53,11 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
         // draw's layout, before coverage and the per-fragment operations.
         fragment::interpolate(*state.shade.state, in, fx, r, values);
         fragment::shade(*state.shade.state, in, x, height - 1 - y, values);
-      } else if (state.perspective) {
+      } else {
         const float wc = 1.0f / in.oow.at(fx, r);
         for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r) * wc;
-      } else {
-        for (int k = 0; k < count; ++k) values[k] = in.varying[k].at(fx, r);
       }
-      if (prim.coverage.kind != CoverageKind::none && !apply_coverage(state, prim, x, y, fx, r, values)) continue;
+      if (prim.coverage.kind != CoverageKind::none && !apply_coverage(prim, x, y, fx, r, values)) continue;
       passed += fragment::write_fragment(state, fb, x, y, z, values);
     }
   }

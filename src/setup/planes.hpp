@@ -81,7 +81,7 @@ template <class Flat, class Smooth>
 // The varyings follow `layout` (state/varyings.hpp): flat ones from v[0], the others
 // perspective-correct; those no slot holds get constant zero planes.
 void triangle_primitive(const WindowVertex* const v[3], const FixedCorner p[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const VaryingLayout& layout,
-                        const std::array<float, 4>* coord, raster::EdgePrimitive& prim);
+                        const VaryingLayout& layout, const std::array<float, 4>* coord,
+                        raster::EdgePrimitive& prim);
 
 }  // namespace mgl::setup

@@ -218,7 +218,7 @@ void Setup::smooth_quad(const antialias::Quad& quad, raster::CoverageKind kind) 
     const std::int64_t area = snap_triangle(v, p);
     if (area == 0) continue;
     raster::EdgePrimitive& prim = new_primitive();
-    triangle_primitive(v, p, area, fb_.height(), s_.state, *s_.layout, coord, prim);
+    triangle_primitive(v, p, area, fb_.height(), *s_.layout, coord, prim);
     prim.coverage.kind = kind;
     emit(prim, kind == raster::CoverageKind::point ? s_.point_slot : s_.slot);
   }

@@ -285,8 +285,8 @@ void Setup::faced_triangle(const WindowVertex* const vin[3], const FixedCorner (
 }
 
 void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snapped[3], std::int64_t area, int height,
-                        const raster::RasterState& state, const VaryingLayout& layout,
-                        const std::array<float, 4>* coord_in, raster::EdgePrimitive& prim) {
+                        const VaryingLayout& layout, const std::array<float, 4>* coord_in,
+                        raster::EdgePrimitive& prim) {
   const WindowVertex* v[3] = {vin[0], vin[1], vin[2]};
   FixedCorner p[3] = {snapped[0], snapped[1], snapped[2]};
   const std::array<float, 4>* coord[3] = {coord_in, coord_in + 1, coord_in + 2};
@@ -311,7 +311,7 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
     // Mesa's coverage coordinate is a generic input: perspective-correct whatever the
     // shade model.
     raster::CoverageInputs& cv = prim.coverage;
-    const auto w = [&](int i) { return state.perspective ? v[i]->oow : 1.0f; };
+    const auto w = [&](int i) { return v[i]->oow; };
     cv.oow = plane(w(0), w(1), w(2));
     for (std::size_t k = 0; k < 4; ++k)
       cv.coord[k] = plane((*coord[0])[k] * w(0), (*coord[1])[k] * w(1), (*coord[2])[k] * w(2));
@@ -357,7 +357,7 @@ void Setup::fill_triangle(const WindowVertex* const v[3], const FixedCorner p[3]
   const int height = fb_.height();
   if (s_.polygon_smooth) {
     raster::EdgePrimitive& prim = new_primitive();
-    triangle_primitive(v, p, area, height, s_.state, *s_.layout, nullptr, prim);
+    triangle_primitive(v, p, area, height, *s_.layout, nullptr, prim);
     prim.polygon_stipple = s_.polygon_stipple;
     prim.interp.z_offset = z_offset;
     antialias::widen_for_coverage(prim);
