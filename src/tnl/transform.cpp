@@ -44,7 +44,11 @@ void generate(const TextureUnit& unit, const NormalTransform& normals, const glm
       case GL_EYE_LINEAR: t[c] = dot4_last_first(eye, g.eye_plane); break;
       case GL_SPHERE_MAP: {
         if (c > 1) break;
-        const glm::vec3 v = r + glm::vec3(0.0f, 0.0f, 1.0f);
+        // r + (0, 0, 1), with r.z's sum reassociated as NIR's optimizer does with a
+        // constant (a + b) + 1 -> (a + 1) + b: (-d n.z + 1) + u.z. Measured through
+        // GL_FEEDBACK: this gives llvmpipe's s and t at all 1,296 vertices of the
+        // texture_texgen sphere, r.z + 1 at 1,119.
+        const glm::vec3 v(r.x, r.y, (-d * n.z + 1.0f) + u.z);
         const float inv_m = rsq(dot3_last_first(v, v)) * 0.5f;
         t[c] = r[c] * inv_m + 0.5f;
         break;

@@ -12,10 +12,10 @@ using namespace mgl;
 
 namespace {
 
-// Textured scenes agree to the bit (render_test::exact()), but for the two families with
-// a documented residual (tests/render/expected-differences.txt): texgen's eye-space
-// arithmetic leaves 2 pixels of 160,000 one step apart, fog 1 of 240,000. The bound is
-// that figure's order, per image: 4 pixels in 40,000 exact-but-one, none beyond +-1.
+// Textured scenes agree to the bit (render_test::exact()), but for fog, whose documented
+// residual (tests/render/expected-differences.txt) leaves 1 pixel of 240,000 one step
+// apart. The bound is that figure's order, per image: 4 pixels in 40,000 exact-but-one,
+// none beyond +-1.
 render_test::Expectation last_bit() { return render_test::Expectation{true, 0.9999, 1.0, 0.999}; }
 
 void check_seeds(const char* scene, unsigned first, unsigned last, int w, int h, const render_test::Expectation& e) {
@@ -57,7 +57,7 @@ TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
 }
 
 TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[texture]") {
-  check_seeds("texture_texgen", 0, 3, 200, 200, last_bit());
+  check_seeds("texture_texgen", 0, 3, 200, 200, render_test::exact());
 }
 
 TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
