@@ -3,7 +3,6 @@
 #include "pixel/convert.hpp"
 #include "pixel/depth.hpp"
 #include "pixel/transfer.hpp"
-#include "texture/formats.hpp"
 #include "util/clamp.hpp"
 
 #include <cstring>
@@ -11,7 +10,17 @@
 
 namespace mgl::pixel {
 
-const PixelDesc& framebuffer_color_desc() { return texel_format_info(TexelFormat::rgba8).desc; }
+const PixelDesc& framebuffer_color_desc() {
+  static const PixelDesc desc = [] {
+    PixelDesc d;
+    d.elem = Elem::u8;
+    d.count = 4;
+    d.swizzle = {0, 1, 2, 3};
+    d.mesa_format = true;
+    return d;
+  }();
+  return desc;
+}
 
 namespace {
 

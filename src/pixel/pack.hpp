@@ -13,7 +13,8 @@
 
 namespace mgl::pixel {
 
-// The colour buffer's pixels: RGBA8 bytes (R8G8B8A8_UNORM), described as the texel format.
+// The colour buffer's pixels: RGBA8 bytes (R8G8B8A8_UNORM), a mesa_format as the RGBA8
+// texel format (texture/formats.cpp) is, so that conversions take the same paths.
 const PixelDesc& framebuffer_color_desc();
 
 // `n` RGBA8 pixels into client pixels `dst` of `format` (a colour or luminance format).

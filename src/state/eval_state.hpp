@@ -11,6 +11,10 @@
 
 namespace mgl {
 
+namespace eval {
+inline constexpr int kMaxOrder = 30;  // GL_MAX_EVAL_ORDER
+}
+
 // The map targets in one order for both dimensions (table 5.1).
 enum class MapTarget : int { vertex3, vertex4, index, color4, normal, texcoord1, texcoord2, texcoord3, texcoord4 };
 inline constexpr int kMapTargets = 9;

@@ -1,7 +1,7 @@
 #include "state/state_query.hpp"
 
 #include "state/context.hpp"
-#include "vertex/evaluator.hpp"
+#include "state/eval_state.hpp"
 
 namespace mgl {
 

@@ -5,9 +5,10 @@
 // (point and both partial derivatives) when GL_AUTO_NORMAL needs the derivatives.
 #pragma once
 
+#include "state/eval_state.hpp"
+
 namespace mgl::eval {
 
-inline constexpr int kMaxOrder = 30;  // GL_MAX_EVAL_ORDER
 inline constexpr int kMaxComponents = 4;
 
 // A curve of `order` control points of `dim` floats each, at t in [0, 1].
