@@ -237,7 +237,7 @@ __attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, v
 
 // The fragment colours of a span as RGBA8, before blending; wc is 1 / the interpolated
 // 1/w; `secondary`: the secondary colour's planes when the colour sum adds them, else
-// null (a dynamic parameter: one branch a span, where a key bit doubled the walks).
+// null (the walks pass a constant).
 inline vu span_color(const PlaneV* color, const PlaneV* secondary, vf wc, vf fx, vf r, const vf* coverage = nullptr) {
   vf c[4];
   for (int k = 0; k < 4; ++k) c[k] = varying(color[k], fx, r, wc);
@@ -424,13 +424,13 @@ struct ShadeLanes {
 // What a walk computes for a span of kLanes fragments, with everything it reads copied
 // from the state and the primitive first: the framebuffer stores could alias them, which
 // would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
-template <int DepthMode, int Blend, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 struct Shader {
   static constexpr bool Depth = DepthMode != 0;
   PlaneV z_plane, oow_plane;
   PlaneV color_planes[4], secondary_planes[3];
   // The colour sum adds secondary_planes (plain walks only: shading adds it itself).
-  bool color_sum;
+  static constexpr bool color_sum = ColorSum && !Shaded;
   float z_offset;
   // The depth buffer's bits (16, 24 or 32): a dynamic parameter, 24 the common case.
   int depth_bits;
@@ -486,8 +486,7 @@ struct Shader {
     oow_plane = PlaneV(in.oow);
     z_offset = in.z_offset;
     for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
-    color_sum = !Shaded && state.color_sum;
-    if (color_sum)
+    if constexpr (color_sum)
       for (int k = 0; k < 3; ++k)
         secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
     depth_func = state.depth_func;
@@ -783,12 +782,12 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
   }
 }
 
-template <int DepthMode, int Blend, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
   // The common 24-bit depth buffer has its own copy of the rows (the format's tests out
   // of the span loop: quads_flat's walk 83.5 M -> 75.9 M instructions a frame); other
   // formats, and edges too long for 32 bits, share one that tests it per span.
@@ -806,8 +805,8 @@ struct Gathered {
 };
 
 // Shades the n <= kLanes gathered fragments, each read from and written to its own pixel.
-template <int DepthMode, int Blend, bool Shaded>
-__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Blend, Shaded>& shader,
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
+__attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode, Blend, ColorSum, Shaded>& shader,
                                                           Framebuffer& fb, const Gathered& g) {
   const int n = g.n;
   vi xs, ys;
@@ -835,11 +834,11 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
 // gathered from several runs into one vector of fragments. Every lane computes what it
 // would compute in walk(), and the pixels of one primitive are distinct, so the order
 // of their writes does not matter.
-template <int DepthMode, int Blend, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
   Gathered g;
   // The rows (columns) of a quad at least a pixel across are consecutive, so its walk
   // ends at the first empty one after a run; a triangle's are not (a smooth line's half,
@@ -916,7 +915,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
 // >= 0 at the centre) and every lane computes what it would compute there.
 constexpr int kSmallArea = 8 * kLanes;
 
-template <int DepthMode, int Blend, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                 int y1) {
   // (x1 - x0) * (y1 - y0) <= kSmallArea: walk_filled's choice.
@@ -968,7 +967,7 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
     n = kept;
   }
   if (!n) return;
-  const Shader<DepthMode, Blend, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
   Gathered part;
   for (int first = 0; first < n; first += kLanes) {
     part.n = std::min(kLanes, n - first);
@@ -981,31 +980,46 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
 }
 
 // Filled primitives: walk_small for small boxes, walk() otherwise.
-template <int DepthMode, int Blend, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 void walk_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                  int y1) {
   if ((x1 - x0) * (y1 - y0) <= kSmallArea)
-    return walk_small<DepthMode, Blend, Shaded>(state, prim, fb, x0, x1, y0, y1);
-  walk<DepthMode, Blend, Shaded>(state, prim, fb, x0, x1, y0, y1);
+    return walk_small<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
+  walk<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
 }
 
 using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
-// The specializations, indexed by the state key: depth mode (bits 0-1), blend (Key / 4)
-// up to kPlainKeys; after them the shaded walks (texturing or fog:
-// fragment/shade_lanes.inl), by the same key. The colour sum, stipple, coverage, the
-// alpha and stencil tests, the logic op and the depth format are dynamic parameters of
-// the same code. Every varying is perspective-correct, as llvmpipe interpolates them
-// whatever GL_PERSPECTIVE_CORRECTION_HINT says.
-inline constexpr int kPlainKeys = 12, kShadedKeys = 12;
+// The specializations, indexed by the state key: depth mode (bits 0-1) and blend
+// (Key / 4) up to kPlainKeys; then the colour sum's four walks, on any depth function
+// (depth mode 3) or none and any blend state (blend 1) or none, which compute what the
+// specialized ones would (a rare state: one walk each instead of a copy of every key);
+// after them the shaded walks (texturing or fog: fragment/shade_lanes.inl, which adds
+// the secondary colour itself) by the plain key. Stipple, coverage, the alpha and
+// stencil tests, the logic op and the depth format are dynamic parameters of the same
+// code. Every varying is perspective-correct, as llvmpipe interpolates them whatever
+// GL_PERSPECTIVE_CORRECTION_HINT says.
+inline constexpr int kPlainKeys = 12, kColorSumKeys = 4, kShadedKeys = 12;
+inline constexpr int kUnshadedKeys = kPlainKeys + kColorSumKeys;
 template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
-  constexpr bool Shaded = Key >= kPlainKeys;
-  constexpr int K = Shaded ? Key - kPlainKeys : Key;
-  if constexpr (Thin)
-    return &walk_thin<(K & 3), K / 4, Shaded>;
-  else
-    return &walk_filled<(K & 3), K / 4, Shaded>;
+  if constexpr (Key >= kUnshadedKeys) {
+    constexpr int K = Key - kUnshadedKeys;
+    if constexpr (Thin)
+      return &walk_thin<(K & 3), K / 4, false, true>;
+    else
+      return &walk_filled<(K & 3), K / 4, false, true>;
+  } else if constexpr (Key >= kPlainKeys) {
+    constexpr int C = Key - kPlainKeys;
+    if constexpr (Thin)
+      return &walk_thin<(C & 1) ? 3 : 0, (C & 2) ? 1 : 0, true, false>;
+    else
+      return &walk_filled<(C & 1) ? 3 : 0, (C & 2) ? 1 : 0, true, false>;
+  } else if constexpr (Thin) {
+    return &walk_thin<(Key & 3), Key / 4, false, false>;
+  } else {
+    return &walk_filled<(Key & 3), Key / 4, false, false>;
+  }
 }
 template <bool Thin, int First, int... Keys>
 constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<int, Keys...>) {
@@ -1015,4 +1029,8 @@ constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<i
 inline int blend_key(const RasterState& state) {
   return !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
 }
-inline int walk_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
+inline int shaded_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
+inline int plain_key(const RasterState& state, int depth_mode) {
+  if (state.color_sum) return kPlainKeys + (depth_mode != 0 ? 1 : 0) + (state.blend.enabled ? 2 : 0);
+  return shaded_key(state, depth_mode);
+}

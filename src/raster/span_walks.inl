@@ -44,21 +44,21 @@ namespace mgl::raster::sse2 {
 #if MGL_SPAN_PART == 1
 void draw_plain_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                        int y1, int depth_mode) {
-  static constexpr auto walks = make_table<false, 0>(std::make_integer_sequence<int, kPlainKeys>{});
-  walks[static_cast<std::size_t>(walk_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
+  static constexpr auto walks = make_table<false, 0>(std::make_integer_sequence<int, kUnshadedKeys>{});
+  walks[static_cast<std::size_t>(plain_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
 }
 #elif MGL_SPAN_PART == 2
 void draw_plain_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                      int y1, int depth_mode) {
-  static constexpr auto walks = make_table<true, 0>(std::make_integer_sequence<int, kPlainKeys>{});
-  walks[static_cast<std::size_t>(walk_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
+  static constexpr auto walks = make_table<true, 0>(std::make_integer_sequence<int, kUnshadedKeys>{});
+  walks[static_cast<std::size_t>(plain_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
 }
 #elif MGL_SPAN_PART == 3
 void draw_shaded(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1,
                  int depth_mode, bool thin) {
-  static constexpr auto walks = make_table<false, kPlainKeys>(std::make_integer_sequence<int, kShadedKeys>{});
-  static constexpr auto thin_walks = make_table<true, kPlainKeys>(std::make_integer_sequence<int, kShadedKeys>{});
-  const auto key = static_cast<std::size_t>(walk_key(state, depth_mode));
+  static constexpr auto walks = make_table<false, kUnshadedKeys>(std::make_integer_sequence<int, kShadedKeys>{});
+  static constexpr auto thin_walks = make_table<true, kUnshadedKeys>(std::make_integer_sequence<int, kShadedKeys>{});
+  const auto key = static_cast<std::size_t>(shaded_key(state, depth_mode));
   (thin ? thin_walks : walks)[key](state, prim, fb, x0, x1, y0, y1);
 }
 #endif
