@@ -290,6 +290,11 @@ void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, fl
           quad.right = (x & 1) != 0;
           quad.bottom = (r & 1) != 0;
         }
+        if (texture::reads_other_quad(su.view)) {
+          const float ox = static_cast<float>((x & ~1) ^ 2);
+          quad.other = {unit_coord(l, in, u, ox, qr), unit_coord(l, in, u, ox + 1.0f, qr),
+                        unit_coord(l, in, u, ox, qr + 1.0f)};
+        }
       }
       // The pixel's own coordinates, as interpolate() computed them, projected.
       const float* t = values + kVaryingTexCoord0 + 4 * u;

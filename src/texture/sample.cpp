@@ -432,7 +432,12 @@ glm::vec4 lerpf(float w, const glm::vec4& a, const glm::vec4& b) {
   return {lerpf(w, a.x, b.x), lerpf(w, a.y, b.y), lerpf(w, a.z, b.z), lerpf(w, a.w, b.w)};
 }
 
-glm::vec4 sample_soa(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
+// A NEAREST pixel of a vector filtered linearly (reads_other_quad): the linear filter's
+// texels, the one of larger weight taking all of it.
+float snap_weight(float w) { return w > 0.5f ? 1.0f : 0.0f; }
+
+// `snap`: a linear filter whose weights are snapped (snap_weight).
+glm::vec4 sample_soa(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear, bool snap = false) {
   const int w = img.width, h = v.dims >= 2 ? img.height : 1, d = v.dims == 3 ? img.depth : 1;
   const auto texel = [&](const Index& x, const Index& y, const Index& z) {
     if (x.border || y.border || z.border) return v.border;
@@ -444,8 +449,9 @@ glm::vec4 sample_soa(const SamplerView& v, const TextureImage& img, const Coord&
     const Index z = v.dims == 3 ? nearest_soa(c.r, d, v.wrap_r) : Index{0, false};
     return texel(x, y, z);
   }
-  const LinearF ls = linear_soa(c.s, w, v.wrap_s);
-  const LinearF lt = v.dims >= 2 ? linear_soa(c.t, h, v.wrap_t) : LinearF{{0, false}, {0, false}, 0.0f};
+  LinearF ls = linear_soa(c.s, w, v.wrap_s);
+  LinearF lt = v.dims >= 2 ? linear_soa(c.t, h, v.wrap_t) : LinearF{{0, false}, {0, false}, 0.0f};
+  if (snap) ls.w = snap_weight(ls.w), lt.w = snap_weight(lt.w);
   const auto plane = [&](const Index& z) {
     const glm::vec4 row0 = lerpf(ls.w, texel(ls.i0, lt.i0, z), texel(ls.i1, lt.i0, z));
     if (v.dims < 2) return row0;
@@ -453,7 +459,8 @@ glm::vec4 sample_soa(const SamplerView& v, const TextureImage& img, const Coord&
     return lerpf(lt.w, row0, row1);
   };
   if (v.dims < 3) return plane(Index{0, false});
-  const LinearF lr = linear_soa(c.r, d, v.wrap_r);
+  LinearF lr = linear_soa(c.r, d, v.wrap_r);
+  if (snap) lr.w = snap_weight(lr.w);
   return lerpf(lr.w, plane(lr.i0), plane(lr.i1));
 }
 
@@ -614,7 +621,8 @@ bool compare(GLenum func, float ref, float texel) {
 // Depth textures (lp_bld_sample_soa.c lp_build_sample_comparefunc): the reference r
 // clamped to [0, 1] against each texel, 1 or 0; LINEAR weights the results of a row as
 // (c01 ? fs : 0) + (c00 ? 1 - fs : 0), then the rows by an fma lerp.
-MGL_FMA_CLONES float sample_shadow(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear) {
+MGL_FMA_CLONES float sample_shadow(const SamplerView& v, const TextureImage& img, const Coord& c, bool linear,
+                                   bool snap = false) {
   const float ref = std::clamp(c.r, 0.0f, 1.0f);
   const int w = img.width, h = v.dims >= 2 ? img.height : 1;
   const auto test = [&](const Index& x, const Index& y) {
@@ -626,12 +634,14 @@ MGL_FMA_CLONES float sample_shadow(const SamplerView& v, const TextureImage& img
     const Index y = v.dims >= 2 ? nearest_soa(c.t, h, v.wrap_t) : Index{0, false};
     return test(x, y) ? 1.0f : 0.0f;
   }
-  const LinearF ls = linear_soa(c.s, w, v.wrap_s);
+  LinearF ls = linear_soa(c.s, w, v.wrap_s);
+  if (snap) ls.w = snap_weight(ls.w);
   const auto row = [&](const Index& y) {
     return (test(ls.i1, y) ? ls.w : 0.0f) + (test(ls.i0, y) ? 1.0f - ls.w : 0.0f);
   };
   if (v.dims < 2) return row(Index{0, false});
-  const LinearF lt = linear_soa(c.t, h, v.wrap_t);
+  LinearF lt = linear_soa(c.t, h, v.wrap_t);
+  if (snap) lt.w = snap_weight(lt.w);
   return std::fma(lt.w, row(lt.i1) - row(lt.i0), row(lt.i0));
 }
 
@@ -677,7 +687,13 @@ glm::vec4 sample(const SamplerView& v, const Coord& pixel, const QuadCoords& qua
   }
   const LevelChoice lc = choose_level(v, d);
   const GLenum filter = lc.minified ? v.min_filter : v.mag_filter;
-  const bool linear = linear_image(filter);
+  bool linear = linear_image(filter), snap = false;
+  if (!linear && reads_other_quad(v)) {
+    const QuadCoords::Corners& o = quad.other;
+    const Derivatives od = {o.tr.s - o.tl.s, o.tr.t - o.tl.t, o.tr.r - o.tl.r,
+                            o.bl.s - o.tl.s, o.bl.t - o.tl.t, o.bl.r - o.tl.r};
+    linear = snap = linear_image(choose_level(v, od).minified ? v.min_filter : v.mag_filter);
+  }
   const auto& levels = v.levels[std::size_t(face)];
   const TextureImage& img0 = *levels[std::size_t(lc.level0 - v.first_level)];
   const bool two = lc.level1 != lc.level0 && lc.minified;
@@ -692,18 +708,18 @@ glm::vec4 sample(const SamplerView& v, const Coord& pixel, const QuadCoords& qua
   }
   if (v.depth) {
     if (v.compare) {
-      float r = sample_shadow(v, img0, c, linear);
+      float r = sample_shadow(v, img0, c, linear, snap);
       if (two) {
         const TextureImage& img1 = *levels[std::size_t(lc.level1 - v.first_level)];
-        r = lerpf(std::max(lc.frac, 0.0f), r, sample_shadow(v, img1, c, linear));
+        r = lerpf(std::max(lc.frac, 0.0f), r, sample_shadow(v, img1, c, linear, snap));
       }
       return depth_swizzle(v.depth_mode, r);
     }
   }
-  glm::vec4 t = sample_soa(v, img0, c, linear);
+  glm::vec4 t = sample_soa(v, img0, c, linear, snap);
   if (two) {
     const TextureImage& img1 = *levels[std::size_t(lc.level1 - v.first_level)];
-    t = lerpf(std::max(lc.frac, 0.0f), t, sample_soa(v, img1, c, linear));
+    t = lerpf(std::max(lc.frac, 0.0f), t, sample_soa(v, img1, c, linear, snap));
   }
   return v.depth ? depth_swizzle(v.depth_mode, t.r) : t;
 }

@@ -61,11 +61,29 @@ struct Coord {
 // One 2x2 quad of coordinates on llvmpipe's y-down grid, and where the pixel is in it.
 // The derivatives are TR - TL and BL - TL for the quad, except for cube maps, whose
 // per-pixel LOD takes the pixel's row and column (lp_build_ddx, lp_build_ddy): then the
-// bottom-right corner is read too.
+// bottom-right corner is read too. When reads_other_quad(view), `other` holds the
+// corners of the other quad of the pixel's 4x2 shader vector.
 struct QuadCoords {
   Coord tl, tr, bl, br;
   bool right = false, bottom = false;
+  struct Corners {
+    Coord tl, tr, bl;
+  } other;
 };
+
+// Whether a pixel's filter depends on the other 2x2 quad of its shader vector too.
+// llvmpipe shades 8 pixels at once, the quads at x and x ^ 2 of a 4x4 block's two rows
+// (lp_bld_interp.c quad_offset_x). With different minification and magnification
+// filters and a LOD per quad, its float sampler (lp_build_sample_general: the views not
+// sampled in 8-bit fixed point, i.e. not `aos`; cube maps aside) filters the whole vector
+// linearly once either quad needs LINEAR, and gives the pixels of a NEAREST quad the
+// texel whose linear weight is larger (lp_build_sample_image_linear's linear_mask):
+// that is the nearest texel except where the linear wrap differs, which under GL_CLAMP
+// below 0 is the border colour where NEAREST reads the edge texel.
+inline bool reads_other_quad(const SamplerView& v) {
+  const auto linear = [](GLenum f) { return f == GL_LINEAR || f == GL_LINEAR_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_LINEAR; };
+  return v.needs_lod && !v.aos && v.faces == 1 && linear(v.min_filter) != linear(v.mag_filter);
+}
 
 // The texel value (RGBA, swizzled by the base format) at `c`, the level chosen from `quad`.
 glm::vec4 sample(const SamplerView& v, const Coord& c, const QuadCoords& quad);

@@ -38,9 +38,8 @@ foreach(shard IN ITEMS "1;75" "76;75")
                        ENVIRONMENT "MGL_RANDOM_FIRST_SEED=${first};MGL_RANDOM_SEEDS=${count}" LABELS agreement)
 endforeach()
 # The feature groups that joined the generator later (random_state.hpp): 16 seeds each
-# from the first, in which every seed agrees. The texture group starts at seed 2 (its
-# seed 1 is open): docs/random-state.md.
-foreach(group IN ITEMS "texture;2;16" "fog;1;16" "fragment;1;16" "raster;1;16" "all;1;16")
+# from the first, in which every seed agrees (docs/random-state.md).
+foreach(group IN ITEMS "texture;1;16" "fog;1;16" "fragment;1;16" "raster;1;16" "all;1;16")
   list(GET group 0 name)
   list(GET group 1 first)
   list(GET group 2 count)

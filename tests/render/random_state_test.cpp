@@ -146,6 +146,9 @@ constexpr Finding kFindings[] = {
     {"finding_stipple_counter_across_draws", 1, 1.0},  // 99.316 % exact with a counter per draw
     {"finding_stipple_counter_across_draws", 2, 1.0},
     {"finding_stipple_counter_across_draws", 3, 1.0},
+    {"finding_clamp_nearest_beside_linear", 1, 1.0},  // 99.268 % exact before the vector's snapped weights
+    {"finding_clamp_nearest_beside_linear", 2, 1.0},
+    {"finding_clamp_nearest_beside_linear", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {

@@ -430,3 +430,49 @@ MGL_SCENE(finding_stipple_counter_across_draws, "two stippled GL_LINE_STRIP draw
   glDisable(GL_LINE_STIPPLE);
   glLineStipple(1, 0xFFFF);
 }
+
+// GL_CLAMP with different minification and magnification filters, the LOD crossing 0 on a
+// slanted line across a quad whose t / q is -0.25 everywhere (below the image). § 3.8.8:
+// NEAREST reads the edge row there, LINEAR half the edge row and half the border colour.
+// llvmpipe's float sampler filters 8 pixels (the quads at x and x ^ 2 of a 4x4 block's two
+// rows) linearly once one of its two quads needs LINEAR, its NEAREST pixels taking the
+// texel of larger linear weight: the border (expected-differences.txt,
+// nearest-beside-linear-quad; 99.27 % exact (120 pixels) before miniGL did the same, 100 % after).
+// Seed 1: min LINEAR, mag NEAREST; seed 2: min NEAREST, mag LINEAR (texture seed 1 of
+// the random-state scenes); seed 3: GL_CLAMP_TO_EDGE, where the two agree anyway.
+MGL_SCENE(finding_clamp_nearest_beside_linear, "GL_CLAMP below t = 0, min and mag filters differ, the LOD crossing 0") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  std::vector<GLubyte> texels(16 * 16 * 4);
+  for (int i = 0; i < 16 * 16; ++i) {
+    const bool odd = ((i & 15) + (i >> 4)) & 1;
+    const GLubyte c[4] = {GLubyte(odd ? 40 : 90), GLubyte(odd ? 200 : 120), GLubyte(16 * (i & 15)), 255};
+    for (int k = 0; k < 4; ++k) texels[static_cast<std::size_t>(4 * i + k)] = c[k];
+  }
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, p.seed == 2 ? GL_NEAREST : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, p.seed == 2 ? GL_LINEAR : GL_NEAREST);
+  const GLint wrap = p.seed == 3 ? GL_CLAMP_TO_EDGE : GL_CLAMP;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+  const GLfloat border[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  // s / q from 0 to 8 across, q from 1 to 3 (2 and 1.5 at the top): the LOD falls from
+  // about 2 at the left to below 0 a third of the way across.
+  const GLfloat v[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const GLfloat q[4] = {1.0f, 3.0f, 2.0f, 1.5f}, s[4] = {0.0f, 8.0f, 8.0f, 0.0f};
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 4; ++i) {
+    glTexCoord4f(s[i] * q[i], -0.25f * q[i], 0.0f, q[i]);
+    glVertex2fv(v[i]);
+  }
+  glEnd();
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
+}
