@@ -152,6 +152,9 @@ constexpr Finding kFindings[] = {
     {"finding_anti_lines_twice", 1, 1.0},  // 99.731 % exact (max 64) with the direction as dx / length
     {"finding_anti_lines_twice", 2, 1.0},  // 99.597 %
     {"finding_anti_lines_twice", 3, 1.0},  // 99.677 %
+    {"finding_clamp_nearest_beside_linear", 1, 1.0},  // 99.268 % exact before the vector's snapped weights
+    {"finding_clamp_nearest_beside_linear", 2, 1.0},
+    {"finding_clamp_nearest_beside_linear", 3, 1.0},
 };
 
 TEST_CASE("random-state findings: settled scenes agree with Mesa, departures keep their figures", "[random-findings]") {
