@@ -175,6 +175,32 @@ inline bool is_alpha_blend(const BlendSnapshot& b) {
          b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
 }
 
+// fragment::blend_rgba8 per lane for GL_SRC_ALPHA_SATURATE, GL_ONE and GL_FUNC_ADD (the
+// antialiasing blend of § 3.5.6's polygon smoothing), without blend()'s switches and its
+// 16-bit lanes of whole pixels, which GCC moves through memory. The destination's term is
+// the destination itself ((255 d + (255 d >> 8) + 0x80) >> 8 = d for every byte d), so a
+// pixel is the saturated byte sum of its destination and its source scaled by the factor:
+// red and blue, then green and alpha (whose factor is 1), as two 16-bit products in each
+// 32-bit lane, rounded as mul_unorm8 does. quads_smooth_saturate 512x512, one thread:
+// the walk 216.3 M -> 160.4 M instructions a frame.
+inline bool is_saturate_add(const BlendSnapshot& b) {
+  return b.src_rgb == GL_SRC_ALPHA_SATURATE && (b.src_alpha == GL_SRC_ALPHA_SATURATE || b.src_alpha == GL_ONE) &&
+         b.dst_rgb == GL_ONE && b.dst_alpha == GL_ONE && b.equation_rgb == GL_FUNC_ADD &&
+         b.equation_alpha == GL_FUNC_ADD;
+}
+inline vu blend_saturate_add(vu src, vu dst) {
+  // min(As, 1 - Ad) as in factor_bytes(), in the low byte of each lane.
+  const vi as = (vi)(src >> 24), inv = (vi)(~dst >> 24);
+  const vu f = (vu)(as < inv ? as : inv);
+  vw rb = (vw)(src & 0x00FF00FFu) * (vw)(f * 0x00010001u);
+  vw ga = (vw)((src >> 8) & 0x00FF00FFu) * (vw)(f | 0x00FF0000u);
+  rb = (rb + (rb >> 8) + 0x80) >> 8;
+  ga = (ga + (ga >> 8) + 0x80) >> 8;
+  // The saturated sum of bytes: min(t, 255 - d) + d.
+  const vb t = (vb)((vu)rb | ((vu)ga << 8)), d = (vb)dst, room = ~d;
+  return (vu)((t < room ? t : room) + d);
+}
+
 // fragment::blend_factor for the four channels at once, as the bytes of an RGBA8
 // vector (255 - x is ~x in a byte); s, d and k are the packed source, destination and
 // constant colours. Byte 3 is the factor's alpha, as blend_factor gives it for c = 3.
@@ -446,6 +472,7 @@ struct Shader {
   GLenum depth_func;
   bool depth_write;
   BlendSnapshot blend_state;
+  bool saturate_add;  // is_saturate_add(blend_state)
   std::uint32_t write_mask;
   // The tests that can kill a fragment after its colour is known (dynamic parameters):
   // with either on, shade() runs the stages in § 4.1's order, else depth first.
@@ -502,6 +529,7 @@ struct Shader {
     depth_func = state.depth_func;
     depth_write = state.depth_write;
     blend_state = state.blend;
+    saturate_add = is_saturate_add(blend_state);
     write_mask = state.color_write_mask;
     alpha = state.alpha;
     stencil = state.stencil;
@@ -589,7 +617,7 @@ struct Shader {
   // write mask.
   template <bool Logic = true>
   __attribute__((always_inline)) vu finish(vu src, vu dst) const {
-    if constexpr (Blend == 1) src = blend(blend_state, src, dst);
+    if constexpr (Blend == 1) src = saturate_add ? blend_saturate_add(src, dst) : blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
     if constexpr (Logic)
       if (logic) src = logic_op(logic_mode, src, dst);
