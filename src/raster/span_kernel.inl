@@ -492,6 +492,7 @@ struct Shader {
   AlphaSnapshot alpha;
   StencilSnapshot stencil;
   StencilLanes<vi> stencil_lanes;
+  bool stencil_writes;  // an operation that can apply changes a stored bit
   bool logic;
   GLenum logic_mode;
   // Any of the three, or an occlusion query to count for: shade() then runs them out of
@@ -547,6 +548,8 @@ struct Shader {
     alpha = state.alpha;
     stencil = state.stencil;
     if (stencil.enabled) stencil_lanes = StencilLanes<vi>(stencil, Depth);
+    stencil_writes = (stencil.write_mask & 0xFFu) != 0 &&
+                     (stencil_lanes.fail != GL_KEEP || stencil_lanes.zfail != GL_KEEP || stencil_lanes.zpass != GL_KEEP);
     logic = state.logic_op;
     logic_mode = state.logic_op_mode;
     tested = alpha.enabled || stencil.enabled || logic || samples != nullptr;
@@ -732,7 +735,8 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
   if (shader.stencil.enabled) {
     vi s = px.load_stencil();
     live = stencil_depth(shader.stencil_lanes, live, s, depth_pass);
-    px.store_stencil(s);
+    // Operations that all keep leave the values as they are.
+    if (shader.stencil_writes) px.store_stencil(s);
   } else {
     live &= depth_pass;
   }
