@@ -131,20 +131,21 @@ cmd_test_sanitize() {
   # -g1 (line tables, no variables) compiled error_calls.cpp, the longest unit, in 79 %
   # of -g's time and lighting.cpp in 64 %; the reports' stacks still name file and line.
   # Without the demos: the Release suite runs them against Mesa; GLUT's own tests stay.
-  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks" \
+  # Without the identity tests (label identity: each scene through every pixel walk and
+  # thread count, compared with itself): they run in the Release suite only, since the
+  # agreement tests take the same walks and threads in other combinations, and under the
+  # sanitizers they would take a third of CI's time (building them took 2 x N s of CPU).
+  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF \
+    -DMINIGL_BUILD_IDENTITY_TESTS=OFF "$walks" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
   stage_done "ASan+UBSan build" "$start"
   start=$SECONDS
   # Every report is fatal and comes with a stack. Leak checking stays on for miniGL;
   # the few blocks Mesa's OSMesa never frees are suppressed (tools/lsan-mesa.supp).
-  # The identity tests (label identity: each scene through every pixel walk and thread
-  # count, compared with itself) run in the Release suite only: the agreement tests take
-  # the same walks and threads in other combinations, and under the sanitizers the
-  # identity tests would take a third of CI's time.
   ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
   LSAN_OPTIONS="suppressions=$ROOT/tools/lsan-mesa.supp:print_suppressions=0" \
-    run_ctest "$ASAN_DIR" -LE identity
+    run_ctest "$ASAN_DIR"
   stage_done "ASan+UBSan suite" "$start"
 }
 

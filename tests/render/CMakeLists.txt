@@ -50,26 +50,36 @@ foreach(group IN ITEMS "texture;1;16" "fog;1;16" "fragment;1;16" "raster;1;16" "
                        ENVIRONMENT "MGL_RANDOM_FIRST_SEED=${first};MGL_RANDOM_SEEDS=${count}" LABELS agreement)
 endforeach()
 
-# A command-line companion for investigating failures by hand (not a test).
+# A command-line companion for investigating failures by hand (not a test). The sanitizer
+# builds make it only when asked (`--target render_compare`): no test runs it.
 add_executable(render_compare render_compare.cpp)
 target_link_libraries(render_compare PRIVATE mgl_harness mgl_core_scenes)
+if(MINIGL_SANITIZE)
+  set_target_properties(render_compare PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
-# Thread-count determinism of the binned back end: miniGL against itself, every scene of
-# the core and textbook registries with 1, 2 and 8 worker threads, one test per scene.
-add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_determinism_test.cpp)
-target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
-  Catch2::Catch2)
-target_include_directories(thread_determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(thread_determinism_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
+# The identity tests (label identity): miniGL against itself, every scene of the core and
+# textbook registries, one test per scene. The ASan+UBSan build of tools/setup.sh leaves
+# them out (MINIGL_BUILD_IDENTITY_TESTS=OFF): the agreement tests take the same walks and
+# thread counts in other combinations, and instrumented they would take a third of CI.
+if(MINIGL_BUILD_IDENTITY_TESTS)
+  # Thread-count determinism of the binned back end: miniGL against itself, every scene of
+  # the core and textbook registries with 1, 2 and 8 worker threads, one test per scene.
+  add_executable(thread_determinism_test $<TARGET_OBJECTS:mgl_catch_main> thread_determinism_test.cpp)
+  target_link_libraries(thread_determinism_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
+    Catch2::Catch2)
+  target_include_directories(thread_determinism_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  catch_discover_tests(thread_determinism_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
 
-# The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
-# against itself, every scene of the core and textbook registries, one test per scene.
-add_executable(raster_path_test $<TARGET_OBJECTS:mgl_catch_main> raster_path_test.cpp)
-target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
-  Catch2::Catch2)
-# Forcing a walk is internal to the library (raster/span.hpp), which links statically.
-target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-catch_discover_tests(raster_path_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
+  # The specialized pixel walks against the general walk (src/raster/span.hpp): miniGL
+  # against itself, every scene of the core and textbook registries, one test per scene.
+  add_executable(raster_path_test $<TARGET_OBJECTS:mgl_catch_main> raster_path_test.cpp)
+  target_link_libraries(raster_path_test PRIVATE mgl_harness mgl_core_scenes mgl_textbook_scenes minigl_headers
+    Catch2::Catch2)
+  # Forcing a walk is internal to the library (raster/span.hpp), which links statically.
+  target_include_directories(raster_path_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  catch_discover_tests(raster_path_test TEST_PREFIX "render: " PROPERTIES LABELS identity)
+endif()
 
 # The back end's tile commands and state slots, driven directly (internal API).
 add_executable(backend_test $<TARGET_OBJECTS:mgl_catch_main> tile_commands_test.cpp)
