@@ -7,10 +7,18 @@
 # through both libraries. The figures: api_tests "[summary]" prints every sequence's.
 find_package(Threads REQUIRED)
 
+# The differential driver sees no GL header: the log of a sequence (api_log.cpp), and the
+# test cases that compare every registered sequence's two logs (differential_test.cpp).
+# Compiled once for every program that runs sequences (api_tests, texture_tests, and
+# reliability_tests, which has its own driver and takes the log alone).
+add_library(mgl_api_log OBJECT api_log.cpp)
+add_library(mgl_differential_driver OBJECT differential_test.cpp)
+target_link_libraries(mgl_differential_driver PRIVATE Catch2::Catch2)
+
 add_executable(api_tests
   $<TARGET_OBJECTS:mgl_catch_main>
-  api_log.cpp
-  differential_test.cpp
+  $<TARGET_OBJECTS:mgl_api_log>
+  $<TARGET_OBJECTS:mgl_differential_driver>
   context_api_test.cpp
   two_libraries_test.cpp
   extensions_test.cpp

@@ -15,7 +15,7 @@ add_custom_command(
 find_package(Threads REQUIRED)
 add_executable(reliability_tests
   $<TARGET_OBJECTS:mgl_catch_main>
-  ${PROJECT_SOURCE_DIR}/tests/api/api_log.cpp
+  $<TARGET_OBJECTS:mgl_api_log>
   error_sweep_test.cpp)
 mgl_add_scenes(reliability_tests error_sweep.cpp ${SWEEP_OUT})
 target_link_libraries(reliability_tests PRIVATE Catch2::Catch2 Threads::Threads)

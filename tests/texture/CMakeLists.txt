@@ -5,11 +5,10 @@ find_package(Threads REQUIRED)
 
 add_executable(texture_tests
   $<TARGET_OBJECTS:mgl_catch_main>
-  ${CMAKE_CURRENT_SOURCE_DIR}/../api/api_log.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../api/differential_test.cpp
+  $<TARGET_OBJECTS:mgl_api_log>
+  $<TARGET_OBJECTS:mgl_differential_driver>
   storage_test.cpp)
 mgl_add_scenes(texture_tests texture_table.cpp diff_texture_state.cpp diff_texture_images.cpp diff_texture_errors.cpp diff_texture_lists.cpp)
-target_include_directories(texture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../api)
 # storage_test.cpp sees miniGL's headers and its internals (it links statically).
 target_include_directories(texture_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(texture_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads)
