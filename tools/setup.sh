@@ -134,7 +134,7 @@ cmd_test_sanitize() {
   # Without the identity tests (label identity: each scene through every pixel walk and
   # thread count, compared with itself): they run in the Release suite only, since the
   # agreement tests take the same walks and threads in other combinations, and under the
-  # sanitizers they would take a third of CI's time (building them took 2 x N s of CPU).
+  # sanitizers they would take a third of CI's time.
   build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF \
     -DMINIGL_BUILD_IDENTITY_TESTS=OFF "$walks" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
