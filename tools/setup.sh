@@ -155,7 +155,8 @@ cmd_test_sanitize() {
 # need are built; -O1 and line tables keep the extra builds small. MINIGL_FUZZ_SECONDS
 # (default 120) is the fuzzing time in all: two thirds on miniGL alone (minigl_fuzz), one
 # third against Mesa (minigl_fuzz_diff) and a tenth more on the OBJ reader; with two or
-# more jobs minigl_fuzz runs beside the other two, so the stage takes two thirds of it.
+# more jobs minigl_fuzz runs beside the other two, so the stage takes two thirds of it,
+# and the TSan tree builds beside minigl_fuzz's last part.
 # Any finding (crash, sanitizer report, timeout, out of memory) fails the stage; its
 # input is kept in build-fuzz/findings/ (and printed in Base64 by libFuzzer when short).
 cmd_reliability() {
@@ -180,7 +181,13 @@ cmd_reliability() {
   # every machine, cut only by the time limit; a longer run picks its own (seed 0: random).
   local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1 -seed="${MINIGL_FUZZ_SEED:-1}"
               -artifact_prefix="$findings/")
-  local gl_status=0 diff_status=0 obj_status=0 gl_pid=""
+  local gl_status=0 diff_status=0 obj_status=0 gl_pid="" tsan_pid="" tsan_log="" tsan_build_status=0
+  build_tsan() {
+    log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
+    configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
+      -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
+    cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
+  }
   export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   run_gl() {
     "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) "$work/gl" "$ROOT/tests/fuzz/corpus"
@@ -197,6 +204,12 @@ cmd_reliability() {
   ASAN_OPTIONS="allocator_may_return_null=1" "$fuzz_dir/tests/fuzz/mesh_obj_fuzz" "${opts[@]}" \
     -max_total_time=$((seconds / 10 + 1)) "$work/obj" "$ROOT/tools/mesh/tests/models" || obj_status=$?
   if [[ -n "$gl_pid" ]]; then
+    # minigl_fuzz runs on alone for its last part (27 s of the default 120): the TSan tree
+    # builds beside it on the other core, at a lower priority so that the fuzzer keeps its
+    # own (its run is cut by time, so a slower fuzzer would try fewer inputs).
+    tsan_log="$(mktemp)"
+    ( renice -n 10 "$BASHPID" > /dev/null; build_tsan ) > "$tsan_log" 2>&1 &
+    tsan_pid=$!
     wait "$gl_pid" || gl_status=$?
     log "minigl_fuzz (beside the others)"
     cat "$work/gl.log"
@@ -208,11 +221,15 @@ cmd_reliability() {
       "mesh_obj_fuzz $( ((obj_status)) && echo FOUND || echo clean); findings in $findings: $(ls "$findings" | wc -l)"
   stage_done "fuzzing" "$stage"
   stage=$SECONDS
-  log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
-  configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
-    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
-  cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
-  stage_done "TSan build" "$stage"
+  if [[ -n "$tsan_pid" ]]; then
+    wait "$tsan_pid" || tsan_build_status=$?
+    cat "$tsan_log"
+    rm -f "$tsan_log"
+    ((tsan_build_status == 0)) || die "the TSan build failed"
+  else
+    build_tsan
+  fi
+  stage_done "TSan build (what was left)" "$stage"
   stage=$SECONDS
   local tsan_status=0
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
