@@ -40,12 +40,15 @@ if(MINIGL_FUZZ)
   # Coverage for libFuzzer in the library and the decoder; the fuzz targets add the driver.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
-# The programs (tests, tools, demos, bench) link with GNU gold where the toolchain has it
-# (binutils does): render_tests took 0.18 s of CPU instead of ld.bfd's 0.81 s. The
-# libraries keep the default linker: their version scripts, the drop-in's linker script
-# and its DT_FILTER are what tests/install checks.
-include(CheckLinkerFlag)
-check_linker_flag(CXX -fuse-ld=gold MINIGL_HAVE_GOLD)
+# The programs (tests, tools, demos, bench) link with GNU gold where GCC has it (binutils
+# does): render_tests took 0.18 s of CPU instead of ld.bfd's 0.81 s. The libraries keep
+# the default linker: their version scripts, the drop-in's linker script and its
+# DT_FILTER are what tests/install checks. Not with clang (the fuzzer build): gold warns
+# about every local symbol of clang 14's ASan runtime.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=gold MINIGL_HAVE_GOLD)
+endif()
 if(MINIGL_HAVE_GOLD)
   string(APPEND CMAKE_EXE_LINKER_FLAGS " -fuse-ld=gold")
 endif()
