@@ -14,6 +14,11 @@ find_package(Threads REQUIRED)
 add_library(mgl_api_log OBJECT api_log.cpp)
 add_library(mgl_differential_driver OBJECT differential_test.cpp)
 target_link_libraries(mgl_differential_driver PRIVATE Catch2::Catch2)
+# Linked into programs only: compiled as they are (-fPIE), it takes Catch2's precompiled
+# header (tests/CMakeLists.txt).
+set_target_properties(mgl_differential_driver PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_compile_options(mgl_differential_driver PRIVATE -fPIE)
+target_precompile_headers(mgl_differential_driver REUSE_FROM mgl_catch_pch)
 
 add_executable(api_tests
   $<TARGET_OBJECTS:mgl_catch_main>
