@@ -229,6 +229,39 @@ MGL_SCENE(smooth_polygons_alpha, "Smooth-shaded triangles with GL_POLYGON_SMOOTH
   finish();
 }
 
+// Polygon antialiasing through blending (GL 1.5 section 4.1.7, the red book's technique):
+// GL_POLYGON_SMOOTH, glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE), overlapping opaque
+// triangles drawn front to back over black of alpha 0, so that each pixel takes what is
+// left of its coverage from the nearer ones. The scene records every triangle's
+// vertices (x, y, in window coordinates) for tests/render/smooth_test.cpp.
+MGL_SCENE(polygon_smooth_saturate, "GL_POLYGON_SMOOTH triangles front to back under GL_SRC_ALPHA_SATURATE / GL_ONE over black of alpha 0") {
+  glDisable(GL_DEPTH_TEST);
+  glShadeModel(GL_SMOOTH);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  pixel_projection(p.width, p.height);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA_SATURATE, GL_ONE);
+  Rng rng(p.seed);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 24; ++i) {
+    const float cx = rng.range(0.15f, 0.85f) * w, cy = rng.range(0.15f, 0.85f) * h;
+    const float size = rng.range(0.08f, 0.3f) * (w < h ? w : h);
+    for (int v = 0; v < 3; ++v) {
+      float x = cx + rng.range(-size, size), y = cy + rng.range(-size, size);
+      if (rng.below(4) == 0) x = std::floor(x) + 0.5f, y = std::floor(y);
+      record(p, x);
+      record(p, y);
+      color(rng, 1.0f);
+      glVertex2f(x, y);
+    }
+  }
+  glEnd();
+  finish();
+}
+
 // Lines from 0.02 to 1.6 pixels long in every direction: below one pixel llvmpipe scales
 // coverage by the length (raster/coverage.hpp).
 MGL_SCENE(smooth_lines_short_alpha, "200 smooth lines 0.02-1.6 px long, coverage read back as alpha") {
