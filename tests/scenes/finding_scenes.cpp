@@ -575,3 +575,111 @@ MGL_SCENE(finding_clamp_nearest_beside_linear, "GL_CLAMP below t = 0, min and ma
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glDeleteTextures(1, &tex);
 }
+
+// #19's "lit, two-sided, flat-shaded GL_POLYGON of 4 vertices, one directional light,
+// depth test GL_GREATER with the depth mask off": a sphere of 4-vertex GL_POLYGONs with
+// a normal per vertex, both faces in view (the depth mask off and GL_GREATER over a depth
+// cleared to 0 let every polygon through, in the order drawn), and random non-planar
+// 4-vertex polygons across the near plane. Table 2.2 gives a flat polygon its first
+// vertex's lit colour, front or back. Seeds 1-3 turn the sphere; seed 3 clears the depth
+// to 0.5, so GL_GREATER keeps only what lies behind it.
+MGL_SCENE(finding_lit_two_sided_flat_polygon_greater, "lit two-sided flat 4-vertex GL_POLYGONs, GL_GREATER, depth mask off") {
+  clear_to(0.05f, 0.05f, 0.1f);
+  glClearDepth(p.seed == 3 ? 0.5 : 0.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glClearDepth(1.0);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 6.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat position[] = {0.4f, 0.7f, 1.0f, 0.0f}, white[] = {1.0f, 1.0f, 1.0f, 1.0f};
+  const GLfloat front[] = {0.9f, 0.6f, 0.2f, 1.0f}, back[] = {0.2f, 0.5f, 0.9f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+  glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glShadeModel(GL_FLAT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_FALSE);
+  glTranslatef(0.0f, 0.0f, -2.5f);
+  glRotatef(25.0f * static_cast<float>(p.seed), 0.3f, 1.0f, 0.2f);
+  constexpr int kSlices = 14, kStacks = 9;
+  constexpr float kPi = 3.14159265f;
+  const auto sphere_vertex = [](int slice, int stack) {
+    const float theta = 2.0f * kPi * static_cast<float>(slice) / kSlices;
+    const float phi = kPi * (static_cast<float>(stack) / kStacks - 0.5f);
+    const float n[3] = {std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta)};
+    glNormal3fv(n);
+    glVertex3f(0.8f * n[0], 0.8f * n[1], 0.8f * n[2]);
+  };
+  for (int stack = 0; stack < kStacks; ++stack)
+    for (int slice = 0; slice < kSlices; ++slice) {
+      if ((slice + stack) % 5 == 0) continue;  // holes, to see the inside's back faces
+      glBegin(GL_POLYGON);
+      sphere_vertex(slice, stack);
+      sphere_vertex(slice + 1, stack);
+      sphere_vertex(slice + 1, stack + 1);
+      sphere_vertex(slice, stack + 1);
+      glEnd();
+    }
+  Rng rng(p.seed);
+  for (int i = 0; i < 20; ++i) {
+    const float c[3] = {rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(-1.2f, 1.6f)};
+    const float turn = i % 2 ? -0.5f * kPi : 0.5f * kPi;  // every other one clockwise: a back face
+    glBegin(GL_POLYGON);
+    for (int k = 0; k < 4; ++k) {
+      const float a = turn * static_cast<float>(k) + rng.range(-0.3f, 0.3f), r = rng.range(0.15f, 0.35f);
+      glNormal3f(rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(0.2f, 1.0f));
+      glVertex3f(c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] + rng.range(-0.3f, 0.3f));
+    }
+    glEnd();
+  }
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_DEPTH_TEST);
+  glShadeModel(GL_SMOOTH);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  glDisable(GL_LIGHTING);
+}
+
+// #19's "polygon mode GL_POINT for front faces, GL_FILL for back faces, point size 5,
+// polygon stipple, flat shading, no depth test, ~600 small triangles": § 3.5.4 draws
+// the front faces' vertices as points (§ 3.3), which the polygon stipple does not mask.
+// Mesa's pstipple stage, bound at the first filled triangle of a flush, stipples the
+// points drawn after it (expected-differences.txt, stipple-on-unfilled-faces). Seed 2:
+// the same with front faces GL_LINE; seed 3: no stipple, where the two agree.
+MGL_SCENE(finding_stipple_unfilled_faces, "polygon stipple, front faces GL_POINT (size 5) or GL_LINE, back faces GL_FILL") {
+  clear_to(0.0f, 0.0f, 0.0f);
+  pixel_projection(p.width, p.height);
+  GLubyte pattern[128];
+  for (int i = 0; i < 128; ++i) pattern[i] = static_cast<GLubyte>((i / 4) % 2 ? 0xCC : 0x33);
+  glPolygonStipple(pattern);
+  if (p.seed != 3) glEnable(GL_POLYGON_STIPPLE);
+  glPolygonMode(GL_FRONT, p.seed == 2 ? GL_LINE : GL_POINT);
+  glPolygonMode(GL_BACK, GL_FILL);
+  glPointSize(5.0f);
+  glShadeModel(GL_FLAT);
+  Rng rng(7);
+  const float w = static_cast<float>(p.width), h = static_cast<float>(p.height);
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < 200; ++i) {
+    const float x = rng.range(0.0f, w), y = rng.range(0.0f, h), s = rng.range(3.0f, 12.0f);
+    const float turn = rng.below(2) ? 1.0f : -1.0f;
+    glColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+    glVertex2f(x, y);
+    glVertex2f(x + s, y + turn * rng.range(0.0f, s));
+    glVertex2f(x + rng.range(-s, 0.0f), y + turn * s);
+  }
+  glEnd();
+  glDisable(GL_POLYGON_STIPPLE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glPointSize(1.0f);
+  glShadeModel(GL_SMOOTH);
+}
