@@ -167,6 +167,9 @@ constexpr Finding kFindings[] = {
     {"finding_lit_two_sided_flat_polygon_greater", 1, 1.0},
     {"finding_lit_two_sided_flat_polygon_greater", 2, 1.0},
     {"finding_lit_two_sided_flat_polygon_greater", 3, 1.0},
+    {"finding_lit_two_sided_flat_polygon_greater", 4, 1.0},
+    {"finding_lit_two_sided_flat_polygon_greater", 5, 1.0},
+    {"finding_lit_two_sided_flat_polygon_greater", 6, 1.0},
     {"finding_clamp_nearest_beside_linear", 1, 1.0},  // 99.268 % exact before the vector's snapped weights
     {"finding_clamp_nearest_beside_linear", 2, 1.0},
     {"finding_clamp_nearest_beside_linear", 3, 1.0},

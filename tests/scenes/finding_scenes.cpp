@@ -580,9 +580,14 @@ MGL_SCENE(finding_clamp_nearest_beside_linear, "GL_CLAMP below t = 0, min and ma
 // depth test GL_GREATER with the depth mask off": a sphere of 4-vertex GL_POLYGONs with
 // a normal per vertex, both faces in view (the depth mask off and GL_GREATER over a depth
 // cleared to 0 let every polygon through, in the order drawn), and random non-planar
-// 4-vertex polygons across the near plane. Table 2.2 gives a flat polygon its first
-// vertex's lit colour, front or back. Seeds 1-3 turn the sphere; seed 3 clears the depth
-// to 0.5, so GL_GREATER keeps only what lies behind it.
+// 4-vertex polygons across the near plane, every third a bow tie whose two fan triangles
+// face opposite ways. Table 2.2 gives a flat polygon its first vertex's lit colour, front
+// or back. Seeds 1-3 turn the sphere; seed 3 clears the depth to 0.5; seed 4 draws
+// everything twice, GL_LESS with depth writes, then GL_GREATER over that depth; seed 5
+// gives the directional light a spot cutoff of 30; seed 6 has a local viewer and the
+// default materials. Every seed agreed at 2fd6db1 too (the code when #19 was filed):
+// the finding's state alone does not reproduce it. Taking each fan triangle's last
+// vertex as the provoking one instead makes seeds 1-4 and 6 81.6-88.8 % exact.
 MGL_SCENE(finding_lit_two_sided_flat_polygon_greater, "lit two-sided flat 4-vertex GL_POLYGONs, GL_GREATER, depth mask off") {
   clear_to(0.05f, 0.05f, 0.1f);
   glClearDepth(p.seed == 3 ? 0.5 : 0.0);
@@ -597,10 +602,14 @@ MGL_SCENE(finding_lit_two_sided_flat_polygon_greater, "lit two-sided flat 4-vert
   const GLfloat front[] = {0.9f, 0.6f, 0.2f, 1.0f}, back[] = {0.2f, 0.5f, 0.9f, 1.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, position);
   glLightfv(GL_LIGHT0, GL_SPECULAR, white);
-  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
-  glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
-  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+  if (p.seed != 6) {
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, front);
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+  }
+  if (p.seed == 5) glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30.0f);
+  if (p.seed == 6) glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
@@ -610,6 +619,12 @@ MGL_SCENE(finding_lit_two_sided_flat_polygon_greater, "lit two-sided flat 4-vert
   glDepthMask(GL_FALSE);
   glTranslatef(0.0f, 0.0f, -2.5f);
   glRotatef(25.0f * static_cast<float>(p.seed), 0.3f, 1.0f, 0.2f);
+  if (p.seed == 4) {  // the polygons' own depth first: GL_GREATER over it passes only where z is larger
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
   constexpr int kSlices = 14, kStacks = 9;
   constexpr float kPi = 3.14159265f;
   const auto sphere_vertex = [](int slice, int stack) {
@@ -619,32 +634,44 @@ MGL_SCENE(finding_lit_two_sided_flat_polygon_greater, "lit two-sided flat 4-vert
     glNormal3fv(n);
     glVertex3f(0.8f * n[0], 0.8f * n[1], 0.8f * n[2]);
   };
-  for (int stack = 0; stack < kStacks; ++stack)
-    for (int slice = 0; slice < kSlices; ++slice) {
-      if ((slice + stack) % 5 == 0) continue;  // holes, to see the inside's back faces
+  const auto draw = [&] {
+    for (int stack = 0; stack < kStacks; ++stack)
+      for (int slice = 0; slice < kSlices; ++slice) {
+        if ((slice + stack) % 5 == 0) continue;  // holes, to see the inside's back faces
+        glBegin(GL_POLYGON);
+        sphere_vertex(slice, stack);
+        sphere_vertex(slice + 1, stack);
+        sphere_vertex(slice + 1, stack + 1);
+        sphere_vertex(slice, stack + 1);
+        glEnd();
+      }
+    Rng rng(p.seed);
+    for (int i = 0; i < 20; ++i) {
+      const float c[3] = {rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(-1.2f, 1.6f)};
+      const float turn = i % 2 ? -0.5f * kPi : 0.5f * kPi;  // every other one clockwise: a back face
+      const int order[2][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}};  // every third one a bow tie
       glBegin(GL_POLYGON);
-      sphere_vertex(slice, stack);
-      sphere_vertex(slice + 1, stack);
-      sphere_vertex(slice + 1, stack + 1);
-      sphere_vertex(slice, stack + 1);
+      for (int j = 0; j < 4; ++j) {
+        const int k = order[i % 3 == 2][j];
+        const float a = turn * static_cast<float>(k) + rng.range(-0.3f, 0.3f), r = rng.range(0.15f, 0.35f);
+        glNormal3f(rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(0.2f, 1.0f));
+        glVertex3f(c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] + rng.range(-0.3f, 0.3f));
+      }
       glEnd();
     }
-  Rng rng(p.seed);
-  for (int i = 0; i < 20; ++i) {
-    const float c[3] = {rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(-1.2f, 1.6f)};
-    const float turn = i % 2 ? -0.5f * kPi : 0.5f * kPi;  // every other one clockwise: a back face
-    glBegin(GL_POLYGON);
-    for (int k = 0; k < 4; ++k) {
-      const float a = turn * static_cast<float>(k) + rng.range(-0.3f, 0.3f), r = rng.range(0.15f, 0.35f);
-      glNormal3f(rng.range(-1.0f, 1.0f), rng.range(-1.0f, 1.0f), rng.range(0.2f, 1.0f));
-      glVertex3f(c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] + rng.range(-0.3f, 0.3f));
-    }
-    glEnd();
+  };
+  draw();
+  if (p.seed == 4) {
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    draw();
   }
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glDisable(GL_DEPTH_TEST);
   glShadeModel(GL_SMOOTH);
+  glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   glDisable(GL_LIGHTING);
 }
