@@ -125,17 +125,17 @@ struct Finding {
 
 constexpr Finding kFindings[] = {
     {"finding_color_material_after_material", 1, 5980 / 16384.0},  // color-material-after-material
-    {"finding_rect_flat_lit", 1, 10976 / 16384.0},                   // rect-flat-provoking-vertex
-    {"finding_multidraw_quads_list", 1, 14879 / 16384.0},            // multidraw-quads-in-a-list
-    {"finding_color_material_back_only", 1, 11233 / 16384.0},        // color-material-back-only
-    {"finding_smooth_lines_filled_faces", 1, 11894 / 16384.0},       // smooth-outlines-with-filled-faces
-    {"finding_smooth_lines_filled_faces", 2, 1.0},                    // the outline alone
-    {"finding_smooth_lines_filled_faces", 3, 12214 / 16384.0},       // with smooth points
-    {"finding_smooth_lines_filled_faces", 4, 1.0},                    // the corners alone
-    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0},       // the other faces GL_POINT
-    {"finding_stipple_unfilled_faces", 1, 13726 / 16384.0},          // stipple-on-unfilled-faces
-    {"finding_stipple_unfilled_faces", 2, 15379 / 16384.0},          // front faces GL_LINE
-    {"finding_stipple_unfilled_faces", 3, 1.0},                       // no stipple
+    {"finding_rect_flat_lit", 1, 10976 / 16384.0},                 // rect-flat-provoking-vertex
+    {"finding_multidraw_quads_list", 1, 14879 / 16384.0},          // multidraw-quads-in-a-list
+    {"finding_color_material_back_only", 1, 11233 / 16384.0},      // color-material-back-only
+    {"finding_smooth_lines_filled_faces", 1, 11894 / 16384.0},     // smooth-outlines-with-filled-faces
+    {"finding_smooth_lines_filled_faces", 2, 1.0},                 // the outline alone
+    {"finding_smooth_lines_filled_faces", 3, 12214 / 16384.0},     // with smooth points
+    {"finding_smooth_lines_filled_faces", 4, 1.0},                 // the corners alone
+    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0},     // the other faces GL_POINT
+    {"finding_stipple_unfilled_faces", 1, 13726 / 16384.0},        // stipple-on-unfilled-faces
+    {"finding_stipple_unfilled_faces", 2, 15379 / 16384.0},        // front faces GL_LINE
+    {"finding_stipple_unfilled_faces", 3, 1.0},                    // no stipple
     {"finding_bitmap_fog", 1, 1.0},  // 88.892 % exact before bitmaps were fogged
     {"finding_bitmap_fog", 2, 1.0},  // 88.892 %
     {"finding_bitmap_fog", 3, 1.0},
@@ -164,7 +164,7 @@ constexpr Finding kFindings[] = {
     {"finding_anti_lines_twice", 1, 1.0},  // 99.731 % exact (max 64) with the direction as dx / length
     {"finding_anti_lines_twice", 2, 1.0},  // 99.597 %
     {"finding_anti_lines_twice", 3, 1.0},  // 99.677 %
-    {"finding_lit_two_sided_flat_polygon_greater", 1, 1.0},
+    {"finding_lit_two_sided_flat_polygon_greater", 1, 1.0},  // agreed at 2fd6db1 too: not reproduced
     {"finding_lit_two_sided_flat_polygon_greater", 2, 1.0},
     {"finding_lit_two_sided_flat_polygon_greater", 3, 1.0},
     {"finding_lit_two_sided_flat_polygon_greater", 4, 1.0},
