@@ -8,7 +8,9 @@
 //   directions (x * (1 / sqrtf(x . x))), the infinite-viewer half vector.
 // - Per vertex: the eye-space normal and position of tnl/eye_space.hpp, which texgen
 //   shares; every normalization as x * rsq(x . x) with rsq = 1 / sqrt (gallivm divides;
-//   it does not use rsqrtps).
+//   it does not use rsqrtps). Every DP3 of the program sums its products from the last,
+//   (z + y) + x, as NIR's lower_reduction splits it for a driver without fused
+//   multiply-adds; the other order moves lit colours by an ulp or two.
 // - Positional lights: VP = P - V, distance attenuation 1 / (c + l d + q d^2) with
 //   d = 1 / rsq(VP . VP) and the constant term multiplied by d * rsq (Mesa's DP3 trick);
 //   spot attenuation (dir . -VP > cos cutoff) * pow(|dir . -VP|, exponent).
@@ -310,7 +312,7 @@ class Lighter {
         const glm::vec3 lp = t.position, ac = t.attenuation;
         for (std::size_t i = 0; i < m; ++i) {
           float x = lp.x - s.ex[i], y = lp.y - s.ey[i], z = lp.z - s.ez[i];
-          const float rsq = 1.0f / std::sqrt(x * x + y * y + z * z);
+          const float rsq = 1.0f / std::sqrt((z * z + y * y) + x * x);
           s.vx[i] = x * rsq, s.vy[i] = y * rsq, s.vz[i] = z * rsq;
           s.rsq[i] = rsq;
         }
@@ -318,7 +320,7 @@ class Lighter {
           // Mesa's DP3 of (c, l, q) with (rsq * d, d, d * d), d = 1 / rsq.
           for (std::size_t i = 0; i < m; ++i) {
             const float rsq = s.rsq[i], d = 1.0f / rsq;
-            s.att[i] = 1.0f / (ac.x * (rsq * d) + ac.y * d + ac.z * (d * d));
+            s.att[i] = 1.0f / ((ac.z * (d * d) + ac.y * d) + ac.x * (rsq * d));
           }
           has_att = true;
         }
@@ -329,7 +331,7 @@ class Lighter {
         const glm::vec3 dir = t.spot_direction;
         const float cos_cutoff = t.cos_cutoff, exponent = t.spot_exponent;
         for (std::size_t i = 0; i < m; ++i) {
-          const float sd = -s.vx[i] * dir.x + -s.vy[i] * dir.y + -s.vz[i] * dir.z;
+          const float sd = (-s.vz[i] * dir.z + -s.vy[i] * dir.y) + -s.vx[i] * dir.x;
           const float inside = cos_cutoff < sd ? 1.0f : 0.0f;
           s.spot[i] = inside * pow_approx(std::fabs(sd), exponent);
         }
@@ -340,22 +342,22 @@ class Lighter {
         has_att = true;
       }
       if (!has_att) std::fill_n(s.att, m, 1.0f);
-      for (std::size_t i = 0; i < m; ++i) s.nl[i] = s.nx[i] * s.vx[i] + s.ny[i] * s.vy[i] + s.nz[i] * s.vz[i];
+      for (std::size_t i = 0; i < m; ++i) s.nl[i] = (s.nz[i] * s.vz[i] + s.ny[i] * s.vy[i]) + s.nx[i] * s.vx[i];
       if (!shininess_zero_) {
         if (lc.local_viewer) {
           for (std::size_t i = 0; i < m; ++i) {
             const float x = s.vx[i] - s.hx[i], y = s.vy[i] - s.hy[i], z = s.vz[i] - s.hz[i];
-            const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
-            s.nh[i] = s.nx[i] * (x * k) + s.ny[i] * (y * k) + s.nz[i] * (z * k);
+            const float k = 1.0f / std::sqrt((z * z + y * y) + x * x);
+            s.nh[i] = (s.nz[i] * (z * k) + s.ny[i] * (y * k)) + s.nx[i] * (x * k);
           }
         } else if (!t.positional) {
           const glm::vec3 h = t.half;
-          for (std::size_t i = 0; i < m; ++i) s.nh[i] = s.nx[i] * h.x + s.ny[i] * h.y + s.nz[i] * h.z;
+          for (std::size_t i = 0; i < m; ++i) s.nh[i] = (s.nz[i] * h.z + s.ny[i] * h.y) + s.nx[i] * h.x;
         } else {
           for (std::size_t i = 0; i < m; ++i) {
             const float x = s.vx[i], y = s.vy[i], z = s.vz[i] + 1.0f;
-            const float k = 1.0f / std::sqrt(x * x + y * y + z * z);
-            s.nh[i] = s.nx[i] * (x * k) + s.ny[i] * (y * k) + s.nz[i] * (z * k);
+            const float k = 1.0f / std::sqrt((z * z + y * y) + x * x);
+            s.nh[i] = (s.nz[i] * (z * k) + s.ny[i] * (y * k)) + s.nx[i] * (x * k);
           }
         }
       }

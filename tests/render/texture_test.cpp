@@ -12,12 +12,6 @@ using namespace mgl;
 
 namespace {
 
-// Textured scenes agree to the bit (render_test::exact()), but for fog, whose documented
-// residual (tests/render/expected-differences.txt) leaves 1 pixel of 240,000 one step
-// apart. The bound is that figure's order, per image: 4 pixels in 40,000 exact-but-one,
-// none beyond +-1.
-render_test::Expectation last_bit() { return render_test::Expectation{true, 0.9999, 1.0, 0.999}; }
-
 void check_seeds(const char* scene, unsigned first, unsigned last, int w, int h, const render_test::Expectation& e) {
   render_test::Totals totals;
   for (unsigned seed = first; seed <= last; ++seed) {
@@ -53,7 +47,7 @@ TEST_CASE("flat-shaded textured quads agree with Mesa, colour read or not", "[te
 }
 
 TEST_CASE("fog modes and coordinate sources agree with Mesa", "[fog]") {
-  check_seeds("fog_modes", 0, 5, 200, 200, last_bit());
+  check_seeds("fog_modes", 0, 5, 200, 200, render_test::exact());
 }
 
 TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[texture]") {
