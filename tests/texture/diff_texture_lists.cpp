@@ -373,6 +373,25 @@ void texture_generate_mipmap(Env& env) {
     }
     err(log, label + " error");
   }
+  // 32-bit depth at 1.0 and just below, where the depth write's top bit matters: u =
+  // fptoui(z 2^31) is 2^31 at 1.0, and (u << 1) - (u >> 31) makes it 0xFFFFFFFF where
+  // u << 1 alone wraps to 0. The left half is 1.0 down to level 3, the right half within
+  // a few steps of the sampler's 23 bits below it.
+  {
+    const GLuint near_one[] = {0xFFFFFFFFu, 0xFFFFFE00u, 0xFFFFFDFFu, 0xFFFFFC00u,
+                               0xFFFFF000u, 0xFFFFFFFFu, 0x80000000u, 0x7FFFFFFFu};
+    std::vector<GLuint> z(16 * 4);
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = i % 16 < 8 ? 0xFFFFFFFFu : near_one[(i % 16 + 3 * (i / 16)) % 8];
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32, 16, 4, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.data());
+    err(log, "generate 32-bit depth near 1");
+    for (int l = 0; l < 5; ++l) {
+      std::vector<GLuint> out(16 * 4 + 2, 0xA5A5A5A5u);
+      glGetTexImage(GL_TEXTURE_2D, l, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, out.data());
+      log.bytes("generate 32-bit depth near 1 level " + std::to_string(l), reinterpret_cast<const std::uint8_t*>(out.data()),
+                out.size() * sizeof(GLuint));
+    }
+    err(log, "generate 32-bit depth near 1 error");
+  }
   // A sub image of the base level generates again.
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
   MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 3, GL_RGB, GL_UNSIGNED_BYTE, px.data() + 300));
