@@ -985,14 +985,21 @@ void compressed_image(int dims, GLenum target, GLint level) {
   record_error(*ctx, GL_INVALID_ENUM);  // the internal format: none is compressed
 }
 
-void compressed_sub_image(int dims, GLenum target, GLint level) {
+// Mesa's order: the target (no format is compressed in 1D, and none of Mesa's ETC2, S3TC
+// or FXT1 formats in 3D, so those targets fail), then the format, which is never a
+// specific compressed one here: GL_INVALID_ENUM for a generic compressed format (GL 2.1
+// and later say so), else GL_INVALID_OPERATION, since it cannot match the image's.
+// The level and the image come after the format and are never reached.
+void compressed_sub_image(int dims, GLenum target, GLenum format) {
   Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
-  const auto t = image_target(target, dims, Use::sub_image);
-  if (!t) return record_error(*ctx, GL_INVALID_ENUM);
-  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
-  // No image is compressed (Mesa checks the image before the format).
-  record_error(*ctx, GL_INVALID_OPERATION);
+  const bool face = target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+  if (dims == 3 && target == GL_TEXTURE_3D) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (dims != 2 || (target != GL_TEXTURE_2D && !face)) return record_error(*ctx, GL_INVALID_ENUM);
+  const bool generic = format == GL_COMPRESSED_ALPHA || format == GL_COMPRESSED_LUMINANCE ||
+                       format == GL_COMPRESSED_LUMINANCE_ALPHA || format == GL_COMPRESSED_INTENSITY ||
+                       format == GL_COMPRESSED_RGB || format == GL_COMPRESSED_RGBA;
+  record_error(*ctx, generic ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
 }
 
 // The bytes a compiled glCompressedTexImage copies (§ 5.4: the image is taken at
@@ -1025,21 +1032,21 @@ MGLAPI void APIENTRY mglCompressedTexSubImage1D(GLenum target, GLint level, GLin
                                                 GLenum format, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage1D, target, level, xoffset, width, format, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(1, target, level);
+  compressed_sub_image(1, target, format);
 }
 MGLAPI void APIENTRY mglCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
                                                 GLsizei width, GLsizei height, GLenum format, GLsizei size,
                                                 const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage2D, target, level, xoffset, yoffset, width, height, format, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(2, target, level);
+  compressed_sub_image(2, target, format);
 }
 MGLAPI void APIENTRY mglCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
                                                 GLint zoffset, GLsizei width, GLsizei height, GLsizei depth,
                                                 GLenum format, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage3D, target, level, xoffset, yoffset, zoffset, width, height, depth, format,
               size, lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(3, target, level);
+  compressed_sub_image(3, target, format);
 }
 MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void*) {
   Context* ctx = api::context_outside_begin_end();
@@ -1047,6 +1054,8 @@ MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void*)
   const auto t = image_target(target, 0, Use::get_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
   if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
-  // Every image is uncompressed.
+  // Every image is uncompressed, an absent one too (§ 6.1.4; Mesa answers an absent 1D
+  // or 2D level GL_INVALID_VALUE and an absent cube face or 3D level nothing, from
+  // glGetTextureSubImage's dimension checks).
   record_error(*ctx, GL_INVALID_OPERATION);
 }

@@ -7,6 +7,7 @@
 
 #include "texture_sequences.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -284,14 +285,6 @@ void texture_sub_image_and_queries(Env& env) {
   MGL_CALL(log, glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &v));
   log.integers("value after level parameter errors", &v, 1);
   log_level(log, "level 3", GL_TEXTURE_2D, 3, 1);
-  // Compressed commands: no compressed internal format.
-  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 16, p));
-  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 4, 0, 16, p));
-  MGL_CALL(log, glCompressedTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE, 4, 0, 16, p));
-  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 16, p));
-  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_1D, 0, 0, 0, 4, 4, GL_RGBA, 16, p));
-  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, 0, out));
-  MGL_CALL(log, glGetCompressedTexImage(GL_PROXY_TEXTURE_2D, 0, out));
   glBegin(GL_POINTS);
   glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
   glEnd();
@@ -383,6 +376,137 @@ void texture_pixel_store(Env& env) {
   reset_store();
   glDeleteTextures(1, &tex);
   glDeleteTextures(1, &t3);
+}
+
+// The compressed-image commands (§ 3.8.3) and queries. miniGL offers no specific
+// compressed format (GL 1.5 requires none); Mesa lists its extensions' FXT1, S3TC and
+// ETC2/EAC formats (tests/render/expected-differences.txt, compressed-texture-formats),
+// which are left out here. Every other call gets Mesa's error: the generic formats and
+// the uncompressed ones are no compressed format to glCompressedTexImage, the sub-image
+// commands check the target (no 1D compressed texture, no 3D one for these formats),
+// then the format, before the level and the image; an uncompressed image has no
+// compressed form to read back.
+void texture_compressed(Env& env) {
+  Log& log = env.log;
+  GLint n = kIntSentinel;
+  glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
+  log.integers("GL_NUM_COMPRESSED_TEXTURE_FORMATS", &n, 1).spec({0});
+  GLint formats[32];
+  std::fill(std::begin(formats), std::end(formats), kIntSentinel);
+  glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS, formats);
+  log.integers("GL_COMPRESSED_TEXTURE_FORMATS: nothing written", formats, 1).spec({double(kIntSentinel)});
+  err(log, "format queries");
+  const auto px = pattern(4096);
+  const void* p = px.data();
+  GLuint tex[3];
+  glGenTextures(3, tex);
+  glBindTexture(GL_TEXTURE_1D, tex[0]);
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  glBindTexture(GL_TEXTURE_3D, tex[2]);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const GLenum generic[] = {GL_COMPRESSED_ALPHA,     GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA,
+                            GL_COMPRESSED_INTENSITY, GL_COMPRESSED_RGB,       GL_COMPRESSED_RGBA};
+  const GLenum plain[] = {GL_RGBA, GL_RGB8, GL_LUMINANCE, GL_DEPTH_COMPONENT, 0, 3, GL_COLOR_INDEX};
+  for (const GLenum f : generic) {
+    const std::string k = hex(f);
+    log.error("glCompressedTexImage1D(1D, " + k + ")", (glCompressedTexImage1D(GL_TEXTURE_1D, 0, f, 4, 0, 16, p), glGetError()));
+    log.error("glCompressedTexImage2D(2D, " + k + ")", (glCompressedTexImage2D(GL_TEXTURE_2D, 0, f, 4, 4, 0, 16, p), glGetError()));
+    log.error("glCompressedTexImage3D(3D, " + k + ")",
+              (glCompressedTexImage3D(GL_TEXTURE_3D, 0, f, 4, 4, 1, 0, 16, p), glGetError()));
+  }
+  for (const GLenum f : plain) {
+    const std::string k = hex(f);
+    log.error("glCompressedTexImage2D(2D, " + k + ")", (glCompressedTexImage2D(GL_TEXTURE_2D, 0, f, 4, 4, 0, 64, p), glGetError()));
+    log.error("glCompressedTexImage2D(cube +x, " + k + ")",
+              (glCompressedTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, f, 4, 4, 0, 64, p), glGetError()));
+  }
+  // Bad targets, levels, borders, sizes and image sizes with a generic format.
+  const GLenum rgba = GL_COMPRESSED_RGBA;
+  MGL_CALL(log, glCompressedTexImage1D(GL_TEXTURE_2D, 0, rgba, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage1D(GL_PROXY_TEXTURE_1D, 0, rgba, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_1D, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_3D, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_CUBE_MAP, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_PROXY_TEXTURE_2D, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(0, 0, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage3D(GL_TEXTURE_2D, 0, rgba, 4, 4, 1, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage3D(GL_PROXY_TEXTURE_3D, 0, rgba, 4, 4, 1, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, -1, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 20, rgba, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, 4, 4, 1, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, -4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, 3, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, 4, 4, 0, -1, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, 4, 4, 0, 16, nullptr));
+  log_level(log, "2D after the compressed uploads", GL_TEXTURE_2D, 0, 1);
+  // Sub images of uncompressed images, and of none.
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  err(log, "uncompressed images");
+  for (const GLenum f : {GLenum(GL_RGBA), GLenum(GL_COMPRESSED_RGB), GLenum(GL_COMPRESSED_INTENSITY), GLenum(0)}) {
+    const std::string k = hex(f);
+    log.error("glCompressedTexSubImage1D(1D, " + k + ")",
+              (glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage2D(2D, " + k + ")",
+              (glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage2D(2D, level -1, " + k + ")",
+              (glCompressedTexSubImage2D(GL_TEXTURE_2D, -1, 0, 0, 4, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage2D(2D, level 3 (none), " + k + ")",
+              (glCompressedTexSubImage2D(GL_TEXTURE_2D, 3, 0, 0, 4, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage2D(cube -z, " + k + ")",
+              (glCompressedTexSubImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, 0, 0, 4, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage2D(1D, " + k + ")",
+              (glCompressedTexSubImage2D(GL_TEXTURE_1D, 0, 0, 0, 4, 4, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage3D(3D, " + k + ")",
+              (glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 1, f, 16, p), glGetError()));
+    log.error("glCompressedTexSubImage3D(2D, " + k + ")",
+              (glCompressedTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 4, 4, 1, f, 16, p), glGetError()));
+  }
+  log_image(log, "2D after the compressed sub images", GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, 8 * 8 * 4);
+  // Read-back: uncompressed images (the generic formats llvmpipe stores uncompressed
+  // too among them), missing levels, bad targets and levels.
+  std::vector<std::uint8_t> out(1024, 0x5A);
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_1D, 0, out.data()));
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.data()));
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_3D, 0, out.data()));
+  // An absent image is not stored compressed: GL_INVALID_OPERATION (§ 6.1.4). Mesa
+  // checks glGetTextureSubImage's dimensions first: GL_INVALID_VALUE for 1D and 2D
+  // (a height or depth of 0 is not 1), nothing for a cube face or 3D.
+  log.error("glGetCompressedTexImage of an absent 2D level",
+            (glGetCompressedTexImage(GL_TEXTURE_2D, 2, out.data()), glGetError()))
+      .spec({GL_INVALID_OPERATION});
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, -1, out.data()));
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, 20, out.data()));
+  MGL_CALL(log, glGetCompressedTexImage(GL_PROXY_TEXTURE_2D, 0, out.data()));
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_CUBE_MAP, 0, out.data()));
+  log.error("glGetCompressedTexImage of an absent cube face",
+            (glGetCompressedTexImage(GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 0, out.data()), glGetError()))
+      .spec({GL_INVALID_OPERATION});
+  MGL_CALL(log, glGetCompressedTexImage(0, 0, out.data()));
+  for (const GLenum f : {GLenum(GL_COMPRESSED_ALPHA), GLenum(GL_COMPRESSED_INTENSITY)}) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f), 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    log_level(log, "2D " + hex(f), GL_TEXTURE_2D, 0);
+    log.error("glGetCompressedTexImage of " + hex(f), (glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.data()), glGetError()));
+    log.error("glCompressedTexSubImage2D of " + hex(f),
+              (glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, f, 16, p), glGetError()));
+  }
+  log.bytes("glGetCompressedTexImage wrote nothing", out.data(), 64);
+  // Inside glBegin/glEnd.
+  glBegin(GL_POINTS);
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, rgba, 4, 4, 0, 16, p);
+  glEnd();
+  err(log, "glCompressedTexImage2D inside glBegin/glEnd");
+  glBegin(GL_POINTS);
+  glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 16, p);
+  glEnd();
+  err(log, "glCompressedTexSubImage2D inside glBegin/glEnd");
+  glBegin(GL_POINTS);
+  glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.data());
+  glEnd();
+  err(log, "glGetCompressedTexImage inside glBegin/glEnd");
+  glDeleteTextures(3, tex);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

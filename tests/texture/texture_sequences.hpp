@@ -25,6 +25,7 @@ void texture_attrib_stack(Env&);
 void texture_display_lists(Env&);
 void texture_copy_images(Env&);
 void texture_generate_mipmap(Env&);
+void texture_compressed(Env&);
 void fog_state(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

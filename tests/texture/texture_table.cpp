@@ -31,6 +31,7 @@ const std::vector<Sequence>& sequences() {
       {"texture: display lists", "[texture][lists]", texture_display_lists, {}},
       {"texture: glCopyTexImage and glCopyTexSubImage", "[texture][copy]", texture_copy_images, {}},
       {"texture: GL_GENERATE_MIPMAP", "[texture][images]", texture_generate_mipmap, {}},
+      {"texture: compressed images, formats and errors", "[texture][errors]", texture_compressed, {}},
       {"texture: depth formats uploaded and read back", "[texture][images]", texture_image_depth_formats, {}},
       {"fog: glFog values and errors, GL_FOG_BIT, lists, texture matrices per unit", "[fog][errors]", fog_state, {}},
   };
