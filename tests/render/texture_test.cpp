@@ -32,6 +32,10 @@ TEST_CASE("mipmapped receding planes agree with Mesa, every minification filter"
   check_seeds("texture_mipmap_plane", 0, 11, 240, 180, render_test::exact());
 }
 
+TEST_CASE("mipmapped tunnels agree with Mesa, every mipmap minification filter", "[texture]") {
+  check_seeds("texture_mipmap_tunnel", 0, 7, 200, 150, render_test::exact());
+}
+
 TEST_CASE("legacy texture environments agree with Mesa, every base format", "[texture]") {
   check_seeds("texture_env_modes", 0, 3, 180, 150, render_test::exact());
   check_seeds("texture_env_modes", 100, 102, 180, 150, render_test::exact());  // through display lists
@@ -56,6 +60,14 @@ TEST_CASE("texture coordinate generation agrees with Mesa, every mode", "[textur
 
 TEST_CASE("1D, 3D, cube-map and depth-compare textures agree with Mesa", "[texture]") {
   check_seeds("texture_targets", 0, 11, 200, 200, render_test::exact());
+}
+
+TEST_CASE("the enabled target of highest precedence textures a unit, as in Mesa", "[texture]") {
+  check_seeds("texture_enable_precedence", 0, 1, 160, 120, render_test::exact());
+}
+
+TEST_CASE("lit textured spheres agree with Mesa, the specular colour single or separate", "[texture]") {
+  check_seeds("texture_lit_specular", 0, 3, 200, 120, render_test::exact());
 }
 
 TEST_CASE("textures changed between the draws of a frame, and textured lists, agree with Mesa", "[texture]") {

@@ -185,6 +185,56 @@ MGL_SCENE(texture_mipmap_plane, "Mipmapped receding planes, every minification f
   glDeleteTextures(1, &tex);
 }
 
+// Down a mipmapped tunnel: a cylinder of 16 sides and 12 rings seen from inside, its
+// walls receding at every angle around the view direction, so that the quads' LOD
+// grows along both texture axes and the larger derivative changes axis around the
+// tunnel. Seeds pick the mipmap minification filter (all four), the magnification
+// filter, the image format and size, and the roll; odd seeds add a LOD bias.
+MGL_SCENE(texture_mipmap_tunnel, "Down a mipmapped tunnel, every mipmap minification filter") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const double aspect = static_cast<double>(p.width) / p.height;
+  glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 0.5, 40.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  Rng rng(p.seed);
+  glRotatef(rng.range(0.0f, 90.0f), 0.0f, 0.0f, 1.0f);
+  glTranslatef(rng.range(-0.3f, 0.3f), rng.range(-0.3f, 0.3f), 0.0f);
+  const UploadFormat& f = kFormats[(p.seed / 4) % std::size(kFormats)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
+  const int* size = sizes[p.seed % 3];
+  mipmapped_texture(rng, f, size[0], size[1]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[2 + p.seed % 4]);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, p.seed % 3 ? GL_LINEAR : GL_NEAREST);
+  if (p.seed % 2) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, rng.range(-1.0f, 1.0f));
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  constexpr int sides = 16, rings = 12;
+  const float s_reps = static_cast<float>(1 + rng.below(4)), t_step = rng.range(0.3f, 1.2f);
+  for (int k = 0; k < sides; ++k) {
+    glBegin(GL_QUAD_STRIP);
+    for (int r = 0; r <= rings; ++r) {
+      for (int dk = 0; dk <= 1; ++dk) {
+        const float a = 6.2831853f * static_cast<float>(k + dk) / sides;
+        glTexCoord2f(s_reps * static_cast<float>(k + dk) / sides, t_step * static_cast<float>(r));
+        glVertex3f(std::cos(a), std::sin(a), -0.3f - 3.0f * static_cast<float>(r));
+      }
+    }
+    glEnd();
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_DEPTH_TEST);
+  glDeleteTextures(1, &tex);
+}
+
 namespace {
 
 // One texture per base format, random texels (alpha and luminance in the middle of the
@@ -727,5 +777,152 @@ MGL_SCENE(texture_flat_quads, "Flat-shaded textured quads, GL_REPLACE (colour un
   glShadeModel(GL_SMOOTH);
   glDisable(GL_TEXTURE_2D);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(1, &tex);
+}
+
+// § 3.8.15's precedence of the enabled targets: a 4x4 grid of quads, cell c enabling
+// 1D, 2D, 3D and the cube map on one unit by the bits of c, each target bound to a
+// texture of its own colours (REPLACE): a cell shows the texture of its highest
+// enabled target, the cube map over 3D over 2D over 1D, and the fragment colour when
+// none is enabled. Odd seeds do it on unit 1, with unit 0's 2D texture enabled under it
+// (MODULATE on unit 1).
+MGL_SCENE(texture_enable_precedence, "Enable precedence of the 1D, 2D, 3D and cube-map targets on a unit") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  pixel_projection(p.width, p.height);
+  Rng rng(p.seed);
+  const GLenum unit = p.seed % 2 ? GL_TEXTURE1 : GL_TEXTURE0;
+  GLuint tex[5];
+  glGenTextures(5, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  auto texels = [&](int n) {
+    std::vector<GLubyte> t(static_cast<std::size_t>(n) * 4);
+    for (GLubyte& v : t) v = static_cast<GLubyte>(rng.below(256));
+    return t;
+  };
+  if (unit == GL_TEXTURE1) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, tex[4]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels(4).data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+  }
+  glActiveTexture(unit);
+  const GLenum targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP};
+  glBindTexture(GL_TEXTURE_1D, tex[0]);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels(2).data());
+  glBindTexture(GL_TEXTURE_2D, tex[1]);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels(4).data());
+  glBindTexture(GL_TEXTURE_3D, tex[2]);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels(8).data());
+  glBindTexture(GL_TEXTURE_CUBE_MAP, tex[3]);
+  for (GLenum face = 0; face < 6; ++face)
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels(4).data());
+  for (const GLenum t : targets) {
+    glTexParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, unit == GL_TEXTURE1 ? GL_MODULATE : GL_REPLACE);
+  const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 4.0f;
+  for (int c = 0; c < 16; ++c) {
+    for (int b = 0; b < 4; ++b) {
+      if (c & (1 << b))
+        glEnable(targets[b]);
+      else
+        glDisable(targets[b]);
+    }
+    const float x0 = cw * static_cast<float>(c % 4) + 2.0f, y0 = ch * static_cast<float>(c / 4) + 2.0f;
+    const float x1 = x0 + cw - 4.0f, y1 = y0 + ch - 4.0f;
+    const float corners[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    glBegin(GL_QUADS);
+    for (int v = 0; v < 4; ++v) {
+      glColor3f(rng.uniform(), rng.uniform(), rng.uniform());
+      // (s, t) from 0.2 to 1.8, repeating over the 2x2 images; r = 0.75 is the 3D
+      // texture's upper slice, and the cube map's direction crosses its +Z, +X and +Y
+      // faces.
+      const float s = v == 1 || v == 2 ? 1.8f : 0.2f, t = v >= 2 ? 1.8f : 0.2f;
+      glMultiTexCoord2f(GL_TEXTURE0, s, t);
+      glMultiTexCoord3f(unit, s, t, 0.75f);
+      glVertex2f(corners[v][0], corners[v][1]);
+    }
+    glEnd();
+  }
+  for (const GLenum t : targets) glDisable(t);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glDeleteTextures(5, tex);
+}
+
+// Lit, textured spheres (OBJECT_LINEAR texgen, MODULATE, a positional light with a
+// specular highlight): GL_SINGLE_COLOR on the left, where the specular term is summed
+// before texturing and so modulated, GL_SEPARATE_SPECULAR_COLOR on the right, where it
+// is added after texturing (§ 3.9). Odd seeds: a second light and EXP fog after the sum.
+MGL_SCENE(texture_lit_specular, "Lit textured spheres, the specular colour single or separate") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const double aspect = static_cast<double>(p.width) / p.height;
+  glFrustum(-0.6 * aspect, 0.6 * aspect, -0.6, 0.6, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  Rng rng(p.seed);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  upload_random(rng, GL_TEXTURE_2D, 0, kFormats[p.seed % 2], 8, 8);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_TEXTURE_2D);
+  const GLfloat s_plane[4] = {1.5f, 0.0f, 0.0f, 0.5f}, t_plane[4] = {0.0f, 1.5f, 0.0f, 0.5f};
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  glTexGenfv(GL_S, GL_OBJECT_PLANE, s_plane);
+  glTexGenfv(GL_T, GL_OBJECT_PLANE, t_plane);
+  glEnable(GL_TEXTURE_GEN_S);
+  glEnable(GL_TEXTURE_GEN_T);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const GLfloat pos0[4] = {rng.range(-2.0f, 2.0f), rng.range(0.5f, 2.0f), rng.range(0.0f, 2.0f), 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos0);
+  if (p.seed % 2) {
+    glEnable(GL_LIGHT1);
+    const GLfloat pos1[4] = {-0.5f, -1.0f, 1.0f, 0.0f}, spec1[4] = {0.6f, 0.3f, 0.9f, 1.0f};
+    glLightfv(GL_LIGHT1, GL_POSITION, pos1);
+    glLightfv(GL_LIGHT1, GL_SPECULAR, spec1);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, spec1);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glFogf(GL_FOG_DENSITY, rng.range(0.05f, 0.3f));
+  }
+  const GLfloat diffuse[4] = {rng.range(0.4f, 1.0f), rng.range(0.4f, 1.0f), rng.range(0.4f, 1.0f), 1.0f};
+  const GLfloat specular[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
+  glMaterialf(GL_FRONT, GL_SHININESS, rng.range(5.0f, 60.0f));
+  for (int side = 0; side < 2; ++side) {
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, side ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+    glPushMatrix();
+    glTranslatef(side ? 0.8f : -0.8f, 0.0f, -2.4f);
+    sphere(0.65f, 16, 24);
+    glPopMatrix();
+  }
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  glDisable(GL_FOG);
+  glDisable(GL_LIGHT1);
+  glDisable(GL_LIGHT0);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_TEXTURE_GEN_S);
+  glDisable(GL_TEXTURE_GEN_T);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_DEPTH_TEST);
   glDeleteTextures(1, &tex);
 }
