@@ -77,13 +77,22 @@ inline raster::EdgeFunction gl_edge(const FixedCorner& a, const FixedCorner& b, 
   return e;
 }
 
+// The least and greatest x and y of n >= 1 fixed-point corners.
+struct CornerBox {
+  std::int64_t min_x, min_y, max_x, max_y;
+};
+inline CornerBox corner_box(const FixedCorner* p, int n) {
+  CornerBox b{p[0].x, p[0].y, p[0].x, p[0].y};
+  for (int i = 1; i < n; ++i) {
+    b.min_x = std::min(b.min_x, p[i].x), b.max_x = std::max(b.max_x, p[i].x);
+    b.min_y = std::min(b.min_y, p[i].y), b.max_y = std::max(b.max_y, p[i].y);
+  }
+  return b;
+}
+
 // Conservative pixel bounds of fixed-point corners, in GL rows.
 inline raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
-  std::int64_t min_x = p[0].x, max_x = p[0].x, min_y = p[0].y, max_y = p[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, p[i].x), max_x = std::max(max_x, p[i].x);
-    min_y = std::min(min_y, p[i].y), max_y = std::max(max_y, p[i].y);
-  }
+  const auto [min_x, min_y, max_x, max_y] = corner_box(p, n);
   // Arithmetic shifts divide rounding down, as floor_div does.
   const auto lo = [](std::int64_t v) { return v >> kSubpixelBits; };
   const auto hi = [](std::int64_t v) { return (v >> kSubpixelBits) + 2; };
@@ -101,11 +110,7 @@ inline raster::Rect gl_bounds(const FixedCorner* p, int n, int height) {
 // pixels a filled triangle can cover (tighter than gl_bounds by the pixel on each side
 // whose centre the box misses; empty when it holds no centre, as llvmpipe's setup finds).
 inline raster::Rect centre_bounds(const FixedCorner* p, int n, int height) {
-  std::int64_t min_x = p[0].x, max_x = p[0].x, min_y = p[0].y, max_y = p[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, p[i].x), max_x = std::max(max_x, p[i].x);
-    min_y = std::min(min_y, p[i].y), max_y = std::max(max_y, p[i].y);
-  }
+  const auto [min_x, min_y, max_x, max_y] = corner_box(p, n);
   constexpr std::int64_t kUp = kSubpixelOne - 1;
   const auto clamp = [](std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, -1, 1 << 30)); };
   // Columns [ceil(min_x), floor(max_x)], y-down rows [ceil(min_y), floor(max_y)].
