@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -125,6 +126,84 @@ inline raster::Rect centre_bounds(const FixedCorner* p, int n, int height) {
 // Outside this range fixed-point products could overflow; clipping keeps every real
 // primitive far inside it, so only degenerate input is dropped.
 inline bool snappable(float x, float y) { return std::fabs(x) < 1.0e6f && std::fabs(y) < 1.0e6f; }
+
+// Whether every corner of the triangle is snappable and, if so, pixel bounds that
+// contain gl_bounds' (snapping moves a corner by half a pixel and less than a step of
+// 1/256), from the floors of the corners' least and greatest x and y_down; and whether
+// the box of its snapped corners may hold a pixel centre. A filled triangle covers only
+// centres inside that box, and most triangles of a dense mesh hold none (llvmpipe's
+// setup culls them by the same box, lp_setup_tri.c); the test is made on the unsnapped
+// corners, widened by more than snapping and the float arithmetic can move them, and
+// only where that arithmetic is exact enough (corners within 8192 pixels).
+// Setup::triangle calls it on every triangle: snappable_bounds_sse2 where SSE2 is, the
+// same results four lanes at once (tests/api/snappable_bounds_test.cpp holds them equal).
+constexpr float kBoundsWiden = 1.0f / 256.0f, kBoundsExact = 8192.0f;
+
+inline raster::Rect snappable_rect(int floor_min_x, int floor_min_y, int floor_max_x, int floor_max_y, int height) {
+  return raster::Rect{floor_min_x - 1, height - (floor_max_y + 2), floor_max_x + 2, height - (floor_min_y - 1)};
+}
+
+inline bool snappable_bounds_scalar(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
+                                    raster::Rect& bounds, bool& may_hold_centre) {
+  const WindowVertex* v[3] = {&v0, &v1, &v2};
+  for (const WindowVertex* w : v)
+    if (!snappable(w->x, w->y_down)) return false;
+  const float min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
+  const float min_y = std::min({v0.y_down, v1.y_down, v2.y_down}), max_y = std::max({v0.y_down, v1.y_down, v2.y_down});
+  // Centres on the integer grid; the least corners moved down, the greatest up. No
+  // integer lies in [lo, hi] when floor(hi) < lo.
+  const float lo_x = min_x - 0.5f - kBoundsWiden, hi_x = max_x - 0.5f + kBoundsWiden;
+  const float lo_y = min_y - 0.5f - kBoundsWiden, hi_y = max_y - 0.5f + kBoundsWiden;
+  bool exact = true;
+  for (const WindowVertex* w : v) exact = exact && std::fabs(w->x) < kBoundsExact && std::fabs(w->y_down) < kBoundsExact;
+  may_hold_centre = !exact || (floor_int(hi_x) >= lo_x && floor_int(hi_y) >= lo_y);
+  bounds = snappable_rect(floor_int(min_x), floor_int(min_y), floor_int(max_x), floor_int(max_y), height);
+  return true;
+}
+
+#if defined(__x86_64__) && defined(__SSE2__)
+inline bool snappable_bounds_sse2(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
+                                  raster::Rect& bounds, bool& may_hold_centre) {
+  // The same comparisons, minima, maxima (of finite values, so their order does not
+  // matter) and floor_int as the scalar code.
+  static_assert(offsetof(WindowVertex, y_down) == offsetof(WindowVertex, x) + sizeof(float));
+  const auto xy = [](const WindowVertex& w) { return reinterpret_cast<const __m64*>(&w.x); };
+  const __m128 a = _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), xy(v0)), xy(v1));  // x0 y0 x1 y1
+  const __m128 c = _mm_loadl_pi(_mm_setzero_ps(), xy(v2));
+  const __m128 b = _mm_movelh_ps(c, c);  // x2 y2 x2 y2
+  const __m128 sign = _mm_set1_ps(-0.0f), limit = _mm_set1_ps(1.0e6f);
+  const __m128 ok = _mm_and_ps(_mm_cmplt_ps(_mm_andnot_ps(sign, a), limit), _mm_cmplt_ps(_mm_andnot_ps(sign, b), limit));
+  if (_mm_movemask_ps(ok) != 0xF) return false;
+  __m128 lo = _mm_min_ps(a, b), hi = _mm_max_ps(a, b);
+  lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
+  hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
+  const __m128 m = _mm_movelh_ps(lo, hi);  // min x, min y, max x, max y
+  // floor_int: one less where truncation went up (the comparison's mask is -1).
+  const auto floor_lanes = [](__m128 v) {
+    const __m128i t = _mm_cvttps_epi32(v);
+    return _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(v, _mm_cvtepi32_ps(t))));
+  };
+  alignas(16) int out[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(out), floor_lanes(m));
+  const __m128 grid = _mm_add_ps(
+      m, _mm_set_ps(kBoundsWiden - 0.5f, kBoundsWiden - 0.5f, -kBoundsWiden - 0.5f, -kBoundsWiden - 0.5f));
+  const __m128 floors = _mm_cvtepi32_ps(floor_lanes(grid));
+  const __m128 exact = _mm_cmplt_ps(_mm_andnot_ps(sign, m), _mm_set1_ps(kBoundsExact));
+  const int empty = _mm_movemask_ps(_mm_cmplt_ps(_mm_movehl_ps(floors, floors), grid)) & 3;
+  may_hold_centre = empty == 0 || _mm_movemask_ps(exact) != 0xF;
+  bounds = snappable_rect(out[0], out[1], out[2], out[3], height);
+  return true;
+}
+#endif
+
+inline bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
+                             raster::Rect& bounds, bool& may_hold_centre) {
+#if defined(__x86_64__) && defined(__SSE2__)
+  return snappable_bounds_sse2(v0, v1, v2, height, bounds, may_hold_centre);
+#else
+  return snappable_bounds_scalar(v0, v1, v2, height, bounds, may_hold_centre);
+#endif
+}
 
 // Snaps a triangle's corners and returns their signed area in fixed point (positive:
 // counter-clockwise in GL's window space).

@@ -18,9 +18,6 @@
 #include <cstring>
 #include <new>
 #include <type_traits>
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 namespace mgl::setup {
 
@@ -48,67 +45,6 @@ WindowVertex offset_z(const WindowVertex& v, float offset) {
   WindowVertex r = v;
   r.z = std::clamp(v.z + offset, 0.0f, 1.0f);
   return r;
-}
-
-// Whether every corner of the triangle is snappable and, if so, pixel bounds that
-// contain gl_bounds' (snapping moves a corner by half a pixel and less than a step of
-// 1/256), from the floors of the corners' least and greatest x and y_down; and whether
-// the box of its snapped corners may hold a pixel centre. A filled triangle covers only
-// centres inside that box, and most triangles of a dense mesh hold none (llvmpipe's
-// setup culls them by the same box, lp_setup_tri.c); the test is made on the unsnapped
-// corners, widened by more than snapping and the float arithmetic can move them, and
-// only where that arithmetic is exact enough (corners within 8192 pixels).
-bool snappable_bounds(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2, int height,
-                      raster::Rect& bounds, bool& may_hold_centre) {
-  constexpr float kWiden = 1.0f / 256.0f, kExact = 8192.0f;
-  int floor_min_x, floor_min_y, floor_max_x, floor_max_y;
-#if defined(__x86_64__) && defined(__SSE2__)
-  // Four lanes at once, on every triangle: the same comparisons, minima, maxima (of
-  // finite values, so their order does not matter) and floor_int as the scalar code.
-  static_assert(offsetof(WindowVertex, y_down) == offsetof(WindowVertex, x) + sizeof(float));
-  const auto xy = [](const WindowVertex& w) { return reinterpret_cast<const __m64*>(&w.x); };
-  const __m128 a = _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), xy(v0)), xy(v1));  // x0 y0 x1 y1
-  const __m128 c = _mm_loadl_pi(_mm_setzero_ps(), xy(v2));
-  const __m128 b = _mm_movelh_ps(c, c);  // x2 y2 x2 y2
-  const __m128 sign = _mm_set1_ps(-0.0f), limit = _mm_set1_ps(1.0e6f);
-  const __m128 ok = _mm_and_ps(_mm_cmplt_ps(_mm_andnot_ps(sign, a), limit), _mm_cmplt_ps(_mm_andnot_ps(sign, b), limit));
-  if (_mm_movemask_ps(ok) != 0xF) return false;
-  __m128 lo = _mm_min_ps(a, b), hi = _mm_max_ps(a, b);
-  lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
-  hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
-  const __m128 m = _mm_movelh_ps(lo, hi);  // min x, min y, max x, max y
-  // floor_int: one less where truncation went up (the comparison's mask is -1).
-  const auto floor_lanes = [](__m128 v) {
-    const __m128i t = _mm_cvttps_epi32(v);
-    return _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(v, _mm_cvtepi32_ps(t))));
-  };
-  alignas(16) int out[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(out), floor_lanes(m));
-  floor_min_x = out[0], floor_min_y = out[1], floor_max_x = out[2], floor_max_y = out[3];
-  // Centres on the integer grid; the least corners moved down, the greatest up. No
-  // integer lies in [lo, hi] when floor(hi) < lo.
-  const __m128 grid = _mm_add_ps(m, _mm_set_ps(kWiden - 0.5f, kWiden - 0.5f, -kWiden - 0.5f, -kWiden - 0.5f));
-  const __m128 floors = _mm_cvtepi32_ps(floor_lanes(grid));
-  const __m128 exact = _mm_cmplt_ps(_mm_andnot_ps(sign, m), _mm_set1_ps(kExact));
-  const int empty = _mm_movemask_ps(_mm_cmplt_ps(_mm_movehl_ps(floors, floors), grid)) & 3;
-  may_hold_centre = empty == 0 || _mm_movemask_ps(exact) != 0xF;
-#else
-  const WindowVertex* v[3] = {&v0, &v1, &v2};
-  for (const WindowVertex* w : v)
-    if (!snappable(w->x, w->y_down)) return false;
-  floor_min_x = floor_int(std::min({v0.x, v1.x, v2.x}));
-  floor_min_y = floor_int(std::min({v0.y_down, v1.y_down, v2.y_down}));
-  floor_max_x = floor_int(std::max({v0.x, v1.x, v2.x}));
-  floor_max_y = floor_int(std::max({v0.y_down, v1.y_down, v2.y_down}));
-  const float lo_x = std::min({v0.x, v1.x, v2.x}) - 0.5f - kWiden, hi_x = std::max({v0.x, v1.x, v2.x}) - 0.5f + kWiden;
-  const float lo_y = std::min({v0.y_down, v1.y_down, v2.y_down}) - 0.5f - kWiden;
-  const float hi_y = std::max({v0.y_down, v1.y_down, v2.y_down}) - 0.5f + kWiden;
-  bool exact = true;
-  for (const WindowVertex* w : v) exact = exact && std::fabs(w->x) < kExact && std::fabs(w->y_down) < kExact;
-  may_hold_centre = !exact || (floor_int(hi_x) >= lo_x && floor_int(hi_y) >= lo_y);
-#endif
-  bounds = raster::Rect{floor_min_x - 1, height - (floor_max_y + 2), floor_max_x + 2, height - (floor_min_y - 1)};
-  return true;
 }
 
 // A filled triangle as binned when the workers do its setup: its snapped corners, then

@@ -56,6 +56,7 @@ mgl_add_scenes(api_tests ${LIST_GEN}/diff_list_current.cpp)
 # internal_api_test: miniGL alone, reading its internals (the compiled lists, the
 # varying layout).
 add_executable(internal_api_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp varying_layout_test.cpp
+               snappable_bounds_test.cpp
                query_paths_test.cpp
                ${LIST_GEN}/list_cases.inc)
 target_include_directories(internal_api_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
