@@ -76,20 +76,21 @@ void draw(Context& ctx, GLenum mode, std::uint64_t first, const GLuint* elements
 }
 
 // For each array element an index list names, its vertex in the batch being filled:
-// valid where `stamp` holds the current generation. Per thread, reused.
+// valid where its stamp holds the current generation. Per thread, reused. The stamp and
+// the slot side by side: one cache line per element looked up.
 struct ElementSlots {
-  std::vector<std::uint32_t> slot, stamp;
+  struct Entry {
+    std::uint32_t stamp = 0, slot = 0;
+  };
+  std::vector<Entry> entry;
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> unique;  // the piece's elements, each once, in slot order
 
   // Forgets every element (a new piece); `max_index` is the largest index to come.
   void start(std::size_t max_index) {
-    if (stamp.size() <= max_index) {
-      slot.resize(max_index + 1);
-      stamp.resize(max_index + 1, 0);
-    }
+    if (entry.size() <= max_index) entry.resize(max_index + 1);
     if (++generation == 0) {
-      std::fill(stamp.begin(), stamp.end(), 0);
+      std::fill(entry.begin(), entry.end(), Entry{});
       generation = 1;
     }
   }
@@ -120,17 +121,27 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
     b.mode = mode;
     b.indexed = true;
     slots.start(max_index);
-    slots.unique.clear();
+    // At most one new element per index: the lists are written through pointers.
+    const std::size_t n = to - from + (with_first ? 1 : 0);
+    slots.unique.resize(n);
+    b.elements.resize(n);
+    std::uint32_t* unique = slots.unique.data();
+    std::uint32_t* out = b.elements.data();
+    std::uint32_t used = 0;
+    const std::uint32_t generation = slots.generation;
+    ElementSlots::Entry* const entry = slots.entry.data();
     const auto use = [&](GLuint i) {
-      if (slots.stamp[i] != slots.generation) {
-        slots.stamp[i] = slots.generation;
-        slots.slot[i] = static_cast<std::uint32_t>(slots.unique.size());
-        slots.unique.push_back(i);
+      ElementSlots::Entry& e = entry[i];
+      if (e.stamp != generation) {
+        e.stamp = generation;
+        e.slot = used;
+        unique[used++] = i;
       }
-      b.elements.push_back(slots.slot[i]);
+      *out++ = e.slot;
     };
     if (with_first) use(idx[0]);
     for (std::size_t k = from; k < to; ++k) use(idx[k]);
+    slots.unique.resize(used);
     fetch.append_list(slots.unique.data(), slots.unique.size(), ctx.current, b);
     for (GLsizei i = 0; i < instances; ++i) pipeline::draw_batch(ctx, b);
   });
@@ -164,7 +175,7 @@ void read_indices(const std::uint8_t* p, std::size_t count, std::vector<GLuint>&
 bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indices) {
   std::vector<GLuint>& out = ctx.element_indices;
   const std::size_t n = static_cast<std::size_t>(count);
-  out.assign(n, 0);
+  out.resize(n);
   const std::size_t size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
   const std::uint8_t* p = nullptr;
   std::size_t available = n;
@@ -183,11 +194,32 @@ bool gather_indices(Context& ctx, GLsizei count, GLenum type, const void* indice
     case GL_UNSIGNED_SHORT: read_indices<GLushort>(p, available, out); break;
     default: read_indices<GLuint>(p, available, out); break;
   }
+  std::fill(out.begin() + static_cast<std::ptrdiff_t>(available), out.end(), 0u);
   return true;
 }
 
+// GL_UNSIGNED_INT indices that lie aligned and whole in client memory or the element
+// array buffer, where the draw reads them without a copy (as gather_indices would have
+// read them); null otherwise. mesh_1m's 3,000,000 indices cost 30 M instructions a frame
+// to copy.
+const GLuint* indices_in_place(const Context& ctx, GLsizei count, GLenum type, const void* indices) {
+  if (type != GL_UNSIGNED_INT) return nullptr;
+  const std::uint8_t* p = static_cast<const std::uint8_t*>(indices);
+  if (const auto& buffer = ctx.arrays.element_array_buffer) {
+    const std::uint64_t offset = reinterpret_cast<std::uintptr_t>(indices);
+    if (offset >= buffer->size() || (buffer->size() - offset) / sizeof(GLuint) < static_cast<std::uint64_t>(count))
+      return nullptr;
+    p = buffer->data.data() + offset;
+  }
+  if (!p || reinterpret_cast<std::uintptr_t>(p) % alignof(GLuint) != 0) return nullptr;
+  return reinterpret_cast<const GLuint*>(p);
+}
+
 void draw_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instances = 1) {
-  if (count == 0 || !gather_indices(ctx, count, type, indices)) return;
+  if (count == 0) return;
+  if (const GLuint* in_place = indices_in_place(ctx, count, type, indices))
+    return draw_indexed(ctx, mode, in_place, static_cast<std::size_t>(count), instances);
+  if (!gather_indices(ctx, count, type, indices)) return;
   draw_indexed(ctx, mode, ctx.element_indices.data(), static_cast<std::size_t>(count), instances);
 }
 
