@@ -131,20 +131,21 @@ cmd_test_sanitize() {
   # -g1 (line tables, no variables) compiled error_calls.cpp, the longest unit, in 79 %
   # of -g's time and lighting.cpp in 64 %; the reports' stacks still name file and line.
   # Without the demos: the Release suite runs them against Mesa; GLUT's own tests stay.
-  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks" \
+  # Without the identity tests (label identity: each scene through every pixel walk and
+  # thread count, compared with itself): they run in the Release suite only, since the
+  # agreement tests take the same walks and threads in other combinations, and under the
+  # sanitizers they would take a third of CI's time.
+  build_dir "$ASAN_DIR" RelWithDebInfo -DMINIGL_SANITIZE=ON -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF \
+    -DMINIGL_BUILD_IDENTITY_TESTS=OFF "$walks" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
   stage_done "ASan+UBSan build" "$start"
   start=$SECONDS
   # Every report is fatal and comes with a stack. Leak checking stays on for miniGL;
   # the few blocks Mesa's OSMesa never frees are suppressed (tools/lsan-mesa.supp).
-  # The identity tests (label identity: each scene through every pixel walk and thread
-  # count, compared with itself) run in the Release suite only: the agreement tests take
-  # the same walks and threads in other combinations, and under the sanitizers the
-  # identity tests would take a third of CI's time.
   ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
   LSAN_OPTIONS="suppressions=$ROOT/tools/lsan-mesa.supp:print_suppressions=0" \
-    run_ctest "$ASAN_DIR" -LE identity
+    run_ctest "$ASAN_DIR"
   stage_done "ASan+UBSan suite" "$start"
 }
 
@@ -154,7 +155,8 @@ cmd_test_sanitize() {
 # need are built; -O1 and line tables keep the extra builds small. MINIGL_FUZZ_SECONDS
 # (default 120) is the fuzzing time in all: two thirds on miniGL alone (minigl_fuzz), one
 # third against Mesa (minigl_fuzz_diff) and a tenth more on the OBJ reader; with two or
-# more jobs minigl_fuzz runs beside the other two, so the stage takes two thirds of it.
+# more jobs minigl_fuzz runs beside the other two, so the stage takes two thirds of it,
+# and the TSan tree builds beside minigl_fuzz's last part.
 # Any finding (crash, sanitizer report, timeout, out of memory) fails the stage; its
 # input is kept in build-fuzz/findings/ (and printed in Base64 by libFuzzer when short).
 cmd_reliability() {
@@ -179,7 +181,13 @@ cmd_reliability() {
   # every machine, cut only by the time limit; a longer run picks its own (seed 0: random).
   local opts=(-timeout=20 -rss_limit_mb=2048 -max_len=2048 -print_final_stats=1 -seed="${MINIGL_FUZZ_SEED:-1}"
               -artifact_prefix="$findings/")
-  local gl_status=0 diff_status=0 obj_status=0 gl_pid=""
+  local gl_status=0 diff_status=0 obj_status=0 gl_pid="" tsan_pid="" tsan_log="" tsan_build_status=0
+  build_tsan() {
+    log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
+    configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
+      -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
+    cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
+  }
   export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
   run_gl() {
     "$fuzz_dir/tests/fuzz/minigl_fuzz" "${opts[@]}" -max_total_time=$((seconds * 2 / 3)) "$work/gl" "$ROOT/tests/fuzz/corpus"
@@ -196,6 +204,12 @@ cmd_reliability() {
   ASAN_OPTIONS="allocator_may_return_null=1" "$fuzz_dir/tests/fuzz/mesh_obj_fuzz" "${opts[@]}" \
     -max_total_time=$((seconds / 10 + 1)) "$work/obj" "$ROOT/tools/mesh/tests/models" || obj_status=$?
   if [[ -n "$gl_pid" ]]; then
+    # minigl_fuzz runs on alone for its last part (27 s of the default 120): the TSan tree
+    # builds beside it on the other core, at a lower priority so that the fuzzer keeps its
+    # own (its run is cut by time, so a slower fuzzer would try fewer inputs).
+    tsan_log="$(mktemp)"
+    ( renice -n 10 "$BASHPID" > /dev/null; build_tsan ) > "$tsan_log" 2>&1 &
+    tsan_pid=$!
     wait "$gl_pid" || gl_status=$?
     log "minigl_fuzz (beside the others)"
     cat "$work/gl.log"
@@ -207,11 +221,15 @@ cmd_reliability() {
       "mesh_obj_fuzz $( ((obj_status)) && echo FOUND || echo clean); findings in $findings: $(ls "$findings" | wc -l)"
   stage_done "fuzzing" "$stage"
   stage=$SECONDS
-  log "Configuring and building the thread tests in $tsan_dir (ThreadSanitizer)"
-  configure "$tsan_dir" None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DMINIGL_TSAN=ON \
-    -DMINIGL_BUILD_BENCH=OFF -DMINIGL_BUILD_DEMOS=OFF "$walks"
-  cmake --build "$tsan_dir" --parallel "$JOBS" --target reliability_contexts
-  stage_done "TSan build" "$stage"
+  if [[ -n "$tsan_pid" ]]; then
+    wait "$tsan_pid" || tsan_build_status=$?
+    cat "$tsan_log"
+    rm -f "$tsan_log"
+    ((tsan_build_status == 0)) || die "the TSan build failed"
+  else
+    build_tsan
+  fi
+  stage_done "TSan build (what was left)" "$stage"
   stage=$SECONDS
   local tsan_status=0
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
