@@ -38,6 +38,9 @@ int comp_x(const Pt& a, const Pt& b) {
 }
 using Comp = int (*)(const Pt&, const Pt&);
 
+// Which of a monotone polygon's chains a mirrored step works on.
+enum class Side { Left, Right };
+
 // primStream: triangle fans, evaluated in order after the triangulation.
 struct Prims {
   std::vector<Pt> pts;
@@ -411,29 +414,19 @@ struct GridChain {
     }
     return i1;
   }
-  void left_end_fan(int i, Prims& ps) const {
-    if (ul(i) < ul(i - 1)) {
+  // leftEndFan / rightEndFan: the fan between grid lines i - 1 and i where the chain's
+  // grid points step outwards (to the apex on line i - 1) or inwards (to line i's).
+  void end_fan(Side side, int i, Prims& ps) const {
+    const int a = side == Side::Left ? ul(i) : ul(i - 1), b = side == Side::Left ? ul(i - 1) : ul(i);
+    if (a < b) {
       ps.begin();
       ps.insert(vtx(i - 1));
-      for (int j = ul(i); j <= ul(i - 1); ++j) ps.insert(g->uval(j), v(i));
+      for (int j = a; j <= b; ++j) ps.insert(g->uval(j), v(i));
       ps.end();
-    } else if (ul(i) > ul(i - 1)) {
+    } else if (a > b) {
       ps.begin();
       ps.insert(vtx(i));
-      for (int j = ul(i); j >= ul(i - 1); --j) ps.insert(g->uval(j), v(i - 1));
-      ps.end();
-    }
-  }
-  void right_end_fan(int i, Prims& ps) const {
-    if (ul(i) > ul(i - 1)) {
-      ps.begin();
-      ps.insert(vtx(i - 1));
-      for (int j = ul(i - 1); j <= ul(i); ++j) ps.insert(g->uval(j), v(i));
-      ps.end();
-    } else if (ul(i) < ul(i - 1)) {
-      ps.begin();
-      ps.insert(vtx(i));
-      for (int j = ul(i - 1); j >= ul(i); --j) ps.insert(g->uval(j), v(i - 1));
+      for (int j = a; j >= b; --j) ps.insert(g->uval(j), v(i - 1));
       ps.end();
     }
   }
@@ -590,45 +583,37 @@ int check_middle(const Chain& c, int begin, int end, float vup, float vbelow) {
   return -1;
 }
 
-void left_one_grid_step(const Chain& lc, int b, int e, const GridChain& gc, int s, Prims& ps) {
-  if (check_middle(lc, b, e, gc.v(s), gc.v(s + 1)) < 0) {
-    gc.left_end_fan(s + 1, ps);
-    mono2(gc.vtx(s), gc.vtx(s + 1), lc, b, e, true, ps);
+// sampleLeftOneGridStep / sampleRightOneGridStep: between grid lines s and s + 1, the
+// chain's points b..e and the grid's boundary points of the side.
+void one_grid_step(Side side, const Chain& c, int b, int e, const GridChain& gc, int s, Prims& ps) {
+  if (check_middle(c, b, e, gc.v(s), gc.v(s + 1)) < 0) {
+    gc.end_fan(side, s + 1, ps);
+    mono2(gc.vtx(s), gc.vtx(s + 1), c, b, e, side == Side::Left, ps);
     return;
   }
   const Grid& g = *gc.g;
   const int inner = gc.in(s + 1), upper = gc.ul(s), lower = gc.ul(s + 1);
   const float uv = gc.v(s), lv = gc.v(s + 1);
   std::vector<Pt> pts;
-  // The lines: the upper grid line from the inner index leftwards, down the trim chain,
-  // the lower line rightwards to the inner index, up the inner u line.
-  for (int i = inner; i > upper; --i) pts.push_back({g.uval(i), uv});
-  pts.push_back({g.uval(upper), uv});
-  for (int i = b; i <= e; ++i) pts.push_back(lc.at(i));
-  pts.push_back({g.uval(lower), lv});
-  for (int i = lower; i < inner; ++i) pts.push_back({g.uval(i + 1), lv});
-  pts.push_back({g.uval(inner), uv});
-  Ring ring;
-  ring_from_points(pts, ring);
-  mono_triangulation_opt(ring, ps);
-}
-
-void right_one_grid_step(const Chain& rc, int b, int e, const GridChain& gc, int s, Prims& ps) {
-  if (check_middle(rc, b, e, gc.v(s), gc.v(s + 1)) < 0) {
-    gc.right_end_fan(s + 1, ps);
-    mono2(gc.vtx(s), gc.vtx(s + 1), rc, b, e, false, ps);
-    return;
+  // The lines counter-clockwise, from where libGLU starts them: on the left the upper
+  // grid line from the inner index outwards, down the trim chain, the lower line to the
+  // inner index, up the inner u line; on the right the upper line from the outer end
+  // inwards, down the inner u line, the lower line outwards, up the trim chain.
+  if (side == Side::Left) {
+    for (int i = inner; i > upper; --i) pts.push_back({g.uval(i), uv});
+    pts.push_back({g.uval(upper), uv});
+    for (int i = b; i <= e; ++i) pts.push_back(c.at(i));
+    pts.push_back({g.uval(lower), lv});
+    for (int i = lower; i < inner; ++i) pts.push_back({g.uval(i + 1), lv});
+    pts.push_back({g.uval(inner), uv});
+  } else {
+    for (int i = upper; i > inner; --i) pts.push_back({g.uval(i), uv});
+    pts.push_back({g.uval(inner), uv});
+    pts.push_back({g.uval(inner), lv});
+    for (int i = inner; i < lower; ++i) pts.push_back({g.uval(i + 1), lv});
+    for (int i = e; i >= b; --i) pts.push_back(c.at(i));
+    pts.push_back({g.uval(upper), uv});
   }
-  const Grid& g = *gc.g;
-  const int inner = gc.in(s + 1), upper = gc.ul(s), lower = gc.ul(s + 1);
-  const float uv = gc.v(s), lv = gc.v(s + 1);
-  std::vector<Pt> pts;
-  for (int i = upper; i > inner; --i) pts.push_back({g.uval(i), uv});
-  pts.push_back({g.uval(inner), uv});
-  pts.push_back({g.uval(inner), lv});
-  for (int i = inner; i < lower; ++i) pts.push_back({g.uval(i + 1), lv});
-  for (int i = e; i >= b; --i) pts.push_back(rc.at(i));
-  pts.push_back({g.uval(upper), uv});
   Ring ring;
   ring_from_points(pts, ring);
   mono_triangulation_opt(ring, ps);
@@ -636,53 +621,43 @@ void right_one_grid_step(const Chain& rc, int b, int e, const GridChain& gc, int
 
 // The staircase of grid points between two grid lines and one trim edge
 // (sampleLeftSingleTrimEdgeRegion / sampleRightSingleTrimEdgeRegion).
-void left_single_edge(const Pt& up, const Pt& lo, const GridChain& gc, int bi, int ei, Prims& ps) {
+void single_edge(Side side, const Pt& up, const Pt& lo, const GridChain& gc, int bi, int ei, Prims& ps) {
   Chain va;
   va.add(gc.vtx(bi));
   for (int i = bi + 1; i <= ei; ++i) {
     va.add(gc.vtx(i));
-    gc.left_end_fan(i, ps);
+    gc.end_fan(side, i, ps);
   }
-  mono2(up, lo, va, 0, ei - bi, false, ps);
-}
-
-void right_single_edge(const Pt& up, const Pt& lo, const GridChain& gc, int bi, int ei, Prims& ps) {
-  Chain va;
-  va.add(gc.vtx(bi));
-  for (int i = bi + 1; i <= ei; ++i) {
-    va.add(gc.vtx(i));
-    gc.right_end_fan(i, ps);
-  }
-  mono2(up, lo, va, 0, ei - bi, true, ps);
+  mono2(up, lo, va, 0, ei - bi, side == Side::Right, ps);
 }
 
 // sampleLeftStripRecF / sampleRightStripRecF: the strip between the chain and the
 // grid's boundary points, a grid step at a time.
-void left_strip_rec(const Chain& lc, int top, int bot, const GridChain& gc, int gs, int ge, Prims& ps) {
+void strip_rec(Side side, const Chain& c, int top, int bot, const GridChain& gc, int gs, int ge, Prims& ps) {
+  const bool left = side == Side::Left;
   while (top <= bot && gs < ge) {
     const float second = gc.v(gs + 1);
+    // The chain's part down to the next grid line: on the left to its first point on
+    // the line, on the right to its last (they differ where the chain runs along it).
     int i1 = top;
-    while (lc.at(i1)[1] > second) {
+    while (left ? c.at(i1)[1] > second : c.at(i1)[1] >= second) {
       ++i1;
       if (i1 > bot) break;
     }
-    if (i1 > bot)
-      --i1;
-    else if (lc.at(i1)[1] < second)
-      --i1;
-    left_one_grid_step(lc, top, i1, gc, gs, ps);
-    if (lc.at(i1)[1] == second) {
+    if (!left || i1 > bot || c.at(i1)[1] < second) --i1;
+    one_grid_step(side, c, top, i1, gc, gs, ps);
+    if (c.at(i1)[1] == second) {
       top = i1;
       gs = gs + 1;
     } else if (i1 < bot) {
-      const Pt upper = lc.at(i1), lower = lc.at(i1 + 1);
+      const Pt upper = c.at(i1), lower = c.at(i1 + 1);
       int i2 = gs + 1;
-      while (gc.v(i2) >= lower[1]) {
+      while (left ? gc.v(i2) >= lower[1] : gc.v(i2) > lower[1]) {
         ++i2;
         if (i2 > ge) break;
       }
       --i2;
-      left_single_edge(upper, lower, gc, gs + 1, i2, ps);
+      single_edge(side, upper, lower, gc, gs + 1, i2, ps);
       top = i1 + 1;
       gs = i2;
     } else {
@@ -691,61 +666,23 @@ void left_strip_rec(const Chain& lc, int top, int bot, const GridChain& gc, int 
   }
 }
 
-void right_strip_rec(const Chain& rc, int top, int bot, const GridChain& gc, int gs, int ge, Prims& ps) {
-  while (top <= bot && gs < ge) {
-    const float second = gc.v(gs + 1);
-    int i1 = top;
-    while (rc.at(i1)[1] >= second) {
-      ++i1;
-      if (i1 > bot) break;
-    }
-    --i1;
-    right_one_grid_step(rc, top, i1, gc, gs, ps);
-    if (rc.at(i1)[1] == second) {
-      top = i1;
-      gs = gs + 1;
-    } else if (i1 < bot) {
-      const Pt upper = rc.at(i1), lower = rc.at(i1 + 1);
-      int i2 = gs + 1;
-      while (gc.v(i2) > lower[1]) {
-        ++i2;
-        if (i2 > ge) break;
-      }
-      --i2;
-      right_single_edge(upper, lower, gc, gs + 1, i2, ps);
-      top = i1 + 1;
-      gs = i2;
-    } else {
-      return;
-    }
-  }
-}
-
-// sampleLeftSingleTrimEdgeRegionGen / sampleRightSingleTrimEdgeRegionGen.
-void left_edge_region_gen(const Pt& top, const Pt& bot, const Chain& lc, int ls, int le, const GridChain& gc, int gb,
-                          int ge, const Chain& rc, int rub, int rue, int rdb, int rde, Prims& ps) {
+// sampleLeftSingleTrimEdgeRegionGen / sampleRightSingleTrimEdgeRegionGen: the region
+// between the side's own chain `own` (from os to oe) and the grid chain with the
+// other chain's points above (oub..oue) and below (odb..ode) it.
+void edge_region_gen(Side side, const Pt& top, const Pt& bot, const Chain& own, int os, int oe, const GridChain& gc,
+                     int gb, int ge, const Chain& other, int oub, int oue, int odb, int ode, Prims& ps) {
   Chain va;
-  for (int i = rub; i <= rue; ++i) va.add(rc.at(i));
+  for (int i = oub; i <= oue; ++i) va.add(other.at(i));
   va.add(gc.vtx(gb));
   for (int i = gb + 1; i <= ge; ++i) {
     va.add(gc.vtx(i));
-    gc.left_end_fan(i, ps);
+    gc.end_fan(side, i, ps);
   }
-  for (int i = rdb; i <= rde; ++i) va.add(rc.at(i));
-  mono_rec(top, bot, &lc, ls, le, &va, 0, va.size() - 1, comp_y, ps);
-}
-
-void right_edge_region_gen(const Pt& top, const Pt& bot, const Chain& rc, int rs, int re, const GridChain& gc, int gb,
-                           int ge, const Chain& lc, int lub, int lue, int ldb, int lde, Prims& ps) {
-  Chain va;
-  for (int i = lub; i <= lue; ++i) va.add(lc.at(i));
-  va.add(gc.vtx(gb));
-  for (int i = gb + 1; i <= ge; ++i) {
-    va.add(gc.vtx(i));
-    gc.right_end_fan(i, ps);
-  }
-  for (int i = ldb; i <= lde; ++i) va.add(lc.at(i));
-  mono_rec(top, bot, &va, 0, va.size() - 1, &rc, rs, re, comp_y, ps);
+  for (int i = odb; i <= ode; ++i) va.add(other.at(i));
+  if (side == Side::Left)
+    mono_rec(top, bot, &own, os, oe, &va, 0, va.size() - 1, comp_y, ps);
+  else
+    mono_rec(top, bot, &va, 0, va.size() - 1, &own, os, oe, comp_y, ps);
 }
 
 // A connected component's four corners (findUpCorners / findDownCorners): where 0 is
@@ -924,74 +861,57 @@ bool find_neck(const Chain& lc, int bl, const Chain& rc, int br, const GridChain
   return true;
 }
 
-void comp_left(const Pt& top, const Pt& bot, const Chain& lc, int ls, int le, const Chain& rc, int rs, int re,
-               const GridChain& gc, int g1, int g2, Corner up, Corner down, Prims& ps) {
-  const int mid1 = lc.index_below(gc.v(g1), ls, le);
+// sampleCompLeft / sampleCompRight: the part of a connected component between the
+// side's chain and its grid chain, from the up corner to the down corner (a corner
+// on the side's own chain is where 0 (left) or 2 (right) says).
+void comp_side(Side side, const Pt& top, const Pt& bot, const Chain& lc, int ls, int le, const Chain& rc, int rs,
+               int re, const GridChain& gc, int g1, int g2, Corner up, Corner down, Prims& ps) {
+  const bool left = side == Side::Left;
+  const Chain& own = left ? lc : rc;
+  const Chain& other = left ? rc : lc;
+  const int os = left ? ls : rs, oe = left ? le : re, ostart = left ? rs : ls, oend = left ? re : le;
+  const int mine = left ? 0 : 2;
+  const int mid1 = own.index_below(gc.v(g1), os, oe);
   int mid2 = -1, gmid1 = 0, gmid2 = 0;
-  if (mid1 <= le && g1 < g2 && lc.at(mid1)[1] >= gc.v(g2)) {
-    mid2 = lc.index_above(gc.v(g2), mid1, le);
-    gmid1 = gc.lookfor(lc.at(mid1)[1], g1, g2);
-    gmid2 = 1 + gc.lookfor(lc.at(mid2)[1], gmid1, g2);
-  }
-  Pt ctop, cbot;
-  int cls, cle, crue, crds;
-  if (up.where == 0)
-    ctop = lc.at(up.index), cls = up.index + 1, crue = -1;
-  else if (up.where == 1)
-    ctop = top, cls = ls, crue = -1;
-  else
-    ctop = top, cls = ls, crue = up.index;
-  if (down.where == 0)
-    cbot = lc.at(down.index), cle = down.index - 1, crds = re + 1;
-  else if (down.where == 1)
-    cbot = bot, cle = le, crds = re + 1;
-  else
-    cbot = bot, cle = le, crds = down.index;
-  if (mid2 >= 0) {
-    left_edge_region_gen(ctop, lc.at(mid1), lc, cls, mid1 - 1, gc, g1, gmid1, rc, rs, crue, 0, -1, ps);
-    left_edge_region_gen(lc.at(mid2), cbot, lc, mid2 + 1, cle, gc, gmid2, g2, rc, 0, -1, crds, re, ps);
-    left_strip_rec(lc, mid1, mid2, gc, gmid1, gmid2, ps);
-  } else {
-    left_edge_region_gen(ctop, cbot, lc, cls, cle, gc, g1, g2, rc, rs, crue, crds, re, ps);
-  }
-}
-
-void comp_right(const Pt& top, const Pt& bot, const Chain& lc, int ls, int le, const Chain& rc, int rs, int re,
-                const GridChain& gc, int g1, int g2, Corner up, Corner down, Prims& ps) {
-  const int mid1 = rc.index_below(gc.v(g1), rs, re);
-  int mid2 = -1, gmid1 = 0, gmid2 = 0;
-  if (mid1 <= re && g1 < g2 && rc.at(mid1)[1] >= gc.v(g2)) {
-    mid2 = rc.index_above(gc.v(g2), mid1, re);
-    const float t1 = rc.at(mid1)[1];
-    gmid1 = g1;
-    if (gc.v(g1) != t1) {
-      while (gmid1 < gc.n && gc.v(gmid1) > t1) ++gmid1;
-      --gmid1;
+  if (mid1 <= oe && g1 < g2 && own.at(mid1)[1] >= gc.v(g2)) {
+    mid2 = own.index_above(gc.v(g2), mid1, oe);
+    if (left) {
+      // sampleCompLeft bisects (gridBoundaryChain::lookfor); sampleCompRight walks the
+      // lines, which differ where lines and chain points share a v.
+      gmid1 = gc.lookfor(own.at(mid1)[1], g1, g2);
+      gmid2 = 1 + gc.lookfor(own.at(mid2)[1], gmid1, g2);
+    } else {
+      const float t1 = own.at(mid1)[1];
+      gmid1 = g1;
+      if (gc.v(g1) != t1) {
+        while (gmid1 < gc.n && gc.v(gmid1) > t1) ++gmid1;
+        --gmid1;
+      }
+      const float t2 = own.at(mid2)[1];
+      for (gmid2 = gmid1 + 1; gmid2 <= g2; ++gmid2)
+        if (gc.v(gmid2) <= t2) break;
     }
-    const float t2 = rc.at(mid2)[1];
-    for (gmid2 = gmid1 + 1; gmid2 <= g2; ++gmid2)
-      if (gc.v(gmid2) <= t2) break;
   }
   Pt ctop, cbot;
-  int crs, cre, clue, clds;
-  if (up.where == 2)
-    ctop = rc.at(up.index), crs = up.index + 1, clue = -1;
+  int cos, coe, coue, cods;  // the own chain's run, the other chain's ends above and below
+  if (up.where == mine)
+    ctop = own.at(up.index), cos = up.index + 1, coue = -1;
   else if (up.where == 1)
-    ctop = top, crs = rs, clue = -1;
+    ctop = top, cos = os, coue = -1;
   else
-    ctop = top, crs = rs, clue = up.index;
-  if (down.where == 2)
-    cbot = rc.at(down.index), cre = down.index - 1, clds = le + 1;
+    ctop = top, cos = os, coue = up.index;
+  if (down.where == mine)
+    cbot = own.at(down.index), coe = down.index - 1, cods = oend + 1;
   else if (down.where == 1)
-    cbot = bot, cre = re, clds = le + 1;
+    cbot = bot, coe = oe, cods = oend + 1;
   else
-    cbot = bot, cre = re, clds = down.index;
+    cbot = bot, coe = oe, cods = down.index;
   if (mid2 >= 0) {
-    right_edge_region_gen(ctop, rc.at(mid1), rc, crs, mid1 - 1, gc, g1, gmid1, lc, ls, clue, 0, -1, ps);
-    right_edge_region_gen(rc.at(mid2), cbot, rc, mid2 + 1, cre, gc, gmid2, g2, lc, 0, -1, clds, le, ps);
-    right_strip_rec(rc, mid1, mid2, gc, gmid1, gmid2, ps);
+    edge_region_gen(side, ctop, own.at(mid1), own, cos, mid1 - 1, gc, g1, gmid1, other, ostart, coue, 0, -1, ps);
+    edge_region_gen(side, own.at(mid2), cbot, own, mid2 + 1, coe, gc, gmid2, g2, other, 0, -1, cods, oend, ps);
+    strip_rec(side, own, mid1, mid2, gc, gmid1, gmid2, ps);
   } else {
-    right_edge_region_gen(ctop, cbot, rc, crs, cre, gc, g1, g2, lc, ls, clue, clds, le, ps);
+    edge_region_gen(side, ctop, cbot, own, cos, coe, gc, g1, g2, other, ostart, coue, cods, oend, ps);
   }
 }
 
@@ -1367,8 +1287,8 @@ void sample_mono_rec(Pt top, const Pt& bot, const Chain& lc, int ls, const Chain
     find_up_corners(top, lc, ls, bl, rc, rs, br, lg.v(i1), lg.u(i1), rg.u(i1), ul, ur);
     find_down_corners(tbot, lc, ls, bl, rc, rs, br, lg.v(i2), lg.u(i2), rg.u(i2), dl, dr);
     // sampleConnectedComp
-    comp_left(top, tbot, lc, ls, bl, rc, rs, br, lg, i1, i2, ul, dl, ps);
-    comp_right(top, tbot, lc, ls, bl, rc, rs, br, rg, i1, i2, ur, dr, ps);
+    comp_side(Side::Left, top, tbot, lc, ls, bl, rc, rs, br, lg, i1, i2, ul, dl, ps);
+    comp_side(Side::Right, top, tbot, lc, ls, bl, rc, rs, br, rg, i1, i2, ur, dr, ps);
     comp_top(top, lc, ls, rc, rs, lg, rg, i1, ul, ur, ps);
     comp_bot(tbot, lc, bl, rc, br, lg, rg, i2, dl, dr, ps);
     Block b;
