@@ -383,28 +383,41 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
   WARN("surfaces: " << g_total_calls << " GL calls compared");
 }
 
+namespace {
+
+// Each glMapGrid2d's arguments (their bits) that a scene makes under each GLU, and how
+// many of libGLU's grids miniGL's GLU lays too.
+struct Grids {
+  std::vector<std::vector<std::uint64_t>> debian, ours;
+  std::size_t same = 0;
+  std::string note;
+};
+Grids map_grids(const Scene& scene) {
+  Grids out;
+  for (auto [glu, grids] : {std::pair{&kDebian, &out.debian}, std::pair{&kOurs, &out.ours}})
+    for (const auto& c : run(*glu, scene, 1.0f))
+      if (std::string(c.name) == "MapGrid2d") grids->push_back(c.args);
+  for (const auto& g : out.debian) out.same += std::find(out.ours.begin(), out.ours.end(), g) != out.ours.end();
+  out.note = std::to_string(out.debian.size()) + " grids from libGLU, " + std::to_string(out.ours.size()) +
+             " from miniGL's GLU, " + std::to_string(out.same) + " of libGLU's among them";
+  return out;
+}
+
+}  // namespace
+
 // The filled trimmed wave: libGLU splits each crossed patch in u where the region is
 // not monotone in v and slices each connected piece with a grid over its own bounding
 // box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's
 // (the triangles: the next test). Before the pieces miniGL laid 6 grids, 4 of them
 // libGLU's.
 TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]") {
-  auto grids = [](const Glu& glu) {
-    const auto calls = run(glu, [](const Glu& g, void* n) {
-      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
-      trimmed_surface(g, n);
-    }, 1.0f);
-    std::vector<std::vector<std::uint64_t>> out;
-    for (const auto& c : calls)
-      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
-    return out;
-  };
-  const auto a = grids(kDebian), b = grids(kOurs);
-  std::size_t same = 0;
-  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
-  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
-  CHECK(a.size() == 10);
-  CHECK(a == b);
+  const Grids grids = map_grids([](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    trimmed_surface(g, n);
+  });
+  INFO(grids.note);
+  CHECK(grids.debian.size() == 10);
+  CHECK(grids.debian == grids.ours);
 }
 
 // The filled trimmed wave's triangles: each patch's primitives (each glBegin .. glEnd with
@@ -464,30 +477,21 @@ TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids near 
   const int m = 100;
   for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
   for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
-  auto grids = [&](const Glu& glu) {
-    const auto calls = run(glu, [&](const Glu& g, void* n) {
-      static MglTrimmedWave w;
-      mgl_trimmed_wave(&w);
-      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
-      g.begin_surface(n);
-      g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-      g.begin_trim(n);
-      g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
-      g.end_trim(n);
-      g.end_surface(n);
-    }, 1.0f);
-    std::vector<std::vector<std::uint64_t>> out;
-    for (const auto& c : calls)
-      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
-    return out;
-  };
-  const auto a = grids(kDebian), b = grids(kOurs);
-  std::size_t same = 0;
-  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
-  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
-  CHECK(a.size() == 35);
-  CHECK(b.size() == a.size());
-  CHECK(same >= 32);
+  const Grids grids = map_grids([&](const Glu& g, void* n) {
+    static MglTrimmedWave w;
+    mgl_trimmed_wave(&w);
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    g.begin_surface(n);
+    g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    g.begin_trim(n);
+    g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
+    g.end_trim(n);
+    g.end_surface(n);
+  });
+  INFO(grids.note);
+  CHECK(grids.debian.size() == 35);
+  CHECK(grids.ours.size() == grids.debian.size());
+  CHECK(grids.same >= 32);
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {
