@@ -13,7 +13,9 @@
 #include <cstdint>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -403,6 +405,54 @@ Grids map_grids(const Scene& scene) {
   return out;
 }
 
+// Each patch's primitives (from its glMap2f on: each glBegin .. glEnd with its
+// glEvalCoord2f points, each glMapGrid2d and glEvalMesh2, their arguments' bits) under
+// each GLU, sorted within the patch.
+using Prim = std::vector<std::uint64_t>;
+struct Prims {
+  std::vector<std::vector<Prim>> debian, ours;
+  std::size_t count = 0;  // libGLU's primitives
+  std::string note;
+};
+std::vector<std::vector<Prim>> primitives(const std::vector<mgl::glu_test::Call>& calls) {
+  std::vector<std::vector<Prim>> out;
+  Prim cur;
+  bool open = false;
+  for (const auto& c : calls) {
+    const std::string name = c.name;
+    if (name == "Map2f") out.emplace_back();
+    if (out.empty()) continue;
+    if (name == "Begin") open = true, cur = c.args;
+    if (name == "EvalCoord2f" && open) cur.insert(cur.end(), c.args.begin(), c.args.end());
+    if (name == "End") open = false, out.back().push_back(cur);
+    if (name == "MapGrid2d" || name == "EvalMesh2") {
+      Prim p = c.args;
+      p.push_back(name.size());
+      out.back().push_back(p);
+    }
+  }
+  for (auto& p : out) std::sort(p.begin(), p.end());
+  return out;
+}
+Prims patch_prims(const Scene& scene) {
+  Prims p;
+  p.debian = primitives(run(kDebian, scene, 1.0f));
+  p.ours = primitives(run(kOurs, scene, 1.0f));
+  std::size_t same = 0, common = 0;
+  for (std::size_t i = 0; i < p.debian.size() && i < p.ours.size(); ++i) {
+    p.count += p.debian[i].size();
+    same += p.debian[i] == p.ours[i];
+    std::vector<Prim> both;
+    std::set_intersection(p.debian[i].begin(), p.debian[i].end(), p.ours[i].begin(), p.ours[i].end(),
+                          std::back_inserter(both));
+    common += both.size();
+  }
+  p.note = std::to_string(p.debian.size()) + " patches from libGLU (" + std::to_string(p.count) + " primitives), " +
+           std::to_string(p.ours.size()) + " from miniGL's GLU, " + std::to_string(same) + " of them equal, " +
+           std::to_string(common) + " of libGLU's primitives among miniGL's";
+  return p;
+}
+
 }  // namespace
 
 // The filled trimmed wave: libGLU splits each crossed patch in u where the region is
@@ -427,71 +477,64 @@ TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]
 // order among themselves is not libGLU's, so each patch's primitives are compared
 // sorted). At two tolerances, which lay other grids and pieces.
 TEST_CASE("nurbs trimmed surfaces filled: every triangle libGLU draws", "[glu][nurbs]") {
-  using Prim = std::vector<std::uint64_t>;
-  auto patches = [](const Glu& glu, float tolerance) {
-    const auto calls = run(glu, [&](const Glu& g, void* n) {
+  for (float tolerance : {20.0f, 25.0f}) {
+    const Prims p = patch_prims([&](const Glu& g, void* n) {
       g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
       trimmed_surface(g, n);
-    }, 1.0f);
-    std::vector<std::vector<Prim>> out;
-    Prim cur;
-    bool open = false;
-    for (const auto& c : calls) {
-      const std::string name = c.name;
-      if (name == "Map2f") out.emplace_back();
-      if (out.empty()) continue;
-      if (name == "Begin") open = true, cur = c.args;
-      if (name == "EvalCoord2f" && open) cur.insert(cur.end(), c.args.begin(), c.args.end());
-      if (name == "End") open = false, out.back().push_back(cur);
-      if (name == "MapGrid2d" || name == "EvalMesh2") {
-        Prim p = c.args;
-        p.push_back(name.size());
-        out.back().push_back(p);
-      }
-    }
-    for (auto& p : out) std::sort(p.begin(), p.end());
-    return out;
-  };
-  for (float tolerance : {20.0f, 25.0f}) {
-    const auto a = patches(kDebian, tolerance), b = patches(kOurs, tolerance);
-    std::size_t prims = 0, same = 0;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-      prims += a[i].size();
-      same += a[i] == b[i];
-    }
-    INFO("tolerance " << tolerance << ": " << a.size() << " patches from libGLU (" << prims << " primitives), "
-                      << b.size() << " from miniGL's GLU, " << same << " of them equal");
-    CHECK(a.size() == 6);
-    CHECK(prims > 900);
-    CHECK(a == b);
+    });
+    INFO("tolerance " << tolerance << ": " << p.note);
+    CHECK(p.debian.size() == 6);
+    CHECK(p.count > 900);
+    CHECK(p.debian == p.ours);
   }
 }
 
-// A trim of 100 teeth along the bottom patches: libGLU splits them into a piece a
-// tooth, with grids where a piece is two steps wide, its split lines sampled at the
-// v step. 32 of libGLU's 35 grids are miniGL's bit for bit (the others differ in a
-// line: libGLU's pieces are not all found); before the pieces miniGL laid 6 grids,
-// none of them libGLU's.
-TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids near libGLU's", "[glu][nurbs]") {
-  std::vector<GLfloat> loop;
-  const int m = 100;
-  for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
-  for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
-  const Grids grids = map_grids([&](const Glu& g, void* n) {
+namespace {
+
+// The trimmed wave's domain [0, 3]^2 trimmed to a rectangle whose bottom side is a
+// zigzag of m teeth from v = 0.3 to 1.2 and back (its last point 2.89999986, a float
+// step left of the right side's 2.9000001: libGLU's rectangle test allows it).
+Scene zigzag(int m, float tolerance) {
+  return [m, tolerance](const Glu& g, void* n) {
+    std::vector<GLfloat> loop;
+    for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
+    for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
     static MglTrimmedWave w;
     mgl_trimmed_wave(&w);
-    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
     g.begin_surface(n);
     g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
     g.begin_trim(n);
     g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
     g.end_trim(n);
     g.end_surface(n);
-  });
+  };
+}
+
+}  // namespace
+
+// A trim of 100 teeth along the bottom patches: libGLU splits them into a piece a
+// tooth, with grids where a piece is two steps wide, its split lines sampled at the
+// v step, and lays the top patches' rectangles by triangulateRectGen. Every one of its
+// 35 grids is miniGL's bit for bit (32 before the rectangles' arcs were libGLU's; 6
+// before the pieces, none of them libGLU's).
+TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids as libGLU's", "[glu][nurbs]") {
+  const Grids grids = map_grids(zigzag(100, 20));
   INFO(grids.note);
   CHECK(grids.debian.size() == 35);
-  CHECK(grids.ours.size() == grids.debian.size());
-  CHECK(grids.same >= 32);
+  CHECK(grids.debian == grids.ours);
+}
+
+// A zigzag of 30 teeth: every primitive of every patch libGLU's (before its rectangles
+// were libGLU's: 1,570 of libGLU's 1,671 at tolerance 20, 3,155 of 3,340 at 10).
+TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's triangles as libGLU's", "[glu][nurbs]") {
+  for (float tolerance : {10.0f, 20.0f}) {
+    const Prims p = patch_prims(zigzag(30, tolerance));
+    INFO("tolerance " << tolerance << ": " << p.note);
+    CHECK(p.debian.size() == 6);
+    CHECK(p.count > 1600);
+    CHECK(p.debian == p.ours);
+  }
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {

@@ -1409,35 +1409,43 @@ void emit(const Prims& ps, const DomainSink& out) {
   }
 }
 
-// is_rect: a loop of four straight arcs along its bounding box, split at its corners
-// (top, left, bottom, right, each from its counter-clockwise start); false otherwise.
-bool rect_arcs(const TrimLoop& loop, float umin, float umax, float vmin, float vmax, std::array<Line, 4>& arcs) {
-  const std::size_t n = loop.size() - 1;
-  std::size_t start = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Pt& p = loop[i];
-    if (p[0] != umin && p[0] != umax && p[1] != vmin && p[1] != vmax) return false;
-    if (p[0] == umax && p[1] == vmax) start = i;
+// is_rect: a loop of four arcs whose ends lie on lines parallel to u and v within
+// slicer.cc's ZERO (1e-5); the arcs, as Subdivider::monotonize leaves them, the runs
+// of segments in one direction (the sign of their steps in u and in v). The arcs
+// (top, left, bottom, right, each from its counter-clockwise start to the next's) as
+// triangulateRectGen picks the top; false otherwise.
+bool rect_arcs(const TrimLoop& loop, std::array<Line, 4>& arcs) {
+  Line pts;  // monotonize drops zero-length segments
+  for (std::size_t i = 0; i + 1 < loop.size(); ++i)
+    if (pts.empty() || loop[i] != pts.back()) pts.push_back(loop[i]);
+  while (pts.size() > 1 && pts.back() == pts.front()) pts.pop_back();
+  const std::size_t n = pts.size();
+  if (n < 4) return false;
+  auto sgn = [](float d) { return (d > 0.0f) - (d < 0.0f); };
+  auto dir = [&](std::size_t i) {
+    const Pt& p = pts[i % n];
+    const Pt& q = pts[(i + 1) % n];
+    return 3 * sgn(q[0] - p[0]) + sgn(q[1] - p[1]);
+  };
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < n && starts.size() <= 4; ++i)
+    if (dir(i + n - 1) != dir(i)) starts.push_back(i);
+  if (starts.size() != 4) return false;
+  std::array<Line, 4> a;  // the arcs from the first run's start
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t end = k + 1 < 4 ? starts[k + 1] : starts[0] + n;
+    for (std::size_t i = starts[k]; i <= end; ++i) a[k].push_back(pts[i % n]);
   }
-  if (start == n) return false;
-  const Pt corners[4] = {{umin, vmax}, {umin, vmin}, {umax, vmin}, {umax, vmax}};
-  int side = 0;
-  arcs[0].push_back(loop[start]);
-  for (std::size_t k = 1; k <= n; ++k) {
-    const Pt& p = loop[(start + k) % n];
-    arcs[static_cast<std::size_t>(side)].push_back(p);
-    if (side < 3 && p == corners[side]) arcs[static_cast<std::size_t>(++side)].push_back(p);
-  }
-  if (side != 3 || arcs[3].back() != corners[3]) return false;
-  // Each arc straight along its side.
-  for (const Pt& p : arcs[0])
-    if (p[1] != vmax) return false;
-  for (const Pt& p : arcs[1])
-    if (p[0] != umin) return false;
-  for (const Pt& p : arcs[2])
-    if (p[1] != vmin) return false;
-  for (const Pt& p : arcs[3])
-    if (p[0] != umax) return false;
+  auto flat = [](const Line& l, int c) { return std::fabs(l.front()[c] - l.back()[c]) <= kZero; };
+  if (!((flat(a[0], 0) && flat(a[1], 1) && flat(a[3], 1) && flat(a[2], 0)) ||
+        (flat(a[0], 1) && flat(a[1], 0) && flat(a[3], 0) && flat(a[2], 1))))
+    return false;
+  std::size_t top;
+  if (flat(a[0], 1))
+    top = a[0].front()[1] > a[2].front()[1] ? 0 : 2;
+  else
+    top = a[0].front()[0] > a[2].front()[0] ? 1 : 3;
+  for (std::size_t k = 0; k < 4; ++k) arcs[k] = std::move(a[(top + k) % 4]);
   return true;
 }
 
@@ -1549,6 +1557,87 @@ void triangulate_rect(const std::array<Line, 4>& a, bool ulinear, bool vlinear, 
 
 }  // namespace
 
+namespace {
+
+// OpenGLSurfaceEvaluator::evalUStrip (evalVStrip with `vertical`): triangle fans between
+// two rows of domain points, `upper` at `v_upper`, `lower` at `v_lower`, scanned from
+// the left (the fans' vertex order is libGLU's, reversed in places for two-sided lighting).
+void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, float v_lower, const float* lower,
+                bool vertical, const DomainSink& e) {
+  auto at = [&](float x, float line) { vertical ? e.coord(line, x) : e.coord(x, line); };
+  int i, j;
+  float left[2];  // the leftmost remaining point: (x, line)
+  if (upper[0] <= lower[0]) {
+    i = 1, j = 0, left[0] = upper[0], left[1] = v_upper;
+  } else {
+    i = 0, j = 1, left[0] = lower[0], left[1] = v_lower;
+  }
+  for (;;) {
+    if (i >= n_upper) {
+      if (j < n_lower - 1) {
+        e.begin(GL_TRIANGLE_FAN);
+        at(left[0], left[1]);
+        for (; j < n_lower; ++j) at(lower[j], v_lower);
+        e.end();
+      }
+      return;
+    }
+    if (j >= n_lower) {
+      if (i < n_upper - 1) {
+        e.begin(GL_TRIANGLE_FAN);
+        at(left[0], left[1]);
+        for (int k = n_upper - 1; k >= i; --k) at(upper[k], v_upper);
+        e.end();
+      }
+      return;
+    }
+    if (upper[i] <= lower[j]) {
+      e.begin(GL_TRIANGLE_FAN);
+      at(lower[j], v_lower);
+      int k = i;
+      while (k < n_upper && !(upper[k] > lower[j])) ++k;
+      --k;
+      for (int l = k; l >= i; --l) at(upper[l], v_upper);
+      at(left[0], left[1]);
+      e.end();
+      i = k + 1;
+      left[0] = upper[k], left[1] = v_upper;
+    } else {
+      e.begin(GL_TRIANGLE_FAN);
+      at(upper[i], v_upper);
+      at(left[0], left[1]);
+      int k = j;
+      for (; k < n_lower && !(lower[k] >= upper[i]); ++k) at(lower[k], v_lower);
+      e.end();
+      j = k;
+      left[0] = lower[j - 1], left[1] = v_lower;
+    }
+  }
+}
+
+}  // namespace
+
+void rect_gen(const float lo[2], const float hi[2], const std::vector<float>& top, const std::vector<float>& bottom,
+              const std::vector<float>& left, const std::vector<float>& right, int nu, int nv, GLenum mode,
+              const DomainSink& e) {
+  std::vector<float> uv(static_cast<std::size_t>(nu)), vv(static_cast<std::size_t>(nv));
+  const float ustep = (hi[0] - lo[0]) / (static_cast<float>(nu) + 1);
+  const float vstep = (hi[1] - lo[1]) / (static_cast<float>(nv) + 1);
+  float x = lo[0] + ustep;
+  for (int i = 0; i < nu; ++i, x += ustep) uv[i] = x;
+  x = lo[1] + vstep;
+  for (int i = 0; i < nv; ++i, x += vstep) vv[i] = x;
+  const std::vector<float> top_lr(top.rbegin(), top.rend()), left_bt(left.rbegin(), left.rend());
+  strip_fans(static_cast<int>(top_lr.size()), hi[1], top_lr.data(), nu, vv[nv - 1], uv.data(), false, e);
+  strip_fans(nu, vv[0], uv.data(), static_cast<int>(bottom.size()), lo[1], bottom.data(), false, e);
+  strip_fans(static_cast<int>(left_bt.size()), lo[0], left_bt.data(), nv, uv[0], vv.data(), true, e);
+  strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), hi[0], right.data(), true, e);
+  if (nu > 1 && nv > 1) {
+    e.grid(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
+    e.mesh(mode, 0, nu - 1, 0, nv - 1);
+  }
+}
+
 void slice_loop(const TrimLoop& loop, float du, float dv, bool ulinear, bool vlinear, const DomainSink& out) {
   if (loop.size() < 4) return;
   // The loop's lines (arcLoopToDLineLoop: each segment its own line, as libGLU cuts a
@@ -1568,8 +1657,15 @@ void slice_loop(const TrimLoop& loop, float du, float dv, bool ulinear, bool vli
   const int nul = fu < 1025.0f ? static_cast<int>(fu) : 1025;
   const int nvl = fv < 1025.0f ? static_cast<int>(fv) : 1025;
   std::array<Line, 4> arcs;
-  if ((nul <= 2 || nvl <= 2) && rect_arcs(loop, umin, umax, vmin, vmax, arcs))
-    return triangulate_rect(arcs, ulinear, vlinear, out);
+  if (rect_arcs(loop, arcs)) {
+    if (nul <= 2 || nvl <= 2) return triangulate_rect(arcs, ulinear, vlinear, out);
+    // triangulateRectGen: the arcs' own points on the border, nul - 2 by nvl - 2 inner lines.
+    std::vector<float> side[4];
+    for (int k = 0; k < 4; ++k)
+      for (const Pt& p : arcs[static_cast<std::size_t>(k)]) side[k].push_back(p[k % 2 == 0 ? 0 : 1]);
+    const float lo[2] = {arcs[1][0][0], arcs[2][0][1]}, hi[2] = {arcs[3][0][0], arcs[0][0][1]};
+    return rect_gen(lo, hi, side[0], side[2], side[1], side[3], nul - 2, nvl - 2, GL_FILL, out);
+  }
   Prims ps;
   if (((nul <= 2 || nvl <= 2) && ulinear) || (!ulinear && !vlinear && nul == 2 && nvl > 2)) {
     mono_fun(ring, comp_y, ps);  // monoTriangulationFunBackend

@@ -20,4 +20,14 @@ namespace mgl::glu::nurbs {
 // order 2 in u/v. The loop's points are the fans' vertices, exactly.
 void slice_loop(const TrimLoop& loop, float du, float dv, bool ulinear, bool vlinear, const DomainSink& out);
 
+// Slicer's triangulateRectGen for the rectangle [lo, hi] (an untrimmed patch, or a
+// rectangular piece of a trimmed one): nu x nv inner lines at even spacing, fans between
+// each border side's points and the nearest inner line (OpenGLSurfaceEvaluator's
+// evalUStrip and evalVStrip), the inner lines as one grid meshed in `mode`. The sides
+// from their counter-clockwise starts: top u from hi to lo, bottom u from lo to hi,
+// left v from hi to lo, right v from lo to hi. nu, nv >= 1.
+void rect_gen(const float lo[2], const float hi[2], const std::vector<float>& top, const std::vector<float>& bottom,
+              const std::vector<float>& left, const std::vector<float>& right, int nu, int nv, GLenum mode,
+              const DomainSink& out);
+
 }  // namespace mgl::glu::nurbs

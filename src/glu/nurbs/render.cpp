@@ -691,62 +691,6 @@ void outline_side(float fixed, bool along_u, float from, float to, float rate, b
   e.end();
 }
 
-// OpenGLSurfaceEvaluator::evalUStrip (evalVStrip with `vertical`): triangle fans between
-// two rows of domain points, `upper` at `v_upper`, `lower` at `v_lower`, scanned from
-// the left (the fans' vertex order is libGLU's, reversed in places for two-sided lighting).
-void strip_fans(int n_upper, float v_upper, const float* upper, int n_lower, float v_lower, const float* lower,
-                bool vertical, const DomainSink& e) {
-  auto at = [&](float x, float line) { vertical ? e.coord(line, x) : e.coord(x, line); };
-  int i, j;
-  float left[2];  // the leftmost remaining point: (x, line)
-  if (upper[0] <= lower[0]) {
-    i = 1, j = 0, left[0] = upper[0], left[1] = v_upper;
-  } else {
-    i = 0, j = 1, left[0] = lower[0], left[1] = v_lower;
-  }
-  for (;;) {
-    if (i >= n_upper) {
-      if (j < n_lower - 1) {
-        e.begin(GL_TRIANGLE_FAN);
-        at(left[0], left[1]);
-        for (; j < n_lower; ++j) at(lower[j], v_lower);
-        e.end();
-      }
-      return;
-    }
-    if (j >= n_lower) {
-      if (i < n_upper - 1) {
-        e.begin(GL_TRIANGLE_FAN);
-        at(left[0], left[1]);
-        for (int k = n_upper - 1; k >= i; --k) at(upper[k], v_upper);
-        e.end();
-      }
-      return;
-    }
-    if (upper[i] <= lower[j]) {
-      e.begin(GL_TRIANGLE_FAN);
-      at(lower[j], v_lower);
-      int k = i;
-      while (k < n_upper && !(upper[k] > lower[j])) ++k;
-      --k;
-      for (int l = k; l >= i; --l) at(upper[l], v_upper);
-      at(left[0], left[1]);
-      e.end();
-      i = k + 1;
-      left[0] = upper[k], left[1] = v_upper;
-    } else {
-      e.begin(GL_TRIANGLE_FAN);
-      at(upper[i], v_upper);
-      at(left[0], left[1]);
-      int k = j;
-      for (; k < n_lower && !(lower[k] >= upper[i]); ++k) at(lower[k], v_lower);
-      e.end();
-      j = k;
-      left[0] = lower[j - 1], left[1] = v_lower;
-    }
-  }
-}
-
 // libGLU's tessellation of an untrimmed, unsubdivided patch (Slicer::slice_new on its
 // rectangular border loop, triangulateRectGen): the border sides cut at the side steps,
 // interior lines at even spacing, fans between each side and the nearest interior line,
@@ -775,22 +719,7 @@ bool rect_tessellation(const PatchStep st[2], const float pta[2], const float pt
   const std::vector<float> bottom = pick(1, side_points(pta[0], ptb[0], st[0].sidestep[0], false));  // u from min to max
   const std::vector<float> left = pick(2, side_points(ptb[1], pta[1], st[1].sidestep[0], true));     // v from max to min
   const std::vector<float> right = pick(3, side_points(pta[1], ptb[1], st[1].sidestep[1], false));  // v from min to max
-  std::vector<float> uv(static_cast<std::size_t>(nu)), vv(static_cast<std::size_t>(nv));
-  const float ustep = (ptb[0] - pta[0]) / (static_cast<float>(nu) + 1);
-  const float vstep = (ptb[1] - pta[1]) / (static_cast<float>(nv) + 1);
-  float x = pta[0] + ustep;
-  for (int i = 0; i < nu; ++i, x += ustep) uv[i] = x;
-  x = pta[1] + vstep;
-  for (int i = 0; i < nv; ++i, x += vstep) vv[i] = x;
-  const std::vector<float> top_lr(top.rbegin(), top.rend()), left_bt(left.rbegin(), left.rend());
-  strip_fans(static_cast<int>(top_lr.size()), ptb[1], top_lr.data(), nu, vv[nv - 1], uv.data(), false, e);
-  strip_fans(nu, vv[0], uv.data(), static_cast<int>(bottom.size()), pta[1], bottom.data(), false, e);
-  strip_fans(static_cast<int>(left_bt.size()), pta[0], left_bt.data(), nv, uv[0], vv.data(), true, e);
-  strip_fans(nv, uv[nu - 1], vv.data(), static_cast<int>(right.size()), ptb[0], right.data(), true, e);
-  if (nu > 1 && nv > 1) {
-    e.grid(nu - 1, uv[0], uv[nu - 1], nv - 1, vv[nv - 1], vv[0]);
-    e.mesh(wire ? GL_LINE : GL_FILL, 0, nu - 1, 0, nv - 1);
-  }
+  rect_gen(pta, ptb, top, bottom, left, right, nu, nv, wire ? GL_LINE : GL_FILL, e);
   return true;
 }
 
