@@ -525,12 +525,14 @@ TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids as li
   CHECK(grids.debian == grids.ours);
 }
 
-// A zigzag of 30 teeth: every primitive of every patch libGLU's (before its rectangles
-// were libGLU's: 1,570 of libGLU's 1,671 at tolerance 20, 3,155 of 3,340 at 10).
+// Zigzags of 30 and 100 teeth: every primitive of every patch libGLU's (before its
+// rectangles were libGLU's and its pieces' loops met a split line's vertex once, 1,570
+// of libGLU's 1,671 at 30 teeth and tolerance 20, 3,155 of 3,340 at 10, 2,560 of 2,699
+// at 100 teeth and 20).
 TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's triangles as libGLU's", "[glu][nurbs]") {
-  for (float tolerance : {10.0f, 20.0f}) {
-    const Prims p = patch_prims(zigzag(30, tolerance));
-    INFO("tolerance " << tolerance << ": " << p.note);
+  for (auto [teeth, tolerance] : {std::pair{30, 10.0f}, std::pair{30, 20.0f}, std::pair{100, 20.0f}}) {
+    const Prims p = patch_prims(zigzag(teeth, tolerance));
+    INFO(teeth << " teeth, tolerance " << tolerance << ": " << p.note);
     CHECK(p.debian.size() == 6);
     CHECK(p.count > 1600);
     CHECK(p.debian == p.ours);

@@ -498,6 +498,9 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
       out.push_back(c.back());
       c = std::move(out);
     }
+    // A loop vertex on a split line comes out of the clipping twice; libGLU's arcs
+    // meet there once.
+    for (TrimLoop& c : bd.contours) c.erase(std::unique(c.begin(), c.end()), c.end());
     const std::size_t first = pieces.size();
     std::vector<const TrimLoop*> holes;
     for (const TrimLoop& c : bd.contours) {
