@@ -475,9 +475,11 @@ TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]
 // bit: its pieces, sampleMonoPoly's fans between each grid and the piece's border, the
 // inner cells row by row, and the zero-area loops its split leaves (drawn first; their
 // order among themselves is not libGLU's, so each patch's primitives are compared
-// sorted). At two tolerances, which lay other grids and pieces.
+// sorted). At three tolerances, which lay other grids and pieces; at 10 the island's
+// left side is crossed by two splits, the later one's crossing on the part the first
+// left (libGLU's vertex there one ulp off the whole edge's: 101 primitives differed).
 TEST_CASE("nurbs trimmed surfaces filled: every triangle libGLU draws", "[glu][nurbs]") {
-  for (float tolerance : {20.0f, 25.0f}) {
+  for (float tolerance : {10.0f, 20.0f, 25.0f}) {
     const Prims p = patch_prims([&](const Glu& g, void* n) {
       g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
       trimmed_surface(g, n);

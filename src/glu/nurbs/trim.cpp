@@ -34,6 +34,18 @@ int winding_of(const TrimLoop& l, float u, float v) {
 
 bool clip(std::array<float, 2>& a, std::array<float, 2>& b, float u0, float u1, float v0, float v1);
 
+// The crossing of the edge p-q with the line x[c] = value strictly between them, as
+// libGLU's vert_interp computes it: from the end with the lower coordinate, in float.
+std::array<float, 2> vert_interp(const std::array<float, 2>& p, const std::array<float, 2>& q, int c, float value) {
+  const auto& lo = p[c] < q[c] ? p : q;
+  const auto& hi = p[c] < q[c] ? q : p;
+  const int o = 1 - c;
+  std::array<float, 2> x;
+  x[c] = value;
+  x[o] = lo[o] == hi[o] ? lo[o] : lo[o] + (value - lo[c]) / (hi[c] - lo[c]) * (hi[o] - lo[o]);
+  return x;
+}
+
 // Whether the loop passes through the cell's interior (a loop along the cell's edges,
 // as the domain border along the border cells, does not cut it).
 bool segment_crosses(std::array<float, 2> a, std::array<float, 2> b, float u0, float u1, float v0, float v1) {
@@ -90,16 +102,8 @@ void clip_polygon(const std::vector<std::array<float, 2>>& in, int c, float valu
     const auto& q = in[(i + 1) % n];
     const bool pin = (p[c] - value) * sign >= 0.0f, qin = (q[c] - value) * sign >= 0.0f;
     if (pin) out.push_back(p);
-    if (pin != qin) {
-      // libGLU's vert_interp: from the end with the lower coordinate, in float.
-      const auto& l = p[c] < q[c] ? p : q;
-      const auto& r = p[c] < q[c] ? q : p;
-      const int o = 1 - c;
-      std::array<float, 2> x;
-      x[c] = value;
-      x[o] = l[o] == r[o] ? l[o] : l[o] + (value - l[c]) / (r[c] - l[c]) * (r[o] - l[o]);
-      out.push_back(x);
-    }
+    // An end on the line is the crossing itself (its own point, once).
+    if (pin != qin && p[c] != value && q[c] != value) out.push_back(vert_interp(p, q, c, value));
   }
 }
 
@@ -402,6 +406,38 @@ void GLAPIENTRY b_combine(GLdouble c[3], void*[4], GLfloat[4], void** out, void*
   *out = b->points.back().data();
 }
 
+// The order in which monosplitInS(start, end) splits at `cuts`: the break point
+// start + (end - start) / 2, then each half.
+std::vector<float> split_order(const std::vector<float>& cuts) {
+  std::vector<float> order;
+  auto pre = [&](auto&& self, std::size_t a, std::size_t b) -> void {
+    if (a >= b) return;
+    const std::size_t m = a + (b - a) / 2;
+    if (m < cuts.size()) order.push_back(cuts[m]);
+    self(self, a, m);
+    self(self, m + 1, b);
+  };
+  pre(pre, 0, cuts.size());
+  return order;
+}
+
+// Each edge of the loops crossing x[c] = value strictly inside gets the crossing as a
+// vertex (Subdivider::arc_split).
+void insert_crossings(std::vector<TrimLoop>& loops, int c, float value) {
+  for (TrimLoop& l : loops) {
+    TrimLoop next;
+    next.reserve(l.size() + 2);
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const auto& p = l[i];
+      const auto& q = l[i + 1];
+      next.push_back(p);
+      if ((p[c] < value && value < q[c]) || (q[c] < value && value < p[c])) next.push_back(vert_interp(p, q, c, value));
+    }
+    if (!l.empty()) next.push_back(l.back());
+    l = std::move(next);
+  }
+}
+
 double signed_area(const TrimLoop& l) {
   double a = 0;
   for (std::size_t i = 0; i + 1 < l.size(); ++i) a += double(l[i][0]) * l[i + 1][1] - double(l[i + 1][0]) * l[i][1];
@@ -439,6 +475,15 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
   std::vector<float> xs = {u0};
   xs.insert(xs.end(), cuts.begin(), cuts.end());
   xs.push_back(u1);
+  // libGLU splits the region one line at a time (monosplitInS: the middle break point
+  // first), each split's crossings vertices of the region for the later ones, whose
+  // crossings on the same edge interpolate between them.
+  std::vector<TrimLoop> split_loops;
+  if (!cuts.empty()) {
+    split_loops = loops;
+    for (float c : split_order(cuts)) insert_crossings(split_loops, 0, c);
+  }
+  const std::vector<TrimLoop>& src = cuts.empty() ? loops : split_loops;
   std::vector<std::vector<TrimLoop>> pieces;
   std::vector<std::array<float, 2>> ca, cb;
   for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
@@ -455,7 +500,7 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
     gluTessProperty(t, GLU_TESS_BOUNDARY_ONLY, GL_TRUE);
     gluTessNormal(t, 0, 0, 1);
     gluTessBeginPolygon(t, &bd);
-    for (const TrimLoop& l : loops) {
+    for (const TrimLoop& l : src) {
       if (l.size() < 4) continue;
       ca.assign(l.begin(), l.end() - 1);
       clip_polygon(ca, 0, xs[k], 1.0f, cb);
@@ -799,21 +844,10 @@ void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, co
 
 std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vector<std::vector<TrimLoop>>& region,
                                                                  const std::vector<float>& cuts) {
-  // monosplitInS(start, end) splits at break point start + (end - start) / 2, then each
-  // half; each split's crossings become vertices of the region for the later splits.
-  std::vector<float> order;
-  auto pre = [&](auto&& self, std::size_t a, std::size_t b) -> void {
-    if (a >= b) return;
-    const std::size_t m = a + (b - a) / 2;
-    if (m < cuts.size()) order.push_back(cuts[m]);
-    self(self, a, m);
-    self(self, m + 1, b);
-  };
-  pre(pre, 0, cuts.size());
   std::vector<TrimLoop> loops;
   for (const auto& piece : region) loops.insert(loops.end(), piece.begin(), piece.end());
   std::vector<std::array<std::array<float, 2>, 3>> out;
-  for (float c : order)
+  for (float c : split_order(cuts))
     for (TrimLoop& l : loops) {
       TrimLoop next;
       next.reserve(l.size());
@@ -822,10 +856,7 @@ std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vect
         const auto& q = l[i + 1];
         next.push_back(p);
         if (!((p[0] < c && c < q[0]) || (q[0] < c && c < p[0]))) continue;
-        const auto& lo = p[0] < q[0] ? p : q;
-        const auto& hi = p[0] < q[0] ? q : p;
-        const float v = lo[1] == hi[1] ? lo[1] : lo[1] + (c - lo[0]) / (hi[0] - lo[0]) * (hi[1] - lo[1]);
-        const std::array<float, 2> x = {c, v};
+        const std::array<float, 2> x = vert_interp(p, q, 0, c);
         out.push_back({q, x, p});
         next.push_back(x);
       }
