@@ -541,6 +541,52 @@ TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's triangles as libGLU's"
   }
 }
 
+namespace {
+
+// bench/'s nurbs_trimmed: the trimmed wave at tolerance 10 under its view (a frustum of
+// the viewport's aspect, the wave 3 units away and tilted back 55 degrees).
+std::vector<mgl::glu_test::Call> bench_view_run(const Glu& glu, int w, int h) {
+  Recording rec;
+  const float aspect = static_cast<float>(static_cast<double>(w) / h);
+  const float l = -0.5f * aspect, r = 0.5f * aspect, near = 1, far = 10;
+  float* p = rec.projection;
+  for (int i = 0; i < 16; ++i) p[i] = 0;
+  p[0] = 2 * near / (r - l), p[5] = 2 * near, p[8] = (r + l) / (r - l);
+  p[10] = -(far + near) / (far - near), p[11] = -1, p[14] = -2 * far * near / (far - near);
+  float* m = rec.modelview;
+  const float a = -55.0f * 3.14159265f / 180.0f;
+  for (int i = 0; i < 16; ++i) m[i] = 0;
+  m[0] = m[15] = 1, m[5] = m[10] = std::cos(a), m[6] = std::sin(a), m[9] = -std::sin(a), m[14] = -3;
+  rec.viewport[2] = w, rec.viewport[3] = h;
+  mgl::glu_test::record_into(&rec);
+  void* n = glu.create();
+  glu.property(n, GLU_SAMPLING_TOLERANCE, 10);
+  trimmed_surface(glu, n);
+  glu.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  return rec.calls;
+}
+
+}  // namespace
+
+// libGLU subdivides a patch for sampling while its u step is below range / GLU_U_STEP
+// and then alternately in v and u: Patchlist::needsSamplingSubdivision ORs the u flag
+// into both directions. At bench/'s view at 512x512 the wave's patch [1, 2] x [0, 1.5]
+// is halved in v, not in u (miniGL halved it in u: 99 of libGLU's 895 primitives); the
+// patches not subdivided are libGLU's too. (The others are halved for sampling as well,
+// and the cuts between their halves are not yet libGLU's: docs/glu.md.)
+TEST_CASE("nurbs trimmed surfaces filled: a patch subdivided for sampling as libGLU halves it", "[glu][nurbs]") {
+  const auto a = primitives(bench_view_run(kDebian, 512, 512)), b = primitives(bench_view_run(kOurs, 512, 512));
+  REQUIRE(a.size() == 6);
+  REQUIRE(b.size() == 6);
+  INFO("libGLU's patches: " << a[2].size() << ", " << a[3].size() << ", " << a[5].size() << " primitives; miniGL's "
+                            << b[2].size() << ", " << b[3].size() << ", " << b[5].size());
+  CHECK(a[2].size() > 800);
+  CHECK(a[2] == b[2]);
+  CHECK(a[3] == b[3]);
+  CHECK(a[5] == b[5]);
+}
+
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {
   auto scene = [](const Glu& g, void* n) {
     fill_surf();

@@ -616,7 +616,11 @@ void patch_steps(const Sampling& s, const SampledPatch& p, PatchStep st[2], floa
 void patch_stepsize(const Sampling& s, const SampledPatch& p, PatchStep st[2], bool needs[2] = nullptr) {
   float minstep[2];
   patch_steps(s, p, st, minstep);
-  if (needs) needs[0] = st[0].stepsize < minstep[0], needs[1] = st[1].stepsize < minstep[1];
+  // Patchlist::needsSamplingSubdivision ORs each patch's u flag into both directions'
+  // (pspec[1].needsSubdivision |= p->pspec[0].needsSubdivision): libGLU subdivides a
+  // patch when its u step is too small, then alternately in v and u, and never for its
+  // v step alone.
+  if (needs) needs[0] = needs[1] = st[0].stepsize < minstep[0];
 }
 
 // Subdivider::samplingSplit for one Bezier patch: halve it (alternating directions,
