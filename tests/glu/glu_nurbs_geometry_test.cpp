@@ -570,21 +570,24 @@ std::vector<mgl::glu_test::Call> bench_view_run(const Glu& glu, int w, int h) {
 }  // namespace
 
 // libGLU subdivides a patch for sampling while its u step is below range / GLU_U_STEP
-// and then alternately in v and u: Patchlist::needsSamplingSubdivision ORs the u flag
-// into both directions. At bench/'s view at 512x512 the wave's patch [1, 2] x [0, 1.5]
-// is halved in v, not in u (miniGL halved it in u: 99 of libGLU's 895 primitives); the
-// patches not subdivided are libGLU's too. (The others are halved for sampling as well,
-// and the cuts between their halves are not yet libGLU's: docs/glu.md.)
-TEST_CASE("nurbs trimmed surfaces filled: a patch subdivided for sampling as libGLU halves it", "[glu][nurbs]") {
-  const auto a = primitives(bench_view_run(kDebian, 512, 512)), b = primitives(bench_view_run(kOurs, 512, 512));
-  REQUIRE(a.size() == 6);
-  REQUIRE(b.size() == 6);
-  INFO("libGLU's patches: " << a[2].size() << ", " << a[3].size() << ", " << a[5].size() << " primitives; miniGL's "
-                            << b[2].size() << ", " << b[3].size() << ", " << b[5].size());
-  CHECK(a[2].size() > 800);
-  CHECK(a[2] == b[2]);
-  CHECK(a[3] == b[3]);
-  CHECK(a[5] == b[5]);
+// and then alternately in v and u (Patchlist::needsSamplingSubdivision ORs the u flag
+// into both directions); the cuts between the halves carry points at the side step of
+// the half below each split, and each split leaves zero-area loops where it crosses an
+// edge of the part's border. Under bench/'s view every patch of the wave is libGLU's,
+// primitive for primitive, at 512x512 (every patch subdivided; before: 3,112 of
+// libGLU's 5,591 primitives, 4,393 with the halving alone) and at 800x600.
+TEST_CASE("nurbs trimmed surfaces filled: patches subdivided for sampling as libGLU's", "[glu][nurbs]") {
+  for (auto [w, h] : {std::pair{512, 512}, std::pair{800, 600}}) {
+    const auto a = primitives(bench_view_run(kDebian, w, h)), b = primitives(bench_view_run(kOurs, w, h));
+    std::size_t count = 0, same = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) count += a[i].size(), same += a[i] == b[i];
+    INFO(w << "x" << h << ": " << a.size() << " patches from libGLU (" << count << " primitives), " << b.size()
+           << " from miniGL's GLU, " << same << " of them equal");
+    CHECK(a.size() == 6);
+    CHECK(count > 5000);
+    const bool equal = a == b;  // (not expanded: tens of thousands of values)
+    CHECK(equal);
+  }
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {

@@ -623,23 +623,44 @@ void patch_stepsize(const Sampling& s, const SampledPatch& p, PatchStep st[2], b
   if (needs) needs[0] = needs[1] = st[0].stepsize < minstep[0];
 }
 
+// A part's sides that a sampling split made (left, right, bottom, top: u = lo, u = hi,
+// v = lo, v = hi): libGLU samples such a cut when it first tessellates the part below
+// the split (Subdivider::tessellation), at that part's side step, over the extent it
+// had then.
+struct CutSides {
+  bool cut[4] = {false, false, false, false};
+  float rate[4] = {0, 0, 0, 0}, a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
+};
+
 // Subdivider::samplingSplit for one Bezier patch: halve it (alternating directions,
 // as libGLU chooses them) while a step is below range / U_STEP, at most `depth` times,
-// and hand each part and its steps to `emit`.
-template <class Emit>
-void sampling_split(const Sampling& s, SampledPatch& p, int depth, int param, const Emit& emit) {
+// and hand each part, its steps and its cut sides to `emit`; `split` sees each part
+// before it is halved at `mid` in `param`.
+template <class Emit, class Split>
+void sampling_split(const Sampling& s, SampledPatch& p, int depth, int param, CutSides sides, const Emit& emit,
+                    const Split& split) {
   PatchStep st[2];
   bool needs[2];
   patch_stepsize(s, p, st, needs);
+  for (int k = 0; k < 4; ++k)
+    if (sides.cut[k] && !(sides.rate[k] > 0.0f)) sides.rate[k] = st[k < 2 ? 1 : 0].sidestep[k % 2];
   if ((needs[0] || needs[1]) && depth > 0) {
     param = !needs[0] ? 1 : !needs[1] ? 0 : 1 - param;
     const float mid = static_cast<float>((p.lo[param] + p.hi[param]) * 0.5);
+    split(p, sides, param, mid);
+    // The new cut: the lower part's high side and the upper part's low side in param.
+    const int hi_side = param == 0 ? 1 : 3, lo_side = param == 0 ? 0 : 2;
+    CutSides lower_sides = sides, upper_sides = sides;
+    for (CutSides* c : {&lower_sides, &upper_sides}) {
+      const int k = c == &lower_sides ? hi_side : lo_side;
+      c->cut[k] = true, c->rate[k] = 0.0f, c->a[k] = p.lo[1 - param], c->b[k] = p.hi[1 - param];
+    }
     SampledPatch lower = split_patch(p, param, mid);
-    sampling_split(s, lower, depth - 1, param, emit);
-    sampling_split(s, p, depth - 1, param, emit);
+    sampling_split(s, lower, depth - 1, param, lower_sides, emit, split);
+    sampling_split(s, p, depth - 1, param, upper_sides, emit, split);
     return;
   }
-  emit(p, st);
+  emit(p, st, sides);
 }
 
 // The sample count for a step: libGLU subdivides a patch whose step is below
@@ -770,6 +791,7 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
   // The grids' bounding boxes come from libGLU's points.
   std::vector<TrimLoop> full_loops;
   if (display != Display::OutlinePatch && rate > 0.0f) full_loops = loops, loops = thin_loops(loops, rate);
+  const std::vector<TrimLoop>& trim_exact = full_loops.empty() ? loops : full_loops;
   for (const Quilt& q : quilts) {
     if (!is_vertex_map(q.type) || !s.culling) continue;
     // Quilt::isCulled: every control point of every patch.
@@ -875,7 +897,51 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       // patch where the step is below range / U_STEP: samplingSplit; with its own
       // triangulation where trimmed); this draws a grid of the same density on each
       // part, cut by the trimming loops.
-      sampling_split(s, whole, 6, 0, [&](const SampledPatch& part, const PatchStep* ps) {
+      // The sides of a part: the patch's cuts at the whole patch's side steps, the
+      // sampling splits' cuts at theirs.
+      struct Side {
+        float fixed;
+        bool along_u, cut;
+        float a, b, rate;
+      };
+      auto part_sides = [&](const SampledPatch& part, const CutSides& cs, Side out[4]) {
+        const float fixed[4] = {part.lo[0], part.hi[0], part.lo[1], part.hi[1]};
+        const bool patch_cut[4] = {pta[0] != from[0], ptb[0] != to[0], pta[1] != from[1], ptb[1] != to[1]};
+        const float patch_rate[4] = {st[1].sidestep[0], st[1].sidestep[1], st[0].sidestep[0], st[0].sidestep[1]};
+        for (int k = 0; k < 4; ++k) {
+          const bool along_u = k >= 2;
+          if (cs.cut[k])
+            out[k] = {fixed[k], along_u, true, cs.a[k], cs.b[k], cs.rate[k]};
+          else
+            out[k] = {fixed[k], along_u, patch_cut[k], along_u ? pta[0] : pta[1], along_u ? ptb[0] : ptb[1],
+                      patch_rate[k]};
+        }
+      };
+      auto add_sides = [&](const Side sd[4], std::vector<std::vector<TrimLoop>>& regions) {
+        for (int k = 0; k < 4; ++k) {
+          if (!sd[k].cut || !(sd[k].rate > 0.0f)) continue;
+          std::vector<float> points;
+          for (const auto& run : side_runs(sd[k].fixed, sd[k].along_u, sd[k].a, sd[k].b, sd[k].rate, trim_exact))
+            points.insert(points.end(), run.begin(), run.end());
+          std::sort(points.begin(), points.end());
+          for (auto& piece : regions) add_side_points(piece, sd[k].fixed, sd[k].along_u, points);
+        }
+      };
+      // A sampling split crossing an edge of the part's border leaves a zero-area loop
+      // there too (Subdivider::arc_split under setDegenerate), drawn at the split.
+      auto on_split = [&](const SampledPatch& part, const CutSides& cs, int param, float mid) {
+        if (!trimmed) return;
+        auto region = region_pieces(trim_exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], 0.0f, nullptr, true);
+        Side sd[4];
+        part_sides(part, cs, sd);
+        add_sides(sd, region);
+        for (const auto& f : split_crossings(region, {mid}, param)) {
+          sink.begin(GL_TRIANGLE_FAN);
+          for (const auto& q : f) sink.coord(q[0], q[1]);
+          sink.end();
+        }
+      };
+      sampling_split(s, whole, 6, 0, CutSides{}, [&](const SampledPatch& part, const PatchStep* ps, const CutSides& cs) {
         int nu = grid_steps(ps[0].range, ps[0].stepsize, s.s_steps);
         int nv = grid_steps(ps[1].range, ps[1].stepsize, s.t_steps);
         if (trimmed) {
@@ -894,34 +960,18 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
             fit_budget(budget, nu, nv);
             draw_trimmed_patch(box[0], box[1], box[2], box[3], nu, nv, piece, sink);
           };
-          const std::vector<TrimLoop>& exact = full_loops.empty() ? loops : full_loops;
+          const std::vector<TrimLoop>& exact = trim_exact;
           std::vector<float> cuts;
           auto pieces = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv, &cuts);
           split = pieces.size() > 1;
           std::vector<std::vector<TrimLoop>> whole;
           if (!cuts.empty()) whole = region_pieces(exact, part.lo[0], part.hi[0], part.lo[1], part.hi[1], dv, nullptr, true);
-          // The cuts between patches carry the side steps (Subdivider::tessellation),
-          // before libGLU's monotone split adds its points.
-          struct Side {
-            float fixed;
-            bool along_u, cut;
-            float a, b, rate;
-          };
-          const Side sides[4] = {
-              {pta[0], false, pta[0] != from[0], pta[1], ptb[1], st[1].sidestep[0]},
-              {ptb[0], false, ptb[0] != to[0], pta[1], ptb[1], st[1].sidestep[1]},
-              {pta[1], true, pta[1] != from[1], pta[0], ptb[0], st[0].sidestep[0]},
-              {ptb[1], true, ptb[1] != to[1], pta[0], ptb[0], st[0].sidestep[1]},
-          };
-          for (const Side& sd : sides) {
-            if (!sd.cut || !(sd.rate > 0.0f)) continue;
-            std::vector<float> points;
-            for (const auto& run : side_runs(sd.fixed, sd.along_u, sd.a, sd.b, sd.rate, exact))
-              points.insert(points.end(), run.begin(), run.end());
-            std::sort(points.begin(), points.end());
-            for (auto& piece : pieces) add_side_points(piece, sd.fixed, sd.along_u, points);
-            for (auto& piece : whole) add_side_points(piece, sd.fixed, sd.along_u, points);
-          }
+          // The cuts between patches and between sampling parts carry the side steps
+          // (Subdivider::tessellation), before libGLU's monotone split adds its points.
+          Side sd[4];
+          part_sides(part, cs, sd);
+          add_sides(sd, pieces);
+          add_sides(sd, whole);
           for (const auto& f : split_crossings(whole, cuts)) {
             sink.begin(GL_TRIANGLE_FAN);
             for (const auto& q : f) sink.coord(q[0], q[1]);
@@ -948,7 +998,7 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
         fit_budget(budget, nu, nv);
         sink.grid(nu, part.lo[0], part.hi[0], nv, part.hi[1], part.lo[1]);
         sink.mesh(wire ? GL_LINE : GL_FILL, 0, nu, 0, nv);
-      });
+      }, on_split);
     }
   if (tess) {
     tess->finish();

@@ -843,7 +843,7 @@ void add_side_points(std::vector<TrimLoop>& piece, float fixed, bool along_u, co
 }
 
 std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vector<std::vector<TrimLoop>>& region,
-                                                                 const std::vector<float>& cuts) {
+                                                                 const std::vector<float>& cuts, int param) {
   std::vector<TrimLoop> loops;
   for (const auto& piece : region) loops.insert(loops.end(), piece.begin(), piece.end());
   std::vector<std::array<std::array<float, 2>, 3>> out;
@@ -855,8 +855,8 @@ std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vect
         const auto& p = l[i];
         const auto& q = l[i + 1];
         next.push_back(p);
-        if (!((p[0] < c && c < q[0]) || (q[0] < c && c < p[0]))) continue;
-        const std::array<float, 2> x = vert_interp(p, q, 0, c);
+        if (!((p[param] < c && c < q[param]) || (q[param] < c && c < p[param]))) continue;
+        const std::array<float, 2> x = vert_interp(p, q, param, c);
         out.push_back({q, x, p});
         next.push_back(x);
       }

@@ -67,9 +67,10 @@ std::vector<std::vector<TrimLoop>> region_pieces(const std::vector<TrimLoop>& lo
 // inside it, the split leaves a loop of zero area in the domain, (end, crossing,
 // start), which libGLU triangulates and draws first: a sliver on the surface between
 // the edge's chord and the crossing's point. The splits in libGLU's order
-// (monosplitInS: the middle break point first), each crossing in the region's order.
+// (monosplitInS: the middle break point first), each crossing in the region's order;
+// the split lines u = cut, or v = cut where `param` is 1 (a sampling split).
 std::vector<std::array<std::array<float, 2>, 3>> split_crossings(const std::vector<std::vector<TrimLoop>>& region,
-                                                                 const std::vector<float>& cuts);
+                                                                 const std::vector<float>& cuts, int param = 0);
 
 // The runs of the side at `fixed` (u = fixed unless along_u) from a to b inside the
 // region, each at libGLU's side steps of `rate` (ArcTessellator::pwl_left and its kin:
