@@ -7,10 +7,23 @@
 # through both libraries. The figures: api_tests "[summary]" prints every sequence's.
 find_package(Threads REQUIRED)
 
+# The differential driver sees no GL header: the log of a sequence (api_log.cpp), and the
+# test cases that compare every registered sequence's two logs (differential_test.cpp).
+# Compiled once for every program that runs sequences (api_tests, texture_tests, and
+# reliability_tests, which has its own driver and takes the log alone).
+add_library(mgl_api_log OBJECT api_log.cpp)
+add_library(mgl_differential_driver OBJECT differential_test.cpp)
+target_link_libraries(mgl_differential_driver PRIVATE Catch2::Catch2)
+# Linked into programs only: compiled as they are (-fPIE), it takes Catch2's precompiled
+# header (tests/CMakeLists.txt).
+set_target_properties(mgl_differential_driver PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_compile_options(mgl_differential_driver PRIVATE -fPIE)
+target_precompile_headers(mgl_differential_driver REUSE_FROM mgl_catch_pch)
+
 add_executable(api_tests
   $<TARGET_OBJECTS:mgl_catch_main>
-  api_log.cpp
-  differential_test.cpp
+  $<TARGET_OBJECTS:mgl_api_log>
+  $<TARGET_OBJECTS:mgl_differential_driver>
   context_api_test.cpp
   two_libraries_test.cpp
   extensions_test.cpp
@@ -56,6 +69,7 @@ mgl_add_scenes(api_tests ${LIST_GEN}/diff_list_current.cpp)
 # internal_api_test: miniGL alone, reading its internals (the compiled lists, the
 # varying layout).
 add_executable(internal_api_test $<TARGET_OBJECTS:mgl_catch_main> list_recording_test.cpp varying_layout_test.cpp
+               snappable_bounds_test.cpp
                query_paths_test.cpp
                ${LIST_GEN}/list_cases.inc)
 target_include_directories(internal_api_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${LIST_GEN})
