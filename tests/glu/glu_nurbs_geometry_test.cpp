@@ -13,7 +13,9 @@
 #include <cstdint>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -383,28 +385,89 @@ TEST_CASE("nurbs surfaces: every GL call as libGLU's where libGLU uses the evalu
   WARN("surfaces: " << g_total_calls << " GL calls compared");
 }
 
+namespace {
+
+// Each glMapGrid2d's arguments (their bits) that a scene makes under each GLU, and how
+// many of libGLU's grids miniGL's GLU lays too.
+struct Grids {
+  std::vector<std::vector<std::uint64_t>> debian, ours;
+  std::size_t same = 0;
+  std::string note;
+};
+Grids map_grids(const Scene& scene) {
+  Grids out;
+  for (auto [glu, grids] : {std::pair{&kDebian, &out.debian}, std::pair{&kOurs, &out.ours}})
+    for (const auto& c : run(*glu, scene, 1.0f))
+      if (std::string(c.name) == "MapGrid2d") grids->push_back(c.args);
+  for (const auto& g : out.debian) out.same += std::find(out.ours.begin(), out.ours.end(), g) != out.ours.end();
+  out.note = std::to_string(out.debian.size()) + " grids from libGLU, " + std::to_string(out.ours.size()) +
+             " from miniGL's GLU, " + std::to_string(out.same) + " of libGLU's among them";
+  return out;
+}
+
+// Each patch's primitives (from its glMap2f on: each glBegin .. glEnd with its
+// glEvalCoord2f points, each glMapGrid2d and glEvalMesh2, their arguments' bits) under
+// each GLU, sorted within the patch.
+using Prim = std::vector<std::uint64_t>;
+struct Prims {
+  std::vector<std::vector<Prim>> debian, ours;
+  std::size_t count = 0;  // libGLU's primitives
+  std::string note;
+};
+std::vector<std::vector<Prim>> primitives(const std::vector<mgl::glu_test::Call>& calls) {
+  std::vector<std::vector<Prim>> out;
+  Prim cur;
+  bool open = false;
+  for (const auto& c : calls) {
+    const std::string name = c.name;
+    if (name == "Map2f") out.emplace_back();
+    if (out.empty()) continue;
+    if (name == "Begin") open = true, cur = c.args;
+    if (name == "EvalCoord2f" && open) cur.insert(cur.end(), c.args.begin(), c.args.end());
+    if (name == "End") open = false, out.back().push_back(cur);
+    if (name == "MapGrid2d" || name == "EvalMesh2") {
+      Prim p = c.args;
+      p.push_back(name.size());
+      out.back().push_back(p);
+    }
+  }
+  for (auto& p : out) std::sort(p.begin(), p.end());
+  return out;
+}
+Prims patch_prims(const Scene& scene) {
+  Prims p;
+  p.debian = primitives(run(kDebian, scene, 1.0f));
+  p.ours = primitives(run(kOurs, scene, 1.0f));
+  std::size_t same = 0, common = 0;
+  for (std::size_t i = 0; i < p.debian.size() && i < p.ours.size(); ++i) {
+    p.count += p.debian[i].size();
+    same += p.debian[i] == p.ours[i];
+    std::vector<Prim> both;
+    std::set_intersection(p.debian[i].begin(), p.debian[i].end(), p.ours[i].begin(), p.ours[i].end(),
+                          std::back_inserter(both));
+    common += both.size();
+  }
+  p.note = std::to_string(p.debian.size()) + " patches from libGLU (" + std::to_string(p.count) + " primitives), " +
+           std::to_string(p.ours.size()) + " from miniGL's GLU, " + std::to_string(same) + " of them equal, " +
+           std::to_string(common) + " of libGLU's primitives among miniGL's";
+  return p;
+}
+
+}  // namespace
+
 // The filled trimmed wave: libGLU splits each crossed patch in u where the region is
 // not monotone in v and slices each connected piece with a grid over its own bounding
 // box; every grid it lays (each glMapGrid2d, its arguments' bits) must be miniGL's
 // (the triangles: the next test). Before the pieces miniGL laid 6 grids, 4 of them
 // libGLU's.
 TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]") {
-  auto grids = [](const Glu& glu) {
-    const auto calls = run(glu, [](const Glu& g, void* n) {
-      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
-      trimmed_surface(g, n);
-    }, 1.0f);
-    std::vector<std::vector<std::uint64_t>> out;
-    for (const auto& c : calls)
-      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
-    return out;
-  };
-  const auto a = grids(kDebian), b = grids(kOurs);
-  std::size_t same = 0;
-  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
-  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
-  CHECK(a.size() == 10);
-  CHECK(a == b);
+  const Grids grids = map_grids([](const Glu& g, void* n) {
+    g.property(n, GLU_SAMPLING_TOLERANCE, 20);
+    trimmed_surface(g, n);
+  });
+  INFO(grids.note);
+  CHECK(grids.debian.size() == 10);
+  CHECK(grids.debian == grids.ours);
 }
 
 // The filled trimmed wave's triangles: each patch's primitives (each glBegin .. glEnd with
@@ -412,82 +475,119 @@ TEST_CASE("nurbs trimmed surfaces filled: every grid libGLU lays", "[glu][nurbs]
 // bit: its pieces, sampleMonoPoly's fans between each grid and the piece's border, the
 // inner cells row by row, and the zero-area loops its split leaves (drawn first; their
 // order among themselves is not libGLU's, so each patch's primitives are compared
-// sorted). At two tolerances, which lay other grids and pieces.
+// sorted). At three tolerances, which lay other grids and pieces; at 10 the island's
+// left side is crossed by two splits, the later one's crossing on the part the first
+// left (libGLU's vertex there one ulp off the whole edge's: 101 primitives differed).
 TEST_CASE("nurbs trimmed surfaces filled: every triangle libGLU draws", "[glu][nurbs]") {
-  using Prim = std::vector<std::uint64_t>;
-  auto patches = [](const Glu& glu, float tolerance) {
-    const auto calls = run(glu, [&](const Glu& g, void* n) {
+  for (float tolerance : {10.0f, 20.0f, 25.0f}) {
+    const Prims p = patch_prims([&](const Glu& g, void* n) {
       g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
       trimmed_surface(g, n);
-    }, 1.0f);
-    std::vector<std::vector<Prim>> out;
-    Prim cur;
-    bool open = false;
-    for (const auto& c : calls) {
-      const std::string name = c.name;
-      if (name == "Map2f") out.emplace_back();
-      if (out.empty()) continue;
-      if (name == "Begin") open = true, cur = c.args;
-      if (name == "EvalCoord2f" && open) cur.insert(cur.end(), c.args.begin(), c.args.end());
-      if (name == "End") open = false, out.back().push_back(cur);
-      if (name == "MapGrid2d" || name == "EvalMesh2") {
-        Prim p = c.args;
-        p.push_back(name.size());
-        out.back().push_back(p);
-      }
-    }
-    for (auto& p : out) std::sort(p.begin(), p.end());
-    return out;
-  };
-  for (float tolerance : {20.0f, 25.0f}) {
-    const auto a = patches(kDebian, tolerance), b = patches(kOurs, tolerance);
-    std::size_t prims = 0, same = 0;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-      prims += a[i].size();
-      same += a[i] == b[i];
-    }
-    INFO("tolerance " << tolerance << ": " << a.size() << " patches from libGLU (" << prims << " primitives), "
-                      << b.size() << " from miniGL's GLU, " << same << " of them equal");
-    CHECK(a.size() == 6);
-    CHECK(prims > 900);
-    CHECK(a == b);
+    });
+    INFO("tolerance " << tolerance << ": " << p.note);
+    CHECK(p.debian.size() == 6);
+    CHECK(p.count > 900);
+    CHECK(p.debian == p.ours);
   }
 }
 
+namespace {
+
+// The trimmed wave's domain [0, 3]^2 trimmed to a rectangle whose bottom side is a
+// zigzag of m teeth from v = 0.3 to 1.2 and back (its last point 2.89999986, a float
+// step left of the right side's 2.9000001: libGLU's rectangle test allows it).
+Scene zigzag(int m, float tolerance) {
+  return [m, tolerance](const Glu& g, void* n) {
+    std::vector<GLfloat> loop;
+    for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
+    for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
+    static MglTrimmedWave w;
+    mgl_trimmed_wave(&w);
+    g.property(n, GLU_SAMPLING_TOLERANCE, tolerance);
+    g.begin_surface(n);
+    g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    g.begin_trim(n);
+    g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
+    g.end_trim(n);
+    g.end_surface(n);
+  };
+}
+
+}  // namespace
+
 // A trim of 100 teeth along the bottom patches: libGLU splits them into a piece a
 // tooth, with grids where a piece is two steps wide, its split lines sampled at the
-// v step. 32 of libGLU's 35 grids are miniGL's bit for bit (the others differ in a
-// line: libGLU's pieces are not all found); before the pieces miniGL laid 6 grids,
-// none of them libGLU's.
-TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids near libGLU's", "[glu][nurbs]") {
-  std::vector<GLfloat> loop;
-  const int m = 100;
-  for (int i = 0; i <= m; ++i) loop.push_back(0.1f + 2.8f * float(i) / float(m)), loop.push_back(i % 2 ? 1.2f : 0.3f);
-  for (float v : {2.9f, 2.9f, 0.1f, 2.9f, 0.1f, 0.3f}) loop.push_back(v);
-  auto grids = [&](const Glu& glu) {
-    const auto calls = run(glu, [&](const Glu& g, void* n) {
-      static MglTrimmedWave w;
-      mgl_trimmed_wave(&w);
-      g.property(n, GLU_SAMPLING_TOLERANCE, 20);
-      g.begin_surface(n);
-      g.surface(n, 10, w.s_knots, 9, w.t_knots, 5 * 3, 3, &w.ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
-      g.begin_trim(n);
-      g.pwl(n, GLint(loop.size() / 2), loop.data(), 2, GLU_MAP1_TRIM_2);
-      g.end_trim(n);
-      g.end_surface(n);
-    }, 1.0f);
-    std::vector<std::vector<std::uint64_t>> out;
-    for (const auto& c : calls)
-      if (std::string(c.name) == "MapGrid2d") out.push_back(c.args);
-    return out;
-  };
-  const auto a = grids(kDebian), b = grids(kOurs);
-  std::size_t same = 0;
-  for (const auto& g : a) same += std::find(b.begin(), b.end(), g) != b.end();
-  INFO(a.size() << " grids from libGLU, " << b.size() << " from miniGL's GLU, " << same << " of libGLU's among them");
-  CHECK(a.size() == 35);
-  CHECK(b.size() == a.size());
-  CHECK(same >= 32);
+// v step, and lays the top patches' rectangles by triangulateRectGen. Every one of its
+// 35 grids is miniGL's bit for bit (32 before the rectangles' arcs were libGLU's; 6
+// before the pieces, none of them libGLU's).
+TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's pieces and grids as libGLU's", "[glu][nurbs]") {
+  const Grids grids = map_grids(zigzag(100, 20));
+  INFO(grids.note);
+  CHECK(grids.debian.size() == 35);
+  CHECK(grids.debian == grids.ours);
+}
+
+// Zigzags of 30 and 100 teeth: every primitive of every patch libGLU's (before its
+// rectangles were libGLU's and its pieces' loops met a split line's vertex once, 1,570
+// of libGLU's 1,671 at 30 teeth and tolerance 20, 3,155 of 3,340 at 10, 2,560 of 2,699
+// at 100 teeth and 20).
+TEST_CASE("nurbs trimmed surfaces filled: a zigzag trim's triangles as libGLU's", "[glu][nurbs]") {
+  for (auto [teeth, tolerance] : {std::pair{30, 10.0f}, std::pair{30, 20.0f}, std::pair{100, 20.0f}}) {
+    const Prims p = patch_prims(zigzag(teeth, tolerance));
+    INFO(teeth << " teeth, tolerance " << tolerance << ": " << p.note);
+    CHECK(p.debian.size() == 6);
+    CHECK(p.count > 1600);
+    CHECK(p.debian == p.ours);
+  }
+}
+
+namespace {
+
+// bench/'s nurbs_trimmed: the trimmed wave at tolerance 10 under its view (a frustum of
+// the viewport's aspect, the wave 3 units away and tilted back 55 degrees).
+std::vector<mgl::glu_test::Call> bench_view_run(const Glu& glu, int w, int h) {
+  Recording rec;
+  const float aspect = static_cast<float>(static_cast<double>(w) / h);
+  const float l = -0.5f * aspect, r = 0.5f * aspect, near = 1, far = 10;
+  float* p = rec.projection;
+  for (int i = 0; i < 16; ++i) p[i] = 0;
+  p[0] = 2 * near / (r - l), p[5] = 2 * near, p[8] = (r + l) / (r - l);
+  p[10] = -(far + near) / (far - near), p[11] = -1, p[14] = -2 * far * near / (far - near);
+  float* m = rec.modelview;
+  const float a = -55.0f * 3.14159265f / 180.0f;
+  for (int i = 0; i < 16; ++i) m[i] = 0;
+  m[0] = m[15] = 1, m[5] = m[10] = std::cos(a), m[6] = std::sin(a), m[9] = -std::sin(a), m[14] = -3;
+  rec.viewport[2] = w, rec.viewport[3] = h;
+  mgl::glu_test::record_into(&rec);
+  void* n = glu.create();
+  glu.property(n, GLU_SAMPLING_TOLERANCE, 10);
+  trimmed_surface(glu, n);
+  glu.destroy(n);
+  mgl::glu_test::record_into(nullptr);
+  return rec.calls;
+}
+
+}  // namespace
+
+// libGLU subdivides a patch for sampling while its u step is below range / GLU_U_STEP
+// and then alternately in v and u (Patchlist::needsSamplingSubdivision ORs the u flag
+// into both directions); the cuts between the halves carry points at the side step of
+// the half below each split, and each split leaves zero-area loops where it crosses an
+// edge of the part's border. Under bench/'s view every patch of the wave is libGLU's,
+// primitive for primitive, at 512x512 (every patch subdivided; before: 3,112 of
+// libGLU's 5,591 primitives, 4,393 with the halving alone) and at 800x600.
+TEST_CASE("nurbs trimmed surfaces filled: patches subdivided for sampling as libGLU's", "[glu][nurbs]") {
+  for (auto [w, h] : {std::pair{512, 512}, std::pair{800, 600}}) {
+    const auto a = primitives(bench_view_run(kDebian, w, h)), b = primitives(bench_view_run(kOurs, w, h));
+    std::size_t count = 0, same = 0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) count += a[i].size(), same += a[i] == b[i];
+    INFO(w << "x" << h << ": " << a.size() << " patches from libGLU (" << count << " primitives), " << b.size()
+           << " from miniGL's GLU, " << same << " of them equal");
+    CHECK(a.size() == 6);
+    CHECK(count > 5000);
+    const bool equal = a == b;  // (not expanded: tens of thousands of values)
+    CHECK(equal);
+  }
 }
 
 TEST_CASE("nurbs surfaces: culled wholly outside, nothing reaches GL but the matrix queries", "[glu][nurbs]") {
