@@ -6,7 +6,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/attrib_stack.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 
 #include <initializer_list>
 

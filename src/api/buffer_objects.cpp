@@ -8,7 +8,7 @@
 // glMapBuffer checks its access before the target, as Mesa does.
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 #include "util/names.hpp"
 
 #include <algorithm>

@@ -11,7 +11,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 #include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
 

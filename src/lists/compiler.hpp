@@ -7,7 +7,7 @@
 // list set it: those take the current value when the list executes.
 #pragma once
 
-#include "lists/list_state.hpp"
+#include "state/list_state.hpp"
 #include "state/context.hpp"
 
 #include <type_traits>

@@ -16,7 +16,7 @@
 // MGL_COMPILE_VERTEX marks commands that only set current per-vertex attributes or
 // issue a vertex (glVertex, glColor, glNormal, glTexCoord, glArrayElement, …): between
 // a compiled glBegin and glEnd they are not stored as calls but run once, at compile
-// time, into a ready-made vertex batch (src/lists/list_compiler.cpp).
+// time, into a ready-made vertex batch (src/lists/compiler.cpp).
 //
 // Commands that § 5.4 executes immediately (glGen*, glIs*, glGet*, client state,
 // pixel store, glReadPixels, glFlush, glFinish, glNewList, …) simply have no such line.

@@ -5,7 +5,7 @@
 // restores, so the whole group is one copyable value.
 //
 // Buffer objects themselves (their names and stores) are server state and live in
-// state/buffer_objects.hpp; an array or a binding holds a reference to the object, so a
+// state/buffer_state.hpp; an array or a binding holds a reference to the object, so a
 // buffer deleted while a pushed client attribute still names it stays alive until that
 // reference is dropped, and a later glGenBuffers that reuses its name never aliases it.
 #pragma once

@@ -8,9 +8,9 @@
 #pragma once
 
 #include "backend/tiles.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 #include "state/blend_state.hpp"
-#include "lists/list_state.hpp"
+#include "state/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
 #include "state/dirty.hpp"

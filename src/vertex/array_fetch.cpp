@@ -1,6 +1,6 @@
 #include "vertex/array_fetch.hpp"
 
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 #include "state/context.hpp"
 #include "vertex/convert.hpp"
 

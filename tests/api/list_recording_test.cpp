@@ -7,7 +7,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
-#include "lists/list_state.hpp"
+#include "state/list_state.hpp"
 #include "state/context.hpp"
 
 #include <catch2/catch.hpp>
