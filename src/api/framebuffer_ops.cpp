@@ -4,7 +4,7 @@
 #include "api/unimplemented.hpp"
 #include "fragment/blend.hpp"
 #include "lists/record.hpp"
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 #include "setup/setup.hpp"
 
 #include <algorithm>

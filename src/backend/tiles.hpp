@@ -32,7 +32,7 @@
 #pragma once
 
 #include "raster/primitives.hpp"
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 
 #include <algorithm>

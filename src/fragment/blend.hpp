@@ -16,7 +16,7 @@
 // two products above are what it computes.
 #pragma once
 
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 #include "state/blend_state.hpp"
 #include "surface/framebuffer.hpp"
 

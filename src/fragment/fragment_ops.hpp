@@ -6,7 +6,7 @@
 
 #include "fragment/blend.hpp"
 #include "fragment/stages.hpp"
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 #include "state/varyings.hpp"
 

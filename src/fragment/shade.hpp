@@ -9,7 +9,7 @@
 // shade() on each covered fragment before coverage and the per-fragment operations.
 #pragma once
 
-#include "raster/primitives.hpp"
+#include "fragment/interpolants.hpp"
 #include "state/texture_state.hpp"
 #include "texture/sample.hpp"
 

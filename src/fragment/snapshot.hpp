@@ -2,7 +2,7 @@
 // what Mesa's state tracker hands llvmpipe (st_atom_depth.c, st_atom_blend.c).
 #pragma once
 
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 #include "state/context.hpp"
 #include "surface/framebuffer.hpp"
 

@@ -2,7 +2,7 @@
 // in mgl::fragment for the general walk (fragment_ops.hpp).
 #pragma once
 
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 
 #include <GL/gl.h>
 

@@ -22,7 +22,7 @@
 // mgl::fragment for the general walk, and raster/span.cpp in each span walk's
 // namespace, so that the AVX2 walk's copy is compiled for AVX2 (a copy compiled for the
 // baseline would take and return its vectors through memory: a different ABI). Expects
-// <GL/gl.h>, <cstdint>, raster/raster_state.hpp and the MGL_STAGE macro.
+// <GL/gl.h>, <cstdint>, fragment/raster_state.hpp and the MGL_STAGE macro.
 
 // Mask of the lanes where "a FUNC b" holds, for GL's eight comparison functions.
 template <typename V>

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "raster/primitives.hpp"
-#include "raster/raster_state.hpp"
+#include "fragment/raster_state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,12 +2,14 @@
 // resolved to integers and plane equations so a rasterizer, on any thread and for any
 // tile, needs nothing but the primitive, a RasterState and the framebuffer.
 //
-// Coordinates: pixel (x, y) is GL window column x and row y (y up). Plane equations are
-// evaluated at x and at the y-down row r = height - 1 - y with the pixel centre folded
-// into a0, exactly as llvmpipe evaluates them, so interpolation rounds as Mesa's does.
+// Coordinates: pixel (x, y) is GL window column x and row y (y up). Plane equations
+// (fragment/interpolants.hpp) are evaluated at x and at the y-down row r = height - 1 - y
+// with the pixel centre folded into a0, exactly as llvmpipe evaluates them, so
+// interpolation rounds as Mesa's does.
 #pragma once
 
-#include "raster/raster_state.hpp"
+#include "fragment/interpolants.hpp"
+#include "fragment/raster_state.hpp"
 #include "surface/framebuffer.hpp"
 #include "state/varyings.hpp"
 
@@ -16,13 +18,6 @@
 #include <cstdint>
 
 namespace mgl::raster {
-
-// a(x, r) = a0 + dadx * x + dady * r, evaluated with two fused multiply-adds in that
-// order, as llvmpipe's fragment shader does on CPUs with FMA.
-struct Plane {
-  float a0 = 0.0f, dadx = 0.0f, dady = 0.0f;
-  float at(float x, float r) const { return std::fma(dady, r, std::fma(dadx, x, a0)); }
-};
 
 // An edge function in 1/256-pixel units: E(x, y) = c + dx * x + dy * y for the pixel
 // centre (x, y); the pixel is on the inner side when E >= 0. The fill rule's tie
@@ -34,17 +29,6 @@ struct EdgeFunction {
 // Clip rectangle in pixels, inclusive minimum, exclusive maximum.
 struct Rect {
   int x0, y0, x1, y1;
-};
-
-struct Interpolants {
-  Plane z;
-  float z_offset = 0.0f;  // polygon offset, added to the interpolated depth as llvmpipe does
-  Plane oow;
-  // Indexed by the varying slots of tnl/clip_vertex.hpp; setup fills those of the draw's
-  // layout (state/varyings.hpp) and gives the others constant zero planes.
-  std::array<Plane, kVaryingCount> varying;
-  const Plane& color(int c) const { return varying[static_cast<std::size_t>(kVaryingColorR + c)]; }
-  const Plane& secondary_color(int c) const { return varying[static_cast<std::size_t>(kVaryingSecondaryR + c)]; }
 };
 
 // Antialiasing (GL 1.5 § 3.3.2, 3.4.2, 3.5.6): which coverage function

@@ -1,6 +1,6 @@
 // The per-fragment tests and the colour-index state of an RGBA context (GL 1.5 § 4.1.4,
 // § 4.1.5, § 4.1.10, § 4.2.2; tables 6.17-6.18): the state as the application set it.
-// The back end receives raster::FragmentTestSnapshot (raster/raster_state.hpp), built
+// The back end receives raster::FragmentTestSnapshot (fragment/raster_state.hpp), built
 // from it when a draw's state is validated.
 #pragma once
 
