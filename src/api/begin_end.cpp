@@ -4,7 +4,7 @@
 // the batch and its transformed vertices stay in the cache and a long glBegin/glEnd
 // needs no memory in proportion to its length. A finished pair of independent
 // primitives stays pending so that the next pair of the same mode joins it, as Mesa's
-// vbo module merges them (api/entry.hpp).
+// vbo module merges them (pipeline/draw.hpp).
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
@@ -34,7 +34,7 @@ std::size_t independent_size(GLenum mode) {
 // calls in it stays whole.
 [[gnu::noinline]] void batch_full(Context& ctx) {
   if (!ctx.batch.material_changes.empty()) return;
-  const api::PieceCarry carry = api::piece_carry(ctx.batch.mode, ctx.enabled[GL_LINE_STIPPLE]);
+  const pipeline::PieceCarry carry = pipeline::piece_carry(ctx.batch.mode, ctx.enabled[GL_LINE_STIPPLE]);
   if (!carry.split) return;
   pipeline::draw_batch(ctx, ctx.batch);
   ctx.batch.keep(carry.keep_first, carry.keep_last);
@@ -108,7 +108,7 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
       ctx->batch.follow(ctx->current);  // the current values may have changed since glEnd
       return;  // the pending batch goes on
     }
-    api::draw_pending_vertices(*ctx);
+    pipeline::draw_pending_vertices(*ctx);
   }
   ctx->batch.start(mode, ctx->current);
 }
@@ -127,39 +127,15 @@ MGLAPI void APIENTRY mglEnd(void) {
     ctx->batch_pending = b.size() > 0;
     return;
   }
-  api::draw_pending_vertices(*ctx);
-}
-
-api::PieceCarry api::piece_carry(GLenum mode, bool line_stipple) {
-  switch (mode) {
-    case GL_POINTS:
-    case GL_LINES:
-    case GL_TRIANGLES:
-    case GL_QUADS: return {true, false, 0};  // whole primitives only, by kPieceVertices
-    case GL_TRIANGLE_STRIP:
-    case GL_QUAD_STRIP: return {true, false, 2};
-    case GL_TRIANGLE_FAN: return {true, true, 1};
-    // The stipple pattern runs on along the strip inside one Setup: unsplit.
-    case GL_LINE_STRIP: return {!line_stipple, false, 1};
-    default: return {};  // loops and polygons close on their first vertex: unsplit
-  }
+  pipeline::draw_pending_vertices(*ctx);
 }
 
 void api::emit_vertex(Context& ctx, const glm::vec4& position) {
   VertexBatch& b = ctx.batch;
   const CurrentState& c = ctx.current;
   b.append(position, c);
-  if (b.size() >= kPieceVertices && b.size() % kPieceVertices == 0 && !ctx.lists.compiling_vertices) [[unlikely]]
+  if (b.size() >= pipeline::kPieceVertices && b.size() % pipeline::kPieceVertices == 0 && !ctx.lists.compiling_vertices) [[unlikely]]
     batch_full(ctx);
-}
-
-void api::draw_pending_vertices(Context& ctx) {
-  ctx.batch_pending = false;
-  pipeline::draw_batch(ctx, ctx.batch);
-  // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
-  for (const MaterialChange& c : ctx.batch.material_changes) set_material(ctx.lighting.material, c.mask, c.value);
-  if (!ctx.batch.material_changes.empty()) ctx.dirty |= dirty::kLighting;
-  ctx.batch.clear();
 }
 
 // glVertex{234}{sifd}[v]

@@ -6,6 +6,7 @@
 #include "api/unimplemented.hpp"
 #include "api/context_object.hpp"
 #include "backend/workers.hpp"
+#include "lists/record.hpp"
 #include "state/context.hpp"
 #include "state/errors.hpp"
 #include "surface/png.hpp"
@@ -27,6 +28,13 @@ void unimplemented(const char* gl_name) {
   g_unimplemented_calls.fetch_add(1, std::memory_order_relaxed);
   if (debug_enabled()) std::fprintf(stderr, "miniGL: %s is not implemented yet\n", gl_name);
   if (Context* ctx = current_context()) record_error(*ctx, GL_INVALID_OPERATION);
+}
+
+bool compile_unimplemented(const char* gl_name) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  lists::store(*ctx, [gl_name] { unimplemented(gl_name); }, lists::Role::command);
+  return true;
 }
 }  // namespace api
 

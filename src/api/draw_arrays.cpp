@@ -23,21 +23,21 @@ using namespace mgl;
 namespace {
 
 // A draw goes down the vertex path in pieces of at most this many vertices, cut as
-// immediate mode cuts its own (api::piece_carry), so the batch and its transformed
+// immediate mode cuts its own (pipeline::piece_carry), so the batch and its transformed
 // vertices stay in the cache: the 1,020 vertices of immediate mode's pieces, whose clip
 // and window coordinates (about 150 KB) fit in L2. Pieces of 6,120 (1 MB) were about 2 %
 // slower on the triangles_arrays workload at 512x512 (minigl-profile, 7 pairs).
-constexpr std::size_t kArrayPieceVertices = api::kPieceVertices;
+constexpr std::size_t kArrayPieceVertices = pipeline::kPieceVertices;
 
 // Calls piece(with_first, from, to) for each piece of a draw of `count` vertices of
 // `mode`: the piece is vertex 0 if `with_first`, then vertices [from, to). Besides the
-// modes api::piece_carry keeps whole, quads not from an index list are split according
+// modes pipeline::piece_carry keeps whole, quads not from an index list are split according
 // to the whole batch (pipeline/draw.cpp) and instanced draws draw every primitive of an
 // instance before the next one starts: those stay in one piece too.
 template <typename Piece>
 void for_each_piece(const Context& ctx, GLenum mode, std::size_t count, bool indexed, GLsizei instances,
                     Piece&& piece) {
-  const api::PieceCarry carry = api::piece_carry(mode, ctx.enabled[GL_LINE_STIPPLE]);
+  const pipeline::PieceCarry carry = pipeline::piece_carry(mode, ctx.enabled[GL_LINE_STIPPLE]);
   const bool split = carry.split && !(mode == GL_QUADS && !indexed);
   if (instances != 1 || !split || count <= kArrayPieceVertices) return piece(false, 0, count);
   for (std::size_t from = 0;;) {

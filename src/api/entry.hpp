@@ -3,6 +3,7 @@
 // zero), as in Mesa.
 #pragma once
 
+#include "pipeline/draw.hpp"
 #include "state/context.hpp"
 #include "state/errors.hpp"
 
@@ -10,34 +11,14 @@
 
 namespace mgl::api {
 
-// Immediate mode keeps the vertices of a finished glBegin/glEnd pair of independent
-// primitives pending, so that the next pair of the same mode continues the same batch
-// (Mesa's vbo module merges such pairs into one draw; the split of a quad depends on
-// it). Any command that may not appear between glBegin and glEnd ends the batch first:
-// context_outside_begin_end() below draws what is pending (api/begin_end.cpp).
-void draw_pending_vertices(Context& ctx);
-
 // Between glBegin and glEnd: one vertex at `position` with the current attributes, as
 // glVertex and glArrayElement issue it (api/begin_end.cpp).
 void emit_vertex(Context& ctx, const glm::vec4& position);
 
-// A long glBegin/glEnd goes to the vertex path in pieces of kPieceVertices vertices
-// (a multiple of every primitive's vertex count, and even, so that pieces of strips keep
-// their winding parity). Each piece passes on to the next vertex 0 (`keep_first`) and
-// its last `keep_last` vertices: those the primitives continuing past it still need.
-// Modes that do not `split` go whole (api/begin_end.cpp; lists replay the same pieces).
-inline constexpr std::size_t kPieceVertices = 1020;
-struct PieceCarry {
-  bool split = false;
-  bool keep_first = false;
-  std::size_t keep_last = 0;
-};
-PieceCarry piece_carry(GLenum mode, bool line_stipple);
-
 // Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
 // tile bins flushed. Every read or rebinding of the framebuffer goes through here.
 inline void flush(Context& ctx) {
-  if (ctx.batch_pending) draw_pending_vertices(ctx);
+  if (ctx.batch_pending) pipeline::draw_pending_vertices(ctx);
   ctx.bins.flush();
 }
 
@@ -56,7 +37,7 @@ inline Context* context_outside_begin_end(SourceLocation where = SourceLocation:
     record_error(*ctx, GL_INVALID_OPERATION, where);
     return nullptr;
   }
-  if (ctx && ctx->batch_pending) draw_pending_vertices(*ctx);
+  if (ctx && ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);
   return ctx;
 }
 

@@ -241,7 +241,7 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
   if (ctx->inside_begin_end()) {
     ctx->batch.material_changes.push_back({static_cast<std::uint32_t>(ctx->batch.size()), mask, value});
   } else {
-    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);  // drawn with the material so far
+    if (ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);  // drawn with the material so far
     set_material(ctx->lighting.material, mask, value);
     ctx->dirty |= dirty::kLighting;
   }

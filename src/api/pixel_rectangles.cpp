@@ -297,7 +297,7 @@ MGLAPI void APIENTRY mglDrawPixels(GLsizei width, GLsizei height, GLenum format,
   if (format == GL_RGBA && type == GL_UNSIGNED_BYTE && pixels && !ctx->lists.recording() &&
       width <= kMaxDrawPixelsSize && height <= kMaxDrawPixelsSize &&
       !pixel::rgba_transfer(ctx->pixel) && !ctx->inside_begin_end()) {
-    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);
+    if (ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);
     if (!draw_pixels_begins(*ctx, width, height, format, type)) return;
     const pixel::PixelDesc desc = *pixel::client_desc(format, type);
     const pixel::ImageLayout layout = pixel::image_layout(ctx->unpack, desc, width, height, 2);

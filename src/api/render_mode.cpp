@@ -53,7 +53,7 @@ Context* selecting_context() {
     return nullptr;
   }
   if (ctx->render_mode.mode != GL_SELECT) return nullptr;
-  if (ctx->batch_pending) api::draw_pending_vertices(*ctx);
+  if (ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);
   return ctx;
 }
 

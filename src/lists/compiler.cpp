@@ -1,7 +1,5 @@
 #include "lists/compiler.hpp"
 
-#include "api/entry.hpp"
-#include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
@@ -114,13 +112,13 @@ void deduplicate(ListVertices::Piece& p) {
   p.first_use = std::move(first_use);
 }
 
-// Pieces of a compiled primitive: six of immediate mode's (api::kPieceVertices, whose
+// Pieces of a compiled primitive: six of immediate mode's (pipeline::kPieceVertices, whose
 // parity rules they keep), the size the array draws use: a piece's transformed vertices
 // stay in the cache, and more of the vertices it shares fall into one piece.
-constexpr std::size_t kListPieceVertices = 6 * api::kPieceVertices;
+constexpr std::size_t kListPieceVertices = 6 * pipeline::kPieceVertices;
 
 // Cuts a fused primitive into pieces of kListPieceVertices the way immediate mode cuts
-// its own (vertices carried over as api::piece_carry says), so that replay keeps each
+// its own (vertices carried over as pipeline::piece_carry says), so that replay keeps each
 // piece in the cache. Where primitives are independent of how the vertices are cut
 // (all modes but quads, whose split Mesa decides per draw), the pieces draw the same as
 // immediate mode's.
@@ -130,7 +128,7 @@ constexpr std::size_t kListPieceVertices = 6 * api::kPieceVertices;
 void split_into_pieces(ListVertices& v) {
   const VertexBatch& b = v.vertices;
   const std::size_t n = b.size(), size = kListPieceVertices;
-  const api::PieceCarry carry = api::piece_carry(b.mode, true);
+  const pipeline::PieceCarry carry = pipeline::piece_carry(b.mode, true);
   if (b.mode == GL_QUADS || n == 0) return;
   if (!carry.split || n <= size) {
     ListVertices::Piece p;
@@ -444,13 +442,6 @@ bool record_array_draw(GLenum mode, std::size_t count, const std::function<std::
   return true;
 }
 
-bool record_unimplemented(const char* gl_name) {
-  Context* ctx = current_context();
-  if (!ctx || !ctx->lists.recording()) return false;
-  store(*ctx, [gl_name] { api::unimplemented(gl_name); }, Role::command);
-  return true;
-}
-
 bool record_array_element(GLint i) {
   Context* ctx = current_context();
   if (!ctx || !ctx->lists.recording() || ctx->lists.compiler->in_primitive) return false;
@@ -499,14 +490,14 @@ void finish_compilation(Context& ctx) {
 void begin_list_primitive(Context& ctx, GLenum mode) {
   // A glBegin inside glBegin/glEnd fails and marks nothing.
   const bool own_draw = mode == GL_QUADS && ctx.lists.executing_indexed && !ctx.inside_begin_end();
-  if (own_draw && ctx.batch_pending) api::draw_pending_vertices(ctx);
+  if (own_draw && ctx.batch_pending) pipeline::draw_pending_vertices(ctx);
   mglBegin(mode);
   if (own_draw && ctx.inside_begin_end()) ctx.batch.indexed = true;
 }
 
 void end_list_primitive(Context& ctx) {
   mglEnd();
-  if (ctx.batch_pending && ctx.batch.indexed) api::draw_pending_vertices(ctx);
+  if (ctx.batch_pending && ctx.batch.indexed) pipeline::draw_pending_vertices(ctx);
 }
 
 void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
@@ -541,7 +532,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   if (draw) {
     // After the immediate-mode vertices still pending (a new glBegin of another batch
     // would draw them first).
-    if (ctx.batch_pending) api::draw_pending_vertices(ctx);
+    if (ctx.batch_pending) pipeline::draw_pending_vertices(ctx);
     if (v.pieces.empty()) pipeline::draw_batch(ctx, v.vertices);
     for (const ListVertices::Piece& p : v.pieces) pipeline::draw_batch(ctx, p.vertices);
   } else if (ctx.inside_begin_end()) {
@@ -558,7 +549,5 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
 }
 
 }  // namespace lists
-
-bool api::compile_unimplemented(const char* gl_name) { return lists::record_unimplemented(gl_name); }
 
 }  // namespace mgl

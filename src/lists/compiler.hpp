@@ -29,7 +29,7 @@ namespace mgl {
 struct ListVertices {
   VertexBatch vertices;
   // A fused glBegin/glEnd (but quads) is stored in pieces cut as immediate mode cuts its
-  // own (api::piece_carry; one piece if it does not split), ready to replay without
+  // own (pipeline::piece_carry; one piece if it does not split), ready to replay without
   // copying; `vertices` is then empty. A piece holds vertex 0 first if `has_first`, then vertices source_begin,
   // source_begin + 1, … of the primitive; those from `new_begin` on are not carried over
   // from the previous piece.

@@ -86,9 +86,6 @@ bool inside_begin_end_while_compiling(const Context& ctx);
 // unless the list runs inside glBegin/glEnd). True when recorded.
 bool record_array_element(GLint i);
 
-// A generated stub of a command that lists compile (api/unimplemented.hpp). True when recorded.
-bool record_unimplemented(const char* gl_name);
-
 namespace detail {
 template <typename T>
 struct is_copied : std::false_type {};

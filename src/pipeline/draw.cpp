@@ -94,4 +94,28 @@ void draw_batch(Context& ctx, const VertexBatch& batch) {
   tnl::assemble_into(setup, planes, derived.viewport, batch, v, tnl::Flat{flat, flat, flat}, pipeline);
 }
 
+PieceCarry piece_carry(GLenum mode, bool line_stipple) {
+  switch (mode) {
+    case GL_POINTS:
+    case GL_LINES:
+    case GL_TRIANGLES:
+    case GL_QUADS: return {true, false, 0};  // whole primitives only, by kPieceVertices
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP: return {true, false, 2};
+    case GL_TRIANGLE_FAN: return {true, true, 1};
+    // The stipple pattern runs on along the strip inside one Setup: unsplit.
+    case GL_LINE_STRIP: return {!line_stipple, false, 1};
+    default: return {};  // loops and polygons close on their first vertex: unsplit
+  }
+}
+
+void draw_pending_vertices(Context& ctx) {
+  ctx.batch_pending = false;
+  draw_batch(ctx, ctx.batch);
+  // glMaterial between glBegin and glEnd lit the vertices after it; now it is current.
+  for (const MaterialChange& c : ctx.batch.material_changes) set_material(ctx.lighting.material, c.mask, c.value);
+  if (!ctx.batch.material_changes.empty()) ctx.dirty |= dirty::kLighting;
+  ctx.batch.clear();
+}
+
 }  // namespace mgl::pipeline

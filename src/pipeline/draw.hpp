@@ -8,6 +8,10 @@
 
 #include "vertex/batch.hpp"
 
+#include <GL/gl.h>
+
+#include <cstddef>
+
 namespace mgl {
 struct Context;
 }
@@ -15,5 +19,27 @@ struct Context;
 namespace mgl::pipeline {
 
 void draw_batch(Context& ctx, const VertexBatch& batch);
+
+// Immediate mode keeps the vertices of a finished glBegin/glEnd pair of independent
+// primitives pending in the context's batch, so that the next pair of the same mode
+// continues the same batch (Mesa's vbo module merges such pairs into one draw; the split
+// of a quad depends on it). Any command that may not appear between glBegin and glEnd
+// ends the batch first (api/entry.hpp's context_outside_begin_end): this draws what is
+// pending, makes the batch's last glMaterial current and empties the batch.
+void draw_pending_vertices(Context& ctx);
+
+// A long glBegin/glEnd goes to draw_batch in pieces of kPieceVertices vertices (a
+// multiple of every primitive's vertex count, and even, so that pieces of strips keep
+// their winding parity). Each piece passes on to the next vertex 0 (`keep_first`) and
+// its last `keep_last` vertices: those the primitives continuing past it still need.
+// Modes that do not `split` go whole (api/begin_end.cpp; the array draws and display
+// lists cut their pieces by the same rule).
+inline constexpr std::size_t kPieceVertices = 1020;
+struct PieceCarry {
+  bool split = false;
+  bool keep_first = false;
+  std::size_t keep_last = 0;
+};
+PieceCarry piece_carry(GLenum mode, bool line_stipple);
 
 }  // namespace mgl::pipeline
