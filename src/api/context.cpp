@@ -5,6 +5,7 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "api/context_object.hpp"
+#include "backend/tiles.hpp"
 #include "backend/workers.hpp"
 #include "lists/record.hpp"
 #include "state/context.hpp"
@@ -37,6 +38,18 @@ bool compile_unimplemented(const char* gl_name) {
   return true;
 }
 }  // namespace api
+
+Context::Context(const SurfaceConfig& config)
+    : config(config),
+      own_bins(std::make_unique<backend::TileBins>(framebuffer)),
+      bins(*own_bins),
+      own_batch(std::make_unique<VertexBatch>()),
+      batch(*own_batch) {
+  // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
+  color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
+}
+
+Context::~Context() = default;
 
 bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxViewportDim || height > kMaxViewportDim) return false;

@@ -3,6 +3,7 @@
 // zero), as in Mesa.
 #pragma once
 
+#include "backend/tiles.hpp"
 #include "pipeline/draw.hpp"
 #include "state/context.hpp"
 #include "state/errors.hpp"

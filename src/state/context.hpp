@@ -7,7 +7,6 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
-#include "backend/tiles.hpp"
 #include "state/buffer_state.hpp"
 #include "state/blend_state.hpp"
 #include "state/list_state.hpp"
@@ -24,7 +23,6 @@
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
 #include "surface/framebuffer.hpp"
-#include "vertex/batch.hpp"
 
 #include <GL/gl.h>
 #include <glm/mat4x4.hpp>
@@ -38,6 +36,11 @@
 #include <vector>
 
 namespace mgl {
+
+namespace backend {
+class TileBins;
+}
+struct VertexBatch;
 
 // Implementation limits (GL 1.5 table 6.31 minimums or more).
 inline constexpr int kMaxModelviewStackDepth = 32;
@@ -202,10 +205,12 @@ struct CurrentState {
 };
 
 struct Context {
-  explicit Context(const SurfaceConfig& config) : config(config) {
-    // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
-    color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
-  }
+  // Defined with the context API (api/context.cpp), above the stages whose objects the
+  // context owns (the tile bins, the vertex batch): this header names only their types.
+  explicit Context(const SurfaceConfig& config);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
 
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
@@ -214,7 +219,8 @@ struct Context {
   QueryState queries;
   // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
   // the framebuffer calls bins.flush() first.
-  backend::TileBins bins{framebuffer};
+  std::unique_ptr<backend::TileBins> own_bins;
+  backend::TileBins& bins;
   bool ever_current = false;  // the first MakeCurrent sets the viewport to the drawable
 
   GLenum error = GL_NO_ERROR;
@@ -252,7 +258,8 @@ struct Context {
   EvalState eval;               // evaluators (§ 5.1)
 
   GLenum begin_mode = kOutsideBeginEnd;
-  VertexBatch batch;
+  std::unique_ptr<VertexBatch> own_batch;
+  VertexBatch& batch;  // the vertices of the open glBegin/glEnd (vertex/batch.hpp)
   std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
   // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
   bool batch_pending = false;

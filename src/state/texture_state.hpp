@@ -6,7 +6,6 @@
 #pragma once
 
 #include "state/client_arrays.hpp"  // kMaxTextureUnits
-#include "texture/image.hpp"
 
 #include <GL/gl.h>
 #include <glm/vec4.hpp>
@@ -18,6 +17,10 @@
 #include <unordered_map>
 
 namespace mgl {
+
+// One stored level of one face (texture/image.hpp). The state holds images by shared
+// reference only; what an image is belongs to the texture stage that samples it.
+struct TextureImage;
 
 // Implementation limits, as Mesa's llvmpipe reports them (GL_MAX_TEXTURE_SIZE and kin).
 inline constexpr int kMaxTextureSize = 16384;

@@ -9,6 +9,7 @@
 #include <GL/osmesa.h>
 
 #include "state/context.hpp"
+#include "texture/image.hpp"
 
 #include <cmath>
 #include <cstdint>
