@@ -30,6 +30,17 @@ void log_buffers(Log& log, const std::string& label) {
   query_all(log, StateVar{(label + " GL_READ_BUFFER").c_str(), GL_READ_BUFFER, 1});
 }
 
+// The viewport over the whole width x height drawable and an orthographic projection in
+// which a unit is a pixel: window coordinates, with the modelview the identity.
+void window_projection(int width, int height) {
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 void draw_quad(float z) {
   glBegin(GL_QUADS);
   glVertex3f(-0.5f, -0.5f, z);
@@ -234,12 +245,7 @@ void buffers_select(unsigned draw, unsigned read) {
 // op, a scissored clear, glBitmap, glDrawPixels and glCopyPixels (from a region equal
 // in every buffer), inside an occlusion query. Returns the query's count.
 unsigned buffers_scene(int width, int height) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  window_projection(width, height);
   GLuint query = 0;
   glGenQueries(1, &query);
   glBeginQuery(GL_SAMPLES_PASSED, query);
@@ -379,12 +385,7 @@ void buffers_copy_select(int draw, int read, bool fbo) {
 // transfer scale and bias and blending with the front's own pixels, the front into both
 // buffers zoomed up and blended, and the back onto itself overlapping.
 void buffers_copy_scene(int width, int height, bool fbo, int copies) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  window_projection(width, height);
   glShadeModel(GL_SMOOTH);
   for (int k = 0; k < 2; ++k) {
     buffers_copy_select(k + 1, k, fbo);
