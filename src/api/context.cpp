@@ -42,9 +42,7 @@ bool compile_unimplemented(const char* gl_name) {
 Context::Context(const SurfaceConfig& config)
     : config(config),
       own_bins(std::make_unique<backend::TileBins>(framebuffer)),
-      bins(*own_bins),
-      own_batch(std::make_unique<VertexBatch>()),
-      batch(*own_batch) {
+      bins(*own_bins) {
   // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
   color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
 }

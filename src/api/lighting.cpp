@@ -21,7 +21,7 @@ void normal(GLfloat x, GLfloat y, GLfloat z) {
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.normal = glm::vec3(x, y, z);
-  // The batch open stores normals per vertex from the first that differs (vertex/batch.hpp).
+  // The batch open stores normals per vertex from the first that differs (state/vertex_batch.hpp).
   if (ctx->inside_begin_end()) ctx->batch.normal.set_next(ctx->batch.size(), ctx->current.normal);
 }
 

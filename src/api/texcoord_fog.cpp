@@ -27,7 +27,7 @@ void texcoord(GLenum unit, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
   const GLuint u = unit - GL_TEXTURE0;  // enums: GL_TEXTURE0 .. GL_TEXTURE31
   if (u >= static_cast<GLuint>(kMaxTextureUnits)) return;
   ctx->current.texcoord[u] = glm::vec4(s, t, r, q);
-  // The batch open stores the vertices' values from the first that differs (vertex/batch.hpp).
+  // The batch open stores the vertices' values from the first that differs (state/vertex_batch.hpp).
   if (ctx->inside_begin_end()) ctx->batch.texcoord[u].set_next(ctx->batch.size(), ctx->current.texcoord[u]);
 }
 

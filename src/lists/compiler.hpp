@@ -9,7 +9,7 @@
 
 #include "state/list_state.hpp"
 #include "state/context.hpp"
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <type_traits>
 #include <utility>

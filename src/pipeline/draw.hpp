@@ -6,7 +6,7 @@
 // (setup/feedback.hpp) otherwise. glEnd, the array draws and display lists call it.
 #pragma once
 
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <GL/gl.h>
 

@@ -22,6 +22,7 @@
 #include "state/query_state.hpp"
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
+#include "state/vertex_batch.hpp"
 #include "surface/framebuffer.hpp"
 
 #include <GL/gl.h>
@@ -40,7 +41,6 @@ namespace mgl {
 namespace backend {
 class TileBins;
 }
-struct VertexBatch;
 
 // Implementation limits (GL 1.5 table 6.31 minimums or more).
 inline constexpr int kMaxModelviewStackDepth = 32;
@@ -205,8 +205,8 @@ struct CurrentState {
 };
 
 struct Context {
-  // Defined with the context API (api/context.cpp), above the stages whose objects the
-  // context owns (the tile bins, the vertex batch): this header names only their types.
+  // Defined with the context API (api/context.cpp), above the back end whose tile bins
+  // the context owns: this header names only their type.
   explicit Context(const SurfaceConfig& config);
   ~Context();
   Context(const Context&) = delete;
@@ -258,8 +258,7 @@ struct Context {
   EvalState eval;               // evaluators (§ 5.1)
 
   GLenum begin_mode = kOutsideBeginEnd;
-  std::unique_ptr<VertexBatch> own_batch;
-  VertexBatch& batch;  // the vertices of the open glBegin/glEnd (vertex/batch.hpp)
+  VertexBatch batch;
   std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
   // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
   bool batch_pending = false;

@@ -14,7 +14,7 @@
 #include "tnl/clip.hpp"
 #include "tnl/clip_vertex.hpp"
 #include "tnl/viewport.hpp"
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <GL/gl.h>
 

@@ -226,7 +226,7 @@ class Lighter {
     const LightingConstants& lc = *k_;
     const std::size_t m = count;
     const glm::vec4* const position = batch_.position.data() + first;
-    // A constant normal or colour (vertex/batch.hpp) is computed for vertex 0 of the
+    // A constant normal or colour (state/vertex_batch.hpp) is computed for vertex 0 of the
     // chunk and copied to the others: the same floats.
     const VertexAttribute<glm::vec3>& normals = batch_.normal;
     const VertexAttribute<glm::vec4>& colors = batch_.color;

@@ -6,7 +6,7 @@
 #include "state/lighting_state.hpp"
 #include "tnl/clip_vertex.hpp"
 #include "tnl/eye_space.hpp"
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>

@@ -130,7 +130,7 @@ void transform(const Context& ctx, const VertexConstants& constants, const Verte
   const bool attenuated = pt.distance_attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
   const float fixed_size = std::clamp(pt.size, pt.size_min, pt.size_max);
   const bool lit = ctx.enabled[GL_LIGHTING];
-  // A constant colour is read at index 0 for every vertex (vertex/batch.hpp); the loop
+  // A constant colour is read at index 0 for every vertex (state/vertex_batch.hpp); the loop
   // is compiled for each combination so that neither case pays for the other.
   const glm::vec4* const color = batch.color.base();
   const glm::vec4* const secondary = batch.secondary_color.base();

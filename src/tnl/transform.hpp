@@ -7,7 +7,7 @@
 #include "tnl/clip_vertex.hpp"
 #include "tnl/eye_space.hpp"
 #include "tnl/lighting.hpp"
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <glm/mat4x4.hpp>
 

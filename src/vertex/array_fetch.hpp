@@ -13,7 +13,7 @@
 #pragma once
 
 #include "state/client_arrays.hpp"
-#include "vertex/batch.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <array>
 #include <cstddef>

@@ -212,7 +212,7 @@ MGL_SCENE(arrays_pieces_draw_arrays, "Long lit strips, fans, loops and lists thr
 // the earlier vertices have the value current at glBegin), in draws longer than a piece
 // of the vertex path, lit and unlit, through merged glBegin/glEnd pairs and display
 // lists compiled under other current values. The vertex path stores an attribute once
-// while it does not vary (vertex/batch.hpp); the reference scene gives every vertex
+// while it does not vary (state/vertex_batch.hpp); the reference scene gives every vertex
 // every attribute through enabled arrays, so a constant applied to the wrong vertices
 // shows as a difference against it (and against Mesa).
 namespace {
