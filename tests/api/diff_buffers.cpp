@@ -30,17 +30,6 @@ void log_buffers(Log& log, const std::string& label) {
   query_all(log, StateVar{(label + " GL_READ_BUFFER").c_str(), GL_READ_BUFFER, 1});
 }
 
-// The viewport over the whole width x height drawable and an orthographic projection in
-// which a unit is a pixel: window coordinates, with the modelview the identity.
-void window_projection(int width, int height) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
-
 void draw_quad(float z) {
   glBegin(GL_QUADS);
   glVertex3f(-0.5f, -0.5f, z);

@@ -191,12 +191,7 @@ int scene_count() { return 3; }
 // Geometry placed away from pixel-centre ties, so any two conforming rasterizers agree
 // on coverage; the render tests compare the hard cases.
 void draw_scene(int k, int width, int height) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  window_projection(width, height);
   glDisable(GL_DEPTH_TEST);
   glShadeModel(GL_SMOOTH);
   const float w = static_cast<float>(width), h = static_cast<float>(height);

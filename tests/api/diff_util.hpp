@@ -39,6 +39,17 @@ inline std::string num(double v) {
 
 inline Entry& err(Log& log, const std::string& label) { return log.error(label, glGetError()); }
 
+// The viewport over the whole width x height drawable and an orthographic projection in
+// which a unit is a pixel: window coordinates, with the modelview the identity.
+inline void window_projection(int width, int height) {
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
 // A call and the error it leaves, logged under the call's own text.
 #define MGL_CALL(log, call) \
   do {                      \
