@@ -5,7 +5,9 @@
 #include "api/entry.hpp"
 #include "api/unimplemented.hpp"
 #include "api/context_object.hpp"
+#include "backend/tiles.hpp"
 #include "backend/workers.hpp"
+#include "lists/record.hpp"
 #include "state/context.hpp"
 #include "state/errors.hpp"
 #include "surface/png.hpp"
@@ -28,7 +30,24 @@ void unimplemented(const char* gl_name) {
   if (debug_enabled()) std::fprintf(stderr, "miniGL: %s is not implemented yet\n", gl_name);
   if (Context* ctx = current_context()) record_error(*ctx, GL_INVALID_OPERATION);
 }
+
+bool compile_unimplemented(const char* gl_name) {
+  Context* ctx = current_context();
+  if (!ctx || !ctx->lists.recording()) return false;
+  lists::store(*ctx, [gl_name] { unimplemented(gl_name); }, lists::Role::command);
+  return true;
+}
 }  // namespace api
+
+Context::Context(const SurfaceConfig& config)
+    : config(config),
+      own_bins(std::make_unique<backend::TileBins>(framebuffer)),
+      bins(*own_bins) {
+  // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
+  color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
+}
+
+Context::~Context() = default;
 
 bool bind_drawable(MGLcontext* c, void* buffer, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxViewportDim || height > kMaxViewportDim) return false;

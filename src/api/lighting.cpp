@@ -21,7 +21,7 @@ void normal(GLfloat x, GLfloat y, GLfloat z) {
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.normal = glm::vec3(x, y, z);
-  // The batch open stores normals per vertex from the first that differs (vertex/batch.hpp).
+  // The batch open stores normals per vertex from the first that differs (state/vertex_batch.hpp).
   if (ctx->inside_begin_end()) ctx->batch.normal.set_next(ctx->batch.size(), ctx->current.normal);
 }
 
@@ -241,7 +241,7 @@ void material(GLenum face, GLenum pname, const GLfloat* p) {
   if (ctx->inside_begin_end()) {
     ctx->batch.material_changes.push_back({static_cast<std::uint32_t>(ctx->batch.size()), mask, value});
   } else {
-    if (ctx->batch_pending) api::draw_pending_vertices(*ctx);  // drawn with the material so far
+    if (ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);  // drawn with the material so far
     set_material(ctx->lighting.material, mask, value);
     ctx->dirty |= dirty::kLighting;
   }

@@ -7,8 +7,9 @@
 // list set it: those take the current value when the list executes.
 #pragma once
 
-#include "lists/list_state.hpp"
+#include "state/list_state.hpp"
 #include "state/context.hpp"
+#include "state/vertex_batch.hpp"
 
 #include <type_traits>
 #include <utility>
@@ -29,7 +30,7 @@ namespace mgl {
 struct ListVertices {
   VertexBatch vertices;
   // A fused glBegin/glEnd (but quads) is stored in pieces cut as immediate mode cuts its
-  // own (api::piece_carry; one piece if it does not split), ready to replay without
+  // own (pipeline::piece_carry; one piece if it does not split), ready to replay without
   // copying; `vertices` is then empty. A piece holds vertex 0 first if `has_first`, then vertices source_begin,
   // source_begin + 1, … of the primitive; those from `new_begin` on are not carried over
   // from the previous piece.

@@ -16,7 +16,7 @@
 // MGL_COMPILE_VERTEX marks commands that only set current per-vertex attributes or
 // issue a vertex (glVertex, glColor, glNormal, glTexCoord, glArrayElement, …): between
 // a compiled glBegin and glEnd they are not stored as calls but run once, at compile
-// time, into a ready-made vertex batch (src/lists/list_compiler.cpp).
+// time, into a ready-made vertex batch (src/lists/compiler.cpp).
 //
 // Commands that § 5.4 executes immediately (glGen*, glIs*, glGet*, client state,
 // pixel store, glReadPixels, glFlush, glFinish, glNewList, …) simply have no such line.
@@ -85,9 +85,6 @@ bool inside_begin_end_while_compiling(const Context& ctx);
 // compiles as the glColor, glNormal, … and glVertex calls it makes (the vertex is ignored
 // unless the list runs inside glBegin/glEnd). True when recorded.
 bool record_array_element(GLint i);
-
-// A generated stub of a command that lists compile (api/unimplemented.hpp). True when recorded.
-bool record_unimplemented(const char* gl_name);
 
 namespace detail {
 template <typename T>

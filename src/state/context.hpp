@@ -7,10 +7,9 @@
 // several contexts may be alive and current on different threads at once.
 #pragma once
 
-#include "backend/tiles.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/buffer_state.hpp"
 #include "state/blend_state.hpp"
-#include "lists/list_state.hpp"
+#include "state/list_state.hpp"
 #include "state/attrib_stack.hpp"
 #include "state/capabilities.hpp"
 #include "state/dirty.hpp"
@@ -23,8 +22,8 @@
 #include "state/query_state.hpp"
 #include "state/render_mode.hpp"
 #include "state/texture_state.hpp"
+#include "state/vertex_batch.hpp"
 #include "surface/framebuffer.hpp"
-#include "vertex/batch.hpp"
 
 #include <GL/gl.h>
 #include <glm/mat4x4.hpp>
@@ -38,6 +37,10 @@
 #include <vector>
 
 namespace mgl {
+
+namespace backend {
+class TileBins;
+}
 
 // Implementation limits (GL 1.5 table 6.31 minimums or more).
 inline constexpr int kMaxModelviewStackDepth = 32;
@@ -202,10 +205,12 @@ struct CurrentState {
 };
 
 struct Context {
-  explicit Context(const SurfaceConfig& config) : config(config) {
-    // § 4.2.1 and § 4.3.2: the back buffer where there is one, else the front.
-    color_buffer.draw_buffer = read_buffer = config.double_buffer ? GL_BACK : GL_FRONT;
-  }
+  // Defined with the context API (api/context.cpp), above the back end whose tile bins
+  // the context owns: this header names only their type.
+  explicit Context(const SurfaceConfig& config);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
 
   SurfaceConfig config;
   void* handle = nullptr;  // the MGLcontext (context API object) that owns this context
@@ -214,7 +219,8 @@ struct Context {
   QueryState queries;
   // Deferred rendering into `framebuffer` (src/backend): anything that reads or rebinds
   // the framebuffer calls bins.flush() first.
-  backend::TileBins bins{framebuffer};
+  std::unique_ptr<backend::TileBins> own_bins;
+  backend::TileBins& bins;
   bool ever_current = false;  // the first MakeCurrent sets the viewport to the drawable
 
   GLenum error = GL_NO_ERROR;

@@ -234,12 +234,7 @@ void buffers_select(unsigned draw, unsigned read) {
 // op, a scissored clear, glBitmap, glDrawPixels and glCopyPixels (from a region equal
 // in every buffer), inside an occlusion query. Returns the query's count.
 unsigned buffers_scene(int width, int height) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  window_projection(width, height);
   GLuint query = 0;
   glGenQueries(1, &query);
   glBeginQuery(GL_SAMPLES_PASSED, query);
@@ -379,12 +374,7 @@ void buffers_copy_select(int draw, int read, bool fbo) {
 // transfer scale and bias and blending with the front's own pixels, the front into both
 // buffers zoomed up and blended, and the back onto itself overlapping.
 void buffers_copy_scene(int width, int height, bool fbo, int copies) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  window_projection(width, height);
   glShadeModel(GL_SMOOTH);
   for (int k = 0; k < 2; ++k) {
     buffers_copy_select(k + 1, k, fbo);
