@@ -920,8 +920,14 @@ void draw_surface(const Sampling& s, Display display, const std::vector<Quilt>& 
       auto add_sides = [&](const Side sd[4], std::vector<std::vector<TrimLoop>>& regions) {
         for (int k = 0; k < 4; ++k) {
           if (!sd[k].cut || !(sd[k].rate > 0.0f)) continue;
+          // The side's points share the surface's budget: past it (a sampling tolerance
+          // near 0) a side is one step, where 64 sampling parts of 65,536 points a side
+          // took 49 s to draw.
+          const float steps = std::fabs(sd[k].b - sd[k].a) / sd[k].rate;
+          budget -= steps < 65536.0f ? static_cast<long>(steps) : 65536L;
+          const float rate = budget >= 0 ? sd[k].rate : std::fmax(sd[k].rate, std::fabs(sd[k].b - sd[k].a));
           std::vector<float> points;
-          for (const auto& run : side_runs(sd[k].fixed, sd[k].along_u, sd[k].a, sd[k].b, sd[k].rate, trim_exact))
+          for (const auto& run : side_runs(sd[k].fixed, sd[k].along_u, sd[k].a, sd[k].b, rate, trim_exact))
             points.insert(points.end(), run.begin(), run.end());
           std::sort(points.begin(), points.end());
           for (auto& piece : regions) add_side_points(piece, sd[k].fixed, sd[k].along_u, points);
