@@ -74,7 +74,9 @@ add_library(minigl_objects OBJECT
   pixel/pack.cpp
   pixel/transfer.cpp
   pixel/unpack.cpp
+  texture/etc2.cpp
   texture/formats.cpp
+  texture/fxt1.cpp
   texture/sample.cpp
   fragment/shade.cpp
   api/vertex_arrays.cpp
