@@ -308,6 +308,66 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         mgluBuild2DMipmapLevels(GL_TEXTURE_2D, 4, 4, 4, GL_RGB, GL_UNSIGNED_BYTE, 0, 1, 5, d.data()));
 }
 
+// libGLU hands GL its first scaled or halved level unpadded, at the user's unpack
+// alignment, so GL reads each row's padding from the next row and past the image's end
+// (memory libGLU never wrote). miniGL hands over the same bytes from storage that holds
+// what GL reads: under ASan+UBSan a read past it fails here (the fuzzers found one at
+// alignment 8, RGB 37 x 21). The pixels GL reads inside the image are the image's.
+TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its storage at every alignment",
+          "[glu][mipmap]") {
+  struct Kind {
+    GLenum format, type;
+    std::vector<std::uint8_t> group;
+  };
+  const Kind kinds[] = {{GL_RGB, GL_UNSIGNED_BYTE, {10, 20, 30}},
+                        {GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, {40, 50}},
+                        {GL_LUMINANCE, GL_UNSIGNED_BYTE, {60}},
+                        {GL_RGB, GL_SHORT, {1, 2, 3, 4, 5, 6}}};
+  int checked_rows = 0;
+  for (int alignment : {2, 4, 8})
+    for (const Kind& k : kinds)
+      for (auto [w, h] : {std::pair{37, 21}, std::pair{3, 5}, std::pair{5, 3}, std::pair{6, 10}, std::pair{4, 4},
+                          std::pair{2, 8}, std::pair{7, 1}, std::pair{1, 7}, std::pair{12, 9}}) {
+        const int g = static_cast<int>(k.group.size());
+        const int user_row = (w * g + alignment - 1) / alignment * alignment;
+        // A uniform image: every level of it is uniform, whatever the filter.
+        std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h);
+        for (int r = 0; r < h; ++r)
+          for (int j = 0; j < w * g; ++j) image[static_cast<std::size_t>(r * user_row + j)] = k.group[j % g];
+        Recording b;
+        b.unpack[0] = alignment;
+        mgl::glu_test::record_into(&b);
+        const GLint rc = mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, k.format, k.type, image.data());
+        mgl::glu_test::record_into(nullptr);
+        INFO("alignment " << alignment << " format " << k.format << " type " << k.type << " " << w << "x" << h);
+        CHECK(rc == 0);
+        int levels = 0;
+        for (const auto& c : b.calls) {
+          if (std::string(c.name) != "TexImage2D") continue;
+          ++levels;
+          const int lw = static_cast<int>(c.args[3]), lh = static_cast<int>(c.args[4]);
+          const int used = lw * g, stride = (used + alignment - 1) / alignment * alignment;
+          REQUIRE(c.data.size() == static_cast<std::size_t>(used) * lh);
+          // Row r as GL read it: the level's own rows (padded), or its unpadded bytes at
+          // the padded stride, which run out after the level's last byte.
+          for (int r = 0; r < lh; ++r) {
+            bool own = true, unpadded = r * stride + used <= used * lh;
+            for (int j = 0; j < used; ++j) {
+              const std::uint8_t v = c.data[static_cast<std::size_t>(r * used + j)];
+              own = own && v == k.group[j % g];
+              unpadded = unpadded && v == k.group[(r * stride + j) % g];
+            }
+            if (r * stride + used <= used * lh) {
+              CHECK((own || unpadded));
+              ++checked_rows;
+            }
+          }
+        }
+        CHECK(levels >= 1);
+      }
+  CHECK(checked_rows > 1000);
+}
+
 namespace {
 
 int nearest_power(int v) {

@@ -187,9 +187,12 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   auto in_range = [&](GLint level) { return base_level <= level && level <= max_level; };
-  // Storage for a w x h image of the type (working_elements counts its components).
+  // Storage for a w x h image of the type (working_elements counts its components),
+  // and a double more a row: libGLU hands its first level to GL unpadded, and GL reads
+  // its rows at the unpack alignment, up to 7 bytes a row past the image.
   auto bytes_for = [&](GLint w, GLint h) {
-    return working_elements(w, h, format) * static_cast<std::size_t>(element_size) / sizeof(double) + 1;
+    return working_elements(w, h, format) * static_cast<std::size_t>(element_size) / sizeof(double) + 1 +
+           static_cast<std::size_t>(h < 1 ? 1 : h);
   };
   // Images of the user's type, in 8-byte-aligned storage.
   using Buffer = std::vector<double>;
