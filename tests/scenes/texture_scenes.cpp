@@ -124,6 +124,18 @@ constexpr GLenum kMinFilters[] = {GL_NEAREST,
                                   GL_NEAREST_MIPMAP_LINEAR,
                                   GL_LINEAR_MIPMAP_LINEAR};
 
+// A new bound 2D texture, mipmapped, of the seed's size: square, tall or wide.
+GLuint mipmapped_texture_by_seed(Rng& rng, const UploadFormat& f, int seed) {
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
+  const int* size = sizes[seed % 3];
+  mipmapped_texture(rng, f, size[0], size[1]);
+  return tex;
+}
+
 }  // namespace
 
 // Receding planes under a perspective projection, one per minification filter (the
@@ -141,13 +153,7 @@ MGL_SCENE(texture_mipmap_plane, "Mipmapped receding planes, every minification f
   glLoadIdentity();
   Rng rng(p.seed);
   const UploadFormat& f = kFormats[(p.seed / 2) % std::size(kFormats)];
-  GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
-  const int* size = sizes[p.seed % 3];
-  mipmapped_texture(rng, f, size[0], size[1]);
+  const GLuint tex = mipmapped_texture_by_seed(rng, f, p.seed);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
   const bool clamps = p.seed % 2 == 1;
@@ -205,13 +211,7 @@ MGL_SCENE(texture_mipmap_tunnel, "Down a mipmapped tunnel, every mipmap minifica
   glRotatef(rng.range(0.0f, 90.0f), 0.0f, 0.0f, 1.0f);
   glTranslatef(rng.range(-0.3f, 0.3f), rng.range(-0.3f, 0.3f), 0.0f);
   const UploadFormat& f = kFormats[(p.seed / 4) % std::size(kFormats)];
-  GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
-  const int* size = sizes[p.seed % 3];
-  mipmapped_texture(rng, f, size[0], size[1]);
+  const GLuint tex = mipmapped_texture_by_seed(rng, f, p.seed);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[2 + p.seed % 4]);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, p.seed % 3 ? GL_LINEAR : GL_NEAREST);
   if (p.seed % 2) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, rng.range(-1.0f, 1.0f));
@@ -245,7 +245,11 @@ constexpr UploadFormat kBaseFormats[] = {
     {GL_RGB, GL_RGB, GL_UNSIGNED_BYTE},           {GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE},
 };
 
-void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale) {
+// A quad of random smooth colours and two units' coordinates; in_list: compiled into a
+// display list, called and deleted.
+void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale, bool in_list) {
+  const GLuint list = in_list ? glGenLists(1) : 0;
+  if (list) glNewList(list, GL_COMPILE);
   glBegin(GL_QUADS);
   const float st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const float xy[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -257,6 +261,11 @@ void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale
     glVertex2f(xy[v][0], xy[v][1]);
   }
   glEnd();
+  if (list) {
+    glEndList();
+    glCallList(list);
+    glDeleteLists(list, 1);
+  }
 }
 
 }  // namespace
@@ -290,14 +299,8 @@ MGL_SCENE(texture_env_modes, "Every legacy texture environment by every base for
     for (int i = 0; i < 6; ++i) {
       glBindTexture(GL_TEXTURE_2D, tex[i]);
       // Seeds from 100 on compile each quad into a display list and call it.
-      const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
-      if (list) glNewList(list, GL_COMPILE);
-      smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
-      if (list) {
-        glEndList();
-        glCallList(list);
-        glDeleteLists(list, 1);
-      }
+      smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f,
+                  p.seed >= 100);
     }
   }
   glDisable(GL_COLOR_SUM);
@@ -372,14 +375,8 @@ MGL_SCENE(texture_combine, "Two-unit GL_COMBINE with random functions, sources, 
     const int i = cell % 6, m = cell / 6;
     // Seeds from 100 on draw each cell through a display list (its texture coordinates
     // of both units compiled with the vertices; its quads split as Mesa's lists split them).
-    const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
-    if (list) glNewList(list, GL_COMPILE);
-    smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
-    if (list) {
-      glEndList();
-      glCallList(list);
-      glDeleteLists(list, 1);
-    }
+    smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f,
+                p.seed >= 100);
   }
   for (int u = 1; u >= 0; --u) {
     glActiveTexture(GL_TEXTURE0 + u);
