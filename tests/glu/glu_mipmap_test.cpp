@@ -343,7 +343,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
         CHECK(rc == 0);
         int levels = 0;
         for (const auto& c : b.calls) {
-          if (std::string(c.name) != "TexImage2D") continue;
+          if (std::string(c.name) != "TexImage2D" || c.args[0] == GL_PROXY_TEXTURE_2D) continue;
           ++levels;
           const int lw = static_cast<int>(c.args[3]), lh = static_cast<int>(c.args[4]);
           const int used = lw * g, stride = (used + alignment - 1) / alignment * alignment;
