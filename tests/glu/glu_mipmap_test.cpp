@@ -241,7 +241,8 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
   for (GLenum type : kTypes)
   for (GLenum format : {GL_RGBA, GL_BGRA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA})
     for (auto [w, h] : {std::pair{64, 64}, std::pair{16, 4}, std::pair{1, 8}, std::pair{32, 1}, std::pair{37, 21},
-                        std::pair{5, 300}, std::pair{100, 3}, std::pair{6, 6}, std::pair{1, 1}, std::pair{2000, 7}})
+                        std::pair{5, 300}, std::pair{100, 3}, std::pair{6, 6}, std::pair{1, 1}, std::pair{2000, 7},
+                        std::pair{7, 1}})
       for (int variant = 0; variant < 5; ++variant) {
         if (type == GL_BITMAP || !legal(format, type)) continue;
         const auto& data = type == GL_FLOAT ? floats : bytes;
@@ -298,7 +299,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         calls += static_cast<int>(a.calls.size());
       }
   std::printf("gluBuild2DMipmaps (every type): %d builds, %d GL calls compared\n", compared, calls);
-  CHECK(compared > 3000);  // 3,118
+  CHECK(compared > 3000);  // 3,428
   std::vector<std::uint8_t> d(64, 3);
   CHECK(gluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()) ==
         mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, d.data()));
@@ -327,10 +328,12 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
   for (int alignment : {2, 4, 8})
     for (const Kind& k : kinds)
       for (auto [w, h] : {std::pair{37, 21}, std::pair{3, 5}, std::pair{5, 3}, std::pair{6, 10}, std::pair{4, 4},
-                          std::pair{2, 8}, std::pair{7, 1}, std::pair{1, 7}, std::pair{12, 9}}) {
+                          std::pair{2, 8}, std::pair{1, 7}, std::pair{12, 9}}) {
         const int g = static_cast<int>(k.group.size());
         const int user_row = (w * g + alignment - 1) / alignment * alignment;
-        // A uniform image: every level of it is uniform, whatever the filter.
+        // A uniform image: every level of it is uniform, as libGLU's filters make them
+        // (but for a single row scaled up, which libGLU makes black: 7 x 1 is compared
+        // with libGLU above).
         std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h);
         for (int r = 0; r < h; ++r)
           for (int j = 0; j < w * g; ++j) image[static_cast<std::size_t>(r * user_row + j)] = k.group[j % g];
