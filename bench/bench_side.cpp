@@ -58,6 +58,8 @@ struct Vertex {
 
 constexpr int kQuads = 20;
 constexpr int kUploadSize = 256;
+// EXT_texture_compression_s3tc's formats (miniGL's GL/gl.h names GL 1.5's enums only).
+constexpr GLint kCompressedDxt1 = 0x83F0, kCompressedDxt5 = 0x83F3;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
 constexpr int kSphereSlices = 250, kSphereStacks = 200;  // 2 * 250 * 200 = 100,000 triangles
@@ -72,7 +74,7 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  texture_generate_mipmap16,
+  texture_generate_mipmap16, texture_upload_compressed,
   quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
   drawpixels_rgba, readpixels_frame,
   nurbs_trimmed,
@@ -237,6 +239,16 @@ class GLSide final : public Side {
       workload_ = workload == "quads_textured" ? Workload::quads_textured : Workload::quads_multitexture;
       bind_texture(0, kUploadSize, GL_LINEAR, GL_LINEAR);
       if (workload_ == Workload::quads_multitexture) bind_texture(1, 64, GL_LINEAR, GL_LINEAR);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_compressed") {
+      if (!prepare("quads_textured")) return false;
+      bind_texture(0, kUploadSize, GL_LINEAR, GL_LINEAR, kCompressedDxt5);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "plane_compressed") {
+      if (!prepare("plane_mipmapped")) return false;
+      bind_texture(0, kUploadSize, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, kCompressedDxt1);
       return glGetError() == GL_NO_ERROR;
     }
     if (workload == "plane_mipmapped") {
@@ -498,6 +510,14 @@ class GLSide final : public Side {
       if (!texture_) glGenTextures(1, &texture_);
       glBindTexture(GL_TEXTURE_2D, texture_);
       glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    } else if (workload == "texture_upload_compressed") {
+      workload_ = Workload::texture_upload_compressed;
+      texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
+      for (std::size_t i = 0; i < texels_.size(); ++i) texels_[i] = static_cast<std::uint8_t>(i * 31 + (i >> 10));
+      if (!texture_) glGenTextures(1, &texture_);
+      glBindTexture(GL_TEXTURE_2D, texture_);
+      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     } else if (workload == "texture_upload") {
       workload_ = Workload::texture_upload;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -621,6 +641,16 @@ class GLSide final : public Side {
           glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
           glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, texels_.data());
           glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels_.data());
+        }
+        break;
+      case Workload::texture_upload_compressed:
+        // Uncompressed data compressed on upload (Mesa's compressor), then the same
+        // chain given as blocks (the texels' bytes as DXT5 blocks: decoding only).
+        for (int level = 0, size = kUploadSize; size >= 1; ++level, size /= 2) {
+          glTexImage2D(GL_TEXTURE_2D, level, kCompressedDxt1, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+          glTexImage2D(GL_TEXTURE_2D, level, kCompressedDxt5, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+          const int blocks = (size + 3) / 4;
+          glCompressedTexImage2D(GL_TEXTURE_2D, level, kCompressedDxt5, size, size, 0, blocks * blocks * 16, texels_.data());
         }
         break;
       case Workload::texture_generate_mipmap16:
@@ -776,7 +806,7 @@ class GLSide final : public Side {
 
   // A size x size RGBA texture of a fixed pattern on `unit` with its mipmap chain
   // (glTexImage2D per level), enabled, the unit's filters set; unit 0 is active after.
-  void bind_texture(int unit, int size, GLenum min_filter, GLenum mag_filter) {
+  void bind_texture(int unit, int size, GLenum min_filter, GLenum mag_filter, GLint internal = GL_RGBA) {
     if (!textures_[unit]) glGenTextures(1, &textures_[unit]);
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
     glBindTexture(GL_TEXTURE_2D, textures_[unit]);
@@ -792,7 +822,7 @@ class GLSide final : public Side {
           p[2] = static_cast<std::uint8_t>((y * 255) / s);
           p[3] = 255;
         }
-      glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+      glTexImage2D(GL_TEXTURE_2D, level, internal, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
     }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag_filter));

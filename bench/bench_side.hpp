@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 40> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 43> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_flat_depth16", "the quads of 'quads_flat' in a context with a 16-bit depth buffer (no stencil)"},
@@ -54,6 +54,9 @@ inline constexpr std::array<WorkloadInfo, 40> kWorkloads = {{
     {"quads_textured", "10 full-screen depth-tested smooth quads, 256x256 RGBA texture, LINEAR, MODULATE"},
     {"quads_multitexture", "'quads_textured' with a second unit: a 64x64 texture repeated 3 times, LINEAR, MODULATE"},
     {"plane_mipmapped", "a floor receding to the horizon, 256x256 mipmapped texture repeated 40 times, LINEAR_MIPMAP_LINEAR"},
+    {"quads_compressed", "'quads_textured' with the texture compressed: GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, LINEAR, MODULATE"},
+    {"plane_compressed", "'plane_mipmapped' with its levels compressed: GL_COMPRESSED_RGB_S3TC_DXT1_EXT"},
+    {"texture_upload_compressed", "glTexImage2D of a 256x256 mipmap chain from RGBA bytes into DXT1 and DXT5 (compressed on upload), glCompressedTexImage2D of given blocks"},
     {"sphere_lit_fogged", "the lit sphere of 'sphere_lit' with an OBJECT_LINEAR texgen LINEAR_MIPMAP_LINEAR texture and EXP fog"},
     {"bezier_surface", "a lit bicubic Bezier patch, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL) over a 64x64 grid"},
     {"occlusion_boxes", "1,000 depth-tested boxes of 6 quads, each in a GL_SAMPLES_PASSED query, every result read back"},

@@ -74,7 +74,9 @@ add_library(minigl_objects OBJECT
   pixel/pack.cpp
   pixel/transfer.cpp
   pixel/unpack.cpp
+  texture/compressed.cpp
   texture/formats.cpp
+  texture/s3tc.cpp
   texture/sample.cpp
   fragment/shade.cpp
   api/vertex_arrays.cpp

@@ -6,6 +6,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/state_query.hpp"
+#include "texture/compressed.hpp"
 #include "util/clamp.hpp"
 
 #include <algorithm>
@@ -17,12 +18,27 @@ namespace {
 
 bool is_comparison_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 
+// The compressed formats glCompressedTexImage accepts and Mesa lists, in its order
+// (texture/compressed.hpp): a table of the texture stage, which the state sits below.
+bool query_compressed_formats(GLenum pname, StateValue& v) {
+  if (pname != GL_NUM_COMPRESSED_TEXTURE_FORMATS && pname != GL_COMPRESSED_TEXTURE_FORMATS) return false;
+  v.kind = StateValue::Kind::Integer;
+  int n = 0;
+  for (const CompressedFormat& f : compressed_formats())
+    if (f.listed) {
+      if (pname == GL_COMPRESSED_TEXTURE_FORMATS) v.push(double(f.internal_format));
+      ++n;
+    }
+  if (pname == GL_NUM_COMPRESSED_TEXTURE_FORMATS) v.push(double(n));
+  return true;
+}
+
 template <typename T>
 void get_values(GLenum pname, T* out) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx || !out) return;
   StateValue v;
-  if (!query_state(*ctx, pname, v)) return record_error(*ctx, GL_INVALID_ENUM);
+  if (!query_compressed_formats(pname, v) && !query_state(*ctx, pname, v)) return record_error(*ctx, GL_INVALID_ENUM);
   for (int i = 0; i < v.count; ++i) out[i] = v.as<T>(i);
 }
 

@@ -21,7 +21,9 @@
 #include "pixel/depth.hpp"
 #include "pixel/pixel_format.hpp"
 #include "state/texture_state.hpp"
+#include "texture/compressed.hpp"
 #include "texture/formats.hpp"
+#include "texture/image.hpp"
 #include "texture/sample.hpp"
 
 #include <algorithm>
@@ -191,6 +193,33 @@ void unpack_into(const PixelStoreState& store, TextureImage& img, int dims, int 
 
 void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level);
 
+// The compressed format an image of `internal_format` is stored in (Mesa: a specific
+// compressed format as itself; the generic formats by st_format.c's table, except in
+// 1D textures, which Mesa never compresses), or null.
+const CompressedFormat* storage_format(GLint internal_format, TextureTarget target) {
+  if (const CompressedFormat* c = compressed_format(internal_format)) return c;
+  return target == TextureTarget::t1D ? nullptr : generic_storage(internal_format);
+}
+
+// The blocks a new compressed image starts from: llvmpipe keeps a texture's storage
+// when a level is specified again at its size and format, and Mesa's compressor leaves
+// a byte of it alone here and there (texture/s3tc.cpp), so the old blocks; else zeros.
+std::vector<std::uint8_t> reused_storage(const TextureImage* old, const TextureImage& img) {
+  if (old && old->compressed == img.compressed && old->width == img.width && old->height == img.height &&
+      old->depth == img.depth && !old->blocks.empty())
+    return old->blocks;
+  return std::vector<std::uint8_t>(std::size_t(img.compressed->image_bytes(img.width, img.height, img.depth)), 0);
+}
+
+// Mesa's error_check_subtexture_dimensions for block formats: offsets on block
+// boundaries, sizes whole blocks unless they reach the image's edge.
+bool block_aligned(const CompressedFormat& f, const TextureImage& img, GLint x, GLint y, GLsizei w, GLsizei h) {
+  if (x % f.block_width != 0 || y % f.block_height != 0) return false;
+  if (w % f.block_width != 0 && x + w != img.width) return false;
+  if (h % f.block_height != 0 && y + h != img.height) return false;
+  return true;
+}
+
 void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint level, GLint internal_format, GLsizei width,
                GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context_changing(dirty::kRaster);
@@ -207,6 +236,13 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
   // Depth textures are 1D and 2D only (ARB_depth_texture; Mesa also takes cube maps).
   if (*base == GL_DEPTH_COMPONENT && t->target != TextureTarget::t1D && t->target != TextureTarget::t2D)
     return record_error(*ctx, GL_INVALID_OPERATION);
+  // A specific compressed format (Mesa's texture_error_check): 2D and cube maps only,
+  // compressed online, without a border.
+  if (const CompressedFormat* c = compressed_format(internal_format)) {
+    if (t->target != TextureTarget::t2D && t->target != TextureTarget::cube) return record_error(*ctx, GL_INVALID_ENUM);
+    if (!c->encode) return record_error(*ctx, GL_INVALID_OPERATION);
+    if (border != 0) return record_error(*ctx, GL_INVALID_OPERATION);
+  }
   if (!power_of_two_size(width, border) || (dims > 1 && !power_of_two_size(height, border)) ||
       (dims > 2 && !power_of_two_size(depth, border)))
     return record_error(*ctx, GL_INVALID_VALUE);
@@ -218,7 +254,8 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
   bool fits = width - 2 * border <= limit && (dims < 2 || height - 2 * border <= limit) &&
               (dims < 3 || depth - 2 * border <= limit);
   if (t->target == TextureTarget::cube && width != height) fits = false;
-  const TexelFormat tf = choose_texel_format(internal_format, format, type);
+  const CompressedFormat* packed = storage_format(internal_format, t->target);
+  const TexelFormat tf = packed ? packed->decoded : choose_texel_format(internal_format, format, type);
   const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(depth) *
                               std::uint64_t(texel_format_info(tf).desc.bytes());
   const bool memory_ok = bytes < kMaxTextureBytes;  // llvmpipe's layout pads: 2 GiB exactly fails
@@ -241,6 +278,7 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
     img->internal_format = internal_format;
     img->base = *base;
     img->format = tf;
+    img->compressed = packed;
     slot = std::move(img);
     return;
   }
@@ -269,12 +307,20 @@ void tex_image(const PixelStoreState& store, int dims, GLenum target, GLint leve
   img->internal_format = internal_format;
   img->base = *base;
   img->format = tf;
+  img->compressed = packed;
   try {
     img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * std::size_t(img->depth) * img->texel_bytes(), 0);
+    if (packed) img->blocks = reused_storage(slot.get(), *img);
   } catch (const std::bad_alloc&) {
     return record_error(*ctx, GL_OUT_OF_MEMORY);
   }
   unpack_into(unpack, *img, dims, 0, 0, 0, img->width, img->height, img->depth, format, type, pixels);
+  if (packed)
+    for (int z = 0; z < img->depth; ++z) {
+      // Without pixels the storage stays zero, which decodes as zero blocks do.
+      if (pixels) encode_blocks(*img, 0, 0, z, img->width, img->height);
+      else decode_blocks(*img, 0, 0, z, img->width, img->height);
+    }
   slot = std::move(img);
   generate_mipmaps(object, *t, level);
 }
@@ -298,12 +344,17 @@ void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint 
   };
   if (outside(x, width, slot->width) || outside(y, height, slot->height) || outside(z, depth, slot->depth))
     return record_error(*ctx, GL_INVALID_VALUE);
+  if (slot->compressed && !block_aligned(*slot->compressed, *slot, x, y, width, height))
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0 || depth == 0 || !pixels) return;
   // A draw may still hold this image (texture/image.hpp): write a copy unless the
   // object is its only holder.
   release_images(*ctx);
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
-  unpack_into(store, const_cast<TextureImage&>(*slot), dims, x, y, z, width, height, depth, format, type, pixels);
+  auto& img = const_cast<TextureImage&>(*slot);
+  unpack_into(store, img, dims, x, y, z, width, height, depth, format, type, pixels);
+  if (img.compressed)
+    for (int k = 0; k < depth; ++k) encode_blocks(img, x, y, z + k, width, height);
   generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
@@ -383,13 +434,22 @@ void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
       default: return false;
     }
   };
-  const TexelFormatInfo* info = img ? &texel_format_info(img->format) : nullptr;
+  // A compressed image reports its format's nominal bits (texture/compressed.hpp).
+  TexelFormatInfo bits = img ? texel_format_info(img->format) : TexelFormatInfo{};
+  if (img && img->compressed) {
+    const CompressedFormat& c = *img->compressed;
+    bits.red = c.red, bits.green = c.green, bits.blue = c.blue, bits.alpha = c.alpha;
+    bits.luminance = c.luminance, bits.intensity = c.intensity;
+  }
+  const TexelFormatInfo* info = img ? &bits : nullptr;
   switch (pname) {
     case GL_TEXTURE_WIDTH: v = img ? img->width : 0; break;
     case GL_TEXTURE_HEIGHT: v = img ? img->height : 0; break;
     case GL_TEXTURE_DEPTH: v = img ? img->depth : 0; break;
     case GL_TEXTURE_BORDER: v = img ? img->border : 0; break;
-    case GL_TEXTURE_INTERNAL_FORMAT: v = img ? reported_internal_format(img->internal_format) : 1; break;
+    case GL_TEXTURE_INTERNAL_FORMAT:
+      v = !img ? 1 : img->compressed ? GLint(img->compressed->internal_format) : reported_internal_format(img->internal_format);
+      break;
     case GL_TEXTURE_RED_SIZE: v = has(pname) ? info->red : 0; break;
     case GL_TEXTURE_GREEN_SIZE: v = has(pname) ? info->green : 0; break;
     case GL_TEXTURE_BLUE_SIZE: v = has(pname) ? info->blue : 0; break;
@@ -397,10 +457,11 @@ void get_level_parameter(GLenum target, GLint level, GLenum pname, T* out) {
     case GL_TEXTURE_LUMINANCE_SIZE: v = has(pname) ? info->luminance : 0; break;
     case GL_TEXTURE_INTENSITY_SIZE: v = has(pname) ? info->intensity : 0; break;
     case GL_TEXTURE_DEPTH_SIZE: v = has(pname) ? info->depth : 0; break;
-    case GL_TEXTURE_COMPRESSED: v = 0; break;
+    case GL_TEXTURE_COMPRESSED: v = img && img->compressed; break;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
-      // Only compressed images have one.
-      if (img) return record_error(*ctx, GL_INVALID_OPERATION);
+      // Only compressed images have one, and proxies none (Mesa).
+      if (img && (!img->compressed || t->proxy)) return record_error(*ctx, GL_INVALID_OPERATION);
+      if (img) v = GLint(img->compressed->image_bytes(img->width, img->height, img->depth));
       break;
     default: return record_error(*ctx, GL_INVALID_ENUM);
   }
@@ -522,6 +583,8 @@ MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, G
   if (const GLenum e = pixel::check_format_and_type(format, type); e != GL_NO_ERROR) return record_error(*ctx, e);
   const TextureImage* img = level_image(*ctx, *t, level);
   if (!img || img->width == 0 || img->height == 0 || img->depth == 0) return;
+  const std::shared_ptr<TextureImage> read_back = read_back_image(*img);
+  if (read_back) img = read_back.get();
   if (is_color_format(format) && img->base == GL_DEPTH_COMPONENT) return record_error(*ctx, GL_INVALID_OPERATION);
   if (is_depth_format(format) && img->base != GL_DEPTH_COMPONENT) return record_error(*ctx, GL_INVALID_OPERATION);
   if (format == GL_STENCIL_INDEX) return record_error(*ctx, GL_INVALID_OPERATION);
@@ -535,13 +598,21 @@ MGLAPI void APIENTRY mglGetTexImage(GLenum target, GLint level, GLenum format, G
   const bool via_float = (format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA) && type != GL_BYTE &&
                          type != GL_SHORT && type != GL_INT && type != GL_FLOAT;
   const pixel::PixelDesc rgba_float = *pixel::client_desc(GL_RGBA, GL_FLOAT);
-  std::vector<float> floats(via_float ? std::size_t(img->width) * 4 : 0);
+  std::vector<float> floats(via_float || read_back ? std::size_t(img->width) * 4 : 0);
   auto* base = static_cast<std::uint8_t*>(pixels);
   for (int z = 0; z < img->depth; ++z)
     for (int y = 0; y < img->height; ++y) {
       std::uint8_t* row = base + layout.offset + std::size_t(z) * layout.image_stride + std::size_t(y) * layout.row_stride;
       if (img->base == GL_DEPTH_COMPONENT) {
         pack_depth_row(img->format, img->row(y, z), type, row, std::size_t(img->width));
+      } else if (read_back) {
+        // Mesa decompresses such an image on the CPU into float RGBA (texgetimage.c
+        // get_tex_rgba_compressed: its fetch functions' UBYTE_TO_FLOAT, k / 255 rounded to
+        // nearest) and converts from there.
+        const std::vector<std::uint8_t> rgba = rgba_texels(*img, 0, y, z, img->width, 1);
+        for (std::size_t i = 0; i < rgba.size(); ++i) floats[i] = float(rgba[i]) / 255.0f;
+        pixel::convert_row(rgba_float, reinterpret_cast<const std::uint8_t*>(floats.data()), *dst, row,
+                           std::size_t(img->width), rebase);
       } else if (via_float) {
         auto* f = reinterpret_cast<std::uint8_t*>(floats.data());
         pixel::convert_row(src, img->row(y, z), rgba_float, f, std::size_t(img->width), rebase);
@@ -832,6 +903,46 @@ std::shared_ptr<TextureImage> half_image(const TextureImage& src) {
   return dst;
 }
 
+// GL_GENERATE_MIPMAP of a compressed image as Mesa does it (mipmap.c
+// generate_mipmap_compressed; llvmpipe cannot render into a compressed format): the
+// base level decoded to 8-bit texels, each level the box filter of the one above in
+// those texels (do_row: the sum of four truncated by 4, an edge of 1 counting twice),
+// compressed as an upload of it.
+template <typename Levels>
+void generate_compressed_mipmaps(Levels& levels, GLint level, GLint max_level) {
+  const TextureImage& base = *levels[std::size_t(level)];
+  int w = base.width, h = base.height;
+  // The base level as glGetTexImage reads it (Mesa reads it so).
+  const std::shared_ptr<TextureImage> read_back = read_back_image(base);
+  std::vector<std::uint8_t> rgba = rgba_texels(read_back ? *read_back : base, 0, 0, 0, w, h);
+  for (GLint l = level + 1; l < kMaxTextureLevels && l <= max_level && (w > 1 || h > 1); ++l) {
+    const int dw = std::max(1, w / 2), dh = std::max(1, h / 2);
+    std::vector<std::uint8_t> next(std::size_t(dw) * std::size_t(dh) * 4);
+    for (int j = 0; j < dh; ++j)
+      for (int i = 0; i < dw; ++i) {
+        const std::size_t x0 = std::size_t(2 * i < w ? 2 * i : 0), x1 = std::size_t(w > 1 ? 2 * i + 1 : 0);
+        const std::size_t y0 = std::size_t(2 * j < h ? 2 * j : 0), y1 = std::size_t(h > 1 ? 2 * j + 1 : 0);
+        const auto at = [&](std::size_t x, std::size_t y) { return rgba.data() + (y * std::size_t(w) + x) * 4; };
+        for (int c = 0; c < 4; ++c)
+          next[(std::size_t(j) * std::size_t(dw) + std::size_t(i)) * 4 + std::size_t(c)] =
+              std::uint8_t((at(x0, y0)[c] + at(x1, y0)[c] + at(x0, y1)[c] + at(x1, y1)[c]) / 4);
+      }
+    auto img = std::make_shared<TextureImage>();
+    img->width = dw, img->height = dh, img->depth = 1;
+    img->internal_format = base.internal_format;
+    img->base = base.base;
+    img->format = base.format;
+    img->compressed = base.compressed;
+    img->texels.assign(std::size_t(dw) * std::size_t(dh) * img->texel_bytes(), 0);
+    img->blocks = reused_storage(levels[std::size_t(l)].get(), *img);
+    store_rgba_texels(*img, next.data(), 0, 0, 0, dw, dh);
+    encode_blocks(*img, 0, 0, 0, dw, dh);
+    levels[std::size_t(l)] = std::move(img);
+    rgba = std::move(next);
+    w = dw, h = dh;
+  }
+}
+
 // After `level` of a 1D, 2D or cube-face image changed: the levels below it, when the
 // object generates them (Mesa's check_gen_mipmap: at the base level, below MAX_LEVEL).
 void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level) {
@@ -839,6 +950,8 @@ void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level) 
   if (!p.generate_mipmap || level != p.base_level || level >= p.max_level || t.target == TextureTarget::t3D) return;
   auto& levels = object.images[std::size_t(t.face)];
   const TextureImage* base = levels[std::size_t(level)].get();
+  if (base && base->compressed && base->width > 0 && base->height > 0)
+    return generate_compressed_mipmaps(levels, level, p.max_level);
   if (!base || !generates_mipmaps(base->format) || base->width == 0 || base->height == 0) return;
   for (GLint l = level + 1; l < kMaxTextureLevels && l <= p.max_level; ++l) {
     const TextureImage& above = *levels[std::size_t(l - 1)];
@@ -910,11 +1023,12 @@ void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal_format
   if (slot == before || !slot) return;  // an error was recorded
   // No client data to match: Mesa's table choice (format and type GL_NONE).
   auto img = std::make_shared<TextureImage>(*slot);
-  img->format = choose_texel_format(GLint(internal_format), GL_NONE, GL_NONE);
+  if (!img->compressed) img->format = choose_texel_format(GLint(internal_format), GL_NONE, GL_NONE);
   img->texels.assign(std::size_t(img->width) * std::size_t(img->height) * img->texel_bytes(), 0);
   // The border is stripped as glTexImage strips it: the inside is read.
   copy_from_framebuffer(*ctx, *img, 0, 0, 0, std::int64_t(x) + border, std::int64_t(y) + (dims > 1 ? border : 0),
                         img->width, dims > 1 ? img->height : 1);
+  if (img->compressed) encode_blocks(*img, 0, 0, 0, img->width, img->height);
   slot = std::move(img);
   generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
@@ -936,12 +1050,16 @@ void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLi
   };
   if (outside(xoffset, width, slot->width) || outside(yoffset, height, slot->height) || outside(zoffset, 1, slot->depth))
     return record_error(*ctx, GL_INVALID_VALUE);
+  if (slot->compressed && !block_aligned(*slot->compressed, *slot, xoffset, yoffset, width, height))
+    return record_error(*ctx, GL_INVALID_OPERATION);
   if (slot->base == GL_DEPTH_COMPONENT ? !ctx->framebuffer.has_depth() : ctx->read_buffer == GL_NONE)
     return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0) return;
   release_images(*ctx);
   if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
-  copy_from_framebuffer(*ctx, const_cast<TextureImage&>(*slot), xoffset, yoffset, zoffset, x, y, width, height);
+  auto& img = const_cast<TextureImage&>(*slot);
+  copy_from_framebuffer(*ctx, img, xoffset, yoffset, zoffset, x, y, width, height);
+  if (img.compressed) encode_blocks(img, xoffset, yoffset, zoffset, width, height);
   generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
@@ -972,34 +1090,115 @@ MGLAPI void APIENTRY mglCopyTexSubImage3D(GLenum target, GLint level, GLint xoff
   copy_tex_sub_image(3, target, level, xoffset, yoffset, zoffset, x, y, width, height);
 }
 
-// --- Compressed images: no compressed internal format is offered ---
+// --- Compressed images (§ 3.8.3; the formats of texture/compressed.hpp) ---
 
 namespace {
 
-void compressed_image(int dims, GLenum target, GLint level) {
+// Mesa's compressed_tex_size: _mesa_format_image_size in 32-bit unsigned arithmetic, so
+// that a negative size gives what Mesa compares imageSize with.
+GLsizei mesa_image_size(const CompressedFormat& f, GLsizei w, GLsizei h, GLsizei d) {
+  const std::uint32_t bw = f.block_width, bh = f.block_height;
+  const std::uint32_t wb = (std::uint32_t(w) + bw - 1) / bw, hb = (std::uint32_t(h) + bh - 1) / bh;
+  return GLsizei(wb * hb * std::uint32_t(d) * f.block_bytes);
+}
+
+// Mesa's order (teximage.c compressed_texture_error_check, then teximage): the target,
+// whether it may be compressed (2D and cube maps: no 1D or 3D texture of these
+// formats), the format, the level, the border (GL_INVALID_OPERATION), imageSize, then
+// the dimensions as glTexImage checks them.
+void compressed_image(int dims, GLenum target, GLint level, GLenum internal_format, GLsizei width, GLsizei height,
+                      GLsizei depth, GLint border, GLsizei size, const void* data) {
   Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const auto t = image_target(target, dims, Use::tex_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
-  (void)level;
-  record_error(*ctx, GL_INVALID_ENUM);  // the internal format: none is compressed
+  if (t->target != TextureTarget::t2D && t->target != TextureTarget::cube) return record_error(*ctx, GL_INVALID_ENUM);
+  const CompressedFormat* f = compressed_format(GLint(internal_format));
+  if (!f) return record_error(*ctx, GL_INVALID_ENUM);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (border != 0) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (dims < 3) depth = 1;
+  if (mesa_image_size(*f, width, height, depth) != size) return record_error(*ctx, GL_INVALID_VALUE);
+  const GLint limit = max_size(t->target) >> level;
+  bool fits = width >= 0 && height >= 0 && width <= limit && height <= limit && power_of_two_size(width, 0) &&
+              power_of_two_size(height, 0);
+  if (t->target == TextureTarget::cube && width != height) fits = false;
+  TextureObject& object = object_for(*ctx, *t);
+  auto& slot = object.images[std::size_t(t->face)][std::size_t(level)];
+  auto img = std::make_shared<TextureImage>();
+  if (t->proxy && !fits) {
+    img->internal_format = 0;
+    img->base = 0;
+    slot = std::move(img);
+    return;
+  }
+  if (!fits) return record_error(*ctx, GL_INVALID_VALUE);
+  img->width = width;
+  img->height = height;
+  img->depth = 1;
+  img->internal_format = GLint(internal_format);
+  img->base = f->base;
+  img->format = f->decoded;
+  img->compressed = f;
+  if (t->proxy) {
+    slot = std::move(img);
+    return;
+  }
+  try {
+    img->texels.assign(std::size_t(width) * std::size_t(height) * img->texel_bytes(), 0);
+    img->blocks.assign(std::size_t(size), 0);
+  } catch (const std::bad_alloc&) {
+    return record_error(*ctx, GL_OUT_OF_MEMORY);
+  }
+  if (data && size > 0) std::memcpy(img->blocks.data(), data, std::size_t(size));
+  decode_blocks(*img, 0, 0, 0, width, height);
+  slot = std::move(img);
+  generate_mipmaps(object, *t, level);
 }
 
-// Mesa's order: the target (no format is compressed in 1D, and none of Mesa's ETC2, S3TC
-// or FXT1 formats in 3D, so those targets fail), then the format, which is never a
-// specific compressed one here: GL_INVALID_ENUM for a generic compressed format (GL 2.1
-// and later say so), else GL_INVALID_OPERATION, since it cannot match the image's.
-// The level and the image come after the format and are never reached.
-void compressed_sub_image(int dims, GLenum target, GLenum format) {
+// Mesa's order (compressed_subtexture_target_check, compressed_subtexture_error_check):
+// the target (no 1D compressed texture; 3D: GL_INVALID_OPERATION for these formats),
+// the format (GL_INVALID_ENUM for a generic compressed one, GL 2.1 and later say so,
+// else GL_INVALID_OPERATION), the level, imageSize, the image and its format, negative
+// sizes, the region (inside the image, on block boundaries).
+void compressed_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                          GLsizei depth, GLenum format, GLsizei size, const void* data) {
   Context* ctx = api::context_changing(dirty::kRaster);
   if (!ctx) return;
   const bool face = target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
   if (dims == 3 && target == GL_TEXTURE_3D) return record_error(*ctx, GL_INVALID_OPERATION);
   if (dims != 2 || (target != GL_TEXTURE_2D && !face)) return record_error(*ctx, GL_INVALID_ENUM);
-  const bool generic = format == GL_COMPRESSED_ALPHA || format == GL_COMPRESSED_LUMINANCE ||
-                       format == GL_COMPRESSED_LUMINANCE_ALPHA || format == GL_COMPRESSED_INTENSITY ||
-                       format == GL_COMPRESSED_RGB || format == GL_COMPRESSED_RGBA;
-  record_error(*ctx, generic ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
+  const CompressedFormat* f = compressed_format(GLint(format));
+  if (!f) {
+    const bool generic = format == GL_COMPRESSED_ALPHA || format == GL_COMPRESSED_LUMINANCE ||
+                         format == GL_COMPRESSED_LUMINANCE_ALPHA || format == GL_COMPRESSED_INTENSITY ||
+                         format == GL_COMPRESSED_RGB || format == GL_COMPRESSED_RGBA;
+    return record_error(*ctx, generic ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
+  }
+  const auto t = image_target(target, dims, Use::sub_image);
+  if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
+  if (mesa_image_size(*f, width, height, 1) != size) return record_error(*ctx, GL_INVALID_VALUE);
+  auto& slot = object_for(*ctx, *t).images[std::size_t(t->face)][std::size_t(level)];
+  if (!slot) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (slot->internal_format != GLint(format)) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (width < 0 || height < 0 || depth < 0) return record_error(*ctx, GL_INVALID_VALUE);
+  if (x < 0 || std::int64_t(x) + width > slot->width || y < 0 || std::int64_t(y) + height > slot->height)
+    return record_error(*ctx, GL_INVALID_VALUE);
+  if (!block_aligned(*f, *slot, x, y, width, height)) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (!data || width == 0 || height == 0) return;
+  release_images(*ctx);
+  if (slot.use_count() > 1) slot = std::make_shared<TextureImage>(*slot);
+  auto& img = const_cast<TextureImage&>(*slot);
+  // The given blocks, row by row, into the image's.
+  const std::size_t across = std::size_t((img.width + f->block_width - 1) / f->block_width);
+  const std::size_t row = std::size_t((width + f->block_width - 1) / f->block_width) * f->block_bytes;
+  const auto* src = static_cast<const std::uint8_t*>(data);
+  for (int by = 0; by * f->block_height < height; ++by)
+    std::memcpy(img.blocks.data() + ((std::size_t(y / f->block_height + by)) * across + std::size_t(x / f->block_width)) *
+                                        f->block_bytes,
+                src + std::size_t(by) * row, row);
+  decode_blocks(img, x, y, 0, width, height);
+  generate_mipmaps(object_for(*ctx, *t), *t, level);
 }
 
 // The bytes a compiled glCompressedTexImage copies (§ 5.4: the image is taken at
@@ -1013,49 +1212,53 @@ MGLAPI void APIENTRY mglCompressedTexImage1D(GLenum target, GLint level, GLenum 
                                              GLint border, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexImage1D, target, level, internalformat, width, border, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_image(1, target, level);
+  compressed_image(1, target, level, internalformat, width, 1, 1, border, size, data);
 }
 MGLAPI void APIENTRY mglCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
                                              GLsizei height, GLint border, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexImage2D, target, level, internalformat, width, height, border, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_image(2, target, level);
+  compressed_image(2, target, level, internalformat, width, height, 1, border, size, data);
 }
 MGLAPI void APIENTRY mglCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
                                              GLsizei height, GLsizei depth, GLint border, GLsizei size,
                                              const void* data) {
   MGL_COMPILE(mglCompressedTexImage3D, target, level, internalformat, width, height, depth, border, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_image(3, target, level);
+  compressed_image(3, target, level, internalformat, width, height, depth, border, size, data);
 }
 MGLAPI void APIENTRY mglCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width,
                                                 GLenum format, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage1D, target, level, xoffset, width, format, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(1, target, format);
+  compressed_sub_image(1, target, level, xoffset, 0, width, 1, 1, format, size, data);
 }
 MGLAPI void APIENTRY mglCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
                                                 GLsizei width, GLsizei height, GLenum format, GLsizei size,
                                                 const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage2D, target, level, xoffset, yoffset, width, height, format, size,
               lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(2, target, format);
+  compressed_sub_image(2, target, level, xoffset, yoffset, width, height, 1, format, size, data);
 }
 MGLAPI void APIENTRY mglCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
                                                 GLint zoffset, GLsizei width, GLsizei height, GLsizei depth,
                                                 GLenum format, GLsizei size, const void* data) {
   MGL_COMPILE(mglCompressedTexSubImage3D, target, level, xoffset, yoffset, zoffset, width, height, depth, format,
               size, lists::copy_bytes(data, compiled_size(size)));
-  compressed_sub_image(3, target, format);
+  (void)zoffset;
+  compressed_sub_image(3, target, level, xoffset, yoffset, width, height, depth, format, size, data);
 }
-MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void*) {
+MGLAPI void APIENTRY mglGetCompressedTexImage(GLenum target, GLint level, void* img) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   const auto t = image_target(target, 0, Use::get_image);
   if (!t) return record_error(*ctx, GL_INVALID_ENUM);
   if (level < 0 || level >= max_levels(t->target)) return record_error(*ctx, GL_INVALID_VALUE);
-  // Every image is uncompressed, an absent one too (§ 6.1.4; Mesa answers an absent 1D
-  // or 2D level GL_INVALID_VALUE and an absent cube face or 3D level nothing, from
-  // glGetTextureSubImage's dimension checks).
-  record_error(*ctx, GL_INVALID_OPERATION);
+  // An image stored uncompressed has no compressed form, an absent one neither (§ 6.1.4;
+  // Mesa answers an absent 1D or 2D level GL_INVALID_VALUE and an absent cube face or 3D
+  // level nothing, from glGetTextureSubImage's dimension checks). The blocks are
+  // written tightly: GL 1.5 has no pack state for compressed images.
+  const TextureImage* image = level_image(*ctx, *t, level);
+  if (!image || !image->compressed) return record_error(*ctx, GL_INVALID_OPERATION);
+  if (img && !image->blocks.empty()) std::memcpy(img, image->blocks.data(), image->blocks.size());
 }

@@ -88,9 +88,8 @@ bool query_texture_state(const Context& ctx, GLenum pname, StateValue& out) {
     case GL_MAX_3D_TEXTURE_SIZE: return one(K::Integer, kMax3DTextureSize);
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: return one(K::Integer, kMaxCubeMapTextureSize);
     case GL_MAX_TEXTURE_LOD_BIAS: return one(K::Float, kMaxTextureLodBias);
-    // No compressed internal format is offered (GL 1.5 requires none).
-    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: return one(K::Integer, 0.0);
-    case GL_COMPRESSED_TEXTURE_FORMATS: out.kind = K::Integer; return true;
+    // GL_NUM_COMPRESSED_TEXTURE_FORMATS and GL_COMPRESSED_TEXTURE_FORMATS are the texture
+    // stage's table of formats (texture/compressed.hpp), answered by glGet (api/state.cpp).
     default: return false;
   }
 }

@@ -1,5 +1,7 @@
 #include "texture/formats.hpp"
 
+#include "texture/compressed.hpp"
+
 namespace mgl {
 
 using pixel::Elem;
@@ -61,7 +63,9 @@ std::optional<GLenum> base_internal_format(GLint f) {
     case GL_DEPTH_COMPONENT16:
     case GL_DEPTH_COMPONENT24:
     case GL_DEPTH_COMPONENT32: return GL_DEPTH_COMPONENT;
-    default: return std::nullopt;
+    default:
+      if (const CompressedFormat* c = compressed_format(f)) return c->base;
+      return std::nullopt;
   }
 }
 

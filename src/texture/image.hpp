@@ -8,6 +8,7 @@
 // samples the images it was given.
 #pragma once
 
+#include "texture/compressed.hpp"
 #include "texture/formats.hpp"
 
 #include <GL/gl.h>
@@ -29,6 +30,11 @@ struct TextureImage {
   // Rows of `width` texels of texel_format_info(format).desc, bottom row first, then
   // the images of a 3D texture; tightly packed.
   std::vector<std::uint8_t> texels;
+  // An image stored compressed (texture/compressed.hpp): its format and blocks, which
+  // glGetCompressedTexImage returns; `texels` hold what they decode to, in `format`
+  // (the format's `decoded`).
+  const CompressedFormat* compressed = nullptr;
+  std::vector<std::uint8_t> blocks;
 
   std::size_t texel_bytes() const { return std::size_t(texel_format_info(format).desc.bytes()); }
   std::size_t row_bytes() const { return std::size_t(width) * texel_bytes(); }

@@ -69,7 +69,8 @@ std::optional<SamplerView> make_view(const TextureUnit& unit) {
     for (int l = base; l <= (mipmapped ? last : base); ++l) {
       const std::shared_ptr<const TextureImage>& img = obj.images[std::size_t(f)][std::size_t(l)];
       const int k = l - base;
-      if (!img || img->format != b->format || img->internal_format != b->internal_format) return std::nullopt;
+      if (!img || img->format != b->format || img->compressed != b->compressed || img->internal_format != b->internal_format)
+        return std::nullopt;
       if (img->width != std::max(1, b->width >> k)) return std::nullopt;
       if (v.dims >= 2 && img->height != std::max(1, b->height >> k)) return std::nullopt;
       if (v.dims == 3 && img->depth != std::max(1, b->depth >> k)) return std::nullopt;
@@ -111,7 +112,9 @@ std::optional<SamplerView> make_view(const TextureUnit& unit) {
   }
   v.needs_lod = mip_filter(v.min_filter) || v.min_filter != v.mag_filter;
   const auto aos_wrap = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
-  v.aos = fits_8unorm(v.format) && !v.compare && aos_wrap(v.wrap_s) && (v.dims < 2 || aos_wrap(v.wrap_t)) &&
+  // A compressed image samples as llvmpipe samples its compressed format (its decoded
+  // texels are what llvmpipe's fetch yields).
+  v.aos = fits_8unorm(v.format) && (!b->compressed || b->compressed->fits_8unorm) && !v.compare && aos_wrap(v.wrap_s) && (v.dims < 2 || aos_wrap(v.wrap_t)) &&
           (v.dims < 3 || aos_wrap(v.wrap_r)) &&
           // Cube maps with a mip filter have a LOD per pixel: the 8-bit sampler takes
           // them only when one filter serves both minification and magnification.

@@ -61,12 +61,14 @@ enum HandOp : int {
   kReadBack,
   kGlu,
   kGlut,
+  kCompressed,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu", "glut"};
+                                    "multidrawarrays", "readback", "glu", "glut",
+                                    "compressed"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -207,6 +209,55 @@ class Stream {
   GLenum buffer_target() {
     static const GLenum targets[] = {GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER};
     return in_.enumerant(targets, 2);
+  }
+
+  // The compressed formats (texture/compressed.hpp), which the registry's groups do not
+  // name: images given as random blocks or compressed from random texels, sub-images,
+  // read-backs. Sizes up to 16 (the read-backs of the generated calls fit the output
+  // block) and 32768 (too large), odd and negative ones on miniGL's side alone (Mesa
+  // takes sizes that are no power of two); imageSize right, off by one or random, never
+  // beyond the scratch block (a list compiling the call copies that many bytes).
+  void compressed() {
+    static const GLenum formats[] = {0x83F0, 0x83F1, 0x83F2, 0x83F3, GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, 0x8C70, 0x8C72};
+    const GLenum f = formats[in_.u8() % 8];
+    const auto dim = [&]() -> GLsizei {
+      const std::uint8_t b = in_.u8();
+      if (!differential_ && (b & 0xC0) == 0xC0) return static_cast<GLsizei>(in_.size(kSized));
+      return b % 16 == 15 ? 32768 : 1 << (b % 5);
+    };
+    const GLsizei w = dim(), h = dim();
+    const GLsizei bytes = f == 0x83F0 || f == 0x83F1 ? 8 : 16;
+    const auto blocks = [](GLsizei n) { return n > 0 ? (n + 3) / 4 : 0; };
+    GLsizei size = static_cast<GLsizei>(std::min<std::int64_t>(std::int64_t(blocks(w)) * blocks(h) * bytes, 65536));
+    switch (in_.u8() % 8) {
+      case 0: size += 1; break;
+      case 1: size = -1; break;
+      case 2: size = static_cast<GLsizei>(in_.u16()); break;
+      default: break;
+    }
+    const GLenum target = (in_.u8() & 3) == 0 ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + in_.u8() % 6 : GL_TEXTURE_2D;
+    const GLint level = static_cast<GLint>(in_.u8() % 5);
+    switch (in_.u8() % 5) {
+      case 0:
+      case 1: glCompressedTexImage2D(target, level, f, w, h, 0, size, scratch_block()); break;
+      case 2: {
+        static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT_4_4_4_4, GL_BYTE};
+        static const GLenum fmts[] = {GL_RGBA, GL_RGB, GL_LUMINANCE_ALPHA, GL_BGRA};
+        if (w <= 16 && h <= 16)
+          glTexImage2D(target, level, static_cast<GLint>(f), w, h, 0, fmts[in_.u8() % 4], types[in_.u8() % 4],
+                       scratch_block());
+        break;
+      }
+      case 3: {
+        const GLint x = static_cast<GLint>(in_.u8() % 6) * 2 - 2, y = static_cast<GLint>(in_.u8() % 6) * 2 - 2;
+        if (in_.u8() & 1)
+          glCompressedTexSubImage2D(target, level, x, y, w, h, f, size, scratch_block());
+        else if (w <= 16 && h <= 16)
+          glTexSubImage2D(target, level, x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, scratch_block());
+        break;
+      }
+      default: glGetCompressedTexImage(target, level, output_block()); break;
+    }
   }
 
   void hand(int op) {
@@ -379,6 +430,7 @@ class Stream {
           glReadPixels(0, 0, s->width, s->height, GL_RGBA, GL_UNSIGNED_BYTE, output_block());
         break;
       }
+      case kCompressed: compressed(); break;
       case kGlu:
         if constexpr (kMiniGL) {
           if (!differential_) glu();

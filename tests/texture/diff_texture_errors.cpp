@@ -378,23 +378,94 @@ void texture_pixel_store(Env& env) {
   glDeleteTextures(1, &t3);
 }
 
-// The compressed-image commands (§ 3.8.3) and queries. miniGL offers no specific
-// compressed format (GL 1.5 requires none); Mesa lists its extensions' FXT1, S3TC and
-// ETC2/EAC formats (tests/render/expected-differences.txt, compressed-texture-formats),
-// which are left out here. Every other call gets Mesa's error: the generic formats and
-// the uncompressed ones are no compressed format to glCompressedTexImage, the sub-image
-// commands check the target (no 1D compressed texture, no 3D one for these formats),
-// then the format, before the level and the image; an uncompressed image has no
-// compressed form to read back.
+// The errors of glCompressedTexImage and glCompressedTexSubImage with a format that is
+// compressed (DXT1 RGB 0x83F0, DXT1 RGBA 0x83F1, DXT3 0x83F2, DXT5 0x83F3), and of the
+// uncompressed commands into such images: Mesa's order, target, format, level, border,
+// imageSize, dimensions; sub-images inside the image and on block boundaries.
+void texture_compressed_s3tc_errors(Log& log, const void* p) {
+  const GLenum dxt1 = 0x83F0, dxt1a = 0x83F1, dxt3 = 0x83F2, dxt5 = 0x83F3;
+  GLuint tex[2];
+  glGenTextures(2, tex);
+  glBindTexture(GL_TEXTURE_2D, tex[0]);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, tex[1]);
+  MGL_CALL(log, glCompressedTexImage1D(GL_TEXTURE_1D, 0, dxt1, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage1D(GL_PROXY_TEXTURE_1D, 0, dxt1, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage3D(GL_TEXTURE_3D, 0, dxt5, 4, 4, 1, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage3D(GL_PROXY_TEXTURE_3D, 0, dxt5, 4, 4, 1, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, -1, dxt1, 4, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 20, dxt1, 4, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 4, 4, 1, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 4, 4, 0, 7, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 4, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt3, 4, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 4, 4, 0, -8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, -4, 4, 0, 0, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, -4, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 1 << 20, 4, 0, (1 << 18) * 8, nullptr));
+  MGL_CALL(log, glCompressedTexImage2D(GL_PROXY_TEXTURE_2D, 0, dxt1, 1 << 20, 4, 0, (1 << 18) * 8, nullptr));
+  log_level(log, "failed DXT1 proxy", GL_PROXY_TEXTURE_2D, 0, 0);
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, dxt1, 8, 4, 0, 16, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_CUBE_MAP, 0, dxt1, 4, 4, 0, 8, p));
+  MGL_CALL(log, glCompressedTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, dxt1, 4, 4, 0, 8, p));
+  // Uncompressed data into the formats: 2D and cube maps, without a border.
+  MGL_CALL(log, glTexImage1D(GL_TEXTURE_1D, 0, GLint(dxt1), 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glTexImage3D(GL_TEXTURE_3D, 0, GLint(dxt5), 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glTexImage2D(GL_TEXTURE_2D, 0, GLint(dxt1), 6, 6, 1, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glTexImage2D(GL_TEXTURE_2D, 0, GLint(dxt1a), 8, 8, 0, GL_DEPTH_COMPONENT, GL_FLOAT, p));
+  MGL_CALL(log, glCopyTexImage1D(GL_TEXTURE_1D, 0, dxt1, 0, 0, 4, 0));
+  // Sub-images of an 8x8 DXT1 image.
+  MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, dxt1, 8, 8, 0, 32, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 4, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 2, 0, 4, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 4, 2, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 4, dxt1, 16, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, -4, 0, 4, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, dxt1, 16, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, dxt5, 16, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 1, 0, 0, 4, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -4, 4, dxt1, 0, p));
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, dxt1, 0, p));
+  MGL_CALL(log, glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, dxt1, 8, p));
+  MGL_CALL(log, glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 1, dxt1, 8, p));
+  MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 0, 3, 4, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, p));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 0, 0, 4, 4));
+  MGL_CALL(log, glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 0, 0, 4, 4));
+  log_level(log, "DXT1 8x8", GL_TEXTURE_2D, 0);
+  std::vector<std::uint8_t> out(64, 0x5A);
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.data()));
+  log.bytes("DXT1 8x8 blocks", out.data(), out.size());
+  // An absent level: GL_INVALID_OPERATION (§ 6.1.4; Mesa GL_INVALID_VALUE, as above).
+  log.error("glGetCompressedTexImage of an absent level of a DXT1 texture",
+            (glGetCompressedTexImage(GL_TEXTURE_2D, 1, out.data()), glGetError()))
+      .spec({GL_INVALID_OPERATION});
+  // A generic format stored as DXT1 takes no DXT1 sub-image (its internal format differs).
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  MGL_CALL(log, glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, dxt1, 8, p));
+  MGL_CALL(log, glGetCompressedTexImage(GL_TEXTURE_2D, 0, out.data()));
+  log_level(log, "GL_COMPRESSED_RGB 8x8", GL_TEXTURE_2D, 0);
+  glDeleteTextures(2, tex);
+}
+
+// The compressed-image commands (§ 3.8.3) and queries. miniGL lists the S3TC formats of
+// Mesa's list (DXT1 RGB, DXT3, DXT5); Mesa lists FXT1 and ETC2/EAC formats too
+// (tests/render/expected-differences.txt, compressed-texture-formats), which are left
+// out here. Every call gets Mesa's error: the generic formats and the uncompressed ones
+// are no compressed format to glCompressedTexImage, the sub-image commands check the
+// target (no 1D compressed texture, no 3D one for these formats), then the format,
+// before the level and the image; an uncompressed image has no compressed form to read
+// back; then the S3TC formats' own errors (texture_compressed_s3tc_errors).
 void texture_compressed(Env& env) {
   Log& log = env.log;
   GLint n = kIntSentinel;
   glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
-  log.integers("GL_NUM_COMPRESSED_TEXTURE_FORMATS", &n, 1).spec({0});
+  log.integers("GL_NUM_COMPRESSED_TEXTURE_FORMATS", &n, 1).spec({3});
   GLint formats[32];
   std::fill(std::begin(formats), std::end(formats), kIntSentinel);
   glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS, formats);
-  log.integers("GL_COMPRESSED_TEXTURE_FORMATS: nothing written", formats, 1).spec({double(kIntSentinel)});
+  // Mesa's list: FXT1 RGB and RGBA, then DXT1 RGB, DXT3, DXT5, then ETC2/EAC.
+  log.integers("GL_COMPRESSED_TEXTURE_FORMATS", formats, 4).spec({0x83F0, 0x83F2, 0x83F3, double(kIntSentinel)});
   err(log, "format queries");
   const auto px = pattern(4096);
   const void* p = px.data();
@@ -507,6 +578,7 @@ void texture_compressed(Env& env) {
   glEnd();
   err(log, "glGetCompressedTexImage inside glBegin/glEnd");
   glDeleteTextures(3, tex);
+  texture_compressed_s3tc_errors(log, p);
 }
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -26,6 +26,9 @@ void texture_display_lists(Env&);
 void texture_copy_images(Env&);
 void texture_generate_mipmap(Env&);
 void texture_compressed(Env&);
+void texture_compressed_uploads(Env&);
+void texture_compressed_blocks(Env&);
+void texture_compressed_mipmaps_and_lists(Env&);
 void fog_state(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -32,6 +32,10 @@ const std::vector<Sequence>& sequences() {
       {"texture: glCopyTexImage and glCopyTexSubImage", "[texture][copy]", texture_copy_images, {}},
       {"texture: GL_GENERATE_MIPMAP", "[texture][images]", texture_generate_mipmap, {}},
       {"texture: compressed images, formats and errors", "[texture][errors]", texture_compressed, {}},
+      {"texture: S3TC compressor from uncompressed uploads", "[texture][compressed]", texture_compressed_uploads, {}},
+      {"texture: S3TC decoder, compressed sub-images", "[texture][compressed]", texture_compressed_blocks, {}},
+      {"texture: compressed mipmaps, cube faces, lists and proxies", "[texture][compressed]",
+       texture_compressed_mipmaps_and_lists, {}},
       {"texture: depth formats uploaded and read back", "[texture][images]", texture_image_depth_formats, {}},
       {"fog: glFog values and errors, GL_FOG_BIT, lists, texture matrices per unit", "[fog][errors]", fog_state, {}},
   };

@@ -1,0 +1,147 @@
+#include "texture/compressed.hpp"
+
+#include "texture/codecs.hpp"
+#include "texture/image.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+namespace mgl {
+
+namespace {
+
+// Mesa's order of GL_COMPRESSED_TEXTURE_FORMATS (texcompress.c
+// _mesa_get_compressed_formats): FXT1, then S3TC DXT1 RGB, DXT3, DXT5, then the ETC2
+// and EAC formats; DXT1 RGBA is accepted but not listed ("all transparent pixels become
+// black"), and so are the formats Mesa has for generic storage only here (LATC).
+constexpr CompressedFormat kFormats[] = {
+    // format, base, block w h bytes, listed, fits_8unorm, decoded, bits R G B A L I, codecs
+    {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_RGB, 4, 4, 8, true, true, TexelFormat::rgbx8, 4, 4, 4, 0, 0, 0,
+     codec::decode_dxt1_rgb, codec::encode_dxt1_rgb},
+    {GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_RGBA, 4, 4, 16, true, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
+     codec::decode_dxt3, codec::encode_dxt3},
+    {GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_RGBA, 4, 4, 16, true, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
+     codec::decode_dxt5, codec::encode_dxt5},
+    {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_RGBA, 4, 4, 8, false, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
+     codec::decode_dxt1_rgba, codec::encode_dxt1_rgba},
+    {GL_COMPRESSED_LUMINANCE_LATC1_EXT, GL_LUMINANCE, 4, 4, 8, false, true, TexelFormat::l8, 0, 0, 0, 0, 8, 0,
+     codec::decode_latc1, codec::encode_latc1},
+    {GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT, GL_LUMINANCE_ALPHA, 4, 4, 16, false, true, TexelFormat::l8a8, 0, 0, 0, 8,
+     8, 0, codec::decode_latc2, codec::encode_latc2, codec::read_latc2},
+};
+
+}  // namespace
+
+std::span<const CompressedFormat> compressed_formats() { return kFormats; }
+
+const CompressedFormat* compressed_format(GLint internal_format) {
+  for (const CompressedFormat& f : kFormats)
+    if (GLint(f.internal_format) == internal_format) return &f;
+  return nullptr;
+}
+
+const CompressedFormat* generic_storage(GLint internal_format) {
+  switch (internal_format) {
+    case GL_COMPRESSED_RGB: return compressed_format(GL_COMPRESSED_RGB_S3TC_DXT1_EXT);
+    case GL_COMPRESSED_RGBA: return compressed_format(GL_COMPRESSED_RGBA_S3TC_DXT5_EXT);
+    case GL_COMPRESSED_LUMINANCE: return compressed_format(GL_COMPRESSED_LUMINANCE_LATC1_EXT);
+    case GL_COMPRESSED_LUMINANCE_ALPHA: return compressed_format(GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT);
+    default: return nullptr;
+  }
+}
+
+namespace {
+
+std::size_t block_offset(const TextureImage& img, int bx, int by, int z) {
+  const CompressedFormat& f = *img.compressed;
+  const std::size_t across = std::size_t((img.width + f.block_width - 1) / f.block_width);
+  const std::size_t down = std::size_t((img.height + f.block_height - 1) / f.block_height);
+  return ((std::size_t(z) * down + std::size_t(by)) * across + std::size_t(bx)) * f.block_bytes;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> rgba_texels(const TextureImage& img, int x, int y, int z, int w, int h) {
+  const std::size_t texel = img.texel_bytes();
+  std::vector<std::uint8_t> rgba(std::size_t(w) * std::size_t(h) * 4);
+  for (int j = 0; j < h; ++j) {
+    const std::uint8_t* c = img.row(y + j, z) + std::size_t(x) * texel;
+    std::uint8_t* o = rgba.data() + std::size_t(j) * std::size_t(w) * 4;
+    for (int i = 0; i < w; ++i, c += texel, o += 4) {
+      switch (img.format) {
+        case TexelFormat::l8: o[0] = o[1] = o[2] = c[0], o[3] = 0xFF; break;
+        case TexelFormat::l8a8: o[0] = o[1] = o[2] = c[0], o[3] = c[1]; break;
+        case TexelFormat::rgbx8: o[0] = c[0], o[1] = c[1], o[2] = c[2], o[3] = 0xFF; break;
+        default: std::memcpy(o, c, 4); break;
+      }
+    }
+  }
+  return rgba;
+}
+
+void store_rgba_texels(TextureImage& img, const std::uint8_t* rgba, int x, int y, int z, int w, int h) {
+  const std::size_t texel = img.texel_bytes();
+  for (int j = 0; j < h; ++j) {
+    std::uint8_t* o = img.row(y + j, z) + std::size_t(x) * texel;
+    const std::uint8_t* c = rgba + std::size_t(j) * std::size_t(w) * 4;
+    for (int i = 0; i < w; ++i, o += texel, c += 4) {
+      switch (img.format) {
+        case TexelFormat::l8: o[0] = c[0]; break;
+        case TexelFormat::l8a8: o[0] = c[0], o[1] = c[3]; break;
+        case TexelFormat::rgbx8: o[0] = c[0], o[1] = c[1], o[2] = c[2], o[3] = 0xFF; break;
+        default: std::memcpy(o, c, 4); break;
+      }
+    }
+  }
+}
+
+namespace {
+
+void decode_with(DecodeBlock decode, TextureImage& img, int x, int y, int z, int w, int h) {
+  const CompressedFormat& f = *img.compressed;
+  const int bw = f.block_width, bh = f.block_height;
+  std::uint8_t rgba[32][4];
+  for (int by = y / bh; by * bh < std::min(y + h, img.height); ++by)
+    for (int bx = x / bw; bx * bw < std::min(x + w, img.width); ++bx) {
+      decode(img.blocks.data() + block_offset(img, bx, by, z), rgba);
+      const int x0 = bx * bw, y0 = by * bh;
+      const int nx = std::min(bw, img.width - x0);
+      for (int j = 0; j < bh && y0 + j < img.height; ++j) store_rgba_texels(img, rgba[j * bw], x0, y0 + j, z, nx, 1);
+    }
+}
+
+}  // namespace
+
+void decode_blocks(TextureImage& img, int x, int y, int z, int w, int h) {
+  decode_with(img.compressed->decode, img, x, y, z, w, h);
+}
+
+std::shared_ptr<TextureImage> read_back_image(const TextureImage& img) {
+  if (!img.compressed || !img.compressed->read_back) return nullptr;
+  auto copy = std::make_shared<TextureImage>(img);
+  for (int z = 0; z < copy->depth; ++z) decode_with(img.compressed->read_back, *copy, 0, 0, z, copy->width, copy->height);
+  return copy;
+}
+
+void encode_blocks(TextureImage& img, int x, int y, int z, int w, int h) {
+  const CompressedFormat& f = *img.compressed;
+  if (w <= 0 || h <= 0) return;
+  const std::vector<std::uint8_t> rgba = rgba_texels(img, x, y, z, w, h);
+  const int bw = f.block_width, bh = f.block_height;
+  const int across = (w + bw - 1) / bw, down = (h + bh - 1) / bh;
+  const std::size_t row_bytes = std::size_t(across) * f.block_bytes;
+  // The compressor writes in place and leaves a byte alone here and there (DXT5's
+  // alpha of a block only 0 or only 255): it keeps what the storage held.
+  std::vector<std::uint8_t> blocks(std::size_t(down) * row_bytes);
+  for (int by = 0; by < down; ++by)
+    std::memcpy(blocks.data() + std::size_t(by) * row_bytes, img.blocks.data() + block_offset(img, x / bw, y / bh + by, z),
+                row_bytes);
+  f.encode(rgba.data(), w, h, blocks.data());
+  for (int by = 0; by < down; ++by)
+    std::memcpy(img.blocks.data() + block_offset(img, x / bw, y / bh + by, z), blocks.data() + std::size_t(by) * row_bytes,
+                row_bytes);
+  decode_blocks(img, x, y, z, w, h);
+}
+
+}  // namespace mgl
