@@ -73,3 +73,7 @@ TEST_CASE("lit textured spheres agree with Mesa, the specular colour single or s
 TEST_CASE("textures changed between the draws of a frame, and textured lists, agree with Mesa", "[texture]") {
   check_seeds("texture_changes", 0, 3, 160, 120, render_test::exact());
 }
+
+TEST_CASE("compressed textures agree with Mesa, S3TC and the generic formats, given and compressed", "[texture]") {
+  check_seeds("texture_compressed", 0, 23, 200, 160, render_test::exact());
+}

@@ -978,9 +978,8 @@ void compressed_texture(Rng& rng, const CompressedUpload& f, bool given_blocks, 
 }  // namespace
 
 // Compressed textures sampled: magnified NEAREST and LINEAR under two wrap modes (top
-// half) and a receding plane under every mipmap filter (bottom half), MODULATE over a
-// colour with alpha blending, so that colours and alpha (DXT1's transparent black
-// included) all show. Seeds pick the format and whether the blocks are given or
+// half) and a receding plane under every mipmap filter (bottom half), REPLACE, so that
+// colours and alpha (DXT1's transparent black included) reach the colour buffer. Seeds pick the format and whether the blocks are given or
 // compressed from texels by the implementation with generated mipmaps.
 MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats), magnified, minified, mipmapped") {
   glViewport(0, 0, p.width, p.height);
@@ -994,12 +993,15 @@ MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const int sizes[][2] = {{32, 32}, {16, 64}, {64, 8}};
   const int* size = sizes[(p.seed / 6) % 3];
-  compressed_texture(rng, f, (p.seed / 6) % 2 == 0, size[0], size[1]);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const bool given = (p.seed / 6) % 2 == 0 && f.block;
+  // Mesa's compressor leaves the codes of DXT5 alpha blocks that reach past the image
+  // undefined, and some land inside it (expected-differences.txt, s3tc-partial-blocks):
+  // when the implementation compresses DXT5, the levels stop before blocks get partial.
+  if (!given && (f.internal == GL_COMPRESSED_RGBA_S3TC_DXT5_EXT || f.internal == GL_COMPRESSED_RGBA))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, size[0] < size[1] ? (size[0] == 32 ? 3 : 2) : (size[1] == 32 ? 3 : 1));
+  compressed_texture(rng, f, given, size[0], size[1]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
-  glColor4f(0.9f, 1.0f, 0.8f, 1.0f);
   pixel_projection(p.width, p.height);
   const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 2.0f;
   for (int col = 0; col < 4; ++col) {
@@ -1036,6 +1038,5 @@ MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats
     glEnd();
   }
   glDisable(GL_TEXTURE_2D);
-  glDisable(GL_BLEND);
   glDeleteTextures(1, &tex);
 }
