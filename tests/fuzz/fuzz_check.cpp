@@ -34,6 +34,10 @@ bool excused(const char* alias_name, const std::string& call, unsigned error) {
       call.find("(0x806F,") == std::string::npos)
     return true;
   auto first_arg = [&](const char* a) { return call.find(std::string("(") + a + ",") != std::string::npos; };
+  // GL 1.5 § 6.1.4: glGetCompressedTexImage of an image not stored compressed (an absent
+  // cube face or 3D level among them) is GL_INVALID_OPERATION; Mesa records nothing for
+  // those (expected-differences.txt, compressed-texture-formats).
+  if (error == 0x0502 && is("compressed") && call.rfind("glGetCompressedTexImage(", 0) == 0) return true;
   // Table 6.32: stack depths are the implementation's; miniGL has GL 1.5's minimums for
   // projection and texture (2, tests/api/spec_test.cpp), Mesa 32 and 10.
   if (error == 0x0503 && (is("glPushMatrix") || is("deepstack"))) return true;

@@ -228,35 +228,49 @@ class Stream {
     const GLsizei w = dim(), h = dim();
     const GLsizei bytes = f == 0x83F0 || f == 0x83F1 ? 8 : 16;
     const auto blocks = [](GLsizei n) { return n > 0 ? (n + 3) / 4 : 0; };
-    GLsizei size = static_cast<GLsizei>(std::min<std::int64_t>(std::int64_t(blocks(w)) * blocks(h) * bytes, 65536));
+    GLsizei size = static_cast<GLsizei>(std::min<std::int64_t>(std::int64_t(blocks(w)) * blocks(h) * bytes, kScratchBytes));
     switch (in_.u8() % 8) {
       case 0: size += 1; break;
       case 1: size = -1; break;
       case 2: size = static_cast<GLsizei>(in_.u16()); break;
       default: break;
     }
+    size = std::min<GLsizei>(size, static_cast<GLsizei>(kScratchBytes));
     const GLenum target = (in_.u8() & 3) == 0 ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + in_.u8() % 6 : GL_TEXTURE_2D;
     const GLint level = static_cast<GLint>(in_.u8() % 5);
+    // Each call goes through trace_call, so that a finding names it.
+    const auto call = [](const char* name, auto gl, auto... args) {
+      trace_call(name, args...);
+      gl(args...);
+    };
     switch (in_.u8() % 5) {
       case 0:
-      case 1: glCompressedTexImage2D(target, level, f, w, h, 0, size, scratch_block()); break;
+      case 1:
+        call("glCompressedTexImage2D", glCompressedTexImage2D, target, level, f, w, h, 0, size,
+             static_cast<const void*>(scratch_block()));
+        break;
       case 2: {
         static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT_4_4_4_4, GL_BYTE};
         static const GLenum fmts[] = {GL_RGBA, GL_RGB, GL_LUMINANCE_ALPHA, GL_BGRA};
+        const GLenum fmt = fmts[in_.u8() % 4], type = types[in_.u8() % 4];
         if (w <= 16 && h <= 16)
-          glTexImage2D(target, level, static_cast<GLint>(f), w, h, 0, fmts[in_.u8() % 4], types[in_.u8() % 4],
-                       scratch_block());
+          call("glTexImage2D", glTexImage2D, target, level, static_cast<GLint>(f), w, h, 0, fmt, type,
+               static_cast<const void*>(scratch_block()));
         break;
       }
       case 3: {
         const GLint x = static_cast<GLint>(in_.u8() % 6) * 2 - 2, y = static_cast<GLint>(in_.u8() % 6) * 2 - 2;
         if (in_.u8() & 1)
-          glCompressedTexSubImage2D(target, level, x, y, w, h, f, size, scratch_block());
+          call("glCompressedTexSubImage2D", glCompressedTexSubImage2D, target, level, x, y, w, h, f, size,
+               static_cast<const void*>(scratch_block()));
         else if (w <= 16 && h <= 16)
-          glTexSubImage2D(target, level, x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, scratch_block());
+          call("glTexSubImage2D", glTexSubImage2D, target, level, x, y, w, h, GLenum(GL_RGBA), GLenum(GL_UNSIGNED_BYTE),
+               static_cast<const void*>(scratch_block()));
         break;
       }
-      default: glGetCompressedTexImage(target, level, output_block()); break;
+      default:
+        call("glGetCompressedTexImage", glGetCompressedTexImage, target, level, static_cast<void*>(output_block()));
+        break;
     }
   }
 
