@@ -305,6 +305,18 @@ void texture_compressed_mipmaps_and_lists(Env& env) {
   err(log, "glCallList");
   log_blocks_and_texels(log, "from the list", GL_TEXTURE_2D, 0, 8, 8, kDxt3, false);
   glDeleteLists(list, 1);
+  // A 3D texture of a generic format: Mesa compresses each slice (DXT1, DXT5).
+  GLuint volume;
+  glGenTextures(1, &volume);
+  glBindTexture(GL_TEXTURE_3D, volume);
+  for (const GLenum f : {GLenum(GL_COMPRESSED_RGB), GLenum(GL_COMPRESSED_RGBA)}) {
+    const auto px = image(Content::random, 8, 16, 41);
+    glTexImage3D(GL_TEXTURE_3D, 0, GLint(f), 8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    err(log, hex(f) + " 3D glTexImage3D");
+    log_compressed_level(log, hex(f) + " 3D", GL_TEXTURE_3D, 0);
+    log_blocks_and_texels(log, hex(f) + " 3D", GL_TEXTURE_3D, 0, 8, 16, f);
+  }
+  glDeleteTextures(1, &volume);
   // Proxies.
   glCompressedTexImage2D(GL_PROXY_TEXTURE_2D, 0, kDxt5, 64, 64, 0, 64 * 64, nullptr);
   err(log, "proxy glCompressedTexImage2D");
