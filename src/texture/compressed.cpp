@@ -68,6 +68,10 @@ std::vector<std::uint8_t> rgba_texels(const TextureImage& img, int x, int y, int
   for (int j = 0; j < h; ++j) {
     const std::uint8_t* c = img.row(y + j, z) + std::size_t(x) * texel;
     std::uint8_t* o = rgba.data() + std::size_t(j) * std::size_t(w) * 4;
+    if (img.format == TexelFormat::rgba8) {
+      std::memcpy(o, c, std::size_t(w) * 4);
+      continue;
+    }
     for (int i = 0; i < w; ++i, c += texel, o += 4) {
       switch (img.format) {
         case TexelFormat::l8: o[0] = o[1] = o[2] = c[0], o[3] = 0xFF; break;
@@ -85,6 +89,10 @@ void store_rgba_texels(TextureImage& img, const std::uint8_t* rgba, int x, int y
   for (int j = 0; j < h; ++j) {
     std::uint8_t* o = img.row(y + j, z) + std::size_t(x) * texel;
     const std::uint8_t* c = rgba + std::size_t(j) * std::size_t(w) * 4;
+    if (img.format == TexelFormat::rgba8) {
+      std::memcpy(o, c, std::size_t(w) * 4);
+      continue;
+    }
     for (int i = 0; i < w; ++i, o += texel, c += 4) {
       switch (img.format) {
         case TexelFormat::l8: o[0] = c[0]; break;
@@ -107,7 +115,12 @@ void decode_with(DecodeBlock decode, TextureImage& img, int x, int y, int z, int
       decode(img.blocks.data() + block_offset(img, bx, by, z), rgba);
       const int x0 = bx * bw, y0 = by * bh;
       const int nx = std::min(bw, img.width - x0);
-      for (int j = 0; j < bh && y0 + j < img.height; ++j) store_rgba_texels(img, rgba[j * bw], x0, y0 + j, z, nx, 1);
+      for (int j = 0; j < bh && y0 + j < img.height; ++j) {
+        if (img.format == TexelFormat::rgba8)
+          std::memcpy(img.row(y0 + j, z) + std::size_t(x0) * 4, rgba[j * bw], std::size_t(nx) * 4);
+        else
+          store_rgba_texels(img, rgba[j * bw], x0, y0 + j, z, nx, 1);
+      }
     }
 }
 
@@ -131,6 +144,11 @@ void encode_blocks(TextureImage& img, int x, int y, int z, int w, int h) {
   const int bw = f.block_width, bh = f.block_height;
   const int across = (w + bw - 1) / bw, down = (h + bh - 1) / bh;
   const std::size_t row_bytes = std::size_t(across) * f.block_bytes;
+  if (x == 0 && y == 0 && w == img.width && h == img.height) {
+    // A whole slice: its blocks are the compressor's output as laid out.
+    f.encode(rgba.data(), w, h, img.blocks.data() + block_offset(img, 0, 0, z));
+    return decode_blocks(img, x, y, z, w, h);
+  }
   // The compressor writes in place and leaves a byte alone here and there (DXT5's
   // alpha of a block only 0 or only 255): it keeps what the storage held.
   std::vector<std::uint8_t> blocks(std::size_t(down) * row_bytes);
