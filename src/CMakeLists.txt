@@ -74,9 +74,11 @@ add_library(minigl_objects OBJECT
   pixel/pack.cpp
   pixel/transfer.cpp
   pixel/unpack.cpp
+  texture/compressed.cpp
   texture/etc2.cpp
   texture/formats.cpp
   texture/fxt1.cpp
+  texture/s3tc.cpp
   texture/sample.cpp
   fragment/shade.cpp
   api/vertex_arrays.cpp
