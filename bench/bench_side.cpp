@@ -60,6 +60,9 @@ constexpr int kQuads = 20;
 constexpr int kUploadSize = 256;
 // EXT_texture_compression_s3tc's formats (miniGL's GL/gl.h names GL 1.5's enums only).
 constexpr GLint kCompressedDxt1 = 0x83F0, kCompressedDxt5 = 0x83F3;
+// GL_3DFX_texture_compression_FXT1's and ARB_ES3_compatibility's ETC2/EAC formats.
+constexpr GLint kRgbFxt1 = 0x86B0, kRgbaFxt1 = 0x86B1;
+constexpr GLenum kRgb8Etc2 = 0x9274, kRgba8Etc2Eac = 0x9278, kRg11Eac = 0x9272;
 constexpr int kGridCols = 250, kGridRows = 200;  // 2 * 250 * 200 = 100,000 triangles
 constexpr int kLines = 100000;
 constexpr int kSphereSlices = 250, kSphereStacks = 200;  // 2 * 250 * 200 = 100,000 triangles
@@ -74,7 +77,7 @@ enum class Workload {
   none, clear, quads_flat, quads_smooth, quads_blended, triangles, triangles_list, lines, sphere_lit, lights8,
   sphere_lit_elements, mesh_1m,
   triangles_arrays, triangles_elements, instancing_software, instancing_hardware, texture_upload,
-  texture_generate_mipmap16, texture_upload_compressed,
+  texture_generate_mipmap16, texture_upload_compressed, texture_upload_fxt1, texture_upload_etc2,
   quads_textured, plane_mipmapped, quads_multitexture, bezier_surface, select_names, bitmap_text, accum_motion_blur,
   drawpixels_rgba, readpixels_frame,
   nurbs_trimmed,
@@ -244,6 +247,21 @@ class GLSide final : public Side {
     if (workload == "quads_compressed") {
       if (!prepare("quads_textured")) return false;
       bind_texture(0, kUploadSize, GL_LINEAR, GL_LINEAR, kCompressedDxt5);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "quads_fxt1") {
+      // FXT1, which llvmpipe samples by its float path (util_format's fetch).
+      if (!prepare("quads_textured")) return false;
+      bind_texture(0, kUploadSize, GL_LINEAR, GL_LINEAR, kRgbaFxt1);
+      return glGetError() == GL_NO_ERROR;
+    }
+    if (workload == "plane_etc2") {
+      // ETC2 blocks given for every level (llvmpipe samples their RGBA8 decoding).
+      if (!prepare("plane_mipmapped")) return false;
+      std::vector<std::uint8_t> blocks(std::size_t(kUploadSize / 4) * (kUploadSize / 4) * 8);
+      for (std::size_t i = 0; i < blocks.size(); ++i) blocks[i] = static_cast<std::uint8_t>(i * 37 + (i >> 6) * 11);
+      for (int level = 0, s = kUploadSize; s >= 1; ++level, s /= 2)
+        glCompressedTexImage2D(GL_TEXTURE_2D, level, kRgb8Etc2, s, s, 0, ((s + 3) / 4) * ((s + 3) / 4) * 8, blocks.data());
       return glGetError() == GL_NO_ERROR;
     }
     if (workload == "plane_compressed") {
@@ -510,6 +528,25 @@ class GLSide final : public Side {
       if (!texture_) glGenTextures(1, &texture_);
       glBindTexture(GL_TEXTURE_2D, texture_);
       glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    } else if (workload == "texture_upload_fxt1" || workload == "texture_upload_etc2") {
+      workload_ = workload == "texture_upload_fxt1" ? Workload::texture_upload_fxt1 : Workload::texture_upload_etc2;
+      texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
+      // A smooth image, a third translucent and a sixteenth transparent black (FXT1's
+      // ALPHA and MIXED blocks), or for ETC2 the bytes as blocks.
+      for (int y = 0; y < kUploadSize; ++y)
+        for (int x = 0; x < kUploadSize; ++x) {
+          std::uint8_t* p = texels_.data() + (std::size_t(y) * kUploadSize + std::size_t(x)) * 4;
+          p[0] = static_cast<std::uint8_t>(((x / 32 + y / 32) % 2) ? 230 : 40);
+          p[1] = static_cast<std::uint8_t>(x), p[2] = static_cast<std::uint8_t>(y), p[3] = 255;
+          if ((x / 16 + y / 16) % 3 == 0) p[3] = static_cast<std::uint8_t>(128 + x % 64);
+          if (x % 16 < 4 && y % 16 < 4) p[0] = p[1] = p[2] = p[3] = 0;
+          if (workload_ == Workload::texture_upload_etc2)
+            for (int c = 0; c < 4; ++c) p[c] = static_cast<std::uint8_t>((x * 4 + c) * 31 + y * 7);
+        }
+      if (!texture_) glGenTextures(1, &texture_);
+      glBindTexture(GL_TEXTURE_2D, texture_);
+      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     } else if (workload == "texture_upload_compressed") {
       workload_ = Workload::texture_upload_compressed;
       texels_.resize(std::size_t(kUploadSize) * kUploadSize * 4);
@@ -643,6 +680,19 @@ class GLSide final : public Side {
           glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, size, size, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels_.data());
         }
         break;
+      case Workload::texture_upload_fxt1:
+        // Mesa's FXT1 compressor: the image into FXT1 RGBA and RGB.
+        glTexImage2D(GL_TEXTURE_2D, 0, kRgbaFxt1, kUploadSize, kUploadSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, kRgbFxt1, kUploadSize, kUploadSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels_.data());
+        break;
+      case Workload::texture_upload_etc2: {
+        // The decoding on upload: ETC2 RGB8, RGBA8 EAC and EAC RG11 blocks.
+        constexpr GLsizei kBlocks = (kUploadSize / 4) * (kUploadSize / 4);
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, kRgb8Etc2, kUploadSize, kUploadSize, 0, kBlocks * 8, texels_.data());
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, kRgba8Etc2Eac, kUploadSize, kUploadSize, 0, kBlocks * 16, texels_.data());
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, kRg11Eac, kUploadSize, kUploadSize, 0, kBlocks * 16, texels_.data());
+        break;
+      }
       case Workload::texture_upload_compressed:
         // Uncompressed data compressed on upload (Mesa's compressor), then the same
         // chain given as blocks (the texels' bytes as DXT5 blocks: decoding only).

@@ -20,7 +20,7 @@ struct WorkloadInfo {
 
 // The workloads, in the order the bench runs them. Each frame is glClear(colour|depth),
 // the workload's draw calls, then glFinish.
-inline constexpr std::array<WorkloadInfo, 43> kWorkloads = {{
+inline constexpr std::array<WorkloadInfo, 47> kWorkloads = {{
     {"clear", "glClear of colour+depth only"},
     {"quads_flat", "20 overlapping full-screen depth-tested quads, flat colour"},
     {"quads_flat_depth16", "the quads of 'quads_flat' in a context with a 16-bit depth buffer (no stencil)"},
@@ -57,6 +57,10 @@ inline constexpr std::array<WorkloadInfo, 43> kWorkloads = {{
     {"quads_compressed", "'quads_textured' with the texture compressed: GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, LINEAR, MODULATE"},
     {"plane_compressed", "'plane_mipmapped' with its levels compressed: GL_COMPRESSED_RGB_S3TC_DXT1_EXT"},
     {"texture_upload_compressed", "glTexImage2D of a 256x256 mipmap chain from RGBA bytes into DXT1 and DXT5 (compressed on upload), glCompressedTexImage2D of given blocks"},
+    {"quads_fxt1", "'quads_textured' with the texture compressed to GL_COMPRESSED_RGBA_FXT1_3DFX (llvmpipe's float sampler), LINEAR"},
+    {"plane_etc2", "'plane_mipmapped' with every level given as GL_COMPRESSED_RGB8_ETC2 blocks (sampled decoded)"},
+    {"texture_upload_fxt1", "glTexImage2D of a 256x256 RGBA image, part translucent, into FXT1 RGBA and RGB (compressed on upload)"},
+    {"texture_upload_etc2", "glCompressedTexImage2D of 256x256 ETC2 RGB8, RGBA8 EAC and EAC RG11 images (decoded on upload)"},
     {"sphere_lit_fogged", "the lit sphere of 'sphere_lit' with an OBJECT_LINEAR texgen LINEAR_MIPMAP_LINEAR texture and EXP fog"},
     {"bezier_surface", "a lit bicubic Bezier patch, GL_AUTO_NORMAL, glEvalMesh2(GL_FILL) over a 64x64 grid"},
     {"occlusion_boxes", "1,000 depth-tested boxes of 6 quads, each in a GL_SAMPLES_PASSED query, every result read back"},

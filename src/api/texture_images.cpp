@@ -346,6 +346,8 @@ void tex_sub_image(const PixelStoreState& store, int dims, GLenum target, GLint 
     return record_error(*ctx, GL_INVALID_VALUE);
   if (slot->compressed && !block_aligned(*slot->compressed, *slot, x, y, width, height))
     return record_error(*ctx, GL_INVALID_OPERATION);
+  // Mesa compresses no uncompressed data into ETC2 (_mesa_format_no_online_compression).
+  if (slot->compressed && !slot->compressed->encode) return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0 || depth == 0 || !pixels) return;
   // A draw may still hold this image (texture/image.hpp): write a copy unless the
   // object is its only holder.
@@ -950,6 +952,14 @@ void generate_mipmaps(TextureObject& object, const ImageTarget& t, GLint level) 
   if (!p.generate_mipmap || level != p.base_level || level >= p.max_level || t.target == TextureTarget::t3D) return;
   auto& levels = object.images[std::size_t(t.face)];
   const TextureImage* base = levels[std::size_t(level)].get();
+  // Mesa cannot decompress ETC2 for it (mipmap.c generate_mipmap_compressed:
+  // _mesa_decompress_image has no ETC2 case) and raises GL_OUT_OF_MEMORY; miniGL raises
+  // it too and generates nothing (expected-differences.txt, etc2-generate-mipmap).
+  if (base && base->compressed && !base->compressed->encode) {
+    if (Context* ctx = current_context(); ctx && (base->width > 1 || base->height > 1))
+      record_error(*ctx, GL_OUT_OF_MEMORY);
+    return;
+  }
   if (base && base->compressed && base->width > 0 && base->height > 0)
     return generate_compressed_mipmaps(levels, level, p.max_level);
   if (!base || !generates_mipmaps(base->format) || base->width == 0 || base->height == 0) return;
@@ -1052,6 +1062,7 @@ void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xoffset, GLi
     return record_error(*ctx, GL_INVALID_VALUE);
   if (slot->compressed && !block_aligned(*slot->compressed, *slot, xoffset, yoffset, width, height))
     return record_error(*ctx, GL_INVALID_OPERATION);
+  if (slot->compressed && !slot->compressed->encode) return record_error(*ctx, GL_INVALID_OPERATION);
   if (slot->base == GL_DEPTH_COMPONENT ? !ctx->framebuffer.has_depth() : ctx->read_buffer == GL_NONE)
     return record_error(*ctx, GL_INVALID_OPERATION);
   if (width == 0 || height == 0) return;

@@ -1,6 +1,7 @@
 // The block codecs of the compressed formats (texture/compressed.hpp), one file per
 // family: s3tc.cpp (DXT1, DXT3, DXT5, and LATC1 and LATC2, whose blocks are DXT5's alpha
-// block). Each decoder produces
+// block) here; FXT1 and ETC2/EAC in their own namespaces (texture/fxt1.hpp,
+// texture/etc2.hpp). Each decoder produces
 // what llvmpipe's gallivm fetch produces for a texel; each encoder the bytes Mesa's
 // compressor writes.
 #pragma once

@@ -1,6 +1,8 @@
 #include "texture/compressed.hpp"
 
 #include "texture/codecs.hpp"
+#include "texture/etc2.hpp"
+#include "texture/fxt1.hpp"
 #include "texture/image.hpp"
 
 #include <algorithm>
@@ -17,12 +19,34 @@ namespace {
 // black"), and so are the formats Mesa has for generic storage only here (LATC).
 constexpr CompressedFormat kFormats[] = {
     // format, base, block w h bytes, listed, fits_8unorm, decoded, bits R G B A L I, codecs
+    // FXT1: llvmpipe samples it through util_format's float fetch (not 8-bit).
+    {GL_COMPRESSED_RGB_FXT1_3DFX, GL_RGB, 8, 4, 16, true, false, TexelFormat::rgbx8, 4, 4, 4, 0, 0, 0,
+     fxt1::decode_block_rgb, fxt1::encode_rgb},
+    {GL_COMPRESSED_RGBA_FXT1_3DFX, GL_RGBA, 8, 4, 16, true, false, TexelFormat::rgba8, 4, 4, 4, 1, 0, 0,
+     fxt1::decode_block_rgba, fxt1::encode_rgba},
     {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_RGB, 4, 4, 8, true, true, TexelFormat::rgbx8, 4, 4, 4, 0, 0, 0,
      codec::decode_dxt1_rgb, codec::encode_dxt1_rgb},
     {GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_RGBA, 4, 4, 16, true, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
      codec::decode_dxt3, codec::encode_dxt3},
     {GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_RGBA, 4, 4, 16, true, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
      codec::decode_dxt5, codec::encode_dxt5},
+    // ETC2 and EAC (texture/etc2.hpp): stored decoded as RGBA8 (sampled by the 8-bit
+    // path) or R16 / R16G16 (the float path); no online compression. Their bases RED
+    // and RG act as RGB in the texture environments (texstate.c), as `decoded` reads.
+    {GL_COMPRESSED_RGB8_ETC2, GL_RGB, 4, 4, 8, true, true, TexelFormat::rgbx8, 8, 8, 8, 0, 0, 0,
+     etc2::decode_block_rgb8, nullptr},
+    {GL_COMPRESSED_RGBA8_ETC2_EAC, GL_RGBA, 4, 4, 16, true, true, TexelFormat::rgba8, 8, 8, 8, 8, 0, 0,
+     etc2::decode_block_rgba8_eac, nullptr},
+    {GL_COMPRESSED_R11_EAC, GL_RGB, 4, 4, 8, true, false, TexelFormat::r16, 11, 0, 0, 0, 0, 0, nullptr, nullptr,
+     nullptr, etc2::decode_block_r11},
+    {GL_COMPRESSED_RG11_EAC, GL_RGB, 4, 4, 16, true, false, TexelFormat::rg16, 11, 11, 0, 0, 0, 0, nullptr, nullptr,
+     nullptr, etc2::decode_block_rg11},
+    {GL_COMPRESSED_SIGNED_R11_EAC, GL_RGB, 4, 4, 8, true, false, TexelFormat::r16_snorm, 11, 0, 0, 0, 0, 0, nullptr,
+     nullptr, nullptr, etc2::decode_block_signed_r11},
+    {GL_COMPRESSED_SIGNED_RG11_EAC, GL_RGB, 4, 4, 16, true, false, TexelFormat::rg16_snorm, 11, 11, 0, 0, 0, 0,
+     nullptr, nullptr, nullptr, etc2::decode_block_signed_rg11},
+    {GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2, GL_RGBA, 4, 4, 8, true, true, TexelFormat::rgba8, 8, 8, 8, 1, 0, 0,
+     etc2::decode_block_rgb8_punchthrough_a1, nullptr},
     {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_RGBA, 4, 4, 8, false, true, TexelFormat::rgba8, 4, 4, 4, 4, 0, 0,
      codec::decode_dxt1_rgba, codec::encode_dxt1_rgba},
     {GL_COMPRESSED_LUMINANCE_LATC1_EXT, GL_LUMINANCE, 4, 4, 8, false, true, TexelFormat::l8, 0, 0, 0, 0, 8, 0,
@@ -106,8 +130,23 @@ void store_rgba_texels(TextureImage& img, const std::uint8_t* rgba, int x, int y
 
 namespace {
 
+// Blocks decoded straight into 16-bit texels (EAC R11, RG11).
+void decode_raw(const CompressedFormat& f, TextureImage& img, int x, int y, int z, int w, int h) {
+  const std::size_t texel = img.texel_bytes();
+  std::uint8_t texels[16 * 4];
+  for (int by = y / 4; by * 4 < std::min(y + h, img.height); ++by)
+    for (int bx = x / 4; bx * 4 < std::min(x + w, img.width); ++bx) {
+      f.decode_raw(img.blocks.data() + block_offset(img, bx, by, z), texels);
+      const int nx = std::min(4, img.width - 4 * bx);
+      for (int j = 0; j < 4 && 4 * by + j < img.height; ++j)
+        std::memcpy(img.row(4 * by + j, z) + std::size_t(4 * bx) * texel, texels + std::size_t(4 * j) * texel,
+                    std::size_t(nx) * texel);
+    }
+}
+
 void decode_with(DecodeBlock decode, TextureImage& img, int x, int y, int z, int w, int h) {
   const CompressedFormat& f = *img.compressed;
+  if (f.decode_raw) return decode_raw(f, img, x, y, z, w, h);
   const int bw = f.block_width, bh = f.block_height;
   std::uint8_t rgba[32][4];
   for (int by = y / bh; by * bh < std::min(y + h, img.height); ++by)

@@ -34,6 +34,19 @@
 #define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
 #define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
 #endif
+#ifndef GL_COMPRESSED_RGB_FXT1_3DFX
+#define GL_COMPRESSED_RGB_FXT1_3DFX 0x86B0
+#define GL_COMPRESSED_RGBA_FXT1_3DFX 0x86B1
+#endif
+#ifndef GL_COMPRESSED_RGB8_ETC2
+#define GL_COMPRESSED_R11_EAC 0x9270
+#define GL_COMPRESSED_SIGNED_R11_EAC 0x9271
+#define GL_COMPRESSED_RG11_EAC 0x9272
+#define GL_COMPRESSED_SIGNED_RG11_EAC 0x9273
+#define GL_COMPRESSED_RGB8_ETC2 0x9274
+#define GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2 0x9276
+#define GL_COMPRESSED_RGBA8_ETC2_EAC 0x9278
+#endif
 #ifndef GL_COMPRESSED_LUMINANCE_LATC1_EXT
 #define GL_COMPRESSED_LUMINANCE_LATC1_EXT 0x8C70
 #define GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT 0x8C72
@@ -49,6 +62,9 @@ using DecodeBlock = void (*)(const std::uint8_t* block, std::uint8_t (*rgba)[4])
 // to RGBA8 (RGB8 for DXT1 RGB, whose alpha the compressor ignores) with the base
 // internal format applied before compressing, as texture images convert.
 using EncodeImage = void (*)(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks);
+// For formats decoded into 16-bit channels (EAC R11 and RG11 into R16 / R16G16): one
+// block's texels in the decoded texel format's own layout, rows of `block_width`.
+using DecodeBlockRaw = void (*)(const std::uint8_t* block, std::uint8_t* texels);
 
 struct CompressedFormat {
   GLenum internal_format;   // the specific format's enum (GL_TEXTURE_INTERNAL_FORMAT)
@@ -65,6 +81,8 @@ struct CompressedFormat {
   // llvmpipe reads the image back on the CPU with Mesa's C decoder rather than through
   // its sampler; null: `decode`.
   DecodeBlock read_back = nullptr;
+  // Set for the formats whose decoded texels are not RGBA8 (then `decode` is null).
+  DecodeBlockRaw decode_raw = nullptr;
 
   // Bytes of a w x h x d image (Mesa's _mesa_format_image_size).
   std::uint64_t image_bytes(std::int64_t w, std::int64_t h, std::int64_t d) const {

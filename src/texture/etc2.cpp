@@ -225,3 +225,30 @@ void decode(Format f, const std::uint8_t* src, int width, int height, std::uint8
 }
 
 }  // namespace mgl::etc2
+
+namespace mgl::etc2 {
+
+void decode_block_rgb8(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
+  decode(Format::rgb8, block, 4, 4, &rgba[0][0], 16);
+}
+void decode_block_rgb8_punchthrough_a1(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
+  decode(Format::rgb8_punchthrough_a1, block, 4, 4, &rgba[0][0], 16);
+}
+void decode_block_rgba8_eac(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
+  decode(Format::rgba8_eac, block, 4, 4, &rgba[0][0], 16);
+}
+
+}  // namespace mgl::etc2
+
+namespace mgl::etc2 {
+
+void decode_block_r11(const std::uint8_t* block, std::uint8_t* texels) { decode(Format::r11, block, 4, 4, texels, 8); }
+void decode_block_signed_r11(const std::uint8_t* block, std::uint8_t* texels) {
+  decode(Format::signed_r11, block, 4, 4, texels, 8);
+}
+void decode_block_rg11(const std::uint8_t* block, std::uint8_t* texels) { decode(Format::rg11, block, 4, 4, texels, 16); }
+void decode_block_signed_rg11(const std::uint8_t* block, std::uint8_t* texels) {
+  decode(Format::signed_rg11, block, 4, 4, texels, 16);
+}
+
+}  // namespace mgl::etc2

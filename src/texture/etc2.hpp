@@ -38,3 +38,24 @@ inline std::size_t image_bytes(Format f, int width, int height) {
 void decode(Format f, const std::uint8_t* src, int width, int height, std::uint8_t* dst, std::size_t dst_stride);
 
 }  // namespace mgl::etc2
+
+namespace mgl::etc2 {
+
+// The texture/compressed.hpp block decoder of the three RGBA8 formats: 16 texels, rows
+// of 4.
+void decode_block_rgb8(const std::uint8_t* block, std::uint8_t (*rgba)[4]);
+void decode_block_rgb8_punchthrough_a1(const std::uint8_t* block, std::uint8_t (*rgba)[4]);
+void decode_block_rgba8_eac(const std::uint8_t* block, std::uint8_t (*rgba)[4]);
+
+}  // namespace mgl::etc2
+
+namespace mgl::etc2 {
+
+// The texture/compressed.hpp raw decoders of the 11-bit formats: 16 texels, rows of 4,
+// as R16 or R16G16 (native order).
+void decode_block_r11(const std::uint8_t* block, std::uint8_t* texels);
+void decode_block_signed_r11(const std::uint8_t* block, std::uint8_t* texels);
+void decode_block_rg11(const std::uint8_t* block, std::uint8_t* texels);
+void decode_block_signed_rg11(const std::uint8_t* block, std::uint8_t* texels);
+
+}  // namespace mgl::etc2

@@ -261,6 +261,10 @@ const TexelFormatInfo& texel_format_info(TexelFormat f) {
       {GL_DEPTH_COMPONENT, depth(array(Elem::u16, 1, {0, kZero, kZero, kOne})), 0, 0, 0, 0, 0, 0, 16},
       {GL_DEPTH_COMPONENT, depth(packed(Elem::u32, {24, 8}, {0, kZero, kZero, kOne})), 0, 0, 0, 0, 0, 0, 24},
       {GL_DEPTH_COMPONENT, depth(array(Elem::u32, 1, {0, kZero, kZero, kOne})), 0, 0, 0, 0, 0, 0, 32},
+      {GL_RGB, array(Elem::u16, 1, {0, kZero, kZero, kOne}), 16, 0, 0, 0, 0, 0, 0},
+      {GL_RGB, array(Elem::u16, 2, {0, 1, kZero, kOne}), 16, 16, 0, 0, 0, 0, 0},
+      {GL_RGB, array(Elem::s16, 1, {0, kZero, kZero, kOne}), 16, 0, 0, 0, 0, 0, 0},
+      {GL_RGB, array(Elem::s16, 2, {0, 1, kZero, kOne}), 16, 16, 0, 0, 0, 0, 0},
   };
   return kInfo[std::size_t(f)];
 }

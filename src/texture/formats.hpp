@@ -21,6 +21,10 @@ enum class TexelFormat : std::uint8_t {
   b5g6r5, b5g5r5x1, b5g5r5a1, b4g4r4x4, b4g4r4a4, b2g3r3, r10g10b10x2, r10g10b10a2,
   rgba16, rgbx16, a16, l16, i16, l16a16,
   z16, z24x8, z32,
+  // Only what Mesa decodes EAC R11 / RG11 images into (texture/etc2.hpp): R16 and
+  // R16G16, unsigned or signed normalized; their base is RGB (Mesa's texture
+  // environments treat RED and RG as RGB).
+  r16, rg16, r16_snorm, rg16_snorm,
 };
 
 // The base internal format (ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA or

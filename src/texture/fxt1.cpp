@@ -369,3 +369,25 @@ void encode(int width, int height, bool rgb, const std::uint8_t* src, std::size_
 }
 
 }  // namespace mgl::fxt1
+
+namespace mgl::fxt1 {
+
+void decode_block_rgb(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) {
+      decode_texel(block, x, y, rgba[8 * y + x]);
+      rgba[8 * y + x][3] = 255;
+    }
+}
+void decode_block_rgba(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) decode_texel(block, x, y, rgba[8 * y + x]);
+}
+void encode_rgb(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks) {
+  encode(width, height, true, rgba, std::size_t(width) * 4, blocks);
+}
+void encode_rgba(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks) {
+  encode(width, height, false, rgba, std::size_t(width) * 4, blocks);
+}
+
+}  // namespace mgl::fxt1

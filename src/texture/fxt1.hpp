@@ -39,3 +39,14 @@ void decode_texel(const std::uint8_t* block, int x, int y, std::uint8_t rgba[4])
 void encode(int width, int height, bool rgb, const std::uint8_t* src, std::size_t src_stride, std::uint8_t* dst);
 
 }  // namespace mgl::fxt1
+
+namespace mgl::fxt1 {
+
+// The texture/compressed.hpp codec signatures: one block's 32 texels (rows of 8) as
+// llvmpipe samples them (the RGB format's alpha 255), and whole tightly packed images.
+void decode_block_rgb(const std::uint8_t* block, std::uint8_t (*rgba)[4]);
+void decode_block_rgba(const std::uint8_t* block, std::uint8_t (*rgba)[4]);
+void encode_rgb(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks);
+void encode_rgba(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks);
+
+}  // namespace mgl::fxt1

@@ -129,7 +129,8 @@ namespace {
 std::uint32_t load(const std::uint8_t* p, pixel::Elem e) {
   switch (e) {
     case pixel::Elem::u8: return p[0];
-    case pixel::Elem::u16: {
+    case pixel::Elem::u16:
+    case pixel::Elem::s16: {
       std::uint16_t v;
       std::memcpy(&v, p, 2);
       return v;
@@ -142,7 +143,9 @@ std::uint32_t load(const std::uint8_t* p, pixel::Elem e) {
   }
 }
 
-int elem_bits(pixel::Elem e) { return e == pixel::Elem::u8 ? 8 : e == pixel::Elem::u16 ? 16 : 32; }
+int elem_bits(pixel::Elem e) {
+  return e == pixel::Elem::u8 ? 8 : e == pixel::Elem::u16 || e == pixel::Elem::s16 ? 16 : 32;
+}
 
 // The raw channels of a texel: value and width of each element or field.
 struct Raw {
@@ -194,13 +197,22 @@ float unorm_to_float(std::uint32_t v, int bits) {
   return static_cast<float>(v) * scale;
 }
 
+// Signed normalized 16 bits: c * f32(1 / 32767), at least -1 (lp_bld_format_soa.c).
+float snorm16_to_float(std::uint32_t v) {
+  return std::max(float(std::int16_t(std::uint16_t(v))) * float(1.0 / 32767.0), -1.0f);
+}
+
 glm::vec4 fetchf(const SamplerView& view, const TextureImage& img, int x, int y, int z) {
   const pixel::PixelDesc& d = texel_format_info(view.format).desc;
   const Raw r = raw_texel(img, d, x, y, z);
+  const bool snorm = d.elem == pixel::Elem::s16;
   glm::vec4 t;
   for (int c = 0; c < 4; ++c) {
     const std::uint8_t s = d.swizzle[std::size_t(c)];
-    t[c] = s == pixel::kZero ? 0.0f : s == pixel::kOne ? 1.0f : unorm_to_float(r.v[s], r.bits[s]);
+    t[c] = s == pixel::kZero ? 0.0f
+           : s == pixel::kOne ? 1.0f
+           : snorm            ? snorm16_to_float(r.v[s])
+                              : unorm_to_float(r.v[s], r.bits[s]);
   }
   return t;
 }

@@ -218,17 +218,28 @@ class Stream {
   // takes sizes that are no power of two); imageSize right, off by one or random, never
   // beyond the scratch block (a list compiling the call copies that many bytes).
   void compressed() {
-    static const GLenum formats[] = {0x83F0, 0x83F1, 0x83F2, 0x83F3, GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, 0x8C70, 0x8C72};
-    const GLenum f = formats[in_.u8() % 8];
+    // Format, block width, block bytes (blocks are 4 texels high): S3TC, the generic
+    // formats, LATC, FXT1 (8x4 blocks), ETC2 and EAC (no online compression), and an
+    // sRGB ETC2 format Mesa takes and miniGL does not.
+    static const struct {
+      GLenum format;
+      GLsizei block_width, block_bytes;
+    } formats[] = {{0x83F0, 4, 8},  {0x83F1, 4, 8},  {0x83F2, 4, 16}, {0x83F3, 4, 16}, {GL_COMPRESSED_RGB, 4, 8},
+                   {GL_COMPRESSED_RGBA, 4, 16}, {0x8C70, 4, 8}, {0x8C72, 4, 16}, {0x86B0, 8, 16}, {0x86B1, 8, 16},
+                   {0x9274, 4, 8},  {0x9278, 4, 16}, {0x9270, 4, 8},  {0x9272, 4, 16}, {0x9271, 4, 8},
+                   {0x9273, 4, 16}, {0x9276, 4, 8},  {0x9275, 4, 8}};
+    const auto& fmt = formats[in_.u8() % (std::size(formats) - (differential_ ? 1 : 0))];
+    const GLenum f = fmt.format;
     const auto dim = [&]() -> GLsizei {
       const std::uint8_t b = in_.u8();
       if (!differential_ && (b & 0xC0) == 0xC0) return static_cast<GLsizei>(in_.size(kSized));
       return b % 16 == 15 ? 32768 : 1 << (b % 5);
     };
     const GLsizei w = dim(), h = dim();
-    const GLsizei bytes = f == 0x83F0 || f == 0x83F1 ? 8 : 16;
-    const auto blocks = [](GLsizei n) { return n > 0 ? (n + 3) / 4 : 0; };
-    GLsizei size = static_cast<GLsizei>(std::min<std::int64_t>(std::int64_t(blocks(w)) * blocks(h) * bytes, kScratchBytes));
+    const GLsizei bytes = fmt.block_bytes;
+    const auto blocks = [](GLsizei n, GLsizei b) { return n > 0 ? (n + b - 1) / b : 0; };
+    GLsizei size = static_cast<GLsizei>(
+        std::min<std::int64_t>(std::int64_t(blocks(w, fmt.block_width)) * blocks(h, 4) * bytes, kScratchBytes));
     switch (in_.u8() % 8) {
       case 0: size += 1; break;
       case 1: size = -1; break;

@@ -10,7 +10,7 @@ add_executable(texture_tests
   storage_test.cpp
   codec_test.cpp)
 mgl_add_scenes(texture_tests codec_probe.cpp texture_table.cpp diff_texture_state.cpp diff_texture_images.cpp diff_texture_errors.cpp diff_texture_lists.cpp
-  diff_texture_compressed.cpp)
+  diff_texture_compressed.cpp diff_texture_fxt1_etc2.cpp)
 # storage_test.cpp sees miniGL's headers and its internals (it links statically).
 target_include_directories(texture_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(texture_tests PRIVATE minigl_headers minigl_static Catch2::Catch2 Threads::Threads)

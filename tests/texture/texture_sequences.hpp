@@ -29,6 +29,8 @@ void texture_compressed(Env&);
 void texture_compressed_uploads(Env&);
 void texture_compressed_blocks(Env&);
 void texture_compressed_mipmaps_and_lists(Env&);
+void texture_fxt1(Env&);
+void texture_etc2(Env&);
 void fog_state(Env&);
 
 }  // namespace mgl::apitest::MGL_SCENE_SIDE

@@ -36,6 +36,8 @@ const std::vector<Sequence>& sequences() {
       {"texture: S3TC decoder, compressed sub-images", "[texture][compressed]", texture_compressed_blocks, {}},
       {"texture: compressed mipmaps, cube faces, lists and proxies", "[texture][compressed]",
        texture_compressed_mipmaps_and_lists, {}},
+      {"texture: FXT1 compressor, decoder, sub-images and mipmaps", "[texture][compressed]", texture_fxt1, {}},
+      {"texture: ETC2/EAC decode on upload, queries and errors", "[texture][compressed]", texture_etc2, {}},
       {"texture: depth formats uploaded and read back", "[texture][images]", texture_image_depth_formats, {}},
       {"fog: glFog values and errors, GL_FOG_BIT, lists, texture matrices per unit", "[fog][errors]", fog_state, {}},
   };
