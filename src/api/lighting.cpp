@@ -6,6 +6,7 @@
 #include "api/unimplemented.hpp"
 #include "lists/record.hpp"
 #include "state/state_query.hpp"
+#include "tnl/eye_space.hpp"
 #include "vertex/convert.hpp"
 
 #include <cmath>
@@ -78,8 +79,10 @@ void light(GLenum which, GLenum pname, const GLfloat* p) {
     case GL_AMBIENT: l->ambient = glm::vec4(p[0], p[1], p[2], p[3]); break;
     case GL_DIFFUSE: l->diffuse = glm::vec4(p[0], p[1], p[2], p[3]); break;
     case GL_SPECULAR: l->specular = glm::vec4(p[0], p[1], p[2], p[3]); break;
-    // Positions are transformed by the modelview, directions by its upper 3x3, when given.
-    case GL_POSITION: l->position = mv * glm::vec4(p[0], p[1], p[2], p[3]); break;
+    // Positions are transformed by the modelview, directions by its upper 3x3, when given,
+    // the products summed left to right as Mesa's TRANSFORM_POINT sums them (glm's
+    // matrix-vector product adds them in pairs, a different rounding).
+    case GL_POSITION: l->position = tnl::eye_position(mv, glm::vec4(p[0], p[1], p[2], p[3])); break;
     case GL_SPOT_DIRECTION:
       l->spot_direction = glm::vec3(mv[0]) * p[0] + glm::vec3(mv[1]) * p[1] + glm::vec3(mv[2]) * p[2];
       break;

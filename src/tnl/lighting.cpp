@@ -13,7 +13,9 @@
 //   summed from its last product, (z z' + y y') + x x': llvmpipe lowers NIR's fdot so
 //   (lower_fdot, nir_lower_alu_width.c), as tnl/eye_space.hpp's dot products are.
 // - Positional lights: VP = P - V, distance attenuation 1 / (c + l d + q d^2) with
-//   d = 1 / rsq(VP . VP) and the constant term multiplied by d * rsq (Mesa's DP3 trick);
+//   the constant term multiplied by d * rsq (Mesa's DP3 trick) and d = RCP(RSQ(VP . VP)),
+//   which NIR's algebraic pass makes sqrt(VP . VP), d^2 VP . VP itself (its inexact
+//   rules frcp(frsq(a)) -> fsqrt(a), fsqrt(a) * fsqrt(a) -> |a|);
 //   spot attenuation (dir . -VP > cos cutoff) * pow(|dir . -VP|, exponent).
 // - The LIT instruction: diffuse max(n . VP, 0); specular 0 when n . VP <= 0, else
 //   pow(max(n . h, 0), shininess) with llvmpipe's pow (exp2/log2 polynomials, below);
@@ -122,7 +124,7 @@ struct Scratch {
   float ex[kChunk], ey[kChunk], ez[kChunk];  // eye-space position
   float hx[kChunk], hy[kChunk], hz[kChunk];  // unit vector to the vertex (local viewer)
   float vx[kChunk], vy[kChunk], vz[kChunk];  // unit vector to the current light
-  float rsq[kChunk], att[kChunk], spot[kChunk], nl[kChunk], nh[kChunk], spec[kChunk];
+  float rsq[kChunk], dist2[kChunk], att[kChunk], spot[kChunk], nl[kChunk], nh[kChunk], spec[kChunk];
   float cr[kChunk], cg[kChunk], cb[kChunk];  // the vertex colour, for colour material
   float acc[2][7][kChunk];                   // per face: primary rgb, secondary rgb, alpha
 };
@@ -313,15 +315,18 @@ class Lighter {
         const glm::vec3 lp = t.position, ac = t.attenuation;
         for (std::size_t i = 0; i < m; ++i) {
           float x = lp.x - s.ex[i], y = lp.y - s.ey[i], z = lp.z - s.ez[i];
-          const float rsq = 1.0f / std::sqrt((z * z + y * y) + x * x);
+          const float dist2 = (z * z + y * y) + x * x;
+          const float rsq = 1.0f / std::sqrt(dist2);
           s.vx[i] = x * rsq, s.vy[i] = y * rsq, s.vz[i] = z * rsq;
-          s.rsq[i] = rsq;
+          s.rsq[i] = rsq, s.dist2[i] = dist2;
         }
         if (t.attenuated) {
-          // Mesa's DP3 of (c, l, q) with (rsq * d, d, d * d), d = 1 / rsq.
+          // Mesa's DP3 of (c, l, q) with (rsq * d, d, d * d), d = RCP(rsq), as NIR's
+          // algebraic pass rewrites it: frcp(frsq(a)) is fsqrt(a), and fsqrt(a) * fsqrt(a)
+          // is a itself.
           for (std::size_t i = 0; i < m; ++i) {
-            const float rsq = s.rsq[i], d = 1.0f / rsq;
-            s.att[i] = 1.0f / ((ac.z * (d * d) + ac.y * d) + ac.x * (rsq * d));
+            const float rsq = s.rsq[i], d = std::sqrt(s.dist2[i]);
+            s.att[i] = 1.0f / ((ac.z * s.dist2[i] + ac.y * d) + ac.x * (rsq * d));
           }
           has_att = true;
         }

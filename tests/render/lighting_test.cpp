@@ -1,27 +1,17 @@
 // Lighting agreement: every scene of tests/scenes/lighting_scenes.cpp drawn by
-// miniGL and by Mesa, at a square and an odd size. Lit colours must agree within +-1 on
-// at least 99.9% of pixels (every pixel outside lit_residue below) and cover the same
-// pixels, and every depth value must be equal (user clip planes included: lit_clipped
-// and lit_color_material cut by them); the lines printed give each scene's exact and
-// +-1 figures.
+// miniGL and by Mesa, at a square and an odd size. Every lit colour must equal Mesa's,
+// the same pixels be covered and every depth value be equal (user clip planes included:
+// lit_clipped and lit_color_material cut by them); the lines printed give each scene's
+// exact and +-1 figures.
 #include <catch2/catch.hpp>
 
 #include "render_check.hpp"
 
 #include <cstdio>
-#include <cstring>
 
 using namespace mgl;
 
 namespace {
-
-// The scenes still off by one in a few pixels (expected-differences.txt, lit-residue):
-// positional lights in both. Every other lit scene must equal Mesa's pixel for pixel, as
-// it does since lighting sums its dot products from the last product, as llvmpipe's
-// lowered DP3 does (34 of the 64 runs were exact before, 60 after).
-bool lit_residue(const char* scene) {
-  return std::strcmp(scene, "lit_attenuation") == 0 || std::strcmp(scene, "lit_torus") == 0;
-}
 
 void check_all(const char* group, std::initializer_list<const char*> scenes) {
   render_test::Totals totals;
@@ -30,7 +20,7 @@ void check_all(const char* group, std::initializer_list<const char*> scenes) {
       bool passed = false;
       render_test::Expectation e = render_test::aliased();
       e.max_depth_diff = 0;
-      if (!lit_residue(scene)) e.min_exact = 1.0;
+      e.min_exact = 1.0;
       const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{s.width, s.height, 1}, e,
                                                             harness::RenderConfig{}, &passed);
       totals.add(a, passed);
