@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -410,6 +411,81 @@ void lighting_normal_secondary(Env& env) {
   glSecondaryColor3d(1.5, -0.5, 0.25);
   log_secondary(log, "glSecondaryColor3d");
   err(log, "after the current-attribute commands");
+}
+
+// Lit vertex colours as floats, through feedback mode (GL_3D_COLOR: the colour as the
+// vertex program left it, clamped to [0, 1]). One light, ambient (1, 0, 0), diffuse
+// (0, 1, 0) and specular (0, 0, 1) on a white material with no scene colour: red is the
+// attenuation, green att * max(n.VP, 0), blue att * the specular coefficient, each
+// compared bit for bit. Positional lights with distance attenuation and spots, a local
+// viewer and a directional light, under a modelview that translates and rotates (the
+// light position's TRANSFORM_POINT, the normals by the inverse's rows). docs/lighting.md
+// has what each took to agree. Values below FLT_MIN count as 0: llvmpipe flushes
+// denormals (expected-differences.txt, lit-denormals).
+void lighting_feedback_colors(Env& env) {
+  Log& log = env.log;
+  err(log, "initial");
+  std::uint32_t state = 12345u;
+  const auto unit = [&state] {  // [-1, 1), the same floats on both sides
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 8388608.0f - 1.0f;
+  };
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-30, 30, -30, 30, -30, 30);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  const GLfloat black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1};
+  const GLfloat red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1}, blue[4] = {0, 0, 1, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+  glMaterialfv(GL_FRONT, GL_AMBIENT, white);
+  glMaterialfv(GL_FRONT, GL_DIFFUSE, white);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, red);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, green);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, blue);
+  constexpr int kVertices = 300;
+  std::vector<GLfloat> fb(kVertices * 8 + 8);
+  struct Config {
+    const char* name;
+    bool attenuated, spot, local_viewer, directional;
+  };
+  const Config configs[] = {{"attenuated", true, false, false, false}, {"attenuated spot", true, true, false, false},
+                            {"spot", false, true, false, false},       {"attenuated local viewer", true, false, true, false},
+                            {"directional", false, false, false, true}};
+  for (const Config& c : configs) {
+    glLoadIdentity();
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, c.local_viewer);
+    glTranslatef(unit(), unit(), unit());
+    glRotatef(180.0f * unit(), unit(), unit(), 1.0f);
+    const GLfloat pos[4] = {5 * unit(), 5 * unit(), 5 * unit(), c.directional ? 0.0f : 1.5f + unit()};
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, c.attenuated ? 1.1f + unit() : 1.0f);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, c.attenuated ? 0.5f + 0.5f * unit() : 0.0f);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, c.attenuated ? 0.25f + 0.25f * unit() : 0.0f);
+    const GLfloat dir[3] = {unit(), unit(), unit()};
+    glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, c.spot ? 50.0f + 40.0f * unit() : 180.0f);
+    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 20.0f + 20.0f * unit());
+    glMaterialf(GL_FRONT, GL_SHININESS, 64.0f + 63.0f * unit());
+    glFeedbackBuffer(static_cast<GLsizei>(fb.size()), GL_3D_COLOR, fb.data());
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < kVertices; ++i) {
+      glNormal3f(unit(), unit(), unit());
+      glVertex3f(5 * unit(), 5 * unit(), 5 * unit());
+    }
+    glEnd();
+    const GLint n = glRenderMode(GL_RENDER);
+    log.integer(std::string(c.name) + " feedback values", n);
+    std::vector<GLfloat> colors;
+    for (GLint i = 0; i + 8 <= n; i += 8)
+      for (int k = 4; k < 7; ++k) colors.push_back(std::fabs(fb[i + k]) < std::numeric_limits<float>::min() ? 0.0f : fb[i + k]);
+    log.floats(std::string(c.name) + " lit colours", colors.data(), static_cast<int>(colors.size()));
+  }
+  err(log, "drawn");
 }
 
 // Non-finite and huge lighting parameters: stored, drawn without a crash or a hang.

@@ -68,6 +68,7 @@ const std::vector<Sequence>& sequences() {
       {"lighting: glColorMaterial values and errors", "[lighting][errors]", lighting_color_material, {}},
       {"lighting: glNormal and glSecondaryColor conversions", "[lighting]", lighting_normal_secondary, {}},
       {"lighting: non-finite parameters", "[lighting][robustness]", lighting_nonfinite, {}},
+      {"lighting: lit vertex colours as floats through feedback", "[lighting]", lighting_feedback_colors, {}},
       {"state: defaults of the core state", "[state]", defaults_core, {}},
       {"state: other GL 1.5 state (gaps)", "[state]", defaults_other_gl15_state, {}},
       {"state: glGet conversions", "[state]", queries_conversions, {}},

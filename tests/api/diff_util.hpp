@@ -298,6 +298,7 @@ void lighting_materials(Env&);
 void lighting_color_material(Env&);
 void lighting_normal_secondary(Env&);
 void lighting_nonfinite(Env&);
+void lighting_feedback_colors(Env&);
 
 // Part 9, vertex arrays and the client attribute stack (diff_arrays.cpp).
 void arrays_state_queries(Env&);
