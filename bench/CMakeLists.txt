@@ -53,7 +53,7 @@ target_link_libraries(minigl-bandwidth PRIVATE Threads::Threads)
 if(MINIGL_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND minigl-bench --quick --size 64x48)
   set_tests_properties(bench_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "nurbs_trimmed +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 43 results"
+    PASS_REGULAR_EXPRESSION "nurbs_trimmed +64x48 +[0-9.]+ +[0-9.]+ +[0-9.]+x.*minigl-bench: 47 results"
     FAIL_REGULAR_EXPRESSION "GL error|cannot create|unknown"
     TIMEOUT 120)
 endif()
