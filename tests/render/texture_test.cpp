@@ -77,3 +77,7 @@ TEST_CASE("textures changed between the draws of a frame, and textured lists, ag
 TEST_CASE("compressed textures agree with Mesa, S3TC and the generic formats, given and compressed", "[texture]") {
   check_seeds("texture_compressed", 0, 23, 200, 160, render_test::exact());
 }
+
+TEST_CASE("FXT1 and ETC2/EAC textures agree with Mesa, given and (FXT1) compressed, mipmapped", "[texture]") {
+  check_seeds("texture_fxt1_etc2", 0, 26, 200, 160, render_test::exact());
+}

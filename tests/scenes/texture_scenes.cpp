@@ -1037,3 +1037,110 @@ MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats
   glDisable(GL_TEXTURE_2D);
   glDeleteTextures(1, &tex);
 }
+
+namespace {
+
+// FXT1 and ETC2/EAC: format, block width, block bytes (blocks are 4 texels high).
+struct BlockFormat {
+  GLenum internal;
+  int block_width, block_bytes;
+};
+constexpr BlockFormat kFxt1Etc2[] = {{0x86B0, 8, 16}, {0x86B1, 8, 16}, {0x9274, 4, 8},  {0x9278, 4, 16}, {0x9270, 4, 8},
+                                     {0x9272, 4, 16}, {0x9271, 4, 8},  {0x9273, 4, 16}, {0x9276, 4, 8}};
+
+}  // namespace
+
+// FXT1 and ETC2/EAC textures sampled as 'texture_compressed' samples S3TC: magnified
+// NEAREST and LINEAR under REPEAT, CLAMP_TO_EDGE and CLAMP (top half), a receding plane
+// under every mipmap filter (bottom half), REPLACE (the texels themselves). Seeds
+// pick the format (9 in turn) and, for FXT1, whether its blocks are given (random, every
+// mode) or compressed by the implementation from smooth texels with generated mipmaps;
+// ETC2 blocks are always given (Mesa has no ETC2 compressor), random with each colour
+// mode forced now and then.
+MGL_SCENE(texture_fxt1_etc2, "FXT1 and ETC2/EAC textures, magnified, minified, mipmapped") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.2f, 0.3f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  const BlockFormat& f = kFxt1Etc2[p.seed % std::size(kFxt1Etc2)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{32, 32}, {16, 64}, {64, 8}};
+  int w = sizes[(p.seed / 9) % 3][0], h = sizes[(p.seed / 9) % 3][1];
+  const bool fxt1 = f.block_width == 8;
+  if (fxt1 && (p.seed / 9) % 2 == 1) {
+    std::vector<GLubyte> t(static_cast<std::size_t>(w * h * 4));
+    const int fx = 1 + rng.below(5), fy = 1 + rng.below(5);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 4; ++c) {
+          const int smooth = (x * fx * (c + 1) * 255 / w + y * fy * (4 - c) * 255 / h) & 511;
+          t[static_cast<std::size_t>((y * w + x) * 4 + c)] =
+              static_cast<GLubyte>((smooth > 255 ? 511 - smooth : smooth) ^ rng.below(24));
+        }
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(f.internal), w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+  } else {
+    for (int level = 0;; ++level) {
+      const int across = (w + f.block_width - 1) / f.block_width, down = (h + 3) / 4;
+      std::vector<GLubyte> b(static_cast<std::size_t>(across * down * f.block_bytes));
+      for (GLubyte& v : b) v = static_cast<GLubyte>(rng.below(256));
+      if (!fxt1 && (f.internal == 0x9274 || f.internal == 0x9278 || f.internal == 0x9276))
+        for (std::size_t k = 0; k + static_cast<std::size_t>(f.block_bytes) <= b.size(); k += std::size_t(f.block_bytes)) {
+          GLubyte* c = &b[k + (f.block_bytes == 16 ? 8 : 0)];
+          switch (rng.below(5)) {
+            case 1: c[0] = 0xFB; break;                                 // T
+            case 2: c[0] = 0x40, c[1] = 0x04; break;                    // H
+            case 3: c[0] = 0x40, c[1] = 0x40, c[2] = 0xFA; break;       // planar
+            case 4: c[0] = 0x40, c[1] = 0x40, c[2] = 0x40, c[3] |= 2; break;  // differential
+            default: break;
+          }
+        }
+      glCompressedTexImage2D(GL_TEXTURE_2D, level, f.internal, w, h, 0, static_cast<GLsizei>(b.size()), b.data());
+      if (w == 1 && h == 1) break;
+      w = w > 1 ? w / 2 : 1;
+      h = h > 1 ? h / 2 : 1;
+    }
+  }
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  pixel_projection(p.width, p.height);
+  const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 2.0f;
+  for (int col = 0; col < 4; ++col) {
+    const GLenum filter = col % 2 ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    const GLenum wrap = col < 2 ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, col == 3 ? GL_CLAMP : wrap);
+    const float o = rng.range(-0.2f, 0.2f);
+    textured_quad(col * cw + 1.0f, ch + 1.0f, (col + 1) * cw - 1.0f, 2.0f * ch - 1.0f, o - 0.1f, -o, o + 0.9f, 1.1f - o);
+  }
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 60.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  for (int i = 0; i < 6; ++i) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[i]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, i % 2 ? GL_NEAREST : GL_LINEAR);
+    const float x0 = -1.0f + static_cast<float>(i) / 3.0f, x1 = x0 + 1.0f / 3.0f;
+    const float reps = rng.range(2.0f, 10.0f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f);
+    glVertex3f(x0 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, 0.0f);
+    glVertex3f(x1 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, reps);
+    glVertex3f(x1 * 40.0f, -0.05f, -55.0f);
+    glTexCoord2f(0.0f, reps);
+    glVertex3f(x0 * 40.0f, -0.05f, -55.0f);
+    glEnd();
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDeleteTextures(1, &tex);
+}
