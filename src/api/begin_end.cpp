@@ -58,6 +58,8 @@ void color(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.color = glm::vec4(r, g, b, a);
+  if (!ctx->immediate_format.color) [[unlikely]]
+    api::add_to_immediate_format(*ctx, false);
   if (ctx->inside_begin_end()) ctx->batch.color.set_next(ctx->batch.size(), ctx->current.color);
   // § 2.14.3: under GL_COLOR_MATERIAL the tracked material properties follow the colour.
   if (ctx->enabled[GL_COLOR_MATERIAL]) {
@@ -102,15 +104,26 @@ MGLAPI void APIENTRY mglBegin(GLenum mode) {
   if (ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   if (!api::valid_primitive_mode(mode)) return record_error(*ctx, GL_INVALID_ENUM);
   ctx->begin_mode = mode;
+  ImmediateFormat& format = ctx->immediate_format;
+  // Mesa's heuristic: attributes given outside glBegin/glEnd with no vertex after them
+  // become current values, not vertex data.
+  if ((format.color || format.secondary) && !format.position) format.reset();
+  VertexBatch& b = ctx->batch;
   if (ctx->batch_pending) {
-    if (ctx->batch.mode == mode) {
+    if (b.mode == mode) {
       ctx->batch_pending = false;
-      ctx->batch.follow(ctx->current);  // the current values may have changed since glEnd
+      b.follow(ctx->current);  // the current values may have changed since glEnd
+      b.color_varies = b.color_varies || format.color;
+      b.secondary_varies = b.secondary_varies || format.secondary;
+      format.pair_start = b.size();
       return;  // the pending batch goes on
     }
     pipeline::draw_pending_vertices(*ctx);
   }
-  ctx->batch.start(mode, ctx->current);
+  b.start(mode, ctx->current);
+  b.color_varies = format.color;
+  b.secondary_varies = format.secondary;
+  format.pair_start = 0;
 }
 
 MGLAPI void APIENTRY mglEnd(void) {
@@ -120,6 +133,11 @@ MGLAPI void APIENTRY mglEnd(void) {
   if (!ctx->inside_begin_end()) return record_error(*ctx, GL_INVALID_OPERATION);
   ctx->begin_mode = kOutsideBeginEnd;
   VertexBatch& b = ctx->batch;
+  ImmediateFormat& format = ctx->immediate_format;
+  if (b.size() > format.pair_start) {
+    format.position = format.stored = true;
+    format.stored_vertices += b.size() - format.pair_start;
+  }
   // A batch with glMaterial calls in it is drawn now: the material must be current after
   // glEnd.
   if (const std::size_t size = independent_size(b.mode); size && b.material_changes.empty()) {
@@ -128,6 +146,40 @@ MGLAPI void APIENTRY mglEnd(void) {
     return;
   }
   pipeline::draw_pending_vertices(*ctx);
+}
+
+void api::add_to_immediate_format(Context& ctx, bool secondary) {
+  ImmediateFormat& format = ctx.immediate_format;
+  if (!ctx.inside_begin_end()) {
+    // A new attribute draws the vertices stored so far in the old format (Mesa's
+    // vbo_exec_wrap_upgrade_vertex), and after more than 8 of them starts a new one.
+    if (ctx.batch_pending) pipeline::draw_pending_vertices(ctx);
+    if (format.position && format.stored_vertices > 8) {
+      const bool stored = format.stored;
+      format.reset();
+      format.stored = stored;
+    }
+  } else {
+    VertexBatch& b = ctx.batch;
+    // Mesa draws the vertices stored so far in the old format, and goes on with the
+    // incomplete primitive's: so do the modes whose primitives share no vertex.
+    const std::size_t k = independent_size(b.mode), n = b.size();
+    if (k && n >= k && b.material_changes.empty() && !ctx.lists.compiling_vertices) {
+      static thread_local VertexBatch rest;
+      const std::size_t whole = n - n % k;
+      rest.clear();
+      rest.mode = b.mode;
+      rest.append(b, whole, n);
+      b.truncate(whole);
+      pipeline::draw_batch(ctx, b);
+      b.keep(false, 0);
+      b.append(rest, 0, rest.size());
+      format.pair_start = 0;
+    }
+    (secondary ? b.secondary_varies : b.color_varies) = true;
+  }
+  format.stored_vertices = 0;
+  (secondary ? format.secondary : format.color) = true;
 }
 
 void api::emit_vertex(Context& ctx, const glm::vec4& position) {

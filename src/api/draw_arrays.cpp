@@ -63,6 +63,8 @@ void draw(Context& ctx, GLenum mode, std::uint64_t first, const GLuint* elements
     b.clear();
     b.mode = mode;
     b.indexed = indexed;
+    b.color_varies = ctx.arrays.color.enabled;
+    b.secondary_varies = ctx.arrays.secondary_color.enabled;
     if (indexed) {
       if (with_first) fetch.append_list(elements, 1, ctx.current, b);
       fetch.append_list(elements + from, to - from, ctx.current, b);
@@ -120,6 +122,8 @@ void draw_indexed(Context& ctx, GLenum mode, const GLuint* idx, std::size_t coun
     b.clear();
     b.mode = mode;
     b.indexed = true;
+    b.color_varies = ctx.arrays.color.enabled;
+    b.secondary_varies = ctx.arrays.secondary_color.enabled;
     slots.start(max_index);
     // At most one new element per index: the lists are written through pointers.
     const std::size_t n = to - from + (with_first ? 1 : 0);
@@ -260,6 +264,9 @@ MGLAPI void APIENTRY mglArrayElement(GLint i) {
     track_color_material(ctx->lighting, ctx->current.color);
     ctx->dirty |= dirty::kLighting;
   }
+  // Mesa's glArrayElement issues the arrays' attribute commands.
+  if (ctx->arrays.color.enabled && !ctx->immediate_format.color) api::add_to_immediate_format(*ctx, false);
+  if (ctx->arrays.secondary_color.enabled && !ctx->immediate_format.secondary) api::add_to_immediate_format(*ctx, true);
   if (!ctx->inside_begin_end()) return;
   ctx->batch.follow(ctx->current);  // the arrays' values from this vertex on
   // The vertex, as glVertex would issue it: outside glBegin/glEnd it is ignored.

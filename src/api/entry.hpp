@@ -16,6 +16,10 @@ namespace mgl::api {
 // glVertex and glArrayElement issue it (api/begin_end.cpp).
 void emit_vertex(Context& ctx, const glm::vec4& position);
 
+// glColor or glSecondaryColor (`secondary`) of an attribute not yet in Mesa's
+// immediate-mode vertex format (ImmediateFormat, state/context.hpp) adds it.
+[[gnu::noinline]] void add_to_immediate_format(Context& ctx, bool secondary);
+
 // Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
 // tile bins flushed. Every read or rebinding of the framebuffer goes through here.
 inline void flush(Context& ctx) {
@@ -39,6 +43,8 @@ inline Context* context_outside_begin_end(SourceLocation where = SourceLocation:
     return nullptr;
   }
   if (ctx && ctx->batch_pending) pipeline::draw_pending_vertices(*ctx);
+  // Mesa's FLUSH_VERTICES after stored vertices drops its immediate-mode vertex format.
+  if (ctx && ctx->immediate_format.stored) ctx->immediate_format.reset();
   return ctx;
 }
 

@@ -80,6 +80,8 @@ void emit_evaluated(Context& ctx, const glm::vec4& position, const Evaluated& e)
   VertexBatch& b = ctx.batch;
   const glm::vec4 color = c.color, texcoord = c.texcoord[0];
   const glm::vec3 normal = c.normal;
+  // Mesa adds the attributes of the enabled maps to its vertex format.
+  if (e.has_color && !ctx.immediate_format.color) api::add_to_immediate_format(ctx, false);
   std::size_t n = b.size();
   if (e.has_color) b.color.set_next(n, c.color = e.color);
   if (e.has_texcoord) b.texcoord[0].set_next(n, c.texcoord[0] = e.texcoord);

@@ -40,6 +40,8 @@ void secondary_color3(T r, T g, T b) {
   Context* ctx = api::context();
   if (!ctx) return;
   ctx->current.secondary_color = glm::vec4(color_component(r), color_component(g), color_component(b), 0.0f);
+  if (!ctx->immediate_format.secondary) [[unlikely]]
+    api::add_to_immediate_format(*ctx, true);
   if (ctx->inside_begin_end()) ctx->batch.secondary_color.set_next(ctx->batch.size(), ctx->current.secondary_color);
 }
 

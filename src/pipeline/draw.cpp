@@ -64,6 +64,18 @@ bool needs_draw_pipeline(const Context& ctx, const VertexBatch& batch, const std
 
 void draw_batch(Context& ctx, const VertexBatch& batch) {
   const std::size_t n = batch.primitive_vertices();
+  // Unlit and smooth, a colour that is no varying of Mesa's draw is a constant of its
+  // fragment program, exactly the current colour, where interpolating it (value/w over
+  // 1/w) would round it: 0.9 drawn as 229 rather than 230 in 1,202 of eval_surface_modes'
+  // 3,319 line pixels.
+  unsigned uniform = 0;
+  if (!ctx.enabled[GL_LIGHTING] && ctx.lighting.shade_model != GL_FLAT)
+    uniform = (batch.color_varies || batch.color.per_vertex() ? 0u : 1u) |
+              (batch.secondary_varies || batch.secondary_color.per_vertex() ? 0u : 2u);
+  if (uniform != ctx.uniform_colors) [[unlikely]] {
+    ctx.uniform_colors = uniform;
+    ctx.dirty |= dirty::kRaster;
+  }
   DerivedState& derived = validate(ctx);
   if (n == 0 || !ctx.framebuffer.attached()) return;
   static thread_local tnl::AssemblyVertices v;

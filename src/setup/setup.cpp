@@ -84,8 +84,9 @@ void derive_setup(const Context& ctx, SetupState& s) {
   // over: it comes after texturing (§ 3.9).
   std::shared_ptr<fragment::ShadeState> shade = fragment::shade_state(ctx, s.state.color_sum);
   const std::uint32_t layout_index =
-      intern(shade ? varying_layout(s.state.flat_shading, s.state.color_sum, fragment::sampled_units(*shade), shade->fog)
-                   : varying_layout(s.state.flat_shading, s.state.color_sum));
+      intern(shade ? varying_layout(s.state.flat_shading, s.state.color_sum, fragment::sampled_units(*shade), shade->fog,
+                                    ctx.uniform_colors)
+                   : varying_layout(s.state.flat_shading, s.state.color_sum, 0, false, ctx.uniform_colors));
   if (shade) {
     shade->layout = layout_index;
     fragment::derive_lanes(*shade);

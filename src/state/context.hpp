@@ -188,6 +188,21 @@ struct DerivedStateDeleter {
   void operator()(DerivedState* d) const;
 };
 
+// Mesa's immediate-mode vertex format (vbo_exec_api.c), as far as it decides whether a
+// draw's colours are varyings (VertexBatch::color_varies): glColor adds the colour to
+// the format inside glBegin/glEnd and outside it; glBegin drops a format that has
+// attributes but no position yet; a flush of stored vertices (a state change after
+// glEnd, an array draw: FLUSH_VERTICES) drops it; a colour added outside glBegin/glEnd
+// while more than 8 vertices are stored drops the rest of the format first
+// (vbo_exec_wrap_upgrade_vertex's heuristic).
+struct ImmediateFormat {
+  bool position = false, color = false, secondary = false;
+  bool stored = false;                 // vertices stored since the last flush (FLUSH_STORED_VERTICES)
+  std::size_t stored_vertices = 0;     // how many, since the last flush or format change
+  std::size_t pair_start = 0;          // the batch's size at the current glBegin
+  void reset() { *this = ImmediateFormat{}; }
+};
+
 struct CurrentState {
   glm::vec4 color{1.0f};
   glm::vec4 secondary_color{0.0f, 0.0f, 0.0f, 0.0f};
@@ -262,6 +277,10 @@ struct Context {
   std::vector<GLuint> element_indices;  // glDrawElements scratch, reused
   // Outside glBegin/glEnd: `batch` holds vertices not drawn yet (api/entry.hpp).
   bool batch_pending = false;
+  ImmediateFormat immediate_format;
+  // The colours the draw being validated reads as constants (bit 0 primary, bit 1
+  // secondary: VertexBatch::color_varies), which setup interpolates flat.
+  unsigned uniform_colors = 0;
 
   // The attribute groups changed since the last validation (state/dirty.hpp), and what
   // validation derived from them, made at the first draw.

@@ -6,11 +6,14 @@
 
 namespace mgl {
 
-VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units, bool fog) {
+VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units, bool fog,
+                             unsigned uniform_colors) {
   VaryingLayout l;
-  const Interpolation colors = flat_shading ? Interpolation::flat : Interpolation::perspective;
-  l.slot[l.slot_count++] = {VaryingAttribute::primary_color, kVaryingColorR, 4, colors};
-  if (color_sum) l.slot[l.slot_count++] = {VaryingAttribute::secondary_color, kVaryingSecondaryR, 3, colors};
+  const auto colors = [&](unsigned bit) {
+    return flat_shading || (uniform_colors & bit) ? Interpolation::flat : Interpolation::perspective;
+  };
+  l.slot[l.slot_count++] = {VaryingAttribute::primary_color, kVaryingColorR, 4, colors(1u)};
+  if (color_sum) l.slot[l.slot_count++] = {VaryingAttribute::secondary_color, kVaryingSecondaryR, 3, colors(2u)};
   for (int u = 0; u < kVaryingTextureUnits; ++u)
     if (texture_units >> u & 1u)
       l.slot[l.slot_count++] = {VaryingAttribute::texcoord, std::uint8_t(kVaryingTexCoord0 + 4 * u), 4,

@@ -85,12 +85,15 @@ struct VaryingLayout {
 // sum adds it (§ 3.9), since the walks read it only then; colours flat under GL_FLAT;
 // the texture coordinates of the units in `texture_units` (bit u: unit u samples) and
 // the fog coordinate when `fog`, perspective-correct whatever the shade model.
-VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units = 0, bool fog = false);
+// `uniform_colors` (bit 0 primary, bit 1 secondary) makes a colour flat under GL_SMOOTH
+// too: the colours Mesa's fragment program reads as constants (VertexBuffer::color_varies).
+VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units = 0, bool fog = false,
+                             unsigned uniform_colors = 0);
 
 // Interning: the index of an equal layout, added if new (few layouts ever exist, one per
 // combination of the state above), and the layout of an index. Thread-safe; a layout
 // never moves or changes once interned.
-inline constexpr std::uint32_t kMaxVaryingLayouts = 64;
+inline constexpr std::uint32_t kMaxVaryingLayouts = 256;
 std::uint32_t intern(const VaryingLayout& layout);
 namespace detail {
 extern std::array<VaryingLayout, kMaxVaryingLayouts> interned_layouts;

@@ -154,6 +154,15 @@ struct VertexBatch {
   // A glRect (§ 2.10): a polygon of four vertices that Mesa draws as a quad, so it is
   // split as quads are split (the first vertex still provokes, as § 2.9's polygon).
   bool rect = false;
+  // Whether Mesa's fragment program reads the primary (secondary) colour as a varying:
+  // the attribute is in the vertex data of Mesa's draw (a colour array, or in immediate
+  // mode in its vbo module's vertex format: ImmediateFormat, state/context.hpp). Where
+  // it is not, and lighting is off, Mesa's fixed-function fragment program reads the
+  // current colour as a constant (ff_fragment_shader.cpp, filter_fp_input_mask), which
+  // no interpolation rounds: setup then takes the colour flat (pipeline/draw.cpp).
+  // True unless the batch's source says otherwise.
+  bool color_varies = true;
+  bool secondary_varies = true;
   // When not empty, the primitives' vertices in order, as positions in the attribute
   // arrays above, which then hold each vertex once however often it is used: a shared
   // vertex is transformed and lit once (glDrawElements). Empty: the vertices in order.
@@ -232,6 +241,8 @@ struct VertexBatch {
   void clear() {
     indexed = false;
     rect = false;
+    color_varies = true;
+    secondary_varies = true;
     position.clear();
     MGL_FOR_EACH_VERTEX_ATTRIBUTE(*this, [](auto& a) { a.clear(); });
     material_changes.clear();

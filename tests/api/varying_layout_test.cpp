@@ -53,6 +53,19 @@ TEST_CASE("varying layout: texture coordinates and fog are perspective-correct u
   }
 }
 
+TEST_CASE("varying layout: colours Mesa reads as constants are flat under GL_SMOOTH", "[layout]") {
+  for (const unsigned uniform : {1u, 2u, 3u}) {
+    INFO("uniform " << uniform);
+    const VaryingLayout l = varying_layout(false, true, 0x1u, true, uniform);
+    std::set<int> flat(l.flat.begin(), l.flat.begin() + l.flat_count);
+    for (int k = kVaryingColorR; k <= kVaryingColorA; ++k) CHECK(flat.count(k) == (uniform & 1u));
+    for (int k = kVaryingSecondaryR; k <= kVaryingSecondaryB; ++k) CHECK(flat.count(k) == (uniform >> 1 & 1u));
+    CHECK(l.count() == 4 + 3 + 4 + 1);  // texture coordinates and fog stay perspective-correct
+    CHECK(l.smooth_count == 4 + 1 + ((uniform & 1u) ? 0 : 4) + ((uniform & 2u) ? 0 : 3));
+  }
+  CHECK(varying_layout(true, true, 0, false, 3) == varying_layout(true, true));
+}
+
 TEST_CASE("flat shading copies the provoking vertex's colours, front and back, only", "[layout]") {
   std::array<float, kClipVaryingCount> to{}, from{};
   for (int k = 0; k < kClipVaryingCount; ++k) from[std::size_t(k)] = float(k + 1);

@@ -1,7 +1,8 @@
 // Evaluator agreement: every scene of tests/scenes/eval_scenes.cpp drawn by miniGL and
-// by Mesa, at a square and an odd size. Colours within +-1 on at least 99.9% of pixels,
-// the same pixels covered, every depth value equal: the evaluated vertices must round
-// as Mesa's do (Horner and de Casteljau in Mesa's float order, u += du grids).
+// by Mesa, at a square and an odd size, bit-identical in colour and depth: the
+// evaluated vertices must round as Mesa's do (Horner and de Casteljau in Mesa's float
+// order, u += du grids), and a colour no map evaluates is the constant current colour
+// of Mesa's fragment program (eval_surface_modes' 0.9 on lines: VertexBatch::color_varies).
 #include <catch2/catch.hpp>
 
 #include "render_check.hpp"
@@ -16,8 +17,7 @@ TEST_CASE("evaluators: curves, surfaces, mesh modes, auto normals, lists", "[eva
                             "eval_rational_orders", "eval_in_list"})
     for (const auto& s : render_test::feature_sizes()) {
       bool passed = false;
-      render_test::Expectation e = render_test::aliased();
-      e.max_depth_diff = 0;
+      const render_test::Expectation e{true, 1.0, 1.0, 1.0, 0};
       const harness::Agreement a = render_test::check_scene(scene, harness::SceneParams{s.width, s.height, 1}, e,
                                                             harness::RenderConfig{}, &passed);
       totals.add(a, passed);
