@@ -1,5 +1,6 @@
 #include "lists/compiler.hpp"
 
+#include "api/entry.hpp"
 #include "lists/record.hpp"
 #include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
@@ -517,6 +518,16 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   if (draw && mode == GL_QUADS) {
     begin_list_primitive(ctx, mode);
     execute_vertices(ctx, v, mode, false);
+    if (ctx.inside_begin_end()) {
+      VertexBatch& b = ctx.batch;
+      // A colour the run gives first after whole quads: Mesa's list compiler stored the
+      // quads before it in a vertex list of their own, without the colour
+      // (upgrade_vertex's wrap_buffers), which draws it as a constant.
+      const std::size_t k = v.inherited_color;
+      if (v.defined_color && k > 0 && k % 4 == 0 && k < b.size() && v.vertices.elements.empty() &&
+          b.size() == v.vertices.size() && b.material_changes.empty())
+        api::draw_leading_without_color(ctx, k);
+    }
     end_list_primitive(ctx);
     return;
   }
@@ -529,15 +540,28 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
   }
   MGL_LIST_VERTEX_ATTRIBS(MGL_FILL_INHERITED)
 #undef MGL_FILL_INHERITED
+  // A run that never gives the colour, in a list that gave none before it, has no colour
+  // in Mesa's stored vertex list: Mesa's fragment program reads the current colour as a
+  // constant (VertexBatch::color_varies).
+  const bool color_given = v.defined_color || v.inherited_color == 0;
+  const bool secondary_given = v.defined_secondary_color || v.inherited_secondary_color == 0;
   if (draw) {
     // After the immediate-mode vertices still pending (a new glBegin of another batch
     // would draw them first).
     if (ctx.batch_pending) pipeline::draw_pending_vertices(ctx);
+    v.vertices.color_varies = color_given;
+    v.vertices.secondary_varies = secondary_given;
     if (v.pieces.empty()) pipeline::draw_batch(ctx, v.vertices);
-    for (const ListVertices::Piece& p : v.pieces) pipeline::draw_batch(ctx, p.vertices);
+    for (ListVertices::Piece& p : v.pieces) {
+      p.vertices.color_varies = color_given;
+      p.vertices.secondary_varies = secondary_given;
+      pipeline::draw_batch(ctx, p.vertices);
+    }
   } else if (ctx.inside_begin_end()) {
     if (v.pieces.empty()) append_vertices(ctx.batch, v.vertices, 0);
     for (const ListVertices::Piece& p : v.pieces) append_vertices(ctx.batch, p.vertices, p.new_begin);
+    ctx.batch.color_varies = ctx.batch.color_varies || color_given;
+    ctx.batch.secondary_varies = ctx.batch.secondary_varies || secondary_given;
   }
 #define MGL_SET_FINAL(name, cur, vb) \
   if (v.defined_##name) ctx.current.cur = v.final_current.cur;

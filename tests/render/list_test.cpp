@@ -30,10 +30,8 @@ bool identical(const harness::Image& a, const harness::Image& b) {
 
 // Seed bit 0: through lists; bit 1: GL_COMPILE_AND_EXECUTE definitions; `case_bits`
 // (shifted past those two) choose a part of the scene.
-// `listed_e`, if given, is the expectation for the lists, `e` then the direct calls'.
 void check_list_scene(const char* scene, MesaLists mesa, const render_test::Expectation& e = render_test::aliased(),
-                      unsigned case_bits = 0, bool compile_and_execute = true,
-                      const render_test::Expectation* listed_e = nullptr) {
+                      unsigned case_bits = 0, bool compile_and_execute = true) {
   for (const render_test::Size s : render_test::feature_sizes()) {
     for (unsigned execute : {0u, 2u}) {
       if (execute && !compile_and_execute) continue;
@@ -59,8 +57,7 @@ void check_list_scene(const char* scene, MesaLists mesa, const render_test::Expe
       }
       const std::string label = std::string(scene) + "_" + std::to_string(s.width) + "x" + std::to_string(s.height) + "_s";
       render_test::check_images(label + std::to_string(seed), direct, mesa_direct, e);
-      if (mesa != MesaLists::depart)
-        render_test::check_images(label + std::to_string(seed | 1u), listed, mesa_listed, listed_e ? *listed_e : e);
+      if (mesa != MesaLists::depart) render_test::check_images(label + std::to_string(seed | 1u), listed, mesa_listed, e);
     }
   }
 }
@@ -87,12 +84,9 @@ TEST_CASE("lists_split", "[lists]") {
   const MesaLists mesa[9] = {MesaLists::differ,    MesaLists::as_direct, MesaLists::as_direct,
                              MesaLists::differ,    MesaLists::as_direct, MesaLists::differ,
                              MesaLists::as_direct, MesaLists::differ,    MesaLists::differ};
-  // Drawn directly every case is bit-identical: cases 8 and 9 take a colour first given
-  // after vertices, before which Mesa's fragment program reads the current colour as a
-  // constant (VertexBatch::color_varies; 0.3-0.5 % of the pixels 1 apart when miniGL
-  // interpolated it). Listed, cases 8 and 9 still differ by 1 on 0.2-0.5 % of the pixels:
-  // Mesa's list compiler keeps a vertex format of its own, which miniGL does not follow.
-  const render_test::Expectation listed_late = render_test::aliased();
-  for (unsigned k = 1; k <= 9; ++k)
-    check_list_scene("lists_split", mesa[k - 1], bit_identical(), k, false, k < 8 ? nullptr : &listed_late);
+  // Every case bit-identical, directly and listed: cases 8 and 9 take a colour first
+  // given after vertices, before which Mesa's fragment program reads the current colour
+  // as a constant (VertexBatch::color_varies; 0.2-0.5 % of the pixels 1 apart when
+  // miniGL interpolated it).
+  for (unsigned k = 1; k <= 9; ++k) check_list_scene("lists_split", mesa[k - 1], bit_identical(), k, false);
 }
