@@ -86,7 +86,7 @@ struct VaryingLayout {
 // the texture coordinates of the units in `texture_units` (bit u: unit u samples) and
 // the fog coordinate when `fog`, perspective-correct whatever the shade model.
 // `uniform_colors` (bit 0 primary, bit 1 secondary) makes a colour flat under GL_SMOOTH
-// too: the colours Mesa's fragment program reads as constants (VertexBuffer::color_varies).
+// too: the colours Mesa's fragment program reads as constants (VertexBatch::color_varies).
 VaryingLayout varying_layout(bool flat_shading, bool color_sum, unsigned texture_units = 0, bool fog = false,
                              unsigned uniform_colors = 0);
 
