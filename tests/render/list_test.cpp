@@ -84,8 +84,9 @@ TEST_CASE("lists_split", "[lists]") {
   const MesaLists mesa[9] = {MesaLists::differ,    MesaLists::as_direct, MesaLists::as_direct,
                              MesaLists::differ,    MesaLists::as_direct, MesaLists::differ,
                              MesaLists::as_direct, MesaLists::differ,    MesaLists::differ};
-  // Cases 8 and 9 (colours from glColor3f and hue_color) differ by 1 on 0.3-0.5 % of the
-  // pixels drawn directly as well as listed.
-  for (unsigned k = 1; k <= 9; ++k)
-    check_list_scene("lists_split", mesa[k - 1], k < 8 ? bit_identical() : render_test::aliased(), k, false);
+  // Every case bit-identical, directly and listed: cases 8 and 9 take a colour first
+  // given after vertices, before which Mesa's fragment program reads the current colour
+  // as a constant (VertexBatch::color_varies; 0.2-0.5 % of the pixels 1 apart when
+  // miniGL interpolated it).
+  for (unsigned k = 1; k <= 9; ++k) check_list_scene("lists_split", mesa[k - 1], bit_identical(), k, false);
 }
