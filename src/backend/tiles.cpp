@@ -81,7 +81,7 @@ raster::Rect TileBins::tile_rect(int tx, int ty) const {
 namespace {
 
 // A hash of what usually tells snapshots apart (equality still compares all of them).
-std::uint64_t state_hash(const raster::RasterState& s, const raster::Rect& clip) {
+std::uint64_t state_hash(const fragment::RasterState& s, const raster::Rect& clip) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
   mix(static_cast<std::uint64_t>(s.depth_test) | static_cast<std::uint64_t>(s.depth_write) << 1 |
@@ -120,7 +120,7 @@ bool same(const raster::Rect& a, const raster::Rect& b) {
 
 // Each Setup (a piece of up to 1,020 vertices) adds its snapshot; pieces of one draw,
 // and draws of one state, find the slot already there.
-std::uint32_t TileBins::add_state(const raster::RasterState& state, const raster::Rect& clip) {
+std::uint32_t TileBins::add_state(const fragment::RasterState& state, const raster::Rect& clip) {
   fit_grid();
   Commands& c = commands_[filling_];
   std::vector<StateSlot>& states = c.states;
@@ -250,7 +250,7 @@ int TileBins::plan_jobs(Commands& c) const {
 void TileBins::run_tiles(Commands& c, int job) {
   // A repeat for another colour buffer: its fragments were counted by the first run.
   const bool repeat = c.pass > 0, last = c.pass + 1 == c.passes;
-  if (repeat) raster::count_samples = false;
+  if (repeat) fragment::count_samples = false;
   const int runs = (cols_ + c.job_tiles - 1) / c.job_tiles;
   const int ty = job / runs, tx0 = job % runs * c.job_tiles, tx1 = std::min(cols_, tx0 + c.job_tiles);
   std::vector<std::uint32_t>* bins = &c.bins[static_cast<std::size_t>(ty) * static_cast<std::size_t>(cols_)];
@@ -278,7 +278,7 @@ void TileBins::run_tiles(Commands& c, int job) {
     }
     if (last) bin.clear();
   }
-  if (repeat) raster::count_samples = true;
+  if (repeat) fragment::count_samples = true;
 }
 
 void TileBins::run_all(Commands& c) {

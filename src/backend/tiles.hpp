@@ -66,7 +66,7 @@ struct ClearCommand {
 // workers) and the result returned. It must be a pure function of the
 // record, the state and the drawable's height, so the bytes drawn do not depend on
 // which thread expands it or how often (once per tile the record is binned in).
-using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const raster::RasterState& state,
+using ExpandRecord = const raster::EdgePrimitive& (*)(const void* record, const fragment::RasterState& state,
                                                      int height, raster::EdgePrimitive& scratch);
 
 // A tile command other than a primitive: runs `body` over `r`, the part of the command's
@@ -92,7 +92,7 @@ class TileBins {
 
   // A state snapshot and the clip rectangle of the primitives that will reference it;
   // returns its slot. Slots stay valid until the next flush (see epoch()).
-  std::uint32_t add_state(const raster::RasterState& state, const raster::Rect& clip);
+  std::uint32_t add_state(const fragment::RasterState& state, const raster::Rect& clip);
   // Bins a record of `bytes` bytes (at most kMaxRecordBytes, 8-byte aligned) that
   // `expand` turns into a primitive with these bounds and edges (the edges only decide
   // which tiles it may cover); write(void*) fills it in. May flush when the bins are full.
@@ -152,7 +152,7 @@ class TileBins {
 
  private:
   struct StateSlot {
-    raster::RasterState state;
+    fragment::RasterState state;
     raster::Rect clip;
   };
   // Every binned primitive is a record in its set's arena: this header, then what

@@ -67,7 +67,7 @@ inline std::uint32_t blend_equation(GLenum eq, std::uint32_t ts, std::uint32_t t
 }
 
 // The blended RGBA8 colour of source s over destination d.
-inline std::uint32_t blend_rgba8(const raster::BlendSnapshot& b, std::uint32_t s, std::uint32_t d) {
+inline std::uint32_t blend_rgba8(const BlendSnapshot& b, std::uint32_t s, std::uint32_t d) {
   std::uint32_t out = 0;
   for (int c = 0; c < 4; ++c) {
     const std::uint32_t sc = channel(s, c), dc = channel(d, c);
@@ -86,8 +86,8 @@ inline std::uint32_t blend_rgba8(const raster::BlendSnapshot& b, std::uint32_t s
 }
 
 // The back end's snapshot of the blend state, GL_BLEND enabled or not.
-inline raster::BlendSnapshot blend_snapshot(const BlendState& b, bool enabled) {
-  raster::BlendSnapshot s;
+inline BlendSnapshot blend_snapshot(const BlendState& b, bool enabled) {
+  BlendSnapshot s;
   s.enabled = enabled;
   s.src_rgb = b.src_rgb;
   s.dst_rgb = b.dst_rgb;

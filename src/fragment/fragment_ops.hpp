@@ -26,7 +26,7 @@ inline bool depth_passes(GLenum func, std::uint32_t incoming, std::uint32_t stor
 // The fragment's colour after the stages of chapter 3 that compute it (texturing, the
 // colour sum, fog: § 3.8-3.10), as RGBA8. `rgba` holds the varyings, the colour first;
 // pack_rgba8 clamps (NaN to 0).
-inline std::uint32_t fragment_color(const raster::RasterState& state, const float* rgba) {
+inline std::uint32_t fragment_color(const RasterState& state, const float* rgba) {
   // § 3.9 colour sum, as Mesa's fixed-function fragment program adds it: rgb only,
   // in float, clamped by the conversion to the buffer.
   if (state.color_sum)
@@ -38,7 +38,7 @@ inline std::uint32_t fragment_color(const raster::RasterState& state, const floa
 // Runs one fragment through § 4.1 in order (alpha test, stencil test, depth test,
 // blending or the logic op, the write masks) and writes it. `z` is window depth.
 // Returns whether it passed the tests (what an occlusion query counts).
-inline bool write_fragment(const raster::RasterState& state, Framebuffer& fb, int x, int y, float z,
+inline bool write_fragment(const RasterState& state, Framebuffer& fb, int x, int y, float z,
                            const float* rgba) {
   std::uint32_t color = fragment_color(state, rgba);
   if (state.alpha.enabled && !alpha_passes<Lane1>(state.alpha, ULane1{color})[0]) return false;
@@ -48,7 +48,7 @@ inline bool write_fragment(const raster::RasterState& state, Framebuffer& fb, in
   bool pass = true;
   if (depth) {
     zp = fb.depth_row(y) + x;
-    zi = raster::depth_to_fixed(z, fb.depth_max());
+    zi = depth_to_fixed(z, fb.depth_max());
     pass = depth_passes(state.depth_func, zi, *zp);
   }
   if (state.stencil.enabled) {

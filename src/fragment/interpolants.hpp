@@ -14,7 +14,7 @@
 #include <cmath>
 #include <cstddef>
 
-namespace mgl::raster {
+namespace mgl::fragment {
 
 // a(x, r) = a0 + dadx * x + dady * r, evaluated with two fused multiply-adds in that
 // order, as llvmpipe's fragment shader does on CPUs with FMA.
@@ -34,4 +34,4 @@ struct Interpolants {
   const Plane& secondary_color(int c) const { return varying[static_cast<std::size_t>(kVaryingSecondaryR + c)]; }
 };
 
-}  // namespace mgl::raster
+}  // namespace mgl::fragment

@@ -15,11 +15,9 @@
 #include <memory>
 
 namespace mgl::fragment {
+
 struct ShadeState;
 bool same_shading(const ShadeState& a, const ShadeState& b);
-}  // namespace mgl::fragment
-
-namespace mgl::raster {
 
 // Blending as llvmpipe performs it on RGBA8: in 8-bit fixed point (fragment/blend.hpp).
 // Factors and the equation are GL's enums; the constant colour is already converted to
@@ -35,10 +33,10 @@ struct BlendSnapshot {
 // Texturing, the colour sum and fog of a draw that uses texturing or fog
 // (fragment/shade.hpp), shared by the draw's pieces; null otherwise. Compared by value.
 struct ShadeRef {
-  std::shared_ptr<const fragment::ShadeState> state;
+  std::shared_ptr<const ShadeState> state;
   explicit operator bool() const { return state != nullptr; }
   bool operator==(const ShadeRef& o) const {
-    return state == o.state || (state && o.state && fragment::same_shading(*state, *o.state));
+    return state == o.state || (state && o.state && same_shading(*state, *o.state));
   }
 };
 
@@ -106,4 +104,4 @@ inline std::atomic<std::uint64_t>* samples_counter(const RasterState& s) {
   return count_samples ? s.samples_passed : nullptr;
 }
 
-}  // namespace mgl::raster
+}  // namespace mgl::fragment

@@ -216,7 +216,7 @@ unsigned sampled_units(const ShadeState& s) {
   return m;
 }
 
-MGL_FMA_CLONES void interpolate(const ShadeState& s, const raster::Interpolants& in, float fx, float fr, float* values) {
+MGL_FMA_CLONES void interpolate(const ShadeState& s, const Interpolants& in, float fx, float fr, float* values) {
   const VaryingLayout& l = interned_varying_layout(s.layout);
   const float wc = 1.0f / in.oow.at(fx, fr);
   for (int j = 0; j < l.smooth_count; ++j) {
@@ -233,7 +233,7 @@ MGL_FMA_CLONES void interpolate(const ShadeState& s, const raster::Interpolants&
 namespace {
 
 // A unit's coordinates at a pixel after the projective divide (s * rcp(q), nir_lower_tex).
-MGL_FMA_CLONES texture::Coord unit_coord(const VaryingLayout& l, const raster::Interpolants& in, int unit, float fx,
+MGL_FMA_CLONES texture::Coord unit_coord(const VaryingLayout& l, const Interpolants& in, int unit, float fx,
                                          float fr) {
   const int k0 = kVaryingTexCoord0 + 4 * unit;
   float v[4];
@@ -295,7 +295,7 @@ int argument_count(GLenum mode) {
 
 }  // namespace
 
-void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, float* values) {
+void shade(const ShadeState& s, const Interpolants& in, int x, int r, float* values) {
   const Vec4 primary(values[kVaryingColorR], values[kVaryingColorG], values[kVaryingColorB], values[kVaryingColorA]);
   Vec4 color = primary;
   if (s.units > 0) {

@@ -89,10 +89,10 @@ bool reads_colors(const ShadeState& s);
 // Evaluates the fragment at pixel (x, row r of llvmpipe's y-down grid, `height` rows) of
 // a primitive with interpolants `in`: `values` holds its varyings (perspective-divided,
 // as the walk computed them); on return values[0..3] hold its colour, unclamped.
-void shade(const ShadeState& s, const raster::Interpolants& in, int x, int r, float* values);
+void shade(const ShadeState& s, const Interpolants& in, int x, int r, float* values);
 
 // The varyings of the pixel at (x, r) from the planes: interpolated varyings divided by
 // the interpolated 1/w, flat ones as they are (the walks of shaded draws use this).
-void interpolate(const ShadeState& s, const raster::Interpolants& in, float fx, float fr, float* values);
+void interpolate(const ShadeState& s, const Interpolants& in, float fx, float fr, float* values);
 
 }  // namespace mgl::fragment

@@ -375,7 +375,7 @@ inline Vec4V combine_v(GLenum mode, const Vec4V (&a)[3], bool one_minus0, const 
 // What a span walk needs to shade the fragments of one primitive.
 struct ShadeLanes {
   const fragment::ShadeState* state = nullptr;
-  const Interpolants* in = nullptr;
+  const fragment::Interpolants* in = nullptr;
   // Every enabled unit samples in lanes; else each live lane goes through
   // fragment::interpolate and fragment::shade.
   bool lanes = false;
@@ -402,7 +402,7 @@ struct ShadeLanes {
 
   // Per primitive: the planes and images only; what the state decides (which path,
   // the combiners, the colours' kinds) ShadeState holds from validation (derive_lanes).
-  void init(const fragment::ShadeState& s, const Interpolants& interp) {
+  void init(const fragment::ShadeState& s, const fragment::Interpolants& interp) {
     state = &s;
     in = &interp;
     lanes = s.lanes;
@@ -433,7 +433,7 @@ struct ShadeLanes {
       ul.s0.init(base.width, v.wrap_s);
       ul.t0.init(base.height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);
-      const Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
+      const fragment::Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
       ul.rq_constant = constant(q) && constant(interp.oow);
       if (ul.rq_constant) {
         const vf lanes = lane_index();

@@ -10,7 +10,7 @@
 
 namespace mgl::fragment {
 
-inline void snapshot_fragment_tests(const Context& ctx, raster::RasterState& s) {
+inline void snapshot_fragment_tests(const Context& ctx, RasterState& s) {
   s.alpha.enabled = ctx.enabled[GL_ALPHA_TEST] && ctx.alpha_test.func != GL_ALWAYS;
   s.alpha.func = ctx.alpha_test.func;
   s.alpha.ref = float_to_unorm<8>(ctx.alpha_test.ref);

@@ -68,8 +68,8 @@ struct StencilLanes {
   V ref, ref_masked, value_mask, write_mask;
   GLenum func, fail, zfail, zpass;
   bool whole_write;  // the write mask keeps no bit: the result is stored as it is
-  StencilLanes() : StencilLanes(::mgl::raster::StencilSnapshot{}, false) {}
-  StencilLanes(const ::mgl::raster::StencilSnapshot& st, bool depth_tested)
+  StencilLanes() : StencilLanes(::mgl::fragment::StencilSnapshot{}, false) {}
+  StencilLanes(const ::mgl::fragment::StencilSnapshot& st, bool depth_tested)
       : ref(V{} + static_cast<std::int32_t>(st.ref)),
         ref_masked(V{} + static_cast<std::int32_t>(st.ref & st.value_mask)),
         value_mask(V{} + static_cast<std::int32_t>(st.value_mask)),
@@ -99,7 +99,7 @@ MGL_STAGE V stencil_depth(const StencilLanes<V>& st, V live, V& s, V depth_pass)
 
 // The alpha test on RGBA8 colours (alpha in the high byte): mask of the passing lanes.
 template <typename V, typename U>
-MGL_STAGE V alpha_passes(const ::mgl::raster::AlphaSnapshot& a, U rgba8) {
+MGL_STAGE V alpha_passes(const ::mgl::fragment::AlphaSnapshot& a, U rgba8) {
   return compare(a.func, (V)(rgba8 >> 24), V{} + static_cast<std::int32_t>(a.ref));
 }
 

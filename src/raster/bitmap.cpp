@@ -14,7 +14,7 @@ void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
   if (c.state.shade) {
     // Textured with the raster position's texture coordinates, constant over the
     // bitmap, so the LOD is that of magnification.
-    Interpolants in;
+    fragment::Interpolants in;
     in.oow.a0 = 1.0f;
     for (std::size_t k = 0; k < kVaryingCount; ++k) in.varying[k].a0 = c.color[k];
     float values[kVaryingCount];
@@ -34,7 +34,7 @@ void run_bitmap(const void* body, Framebuffer& fb, const Rect& r) {
         if (row[x - c.x0]) passed += fragment::write_fragment(c.state, fb, x, y, c.z, c.color);
     }
   }
-  if (std::atomic<std::uint64_t>* counter = samples_counter(c.state); counter && passed)
+  if (std::atomic<std::uint64_t>* counter = fragment::samples_counter(c.state); counter && passed)
     counter->fetch_add(passed, std::memory_order_relaxed);
 }
 

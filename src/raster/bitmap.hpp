@@ -14,7 +14,7 @@
 namespace mgl::raster {
 
 struct BitmapCommand {
-  RasterState state;
+  fragment::RasterState state;
   int x0 = 0, y0 = 0, width = 0;  // the bitmap's lower left pixel and its row length
   float z = 0.0f;                   // window depth
   float color[kVaryingCount] = {};  // the raster colour, then zeros

@@ -22,7 +22,7 @@ int texel(int p, int origin, float zoom, int n) {
 }
 
 // Whether the fragment operations of `s` reduce to a plain write of every channel.
-bool plain_write(const RasterState& s, const Framebuffer& fb) {
+bool plain_write(const fragment::RasterState& s, const Framebuffer& fb) {
   return !(s.depth_test && fb.has_depth()) && !s.stencil.enabled && !s.alpha.enabled && !s.blend.enabled &&
          !s.logic_op && s.color_write_mask == 0xFFFFFFFFu;
 }
@@ -41,7 +41,7 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
   float varyings[kVaryingCount];
   std::memcpy(varyings, c.color, sizeof varyings);
   const fragment::ShadeState* shading = c.kind == DrawPixelsCommand::Kind::color ? c.state.shade.state.get() : nullptr;
-  Interpolants planes{};
+  fragment::Interpolants planes{};
   if (shading) {
     planes.oow.a0 = 1.0f;
     for (int k = 0; k < 4; ++k) planes.varying[std::size_t(kVaryingTexCoord0 + k)].a0 = c.texcoord[k];
@@ -93,7 +93,7 @@ void run_draw_pixels(const void* body, Framebuffer& fb, const Rect& r) {
       }
     }
   }
-  if (std::atomic<std::uint64_t>* counter = samples_counter(c.state); counter && passed)
+  if (std::atomic<std::uint64_t>* counter = fragment::samples_counter(c.state); counter && passed)
     counter->fetch_add(passed, std::memory_order_relaxed);
 }
 

@@ -19,7 +19,7 @@ namespace mgl::raster {
 
 struct DrawPixelsCommand {
   enum class Kind : std::uint8_t { color, depth, stencil };
-  RasterState state;
+  fragment::RasterState state;
   Kind kind = Kind::color;
   int x = 0, y = 0;                  // the rounded raster position: the image's first texel
   float zoom_x = 1.0f, zoom_y = 1.0f;

@@ -41,8 +41,8 @@ struct CoverageInputs {
   // quad (premultiplied by 1/w, divided by `oow` per pixel): for lines (distance across,
   // half width, distance along, half length), for points (x, y, k, 1) on the unit disc.
   // Polygons read only the edges.
-  std::array<Plane, 4> coord;
-  Plane oow;
+  std::array<fragment::Plane, 4> coord;
+  fragment::Plane oow;
 };
 
 // A convex region bounded by up to four edge functions, with the planes that
@@ -53,10 +53,10 @@ struct EdgePrimitive {
   bool polygon_stipple = false;  // a filled polygon under GL_POLYGON_STIPPLE
   std::array<EdgeFunction, 4> edge;
   Rect bounds;  // pixels whose centres may be covered (a superset is fine)
-  Interpolants interp;
+  fragment::Interpolants interp;
   CoverageInputs coverage;
 };
 
-void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip);
+void draw_edge_primitive(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip);
 
 }  // namespace mgl::raster

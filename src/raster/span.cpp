@@ -43,7 +43,7 @@ bool cpu_has_avx2() {
 #endif
 }
 
-bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+bool draw_specialized(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                       int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;

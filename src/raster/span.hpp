@@ -24,7 +24,7 @@ bool cpu_has_avx2();
 // returns false, drawing nothing, when the state needs the general walk. `thin` walks
 // only the covered pixels (raster/row_spans.hpp), for primitives that cover little of
 // their bounding box.
-bool draw_specialized(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+bool draw_specialized(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                       int y1, bool thin);
 
 }  // namespace mgl::raster

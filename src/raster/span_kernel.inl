@@ -40,14 +40,14 @@ inline vi lane_bits() {
 // A Plane with its coefficients in every lane, broadcast once per primitive.
 struct PlaneV {
   vf a0, dadx, dady;
-  explicit PlaneV(const Plane& p) : a0(vf{} + p.a0), dadx(vf{} + p.dadx), dady(vf{} + p.dady) {}
+  explicit PlaneV(const fragment::Plane& p) : a0(vf{} + p.a0), dadx(vf{} + p.dadx), dady(vf{} + p.dady) {}
   PlaneV() = default;
 };
 
 // A plane whose gradients are zero evaluates to the same value at every pixel:
 // fma(0, r, fma(0, x, a0)) is a0 (or its sign-flipped zero, which converts alike) for
 // any finite x and r, so such values are computed once per primitive.
-inline bool constant(const Plane& p) { return p.dadx == 0.0f && p.dady == 0.0f; }
+inline bool constant(const fragment::Plane& p) { return p.dadx == 0.0f && p.dady == 0.0f; }
 
 // Plane::at for every lane: fma(dady, r, fma(dadx, x, a0)).
 inline vf at(const PlaneV& p, vf fx, vf r) { return fma_v(p.dady, r, fma_v(p.dadx, fx, p.a0)); }
@@ -89,7 +89,7 @@ inline vu pack_unorm8(vf r, vf g, vf b, vf a) {
   return (unorm8_biased(r) & 0xFFu) | (unorm8_biased(g) << 8) | (unorm8_biased(b) << 16) | (unorm8_biased(a) << 24);
 }
 
-// raster::depth_to_fixed for a 24-bit buffer, per lane.
+// fragment::depth_to_fixed for a 24-bit buffer, per lane.
 inline vi depth24(vf z) {
   vi zi = round_v(z * 16777215.0f);
   zi = z > 0.0f ? zi : vi{};
@@ -170,7 +170,7 @@ inline vu blend_alpha(vu src, vu dst) {
   return (vu)__builtin_convertvector(sum, vb);
 }
 
-inline bool is_alpha_blend(const BlendSnapshot& b) {
+inline bool is_alpha_blend(const fragment::BlendSnapshot& b) {
   return b.src_rgb == GL_SRC_ALPHA && b.src_alpha == GL_SRC_ALPHA && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
          b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
 }
@@ -183,7 +183,7 @@ inline bool is_alpha_blend(const BlendSnapshot& b) {
 // red and blue, then green and alpha (whose factor is 1), as two 16-bit products in each
 // 32-bit lane, rounded as mul_unorm8 does. quads_smooth_saturate 512x512, one thread:
 // the walk 216.3 M -> 160.4 M instructions a frame.
-inline bool is_saturate_add(const BlendSnapshot& b) {
+inline bool is_saturate_add(const fragment::BlendSnapshot& b) {
   return b.src_rgb == GL_SRC_ALPHA_SATURATE && (b.src_alpha == GL_SRC_ALPHA_SATURATE || b.src_alpha == GL_ONE) &&
          b.dst_rgb == GL_ONE && b.dst_alpha == GL_ONE && b.equation_rgb == GL_FUNC_ADD &&
          b.equation_alpha == GL_FUNC_ADD;
@@ -233,7 +233,7 @@ inline vu factor_bytes(GLenum f, vu s, vu d, vu k) {
 
 // fragment::blend_rgba8 per lane, every factor and equation: the four channels at once
 // in 16-bit lanes, as blend_alpha() computes them.
-__attribute__((always_inline)) inline vu blend(const BlendSnapshot& b, vu src, vu dst) {
+__attribute__((always_inline)) inline vu blend(const fragment::BlendSnapshot& b, vu src, vu dst) {
   const vu k = vu{} + b.color;
   vu fs = factor_bytes(b.src_rgb, src, dst, k), fd = factor_bytes(b.dst_rgb, src, dst, k);
   if (b.src_alpha != b.src_rgb) fs = (fs & 0x00FFFFFFu) | (factor_bytes(b.src_alpha, src, dst, k) & 0xFF000000u);
@@ -464,7 +464,7 @@ struct Vec4V {
   vf c[4];
 };
 struct ShadeLanes {
-  void init(const fragment::ShadeState&, const Interpolants&) {}
+  void init(const fragment::ShadeState&, const fragment::Interpolants&) {}
   Vec4V run(vf, vf, vi) const { return {}; }
 };
 #endif
@@ -484,13 +484,13 @@ struct Shader {
   int depth_bits;
   GLenum depth_func;
   bool depth_write;
-  BlendSnapshot blend_state;
+  fragment::BlendSnapshot blend_state;
   bool saturate_add;  // is_saturate_add(blend_state)
   std::uint32_t write_mask;
   // The tests that can kill a fragment after its colour is known (dynamic parameters):
   // with either on, shade() runs the stages in § 4.1's order, else depth first.
-  AlphaSnapshot alpha;
-  StencilSnapshot stencil;
+  fragment::AlphaSnapshot alpha;
+  fragment::StencilSnapshot stencil;
   StencilLanes<vi> stencil_lanes;
   bool stencil_writes;  // an operation that can apply changes a stored bit
   bool logic;
@@ -520,10 +520,10 @@ struct Shader {
   // Texturing, the colour sum and fog (Shaded: the draw has a ShadeState).
   ShadeLanes shading;
 
-  __attribute__((always_inline)) Shader(const RasterState& state, const EdgePrimitive& prim, const Framebuffer& fb) {
-    samples = samples_counter(state);
+  __attribute__((always_inline)) Shader(const fragment::RasterState& state, const EdgePrimitive& prim, const Framebuffer& fb) {
+    samples = fragment::samples_counter(state);
     depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
-    const Interpolants& in = prim.interp;
+    const fragment::Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
       for (int k = 0; k < 4; ++k) cov.coord[k] = PlaneV(prim.coverage.coord[static_cast<std::size_t>(k)]);
@@ -723,7 +723,9 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
   vu src{};
   if (alpha_test) {
     src = shader.source(fx, r, coverage, live);
-    live &= alpha_passes<vi>(shader.alpha, src);
+    // Parenthesized: this walk's copy, not fragment::'s for the baseline, which argument-
+    // dependent lookup would also find through AlphaSnapshot.
+    live &= (alpha_passes<vi>)(shader.alpha, src);
     if (!any_v(live)) return;
   }
   vi zi{}, stored{}, depth_pass = vi{} - 1;
@@ -843,7 +845,7 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
 }
 
 template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
-void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
+void walk(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
@@ -895,7 +897,7 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
 // would compute in walk(), and the pixels of one primitive are distinct, so the order
 // of their writes does not matter.
 template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
-void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+void walk_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
   const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
@@ -976,7 +978,7 @@ void walk_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer&
 constexpr int kSmallArea = 8 * kLanes;
 
 template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
-void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+void walk_small(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                 int y1) {
   // (x1 - x0) * (y1 - y0) <= kSmallArea: walk_filled's choice.
   const int edge_count = prim.edge_count;
@@ -1041,14 +1043,14 @@ void walk_small(const RasterState& state, const EdgePrimitive& prim, Framebuffer
 
 // Filled primitives: walk_small for small boxes, walk() otherwise.
 template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
-void walk_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+void walk_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                  int y1) {
   if ((x1 - x0) * (y1 - y0) <= kSmallArea)
     return walk_small<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
   walk<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
 }
 
-using WalkFn = void (*)(const RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
+using WalkFn = void (*)(const fragment::RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
 // The specializations, indexed by the state key: depth mode (bits 0-1) and blend
 // (Key / 4) up to kPlainKeys; then the colour sum's four walks, on any depth function
@@ -1086,11 +1088,11 @@ constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<i
   return {walk_for_key<Thin, First + Keys>()...};
 }
 
-inline int blend_key(const RasterState& state) {
+inline int blend_key(const fragment::RasterState& state) {
   return !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
 }
-inline int shaded_key(const RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
-inline int plain_key(const RasterState& state, int depth_mode) {
+inline int shaded_key(const fragment::RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
+inline int plain_key(const fragment::RasterState& state, int depth_mode) {
   if (state.color_sum) return kPlainKeys + (depth_mode != 0 ? 1 : 0) + (state.blend.enabled ? 2 : 0);
   return shaded_key(state, depth_mode);
 }

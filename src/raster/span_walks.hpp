@@ -17,11 +17,11 @@ namespace mgl::raster {
 // The plain walks take untextured, unfogged states; the shaded walks every state with a
 // ShadeState (texturing or fog). thin: walk only the covered pixels (row_spans.hpp).
 #define MGL_SPAN_WALK_ENTRIES                                                                                      \
-  void draw_plain_filled(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,     \
+  void draw_plain_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,     \
                          int y0, int y1, int depth_mode);                                                          \
-  void draw_plain_thin(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, \
+  void draw_plain_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, \
                        int y1, int depth_mode);                                                                    \
-  void draw_shaded(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,    \
+  void draw_shaded(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,    \
                    int y1, int depth_mode, bool thin);
 
 namespace sse2 {

@@ -24,10 +24,10 @@ namespace {
 // (util/fma_clones.hpp).
 
 template <int Edges>
-MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,
+MGL_FMA_CLONES void walk(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,
                          int y0, int y1) {
   const auto& e = prim.edge;
-  const Interpolants& in = prim.interp;
+  const fragment::Interpolants& in = prim.interp;
   const int height = fb.height();
   float values[kVaryingCount];
   // The secondary colour is only interpolated when the colour sum uses it.
@@ -61,13 +61,13 @@ MGL_FMA_CLONES void walk(const RasterState& state, const EdgePrimitive& prim, Fr
       passed += fragment::write_fragment(state, fb, x, y, z, values);
     }
   }
-  if (std::atomic<std::uint64_t>* counter = samples_counter(state); counter && passed)
+  if (std::atomic<std::uint64_t>* counter = fragment::samples_counter(state); counter && passed)
     counter->fetch_add(passed, std::memory_order_relaxed);
 }
 
 }  // namespace
 
-void draw_edge_primitive(const RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip) {
+void draw_edge_primitive(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip) {
   const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
   const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
   if (x0 >= x1 || y0 >= y1) return;

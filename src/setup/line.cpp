@@ -190,14 +190,14 @@ void Setup::line_segment(const WindowVertex& w1, const WindowVertex& w2) {
   const float ooa = 1.0f / len2;
   const float ox = a.x - 0.5f, oy = a.y_down - 0.5f;
   const auto line_plane = [&](float va, float vb) {
-    raster::Plane pl;
+    fragment::Plane pl;
     const float d = va - vb;
     pl.dadx = d * grad_x * ooa;
     pl.dady = d * grad_y * ooa;
     pl.a0 = va - (pl.dadx * ox + pl.dady * oy);
     return pl;
   };
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   in.z = line_plane(a.z, b.z);
   const VaryingLayout& layout = *s_.layout;
   in.oow = layout.smooth_count > 0 ? line_plane(a.oow, b.oow) : constant_plane(1.0f);

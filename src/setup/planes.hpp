@@ -11,7 +11,7 @@
 
 namespace mgl::setup {
 
-inline raster::Plane constant_plane(float a) { return raster::Plane{a, 0.0f, 0.0f}; }
+inline fragment::Plane constant_plane(float a) { return fragment::Plane{a, 0.0f, 0.0f}; }
 
 // The records below name their varying layout (state/varyings.hpp) in the bits of
 // their flags from kLayoutShift on, and its smooth_prefix (0 if above 15) in the four
@@ -34,9 +34,9 @@ class PlaneSetup {
     dy20_ooa_ = dy20 * ooa, dy01_ooa_ = dy01 * ooa, dx20_ooa_ = dx20 * ooa, dx01_ooa_ = dx01 * ooa;
     x0c_ = x0 - 0.5f, y0c_ = y0 - 0.5f;
   }
-  raster::Plane operator()(float a0, float a1, float a2) const {
+  fragment::Plane operator()(float a0, float a1, float a2) const {
     const float da01 = a0 - a1, da20 = a2 - a0;
-    raster::Plane pl;
+    fragment::Plane pl;
     pl.dadx = da01 * dy20_ooa_ - da20 * dy01_ooa_;
     pl.dady = da20 * dx01_ooa_ - da01 * dx20_ooa_;
     pl.a0 = a0 - (pl.dadx * x0c_ + pl.dady * y0c_);
@@ -55,7 +55,7 @@ class PlaneSetup {
 // run them per tile).
 template <int N, class Smooth>
 [[gnu::always_inline]] inline void prefix_planes(const PlaneSetup& plane, const float oow[3], Smooth&& smooth,
-                                                 raster::Interpolants& in) {
+                                                 fragment::Interpolants& in) {
   for (int k = 0; k < N; ++k) in.varying[k] = plane(smooth(k, 0) * oow[0], smooth(k, 1) * oow[1], smooth(k, 2) * oow[2]);
   for (int k = N; k < kVaryingColorCount; ++k) in.varying[k] = constant_plane(0.0f);
 }
@@ -64,7 +64,7 @@ template <int N, class Smooth>
 template <class Flat, class Smooth>
 [[gnu::always_inline]] inline void layout_planes(int prefix, const VaryingLayout& layout, const PlaneSetup& plane,
                                                  const float oow[3], Flat&& flat, Smooth&& smooth,
-                                                 raster::Interpolants& in) {
+                                                 fragment::Interpolants& in) {
   // The common layouts, unrolled: the primary colour, with the secondary or without.
   if (prefix == kVaryingColorA + 1) return prefix_planes<kVaryingColorA + 1>(plane, oow, smooth, in);
   if (prefix == kVaryingSecondaryB + 1) return prefix_planes<kVaryingSecondaryB + 1>(plane, oow, smooth, in);

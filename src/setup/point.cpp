@@ -53,7 +53,7 @@ void Setup::point(const WindowVertex& v) {
   prim.edge_count = 4;
   for (int i = 0; i < 4; ++i) prim.edge[i] = gl_edge(q[i], q[(i + 1) % 4], height);
   prim.bounds = gl_bounds(q, 4, height);
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   in.z = constant_plane(v.z);
   in.oow = constant_plane(1.0f);
   const VaryingLayout& layout = *s_.layout;

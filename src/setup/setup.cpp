@@ -152,17 +152,17 @@ struct PackedPrimitive {
   std::uint32_t flags;  // kStipple, and the layout from kLayoutShift on
   std::array<raster::EdgeFunction, 4> edge;
   raster::Rect bounds;
-  raster::Plane z, oow;
+  fragment::Plane z, oow;
   float z_offset;
   raster::CoverageInputs coverage;
   // Then the layout's planes: the flat ones, then the interpolated ones.
   static std::size_t bytes(const VaryingLayout& layout) {
-    const std::size_t b = sizeof(PackedPrimitive) + sizeof(raster::Plane) * static_cast<std::size_t>(layout.count());
+    const std::size_t b = sizeof(PackedPrimitive) + sizeof(fragment::Plane) * static_cast<std::size_t>(layout.count());
     return (b + 7) & ~std::size_t{7};
   }
 };
 
-const raster::EdgePrimitive& expand_packed(const void* record, const raster::RasterState&, int,
+const raster::EdgePrimitive& expand_packed(const void* record, const fragment::RasterState&, int,
                                            raster::EdgePrimitive& prim) {
   const auto* t = static_cast<const PackedPrimitive*>(record);
   const VaryingLayout& layout = interned_varying_layout(t->flags >> kLayoutShift);
@@ -174,11 +174,11 @@ const raster::EdgePrimitive& expand_packed(const void* record, const raster::Ras
   // the walks will read.
   prim.coverage.kind = t->coverage.kind;
   if (t->coverage.kind != raster::CoverageKind::none) prim.coverage = t->coverage;
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   in.z = t->z;
   in.oow = t->oow;
   in.z_offset = t->z_offset;
-  const auto* plane = reinterpret_cast<const raster::Plane*>(t + 1);
+  const auto* plane = reinterpret_cast<const fragment::Plane*>(t + 1);
   for (int j = 0; j < layout.unused_count; ++j) in.varying[layout.unused[j]] = constant_plane(0.0f);
   for (int j = 0; j < layout.flat_count; ++j) in.varying[layout.flat[j]] = *plane++;
   for (int j = 0; j < layout.smooth_count; ++j) in.varying[layout.smooth[j]] = *plane++;
@@ -199,7 +199,7 @@ void Setup::emit(const raster::EdgePrimitive& prim, BinSlot& slot) {
     t->oow = prim.interp.oow;
     t->z_offset = prim.interp.z_offset;
     t->coverage = prim.coverage;
-    auto* plane = reinterpret_cast<raster::Plane*>(t + 1);
+    auto* plane = reinterpret_cast<fragment::Plane*>(t + 1);
     for (int j = 0; j < layout.flat_count; ++j) *plane++ = prim.interp.varying[layout.flat[j]];
     for (int j = 0; j < layout.smooth_count; ++j) *plane++ = prim.interp.varying[layout.smooth[j]];
   };

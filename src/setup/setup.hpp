@@ -45,7 +45,7 @@ struct BinSlot {
 };
 
 struct SetupState {
-  raster::RasterState state;
+  fragment::RasterState state;
   // Lines and polygons stay inside the viewport; points only inside the drawable and
   // the scissor box (see derive_setup).
   BinSlot slot, point_slot;
@@ -113,7 +113,7 @@ class Setup {
   void set_triangle_pipeline(bool pipeline);
   bool line_stipple() const { return s_.line_stipple; }
 
-  const raster::RasterState& state() const { return s_.state; }
+  const fragment::RasterState& state() const { return s_.state; }
   // Whether the draw's fragments read a flat-shaded input (fragment::reads_colors).
   bool reads_colors() const;
 

@@ -60,7 +60,7 @@ struct DeferredTriangle {
 
 // The worker's half of fill_triangle: exactly the edges, bounds and planes
 // triangle_primitive computes from the same values.
-const raster::EdgePrimitive& expand_triangle(const void* record, const raster::RasterState&, int height,
+const raster::EdgePrimitive& expand_triangle(const void* record, const fragment::RasterState&, int height,
                                              raster::EdgePrimitive& prim) {
   const auto* t = static_cast<const DeferredTriangle*>(record);
   const int prefix = static_cast<int>((t->flags >> kPrefixShift) & 15u);
@@ -75,7 +75,7 @@ const raster::EdgePrimitive& expand_triangle(const void* record, const raster::R
   if (prim.bounds.x0 >= prim.bounds.x1 || prim.bounds.y0 >= prim.bounds.y1) return prim;
   prim.polygon_stipple = (t->flags & DeferredTriangle::kStipple) != 0;
   prim.coverage.kind = raster::CoverageKind::none;
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   const PlaneSetup plane(f[0], f[1], f[3], f[4], f[6], f[7]);
   in.z = plane(f[2], f[5], f[8]);
   in.z_offset = t->z_offset;
@@ -92,7 +92,7 @@ const raster::EdgePrimitive& expand_triangle(const void* record, const raster::R
 
 // Setup::triangle's facing and culling and fill_triangle's setup, on the worker. A
 // triangle that draws nothing comes back with empty bounds.
-const raster::EdgePrimitive& expand_whole_triangle(const void* record, const raster::RasterState&, int height,
+const raster::EdgePrimitive& expand_whole_triangle(const void* record, const fragment::RasterState&, int height,
                                                    raster::EdgePrimitive& prim) {
   const auto* t = static_cast<const WholeTriangle*>(record);
   const int prefix = static_cast<int>((t->flags >> kPrefixShift) & 15u);
@@ -118,7 +118,7 @@ const raster::EdgePrimitive& expand_whole_triangle(const void* record, const ras
   if (prim.bounds.x0 >= prim.bounds.x1 || prim.bounds.y0 >= prim.bounds.y1) return prim;
   prim.polygon_stipple = (t->flags & WholeTriangle::kStipple) != 0;
   prim.coverage.kind = raster::CoverageKind::none;
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   const PlaneSetup plane(v[0][0], v[0][1], v[1][0], v[1][1], v[2][0], v[2][1]);
   in.z = plane(v[0][2], v[1][2], v[2][2]);
   in.z_offset = t->z_offset;
@@ -295,7 +295,7 @@ void triangle_primitive(const WindowVertex* const vin[3], const FixedCorner snap
 
   triangle_edges(p, height, prim);
   const PlaneSetup plane(v[0]->x, v[0]->y_down, v[1]->x, v[1]->y_down, v[2]->x, v[2]->y_down);
-  raster::Interpolants& in = prim.interp;
+  fragment::Interpolants& in = prim.interp;
   in.z = plane(v[0]->z, v[1]->z, v[2]->z);
   const float oow[3] = {v[0]->oow, v[1]->oow, v[2]->oow};
   in.oow = layout.smooth_count > 0 ? plane(oow[0], oow[1], oow[2]) : constant_plane(1.0f);

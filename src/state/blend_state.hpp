@@ -1,6 +1,6 @@
 // Blending and the colour write mask (GL 1.5 § 4.1.7, § 4.2.2; table 6.21): the GL
 // state as the application set it. The back end receives a snapshot of it
-// (raster::BlendSnapshot, built by fragment::blend_snapshot) with the constant colour
+// (fragment::BlendSnapshot, built by fragment::blend_snapshot) with the constant colour
 // already in 8 bits.
 #pragma once
 

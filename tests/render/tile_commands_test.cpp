@@ -144,7 +144,7 @@ TEST_CASE("backend: equal state snapshots share a slot per submission", "[backen
   Framebuffer fb;
   fb.attach(SurfaceConfig{}, nullptr, 64, 64, 0, true);
   backend::TileBins bins(fb);
-  raster::RasterState a, b;
+  fragment::RasterState a, b;
   b.depth_test = true;
   const raster::Rect clip{0, 0, 64, 64}, other{0, 0, 32, 64};
   const std::uint32_t sa = bins.add_state(a, clip), sb = bins.add_state(b, clip), sc = bins.add_state(a, other);
@@ -152,11 +152,11 @@ TEST_CASE("backend: equal state snapshots share a slot per submission", "[backen
   CHECK(sa != sc);
   CHECK(bins.add_state(a, clip) == sa);
   CHECK(bins.add_state(b, clip) == sb);
-  raster::RasterState a2 = a;
+  fragment::RasterState a2 = a;
   a2.polygon_stipple[77] = 1;  // beyond the fields the hash mixes first
   CHECK(bins.add_state(a2, clip) != sa);
   for (int i = 0; i < 1000; ++i) {
-    raster::RasterState s;
+    fragment::RasterState s;
     s.blend.color = static_cast<std::uint32_t>(i);
     const std::uint32_t slot = bins.add_state(s, clip);
     CHECK(bins.add_state(s, clip) == slot);
