@@ -130,6 +130,7 @@ void draw_image(Context& context, GLsizei width, GLsizei height, GLenum format, 
   cmd.raw = raw;
   cmd.state = validate(*ctx).setup.state;
   cmd.state.color_sum = false;  // the quad carries no secondary colour
+  fragment::derive_choices(cmd.state, ctx->framebuffer);
   cmd.x = int(lx);
   cmd.y = int(ly);
   cmd.zoom_x = t.zoom_x;

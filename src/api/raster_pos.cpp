@@ -347,6 +347,7 @@ void bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat
           cmd.color[kVaryingFogCoord] = 0.0f;
           cmd.state.shade.state = std::move(shade);
         }
+        fragment::derive_choices(cmd.state, ctx->framebuffer);
         cmd.x0 = x0;
         cmd.y0 = y0;
         cmd.width = width;

@@ -42,7 +42,7 @@ inline bool write_fragment(const RasterState& state, Framebuffer& fb, int x, int
                            const float* rgba) {
   std::uint32_t color = fragment_color(state, rgba);
   if (state.alpha.enabled && !alpha_passes<Lane1>(state.alpha, ULane1{color})[0]) return false;
-  const bool depth = state.depth_test && fb.has_depth();
+  const bool depth = state.choices.depth;
   std::uint32_t* zp = nullptr;
   std::uint32_t zi = 0;
   bool pass = true;
@@ -54,7 +54,7 @@ inline bool write_fragment(const RasterState& state, Framebuffer& fb, int x, int
   if (state.stencil.enabled) {
     std::uint8_t* sp = fb.stencil_row(y) + x;
     Lane1 s{*sp};
-    pass = stencil_depth(StencilLanes<Lane1>(state.stencil, depth), Lane1{-1}, s, Lane1{pass ? -1 : 0})[0] != 0;
+    pass = stencil_depth(state.choices.stencil, Lane1{-1}, s, Lane1{pass ? -1 : 0})[0] != 0;
     *sp = static_cast<std::uint8_t>(s[0]);
   }
   if (!pass) return false;

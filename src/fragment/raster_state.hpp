@@ -60,6 +60,38 @@ struct StencilSnapshot {
   bool operator==(const StencilSnapshot&) const = default;
 };
 
+// The stencil test as the walks run it (fragment/stages.inl, stencil_depth): the
+// reference masked, and the operations that cannot apply dropped to KEEP, so that
+// stencil_depth() skips them by one predictable branch. Under ALWAYS no fragment fails
+// the stencil test (sfail never applies); without a depth test every fragment passing it
+// passes both (zfail never applies). quads_stencil (ALWAYS, INCR_WRAP on zpass, no depth
+// test failing): shade_tested 148.1 M -> 135.5 M instructions a frame at 512x512.
+struct StencilOps {
+  std::uint32_t ref = 0, ref_masked = 0, value_mask = 0xFF, write_mask = 0xFF;
+  GLenum func = GL_ALWAYS, fail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
+  bool whole_write = true;  // the write mask keeps no bit: the result is stored as it is
+  bool writes = false;      // an operation that can apply changes a stored bit
+  bool operator==(const StencilOps&) const = default;
+};
+
+// What the walks choose from the rest of a RasterState and the framebuffer, derived
+// once per state change (derive_choices, at validation) instead of for every primitive.
+struct RasterChoices {
+  bool depth = false;  // the depth test runs: enabled, and the framebuffer has a depth buffer
+  // The span walks' depth mode (raster/span_walks.hpp): 0 no depth test, 1 GL_LESS,
+  // 2 GL_LEQUAL, 3 any function.
+  std::uint8_t depth_mode = 0;
+  std::uint8_t depth_bits = 24;  // the depth buffer's bits: 16, 24 or 32
+  // The span walk's index in its table (raster/span_kernel.inl, walk_for_key).
+  std::uint8_t walk_key = 0;
+  bool saturate_add = false;  // the blend is is_saturate_add()'s
+  // The alpha test, the stencil test or the logic op is on: the walks run § 4.1's
+  // stages in order, out of line (an occlusion query's counter does too, per walk).
+  bool tested = false;
+  StencilOps stencil;  // when the snapshot's stencil test is enabled
+  bool operator==(const RasterChoices&) const = default;
+};
+
 struct RasterState {
   // Per-fragment operations (GL 1.5 chapter 4).
   bool depth_test = false;
@@ -79,9 +111,60 @@ struct RasterState {
   // The active occlusion query's counter (state/query_state.hpp), null when none: the
   // walks add the fragments that pass every test of § 4.1 to it.
   std::atomic<std::uint64_t>* samples_passed = nullptr;
+  // Derived from the fields above by derive_choices(), after the last of them is set.
+  RasterChoices choices;
   // Snapshots equal by value share one slot of a submission (backend/tiles.cpp).
   bool operator==(const RasterState&) const = default;
 };
+
+// Blending with SRC_ALPHA and ONE_MINUS_SRC_ALPHA (the span walks' blend key 2).
+inline bool is_alpha_blend(const BlendSnapshot& b) {
+  return b.src_rgb == GL_SRC_ALPHA && b.src_alpha == GL_SRC_ALPHA && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
+         b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
+}
+
+// The antialiasing blend of § 3.5.6's polygon smoothing: GL_SRC_ALPHA_SATURATE, GL_ONE and
+// GL_FUNC_ADD (the span walks' blend_saturate_add).
+inline bool is_saturate_add(const BlendSnapshot& b) {
+  return b.src_rgb == GL_SRC_ALPHA_SATURATE && (b.src_alpha == GL_SRC_ALPHA_SATURATE || b.src_alpha == GL_ONE) &&
+         b.dst_rgb == GL_ONE && b.dst_alpha == GL_ONE && b.equation_rgb == GL_FUNC_ADD &&
+         b.equation_alpha == GL_FUNC_ADD;
+}
+
+// The span walks' tables (raster/span_kernel.inl, walk_for_key): the plain walks by
+// depth mode (bits 0-1) and blend (key / 4) up to kPlainWalkKeys, then the colour sum's
+// four walks; the shaded walks (texturing or fog) by the plain key alone, in their own table.
+inline constexpr int kPlainWalkKeys = 12;
+
+// Fills s.choices from the rest of `s` for drawing into `fb`.
+inline void derive_choices(RasterState& s, const Framebuffer& fb) {
+  RasterChoices& c = s.choices;
+  c = RasterChoices{};
+  c.depth = s.depth_test && fb.has_depth();
+  c.depth_mode = !c.depth ? 0 : s.depth_func == GL_LESS ? 1 : s.depth_func == GL_LEQUAL ? 2 : 3;
+  c.depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
+  const int blend = !s.blend.enabled ? 0 : is_alpha_blend(s.blend) ? 2 : 1;
+  if (s.shade || !s.color_sum)
+    c.walk_key = static_cast<std::uint8_t>(c.depth_mode + 4 * blend);
+  else
+    c.walk_key = static_cast<std::uint8_t>(kPlainWalkKeys + (c.depth_mode != 0 ? 1 : 0) + (s.blend.enabled ? 2 : 0));
+  c.saturate_add = is_saturate_add(s.blend);
+  c.tested = s.alpha.enabled || s.stencil.enabled || s.logic_op;
+  if (s.stencil.enabled) {
+    const StencilSnapshot& st = s.stencil;
+    StencilOps& o = c.stencil;
+    o.ref = st.ref;
+    o.ref_masked = st.ref & st.value_mask;
+    o.value_mask = st.value_mask;
+    o.write_mask = st.write_mask;
+    o.func = st.func;
+    o.fail = st.func == GL_ALWAYS ? GLenum(GL_KEEP) : st.fail;
+    o.zfail = c.depth && st.func != GL_NEVER ? st.zfail : GLenum(GL_KEEP);
+    o.zpass = st.func != GL_NEVER ? st.zpass : GLenum(GL_KEEP);
+    o.whole_write = st.write_mask == 0xFFu;
+    o.writes = (st.write_mask & 0xFFu) != 0 && (o.fail != GL_KEEP || o.zfail != GL_KEEP || o.zpass != GL_KEEP);
+  }
+}
 
 // Depth value conversion from window z to the buffer's integer format, as llvmpipe
 // converts (lp_build_clamped_float_to_unsigned_norm): 16-bit values round through the

@@ -56,44 +56,27 @@ MGL_STAGE V stencil_op(GLenum op, V s, V ref) {
   }
 }
 
-// A primitive's stencil state in lanes, made once per primitive (the span walks) or per
-// fragment (the general walk) from the snapshot: the reference and masks broadcast, and
-// the operations that cannot apply dropped to KEEP, so that stencil_depth() skips them
-// by one predictable branch. Under ALWAYS no fragment fails the stencil test (sfail
-// never applies); without a depth test every fragment passing it passes both (zfail
-// never applies). quads_stencil (ALWAYS, INCR_WRAP on zpass, no depth test failing):
-// shade_tested 148.1 M -> 135.5 M instructions a frame at 512x512.
+// The stencil test and its updates (the operations of fragment::StencilOps, derived at
+// validation), with the depth test's outcome `depth_pass` (all lanes when there is no
+// depth test). `live` are the fragments reaching the stencil test; `s` the stored
+// values, updated in place through the write mask. Returns the fragments that pass both
+// tests. The reference and masks are broadcast where an operation reads them.
 template <typename V>
-struct StencilLanes {
-  V ref, ref_masked, value_mask, write_mask;
-  GLenum func, fail, zfail, zpass;
-  bool whole_write;  // the write mask keeps no bit: the result is stored as it is
-  StencilLanes() : StencilLanes(::mgl::fragment::StencilSnapshot{}, false) {}
-  StencilLanes(const ::mgl::fragment::StencilSnapshot& st, bool depth_tested)
-      : ref(V{} + static_cast<std::int32_t>(st.ref)),
-        ref_masked(V{} + static_cast<std::int32_t>(st.ref & st.value_mask)),
-        value_mask(V{} + static_cast<std::int32_t>(st.value_mask)),
-        write_mask(V{} + static_cast<std::int32_t>(st.write_mask)),
-        func(st.func),
-        fail(st.func == GL_ALWAYS ? GLenum(GL_KEEP) : st.fail),
-        zfail(depth_tested && st.func != GL_NEVER ? st.zfail : GLenum(GL_KEEP)),
-        zpass(st.func != GL_NEVER ? st.zpass : GLenum(GL_KEEP)),
-        whole_write(st.write_mask == 0xFFu) {}
-};
-
-// The stencil test and its updates, with the depth test's outcome `depth_pass` (all
-// lanes when there is no depth test). `live` are the fragments reaching the stencil
-// test; `s` the stored values, updated in place through the write mask. Returns the
-// fragments that pass both tests.
-template <typename V>
-MGL_STAGE V stencil_depth(const StencilLanes<V>& st, V live, V& s, V depth_pass) {
-  const V pass = st.func == GL_ALWAYS ? V{} - 1 : compare(st.func, st.ref_masked, s & st.value_mask);
+MGL_STAGE V stencil_depth(const ::mgl::fragment::StencilOps& st, V live, V& s, V depth_pass) {
+  const V pass = st.func == GL_ALWAYS ? V{} - 1
+                                      : compare(st.func, V{} + static_cast<std::int32_t>(st.ref_masked),
+                                                s & static_cast<std::int32_t>(st.value_mask));
   const V passed = live & pass, zpass = passed & depth_pass;
+  const V ref = V{} + static_cast<std::int32_t>(st.ref);
   V n = s;
-  if (st.fail != GL_KEEP) n = (live & ~pass) ? stencil_op(st.fail, s, st.ref) : n;
-  if (st.zfail != GL_KEEP) n = (passed & ~depth_pass) ? stencil_op(st.zfail, s, st.ref) : n;
-  if (st.zpass != GL_KEEP) n = zpass ? stencil_op(st.zpass, s, st.ref) : n;
-  s = st.whole_write ? n : (n & st.write_mask) | (s & ~st.write_mask);
+  if (st.fail != GL_KEEP) n = (live & ~pass) ? stencil_op(st.fail, s, ref) : n;
+  if (st.zfail != GL_KEEP) n = (passed & ~depth_pass) ? stencil_op(st.zfail, s, ref) : n;
+  if (st.zpass != GL_KEEP) n = zpass ? stencil_op(st.zpass, s, ref) : n;
+  if (!st.whole_write) {
+    const std::int32_t mask = static_cast<std::int32_t>(st.write_mask);
+    n = (n & mask) | (s & ~mask);
+  }
+  s = n;
   return zpass;
 }
 

@@ -47,26 +47,24 @@ bool draw_specialized(const fragment::RasterState& state, const EdgePrimitive& p
                       int y1, bool thin) {
   const RasterPath path = raster_path();
   if (path == RasterPath::general) return false;
-  const bool depth = state.depth_test && fb.has_depth();
-  const int depth_mode = !depth ? 0 : state.depth_func == GL_LESS ? 1 : state.depth_func == GL_LEQUAL ? 2 : 3;
 
 #if MGL_HAVE_AVX2_WALK
   if (path != RasterPath::sse2 && cpu_has_avx2()) {
     if (state.shade)
-      avx2::draw_shaded(state, prim, fb, x0, x1, y0, y1, depth_mode, thin);
+      avx2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
     else if (thin)
-      avx2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1, depth_mode);
+      avx2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
     else
-      avx2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1, depth_mode);
+      avx2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
     return true;
   }
 #endif
   if (state.shade)
-    sse2::draw_shaded(state, prim, fb, x0, x1, y0, y1, depth_mode, thin);
+    sse2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
   else if (thin)
-    sse2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1, depth_mode);
+    sse2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
   else
-    sse2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1, depth_mode);
+    sse2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
   return true;
 }
 

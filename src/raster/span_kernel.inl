@@ -170,11 +170,6 @@ inline vu blend_alpha(vu src, vu dst) {
   return (vu)__builtin_convertvector(sum, vb);
 }
 
-inline bool is_alpha_blend(const fragment::BlendSnapshot& b) {
-  return b.src_rgb == GL_SRC_ALPHA && b.src_alpha == GL_SRC_ALPHA && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA &&
-         b.dst_alpha == GL_ONE_MINUS_SRC_ALPHA && b.equation_rgb == GL_FUNC_ADD && b.equation_alpha == GL_FUNC_ADD;
-}
-
 // fragment::blend_rgba8 per lane for GL_SRC_ALPHA_SATURATE, GL_ONE and GL_FUNC_ADD (the
 // antialiasing blend of § 3.5.6's polygon smoothing), without blend()'s switches and its
 // 16-bit lanes of whole pixels, which GCC moves through memory. The destination's term is
@@ -182,12 +177,7 @@ inline bool is_alpha_blend(const fragment::BlendSnapshot& b) {
 // pixel is the saturated byte sum of its destination and its source scaled by the factor:
 // red and blue, then green and alpha (whose factor is 1), as two 16-bit products in each
 // 32-bit lane, rounded as mul_unorm8 does. quads_smooth_saturate 512x512, one thread:
-// the walk 216.3 M -> 160.4 M instructions a frame.
-inline bool is_saturate_add(const fragment::BlendSnapshot& b) {
-  return b.src_rgb == GL_SRC_ALPHA_SATURATE && (b.src_alpha == GL_SRC_ALPHA_SATURATE || b.src_alpha == GL_ONE) &&
-         b.dst_rgb == GL_ONE && b.dst_alpha == GL_ONE && b.equation_rgb == GL_FUNC_ADD &&
-         b.equation_alpha == GL_FUNC_ADD;
-}
+// the walk 216.3 M -> 160.4 M instructions a frame. (fragment::is_saturate_add.)
 inline vu blend_saturate_add(vu src, vu dst) {
   // min(As, 1 - Ad) as in factor_bytes(), in the low byte of each lane.
   const vi as = (vi)(src >> 24), inv = (vi)(~dst >> 24);
@@ -469,11 +459,15 @@ struct ShadeLanes {
 };
 #endif
 
-// What a walk computes for a span of kLanes fragments, with everything it reads copied
-// from the state and the primitive first: the framebuffer stores could alias them, which
-// would reload them for every span. Blend: 0 off, 1 any blend state, 2 is_alpha_blend().
+// What a walk computes for a span of kLanes fragments, with what the common loop reads
+// copied from the state and the primitive first: the framebuffer stores could alias
+// them, which would reload them for every span. What only the rare paths read (the
+// alpha and stencil tests, the logic op, the stipple pattern) is read through `state`,
+// whose choices validation derived (fragment::derive_choices). Blend: 0 off, 1 any
+// blend state, 2 fragment::is_alpha_blend().
 template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 struct Shader {
+  const fragment::RasterState* state;
   static constexpr bool Depth = DepthMode != 0;
   PlaneV z_plane, oow_plane;
   PlaneV color_planes[4], secondary_planes[3];
@@ -484,22 +478,17 @@ struct Shader {
   int depth_bits;
   GLenum depth_func;
   bool depth_write;
-  fragment::BlendSnapshot blend_state;
-  bool saturate_add;  // is_saturate_add(blend_state)
+  fragment::BlendSnapshot blend_state;  // Blend 1 only
+  bool saturate_add;  // fragment::is_saturate_add(blend_state)
   std::uint32_t write_mask;
-  // The tests that can kill a fragment after its colour is known (dynamic parameters):
-  // with either on, shade() runs the stages in § 4.1's order, else depth first.
-  fragment::AlphaSnapshot alpha;
-  fragment::StencilSnapshot stencil;
-  StencilLanes<vi> stencil_lanes;
-  bool stencil_writes;  // an operation that can apply changes a stored bit
-  bool logic;
-  GLenum logic_mode;
-  // Any of the three, or an occlusion query to count for: shade() then runs them out of
-  // line (shade_tested), so that the common loop stays as small as it was without them
-  // (lines took 21 % longer with them inline: the instruction cache, not the instruction
-  // count, 8 % more).
+  bool reads_dst;  // reads_destination()
+  // The alpha test, the stencil test or the logic op (dynamic parameters, which can kill
+  // a fragment after its colour is known or replace blending), or an occlusion query to
+  // count for: shade() then runs § 4.1's stages in order out of line (shade_tested), so
+  // that the common loop stays as small as it was without them (lines took 21 % longer
+  // with them inline: the instruction cache, not the instruction count, 8 % more).
   bool tested;
+  bool stencil;  // the stencil test is on
   // Flat colours (and quads at one depth) are the common case of large primitives.
   bool color_constant, z_constant;
   vu constant_src;
@@ -509,10 +498,10 @@ struct Shader {
   // same bits at every pixel, its zeros' signs included.
   bool oow_constant;
   vf constant_wc;
-  // Dynamic parameters (no key bit): antialiasing coverage and the polygon stipple.
+  // Dynamic parameters (no key bit): antialiasing coverage and the polygon stipple
+  // (state->polygon_stipple).
   CoverageV cov;
   bool stipple;
-  std::array<std::uint8_t, 128> stipple_pattern;
   // An occlusion query's counter, and the fragments of this walk that passed: added
   // once, when the walk's shader goes away.
   std::atomic<std::uint64_t>* samples;
@@ -520,9 +509,10 @@ struct Shader {
   // Texturing, the colour sum and fog (Shaded: the draw has a ShadeState).
   ShadeLanes shading;
 
-  __attribute__((always_inline)) Shader(const fragment::RasterState& state, const EdgePrimitive& prim, const Framebuffer& fb) {
-    samples = fragment::samples_counter(state);
-    depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
+  __attribute__((always_inline)) Shader(const fragment::RasterState& s, const EdgePrimitive& prim) : state(&s) {
+    const fragment::RasterChoices& choices = s.choices;
+    samples = fragment::samples_counter(s);
+    depth_bits = choices.depth_bits;
     const fragment::Interpolants& in = prim.interp;
     cov.kind = prim.coverage.kind;
     if (cov.kind != CoverageKind::none) {
@@ -532,28 +522,26 @@ struct Shader {
       if (cov.kind == CoverageKind::polygon) cov.set_inner(prim);
     }
     stipple = prim.polygon_stipple;
-    if (stipple) stipple_pattern = state.polygon_stipple;
     z_plane = PlaneV(in.z);
     oow_plane = PlaneV(in.oow);
     z_offset = in.z_offset;
-    for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
+    // (Shading computes the colours itself.)
+    if constexpr (!Shaded)
+      for (int k = 0; k < 4; ++k) color_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingColorR + k)]);
     if constexpr (color_sum)
       for (int k = 0; k < 3; ++k)
         secondary_planes[k] = PlaneV(in.varying[static_cast<std::size_t>(kVaryingSecondaryR + k)]);
-    depth_func = state.depth_func;
-    depth_write = state.depth_write;
-    blend_state = state.blend;
-    saturate_add = is_saturate_add(blend_state);
-    write_mask = state.color_write_mask;
-    alpha = state.alpha;
-    stencil = state.stencil;
-    if (stencil.enabled) stencil_lanes = StencilLanes<vi>(stencil, Depth);
-    stencil_writes = (stencil.write_mask & 0xFFu) != 0 &&
-                     (stencil_lanes.fail != GL_KEEP || stencil_lanes.zfail != GL_KEEP || stencil_lanes.zpass != GL_KEEP);
-    logic = state.logic_op;
-    logic_mode = state.logic_op_mode;
-    tested = alpha.enabled || stencil.enabled || logic || samples != nullptr;
-    if constexpr (Shaded) shading.init(*state.shade.state, in);
+    depth_func = s.depth_func;
+    depth_write = s.depth_write;
+    if constexpr (Blend == 1) {
+      blend_state = s.blend;
+      saturate_add = choices.saturate_add;
+    }
+    write_mask = s.color_write_mask;
+    reads_dst = Blend != 0 || s.logic_op || write_mask != 0xFFFFFFFFu;
+    stencil = s.stencil.enabled;
+    tested = choices.tested || samples != nullptr;
+    if constexpr (Shaded) shading.init(*s.shade.state, in);
     color_constant = !Shaded && constant(in.oow) && cov.kind == CoverageKind::none;
     for (int k = 0; k < (color_sum ? kVaryingSecondaryB + 1 : kVaryingColorA + 1); ++k)
       color_constant = color_constant && constant(in.varying[static_cast<std::size_t>(k)]);
@@ -613,9 +601,7 @@ struct Shader {
     return coverage_lanes(cov, fx, r, xs, ys, live, row, known, inside);
   }
   // Whether color() reads `dst`: not when it replaces every byte.
-  __attribute__((always_inline)) bool reads_destination() const {
-    return Blend != 0 || logic || write_mask != 0xFFFFFFFFu;
-  }
+  __attribute__((always_inline)) bool reads_destination() const { return reads_dst; }
   // The fragments' colours (fragment::fragment_color): interpolated, with alpha times
   // the coverage, as RGBA8.
   __attribute__((always_inline)) vu source(vf fx, vf r, vf coverage, vi live) const {
@@ -636,7 +622,7 @@ struct Shader {
     if constexpr (Blend == 1) src = saturate_add ? blend_saturate_add(src, dst) : blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
     if constexpr (Logic)
-      if (logic) src = logic_op(logic_mode, src, dst);
+      if (state->logic_op) src = logic_op(state->logic_op_mode, src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
   // Without the logic op (shade()'s common path).
@@ -719,13 +705,14 @@ inline const GatheredPixels& tested_pixels(const GatheredPixels& px) { return px
 template <class S, class P>
 __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
   constexpr bool Depth = S::Depth;
-  const bool alpha_test = shader.alpha.enabled;
+  const fragment::RasterState& state = *shader.state;
+  const bool alpha_test = state.alpha.enabled;
   vu src{};
   if (alpha_test) {
     src = shader.source(fx, r, coverage, live);
     // Parenthesized: this walk's copy, not fragment::'s for the baseline, which argument-
     // dependent lookup would also find through AlphaSnapshot.
-    live &= (alpha_passes<vi>)(shader.alpha, src);
+    live &= (alpha_passes<vi>)(state.alpha, src);
     if (!any_v(live)) return;
   }
   vi zi{}, stored{}, depth_pass = vi{} - 1;
@@ -734,11 +721,12 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
     stored = px.load_depth();
     depth_pass = shader.depth_test(zi, stored);
   }
-  if (shader.stencil.enabled) {
+  if (shader.stencil) {
+    const fragment::StencilOps& ops = state.choices.stencil;
     vi s = px.load_stencil();
-    live = stencil_depth(shader.stencil_lanes, live, s, depth_pass);
+    live = (stencil_depth)(ops, live, s, depth_pass);  // this walk's copy, as alpha_passes
     // Operations that all keep leave the values as they are.
-    if (shader.stencil_writes) px.store_stencil(s);
+    if (ops.writes) px.store_stencil(s);
   } else {
     live &= depth_pass;
   }
@@ -808,8 +796,8 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
     const vf r = vf{} + static_cast<float>(height - 1 - y);
     std::uint32_t* const color_row = fb.color_row(y);
     std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
-    std::uint8_t* const stencil_row = shader.stencil.enabled ? fb.stencil_row(y) : nullptr;
-    const std::uint32_t stipple = shader.stipple ? stipple_row(shader.stipple_pattern.data(), y) : ~0u;
+    std::uint8_t* const stencil_row = shader.stencil ? fb.stencil_row(y) : nullptr;
+    const std::uint32_t stipple = shader.stipple ? stipple_row(shader.state->polygon_stipple.data(), y) : ~0u;
     const vi ys = vi{} + y;
     for (int step = x0; step < x1; step += kLanes) {
       int n = std::min(kLanes, x1 - step);
@@ -849,7 +837,7 @@ void walk(const fragment::RasterState& state, const EdgePrimitive& prim, Framebu
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim);
   // The common 24-bit depth buffer has its own copy of the rows (the format's tests out
   // of the span loop: quads_flat's walk 83.5 M -> 75.9 M instructions a frame); other
   // formats, and edges too long for 32 bits, share one that tests it per span.
@@ -885,7 +873,7 @@ __attribute__((always_inline)) inline void shade_gathered(const Shader<DepthMode
     px.color[l] = fb.color_row(g.y[l]) + g.x[l];
     if constexpr (DepthMode != 0) px.depth[l] = fb.depth_row(g.y[l]) + g.x[l];
   }
-  if (shader.stencil.enabled) [[unlikely]]
+  if (shader.stencil) [[unlikely]]
     for (int l = 0; l < n; ++l) px.stencil[l] = fb.stencil_row(g.y[l]) + g.x[l];
   shade(shader, px, live, fx, r, coverage);
 }
@@ -900,7 +888,7 @@ template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
 void walk_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                int y1) {
   constexpr bool Depth = DepthMode != 0;
-  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim);
   Gathered g;
   // The rows (columns) of a quad at least a pixel across are consecutive, so its walk
   // ends at the first empty one after a run; a triangle's are not (a smooth line's half,
@@ -919,7 +907,7 @@ void walk_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Fr
       }
       seen = true;
       for (int y = lo; y < hi; ++y) {
-        if (shader.stipple && !(stipple_row(shader.stipple_pattern.data(), y) >> (x & 31) & 1u)) continue;
+        if (shader.stipple && !(stipple_row(shader.state->polygon_stipple.data(), y) >> (x & 31) & 1u)) continue;
         g.x[g.n] = x;
         g.y[g.n] = y;
         if (++g.n == kLanes) {
@@ -941,12 +929,12 @@ void walk_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Fr
       }
       seen = true;
       int x = lo;
-      const std::uint32_t stipple = shader.stipple ? stipple_row(shader.stipple_pattern.data(), y) : ~0u;
+      const std::uint32_t stipple = shader.stipple ? stipple_row(shader.state->polygon_stipple.data(), y) : ~0u;
       if (hi - x >= kLanes) {
         const vf r = vf{} + static_cast<float>(height - 1 - y);
         std::uint32_t* const color_row = fb.color_row(y);
         std::uint32_t* const depth_row = Depth ? fb.depth_row(y) : nullptr;
-        std::uint8_t* const stencil_row = shader.stencil.enabled ? fb.stencil_row(y) : nullptr;
+        std::uint8_t* const stencil_row = shader.stencil ? fb.stencil_row(y) : nullptr;
         const vi ys = vi{} + y;
         for (; hi - x >= kLanes; x += kLanes) {
           const vf fx = static_cast<float>(x) + lanes;
@@ -1029,7 +1017,7 @@ void walk_small(const fragment::RasterState& state, const EdgePrimitive& prim, F
     n = kept;
   }
   if (!n) return;
-  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim, fb);
+  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim);
   Gathered part;
   for (int first = 0; first < n; first += kLanes) {
     part.n = std::min(kLanes, n - first);
@@ -1052,8 +1040,8 @@ void walk_filled(const fragment::RasterState& state, const EdgePrimitive& prim, 
 
 using WalkFn = void (*)(const fragment::RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
 
-// The specializations, indexed by the state key: depth mode (bits 0-1) and blend
-// (Key / 4) up to kPlainKeys; then the colour sum's four walks, on any depth function
+// The specializations, indexed by the state key (fragment::RasterChoices::walk_key,
+// derived at validation): depth mode (bits 0-1) and blend (Key / 4) up to kPlainKeys; then the colour sum's four walks, on any depth function
 // (depth mode 3) or none and any blend state (blend 1) or none, which compute what the
 // specialized ones would (a rare state: one walk each instead of a copy of every key);
 // after them the shaded walks (texturing or fog: fragment/shade_lanes.inl, which adds
@@ -1061,7 +1049,7 @@ using WalkFn = void (*)(const fragment::RasterState&, const EdgePrimitive&, Fram
 // stencil tests, the logic op and the depth format are dynamic parameters of the same
 // code. Every varying is perspective-correct, as llvmpipe interpolates them whatever
 // GL_PERSPECTIVE_CORRECTION_HINT says.
-inline constexpr int kPlainKeys = 12, kColorSumKeys = 4, kShadedKeys = 12;
+inline constexpr int kPlainKeys = fragment::kPlainWalkKeys, kColorSumKeys = 4, kShadedKeys = 12;
 inline constexpr int kUnshadedKeys = kPlainKeys + kColorSumKeys;
 template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
@@ -1088,11 +1076,3 @@ constexpr std::array<WalkFn, sizeof...(Keys)> make_table(std::integer_sequence<i
   return {walk_for_key<Thin, First + Keys>()...};
 }
 
-inline int blend_key(const fragment::RasterState& state) {
-  return !state.blend.enabled ? 0 : is_alpha_blend(state.blend) ? 2 : 1;
-}
-inline int shaded_key(const fragment::RasterState& state, int depth_mode) { return depth_mode + 4 * blend_key(state); }
-inline int plain_key(const fragment::RasterState& state, int depth_mode) {
-  if (state.color_sum) return kPlainKeys + (depth_mode != 0 ? 1 : 0) + (state.blend.enabled ? 2 : 0);
-  return shaded_key(state, depth_mode);
-}

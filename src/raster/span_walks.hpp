@@ -12,17 +12,18 @@
 
 namespace mgl::raster {
 
-// depth_mode: 0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function (16-, 24- or
-// 32-bit depth, a dynamic parameter of the walks).
+// The key of a state's walk is its choices' walk_key (fragment::derive_choices): the depth
+// mode (0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function of 16-, 24- or 32-bit
+// depth, a dynamic parameter of the walks), the blend and the colour sum.
 // The plain walks take untextured, unfogged states; the shaded walks every state with a
 // ShadeState (texturing or fog). thin: walk only the covered pixels (row_spans.hpp).
-#define MGL_SPAN_WALK_ENTRIES                                                                                      \
-  void draw_plain_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,     \
-                         int y0, int y1, int depth_mode);                                                          \
-  void draw_plain_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, \
-                       int y1, int depth_mode);                                                                    \
-  void draw_shaded(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,    \
-                   int y1, int depth_mode, bool thin);
+#define MGL_SPAN_WALK_ENTRIES                                                                                        \
+  void draw_plain_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0,   \
+                         int x1, int y0, int y1);                                                                  \
+  void draw_plain_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0,     \
+                       int x1, int y0, int y1);                                                                    \
+  void draw_shaded(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, \
+                   int y0, int y1, bool thin);
 
 namespace sse2 {
 MGL_SPAN_WALK_ENTRIES

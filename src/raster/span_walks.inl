@@ -42,24 +42,23 @@ namespace mgl::raster::sse2 {
 #include "raster/span_kernel.inl"
 
 #if MGL_SPAN_PART == 1
-void draw_plain_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                       int y1, int depth_mode) {
+void draw_plain_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,
+                       int y0, int y1) {
   static constexpr auto walks = make_table<false, 0>(std::make_integer_sequence<int, kUnshadedKeys>{});
-  walks[static_cast<std::size_t>(plain_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
+  walks[state.choices.walk_key](state, prim, fb, x0, x1, y0, y1);
 }
 #elif MGL_SPAN_PART == 2
-void draw_plain_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                     int y1, int depth_mode) {
+void draw_plain_thin(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1,
+                     int y0, int y1) {
   static constexpr auto walks = make_table<true, 0>(std::make_integer_sequence<int, kUnshadedKeys>{});
-  walks[static_cast<std::size_t>(plain_key(state, depth_mode))](state, prim, fb, x0, x1, y0, y1);
+  walks[state.choices.walk_key](state, prim, fb, x0, x1, y0, y1);
 }
 #elif MGL_SPAN_PART == 3
-void draw_shaded(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1,
-                 int depth_mode, bool thin) {
+void draw_shaded(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
+                 int y1, bool thin) {
   static constexpr auto walks = make_table<false, kUnshadedKeys>(std::make_integer_sequence<int, kShadedKeys>{});
   static constexpr auto thin_walks = make_table<true, kUnshadedKeys>(std::make_integer_sequence<int, kShadedKeys>{});
-  const auto key = static_cast<std::size_t>(shaded_key(state, depth_mode));
-  (thin ? thin_walks : walks)[key](state, prim, fb, x0, x1, y0, y1);
+  (thin ? thin_walks : walks)[state.choices.walk_key](state, prim, fb, x0, x1, y0, y1);
 }
 #endif
 

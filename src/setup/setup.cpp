@@ -104,6 +104,7 @@ void derive_setup(const Context& ctx, SetupState& s) {
   s.fill_covers_centres = s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.polygon_smooth;
   s.defer_whole = s.layout->flat_count == 0 && s.front_mode == GL_FILL && s.back_mode == GL_FILL && !s.two_side &&
                   !s.polygon_smooth && !(s.offset_fill && s.offset_in_draw);
+  fragment::derive_choices(s.state, fb);
   derive_triangle_records(s);
 }
 
