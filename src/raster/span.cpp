@@ -29,43 +29,51 @@ std::atomic<RasterPath>& path_setting() {
   return path;
 }
 
-}  // namespace
-
-void set_raster_path(RasterPath path) { path_setting().store(path, std::memory_order_relaxed); }
-RasterPath raster_path() { return path_setting().load(std::memory_order_relaxed); }
-
-bool cpu_has_avx2() {
+bool avx2_supported() {
 #if MGL_HAVE_AVX2_WALK
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
+  __builtin_cpu_init();  // also run from static initialization (span_walks_in_use)
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
   return false;
 #endif
 }
 
-bool draw_specialized(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                      int y1, bool thin) {
-  const RasterPath path = raster_path();
-  if (path == RasterPath::general) return false;
+// A forced AVX2 path on a CPU without AVX2 runs the SSE2 walks.
+SpanWalks resolve(RasterPath path) {
+  if (path == RasterPath::general) return SpanWalks::general;
+  return path != RasterPath::sse2 && cpu_has_avx2() ? SpanWalks::avx2 : SpanWalks::sse2;
+}
 
+}  // namespace
+
+std::atomic<SpanWalks> span_walks_in_use{resolve(path_setting().load(std::memory_order_relaxed))};
+
+void set_raster_path(RasterPath path) {
+  path_setting().store(path, std::memory_order_relaxed);
+  span_walks_in_use.store(resolve(path), std::memory_order_relaxed);
+}
+RasterPath raster_path() { return path_setting().load(std::memory_order_relaxed); }
+
+bool cpu_has_avx2() {
+  static const bool has = avx2_supported();
+  return has;
+}
+
+// Each call is the last of its branch, so that it is a jump (the walks' own arguments).
+void draw_specialized(SpanWalks walks, const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb,
+                      int x0, int x1, int y0, int y1, bool thin) {
 #if MGL_HAVE_AVX2_WALK
-  if (path != RasterPath::sse2 && cpu_has_avx2()) {
-    if (state.shade)
-      avx2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
-    else if (thin)
-      avx2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
-    else
-      avx2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
-    return true;
+  if (walks == SpanWalks::avx2) {
+    if (state.shade) return avx2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
+    if (thin) return avx2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
+    return avx2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
   }
+#else
+  (void)walks;
 #endif
-  if (state.shade)
-    sse2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
-  else if (thin)
-    sse2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
-  else
-    sse2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
-  return true;
+  if (state.shade) return sse2::draw_shaded(state, prim, fb, x0, x1, y0, y1, thin);
+  if (thin) return sse2::draw_plain_thin(state, prim, fb, x0, x1, y0, y1);
+  sse2::draw_plain_filled(state, prim, fb, x0, x1, y0, y1);
 }
 
 }  // namespace mgl::raster

@@ -9,6 +9,8 @@
 
 #include "raster/primitives.hpp"
 
+#include <atomic>
+
 namespace mgl::raster {
 
 // Which walk draw_edge_primitive uses. `automatic` picks the widest specialized walk the
@@ -20,11 +22,16 @@ void set_raster_path(RasterPath path);
 RasterPath raster_path();
 bool cpu_has_avx2();
 
-// Draws `prim` over [x0, x1) x [y0, y1) with a specialized walk and returns true, or
-// returns false, drawing nothing, when the state needs the general walk. `thin` walks
-// only the covered pixels (raster/row_spans.hpp), for primitives that cover little of
-// their bounding box.
-bool draw_specialized(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
-                      int y1, bool thin);
+// The walks the path resolves to on this CPU, set with it: read once per primitive
+// (a namespace-scope variable, so that no initialization guard is tested per read).
+enum class SpanWalks { general, sse2, avx2 };
+extern std::atomic<SpanWalks> span_walks_in_use;
+inline SpanWalks span_walks() { return span_walks_in_use.load(std::memory_order_relaxed); }
+
+// Draws `prim` over [x0, x1) x [y0, y1) with the specialized walks `walks` (sse2 or avx2)
+// name. `thin` walks only the covered pixels (raster/row_spans.hpp), for primitives that
+// cover little of their bounding box.
+void draw_specialized(SpanWalks walks, const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb,
+                      int x0, int x1, int y0, int y1, bool thin);
 
 }  // namespace mgl::raster

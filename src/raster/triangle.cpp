@@ -65,19 +65,9 @@ MGL_FMA_CLONES void walk(const fragment::RasterState& state, const EdgePrimitive
     counter->fetch_add(passed, std::memory_order_relaxed);
 }
 
-}  // namespace
-
-void draw_edge_primitive(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip) {
-  const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
-  const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
-  if (x0 >= x1 || y0 >= y1) return;
-  // Lines are quads a pixel (or a few) across, and smooth lines two triangles of such a
-  // quad: most of their bounding box is outside them, so they are walked over the
-  // covered columns of each row only.
-  constexpr int kThinSpan = 6;
-  const bool line_like = prim.edge_count == 4 || prim.coverage.kind == CoverageKind::line;
-  const bool thin = line_like && (x1 - x0 > kThinSpan || y1 - y0 > kThinSpan);
-  if (draw_specialized(state, prim, fb, x0, x1, y0, y1, thin)) return;
+// Out of line, so that the specialized walks' primitives do not pay for its frame.
+[[gnu::noinline]] void draw_general(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb,
+                                    int x0, int x1, int y0, int y1, bool thin) {
   if (thin) {
     RowSpans<4> rows(prim, y0);
     for (int y = y0; y < y1; ++y, rows.next()) {
@@ -94,6 +84,23 @@ void draw_edge_primitive(const fragment::RasterState& state, const EdgePrimitive
   } else {
     walk<4>(state, prim, fb, x0, x1, y0, y1);
   }
+}
+
+}  // namespace
+
+void draw_edge_primitive(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, const Rect& clip) {
+  const int x0 = std::max(prim.bounds.x0, clip.x0), x1 = std::min(prim.bounds.x1, clip.x1);
+  const int y0 = std::max(prim.bounds.y0, clip.y0), y1 = std::min(prim.bounds.y1, clip.y1);
+  if (x0 >= x1 || y0 >= y1) return;
+  // Lines are quads a pixel (or a few) across, and smooth lines two triangles of such a
+  // quad: most of their bounding box is outside them, so they are walked over the
+  // covered columns of each row only.
+  constexpr int kThinSpan = 6;
+  const bool line_like = prim.edge_count == 4 || prim.coverage.kind == CoverageKind::line;
+  const bool thin = line_like && (x1 - x0 > kThinSpan || y1 - y0 > kThinSpan);
+  if (const SpanWalks walks = span_walks(); walks != SpanWalks::general) [[likely]]
+    return draw_specialized(walks, state, prim, fb, x0, x1, y0, y1, thin);
+  draw_general(state, prim, fb, x0, x1, y0, y1, thin);
 }
 
 }  // namespace mgl::raster
