@@ -124,6 +124,18 @@ constexpr GLenum kMinFilters[] = {GL_NEAREST,
                                   GL_NEAREST_MIPMAP_LINEAR,
                                   GL_LINEAR_MIPMAP_LINEAR};
 
+// A new bound 2D texture, mipmapped, of the seed's size: square, tall or wide.
+GLuint mipmapped_texture_by_seed(Rng& rng, const UploadFormat& f, int seed) {
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
+  const int* size = sizes[seed % 3];
+  mipmapped_texture(rng, f, size[0], size[1]);
+  return tex;
+}
+
 }  // namespace
 
 // Receding planes under a perspective projection, one per minification filter (the
@@ -141,13 +153,7 @@ MGL_SCENE(texture_mipmap_plane, "Mipmapped receding planes, every minification f
   glLoadIdentity();
   Rng rng(p.seed);
   const UploadFormat& f = kFormats[(p.seed / 2) % std::size(kFormats)];
-  GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
-  const int* size = sizes[p.seed % 3];
-  mipmapped_texture(rng, f, size[0], size[1]);
+  const GLuint tex = mipmapped_texture_by_seed(rng, f, p.seed);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
   const bool clamps = p.seed % 2 == 1;
@@ -205,13 +211,7 @@ MGL_SCENE(texture_mipmap_tunnel, "Down a mipmapped tunnel, every mipmap minifica
   glRotatef(rng.range(0.0f, 90.0f), 0.0f, 0.0f, 1.0f);
   glTranslatef(rng.range(-0.3f, 0.3f), rng.range(-0.3f, 0.3f), 0.0f);
   const UploadFormat& f = kFormats[(p.seed / 4) % std::size(kFormats)];
-  GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const int sizes[][2] = {{64, 64}, {32, 128}, {128, 16}};
-  const int* size = sizes[p.seed % 3];
-  mipmapped_texture(rng, f, size[0], size[1]);
+  const GLuint tex = mipmapped_texture_by_seed(rng, f, p.seed);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[2 + p.seed % 4]);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, p.seed % 3 ? GL_LINEAR : GL_NEAREST);
   if (p.seed % 2) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, rng.range(-1.0f, 1.0f));
@@ -245,7 +245,11 @@ constexpr UploadFormat kBaseFormats[] = {
     {GL_RGB, GL_RGB, GL_UNSIGNED_BYTE},           {GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE},
 };
 
-void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale) {
+// A quad of random smooth colours and two units' coordinates; in_list: compiled into a
+// display list, called and deleted.
+void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale, bool in_list) {
+  const GLuint list = in_list ? glGenLists(1) : 0;
+  if (list) glNewList(list, GL_COMPILE);
   glBegin(GL_QUADS);
   const float st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const float xy[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
@@ -257,6 +261,11 @@ void smooth_quad(Rng& rng, float x0, float y0, float x1, float y1, float s_scale
     glVertex2f(xy[v][0], xy[v][1]);
   }
   glEnd();
+  if (list) {
+    glEndList();
+    glCallList(list);
+    glDeleteLists(list, 1);
+  }
 }
 
 }  // namespace
@@ -290,14 +299,8 @@ MGL_SCENE(texture_env_modes, "Every legacy texture environment by every base for
     for (int i = 0; i < 6; ++i) {
       glBindTexture(GL_TEXTURE_2D, tex[i]);
       // Seeds from 100 on compile each quad into a display list and call it.
-      const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
-      if (list) glNewList(list, GL_COMPILE);
-      smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
-      if (list) {
-        glEndList();
-        glCallList(list);
-        glDeleteLists(list, 1);
-      }
+      smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f,
+                  p.seed >= 100);
     }
   }
   glDisable(GL_COLOR_SUM);
@@ -372,14 +375,8 @@ MGL_SCENE(texture_combine, "Two-unit GL_COMBINE with random functions, sources, 
     const int i = cell % 6, m = cell / 6;
     // Seeds from 100 on draw each cell through a display list (its texture coordinates
     // of both units compiled with the vertices; its quads split as Mesa's lists split them).
-    const GLuint list = p.seed >= 100 ? glGenLists(1) : 0;
-    if (list) glNewList(list, GL_COMPILE);
-    smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f);
-    if (list) {
-      glEndList();
-      glCallList(list);
-      glDeleteLists(list, 1);
-    }
+    smooth_quad(rng, i * cw + 1.0f, m * ch + 1.0f, (i + 1) * cw - 1.0f, (m + 1) * ch - 1.0f, 1.0f,
+                p.seed >= 100);
   }
   for (int u = 1; u >= 0; --u) {
     glActiveTexture(GL_TEXTURE0 + u);
@@ -924,5 +921,118 @@ MGL_SCENE(texture_lit_specular, "Lit textured spheres, the specular colour singl
   glDisable(GL_TEXTURE_GEN_T);
   glDisable(GL_TEXTURE_2D);
   glDisable(GL_DEPTH_TEST);
+  glDeleteTextures(1, &tex);
+}
+
+namespace {
+
+#ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
+#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
+#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
+#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
+#endif
+
+// The compressed formats a seed picks: S3TC, and the generic formats llvmpipe stores
+// in S3TC. `block` is 0 for the generic ones (no glCompressedTexImage for them).
+struct CompressedUpload {
+  GLenum internal;
+  int block;
+};
+constexpr CompressedUpload kCompressed[] = {
+    {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 8}, {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, 8}, {GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, 16},
+    {GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, 16}, {GL_COMPRESSED_RGB, 0},              {GL_COMPRESSED_RGBA, 0},
+};
+
+// A mipmapped compressed texture of w x h: random blocks for every level (even seeds,
+// S3TC), or smooth uncompressed texels with noise compressed by the implementation,
+// its levels by GL_GENERATE_MIPMAP (odd seeds, and the generic formats).
+void compressed_texture(Rng& rng, const CompressedUpload& f, bool given_blocks, int w, int h) {
+  if (given_blocks && f.block) {
+    for (int level = 0;; ++level) {
+      std::vector<GLubyte> b(static_cast<std::size_t>((w + 3) / 4 * ((h + 3) / 4) * f.block));
+      for (GLubyte& v : b) v = static_cast<GLubyte>(rng.below(256));
+      glCompressedTexImage2D(GL_TEXTURE_2D, level, f.internal, w, h, 0, static_cast<GLsizei>(b.size()), b.data());
+      if (w == 1 && h == 1) break;
+      w = w > 1 ? w / 2 : 1;
+      h = h > 1 ? h / 2 : 1;
+    }
+    return;
+  }
+  std::vector<GLubyte> t(static_cast<std::size_t>(w * h * 4));
+  const int fx = 1 + rng.below(5), fy = 1 + rng.below(5);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const int smooth = (x * fx * (c + 1) * 255 / w + y * fy * (4 - c) * 255 / h) & 511;
+        t[static_cast<std::size_t>((y * w + x) * 4 + c)] =
+            static_cast<GLubyte>((smooth > 255 ? 511 - smooth : smooth) ^ rng.below(24));
+      }
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(f.internal), w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+}
+
+}  // namespace
+
+// Compressed textures sampled: magnified NEAREST and LINEAR under two wrap modes (top
+// half) and a receding plane under every mipmap filter (bottom half), MODULATE over a
+// colour with alpha blending, so that colours and alpha (DXT1's transparent black
+// included) all show. Seeds pick the format and whether the blocks are given or
+// compressed from texels by the implementation with generated mipmaps.
+MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats), magnified, minified, mipmapped") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.2f, 0.3f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  const CompressedUpload& f = kCompressed[p.seed % std::size(kCompressed)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{32, 32}, {16, 64}, {64, 8}};
+  const int* size = sizes[(p.seed / 6) % 3];
+  compressed_texture(rng, f, (p.seed / 6) % 2 == 0, size[0], size[1]);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_TEXTURE_2D);
+  glColor4f(0.9f, 1.0f, 0.8f, 1.0f);
+  pixel_projection(p.width, p.height);
+  const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 2.0f;
+  for (int col = 0; col < 4; ++col) {
+    const GLenum filter = col % 2 ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    const GLenum wrap = col < 2 ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, col == 3 ? GL_CLAMP : wrap);
+    const float o = rng.range(-0.2f, 0.2f);
+    textured_quad(col * cw + 1.0f, ch + 1.0f, (col + 1) * cw - 1.0f, 2.0f * ch - 1.0f, o - 0.1f, -o, o + 0.9f, 1.1f - o);
+  }
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 60.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  for (int i = 0; i < 6; ++i) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[i]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, i % 2 ? GL_NEAREST : GL_LINEAR);
+    const float x0 = -1.0f + static_cast<float>(i) / 3.0f, x1 = x0 + 1.0f / 3.0f;
+    const float reps = rng.range(2.0f, 10.0f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f);
+    glVertex3f(x0 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, 0.0f);
+    glVertex3f(x1 * 1.2f, -0.75f, -1.05f);
+    glTexCoord2f(reps * 0.25f, reps);
+    glVertex3f(x1 * 40.0f, -0.05f, -55.0f);
+    glTexCoord2f(0.0f, reps);
+    glVertex3f(x0 * 40.0f, -0.05f, -55.0f);
+    glEnd();
+  }
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_BLEND);
   glDeleteTextures(1, &tex);
 }
