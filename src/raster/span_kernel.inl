@@ -488,7 +488,9 @@ struct Shader {
   // that the common loop stays as small as it was without them (lines took 21 % longer
   // with them inline: the instruction cache, not the instruction count, 8 % more).
   bool tested;
-  bool stencil;  // the stencil test is on
+  // Which of them are on (the first branches of shade_tested, read from here rather than
+  // through `state`: quads_stencil's shade_tested 210 -> 209 instructions a span).
+  bool alpha_test, stencil, logic;
   // Flat colours (and quads at one depth) are the common case of large primitives.
   bool color_constant, z_constant;
   vu constant_src;
@@ -539,7 +541,9 @@ struct Shader {
     }
     write_mask = s.color_write_mask;
     reads_dst = Blend != 0 || s.logic_op || write_mask != 0xFFFFFFFFu;
+    alpha_test = s.alpha.enabled;
     stencil = s.stencil.enabled;
+    logic = s.logic_op;
     tested = choices.tested || samples != nullptr;
     if constexpr (Shaded) shading.init(*s.shade.state, in);
     color_constant = !Shaded && constant(in.oow) && cov.kind == CoverageKind::none;
@@ -622,7 +626,7 @@ struct Shader {
     if constexpr (Blend == 1) src = saturate_add ? blend_saturate_add(src, dst) : blend(blend_state, src, dst);
     if constexpr (Blend == 2) src = blend_alpha(src, dst);
     if constexpr (Logic)
-      if (state->logic_op) src = logic_op(state->logic_op_mode, src, dst);
+      if (logic) src = logic_op(state->logic_op_mode, src, dst);
     return (src & write_mask) | (dst & ~write_mask);
   }
   // Without the logic op (shade()'s common path).
@@ -706,7 +710,7 @@ template <class S, class P>
 __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
   constexpr bool Depth = S::Depth;
   const fragment::RasterState& state = *shader.state;
-  const bool alpha_test = state.alpha.enabled;
+  const bool alpha_test = shader.alpha_test;
   vu src{};
   if (alpha_test) {
     src = shader.source(fx, r, coverage, live);
