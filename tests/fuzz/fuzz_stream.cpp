@@ -61,12 +61,13 @@ enum HandOp : int {
   kReadBack,
   kGlu,
   kGlut,
+  kPixelStoreImages,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu", "glut"};
+                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -292,6 +293,19 @@ class Stream {
                                         GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES,
                                         GL_PACK_LSB_FIRST,   GL_UNPACK_LSB_FIRST};
         const GLenum pname = in_.enumerant(pnames, 11);
+        const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
+        if (in_.u8() & 1)
+          glPixelStorei(pname, value);
+        else
+          glPixelStoref(pname, static_cast<float>(value) + 0.25f);
+        break;
+      }
+      case kPixelStoreImages: {
+        // The 3D images' modes and the unpack byte swap (a separate operation so that
+        // stored inputs keep decoding kPixelStore's names as they did).
+        static const GLenum pnames[] = {GL_PACK_SKIP_IMAGES, GL_UNPACK_SKIP_IMAGES, GL_PACK_IMAGE_HEIGHT,
+                                        GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SWAP_BYTES};
+        const GLenum pname = in_.enumerant(pnames, 5);
         const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
         if (in_.u8() & 1)
           glPixelStorei(pname, value);

@@ -29,7 +29,10 @@ namespace mgl::fuzz {
 
 enum SizeClass { kAny, kFixed, kSized };
 
-inline constexpr std::size_t kScratchBytes = 64 * 1024;
+// The most a pixel command may read or write under the pixel-store modes kPixelStore and
+// kPixelStoreImages set (values up to 16, sizes up to 16, 16 bytes a pixel): a 3D image
+// of 16 x 16 x 16 past 16 skipped images of 16 rows of 16 + 16 pixels, about 135 KB.
+inline constexpr std::size_t kScratchBytes = 256 * 1024;
 inline constexpr std::size_t kFixedRegion = 256;
 
 // The block, allocated once per process; reset() refills it between runs so that both
