@@ -62,12 +62,13 @@ enum HandOp : int {
   kGlu,
   kGlut,
   kPixelStoreImages,
+  kGluMore,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages"};
+                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages", "glumore"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -398,6 +399,11 @@ class Stream {
           if (!differential_) glu();
         }
         break;
+      case kGluMore:
+        if constexpr (kMiniGL) {
+          if (!differential_) glu_more();
+        }
+        break;
       case kGlut:
         // miniGL's side alone, as GLU. GLUT makes its windows' contexts current: the
         // calls that follow go there until a kContext operation makes a slot current.
@@ -524,6 +530,101 @@ class Stream {
         const GLubyte* e = gluErrorString(in_.enumerant(nullptr, 0));
         const GLubyte* g = gluGetString(in_.u8() % 3 ? GLU_VERSION : GLU_EXTENSIONS);
         if (e && g) (void)gluCheckExtension(reinterpret_cast<const GLubyte*>("GLU_EXT_nurbs_tessellator"), g);
+      }
+    }
+  }
+
+  // The GLU commands glu() leaves out (a separate operation so that stored inputs keep
+  // decoding glu()'s as they did): the level builders, GLU 1.1's polygon interface, the
+  // property queries and the NURBS callback data.
+  void glu_more() {
+    static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_BGRA,
+                                     GL_BGR,  GL_RED, GL_DEPTH_COMPONENT, GL_COLOR_INDEX, GL_STENCIL_INDEX};
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT,
+                                   GL_FLOAT, GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                   GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_BYTE_3_3_2};
+    static const GLenum internals[] = {GL_RGBA, GL_RGB, 4, 3, 2, 1, GL_LUMINANCE, GL_ALPHA, GL_RGBA8, GL_INTENSITY};
+    static const GLenum targets_1d[] = {GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_TEXTURE_2D};
+    static const GLenum targets_3d[] = {GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_2D};
+    static const GLenum tess_properties[] = {GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY, GLU_TESS_TOLERANCE};
+    static const GLenum nurbs_properties[] = {GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_CULLING,
+                                              GLU_AUTO_LOAD_MATRIX, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
+                                              GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE};
+    static const GLenum contour_types[] = {GLU_EXTERIOR, GLU_INTERIOR, GLU_UNKNOWN, GLU_CW, GLU_CCW};
+    unsigned char* in = scratch_block();
+    const auto format = [&] { return in_.enumerant(formats, std::size(formats)); };
+    const auto type = [&] { return in_.enumerant(types, std::size(types)); };
+    const auto internal = [&] { return static_cast<GLint>(in_.enumerant(internals, std::size(internals))); };
+    switch (in_.u8() % 5) {
+      case 0: {
+        const GLenum target = in_.enumerant(targets_1d, std::size(targets_1d));
+        const GLint fmt = internal();
+        const GLsizei w = static_cast<GLsizei>(in_.size(kSized));
+        const GLenum f = format(), t = type();
+        const GLint level = small_count(8), base = small_count(8), max = small_count(8);
+        gluBuild1DMipmapLevels(target, fmt, w, f, t, level, base, max, in);
+        break;
+      }
+      case 1: {
+        const GLenum target = in_.enumerant(targets_3d, std::size(targets_3d));
+        const GLint fmt = internal();
+        const GLsizei w = small_count(8), h = small_count(8), d = small_count(8);
+        const GLenum f = format(), t = type();
+        const GLint level = small_count(8), base = small_count(8), max = small_count(8);
+        gluBuild3DMipmapLevels(target, fmt, w, h, d, f, t, level, base, max, in);
+        break;
+      }
+      case 2: {
+        // GLU 1.1's polygons: gluBeginPolygon, gluNextContour, gluEndPolygon, on the
+        // client block's first doubles as tessellate() takes them.
+        GLUtesselator* t = gluNewTess();
+        if (!t) return;
+        const std::uint8_t calls = in_.u8();
+        if (calls & 1) gluTessCallback(t, GLU_TESS_BEGIN, callback(glu_begin));
+        if (calls & 2) gluTessCallback(t, GLU_TESS_VERTEX, callback(glu_vertex));
+        if (calls & 4) gluTessCallback(t, GLU_TESS_END, callback(glu_end));
+        if (calls & 8) gluTessCallback(t, GLU_TESS_COMBINE, callback(glu_combine));
+        double* v = reinterpret_cast<double*>(scratch_block());
+        const bool balanced = in_.u8() % 8 != 0;
+        gluBeginPolygon(t);
+        const int contours = 1 + in_.u8() % 3;
+        for (int c = 0; c < contours; ++c) {
+          if (c > 0 || in_.u8() % 4 == 0) gluNextContour(t, in_.enumerant(contour_types, std::size(contour_types)));
+          const int n = in_.u8() % 17;
+          for (int i = 0; i < n; ++i) {
+            double* p = v + 3 * (in_.u8() % 48);
+            gluTessVertex(t, p, p);
+          }
+        }
+        if (balanced) gluEndPolygon(t);
+        GLdouble value = 0;
+        gluGetTessProperty(t, in_.enumerant(tess_properties, std::size(tess_properties)), &value);
+        gluDeleteTess(t);
+        break;
+      }
+      default: {
+        GLUnurbs* n = gluNewNurbsRenderer();
+        if (!n) return;
+        for (int i = in_.u8() % 4; i > 0; --i) {
+          const GLenum property = in_.enumerant(nurbs_properties, std::size(nurbs_properties));
+          gluNurbsProperty(n, property, static_cast<float>(in_.real()));
+          GLfloat value = 0;
+          gluGetNurbsProperty(n, in_.enumerant(nurbs_properties, std::size(nurbs_properties)), &value);
+        }
+        if (in_.u8() & 1)
+          gluNurbsCallbackData(n, scratch_block());
+        else
+          gluNurbsCallbackDataEXT(n, scratch_block());
+        gluNurbsCallback(n, GLU_NURBS_BEGIN_DATA, callback(glu_enum_data));
+        gluNurbsCallback(n, GLU_NURBS_VERTEX_DATA, callback(glu_floats_data));
+        gluNurbsCallback(n, GLU_NURBS_END_DATA, callback(glu_data));
+        if (in_.u8() & 1) gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+        const GLint k = static_cast<GLint>(in_.u8() % 19) - 2, s = static_cast<GLint>(in_.u8() % 18) - 1;
+        const GLint o = static_cast<GLint>(in_.u8() % 10) - 1;
+        gluBeginCurve(n);
+        gluNurbsCurve(n, k, fixed_floats(), s, reinterpret_cast<float*>(scratch_block()), o, GL_MAP1_VERTEX_4);
+        gluEndCurve(n);
+        gluDeleteNurbsRenderer(n);
       }
     }
   }
