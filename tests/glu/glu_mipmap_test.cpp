@@ -371,6 +371,60 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
   CHECK(checked_rows > 1000);
 }
 
+// gluBuild2DMipmapLevels takes sizes that are not powers of two; libGLU then halves its
+// row size with each width, so after an odd width above 1 it reads the next level at a
+// stride that is not the level's (into the middle of pixels, and past the level: the
+// fuzzers found a read 1 byte past the storage of a 6 x 16 RGB GL_UNSIGNED_SHORT
+// build). Every level of a uniform image is uniform when each level is read at its
+// own stride; at alignment 1 GL reads the levels' rows tightly.
+TEST_CASE("mipmap: gluBuild2DMipmapLevels halves odd widths at each level's own stride", "[glu][mipmap]") {
+  struct Kind {
+    GLenum format, type;
+    std::vector<std::uint8_t> group;
+  };
+  const Kind kinds[] = {{GL_RGB, GL_UNSIGNED_SHORT, {0xE8, 0x03, 0xD0, 0x07, 0xB8, 0x0B}},
+                        {GL_RGBA, GL_UNSIGNED_BYTE, {10, 20, 30, 40}},
+                        {GL_RGB, GL_UNSIGNED_BYTE, {50, 60, 70}},
+                        {GL_LUMINANCE_ALPHA, GL_FLOAT, {0, 0, 0x80, 0x3E, 0, 0, 0x40, 0x3F}}};
+  int checked_levels = 0;
+  for (const Kind& k : kinds)
+    for (auto [w, h] : {std::pair{6, 16}, std::pair{3, 8}, std::pair{7, 4}, std::pair{5, 32}, std::pair{12, 2},
+                        std::pair{24, 64}, std::pair{9, 2}, std::pair{100, 128}}) {
+      const int g = static_cast<int>(k.group.size());
+      std::vector<std::uint8_t> image(static_cast<std::size_t>(w) * h * g);
+      for (std::size_t i = 0; i < image.size(); ++i) image[i] = k.group[i % g];
+      Recording b;
+      b.unpack[0] = 1;
+      mgl::glu_test::record_into(&b);
+      // libGLU's level count: the larger log2 of a power-of-two side (the other side
+      // may be anything).
+      const auto exact_log = [](int v) {
+        int l = 0;
+        while ((1 << l) < v) ++l;
+        return (1 << l) == v ? l : -1;
+      };
+      const int top = std::max(exact_log(w), exact_log(h));
+      const GLint rc = mgluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, w, h, k.format, k.type, 0, 0, top, image.data());
+      mgl::glu_test::record_into(nullptr);
+      INFO("format " << k.format << " type " << k.type << " " << w << "x" << h);
+      CHECK(rc == 0);
+      int levels = 0;
+      for (const auto& c : b.calls) {
+        if (std::string(c.name) != "TexImage2D") continue;
+        ++levels;
+        const std::size_t texels = static_cast<std::size_t>(c.args[3]) * static_cast<std::size_t>(c.args[4]);
+        INFO("level " << c.args[1] << ", " << c.args[3] << "x" << c.args[4]);
+        REQUIRE(c.data.size() == texels * g);
+        bool uniform = true;
+        for (std::size_t i = 0; i < c.data.size(); ++i) uniform = uniform && c.data[i] == k.group[i % g];
+        CHECK(uniform);
+        ++checked_levels;
+      }
+      CHECK(levels >= 2);
+    }
+  CHECK(checked_levels > 100);
+}
+
 namespace {
 
 int nearest_power(int v) {

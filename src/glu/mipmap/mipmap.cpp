@@ -238,7 +238,13 @@ GLint build_2d_native(GLenum target, GLint internal_format, GLint width, GLint h
     mm::halve_native_image(type, components, static_cast<GLuint>(new_width), static_cast<GLuint>(new_height),
                            bytes_of(src), dst.data(), element_size, rowsize, group_size, false);
     src.swap(dst);
-    if (new_width > 1) new_width /= 2, rowsize /= 2;
+    // libGLU halves the row size with the width, which is the level's own only while the
+    // width is even: after an odd width above 1 (gluBuild2DMipmapLevels takes any size)
+    // it reads the next level's rows at a stride that is not theirs, into the middle of
+    // pixels and past the level's end (memory it never wrote). Here the stride is the
+    // level's own, as the 3D builder's image stride is; every even width agrees.
+    if (new_width > 1) new_width /= 2;
+    rowsize = new_width * group_size;
     if (new_height > 1) new_height /= 2;
     const int row_pad = rowsize % ps.unpack_alignment;
     if (row_pad == 0) {
