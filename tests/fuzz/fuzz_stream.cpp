@@ -63,12 +63,13 @@ enum HandOp : int {
   kGlut,
   kPixelStoreImages,
   kGluMore,
+  kTexImageFormats,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages", "glumore"};
+                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages", "glumore", "teximageformats"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -399,6 +400,7 @@ class Stream {
           if (!differential_) glu();
         }
         break;
+      case kTexImageFormats: tex_image_formats(); break;
       case kGluMore:
         if constexpr (kMiniGL) {
           if (!differential_) glu_more();
@@ -532,6 +534,69 @@ class Stream {
         if (e && g) (void)gluCheckExtension(reinterpret_cast<const GLubyte*>("GLU_EXT_nurbs_tessellator"), g);
       }
     }
+  }
+
+  // glTexImage with the internal formats by name: the generated calls read glTexImage's
+  // internal format (a GLint in gl.xml) as a size, 0 to 16, so they reach only 1 to 4.
+  // The image is specified, replaced in part and read back in any format and type.
+  void tex_image_formats() {
+    static const GLenum internals[] = {
+        GL_ALPHA, GL_ALPHA4, GL_ALPHA8, GL_ALPHA12, GL_ALPHA16, GL_LUMINANCE, GL_LUMINANCE4, GL_LUMINANCE8,
+        GL_LUMINANCE12, GL_LUMINANCE16, GL_LUMINANCE_ALPHA, GL_LUMINANCE4_ALPHA4, GL_LUMINANCE6_ALPHA2,
+        GL_LUMINANCE8_ALPHA8, GL_LUMINANCE12_ALPHA4, GL_LUMINANCE12_ALPHA12, GL_LUMINANCE16_ALPHA16, GL_INTENSITY,
+        GL_INTENSITY4, GL_INTENSITY8, GL_INTENSITY12, GL_INTENSITY16, GL_R3_G3_B2, GL_RGB, GL_RGB4, GL_RGB5, GL_RGB8,
+        GL_RGB10, GL_RGB12, GL_RGB16, GL_RGBA, GL_RGBA2, GL_RGBA4, GL_RGB5_A1, GL_RGBA8, GL_RGB10_A2, GL_RGBA12,
+        GL_RGBA16, GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32,
+        GL_COMPRESSED_ALPHA, GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA, GL_COMPRESSED_INTENSITY,
+        GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_RED, GL_BGRA, 1, 2, 3, 4};
+    static const GLenum formats[] = {GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT, GL_RED, GL_GREEN,
+                                     GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_BGR,
+                                     GL_BGRA};
+    static const GLenum types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT,
+                                   GL_FLOAT, GL_BITMAP, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
+                                   GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4,
+                                   GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+                                   GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
+                                   GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV};
+    static const GLenum targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_1D,
+                                     GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+                                     GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, GL_PROXY_TEXTURE_CUBE_MAP};
+    unsigned char* in = scratch_block();
+    const GLenum target = in_.enumerant(targets, std::size(targets));
+    const GLint level = static_cast<GLint>(in_.u8() % 6) - 1;  // -1 .. 4
+    const GLint internal = static_cast<GLint>(in_.enumerant(internals, std::size(internals)));
+    const GLsizei w = static_cast<GLsizei>(in_.size(kSized)), h = static_cast<GLsizei>(in_.size(kSized)),
+                  d = static_cast<GLsizei>(in_.size(kSized));
+    const GLint border = in_.u8() % 8 == 0;
+    const GLenum format = in_.enumerant(formats, std::size(formats)), type = in_.enumerant(types, std::size(types));
+    const std::uint8_t what = in_.u8();
+    const void* pixels = what & 1 ? nullptr : in;
+    const int dims = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D   ? 1
+                     : target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D ? 3
+                                                                                : 2;
+    trace_call("teximageformats", target, level, internal, w, h, d, border, format, type);
+    if (dims == 1)
+      glTexImage1D(target, level, internal, w, border, format, type, pixels);
+    else if (dims == 2)
+      glTexImage2D(target, level, internal, w, h, border, format, type, pixels);
+    else
+      glTexImage3D(target, level, internal, w, h, d, border, format, type, pixels);
+    const GLenum sub_format = in_.enumerant(formats, std::size(formats)), sub_type = in_.enumerant(types, std::size(types));
+    const GLint x = static_cast<GLint>(in_.u8() % 20) - 2, y = static_cast<GLint>(in_.u8() % 20) - 2;
+    const GLsizei sw = static_cast<GLsizei>(in_.size(kSized)), sh = static_cast<GLsizei>(in_.size(kSized));
+    if (what & 2) {
+      if (dims == 1)
+        glTexSubImage1D(target, level, x, sw, sub_format, sub_type, in);
+      else if (dims == 2)
+        glTexSubImage2D(target, level, x, y, sw, sh, sub_format, sub_type, in);
+      else
+        glTexSubImage3D(target, level, x, y, 0, sw, sh, 1, sub_format, sub_type, in);
+    }
+    if (what & 4) {
+      GLint v = 0;
+      glGetTexLevelParameteriv(target, level, in_.u8() & 1 ? GL_TEXTURE_INTERNAL_FORMAT : GL_TEXTURE_DEPTH_SIZE, &v);
+    }
+    if (what & 8) glGetTexImage(target, level, sub_format, sub_type, output_block());
   }
 
   // The GLU commands glu() leaves out (a separate operation so that stored inputs keep
