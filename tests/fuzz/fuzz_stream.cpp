@@ -139,6 +139,7 @@ class Stream {
   // name ever opened, so no list reaches itself, and between two lowerings at most two
   // calls are issued, so a run's lists hold at most 2 x 9 references in all.
   unsigned lowest_opened_ = 9;
+  bool compiling_[3] = {};  // Input::maybe_compiling, per context slot
   int calls_in_window_ = 0;
   bool glut_used_ = false;
 
@@ -166,6 +167,7 @@ class Stream {
     }
     OSMesaDestroyContext(s.ctx);
     s.ctx = nullptr;
+    compiling_[k] = false;
   }
 
   bool may_call() {
@@ -225,9 +227,15 @@ class Stream {
           calls_in_window_ = 0;
         }
         glNewList(name, mode);
+        if (current_ >= 0) compiling_[current_] = true;
+        in_.maybe_compiling = current_ >= 0;
         break;
       }
-      case kEndList: glEndList(); break;
+      case kEndList:
+        glEndList();
+        if (current_ >= 0) compiling_[current_] = false;
+        in_.maybe_compiling = false;
+        break;
       case kCallList:
         if (in_.u8() & 1) {
           glCallList(0);  // never a list: no effect (Mesa: INVALID_VALUE)
@@ -337,6 +345,7 @@ class Stream {
             current_ = -1;
             break;
         }
+        in_.maybe_compiling = current_ >= 0 && compiling_[current_];
         break;
       }
       case kDeepStack: {

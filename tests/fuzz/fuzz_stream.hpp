@@ -54,6 +54,10 @@ class Input {
       : differential(differential), p_(data), end_(data + size) {}
   // The stream keeps to calls Mesa survives (the differential fuzzer).
   const bool differential;
+  // Whether the current context may be compiling a display list, as the stream's own
+  // glNewList and glEndList say (never the GL's answer, which may differ between the
+  // sides): true from a glNewList until a glEndList on the same context.
+  bool maybe_compiling = false;
   bool done() const { return p_ >= end_; }
   std::uint8_t u8() { return p_ < end_ ? *p_++ : 0; }
   std::uint16_t u16() { return static_cast<std::uint16_t>(u8() | (u8() << 8)); }

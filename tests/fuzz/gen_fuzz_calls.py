@@ -48,6 +48,12 @@ MESA_ABORTS = {
     "glActiveTextureARB": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
     "glClientActiveTexture": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
     "glClientActiveTextureARB": "a0 >= GL_TEXTURE0 + 8 && a0 <= GL_TEXTURE0 + 127",
+    # Mesa 22.3.6's display-list compiler (vbo_save_api.c, upgrade_vertex) writes past
+    # its vertex store when a primitive compiled with vertices in it gains a second new
+    # attribute (glNewList; glBegin; glVertex; glSecondaryColor3dv; glMultiTexCoord1i:
+    # AddressSanitizer, heap-buffer-overflow in libOSMesa, found by minigl_fuzz_diff
+    # -seed=1 at 1,138 executions). The differential stream compiles no glBegin.
+    "glBegin": "in.maybe_compiling",
 }
 # Mesa 22.3.6 reads and writes outside its arrays for glMultiTexCoord with a unit past
 # GL_MAX_TEXTURE_UNITS (AddressSanitizer: heap-buffer-overflow in libOSMesa, found by CI's
