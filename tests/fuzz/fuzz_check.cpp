@@ -4,6 +4,10 @@
 
 #include <cstdio>
 #include <cstring>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace mgl::fuzz {
 
@@ -16,6 +20,43 @@ namespace {
 // The scalar forms of the parameter commands (glMaterialf, glLighti, ...) take only the
 // single-valued names (GL 1.5 § 2.14.2, tests/api/diff_lighting.cpp), where Mesa
 // accepts a vector name too and reads past the scalar.
+// The call's arguments as the trace wrote them (integers in hex; others as 0).
+std::vector<long long> call_args(const std::string& call) {
+  std::vector<long long> args;
+  std::size_t p = call.find('(');
+  while (p != std::string::npos && p + 1 < call.size()) {
+    args.push_back(static_cast<long long>(std::strtoull(call.c_str() + p + 1, nullptr, 0)));
+    p = call.find(", ", p + 1);
+    if (p != std::string::npos) ++p;
+  }
+  return args;
+}
+
+// Whether a texture image command names a size that is not 2^n + 2 border: the
+// positions of width (and height, depth) and border among its arguments.
+bool npot_texture_image(const char* name, const std::string& call) {
+  const auto is = [&](const char* n) { return std::strcmp(name, n) == 0; };
+  const std::vector<long long> a = call_args(call);
+  int first = -1, count = 0, border = -1;
+  if (is("glTexImage1D")) first = 3, count = 1, border = 4;
+  if (is("glTexImage2D")) first = 3, count = 2, border = 5;
+  if (is("glTexImage3D")) first = 3, count = 3, border = 6;
+  if (is("glCopyTexImage1D")) first = 5, count = 1, border = 6;
+  if (is("glCopyTexImage2D")) first = 5, count = 2, border = 7;
+  if (is("teximageformats")) {  // (target, level, internal, w, h, d, border, ...)
+    if (a.empty()) return false;
+    const long long t = a[0];
+    first = 3, border = 6;
+    count = t == 0x0DE0 || t == 0x8063 ? 1 : t == 0x806F || t == 0x8070 ? 3 : 2;
+  }
+  if (first < 0 || static_cast<int>(a.size()) <= border) return false;
+  for (int i = 0; i < count; ++i) {
+    const long long s = static_cast<std::int32_t>(a[first + i]) - 2 * static_cast<std::int32_t>(a[border]);
+    if (a[first + i] != 0 && (s <= 0 || (s & (s - 1)) != 0)) return true;
+  }
+  return false;
+}
+
 bool excused(const char* alias_name, const std::string& call, unsigned error) {
   // An alias (glBlendFuncSeparateEXT, glBlendFuncSeparateINGR, glPointParameteriNV)
   // answers as its core command does.
@@ -33,6 +74,9 @@ bool excused(const char* alias_name, const std::string& call, unsigned error) {
   if (error == 0x0500 && is("glTexImage3D") && call.find("(0x8070,") == std::string::npos &&
       call.find("(0x806F,") == std::string::npos)
     return true;
+  // GL 1.5 § 3.8.1: a texture image's sizes are 2^n + 2 border, anything else
+  // INVALID_VALUE (Mesa exposes ARB_texture_non_power_of_two, GL 2.0's rule).
+  if (error == 0x0501 && npot_texture_image(name, call)) return true;
   auto first_arg = [&](const char* a) { return call.find(std::string("(") + a + ",") != std::string::npos; };
   // Table 6.32: stack depths are the implementation's; miniGL has GL 1.5's minimums for
   // projection and texture (2, tests/api/spec_test.cpp), Mesa 32 and 10.
