@@ -115,6 +115,7 @@ struct Justification {
   enum { spec_error, spec_unchanged, open, any_error } what;
   GLenum error;  // spec_error: the specification's answer
   const char* clause;
+  const char* except = nullptr;  // a label starting with this is not judged by it
 };
 // clang-format off
 const Justification kJustified[] = {
@@ -123,11 +124,19 @@ const Justification kJustified[] = {
      "GL_TEXTUREi silently, for EXT_direct_state_access)"},
     {"glCallList(0)", Justification::spec_error, GL_NO_ERROR,
      "GL 1.5 § 5.4: calling a list that is not defined has no effect and no error (Mesa: INVALID_VALUE)"},
-    {"glActiveTexture(GL_TRANSPOSE_TEXTURE_MATRIX)", Justification::spec_error, GL_INVALID_ENUM,
+    // The wrong-group picks are spread over the enums gl.xml's selection holds, so
+    // which of them land in Mesa's range moves when an extension joins: every pick.
+    {"glActiveTexture(", Justification::spec_error, GL_INVALID_ENUM,
      "GL 1.5 § 2.7: ActiveTexture takes TEXTUREi with i < MAX_TEXTURE_UNITS, anything else INVALID_ENUM (Mesa "
-     "accepts units up to its combined image units, here TEXTURE0 + 37)"},
-    {"glActiveTextureARB(GL_TRANSPOSE_TEXTURE_MATRIX)", Justification::spec_error, GL_INVALID_ENUM,
-     "GL 1.5 § 2.7, as glActiveTexture"},
+     "accepts any value from TEXTURE0 up to its combined image units: TRANSPOSE_TEXTURE_MATRIX, "
+     "CLIENT_ACTIVE_TEXTURE, PRIMARY_COLOR among the picks)", "glActiveTexture(GL_TEXTURE0)"},
+    {"glActiveTextureARB(", Justification::spec_error, GL_INVALID_ENUM, "GL 1.5 § 2.7, as glActiveTexture",
+     "glActiveTextureARB(GL_TEXTURE0)"},
+    {"glTexEnvfv(GL_TEXTURE_ENV, GL_SOURCE", Justification::spec_error, GL_INVALID_ENUM,
+     "GL 1.5 § 3.8.13, table 3.20: a combiner source is TEXTURE, TEXTUREn, CONSTANT, PRIMARY_COLOR or "
+     "PREVIOUS; the scratch memory's 0 is GL_ZERO, which Mesa takes (NV_texture_env_combine4)"},
+    {"glTexEnviv(GL_TEXTURE_ENV, GL_SOURCE", Justification::spec_error, GL_INVALID_ENUM,
+     "GL 1.5 § 3.8.13, as glTexEnvfv"},
     {"glLightf(GL_LIGHT0, GL_SPECULAR", Justification::spec_error, GL_INVALID_ENUM,
      "GL 1.5 § 2.14.1, table 2.10: Light{if} takes the scalar parameters only (Mesa sets the vector's first "
      "component; tests/api/diff_lighting.cpp documents the same departure)"},
@@ -156,7 +165,7 @@ static bool starts_with(const char* s, const char* prefix) { return std::strncmp
 
 static const Justification* justification(const char* label) {
   for (const Justification& j : kJustified)
-    if (starts_with(label, j.prefix)) return &j;
+    if (starts_with(label, j.prefix) && !(j.except && starts_with(label, j.except))) return &j;
   static const Justification pointer_stride{"", Justification::spec_unchanged, 0,
                                             "GL 1.5 § 2.5: an error has no other effect"};
   // EXT_vertex_array's forms (glVertexPointerEXT) also take a count, the argument before
