@@ -502,6 +502,18 @@ PixelStoreState tight_store() {
   return s;
 }
 
+// The pixels a compiled glTexImage or glTexSubImage keeps. Compiled inside glBegin/glEnd
+// it fails when the list runs (INVALID_OPERATION, before reading them), so nothing is
+// read now: the unpack state in force may not be the one the caller prepared for (GLU
+// sets it with glPixelStorei, which fails inside glBegin/glEnd; the fuzzers found GLU's
+// mipmap buffer read past its end that way).
+std::shared_ptr<const std::vector<std::uint8_t>> pixels_to_compile(const Context& ctx, int dims, GLsizei w, GLsizei h,
+                                                                   GLsizei d, GLenum format, GLenum type,
+                                                                   const void* pixels) {
+  if (lists::inside_begin_end_while_compiling(ctx)) return nullptr;
+  return copy_client_pixels(ctx.unpack, dims, w, h, d, format, type, pixels);
+}
+
 // Compiles glTexImage: true when recorded. The proxy of the command's own dimensions
 // executes at once (§ 5.4); any other target is recorded and raises its error when the
 // list runs, as Mesa's dlist.c does (glTexImage1D(GL_PROXY_TEXTURE_2D) in a list: no
@@ -511,7 +523,7 @@ bool compile_tex_image(int dims, GLenum target, GLint level, GLint internal_form
   Context* ctx = current_context();
   const GLenum own_proxy = dims == 1 ? GL_PROXY_TEXTURE_1D : dims == 2 ? GL_PROXY_TEXTURE_2D : GL_PROXY_TEXTURE_3D;
   if (!ctx || !ctx->lists.recording() || target == own_proxy) return false;
-  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  auto data = pixels_to_compile(*ctx, dims, w, h, d, format, type, pixels);
   lists::store(*ctx,
                [=] {
                  tex_image(tight_store(), dims, target, level, internal_format, w, h, d, border, format, type,
@@ -525,7 +537,7 @@ bool compile_tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint 
                            GLsizei d, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = current_context();
   if (!ctx || !ctx->lists.recording()) return false;
-  auto data = copy_client_pixels(ctx->unpack, dims, w, h, d, format, type, pixels);
+  auto data = pixels_to_compile(*ctx, dims, w, h, d, format, type, pixels);
   lists::store(*ctx,
                [=] {
                  tex_sub_image(tight_store(), dims, target, level, x, y, z, w, h, d, format, type,
