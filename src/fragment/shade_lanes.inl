@@ -8,7 +8,8 @@
 // bytes are the general walk's (tests/render/raster_path_test.cpp, every texture and fog
 // scene). The units that llvmpipe's 8-bit sampler serves from a 2D RGBA8 or RGBX8 image
 // (the common textures: every filter and LOD state, REPEAT and CLAMP_TO_EDGE) are
-// sampled in lanes; a draw with any other unit (other formats, the float sampler, cube
+// sampled in lanes, and so are those its float sampler serves from such an image with
+// one level and filter (FXT1, which llvmpipe does not sample in 8 bits); a draw with any other unit (other formats, the float sampler, cube
 // maps, 1D and 3D) shades each live lane with the scalar functions instead, still inside
 // the span walk.
 
@@ -91,8 +92,9 @@ struct AxisLanes {
   // linear_axis_v's constants, read from here: as literals GCC rebuilds each of them
   // (mov, movd, broadcast) at every use.
   vi one, half, fraction;
-  bool repeat_pot;
+  bool repeat_pot, pot;
   void init(int n, GLenum wrap) {
+    pot = (n & (n - 1)) == 0;
     size = vi{} + n;
     last = vi{} + (n - 1);
     one = vi{} + 1;
@@ -143,6 +145,7 @@ struct UnitLanes {
   std::int32_t base_wi, base_hi;
   AxisLanes s0, t0;
   bool linear0;
+  bool soa;  // sampled by the float sampler (sample_single_soa_v), not the 8-bit one
   // The 1 / q of the coordinates when q and 1/w are constant over the primitive (the
   // same bits at every pixel, as Shader's constant 1/w).
   bool rq_constant;
@@ -264,6 +267,82 @@ __attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u,
   // RGBX8's alpha set once after the filter: the lerps of 255 and 255 are 255.
   out.ga = (vw)((vu)out.ga | (u.alpha_or >> 8));
   return out;
+}
+
+// The float sampler (texture/sample.cpp sample_soa) for a view without a level of
+// detail, on a 2D RGBA8 or RGBX8 image wrapped by REPEAT or CLAMP_TO_EDGE: the views
+// llvmpipe does not sample in 8 bits although their texels are 8-bit (FXT1), lane for
+// lane the scalar nearest_soa, linear_soa, fetchf and lerpf.
+inline vi nearest_soa_v(vf s, const AxisLanes& a, GLenum wrap) {
+  const vf fs = __builtin_convertvector(a.size, vf);
+  if (wrap == GL_REPEAT) {
+    if (a.pot) return ifloor_v(s * fs) & a.last;
+    vf f = fract_v(s);
+    const vf top = vf{} + (1.0f - 0x1p-24f);
+    f = top < f ? top : f;  // std::min(f, top)
+    return clamp_v(itrunc_v(f * fs), vi{}, a.last);
+  }
+  return clamp_v(itrunc_v(s * fs), vi{}, a.last);  // CLAMP_TO_EDGE
+}
+
+inline void linear_soa_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1, vf& w) {
+  const vf fs = __builtin_convertvector(a.size, vf);
+  vf u;
+  if (wrap == GL_REPEAT) {
+    u = a.pot ? s * fs - 0.5f : fract_v(s) * fs - 0.5f;
+  } else {  // CLAMP_TO_EDGE: std::max(std::min(s * fs, fs) - 0.5f, 0.0f)
+    const vf sf = s * fs;
+    const vf m = (fs < sf ? fs : sf) - 0.5f;
+    u = m < 0.0f ? vf{} : m;
+  }
+  w = u - ffloor_v(u);
+  const vi i = ifloor_v(u);
+  if (wrap == GL_REPEAT && a.pot) {
+    i0 = i & a.last;
+    i1 = (i + 1) & a.last;
+    return;
+  }
+  if (wrap == GL_REPEAT) {
+    i0 = u < 0.0f ? a.last : i;
+    i1 = i0 == a.last ? vi{} : i0 + 1;
+  } else {
+    i0 = i;
+    i1 = a.last < i + 1 ? a.last : i + 1;  // std::min(i + 1, size - 1)
+  }
+  i0 = clamp_v(i0, vi{}, a.last);
+  i1 = clamp_v(i1, vi{}, a.last);
+}
+
+// fetchf of RGBA8 / RGBX8 texels: c * f32(1 / 255), RGBX8's alpha 1.
+inline Vec4V texels_to_float_v(vu c, bool rgbx) {
+  const float k = 1.0f / 255.0f;
+  const auto f = [&](vu x) { return __builtin_convertvector((vi)(x & 0xFFu), vf) * k; };
+  return {{f(c), f(c >> 8), f(c >> 16), rgbx ? vf{} + 1.0f : f(c >> 24)}};
+}
+
+inline Vec4V lerp_soa_v(vf w, const Vec4V& a, const Vec4V& b) {
+  Vec4V o;
+  for (int c = 0; c < 4; ++c) o.c[c] = fma_v(w, b.c[c] - a.c[c], a.c[c]);
+  return o;
+}
+
+__attribute__((always_inline)) inline Vec4V sample_single_soa_v(const UnitLanes& u, vf s, vf t) {
+  const texture::SamplerView& v = *u.view;
+  const auto* texels = reinterpret_cast<const std::uint32_t*>(u.texels0);
+  const bool rgbx = u.alpha_or != 0;
+  if (!u.linear0) {
+    const vi x = nearest_soa_v(s, u.s0, v.wrap_s), y = nearest_soa_v(t, u.t0, v.wrap_t);
+    return texels_to_float_v(gather4_v(texels, y * u.s0.size + x), rgbx);
+  }
+  vi s0, s1, t0, t1;
+  vf sw, tw;
+  linear_soa_v(s, u.s0, v.wrap_s, s0, s1, sw);
+  linear_soa_v(t, u.t0, v.wrap_t, t0, t1, tw);
+  const vi row0 = t0 * u.s0.size, row1 = t1 * u.s0.size;
+  const auto texel = [&](vi index) { return texels_to_float_v(gather4_v(texels, index), rgbx); };
+  const Vec4V r0 = lerp_soa_v(sw, texel(row0 + s0), texel(row0 + s1));
+  const Vec4V r1 = lerp_soa_v(sw, texel(row1 + s0), texel(row1 + s1));
+  return lerp_soa_v(tw, r0, r1);
 }
 
 // The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
@@ -433,6 +512,7 @@ struct ShadeLanes {
       ul.s0.init(base.width, v.wrap_s);
       ul.t0.init(base.height, v.wrap_t);
       ul.linear0 = linear_image_v(v.mag_filter);
+      ul.soa = !v.aos;
       const Plane& q = interp.varying[static_cast<std::size_t>(k0 + 3)];
       ul.rq_constant = constant(q) && constant(interp.oow);
       if (ul.rq_constant) {
@@ -471,7 +551,7 @@ struct ShadeLanes {
     const texture::SamplerView& v = *u.view;
     const vf rq = u.rq_constant ? u.rq : 1.0f / (at(u.coord[3], fx, r) * wc);
     const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
-    if (!v.needs_lod) return split_to_float(sample_single_v(u, s, t));
+    if (!v.needs_lod) return u.soa ? sample_single_soa_v(u, s, t) : split_to_float(sample_single_v(u, s, t));
     LevelsV lv;
     if (v.needs_lod) {
       // The quad's top-left, top-right and bottom-left pixels of llvmpipe's grid.
@@ -633,7 +713,7 @@ struct ShadeLanes {
       const UnitLanes& u = *enabled[static_cast<std::size_t>(i)];
       const vf rq = u.rq_constant ? u.rq : 1.0f / (at(u.coord[3], fx, r) * wc);
       const vf s = (at(u.coord[0], fx, r) * wc) * rq, t = (at(u.coord[1], fx, r) * wc) * rq;
-      const Vec4V x = split_to_float(sample_single_v(u, s, t));
+      const Vec4V x = u.soa ? sample_single_soa_v(u, s, t) : split_to_float(sample_single_v(u, s, t));
       for (int k = 0; k < 4; ++k) c[k] = x.c[k] * c[k];
     }
     Vec4V out{{c[0], c[1], c[2], c[3]}};
