@@ -179,11 +179,17 @@ std::shared_ptr<TextureImage> read_back_image(const TextureImage& img) {
 void encode_blocks(TextureImage& img, int x, int y, int z, int w, int h) {
   const CompressedFormat& f = *img.compressed;
   if (w <= 0 || h <= 0) return;
+  const bool whole = x == 0 && y == 0 && w == img.width && h == img.height;
+  if (whole && img.format == TexelFormat::rgba8) {
+    // A whole RGBA8 slice is already what the compressor reads (no copy).
+    f.encode(img.row(0, z), w, h, img.blocks.data() + block_offset(img, 0, 0, z));
+    return decode_blocks(img, x, y, z, w, h);
+  }
   const std::vector<std::uint8_t> rgba = rgba_texels(img, x, y, z, w, h);
   const int bw = f.block_width, bh = f.block_height;
   const int across = (w + bw - 1) / bw, down = (h + bh - 1) / bh;
   const std::size_t row_bytes = std::size_t(across) * f.block_bytes;
-  if (x == 0 && y == 0 && w == img.width && h == img.height) {
+  if (whole) {
     // A whole slice: its blocks are the compressor's output as laid out.
     f.encode(rgba.data(), w, h, img.blocks.data() + block_offset(img, 0, 0, z));
     return decode_blocks(img, x, y, z, w, h);

@@ -41,8 +41,8 @@ void set(std::uint8_t* rgba, int r, int g, int b, int a) {
   rgba[3] = std::uint8_t(a);
 }
 
-void decode_hi(const Block& k, int t, std::uint8_t* rgba) {
-  const int i = int(k.bits(3 * t, 3));
+// Each mode's colour `i` (the texel's index) of the block's left or right half.
+void decode_hi(const Block& k, bool /*right*/, int i, std::uint8_t* rgba) {
   if (i == 7) return set(rgba, 0, 0, 0, 0);
   const int b0 = up5(k.bits(96, 5)), g0 = up5(k.bits(101, 5)), r0 = up5(k.bits(106, 5));
   const int b1 = up5(k.bits(111, 5)), g1 = up5(k.bits(116, 5)), r1 = up5(k.bits(121, 5));
@@ -51,15 +51,12 @@ void decode_hi(const Block& k, int t, std::uint8_t* rgba) {
   set(rgba, lerp(6, i, r0, r1), lerp(6, i, g0, g1), lerp(6, i, b0, b1), 255);
 }
 
-void decode_chroma(const Block& k, int t, std::uint8_t* rgba) {
-  const int i = int(k.bits(2 * t, 2));  // t < 16: word 0, else word 1
+void decode_chroma(const Block& k, bool /*right*/, int i, std::uint8_t* rgba) {
   const std::uint32_t c = k.bits(64 + 15 * i, 15);
   set(rgba, up5(c >> 10), up5(c >> 5), up5(c), 255);
 }
 
-void decode_mixed(const Block& k, int t, std::uint8_t* rgba) {
-  const bool right = t >= 16;
-  const int i = int(k.bits(2 * t, 2));
+void decode_mixed(const Block& k, bool right, int i, std::uint8_t* rgba) {
   const int base = right ? 94 : 64;  // colours 2 and 3, or 0 and 1
   const std::uint32_t c0b = k.bits(base, 5), c0g = k.bits(base + 5, 5), c0r = k.bits(base + 10, 5);
   const std::uint32_t c1b = k.bits(base + 15, 5), c1g = k.bits(base + 20, 5), c1r = k.bits(base + 25, 5);
@@ -79,11 +76,9 @@ void decode_mixed(const Block& k, int t, std::uint8_t* rgba) {
   set(rgba, lerp(3, i, r0, r1), lerp(3, i, g0, g1), lerp(3, i, b0, b1), 255);
 }
 
-void decode_alpha(const Block& k, int t, std::uint8_t* rgba) {
-  const int i = int(k.bits(2 * t, 2));
+void decode_alpha(const Block& k, bool right, int i, std::uint8_t* rgba) {
   if (k.bits(124, 1)) {
     // Interpolated: colour 0 (left) or 2 (right) to colour 1.
-    const bool right = t >= 16;
     const int base = right ? 94 : 64;
     const int a0 = up5(k.bits(right ? 119 : 109, 5));
     const int b0 = up5(k.bits(base, 5)), g0 = up5(k.bits(base + 5, 5)), r0 = up5(k.bits(base + 10, 5));
@@ -334,16 +329,52 @@ void quantize(const std::uint8_t* const rows[4], bool rgb, std::uint8_t* dst) {
 
 }  // namespace
 
+namespace {
+
+using DecodeColour = void (*)(const Block&, bool, int, std::uint8_t*);
+
+// The block's mode: its colour function and whether its indices are 3 bits (HI) or 2.
+DecodeColour mode(const Block& k, bool& hi) {
+  hi = false;
+  switch (k.w[3] >> 29) {
+    case 0:
+    case 1: hi = true; return decode_hi;
+    case 2: return decode_chroma;
+    case 3: return decode_alpha;
+    default: return decode_mixed;
+  }
+}
+
+// Texel t's index: texels 0-15 the left half (4 a row), 16-31 the right.
+int texel_index(const Block& k, bool hi, int t) { return hi ? int(k.bits(3 * t, 3)) : int(k.bits(2 * t, 2)); }
+
+// All 32 texels: each half's colours decoded once, then looked up by index.
+void decode_block(const std::uint8_t* block, std::uint8_t (*rgba)[4], bool opaque) {
+  const Block k(block);
+  bool hi;
+  const DecodeColour colour = mode(k, hi);
+  std::uint8_t palette[2][8][4];
+  const int colours = hi ? 8 : 4;
+  for (int half = 0; half < 2; ++half)
+    for (int i = 0; i < colours; ++i) {
+      colour(k, half == 1, i, palette[half][i]);
+      if (opaque) palette[half][i][3] = 255;
+    }
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const int t = (x & 4 ? 16 + (x & 3) : x & 3) + 4 * y;
+      std::memcpy(rgba[8 * y + x], palette[x >> 2][texel_index(k, hi, t)], 4);
+    }
+}
+
+}  // namespace
+
 void decode_texel(const std::uint8_t* block, int x, int y, std::uint8_t rgba[4]) {
   const Block k(block);
   const int t = (x & 4 ? 16 + (x & 3) : x & 3) + 4 * (y & 3);
-  switch (k.w[3] >> 29) {
-    case 0:
-    case 1: return decode_hi(k, t, rgba);
-    case 2: return decode_chroma(k, t, rgba);
-    case 3: return decode_alpha(k, t, rgba);
-    default: return decode_mixed(k, t, rgba);
-  }
+  bool hi;
+  const DecodeColour colour = mode(k, hi);
+  colour(k, t >= 16, texel_index(k, hi, t), rgba);
 }
 
 void encode(int width, int height, bool rgb, const std::uint8_t* src, std::size_t src_stride, std::uint8_t* dst) {
@@ -372,17 +403,8 @@ void encode(int width, int height, bool rgb, const std::uint8_t* src, std::size_
 
 namespace mgl::fxt1 {
 
-void decode_block_rgb(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 8; ++x) {
-      decode_texel(block, x, y, rgba[8 * y + x]);
-      rgba[8 * y + x][3] = 255;
-    }
-}
-void decode_block_rgba(const std::uint8_t* block, std::uint8_t (*rgba)[4]) {
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 8; ++x) decode_texel(block, x, y, rgba[8 * y + x]);
-}
+void decode_block_rgb(const std::uint8_t* block, std::uint8_t (*rgba)[4]) { decode_block(block, rgba, true); }
+void decode_block_rgba(const std::uint8_t* block, std::uint8_t (*rgba)[4]) { decode_block(block, rgba, false); }
 void encode_rgb(const std::uint8_t* rgba, int width, int height, std::uint8_t* blocks) {
   encode(width, height, true, rgba, std::size_t(width) * 4, blocks);
 }

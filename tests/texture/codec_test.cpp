@@ -55,15 +55,23 @@ std::vector<std::uint8_t> structured_image(int kind, int w, int h, std::mt19937&
   return v;
 }
 
-// miniGL's decoded FXT1 image as glGetTexImage(GL_RGBA, GL_UNSIGNED_BYTE) reads it.
-std::vector<std::uint8_t> fxt1_decoded(const std::vector<std::uint8_t>& blocks, int w, int h, bool rgb) {
+// miniGL's decoded FXT1 image as glGetTexImage(GL_RGBA, GL_UNSIGNED_BYTE) reads it,
+// texel by texel (decode_texel) or block by block (decode_block_rgb / _rgba, what
+// uploads use).
+std::vector<std::uint8_t> fxt1_decoded(const std::vector<std::uint8_t>& blocks, int w, int h, bool rgb, bool by_block) {
   std::vector<std::uint8_t> out(std::size_t(w) * std::size_t(h) * 4);
   const int across = (w + 7) / 8;
+  std::uint8_t block[32][4];
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       std::uint8_t* t = &out[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
-      mgl::fxt1::decode_texel(&blocks[(std::size_t(y / 4) * std::size_t(across) + std::size_t(x / 8)) * 16], x % 8,
-                              y % 4, t);
+      const std::uint8_t* b = &blocks[(std::size_t(y / 4) * std::size_t(across) + std::size_t(x / 8)) * 16];
+      if (by_block) {
+        (rgb ? mgl::fxt1::decode_block_rgb : mgl::fxt1::decode_block_rgba)(b, block);
+        std::memcpy(t, block[8 * (y % 4) + x % 8], 4);
+        continue;
+      }
+      mgl::fxt1::decode_texel(b, x % 8, y % 4, t);
       if (rgb) t[3] = 255;
     }
   return out;
@@ -130,7 +138,9 @@ TEST_CASE("FXT1 decoder: Mesa's texels of random blocks of every mode", "[textur
     INFO("format 0x" << std::hex << j.internal_format << std::dec << " " << j.width << "x" << j.height);
     REQUIRE(j.error == 0);
     CHECK(j.compressed_bytes == j.data);
-    CHECK(first_difference(fxt1_decoded(j.data, j.width, j.height, j.internal_format == kRgbFxt1), j.texels) == -1);
+    for (bool by_block : {false, true})
+      CHECK(first_difference(fxt1_decoded(j.data, j.width, j.height, j.internal_format == kRgbFxt1, by_block), j.texels) ==
+            -1);
   }
 }
 
