@@ -96,6 +96,10 @@ std::vector<std::uint8_t> rgba_texels(const TextureImage& img, int x, int y, int
       std::memcpy(o, c, std::size_t(w) * 4);
       continue;
     }
+    if (img.format == TexelFormat::rgbx8) {  // the common case outside the switch
+      for (int i = 0; i < w; ++i, c += 4, o += 4) o[0] = c[0], o[1] = c[1], o[2] = c[2], o[3] = 0xFF;
+      continue;
+    }
     for (int i = 0; i < w; ++i, c += texel, o += 4) {
       switch (img.format) {
         case TexelFormat::l8: o[0] = o[1] = o[2] = c[0], o[3] = 0xFF; break;
@@ -115,6 +119,10 @@ void store_rgba_texels(TextureImage& img, const std::uint8_t* rgba, int x, int y
     const std::uint8_t* c = rgba + std::size_t(j) * std::size_t(w) * 4;
     if (img.format == TexelFormat::rgba8) {
       std::memcpy(o, c, std::size_t(w) * 4);
+      continue;
+    }
+    if (img.format == TexelFormat::rgbx8) {
+      for (int i = 0; i < w; ++i, o += 4, c += 4) o[0] = c[0], o[1] = c[1], o[2] = c[2], o[3] = 0xFF;
       continue;
     }
     for (int i = 0; i < w; ++i, o += texel, c += 4) {

@@ -76,6 +76,28 @@ void decode_mixed(const Block& k, bool right, int i, std::uint8_t* rgba) {
   set(rgba, lerp(3, i, r0, r1), lerp(3, i, g0, g1), lerp(3, i, b0, b1), 255);
 }
 
+// decode_mixed's four colours of a half at once (the block decoder's palette).
+void mixed_palette(const Block& k, bool right, std::uint8_t (*p)[4]) {
+  const int base = right ? 94 : 64;
+  const std::uint32_t c0b = k.bits(base, 5), c0g = k.bits(base + 5, 5), c0r = k.bits(base + 10, 5);
+  const std::uint32_t c1b = k.bits(base + 15, 5), c1g = k.bits(base + 20, 5), c1r = k.bits(base + 25, 5);
+  const std::uint32_t glsb = k.bits(right ? 126 : 125, 1);
+  const std::uint32_t selb = k.bits(right ? 33 : 1, 1);
+  if (k.bits(124, 1)) {
+    const int r0 = up5(c0r), g0 = up5(c0g), b0 = up5(c0b), r1 = up5(c1r), g1 = up6(c1g, glsb), b1 = up5(c1b);
+    set(p[0], r0, g0, b0, 255);
+    set(p[1], (r0 + r1) / 2, (g0 + g1) / 2, (b0 + b1) / 2, 255);
+    set(p[2], r1, g1, b1, 255);
+    set(p[3], 0, 0, 0, 0);
+    return;
+  }
+  const int r0 = up5(c0r), g0 = up6(c0g, glsb ^ selb), b0 = up5(c0b);
+  const int r1 = up5(c1r), g1 = up6(c1g, glsb), b1 = up5(c1b);
+  set(p[0], r0, g0, b0, 255);
+  for (int i = 1; i < 3; ++i) set(p[i], lerp(3, i, r0, r1), lerp(3, i, g0, g1), lerp(3, i, b0, b1), 255);
+  set(p[3], r1, g1, b1, 255);
+}
+
 void decode_alpha(const Block& k, bool right, int i, std::uint8_t* rgba) {
   if (k.bits(124, 1)) {
     // Interpolated: colour 0 (left) or 2 (right) to colour 1.
@@ -355,9 +377,19 @@ void decode_block(const std::uint8_t* block, std::uint8_t (*rgba)[4], bool opaqu
   const DecodeColour colour = mode(k, hi);
   std::uint8_t palette[2][8][4];
   const int colours = hi ? 8 : 4;
+  // HI and CHROMA blocks have one set of colours for both halves.
+  const bool shared = colour == decode_hi || colour == decode_chroma;
   for (int half = 0; half < 2; ++half)
     for (int i = 0; i < colours; ++i) {
-      colour(k, half == 1, i, palette[half][i]);
+      if (half == 1 && shared) {
+        std::memcpy(palette[1][i], palette[0][i], 4);
+        continue;
+      }
+      if (colour == decode_mixed) {
+        if (i == 0) mixed_palette(k, half == 1, palette[half]);
+      } else {
+        colour(k, half == 1, i, palette[half][i]);
+      }
       if (opaque) palette[half][i][3] = 255;
     }
   for (int y = 0; y < 4; ++y)
