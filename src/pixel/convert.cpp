@@ -203,6 +203,17 @@ bool shuffle_bytes(const PixelDesc& from, const std::uint8_t* src, const PixelDe
     }
     return true;
   }
+  if (sb == 4 && db == 4 && pick == std::array<std::uint8_t, 4>{0, 1, 2, pick[3]} && pick[3] >= kByteZero) {
+    // RGBA into RGBX (glTexImage's RGBA uploads into RGB formats: FXT1 RGB, DXT1 RGB).
+    const std::uint32_t x = pick[3] == kByteOne ? 0xFF000000u : 0u;
+    for (std::size_t i = 0; i < n; ++i, src += 4, dst += 4) {
+      std::uint32_t v;
+      std::memcpy(&v, src, 4);
+      v = (v & 0x00FFFFFFu) | x;
+      std::memcpy(dst, &v, 4);
+    }
+    return true;
+  }
   if (sb == 1 && db == 4 && pick[0] == 0 && pick[1] == 0 && pick[2] == 0 && (pick[3] == 0 || pick[3] >= kByteZero)) {
     // Luminance or intensity into RGBX / RGBA.
     const std::uint32_t x = pick[3] == kByteOne ? 0xFF000000u : 0u, l_alpha = pick[3] == 0 ? 0x01010101u : 0x010101u;
