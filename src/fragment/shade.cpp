@@ -157,10 +157,9 @@ void derive_lanes(ShadeState& s) {
     if (!su.enabled) continue;
     const texture::SamplerView& v = su.view;
     const bool rgba8 = v.format == TexelFormat::rgba8 || v.format == TexelFormat::rgbx8;
-    // The float sampler in lanes: one level and filter, REPEAT or CLAMP_TO_EDGE
-    // (shade_lanes.inl sample_single_soa_v).
-    const auto soa_wrap = [](GLenum w) { return w == GL_REPEAT || w == GL_CLAMP_TO_EDGE; };
-    const bool soa_lanes = !v.aos && !v.depth && !v.needs_lod && soa_wrap(v.wrap_s) && soa_wrap(v.wrap_t);
+    // The float sampler in lanes: one level and filter (shade_lanes.inl
+    // sample_single_soa_v).
+    const bool soa_lanes = !v.aos && !v.depth && !v.needs_lod;
     if (!((v.aos || soa_lanes) && v.dims == 2 && v.faces == 1 && rgba8 && kinds[std::size_t(kVaryingTexCoord0 + 4 * u)] == 2))
       s.lanes = false;
     const Combiner& cb = su.combiner;

@@ -273,41 +273,85 @@ __attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u,
 // detail, on a 2D RGBA8 or RGBX8 image wrapped by REPEAT or CLAMP_TO_EDGE: the views
 // llvmpipe does not sample in 8 bits although their texels are 8-bit (FXT1), lane for
 // lane the scalar nearest_soa, linear_soa, fetchf and lerpf.
-inline vi nearest_soa_v(vf s, const AxisLanes& a, GLenum wrap) {
-  const vf fs = __builtin_convertvector(a.size, vf);
-  if (wrap == GL_REPEAT) {
-    if (a.pot) return ifloor_v(s * fs) & a.last;
-    vf f = fract_v(s);
-    const vf top = vf{} + (1.0f - 0x1p-24f);
-    f = top < f ? top : f;  // std::min(f, top)
-    return clamp_v(itrunc_v(f * fs), vi{}, a.last);
-  }
-  return clamp_v(itrunc_v(s * fs), vi{}, a.last);  // CLAMP_TO_EDGE
+// nearest_even (round half to even below 2^23, else x itself) per lane.
+inline vf nearest_even_v(vf x) {
+  return fabs_v(x) < 8388608.0f ? __builtin_convertvector(round_v(x), vf) : x;
+}
+// MIRRORED_REPEAT's |2 (s/2 - nearest_even(s/2))|.
+inline vf mirror_v(vf s) {
+  const vf half = s * 0.5f;
+  return fabs_v(2.0f * (half - nearest_even_v(half)));
 }
 
-inline void linear_soa_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1, vf& w) {
+// `border`: the lanes whose texel is the border colour (CLAMP_TO_BORDER outside the
+// image); their index is clamped inside it, to gather something.
+inline vi nearest_soa_v(vf s, const AxisLanes& a, GLenum wrap, vi& border) {
+  const vf fs = __builtin_convertvector(a.size, vf);
+  border = vi{};
+  switch (wrap) {
+    case GL_REPEAT: {
+      if (a.pot) return ifloor_v(s * fs) & a.last;
+      vf f = fract_v(s);
+      const vf top = vf{} + (1.0f - 0x1p-24f);
+      f = top < f ? top : f;  // std::min(f, top)
+      return clamp_v(itrunc_v(f * fs), vi{}, a.last);
+    }
+    case GL_CLAMP_TO_BORDER: {
+      const vi i = ifloor_v(s * fs);
+      border = (i < 0) | (a.last < i);
+      return clamp_v(i, vi{}, a.last);
+    }
+    case GL_MIRRORED_REPEAT: return clamp_v(itrunc_v(mirror_v(s) * fs), vi{}, a.last);
+    default: return clamp_v(itrunc_v(s * fs), vi{}, a.last);  // CLAMP, CLAMP_TO_EDGE
+  }
+}
+
+inline void linear_soa_v(vf s, const AxisLanes& a, GLenum wrap, vi& i0, vi& i1, vf& w, vi& b0, vi& b1) {
   const vf fs = __builtin_convertvector(a.size, vf);
   vf u;
-  if (wrap == GL_REPEAT) {
-    u = a.pot ? s * fs - 0.5f : fract_v(s) * fs - 0.5f;
-  } else {  // CLAMP_TO_EDGE: std::max(std::min(s * fs, fs) - 0.5f, 0.0f)
-    const vf sf = s * fs;
-    const vf m = (fs < sf ? fs : sf) - 0.5f;
-    u = m < 0.0f ? vf{} : m;
+  switch (wrap) {
+    case GL_REPEAT: u = a.pot ? s * fs - 0.5f : fract_v(s) * fs - 0.5f; break;
+    case GL_CLAMP_TO_EDGE: {  // std::max(std::min(s * fs, fs) - 0.5f, 0.0f)
+      const vf sf = s * fs;
+      const vf m = (fs < sf ? fs : sf) - 0.5f;
+      u = m < 0.0f ? vf{} : m;
+      break;
+    }
+    case GL_CLAMP: {  // std::clamp(s * fs, 0.0f, fs) - 0.5f
+      const vf sf = s * fs;
+      u = (sf < 0.0f ? vf{} : (fs < sf ? fs : sf)) - 0.5f;
+      break;
+    }
+    case GL_MIRRORED_REPEAT: u = mirror_v(s) * fs - 0.5f; break;
+    default: u = s * fs - 0.5f; break;  // CLAMP_TO_BORDER
   }
   w = u - ffloor_v(u);
   const vi i = ifloor_v(u);
-  if (wrap == GL_REPEAT && a.pot) {
-    i0 = i & a.last;
-    i1 = (i + 1) & a.last;
-    return;
-  }
-  if (wrap == GL_REPEAT) {
-    i0 = u < 0.0f ? a.last : i;
-    i1 = i0 == a.last ? vi{} : i0 + 1;
-  } else {
-    i0 = i;
-    i1 = a.last < i + 1 ? a.last : i + 1;  // std::min(i + 1, size - 1)
+  b0 = b1 = vi{};
+  switch (wrap) {
+    case GL_REPEAT:
+      if (a.pot) {
+        i0 = i & a.last;
+        i1 = (i + 1) & a.last;
+        return;
+      }
+      i0 = u < 0.0f ? a.last : i;
+      i1 = i0 == a.last ? vi{} : i0 + 1;
+      break;
+    case GL_CLAMP_TO_EDGE:
+      i0 = i;
+      i1 = a.last < i + 1 ? a.last : i + 1;  // std::min(i + 1, size - 1)
+      break;
+    case GL_MIRRORED_REPEAT:
+      i0 = i < 0 ? vi{} : i;                  // std::max(i, 0)
+      i1 = a.last < i + 1 ? a.last : i + 1;  // std::min(i + 1, size - 1)
+      break;
+    default:  // CLAMP, CLAMP_TO_BORDER: texels outside the image are the border colour
+      i0 = i;
+      i1 = i + 1;
+      b0 = (i0 < 0) | (a.last < i0);
+      b1 = (i1 < 0) | (a.last < i1);
+      break;
   }
   i0 = clamp_v(i0, vi{}, a.last);
   i1 = clamp_v(i1, vi{}, a.last);
@@ -330,18 +374,26 @@ __attribute__((always_inline)) inline Vec4V sample_single_soa_v(const UnitLanes&
   const texture::SamplerView& v = *u.view;
   const auto* texels = reinterpret_cast<const std::uint32_t*>(u.texels0);
   const bool rgbx = u.alpha_or != 0;
+  const bool bordered = v.wrap_s == GL_CLAMP || v.wrap_s == GL_CLAMP_TO_BORDER || v.wrap_t == GL_CLAMP ||
+                        v.wrap_t == GL_CLAMP_TO_BORDER;
+  const auto texel = [&](vi index, vi border) {
+    Vec4V x = texels_to_float_v(gather4_v(texels, index), rgbx);
+    if (bordered && any_v(border))
+      for (int c = 0; c < 4; ++c) x.c[c] = border ? vf{} + v.border[c] : x.c[c];
+    return x;
+  };
   if (!u.linear0) {
-    const vi x = nearest_soa_v(s, u.s0, v.wrap_s), y = nearest_soa_v(t, u.t0, v.wrap_t);
-    return texels_to_float_v(gather4_v(texels, y * u.s0.size + x), rgbx);
+    vi bx, by;
+    const vi x = nearest_soa_v(s, u.s0, v.wrap_s, bx), y = nearest_soa_v(t, u.t0, v.wrap_t, by);
+    return texel(y * u.s0.size + x, bx | by);
   }
-  vi s0, s1, t0, t1;
+  vi s0, s1, t0, t1, bs0, bs1, bt0, bt1;
   vf sw, tw;
-  linear_soa_v(s, u.s0, v.wrap_s, s0, s1, sw);
-  linear_soa_v(t, u.t0, v.wrap_t, t0, t1, tw);
+  linear_soa_v(s, u.s0, v.wrap_s, s0, s1, sw, bs0, bs1);
+  linear_soa_v(t, u.t0, v.wrap_t, t0, t1, tw, bt0, bt1);
   const vi row0 = t0 * u.s0.size, row1 = t1 * u.s0.size;
-  const auto texel = [&](vi index) { return texels_to_float_v(gather4_v(texels, index), rgbx); };
-  const Vec4V r0 = lerp_soa_v(sw, texel(row0 + s0), texel(row0 + s1));
-  const Vec4V r1 = lerp_soa_v(sw, texel(row1 + s0), texel(row1 + s1));
+  const Vec4V r0 = lerp_soa_v(sw, texel(row0 + s0, bs0 | bt0), texel(row0 + s1, bs1 | bt0));
+  const Vec4V r1 = lerp_soa_v(sw, texel(row1 + s0, bs0 | bt1), texel(row1 + s1, bs1 | bt1));
   return lerp_soa_v(tw, r0, r1);
 }
 
