@@ -9,9 +9,9 @@
 // scene). The units that llvmpipe's 8-bit sampler serves from a 2D RGBA8 or RGBX8 image
 // (the common textures: every filter and LOD state, REPEAT and CLAMP_TO_EDGE) are
 // sampled in lanes, and so are those its float sampler serves from such an image with
-// one level and filter (FXT1, which llvmpipe does not sample in 8 bits); a draw with any other unit (other formats, the float sampler, cube
-// maps, 1D and 3D) shades each live lane with the scalar functions instead, still inside
-// the span walk.
+// one level and filter (FXT1, other wraps); a draw with any other unit (other formats,
+// the float sampler with a level of detail, cube maps, 1D and 3D) shades each live lane
+// with the scalar functions instead, still inside the span walk.
 
 // The four channels of kLanes colours.
 struct Vec4V {
@@ -270,9 +270,10 @@ __attribute__((always_inline)) inline SplitV sample_single_v(const UnitLanes& u,
 }
 
 // The float sampler (texture/sample.cpp sample_soa) for a view without a level of
-// detail, on a 2D RGBA8 or RGBX8 image wrapped by REPEAT or CLAMP_TO_EDGE: the views
-// llvmpipe does not sample in 8 bits although their texels are 8-bit (FXT1), lane for
-// lane the scalar nearest_soa, linear_soa, fetchf and lerpf.
+// detail on a 2D RGBA8 or RGBX8 image, under any wrap: the views llvmpipe does not
+// sample in 8 bits although their texels are 8-bit (FXT1; GL_CLAMP, CLAMP_TO_BORDER,
+// MIRRORED_REPEAT), lane for lane the scalar nearest_soa, linear_soa, fetchf and lerpf.
+
 // nearest_even (round half to even below 2^23, else x itself) per lane.
 inline vf nearest_even_v(vf x) {
   return fabs_v(x) < 8388608.0f ? __builtin_convertvector(round_v(x), vf) : x;
