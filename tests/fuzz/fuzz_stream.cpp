@@ -61,14 +61,17 @@ enum HandOp : int {
   kReadBack,
   kGlu,
   kGlut,
+  kPixelStoreImages,
+  kGluMore,
+  kTexImageFormats,
   kCompressed,
   kHandOpCount
 };
 const char* const kHandOpNames[] = {"newlist",    "endlist",      "calllist",   "calllists",  "bindbuffer",
                                     "bufferdata", "buffersubdata", "mapbuffer", "bufferscene", "pixelstore",
                                     "drawelements", "interleaved",  "context",    "deepstack",  "fillscratch",
-                                    "multidrawarrays", "readback", "glu", "glut",
-                                    "compressed"};
+                                    "multidrawarrays", "readback", "glu", "glut", "pixelstoreimages", "glumore",
+                                    "teximageformats", "compressed"};
 
 // An operation's code is a 16-bit hash of its name and a stored input keeps meaning the
 // same operations as commands are added (a new one takes over only the codes between its
@@ -138,6 +141,7 @@ class Stream {
   // name ever opened, so no list reaches itself, and between two lowerings at most two
   // calls are issued, so a run's lists hold at most 2 x 9 references in all.
   unsigned lowest_opened_ = 9;
+  bool compiling_[3] = {};  // Input::maybe_compiling, per context slot
   int calls_in_window_ = 0;
   bool glut_used_ = false;
 
@@ -165,6 +169,7 @@ class Stream {
     }
     OSMesaDestroyContext(s.ctx);
     s.ctx = nullptr;
+    compiling_[k] = false;
   }
 
   bool may_call() {
@@ -298,9 +303,15 @@ class Stream {
           calls_in_window_ = 0;
         }
         glNewList(name, mode);
+        if (current_ >= 0) compiling_[current_] = true;
+        in_.maybe_compiling = current_ >= 0;
         break;
       }
-      case kEndList: glEndList(); break;
+      case kEndList:
+        glEndList();
+        if (current_ >= 0) compiling_[current_] = false;
+        in_.maybe_compiling = false;
+        break;
       case kCallList:
         if (in_.u8() & 1) {
           glCallList(0);  // never a list: no effect (Mesa: INVALID_VALUE)
@@ -375,6 +386,19 @@ class Stream {
           glPixelStoref(pname, static_cast<float>(value) + 0.25f);
         break;
       }
+      case kPixelStoreImages: {
+        // The 3D images' modes and the unpack byte swap (a separate operation so that
+        // stored inputs keep decoding kPixelStore's names as they did).
+        static const GLenum pnames[] = {GL_PACK_SKIP_IMAGES, GL_UNPACK_SKIP_IMAGES, GL_PACK_IMAGE_HEIGHT,
+                                        GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SWAP_BYTES};
+        const GLenum pname = in_.enumerant(pnames, 5);
+        const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
+        if (in_.u8() & 1)
+          glPixelStorei(pname, value);
+        else
+          glPixelStoref(pname, static_cast<float>(value) + 0.25f);
+        break;
+      }
       case kDrawElements: draw_elements(); break;
       case kInterleaved: {
         static const GLenum formats[] = {GL_V2F, GL_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_C3F_V3F, GL_N3F_V3F,
@@ -397,6 +421,7 @@ class Stream {
             current_ = -1;
             break;
         }
+        in_.maybe_compiling = current_ >= 0 && compiling_[current_];
         break;
       }
       case kDeepStack: {
@@ -459,6 +484,12 @@ class Stream {
       case kGlu:
         if constexpr (kMiniGL) {
           if (!differential_) glu();
+        }
+        break;
+      case kTexImageFormats: tex_image_formats(); break;
+      case kGluMore:
+        if constexpr (kMiniGL) {
+          if (!differential_) glu_more();
         }
         break;
       case kGlut:
@@ -587,6 +618,164 @@ class Stream {
         const GLubyte* e = gluErrorString(in_.enumerant(nullptr, 0));
         const GLubyte* g = gluGetString(in_.u8() % 3 ? GLU_VERSION : GLU_EXTENSIONS);
         if (e && g) (void)gluCheckExtension(reinterpret_cast<const GLubyte*>("GLU_EXT_nurbs_tessellator"), g);
+      }
+    }
+  }
+
+  // glTexImage with the internal formats by name: the generated calls read glTexImage's
+  // internal format (a GLint in gl.xml) as a size, 0 to 16, so they reach only 1 to 4.
+  // The image is specified, replaced in part and read back in any format and type.
+  void tex_image_formats() {
+    static const GLenum internals[] = {
+        GL_ALPHA, GL_ALPHA4, GL_ALPHA8, GL_ALPHA12, GL_ALPHA16, GL_LUMINANCE, GL_LUMINANCE4, GL_LUMINANCE8,
+        GL_LUMINANCE12, GL_LUMINANCE16, GL_LUMINANCE_ALPHA, GL_LUMINANCE4_ALPHA4, GL_LUMINANCE6_ALPHA2,
+        GL_LUMINANCE8_ALPHA8, GL_LUMINANCE12_ALPHA4, GL_LUMINANCE12_ALPHA12, GL_LUMINANCE16_ALPHA16, GL_INTENSITY,
+        GL_INTENSITY4, GL_INTENSITY8, GL_INTENSITY12, GL_INTENSITY16, GL_R3_G3_B2, GL_RGB, GL_RGB4, GL_RGB5, GL_RGB8,
+        GL_RGB10, GL_RGB12, GL_RGB16, GL_RGBA, GL_RGBA2, GL_RGBA4, GL_RGB5_A1, GL_RGBA8, GL_RGB10_A2, GL_RGBA12,
+        GL_RGBA16, GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32,
+        GL_COMPRESSED_ALPHA, GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA, GL_COMPRESSED_INTENSITY,
+        GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA, GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_RED, GL_BGRA, 1, 2, 3, 4};
+    static const GLenum formats[] = {GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT, GL_RED, GL_GREEN,
+                                     GL_BLUE, GL_ALPHA, GL_RGB, GL_RGBA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_BGR,
+                                     GL_BGRA};
+    static const GLenum types[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT,
+                                   GL_FLOAT, GL_BITMAP, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
+                                   GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4,
+                                   GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_UNSIGNED_SHORT_5_5_5_1,
+                                   GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
+                                   GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV};
+    static const GLenum targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_1D,
+                                     GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+                                     GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, GL_PROXY_TEXTURE_CUBE_MAP};
+    unsigned char* in = scratch_block();
+    const GLenum target = in_.enumerant(targets, std::size(targets));
+    const GLint level = static_cast<GLint>(in_.u8() % 6) - 1;  // -1 .. 4
+    const GLint internal = static_cast<GLint>(in_.enumerant(internals, std::size(internals)));
+    const GLsizei w = static_cast<GLsizei>(in_.size(kSized)), h = static_cast<GLsizei>(in_.size(kSized)),
+                  d = static_cast<GLsizei>(in_.size(kSized));
+    const GLint border = in_.u8() % 8 == 0;
+    const GLenum format = in_.enumerant(formats, std::size(formats)), type = in_.enumerant(types, std::size(types));
+    const std::uint8_t what = in_.u8();
+    const void* pixels = what & 1 ? nullptr : in;
+    const int dims = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D   ? 1
+                     : target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D ? 3
+                                                                                : 2;
+    trace_call("teximageformats", target, level, internal, w, h, d, border, format, type);
+    if (dims == 1)
+      glTexImage1D(target, level, internal, w, border, format, type, pixels);
+    else if (dims == 2)
+      glTexImage2D(target, level, internal, w, h, border, format, type, pixels);
+    else
+      glTexImage3D(target, level, internal, w, h, d, border, format, type, pixels);
+    const GLenum sub_format = in_.enumerant(formats, std::size(formats)), sub_type = in_.enumerant(types, std::size(types));
+    const GLint x = static_cast<GLint>(in_.u8() % 20) - 2, y = static_cast<GLint>(in_.u8() % 20) - 2;
+    const GLsizei sw = static_cast<GLsizei>(in_.size(kSized)), sh = static_cast<GLsizei>(in_.size(kSized));
+    if (what & 2) {
+      if (dims == 1)
+        glTexSubImage1D(target, level, x, sw, sub_format, sub_type, in);
+      else if (dims == 2)
+        glTexSubImage2D(target, level, x, y, sw, sh, sub_format, sub_type, in);
+      else
+        glTexSubImage3D(target, level, x, y, 0, sw, sh, 1, sub_format, sub_type, in);
+    }
+    if (what & 4) {
+      GLint v = 0;
+      glGetTexLevelParameteriv(target, level, in_.u8() & 1 ? GL_TEXTURE_INTERNAL_FORMAT : GL_TEXTURE_DEPTH_SIZE, &v);
+    }
+    if (what & 8) glGetTexImage(target, level, sub_format, sub_type, output_block());
+  }
+
+  // The GLU commands glu() leaves out (a separate operation so that stored inputs keep
+  // decoding glu()'s as they did): the level builders, GLU 1.1's polygon interface, the
+  // property queries and the NURBS callback data.
+  void glu_more() {
+    static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA, GL_BGRA,
+                                     GL_BGR,  GL_RED, GL_DEPTH_COMPONENT, GL_COLOR_INDEX, GL_STENCIL_INDEX};
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT,
+                                   GL_FLOAT, GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                   GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_BYTE_3_3_2};
+    static const GLenum internals[] = {GL_RGBA, GL_RGB, 4, 3, 2, 1, GL_LUMINANCE, GL_ALPHA, GL_RGBA8, GL_INTENSITY};
+    static const GLenum targets_1d[] = {GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, GL_TEXTURE_2D};
+    static const GLenum targets_3d[] = {GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_2D};
+    static const GLenum tess_properties[] = {GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY, GLU_TESS_TOLERANCE};
+    static const GLenum nurbs_properties[] = {GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_CULLING,
+                                              GLU_AUTO_LOAD_MATRIX, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
+                                              GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE};
+    static const GLenum contour_types[] = {GLU_EXTERIOR, GLU_INTERIOR, GLU_UNKNOWN, GLU_CW, GLU_CCW};
+    unsigned char* in = scratch_block();
+    const auto format = [&] { return in_.enumerant(formats, std::size(formats)); };
+    const auto type = [&] { return in_.enumerant(types, std::size(types)); };
+    const auto internal = [&] { return static_cast<GLint>(in_.enumerant(internals, std::size(internals))); };
+    switch (in_.u8() % 5) {
+      case 0: {
+        const GLenum target = in_.enumerant(targets_1d, std::size(targets_1d));
+        const GLint fmt = internal();
+        const GLsizei w = static_cast<GLsizei>(in_.size(kSized));
+        const GLenum f = format(), t = type();
+        const GLint level = small_count(8), base = small_count(8), max = small_count(8);
+        gluBuild1DMipmapLevels(target, fmt, w, f, t, level, base, max, in);
+        break;
+      }
+      case 1: {
+        const GLenum target = in_.enumerant(targets_3d, std::size(targets_3d));
+        const GLint fmt = internal();
+        const GLsizei w = small_count(8), h = small_count(8), d = small_count(8);
+        const GLenum f = format(), t = type();
+        const GLint level = small_count(8), base = small_count(8), max = small_count(8);
+        gluBuild3DMipmapLevels(target, fmt, w, h, d, f, t, level, base, max, in);
+        break;
+      }
+      case 2: {
+        // GLU 1.1's polygons: gluBeginPolygon, gluNextContour, gluEndPolygon, on the
+        // client block's first doubles as tessellate() takes them.
+        GLUtesselator* t = gluNewTess();
+        if (!t) return;
+        const std::uint8_t calls = in_.u8();
+        if (calls & 1) gluTessCallback(t, GLU_TESS_BEGIN, callback(glu_begin));
+        if (calls & 2) gluTessCallback(t, GLU_TESS_VERTEX, callback(glu_vertex));
+        if (calls & 4) gluTessCallback(t, GLU_TESS_END, callback(glu_end));
+        if (calls & 8) gluTessCallback(t, GLU_TESS_COMBINE, callback(glu_combine));
+        double* v = reinterpret_cast<double*>(scratch_block());
+        const bool balanced = in_.u8() % 8 != 0;
+        gluBeginPolygon(t);
+        const int contours = 1 + in_.u8() % 3;
+        for (int c = 0; c < contours; ++c) {
+          if (c > 0 || in_.u8() % 4 == 0) gluNextContour(t, in_.enumerant(contour_types, std::size(contour_types)));
+          const int n = in_.u8() % 17;
+          for (int i = 0; i < n; ++i) {
+            double* p = v + 3 * (in_.u8() % 48);
+            gluTessVertex(t, p, p);
+          }
+        }
+        if (balanced) gluEndPolygon(t);
+        GLdouble value = 0;
+        gluGetTessProperty(t, in_.enumerant(tess_properties, std::size(tess_properties)), &value);
+        gluDeleteTess(t);
+        break;
+      }
+      default: {
+        GLUnurbs* n = gluNewNurbsRenderer();
+        if (!n) return;
+        for (int i = in_.u8() % 4; i > 0; --i) {
+          const GLenum property = in_.enumerant(nurbs_properties, std::size(nurbs_properties));
+          gluNurbsProperty(n, property, static_cast<float>(in_.real()));
+          GLfloat value = 0;
+          gluGetNurbsProperty(n, in_.enumerant(nurbs_properties, std::size(nurbs_properties)), &value);
+        }
+        if (in_.u8() & 1)
+          gluNurbsCallbackData(n, scratch_block());
+        else
+          gluNurbsCallbackDataEXT(n, scratch_block());
+        gluNurbsCallback(n, GLU_NURBS_BEGIN_DATA, callback(glu_enum_data));
+        gluNurbsCallback(n, GLU_NURBS_VERTEX_DATA, callback(glu_floats_data));
+        gluNurbsCallback(n, GLU_NURBS_END_DATA, callback(glu_data));
+        if (in_.u8() & 1) gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+        const GLint k = static_cast<GLint>(in_.u8() % 19) - 2, s = static_cast<GLint>(in_.u8() % 18) - 1;
+        const GLint o = static_cast<GLint>(in_.u8() % 10) - 1;
+        gluBeginCurve(n);
+        gluNurbsCurve(n, k, fixed_floats(), s, reinterpret_cast<float*>(scratch_block()), o, GL_MAP1_VERTEX_4);
+        gluEndCurve(n);
+        gluDeleteNurbsRenderer(n);
       }
     }
   }
