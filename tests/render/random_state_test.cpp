@@ -121,6 +121,10 @@ struct Finding {
   const char* scene;
   unsigned seed;
   double exact;  // 1: settled in miniGL; below 1: the departure's recorded fraction
+  // A second fraction measured where Mesa's image reads memory it never wrote (valgrind:
+  // uninitialised values from a stack allocation in libOSMesa reach the comparison), so
+  // that a pixel goes either way from run to run; 0 where Mesa's image is defined.
+  double exact_other = 0.0;
 };
 
 constexpr Finding kFindings[] = {
@@ -132,7 +136,7 @@ constexpr Finding kFindings[] = {
     {"finding_smooth_lines_filled_faces", 2, 1.0},                 // the outline alone
     {"finding_smooth_lines_filled_faces", 3, 12214 / 16384.0},     // with smooth points
     {"finding_smooth_lines_filled_faces", 4, 1.0},                 // the corners alone
-    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0},     // the other faces GL_POINT
+    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0, 16289 / 16384.0},  // the other faces GL_POINT
     {"finding_stipple_unfilled_faces", 1, 13726 / 16384.0},        // stipple-on-unfilled-faces
     {"finding_stipple_unfilled_faces", 2, 15379 / 16384.0},        // front faces GL_LINE
     {"finding_stipple_unfilled_faces", 3, 1.0},                    // no stipple
@@ -183,6 +187,7 @@ TEST_CASE("random-state findings: settled scenes agree with Mesa, departures kee
     const harness::Agreement a = harness::render_and_compare(f.scene, params, {});
     std::printf("%s seed %u: %s\n", f.scene, f.seed, harness::describe(a).c_str());
     CHECK_FALSE(a.size_mismatch);
+    if (f.exact_other > 0.0 && a.exact == Approx(f.exact_other).margin(1e-9)) continue;
     CHECK(a.exact == Approx(f.exact).margin(1e-9));
   }
 }
