@@ -334,7 +334,9 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
         // A uniform image: every level of it is uniform, as libGLU's filters make them
         // (but for a single row scaled up, which libGLU makes black: 7 x 1 is compared
         // with libGLU above).
-        std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h);
+        // 64 bytes more, as random_image gives: libGLU's box filter, and miniGL's as
+        // libGLU's, reads a little past the user's last row when it scales.
+        std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h + 64);
         for (int r = 0; r < h; ++r)
           for (int j = 0; j < w * g; ++j) image[static_cast<std::size_t>(r * user_row + j)] = k.group[j % g];
         Recording b;
