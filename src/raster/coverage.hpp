@@ -30,16 +30,13 @@ inline float saturate(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 
 // c = (across, half width, along, half length): the quad reaches half a pixel past each
 // end and `half width` to each side (draw_pipe_aaline.c); coverage falls linearly over
-// the last pixel on every side. nir_lower_aaline_fs caps the along term at the line's
-// length (2 * half length - 1), which only matters for lines shorter than a pixel; what
-// llvmpipe draws for those is the along term scaled by length / half length instead, a
-// tent across the whole quad (measured on 110 short lines, every pixel within 1/255 of
-// it, while the cap is up to 0.2 away). miniGL draws what llvmpipe draws.
+// the last pixel on every side. nir_lower_aaline_fs multiplies the two saturated terms
+// and nothing else: lines shorter than a pixel get their tent from the half length
+// aaline_line gives them (antialias.cpp, line_quad), not from here.
 inline float line(const float c[4]) {
-  const float length = c[3] * 2.0f + -1.0f;
   const float across = saturate(c[1] - std::fabs(c[0]));
   const float along = saturate(c[3] - std::fabs(c[2]));
-  return across * (along * std::min(1.0f, length / c[3]));
+  return across * along;
 }
 
 // c = (x, y, k, 1) on the point's unit disc, d = x^2 + y^2 (squared, as Mesa's

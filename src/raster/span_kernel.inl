@@ -433,11 +433,9 @@ __attribute__((noinline)) inline vf coverage_lanes(const CoverageV& cv, vf fx, v
   vf c[4];
   for (int k = 0; k < 4; ++k) c[k] = at(cv.coord[k], fx, r) * wc;
   if (cv.kind == CoverageKind::line) {
-    const vf length = c[3] * 2.0f + -1.0f;
     const vf across = saturate_v(c[1] - fabs_v(c[0]));
     const vf along = saturate_v(c[3] - fabs_v(c[2]));
-    const vf q = length / c[3];
-    return across * (along * (q < 1.0f ? q : one));  // std::min(1.0f, q)
+    return across * along;
   }
   const vf d = c[0] * c[0] + c[1] * c[1];
   live &= !(c[3] < d);

@@ -16,7 +16,13 @@ Quad line_quad(const WindowVertex& a, const WindowVertex& b, float half_width) {
   // directions (each edge of a wireframe) then passes the depth test where Mesa's fails.
   const float angle = std::atan2(dy, dx);
   const float c = std::cos(angle), s = std::sin(angle);
-  const float half_length = 0.5f * std::sqrt(dx * dx + dy * dy) + 0.5f;
+  // aaline_line lengthens the coordinate by half a pixel at each end, as it does the quad,
+  // except below a pixel's length: there the quad still reaches half a pixel past each
+  // end but the coordinate's ends are at twice the half length, so that the along term
+  // is a tent whose peak goes to 0 with the length (a line of length 0 would otherwise
+  // keep coverage 0.5 at its centre).
+  float half_length = 0.5f * std::sqrt(dx * dx + dy * dy);
+  half_length = half_length < 0.5f ? 2.0f * half_length : half_length + 0.5f;
   const float t_l = 0.5f, t_w = half_width;
   Quad q;
   // Corners 0 and 1 start at a, 2 and 3 at b; 0 and 2 lie on the side of +(-s, c).

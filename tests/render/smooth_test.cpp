@@ -1,9 +1,9 @@
 // Antialiased points, lines and polygons (tests/scenes/smooth_scenes.cpp).
 //
 // Smooth points and lines go through the same quads and coverage arithmetic as
-// llvmpipe's (Mesa's draw module, aapoint and aaline stages), so they are held to the
-// standard of aliased geometry: the same pixels touched, and alpha, which carries the
-// coverage, within +-1. llvmpipe draws GL_POLYGON_SMOOTH polygons aliased; miniGL
+// llvmpipe's (Mesa's draw module, aapoint and aaline stages, stipple included), so
+// every pixel must be equal: alpha, which carries the coverage, rounds from the same
+// float. llvmpipe draws GL_POLYGON_SMOOTH polygons aliased; miniGL
 // computes the coverage § 3.5.6 asks for, so smooth polygons are checked against the
 // exact area of the scene's triangles and against Mesa's colours wherever Mesa draws.
 #include <catch2/catch.hpp>
@@ -18,7 +18,6 @@
 #include <vector>
 
 using namespace mgl;
-using render_test::aliased;
 using render_test::check_feature;
 using render_test::exact;
 
@@ -30,22 +29,22 @@ TEST_CASE("smooth points", "[antialias]") {
 
 TEST_CASE("smooth points and lines blended (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)", "[antialias][blend]") {
   for (const char* s : {"smooth_points_blended", "smooth_points_translucent_blended"}) check_feature(s, exact());
-  check_feature("smooth_lines_blended", aliased());
+  check_feature("smooth_lines_blended", exact());
 }
 
 TEST_CASE("smooth lines", "[antialias]") {
   for (const char* s : {"smooth_lines_alpha", "smooth_lines_short_alpha", "smooth_lines_polygon_mode_alpha"})
-    check_feature(s, aliased());
+    check_feature(s, exact());
 }
 
-TEST_CASE("smooth lines, stippled", "[antialias]") { check_feature("smooth_lines_stippled_alpha", aliased()); }
+TEST_CASE("smooth lines, stippled", "[antialias]") { check_feature("smooth_lines_stippled_alpha", exact()); }
 
 TEST_CASE("smooth lines and points across the window's edges", "[antialias]") {
-  check_feature("smooth_edges_alpha", aliased());
+  check_feature("smooth_edges_alpha", exact());
 }
 
 TEST_CASE("smooth lines in perspective", "[antialias]") {
-  check_feature("smooth_lines_perspective_alpha", aliased());
+  check_feature("smooth_lines_perspective_alpha", exact());
 }
 
 // The alpha of every pixel is the area of its square inside the triangle, so alpha
