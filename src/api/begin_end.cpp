@@ -148,30 +148,6 @@ MGLAPI void APIENTRY mglEnd(void) {
   pipeline::draw_pending_vertices(*ctx);
 }
 
-namespace {
-// Draws the batch's first `whole` vertices and keeps the others; `constant_color`: the
-// first vertices all have the colour of the first.
-void split_batch(Context& ctx, std::size_t whole, bool constant_color = false) {
-  VertexBatch& b = ctx.batch;
-  static thread_local VertexBatch rest;
-  rest.clear();
-  rest.mode = b.mode;
-  rest.append(b, whole, b.size());
-  b.truncate(whole);
-  if (constant_color && whole > 0) b.color.set_constant(glm::vec4(b.color[0]));
-  pipeline::draw_batch(ctx, b);
-  b.keep(false, 0);
-  b.append(rest, 0, rest.size());
-}
-}  // namespace
-
-void api::draw_leading_without_color(Context& ctx, std::size_t k) {
-  VertexBatch& b = ctx.batch;
-  b.color_varies = false;
-  split_batch(ctx, k, true);
-  b.color_varies = true;
-}
-
 void api::add_to_immediate_format(Context& ctx, bool secondary) {
   ImmediateFormat& format = ctx.immediate_format;
   if (!ctx.inside_begin_end()) {
@@ -189,7 +165,7 @@ void api::add_to_immediate_format(Context& ctx, bool secondary) {
     // incomplete primitive's: so do the modes whose primitives share no vertex.
     const std::size_t k = independent_size(b.mode), n = b.size();
     if (k && n >= k && b.material_changes.empty() && !ctx.lists.compiling_vertices) {
-      split_batch(ctx, n - n % k);
+      pipeline::draw_leading_vertices(ctx, n - n % k);
       format.pair_start = 0;
     }
     (secondary ? b.secondary_varies : b.color_varies) = true;

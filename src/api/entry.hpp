@@ -19,10 +19,6 @@ void emit_vertex(Context& ctx, const glm::vec4& position);
 // glColor or glSecondaryColor (`secondary`) of an attribute not yet in Mesa's
 // immediate-mode vertex format (ImmediateFormat, state/context.hpp) adds it.
 [[gnu::noinline]] void add_to_immediate_format(Context& ctx, bool secondary);
-// Between glBegin and glEnd: draws the batch's first `k` vertices (whole primitives of
-// an independent mode) with the colour as a constant and keeps the rest, whose colour
-// varies: what Mesa draws when a colour first comes after `k` vertices.
-void draw_leading_without_color(Context& ctx, std::size_t k);
 
 // Everything drawn so far reaches the framebuffer: pending vertices are drawn and the
 // tile bins flushed. Every read or rebinding of the framebuffer goes through here.

@@ -1,6 +1,5 @@
 #include "lists/compiler.hpp"
 
-#include "api/entry.hpp"
 #include "lists/record.hpp"
 #include "pipeline/draw.hpp"
 #include "vertex/array_fetch.hpp"
@@ -526,7 +525,7 @@ void execute_vertices(Context& ctx, ListVertices& v, GLenum mode, bool draw) {
       const std::size_t k = v.inherited_color;
       if (v.defined_color && k > 0 && k % 4 == 0 && k < b.size() && v.vertices.elements.empty() &&
           b.size() == v.vertices.size() && b.material_changes.empty())
-        api::draw_leading_without_color(ctx, k);
+        pipeline::draw_leading_without_color(ctx, k);
     }
     end_list_primitive(ctx);
     return;

@@ -139,4 +139,29 @@ void draw_pending_vertices(Context& ctx) {
   ctx.batch.clear();
 }
 
+namespace {
+// `constant_color`: the vertices drawn all take the colour of the first.
+void draw_leading(Context& ctx, std::size_t whole, bool constant_color) {
+  VertexBatch& b = ctx.batch;
+  static thread_local VertexBatch rest;
+  rest.clear();
+  rest.mode = b.mode;
+  rest.append(b, whole, b.size());
+  b.truncate(whole);
+  if (constant_color && whole > 0) b.color.set_constant(glm::vec4(b.color[0]));
+  draw_batch(ctx, b);
+  b.keep(false, 0);
+  b.append(rest, 0, rest.size());
+}
+}  // namespace
+
+void draw_leading_vertices(Context& ctx, std::size_t whole) { draw_leading(ctx, whole, false); }
+
+void draw_leading_without_color(Context& ctx, std::size_t k) {
+  VertexBatch& b = ctx.batch;
+  b.color_varies = false;
+  draw_leading(ctx, k, true);
+  b.color_varies = true;
+}
+
 }  // namespace mgl::pipeline

@@ -42,4 +42,13 @@ struct PieceCarry {
 };
 PieceCarry piece_carry(GLenum mode, bool line_stipple);
 
+// Between glBegin and glEnd: draws the batch's first `whole` vertices (whole primitives
+// of an independent mode) and keeps the rest in the batch, as Mesa's vbo module draws the
+// vertices stored before its vertex format changes (api/begin_end.cpp).
+void draw_leading_vertices(Context& ctx, std::size_t whole);
+// draw_leading_vertices with the colour as a constant, that of the first vertex, and the
+// rest's colour varying: what Mesa draws when a colour first comes after `k` vertices
+// (immediate mode and display lists, lists/compiler.cpp).
+void draw_leading_without_color(Context& ctx, std::size_t k);
+
 }  // namespace mgl::pipeline
