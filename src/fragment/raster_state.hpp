@@ -86,7 +86,8 @@ struct RasterChoices {
   std::uint8_t walk_key = 0;
   bool saturate_add = false;  // the blend is is_saturate_add()'s
   // The alpha test, the stencil test or the logic op is on: the walks run § 4.1's
-  // stages in order, out of line (an occlusion query's counter does too, per walk).
+  // stages in order, in the span loop of the tested keys' box walks and out of line in
+  // the others (an occlusion query's counter does too, per walk).
   bool tested = false;
   StencilOps stencil;  // when the snapshot's stencil test is enabled
   bool operator==(const RasterChoices&) const = default;
@@ -133,8 +134,10 @@ inline bool is_saturate_add(const BlendSnapshot& b) {
 
 // The span walks' tables (raster/span_kernel.inl, walk_for_key): the plain walks by
 // depth mode (bits 0-1) and blend (key / 4) up to kPlainWalkKeys, then the colour sum's
-// four walks; the shaded walks (texturing or fog) by the plain key alone, in their own table.
-inline constexpr int kPlainWalkKeys = 12;
+// four walks, then the plain keys again for draws with the alpha test, the stencil test
+// or the logic op (whose box walk runs them in its span loop); the shaded walks
+// (texturing or fog) by the plain key alone, in their own table.
+inline constexpr int kPlainWalkKeys = 12, kFirstTestedWalkKey = kPlainWalkKeys + 4, kTestedWalkKeys = kPlainWalkKeys;
 
 // Fills s.choices from the rest of `s` for drawing into `fb`.
 inline void derive_choices(RasterState& s, const Framebuffer& fb) {
@@ -144,12 +147,12 @@ inline void derive_choices(RasterState& s, const Framebuffer& fb) {
   c.depth_mode = !c.depth ? 0 : s.depth_func == GL_LESS ? 1 : s.depth_func == GL_LEQUAL ? 2 : 3;
   c.depth_bits = fb.depth_max() == 0xFFFFu ? 16 : fb.depth_max() == 0xFFFFFFu ? 24 : 32;
   const int blend = !s.blend.enabled ? 0 : is_alpha_blend(s.blend) ? 2 : 1;
+  c.tested = s.alpha.enabled || s.stencil.enabled || s.logic_op;
   if (s.shade || !s.color_sum)
-    c.walk_key = static_cast<std::uint8_t>(c.depth_mode + 4 * blend);
+    c.walk_key = static_cast<std::uint8_t>(c.depth_mode + 4 * blend + (c.tested && !s.shade ? kFirstTestedWalkKey : 0));
   else
     c.walk_key = static_cast<std::uint8_t>(kPlainWalkKeys + (c.depth_mode != 0 ? 1 : 0) + (s.blend.enabled ? 2 : 0));
   c.saturate_add = is_saturate_add(s.blend);
-  c.tested = s.alpha.enabled || s.stencil.enabled || s.logic_op;
   if (s.stencil.enabled) {
     const StencilSnapshot& st = s.stencil;
     StencilOps& o = c.stencil;

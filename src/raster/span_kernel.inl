@@ -464,15 +464,18 @@ struct ShadeLanes {
 // them, which would reload them for every span. What only the rare paths read (the
 // alpha and stencil tests, the logic op, the stipple pattern) is read through `state`,
 // whose choices validation derived (fragment::derive_choices). Blend: 0 off, 1 any
-// blend state, 2 fragment::is_alpha_blend().
-template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
+// blend state, 2 fragment::is_alpha_blend(). Tests: the alpha test, the stencil test or
+// the logic op is on and runs inside the span loop (the box walk of the tested keys).
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded, bool Tests = false>
 struct Shader {
   const fragment::RasterState* state;
   static constexpr bool Depth = DepthMode != 0;
+  static constexpr bool InlineTests = Tests;
   PlaneV z_plane, oow_plane;
   PlaneV color_planes[4], secondary_planes[3];
   // The colour sum adds secondary_planes (plain walks only: shading adds it itself).
   static constexpr bool color_sum = ColorSum && !Shaded;
+  static constexpr bool shaded = Shaded;
   float z_offset;
   // The depth buffer's bits (16, 24 or 32): a dynamic parameter, 24 the common case.
   int depth_bits;
@@ -482,11 +485,12 @@ struct Shader {
   bool saturate_add;  // fragment::is_saturate_add(blend_state)
   std::uint32_t write_mask;
   bool reads_dst;  // reads_destination()
-  // The alpha test, the stencil test or the logic op (dynamic parameters, which can kill
-  // a fragment after its colour is known or replace blending), or an occlusion query to
-  // count for: shade() then runs § 4.1's stages in order out of line (shade_tested), so
-  // that the common loop stays as small as it was without them (lines took 21 % longer
-  // with them inline: the instruction cache, not the instruction count, 8 % more).
+  // The alpha test, the stencil test or the logic op (which can kill a fragment after
+  // its colour is known or replace blending), or an occlusion query to count for: shade()
+  // then runs § 4.1's stages in order (tested_stages), out of line in the walks of the
+  // other keys (shade_tested), so that their common loop stays as small as it was without
+  // them (lines took 21 % longer with them inline: the instruction cache, not the
+  // instruction count, 8 % more).
   bool tested;
   // Which of them are on (the first branches of shade_tested, read from here rather than
   // through `state`: quads_stencil's shade_tested 210 -> 209 instructions a span).
@@ -619,6 +623,15 @@ struct Shader {
                           : span_color(color_planes, secondary(), reciprocal_w(fx, r), fx, r,
                                                               cov.kind != CoverageKind::none ? &coverage : nullptr);
   }
+  // The alpha bytes source() would give (its alpha computed alone, in the same
+  // operations): the alpha test decides before the other channels are interpolated.
+  // Plain walks only (shading computes the four channels together).
+  __attribute__((always_inline)) vi source_alpha(vf fx, vf r, vf coverage) const {
+    if (color_constant) return (vi)(constant_src >> 24);
+    vf a = varying(color_planes[3], fx, r, reciprocal_w(fx, r));
+    if (cov.kind != CoverageKind::none) a = a * coverage;
+    return (vi)(unorm8_biased(a) & 0xFFu);
+  }
   // The colours to write over `dst`: blended or through the logic op, through the
   // write mask.
   template <bool Logic = true>
@@ -704,26 +717,34 @@ inline const GatheredPixels& tested_pixels(const GatheredPixels& px) { return px
 // The fragment pipeline of § 4.1 for the live lanes of `px`, after coverage, with the
 // alpha test, the stencil test or the logic op: the alpha test, stencil and depth tests,
 // blending or the logic op, the masks (fragment/stages.hpp, as fragment::write_fragment
-// runs them). Without the alpha test the colours are computed after the tests, only
-// for a span with a lane left: nothing before them reads the colour.
-template <class S, class P>
-__attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
+// runs them). The colours are computed after the tests, only for a span with a lane
+// left: before them only the alpha test reads the colour, and in the plain walks it
+// reads the alpha alone (Shader::source_alpha). DepthBits as shade()'s.
+template <int DepthBits = 0, class S, class P>
+__attribute__((always_inline)) inline void tested_stages(const S& shader, const P& px, vi live, vf fx, vf r,
+                                                         vf coverage) {
   constexpr bool Depth = S::Depth;
+  constexpr bool Shaded = S::shaded;
   const fragment::RasterState& state = *shader.state;
   const bool alpha_test = shader.alpha_test;
   vu src{};
   if (alpha_test) {
-    src = shader.source(fx, r, coverage, live);
-    // Parenthesized: this walk's copy, not fragment::'s for the baseline, which argument-
-    // dependent lookup would also find through AlphaSnapshot.
-    live &= (alpha_passes<vi>)(state.alpha, src);
+    if constexpr (Shaded) {
+      src = shader.source(fx, r, coverage, live);
+      // Parenthesized: this walk's copy, not fragment::'s for the baseline, which argument-
+      // dependent lookup would also find through AlphaSnapshot.
+      live &= (alpha_passes<vi>)(state.alpha, src);
+    } else {
+      live &= (compare)(state.alpha.func, shader.source_alpha(fx, r, coverage),
+                        vi{} + static_cast<std::int32_t>(state.alpha.ref));
+    }
     if (!any_v(live)) return;
   }
   vi zi{}, stored{}, depth_pass = vi{} - 1;
   if constexpr (Depth) {
-    zi = shader.depth(fx, r);
+    zi = shader.template depth<DepthBits>(fx, r);
     stored = px.load_depth();
-    depth_pass = shader.depth_test(zi, stored);
+    depth_pass = shader.template depth_test<DepthBits>(zi, stored);
   }
   if (shader.stencil) {
     const fragment::StencilOps& ops = state.choices.stencil;
@@ -738,9 +759,15 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
   shader.count(live);
   if constexpr (Depth)
     if (shader.depth_write) px.store_depth(live, zi, stored);
-  if (!alpha_test) src = shader.source(fx, r, coverage, live);
+  if (!Shaded || !alpha_test) src = shader.source(fx, r, coverage, live);
   const vu dst = px.load_color(shader.reads_destination());
   px.store_color(live, shader.finish(src, dst), dst);
+}
+
+// tested_stages() out of line, for the walks whose key does not hold the tests.
+template <class S, class P>
+__attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
+  tested_stages(shader, px, live, fx, r, coverage);
 }
 
 // The same without those three: no later test can kill a fragment, so the depth test
@@ -748,17 +775,21 @@ __attribute__((noinline)) void shade_tested(const S& shader, const P& px, vi liv
 // depth buffer's format when the walk is compiled for one, else 0 (Shader::depth_fixed).
 template <int DepthBits = 0, class S, class P>
 __attribute__((always_inline)) inline void shade(const S& shader, const P& px, vi live, vf fx, vf r, vf coverage) {
-  if (shader.tested) [[unlikely]]
-    return shade_tested(shader, tested_pixels(px), live, fx, r, coverage);
-  if constexpr (S::Depth) {
-    const vi zi = shader.template depth<DepthBits>(fx, r);
-    const vi stored = px.load_depth();
-    live &= shader.template depth_test<DepthBits>(zi, stored);
-    if (!any_v(live)) return;
-    if (shader.depth_write) px.store_depth(live, zi, stored);
+  if constexpr (S::InlineTests) {
+    tested_stages<DepthBits>(shader, px, live, fx, r, coverage);
+  } else {
+    if (shader.tested) [[unlikely]]
+      return shade_tested(shader, tested_pixels(px), live, fx, r, coverage);
+    if constexpr (S::Depth) {
+      const vi zi = shader.template depth<DepthBits>(fx, r);
+      const vi stored = px.load_depth();
+      live &= shader.template depth_test<DepthBits>(zi, stored);
+      if (!any_v(live)) return;
+      if (shader.depth_write) px.store_depth(live, zi, stored);
+    }
+    const vu dst = px.load_color(shader.reads_destination());
+    px.store_color(live, shader.color(fx, r, dst, coverage, live), dst);
   }
-  const vu dst = px.load_color(shader.reads_destination());
-  px.store_color(live, shader.color(fx, r, dst, coverage, live), dst);
 }
 
 // walk()'s rows, with the 32-bit coverage of BoxEdges (Fits) or the 64-bit coverage(),
@@ -836,12 +867,12 @@ __attribute__((always_inline)) inline void walk_rows(const S& shader, const Edge
   }
 }
 
-template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded, bool Tests = false>
 void walk(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0, int y1) {
   BoxEdges box;
   const BoxEdges::Fit fit = box.init(prim, x0, x1, y0, y1);
   if (fit == BoxEdges::empty) return;
-  const Shader<DepthMode, Blend, ColorSum, Shaded> shader(state, prim);
+  const Shader<DepthMode, Blend, ColorSum, Shaded, Tests> shader(state, prim);
   // The common 24-bit depth buffer has its own copy of the rows (the format's tests out
   // of the span loop: quads_flat's walk 83.5 M -> 75.9 M instructions a frame); other
   // formats, and edges too long for 32 bits, share one that tests it per span.
@@ -1033,13 +1064,15 @@ void walk_small(const fragment::RasterState& state, const EdgePrimitive& prim, F
   }
 }
 
-// Filled primitives: walk_small for small boxes, walk() otherwise.
-template <int DepthMode, int Blend, bool ColorSum, bool Shaded>
+// Filled primitives: walk_small for small boxes, walk() otherwise. Tests: walk() runs
+// the alpha test, the stencil test and the logic op in its span loop; walk_small, whose
+// time goes to gathering, keeps them out of line and shares the untested key's code.
+template <int DepthMode, int Blend, bool ColorSum, bool Shaded, bool Tests = false>
 void walk_filled(const fragment::RasterState& state, const EdgePrimitive& prim, Framebuffer& fb, int x0, int x1, int y0,
                  int y1) {
   if ((x1 - x0) * (y1 - y0) <= kSmallArea)
     return walk_small<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
-  walk<DepthMode, Blend, ColorSum, Shaded>(state, prim, fb, x0, x1, y0, y1);
+  walk<DepthMode, Blend, ColorSum, Shaded, Tests>(state, prim, fb, x0, x1, y0, y1);
 }
 
 using WalkFn = void (*)(const fragment::RasterState&, const EdgePrimitive&, Framebuffer&, int, int, int, int);
@@ -1048,13 +1081,18 @@ using WalkFn = void (*)(const fragment::RasterState&, const EdgePrimitive&, Fram
 // derived at validation): depth mode (bits 0-1) and blend (Key / 4) up to kPlainKeys; then the colour sum's four walks, on any depth function
 // (depth mode 3) or none and any blend state (blend 1) or none, which compute what the
 // specialized ones would (a rare state: one walk each instead of a copy of every key);
-// after them the shaded walks (texturing or fog: fragment/shade_lanes.inl, which adds
-// the secondary colour itself) by the plain key. Stipple, coverage, the alpha and
-// stencil tests, the logic op and the depth format are dynamic parameters of the same
-// code. Every varying is perspective-correct, as llvmpipe interpolates them whatever
+// then the tested keys, the plain keys with the alpha test, the stencil test or the
+// logic op on, whose box walk runs them in its span loop (thin and small primitives take
+// the plain key's walk, which runs them out of line); after them the shaded walks
+// (texturing or fog: fragment/shade_lanes.inl, which adds the secondary colour itself)
+// by the plain key. Stipple, coverage, which of the three tests, the occlusion query and
+// the depth format are dynamic parameters of the same code. Every varying is
+// perspective-correct, as llvmpipe interpolates them whatever
 // GL_PERSPECTIVE_CORRECTION_HINT says.
 inline constexpr int kPlainKeys = fragment::kPlainWalkKeys, kColorSumKeys = 4, kShadedKeys = 12;
-inline constexpr int kUnshadedKeys = kPlainKeys + kColorSumKeys;
+inline constexpr int kTestedKeys = fragment::kTestedWalkKeys, kFirstTestedKey = fragment::kFirstTestedWalkKey;
+inline constexpr int kUnshadedKeys = kPlainKeys + kColorSumKeys + kTestedKeys;
+static_assert(kFirstTestedKey == kPlainKeys + kColorSumKeys && kTestedKeys == kPlainKeys);
 template <bool Thin, int Key>
 constexpr WalkFn walk_for_key() {
   if constexpr (Key >= kUnshadedKeys) {
@@ -1063,6 +1101,12 @@ constexpr WalkFn walk_for_key() {
       return &walk_thin<(K & 3), K / 4, false, true>;
     else
       return &walk_filled<(K & 3), K / 4, false, true>;
+  } else if constexpr (Key >= kFirstTestedKey) {
+    constexpr int K = Key - kFirstTestedKey;
+    if constexpr (Thin)
+      return &walk_thin<(K & 3), K / 4, false, false>;
+    else
+      return &walk_filled<(K & 3), K / 4, false, false, true>;
   } else if constexpr (Key >= kPlainKeys) {
     constexpr int C = Key - kPlainKeys;
     if constexpr (Thin)

@@ -14,7 +14,8 @@ namespace mgl::raster {
 
 // The key of a state's walk is its choices' walk_key (fragment::derive_choices): the depth
 // mode (0 no depth test, 1 GL_LESS, 2 GL_LEQUAL, 3 any function of 16-, 24- or 32-bit
-// depth, a dynamic parameter of the walks), the blend and the colour sum.
+// depth, a dynamic parameter of the walks), the blend, the colour sum, and whether the
+// alpha test, the stencil test or the logic op is on.
 // The plain walks take untextured, unfogged states; the shaded walks every state with a
 // ShadeState (texturing or fog). thin: walk only the covered pixels (row_spans.hpp).
 #define MGL_SPAN_WALK_ENTRIES                                                                                        \
