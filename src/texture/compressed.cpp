@@ -140,35 +140,51 @@ namespace {
 
 // Blocks decoded straight into 16-bit texels (EAC R11, RG11).
 void decode_raw(const CompressedFormat& f, TextureImage& img, int x, int y, int z, int w, int h) {
-  const std::size_t texel = img.texel_bytes();
+  const std::size_t texel = img.texel_bytes(), stride = img.row_bytes();
+  std::uint8_t* const slice = img.row(0, z);
   std::uint8_t texels[16 * 4];
-  for (int by = y / 4; by * 4 < std::min(y + h, img.height); ++by)
-    for (int bx = x / 4; bx * 4 < std::min(x + w, img.width); ++bx) {
-      f.decode_raw(img.blocks.data() + block_offset(img, bx, by, z), texels);
-      const int nx = std::min(4, img.width - 4 * bx);
+  for (int by = y / 4; by * 4 < std::min(y + h, img.height); ++by) {
+    const std::uint8_t* block = img.blocks.data() + block_offset(img, x / 4, by, z);
+    for (int bx = x / 4; bx * 4 < std::min(x + w, img.width); ++bx, block += f.block_bytes) {
+      f.decode_raw(block, texels);
+      const std::size_t nx = std::size_t(std::min(4, img.width - 4 * bx)) * texel;
+      std::uint8_t* at = slice + std::size_t(4 * by) * stride + std::size_t(4 * bx) * texel;
       for (int j = 0; j < 4 && 4 * by + j < img.height; ++j)
-        std::memcpy(img.row(4 * by + j, z) + std::size_t(4 * bx) * texel, texels + std::size_t(4 * j) * texel,
-                    std::size_t(nx) * texel);
+        std::memcpy(at + std::size_t(j) * stride, texels + std::size_t(4 * j) * texel, nx);
     }
+  }
 }
 
 void decode_with(DecodeBlock decode, TextureImage& img, int x, int y, int z, int w, int h) {
   const CompressedFormat& f = *img.compressed;
   if (f.decode_raw) return decode_raw(f, img, x, y, z, w, h);
   const int bw = f.block_width, bh = f.block_height;
+  // The image's geometry once, not per row (row() looks the texel size up).
+  const bool rgba8 = img.format == TexelFormat::rgba8, rgbx8 = img.format == TexelFormat::rgbx8;
+  const std::size_t stride = img.row_bytes();
+  std::uint8_t* const slice = img.row(0, z);
   std::uint8_t rgba[32][4];
-  for (int by = y / bh; by * bh < std::min(y + h, img.height); ++by)
-    for (int bx = x / bw; bx * bw < std::min(x + w, img.width); ++bx) {
-      decode(img.blocks.data() + block_offset(img, bx, by, z), rgba);
+  for (int by = y / bh; by * bh < std::min(y + h, img.height); ++by) {
+    const std::uint8_t* block = img.blocks.data() + block_offset(img, x / bw, by, z);
+    for (int bx = x / bw; bx * bw < std::min(x + w, img.width); ++bx, block += f.block_bytes) {
+      decode(block, rgba);
       const int x0 = bx * bw, y0 = by * bh;
       const int nx = std::min(bw, img.width - x0);
-      for (int j = 0; j < bh && y0 + j < img.height; ++j) {
-        if (img.format == TexelFormat::rgba8)
-          std::memcpy(img.row(y0 + j, z) + std::size_t(x0) * 4, rgba[j * bw], std::size_t(nx) * 4);
-        else
-          store_rgba_texels(img, rgba[j * bw], x0, y0 + j, z, nx, 1);
+      const int ny = std::min(bh, img.height - y0);
+      if (rgbx8) {
+        // RGBX8 stores alpha 255 whatever the decoder gave.
+        for (int k = 0; k < bw * bh; ++k) rgba[k][3] = 0xFF;
+      } else if (!rgba8) {
+        for (int j = 0; j < ny; ++j) store_rgba_texels(img, rgba[j * bw], x0, y0 + j, z, nx, 1);
+        continue;
       }
+      std::uint8_t* at = slice + std::size_t(y0) * stride + std::size_t(x0) * 4;
+      if (nx == 4)
+        for (int j = 0; j < ny; ++j) std::memcpy(at + std::size_t(j) * stride, rgba[j * bw], 16);
+      else
+        for (int j = 0; j < ny; ++j) std::memcpy(at + std::size_t(j) * stride, rgba[j * bw], std::size_t(nx) * 4);
     }
+  }
 }
 
 }  // namespace
