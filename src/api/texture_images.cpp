@@ -1168,12 +1168,22 @@ void compressed_image(int dims, GLenum target, GLint level, GLenum internal_form
     return;
   }
   try {
-    img->texels.assign(std::size_t(width) * std::size_t(height) * img->texel_bytes(), 0);
-    img->blocks.assign(std::size_t(size), 0);
+    // Every texel is decoded below, so they need no zeroing: the image this one replaces
+    // gives its storage when nothing else holds it and it is the same size (a level
+    // re-specified each frame pays neither an allocation nor a memset).
+    if (data && size > 0)
+      img->blocks.assign(static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + size);
+    else
+      img->blocks.assign(std::size_t(size), 0);
+    const std::size_t texel_bytes = std::size_t(width) * std::size_t(height) * img->texel_bytes();
+    if (slot && slot.use_count() == 1 && slot->texels.size() == texel_bytes) {
+      img->texels = std::move(const_cast<TextureImage&>(*slot).texels);
+    } else {
+      img->texels.assign(texel_bytes, 0);
+    }
   } catch (const std::bad_alloc&) {
     return record_error(*ctx, GL_OUT_OF_MEMORY);
   }
-  if (data && size > 0) std::memcpy(img->blocks.data(), data, std::size_t(size));
   decode_blocks(*img, 0, 0, 0, width, height);
   slot = std::move(img);
   generate_mipmaps(object, *t, level);
