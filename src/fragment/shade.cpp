@@ -163,11 +163,18 @@ void derive_lanes(ShadeState& s) {
     if (!((v.aos || soa_lanes) && v.dims == 2 && v.faces == 1 && rgba8 && kinds[std::size_t(kVaryingTexCoord0 + 4 * u)] == 2))
       s.lanes = false;
     const Combiner& cb = su.combiner;
-    s.modulate[std::size_t(u)] =
-        cb.mode_rgb == GL_MODULATE && cb.mode_alpha == GL_MODULATE && cb.shift_rgb == 0 && cb.shift_alpha == 0 &&
-        cb.source_rgb[0] == GL_TEXTURE && cb.source_rgb[1] == GL_PREVIOUS && cb.source_alpha[0] == GL_TEXTURE &&
-        cb.source_alpha[1] == GL_PREVIOUS && cb.operand_rgb[0] == GL_SRC_COLOR && cb.operand_rgb[1] == GL_SRC_COLOR &&
-        cb.operand_alpha[0] == GL_SRC_ALPHA && cb.operand_alpha[1] == GL_SRC_ALPHA;
+    const bool modulate_rgb = cb.mode_rgb == GL_MODULATE && cb.shift_rgb == 0 && cb.source_rgb[0] == GL_TEXTURE &&
+                              cb.source_rgb[1] == GL_PREVIOUS && cb.operand_rgb[0] == GL_SRC_COLOR &&
+                              cb.operand_rgb[1] == GL_SRC_COLOR;
+    const bool modulate_alpha = cb.mode_alpha == GL_MODULATE && cb.shift_alpha == 0 && cb.source_alpha[0] == GL_TEXTURE &&
+                                cb.source_alpha[1] == GL_PREVIOUS && cb.operand_alpha[0] == GL_SRC_ALPHA &&
+                                cb.operand_alpha[1] == GL_SRC_ALPHA;
+    // An RGBX8 texel's alpha samples as exactly 1 in lanes (255 * f32(1 / 255) rounds to
+    // 1), so the alpha an RGB texture's MODULATE keeps (REPLACE by the previous alpha) is
+    // the modulating product's: such a unit takes the modulate path too.
+    const bool keeps_alpha = v.format == TexelFormat::rgbx8 && cb.mode_alpha == GL_REPLACE && cb.shift_alpha == 0 &&
+                             cb.source_alpha[0] == GL_PREVIOUS && cb.operand_alpha[0] == GL_SRC_ALPHA;
+    s.modulate[std::size_t(u)] = modulate_rgb && (modulate_alpha || keeps_alpha);
     s.all_modulate = s.all_modulate && s.modulate[std::size_t(u)];
   }
   for (std::size_t k = 0; k < s.color_kind.size(); ++k) s.color_kind[k] = kinds[k];
