@@ -405,6 +405,20 @@ inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   const texture::SamplerView& v = *u.view;
   const bool one_level = all_v(k == k[0]);
   const std::uint32_t* texels = u.level_texels[static_cast<std::size_t>(k[0])];
+  if (one_level && u.s0.repeat_pot && u.t0.repeat_pot && all_v(linear)) {
+    // One level, LINEAR, REPEAT of a power of two (every level of such a base is one):
+    // linear_aos_v's masked indices (linear_axis_v) with the level's sizes as scalars.
+    const int w = std::max(u.base_wi >> k[0], 1), h = std::max(u.base_hi >> k[0], 1);
+    const vi su = round_v(s * static_cast<float>(w * 256)) - 128, tu = round_v(t * static_cast<float>(h * 256)) - 128;
+    const vi s0 = (su >> 8) & (w - 1), s1 = (s0 + 1) & (w - 1);
+    const vi t0 = (tu >> 8) & (h - 1), t1 = (t0 + 1) & (h - 1);
+    const vi row0 = t0 * w, row1 = t1 * w;
+    const auto fetch = [&](vi index) { return split(gather4_v(texels, index) | u.alpha_or); };
+    const vw ws = weight_w(su & 255);
+    const SplitV r0 = lerp_split(ws, fetch(row0 + s0), fetch(row0 + s1));
+    const SplitV r1 = lerp_split(ws, fetch(row1 + s0), fetch(row1 + s1));
+    return lerp_split(weight_w(tu & 255), r0, r1);
+  }
   LaneBases bases{};
   vi w, h;
   if (one_level) {
@@ -522,7 +536,9 @@ struct ShadeLanes {
   // frame, spills and switches (quads_textured: 308 instructions a call to 154).
   bool single_level = false;
   // How run() shades: 0 the general path, else run_single_level for one unit (1) or two
-  // (2) and four interpolated colours, or for any other single_level draw (3).
+  // (2) and four interpolated colours, or for any other single_level draw (3); and
+  // run_general's: run_single_lod for one modulating unit with a level of detail and
+  // four interpolated colours (4).
   int single_kind = 0;
   std::array<const UnitLanes*, kMaxTextureUnits> enabled{};  // the enabled units, in order
   int enabled_count = 0;
@@ -589,6 +605,7 @@ struct ShadeLanes {
     if (s.fog) fog = PlaneV(interp.varying[kVaryingFogCoord]);
     const bool smooth = color_kind[0] == 2 && color_kind[1] == 2 && color_kind[2] == 2 && color_kind[3] == 2;
     single_kind = !single_level ? 0 : smooth && enabled_count == 1 ? 1 : smooth && enabled_count == 2 ? 2 : 3;
+    if (!single_level && all_modulate && smooth && enabled_count == 1) single_kind = 4;
   }
 
   // A unit's (s, t) at (fx, r) after the projective divide (shade.cpp unit_coord).
@@ -774,6 +791,18 @@ struct ShadeLanes {
     return out;
   }
 
+  // run() for one modulating unit with a level of detail (the mipmapped textures):
+  // run_general's operations without its loop over the units and the colours' kinds.
+  __attribute__((noinline)) Vec4V run_single_lod(vf fx, vf r) const {
+    const vf wc = oow_constant ? constant_wc : 1.0f / at(oow, fx, r);
+    vf c[4];
+    for (int k = 0; k < 4; ++k) c[k] = at(color[k], fx, r) * wc;
+    const Vec4V t = sample(*enabled[0], fx, r, wc);
+    Vec4V out{{t.c[0] * c[0], t.c[1] * c[1], t.c[2] * c[2], t.c[3] * c[3]}};
+    sum_and_fog(out, fx, r, wc);
+    return out;
+  }
+
   // The colours of the fragments at (fx, r), unclamped (shade.cpp shade()).
   __attribute__((always_inline)) Vec4V run(vf fx, vf r, vi live) const {
     switch (single_kind) {
@@ -785,6 +814,9 @@ struct ShadeLanes {
   }
 
   __attribute__((noinline)) Vec4V run_general(vf fx, vf r, vi live) const {
+    // Dispatched here rather than in run(): a fifth case there costs the walks that
+    // inline it (quads_multitexture's walk 221.9 M -> 227.2 M instructions).
+    if (single_kind == 4) return run_single_lod(fx, r);
     const fragment::ShadeState& s = *state;
     if (!lanes) {
       Vec4V out;
