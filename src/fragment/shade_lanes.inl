@@ -401,24 +401,27 @@ __attribute__((always_inline)) inline Vec4V sample_single_soa_v(const UnitLanes&
 // The 8-bit sampler on 2D RGBA8/RGBX8 levels: each lane's level `k`, filtered LINEAR
 // where `linear` is set, NEAREST elsewhere. Lanes on one level gather from its image;
 // lanes on several levels gather each from its own level's texels (gather_levels_v).
-inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
+// sample_rgba8_v on one level under LINEAR and REPEAT of a power of two (every level of
+// such a base is one): linear_aos_v's masked indices (linear_axis_v) with the level's
+// sizes as scalars.
+__attribute__((always_inline)) inline SplitV sample_rgba8_pot_v(const UnitLanes& u, int k, vf s, vf t) {
+  const std::uint32_t* texels = u.level_texels[static_cast<std::size_t>(k)];
+  const int w = std::max(u.base_wi >> k, 1), h = std::max(u.base_hi >> k, 1);
+  const vi su = round_v(s * static_cast<float>(w * 256)) - 128, tu = round_v(t * static_cast<float>(h * 256)) - 128;
+  const vi s0 = (su >> 8) & (w - 1), s1 = (s0 + 1) & (w - 1);
+  const vi t0 = (tu >> 8) & (h - 1), t1 = (t0 + 1) & (h - 1);
+  const vi row0 = t0 * w, row1 = t1 * w;
+  const auto fetch = [&](vi index) { return split(gather4_v(texels, index) | u.alpha_or); };
+  const vw ws = weight_w(su & 255);
+  const SplitV r0 = lerp_split(ws, fetch(row0 + s0), fetch(row0 + s1));
+  const SplitV r1 = lerp_split(ws, fetch(row1 + s0), fetch(row1 + s1));
+  return lerp_split(weight_w(tu & 255), r0, r1);
+}
+
+__attribute__((noinline)) inline SplitV sample_rgba8_any_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
   const texture::SamplerView& v = *u.view;
   const bool one_level = all_v(k == k[0]);
   const std::uint32_t* texels = u.level_texels[static_cast<std::size_t>(k[0])];
-  if (one_level && u.s0.repeat_pot && u.t0.repeat_pot && all_v(linear)) {
-    // One level, LINEAR, REPEAT of a power of two (every level of such a base is one):
-    // linear_aos_v's masked indices (linear_axis_v) with the level's sizes as scalars.
-    const int w = std::max(u.base_wi >> k[0], 1), h = std::max(u.base_hi >> k[0], 1);
-    const vi su = round_v(s * static_cast<float>(w * 256)) - 128, tu = round_v(t * static_cast<float>(h * 256)) - 128;
-    const vi s0 = (su >> 8) & (w - 1), s1 = (s0 + 1) & (w - 1);
-    const vi t0 = (tu >> 8) & (h - 1), t1 = (t0 + 1) & (h - 1);
-    const vi row0 = t0 * w, row1 = t1 * w;
-    const auto fetch = [&](vi index) { return split(gather4_v(texels, index) | u.alpha_or); };
-    const vw ws = weight_w(su & 255);
-    const SplitV r0 = lerp_split(ws, fetch(row0 + s0), fetch(row0 + s1));
-    const SplitV r1 = lerp_split(ws, fetch(row1 + s0), fetch(row1 + s1));
-    return lerp_split(weight_w(tu & 255), r0, r1);
-  }
   LaneBases bases{};
   vi w, h;
   if (one_level) {
@@ -448,6 +451,12 @@ inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
     filtered = lerp_split(weight_w(tw), row0, row1);
   }
   return all_linear ? filtered : select_split(linear, filtered, nearest);
+}
+
+// The pot case inline, where the mipmapped textures go; the rest out of line.
+__attribute__((always_inline)) inline SplitV sample_rgba8_v(const UnitLanes& u, vi k, vf s, vf t, vi linear) {
+  if (u.s0.repeat_pot && u.t0.repeat_pot && all_v(k == k[0]) && all_v(linear)) return sample_rgba8_pot_v(u, k[0], s, t);
+  return sample_rgba8_any_v(u, k, s, t, linear);
 }
 
 // The texel values as floats: c * (1 / 255) per channel, as texture::sample's to_float.
