@@ -26,18 +26,9 @@
 #include <span>
 #include <vector>
 
-// The formats' enums (EXT_texture_compression_s3tc, EXT_texture_compression_latc), as
-// glext.h defines them; GL/gl.h names GL 1.5's.
-#ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
-#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
-#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
-#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
-#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
-#endif
-#ifndef GL_COMPRESSED_RGB_FXT1_3DFX
-#define GL_COMPRESSED_RGB_FXT1_3DFX 0x86B0
-#define GL_COMPRESSED_RGBA_FXT1_3DFX 0x86B1
-#endif
+// The enums of the formats whose extensions miniGL's generated GL/gl.h does not
+// declare (it has S3TC's and FXT1's): ETC2/EAC (ARB_ES3_compatibility) and LATC
+// (EXT_texture_compression_latc), with glext.h's values.
 #ifndef GL_COMPRESSED_RGB8_ETC2
 #define GL_COMPRESSED_R11_EAC 0x9270
 #define GL_COMPRESSED_SIGNED_R11_EAC 0x9271

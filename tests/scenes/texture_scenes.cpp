@@ -926,13 +926,6 @@ MGL_SCENE(texture_lit_specular, "Lit textured spheres, the specular colour singl
 
 namespace {
 
-#ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
-#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
-#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
-#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
-#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
-#endif
-
 // The compressed formats a seed picks: S3TC, and the generic formats llvmpipe stores
 // in S3TC. `block` is 0 for the generic ones (no glCompressedTexImage for them).
 struct CompressedUpload {

@@ -10,13 +10,7 @@
 
 #include "texture_sequences.hpp"
 
-// miniGL's GL/gl.h names GL 1.5's enums only.
-#ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
-#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
-#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
-#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
-#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
-#endif
+// miniGL's generated headers declare S3TC but not EXT_texture_compression_latc.
 #ifndef GL_COMPRESSED_LUMINANCE_LATC1_EXT
 #define GL_COMPRESSED_LUMINANCE_LATC1_EXT 0x8C70
 #define GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT 0x8C72

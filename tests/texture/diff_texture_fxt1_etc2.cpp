@@ -10,11 +10,6 @@
 
 #include "texture_sequences.hpp"
 
-#ifndef GL_COMPRESSED_RGB_FXT1_3DFX
-#define GL_COMPRESSED_RGB_FXT1_3DFX 0x86B0
-#define GL_COMPRESSED_RGBA_FXT1_3DFX 0x86B1
-#endif
-
 #include <cstdint>
 #include <string>
 #include <vector>
