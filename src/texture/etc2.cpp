@@ -50,8 +50,18 @@ void decode_color(const std::uint8_t* s, bool punchthrough, Rgba out) {
     out[y][x][2] = std::uint8_t(b);
     if (punchthrough) out[y][x][3] = 255;
   };
-  const auto transparent = [&](int x, int y) {
-    std::memset(out[y][x], 0, 4);
+  // The T, H and differential modes: each texel's index picks its colour, but index 2
+  // of a non-opaque punch-through block is transparent black.
+  const auto paint_texels = [&](auto colour) {
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) {
+        const int i = index(x, y);
+        if (!opaque && i == 2) {
+          std::memset(out[y][x], 0, 4);
+          continue;
+        }
+        colour(x, y, i);
+      }
   };
 
   if (!punchthrough && !flag) {
@@ -98,15 +108,7 @@ void decode_color(const std::uint8_t* s, bool punchthrough, Rgba out) {
         paint[3][i] = clamp255(c2[i] - d);
       }
     }
-    for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 4; ++x) {
-        const int i = index(x, y);
-        if (!opaque && i == 2) {
-          transparent(x, y);
-          continue;
-        }
-        put(x, y, paint[i][0], paint[i][1], paint[i][2]);
-      }
+    paint_texels([&](int x, int y, int i) { put(x, y, paint[i][0], paint[i][1], paint[i][2]); });
     return;
   }
   if (b_db < 0 || b_db > 31) {
@@ -137,17 +139,11 @@ void decode_color(const std::uint8_t* s, bool punchthrough, Rgba out) {
   const auto& tables = opaque ? kModifier : kModifierNonOpaque;
   const int* table[2] = {tables[(s[3] >> 5) & 7], tables[(s[3] >> 2) & 7]};
   const bool flipped = s[3] & 1;
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 4; ++x) {
-      const int i = index(x, y);
-      if (!opaque && i == 2) {
-        transparent(x, y);
-        continue;
-      }
-      const int blk = flipped ? y >= 2 : x >= 2;
-      const int m = table[blk][i];
-      put(x, y, clamp255(base[blk][0] + m), clamp255(base[blk][1] + m), clamp255(base[blk][2] + m));
-    }
+  paint_texels([&](int x, int y, int i) {
+    const int blk = flipped ? y >= 2 : x >= 2;
+    const int m = table[blk][i];
+    put(x, y, clamp255(base[blk][0] + m), clamp255(base[blk][1] + m), clamp255(base[blk][2] + m));
+  });
 }
 
 struct Eac {
