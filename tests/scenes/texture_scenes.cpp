@@ -965,31 +965,10 @@ void compressed_texture(Rng& rng, const CompressedUpload& f, bool given_blocks, 
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(f.internal), w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
 }
 
-}  // namespace
-
-// Compressed textures sampled: magnified NEAREST and LINEAR under two wrap modes (top
-// half) and a receding plane under every mipmap filter (bottom half), REPLACE, so that
-// colours and alpha (DXT1's transparent black included) reach the colour buffer. Seeds pick the format and whether the blocks are given or
-// compressed from texels by the implementation with generated mipmaps.
-MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats), magnified, minified, mipmapped") {
-  glViewport(0, 0, p.width, p.height);
-  glClearColor(0.2f, 0.3f, 0.1f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  Rng rng(p.seed);
-  const CompressedUpload& f = kCompressed[p.seed % std::size(kCompressed)];
-  GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const int sizes[][2] = {{32, 32}, {16, 64}, {64, 8}};
-  const int* size = sizes[(p.seed / 6) % 3];
-  const bool given = (p.seed / 6) % 2 == 0 && f.block;
-  // Mesa's compressor leaves the codes of DXT5 alpha blocks that reach past the image
-  // undefined, and some land inside it (expected-differences.txt, s3tc-partial-blocks):
-  // when the implementation compresses DXT5, the levels stop before blocks get partial.
-  if (!given && (f.internal == GL_COMPRESSED_RGBA_S3TC_DXT5_EXT || f.internal == GL_COMPRESSED_RGBA))
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, size[0] < size[1] ? (size[0] == 32 ? 3 : 2) : (size[1] == 32 ? 3 : 1));
-  compressed_texture(rng, f, given, size[0], size[1]);
+// The bound compressed texture, REPLACE, so that its colours and alpha reach the colour
+// buffer: magnified NEAREST and LINEAR under REPEAT, CLAMP_TO_EDGE and CLAMP (top half)
+// and a receding plane under every mipmap filter (bottom half).
+void sample_compressed_texture(const ::mgl::harness::SceneParams& p, Rng& rng) {
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
   pixel_projection(p.width, p.height);
@@ -1028,6 +1007,34 @@ MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats
     glEnd();
   }
   glDisable(GL_TEXTURE_2D);
+}
+
+}  // namespace
+
+// Compressed textures sampled: magnified NEAREST and LINEAR under two wrap modes (top
+// half) and a receding plane under every mipmap filter (bottom half), REPLACE, so that
+// colours and alpha (DXT1's transparent black included) reach the colour buffer. Seeds pick the format and whether the blocks are given or
+// compressed from texels by the implementation with generated mipmaps.
+MGL_SCENE(texture_compressed, "Compressed textures (S3TC and the generic formats), magnified, minified, mipmapped") {
+  glViewport(0, 0, p.width, p.height);
+  glClearColor(0.2f, 0.3f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  Rng rng(p.seed);
+  const CompressedUpload& f = kCompressed[p.seed % std::size(kCompressed)];
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const int sizes[][2] = {{32, 32}, {16, 64}, {64, 8}};
+  const int* size = sizes[(p.seed / 6) % 3];
+  const bool given = (p.seed / 6) % 2 == 0 && f.block;
+  // Mesa's compressor leaves the codes of DXT5 alpha blocks that reach past the image
+  // undefined, and some land inside it (expected-differences.txt, s3tc-partial-blocks):
+  // when the implementation compresses DXT5, the levels stop before blocks get partial.
+  if (!given && (f.internal == GL_COMPRESSED_RGBA_S3TC_DXT5_EXT || f.internal == GL_COMPRESSED_RGBA))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, size[0] < size[1] ? (size[0] == 32 ? 3 : 2) : (size[1] == 32 ? 3 : 1));
+  compressed_texture(rng, f, given, size[0], size[1]);
+  sample_compressed_texture(p, rng);
   glDeleteTextures(1, &tex);
 }
 
@@ -1064,17 +1071,7 @@ MGL_SCENE(texture_fxt1_etc2, "FXT1 and ETC2/EAC textures, magnified, minified, m
   int w = sizes[(p.seed / 9) % 3][0], h = sizes[(p.seed / 9) % 3][1];
   const bool fxt1 = f.block_width == 8;
   if (fxt1 && (p.seed / 9) % 2 == 1) {
-    std::vector<GLubyte> t(static_cast<std::size_t>(w * h * 4));
-    const int fx = 1 + rng.below(5), fy = 1 + rng.below(5);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        for (int c = 0; c < 4; ++c) {
-          const int smooth = (x * fx * (c + 1) * 255 / w + y * fy * (4 - c) * 255 / h) & 511;
-          t[static_cast<std::size_t>((y * w + x) * 4 + c)] =
-              static_cast<GLubyte>((smooth > 255 ? 511 - smooth : smooth) ^ rng.below(24));
-        }
-    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
-    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(f.internal), w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.data());
+    compressed_texture(rng, {f.internal, 0}, false, w, h);
   } else {
     for (int level = 0;; ++level) {
       const int across = (w + f.block_width - 1) / f.block_width, down = (h + 3) / 4;
@@ -1097,43 +1094,6 @@ MGL_SCENE(texture_fxt1_etc2, "FXT1 and ETC2/EAC textures, magnified, minified, m
       h = h > 1 ? h / 2 : 1;
     }
   }
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glEnable(GL_TEXTURE_2D);
-  pixel_projection(p.width, p.height);
-  const float cw = static_cast<float>(p.width) / 4.0f, ch = static_cast<float>(p.height) / 2.0f;
-  for (int col = 0; col < 4; ++col) {
-    const GLenum filter = col % 2 ? GL_LINEAR : GL_NEAREST;
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-    const GLenum wrap = col < 2 ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, col == 3 ? GL_CLAMP : wrap);
-    const float o = rng.range(-0.2f, 0.2f);
-    textured_quad(col * cw + 1.0f, ch + 1.0f, (col + 1) * cw - 1.0f, 2.0f * ch - 1.0f, o - 0.1f, -o, o + 0.9f, 1.1f - o);
-  }
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 60.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  for (int i = 0; i < 6; ++i) {
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, kMinFilters[i]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, i % 2 ? GL_NEAREST : GL_LINEAR);
-    const float x0 = -1.0f + static_cast<float>(i) / 3.0f, x1 = x0 + 1.0f / 3.0f;
-    const float reps = rng.range(2.0f, 10.0f);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0.0f, 0.0f);
-    glVertex3f(x0 * 1.2f, -0.75f, -1.05f);
-    glTexCoord2f(reps * 0.25f, 0.0f);
-    glVertex3f(x1 * 1.2f, -0.75f, -1.05f);
-    glTexCoord2f(reps * 0.25f, reps);
-    glVertex3f(x1 * 40.0f, -0.05f, -55.0f);
-    glTexCoord2f(0.0f, reps);
-    glVertex3f(x0 * 40.0f, -0.05f, -55.0f);
-    glEnd();
-  }
-  glDisable(GL_TEXTURE_2D);
+  sample_compressed_texture(p, rng);
   glDeleteTextures(1, &tex);
 }
