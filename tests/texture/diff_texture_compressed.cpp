@@ -9,6 +9,7 @@
 #include <GL/glext.h>
 
 #include "texture_sequences.hpp"
+#include "compressed_sequences.hpp"
 
 // miniGL's generated headers declare S3TC but not EXT_texture_compression_latc.
 #ifndef GL_COMPRESSED_LUMINANCE_LATC1_EXT
@@ -23,14 +24,6 @@
 namespace mgl::apitest::MGL_SCENE_SIDE {
 
 namespace {
-
-struct Random {
-  std::uint32_t s;
-  std::uint8_t next() {
-    s = s * 1664525u + 1013904223u;
-    return std::uint8_t(s >> 24);
-  }
-};
 
 // RGBA8 images of `w` x `h` that exercise the compressor's branches.
 enum class Content { random, solid, two_colors, gradient, alpha_0_255, alpha_ramp, near_colors, noisy_gray };
@@ -84,21 +77,6 @@ std::vector<std::uint8_t> image(Content c, int w, int h, std::uint32_t seed) {
 constexpr GLenum kDxt1Rgb = GL_COMPRESSED_RGB_S3TC_DXT1_EXT, kDxt1Rgba = GL_COMPRESSED_RGBA_S3TC_DXT1_EXT,
                  kDxt3 = GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, kDxt5 = GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
                  kLatc1 = GL_COMPRESSED_LUMINANCE_LATC1_EXT, kLatc2 = GL_COMPRESSED_LUMINANCE_ALPHA_LATC2_EXT;
-
-// The level's queries: size, format, compressed size, component sizes.
-void log_compressed_level(Log& log, const std::string& label, GLenum target, GLint level) {
-  const GLenum pnames[] = {GL_TEXTURE_WIDTH,      GL_TEXTURE_HEIGHT,          GL_TEXTURE_INTERNAL_FORMAT,
-                           GL_TEXTURE_COMPRESSED, GL_TEXTURE_RED_SIZE,        GL_TEXTURE_GREEN_SIZE,
-                           GL_TEXTURE_BLUE_SIZE,  GL_TEXTURE_ALPHA_SIZE,      GL_TEXTURE_LUMINANCE_SIZE,
-                           GL_TEXTURE_INTENSITY_SIZE, GL_TEXTURE_COMPRESSED_IMAGE_SIZE};
-  int v[11];
-  for (int k = 0; k < 11; ++k) {
-    v[k] = kIntSentinel;
-    glGetTexLevelParameteriv(target, level, pnames[k], &v[k]);
-  }
-  log.integers(label + " level parameters", v, 11);
-  err(log, label + " level parameters error");
-}
 
 std::size_t block_bytes(GLenum f);
 
@@ -169,10 +147,7 @@ std::size_t block_bytes(GLenum f) {
 void texture_compressed_uploads(Env& env) {
   Log& log = env.log;
   GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  bind_new_textures(1, &tex);
   const GLenum formats[] = {kDxt1Rgb,          kDxt1Rgba,          kDxt3,  kDxt5, GL_COMPRESSED_RGB,
                             GL_COMPRESSED_RGBA, kLatc1, kLatc2, GL_COMPRESSED_LUMINANCE, GL_COMPRESSED_LUMINANCE_ALPHA};
   const int sizes[][2] = {{1, 1}, {2, 2}, {4, 4}, {2, 8}, {8, 1}, {16, 16}, {64, 32}};
@@ -209,10 +184,7 @@ void texture_compressed_uploads(Env& env) {
 void texture_compressed_blocks(Env& env) {
   Log& log = env.log;
   GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  bind_new_textures(1, &tex);
   Random r{12345};
   for (const GLenum f : {kDxt1Rgb, kDxt1Rgba, kDxt3, kDxt5, kLatc1, kLatc2}) {
     const int w = 64, h = 64;
@@ -259,10 +231,7 @@ void texture_compressed_blocks(Env& env) {
 void texture_compressed_mipmaps_and_lists(Env& env) {
   Log& log = env.log;
   GLuint tex[2];
-  glGenTextures(2, tex);
-  glBindTexture(GL_TEXTURE_2D, tex[0]);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  bind_new_textures(2, tex);
   glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
   for (const GLenum f : {kDxt1Rgb, kDxt1Rgba, kDxt3, kDxt5, GLenum(GL_COMPRESSED_RGB), GLenum(GL_COMPRESSED_RGBA),
                          GLenum(GL_COMPRESSED_LUMINANCE), GLenum(GL_COMPRESSED_LUMINANCE_ALPHA)}) {

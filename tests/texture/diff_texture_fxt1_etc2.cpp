@@ -9,6 +9,7 @@
 #include <GL/glext.h>
 
 #include "texture_sequences.hpp"
+#include "compressed_sequences.hpp"
 
 #include <cstdint>
 #include <string>
@@ -30,14 +31,6 @@ const Etc2 kEtc2[] = {{0x9274, 8, GL_RGBA, GL_UNSIGNED_BYTE, 4},  {0x9278, 16, G
                       {0x9270, 8, GL_RED, GL_UNSIGNED_SHORT, 2},  {0x9272, 16, GL_RGBA, GL_UNSIGNED_SHORT, 8},
                       {0x9271, 8, GL_RED, GL_SHORT, 2},           {0x9273, 16, GL_RGBA, GL_SHORT, 8},
                       {0x9276, 8, GL_RGBA, GL_UNSIGNED_BYTE, 4}};
-
-struct Random {
-  std::uint32_t s;
-  std::uint8_t next() {
-    s = s * 1664525u + 1013904223u;
-    return std::uint8_t(s >> 24);
-  }
-};
 
 // Contents the FXT1 compressor takes different paths for: noise, gradients, two
 // colours, opaque with transparent black, translucent, alpha about its threshold (253).
@@ -63,19 +56,6 @@ std::vector<std::uint8_t> image(int kind, int w, int h, std::uint32_t seed) {
   return v;
 }
 
-void log_level(Log& log, const std::string& label, GLenum target, GLint level) {
-  const GLenum pnames[] = {GL_TEXTURE_WIDTH,     GL_TEXTURE_HEIGHT,     GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_COMPRESSED,
-                           GL_TEXTURE_RED_SIZE,  GL_TEXTURE_GREEN_SIZE, GL_TEXTURE_BLUE_SIZE,       GL_TEXTURE_ALPHA_SIZE,
-                           GL_TEXTURE_LUMINANCE_SIZE, GL_TEXTURE_INTENSITY_SIZE, GL_TEXTURE_COMPRESSED_IMAGE_SIZE};
-  int v[11];
-  for (int k = 0; k < 11; ++k) {
-    v[k] = kIntSentinel;
-    glGetTexLevelParameteriv(target, level, pnames[k], &v[k]);
-  }
-  log.integers(label + " level parameters", v, 11);
-  err(log, label + " level parameters error");
-}
-
 void log_fxt1(Log& log, const std::string& label, GLint level, int w, int h) {
   const std::size_t n = std::size_t((w + 7) / 8) * std::size_t((h + 3) / 4) * 16;
   std::vector<std::uint8_t> blocks(n + 16, 0xA5);
@@ -96,10 +76,7 @@ void log_fxt1(Log& log, const std::string& label, GLint level, int w, int h) {
 void texture_fxt1(Env& env) {
   Log& log = env.log;
   GLuint tex;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  bind_new_textures(1, &tex);
   const int sizes[][2] = {{1, 1}, {2, 4}, {8, 4}, {4, 8}, {16, 16}, {64, 32}};
   std::uint32_t seed = 11;
   for (const GLenum f : {kFxt1Rgb, kFxt1Rgba}) {
@@ -110,7 +87,7 @@ void texture_fxt1(Env& env) {
         const auto px = image(kind, s[0], s[1], seed++);
         glTexImage2D(GL_TEXTURE_2D, 0, GLint(f), s[0], s[1], 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
         err(log, label + " glTexImage2D");
-        if (kind == 0) log_level(log, label, GL_TEXTURE_2D, 0);
+        if (kind == 0) log_compressed_level(log, label, GL_TEXTURE_2D, 0);
         log_fxt1(log, label, 0, s[0], s[1]);
       }
     const auto px = image(0, 16, 8, 99);
@@ -135,7 +112,7 @@ void texture_fxt1(Env& env) {
     for (auto& b : blocks) b = r.next();
     glCompressedTexImage2D(GL_TEXTURE_2D, 0, f, 64, 32, 0, GLsizei(blocks.size()), blocks.data());
     err(log, hex(f) + " glCompressedTexImage2D");
-    log_level(log, hex(f) + " given blocks", GL_TEXTURE_2D, 0);
+    log_compressed_level(log, hex(f) + " given blocks", GL_TEXTURE_2D, 0);
     log_fxt1(log, hex(f) + " given blocks", 0, 64, 32);
     std::vector<float> floats(64 * 32 * 4);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_FLOAT, floats.data());
@@ -162,10 +139,7 @@ void texture_fxt1(Env& env) {
 void texture_etc2(Env& env) {
   Log& log = env.log;
   GLuint tex[2];
-  glGenTextures(2, tex);
-  glBindTexture(GL_TEXTURE_2D, tex[0]);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  bind_new_textures(2, tex);
   Random r{4242};
   for (const Etc2& e : kEtc2) {
     const std::string k = hex(e.format);
@@ -187,7 +161,7 @@ void texture_etc2(Env& env) {
       const std::string label = k + " " + std::to_string(w) + "x" + std::to_string(h);
       glCompressedTexImage2D(GL_TEXTURE_2D, 0, e.format, w, h, 0, GLsizei(n), blocks.data());
       err(log, label + " glCompressedTexImage2D");
-      log_level(log, label, GL_TEXTURE_2D, 0);
+      log_compressed_level(log, label, GL_TEXTURE_2D, 0);
       std::vector<std::uint8_t> back(n + 8, 0xA5);
       glGetCompressedTexImage(GL_TEXTURE_2D, 0, back.data());
       log.bytes(label + " blocks", back.data(), back.size());
@@ -215,12 +189,12 @@ void texture_etc2(Env& env) {
     MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, e.format, 4, 4, 1, GLsizei(e.block), px.data()));
     MGL_CALL(log, glCompressedTexImage2D(GL_TEXTURE_2D, 0, e.format, 4, 4, 0, GLsizei(e.block) + 1, px.data()));
     MGL_CALL(log, glCompressedTexImage3D(GL_TEXTURE_3D, 0, e.format, 4, 4, 1, 0, GLsizei(e.block), px.data()));
-    log_level(log, k + " after the errors", GL_TEXTURE_2D, 0);
+    log_compressed_level(log, k + " after the errors", GL_TEXTURE_2D, 0);
     // A cube face.
     glBindTexture(GL_TEXTURE_CUBE_MAP, tex[1]);
     glCompressedTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 0, e.format, 4, 4, 0, GLsizei(e.block), sub.data());
     err(log, k + " cube face");
-    log_level(log, k + " cube face", GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 0);
+    log_compressed_level(log, k + " cube face", GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 0);
   }
   glDeleteTextures(2, tex);
 }
