@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 extern "C" {
@@ -64,6 +65,24 @@ bool legal(GLenum f, GLenum t) {
   if (packed3(t)) return f == GL_RGB;
   if (packed4(t)) return f == GL_RGBA || f == GL_BGRA;
   return true;
+}
+
+int element_size(GLenum t) {
+  switch (t) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV:
+    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV: case GL_UNSIGNED_SHORT_5_5_5_1:
+    case GL_UNSIGNED_SHORT_1_5_5_5_REV: return 2;
+    default: return 4;
+  }
+}
+int components_of(GLenum f) {
+  switch (f) {
+    case GL_RGBA: case GL_BGRA: return 4;
+    case GL_RGB: case GL_BGR: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    default: return 1;
+  }
 }
 
 // Random bytes; floats in [0, 1] (libGLU's float path is for normalized data).
@@ -256,17 +275,29 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         if (variant == 4) a.unpack[5] = b.unpack[5] = 1;  // swap bytes
         if (variant == 2) a.unpack[1] = b.unpack[1] = w + 3, a.unpack[2] = b.unpack[2] = 1, a.unpack[3] = b.unpack[3] = 2;
         if (variant == 3) a.max_texture_size = b.max_texture_size = 16;
+        // The image the call is given, skips and row length included, then zeros: where
+        // libGLU's box filter reads past the image (the exactly sized images' test
+        // below) zeros add nothing to its sums, as miniGL's leaving those terms out adds
+        // nothing, so the levels compare equal whatever the ratio.
+        const int group = packed ? element_size(type) : element_size(type) * components_of(format);
+        const int row_groups = a.unpack[1] > 0 ? a.unpack[1] : w;
+        const int alignment = a.unpack[0];
+        const std::size_t row = static_cast<std::size_t>((row_groups * group + alignment - 1) / alignment * alignment);
+        const std::size_t extent = row * static_cast<std::size_t>(a.unpack[2] + h - 1) +
+                                   static_cast<std::size_t>(a.unpack[3] + w) * static_cast<std::size_t>(group);
+        std::vector<std::uint8_t> image(data.begin(), data.begin() + static_cast<long>(extent));
+        image.resize(extent + 8192, 0);
         GLint ea, eb;
         mgl::glu_test::record_into(&a);
         if (variant == 1)
-          ea = gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, w, h, format, type, 1, 1, 3, data.data());
+          ea = gluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, w, h, format, type, 1, 1, 3, image.data());
         else
-          ea = gluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, type, data.data());
+          ea = gluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, type, image.data());
         mgl::glu_test::record_into(&b);
         if (variant == 1)
-          eb = mgluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, w, h, format, type, 1, 1, 3, data.data());
+          eb = mgluBuild2DMipmapLevels(GL_TEXTURE_2D, GL_RGBA, w, h, format, type, 1, 1, 3, image.data());
         else
-          eb = mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, type, data.data());
+          eb = mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, type, image.data());
         mgl::glu_test::record_into(nullptr);
         INFO("type " << type << " format " << format << " " << w << "x" << h << " variant " << variant);
         CHECK(ea == eb);
@@ -334,9 +365,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
         // A uniform image: every level of it is uniform, as libGLU's filters make them
         // (but for a single row scaled up, which libGLU makes black: 7 x 1 is compared
         // with libGLU above).
-        // 64 bytes more, as random_image gives: libGLU's box filter, and miniGL's as
-        // libGLU's, reads a little past the user's last row when it scales.
-        std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h + 64);
+        std::vector<std::uint8_t> image(static_cast<std::size_t>(user_row) * h);
         for (int r = 0; r < h; ++r)
           for (int j = 0; j < w * g; ++j) image[static_cast<std::size_t>(r * user_row + j)] = k.group[j % g];
         Recording b;
@@ -371,6 +400,74 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' unpadded first level lies inside its stora
         CHECK(levels >= 1);
       }
   CHECK(checked_rows > 1000);
+}
+
+// libGLU's box filter for the basic types (scale_internal_ubyte and its siblings)
+// clamps the last row it reads but not the last column, and its edge columns drift
+// right by a pixel per row (docs/glu.md). Where the width needs no scaling (a power of
+// two) and the height does, its right-hand column is the pixel after each row, with a
+// weight of zero, and in the image's last row that pixel lies past the image; where a
+// small GL_MAX_TEXTURE_SIZE shrinks the height more than twofold (5 x 300 to 1 x 16
+// here), the drifting left column of the last output row, with a weight of one, walks
+// past the image. miniGL leaves those terms out, so the image given here holds exactly
+// (height - 1) rows at the unpack stride and one row of width pixels, on the heap:
+// under AddressSanitizer a read past it fails this test. libGLU is given the same
+// bytes followed by zeros, which add nothing to its sums, so the levels compare equal.
+// Given other bytes past the image libGLU's edge texels differ: the drift's sums take
+// them in (the last row's texels of 5 x 300 to 1 x 16), and a float infinity or NaN
+// under the zero weight makes the last texel NaN; miniGL's are the image's alone.
+// Alignments whose rows stay aligned through every level are compared with libGLU
+// (libGLU hands its first scaled level to GL unpadded); the padded-row alignments are
+// checked for their reads only.
+TEST_CASE("mipmap: gluBuild2DMipmaps' box filter reads nothing past an exactly sized image", "[glu][mipmap]") {
+  struct Type {
+    GLenum type;
+    int element_size;
+  };
+  const Type types[] = {{GL_UNSIGNED_BYTE, 1}, {GL_BYTE, 1}, {GL_UNSIGNED_SHORT, 2}, {GL_SHORT, 2},
+                        {GL_UNSIGNED_INT, 4},  {GL_INT, 4},  {GL_FLOAT, 4}};
+  std::mt19937 rng(29);
+  int compared = 0, read_only = 0;
+  for (const Type& t : types)
+    for (auto [format, components] : {std::pair{GL_LUMINANCE, 1}, std::pair{GL_RGB, 3}, std::pair{GL_RGBA, 4}})
+      for (auto [w, h, max_size] : {std::tuple{1, 5, 0}, std::tuple{2, 3, 0}, std::tuple{4, 7, 0}, std::tuple{16, 21, 0},
+                                    std::tuple{64, 3, 0}, std::tuple{8, 100, 0}, std::tuple{37, 21, 0},
+                                    std::tuple{5, 300, 16}})
+        for (int alignment : {1, 2, 4, 8}) {
+          const int group = t.element_size * components;
+          const int row = (w * group + alignment - 1) / alignment * alignment;
+          const std::size_t bytes = static_cast<std::size_t>(row) * (h - 1) + static_cast<std::size_t>(w) * group;
+          const auto random = random_image(bytes, t.type, rng);
+          const std::vector<std::uint8_t> image(random.begin(), random.begin() + static_cast<long>(bytes));
+          std::vector<std::uint8_t> padded(image);
+          padded.resize(bytes + 8192, 0);  // the drift walks up to 19 pixels past
+          Recording a, b;
+          a.unpack[0] = b.unpack[0] = alignment;
+          if (max_size) a.max_texture_size = b.max_texture_size = max_size;
+          mgl::glu_test::record_into(&b);
+          const GLint eb = mgluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, t.type, image.data());
+          mgl::glu_test::record_into(nullptr);
+          INFO("type " << t.type << " format " << format << " " << w << "x" << h << " alignment " << alignment
+                        << " max size " << max_size);
+          CHECK(eb == 0);
+          if (group % alignment != 0) {
+            ++read_only;
+            continue;
+          }
+          mgl::glu_test::record_into(&a);
+          const GLint ea = gluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, t.type, padded.data());
+          mgl::glu_test::record_into(nullptr);
+          CHECK(ea == eb);
+          std::string why;
+          mgl::glu_test::first_difference(a.calls, b.calls, why);
+          INFO(why);
+          CHECK(why.empty());
+          ++compared;
+        }
+  std::printf("gluBuild2DMipmaps of exactly sized images: %d compared with libGLU, %d checked for reads only\n",
+              compared, read_only);
+  CHECK(compared == 448);
+  CHECK(read_only == 224);
 }
 
 // gluBuild2DMipmapLevels takes sizes that are not powers of two; libGLU then halves its

@@ -187,6 +187,13 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
   const int convx_int = static_cast<int>(std::floor(convx));
   const float convx_float = convx - static_cast<float>(convx_int);
   const float area = convx * convy;
+  // libGLU clamps the last row but not the last column: where the width needs no
+  // scaling its right-hand column is the pixel after each row, weighted zero, which in
+  // the last row lies past the image; and the edge columns' drift (below) walks past
+  // it, at full weight, when the height shrinks more than twofold. Such a term is left
+  // out, as scale_packed leaves it out; every read inside the image, the next row's
+  // pixels included, is libGLU's.
+  const GLubyte* const end = in + static_cast<long>(ysize) * (height_in - 1) + static_cast<long>(width_in) * group_size;
 
   int lowy_int = 0, highy_int = convy_int;
   float lowy_float = 0, highy_float = convy_float;
@@ -198,6 +205,7 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
       float totals[4] = {0, 0, 0, 0};
       const int xindex = lowx_int * group_size;
       auto add = [&](const GLubyte* p, float weight) {
+        if (p + group_size > end) return;
         const GLubyte* q = p;
         for (int k = 0; k < components; ++k, q += element_size) totals[k] += Ops::value(q) * weight;
       };
@@ -232,6 +240,10 @@ void scale_internal(GLint components, GLint width_in, GLint height_in, const GLu
           right += ysize;
           for (int k = 0; k < components; ++k, left += element_size, right += element_size)
           {
+            if (right + element_size > end) {
+              if (left + element_size <= end) totals[k] += Ops::value(left) * (1 - lowx_float);
+              continue;
+            }
             // libGLU's swapped-bytes paths for short, int and float add the two terms
             // one at a time.
             if (Ops::separate_swap_columns && swap) {
