@@ -85,6 +85,14 @@ int components_of(GLenum f) {
   }
 }
 
+// The two GLUs' GL calls, the first difference named when there is one.
+void check_same_calls(const Recording& a, const Recording& b) {
+  std::string why;
+  mgl::glu_test::first_difference(a.calls, b.calls, why);
+  INFO(why);
+  CHECK(why.empty());
+}
+
 // Random bytes; floats in [0, 1] (libGLU's float path is for normalized data).
 std::vector<std::uint8_t> random_image(std::size_t bytes, GLenum type, std::mt19937& rng) {
   std::vector<std::uint8_t> v(bytes + 64);
@@ -301,10 +309,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         mgl::glu_test::record_into(nullptr);
         INFO("type " << type << " format " << format << " " << w << "x" << h << " variant " << variant);
         CHECK(ea == eb);
-        std::string why;
-        mgl::glu_test::first_difference(a.calls, b.calls, why);
-        INFO(why);
-        CHECK(why.empty());
+        check_same_calls(a, b);
         ++compared;
         calls += static_cast<int>(a.calls.size());
       }
@@ -322,10 +327,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps and gluBuild2DMipmapLevels of every type ha
         mgl::glu_test::record_into(nullptr);
         INFO("bitmap format " << format << " " << w << "x" << h << " variant " << variant);
         CHECK(ea == eb);
-        std::string why;
-        mgl::glu_test::first_difference(a.calls, b.calls, why);
-        INFO(why);
-        CHECK(why.empty());
+        check_same_calls(a, b);
         ++compared;
         calls += static_cast<int>(a.calls.size());
       }
@@ -458,10 +460,7 @@ TEST_CASE("mipmap: gluBuild2DMipmaps' box filter reads nothing past an exactly s
           const GLint ea = gluBuild2DMipmaps(GL_TEXTURE_2D, 4, w, h, format, t.type, padded.data());
           mgl::glu_test::record_into(nullptr);
           CHECK(ea == eb);
-          std::string why;
-          mgl::glu_test::first_difference(a.calls, b.calls, why);
-          INFO(why);
-          CHECK(why.empty());
+          check_same_calls(a, b);
           ++compared;
         }
   std::printf("gluBuild2DMipmaps of exactly sized images: %d compared with libGLU, %d checked for reads only\n",
@@ -637,10 +636,7 @@ TEST_CASE("mipmap: gluBuild3DMipmaps and gluBuild3DMipmapLevels hand GL libGLU's
           INFO("type " << type << " format " << format << " " << sz.w << "x" << sz.h << "x" << sz.d << " variant "
                        << variant);
           CHECK(ea == eb);
-          std::string why;
-          mgl::glu_test::first_difference(a.calls, b.calls, why);
-          INFO(why);
-          CHECK(why.empty());
+          check_same_calls(a, b);
           ++compared;
           calls += static_cast<int>(a.calls.size());
         }
