@@ -17,10 +17,12 @@
 #include "harness.hpp"
 #include "random_state.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
 #include <string>
+#include <vector>
 
 using namespace mgl;
 
@@ -121,22 +123,47 @@ struct Finding {
   const char* scene;
   unsigned seed;
   double exact;  // 1: settled in miniGL; below 1: the departure's recorded fraction
-  // A second fraction measured where Mesa's image reads memory it never wrote (valgrind:
-  // uninitialised values from a stack allocation in libOSMesa reach the comparison), so
-  // that a pixel goes either way from run to run; 0 where Mesa's image is defined.
-  double exact_other = 0.0;
+  // Where Mesa's image reads memory it never wrote (valgrind: uninitialised values from a
+  // stack allocation in libOSMesa reach these scenes), a few of its pixels change from run
+  // to run: about 1 run in 20 for seed 5, 1 in 60 for seed 3, under load or not, with
+  // LP_NUM_THREADS=0 too. Then Mesa renders kMesaRuns times and each pixel takes the value
+  // most runs gave, and the recorded fraction is against that.
+  bool mesa_undefined = false;
 };
+
+constexpr int kMesaRuns = 5;
+
+// Per pixel, the colour and depth most of `runs` agree on (the first of a tie).
+harness::Image majority(const std::vector<harness::Image>& runs) {
+  harness::Image out = runs.front();
+  const std::size_t n = out.rgba.size() / 4;
+  const auto same = [&](const harness::Image& a, const harness::Image& b, std::size_t i) {
+    return std::equal(a.rgba.begin() + 4 * i, a.rgba.begin() + 4 * i + 4, b.rgba.begin() + 4 * i) &&
+           (a.depth.empty() || a.depth[i] == b.depth[i]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t best = 0, best_votes = 0;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      std::size_t votes = 0;
+      for (const harness::Image& other : runs) votes += same(runs[r], other, i) ? 1 : 0;
+      if (votes > best_votes) best = r, best_votes = votes;
+    }
+    std::copy_n(runs[best].rgba.begin() + 4 * i, 4, out.rgba.begin() + 4 * i);
+    if (!out.depth.empty()) out.depth[i] = runs[best].depth[i];
+  }
+  return out;
+}
 
 constexpr Finding kFindings[] = {
     {"finding_color_material_after_material", 1, 5980 / 16384.0},  // color-material-after-material
     {"finding_rect_flat_lit", 1, 10976 / 16384.0},                 // rect-flat-provoking-vertex
     {"finding_multidraw_quads_list", 1, 14879 / 16384.0},          // multidraw-quads-in-a-list
     {"finding_color_material_back_only", 1, 11233 / 16384.0},      // color-material-back-only
-    {"finding_smooth_lines_filled_faces", 1, 11894 / 16384.0},     // smooth-outlines-with-filled-faces
+    {"finding_smooth_lines_filled_faces", 1, 11894 / 16384.0, true},  // smooth-outlines-with-filled-faces
     {"finding_smooth_lines_filled_faces", 2, 1.0},                 // the outline alone
-    {"finding_smooth_lines_filled_faces", 3, 12214 / 16384.0},     // with smooth points
+    {"finding_smooth_lines_filled_faces", 3, 12214 / 16384.0, true},  // with smooth points
     {"finding_smooth_lines_filled_faces", 4, 1.0},                 // the corners alone
-    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0, 16289 / 16384.0},  // the other faces GL_POINT
+    {"finding_smooth_lines_filled_faces", 5, 16288 / 16384.0, true},  // the other faces GL_POINT
     {"finding_stipple_unfilled_faces", 1, 13726 / 16384.0},        // stipple-on-unfilled-faces
     {"finding_stipple_unfilled_faces", 2, 15379 / 16384.0},        // front faces GL_LINE
     {"finding_stipple_unfilled_faces", 3, 1.0},                    // no stipple
@@ -184,10 +211,18 @@ TEST_CASE("random-state findings: settled scenes agree with Mesa, departures kee
     harness::SceneParams params;
     params.width = params.height = 128;
     params.seed = f.seed;
-    const harness::Agreement a = harness::render_and_compare(f.scene, params, {});
+    harness::Agreement a;
+    if (f.mesa_undefined) {
+      harness::Image minigl;
+      std::vector<harness::Image> mesa(kMesaRuns);
+      REQUIRE(harness::render(harness::Side::minigl, f.scene, params, {}, minigl));
+      for (harness::Image& m : mesa) REQUIRE(harness::render(harness::Side::mesa, f.scene, params, {}, m));
+      a = harness::compare(minigl, majority(mesa));
+    } else {
+      a = harness::render_and_compare(f.scene, params, {});
+    }
     std::printf("%s seed %u: %s\n", f.scene, f.seed, harness::describe(a).c_str());
     CHECK_FALSE(a.size_mismatch);
-    if (f.exact_other > 0.0 && a.exact == Approx(f.exact_other).margin(1e-9)) continue;
     CHECK(a.exact == Approx(f.exact).margin(1e-9));
   }
 }
