@@ -378,7 +378,12 @@ class Stream {
                                         GL_UNPACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,     GL_UNPACK_SKIP_ROWS,
                                         GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES,
                                         GL_PACK_LSB_FIRST,   GL_UNPACK_LSB_FIRST};
-        pixel_store(pnames, 11);
+        const GLenum pname = in_.enumerant(pnames, 11);
+        const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
+        if (in_.u8() & 1)
+          glPixelStorei(pname, value);
+        else
+          glPixelStoref(pname, static_cast<float>(value) + 0.25f);
         break;
       }
       case kPixelStoreImages: {
@@ -386,7 +391,12 @@ class Stream {
         // stored inputs keep decoding kPixelStore's names as they did).
         static const GLenum pnames[] = {GL_PACK_SKIP_IMAGES, GL_UNPACK_SKIP_IMAGES, GL_PACK_IMAGE_HEIGHT,
                                         GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SWAP_BYTES};
-        pixel_store(pnames, 5);
+        const GLenum pname = in_.enumerant(pnames, 5);
+        const int value = static_cast<int>(in_.u8() % 19) - 2;  // -2 .. 16
+        if (in_.u8() & 1)
+          glPixelStorei(pname, value);
+        else
+          glPixelStoref(pname, static_cast<float>(value) + 0.25f);
         break;
       }
       case kDrawElements: draw_elements(); break;
@@ -899,16 +909,6 @@ class Stream {
 
   // Indices below 17 in every encoding, so a client-memory draw reads at most 17
   // vertices of at most 16 x 4 bytes' stride.
-  // glPixelStorei or glPixelStoref of one of `pnames` to a value in -2 .. 16.
-  void pixel_store(const GLenum* pnames, std::size_t count) {
-    const GLenum pname = in_.enumerant(pnames, count);
-    const int value = static_cast<int>(in_.u8() % 19) - 2;
-    if (in_.u8() & 1)
-      glPixelStorei(pname, value);
-    else
-      glPixelStoref(pname, static_cast<float>(value) + 0.25f);
-  }
-
   void draw_elements() {
     static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT};
     const GLenum mode = mode_arg();
